@@ -1,0 +1,268 @@
+/* amplify.c: the amplification matrix, its eigenvalues and the growth rates. */
+#include <float.h>
+#include <math.h>
+
+#include <lapacke.h>
+
+#include "internal.h"
+
+/*
+ * Leapfrog with the velocity of the viscous term lagged (THEORY.md sections
+ * 3 and 4, paper Eqs. A.29-A.42):
+ *
+ *   A = [[1 - r dt, s dt], [dt (1 - r dt), 1 + s dt^2]],
+ *   lambda^2 - 2B lambda + C = 0,  B = 1 + beta,  beta = (s dt^2 - r dt)/2,
+ *   C = 1 - r dt,  D = B^2 - C = s dt^2 + beta^2 (paper Eq. A.50).
+ *
+ * D is formed as s dt^2 + beta^2, not B^2 - C, so that it keeps its relative
+ * accuracy when dt is small and B and C are both close to 1.  The root of
+ * larger modulus is B + sign(B) sqrt(D), the other C divided by it (no
+ * cancellation).  ln|lambda_max| is formed from |lambda_max| - 1, itself
+ * rewritten without cancellation:
+ *
+ *   B > 0:  lambda - 1 = beta + sqrt(D) = s dt^2 / (sqrt(D) - beta) if beta < 0,
+ *   B < 0:  |lambda| - 1 = -(2 + beta) + sqrt(D)
+ *                        = (2 r dt - s dt^2 - 4) / (sqrt(D) + 2 + beta) if 2 + beta > 0,
+ *   D < 0:  |lambda|^2 = C, ln|lambda| = log1p(-r dt) / 2,
+ *
+ * so ln|lambda_max| has a relative error of a few eps even when |lambda_max|
+ * is within 1e-12 of 1.  sqrt(D) is computed as M sqrt((beta/M)^2 + ...)
+ * with M = max(|beta|, sqrt|s| dt) so that beta^2 cannot overflow.
+ */
+
+/* sqrt(s dt^2 + beta^2) when that is >= 0, else -sqrt(-(...)); overflow-safe. */
+static double signed_root(double sdt2, double beta)
+{
+  double m = fmax(fabs(beta), sqrt(fabs(sdt2)));
+  double d, x, y;
+  if (m == 0.0)
+    return 0.0;
+  x = beta / m;
+  y = sdt2 / m / m;
+  d = x * x + y;
+  return d >= 0.0 ? m * sqrt(d) : -m * sqrt(-d);
+}
+
+void sphstab__roots(double r, double sv, double dt, double re[2], double im[2], double *lnmax)
+{
+  double rdt = r * dt, sdt2 = sv * dt * dt;
+  double beta = 0.5 * (sdt2 - rdt), B = 1.0 + beta, C = 1.0 - rdt;
+  double q = signed_root(sdt2, beta);
+  if (q >= 0.0) {
+    double l1 = B >= 0.0 ? B + q : B - q, dm; /* dm = |l1| - 1 */
+    if (B >= 0.0)
+      dm = beta >= 0.0 ? beta + q : (q - beta > 0.0 ? sdt2 / (q - beta) : 0.0);
+    else
+      dm = 2.0 + beta <= 0.0 ? -(2.0 + beta) + q : (2.0 * rdt - sdt2 - 4.0) / (q + 2.0 + beta);
+    re[0] = l1;
+    re[1] = l1 != 0.0 ? C / l1 : 0.0;
+    im[0] = im[1] = 0.0;
+    *lnmax = log1p(dm);
+  } else {
+    re[0] = re[1] = B;
+    im[0] = -q;
+    im[1] = q;
+    *lnmax = 0.5 * log1p(-rdt);
+  }
+}
+
+double sphstab__rate(const sphstab_scene *s, double r, double sv)
+{
+  double re[2], im[2], lm;
+  sphstab__roots(r, sv, s->p.dt, re, im, &lm);
+  /* Continuity density adds the neutral root lambda = 1. */
+  if (s->p.density == SPHSTAB_DENSITY_CONTINUITY && lm < 0.0)
+    lm = 0.0;
+  return lm / s->p.dt;
+}
+
+double sphstab__dt_limit(double r, double sv)
+{
+  /* Jury conditions: |lambda| <= 1 iff s <= 0, 0 <= r dt <= 2 and
+   * s dt^2 - 2 r dt + 4 >= 0, i.e. dt <= 4 / (r + sqrt(r^2 - 4 s)). */
+  double d;
+  if (sv > 0.0)
+    return 0.0;
+  d = r + hypot(r, 2.0 * sqrt(-sv));
+  return d > 0.0 ? 4.0 / d : HUGE_VAL;
+}
+
+/* The matrix at theta from the sums; n = 2 or 3. */
+static void matrix(const sphstab_scene *s, const sphstab__sums *u, double *a, size_t *n)
+{
+  double r, sv, dt = s->p.dt, damp;
+  sphstab__rs_from_sums(s, u, &r, &sv);
+  damp = 1.0 - r * dt;
+  if (s->p.density != SPHSTAB_DENSITY_CONTINUITY) {
+    a[0] = damp;
+    a[1] = sv * dt;
+    a[2] = dt * damp;
+    a[3] = 1.0 + sv * dt * dt;
+    *n = 2;
+  } else {
+    /* Basis (dv, dx, w = -i drho): drho = 2 i m S1 dx for summation, so the
+     * stress force -2 i m g S1 drho becomes p g w with p = 2 m S1, and
+     * w^{n+1} = w^n + dt p dv^{n+1/2}. */
+    double sk = s->aK * u->kern, p = 2.0 * s->p.mass * u->s1, pg = p * s->g;
+    a[0] = damp;
+    a[1] = dt * sk;
+    a[2] = dt * pg;
+    a[3] = dt * damp;
+    a[4] = 1.0 + dt * dt * sk;
+    a[5] = dt * dt * pg;
+    a[6] = dt * p * damp;
+    a[7] = dt * dt * p * sk;
+    a[8] = 1.0 + dt * dt * p * pg;
+    *n = 3;
+  }
+}
+
+int sphstab_amplification(const sphstab_scene *s, double theta, double *a, size_t *n)
+{
+  sphstab__sums u;
+  double m[9];
+  size_t nn, i;
+  if (s == NULL || a == NULL || n == NULL)
+    return SPHSTAB_EINVAL;
+  if (!sphstab__theta_ok(theta))
+    return SPHSTAB_EDOM;
+  sphstab__sums_at(s, theta, &u);
+  matrix(s, &u, m, &nn);
+  for (i = 0; i < nn * nn; i++) {
+    if (!sphstab__finite(m[i]))
+      return SPHSTAB_EDOM;
+  }
+  for (i = 0; i < nn * nn; i++)
+    a[i] = m[i];
+  *n = nn;
+  return SPHSTAB_OK;
+}
+
+/* Eigenvalues of the 3x3 matrix m (row-major) by LAPACK's dgeev, sorted by
+ * decreasing modulus.  The row-major array read as column-major is the
+ * transpose, which has the same eigenvalues, so no copy or LAPACKE-side
+ * allocation is needed; the workspace is on the stack (3n is dgeev's minimum
+ * without eigenvectors). */
+static int eig3(double m[9], double re[3], double im[3])
+{
+  double work[64];
+  lapack_int info;
+  int i, j;
+  info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', 3, m, 3, re, im, NULL, 1, NULL, 1, work,
+                            (lapack_int)(sizeof work / sizeof work[0]));
+  if (info != 0)
+    return SPHSTAB_ENOCONV;
+  for (i = 1; i < 3; i++) {
+    for (j = i; j > 0 && hypot(re[j], im[j]) > hypot(re[j - 1], im[j - 1]); j--) {
+      double tr = re[j], ti = im[j];
+      re[j] = re[j - 1];
+      im[j] = im[j - 1];
+      re[j - 1] = tr;
+      im[j - 1] = ti;
+    }
+  }
+  return SPHSTAB_OK;
+}
+
+int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double *im, size_t *n)
+{
+  sphstab__sums u;
+  double m[9], er[3], ei[3], lm;
+  size_t nn, i;
+  if (s == NULL || re == NULL || im == NULL || n == NULL)
+    return SPHSTAB_EINVAL;
+  if (!sphstab__theta_ok(theta))
+    return SPHSTAB_EDOM;
+  sphstab__sums_at(s, theta, &u);
+  if (s->p.density != SPHSTAB_DENSITY_CONTINUITY) {
+    double r, sv;
+    sphstab__rs_from_sums(s, &u, &r, &sv);
+    sphstab__roots(r, sv, s->p.dt, er, ei, &lm);
+    nn = 2;
+  } else {
+    int st;
+    matrix(s, &u, m, &nn);
+    for (i = 0; i < 9; i++) {
+      if (!sphstab__finite(m[i]))
+        return SPHSTAB_EDOM;
+    }
+    st = eig3(m, er, ei);
+    if (st != SPHSTAB_OK)
+      return st;
+  }
+  for (i = 0; i < nn; i++) {
+    if (!sphstab__finite(er[i]) || !sphstab__finite(ei[i]))
+      return SPHSTAB_EDOM;
+  }
+  for (i = 0; i < nn; i++) {
+    re[i] = er[i];
+    im[i] = ei[i];
+  }
+  *n = nn;
+  return SPHSTAB_OK;
+}
+
+/* r and s at theta, validated. */
+static int rs_at(const sphstab_scene *s, double theta, double *r, double *sv)
+{
+  sphstab__sums u;
+  if (!sphstab__theta_ok(theta))
+    return SPHSTAB_EDOM;
+  sphstab__sums_at(s, theta, &u);
+  sphstab__rs_from_sums(s, &u, r, sv);
+  return sphstab__finite(*r) && sphstab__finite(*sv) ? SPHSTAB_OK : SPHSTAB_EDOM;
+}
+
+int sphstab_growth_rate(const sphstab_scene *s, double theta, double *rate)
+{
+  double r, sv, g;
+  int st;
+  if (s == NULL || rate == NULL)
+    return SPHSTAB_EINVAL;
+  if ((st = rs_at(s, theta, &r, &sv)) != SPHSTAB_OK)
+    return st;
+  g = sphstab__rate(s, r, sv);
+  if (!sphstab__finite(g))
+    return SPHSTAB_EDOM;
+  *rate = g;
+  return SPHSTAB_OK;
+}
+
+int sphstab_growth_factor(const sphstab_scene *s, double theta, double *factor)
+{
+  double r, sv, g;
+  int st;
+  if (s == NULL || factor == NULL)
+    return SPHSTAB_EINVAL;
+  if ((st = rs_at(s, theta, &r, &sv)) != SPHSTAB_OK)
+    return st;
+  g = exp(sphstab__rate(s, r, sv) * s->p.dt);
+  if (!sphstab__finite(g))
+    return SPHSTAB_EDOM;
+  *factor = g;
+  return SPHSTAB_OK;
+}
+
+int sphstab_growth_semidiscrete(const sphstab_scene *s, double theta, double *rate)
+{
+  double r, sv, g, d;
+  int st;
+  if (s == NULL || rate == NULL)
+    return SPHSTAB_EINVAL;
+  if ((st = rs_at(s, theta, &r, &sv)) != SPHSTAB_OK)
+    return st;
+  /* Re (-r + sqrt(r^2 + 4 s))/2 = 2 s / (r + sqrt(r^2 + 4 s)) when real. */
+  d = r * r + 4.0 * sv;
+  if (d >= 0.0) {
+    double den = r + sqrt(d);
+    g = den > 0.0 ? 2.0 * sv / den : 0.0;
+  } else {
+    g = -0.5 * r;
+  }
+  if (s->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0)
+    g = 0.0; /* the neutral mode drho - 2 i m S1 dx */
+  if (!sphstab__finite(g))
+    return SPHSTAB_EDOM;
+  *rate = g;
+  return SPHSTAB_OK;
+}

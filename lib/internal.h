@@ -1,0 +1,129 @@
+/* internal.h: private types and helpers shared by the files of lib/ (not installed). */
+#ifndef SPHSTAB_INTERNAL_H
+#define SPHSTAB_INTERNAL_H
+
+#include "sphstab.h"
+
+/* Symbols shared between files of the library but not part of the API are
+ * hidden from the shared library. */
+#if defined(__GNUC__) && !defined(_WIN32)
+#define SPHSTAB_HIDDEN __attribute__((visibility("hidden")))
+#else
+#define SPHSTAB_HIDDEN
+#endif
+
+/* f, f', f'' of a kernel at 0 <= q < kappa, in out[0..2]. */
+typedef void (*kernel_fn)(const sphstab_kernel *k, double q, double out[3]);
+
+struct sphstab_kernel {
+  const char *name;
+  const char *description;
+  double kappa;
+  double norm[3];
+  double norm_abserr[3];
+  size_t nbreak;
+  double breaks[4];
+  int edge_continuous;
+  kernel_fn fn[3]; /* per dimension */
+  /* User-defined kernels only. */
+  int user;
+  double (*uf)(double q, void *data);
+  double (*udf)(double q, void *data);
+  double (*ud2f)(double q, void *data);
+  void *udata;
+  char *uname;
+};
+
+/* Evaluate f, f', f'' of k in dimension dim (1..3) at q >= 0; zero outside. */
+SPHSTAB_HIDDEN void sphstab__kernel_f(const sphstab_kernel *k, int dim, double q, double out[3]);
+
+/* The cubic kernel (the default of sphstab_params). */
+SPHSTAB_HIDDEN const sphstab_kernel *sphstab__kernel_default(void);
+
+/* Number of shells j >= 1 with j dx < kappa h, or (size_t)-1 if more than
+ * SPHSTAB__MAX_SHELLS.  The limit keeps every search bounded: a search
+ * costs O(n^2) (32 (n + 1) grid points of n shells), about 0.5 s at the
+ * limit; it allows h/dx up to 2048 for the cubic. */
+#define SPHSTAB__MAX_SHELLS ((size_t)4096)
+SPHSTAB_HIDDEN size_t sphstab__shell_count(double kappa, double h_over_dx);
+
+/* Tolerance factor for deciding that a sum of n terms is zero to round-off:
+ * |sum| <= sphstab__zero_tol(n) * sum |terms|. */
+SPHSTAB_HIDDEN double sphstab__zero_tol(size_t n);
+
+/* Cached trigonometric kernel sums at one theta, see linear.c. */
+typedef struct {
+  double kern;  /* K(theta) = sum W''_j (1 - cos j theta) */
+  double kabs;  /* sum |W''_j| (1 - cos j theta), for round-off bounds */
+  double press; /* P(theta): S1 sin(theta) (neighbour) or S1^2 (summation, continuity) */
+  double pabs;  /* round-off scale of P */
+  double visc;  /* V(theta) = sum vis_j (cos j theta - 1) >= 0 */
+  double s1;    /* S1(theta) = sum W'_j sin(j theta) */
+} sphstab__sums;
+
+struct sphstab_scene {
+  sphstab_params p;
+  const sphstab_kernel *k;
+  /* Geometry: depends on kernel, dx, h, mass, epsilon and the estimator. */
+  size_t n;      /* shells */
+  size_t cap;    /* allocated shells */
+  double *w;     /* W_j, j = 1..n at index j - 1 */
+  double *w1;    /* W'_j */
+  double *w2;    /* W''_j */
+  double *vis;   /* h (j dx) W'_j / ((j dx)^2 + epsilon h^2) */
+  double w0;     /* W(0) */
+  double rho;    /* uniform density of the estimator */
+  sphstab__sums pi_sums;   /* sums at theta = pi (odd shells only) */
+  double lw_kern, lw_press; /* long-wave limits of K/(1-cos) and P/(1-cos) */
+  double lw_kabs, lw_pabs;
+  size_t ngrid;            /* search grid theta_i = pi i / ngrid, i = 1..ngrid */
+  size_t gcap;
+  sphstab__sums *grid;
+  /* Scalars: material, viscosity, form, dt. */
+  double T;  /* stress, positive in tension */
+  double c;  /* sound speed */
+  double g;  /* sigma'(rho)/rho^2 + b */
+  double cT; /* kernel-term factor of the form */
+  double aK; /* s_K = aK K(theta) */
+  double aP; /* s_sigma = aP P(theta) */
+  double aV; /* r = aV V(theta) */
+  int visc_on;
+};
+
+/* Which sums to compute. */
+#define SPHSTAB__SUM_KERN 1u
+#define SPHSTAB__SUM_PRESS 2u
+#define SPHSTAB__SUM_VISC 4u
+#define SPHSTAB__SUM_ALL 7u
+/* Sums at theta in (0, pi) for scene s (O(n); no allocation); the sums not
+ * asked for are set to 0. */
+SPHSTAB_HIDDEN void sphstab__sums_eval(const sphstab_scene *s, double theta, unsigned what,
+                                       sphstab__sums *out);
+/* The sums the scalar layer of s needs at theta in [0, pi]; theta = 0 and
+ * theta = pi are served from the plan. */
+SPHSTAB_HIDDEN void sphstab__sums_at(const sphstab_scene *s, double theta, sphstab__sums *out);
+/* r and s from sums. */
+SPHSTAB_HIDDEN void sphstab__rs_from_sums(const sphstab_scene *s, const sphstab__sums *u,
+                                          double *r, double *sv);
+/* Round-off scale of s from sums. */
+SPHSTAB_HIDDEN double sphstab__s_scale(const sphstab_scene *s, const sphstab__sums *u);
+
+/* Roots of lambda^2 - 2B lambda + C with B = 1 + (s dt^2 - r dt)/2,
+ * C = 1 - r dt, by decreasing modulus; ln|lambda_max| in *lnmax. */
+SPHSTAB_HIDDEN void sphstab__roots(double r, double sv, double dt, double re[2], double im[2],
+                                   double *lnmax);
+/* ln|lambda_max| / dt of the scheme at (r, s), including the neutral root of
+ * continuity density. */
+SPHSTAB_HIDDEN double sphstab__rate(const sphstab_scene *s, double r, double sv);
+/* The dt limit at (r, s): 4 / (r + sqrt(r^2 - 4 s)) for s <= 0; +inf when
+ * r = s = 0; 0 for s > 0. */
+SPHSTAB_HIDDEN double sphstab__dt_limit(double r, double sv);
+
+SPHSTAB_HIDDEN int sphstab__finite(double x);
+/* 1 if theta is finite and in [0, pi]. */
+SPHSTAB_HIDDEN int sphstab__theta_ok(double theta);
+
+#define SPHSTAB__PI 3.14159265358979323846
+#define SPHSTAB__NAN ((double)NAN)
+
+#endif

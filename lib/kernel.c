@@ -1,0 +1,284 @@
+/* kernel.c: the built-in kernel table with analytic f, f', f'' and the kernel queries. */
+#include <math.h>
+#include <string.h>
+
+#include "internal.h"
+
+/*
+ * Each kernel is W(u, h) = C_d h^-d f(u/h) with support kappa h.  The closed
+ * forms of f' and f'' and the normalisations C_d were derived with sympy
+ * (tools/derive_kernels.py) and are checked by tests/test_kernels.c against
+ * GSL quadrature and numerical differentiation.  Every function below is
+ * called only for 0 <= q < kappa; outside, sphstab__kernel_f returns zeros.
+ * Accuracy: a few ulp of max |f|, |f'|, |f''| on the support.
+ */
+
+#define PI SPHSTAB__PI
+
+/* M4 cubic B-spline, support 2 (Monaghan & Lattanzio 1985). */
+static void cubic(const sphstab_kernel *k, double q, double o[3])
+{
+  (void)k;
+  if (q < 1.0) {
+    o[0] = 1.0 - q * q * (1.5 - 0.75 * q);
+    o[1] = q * (2.25 * q - 3.0);
+    o[2] = 4.5 * q - 3.0;
+  } else {
+    double t = 2.0 - q;
+    o[0] = 0.25 * t * t * t;
+    o[1] = -0.75 * t * t;
+    o[2] = 1.5 * t;
+  }
+}
+
+/* M5 quartic B-spline, support 2.5: sum of truncated powers. */
+static void quartic(const sphstab_kernel *k, double q, double o[3])
+{
+  static const double knot[3] = {2.5, 1.5, 0.5}, coef[3] = {1.0, -5.0, 10.0};
+  int i;
+  (void)k;
+  o[0] = o[1] = o[2] = 0.0;
+  for (i = 0; i < 3 && q < knot[i]; i++) {
+    double t = knot[i] - q, t2 = t * t;
+    o[0] += coef[i] * t2 * t2;
+    o[1] -= 4.0 * coef[i] * t2 * t;
+    o[2] += 12.0 * coef[i] * t2;
+  }
+}
+
+/* M6 quintic B-spline, support 3: sum of truncated powers. */
+static void quintic(const sphstab_kernel *k, double q, double o[3])
+{
+  static const double knot[3] = {3.0, 2.0, 1.0}, coef[3] = {1.0, -6.0, 15.0};
+  int i;
+  (void)k;
+  o[0] = o[1] = o[2] = 0.0;
+  for (i = 0; i < 3 && q < knot[i]; i++) {
+    double t = knot[i] - q, t2 = t * t;
+    o[0] += coef[i] * t2 * t2 * t;
+    o[1] -= 5.0 * coef[i] * t2 * t2;
+    o[2] += 20.0 * coef[i] * t2 * t;
+  }
+}
+
+/* Wendland functions in the support-2 convention, t = 1 - q/2.  The 1D
+ * forms are Wendland's psi_{1,k}, the 2D/3D forms psi_{3,k}. */
+static void wendland_c2_1d(const sphstab_kernel *k, double q, double o[3])
+{
+  double t = 1.0 - 0.5 * q;
+  (void)k;
+  o[0] = t * t * t * (1.0 + 1.5 * q);
+  o[1] = -3.0 * q * t * t;
+  o[2] = 1.5 * t * (3.0 * q - 2.0);
+}
+
+static void wendland_c2_3d(const sphstab_kernel *k, double q, double o[3])
+{
+  double t = 1.0 - 0.5 * q, t2 = t * t;
+  (void)k;
+  o[0] = t2 * t2 * (1.0 + 2.0 * q);
+  o[1] = -5.0 * q * t2 * t;
+  o[2] = 5.0 * t2 * (2.0 * q - 1.0);
+}
+
+static void wendland_c4_1d(const sphstab_kernel *k, double q, double o[3])
+{
+  double t = 1.0 - 0.5 * q, t3 = t * t * t;
+  (void)k;
+  o[0] = t3 * t * t * (1.0 + q * (2.5 + 2.0 * q));
+  o[1] = -3.5 * q * (1.0 + 2.0 * q) * t3 * t;
+  o[2] = 1.75 * t3 * (q * (12.0 * q - 3.0) - 2.0);
+}
+
+static void wendland_c4_3d(const sphstab_kernel *k, double q, double o[3])
+{
+  double t = 1.0 - 0.5 * q, t2 = t * t, t4 = t2 * t2;
+  (void)k;
+  o[0] = t4 * t2 * (1.0 + q * (3.0 + q * (35.0 / 12.0)));
+  o[1] = -(7.0 / 3.0) * q * (2.0 + 5.0 * q) * t4 * t;
+  o[2] = (7.0 / 6.0) * t4 * (q * (35.0 * q - 8.0) - 4.0);
+}
+
+static void wendland_c6_1d(const sphstab_kernel *k, double q, double o[3])
+{
+  double t = 1.0 - 0.5 * q, t2 = t * t, t5 = t2 * t2 * t;
+  (void)k;
+  o[0] = t5 * t2 * (1.0 + q * (3.5 + q * (4.75 + 2.625 * q)));
+  o[1] = -0.375 * q * (12.0 + q * (36.0 + 35.0 * q)) * t5 * t;
+  o[2] = 0.5625 * t5 * (q * (q * (105.0 * q + 26.0) - 20.0) - 8.0);
+}
+
+static void wendland_c6_3d(const sphstab_kernel *k, double q, double o[3])
+{
+  double t = 1.0 - 0.5 * q, t2 = t * t, t6 = t2 * t2 * t2;
+  (void)k;
+  o[0] = t6 * t2 * (1.0 + q * (4.0 + q * (6.25 + 4.0 * q)));
+  o[1] = -2.75 * q * (2.0 + q * (7.0 + 8.0 * q)) * t6 * t;
+  o[2] = 1.375 * t6 * (q * (q * (80.0 * q + 15.0) - 12.0) - 4.0);
+}
+
+/* Gaussian exp(-q^2) truncated at q = 3 and renormalised over the truncated
+ * support, so that it integrates to 1 exactly; f jumps by e^-9 = 1.2e-4 of
+ * f(0) at the truncation. */
+static void gaussian(const sphstab_kernel *k, double q, double o[3])
+{
+  double e = exp(-q * q);
+  (void)k;
+  o[0] = e;
+  o[1] = -2.0 * q * e;
+  o[2] = (4.0 * q * q - 2.0) * e;
+}
+
+/* Johnson, Stryk & Beissel (1996) quadratic 3/16 q^2 - 3/4 q + 3/4 =
+ * 3/16 (2 - q)^2: f'' = 3/8 everywhere inside the support. */
+static void quadratic(const sphstab_kernel *k, double q, double o[3])
+{
+  double t = 2.0 - q;
+  (void)k;
+  o[0] = 0.1875 * t * t;
+  o[1] = -0.375 * t;
+  o[2] = 0.375;
+}
+
+/* The table.  Normalisations: exact rationals times powers of pi, except the
+ * truncated Gaussian's: 1/(sqrt(pi) erf 3), 1/(pi (1 - e^-9)),
+ * 1/(pi^(3/2) erf 3 - 6 pi e^-9), evaluated in double precision. */
+static const sphstab_kernel table[] = {
+    {"cubic", "M4 cubic B-spline (Monaghan & Lattanzio 1985), support 2h", 2.0,
+     {2.0 / 3.0, 10.0 / (7.0 * PI), 1.0 / PI}, {0, 0, 0}, 2, {1.0, 2.0, 0, 0}, 1,
+     {cubic, cubic, cubic}, 0, NULL, NULL, NULL, NULL, NULL},
+    {"quartic", "M5 quartic B-spline, support 2.5h", 2.5,
+     {1.0 / 24.0, 96.0 / (1199.0 * PI), 1.0 / (20.0 * PI)}, {0, 0, 0}, 3, {0.5, 1.5, 2.5, 0}, 1,
+     {quartic, quartic, quartic}, 0, NULL, NULL, NULL, NULL, NULL},
+    {"quintic", "M6 quintic B-spline, support 3h", 3.0,
+     {1.0 / 120.0, 7.0 / (478.0 * PI), 1.0 / (120.0 * PI)}, {0, 0, 0}, 3, {1.0, 2.0, 3.0, 0}, 1,
+     {quintic, quintic, quintic}, 0, NULL, NULL, NULL, NULL, NULL},
+    {"wendland-c2", "Wendland C2 (1D: psi_{1,1}; 2D/3D: psi_{3,1}), support 2h", 2.0,
+     {5.0 / 8.0, 7.0 / (4.0 * PI), 21.0 / (16.0 * PI)}, {0, 0, 0}, 1, {2.0, 0, 0, 0}, 1,
+     {wendland_c2_1d, wendland_c2_3d, wendland_c2_3d}, 0, NULL, NULL, NULL, NULL, NULL},
+    {"wendland-c4", "Wendland C4 (1D: psi_{2,2}; 2D/3D: psi_{4,2}), support 2h", 2.0,
+     {3.0 / 4.0, 9.0 / (4.0 * PI), 495.0 / (256.0 * PI)}, {0, 0, 0}, 1, {2.0, 0, 0, 0}, 1,
+     {wendland_c4_1d, wendland_c4_3d, wendland_c4_3d}, 0, NULL, NULL, NULL, NULL, NULL},
+    {"wendland-c6", "Wendland C6 (1D: psi_{3,3}; 2D/3D: psi_{5,3}), support 2h", 2.0,
+     {55.0 / 64.0, 39.0 / (14.0 * PI), 1365.0 / (512.0 * PI)}, {0, 0, 0}, 1, {2.0, 0, 0, 0}, 1,
+     {wendland_c6_1d, wendland_c6_3d, wendland_c6_3d}, 0, NULL, NULL, NULL, NULL, NULL},
+    {"gaussian", "Gaussian exp(-q^2) truncated at 3h, renormalised over the truncated support", 3.0,
+     {0.5642020470513833, 0.3183491735929349, 0.17966614821808718}, {0, 0, 0}, 1,
+     {3.0, 0, 0, 0}, 0, {gaussian, gaussian, gaussian}, 0, NULL, NULL, NULL, NULL, NULL},
+    {"quadratic", "quadratic of Johnson, Stryk & Beissel (1996), support 2h", 2.0,
+     {1.0, 2.0 / PI, 5.0 / (4.0 * PI)}, {0, 0, 0}, 1, {2.0, 0, 0, 0}, 1,
+     {quadratic, quadratic, quadratic}, 0, NULL, NULL, NULL, NULL, NULL},
+};
+
+#define NKERNEL (sizeof table / sizeof table[0])
+
+size_t sphstab_kernel_count(void) { return NKERNEL; }
+
+const sphstab_kernel *sphstab_kernel_get(size_t i) { return i < NKERNEL ? &table[i] : NULL; }
+
+const sphstab_kernel *sphstab__kernel_default(void) { return &table[0]; }
+
+const sphstab_kernel *sphstab_kernel_find(const char *name)
+{
+  size_t i;
+  if (name == NULL)
+    return NULL;
+  for (i = 0; i < NKERNEL; i++)
+    if (strcmp(name, table[i].name) == 0)
+      return &table[i];
+  return NULL;
+}
+
+const char *sphstab_kernel_name(const sphstab_kernel *k) { return k ? k->name : NULL; }
+
+double sphstab_kernel_support(const sphstab_kernel *k) { return k ? k->kappa : SPHSTAB__NAN; }
+
+int sphstab_kernel_get_info(const sphstab_kernel *k, sphstab_kernel_info *info)
+{
+  int d;
+  if (k == NULL || info == NULL)
+    return SPHSTAB_EINVAL;
+  info->name = k->name;
+  info->description = k->description;
+  info->support = k->kappa;
+  for (d = 0; d < 3; d++) {
+    info->norm[d] = k->norm[d];
+    info->norm_abserr[d] = k->norm_abserr[d];
+  }
+  info->nbreak = k->nbreak;
+  info->breaks = k->breaks;
+  info->edge_continuous = k->edge_continuous;
+  info->user = k->user;
+  info->numeric_df = k->user && k->udf == NULL;
+  info->numeric_d2f = k->user && k->ud2f == NULL;
+  return SPHSTAB_OK;
+}
+
+void sphstab__kernel_f(const sphstab_kernel *k, int dim, double q, double out[3])
+{
+  if (q < k->kappa) {
+    k->fn[dim - 1](k, q, out);
+  } else {
+    out[0] = out[1] = out[2] = 0.0;
+  }
+}
+
+int sphstab__finite(double x) { return x - x == 0.0; }
+
+int sphstab_kernel_eval(const sphstab_kernel *k, int dim, double u, double h, double *w,
+                        double *dw, double *d2w)
+{
+  double f[3], c, hi;
+  if (k == NULL)
+    return SPHSTAB_EINVAL;
+  if (dim < 1 || dim > 3)
+    return SPHSTAB_EINVAL;
+  if (!sphstab__finite(u) || !sphstab__finite(h) || u < 0.0 || h <= 0.0)
+    return SPHSTAB_EDOM;
+  hi = 1.0 / h;
+  sphstab__kernel_f(k, dim, u * hi, f);
+  c = k->norm[dim - 1] * pow(hi, (double)dim);
+  if (!sphstab__finite(c * hi * hi))
+    return SPHSTAB_EDOM;
+  if (w)
+    *w = c * f[0];
+  if (dw)
+    *dw = c * hi * f[1];
+  if (d2w)
+    *d2w = c * hi * hi * f[2];
+  return SPHSTAB_OK;
+}
+
+size_t sphstab__shell_count(double kappa, double h_over_dx)
+{
+  /* Shells j dx < kappa h, i.e. j < kappa h/dx: n = ceil(kappa h/dx) - 1. */
+  double x = kappa * h_over_dx;
+  double n;
+  if (!(x < (double)SPHSTAB__MAX_SHELLS + 1.0))
+    return (size_t)-1;
+  n = ceil(x) - 1.0;
+  return n > 0.0 ? (size_t)n : 0;
+}
+
+double sphstab_odd_w2_sum(const sphstab_kernel *k, double h_over_dx)
+{
+  size_t n, j;
+  double sum = 0.0, f[3];
+  if (k == NULL || !sphstab__finite(h_over_dx) || h_over_dx <= 0.0)
+    return SPHSTAB__NAN;
+  n = sphstab__shell_count(k->kappa, h_over_dx);
+  if (n == (size_t)-1)
+    return SPHSTAB__NAN;
+  for (j = 1; j <= n; j += 2) {
+    sphstab__kernel_f(k, 1, (double)j / h_over_dx, f);
+    sum += f[2];
+  }
+  return sum;
+}
+
+double sphstab__zero_tol(size_t n)
+{
+  /* A sum of n rounded terms, each a few operations from exact data, is off
+   * by at most about (n + 4) eps sum |terms|; 8 times that is the margin. */
+  return 8.0 * ((double)n + 4.0) * 2.220446049250313e-16;
+}

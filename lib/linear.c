@@ -1,0 +1,122 @@
+/* linear.c: the linearisation: kernel sums over the shells and r(theta), s(theta). */
+#include <math.h>
+#include <string.h>
+
+#include "internal.h"
+
+/*
+ * THEORY.md section 4 (paper Eqs. A.31, A.32 for nearest neighbours):
+ *
+ *   s = aK K + aP P,   r = aV V,
+ *   K = sum_j W''_j (1 - cos j theta),    S1 = sum_j W'_j sin j theta,
+ *   P = S1 sin theta (neighbour density) or S1^2 (summation, continuity),
+ *   V = sum_j vis_j (cos j theta - 1),
+ *
+ * with aK = 2 m c_T T / rho^2, aP = -2 g rho^2 or 4 g m^2, aV = 2 m alpha c / rho
+ * (scene.c).  Method: 1 - cos j theta = 2 sin^2(j theta/2) and
+ * sin j theta = 2 sin(j theta/2) cos(j theta/2), with sin and cos of j theta/2
+ * by the rotation recurrence, restarted from sin/cos every RESTART shells.
+ * There is no cancellation as theta -> 0, where all three sums are O(theta^2).
+ * Accuracy: relative error about (RESTART + 4) eps of the sums of absolute
+ * values (kabs, pabs carry those for round-off bounds).
+ */
+
+#define RESTART 16
+
+void sphstab__sums_eval(const sphstab_scene *s, double theta, unsigned what, sphstab__sums *out)
+{
+  double a = 0.5 * theta, sa = sin(a), ca = cos(a);
+  double sj = sa, cj = ca, kern = 0, kabs = 0, s1 = 0, s1abs = 0, visc = 0;
+  size_t j, n = s->n;
+  int want_k = (what & SPHSTAB__SUM_KERN) != 0, want_p = (what & SPHSTAB__SUM_PRESS) != 0;
+  int want_v = (what & SPHSTAB__SUM_VISC) != 0;
+
+  for (j = 1; j <= n; j++) {
+    double vers, sn;
+    if (j > 1) {
+      if (j % RESTART == 0) {
+        sj = sin((double)j * a);
+        cj = cos((double)j * a);
+      } else {
+        double t = sj * ca + cj * sa;
+        cj = cj * ca - sj * sa;
+        sj = t;
+      }
+    }
+    vers = 2.0 * sj * sj; /* 1 - cos j theta */
+    if (want_k) {
+      kern += s->w2[j - 1] * vers;
+      kabs += fabs(s->w2[j - 1]) * vers;
+    }
+    if (want_p) {
+      sn = 2.0 * sj * cj; /* sin j theta */
+      s1 += s->w1[j - 1] * sn;
+      s1abs += fabs(s->w1[j - 1] * sn);
+    }
+    if (want_v)
+      visc -= s->vis[j - 1] * vers;
+  }
+  out->kern = kern;
+  out->kabs = kabs;
+  out->s1 = s1;
+  out->visc = visc;
+  if (s->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
+    double st = 2.0 * sa * ca; /* sin theta */
+    out->press = s1 * st;
+    out->pabs = s1abs * fabs(st);
+  } else {
+    out->press = s1 * s1;
+    out->pabs = s1abs * s1abs;
+  }
+}
+
+void sphstab__sums_at(const sphstab_scene *s, double theta, sphstab__sums *out)
+{
+  unsigned what = SPHSTAB__SUM_PRESS;
+  if (theta == 0.0) {
+    memset(out, 0, sizeof *out);
+    return;
+  }
+  if (theta == SPHSTAB__PI) {
+    *out = s->pi_sums;
+    return;
+  }
+  /* Skip what the scalars make irrelevant: the kernel term when
+   * c_T T = 0, the viscous term when alpha = 0. */
+  if (s->aK != 0.0)
+    what |= SPHSTAB__SUM_KERN;
+  if (s->visc_on)
+    what |= SPHSTAB__SUM_VISC;
+  sphstab__sums_eval(s, theta, what, out);
+}
+
+void sphstab__rs_from_sums(const sphstab_scene *s, const sphstab__sums *u, double *r, double *sv)
+{
+  *r = s->visc_on ? s->aV * u->visc : 0.0;
+  *sv = s->aK * u->kern + s->aP * u->press;
+}
+
+double sphstab__s_scale(const sphstab_scene *s, const sphstab__sums *u)
+{
+  return fabs(s->aK) * u->kabs + fabs(s->aP) * u->pabs;
+}
+
+int sphstab__theta_ok(double theta)
+{
+  return sphstab__finite(theta) && theta >= 0.0 && theta <= SPHSTAB__PI;
+}
+
+int sphstab_rs(const sphstab_scene *s, double theta, double *r, double *s_out)
+{
+  sphstab__sums u;
+  double rr, ss;
+  if (s == NULL || r == NULL || s_out == NULL)
+    return SPHSTAB_EINVAL;
+  if (!sphstab__theta_ok(theta))
+    return SPHSTAB_EDOM;
+  sphstab__sums_at(s, theta, &u);
+  sphstab__rs_from_sums(s, &u, &rr, &ss);
+  *r = rr;
+  *s_out = ss;
+  return SPHSTAB_OK;
+}

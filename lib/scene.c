@@ -1,0 +1,260 @@
+/* scene.c: planning a scene: validation, neighbour shells, search grid and scalar coefficients. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+/*
+ * A scene is planned in two layers.  The geometry layer (kernel, dim, dx, h,
+ * epsilon, density estimator) holds the shells j dx < kappa h with W_j,
+ * W'_j, W''_j, the viscous shell factors, the sums at theta = pi and at the
+ * long-wave limit, and the kernel sums on the search grid; it costs
+ * O(n ngrid) = O(n^2).  The scalar layer (mass, rho0, K, alpha, dt, form)
+ * turns those sums into r and s with three coefficients and costs O(1), so a
+ * map that varies the stress state re-plans only the scalars.
+ */
+
+/* Search grid size: 32 points per period of the fastest term, cos(2 n theta). */
+static size_t grid_size(size_t n) { return 32 * (n + 1); }
+
+/* Allocate or grow the arrays for n shells and the grid; 0 on failure
+ * (arrays unchanged). */
+static int reserve(sphstab_scene *s, size_t n)
+{
+  size_t ng = grid_size(n);
+  if (n > s->cap || s->w == NULL) {
+    size_t cap = n > 0 ? n : 1;
+    double *w = (double *)malloc(4 * cap * sizeof *w);
+    if (w == NULL)
+      return 0;
+    free(s->w);
+    s->w = w;
+    s->w1 = w + cap;
+    s->w2 = w + 2 * cap;
+    s->vis = w + 3 * cap;
+    s->cap = cap;
+  }
+  if (ng > s->gcap || s->grid == NULL) {
+    sphstab__sums *g = (sphstab__sums *)malloc(ng * sizeof *g);
+    if (g == NULL)
+      return 0;
+    free(s->grid);
+    s->grid = g;
+    s->gcap = ng;
+  }
+  return 1;
+}
+
+/* Shells, pi sums, long-wave limits and the grid for the geometry of p.
+ * The arrays must have room (reserve). */
+static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
+{
+  const sphstab_kernel *k = s->k;
+  double eta = p->h / p->dx, c1 = k->norm[0] / p->h, f[3];
+  double lwk = 0, lwka = 0, s1p = 0, s1pa = 0;
+  int neighbour = p->density == SPHSTAB_DENSITY_NEIGHBOUR;
+  size_t j, i;
+
+  s->n = sphstab__shell_count(k->kappa, eta);
+  sphstab__kernel_f(k, 1, 0.0, f);
+  s->w0 = c1 * f[0];
+  memset(&s->pi_sums, 0, sizeof s->pi_sums);
+  for (j = 1; j <= s->n; j++) {
+    double u = (double)j * p->dx, jj = (double)j * (double)j;
+    sphstab__kernel_f(k, 1, u / p->h, f);
+    s->w[j - 1] = c1 * f[0];
+    s->w1[j - 1] = c1 / p->h * f[1];
+    s->w2[j - 1] = c1 / (p->h * p->h) * f[2];
+    s->vis[j - 1] = p->h * u * s->w1[j - 1] / (u * u + p->epsilon * p->h * p->h);
+    if (j % 2 == 1) {
+      /* 1 - cos(j pi) = 2 and cos(j pi) - 1 = -2 for odd j, 0 for even j. */
+      s->pi_sums.kern += 2.0 * s->w2[j - 1];
+      s->pi_sums.kabs += 2.0 * fabs(s->w2[j - 1]);
+      s->pi_sums.visc -= 2.0 * s->vis[j - 1];
+    }
+    /* (1 - cos j theta)/(1 - cos theta) -> j^2 and sin(j theta)/theta -> j. */
+    lwk += jj * s->w2[j - 1];
+    lwka += jj * fabs(s->w2[j - 1]);
+    s1p += (double)j * s->w1[j - 1];
+    s1pa += (double)j * fabs(s->w1[j - 1]);
+  }
+  s->lw_kern = lwk;
+  s->lw_kabs = lwka;
+  /* P/(1 - cos theta): S1 sin(theta) ~ s1p theta^2, S1^2 ~ s1p^2 theta^2. */
+  s->lw_press = neighbour ? 2.0 * s1p : 2.0 * s1p * s1p;
+  s->lw_pabs = neighbour ? 2.0 * s1pa : 2.0 * s1pa * s1pa;
+
+  s->ngrid = grid_size(s->n);
+  for (i = 1; i < s->ngrid; i++)
+    sphstab__sums_eval(s, SPHSTAB__PI * (double)i / (double)s->ngrid, SPHSTAB__SUM_ALL,
+                       &s->grid[i - 1]);
+  s->grid[s->ngrid - 1] = s->pi_sums;
+}
+
+#define RHO_MIN 1e-75
+#define RHO_MAX 1e75
+
+/* The scalar layer.  Returns SPHSTAB_EDOM if a derived quantity is not
+ * finite (parameters outside the representable range). */
+static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
+{
+  double rho, T, c, dsig, b, cT, g, m = p->mass, sumw = 0.0;
+  size_t j;
+
+  if (p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
+    rho = m / p->dx;
+  } else {
+    /* Summation: rho = m (W(0) + 2 sum_j W_j); continuity starts from it. */
+    for (j = s->n; j > 0; j--)
+      sumw += s->w[j - 1];
+    rho = m * (s->w0 + 2.0 * sumw);
+  }
+  /* sigma = -K (1 - rho0/rho) = -K (rho - rho0)/rho, without cancellation. */
+  T = -p->bulk_modulus * ((rho - p->rho0) / rho);
+  c = sqrt(p->bulk_modulus * p->rho0) / rho;
+  dsig = -p->bulk_modulus * p->rho0 / (rho * rho);
+  switch (p->form) {
+  case SPHSTAB_FORM_ASYMMETRIC:
+    cT = 1.0;
+    b = -T / (rho * rho * rho);
+    break;
+  case SPHSTAB_FORM_SYMMETRIC:
+    cT = 2.0;
+    b = -2.0 * T / (rho * rho * rho);
+    break;
+  case SPHSTAB_FORM_DIFFERENCE:
+    cT = 0.0;
+    b = 0.0;
+    break;
+  default: /* SPHSTAB_FORM_PAPER */
+    cT = 1.0;
+    b = 0.0;
+    break;
+  }
+  g = dsig / (rho * rho) + b;
+  {
+    double aK = 2.0 * m * cT * T / (rho * rho);
+    double aP = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2.0 * g * rho * rho : 4.0 * g * m * m;
+    double aV = 2.0 * m * p->alpha * c / rho;
+    /* rho^4 enters g: outside RHO_MIN..RHO_MAX it would overflow or
+     * underflow and the coefficients would be silently wrong. */
+    if (!(rho > RHO_MIN && rho < RHO_MAX) || !sphstab__finite(T) || !sphstab__finite(c) ||
+        !sphstab__finite(g) || !sphstab__finite(aK) || !sphstab__finite(aP) ||
+        !sphstab__finite(aV))
+      return SPHSTAB_EDOM;
+    s->rho = rho;
+    s->T = T;
+    s->c = c;
+    s->g = g;
+    s->cT = cT;
+    s->aK = aK;
+    s->aP = aP;
+    s->aV = aV;
+    s->visc_on = p->alpha > 0.0;
+  }
+  return SPHSTAB_OK;
+}
+
+static int same_geometry(const sphstab_params *a, const sphstab_params *b)
+{
+  return a->kernel == b->kernel && a->dim == b->dim && a->dx == b->dx && a->h == b->h &&
+         a->epsilon == b->epsilon && a->density == b->density;
+}
+
+/* Plan s for p.  On failure s keeps its previous plan when it had one. */
+static int plan(sphstab_scene *s, const sphstab_params *p, int fresh)
+{
+  sphstab_params q = *p;
+  sphstab_scene tmp;
+  int st = sphstab_params_check(p);
+  if (st != SPHSTAB_OK)
+    return st;
+  if (q.kernel == NULL)
+    q.kernel = sphstab__kernel_default();
+  if (!fresh && same_geometry(&q, &s->p)) {
+    tmp = *s;
+    st = plan_scalars(&tmp, &q);
+    if (st != SPHSTAB_OK)
+      return st;
+    tmp.p = q;
+    *s = tmp;
+    return SPHSTAB_OK;
+  }
+  /* New geometry: plan into a scratch scene so that a failure leaves s as
+   * it was; the scratch shares nothing with s. */
+  memset(&tmp, 0, sizeof tmp);
+  tmp.k = q.kernel;
+  if (!reserve(&tmp, sphstab__shell_count(tmp.k->kappa, q.h / q.dx))) {
+    free(tmp.w);
+    free(tmp.grid);
+    return SPHSTAB_ENOMEM;
+  }
+  tmp.p = q;
+  plan_geometry(&tmp, &q);
+  st = plan_scalars(&tmp, &q);
+  if (st != SPHSTAB_OK) {
+    free(tmp.w);
+    free(tmp.grid);
+    return st;
+  }
+  free(s->w);
+  free(s->grid);
+  *s = tmp;
+  return SPHSTAB_OK;
+}
+
+sphstab_scene *sphstab_scene_alloc(const sphstab_params *p, int *status)
+{
+  sphstab_scene *s;
+  int st = sphstab_params_check(p);
+  if (st == SPHSTAB_OK) {
+    s = (sphstab_scene *)calloc(1, sizeof *s);
+    if (s == NULL) {
+      st = SPHSTAB_ENOMEM;
+    } else {
+      st = plan(s, p, 1);
+      if (st != SPHSTAB_OK) {
+        sphstab_scene_free(s);
+        s = NULL;
+      }
+    }
+  } else {
+    s = NULL;
+  }
+  if (status)
+    *status = st;
+  return s;
+}
+
+void sphstab_scene_free(sphstab_scene *s)
+{
+  if (s == NULL)
+    return;
+  free(s->w);
+  free(s->grid);
+  free(s);
+}
+
+int sphstab_scene_set_params(sphstab_scene *s, const sphstab_params *p)
+{
+  if (s == NULL || p == NULL)
+    return SPHSTAB_EINVAL;
+  return plan(s, p, 0);
+}
+
+int sphstab_scene_get_params(const sphstab_scene *s, sphstab_params *p)
+{
+  if (s == NULL || p == NULL)
+    return SPHSTAB_EINVAL;
+  *p = s->p;
+  return SPHSTAB_OK;
+}
+
+double sphstab_scene_density(const sphstab_scene *s) { return s ? s->rho : SPHSTAB__NAN; }
+
+double sphstab_scene_stress(const sphstab_scene *s) { return s ? s->T : SPHSTAB__NAN; }
+
+double sphstab_scene_sound_speed(const sphstab_scene *s) { return s ? s->c : SPHSTAB__NAN; }
+
+size_t sphstab_scene_shells(const sphstab_scene *s) { return s ? s->n : 0; }

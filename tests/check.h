@@ -1,0 +1,119 @@
+/* check.h: a small gsl_test-style harness; each test prints one PASS or FAIL line for tests/run.sh. */
+#ifndef SPHSTAB_CHECK_H
+#define SPHSTAB_CHECK_H
+
+#include <float.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/*
+ * Usage:
+ *   test_begin("kernel normalisation");
+ *   check_rel(got, want, 1e-10, "C_%d of %s", d, name);
+ *   test_end();
+ * A test fails if any of its checks fails; the first few failing checks are
+ * printed with their values.  main returns check_summary().
+ */
+
+static const char *check_name_ = "";
+static int check_nfail_ = 0;  /* failing checks in the current test */
+static long check_ncheck_ = 0; /* checks in the current test */
+static double check_worst_ = 0.0;
+static int check_passed_ = 0, check_failed_ = 0;
+
+static inline void test_begin(const char *name)
+{
+  check_name_ = name;
+  check_nfail_ = 0;
+  check_ncheck_ = 0;
+  check_worst_ = 0.0;
+}
+
+static inline void test_end(void)
+{
+  if (check_nfail_ == 0) {
+    printf("PASS: %s (%ld checks, worst %.3g of tolerance)\n", check_name_, check_ncheck_,
+           check_worst_);
+    check_passed_++;
+  } else {
+    printf("FAIL: %s (%d of %ld checks failed)\n", check_name_, check_nfail_, check_ncheck_);
+    check_failed_++;
+  }
+  fflush(stdout);
+}
+
+static inline void check_report_(int ok, double ratio, const char *fmt, va_list ap, const char *what)
+{
+  check_ncheck_++;
+  if (ratio > check_worst_ && ratio == ratio)
+    check_worst_ = ratio;
+  if (!ok) {
+    if (check_nfail_ < 8) {
+      printf("  failed: ");
+      vprintf(fmt, ap);
+      printf(": %s\n", what);
+    }
+    check_nfail_++;
+  }
+}
+
+/* A condition. */
+static inline void check_true(int cond, const char *fmt, ...)
+{
+  va_list ap;
+  va_start(ap, fmt);
+  check_report_(cond != 0, cond ? 0.0 : 1.0, fmt, ap, "condition is false");
+  va_end(ap);
+}
+
+/* |got - want| <= tol |want| (or <= tol when want = 0). */
+static inline void check_rel(double got, double want, double tol, const char *fmt, ...)
+{
+  char what[160];
+  va_list ap;
+  double err = fabs(got - want), den = want != 0.0 ? fabs(want) : 1.0;
+  int ok = err <= tol * den && got == got && want == want;
+  snprintf(what, sizeof what, "got %.17g, want %.17g, relative error %.3g > %.3g", got, want,
+           err / den, tol);
+  va_start(ap, fmt);
+  check_report_(ok, tol > 0 ? err / den / tol : (err > 0 ? 1e300 : 0.0), fmt, ap, what);
+  va_end(ap);
+}
+
+/* |got - want| <= tol. */
+static inline void check_abs(double got, double want, double tol, const char *fmt, ...)
+{
+  char what[160];
+  va_list ap;
+  double err = fabs(got - want);
+  int ok = err <= tol && got == got && want == want;
+  snprintf(what, sizeof what, "got %.17g, want %.17g, error %.3g > %.3g", got, want, err, tol);
+  va_start(ap, fmt);
+  check_report_(ok, tol > 0 ? err / tol : (err > 0 ? 1e300 : 0.0), fmt, ap, what);
+  va_end(ap);
+}
+
+/* An integer status. */
+static inline void check_int(int got, int want, const char *fmt, ...)
+{
+  char what[96];
+  va_list ap;
+  snprintf(what, sizeof what, "got %d, want %d", got, want);
+  va_start(ap, fmt);
+  check_report_(got == want, got == want ? 0.0 : 1.0, fmt, ap, what);
+  va_end(ap);
+}
+
+static inline int check_summary(void)
+{
+  printf("# %d passed, %d failed\n", check_passed_, check_failed_);
+  return check_failed_ ? 1 : 0;
+}
+
+#endif

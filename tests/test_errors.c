@@ -1,0 +1,191 @@
+/* test_errors.c: every status code provoked on purpose; bad input writes nothing and returns NaN where a double is returned. */
+#include <stdlib.h>
+
+#include "check.h"
+#include "sphstab.h"
+
+#define SENTINEL 12345.678
+
+static double divergent(double q, void *data)
+{
+  (void)data;
+  return 1.0 / q; /* int_0 dq/q diverges: CQUAD cannot converge */
+}
+
+static void test_strerror(void)
+{
+  int codes[] = {SPHSTAB_OK, SPHSTAB_EINVAL, SPHSTAB_EDOM, SPHSTAB_ENOMEM, SPHSTAB_ENOTSUP,
+                 SPHSTAB_ENOCONV};
+  size_t i, j;
+  test_begin("sphstab_strerror: distinct text for every code, and for unknown codes");
+  for (i = 0; i < 6; i++) {
+    check_true(sphstab_strerror(codes[i]) != NULL && strlen(sphstab_strerror(codes[i])) > 5,
+               "text for %d", codes[i]);
+    for (j = 0; j < i; j++)
+      check_true(strcmp(sphstab_strerror(codes[i]), sphstab_strerror(codes[j])) != 0, "distinct");
+  }
+  check_true(strstr(sphstab_strerror(-1), "unknown") != NULL, "unknown code -1");
+  check_true(strstr(sphstab_strerror(99), "unknown") != NULL, "unknown code 99");
+  test_end();
+}
+
+/* scene_alloc on one bad field at a time. */
+static void test_scene_params(void)
+{
+  static const struct {
+    const char *what;
+    int field;
+    double value;
+    int want;
+  } v[] = {
+      {"dx NaN", 0, NAN, SPHSTAB_EDOM},        {"dx = 0", 0, 0.0, SPHSTAB_EDOM},
+      {"dx < 0", 0, -1.0, SPHSTAB_EDOM},       {"dx inf", 0, INFINITY, SPHSTAB_EDOM},
+      {"h NaN", 1, NAN, SPHSTAB_EDOM},         {"h < 0", 1, -0.5, SPHSTAB_EDOM},
+      {"h -inf", 1, -INFINITY, SPHSTAB_EDOM},  {"mass = 0", 2, 0.0, SPHSTAB_EDOM},
+      {"mass NaN", 2, NAN, SPHSTAB_EDOM},      {"rho0 < 0", 3, -1.0, SPHSTAB_EDOM},
+      {"rho0 inf", 3, INFINITY, SPHSTAB_EDOM}, {"K = 0", 4, 0.0, SPHSTAB_EDOM},
+      {"K < 0", 4, -2.0, SPHSTAB_EDOM},        {"alpha < 0", 5, -0.1, SPHSTAB_EDOM},
+      {"alpha NaN", 5, NAN, SPHSTAB_EDOM},     {"epsilon < 0", 6, -1e-3, SPHSTAB_EDOM},
+      {"epsilon inf", 6, INFINITY, SPHSTAB_EDOM}, {"dt = 0", 7, 0.0, SPHSTAB_EDOM},
+      {"dt < 0", 7, -0.1, SPHSTAB_EDOM},       {"dt NaN", 7, NAN, SPHSTAB_EDOM},
+      {"h/dx beyond the shell limit", 1, 1e5, SPHSTAB_EDOM},
+      {"h/dx overflows", 0, 1e-300, SPHSTAB_EDOM},
+      {"dim 0", 8, 0, SPHSTAB_EINVAL},         {"dim 4", 8, 4, SPHSTAB_EINVAL},
+      {"dim 2", 8, 2, SPHSTAB_ENOTSUP},        {"dim 3", 8, 3, SPHSTAB_ENOTSUP},
+      {"form -1", 9, -1, SPHSTAB_EINVAL},      {"form 4", 9, 4, SPHSTAB_EINVAL},
+      {"density -1", 10, -1, SPHSTAB_EINVAL},  {"density 3", 10, 3, SPHSTAB_EINVAL},
+  };
+  size_t i;
+  int st;
+  test_begin("sphstab_scene_alloc rejects every bad parameter with its status");
+  for (i = 0; i < sizeof v / sizeof v[0]; i++) {
+    sphstab_params p;
+    sphstab_scene *s;
+    sphstab_params_init(&p);
+    switch (v[i].field) {
+    case 0: p.dx = v[i].value; break;
+    case 1: p.h = v[i].value; break;
+    case 2: p.mass = v[i].value; break;
+    case 3: p.rho0 = v[i].value; break;
+    case 4: p.bulk_modulus = v[i].value; break;
+    case 5: p.alpha = v[i].value; break;
+    case 6: p.epsilon = v[i].value; break;
+    case 7: p.dt = v[i].value; break;
+    case 8: p.dim = (int)v[i].value; break;
+    case 9: p.form = (sphstab_form)(int)v[i].value; break;
+    default: p.density = (sphstab_density)(int)v[i].value; break;
+    }
+    st = -1;
+    s = sphstab_scene_alloc(&p, &st);
+    check_true(s == NULL, "%s: no scene", v[i].what);
+    check_int(st, v[i].want, "%s", v[i].what);
+    check_int(sphstab_params_check(&p), v[i].want, "params_check: %s", v[i].what);
+    sphstab_scene_free(s);
+  }
+  /* Valid fields whose derived density is outside the representable range
+   * (rho^4 enters the coefficients): found when planning. */
+  {
+    sphstab_params p;
+    sphstab_params_init(&p);
+    p.mass = 1e300;
+    check_int(sphstab_params_check(&p), SPHSTAB_OK, "fields valid");
+    check_true(sphstab_scene_alloc(&p, &st) == NULL && st == SPHSTAB_EDOM, "rho = 1e300: EDOM");
+    p.mass = 1e-300;
+    check_true(sphstab_scene_alloc(&p, &st) == NULL && st == SPHSTAB_EDOM, "rho = 1e-300: EDOM");
+  }
+  check_true(sphstab_scene_alloc(NULL, &st) == NULL && st == SPHSTAB_EINVAL, "NULL params");
+  check_true(sphstab_scene_alloc(NULL, NULL) == NULL, "NULL status pointer allowed");
+  check_int(sphstab_params_check(NULL), SPHSTAB_EINVAL, "params_check(NULL)");
+  sphstab_params_init(NULL); /* a no-op */
+  sphstab_scene_free(NULL);
+  test_end();
+}
+
+/* Every analysis function on NULL, and on theta outside [0, pi]; outputs
+ * keep their sentinel values. */
+static void test_analysis_args(void)
+{
+  sphstab_params p;
+  sphstab_scene *s;
+  double a[9], re[3], im[3], x = SENTINEL, y = SENTINEL, bad[] = {-1e-9, 3.1416, NAN, INFINITY,
+                                                                   -INFINITY};
+  size_t n = 77, i;
+  sphstab_verdict v = (sphstab_verdict)77;
+  int st;
+  test_begin("analysis functions: NULL pointers and theta outside [0, pi]");
+  sphstab_params_init(&p);
+  s = sphstab_scene_alloc(&p, &st);
+  for (i = 0; i < 9; i++)
+    a[i] = SENTINEL;
+  re[0] = im[0] = SENTINEL;
+  check_int(sphstab_rs(NULL, 1.0, &x, &y), SPHSTAB_EINVAL, "rs NULL scene");
+  check_int(sphstab_rs(s, 1.0, NULL, &y), SPHSTAB_EINVAL, "rs NULL r");
+  check_int(sphstab_rs(s, 1.0, &x, NULL), SPHSTAB_EINVAL, "rs NULL s");
+  check_int(sphstab_amplification(NULL, 1.0, a, &n), SPHSTAB_EINVAL, "amplification NULL");
+  check_int(sphstab_amplification(s, 1.0, NULL, &n), SPHSTAB_EINVAL, "amplification NULL a");
+  check_int(sphstab_amplification(s, 1.0, a, NULL), SPHSTAB_EINVAL, "amplification NULL n");
+  check_int(sphstab_eigenvalues(NULL, 1.0, re, im, &n), SPHSTAB_EINVAL, "eigenvalues NULL");
+  check_int(sphstab_eigenvalues(s, 1.0, NULL, im, &n), SPHSTAB_EINVAL, "eigenvalues NULL re");
+  check_int(sphstab_eigenvalues(s, 1.0, re, NULL, &n), SPHSTAB_EINVAL, "eigenvalues NULL im");
+  check_int(sphstab_eigenvalues(s, 1.0, re, im, NULL), SPHSTAB_EINVAL, "eigenvalues NULL n");
+  check_int(sphstab_growth_rate(NULL, 1.0, &x), SPHSTAB_EINVAL, "growth_rate NULL");
+  check_int(sphstab_growth_rate(s, 1.0, NULL), SPHSTAB_EINVAL, "growth_rate NULL out");
+  check_int(sphstab_growth_factor(NULL, 1.0, &x), SPHSTAB_EINVAL, "growth_factor NULL");
+  check_int(sphstab_growth_semidiscrete(NULL, 1.0, &x), SPHSTAB_EINVAL, "semidiscrete NULL");
+  check_int(sphstab_criterion(NULL, &x), SPHSTAB_EINVAL, "criterion NULL");
+  check_int(sphstab_criterion(s, NULL), SPHSTAB_EINVAL, "criterion NULL out");
+  check_int(sphstab_dt_max(NULL, &x), SPHSTAB_EINVAL, "dt_max NULL");
+  check_int(sphstab_dt_max(s, NULL), SPHSTAB_EINVAL, "dt_max NULL out");
+  check_int(sphstab_max_growth(NULL, &x, &y), SPHSTAB_EINVAL, "max_growth NULL");
+  check_int(sphstab_max_growth(s, NULL, &y), SPHSTAB_EINVAL, "max_growth NULL theta");
+  check_int(sphstab_max_growth(s, &x, NULL), SPHSTAB_EINVAL, "max_growth NULL rate");
+  check_int(sphstab_stability(NULL, &v, &x), SPHSTAB_EINVAL, "stability NULL");
+  check_int(sphstab_scene_set_params(NULL, &p), SPHSTAB_EINVAL, "set_params NULL scene");
+  check_int(sphstab_scene_set_params(s, NULL), SPHSTAB_EINVAL, "set_params NULL params");
+  check_int(sphstab_scene_get_params(NULL, &p), SPHSTAB_EINVAL, "get_params NULL scene");
+  check_int(sphstab_scene_get_params(s, NULL), SPHSTAB_EINVAL, "get_params NULL params");
+  for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    check_int(sphstab_rs(s, bad[i], &x, &y), SPHSTAB_EDOM, "rs theta %g", bad[i]);
+    check_int(sphstab_amplification(s, bad[i], a, &n), SPHSTAB_EDOM, "amplification theta %g", bad[i]);
+    check_int(sphstab_eigenvalues(s, bad[i], re, im, &n), SPHSTAB_EDOM, "eigenvalues theta %g", bad[i]);
+    check_int(sphstab_growth_rate(s, bad[i], &x), SPHSTAB_EDOM, "growth_rate theta %g", bad[i]);
+    check_int(sphstab_growth_factor(s, bad[i], &x), SPHSTAB_EDOM, "growth_factor theta %g", bad[i]);
+    check_int(sphstab_growth_semidiscrete(s, bad[i], &x), SPHSTAB_EDOM, "semidiscrete theta %g", bad[i]);
+  }
+  check_true(x == SENTINEL && y == SENTINEL && n == 77 && v == (sphstab_verdict)77, "outputs untouched");
+  check_true(a[0] == SENTINEL && a[8] == SENTINEL && re[0] == SENTINEL && im[0] == SENTINEL,
+             "arrays untouched");
+  check_true(isnan(sphstab_scene_density(NULL)), "density(NULL) is NaN");
+  check_true(isnan(sphstab_scene_stress(NULL)), "stress(NULL) is NaN");
+  check_true(isnan(sphstab_scene_sound_speed(NULL)), "sound_speed(NULL) is NaN");
+  check_int((int)sphstab_scene_shells(NULL), 0, "shells(NULL)");
+  check_int(sphstab_kernel_get_info(NULL, NULL), SPHSTAB_EINVAL, "kernel_get_info NULL");
+  /* theta at the ends of the domain is valid. */
+  check_int(sphstab_rs(s, 0.0, &x, &y), SPHSTAB_OK, "theta = 0");
+  check_int(sphstab_rs(s, M_PI, &x, &y), SPHSTAB_OK, "theta = pi");
+  sphstab_scene_free(s);
+  test_end();
+}
+
+static void test_enoconv(void)
+{
+  sphstab_kernel_def def;
+  int st = -1;
+  test_begin("ENOCONV: a user kernel whose normalisation integral diverges");
+  memset(&def, 0, sizeof def);
+  def.name = "divergent";
+  def.support = 1.0;
+  def.f = divergent;
+  check_true(sphstab_kernel_alloc(&def, &st) == NULL, "no kernel");
+  check_int(st, SPHSTAB_ENOCONV, "status");
+  test_end();
+}
+
+int main(void)
+{
+  test_strerror();
+  test_scene_params();
+  test_analysis_args();
+  test_enoconv();
+  return check_summary();
+}
