@@ -48,6 +48,15 @@ static inline void test_end(void)
   fflush(stdout);
 }
 
+#if defined(__GNUC__)
+#define CHECK_PRINTF_(i) __attribute__((format(printf, i, 0)))
+#define CHECK_PRINTF_V(i) __attribute__((format(printf, i, i + 1)))
+#else
+#define CHECK_PRINTF_(i)
+#define CHECK_PRINTF_V(i)
+#endif
+
+CHECK_PRINTF_(3)
 static inline void check_report_(int ok, double ratio, const char *fmt, va_list ap, const char *what)
 {
   check_ncheck_++;
@@ -64,6 +73,7 @@ static inline void check_report_(int ok, double ratio, const char *fmt, va_list 
 }
 
 /* A condition. */
+CHECK_PRINTF_V(2)
 static inline void check_true(int cond, const char *fmt, ...)
 {
   va_list ap;
@@ -73,6 +83,7 @@ static inline void check_true(int cond, const char *fmt, ...)
 }
 
 /* |got - want| <= tol |want| (or <= tol when want = 0). */
+CHECK_PRINTF_V(4)
 static inline void check_rel(double got, double want, double tol, const char *fmt, ...)
 {
   char what[160];
@@ -87,6 +98,7 @@ static inline void check_rel(double got, double want, double tol, const char *fm
 }
 
 /* |got - want| <= tol. */
+CHECK_PRINTF_V(4)
 static inline void check_abs(double got, double want, double tol, const char *fmt, ...)
 {
   char what[160];
@@ -100,6 +112,7 @@ static inline void check_abs(double got, double want, double tol, const char *fm
 }
 
 /* An integer status. */
+CHECK_PRINTF_V(3)
 static inline void check_int(int got, int want, const char *fmt, ...)
 {
   char what[96];

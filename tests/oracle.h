@@ -29,7 +29,7 @@ static inline int oracle_shells(const sphstab_params *p)
 {
   const sphstab_kernel *k = p->kernel ? p->kernel : sphstab_kernel_find("cubic");
   int j = 1;
-  while ((long double)j * p->dx < (long double)sphstab_kernel_support(k) * p->h)
+  while ((long double)j * (long double)p->dx < (long double)sphstab_kernel_support(k) * (long double)p->h)
     j++;
   return j - 1;
 }
@@ -37,10 +37,11 @@ static inline int oracle_shells(const sphstab_params *p)
 static inline oracle_state oracle_init(const sphstab_params *p)
 {
   oracle_state o;
-  long double m = p->mass, K = p->bulk_modulus, r0 = p->rho0, b = 0;
+  long double m = (long double)p->mass, K = (long double)p->bulk_modulus;
+  long double r0 = (long double)p->rho0, b = 0, dx = (long double)p->dx;
   int j, n = oracle_shells(p);
   if (p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
-    o.rho = m / p->dx;
+    o.rho = m / dx;
   } else {
     long double sum = oracle_w(p, 0, 0);
     for (j = 1; j <= n; j++)
@@ -63,11 +64,12 @@ static inline void oracle_rs(const sphstab_params *p, long double theta, long do
                              long double *s)
 {
   oracle_state o = oracle_init(p);
-  long double m = p->mass, sK = 0, S1 = 0, rr = 0, ssig;
+  long double m = (long double)p->mass, sK = 0, S1 = 0, rr = 0, ssig;
+  long double h = (long double)p->h, alpha = (long double)p->alpha, eps = (long double)p->epsilon;
   int j, n = oracle_shells(p);
   for (j = 1; j <= n; j++) {
-    long double u = (long double)j * p->dx, h = p->h;
-    long double nu = p->alpha * o.rho * o.c * h * u * u / (u * u + p->epsilon * h * h);
+    long double u = (long double)j * (long double)p->dx;
+    long double nu = alpha * o.rho * o.c * h * u * u / (u * u + eps * h * h);
     sK += oracle_w(p, 2, j) * (1 - cosl(j * theta));
     S1 += oracle_w(p, 1, j) * sinl(j * theta);
     rr += nu * oracle_w(p, 1, j) / u * (cosl(j * theta) - 1);

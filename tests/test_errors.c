@@ -38,16 +38,16 @@ static void test_scene_params(void)
     double value;
     int want;
   } v[] = {
-      {"dx NaN", 0, NAN, SPHSTAB_EDOM},        {"dx = 0", 0, 0.0, SPHSTAB_EDOM},
-      {"dx < 0", 0, -1.0, SPHSTAB_EDOM},       {"dx inf", 0, INFINITY, SPHSTAB_EDOM},
-      {"h NaN", 1, NAN, SPHSTAB_EDOM},         {"h < 0", 1, -0.5, SPHSTAB_EDOM},
-      {"h -inf", 1, -INFINITY, SPHSTAB_EDOM},  {"mass = 0", 2, 0.0, SPHSTAB_EDOM},
-      {"mass NaN", 2, NAN, SPHSTAB_EDOM},      {"rho0 < 0", 3, -1.0, SPHSTAB_EDOM},
-      {"rho0 inf", 3, INFINITY, SPHSTAB_EDOM}, {"K = 0", 4, 0.0, SPHSTAB_EDOM},
+      {"dx NaN", 0, (double)NAN, SPHSTAB_EDOM},        {"dx = 0", 0, 0.0, SPHSTAB_EDOM},
+      {"dx < 0", 0, -1.0, SPHSTAB_EDOM},       {"dx inf", 0, (double)INFINITY, SPHSTAB_EDOM},
+      {"h NaN", 1, (double)NAN, SPHSTAB_EDOM},         {"h < 0", 1, -0.5, SPHSTAB_EDOM},
+      {"h -inf", 1, -(double)INFINITY, SPHSTAB_EDOM},  {"mass = 0", 2, 0.0, SPHSTAB_EDOM},
+      {"mass NaN", 2, (double)NAN, SPHSTAB_EDOM},      {"rho0 < 0", 3, -1.0, SPHSTAB_EDOM},
+      {"rho0 inf", 3, (double)INFINITY, SPHSTAB_EDOM}, {"K = 0", 4, 0.0, SPHSTAB_EDOM},
       {"K < 0", 4, -2.0, SPHSTAB_EDOM},        {"alpha < 0", 5, -0.1, SPHSTAB_EDOM},
-      {"alpha NaN", 5, NAN, SPHSTAB_EDOM},     {"epsilon < 0", 6, -1e-3, SPHSTAB_EDOM},
-      {"epsilon inf", 6, INFINITY, SPHSTAB_EDOM}, {"dt = 0", 7, 0.0, SPHSTAB_EDOM},
-      {"dt < 0", 7, -0.1, SPHSTAB_EDOM},       {"dt NaN", 7, NAN, SPHSTAB_EDOM},
+      {"alpha NaN", 5, (double)NAN, SPHSTAB_EDOM},     {"epsilon < 0", 6, -1e-3, SPHSTAB_EDOM},
+      {"epsilon inf", 6, (double)INFINITY, SPHSTAB_EDOM}, {"dt = 0", 7, 0.0, SPHSTAB_EDOM},
+      {"dt < 0", 7, -0.1, SPHSTAB_EDOM},       {"dt NaN", 7, (double)NAN, SPHSTAB_EDOM},
       {"h/dx beyond the shell limit", 1, 1e5, SPHSTAB_EDOM},
       {"h/dx overflows", 0, 1e-300, SPHSTAB_EDOM},
       {"dim 0", 8, 0, SPHSTAB_EINVAL},         {"dim 4", 8, 4, SPHSTAB_EINVAL},
@@ -107,8 +107,8 @@ static void test_analysis_args(void)
 {
   sphstab_params p;
   sphstab_scene *s;
-  double a[9], re[3], im[3], x = SENTINEL, y = SENTINEL, bad[] = {-1e-9, 3.1416, NAN, INFINITY,
-                                                                   -INFINITY};
+  double a[9], re[3], im[3], x = SENTINEL, y = SENTINEL, bad[] = {-1e-9, 3.1416, (double)NAN, (double)INFINITY,
+                                                                   -(double)INFINITY};
   size_t n = 77, i;
   sphstab_verdict v = (sphstab_verdict)77;
   int st;

@@ -275,8 +275,8 @@ static void test_sigma(void)
   check_true(isnan(sphstab_odd_w2_sum(NULL, 1.0)), "NULL kernel gives NaN");
   check_true(isnan(sphstab_odd_w2_sum(cubic, -1.0)), "negative h/dx gives NaN");
   check_true(isnan(sphstab_odd_w2_sum(cubic, 0.0)), "zero h/dx gives NaN");
-  check_true(isnan(sphstab_odd_w2_sum(cubic, NAN)), "NaN h/dx gives NaN");
-  check_true(isnan(sphstab_odd_w2_sum(cubic, INFINITY)), "infinite h/dx gives NaN");
+  check_true(isnan(sphstab_odd_w2_sum(cubic, (double)NAN)), "NaN h/dx gives NaN");
+  check_true(isnan(sphstab_odd_w2_sum(cubic, (double)INFINITY)), "infinite h/dx gives NaN");
   test_end();
 }
 
@@ -315,10 +315,10 @@ static void test_eval_errors(void)
   check_int(sphstab_kernel_eval(k, 0, 0.5, 1.0, &w, NULL, NULL), SPHSTAB_EINVAL, "dim 0");
   check_int(sphstab_kernel_eval(k, 4, 0.5, 1.0, &w, NULL, NULL), SPHSTAB_EINVAL, "dim 4");
   check_int(sphstab_kernel_eval(k, 1, -0.5, 1.0, &w, NULL, NULL), SPHSTAB_EDOM, "u < 0");
-  check_int(sphstab_kernel_eval(k, 1, NAN, 1.0, &w, NULL, NULL), SPHSTAB_EDOM, "u NaN");
+  check_int(sphstab_kernel_eval(k, 1, (double)NAN, 1.0, &w, NULL, NULL), SPHSTAB_EDOM, "u NaN");
   check_int(sphstab_kernel_eval(k, 1, 0.5, 0.0, &w, NULL, NULL), SPHSTAB_EDOM, "h = 0");
   check_int(sphstab_kernel_eval(k, 1, 0.5, -1.0, &w, NULL, NULL), SPHSTAB_EDOM, "h < 0");
-  check_int(sphstab_kernel_eval(k, 1, 0.5, INFINITY, &w, NULL, NULL), SPHSTAB_EDOM, "h inf");
+  check_int(sphstab_kernel_eval(k, 1, 0.5, (double)INFINITY, &w, NULL, NULL), SPHSTAB_EDOM, "h inf");
   check_int(sphstab_kernel_eval(k, 3, 0.5, 1e-120, &w, NULL, NULL), SPHSTAB_EDOM, "h^-5 overflows");
   check_true(w == 7.0, "no output written on failure");
   check_int(sphstab_kernel_eval(k, 1, 0.5, 1.0, NULL, NULL, NULL), SPHSTAB_OK, "NULL outputs");
@@ -346,7 +346,7 @@ static void test_conversions(void)
   check_true(isnan(sphstab_h_from_support_radius(NULL, 1.0)), "NULL");
   check_true(isnan(sphstab_h_from_support_radius(k, -1.0)), "negative");
   check_true(isnan(sphstab_h_from_dehnen_aly(k, 0, 1.0)), "dim 0");
-  check_true(isnan(sphstab_h_from_dehnen_aly(k, 1, NAN)), "NaN");
+  check_true(isnan(sphstab_h_from_dehnen_aly(k, 1, (double)NAN)), "NaN");
   test_end();
 }
 
@@ -457,7 +457,7 @@ static void test_user(void)
   def.f = cubic_f;
   def.support = -1.0;
   check_true(sphstab_kernel_alloc(&def, &st) == NULL && st == SPHSTAB_EDOM, "negative support");
-  def.support = NAN;
+  def.support = (double)NAN;
   check_true(sphstab_kernel_alloc(&def, &st) == NULL && st == SPHSTAB_EDOM, "NaN support");
   def.support = 2.0;
   def.norm[1] = -1.0;
