@@ -15,9 +15,12 @@ const char *sphstab_strerror(int status)
   case SPHSTAB_ENOMEM:
     return "out of memory";
   case SPHSTAB_ENOTSUP:
-    return "not supported: the analysis is one-dimensional (dim must be 1)";
+    return "not supported: the analysis is one-dimensional (dim must be 1), or the operation "
+           "does not apply to this scene";
   case SPHSTAB_ENOCONV:
     return "an iterative search or quadrature did not reach its tolerance";
+  case SPHSTAB_EBLOWUP:
+    return "a simulation step produced a non-finite state; the last finite state is kept";
   default:
     return "unknown status code";
   }

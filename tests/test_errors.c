@@ -15,10 +15,10 @@ static double divergent(double q, void *data)
 static void test_strerror(void)
 {
   int codes[] = {SPHSTAB_OK, SPHSTAB_EINVAL, SPHSTAB_EDOM, SPHSTAB_ENOMEM, SPHSTAB_ENOTSUP,
-                 SPHSTAB_ENOCONV};
+                 SPHSTAB_ENOCONV, SPHSTAB_EBLOWUP};
   size_t i, j;
   test_begin("sphstab_strerror: distinct text for every code, and for unknown codes");
-  for (i = 0; i < 6; i++) {
+  for (i = 0; i < 7; i++) {
     check_true(sphstab_strerror(codes[i]) != NULL && strlen(sphstab_strerror(codes[i])) > 5,
                "text for %d", codes[i]);
     for (j = 0; j < i; j++)
