@@ -82,8 +82,11 @@ int sphstab_kernel_get_info(const sphstab_kernel *k, sphstab_kernel_info *info);
 int sphstab_kernel_eval(const sphstab_kernel *k, int dim, double u, double h,
                         double *w, double *dw, double *d2w);
 
-/* Sigma(h/dx) = sum over odd j >= 1 with j dx < kappa h of f''(j dx / h),
- * for the kernel's 1D function f (the analysis is 1D).  The summed-W''
+/* Sigma(h/dx) = sum over odd j >= 1 with j dx <= kappa h of f''(j dx / h),
+ * for the kernel's 1D function f (the analysis is 1D).  A shell exactly on
+ * the support edge counts with half its inner limit (the symmetric
+ * derivative; it matters only where f'' does not vanish at the edge, as for
+ * the quadratic).  The summed-W''
  * criterion is C_1 Sigma / h^3 = sum over odd j of W''(j dx).  NaN for a NULL
  * kernel or a non-finite or non-positive h/dx. */
 double sphstab_odd_w2_sum(const sphstab_kernel *k, double h_over_dx);
@@ -159,7 +162,8 @@ int sphstab_params_check(const sphstab_params *p);
 
 /* Plan a scene: validate (kappa h/dx must not exceed 4097: at most 4096
  * shells, so that every search is bounded), then precompute the neighbour
- * shells j dx < kappa h
+ * shells j dx <= kappa h (one exactly on the edge with half its inner
+ * limits, as in sphstab_odd_w2_sum)
  * with W_j, W'_j, W''_j, the uniform density of the estimator, T, c, the
  * viscous coefficients and the kernel sums on the search grid.  NULL on
  * failure, with the reason in *status (status may be NULL). */
@@ -177,7 +181,7 @@ int sphstab_scene_get_params(const sphstab_scene *s, sphstab_params *p);
 double sphstab_scene_density(const sphstab_scene *s);     /* uniform rho of the chosen estimator */
 double sphstab_scene_stress(const sphstab_scene *s);      /* T, positive in tension */
 double sphstab_scene_sound_speed(const sphstab_scene *s); /* c, c^2 = K rho0 / rho^2 */
-size_t sphstab_scene_shells(const sphstab_scene *s);      /* number of shells j >= 1 inside the support */
+size_t sphstab_scene_shells(const sphstab_scene *s);      /* number of shells j >= 1, j dx <= kappa h */
 
 /* ------------------------------------------------------------------------ */
 /* Analysis                                                                  */

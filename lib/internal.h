@@ -37,10 +37,15 @@ struct sphstab_kernel {
 /* Evaluate f, f', f'' of k in dimension dim (1..3) at q >= 0; zero outside. */
 SPHSTAB_HIDDEN void sphstab__kernel_f(const sphstab_kernel *k, int dim, double q, double out[3]);
 
+/* f, f', f'' of the 1D function for a neighbour shell at q: as
+ * sphstab__kernel_f, except exactly on the support edge (q == kappa), where
+ * it is the average of the inner limit and 0. */
+SPHSTAB_HIDDEN void sphstab__shell_f(const sphstab_kernel *k, double q, double out[3]);
+
 /* The cubic kernel (the default of sphstab_params). */
 SPHSTAB_HIDDEN const sphstab_kernel *sphstab__kernel_default(void);
 
-/* Number of shells j >= 1 with j dx < kappa h, or (size_t)-1 if more than
+/* Number of shells j >= 1 with j dx <= kappa h, or (size_t)-1 if more than
  * SPHSTAB__MAX_SHELLS.  The limit keeps every search bounded: a search
  * costs O(n^2) (32 (n + 1) grid points of n shells), about 0.5 s at the
  * limit; it allows h/dx up to 2048 for the cubic. */

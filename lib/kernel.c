@@ -223,6 +223,24 @@ void sphstab__kernel_f(const sphstab_kernel *k, int dim, double q, double out[3]
   }
 }
 
+void sphstab__shell_f(const sphstab_kernel *k, double q, double out[3])
+{
+  /* A neighbour exactly on the support edge sees the inner one-sided limits
+   * for compressive and zero for tensile perturbations; the symmetric
+   * derivative, and the lattice-mode projection of the simulated response,
+   * are their average.  This matters where f'' (quadratic) or f and f'
+   * (truncated Gaussian) do not vanish at the edge.  User kernels are
+   * taken to vanish smoothly there. */
+  if (q == k->kappa && !k->user) {
+    int i;
+    k->fn[0](k, q, out);
+    for (i = 0; i < 3; i++)
+      out[i] *= 0.5;
+  } else {
+    sphstab__kernel_f(k, 1, q, out);
+  }
+}
+
 int sphstab__finite(double x) { return x - x == 0.0; }
 
 int sphstab_kernel_eval(const sphstab_kernel *k, int dim, double u, double h, double *w,
@@ -251,12 +269,13 @@ int sphstab_kernel_eval(const sphstab_kernel *k, int dim, double u, double h, do
 
 size_t sphstab__shell_count(double kappa, double h_over_dx)
 {
-  /* Shells j dx < kappa h, i.e. j < kappa h/dx: n = ceil(kappa h/dx) - 1. */
+  /* Shells j dx <= kappa h, i.e. j <= kappa h/dx: n = floor(kappa h/dx)
+   * (a shell exactly on the edge is kept, see sphstab__shell_f). */
   double x = kappa * h_over_dx;
   double n;
   if (!(x < (double)SPHSTAB__MAX_SHELLS + 1.0))
     return (size_t)-1;
-  n = ceil(x) - 1.0;
+  n = floor(x);
   return n > 0.0 ? (size_t)n : 0;
 }
 
@@ -270,7 +289,7 @@ double sphstab_odd_w2_sum(const sphstab_kernel *k, double h_over_dx)
   if (n == (size_t)-1)
     return SPHSTAB__NAN;
   for (j = 1; j <= n; j += 2) {
-    sphstab__kernel_f(k, 1, (double)j / h_over_dx, f);
+    sphstab__shell_f(k, (double)j / h_over_dx, f);
     sum += f[2];
   }
   return sum;

@@ -7,7 +7,7 @@
 
 /*
  * A scene is planned in two layers.  The geometry layer (kernel, dim, dx, h,
- * epsilon, density estimator) holds the shells j dx < kappa h with W_j,
+ * epsilon, density estimator) holds the shells j dx <= kappa h with W_j,
  * W'_j, W''_j, the viscous shell factors, the sums at theta = pi and at the
  * long-wave limit, and the kernel sums on the search grid; it costs
  * O(n ngrid) = O(n^2).  The scalar layer (mass, rho0, K, alpha, dt, form)
@@ -62,7 +62,7 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
   memset(&s->pi_sums, 0, sizeof s->pi_sums);
   for (j = 1; j <= s->n; j++) {
     double u = (double)j * p->dx, jj = (double)j * (double)j;
-    sphstab__kernel_f(k, 1, u / p->h, f);
+    sphstab__shell_f(k, u / p->h, f);
     s->w[j - 1] = c1 * f[0];
     s->w1[j - 1] = c1 / p->h * f[1];
     s->w2[j - 1] = c1 / (p->h * p->h) * f[2];

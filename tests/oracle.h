@@ -17,11 +17,18 @@ typedef struct {
   long double rho, T, c, g, cT;
 } oracle_state;
 
+/* W, W', W'' of shell j; a shell exactly on the support edge takes half the
+ * inner limit (the library's convention, see sphstab__shell_f), here from
+ * the kernel just inside the edge. */
 static inline long double oracle_w(const sphstab_params *p, int which, int j)
 {
   const sphstab_kernel *k = p->kernel ? p->kernel : sphstab_kernel_find("cubic");
-  double w[3];
-  sphstab_kernel_eval(k, 1, j * p->dx, p->h, &w[0], &w[1], &w[2]);
+  double w[3], u = j * p->dx, edge = sphstab_kernel_support(k) * p->h;
+  if (u == edge) {
+    sphstab_kernel_eval(k, 1, nextafter(edge, 0.0), p->h, &w[0], &w[1], &w[2]);
+    return 0.5L * (long double)w[which];
+  }
+  sphstab_kernel_eval(k, 1, u, p->h, &w[0], &w[1], &w[2]);
   return (long double)w[which];
 }
 
@@ -29,7 +36,7 @@ static inline int oracle_shells(const sphstab_params *p)
 {
   const sphstab_kernel *k = p->kernel ? p->kernel : sphstab_kernel_find("cubic");
   int j = 1;
-  while ((long double)j * (long double)p->dx < (long double)sphstab_kernel_support(k) * (long double)p->h)
+  while (j * p->dx <= sphstab_kernel_support(k) * p->h)
     j++;
   return j - 1;
 }

@@ -60,7 +60,9 @@ static void test_paper_closed_forms(void)
     double W1, W2, rho, T, c, alpha, r, sv;
     p.epsilon = 0.0;
     s = must_alloc(&p);
-    check_int((int)sphstab_scene_shells(s), 1, "one shell at h = dx");
+    /* j = 1 inside, j = 2 exactly on the edge, where the cubic's W' and W''
+     * vanish: the paper's nearest-neighbour case. */
+    check_int((int)sphstab_scene_shells(s), 2, "shells at h = dx");
     sphstab_kernel_eval(sphstab_kernel_find("cubic"), 1, p.dx, p.h, NULL, &W1, &W2);
     rho = p.mass / p.dx;
     T = -p.bulk_modulus * (1 - p.rho0 / rho);

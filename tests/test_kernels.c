@@ -264,14 +264,17 @@ static void test_sigma(void)
     double eta = 2.0 + 1.5 * j / 300.0;
     check_true(sphstab_odd_w2_sum(quartic, eta) < 0, "quartic Sigma(%.4f) < 0", eta);
   }
-  /* Quadratic: f'' = 3/8, Sigma = 3/8 times the number of odd j < 2 eta. */
+  /* Quadratic: f'' = 3/8, Sigma = 3/8 times the number of odd j < 2 eta, plus
+   * 3/16 for an odd shell exactly on the edge (half the inner limit). */
   for (j = 1; j < 400; j++) {
-    double eta = 0.3 + 5.0 * j / 400.0;
-    int odd = 0, jj;
-    for (jj = 1; jj < 2.0 * eta; jj += 2)
-      odd++;
-    check_abs(sphstab_odd_w2_sum(quad, eta), 0.375 * odd, tol * odd, "quadratic Sigma(%.4f)", eta);
+    double eta = 0.3 + 5.0 * j / 400.0, want = 0;
+    int jj;
+    for (jj = 1; jj <= 2.0 * eta; jj += 2)
+      want += jj == 2.0 * eta ? 0.1875 : 0.375;
+    check_abs(sphstab_odd_w2_sum(quad, eta), want, tol * want, "quadratic Sigma(%.4f)", eta);
   }
+  check_rel(sphstab_odd_w2_sum(quad, 0.5), 0.1875, 0, "quadratic: edge shell counts half");
+  check_rel(sphstab_odd_w2_sum(quad, 1.5), 0.5625, 1e-15, "quadratic at 1.5: 3/8 + 3/16");
   check_true(isnan(sphstab_odd_w2_sum(NULL, 1.0)), "NULL kernel gives NaN");
   check_true(isnan(sphstab_odd_w2_sum(cubic, -1.0)), "negative h/dx gives NaN");
   check_true(isnan(sphstab_odd_w2_sum(cubic, 0.0)), "zero h/dx gives NaN");

@@ -1,0 +1,553 @@
+/* sim.c: the thin 1D SPH integrator that runs the analysed schemes term for term. */
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sim.h"
+
+/*
+ * The scheme (THEORY.md sections 3 and 4; paper Eqs. 3.7, 3.10-3.18):
+ *
+ *   a_I = sum_J m F_IJ dW(x_I - x_J)/dx_I,
+ *   v^{n+1/2} = v^{n-1/2} + dt a(x^n, v^{n-1/2}),  x^{n+1} = x^n + dt v^{n+1/2},
+ *
+ * with F_IJ of the chosen form, sigma = -K (rho - rho0)/rho of the chosen
+ * density estimator, and Q_IJ = alpha rho c h v_JI x_JI / (x_JI^2 + eps h^2)
+ * with the lagged velocity v^{n-1/2}.  Continuity density:
+ * rho^{n+1} = rho^n + dt sum_J m (v_I - v_J)^{n+1/2} dW(x_I^n - x_J^n)/dx_I.
+ *
+ * Particle i sits at i dx + xi_i; a pair's separation is formed as the
+ * lattice part (an integer number of dx, including the periodic image
+ * shift) plus the difference of displacements, so perturbations far below
+ * the lattice spacing keep their precision on long chains.
+ *
+ * Neighbours: a half pair list of all pairs closer than kappa h + skin, built
+ * from the 1D order (particles sorted by position on the line or ring, then
+ * a walk up the order).  It stays exact until some particle has moved by
+ * skin/2 since the build; the step checks that (and, for the neighbour-volume
+ * density, that no two neighbours have crossed) and rebuilds when needed.
+ */
+
+#define SKIN 0.25 /* in units of dx */
+
+/* Lattice separation of particles a and b, a's site minus b's image. */
+static double lattice(const sphstab_sim *sim, size_t a, size_t b, long w)
+{
+  return ((double)a - (double)b - (double)w * (double)sim->n) * sim->p.dx;
+}
+
+/* Sort the ranks by position key (insertion sort: the order changes
+ * little between builds, so this is O(n) in practice). */
+static void sort_ranks(sphstab_sim *sim)
+{
+  size_t k, n = sim->n;
+  for (k = 1; k < n; k++) {
+    size_t r = sim->rank[k], j = k;
+    double key = sim->key[r];
+    while (j > 0 && sim->key[sim->rank[j - 1]] > key) {
+      sim->rank[j] = sim->rank[j - 1];
+      j--;
+    }
+    sim->rank[j] = r;
+  }
+}
+
+/* Image shift of particle J seen from I when J follows I in ring order
+ * after c wraps (see the comment at the top). */
+static long image(const sphstab_sim *sim, size_t I, size_t J, long c)
+{
+  return sim->periodic ? c - sim->unwrap[J] + sim->unwrap[I] : 0;
+}
+
+/* Build the rank order, the gaps between rank neighbours and the pair list;
+ * SPHSTAB_ENOMEM if the pair list cannot grow (the old list is kept). */
+static int build(sphstab_sim *sim)
+{
+  size_t n = sim->n, k, np = 0;
+  double reach = sim->kh + sim->skin;
+  for (k = 0; k < n; k++) {
+    double x = (double)k * sim->p.dx + sim->xi[k];
+    if (sim->periodic) {
+      double u = floor(x / sim->L);
+      sim->unwrap[k] = (long)u;
+      sim->key[k] = x - u * sim->L;
+    } else {
+      sim->key[k] = x;
+    }
+  }
+  sort_ranks(sim);
+  for (k = 0; k < n; k++) {
+    size_t I = sim->rank[k], t;
+    /* Gap to the next rank (ring: the last wraps to the first). */
+    if (k + 1 < n || sim->periodic) {
+      size_t J = sim->rank[(k + 1) % n];
+      long c = k + 1 < n ? 0 : 1;
+      sim->gap0[k] = -lattice(sim, I, J, image(sim, I, J, c));
+      sim->gapj[k] = J;
+    }
+    for (t = 1; t < n; t++) {
+      size_t kk = k + t, J;
+      long c, w;
+      double d0, r;
+      if (kk >= n && !sim->periodic)
+        break;
+      J = sim->rank[kk % n];
+      c = (long)(kk / n);
+      w = image(sim, I, J, c);
+      d0 = lattice(sim, I, J, w);
+      r = d0 + (sim->xi[I] - sim->xi[J]); /* x_I - x_J^image, negative */
+      if (-r >= reach)
+        break;
+      if (np == sim->pcap) {
+        size_t cap = 2 * sim->pcap;
+        sphstab__pair *q = (sphstab__pair *)realloc(sim->pair, cap * sizeof *q);
+        if (q == NULL)
+          return SPHSTAB_ENOMEM;
+        sim->pair = q;
+        sim->pcap = cap;
+      }
+      sim->pair[np].i = I;
+      sim->pair[np].j = J;
+      sim->pair[np].d0 = d0;
+      np++;
+    }
+  }
+  sim->npair = np;
+  memcpy(sim->xib, sim->xi, n * sizeof *sim->xi);
+  sim->rebuilds++;
+  return SPHSTAB_OK;
+}
+
+/* 1 if the pair list may have become incomplete (a particle moved by more
+ * than skin/2 since the build) or, for the neighbour-volume density, two
+ * rank neighbours crossed. */
+static int stale(const sphstab_sim *sim)
+{
+  size_t i, n = sim->n;
+  double half = 0.5 * sim->skin;
+  for (i = 0; i < n; i++)
+    if (fabs(sim->xi[i] - sim->xib[i]) > half)
+      return 1;
+  if (sim->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
+    size_t ngap = sim->periodic ? n : n - 1;
+    for (i = 0; i < ngap; i++) {
+      size_t I = sim->rank[i], J = sim->gapj[i];
+      if (!(sim->gap0[i] + (sim->xi[J] - sim->xi[I]) > 0.0))
+        return 1;
+    }
+  }
+  return 0;
+}
+
+/* Densities rho^n of the free particles from positions (neighbour volume,
+ * summation); continuity keeps its state.  Held particles keep rho_bar. */
+static void densities(sphstab_sim *sim)
+{
+  size_t n = sim->n, i, p;
+  double m = sim->p.mass;
+  if (sim->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
+    size_t ngap = sim->periodic ? n : n - 1;
+    for (i = 0; i < ngap; i++) {
+      size_t I = sim->rank[i], J = sim->gapj[i];
+      sim->tmp[i] = sim->gap0[i] + (sim->xi[J] - sim->xi[I]);
+    }
+    for (i = 0; i < n; i++) {
+      size_t I = sim->rank[i];
+      if (sim->held[I])
+        continue;
+      if (!sim->periodic && (i == 0 || i + 1 == n))
+        sim->rho[I] = SPHSTAB__NAN; /* a free particle passed a held end: blow-up */
+      else
+        sim->rho[I] = 2.0 * m / (sim->tmp[i] + sim->tmp[i > 0 ? i - 1 : n - 1]);
+    }
+  } else if (sim->p.density == SPHSTAB_DENSITY_SUMMATION) {
+    double c1 = sim->k->norm[0] / sim->p.h, hi = 1.0 / sim->p.h;
+    for (i = 0; i < n; i++)
+      sim->tmp[i] = sim->w0;
+    for (p = 0; p < sim->npair; p++) {
+      const sphstab__pair *q = &sim->pair[p];
+      double r = q->d0 + (sim->xi[q->i] - sim->xi[q->j]), f[3];
+      sphstab__kernel_f(sim->k, 1, fabs(r) * hi, f);
+      sim->tmp[q->i] += c1 * f[0];
+      sim->tmp[q->j] += c1 * f[0];
+    }
+    for (i = 0; i < n; i++)
+      if (!sim->held[i])
+        sim->rho[i] = m * sim->tmp[i];
+  }
+}
+
+/* Accelerations a^n of all particles (held ones are ignored later); for
+ * continuity density also stores each pair's kernel gradient. */
+static void accelerations(sphstab_sim *sim)
+{
+  const sphstab_params *P = &sim->p;
+  size_t n = sim->n, i, p;
+  double m = P->mass, K = P->bulk_modulus, hi = 1.0 / P->h, c2 = sim->k->norm[0] * hi * hi;
+  double rb2 = 1.0 / (sim->rho_bar * sim->rho_bar), ah = P->alpha * P->h, eh2 = P->epsilon * P->h * P->h;
+  double sq = sqrt(K * P->rho0);
+  int visc = P->alpha > 0.0, approach = sim->visc == SPHSTAB_VISC_APPROACH;
+  int cont = P->density == SPHSTAB_DENSITY_CONTINUITY;
+
+  for (i = 0; i < n; i++) {
+    sim->sig[i] = -K * ((sim->rho[i] - P->rho0) / sim->rho[i]);
+    sim->acc[i] = 0.0;
+  }
+  for (p = 0; p < sim->npair; p++) {
+    const sphstab__pair *q = &sim->pair[p];
+    size_t I = q->i, J = q->j;
+    double r = q->d0 + (sim->xi[I] - sim->xi[J]), f[3], g, fij, fji, Q = 0.0;
+    double ri, rj;
+    sphstab__kernel_f(sim->k, 1, fabs(r) * hi, f);
+    g = r > 0.0 ? c2 * f[1] : r < 0.0 ? -c2 * f[1] : 0.0; /* dW(x_I - x_J)/dx_I */
+    if (cont)
+      sim->pgrad[p] = g;
+    if (f[1] == 0.0 && f[0] == 0.0)
+      continue; /* outside the support (the list has a skin) */
+    ri = sim->rho[I];
+    rj = sim->rho[J];
+    if (visc) {
+      double vx = (sim->v[J] - sim->v[I]) * (-r); /* v_JI x_JI */
+      if (!approach || vx < 0.0) {
+        double rc;
+        if (P->form == SPHSTAB_FORM_PAPER)
+          rc = sim->rho_bar * sim->c_bar; /* frozen, as the paper's Q = alpha' rho c dv */
+        else
+          rc = 0.5 * (ri + rj) * 0.5 * (sq / ri + sq / rj);
+        Q = ah * rc * vx / (r * r + eh2);
+      }
+    }
+    switch (P->form) {
+    case SPHSTAB_FORM_ASYMMETRIC:
+      fij = (sim->sig[J] + Q) / (ri * rj);
+      fji = (sim->sig[I] + Q) / (ri * rj);
+      break;
+    case SPHSTAB_FORM_SYMMETRIC:
+      fij = fji = sim->sig[I] / (ri * ri) + sim->sig[J] / (rj * rj) + Q / (ri * rj);
+      break;
+    case SPHSTAB_FORM_DIFFERENCE:
+      fij = (sim->sig[J] - sim->sig[I] + Q) / (ri * rj);
+      fji = (sim->sig[I] - sim->sig[J] + Q) / (ri * rj);
+      break;
+    default: /* paper: denominators frozen at the uniform density */
+      fij = (sim->sig[J] + Q) * rb2;
+      fji = (sim->sig[I] + Q) * rb2;
+      break;
+    }
+    sim->acc[I] += m * fij * g;
+    sim->acc[J] -= m * fji * g;
+  }
+}
+
+/* One step; SPHSTAB_EBLOWUP (state unchanged) if it would produce a
+ * non-finite value. */
+static int step_once(sphstab_sim *sim)
+{
+  size_t n = sim->n, i, p;
+  double dt = sim->p.dt;
+  int st;
+  if (stale(sim) && (st = build(sim)) != SPHSTAB_OK)
+    return st;
+  densities(sim);
+  accelerations(sim);
+  /* Check the whole update before committing any of it. */
+  for (i = 0; i < n; i++) {
+    double vn, xn;
+    if (sim->held[i])
+      continue;
+    vn = sim->v[i] + dt * sim->acc[i];
+    xn = sim->xi[i] + dt * vn;
+    if (!sphstab__finite(vn) || !sphstab__finite(xn) || !sphstab__finite(sim->rho[i]))
+      return SPHSTAB_EBLOWUP;
+  }
+  if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY) {
+    double m = sim->p.mass;
+    for (i = 0; i < n; i++)
+      sim->tmp[i] = 0.0;
+    for (p = 0; p < sim->npair; p++) {
+      const sphstab__pair *q = &sim->pair[p];
+      double vi = sim->v[q->i] + (sim->held[q->i] ? 0.0 : dt * sim->acc[q->i]);
+      double vj = sim->v[q->j] + (sim->held[q->j] ? 0.0 : dt * sim->acc[q->j]);
+      double d = m * (vi - vj) * sim->pgrad[p];
+      sim->tmp[q->i] += d;
+      sim->tmp[q->j] += d;
+    }
+    for (i = 0; i < n; i++)
+      if (!sim->held[i] && !sphstab__finite(sim->rho[i] + dt * sim->tmp[i]))
+        return SPHSTAB_EBLOWUP;
+    for (i = 0; i < n; i++)
+      if (!sim->held[i])
+        sim->rho[i] += dt * sim->tmp[i];
+  }
+  for (i = 0; i < n; i++) {
+    if (sim->held[i])
+      continue;
+    sim->v[i] += dt * sim->acc[i];
+    sim->xi[i] += dt * sim->v[i];
+  }
+  sim->steps++;
+  return SPHSTAB_OK;
+}
+
+int sphstab_sim_step(sphstab_sim *sim, size_t nsteps)
+{
+  size_t s;
+  if (sim == NULL)
+    return SPHSTAB_EINVAL;
+  for (s = 0; s < nsteps; s++) {
+    int st = step_once(sim);
+    if (st != SPHSTAB_OK)
+      return st;
+  }
+  return SPHSTAB_OK;
+}
+
+/* The uniform state of the estimator, from the same shell sums as the
+ * analysis' scene (rho = m/dx, or m (W(0) + 2 sum W_j)). */
+static void uniform_state(sphstab_sim *sim)
+{
+  const sphstab_params *P = &sim->p;
+  double f[3], c1 = sim->k->norm[0] / P->h, sumw = 0.0;
+  size_t j, nsh = sphstab__shell_count(sim->k->kappa, P->h / P->dx);
+  sphstab__kernel_f(sim->k, 1, 0.0, f);
+  sim->w0 = c1 * f[0];
+  for (j = nsh; j > 0; j--) {
+    sphstab__shell_f(sim->k, (double)j * P->dx / P->h, f);
+    sumw += c1 * f[0];
+  }
+  sim->rho_bar = P->density == SPHSTAB_DENSITY_NEIGHBOUR ? P->mass / P->dx
+                                                          : P->mass * (sim->w0 + 2.0 * sumw);
+  sim->c_bar = sqrt(P->bulk_modulus * P->rho0) / sim->rho_bar;
+}
+
+/* Summation density of every particle from the current positions (for
+ * continuity's initial state); held particles get rho_bar. */
+static int summation_now(sphstab_sim *sim)
+{
+  sphstab_density d = sim->p.density;
+  size_t i;
+  int st = build(sim);
+  if (st != SPHSTAB_OK)
+    return st;
+  sim->p.density = SPHSTAB_DENSITY_SUMMATION;
+  densities(sim);
+  sim->p.density = d;
+  for (i = 0; i < sim->n; i++)
+    if (sim->held[i])
+      sim->rho[i] = sim->rho_bar;
+  return SPHSTAB_OK;
+}
+
+sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_boundary b, int *status)
+{
+  sphstab_sim *sim = NULL;
+  int st = sphstab_params_check(p);
+  size_t nsh, i;
+  double kappa;
+  if (st == SPHSTAB_OK && (int)b != SPHSTAB_PERIODIC && (int)b != SPHSTAB_FIXED_ENDS)
+    st = SPHSTAB_EINVAL;
+  if (st != SPHSTAB_OK)
+    goto done;
+  kappa = (p->kernel ? p->kernel : sphstab__kernel_default())->kappa;
+  nsh = sphstab__shell_count(kappa, p->h / p->dx);
+  if (b == SPHSTAB_PERIODIC) {
+    /* A particle must never meet its own image: L > 2 (kappa h + skin) + dx. */
+    if (!((double)n * p->dx > 2.0 * (kappa * p->h + SKIN * p->dx) + p->dx))
+      st = SPHSTAB_EDOM;
+  } else {
+    /* Held: the nsh + 1 particles within one support of each end; at least
+     * one free particle and a chain of two supports. */
+    if (!(n > 2 * (nsh + 1) && (double)n * p->dx >= 2.0 * kappa * p->h))
+      st = SPHSTAB_EDOM;
+  }
+  if (st != SPHSTAB_OK)
+    goto done;
+  sim = (sphstab_sim *)calloc(1, sizeof *sim);
+  if (sim == NULL) {
+    st = SPHSTAB_ENOMEM;
+    goto done;
+  }
+  sim->p = *p;
+  if (sim->p.kernel == NULL)
+    sim->p.kernel = sphstab__kernel_default();
+  sim->k = sim->p.kernel;
+  sim->n = n;
+  sim->periodic = b == SPHSTAB_PERIODIC;
+  sim->kh = kappa * p->h;
+  sim->skin = SKIN * p->dx;
+  sim->L = (double)n * p->dx;
+  sim->nhold = sim->periodic ? 0 : nsh + 1;
+  sim->buf = (double *)malloc(9 * n * sizeof(double));
+  sim->rank = (size_t *)malloc(2 * n * sizeof(size_t));
+  sim->unwrap = (long *)malloc(n * sizeof(long));
+  sim->held = (unsigned char *)calloc(n, 1);
+  sim->pcap = n * (nsh + 3) + 16;
+  sim->pair = (sphstab__pair *)malloc(sim->pcap * sizeof *sim->pair);
+  sim->pgrad = (double *)malloc(sim->pcap * sizeof(double));
+  if (!sim->buf || !sim->rank || !sim->unwrap || !sim->held || !sim->pair || !sim->pgrad) {
+    st = SPHSTAB_ENOMEM;
+    goto done;
+  }
+  sim->xi = sim->buf;
+  sim->v = sim->buf + n;
+  sim->rho = sim->buf + 2 * n;
+  sim->sig = sim->buf + 3 * n;
+  sim->acc = sim->buf + 4 * n;
+  sim->tmp = sim->buf + 5 * n;
+  sim->xib = sim->buf + 6 * n;
+  sim->key = sim->buf + 7 * n;
+  sim->gap0 = sim->buf + 8 * n;
+  sim->gapj = sim->rank + n;
+  for (i = 0; i < n; i++) {
+    sim->rank[i] = i;
+    sim->held[i] = i < sim->nhold || i + sim->nhold >= n;
+  }
+  uniform_state(sim);
+  if (!sphstab__finite(sim->rho_bar) || !(sim->rho_bar > 0.0) || !sphstab__finite(sim->c_bar)) {
+    st = SPHSTAB_EDOM;
+    goto done;
+  }
+  st = sphstab_sim_set_state(sim, NULL, NULL);
+done:
+  if (st != SPHSTAB_OK) {
+    sphstab_sim_free(sim);
+    sim = NULL;
+  }
+  if (status)
+    *status = st;
+  return sim;
+}
+
+void sphstab_sim_free(sphstab_sim *sim)
+{
+  if (sim == NULL)
+    return;
+  free(sim->buf);
+  free(sim->rank);
+  free(sim->unwrap);
+  free(sim->held);
+  free(sim->pair);
+  free(sim->pgrad);
+  free(sim);
+}
+
+/* 1 if the n values are all finite (or the array is NULL). */
+static int all_finite(const double *a, size_t n)
+{
+  size_t i;
+  if (a == NULL)
+    return 1;
+  for (i = 0; i < n; i++)
+    if (!sphstab__finite(a[i]))
+      return 0;
+  return 1;
+}
+
+int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
+{
+  size_t i, n;
+  if (sim == NULL)
+    return SPHSTAB_EINVAL;
+  n = sim->n;
+  if (!all_finite(xi, n) || !all_finite(v, n))
+    return SPHSTAB_EDOM;
+  for (i = 0; i < n; i++) {
+    int h = sim->held[i];
+    sim->xi[i] = xi && !h ? xi[i] : 0.0;
+    sim->v[i] = v && !h ? v[i] : 0.0;
+    sim->rho[i] = sim->rho_bar;
+  }
+  sim->steps = 0;
+  if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY)
+    return summation_now(sim);
+  return build(sim);
+}
+
+int sphstab_sim_get_state(const sphstab_sim *sim, double *xi, double *v)
+{
+  if (sim == NULL)
+    return SPHSTAB_EINVAL;
+  if (xi)
+    memcpy(xi, sim->xi, sim->n * sizeof *xi);
+  if (v)
+    memcpy(v, sim->v, sim->n * sizeof *v);
+  return SPHSTAB_OK;
+}
+
+int sphstab_sim_get_density(const sphstab_sim *sim, double *rho)
+{
+  if (sim == NULL || rho == NULL)
+    return SPHSTAB_EINVAL;
+  if (sim->p.density != SPHSTAB_DENSITY_CONTINUITY) {
+    /* The estimator's value at the current positions (a const query: on a
+     * scratch copy of what densities() would compute). */
+    sphstab_sim tmp = *sim;
+    double *save = (double *)malloc(2 * sim->n * sizeof(double));
+    if (save == NULL)
+      return SPHSTAB_ENOMEM;
+    tmp.rho = save;
+    tmp.tmp = save + sim->n;
+    memcpy(tmp.rho, sim->rho, sim->n * sizeof(double));
+    if (stale(&tmp)) {
+      free(save);
+      return SPHSTAB_EDOM; /* positions no longer match the neighbour list */
+    }
+    densities(&tmp);
+    memcpy(rho, tmp.rho, sim->n * sizeof(double));
+    free(save);
+    return SPHSTAB_OK;
+  }
+  memcpy(rho, sim->rho, sim->n * sizeof *rho);
+  return SPHSTAB_OK;
+}
+
+int sphstab_sim_set_density(sphstab_sim *sim, const double *rho)
+{
+  size_t i;
+  if (sim == NULL || rho == NULL)
+    return SPHSTAB_EINVAL;
+  if (sim->p.density != SPHSTAB_DENSITY_CONTINUITY)
+    return SPHSTAB_ENOTSUP;
+  for (i = 0; i < sim->n; i++)
+    if (!sphstab__finite(rho[i]) || !(rho[i] > 0.0))
+      return SPHSTAB_EDOM;
+  for (i = 0; i < sim->n; i++)
+    sim->rho[i] = sim->held[i] ? sim->rho_bar : rho[i];
+  return SPHSTAB_OK;
+}
+
+int sphstab_sim_set_viscosity(sphstab_sim *sim, sphstab_viscosity mode)
+{
+  if (sim == NULL || ((int)mode != SPHSTAB_VISC_ALWAYS && (int)mode != SPHSTAB_VISC_APPROACH))
+    return SPHSTAB_EINVAL;
+  sim->visc = mode;
+  return SPHSTAB_OK;
+}
+
+double sphstab_sim_time(const sphstab_sim *sim)
+{
+  return sim ? (double)sim->steps * sim->p.dt : SPHSTAB__NAN;
+}
+
+size_t sphstab_sim_size(const sphstab_sim *sim) { return sim ? sim->n : 0; }
+
+size_t sphstab_sim_steps(const sphstab_sim *sim) { return sim ? sim->steps : 0; }
+
+size_t sphstab_sim_rebuilds(const sphstab_sim *sim) { return sim ? sim->rebuilds : 0; }
+
+int sphstab_sim_is_held(const sphstab_sim *sim, size_t i)
+{
+  return sim && i < sim->n ? sim->held[i] : 0;
+}
+
+double sphstab_sim_momentum(const sphstab_sim *sim)
+{
+  double sum = 0.0;
+  size_t i;
+  if (sim == NULL)
+    return SPHSTAB__NAN;
+  for (i = 0; i < sim->n; i++)
+    sum += sim->v[i];
+  return sim->p.mass * sum;
+}

@@ -1,0 +1,258 @@
+/* sim_measure.c: perturbing and observing a simulation: lattice modes, kicks, eigenmodes, recording. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sim.h"
+
+/* cos and sin of 2 pi k i / n with the argument reduced exactly first
+ * (k i mod n), so that long chains lose no accuracy. */
+static void mode_trig(size_t k, size_t i, size_t n, double *c, double *s)
+{
+  size_t idx = (size_t)(((unsigned long long)k * (unsigned long long)i) % n);
+  double a;
+  if (2 * idx == n) { /* exactly pi */
+    *c = -1.0;
+    *s = 0.0;
+    return;
+  }
+  if (idx == 0) {
+    *c = 1.0;
+    *s = 0.0;
+    return;
+  }
+  a = 2.0 * SPHSTAB__PI * (double)idx / (double)n;
+  *c = cos(a);
+  *s = sin(a);
+}
+
+int sphstab_sim_add_mode(sphstab_sim *sim, size_t k, double amplitude, double phase,
+                         sphstab_field field)
+{
+  size_t i;
+  double *f;
+  if (sim == NULL)
+    return SPHSTAB_EINVAL;
+  if (!sphstab__finite(amplitude) || !sphstab__finite(phase) || 2 * k > sim->n)
+    return SPHSTAB_EDOM;
+  switch (field) {
+  case SPHSTAB_FIELD_POSITION:
+    f = sim->xi;
+    break;
+  case SPHSTAB_FIELD_VELOCITY:
+    f = sim->v;
+    break;
+  case SPHSTAB_FIELD_DENSITY:
+    if (sim->p.density != SPHSTAB_DENSITY_CONTINUITY)
+      return SPHSTAB_ENOTSUP;
+    f = sim->rho;
+    break;
+  default:
+    return SPHSTAB_EINVAL;
+  }
+  for (i = 0; i < sim->n; i++) {
+    double c, s;
+    if (sim->held[i])
+      continue;
+    mode_trig(k, i, sim->n, &c, &s);
+    /* cos(theta i + phase) = cos(theta i) cos(phase) - sin(theta i) sin(phase). */
+    f[i] += amplitude * (c * cos(phase) - s * sin(phase));
+  }
+  if (field == SPHSTAB_FIELD_DENSITY) {
+    for (i = 0; i < sim->n; i++)
+      if (!(sim->rho[i] > 0.0))
+        return SPHSTAB_EDOM; /* (the state is then the caller's to reset) */
+  }
+  return SPHSTAB_OK;
+}
+
+int sphstab_sim_kick(sphstab_sim *sim, size_t i, double dv)
+{
+  if (sim == NULL)
+    return SPHSTAB_EINVAL;
+  if (i >= sim->n || sim->held[i] || !sphstab__finite(dv))
+    return SPHSTAB_EDOM;
+  sim->v[i] += dv;
+  return SPHSTAB_OK;
+}
+
+/* 1 if scene and simulation describe the same scheme. */
+static int same_scheme(const sphstab_params *a, const sphstab_params *b)
+{
+  return a->kernel == b->kernel && a->dim == b->dim && a->dx == b->dx && a->h == b->h &&
+         a->mass == b->mass && a->rho0 == b->rho0 && a->bulk_modulus == b->bulk_modulus &&
+         a->alpha == b->alpha && a->epsilon == b->epsilon && a->dt == b->dt &&
+         a->form == b->form && a->density == b->density;
+}
+
+int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size_t k,
+                              double amplitude)
+{
+  sphstab_params sp;
+  double r, sv, dt, a00, a01, a10, a11, B, C, D, lam, u0, u1, ratio, *xi, *v;
+  size_t i, n;
+  int st;
+  if (sim == NULL || scene == NULL)
+    return SPHSTAB_EINVAL;
+  if (!sim->periodic)
+    return SPHSTAB_ENOTSUP;
+  if (2 * k > sim->n || k == 0 || !sphstab__finite(amplitude))
+    return SPHSTAB_EDOM;
+  sphstab_scene_get_params(scene, &sp);
+  if (!same_scheme(&sp, &sim->p))
+    return SPHSTAB_EINVAL;
+  st = sphstab_rs(scene, 2.0 * SPHSTAB__PI * (double)k / (double)sim->n, &r, &sv);
+  if (2 * k == sim->n)
+    st = sphstab_rs(scene, SPHSTAB__PI, &r, &sv);
+  if (st != SPHSTAB_OK)
+    return st;
+  /* The 2x2 matrix on (dv, dx); for continuity density its eigenvectors are
+   * those of the summation subspace drho = 2 i m S1 dx, which set_state
+   * enters by initialising rho by summation. */
+  dt = sim->p.dt;
+  a00 = 1.0 - r * dt;
+  a01 = sv * dt;
+  a10 = dt * (1.0 - r * dt);
+  a11 = 1.0 + sv * dt * dt;
+  B = 0.5 * (a00 + a11);
+  C = a00 * a11 - a01 * a10;
+  D = sv * dt * dt + 0.25 * (sv * dt * dt - r * dt) * (sv * dt * dt - r * dt);
+  if (D < 0.0)
+    return SPHSTAB_EDOM; /* complex pair: no real growing eigenvector */
+  lam = B >= 0.0 ? B + sqrt(D) : B - sqrt(D);
+  (void)C;
+  /* (A - lam I) u = 0: u = (a01, lam - a00) or (lam - a11, a10), whichever
+   * is larger (the better-conditioned row). */
+  if (fabs(a01) + fabs(lam - a00) >= fabs(lam - a11) + fabs(a10)) {
+    u0 = a01;
+    u1 = lam - a00;
+  } else {
+    u0 = lam - a11;
+    u1 = a10;
+  }
+  if (u1 == 0.0)
+    return SPHSTAB_EDOM;
+  ratio = u0 / u1; /* dv per unit dx */
+  n = sim->n;
+  xi = (double *)malloc(2 * n * sizeof *xi);
+  if (xi == NULL)
+    return SPHSTAB_ENOMEM;
+  v = xi + n;
+  for (i = 0; i < n; i++) {
+    double c, s;
+    mode_trig(k, i, n, &c, &s);
+    xi[i] = fabs(amplitude) * c;
+    v[i] = fabs(amplitude) * ratio * c;
+  }
+  st = sphstab_sim_set_state(sim, xi, v);
+  free(xi);
+  return st;
+}
+
+/* The field's values: pointer into the state, or rho into scratch. */
+static int field_values(const sphstab_sim *sim, sphstab_field field, const double **f,
+                        double **scratch)
+{
+  *scratch = NULL;
+  switch (field) {
+  case SPHSTAB_FIELD_POSITION:
+    *f = sim->xi;
+    return SPHSTAB_OK;
+  case SPHSTAB_FIELD_VELOCITY:
+    *f = sim->v;
+    return SPHSTAB_OK;
+  case SPHSTAB_FIELD_DENSITY: {
+    int st;
+    *scratch = (double *)malloc(sim->n * sizeof(double));
+    if (*scratch == NULL)
+      return SPHSTAB_ENOMEM;
+    st = sphstab_sim_get_density(sim, *scratch);
+    *f = *scratch;
+    return st;
+  }
+  default:
+    return SPHSTAB_EINVAL;
+  }
+}
+
+int sphstab_sim_mode_amplitude(const sphstab_sim *sim, size_t k, sphstab_field field, double *c,
+                               double *s)
+{
+  const double *f;
+  double *scratch, sc = 0.0, ss = 0.0, w;
+  size_t i, n;
+  int st;
+  if (sim == NULL || c == NULL || s == NULL)
+    return SPHSTAB_EINVAL;
+  n = sim->n;
+  if (2 * k > n)
+    return SPHSTAB_EDOM;
+  st = field_values(sim, field, &f, &scratch);
+  if (st != SPHSTAB_OK) {
+    free(scratch);
+    return st;
+  }
+  for (i = 0; i < n; i++) {
+    double cc, si;
+    mode_trig(k, i, n, &cc, &si);
+    sc += f[i] * cc;
+    ss += f[i] * si;
+  }
+  free(scratch);
+  w = (k == 0 || 2 * k == n) ? 1.0 / (double)n : 2.0 / (double)n;
+  *c = w * sc;
+  *s = w * ss;
+  return SPHSTAB_OK;
+}
+
+/* The recorded quantity now. */
+static int observe(const sphstab_sim *sim, sphstab_record what, size_t index, double *out)
+{
+  double c, s;
+  int st;
+  switch (what) {
+  case SPHSTAB_RECORD_VELOCITY:
+    *out = sim->v[index];
+    return SPHSTAB_OK;
+  case SPHSTAB_RECORD_DISPLACEMENT:
+    *out = sim->xi[index];
+    return SPHSTAB_OK;
+  case SPHSTAB_RECORD_MODE_POSITION:
+  case SPHSTAB_RECORD_MODE_VELOCITY:
+    st = sphstab_sim_mode_amplitude(sim, index,
+                                    what == SPHSTAB_RECORD_MODE_POSITION ? SPHSTAB_FIELD_POSITION
+                                                                         : SPHSTAB_FIELD_VELOCITY,
+                                    &c, &s);
+    *out = c;
+    return st;
+  default:
+    return SPHSTAB_EINVAL;
+  }
+}
+
+int sphstab_sim_record(sphstab_sim *sim, size_t nsteps, sphstab_record what, size_t index,
+                       double *out, size_t *done)
+{
+  size_t s;
+  int st;
+  if (sim == NULL || out == NULL)
+    return SPHSTAB_EINVAL;
+  if ((int)what < (int)SPHSTAB_RECORD_VELOCITY || (int)what > (int)SPHSTAB_RECORD_MODE_VELOCITY)
+    return SPHSTAB_EINVAL;
+  if ((what <= SPHSTAB_RECORD_DISPLACEMENT && index >= sim->n) ||
+      (what >= SPHSTAB_RECORD_MODE_POSITION && 2 * index > sim->n))
+    return SPHSTAB_EDOM;
+  if (done)
+    *done = 0;
+  if ((st = observe(sim, what, index, &out[0])) != SPHSTAB_OK)
+    return st;
+  for (s = 1; s <= nsteps; s++) {
+    if ((st = sphstab_sim_step(sim, 1)) != SPHSTAB_OK)
+      return st;
+    if ((st = observe(sim, what, index, &out[s])) != SPHSTAB_OK)
+      return st;
+    if (done)
+      *done = s;
+  }
+  return SPHSTAB_OK;
+}
