@@ -8,23 +8,25 @@
 #include "internal.h"
 
 /*
- * sphstab_fit_growth: y_i = ln|a_i| is fitted by a straight line
- * (gsl_fit_linear) over a window chosen from the local slopes: the slope of
- * y on sub-windows of width w = max(4, n/50) is computed along the series,
- * and the window is the longest contiguous run around the steepest
- * sub-window in which the local slope stays within SLOPE_BAND of the
- * steepest one.  That excludes the start-up transient of a kick (slope still
- * rising as sub-dominant modes fade) and the saturation of the instability
- * (slope falling), and is the whole series for a pure exponential.  For a
- * series that does not grow, the window is the whole series.  Zeros of a
- * (which have no logarithm) end a window.  ln|a| of an oscillating series
- * (a complex pair) is not a line: use sphstab_fit_recurrence for those.
+ * sphstab_fit_growth: y_i = ln of the trailing envelope max |a| over the
+ * last w = max(4, n/20) points (ln|a_i| itself for a growing exponential;
+ * the envelope fills the dips of ln|a| where an oscillating start-up
+ * transient passes through zero) is fitted by a straight line
+ * (gsl_fit_linear) over the longest window, among starts and ends on a grid
+ * of about 200 positions each and at least max(8, n/20) points long, whose
+ * RMS residual is at most RMS_TOL: the exponential phase, between the
+ * transient and the saturation of an instability, or the whole series for a
+ * clean exponential or a decay.  Ties go to the steeper window.  Window
+ * RMS values come from prefix sums, so the search costs O(200^2 + n).
+ * For an oscillating series (a complex pair) the envelope's slope is only
+ * roughly the growth rate: use sphstab_fit_recurrence.
  *
  * gsl_fit_linear and the QR routines are called with consistent sizes only,
  * so they never reach GSL's error handler; their memory is ours.
  */
 
-#define SLOPE_BAND 0.02
+#define RMS_TOL 0.01
+#define GRID 200
 
 /* Least-squares slope and intercept of y over [i0, i1]; max |residual|. */
 static void line(const double *y, const double *x, size_t i0, size_t i1, double *c0, double *c1,
@@ -40,61 +42,89 @@ static void line(const double *y, const double *x, size_t i0, size_t i1, double 
   *maxdev = m;
 }
 
+/* RMS residual and slope of the line through y over [i0, i1] from prefix
+ * sums P[k] = sum_{i<k} of (1, i, i^2, y, i y, y^2), relative to i0 to
+ * keep the sums well conditioned. */
+static double window_rms(const double *P, size_t i0, size_t i1, double *slope)
+{
+  double S[6], n, sx, sy, sxx, sxy, syy, vx, cxy, res;
+  int c;
+  for (c = 0; c < 6; c++)
+    S[c] = P[6 * (i1 + 1) + (size_t)c] - P[6 * i0 + (size_t)c];
+  n = S[0];
+  sx = S[1] / n;
+  sy = S[3] / n;
+  sxx = S[2] / n - sx * sx;
+  sxy = S[4] / n - sx * sy;
+  syy = S[5] / n - sy * sy;
+  vx = sxx > 0.0 ? sxx : 1e-300;
+  cxy = sxy;
+  *slope = cxy / vx;
+  res = syy - cxy * cxy / vx;
+  return res > 0.0 ? sqrt(res) : 0.0;
+}
+
 int sphstab_fit_growth(const double *a, size_t n, double dt, sphstab_growth_fit *fit)
 {
-  double *y, *x, best = -HUGE_VAL, c0, c1, cov11, dev;
-  size_t i, w, ib = 0, i0, i1, nw;
+  double *y, *x, *P, c0, c1, cov11, dev, bslope = -HUGE_VAL;
+  size_t i, w, i0 = 0, i1 = 0, stride, minlen, blen = 0;
   if (a == NULL || fit == NULL)
     return SPHSTAB_EINVAL;
   if (n < 8 || !sphstab__finite(dt) || dt <= 0.0)
     return SPHSTAB_EDOM;
-  y = (double *)malloc(2 * n * sizeof *y);
+  y = (double *)malloc((8 * n + 6) * sizeof *y);
   if (y == NULL)
     return SPHSTAB_ENOMEM;
   x = y + n;
+  P = y + 2 * n;
+  w = n / 20 > 4 ? n / 20 : 4;
   for (i = 0; i < n; i++) {
+    size_t j, j0 = i + 1 >= w ? i + 1 - w : 0;
+    double e = 0.0;
     x[i] = (double)i;
-    y[i] = a[i] != 0.0 && sphstab__finite(a[i]) ? log(fabs(a[i])) : SPHSTAB__NAN;
-  }
-  w = n / 50 > 4 ? n / 50 : 4;
-  nw = n - w;
-  /* Local slopes s_i on [i, i + w]; NaN where a window holds a zero. */
-  for (i = 0; i < nw; i++) {
-    double s = (y[i + w] - y[i]) / (double)w;
-    if (s == s && s > best) {
-      best = s;
-      ib = i;
+    for (j = j0; j <= i; j++)
+      if (sphstab__finite(a[j]))
+        e = fmax(e, fabs(a[j]));
+    if (!(e > 0.0)) {
+      free(y);
+      return SPHSTAB_EDOM; /* no logarithm: the series is zero over w points */
     }
+    y[i] = log(e);
   }
-  if (!(best > -HUGE_VAL)) {
-    free(y);
-    return SPHSTAB_EDOM; /* no two non-zero values w apart */
+  for (i = 0; i < 6; i++)
+    P[i] = 0.0;
+  for (i = 0; i < n; i++) {
+    double t = x[i], v = y[i] - y[0];
+    P[6 * (i + 1) + 0] = P[6 * i + 0] + 1.0;
+    P[6 * (i + 1) + 1] = P[6 * i + 1] + t;
+    P[6 * (i + 1) + 2] = P[6 * i + 2] + t * t;
+    P[6 * (i + 1) + 3] = P[6 * i + 3] + v;
+    P[6 * (i + 1) + 4] = P[6 * i + 4] + t * v;
+    P[6 * (i + 1) + 5] = P[6 * i + 5] + v * v;
   }
-  if (best > 0.0) {
-    double lo = best * (1.0 - SLOPE_BAND);
-    i0 = ib;
-    i1 = ib + w;
-    while (i0 > 0) {
-      double s = (y[i0 - 1 + w] - y[i0 - 1]) / (double)w;
-      if (!(s >= lo))
-        break;
-      i0--;
-    }
-    while (i1 + 1 < n) {
-      double s = (y[i1 + 1] - y[i1 + 1 - w]) / (double)w;
-      if (!(s >= lo))
-        break;
-      i1++;
-    }
-  } else {
-    /* Not growing: the whole series (trimmed of any non-finite logs). */
-    i0 = 0;
-    i1 = n - 1;
-    for (i = 0; i < n; i++)
-      if (y[i] != y[i]) {
-        free(y);
-        return SPHSTAB_EDOM;
+  stride = n / GRID > 1 ? n / GRID : 1;
+  minlen = n / 20 > 8 ? n / 20 : 8;
+  for (i = 0; i < n; i += stride) {
+    size_t e;
+    for (e = n - 1; e >= i + minlen - 1 && e < n; e = e >= stride ? e - stride : 0) {
+      double sl, rms = window_rms(P, i, e, &sl);
+      size_t len = e - i + 1;
+      if (rms <= RMS_TOL * (1.0 + fabs(sl) * 0.0)) {
+        if (len > blen || (len == blen && sl > bslope)) {
+          blen = len;
+          bslope = sl;
+          i0 = i;
+          i1 = e;
+        }
+        break; /* shorter windows from this start cannot be longer */
       }
+      if (e == 0)
+        break;
+    }
+  }
+  if (blen == 0) {
+    free(y);
+    return SPHSTAB_ENOCONV; /* no window is straight to RMS_TOL */
   }
   line(y, x, i0, i1, &c0, &c1, &cov11, &dev);
   free(y);

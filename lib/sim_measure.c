@@ -205,54 +205,49 @@ int sphstab_sim_mode_amplitude(const sphstab_sim *sim, size_t k, sphstab_field f
   return SPHSTAB_OK;
 }
 
-/* The recorded quantity now. */
-static int observe(const sphstab_sim *sim, sphstab_record what, size_t index, double *out)
-{
-  double c, s;
-  int st;
-  switch (what) {
-  case SPHSTAB_RECORD_VELOCITY:
-    *out = sim->v[index];
-    return SPHSTAB_OK;
-  case SPHSTAB_RECORD_DISPLACEMENT:
-    *out = sim->xi[index];
-    return SPHSTAB_OK;
-  case SPHSTAB_RECORD_MODE_POSITION:
-  case SPHSTAB_RECORD_MODE_VELOCITY:
-    st = sphstab_sim_mode_amplitude(sim, index,
-                                    what == SPHSTAB_RECORD_MODE_POSITION ? SPHSTAB_FIELD_POSITION
-                                                                         : SPHSTAB_FIELD_VELOCITY,
-                                    &c, &s);
-    *out = c;
-    return st;
-  default:
-    return SPHSTAB_EINVAL;
-  }
-}
-
 int sphstab_sim_record(sphstab_sim *sim, size_t nsteps, sphstab_record what, size_t index,
                        double *out, size_t *done)
 {
-  size_t s;
-  int st;
+  size_t s, i, n;
+  double *cosk = NULL, w;
+  const double *f;
+  int st = SPHSTAB_OK, mode;
   if (sim == NULL || out == NULL)
     return SPHSTAB_EINVAL;
   if ((int)what < (int)SPHSTAB_RECORD_VELOCITY || (int)what > (int)SPHSTAB_RECORD_MODE_VELOCITY)
     return SPHSTAB_EINVAL;
-  if ((what <= SPHSTAB_RECORD_DISPLACEMENT && index >= sim->n) ||
-      (what >= SPHSTAB_RECORD_MODE_POSITION && 2 * index > sim->n))
+  n = sim->n;
+  mode = what >= SPHSTAB_RECORD_MODE_POSITION;
+  if ((!mode && index >= n) || (mode && 2 * index > n))
     return SPHSTAB_EDOM;
+  if (mode) {
+    /* The mode's cosines once, not n cos() calls per step. */
+    cosk = (double *)malloc(n * sizeof *cosk);
+    if (cosk == NULL)
+      return SPHSTAB_ENOMEM;
+    for (i = 0; i < n; i++) {
+      double sn;
+      mode_trig(index, i, n, &cosk[i], &sn);
+    }
+  }
+  w = (index == 0 || 2 * index == n) ? 1.0 / (double)n : 2.0 / (double)n;
+  f = (what == SPHSTAB_RECORD_VELOCITY || what == SPHSTAB_RECORD_MODE_VELOCITY) ? sim->v : sim->xi;
   if (done)
     *done = 0;
-  if ((st = observe(sim, what, index, &out[0])) != SPHSTAB_OK)
-    return st;
-  for (s = 1; s <= nsteps; s++) {
-    if ((st = sphstab_sim_step(sim, 1)) != SPHSTAB_OK)
-      return st;
-    if ((st = observe(sim, what, index, &out[s])) != SPHSTAB_OK)
-      return st;
+  for (s = 0; s <= nsteps; s++) {
+    if (s > 0 && (st = sphstab_sim_step(sim, 1)) != SPHSTAB_OK)
+      break;
+    if (mode) {
+      double sum = 0.0;
+      for (i = 0; i < n; i++)
+        sum += f[i] * cosk[i];
+      out[s] = w * sum;
+    } else {
+      out[s] = f[index];
+    }
     if (done)
       *done = s;
   }
-  return SPHSTAB_OK;
+  free(cosk);
+  return st;
 }
