@@ -288,6 +288,6 @@ int sphstab_max_growth(const sphstab_scene *s, double *theta, double *rate)
     fmin = 0.0;
   }
   *theta = th;
-  *rate = -fmin;
+  *rate = fmin == 0.0 ? 0.0 : -fmin; /* not -0 */
   return SPHSTAB_OK;
 }

@@ -156,8 +156,13 @@ static void densities(sphstab_sim *sim)
       size_t I = sim->rank[i];
       if (sim->held[I])
         continue;
-      if (!sim->periodic && (i == 0 || i + 1 == n))
-        sim->rho[I] = SPHSTAB__NAN; /* a free particle passed a held end: blow-up */
+      /* A free particle at an end of a fixed-ends chain (it has passed
+       * through the held particles, which late in a clumping run happens)
+       * has one neighbour: the one-sided volume. */
+      if (!sim->periodic && i == 0)
+        sim->rho[I] = m / sim->tmp[0];
+      else if (!sim->periodic && i + 1 == n)
+        sim->rho[I] = m / sim->tmp[n - 2];
       else
         sim->rho[I] = 2.0 * m / (sim->tmp[i] + sim->tmp[i > 0 ? i - 1 : n - 1]);
     }
