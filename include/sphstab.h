@@ -271,9 +271,10 @@ size_t sphstab_sim_steps(const sphstab_sim *sim);     /* steps taken since set_s
 size_t sphstab_sim_rebuilds(const sphstab_sim *sim);  /* neighbour-list builds so far */
 int sphstab_sim_is_held(const sphstab_sim *sim, size_t i); /* 1 if particle i is held in place */
 
-/* Density: the estimator's current value of each particle (for continuity,
- * the state variable, which set_density overrides). */
-int sphstab_sim_get_density(const sphstab_sim *sim, double *rho);
+/* Density: the estimator's value of each particle at the current positions
+ * (for continuity, the state variable, which set_density overrides).  Not
+ * const: it may rebuild the neighbour list, as the next step would. */
+int sphstab_sim_get_density(sphstab_sim *sim, double *rho);
 int sphstab_sim_set_density(sphstab_sim *sim, const double *rho); /* continuity only, else ENOTSUP */
 
 /* Viscosity: always on (the analysed, linear form; the default) or
@@ -290,7 +291,7 @@ double sphstab_sim_momentum(const sphstab_sim *sim);
 typedef enum {
   SPHSTAB_FIELD_POSITION, /* xi */
   SPHSTAB_FIELD_VELOCITY, /* v */
-  SPHSTAB_FIELD_DENSITY   /* rho (continuity density only) */
+  SPHSTAB_FIELD_DENSITY   /* rho, the state of continuity density (only there) */
 } sphstab_field;
 
 /* Add amplitude cos(theta i + phase), theta = 2 pi k / n, to a field of the

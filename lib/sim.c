@@ -140,17 +140,19 @@ static int stale(const sphstab_sim *sim)
   return 0;
 }
 
-/* Densities rho^n of the free particles from positions (neighbour volume,
- * summation); continuity keeps its state.  Held particles keep rho_bar. */
-static void densities(sphstab_sim *sim)
+/* Densities of the free particles into rho from the current positions, for
+ * the neighbour-volume or summation estimator (continuity keeps its state);
+ * held particles are not written.  scratch has room for n values. */
+static void densities(const sphstab_sim *sim, sphstab_density estimator, double *rho,
+                      double *scratch)
 {
   size_t n = sim->n, i, p;
   double m = sim->p.mass;
-  if (sim->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
+  if (estimator == SPHSTAB_DENSITY_NEIGHBOUR) {
     size_t ngap = sim->periodic ? n : n - 1;
     for (i = 0; i < ngap; i++) {
       size_t I = sim->rank[i], J = sim->gapj[i];
-      sim->tmp[i] = sim->gap0[i] + (sim->xi[J] - sim->xi[I]);
+      scratch[i] = sim->gap0[i] + (sim->xi[J] - sim->xi[I]);
     }
     for (i = 0; i < n; i++) {
       size_t I = sim->rank[i];
@@ -160,26 +162,26 @@ static void densities(sphstab_sim *sim)
        * through the held particles, which late in a clumping run happens)
        * has one neighbour: the one-sided volume. */
       if (!sim->periodic && i == 0)
-        sim->rho[I] = m / sim->tmp[0];
+        rho[I] = m / scratch[0];
       else if (!sim->periodic && i + 1 == n)
-        sim->rho[I] = m / sim->tmp[n - 2];
+        rho[I] = m / scratch[n - 2];
       else
-        sim->rho[I] = 2.0 * m / (sim->tmp[i] + sim->tmp[i > 0 ? i - 1 : n - 1]);
+        rho[I] = 2.0 * m / (scratch[i] + scratch[i > 0 ? i - 1 : n - 1]);
     }
-  } else if (sim->p.density == SPHSTAB_DENSITY_SUMMATION) {
+  } else if (estimator == SPHSTAB_DENSITY_SUMMATION) {
     double c1 = sim->k->norm[0] / sim->p.h, hi = 1.0 / sim->p.h;
     for (i = 0; i < n; i++)
-      sim->tmp[i] = sim->w0;
+      scratch[i] = sim->w0;
     for (p = 0; p < sim->npair; p++) {
       const sphstab__pair *q = &sim->pair[p];
       double r = q->d0 + (sim->xi[q->i] - sim->xi[q->j]), f[3];
       sphstab__kernel_f(sim->k, 1, fabs(r) * hi, f);
-      sim->tmp[q->i] += c1 * f[0];
-      sim->tmp[q->j] += c1 * f[0];
+      scratch[q->i] += c1 * f[0];
+      scratch[q->j] += c1 * f[0];
     }
     for (i = 0; i < n; i++)
       if (!sim->held[i])
-        sim->rho[i] = m * sim->tmp[i];
+        rho[i] = m * scratch[i];
   }
 }
 
@@ -254,7 +256,7 @@ static int step_once(sphstab_sim *sim)
   int st;
   if (stale(sim) && (st = build(sim)) != SPHSTAB_OK)
     return st;
-  densities(sim);
+  densities(sim, sim->p.density, sim->rho, sim->tmp);
   accelerations(sim);
   /* Check the whole update before committing any of it. */
   for (i = 0; i < n; i++) {
@@ -330,14 +332,11 @@ static void uniform_state(sphstab_sim *sim)
  * continuity's initial state); held particles get rho_bar. */
 static int summation_now(sphstab_sim *sim)
 {
-  sphstab_density d = sim->p.density;
   size_t i;
   int st = build(sim);
   if (st != SPHSTAB_OK)
     return st;
-  sim->p.density = SPHSTAB_DENSITY_SUMMATION;
-  densities(sim);
-  sim->p.density = d;
+  densities(sim, SPHSTAB_DENSITY_SUMMATION, sim->rho, sim->tmp);
   for (i = 0; i < sim->n; i++)
     if (sim->held[i])
       sim->rho[i] = sim->rho_bar;
@@ -480,27 +479,18 @@ int sphstab_sim_get_state(const sphstab_sim *sim, double *xi, double *v)
   return SPHSTAB_OK;
 }
 
-int sphstab_sim_get_density(const sphstab_sim *sim, double *rho)
+int sphstab_sim_get_density(sphstab_sim *sim, double *rho)
 {
+  int st;
   if (sim == NULL || rho == NULL)
     return SPHSTAB_EINVAL;
   if (sim->p.density != SPHSTAB_DENSITY_CONTINUITY) {
-    /* The estimator's value at the current positions (a const query: on a
-     * scratch copy of what densities() would compute). */
-    sphstab_sim tmp = *sim;
-    double *save = (double *)malloc(2 * sim->n * sizeof(double));
-    if (save == NULL)
-      return SPHSTAB_ENOMEM;
-    tmp.rho = save;
-    tmp.tmp = save + sim->n;
-    memcpy(tmp.rho, sim->rho, sim->n * sizeof(double));
-    if (stale(&tmp)) {
-      free(save);
-      return SPHSTAB_EDOM; /* positions no longer match the neighbour list */
-    }
-    densities(&tmp);
-    memcpy(rho, tmp.rho, sim->n * sizeof(double));
-    free(save);
+    /* The estimator at the current positions: the neighbour list may need
+     * the rebuild that the next step would do anyway. */
+    if (stale(sim) && (st = build(sim)) != SPHSTAB_OK)
+      return st;
+    memcpy(rho, sim->rho, sim->n * sizeof *rho); /* held particles: rho_bar */
+    densities(sim, sim->p.density, rho, sim->tmp);
     return SPHSTAB_OK;
   }
   memcpy(rho, sim->rho, sim->n * sizeof *rho);

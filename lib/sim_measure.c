@@ -89,7 +89,7 @@ int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size
                               double amplitude)
 {
   sphstab_params sp;
-  double r, sv, dt, a00, a01, a10, a11, B, C, D, lam, u0, u1, ratio, *xi, *v;
+  double r, sv, dt, a00, a01, a10, a11, B, D, lam, u0, u1, ratio, theta, *xi, *v;
   size_t i, n;
   int st;
   if (sim == NULL || scene == NULL)
@@ -101,9 +101,8 @@ int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size
   sphstab_scene_get_params(scene, &sp);
   if (!same_scheme(&sp, &sim->p))
     return SPHSTAB_EINVAL;
-  st = sphstab_rs(scene, 2.0 * SPHSTAB__PI * (double)k / (double)sim->n, &r, &sv);
-  if (2 * k == sim->n)
-    st = sphstab_rs(scene, SPHSTAB__PI, &r, &sv);
+  theta = 2 * k == sim->n ? SPHSTAB__PI : 2.0 * SPHSTAB__PI * (double)k / (double)sim->n;
+  st = sphstab_rs(scene, theta, &r, &sv);
   if (st != SPHSTAB_OK)
     return st;
   /* The 2x2 matrix on (dv, dx); for continuity density its eigenvectors are
@@ -115,12 +114,10 @@ int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size
   a10 = dt * (1.0 - r * dt);
   a11 = 1.0 + sv * dt * dt;
   B = 0.5 * (a00 + a11);
-  C = a00 * a11 - a01 * a10;
   D = sv * dt * dt + 0.25 * (sv * dt * dt - r * dt) * (sv * dt * dt - r * dt);
   if (D < 0.0)
     return SPHSTAB_EDOM; /* complex pair: no real growing eigenvector */
   lam = B >= 0.0 ? B + sqrt(D) : B - sqrt(D);
-  (void)C;
   /* (A - lam I) u = 0: u = (a01, lam - a00) or (lam - a11, a10), whichever
    * is larger (the better-conditioned row). */
   if (fabs(a01) + fabs(lam - a00) >= fabs(lam - a11) + fabs(a10)) {
@@ -149,48 +146,31 @@ int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size
   return st;
 }
 
-/* The field's values: pointer into the state, or rho into scratch. */
-static int field_values(const sphstab_sim *sim, sphstab_field field, const double **f,
-                        double **scratch)
-{
-  *scratch = NULL;
-  switch (field) {
-  case SPHSTAB_FIELD_POSITION:
-    *f = sim->xi;
-    return SPHSTAB_OK;
-  case SPHSTAB_FIELD_VELOCITY:
-    *f = sim->v;
-    return SPHSTAB_OK;
-  case SPHSTAB_FIELD_DENSITY: {
-    int st;
-    *scratch = (double *)malloc(sim->n * sizeof(double));
-    if (*scratch == NULL)
-      return SPHSTAB_ENOMEM;
-    st = sphstab_sim_get_density(sim, *scratch);
-    *f = *scratch;
-    return st;
-  }
-  default:
-    return SPHSTAB_EINVAL;
-  }
-}
-
 int sphstab_sim_mode_amplitude(const sphstab_sim *sim, size_t k, sphstab_field field, double *c,
                                double *s)
 {
   const double *f;
-  double *scratch, sc = 0.0, ss = 0.0, w;
+  double sc = 0.0, ss = 0.0, w;
   size_t i, n;
-  int st;
   if (sim == NULL || c == NULL || s == NULL)
     return SPHSTAB_EINVAL;
   n = sim->n;
   if (2 * k > n)
     return SPHSTAB_EDOM;
-  st = field_values(sim, field, &f, &scratch);
-  if (st != SPHSTAB_OK) {
-    free(scratch);
-    return st;
+  switch (field) {
+  case SPHSTAB_FIELD_POSITION:
+    f = sim->xi;
+    break;
+  case SPHSTAB_FIELD_VELOCITY:
+    f = sim->v;
+    break;
+  case SPHSTAB_FIELD_DENSITY:
+    if (sim->p.density != SPHSTAB_DENSITY_CONTINUITY)
+      return SPHSTAB_ENOTSUP;
+    f = sim->rho;
+    break;
+  default:
+    return SPHSTAB_EINVAL;
   }
   for (i = 0; i < n; i++) {
     double cc, si;
@@ -198,7 +178,6 @@ int sphstab_sim_mode_amplitude(const sphstab_sim *sim, size_t k, sphstab_field f
     sc += f[i] * cc;
     ss += f[i] * si;
   }
-  free(scratch);
   w = (k == 0 || 2 * k == n) ? 1.0 / (double)n : 2.0 / (double)n;
   *c = w * sc;
   *s = w * ss;

@@ -504,6 +504,73 @@ static void test_rebuild(void)
   test_end();
 }
 
+/* Summation density from the neighbour list against a brute-force sum over
+ * all pairs and periodic images, after large random displacements and
+ * after a violent run (rebuilds); and the neighbour-volume density against
+ * 2m / (x_{l+1} - x_{l-1}) of the sorted positions.  Tolerance 16 eps for
+ * the summation (sums of terms of one sign); for the neighbour volume the
+ * brute force itself differences absolute positions up to L = n dx, which
+ * costs up to n ulps of a gap, hence 16 n eps. */
+static void test_density_bruteforce(void)
+{
+  const size_t n = 64;
+  double xi[64], v[64], rho[64], x[64], L;
+  unsigned long seed = 987;
+  size_t i, j, round;
+  int w;
+  test_begin("densities from the neighbour list = brute-force sums over all pairs and images");
+  for (round = 0; round < 2; round++) {
+    sphstab_params p = params(sphstab_kernel_find("quartic"), 1.7, -0.04, 0.0, SPHSTAB_FORM_SYMMETRIC,
+                              round ? SPHSTAB_DENSITY_NEIGHBOUR : SPHSTAB_DENSITY_SUMMATION);
+    sphstab_sim *sim = sim_alloc(&p, n, SPHSTAB_PERIODIC);
+    int step;
+    L = (double)n * p.dx;
+    for (i = 0; i < n; i++) {
+      xi[i] = 0.45 * p.dx * noise(&seed);
+      v[i] = 0.05 * noise(&seed);
+    }
+    sphstab_sim_set_state(sim, xi, v);
+    for (step = 0; step < 3; step++) {
+      if (step > 0)
+        sphstab_sim_step(sim, 200);
+      check_int(sphstab_sim_get_density(sim, rho), SPHSTAB_OK, "get_density");
+      sphstab_sim_get_state(sim, xi, NULL);
+      for (i = 0; i < n; i++)
+        x[i] = (double)i * p.dx + xi[i];
+      for (i = 0; i < n; i++) {
+        double want = 0;
+        if (!round) {
+          for (j = 0; j < n; j++)
+            for (w = -1; w <= 1; w++) {
+              double wv;
+              sphstab_kernel_eval(p.kernel, 1, fabs(x[i] - x[j] - w * L), p.h, &wv, NULL, NULL);
+              want += p.mass * wv;
+            }
+        } else {
+          /* Nearest particles above and below on the ring. */
+          double up = HUGE_VAL, down = HUGE_VAL;
+          for (j = 0; j < n; j++)
+            for (w = -1; w <= 1; w++) {
+              double d = x[j] + w * L - x[i];
+              if (j == i && w == 0)
+                continue;
+              if (d > 0)
+                up = fmin(up, d);
+              else
+                down = fmin(down, -d);
+            }
+          want = 2 * p.mass / (up + down);
+        }
+        check_rel(rho[i], want, 16 * DBL_EPSILON * (round ? (double)n : 1.0), "%s density of particle %zu after %d x 200 steps",
+                  round ? "neighbour" : "summation", i, step);
+      }
+    }
+    check_true(sphstab_sim_rebuilds(sim) > 1, "the runs rebuilt the list (%zu)", sphstab_sim_rebuilds(sim));
+    sphstab_sim_free(sim);
+  }
+  test_end();
+}
+
 /* A perturbation of 1e-10 dx on a chain of 4096 particles is kept exactly:
  * displacements, not positions, are the state. */
 static void test_precision(void)
@@ -612,6 +679,7 @@ int main(void)
   test_switched_viscosity();
   test_momentum();
   test_rebuild();
+  test_density_bruteforce();
   test_precision();
   test_bad_input();
   return check_summary();
