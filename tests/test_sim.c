@@ -507,14 +507,12 @@ static void test_rebuild(void)
 /* Summation density from the neighbour list against a brute-force sum over
  * all pairs and periodic images, after large random displacements and
  * after a violent run (rebuilds); and the neighbour-volume density against
- * 2m / (x_{l+1} - x_{l-1}) of the sorted positions.  Tolerance 16 eps for
- * the summation (sums of terms of one sign); for the neighbour volume the
- * brute force itself differences absolute positions up to L = n dx, which
- * costs up to n ulps of a gap, hence 16 n eps. */
+ * 2m / (x_{l+1} - x_{l-1}) of the sorted positions (tolerances: the
+ * brute force's own rounding, see below). */
 static void test_density_bruteforce(void)
 {
   const size_t n = 64;
-  double xi[64], v[64], rho[64], x[64], L;
+  double xi[64], v[64], rho[64], x[64], L, xmax, tol;
   unsigned long seed = 987;
   size_t i, j, round;
   int w;
@@ -535,10 +533,23 @@ static void test_density_bruteforce(void)
         sphstab_sim_step(sim, 200);
       check_int(sphstab_sim_get_density(sim, rho), SPHSTAB_OK, "get_density");
       sphstab_sim_get_state(sim, xi, NULL);
-      for (i = 0; i < n; i++)
-        x[i] = (double)i * p.dx + xi[i];
+      /* Positions wrapped onto [0, L) (a violent run may carry particles
+       * several L away), so that images -1, 0, 1 cover every pair.  The
+       * brute force works with absolute positions of size up to xmax and
+       * so carries errors of about eps xmax in every distance, which sets
+       * its tolerance below; the library's lattice-plus-displacement sums
+       * do not. */
+      xmax = 0;
+      for (i = 0; i < n; i++) {
+        double xa = (double)i * p.dx + xi[i];
+        xmax = fmax(xmax, fabs(xa));
+        x[i] = fmod(xa, L);
+        if (x[i] < 0)
+          x[i] += L;
+      }
       for (i = 0; i < n; i++) {
         double want = 0;
+        tol = 16 * DBL_EPSILON * (1 + 4 * xmax / p.h); /* |W'/W| < 4/h away from the edge */
         if (!round) {
           for (j = 0; j < n; j++)
             for (w = -1; w <= 1; w++) {
@@ -560,8 +571,9 @@ static void test_density_bruteforce(void)
                 down = fmin(down, -d);
             }
           want = 2 * p.mass / (up + down);
+          tol = 16 * DBL_EPSILON * (1 + xmax / (up + down));
         }
-        check_rel(rho[i], want, 16 * DBL_EPSILON * (round ? (double)n : 1.0), "%s density of particle %zu after %d x 200 steps",
+        check_rel(rho[i], want, tol, "%s density of particle %zu after %d x 200 steps",
                   round ? "neighbour" : "summation", i, step);
       }
     }
