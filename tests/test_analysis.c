@@ -473,6 +473,36 @@ static void test_criterion_and_verdicts(void)
   test_end();
 }
 
+/* Semi-discrete growth is the dt -> 0 limit of ln|lambda_max|/dt:
+ * ln|lambda|/dt = g + O(dt), so at dt = 1e-6 (in units of dx/c) they agree
+ * to about 1e-6 relative; 1e-5 allows for the O(dt) coefficient. */
+static void test_semidiscrete(void)
+{
+  size_t ik, f;
+  int j;
+  test_begin("semi-discrete growth = limit of ln|lambda|/dt as dt -> 0");
+  for (ik = 0; ik < sphstab_kernel_count(); ik++)
+    for (f = 0; f < 4; f++) {
+      sphstab_params p = scene_params(sphstab_kernel_get(ik), 1.3, -0.04, 0.3, forms[f],
+                                      SPHSTAB_DENSITY_SUMMATION);
+      sphstab_scene *s;
+      p.dt = 1e-6 * p.dx / sqrt(p.bulk_modulus / p.rho0);
+      s = must_alloc(&p);
+      for (j = 1; j <= 16; j++) {
+        double th = M_PI * j / 16.0, g, sd, r, sv;
+        sphstab_growth_rate(s, th, &g);
+        sphstab_growth_semidiscrete(s, th, &sd);
+        sphstab_rs(s, th, &r, &sv);
+        /* Where the semi-discrete rate is 0 (neutral) compare absolutely,
+         * against the scale sqrt|s| + r of the rates. */
+        check_abs(g, sd, 1e-5 * (fabs(sd) + 1e-3 * (sqrt(fabs(sv)) + r)), "%s form %zu th %g",
+                  sphstab_kernel_name(p.kernel), f, th);
+      }
+      sphstab_scene_free(s);
+    }
+  test_end();
+}
+
 /* Re-planning gives exactly what a fresh plan gives. */
 static void test_replan(void)
 {
@@ -532,6 +562,7 @@ int main(void)
   test_dt_max();
   test_max_growth();
   test_criterion_and_verdicts();
+  test_semidiscrete();
   test_replan();
   return check_summary();
 }

@@ -1,4 +1,5 @@
 /* test_errors.c: every status code provoked on purpose; bad input writes nothing and returns NaN where a double is returned. */
+#include <gsl/gsl_errno.h>
 #include <stdlib.h>
 
 #include "check.h"
@@ -181,9 +182,65 @@ static void test_enoconv(void)
   test_end();
 }
 
+static int gsl_calls = 0;
+
+static void counting_handler(const char *reason, const char *file, int line, int gsl_errno)
+{
+  (void)reason;
+  (void)file;
+  (void)line;
+  (void)gsl_errno;
+  gsl_calls++;
+}
+
+/* The library must never reach GSL's error handler (whose default aborts):
+ * with a counting handler installed, run the calls that use GSL, including
+ * failing quadratures and flat or degenerate searches. */
+static void test_gsl_handler(void)
+{
+  sphstab_kernel_def def;
+  sphstab_params p;
+  sphstab_scene *s;
+  double x, y, buf[64];
+  int st;
+  size_t i, k;
+  gsl_error_handler_t *old = gsl_set_error_handler(counting_handler);
+  test_begin("GSL's error handler is never called (quadrature failures, flat searches)");
+  memset(&def, 0, sizeof def);
+  def.support = 1.0;
+  def.f = divergent;
+  sphstab_kernel_alloc(&def, &st);
+  for (k = 0; k < sphstab_kernel_count(); k++) {
+    sphstab_h_from_dehnen_aly(sphstab_kernel_get(k), 3, 1.0);
+    for (i = 0; i < 3; i++) {
+      sphstab_params_init(&p);
+      p.kernel = sphstab_kernel_get(k);
+      p.h = 0.4 + 1.1 * (double)i; /* including h/dx with no shell at all */
+      p.rho0 = i == 1 ? p.mass / p.dx : 1.01; /* T = 0: flat objectives */
+      p.density = (sphstab_density)i;
+      s = sphstab_scene_alloc(&p, &st);
+      sphstab_stability(s, NULL, &x);
+      sphstab_max_growth(s, &x, &y);
+      sphstab_eigenvalues(s, 1.0, buf, buf + 3, &i);
+      sphstab_scene_free(s);
+    }
+  }
+  for (i = 0; i < 64; i++)
+    buf[i] = 1.0; /* flat series */
+  sphstab_fit_recurrence(buf, 0, 63, &x, &y);
+  {
+    sphstab_growth_fit fit;
+    sphstab_fit_growth(buf, 64, 0.1, &fit);
+  }
+  check_int(gsl_calls, 0, "calls of the GSL error handler");
+  gsl_set_error_handler(old);
+  test_end();
+}
+
 int main(void)
 {
   test_strerror();
+  test_gsl_handler();
   test_scene_params();
   test_analysis_args();
   test_enoconv();
