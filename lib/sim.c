@@ -100,11 +100,19 @@ static int build(sphstab_sim *sim)
       if (-r >= reach)
         break;
       if (np == sim->pcap) {
+        /* Grow the pair list and its per-pair gradients together; on
+         * failure the list is incomplete, so force a rebuild next time. */
         size_t cap = 2 * sim->pcap;
         sphstab__pair *q = (sphstab__pair *)realloc(sim->pair, cap * sizeof *q);
-        if (q == NULL)
+        double *g;
+        if (q != NULL)
+          sim->pair = q;
+        g = q ? (double *)realloc(sim->pgrad, cap * sizeof *g) : NULL;
+        if (g == NULL) {
+          sim->invalid = 1;
           return SPHSTAB_ENOMEM;
-        sim->pair = q;
+        }
+        sim->pgrad = g;
         sim->pcap = cap;
       }
       sim->pair[np].i = I;
@@ -114,6 +122,7 @@ static int build(sphstab_sim *sim)
     }
   }
   sim->npair = np;
+  sim->invalid = 0;
   memcpy(sim->xib, sim->xi, n * sizeof *sim->xi);
   sim->rebuilds++;
   return SPHSTAB_OK;
@@ -126,6 +135,8 @@ static int stale(const sphstab_sim *sim)
 {
   size_t i, n = sim->n;
   double half = 0.5 * sim->skin;
+  if (sim->invalid)
+    return 1;
   for (i = 0; i < n; i++)
     if (fabs(sim->xi[i] - sim->xib[i]) > half)
       return 1;

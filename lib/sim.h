@@ -31,6 +31,7 @@ struct sphstab_sim {
   sphstab__pair *pair;
   double *pgrad;             /* per pair dW/dx_I (continuity density) */
   size_t npair, pcap;
+  int invalid;               /* the pair list is incomplete: rebuild */
   size_t steps, rebuilds;
 };
 

@@ -583,6 +583,41 @@ static void test_density_bruteforce(void)
   test_end();
 }
 
+/* A pile-up: half the chain squeezed into a tenth of its spacing needs more
+ * pairs than the list's initial room, which must grow (with the per-pair
+ * gradients of continuity density); the initial summation density of
+ * continuity must still equal the brute-force sum (16 eps: one-signed). */
+static void test_pileup(void)
+{
+  sphstab_params p = params(sphstab_kernel_find("cubic"), 1.5, 0.02, 0.1, SPHSTAB_FORM_SYMMETRIC,
+                            SPHSTAB_DENSITY_CONTINUITY);
+  const size_t n = 64;
+  sphstab_sim *sim = sim_alloc(&p, n, SPHSTAB_PERIODIC);
+  double xi[64], rho[64];
+  size_t i, j;
+  int w, st;
+  test_begin("pile-up: the pair list grows, and the densities stay exact");
+  for (i = 0; i < n; i++)
+    xi[i] = i < 32 ? -0.9 * (double)i * p.dx : 0.0;
+  check_int(sphstab_sim_set_state(sim, xi, NULL), SPHSTAB_OK, "set_state");
+  sphstab_sim_get_density(sim, rho);
+  for (i = 0; i < n; i++) {
+    double want = 0, xi_i = (double)i * p.dx + xi[i];
+    for (j = 0; j < n; j++)
+      for (w = -1; w <= 1; w++) {
+        double wv;
+        sphstab_kernel_eval(p.kernel, 1, fabs(xi_i - ((double)j * p.dx + xi[j]) - w * (double)n * p.dx),
+                            p.h, &wv, NULL, NULL);
+        want += p.mass * wv;
+      }
+    check_rel(rho[i], want, 16 * DBL_EPSILON * (1 + 4 * (double)n), "summation start of particle %zu", i);
+  }
+  st = sphstab_sim_step(sim, 20);
+  check_true(st == SPHSTAB_OK || st == SPHSTAB_EBLOWUP, "steps run (%s)", sphstab_strerror(st));
+  sphstab_sim_free(sim);
+  test_end();
+}
+
 /* A perturbation of 1e-10 dx on a chain of 4096 particles is kept exactly:
  * displacements, not positions, are the state. */
 static void test_precision(void)
@@ -692,6 +727,7 @@ int main(void)
   test_momentum();
   test_rebuild();
   test_density_bruteforce();
+  test_pileup();
   test_precision();
   test_bad_input();
   return check_summary();
