@@ -76,6 +76,7 @@ typedef struct {
   double at_strain; /* the strain of theta and kernel maps */
   long threads;     /* 0: automatic */
   int timing;       /* report the compute time on stderr */
+  double progress_after; /* seconds before progress is shown (on a terminal) */
   unsigned given;
 } options;
 
@@ -135,6 +136,8 @@ static void usage(FILE *f)
         "                             is a terminal and NO_COLOR is unset)\n"
         "  --threads N                threads (default: all cores for maps of 1e6 cells\n"
         "                             or more, else 1); the output does not depend on it\n"
+        "  --progress-after S         show progress on stderr, when it is a terminal, once\n"
+        "                             the computation has taken S seconds (1)\n"
         "  --timing                   print the compute time and threads on stderr\n"
         "  --help                     this text\n"
         "\n"
@@ -230,6 +233,7 @@ static void default_options(options *o)
   o->at_strain = -0.01; /* the strain of sphstab_params_init */
   o->threads = 0;
   o->timing = 0;
+  o->progress_after = 1.0;
   o->given = 0;
 }
 
@@ -337,6 +341,9 @@ static int parse_options(int argc, char **argv, options *o)
       if (!parse_double(arg, &o->at_strain) || !(o->at_strain < 1.0))
         return fail_option(opt, arg, "expected a number < 1 (rho0 = rho (1 - strain) > 0)");
       o->given |= GIVEN_AT_STRAIN;
+    } else if (strcmp(opt, "--progress-after") == 0) {
+      if (!parse_double(arg, &o->progress_after) || o->progress_after < 0.0)
+        return fail_option(opt, arg, "expected a number of seconds >= 0");
     } else if (strcmp(opt, "--threads") == 0) {
       if (!parse_long(arg, 1, MAX_THREADS, &o->threads))
         return fail_option(opt, arg, "expected an integer from 1 to 64");
@@ -369,8 +376,12 @@ static int parse_options(int argc, char **argv, options *o)
   if (o->map != MAP_KERNEL && o->ny > 1 && !(o->y0 < o->y1))
     return fail_option(o->map == MAP_STRAIN ? "--strain" : "--theta-range", NULL,
                        "LO must be less than HI when --rows > 1");
-  if (o->nx * o->ny > MAX_CELLS)
-    return fail_option("--cols", NULL, "--cols times --rows exceeds 4194304 cells");
+  if (o->nx * o->ny > MAX_CELLS) {
+    fprintf(stderr,
+            "stability_map: --cols %ld --rows %ld: %ld cells, more than the limit of %ld\n",
+            o->nx, o->ny, o->nx * o->ny, MAX_CELLS);
+    return 2;
+  }
   return 0;
 }
 
@@ -411,25 +422,37 @@ static double strain_of(const options *o, long iy)
 /* Cells                                                                     */
 
 /* Tolerance for "zero to round-off" of a sum of n terms each a few roundings
- * from exact data: |sum| <= 8 (n + 4) eps sum |terms| (the rule the library
- * documents for its verdict, so that the theta = pi map and the library
- * agree on which scenes are neutral). */
+ * from exact data: |sum| <= 8 (n + 4) eps times the sum's round-off scale
+ * (the factor the library uses for its verdict). */
 static double zero_tol(size_t n) { return 8.0 * ((double)n + 4.0) * DBL_EPSILON; }
 
-/* Sum over odd shells j dx < kappa h of W''(j dx) and of |W''(j dx)| (dx = 1). */
-static int odd_w2(const sphstab_kernel *k, double h, double *sum, double *sumabs)
+/* Sum over the odd shells j dx < kappa h of W''(j dx) (dx = 1), and its
+ * round-off scale: sum |W''_j| plus, per shell, the largest |W''| on the
+ * support.  The second part matters where a shell sits on an inflection
+ * point (the cubic at h/dx = 1.5: W''(dx) = 0): there W'' is computed as a
+ * difference of terms of order max |W''| (4.5 q - 3 for the cubic), so its
+ * error is a few eps max |W''|, not a few eps |W''(dx)|.  max |W''| is taken
+ * over 256 samples of the support: a scale, not a value. */
+static int odd_w2(const sphstab_kernel *k, double h, double *sum, double *scale)
 {
-  double kappa = sphstab_kernel_support(k), s = 0.0, a = 0.0, d2;
-  long j;
+  double kappa = sphstab_kernel_support(k), s = 0.0, a = 0.0, big = 0.0, d2;
+  long j, nodd = 0;
+  int st;
+  for (j = 0; j < 256; j++) {
+    if ((st = sphstab_kernel_eval(k, 1, kappa * h * (double)j / 256.0, h, NULL, NULL, &d2)) !=
+        SPHSTAB_OK)
+      return st;
+    big = fabs(d2) > big ? fabs(d2) : big;
+  }
   for (j = 1; (double)j < kappa * h; j += 2) {
-    int st = sphstab_kernel_eval(k, 1, (double)j, h, NULL, NULL, &d2);
-    if (st != SPHSTAB_OK)
+    if ((st = sphstab_kernel_eval(k, 1, (double)j, h, NULL, NULL, &d2)) != SPHSTAB_OK)
       return st;
     s += d2;
     a += fabs(d2);
+    nodd++;
   }
   *sum = s;
-  *sumabs = a;
+  *scale = a + (double)nodd * big;
   return SPHSTAB_OK;
 }
 
@@ -514,12 +537,12 @@ static int set_state(const options *o, sphstab_scene *s, const sphstab_kernel *k
 }
 
 /* Criterion and its sign on s. */
-static int criterion_of(sphstab_scene *s, double sw2, double sw2abs, cell *out)
+static int criterion_of(sphstab_scene *s, double sw2, double sw2scale, cell *out)
 {
   int st = sphstab_criterion(s, &out->crit);
   if (st != SPHSTAB_OK)
     return st;
-  if (out->crit == 0.0 || fabs(sw2) <= zero_tol(sphstab_scene_shells(s)) * sw2abs)
+  if (out->crit == 0.0 || fabs(sw2) <= zero_tol(sphstab_scene_shells(s)) * sw2scale)
     out->sign = 0;
   else
     out->sign = (signed char)(out->crit > 0.0 ? 1 : -1);
@@ -528,11 +551,11 @@ static int criterion_of(sphstab_scene *s, double sw2, double sw2abs, cell *out)
 
 /* One cell of a strain or kernel map on s, whose state is already set. */
 static int strain_cell(const options *o, sphstab_scene *s, double hdx, double c, double sw2,
-                       double sw2abs, needs nd, cell *out)
+                       double sw2scale, needs nd, cell *out)
 {
   int st;
   double rate;
-  if ((st = criterion_of(s, sw2, sw2abs, out)) != SPHSTAB_OK)
+  if ((st = criterion_of(s, sw2, sw2scale, out)) != SPHSTAB_OK)
     return st;
   out->growth = 0.0;
   if (o->theta_pi) {
@@ -570,11 +593,11 @@ static int strain_cell(const options *o, sphstab_scene *s, double hdx, double c,
 
 /* One cell of a theta map: the mode theta of s (state set). */
 static int theta_cell(sphstab_scene *s, double hdx, double theta, double c, double sw2,
-                      double sw2abs, needs nd, cell *out)
+                      double sw2scale, needs nd, cell *out)
 {
   double r, sv, rate;
   int st, sign;
-  if ((st = criterion_of(s, sw2, sw2abs, out)) != SPHSTAB_OK)
+  if ((st = criterion_of(s, sw2, sw2scale, out)) != SPHSTAB_OK)
     return st;
   if ((st = sphstab_rs(s, theta, &r, &sv)) != SPHSTAB_OK)
     return st;
@@ -628,7 +651,7 @@ static int run_task(const options *o, long t, cell *cells, task_result *res)
   long iy0 = o->map == MAP_KERNEL ? t / o->nx : 0;
   long iy1 = o->map == MAP_KERNEL ? iy0 + 1 : o->ny, iy;
   const sphstab_kernel *k = kernel_of(o, iy0);
-  double hdx = hdx_of(o, ix), rho = 0.0, sw2 = 0.0, sw2abs = 0.0, c = 0.0;
+  double hdx = hdx_of(o, ix), rho = 0.0, sw2 = 0.0, sw2scale = 0.0, c = 0.0;
   needs nd = needs_of(o);
   sphstab_scene *s;
   int st;
@@ -638,18 +661,18 @@ static int run_task(const options *o, long t, cell *cells, task_result *res)
   s = column_scene(o, k, hdx, &rho, &st);
   if (s == NULL)
     return res->status = st;
-  st = odd_w2(k, hdx, &sw2, &sw2abs);
+  st = odd_w2(k, hdx, &sw2, &sw2scale);
   if (st == SPHSTAB_OK && o->map == MAP_THETA)
     st = set_state(o, s, k, hdx, o->at_strain, rho, nd.growth, &c);
   for (iy = iy0; iy < iy1 && st == SPHSTAB_OK; iy++) {
     cell *out = &cells[iy * o->nx + ix];
     res->iy = iy;
     if (o->map == MAP_THETA) {
-      st = theta_cell(s, hdx, y_of(o, iy), c, sw2, sw2abs, nd, out);
+      st = theta_cell(s, hdx, y_of(o, iy), c, sw2, sw2scale, nd, out);
     } else {
       st = set_state(o, s, k, hdx, strain_of(o, iy), rho, nd.growth, &c);
       if (st == SPHSTAB_OK)
-        st = strain_cell(o, s, hdx, c, sw2, sw2abs, nd, out);
+        st = strain_cell(o, s, hdx, c, sw2, sw2scale, nd, out);
     }
   }
   sphstab_scene_free(s);
@@ -664,11 +687,12 @@ static double now(void)
 }
 
 /* Progress on stderr: only when stderr is a terminal, and only once the
- * map has taken more than a second. */
+ * map has taken --progress-after seconds (1 by default), at most five
+ * updates a second. */
 typedef struct {
   pthread_mutex_t lock;
   long done, total, finished; /* cells done; workers returned */
-  double start, last;
+  double start, last, after;
   int tty, shown;
 } progress;
 
@@ -678,7 +702,7 @@ static void progress_report(progress *pg, long done)
   if (!pg->tty)
     return;
   t = now();
-  if (t - pg->start > 1.0 && t - pg->last > 0.2) {
+  if (t - pg->start >= pg->after && (!pg->shown || t - pg->last > 0.2)) {
     fprintf(stderr, "\rstability_map: %3.0f%% of %ld cells", 100.0 * (double)done / (double)pg->total,
             pg->total);
     pg->last = t;
@@ -746,6 +770,7 @@ static int compute(const options *o, cell *cells, task_result *res, long *thread
   pg.total = cells_total;
   pg.start = pg.last = now();
   pg.tty = isatty(STDERR_FILENO);
+  pg.after = o->progress_after;
   pg.shown = 0;
   for (i = 0; i < nthr; i++) {
     w[i].o = o;
@@ -826,6 +851,31 @@ static void explain_failure(const options *o, const task_result *r)
   if (o->map == MAP_THETA)
     fprintf(stderr, ", theta = %.17g", y_of(o, r->iy));
   fprintf(stderr, " cannot be analysed: %s\n", sphstab_strerror(r->status));
+}
+
+/* Check the parameters of every cell with sphstab_params_check before
+ * anything is computed (cheap: no planning), so that a bad range is reported
+ * at once, naming its option, rather than after the columns before it. */
+static int validate(const options *o, task_result *res)
+{
+  long t, iy, ntask = task_count(o);
+  for (t = 0; t < ntask; t++) {
+    long ix = o->map == MAP_KERNEL ? t % o->nx : t;
+    long iy0 = o->map == MAP_KERNEL ? t / o->nx : 0;
+    long iy1 = o->map == MAP_KERNEL ? iy0 + 1 : o->ny;
+    for (iy = iy0; iy < iy1; iy++) {
+      sphstab_params p = cell_params(o, kernel_of(o, iy), hdx_of(o, ix), strain_of(o, iy), 1.0);
+      int st;
+      p.dt = 1.0;
+      if ((st = sphstab_params_check(&p)) != SPHSTAB_OK) {
+        res->status = st;
+        res->ix = ix;
+        res->iy = iy;
+        return st;
+      }
+    }
+  }
+  return SPHSTAB_OK;
 }
 
 /* ------------------------------------------------------------------------ */
@@ -969,7 +1019,8 @@ static void print_x_axis(const options *o, int lw)
     rule[0] = '+';
     end = len;
   } else {
-    for (v = ceil(o->x0 / step - 1e-9) * step; v <= o->x1 + 1e-9 * step; v += step) {
+    double m0 = ceil(o->x0 / step - 1e-9), m;
+    for (m = m0; (v = m * step) <= o->x1 + 1e-9 * step; m += 1.0) {
       char t[32];
       long col = lround((v - o->x0) / span * (double)(n - 1)), start;
       int len = snprintf(t, sizeof t, "%g", fabs(v) < 1e-12 * step ? 0.0 : v);
@@ -1168,7 +1219,7 @@ int main(int argc, char **argv)
     return 1;
   }
   t0 = now();
-  if (compute(&o, cells, &res, &nthr) != SPHSTAB_OK) {
+  if (validate(&o, &res) != SPHSTAB_OK || compute(&o, cells, &res, &nthr) != SPHSTAB_OK) {
     explain_failure(&o, &res);
     free(cells);
     return 1;
