@@ -1,0 +1,96 @@
+#!/bin/sh
+# figures.sh: generate the figures' data with the project's programs and render docs/figures/*.png with gnuplot.
+# Usage: sh mk/figures.sh BUILD_DIR OUT_DIR   (called by `make figures`)
+# The data come from examples/stability_map and tools/figdata (both on the
+# public API); docs/gp/*.gp turn them into PNGs.  gnuplot (Debian package
+# gnuplot-nox) is installed with apt-get when missing and run as root.
+set -eu
+B=$1
+OUT=$2
+D=$B/figures
+M=$B/examples/stability_map
+F=$B/tools/figdata
+GP=docs/gp
+mkdir -p "$D" "$OUT"
+
+if ! command -v gnuplot > /dev/null 2>&1; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get > /dev/null 2>&1; then
+    echo "figures: installing gnuplot-nox" >&2
+    DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends gnuplot-nox >&2 ||
+      { apt-get update >&2 && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends gnuplot-nox >&2; }
+  else
+    echo "figures: gnuplot is missing; run as root: apt-get install gnuplot-nox" >&2
+    exit 1
+  fi
+fi
+
+plot() { # script output [gnuplot assignments]
+  script=$1 png=$2
+  shift 2
+  gnuplot -e "out='$OUT/$png'; dir='$D'; $*" "$GP/$script"
+  echo "figures: $OUT/$png"
+}
+
+# Maps on a finer grid than the terminal's: h/dx in steps of 0.01, strain in
+# steps of 0.0025.
+fine="--cols 221 --rows 81"
+kernels=$("$F" kernels)
+ytics=""
+i=0
+for k in $kernels; do
+  ytics="$ytics${ytics:+, }'$k' $i"
+  i=$((i + 1))
+done
+
+# The default scene: the library's verdict and the 2 dx mode alone.
+"$M" $fine --format matrix > "$D/map_default.dat"
+"$M" $fine --format matrix --theta pi > "$D/map_default_pi.dat"
+"$M" $fine --format matrix --show growth > "$D/growth_default.dat"
+plot map.gp map_default.png "data='$D/map_default.dat'; ttl='cubic, paper form, neighbour density: maximum over {/Symbol q} (the library verdict)'"
+plot map.gp map_default_pi.png "data='$D/map_default_pi.dat'; ttl='cubic, paper form, neighbour density: the 2 dx mode only ({/Symbol q} = {/Symbol p})'"
+plot growth_map.gp growth_default.png "data='$D/growth_default.dat'; ttl='cubic, paper form, neighbour density: fastest growth at c dt/h = 0.1'"
+
+# Every kernel of the table.
+for k in $kernels; do
+  "$M" $fine --format matrix --kernel "$k" > "$D/map_$k.dat"
+  plot map.gp "map_$k.png" "data='$D/map_$k.dat'; ttl='$k, paper form, neighbour density: maximum over {/Symbol q}'"
+done
+"$M" --map kernel --cols 221 --at-strain -0.01 --format matrix > "$D/map_kernels_t.dat"
+"$M" --map kernel --cols 221 --at-strain 0.01 --format matrix > "$D/map_kernels_c.dat"
+plot kernel_map.gp map_kernels.png "tens='$D/map_kernels_t.dat'; comp='$D/map_kernels_c.dat'; set ytics ($ytics)"
+
+# The summed-W'' criterion of every kernel.
+for k in $kernels; do
+  "$F" sigma "$k" > "$D/sigma_$k.dat"
+done
+plot sigma.gp sigma_kernels.png "kernels='$kernels'"
+
+# The paper's figures 3.1, 4.1, 4.2 and 5.1 (cubic kernel).
+"$F" kernel cubic > "$D/kernel_cubic.dat"
+"$F" effstress cubic > "$D/effstress_cubic.dat"
+for e in 1 1.5 2 2.6; do
+  "$F" shells cubic "$e" > "$D/shells_cubic_$e.dat"
+done
+plot fig31.gp fig31_cubic_regimes.png ""
+plot fig41.gp fig41_effective_stress.png ""
+plot fig42.gp fig42_min_wavelength.png ""
+plot fig51.gp fig51_interactions.png ""
+
+# Growth rate against theta for several h/dx, in tension and compression.
+hs="1 1.3 1.8 2.2 2.8"
+for e in $hs; do
+  "$M" --map theta --hdx "$e:$e" --cols 1 --rows 361 --at-strain -0.05 --format csv > "$D/theta_t_$e.csv"
+  "$M" --map theta --hdx "$e:$e" --cols 1 --rows 361 --at-strain 0.05 --format csv > "$D/theta_c_$e.csv"
+done
+plot growth_theta.gp growth_theta.png "hs='$hs'"
+
+# The paper's Fig. 1.3 needs the integrator's example (examples/fig13.c,
+# CSV time,strain,velocity with one block per strain).
+if [ -x "$B/examples/fig13" ]; then
+  "$B/examples/fig13" > "$D/fig13.csv"
+  awk -F, 'NR > 1 && NF == 3 { if (n++ && $2 != last) printf "\n\n"; last = $2; print $1, $2, $3 }' \
+    "$D/fig13.csv" > "$D/fig13.dat"
+  plot fig13.gp fig13_kick.png "data='$D/fig13.dat'"
+else
+  echo "figures: skipping fig13_kick.png: $B/examples/fig13 does not exist (examples/fig13.c comes with the integrator)"
+fi
