@@ -1,0 +1,25 @@
+# stable_ranges.awk: from stability_map --map kernel CSV rows (any number of strains, concatenated),
+# print for each kernel the h/dx ranges that are not unstable at any of the strains.
+# Usage: (stability_map --map kernel --at-strain -0.01 --format csv;
+#         stability_map --map kernel --at-strain 0.01 --format csv) | awk -f tools/stable_ranges.awk
+BEGIN { FS = "," }
+$1 == "map" { nfile++; next }
+$1 == "kernel" {
+  h = sprintf("%.4g", $9 + 0); key = $3 SUBSEP h
+  cnt[key]++; if ($12 != "unstable") good[key]++
+  if (!($3 in seen)) { seen[$3] = 1; order[++nk] = $3 }
+  if (!(h in hseen)) { hseen[h] = 1; hv[++nh] = h }
+}
+END {
+  for (i = 1; i <= nk; i++) {
+    k = order[i]; out = ""; start = ""; prev = ""
+    for (j = 1; j <= nh; j++) {
+      key = k SUBSEP hv[j]; ok = (cnt[key] == nfile && good[key] == nfile)
+      if (ok && start == "") start = hv[j]
+      if (!ok && start != "") { out = out " " (start == prev ? start : start "-" prev); start = "" }
+      prev = hv[j]
+    }
+    if (start != "") out = out " " (start == prev ? start : start "-" prev)
+    printf "%-12s%s\n", k, out == "" ? " none" : out
+  }
+}
