@@ -1,4 +1,4 @@
-/* stability_map.c: maps of the sphstab stability analysis over h/dx against strain, theta or kernel. */
+/* stability_map.c: maps of the stability analysis over h/dx against strain, theta or kernel. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <float.h>
@@ -73,9 +73,9 @@ typedef struct {
   long nx;
   double y0, y1; /* strain range, or theta/pi range */
   long ny;
-  double at_strain; /* the strain of theta and kernel maps */
-  long threads;     /* 0: automatic */
-  int timing;       /* report the compute time on stderr */
+  double at_strain;      /* the strain of theta and kernel maps */
+  long threads;          /* 0: automatic */
+  int timing;            /* report the compute time on stderr */
   double progress_after; /* seconds before progress is shown (on a terminal) */
   unsigned given;
 } options;
@@ -327,7 +327,8 @@ static int parse_options(int argc, char **argv, options *o)
         return fail_option(opt, arg, "expected an integer from 1 to 65536");
     } else if (strcmp(opt, "--strain") == 0) {
       if (!parse_range(arg, &o->y0, &o->y1) || !(o->y1 < 1.0))
-        return fail_option(opt, arg, "expected LO:HI with LO <= HI < 1 (rho0 = rho (1 - strain) > 0)");
+        return fail_option(opt, arg,
+                           "expected LO:HI with LO <= HI < 1 (rho0 = rho (1 - strain) > 0)");
       o->given |= GIVEN_STRAIN;
     } else if (strcmp(opt, "--theta-range") == 0) {
       if (!parse_range(arg, &o->y0, &o->y1) || o->y0 < 0.0 || o->y1 > 1.0)
@@ -358,8 +359,8 @@ static int parse_options(int argc, char **argv, options *o)
   if (o->map == MAP_THETA && (o->given & (GIVEN_STRAIN | GIVEN_THETA)))
     return fail_option(o->given & GIVEN_STRAIN ? "--strain" : "--theta", NULL,
                        "does not apply to --map theta (use --at-strain and --theta-range)");
-  if (o->map == MAP_KERNEL && (o->given & (GIVEN_STRAIN | GIVEN_THETA_RANGE | GIVEN_ROWS |
-                                           GIVEN_KERNEL)))
+  if (o->map == MAP_KERNEL &&
+      (o->given & (GIVEN_STRAIN | GIVEN_THETA_RANGE | GIVEN_ROWS | GIVEN_KERNEL)))
     return fail_option(o->given & GIVEN_KERNEL   ? "--kernel"
                        : o->given & GIVEN_ROWS   ? "--rows"
                        : o->given & GIVEN_STRAIN ? "--strain"
@@ -377,8 +378,7 @@ static int parse_options(int argc, char **argv, options *o)
     return fail_option(o->map == MAP_STRAIN ? "--strain" : "--theta-range", NULL,
                        "LO must be less than HI when --rows > 1");
   if (o->nx * o->ny > MAX_CELLS) {
-    fprintf(stderr,
-            "stability_map: --cols %ld --rows %ld: %ld cells, more than the limit of %ld\n",
+    fprintf(stderr, "stability_map: --cols %ld --rows %ld: %ld cells, more than the limit of %ld\n",
             o->nx, o->ny, o->nx * o->ny, MAX_CELLS);
     return 2;
   }
@@ -563,8 +563,9 @@ static int strain_cell(const options *o, sphstab_scene *s, double hdx, double c,
     if ((st = sphstab_rs(s, M_PI, &r, &sv)) != SPHSTAB_OK)
       return st;
     /* s(pi) = (4 m c_T T / rho^2) sum_odd W'' has the criterion's sign. */
-    out->code = (signed char)(out->sign > 0 ? CODE_2DX : out->sign == 0 ? CODE_MARGINAL
-                                                                        : CODE_STABLE);
+    out->code = (signed char)(out->sign > 0    ? CODE_2DX
+                              : out->sign == 0 ? CODE_MARGINAL
+                                               : CODE_STABLE);
     out->dtmax = dt_limit(r, out->sign == 0 ? 0.0 : sv) * c / hdx;
     out->theta = M_PI;
     if (nd.growth) {
@@ -577,7 +578,7 @@ static int strain_cell(const options *o, sphstab_scene *s, double hdx, double c,
     double dt = 0.0, theta = 0.0;
     if ((st = sphstab_stability(s, &v, nd.dt ? &dt : NULL)) != SPHSTAB_OK)
       return st;
-    out->code = (signed char)(v == SPHSTAB_UNSTABLE ? (out->sign > 0 ? CODE_2DX : CODE_OTHER)
+    out->code = (signed char)(v == SPHSTAB_UNSTABLE   ? (out->sign > 0 ? CODE_2DX : CODE_OTHER)
                               : v == SPHSTAB_MARGINAL ? CODE_MARGINAL
                                                       : CODE_STABLE);
     out->dtmax = dt * c / hdx;
@@ -609,7 +610,7 @@ static int theta_cell(sphstab_scene *s, double hdx, double theta, double c, doub
     sign = out->sign;
   else
     sign = sv > 0.0 ? 1 : sv < 0.0 ? -1 : 0;
-  out->code = (signed char)(sign > 0 ? (theta == M_PI ? CODE_2DX : CODE_OTHER)
+  out->code = (signed char)(sign > 0    ? (theta == M_PI ? CODE_2DX : CODE_OTHER)
                             : sign == 0 ? CODE_MARGINAL
                                         : CODE_STABLE);
   out->dtmax = dt_limit(r, sign == 0 ? 0.0 : sv) * c / hdx;
@@ -703,8 +704,8 @@ static void progress_report(progress *pg, long done)
     return;
   t = now();
   if (t - pg->start >= pg->after && (!pg->shown || t - pg->last > 0.2)) {
-    fprintf(stderr, "\rstability_map: %3.0f%% of %ld cells", 100.0 * (double)done / (double)pg->total,
-            pg->total);
+    fprintf(stderr, "\rstability_map: %3.0f%% of %ld cells",
+            100.0 * (double)done / (double)pg->total, pg->total);
     pg->last = t;
     pg->shown = 1;
   }
@@ -1141,10 +1142,10 @@ static void print_csv(const options *o, const cell *cells)
     for (ix = 0; ix < o->nx; ix++) {
       const cell *c = &cells[iy * o->nx + ix];
       printf("%s,%s,%s,%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g,%d,%.17g,%.17g\n",
-             map_names[o->map], mode, sphstab_kernel_name(kernel_of(o, iy)),
-             form_names[o->form], density_names[o->density], o->alpha, o->epsilon, o->cfl,
-             hdx_of(o, ix), strain_of(o, iy), c->theta, verdict_word(c->code), c->crit,
-             (int)c->sign, c->growth, c->dtmax);
+             map_names[o->map], mode, sphstab_kernel_name(kernel_of(o, iy)), form_names[o->form],
+             density_names[o->density], o->alpha, o->epsilon, o->cfl, hdx_of(o, ix),
+             strain_of(o, iy), c->theta, verdict_word(c->code), c->crit, (int)c->sign, c->growth,
+             c->dtmax);
     }
   }
 }
@@ -1175,7 +1176,7 @@ static void print_matrix(const options *o, const cell *cells)
   long ix, iy;
   printf("# sphstab stability_map, gnuplot: plot FILE nonuniform matrix using 1:2:3 with image\n");
   printf("# value: %s\n", what[o->show]);
-  printf("# x: h/dx; y: %s\n", o->map == MAP_STRAIN ? "strain (< 0 tension)"
+  printf("# x: h/dx; y: %s\n", o->map == MAP_STRAIN  ? "strain (< 0 tension)"
                                : o->map == MAP_THETA ? "theta = k dx (radians)"
                                                      : "kernel index");
   if (o->map == MAP_KERNEL) {
@@ -1186,7 +1187,9 @@ static void print_matrix(const options *o, const cell *cells)
   }
   printf("# kernel %s, %s, form %s, density %s, alpha %g, epsilon %g, cfl %g, strain %s\n",
          o->map == MAP_KERNEL ? "(rows)" : sphstab_kernel_name(sphstab_kernel_get(o->kernel)),
-         o->map == MAP_THETA ? "theta (rows)" : o->theta_pi ? "theta pi" : "max over theta",
+         o->map == MAP_THETA ? "theta (rows)"
+         : o->theta_pi       ? "theta pi"
+                             : "max over theta",
          form_names[o->form], density_names[o->density], o->alpha, o->epsilon, o->cfl,
          o->map == MAP_STRAIN ? "(rows)" : "fixed");
   printf("%ld", o->nx);

@@ -1,4 +1,4 @@
-/* test_map_csv.c: stability_map's CSV and matrix output against the library and closed forms, cell by cell. */
+/* test_map_csv.c: stability_map's CSV and matrix output, cell by cell, against the library. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdlib.h>
 
@@ -65,10 +65,7 @@ static int split(char *line, char **f, int max)
   return n;
 }
 
-static void copy(char *dst, size_t size, const char *src)
-{
-  snprintf(dst, size, "%s", src);
-}
+static void copy(char *dst, size_t size, const char *src) { snprintf(dst, size, "%s", src); }
 
 /* Run the example with --format csv and read its rows; -1 on failure. */
 static int read_csv(const char *args, row *out, int max)
@@ -197,8 +194,8 @@ static void check_mode_limit(const row *w, double rho, double c, double theta, i
                w->strain, theta);
   } else if (!isfinite(w->dtmax)) {
     check_true(lambda_max(w, rho, 10.0 * w->hdx / c, theta) <= 1.0 + slack,
-               "h/dx %g strain %g theta %g: no dt limit, yet |lambda| > 1 at dt = 10 h/c",
-               w->hdx, w->strain, theta);
+               "h/dx %g strain %g theta %g: no dt limit, yet |lambda| > 1 at dt = 10 h/c", w->hdx,
+               w->strain, theta);
   } else {
     lo = lambda_max(w, rho, dt * (1.0 - 1e-7), theta);
     hi = lambda_max(w, rho, dt * (1.0 + 1e-6), theta);
@@ -238,12 +235,12 @@ static void check_row(const row *w)
   check_int(st, SPHSTAB_OK, "criterion");
   check_rel(w->crit, crit, SAME_PATH, "criterion at h/dx %g strain %g", w->hdx, w->strain);
   if (w->sign != 0)
-    check_true((w->sign > 0) == (w->crit > 0), "h/dx %g strain %g: sign %d of criterion %g",
-               w->hdx, w->strain, w->sign, w->crit);
+    check_true((w->sign > 0) == (w->crit > 0), "h/dx %g strain %g: sign %d of criterion %g", w->hdx,
+               w->strain, w->sign, w->crit);
   if (w->sign > 0 && strcmp(w->mode, "fixed") != 0)
     check_true(strcmp(w->verdict, "unstable") == 0,
-               "h/dx %g strain %g: criterion > 0 is sufficient for instability, verdict %s",
-               w->hdx, w->strain, w->verdict);
+               "h/dx %g strain %g: criterion > 0 is sufficient for instability, verdict %s", w->hdx,
+               w->strain, w->verdict);
 
   if (strcmp(w->mode, "max") == 0) {
     sphstab_verdict v;
@@ -360,7 +357,7 @@ static void test_matrix(void)
       for (q = end, ix = 0; (v = strtod(q, &end)), end != q; q = end, ix++) {
         const row *w = &rows[iy * 45 + ix];
         if (k == 0) {
-          int code = strcmp(w->verdict, "unstable") == 0  ? (w->sign > 0 ? 3 : 2)
+          int code = strcmp(w->verdict, "unstable") == 0   ? (w->sign > 0 ? 3 : 2)
                      : strcmp(w->verdict, "marginal") == 0 ? 1
                                                            : 0;
           check_int((int)v, code, "verdict code at h/dx %g strain %g", w->hdx, w->strain);

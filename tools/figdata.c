@@ -1,4 +1,4 @@
-/* figdata.c: data for the documentation's figures of kernels and neighbour shells, from the public API. */
+/* figdata.c: kernel and neighbour-shell data for the documentation's figures (public API). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -132,5 +132,6 @@ int main(int argc, char **argv)
       return die("h/dx must be a number in (0, 100]", argv[3]);
     return shells(kernel_or_die(argv[2]), hdx);
   }
-  return die("usage: figdata kernels, figdata kernel|effstress|sigma NAME, figdata shells NAME HDX", NULL);
+  return die("usage: figdata kernels, figdata kernel|effstress|sigma NAME, figdata shells NAME HDX",
+             NULL);
 }
