@@ -100,17 +100,17 @@ static const char *const format_names[] = {"term", "csv", "matrix"};
 
 static void usage(FILE *f)
 {
-  size_t i;
+  size_t i, col;
   fputs("Usage: stability_map [OPTION]...\n"
         "Map the von Neumann stability analysis of 1D SPH (Swegle, Hicks & Attaway 1995)\n"
-        "over h/dx (across) against strain, theta or kernel (down).  Units: dx = m = K = 1.\n"
+        "over h/dx (across) against strain, theta or kernel (down); dx = m = K = 1.\n"
         "\n"
         "What to map:\n"
         "  --map strain|theta|kernel  y axis: strain eta = 1 - rho0/rho (< 0 tension),\n"
-        "                             wavenumber theta = k dx, or the kernel table (strain)\n"
+        "                             wavenumber theta = k dx, or the kernels (strain)\n"
         "  --theta max|pi             strain and kernel maps: the maximum over theta in\n"
-        "                             (0, pi] (the library's verdict) or the 2 dx mode only\n"
-        "                             (Swegle's criterion) (max)\n"
+        "                             (0, pi] (the library's verdict) or the 2 dx mode\n"
+        "                             only (Swegle's criterion) (max)\n"
         "  --show verdict|growth|dtmax|criterion\n"
         "                             verdict; growth rate ln|lambda|/dt in c/dx at the\n"
         "                             chosen dt; dt_max as c dt_max / h; the sign of\n"
@@ -136,15 +136,23 @@ static void usage(FILE *f)
         "                             is a terminal and NO_COLOR is unset)\n"
         "  --threads N                threads (default: all cores for maps of 1e6 cells\n"
         "                             or more, else 1); the output does not depend on it\n"
-        "  --progress-after S         show progress on stderr, when it is a terminal, once\n"
-        "                             the computation has taken S seconds (1)\n"
+        "  --progress-after S         show progress on stderr (if a terminal) once the\n"
+        "                             computation has taken S seconds (1)\n"
         "  --timing                   print the compute time and threads on stderr\n"
         "  --help                     this text\n"
         "\n"
         "Kernels:",
         f);
-  for (i = 0; i < sphstab_kernel_count(); i++)
-    fprintf(f, " %s", sphstab_kernel_name(sphstab_kernel_get(i)));
+  for (i = 0, col = 8; i < sphstab_kernel_count(); i++) {
+    const char *name = sphstab_kernel_name(sphstab_kernel_get(i));
+    size_t len = strlen(name);
+    if (col + 1 + len > 79) { /* wrap the list within 80 columns */
+      fputs("\n        ", f);
+      col = 8;
+    }
+    fprintf(f, " %s", name);
+    col += 1 + len;
+  }
   fputs("\nWith no options: the paper's scene (cubic, paper form, neighbour density),\n"
         "h/dx 0.8..3 against strain -0.1..0.1, the library's verdict.\n",
         f);
@@ -970,10 +978,10 @@ static char glyph(const options *o, const render *rd, const cell *c, const char 
 
 static void print_header(const options *o)
 {
-  static const char *const what[] = {
-      "verdict", "growth rate ln|lambda_max|/dt at the chosen dt, in units of c/dx",
-      "largest stable time step, as the CFL number c dt_max / h",
-      "sign of Swegle's criterion c_T T sum_odd W''(j dx)"};
+  static const char *const what[] = {"verdict",
+                                     "growth rate ln|lambda_max|/dt in c/dx at the chosen dt",
+                                     "largest stable time step, as the CFL number c dt_max / h",
+                                     "sign of Swegle's criterion c_T T sum_odd W''(j dx)"};
   printf("sphstab stability map: %s\n", what[o->show]);
   if (o->map == MAP_THETA)
     printf("each mode theta = k dx at strain %g; ", o->at_strain);

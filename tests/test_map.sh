@@ -128,6 +128,19 @@ if [ "$bad" -eq 0 ]; then
 else
   echo "FAIL: $bad invalid option sets not rejected properly"
 fi
+# 80 columns: every terminal view of the default grid, legend included.
+wide=0
+for v in "" "--show growth" "--show dtmax" "--show criterion" "--theta pi" "--map theta" "--map kernel"; do
+  w=$("$M" $v --color never | awk '{ if (length($0) > m) m = length($0) } END { print m + 0 }')
+  [ "$w" -gt 80 ] && { echo "  stability_map $v: a line of $w characters"; wide=$((wide + 1)); }
+done
+w=$("$M" --help | awk '{ if (length($0) > m) m = length($0) } END { print m + 0 }')
+[ "$w" -gt 80 ] && { echo "  stability_map --help: a line of $w characters"; wide=$((wide + 1)); }
+if [ "$wide" -eq 0 ]; then
+  echo "PASS: the terminal maps of the default grid and --help fit in 80 columns (8 outputs)"
+else
+  echo "FAIL: $wide outputs wider than 80 columns"
+fi
 if "$M" --help > "$tmp/out" && grep -q -- --theta-range "$tmp/out" && grep -q wendland-c6 "$tmp/out"; then
   echo "PASS: --help exits 0 and lists the options and kernels"
 else
