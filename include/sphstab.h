@@ -171,8 +171,8 @@ sphstab_scene *sphstab_scene_alloc(const sphstab_params *p, int *status);
 void sphstab_scene_free(sphstab_scene *s);
 
 /* Re-plan a scene for new parameters.  Only what changed is recomputed:
- * material (rho0, K), viscosity alpha, dt and form cost O(1); kernel, dim,
- * dx, h, mass, epsilon and density recompute the shells.  On failure the
+ * material (mass, rho0, K), viscosity alpha, dt and form cost O(1); kernel,
+ * dim, dx, h, epsilon and density recompute the shells and the grid.  On failure the
  * scene is unchanged.  A scene must not be re-planned while another thread
  * evaluates it. */
 int sphstab_scene_set_params(sphstab_scene *s, const sphstab_params *p);
@@ -190,6 +190,13 @@ size_t sphstab_scene_shells(const sphstab_scene *s);      /* number of shells j 
  * dv^{n+1/2} = (1 - r dt) dv^{n-1/2} + s dt dx^n (paper Eqs. A.29-A.32,
  * generalised to all shells, forms and density estimators). */
 int sphstab_rs(const sphstab_scene *s, double theta, double *r, double *s_out);
+
+/* A bound on the round-off in s(theta): |s| at or below it is zero as far
+ * as double precision can tell (the rule the verdict uses: 8 (n + 4) eps
+ * times the sum of the magnitudes of the terms of s, each kernel value
+ * counted with at least a few eps of the kernel's largest value, so that
+ * the rule does not depend on fused multiply-adds). */
+int sphstab_s_roundoff(const sphstab_scene *s, double theta, double *bound);
 
 /* The amplification matrix, row-major, n = 2 (basis dv^{n-1/2}, dx^n) or,
  * for continuity density, n = 3 (basis dv^{n-1/2}, dx^n, -i drho^n).
@@ -327,16 +334,20 @@ typedef enum {
 int sphstab_sim_record(sphstab_sim *sim, size_t nsteps, sphstab_record what, size_t index,
                        double *out, size_t *done);
 
-/* Growth fit of a recorded series a[0..n-1] with time step dt: a GSL
- * least-squares line through ln|a_i| over a window chosen automatically
- * (the longest window in which ln|a| is straight to within max_dev, after
- * the transient and before saturation). */
+/* Growth fit of a recorded series a[0..n-1] (n >= 8) with time step dt: a
+ * GSL least-squares line through y_i = ln of the envelope max|a| over the
+ * last max(4, n/20) points (ln|a_i| itself for a growing exponential) over
+ * the longest window, at least max(8, n/20) points long, in which y is
+ * straight to 1% RMS: the exponential phase, after a start-up transient and
+ * before saturation, or the whole series for a clean exponential.
+ * SPHSTAB_ENOCONV if no window is that straight (e.g. an oscillating
+ * series: use sphstab_fit_recurrence). */
 typedef struct {
   double factor;       /* per-step growth factor exp(slope) */
   double rate;         /* per unit time, slope / dt */
   double rate_stderr;  /* standard error of rate from the fit */
   size_t first, last;  /* the window, inclusive */
-  double max_dev;      /* largest |residual| of ln|a| in the window */
+  double max_dev;      /* largest |residual| of y in the window */
 } sphstab_growth_fit;
 
 int sphstab_fit_growth(const double *a, size_t n, double dt, sphstab_growth_fit *fit);

@@ -18,7 +18,8 @@
  * by the rotation recurrence, restarted from sin/cos every RESTART shells.
  * There is no cancellation as theta -> 0, where all three sums are O(theta^2).
  * Accuracy: relative error about (RESTART + 4) eps of the sums of absolute
- * values (kabs, pabs carry those for round-off bounds).
+ * values; kabs and pabs carry those sums for round-off bounds, each shell
+ * counted with at least the round-off floor of its kernel value (scene.c).
  */
 
 #define RESTART 16
@@ -46,12 +47,12 @@ void sphstab__sums_eval(const sphstab_scene *s, double theta, unsigned what, sph
     vers = 2.0 * sj * sj; /* 1 - cos j theta */
     if (want_k) {
       kern += s->w2[j - 1] * vers;
-      kabs += fabs(s->w2[j - 1]) * vers;
+      kabs += (fabs(s->w2[j - 1]) + s->w2floor) * vers;
     }
     if (want_p) {
       sn = 2.0 * sj * cj; /* sin j theta */
       s1 += s->w1[j - 1] * sn;
-      s1abs += fabs(s->w1[j - 1] * sn);
+      s1abs += (fabs(s->w1[j - 1]) + s->w1floor) * fabs(sn);
     }
     if (want_v)
       visc -= s->vis[j - 1] * vers;
@@ -104,6 +105,30 @@ double sphstab__s_scale(const sphstab_scene *s, const sphstab__sums *u)
 int sphstab__theta_ok(double theta)
 {
   return sphstab__finite(theta) && theta >= 0.0 && theta <= SPHSTAB__PI;
+}
+
+int sphstab_s_roundoff(const sphstab_scene *s, double theta, double *bound)
+{
+  sphstab__sums u;
+  double b;
+  if (s == NULL || bound == NULL)
+    return SPHSTAB_EINVAL;
+  if (!sphstab__theta_ok(theta))
+    return SPHSTAB_EDOM;
+  if (theta == 0.0) {
+    *bound = 0.0;
+    return SPHSTAB_OK;
+  }
+  if (theta == SPHSTAB__PI) {
+    u = s->pi_sums;
+  } else {
+    sphstab__sums_eval(s, theta, SPHSTAB__SUM_KERN | SPHSTAB__SUM_PRESS, &u);
+  }
+  b = sphstab__zero_tol(s->n) * sphstab__s_scale(s, &u);
+  if (!sphstab__finite(b))
+    return SPHSTAB_EDOM;
+  *bound = b;
+  return SPHSTAB_OK;
 }
 
 int sphstab_rs(const sphstab_scene *s, double theta, double *r, double *s_out)

@@ -15,6 +15,8 @@
  * map that varies the stress state re-plans only the scalars.
  */
 
+#define FLOOR_SAMPLES 256
+
 /* Search grid size: 32 points per period of the fastest term, cos(2 n theta). */
 static size_t grid_size(size_t n) { return 32 * (n + 1); }
 
@@ -57,6 +59,18 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
   size_t j, i;
 
   s->n = sphstab__shell_count(k->kappa, eta);
+  /* Round-off floors of the shell values: a W'_j or W''_j that should be 0
+   * (a shell on an inflection point) comes out as a few eps of the
+   * function's largest value on the support, not of its own, which depends
+   * on the compiler's contraction of a*b+c into fused multiply-adds. */
+  s->w1floor = s->w2floor = 0.0;
+  for (j = 0; j < FLOOR_SAMPLES; j++) {
+    sphstab__kernel_f(k, 1, k->kappa * (double)j / FLOOR_SAMPLES, f);
+    s->w1floor = fmax(s->w1floor, fabs(f[1]));
+    s->w2floor = fmax(s->w2floor, fabs(f[2]));
+  }
+  s->w1floor *= c1 / p->h;
+  s->w2floor *= c1 / (p->h * p->h);
   sphstab__kernel_f(k, 1, 0.0, f);
   s->w0 = c1 * f[0];
   memset(&s->pi_sums, 0, sizeof s->pi_sums);
@@ -70,14 +84,14 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
     if (j % 2 == 1) {
       /* 1 - cos(j pi) = 2 and cos(j pi) - 1 = -2 for odd j, 0 for even j. */
       s->pi_sums.kern += 2.0 * s->w2[j - 1];
-      s->pi_sums.kabs += 2.0 * fabs(s->w2[j - 1]);
+      s->pi_sums.kabs += 2.0 * (fabs(s->w2[j - 1]) + s->w2floor);
       s->pi_sums.visc -= 2.0 * s->vis[j - 1];
     }
     /* (1 - cos j theta)/(1 - cos theta) -> j^2 and sin(j theta)/theta -> j. */
     lwk += jj * s->w2[j - 1];
-    lwka += jj * fabs(s->w2[j - 1]);
+    lwka += jj * (fabs(s->w2[j - 1]) + s->w2floor);
     s1p += (double)j * s->w1[j - 1];
-    s1pa += (double)j * fabs(s->w1[j - 1]);
+    s1pa += (double)j * (fabs(s->w1[j - 1]) + s->w1floor);
   }
   s->lw_kern = lwk;
   s->lw_kabs = lwka;

@@ -409,6 +409,12 @@ static void test_criterion_and_verdicts(void)
       {"quadratic", 1.7, -0.02, SPHSTAB_FORM_PAPER, SPHSTAB_UNSTABLE}, /* f'' > 0 everywhere */
       {"cubic", 1.0, 0.0, SPHSTAB_FORM_PAPER, SPHSTAB_MARGINAL},     /* T = 0: the 2 dx mode is neutral */
       {"cubic", 1.0, -0.01, SPHSTAB_FORM_DIFFERENCE, SPHSTAB_MARGINAL}, /* c_T = 0 */
+      /* The cubic at h/dx = 1.5 in tension: the odd shell j = 1 sits on the
+       * inflection point (Sigma = 0, the 2 dx mode is neutral) and no other
+       * mode grows.  Marginal whatever the compiler's fused multiply-adds
+       * make of W'' there (the round-off floor).  (Wendland C2 at 1.5 has
+       * Sigma = 0 too, but grows at theta < pi: not a marginal case.) */
+      {"cubic", 1.5, -0.01, SPHSTAB_FORM_PAPER, SPHSTAB_MARGINAL},
   };
   size_t i;
   int j;

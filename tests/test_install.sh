@@ -6,7 +6,11 @@ B=${B:-build}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $1"; exit 1; }
-make -s install DESTDIR="$tmp" PREFIX=/usr/local >"$tmp/log" 2>&1 || { cat "$tmp/log"; fail "make install"; }
+# A plain build: under `make test SANITIZE=1` MAKEFLAGS would otherwise pass
+# the sanitizer build on to install, and the uninstrumented example below
+# could not load it.
+unset MAKEFLAGS MFLAGS SANITIZE
+make -s install DESTDIR="$tmp" PREFIX=/usr/local SANITIZE= >"$tmp/log" 2>&1 || { cat "$tmp/log"; fail "make install"; }
 for f in include/sphstab.h lib/libsphstab.a lib/libsphstab.so.0 lib/libsphstab.so lib/pkgconfig/sphstab.pc; do
   [ -e "$tmp/usr/local/$f" ] || fail "make install did not install $f"
 done
