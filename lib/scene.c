@@ -125,7 +125,7 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
     rho = m * (s->w0 + 2.0 * sumw);
   }
   /* sigma = -K (1 - rho0/rho) = -K (rho - rho0)/rho, without cancellation. */
-  T = -p->bulk_modulus * ((rho - p->rho0) / rho);
+  T = -p->bulk_modulus * ((rho - p->rho0) / rho) + 0.0; /* + 0.0: no -0 at zero stress */
   c = sqrt(p->bulk_modulus * p->rho0) / rho;
   dsig = -p->bulk_modulus * p->rho0 / (rho * rho);
   switch (p->form) {
