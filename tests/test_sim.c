@@ -650,7 +650,9 @@ static void test_bad_input(void)
   sphstab_sim_free(sim);
   check_true(sphstab_sim_alloc(&p, 6, SPHSTAB_FIXED_ENDS, &st) == NULL && st == SPHSTAB_EDOM,
              "fixed ends: 6 particles are all held");
-  check_true(sphstab_sim_alloc(&p, 7, SPHSTAB_FIXED_ENDS, &st) != NULL, "fixed ends: 7 leave one free");
+  sim = sphstab_sim_alloc(&p, 7, SPHSTAB_FIXED_ENDS, &st);
+  check_true(sim != NULL, "fixed ends: 7 leave one free");
+  sphstab_sim_free(sim);
   check_true(sphstab_sim_alloc(NULL, 64, SPHSTAB_PERIODIC, &st) == NULL && st == SPHSTAB_EINVAL, "NULL");
   check_true(sphstab_sim_alloc(&p, 64, (sphstab_boundary)7, &st) == NULL && st == SPHSTAB_EINVAL,
              "bad boundary");
