@@ -125,7 +125,8 @@ SPHSTAB_HIDDEN double sphstab__rate(const sphstab_scene *s, double r, double sv)
  * r = s = 0; 0 for s > 0. */
 SPHSTAB_HIDDEN double sphstab__dt_limit(double r, double sv);
 
-SPHSTAB_HIDDEN int sphstab__finite(double x);
+/* 1 if x is finite (x - x is NaN for NaN and infinities). */
+static inline int sphstab__finite(double x) { return x - x == 0.0; }
 /* 1 if theta is finite and in [0, pi]. */
 SPHSTAB_HIDDEN int sphstab__theta_ok(double theta);
 

@@ -241,8 +241,6 @@ void sphstab__shell_f(const sphstab_kernel *k, double q, double out[3])
   }
 }
 
-int sphstab__finite(double x) { return x - x == 0.0; }
-
 int sphstab_kernel_eval(const sphstab_kernel *k, int dim, double u, double h, double *w,
                         double *dw, double *d2w)
 {
