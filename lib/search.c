@@ -29,7 +29,7 @@
 #define BRENT_EPSABS 1e-10
 #define BRENT_EPSREL 1e-7
 
-enum { OBJ_SHAT, OBJ_DTLIM, OBJ_RATE };
+enum { OBJ_SHAT, OBJ_DTLIM, OBJ_RATE, OBJ_JURY };
 
 typedef struct {
   const sphstab_scene *s;
@@ -75,6 +75,13 @@ static double value(const objective *o, const sphstab__sums *u, double theta)
   case OBJ_DTLIM:
     sv = s_clean(o->s, u, &r);
     return finite_or_max(sphstab__dt_limit(r, sv));
+  case OBJ_JURY: {
+    /* s dt^2 - 2 r dt + 4: negative exactly where a root lies below -1
+     * (or r dt > 2), the time-step instability of THEORY.md section 4. */
+    double dt = o->s->p.dt;
+    sphstab__rs_from_sums(o->s, u, &r, &sv);
+    return finite_or_max(sv * dt * dt - 2.0 * r * dt + 4.0);
+  }
   default:
     sphstab__rs_from_sums(o->s, u, &r, &sv);
     return -finite_or_max(sphstab__rate(o->s, r, sv));
@@ -183,6 +190,49 @@ static int minimise(const objective *o, double *theta, double *fmin)
   return SPHSTAB_OK;
 }
 
+/* A mode grows where s > 0 or where s dt^2 - 2 r dt + 4 < 0 (THEORY.md
+ * section 4).  A band of either kind narrower than the grid spacing is
+ * invisible to the rate scan: between grid points the rate is flat (with
+ * little viscosity every decaying mode has |lambda| = 1 exactly) or
+ * monotone, so no grid minimum is refined there.  Both indicators are
+ * smooth with strict extrema, so each is minimised like the rate (every
+ * strict grid minimum refined); where the most unstable point of an
+ * indicator shows a band, the rate is refined inside it and kept if it
+ * beats (*theta, *best), the result of the rate search.  This doubles the
+ * cost of sphstab_max_growth. */
+static int band_candidates(const objective *o, double *theta, double *best)
+{
+  static const int indicator[2] = {OBJ_SHAT, OBJ_JURY};
+  double h = SPHSTAB__PI / (double)o->s->ngrid;
+  int k, st;
+  for (k = 0; k < 2; k++) {
+    objective oi;
+    double ti, fi, f, lo, hi, flo, fhi, xm, fm;
+    oi.s = o->s;
+    oi.what = indicator[k];
+    if ((st = minimise(&oi, &ti, &fi)) != SPHSTAB_OK)
+      return st;
+    if (!(fi < 0.0) || ti <= 0.0)
+      continue; /* no band of this kind */
+    f = value_at(ti, (void *)o);
+    xm = ti;
+    fm = f;
+    if (ti < SPHSTAB__PI) {
+      lo = fmax(ti - h, 0.5 * ti);
+      hi = fmin(ti + h, SPHSTAB__PI);
+      flo = value_at(lo, (void *)o);
+      fhi = value_at(hi, (void *)o);
+      if (f < flo && f < fhi && (st = refine(o, lo, flo, ti, f, hi, fhi, &xm, &fm)) != SPHSTAB_OK)
+        return st;
+    }
+    if (fm < *best) {
+      *best = fm;
+      *theta = xm;
+    }
+  }
+  return SPHSTAB_OK;
+}
+
 int sphstab_criterion(const sphstab_scene *s, double *value_out)
 {
   double v;
@@ -278,6 +328,8 @@ int sphstab_max_growth(const sphstab_scene *s, double *theta, double *rate)
   o.s = s;
   o.what = OBJ_RATE;
   if ((st = minimise(&o, &th, &fmin)) != SPHSTAB_OK)
+    return st;
+  if ((st = band_candidates(&o, &th, &fmin)) != SPHSTAB_OK)
     return st;
   if (!sphstab__finite(fmin) || fmin <= -DBL_MAX)
     return SPHSTAB_EDOM;

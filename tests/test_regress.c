@@ -1,0 +1,122 @@
+/* test_regress.c: regression tests for library defects found by the stress sweeps and the fuzzer (issue 5). */
+#include <stdlib.h>
+
+#include "check.h"
+#include "sphstab.h"
+
+/* Max of the growth rate over a uniform scan of m points in (0, pi], then
+ * over 4001 points within one spacing of the best: a lower bound of the
+ * supremum that sphstab_max_growth must reach, and close to it.  *w is the
+ * half-width of the band of positive rate around the maximum (from the
+ * fine scan, or one coarse spacing if the band is wider). */
+static double scan_max(const sphstab_scene *s, int m, double *theta, double *w)
+{
+  double best = -HUGE_VAL, h = M_PI / m, c, g[4001];
+  int j, jb = 0, a, b;
+  for (j = 1; j <= m; j++) {
+    double th = M_PI * j / m, x;
+    sphstab_growth_rate(s, th, &x);
+    if (x > best) {
+      best = x;
+      *theta = th;
+    }
+  }
+  c = *theta;
+  for (j = 0; j <= 4000; j++) {
+    double th = c + h * (j - 2000) / 2000.0;
+    g[j] = -HUGE_VAL;
+    if (th <= 0 || th > M_PI)
+      continue;
+    sphstab_growth_rate(s, th, &g[j]);
+    if (g[j] > best) {
+      best = g[j];
+      *theta = th;
+      jb = j;
+    }
+  }
+  for (a = jb; a > 0 && g[a - 1] > 0; a--)
+    ;
+  for (b = jb; b < 4000 && g[b + 1] > 0; b++)
+    ;
+  *w = 0.5 * h * (b - a) / 2000.0;
+  return best;
+}
+
+/*
+ * sphstab_max_growth missed unstable bands narrower than its search grid
+ * (32 (n + 1) points).  With little or no viscosity every decaying mode has
+ * |lambda| = 1 exactly, so the rate is flat between grid points and no grid
+ * point was refined; the band was invisible.  Two kinds:
+ *   (a) dt just above dt_max: s dt^2 - 2 r dt + 4 < 0 on a narrow band
+ *       (cubic, h = dx, compression; at dt = dt_max (1 + 1e-5) the rate was
+ *       reported as 0 while modes grow at 4.5e-3 per unit time);
+ *   (b) s > 0 on a narrow band near the marginal line, where S1 = 0 lets the
+ *       kernel term win (cubic, summation density, h/dx = 2.28, strain
+ *       -1e-6: 7.4e-12 reported at theta = pi, 2.0e-4 at theta = 2.17).
+ * The reference is a scan of 100000 angles refined locally (scan_max).  The
+ * rate has a square-root cap over a band of half-width w (it goes like
+ * sqrt(s) or sqrt(-(s dt^2 - 2 r dt + 4))), so a theta off by d costs
+ * (d / w)^2 / 2 relative.  The search locates theta to its Brent tolerance
+ * d = 1e-10 + 1e-7 theta, the scan to pi / 2e8: the search must be at least
+ * the scan's maximum within 2 (d / w)^2, and the two agree to that plus
+ * the scan's own (pi / (2e8 w))^2.
+ */
+static void test_narrow_bands(void)
+{
+  static const struct {
+    const char *what;
+    sphstab_density density;
+    double eta, strain, alpha, dt_factor; /* dt_factor > 0: dt = dt_max (1 + dt_factor) */
+  } v[] = {
+      {"dt above dt_max, inviscid", SPHSTAB_DENSITY_NEIGHBOUR, 1.0, 0.02, 0.0, 1e-5},
+      {"dt above dt_max, alpha 1e-7", SPHSTAB_DENSITY_NEIGHBOUR, 1.0, 0.02, 1e-7, 1e-5},
+      {"dt 1e-8 above dt_max", SPHSTAB_DENSITY_NEIGHBOUR, 1.0, 0.02, 0.0, 1e-8},
+      {"s > 0 band, summation, tension 1e-6", SPHSTAB_DENSITY_SUMMATION, 2.28, -1e-6, 0.0, 0.0},
+      {"s > 0 band, continuity, tension 1e-8", SPHSTAB_DENSITY_CONTINUITY, 2.28, -1e-8, 0.0, 0.0},
+  };
+  size_t i;
+  test_begin("max_growth finds unstable bands narrower than its grid (dt just above dt_max; s > 0 near the marginal line)");
+  for (i = 0; i < sizeof v / sizeof v[0]; i++) {
+    sphstab_params p;
+    sphstab_scene *s;
+    double rho, th, rate, sth = 0, best, w, tol;
+    int st;
+    sphstab_params_init(&p);
+    p.density = v[i].density;
+    p.h = v[i].eta * p.dx;
+    p.alpha = v[i].alpha;
+    s = sphstab_scene_alloc(&p, &st);
+    if (s == NULL) {
+      check_true(0, "%s: scene", v[i].what);
+      continue;
+    }
+    rho = sphstab_scene_density(s);
+    p.rho0 = rho * (1 - v[i].strain);
+    p.dt = 0.2 * p.dx / (sqrt(p.bulk_modulus * p.rho0) / rho);
+    sphstab_scene_set_params(s, &p);
+    if (v[i].dt_factor > 0) {
+      double dtm;
+      sphstab_dt_max(s, &dtm);
+      p.dt = dtm * (1 + v[i].dt_factor);
+      sphstab_scene_set_params(s, &p);
+    }
+    check_int(sphstab_max_growth(s, &th, &rate), SPHSTAB_OK, "%s: status", v[i].what);
+    best = scan_max(s, 100000, &sth, &w);
+    check_true(best > 0 && w > 0, "%s: the scan finds growth (%g at theta %g, band %g)", v[i].what,
+               best, sth, w);
+    tol = 2 * pow((1e-10 + 1e-7 * sth) / w, 2);
+    check_true(rate >= best * (1 - tol), "%s: search %.17g >= scan %.17g (tolerance %.2g)", v[i].what,
+               rate, best, tol);
+    check_rel(rate, best, tol + 2 * pow(M_PI / 2e8 / w, 2), "%s: search equals the scan's maximum",
+              v[i].what);
+    check_abs(th, sth, 1e-3, "%s: theta of the band", v[i].what);
+    sphstab_scene_free(s);
+  }
+  test_end();
+}
+
+int main(void)
+{
+  test_narrow_bands();
+  return check_summary();
+}
