@@ -176,8 +176,10 @@ sphstab_kernel *sphstab_kernel_alloc(const sphstab_kernel_def *def, int *status)
   }
   k = (sphstab_kernel *)calloc(1, sizeof *k);
   name = def->name ? def->name : "user";
-  if (k != NULL)
+  if (k != NULL) {
+    k->user = 1; /* from here on sphstab_kernel_free releases it */
     k->uname = (char *)malloc(strlen(name) + 1);
+  }
   if (k == NULL || k->uname == NULL) {
     st = SPHSTAB_ENOMEM;
     goto done;
