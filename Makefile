@@ -24,8 +24,9 @@ WARN := -std=c99 -pedantic -Wall -Wextra -Wshadow -Wconversion -Wstrict-prototyp
         -Wmissing-prototypes -Wdouble-promotion -Wformat=2 -Wundef
 ifeq ($(SANITIZE),1)
   B := build/sanitize
-  CFLAGS += -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
-  LDFLAGS += -fsanitize=address,undefined
+  SAN_FLAGS := -fsanitize=address,undefined
+  CFLAGS += -O1 -g $(SAN_FLAGS) -fno-omit-frame-pointer -fno-sanitize-recover=all
+  LDFLAGS += $(SAN_FLAGS)
 endif
 
 NODEPS := clean distclean uninstall help
@@ -96,7 +97,7 @@ TEST_PROGS := $(TEST_BIN) $(B)/tests/cxx_header
 TEST_SCRIPTS := $(wildcard tests/test_*.sh)
 
 test: $(TEST_PROGS) $(EXAMPLE_BIN)
-	@B=$(B) sh tests/run.sh $(TEST_PROGS) $(TEST_SCRIPTS)
+	@B=$(B) SAN_FLAGS='$(SAN_FLAGS)' sh tests/run.sh $(TEST_PROGS) $(TEST_SCRIPTS)
 check: test
 
 map: $(B)/examples/stability_map

@@ -17,12 +17,15 @@ sed -n '/^```c$/,/^```$/p' README.md | sed '1d;$d' > "$tmp/readme.c"
 cmp -s "$tmp/readme.c" examples/readme_example.c || fail "README.md's C program differs from examples/readme_example.c"
 export PKG_CONFIG_SYSROOT_DIR="$tmp" PKG_CONFIG_PATH="$tmp/usr/local/lib/pkgconfig"
 flags=$(pkg-config --cflags --libs sphstab) || fail "pkg-config sphstab"
-${CC:-cc} -std=c99 -Wall -Wextra -Werror examples/readme_example.c -o "$tmp/readme" $flags \
+# Under make test SANITIZE=1 the installed library is the sanitized one, so
+# the programs linked against it need the sanitizer runtime too (SAN_FLAGS).
+san=${SAN_FLAGS:-}
+${CC:-cc} -std=c99 -Wall -Wextra -Werror $san examples/readme_example.c -o "$tmp/readme" $flags \
   $(pkg-config --libs gsl lapacke) -Wl,-rpath,"$tmp/usr/local/lib" || fail "compile README example with pkg-config"
 out=$("$tmp/readme") || fail "README example runs"
 echo "$out" | grep -q "verdict: unstable for every dt" || fail "README example output: $out"
 # The shared library alone resolves everything (no static lib in the link).
-${CC:-cc} -std=c99 examples/readme_example.c -o "$tmp/readme-so" -I"$tmp/usr/local/include" \
+${CC:-cc} -std=c99 $san examples/readme_example.c -o "$tmp/readme-so" -I"$tmp/usr/local/include" \
   -L"$tmp/usr/local/lib" -Wl,-rpath,"$tmp/usr/local/lib" -lsphstab 2>"$tmp/err" || { cat "$tmp/err"; fail "link with -lsphstab only"; }
 "$tmp/readme-so" >/dev/null || fail "shared-library build runs"
 make -s uninstall DESTDIR="$tmp" PREFIX=/usr/local >/dev/null 2>&1 || fail "make uninstall"
