@@ -254,7 +254,7 @@ size_t sphstab__shell_count(double kappa, double h_over_dx)
   /* Shells j dx < kappa h, i.e. j < kappa h/dx: n = ceil(kappa h/dx) - 1. */
   double x = kappa * h_over_dx;
   double n;
-  if (!(x < (double)SPHSTAB__MAX_SHELLS + 1.0))
+  if (!(x <= (double)SPHSTAB__MAX_SHELLS + 1.0)) /* x = 4097 gives 4096 shells */
     return (size_t)-1;
   n = ceil(x) - 1.0;
   return n > 0.0 ? (size_t)n : 0;

@@ -115,8 +115,32 @@ static void test_narrow_bands(void)
   test_end();
 }
 
+/*
+ * The header allows kappa h/dx up to 4097 ("must not exceed 4097: at most
+ * 4096 shells"), but kappa h/dx = 4097 exactly (h/dx = 2048.5 for the
+ * cubic, 4096 shells) was rejected with SPHSTAB_EDOM: the shell count
+ * required kappa h/dx < 4097.  The next double above is rejected.
+ */
+static void test_shell_limit(void)
+{
+  sphstab_params p;
+  int st;
+  test_begin("the shell limit: kappa h/dx = 4097 (4096 shells) accepted, the next double rejected");
+  sphstab_params_init(&p);
+  p.h = 2048.5; /* cubic, kappa 2: kappa h/dx = 4097 exactly */
+  /* params_check is the gate of scene_alloc and set_params (planning 4096
+   * shells costs about 3 s, so it is not done here). */
+  check_int(sphstab_params_check(&p), SPHSTAB_OK, "params_check at kappa h/dx = 4097");
+  check_true(isfinite(sphstab_odd_w2_sum(sphstab_kernel_find("cubic"), 2048.5)), "odd_w2_sum finite");
+  p.h = nextafter(2048.5, 3000.0);
+  check_int(sphstab_params_check(&p), SPHSTAB_EDOM, "params_check just above");
+  check_true(sphstab_scene_alloc(&p, &st) == NULL && st == SPHSTAB_EDOM, "scene_alloc just above");
+  test_end();
+}
+
 int main(void)
 {
   test_narrow_bands();
+  test_shell_limit();
   return check_summary();
 }
