@@ -76,6 +76,7 @@ struct sphstab_scene {
   sphstab__sums pi_sums;   /* sums at theta = pi (odd shells only) */
   double lw_kern, lw_press; /* long-wave limits of K/(1-cos) and P/(1-cos) */
   double lw_kabs, lw_pabs;
+  double vabs;              /* sum of |vis_j|: with lw_kabs, lw_pabs it bounds |r|, |s| */
   size_t ngrid;            /* search grid theta_i = pi i / ngrid, i = 1..ngrid */
   size_t gcap;
   sphstab__sums *grid;

@@ -1,4 +1,5 @@
 /* scene.c: planning a scene: validation, neighbour shells, search grid and scalar coefficients. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -52,7 +53,7 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
 {
   const sphstab_kernel *k = s->k;
   double eta = p->h / p->dx, c1 = k->norm[0] / p->h, f[3];
-  double lwk = 0, lwka = 0, s1p = 0, s1pa = 0;
+  double lwk = 0, lwka = 0, s1p = 0, s1pa = 0, vabs = 0;
   int neighbour = p->density == SPHSTAB_DENSITY_NEIGHBOUR;
   size_t j, i;
 
@@ -67,6 +68,7 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
     s->w1[j - 1] = c1 / p->h * f[1];
     s->w2[j - 1] = c1 / (p->h * p->h) * f[2];
     s->vis[j - 1] = p->h * u * s->w1[j - 1] / (u * u + p->epsilon * p->h * p->h);
+    vabs += fabs(s->vis[j - 1]);
     if (j % 2 == 1) {
       /* 1 - cos(j pi) = 2 and cos(j pi) - 1 = -2 for odd j, 0 for even j. */
       s->pi_sums.kern += 2.0 * s->w2[j - 1];
@@ -81,6 +83,7 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
   }
   s->lw_kern = lwk;
   s->lw_kabs = lwka;
+  s->vabs = vabs;
   /* P/(1 - cos theta): S1 sin(theta) ~ s1p theta^2, S1^2 ~ s1p^2 theta^2. */
   s->lw_press = neighbour ? 2.0 * s1p : 2.0 * s1p * s1p;
   s->lw_pabs = neighbour ? 2.0 * s1pa : 2.0 * s1pa * s1pa;
@@ -137,11 +140,19 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
     double aK = 2.0 * m * cT * T / (rho * rho);
     double aP = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2.0 * g * rho * rho : 4.0 * g * m * m;
     double aV = 2.0 * m * p->alpha * c / rho;
+    /* Bounds on |s| and |r| over theta and on the long-wave limits:
+     * |1 - cos j theta| <= 2 j^2, |S1 sin theta| and S1^2 are below
+     * lw_pabs / 2, and |r| <= 2 aV sum |vis_j|.  They are not finite when a
+     * shell value is not (C_1 / h^3 overflows for a tiny h), and every sum,
+     * root and 2x2 matrix entry of an evaluation stays finite when
+     * sb dt^2 + rb dt <= DBL_MAX / 16 (B, sqrt(D) and the roots are then
+     * below DBL_MAX / 4). */
+    double sb = 3.0 * (fabs(aK) * s->lw_kabs + fabs(aP) * s->lw_pabs), rb = 2.0 * aV * s->vabs;
     /* rho^4 enters g: outside RHO_MIN..RHO_MAX it would overflow or
      * underflow and the coefficients would be silently wrong. */
     if (!(rho > RHO_MIN && rho < RHO_MAX) || !sphstab__finite(T) || !sphstab__finite(c) ||
         !sphstab__finite(g) || !sphstab__finite(aK) || !sphstab__finite(aP) ||
-        !sphstab__finite(aV))
+        !sphstab__finite(aV) || !(sb * p->dt * p->dt + rb * p->dt <= DBL_MAX / 16.0))
       return SPHSTAB_EDOM;
     s->rho = rho;
     s->T = T;

@@ -138,9 +138,104 @@ static void test_shell_limit(void)
   test_end();
 }
 
+/*
+ * Found by make fuzz (tests/fuzz_scene.c): valid fields whose derived
+ * quantities overflow were planned without complaint, and the evaluations
+ * then returned SPHSTAB_OK with infinite or NaN values, or wrong answers:
+ *   - the fuzzer's input: every field 4.9e-324 (the smallest subnormal),
+ *     quadratic kernel, difference form, dt = 1e300: C_1 / h overflows, so
+ *     the shell values are infinite and sphstab_rs returned OK with NaN;
+ *   - h = dx = m = 1e-110: W'' ~ h^-3 overflows: s = inf with OK, verdict
+ *     MARGINAL, dt_max = inf, max_growth 0;
+ *   - the paper's tension scene with dt = 1e160: s dt^2 overflows, and
+ *     max_growth reported 0 for an unstable scene.
+ * sphstab.h: planning fails with SPHSTAB_EDOM when a derived quantity is
+ * out of range.  Planning now bounds |s| and |r| over theta from the shell
+ * sums and requires the roots of every step to stay finite.  Scenes just
+ * inside (K = 1e300 with dt = 1e-100, dt = 1e100) still plan and give
+ * finite results.
+ */
+static void test_overflow_rejected(void)
+{
+  static const struct {
+    const char *what;
+    double dx, h, mass, rho0, K, alpha, epsilon, dt;
+    const char *kernel;
+    sphstab_form form;
+    int want;
+  } v[] = {
+      {"fuzzer: all fields 4.9e-324, dt 1e300", 4.9406564584124654e-324, 4.9406564584124654e-324,
+       4.9406564584124654e-324, 4.9406564584124654e-324, 4.9406564584124654e-324,
+       4.9406564584124654e-324, 4.9406564584124654e-324, 1e300, "quadratic", SPHSTAB_FORM_DIFFERENCE,
+       SPHSTAB_EDOM},
+      {"h = dx = m = 1e-110", 1e-110, 1e-110, 1e-110, 1.01, 1.0, 0.0, 0.0, 0.1, "cubic",
+       SPHSTAB_FORM_PAPER, SPHSTAB_EDOM},
+      {"dt = 1e160", 1.0, 1.0, 1.0, 1.01, 1.0, 0.0, 0.0, 1e160, "cubic", SPHSTAB_FORM_PAPER,
+       SPHSTAB_EDOM},
+      {"K = 1e300, dt = 1e-100 (in range)", 1.0, 1.0, 1.0, 1.01, 1e300, 0.3, 0.0, 1e-100, "cubic",
+       SPHSTAB_FORM_PAPER, SPHSTAB_OK},
+      {"dt = 1e100 (in range)", 1.0, 1.3, 1.0, 1.01, 1.0, 0.3, 0.01, 1e100, "quintic",
+       SPHSTAB_FORM_SYMMETRIC, SPHSTAB_OK},
+  };
+  size_t i;
+  sphstab_params good;
+  sphstab_scene *keep;
+  int st;
+  test_begin("planning rejects scenes whose shell values or per-step roots overflow (SPHSTAB_EDOM)");
+  sphstab_params_init(&good);
+  keep = sphstab_scene_alloc(&good, &st);
+  for (i = 0; i < sizeof v / sizeof v[0]; i++) {
+    sphstab_params p, q;
+    sphstab_scene *s;
+    sphstab_params_init(&p);
+    p.kernel = sphstab_kernel_find(v[i].kernel);
+    p.dx = v[i].dx;
+    p.h = v[i].h;
+    p.mass = v[i].mass;
+    p.rho0 = v[i].rho0;
+    p.bulk_modulus = v[i].K;
+    p.alpha = v[i].alpha;
+    p.epsilon = v[i].epsilon;
+    p.dt = v[i].dt;
+    p.form = v[i].form;
+    check_int(sphstab_params_check(&p), SPHSTAB_OK, "%s: the fields are valid", v[i].what);
+    st = -1;
+    s = sphstab_scene_alloc(&p, &st);
+    check_int(st, v[i].want, "%s: scene_alloc", v[i].what);
+    check_int(sphstab_scene_set_params(keep, &p), v[i].want, "%s: set_params", v[i].what);
+    if (v[i].want != SPHSTAB_OK) {
+      sphstab_scene_get_params(keep, &q);
+      check_true(q.dt == good.dt && q.h == good.h, "%s: failed set_params left the scene", v[i].what);
+    } else {
+      double r, sv, th, rate, dtm, crit;
+      sphstab_verdict verdict;
+      int j;
+      for (j = 0; j <= 16; j++) {
+        double g;
+        check_true(sphstab_rs(s, M_PI * j / 16, &r, &sv) == SPHSTAB_OK && isfinite(r) && isfinite(sv),
+                   "%s: r, s finite at theta %d pi/16", v[i].what, j);
+        check_true(sphstab_growth_rate(s, M_PI * j / 16, &g) == SPHSTAB_OK && isfinite(g),
+                   "%s: rate finite", v[i].what);
+      }
+      check_true(sphstab_stability(s, &verdict, &dtm) == SPHSTAB_OK && !isnan(dtm), "%s: stability",
+                 v[i].what);
+      check_true(sphstab_criterion(s, &crit) == SPHSTAB_OK && crit > 0, "%s: tension criterion > 0",
+                 v[i].what);
+      check_int((int)verdict, SPHSTAB_UNSTABLE, "%s: unstable in tension", v[i].what);
+      check_true(sphstab_max_growth(s, &th, &rate) == SPHSTAB_OK && isfinite(rate) && rate > 0,
+                 "%s: max_growth %g > 0", v[i].what, rate);
+      check_int(sphstab_scene_set_params(keep, &good), SPHSTAB_OK, "back to the default");
+    }
+    sphstab_scene_free(s);
+  }
+  sphstab_scene_free(keep);
+  test_end();
+}
+
 int main(void)
 {
   test_narrow_bands();
   test_shell_limit();
+  test_overflow_rejected();
   return check_summary();
 }
