@@ -1,8 +1,69 @@
-# quality.mk: test programs with special link flags, and the quality targets
-# (sanitizers, valgrind, static analysis, formatting, threads, fuzzing).
+# quality.mk: test programs with special link flags, and the quality targets:
+#   make valgrind     memcheck on the test programs (about 5 minutes: test_analysis dominates)
+#   make cppcheck     cppcheck on lib/, tests/, examples/, bench/ (suppressions: mk/cppcheck.supp)
+#   make tidy         clang-tidy on the same files (.clang-tidy, tests/.clang-tidy)
+#   make tsan         tests/test_threads.c under ThreadSanitizer (build/tsan)
+#   make fuzz         libFuzzer on tests/fuzz_scene.c for FUZZ_SECONDS (build/fuzz)
+#   make quality      all of them (valgrind last: the slowest)
+# make test SANITIZE=1 (ASan + UBSan) lives in the main Makefile.
+
+CLANG ?= clang
+CLANG_TIDY ?= clang-tidy
+CPPCHECK ?= cppcheck
+VALGRIND ?= valgrind
+FUZZ_SECONDS ?= 60
+
+.PHONY: valgrind cppcheck tidy tsan fuzz quality
 
 # Leak accounting: the library's malloc, calloc and free are wrapped and
 # counted (tests/test_leaks.c); like test_nomem, it needs its own link line.
 $(B)/tests/test_leaks: tests/test_leaks.c $(STATIC)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Itests $< -o $@ $(LDFLAGS) -Wl,--wrap=malloc,--wrap=calloc,--wrap=free $(STATIC) $(LIBS)
+
+# Memcheck: errors and definite, indirect or possible leaks fail the program
+# (exit 99, counted as a FAIL by tests/run.sh).  SPHSTAB_TEST_QUICK divides
+# the repetitions of test_stress by 10 (same code paths).  Valgrind computes
+# long double in double precision, which the oracles' tolerances allow.
+VALGRIND_FLAGS := -q --error-exitcode=99 --leak-check=full \
+                  --errors-for-leak-kinds=definite,indirect,possible
+valgrind: $(TEST_PROGS)
+	@if [ "$(SANITIZE)" = 1 ]; then echo "make valgrind: not with SANITIZE=1"; exit 1; fi
+	@B=$(B) SPHSTAB_TEST_QUICK=1 sh tests/run.sh -w "$(VALGRIND) $(VALGRIND_FLAGS)" $(TEST_PROGS)
+
+# Static analysis.  The sources are checked as the build compiles them.
+QUALITY_SRC := $(wildcard lib/*.c) $(wildcard tests/*.c) $(wildcard examples/*.c) $(wildcard bench/*.c)
+CPPCHECK_FLAGS := --enable=warning,style,performance,portability --std=c99 --error-exitcode=1 \
+                  --inline-suppr --quiet --suppressions-list=mk/cppcheck.supp \
+                  -Iinclude -Ilib -Itests
+cppcheck:
+	$(CPPCHECK) $(CPPCHECK_FLAGS) $(QUALITY_SRC)
+
+tidy: build/config.mk
+	$(CLANG_TIDY) --quiet $(QUALITY_SRC) -- $(WARN) -Iinclude -Ilib -Itests $(PKG_CFLAGS)
+
+# ThreadSanitizer: the library and the thread test rebuilt in build/tsan.
+TSAN_B := build/tsan
+tsan: build/config.mk
+	@$(MAKE) --no-print-directory B=$(TSAN_B) SANITIZE= CFLAGS='-O1 -g -fsanitize=thread' \
+	    LDFLAGS=-fsanitize=thread $(TSAN_B)/tests/test_threads
+	@TSAN_OPTIONS='halt_on_error=1 exitcode=66' B=$(TSAN_B) sh tests/run.sh $(TSAN_B)/tests/test_threads
+
+# libFuzzer: the library rebuilt with clang and coverage instrumentation
+# (fuzzer-no-link) plus ASan and UBSan in build/fuzz, the target linked with
+# -fsanitize=fuzzer.  The corpus grows in build/fuzz/corpus across runs; a
+# crash is written to build/fuzz/crash-* and replayed with
+# build/fuzz/fuzz_scene build/fuzz/crash-*.  Each crash found becomes a test
+# in tests/test_regress.c.
+FUZZ_B := build/fuzz
+FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all
+fuzz: build/config.mk
+	@$(MAKE) --no-print-directory B=$(FUZZ_B) SANITIZE= CC=$(CLANG) \
+	    CFLAGS='-O1 -g -fsanitize=fuzzer-no-link $(FUZZ_SAN)' LDFLAGS='$(FUZZ_SAN)' $(FUZZ_B)/libsphstab.a
+	$(CLANG) $(WARN) -Iinclude -O1 -g -fsanitize=fuzzer $(FUZZ_SAN) tests/fuzz_scene.c \
+	    -o $(FUZZ_B)/fuzz_scene $(FUZZ_B)/libsphstab.a $(LIBS)
+	@mkdir -p $(FUZZ_B)/corpus
+	$(FUZZ_B)/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    -print_final_stats=1 -artifact_prefix=$(FUZZ_B)/ $(FUZZ_B)/corpus
+
+quality: cppcheck tidy tsan fuzz valgrind

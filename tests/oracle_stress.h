@@ -310,7 +310,8 @@ static inline long double ox_kappa(const long double *a, int n, long double comp
     long double best = -1;
     int pr[3][2] = {{0, 1}, {0, 2}, {1, 2}};
     for (i = 0; i < 3; i++) {
-      const long double complex *u = &m[3 * pr[i][0]], *v = &m[3 * pr[i][1]];
+      const long double complex *u = &m[(size_t)3 * (size_t)pr[i][0]];
+      const long double complex *v = &m[(size_t)3 * (size_t)pr[i][1]];
       long double complex c[3];
       long double nc;
       c[0] = u[1] * v[2] - u[2] * v[1];

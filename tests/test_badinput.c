@@ -98,7 +98,7 @@ static int untouched(const outputs *o)
  * when bit i of nullmask is set. */
 static int call(func f, const sphstab_scene *s, double theta, unsigned nullmask, outputs *o)
 {
-#define OUT(i, ptr) ((nullmask >> (i)) & 1u ? NULL : (ptr))
+#define OUT(i, ptr) ((nullmask >> (i)) & 1U ? NULL : (ptr))
   switch (f) {
   case F_RS:
     return sphstab_rs(s, theta, OUT(0, &o->x), OUT(1, &o->y));
@@ -169,7 +169,7 @@ static void test_analysis_table(void)
       ncase++;
       /* Each output NULL in turn, and all of them. */
       for (k = 0; k <= (unsigned)funcs[f].nout; k++) {
-        unsigned mask = k < (unsigned)funcs[f].nout ? 1u << k : (1u << funcs[f].nout) - 1u;
+        unsigned mask = k < (unsigned)funcs[f].nout ? 1U << k : (1U << funcs[f].nout) - 1U;
         int want = (mask & ~funcs[f].optional) ? SPHSTAB_EINVAL : SPHSTAB_OK;
         sentinels(&o);
         check_int(call((func)f, scenes[is], 1.0, mask, &o), want, "%s: NULL output mask %u", name,
@@ -435,13 +435,11 @@ static void test_kernel_table(void)
     const double bad_norm[] = {nan_, inf_, -inf_, -1.0, -DBL_MIN};
     sphstab_kernel_def def;
     int st;
-    memset(&def, 0, sizeof def);
+    memset(&def, 0, sizeof def); /* f = NULL */
     def.support = 2.0;
-    def.f = user_f;
     st = -1;
     check_true(sphstab_kernel_alloc(NULL, &st) == NULL && st == SPHSTAB_EINVAL, "kernel_alloc(NULL)");
     check_true(sphstab_kernel_alloc(NULL, NULL) == NULL, "kernel_alloc(NULL, NULL status)");
-    def.f = NULL;
     st = -1;
     check_true(sphstab_kernel_alloc(&def, &st) == NULL && st == SPHSTAB_EINVAL, "kernel_alloc(f NULL)");
     def.f = user_f;

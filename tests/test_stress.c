@@ -49,6 +49,11 @@
  */
 
 #define NSCENE 2400        /* random scenes (each kernel x form x density 25 times) */
+
+/* SPHSTAB_TEST_QUICK in the environment (make valgrind) divides the number
+ * of scenes and paths by QUICK: the same code paths, fewer repetitions. */
+#define QUICK 10
+static long quick = 1;
 #define FAR_REL 1e-12L     /* eigenvalue agreement away from double roots */
 #define FAR_CLASS 1e-13L   /* "away from double roots": predicted error below this */
 
@@ -579,16 +584,17 @@ static void run_scene(const scene_spec *q, int mode, long *nscene, long *nrej)
   sphstab_scene_free(s);
 }
 
-/* The whole sweep in one mode: NSCENE random scenes and the corners. */
+/* The whole sweep in one mode: NSCENE random scenes and the corners (a
+ * tenth of each when quick). */
 static void sweep(int mode, long *nscene, long *nrej)
 {
   size_t i, combo;
   rng_state = 0x5eed5ca1ab1e2385ULL;
-  for (i = 0; i < NSCENE; i++) {
+  for (i = 0; i < (size_t)(NSCENE / quick); i++) {
     scene_spec q = random_spec(i);
     run_scene(&q, mode, nscene, nrej);
   }
-  for (combo = 0; combo < 96; combo += 5)
+  for (combo = 0; combo < 96; combo += 5 * (size_t)quick)
     for (i = 0; i < NCORNER; i++) {
       scene_spec q = corner_spec(i, combo + i);
       run_scene(&q, mode, nscene, nrej);
@@ -601,7 +607,7 @@ static void test_sweep_finite(void)
   test_begin("stress: every analysis function OK and finite over the box (random scenes, corners)");
   sweep(MODE_FINITE, &nscene, &nrej);
   printf("  %ld scenes, %ld rejected\n", nscene, nrej);
-  check_true(nscene > 2500, "scenes planned");
+  check_true(nscene > 2500 / quick, "scenes planned");
   test_end();
 }
 
@@ -615,7 +621,8 @@ static void test_sweep_eig(void)
          n_far_oracle, n_near_oracle, n_far_lapack, n_near_lapack, n_far3, n_near3);
   /* The relative test must carry the bulk of the sweep, or it proves little. */
   check_true(n_far_oracle > 4 * n_near_oracle, "2x2 mostly far from double roots");
-  check_true(n_far_lapack > 10000 && n_far3 > 1000, "LAPACKE and 3x3 far cases exercised");
+  check_true(n_far_lapack > 10000 / quick && n_far3 > 1000 / quick,
+             "LAPACKE and 3x3 far cases exercised");
   test_end();
 }
 
@@ -750,8 +757,8 @@ static void test_dt_max(void)
   long per_density[3] = {0, 0, 0};
   test_begin("stress: dt_max against the eigenvalues just below and just above it");
   rng_state = 0xd7ac0ffee2385ULL;
-  for (i = 0; i < 4000 && nstable + nmarg < 240; i++) {
-    scene_spec q = random_spec((size_t)i);
+  for (i = 0; i < 4000 && nstable + nmarg < 240 / quick; i++) {
+    scene_spec q = random_spec((size_t)i * 37); /* 37 is coprime with the 96 combinations */
     sphstab_params p;
     sphstab_verdict v;
     double dtm, th_c, fmax, emax, fallow, rallow, rate, th;
@@ -809,8 +816,9 @@ static void test_dt_max(void)
   printf("  %ld stable scenes (%ld %ld %ld by density, %ld inviscid), %ld marginal, %ld with viscosity\n",
          nstable, per_density[0], per_density[1], per_density[2], ninv, nmarg, nvisc);
   for (d = 0; d < 3; d++)
-    check_true(per_density[d] >= 20, "stable scenes of density %zu", d);
-  check_true(nvisc >= 50 && ninv >= 20, "with viscosity (%ld) and stable without (%ld)", nvisc, ninv);
+    check_true(per_density[d] >= 20 / quick, "stable scenes of density %zu", d);
+  check_true(nvisc >= 50 / quick && ninv >= 20 / quick,
+             "with viscosity (%ld) and stable without (%ld)", nvisc, ninv);
   test_end();
 }
 
@@ -870,7 +878,7 @@ static double path_rate(path *w, double t)
  * own resolution; 0.01 allows a Hoelder exponent down to 1/4). */
 static void check_path_continuous(path *w, double a, double b, int N, const char *what)
 {
-  double v[257], vmax = 0, J0 = 0, lo, hi, flo, fhi;
+  double v[257] = {0.0}, vmax = 0, J0 = 0, lo, hi, flo, fhi;
   int i, j = 0, k;
   for (i = 0; i <= N; i++) {
     v[i] = path_rate(w, a + (b - a) * i / N);
@@ -907,10 +915,11 @@ static void test_marginal(void)
   test_begin("stress: growth rate continuous across the marginal line (strain, h/dx and dt paths)");
   /* Strain through 0 (T changes sign) for every kernel, form and density,
    * without and with viscosity. */
-  for (combo = 0; combo < 4 * 3 * nk; combo++) {
+  for (combo = 0; combo < (size_t)12 * nk; combo += (size_t)quick) { /* 4 forms x 3 densities */
     path w;
     int st;
     char what[96];
+    memset(&w, 0, sizeof w);
     sphstab_params_init(&w.p);
     w.p.kernel = sphstab_kernel_get(combo % nk);
     w.p.form = (sphstab_form)((combo / nk) % 4);
@@ -953,6 +962,7 @@ static void test_marginal(void)
       int st;
       double dtm;
       char what[96];
+      memset(&w, 0, sizeof w);
       sphstab_params_init(&w.p);
       w.p.kernel = sphstab_kernel_find(v[i].kernel);
       w.p.dx = 0.731;
@@ -986,6 +996,8 @@ static void test_marginal(void)
 
 int main(void)
 {
+  if (getenv("SPHSTAB_TEST_QUICK") != NULL)
+    quick = QUICK;
   test_sweep_finite();
   test_sweep_eig();
   test_sweep_growth();
