@@ -1,0 +1,17 @@
+# bench.mk: make bench: the benchmarks of docs/benchmarks.md (bench/).  Not
+# part of make test: timings never are.  Takes about a minute; rewrites
+# docs/benchmarks.md and docs/figures/bench_error_time.png.
+GNUPLOT ?= gnuplot
+BENCH_BIN := $(B)/bench/bench_map $(B)/bench/bench_error_time
+
+.PHONY: bench
+
+$(B)/bench/%: bench/%.c $(STATIC)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(STATIC) $(LIBS)
+
+bench: $(BENCH_BIN)
+	@if [ "$(SANITIZE)" = 1 ]; then echo "make bench: not with SANITIZE=1 (sanitized timings)"; exit 1; fi
+	@B=$(B) BENCH_CC='$(CC)' BENCH_CFLAGS='$(CFLAGS)' GNUPLOT='$(GNUPLOT)' sh bench/report.sh
+
+-include $(wildcard $(B)/bench/*.d)
