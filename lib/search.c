@@ -340,6 +340,6 @@ int sphstab_max_growth(const sphstab_scene *s, double *theta, double *rate)
     fmin = 0.0;
   }
   *theta = th;
-  *rate = -fmin;
+  *rate = fmin == 0.0 ? 0.0 : -fmin; /* +0, not -0, for the neutral cases */
   return SPHSTAB_OK;
 }

@@ -232,10 +232,33 @@ static void test_overflow_rejected(void)
   test_end();
 }
 
+/*
+ * sphstab.h: when every mode decays, max_growth gives theta = 0, rate = 0.
+ * It returned rate = -0.0 (the negation of +0), which prints as "-0".
+ */
+static void test_zero_rate_sign(void)
+{
+  sphstab_params p;
+  sphstab_scene *s;
+  double th = -1, rate = -1;
+  int st;
+  test_begin("max_growth of a decaying scene: theta = 0 and rate = +0");
+  sphstab_params_init(&p);
+  p.rho0 = 0.98; /* compression: stable */
+  p.alpha = 0.3; /* every mode decays */
+  s = sphstab_scene_alloc(&p, &st);
+  check_int(sphstab_max_growth(s, &th, &rate), SPHSTAB_OK, "status");
+  check_true(th == 0.0 && rate == 0.0, "theta %g, rate %g", th, rate);
+  check_true(!signbit(rate), "rate is +0, not -0");
+  sphstab_scene_free(s);
+  test_end();
+}
+
 int main(void)
 {
   test_narrow_bands();
   test_shell_limit();
   test_overflow_rejected();
+  test_zero_rate_sign();
   return check_summary();
 }
