@@ -66,9 +66,11 @@ static double raw_double(reader *r)
 /* A double field: raw bits, a power of ten with a mantissa, or an edge value. */
 static double field(reader *r)
 {
+  /* clang-format off */
   static const double edge[] = {0.0, -0.0, 1.0, -1.0, 0.5, 2.0, 1e-300, 1e300,
                                 DBL_MIN, DBL_MAX, -DBL_MAX, 4.9406564584124654e-324,
                                 (double)INFINITY, -(double)INFINITY, (double)NAN, 2048.5};
+  /* clang-format on */
   uint8_t sel = byte(r);
   switch (sel % 4) {
   case 0:
@@ -89,7 +91,7 @@ static void decode(reader *r, sphstab_params *p)
   uint8_t k = byte(r);
   sphstab_params_init(p);
   p->kernel = k % 9 == 8 ? NULL : sphstab_kernel_get(k % 9);
-  p->form = (sphstab_form)(int)(int8_t)byte(r);       /* mostly in range, sometimes not */
+  p->form = (sphstab_form)(int)(int8_t)byte(r); /* mostly in range, sometimes not */
   p->density = (sphstab_density)(int)(int8_t)byte(r);
   p->dim = (int)(int8_t)byte(r) % 5;
   if (byte(r) & 1) { /* keep the structural fields valid half of the time */

@@ -265,8 +265,8 @@ static inline long double ox_root_shift(long double dq, long double D)
  *     X = |s| dt^2 + beta^2 (shift ox_root_shift(4 eps X, D)), and the last
  *     roundings of B +- sqrt(D) or C / lambda: 8 eps (|lambda| + |B|).
  * The rounding of lambda itself (eps |lambda|) is part of the last term. */
-static inline long double ox_root_err(long double r, long double s, long double dt,
-                                      long double dr, long double ds, long double complex lam)
+static inline long double ox_root_err(long double r, long double s, long double dt, long double dr,
+                                      long double ds, long double complex lam)
 {
   long double sdt2 = s * dt * dt, beta = 0.5L * (sdt2 - r * dt), D = beta * beta + sdt2;
   long double X = fabsl(sdt2) + beta * beta, mu = cabsl(lam - 1);

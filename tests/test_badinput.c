@@ -149,7 +149,8 @@ static void test_analysis_table(void)
   size_t is, it;
   int f, st;
   long ncase = 0;
-  test_begin("analysis functions: NULL scene, each NULL output, theta outside [0, pi]; outputs untouched");
+  test_begin(
+      "analysis functions: NULL scene, each NULL output, theta outside [0, pi]; outputs untouched");
   init_bad_thetas();
   sphstab_params_init(&p);
   p.h = 1.37;
@@ -182,8 +183,8 @@ static void test_analysis_table(void)
         continue;
       for (it = 0; it < sizeof bad_thetas / sizeof bad_thetas[0]; it++) {
         sentinels(&o);
-        check_int(call((func)f, scenes[is], bad_thetas[it], 0, &o), SPHSTAB_EDOM, "%s(theta = %.17g)",
-                  name, bad_thetas[it]);
+        check_int(call((func)f, scenes[is], bad_thetas[it], 0, &o), SPHSTAB_EDOM,
+                  "%s(theta = %.17g)", name, bad_thetas[it]);
         check_true(untouched(&o), "%s(theta = %g): outputs untouched", name, bad_thetas[it]);
         ncase++;
       }
@@ -210,25 +211,59 @@ static void test_analysis_table(void)
 /* ---------------------------------------------------------------------- */
 /* Parameters: sphstab_params_check, sphstab_scene_alloc, set_params. */
 
-typedef enum { P_DX, P_H, P_MASS, P_RHO0, P_K, P_DT, P_ALPHA, P_EPSILON, P_DIM, P_FORM, P_DENSITY } field;
+typedef enum {
+  P_DX,
+  P_H,
+  P_MASS,
+  P_RHO0,
+  P_K,
+  P_DT,
+  P_ALPHA,
+  P_EPSILON,
+  P_DIM,
+  P_FORM,
+  P_DENSITY
+} field;
 
-static const char *field_name[] = {"dx", "h", "mass", "rho0", "bulk_modulus", "dt",
-                                   "alpha", "epsilon", "dim", "form", "density"};
+static const char *field_name[] = {"dx",    "h",       "mass", "rho0", "bulk_modulus", "dt",
+                                   "alpha", "epsilon", "dim",  "form", "density"};
 
 static void set_field(sphstab_params *p, field f, double v)
 {
   switch (f) {
-  case P_DX: p->dx = v; break;
-  case P_H: p->h = v; break;
-  case P_MASS: p->mass = v; break;
-  case P_RHO0: p->rho0 = v; break;
-  case P_K: p->bulk_modulus = v; break;
-  case P_DT: p->dt = v; break;
-  case P_ALPHA: p->alpha = v; break;
-  case P_EPSILON: p->epsilon = v; break;
-  case P_DIM: p->dim = (int)v; break;
-  case P_FORM: p->form = (sphstab_form)(int)v; break;
-  default: p->density = (sphstab_density)(int)v; break;
+  case P_DX:
+    p->dx = v;
+    break;
+  case P_H:
+    p->h = v;
+    break;
+  case P_MASS:
+    p->mass = v;
+    break;
+  case P_RHO0:
+    p->rho0 = v;
+    break;
+  case P_K:
+    p->bulk_modulus = v;
+    break;
+  case P_DT:
+    p->dt = v;
+    break;
+  case P_ALPHA:
+    p->alpha = v;
+    break;
+  case P_EPSILON:
+    p->epsilon = v;
+    break;
+  case P_DIM:
+    p->dim = (int)v;
+    break;
+  case P_FORM:
+    p->form = (sphstab_form)(int)v;
+    break;
+  default:
+    p->density = (sphstab_density)(int)v;
+    break;
   }
 }
 
@@ -244,13 +279,20 @@ static void test_params_table(void)
     double v;
     int want;
   } ints[] = {
-      {P_DIM, 0, SPHSTAB_EINVAL},        {P_DIM, -1, SPHSTAB_EINVAL},
-      {P_DIM, 4, SPHSTAB_EINVAL},        {P_DIM, (double)INT_MAX, SPHSTAB_EINVAL},
-      {P_DIM, (double)INT_MIN, SPHSTAB_EINVAL}, {P_DIM, 2, SPHSTAB_ENOTSUP},
-      {P_DIM, 3, SPHSTAB_ENOTSUP},       {P_FORM, -1, SPHSTAB_EINVAL},
-      {P_FORM, 4, SPHSTAB_EINVAL},       {P_FORM, (double)INT_MAX, SPHSTAB_EINVAL},
-      {P_FORM, (double)INT_MIN, SPHSTAB_EINVAL}, {P_DENSITY, -1, SPHSTAB_EINVAL},
-      {P_DENSITY, 3, SPHSTAB_EINVAL},    {P_DENSITY, (double)INT_MAX, SPHSTAB_EINVAL},
+      {P_DIM, 0, SPHSTAB_EINVAL},
+      {P_DIM, -1, SPHSTAB_EINVAL},
+      {P_DIM, 4, SPHSTAB_EINVAL},
+      {P_DIM, (double)INT_MAX, SPHSTAB_EINVAL},
+      {P_DIM, (double)INT_MIN, SPHSTAB_EINVAL},
+      {P_DIM, 2, SPHSTAB_ENOTSUP},
+      {P_DIM, 3, SPHSTAB_ENOTSUP},
+      {P_FORM, -1, SPHSTAB_EINVAL},
+      {P_FORM, 4, SPHSTAB_EINVAL},
+      {P_FORM, (double)INT_MAX, SPHSTAB_EINVAL},
+      {P_FORM, (double)INT_MIN, SPHSTAB_EINVAL},
+      {P_DENSITY, -1, SPHSTAB_EINVAL},
+      {P_DENSITY, 3, SPHSTAB_EINVAL},
+      {P_DENSITY, (double)INT_MAX, SPHSTAB_EINVAL},
       {P_DENSITY, (double)INT_MIN, SPHSTAB_EINVAL},
   };
   sphstab_params good, q;
@@ -258,7 +300,8 @@ static void test_params_table(void)
   size_t i;
   int f, st;
   long ncase = 0;
-  test_begin("parameters: each field NaN, infinite, zero, negative, enums out of range; scene unchanged");
+  test_begin(
+      "parameters: each field NaN, infinite, zero, negative, enums out of range; scene unchanged");
   sphstab_params_init(&good);
   good.h = 1.37;
   s = sphstab_scene_alloc(&good, &st);
@@ -297,8 +340,8 @@ static void test_params_table(void)
     sphstab_params p = good;
     sphstab_scene *t;
     set_field(&p, ints[i].f, ints[i].v);
-    check_int(sphstab_params_check(&p), ints[i].want, "params_check(%s = %g)", field_name[ints[i].f],
-              ints[i].v);
+    check_int(sphstab_params_check(&p), ints[i].want, "params_check(%s = %g)",
+              field_name[ints[i].f], ints[i].v);
     st = -1;
     t = sphstab_scene_alloc(&p, &st);
     check_true(t == NULL && st == ints[i].want, "scene_alloc(%s = %g): NULL, status %d",
@@ -359,7 +402,8 @@ static void test_kernel_table(void)
   const int bad_dim[] = {0, -1, 4, INT_MAX, INT_MIN};
   size_t i, j;
   long ncase = 0;
-  test_begin("kernel functions: NULL, NaN, infinities, zero and negative values, bad dim; outputs untouched");
+  test_begin("kernel functions: NULL, NaN, infinities, zero and negative values, bad dim; outputs "
+             "untouched");
   /* kernel_eval: each output may be NULL (documented), so only k, dim, u, h. */
   for (j = 0; j < 4; j++) {
     for (i = 0; i < 8; i++) {
@@ -380,24 +424,29 @@ static void test_kernel_table(void)
       } else
         continue;
       st = sphstab_kernel_eval(kk, dim, u, h, &w, &dw, &d2w);
-      check_int(st, want, "kernel_eval(%s, dim %d, u %g, h %g)", kk ? "quintic" : "NULL", dim, u, h);
+      check_int(st, want, "kernel_eval(%s, dim %d, u %g, h %g)", kk ? "quintic" : "NULL", dim, u,
+                h);
       check_true(w == SENT && dw == SENT && d2w == SENT, "kernel_eval: outputs untouched");
       ncase++;
     }
   }
   {
     double w = SENT;
-    check_int(sphstab_kernel_eval(k, 1, 0.7, 1.3, NULL, NULL, NULL), SPHSTAB_OK, "all outputs NULL");
-    check_int(sphstab_kernel_eval(k, 3, 0.7, 1.3, &w, NULL, NULL), SPHSTAB_OK, "dim 3 is a kernel dim");
+    check_int(sphstab_kernel_eval(k, 1, 0.7, 1.3, NULL, NULL, NULL), SPHSTAB_OK,
+              "all outputs NULL");
+    check_int(sphstab_kernel_eval(k, 3, 0.7, 1.3, &w, NULL, NULL), SPHSTAB_OK,
+              "dim 3 is a kernel dim");
     check_true(w != SENT, "written on success");
   }
   for (i = 0; i < sizeof bad_eta / sizeof bad_eta[0]; i++) {
-    check_true(isnan(sphstab_odd_w2_sum(k, bad_eta[i])), "odd_w2_sum(h/dx = %g) is NaN", bad_eta[i]);
+    check_true(isnan(sphstab_odd_w2_sum(k, bad_eta[i])), "odd_w2_sum(h/dx = %g) is NaN",
+               bad_eta[i]);
     ncase++;
   }
   check_true(isnan(sphstab_odd_w2_sum(NULL, 1.3)), "odd_w2_sum(NULL) is NaN");
   for (i = 0; i < sizeof bad_h / sizeof bad_h[0]; i++) {
-    check_true(isnan(sphstab_h_from_support_radius(k, bad_h[i])), "h_from_support_radius(%g)", bad_h[i]);
+    check_true(isnan(sphstab_h_from_support_radius(k, bad_h[i])), "h_from_support_radius(%g)",
+               bad_h[i]);
     check_true(isnan(sphstab_h_from_dehnen_aly(k, 1, bad_h[i])), "h_from_dehnen_aly(%g)", bad_h[i]);
     ncase += 2;
   }
@@ -410,7 +459,8 @@ static void test_kernel_table(void)
                  isnan(sphstab_h_from_dehnen_aly(NULL, 1, 1.3)),
              "conversions of NULL are NaN");
   /* Table queries. */
-  check_true(sphstab_kernel_get(sphstab_kernel_count()) == NULL && sphstab_kernel_get((size_t)-1) == NULL,
+  check_true(sphstab_kernel_get(sphstab_kernel_count()) == NULL &&
+                 sphstab_kernel_get((size_t)-1) == NULL,
              "kernel_get out of range is NULL");
   check_true(sphstab_kernel_find(NULL) == NULL && sphstab_kernel_find("") == NULL &&
                  sphstab_kernel_find("Cubic") == NULL && sphstab_kernel_find("cubic ") == NULL,
@@ -438,10 +488,12 @@ static void test_kernel_table(void)
     memset(&def, 0, sizeof def); /* f = NULL */
     def.support = 2.0;
     st = -1;
-    check_true(sphstab_kernel_alloc(NULL, &st) == NULL && st == SPHSTAB_EINVAL, "kernel_alloc(NULL)");
+    check_true(sphstab_kernel_alloc(NULL, &st) == NULL && st == SPHSTAB_EINVAL,
+               "kernel_alloc(NULL)");
     check_true(sphstab_kernel_alloc(NULL, NULL) == NULL, "kernel_alloc(NULL, NULL status)");
     st = -1;
-    check_true(sphstab_kernel_alloc(&def, &st) == NULL && st == SPHSTAB_EINVAL, "kernel_alloc(f NULL)");
+    check_true(sphstab_kernel_alloc(&def, &st) == NULL && st == SPHSTAB_EINVAL,
+               "kernel_alloc(f NULL)");
     def.f = user_f;
     for (i = 0; i < sizeof bad_support / sizeof bad_support[0]; i++) {
       def.support = bad_support[i];

@@ -94,7 +94,8 @@ static void test_scene_alloc(void)
   sphstab_params p;
   long k;
   int st, done = 0;
-  test_begin("no leak from sphstab_scene_alloc and set_params, on success and on each failing allocation");
+  test_begin(
+      "no leak from sphstab_scene_alloc and set_params, on success and on each failing allocation");
   sphstab_params_init(&p);
   p.h = 2.3;
   p.density = SPHSTAB_DENSITY_SUMMATION;

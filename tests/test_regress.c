@@ -75,7 +75,8 @@ static void test_narrow_bands(void)
       {"s > 0 band, continuity, tension 1e-8", SPHSTAB_DENSITY_CONTINUITY, 2.28, -1e-8, 0.0, 0.0},
   };
   size_t i;
-  test_begin("max_growth finds unstable bands narrower than its grid (dt just above dt_max; s > 0 near the marginal line)");
+  test_begin("max_growth finds unstable bands narrower than its grid (dt just above dt_max; s > 0 "
+             "near the marginal line)");
   for (i = 0; i < sizeof v / sizeof v[0]; i++) {
     sphstab_params p;
     sphstab_scene *s;
@@ -105,8 +106,8 @@ static void test_narrow_bands(void)
     check_true(best > 0 && w > 0, "%s: the scan finds growth (%g at theta %g, band %g)", v[i].what,
                best, sth, w);
     tol = 2 * pow((1e-10 + 1e-7 * sth) / w, 2);
-    check_true(rate >= best * (1 - tol), "%s: search %.17g >= scan %.17g (tolerance %.2g)", v[i].what,
-               rate, best, tol);
+    check_true(rate >= best * (1 - tol), "%s: search %.17g >= scan %.17g (tolerance %.2g)",
+               v[i].what, rate, best, tol);
     check_rel(rate, best, tol + 2 * pow(M_PI / 2e8 / w, 2), "%s: search equals the scan's maximum",
               v[i].what);
     check_abs(th, sth, 1e-3, "%s: theta of the band", v[i].what);
@@ -131,7 +132,8 @@ static void test_shell_limit(void)
   /* params_check is the gate of scene_alloc and set_params (planning 4096
    * shells costs about 3 s, so it is not done here). */
   check_int(sphstab_params_check(&p), SPHSTAB_OK, "params_check at kappa h/dx = 4097");
-  check_true(isfinite(sphstab_odd_w2_sum(sphstab_kernel_find("cubic"), 2048.5)), "odd_w2_sum finite");
+  check_true(isfinite(sphstab_odd_w2_sum(sphstab_kernel_find("cubic"), 2048.5)),
+             "odd_w2_sum finite");
   p.h = nextafter(2048.5, 3000.0);
   check_int(sphstab_params_check(&p), SPHSTAB_EDOM, "params_check just above");
   check_true(sphstab_scene_alloc(&p, &st) == NULL && st == SPHSTAB_EDOM, "scene_alloc just above");
@@ -166,8 +168,8 @@ static void test_overflow_rejected(void)
   } v[] = {
       {"fuzzer: all fields 4.9e-324, dt 1e300", 4.9406564584124654e-324, 4.9406564584124654e-324,
        4.9406564584124654e-324, 4.9406564584124654e-324, 4.9406564584124654e-324,
-       4.9406564584124654e-324, 4.9406564584124654e-324, 1e300, "quadratic", SPHSTAB_FORM_DIFFERENCE,
-       SPHSTAB_EDOM},
+       4.9406564584124654e-324, 4.9406564584124654e-324, 1e300, "quadratic",
+       SPHSTAB_FORM_DIFFERENCE, SPHSTAB_EDOM},
       {"h = dx = m = 1e-110", 1e-110, 1e-110, 1e-110, 1.01, 1.0, 0.0, 0.0, 0.1, "cubic",
        SPHSTAB_FORM_PAPER, SPHSTAB_EDOM},
       {"dt = 1e160", 1.0, 1.0, 1.0, 1.01, 1.0, 0.0, 0.0, 1e160, "cubic", SPHSTAB_FORM_PAPER,
@@ -181,7 +183,8 @@ static void test_overflow_rejected(void)
   sphstab_params good;
   sphstab_scene *keep;
   int st;
-  test_begin("planning rejects scenes whose shell values or per-step roots overflow (SPHSTAB_EDOM)");
+  test_begin(
+      "planning rejects scenes whose shell values or per-step roots overflow (SPHSTAB_EDOM)");
   sphstab_params_init(&good);
   keep = sphstab_scene_alloc(&good, &st);
   for (i = 0; i < sizeof v / sizeof v[0]; i++) {
@@ -205,14 +208,16 @@ static void test_overflow_rejected(void)
     check_int(sphstab_scene_set_params(keep, &p), v[i].want, "%s: set_params", v[i].what);
     if (v[i].want != SPHSTAB_OK) {
       sphstab_scene_get_params(keep, &q);
-      check_true(q.dt == good.dt && q.h == good.h, "%s: failed set_params left the scene", v[i].what);
+      check_true(q.dt == good.dt && q.h == good.h, "%s: failed set_params left the scene",
+                 v[i].what);
     } else {
       double r, sv, th, rate, dtm, crit;
       sphstab_verdict verdict;
       int j;
       for (j = 0; j <= 16; j++) {
         double g;
-        check_true(sphstab_rs(s, M_PI * j / 16, &r, &sv) == SPHSTAB_OK && isfinite(r) && isfinite(sv),
+        check_true(sphstab_rs(s, M_PI * j / 16, &r, &sv) == SPHSTAB_OK && isfinite(r) &&
+                       isfinite(sv),
                    "%s: r, s finite at theta %d pi/16", v[i].what, j);
         check_true(sphstab_growth_rate(s, M_PI * j / 16, &g) == SPHSTAB_OK && isfinite(g),
                    "%s: rate finite", v[i].what);

@@ -48,14 +48,14 @@
  * of error to bound for each section.
  */
 
-#define NSCENE 2400        /* random scenes (each kernel x form x density 25 times) */
+#define NSCENE 2400 /* random scenes (each kernel x form x density 25 times) */
 
 /* SPHSTAB_TEST_QUICK in the environment (make valgrind) divides the number
  * of scenes and paths by QUICK: the same code paths, fewer repetitions. */
 #define QUICK 10
 static long quick = 1;
-#define FAR_REL 1e-12L     /* eigenvalue agreement away from double roots */
-#define FAR_CLASS 1e-13L   /* "away from double roots": predicted error below this */
+#define FAR_REL 1e-12L   /* eigenvalue agreement away from double roots */
+#define FAR_CLASS 1e-13L /* "away from double roots": predicted error below this */
 
 static const sphstab_density densities[] = {SPHSTAB_DENSITY_NEIGHBOUR, SPHSTAB_DENSITY_SUMMATION,
                                             SPHSTAB_DENSITY_CONTINUITY};
@@ -86,8 +86,8 @@ static void print_spec(const scene_spec *q)
 {
   printf("    [%s form %d density %d h/dx %.17g strain %.17g K %.17g alpha %.17g eps %g "
          "dt c/dx %.17g dx %.17g m %.17g]\n",
-         sphstab_kernel_name(sphstab_kernel_get(q->kernel)), (int)q->form, (int)q->density,
-         q->eta, q->strain, q->K, q->alpha, q->epsilon, q->tau, q->dx, q->mass);
+         sphstab_kernel_name(sphstab_kernel_get(q->kernel)), (int)q->form, (int)q->density, q->eta,
+         q->strain, q->K, q->alpha, q->epsilon, q->tau, q->dx, q->mass);
 }
 
 /* Plan a scene for spec q: rho0 = rho (1 - strain) with rho the estimator's
@@ -132,8 +132,8 @@ static scene_spec random_spec(size_t i)
   q.form = (sphstab_form)((i / nk) % 4);
   q.density = densities[(i / (4 * nk)) % 3];
   q.eta = urand() < 0.1 ? (urand() < 0.5 ? 0.3 : 20.0) : logu(0.3, 20.0);
-  q.strain = urand() < 0.1 ? (urand() < 0.5 ? 0.0 : (urand() < 0.5 ? -0.9 : 0.9))
-                           : -0.9 + 1.8 * urand();
+  q.strain =
+      urand() < 0.1 ? (urand() < 0.5 ? 0.0 : (urand() < 0.5 ? -0.9 : 0.9)) : -0.9 + 1.8 * urand();
   q.K = logu(1e-12, 1e12);
   q.alpha = urand() < 0.25 ? 0.0 : (urand() < 0.1 ? 1e3 : logu(1e-4, 1e3));
   q.epsilon = urand() < 0.5 ? 0.0 : logu(1e-4, 1.0);
@@ -211,7 +211,8 @@ static long double balanced(const double *a, int n, long double *b)
 /* max_i |a_i - b_p(i)| minimised over the permutations p of n <= 3 entries:
  * the distance between two spectra as multisets (a nearest-neighbour match
  * would accept a spectrum that repeats one eigenvalue twice). */
-static long double spectrum_distance(const long double complex *a, const long double complex *b, int n)
+static long double spectrum_distance(const long double complex *a, const long double complex *b,
+                                     int n)
 {
   static const int perm[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
   long double best = HUGE_VALL;
@@ -305,8 +306,8 @@ static void check_eig_at(const ctx *c, double th)
       esum = dt * dt * ds + dt * dr + 16 * OX_EPS * (cabsl(lam[0]) + fabsl(B)) +
              4 * OX_EPS * X / cabsl(lamL[0]);
       eprod = dt * dr + 8 * OX_EPS * (fabsl(C) + B * B + fabsl(D) + X);
-      check_abs((double)cabsl(sum - 2 * B), 0.0, (double)(2 * esum),
-                "eig sum vs 2B (%s theta %g)", kn, th);
+      check_abs((double)cabsl(sum - 2 * B), 0.0, (double)(2 * esum), "eig sum vs 2B (%s theta %g)",
+                kn, th);
       check_abs((double)cabsl(prod - C), 0.0, (double)(2 * eprod), "eig product vs C (%s theta %g)",
                 kn, th);
       if (err <= FAR_CLASS * lmax) {
@@ -330,8 +331,8 @@ static void check_eig_at(const ctx *c, double th)
       fa = balanced(a, 3, ab);
       Eb = 50 * OX_EPS * fa;
       e2 = dt * dt * ds + dt * dr;
-      check_abs((double)cabsl(e1 - e1L), 0.0, (double)(2 * (e2 + 3 * Eb)), "3x3 trace (%s theta %g)",
-                kn, th);
+      check_abs((double)cabsl(e1 - e1L), 0.0, (double)(2 * (e2 + 3 * Eb)),
+                "3x3 trace (%s theta %g)", kn, th);
       check_abs((double)cabsl(e2c - e2L), 0.0, (double)(2 * (e2 + dt * dr + 4 * fa * Eb)),
                 "3x3 e2 (%s theta %g)", kn, th);
       check_abs((double)cabsl(e3 - e3L), 0.0, (double)(2 * (dt * dr + 3 * fa * fa * Eb)),
@@ -349,7 +350,6 @@ static void check_eig_at(const ctx *c, double th)
         n_near3++;
       }
     }
-
   }
 
   /* LAPACKE on the library's matrix against the library's eigenvalues. */
@@ -388,7 +388,8 @@ static void check_eig_at(const ctx *c, double th)
     }
     if (n == 2) {
       det = (long double)a[0] * (long double)a[3] - (long double)a[1] * (long double)a[2];
-      check_abs((double)cabsl(sum - tr), 0.0, (double)(4 * Eb), "LAPACKE trace (%s theta %g)", kn, th);
+      check_abs((double)cabsl(sum - tr), 0.0, (double)(4 * Eb), "LAPACKE trace (%s theta %g)", kn,
+                th);
       check_abs((double)cabsl(prod - det), 0.0, (double)(2 * (2 * fa * Eb + Eb * Eb)),
                 "LAPACKE det (%s theta %g)", kn, th);
     }
@@ -396,8 +397,8 @@ static void check_eig_at(const ctx *c, double th)
       long double beta = 0.5L * ((long double)sv * dt * dt - (long double)r * dt);
       long double X = fabsl((long double)sv) * dt * dt + beta * beta;
       long double Dl = beta * beta + (long double)sv * dt * dt;
-      long double Ecf = n == 2 ? ox_root_shift(4 * OX_EPS * X, Dl) + 8 * OX_EPS * (lm + fabsl(1 + beta))
-                               : 0;
+      long double Ecf =
+          n == 2 ? ox_root_shift(4 * OX_EPS * X, Dl) + 8 * OX_EPS * (lm + fabsl(1 + beta)) : 0;
       if (kap * Eb + Ecf <= FAR_CLASS * lm) {
         n_far_lapack++;
         check_abs((double)spectrum_distance(lam, ll, nn), 0.0, (double)(FAR_REL * lm),
@@ -477,7 +478,8 @@ static void run_scene(const scene_spec *q, int mode, long *nscene, long *nrej)
      * 1e-75..1e75 (none is expected: m/dx is within 1e-4..1e4). */
     (*nrej)++;
     check_int(st, SPHSTAB_EDOM, "rejection status");
-    check_true(!(p.mass / p.dx > 1e-75 && p.mass / p.dx < 1e75), "only out-of-range densities rejected");
+    check_true(!(p.mass / p.dx > 1e-75 && p.mass / p.dx < 1e75),
+               "only out-of-range densities rejected");
     if (check_nfail_ > before)
       print_spec(q);
     return;
@@ -559,15 +561,16 @@ static void run_scene(const scene_spec *q, int mode, long *nscene, long *nrej)
         cs += o->w2[j];
         ca += fabsl(o->w2[j]);
       }
-      check_abs(crit, (double)(o->cT * o->T * cs),
-                (double)(4 * o->cT * (((long double)o->n + 16) * OX_EPS * fabsl(o->T) + o->dT) * ca),
-                "criterion vs oracle");
+      check_abs(
+          crit, (double)(o->cT * o->T * cs),
+          (double)(4 * o->cT * (((long double)o->n + 16) * OX_EPS * fabsl(o->T) + o->dT) * ca),
+          "criterion vs oracle");
       /* Verdict consistency: a criterion positive beyond the library's
        * zero tolerance (8 (n + 4) eps of the scale of s(pi), here with the
        * factor 2 for the oracle's own bound) means unstable; a stable
        * verdict means no sampled s is positive beyond its error bound. */
-      if (o->cT * o->T * cs > 16 * ((long double)o->n + 4) * OX_EPS * o->cT * fabsl(o->T) * ca +
-                                  4 * o->cT * o->dT * ca)
+      if (o->cT * o->T * cs >
+          16 * ((long double)o->n + 4) * OX_EPS * o->cT * fabsl(o->T) * ca + 4 * o->cT * o->dT * ca)
         check_int((int)v, SPHSTAB_UNSTABLE, "positive criterion: unstable");
       if (v == SPHSTAB_STABLE) {
         for (i = 0; i < nth; i++) {
@@ -629,7 +632,8 @@ static void test_sweep_eig(void)
 static void test_sweep_growth(void)
 {
   long nscene = 0, nrej = 0;
-  test_begin("stress: growth factor, rate, semi-discrete rate, search and criterion against the oracle");
+  test_begin(
+      "stress: growth factor, rate, semi-discrete rate, search and criterion against the oracle");
   sweep(MODE_GROWTH, &nscene, &nrej);
   printf("  %ld rate checks skipped (root error bound above |lambda|/2)\n", n_rate_skipped);
   check_true(n_rate_skipped * 100 < nscene, "rate checks skipped rarely");
@@ -813,7 +817,8 @@ static void test_dt_max(void)
       print_spec(&q);
     sphstab_scene_free(s);
   }
-  printf("  %ld stable scenes (%ld %ld %ld by density, %ld inviscid), %ld marginal, %ld with viscosity\n",
+  printf("  %ld stable scenes (%ld %ld %ld by density, %ld inviscid), %ld marginal, %ld with "
+         "viscosity\n",
          nstable, per_density[0], per_density[1], per_density[2], ninv, nmarg, nvisc);
   for (d = 0; d < 3; d++)
     check_true(per_density[d] >= 20 / quick, "stable scenes of density %zu", d);
@@ -951,9 +956,9 @@ static void test_marginal(void)
       double a, b, strain, alpha;
       int kind;
     } v[] = {
-        {"cubic", 1.40, 1.60, -0.02, 0.0, PATH_ETA},  {"cubic", 1.40, 1.60, -0.02, 0.5, PATH_ETA},
-        {"quartic", 1.9, 2.1, 0.02, 0.0, PATH_ETA},   {"quartic", 1.9, 2.1, 0.02, 0.5, PATH_ETA},
-        {"cubic", 0.9, 1.1, 0.02, 0.0, PATH_DT},      {"cubic", 0.9, 1.1, 0.02, 0.3, PATH_DT},
+        {"cubic", 1.40, 1.60, -0.02, 0.0, PATH_ETA},   {"cubic", 1.40, 1.60, -0.02, 0.5, PATH_ETA},
+        {"quartic", 1.9, 2.1, 0.02, 0.0, PATH_ETA},    {"quartic", 1.9, 2.1, 0.02, 0.5, PATH_ETA},
+        {"cubic", 0.9, 1.1, 0.02, 0.0, PATH_DT},       {"cubic", 0.9, 1.1, 0.02, 0.3, PATH_DT},
         {"wendland-c4", 0.9, 1.1, 0.03, 0.0, PATH_DT}, {"quintic", 0.9, 1.1, 0.01, 1e-6, PATH_DT},
     };
     size_t i;
