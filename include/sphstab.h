@@ -160,7 +160,7 @@ void sphstab_params_init(sphstab_params *p);
  * 1e-75..1e75, whose fourth power enters the coefficients). */
 int sphstab_params_check(const sphstab_params *p);
 
-/* Plan a scene: validate (kappa h/dx must not exceed 4097: at most 4096
+/* Plan a scene: validate (kappa h/dx must be below 4097: at most 4096
  * shells, so that every search is bounded), then precompute the neighbour
  * shells j dx <= kappa h (one exactly on the edge with half its inner
  * limits, as in sphstab_odd_w2_sum)

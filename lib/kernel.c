@@ -271,7 +271,7 @@ size_t sphstab__shell_count(double kappa, double h_over_dx)
    * (a shell exactly on the edge is kept, see sphstab__shell_f). */
   double x = kappa * h_over_dx;
   double n;
-  if (!(x < (double)SPHSTAB__MAX_SHELLS + 1.0))
+  if (!(x < (double)SPHSTAB__MAX_SHELLS + 1.0)) /* floor(x) <= 4096 shells */
     return (size_t)-1;
   n = floor(x);
   return n > 0.0 ? (size_t)n : 0;

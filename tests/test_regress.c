@@ -1,0 +1,271 @@
+/* test_regress.c: regression tests for library defects found by the stress sweeps and the fuzzer (issue 5). */
+#include <stdlib.h>
+
+#include "check.h"
+#include "sphstab.h"
+
+/* Max of the growth rate over a uniform scan of m points in (0, pi], then
+ * over 4001 points within one spacing of the best: a lower bound of the
+ * supremum that sphstab_max_growth must reach, and close to it.  *w is the
+ * half-width of the band of positive rate around the maximum (from the
+ * fine scan, or one coarse spacing if the band is wider). */
+static double scan_max(const sphstab_scene *s, int m, double *theta, double *w)
+{
+  double best = -HUGE_VAL, h = M_PI / m, c, g[4001];
+  int j, jb = 0, a, b;
+  for (j = 1; j <= m; j++) {
+    double th = M_PI * j / m, x;
+    sphstab_growth_rate(s, th, &x);
+    if (x > best) {
+      best = x;
+      *theta = th;
+    }
+  }
+  c = *theta;
+  for (j = 0; j <= 4000; j++) {
+    double th = c + h * (j - 2000) / 2000.0;
+    g[j] = -HUGE_VAL;
+    if (th <= 0 || th > M_PI)
+      continue;
+    sphstab_growth_rate(s, th, &g[j]);
+    if (g[j] > best) {
+      best = g[j];
+      *theta = th;
+      jb = j;
+    }
+  }
+  for (a = jb; a > 0 && g[a - 1] > 0; a--)
+    ;
+  for (b = jb; b < 4000 && g[b + 1] > 0; b++)
+    ;
+  *w = 0.5 * h * (b - a) / 2000.0;
+  return best;
+}
+
+/*
+ * sphstab_max_growth missed unstable bands narrower than its search grid
+ * (32 (n + 1) points).  With little or no viscosity every decaying mode has
+ * |lambda| = 1 exactly, so the rate is flat between grid points and no grid
+ * point was refined; the band was invisible.  Two kinds:
+ *   (a) dt just above dt_max: s dt^2 - 2 r dt + 4 < 0 on a narrow band
+ *       (cubic, h = dx, compression; at dt = dt_max (1 + 1e-5) the rate was
+ *       reported as 0 while modes grow at 4.5e-3 per unit time);
+ *   (b) s > 0 on a narrow band near the marginal line, where S1 = 0 lets the
+ *       kernel term win (cubic, summation density, h/dx = 2.28, strain
+ *       -1e-6: 7.4e-12 reported at theta = pi, 2.0e-4 at theta = 2.17).
+ * The reference is a scan of 100000 angles refined locally (scan_max).  The
+ * rate has a square-root cap over a band of half-width w (it goes like
+ * sqrt(s) or sqrt(-(s dt^2 - 2 r dt + 4))), so a theta off by d costs
+ * (d / w)^2 / 2 relative.  The search locates theta to its Brent tolerance
+ * d = 1e-10 + 1e-7 theta, the scan to pi / 2e8: the search must be at least
+ * the scan's maximum within 2 (d / w)^2, and the two agree to that plus
+ * the scan's own (pi / (2e8 w))^2.
+ */
+static void test_narrow_bands(void)
+{
+  static const struct {
+    const char *what;
+    sphstab_density density;
+    double eta, strain, alpha, dt_factor; /* dt_factor > 0: dt = dt_max (1 + dt_factor) */
+  } v[] = {
+      {"dt above dt_max, inviscid", SPHSTAB_DENSITY_NEIGHBOUR, 1.0, 0.02, 0.0, 1e-5},
+      {"dt above dt_max, alpha 1e-7", SPHSTAB_DENSITY_NEIGHBOUR, 1.0, 0.02, 1e-7, 1e-5},
+      {"dt 1e-8 above dt_max", SPHSTAB_DENSITY_NEIGHBOUR, 1.0, 0.02, 0.0, 1e-8},
+      {"s > 0 band, summation, tension 1e-6", SPHSTAB_DENSITY_SUMMATION, 2.28, -1e-6, 0.0, 0.0},
+      {"s > 0 band, continuity, tension 1e-8", SPHSTAB_DENSITY_CONTINUITY, 2.28, -1e-8, 0.0, 0.0},
+  };
+  size_t i;
+  test_begin("max_growth finds unstable bands narrower than its grid (dt just above dt_max; s > 0 "
+             "near the marginal line)");
+  for (i = 0; i < sizeof v / sizeof v[0]; i++) {
+    sphstab_params p;
+    sphstab_scene *s;
+    double rho, th, rate, sth = 0, best, w, tol;
+    int st;
+    sphstab_params_init(&p);
+    p.density = v[i].density;
+    p.h = v[i].eta * p.dx;
+    p.alpha = v[i].alpha;
+    s = sphstab_scene_alloc(&p, &st);
+    if (s == NULL) {
+      check_true(0, "%s: scene", v[i].what);
+      continue;
+    }
+    rho = sphstab_scene_density(s);
+    p.rho0 = rho * (1 - v[i].strain);
+    p.dt = 0.2 * p.dx / (sqrt(p.bulk_modulus * p.rho0) / rho);
+    sphstab_scene_set_params(s, &p);
+    if (v[i].dt_factor > 0) {
+      double dtm;
+      sphstab_dt_max(s, &dtm);
+      p.dt = dtm * (1 + v[i].dt_factor);
+      sphstab_scene_set_params(s, &p);
+    }
+    check_int(sphstab_max_growth(s, &th, &rate), SPHSTAB_OK, "%s: status", v[i].what);
+    best = scan_max(s, 100000, &sth, &w);
+    check_true(best > 0 && w > 0, "%s: the scan finds growth (%g at theta %g, band %g)", v[i].what,
+               best, sth, w);
+    tol = 2 * pow((1e-10 + 1e-7 * sth) / w, 2);
+    check_true(rate >= best * (1 - tol), "%s: search %.17g >= scan %.17g (tolerance %.2g)",
+               v[i].what, rate, best, tol);
+    check_rel(rate, best, tol + 2 * pow(M_PI / 2e8 / w, 2), "%s: search equals the scan's maximum",
+              v[i].what);
+    check_abs(th, sth, 1e-3, "%s: theta of the band", v[i].what);
+    sphstab_scene_free(s);
+  }
+  test_end();
+}
+
+/*
+ * The shell limit: at most 4096 shells j dx <= kappa h, i.e. kappa h/dx
+ * below 4097 (with the edge shell kept, kappa h/dx = 4097 exactly would be
+ * 4097 shells).  The double just below h/dx = 2048.5 (cubic, kappa 2) is
+ * accepted, 2048.5 itself rejected.  (This test was first written for the
+ * rule j dx < kappa h, under which 4097 was the largest accepted value.)
+ */
+static void test_shell_limit(void)
+{
+  sphstab_params p;
+  int st;
+  double below = nextafter(2048.5, 0.0);
+  test_begin("the shell limit: kappa h/dx just below 4097 (4096 shells) accepted, 4097 rejected");
+  sphstab_params_init(&p);
+  p.h = below;
+  /* params_check is the gate of scene_alloc and set_params (planning 4096
+   * shells costs about 3 s, so it is not done here). */
+  check_int(sphstab_params_check(&p), SPHSTAB_OK, "params_check just below kappa h/dx = 4097");
+  check_true(isfinite(sphstab_odd_w2_sum(sphstab_kernel_find("cubic"), below)), "odd_w2_sum finite");
+  p.h = 2048.5;
+  check_int(sphstab_params_check(&p), SPHSTAB_EDOM, "params_check at 4097 (4097 shells)");
+  check_true(sphstab_scene_alloc(&p, &st) == NULL && st == SPHSTAB_EDOM, "scene_alloc at 4097");
+  check_true(isnan(sphstab_odd_w2_sum(sphstab_kernel_find("cubic"), 2048.5)), "odd_w2_sum NaN");
+  test_end();
+}
+
+/*
+ * Found by make fuzz (tests/fuzz_scene.c): valid fields whose derived
+ * quantities overflow were planned without complaint, and the evaluations
+ * then returned SPHSTAB_OK with infinite or NaN values, or wrong answers:
+ *   - the fuzzer's input: every field 4.9e-324 (the smallest subnormal),
+ *     quadratic kernel, difference form, dt = 1e300: C_1 / h overflows, so
+ *     the shell values are infinite and sphstab_rs returned OK with NaN;
+ *   - h = dx = m = 1e-110: W'' ~ h^-3 overflows: s = inf with OK, verdict
+ *     MARGINAL, dt_max = inf, max_growth 0;
+ *   - the paper's tension scene with dt = 1e160: s dt^2 overflows, and
+ *     max_growth reported 0 for an unstable scene.
+ * sphstab.h: planning fails with SPHSTAB_EDOM when a derived quantity is
+ * out of range.  Planning now bounds |s| and |r| over theta from the shell
+ * sums and requires the roots of every step to stay finite.  Scenes just
+ * inside (K = 1e300 with dt = 1e-100, dt = 1e100) still plan and give
+ * finite results.
+ */
+static void test_overflow_rejected(void)
+{
+  static const struct {
+    const char *what;
+    double dx, h, mass, rho0, K, alpha, epsilon, dt;
+    const char *kernel;
+    sphstab_form form;
+    int want;
+  } v[] = {
+      {"fuzzer: all fields 4.9e-324, dt 1e300", 4.9406564584124654e-324, 4.9406564584124654e-324,
+       4.9406564584124654e-324, 4.9406564584124654e-324, 4.9406564584124654e-324,
+       4.9406564584124654e-324, 4.9406564584124654e-324, 1e300, "quadratic",
+       SPHSTAB_FORM_DIFFERENCE, SPHSTAB_EDOM},
+      {"h = dx = m = 1e-110", 1e-110, 1e-110, 1e-110, 1.01, 1.0, 0.0, 0.0, 0.1, "cubic",
+       SPHSTAB_FORM_PAPER, SPHSTAB_EDOM},
+      {"dt = 1e160", 1.0, 1.0, 1.0, 1.01, 1.0, 0.0, 0.0, 1e160, "cubic", SPHSTAB_FORM_PAPER,
+       SPHSTAB_EDOM},
+      {"K = 1e300, dt = 1e-100 (in range)", 1.0, 1.0, 1.0, 1.01, 1e300, 0.3, 0.0, 1e-100, "cubic",
+       SPHSTAB_FORM_PAPER, SPHSTAB_OK},
+      {"dt = 1e100 (in range)", 1.0, 1.3, 1.0, 1.01, 1.0, 0.3, 0.01, 1e100, "quintic",
+       SPHSTAB_FORM_SYMMETRIC, SPHSTAB_OK},
+  };
+  size_t i;
+  sphstab_params good;
+  sphstab_scene *keep;
+  int st;
+  test_begin(
+      "planning rejects scenes whose shell values or per-step roots overflow (SPHSTAB_EDOM)");
+  sphstab_params_init(&good);
+  keep = sphstab_scene_alloc(&good, &st);
+  for (i = 0; i < sizeof v / sizeof v[0]; i++) {
+    sphstab_params p, q;
+    sphstab_scene *s;
+    sphstab_params_init(&p);
+    p.kernel = sphstab_kernel_find(v[i].kernel);
+    p.dx = v[i].dx;
+    p.h = v[i].h;
+    p.mass = v[i].mass;
+    p.rho0 = v[i].rho0;
+    p.bulk_modulus = v[i].K;
+    p.alpha = v[i].alpha;
+    p.epsilon = v[i].epsilon;
+    p.dt = v[i].dt;
+    p.form = v[i].form;
+    check_int(sphstab_params_check(&p), SPHSTAB_OK, "%s: the fields are valid", v[i].what);
+    st = -1;
+    s = sphstab_scene_alloc(&p, &st);
+    check_int(st, v[i].want, "%s: scene_alloc", v[i].what);
+    check_int(sphstab_scene_set_params(keep, &p), v[i].want, "%s: set_params", v[i].what);
+    if (v[i].want != SPHSTAB_OK) {
+      sphstab_scene_get_params(keep, &q);
+      check_true(q.dt == good.dt && q.h == good.h, "%s: failed set_params left the scene",
+                 v[i].what);
+    } else {
+      double r, sv, th, rate, dtm, crit;
+      sphstab_verdict verdict;
+      int j;
+      for (j = 0; j <= 16; j++) {
+        double g;
+        check_true(sphstab_rs(s, M_PI * j / 16, &r, &sv) == SPHSTAB_OK && isfinite(r) &&
+                       isfinite(sv),
+                   "%s: r, s finite at theta %d pi/16", v[i].what, j);
+        check_true(sphstab_growth_rate(s, M_PI * j / 16, &g) == SPHSTAB_OK && isfinite(g),
+                   "%s: rate finite", v[i].what);
+      }
+      check_true(sphstab_stability(s, &verdict, &dtm) == SPHSTAB_OK && !isnan(dtm), "%s: stability",
+                 v[i].what);
+      check_true(sphstab_criterion(s, &crit) == SPHSTAB_OK && crit > 0, "%s: tension criterion > 0",
+                 v[i].what);
+      check_int((int)verdict, SPHSTAB_UNSTABLE, "%s: unstable in tension", v[i].what);
+      check_true(sphstab_max_growth(s, &th, &rate) == SPHSTAB_OK && isfinite(rate) && rate > 0,
+                 "%s: max_growth %g > 0", v[i].what, rate);
+      check_int(sphstab_scene_set_params(keep, &good), SPHSTAB_OK, "back to the default");
+    }
+    sphstab_scene_free(s);
+  }
+  sphstab_scene_free(keep);
+  test_end();
+}
+
+/*
+ * sphstab.h: when every mode decays, max_growth gives theta = 0, rate = 0.
+ * It returned rate = -0.0 (the negation of +0), which prints as "-0".
+ */
+static void test_zero_rate_sign(void)
+{
+  sphstab_params p;
+  sphstab_scene *s;
+  double th = -1, rate = -1;
+  int st;
+  test_begin("max_growth of a decaying scene: theta = 0 and rate = +0");
+  sphstab_params_init(&p);
+  p.rho0 = 0.98; /* compression: stable */
+  p.alpha = 0.3; /* every mode decays */
+  s = sphstab_scene_alloc(&p, &st);
+  check_int(sphstab_max_growth(s, &th, &rate), SPHSTAB_OK, "status");
+  check_true(th == 0.0 && rate == 0.0, "theta %g, rate %g", th, rate);
+  check_true(!signbit(rate), "rate is +0, not -0");
+  sphstab_scene_free(s);
+  test_end();
+}
+
+int main(void)
+{
+  test_narrow_bands();
+  test_shell_limit();
+  test_overflow_rejected();
+  test_zero_rate_sign();
+  return check_summary();
+}
