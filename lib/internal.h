@@ -77,6 +77,7 @@ struct sphstab_scene {
   double *w2;    /* W''_j */
   double *vis;   /* h (j dx) W'_j / ((j dx)^2 + epsilon h^2) */
   double w0;     /* W(0) */
+  double wsum;   /* W(0) + 2 sum_j W_j */
   double w1floor, w2floor; /* round-off floors: C_1 h^-2 max|f'|, C_1 h^-3 max|f''| */
   double rho;    /* uniform density of the estimator */
   sphstab__sums pi_sums;   /* sums at theta = pi (odd shells only) */

@@ -95,6 +95,13 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
     s1p += (double)j * s->w1[j - 1];
     s1pa += (double)j * (fabs(s->w1[j - 1]) + s->w1floor);
   }
+  {
+    /* W(0) + 2 sum_j W_j, smallest terms first, for the summation density. */
+    double sumw = 0.0;
+    for (j = s->n; j > 0; j--)
+      sumw += s->w[j - 1];
+    s->wsum = s->w0 + 2.0 * sumw;
+  }
   s->lw_kern = lwk;
   s->lw_kabs = lwka;
   s->vabs = vabs;
@@ -116,16 +123,13 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
  * finite (parameters outside the representable range). */
 static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
 {
-  double rho, T, c, dsig, b, cT, g, m = p->mass, sumw = 0.0;
-  size_t j;
+  double rho, T, c, dsig, b, cT, g, m = p->mass;
 
   if (p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
     rho = m / p->dx;
   } else {
     /* Summation: rho = m (W(0) + 2 sum_j W_j); continuity starts from it. */
-    for (j = s->n; j > 0; j--)
-      sumw += s->w[j - 1];
-    rho = m * (s->w0 + 2.0 * sumw);
+    rho = m * s->wsum;
   }
   /* sigma = -K (1 - rho0/rho) = -K (rho - rho0)/rho, without cancellation. */
   T = -p->bulk_modulus * ((rho - p->rho0) / rho) + 0.0; /* + 0.0: no -0 at zero stress */
@@ -198,13 +202,11 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh)
   if (q.kernel == NULL)
     q.kernel = sphstab__kernel_default();
   if (!fresh && same_geometry(&q, &s->p)) {
-    tmp = *s;
-    st = plan_scalars(&tmp, &q);
-    if (st != SPHSTAB_OK)
-      return st;
-    tmp.p = q;
-    *s = tmp;
-    return SPHSTAB_OK;
+    /* plan_scalars writes the scene only once every check has passed. */
+    st = plan_scalars(s, &q);
+    if (st == SPHSTAB_OK)
+      s->p = q;
+    return st;
   }
   /* New geometry: plan into a scratch scene so that a failure leaves s as
    * it was; the scratch shares nothing with s. */
