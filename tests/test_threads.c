@@ -1,4 +1,4 @@
-/* test_threads.c: scenes evaluated and searched from several threads at once give results bit-identical to a serial run. */
+/* test_threads.c: scenes, searches and simulations run from several threads at once give results bit-identical to a serial run. */
 #include <pthread.h>
 #include <stdlib.h>
 
@@ -170,6 +170,85 @@ static void run(void *(*fn)(void *), const sphstab_scene *shared, const char *wh
   }
 }
 
+/* Simulations: each thread runs the same NSIM simulations (its own sims,
+ * started from one shared const scene's eigenmode or a kick) and must get
+ * the serial run's final states and growth fits bit for bit. */
+#define NSIM 4
+#define SIM_N 128
+#define SIM_STEPS 400
+
+typedef struct {
+  double xi[SIM_N], v[SIM_N], a[SIM_STEPS + 1];
+  sphstab_growth_fit fit;
+  int status;
+} sim_record;
+
+static sphstab_params sim_specs[NSIM];
+static sim_record sim_serial[NSIM];
+static sphstab_scene *sim_scenes[NSIM]; /* shared, const while the threads run */
+
+static void make_sim_specs(void)
+{
+  int i;
+  for (i = 0; i < NSIM; i++) {
+    sphstab_params *p = &sim_specs[i];
+    sphstab_params_init(p);
+    p->dt = 0.2;
+    p->h = 1.0 + 0.3 * i;
+    p->form = (sphstab_form)(i % 4);
+    p->density = (sphstab_density)(i % 3);
+    p->alpha = i == 2 ? 0.3 : 0.0;
+    p->rho0 = 1.02 + 0.01 * i; /* tension */
+    sim_scenes[i] = sphstab_scene_alloc(p, NULL);
+  }
+}
+
+static void simulate(int i, sim_record *out)
+{
+  sphstab_sim *sim;
+  size_t done;
+  int st;
+  memset(out, 0, sizeof *out);
+  sim = sphstab_sim_alloc(&sim_specs[i], SIM_N, i == 3 ? SPHSTAB_FIXED_ENDS : SPHSTAB_PERIODIC, &st);
+  if (sim == NULL) {
+    out->status = st;
+    return;
+  }
+  if (i == 2)
+    sphstab_sim_set_viscosity(sim, SPHSTAB_VISC_APPROACH);
+  if (i == 3)
+    st = sphstab_sim_kick(sim, SIM_N / 2, 1e-10);
+  else
+    st = sphstab_sim_set_eigenmode(sim, sim_scenes[i], SIM_N / 2, 1e-10);
+  if (st == SPHSTAB_OK)
+    st = sphstab_sim_record(sim, SIM_STEPS,
+                            i == 3 ? SPHSTAB_RECORD_VELOCITY : SPHSTAB_RECORD_MODE_POSITION,
+                            SIM_N / 2, out->a, &done);
+  if (st == SPHSTAB_OK)
+    st = sphstab_sim_get_state(sim, out->xi, out->v);
+  if (st == SPHSTAB_OK)
+    st = sphstab_fit_growth(out->a, SIM_STEPS + 1, sim_specs[i].dt, &out->fit);
+  out->status = st;
+  sphstab_sim_free(sim);
+}
+
+static void *own_sims(void *arg)
+{
+  job *jb = (job *)arg;
+  int round, k;
+  for (round = 0; round < 3; round++)
+    for (k = 0; k < NSIM; k++) {
+      int i = (k + jb->id) % NSIM;
+      sim_record r;
+      simulate(i, &r);
+      if (r.status != SPHSTAB_OK)
+        jb->failures++;
+      else if (memcmp(&r, &sim_serial[i], sizeof r) != 0)
+        jb->mismatches++;
+    }
+  return NULL;
+}
+
 int main(void)
 {
   sphstab_kernel_def def;
@@ -210,6 +289,18 @@ int main(void)
   if (shared != NULL)
     run(shared_scene, shared, "shared scene");
   sphstab_scene_free(shared);
+  test_end();
+
+  test_begin("threads running their own simulations (from shared const scenes) match the serial run");
+  make_sim_specs();
+  for (i = 0; i < NSIM; i++) {
+    check_true(sim_scenes[i] != NULL, "sim scene %d", i);
+    simulate(i, &sim_serial[i]);
+    check_int(sim_serial[i].status, SPHSTAB_OK, "serial simulation %d", i);
+  }
+  run(own_sims, NULL, "own simulations");
+  for (i = 0; i < NSIM; i++)
+    sphstab_scene_free(sim_scenes[i]);
   test_end();
 
   sphstab_kernel_free(uk);
