@@ -52,7 +52,8 @@ int main(int argc, char **argv)
     if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
       usage(stdout);
       return 0;
-    } else if (i + 1 < argc && strcmp(argv[i], "--n") == 0 && number(argv[i + 1], &x) && x >= 7 &&
+    }
+    if (i + 1 < argc && strcmp(argv[i], "--n") == 0 && number(argv[i + 1], &x) && x >= 7 &&
                x <= 1e6) {
       n = (size_t)x;
       i++;

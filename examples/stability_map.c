@@ -55,12 +55,12 @@ enum {
 
 /* Options that apply only to some maps, to reject the others. */
 enum {
-  GIVEN_KERNEL = 1u << 0,
-  GIVEN_STRAIN = 1u << 1,
-  GIVEN_AT_STRAIN = 1u << 2,
-  GIVEN_THETA_RANGE = 1u << 3,
-  GIVEN_ROWS = 1u << 4,
-  GIVEN_THETA = 1u << 5
+  GIVEN_KERNEL = 1U << 0,
+  GIVEN_STRAIN = 1U << 1,
+  GIVEN_AT_STRAIN = 1U << 2,
+  GIVEN_THETA_RANGE = 1U << 3,
+  GIVEN_ROWS = 1U << 4,
+  GIVEN_THETA = 1U << 5
 };
 
 typedef struct {
@@ -615,7 +615,7 @@ static int theta_cell(sphstab_scene *s, double hdx, double theta, double c, doub
    * (translation); elsewhere a zero of s is a single point, not a band, and
    * the sign is taken as computed. */
   if (theta == M_PI)
-    sign = out->sign;
+    sign = out->sign > 0 ? 1 : out->sign < 0 ? -1 : 0;
   else
     sign = sv > 0.0 ? 1 : sv < 0.0 ? -1 : 0;
   out->code = (signed char)(sign > 0    ? (theta == M_PI ? CODE_2DX : CODE_OTHER)
@@ -798,7 +798,7 @@ static int compute(const options *o, cell *cells, task_result *res, long *thread
       progress_report(&pg, (t + 1) * w[0].cells_per_task);
     }
   } else {
-    long started = 0, done = 0, finished = 0;
+    long started = 0, done, finished = 0;
     for (i = 0; i < nthr; i++) {
       if (pthread_create(&tid[i], NULL, work, &w[i]) != 0)
         break;
@@ -940,7 +940,7 @@ static char glyph(const options *o, const render *rd, const cell *c, const char 
     d = (int)ceil(g / rd->step);
     d = d < 1 ? 1 : d > 9 ? 9 : d;
     *color = d <= 3 ? C_YELLOW : C_RED;
-    return (char)('0' + d);
+    return "0123456789"[d];
   case SHOW_DTMAX:
     if (c->code >= CODE_OTHER) {
       *color = C_RED;
@@ -954,10 +954,10 @@ static char glyph(const options *o, const render *rd, const cell *c, const char 
     d = d < 0 ? 0 : d > 9 ? 9 : d;
     /* Green when the chosen CFL number is within the limit. */
     *color = o->cfl <= c->dtmax ? C_GREEN : C_YELLOW;
-    return (char)('0' + d);
+    return "0123456789"[d];
   case SHOW_CRITERION:
     *color = c->sign > 0 ? C_RED : c->sign == 0 ? C_YELLOW : C_GREEN;
-    return c->sign > 0 ? '+' : c->sign == 0 ? '0' : '-';
+    return "-0+"[c->sign > 0 ? 2 : c->sign == 0 ? 1 : 0];
   default:
     switch (c->code) {
     case CODE_2DX:
@@ -1028,8 +1028,9 @@ static void print_x_axis(const options *o, int lw)
     rule[0] = '+';
     end = len;
   } else {
-    double m0 = ceil(o->x0 / step - 1e-9), m;
-    for (m = m0; (v = m * step) <= o->x1 + 1e-9 * step; m += 1.0) {
+    double m0 = ceil(o->x0 / step - 1e-9);
+    long im;
+    for (im = 0; (v = (m0 + (double)im) * step) <= o->x1 + 1e-9 * step; im++) {
       char t[32];
       long col = lround((v - o->x0) / span * (double)(n - 1)), start;
       int len = snprintf(t, sizeof t, "%g", fabs(v) < 1e-12 * step ? 0.0 : v);

@@ -64,37 +64,40 @@ static double window_rms(const double *P, size_t i0, size_t i1, double *slope)
   return res > 0.0 ? sqrt(res) : 0.0;
 }
 
-int sphstab_fit_growth(const double *a, size_t n, double dt, sphstab_growth_fit *fit)
+/* |x| for finite x, else 0. */
+static double mag(double x) { return sphstab__finite(x) ? fabs(x) : 0.0; }
+
+/* y_i = ln max |a_j| over j in [i - w + 1, i] (finite a_j only), by a
+ * monotone deque of indices (O(n)); 0 if some window holds no non-zero
+ * finite value (no logarithm). */
+static int log_envelope(const double *a, size_t n, size_t w, size_t *dq, double *y)
 {
-  double *y, *x, *P, c0, c1, cov11, dev, bslope = -HUGE_VAL;
-  size_t i, w, i0 = 0, i1 = 0, stride, minlen, blen = 0;
-  if (a == NULL || fit == NULL)
-    return SPHSTAB_EINVAL;
-  if (n < 8 || !sphstab__finite(dt) || dt <= 0.0)
-    return SPHSTAB_EDOM;
-  y = (double *)malloc((8 * n + 6) * sizeof *y);
-  if (y == NULL)
-    return SPHSTAB_ENOMEM;
-  x = y + n;
-  P = y + 2 * n;
-  w = n / 20 > 4 ? n / 20 : 4;
+  size_t i, head = 0, tail = 0; /* dq[head..tail): indices of decreasing |a| */
   for (i = 0; i < n; i++) {
-    size_t j, j0 = i + 1 >= w ? i + 1 - w : 0;
-    double e = 0.0;
-    x[i] = (double)i;
-    for (j = j0; j <= i; j++)
-      if (sphstab__finite(a[j]))
-        e = fmax(e, fabs(a[j]));
-    if (!(e > 0.0)) {
-      free(y);
-      return SPHSTAB_EDOM; /* no logarithm: the series is zero over w points */
-    }
-    y[i] = log(e);
+    double v = mag(a[i]);
+    while (tail > head && mag(a[dq[tail - 1]]) <= v)
+      tail--;
+    dq[tail++] = i;
+    while (dq[head] + w <= i)
+      head++;
+    v = mag(a[dq[head]]);
+    if (!(v > 0.0))
+      return 0;
+    y[i] = log(v);
   }
-  for (i = 0; i < 6; i++)
-    P[i] = 0.0;
+  return 1;
+}
+
+/* Prefix sums P[k] = sum_{i<k} of (1, i, i^2, y - y_0, i (y - y_0),
+ * (y - y_0)^2) for window_rms. */
+static void prefix_sums(const double *y, size_t n, double *P)
+{
+  size_t i;
+  int c;
+  for (c = 0; c < 6; c++)
+    P[c] = 0.0;
   for (i = 0; i < n; i++) {
-    double t = x[i], v = y[i] - y[0];
+    double t = (double)i, v = y[i] - y[0];
     P[6 * (i + 1) + 0] = P[6 * i + 0] + 1.0;
     P[6 * (i + 1) + 1] = P[6 * i + 1] + t;
     P[6 * (i + 1) + 2] = P[6 * i + 2] + t * t;
@@ -102,27 +105,66 @@ int sphstab_fit_growth(const double *a, size_t n, double dt, sphstab_growth_fit 
     P[6 * (i + 1) + 4] = P[6 * i + 4] + t * v;
     P[6 * (i + 1) + 5] = P[6 * i + 5] + v * v;
   }
-  stride = n / GRID > 1 ? n / GRID : 1;
-  minlen = n / 20 > 8 ? n / 20 : 8;
-  for (i = 0; i < n; i += stride) {
-    size_t e;
-    for (e = n - 1; e >= i + minlen - 1 && e < n; e = e >= stride ? e - stride : 0) {
-      double sl, rms = window_rms(P, i, e, &sl);
-      size_t len = e - i + 1;
-      if (rms <= RMS_TOL * (1.0 + fabs(sl) * 0.0)) {
+}
+
+/* The longest window [*i0, *i1] (ties: the steeper) with starts and ends on
+ * a grid of stride points, at least minlen long, straight to RMS_TOL; 0 if
+ * there is none. */
+static int best_window(const double *P, size_t n, size_t stride, size_t minlen, size_t *i0,
+                       size_t *i1)
+{
+  size_t start, blen = 0;
+  double bslope = -HUGE_VAL;
+  for (start = 0; start + minlen <= n; start += stride) {
+    size_t back;
+    /* Ends from the last point down; the first straight one is the longest
+     * from this start. */
+    for (back = 0; back * stride + start + minlen <= n; back++) {
+      size_t end = n - 1 - back * stride, len = end - start + 1;
+      double sl, rms = window_rms(P, start, end, &sl);
+      if (rms <= RMS_TOL) {
         if (len > blen || (len == blen && sl > bslope)) {
           blen = len;
           bslope = sl;
-          i0 = i;
-          i1 = e;
+          *i0 = start;
+          *i1 = end;
         }
-        break; /* shorter windows from this start cannot be longer */
-      }
-      if (e == 0)
         break;
+      }
     }
   }
-  if (blen == 0) {
+  return blen > 0;
+}
+
+int sphstab_fit_growth(const double *a, size_t n, double dt, sphstab_growth_fit *fit)
+{
+  double *y, *x, *P, c0, c1, cov11, dev;
+  size_t i, w, i0 = 0, i1 = 0, *dq;
+  int ok;
+  if (a == NULL || fit == NULL)
+    return SPHSTAB_EINVAL;
+  if (n < 8 || !sphstab__finite(dt) || dt <= 0.0)
+    return SPHSTAB_EDOM;
+  y = (double *)malloc((8 * n + 6) * sizeof *y);
+  dq = (size_t *)malloc(n * sizeof *dq);
+  if (y == NULL || dq == NULL) {
+    free(y);
+    free(dq);
+    return SPHSTAB_ENOMEM;
+  }
+  x = y + n;
+  P = y + 2 * n;
+  for (i = 0; i < n; i++)
+    x[i] = (double)i;
+  w = n / 20 > 4 ? n / 20 : 4;
+  ok = log_envelope(a, n, w, dq, y);
+  free(dq);
+  if (!ok) {
+    free(y);
+    return SPHSTAB_EDOM; /* the series is zero over w points */
+  }
+  prefix_sums(y, n, P);
+  if (!best_window(P, n, n / GRID > 1 ? n / GRID : 1, n / 20 > 8 ? n / 20 : 8, &i0, &i1)) {
     free(y);
     return SPHSTAB_ENOCONV; /* no window is straight to RMS_TOL */
   }

@@ -60,13 +60,12 @@ static long image(const sphstab_sim *sim, size_t I, size_t J, long c)
   return sim->periodic ? c - sim->unwrap[J] + sim->unwrap[I] : 0;
 }
 
-/* Build the rank order, the gaps between rank neighbours and the pair list;
- * SPHSTAB_ENOMEM if the pair list cannot grow (the old list is kept). */
-static int build(sphstab_sim *sim)
+/* Sort keys: each particle's position on the line, or on the ring with its
+ * number of wraps. */
+static void position_keys(sphstab_sim *sim)
 {
-  size_t n = sim->n, k, np = 0;
-  double reach = sim->kh + sim->skin;
-  for (k = 0; k < n; k++) {
+  size_t k;
+  for (k = 0; k < sim->n; k++) {
     double x = (double)k * sim->p.dx + sim->xi[k];
     if (sim->periodic) {
       double u = floor(x / sim->L);
@@ -76,50 +75,75 @@ static int build(sphstab_sim *sim)
       sim->key[k] = x;
     }
   }
+}
+
+/* Make room for pair np: grow the pair list and its per-pair gradients
+ * together.  On failure the list is incomplete, so the next step must
+ * rebuild it. */
+static int pair_room(sphstab_sim *sim, size_t np)
+{
+  size_t cap;
+  sphstab__pair *q;
+  double *g;
+  if (np < sim->pcap)
+    return SPHSTAB_OK;
+  cap = 2 * sim->pcap + 16;
+  q = (sphstab__pair *)realloc(sim->pair, cap * sizeof *q);
+  if (q != NULL)
+    sim->pair = q;
+  g = q ? (double *)realloc(sim->pgrad, cap * sizeof *g) : NULL;
+  if (g == NULL) {
+    sim->invalid = 1;
+    return SPHSTAB_ENOMEM;
+  }
+  sim->pgrad = g;
+  sim->pcap = cap;
+  return SPHSTAB_OK;
+}
+
+/* Walk up the order from rank k and append the pairs closer than the
+ * list's reach to the pair list at *np. */
+static int walk(sphstab_sim *sim, size_t k, size_t *np)
+{
+  size_t n = sim->n, I = sim->rank[k], t;
+  double reach = sim->kh + sim->skin;
+  for (t = 1; t < n; t++) {
+    size_t kk = k + t, J;
+    long w;
+    double d0;
+    if (kk >= n && !sim->periodic)
+      break;
+    J = sim->rank[kk % n];
+    w = image(sim, I, J, (long)(kk / n));
+    d0 = lattice(sim, I, J, w);
+    if (-(d0 + (sim->xi[I] - sim->xi[J])) >= reach) /* x_J^image - x_I */
+      break;
+    if (pair_room(sim, *np) != SPHSTAB_OK)
+      return SPHSTAB_ENOMEM;
+    sim->pair[*np].i = I;
+    sim->pair[*np].j = J;
+    sim->pair[*np].d0 = d0;
+    (*np)++;
+  }
+  return SPHSTAB_OK;
+}
+
+/* Build the rank order, the gaps between rank neighbours and the pair list;
+ * SPHSTAB_ENOMEM if the pair list cannot grow (then marked invalid). */
+static int build(sphstab_sim *sim)
+{
+  size_t n = sim->n, k, np = 0;
+  position_keys(sim);
   sort_ranks(sim);
   for (k = 0; k < n; k++) {
-    size_t I = sim->rank[k], t;
     /* Gap to the next rank (ring: the last wraps to the first). */
     if (k + 1 < n || sim->periodic) {
-      size_t J = sim->rank[(k + 1) % n];
-      long c = k + 1 < n ? 0 : 1;
-      sim->gap0[k] = -lattice(sim, I, J, image(sim, I, J, c));
+      size_t I = sim->rank[k], J = sim->rank[(k + 1) % n];
+      sim->gap0[k] = -lattice(sim, I, J, image(sim, I, J, k + 1 < n ? 0 : 1));
       sim->gapj[k] = J;
     }
-    for (t = 1; t < n; t++) {
-      size_t kk = k + t, J;
-      long c, w;
-      double d0, r;
-      if (kk >= n && !sim->periodic)
-        break;
-      J = sim->rank[kk % n];
-      c = (long)(kk / n);
-      w = image(sim, I, J, c);
-      d0 = lattice(sim, I, J, w);
-      r = d0 + (sim->xi[I] - sim->xi[J]); /* x_I - x_J^image, negative */
-      if (-r >= reach)
-        break;
-      if (np == sim->pcap) {
-        /* Grow the pair list and its per-pair gradients together; on
-         * failure the list is incomplete, so force a rebuild next time. */
-        size_t cap = 2 * sim->pcap;
-        sphstab__pair *q = (sphstab__pair *)realloc(sim->pair, cap * sizeof *q);
-        double *g;
-        if (q != NULL)
-          sim->pair = q;
-        g = q ? (double *)realloc(sim->pgrad, cap * sizeof *g) : NULL;
-        if (g == NULL) {
-          sim->invalid = 1;
-          return SPHSTAB_ENOMEM;
-        }
-        sim->pgrad = g;
-        sim->pcap = cap;
-      }
-      sim->pair[np].i = I;
-      sim->pair[np].j = J;
-      sim->pair[np].d0 = d0;
-      np++;
-    }
+    if (walk(sim, k, &np) != SPHSTAB_OK)
+      return SPHSTAB_ENOMEM;
   }
   sim->npair = np;
   sim->invalid = 0;
@@ -151,49 +175,62 @@ static int stale(const sphstab_sim *sim)
   return 0;
 }
 
+/* The neighbour-volume density 2m / (x_{l+1} - x_{l-1}) of the free
+ * particles, by rank; scratch holds the gaps. */
+static void neighbour_volume(const sphstab_sim *sim, double *rho, double *scratch)
+{
+  size_t n = sim->n, i, ngap = sim->periodic ? n : n - 1;
+  double m = sim->p.mass;
+  for (i = 0; i < ngap; i++) {
+    size_t I = sim->rank[i], J = sim->gapj[i];
+    scratch[i] = sim->gap0[i] + (sim->xi[J] - sim->xi[I]);
+  }
+  for (i = 0; i < n; i++) {
+    size_t I = sim->rank[i];
+    if (sim->held[I])
+      continue;
+    /* A free particle at an end of a fixed-ends chain (it has passed
+     * through the held particles, which late in a clumping run happens)
+     * has one neighbour: the one-sided volume. */
+    if (!sim->periodic && i == 0)
+      rho[I] = m / scratch[0];
+    else if (!sim->periodic && i + 1 == n)
+      rho[I] = m / scratch[n - 2];
+    else
+      rho[I] = 2.0 * m / (scratch[i] + scratch[i > 0 ? i - 1 : n - 1]);
+  }
+}
+
+/* The summation density m sum_J W(|x_I - x_J|) (J = I included) of the free
+ * particles; scratch holds the sums. */
+static void summation(const sphstab_sim *sim, double *rho, double *scratch)
+{
+  size_t n = sim->n, i, p;
+  double c1 = sim->k->norm[0] / sim->p.h, hi = 1.0 / sim->p.h;
+  for (i = 0; i < n; i++)
+    scratch[i] = sim->w0;
+  for (p = 0; p < sim->npair; p++) {
+    const sphstab__pair *q = &sim->pair[p];
+    double r = q->d0 + (sim->xi[q->i] - sim->xi[q->j]), f[3];
+    sphstab__kernel_f(sim->k, 1, fabs(r) * hi, f);
+    scratch[q->i] += c1 * f[0];
+    scratch[q->j] += c1 * f[0];
+  }
+  for (i = 0; i < n; i++)
+    if (!sim->held[i])
+      rho[i] = sim->p.mass * scratch[i];
+}
+
 /* Densities of the free particles into rho from the current positions, for
  * the neighbour-volume or summation estimator (continuity keeps its state);
  * held particles are not written.  scratch has room for n values. */
 static void densities(const sphstab_sim *sim, sphstab_density estimator, double *rho,
                       double *scratch)
 {
-  size_t n = sim->n, i, p;
-  double m = sim->p.mass;
-  if (estimator == SPHSTAB_DENSITY_NEIGHBOUR) {
-    size_t ngap = sim->periodic ? n : n - 1;
-    for (i = 0; i < ngap; i++) {
-      size_t I = sim->rank[i], J = sim->gapj[i];
-      scratch[i] = sim->gap0[i] + (sim->xi[J] - sim->xi[I]);
-    }
-    for (i = 0; i < n; i++) {
-      size_t I = sim->rank[i];
-      if (sim->held[I])
-        continue;
-      /* A free particle at an end of a fixed-ends chain (it has passed
-       * through the held particles, which late in a clumping run happens)
-       * has one neighbour: the one-sided volume. */
-      if (!sim->periodic && i == 0)
-        rho[I] = m / scratch[0];
-      else if (!sim->periodic && i + 1 == n)
-        rho[I] = m / scratch[n - 2];
-      else
-        rho[I] = 2.0 * m / (scratch[i] + scratch[i > 0 ? i - 1 : n - 1]);
-    }
-  } else if (estimator == SPHSTAB_DENSITY_SUMMATION) {
-    double c1 = sim->k->norm[0] / sim->p.h, hi = 1.0 / sim->p.h;
-    for (i = 0; i < n; i++)
-      scratch[i] = sim->w0;
-    for (p = 0; p < sim->npair; p++) {
-      const sphstab__pair *q = &sim->pair[p];
-      double r = q->d0 + (sim->xi[q->i] - sim->xi[q->j]), f[3];
-      sphstab__kernel_f(sim->k, 1, fabs(r) * hi, f);
-      scratch[q->i] += c1 * f[0];
-      scratch[q->j] += c1 * f[0];
-    }
-    for (i = 0; i < n; i++)
-      if (!sim->held[i])
-        rho[i] = m * scratch[i];
-  }
+  if (estimator == SPHSTAB_DENSITY_NEIGHBOUR)
+    neighbour_volume(sim, rho, scratch);
+  else if (estimator == SPHSTAB_DENSITY_SUMMATION)
+    summation(sim, rho, scratch);
 }
 
 /* Accelerations a^n of all particles (held ones are ignored later); for
@@ -258,47 +295,67 @@ static void accelerations(sphstab_sim *sim)
   }
 }
 
-/* One step; SPHSTAB_EBLOWUP (state unchanged) if it would produce a
- * non-finite value. */
-static int step_once(sphstab_sim *sim)
+/* 1 if the velocity and position updates of the free particles are all
+ * finite (and so are their densities). */
+static int update_finite(const sphstab_sim *sim)
 {
-  size_t n = sim->n, i, p;
+  size_t i;
   double dt = sim->p.dt;
-  int st;
-  if (stale(sim) && (st = build(sim)) != SPHSTAB_OK)
-    return st;
-  densities(sim, sim->p.density, sim->rho, sim->tmp);
-  accelerations(sim);
-  /* Check the whole update before committing any of it. */
-  for (i = 0; i < n; i++) {
+  for (i = 0; i < sim->n; i++) {
     double vn, xn;
     if (sim->held[i])
       continue;
     vn = sim->v[i] + dt * sim->acc[i];
     xn = sim->xi[i] + dt * vn;
     if (!sphstab__finite(vn) || !sphstab__finite(xn) || !sphstab__finite(sim->rho[i]))
+      return 0;
+  }
+  return 1;
+}
+
+/* Continuity density: rho^{n+1} = rho^n + dt sum_J m (v_I - v_J)^{n+1/2}
+ * dW(x_I^n - x_J^n)/dx_I with the gradients of the force pass;
+ * SPHSTAB_EBLOWUP (nothing written) if a new density is not finite. */
+static int continuity_update(sphstab_sim *sim)
+{
+  size_t n = sim->n, i, p;
+  double dt = sim->p.dt, m = sim->p.mass;
+  for (i = 0; i < n; i++)
+    sim->tmp[i] = 0.0;
+  for (p = 0; p < sim->npair; p++) {
+    const sphstab__pair *q = &sim->pair[p];
+    double vi = sim->v[q->i] + (sim->held[q->i] ? 0.0 : dt * sim->acc[q->i]);
+    double vj = sim->v[q->j] + (sim->held[q->j] ? 0.0 : dt * sim->acc[q->j]);
+    double d = m * (vi - vj) * sim->pgrad[p];
+    sim->tmp[q->i] += d;
+    sim->tmp[q->j] += d;
+  }
+  for (i = 0; i < n; i++)
+    if (!sim->held[i] && !sphstab__finite(sim->rho[i] + dt * sim->tmp[i]))
       return SPHSTAB_EBLOWUP;
-  }
-  if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY) {
-    double m = sim->p.mass;
-    for (i = 0; i < n; i++)
-      sim->tmp[i] = 0.0;
-    for (p = 0; p < sim->npair; p++) {
-      const sphstab__pair *q = &sim->pair[p];
-      double vi = sim->v[q->i] + (sim->held[q->i] ? 0.0 : dt * sim->acc[q->i]);
-      double vj = sim->v[q->j] + (sim->held[q->j] ? 0.0 : dt * sim->acc[q->j]);
-      double d = m * (vi - vj) * sim->pgrad[p];
-      sim->tmp[q->i] += d;
-      sim->tmp[q->j] += d;
-    }
-    for (i = 0; i < n; i++)
-      if (!sim->held[i] && !sphstab__finite(sim->rho[i] + dt * sim->tmp[i]))
-        return SPHSTAB_EBLOWUP;
-    for (i = 0; i < n; i++)
-      if (!sim->held[i])
-        sim->rho[i] += dt * sim->tmp[i];
-  }
-  for (i = 0; i < n; i++) {
+  for (i = 0; i < n; i++)
+    if (!sim->held[i])
+      sim->rho[i] += dt * sim->tmp[i];
+  return SPHSTAB_OK;
+}
+
+/* One step; SPHSTAB_EBLOWUP (state unchanged) if it would produce a
+ * non-finite value: the whole update is checked before any of it is
+ * committed. */
+static int step_once(sphstab_sim *sim)
+{
+  size_t i;
+  double dt = sim->p.dt;
+  int st;
+  if (stale(sim) && (st = build(sim)) != SPHSTAB_OK)
+    return st;
+  densities(sim, sim->p.density, sim->rho, sim->tmp);
+  accelerations(sim);
+  if (!update_finite(sim))
+    return SPHSTAB_EBLOWUP;
+  if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY && (st = continuity_update(sim)) != SPHSTAB_OK)
+    return st;
+  for (i = 0; i < sim->n; i++) {
     if (sim->held[i])
       continue;
     sim->v[i] += dt * sim->acc[i];

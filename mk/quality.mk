@@ -3,7 +3,8 @@
 #   make cppcheck     cppcheck on lib/, tests/, examples/, bench/ (suppressions: mk/cppcheck.supp)
 #   make tidy         clang-tidy on the same files (.clang-tidy, tests/.clang-tidy)
 #   make tsan         tests/test_threads.c under ThreadSanitizer (build/tsan)
-#   make fuzz         libFuzzer on tests/fuzz_scene.c for FUZZ_SECONDS (build/fuzz)
+#   make fuzz         libFuzzer on tests/fuzz_scene.c and tests/fuzz_map_options.c,
+#                     FUZZ_SECONDS each (build/fuzz)
 #   make quality      all of them (valgrind last: the slowest)
 # make test SANITIZE=1 (ASan + UBSan) lives in the main Makefile.
 
@@ -65,5 +66,12 @@ fuzz: build/config.mk
 	@mkdir -p $(FUZZ_B)/corpus
 	$(FUZZ_B)/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
 	    -print_final_stats=1 -artifact_prefix=$(FUZZ_B)/ $(FUZZ_B)/corpus
+	$(CLANG) $(WARN) -Iinclude -O1 -g -pthread -fsanitize=fuzzer $(FUZZ_SAN) tests/fuzz_map_options.c \
+	    -o $(FUZZ_B)/fuzz_map_options $(FUZZ_B)/libsphstab.a $(LIBS)
+	@mkdir -p $(FUZZ_B)/corpus-map
+	@printf -- '--kernel\nquartic\n--format\ncsv\n--cols\n4\n--rows\n3' > $(FUZZ_B)/corpus-map/seed1
+	@printf -- '--map\ntheta\n--hdx\n1:2\n--cols\n3\n--rows\n2\n--show\ngrowth' > $(FUZZ_B)/corpus-map/seed2
+	$(FUZZ_B)/fuzz_map_options -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    -close_fd_mask=3 -print_final_stats=1 -artifact_prefix=$(FUZZ_B)/map- $(FUZZ_B)/corpus-map
 
 quality: cppcheck tidy tsan fuzz valgrind

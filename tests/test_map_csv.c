@@ -103,7 +103,7 @@ static int read_csv(const char *args, row *out, int max)
     w->theta = strtod(f[10], NULL);
     copy(w->verdict, sizeof w->verdict, f[11]);
     w->crit = strtod(f[12], NULL);
-    w->sign = atoi(f[13]);
+    w->sign = (int)strtol(f[13], NULL, 10);
     w->growth = strtod(f[14], NULL);
     w->dtmax = strtod(f[15], NULL);
     n++;
@@ -353,9 +353,9 @@ static void test_matrix(void)
         check_int(ix, 45, "matrix x values");
         continue;
       }
-      check_rel(v, rows[iy * 45].strain, MATRIX, "matrix y %d", iy);
+      check_rel(v, rows[(size_t)iy * 45].strain, MATRIX, "matrix y %d", iy);
       for (q = end, ix = 0; (v = strtod(q, &end)), end != q; q = end, ix++) {
-        const row *w = &rows[iy * 45 + ix];
+        const row *w = &rows[(size_t)iy * 45 + (size_t)ix];
         if (k == 0) {
           int code = strcmp(w->verdict, "unstable") == 0   ? (w->sign > 0 ? 3 : 2)
                      : strcmp(w->verdict, "marginal") == 0 ? 1

@@ -70,9 +70,11 @@ static void jacobian(sphstab_sim *sim, const sphstab_params *p, double rho, size
 {
   size_t n = sphstab_sim_size(sim), col, i;
   int n3 = m == 3;
+  if (m > 3)
+    return; /* sphstab_amplification never gives more */
   eps *= p->dx;
   for (col = 0; col < m; col++) {
-    double up[3], um[3], scale = col == 2 ? rho / p->dx : 1.0;
+    double up[3] = {0, 0, 0}, um[3] = {0, 0, 0}, scale = col == 2 ? rho / p->dx : 1.0;
     int sg;
     for (sg = 0; sg < 2; sg++) {
       double a = sg ? -eps : eps;
@@ -102,10 +104,14 @@ static double jacobian_error(const sphstab_params *p, size_t n, size_t k)
 {
   sphstab_sim *sim = sim_alloc(p, n, SPHSTAB_PERIODIC);
   sphstab_scene *s = sphstab_scene_alloc(p, NULL);
-  double A[9], J1[9], J2[9], err = 0, norm = 0, th;
-  size_t m, i, j;
+  double A[9], J1[9] = {0}, J2[9] = {0}, err = 0, norm = 0, th;
+  size_t m = 0, i, j;
   th = 2 * k == n ? M_PI : 2 * M_PI * (double)k / (double)n;
-  sphstab_amplification(s, th, A, &m);
+  if (sphstab_amplification(s, th, A, &m) != SPHSTAB_OK || m > 3) {
+    sphstab_sim_free(sim);
+    sphstab_scene_free(s);
+    return HUGE_VAL; /* fails the check */
+  }
   jacobian(sim, p, sphstab_scene_density(s), m, k, 5e-8, J1);
   jacobian(sim, p, sphstab_scene_density(s), m, k, 1e-7, J2);
   for (i = 0; i < m; i++) {
@@ -442,7 +448,7 @@ static double noise(unsigned long *state)
 static void test_momentum(void)
 {
   const size_t n = 200;
-  double xi[200], v[200], scale = 0, drift[2];
+  double xi[200], v[200], scale, drift[2];
   unsigned long seed = 12345;
   size_t i, f;
   test_begin("momentum conserved to round-off over 1e4 steps (symmetric form, periodic)");
