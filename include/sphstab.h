@@ -178,6 +178,11 @@ void sphstab_scene_free(sphstab_scene *s);
 int sphstab_scene_set_params(sphstab_scene *s, const sphstab_params *p);
 int sphstab_scene_get_params(const sphstab_scene *s, sphstab_params *p);
 
+/* The fast path of a map over the stress state: new rho0 and K (both
+ * finite and > 0, else EDOM), everything else kept; O(1), equal to
+ * sphstab_scene_set_params with those two fields changed. */
+int sphstab_scene_set_material(sphstab_scene *s, double rho0, double bulk_modulus);
+
 double sphstab_scene_density(const sphstab_scene *s);     /* uniform rho of the chosen estimator */
 double sphstab_scene_stress(const sphstab_scene *s);      /* T, positive in tension */
 double sphstab_scene_sound_speed(const sphstab_scene *s); /* c, c^2 = K rho0 / rho^2 */

@@ -123,7 +123,7 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
  * finite (parameters outside the representable range). */
 static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
 {
-  double rho, T, c, dsig, b, cT, g, m = p->mass;
+  double rho, ir, ir2, T, c, dsig, cb, cT, g, aK, aP, aV, sb, rb, m = p->mass, K = p->bulk_modulus;
 
   if (p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
     rho = m / p->dx;
@@ -131,57 +131,47 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
     /* Summation: rho = m (W(0) + 2 sum_j W_j); continuity starts from it. */
     rho = m * s->wsum;
   }
+  /* rho^4 enters g: outside RHO_MIN..RHO_MAX it would overflow or underflow
+   * and the coefficients would be silently wrong.  Inside, one division
+   * and multiplications by 1/rho (this is the per-cell cost of a map over
+   * the stress state). */
+  if (!(rho > RHO_MIN && rho < RHO_MAX))
+    return SPHSTAB_EDOM;
+  ir = 1.0 / rho;
+  ir2 = ir * ir;
   /* sigma = -K (1 - rho0/rho) = -K (rho - rho0)/rho, without cancellation. */
-  T = -p->bulk_modulus * ((rho - p->rho0) / rho) + 0.0; /* + 0.0: no -0 at zero stress */
-  c = sqrt(p->bulk_modulus * p->rho0) / rho;
-  dsig = -p->bulk_modulus * p->rho0 / (rho * rho);
-  switch (p->form) {
-  case SPHSTAB_FORM_ASYMMETRIC:
-    cT = 1.0;
-    b = -T / (rho * rho * rho);
-    break;
-  case SPHSTAB_FORM_SYMMETRIC:
-    cT = 2.0;
-    b = -2.0 * T / (rho * rho * rho);
-    break;
-  case SPHSTAB_FORM_DIFFERENCE:
-    cT = 0.0;
-    b = 0.0;
-    break;
-  default: /* SPHSTAB_FORM_PAPER */
-    cT = 1.0;
-    b = 0.0;
-    break;
-  }
-  g = dsig / (rho * rho) + b;
-  {
-    double aK = 2.0 * m * cT * T / (rho * rho);
-    double aP = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2.0 * g * rho * rho : 4.0 * g * m * m;
-    double aV = 2.0 * m * p->alpha * c / rho;
-    /* Bounds on |s| and |r| over theta and on the long-wave limits:
-     * |1 - cos j theta| <= 2 j^2, |S1 sin theta| and S1^2 are below
-     * lw_pabs / 2, and |r| <= 2 aV sum |vis_j|.  They are not finite when a
-     * shell value is not (C_1 / h^3 overflows for a tiny h), and every sum,
-     * root and 2x2 matrix entry of an evaluation stays finite when
-     * sb dt^2 + rb dt <= DBL_MAX / 16 (B, sqrt(D) and the roots are then
-     * below DBL_MAX / 4). */
-    double sb = 3.0 * (fabs(aK) * s->lw_kabs + fabs(aP) * s->lw_pabs), rb = 2.0 * aV * s->vabs;
-    /* rho^4 enters g: outside RHO_MIN..RHO_MAX it would overflow or
-     * underflow and the coefficients would be silently wrong. */
-    if (!(rho > RHO_MIN && rho < RHO_MAX) || !sphstab__finite(T) || !sphstab__finite(c) ||
-        !sphstab__finite(g) || !sphstab__finite(aK) || !sphstab__finite(aP) ||
-        !sphstab__finite(aV) || !(sb * p->dt * p->dt + rb * p->dt <= DBL_MAX / 16.0))
-      return SPHSTAB_EDOM;
-    s->rho = rho;
-    s->T = T;
-    s->c = c;
-    s->g = g;
-    s->cT = cT;
-    s->aK = aK;
-    s->aP = aP;
-    s->aV = aV;
-    s->visc_on = p->alpha > 0.0;
-  }
+  T = -K * ((rho - p->rho0) * ir) + 0.0; /* + 0.0: no -0 at zero stress */
+  c = sqrt(K * p->rho0) * ir;
+  dsig = -K * p->rho0 * ir2;
+  /* The form: c_T multiplies the kernel term, b = -c_b T / rho^3 adds to g. */
+  cT = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_DIFFERENCE ? 0.0 : 1.0;
+  cb = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_ASYMMETRIC ? 1.0 : 0.0;
+  g = dsig * ir2 - cb * T * ir2 * ir;
+  aK = 2.0 * m * cT * T * ir2;
+  aP = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2.0 * g * rho * rho : 4.0 * g * m * m;
+  aV = 2.0 * m * p->alpha * c * ir;
+  /* Bounds on |s| and |r| over theta and on the long-wave limits:
+   * |1 - cos j theta| <= 2 j^2, |S1 sin theta| and S1^2 are below
+   * lw_pabs / 2, and |r| <= 2 aV sum |vis_j|.  They are not finite when a
+   * shell value is not (C_1 / h^3 overflows for a tiny h), and every sum,
+   * root and 2x2 matrix entry of an evaluation stays finite when
+   * sb dt^2 + rb dt <= DBL_MAX / 16 (B, sqrt(D) and the roots are then
+   * below DBL_MAX / 4). */
+  sb = 3.0 * (fabs(aK) * s->lw_kabs + fabs(aP) * s->lw_pabs);
+  rb = 2.0 * aV * s->vabs;
+  if (!sphstab__finite(T) || !sphstab__finite(c) || !sphstab__finite(g) ||
+      !sphstab__finite(aK) || !sphstab__finite(aP) || !sphstab__finite(aV) ||
+      !(sb * p->dt * p->dt + rb * p->dt <= DBL_MAX / 16.0))
+    return SPHSTAB_EDOM;
+  s->rho = rho;
+  s->T = T;
+  s->c = c;
+  s->g = g;
+  s->cT = cT;
+  s->aK = aK;
+  s->aP = aP;
+  s->aV = aV;
+  s->visc_on = p->alpha > 0.0;
   return SPHSTAB_OK;
 }
 
@@ -268,6 +258,28 @@ int sphstab_scene_set_params(sphstab_scene *s, const sphstab_params *p)
   if (s == NULL || p == NULL)
     return SPHSTAB_EINVAL;
   return plan(s, p, 0);
+}
+
+int sphstab_scene_set_material(sphstab_scene *s, double rho0, double bulk_modulus)
+{
+  sphstab_params q;
+  int st;
+  if (s == NULL)
+    return SPHSTAB_EINVAL;
+  if (!sphstab__finite(rho0) || !(rho0 > 0.0) || !sphstab__finite(bulk_modulus) ||
+      !(bulk_modulus > 0.0))
+    return SPHSTAB_EDOM;
+  q = s->p;
+  q.rho0 = rho0;
+  q.bulk_modulus = bulk_modulus;
+  /* Only the scalar layer depends on them; it writes the scene only once
+   * its checks have passed. */
+  st = plan_scalars(s, &q);
+  if (st == SPHSTAB_OK) {
+    s->p.rho0 = rho0;
+    s->p.bulk_modulus = bulk_modulus;
+  }
+  return st;
 }
 
 int sphstab_scene_get_params(const sphstab_scene *s, sphstab_params *p)

@@ -548,6 +548,23 @@ static void test_replan(void)
     sphstab_scene_free(b);
     p = q;
   }
+  /* The fast path for the stress state equals set_params exactly. */
+  q = p;
+  q.rho0 *= 1.0173;
+  q.bulk_modulus *= 0.731;
+  b = must_alloc(&q);
+  check_int(sphstab_scene_set_material(a, q.rho0, q.bulk_modulus), SPHSTAB_OK, "set_material");
+  for (j = 0; j <= 20; j++) {
+    double th = M_PI * j / 20, r1, s1, r2, s2;
+    sphstab_rs(a, th, &r1, &s1);
+    sphstab_rs(b, th, &r2, &s2);
+    check_true(r1 == r2 && s1 == s2, "set_material: identical r, s at %g", th);
+  }
+  sphstab_scene_free(b);
+  check_int(sphstab_scene_set_material(a, -1.0, 1.0), SPHSTAB_EDOM, "set_material rho0 < 0");
+  check_int(sphstab_scene_set_material(a, 1.0, (double)NAN), SPHSTAB_EDOM, "set_material K NaN");
+  check_int(sphstab_scene_set_material(NULL, 1.0, 1.0), SPHSTAB_EINVAL, "set_material NULL");
+  p = q;
   /* A failed re-plan leaves the scene as it was. */
   q = p;
   q.h = -1;
