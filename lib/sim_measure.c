@@ -26,30 +26,39 @@ static void mode_trig(size_t k, size_t i, size_t n, double *c, double *s)
   *s = sin(a);
 }
 
+/* The state array of a field: positions, velocities, or the density of
+ * continuity (the only estimator where it is state; ENOTSUP otherwise). */
+static int field_of(const sphstab_sim *sim, sphstab_field field, double **f)
+{
+  switch (field) {
+  case SPHSTAB_FIELD_POSITION:
+    *f = sim->xi;
+    return SPHSTAB_OK;
+  case SPHSTAB_FIELD_VELOCITY:
+    *f = sim->v;
+    return SPHSTAB_OK;
+  case SPHSTAB_FIELD_DENSITY:
+    if (sim->p.density != SPHSTAB_DENSITY_CONTINUITY)
+      return SPHSTAB_ENOTSUP;
+    *f = sim->rho;
+    return SPHSTAB_OK;
+  default:
+    return SPHSTAB_EINVAL;
+  }
+}
+
 int sphstab_sim_add_mode(sphstab_sim *sim, size_t k, double amplitude, double phase,
                          sphstab_field field)
 {
   size_t i;
   double *f;
+  int st;
   if (sim == NULL)
     return SPHSTAB_EINVAL;
   if (!sphstab__finite(amplitude) || !sphstab__finite(phase) || 2 * k > sim->n)
     return SPHSTAB_EDOM;
-  switch (field) {
-  case SPHSTAB_FIELD_POSITION:
-    f = sim->xi;
-    break;
-  case SPHSTAB_FIELD_VELOCITY:
-    f = sim->v;
-    break;
-  case SPHSTAB_FIELD_DENSITY:
-    if (sim->p.density != SPHSTAB_DENSITY_CONTINUITY)
-      return SPHSTAB_ENOTSUP;
-    f = sim->rho;
-    break;
-  default:
-    return SPHSTAB_EINVAL;
-  }
+  if ((st = field_of(sim, field, &f)) != SPHSTAB_OK)
+    return st;
   for (i = 0; i < sim->n; i++) {
     double c, s;
     if (sim->held[i])
@@ -149,29 +158,16 @@ int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size
 int sphstab_sim_mode_amplitude(const sphstab_sim *sim, size_t k, sphstab_field field, double *c,
                                double *s)
 {
-  const double *f;
-  double sc = 0.0, ss = 0.0, w;
+  double *f, sc = 0.0, ss = 0.0, w;
   size_t i, n;
+  int st;
   if (sim == NULL || c == NULL || s == NULL)
     return SPHSTAB_EINVAL;
   n = sim->n;
   if (2 * k > n)
     return SPHSTAB_EDOM;
-  switch (field) {
-  case SPHSTAB_FIELD_POSITION:
-    f = sim->xi;
-    break;
-  case SPHSTAB_FIELD_VELOCITY:
-    f = sim->v;
-    break;
-  case SPHSTAB_FIELD_DENSITY:
-    if (sim->p.density != SPHSTAB_DENSITY_CONTINUITY)
-      return SPHSTAB_ENOTSUP;
-    f = sim->rho;
-    break;
-  default:
-    return SPHSTAB_EINVAL;
-  }
+  if ((st = field_of(sim, field, &f)) != SPHSTAB_OK)
+    return st;
   for (i = 0; i < n; i++) {
     double cc, si;
     mode_trig(k, i, n, &cc, &si);
