@@ -62,7 +62,8 @@ static void quintic(const sphstab_kernel *k, double q, double o[3])
 }
 
 /* Wendland functions in the support-2 convention, t = 1 - q/2.  The 1D
- * forms are Wendland's psi_{1,k}, the 2D/3D forms psi_{3,k}. */
+ * forms are Wendland's psi_{k+1,k}, the 2D/3D forms psi_{k+2,k} (with
+ * l = floor(d/2) + k + 1), in r = q/2. */
 static void wendland_c2_1d(const sphstab_kernel *k, double q, double o[3])
 {
   double t = 1.0 - 0.5 * q;
@@ -153,13 +154,13 @@ static const sphstab_kernel table[] = {
     {"quintic", "M6 quintic B-spline, support 3h", 3.0,
      {1.0 / 120.0, 7.0 / (478.0 * PI), 1.0 / (120.0 * PI)}, {0, 0, 0}, 3, {1.0, 2.0, 3.0, 0}, 1,
      {quintic, quintic, quintic}, 0, NULL, NULL, NULL, NULL, NULL},
-    {"wendland-c2", "Wendland C2 (1D: psi_{1,1}; 2D/3D: psi_{3,1}), support 2h", 2.0,
+    {"wendland-c2", "Wendland C2 (1D: psi_{2,1}; 2D/3D: psi_{3,1}), support 2h", 2.0,
      {5.0 / 8.0, 7.0 / (4.0 * PI), 21.0 / (16.0 * PI)}, {0, 0, 0}, 1, {2.0, 0, 0, 0}, 1,
      {wendland_c2_1d, wendland_c2_3d, wendland_c2_3d}, 0, NULL, NULL, NULL, NULL, NULL},
-    {"wendland-c4", "Wendland C4 (1D: psi_{2,2}; 2D/3D: psi_{4,2}), support 2h", 2.0,
+    {"wendland-c4", "Wendland C4 (1D: psi_{3,2}; 2D/3D: psi_{4,2}), support 2h", 2.0,
      {3.0 / 4.0, 9.0 / (4.0 * PI), 495.0 / (256.0 * PI)}, {0, 0, 0}, 1, {2.0, 0, 0, 0}, 1,
      {wendland_c4_1d, wendland_c4_3d, wendland_c4_3d}, 0, NULL, NULL, NULL, NULL, NULL},
-    {"wendland-c6", "Wendland C6 (1D: psi_{3,3}; 2D/3D: psi_{5,3}), support 2h", 2.0,
+    {"wendland-c6", "Wendland C6 (1D: psi_{4,3}; 2D/3D: psi_{5,3}), support 2h", 2.0,
      {55.0 / 64.0, 39.0 / (14.0 * PI), 1365.0 / (512.0 * PI)}, {0, 0, 0}, 1, {2.0, 0, 0, 0}, 1,
      {wendland_c6_1d, wendland_c6_3d, wendland_c6_3d}, 0, NULL, NULL, NULL, NULL, NULL},
     {"gaussian", "Gaussian exp(-q^2) truncated at 3h, renormalised over the truncated support", 3.0,
