@@ -1,8 +1,9 @@
 # bench.mk: make bench: the benchmarks of docs/benchmarks.md (bench/).  Not
-# part of make test: timings never are.  Takes about a minute; rewrites
-# docs/benchmarks.md and docs/figures/bench_error_time.png.
+# part of make test: timings never are.  Takes about two minutes of CPU (most
+# of it the simulated rows of bench_error_time; longer on a loaded machine);
+# rewrites docs/benchmarks.md and docs/figures/bench_error_time.png.
 GNUPLOT ?= gnuplot
-BENCH_BIN := $(B)/bench/bench_map $(B)/bench/bench_error_time
+BENCH_BIN := $(B)/bench/bench_map $(B)/bench/bench_error_time $(B)/bench/bench_sim
 
 .PHONY: bench
 

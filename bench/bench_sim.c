@@ -1,0 +1,246 @@
+/* bench_sim.c: integrator throughput: particle-steps per second against chain length and h/dx (docs/benchmarks.md). */
+#define _POSIX_C_SOURCE 199309L /* clock_gettime */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "sphstab.h"
+
+/*
+ * The question: what does one step of the integrator cost, per particle and
+ * per pair of its neighbour list, as the chain grows and as h/dx grows?
+ *
+ * Scenes (NSCHEME x NETA x NSIZE cells): cubic and quartic kernels, each in
+ * the paper's form with neighbour density and in the symmetric form with
+ * summation density; h/dx in {1, 1.3, 2, 4, 8}; periodic chains of
+ * n = 64 ... 16384 particles.  dx 0.731, m 1.37, K 2.385, strain +0.01
+ * (compression: stable, so nothing grows during the run), alpha 0.3,
+ * epsilon 0.01 (the viscous term is computed for every pair), dt 0.2 dx/c.
+ * Start: displacements of 1e-3 dx (deterministic pseudo-random), zero
+ * velocity: far below the list's rebuild threshold (dx/8), so the timed
+ * steps never rebuild (checked: the count of builds is reported).
+ *
+ * Measurement: sphstab_sim_step(sim, steps) with steps chosen so that each
+ * measurement is about WORK list pairs times steps (at least MIN_STEPS
+ * steps); REPS repetitions, interleaved over all cells (so a burst of load
+ * from the other users of the machine spreads over the cells rather than
+ * spoiling one); the median time of a cell gives particle-steps per second.
+ *
+ * Pairs per particle: the half list holds the pairs closer than
+ * kappa h + dx/4 (docs/api.md, lib/sim.c), so on a uniform chain with these
+ * small displacements each particle has floor(kappa h/dx + 1/4) of them
+ * (no support edge is within 1e-3 dx of kappa h + dx/4 here); the API does
+ * not expose the list, so the count is derived from that rule, and
+ * sphstab_scene_shells gives the shells inside the support.  Every list
+ * pair costs one kernel evaluation in the force pass; summation density
+ * costs a second one in the density pass.  ns per pair-step =
+ * 1e9 / (particle-steps per second x list pairs per particle).
+ *
+ * Output: a TSV file (argv[1]); the markdown table on stdout.
+ */
+
+#define REPS 3
+#define NSCHEME 4
+#define NETA 5
+#define NSIZE 5
+#define WORK 1.0e6
+#define MIN_STEPS 4
+
+typedef struct {
+  const char *kernel;
+  sphstab_form form;
+  sphstab_density density;
+  const char *label;
+} scheme;
+
+static const scheme schemes[NSCHEME] = {
+    {"cubic", SPHSTAB_FORM_PAPER, SPHSTAB_DENSITY_NEIGHBOUR, "paper / neighbour"},
+    {"cubic", SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION, "symmetric / summation"},
+    {"quartic", SPHSTAB_FORM_PAPER, SPHSTAB_DENSITY_NEIGHBOUR, "paper / neighbour"},
+    {"quartic", SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION, "symmetric / summation"},
+};
+static const double etas[NETA] = {1.0, 1.3, 2.0, 4.0, 8.0};
+static const size_t sizes[NSIZE] = {64, 256, 1024, 4096, 16384};
+
+typedef struct {
+  sphstab_sim *sim;
+  double *xi;
+  size_t steps, pairs, shells, builds;
+  double t[REPS];
+} cell;
+
+static double now(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+  double x = *(const double *)a, y = *(const double *)b;
+  return x < y ? -1 : x > y;
+}
+
+static double median(const double *v, int n)
+{
+  double w[REPS];
+  memcpy(w, v, (size_t)n * sizeof *w);
+  qsort(w, (size_t)n, sizeof *w, cmp_double);
+  return n % 2 ? w[n / 2] : 0.5 * (w[n / 2 - 1] + w[n / 2]);
+}
+
+/* Deterministic pseudo-random numbers in [-1, 1) (LCG). */
+static double noise(unsigned long *state)
+{
+  *state = *state * 6364136223846793005UL + 1442695040888963407UL;
+  return (double)(*state >> 11) / 4503599627370496.0 - 1.0;
+}
+
+/* The scene of a cell: the scheme at h/dx eta, strain +0.01 of the
+ * estimator's own uniform density, dt 0.2 dx/c.  0 on failure. */
+static int cell_params(const scheme *sc, double eta, sphstab_params *p, size_t *shells)
+{
+  sphstab_scene *s;
+  double rho, c;
+  int st;
+  sphstab_params_init(p);
+  p->kernel = sphstab_kernel_find(sc->kernel);
+  p->form = sc->form;
+  p->density = sc->density;
+  p->dx = 0.731;
+  p->h = eta * p->dx;
+  p->mass = 1.37;
+  p->bulk_modulus = 2.385;
+  p->alpha = 0.3;
+  p->epsilon = 0.01;
+  s = sphstab_scene_alloc(p, &st);
+  if (s == NULL)
+    return 0;
+  rho = sphstab_scene_density(s);
+  p->rho0 = rho * (1.0 - 0.01);
+  c = sqrt(p->bulk_modulus * p->rho0) / rho;
+  p->dt = 0.2 * p->dx / c;
+  *shells = sphstab_scene_shells(s);
+  sphstab_scene_free(s);
+  return 1;
+}
+
+int main(int argc, char **argv)
+{
+  static cell cells[NSCHEME][NETA][NSIZE];
+  FILE *tsv = argc > 1 ? fopen(argv[1], "w") : NULL;
+  unsigned long seed = 2385;
+  size_t isc, ie, in, i;
+  int rep, st;
+  for (isc = 0; isc < NSCHEME; isc++)
+    for (ie = 0; ie < NETA; ie++)
+      for (in = 0; in < NSIZE; in++) {
+        cell *c = &cells[isc][ie][in];
+        sphstab_params p;
+        size_t n = sizes[in];
+        double kappa;
+        if (!cell_params(&schemes[isc], etas[ie], &p, &c->shells))
+          return 1;
+        kappa = sphstab_kernel_support(p.kernel);
+        c->pairs = (size_t)floor(kappa * etas[ie] + 0.25);
+        c->steps = (size_t)(WORK / ((double)n * (double)(c->pairs + 1)));
+        if (c->steps < MIN_STEPS)
+          c->steps = MIN_STEPS;
+        c->sim = sphstab_sim_alloc(&p, n, SPHSTAB_PERIODIC, &st);
+        c->xi = (double *)malloc(n * sizeof *c->xi);
+        if (c->sim == NULL || c->xi == NULL) {
+          fprintf(stderr, "bench_sim: %s\n", c->sim ? "out of memory" : sphstab_strerror(st));
+          return 1;
+        }
+        for (i = 0; i < n; i++)
+          c->xi[i] = 1e-3 * p.dx * noise(&seed);
+      }
+  for (rep = 0; rep < REPS; rep++)
+    for (isc = 0; isc < NSCHEME; isc++)
+      for (ie = 0; ie < NETA; ie++)
+        for (in = 0; in < NSIZE; in++) {
+          cell *c = &cells[isc][ie][in];
+          size_t b0;
+          double t0;
+          sphstab_sim_set_state(c->sim, c->xi, NULL);
+          b0 = sphstab_sim_rebuilds(c->sim);
+          t0 = now();
+          st = sphstab_sim_step(c->sim, c->steps);
+          c->t[rep] = now() - t0;
+          c->builds += sphstab_sim_rebuilds(c->sim) - b0;
+          if (st != SPHSTAB_OK) {
+            fprintf(stderr, "bench_sim: step: %s\n", sphstab_strerror(st));
+            return 1;
+          }
+        }
+  if (tsv)
+    fprintf(tsv, "# kernel\tscheme\th_over_dx\tn\tlist_pairs_per_particle\tshells\tsteps\t"
+                 "median_s\tparticle_steps_per_s\tns_per_pair_step\trebuilds_in_timed_steps\n");
+  printf("| kernel | form / density | h/dx | list pairs per particle (shells) |");
+  for (in = 0; in < NSIZE; in++)
+    printf(" n = %zu |", sizes[in]);
+  printf(" ns per pair-step, n = %zu |\n", sizes[NSIZE - 2]);
+  printf("| --- | --- | --- | --- |");
+  for (in = 0; in <= NSIZE; in++)
+    printf(" --- |");
+  printf("\n");
+  for (isc = 0; isc < NSCHEME; isc++)
+    for (ie = 0; ie < NETA; ie++) {
+      const cell *row = cells[isc][ie];
+      double ns_pair = 0;
+      printf("| %s | %s | %g | %zu (%zu) |", schemes[isc].kernel, schemes[isc].label, etas[ie],
+             row[0].pairs, row[0].shells);
+      for (in = 0; in < NSIZE; in++) {
+        const cell *c = &row[in];
+        double tm = median(c->t, REPS);
+        double rate = (double)sizes[in] * (double)c->steps / tm;
+        double nsp = 1e9 / (rate * (double)c->pairs);
+        if (in == NSIZE - 2)
+          ns_pair = nsp;
+        printf(" %.3g |", rate);
+        if (tsv)
+          fprintf(tsv, "%s\t%s\t%g\t%zu\t%zu\t%zu\t%zu\t%.6g\t%.6g\t%.6g\t%zu\n",
+                  schemes[isc].kernel, schemes[isc].label, etas[ie], sizes[in], c->pairs, c->shells,
+                  c->steps, tm, rate, nsp, c->builds);
+      }
+      printf(" %.3g |\n", ns_pair);
+    }
+  for (isc = 0; isc < NSCHEME; isc++) {
+    /* ns per list pair-step: median over h/dx >= 2 and all n (fewer pairs
+     * leave the per-particle costs visible). */
+    double v[NETA * NSIZE];
+    int nv = 0;
+    for (ie = 0; ie < NETA; ie++)
+      for (in = 0; in < NSIZE && etas[ie] >= 2.0; in++) {
+        const cell *c = &cells[isc][ie][in];
+        v[nv++] =
+            1e9 * median(c->t, REPS) / ((double)sizes[in] * (double)c->steps * (double)c->pairs);
+      }
+    qsort(v, (size_t)nv, sizeof *v, cmp_double);
+    printf("%s%s %s: %.3g ns",
+           isc ? ", " : "\nns per list pair-step (median over h/dx >= 2 and all n): ",
+           schemes[isc].kernel, schemes[isc].label,
+           nv % 2 ? v[nv / 2] : 0.5 * (v[nv / 2 - 1] + v[nv / 2]));
+  }
+  printf(".\n");
+  {
+    size_t builds = 0;
+    for (isc = 0; isc < NSCHEME; isc++)
+      for (ie = 0; ie < NETA; ie++)
+        for (in = 0; in < NSIZE; in++)
+          builds += cells[isc][ie][in].builds;
+    printf("\nNeighbour-list builds during the timed steps: %zu (expected 0).\n", builds);
+  }
+  for (isc = 0; isc < NSCHEME; isc++)
+    for (ie = 0; ie < NETA; ie++)
+      for (in = 0; in < NSIZE; in++) {
+        sphstab_sim_free(cells[isc][ie][in].sim);
+        free(cells[isc][ie][in].xi);
+      }
+  if (tsv)
+    fclose(tsv);
+  return 0;
+}
