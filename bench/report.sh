@@ -205,8 +205,9 @@ What the simulation's error contains.
 - *The lattice quantises theta.*  A periodic chain of n particles has only
   theta_k = 2 pi k/n, so it measures the nearest lattice mode's rate, below
   the maximum by about (|g''| / 2) (theta* - theta_k)^2 with
-  |theta* - theta_k| <= pi/n: this is all of the difference between the
-  *median, interior* column and the last column.  The bound falls as n^-2,
+  |theta* - theta_k| <= pi/n: this is the whole difference between a
+  row's error against the reference and its error against the lattice
+  mode's own rate (last column).  The bound falls as n^-2,
   but where theta* falls between lattice points is a matter of luck, so a
   single scene need not improve from one n to the next (compare n = 1024 and
   2048).  Where the fastest mode is the 2 dx mode (theta* = pi, three of the
@@ -216,18 +217,20 @@ What the simulation's error contains.
   of 1e-10 of the lattice spacing are differences of O(1) terms, so each step
   carries relative noise of order 1e-6 in the perturbation's force; against
   the lattice mode's own rate the eigenmode start measures to a few 1e-9
-  (median), falling as the run grows.  The maximum of the last column is
-  far worse, and is always the continuity-density scene with an interior
-  mode (asymmetric form, h/dx 2.21): there the density is itself a state
+  (median), falling as the run grows.  The maximum of the last column of
+  the eigenmode and recurrence rows is far worse: it is the
+  continuity-density scene with an interior mode (asymmetric form,
+  h/dx 2.21).  The likely cause: there the density is itself a state
   variable, stored as the full rho (about 1.9 here) rather than as a
-  displacement from the uniform value the way the positions are, so every
-  step rounds it by about 1e-16 rho, which is 1e-6 of the perturbation's
-  density; the analysis' 3x3 matrix has a neutral root lambda = 1 (a density
-  out of step with the positions), which does not decay, so that round-off
-  accumulates and pulls the fit.  The row started at 1e-8 dx shows that this
-  is round-off: its median and maximum against the lattice mode fall by far
-  more than the factor 100 of the amplitude.  At theta = pi the mode has no
-  density perturbation and the continuity scene is as clean as the others.
+  displacement from the uniform value the way the positions are, so each
+  step's increment, about g dt times the perturbation's density (of order
+  1e-13 at the start), is added to a number whose last bit is 2e-16 and is
+  rounded by parts in a thousand; the analysis' 3x3 matrix has a neutral
+  root lambda = 1 (a density out of step with the positions), so what the
+  rounding puts there does not decay, and it pulls the fit.  The row
+  started at 1e-8 dx shows that the error is a floor of the small start:
+  its median against the lattice mode falls by more than the factor 100 of
+  the amplitude, its maximum (the continuity scene) by thousands.
 - *The fit.*  From the eigenvector the record is a single exponential and
   \`sphstab_fit_growth\` uses the whole run.  From a plain position mode the
   decaying root is excited too, which bends ln|a| at the start; the bend is
@@ -241,20 +244,22 @@ What the simulation's error contains.
 - *The kick.*  On a long chain its rate approaches the maximum over all
   theta from below, by the Laplace term.  The correction is only the leading
   term of an expansion in 1/(g t) for a continuum of modes: in this table it
-  helps on the longer chain and runs (n = 257, growth 1e4) and not
-  elsewhere.  A chain of 65 is too short for these scenes (its maximum error
+  halves the error of the row n = 257, growth 1e4, helps the median of the
+  growth 1e6 row a little, and makes the shorter chains and the shortest run
+  worse.  A chain of 65 is too short for these scenes (its maximum error
   is tens of percent), probably because the kick's signal reaches the held
   ends early, after which the finite chain's own discrete modes, not a
-  continuum, make up the signal.  The kick is the start that needs no analysis, and the crudest:
-  errors of percents.
+  continuum, make up the signal.  The kick is the start that needs no
+  analysis, and the crudest: errors of percents.
 
 $figline
 
 Simulation against analysis.  \`sphstab_max_growth\` answers in about
-1e-5 s to round-off.  A simulated answer costs thousands to about 1e5 times
-as much (the sentence under the table) and is limited by the quantisation of
-theta (eigenmode and position starts: the *median, interior* column, from
-about 1e-2 at n = 64 to some 1e-5 at n = 2048), by the Laplace term (kick:
+1e-5 s to round-off.  A simulated answer costs thousands to tens of
+thousands of times as much (the sentence under the table) and is limited by
+the quantisation of theta (eigenmode and position starts: the *median,
+interior* column, from about 5e-3 at n = 64 to a few 1e-5 at n = 2048), by
+the Laplace term (kick:
 percents), and by the round-off floor of the small start, which leaves
 errors of order 1e-9 against the lattice mode's own rate even where the
 lattice contains the fastest mode.  Against that lattice rate the periodic
@@ -266,8 +271,8 @@ chain has, not to find the fastest rate.
 
 Particle-steps per second of \`sphstab_sim_step\` on periodic chains
 (bench/bench_sim.c; medians of 3 repetitions interleaved over all cells; the
-machine is shared, so single cells are noisy to about 20%: read trends, not
-digits).  Scene: dx 0.731, m 1.37, K 2.385, strain +0.01 (compression:
+machine is shared, so single cells are noisy: neighbouring cells that should
+agree differ by up to about a factor 1.5; read trends, not digits).  Scene: dx 0.731, m 1.37, K 2.385, strain +0.01 (compression:
 nothing grows), alpha 0.3, epsilon 0.01 (the viscous term is evaluated for
 every pair), dt 0.2 dx/c; start: displacements of 1e-3 dx, far below the
 list's rebuild threshold, so the timed steps do not rebuild the neighbour
