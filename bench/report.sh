@@ -271,8 +271,8 @@ chain has, not to find the fastest rate.
 
 Particle-steps per second of \`sphstab_sim_step\` on periodic chains
 (bench/bench_sim.c; medians of 3 repetitions interleaved over all cells; the
-machine is shared, so single cells are noisy: neighbouring cells that should
-agree differ by up to about a factor 1.5; read trends, not digits).  Scene: dx 0.731, m 1.37, K 2.385, strain +0.01 (compression:
+machine is shared, so single cells are noisy, the more so the higher the load
+average above: read trends, not digits).  Scene: dx 0.731, m 1.37, K 2.385, strain +0.01 (compression:
 nothing grows), alpha 0.3, epsilon 0.01 (the viscous term is evaluated for
 every pair), dt 0.2 dx/c; start: displacements of 1e-3 dx, far below the
 list's rebuild threshold, so the timed steps do not rebuild the neighbour
@@ -285,8 +285,9 @@ the shells inside the support (\`sphstab_scene_shells\`); the last column is
 
 $(cat "$tmp/sim.md")
 
-How to read it.  The cost per particle-step is flat in n from 64 to 16384
-(the step is O(n), with no cliff over this range) and grows about linearly
+How to read it.  The cost per particle-step is nearly flat in n from 64 to
+16384 (the step is O(n); there is no cliff over this range, at most a mild
+decline towards the largest chains in some rows) and grows about linearly
 with the pairs per particle, so the cost per pair-step is roughly constant
 for each scheme.  The symmetric form with summation density costs more per
 pair than the paper's form with neighbour density: summation evaluates the
