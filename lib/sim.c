@@ -222,15 +222,24 @@ static void summation(const sphstab_sim *sim, double *rho, double *scratch)
 }
 
 /* Densities of the free particles into rho from the current positions, for
- * the neighbour-volume or summation estimator (continuity keeps its state);
- * held particles are not written.  scratch has room for n values. */
+ * the chosen estimator (continuity: from its state drho); held particles
+ * are not written.  scratch has room for n values. */
 static void densities(const sphstab_sim *sim, sphstab_density estimator, double *rho,
                       double *scratch)
 {
-  if (estimator == SPHSTAB_DENSITY_NEIGHBOUR)
+  size_t i;
+  if (estimator == SPHSTAB_DENSITY_NEIGHBOUR) {
     neighbour_volume(sim, rho, scratch);
-  else if (estimator == SPHSTAB_DENSITY_SUMMATION)
+  } else if (estimator == SPHSTAB_DENSITY_SUMMATION) {
     summation(sim, rho, scratch);
+  } else {
+    /* Continuity: the state is the perturbation drho, kept apart from the
+     * uniform value so that increments far below rho_bar's last bit add up
+     * (as displacements do for the positions). */
+    for (i = 0; i < sim->n; i++)
+      if (!sim->held[i])
+        rho[i] = sim->rho_bar + sim->drho[i];
+  }
 }
 
 /* Accelerations a^n of all particles (held ones are ignored later); for
@@ -331,11 +340,11 @@ static int continuity_update(sphstab_sim *sim)
     sim->tmp[q->j] += d;
   }
   for (i = 0; i < n; i++)
-    if (!sim->held[i] && !sphstab__finite(sim->rho[i] + dt * sim->tmp[i]))
+    if (!sim->held[i] && !sphstab__finite(sim->drho[i] + dt * sim->tmp[i]))
       return SPHSTAB_EBLOWUP;
   for (i = 0; i < n; i++)
     if (!sim->held[i])
-      sim->rho[i] += dt * sim->tmp[i];
+      sim->drho[i] += dt * sim->tmp[i];
   return SPHSTAB_OK;
 }
 
@@ -405,9 +414,11 @@ static int summation_now(sphstab_sim *sim)
   if (st != SPHSTAB_OK)
     return st;
   densities(sim, SPHSTAB_DENSITY_SUMMATION, sim->rho, sim->tmp);
-  for (i = 0; i < sim->n; i++)
+  for (i = 0; i < sim->n; i++) {
     if (sim->held[i])
       sim->rho[i] = sim->rho_bar;
+    sim->drho[i] = sim->rho[i] - sim->rho_bar;
+  }
   return SPHSTAB_OK;
 }
 
@@ -450,7 +461,7 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_bounda
   sim->skin = SKIN * p->dx;
   sim->L = (double)n * p->dx;
   sim->nhold = sim->periodic ? 0 : nsh + 1;
-  sim->buf = (double *)malloc(9 * n * sizeof(double));
+  sim->buf = (double *)malloc(10 * n * sizeof(double));
   sim->rank = (size_t *)malloc(2 * n * sizeof(size_t));
   sim->unwrap = (long *)malloc(n * sizeof(long));
   sim->held = (unsigned char *)calloc(n, 1);
@@ -470,6 +481,7 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_bounda
   sim->xib = sim->buf + 6 * n;
   sim->key = sim->buf + 7 * n;
   sim->gap0 = sim->buf + 8 * n;
+  sim->drho = sim->buf + 9 * n;
   sim->gapj = sim->rank + n;
   for (i = 0; i < n; i++) {
     sim->rank[i] = i;
@@ -529,6 +541,7 @@ int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
     sim->xi[i] = xi && !h ? xi[i] : 0.0;
     sim->v[i] = v && !h ? v[i] : 0.0;
     sim->rho[i] = sim->rho_bar;
+    sim->drho[i] = 0.0;
   }
   sim->steps = 0;
   if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY)
@@ -549,6 +562,7 @@ int sphstab_sim_get_state(const sphstab_sim *sim, double *xi, double *v)
 
 int sphstab_sim_get_density(sphstab_sim *sim, double *rho)
 {
+  size_t i;
   int st;
   if (sim == NULL || rho == NULL)
     return SPHSTAB_EINVAL;
@@ -561,7 +575,8 @@ int sphstab_sim_get_density(sphstab_sim *sim, double *rho)
     densities(sim, sim->p.density, rho, sim->tmp);
     return SPHSTAB_OK;
   }
-  memcpy(rho, sim->rho, sim->n * sizeof *rho);
+  for (i = 0; i < sim->n; i++)
+    rho[i] = sim->rho_bar + sim->drho[i];
   return SPHSTAB_OK;
 }
 
@@ -575,8 +590,10 @@ int sphstab_sim_set_density(sphstab_sim *sim, const double *rho)
   for (i = 0; i < sim->n; i++)
     if (!sphstab__finite(rho[i]) || !(rho[i] > 0.0))
       return SPHSTAB_EDOM;
-  for (i = 0; i < sim->n; i++)
+  for (i = 0; i < sim->n; i++) {
     sim->rho[i] = sim->held[i] ? sim->rho_bar : rho[i];
+    sim->drho[i] = sim->rho[i] - sim->rho_bar;
+  }
   return SPHSTAB_OK;
 }
 

@@ -21,6 +21,7 @@ struct sphstab_sim {
   size_t nhold;              /* held particles at each end */
   double *buf;               /* one block for the per-particle arrays below */
   double *xi, *v, *rho, *sig, *acc, *tmp;
+  double *drho;              /* continuity: the state rho - rho_bar (rho = rho_bar + drho) */
   double *xib;               /* displacements at the last build */
   double *key;               /* sort key: position on the line or ring */
   double *gap0;              /* lattice part of the gap from rank k to rank k + 1 */

@@ -26,8 +26,9 @@ static void mode_trig(size_t k, size_t i, size_t n, double *c, double *s)
   *s = sin(a);
 }
 
-/* The state array of a field: positions, velocities, or the density of
- * continuity (the only estimator where it is state; ENOTSUP otherwise). */
+/* The state array of a field: positions, velocities, or the density
+ * perturbation drho = rho - rho_bar of continuity (the only estimator where
+ * the density is state; ENOTSUP otherwise). */
 static int field_of(const sphstab_sim *sim, sphstab_field field, double **f)
 {
   switch (field) {
@@ -40,7 +41,7 @@ static int field_of(const sphstab_sim *sim, sphstab_field field, double **f)
   case SPHSTAB_FIELD_DENSITY:
     if (sim->p.density != SPHSTAB_DENSITY_CONTINUITY)
       return SPHSTAB_ENOTSUP;
-    *f = sim->rho;
+    *f = sim->drho;
     return SPHSTAB_OK;
   default:
     return SPHSTAB_EINVAL;
@@ -69,7 +70,7 @@ int sphstab_sim_add_mode(sphstab_sim *sim, size_t k, double amplitude, double ph
   }
   if (field == SPHSTAB_FIELD_DENSITY) {
     for (i = 0; i < sim->n; i++)
-      if (!(sim->rho[i] > 0.0))
+      if (!(sim->rho_bar + sim->drho[i] > 0.0))
         return SPHSTAB_EDOM; /* (the state is then the caller's to reset) */
   }
   return SPHSTAB_OK;
@@ -177,6 +178,8 @@ int sphstab_sim_mode_amplitude(const sphstab_sim *sim, size_t k, sphstab_field f
   w = (k == 0 || 2 * k == n) ? 1.0 / (double)n : 2.0 / (double)n;
   *c = w * sc;
   *s = w * ss;
+  if (field == SPHSTAB_FIELD_DENSITY && k == 0)
+    *c += sim->rho_bar; /* the mean of rho = rho_bar + drho */
   return SPHSTAB_OK;
 }
 

@@ -214,6 +214,11 @@ static void test_growth_unstable(void)
       {"quartic", 2.7, -0.03, 0.0, SPHSTAB_FORM_ASYMMETRIC, SPHSTAB_DENSITY_SUMMATION, 512},
       {"wendland-c4", 1.3, -0.05, 0.2, SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_CONTINUITY, 1024},
       {"quadratic", 1.7, -0.02, 0.0, SPHSTAB_FORM_ASYMMETRIC, SPHSTAB_DENSITY_NEIGHBOUR, 1024},
+      /* Continuity density at an interior mode (found by make bench): with
+       * rho stored whole, its increments of ~1e-13 were rounded to rho's
+       * last bit every step and the measured rate was off by 3.5e-4; the
+       * state is now drho = rho - rho_bar. */
+      {"cubic", 2.21, -0.02, 0.3, SPHSTAB_FORM_ASYMMETRIC, SPHSTAB_DENSITY_CONTINUITY, 256},
   };
   size_t i;
   test_begin("measured growth of unstable scenes = ln|lambda_max|/dt to 1e-6 (1e-10 start)");
