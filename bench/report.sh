@@ -217,20 +217,15 @@ What the simulation's error contains.
   of 1e-10 of the lattice spacing are differences of O(1) terms, so each step
   carries relative noise of order 1e-6 in the perturbation's force; against
   the lattice mode's own rate the eigenmode start measures to a few 1e-9
-  (median), falling as the run grows.  The maximum of the last column of
-  the eigenmode and recurrence rows is far worse: it is the
-  continuity-density scene with an interior mode (asymmetric form,
-  h/dx 2.21).  The likely cause: there the density is itself a state
-  variable, stored as the full rho (about 1.9 here) rather than as a
-  displacement from the uniform value the way the positions are, so each
-  step's increment, about g dt times the perturbation's density (of order
-  1e-13 at the start), is added to a number whose last bit is 2e-16 and is
-  rounded by parts in a thousand; the analysis' 3x3 matrix has a neutral
-  root lambda = 1 (a density out of step with the positions), so what the
-  rounding puts there does not decay, and it pulls the fit.  The row
-  started at 1e-8 dx shows that the error is a floor of the small start:
-  its median against the lattice mode falls by more than the factor 100 of
-  the amplitude, its maximum (the continuity scene) by thousands.
+  (median), falling as the run grows.  (These rows found a defect: the
+  continuity-density scene with an interior mode, asymmetric form,
+  h/dx 2.21, measured 3.5e-4 off while the density state was stored as the
+  full rho, about 1.9, whose last bit swallowed each step's increment of
+  order 1e-13; the 3x3 scheme's neutral root lambda = 1 kept the error.
+  The state is now drho = rho - rho_bar, as positions are displacements,
+  and tests/test_sim.c holds that scene to 1e-6.)  The row started at
+  1e-8 dx shows the floor of the small start: its errors against the
+  lattice mode fall by about the factor 100 of the amplitude.
 - *The fit.*  From the eigenvector the record is a single exponential and
   \`sphstab_fit_growth\` uses the whole run.  From a plain position mode the
   decaying root is excited too, which bends ln|a| at the start; the bend is
@@ -263,7 +258,7 @@ the Laplace term (kick:
 percents), and by the round-off floor of the small start, which leaves
 errors of order 1e-9 against the lattice mode's own rate even where the
 lattice contains the fastest mode.  Against that lattice rate the periodic
-measurements are good to 1e-9..1e-11 (median; the continuity scene aside),
+measurements are good to 1e-9..1e-11 (median),
 which is what the tests use them for: to check the analysis on the modes a
 chain has, not to find the fastest rate.
 
