@@ -197,10 +197,12 @@ size_t sphstab_scene_shells(const sphstab_scene *s);      /* number of shells j 
 int sphstab_rs(const sphstab_scene *s, double theta, double *r, double *s_out);
 
 /* A bound on the round-off in s(theta): |s| at or below it is zero as far
- * as double precision can tell (the rule the verdict uses: 8 (n + 4) eps
- * times the sum of the magnitudes of the terms of s, each kernel value
- * counted with at least a few eps of the kernel's largest value, so that
- * the rule does not depend on fused multiply-adds). */
+ * as double precision can tell.  It is the rule the verdict uses: 8 (n + 4)
+ * eps times the sum of the magnitudes of the terms of s, each shell's W'_j
+ * and W''_j counted as its magnitude plus the kernel's largest |W'|, |W''|
+ * on the support (the error of a value that should be 0, such as W'' on an
+ * inflection point, is a few eps of those, whatever fused multiply-adds the
+ * compiler uses). */
 int sphstab_s_roundoff(const sphstab_scene *s, double theta, double *bound);
 
 /* The amplification matrix, row-major, n = 2 (basis dv^{n-1/2}, dx^n) or,
