@@ -197,12 +197,13 @@ static double max_reldiff(const double *a, const double *b, long n)
   return big > 0 ? worst / big : worst;
 }
 
-/* Median time in ns of one set_params (new rho0) and of growth_rate at pi
- * and at an interior theta, on the scene of h/dx = eta. */
-static void parts(double eta, double *t_set, double *t_pi, double *t_theta)
+/* Median time in ns of one set_params (new rho0), one set_material (the
+ * same change by the O(1) fast path) and of growth_rate at pi and at an
+ * interior theta, on the scene of h/dx = eta. */
+static void parts(double eta, double *t_set, double *t_mat, double *t_pi, double *t_theta)
 {
   enum { N = 200000 };
-  double ts[REPS], tp[REPS], tt[REPS], g, sink = 0;
+  double ts[REPS], tm[REPS], tp[REPS], tt[REPS], g, sink = 0;
   sphstab_params p;
   sphstab_scene *s;
   int rep, i, st;
@@ -216,6 +217,10 @@ static void parts(double eta, double *t_set, double *t_pi, double *t_theta)
       sphstab_scene_set_params(s, &p);
     }
     ts[rep] = (now() - t0) / N * 1e9;
+    t0 = now();
+    for (i = 0; i < N; i++)
+      sphstab_scene_set_material(s, 1.0 + 1e-7 * i, p.bulk_modulus);
+    tm[rep] = (now() - t0) / N * 1e9;
     t0 = now();
     for (i = 0; i < N; i++) {
       sphstab_growth_rate(s, M_PI, &g);
@@ -233,6 +238,7 @@ static void parts(double eta, double *t_set, double *t_pi, double *t_theta)
     printf("(NaN)\n");
   sphstab_scene_free(s);
   *t_set = median(ts, REPS);
+  *t_mat = median(tm, REPS);
   *t_pi = median(tp, REPS);
   *t_theta = median(tt, REPS);
 }
@@ -306,17 +312,17 @@ int main(int argc, char **argv)
     free(vd);
   }
   {
-    double a, b, c;
-    parts(1.7, &a, &b, &c);
+    double a, m, b, c;
+    parts(1.7, &a, &m, &b, &c);
     fprintf(tsv,
-            "# parts h/dx 1.7 (3 shells): set_params %.0f ns, growth_rate(pi) %.0f ns, "
-            "growth_rate(theta) %.0f ns\n",
-            a, b, c);
-    parts(15.3, &a, &b, &c);
+            "# parts h/dx 1.7 (3 shells): set_params %.0f ns, set_material %.0f ns, "
+            "growth_rate(pi) %.0f ns, growth_rate(theta) %.0f ns\n",
+            a, m, b, c);
+    parts(15.3, &a, &m, &b, &c);
     fprintf(tsv,
-            "# parts h/dx 15.3 (30 shells): set_params %.0f ns, growth_rate(pi) %.0f ns, "
-            "growth_rate(theta) %.0f ns\n",
-            a, b, c);
+            "# parts h/dx 15.3 (30 shells): set_params %.0f ns, set_material %.0f ns, "
+            "growth_rate(pi) %.0f ns, growth_rate(theta) %.0f ns\n",
+            a, m, b, c);
   }
   if (tsv != stdout)
     fclose(tsv);
