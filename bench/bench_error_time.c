@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "oracle_stress.h"
+#include "bench.h"
 #include "sphstab.h"
 
 #ifndef M_PI
@@ -61,13 +62,6 @@ typedef struct {
   int m;              /* parameter: scan points (0: none) */
   rate_fn fn;
 } method;
-
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static double rate_max_growth(const sphstab_scene *s, const sphstab_params *p, int m)
 {
@@ -183,18 +177,6 @@ static long double reference(const ox_scene *o, long double *theta)
     }
   }
   return best;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-  double x = *(const double *)a, y = *(const double *)b;
-  return x < y ? -1 : x > y;
-}
-
-static double median(double *v, int n)
-{
-  qsort(v, (size_t)n, sizeof *v, cmp_double);
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 /*

@@ -6,6 +6,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench.h"
 #include "sphstab.h"
 
 #ifndef M_PI
@@ -49,13 +50,6 @@
 
 #define REPS 5
 #define X0 0.8
-
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static void base_params(sphstab_params *p)
 {
@@ -170,18 +164,6 @@ static long run_direct(const map *m, double *out)
       out[nc++] = direct_rate(&p, theta);
     }
   return nc;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-  double x = *(const double *)a, y = *(const double *)b;
-  return x < y ? -1 : x > y;
-}
-
-static double median(double *v, int n)
-{
-  qsort(v, (size_t)n, sizeof *v, cmp_double);
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 /* max |a - b| / max |b| over n values (normwise: cells on the neutral line

@@ -6,6 +6,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench.h"
 #include "sphstab.h"
 
 /*
@@ -70,27 +71,6 @@ typedef struct {
   size_t steps, pairs, shells, builds;
   double t[REPS];
 } cell;
-
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-  double x = *(const double *)a, y = *(const double *)b;
-  return x < y ? -1 : x > y;
-}
-
-static double median(const double *v, int n)
-{
-  double w[REPS];
-  memcpy(w, v, (size_t)n * sizeof *w);
-  qsort(w, (size_t)n, sizeof *w, cmp_double);
-  return n % 2 ? w[n / 2] : 0.5 * (w[n / 2 - 1] + w[n / 2]);
-}
 
 /* Deterministic pseudo-random numbers in [-1, 1) (LCG). */
 static double noise(unsigned long *state)

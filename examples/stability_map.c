@@ -1213,6 +1213,17 @@ static void print_matrix(const options *o, const cell *cells)
   }
 }
 
+/* The computed map in the chosen format. */
+static void print_map(const options *o, const cell *cells)
+{
+  if (o->format == FMT_CSV)
+    print_csv(o, cells);
+  else if (o->format == FMT_MATRIX)
+    print_matrix(o, cells);
+  else
+    print_term(o, cells);
+}
+
 int main(int argc, char **argv)
 {
   options o;
@@ -1241,12 +1252,7 @@ int main(int argc, char **argv)
     fprintf(stderr, "stability_map: %ld cells in %.3f s (%.3g us a cell) with %ld thread%s\n",
             o.nx * o.ny, t, 1e6 * t / (double)(o.nx * o.ny), nthr, nthr == 1 ? "" : "s");
   }
-  if (o.format == FMT_CSV)
-    print_csv(&o, cells);
-  else if (o.format == FMT_MATRIX)
-    print_matrix(&o, cells);
-  else
-    print_term(&o, cells);
+  print_map(&o, cells);
   free(cells);
   if (fflush(stdout) != 0 || ferror(stdout)) {
     fprintf(stderr, "stability_map: write error: %s\n", strerror(errno));

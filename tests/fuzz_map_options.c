@@ -66,14 +66,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (cells == NULL)
       return 0;
     o.threads = 1;
-    if (compute(&o, cells, &res, &nthr) == SPHSTAB_OK) {
-      if (o.format == FMT_CSV)
-        print_csv(&o, cells);
-      else if (o.format == FMT_MATRIX)
-        print_matrix(&o, cells);
-      else
-        print_term(&o, cells);
-    }
+    if (compute(&o, cells, &res, &nthr) == SPHSTAB_OK)
+      print_map(&o, cells);
     free(cells);
   }
   return 0;

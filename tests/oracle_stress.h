@@ -283,6 +283,35 @@ static inline long double ox_root_err(long double r, long double s, long double 
          8 * OX_EPS * (cabsl(lam) + fabsl(1 + beta));
 }
 
+/* The largest (in 1-norm) cross product of two of the three vectors of the
+ * 3x3 matrix m, vector k having components m[k stride_v + j stride_c]:
+ * the rows (3, 1) or the columns (1, 3).  It is orthogonal to both vectors,
+ * i.e. a null vector of m's transpose or of m when m is singular. */
+static inline void ox_best_cross(const long double complex *m, size_t stride_v, size_t stride_c,
+                                 long double complex out[3])
+{
+  static const size_t pr[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+  long double best = -1;
+  size_t i, j;
+  for (i = 0; i < 3; i++) {
+    long double complex u[3], v[3], c[3];
+    long double nc;
+    for (j = 0; j < 3; j++) {
+      u[j] = m[pr[i][0] * stride_v + j * stride_c];
+      v[j] = m[pr[i][1] * stride_v + j * stride_c];
+    }
+    c[0] = u[1] * v[2] - u[2] * v[1];
+    c[1] = u[2] * v[0] - u[0] * v[2];
+    c[2] = u[0] * v[1] - u[1] * v[0];
+    nc = cabsl(c[0]) + cabsl(c[1]) + cabsl(c[2]);
+    if (nc > best) {
+      best = nc;
+      for (j = 0; j < 3; j++)
+        out[j] = c[j];
+    }
+  }
+}
+
 /* Condition number of the eigenvalue lam of the n x n (n = 2, 3) row-major
  * matrix a: kappa = |x| |y| / |y^T x| with x, y the right and left null
  * vectors of A - lam I (for a 3x3, the largest cross product of two rows,
@@ -293,7 +322,7 @@ static inline long double ox_kappa(const long double *a, int n, long double comp
 {
   long double complex m[9], x[3], y[3], dot = 0;
   long double nx = 0, ny = 0;
-  int i, j;
+  int i;
   for (i = 0; i < n * n; i++)
     m[i] = a[i];
   for (i = 0; i < n; i++)
@@ -315,41 +344,8 @@ static inline long double ox_kappa(const long double *a, int n, long double comp
       y[1] = -m[1];
     }
   } else {
-    long double best = -1;
-    int pr[3][2] = {{0, 1}, {0, 2}, {1, 2}};
-    for (i = 0; i < 3; i++) {
-      const long double complex *u = &m[(size_t)3 * (size_t)pr[i][0]];
-      const long double complex *v = &m[(size_t)3 * (size_t)pr[i][1]];
-      long double complex c[3];
-      long double nc;
-      c[0] = u[1] * v[2] - u[2] * v[1];
-      c[1] = u[2] * v[0] - u[0] * v[2];
-      c[2] = u[0] * v[1] - u[1] * v[0];
-      nc = cabsl(c[0]) + cabsl(c[1]) + cabsl(c[2]);
-      if (nc > best) {
-        best = nc;
-        for (j = 0; j < 3; j++)
-          x[j] = c[j];
-      }
-    }
-    best = -1;
-    for (i = 0; i < 3; i++) {
-      long double complex u[3], v[3], c[3];
-      long double nc;
-      for (j = 0; j < 3; j++) {
-        u[j] = m[3 * j + pr[i][0]];
-        v[j] = m[3 * j + pr[i][1]];
-      }
-      c[0] = u[1] * v[2] - u[2] * v[1];
-      c[1] = u[2] * v[0] - u[0] * v[2];
-      c[2] = u[0] * v[1] - u[1] * v[0];
-      nc = cabsl(c[0]) + cabsl(c[1]) + cabsl(c[2]);
-      if (nc > best) {
-        best = nc;
-        for (j = 0; j < 3; j++)
-          y[j] = c[j];
-      }
-    }
+    ox_best_cross(m, 3, 1, x); /* rows: the right null vector */
+    ox_best_cross(m, 1, 3, y); /* columns: the left null vector */
   }
   for (i = 0; i < n; i++) {
     nx += cabsl(x[i]) * cabsl(x[i]);

@@ -5,6 +5,7 @@
 #include "check.h"
 #include "internal.h" /* white-box: sphstab__sums_eval for the evenness test */
 #include "oracle.h"
+#include "scenes.h"
 #include "sphstab.h"
 
 static const sphstab_form forms[] = {SPHSTAB_FORM_PAPER, SPHSTAB_FORM_ASYMMETRIC,
@@ -34,17 +35,6 @@ static sphstab_params scene_params(const sphstab_kernel *k, double h_over_dx, do
   return p;
 }
 
-static sphstab_scene *must_alloc(const sphstab_params *p)
-{
-  int st;
-  sphstab_scene *s = sphstab_scene_alloc(p, &st);
-  if (s == NULL) {
-    printf("  scene_alloc failed: %s\n", sphstab_strerror(st));
-    exit(2);
-  }
-  return s;
-}
-
 /* The paper's nearest-neighbour closed forms (A.31, A.32, A.52): h = dx,
  * cubic, neighbour density, paper form, alpha = alpha' rho c h. */
 static void test_paper_closed_forms(void)
@@ -59,7 +49,7 @@ static void test_paper_closed_forms(void)
     sphstab_scene *s;
     double W1, W2, rho, T, c, alpha, r, sv;
     p.epsilon = 0.0;
-    s = must_alloc(&p);
+    s = scene_or_exit(&p);
     /* j = 1 inside, j = 2 exactly on the edge, where the cubic's W' and W''
      * vanish: the paper's nearest-neighbour case. */
     check_int((int)sphstab_scene_shells(s), 2, "shells at h = dx");
@@ -107,7 +97,7 @@ static void test_rs_oracle(void)
             for (d = 0; d < 3; d++) {
               sphstab_params p = scene_params(sphstab_kernel_get(ik), etas[ie], strains[is],
                                               0.7 * (double)ia, forms[f], densities[d]);
-              sphstab_scene *s = must_alloc(&p);
+              sphstab_scene *s = scene_or_exit(&p);
               long double ro[41], so[41], rs_scale = 0, ss_scale = 0;
               int j;
               for (j = 0; j <= 40; j++) {
@@ -139,7 +129,7 @@ static void test_even_and_zero(void)
     for (d = 0; d < 3; d++) {
       sphstab_params p = scene_params(sphstab_kernel_get(ik), 1.7, -0.02, 0.4,
                                       SPHSTAB_FORM_SYMMETRIC, densities[d]);
-      sphstab_scene *s = must_alloc(&p);
+      sphstab_scene *s = scene_or_exit(&p);
       double r, sv, r1, s1, r2, s2;
       int j;
       for (j = 1; j < 20; j++) {
@@ -218,7 +208,7 @@ static void test_eig_lapacke(void)
                 sphstab_scene *s;
                 int j;
                 p.dt = dts[it] * p.dx / sqrt(p.bulk_modulus / p.rho0);
-                s = must_alloc(&p);
+                s = scene_or_exit(&p);
                 for (j = 0; j <= 16; j++) {
                   double th = M_PI * j / 16.0, a[9], re[3], im[3], lr[3], li[3], r, sv;
                   size_t n, k;
@@ -265,10 +255,10 @@ static void test_continuity_spectrum(void)
         for (f = 0; f < 4; f++) {
           sphstab_params p = scene_params(sphstab_kernel_get(ik), etas[ie], strains[is], 0.3,
                                           forms[f], SPHSTAB_DENSITY_SUMMATION);
-          sphstab_scene *ss = must_alloc(&p), *sc;
+          sphstab_scene *ss = scene_or_exit(&p), *sc;
           int j;
           p.density = SPHSTAB_DENSITY_CONTINUITY;
-          sc = must_alloc(&p);
+          sc = scene_or_exit(&p);
           check_rel(sphstab_scene_density(sc), sphstab_scene_density(ss), 0, "same uniform rho");
           for (j = 0; j <= 12; j++) {
             double th = 0.4 + (M_PI - 0.4) * j / 12.0, re[3], im[3], cr[3], ci[3], a[9];
@@ -330,7 +320,7 @@ static void test_dt_max(void)
   for (i = 0; i < sizeof v / sizeof v[0]; i++) {
     sphstab_params p = scene_params(sphstab_kernel_find(v[i].kernel), v[i].eta, v[i].strain,
                                     v[i].alpha, v[i].form, v[i].density);
-    sphstab_scene *s = must_alloc(&p);
+    sphstab_scene *s = scene_or_exit(&p);
     sphstab_verdict verdict;
     double dt;
     check_int(sphstab_stability(s, &verdict, &dt), SPHSTAB_OK, "status");
@@ -364,7 +354,7 @@ static void test_max_growth(void)
             double th, rate, best = -HUGE_VAL, bth = 0;
             int j;
             p.dt = 0.2;
-            s = must_alloc(&p);
+            s = scene_or_exit(&p);
             check_int(sphstab_max_growth(s, &th, &rate), SPHSTAB_OK, "status");
             for (j = 1; j <= 200000; j++) {
               double x = M_PI * j / 200000.0, g;
@@ -429,7 +419,7 @@ static void test_criterion_and_verdicts(void)
                                                                           : 1;
     if (v[i].strain == 0.0)
       p.rho0 = p.mass / p.dx;
-    s = must_alloc(&p);
+    s = scene_or_exit(&p);
     double wabs = 0;
     for (j = 1; j * p.dx < sphstab_kernel_support(p.kernel) * p.h; j += 2) {
       double w2;
@@ -457,7 +447,7 @@ static void test_criterion_and_verdicts(void)
   {
     sphstab_params p = scene_params(NULL, 1.0, 0.02, 0.0, SPHSTAB_FORM_PAPER,
                                     SPHSTAB_DENSITY_NEIGHBOUR);
-    sphstab_scene *s = must_alloc(&p);
+    sphstab_scene *s = scene_or_exit(&p);
     double dt, r, sv, th, rate, scan = HUGE_VAL;
     sphstab_dt_max(s, &dt);
     for (j = 1; j <= 200000; j++) {
@@ -493,7 +483,7 @@ static void test_semidiscrete(void)
                                       SPHSTAB_DENSITY_SUMMATION);
       sphstab_scene *s;
       p.dt = 1e-6 * p.dx / sqrt(p.bulk_modulus / p.rho0);
-      s = must_alloc(&p);
+      s = scene_or_exit(&p);
       for (j = 1; j <= 16; j++) {
         double th = M_PI * j / 16.0, g, sd, r, sv;
         sphstab_growth_rate(s, th, &g);
@@ -514,7 +504,7 @@ static void test_replan(void)
 {
   sphstab_params p = scene_params(sphstab_kernel_find("quintic"), 1.3, -0.02, 0.4,
                                   SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION), q;
-  sphstab_scene *a = must_alloc(&p), *b;
+  sphstab_scene *a = scene_or_exit(&p), *b;
   int j, k;
   test_begin("sphstab_scene_set_params equals a fresh plan");
   for (k = 0; k < 3; k++) {
@@ -529,7 +519,7 @@ static void test_replan(void)
       q.dt = 0.3;
     }
     check_int(sphstab_scene_set_params(a, &q), SPHSTAB_OK, "set_params");
-    b = must_alloc(&q);
+    b = scene_or_exit(&q);
     check_int((int)sphstab_scene_shells(a), (int)sphstab_scene_shells(b), "shells");
     for (j = 0; j <= 20; j++) {
       double th = M_PI * j / 20, r1, s1, r2, s2;
@@ -552,7 +542,7 @@ static void test_replan(void)
   q = p;
   q.rho0 *= 1.0173;
   q.bulk_modulus *= 0.731;
-  b = must_alloc(&q);
+  b = scene_or_exit(&q);
   check_int(sphstab_scene_set_material(a, q.rho0, q.bulk_modulus), SPHSTAB_OK, "set_material");
   for (j = 0; j <= 20; j++) {
     double th = M_PI * j / 20, r1, s1, r2, s2;

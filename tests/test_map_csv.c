@@ -3,6 +3,7 @@
 #include <stdlib.h>
 
 #include "check.h"
+#include "scenes.h"
 #include "sphstab.h"
 
 /*
@@ -141,37 +142,26 @@ static sphstab_params params_of(const row *w, double rho, double dt)
   return p;
 }
 
-static sphstab_scene *alloc_or_die(const sphstab_params *p)
-{
-  int st;
-  sphstab_scene *s = sphstab_scene_alloc(p, &st);
-  if (s == NULL) {
-    printf("  scene_alloc failed: %s\n", sphstab_strerror(st));
-    exit(2);
-  }
-  return s;
-}
-
 /* A fresh scene for the row, with dt = cfl h / c of its state; *c, *rho. */
 static sphstab_scene *scene_of(const row *w, double *c, double *rho)
 {
   sphstab_params p = params_of(w, 1.0, 1.0);
-  sphstab_scene *s = alloc_or_die(&p);
+  sphstab_scene *s = scene_or_exit(&p);
   *rho = sphstab_scene_density(s);
   sphstab_scene_free(s);
   p = params_of(w, *rho, 1.0);
-  s = alloc_or_die(&p);
+  s = scene_or_exit(&p);
   *c = sphstab_scene_sound_speed(s);
   sphstab_scene_free(s);
   p = params_of(w, *rho, w->cfl * w->hdx / *c);
-  return alloc_or_die(&p);
+  return scene_or_exit(&p);
 }
 
 /* Largest |lambda| at theta of the row's scene with time step dt. */
 static double lambda_max(const row *w, double rho, double dt, double theta)
 {
   sphstab_params p = params_of(w, rho, dt);
-  sphstab_scene *s = alloc_or_die(&p);
+  sphstab_scene *s = scene_or_exit(&p);
   double re[3], im[3];
   size_t n;
   int st = sphstab_eigenvalues(s, theta, re, im, &n);

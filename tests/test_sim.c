@@ -2,6 +2,7 @@
 #include <stdlib.h>
 
 #include "check.h"
+#include "scenes.h"
 #include "sphstab.h"
 
 static const sphstab_form forms[] = {SPHSTAB_FORM_PAPER, SPHSTAB_FORM_ASYMMETRIC,
@@ -34,17 +35,6 @@ static sphstab_params params(const sphstab_kernel *k, double h_over_dx, double s
   p.rho0 = sphstab_scene_density(s) * (1.0 - strain);
   sphstab_scene_free(s);
   return p;
-}
-
-static sphstab_sim *sim_alloc(const sphstab_params *p, size_t n, sphstab_boundary b)
-{
-  int st;
-  sphstab_sim *sim = sphstab_sim_alloc(p, n, b, &st);
-  if (sim == NULL) {
-    printf("  sim_alloc(n = %zu) failed: %s\n", n, sphstab_strerror(st));
-    exit(2);
-  }
-  return sim;
 }
 
 /* Components of the state on lattice mode k: dv, dx (cos projections) and,
@@ -102,7 +92,7 @@ static void jacobian(sphstab_sim *sim, const sphstab_params *p, double rho, size
  * round-off, about 1e-16 / eps of the background terms, a few 1e-9. */
 static double jacobian_error(const sphstab_params *p, size_t n, size_t k)
 {
-  sphstab_sim *sim = sim_alloc(p, n, SPHSTAB_PERIODIC);
+  sphstab_sim *sim = sim_or_exit(p, n, SPHSTAB_PERIODIC);
   sphstab_scene *s = sphstab_scene_alloc(p, NULL);
   double A[9], J1[9] = {0}, J2[9] = {0}, err = 0, norm = 0, th;
   size_t m = 0, i, j;
@@ -172,7 +162,7 @@ static void test_gaussian_edge(void)
 {
   sphstab_params p = params(sphstab_kernel_find("gaussian"), 1.0, -0.05, 0.0, SPHSTAB_FORM_PAPER,
                             SPHSTAB_DENSITY_NEIGHBOUR);
-  sphstab_sim *sim = sim_alloc(&p, 48, SPHSTAB_PERIODIC);
+  sphstab_sim *sim = sim_or_exit(&p, 48, SPHSTAB_PERIODIC);
   double u1[3], u2[3];
   test_begin("Gaussian at h/dx = 1: no linear response at the truncation (why it is excluded)");
   sphstab_sim_add_mode(sim, 13, 1e-6 * p.dx, 0, SPHSTAB_FIELD_POSITION);
@@ -226,7 +216,7 @@ static void test_growth_unstable(void)
     sphstab_params p = params(sphstab_kernel_find(v[i].kernel), v[i].eta, v[i].strain, v[i].alpha,
                               v[i].form, v[i].density);
     sphstab_scene *s = sphstab_scene_alloc(&p, NULL);
-    sphstab_sim *sim = sim_alloc(&p, v[i].n, SPHSTAB_PERIODIC);
+    sphstab_sim *sim = sim_or_exit(&p, v[i].n, SPHSTAB_PERIODIC);
     double th, rate, thk, want, *a;
     size_t k, nsteps, done;
     sphstab_growth_fit fit;
@@ -284,7 +274,7 @@ static void test_growth_stable(void)
     sphstab_params p = params(sphstab_kernel_find(v[i].kernel), v[i].eta, v[i].strain, v[i].alpha,
                               v[i].form, v[i].density);
     sphstab_scene *s = sphstab_scene_alloc(&p, NULL);
-    sphstab_sim *sim = sim_alloc(&p, n, SPHSTAB_PERIODIC);
+    sphstab_sim *sim = sim_or_exit(&p, n, SPHSTAB_PERIODIC);
     double a[8001], twoB, C, r, sv, th = 2 * M_PI * (double)v[i].k / (double)n, disc, lmax;
     sphstab_verdict verdict;
     double dtmax;
@@ -347,7 +337,7 @@ static void test_paper_kick(void)
     sphstab_params p = params(NULL, 1.0, strains[i], 0.0, SPHSTAB_FORM_PAPER,
                               SPHSTAB_DENSITY_NEIGHBOUR);
     sphstab_scene *s = sphstab_scene_alloc(&p, NULL);
-    sphstab_sim *sim = sim_alloc(&p, n, SPHSTAB_FIXED_ENDS);
+    sphstab_sim *sim = sim_or_exit(&p, n, SPHSTAB_FIXED_ENDS);
     double th, rate, c = sphstab_scene_sound_speed(s), kick = 1e-10 * c, *v, vmax = 0;
     size_t nsteps, done, j;
     int st;
@@ -411,7 +401,7 @@ static void test_switched_viscosity(void)
     sphstab_params p = params(NULL, 1.0, -0.02, alphas[i], SPHSTAB_FORM_PAPER,
                               SPHSTAB_DENSITY_NEIGHBOUR), q;
     sphstab_scene *s = sphstab_scene_alloc(&p, NULL);
-    sphstab_sim *sim = sim_alloc(&p, n, SPHSTAB_PERIODIC);
+    sphstab_sim *sim = sim_or_exit(&p, n, SPHSTAB_PERIODIC);
     double on, off, *a;
     size_t nsteps, done;
     sphstab_growth_fit fit;
@@ -464,7 +454,7 @@ static void test_momentum(void)
   for (f = 0; f < 2; f++) {
     sphstab_params p = params(NULL, 1.3, 0.03, 0.0, f ? SPHSTAB_FORM_PAPER : SPHSTAB_FORM_SYMMETRIC,
                               SPHSTAB_DENSITY_SUMMATION);
-    sphstab_sim *sim = sim_alloc(&p, n, SPHSTAB_PERIODIC);
+    sphstab_sim *sim = sim_or_exit(&p, n, SPHSTAB_PERIODIC);
     double p0;
     sphstab_sim_set_state(sim, xi, v);
     p0 = sphstab_sim_momentum(sim);
@@ -486,7 +476,7 @@ static void test_rebuild(void)
 {
   sphstab_params p = params(NULL, 1.0, -0.05, 0.0, SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_NEIGHBOUR);
   const size_t n = 64;
-  sphstab_sim *a = sim_alloc(&p, n, SPHSTAB_PERIODIC), *b = sim_alloc(&p, n, SPHSTAB_PERIODIC);
+  sphstab_sim *a = sim_or_exit(&p, n, SPHSTAB_PERIODIC), *b = sim_or_exit(&p, n, SPHSTAB_PERIODIC);
   double xa[64], va[64], xb[64], vb[64], err = 0;
   size_t i, r0;
   int st;
@@ -531,7 +521,7 @@ static void test_density_bruteforce(void)
   for (round = 0; round < 2; round++) {
     sphstab_params p = params(sphstab_kernel_find("quartic"), 1.7, -0.04, 0.0, SPHSTAB_FORM_SYMMETRIC,
                               round ? SPHSTAB_DENSITY_NEIGHBOUR : SPHSTAB_DENSITY_SUMMATION);
-    sphstab_sim *sim = sim_alloc(&p, n, SPHSTAB_PERIODIC);
+    sphstab_sim *sim = sim_or_exit(&p, n, SPHSTAB_PERIODIC);
     int step;
     L = (double)n * p.dx;
     for (i = 0; i < n; i++) {
@@ -603,7 +593,7 @@ static void test_pileup(void)
   sphstab_params p = params(sphstab_kernel_find("cubic"), 1.5, 0.02, 0.1, SPHSTAB_FORM_SYMMETRIC,
                             SPHSTAB_DENSITY_CONTINUITY);
   const size_t n = 64;
-  sphstab_sim *sim = sim_alloc(&p, n, SPHSTAB_PERIODIC);
+  sphstab_sim *sim = sim_or_exit(&p, n, SPHSTAB_PERIODIC);
   double xi[64], rho[64];
   size_t i, j;
   int w, st;
@@ -634,7 +624,7 @@ static void test_pileup(void)
 static void test_precision(void)
 {
   sphstab_params p = params(NULL, 1.0, 0.01, 0.0, SPHSTAB_FORM_PAPER, SPHSTAB_DENSITY_NEIGHBOUR);
-  sphstab_sim *sim = sim_alloc(&p, 4096, SPHSTAB_PERIODIC);
+  sphstab_sim *sim = sim_or_exit(&p, 4096, SPHSTAB_PERIODIC);
   double c, s;
   test_begin("1e-10 dx perturbation on 4096 particles survives without round-off loss");
   sphstab_sim_add_mode(sim, 1000, 1e-10 * p.dx, 0, SPHSTAB_FIELD_POSITION);
@@ -673,7 +663,7 @@ static void test_bad_input(void)
   p.h = -1;
   check_true(sphstab_sim_alloc(&p, 64, SPHSTAB_PERIODIC, &st) == NULL && st == SPHSTAB_EDOM, "h < 0");
   p = params(NULL, 1.0, -0.01, 0.0, SPHSTAB_FORM_PAPER, SPHSTAB_DENSITY_NEIGHBOUR);
-  sim = sim_alloc(&p, 64, SPHSTAB_PERIODIC);
+  sim = sim_or_exit(&p, 64, SPHSTAB_PERIODIC);
   for (i = 0; i < 64; i++)
     xi[i] = v[i] = 0;
   xi[7] = (double)NAN;
@@ -715,7 +705,7 @@ static void test_bad_input(void)
   sphstab_sim_free(sim);
   /* Blow-up: a huge time step sends a kicked particle to infinity. */
   p.dt = 1e200;
-  sim = sim_alloc(&p, 64, SPHSTAB_PERIODIC);
+  sim = sim_or_exit(&p, 64, SPHSTAB_PERIODIC);
   sphstab_sim_kick(sim, 10, 1e200);
   sphstab_sim_get_state(sim, before, NULL);
   st = sphstab_sim_step(sim, 5);
