@@ -16,8 +16,8 @@ CFLAGS ?= -O2 -g
 CXXFLAGS ?= -O2 -g
 AR ?= ar
 
-VERSION := 0.1.0
-SOVERSION := 0
+VERSION := $(shell sed -n 's/^\#define SPHSTAB_VERSION "\(.*\)"/\1/p' include/sphstab/status.h)
+SOVERSION := 1
 B := build
 
 WARN := -std=c99 -pedantic -Wall -Wextra -Wshadow -Wconversion -Wstrict-prototypes \
@@ -89,7 +89,7 @@ $(B)/tests/test_nomem: tests/test_nomem.c $(STATIC)
 	$(CC) $(ALL_CFLAGS) -Itests $< -o $@ $(LDFLAGS) -Wl,--wrap=malloc,--wrap=calloc $(STATIC) $(LIBS)
 
 # The public header must compile as C++.
-$(B)/tests/cxx_header: tests/cxx_header.cc include/sphstab.h $(STATIC)
+$(B)/tests/cxx_header: tests/cxx_header.cc include/sphstab.h $(wildcard include/sphstab/*.h) $(STATIC)
 	@mkdir -p $(@D)
 	$(CXX) -std=c++11 -Wall -Wextra -pedantic -Iinclude $(CXXFLAGS) $< -o $@ $(LDFLAGS) $(STATIC) $(LIBS)
 
@@ -108,8 +108,9 @@ sphstab.pc: mk/sphstab.pc.in Makefile
 	    -e 's|@VERSION@|$(VERSION)|' mk/sphstab.pc.in > $@
 
 install: lib sphstab.pc
-	install -d $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(PKGCONFIGDIR)
+	install -d $(DESTDIR)$(INCLUDEDIR)/sphstab $(DESTDIR)$(LIBDIR) $(DESTDIR)$(PKGCONFIGDIR)
 	install -m 644 include/sphstab.h $(DESTDIR)$(INCLUDEDIR)/sphstab.h
+	install -m 644 include/sphstab/*.h $(DESTDIR)$(INCLUDEDIR)/sphstab/
 	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/libsphstab.a
 	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/libsphstab.so.$(VERSION)
 	ln -sf libsphstab.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libsphstab.so.$(SOVERSION)
@@ -117,7 +118,7 @@ install: lib sphstab.pc
 	install -m 644 sphstab.pc $(DESTDIR)$(PKGCONFIGDIR)/sphstab.pc
 
 uninstall:
-	rm -f $(DESTDIR)$(INCLUDEDIR)/sphstab.h $(DESTDIR)$(LIBDIR)/libsphstab.a \
+	rm -f $(DESTDIR)$(INCLUDEDIR)/sphstab.h $(DESTDIR)$(INCLUDEDIR)/sphstab/*.h $(DESTDIR)$(LIBDIR)/libsphstab.a \
 	      $(DESTDIR)$(LIBDIR)/libsphstab.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libsphstab.so.$(SOVERSION) \
 	      $(DESTDIR)$(LIBDIR)/libsphstab.so $(DESTDIR)$(PKGCONFIGDIR)/sphstab.pc
 

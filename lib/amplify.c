@@ -7,8 +7,8 @@
 #include "internal.h"
 
 /*
- * Leapfrog with the velocity of the viscous term lagged (THEORY.md sections
- * 3 and 4, paper Eqs. A.29-A.42):
+ * Leapfrog with the velocity of the viscous term lagged (docs/theory.md
+ * sections 1 and 4, paper Eqs. A.29-A.42):
  *
  *   A = [[1 - r dt, s dt], [dt (1 - r dt), 1 + s dt^2]],
  *   lambda^2 - 2B lambda + C = 0,  B = 1 + beta,  beta = (s dt^2 - r dt)/2,

@@ -5,7 +5,7 @@
 #include "internal.h"
 
 /*
- * THEORY.md section 4 (paper Eqs. A.31, A.32 for nearest neighbours):
+ * docs/theory.md section 4 (paper Eqs. A.31, A.32 for nearest neighbours):
  *
  *   s = aK K + aP P,   r = aV V,
  *   K = sum_j W''_j (1 - cos j theta),    S1 = sum_j W'_j sin j theta,

@@ -1,7 +1,8 @@
-/* params.c: default parameters and their validation. */
+/* params.c: default parameters and their validation, naming the offending field. */
 #include <math.h>
+#include <stddef.h>
 
-#include "internal.h"
+#include "lattice.h"
 
 void sphstab_params_init(sphstab_params *p)
 {
@@ -19,36 +20,112 @@ void sphstab_params_init(sphstab_params *p)
   p->dt = 0.1;
   p->form = SPHSTAB_FORM_PAPER;
   p->density = SPHSTAB_DENSITY_NEIGHBOUR;
+  p->lattice = SPHSTAB_LATTICE_DEFAULT;
 }
 
 static int positive(double x) { return sphstab__finite(x) && x > 0.0; }
 
 static int nonnegative(double x) { return sphstab__finite(x) && x >= 0.0; }
 
+/* The outcome of a check: status, field and reason. */
+typedef struct {
+  int status;
+  const char *field, *reason;
+} verdict;
+
+static int fail(verdict *v, int status, const char *field, const char *reason)
+{
+  v->status = status;
+  v->field = field;
+  v->reason = reason;
+  return 0;
+}
+
+/* The positive lengths and material constants, in the order of the struct. */
+static int numbers_ok(const sphstab_params *p, verdict *v)
+{
+  static const struct {
+    const char *name;
+    size_t offset;
+    int may_be_zero;
+  } fields[] = {
+      {"dx", offsetof(sphstab_params, dx), 0},
+      {"h", offsetof(sphstab_params, h), 0},
+      {"mass", offsetof(sphstab_params, mass), 0},
+      {"rho0", offsetof(sphstab_params, rho0), 0},
+      {"bulk_modulus", offsetof(sphstab_params, bulk_modulus), 0},
+      {"alpha", offsetof(sphstab_params, alpha), 1},
+      {"epsilon", offsetof(sphstab_params, epsilon), 1},
+      {"dt", offsetof(sphstab_params, dt), 0},
+  };
+  size_t i;
+  for (i = 0; i < sizeof fields / sizeof fields[0]; i++) {
+    double x = *(const double *)(const void *)((const char *)p + fields[i].offset);
+    if (fields[i].may_be_zero ? !nonnegative(x) : !positive(x))
+      return fail(v, SPHSTAB_EDOM, fields[i].name,
+                  fields[i].may_be_zero ? "must be finite and >= 0" : "must be finite and > 0");
+  }
+  return 1;
+}
+
 /* Structural errors (EINVAL) first, then numbers (EDOM), then what the
  * analysis does not cover (ENOTSUP), so that the most basic problem is the
  * one reported. */
-int sphstab_params_check(const sphstab_params *p)
+static verdict check(const sphstab_params *p)
 {
+  verdict v = {SPHSTAB_OK, NULL, NULL};
   const sphstab_kernel *k;
-  if (p == NULL)
-    return SPHSTAB_EINVAL;
-  if (p->dim < 1 || p->dim > 3)
-    return SPHSTAB_EINVAL;
-  if ((int)p->form < (int)SPHSTAB_FORM_PAPER || (int)p->form > (int)SPHSTAB_FORM_DIFFERENCE)
-    return SPHSTAB_EINVAL;
+  const sphstab__lattice *L;
+  if (p == NULL) {
+    fail(&v, SPHSTAB_EINVAL, "params", "is NULL");
+    return v;
+  }
+  if (p->dim < 1 || p->dim > 3) {
+    fail(&v, SPHSTAB_EINVAL, "dim", "must be 1, 2 or 3");
+    return v;
+  }
+  if ((int)p->form < (int)SPHSTAB_FORM_PAPER || (int)p->form > (int)SPHSTAB_FORM_DIFFERENCE) {
+    fail(&v, SPHSTAB_EINVAL, "form", "is not a sphstab_form");
+    return v;
+  }
   if ((int)p->density < (int)SPHSTAB_DENSITY_NEIGHBOUR ||
-      (int)p->density > (int)SPHSTAB_DENSITY_CONTINUITY)
-    return SPHSTAB_EINVAL;
-  if (!positive(p->dx) || !positive(p->h) || !positive(p->mass) || !positive(p->rho0) ||
-      !positive(p->bulk_modulus) || !positive(p->dt))
-    return SPHSTAB_EDOM;
-  if (!nonnegative(p->alpha) || !nonnegative(p->epsilon))
-    return SPHSTAB_EDOM;
+      (int)p->density > (int)SPHSTAB_DENSITY_CONTINUITY) {
+    fail(&v, SPHSTAB_EINVAL, "density", "is not a sphstab_density");
+    return v;
+  }
+  if ((int)p->lattice < (int)SPHSTAB_LATTICE_DEFAULT ||
+      (int)p->lattice >= (int)SPHSTAB_LATTICE_COUNT) {
+    fail(&v, SPHSTAB_EINVAL, "lattice", "is not a sphstab_lattice");
+    return v;
+  }
+  L = sphstab__lattice_get(sphstab__lattice_resolve(p));
+  if (L->dim != p->dim) {
+    fail(&v, SPHSTAB_EINVAL, "lattice", "is a lattice of another dimension than dim");
+    return v;
+  }
+  if (!numbers_ok(p, &v))
+    return v;
   k = p->kernel ? p->kernel : sphstab__kernel_default();
-  if (!positive(p->h / p->dx) || sphstab__shell_count(k->kappa, p->h / p->dx) == (size_t)-1)
-    return SPHSTAB_EDOM;
-  if (p->dim != 1)
-    return SPHSTAB_ENOTSUP;
-  return SPHSTAB_OK;
+  if (!positive(p->h / p->dx) || sphstab__shell_count(k->kappa, p->h / p->dx) == (size_t)-1) {
+    fail(&v, SPHSTAB_EDOM, "h",
+         "h/dx must be finite and > 0, with kappa h/dx below 4097 (at most 4096 shells)");
+    return v;
+  }
+  if (p->dim != 1) {
+    fail(&v, SPHSTAB_ENOTSUP, "dim", "the analysis is one-dimensional in this version");
+    return v;
+  }
+  return v;
+}
+
+int sphstab_params_check(const sphstab_params *p) { return check(p).status; }
+
+int sphstab_params_check_field(const sphstab_params *p, const char **field, const char **reason)
+{
+  verdict v = check(p);
+  if (field)
+    *field = v.field;
+  if (reason)
+    *reason = v.reason;
+  return v.status;
 }

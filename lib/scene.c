@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "internal.h"
+#include "lattice.h"
 
 /*
  * A scene is planned in two layers.  The geometry layer (kernel, dim, dx, h,
@@ -178,7 +178,7 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
 static int same_geometry(const sphstab_params *a, const sphstab_params *b)
 {
   return a->kernel == b->kernel && a->dim == b->dim && a->dx == b->dx && a->h == b->h &&
-         a->epsilon == b->epsilon && a->density == b->density;
+         a->epsilon == b->epsilon && a->density == b->density && a->lattice == b->lattice;
 }
 
 /* Plan s for p.  On failure s keeps its previous plan when it had one. */
@@ -191,6 +191,7 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh)
     return st;
   if (q.kernel == NULL)
     q.kernel = sphstab__kernel_default();
+  q.lattice = sphstab__lattice_resolve(&q);
   if (!fresh && same_geometry(&q, &s->p)) {
     /* plan_scalars writes the scene only once every check has passed. */
     st = plan_scalars(s, &q);
@@ -297,3 +298,17 @@ double sphstab_scene_stress(const sphstab_scene *s) { return s ? s->T : SPHSTAB_
 double sphstab_scene_sound_speed(const sphstab_scene *s) { return s ? s->c : SPHSTAB__NAN; }
 
 size_t sphstab_scene_shells(const sphstab_scene *s) { return s ? s->n : 0; }
+
+size_t sphstab_scene_dim(const sphstab_scene *s) { return s ? (size_t)s->p.dim : 0; }
+
+size_t sphstab_scene_order(const sphstab_scene *s)
+{
+  if (s == NULL)
+    return 0;
+  return 2 * (size_t)s->p.dim + (s->p.density == SPHSTAB_DENSITY_CONTINUITY ? 1 : 0);
+}
+
+sphstab_lattice sphstab_scene_lattice(const sphstab_scene *s)
+{
+  return s ? s->p.lattice : SPHSTAB_LATTICE_DEFAULT;
+}

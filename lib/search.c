@@ -77,7 +77,7 @@ static double value(const objective *o, const sphstab__sums *u, double theta)
     return finite_or_max(sphstab__dt_limit(r, sv));
   case OBJ_JURY: {
     /* s dt^2 - 2 r dt + 4: negative exactly where a root lies below -1
-     * (or r dt > 2), the time-step instability of THEORY.md section 4. */
+     * (or r dt > 2), the time-step instability of docs/theory.md section 4. */
     double dt = o->s->p.dt;
     sphstab__rs_from_sums(o->s, u, &r, &sv);
     return finite_or_max(sv * dt * dt - 2.0 * r * dt + 4.0);
@@ -190,7 +190,7 @@ static int minimise(const objective *o, double *theta, double *fmin)
   return SPHSTAB_OK;
 }
 
-/* A mode grows where s > 0 or where s dt^2 - 2 r dt + 4 < 0 (THEORY.md
+/* A mode grows where s > 0 or where s dt^2 - 2 r dt + 4 < 0 (docs/theory.md
  * section 4).  A band of either kind narrower than the grid spacing is
  * invisible to the rate scan: between grid points the rate is flat (with
  * little viscosity every decaying mode has |lambda| = 1 exactly) or

@@ -4,10 +4,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "lattice.h"
 #include "sim.h"
 
 /*
- * The scheme (THEORY.md sections 3 and 4; paper Eqs. 3.7, 3.10-3.18):
+ * The scheme (docs/theory.md sections 1 and 4; paper Eqs. 3.7, 3.10-3.18):
  *
  *   a_I = sum_J m F_IJ dW(x_I - x_J)/dx_I,
  *   v^{n+1/2} = v^{n-1/2} + dt a(x^n, v^{n-1/2}),  x^{n+1} = x^n + dt v^{n+1/2},
@@ -454,6 +455,7 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_bounda
   sim->p = *p;
   if (sim->p.kernel == NULL)
     sim->p.kernel = sphstab__kernel_default();
+  sim->p.lattice = sphstab__lattice_resolve(&sim->p);
   sim->k = sim->p.kernel;
   sim->n = n;
   sim->periodic = b == SPHSTAB_PERIODIC;

@@ -1,6 +1,6 @@
 /* sim.h: the integrator's private state, shared by sim.c and sim_measure.c (not installed). */
-#ifndef SPHSTAB_SIM_H
-#define SPHSTAB_SIM_H
+#ifndef SPHSTAB_SIM_INTERNAL_H
+#define SPHSTAB_SIM_INTERNAL_H
 
 #include "internal.h"
 

@@ -92,7 +92,7 @@ static int same_scheme(const sphstab_params *a, const sphstab_params *b)
   return a->kernel == b->kernel && a->dim == b->dim && a->dx == b->dx && a->h == b->h &&
          a->mass == b->mass && a->rho0 == b->rho0 && a->bulk_modulus == b->bulk_modulus &&
          a->alpha == b->alpha && a->epsilon == b->epsilon && a->dt == b->dt &&
-         a->form == b->form && a->density == b->density;
+         a->form == b->form && a->density == b->density && a->lattice == b->lattice;
 }
 
 int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size_t k,

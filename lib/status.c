@@ -15,8 +15,8 @@ const char *sphstab_strerror(int status)
   case SPHSTAB_ENOMEM:
     return "out of memory";
   case SPHSTAB_ENOTSUP:
-    return "not supported: the analysis is one-dimensional (dim must be 1), or the operation "
-           "does not apply to this scene";
+    return "not supported: a combination of parameters this version does not analyse, or an "
+           "operation that does not apply to this scene";
   case SPHSTAB_ENOCONV:
     return "an iterative search or quadrature did not reach its tolerance";
   case SPHSTAB_EBLOWUP:

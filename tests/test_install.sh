@@ -11,11 +11,11 @@ fail() { echo "FAIL: $1"; exit 1; }
 # could not load it.
 unset MAKEFLAGS MFLAGS SANITIZE
 make -s install DESTDIR="$tmp" PREFIX=/usr/local SANITIZE= >"$tmp/log" 2>&1 || { cat "$tmp/log"; fail "make install"; }
-for f in include/sphstab.h lib/libsphstab.a lib/libsphstab.so.0 lib/libsphstab.so lib/pkgconfig/sphstab.pc; do
+for f in include/sphstab.h lib/libsphstab.a lib/libsphstab.so.1 lib/libsphstab.so lib/pkgconfig/sphstab.pc; do
   [ -e "$tmp/usr/local/$f" ] || fail "make install did not install $f"
 done
-soname=$(objdump -p "$tmp/usr/local/lib/libsphstab.so.0" 2>/dev/null | awk '/SONAME/ {print $2}')
-[ "$soname" = "libsphstab.so.0" ] || fail "soname is '$soname', want libsphstab.so.0"
+soname=$(objdump -p "$tmp/usr/local/lib/libsphstab.so.1" 2>/dev/null | awk '/SONAME/ {print $2}')
+[ "$soname" = "libsphstab.so.1" ] || fail "soname is '$soname', want libsphstab.so.1"
 # The README shows examples/readme_example.c; it must be what README.md contains.
 sed -n '/^```c$/,/^```$/p' README.md | sed '1d;$d' > "$tmp/readme.c"
 cmp -s "$tmp/readme.c" examples/readme_example.c || fail "README.md's C program differs from examples/readme_example.c"

@@ -1,0 +1,222 @@
+/* sphstab/analysis.h: parameters, scenes and the von Neumann analysis (r, s, amplification, growth, searches). */
+#ifndef SPHSTAB_ANALYSIS_H
+#define SPHSTAB_ANALYSIS_H
+
+#include <stddef.h>
+
+#include "sphstab/kernel.h"
+#include "sphstab/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*
+ * Conventions (docs/theory.md has the derivations):
+ *
+ *   - Stress T (sigma) is isotropic and positive in tension.  The equation
+ *     of state is sigma(rho) = -K (1 - rho0/rho), so rho < rho0 is tension.
+ *   - dx is the nearest-neighbour distance of the lattice; mass is the
+ *     particle mass (in 1D a mass per unit area, in 2D per unit length).
+ *   - A mode is the plane wave exp(i k.x); theta[a] = k_a dx, a = 0..dim-1,
+ *     in Cartesian axes.  In 1D theta = k dx in [0, pi]; theta = pi is the
+ *     2 dx mode.
+ *   - Lengths, masses and times are in any consistent units.
+ */
+
+typedef enum {
+  SPHSTAB_FORM_PAPER,      /* (sigma_J + Q_IJ)/rho^2, denominators frozen (paper Eq. 3.7) */
+  SPHSTAB_FORM_ASYMMETRIC, /* (sigma_J + Q_IJ)/(rho_I rho_J) (paper Eq. 2.9) */
+  SPHSTAB_FORM_SYMMETRIC,  /* sigma_I/rho_I^2 + sigma_J/rho_J^2 + Q_IJ/(rho_I rho_J) */
+  SPHSTAB_FORM_DIFFERENCE  /* (sigma_J - sigma_I + Q_IJ)/(rho_I rho_J) */
+} sphstab_form;
+
+typedef enum {
+  SPHSTAB_DENSITY_NEIGHBOUR,  /* rho_l = 2m/(x_{l+1} - x_{l-1}) (paper Eq. 3.16; 1D only) */
+  SPHSTAB_DENSITY_SUMMATION,  /* rho_I = sum_J m W(|x_I - x_J|), J = I included */
+  SPHSTAB_DENSITY_CONTINUITY  /* d rho_I/dt = sum_J m (v_I - v_J).grad_I W */
+} sphstab_density;
+
+/* The particle lattice of the uniform state.  Each is oriented by its
+ * primitive vectors (in units of dx, the nearest-neighbour distance):
+ * chain (1); square (1, 0), (0, 1); hexagonal (1, 0), (1/2, sqrt(3)/2);
+ * cubic the unit vectors; BCC (-1, 1, 1), (1, -1, 1), (1, 1, -1) over
+ * sqrt(3); FCC (0, 1, 1), (1, 0, 1), (1, 1, 0) over sqrt(2) (both on the
+ * cubic axes). */
+typedef enum {
+  SPHSTAB_LATTICE_DEFAULT = 0, /* the chain in 1D, square in 2D, simple cubic in 3D */
+  SPHSTAB_LATTICE_CHAIN,       /* 1D */
+  SPHSTAB_LATTICE_SQUARE,      /* 2D */
+  SPHSTAB_LATTICE_HEXAGONAL,   /* 2D, triangular */
+  SPHSTAB_LATTICE_CUBIC,       /* 3D, simple cubic */
+  SPHSTAB_LATTICE_BCC,         /* 3D, body-centred cubic */
+  SPHSTAB_LATTICE_FCC,         /* 3D, face-centred cubic */
+  SPHSTAB_LATTICE_COUNT
+} sphstab_lattice;
+
+typedef struct {
+  const sphstab_kernel *kernel; /* NULL: cubic */
+  int dim;                      /* 1, 2 or 3 */
+  double dx, h, mass, rho0;
+  double bulk_modulus;          /* K in sigma = -K (1 - rho0/rho) */
+  double alpha, epsilon;        /* Q_IJ = alpha rho c h v_IJ.x_IJ / (|x_IJ|^2 + epsilon h^2) */
+  double dt;
+  sphstab_form form;
+  sphstab_density density;
+  sphstab_lattice lattice;      /* SPHSTAB_LATTICE_DEFAULT: the default of dim */
+} sphstab_params;
+
+/* The paper's scene in tension: cubic, dim 1, dx = h = 1, mass 1,
+ * rho0 = 1.01 (strain -0.01), K = 1, alpha = epsilon = 0, dt = 0.1,
+ * paper form, neighbour density, default lattice. */
+void sphstab_params_init(sphstab_params *p);
+
+/* Check the fields of a parameter set without planning a scene: SPHSTAB_OK,
+ * EINVAL (NULL, unknown enum value, a lattice of another dimension than
+ * dim), EDOM (a number outside its domain, or kappa h/dx above the shell
+ * limit of sphstab_scene_alloc) or ENOTSUP (a combination this version does
+ * not analyse). */
+int sphstab_params_check(const sphstab_params *p);
+
+/* The same check, naming what is wrong: on failure *field is the name of
+ * the first offending member of sphstab_params ("h", "lattice", ...) and
+ * *reason a static sentence saying why; both are NULL on success.  Either
+ * pointer may be NULL. */
+int sphstab_params_check_field(const sphstab_params *p, const char **field, const char **reason);
+
+typedef struct sphstab_scene sphstab_scene; /* opaque */
+
+/* Plan a scene: validate (kappa h/dx must be below 4097: at most 4096
+ * shells, so that every search is bounded), then precompute the neighbours
+ * within the support (one exactly on the edge with half its inner limits,
+ * as in sphstab_odd_w2_sum) with W, W', W'', the uniform density of the
+ * estimator, T, c, the viscous coefficients and what the searches need.
+ * NULL on failure, with the reason in *status (status may be NULL). */
+sphstab_scene *sphstab_scene_alloc(const sphstab_params *p, int *status);
+void sphstab_scene_free(sphstab_scene *sc);
+
+/* Re-plan a scene for new parameters.  Only what changed is recomputed:
+ * material (mass, rho0, K), viscosity alpha, dt and form cost O(1); kernel,
+ * dim, lattice, dx, h, epsilon and density recompute the neighbours.  On
+ * failure the scene is unchanged.  A scene must not be re-planned while
+ * another thread evaluates it. */
+int sphstab_scene_set_params(sphstab_scene *sc, const sphstab_params *p);
+int sphstab_scene_get_params(const sphstab_scene *sc, sphstab_params *p);
+
+/* The fast path of a map over the stress state: new rho0 and K (both
+ * finite and > 0, else EDOM), everything else kept; O(1), equal to
+ * sphstab_scene_set_params with those two fields changed. */
+int sphstab_scene_set_material(sphstab_scene *sc, double rho0, double bulk_modulus);
+
+double sphstab_scene_density(const sphstab_scene *sc);     /* uniform rho of the chosen estimator */
+double sphstab_scene_stress(const sphstab_scene *sc);      /* T, positive in tension */
+double sphstab_scene_sound_speed(const sphstab_scene *sc); /* c, c^2 = K rho0 / rho^2 */
+/* 1D: the number of shells j >= 1 with j dx <= kappa h.  2D/3D: the number
+ * of lattice neighbours x_j != 0 with |x_j| <= kappa h. */
+size_t sphstab_scene_shells(const sphstab_scene *sc);
+size_t sphstab_scene_dim(const sphstab_scene *sc);   /* dim; 0 for NULL */
+/* The order of the amplification matrix: 2 dim, or 2 dim + 1 with
+ * continuity density; 0 for NULL. */
+size_t sphstab_scene_order(const sphstab_scene *sc);
+sphstab_lattice sphstab_scene_lattice(const sphstab_scene *sc); /* resolved (never DEFAULT) */
+
+/* ------------------------------------------------------------------------ */
+/* Analysis at one mode: the 1D forms (dim 1; ENOTSUP otherwise)           */
+
+/* r(theta) >= 0 (viscous damping) and s(theta) (restoring, < 0 stable) of
+ * dv^{n+1/2} = (1 - r dt) dv^{n-1/2} + s dt dx^n (paper Eqs. A.29-A.32,
+ * generalised to all shells, forms and density estimators). */
+int sphstab_rs(const sphstab_scene *sc, double theta, double *r, double *s);
+
+/* A bound on the round-off in s(theta): |s| at or below it is zero as far
+ * as double precision can tell.  It is the rule the verdict uses: 8 (n + 4)
+ * eps times the sum of the magnitudes of the terms of s, each shell's W'_j
+ * and W''_j counted as its magnitude plus the kernel's largest |W'|, |W''|
+ * on the support (the error of a value that should be 0, such as W'' on an
+ * inflection point, is a few eps of those, whatever fused multiply-adds the
+ * compiler uses). */
+int sphstab_s_roundoff(const sphstab_scene *sc, double theta, double *bound);
+
+/* The amplification matrix, row-major, n = 2 (basis dv^{n-1/2}, dx^n) or,
+ * for continuity density, n = 3 (basis dv^{n-1/2}, dx^n, -i drho^n).
+ * a has room for sphstab_scene_order(sc)^2 values (9 in 1D). */
+int sphstab_amplification(const sphstab_scene *sc, double theta, double *a, size_t *n);
+
+/* Eigenvalues of the amplification matrix, by decreasing modulus (room for
+ * sphstab_scene_order(sc), 3 in 1D). */
+int sphstab_eigenvalues(const sphstab_scene *sc, double theta, double *re, double *im, size_t *n);
+
+/* Growth: per step |lambda_max|, per unit time ln|lambda_max| / dt, and
+ * semi-discrete (dt -> 0) Re (-r + sqrt(r^2 + 4 s)) / 2. */
+int sphstab_growth_factor(const sphstab_scene *sc, double theta, double *factor);
+int sphstab_growth_rate(const sphstab_scene *sc, double theta, double *rate);
+int sphstab_growth_semidiscrete(const sphstab_scene *sc, double theta, double *rate);
+
+/* ------------------------------------------------------------------------ */
+/* Analysis at one wave vector: every dimension                             */
+
+/* theta has dim components, theta[a] = k_a dx (any finite values: the
+ * analysis is periodic over the reciprocal lattice).  In 1D each equals the
+ * scalar function at theta[0] (reduced to [0, pi] by symmetry). */
+
+/* The dim x dim matrices, row-major, of
+ * dv^{n+1/2} = (I - R dt) dv^{n-1/2} + S dt dx^n: R >= 0 the viscous
+ * damping, S the restoring matrix (a positive eigenvalue grows).  For
+ * continuity density S is the matrix of the equivalent summation scheme,
+ * as sphstab_rs gives s. */
+int sphstab_rs_k(const sphstab_scene *sc, const double *theta, double *r, double *s);
+
+/* The amplification matrix, row-major, of order n = sphstab_scene_order(sc)
+ * (room for 49): basis dv^{n-1/2} (dim components), dx^n (dim), then
+ * -i drho^n for continuity density. */
+int sphstab_amplification_k(const sphstab_scene *sc, const double *theta, double *a, size_t *n);
+
+/* Its eigenvalues by decreasing modulus, then real part, then imaginary
+ * part (room for 7). */
+int sphstab_eigenvalues_k(const sphstab_scene *sc, const double *theta, double *re, double *im,
+                          size_t *n);
+
+int sphstab_growth_factor_k(const sphstab_scene *sc, const double *theta, double *factor);
+int sphstab_growth_rate_k(const sphstab_scene *sc, const double *theta, double *rate);
+int sphstab_growth_semidiscrete_k(const sphstab_scene *sc, const double *theta, double *rate);
+
+/* ------------------------------------------------------------------------ */
+/* Searches over all modes                                                  */
+
+/* The summed-W'' criterion: positive means a mode grows for every dt and
+ * viscosity.  In 1D it is c_T T sum over odd j of W''(j dx) (paper Eq. 5.1);
+ * in 2D/3D the largest eigenvalue of (c_T T / 4) T(K) over the zone-boundary
+ * modes K at which every sin(K.x_j) vanishes (docs/theory.md). */
+int sphstab_criterion(const sphstab_scene *sc, double *value);
+
+/* The largest dt with max over all modes of |lambda| <= 1; 0 when no dt is
+ * stable. */
+int sphstab_dt_max(const sphstab_scene *sc, double *dt);
+
+/* The fastest-growing mode over theta in (0, pi] (1D): its theta and growth
+ * rate ln|lambda_max| / dt (a dense scan refined by GSL's Brent minimiser).
+ * When every mode decays (viscosity, dt below dt_max) the supremum is the
+ * neutral long-wave limit and the result is theta = 0, rate = 0; when all
+ * modes are neutral the tie goes to the largest theta.  ENOTSUP in 2D/3D. */
+int sphstab_max_growth(const sphstab_scene *sc, double *theta, double *rate);
+
+/* The same over the Brillouin zone in every dimension: theta has room for
+ * dim components. */
+int sphstab_max_growth_k(const sphstab_scene *sc, double *theta, double *rate);
+
+typedef enum {
+  SPHSTAB_STABLE = 0, /* s < 0 for every mode: stable for dt <= dt_max */
+  SPHSTAB_MARGINAL,   /* max of s is 0 (to round-off): a neutral mode, no exponential
+                         growth, but a double root lambda = 1 (a Jordan block without
+                         viscosity) whose displacement can drift linearly in time */
+  SPHSTAB_UNSTABLE    /* s > 0 somewhere: unstable for every dt and viscosity */
+} sphstab_verdict;
+
+/* The verdict and dt_max (either output may be NULL). */
+int sphstab_stability(const sphstab_scene *sc, sphstab_verdict *verdict, double *dt_max);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* SPHSTAB_ANALYSIS_H */
