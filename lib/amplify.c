@@ -43,37 +43,115 @@ static double signed_root(double sdt2, double beta)
   return d >= 0.0 ? m * sqrt(d) : -m * sqrt(-d);
 }
 
-void sphstab__roots(double r, double sv, double dt, double re[2], double im[2], double *lnmax)
+/* log1p(x) / x, 1 at x = 0: ln|lambda| / dt = g L(dt g) when |lambda| - 1 = dt g. */
+static double log1p_ratio(double x) { return x == 0.0 ? 1.0 : log1p(x) / x; }
+
+/* |lambda_max| - 1 of a real pair from B, beta = B - 1, q = sqrt(D) >= 0,
+ * r dt and s dt^2, without cancellation. */
+static double excess(double B, double beta, double q, double rdt, double sdt2)
+{
+  if (B >= 0.0)
+    return beta >= 0.0 ? beta + q : (q - beta > 0.0 ? sdt2 / (q - beta) : 0.0);
+  return 2.0 + beta <= 0.0 ? -(2.0 + beta) + q : (2.0 * rdt - sdt2 - 4.0) / (q + 2.0 + beta);
+}
+
+/* The regime of ordinary time steps: s dt^2 and r dt representable with
+ * full precision (or exactly 0).  This is the formulation of the comment
+ * at the top; the other two regimes factor dt out. */
+static void roots_plain(double r, double sv, double dt, double re[2], double im[2], double *rate)
 {
   double rdt = r * dt, sdt2 = sv * dt * dt;
   double beta = 0.5 * (sdt2 - rdt), B = 1.0 + beta, C = 1.0 - rdt;
   double q = signed_root(sdt2, beta);
   if (q >= 0.0) {
-    double l1 = B >= 0.0 ? B + q : B - q, dm; /* dm = |l1| - 1 */
-    if (B >= 0.0)
-      dm = beta >= 0.0 ? beta + q : (q - beta > 0.0 ? sdt2 / (q - beta) : 0.0);
-    else
-      dm = 2.0 + beta <= 0.0 ? -(2.0 + beta) + q : (2.0 * rdt - sdt2 - 4.0) / (q + 2.0 + beta);
+    double l1 = B >= 0.0 ? B + q : B - q;
     re[0] = l1;
     re[1] = l1 != 0.0 ? C / l1 : 0.0;
     im[0] = im[1] = 0.0;
-    *lnmax = log1p(dm);
+    *rate = log1p(excess(B, beta, q, rdt, sdt2)) / dt;
   } else {
     re[0] = re[1] = B;
     im[0] = -q;
     im[1] = q;
-    *lnmax = 0.5 * log1p(-rdt);
+    *rate = 0.5 * log1p(-rdt) / dt;
   }
+}
+
+/* Tiny dt (|s| dt^2 below 2^-960, where s dt^2 would lose its bits):
+ * beta = dt b1 and sqrt(D) = dt q1 with b1 = (s dt - r)/2 and
+ * q1 = sqrt(s + b1^2), so nothing of order dt^2 is formed; when
+ * |lambda_max| - 1 = dt g, ln|lambda_max| / dt = g log1p(dt g) / (dt g).
+ * As dt -> 0 the rate tends to the semi-discrete one, to a few eps. */
+static void roots_tiny(double r, double sv, double dt, double re[2], double im[2], double *rate)
+{
+  double b1 = 0.5 * (sv * dt - r), q1 = signed_root(sv, b1), rdt = r * dt;
+  double B = 1.0 + dt * b1, C = 1.0 - rdt;
+  if (q1 >= 0.0) {
+    double q = dt * q1, l1 = B >= 0.0 ? B + q : B - q, g;
+    re[0] = l1;
+    re[1] = l1 != 0.0 ? C / l1 : 0.0;
+    im[0] = im[1] = 0.0;
+    if (B >= 0.0) {
+      g = b1 >= 0.0 ? b1 + q1 : (q1 - b1 > 0.0 ? sv / (q1 - b1) : 0.0);
+      *rate = g * log1p_ratio(dt * g);
+    } else {
+      /* r dt > 2: a root below -1 (damping overshoot), of order r dt. */
+      *rate = log1p(excess(B, dt * b1, q, rdt, dt * (sv * dt))) / dt;
+    }
+  } else {
+    re[0] = re[1] = B;
+    im[0] = -dt * q1;
+    im[1] = dt * q1;
+    *rate = -0.5 * r * log1p_ratio(-rdt);
+  }
+}
+
+/* Huge dt (|s| dt^2 or r dt above 2^960): lambda = dt^2 mu with
+ * mu^2 - p mu + q e^2 = 0, e = 1/dt, p = s - r e + 2 e^2, q = e^2 - r e;
+ * ln|lambda_max| = 2 ln dt + ln|mu_1|.  The larger root itself may not be
+ * representable (re[0] is then infinite and the callers say so); its
+ * logarithm, and so the rate, is. */
+static void roots_huge(double r, double sv, double dt, double re[2], double im[2], double *rate)
+{
+  double e = 1.0 / dt, pt = sv - r * e + 2.0 * e * e, qt = e * e - r * e;
+  double half = 0.5 * pt, disc = signed_root(-qt * e * e, half);
+  if (disc >= 0.0) {
+    double mu1 = half >= 0.0 ? half + disc : half - disc;
+    re[0] = dt * dt * mu1;
+    re[1] = mu1 != 0.0 ? qt / mu1 : 0.0;
+    im[0] = im[1] = 0.0;
+    *rate = (2.0 * log(dt) + log(fabs(mu1))) / dt;
+  } else {
+    /* A complex pair: |lambda|^2 = C = 1 - r dt (then r dt < 1). */
+    re[0] = re[1] = dt * dt * half;
+    im[0] = -dt * dt * disc;
+    im[1] = dt * dt * disc;
+    *rate = 0.5 * log1p(-r * dt) / dt;
+  }
+}
+
+#define ROOTS_TINY 0x1p-960
+#define ROOTS_HUGE 0x1p960
+
+void sphstab__roots(double r, double sv, double dt, double re[2], double im[2], double *rate)
+{
+  double rdt = r * dt, sdt2 = fabs(sv * dt * dt);
+  if (sdt2 > ROOTS_HUGE || rdt > ROOTS_HUGE || !sphstab__finite(sdt2) || !sphstab__finite(rdt))
+    roots_huge(r, sv, dt, re, im, rate);
+  else if (sv != 0.0 && sdt2 < ROOTS_TINY)
+    roots_tiny(r, sv, dt, re, im, rate);
+  else
+    roots_plain(r, sv, dt, re, im, rate);
 }
 
 double sphstab__rate(const sphstab_scene *s, double r, double sv)
 {
-  double re[2], im[2], lm;
-  sphstab__roots(r, sv, s->p.dt, re, im, &lm);
+  double re[2], im[2], rate;
+  sphstab__roots(r, sv, s->q.dt, re, im, &rate);
   /* Continuity density adds the neutral root lambda = 1. */
-  if (s->p.density == SPHSTAB_DENSITY_CONTINUITY && lm < 0.0)
-    lm = 0.0;
-  return lm / s->p.dt;
+  if (s->p.density == SPHSTAB_DENSITY_CONTINUITY && rate < 0.0)
+    rate = 0.0;
+  return rate;
 }
 
 double sphstab__dt_limit(double r, double sv)
@@ -90,7 +168,7 @@ double sphstab__dt_limit(double r, double sv)
 /* The matrix at theta from the sums; n = 2 or 3. */
 static void matrix(const sphstab_scene *s, const sphstab__sums *u, double *a, size_t *n)
 {
-  double r, sv, dt = s->p.dt, damp;
+  double r, sv, dt = s->q.dt, damp;
   sphstab__rs_from_sums(s, u, &r, &sv);
   damp = 1.0 - r * dt;
   if (s->p.density != SPHSTAB_DENSITY_CONTINUITY) {
@@ -103,7 +181,7 @@ static void matrix(const sphstab_scene *s, const sphstab__sums *u, double *a, si
     /* Basis (dv, dx, w = -i drho): drho = 2 i m S1 dx for summation, so the
      * stress force -2 i m g S1 drho becomes p g w with p = 2 m S1, and
      * w^{n+1} = w^n + dt p dv^{n+1/2}. */
-    double sk = s->aK * u->kern, p = 2.0 * s->p.mass * u->s1, pg = p * s->g;
+    double sk = s->aK * u->kern, p = 2.0 * s->q.mass * u->s1, pg = p * s->g;
     a[0] = damp;
     a[1] = dt * sk;
     a[2] = dt * pg;
@@ -117,10 +195,31 @@ static void matrix(const sphstab_scene *s, const sphstab__sums *u, double *a, si
   }
 }
 
+/* The matrix of order n in scene units, m, converted to the caller's
+ * units in a: entry (i, j) carries 2^(e_i - e_j) with e the unit exponents
+ * of the basis (dv: length/time, dx: length, -i drho: density).
+ * SPHSTAB_EDOM if an entry is not finite or not representable. */
+static int to_user(const sphstab_scene *s, const double *m, size_t n, double *a)
+{
+  int e[3];
+  size_t i, j;
+  e[0] = SPHSTAB__E_SPEED(s);
+  e[1] = s->ea;
+  e[2] = SPHSTAB__E_DENSITY(s);
+  for (i = 0; i < n; i++) {
+    for (j = 0; j < n; j++) {
+      if (!sphstab__finite(m[i * n + j]) ||
+          sphstab__unscale(m[i * n + j], e[i] - e[j], &a[i * n + j]) != SPHSTAB_OK)
+        return SPHSTAB_EDOM;
+    }
+  }
+  return SPHSTAB_OK;
+}
+
 int sphstab_amplification(const sphstab_scene *s, double theta, double *a, size_t *n)
 {
   sphstab__sums u;
-  double m[9];
+  double m[9], out[9];
   size_t nn, i;
   if (s == NULL || a == NULL || n == NULL)
     return SPHSTAB_EINVAL;
@@ -128,12 +227,10 @@ int sphstab_amplification(const sphstab_scene *s, double theta, double *a, size_
     return SPHSTAB_EDOM;
   sphstab__sums_at(s, theta, &u);
   matrix(s, &u, m, &nn);
-  for (i = 0; i < nn * nn; i++) {
-    if (!sphstab__finite(m[i]))
-      return SPHSTAB_EDOM;
-  }
+  if (to_user(s, m, nn, out) != SPHSTAB_OK)
+    return SPHSTAB_EDOM;
   for (i = 0; i < nn * nn; i++)
-    a[i] = m[i];
+    a[i] = out[i];
   *n = nn;
   return SPHSTAB_OK;
 }
@@ -167,7 +264,7 @@ static int eig3(double m[9], double re[3], double im[3])
 int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double *im, size_t *n)
 {
   sphstab__sums u;
-  double m[9], er[3], ei[3], lm;
+  double m[9], er[3], ei[3], rate;
   size_t nn, i;
   if (s == NULL || re == NULL || im == NULL || n == NULL)
     return SPHSTAB_EINVAL;
@@ -177,14 +274,22 @@ int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double
   if (s->p.density != SPHSTAB_DENSITY_CONTINUITY) {
     double r, sv;
     sphstab__rs_from_sums(s, &u, &r, &sv);
-    sphstab__roots(r, sv, s->p.dt, er, ei, &lm);
+    sphstab__roots(r, sv, s->q.dt, er, ei, &rate);
     nn = 2;
   } else {
+    double mu[9];
     int st;
     matrix(s, &u, m, &nn);
     for (i = 0; i < 9; i++) {
       if (!sphstab__finite(m[i]))
         return SPHSTAB_EDOM;
+    }
+    /* The eigenvalues do not depend on the units; the matrix in the
+     * caller's units, when it is representable, gives the very numbers
+     * that a caller's own dgeev on sphstab_amplification would. */
+    if (to_user(s, m, nn, mu) == SPHSTAB_OK) {
+      for (i = 0; i < 9; i++)
+        m[i] = mu[i];
     }
     st = eig3(m, er, ei);
     if (st != SPHSTAB_OK)
@@ -202,7 +307,9 @@ int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double
   return SPHSTAB_OK;
 }
 
-/* r and s at theta, validated. */
+/* r and s at theta, validated, with s cleaned by the round-off rule (the
+ * growth of a mode whose s is zero to round-off is that of s = 0, as the
+ * searches decide it). */
 static int rs_at(const sphstab_scene *s, double theta, double *r, double *sv)
 {
   sphstab__sums u;
@@ -210,7 +317,10 @@ static int rs_at(const sphstab_scene *s, double theta, double *r, double *sv)
     return SPHSTAB_EDOM;
   sphstab__sums_at(s, theta, &u);
   sphstab__rs_from_sums(s, &u, r, sv);
-  return sphstab__finite(*r) && sphstab__finite(*sv) ? SPHSTAB_OK : SPHSTAB_EDOM;
+  if (!sphstab__finite(*r) || !sphstab__finite(*sv))
+    return SPHSTAB_EDOM;
+  *sv = sphstab__s_clean(s, &u, *sv);
+  return SPHSTAB_OK;
 }
 
 int sphstab_growth_rate(const sphstab_scene *s, double theta, double *rate)
@@ -222,9 +332,9 @@ int sphstab_growth_rate(const sphstab_scene *s, double theta, double *rate)
   if ((st = rs_at(s, theta, &r, &sv)) != SPHSTAB_OK)
     return st;
   g = sphstab__rate(s, r, sv);
-  if (!sphstab__finite(g))
+  if (!sphstab__finite(g) || sphstab__unscale(g, SPHSTAB__E_RATE(s), &g) != SPHSTAB_OK)
     return SPHSTAB_EDOM;
-  *rate = g;
+  *rate = g + 0.0; /* + 0.0: no -0 for a neutral mode */
   return SPHSTAB_OK;
 }
 
@@ -236,7 +346,7 @@ int sphstab_growth_factor(const sphstab_scene *s, double theta, double *factor)
     return SPHSTAB_EINVAL;
   if ((st = rs_at(s, theta, &r, &sv)) != SPHSTAB_OK)
     return st;
-  g = exp(sphstab__rate(s, r, sv) * s->p.dt);
+  g = exp(sphstab__rate(s, r, sv) * s->q.dt);
   if (!sphstab__finite(g))
     return SPHSTAB_EDOM;
   *factor = g;
@@ -251,18 +361,26 @@ int sphstab_growth_semidiscrete(const sphstab_scene *s, double theta, double *ra
     return SPHSTAB_EINVAL;
   if ((st = rs_at(s, theta, &r, &sv)) != SPHSTAB_OK)
     return st;
-  /* Re (-r + sqrt(r^2 + 4 s))/2 = 2 s / (r + sqrt(r^2 + 4 s)) when real. */
-  d = r * r + 4.0 * sv;
-  if (d >= 0.0) {
-    double den = r + sqrt(d);
-    g = den > 0.0 ? 2.0 * sv / den : 0.0;
+  /* Re (-r + sqrt(r^2 + 4 s))/2 = 2 s / (r + sqrt(r^2 + 4 s)) when real;
+   * where r^2 or 4 s would overflow, the root is formed as
+   * M sqrt((r/M)^2 + 4 s/M^2) with M = max(r, 2 sqrt|s|). */
+  if (r <= 0x1p500 && fabs(sv) <= 0x1p1000) {
+    d = r * r + 4.0 * sv;
+    if (d >= 0.0) {
+      double den = r + sqrt(d);
+      g = den > 0.0 ? 2.0 * sv / den : 0.0;
+    } else {
+      g = -0.5 * r;
+    }
   } else {
-    g = -0.5 * r;
+    double M = fmax(r, 2.0 * sqrt(fabs(sv))), x = r / M;
+    d = x * x + 4.0 * (sv / M) / M;
+    g = d >= 0.0 ? 2.0 * sv / (r + M * sqrt(d)) : -0.5 * r;
   }
   if (s->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0)
     g = 0.0; /* the neutral mode drho - 2 i m S1 dx */
-  if (!sphstab__finite(g))
+  if (!sphstab__finite(g) || sphstab__unscale(g, SPHSTAB__E_RATE(s), &g) != SPHSTAB_OK)
     return SPHSTAB_EDOM;
-  *rate = g;
+  *rate = g + 0.0;
   return SPHSTAB_OK;
 }

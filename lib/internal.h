@@ -46,11 +46,22 @@ SPHSTAB_HIDDEN void sphstab__shell_f(const sphstab_kernel *k, double q, double o
 SPHSTAB_HIDDEN const sphstab_kernel *sphstab__kernel_default(void);
 
 /* Number of shells j >= 1 with j dx <= kappa h, or (size_t)-1 if more than
- * SPHSTAB__MAX_SHELLS.  The limit keeps every search bounded: a search
- * costs O(n^2) (32 (n + 1) grid points of n shells), about 0.5 s at the
- * limit; it allows h/dx up to 2048 for the cubic. */
+ * SPHSTAB__MAX_SHELLS.  The limit keeps every search bounded: planning the
+ * grid costs O(n^2) (32 (n + 1) grid points of n shells) and a search
+ * O(n) per refinement evaluation, seconds at the limit; it allows h/dx up
+ * to 2048 for the cubic. */
 #define SPHSTAB__MAX_SHELLS ((size_t)4096)
 SPHSTAB_HIDDEN size_t sphstab__shell_count(double kappa, double h_over_dx);
+
+/* A neighbour at distance q h is on the support edge when q is kappa to
+ * within SPHSTAB__EDGE_TOL relative: h and dx given as h = 2.5 dx in
+ * floating point put the fifth shell at 5 dx / h = kappa (1 +- 1 ulp), and
+ * the edge rule (half the inner limit, sphstab__shell_f) must not depend
+ * on which way that rounds. */
+#define SPHSTAB__EDGE_TOL (4.0 * 2.220446049250313e-16)
+/* The q of shell j, given as q: exactly kappa instead when the shell is on
+ * the edge, i.e. j within SPHSTAB__EDGE_TOL of kappa h/dx. */
+SPHSTAB_HIDDEN double sphstab__shell_q(double kappa, double h_over_dx, size_t j, double q);
 
 /* Tolerance factor for deciding that a sum of n terms is zero to round-off:
  * |sum| <= sphstab__zero_tol(n) * sum |terms|. */
@@ -67,7 +78,13 @@ typedef struct {
 } sphstab__sums;
 
 struct sphstab_scene {
-  sphstab_params p;
+  sphstab_params p; /* as given (kernel and lattice resolved) */
+  /* The scene computes in units of length 2^ea, mass 2^eb and time 2^ec,
+   * chosen so that dx, the mass and c / dx are of order one (scene.c); q
+   * is p in those units.  Every evaluation works on q and the scaled
+   * coefficients below, and converts its answer back (sphstab__unscale). */
+  sphstab_params q;
+  int ea, eb, ec;
   const sphstab_kernel *k;
   /* Geometry: depends on kernel, dx, h, mass, epsilon and the estimator. */
   size_t n;      /* shells */
@@ -115,17 +132,38 @@ SPHSTAB_HIDDEN void sphstab__rs_from_sums(const sphstab_scene *s, const sphstab_
                                           double *r, double *sv);
 /* Round-off scale of s from sums. */
 SPHSTAB_HIDDEN double sphstab__s_scale(const sphstab_scene *s, const sphstab__sums *u);
+/* s with the round-off rule applied: 0 when |s| is at most
+ * sphstab__zero_tol(n) times its scale (a neutral mode), else s.  Every
+ * growth rate, dt limit and verdict is decided on this value. */
+SPHSTAB_HIDDEN double sphstab__s_clean(const sphstab_scene *s, const sphstab__sums *u, double sv);
 
 /* Roots of lambda^2 - 2B lambda + C with B = 1 + (s dt^2 - r dt)/2,
- * C = 1 - r dt, by decreasing modulus; ln|lambda_max| in *lnmax. */
+ * C = 1 - r dt, by decreasing modulus (the larger may be infinite for a
+ * huge dt), and the rate ln|lambda_max| / dt in *rate, accurate for every
+ * representable dt (amplify.c). */
 SPHSTAB_HIDDEN void sphstab__roots(double r, double sv, double dt, double re[2], double im[2],
-                                   double *lnmax);
+                                   double *rate);
 /* ln|lambda_max| / dt of the scheme at (r, s), including the neutral root of
  * continuity density. */
 SPHSTAB_HIDDEN double sphstab__rate(const sphstab_scene *s, double r, double sv);
 /* The dt limit at (r, s): 4 / (r + sqrt(r^2 - 4 s)) for s <= 0; +inf when
  * r = s = 0; 0 for s > 0. */
 SPHSTAB_HIDDEN double sphstab__dt_limit(double r, double sv);
+
+/* The answer x, in scene units, times 2^e (the power of the unit it
+ * carries): SPHSTAB_OK with the result in *out when it is 0 or a normal
+ * double, SPHSTAB_EDOM when it over- or underflows (not representable). */
+SPHSTAB_HIDDEN int sphstab__unscale(double x, int e, double *out);
+
+/* Unit exponents of the quantities a scene returns, from its ea, eb, ec:
+ * time, rate (1/time), s (1/time^2), stress, density, speed, criterion. */
+#define SPHSTAB__E_TIME(s) ((s)->ec)
+#define SPHSTAB__E_RATE(s) (-(s)->ec)
+#define SPHSTAB__E_S(s) (-2 * (s)->ec)
+#define SPHSTAB__E_STRESS(s) ((s)->eb + (2 - (s)->p.dim) * (s)->ea - 2 * (s)->ec)
+#define SPHSTAB__E_DENSITY(s) ((s)->eb - (s)->p.dim * (s)->ea)
+#define SPHSTAB__E_SPEED(s) ((s)->ea - (s)->ec)
+#define SPHSTAB__E_CRITERION(s) ((s)->eb - 2 * (s)->p.dim * (s)->ea - 2 * (s)->ec)
 
 /* 1 if x is finite (x - x is NaN for NaN and infinities). */
 static inline int sphstab__finite(double x) { return x - x == 0.0; }

@@ -268,14 +268,23 @@ int sphstab_kernel_eval(const sphstab_kernel *k, int dim, double u, double h, do
 
 size_t sphstab__shell_count(double kappa, double h_over_dx)
 {
-  /* Shells j dx <= kappa h, i.e. j <= kappa h/dx: n = floor(kappa h/dx)
-   * (a shell exactly on the edge is kept, see sphstab__shell_f). */
+  /* Shells j dx <= kappa h, i.e. j <= kappa h/dx, with those within
+   * SPHSTAB__EDGE_TOL of the edge kept (they count as on it, see
+   * sphstab__shell_q and sphstab__shell_f). */
   double x = kappa * h_over_dx;
   double n;
-  if (!(x < (double)SPHSTAB__MAX_SHELLS + 1.0)) /* floor(x) <= 4096 shells */
+  if (!(x < (double)SPHSTAB__MAX_SHELLS + 1.0))
     return (size_t)-1;
-  n = floor(x);
+  n = floor(x * (1.0 + SPHSTAB__EDGE_TOL));
+  if (n > (double)SPHSTAB__MAX_SHELLS)
+    return (size_t)-1;
   return n > 0.0 ? (size_t)n : 0;
+}
+
+double sphstab__shell_q(double kappa, double h_over_dx, size_t j, double q)
+{
+  double x = kappa * h_over_dx;
+  return fabs((double)j - x) <= SPHSTAB__EDGE_TOL * x ? kappa : q;
 }
 
 double sphstab_odd_w2_sum(const sphstab_kernel *k, double h_over_dx)
@@ -288,7 +297,7 @@ double sphstab_odd_w2_sum(const sphstab_kernel *k, double h_over_dx)
   if (n == (size_t)-1)
     return SPHSTAB__NAN;
   for (j = 1; j <= n; j += 2) {
-    sphstab__shell_f(k, (double)j / h_over_dx, f);
+    sphstab__shell_f(k, sphstab__shell_q(k->kappa, h_over_dx, j, (double)j / h_over_dx), f);
     sum += f[2];
   }
   return sum;

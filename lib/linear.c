@@ -102,6 +102,11 @@ double sphstab__s_scale(const sphstab_scene *s, const sphstab__sums *u)
   return fabs(s->aK) * u->kabs + fabs(s->aP) * u->pabs;
 }
 
+double sphstab__s_clean(const sphstab_scene *s, const sphstab__sums *u, double sv)
+{
+  return fabs(sv) <= sphstab__zero_tol(s->n) * sphstab__s_scale(s, u) ? 0.0 : sv;
+}
+
 int sphstab__theta_ok(double theta)
 {
   return sphstab__finite(theta) && theta >= 0.0 && theta <= SPHSTAB__PI;
@@ -125,7 +130,7 @@ int sphstab_s_roundoff(const sphstab_scene *s, double theta, double *bound)
     sphstab__sums_eval(s, theta, SPHSTAB__SUM_KERN | SPHSTAB__SUM_PRESS, &u);
   }
   b = sphstab__zero_tol(s->n) * sphstab__s_scale(s, &u);
-  if (!sphstab__finite(b))
+  if (!sphstab__finite(b) || sphstab__unscale(b, SPHSTAB__E_S(s), &b) != SPHSTAB_OK)
     return SPHSTAB_EDOM;
   *bound = b;
   return SPHSTAB_OK;
@@ -141,6 +146,10 @@ int sphstab_rs(const sphstab_scene *s, double theta, double *r, double *s_out)
     return SPHSTAB_EDOM;
   sphstab__sums_at(s, theta, &u);
   sphstab__rs_from_sums(s, &u, &rr, &ss);
+  if (!sphstab__finite(rr) || !sphstab__finite(ss) ||
+      sphstab__unscale(rr, SPHSTAB__E_RATE(s), &rr) != SPHSTAB_OK ||
+      sphstab__unscale(ss, SPHSTAB__E_S(s), &ss) != SPHSTAB_OK)
+    return SPHSTAB_EDOM;
   *r = rr;
   *s_out = ss;
   return SPHSTAB_OK;

@@ -14,6 +14,18 @@
  * O(n ngrid) = O(n^2).  The scalar layer (mass, rho0, K, alpha, dt, form)
  * turns those sums into r and s with three coefficients and costs O(1), so a
  * map that varies the stress state re-plans only the scalars.
+ *
+ * Units.  The analysis is invariant under a change of units, so a scene
+ * computes in units of length 2^ea, mass 2^eb and time 2^ec: ea and eb put
+ * dx and the mass in [1, 2), ec puts c/dx within a factor of about 4 of 1.
+ * Powers of two make the change exact: every product, quotient, sum and
+ * square root of the scaled data is the scaled result bit for bit (the
+ * square roots take K rho0, whose unit exponent is even), so a scene in
+ * ordinary units gets the answers it always got, and a scene at 1e110 or
+ * 1e-120 gets the same verdict and scaled answers where the unscaled
+ * intermediates (W'' ~ h^-3, s dt^2, ...) would over- or underflow.  An
+ * answer is converted back on the way out and is SPHSTAB_EDOM (or NaN)
+ * only when it is itself not representable.
  */
 
 #define FLOOR_SAMPLES 256
@@ -77,7 +89,7 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
   memset(&s->pi_sums, 0, sizeof s->pi_sums);
   for (j = 1; j <= s->n; j++) {
     double u = (double)j * p->dx, jj = (double)j * (double)j;
-    sphstab__shell_f(k, u / p->h, f);
+    sphstab__shell_f(k, sphstab__shell_q(k->kappa, eta, j, u / p->h), f);
     s->w[j - 1] = c1 * f[0];
     s->w1[j - 1] = c1 / p->h * f[1];
     s->w2[j - 1] = c1 / (p->h * p->h) * f[2];
@@ -119,30 +131,53 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
 #define RHO_MIN 1e-75
 #define RHO_MAX 1e75
 
-/* The scalar layer.  Returns SPHSTAB_EDOM if a derived quantity is not
- * finite (parameters outside the representable range). */
+/* 1 if x is a normal double (not 0, subnormal, infinite or NaN). */
+static int normal(double x) { return sphstab__finite(x) && fabs(x) >= DBL_MIN; }
+
+/* The scalar layer: the unit exponents eb and ec (ea is the geometry's),
+ * the parameters in scene units, and the coefficients.  Returns
+ * SPHSTAB_EDOM if a derived quantity is not finite (parameters outside the
+ * representable range even in scene units: a uniform density more than
+ * 1e75 from m / dx^d, or c dt / dx below 1e-308). */
 static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
 {
-  double rho, ir, ir2, T, c, dsig, cb, cT, g, aK, aP, aV, sb, rb, m = p->mass, K = p->bulk_modulus;
+  sphstab_params q = *p;
+  double rho, ir, ir2, T, c, dsig, cb, cT, g, aK, aP, aV, sb, rb, m, K;
+  int d = p->dim, ea = s->ea, eb = ilogb(p->mass), ec, lc2;
 
+  /* c^2 = K rho0 / rho^2 with rho about m / dx^d: lc2 is about 2 log2 c.
+   * floor(lc2 / 2), so that scaling the inputs by powers of two shifts ec
+   * by exactly the time unit's power. */
+  lc2 = ilogb(p->bulk_modulus) + ilogb(p->rho0) - 2 * (eb - d * ea);
+  ec = ea - (lc2 >= 0 ? lc2 / 2 : -((1 - lc2) / 2));
+  q.dx = ldexp(p->dx, -ea);
+  q.h = ldexp(p->h, -ea);
+  q.mass = ldexp(p->mass, -eb);
+  q.rho0 = ldexp(p->rho0, d * ea - eb);
+  q.bulk_modulus = ldexp(p->bulk_modulus, 2 * ec - eb - (2 - d) * ea);
+  q.dt = ldexp(p->dt, -ec);
+  if (!normal(q.rho0) || !normal(q.bulk_modulus) || !normal(q.dt))
+    return SPHSTAB_EDOM;
+  m = q.mass;
+  K = q.bulk_modulus;
   if (p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
-    rho = m / p->dx;
+    rho = m / q.dx;
   } else {
     /* Summation: rho = m (W(0) + 2 sum_j W_j); continuity starts from it. */
     rho = m * s->wsum;
   }
-  /* rho^4 enters g: outside RHO_MIN..RHO_MAX it would overflow or underflow
-   * and the coefficients would be silently wrong.  Inside, one division
-   * and multiplications by 1/rho (this is the per-cell cost of a map over
-   * the stress state). */
+  /* rho^4 enters g: outside RHO_MIN..RHO_MAX (in scene units, where m/dx
+   * is about 1) it would overflow or underflow and the coefficients would
+   * be silently wrong.  Inside, one division and multiplications by 1/rho
+   * (this is the per-cell cost of a map over the stress state). */
   if (!(rho > RHO_MIN && rho < RHO_MAX))
     return SPHSTAB_EDOM;
   ir = 1.0 / rho;
   ir2 = ir * ir;
   /* sigma = -K (1 - rho0/rho) = -K (rho - rho0)/rho, without cancellation. */
-  T = -K * ((rho - p->rho0) * ir) + 0.0; /* + 0.0: no -0 at zero stress */
-  c = sqrt(K * p->rho0) * ir;
-  dsig = -K * p->rho0 * ir2;
+  T = -K * ((rho - q.rho0) * ir) + 0.0; /* + 0.0: no -0 at zero stress */
+  c = sqrt(K * q.rho0) * ir;
+  dsig = -K * q.rho0 * ir2;
   /* The form: c_T multiplies the kernel term, b = -c_b T / rho^3 adds to g. */
   cT = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_DIFFERENCE ? 0.0 : 1.0;
   cb = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_ASYMMETRIC ? 1.0 : 0.0;
@@ -153,16 +188,17 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
   /* Bounds on |s| and |r| over theta and on the long-wave limits:
    * |1 - cos j theta| <= 2 j^2, |S1 sin theta| and S1^2 are below
    * lw_pabs / 2, and |r| <= 2 aV sum |vis_j|.  They are not finite when a
-   * shell value is not (C_1 / h^3 overflows for a tiny h), and every sum,
-   * root and 2x2 matrix entry of an evaluation stays finite when
-   * sb dt^2 + rb dt <= DBL_MAX / 16 (B, sqrt(D) and the roots are then
-   * below DBL_MAX / 4). */
+   * shell value is not (C_1 / h^3 overflowing even in scene units), and
+   * then neither is some s or r.  (The roots handle any dt: amplify.c.) */
   sb = 3.0 * (fabs(aK) * s->lw_kabs + fabs(aP) * s->lw_pabs);
   rb = 2.0 * aV * s->vabs;
   if (!sphstab__finite(T) || !sphstab__finite(c) || !sphstab__finite(g) ||
       !sphstab__finite(aK) || !sphstab__finite(aP) || !sphstab__finite(aV) ||
-      !(sb * p->dt * p->dt + rb * p->dt <= DBL_MAX / 16.0))
+      !sphstab__finite(sb) || !sphstab__finite(rb))
     return SPHSTAB_EDOM;
+  s->q = q;
+  s->eb = eb;
+  s->ec = ec;
   s->rho = rho;
   s->T = T;
   s->c = c;
@@ -209,7 +245,12 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh)
     return SPHSTAB_ENOMEM;
   }
   tmp.p = q;
-  plan_geometry(&tmp, &q);
+  /* Lengths in units of 2^ea, dx in [1, 2). */
+  tmp.ea = ilogb(q.dx);
+  tmp.q = q;
+  tmp.q.dx = ldexp(q.dx, -tmp.ea);
+  tmp.q.h = ldexp(q.h, -tmp.ea);
+  plan_geometry(&tmp, &tmp.q);
   st = plan_scalars(&tmp, &q);
   if (st != SPHSTAB_OK) {
     free(tmp.w);
@@ -291,11 +332,42 @@ int sphstab_scene_get_params(const sphstab_scene *s, sphstab_params *p)
   return SPHSTAB_OK;
 }
 
-double sphstab_scene_density(const sphstab_scene *s) { return s ? s->rho : SPHSTAB__NAN; }
+/* A scene quantity x with unit exponent e in the caller's units, or NaN
+ * when it is not representable. */
+static double out(double x, int e)
+{
+  double y;
+  return sphstab__unscale(x, e, &y) == SPHSTAB_OK ? y : SPHSTAB__NAN;
+}
 
-double sphstab_scene_stress(const sphstab_scene *s) { return s ? s->T : SPHSTAB__NAN; }
+double sphstab_scene_density(const sphstab_scene *s)
+{
+  return s ? out(s->rho, SPHSTAB__E_DENSITY(s)) : SPHSTAB__NAN;
+}
 
-double sphstab_scene_sound_speed(const sphstab_scene *s) { return s ? s->c : SPHSTAB__NAN; }
+double sphstab_scene_stress(const sphstab_scene *s)
+{
+  return s ? out(s->T, SPHSTAB__E_STRESS(s)) : SPHSTAB__NAN;
+}
+
+double sphstab_scene_sound_speed(const sphstab_scene *s)
+{
+  return s ? out(s->c, SPHSTAB__E_SPEED(s)) : SPHSTAB__NAN;
+}
+
+int sphstab__unscale(double x, int e, double *res)
+{
+  double y;
+  if (x == 0.0) {
+    *res = x;
+    return SPHSTAB_OK;
+  }
+  y = ldexp(x, e);
+  if (!normal(y))
+    return SPHSTAB_EDOM;
+  *res = y;
+  return SPHSTAB_OK;
+}
 
 size_t sphstab_scene_shells(const sphstab_scene *s) { return s ? s->n : 0; }
 

@@ -2,6 +2,7 @@
 #ifndef SPHSTAB_ORACLE_H
 #define SPHSTAB_ORACLE_H
 
+#include <float.h>
 #include <math.h>
 
 #include "sphstab.h"
@@ -17,14 +18,24 @@ typedef struct {
   long double rho, T, c, g, cT;
 } oracle_state;
 
-/* W, W', W'' of shell j; a shell exactly on the support edge takes half the
+/* The documented edge rule (include/sphstab/analysis.h): shell j is on the
+ * support edge when |j - kappa h/dx| <= 4 eps kappa h/dx, with h/dx and
+ * kappa h/dx rounded to double as the caller's numbers give them. */
+static inline int oracle_on_edge(const sphstab_params *p, int j)
+{
+  const sphstab_kernel *k = p->kernel ? p->kernel : sphstab_kernel_find("cubic");
+  double x = sphstab_kernel_support(k) * (p->h / p->dx);
+  return fabs((double)j - x) <= 4 * DBL_EPSILON * x;
+}
+
+/* W, W', W'' of shell j; a shell on the support edge takes half the
  * inner limit (the library's convention, see sphstab__shell_f), here from
  * the kernel just inside the edge. */
 static inline long double oracle_w(const sphstab_params *p, int which, int j)
 {
   const sphstab_kernel *k = p->kernel ? p->kernel : sphstab_kernel_find("cubic");
   double w[3], u = j * p->dx, edge = sphstab_kernel_support(k) * p->h;
-  if (u == edge) {
+  if (oracle_on_edge(p, j)) {
     sphstab_kernel_eval(k, 1, nextafter(edge, 0.0), p->h, &w[0], &w[1], &w[2]);
     return 0.5L * (long double)w[which];
   }
@@ -36,7 +47,7 @@ static inline int oracle_shells(const sphstab_params *p)
 {
   const sphstab_kernel *k = p->kernel ? p->kernel : sphstab_kernel_find("cubic");
   int j = 1;
-  while (j * p->dx <= sphstab_kernel_support(k) * p->h)
+  while (j * p->dx <= sphstab_kernel_support(k) * p->h || oracle_on_edge(p, j))
     j++;
   return j - 1;
 }

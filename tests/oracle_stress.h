@@ -47,8 +47,8 @@ typedef struct {
 
 /* Plan the oracle for p (dim 1) with the shells j = 1..nmax (at most
  * OX_MAXN); 0 if it cannot.  A shell with q_j > kappa contributes zeros,
- * one with q_j = kappa exactly half its inner limits (the library's edge
- * convention).  (The library counts shells as floor(kappa h/dx) with h/dx
+ * one on the edge (j within 4 eps of kappa h/dx) half its inner limits
+ * (the library's edge convention).  (The library counts shells as floor(kappa h/dx) with h/dx
  * rounded, which can differ from j dx <= kappa h by a shell within an ulp
  * of the support edge; the stress test checks that this is the only way the count
  * differs, and passes the library's count here so that both sum the same
@@ -74,12 +74,12 @@ static inline int ox_init(ox_scene *o, const sphstab_params *p, int nmax)
   if (nmax > OX_MAXN)
     return 0;
   for (j = 1; j <= nmax; j++) {
-    double q = ((double)j * p->dx) / p->h;
+    double q = ((double)j * p->dx) / p->h, x = sphstab_kernel_support(k) * (p->h / p->dx);
     long double wt = 1;
-    if (q == sphstab_kernel_support(k)) {
-      /* Exactly on the edge: half the inner limit (the library's
-       * convention), from the kernel just inside. */
-      q = nextafter(q, 0.0);
+    if (fabs((double)j - x) <= 4 * DBL_EPSILON * x) {
+      /* On the edge (the documented rule: j within 4 eps of kappa h/dx):
+       * half the inner limit, from the kernel just inside. */
+      q = nextafter(sphstab_kernel_support(k), 0.0);
       wt = 0.5L;
     }
     sphstab_kernel_eval(k, 1, q, 1.0, &f[0], &f[1], &f[2]);

@@ -83,16 +83,22 @@ static void test_scene_params(void)
     check_int(sphstab_params_check(&p), v[i].want, "params_check: %s", v[i].what);
     sphstab_scene_free(s);
   }
-  /* Valid fields whose derived density is outside the representable range
-   * (rho^4 enters the coefficients): found when planning. */
+  /* Valid fields whose derived density is outside the range the scene
+   * computes in (its units put m / dx near 1; the summation density
+   * m W(0) of a kernel far narrower than dx is 1e80 times that, and rho^4
+   * enters the coefficients): found when planning. */
   {
     sphstab_params p;
+    sphstab_scene *s;
     sphstab_params_init(&p);
-    p.mass = 1e300;
+    p.density = SPHSTAB_DENSITY_SUMMATION;
+    p.h = 1e-80;
     check_int(sphstab_params_check(&p), SPHSTAB_OK, "fields valid");
-    check_true(sphstab_scene_alloc(&p, &st) == NULL && st == SPHSTAB_EDOM, "rho = 1e300: EDOM");
-    p.mass = 1e-300;
-    check_true(sphstab_scene_alloc(&p, &st) == NULL && st == SPHSTAB_EDOM, "rho = 1e-300: EDOM");
+    check_true(sphstab_scene_alloc(&p, &st) == NULL && st == SPHSTAB_EDOM,
+               "summation rho = 1e80 m/dx: EDOM");
+    p.density = SPHSTAB_DENSITY_NEIGHBOUR;
+    check_true((s = sphstab_scene_alloc(&p, &st)) != NULL, "the same with rho = m/dx plans");
+    sphstab_scene_free(s);
   }
   check_true(sphstab_scene_alloc(NULL, &st) == NULL && st == SPHSTAB_EINVAL, "NULL params");
   check_true(sphstab_scene_alloc(NULL, NULL) == NULL, "NULL status pointer allowed");

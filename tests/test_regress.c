@@ -119,22 +119,29 @@ static void test_narrow_bands(void)
 /*
  * The shell limit: at most 4096 shells j dx <= kappa h, i.e. kappa h/dx
  * below 4097 (with the edge shell kept, kappa h/dx = 4097 exactly would be
- * 4097 shells).  The double just below h/dx = 2048.5 (cubic, kappa 2) is
- * accepted, 2048.5 itself rejected.  (This test was first written for the
- * rule j dx < kappa h, under which 4097 was the largest accepted value.)
+ * 4097 shells).  Since a shell within 4 eps of the edge counts as on it
+ * (the edge rule of include/sphstab/analysis.h), the double just below
+ * h/dx = 2048.5 (cubic, kappa 2) puts shell 4097 on the edge and is
+ * rejected with 2048.5 itself; 2048.5 (1 - 1e-14) has 4096 shells and is
+ * accepted.  (This test was first written for the rule j dx < kappa h,
+ * under which 4097 was the largest accepted value, then for the exact
+ * edge rule, under which nextafter(2048.5, 0) was accepted.)
  */
 static void test_shell_limit(void)
 {
   sphstab_params p;
   int st;
-  double below = nextafter(2048.5, 0.0);
-  test_begin("the shell limit: kappa h/dx just below 4097 (4096 shells) accepted, 4097 rejected");
+  double below = 2048.5 * (1 - 1e-14), ulp_below = nextafter(2048.5, 0.0);
+  test_begin("the shell limit: kappa h/dx below 4097 (4096 shells) accepted, 4097 rejected");
   sphstab_params_init(&p);
   p.h = below;
   /* params_check is the gate of scene_alloc and set_params (planning 4096
    * shells costs about 3 s, so it is not done here). */
-  check_int(sphstab_params_check(&p), SPHSTAB_OK, "params_check just below kappa h/dx = 4097");
+  check_int(sphstab_params_check(&p), SPHSTAB_OK, "params_check below kappa h/dx = 4097");
   check_true(isfinite(sphstab_odd_w2_sum(sphstab_kernel_find("cubic"), below)), "odd_w2_sum finite");
+  p.h = ulp_below;
+  check_int(sphstab_params_check(&p), SPHSTAB_EDOM, "params_check one ulp below 4097 (on the edge)");
+  check_true(isnan(sphstab_odd_w2_sum(sphstab_kernel_find("cubic"), ulp_below)), "odd_w2_sum NaN");
   p.h = 2048.5;
   check_int(sphstab_params_check(&p), SPHSTAB_EDOM, "params_check at 4097 (4097 shells)");
   check_true(sphstab_scene_alloc(&p, &st) == NULL && st == SPHSTAB_EDOM, "scene_alloc at 4097");
@@ -153,11 +160,16 @@ static void test_shell_limit(void)
  *     MARGINAL, dt_max = inf, max_growth 0;
  *   - the paper's tension scene with dt = 1e160: s dt^2 overflows, and
  *     max_growth reported 0 for an unstable scene.
- * sphstab.h: planning fails with SPHSTAB_EDOM when a derived quantity is
- * out of range.  Planning now bounds |s| and |r| over theta from the shell
- * sums and requires the roots of every step to stay finite.  Scenes just
- * inside (K = 1e300 with dt = 1e-100, dt = 1e100) still plan and give
- * finite results.
+ * The first fix refused the last two when planning (SPHSTAB_EDOM).  Since
+ * the scene computes in units where dx, the mass and c/dx are of order one
+ * and the roots handle any dt, both now plan and give the right answers
+ * where those are representable (s(pi) = 4e218 and the verdict of the
+ * unscaled scene; a positive rate at dt = 1e160), and a status where they
+ * are not (the criterion ~ W'' = 1e330 at 1e-110; the growth factor
+ * |lambda| ~ s dt^2 = 4e318 at dt = 1e160, while 4e216 at 1e-110 and
+ * 1e199 at dt = 1e100 are representable).  The first input is still refused:
+ * rho0 = 4.9e-324 is 1e-324 of m/dx, below the range of a double even in
+ * scene units.
  */
 static void test_overflow_rejected(void)
 {
@@ -166,27 +178,26 @@ static void test_overflow_rejected(void)
     double dx, h, mass, rho0, K, alpha, epsilon, dt;
     const char *kernel;
     sphstab_form form;
-    int want;
+    int want, crit_ok, factor_ok;
   } v[] = {
       {"fuzzer: all fields 4.9e-324, dt 1e300", 4.9406564584124654e-324, 4.9406564584124654e-324,
        4.9406564584124654e-324, 4.9406564584124654e-324, 4.9406564584124654e-324,
        4.9406564584124654e-324, 4.9406564584124654e-324, 1e300, "quadratic",
-       SPHSTAB_FORM_DIFFERENCE, SPHSTAB_EDOM},
+       SPHSTAB_FORM_DIFFERENCE, SPHSTAB_EDOM, 0, 0},
       {"h = dx = m = 1e-110", 1e-110, 1e-110, 1e-110, 1.01, 1.0, 0.0, 0.0, 0.1, "cubic",
-       SPHSTAB_FORM_PAPER, SPHSTAB_EDOM},
+       SPHSTAB_FORM_PAPER, SPHSTAB_OK, 0, 1},
       {"dt = 1e160", 1.0, 1.0, 1.0, 1.01, 1.0, 0.0, 0.0, 1e160, "cubic", SPHSTAB_FORM_PAPER,
-       SPHSTAB_EDOM},
+       SPHSTAB_OK, 1, 0},
       {"K = 1e300, dt = 1e-100 (in range)", 1.0, 1.0, 1.0, 1.01, 1e300, 0.3, 0.0, 1e-100, "cubic",
-       SPHSTAB_FORM_PAPER, SPHSTAB_OK},
+       SPHSTAB_FORM_PAPER, SPHSTAB_OK, 1, 1},
       {"dt = 1e100 (in range)", 1.0, 1.3, 1.0, 1.01, 1.0, 0.3, 0.01, 1e100, "quintic",
-       SPHSTAB_FORM_SYMMETRIC, SPHSTAB_OK},
+       SPHSTAB_FORM_SYMMETRIC, SPHSTAB_OK, 1, 1},
   };
   size_t i;
   sphstab_params good;
   sphstab_scene *keep;
   int st;
-  test_begin(
-      "planning rejects scenes whose shell values or per-step roots overflow (SPHSTAB_EDOM)");
+  test_begin("scenes whose unscaled intermediates overflow: right answers or SPHSTAB_EDOM");
   sphstab_params_init(&good);
   keep = sphstab_scene_alloc(&good, &st);
   for (i = 0; i < sizeof v / sizeof v[0]; i++) {
@@ -213,7 +224,7 @@ static void test_overflow_rejected(void)
       check_true(q.dt == good.dt && q.h == good.h, "%s: failed set_params left the scene",
                  v[i].what);
     } else {
-      double r, sv, th, rate, dtm, crit;
+      double r, sv, th, rate, dtm, crit, f;
       sphstab_verdict verdict;
       int j;
       for (j = 0; j <= 16; j++) {
@@ -226,8 +237,14 @@ static void test_overflow_rejected(void)
       }
       check_true(sphstab_stability(s, &verdict, &dtm) == SPHSTAB_OK && !isnan(dtm), "%s: stability",
                  v[i].what);
-      check_true(sphstab_criterion(s, &crit) == SPHSTAB_OK && crit > 0, "%s: tension criterion > 0",
-                 v[i].what);
+      if (v[i].crit_ok)
+        check_true(sphstab_criterion(s, &crit) == SPHSTAB_OK && crit > 0,
+                   "%s: tension criterion > 0", v[i].what);
+      else
+        check_int(sphstab_criterion(s, &crit), SPHSTAB_EDOM, "%s: criterion not representable",
+                  v[i].what);
+      check_int(sphstab_growth_factor(s, M_PI, &f), v[i].factor_ok ? SPHSTAB_OK : SPHSTAB_EDOM,
+                "%s: growth factor at pi", v[i].what);
       check_int((int)verdict, SPHSTAB_UNSTABLE, "%s: unstable in tension", v[i].what);
       check_true(sphstab_max_growth(s, &th, &rate) == SPHSTAB_OK && isfinite(rate) && rate > 0,
                  "%s: max_growth %g > 0", v[i].what, rate);

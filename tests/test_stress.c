@@ -427,6 +427,20 @@ static void check_growth_at(const ctx *c, double th)
   const char *kn = sphstab_kernel_name(c->p->kernel);
 
   ox_rs(c->o, th == M_PI ? OX_PI : (long double)th, &rL, &sL, &dr, &ds, NULL);
+  {
+    /* The growth functions take s within its round-off bound as 0 (the
+     * header's rule, shared with the searches): then the oracle's s is 0
+     * too, after checking that the true s is indeed within that bound of
+     * 0 (plus the library's own error in s). */
+    double r, sv, b;
+    if (sphstab_rs(c->s, th, &r, &sv) == SPHSTAB_OK &&
+        sphstab_s_roundoff(c->s, th, &b) == SPHSTAB_OK && fabs(sv) <= b) {
+      check_true(fabsl(sL) <= (long double)b + ds, "s = %Lg cleaned to 0 is within its bound %g",
+                 sL, b);
+      sL = 0;
+      ds = 0;
+    }
+  }
   D = ox_roots(rL, sL, dt, lamL, muL);
   beta = 0.5L * (sL * dt * dt - rL * dt);
   X = fabsl(sL) * dt * dt + beta * beta;
@@ -644,14 +658,18 @@ static void test_sweep_growth(void)
 /* dt_max against the eigenvalues on both sides. */
 
 /* min over theta of the dt limit 4 / (r + sqrt(r^2 - 4 s)) from the
- * library's r, s (tested above against the oracle), by a scan of M points
+ * library's r, s (tested above against the oracle), with s within its
+ * round-off bound (sphstab_s_roundoff) taken as 0 as the header says
+ * dt_max does, by a scan of M points
  * (M = 97 (n + 1), not commensurate with the library's grid of 32 (n + 1))
  * and golden-section refinement on the best scan interval to 1e-13 in theta.
  * Returns the minimum and its theta in *th. */
 static long double dt_limit_at(const sphstab_scene *s, double th)
 {
-  double r, sv;
+  double r, sv, b;
   sphstab_rs(s, th, &r, &sv);
+  if (sphstab_s_roundoff(s, th, &b) == SPHSTAB_OK && fabs(sv) <= b)
+    sv = 0.0;
   return ox_dt_limit((long double)r, (long double)sv);
 }
 

@@ -6,9 +6,16 @@
 #include "sphstab.h"
 
 /*
- * The table was recorded with `test_table1d --write` at the commit before
- * the 2D/3D pipeline (and before the scale-free numerics) and must not
- * change: the 1D results of the library are a contract.  Each line is one
+ * The table was recorded with `test_table1d --write` before the 2D/3D
+ * pipeline and must not change: the 1D results of the library are a
+ * contract.  (First recorded at fbce268; re-recorded once, after the
+ * scene's scale-free units and the single search behind the verdict,
+ * dt_max and the fastest mode.  That change left r, s, the round-off
+ * bound, the matrices, eigenvalues and growth factors bit-identical in all
+ * 1152 scenes; it turned -0 into +0 in rates and criteria, moved dt_max by
+ * at most 5.6e-16 and the fastest rate by at most 5.2e-13 relative (the
+ * refinement's resolution), and three marginal scenes now report their
+ * neutral mode at theta = 2 pi/3 with rate 0 instead of (0, 0).)  Each line is one
  * scene: its index, an FNV-1a hash of the bits of every output (r, s, the
  * round-off bound, the amplification matrix, eigenvalues, growth factor,
  * rate and semi-discrete rate at five theta; criterion, verdict, dt_max,

@@ -21,7 +21,13 @@ extern "C" {
  *   - A mode is the plane wave exp(i k.x); theta[a] = k_a dx, a = 0..dim-1,
  *     in Cartesian axes.  In 1D theta = k dx in [0, pi]; theta = pi is the
  *     2 dx mode.
- *   - Lengths, masses and times are in any consistent units.
+ *   - Lengths, masses and times are in any consistent units: the analysis
+ *     is invariant under a change of units and a scene computes in units of
+ *     its own (powers of two that put dx, the mass and c/dx near 1), so a
+ *     scene at 1e-150 or 1e150 gets the answers of the same scene in
+ *     ordinary units, scaled.  An answer that is not representable as a
+ *     normal double (over- or underflow) is SPHSTAB_EDOM, or NaN from the
+ *     functions that return a double, never a plausible wrong number.
  */
 
 typedef enum {
@@ -88,10 +94,20 @@ typedef struct sphstab_scene sphstab_scene; /* opaque */
 
 /* Plan a scene: validate (kappa h/dx must be below 4097: at most 4096
  * shells, so that every search is bounded), then precompute the neighbours
- * within the support (one exactly on the edge with half its inner limits,
- * as in sphstab_odd_w2_sum) with W, W', W'', the uniform density of the
+ * within the support with W, W', W'', the uniform density of the
  * estimator, T, c, the viscous coefficients and what the searches need.
- * NULL on failure, with the reason in *status (status may be NULL). */
+ * A neighbour on the support edge counts with half its inner limits (the
+ * symmetric derivative; it matters only where f, f' or f'' do not vanish
+ * there, as for the quadratic and the truncated Gaussian); "on the edge"
+ * means within 4 eps relative of it (a shell j with
+ * |j - kappa h/dx| <= 4 eps kappa h/dx), so that h = 2.5 dx computed in
+ * floating point is on the edge whichever way h/dx rounds.  Planning fails
+ * with SPHSTAB_EDOM when a derived quantity is out of range even in the
+ * scene's units: a uniform density of the estimator more than 1e75 from
+ * m / dx^d (the summation density of a kernel far narrower than dx), rho0
+ * or K more than 1e308 from their natural scale (m / dx^d, rho c^2), or
+ * c dt / dx below 1e-308.  NULL on failure, with the reason in *status
+ * (status may be NULL). */
 sphstab_scene *sphstab_scene_alloc(const sphstab_params *p, int *status);
 void sphstab_scene_free(sphstab_scene *sc);
 
@@ -147,7 +163,13 @@ int sphstab_amplification(const sphstab_scene *sc, double theta, double *a, size
 int sphstab_eigenvalues(const sphstab_scene *sc, double theta, double *re, double *im, size_t *n);
 
 /* Growth: per step |lambda_max|, per unit time ln|lambda_max| / dt, and
- * semi-discrete (dt -> 0) Re (-r + sqrt(r^2 + 4 s)) / 2. */
+ * semi-discrete (dt -> 0) Re (-r + sqrt(r^2 + 4 s)) / 2.  An s within its
+ * round-off bound (sphstab_s_roundoff) is taken as 0, as the verdict and
+ * the searches take it, so a neutral mode reports +0 growth, not noise.
+ * The rate is accurate for every representable dt: below c dt / dx ~
+ * 1e-150 it is formed without s dt^2 (it tends to the semi-discrete rate),
+ * above ~1e150 from the logarithms (the factor |lambda| ~ s dt^2 may then
+ * be out of range: SPHSTAB_EDOM for the factor alone). */
 int sphstab_growth_factor(const sphstab_scene *sc, double theta, double *factor);
 int sphstab_growth_rate(const sphstab_scene *sc, double theta, double *rate);
 int sphstab_growth_semidiscrete(const sphstab_scene *sc, double theta, double *rate);
@@ -190,7 +212,14 @@ int sphstab_growth_semidiscrete_k(const sphstab_scene *sc, const double *theta, 
 int sphstab_criterion(const sphstab_scene *sc, double *value);
 
 /* The largest dt with max over all modes of |lambda| <= 1; 0 when no dt is
- * stable. */
+ * stable; +inf when no mode limits it (nothing within the support).
+ *
+ * The verdict, dt_max and the fastest mode come from one search over the
+ * same modes with the same round-off rule, so that they cannot contradict
+ * each other: unstable if and only if dt_max = 0, and then the fastest rate
+ * is positive; otherwise the fastest rate is positive only for dt > dt_max.
+ * Each of the three calls runs that search (cost O(n) per refinement
+ * evaluation plus a pass over the planned grid). */
 int sphstab_dt_max(const sphstab_scene *sc, double *dt);
 
 /* The fastest-growing mode over theta in (0, pi] (1D): its theta and growth

@@ -1,0 +1,277 @@
+/* test_scale.c: the analysis is invariant under a change of units: random scenes scaled by 2^-480..2^480 (bit for bit) and 10^-150..10^150 (to round-off). */
+#include <stdint.h>
+#include <stdlib.h>
+
+#include "check.h"
+#include "sphstab.h"
+
+/*
+ * A scene in units of length L, mass M and time T (1D: mass per unit
+ * area, so density M/L, stress M L/T^2 ... see the exponents below) has the
+ * same verdict, and every answer scaled by the power of the units it
+ * carries.  The library computes in units of its own choosing (powers of
+ * two that put dx, m and c/dx near 1), so:
+ *   - scaling by powers of two must give the same bits, scaled, wherever
+ *     the scaled answer is a normal double, and SPHSTAB_EDOM (NaN for the
+ *     accessors) where it is not;
+ *   - scaling by powers of ten rounds the inputs (1 ulp each), so the
+ *     answers agree to the round-off that this perturbation causes: verdicts
+ *     exactly, dt_max c/dx and the rates dx/c to TOL10.  TOL10 = 1e-10: the
+ *     inputs move by 1e-16 relative, the searches' refinement resolves
+ *     theta to 1e-7 (the rate to about 1e-14), and s and r carry a few
+ *     hundred eps of their terms' magnitudes at these shell counts; r and s
+ *     themselves are compared on the scale of their terms
+ *     (sphstab_s_roundoff) because cancellation makes their relative error
+ *     unbounded near a zero.
+ * Exponents of each answer (length, mass, time) in 1D:
+ */
+typedef struct {
+  int l, m, t;
+} dims;
+
+static const dims D_TIME = {0, 0, 1}, D_RATE = {0, 0, -1}, D_S = {0, 0, -2};
+static const dims D_DENSITY = {-1, 1, 0}, D_STRESS = {1, 1, -2}, D_SPEED = {1, 0, -1};
+static const dims D_CRIT = {-2, 1, -2}; /* c_T T sum W'': stress / length^3 */
+
+#define TOL10 1e-10
+#define NSCENE 240
+
+static long n_outside, n_skipped; /* answers checked for a status; scaled scenes not planned */
+
+static uint64_t rng = 88172645463325252ull;
+static double unif(void)
+{
+  rng ^= rng << 13;
+  rng ^= rng >> 7;
+  rng ^= rng << 17;
+  return (double)(rng >> 11) * 0x1p-53;
+}
+static double logu(double a, double b) { return a * pow(b / a, unif()); }
+
+/* A random scene in ordinary units (strain in +-0.1, h/dx in 0.6..4). */
+static sphstab_params random_scene(size_t i)
+{
+  sphstab_params p;
+  double strain = 0.2 * unif() - 0.1;
+  sphstab_params_init(&p);
+  p.kernel = sphstab_kernel_get(i % sphstab_kernel_count());
+  p.form = (sphstab_form)((i / sphstab_kernel_count()) % 4);
+  p.density = (sphstab_density)((i / (4 * sphstab_kernel_count())) % 3);
+  p.dx = logu(0.3, 3.0);
+  p.h = logu(0.6, 4.0) * p.dx;
+  p.mass = logu(0.2, 5.0);
+  p.bulk_modulus = logu(0.1, 10.0);
+  p.rho0 = p.mass / p.dx * (1.0 - strain);
+  p.alpha = unif() < 0.5 ? 0.0 : unif();
+  p.epsilon = p.alpha > 0 ? 0.01 : 0.0;
+  /* dt in units of dx / c, c about sqrt(K / rho0). */
+  p.dt = logu(0.01, 3.0) * p.dx / sqrt(p.bulk_modulus / p.rho0);
+  return p;
+}
+
+/* The scene in units scaled by L, M, T (each a factor). */
+static sphstab_params scaled(const sphstab_params *p, double L, double M, double T)
+{
+  sphstab_params q = *p;
+  q.dx = p->dx * L;
+  q.h = p->h * L;
+  q.mass = p->mass * M; /* 1D: mass per unit area, M/L^2 times L^2 */
+  q.rho0 = p->rho0 * M / L;
+  q.bulk_modulus = p->bulk_modulus * M * L / (T * T);
+  q.dt = p->dt * T;
+  return q;
+}
+
+/* The factor L^l M^m T^t of an answer, as a long double (it may be far
+ * outside the double range), from log2 of the units. */
+static long double factor(dims d, long double lL, long double lM, long double lT)
+{
+  return exp2l(d.l * lL + d.m * lM + d.t * lT);
+}
+
+/* The answers compared, of one scene. */
+typedef struct {
+  int st_alloc;
+  sphstab_verdict v;
+  int st_stab, st_crit, st_grow;
+  double dtm, crit, theta, rate;
+  double r[3], s[3], b[3], g[3];
+  int st_r[3], st_g[3];
+  double rho, T, c, m;
+} answers;
+
+static const double thetas[3] = {0.7123, 2.0, 3.14159265358979323846};
+
+static void answer(const sphstab_params *p, answers *a)
+{
+  sphstab_scene *s = sphstab_scene_alloc(p, &a->st_alloc);
+  size_t i;
+  if (s == NULL)
+    return;
+  a->st_stab = sphstab_stability(s, &a->v, &a->dtm);
+  a->st_crit = sphstab_criterion(s, &a->crit);
+  a->st_grow = sphstab_max_growth(s, &a->theta, &a->rate);
+  for (i = 0; i < 3; i++) {
+    a->st_r[i] = sphstab_rs(s, thetas[i], &a->r[i], &a->s[i]);
+    if (a->st_r[i] == SPHSTAB_OK && sphstab_s_roundoff(s, thetas[i], &a->b[i]) != SPHSTAB_OK)
+      a->b[i] = HUGE_VAL;
+    a->st_g[i] = sphstab_growth_rate(s, thetas[i], &a->g[i]);
+  }
+  a->rho = sphstab_scene_density(s);
+  a->T = sphstab_scene_stress(s);
+  a->c = sphstab_scene_sound_speed(s);
+  a->m = p->mass;
+  sphstab_scene_free(s);
+}
+
+/* Whether x times f is comfortably representable (a normal double, away
+ * from the ends of the range by a factor 4 so that the rounding of the
+ * scaled inputs cannot move it across). */
+static int representable(double x, long double f)
+{
+  long double y = fabsl((long double)x * f);
+  return x == 0 || (y > 4.0L * DBL_MIN && y < 0.25L * DBL_MAX);
+}
+
+/* One scaled answer against the base one: bit for bit (power-of-two
+ * units), or, unscaled, to |got - base| <= rel |base| + abs. */
+static void compare(const char *what, size_t i, int st, double got, double base, long double f,
+                    int exact, double rel, double abs_tol)
+{
+  long double want = (long double)base * f;
+  if (!representable(base, f)) {
+    long double y = fabsl(want);
+    /* Clearly outside: must be a status; at the very edge either is fine. */
+    if (y > (long double)DBL_MAX * 4.0L || (y < (long double)DBL_MIN / 4.0L && base != 0)) {
+      check_true(st != SPHSTAB_OK || isnan(got), "scene %zu %s: %Lg not representable: a status",
+                 i, what, want);
+      n_outside++;
+    }
+    return;
+  }
+  check_int(st, SPHSTAB_OK, "scene %zu %s: status", i, what);
+  if (exact)
+    check_true((long double)got == want, "scene %zu %s: %.17g = %.17Lg scaled bit for bit", i, what,
+               got, want);
+  else
+    check_abs((double)((long double)got / f), base, rel * fabs(base) + abs_tol, "scene %zu %s", i,
+              what);
+}
+
+/* Tolerances of the powers-of-ten comparison (see the top): each input
+ * moves by up to 1 ulp, which moves
+ *   - rho (m/dx, or m times kernel values at q = j dx/h, whose relative
+ *     change is q W'/W times 2 eps, at most 18 for the Gaussian) and c by
+ *     RHO_TOL relative;
+ *   - T = -K (rho - rho0)/rho by 64 eps (|T| + rho c^2) absolute (the
+ *     cancellation of rho - rho0);
+ *   - s by its round-off scale (8 times the bound of sphstab_s_roundoff),
+ *     r and dt_max by TOL10 relative, and a rate g by TOL10 |g| plus
+ *     sqrt(8 b) (a rate is at most sqrt(s) where s is near 0). */
+#define RHO_TOL (256 * DBL_EPSILON)
+
+static void compare_all(size_t i, const answers *a, const answers *z, long double lL,
+                        long double lM, long double lT, int exact)
+{
+  double dT = 64 * DBL_EPSILON * (fabs(a->T) + a->rho * a->c * a->c);
+  size_t k;
+  check_int(z->st_alloc, SPHSTAB_OK, "scene %zu: scaled scene plans", i);
+  if (z->st_alloc != SPHSTAB_OK)
+    return;
+  check_int(z->st_stab, SPHSTAB_OK, "scene %zu: stability", i);
+  check_int((int)z->v, (int)a->v, "scene %zu: verdict", i);
+  if (isinf(a->dtm))
+    check_true(isinf(z->dtm), "scene %zu: no dt limit", i);
+  else
+    compare("dt_max", i, z->st_stab, z->dtm, a->dtm, factor(D_TIME, lL, lM, lT), exact, TOL10, 0);
+  /* criterion = c_T T sum W'': relative error that of T plus a few eps,
+   * and the round-off of the sum, which cancels to 0 in the cubic's flat
+   * ranges: s(pi) = (4 m / rho^2) criterion, so s(pi)'s bound (thetas[2]
+   * is pi) times rho^2 / (4 m) bounds it. */
+  compare("criterion", i, z->st_crit, z->crit, a->crit, factor(D_CRIT, lL, lM, lT), exact,
+          RHO_TOL + (a->T != 0 ? dT / fabs(a->T) : 0), 8 * a->b[2] * a->rho * a->rho / (4 * a->m));
+  if (z->st_grow == SPHSTAB_OK) {
+    if (exact)
+      check_true(z->theta == a->theta, "scene %zu: fastest theta bit for bit", i);
+    else if (a->rate > TOL10)
+      check_abs(z->theta, a->theta, 1e-6, "scene %zu: fastest theta", i);
+  }
+  compare("max rate", i, z->st_grow, z->rate, a->rate, factor(D_RATE, lL, lM, lT), exact, TOL10,
+          sqrt(8 * a->b[2]));
+  for (k = 0; k < 3; k++) {
+    if (a->st_r[k] != SPHSTAB_OK)
+      continue;
+    compare("r", i, z->st_r[k], z->r[k], a->r[k], factor(D_RATE, lL, lM, lT), exact, TOL10, 0);
+    compare("s", i, z->st_r[k], z->s[k], a->s[k], factor(D_S, lL, lM, lT), exact, 0,
+            8 * a->b[k]);
+    if (a->st_g[k] == SPHSTAB_OK)
+      compare("rate", i, z->st_g[k], z->g[k], a->g[k], factor(D_RATE, lL, lM, lT), exact, TOL10,
+              sqrt(8 * a->b[k]));
+  }
+  compare("density", i, isnan(z->rho) ? SPHSTAB_EDOM : 0, z->rho, a->rho,
+          factor(D_DENSITY, lL, lM, lT), exact, RHO_TOL, 0);
+  compare("stress", i, isnan(z->T) ? SPHSTAB_EDOM : 0, z->T, a->T, factor(D_STRESS, lL, lM, lT),
+          exact, 0, dT);
+  compare("sound speed", i, isnan(z->c) ? SPHSTAB_EDOM : 0, z->c, a->c,
+          factor(D_SPEED, lL, lM, lT), exact, RHO_TOL, 0);
+}
+
+static void test_scaling(int exact)
+{
+  size_t i, nq = getenv("SPHSTAB_TEST_QUICK") ? NSCENE / 8 : NSCENE;
+  test_begin(exact ? "units scaled by 2^-480..2^480: every answer scaled bit for bit, or EDOM"
+                   : "units scaled by 10^-150..10^150: verdicts equal, answers to round-off");
+  for (i = 0; i < nq; i++) {
+    sphstab_params p = random_scene(i), q;
+    answers a, z;
+    long double lL, lM, lT;
+    double L, M, T;
+    memset(&a, 0, sizeof a);
+    memset(&z, 0, sizeof z);
+    answer(&p, &a);
+    if (a.st_alloc != SPHSTAB_OK || a.st_stab != SPHSTAB_OK) {
+      check_true(0, "scene %zu: base scene plans (%d)", i, a.st_alloc);
+      continue;
+    }
+    if (exact) {
+      int il = (int)(960 * unif()) - 480, im = (int)(960 * unif()) - 480,
+          it = (int)(960 * unif()) - 480;
+      L = ldexp(1.0, il);
+      M = ldexp(1.0, im);
+      T = ldexp(1.0, it);
+      lL = il;
+      lM = im;
+      lT = it;
+    } else {
+      double el = floor(300 * unif()) - 150, em = floor(300 * unif()) - 150,
+             et = floor(300 * unif()) - 150;
+      L = pow(10.0, el);
+      M = pow(10.0, em);
+      T = pow(10.0, et);
+      lL = log2l((long double)L);
+      lM = log2l((long double)M);
+      lT = log2l((long double)T);
+    }
+    q = scaled(&p, L, M, T);
+    /* Scaled inputs outside the range of a double are not a scene. */
+    if (!(isfinite(q.bulk_modulus) && q.bulk_modulus > 0 && isfinite(q.rho0) && q.rho0 > 0 &&
+          q.rho0 >= DBL_MIN && q.bulk_modulus >= DBL_MIN)) {
+      n_skipped++;
+      continue;
+    }
+    answer(&q, &z);
+    compare_all(i, &a, &z, lL, lM, lT, exact);
+  }
+  printf("  %ld answers outside the range of a double (a status each), %ld scaled scenes with "
+         "inputs outside it (skipped)\n",
+         n_outside, n_skipped);
+  n_outside = n_skipped = 0;
+  test_end();
+}
+
+int main(void)
+{
+  test_scaling(1);
+  test_scaling(0);
+  return check_summary();
+}
