@@ -17,12 +17,13 @@
  *   figdata sigma NAME          h/dx, Sigma(h/dx) = sum over odd j of f''(j dx/h), and C_1 Sigma
  *                               = h^3 sum over odd j of W''(j dx), on [0.5, 3.5]
  *   figdata kernels             the names of the kernel table, one a line
- *   figdata gaussian CUTOFF [STRAIN]
+ *   figdata gaussian CUTOFF [STRAIN [FORM DENSITY]]
  *                               a Gaussian exp(-q^2) truncated at q = CUTOFF (a user kernel,
- *                               sphstab_kernel_alloc, exact f, f', f'', C_1): h/dx, Sigma and
+ *                               sphstab_kernel_alloc, exact f, f', f'', C_d): h/dx, Sigma and
  *                               C_1 Sigma as `sigma` does; with STRAIN, on the maps' grid
  *                               h/dx = 0.80, 0.81, ..., 3.00 instead, with a fourth column:
- *                               the verdict of the paper's scheme at that strain
+ *                               the verdict at that strain of the paper's scheme (or of
+ *                               FORM and DENSITY), cells made as stability_map makes them
  *   figdata amplify NAME HDX STRAIN ALPHA THETA
  *                               the paper's scheme (paper form, neighbour density,
  *                               epsilon 0, c dt/h = 0.1): r dt, s dt^2, the amplification
@@ -171,12 +172,14 @@ static sphstab_kernel *gaussian_alloc(double cutoff, int *status)
   return sphstab_kernel_alloc(&def, status);
 }
 
-/* The paper's scheme (paper form, neighbour density, epsilon 0) for kernel
- * k at h/dx with dx = 1, mass 1, K = 1, the given strain 1 - rho0/rho and
- * alpha, and dt = 0.1 h/c (c of the stressed state).  NULL on failure, with
- * the message printed. */
-static sphstab_scene *paper_scene(const sphstab_kernel *k, double hdx, double strain,
-                                  double alpha, sphstab_params *out)
+/* A scene of kernel k at h/dx with dx = 1, mass 1, K = 1, the given form
+ * and density, epsilon 0, the strain 1 - rho0/rho of the estimator's uniform
+ * rho and alpha, and dt = 0.1 h/c (c of the stressed state), as
+ * stability_map makes its cells.  NULL on failure, with the message
+ * printed. */
+static sphstab_scene *scheme_scene(const sphstab_kernel *k, double hdx, double strain,
+                                   double alpha, sphstab_form form, sphstab_density density,
+                                   sphstab_params *out)
 {
   sphstab_params p;
   sphstab_scene *sc;
@@ -185,12 +188,16 @@ static sphstab_scene *paper_scene(const sphstab_kernel *k, double hdx, double st
   p.kernel = k;
   p.h = hdx;
   p.alpha = alpha;
-  p.rho0 = p.mass / p.dx; /* the neighbour density's uniform rho is m/dx */
-  p.rho0 *= 1.0 - strain;
+  p.form = form;
+  p.density = density;
+  p.rho0 = 1.0;
   sc = sphstab_scene_alloc(&p, &st);
   if (sc != NULL) {
-    p.dt = 0.1 * p.h / sphstab_scene_sound_speed(sc);
-    st = sphstab_scene_set_params(sc, &p);
+    p.rho0 = sphstab_scene_density(sc) * (1.0 - strain);
+    if ((st = sphstab_scene_set_params(sc, &p)) == SPHSTAB_OK) {
+      p.dt = 0.1 * p.h / sphstab_scene_sound_speed(sc);
+      st = sphstab_scene_set_params(sc, &p);
+    }
   }
   if (sc == NULL || st != SPHSTAB_OK) {
     die("cannot plan the scene", sphstab_strerror(st));
@@ -201,12 +208,33 @@ static sphstab_scene *paper_scene(const sphstab_kernel *k, double hdx, double st
   return sc;
 }
 
+/* The paper's scheme: paper form, neighbour density. */
+static sphstab_scene *paper_scene(const sphstab_kernel *k, double hdx, double strain,
+                                  double alpha, sphstab_params *out)
+{
+  return scheme_scene(k, hdx, strain, alpha, SPHSTAB_FORM_PAPER, SPHSTAB_DENSITY_NEIGHBOUR, out);
+}
+
+static const char *const form_names[] = {"paper", "asymmetric", "symmetric", "difference"};
+static const char *const density_names[] = {"neighbour", "summation", "continuity"};
+
+/* The index of s in names[0..n-1], -1 if absent. */
+static int pick(const char *s, const char *const *names, int n)
+{
+  int i;
+  for (i = 0; i < n; i++)
+    if (strcmp(s, names[i]) == 0)
+      return i;
+  return -1;
+}
+
 static const char *verdict_name(sphstab_verdict v)
 {
   return v == SPHSTAB_UNSTABLE ? "unstable" : v == SPHSTAB_MARGINAL ? "marginal" : "stable";
 }
 
-static int gaussian_cutoff(double cutoff, int with_strain, double strain)
+static int gaussian_cutoff(double cutoff, int with_strain, double strain, sphstab_form form,
+                           sphstab_density density)
 {
   sphstab_kernel_info info;
   int i, st;
@@ -224,14 +252,14 @@ static int gaussian_cutoff(double cutoff, int with_strain, double strain)
       printf("%.6f %.9g %.9g\n", eta, sig, info.norm[0] * sig);
     }
   } else {
-    printf("# gaussian truncated at %g h, paper's scheme at strain %g: h/dx, Sigma, C_1 Sigma, "
+    printf("# gaussian truncated at %g h, form %s, density %s, strain %g: h/dx, Sigma, C_1 Sigma, "
            "verdict\n",
-           cutoff, strain);
+           cutoff, form_names[form], density_names[density], strain);
     for (i = 0; i <= 220; i++) {
       double eta = 0.8 + (double)i / 100.0, sig = sphstab_odd_w2_sum(k, eta);
       sphstab_params p;
       sphstab_verdict v;
-      sphstab_scene *sc = paper_scene(k, eta, strain, 0.0, &p);
+      sphstab_scene *sc = scheme_scene(k, eta, strain, 0.0, form, density, &p);
       if (sc == NULL || sphstab_stability(sc, &v, NULL) != SPHSTAB_OK) {
         sphstab_scene_free(sc);
         sphstab_kernel_free(k);
@@ -407,13 +435,19 @@ int main(int argc, char **argv)
       return die("h/dx must be a number in (0, 100]", argv[3]);
     return shells(kernel_or_die(argv[2]), hdx);
   }
-  if ((argc == 3 || argc == 4) && strcmp(argv[1], "gaussian") == 0) {
+  if ((argc == 3 || argc == 4 || argc == 6) && strcmp(argv[1], "gaussian") == 0) {
     double cutoff, strain = 0.0;
+    int form = 0, density = 0;
     if (!arg_number(argv[2], 0.5, 12.0, 0, &cutoff))
       return die("the cutoff must be a number in [0.5, 12]", argv[2]);
-    if (argc == 4 && !arg_number(argv[3], -0.5, 0.5, 0, &strain))
+    if (argc >= 4 && !arg_number(argv[3], -0.5, 0.5, 0, &strain))
       return die("the strain must be a number in [-0.5, 0.5]", argv[3]);
-    return gaussian_cutoff(cutoff, argc == 4, strain);
+    if (argc == 6 && (form = pick(argv[4], form_names, 4)) < 0)
+      return die("unknown form (paper, asymmetric, symmetric, difference)", argv[4]);
+    if (argc == 6 && (density = pick(argv[5], density_names, 3)) < 0)
+      return die("unknown density (neighbour, summation, continuity)", argv[5]);
+    return gaussian_cutoff(cutoff, argc >= 4, strain, (sphstab_form)form,
+                           (sphstab_density)density);
   }
   if ((argc == 6 || argc == 7) &&
       (strcmp(argv[1], "drift") == 0 || strcmp(argv[1], "modes") == 0 ||
@@ -434,7 +468,7 @@ int main(int argc, char **argv)
                                          : modes(k, hdx, strain, alpha);
   }
   return die("usage: figdata kernels, figdata kernel|effstress|sigma NAME, figdata shells NAME HDX,"
-             " figdata gaussian CUTOFF [STRAIN], figdata amplify NAME HDX STRAIN ALPHA THETA,"
+             " figdata gaussian CUTOFF [STRAIN [FORM DENSITY]], figdata amplify NAME HDX STRAIN ALPHA THETA,"
              " figdata drift|modes NAME HDX STRAIN ALPHA",
              NULL);
 }
