@@ -9,7 +9,7 @@
 /*
  * Usage:
  *   figdata kernel NAME         q = u/h, W, W', W'' at h = 1, dim 1 (801 points on [0, kappa])
- *   figdata effstress NAME      a pair at separation u with zero-stress spacing h:
+ *   figdata effstress NAME      a pair at separation u in [0, kappa h] with zero-stress spacing h:
  *                               u/h, strain 1 - u/h, sigma/K, -sigma W' / max|W'| and its
  *                               slope d/du (-sigma W') / max|W'| (< 0: negative modulus)
  *   figdata shells NAME HDX     the neighbour shells j dx < kappa h at h/dx = HDX:
@@ -94,8 +94,10 @@ static int effective_stress(const sphstab_kernel *k)
   printf("# %s: u/h, strain 1 - u/h, sigma/K, -sigma W'/max|W'|, its slope in u "
          "(zero-stress spacing h)\n",
          sphstab_kernel_name(k));
-  for (i = 0; i <= 600; i++) {
-    double u = 0.4 + (kappa - 0.4) * (double)i / 600.0, strain = 1.0 - u, sigma = -strain;
+  /* From u = 0: the compressive branch of negative modulus (u < 0.377 h
+   * for the cubic) belongs to the picture as much as the tensile one. */
+  for (i = 0; i <= 800; i++) {
+    double u = kappa * (double)i / 800.0, strain = 1.0 - u, sigma = -strain;
     eval(k, u, &w, &dw, &d2w);
     /* d sigma / du = K / h = 1 here, so d(-sigma W')/du = -W' - sigma W''. */
     printf("%.6f %.6f %.9g %.9g %.9g\n", u, strain, sigma, -sigma * dw / wmax,
