@@ -1,8 +1,8 @@
 #!/bin/sh
 # figures.sh: generate the figures' data with the project's programs and render docs/figures/*.png with gnuplot.
 # Usage: sh mk/figures.sh BUILD_DIR OUT_DIR   (called by `make figures`)
-# The data come from examples/stability_map and tools/figdata (both on the
-# public API); docs/gp/*.gp turn them into PNGs.  gnuplot (Debian package
+# The data come from examples/stability_map, tools/figdata and tools/kick
+# (all on the public API); docs/gp/*.gp turn them into PNGs.  gnuplot (Debian package
 # gnuplot-nox) is installed with apt-get when missing and run as root.
 set -eu
 B=$1
@@ -10,6 +10,7 @@ OUT=$2
 D=$B/figures
 M=$B/examples/stability_map
 F=$B/tools/figdata
+K=$B/tools/kick
 GP=docs/gp
 mkdir -p "$D" "$OUT"
 
@@ -63,6 +64,9 @@ plot kernel_map.gp map_kernels.png "tens='$D/map_kernels_t.dat'; comp='$D/map_ke
 for k in $kernels; do
   "$F" sigma "$k" > "$D/sigma_$k.dat"
 done
+# The Gaussian truncated at 8h instead of 3h: the sign of its sum shows
+# that the table Gaussian's negative values are its truncation.
+"$F" gaussian 8 > "$D/sigma_gaussian8.dat"
 plot sigma.gp sigma_kernels.png "kernels='$kernels'"
 
 # The paper's figures 3.1, 4.1, 4.2 and 5.1 (cubic kernel).
@@ -90,7 +94,14 @@ if [ -x "$B/examples/fig13" ]; then
   "$B/examples/fig13" > "$D/fig13.csv"
   awk -F, 'NR > 1 && NF == 3 { if (n++ && $2 != last) printf "\n\n"; last = $2; print $1, $2, $3 }' \
     "$D/fig13.csv" > "$D/fig13.dat"
-  plot fig13.gp fig13_kick.png "data='$D/fig13.dat'"
+  # When two particles first pass through each other at the first strain
+  # (tools/kick runs fig13's scene; "none" if they never do).
+  first=$(awk -F, 'NR == 2 { print $2 }' "$D/fig13.csv")
+  cross=$("$K" --strain "$first" | awk '/^first_crossing/ { print $2 }')
+  case $cross in
+  none | "") plot fig13.gp fig13_kick.png "data='$D/fig13.dat'" ;;
+  *) plot fig13.gp fig13_kick.png "data='$D/fig13.dat'; cross=$cross" ;;
+  esac
 else
   echo "figures: skipping fig13_kick.png: $B/examples/fig13 does not exist (examples/fig13.c comes with the integrator)"
 fi

@@ -14,6 +14,8 @@ plot f using 1:3 with lines lw 3 lc rgb 'black' notitle, \
      f using 1:($4 < 0 ? $3 : 1/0) with lines lw 6 lc rgb '#e41a1c' title 'unstable (slope < 0)', \
      '+' using (1):(-0.5) with points pt 7 ps 1.5 lc rgb '#377eb8' title 'neighbour at u = h'
 set title "tension ({/Symbol s} > 0): effective stress -W'"
+# Top right: the tension curve is near 0 there, so the key covers nothing.
+set key top right
 set xlabel 'u/h'
 set ylabel "-h^2 W'"
 plot f using 1:(-$3) with lines lw 3 lc rgb 'black' notitle, \
