@@ -1,4 +1,4 @@
-/* figdata.c: kernel and neighbour-shell data for the documentation's figures (public API). */
+/* figdata.c: kernel, neighbour-shell and single-scene data for the documentation's figures and checked statements (public API). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
