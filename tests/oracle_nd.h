@@ -814,7 +814,7 @@ static inline long double ond_joint_modes(int d, const long double *S, const lon
 static inline int ond_eig_commuting(const ond_scene *o, const long double *theta, long double *re,
                                     long double *im, long double *resid)
 {
-  long double R[9], S[9], s[3], r[3], Q[9], res;
+  long double R[9] = {0}, S[9] = {0}, s[3], r[3], Q[9], res;
   int d = o->dim, n = 0, i, j;
   ond_rs(o, theta, R, S, NULL);
   res = ond_joint_modes(d, S, R, s, r, Q);
@@ -846,19 +846,22 @@ static inline int ond_eig_commuting(const ond_scene *o, const long double *theta
 }
 
 /* The per-mode dt limit where S and R commute: min over modes of
- * 4/(r_i + sqrt(r_i^2 - 4 s_i)) (Jury), 0 if some s_i > 0, no limit
- * (HUGE_VALL) for s_i = r_i = 0. */
-static inline long double ond_dt_limit_commuting(int d, const long double *s, const long double *r)
+ * 4/(r_i + sqrt(r_i^2 - 4 s_i)) (Jury), 0 if some s_i > zero (unstable for
+ * every dt), no limit (HUGE_VALL) from a mode with |s_i| <= zero and
+ * r_i = 0 (a zero mode); s_i in (0, zero] counts as 0.  zero is the
+ * round-off threshold, e.g. 1e-12 max(|S|, c^2/dx^2) (THEORY-ND section 4). */
+static inline long double ond_dt_limit_commuting(int d, const long double *s, const long double *r,
+                                                 long double zero)
 {
   long double best = HUGE_VALL;
   int i;
   for (i = 0; i < d; i++) {
-    long double lim;
-    if (s[i] > 0)
+    long double lim, si = s[i] > 0 ? 0 : s[i];
+    if (s[i] > zero)
       return 0;
-    if (s[i] == 0 && r[i] == 0)
+    if (fabsl(s[i]) <= zero && r[i] == 0)
       continue;
-    lim = 4 / (r[i] + sqrtl(r[i] * r[i] - 4 * s[i]));
+    lim = 4 / (r[i] + sqrtl(r[i] * r[i] - 4 * si));
     if (lim < best)
       best = lim;
   }
