@@ -18,3 +18,8 @@ $(B)/tools/dehnen_aly: tools/dehnen_aly.c tests/oracle_nd.h $(STATIC)
 	$(CC) $(ALL_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(STATIC) $(LIBS)
 
 dehnen-aly: $(B)/tools/dehnen_aly
+
+# The oracle's reference numbers (S, R, criterion) for a cubic h/dx 1.3 scene on every lattice.
+.PHONY: nd-reference
+nd-reference: $(B)/tests/nd_reference
+	@$(B)/tests/nd_reference
