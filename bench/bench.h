@@ -3,6 +3,7 @@
 #define SPHSTAB_BENCH_H
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -34,6 +35,48 @@ static inline double median(const double *v, int n)
   m = n % 2 ? w[n / 2] : 0.5 * (w[n / 2 - 1] + w[n / 2]);
   free(w);
   return m;
+}
+
+/* The command line of a benchmark program: at most max_files output paths
+ * and no option but --help.  An argument that starts with '-' is refused
+ * rather than taken for a file name, so that `bench_map --help` or a
+ * mistyped option never creates a file named after it.  usage is the text
+ * after "Usage: NAME ", ending in a newline.  Returns -1 to go on, otherwise
+ * the status main should return at once: 0 after --help (usage on stdout),
+ * 2 after a usage error (the reason on stderr). */
+static inline int bench_args(int argc, char **argv, int max_files, const char *usage)
+{
+  const char *name = argc > 0 && argv[0] != NULL ? argv[0] : "bench";
+  const char *why = NULL;
+  int i;
+  for (i = 1; i < argc && why == NULL; i++) {
+    if (strcmp(argv[i], "--help") == 0) {
+      printf("Usage: %s %s", name, usage);
+      return 0;
+    }
+    if (argv[i][0] == '-')
+      why = "unknown option";
+    else if (argv[i][0] == '\0')
+      why = "empty file name";
+  }
+  if (why != NULL)
+    fprintf(stderr, "%s: %s '%s'\n", name, why, argv[i - 1]);
+  else if (argc - 1 > max_files)
+    fprintf(stderr, "%s: %d arguments; it takes at most %d (output files)\n", name, argc - 1,
+            max_files);
+  else
+    return -1;
+  fprintf(stderr, "Try '%s --help'.\n", name);
+  return 2;
+}
+
+/* fopen(path, "w"), saying why on stderr when it fails (NULL then). */
+static inline FILE *bench_open(const char *path)
+{
+  FILE *f = fopen(path, "w");
+  if (f == NULL)
+    perror(path);
+  return f;
 }
 
 #endif

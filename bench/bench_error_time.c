@@ -572,11 +572,20 @@ int main(int argc, char **argv)
   sphstab_params params[NSCENE_MAX];
   double ref[NSCENE_MAX];
   int interior[NSCENE_MAX], ninterior = 0, cubic[NSCENE_MAX];
-  FILE *tsv = argc > 1 ? fopen(argv[1], "w") : NULL;
-  FILE *sim_tsv = argc > 2 ? fopen(argv[2], "w") : NULL;
-  FILE *sim_md = argc > 3 ? fopen(argv[3], "w") : NULL;
+  FILE *tsv = NULL, *sim_tsv = NULL, *sim_md = NULL;
   size_t k, e, fd, im;
-  int ns = 0, i, st;
+  int ns = 0, i;
+  int st = bench_args(argc, argv, 3,
+                      "[TSV [SIM_TSV [SIM_MD]]]\nRun time against error of the fastest growth rate, "
+                      "analysis and simulation;\nthe analysis table as markdown on standard output, "
+                      "the figure's data into TSV\nand SIM_TSV, the simulation table into SIM_MD "
+                      "(each skipped when not given).\nRun by make bench (bench/report.sh).\n");
+  if (st >= 0)
+    return st;
+  if ((argc > 1 && (tsv = bench_open(argv[1])) == NULL) ||
+      (argc > 2 && (sim_tsv = bench_open(argv[2])) == NULL) ||
+      (argc > 3 && (sim_md = bench_open(argv[3])) == NULL))
+    return 1;
   for (k = 0; k < sphstab_kernel_count(); k++)
     for (fd = 0; fd < NFD; fd++)
       for (e = 0; e < NETA; e++) {

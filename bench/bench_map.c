@@ -31,7 +31,7 @@
  *            sphstab_growth_rate(s, theta) (one O(n) pass over the shells);
  *   alloc:   sphstab_scene_alloc, sphstab_growth_rate, sphstab_scene_free per
  *            cell (rebuilds the plan, including its search grid, every time);
- *   direct:  the formulas of THEORY.md section 4 per cell with nothing kept:
+ *   direct:  the formulas of docs/theory.md section 4 per cell with nothing kept:
  *            W' and W'' from sphstab_kernel_eval for every shell, cos and sin
  *            of j theta for every shell and every term, the roots of the
  *            quadratic (what an implementation without a plan does).
@@ -44,8 +44,8 @@
  * check.  The parts of a planned cell are timed too: set_params with a new
  * rho0, and growth_rate at pi and at theta.
  *
- * Output: a TSV file (argv[1]) that bench/report.sh turns into
- * docs/benchmarks.md; a summary on stdout.
+ * Output: a TSV file (argv[1]) that bench/report.sh turns into the
+ * benchmark report (docs/benchmarks.md); a summary on stdout.
  */
 
 #define REPS 5
@@ -235,9 +235,15 @@ int main(int argc, char **argv)
       {1, 1000, 10, 10, 3.0}, {0, 100, 1, 10, 20.0},    {0, 1000, 10, 100, 20.0},
       {1, 100, 1, 10, 20.0},  {1, 1000, 10, 100, 20.0},
   };
-  FILE *tsv = argc > 1 ? fopen(argv[1], "w") : stdout;
+  FILE *tsv = stdout;
   size_t r;
-  if (tsv == NULL)
+  int st = bench_args(argc, argv, 1,
+                      "[TSV]\nMap throughput of planned scenes against naive per-cell evaluation;\n"
+                      "the table as TSV into the file TSV (default: standard output), a summary\n"
+                      "on standard output.  Run by make bench (bench/report.sh).\n");
+  if (st >= 0)
+    return st;
+  if (argc > 1 && (tsv = bench_open(argv[1])) == NULL)
     return 1;
   fprintf(tsv, "# map\thdx_max\tn\tstride_direct\tstride_alloc\tplanned_cps\talloc_cps\tdirect_cps"
                "\tratio_alloc\tratio_direct\tdiff_alloc\tdiff_direct\n");

@@ -111,10 +111,18 @@ static int cell_params(const scheme *sc, double eta, sphstab_params *p, size_t *
 int main(int argc, char **argv)
 {
   static cell cells[NSCHEME][NETA][NSIZE];
-  FILE *tsv = argc > 1 ? fopen(argv[1], "w") : NULL;
+  FILE *tsv = NULL;
   unsigned long seed = 2385;
   size_t isc, ie, in, i;
-  int rep, st;
+  int rep;
+  int st = bench_args(argc, argv, 1,
+                      "[TSV]\nIntegrator throughput against chain length and h/dx; the markdown "
+                      "table on\nstandard output, the TSV into the file TSV (skipped when not given).\n"
+                      "Run by make bench (bench/report.sh).\n");
+  if (st >= 0)
+    return st;
+  if (argc > 1 && (tsv = bench_open(argv[1])) == NULL)
+    return 1;
   for (isc = 0; isc < NSCHEME; isc++)
     for (ie = 0; ie < NETA; ie++)
       for (in = 0; in < NSIZE; in++) {

@@ -1,11 +1,14 @@
 # bench.mk: make bench: the benchmarks of docs/benchmarks.md (bench/).  Not
 # part of make test: timings never are.  Takes about two minutes of CPU (most
-# of it the simulated rows of bench_error_time; longer on a loaded machine);
-# rewrites docs/benchmarks.md and docs/figures/bench_error_time.png.
+# of it the simulated rows of bench_error_time; longer on a loaded machine).
+# make bench writes the report under $(B)/bench/report/ (benchmarks.md and
+# figures/bench_error_time.png), since its timings change on every run;
+# make update-bench copies them over the committed docs/.
 GNUPLOT ?= gnuplot
 BENCH_BIN := $(B)/bench/bench_map $(B)/bench/bench_error_time $(B)/bench/bench_sim
+BENCH_OUT := $(B)/bench/report
 
-.PHONY: bench
+.PHONY: bench update-bench
 
 $(B)/bench/%: bench/%.c $(STATIC)
 	@mkdir -p $(@D)
@@ -13,6 +16,14 @@ $(B)/bench/%: bench/%.c $(STATIC)
 
 bench: $(BENCH_BIN)
 	@if [ "$(SANITIZE)" = 1 ]; then echo "make bench: not with SANITIZE=1 (sanitized timings)"; exit 1; fi
-	@B=$(B) BENCH_CC='$(CC)' BENCH_CFLAGS='$(CFLAGS)' GNUPLOT='$(GNUPLOT)' sh bench/report.sh
+	@B=$(B) BENCH_OUT=$(BENCH_OUT) BENCH_CC='$(CC)' BENCH_CFLAGS='$(CFLAGS)' GNUPLOT='$(GNUPLOT)' \
+	    sh bench/report.sh
+
+update-bench: bench
+	cp $(BENCH_OUT)/benchmarks.md docs/benchmarks.md
+	cp $(BENCH_OUT)/figures/bench_error_time.png docs/figures/bench_error_time.png
+
+# tests/test_bench_args.sh runs the programs (their command-line checks only).
+test: $(BENCH_BIN)
 
 -include $(wildcard $(B)/bench/*.d)

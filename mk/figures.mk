@@ -1,13 +1,23 @@
-# figures.mk: `make figures` renders the documentation's PNGs into docs/figures/ (mk/figures.sh, gnuplot).
-.PHONY: figures
+# figures.mk: `make figures` renders the documentation's PNGs into
+# $(B)/figures/png/ (mk/figures.sh, gnuplot; the data next to them in
+# $(B)/figures/), so that it leaves the source tree as it was;
+# `make update-figures` then copies them over the committed docs/figures/.
+.PHONY: figures update-figures
+FIG_OUT := $(B)/figures/png
 
 $(B)/tools/figdata: tools/figdata.c $(STATIC)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $< -o $@ $(LDFLAGS) $(STATIC) $(LIBS)
 
 # Every example is built first, so that examples/fig13 (the integrator's
-# kicked-particle run) is used as soon as its source exists.
+# kicked-particle run) is used as soon as its source exists.  The old PNGs
+# are removed first, so that the copy of update-figures never takes a stale
+# one.
 figures: $(B)/tools/figdata $(EXAMPLE_BIN)
-	@sh mk/figures.sh $(B) docs/figures
+	@rm -rf $(FIG_OUT)
+	@sh mk/figures.sh $(B) $(FIG_OUT)
+
+update-figures: figures
+	cp $(FIG_OUT)/*.png docs/figures/
 
 -include $(wildcard $(B)/tools/*.d)
