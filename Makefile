@@ -1,24 +1,31 @@
-# Makefile for sphstab: plain make, no configure step.
-#   make            library (static and shared) and examples
-#   make map        the default stability map (README's first command)
-#   make test       the test suite (README's second command); SANITIZE=1 for ASan+UBSan
-#   make install    PREFIX=/usr/local DESTDIR= ; make uninstall
-# The first make runs the dependency step mk/deps.sh (apt-get as root when
-# GSL or LAPACKE is missing) and keeps its answer in build/config.mk.
+# Makefile for sphstab: plain make, no configure step.  `make help` lists the
+# targets.  The first make runs the dependency step mk/deps.sh (apt-get as
+# root when GSL or LAPACKE is missing) and keeps its answer in
+# build/config.mk; `make distclean` forgets it.
 
 PREFIX ?= /usr/local
+BINDIR ?= $(PREFIX)/bin
 LIBDIR ?= $(PREFIX)/lib
 INCLUDEDIR ?= $(PREFIX)/include
 PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
+DATADIR ?= $(PREFIX)/share
+MANDIR ?= $(DATADIR)/man
 CC ?= cc
 CXX ?= c++
 CFLAGS ?= -O2 -g
 CXXFLAGS ?= -O2 -g
 AR ?= ar
+LDCONFIG ?= ldconfig
 
+# The version has one source, the header; the soname's number changes only
+# when the ABI does (1: sphstab_params grew the lattice field in 0.2.0).
 VERSION := $(shell sed -n 's/^\#define SPHSTAB_VERSION "\(.*\)"/\1/p' include/sphstab/status.h)
 SOVERSION := 1
 B := build
+
+# The first rule is the default goal: plain `make` builds the libraries and
+# every example.
+all: lib examples
 
 WARN := -std=c99 -pedantic -Wall -Wextra -Wshadow -Wconversion -Wstrict-prototypes \
         -Wmissing-prototypes -Wdouble-promotion -Wformat=2 -Wundef
@@ -29,15 +36,9 @@ ifeq ($(SANITIZE),1)
   LDFLAGS += $(SAN_FLAGS)
 endif
 
+# The dependency step runs for every goal except these (and their mixes).
 NODEPS := clean distclean uninstall help
-ifeq ($(filter $(NODEPS),$(MAKECMDGOALS)),)
-ifneq ($(MAKECMDGOALS),)
-DEPS_NEEDED := 1
-else
-DEPS_NEEDED := 1
-endif
-endif
-ifdef DEPS_NEEDED
+ifneq ($(if $(MAKECMDGOALS),$(filter-out $(NODEPS),$(MAKECMDGOALS)),all),)
 -include build/config.mk
 build/config.mk: mk/deps.sh
 	@mkdir -p build
@@ -57,8 +58,7 @@ TEST_BIN := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 EXAMPLE_SRC := $(wildcard examples/*.c)
 EXAMPLE_BIN := $(EXAMPLE_SRC:examples/%.c=$(B)/examples/%)
 
-.PHONY: all lib examples test check map install uninstall clean help
-all: lib examples
+.PHONY: all lib examples test check map install uninstall clean distclean help
 lib: $(STATIC) $(SHARED)
 examples: $(EXAMPLE_BIN)
 
@@ -122,11 +122,38 @@ uninstall:
 	      $(DESTDIR)$(LIBDIR)/libsphstab.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libsphstab.so.$(SOVERSION) \
 	      $(DESTDIR)$(LIBDIR)/libsphstab.so $(DESTDIR)$(PKGCONFIGDIR)/sphstab.pc
 
+# clean keeps the dependency step's answer (build/config.mk); distclean
+# removes everything the build wrote, including a sphstab.pc that versions
+# before 0.2.0 wrote into the source tree.
 clean:
+	@if [ -d build ]; then find build -mindepth 1 -maxdepth 1 ! -name config.mk -exec rm -rf {} +; fi
+distclean:
 	rm -rf build sphstab.pc
 
+# One line per target; tests/test_help.sh checks that every phony target of
+# the Makefile and mk/*.mk is here, once.
 help:
-	@sed -n '2,9p' Makefile
+	@echo 'make all             the static and shared libraries and every example (the default: plain make)'
+	@echo 'make lib             libsphstab.a and libsphstab.so only'
+	@echo 'make examples        the example programs, in build/examples/'
+	@echo 'make map             the default stability map (builds what it needs first)'
+	@echo 'make test            the test suite, ending with "N passed, N failed"; SANITIZE=1: under ASan and UBSan'
+	@echo 'make check           the same as make test'
+	@echo 'make install         headers, libraries and sphstab.pc; PREFIX=/usr/local, DESTDIR='
+	@echo 'make uninstall       removes what make install installed (same variables)'
+	@echo 'make clean           removes the build products under build/ (keeps the dependency step'"'"'s build/config.mk)'
+	@echo 'make distclean       removes build/ entirely, build/config.mk included'
+	@echo 'make figures         renders the documentation'"'"'s figures into build/figures/png/ (gnuplot)'
+	@echo 'make update-figures  make figures, then copies the PNGs over docs/figures/ (to commit)'
+	@echo 'make bench           runs the benchmarks into build/bench/report/ (minutes; never part of make test)'
+	@echo 'make update-bench    make bench, then copies the report over docs/benchmarks.md and its figure'
+	@echo 'make valgrind        the test programs under valgrind memcheck (several minutes)'
+	@echo 'make cppcheck        cppcheck on lib/, tests/, examples/ and bench/'
+	@echo 'make tidy            clang-tidy on the same files'
+	@echo 'make tsan            the thread test under ThreadSanitizer (build/tsan)'
+	@echo 'make fuzz            libFuzzer on scene planning and the map'"'"'s options, FUZZ_SECONDS=60 each (clang)'
+	@echo 'make quality         cppcheck, tidy, tsan, fuzz and valgrind'
+	@echo 'make help            this list'
 
 # Further targets (figures, bench, valgrind, fuzz, ...) live in mk/*.mk.
 -include $(wildcard mk/*.mk)
