@@ -1,7 +1,7 @@
 # Makefile for sphstab: plain make, no configure step.  `make help` lists the
 # targets.  The first make runs the dependency step mk/deps.sh (apt-get as
-# root when GSL or LAPACKE is missing) and keeps its answer in
-# build/config.mk; `make distclean` forgets it.
+# root when GSL, LAPACKE or what make test needs is missing) and keeps its
+# answer in build/config.mk; `make distclean` forgets it.
 
 PREFIX ?= /usr/local
 BINDIR ?= $(PREFIX)/bin
@@ -42,7 +42,17 @@ ifneq ($(if $(MAKECMDGOALS),$(filter-out $(NODEPS),$(MAKECMDGOALS)),all),)
 -include build/config.mk
 build/config.mk: mk/deps.sh
 	@mkdir -p build
-	@sh mk/deps.sh > $@.tmp && mv $@.tmp $@ || { rm -f $@.tmp; exit 1; }
+	@CC='$(CC)' CXX='$(CXX)' sh mk/deps.sh > $@.tmp && mv $@.tmp $@ || { rm -f $@.tmp; exit 1; }
+endif
+
+# What make test needs beyond the build (a C++ compiler for the header test,
+# the static Fortran runtime of LAPACK for the static link test): mk/deps.sh
+# installs it as root and otherwise names it in TEST_NEEDS; make test then
+# stops before building anything.
+ifneq ($(filter test check,$(MAKECMDGOALS)),)
+ifneq ($(strip $(TEST_NEEDS)),)
+$(error make test needs the Debian packages $(strip $(TEST_NEEDS)): run as root apt-get install $(strip $(TEST_NEEDS)), then rm build/config.mk so that the dependency step runs again)
+endif
 endif
 
 ALL_CFLAGS := $(WARN) -Iinclude -Ilib $(PKG_CFLAGS) $(CFLAGS) -MMD -MP
