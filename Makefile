@@ -113,24 +113,24 @@ check: test
 map: $(B)/examples/stability_map
 	@$(B)/examples/stability_map
 
-sphstab.pc: mk/sphstab.pc.in Makefile
-	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' \
-	    -e 's|@VERSION@|$(VERSION)|' mk/sphstab.pc.in > $@
-
-install: lib sphstab.pc
-	install -d $(DESTDIR)$(INCLUDEDIR)/sphstab $(DESTDIR)$(LIBDIR) $(DESTDIR)$(PKGCONFIGDIR)
-	install -m 644 include/sphstab.h $(DESTDIR)$(INCLUDEDIR)/sphstab.h
-	install -m 644 include/sphstab/*.h $(DESTDIR)$(INCLUDEDIR)/sphstab/
-	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/libsphstab.a
-	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/libsphstab.so.$(VERSION)
-	ln -sf libsphstab.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libsphstab.so.$(SOVERSION)
-	ln -sf libsphstab.so.$(SOVERSION) $(DESTDIR)$(LIBDIR)/libsphstab.so
-	install -m 644 sphstab.pc $(DESTDIR)$(PKGCONFIGDIR)/sphstab.pc
+# The .pc is written for the variables of the install that installs it
+# (PREFIX, LIBDIR, INCLUDEDIR; the last two relative to ${prefix} when under
+# it), every time, under the build directory; its Libs.private is the static
+# link line mk/deps.sh found to work.  mk/install.sh does the rest.
+PC_REL = $(patsubst $(PREFIX)/%,$${prefix}/%,$(1))
+install: lib $(B)/examples/stability_map
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(call PC_REL,$(LIBDIR))|' \
+	    -e 's|@INCLUDEDIR@|$(call PC_REL,$(INCLUDEDIR))|' -e 's|@VERSION@|$(VERSION)|' \
+	    -e 's|@LIBS_PRIVATE@|$(PKG_LIBS_STATIC)|' mk/sphstab.pc.in > $(B)/sphstab.pc
+	@$(INSTALL_ENV) sh mk/install.sh install
 
 uninstall:
-	rm -f $(DESTDIR)$(INCLUDEDIR)/sphstab.h $(DESTDIR)$(INCLUDEDIR)/sphstab/*.h $(DESTDIR)$(LIBDIR)/libsphstab.a \
-	      $(DESTDIR)$(LIBDIR)/libsphstab.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libsphstab.so.$(SOVERSION) \
-	      $(DESTDIR)$(LIBDIR)/libsphstab.so $(DESTDIR)$(PKGCONFIGDIR)/sphstab.pc
+	@$(INSTALL_ENV) sh mk/install.sh uninstall
+
+INSTALL_ENV = DESTDIR='$(DESTDIR)' PREFIX='$(PREFIX)' BINDIR='$(BINDIR)' LIBDIR='$(LIBDIR)' \
+              INCLUDEDIR='$(INCLUDEDIR)' PKGCONFIGDIR='$(PKGCONFIGDIR)' DATADIR='$(DATADIR)' \
+              MANDIR='$(MANDIR)' VERSION='$(VERSION)' SOVERSION='$(SOVERSION)' B='$(B)' \
+              LDCONFIG='$(LDCONFIG)'
 
 # clean keeps the dependency step's answer (build/config.mk); distclean
 # removes everything the build wrote, including a sphstab.pc that versions
@@ -149,8 +149,8 @@ help:
 	@echo 'make map             the default stability map (builds what it needs first)'
 	@echo 'make test            the test suite, ending with "N passed, N failed"; SANITIZE=1: under ASan and UBSan'
 	@echo 'make check           the same as make test'
-	@echo 'make install         headers, libraries and sphstab.pc; PREFIX=/usr/local, DESTDIR='
-	@echo 'make uninstall       removes what make install installed (same variables)'
+	@echo 'make install         headers, libraries, sphstab.pc, sphstab-map and its man page; PREFIX=/usr/local, DESTDIR='
+	@echo 'make uninstall       removes what make install installed and the directories it created (same variables)'
 	@echo 'make clean           removes the build products under build/ (keeps the dependency step'"'"'s build/config.mk)'
 	@echo 'make distclean       removes build/ entirely, build/config.mk included'
 	@echo 'make figures         renders the documentation'"'"'s figures into build/figures/png/ (gnuplot)'
