@@ -2,6 +2,10 @@
 # $(B)/figures/png/ (mk/figures.sh, gnuplot; the data next to them in
 # $(B)/figures/), so that it leaves the source tree as it was;
 # `make update-figures` then copies them over the committed docs/figures/.
+# The PNGs are byte-reproducible (gnuplot 5.4.4, pngcairo: two runs, and the
+# committed docs/figures/ of f17d323, gave identical files for all 19), so
+# after update-figures git shows only the figures whose data or script
+# changed.
 .PHONY: figures update-figures
 FIG_OUT := $(B)/figures/png
 
