@@ -9,7 +9,6 @@
 # directory ldconfig scans (a fake id and ldconfig decide those here).
 set -u
 B=${B:-build}
-top=$(pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 ok=1
