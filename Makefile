@@ -1,24 +1,31 @@
-# Makefile for sphstab: plain make, no configure step.
-#   make            library (static and shared) and examples
-#   make map        the default stability map (README's first command)
-#   make test       the test suite (README's second command); SANITIZE=1 for ASan+UBSan
-#   make install    PREFIX=/usr/local DESTDIR= ; make uninstall
-# The first make runs the dependency step mk/deps.sh (apt-get as root when
-# GSL or LAPACKE is missing) and keeps its answer in build/config.mk.
+# Makefile for sphstab: plain make, no configure step.  `make help` lists the
+# targets.  The first make runs the dependency step mk/deps.sh (apt-get as
+# root when GSL, LAPACKE or what make test needs is missing) and keeps its
+# answer in build/config.mk; `make distclean` forgets it.
 
 PREFIX ?= /usr/local
+BINDIR ?= $(PREFIX)/bin
 LIBDIR ?= $(PREFIX)/lib
 INCLUDEDIR ?= $(PREFIX)/include
 PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
+DATADIR ?= $(PREFIX)/share
+MANDIR ?= $(DATADIR)/man
 CC ?= cc
 CXX ?= c++
 CFLAGS ?= -O2 -g
 CXXFLAGS ?= -O2 -g
 AR ?= ar
+LDCONFIG ?= ldconfig
 
+# The version has one source, the header; the soname's number changes only
+# when the ABI does (1: sphstab_params grew the lattice field in 0.2.0).
 VERSION := $(shell sed -n 's/^\#define SPHSTAB_VERSION "\(.*\)"/\1/p' include/sphstab/status.h)
 SOVERSION := 1
 B := build
+
+# The first rule is the default goal: plain `make` builds the libraries and
+# every example.
+all: lib examples
 
 WARN := -std=c99 -pedantic -Wall -Wextra -Wshadow -Wconversion -Wstrict-prototypes \
         -Wmissing-prototypes -Wdouble-promotion -Wformat=2 -Wundef
@@ -29,19 +36,23 @@ ifeq ($(SANITIZE),1)
   LDFLAGS += $(SAN_FLAGS)
 endif
 
+# The dependency step runs for every goal except these (and their mixes).
 NODEPS := clean distclean uninstall help
-ifeq ($(filter $(NODEPS),$(MAKECMDGOALS)),)
-ifneq ($(MAKECMDGOALS),)
-DEPS_NEEDED := 1
-else
-DEPS_NEEDED := 1
-endif
-endif
-ifdef DEPS_NEEDED
+ifneq ($(if $(MAKECMDGOALS),$(filter-out $(NODEPS),$(MAKECMDGOALS)),all),)
 -include build/config.mk
 build/config.mk: mk/deps.sh
 	@mkdir -p build
-	@sh mk/deps.sh > $@.tmp && mv $@.tmp $@ || { rm -f $@.tmp; exit 1; }
+	@CC='$(CC)' CXX='$(CXX)' sh mk/deps.sh > $@.tmp && mv $@.tmp $@ || { rm -f $@.tmp; exit 1; }
+endif
+
+# What make test needs beyond the build (a C++ compiler for the header test,
+# the static Fortran runtime of LAPACK for the static link test): mk/deps.sh
+# installs it as root and otherwise names it in TEST_NEEDS; make test then
+# stops before building anything.
+ifneq ($(filter test check,$(MAKECMDGOALS)),)
+ifneq ($(strip $(TEST_NEEDS)),)
+$(error make test needs the Debian packages $(strip $(TEST_NEEDS)): run as root apt-get install $(strip $(TEST_NEEDS)), then rm build/config.mk so that the dependency step runs again)
+endif
 endif
 
 ALL_CFLAGS := $(WARN) -Iinclude -Ilib $(PKG_CFLAGS) $(CFLAGS) -MMD -MP
@@ -57,8 +68,7 @@ TEST_BIN := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 EXAMPLE_SRC := $(wildcard examples/*.c)
 EXAMPLE_BIN := $(EXAMPLE_SRC:examples/%.c=$(B)/examples/%)
 
-.PHONY: all lib examples test check map install uninstall clean help
-all: lib examples
+.PHONY: all lib examples test check map install uninstall clean distclean help
 lib: $(STATIC) $(SHARED)
 examples: $(EXAMPLE_BIN)
 
@@ -97,36 +107,63 @@ TEST_PROGS := $(TEST_BIN) $(B)/tests/cxx_header
 TEST_SCRIPTS := $(wildcard tests/test_*.sh)
 
 test: $(TEST_PROGS) $(EXAMPLE_BIN)
-	@B=$(B) SAN_FLAGS='$(SAN_FLAGS)' sh tests/run.sh $(TEST_PROGS) $(TEST_SCRIPTS)
+	@B=$(B) sh tests/run.sh $(TEST_PROGS) $(TEST_SCRIPTS)
 check: test
 
 map: $(B)/examples/stability_map
 	@$(B)/examples/stability_map
 
-sphstab.pc: mk/sphstab.pc.in Makefile
-	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' \
-	    -e 's|@VERSION@|$(VERSION)|' mk/sphstab.pc.in > $@
-
-install: lib sphstab.pc
-	install -d $(DESTDIR)$(INCLUDEDIR)/sphstab $(DESTDIR)$(LIBDIR) $(DESTDIR)$(PKGCONFIGDIR)
-	install -m 644 include/sphstab.h $(DESTDIR)$(INCLUDEDIR)/sphstab.h
-	install -m 644 include/sphstab/*.h $(DESTDIR)$(INCLUDEDIR)/sphstab/
-	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/libsphstab.a
-	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/libsphstab.so.$(VERSION)
-	ln -sf libsphstab.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libsphstab.so.$(SOVERSION)
-	ln -sf libsphstab.so.$(SOVERSION) $(DESTDIR)$(LIBDIR)/libsphstab.so
-	install -m 644 sphstab.pc $(DESTDIR)$(PKGCONFIGDIR)/sphstab.pc
+# The .pc is written for the variables of the install that installs it
+# (PREFIX, LIBDIR, INCLUDEDIR; the last two relative to ${prefix} when under
+# it), every time, under the build directory; its Libs.private is the static
+# link line mk/deps.sh found to work.  mk/install.sh does the rest.
+PC_REL = $(patsubst $(PREFIX)/%,$${prefix}/%,$(1))
+install: lib $(B)/examples/stability_map
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(call PC_REL,$(LIBDIR))|' \
+	    -e 's|@INCLUDEDIR@|$(call PC_REL,$(INCLUDEDIR))|' -e 's|@VERSION@|$(VERSION)|' \
+	    -e 's|@LIBS_PRIVATE@|$(PKG_LIBS_STATIC)|' mk/sphstab.pc.in > $(B)/sphstab.pc
+	@$(INSTALL_ENV) sh mk/install.sh install
 
 uninstall:
-	rm -f $(DESTDIR)$(INCLUDEDIR)/sphstab.h $(DESTDIR)$(INCLUDEDIR)/sphstab/*.h $(DESTDIR)$(LIBDIR)/libsphstab.a \
-	      $(DESTDIR)$(LIBDIR)/libsphstab.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libsphstab.so.$(SOVERSION) \
-	      $(DESTDIR)$(LIBDIR)/libsphstab.so $(DESTDIR)$(PKGCONFIGDIR)/sphstab.pc
+	@$(INSTALL_ENV) sh mk/install.sh uninstall
 
+INSTALL_ENV = DESTDIR='$(DESTDIR)' PREFIX='$(PREFIX)' BINDIR='$(BINDIR)' LIBDIR='$(LIBDIR)' \
+              INCLUDEDIR='$(INCLUDEDIR)' PKGCONFIGDIR='$(PKGCONFIGDIR)' DATADIR='$(DATADIR)' \
+              MANDIR='$(MANDIR)' VERSION='$(VERSION)' SOVERSION='$(SOVERSION)' B='$(B)' \
+              LDCONFIG='$(LDCONFIG)'
+
+# clean keeps the dependency step's answer (build/config.mk); distclean
+# removes everything the build wrote, including a sphstab.pc that versions
+# before 0.2.0 wrote into the source tree.
 clean:
+	@if [ -d build ]; then find build -mindepth 1 -maxdepth 1 ! -name config.mk -exec rm -rf {} +; fi
+distclean:
 	rm -rf build sphstab.pc
 
+# One line per target; tests/test_help.sh checks that every phony target of
+# the Makefile and mk/*.mk is here, once.
 help:
-	@sed -n '2,9p' Makefile
+	@echo 'make all             the static and shared libraries and every example (the default: plain make)'
+	@echo 'make lib             libsphstab.a and libsphstab.so only'
+	@echo 'make examples        the example programs, in build/examples/'
+	@echo 'make map             the default stability map (builds what it needs first)'
+	@echo 'make test            the test suite, ending with "N passed, N failed"; SANITIZE=1: under ASan and UBSan'
+	@echo 'make check           the same as make test'
+	@echo 'make install         headers, libraries, sphstab.pc, sphstab-map and its man page; PREFIX=/usr/local, DESTDIR='
+	@echo 'make uninstall       removes what make install installed and the directories it created (same variables)'
+	@echo 'make clean           removes the build products under build/ (keeps the dependency step'"'"'s build/config.mk)'
+	@echo 'make distclean       removes build/ entirely, build/config.mk included'
+	@echo 'make figures         renders the documentation'"'"'s figures into build/figures/png/ (gnuplot)'
+	@echo 'make update-figures  make figures, then copies the PNGs over docs/figures/ (to commit)'
+	@echo 'make bench           runs the benchmarks into build/bench/report/ (minutes; never part of make test)'
+	@echo 'make update-bench    make bench, then copies the report over docs/benchmarks.md and its figure'
+	@echo 'make valgrind        the test programs under valgrind memcheck (several minutes)'
+	@echo 'make cppcheck        cppcheck on lib/, tests/, examples/ and bench/'
+	@echo 'make tidy            clang-tidy on the same files'
+	@echo 'make tsan            the thread test under ThreadSanitizer (build/tsan)'
+	@echo 'make fuzz            libFuzzer on scene planning and the map'"'"'s options, FUZZ_SECONDS=60 each (clang)'
+	@echo 'make quality         cppcheck, tidy, tsan, fuzz and valgrind'
+	@echo 'make help            this list'
 
 # Further targets (figures, bench, valgrind, fuzz, ...) live in mk/*.mk.
 -include $(wildcard mk/*.mk)

@@ -1,14 +1,28 @@
-# figures.mk: `make figures` renders the documentation's PNGs into docs/figures/ (mk/figures.sh, gnuplot).
-.PHONY: figures
+# figures.mk: `make figures` renders the documentation's PNGs into
+# $(B)/figures/png/ (mk/figures.sh, gnuplot; the data next to them in
+# $(B)/figures/), so that it leaves the source tree as it was;
+# `make update-figures` then copies them over the committed docs/figures/.
+# The PNGs are byte-reproducible (gnuplot 5.4.4, pngcairo: two runs, and the
+# committed docs/figures/ of f17d323, gave identical files for all 19), so
+# after update-figures git shows only the figures whose data or script
+# changed.
+.PHONY: figures update-figures
+FIG_OUT := $(B)/figures/png
 
 $(B)/tools/%: tools/%.c $(STATIC)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $< -o $@ $(LDFLAGS) $(STATIC) $(LIBS)
 
 # Every example is built first, so that examples/fig13 (the integrator's
-# kicked-particle run) is used as soon as its source exists.
+# kicked-particle run) is used as soon as its source exists.  The old PNGs
+# are removed first, so that the copy of update-figures never takes a stale
+# one.
 figures: $(B)/tools/figdata $(B)/tools/kick $(EXAMPLE_BIN)
-	@sh mk/figures.sh $(B) docs/figures
+	@rm -rf $(FIG_OUT)
+	@sh mk/figures.sh $(B) $(FIG_OUT)
+
+update-figures: figures
+	cp $(FIG_OUT)/*.png docs/figures/
 
 # tests/test_docs.sh runs the tools behind the documentation's statements.
 test: $(B)/tools/figdata $(B)/tools/kick
