@@ -163,6 +163,9 @@ help:
 	@echo 'make tsan            the thread test under ThreadSanitizer (build/tsan)'
 	@echo 'make fuzz            libFuzzer on scene planning and the map'"'"'s options, FUZZ_SECONDS=60 each (clang)'
 	@echo 'make quality         cppcheck, tidy, tsan, fuzz and valgrind'
+	@echo 'make test-nd         the 2D/3D analysis against the long-double oracle, and Dehnen & Aly (2012)'
+	@echo 'make nd-reference    prints the oracle'"'"'s S, R and criterion of a reference scene on every lattice'
+	@echo 'make dehnen-aly      the data of the FCC pairing figure (omega^2 / c^2 k^2 against |k| d_nn and h)'
 	@echo 'make help            this list'
 
 # Further targets (figures, bench, valgrind, fuzz, ...) live in mk/*.mk.
