@@ -23,6 +23,14 @@
  *
  * gsl_fit_linear and the QR routines are called with consistent sizes only,
  * so they never reach GSL's error handler; their memory is ours.
+ *
+ * Bounded work: neither fit iterates.  fit_growth visits at most
+ * (GRID + 1)^2 windows after O(n) set-up, fit_recurrence is one direct QR
+ * of an m x 2 matrix, so neither can fail to converge (no ENOCONV from
+ * iteration; fit_growth's ENOCONV means no straight window).  Every sample
+ * must be finite (a NaN is not a zero: EDOM), every size goes through a
+ * checked multiply (ENOMEM when it cannot be held), and a rate that does
+ * not fit a double at the given dt is EDOM, not inf.
  */
 
 #define RMS_TOL 0.01
@@ -64,10 +72,20 @@ static double window_rms(const double *P, size_t i0, size_t i1, double *slope)
   return res > 0.0 ? sqrt(res) : 0.0;
 }
 
-/* |x| for finite x, else 0. */
-static double mag(double x) { return sphstab__finite(x) ? fabs(x) : 0.0; }
+/* |x| (the samples are all finite: checked on entry). */
+static double mag(double x) { return fabs(x); }
 
-/* y_i = ln max |a_j| over j in [i - w + 1, i] (finite a_j only), by a
+/* 1 if a[0..n-1] are all finite. */
+static int finite_series(const double *a, size_t n)
+{
+  size_t i;
+  for (i = 0; i < n; i++)
+    if (!sphstab__finite(a[i]))
+      return 0;
+  return 1;
+}
+
+/* y_i = ln max |a_j| over j in [i - w + 1, i], by a
  * monotone deque of indices (O(n)); 0 if some window holds no non-zero
  * finite value (no logarithm). */
 static int log_envelope(const double *a, size_t n, size_t w, size_t *dq, double *y)
@@ -145,6 +163,12 @@ int sphstab_fit_growth(const double *a, size_t n, double dt, sphstab_growth_fit 
     return SPHSTAB_EINVAL;
   if (n < 8 || !sphstab__finite(dt) || dt <= 0.0)
     return SPHSTAB_EDOM;
+  /* 8 n + 6 doubles and n indices, without wrapping (checked before the
+   * samples are read: no array can be that long). */
+  if (n > ((size_t)-1 / sizeof *y - 6) / 8)
+    return SPHSTAB_ENOMEM;
+  if (!finite_series(a, n))
+    return SPHSTAB_EDOM;
   y = (double *)malloc((8 * n + 6) * sizeof *y);
   dq = (size_t *)malloc(n * sizeof *dq);
   if (y == NULL || dq == NULL) {
@@ -170,7 +194,9 @@ int sphstab_fit_growth(const double *a, size_t n, double dt, sphstab_growth_fit 
   }
   line(y, x, i0, i1, &c0, &c1, &cov11, &dev);
   free(y);
-  if (!sphstab__finite(c1))
+  /* The per-step slope is of order one at most (|y| <= 745 over at least 8
+   * points), but slope / dt overflows for a dt near the denormals. */
+  if (!sphstab__finite(c1) || !sphstab__finite(c1 / dt) || !sphstab__finite(sqrt(cov11) / dt))
     return SPHSTAB_EDOM;
   fit->factor = exp(c1);
   fit->rate = c1 / dt;
@@ -189,13 +215,16 @@ int sphstab_fit_recurrence(const double *a, size_t first, size_t last, double *t
   gsl_vector_view tau, b, xs, res;
   if (a == NULL || twoB == NULL || C == NULL)
     return SPHSTAB_EINVAL;
-  if (last < first + 4)
+  /* last - first, never first + 4 (which wraps near SIZE_MAX). */
+  if (last < first || last - first < 4)
     return SPHSTAB_EDOM;
   m = last - first - 1; /* equations for i = first+1 .. last-1 */
-  for (i = first; i <= last; i++) {
-    if (!sphstab__finite(a[i]))
+  if (m > ((size_t)-1 / sizeof *buf - 4) / 4)
+    return SPHSTAB_ENOMEM; /* the series cannot be that long */
+  for (i = 0; i <= m + 1; i++) {
+    if (!sphstab__finite(a[first + i]))
       return SPHSTAB_EDOM;
-    scale = fmax(scale, fabs(a[i]));
+    scale = fmax(scale, fabs(a[first + i]));
   }
   if (scale == 0.0)
     return SPHSTAB_EDOM;

@@ -32,6 +32,17 @@
 
 #define SKIN 0.25 /* in units of dx */
 
+#define XI_MAX_BOXES SPHSTAB__XI_MAX_BOXES
+
+/* a * b into *out without wrapping; 0 if the product does not fit. */
+static int mul_size(size_t a, size_t b, size_t *out)
+{
+  if (b != 0 && a > (size_t)-1 / b)
+    return 0;
+  *out = a * b;
+  return 1;
+}
+
 /* Lattice separation of particles a and b, a's site minus b's image. */
 static double lattice(const sphstab_sim *sim, size_t a, size_t b, long w)
 {
@@ -88,6 +99,10 @@ static int pair_room(sphstab_sim *sim, size_t np)
   double *g;
   if (np < sim->pcap)
     return SPHSTAB_OK;
+  if (sim->pcap > ((size_t)-1 / sizeof *q - 16) / 2) {
+    sim->invalid = 1;
+    return SPHSTAB_ENOMEM;
+  }
   cap = 2 * sim->pcap + 16;
   q = (sphstab__pair *)realloc(sim->pair, cap * sizeof *q);
   if (q != NULL)
@@ -306,18 +321,19 @@ static void accelerations(sphstab_sim *sim)
 }
 
 /* 1 if the velocity and position updates of the free particles are all
- * finite (and so are their densities). */
+ * finite, the new displacements within the representable range
+ * (XI_MAX_BOXES) and the densities finite. */
 static int update_finite(const sphstab_sim *sim)
 {
   size_t i;
-  double dt = sim->p.dt;
+  double dt = sim->p.dt, xmax = XI_MAX_BOXES * sim->L;
   for (i = 0; i < sim->n; i++) {
     double vn, xn;
     if (sim->held[i])
       continue;
     vn = sim->v[i] + dt * sim->acc[i];
     xn = sim->xi[i] + dt * vn;
-    if (!sphstab__finite(vn) || !sphstab__finite(xn) || !sphstab__finite(sim->rho[i]))
+    if (!sphstab__finite(vn) || !(fabs(xn) <= xmax) || !sphstab__finite(sim->rho[i]))
       return 0;
   }
   return 1;
@@ -427,7 +443,7 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_bounda
 {
   sphstab_sim *sim = NULL;
   int st = sphstab_params_check(p);
-  size_t nsh, i;
+  size_t nsh, i, bytes;
   double kappa;
   if (st == SPHSTAB_OK && (int)b != SPHSTAB_PERIODIC && (int)b != SPHSTAB_FIXED_ENDS)
     st = SPHSTAB_EINVAL;
@@ -463,11 +479,18 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_bounda
   sim->skin = SKIN * p->dx;
   sim->L = (double)n * p->dx;
   sim->nhold = sim->periodic ? 0 : nsh + 1;
-  sim->buf = (double *)malloc(10 * n * sizeof(double));
+  /* Every size through a checked multiply: a count the address space cannot
+   * hold is ENOMEM, never a wrapped (small) allocation. */
+  if (!mul_size(n, 10 * sizeof(double), &bytes) || !mul_size(n, nsh + 3, &sim->pcap) ||
+      sim->pcap > (size_t)-1 / sizeof *sim->pair - 16 || n > (size_t)-1 / (2 * sizeof(size_t))) {
+    st = SPHSTAB_ENOMEM;
+    goto done;
+  }
+  sim->pcap += 16;
+  sim->buf = (double *)malloc(bytes);
   sim->rank = (size_t *)malloc(2 * n * sizeof(size_t));
   sim->unwrap = (long *)malloc(n * sizeof(long));
   sim->held = (unsigned char *)calloc(n, 1);
-  sim->pcap = n * (nsh + 3) + 16;
   sim->pair = (sphstab__pair *)malloc(sim->pcap * sizeof *sim->pair);
   sim->pgrad = (double *)malloc(sim->pcap * sizeof(double));
   if (!sim->buf || !sim->rank || !sim->unwrap || !sim->held || !sim->pair || !sim->pgrad) {
@@ -518,14 +541,15 @@ void sphstab_sim_free(sphstab_sim *sim)
   free(sim);
 }
 
-/* 1 if the n values are all finite (or the array is NULL). */
-static int all_finite(const double *a, size_t n)
+/* 1 if the n values are all finite and at most bound in magnitude (or the
+ * array is NULL). */
+static int all_finite(const double *a, size_t n, double bound)
 {
   size_t i;
   if (a == NULL)
     return 1;
   for (i = 0; i < n; i++)
-    if (!sphstab__finite(a[i]))
+    if (!(fabs(a[i]) <= bound))
       return 0;
   return 1;
 }
@@ -536,7 +560,7 @@ int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
   if (sim == NULL)
     return SPHSTAB_EINVAL;
   n = sim->n;
-  if (!all_finite(xi, n) || !all_finite(v, n))
+  if (!all_finite(xi, n, XI_MAX_BOXES * sim->L) || !all_finite(v, n, DBL_MAX))
     return SPHSTAB_EDOM;
   for (i = 0; i < n; i++) {
     int h = sim->held[i];

@@ -4,6 +4,14 @@
 
 #include "internal.h"
 
+/* The largest displacement the integrator represents, in box lengths (the
+ * chain length n dx): set_state and the perturbations refuse a larger one
+ * (EDOM) and a step that would make one ends with SPHSTAB_EBLOWUP.  Below
+ * it the ring wrap count floor(x / L) fits a long (even a 32-bit one) and
+ * every wrap difference is far from overflow; beyond it the state has lost
+ * all meaning anyway (the particle has crossed the box a million times). */
+#define SPHSTAB__XI_MAX_BOXES 1048576.0
+
 /* A pair of the half neighbour list: x_I - x_J(image) = d0 + xi_I - xi_J. */
 typedef struct {
   size_t i, j;

@@ -1,4 +1,5 @@
 /* sim_measure.c: perturbing and observing a simulation: lattice modes, kicks, eigenmodes, recording. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,7 +12,7 @@ static void mode_trig(size_t k, size_t i, size_t n, double *c, double *s)
 {
   size_t idx = (size_t)(((unsigned long long)k * (unsigned long long)i) % n);
   double a;
-  if (2 * idx == n) { /* exactly pi */
+  if (idx == n - idx) { /* exactly pi (no 2 idx: it could wrap) */
     *c = -1.0;
     *s = 0.0;
     return;
@@ -52,21 +53,30 @@ int sphstab_sim_add_mode(sphstab_sim *sim, size_t k, double amplitude, double ph
                          sphstab_field field)
 {
   size_t i;
-  double *f;
-  int st;
+  double *f, bound;
+  int st, pass;
   if (sim == NULL)
     return SPHSTAB_EINVAL;
-  if (!sphstab__finite(amplitude) || !sphstab__finite(phase) || 2 * k > sim->n)
+  if (!sphstab__finite(amplitude) || !sphstab__finite(phase) || k > sim->n / 2)
     return SPHSTAB_EDOM;
   if ((st = field_of(sim, field, &f)) != SPHSTAB_OK)
     return st;
-  for (i = 0; i < sim->n; i++) {
-    double c, s;
-    if (sim->held[i])
-      continue;
-    mode_trig(k, i, sim->n, &c, &s);
-    /* cos(theta i + phase) = cos(theta i) cos(phase) - sin(theta i) sin(phase). */
-    f[i] += amplitude * (c * cos(phase) - s * sin(phase));
+  /* The state must stay representable: check every new value first, so
+   * that a refused perturbation changes nothing. */
+  bound = field == SPHSTAB_FIELD_POSITION ? SPHSTAB__XI_MAX_BOXES * sim->L : DBL_MAX;
+  for (pass = 0; pass < 2; pass++) {
+    for (i = 0; i < sim->n; i++) {
+      double c, s, x;
+      if (sim->held[i])
+        continue;
+      mode_trig(k, i, sim->n, &c, &s);
+      /* cos(theta i + phase) = cos(theta i) cos(phase) - sin(theta i) sin(phase). */
+      x = f[i] + amplitude * (c * cos(phase) - s * sin(phase));
+      if (pass == 0 && !(fabs(x) <= bound))
+        return SPHSTAB_EDOM;
+      if (pass == 1)
+        f[i] = x;
+    }
   }
   if (field == SPHSTAB_FIELD_DENSITY) {
     for (i = 0; i < sim->n; i++)
@@ -80,7 +90,7 @@ int sphstab_sim_kick(sphstab_sim *sim, size_t i, double dv)
 {
   if (sim == NULL)
     return SPHSTAB_EINVAL;
-  if (i >= sim->n || sim->held[i] || !sphstab__finite(dv))
+  if (i >= sim->n || sim->held[i] || !sphstab__finite(dv) || !sphstab__finite(sim->v[i] + dv))
     return SPHSTAB_EDOM;
   sim->v[i] += dv;
   return SPHSTAB_OK;
@@ -106,12 +116,12 @@ int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size
     return SPHSTAB_EINVAL;
   if (!sim->periodic)
     return SPHSTAB_ENOTSUP;
-  if (2 * k > sim->n || k == 0 || !sphstab__finite(amplitude))
+  if (k > sim->n / 2 || k == 0 || !sphstab__finite(amplitude))
     return SPHSTAB_EDOM;
   sphstab_scene_get_params(scene, &sp);
   if (!same_scheme(&sp, &sim->p))
     return SPHSTAB_EINVAL;
-  theta = 2 * k == sim->n ? SPHSTAB__PI : 2.0 * SPHSTAB__PI * (double)k / (double)sim->n;
+  theta = k == sim->n - k ? SPHSTAB__PI : 2.0 * SPHSTAB__PI * (double)k / (double)sim->n;
   st = sphstab_rs(scene, theta, &r, &sv);
   if (st != SPHSTAB_OK)
     return st;
@@ -165,7 +175,7 @@ int sphstab_sim_mode_amplitude(const sphstab_sim *sim, size_t k, sphstab_field f
   if (sim == NULL || c == NULL || s == NULL)
     return SPHSTAB_EINVAL;
   n = sim->n;
-  if (2 * k > n)
+  if (k > n / 2)
     return SPHSTAB_EDOM;
   if ((st = field_of(sim, field, &f)) != SPHSTAB_OK)
     return st;
@@ -175,7 +185,7 @@ int sphstab_sim_mode_amplitude(const sphstab_sim *sim, size_t k, sphstab_field f
     sc += f[i] * cc;
     ss += f[i] * si;
   }
-  w = (k == 0 || 2 * k == n) ? 1.0 / (double)n : 2.0 / (double)n;
+  w = (k == 0 || k == n - k) ? 1.0 / (double)n : 2.0 / (double)n;
   *c = w * sc;
   *s = w * ss;
   if (field == SPHSTAB_FIELD_DENSITY && k == 0)
@@ -196,7 +206,7 @@ int sphstab_sim_record(sphstab_sim *sim, size_t nsteps, sphstab_record what, siz
     return SPHSTAB_EINVAL;
   n = sim->n;
   mode = what >= SPHSTAB_RECORD_MODE_POSITION;
-  if ((!mode && index >= n) || (mode && 2 * index > n))
+  if ((!mode && index >= n) || (mode && index > n / 2))
     return SPHSTAB_EDOM;
   if (mode) {
     /* The mode's cosines once, not n cos() calls per step. */
@@ -208,7 +218,7 @@ int sphstab_sim_record(sphstab_sim *sim, size_t nsteps, sphstab_record what, siz
       mode_trig(index, i, n, &cosk[i], &sn);
     }
   }
-  w = (index == 0 || 2 * index == n) ? 1.0 / (double)n : 2.0 / (double)n;
+  w = (index == 0 || index == n - index) ? 1.0 / (double)n : 2.0 / (double)n;
   f = (what == SPHSTAB_RECORD_VELOCITY || what == SPHSTAB_RECORD_MODE_VELOCITY) ? sim->v : sim->xi;
   if (done)
     *done = 0;

@@ -17,7 +17,11 @@ extern "C" {
  * straight to 1% RMS: the exponential phase, after a start-up transient and
  * before saturation, or the whole series for a clean exponential.
  * SPHSTAB_ENOCONV if no window is that straight (e.g. an oscillating
- * series: use sphstab_fit_recurrence). */
+ * series: use sphstab_fit_recurrence).  SPHSTAB_EDOM for a non-finite
+ * sample (a NaN is not read as zero), a series that is zero over the
+ * envelope width, or a dt so small that the rate overflows; ENOMEM for an n
+ * whose work space cannot be addressed.  The work is bounded: O(n) plus at
+ * most 201^2 candidate windows, no iteration. */
 typedef struct {
   double factor;       /* per-step growth factor exp(slope) */
   double rate;         /* per unit time, slope / dt */
@@ -30,7 +34,10 @@ int sphstab_fit_growth(const double *a, size_t n, double dt, sphstab_growth_fit 
 
 /* Least-squares fit of a_{i+1} = p a_i - q a_{i-1} over i in [first+1, last-1]
  * (docs/theory.md section 7): in the linear regime p = 2B and q = C of the
- * characteristic polynomial lambda^2 - 2B lambda + C. */
+ * characteristic polynomial lambda^2 - 2B lambda + C.  Needs
+ * last - first >= 4 (checked without wraparound) and a[first..last] finite
+ * and not all zero, else SPHSTAB_EDOM; a rank-deficient system (a single
+ * real mode) is EDOM too.  One direct QR solve, no iteration. */
 int sphstab_fit_recurrence(const double *a, size_t first, size_t last, double *twoB, double *C);
 
 #ifdef __cplusplus

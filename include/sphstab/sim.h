@@ -39,12 +39,17 @@ void sphstab_sim_free(sphstab_sim *sim);
 
 /* xi: displacement from site i dx; v: velocity at t - dt/2; NULL means zero.
  * Resets the time to 0 and, for continuity density, sets rho by summation
- * over the new positions.  Held particles keep xi = v = 0. */
+ * over the new positions.  Held particles keep xi = v = 0.  SPHSTAB_EDOM
+ * for a non-finite value or a displacement larger than 2^20 box lengths
+ * (n dx): the largest the integrator represents (a step that would make
+ * one ends with SPHSTAB_EBLOWUP). */
 int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v);
 int sphstab_sim_get_state(const sphstab_sim *sim, double *xi, double *v); /* NULL outputs skipped */
 
-/* Advance nsteps steps.  On SPHSTAB_EBLOWUP the state is the last finite one
- * and sphstab_sim_steps() tells how many steps were completed. */
+/* Advance nsteps steps.  On SPHSTAB_EBLOWUP (a value would be non-finite,
+ * or a displacement beyond 2^20 box lengths) the state is the last
+ * representable one and sphstab_sim_steps() tells how many steps were
+ * completed.  SPHSTAB_ENOMEM if the neighbour list cannot grow. */
 int sphstab_sim_step(sphstab_sim *sim, size_t nsteps);
 double sphstab_sim_time(const sphstab_sim *sim);
 
