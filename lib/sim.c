@@ -397,7 +397,7 @@ int sphstab_sim_step(sphstab_sim *sim, size_t nsteps)
   if (sim == NULL)
     return SPHSTAB_EINVAL;
   for (s = 0; s < nsteps; s++) {
-    int st = step_once(sim);
+    int st = sim->dim > 1 ? sphstab__sim_nd_step(sim) : step_once(sim);
     if (st != SPHSTAB_OK)
       return st;
   }
@@ -427,11 +427,14 @@ static void uniform_state(sphstab_sim *sim)
 static int summation_now(sphstab_sim *sim)
 {
   size_t i;
-  int st = build(sim);
+  int st = sim->dim > 1 ? sphstab__sim_nd_build(sim) : build(sim);
   if (st != SPHSTAB_OK)
     return st;
-  densities(sim, SPHSTAB_DENSITY_SUMMATION, sim->rho, sim->tmp);
-  for (i = 0; i < sim->n; i++) {
+  if (sim->dim > 1)
+    sphstab__sim_nd_summation(sim, sim->rho);
+  else
+    densities(sim, SPHSTAB_DENSITY_SUMMATION, sim->rho, sim->tmp);
+  for (i = 0; i < sim->count; i++) {
     if (sim->held[i])
       sim->rho[i] = sim->rho_bar;
     sim->drho[i] = sim->rho[i] - sim->rho_bar;
@@ -439,16 +442,70 @@ static int summation_now(sphstab_sim *sim)
   return SPHSTAB_OK;
 }
 
+/* The parameter check of the integrator: sphstab_params_check, except that
+ * a 2D/3D set that the analysis of this version does not cover (ENOTSUP
+ * for dim > 1, all other fields valid) is accepted when its 1D projection
+ * is; then what the integrator itself does not run in 2D/3D is ENOTSUP. */
+static int check_params(const sphstab_params *p, sphstab_boundary b)
+{
+  int st = sphstab_params_check(p);
+  if (st == SPHSTAB_OK && (int)b != SPHSTAB_PERIODIC && (int)b != SPHSTAB_FIXED_ENDS)
+    return SPHSTAB_EINVAL;
+  if (st == SPHSTAB_ENOTSUP && p->dim > 1) {
+    sphstab_params q = *p;
+    q.dim = 1;
+    q.lattice = SPHSTAB_LATTICE_CHAIN;
+    st = sphstab_params_check(&q);
+  }
+  if (st != SPHSTAB_OK)
+    return st;
+  if ((int)b != SPHSTAB_PERIODIC && (int)b != SPHSTAB_FIXED_ENDS)
+    return SPHSTAB_EINVAL;
+  if (p->dim > 1 && (b == SPHSTAB_FIXED_ENDS || p->density == SPHSTAB_DENSITY_NEIGHBOUR))
+    return SPHSTAB_ENOTSUP; /* both are 1D constructions */
+  return SPHSTAB_OK;
+}
+
+/* A 2D/3D simulation: n cells per side of p's lattice, periodic. */
+static sphstab_sim *alloc_nd(const sphstab_params *p, size_t n, int *status)
+{
+  sphstab_sim *sim = (sphstab_sim *)calloc(1, sizeof *sim);
+  int st;
+  if (sim == NULL) {
+    *status = SPHSTAB_ENOMEM;
+    return NULL;
+  }
+  sim->p = *p;
+  if (sim->p.kernel == NULL)
+    sim->p.kernel = sphstab__kernel_default();
+  sim->p.lattice = sphstab__lattice_resolve(&sim->p);
+  sim->k = sim->p.kernel;
+  sim->n = n;
+  sim->dim = (size_t)p->dim;
+  sim->periodic = 1;
+  st = sphstab__sim_nd_setup(sim);
+  if (st == SPHSTAB_OK)
+    st = sphstab_sim_set_state(sim, NULL, NULL);
+  if (st != SPHSTAB_OK) {
+    sphstab_sim_free(sim);
+    sim = NULL;
+  }
+  *status = st;
+  return sim;
+}
+
 sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_boundary b, int *status)
 {
   sphstab_sim *sim = NULL;
-  int st = sphstab_params_check(p);
+  int st = check_params(p, b);
   size_t nsh, i, bytes;
   double kappa;
-  if (st == SPHSTAB_OK && (int)b != SPHSTAB_PERIODIC && (int)b != SPHSTAB_FIXED_ENDS)
-    st = SPHSTAB_EINVAL;
   if (st != SPHSTAB_OK)
     goto done;
+  if (p->dim > 1) {
+    sim = alloc_nd(p, n, &st);
+    goto done;
+  }
   kappa = (p->kernel ? p->kernel : sphstab__kernel_default())->kappa;
   nsh = sphstab__shell_count(kappa, p->h / p->dx);
   if (b == SPHSTAB_PERIODIC) {
@@ -474,10 +531,13 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_bounda
   sim->p.lattice = sphstab__lattice_resolve(&sim->p);
   sim->k = sim->p.kernel;
   sim->n = n;
+  sim->dim = 1;
+  sim->count = n;
   sim->periodic = b == SPHSTAB_PERIODIC;
   sim->kh = kappa * p->h;
   sim->skin = SKIN * p->dx;
   sim->L = (double)n * p->dx;
+  sim->box[0] = sim->L;
   sim->nhold = sim->periodic ? 0 : nsh + 1;
   /* Every size through a checked multiply: a count the address space cannot
    * hold is ENOMEM, never a wrapped (small) allocation. */
@@ -538,6 +598,7 @@ void sphstab_sim_free(sphstab_sim *sim)
   free(sim->held);
   free(sim->pair);
   free(sim->pgrad);
+  sphstab__sim_nd_free(sim);
   free(sim);
 }
 
@@ -556,23 +617,28 @@ static int all_finite(const double *a, size_t n, double bound)
 
 int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
 {
-  size_t i, n;
+  size_t i, a, d;
+  double bound = 0.0;
   if (sim == NULL)
     return SPHSTAB_EINVAL;
-  n = sim->n;
-  if (!all_finite(xi, n, XI_MAX_BOXES * sim->L) || !all_finite(v, n, DBL_MAX))
+  d = sim->dim;
+  for (a = 0; a < d; a++)
+    bound = fmax(bound, XI_MAX_BOXES * sim->box[a]);
+  if (!all_finite(xi, sim->count * d, bound) || !all_finite(v, sim->count * d, DBL_MAX))
     return SPHSTAB_EDOM;
-  for (i = 0; i < n; i++) {
+  for (i = 0; i < sim->count; i++) {
     int h = sim->held[i];
-    sim->xi[i] = xi && !h ? xi[i] : 0.0;
-    sim->v[i] = v && !h ? v[i] : 0.0;
+    for (a = 0; a < d; a++) {
+      sim->xi[i * d + a] = xi && !h ? xi[i * d + a] : 0.0;
+      sim->v[i * d + a] = v && !h ? v[i * d + a] : 0.0;
+    }
     sim->rho[i] = sim->rho_bar;
     sim->drho[i] = 0.0;
   }
   sim->steps = 0;
   if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY)
     return summation_now(sim);
-  return build(sim);
+  return d > 1 ? sphstab__sim_nd_build(sim) : build(sim);
 }
 
 int sphstab_sim_get_state(const sphstab_sim *sim, double *xi, double *v)
@@ -580,9 +646,9 @@ int sphstab_sim_get_state(const sphstab_sim *sim, double *xi, double *v)
   if (sim == NULL)
     return SPHSTAB_EINVAL;
   if (xi)
-    memcpy(xi, sim->xi, sim->n * sizeof *xi);
+    memcpy(xi, sim->xi, sim->count * sim->dim * sizeof *xi);
   if (v)
-    memcpy(v, sim->v, sim->n * sizeof *v);
+    memcpy(v, sim->v, sim->count * sim->dim * sizeof *v);
   return SPHSTAB_OK;
 }
 
@@ -592,6 +658,8 @@ int sphstab_sim_get_density(sphstab_sim *sim, double *rho)
   int st;
   if (sim == NULL || rho == NULL)
     return SPHSTAB_EINVAL;
+  if (sim->dim > 1)
+    return sphstab__sim_nd_density(sim, rho);
   if (sim->p.density != SPHSTAB_DENSITY_CONTINUITY) {
     /* The estimator at the current positions: the neighbour list may need
      * the rebuild that the next step would do anyway. */
@@ -613,10 +681,10 @@ int sphstab_sim_set_density(sphstab_sim *sim, const double *rho)
     return SPHSTAB_EINVAL;
   if (sim->p.density != SPHSTAB_DENSITY_CONTINUITY)
     return SPHSTAB_ENOTSUP;
-  for (i = 0; i < sim->n; i++)
+  for (i = 0; i < sim->count; i++)
     if (!sphstab__finite(rho[i]) || !(rho[i] > 0.0))
       return SPHSTAB_EDOM;
-  for (i = 0; i < sim->n; i++) {
+  for (i = 0; i < sim->count; i++) {
     sim->rho[i] = sim->held[i] ? sim->rho_bar : rho[i];
     sim->drho[i] = sim->rho[i] - sim->rho_bar;
   }
@@ -636,7 +704,9 @@ double sphstab_sim_time(const sphstab_sim *sim)
   return sim ? (double)sim->steps * sim->p.dt : SPHSTAB__NAN;
 }
 
-size_t sphstab_sim_size(const sphstab_sim *sim) { return sim ? sim->n : 0; }
+size_t sphstab_sim_size(const sphstab_sim *sim) { return sim ? sim->count : 0; }
+
+size_t sphstab_sim_dim(const sphstab_sim *sim) { return sim ? sim->dim : 0; }
 
 size_t sphstab_sim_steps(const sphstab_sim *sim) { return sim ? sim->steps : 0; }
 
@@ -644,14 +714,52 @@ size_t sphstab_sim_rebuilds(const sphstab_sim *sim) { return sim ? sim->rebuilds
 
 int sphstab_sim_is_held(const sphstab_sim *sim, size_t i)
 {
-  return sim && i < sim->n ? sim->held[i] : 0;
+  return sim && i < sim->count ? sim->held[i] : 0;
+}
+
+int sphstab_sim_momentum_k(const sphstab_sim *sim, double *p)
+{
+  size_t i, a, d;
+  if (sim == NULL || p == NULL)
+    return SPHSTAB_EINVAL;
+  d = sim->dim;
+  for (a = 0; a < d; a++) {
+    double sum = 0.0;
+    for (i = 0; i < sim->count; i++)
+      sum += sim->v[i * d + a];
+    p[a] = sim->p.mass * sum;
+  }
+  return SPHSTAB_OK;
+}
+
+int sphstab_sim_sites(const sphstab_sim *sim, double *x)
+{
+  size_t i;
+  if (sim == NULL || x == NULL)
+    return SPHSTAB_EINVAL;
+  if (sim->dim > 1)
+    memcpy(x, sim->X, sim->count * sim->dim * sizeof *x);
+  else
+    for (i = 0; i < sim->n; i++)
+      x[i] = (double)i * sim->p.dx;
+  return SPHSTAB_OK;
+}
+
+int sphstab_sim_box(const sphstab_sim *sim, double *length)
+{
+  size_t a;
+  if (sim == NULL || length == NULL)
+    return SPHSTAB_EINVAL;
+  for (a = 0; a < sim->dim; a++)
+    length[a] = sim->box[a];
+  return SPHSTAB_OK;
 }
 
 double sphstab_sim_momentum(const sphstab_sim *sim)
 {
   double sum = 0.0;
   size_t i;
-  if (sim == NULL)
+  if (sim == NULL || sim->dim > 1)
     return SPHSTAB__NAN;
   for (i = 0; i < sim->n; i++)
     sum += sim->v[i];

@@ -4,6 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <lapacke.h>
+
 #include "sim.h"
 
 /* cos and sin of 2 pi k i / n with the argument reduced exactly first
@@ -57,6 +59,8 @@ int sphstab_sim_add_mode(sphstab_sim *sim, size_t k, double amplitude, double ph
   int st, pass;
   if (sim == NULL)
     return SPHSTAB_EINVAL;
+  if (sim->dim > 1)
+    return SPHSTAB_ENOTSUP; /* 2D/3D: sphstab_sim_add_wave */
   if (!sphstab__finite(amplitude) || !sphstab__finite(phase) || k > sim->n / 2)
     return SPHSTAB_EDOM;
   if ((st = field_of(sim, field, &f)) != SPHSTAB_OK)
@@ -90,6 +94,8 @@ int sphstab_sim_kick(sphstab_sim *sim, size_t i, double dv)
 {
   if (sim == NULL)
     return SPHSTAB_EINVAL;
+  if (sim->dim > 1)
+    return SPHSTAB_ENOTSUP; /* one velocity component per particle is 1D */
   if (i >= sim->n || sim->held[i] || !sphstab__finite(dv) || !sphstab__finite(sim->v[i] + dv))
     return SPHSTAB_EDOM;
   sim->v[i] += dv;
@@ -114,8 +120,8 @@ int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size
   int st;
   if (sim == NULL || scene == NULL)
     return SPHSTAB_EINVAL;
-  if (!sim->periodic)
-    return SPHSTAB_ENOTSUP;
+  if (!sim->periodic || sim->dim > 1)
+    return SPHSTAB_ENOTSUP; /* 2D/3D: sphstab_sim_set_eigenmode_k */
   if (k > sim->n / 2 || k == 0 || !sphstab__finite(amplitude))
     return SPHSTAB_EDOM;
   sphstab_scene_get_params(scene, &sp);
@@ -174,6 +180,8 @@ int sphstab_sim_mode_amplitude(const sphstab_sim *sim, size_t k, sphstab_field f
   int st;
   if (sim == NULL || c == NULL || s == NULL)
     return SPHSTAB_EINVAL;
+  if (sim->dim > 1)
+    return SPHSTAB_ENOTSUP; /* 2D/3D: sphstab_sim_wave_amplitude */
   n = sim->n;
   if (k > n / 2)
     return SPHSTAB_EDOM;
@@ -204,6 +212,8 @@ int sphstab_sim_record(sphstab_sim *sim, size_t nsteps, sphstab_record what, siz
     return SPHSTAB_EINVAL;
   if ((int)what < (int)SPHSTAB_RECORD_VELOCITY || (int)what > (int)SPHSTAB_RECORD_MODE_VELOCITY)
     return SPHSTAB_EINVAL;
+  if (sim->dim > 1)
+    return SPHSTAB_ENOTSUP; /* 2D/3D: step and sphstab_sim_wave_amplitude */
   n = sim->n;
   mode = what >= SPHSTAB_RECORD_MODE_POSITION;
   if ((!mode && index >= n) || (mode && index > n / 2))
@@ -237,5 +247,278 @@ int sphstab_sim_record(sphstab_sim *sim, size_t nsteps, sphstab_record what, siz
       *done = s;
   }
   free(cosk);
+  return st;
+}
+
+/* ------------------------------------------------------------------------ */
+/* Plane waves in every dimension                                           */
+
+/*
+ * A wave k_a = 2 pi nwave[a] / box_a has the phase k.X_I = pi P_I / n at
+ * site q, with the integer P_I = sum_a nwave[a] g_Ia mod 2n (g the site's
+ * coordinates in half conventional cells, X_Ia / box_a = g_Ia / (2n)
+ * exactly): the argument is reduced in integers, so a phase is exact
+ * whatever the box size, and the self-conjugate waves (every P_I a multiple
+ * of n: sin(k.X) = 0 on every site) are known exactly.
+ */
+
+/* a b mod m without overflow for a, b < m. */
+static unsigned long long mulmod(unsigned long long a, unsigned long long b, unsigned long long m)
+{
+  unsigned long long r = 0;
+  if (m <= 4294967296ULL)
+    return (a * b) % m;
+  a %= m;
+  while (b > 0) { /* shift-and-add: every partial sum stays below 2m */
+    if (b & 1)
+      r = r >= m - a ? r - (m - a) : r + a;
+    a = a >= m - a ? a - (m - a) : a + a;
+    b >>= 1;
+  }
+  return r;
+}
+
+/* nwave reduced mod 2n into w[0..dim-1]. */
+static void wave_reduce(const sphstab_sim *sim, const long *nwave, unsigned long long w[3])
+{
+  unsigned long long m = 2ULL * (unsigned long long)sim->n;
+  size_t a;
+  for (a = 0; a < sim->dim; a++) {
+    /* |nwave| mod m, then negated mod m: no overflow even for LONG_MIN. */
+    unsigned long long mag = nwave[a] < 0 ? 0ULL - (unsigned long long)nwave[a] : (unsigned long long)nwave[a];
+    mag %= m;
+    w[a] = nwave[a] < 0 && mag != 0 ? m - mag : mag;
+  }
+}
+
+/* cos and sin of k.X_I; *neutral = 1 when sin(k.X_I) is exactly 0. */
+static void wave_trig(const sphstab_sim *sim, const unsigned long long w[3], size_t q, double *c,
+                      double *s, int *neutral)
+{
+  unsigned long long m = 2ULL * (unsigned long long)sim->n, P = 0;
+  size_t a, d = sim->dim;
+  for (a = 0; a < d; a++) {
+    unsigned long long g = d > 1 ? (unsigned long long)sim->g[q * d + a] : 2ULL * (unsigned long long)q;
+    P = (P + mulmod(w[a], g % m, m)) % m;
+  }
+  *neutral = P == 0 || 2 * P == m;
+  if (P == 0) {
+    *c = 1.0;
+    *s = 0.0;
+  } else if (2 * P == m) {
+    *c = -1.0;
+    *s = 0.0;
+  } else {
+    double t = SPHSTAB__PI * (double)P / (double)sim->n;
+    *c = cos(t);
+    *s = sin(t);
+  }
+}
+
+/* The state array of a field and its number of components per particle. */
+static int field_nd(const sphstab_sim *sim, sphstab_field field, double **f, size_t *nc)
+{
+  int st = field_of(sim, field, f);
+  *nc = field == SPHSTAB_FIELD_DENSITY ? 1 : sim->dim;
+  return st;
+}
+
+/* 1 if the dim components of e are finite and not all zero; |e|^2 in *e2. */
+static int direction_ok(const double *e, size_t d, double *e2)
+{
+  size_t a;
+  double s = 0.0;
+  for (a = 0; a < d; a++) {
+    if (!sphstab__finite(e[a]))
+      return 0;
+    s += e[a] * e[a];
+  }
+  *e2 = s;
+  return sphstab__finite(s) && s > 0.0;
+}
+
+int sphstab_sim_add_wave(sphstab_sim *sim, const long *nwave, const double *e, double amplitude,
+                         double phase, sphstab_field f)
+{
+  unsigned long long w[3];
+  double *x, bound = 0.0, e2, cp, sp, one = 1.0;
+  const double *dir;
+  size_t nc, q, a, d;
+  int st, pass;
+  if (sim == NULL || nwave == NULL || (e == NULL && f != SPHSTAB_FIELD_DENSITY))
+    return SPHSTAB_EINVAL;
+  if ((st = field_nd(sim, f, &x, &nc)) != SPHSTAB_OK)
+    return st;
+  d = sim->dim;
+  dir = f == SPHSTAB_FIELD_DENSITY ? &one : e;
+  if (!sphstab__finite(amplitude) || !sphstab__finite(phase) || !direction_ok(dir, nc, &e2))
+    return SPHSTAB_EDOM;
+  for (a = 0; a < d; a++)
+    bound = fmax(bound, SPHSTAB__XI_MAX_BOXES * sim->box[a]);
+  if (f != SPHSTAB_FIELD_POSITION)
+    bound = DBL_MAX;
+  wave_reduce(sim, nwave, w);
+  cp = cos(phase);
+  sp = sin(phase);
+  /* Every new value is checked before any is written: a refused wave
+   * changes nothing. */
+  for (pass = 0; pass < 2; pass++) {
+    for (q = 0; q < sim->count; q++) {
+      double c, s, pat;
+      int neutral;
+      if (sim->held[q])
+        continue;
+      wave_trig(sim, w, q, &c, &s, &neutral);
+      pat = amplitude * (c * cp - s * sp); /* cos(k.X + phase) */
+      for (a = 0; a < nc; a++) {
+        double y = x[q * nc + a] + pat * dir[a];
+        if (pass == 0 && (!(fabs(y) <= bound) ||
+                          (f == SPHSTAB_FIELD_DENSITY && !(sim->rho_bar + y > 0.0))))
+          return SPHSTAB_EDOM;
+        if (pass == 1)
+          x[q * nc + a] = y;
+      }
+    }
+  }
+  return SPHSTAB_OK;
+}
+
+int sphstab_sim_wave_amplitude(const sphstab_sim *sim, const long *nwave, const double *e,
+                               sphstab_field f, double *c, double *s)
+{
+  unsigned long long w[3];
+  double *x, e2, one = 1.0, scc = 0.0, sss = 0.0, scs = 0.0, sfc = 0.0, sfs = 0.0, det;
+  const double *dir;
+  size_t nc, q, a;
+  int st, all_neutral = 1;
+  if (sim == NULL || nwave == NULL || c == NULL || s == NULL ||
+      (e == NULL && f != SPHSTAB_FIELD_DENSITY))
+    return SPHSTAB_EINVAL;
+  if ((st = field_nd(sim, f, &x, &nc)) != SPHSTAB_OK)
+    return st;
+  dir = f == SPHSTAB_FIELD_DENSITY ? &one : e;
+  if (!direction_ok(dir, nc, &e2))
+    return SPHSTAB_EDOM;
+  wave_reduce(sim, nwave, w);
+  for (q = 0; q < sim->count; q++) {
+    double cc, ss, proj = 0.0;
+    int neutral;
+    wave_trig(sim, w, q, &cc, &ss, &neutral);
+    all_neutral &= neutral;
+    for (a = 0; a < nc; a++)
+      proj += dir[a] * x[q * nc + a];
+    scc += cc * cc;
+    sss += ss * ss;
+    scs += cc * ss;
+    sfc += proj * cc;
+    sfs += proj * ss;
+  }
+  /* The least-squares fit f = e (c cos + s sin) + rest: the normal
+   * equations of the (cos, sin) pair, which are orthogonal with equal norms
+   * N/2 except for waves whose double 2k lies in the box's reciprocal
+   * lattice; for a self-conjugate wave sin vanishes and s = 0. */
+  if (all_neutral) {
+    *c = sfc / (e2 * scc);
+    *s = 0.0;
+  } else {
+    det = scc * sss - scs * scs;
+    if (!(det > 1e-12 * scc * sss))
+      return SPHSTAB_EDOM; /* cos and sin patterns parallel on the sites */
+    *c = (sss * sfc - scs * sfs) / (e2 * det);
+    *s = (scc * sfs - scs * sfc) / (e2 * det);
+  }
+  if (f == SPHSTAB_FIELD_DENSITY) {
+    int zero = 1;
+    for (a = 0; a < sim->dim; a++)
+      zero &= w[a] == 0;
+    if (zero)
+      *c += sim->rho_bar; /* the mean of rho = rho_bar + drho */
+  }
+  if (!sphstab__finite(*c) || !sphstab__finite(*s))
+    return SPHSTAB_EDOM;
+  return SPHSTAB_OK;
+}
+
+/* The eigenvector of the real eigenvalue of largest modulus of the n x n
+ * row-major matrix a (LAPACK dgeev on a copy); SPHSTAB_EDOM if that
+ * eigenvalue is complex or LAPACK fails. */
+static int growing_eigenvector(const double *a, size_t n, double *vec)
+{
+  double m[49], re[7], im[7], vr[49];
+  size_t i, best = 0;
+  lapack_int info;
+  memcpy(m, a, n * n * sizeof *m);
+  info = LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', (lapack_int)n, m, (lapack_int)n, re, im, NULL,
+                       1, vr, (lapack_int)n);
+  if (info != 0)
+    return SPHSTAB_EDOM;
+  for (i = 1; i < n; i++)
+    if (hypot(re[i], im[i]) > hypot(re[best], im[best]))
+      best = i;
+  if (im[best] != 0.0)
+    return SPHSTAB_EDOM; /* a complex pair: no real growing eigenvector */
+  for (i = 0; i < n; i++)
+    vec[i] = vr[i * n + best];
+  return SPHSTAB_OK;
+}
+
+int sphstab_sim_set_eigenmode_k(sphstab_sim *sim, const sphstab_scene *scene, const long *nwave,
+                                double amplitude)
+{
+  sphstab_params sp;
+  unsigned long long w[3];
+  double theta[3], A[49], vec[7], un = 0.0, *xv;
+  size_t d, m = 0, a, q, M;
+  int st, zero = 1;
+  if (sim == NULL || scene == NULL || nwave == NULL)
+    return SPHSTAB_EINVAL;
+  if (!sim->periodic)
+    return SPHSTAB_ENOTSUP;
+  d = sim->dim;
+  if (!sphstab__finite(amplitude))
+    return SPHSTAB_EDOM;
+  sphstab_scene_get_params(scene, &sp);
+  if (!same_scheme(&sp, &sim->p))
+    return SPHSTAB_EINVAL;
+  wave_reduce(sim, nwave, w);
+  for (a = 0; a < d; a++) {
+    /* theta_a = k_a dx = 2 pi nwave_a dx / box_a, from the reduced integer
+     * (the analysis is periodic over the reciprocal lattice of the box). */
+    theta[a] = 2.0 * SPHSTAB__PI * (double)w[a] * sim->p.dx / sim->box[a];
+    zero &= w[a] == 0;
+  }
+  if (zero)
+    return SPHSTAB_EDOM; /* k = 0 is a translation, not a mode */
+  st = sphstab_amplification_k(scene, theta, A, &m);
+  if (st != SPHSTAB_OK)
+    return st;
+  if (m < 2 * d || m > 7)
+    return SPHSTAB_EINVAL;
+  if ((st = growing_eigenvector(A, m, vec)) != SPHSTAB_OK)
+    return st;
+  /* Basis (dv[d], du[d] [, zeta]): scale so that |du| = |amplitude|.  For
+   * continuity density the density is set by summation in set_state: the
+   * eigenvectors with lambda != 1 have zeta = m t.u (the mismatch
+   * zeta - m t.u is conserved, so it vanishes on them). */
+  for (a = 0; a < d; a++)
+    un += vec[d + a] * vec[d + a];
+  un = sqrt(un);
+  if (!(un > 0.0))
+    return SPHSTAB_EDOM; /* a pure velocity or density mode */
+  M = sim->count * d;
+  xv = (double *)malloc(2 * M * sizeof *xv);
+  if (xv == NULL)
+    return SPHSTAB_ENOMEM;
+  for (q = 0; q < sim->count; q++) {
+    double c, s;
+    int neutral;
+    wave_trig(sim, w, q, &c, &s, &neutral);
+    for (a = 0; a < d; a++) {
+      xv[q * d + a] = fabs(amplitude) * vec[d + a] / un * c;
+      xv[M + q * d + a] = fabs(amplitude) * vec[a] / un * c;
+    }
+  }
+  st = sphstab_sim_set_state(sim, xv, xv + M);
+  free(xv);
   return st;
 }

@@ -53,7 +53,8 @@ int sphstab_sim_get_state(const sphstab_sim *sim, double *xi, double *v); /* NUL
 int sphstab_sim_step(sphstab_sim *sim, size_t nsteps);
 double sphstab_sim_time(const sphstab_sim *sim);
 
-size_t sphstab_sim_size(const sphstab_sim *sim);      /* n; 0 for NULL */
+size_t sphstab_sim_size(const sphstab_sim *sim);      /* particle count; 0 for NULL */
+size_t sphstab_sim_dim(const sphstab_sim *sim);       /* dim; 0 for NULL */
 size_t sphstab_sim_steps(const sphstab_sim *sim);     /* steps taken since set_state */
 size_t sphstab_sim_rebuilds(const sphstab_sim *sim);  /* neighbour-list builds so far */
 int sphstab_sim_is_held(const sphstab_sim *sim, size_t i); /* 1 if particle i is held in place */
@@ -69,8 +70,15 @@ int sphstab_sim_set_density(sphstab_sim *sim, const double *rho); /* continuity 
 typedef enum { SPHSTAB_VISC_ALWAYS, SPHSTAB_VISC_APPROACH } sphstab_viscosity;
 int sphstab_sim_set_viscosity(sphstab_sim *sim, sphstab_viscosity mode);
 
-/* Total momentum m sum v_i (at t - dt/2). */
+/* Total momentum m sum v_i (at t - dt/2); 1D only (NaN in 2D/3D). */
 double sphstab_sim_momentum(const sphstab_sim *sim);
+/* Its dim components into p. */
+int sphstab_sim_momentum_k(const sphstab_sim *sim, double *p);
+
+/* The reference sites X_i (count x dim, particle-major; 1D: i dx) and the
+ * dim box lengths (1D: n dx). */
+int sphstab_sim_sites(const sphstab_sim *sim, double *x);
+int sphstab_sim_box(const sphstab_sim *sim, double *length);
 
 /* ------------------------------------------------------------------------ */
 /* Perturbations and measurement (built on the integrator's public calls)   */
@@ -107,6 +115,37 @@ typedef enum {
   SPHSTAB_RECORD_MODE_POSITION, /* cos projection of xi on mode index */
   SPHSTAB_RECORD_MODE_VELOCITY  /* cos projection of v on mode index */
 } sphstab_record;
+
+/* ------------------------------------------------------------------------ */
+/* Plane waves: every dimension                                             */
+
+/* Add amplitude e cos(k.X_i + phase) to a field at every site X_i, with
+ * k_a = 2 pi nwave[a] / box_a (e: dim components, ignored and may be NULL
+ * for the density).  The phase k.X_i is reduced exactly in integers.
+ * SPHSTAB_EDOM (nothing changed) for a non-finite amplitude, phase or e,
+ * e = 0, a displacement beyond 2^20 box lengths or a density <= 0;
+ * ENOTSUP for the density of a scheme without density state. */
+int sphstab_sim_add_wave(sphstab_sim *sim, const long *nwave, const double *e, double amplitude,
+                         double phase, sphstab_field f);
+
+/* The projection of a field on the wave: the least-squares c, s of
+ * f_i = e (c cos(k.X_i) + s sin(k.X_i)) + rest, so that add_wave of
+ * amplitude A and phase p on a zero field gives c = A cos p, s = -A sin p.
+ * For a self-conjugate wave (sin(k.X_i) = 0 on every site: 2k in the
+ * reciprocal lattice of the sites) s = 0.  For the density at k = 0, c is
+ * the mean of rho. */
+int sphstab_sim_wave_amplitude(const sphstab_sim *sim, const long *nwave, const double *e,
+                               sphstab_field f, double *c, double *s);
+
+/* Start on the growing eigenvector of the scene's amplification matrix
+ * (sphstab_amplification_k) at theta_a = k_a dx, k_a = 2 pi nwave[a] /
+ * box_a: the real eigenvalue of largest modulus (a complex one is EDOM),
+ * its position part scaled to length |amplitude|, as a cos(k.X) pattern
+ * (continuity: the density by summation, set_state's).  The scene must
+ * describe the same scheme (EINVAL otherwise); k = 0 is EDOM.  Uses the
+ * analysis to choose the initial state; the integrator never does. */
+int sphstab_sim_set_eigenmode_k(sphstab_sim *sim, const sphstab_scene *scene, const long *nwave,
+                                double amplitude);
 
 /* Record the quantity before the first step and after each of nsteps
  * steps: out[0..nsteps] (room for nsteps + 1).  *done is the number of
