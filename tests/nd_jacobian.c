@@ -1,0 +1,115 @@
+/* nd_jacobian.c: the one-step Jacobian of the 2D/3D integrator on a plane wave = sphstab_amplification_k (make test-nd-sim). */
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "nd_cases.h"
+
+/*
+ * Issue 11, "What it must show": for every lattice, kernel, form, summation
+ * and continuity density, h/dx in {1.0, 1.3, 1.7}, strain +-0.05, alpha in
+ * {0, 0.5} and three waves (tests/nd_cases.h), the Jacobian of one step
+ * (tests/nd_harness.h: Richardson central differences of each Cartesian
+ * component, projected back on the wave) equals sphstab_amplification_k to
+ * 1e-8 of the matrix norm, and the leak into other waves is below 1e-6 of
+ * the perturbation (where no neighbour sits exactly on the support edge).
+ * The zone-boundary density column (t = 0) is the identity, as THEORY-ND
+ * section 5 says.  The truncated Gaussian at h/dx = 1.0 is excluded, as in
+ * 1D (a neighbour on the truncation: no linear response).
+ *
+ * `nd_jacobian` runs a stratified subset: each of the 5 x 8 x 4 x 2
+ * (lattice, kernel, form, density) cells once, with h/dx, strain sign,
+ * alpha and wave cycling through their values (so every value of each
+ * appears with every lattice); `nd_jacobian --full` runs the whole matrix
+ * of 5 x 8 x 4 x 2 x 3 x 2 x 2 x 3 = 11520 cases (less the Gaussian at 1.0).
+ * Both print their count and worst error.
+ */
+
+static const sphstab_form forms[] = {SPHSTAB_FORM_PAPER, SPHSTAB_FORM_ASYMMETRIC,
+                                     SPHSTAB_FORM_SYMMETRIC, SPHSTAB_FORM_DIFFERENCE};
+static const double hs[] = {1.0, 1.3, 1.7}, strains[] = {-0.05, 0.05}, alphas[] = {0.0, 0.5};
+
+/* One case: 1 if it ran; its error and leak into *err, *leak. */
+static int run_case(size_t il, size_t ik, size_t f, size_t d, size_t ih, size_t is, size_t ia,
+                    size_t iw, double *err, double *leak)
+{
+  const ndc_lattice *L = &ndc_lattices[il];
+  const sphstab_kernel *k = sphstab_kernel_get(ik);
+  ndh_case cs;
+  sphstab_sim *sim;
+  sphstab_scene *sc;
+  double th[3], A[49], J[49];
+  size_t m = 0;
+  int st;
+  if (strcmp(sphstab_kernel_name(k), "gaussian") == 0 && hs[ih] == 1.0)
+    return 0;
+  st = ndh_setup(&cs, k, L->dim, L->l, hs[ih], strains[is], alphas[ia], forms[f],
+                 d ? SPHSTAB_DENSITY_CONTINUITY : SPHSTAB_DENSITY_SUMMATION, L->mult);
+  check_int(st, SPHSTAB_OK, "setup");
+  sim = sphstab_sim_alloc(&cs.p, cs.n, SPHSTAB_PERIODIC, &st);
+  sc = sphstab_scene_alloc(&cs.p, &st);
+  check_true(sim != NULL && sc != NULL, "sim and scene (%s)", sphstab_strerror(st));
+  if (sim == NULL || sc == NULL) {
+    sphstab_sim_free(sim);
+    sphstab_scene_free(sc);
+    *err = HUGE_VAL;
+    return 1;
+  }
+  ndc_wave(il, iw, cs.n, cs.nw);
+  ndh_theta(&cs, sim, th);
+  check_int(sphstab_amplification_k(sc, th, A, &m), SPHSTAB_OK, "amplification_k");
+  check_int(ndh_jacobian(sim, &cs, m, J, leak), SPHSTAB_OK, "jacobian");
+  *err = ndh_error(J, A, m);
+  check_abs(*err, 0, 1e-8, "%s %s %s form %zu density %zu h/dx %g strain %g alpha %g",
+            sphstab_kernel_name(k), L->points[iw], L->points[0], f, d, hs[ih], strains[is], alphas[ia]);
+  if (!ndh_on_edge(sim, &cs))
+    check_abs(*leak, 0, 1e-6, "leak");
+  else
+    *leak = 0.0;
+  sphstab_sim_free(sim);
+  sphstab_scene_free(sc);
+  return 1;
+}
+
+int main(int argc, char **argv)
+{
+  int full = argc > 1 && strcmp(argv[1], "--full") == 0;
+  size_t il, ik, f, d, ih, is, ia, iw, cases = 0, cell = 0;
+  double worst[NDC_NLAT] = {0}, wleak = 0, err, leak;
+  test_begin(full ? "2D/3D Jacobian = sphstab_amplification_k, full matrix (1e-8 of the norm)"
+                  : "2D/3D Jacobian = sphstab_amplification_k, stratified subset (1e-8 of the norm)");
+  for (il = 0; il < NDC_NLAT; il++)
+    for (ik = 0; ik < sphstab_kernel_count(); ik++)
+      for (f = 0; f < 4; f++)
+        for (d = 0; d < 2; d++, cell++) {
+          if (full) {
+            for (ih = 0; ih < 3; ih++)
+              for (is = 0; is < 2; is++)
+                for (ia = 0; ia < 2; ia++)
+                  for (iw = 0; iw < 3; iw++)
+                    if (run_case(il, ik, f, d, ih, is, ia, iw, &err, &leak)) {
+                      cases++;
+                      worst[il] = fmax(worst[il], err);
+                      wleak = fmax(wleak, leak);
+                    }
+          } else {
+            /* Cycle h, strain, alpha and the wave with co-prime periods
+             * (3, 2, 2 offset, 3 offset) over the cells. */
+            ih = cell % 3;
+            is = (cell / 3) % 2;
+            ia = (cell + cell / 2) % 2;
+            iw = (cell + cell / 3) % 3;
+            if (!run_case(il, ik, f, d, ih, is, ia, iw, &err, &leak))
+              run_case(il, ik, f, d, 1, is, ia, iw, &err, &leak); /* the Gaussian at 1.0 */
+            cases++;
+            worst[il] = fmax(worst[il], err);
+            wleak = fmax(wleak, leak);
+          }
+        }
+  for (il = 0; il < NDC_NLAT; il++)
+    printf("  %s: worst error %.3g of the norm\n", ndc_lattices[il].name, worst[il]);
+  printf("  %zu cases, worst leak %.3g\n", cases, wleak);
+  check_true(cases > 0, "not vacuous");
+  test_end();
+  return check_summary();
+}
