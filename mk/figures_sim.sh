@@ -1,0 +1,19 @@
+#!/bin/sh
+# figures_sim.sh: the integrator's 2D figures: examples/clump2d's particle snapshots and its measured against predicted growth.
+# Usage: sh mk/figures_sim.sh BUILD_DIR OUT_DIR   (the lead wires it into `make figures`;
+# it needs $BUILD_DIR/examples/clump2d built and gnuplot, as mk/figures.sh does)
+set -eu
+B=$1
+OUT=$2
+D=$B/figures/sim
+mkdir -p "$D" "$OUT"
+if ! command -v gnuplot > /dev/null 2>&1; then
+  echo "figures_sim: gnuplot is missing (mk/figures.sh installs gnuplot-nox)" >&2
+  exit 1
+fi
+"$B/examples/clump2d" "$D" > "$D/clump2d.txt"
+cat "$D/clump2d.txt"
+gnuplot -e "out='$OUT/clump2d_particles.png'; dir='$D'" docs/gp/clump.gp
+echo "figures: $OUT/clump2d_particles.png"
+gnuplot -e "out='$OUT/clump2d_growth.png'; dir='$D'" docs/gp/clump_growth.gp
+echo "figures: $OUT/clump2d_growth.png"
