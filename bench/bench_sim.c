@@ -1,4 +1,4 @@
-/* bench_sim.c: integrator throughput: particle-steps per second against chain length and h/dx (docs/benchmarks.md). */
+/* bench_sim.c: integrator throughput: particle-steps per second against chain length or box size and h/dx, 1D to 3D (docs/benchmarks.md). */
 #define _POSIX_C_SOURCE 199309L /* clock_gettime */
 #include <math.h>
 #include <stdio.h>
@@ -106,6 +106,155 @@ static int cell_params(const scheme *sc, double eta, sphstab_params *p, size_t *
   *shells = sphstab_scene_shells(s);
   sphstab_scene_free(s);
   return 1;
+}
+
+/* ------------------------------------------------------------------------ */
+/* 2D and 3D: the cell-list integrator (lib/sim_nd.c)                       */
+
+/*
+ * The same question in 2D and 3D: square and hexagonal, simple cubic and
+ * FCC boxes of n conventional cells per side, cubic kernel, symmetric form,
+ * summation density, h/dx in {1, 1.3, 2}, the same material, strain +0.01
+ * (compression), alpha 0.3, eps 0.01, dt 0.2 dx/c, displacements 1e-3 dx.
+ * List pairs per particle: half the sites within kappa h + dx/4 of a site
+ * (counted on the sites, minimum image).  The cell list makes a step O(N):
+ * particle-steps per second should not fall with n (the N-scaling column
+ * is the rate at the largest n over the rate at the smallest).
+ */
+
+#define ND_NLAT 4
+#define ND_NETA 3
+#define ND_NSIZE 4
+
+typedef struct {
+  const char *name;
+  sphstab_lattice l;
+  int dim;
+  size_t n[ND_NSIZE];
+} nd_lattice;
+
+static const nd_lattice nd_lattices[ND_NLAT] = {
+    {"square", SPHSTAB_LATTICE_SQUARE, 2, {12, 24, 48, 96}},
+    {"hexagonal", SPHSTAB_LATTICE_HEXAGONAL, 2, {12, 24, 48, 96}},
+    {"cubic", SPHSTAB_LATTICE_CUBIC, 3, {10, 12, 16, 24}},
+    {"fcc", SPHSTAB_LATTICE_FCC, 3, {8, 10, 12, 16}},
+};
+static const double nd_etas[ND_NETA] = {1.0, 1.3, 2.0};
+
+/* Half the sites within the list's reach of site 0. */
+static size_t nd_pairs(const sphstab_sim *sim, double reach)
+{
+  size_t N = sphstab_sim_size(sim), d = sphstab_sim_dim(sim), i, a, cnt = 0;
+  double L[3], *X = (double *)malloc(N * d * sizeof *X);
+  if (X == NULL)
+    return 0;
+  sphstab_sim_sites(sim, X);
+  sphstab_sim_box(sim, L);
+  for (i = 1; i < N; i++) {
+    double r2 = 0;
+    for (a = 0; a < d; a++) {
+      double x = X[i * d + a] - X[a];
+      x -= L[a] * nearbyint(x / L[a]);
+      r2 += x * x;
+    }
+    cnt += r2 < reach * reach;
+  }
+  free(X);
+  return cnt / 2;
+}
+
+/* The 2D/3D rows: markdown on stdout, TSV lines on tsv (may be NULL).  0
+ * on success. */
+static int nd_rows(FILE *tsv)
+{
+  static double t[ND_NLAT][ND_NETA][ND_NSIZE][REPS];
+  static size_t steps[ND_NLAT][ND_NETA][ND_NSIZE], count[ND_NLAT][ND_NETA][ND_NSIZE],
+      pairs[ND_NLAT][ND_NETA][ND_NSIZE];
+  unsigned long seed = 2385;
+  size_t il, ie, in, i;
+  int rep, st;
+  printf("\n| lattice | h/dx | list pairs per particle |");
+  for (in = 0; in < ND_NSIZE; in++)
+    printf(" n%zu |", in + 1);
+  printf(" N-scaling | ns per pair-step (largest n) |\n| --- | --- | --- |");
+  for (in = 0; in < ND_NSIZE + 2; in++)
+    printf(" --- |");
+  printf("\n");
+  for (il = 0; il < ND_NLAT; il++)
+    for (ie = 0; ie < ND_NETA; ie++)
+      for (in = 0; in < ND_NSIZE; in++) {
+        sphstab_params p;
+        sphstab_sim *sim;
+        double *xi, rho, c, reach;
+        size_t M;
+        sphstab_params_init(&p);
+        p.dim = nd_lattices[il].dim;
+        p.lattice = nd_lattices[il].l;
+        p.form = SPHSTAB_FORM_SYMMETRIC;
+        p.density = SPHSTAB_DENSITY_SUMMATION;
+        p.dx = 0.731;
+        p.h = nd_etas[ie] * p.dx;
+        p.mass = 1.37;
+        p.bulk_modulus = 2.385;
+        p.alpha = 0.3;
+        p.epsilon = 0.01;
+        sim = sphstab_sim_alloc(&p, nd_lattices[il].n[in], SPHSTAB_PERIODIC, &st);
+        if (sim == NULL) {
+          fprintf(stderr, "bench_sim: %s n %zu: %s\n", nd_lattices[il].name, nd_lattices[il].n[in],
+                  sphstab_strerror(st));
+          return 1;
+        }
+        M = sphstab_sim_size(sim) * (size_t)p.dim;
+        xi = (double *)malloc(M * sizeof *xi);
+        if (xi == NULL)
+          return 1;
+        sphstab_sim_get_density(sim, xi);
+        rho = xi[0];
+        sphstab_sim_free(sim);
+        p.rho0 = rho * (1.0 - 0.01);
+        c = sqrt(p.bulk_modulus * p.rho0) / rho;
+        p.dt = 0.2 * p.dx / c;
+        sim = sphstab_sim_alloc(&p, nd_lattices[il].n[in], SPHSTAB_PERIODIC, &st);
+        count[il][ie][in] = sphstab_sim_size(sim);
+        reach = sphstab_kernel_support(sphstab_kernel_find("cubic")) * p.h + 0.25 * p.dx;
+        pairs[il][ie][in] = nd_pairs(sim, reach);
+        steps[il][ie][in] =
+            (size_t)(WORK / ((double)count[il][ie][in] * (double)(pairs[il][ie][in] + 1)));
+        if (steps[il][ie][in] < MIN_STEPS)
+          steps[il][ie][in] = MIN_STEPS;
+        for (i = 0; i < M; i++)
+          xi[i] = 1e-3 * p.dx * noise(&seed);
+        for (rep = 0; rep < REPS; rep++) {
+          double t0;
+          sphstab_sim_set_state(sim, xi, NULL);
+          t0 = now();
+          st = sphstab_sim_step(sim, steps[il][ie][in]);
+          t[il][ie][in][rep] = now() - t0;
+          if (st != SPHSTAB_OK)
+            return 1;
+        }
+        free(xi);
+        sphstab_sim_free(sim);
+      }
+  for (il = 0; il < ND_NLAT; il++)
+    for (ie = 0; ie < ND_NETA; ie++) {
+      double r0 = 0, r1 = 0;
+      printf("| %s | %g | %zu |", nd_lattices[il].name, nd_etas[ie], pairs[il][ie][0]);
+      for (in = 0; in < ND_NSIZE; in++) {
+        double tm = median(t[il][ie][in], REPS);
+        double rate = (double)count[il][ie][in] * (double)steps[il][ie][in] / tm;
+        if (in == 0)
+          r0 = rate;
+        r1 = rate;
+        printf(" %.3g (N %zu) |", rate, count[il][ie][in]);
+        if (tsv)
+          fprintf(tsv, "%s\tsymmetric / summation\t%g\t%zu\t%zu\t0\t%zu\t%.6g\t%.6g\t%.6g\t0\n",
+                  nd_lattices[il].name, nd_etas[ie], count[il][ie][in], pairs[il][ie][in],
+                  steps[il][ie][in], tm, rate, 1e9 / (rate * (double)pairs[il][ie][in]));
+      }
+      printf(" %.2f | %.3g |\n", r1 / r0, 1e9 / (r1 * (double)pairs[il][ie][ND_NSIZE - 1]));
+    }
+  return 0;
 }
 
 int main(int argc, char **argv)
@@ -220,6 +369,8 @@ int main(int argc, char **argv)
         sphstab_sim_free(cells[isc][ie][in].sim);
         free(cells[isc][ie][in].xi);
       }
+  if (nd_rows(tsv) != 0)
+    return 1;
   if (tsv)
     fclose(tsv);
   return 0;

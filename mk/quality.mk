@@ -3,8 +3,8 @@
 #   make cppcheck     cppcheck on lib/, tests/, examples/, bench/ (suppressions: mk/cppcheck.supp)
 #   make tidy         clang-tidy on the same files (.clang-tidy, tests/.clang-tidy)
 #   make tsan         tests/test_threads.c under ThreadSanitizer (build/tsan)
-#   make fuzz         libFuzzer on tests/fuzz_scene.c and tests/fuzz_map_options.c,
-#                     FUZZ_SECONDS each (build/fuzz)
+#   make fuzz         libFuzzer on tests/fuzz_scene.c, tests/fuzz_map_options.c and
+#                     tests/fuzz_sim.c, FUZZ_SECONDS each (build/fuzz)
 #   make quality      all of them (valgrind last: the slowest)
 # make test SANITIZE=1 (ASan + UBSan) lives in the main Makefile.
 
@@ -73,5 +73,10 @@ fuzz: build/config.mk
 	@printf -- '--map\ntheta\n--hdx\n1:2\n--cols\n3\n--rows\n2\n--show\ngrowth' > $(FUZZ_B)/corpus-map/seed2
 	$(FUZZ_B)/fuzz_map_options -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
 	    -close_fd_mask=3 -print_final_stats=1 -artifact_prefix=$(FUZZ_B)/map- $(FUZZ_B)/corpus-map
+	$(CLANG) $(WARN) -Iinclude -O1 -g -fsanitize=fuzzer $(FUZZ_SAN) tests/fuzz_sim.c \
+	    -o $(FUZZ_B)/fuzz_sim $(FUZZ_B)/libsphstab.a $(LIBS)
+	@mkdir -p $(FUZZ_B)/corpus-sim
+	$(FUZZ_B)/fuzz_sim -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    -print_final_stats=1 -artifact_prefix=$(FUZZ_B)/sim- $(FUZZ_B)/corpus-sim
 
 quality: cppcheck tidy tsan fuzz valgrind
