@@ -141,7 +141,7 @@ int main(int argc, char **argv)
   sphstab_sim *sim;
   sphstab_scene *sc;
   size_t count, m, step, nlin = 0, i, done = 0, nmid = 0;
-  double *X, *xi, *a, L[2], rho, best = 0, theta[2], want = NAN, d;
+  double *X, *xi, *a, L[2], rho, best = 0, theta[2], want = (double)NAN, d;
   long nw[2] = {0, 0}, k0, k1;
   sphstab_growth_fit fit;
   int st, have_pred;
