@@ -166,6 +166,9 @@ help:
 	@echo 'make test-nd         the 2D/3D analysis against the long-double oracle, and Dehnen & Aly (2012)'
 	@echo 'make nd-reference    prints the oracle'"'"'s S, R and criterion of a reference scene on every lattice'
 	@echo 'make dehnen-aly      the data of the FCC pairing figure (omega^2 / c^2 k^2 against |k| d_nn and h)'
+	@echo 'make test-nd-sim     the 2D/3D integrator against the analysis: the stratified Jacobian set and the growth test'
+	@echo 'make test-nd-sim-full  the full 2D/3D Jacobian matrix (every lattice, kernel, form, density, h/dx, strain, viscosity, k)'
+	@echo 'make test-nd-sim-1d  the same harness on the 1D chain'
 	@echo 'make help            this list'
 
 # Further targets (figures, bench, valgrind, fuzz, ...) live in mk/*.mk.

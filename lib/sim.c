@@ -414,7 +414,8 @@ static void uniform_state(sphstab_sim *sim)
   sphstab__kernel_f(sim->k, 1, 0.0, f);
   sim->w0 = c1 * f[0];
   for (j = nsh; j > 0; j--) {
-    sphstab__shell_f(sim->k, (double)j * P->dx / P->h, f);
+    sphstab__shell_f(sim->k,
+                     sphstab__shell_q(sim->k->kappa, P->h / P->dx, j, (double)j * P->dx / P->h), f);
     sumw += c1 * f[0];
   }
   sim->rho_bar = P->density == SPHSTAB_DENSITY_NEIGHBOUR ? P->mass / P->dx

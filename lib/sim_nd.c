@@ -55,15 +55,16 @@ static int mul_size(size_t a, size_t b, size_t *out)
   return 1;
 }
 
-/* W of the d-dimensional kernel at distance r, counting a neighbour exactly
- * on the support edge with half its inner limit, as the 1D shells do (it
- * matters only for the truncated Gaussian). */
+/* W of the d-dimensional kernel at distance r, counting a neighbour on the
+ * support edge (q within SPHSTAB__EDGE_TOL of kappa, the analysis' rule)
+ * with half its inner limit, as the 1D shells do (it matters only for the
+ * truncated Gaussian). */
 static double w_lattice(const sphstab_sim *sim, double r)
 {
   double f[3], q = r / sim->p.h;
   int d = (int)sim->dim;
-  if (q == sim->k->kappa && !sim->k->user) {
-    sim->k->fn[d - 1](sim->k, q, f);
+  if (fabs(q - sim->k->kappa) <= SPHSTAB__EDGE_TOL * sim->k->kappa && !sim->k->user) {
+    sim->k->fn[d - 1](sim->k, sim->k->kappa, f);
     return 0.5 * sim->wnorm * f[0];
   }
   sphstab__kernel_f(sim->k, d, q, f);
