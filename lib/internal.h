@@ -25,13 +25,14 @@ struct sphstab_kernel {
   double breaks[4];
   int edge_continuous;
   kernel_fn fn[3]; /* per dimension */
+  int owned;       /* 1 if allocated: sphstab_kernel_free releases it (0 in the table) */
   /* User-defined kernels only. */
   int user;
   double (*uf)(double q, void *data);
   double (*udf)(double q, void *data);
   double (*ud2f)(double q, void *data);
   void *udata;
-  char *uname;
+  char *uname; /* allocated kernels: the copy of the name (and the description) */
 };
 
 /* Evaluate f, f', f'' of k in dimension dim (1..3) at q >= 0; zero outside. */

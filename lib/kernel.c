@@ -297,6 +297,10 @@ int sphstab_kernel_eval(const sphstab_kernel *k, int dim, double u, double h, do
   c = k->norm[dim - 1] * pow(hi, (double)dim);
   if (!sphstab__finite(c * hi * hi))
     return SPHSTAB_EDOM;
+  /* Only a user kernel can produce a non-finite f (a callback's NaN
+   * between the points checked at allocation). */
+  if (!sphstab__finite(f[0]) || !sphstab__finite(f[1]) || !sphstab__finite(f[2]))
+    return SPHSTAB_EDOM;
   if (w)
     *w = c * f[0];
   if (dw)

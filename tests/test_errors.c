@@ -10,7 +10,9 @@
 static double divergent(double q, void *data)
 {
   (void)data;
-  return 1.0 / q; /* int_0 dq/q diverges: CQUAD cannot converge */
+  /* int_0 dq/q diverges: CQUAD cannot converge.  f(0) is finite, since a
+   * non-finite value at a sampled point gives EDOM instead. */
+  return q > 0.0 ? 1.0 / q : 1.0;
 }
 
 static void test_strerror(void)

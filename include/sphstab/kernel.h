@@ -49,7 +49,9 @@ int sphstab_kernel_get_info(const sphstab_kernel *k, sphstab_kernel_info *info);
 
 /* W, W' = dW/du and W'' = d2W/du2 at distance u >= 0 with smoothing length
  * h > 0 in dimension dim (1, 2 or 3).  NULL outputs are skipped.  All three
- * are 0 for u >= kappa h. */
+ * are 0 for u >= kappa h.  SPHSTAB_EDOM (outputs untouched) for a bad u or
+ * h, when C_d h^-(d+2) overflows, or when a user kernel's callbacks return
+ * a non-finite value at u/h. */
 int sphstab_kernel_eval(const sphstab_kernel *k, int dim, double u, double h,
                         double *w, double *dw, double *d2w);
 
@@ -67,9 +69,32 @@ double sphstab_odd_w2_sum(const sphstab_kernel *k, double h_over_dx);
  * f' and f'' by GSL's adaptive central differences of the even extension of
  * f (typical absolute error 1e-10 for f' and 1e-7 for f'' when only f is
  * given, 1e-10 for f'' when f' is given, for smooth f of order one; much
- * worse next to a kink), C_d by GSL's CQUAD quadrature to 1e-12 relative.
- * The callbacks must be pure functions of q (they may be called from several
- * threads at once) and must stay valid, with data, for the kernel's life. */
+ * worse next to a kink), C_d by GSL's CQUAD quadrature to 1e-12 relative,
+ * in the variable q / support with f scaled to order one, so that C_d does
+ * not depend on the size of the support or of f as long as it is a normal
+ * double.  The callbacks must be pure functions of q (they may be called
+ * from several threads at once) and must stay valid, with data, for the
+ * kernel's life.
+ *
+ * Points sampled at allocation: f, f' and f'' (given or numerical) at
+ * q = support i / SPHSTAB_KERNEL_SAMPLES for i = 0 .. SPHSTAB_KERNEL_SAMPLES
+ * - 1 (so never at q = support), which includes the points where numerical
+ * derivatives evaluate f; and f at every node of the quadratures of C_d
+ * that are not given.  A non-finite value at any of them refuses the kernel
+ * with SPHSTAB_EDOM.  A non-finite value elsewhere makes
+ * sphstab_kernel_eval return SPHSTAB_EDOM where it is met.
+ *
+ * Bounded work: each quadrature (a C_d, or the moment of
+ * sphstab_h_from_dehnen_aly) calls f at most SPHSTAB_KERNEL_QUAD_MAX_CALLS
+ * times and fails with SPHSTAB_ENOCONV past it; the numerical derivatives
+ * do not iterate (at most 8 calls of f for f', 32 for f''); so
+ * sphstab_kernel_alloc makes at most SPHSTAB_KERNEL_ALLOC_MAX_CALLS calls
+ * of the callbacks in all. */
+#define SPHSTAB_KERNEL_SAMPLES 1024
+#define SPHSTAB_KERNEL_QUAD_MAX_CALLS 10000L
+#define SPHSTAB_KERNEL_ALLOC_MAX_CALLS \
+  (41L * SPHSTAB_KERNEL_SAMPLES + 3L * SPHSTAB_KERNEL_QUAD_MAX_CALLS)
+
 typedef struct {
   const char *name; /* copied */
   double support;   /* kappa > 0 */
@@ -80,14 +105,26 @@ typedef struct {
   void *data;
 } sphstab_kernel_def;
 
+/* NULL on failure with *status (status may be NULL): SPHSTAB_EINVAL for a
+ * NULL def or f; SPHSTAB_EDOM for a non-finite or non-positive support, a
+ * negative or non-finite norm, a non-finite value at a sampled point, an f
+ * without a positive integral, or a computed C_d that is not a positive
+ * normal double (e.g. C_3 of an f of order one for a support beyond about
+ * 1e102 or below about 1e-102); SPHSTAB_ENOCONV when a quadrature does not
+ * converge within its calls (e.g. a divergent integral); SPHSTAB_ENOMEM. */
 sphstab_kernel *sphstab_kernel_alloc(const sphstab_kernel_def *def, int *status);
+/* Frees a kernel made by an _alloc function; NULL and the built-in kernels
+ * are ignored. */
 void sphstab_kernel_free(sphstab_kernel *k);
 
 /* Conversions from other conventions for the smoothing length.
  * Support radius (GADGET's h, SWIFT's H): h = H / kappa.
  * Dehnen & Aly (2012): their h is twice the kernel's standard deviation,
- * sigma^2 = (1/d) int |x|^2 W d^d x; returns our h for their h.
- * NaN for invalid input. */
+ * sigma^2 = (1/d) int |x|^2 W d^d x; returns our h for their h (one
+ * quadrature, in the variable q / kappa).
+ * NaN for invalid input, and whenever the result cannot be computed: a
+ * result or an intermediate moment that is not a positive normal double
+ * (never 0, a subnormal or infinity), or a quadrature that fails. */
 double sphstab_h_from_support_radius(const sphstab_kernel *k, double support_radius);
 double sphstab_h_from_dehnen_aly(const sphstab_kernel *k, int dim, double h_dehnen_aly);
 
