@@ -1,5 +1,7 @@
 /* kernel.c: the built-in kernel table with analytic f, f', f'' and the kernel queries. */
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "internal.h"
@@ -118,9 +120,11 @@ static void wendland_c6_3d(const sphstab_kernel *k, double q, double o[3])
   o[2] = 1.375 * t6 * (q * (q * (80.0 * q + 15.0) - 12.0) - 4.0);
 }
 
-/* Gaussian exp(-q^2) truncated at q = 3 and renormalised over the truncated
- * support, so that it integrates to 1 exactly; f jumps by e^-9 = 1.2e-4 of
- * f(0) at the truncation. */
+/* Gaussian exp(-q^2) truncated at q = kappa (3 in the table) and
+ * renormalised over the truncated support, so that it integrates to 1
+ * exactly; f jumps by e^-9 = 1.2e-4 of f(0) at the truncation at 3.  The
+ * same function serves sphstab_kernel_gaussian_alloc, whose kernels differ
+ * from the table's only in kappa and C_d. */
 static void gaussian(const sphstab_kernel *k, double q, double o[3])
 {
   double e = exp(-q * q);
@@ -143,7 +147,8 @@ static void quadratic(const sphstab_kernel *k, double q, double o[3])
 
 /* The table.  Normalisations: exact rationals times powers of pi, except the
  * truncated Gaussian's: 1/(sqrt(pi) erf 3), 1/(pi (1 - e^-9)),
- * 1/(pi^(3/2) erf 3 - 6 pi e^-9), evaluated in double precision. */
+ * 1/(pi^(3/2) erf 3 - 6 pi e^-9), correctly rounded (gaussian_norms below
+ * gives the same doubles at cutoff 3, tests/test_kernel_edges.c checks it). */
 static const sphstab_kernel table[] = {
     {.name = "cubic",
      .description = "M4 cubic B-spline (Monaghan & Lattanzio 1985), support 2h",
@@ -212,6 +217,85 @@ static const sphstab_kernel table[] = {
 };
 
 #define NKERNEL (sizeof table / sizeof table[0])
+
+/* C_1, C_2, C_3 of exp(-q^2) truncated at c and renormalised:
+ *   C_1 = 1 / int_-c^c e^-q^2 dq = 1 / (sqrt(pi) erf c),
+ *   C_2 = 1 / (2 pi int_0^c q e^-q^2 dq) = 1 / (pi (1 - e^-c^2)),
+ *   C_3 = 1 / (4 pi int_0^c q^2 e^-q^2 dq) = 1 / (pi^(3/2) erf c - 2 pi c e^-c^2).
+ * Method: the closed forms, with expm1 for 1 - e^-c^2 and the correctly
+ * rounded sqrt(pi) and pi^(3/2).  Accuracy: within 1 eps relative of a
+ * long-double evaluation at the cutoffs tests/test_kernel_edges.c tries
+ * (1 to 26); C_3 is the most exposed, to the cancellation of its two terms
+ * at c = 1 (their ratio is 2.03).  At c = 3 these are the table's
+ * constants. */
+static void gaussian_norms(double c, double norm[3])
+{
+  static const double sqrt_pi = 1.7724538509055160273, pi_3_2 = 5.5683279968317078453;
+  double e = exp(-c * c), er = erf(c);
+  norm[0] = 1.0 / (sqrt_pi * er);
+  norm[1] = 1.0 / (PI * -expm1(-c * c));
+  norm[2] = 1.0 / (pi_3_2 * er - 2.0 * PI * c * e);
+}
+
+/* The shortest "%.*g" form of x that reads back as x, in buf[n] (with the
+ * decimal point of the current locale, as strtod reads it). */
+static void shortest(double x, char *buf, size_t n)
+{
+  int prec;
+  for (prec = 1; prec < 17; prec++) {
+    snprintf(buf, n, "%.*g", prec, x);
+    if (strtod(buf, NULL) == x)
+      return;
+  }
+  snprintf(buf, n, "%.17g", x);
+}
+
+#define GAUSSIAN_TEXT 192 /* room for the name and the description */
+
+sphstab_kernel *sphstab_kernel_gaussian_alloc(double cutoff, int *status)
+{
+  sphstab_kernel *k = NULL;
+  char num[32];
+  int st = SPHSTAB_OK;
+  size_t len;
+  if (!(cutoff >= SPHSTAB_GAUSSIAN_CUTOFF_MIN && cutoff <= SPHSTAB_GAUSSIAN_CUTOFF_MAX)) {
+    st = SPHSTAB_EDOM; /* NaN fails both comparisons */
+    goto done;
+  }
+  k = (sphstab_kernel *)calloc(1, sizeof *k);
+  if (k != NULL) {
+    k->owned = 1; /* from here on sphstab_kernel_free releases it */
+    k->uname = (char *)malloc(GAUSSIAN_TEXT);
+  }
+  if (k == NULL || k->uname == NULL) {
+    st = SPHSTAB_ENOMEM;
+    goto done;
+  }
+  /* The name carries the cutoff ("gaussian-4.5"); the description is the
+   * table's with the cutoff in place of 3. */
+  shortest(cutoff, num, sizeof num);
+  snprintf(k->uname, GAUSSIAN_TEXT, "gaussian-%s", num);
+  len = strlen(k->uname) + 1;
+  snprintf(k->uname + len, GAUSSIAN_TEXT - len,
+           "Gaussian exp(-q^2) truncated at %sh, renormalised over the truncated support", num);
+  k->name = k->uname;
+  k->description = k->uname + len;
+  k->kappa = cutoff;
+  gaussian_norms(cutoff, k->norm);
+  k->nbreak = 1;
+  k->breaks[0] = cutoff;
+  k->edge_continuous = 0;
+  k->fn[0] = k->fn[1] = k->fn[2] = gaussian;
+  k->user = 0; /* analytic f, f', f''; the edge is treated as the table's Gaussian's */
+done:
+  if (st != SPHSTAB_OK) {
+    sphstab_kernel_free(k);
+    k = NULL;
+  }
+  if (status)
+    *status = st;
+  return k;
+}
 
 size_t sphstab_kernel_count(void) { return NKERNEL; }
 

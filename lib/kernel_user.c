@@ -56,11 +56,11 @@
 
 typedef struct {
   const sphstab_kernel *k;
-  int dim;      /* moment integrand: scale t^power f(kappa t) */
+  int dim; /* moment integrand: scale t^power f(kappa t) */
   double power;
   double scale; /* a power of two */
   size_t nevals;
-  int why;      /* the status cquad_run returns after a jump */
+  int why; /* the status cquad_run returns after a jump */
   jmp_buf stop;
 } moment_data;
 

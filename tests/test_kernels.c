@@ -12,6 +12,21 @@
 /* A high-entropy smoothing length, so that h-scaling errors cannot hide. */
 #define H 1.37
 
+/* The kernels the table tests loop over: the built-in table, then
+ * Gaussians of other truncations (sphstab_kernel_gaussian_alloc), made in
+ * main. */
+static const double gauss_cut[] = {1.0, 4.5, 8.0, 26.0};
+#define NGAUSS (sizeof gauss_cut / sizeof gauss_cut[0])
+static sphstab_kernel *gauss[NGAUSS];
+
+static size_t nkernels(void) { return sphstab_kernel_count() + NGAUSS; }
+
+static const sphstab_kernel *kernel_at(size_t i)
+{
+  size_t n = sphstab_kernel_count();
+  return i < n ? sphstab_kernel_get(i) : gauss[i - n];
+}
+
 typedef struct {
   const sphstab_kernel *k;
   int dim, which; /* which: 0 W, 1 W', 2 W'' */
@@ -43,8 +58,8 @@ static void test_norm(void)
   size_t i;
   gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
   test_begin("kernel normalisation by GSL quadrature, d = 1, 2, 3, to 1e-10");
-  for (i = 0; i < sphstab_kernel_count(); i++) {
-    const sphstab_kernel *k = sphstab_kernel_get(i);
+  for (i = 0; i < nkernels(); i++) {
+    const sphstab_kernel *k = kernel_at(i);
     sphstab_kernel_info info;
     int d;
     sphstab_kernel_get_info(k, &info);
@@ -82,8 +97,8 @@ static void test_derivatives(void)
 {
   size_t i;
   test_begin("kernel W', W'' against GSL numerical derivatives");
-  for (i = 0; i < sphstab_kernel_count(); i++) {
-    const sphstab_kernel *k = sphstab_kernel_get(i);
+  for (i = 0; i < nkernels(); i++) {
+    const sphstab_kernel *k = kernel_at(i);
     sphstab_kernel_info info;
     int d, j;
     sphstab_kernel_get_info(k, &info);
@@ -113,10 +128,10 @@ static void test_derivatives(void)
 }
 
 /* Which kernels are C2 at the support edge, by construction: all but the
- * Gaussian (truncated) and the quadratic (f'' = 3/8 up to the edge). */
+ * Gaussians (truncated) and the quadratic (f'' = 3/8 up to the edge). */
 static int c2_at_edge(const char *name)
 {
-  return strcmp(name, "gaussian") != 0 && strcmp(name, "quadratic") != 0;
+  return strncmp(name, "gaussian", 8) != 0 && strcmp(name, "quadratic") != 0;
 }
 
 /* Continuity of f, f', f'' across interior breaks and of f, f' (f'' where
@@ -127,8 +142,8 @@ static void test_continuity(void)
 {
   size_t i;
   test_begin("kernel continuity at piece boundaries and the support edge");
-  for (i = 0; i < sphstab_kernel_count(); i++) {
-    const sphstab_kernel *k = sphstab_kernel_get(i);
+  for (i = 0; i < nkernels(); i++) {
+    const sphstab_kernel *k = kernel_at(i);
     sphstab_kernel_info info;
     size_t b;
     int d, m;
@@ -156,8 +171,8 @@ static void test_outside(void)
 {
   size_t i;
   test_begin("kernel is zero on and outside the support");
-  for (i = 0; i < sphstab_kernel_count(); i++) {
-    const sphstab_kernel *k = sphstab_kernel_get(i);
+  for (i = 0; i < nkernels(); i++) {
+    const sphstab_kernel *k = kernel_at(i);
     double kap = sphstab_kernel_support(k), f[] = {1.0, 1.0 + 1e-12, 1.3, 10.0, 1e300};
     int d;
     size_t j;
@@ -476,7 +491,11 @@ static void test_user(void)
 
 int main(void)
 {
+  size_t i;
   gsl_set_error_handler_off();
+  for (i = 0; i < NGAUSS; i++)
+    if ((gauss[i] = sphstab_kernel_gaussian_alloc(gauss_cut[i], NULL)) == NULL)
+      return 1;
   test_table();
   test_norm();
   test_derivatives();
@@ -487,5 +506,7 @@ int main(void)
   test_eval_errors();
   test_conversions();
   test_user();
+  for (i = 0; i < NGAUSS; i++)
+    sphstab_kernel_free(gauss[i]);
   return check_summary();
 }

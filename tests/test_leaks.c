@@ -89,6 +89,30 @@ static void test_kernel_alloc(void)
   test_end();
 }
 
+static void test_gaussian_alloc(void)
+{
+  long k;
+  int st, done = 0;
+  test_begin("no leak from sphstab_kernel_gaussian_alloc; ENOMEM from each failing allocation");
+  for (k = 0; k < 50 && !done; k++) {
+    sphstab_kernel *kern;
+    live = 0;
+    countdown = k;
+    kern = sphstab_kernel_gaussian_alloc(4.5, &st);
+    countdown = -1;
+    if (kern != NULL) {
+      check_true(live > 0, "a kernel holds memory");
+      sphstab_kernel_free(kern);
+      done = 1;
+    } else {
+      check_int(st, SPHSTAB_ENOMEM, "failure %ld: status", k);
+    }
+    check_true(live == 0, "allocation %ld failing: %ld blocks left", k, live);
+  }
+  check_true(done && k >= 3, "failures injected at %ld allocations, then success", k - 1);
+  test_end();
+}
+
 static void test_scene_alloc(void)
 {
   sphstab_params p;
@@ -132,6 +156,7 @@ static void test_scene_alloc(void)
 int main(void)
 {
   test_kernel_alloc();
+  test_gaussian_alloc();
   test_scene_alloc();
   return check_summary();
 }

@@ -92,7 +92,7 @@ double sphstab_odd_w2_sum(const sphstab_kernel *k, double h_over_dx);
  * of the callbacks in all. */
 #define SPHSTAB_KERNEL_SAMPLES 1024
 #define SPHSTAB_KERNEL_QUAD_MAX_CALLS 10000L
-#define SPHSTAB_KERNEL_ALLOC_MAX_CALLS \
+#define SPHSTAB_KERNEL_ALLOC_MAX_CALLS                                                             \
   (41L * SPHSTAB_KERNEL_SAMPLES + 3L * SPHSTAB_KERNEL_QUAD_MAX_CALLS)
 
 typedef struct {
@@ -116,6 +116,38 @@ sphstab_kernel *sphstab_kernel_alloc(const sphstab_kernel_def *def, int *status)
 /* Frees a kernel made by an _alloc function; NULL and the built-in kernels
  * are ignored. */
 void sphstab_kernel_free(sphstab_kernel *k);
+
+/* A Gaussian with a chosen truncation: f(q) = exp(-q^2) for q < cutoff, 0
+ * beyond, renormalised over the truncated support (C_1 = 1/(sqrt(pi) erf c),
+ * C_2 = 1/(pi (1 - e^-c^2)), C_3 = 1/(pi^(3/2) erf c - 2 pi c e^-c^2), from
+ * the closed forms, measured within 1 eps of long double), with analytic
+ * f, f', f''.  Its support
+ * (kappa) is the cutoff, its name "gaussian-" followed by the cutoff in the
+ * shortest form that reads back ("gaussian-8"), its one break the cutoff;
+ * edge_continuous is 0 and user is 0.  At cutoff 3 it is the built-in
+ * "gaussian" in every value the library computes with (kappa, C_d, f, f',
+ * f'', the edge rule), bit for bit.  Freed by sphstab_kernel_free; usable
+ * wherever a kernel is (scenes, simulations).
+ *
+ * Why: the truncation at 3h is not harmless.  The odd-shell sum Sigma of
+ * the Gaussian truncated at 3 turns negative at h/dx = 2.148 (the built-in
+ * kernel is unstable in compression on [2.148, 2.333] and from 2.431 on),
+ * while truncated at 8 it is the untruncated Gaussian's, positive up to
+ * h/dx = 4, where it is 4e-15 (stable in compression up to 3.658, marginal
+ * beyond): that instability is an artefact of the truncation, not of the
+ * Gaussian (docs/api.md; tests/test_kernel_edges.c measures it).
+ *
+ * The cutoff must lie in [SPHSTAB_GAUSSIAN_CUTOFF_MIN,
+ * SPHSTAB_GAUSSIAN_CUTOFF_MAX] = [1, 26], else SPHSTAB_EDOM (also for NaN
+ * and infinities).  Below 1 the function falls by less than a factor e over
+ * its support and the jump at the edge dominates it; beyond 26, exp(-q^2)
+ * leaves the normal range of double (q^2 > 708), so a wider truncation adds
+ * only shells of zeros.  Scenes allow at most 4096 shells, kappa h/dx <=
+ * 4096: h/dx up to 157 at cutoff 26.  NULL on failure with *status (status
+ * may be NULL): SPHSTAB_EDOM, SPHSTAB_ENOMEM. */
+#define SPHSTAB_GAUSSIAN_CUTOFF_MIN 1.0
+#define SPHSTAB_GAUSSIAN_CUTOFF_MAX 26.0
+sphstab_kernel *sphstab_kernel_gaussian_alloc(double cutoff, int *status);
 
 /* Conversions from other conventions for the smoothing length.
  * Support radius (GADGET's h, SWIFT's H): h = H / kappa.
