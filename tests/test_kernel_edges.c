@@ -612,17 +612,25 @@ static void test_gaussian_same(void)
  * 1 doubles them); 1e-13 for oracle 2 (Simpson on 2^16 panels of a smooth
  * integrand: error ~ (c / 2^16)^4 max |fourth derivative| < 1e-16, plus
  * long-double round-off and the conversion of C_d to double, 1.1e-16). */
+/* The Simpson sum of q^(d-1) e^-q^2 over panels [lo, hi) of the 2^16 on
+ * [0, c], summed pairwise so that round-off grows as log n, not n (it
+ * matters under valgrind, whose long double is a double). */
+static long double simpson_part(long double h, int d, int lo, int hi, int n)
+{
+  if (hi - lo == 1) {
+    long double q = h * lo, w = lo == 0 || lo == n ? 1.0L : lo % 2 ? 4.0L : 2.0L;
+    long double qp = d == 1 ? 1.0L : d == 2 ? q : q * q;
+    return w * qp * expl(-q * q);
+  }
+  return simpson_part(h, d, lo, lo + (hi - lo) / 2, n) +
+         simpson_part(h, d, lo + (hi - lo) / 2, hi, n);
+}
+
 static long double simpson_moment(double c, int d)
 {
   const int n = 1 << 16;
-  long double h = (long double)c / n, sum = 0.0L;
-  int i;
-  for (i = 0; i <= n; i++) {
-    long double q = h * i, w = i == 0 || i == n ? 1.0L : i % 2 ? 4.0L : 2.0L;
-    long double qp = d == 1 ? 1.0L : d == 2 ? q : q * q;
-    sum += w * qp * expl(-q * q);
-  }
-  return sum * h / 3.0L;
+  long double h = (long double)c / n;
+  return simpson_part(h, d, 0, n + 1, n) * h / 3.0L;
 }
 
 static void test_gaussian_norms(void)
