@@ -154,6 +154,26 @@ double sphstab__rate(const sphstab_scene *s, double r, double sv)
   return rate;
 }
 
+double sphstab__semi(double r, double sv)
+{
+  /* Re (-r + sqrt(r^2 + 4 s))/2 = 2 s / (r + sqrt(r^2 + 4 s)) when real;
+   * where r^2 or 4 s would overflow, the root is formed as
+   * M sqrt((r/M)^2 + 4 s/M^2) with M = max(r, 2 sqrt|s|). */
+  double d;
+  if (r <= 0x1p500 && fabs(sv) <= 0x1p1000) {
+    d = r * r + 4.0 * sv;
+    if (d >= 0.0) {
+      double den = r + sqrt(d);
+      return den > 0.0 ? 2.0 * sv / den : 0.0;
+    }
+    return -0.5 * r;
+  } else {
+    double M = fmax(r, 2.0 * sqrt(fabs(sv))), x = r / M;
+    d = x * x + 4.0 * (sv / M) / M;
+    return d >= 0.0 ? 2.0 * sv / (r + M * sqrt(d)) : -0.5 * r;
+  }
+}
+
 double sphstab__dt_limit(double r, double sv)
 {
   /* Jury conditions: |lambda| <= 1 iff s <= 0, 0 <= r dt <= 2 and
@@ -195,21 +215,16 @@ static void matrix(const sphstab_scene *s, const sphstab__sums *u, double *a, si
   }
 }
 
-/* The matrix of order n in scene units, m, converted to the caller's
- * units in a: entry (i, j) carries 2^(e_i - e_j) with e the unit exponents
- * of the basis (dv: length/time, dx: length, -i drho: density).
- * SPHSTAB_EDOM if an entry is not finite or not representable. */
-static int to_user(const sphstab_scene *s, const double *m, size_t n, double *a)
+int sphstab__to_user(const sphstab_scene *s, const double *m, size_t n, double *a)
 {
-  int e[3];
-  size_t i, j;
-  e[0] = SPHSTAB__E_SPEED(s);
-  e[1] = s->ea;
-  e[2] = SPHSTAB__E_DENSITY(s);
+  size_t i, j, d = (size_t)s->p.dim;
   for (i = 0; i < n; i++) {
     for (j = 0; j < n; j++) {
+      /* Unit exponents of the basis: dv (length/time), dx, -i drho. */
+      int ei = i < d ? SPHSTAB__E_SPEED(s) : i < 2 * d ? s->ea : SPHSTAB__E_DENSITY(s);
+      int ej = j < d ? SPHSTAB__E_SPEED(s) : j < 2 * d ? s->ea : SPHSTAB__E_DENSITY(s);
       if (!sphstab__finite(m[i * n + j]) ||
-          sphstab__unscale(m[i * n + j], e[i] - e[j], &a[i * n + j]) != SPHSTAB_OK)
+          sphstab__unscale(m[i * n + j], ei - ej, &a[i * n + j]) != SPHSTAB_OK)
         return SPHSTAB_EDOM;
     }
   }
@@ -223,11 +238,13 @@ int sphstab_amplification(const sphstab_scene *s, double theta, double *a, size_
   size_t nn, i;
   if (s == NULL || a == NULL || n == NULL)
     return SPHSTAB_EINVAL;
+  if (s->p.dim != 1)
+    return SPHSTAB_ENOTSUP;
   if (!sphstab__theta_ok(theta))
     return SPHSTAB_EDOM;
   sphstab__sums_at(s, theta, &u);
   matrix(s, &u, m, &nn);
-  if (to_user(s, m, nn, out) != SPHSTAB_OK)
+  if (sphstab__to_user(s, m, nn, out) != SPHSTAB_OK)
     return SPHSTAB_EDOM;
   for (i = 0; i < nn * nn; i++)
     a[i] = out[i];
@@ -268,6 +285,8 @@ int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double
   size_t nn, i;
   if (s == NULL || re == NULL || im == NULL || n == NULL)
     return SPHSTAB_EINVAL;
+  if (s->p.dim != 1)
+    return SPHSTAB_ENOTSUP;
   if (!sphstab__theta_ok(theta))
     return SPHSTAB_EDOM;
   sphstab__sums_at(s, theta, &u);
@@ -287,7 +306,7 @@ int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double
     /* The eigenvalues do not depend on the units; the matrix in the
      * caller's units, when it is representable, gives the very numbers
      * that a caller's own dgeev on sphstab_amplification would. */
-    if (to_user(s, m, nn, mu) == SPHSTAB_OK) {
+    if (sphstab__to_user(s, m, nn, mu) == SPHSTAB_OK) {
       for (i = 0; i < 9; i++)
         m[i] = mu[i];
     }
@@ -313,6 +332,8 @@ int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double
 static int rs_at(const sphstab_scene *s, double theta, double *r, double *sv)
 {
   sphstab__sums u;
+  if (s->p.dim != 1)
+    return SPHSTAB_ENOTSUP;
   if (!sphstab__theta_ok(theta))
     return SPHSTAB_EDOM;
   sphstab__sums_at(s, theta, &u);
@@ -355,28 +376,13 @@ int sphstab_growth_factor(const sphstab_scene *s, double theta, double *factor)
 
 int sphstab_growth_semidiscrete(const sphstab_scene *s, double theta, double *rate)
 {
-  double r, sv, g, d;
+  double r, sv, g;
   int st;
   if (s == NULL || rate == NULL)
     return SPHSTAB_EINVAL;
   if ((st = rs_at(s, theta, &r, &sv)) != SPHSTAB_OK)
     return st;
-  /* Re (-r + sqrt(r^2 + 4 s))/2 = 2 s / (r + sqrt(r^2 + 4 s)) when real;
-   * where r^2 or 4 s would overflow, the root is formed as
-   * M sqrt((r/M)^2 + 4 s/M^2) with M = max(r, 2 sqrt|s|). */
-  if (r <= 0x1p500 && fabs(sv) <= 0x1p1000) {
-    d = r * r + 4.0 * sv;
-    if (d >= 0.0) {
-      double den = r + sqrt(d);
-      g = den > 0.0 ? 2.0 * sv / den : 0.0;
-    } else {
-      g = -0.5 * r;
-    }
-  } else {
-    double M = fmax(r, 2.0 * sqrt(fabs(sv))), x = r / M;
-    d = x * x + 4.0 * (sv / M) / M;
-    g = d >= 0.0 ? 2.0 * sv / (r + M * sqrt(d)) : -0.5 * r;
-  }
+  g = sphstab__semi(r, sv);
   if (s->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0)
     g = 0.0; /* the neutral mode drho - 2 i m S1 dx */
   if (!sphstab__finite(g) || sphstab__unscale(g, SPHSTAB__E_RATE(s), &g) != SPHSTAB_OK)

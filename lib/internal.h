@@ -78,6 +78,9 @@ typedef struct {
   double s1;    /* S1(theta) = sum W'_j sin(j theta) */
 } sphstab__sums;
 
+/* The generic path's plan (nd.h). */
+typedef struct sphstab__ndplan sphstab__ndplan;
+
 struct sphstab_scene {
   sphstab_params p; /* as given (kernel and lattice resolved) */
   /* The scene computes in units of length 2^ea, mass 2^eb and time 2^ec,
@@ -114,7 +117,22 @@ struct sphstab_scene {
   double aP; /* s_sigma = aP P(theta) */
   double aV; /* r = aV V(theta) */
   int visc_on;
+  /* The generic path (every dimension; nd.h): its plan, and the scalars
+   * M = aT T(k) + aq t(k) delta(k)^T, R = aR V(k) (aT = m F0, aq = m q,
+   * aR = m alpha c h / rho).  generic is 1 for dim 2 and 3, and for a 1D
+   * scene planned with sphstab__scene_alloc_generic. */
+  int generic, force_generic;
+  sphstab__ndplan *nd;
+  double aT, aq, aR;
 };
+
+/* A scene served by the generic path even in 1D (for tests that hold it
+ * against the 1D fast path); as sphstab_scene_alloc otherwise. */
+SPHSTAB_HIDDEN sphstab_scene *sphstab__scene_alloc_generic(const sphstab_params *p, int *status);
+
+/* The number of terms of the round-off rule of s: shells (1D fast path) or
+ * entries of the half neighbour table. */
+SPHSTAB_HIDDEN size_t sphstab__terms(const sphstab_scene *s);
 
 /* Which sums to compute. */
 #define SPHSTAB__SUM_KERN 1u
@@ -147,6 +165,8 @@ SPHSTAB_HIDDEN void sphstab__roots(double r, double sv, double dt, double re[2],
 /* ln|lambda_max| / dt of the scheme at (r, s), including the neutral root of
  * continuity density. */
 SPHSTAB_HIDDEN double sphstab__rate(const sphstab_scene *s, double r, double sv);
+/* The semi-discrete rate Re (-r + sqrt(r^2 + 4 s)) / 2 without overflow. */
+SPHSTAB_HIDDEN double sphstab__semi(double r, double sv);
 /* The dt limit at (r, s): 4 / (r + sqrt(r^2 - 4 s)) for s <= 0; +inf when
  * r = s = 0; 0 for s > 0. */
 SPHSTAB_HIDDEN double sphstab__dt_limit(double r, double sv);
@@ -165,6 +185,12 @@ SPHSTAB_HIDDEN int sphstab__unscale(double x, int e, double *out);
 #define SPHSTAB__E_DENSITY(s) ((s)->eb - (s)->p.dim * (s)->ea)
 #define SPHSTAB__E_SPEED(s) ((s)->ea - (s)->ec)
 #define SPHSTAB__E_CRITERION(s) ((s)->eb - 2 * (s)->p.dim * (s)->ea - 2 * (s)->ec)
+
+/* An amplification matrix of order n in scene units, m, in the caller's
+ * units in a: entry (i, j) carries 2^(e_i - e_j) with e the unit exponents
+ * of the basis (dv: length/time, dx: length, -i drho: density).
+ * SPHSTAB_EDOM if an entry is not finite or not representable. */
+SPHSTAB_HIDDEN int sphstab__to_user(const sphstab_scene *s, const double *m, size_t n, double *a);
 
 /* 1 if x is finite (x - x is NaN for NaN and infinities). */
 static inline int sphstab__finite(double x) { return x - x == 0.0; }

@@ -23,6 +23,8 @@ static const sphstab__lattice table[SPHSTAB_LATTICE_COUNT] = {
             .basis = {{0.0}},
             .nwedge = 1,
             .wedge = {{1.0}},
+            .gram = {{1}},
+            .gden = 1,
         },
     [SPHSTAB_LATTICE_SQUARE] =
         {
@@ -36,6 +38,8 @@ static const sphstab__lattice table[SPHSTAB_LATTICE_COUNT] = {
             /* C4v: 0 <= k_y <= k_x. */
             .nwedge = 2,
             .wedge = {{0.0, 1.0}, {1.0, -1.0}},
+            .gram = {{1, 0}, {0, 1}},
+            .gden = 1,
         },
     [SPHSTAB_LATTICE_HEXAGONAL] =
         {
@@ -50,6 +54,8 @@ static const sphstab__lattice table[SPHSTAB_LATTICE_COUNT] = {
              * (the triangle Gamma, M, K inside the zone). */
             .nwedge = 2,
             .wedge = {{1.0, 0.0}, {-R3, 1.0}},
+            .gram = {{2, 1}, {1, 2}},
+            .gden = 2,
         },
     [SPHSTAB_LATTICE_CUBIC] =
         {
@@ -63,6 +69,8 @@ static const sphstab__lattice table[SPHSTAB_LATTICE_COUNT] = {
             /* Oh: 0 <= k_z <= k_y <= k_x (also for BCC and FCC). */
             .nwedge = 3,
             .wedge = {{0.0, 0.0, 1.0}, {0.0, 1.0, -1.0}, {1.0, -1.0, 0.0}},
+            .gram = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+            .gden = 1,
         },
     [SPHSTAB_LATTICE_BCC] =
         {
@@ -75,6 +83,8 @@ static const sphstab__lattice table[SPHSTAB_LATTICE_COUNT] = {
             .basis = {{0.0, 0.0, 0.0}, {IR3, IR3, IR3}},
             .nwedge = 3,
             .wedge = {{0.0, 0.0, 1.0}, {0.0, 1.0, -1.0}, {1.0, -1.0, 0.0}},
+            .gram = {{3, -1, -1}, {-1, 3, -1}, {-1, -1, 3}},
+            .gden = 3,
         },
     [SPHSTAB_LATTICE_FCC] =
         {
@@ -87,6 +97,8 @@ static const sphstab__lattice table[SPHSTAB_LATTICE_COUNT] = {
             .basis = {{0.0, 0.0, 0.0}, {0.0, IR2, IR2}, {IR2, 0.0, IR2}, {IR2, IR2, 0.0}},
             .nwedge = 3,
             .wedge = {{0.0, 0.0, 1.0}, {0.0, 1.0, -1.0}, {1.0, -1.0, 0.0}},
+            .gram = {{2, 1, 1}, {1, 2, 1}, {1, 1, 2}},
+            .gden = 2,
         },
 };
 

@@ -21,6 +21,12 @@ typedef struct {
   double basis[4][3]; /* their positions in the cell / dx */
   size_t nwedge;      /* half-spaces of the irreducible wedge */
   double wedge[3][3]; /* their normals */
+  /* The Gram matrix a_i.a_j of the primitive vectors as gram / gden with
+   * integers, so that |x|^2 / dx^2 of a lattice vector x = sum n_i a_i is
+   * the exact rational n^T gram n / gden: equal distances compare equal,
+   * and the support-edge test cannot break the lattice's symmetry. */
+  long gram[3][3];
+  long gden;
 } sphstab__lattice;
 
 /* The entry of a resolved lattice (never SPHSTAB_LATTICE_DEFAULT), or NULL

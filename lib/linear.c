@@ -118,6 +118,8 @@ int sphstab_s_roundoff(const sphstab_scene *s, double theta, double *bound)
   double b;
   if (s == NULL || bound == NULL)
     return SPHSTAB_EINVAL;
+  if (s->p.dim != 1)
+    return SPHSTAB_ENOTSUP;
   if (!sphstab__theta_ok(theta))
     return SPHSTAB_EDOM;
   if (theta == 0.0) {
@@ -142,6 +144,8 @@ int sphstab_rs(const sphstab_scene *s, double theta, double *r, double *s_out)
   double rr, ss;
   if (s == NULL || r == NULL || s_out == NULL)
     return SPHSTAB_EINVAL;
+  if (s->p.dim != 1)
+    return SPHSTAB_ENOTSUP;
   if (!sphstab__theta_ok(theta))
     return SPHSTAB_EDOM;
   sphstab__sums_at(s, theta, &u);

@@ -23,6 +23,13 @@ void sphstab_params_init(sphstab_params *p)
   p->lattice = SPHSTAB_LATTICE_DEFAULT;
 }
 
+/* The support radius in units of dx that 2D and 3D scenes allow: it keeps
+ * the half neighbour table below SPHSTAB__ND_MAX_NB entries (about 7400 in
+ * 2D, 5200 in 3D at these radii) and so every evaluation and search
+ * bounded (nd.h). */
+#define ND_MAX_R2 64.0
+#define ND_MAX_R3 12.0
+
 static int positive(double x) { return sphstab__finite(x) && x > 0.0; }
 
 static int nonnegative(double x) { return sphstab__finite(x) && x >= 0.0; }
@@ -111,8 +118,15 @@ static verdict check(const sphstab_params *p)
          "h/dx must be finite and > 0, with kappa h/dx below 4097 (at most 4096 shells)");
     return v;
   }
-  if (p->dim != 1) {
-    fail(&v, SPHSTAB_ENOTSUP, "dim", "the analysis is one-dimensional in this version");
+  if (p->dim > 1 && p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
+    fail(&v, SPHSTAB_ENOTSUP, "density",
+         "the neighbour-volume density exists in 1D only (use summation or continuity)");
+    return v;
+  }
+  if (p->dim > 1 && !(k->kappa * (p->h / p->dx) <= (p->dim == 2 ? ND_MAX_R2 : ND_MAX_R3))) {
+    fail(&v, SPHSTAB_EDOM, "h",
+         p->dim == 2 ? "kappa h/dx must be at most 64 in 2D (the neighbour table's bound)"
+                     : "kappa h/dx must be at most 12 in 3D (the neighbour table's bound)");
     return v;
   }
   return v;

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "lattice.h"
+#include "nd.h"
 
 /*
  * A scene is planned in two layers.  The geometry layer (kernel, dim, dx, h,
@@ -163,7 +164,8 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
   if (p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
     rho = m / q.dx;
   } else {
-    /* Summation: rho = m (W(0) + 2 sum_j W_j); continuity starts from it. */
+    /* Summation: rho = m (W(0) + sum over the lattice of W_j); continuity
+     * starts from it. */
     rho = m * s->wsum;
   }
   /* rho^4 enters g: outside RHO_MIN..RHO_MAX (in scene units, where m/dx
@@ -208,6 +210,10 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
   s->aP = aP;
   s->aV = aV;
   s->visc_on = p->alpha > 0.0;
+  /* The generic path's scalars (nd.h): M = aT T + aq t delta^T, R = aR V. */
+  s->aT = m * cT * T * ir2;
+  s->aq = m * g;
+  s->aR = m * p->alpha * c * q.h * ir;
   return SPHSTAB_OK;
 }
 
@@ -217,8 +223,19 @@ static int same_geometry(const sphstab_params *a, const sphstab_params *b)
          a->epsilon == b->epsilon && a->density == b->density && a->lattice == b->lattice;
 }
 
-/* Plan s for p.  On failure s keeps its previous plan when it had one. */
-static int plan(sphstab_scene *s, const sphstab_params *p, int fresh)
+/* Release what a plan owns. */
+static void release(sphstab_scene *s)
+{
+  free(s->w);
+  free(s->grid);
+  sphstab__nd_free(s->nd);
+}
+
+/* Plan s for p.  On failure s keeps its previous plan when it had one.
+ * The 1D fast path plans the shells and the theta grid; the generic path
+ * (dim 2 and 3, or a forced 1D scene, which then has both) plans the
+ * neighbour table and the zone grid (nd_plan.c). */
+static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_generic)
 {
   sphstab_params q = *p;
   sphstab_scene tmp;
@@ -239,9 +256,10 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh)
    * it was; the scratch shares nothing with s. */
   memset(&tmp, 0, sizeof tmp);
   tmp.k = q.kernel;
-  if (!reserve(&tmp, sphstab__shell_count(tmp.k->kappa, q.h / q.dx))) {
-    free(tmp.w);
-    free(tmp.grid);
+  tmp.force_generic = force_generic;
+  tmp.generic = q.dim > 1 || force_generic;
+  if (!reserve(&tmp, q.dim == 1 ? sphstab__shell_count(tmp.k->kappa, q.h / q.dx) : 0)) {
+    release(&tmp);
     return SPHSTAB_ENOMEM;
   }
   tmp.p = q;
@@ -250,20 +268,23 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh)
   tmp.q = q;
   tmp.q.dx = ldexp(q.dx, -tmp.ea);
   tmp.q.h = ldexp(q.h, -tmp.ea);
-  plan_geometry(&tmp, &tmp.q);
-  st = plan_scalars(&tmp, &q);
-  if (st != SPHSTAB_OK) {
-    free(tmp.w);
-    free(tmp.grid);
+  if (q.dim == 1)
+    plan_geometry(&tmp, &tmp.q);
+  if (tmp.generic && (st = sphstab__nd_plan(&tmp, &tmp.q)) != SPHSTAB_OK) {
+    release(&tmp);
     return st;
   }
-  free(s->w);
-  free(s->grid);
+  st = plan_scalars(&tmp, &q);
+  if (st != SPHSTAB_OK) {
+    release(&tmp);
+    return st;
+  }
+  release(s);
   *s = tmp;
   return SPHSTAB_OK;
 }
 
-sphstab_scene *sphstab_scene_alloc(const sphstab_params *p, int *status)
+static sphstab_scene *alloc(const sphstab_params *p, int *status, int force_generic)
 {
   sphstab_scene *s;
   int st = sphstab_params_check(p);
@@ -272,7 +293,7 @@ sphstab_scene *sphstab_scene_alloc(const sphstab_params *p, int *status)
     if (s == NULL) {
       st = SPHSTAB_ENOMEM;
     } else {
-      st = plan(s, p, 1);
+      st = plan(s, p, 1, force_generic);
       if (st != SPHSTAB_OK) {
         sphstab_scene_free(s);
         s = NULL;
@@ -286,12 +307,23 @@ sphstab_scene *sphstab_scene_alloc(const sphstab_params *p, int *status)
   return s;
 }
 
+sphstab_scene *sphstab_scene_alloc(const sphstab_params *p, int *status)
+{
+  return alloc(p, status, 0);
+}
+
+sphstab_scene *sphstab__scene_alloc_generic(const sphstab_params *p, int *status)
+{
+  return alloc(p, status, 1);
+}
+
+size_t sphstab__terms(const sphstab_scene *s) { return s->generic ? s->nd->nnb : s->n; }
+
 void sphstab_scene_free(sphstab_scene *s)
 {
   if (s == NULL)
     return;
-  free(s->w);
-  free(s->grid);
+  release(s);
   free(s);
 }
 
@@ -299,7 +331,7 @@ int sphstab_scene_set_params(sphstab_scene *s, const sphstab_params *p)
 {
   if (s == NULL || p == NULL)
     return SPHSTAB_EINVAL;
-  return plan(s, p, 0);
+  return plan(s, p, 0, s->force_generic);
 }
 
 int sphstab_scene_set_material(sphstab_scene *s, double rho0, double bulk_modulus)
@@ -369,7 +401,12 @@ int sphstab__unscale(double x, int e, double *res)
   return SPHSTAB_OK;
 }
 
-size_t sphstab_scene_shells(const sphstab_scene *s) { return s ? s->n : 0; }
+size_t sphstab_scene_shells(const sphstab_scene *s)
+{
+  if (s == NULL)
+    return 0;
+  return s->p.dim == 1 ? s->n : 2 * s->nd->nnb;
+}
 
 size_t sphstab_scene_dim(const sphstab_scene *s) { return s ? (size_t)s->p.dim : 0; }
 

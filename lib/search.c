@@ -4,7 +4,7 @@
 
 #include <gsl/gsl_min.h>
 
-#include "internal.h"
+#include "nd.h"
 
 /*
  * The verdict, dt_max and the fastest-growing mode come from one search,
@@ -301,8 +301,14 @@ int sphstab_criterion(const sphstab_scene *s, double *value_out)
   double v;
   if (s == NULL || value_out == NULL)
     return SPHSTAB_EINVAL;
-  /* pi_sums.kern = 2 sum over odd j of W''_j. */
-  v = s->cT * s->T * 0.5 * s->pi_sums.kern;
+  if (s->generic) {
+    int st = sphstab__nd_criterion(s, &v);
+    if (st != SPHSTAB_OK)
+      return st;
+  } else {
+    /* pi_sums.kern = 2 sum over odd j of W''_j. */
+    v = s->cT * s->T * 0.5 * s->pi_sums.kern;
+  }
   if (!sphstab__finite(v) || sphstab__unscale(v, SPHSTAB__E_CRITERION(s), &v) != SPHSTAB_OK)
     return SPHSTAB_EDOM;
   *value_out = v + 0.0;
@@ -325,10 +331,18 @@ int sphstab_stability(const sphstab_scene *s, sphstab_verdict *verdict, double *
   int st;
   if (s == NULL)
     return SPHSTAB_EINVAL;
-  if ((st = search(s, &R)) != SPHSTAB_OK)
-    return st;
-  v = verdict_of(&R);
-  dt = v == SPHSTAB_UNSTABLE ? 0.0 : R.dtl;
+  if (s->generic) {
+    sphstab__zone_result zr;
+    if ((st = sphstab__zone_search(s, &zr)) != SPHSTAB_OK)
+      return st;
+    v = zr.verdict;
+    dt = zr.dt_max;
+  } else {
+    if ((st = search(s, &R)) != SPHSTAB_OK)
+      return st;
+    v = verdict_of(&R);
+    dt = v == SPHSTAB_UNSTABLE ? 0.0 : R.dtl;
+  }
   if (dt < HUGE_VAL && sphstab__unscale(dt, SPHSTAB__E_TIME(s), &dt) != SPHSTAB_OK)
     return SPHSTAB_EDOM;
   if (verdict)
@@ -352,6 +366,8 @@ int sphstab_max_growth(const sphstab_scene *s, double *theta, double *rate)
   int st;
   if (s == NULL || theta == NULL || rate == NULL)
     return SPHSTAB_EINVAL;
+  if (s->p.dim != 1)
+    return SPHSTAB_ENOTSUP;
   if ((st = search(s, &R)) != SPHSTAB_OK)
     return st;
   th = R.rtheta;

@@ -1,4 +1,4 @@
-/* nd_cases.h: the lattices and wave vectors of the 2D/3D Jacobian and growth tests (tests/nd_jacobian.c, nd_growth.c). */
+/* nd_cases.h: the lattices and wave vectors of the 2D/3D Jacobian and growth tests (tests/test_nd_jacobian.c, test_nd_growth.c). */
 #ifndef SPHSTAB_ND_CASES_H
 #define SPHSTAB_ND_CASES_H
 

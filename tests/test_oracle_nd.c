@@ -8,7 +8,7 @@
 #include "sphstab.h"
 
 /*
- * The oracle is the reference of tests/nd_analysis.c and nd_dehnen_aly.c,
+ * The oracle is the reference of tests/test_nd_analysis.c and test_nd_dehnen_aly.c,
  * which cannot run against the library until its 2D/3D analysis lands.  So
  * it must be right on its own, and this file shows it:
  *   1. its kernels against quadrature (normalisation), finite differences

@@ -5,7 +5,7 @@
 #include "nd_harness.h"
 
 /*
- * The 2D/3D Jacobian and growth tests (tests/nd_jacobian.c, nd_growth.c,
+ * The 2D/3D Jacobian and growth tests (tests/test_nd_jacobian.c, test_nd_growth.c,
  * make test-nd-sim) run this harness against the library's 2D/3D analysis.
  * Here it runs in 1D, where sphstab_amplification_k is the established 1D
  * analysis: through the wave calls (add_wave, wave_amplitude with its exact

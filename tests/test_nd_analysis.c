@@ -1,4 +1,4 @@
-/* nd_analysis.c: the 2D/3D analysis of the library against the long-double ND oracle, LAPACKE and zone scans (issue 10; `make test-nd`). */
+/* test_nd_analysis.c: the 2D/3D analysis of the library against the long-double ND oracle, LAPACKE and zone scans. */
 #include <float.h>
 #include <lapacke.h>
 #include <stdlib.h>
@@ -23,8 +23,7 @@
  *   7. sphstab_max_growth_k against a dense zone scan;
  *   8. the ND criterion;
  *   9. THEORY-ND section 8 items 3 and 4 as vectors.
- * Not in `make test` until the 2D/3D analysis lands (every 2D/3D call is
- * ENOTSUP before); a failing status makes the check fail, never a crash.
+ * A failing status makes the check fail, never a crash.
  *
  * Why 1e-12 of the norm: the library sums at most a few thousand terms in
  * double, each with relative error of a few eps, so its error is at most
@@ -72,14 +71,55 @@ static long double fro_ld(int n, const long double *a)
 }
 
 /* Compare a library d x d matrix with the oracle's, to tol of the oracle's
- * norm (plus an absolute floor for a zero matrix). */
+ * norm plus an absolute floor (the error no double evaluation can avoid:
+ * phase_floors). */
 static void check_mat(int d, const double *got, const long double *want, double tol, double floor,
                       const char *what, const char *ctx)
 {
-  double nrm = (double)fro_ld(d, want) + floor;
+  double nrm = (double)fro_ld(d, want);
   int i;
   for (i = 0; i < d * d; i++)
-    check_abs(got[i], (double)want[i], tol * nrm, "%s[%d] %s", what, i, ctx);
+    check_abs(got[i], (double)want[i], tol * nrm + floor, "%s[%d] %s", what, i, ctx);
+}
+
+/* The error of S and R that a double evaluation cannot avoid: the phase
+ * k.x_j = theta.e_j is rounded to about 4 eps sum |theta_a e_a| (theta and
+ * the Cartesian offsets are doubles), which moves 2 (1 - cos) and 2 sin by
+ * twice that, and each sin, cos and product adds a few eps.  Where S or R
+ * cancels to far below the magnitude of its terms (the difference form's
+ * S = m^2 q t t^T at a near-zero of t, a k near a reciprocal vector) this
+ * dominates 1e-12 of the norm.  Returned as absolute bounds, 4 times the
+ * first-order estimate:
+ *   dS <= |m F0| sum dv_j |H_j| + |m q| (2 |t| + dt) dt m,  dt = sum ds_j |G_j|,
+ *   dR <= |m nu / rho^2| sum dv_j |V_j|,
+ * dv_j = ds_j = 2 dphi_j + 16 eps. */
+static void phase_floors(const ond_scene *o, const long double *theta, double *fS, double *fR)
+{
+  long double t[3] = {0, 0, 0}, sT = 0, sV = 0, st = 0, tn = 0, eps = (long double)DBL_EPSILON;
+  int j, a, b, d = o->dim;
+  for (j = 0; j < o->n; j++) {
+    const ond_nb *e = &o->nb[j];
+    long double dph = 0, dv, rr = e->r, wr = e->w1 / rr, xh[3], ph = ond_phase(o, e, theta);
+    for (a = 0; a < d; a++) {
+      dph += fabsl(theta[a] * e->x[a]);
+      xh[a] = e->x[a] * o->dx / rr;
+    }
+    dv = 2 * 4 * eps * dph + 16 * eps;
+    for (a = 0; a < d; a++) {
+      t[a] += sinl(ph) * e->w1 * xh[a];
+      st += dv * fabsl(e->w1 * xh[a]);
+      for (b = 0; b < d; b++) {
+        long double H = e->w2 * xh[a] * xh[b] + wr * ((a == b ? 1.0L : 0.0L) - xh[a] * xh[b]);
+        sT += dv * fabsl(H);
+        sV += dv * fabsl(wr * (rr * xh[a]) * (rr * xh[b]) / (rr * rr + o->eps * o->h * o->h));
+      }
+    }
+  }
+  for (a = 0; a < d; a++)
+    tn += t[a] * t[a];
+  tn = sqrtl(tn);
+  *fS = (double)(4 * (fabsl(o->m * o->F0) * sT + fabsl(o->m * o->q) * (2 * tn + st) * st * o->m));
+  *fR = (double)(4 * fabsl(o->m * o->nu / (o->rho * o->rho)) * sV);
 }
 
 /* 1. S and R against the oracle. */
@@ -130,8 +170,12 @@ static void test_rs_oracle(void)
                   continue;
               }
               ond_rs(&o, thl, R, S, NULL);
-              check_mat(lat_dim[il], s, S, 1e-12, 0, "S", ctx);
-              check_mat(lat_dim[il], r, R, 1e-12, 0, "R", ctx);
+              {
+                double fS, fR;
+                phase_floors(&o, thl, &fS, &fR);
+                check_mat(lat_dim[il], s, S, 1e-12, fS, "S", ctx);
+                check_mat(lat_dim[il], r, R, 1e-12, fR, "R", ctx);
+              }
             }
             ond_free(&o);
             sphstab_scene_free(sc);
@@ -254,12 +298,21 @@ static void test_rs_structure(void)
             check_abs(r2[a], r[a], 1e-12 * nr, "R even %s", o.L->name);
           }
           for (e = 0; e < nb; e++) {
-            for (a = 0; a < dim; a++)
+            long double tl[3] = {0, 0, 0};
+            double fS, fR, fS0, fR0;
+            for (a = 0; a < dim; a++) {
               t2[a] = th[a] + (double)b[e][a] * (rep ? -2.0 : 1.0);
+              tl[a] = (long double)t2[a];
+            }
+            /* Both evaluations carry the phase rounding of their own k. */
+            phase_floors(&o, tl, &fS, &fR);
+            for (a = 0; a < dim; a++)
+              tl[a] = (long double)th[a];
+            phase_floors(&o, tl, &fS0, &fR0);
             sphstab_rs_k(sc, t2, r2, s2);
             for (a = 0; a < dim * dim; a++) {
-              check_abs(s2[a], s[a], 1e-12 * ns, "S periodic %s b%d", o.L->name, e);
-              check_abs(r2[a], r[a], 1e-12 * nr, "R periodic %s b%d", o.L->name, e);
+              check_abs(s2[a], s[a], 1e-12 * ns + fS + fS0, "S periodic %s b%d", o.L->name, e);
+              check_abs(r2[a], r[a], 1e-12 * nr + fR + fR0, "R periodic %s b%d", o.L->name, e);
             }
           }
           for (ig = 0; ig < ng; ig++) {
@@ -491,11 +544,15 @@ static void test_eigenvalues(void)
             }
             {
               /* The oracle's closed-form roots have no such splitting:
-               * 1e-12 everywhere. */
+               * 1e-12, plus what the library's S cannot avoid (its phase
+               * rounding dS, phase_floors), which moves a root of the
+               * per-mode quadratic by at most dt sqrt(dS) (the square root
+               * near s = 0, where the roots split as dt sqrt|s|). */
               int dummy = 0;
-              double e2 = eig_match(on, ore, oim, re, im, -1, &dummy);
-              check_abs(e2, 0, 1e-12, "%s %s %s alpha %d: library vs oracle", o.L->name,
-                        o.k->name, form_names[f], alpha);
+              double e2 = eig_match(on, ore, oim, re, im, -1, &dummy), fS, fR;
+              phase_floors(&o, thl, &fS, &fR);
+              check_abs(e2, 0, 1e-12 + p.dt * sqrt(fS), "%s %s %s alpha %d: library vs oracle",
+                        o.L->name, o.k->name, form_names[f], alpha);
               if (e2 > worst_o)
                 worst_o = e2;
             }
@@ -628,12 +685,22 @@ static void test_dt_max(void)
     sphstab_verdict v;
     double dtm, th[3], rate;
     int n = dim == 2 ? 48 : 14, tot = dim == 2 ? n * n : n * n * n, c;
-    long double worst = 0, thl[3];
+    long double worst = 0, thl[3], smax = 0;
     if (sc == NULL)
       continue;
     if (!ond_init(&o, &p, OND_NLAT)) {
       sphstab_scene_free(sc);
       continue;
+    }
+    if (dt_cases[i].strain == 0) {
+      /* Zero stress exactly on both sides: rho0 = rho of the library's own
+       * density (a rho0 one ulp away is a real stress of K eps, which the
+       * library rightly finds unstable at (pi, pi) in compression), and of
+       * the oracle's. */
+      p.rho0 = sphstab_scene_density(sc);
+      check_int(sphstab_scene_set_material(sc, p.rho0, p.bulk_modulus), SPHSTAB_OK, "zero stress");
+      check_true(sphstab_scene_stress(sc) == 0.0, "library T = 0 exactly");
+      ond_set_material(&o, o.rho, o.K);
     }
     {
       int st = sphstab_stability(sc, &v, &dtm);
@@ -655,13 +722,20 @@ static void test_dt_max(void)
      * a few eps of |A| ~ 1, for the viscous cases; exact roots otherwise). */
     o.dt = 0.999L * (long double)dtm;
     for (c = 0; c < tot; c++) {
-      long double t[3], rr;
+      long double t[3], rr, R[9], S[9];
       grid_theta(&o, n, c, t);
       rr = oracle_radius(&o, t);
       if (rr > worst)
         worst = rr;
+      ond_rs(&o, t, R, S, NULL);
+      if (fro_ld(dim, S) > smax)
+        smax = fro_ld(dim, S);
     }
-    check_true(worst <= 1 + 1e-12L, "case %zu: max |lambda| at 0.999 dt_max = 1 + %Lg", i, worst - 1);
+    /* A zero mode (the transverse modes at zero stress, the difference
+     * form) has the double root 1; the oracle's own long-double rounding of
+     * its eigenvalue 0, 64 LDBL_EPSILON |S|, splits it by dt sqrt of that. */
+    check_true(worst <= 1 + 1e-12L + o.dt * sqrtl(64 * LDBL_EPSILON * smax),
+               "case %zu: max |lambda| at 0.999 dt_max = 1 + %Lg", i, worst - 1);
     /* 1.001 dt_max: the library's fastest mode grows, and the oracle
      * confirms it at that mode. */
     p.dt = 1.001 * dtm;

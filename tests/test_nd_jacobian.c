@@ -1,4 +1,4 @@
-/* nd_jacobian.c: the one-step Jacobian of the 2D/3D integrator on a plane wave = sphstab_amplification_k (make test-nd-sim). */
+/* test_nd_jacobian.c: the one-step Jacobian of the 2D/3D integrator on a plane wave = sphstab_amplification_k. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -17,10 +17,10 @@
  * section 5 says.  The truncated Gaussian at h/dx = 1.0 is excluded, as in
  * 1D (a neighbour on the truncation: no linear response).
  *
- * `nd_jacobian` runs a stratified subset: each of the 5 x 8 x 4 x 2
+ * `test_nd_jacobian` (in make test) runs a stratified subset: each of the 5 x 8 x 4 x 2
  * (lattice, kernel, form, density) cells once, with h/dx, strain sign,
  * alpha and wave cycling through their values (so every value of each
- * appears with every lattice); `nd_jacobian --full` runs the whole matrix
+ * appears with every lattice); `test_nd_jacobian --full` (make test-nd-sim-full) runs the whole matrix
  * of 5 x 8 x 4 x 2 x 3 x 2 x 2 x 3 = 11520 cases (less the Gaussian at 1.0).
  * Both print their count and worst error.
  */

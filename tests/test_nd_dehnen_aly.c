@@ -1,4 +1,4 @@
-/* nd_dehnen_aly.c: Dehnen & Aly (2012)'s pairing instability on the FCC lattice, library against the ND oracle (issue 10; `make test-nd`). */
+/* test_nd_dehnen_aly.c: Dehnen & Aly (2012)'s pairing instability on the FCC lattice, library against the ND oracle. */
 #include <float.h>
 #include <stdlib.h>
 

@@ -1,4 +1,4 @@
-/* nd_growth.c: measured growth of 2D/3D eigenmodes = sphstab_growth_rate_k; stable scenes |lambda| <= 1 + 1e-9 (make test-nd-sim). */
+/* test_nd_growth.c: measured growth of 2D/3D eigenmodes = sphstab_growth_rate_k; stable scenes |lambda| <= 1 + 1e-9. */
 #include <lapacke.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,11 +16,12 @@
  * sphstab_fit_growth, matches sphstab_growth_rate_k to 1e-6 relative (the
  * 1D test's tolerance and reason: round-off of the force sums on a 1e-10
  * perturbation, averaged by the fit).  Per lattice one stable scene
- * (compression, every |lambda| <= 1 at the wave): started on the real part
+ * (compression, every |lambda| <= 1 at the wave, a genuine oscillation
+ * |Im lambda| >= 1e-3 |lambda|): started on the real part
  * of the leading complex eigenvector, whose projection obeys
  * a_{n+1} = 2B a_n - C a_{n-1} exactly; the recurrence fit gives
  * |lambda| = sqrt(C) <= 1 + 1e-9.
- * `nd_growth --1d` runs the same on the chain (longitudinal only), where
+ * `test_nd_growth --1d` runs the same on the chain (longitudinal only), where
  * the analysis exists today: the harness's own check.
  */
 
@@ -51,16 +52,16 @@ static int leading(const double *A, size_t m, double *lre, double *lim, double *
   return 1;
 }
 
-/* Run an unstable case: 1 if it matched (or failed a check). */
-static void grow(const ndh_case *cs, sphstab_scene *sc, const double *e, const char *what)
+/* Run an unstable case for nsteps steps. */
+static void grow(const ndh_case *cs, sphstab_scene *sc, const double *e, size_t nsteps,
+                 const char *what)
 {
   sphstab_sim *sim = sphstab_sim_alloc(&cs->p, cs->n, SPHSTAB_PERIODIC, NULL);
   double th[3], want, *a, c, s;
-  size_t nsteps, i;
+  size_t i;
   sphstab_growth_fit fit;
   ndh_theta(cs, sim, th);
   check_int(sphstab_growth_rate_k(sc, th, &want), SPHSTAB_OK, "growth_rate_k");
-  nsteps = (size_t)(log(1e4) / (want * cs->p.dt)) + 1;
   a = (double *)malloc((nsteps + 1) * sizeof *a);
   check_int(sphstab_sim_set_eigenmode_k(sim, sc, cs->nw, 1e-10 * cs->p.dx), SPHSTAB_OK, "eigenmode");
   for (i = 0; i <= nsteps; i++) {
@@ -79,10 +80,11 @@ static void grow(const ndh_case *cs, sphstab_scene *sc, const double *e, const c
 }
 
 /* A stable case: the recurrence of the leading pair. */
-static void stable(const ndh_case *cs, const double *vre, double lmod, const char *what)
+static void stable(const ndh_case *cs, const double *vre, double lmod, size_t nsteps,
+                   const char *what)
 {
   sphstab_sim *sim = sphstab_sim_alloc(&cs->p, cs->n, SPHSTAB_PERIODIC, NULL);
-  size_t d = (size_t)cs->p.dim, N = sphstab_sim_size(sim), i, a, nsteps = 4000, last;
+  size_t d = (size_t)cs->p.dim, N = sphstab_sim_size(sim), i, a, last;
   double *x = (double *)malloc(2 * N * d * sizeof *x), *X = (double *)malloc(N * d * sizeof *X);
   double *rec = (double *)malloc((nsteps + 1) * sizeof *rec), L[3], e[3] = {0, 0, 0}, un = 0, c, s;
   double twoB, C, lmax, disc;
@@ -109,13 +111,17 @@ static void stable(const ndh_case *cs, const double *vre, double lmod, const cha
     sphstab_sim_wave_amplitude(sim, cs->nw, e, SPHSTAB_FIELD_POSITION, &c, &s);
     rec[i] = c;
   }
-  for (last = 2; last < nsteps && fmax(fabs(rec[last]), fabs(rec[last - 1])) > 1e-3 * fabs(rec[0]); last++)
+  for (last = 2; last < nsteps && fmax(fabs(rec[last]), fabs(rec[last - 1])) > 1e-2 * fabs(rec[0]); last++)
     ;
   check_int(sphstab_fit_recurrence(rec, 0, last, &twoB, &C), SPHSTAB_OK, "recurrence");
   disc = twoB * twoB / 4 - C;
   lmax = disc < 0 ? sqrt(C) : fabs(twoB) / 2 + sqrt(disc);
   check_true(lmax <= 1 + 1e-9, "%s: measured |lambda| %.12g", what, lmax);
-  check_abs(lmax, lmod, 1e-7, "%s: |lambda| as the analysis", what);
+  /* |lambda| from the fit against the analysis: the samples carry the
+   * round-off of the force sums, about 1e-16 dx per step, on a wave of
+   * 1e-10 dx decaying to 1e-12 dx: 1e-6 relative at the start, which bounds
+   * what a fit of C can resolve (measured: up to 1.8e-7 in 3D). */
+  check_abs(lmax, lmod, 1e-6, "%s: |lambda| as the analysis", what);
   printf("  %s: measured |lambda| - 1 = %.3g (analysis %.3g) over %zu steps\n", what, lmax - 1,
          lmod - 1, last);
   free(x);
@@ -124,14 +130,49 @@ static void stable(const ndh_case *cs, const double *vre, double lmod, const cha
   sphstab_sim_free(sim);
 }
 
+/* The fastest growth rate over the waves of the box (every k = 2 pi n / L
+ * with |n_a| up to the box's sites per axis: the whole zone). */
+static double box_max_rate(const ndh_case *cs, sphstab_scene *sc)
+{
+  sphstab_sim *sim = sphstab_sim_alloc(&cs->p, cs->n, SPHSTAB_PERIODIC, NULL);
+  double L[3] = {1, 1, 1}, best = 0.0;
+  long nmax[3] = {0, 0, 0}, n[3];
+  int a, d = cs->p.dim;
+  if (sim == NULL)
+    return HUGE_VAL;
+  sphstab_sim_box(sim, L);
+  sphstab_sim_free(sim);
+  for (a = 0; a < d; a++)
+    nmax[a] = (long)(L[a] / cs->p.dx) + 1;
+  for (n[0] = -nmax[0]; n[0] <= nmax[0]; n[0]++)
+    for (n[1] = -nmax[1]; n[1] <= nmax[1]; n[1]++)
+      for (n[2] = -nmax[2]; n[2] <= nmax[2]; n[2]++) {
+        double th[3], g;
+        for (a = 0; a < d; a++)
+          th[a] = 2.0 * M_PI * (double)n[a] * cs->p.dx / L[a];
+        if (sphstab_growth_rate_k(sc, th, &g) == SPHSTAB_OK && g > best)
+          best = g;
+      }
+  return best;
+}
+
 /* Scan scenes of lattice L for kind 0 (unstable longitudinal), 1 (unstable
- * transverse) or 2 (stable); run the first found. */
+ * transverse, in tension or compression) or 2 (stable); run the first
+ * found.  Round-off in the force sums of the uniform lattice (which cancel
+ * to about 1e-16 of their terms, whatever the perturbation) seeds every
+ * wave of the box at about 1e-16 dx; the run of an unstable case stops
+ * before the box's fastest wave (rate r_f) can reach 1e-8 dx, where its
+ * nonlinear coupling (~(1e-8)^2 dx) would start to move the measured
+ * 1e-10 dx wave: t <= ln(1e8) / r_f.  (A transverse wave at 0.046 in a box
+ * whose fastest wave grows at 0.39, run to a growth of 1e4, came out 0.2%
+ * low.)  A case whose wave cannot grow by 20 in that time is skipped. */
 static void scan(const char *name, sphstab_lattice lat, int dim, size_t mult, size_t il, int kind)
 {
   static const sphstab_form fs[] = {SPHSTAB_FORM_SYMMETRIC, SPHSTAB_FORM_ASYMMETRIC, SPHSTAB_FORM_DIFFERENCE};
   static const long extra[4][3] = {{1, 0, 0}, {1, 1, 0}, {2, 1, 0}, {1, 1, 1}};
-  size_t ik, ih, f, iw, a;
+  size_t ik, ih, f, iw, a, is, nstrain = kind == 1 ? 2 : 1;
   char what[160];
+  for (is = 0; is < nstrain; is++)
   for (ik = 0; ik < 4; ik++)
     for (ih = 0; ih < 3; ih++)
       for (f = 0; f < 3; f++)
@@ -142,7 +183,8 @@ static void scan(const char *name, sphstab_lattice lat, int dim, size_t mult, si
           double th[3], A[49], lre, lim, vre[7], vim[7], un = 0, uk = 0, kn = 0, lmod;
           size_t m = 0, d = (size_t)dim;
           int dens = (int)((ik + ih) % 2) ? SPHSTAB_DENSITY_CONTINUITY : SPHSTAB_DENSITY_SUMMATION;
-          if (ndh_setup(&cs, sphstab_kernel_find(kernels[ik]), dim, lat, hs[ih], kind == 2 ? 0.05 : -0.05,
+          if (ndh_setup(&cs, sphstab_kernel_find(kernels[ik]), dim, lat, hs[ih],
+                        kind == 2 || is == 1 ? 0.05 : -0.05,
                         kind == 2 ? 0.1 : 0.0, fs[f], (sphstab_density)dens, mult) != SPHSTAB_OK)
             continue;
           if (dim == 1 && cs.n < 48)
@@ -178,7 +220,7 @@ static void scan(const char *name, sphstab_lattice lat, int dim, size_t mult, si
           }
           uk = fabs(uk) / sqrt(un * kn);
           if ((kind < 2 && (lim != 0 || lre < 1 + 1e-6 || (kind == 0 ? uk < 1 - 1e-6 : uk > 1e-6))) ||
-              (kind == 2 && (lim == 0 || lmod > 1.0 || lmod < 0.99))) {
+              (kind == 2 && (fabs(lim) < 1e-3 * lmod || lmod > 1.0 || lmod < 0.99))) {
             sphstab_scene_free(sc);
             continue;
           }
@@ -186,12 +228,31 @@ static void scan(const char *name, sphstab_lattice lat, int dim, size_t mult, si
                    kind == 0 ? "longitudinal" : kind == 1 ? "transverse" : "stable", kernels[ik],
                    hs[ih], f, dens == SPHSTAB_DENSITY_CONTINUITY ? "continuity" : "summation");
           if (kind < 2) {
-            double e[3] = {0, 0, 0};
+            double e[3] = {0, 0, 0}, g, tmax;
+            size_t nsteps;
+            if (sphstab_growth_rate_k(sc, th, &g) != SPHSTAB_OK || !(g > 0)) {
+              sphstab_scene_free(sc);
+              continue;
+            }
+            tmax = log(1e8) / box_max_rate(&cs, sc);
+            nsteps = (size_t)(fmin(log(1e4) / g, tmax) / cs.p.dt) + 1;
+            if (g * (double)nsteps * cs.p.dt < log(20.0) || nsteps < 32) {
+              sphstab_scene_free(sc);
+              continue;
+            }
             for (a = 0; a < d; a++)
               e[a] = vre[d + a] / sqrt(un);
-            grow(&cs, sc, e, what);
+            grow(&cs, sc, e, nsteps, what);
           } else {
-            stable(&cs, vre, lmod, what);
+            /* The run stops before a growing wave of the box (compression
+             * has some: FCC pairs) reaches 1e-8 dx, as for growth. */
+            double rf = box_max_rate(&cs, sc);
+            size_t nsteps = rf > 0 ? (size_t)fmin(4000.0, log(1e8) / rf / cs.p.dt) : 4000;
+            if (nsteps < 64) {
+              sphstab_scene_free(sc);
+              continue;
+            }
+            stable(&cs, vre, lmod, nsteps, what);
           }
           sphstab_scene_free(sc);
           return;

@@ -1,0 +1,294 @@
+/* nd_linear.c: the generic linearisation: lattice sums t(k), T(k), V(k) and the mode's S = M and R, diagonalised together where they commute. */
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#include "nd.h"
+
+/*
+ * docs/theory.md, the 2D/3D section: with G_j = W'_j x_j / r_j,
+ * H_j = W''_j xh xh^T + (W'_j / r_j)(I - xh xh^T) and
+ * V_j = (W'_j / r_j) x_j x_j^T / (r_j^2 + epsilon h^2),
+ *
+ *   t(k) = sum_j sin(k.x_j) G_j,  T(k) = sum_j (1 - cos k.x_j) H_j,
+ *   V(k) = sum_j (cos k.x_j - 1) V_j,
+ *   M = m F0 T + m q t delta^T,  R = (m nu / rho^2) V,  nu = alpha rho c h,
+ *
+ * delta the density response (drho = i delta.u): m t for summation and
+ * continuity, -(rho^2 / m) sin(theta) for the chain's neighbour volume.
+ * Each sum runs over the half table and doubles (every term is even in
+ * x_j).  Method: 1 - cos phi = 2 sin^2(phi/2) and sin phi = 2 sin(phi/2)
+ * cos(phi/2), one sin and cos per neighbour, so nothing cancels as k -> 0.
+ * Accuracy: a few eps of the sums of magnitudes, and the rounding of the
+ * phase k.x_j itself (4 eps sum_a |theta_a x_ja|: it dominates the error of
+ * a sine that should vanish), which kabs and tabs carry for the round-off
+ * rule (the bound of an eigenvalue of M is
+ * sphstab__zero_tol(n) (|aT| kabs + |aq| tabs |delta|-scale), the 1D rule
+ * with the table in place of the shells).
+ */
+
+void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__ksums *out)
+{
+  const sphstab__ndplan *nd = s->nd;
+  size_t j;
+  int d = nd->d, a, p;
+  memset(out, 0, sizeof *out);
+  for (j = 0; j < nd->nnb; j++) {
+    const sphstab__nb *nb = &nd->nb[j];
+    double ph = 0.0, pa = 0.0, sa, ca, vers, sn;
+    for (a = 0; a < d; a++) {
+      ph += theta[a] * nb->e[a];
+      pa += fabs(theta[a] * nb->e[a]);
+    }
+    sa = sin(0.5 * ph);
+    ca = cos(0.5 * ph);
+    vers = 4.0 * sa * sa; /* 2 (1 - cos phi): both signs of x_j */
+    sn = 4.0 * sa * ca;   /* 2 sin phi */
+    for (a = 0; a < d; a++)
+      out->t[a] += sn * nb->G[a];
+    for (p = 0; p < 6; p++) {
+      out->T[p] += vers * nb->H[p];
+      out->V[p] -= vers * nb->V[p];
+    }
+    out->kabs += vers * nb->habs;
+    out->tabs += fabs(sn) * nb->gabs;
+    /* The phase itself is rounded to about 4 eps pa, which moves 2 sin phi
+     * by twice that and 2 (1 - cos phi) by 2 |sin phi| times that.  Where
+     * sin(k.x_j) should vanish (zone-boundary modes), t is this noise, and
+     * the round-off rule must see it. */
+    out->terr += 8.0 * DBL_EPSILON * pa * nb->gabs;
+    out->kerr += 4.0 * DBL_EPSILON * pa * fabs(sn) * nb->habs;
+  }
+  for (j = 0; j < nd->nfirst; j++) {
+    double ph = 0.0, sa;
+    for (a = 0; a < d; a++)
+      ph += theta[a] * nd->first[j][a];
+    sa = sin(0.5 * ph);
+    out->phi += 2.0 * sa * sa;
+  }
+  out->phi /= (double)(nd->nfirst > 0 ? nd->nfirst : 1);
+  out->sx = sin(theta[0]);
+  out->sxerr = 4.0 * DBL_EPSILON * fabs(theta[0]);
+}
+
+void sphstab__symeig(int n, const double *a0, double *w, double *Q)
+{
+  double a[9];
+  int i, j, p, q, sweep;
+  memcpy(a, a0, (size_t)(n * n) * sizeof *a);
+  for (i = 0; i < n; i++)
+    for (j = 0; j < n; j++)
+      Q[i * n + j] = i == j ? 1.0 : 0.0;
+  /* Cyclic Jacobi: each rotation zeroes a_pq; convergence is quadratic and
+   * the result orthogonal to a few eps (Golub & Van Loan, section 8.5). */
+  for (sweep = 0; sweep < 64; sweep++) {
+    double off = 0.0, diag = 0.0;
+    for (p = 0; p < n; p++) {
+      diag += a[p * n + p] * a[p * n + p];
+      for (q = p + 1; q < n; q++)
+        off += a[p * n + q] * a[p * n + q];
+    }
+    if (off == 0.0 || off <= DBL_EPSILON * DBL_EPSILON * 1e-4 * diag)
+      break;
+    for (p = 0; p < n; p++)
+      for (q = p + 1; q < n; q++) {
+        double apq = a[p * n + q], th, t, c, sn;
+        int k;
+        if (apq == 0.0)
+          continue;
+        th = (a[q * n + q] - a[p * n + p]) / (2.0 * apq);
+        t = (th >= 0.0 ? 1.0 : -1.0) / (fabs(th) + sqrt(th * th + 1.0));
+        if (!(fabs(th) < 1e150))
+          t = 0.5 / th; /* th^2 would overflow: t = 1 / (2 th) */
+        c = 1.0 / sqrt(t * t + 1.0);
+        sn = t * c;
+        for (k = 0; k < n; k++) {
+          double akp = a[k * n + p], akq = a[k * n + q];
+          a[k * n + p] = c * akp - sn * akq;
+          a[k * n + q] = sn * akp + c * akq;
+        }
+        for (k = 0; k < n; k++) {
+          double apk = a[p * n + k], aqk = a[q * n + k];
+          a[p * n + k] = c * apk - sn * aqk;
+          a[q * n + k] = sn * apk + c * aqk;
+        }
+        for (k = 0; k < n; k++) {
+          double qkp = Q[k * n + p], qkq = Q[k * n + q];
+          Q[k * n + p] = c * qkp - sn * qkq;
+          Q[k * n + q] = sn * qkp + c * qkq;
+        }
+      }
+  }
+  for (i = 0; i < n; i++)
+    w[i] = a[i * n + i];
+  /* Ascending order, the eigenvectors along. */
+  for (i = 1; i < n; i++)
+    for (j = i; j > 0 && w[j] < w[j - 1]; j--) {
+      double tw = w[j];
+      int k;
+      w[j] = w[j - 1];
+      w[j - 1] = tw;
+      for (k = 0; k < n; k++) {
+        double tq = Q[k * n + j];
+        Q[k * n + j] = Q[k * n + j - 1];
+        Q[k * n + j - 1] = tq;
+      }
+    }
+}
+
+/* Q^T A Q for symmetric A (n x n). */
+static void congruence(int n, const double *A, const double *Q, double *out)
+{
+  int i, j, k, l;
+  for (i = 0; i < n; i++)
+    for (j = 0; j < n; j++) {
+      double sum = 0.0;
+      for (k = 0; k < n; k++)
+        for (l = 0; l < n; l++)
+          sum += Q[k * n + i] * A[k * n + l] * Q[l * n + j];
+      out[i * n + j] = sum;
+    }
+}
+
+static double frobenius(int n, const double *A)
+{
+  double sum = 0.0;
+  int i;
+  for (i = 0; i < n * n; i++)
+    sum += A[i] * A[i];
+  return sqrt(sum);
+}
+
+/* After M's decomposition: rotate within M's (near-)degenerate clusters
+ * so that R is diagonal there, and decide whether R is diagonal in the
+ * result (to 64 eps of its norm): then M and R commute and each column of
+ * Q is a mode with (m_i, r_i). */
+static void commute(sphstab__mode *md)
+{
+  int n = md->d, i, j, k, lo;
+  double Rq[9], nR = frobenius(n, md->R), nM = frobenius(n, md->M), off = 0.0;
+  double gap = fmax(md->tol, 64.0 * DBL_EPSILON * nM);
+  congruence(n, md->R, md->Q, Rq);
+  for (lo = 0; lo < n;) {
+    int hi = lo + 1, m;
+    while (hi < n && md->lam[hi] - md->lam[hi - 1] <= gap)
+      hi++;
+    m = hi - lo;
+    if (m > 1) {
+      /* Diagonalise the m x m block of R and rotate those columns of Q. */
+      double blk[9], wb[3], W[9], Qn[9];
+      for (i = 0; i < m; i++)
+        for (j = 0; j < m; j++)
+          blk[i * m + j] = Rq[(lo + i) * n + lo + j];
+      sphstab__symeig(m, blk, wb, W);
+      memcpy(Qn, md->Q, sizeof Qn);
+      for (k = 0; k < n; k++)
+        for (j = 0; j < m; j++) {
+          double sum = 0.0;
+          for (i = 0; i < m; i++)
+            sum += md->Q[k * n + lo + i] * W[i * m + j];
+          Qn[k * n + lo + j] = sum;
+        }
+      memcpy(md->Q, Qn, sizeof Qn);
+    }
+    lo = hi;
+  }
+  congruence(n, md->R, md->Q, Rq);
+  {
+    double Mq[9];
+    congruence(n, md->M, md->Q, Mq);
+    for (i = 0; i < n; i++)
+      md->m[i] = fabs(Mq[i * n + i]) <= md->tol ? 0.0 : Mq[i * n + i];
+  }
+  for (i = 0; i < n; i++) {
+    md->r[i] = Rq[i * n + i];
+    for (j = 0; j < n; j++)
+      if (j != i)
+        off = fmax(off, fabs(Rq[i * n + j]));
+  }
+  md->commuting = off <= 64.0 * DBL_EPSILON * nR;
+}
+
+int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, sphstab__mode *md)
+{
+  int d = s->nd->d, a, b, i;
+  double m = s->q.mass, dscale, derr, delta[3];
+  int cleaned = 0;
+  int neighbour = s->p.density == SPHSTAB_DENSITY_NEIGHBOUR;
+  md->d = d;
+  if (neighbour) {
+    delta[0] = -(s->rho * s->rho / m) * u->sx; /* the chain only */
+    dscale = (s->rho * s->rho / m) * fabs(u->sx);
+    derr = (s->rho * s->rho / m) * u->sxerr;
+  } else {
+    for (a = 0; a < d; a++)
+      delta[a] = m * u->t[a];
+    dscale = m * u->tabs;
+    derr = m * u->terr;
+  }
+  for (a = 0; a < d; a++) {
+    md->t[a] = u->t[a];
+    for (b = 0; b < d; b++) {
+      md->K[a * d + b] = s->aT * u->T[sphstab__pk(a, b)];
+      md->M[a * d + b] = md->K[a * d + b] + s->aq * u->t[a] * delta[b];
+      md->R[a * d + b] = s->visc_on ? s->aR * u->V[sphstab__pk(a, b)] : 0.0;
+    }
+  }
+  for (i = 0; i < d * d; i++)
+    if (!sphstab__finite(md->M[i]) || !sphstab__finite(md->R[i]))
+      return SPHSTAB_EDOM;
+  /* The round-off rule: sphstab__zero_tol of the magnitudes of the terms
+   * (each rounded a few eps from exact data), and 8 times the error the
+   * phases' rounding causes, which is not relative to those magnitudes
+   * (the product of two sines that should vanish is noise times noise). */
+  md->tol = sphstab__zero_tol(s->nd->nnb) * (fabs(s->aT) * u->kabs + fabs(s->aq) * u->tabs * dscale) +
+            8.0 * (fabs(s->aT) * u->kerr +
+                   fabs(s->aq) * (u->terr * dscale + u->tabs * derr + u->terr * derr));
+  if (d == 1) {
+    md->lam[0] = md->M[0];
+    md->Q[0] = 1.0;
+  } else {
+    /* M is symmetric; its two triangles agree to round-off (t delta^T
+     * with delta = m t is symmetric exactly). */
+    double Ms[9];
+    for (a = 0; a < d; a++)
+      for (b = 0; b < d; b++)
+        Ms[a * d + b] = 0.5 * (md->M[a * d + b] + md->M[b * d + a]);
+    sphstab__symeig(d, Ms, md->lam, md->Q);
+  }
+  for (i = 0; i < d; i++)
+    md->m[i] = fabs(md->lam[i]) <= md->tol ? 0.0 : md->lam[i];
+  if (!s->visc_on || frobenius(d, md->R) == 0.0) {
+    for (i = 0; i < d; i++)
+      md->r[i] = 0.0;
+    md->commuting = 1;
+  } else if (d == 1) {
+    md->r[0] = md->R[0];
+    md->commuting = 1;
+  } else {
+    commute(md);
+  }
+  for (i = 0; i < d; i++)
+    if (fabs(md->lam[i]) <= md->tol)
+      cleaned = 1;
+  /* M cleaned by the round-off rule: Q diag(m) Q^T. */
+  if (cleaned) {
+    for (a = 0; a < d; a++)
+      for (b = 0; b < d; b++) {
+        double sum = 0.0;
+        for (i = 0; i < d; i++)
+          sum += md->Q[a * d + i] * md->m[i] * md->Q[b * d + i];
+        md->Mc[a * d + b] = sum;
+      }
+  } else {
+    memcpy(md->Mc, md->M, sizeof md->Mc);
+  }
+  return SPHSTAB_OK;
+}
+
+int sphstab__mode_theta(const sphstab_scene *s, const double *theta, sphstab__mode *md)
+{
+  sphstab__ksums u;
+  sphstab__ksums_eval(s, theta, &u);
+  return sphstab__mode_at(s, &u, md);
+}
