@@ -8,5 +8,6 @@
 #include "sphstab/analysis.h" /* parameters, scenes, the analysis and its searches */
 #include "sphstab/sim.h"      /* the integrator, perturbations, measurement */
 #include "sphstab/fit.h"      /* growth fits */
+#include "sphstab/map.h"      /* map cells */
 
 #endif /* SPHSTAB_H */
