@@ -67,10 +67,11 @@ fuzz: build/config.mk
 	$(FUZZ_B)/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
 	    -print_final_stats=1 -artifact_prefix=$(FUZZ_B)/ $(FUZZ_B)/corpus
 	$(CLANG) $(WARN) -Iinclude -O1 -g -pthread -fsanitize=fuzzer $(FUZZ_SAN) tests/fuzz_map_options.c \
-	    -o $(FUZZ_B)/fuzz_map_options $(FUZZ_B)/libsphstab.a $(LIBS)
+	    $(MAP_PARTS) -o $(FUZZ_B)/fuzz_map_options $(FUZZ_B)/libsphstab.a $(LIBS)
 	@mkdir -p $(FUZZ_B)/corpus-map
 	@printf -- '--kernel\nquartic\n--format\ncsv\n--cols\n4\n--rows\n3' > $(FUZZ_B)/corpus-map/seed1
 	@printf -- '--map\ntheta\n--hdx\n1:2\n--cols\n3\n--rows\n2\n--show\ngrowth' > $(FUZZ_B)/corpus-map/seed2
+	@printf -- '--report\n--hdx\n1.2\n--stress\n-0.02\n--sound-speed\n1\n--at-theta\n0.5,1' > $(FUZZ_B)/corpus-map/seed3
 	$(FUZZ_B)/fuzz_map_options -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
 	    -close_fd_mask=3 -print_final_stats=1 -artifact_prefix=$(FUZZ_B)/map- $(FUZZ_B)/corpus-map
 

@@ -13,8 +13,9 @@
 #   ATOL = 1e-6 (units c/dx, CFL numbers): a mode that is neutral to
 #     round-off has s ~ 1e-17 and a reported growth of up to ~1e-8 c/dx
 #     (5.8e-9 in the default map), which is noise, not a result.
-# The theta of the fastest mode (CSV field 11) is compared only for unstable
-# cells: elsewhere it is the place of the largest round-off.  The baselines
+# The theta of the fastest mode (CSV field 11) is compared only for cells
+# where a mode grows (unstable, or unstable at this time step): elsewhere it
+# is the place of the largest round-off.  The baselines
 # hold for the default build flags; a build that contracts a*b+c into fused
 # multiply-adds (e.g. -march=native -ffp-contract=fast) changes the library's
 # verdict on exact band edges such as the cubic at h/dx = 1.5.
@@ -31,7 +32,7 @@ numdiff() { # name expected actual
   awk -v rtol=$RTOL -v atol=$ATOL -v name="$1" -f tests/numdiff.awk "$2" "$3"
 }
 no_theta() { # blank the fastest-mode theta of cells that are not unstable
-  awk -F, 'BEGIN { OFS = "," } NR > 1 && $12 != "unstable" { $11 = "-" } { print }' "$1"
+  awk -F, 'BEGIN { OFS = "," } NR > 1 && $12 != "unstable" && $12 != "unstable-dt" { $11 = "-" } { print }' "$1"
 }
 
 # 1. Regression against the baselines.
@@ -59,6 +60,8 @@ regress "wendland-c2, terminal" map_wendland-c2.txt --kernel wendland-c2 --color
 regress "wendland-c2, CSV" map_wendland-c2.csv --kernel wendland-c2 --format csv --cols 23 --rows 11
 regress "kernel map, terminal" map_kernel.txt --map kernel --color never
 regress "theta map, terminal" map_theta.txt --map theta --color never
+regress "--cfl 5 (unstable at this time step), terminal" map_cfl5.txt --cfl 5 --color never
+regress "--cfl 5 (unstable at this time step), CSV" map_cfl5.csv --cfl 5 --format csv --cols 23 --rows 11
 
 # 2. The comparison can fail: a number moved by 1e-6 relative, a verdict
 # changed, a line dropped must all be caught; a move of 1e-12 must not.
@@ -123,21 +126,41 @@ badopt --cols --cols
 badopt --kernel --map kernel --kernel cubic
 badopt --strain --map theta --strain -0.1:0
 badopt --at-strain --at-strain -0.1
+badopt --dim --dim 4
+badopt --dim --dim 2
+badopt --lattice --lattice honeycomb
+badopt --lattice --lattice square
+badopt --kernel --kernel wendland
+badopt "--show criterion" --map theta --show criterion
+badopt --stress --stress 0.1 --sound-speed 1
+badopt --at-theta --at-theta 0.5
+badopt --dt --dt 0.1
+badopt --cols --report --cols 3
+badopt --hdx --report --hdx 1:2
+badopt --sound-speed --report --stress 0.1
+badopt --stress --report --stress 0.1 --sound-speed 1 --at-strain 0.01
+badopt --dt --report --dt 0.1 --cfl 0.2
+badopt --at-theta --report --at-theta 0.5,x
+badopt --max-time --max-time 0
+badopt --max-time --hdx 1000:2000 --cols 400
+badopt --stress --report --stress 2 --sound-speed 1
+nbad=$(grep -c '^badopt ' "$0")
 if [ "$bad" -eq 0 ]; then
-  echo "PASS: 31 invalid option sets: each names its option, exits non-zero, prints no map"
+  echo "PASS: $nbad invalid option sets: each names its option, exits non-zero, prints no map"
 else
   echo "FAIL: $bad invalid option sets not rejected properly"
 fi
 # 80 columns: every terminal view of the default grid, legend included.
 wide=0
-for v in "" "--show growth" "--show dtmax" "--show criterion" "--theta pi" "--map theta" "--map kernel"; do
+for v in "" "--show growth" "--show dtmax" "--show criterion" "--theta pi" "--map theta" "--map kernel" \
+         "--cfl 5" "--cfl 5 --show dtmax" "--cfl 5 --show growth" "--map theta --cfl 5"; do
   w=$("$M" $v --color never | awk '{ if (length($0) > m) m = length($0) } END { print m + 0 }')
   [ "$w" -gt 80 ] && { echo "  stability_map $v: a line of $w characters"; wide=$((wide + 1)); }
 done
 w=$("$M" --help | awk '{ if (length($0) > m) m = length($0) } END { print m + 0 }')
 [ "$w" -gt 80 ] && { echo "  stability_map --help: a line of $w characters"; wide=$((wide + 1)); }
 if [ "$wide" -eq 0 ]; then
-  echo "PASS: the terminal maps of the default grid and --help fit in 80 columns (8 outputs)"
+  echo "PASS: the terminal maps of the default grid and --help fit in 80 columns (12 outputs)"
 else
   echo "FAIL: $wide outputs wider than 80 columns"
 fi

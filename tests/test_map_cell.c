@@ -307,7 +307,7 @@ static void test_mask_and_errors(void)
   test_begin("cell_eval: each mask computes its parts only, equal to the full call; bad input");
   check_int(sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_ALL, &all), SPHSTAB_OK, "all");
   for (m = 0; m <= SPHSTAB_CELL_ALL; m++) {
-    unsigned want = m | ((m & SPHSTAB_CELL_VERDICT) ? SPHSTAB_CELL_DT_MAX : 0u);
+    unsigned want = m | ((m & SPHSTAB_CELL_VERDICT) ? SPHSTAB_CELL_DT_MAX : 0U);
     check_int(sphstab_cell_eval(sc, NULL, m, &c), SPHSTAB_OK, "mask %u", m);
     check_true(c.computed == want, "mask %u: computed %u", m, c.computed);
     if (m & SPHSTAB_CELL_VERDICT)
@@ -327,7 +327,7 @@ static void test_mask_and_errors(void)
   c = keep;
   check_int(sphstab_cell_eval(NULL, NULL, SPHSTAB_CELL_ALL, &c), SPHSTAB_EINVAL, "NULL scene");
   check_int(sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_ALL, NULL), SPHSTAB_EINVAL, "NULL cell");
-  check_int(sphstab_cell_eval(sc, NULL, 0x10u, &c), SPHSTAB_EINVAL, "unknown mask bit");
+  check_int(sphstab_cell_eval(sc, NULL, 0x10U, &c), SPHSTAB_EINVAL, "unknown mask bit");
   check_int(sphstab_cell_eval(sc, bad, SPHSTAB_CELL_ALL, &c), SPHSTAB_EDOM, "NaN theta");
   check_int(sphstab_cell_eval(sc, inf, SPHSTAB_CELL_GROWTH, &c), SPHSTAB_EDOM, "infinite theta");
   check_true(memcmp(&c, &keep, sizeof c) == 0, "the cell is unchanged on failure");
@@ -426,7 +426,7 @@ static void test_limits_and_cost(void)
     check_int(sphstab_cell_cost(&p, NULL, SPHSTAB_CELL_ALL, &plan, NULL), SPHSTAB_EDOM,
               "h/dx too large");
     check_int(sphstab_cell_cost(NULL, NULL, SPHSTAB_CELL_ALL, &plan, NULL), SPHSTAB_EINVAL, "NULL");
-    check_int(sphstab_cell_cost(&p, NULL, 0x20u, &plan, NULL), SPHSTAB_EINVAL, "mask");
+    check_int(sphstab_cell_cost(&p, NULL, 0x20U, &plan, NULL), SPHSTAB_EINVAL, "mask");
   }
   test_end();
 }

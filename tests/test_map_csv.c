@@ -1,4 +1,4 @@
-/* test_map_csv.c: stability_map's CSV and matrix output, cell by cell, against the library. */
+/* test_map_csv.c: stability_map's CSV and matrix, cell by cell, against the library. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdlib.h>
 
@@ -11,18 +11,24 @@
  * called by make) and checks every CSV row against an independent
  * recomputation: a fresh sphstab_scene_alloc per cell (the example re-plans
  * one scene per column with sphstab_scene_set_params), the paper's closed
- * form of the criterion for the cubic (THEORY.md section 5), and the time-step
- * limits against the eigenvalues of the amplification matrix on either side
- * of the reported dt_max.
+ * form of the criterion for the cubic (docs/theory.md section 5), and the
+ * time-step limits against the eigenvalues of the amplification matrix on
+ * either side of the reported dt_max.  The verdict at the row's dt: where the
+ * CSV says "unstable-dt" the reported fastest mode must grow at that dt by
+ * its eigenvalues (|lambda| > 1), and the scene's own verdict (column
+ * scene_verdict) is sphstab_stability's.  Every number must be written in
+ * its shortest form that reads back exactly (the first of %.15g, %.16g,
+ * %.17g that strtod returns unchanged, recomputed here).
  *
  * Tolerances: values the library computes by the same arithmetic on another
  * path (verdict, criterion, dt_max, growth) must agree to SAME_PATH = 8 eps
  * relative; the closed-form criterion to CLOSED = 1e-12 relative (a few
  * roundings of sums of order one, plus the printed 17 digits); |lambda| <= 1
  * to NEUTRAL = 1e-12 below dt_max, and > 1 + NEUTRAL above it (1e-6
- * relative beyond, where |lambda| - 1 is of order sqrt(1e-6)), with 1e-7
- * for modes that are neutral to round-off (s ~ 1e-17, tested at dt <= 10
- * h/c, where |lambda| - 1 ~ sqrt(|s|) dt < 1e-7); matrix values
+ * relative beyond, where |lambda| - 1 is of order sqrt(1e-6)), with
+ * 2 sqrt(bound) dt for modes that are neutral to round-off (|s| at most the
+ * library's round-off bound, tested at dt <= 10 h/c, where
+ * |lambda| - 1 ~ sqrt(|s|) dt); matrix values
  * (printed with 10 digits) to MATRIX = 1e-9 relative.
  */
 
@@ -33,10 +39,15 @@
 #define MAXROWS 4096
 
 typedef struct {
-  char map[16], mode[16], kernel[32], form[16], density[16], verdict[16];
+  char map[16], mode[16], kernel[32], form[16], density[16], verdict[16], scene[16], lattice[16];
   double alpha, epsilon, cfl, hdx, strain, theta, crit, growth, dtmax;
-  int sign;
+  int sign, dim, shortest;
 } row;
+
+#define HEADER                                                                                     \
+  "map,theta_mode,kernel,form,density,alpha,epsilon,cfl,h_over_dx,strain,theta,verdict,"           \
+  "criterion,criterion_sign,growth,dtmax_cfl,scene_verdict,dim,lattice\n"
+#define NFIELD 19
 
 static const char *const form_names[] = {"paper", "asymmetric", "symmetric", "difference"};
 static const char *const density_names[] = {"neighbour", "summation", "continuity"};
@@ -68,26 +79,40 @@ static int split(char *line, char **f, int max)
 
 static void copy(char *dst, size_t size, const char *src) { snprintf(dst, size, "%s", src); }
 
+/* 1 if the number field f is in its shortest exact form. */
+static int is_shortest(const char *f)
+{
+  char buf[40];
+  double x = strtod(f, NULL);
+  int prec;
+  for (prec = 15; prec <= 17; prec++) {
+    snprintf(buf, sizeof buf, "%.*g", prec, x);
+    if (strtod(buf, NULL) == x)
+      break;
+  }
+  return strcmp(buf, f) == 0;
+}
+
 /* Run the example with --format csv and read its rows; -1 on failure. */
 static int read_csv(const char *args, row *out, int max)
 {
-  char full[1024], line[1024], *f[20];
+  char full[1024], line[1024], *f[24];
+  static const int numeric[] = {5, 6, 7, 8, 9, 10, 12, 14, 15};
+  size_t k;
   FILE *p;
   int n = 0, st;
   snprintf(full, sizeof full, "%s --format csv", args);
   p = run_map(full);
   if (p == NULL)
     return -1;
-  if (fgets(line, sizeof line, p) == NULL ||
-      strcmp(line, "map,theta_mode,kernel,form,density,alpha,epsilon,cfl,h_over_dx,strain,theta,"
-                   "verdict,criterion,criterion_sign,growth,dtmax_cfl\n") != 0) {
+  if (fgets(line, sizeof line, p) == NULL || strcmp(line, HEADER) != 0) {
     pclose(p);
     return -1;
   }
   while (n < max && fgets(line, sizeof line, p) != NULL) {
     row *w = &out[n];
     line[strcspn(line, "\n")] = '\0';
-    if (split(line, f, 20) != 16) {
+    if (split(line, f, 24) != NFIELD) {
       pclose(p);
       return -1;
     }
@@ -107,6 +132,12 @@ static int read_csv(const char *args, row *out, int max)
     w->sign = (int)strtol(f[13], NULL, 10);
     w->growth = strtod(f[14], NULL);
     w->dtmax = strtod(f[15], NULL);
+    copy(w->scene, sizeof w->scene, f[16]);
+    w->dim = (int)strtol(f[17], NULL, 10);
+    copy(w->lattice, sizeof w->lattice, f[18]);
+    w->shortest = 1;
+    for (k = 0; k < sizeof numeric / sizeof numeric[0]; k++)
+      w->shortest = w->shortest && is_shortest(f[numeric[k]]);
     n++;
   }
   st = pclose(p);
@@ -172,18 +203,21 @@ static double lambda_max(const row *w, double rho, double dt, double theta)
 
 /* dt_max of a single mode, as c dt_max / h, against the eigenvalues on
  * either side of it. */
-static void check_mode_limit(const row *w, double rho, double c, double theta, int marginal)
+static void check_mode_limit(const row *w, double rho, double c, double theta, int marginal,
+                             double bound)
 {
-  double dt = w->dtmax * w->hdx / c, lo, hi;
-  /* A marginal mode's s is zero to round-off: the library's raw s may be
-   * 1e-17 either way, so |lambda| - 1 ~ sqrt(|s|) dt is up to ~1e-8 dt. */
-  double slack = marginal ? 1e-7 : NEUTRAL;
+  double dt = w->dtmax * w->hdx / c, dt10 = 10.0 * w->hdx / c, lo, hi;
+  /* A marginal mode's s is zero to round-off: |s| <= bound (the library's
+   * sphstab_s_roundoff), either sign, so at step dt its |lambda| - 1 is up
+   * to sqrt(bound) dt (the root 1 + sqrt(s) dt + O(s dt^2) of a small
+   * positive s); twice that is allowed. */
+  double slack = marginal ? 2.0 * sqrt(bound) * dt10 + NEUTRAL : NEUTRAL;
   if (w->dtmax == 0.0) {
     check_true(lambda_max(w, rho, w->cfl * w->hdx / c, theta) > 1.0 + NEUTRAL,
                "h/dx %g strain %g theta %g: dt_max = 0 but the mode does not grow", w->hdx,
                w->strain, theta);
   } else if (!isfinite(w->dtmax)) {
-    check_true(lambda_max(w, rho, 10.0 * w->hdx / c, theta) <= 1.0 + slack,
+    check_true(lambda_max(w, rho, dt10, theta) <= 1.0 + slack,
                "h/dx %g strain %g theta %g: no dt limit, yet |lambda| > 1 at dt = 10 h/c", w->hdx,
                w->strain, theta);
   } else {
@@ -196,7 +230,7 @@ static void check_mode_limit(const row *w, double rho, double c, double theta, i
   }
 }
 
-/* Sigma(eta) of the cubic (THEORY.md section 5, from the paper's Fig. 5.1
+/* Sigma(eta) of the cubic (docs/theory.md section 5, from the paper's Fig. 5.1
  * geometry): sum over odd j < 2 eta of f''(j/eta). */
 static double cubic_sigma(double eta)
 {
@@ -232,13 +266,27 @@ static void check_row(const row *w)
                "h/dx %g strain %g: criterion > 0 is sufficient for instability, verdict %s", w->hdx,
                w->strain, w->verdict);
 
+  check_true(w->shortest, "h/dx %g strain %g: a number not in its shortest exact form", w->hdx,
+             w->strain);
+  check_true(w->dim == 1 && strcmp(w->lattice, "chain") == 0, "dim %d lattice %s", w->dim,
+             w->lattice);
   if (strcmp(w->mode, "max") == 0) {
     sphstab_verdict v;
+    sphstab_params p;
     double dt;
+    const char *want;
     st = sphstab_stability(s, &v, &dt);
     check_int(st, SPHSTAB_OK, "stability");
-    check_true(strcmp(w->verdict, verdict_word(v)) == 0, "h/dx %g strain %g: verdict %s, want %s",
-               w->hdx, w->strain, w->verdict, verdict_word(v));
+    sphstab_scene_get_params(s, &p);
+    want = v == SPHSTAB_UNSTABLE ? "unstable" : p.dt > dt ? "unstable-dt" : verdict_word(v);
+    check_true(strcmp(w->verdict, want) == 0, "h/dx %g strain %g cfl %g: verdict %s, want %s",
+               w->hdx, w->strain, w->cfl, w->verdict, want);
+    check_true(strcmp(w->scene, verdict_word(v)) == 0, "h/dx %g strain %g: scene verdict %s",
+               w->hdx, w->strain, w->scene);
+    if (strcmp(want, "unstable-dt") == 0)
+      check_true(w->growth > 0.0 && lambda_max(w, rho, p.dt, w->theta) > 1.0 + NEUTRAL,
+                 "h/dx %g strain %g cfl %g: unstable at this dt, but mode %g does not grow", w->hdx,
+                 w->strain, w->cfl, w->theta);
     if (isfinite(dt))
       check_rel(w->dtmax, dt * c / w->hdx, SAME_PATH, "dt_max at h/dx %g strain %g", w->hdx,
                 w->strain);
@@ -255,26 +303,37 @@ static void check_row(const row *w)
                  w->growth);
   } else {
     /* A single mode: theta = pi for "pi", the row's theta for "fixed". */
-    double th = strcmp(w->mode, "pi") == 0 ? M_PI : w->theta, r, sv;
+    /* Its sign is that of s(theta), 0 within the library's round-off bound
+     * (at pi the criterion's sign). */
+    double th = strcmp(w->mode, "pi") == 0 ? M_PI : w->theta, r, sv, bound;
     int sign;
-    const char *want;
+    const char *want, *scene;
     check_true(strcmp(w->mode, "pi") != 0 || w->theta == M_PI, "theta of a pi map is %.17g",
                w->theta);
     st = sphstab_rs(s, th, &r, &sv);
     check_int(st, SPHSTAB_OK, "rs");
-    sign = th == M_PI ? w->sign : (sv > 0.0) - (sv < 0.0);
-    if (th == M_PI && w->sign != 0)
-      check_true((sv > 0.0) == (w->sign > 0), "s(pi) = %g has the criterion's sign %d", sv,
-                 w->sign);
-    want = sign > 0 ? "unstable" : sign == 0 ? "marginal" : "stable";
+    st = sphstab_s_roundoff(s, th, &bound);
+    check_int(st, SPHSTAB_OK, "s_roundoff");
+    sign = fabs(sv) <= bound ? 0 : (sv > 0.0) - (sv < 0.0);
+    if (th == M_PI)
+      check_int(sign, w->sign, "s(pi) = %g has the criterion's sign", sv);
+    scene = sign > 0 ? "unstable" : sign == 0 ? "marginal" : "stable";
+    want = sign > 0 ? "unstable" : w->cfl > w->dtmax ? "unstable-dt" : scene;
     check_true(strcmp(w->verdict, want) == 0, "h/dx %g strain %g theta %g: verdict %s, want %s",
                w->hdx, w->strain, th, w->verdict, want);
+    check_true(strcmp(w->scene, scene) == 0,
+               "h/dx %g strain %g theta %g: scene verdict %s, want %s", w->hdx, w->strain, th,
+               w->scene, scene);
+    if (strcmp(want, "unstable-dt") == 0)
+      check_true(lambda_max(w, rho, w->cfl * w->hdx / c, th) > 1.0 + NEUTRAL,
+                 "h/dx %g strain %g theta %g: unstable at this dt, but |lambda| <= 1", w->hdx,
+                 w->strain, th);
     st = sphstab_growth_rate(s, th, &rate);
     check_int(st, SPHSTAB_OK, "growth_rate");
     check_rel(w->growth, rate / c, SAME_PATH, "growth at h/dx %g strain %g theta %g", w->hdx,
               w->strain, th);
     if (th > 0.0)
-      check_mode_limit(w, rho, c, th, sign == 0);
+      check_mode_limit(w, rho, c, th, sign == 0, bound);
   }
 
   /* The paper's criterion for the cubic: c_T T C_1 Sigma(h/dx) / h^3 with
@@ -296,16 +355,22 @@ static void check_row(const row *w)
   sphstab_scene_free(s);
 }
 
-static void test_config(const char *what, const char *args, int want_rows)
+/* want_dt: the least number of rows that must be "unstable-dt" (the
+ * regression of --cfl 5: c dt_max / h < 5 is unstable at this time step,
+ * never "stable"). */
+static void test_config(const char *what, const char *args, int want_rows, int want_dt)
 {
   char name[256];
-  int n, i;
+  int n, i, ndt = 0;
   snprintf(name, sizeof name, "stability_map CSV against the library: %s", what);
   test_begin(name);
   n = read_csv(args, rows, MAXROWS);
   check_int(n, want_rows, "rows of 'stability_map %s --format csv'", args);
-  for (i = 0; i < n; i++)
+  for (i = 0; i < n; i++) {
     check_row(&rows[i]);
+    ndt += strcmp(rows[i].verdict, "unstable-dt") == 0;
+  }
+  check_true(ndt >= want_dt, "%d rows unstable at this time step, want at least %d", ndt, want_dt);
   test_end();
 }
 
@@ -347,9 +412,10 @@ static void test_matrix(void)
       for (q = end, ix = 0; (v = strtod(q, &end)), end != q; q = end, ix++) {
         const row *w = &rows[(size_t)iy * 45 + (size_t)ix];
         if (k == 0) {
-          int code = strcmp(w->verdict, "unstable") == 0   ? (w->sign > 0 ? 3 : 2)
-                     : strcmp(w->verdict, "marginal") == 0 ? 1
-                                                           : 0;
+          int code = strcmp(w->verdict, "unstable") == 0      ? (w->sign > 0 ? 3 : 2)
+                     : strcmp(w->verdict, "unstable-dt") == 0 ? 4
+                     : strcmp(w->verdict, "marginal") == 0    ? 1
+                                                              : 0;
           check_int((int)v, code, "verdict code at h/dx %g strain %g", w->hdx, w->strain);
         } else if (isfinite(w->dtmax)) {
           check_rel(v, w->dtmax, MATRIX, "dt_max at h/dx %g strain %g", w->hdx, w->strain);
@@ -368,22 +434,30 @@ static void test_matrix(void)
 
 int main(void)
 {
-  test_config("default map (cubic, max over theta)", "", 945);
-  test_config("default map at theta = pi", "--theta pi", 945);
-  test_config("theta map", "--map theta --cols 12 --rows 13", 156);
-  test_config("kernel map", "--map kernel --cols 12", 96);
+  test_config("default map (cubic, max over theta)", "", 945, 0);
+  test_config("default map at theta = pi", "--theta pi", 945, 0);
+  test_config("theta map", "--map theta --cols 12 --rows 13", 156, 0);
+  test_config("kernel map", "--map kernel --cols 12", 96, 0);
   test_config("gaussian, symmetric, summation, viscous",
               "--kernel gaussian --form symmetric --density summation --alpha 0.7 "
               "--epsilon 0.01 --cfl 0.3 --cols 9 --rows 7",
-              63);
+              63, 0);
   test_config("quartic, asymmetric, continuity, viscous, theta = pi",
               "--kernel quartic --form asymmetric --density continuity --alpha 0.2 --cols 9 "
               "--rows 7 --theta pi",
-              63);
+              63, 0);
   test_config("quintic theta map, continuity, viscous",
               "--map theta --kernel quintic --density continuity --alpha 0.3 --cols 5 --rows 9 "
               "--at-strain -0.037",
-              45);
+              45, 0);
+  /* Every stable or marginal cell of these has c dt_max / h < 5. */
+  test_config("--cfl 5: unstable at this time step", "--cfl 5 --cols 12 --rows 5", 60, 20);
+  test_config("--cfl 5 at theta = pi", "--theta pi --cfl 5 --cols 12 --rows 5", 60, 5);
+  test_config("--cfl 5, theta map", "--map theta --cfl 5 --cols 6 --rows 9", 54, 10);
+  test_config("--cfl 1.5, viscous, summation",
+              "--cfl 1.5 --alpha 0.5 --density summation "
+              "--cols 8 --rows 5",
+              40, 5);
   test_matrix();
   return check_summary();
 }

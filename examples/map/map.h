@@ -1,0 +1,193 @@
+/* map.h: what the parts of stability_map share: options, cells and their entry points. */
+#ifndef STABILITY_MAP_H
+#define STABILITY_MAP_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "sphstab.h"
+
+/*
+ * stability_map is a thin program over the library: options.c turns argv
+ * into an options struct, compute.c evaluates every cell with
+ * sphstab_cell_eval (threads, progress, the work estimate), render.c prints
+ * the terminal map, the CSV or the gnuplot matrix, and report.c prints
+ * everything the library knows about one scene (--report).  Units: dx = 1,
+ * m = 1 and, for a strain, K = 1, so lengths are in dx, growth rates in
+ * c/dx and time steps as CFL numbers c dt / h.
+ */
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+enum { MAP_STRAIN, MAP_THETA, MAP_KERNEL };
+enum { SHOW_VERDICT, SHOW_GROWTH, SHOW_DTMAX, SHOW_CRITERION };
+enum { FMT_TERM, FMT_CSV, FMT_MATRIX };
+enum { ACT_MAP, ACT_HELP, ACT_LIST_KERNELS, ACT_REPORT };
+
+/* Cell codes of the matrix output and the terminal glyphs.  0-3 are those
+ * of earlier versions (figures depend on them); 4 is the verdict at the
+ * chosen time step. */
+enum {
+  CODE_STABLE = 0,   /* stable at this dt */
+  CODE_MARGINAL = 1, /* a neutral mode, no growth, at this dt */
+  CODE_OTHER = 2,    /* unstable for every dt, not through the 2 dx mode */
+  CODE_2DX = 3,      /* unstable for every dt, the 2 dx mode grows */
+  CODE_DT = 4        /* unstable at this time step: dt > dt_max */
+};
+
+/* Limits that keep a run bounded in memory (40 bytes a cell) and time. */
+#define MAX_AXIS 65536L
+#define MAX_CELLS 4194304L
+#define MAX_THREADS 64L
+#define MAX_REPORT_THETA 16
+
+/* Options that apply only to some maps or to the report, to reject the others. */
+enum {
+  GIVEN_KERNEL = 1U << 0,
+  GIVEN_STRAIN = 1U << 1,
+  GIVEN_AT_STRAIN = 1U << 2,
+  GIVEN_THETA_RANGE = 1U << 3,
+  GIVEN_ROWS = 1U << 4,
+  GIVEN_THETA = 1U << 5,
+  GIVEN_SHOW = 1U << 6,
+  GIVEN_STRESS = 1U << 7,
+  GIVEN_SOUND_SPEED = 1U << 8,
+  GIVEN_AT_THETA = 1U << 9,
+  GIVEN_DT = 1U << 10,
+  GIVEN_CFL = 1U << 11,
+  GIVEN_COLS = 1U << 12,
+  GIVEN_MAP = 1U << 13,
+  GIVEN_FORMAT = 1U << 14,
+  GIVEN_GRID_OUT = 1U << 15, /* --color, --threads, --progress-after, --timing, --max-time */
+  GIVEN_HDX = 1U << 16
+};
+
+typedef struct {
+  int action;                             /* ACT_* */
+  int map, theta_pi, show, format, color; /* color: -1 auto, 0 never, 1 always */
+  size_t kernel;                          /* index in the table */
+  sphstab_form form;
+  sphstab_density density;
+  int dim;
+  sphstab_lattice lattice;
+  double alpha, epsilon, cfl;
+  double x0, x1; /* h/dx range */
+  long nx;
+  double y0, y1; /* strain range, or theta/pi range */
+  long ny;
+  double at_strain;      /* the strain of theta and kernel maps and of the report */
+  long threads;          /* 0: automatic */
+  int timing;            /* report the compute time on stderr */
+  double progress_after; /* seconds before progress is shown (on a terminal) */
+  double max_time;       /* refuse maps estimated to take longer (seconds) */
+  /* --report only */
+  double stress, sound_speed; /* the state as T and c (GIVEN_STRESS) */
+  double dt;                  /* the time step (GIVEN_DT), else from --cfl */
+  size_t ntheta;
+  double theta[MAX_REPORT_THETA]; /* in units of pi */
+  unsigned given;
+} options;
+
+/* One computed cell, in the map's units. */
+typedef struct {
+  signed char code;    /* CODE_* */
+  signed char sign;    /* sign of the criterion, 0 when zero to round-off */
+  signed char scene;   /* sphstab_verdict: the verdict for every dt */
+  signed char lonely;  /* 1: no neighbour within the support (no shells) */
+  signed char lattice; /* sphstab_lattice, resolved */
+  double crit;         /* c_T T sum over odd j of W''(j dx) */
+  double growth;       /* ln|lambda_max| / dt in c/dx, as the library returns it */
+  double dtmax;        /* c dt_max / h (HUGE_VAL: no limit) */
+  double theta;        /* the mode: pi, the row's theta, or the fastest mode */
+} cell;
+
+/* Where the map failed: the task's cell and the library's status. */
+typedef struct {
+  int status;
+  long ix, iy;
+} task_result;
+
+extern const char *const map_form_names[];
+extern const char *const map_density_names[];
+extern const char *const map_lattice_names[];
+extern const char *const map_kind_names[];
+extern const char *const map_show_names[];
+extern const char *const map_format_names[];
+extern const char *const map_color_names[];
+
+/* names.c: names in any case, a near miss named in the error */
+/* 1 if a and b are equal ignoring ASCII case. */
+int map_same_name(const char *a, const char *b);
+/* names (NULL-terminated) index of arg into *x; 0, or 2 after a message
+ * naming opt, with the names within two edits or starting with arg. */
+int map_name_option(const char *opt, const char *arg, const char *const *names, const char *what,
+                    int *x);
+/* The same over the kernel table. */
+int map_kernel_option(const char *opt, const char *arg, size_t *k);
+
+/* options.c and usage.c */
+/* Parse argv into o; 0 on success (o->action says what to do), 2 (with a
+ * message on stderr) on error. */
+int map_parse_options(int argc, char **argv, options *o);
+/* The --help text; 0, or -1 on a write error. */
+int map_usage(FILE *f);
+/* Name an option on stderr with a reason (and the --help hint); returns 2. */
+int map_fail_option(const char *opt, const char *arg, const char *why);
+
+/* compute.c (the grid) */
+double map_hdx(const options *o, long ix);
+double map_y(const options *o, long iy); /* strain, or theta in radians */
+double map_strain(const options *o, long iy);
+const sphstab_kernel *map_kernel(const options *o, long iy);
+/* The parameters of a cell (dx = m = K = 1); rho is the estimator's uniform
+ * density, dt is 1 (set per cell from the CFL number). */
+sphstab_params map_params(const options *o, const sphstab_kernel *k, double hdx, double strain,
+                          double rho);
+/* Compute every cell (threads as the options say); *threads_used. */
+int map_compute(const options *o, cell *cells, task_result *res, long *threads_used);
+/* What the chosen output needs of sphstab_cell_eval. */
+unsigned map_mask(const options *o);
+/* The task count: columns, or cells for the kernel map. */
+long map_task_count(const options *o);
+double map_now(void);
+
+/* check.c: before and after the computation */
+/* Check every cell's parameters (cheap: no planning); on failure *res says
+ * where. */
+int map_validate(const options *o, task_result *res);
+/* Refuse maps estimated to take longer than --max-time; 0 or 2 (message). */
+int map_check_work(const options *o, long threads);
+/* Print why the cell of res failed, naming the option behind it. */
+void map_explain_failure(const options *o, const task_result *res);
+/* Print why scene p (described by where) failed with status, naming the
+ * option behind the offending field (sphstab_params_check_field). */
+void map_explain_params(const options *o, const sphstab_params *p, int status, const char *where);
+/* The option that sets a field of sphstab_params, or NULL. */
+const char *map_option_of(const options *o, const char *field);
+/* Warn on stderr about cells whose particles have no neighbour within the
+ * support; returns the number of such cells. */
+long map_warn_no_neighbours(const options *o, const cell *cells);
+/* The threads a map will use. */
+long map_threads(const options *o);
+
+/* render.c */
+/* The map in the chosen format on stdout. */
+void map_print(const options *o, const cell *cells);
+/* x in the shortest of %.15g, %.16g, %.17g that strtod reads back exactly. */
+void map_format_double(char *buf, size_t size, double x);
+/* The CSV word of a cell code. */
+const char *map_verdict_word(int code);
+/* The growth rate the terminal and matrix outputs show: 0 where the verdict
+ * at this dt is stable or marginal (the library's rate there is round-off
+ * of a neutral mode), the library's value elsewhere. */
+double map_shown_growth(const cell *c);
+
+/* term.c: the terminal map. */
+void map_print_term(const options *o, const cell *cells);
+
+/* report.c: --report; 0 on success, 1 on failure (with a message). */
+int map_report(const options *o);
+
+#endif

@@ -1,0 +1,78 @@
+/* usage.c: stability_map --help. */
+#include <string.h>
+
+#include "map.h"
+
+int map_usage(FILE *f)
+{
+  size_t i, col;
+  fputs("Usage: stability_map [OPTION]...\n"
+        "Map the von Neumann stability analysis of SPH (Swegle, Hicks & Attaway 1995)\n"
+        "over h/dx (across) against strain, theta or kernel (down); dx = m = K = 1.\n"
+        "\n"
+        "What to map:\n"
+        "  --map strain|theta|kernel  y axis: strain eta = 1 - rho0/rho (< 0 tension),\n"
+        "                             wavenumber theta = k dx, or the kernels (strain)\n"
+        "  --theta max|pi             strain and kernel maps: the maximum over theta in\n"
+        "                             (0, pi] (the library's verdict) or the 2 dx mode\n"
+        "                             only (Swegle's criterion) (max)\n"
+        "  --show verdict|growth|dtmax|criterion\n"
+        "                             verdict at the chosen dt; growth rate ln|lambda|/dt\n"
+        "                             in c/dx; dt_max as c dt_max / h; the sign of\n"
+        "                             T sum W''(odd), not with --map theta (verdict)\n"
+        "Scene:\n"
+        "  --kernel NAME              kernel, any case (cubic); not with --map kernel\n"
+        "  --form paper|asymmetric|symmetric|difference   momentum equation (paper)\n"
+        "  --density neighbour|summation|continuity       density estimator (neighbour)\n"
+        "  --dim 1|2|3                dimension (1; 2 and 3 once the library has them)\n"
+        "  --lattice NAME             default|chain|square|hexagonal|cubic|bcc|fcc\n"
+        "  --alpha A                  viscosity Q = A rho c h v x / (x^2 + E h^2) (0)\n"
+        "  --epsilon E                (0)\n"
+        "  --cfl C                    time step dt = C h / c of each cell's state (0.1)\n"
+        "Grid:\n"
+        "  --hdx LO:HI                h/dx range (0.8:3)\n"
+        "  --cols N                   h/dx values (45)\n"
+        "  --strain LO:HI             strain range of --map strain (-0.1:0.1)\n"
+        "  --theta-range LO:HI        theta/pi range of --map theta (0:1)\n"
+        "  --rows N                   strain or theta values (21)\n"
+        "  --at-strain E              strain of --map theta and kernel, --report (-0.01)\n"
+        "Output:\n"
+        "  --format term|csv|matrix   terminal map, one CSV row per cell, or a gnuplot\n"
+        "                             'nonuniform matrix' (term)\n"
+        "  --color auto|always|never  ANSI colour in the terminal map (auto: when stdout\n"
+        "                             is a terminal and NO_COLOR is unset)\n"
+        "  --threads N                threads (default: all cores for maps of 1e6 cells\n"
+        "                             or more, else 1); the output does not depend on it\n"
+        "  --max-time S               refuse maps estimated to take more than S seconds\n"
+        "                             (60); the estimate is printed with the refusal\n"
+        "  --progress-after S         show progress on stderr (if a terminal) once the\n"
+        "                             computation has taken S seconds (1)\n"
+        "  --timing                   print the compute time and threads on stderr\n"
+        "One scene (--report): everything the library knows about one scene\n"
+        "  --report                   with --hdx H, --at-strain E or --stress T\n"
+        "                             --sound-speed C, --cfl C or --dt DT, --at-theta\n"
+        "  --stress T --sound-speed C the state as stress T (> 0 tension) and sound\n"
+        "                             speed c: K = c^2 rho - T, rho0 = c^2 rho^2 / K\n"
+        "  --dt DT                    the time step itself, instead of --cfl\n"
+        "  --at-theta LIST            modes theta/pi to show, comma-separated (the\n"
+        "                             fastest mode and 1)\n"
+        "  --list-kernels             the kernels with their description and support\n"
+        "  --help                     this text\n"
+        "\n"
+        "Kernels:",
+        f);
+  for (i = 0, col = 8; i < sphstab_kernel_count(); i++) {
+    const char *name = sphstab_kernel_name(sphstab_kernel_get(i));
+    size_t len = strlen(name);
+    if (col + 1 + len > 79) { /* wrap the list within 80 columns */
+      fputs("\n        ", f);
+      col = 8;
+    }
+    fprintf(f, " %s", name);
+    col += 1 + len;
+  }
+  fputs("\nWith no options: the paper's scene (cubic, paper form, neighbour density),\n"
+        "h/dx 0.8..3 against strain -0.1..0.1, the library's verdict at c dt/h = 0.1.\n",
+        f);
+  return fflush(f) != 0 || ferror(f) ? -1 : 0;
+}

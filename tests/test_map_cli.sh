@@ -1,0 +1,180 @@
+#!/bin/sh
+# test_map_cli.sh: stability_map answers the user's question: the verdict at the chosen dt, names, messages, axes, legends, write errors and the work limit.
+#
+# Each check runs the program and looks at what a user sees; the numbers
+# behind the output are checked against the library and closed forms by
+# tests/test_map_csv.c and tests/test_map_report.c.
+set -u
+B=${B:-build}
+M=$B/examples/stability_map
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+pass() { echo "PASS: $*"; }
+fail() { echo "FAIL: $*"; }
+
+# 1. The regression of --cfl 5: the paper's scheme at h = 1.2 dx in 2%
+# compression is stable with c dt_max / h = 1.76 < 5; at c dt/h = 5 the
+# terminal map and the CSV say "unstable at this time step", at 0.1 stable.
+one="--hdx 1.2:1.2 --cols 1 --strain 0.02:0.02 --rows 1"
+"$M" $one --cfl 5 --format csv | tail -1 > "$tmp/c5"
+"$M" $one --cfl 0.1 --format csv | tail -1 > "$tmp/c01"
+"$M" $one --cfl 5 --color never > "$tmp/t5"
+"$M" $one --cfl 0.1 --color never > "$tmp/t01"
+dtmax=$(cut -d, -f16 "$tmp/c5")
+if awk -v d="$dtmax" 'BEGIN { exit !(d + 0 > 0 && d + 0 < 5) }' &&
+   [ "$(cut -d, -f12,17 "$tmp/c5")" = "unstable-dt,stable" ] &&
+   [ "$(cut -d, -f12,17 "$tmp/c01")" = "stable,stable" ] &&
+   grep -q '^ +0.02 |t$' "$tmp/t5" && grep -q 't  unstable at this time step' "$tmp/t5" &&
+   grep -q '^ +0.02 |\.$' "$tmp/t01"; then
+  pass "--cfl 5 above c dt_max / h = $dtmax: 't', 'unstable at this time step' and CSV 'unstable-dt'; --cfl 0.1 stable"
+else
+  fail "--cfl 5: CSV '$(cat "$tmp/c5")', map row '$(grep '|' "$tmp/t5")'"
+fi
+
+# 2. Write errors: every output to a full device is an error (exit 1, a
+# message), never a silent success.
+bad=0
+for args in "--help" "--list-kernels" "" "--format csv" "--format matrix" "--report" "--show dtmax"; do
+  if "$M" $args > /dev/full 2> "$tmp/err"; then
+    echo "  stability_map $args > /dev/full exited 0"
+    bad=$((bad + 1))
+  elif ! grep -q "write error" "$tmp/err"; then
+    echo "  stability_map $args > /dev/full: message '$(cat "$tmp/err")'"
+    bad=$((bad + 1))
+  fi
+done
+if [ "$bad" -eq 0 ] && "$M" --help > /dev/null; then
+  pass "--help, --list-kernels, the maps and --report to /dev/full fail with 'write error'; --help to /dev/null exits 0"
+else
+  fail "$bad outputs to /dev/full not reported as errors"
+fi
+
+# 3. Names in any case; a near miss named in the error.
+"$M" --kernel cubic --form symmetric --format csv --cols 3 --rows 2 > "$tmp/lower"
+"$M" --kernel CUBIC --form Symmetric --format csv --cols 3 --rows 2 > "$tmp/upper"
+"$M" --kernel cubci > /dev/null 2> "$tmp/e1"
+"$M" --kernel wendland > /dev/null 2> "$tmp/e2"
+"$M" --density sumation > /dev/null 2> "$tmp/e3"
+"$M" --kernel xyzzy > /dev/null 2> "$tmp/e4"
+if cmp -s "$tmp/lower" "$tmp/upper" && grep -q "did you mean 'cubic'?" "$tmp/e1" &&
+   grep -q "'wendland-c2' or 'wendland-c4' or 'wendland-c6'" "$tmp/e2" &&
+   grep -q "did you mean 'summation'" "$tmp/e3" && ! grep -q "did you mean" "$tmp/e4" &&
+   grep -q -- "--list-kernels" "$tmp/e4"; then
+  pass "names are case-insensitive; cubci, wendland, sumation get suggestions, xyzzy none"
+else
+  fail "names: $(cat "$tmp/e1" "$tmp/e2" "$tmp/e3" "$tmp/e4")"
+fi
+
+# 4. --list-kernels: one line per kernel with its support as documented in
+# sphstab/kernel.h (cubic 2, quartic 2.5, quintic 3, Wendland 2, Gaussian 3,
+# quadratic 2) and a description.
+"$M" --list-kernels > "$tmp/kernels"
+want="cubic 2
+quartic 2.5
+quintic 3
+wendland-c2 2
+wendland-c4 2
+wendland-c6 2
+gaussian 3
+quadratic 2"
+got=$(awk '$2 == "support" && $4 == "h:" && NF > 5 { print $1, $3 }' "$tmp/kernels")
+if [ "$got" = "$want" ] && [ "$(wc -l < "$tmp/kernels")" -eq 8 ]; then
+  pass "--list-kernels: 8 kernels, each with its support and a description"
+else
+  fail "--list-kernels: $(cat "$tmp/kernels")"
+fi
+
+# 5. The library names the offending field; the program names its option
+# and, for h/dx, the limit 4097 / kappa.
+"$M" --hdx 1:3000 > "$tmp/out" 2> "$tmp/e1"
+"$M" --kernel quintic --hdx 1000:1400 --cols 2 > /dev/null 2> "$tmp/e2"
+"$M" --dim 2 > /dev/null 2> "$tmp/e3"
+"$M" --lattice square > /dev/null 2> "$tmp/e4"
+"$M" --map theta --show criterion > /dev/null 2> "$tmp/e5"
+if [ ! -s "$tmp/out" ] && grep -q "^stability_map: --hdx: .*below 2048.5 \[sphstab_params.h\]" "$tmp/e1" &&
+   grep -q "kernel quintic accepts h/dx below 1365.66" "$tmp/e2" &&
+   grep -q "^stability_map: --dim: .*one-dimensional.*\[sphstab_params.dim\]" "$tmp/e3" &&
+   grep -q "^stability_map: --lattice: .*another dimension.*\[sphstab_params.lattice\]" "$tmp/e4" &&
+   grep -q "^stability_map: --show criterion: means nothing on --map theta" "$tmp/e5"; then
+  pass "errors name the option and the library's field: --hdx with its limit, --dim, --lattice; --map theta --show criterion refused"
+else
+  fail "messages: $(cat "$tmp/e1" "$tmp/e2" "$tmp/e3" "$tmp/e4" "$tmp/e5")"
+fi
+
+# 6. No neighbour within the support (cubic: 2 h < dx, h/dx < 0.5; at 0.5
+# the neighbour on the edge counts): a warning, and none otherwise.
+"$M" --hdx 0.3:0.6 --cols 4 > /dev/null 2> "$tmp/w1"
+"$M" > /dev/null 2> "$tmp/w2"
+if grep -q "warning: 42 of 84 cells (h/dx up to 0.4) have no neighbour" "$tmp/w1" && [ ! -s "$tmp/w2" ]; then
+  pass "a warning names the cells without a neighbour in the support (h/dx 0.3, 0.4 of the cubic); none for the default map"
+else
+  fail "no-neighbour warning: '$(cat "$tmp/w1")' / '$(cat "$tmp/w2")'"
+fi
+
+# 7. The work estimate: a map estimated beyond --max-time is refused before
+# it starts, with the estimate and the option to pass; nothing on stdout.
+"$M" --hdx 1000:2000 --cols 400 > "$tmp/out" 2> "$tmp/e1"
+rc=$?
+"$M" --max-time 1e-6 > /dev/null 2> "$tmp/e2"
+rc2=$?
+if [ "$rc" -eq 2 ] && [ ! -s "$tmp/out" ] && grep -q "would take about .* by the library's estimate" "$tmp/e1" &&
+   grep -q -- "--max-time 60 s" "$tmp/e1" && grep -q "Pass --max-time [0-9]* or more" "$tmp/e1" &&
+   [ "$rc2" -eq 2 ] && "$M" --max-time 1 > /dev/null; then
+  pass "maps estimated beyond --max-time are refused with the estimate (h/dx 1000-2000: $(grep -o 'about [^(]*' "$tmp/e1"))"
+else
+  fail "work estimate: rc $rc, $rc2: $(cat "$tmp/e1" "$tmp/e2")"
+fi
+
+# 8. Axis labels name grid values: strain steps of 0.025 are labelled
+# 0.025 (not 0.03), zero has no sign; h/dx ticks only where a column is (a
+# 7-column grid from 0.9 to 2.3 has no column at 1, 1.5 or 2: its ends are
+# labelled instead).
+"$M" --strain -0.05:0.05 --rows 5 --color never > "$tmp/a1"
+"$M" --hdx 0.9:2.3 --cols 7 --color never > "$tmp/a2"
+labels=$(awk -F'|' 'NF == 2 { gsub(/ /, "", $1); printf "%s ", $1 }' "$tmp/a1")
+xlab=$(grep 'h/dx$' "$tmp/a2" | tr -s ' ')
+if [ "$labels" = "+0.050 +0.025 0.000 -0.025 -0.050 " ] && [ "$xlab" = " 0.9 2.3 h/dx" ]; then
+  pass "axis labels are grid values: strain $labels; h/dx '$xlab'"
+else
+  fail "axis labels: rows '$labels', x '$xlab'"
+fi
+
+# 9. Legends say what the digits mean on the map shown: the digit of the
+# largest value is the largest digit in the map.
+ok=0
+for show in dtmax growth; do
+  for args in "" "--cfl 5" "--alpha 1 --epsilon 0.01" "--kernel quintic --hdx 1:2"; do
+    "$M" --show $show $args --color never > "$tmp/l"
+    top=$(awk -F'|' 'NF == 2 { n = split($2, c, ""); for (i = 1; i <= n; i++) if (c[i] ~ /[0-9]/ && c[i] > m) m = c[i] } END { print m + 0 }' "$tmp/l")
+    leg=$(sed -n 's/.*the largest is .*(digit \([0-9]\)).*/\1/p; s/.*(digit \([0-9]\))$/\1/p' "$tmp/l" | head -1)
+    if [ "$top" = "$leg" ]; then ok=$((ok + 1)); else echo "  --show $show $args: largest digit $top, legend '$leg'"; fi
+  done
+done
+if [ "$ok" -eq 8 ]; then
+  pass "the dt_max and growth legends name the digit of the largest value, the largest digit on the map (8 maps)"
+else
+  fail "legend digits: $ok of 8"
+fi
+
+# 10. CSV numbers in their shortest exact form: 0.1, not 0.10000000000000001.
+"$M" --format csv --cols 2 --rows 1 --strain -0.1:-0.1 | sed -n 2p > "$tmp/row"
+if [ "$(cut -d, -f6-10 "$tmp/row")" = "0,0,0.1,0.8,-0.1" ] && ! grep -q '0000000000000' "$tmp/row"; then
+  pass "CSV numbers in shortest form: $(cut -d, -f6-10 "$tmp/row")"
+else
+  fail "CSV numbers: $(cat "$tmp/row")"
+fi
+
+# 11. --report: the one-scene view says the same as the map of that scene.
+"$M" --report --hdx 1.2 --at-strain 0.02 --cfl 5 > "$tmp/r5"
+"$M" --report --hdx 1.2 --stress -0.02 --sound-speed 1 --at-theta 0.25,0.5,1 > "$tmp/rs"
+v=$(awk -F': ' '$1 == "verdict" { split($2, a, " "); print a[1] }' "$tmp/r5")
+d=$(awk -F': ' '$1 == "dt_max_cfl" { split($2, a, " "); print a[1] }' "$tmp/r5")
+modes=$(grep -c '^mode_theta_over_pi: ' "$tmp/rs")
+if [ "$v" = unstable-dt ] && [ "$d" = "$dtmax" ] && [ "$modes" -eq 3 ] &&
+   grep -q '^mode_amplification_row_2: ' "$tmp/rs" && grep -q '^long_wave_speed: ' "$tmp/rs" &&
+   grep -q '^given_stress: -0.02 ' "$tmp/rs"; then
+  pass "--report: unstable-dt at c dt/h = 5 with the map's dt_max $d; three modes at --at-theta"
+else
+  fail "--report: verdict '$v', dt_max_cfl '$d' (map $dtmax), $modes modes"
+fi
