@@ -37,11 +37,11 @@ typedef enum {
 
 /* What sphstab_cell_eval computes (a mask); SPHSTAB_CELL_VERDICT needs
  * dt_max, so it sets the dt_max part as well. */
-#define SPHSTAB_CELL_VERDICT 0x1u   /* verdict, scene_verdict and dt_max */
-#define SPHSTAB_CELL_DT_MAX 0x2u    /* scene_verdict and dt_max */
-#define SPHSTAB_CELL_CRITERION 0x4u /* criterion and criterion_sign */
-#define SPHSTAB_CELL_GROWTH 0x8u    /* theta and rate */
-#define SPHSTAB_CELL_ALL 0xfu
+#define SPHSTAB_CELL_VERDICT 0x1U   /* verdict, scene_verdict and dt_max */
+#define SPHSTAB_CELL_DT_MAX 0x2U    /* scene_verdict and dt_max */
+#define SPHSTAB_CELL_CRITERION 0x4U /* criterion and criterion_sign */
+#define SPHSTAB_CELL_GROWTH 0x8U    /* theta and rate */
+#define SPHSTAB_CELL_ALL 0xfU
 
 typedef struct {
   unsigned computed;             /* the parts set (the mask, with what they need) */
