@@ -2,7 +2,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "internal.h"
+#include "nd.h"
 #include "sphstab/map.h"
 
 /*
@@ -25,13 +25,19 @@ static double reduce_1d(double x)
 /* The sign of the criterion value crit by the round-off rule: in 1D
  * s(pi) = (2 m c_T T / rho^2) sum_j W''_j (1 - cos j pi) has the sign of
  * crit = c_T T sum_odd W''_j, and sphstab_s_roundoff at pi bounds the
- * round-off of s(pi); within the bound (or where crit is 0) the sign is 0. */
+ * round-off of s(pi); within the bound (or where crit is 0) the sign is 0.
+ * In 2D/3D the criterion's own bound (nd_zone.c) decides. */
 static int criterion_sign(const sphstab_scene *sc, double crit, int *sign)
 {
   double r, s, bound;
   int st;
-  if (sphstab_scene_dim(sc) != 1)
-    return SPHSTAB_ENOTSUP;
+  if (sc->generic) {
+    double v;
+    if ((st = sphstab__nd_criterion(sc, &v, &bound)) != SPHSTAB_OK)
+      return st;
+    *sign = fabs(v) <= bound || crit == 0.0 ? 0 : crit > 0.0 ? 1 : -1;
+    return SPHSTAB_OK;
+  }
   if ((st = sphstab_rs(sc, SPHSTAB__PI, &r, &s)) != SPHSTAB_OK ||
       (st = sphstab_s_roundoff(sc, SPHSTAB__PI, &bound)) != SPHSTAB_OK)
     return st;
@@ -50,8 +56,15 @@ static int mode_stability(const sphstab_scene *sc, const double *theta, sphstab_
 {
   double t, r, s, bound;
   int st;
-  if (sphstab_scene_dim(sc) != 1)
-    return SPHSTAB_ENOTSUP;
+  if (sc->generic) {
+    double dt;
+    if ((st = sphstab__mode_verdict(sc, theta, v, &dt)) != SPHSTAB_OK)
+      return st;
+    if (dt < HUGE_VAL && sphstab__unscale(dt, SPHSTAB__E_TIME(sc), &dt) != SPHSTAB_OK)
+      return SPHSTAB_EDOM;
+    *dt_max = dt;
+    return SPHSTAB_OK;
+  }
   t = reduce_1d(theta[0]);
   if ((st = sphstab_rs(sc, t, &r, &s)) != SPHSTAB_OK ||
       (st = sphstab_s_roundoff(sc, t, &bound)) != SPHSTAB_OK)

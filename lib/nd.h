@@ -151,7 +151,13 @@ typedef struct {
   double rate;       /* its rate (scene units) */
 } sphstab__zone_result;
 SPHSTAB_HIDDEN int sphstab__zone_search(const sphstab_scene *s, sphstab__zone_result *res);
-SPHSTAB_HIDDEN int sphstab__nd_criterion(const sphstab_scene *s, double *value);
+/* The criterion (scene units) and the round-off bound of its value (NULL:
+ * not wanted). */
+SPHSTAB_HIDDEN int sphstab__nd_criterion(const sphstab_scene *s, double *value, double *bound);
+/* The verdict of the one mode theta by the round-off rule, and its dt limit
+ * (scene units). */
+SPHSTAB_HIDDEN int sphstab__mode_verdict(const sphstab_scene *s, const double *theta,
+                                         sphstab_verdict *v, double *dt);
 
 /* Index of (a, b) in a packed symmetric 3x3 matrix. */
 static inline int sphstab__pk(int a, int b)

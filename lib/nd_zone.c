@@ -359,22 +359,50 @@ int sphstab__zone_search(const sphstab_scene *s, sphstab__zone_result *res)
   return SPHSTAB_OK;
 }
 
-int sphstab__nd_criterion(const sphstab_scene *s, double *value)
+int sphstab__nd_criterion(const sphstab_scene *s, double *value, double *bound)
 {
   const sphstab__ndplan *nd = s->nd;
-  double best = -HUGE_VAL, f = 0.25 * s->cT * s->T;
+  double best = -HUGE_VAL, bbest = 0.0, f = 0.25 * s->cT * s->T;
   size_t i;
   int d = nd->d, a, b;
   for (i = 0; i < nd->nhalf; i++) {
     sphstab__ksums u;
-    double T[9], w[3], Q[9];
+    double T[9], w[3], Q[9], v;
     sphstab__ksums_eval(s, nd->half[i], &u);
     for (a = 0; a < d; a++)
       for (b = 0; b < d; b++)
         T[a * d + b] = u.T[sphstab__pk(a, b)];
     sphstab__symeig(d, T, w, Q);
-    best = fmax(best, f >= 0.0 ? f * w[d - 1] : f * w[0]);
+    v = f >= 0.0 ? f * w[d - 1] : f * w[0];
+    if (v > best) {
+      best = v;
+      /* The round-off rule of the mode's eigenvalues (nd_linear.c), for the
+       * kernel term alone: f T(K) is (rho^2 / 4 m) times m F0 T. */
+      bbest = fabs(f) * (sphstab__zero_tol(nd->nnb) * u.kabs + 8.0 * u.kerr);
+    }
   }
   *value = best;
+  if (bound)
+    *bound = bbest;
+  return SPHSTAB_OK;
+}
+
+int sphstab__mode_verdict(const sphstab_scene *s, const double *theta, sphstab_verdict *v,
+                          double *dt)
+{
+  sphstab__mode md;
+  double lim;
+  int st, a, d = s->nd->d;
+  for (a = 0; a < d; a++)
+    if (!sphstab__finite(theta[a]))
+      return SPHSTAB_EDOM;
+  if ((st = sphstab__mode_theta(s, theta, &md)) != SPHSTAB_OK ||
+      (st = sphstab__mode_dtlimit(s, &md, &lim)) != SPHSTAB_OK)
+    return st;
+  if (md.lam[d - 1] > md.tol)
+    *v = SPHSTAB_UNSTABLE;
+  else
+    *v = md.lam[d - 1] >= -md.tol ? SPHSTAB_MARGINAL : SPHSTAB_STABLE;
+  *dt = lim;
   return SPHSTAB_OK;
 }

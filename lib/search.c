@@ -302,7 +302,7 @@ int sphstab_criterion(const sphstab_scene *s, double *value_out)
   if (s == NULL || value_out == NULL)
     return SPHSTAB_EINVAL;
   if (s->generic) {
-    int st = sphstab__nd_criterion(s, &v);
+    int st = sphstab__nd_criterion(s, &v, NULL);
     if (st != SPHSTAB_OK)
       return st;
   } else {

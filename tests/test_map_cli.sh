@@ -94,10 +94,10 @@ fi
 "$M" --map theta --show criterion > /dev/null 2> "$tmp/e5"
 if [ ! -s "$tmp/out" ] && grep -q "^stability_map: --hdx: .*below 2048.5 \[sphstab_params.h\]" "$tmp/e1" &&
    grep -q "kernel quintic accepts h/dx below 1365.66" "$tmp/e2" &&
-   grep -q "^stability_map: --dim: .*one-dimensional.*\[sphstab_params.dim\]" "$tmp/e3" &&
+   grep -q "^stability_map: --density: .*1D only.*\[sphstab_params.density\]" "$tmp/e3" &&
    grep -q "^stability_map: --lattice: .*another dimension.*\[sphstab_params.lattice\]" "$tmp/e4" &&
    grep -q "^stability_map: --show criterion: means nothing on --map theta" "$tmp/e5"; then
-  pass "errors name the option and the library's field: --hdx with its limit, --dim, --lattice; --map theta --show criterion refused"
+  pass "errors name the option and the library's field: --hdx with its limit, --density in 2D, --lattice; --map theta --show criterion refused"
 else
   fail "messages: $(cat "$tmp/e1" "$tmp/e2" "$tmp/e3" "$tmp/e4" "$tmp/e5")"
 fi
