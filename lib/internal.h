@@ -130,6 +130,14 @@ struct sphstab_scene {
  * against the 1D fast path); as sphstab_scene_alloc otherwise. */
 SPHSTAB_HIDDEN sphstab_scene *sphstab__scene_alloc_generic(const sphstab_params *p, int *status);
 
+/* sphstab_scene_set_material without the NULL check: only the scalar
+ * layer of s is written (so a shallow copy of a scene may use it). */
+SPHSTAB_HIDDEN int sphstab__set_material(sphstab_scene *s, double rho0, double bulk_modulus);
+
+/* theta of a 1D mode reduced to [0, pi] (the analysis is even and 2 pi
+ * periodic), unchanged when it is there already; theta must be finite. */
+SPHSTAB_HIDDEN double sphstab__reduce_theta(double theta);
+
 /* The number of terms of the round-off rule of s: shells (1D fast path) or
  * entries of the half neighbour table. */
 SPHSTAB_HIDDEN size_t sphstab__terms(const sphstab_scene *s);

@@ -13,15 +13,6 @@
  * round-off rule, the dt limit and the verdict are the library's.
  */
 
-/* theta[0] of a 1D scene reduced to [0, pi], as lib/wave.c reduces it for
- * the _k functions (unchanged when it is there already). */
-static double reduce_1d(double x)
-{
-  if (!(x >= 0.0 && x <= SPHSTAB__PI))
-    x = fabs(remainder(x, 2.0 * SPHSTAB__PI));
-  return x > SPHSTAB__PI ? SPHSTAB__PI : x;
-}
-
 /* The sign of the criterion value crit by the round-off rule: in 1D
  * s(pi) = (2 m c_T T / rho^2) sum_j W''_j (1 - cos j pi) has the sign of
  * crit = c_T T sum_odd W''_j, and sphstab_s_roundoff at pi bounds the
@@ -65,7 +56,7 @@ static int mode_stability(const sphstab_scene *sc, const double *theta, sphstab_
     *dt_max = dt;
     return SPHSTAB_OK;
   }
-  t = reduce_1d(theta[0]);
+  t = sphstab__reduce_theta(theta[0]);
   if ((st = sphstab_rs(sc, t, &r, &s)) != SPHSTAB_OK ||
       (st = sphstab_s_roundoff(sc, t, &bound)) != SPHSTAB_OK)
     return st;

@@ -21,6 +21,16 @@ void sphstab_params_init(sphstab_params *p)
   p->form = SPHSTAB_FORM_PAPER;
   p->density = SPHSTAB_DENSITY_NEIGHBOUR;
   p->lattice = SPHSTAB_LATTICE_DEFAULT;
+  p->as_epsilon = 0.0;
+  p->as_epsilon_c = 0.0;
+  p->as_n = 4.0;
+  p->as_dp = 0.0;
+  p->as_frozen = 0;
+  p->xsph_epsilon = 0.0;
+  p->eos = SPHSTAB_EOS_LINEAR;
+  p->gamma = 7.0;
+  p->background_pressure = 0.0;
+  p->integrator = SPHSTAB_INTEGRATOR_LEAPFROG;
 }
 
 /* The support radius in units of dx that 2D and 3D scenes allow: it keeps
@@ -64,6 +74,12 @@ static int numbers_ok(const sphstab_params *p, verdict *v)
       {"alpha", offsetof(sphstab_params, alpha), 1},
       {"epsilon", offsetof(sphstab_params, epsilon), 1},
       {"dt", offsetof(sphstab_params, dt), 0},
+      {"as_epsilon", offsetof(sphstab_params, as_epsilon), 1},
+      {"as_epsilon_c", offsetof(sphstab_params, as_epsilon_c), 1},
+      {"as_n", offsetof(sphstab_params, as_n), 0},
+      {"as_dp", offsetof(sphstab_params, as_dp), 1},
+      {"xsph_epsilon", offsetof(sphstab_params, xsph_epsilon), 1},
+      {"gamma", offsetof(sphstab_params, gamma), 0},
   };
   size_t i;
   for (i = 0; i < sizeof fields / sizeof fields[0]; i++) {
@@ -105,6 +121,18 @@ static verdict check(const sphstab_params *p)
     fail(&v, SPHSTAB_EINVAL, "lattice", "is not a sphstab_lattice");
     return v;
   }
+  if ((int)p->eos < 0 || (int)p->eos >= (int)SPHSTAB_EOS_COUNT) {
+    fail(&v, SPHSTAB_EINVAL, "eos", "is not a sphstab_eos");
+    return v;
+  }
+  if ((int)p->integrator < 0 || (int)p->integrator >= (int)SPHSTAB_INTEGRATOR_COUNT) {
+    fail(&v, SPHSTAB_EINVAL, "integrator", "is not a sphstab_integrator");
+    return v;
+  }
+  if (p->as_frozen != 0 && p->as_frozen != 1) {
+    fail(&v, SPHSTAB_EINVAL, "as_frozen", "must be 0 or 1");
+    return v;
+  }
   L = sphstab__lattice_get(sphstab__lattice_resolve(p));
   if (L->dim != p->dim) {
     fail(&v, SPHSTAB_EINVAL, "lattice", "is a lattice of another dimension than dim");
@@ -112,10 +140,26 @@ static verdict check(const sphstab_params *p)
   }
   if (!numbers_ok(p, &v))
     return v;
+  if (!sphstab__finite(p->background_pressure)) {
+    fail(&v, SPHSTAB_EDOM, "background_pressure", "must be finite");
+    return v;
+  }
   k = p->kernel ? p->kernel : sphstab__kernel_default();
   if (!positive(p->h / p->dx) || sphstab__shell_count(k->kappa, p->h / p->dx) == (size_t)-1) {
     fail(&v, SPHSTAB_EDOM, "h",
          "h/dx must be finite and > 0, with kappa h/dx below 4097 (at most 4096 shells)");
+    return v;
+  }
+  if (p->as_epsilon != 0.0 || p->as_epsilon_c != 0.0 || p->xsph_epsilon != 0.0 ||
+      p->eos != SPHSTAB_EOS_LINEAR || p->integrator != SPHSTAB_INTEGRATOR_LEAPFROG ||
+      p->background_pressure != 0.0) {
+    fail(&v, SPHSTAB_ENOTSUP, p->eos != SPHSTAB_EOS_LINEAR ? "eos"
+                              : p->integrator != SPHSTAB_INTEGRATOR_LEAPFROG ? "integrator"
+                              : p->xsph_epsilon != 0.0 ? "xsph_epsilon"
+                              : p->background_pressure != 0.0 ? "background_pressure"
+                                                               : "as_epsilon",
+         "artificial stress, XSPH, other equations of state and integrators are not analysed in "
+         "this version");
     return v;
   }
   if (p->dim > 1 && p->density == SPHSTAB_DENSITY_NEIGHBOUR) {

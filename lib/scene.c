@@ -336,10 +336,15 @@ int sphstab_scene_set_params(sphstab_scene *s, const sphstab_params *p)
 
 int sphstab_scene_set_material(sphstab_scene *s, double rho0, double bulk_modulus)
 {
-  sphstab_params q;
-  int st;
   if (s == NULL)
     return SPHSTAB_EINVAL;
+  return sphstab__set_material(s, rho0, bulk_modulus);
+}
+
+int sphstab__set_material(sphstab_scene *s, double rho0, double bulk_modulus)
+{
+  sphstab_params q;
+  int st;
   if (!sphstab__finite(rho0) || !(rho0 > 0.0) || !sphstab__finite(bulk_modulus) ||
       !(bulk_modulus > 0.0))
     return SPHSTAB_EDOM;

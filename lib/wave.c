@@ -12,15 +12,19 @@
  * (nd_linear.c, nd_modes.c), for any finite theta.
  */
 
+double sphstab__reduce_theta(double x)
+{
+  if (!(x >= 0.0 && x <= SPHSTAB__PI))
+    x = fabs(remainder(x, 2.0 * SPHSTAB__PI));
+  return x > SPHSTAB__PI ? SPHSTAB__PI : x;
+}
+
 /* theta[0] of a 1D scene reduced to [0, pi]; SPHSTAB_EDOM if not finite. */
 static int reduce_1d(const double *theta, double *t)
 {
-  double x = theta[0];
-  if (!sphstab__finite(x))
+  if (!sphstab__finite(theta[0]))
     return SPHSTAB_EDOM;
-  if (!(x >= 0.0 && x <= SPHSTAB__PI))
-    x = fabs(remainder(x, 2.0 * SPHSTAB__PI));
-  *t = x > SPHSTAB__PI ? SPHSTAB__PI : x;
+  *t = sphstab__reduce_theta(theta[0]);
   return SPHSTAB_OK;
 }
 

@@ -60,6 +60,22 @@ typedef enum {
   SPHSTAB_LATTICE_COUNT
 } sphstab_lattice;
 
+/* The equation of state sigma(rho) (stress, positive in tension). */
+typedef enum {
+  SPHSTAB_EOS_LINEAR = 0, /* sigma = -K (1 - rho0/rho) (paper Eq. 3.17) */
+  SPHSTAB_EOS_TAIT,       /* P = (K / gamma) ((rho/rho0)^gamma - 1) + P_b, sigma = -P */
+  SPHSTAB_EOS_POLYTROPE,  /* P = K (rho/rho0)^gamma, sigma = -P */
+  SPHSTAB_EOS_COUNT
+} sphstab_eos;
+
+/* The time integrator of the scheme. */
+typedef enum {
+  SPHSTAB_INTEGRATOR_LEAPFROG = 0, /* the paper's: v^{n+1/2} = v^{n-1/2} + dt a(x^n, v^{n-1/2}) */
+  SPHSTAB_INTEGRATOR_KDK,          /* kick-drift-kick velocity Verlet */
+  SPHSTAB_INTEGRATOR_PEC,          /* predictor-corrector (docs/theory.md) */
+  SPHSTAB_INTEGRATOR_COUNT
+} sphstab_integrator;
+
 typedef struct {
   const sphstab_kernel *kernel; /* NULL: cubic */
   int dim;                      /* 1, 2 or 3 */
@@ -70,11 +86,27 @@ typedef struct {
   sphstab_form form;
   sphstab_density density;
   sphstab_lattice lattice;      /* SPHSTAB_LATTICE_DEFAULT: the default of dim */
+  /* Artificial stress (Monaghan 2000; Gray, Monaghan & Swift 2001): the
+   * term (R_I + R_J) f_IJ^n, f = W(r)/W(dp), R = -as_epsilon sigma/rho^2 in
+   * tension and +as_epsilon_c sigma/rho^2 in compression; 0 = off. */
+  double as_epsilon, as_epsilon_c;
+  double as_n;                  /* the exponent n (4) */
+  double as_dp;                 /* dp in W(dp); 0: dx */
+  int as_frozen;                /* 0: R per particle (as PySPH); 1: R of the uniform state */
+  double xsph_epsilon;          /* XSPH velocity smoothing; 0 = off */
+  sphstab_eos eos;              /* SPHSTAB_EOS_LINEAR */
+  double gamma;                 /* exponent of the Tait and polytropic EOS (7) */
+  double background_pressure;   /* P_b of the Tait EOS (0) */
+  sphstab_integrator integrator; /* SPHSTAB_INTEGRATOR_LEAPFROG */
 } sphstab_params;
 
 /* The paper's scene in tension: cubic, dim 1, dx = h = 1, mass 1,
  * rho0 = 1.01 (strain -0.01), K = 1, alpha = epsilon = 0, dt = 0.1,
- * paper form, neighbour density, default lattice. */
+ * paper form, neighbour density, default lattice; no artificial stress
+ * (as_n 4, as_dp 0, per-particle R), no XSPH, the linear EOS (gamma 7,
+ * no background pressure), the leapfrog.  In this version the analysis
+ * and the integrator cover only these defaults of the remedy, EOS and
+ * integrator fields: any other value is SPHSTAB_ENOTSUP. */
 void sphstab_params_init(sphstab_params *p);
 
 /* Check the fields of a parameter set without planning a scene: SPHSTAB_OK,
@@ -201,6 +233,49 @@ int sphstab_eigenvalues_k(const sphstab_scene *sc, const double *theta, double *
 int sphstab_growth_factor_k(const sphstab_scene *sc, const double *theta, double *factor);
 int sphstab_growth_rate_k(const sphstab_scene *sc, const double *theta, double *rate);
 int sphstab_growth_semidiscrete_k(const sphstab_scene *sc, const double *theta, double *rate);
+
+/* ------------------------------------------------------------------------ */
+/* Many modes per call                                                      */
+
+/*
+ * The per-mode functions over count modes of one scene.  Mode i is at
+ * theta + i * theta_stride (the 1D forms: one double; the _kn forms: dim
+ * doubles) and writes its outputs at out + i * out_stride (strides in
+ * doubles; r and s of the _kn forms are dim x dim at a stride of at least
+ * dim^2, eigenvalues sphstab_scene_order values at a stride of at least
+ * that).  Each output equals the per-mode call's to the last bit.  They
+ * allocate nothing and only read the scene (several threads may use one
+ * const scene).  On failure they return the status of the first failing
+ * mode; the outputs of the modes before it are written, the rest are not.
+ */
+int sphstab_rs_n(const sphstab_scene *sc, size_t count, const double *theta, size_t theta_stride,
+                 double *r, double *s, size_t out_stride);
+int sphstab_growth_rate_n(const sphstab_scene *sc, size_t count, const double *theta,
+                          size_t theta_stride, double *rate, size_t rate_stride);
+int sphstab_growth_factor_n(const sphstab_scene *sc, size_t count, const double *theta,
+                            size_t theta_stride, double *factor, size_t factor_stride);
+int sphstab_growth_semidiscrete_n(const sphstab_scene *sc, size_t count, const double *theta,
+                                  size_t theta_stride, double *rate, size_t rate_stride);
+int sphstab_eigenvalues_n(const sphstab_scene *sc, size_t count, const double *theta,
+                          size_t theta_stride, double *re, double *im, size_t out_stride);
+int sphstab_rs_kn(const sphstab_scene *sc, size_t count, const double *theta, size_t theta_stride,
+                  double *r, double *s, size_t out_stride);
+int sphstab_growth_rate_kn(const sphstab_scene *sc, size_t count, const double *theta,
+                           size_t theta_stride, double *rate, size_t rate_stride);
+int sphstab_growth_semidiscrete_kn(const sphstab_scene *sc, size_t count, const double *theta,
+                                   size_t theta_stride, double *rate, size_t rate_stride);
+int sphstab_eigenvalues_kn(const sphstab_scene *sc, size_t count, const double *theta,
+                           size_t theta_stride, double *re, double *im, size_t out_stride);
+
+/* The growth rate of the one mode theta (dim components) over count stress
+ * states: rho0[i * stride] and K[i * stride] (K NULL: the scene's K) in place
+ * of the scene's, everything else kept; each rate equals that of
+ * sphstab_growth_rate_k after sphstab_scene_set_material, to the last bit.
+ * The lattice sums of the mode are computed once (an h/dx x strain map at
+ * fixed theta costs O(1) per cell).  Same conventions as above. */
+int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, size_t count,
+                                  const double *rho0, const double *K, size_t stride, double *rate,
+                                  size_t rate_stride);
 
 /* ------------------------------------------------------------------------ */
 /* Searches over all modes                                                  */

@@ -1,0 +1,173 @@
+/* test_batch.c: the batch calls equal the per-mode calls bit for bit (every kernel, form, density; every lattice), with strides. */
+#include <stdlib.h>
+
+#include "check.h"
+#include "scenes.h"
+#include "sphstab.h"
+
+#define NT 37
+
+static int same(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+static void check_1d(const sphstab_params *p, const char *what)
+{
+  sphstab_scene *s = scene_or_exit(p);
+  double th[2 * NT], r[3 * NT], sv[3 * NT], g[2 * NT], re[5 * NT], im[5 * NT], rho0[3 * NT], K[3 * NT];
+  size_t i, k, n;
+  for (i = 0; i < NT; i++)
+    th[2 * i] = 3.14159265358979323846 * (double)i / (NT - 1);
+  check_int(sphstab_rs_n(s, NT, th, 2, r, sv, 3), SPHSTAB_OK, "%s: rs_n", what);
+  for (i = 0; i < NT; i++) {
+    double r1, s1, t = fabs(th[2 * i]);
+    sphstab_rs(s, t, &r1, &s1);
+    check_true(same(r[3 * i], r1) && same(sv[3 * i], s1), "%s: rs_n mode %zu", what, i);
+  }
+  check_int(sphstab_growth_rate_n(s, NT, th, 2, g, 2), SPHSTAB_OK, "%s: rate_n", what);
+  for (i = 0; i < NT; i++) {
+    double g1;
+    sphstab_growth_rate(s, fabs(th[2 * i]), &g1);
+    check_true(same(g[2 * i], g1), "%s: rate_n mode %zu", what, i);
+  }
+  check_int(sphstab_growth_semidiscrete_n(s, NT, th, 2, g, 2), SPHSTAB_OK, "%s: semi_n", what);
+  for (i = 0; i < NT; i++) {
+    double g1;
+    sphstab_growth_semidiscrete(s, fabs(th[2 * i]), &g1);
+    check_true(same(g[2 * i], g1), "%s: semi_n mode %zu", what, i);
+  }
+  check_int(sphstab_growth_factor_n(s, NT, th, 2, g, 2), SPHSTAB_OK, "%s: factor_n", what);
+  for (i = 0; i < NT; i++) {
+    double g1;
+    sphstab_growth_factor(s, fabs(th[2 * i]), &g1);
+    check_true(same(g[2 * i], g1), "%s: factor_n mode %zu", what, i);
+  }
+  check_int(sphstab_eigenvalues_n(s, NT, th, 2, re, im, 5), SPHSTAB_OK, "%s: eigenvalues_n", what);
+  for (i = 0; i < NT; i++) {
+    double e[3], f[3];
+    sphstab_eigenvalues(s, fabs(th[2 * i]), e, f, &n);
+    for (k = 0; k < n; k++)
+      check_true(same(re[5 * i + k], e[k]) && same(im[5 * i + k], f[k]), "%s: eig_n %zu", what, i);
+  }
+  /* Many stress states at one theta = set_material then the per-mode call. */
+  for (i = 0; i < NT; i++) {
+    rho0[3 * i] = p->rho0 * (0.9 + 0.2 * (double)i / NT);
+    K[3 * i] = p->bulk_modulus * (1.0 + 0.03 * (double)i);
+  }
+  for (k = 0; k < 3; k++) {
+    double t[1] = {k == 0 ? 0.0 : k == 1 ? 1.234 : 3.14159265358979323846};
+    sphstab_scene *c = scene_or_exit(p);
+    check_int(sphstab_growth_rate_materials(s, t, NT, rho0, K, 3, g, 2), SPHSTAB_OK,
+              "%s: materials", what);
+    for (i = 0; i < NT; i++) {
+      double g1;
+      sphstab_scene_set_material(c, rho0[3 * i], K[3 * i]);
+      sphstab_growth_rate_k(c, t, &g1);
+      check_true(same(g[2 * i], g1), "%s: materials state %zu theta %g", what, i, t[0]);
+    }
+    sphstab_scene_free(c);
+  }
+  sphstab_scene_free(s);
+}
+
+static void check_nd(const sphstab_params *p, const char *what)
+{
+  sphstab_scene *s = scene_or_exit(p);
+  int d = p->dim;
+  double th[4 * 16], r[10 * 16], sv[10 * 16], g[16], re[8 * 16], im[8 * 16], rho0[16];
+  size_t i, k, n;
+  for (i = 0; i < 16; i++)
+    for (k = 0; k < 4; k++)
+      th[4 * i + k] = -3.0 + 0.41 * (double)i + 0.77 * (double)k;
+  check_int(sphstab_rs_kn(s, 16, th, 4, r, sv, 10), SPHSTAB_OK, "%s: rs_kn", what);
+  for (i = 0; i < 16; i++) {
+    double r1[9], s1[9];
+    sphstab_rs_k(s, &th[4 * i], r1, s1);
+    for (k = 0; k < (size_t)(d * d); k++)
+      check_true(same(r[10 * i + k], r1[k]) && same(sv[10 * i + k], s1[k]), "%s: rs_kn %zu", what, i);
+  }
+  check_int(sphstab_growth_rate_kn(s, 16, th, 4, g, 1), SPHSTAB_OK, "%s: rate_kn", what);
+  for (i = 0; i < 16; i++) {
+    double g1;
+    sphstab_growth_rate_k(s, &th[4 * i], &g1);
+    check_true(same(g[i], g1), "%s: rate_kn %zu", what, i);
+  }
+  check_int(sphstab_growth_semidiscrete_kn(s, 16, th, 4, g, 1), SPHSTAB_OK, "%s: semi_kn", what);
+  for (i = 0; i < 16; i++) {
+    double g1;
+    sphstab_growth_semidiscrete_k(s, &th[4 * i], &g1);
+    check_true(same(g[i], g1), "%s: semi_kn %zu", what, i);
+  }
+  check_int(sphstab_eigenvalues_kn(s, 16, th, 4, re, im, 8), SPHSTAB_OK, "%s: eigenvalues_kn", what);
+  for (i = 0; i < 16; i++) {
+    double e[7], f[7];
+    sphstab_eigenvalues_k(s, &th[4 * i], e, f, &n);
+    for (k = 0; k < n; k++)
+      check_true(same(re[8 * i + k], e[k]) && same(im[8 * i + k], f[k]), "%s: eig_kn %zu", what, i);
+  }
+  for (i = 0; i < 16; i++)
+    rho0[i] = p->rho0 * (0.95 + 0.01 * (double)i);
+  check_int(sphstab_growth_rate_materials(s, th, 16, rho0, NULL, 1, g, 1), SPHSTAB_OK,
+            "%s: materials", what);
+  for (i = 0; i < 16; i++) {
+    double g1;
+    sphstab_scene *c = scene_or_exit(p);
+    sphstab_scene_set_material(c, rho0[i], p->bulk_modulus);
+    sphstab_growth_rate_k(c, th, &g1);
+    check_true(same(g[i], g1), "%s: materials %zu", what, i);
+    sphstab_scene_free(c);
+  }
+  sphstab_scene_free(s);
+}
+
+int main(void)
+{
+  static const sphstab_lattice lats[] = {SPHSTAB_LATTICE_SQUARE, SPHSTAB_LATTICE_HEXAGONAL,
+                                         SPHSTAB_LATTICE_CUBIC, SPHSTAB_LATTICE_BCC,
+                                         SPHSTAB_LATTICE_FCC};
+  size_t ik, f, d, il;
+  char what[96];
+  sphstab_params p;
+  int st;
+  test_begin("batch calls = per-mode calls bit for bit, 1D: every kernel, form, density");
+  for (ik = 0; ik < sphstab_kernel_count(); ik++)
+    for (f = 0; f < 4; f++)
+      for (d = 0; d < 3; d++) {
+        sphstab_params_init(&p);
+        p.kernel = sphstab_kernel_get(ik);
+        p.form = (sphstab_form)f;
+        p.density = (sphstab_density)d;
+        p.h = 1.37;
+        p.alpha = f % 2 ? 0.31 : 0.0;
+        snprintf(what, sizeof what, "%s form %zu density %zu", sphstab_kernel_name(p.kernel), f, d);
+        check_1d(&p, what);
+      }
+  test_end();
+  test_begin("batch calls = per-mode calls bit for bit, 2D/3D: every lattice, summation and continuity");
+  for (il = 0; il < 5; il++)
+    for (d = 1; d < 3; d++) {
+      sphstab_params_init(&p);
+      p.dim = il < 2 ? 2 : 3;
+      p.lattice = lats[il];
+      p.h = 1.21;
+      p.form = SPHSTAB_FORM_SYMMETRIC;
+      p.density = (sphstab_density)d;
+      p.alpha = d == 2 ? 0.4 : 0.0;
+      snprintf(what, sizeof what, "lattice %zu density %zu", il, d);
+      check_nd(&p, what);
+    }
+  test_end();
+  test_begin("batch calls: NULL arrays are EINVAL, count 0 is OK, a failing mode stops the batch");
+  sphstab_params_init(&p);
+  {
+    sphstab_scene *s = scene_or_exit(&p);
+    double th[3] = {0.5, NAN, 1.0}, g[3] = {-1, -1, -1};
+    check_int(sphstab_growth_rate_n(s, 3, NULL, 1, g, 1), SPHSTAB_EINVAL, "NULL theta");
+    check_int(sphstab_growth_rate_n(NULL, 3, th, 1, g, 1), SPHSTAB_EINVAL, "NULL scene");
+    check_int(sphstab_growth_rate_n(s, 0, NULL, 1, NULL, 1), SPHSTAB_OK, "count 0");
+    st = sphstab_growth_rate_n(s, 3, th, 1, g, 1);
+    check_int(st, SPHSTAB_EDOM, "NaN theta");
+    check_true(g[0] != -1 && g[2] == -1, "modes before the failure written, after it not");
+    sphstab_scene_free(s);
+  }
+  test_end();
+  return check_summary();
+}
