@@ -2,6 +2,8 @@
 #ifndef SPHSTAB_INTERNAL_H
 #define SPHSTAB_INTERNAL_H
 
+#include <pthread.h>
+
 #include "sphstab.h"
 
 /* Symbols shared between files of the library but not part of the API are
@@ -81,6 +83,14 @@ typedef struct {
 /* The generic path's plan (nd.h). */
 typedef struct sphstab__ndplan sphstab__ndplan;
 
+/* The 1D search grid: sums[i - 1] at theta_i = pi i / ngrid, i = 1..ngrid,
+ * filled on first use under lock (sphstab__grid_sums). */
+typedef struct {
+  pthread_mutex_t lock;
+  int ready;
+  sphstab__sums sums[];
+} sphstab__grid;
+
 struct sphstab_scene {
   sphstab_params p; /* as given (kernel and lattice resolved) */
   /* The scene computes in units of length 2^ea, mass 2^eb and time 2^ec,
@@ -107,7 +117,7 @@ struct sphstab_scene {
   double vabs;              /* sum of |vis_j|: with lw_kabs, lw_pabs it bounds |r|, |s| */
   size_t ngrid;            /* search grid theta_i = pi i / ngrid, i = 1..ngrid */
   size_t gcap;
-  sphstab__sums *grid;
+  sphstab__grid *grid;     /* its sums, on first use */
   /* Scalars: material, viscosity, form, dt. */
   double T;  /* stress, positive in tension */
   double c;  /* sound speed */
@@ -154,6 +164,9 @@ SPHSTAB_HIDDEN void sphstab__sums_eval(const sphstab_scene *s, double theta, uns
 /* The sums the scalar layer of s needs at theta in [0, pi]; theta = 0 and
  * theta = pi are served from the plan. */
 SPHSTAB_HIDDEN void sphstab__sums_at(const sphstab_scene *s, double theta, sphstab__sums *out);
+/* The search grid's sums of a 1D fast-path scene, filled on the first call
+ * (thread-safe). */
+SPHSTAB_HIDDEN const sphstab__sums *sphstab__grid_sums(const sphstab_scene *s);
 /* r and s from sums. */
 SPHSTAB_HIDDEN void sphstab__rs_from_sums(const sphstab_scene *s, const sphstab__sums *u,
                                           double *r, double *sv);

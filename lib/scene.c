@@ -11,8 +11,8 @@
  * A scene is planned in two layers.  The geometry layer (kernel, dim, dx, h,
  * epsilon, density estimator) holds the shells j dx <= kappa h with W_j,
  * W'_j, W''_j, the viscous shell factors, the sums at theta = pi and at the
- * long-wave limit, and the kernel sums on the search grid; it costs
- * O(n ngrid) = O(n^2).  The scalar layer (mass, rho0, K, alpha, dt, form)
+ * long-wave limit, in O(n); the kernel sums on the search grid, O(n ngrid) =
+ * O(n^2), only the searches need, so the first search fills them.  The scalar layer (mass, rho0, K, alpha, dt, form)
  * turns those sums into r and s with three coefficients and costs O(1), so a
  * map that varies the stress state re-plans only the scalars.
  *
@@ -34,32 +34,49 @@
 /* Search grid size: 32 points per period of the fastest term, cos(2 n theta). */
 static size_t grid_size(size_t n) { return 32 * (n + 1); }
 
-/* Allocate or grow the arrays for n shells and the grid; 0 on failure
- * (arrays unchanged). */
+/* Allocate the arrays for n shells and the (empty) search grid of a fresh
+ * scene; 0 on failure (what was allocated is released by release()). */
 static int reserve(sphstab_scene *s, size_t n)
 {
-  size_t ng = grid_size(n);
-  if (n > s->cap || s->w == NULL) {
-    size_t cap = n > 0 ? n : 1;
-    double *w = (double *)malloc(4 * cap * sizeof *w);
-    if (w == NULL)
-      return 0;
-    free(s->w);
-    s->w = w;
-    s->w1 = w + cap;
-    s->w2 = w + 2 * cap;
-    s->vis = w + 3 * cap;
-    s->cap = cap;
-  }
-  if (ng > s->gcap || s->grid == NULL) {
-    sphstab__sums *g = (sphstab__sums *)malloc(ng * sizeof *g);
-    if (g == NULL)
-      return 0;
+  size_t ng = grid_size(n), cap = n > 0 ? n : 1;
+  s->w = (double *)malloc(4 * cap * sizeof *s->w);
+  if (s->w == NULL)
+    return 0;
+  s->w1 = s->w + cap;
+  s->w2 = s->w + 2 * cap;
+  s->vis = s->w + 3 * cap;
+  s->cap = cap;
+  s->grid = (sphstab__grid *)malloc(sizeof *s->grid + ng * sizeof(sphstab__sums));
+  if (s->grid == NULL)
+    return 0;
+  if (pthread_mutex_init(&s->grid->lock, NULL) != 0) {
     free(s->grid);
-    s->grid = g;
-    s->gcap = ng;
+    s->grid = NULL;
+    return 0;
   }
+  s->grid->ready = 0;
+  s->gcap = ng;
   return 1;
+}
+
+const sphstab__sums *sphstab__grid_sums(const sphstab_scene *s)
+{
+  /* The grid is a cache of the plan, filled by the first search under the
+   * grid's lock: a scene used only for per-mode calls never pays its
+   * O(n ngrid), and searches on one const scene from several threads fill
+   * it once. */
+  sphstab__grid *g = s->grid;
+  pthread_mutex_lock(&g->lock);
+  if (!g->ready) {
+    size_t i;
+    for (i = 1; i < s->ngrid; i++)
+      sphstab__sums_eval(s, SPHSTAB__PI * (double)i / (double)s->ngrid, SPHSTAB__SUM_ALL,
+                         &g->sums[i - 1]);
+    g->sums[s->ngrid - 1] = s->pi_sums;
+    g->ready = 1;
+  }
+  pthread_mutex_unlock(&g->lock);
+  return g->sums;
 }
 
 /* Shells, pi sums, long-wave limits and the grid for the geometry of p.
@@ -70,7 +87,7 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
   double eta = p->h / p->dx, c1 = k->norm[0] / p->h, f[3];
   double lwk = 0, lwka = 0, s1p = 0, s1pa = 0, vabs = 0;
   int neighbour = p->density == SPHSTAB_DENSITY_NEIGHBOUR;
-  size_t j, i;
+  size_t j;
 
   s->n = sphstab__shell_count(k->kappa, eta);
   /* Round-off floors of the shell values: a W'_j or W''_j that should be 0
@@ -122,11 +139,8 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
   s->lw_press = neighbour ? 2.0 * s1p : 2.0 * s1p * s1p;
   s->lw_pabs = neighbour ? 2.0 * s1pa : 2.0 * s1pa * s1pa;
 
+  /* The search grid's sums are filled on first use (sphstab__grid_sums). */
   s->ngrid = grid_size(s->n);
-  for (i = 1; i < s->ngrid; i++)
-    sphstab__sums_eval(s, SPHSTAB__PI * (double)i / (double)s->ngrid, SPHSTAB__SUM_ALL,
-                       &s->grid[i - 1]);
-  s->grid[s->ngrid - 1] = s->pi_sums;
 }
 
 #define RHO_MIN 1e-75
@@ -227,7 +241,10 @@ static int same_geometry(const sphstab_params *a, const sphstab_params *b)
 static void release(sphstab_scene *s)
 {
   free(s->w);
-  free(s->grid);
+  if (s->grid != NULL) {
+    pthread_mutex_destroy(&s->grid->lock);
+    free(s->grid);
+  }
   sphstab__nd_free(s->nd);
 }
 

@@ -54,6 +54,7 @@ enum { OBJ_UP, OBJ_DTLIM, OBJ_RATE, OBJ_JURY };
 /* The records of one search over the modes of a scene (scene units). */
 typedef struct {
   const sphstab_scene *s;
+  const sphstab__sums *grid; /* the scene's search grid */
   double up, mp;      /* max (s -+ tol) / (1 - cos theta) */
   double dtl;         /* min dt limit */
   double rate, rtheta; /* max rate and its theta (ties: the larger theta) */
@@ -141,7 +142,7 @@ static double grid_theta(const sphstab_scene *s, size_t i)
 static double grid_value(const objective *o, size_t i)
 {
   mode md;
-  visit(o->rec, &o->rec->s->grid[i - 1], grid_theta(o->rec->s, i), &md);
+  visit(o->rec, &o->rec->grid[i - 1], grid_theta(o->rec->s, i), &md);
   return value(o, &md);
 }
 
@@ -270,6 +271,7 @@ static int search(const sphstab_scene *s, records *R)
   double th, f, lw, lwtol;
   int st;
   R->s = s;
+  R->grid = sphstab__grid_sums(s);
   R->up = R->mp = -HUGE_VAL;
   R->dtl = HUGE_VAL;
   R->rate = -HUGE_VAL;

@@ -249,6 +249,35 @@ static void *own_sims(void *arg)
   return NULL;
 }
 
+/* A shared const 2D scene whose zone grid is planned by the first search
+ * (under the plan's lock): every thread's verdict, dt_max and fastest mode
+ * equal the serial ones bit for bit. */
+typedef struct {
+  sphstab_verdict v;
+  double dtm, theta[3], rate;
+  int status;
+} nd_record;
+
+static nd_record nd_serial;
+
+static void nd_evaluate(const sphstab_scene *s, nd_record *out)
+{
+  memset(out, 0, sizeof *out);
+  out->status = sphstab_stability(s, &out->v, &out->dtm);
+  if (out->status == SPHSTAB_OK)
+    out->status = sphstab_max_growth_k(s, out->theta, &out->rate);
+}
+
+static void *shared_nd(void *arg)
+{
+  job *jb = (job *)arg;
+  nd_record got;
+  nd_evaluate(jb->shared, &got);
+  if (memcmp(&got, &nd_serial, sizeof got) != 0)
+    jb->mismatches++;
+  return NULL;
+}
+
 int main(void)
 {
   sphstab_kernel_def def;
@@ -301,6 +330,31 @@ int main(void)
   run(own_sims, NULL, "own simulations");
   for (i = 0; i < NSIM; i++)
     sphstab_scene_free(sim_scenes[i]);
+  test_end();
+
+  test_begin("threads searching one fresh shared 2D scene (zone grid planned on first use) match "
+             "the serial run bit for bit");
+  {
+    sphstab_params p;
+    sphstab_scene *ref, *nd;
+    sphstab_params_init(&p);
+    p.dim = 2;
+    p.lattice = SPHSTAB_LATTICE_HEXAGONAL;
+    p.density = SPHSTAB_DENSITY_SUMMATION;
+    p.form = SPHSTAB_FORM_SYMMETRIC;
+    p.h = 1.37;
+    p.alpha = 0.2;
+    ref = sphstab_scene_alloc(&p, &st);
+    nd = sphstab_scene_alloc(&p, &st);
+    check_true(ref != NULL && nd != NULL, "2D scenes");
+    if (ref != NULL && nd != NULL) {
+      nd_evaluate(ref, &nd_serial);
+      check_int(nd_serial.status, SPHSTAB_OK, "serial 2D search");
+      run(shared_nd, nd, "shared 2D scene");
+    }
+    sphstab_scene_free(ref);
+    sphstab_scene_free(nd);
+  }
   test_end();
 
   sphstab_kernel_free(uk);
