@@ -4,7 +4,7 @@
 
 #include <lapacke.h>
 
-#include "internal.h"
+#include "roots.h"
 
 /*
  * Leapfrog with the velocity of the viscous term lagged (docs/theory.md
@@ -30,30 +30,8 @@
  * with M = max(|beta|, sqrt|s| dt) so that beta^2 cannot overflow.
  */
 
-/* sqrt(s dt^2 + beta^2) when that is >= 0, else -sqrt(-(...)); overflow-safe. */
-static double signed_root(double sdt2, double beta)
-{
-  double m = fmax(fabs(beta), sqrt(fabs(sdt2)));
-  double d, x, y;
-  if (m == 0.0)
-    return 0.0;
-  x = beta / m;
-  y = sdt2 / m / m;
-  d = x * x + y;
-  return d >= 0.0 ? m * sqrt(d) : -m * sqrt(-d);
-}
-
 /* log1p(x) / x, 1 at x = 0: ln|lambda| / dt = g L(dt g) when |lambda| - 1 = dt g. */
 static double log1p_ratio(double x) { return x == 0.0 ? 1.0 : log1p(x) / x; }
-
-/* |lambda_max| - 1 of a real pair from B, beta = B - 1, q = sqrt(D) >= 0,
- * r dt and s dt^2, without cancellation. */
-static double excess(double B, double beta, double q, double rdt, double sdt2)
-{
-  if (B >= 0.0)
-    return beta >= 0.0 ? beta + q : (q - beta > 0.0 ? sdt2 / (q - beta) : 0.0);
-  return 2.0 + beta <= 0.0 ? -(2.0 + beta) + q : (2.0 * rdt - sdt2 - 4.0) / (q + 2.0 + beta);
-}
 
 /* The regime of ordinary time steps: s dt^2 and r dt representable with
  * full precision (or exactly 0).  This is the formulation of the comment
@@ -62,13 +40,13 @@ static void roots_plain(double r, double sv, double dt, double re[2], double im[
 {
   double rdt = r * dt, sdt2 = sv * dt * dt;
   double beta = 0.5 * (sdt2 - rdt), B = 1.0 + beta, C = 1.0 - rdt;
-  double q = signed_root(sdt2, beta);
+  double q = sphstab__signed_root(sdt2, beta);
   if (q >= 0.0) {
     double l1 = B >= 0.0 ? B + q : B - q;
     re[0] = l1;
     re[1] = l1 != 0.0 ? C / l1 : 0.0;
     im[0] = im[1] = 0.0;
-    *rate = log1p(excess(B, beta, q, rdt, sdt2)) / dt;
+    *rate = log1p(sphstab__excess(B, beta, q, rdt, sdt2)) / dt;
   } else {
     re[0] = re[1] = B;
     im[0] = -q;
@@ -84,7 +62,7 @@ static void roots_plain(double r, double sv, double dt, double re[2], double im[
  * As dt -> 0 the rate tends to the semi-discrete one, to a few eps. */
 static void roots_tiny(double r, double sv, double dt, double re[2], double im[2], double *rate)
 {
-  double b1 = 0.5 * (sv * dt - r), q1 = signed_root(sv, b1), rdt = r * dt;
+  double b1 = 0.5 * (sv * dt - r), q1 = sphstab__signed_root(sv, b1), rdt = r * dt;
   double B = 1.0 + dt * b1, C = 1.0 - rdt;
   if (q1 >= 0.0) {
     double q = dt * q1, l1 = B >= 0.0 ? B + q : B - q, g;
@@ -96,7 +74,7 @@ static void roots_tiny(double r, double sv, double dt, double re[2], double im[2
       *rate = g * log1p_ratio(dt * g);
     } else {
       /* r dt > 2: a root below -1 (damping overshoot), of order r dt. */
-      *rate = log1p(excess(B, dt * b1, q, rdt, dt * (sv * dt))) / dt;
+      *rate = log1p(sphstab__excess(B, dt * b1, q, rdt, dt * (sv * dt))) / dt;
     }
   } else {
     re[0] = re[1] = B;
@@ -114,7 +92,7 @@ static void roots_tiny(double r, double sv, double dt, double re[2], double im[2
 static void roots_huge(double r, double sv, double dt, double re[2], double im[2], double *rate)
 {
   double e = 1.0 / dt, pt = sv - r * e + 2.0 * e * e, qt = e * e - r * e;
-  double half = 0.5 * pt, disc = signed_root(-qt * e * e, half);
+  double half = 0.5 * pt, disc = sphstab__signed_root(-qt * e * e, half);
   if (disc >= 0.0) {
     double mu1 = half >= 0.0 ? half + disc : half - disc;
     re[0] = dt * dt * mu1;
@@ -130,8 +108,8 @@ static void roots_huge(double r, double sv, double dt, double re[2], double im[2
   }
 }
 
-#define ROOTS_TINY 0x1p-960
-#define ROOTS_HUGE 0x1p960
+#define ROOTS_TINY SPHSTAB__ROOTS_TINY
+#define ROOTS_HUGE SPHSTAB__ROOTS_HUGE
 
 void sphstab__roots(double r, double sv, double dt, double re[2], double im[2], double *rate)
 {
@@ -146,8 +124,15 @@ void sphstab__roots(double r, double sv, double dt, double re[2], double im[2], 
 
 double sphstab__rate(const sphstab_scene *s, double r, double sv)
 {
-  double re[2], im[2], rate;
-  sphstab__roots(r, sv, s->q.dt, re, im, &rate);
+  double dt = s->q.dt, rdt = r * dt, sdt2 = sv * dt * dt, rate;
+  if (sphstab__roots_plain_ok(sv, rdt, sdt2)) {
+    /* roots_plain's rate alone (the same operations, so the same bits):
+     * the maps and searches need no eigenvalues. */
+    rate = sphstab__rate_plain(rdt, sdt2, dt);
+  } else {
+    double re[2], im[2];
+    sphstab__roots(r, sv, dt, re, im, &rate);
+  }
   /* Continuity density adds the neutral root lambda = 1. */
   if (s->p.density == SPHSTAB_DENSITY_CONTINUITY && rate < 0.0)
     rate = 0.0;
@@ -332,15 +317,26 @@ int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double
 static int rs_at(const sphstab_scene *s, double theta, double *r, double *sv)
 {
   sphstab__sums u;
+  double sa = 0.0, ca = 1.0;
+  int planned;
   if (s->p.dim != 1)
     return SPHSTAB_ENOTSUP;
   if (!sphstab__theta_ok(theta))
     return SPHSTAB_EDOM;
-  sphstab__sums_at(s, theta, &u);
+  planned = theta == 0.0 || theta == SPHSTAB__PI;
+  if (planned) {
+    sphstab__sums_at(s, theta, &u);
+  } else {
+    /* Without the round-off scales, which s_clean_at forms only when s is
+     * small enough to need them (the same result). */
+    sa = sin(0.5 * theta);
+    ca = cos(0.5 * theta);
+    sphstab__sums_eval_sc(s, theta, sa, ca, sphstab__sums_what(s) | SPHSTAB__SUM_NOSCALE, &u);
+  }
   sphstab__rs_from_sums(s, &u, r, sv);
   if (!sphstab__finite(*r) || !sphstab__finite(*sv))
     return SPHSTAB_EDOM;
-  *sv = sphstab__s_clean(s, &u, *sv);
+  *sv = planned ? sphstab__s_clean(s, &u, *sv) : sphstab__s_clean_at(s, theta, sa, ca, *sv);
   return SPHSTAB_OK;
 }
 
@@ -353,7 +349,7 @@ int sphstab_growth_rate(const sphstab_scene *s, double theta, double *rate)
   if ((st = rs_at(s, theta, &r, &sv)) != SPHSTAB_OK)
     return st;
   g = sphstab__rate(s, r, sv);
-  if (!sphstab__finite(g) || sphstab__unscale(g, SPHSTAB__E_RATE(s), &g) != SPHSTAB_OK)
+  if (!sphstab__finite(g) || sphstab__unscale_by(g, s->to_rate, SPHSTAB__E_RATE(s), &g) != SPHSTAB_OK)
     return SPHSTAB_EDOM;
   *rate = g + 0.0; /* + 0.0: no -0 for a neutral mode */
   return SPHSTAB_OK;

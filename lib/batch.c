@@ -2,13 +2,151 @@
 #include <math.h>
 
 #include "nd.h"
+#include "roots.h"
+#include "shells.h"
 
 /*
- * Each batch function applies its per-mode twin to every mode, so that its
- * outputs are the twin's bit for bit; it skips only what the twin repeats
- * per call.  (The equispaced fast path and the shared lattice sums live in
- * the functions below, which the twins call too.)
+ * Each batch function gives its per-mode twin's outputs, computed without
+ * what the twin repeats per call: on the 1D fast path one loop over the
+ * modes with the scene's validation, sums selection and unit scale hoisted
+ * (bit for bit the twin's), and, when theta is equispaced (every theta_i
+ * within 8 eps of theta_0 + i (theta_1 - theta_0)), sin and cos of
+ * theta_i / 2 from a rotation recurrence restarted every RESTART modes
+ * instead of a sin and a cos per mode: equal to the twin's to round-off
+ * (the recurrence's relative error stays below RESTART eps, which the
+ * shell sums carry into r and s as a few eps of their terms' magnitudes).
+ * Elsewhere each mode calls the twin.
  */
+
+enum { OUT_RS, OUT_RATE, OUT_FACTOR, OUT_SEMI };
+
+/* 1 if theta[i * stride] is equispaced to 8 eps. */
+static int equispaced(const double *theta, size_t count, size_t stride)
+{
+  double t0, d;
+  size_t i;
+  if (count < 3)
+    return 0;
+  t0 = theta[0];
+  d = theta[stride] - t0;
+  for (i = 2; i < count; i++) {
+    double want = t0 + (double)i * d, got = theta[i * stride];
+    if (!(fabs(got - want) <= 8.0 * 2.220446049250313e-16 * fabs(got)))
+      return 0;
+  }
+  return 1;
+}
+
+/* One mode of the 1D fast path, with sin and cos of theta/2 given: the
+ * per-mode twin's operations (rs_at, sphstab__s_clean_at, sphstab__rate,
+ * the unit scale), inline, for the constant flags of the sums wanted.
+ * The result in *o1 (and r, s in *o1, *o2 for OUT_RS). */
+static inline int mode_1d(const sphstab_scene *sc, double t, double sa, double ca, int want_k,
+                          int want_v, int what, double ubk, double ubp, double *o1, double *o2)
+{
+  sphstab__sums u;
+  double r, sv, g, dt = sc->q.dt;
+  int planned = t == 0.0 || t == SPHSTAB__PI;
+  if (planned)
+    sphstab__sums_at(sc, t, &u); /* from the plan, as the twin */
+  else
+    sphstab__shell_loop(sc, 0.5 * t, sa, ca, want_k, 1, want_v, 0, &u);
+  sphstab__rs_from_sums(sc, &u, &r, &sv);
+  if (!sphstab__finite(r) || !sphstab__finite(sv))
+    return SPHSTAB_EDOM;
+  if (what == OUT_RS)
+    return sphstab__unscale_by(r, sc->to_rate, SPHSTAB__E_RATE(sc), o1) != SPHSTAB_OK ||
+                   sphstab__unscale_by(sv, sc->to_s, SPHSTAB__E_S(sc), o2) != SPHSTAB_OK
+               ? SPHSTAB_EDOM
+               : SPHSTAB_OK;
+  if (planned) {
+    sv = sphstab__s_clean(sc, &u, sv);
+  } else {
+    /* sphstab__s_clean_at's first test inline: above the bound of the
+     * scales' largest values, s stands. */
+    double pmax = sc->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? ubp * fabs(2.0 * sa * ca) : ubp;
+    if (!(fabs(sv) > ubk + pmax))
+      sv = sphstab__s_clean_at(sc, t, sa, ca, sv);
+  }
+  if (what == OUT_SEMI) {
+    g = sphstab__semi(r, sv);
+    if (sc->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0)
+      g = 0.0;
+  } else {
+    double rdt = r * dt, sdt2 = sv * dt * dt;
+    if (sphstab__roots_plain_ok(sv, rdt, sdt2)) {
+      g = sphstab__rate_plain(rdt, sdt2, dt);
+      if (sc->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0)
+        g = 0.0;
+    } else {
+      g = sphstab__rate(sc, r, sv);
+    }
+  }
+  if (what == OUT_FACTOR) {
+    g = exp(g * dt);
+    if (!sphstab__finite(g))
+      return SPHSTAB_EDOM;
+    *o1 = g;
+    return SPHSTAB_OK;
+  }
+  if (!sphstab__finite(g) || sphstab__unscale_by(g, sc->to_rate, SPHSTAB__E_RATE(sc), &g) != SPHSTAB_OK)
+    return SPHSTAB_EDOM;
+  *o1 = g + 0.0;
+  return SPHSTAB_OK;
+}
+
+/* The loop over the modes for constant flags. */
+static inline int loop_1d(const sphstab_scene *sc, size_t count, const double *theta, size_t ts,
+                          int what, double *out, double *out2, size_t os, int want_k, int want_v)
+{
+  double sd = 0.0, cd = 1.0, sa = 0.0, ca = 1.0, ubk, ubp;
+  int eq = equispaced(theta, count, ts);
+  size_t i;
+  /* The bounds of sphstab__s_clean_at, once. */
+  ubk = 1.02 * sc->ztol * fabs(sc->aK) * sc->kabs_max;
+  ubp = 1.02 * sc->ztol * fabs(sc->aP) *
+        (sc->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? sc->s1abs_max
+                                                    : sc->s1abs_max * sc->s1abs_max);
+  if (eq) {
+    double half = 0.5 * (theta[ts] - theta[0]);
+    sd = sin(half);
+    cd = cos(half);
+  }
+  for (i = 0; i < count; i++) {
+    double t = theta[i * ts];
+    int st;
+    if (!sphstab__theta_ok(t))
+      return SPHSTAB_EDOM;
+    if (eq && i % RESTART != 0) {
+      double x = sa * cd + ca * sd;
+      ca = ca * cd - sa * sd;
+      sa = x;
+    } else {
+      sa = sin(0.5 * t);
+      ca = cos(0.5 * t);
+    }
+    st = mode_1d(sc, t, sa, ca, want_k, want_v, what, ubk, ubp, &out[i * os],
+                 out2 != NULL ? &out2[i * os] : NULL);
+    if (st != SPHSTAB_OK)
+      return st;
+  }
+  return SPHSTAB_OK;
+}
+
+/* The 1D fast path over count modes: what selects the output. */
+static int batch_1d(const sphstab_scene *sc, size_t count, const double *theta, size_t ts,
+                    int what, double *out, double *out2, size_t os)
+{
+  unsigned sums = sphstab__sums_what(sc);
+  int k = (sums & SPHSTAB__SUM_KERN) != 0, v = (sums & SPHSTAB__SUM_VISC) != 0;
+  if (k && v)
+    return loop_1d(sc, count, theta, ts, what, out, out2, os, 1, 1);
+  if (k)
+    return loop_1d(sc, count, theta, ts, what, out, out2, os, 1, 0);
+  if (v)
+    return loop_1d(sc, count, theta, ts, what, out, out2, os, 0, 1);
+  return loop_1d(sc, count, theta, ts, what, out, out2, os, 0, 0);
+}
 
 int sphstab_rs_n(const sphstab_scene *sc, size_t count, const double *theta, size_t theta_stride,
                  double *r, double *s, size_t out_stride)
@@ -16,6 +154,8 @@ int sphstab_rs_n(const sphstab_scene *sc, size_t count, const double *theta, siz
   size_t i;
   if (sc == NULL || (count > 0 && (theta == NULL || r == NULL || s == NULL)))
     return SPHSTAB_EINVAL;
+  if (sc->p.dim == 1)
+    return batch_1d(sc, count, theta, theta_stride, OUT_RS, r, s, out_stride);
   for (i = 0; i < count; i++) {
     int st = sphstab_rs(sc, theta[i * theta_stride], &r[i * out_stride], &s[i * out_stride]);
     if (st != SPHSTAB_OK)
@@ -43,18 +183,24 @@ static int scalar_n(int (*f)(const sphstab_scene *, double, double *), const sph
 int sphstab_growth_rate_n(const sphstab_scene *sc, size_t count, const double *theta,
                           size_t theta_stride, double *rate, size_t rate_stride)
 {
+  if (sc != NULL && sc->p.dim == 1 && (count == 0 || (theta != NULL && rate != NULL)))
+    return batch_1d(sc, count, theta, theta_stride, OUT_RATE, rate, NULL, rate_stride);
   return scalar_n(sphstab_growth_rate, sc, count, theta, theta_stride, rate, rate_stride);
 }
 
 int sphstab_growth_factor_n(const sphstab_scene *sc, size_t count, const double *theta,
                             size_t theta_stride, double *factor, size_t factor_stride)
 {
+  if (sc != NULL && sc->p.dim == 1 && (count == 0 || (theta != NULL && factor != NULL)))
+    return batch_1d(sc, count, theta, theta_stride, OUT_FACTOR, factor, NULL, factor_stride);
   return scalar_n(sphstab_growth_factor, sc, count, theta, theta_stride, factor, factor_stride);
 }
 
 int sphstab_growth_semidiscrete_n(const sphstab_scene *sc, size_t count, const double *theta,
                                   size_t theta_stride, double *rate, size_t rate_stride)
 {
+  if (sc != NULL && sc->p.dim == 1 && (count == 0 || (theta != NULL && rate != NULL)))
+    return batch_1d(sc, count, theta, theta_stride, OUT_SEMI, rate, NULL, rate_stride);
   return scalar_n(sphstab_growth_semidiscrete, sc, count, theta, theta_stride, rate, rate_stride);
 }
 

@@ -2,6 +2,7 @@
 #ifndef SPHSTAB_INTERNAL_H
 #define SPHSTAB_INTERNAL_H
 
+#include <math.h>
 #include <pthread.h>
 
 #include "sphstab.h"
@@ -99,9 +100,12 @@ struct sphstab_scene {
    * coefficients below, and converts its answer back (sphstab__unscale). */
   sphstab_params q;
   int ea, eb, ec;
+  double to_rate, to_s; /* 2^E_RATE and 2^E_S as doubles (0 when out of range) */
   const sphstab_kernel *k;
   /* Geometry: depends on kernel, dx, h, mass, epsilon and the estimator. */
   size_t n;      /* shells */
+  double ztol;   /* sphstab__zero_tol(n): the round-off rule's factor */
+  double kabs_max, s1abs_max; /* sum 2 (|W''_j| + floor), sum (|W'_j| + floor): bounds of the scales */
   size_t cap;    /* allocated shells */
   double *w;     /* W_j, j = 1..n at index j - 1 */
   double *w1;    /* W'_j */
@@ -136,6 +140,13 @@ struct sphstab_scene {
   double aT, aq, aR;
 };
 
+static inline void sphstab__rs_from_sums(const sphstab_scene *s, const sphstab__sums *u, double *r,
+                                         double *sv)
+{
+  *r = s->visc_on ? s->aV * u->visc : 0.0;
+  *sv = s->aK * u->kern + s->aP * u->press;
+}
+
 /* A scene served by the generic path even in 1D (for tests that hold it
  * against the 1D fast path); as sphstab_scene_alloc otherwise. */
 SPHSTAB_HIDDEN sphstab_scene *sphstab__scene_alloc_generic(const sphstab_params *p, int *status);
@@ -157,25 +168,37 @@ SPHSTAB_HIDDEN size_t sphstab__terms(const sphstab_scene *s);
 #define SPHSTAB__SUM_PRESS 2u
 #define SPHSTAB__SUM_VISC 4u
 #define SPHSTAB__SUM_ALL 7u
+#define SPHSTAB__SUM_NOSCALE 8u /* skip the round-off scales kabs, pabs (left 0) */
 /* Sums at theta in (0, pi) for scene s (O(n); no allocation); the sums not
  * asked for are set to 0. */
 SPHSTAB_HIDDEN void sphstab__sums_eval(const sphstab_scene *s, double theta, unsigned what,
                                        sphstab__sums *out);
+/* The same with sin and cos of theta/2 given (a batch over equispaced
+ * theta computes them by a recurrence). */
+SPHSTAB_HIDDEN void sphstab__sums_eval_sc(const sphstab_scene *s, double theta, double sa,
+                                          double ca, unsigned what, sphstab__sums *out);
+/* Which sums the scalar layer of s needs (sphstab__sums_at's choice). */
+SPHSTAB_HIDDEN unsigned sphstab__sums_what(const sphstab_scene *s);
 /* The sums the scalar layer of s needs at theta in [0, pi]; theta = 0 and
  * theta = pi are served from the plan. */
 SPHSTAB_HIDDEN void sphstab__sums_at(const sphstab_scene *s, double theta, sphstab__sums *out);
 /* The search grid's sums of a 1D fast-path scene, filled on the first call
  * (thread-safe). */
 SPHSTAB_HIDDEN const sphstab__sums *sphstab__grid_sums(const sphstab_scene *s);
-/* r and s from sums. */
-SPHSTAB_HIDDEN void sphstab__rs_from_sums(const sphstab_scene *s, const sphstab__sums *u,
-                                          double *r, double *sv);
+/* r and s from sums (the definition is below the scene struct). */
+static inline void sphstab__rs_from_sums(const sphstab_scene *s, const sphstab__sums *u, double *r,
+                                         double *sv);
 /* Round-off scale of s from sums. */
 SPHSTAB_HIDDEN double sphstab__s_scale(const sphstab_scene *s, const sphstab__sums *u);
 /* s with the round-off rule applied: 0 when |s| is at most
  * sphstab__zero_tol(n) times its scale (a neutral mode), else s.  Every
  * growth rate, dt limit and verdict is decided on this value. */
 SPHSTAB_HIDDEN double sphstab__s_clean(const sphstab_scene *s, const sphstab__sums *u, double sv);
+/* The same for sums u taken without their scales (SPHSTAB__SUM_NOSCALE) at
+ * theta (sa, ca: sin and cos of theta/2): the same value, the scales formed
+ * only when s is small enough to need them. */
+SPHSTAB_HIDDEN double sphstab__s_clean_at(const sphstab_scene *s, double theta, double sa,
+                                          double ca, double sv);
 
 /* Roots of lambda^2 - 2B lambda + C with B = 1 + (s dt^2 - r dt)/2,
  * C = 1 - r dt, by decreasing modulus (the larger may be infinite for a
@@ -196,6 +219,25 @@ SPHSTAB_HIDDEN double sphstab__dt_limit(double r, double sv);
  * carries): SPHSTAB_OK with the result in *out when it is 0 or a normal
  * double, SPHSTAB_EDOM when it over- or underflows (not representable). */
 SPHSTAB_HIDDEN int sphstab__unscale(double x, int e, double *out);
+
+/* sphstab__unscale by a precomputed power of two scale = 2^e (exact: the
+ * product is correctly rounded, so it equals ldexp(x, e) wherever that is
+ * a normal double); scale 0 falls back to sphstab__unscale(x, e). */
+static inline int sphstab__unscale_by(double x, double scale, int e, double *out)
+{
+  double y;
+  if (scale == 0.0)
+    return sphstab__unscale(x, e, out);
+  if (x == 0.0) {
+    *out = x;
+    return SPHSTAB_OK;
+  }
+  y = x * scale;
+  if (!(fabs(y) >= 2.2250738585072014e-308 && y - y == 0.0))
+    return SPHSTAB_EDOM;
+  *out = y;
+  return SPHSTAB_OK;
+}
 
 /* Unit exponents of the quantities a scene returns, from its ea, eb, ec:
  * time, rate (1/time), s (1/time^2), stress, density, speed, criterion. */

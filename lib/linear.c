@@ -2,7 +2,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "internal.h"
+#include "shells.h"
 
 /*
  * docs/theory.md section 4 (paper Eqs. A.31, A.32 for nearest neighbours):
@@ -22,58 +22,53 @@
  * counted with at least the round-off floor of its kernel value (scene.c).
  */
 
-#define RESTART 16
+
+void sphstab__sums_eval_sc(const sphstab_scene *s, double theta, double sa, double ca,
+                           unsigned what, sphstab__sums *out)
+{
+  double a = 0.5 * theta;
+  int sc = (what & SPHSTAB__SUM_NOSCALE) == 0;
+  switch (what & SPHSTAB__SUM_ALL) {
+  case SPHSTAB__SUM_ALL:
+    if (sc)
+      sphstab__shell_loop(s, a, sa, ca, 1, 1, 1, 1, out);
+    else
+      sphstab__shell_loop(s, a, sa, ca, 1, 1, 1, 0, out);
+    break;
+  case SPHSTAB__SUM_KERN | SPHSTAB__SUM_PRESS:
+    if (sc)
+      sphstab__shell_loop(s, a, sa, ca, 1, 1, 0, 1, out);
+    else
+      sphstab__shell_loop(s, a, sa, ca, 1, 1, 0, 0, out);
+    break;
+  default:
+    sphstab__shell_loop(s, a, sa, ca, (what & SPHSTAB__SUM_KERN) != 0, (what & SPHSTAB__SUM_PRESS) != 0,
+               (what & SPHSTAB__SUM_VISC) != 0, sc, out);
+    break;
+  }
+}
 
 void sphstab__sums_eval(const sphstab_scene *s, double theta, unsigned what, sphstab__sums *out)
 {
-  double a = 0.5 * theta, sa = sin(a), ca = cos(a);
-  double sj = sa, cj = ca, kern = 0, kabs = 0, s1 = 0, s1abs = 0, visc = 0;
-  size_t j, n = s->n;
-  int want_k = (what & SPHSTAB__SUM_KERN) != 0, want_p = (what & SPHSTAB__SUM_PRESS) != 0;
-  int want_v = (what & SPHSTAB__SUM_VISC) != 0;
+  double a = 0.5 * theta;
+  sphstab__sums_eval_sc(s, theta, sin(a), cos(a), what, out);
+}
 
-  for (j = 1; j <= n; j++) {
-    double vers, sn;
-    if (j > 1) {
-      if (j % RESTART == 0) {
-        sj = sin((double)j * a);
-        cj = cos((double)j * a);
-      } else {
-        double t = sj * ca + cj * sa;
-        cj = cj * ca - sj * sa;
-        sj = t;
-      }
-    }
-    vers = 2.0 * sj * sj; /* 1 - cos j theta */
-    if (want_k) {
-      kern += s->w2[j - 1] * vers;
-      kabs += (fabs(s->w2[j - 1]) + s->w2floor) * vers;
-    }
-    if (want_p) {
-      sn = 2.0 * sj * cj; /* sin j theta */
-      s1 += s->w1[j - 1] * sn;
-      s1abs += (fabs(s->w1[j - 1]) + s->w1floor) * fabs(sn);
-    }
-    if (want_v)
-      visc -= s->vis[j - 1] * vers;
-  }
-  out->kern = kern;
-  out->kabs = kabs;
-  out->s1 = s1;
-  out->visc = visc;
-  if (s->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
-    double st = 2.0 * sa * ca; /* sin theta */
-    out->press = s1 * st;
-    out->pabs = s1abs * fabs(st);
-  } else {
-    out->press = s1 * s1;
-    out->pabs = s1abs * s1abs;
-  }
+/* The sums the scalar layer of s needs at theta in (0, pi). */
+unsigned sphstab__sums_what(const sphstab_scene *s)
+{
+  unsigned what = SPHSTAB__SUM_PRESS;
+  /* Skip what the scalars make irrelevant: the kernel term when
+   * c_T T = 0, the viscous term when alpha = 0. */
+  if (s->aK != 0.0)
+    what |= SPHSTAB__SUM_KERN;
+  if (s->visc_on)
+    what |= SPHSTAB__SUM_VISC;
+  return what;
 }
 
 void sphstab__sums_at(const sphstab_scene *s, double theta, sphstab__sums *out)
 {
-  unsigned what = SPHSTAB__SUM_PRESS;
   if (theta == 0.0) {
     memset(out, 0, sizeof *out);
     return;
@@ -82,19 +77,7 @@ void sphstab__sums_at(const sphstab_scene *s, double theta, sphstab__sums *out)
     *out = s->pi_sums;
     return;
   }
-  /* Skip what the scalars make irrelevant: the kernel term when
-   * c_T T = 0, the viscous term when alpha = 0. */
-  if (s->aK != 0.0)
-    what |= SPHSTAB__SUM_KERN;
-  if (s->visc_on)
-    what |= SPHSTAB__SUM_VISC;
-  sphstab__sums_eval(s, theta, what, out);
-}
-
-void sphstab__rs_from_sums(const sphstab_scene *s, const sphstab__sums *u, double *r, double *sv)
-{
-  *r = s->visc_on ? s->aV * u->visc : 0.0;
-  *sv = s->aK * u->kern + s->aP * u->press;
+  sphstab__sums_eval(s, theta, sphstab__sums_what(s), out);
 }
 
 double sphstab__s_scale(const sphstab_scene *s, const sphstab__sums *u)
@@ -104,7 +87,23 @@ double sphstab__s_scale(const sphstab_scene *s, const sphstab__sums *u)
 
 double sphstab__s_clean(const sphstab_scene *s, const sphstab__sums *u, double sv)
 {
-  return fabs(sv) <= sphstab__zero_tol(s->n) * sphstab__s_scale(s, u) ? 0.0 : sv;
+  return fabs(sv) <= s->ztol * sphstab__s_scale(s, u) ? 0.0 : sv;
+}
+
+double sphstab__s_clean_at(const sphstab_scene *s, double theta, double sa, double ca, double sv)
+{
+  /* The scales are below their largest values over theta (1 - cos <= 2,
+   * |sin| <= 1; 1.02 covers the rounding of the recurrences), so an s
+   * above that bound's tolerance is kept by the exact rule as well; only
+   * an s below it needs the exact scale, from a second pass. */
+  double st = 2.0 * sa * ca, pmax;
+  sphstab__sums w;
+  pmax = s->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? s->s1abs_max * fabs(st)
+                                                   : s->s1abs_max * s->s1abs_max;
+  if (fabs(sv) > 1.02 * s->ztol * (fabs(s->aK) * s->kabs_max + fabs(s->aP) * pmax))
+    return sv;
+  sphstab__sums_eval_sc(s, theta, sa, ca, sphstab__sums_what(s), &w);
+  return sphstab__s_clean(s, &w, sv);
 }
 
 int sphstab__theta_ok(double theta)
@@ -151,8 +150,8 @@ int sphstab_rs(const sphstab_scene *s, double theta, double *r, double *s_out)
   sphstab__sums_at(s, theta, &u);
   sphstab__rs_from_sums(s, &u, &rr, &ss);
   if (!sphstab__finite(rr) || !sphstab__finite(ss) ||
-      sphstab__unscale(rr, SPHSTAB__E_RATE(s), &rr) != SPHSTAB_OK ||
-      sphstab__unscale(ss, SPHSTAB__E_S(s), &ss) != SPHSTAB_OK)
+      sphstab__unscale_by(rr, s->to_rate, SPHSTAB__E_RATE(s), &rr) != SPHSTAB_OK ||
+      sphstab__unscale_by(ss, s->to_s, SPHSTAB__E_S(s), &ss) != SPHSTAB_OK)
     return SPHSTAB_EDOM;
   *r = rr;
   *s_out = ss;

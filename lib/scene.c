@@ -85,11 +85,12 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
 {
   const sphstab_kernel *k = s->k;
   double eta = p->h / p->dx, c1 = k->norm[0] / p->h, f[3];
-  double lwk = 0, lwka = 0, s1p = 0, s1pa = 0, vabs = 0;
+  double lwk = 0, lwka = 0, s1p = 0, s1pa = 0, vabs = 0, kmax = 0, smax = 0;
   int neighbour = p->density == SPHSTAB_DENSITY_NEIGHBOUR;
   size_t j;
 
   s->n = sphstab__shell_count(k->kappa, eta);
+  s->ztol = sphstab__zero_tol(s->n);
   /* Round-off floors of the shell values: a W'_j or W''_j that should be 0
    * (a shell on an inflection point) comes out as a few eps of the
    * function's largest value on the support, not of its own, which depends
@@ -113,6 +114,8 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
     s->w2[j - 1] = c1 / (p->h * p->h) * f[2];
     s->vis[j - 1] = p->h * u * s->w1[j - 1] / (u * u + p->epsilon * p->h * p->h);
     vabs += fabs(s->vis[j - 1]);
+    kmax += 2.0 * (fabs(s->w2[j - 1]) + s->w2floor);
+    smax += fabs(s->w1[j - 1]) + s->w1floor;
     if (j % 2 == 1) {
       /* 1 - cos(j pi) = 2 and cos(j pi) - 1 = -2 for odd j, 0 for even j. */
       s->pi_sums.kern += 2.0 * s->w2[j - 1];
@@ -135,6 +138,8 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
   s->lw_kern = lwk;
   s->lw_kabs = lwka;
   s->vabs = vabs;
+  s->kabs_max = kmax;
+  s->s1abs_max = smax;
   /* P/(1 - cos theta): S1 sin(theta) ~ s1p theta^2, S1^2 ~ s1p^2 theta^2. */
   s->lw_press = neighbour ? 2.0 * s1p : 2.0 * s1p * s1p;
   s->lw_pabs = neighbour ? 2.0 * s1pa : 2.0 * s1pa * s1pa;
@@ -215,6 +220,8 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
   s->q = q;
   s->eb = eb;
   s->ec = ec;
+  s->to_rate = ec > -1000 && ec < 1000 ? ldexp(1.0, -ec) : 0.0;
+  s->to_s = ec > -500 && ec < 500 ? ldexp(1.0, -2 * ec) : 0.0;
   s->rho = rho;
   s->T = T;
   s->c = c;

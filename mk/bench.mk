@@ -5,7 +5,7 @@
 # figures/bench_error_time.png), since its timings change on every run;
 # make update-bench copies them over the committed docs/.
 GNUPLOT ?= gnuplot
-BENCH_BIN := $(B)/bench/bench_map $(B)/bench/bench_error_time $(B)/bench/bench_sim
+BENCH_BIN := $(B)/bench/bench_map $(B)/bench/bench_error_time $(B)/bench/bench_sim $(B)/bench/bench_speed
 BENCH_OUT := $(B)/bench/report
 
 .PHONY: bench update-bench

@@ -1,7 +1,8 @@
-/* test_batch.c: the batch calls equal the per-mode calls bit for bit (every kernel, form, density; every lattice), with strides. */
+/* test_batch.c: the batch calls equal the per-mode calls (bit for bit, or to round-off over equispaced 1D theta) for every kernel, form, density and lattice, with strides. */
 #include <stdlib.h>
 
 #include "check.h"
+#include "oracle.h"
 #include "scenes.h"
 #include "sphstab.h"
 
@@ -9,13 +10,78 @@
 
 static int same(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
 
+/* Largest |x_i| over n values at a stride. */
+static double amax(const double *x, size_t n, size_t stride)
+{
+  double m = 0.0;
+  size_t i;
+  for (i = 0; i < n; i++)
+    m = fmax(m, fabs(x[i * stride]));
+  return m;
+}
+
+/*
+ * Equispaced theta: the batch takes sin and cos of theta/2 from a rotation
+ * recurrence, so its r and s are the per-mode ones to round-off.  The
+ * check is against the long-double oracle with test_analysis's tolerance
+ * for the per-mode calls (64 eps of the largest |r|, |s| over the modes:
+ * the shell sums' round-off), so that batch and per-mode calls meet the
+ * same bound on the same modes.  The rates are functions of (r, s): a root
+ * of the amplification quadratic moves by at most about sqrt(|ds|) + |dr|
+ * when s, r move by ds, dr (Hoelder-1/2 near a double root), so batch and
+ * per-mode rates agree to 2 (sqrt(ds) + dr) with ds, dr twice the r, s
+ * tolerance (both calls within it of the oracle), plus 1e-12 of the
+ * largest rate for the root formulas' own round-off (the rate functions'
+ * tolerance in test_analysis).  The factor exp(rate dt) moves by factor dt
+ * times that.
+ */
+static void check_1d_equispaced(const sphstab_params *p, sphstab_scene *s, const char *what)
+{
+  double th[NT], r[NT], sv[NT], g[NT], gm[NT], rs_scale = 0.0, ss_scale = 0.0, tr, ts, tg;
+  long double ro[NT], so[NT];
+  size_t i;
+  double dt = p->dt;
+  for (i = 0; i < NT; i++) {
+    th[i] = 3.14159265358979323846 * (double)i / (NT - 1);
+    oracle_rs(p, (long double)th[i], &ro[i], &so[i]);
+    rs_scale = fmax(rs_scale, fabs((double)ro[i]));
+    ss_scale = fmax(ss_scale, fabs((double)so[i]));
+  }
+  tr = 64 * DBL_EPSILON * rs_scale;
+  ts = 64 * DBL_EPSILON * ss_scale;
+  check_int(sphstab_rs_n(s, NT, th, 1, r, sv, 1), SPHSTAB_OK, "%s: rs_n", what);
+  for (i = 0; i < NT; i++) {
+    check_abs(r[i], (double)ro[i], tr, "%s: equispaced rs_n r, mode %zu", what, i);
+    check_abs(sv[i], (double)so[i], ts, "%s: equispaced rs_n s, mode %zu", what, i);
+  }
+  tg = 2.0 * (sqrt(2.0 * ts) + 2.0 * tr);
+  check_int(sphstab_growth_rate_n(s, NT, th, 1, g, 1), SPHSTAB_OK, "%s: rate_n", what);
+  for (i = 0; i < NT; i++)
+    sphstab_growth_rate(s, th[i], &gm[i]);
+  for (i = 0; i < NT; i++)
+    check_abs(g[i], gm[i], tg + 1e-12 * amax(gm, NT, 1), "%s: equispaced rate_n, mode %zu", what, i);
+  check_int(sphstab_growth_semidiscrete_n(s, NT, th, 1, g, 1), SPHSTAB_OK, "%s: semi_n", what);
+  for (i = 0; i < NT; i++)
+    sphstab_growth_semidiscrete(s, th[i], &gm[i]);
+  for (i = 0; i < NT; i++)
+    check_abs(g[i], gm[i], tg + 1e-12 * amax(gm, NT, 1), "%s: equispaced semi_n, mode %zu", what, i);
+  check_int(sphstab_growth_factor_n(s, NT, th, 1, g, 1), SPHSTAB_OK, "%s: factor_n", what);
+  for (i = 0; i < NT; i++) {
+    double f;
+    sphstab_growth_factor(s, th[i], &f);
+    check_abs(g[i], f, f * dt * tg + 1e-12 * f, "%s: equispaced factor_n, mode %zu", what, i);
+  }
+}
+
+/* Theta not equispaced: every batch output equals the per-mode call's
+ * bit for bit. */
 static void check_1d(const sphstab_params *p, const char *what)
 {
   sphstab_scene *s = scene_or_exit(p);
   double th[2 * NT], r[3 * NT], sv[3 * NT], g[2 * NT], re[5 * NT], im[5 * NT], rho0[3 * NT], K[3 * NT];
   size_t i, k, n;
   for (i = 0; i < NT; i++)
-    th[2 * i] = 3.14159265358979323846 * (double)i / (NT - 1);
+    th[2 * i] = 3.14159265358979323846 * (double)i / (NT - 1) * (1.0 - 0.01 * (double)(i % 5) / NT);
   check_int(sphstab_rs_n(s, NT, th, 2, r, sv, 3), SPHSTAB_OK, "%s: rs_n", what);
   for (i = 0; i < NT; i++) {
     double r1, s1, t = fabs(th[2 * i]);
@@ -65,6 +131,7 @@ static void check_1d(const sphstab_params *p, const char *what)
     }
     sphstab_scene_free(c);
   }
+  check_1d_equispaced(p, s, what);
   sphstab_scene_free(s);
 }
 
@@ -127,7 +194,7 @@ int main(void)
   char what[96];
   sphstab_params p;
   int st;
-  test_begin("batch calls = per-mode calls bit for bit, 1D: every kernel, form, density");
+  test_begin("batch calls = per-mode calls, 1D: bit for bit, and to round-off over equispaced theta; every kernel, form, density");
   for (ik = 0; ik < sphstab_kernel_count(); ik++)
     for (f = 0; f < 4; f++)
       for (d = 0; d < 3; d++) {
