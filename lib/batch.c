@@ -277,6 +277,48 @@ int sphstab_eigenvalues_kn(const sphstab_scene *sc, size_t count, const double *
   return SPHSTAB_OK;
 }
 
+/*
+ * A 1D state (rho0, K) at the mode of the sums u: what
+ * sphstab__set_material and the per-mode rate do, without writing the
+ * scene: the scalar plan's material layer (sphstab__material_plan, the same
+ * operations as plan_scalars), r and s from the sums, the round-off rule,
+ * the rate and the unit scale.  tmp is a shallow copy of sc whose
+ * coefficients and dt are overwritten.
+ */
+static int material_1d(const sphstab_scene *sc, sphstab_scene *tmp, const sphstab__sums *u,
+                       double rho0, double K, double *out)
+{
+  sphstab__coefs co;
+  double qr, qK, r, sv, g, dt;
+  int ec, st = sphstab__material_plan(sc, &sc->p, sc->eb, sc->q.mass, sc->q.h, sc->rho, rho0, K,
+                                      &ec, &qr, &qK, &dt, &co);
+  if (st != SPHSTAB_OK)
+    return st;
+  sphstab__coefs_store(tmp, &co);
+  tmp->q.dt = dt;
+  sphstab__rs_from_sums(tmp, u, &r, &sv);
+  if (!sphstab__finite(r) || !sphstab__finite(sv))
+    return SPHSTAB_EDOM;
+  sv = sphstab__s_clean(tmp, u, sv);
+  {
+    /* sphstab__rate's plain regime inline (roots.h): the same operations. */
+    double rdt = r * dt, sdt2 = sv * dt * dt;
+    if (sphstab__roots_plain_ok(sv, rdt, sdt2)) {
+      g = sphstab__rate_plain(rdt, sdt2, dt);
+      if (sc->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0)
+        g = 0.0;
+    } else {
+      g = sphstab__rate(tmp, r, sv);
+    }
+  }
+  if (!sphstab__finite(g) ||
+      sphstab__unscale_by(g, ec > -1000 && ec < 1000 ? sphstab__ldexp(1.0, -ec) : 0.0, -ec, &g) !=
+          SPHSTAB_OK)
+    return SPHSTAB_EDOM;
+  *out = g + 0.0;
+  return SPHSTAB_OK;
+}
+
 int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, size_t count,
                                   const double *rho0, const double *K, size_t stride, double *rate,
                                   size_t rate_stride)
@@ -305,24 +347,25 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
       sphstab__sums_at(sc, t, &u);
   }
   /* A shallow copy whose scalar layer is re-planned per state: it shares
-   * the caller's geometry (read only) and owns nothing. */
+   * the caller's geometry (read only) and owns nothing.  In 1D only its
+   * coefficients and dt change (material_1d); in 2D/3D
+   * sphstab__set_material re-plans it. */
   tmp = *sc;
   for (i = 0; i < count; i++) {
-    double k = K != NULL ? K[i * stride] : sc->p.bulk_modulus, g, r, sv;
-    int st = sphstab__set_material(&tmp, rho0[i * stride], k);
-    if (st != SPHSTAB_OK)
-      return st;
-    if (sc->generic) {
-      sphstab__mode md;
-      if ((st = sphstab__mode_at(&tmp, &ku, &md)) != SPHSTAB_OK ||
-          (st = sphstab__mode_rate(&tmp, &md, &g)) != SPHSTAB_OK)
+    double k = K != NULL ? K[i * stride] : sc->p.bulk_modulus, g, r0 = rho0[i * stride];
+    sphstab__mode md;
+    int st;
+    if (!sphstab__finite(r0) || !(r0 > 0.0) || !sphstab__finite(k) || !(k > 0.0))
+      return SPHSTAB_EDOM;
+    if (!sc->generic) {
+      if ((st = material_1d(sc, &tmp, &u, r0, k, &rate[i * rate_stride])) != SPHSTAB_OK)
         return st;
-    } else {
-      sphstab__rs_from_sums(&tmp, &u, &r, &sv);
-      if (!sphstab__finite(r) || !sphstab__finite(sv))
-        return SPHSTAB_EDOM;
-      g = sphstab__rate(&tmp, r, sphstab__s_clean(&tmp, &u, sv));
+      continue;
     }
+    if ((st = sphstab__set_material(&tmp, r0, k)) != SPHSTAB_OK ||
+        (st = sphstab__mode_at(&tmp, &ku, &md)) != SPHSTAB_OK ||
+        (st = sphstab__mode_rate(&tmp, &md, &g)) != SPHSTAB_OK)
+      return st;
     if (!sphstab__finite(g) || sphstab__unscale(g, SPHSTAB__E_RATE(&tmp), &g) != SPHSTAB_OK)
       return SPHSTAB_EDOM;
     rate[i * rate_stride] = g + 0.0;

@@ -4,6 +4,8 @@
 
 #include <math.h>
 #include <pthread.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "sphstab.h"
 
@@ -215,6 +217,128 @@ SPHSTAB_HIDDEN double sphstab__semi(double r, double sv);
  * r = s = 0; 0 for s > 0. */
 SPHSTAB_HIDDEN double sphstab__dt_limit(double r, double sv);
 
+/* ldexp(x, e) and ilogb(x) without the library calls on the common path:
+ * x times the double 2^e built from its bits when -1022 <= e <= 1023 (one
+ * correctly rounded multiplication by an exact power of two, which is
+ * ldexp's result, subnormal and overflowing results included); the
+ * exponent field of a normal x.  The libm calls elsewhere. */
+static inline double sphstab__ldexp(double x, int e)
+{
+  if (e >= -1022 && e <= 1023) {
+    uint64_t b = (uint64_t)(e + 1023) << 52;
+    double p;
+    memcpy(&p, &b, sizeof p);
+    return x * p;
+  }
+  return ldexp(x, e);
+}
+
+static inline int sphstab__ilogb(double x)
+{
+  uint64_t b;
+  int f;
+  memcpy(&b, &x, sizeof b);
+  f = (int)((b >> 52) & 0x7ff);
+  return f != 0 && f != 0x7ff ? f - 1023 : ilogb(x);
+}
+
+/* The time unit's exponent ec of a scene with length and mass exponents
+ * ea, eb (scene.c): c^2 = K rho0 / rho^2 with rho about m / dx^d, so lc2
+ * is about 2 log2 c in the length and mass units, and ec = ea -
+ * floor(lc2 / 2), so that scaling the inputs by powers of two shifts ec by
+ * exactly the time unit's power. */
+static inline int sphstab__unit_ec(int ea, int eb, int d, double rho0, double bulk_modulus)
+{
+  int lc2 = sphstab__ilogb(bulk_modulus) + sphstab__ilogb(rho0) - 2 * (eb - d * ea);
+  return ea - (lc2 >= 0 ? lc2 / 2 : -((1 - lc2) / 2));
+}
+
+/* The material's coefficients of a scene (scene units). */
+typedef struct {
+  double T, c, g, cT, aK, aP, aV, aT, aq, aR;
+} sphstab__coefs;
+
+/* The coefficients for the parameters p (form, density, alpha), the mass
+ * m, smoothing length h, uniform density rho, rho0 and K in scene units:
+ * sigma = -K (1 - rho0/rho) computed as -K (rho - rho0)/rho without
+ * cancellation (+ 0.0: no -0 at zero stress), c = sqrt(K rho0) / rho,
+ * g = sigma' / rho^2 - c_b T / rho^3 with c_T, c_b of the form, and the
+ * products the 1D and generic paths use: aK, aP, aV (1D) and
+ * M = aT T + aq t delta^T, R = aR V (nd.h).  One division; the rest
+ * multiplications by 1/rho (the per-state cost of a map over the stress
+ * state).  Callers check that the results are finite. */
+static inline void sphstab__coefs_eval(const sphstab_params *p, double m, double h, double rho,
+                                       double rho0, double K, sphstab__coefs *o)
+{
+  double ir = 1.0 / rho, ir2 = ir * ir, dsig, cb;
+  o->T = -K * ((rho - rho0) * ir) + 0.0;
+  o->c = sqrt(K * rho0) * ir;
+  dsig = -K * rho0 * ir2;
+  o->cT = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_DIFFERENCE ? 0.0 : 1.0;
+  cb = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_ASYMMETRIC ? 1.0 : 0.0;
+  o->g = dsig * ir2 - cb * o->T * ir2 * ir;
+  o->aK = 2.0 * m * o->cT * o->T * ir2;
+  o->aP = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2.0 * o->g * rho * rho : 4.0 * o->g * m * m;
+  o->aV = 2.0 * m * p->alpha * o->c * ir;
+  o->aT = m * o->cT * o->T * ir2;
+  o->aq = m * o->g;
+  o->aR = m * p->alpha * o->c * h * ir;
+}
+
+/* Write the coefficients into a scene. */
+static inline void sphstab__coefs_store(sphstab_scene *s, const sphstab__coefs *o)
+{
+  s->T = o->T;
+  s->c = o->c;
+  s->g = o->g;
+  s->cT = o->cT;
+  s->aK = o->aK;
+  s->aP = o->aP;
+  s->aV = o->aV;
+  s->aT = o->aT;
+  s->aq = o->aq;
+  s->aR = o->aR;
+}
+
+/* 1 if x is finite (x - x is NaN for NaN and infinities). */
+static inline int sphstab__finite(double x) { return x - x == 0.0; }
+/* 1 if x is a normal double (not 0, subnormal, infinite or NaN). */
+static inline int sphstab__normal(double x) { return x - x == 0.0 && fabs(x) >= 2.2250738585072014e-308; }
+
+/* The material layer of the scalar plan, for scene.c's plan_scalars and
+ * the many-states batch (the same operations, so the same bits): for the
+ * state (rho0, K) of a scene with the length exponent s->ea, the mass
+ * exponent eb, and m, h and the uniform density rho in scene units, the
+ * time exponent *ec, rho0, K and dt in scene units and the coefficients.
+ * SPHSTAB_EDOM when a scaled input is not a normal double, or when a
+ * coefficient or the bounds on |s| and |r| over theta are not finite:
+ * |1 - cos j theta| <= 2 j^2, |S1 sin theta| and S1^2 are below lw_pabs / 2,
+ * and |r| <= 2 aV sum |vis_j|; they are not finite when a shell value is
+ * not (C_1 / h^3 overflowing even in scene units), and then neither is
+ * some s or r.  (The roots handle any dt: amplify.c.) */
+static inline int sphstab__material_plan(const sphstab_scene *s, const sphstab_params *p, int eb,
+                                         double m, double h, double rho, double rho0, double K,
+                                         int *ec, double *qrho0, double *qK, double *qdt,
+                                         sphstab__coefs *co)
+{
+  int d = p->dim, ea = s->ea, e = sphstab__unit_ec(ea, eb, d, rho0, K);
+  double sb, rb;
+  *ec = e;
+  *qrho0 = sphstab__ldexp(rho0, d * ea - eb);
+  *qK = sphstab__ldexp(K, 2 * e - eb - (2 - d) * ea);
+  *qdt = sphstab__ldexp(p->dt, -e);
+  if (!sphstab__normal(*qrho0) || !sphstab__normal(*qK) || !sphstab__normal(*qdt))
+    return SPHSTAB_EDOM;
+  sphstab__coefs_eval(p, m, h, rho, *qrho0, *qK, co);
+  sb = 3.0 * (fabs(co->aK) * s->lw_kabs + fabs(co->aP) * s->lw_pabs);
+  rb = 2.0 * co->aV * s->vabs;
+  if (!sphstab__finite(co->T) || !sphstab__finite(co->c) || !sphstab__finite(co->g) ||
+      !sphstab__finite(co->aK) || !sphstab__finite(co->aP) || !sphstab__finite(co->aV) ||
+      !sphstab__finite(sb) || !sphstab__finite(rb))
+    return SPHSTAB_EDOM;
+  return SPHSTAB_OK;
+}
+
 /* The answer x, in scene units, times 2^e (the power of the unit it
  * carries): SPHSTAB_OK with the result in *out when it is 0 or a normal
  * double, SPHSTAB_EDOM when it over- or underflows (not representable). */
@@ -255,8 +379,6 @@ static inline int sphstab__unscale_by(double x, double scale, int e, double *out
  * SPHSTAB_EDOM if an entry is not finite or not representable. */
 SPHSTAB_HIDDEN int sphstab__to_user(const sphstab_scene *s, const double *m, size_t n, double *a);
 
-/* 1 if x is finite (x - x is NaN for NaN and infinities). */
-static inline int sphstab__finite(double x) { return x - x == 0.0; }
 /* 1 if theta is finite and in [0, pi]. */
 SPHSTAB_HIDDEN int sphstab__theta_ok(double theta);
 

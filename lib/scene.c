@@ -152,34 +152,26 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
 #define RHO_MAX 1e75
 
 /* 1 if x is a normal double (not 0, subnormal, infinite or NaN). */
-static int normal(double x) { return sphstab__finite(x) && fabs(x) >= DBL_MIN; }
+static int normal(double x) { return sphstab__normal(x); }
 
 /* The scalar layer: the unit exponents eb and ec (ea is the geometry's),
  * the parameters in scene units, and the coefficients.  Returns
  * SPHSTAB_EDOM if a derived quantity is not finite (parameters outside the
  * representable range even in scene units: a uniform density more than
  * 1e75 from m / dx^d, or c dt / dx below 1e-308). */
-static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
+static int plan_scalars(sphstab_scene *s, const sphstab_params *p, double rho0, double bulk_modulus)
 {
-  sphstab_params q = *p;
-  double rho, ir, ir2, T, c, dsig, cb, cT, g, aK, aP, aV, sb, rb, m, K;
-  int d = p->dim, ea = s->ea, eb = ilogb(p->mass), ec, lc2;
+  struct {
+    double dx, h, mass, rho0, bulk_modulus, dt;
+  } q;
+  sphstab__coefs co;
+  double rho, m;
+  int ea = s->ea, eb = sphstab__ilogb(p->mass), ec, st;
 
-  /* c^2 = K rho0 / rho^2 with rho about m / dx^d: lc2 is about 2 log2 c.
-   * floor(lc2 / 2), so that scaling the inputs by powers of two shifts ec
-   * by exactly the time unit's power. */
-  lc2 = ilogb(p->bulk_modulus) + ilogb(p->rho0) - 2 * (eb - d * ea);
-  ec = ea - (lc2 >= 0 ? lc2 / 2 : -((1 - lc2) / 2));
-  q.dx = ldexp(p->dx, -ea);
-  q.h = ldexp(p->h, -ea);
-  q.mass = ldexp(p->mass, -eb);
-  q.rho0 = ldexp(p->rho0, d * ea - eb);
-  q.bulk_modulus = ldexp(p->bulk_modulus, 2 * ec - eb - (2 - d) * ea);
-  q.dt = ldexp(p->dt, -ec);
-  if (!normal(q.rho0) || !normal(q.bulk_modulus) || !normal(q.dt))
-    return SPHSTAB_EDOM;
+  q.dx = sphstab__ldexp(p->dx, -ea);
+  q.h = sphstab__ldexp(p->h, -ea);
+  q.mass = sphstab__ldexp(p->mass, -eb);
   m = q.mass;
-  K = q.bulk_modulus;
   if (p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
     rho = m / q.dx;
   } else {
@@ -189,52 +181,30 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
   }
   /* rho^4 enters g: outside RHO_MIN..RHO_MAX (in scene units, where m/dx
    * is about 1) it would overflow or underflow and the coefficients would
-   * be silently wrong.  Inside, one division and multiplications by 1/rho
-   * (this is the per-cell cost of a map over the stress state). */
+   * be silently wrong. */
   if (!(rho > RHO_MIN && rho < RHO_MAX))
     return SPHSTAB_EDOM;
-  ir = 1.0 / rho;
-  ir2 = ir * ir;
-  /* sigma = -K (1 - rho0/rho) = -K (rho - rho0)/rho, without cancellation. */
-  T = -K * ((rho - q.rho0) * ir) + 0.0; /* + 0.0: no -0 at zero stress */
-  c = sqrt(K * q.rho0) * ir;
-  dsig = -K * q.rho0 * ir2;
-  /* The form: c_T multiplies the kernel term, b = -c_b T / rho^3 adds to g. */
-  cT = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_DIFFERENCE ? 0.0 : 1.0;
-  cb = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_ASYMMETRIC ? 1.0 : 0.0;
-  g = dsig * ir2 - cb * T * ir2 * ir;
-  aK = 2.0 * m * cT * T * ir2;
-  aP = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2.0 * g * rho * rho : 4.0 * g * m * m;
-  aV = 2.0 * m * p->alpha * c * ir;
-  /* Bounds on |s| and |r| over theta and on the long-wave limits:
-   * |1 - cos j theta| <= 2 j^2, |S1 sin theta| and S1^2 are below
-   * lw_pabs / 2, and |r| <= 2 aV sum |vis_j|.  They are not finite when a
-   * shell value is not (C_1 / h^3 overflowing even in scene units), and
-   * then neither is some s or r.  (The roots handle any dt: amplify.c.) */
-  sb = 3.0 * (fabs(aK) * s->lw_kabs + fabs(aP) * s->lw_pabs);
-  rb = 2.0 * aV * s->vabs;
-  if (!sphstab__finite(T) || !sphstab__finite(c) || !sphstab__finite(g) ||
-      !sphstab__finite(aK) || !sphstab__finite(aP) || !sphstab__finite(aV) ||
-      !sphstab__finite(sb) || !sphstab__finite(rb))
-    return SPHSTAB_EDOM;
-  s->q = q;
+  st = sphstab__material_plan(s, p, eb, m, q.h, rho, rho0, bulk_modulus, &ec, &q.rho0,
+                              &q.bulk_modulus, &q.dt, &co);
+  if (st != SPHSTAB_OK)
+    return st;
+  /* p is the scene's own parameters when only the material changes
+   * (sphstab__set_material): then q's other fields stand. */
+  if (p != &s->p)
+    s->q = *p;
+  s->q.dx = q.dx;
+  s->q.h = q.h;
+  s->q.mass = q.mass;
+  s->q.rho0 = q.rho0;
+  s->q.bulk_modulus = q.bulk_modulus;
+  s->q.dt = q.dt;
   s->eb = eb;
   s->ec = ec;
-  s->to_rate = ec > -1000 && ec < 1000 ? ldexp(1.0, -ec) : 0.0;
-  s->to_s = ec > -500 && ec < 500 ? ldexp(1.0, -2 * ec) : 0.0;
+  s->to_rate = ec > -1000 && ec < 1000 ? sphstab__ldexp(1.0, -ec) : 0.0;
+  s->to_s = ec > -500 && ec < 500 ? sphstab__ldexp(1.0, -2 * ec) : 0.0;
   s->rho = rho;
-  s->T = T;
-  s->c = c;
-  s->g = g;
-  s->cT = cT;
-  s->aK = aK;
-  s->aP = aP;
-  s->aV = aV;
+  sphstab__coefs_store(s, &co);
   s->visc_on = p->alpha > 0.0;
-  /* The generic path's scalars (nd.h): M = aT T + aq t delta^T, R = aR V. */
-  s->aT = m * cT * T * ir2;
-  s->aq = m * g;
-  s->aR = m * p->alpha * c * q.h * ir;
   return SPHSTAB_OK;
 }
 
@@ -271,7 +241,7 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
   q.lattice = sphstab__lattice_resolve(&q);
   if (!fresh && same_geometry(&q, &s->p)) {
     /* plan_scalars writes the scene only once every check has passed. */
-    st = plan_scalars(s, &q);
+    st = plan_scalars(s, &q, q.rho0, q.bulk_modulus);
     if (st == SPHSTAB_OK)
       s->p = q;
     return st;
@@ -298,7 +268,7 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
     release(&tmp);
     return st;
   }
-  st = plan_scalars(&tmp, &q);
+  st = plan_scalars(&tmp, &q, q.rho0, q.bulk_modulus);
   if (st != SPHSTAB_OK) {
     release(&tmp);
     return st;
@@ -367,17 +337,13 @@ int sphstab_scene_set_material(sphstab_scene *s, double rho0, double bulk_modulu
 
 int sphstab__set_material(sphstab_scene *s, double rho0, double bulk_modulus)
 {
-  sphstab_params q;
   int st;
   if (!sphstab__finite(rho0) || !(rho0 > 0.0) || !sphstab__finite(bulk_modulus) ||
       !(bulk_modulus > 0.0))
     return SPHSTAB_EDOM;
-  q = s->p;
-  q.rho0 = rho0;
-  q.bulk_modulus = bulk_modulus;
   /* Only the scalar layer depends on them; it writes the scene only once
    * its checks have passed. */
-  st = plan_scalars(s, &q);
+  st = plan_scalars(s, &s->p, rho0, bulk_modulus);
   if (st == SPHSTAB_OK) {
     s->p.rho0 = rho0;
     s->p.bulk_modulus = bulk_modulus;
@@ -423,7 +389,7 @@ int sphstab__unscale(double x, int e, double *res)
     *res = x;
     return SPHSTAB_OK;
   }
-  y = ldexp(x, e);
+  y = sphstab__ldexp(x, e);
   if (!normal(y))
     return SPHSTAB_EDOM;
   *res = y;

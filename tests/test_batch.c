@@ -236,5 +236,36 @@ int main(void)
     sphstab_scene_free(s);
   }
   test_end();
+  test_begin("materials batch: extreme and invalid states give the status of set_material and the per-mode call");
+  {
+    static const double st_rho0[] = {1.0, 1e-300, 1e300, 1.0, 1.0, NAN, -1.0, 1.0, 1e150};
+    static const double st_K[] = {1.0, 1.0, 1.0, 1e-300, 1e300, 1.0, 1.0, INFINITY, 1e150};
+    size_t is, id;
+    for (id = 0; id < 2; id++)
+      for (is = 0; is < sizeof st_K / sizeof st_K[0]; is++) {
+        double t[3] = {2.5, 0.7, 0.3}, g = -1.0, g1 = -2.0;
+        int sb, sm;
+        sphstab_scene *s, *c;
+        sphstab_params_init(&p);
+        if (id == 1) {
+          p.dim = 2;
+          p.lattice = SPHSTAB_LATTICE_SQUARE;
+          p.density = SPHSTAB_DENSITY_SUMMATION;
+        }
+        p.alpha = 0.5;
+        s = scene_or_exit(&p);
+        c = scene_or_exit(&p);
+        sb = sphstab_growth_rate_materials(s, t, 1, &st_rho0[is], &st_K[is], 1, &g, 1);
+        sm = sphstab_scene_set_material(c, st_rho0[is], st_K[is]);
+        if (sm == SPHSTAB_OK)
+          sm = sphstab_growth_rate_k(c, t, &g1);
+        check_int(sb, sm, "dim %zu state %zu: status", id + 1, is);
+        if (sb == SPHSTAB_OK && sm == SPHSTAB_OK)
+          check_true(same(g, g1), "dim %zu state %zu: rate %g, per-mode %g", id + 1, is, g, g1);
+        sphstab_scene_free(s);
+        sphstab_scene_free(c);
+      }
+  }
+  test_end();
   return check_summary();
 }
