@@ -323,7 +323,7 @@ int main(int argc, char **argv)
   else
     printf("| NumPy | not run (python3-numpy missing) | | |\n");
   printf("\nRatios (of the medians): per-mode / NumPy %.2fx (target >= 3), batch / NumPy %.2fx "
-         "(target >= 10), floor / batch %.2f (target <= 1.5: the batch calls within 1.5x of the "
+         "(target >= 10), batch / floor %.2f (target <= 1.5: the batch calls within 1.5x of the "
          "floor).\n\n",
          np_time / med[0], np_time / med[1], med[1] / med[2]);
   {

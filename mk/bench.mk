@@ -1,6 +1,7 @@
 # bench.mk: make bench: the benchmarks of docs/benchmarks.md (bench/).  Not
 # part of make test: timings never are.  Takes about two minutes of CPU (most
-# of it the simulated rows of bench_error_time; longer on a loaded machine).
+# of it the simulated rows of bench_error_time, plus the callgrind counts of
+# bench_speed when valgrind is installed; longer on a loaded machine).
 # make bench writes the report under $(B)/bench/report/ (benchmarks.md and
 # figures/bench_error_time.png), since its timings change on every run;
 # make update-bench copies them over the committed docs/.
@@ -14,7 +15,7 @@ $(B)/bench/%: bench/%.c $(STATIC)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(STATIC) $(LIBS)
 
-bench: $(BENCH_BIN)
+bench: $(BENCH_BIN) $(B)/examples/stability_map
 	@if [ "$(SANITIZE)" = 1 ]; then echo "make bench: not with SANITIZE=1 (sanitized timings)"; exit 1; fi
 	@B=$(B) BENCH_OUT=$(BENCH_OUT) BENCH_CC='$(CC)' BENCH_CFLAGS='$(CFLAGS)' GNUPLOT='$(GNUPLOT)' \
 	    sh bench/report.sh

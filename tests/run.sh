@@ -5,32 +5,56 @@
 # neither tracks nor ignores (a test writing into the source tree): the
 # untracked files before and after are compared, so a developer's own
 # untracked files do not count.
+# Tests run TEST_JOBS at a time (default: the number of cores), each
+# claimed by the first free worker (mkdir is atomic); their output is
+# printed in the order given, each test's as soon as it and those before it
+# have finished.
 wrap=""
 if [ "${1:-}" = "-w" ]; then wrap=$2; shift 2; fi
 passed=0; failed=0
 log=${TMPDIR:-/tmp}/sphstab-test.$$
+work=$(mktemp -d "${TMPDIR:-/tmp}/sphstab-run.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+jobs=${TEST_JOBS:-$(nproc 2>/dev/null || echo 1)}
 untracked() { git status --porcelain --untracked-files=all 2>/dev/null | sed -n 's/^?? //p' | LC_ALL=C sort; }
 tree=no
 if git rev-parse --is-inside-work-tree > /dev/null 2>&1; then
   tree=yes
   untracked > "$log.before"
 fi
+worker() {
+  i=0
+  for t in "$@"; do
+    i=$((i + 1))
+    mkdir "$work/claim.$i" 2>/dev/null || continue
+    case "$t" in
+    *.sh) sh "$t" > "$work/log.$i" 2>&1 ;;
+    *) $wrap "$t" > "$work/log.$i" 2>&1 ;;
+    esac
+    echo $? > "$work/rc.$i.tmp" && mv "$work/rc.$i.tmp" "$work/rc.$i"
+  done
+}
+w=0
+while [ $w -lt "$jobs" ]; do
+  worker "$@" &
+  w=$((w + 1))
+done
+i=0
 for t in "$@"; do
+  i=$((i + 1))
   name=$(basename "$t")
-  case "$t" in
-  *.sh) sh "$t" > "$log" 2>&1 ;;
-  *) $wrap "$t" > "$log" 2>&1 ;;
-  esac
-  rc=$?
-  cat "$log"
-  p=$(grep -c '^PASS: ' "$log")
-  f=$(grep -c '^FAIL: ' "$log")
+  while [ ! -e "$work/rc.$i" ]; do sleep 1; done
+  rc=$(cat "$work/rc.$i")
+  cat "$work/log.$i"
+  p=$(grep -c '^PASS: ' "$work/log.$i")
+  f=$(grep -c '^FAIL: ' "$work/log.$i")
   if [ "$rc" -ne 0 ] && [ "$f" -eq 0 ]; then
     echo "FAIL: $name exited with status $rc"
     f=1
   fi
   passed=$((passed + p)); failed=$((failed + f))
 done
+wait
 if [ $tree = yes ]; then
   untracked > "$log.after"
   new=$(LC_ALL=C comm -13 "$log.before" "$log.after" | tr '\n' ' ')
@@ -40,6 +64,5 @@ if [ $tree = yes ]; then
   fi
   rm -f "$log.before" "$log.after"
 fi
-rm -f "$log"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
