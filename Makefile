@@ -107,7 +107,7 @@ TEST_PROGS := $(TEST_BIN) $(B)/tests/cxx_header
 TEST_SCRIPTS := $(wildcard tests/test_*.sh)
 
 test: $(TEST_PROGS) $(EXAMPLE_BIN)
-	@B=$(B) sh tests/run.sh $(TEST_PROGS) $(TEST_SCRIPTS)
+	@B=$(B) SPHSTAB_TEST_QUICK=$(if $(filter 1,$(SANITIZE)),1,0) sh tests/run.sh $(TEST_PROGS) $(TEST_SCRIPTS)
 check: test
 
 map: $(B)/examples/stability_map

@@ -37,6 +37,7 @@
  * 3. Planning cost against the number of shells: sphstab_scene_alloc alone
  *    (the grid is filled on first use) and alloc + the grid (what every
  *    scene cost before, when the grid was planned eagerly).
+ * 4. A 3D zone search on 1 and 2 threads (sphstab_scene_set_threads).
  * Output: markdown on stdout (bench/report.sh appends it to the report).
  * Usage: bench_speed [NUMPY_TIMES.tsv NUMPY_VALUES.bin]
  *        bench_speed --only per-mode|batch|floor|materials|direct
@@ -228,6 +229,40 @@ static void time_methods(const method *m, int nm, double **outs, double *med)
     med[k] = median(t[k], REPS);
 }
 
+/* A 3D zone search (fcc, summation, h/dx 1.5: an unstable scene, about
+ * 0.5 s serial) on a fresh scene, grid included, on 1 and 2 threads; the
+ * answers must agree to the bit. */
+static void zone_threads(void)
+{
+  double t[2][REPS], v[2][2];
+  int r, k;
+  for (r = 0; r < REPS; r++)
+    for (k = 0; k < 2; k++) {
+      sphstab_params p;
+      sphstab_scene *s;
+      sphstab_verdict vd;
+      double t0 = now(), th[3];
+      sphstab_params_init(&p);
+      p.dim = 3;
+      p.lattice = SPHSTAB_LATTICE_FCC;
+      p.density = SPHSTAB_DENSITY_SUMMATION;
+      p.h = 1.5;
+      p.alpha = 0.2;
+      s = sphstab_scene_alloc(&p, NULL);
+      sphstab_scene_set_threads(s, k + 1);
+      sphstab_stability(s, &vd, &v[k][0]);
+      sphstab_max_growth_k(s, th, &v[k][1]);
+      t[k][r] = now() - t0;
+      sphstab_scene_free(s);
+    }
+  printf("A 3D search (fcc, summation density, h/dx 1.5, alpha 0.2: sphstab_stability and "
+         "sphstab_max_growth_k on a fresh scene, the zone grid included), "
+         "sphstab_scene_set_threads 1 and 2: %.3g s and %.3g s (medians of %d, interleaved), "
+         "%.2fx; dt_max and rate %s.\n\n",
+         median(t[0], REPS), median(t[1], REPS), REPS, median(t[0], REPS) / median(t[1], REPS),
+         memcmp(v[0], v[1], sizeof v[0]) == 0 ? "bit for bit the same" : "DIFFERENT (a defect)");
+}
+
 static void planning(void)
 {
   static const double hdx[] = {1.0, 4.0, 16.0, 64.0, 256.0, 1024.0};
@@ -338,6 +373,8 @@ int main(int argc, char **argv)
   printf("Planning cost against the number of shells (the search grid is now filled by the "
          "first search; a scene used only for per-mode calls pays the first column):\n\n");
   planning();
+  printf("\n");
+  zone_threads();
   for (k = 0; k < 5; k++)
     free(v[k]);
   return 0;

@@ -138,6 +138,7 @@ struct sphstab_scene {
    * aR = m alpha c h / rho).  generic is 1 for dim 2 and 3, and for a 1D
    * scene planned with sphstab__scene_alloc_generic. */
   int generic, force_generic;
+  int threads; /* sphstab_scene_set_threads: 0 every core, else the number (1) */
   sphstab__ndplan *nd;
   double aT, aq, aR;
 };
@@ -338,6 +339,19 @@ static inline int sphstab__material_plan(const sphstab_scene *s, const sphstab_p
     return SPHSTAB_EDOM;
   return SPHSTAB_OK;
 }
+
+/* Threads: at most SPHSTAB__MAX_THREADS parts (parallel.c). */
+#define SPHSTAB__MAX_THREADS 64
+/* Work on the items [lo, hi), as part `part` of a split. */
+typedef void (*sphstab__range_fn)(void *ctx, size_t lo, size_t hi, int part);
+/* The number of threads that `threads` (sphstab_scene_set_threads) means. */
+SPHSTAB_HIDDEN int sphstab__threads_resolve(int threads);
+/* fn over the n items in contiguous parts, in order, one thread each (at
+ * most `threads` parts and at least min_per_part items a part); returns
+ * the number of parts.  Never fails: a part whose thread cannot be
+ * created runs on the calling thread. */
+SPHSTAB_HIDDEN int sphstab__parallel(int threads, size_t n, size_t min_per_part,
+                                     sphstab__range_fn fn, void *ctx);
 
 /* The answer x, in scene units, times 2^e (the power of the unit it
  * carries): SPHSTAB_OK with the result in *out when it is 0 or a normal

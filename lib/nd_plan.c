@@ -239,6 +239,21 @@ static int in_zone(const sphstab__lattice *L, double G[26][3], int ng, const dou
 }
 
 /* The zone grid and its sums (s->nd->recip must be set). */
+/* Zone points per thread at the least: a point's sums cost O(table), a
+ * thread tens of microseconds to start. */
+#define ZONE_PART 256
+
+/* The sums of zone points [lo, hi). */
+static void zone_sums(void *ctx, size_t lo, size_t hi, int part)
+{
+  const sphstab_scene *s = (const sphstab_scene *)ctx;
+  sphstab__ndplan *nd = s->nd;
+  size_t z;
+  (void)part;
+  for (z = lo; z < hi; z++)
+    sphstab__ksums_eval(s, nd->zk[z], &nd->zsums[z]);
+}
+
 static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R)
 {
   sphstab__ndplan *nd = s->nd;
@@ -294,12 +309,14 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
     if (c != 0 && in_zone(L, G, ng, k)) {
       nd->index[c] = (long)nz;
       memcpy(nd->zk[nz], k, sizeof k);
-      sphstab__ksums_eval(s, k, &nd->zsums[nz]);
       nz++;
     } else {
       nd->index[c] = -1;
     }
   }
+  /* The sums of each point: independent, each into its own slot, so the
+   * same bits on any number of threads. */
+  sphstab__parallel(sphstab__threads_resolve(s->threads), nz, ZONE_PART, zone_sums, (void *)s);
   return SPHSTAB_OK;
 }
 

@@ -115,6 +115,61 @@ static double visit_at(records *R, const double *k, int obj)
   return val[obj];
 }
 
+/* Zone points per thread at the least (a visit costs a few microseconds,
+ * a thread tens to start). */
+#define VISIT_PART 64
+
+typedef struct {
+  records part[SPHSTAB__MAX_THREADS];
+  double *vals;
+} pass;
+
+/* Visit zone points [lo, hi) into the records of their part. */
+static void visit_range(void *ctx, size_t lo, size_t hi, int p)
+{
+  pass *P = (pass *)ctx;
+  records *R = &P->part[p];
+  const sphstab__ndplan *nd = R->s->nd;
+  size_t z;
+  for (z = lo; z < hi; z++)
+    visit(R, &nd->zsums[z], nd->zk[z], &P->vals[at(z, 0)]);
+}
+
+/* The pass over the zone grid, on the scene's threads: each part keeps its
+ * own records, merged in part order with visit's rules (maxima, minimum,
+ * the rate's tie to the larger |k| and then the earlier point, the first
+ * failure), which gives the serial records bit for bit. */
+static void zone_pass(records *R, double *vals)
+{
+  const sphstab__ndplan *nd = R->s->nd;
+  int parts, p, d = nd->d;
+  pass *P = (pass *)malloc(sizeof *P);
+  if (P == NULL) { /* serial, in place */
+    size_t z;
+    for (z = 0; z < nd->nzone; z++)
+      visit(R, &nd->zsums[z], nd->zk[z], &vals[at(z, 0)]);
+    return;
+  }
+  for (p = 0; p < SPHSTAB__MAX_THREADS; p++)
+    P->part[p] = *R;
+  P->vals = vals;
+  parts = sphstab__parallel(sphstab__threads_resolve(R->s->threads), nd->nzone, VISIT_PART,
+                            visit_range, P);
+  for (p = 0; p < parts; p++) {
+    const records *Q = &P->part[p];
+    if (R->st == SPHSTAB_OK)
+      R->st = Q->st;
+    R->up = fmax(R->up, Q->up);
+    R->mp = fmax(R->mp, Q->mp);
+    R->dtl = fmin(R->dtl, Q->dtl);
+    if (Q->rate > R->rate || (Q->rate == R->rate && norm2(d, Q->rk) > norm2(d, R->rk))) {
+      R->rate = Q->rate;
+      memcpy(R->rk, Q->rk, (size_t)d * sizeof *R->rk);
+    }
+  }
+  free(P);
+}
+
 /* Compass search on objective obj from k (value f), first step h. */
 static void refine(records *R, int obj, const double *k0, double f, double h)
 {
@@ -325,8 +380,7 @@ int sphstab__zone_search(const sphstab_scene *s, sphstab__zone_result *res)
   vals = (double *)malloc((nd->nzone > 0 ? nd->nzone : 1) * (size_t)NOBJ * sizeof *vals);
   if (vals == NULL)
     return SPHSTAB_ENOMEM;
-  for (z = 0; z < nd->nzone; z++)
-    visit(&R, &nd->zsums[z], nd->zk[z], &vals[at(z, 0)]);
+  zone_pass(&R, vals);
   for (i = 0; i < (int)nd->nhalf; i++)
     visit_at(&R, nd->half[i], OBJ_UP);
   for (obj = 0; obj < NOBJ; obj++)

@@ -249,6 +249,7 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
   /* New geometry: plan into a scratch scene so that a failure leaves s as
    * it was; the scratch shares nothing with s. */
   memset(&tmp, 0, sizeof tmp);
+  tmp.threads = fresh ? 1 : s->threads;
   tmp.k = q.kernel;
   tmp.force_generic = force_generic;
   tmp.generic = q.dim > 1 || force_generic;
@@ -327,6 +328,18 @@ int sphstab_scene_set_params(sphstab_scene *s, const sphstab_params *p)
     return SPHSTAB_EINVAL;
   return plan(s, p, 0, s->force_generic);
 }
+
+int sphstab_scene_set_threads(sphstab_scene *s, int threads)
+{
+  if (s == NULL)
+    return SPHSTAB_EINVAL;
+  if (threads < 0)
+    return SPHSTAB_EDOM;
+  s->threads = threads;
+  return SPHSTAB_OK;
+}
+
+int sphstab_scene_threads(const sphstab_scene *s) { return s ? s->threads : -1; }
 
 int sphstab_scene_set_material(sphstab_scene *s, double rho0, double bulk_modulus)
 {

@@ -43,12 +43,14 @@ cppcheck:
 tidy: build/config.mk
 	$(CLANG_TIDY) --quiet $(QUALITY_SRC) -- $(WARN) -Iinclude -Ilib -Itests $(PKG_CFLAGS)
 
-# ThreadSanitizer: the library and the thread test rebuilt in build/tsan.
+# ThreadSanitizer: the library and the thread tests rebuilt in build/tsan
+# (test_zone_threads with SPHSTAB_TEST_QUICK: its 2D lattices and bcc).
 TSAN_B := build/tsan
 tsan: build/config.mk
 	@$(MAKE) --no-print-directory B=$(TSAN_B) SANITIZE= CFLAGS='-O1 -g -fsanitize=thread' \
-	    LDFLAGS=-fsanitize=thread $(TSAN_B)/tests/test_threads
-	@TSAN_OPTIONS='halt_on_error=1 exitcode=66' B=$(TSAN_B) sh tests/run.sh $(TSAN_B)/tests/test_threads
+	    LDFLAGS=-fsanitize=thread $(TSAN_B)/tests/test_threads $(TSAN_B)/tests/test_zone_threads
+	@TSAN_OPTIONS='halt_on_error=1 exitcode=66' B=$(TSAN_B) SPHSTAB_TEST_QUICK=1 sh tests/run.sh \
+	    $(TSAN_B)/tests/test_threads $(TSAN_B)/tests/test_zone_threads
 
 # libFuzzer: the library rebuilt with clang and coverage instrumentation
 # (fuzzer-no-link) plus ASan and UBSan in build/fuzz, the target linked with

@@ -74,10 +74,18 @@ static int run_case(size_t il, size_t ik, size_t f, size_t d, size_t ih, size_t 
 int main(int argc, char **argv)
 {
   int full = argc > 1 && strcmp(argv[1], "--full") == 0;
+  /* SPHSTAB_TEST_QUICK (make test SANITIZE=1, where a case costs about 30
+   * times as much and the run looks for memory errors and undefined
+   * behaviour rather than numbers): every fourth cell of the subset, which
+   * still has every lattice, kernel and density. */
+  const char *quick_env = getenv("SPHSTAB_TEST_QUICK");
+  int quick = !full && quick_env != NULL && strcmp(quick_env, "1") == 0;
   size_t il, ik, f, d, ih, is, ia, iw, cases = 0, cell = 0;
   double worst[NDC_NLAT] = {0}, wleak = 0, err, leak;
-  test_begin(full ? "2D/3D Jacobian = sphstab_amplification_k, full matrix (1e-8 of the norm)"
-                  : "2D/3D Jacobian = sphstab_amplification_k, stratified subset (1e-8 of the norm)");
+  test_begin(full    ? "2D/3D Jacobian = sphstab_amplification_k, full matrix (1e-8 of the norm)"
+             : quick ? "2D/3D Jacobian = sphstab_amplification_k, a quarter of the stratified subset "
+                       "(SPHSTAB_TEST_QUICK; 1e-8 of the norm)"
+                     : "2D/3D Jacobian = sphstab_amplification_k, stratified subset (1e-8 of the norm)");
   for (il = 0; il < NDC_NLAT; il++)
     for (ik = 0; ik < sphstab_kernel_count(); ik++)
       for (f = 0; f < 4; f++)
@@ -92,7 +100,7 @@ int main(int argc, char **argv)
                       worst[il] = fmax(worst[il], err);
                       wleak = fmax(wleak, leak);
                     }
-          } else {
+          } else if (!quick || cell % 4 == 0) {
             /* Cycle h, strain, alpha and the wave with co-prime periods
              * (3, 2, 2 offset, 3 offset) over the cells. */
             ih = cell % 3;

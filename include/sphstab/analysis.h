@@ -156,6 +156,16 @@ int sphstab_scene_get_params(const sphstab_scene *sc, sphstab_params *p);
  * sphstab_scene_set_params with those two fields changed. */
 int sphstab_scene_set_material(sphstab_scene *sc, double rho0, double bulk_modulus);
 
+/* The threads the 2D/3D searches of this scene may use (the zone grid's
+ * sums when it is planned, and the pass over it of sphstab_stability,
+ * sphstab_dt_max and sphstab_max_growth): 1 (the default) serial, 0 every
+ * online core, n > 1 up to n (at most 64); EDOM for n < 0.  The results are
+ * bit for bit the same whatever the number.  Kept by set_params and
+ * set_material; a setup call, not to be made while another thread uses the
+ * scene.  1D searches are serial (their grid is small). */
+int sphstab_scene_set_threads(sphstab_scene *sc, int threads);
+int sphstab_scene_threads(const sphstab_scene *sc); /* -1 for NULL */
+
 double sphstab_scene_density(const sphstab_scene *sc);     /* uniform rho of the chosen estimator */
 double sphstab_scene_stress(const sphstab_scene *sc);      /* T, positive in tension */
 double sphstab_scene_sound_speed(const sphstab_scene *sc); /* c, c^2 = K rho0 / rho^2 */
