@@ -139,12 +139,12 @@ int main(int argc, char **argv)
   const char *dir = argc > 1 ? argv[1] : ".";
   sphstab_params p;
   sphstab_sim *sim;
-  sphstab_scene *sc;
+  sphstab_scene *sc = NULL;
   size_t count, m, step, nlin = 0, i, done = 0, nmid = 0;
   double *X, *xi, *a, L[2], rho, best = 0, theta[2], want = (double)NAN, d;
   long nw[2] = {0, 0}, k0, k1;
   sphstab_growth_fit fit;
-  int st, have_pred;
+  int st, have_pred, rc = 1;
   FILE *g;
   char path[4096];
 
@@ -163,7 +163,7 @@ int main(int argc, char **argv)
   X = (double *)malloc(3 * m * sizeof *X);
   a = (double *)malloc(100001 * sizeof *a);
   if (X == NULL || a == NULL)
-    return 1;
+    goto fail;
   xi = X + m;
   sphstab_sim_sites(sim, X);
   sphstab_sim_box(sim, L);
@@ -174,7 +174,7 @@ int main(int argc, char **argv)
   p.dt = 0.3 * p.dx / (sqrt(p.bulk_modulus * p.rho0) / rho);
   sim = sphstab_sim_alloc(&p, N, SPHSTAB_PERIODIC, &st);
   if (sim == NULL)
-    return 1;
+    goto fail;
 
   /* 1. The fastest wave, measured. */
   start(xi, m, p.dx);
@@ -211,14 +211,14 @@ int main(int argc, char **argv)
   start(xi, m, p.dx);
   sphstab_sim_set_state(sim, xi, NULL);
   if (snapshot(dir, "before", X, xi, count, L) != 0)
-    return 1;
+    goto fail;
   snprintf(path, sizeof path, "%s/clump2d_growth.dat", dir);
   g = fopen(path, "w");
   if (g == NULL) {
     fprintf(stderr, "clump2d: %s: %s\n", path, strerror(errno));
-    return 1;
+    goto fail;
   }
-  fprintf(g, "# time, amplitude of wave (%ld, %ld) / dx, predicted (NaN: no 2D analysis)\n", nw[0], nw[1]);
+  fprintf(g, "# time, amplitude of wave (%ld, %ld) / dx, predicted (NaN: the analysis failed)\n", nw[0], nw[1]);
   for (step = 0; step < 100000; step++) {
     a[step] = amplitude(sim, nw);
     sphstab_sim_get_state(sim, xi, NULL);
@@ -226,7 +226,7 @@ int main(int argc, char **argv)
     if (nmid == 0 && max_abs(xi, m) >= 0.1 * p.dx) {
       nmid = step;
       if (snapshot(dir, "during", X, xi, count, L) != 0)
-        return 1;
+        goto fail;
     }
     if (nmid > 0 && step >= nmid + nmid / 4 && d < 0.25 * p.dx)
       break;
@@ -241,7 +241,7 @@ int main(int argc, char **argv)
             have_pred ? a[nlin] / p.dx * exp(want * ((double)i - (double)nlin) * p.dt) : (double)NAN);
   if (fclose(g) != 0 || snapshot(dir, "after", X, xi, count, L) != 0) {
     fprintf(stderr, "clump2d: write error\n");
-    return 1;
+    goto fail;
   }
   /* The linear phase: from a quarter of the way to 1e-3 dx (the random
    * start's other modes have faded relative to the fastest) to there. */
@@ -259,13 +259,14 @@ int main(int argc, char **argv)
     printf("predicted (sphstab_growth_rate_k): %.6g, relative difference %.2g\n", want,
            st == SPHSTAB_OK ? fabs(fit.rate / want - 1) : (double)NAN);
   else
-    printf("predicted: the 2D analysis is not available in this version (%s)\n",
-           sphstab_strerror(SPHSTAB_ENOTSUP));
+    printf("predicted: sphstab_growth_rate_k failed\n");
   printf("0.1 dx reached after %zu steps; clumped (a pair closer than dx/4) after %zu steps, t = %.4g; snapshots in %s\n", nmid, done,
          (double)done * p.dt, dir);
+  rc = 0;
+fail:
   sphstab_scene_free(sc);
   sphstab_sim_free(sim);
   free(X);
   free(a);
-  return 0;
+  return rc;
 }

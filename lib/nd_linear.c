@@ -75,6 +75,7 @@ void sphstab__symeig(int n, const double *a0, double *w, double *Q)
 {
   double a[9];
   int i, j, p, q, sweep;
+  /* cppcheck-suppress uninitvar ; every caller fills n x n entries in a loop cppcheck does not follow */
   memcpy(a, a0, (size_t)(n * n) * sizeof *a);
   for (i = 0; i < n; i++)
     for (j = 0; j < n; j++)

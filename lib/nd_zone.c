@@ -367,7 +367,7 @@ int sphstab__zone_search(const sphstab_scene *s, sphstab__zone_result *res)
 {
   const sphstab__ndplan *nd = s->nd;
   records R;
-  double *vals, val[NOBJ];
+  double *vals;
   size_t z;
   int obj, d = nd->d, i;
   if ((i = sphstab__nd_zone(s)) != SPHSTAB_OK)
@@ -398,7 +398,6 @@ int sphstab__zone_search(const sphstab_scene *s, sphstab__zone_result *res)
   long_wave_limit(&R);
   if (R.st != SPHSTAB_OK)
     return R.st;
-  (void)val;
   res->verdict = R.up > 0.0 ? SPHSTAB_UNSTABLE : R.mp >= 0.0 ? SPHSTAB_MARGINAL : SPHSTAB_STABLE;
   res->dt_max = res->verdict == SPHSTAB_UNSTABLE ? 0.0 : R.dtl;
   memset(res->theta, 0, sizeof res->theta);

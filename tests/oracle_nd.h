@@ -634,6 +634,7 @@ static inline void ond_symeig(int n, const long double *A, long double *ev, long
 {
   long double a[9];
   int i, j, k, sweep;
+  /* cppcheck-suppress uninitvar ; the callers fill n x n entries in loops */
   memcpy(a, A, (size_t)(n * n) * sizeof(long double));
   for (i = 0; i < n * n; i++)
     Q[i] = (i % (n + 1) == 0) ? 1.0L : 0.0L;

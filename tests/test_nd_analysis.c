@@ -400,6 +400,7 @@ static void test_continuum(void)
 static int lapack_eig(int n, const double *a, double *re, double *im)
 {
   double w[49];
+  /* cppcheck-suppress uninitvar ; the caller fills n x n entries in a loop */
   memcpy(w, a, (size_t)(n * n) * sizeof(double));
   return (int)LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', n, w, n, re, im, NULL, 1, NULL, 1);
 }
@@ -784,9 +785,8 @@ static void test_oracle_scenes(void)
       ond_symeig(dim, S, sv, Q);
       if (sv[dim - 1] > smax)
         smax = sv[dim - 1];
-      if (o.alpha == 0)
-        ond_joint_modes(dim, S, R, sv, rv, Q); /* R = 0: the modes of S */
       if (o.alpha == 0) {
+        ond_joint_modes(dim, S, R, sv, rv, Q); /* R = 0: the modes of S */
         lim = ond_dt_limit_commuting(dim, sv, rv, 1e-12L * scale);
         if (lim < dtmin)
           dtmin = lim;

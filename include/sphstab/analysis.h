@@ -184,7 +184,7 @@ sphstab_lattice sphstab_scene_lattice(const sphstab_scene *sc); /* resolved (nev
 /* r(theta) >= 0 (viscous damping) and s(theta) (restoring, < 0 stable) of
  * dv^{n+1/2} = (1 - r dt) dv^{n-1/2} + s dt dx^n (paper Eqs. A.29-A.32,
  * generalised to all shells, forms and density estimators). */
-int sphstab_rs(const sphstab_scene *sc, double theta, double *r, double *s);
+int sphstab_rs(const sphstab_scene *sc, double theta, double *r, double *s_out);
 
 /* A bound on the round-off in s(theta): |s| at or below it is zero as far
  * as double precision can tell.  It is the rule the verdict uses: 8 (n + 4)
@@ -228,7 +228,7 @@ int sphstab_growth_semidiscrete(const sphstab_scene *sc, double theta, double *r
  * damping, S the restoring matrix (a positive eigenvalue grows).  For
  * continuity density S is the matrix of the equivalent summation scheme,
  * as sphstab_rs gives s. */
-int sphstab_rs_k(const sphstab_scene *sc, const double *theta, double *r, double *s);
+int sphstab_rs_k(const sphstab_scene *sc, const double *theta, double *r, double *s_out);
 
 /* The amplification matrix, row-major, of order n = sphstab_scene_order(sc)
  * (room for 49): basis dv^{n-1/2} (dim components), dx^n (dim), then
