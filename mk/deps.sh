@@ -1,8 +1,11 @@
 #!/bin/sh
 # deps.sh: the build's dependency step.  The build needs pkg-config, GSL and
 # LAPACKE; make test needs, besides, a C++ compiler (the public header is
-# compiled as C++) and whatever a fully static link of GSL and LAPACKE needs
-# (the README's static link command is compiled and run).  Run as root with
+# compiled as C++), whatever a fully static link of GSL and LAPACKE needs
+# (the README's static link command is compiled and run), and for the
+# bindings' tests Debian's python3 with python3-numpy and python3-matplotlib
+# (PYTHON, /usr/bin/python3 by default) and gfortran (FC, gfortran by
+# default).  Run as root with
 # apt-get, it installs the missing Debian packages.  Otherwise it names them:
 # a missing build package fails, a missing test package is printed and left
 # in TEST_NEEDS, where make test stops with the apt-get command.
@@ -12,10 +15,12 @@
 #   PKG_LIBS_STATIC       the link line with which a -static program links
 #                         GSL and LAPACKE here (the .pc's Libs.private)
 #   TEST_NEEDS            the packages make test still needs (empty: none)
-# Environment: CC and CXX, as the Makefile's.
+# Environment: CC and CXX, as the Makefile's; PYTHON and FC, as mk/bindings.mk's.
 set -u
 CC=${CC:-cc}
 CXX=${CXX:-c++}
+PYTHON=${PYTHON:-/usr/bin/python3}
+FC=${FC:-gfortran}
 
 root=no
 if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then root=yes; fi
@@ -112,9 +117,19 @@ cxx_pkg() { # the package that provides CXX's first word, when it is missing
     esac
   fi
 }
-test_needs() { # sets tneed from CXX and the static probe
+bind_pkgs() { # the bindings' test packages that are missing (mk/bindings.mk)
+  if [ -x "$PYTHON" ]; then
+    "$PYTHON" -c 'import numpy' >/dev/null 2>&1 || echo python3-numpy
+    "$PYTHON" -c 'import matplotlib' >/dev/null 2>&1 || echo python3-matplotlib
+  else
+    echo python3 python3-numpy python3-matplotlib
+  fi
+  set -- $FC
+  command -v "$1" >/dev/null 2>&1 || echo gfortran
+}
+test_needs() { # sets tneed from CXX, the static probe and the bindings
   probe
-  tneed=$(cxx_pkg)
+  tneed="$(cxx_pkg) $(bind_pkgs)"
   if [ $static_ok = no ]; then
     case $(cat "$tmp/log") in
     *gfortran*) tneed="$tneed $(gfortran_pkg)" ;;

@@ -1,0 +1,49 @@
+"""enums.py: the C enums as Python IntEnums, made from the table of _lib.py; names are accepted in any case."""
+import enum
+
+from . import _lib
+
+
+class _Enum(enum.IntEnum):
+    @classmethod
+    def parse(cls, value, what=None):
+        """A member from a member, an int or a name ("summation", "FIXED_ENDS",
+        "fixed-ends"); an int that is not a member is returned as a plain int,
+        for the library to judge (it names the field)."""
+        if isinstance(value, cls):
+            return value
+        if isinstance(value, str):
+            key = value.strip().upper().replace("-", "_")
+            if key in cls.__members__ and key != "COUNT":
+                return cls.__members__[key]
+            names = ", ".join(m.name.lower() for m in cls if m.name != "COUNT")
+            raise ValueError("sphstab: unknown %s '%s' (one of %s)" % (what or cls.__name__, value, names))
+        if isinstance(value, bool) or not hasattr(value, "__index__"):
+            raise TypeError("sphstab: %s must be a %s, a name or an int, not %r"
+                            % (what or cls.__name__, cls.__name__, value))
+        i = value.__index__()
+        try:
+            return cls(i)
+        except ValueError:
+            return i
+
+    def __str__(self):
+        return self.name.lower()
+
+
+def _make(name):
+    prefix, names = _lib.ENUMS[name]
+    return _Enum(name, [(n, i) for i, n in enumerate(names)], module=__name__)
+
+
+Form = _make("Form")
+Density = _make("Density")
+Lattice = _make("Lattice")
+Eos = _make("Eos")
+Integrator = _make("Integrator")
+Verdict = _make("Verdict")
+CellVerdict = _make("CellVerdict")
+Boundary = _make("Boundary")
+Viscosity = _make("Viscosity")
+Field = _make("Field")
+Record = _make("Record")

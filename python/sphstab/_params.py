@@ -1,0 +1,139 @@
+"""params.py: sphstab_params as a Python object with keyword arguments and the library's defaults."""
+import operator
+from ctypes import byref, c_char_p
+
+from . import _lib, _enums as enums
+from . import _kernel
+from ._errors import error
+
+_c = _lib.c
+
+# Field name -> converter of a Python value; the order is the struct's.
+_ENUM_FIELDS = {
+    "form": enums.Form, "density": enums.Density, "lattice": enums.Lattice,
+    "eos": enums.Eos, "integrator": enums.Integrator,
+}
+_INT_FIELDS = {"dim", "as_frozen"}
+FIELDS = tuple(name for name, _ in _lib.CParams._fields_)
+
+
+def _convert(name, value):
+    if name == "kernel":
+        return None if value is None else _kernel.kernel(value)
+    if name in _ENUM_FIELDS:
+        return _ENUM_FIELDS[name].parse(value, name)
+    if name in _INT_FIELDS:
+        if isinstance(value, bool):
+            return int(value)
+        try:
+            return operator.index(value)
+        except TypeError:
+            raise TypeError("sphstab: %s must be an int, not %r" % (name, value)) from None
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise TypeError("sphstab: %s must be a number, not %r" % (name, value)) from None
+
+
+class Params:
+    """The parameters of a scene or simulation (sphstab_params).
+
+    Params() has the library's defaults (sphstab_params_init: the paper's
+    scene in tension); keyword arguments set fields by their C names:
+    Params(kernel="quartic", h=1.3, form="symmetric", density="summation").
+    kernel is a name or a Kernel (None: cubic); the enum fields take a
+    member of the enums (Form.SYMMETRIC), its name in any case, or an int.
+    Fields are plain attributes; p.replace(**kw) returns a changed copy;
+    p.check() raises the library's exception naming the wrong field.
+    """
+
+    __slots__ = tuple(FIELDS)
+
+    def __init__(self, **kw):
+        cp = _lib.CParams()
+        _c.sphstab_params_init(byref(cp))
+        self._set_from_c(cp, None)
+        self.update(**kw)
+
+    def update(self, **kw):
+        for name, value in kw.items():
+            setattr(self, name, value)
+        return self
+
+    def __setattr__(self, name, value):
+        if name not in FIELDS:
+            raise TypeError("sphstab: sphstab_params has no field '%s' (fields: %s)" % (name, ", ".join(FIELDS)))
+        object.__setattr__(self, name, _convert(name, value))
+
+    def replace(self, **kw):
+        p = self.copy()
+        return p.update(**kw)
+
+    def copy(self):
+        p = object.__new__(Params)
+        for name in FIELDS:
+            object.__setattr__(p, name, getattr(self, name))
+        return p
+
+    def as_dict(self):
+        return {name: getattr(self, name) for name in FIELDS}
+
+    def __repr__(self):
+        return "Params(%s)" % ", ".join("%s=%r" % (n, getattr(self, n)) for n in FIELDS)
+
+    def __eq__(self, other):
+        return isinstance(other, Params) and self.as_dict() == other.as_dict()
+
+    # -- the C struct ------------------------------------------------------
+
+    def _to_c(self):
+        cp = _lib.CParams()
+        for name in FIELDS:
+            v = getattr(self, name)
+            if name == "kernel":
+                cp.kernel = v._ptr if v is not None else None
+            else:
+                setattr(cp, name, int(v) if name in _ENUM_FIELDS or name in _INT_FIELDS else v)
+        return cp
+
+    def _set_from_c(self, cp, owner):
+        for name in FIELDS:
+            v = getattr(cp, name)
+            if name == "kernel":
+                v = _kernel.from_pointer(v, owner)
+            object.__setattr__(self, name, _convert(name, v) if name != "kernel" else v)
+
+    @classmethod
+    def _from_c(cls, cp, owner=None):
+        p = object.__new__(cls)
+        p._set_from_c(cp, owner)
+        return p
+
+    def check(self):
+        """Raise the library's exception (with .field and .reason) unless
+        sphstab_params_check accepts these parameters."""
+        raise_for(self._to_c(), None)
+
+
+def raise_for(cp, status, context=None):
+    """Raise the exception of a failure on parameters cp: the field and reason
+    of sphstab_params_check_field when it fails with the same status (or when
+    status is None), else the status alone."""
+    field, reason = c_char_p(), c_char_p()
+    st = _c.sphstab_params_check_field(byref(cp), byref(field), byref(reason))
+    if status is None:
+        if st == 0:
+            return
+        status = st
+    if st == status and field.value is not None:
+        raise error(status, field.value.decode(), reason.value.decode() if reason.value else None, context)
+    raise error(status, context=context)
+
+
+def make(params, kw):
+    """Params from an optional Params (copied) and keyword arguments."""
+    if params is None:
+        return Params(**kw)
+    if not isinstance(params, Params):
+        raise TypeError("sphstab: params must be a Params, not %r" % (params,))
+    return params.replace(**kw)

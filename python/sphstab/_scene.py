@@ -1,0 +1,361 @@
+"""scene.py: a planned scene: the analysis per mode on numpy arrays through the batch calls, the searches and the map cells."""
+from ctypes import byref, c_double, c_int, c_size_t
+
+import numpy as np
+
+from . import _lib, _enums as enums
+from . import _params
+from ._handle import Handle
+from ._errors import DomainError, error
+
+_c = _lib.c
+_EDOM = _lib.CONSTANTS["SPHSTAB_EDOM"]
+CELL_VERDICT = _lib.CONSTANTS["SPHSTAB_CELL_VERDICT"]
+CELL_DT_MAX = _lib.CONSTANTS["SPHSTAB_CELL_DT_MAX"]
+CELL_CRITERION = _lib.CONSTANTS["SPHSTAB_CELL_CRITERION"]
+CELL_GROWTH = _lib.CONSTANTS["SPHSTAB_CELL_GROWTH"]
+CELL_ALL = _lib.CONSTANTS["SPHSTAB_CELL_ALL"]
+
+
+def _f64(x):
+    """x as a C-contiguous float64 array, copied only when it must be (a
+    scalar stays 0-dimensional, unlike np.ascontiguousarray)."""
+    a = np.asarray(x, dtype=np.float64)
+    return a if a.flags["C_CONTIGUOUS"] else np.ascontiguousarray(a)
+
+
+class Cell:
+    """sphstab_cell: the parts named in computed are set, the others are None.
+
+    verdict (CellVerdict) and scene_verdict (Verdict), dt_max (inf: no
+    limit), criterion and criterion_sign, theta (an array of dim
+    components) and rate."""
+
+    __slots__ = ("computed", "verdict", "scene_verdict", "dt_max", "criterion",
+                 "criterion_sign", "theta", "rate")
+
+    def __init__(self, cc, dim, one_mode):
+        m = cc.computed
+        self.computed = m
+        has_dt = bool(m & (CELL_VERDICT | CELL_DT_MAX))
+        self.verdict = enums.CellVerdict.parse(cc.verdict) if m & CELL_VERDICT else None
+        self.scene_verdict = enums.Verdict.parse(cc.scene_verdict) if has_dt else None
+        self.dt_max = cc.dt_max if has_dt else None
+        self.criterion = cc.criterion if m & CELL_CRITERION else None
+        self.criterion_sign = cc.criterion_sign if m & CELL_CRITERION else None
+        self.theta = np.array(cc.theta[:dim]) if (m & CELL_GROWTH or one_mode) else None
+        self.rate = cc.rate if m & CELL_GROWTH else None
+
+    def __repr__(self):
+        return "Cell(%s)" % ", ".join("%s=%r" % (n, getattr(self, n)) for n in self.__slots__)
+
+
+class Scene:
+    """A planned scene (sphstab_scene): Scene(kernel="cubic", h=1.3) or
+    Scene(params, **changes).  Keyword arguments are the fields of
+    sphstab_params (see Params), with the library's defaults.
+
+    The per-mode functions take theta as an array: in 1D any shape, one
+    mode per element (theta = k dx); in 2D/3D shape (..., dim), one mode
+    per row.  They return arrays of the modes' shape (a float for a single
+    mode) and go through the library's batch calls (one C call for all
+    modes).  Errors raise sphstab.Error subclasses; planning errors name
+    the offending field (.field, .reason).
+
+    Thread-safety: evaluations may run in several threads at once (the
+    library releases the GIL); set_params, set_material and close wait for
+    running evaluations and hold the others back.  close() (or a with
+    block) frees the C scene at once; otherwise it is freed with the
+    object."""
+
+    def __init__(self, params=None, **kw):
+        p = _params.make(params, kw)
+        cp = p._to_c()
+        st = c_int(0)
+        ptr = _c.sphstab_scene_alloc(byref(cp), byref(st))
+        if not ptr:
+            _params.raise_for(cp, st.value, "Scene")
+        self._kernel = p.kernel  # keeps a library-allocated kernel alive
+        self._h = Handle(ptr.value, _c.sphstab_scene_free, "scene")
+        self._dim = int(_c.sphstab_scene_dim(ptr.value))
+        self._order = int(_c.sphstab_scene_order(ptr.value))
+
+    # -- lifetime ------------------------------------------------------------
+
+    def close(self):
+        self._h.close()
+
+    @property
+    def closed(self):
+        return self._h.closed
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def _call(self, fn, *args, context=None):
+        st = self._h.shared(fn, *args)
+        if st:
+            raise error(st, context=context)
+
+    # -- parameters ----------------------------------------------------------
+
+    @property
+    def params(self):
+        """A copy of the scene's parameters (sphstab_scene_get_params)."""
+        cp = _lib.CParams()
+        self._call(_c.sphstab_scene_get_params, byref(cp), context="Scene.params")
+        return _params.Params._from_c(cp, self._kernel)
+
+    def set_params(self, params=None, **kw):
+        """Re-plan for new parameters: a Params, or changes to the current
+        ones as keyword arguments.  Transactional: on failure the scene is
+        unchanged (and the exception names the field)."""
+        p = _params.make(params if params is not None else self.params, kw)
+        cp = p._to_c()
+
+        def run(ptr):
+            st = _c.sphstab_scene_set_params(ptr, byref(cp))
+            if st == 0:
+                self._kernel = p.kernel
+                self._dim = int(_c.sphstab_scene_dim(ptr))
+                self._order = int(_c.sphstab_scene_order(ptr))
+            return st
+        st = self._h.exclusive(run)
+        if st:
+            _params.raise_for(cp, st, "Scene.set_params")
+
+    def set_material(self, rho0, bulk_modulus):
+        """New rho0 and K, everything else kept (O(1))."""
+        st = self._h.exclusive(_c.sphstab_scene_set_material, float(rho0), float(bulk_modulus))
+        if st:
+            raise error(st, context="Scene.set_material(%r, %r)" % (rho0, bulk_modulus))
+
+    def _real(self, fn):
+        return self._h.shared(fn)
+
+    density = property(lambda self: self._real(_c.sphstab_scene_density),
+                       doc="The uniform density of the scene's estimator.")
+    stress = property(lambda self: self._real(_c.sphstab_scene_stress),
+                      doc="The stress T, positive in tension.")
+    sound_speed = property(lambda self: self._real(_c.sphstab_scene_sound_speed))
+    shells = property(lambda self: int(self._real(_c.sphstab_scene_shells)))
+    dim = property(lambda self: self._dim)
+    order = property(lambda self: self._order, doc="The order of the amplification matrix.")
+    lattice = property(lambda self: enums.Lattice.parse(self._real(_c.sphstab_scene_lattice)))
+
+    # -- modes -----------------------------------------------------------------
+
+    def _modes(self, theta):
+        """(flat contiguous modes, the modes' shape)."""
+        th = _f64(theta)
+        if self._dim == 1:
+            return th.reshape(-1), th.shape
+        if th.ndim == 0 or th.shape[-1] != self._dim:
+            raise ValueError("sphstab: a %dD scene takes theta of shape (..., %d), not %s"
+                             % (self._dim, self._dim, th.shape))
+        return th.reshape(-1, self._dim), th.shape[:-1]
+
+    @staticmethod
+    def _out(a, shape):
+        a = a.reshape(shape + a.shape[1:])
+        return float(a) if a.shape == () else a
+
+    def _rate_like(self, name, theta):
+        th, shape = self._modes(theta)
+        n = th.shape[0]
+        out = np.empty(n)
+        if self._dim == 1:
+            fn, ts = getattr(_c, "sphstab_%s_n" % name), 1
+        else:
+            fn, ts = getattr(_c, "sphstab_%s_kn" % name), self._dim
+        self._call(fn, n, th, ts, out, 1, context="Scene.%s" % name)
+        return self._out(out, shape)
+
+    def growth_rate(self, theta):
+        """ln|lambda_max| / dt per mode (sphstab_growth_rate_n / _kn)."""
+        return self._rate_like("growth_rate", theta)
+
+    def growth_semidiscrete(self, theta):
+        """The dt -> 0 rate per mode (sphstab_growth_semidiscrete_n / _kn)."""
+        return self._rate_like("growth_semidiscrete", theta)
+
+    def growth_factor(self, theta):
+        """|lambda_max| per step (sphstab_growth_factor_n; in 2D/3D one
+        sphstab_growth_factor_k call per mode: the C API has no _kn form)."""
+        if self._dim == 1:
+            return self._rate_like("growth_factor", theta)
+        th, shape = self._modes(theta)
+        out = np.empty(th.shape[0])
+        x = c_double()
+        for i in range(th.shape[0]):
+            self._call(_c.sphstab_growth_factor_k, _f64(th[i]), byref(x), context="Scene.growth_factor")
+            out[i] = x.value
+        return self._out(out, shape)
+
+    def rs(self, theta):
+        """(r, s) per mode: in 1D two arrays of the modes' shape; in 2D/3D
+        the dim x dim matrices R and S, shape (..., dim, dim)."""
+        th, shape = self._modes(theta)
+        n, d = th.shape[0], self._dim
+        if d == 1:
+            r, s = np.empty(n), np.empty(n)
+            self._call(_c.sphstab_rs_n, n, th, 1, r, s, 1, context="Scene.rs")
+            return self._out(r, shape), self._out(s, shape)
+        r, s = np.empty((n, d, d)), np.empty((n, d, d))
+        self._call(_c.sphstab_rs_kn, n, th, d, r, s, d * d, context="Scene.rs")
+        return r.reshape(shape + (d, d)), s.reshape(shape + (d, d))
+
+    def eigenvalues(self, theta):
+        """The eigenvalues of the amplification matrix per mode, complex,
+        shape (..., order), by decreasing modulus."""
+        th, shape = self._modes(theta)
+        n, o = th.shape[0], self._order
+        re, im = np.empty((n, o)), np.empty((n, o))
+        if self._dim == 1:
+            self._call(_c.sphstab_eigenvalues_n, n, th, 1, re, im, o, context="Scene.eigenvalues")
+        else:
+            self._call(_c.sphstab_eigenvalues_kn, n, th, self._dim, re, im, o,
+                       context="Scene.eigenvalues")
+        return (re + 1j * im).reshape(shape + (o,))
+
+    def amplification(self, theta):
+        """The amplification matrix of one mode, order x order (one C call
+        per mode: the C API has no batch form; an array of modes gives shape
+        (..., order, order))."""
+        th, shape = self._modes(theta)
+        o = self._order
+        out = np.empty((th.shape[0], o, o))
+        n = c_size_t()
+        for i in range(th.shape[0]):
+            a = np.empty(max(9, o * o)) if self._dim == 1 else np.empty(49)
+            if self._dim == 1:
+                self._call(_c.sphstab_amplification, float(th[i]), a, byref(n),
+                           context="Scene.amplification")
+            else:
+                self._call(_c.sphstab_amplification_k, _f64(th[i]), a, byref(n),
+                           context="Scene.amplification")
+            out[i] = a[:o * o].reshape(o, o)
+        return out.reshape(shape + (o, o))
+
+    def s_roundoff(self, theta):
+        """The round-off bound of s(theta) (1D only; one C call per mode)."""
+        th = _f64(theta)
+        th, shape = th.reshape(-1), th.shape
+        out = np.empty(th.shape[0])
+        x = c_double()
+        for i in range(th.shape[0]):
+            self._call(_c.sphstab_s_roundoff, float(th[i]), byref(x), context="Scene.s_roundoff")
+            out[i] = x.value
+        return self._out(out, shape)
+
+    def growth_rate_materials(self, theta, rho0, bulk_modulus=None):
+        """The growth rate of the one mode theta over many stress states:
+        rho0 and bulk_modulus (None: the scene's K) broadcast together; one
+        call (sphstab_growth_rate_materials)."""
+        t = _f64(theta).reshape(-1)
+        if t.size != self._dim:
+            raise ValueError("sphstab: growth_rate_materials takes one mode of %d components" % self._dim)
+        if bulk_modulus is None:
+            r0 = _f64(rho0)
+            k = None
+        else:
+            r0, k = (_f64(a) for a in np.broadcast_arrays(np.asarray(rho0, float),
+                                                          np.asarray(bulk_modulus, float)))
+        shape = r0.shape
+        r0 = r0.reshape(-1)
+        if k is not None:
+            k = k.reshape(-1)
+        out = np.empty(r0.size)
+        self._call(_c.sphstab_growth_rate_materials, t, r0.size, r0, k, 1, out, 1,
+                   context="Scene.growth_rate_materials")
+        return self._out(out, shape)
+
+    # -- searches ------------------------------------------------------------------
+
+    def _scalar(self, fn, what):
+        x = c_double()
+        self._call(fn, byref(x), context="Scene.%s" % what)
+        return x.value
+
+    def criterion(self):
+        """The summed-W'' criterion (positive: unstable for every dt)."""
+        return self._scalar(_c.sphstab_criterion, "criterion")
+
+    def dt_max(self):
+        """The largest stable dt (0: none; inf: no limit)."""
+        return self._scalar(_c.sphstab_dt_max, "dt_max")
+
+    def long_wave_speed(self):
+        return self._scalar(_c.sphstab_long_wave_speed, "long_wave_speed")
+
+    def stability(self):
+        """(Verdict, dt_max) from the one search (sphstab_stability)."""
+        v, dt = c_int(), c_double()
+        self._call(_c.sphstab_stability, byref(v), byref(dt), context="Scene.stability")
+        return enums.Verdict.parse(v.value), dt.value
+
+    def max_growth(self):
+        """The fastest-growing mode and its rate: (theta, rate), theta a float
+        in 1D (sphstab_max_growth) and an array of dim components in 2D/3D
+        (sphstab_max_growth_k)."""
+        rate = c_double()
+        if self._dim == 1:
+            th = c_double()
+            self._call(_c.sphstab_max_growth, byref(th), byref(rate), context="Scene.max_growth")
+            return th.value, rate.value
+        th = np.zeros(self._dim)
+        self._call(_c.sphstab_max_growth_k, th, byref(rate), context="Scene.max_growth")
+        return th, rate.value
+
+    # -- map cells --------------------------------------------------------------------
+
+    def cell(self, theta=None, what=CELL_ALL):
+        """sphstab_cell_eval at the scene's dt: every mode (theta None) or the
+        one mode theta; what is a mask of CELL_VERDICT, CELL_DT_MAX,
+        CELL_CRITERION, CELL_GROWTH (CELL_ALL)."""
+        cc = _lib.CCell()
+        th = None if theta is None else _f64(theta).reshape(-1)
+        if th is not None and th.size != self._dim:
+            raise ValueError("sphstab: a cell's mode has %d components" % self._dim)
+        self._call(_c.sphstab_cell_eval, th, int(what), byref(cc), context="Scene.cell")
+        return Cell(cc, self._dim, th is not None)
+
+    def material_from_stress(self, stress, sound_speed):
+        """(rho0, K) of the stress state T, c on this scene
+        (sphstab_material_from_stress); arrays broadcast, one call per state."""
+        t, c = np.broadcast_arrays(np.asarray(stress, float), np.asarray(sound_speed, float))
+        rho0, k = np.empty(t.shape), np.empty(t.shape)
+        a, b = c_double(), c_double()
+        for i in np.ndindex(t.shape):
+            self._call(_c.sphstab_material_from_stress, float(t[i]), float(c[i]), byref(a), byref(b),
+                       context="Scene.material_from_stress(%r, %r)" % (float(t[i]), float(c[i])))
+            rho0[i], k[i] = a.value, b.value
+        if t.shape == ():
+            return float(rho0), float(k)
+        return rho0, k
+
+
+def cell_cost(params=None, theta=None, what=CELL_ALL, **kw):
+    """(plan, cell): the estimated work of planning a scene of these
+    parameters and of one cell on it, in shell terms (sphstab_cell_cost)."""
+    p = _params.make(params, kw)
+    cp = p._to_c()
+    plan, cell = c_double(), c_double()
+    th = None if theta is None else _f64(theta).reshape(-1)
+    st = _c.sphstab_cell_cost(byref(cp), th, int(what), byref(plan), byref(cell))
+    if st:
+        _params.raise_for(cp, st, "cell_cost")
+    return plan.value, cell.value
+
+
+def h_over_dx_limit(kernel=None):
+    """The h/dx that a scene of kernel (None: cubic) must stay below."""
+    from . import _kernel
+    k = None if kernel is None else _kernel.kernel(kernel)
+    x = _c.sphstab_h_over_dx_limit(None if k is None else k._ptr)
+    if x != x:
+        raise DomainError(_EDOM, context="h_over_dx_limit")
+    return x

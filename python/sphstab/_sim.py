@@ -1,0 +1,218 @@
+"""sim.py: the SPH integrator with its state as numpy arrays (count, or count x dim), perturbations and measurements."""
+from ctypes import byref, c_double, c_int, c_size_t
+
+import numpy as np
+
+from . import _lib, _enums as enums
+from . import _params
+from ._handle import Handle
+from ._errors import BlowupError, error
+
+_c = _lib.c
+_EBLOWUP = _lib.CONSTANTS["SPHSTAB_EBLOWUP"]
+
+
+def _f64(x):
+    """x as a C-contiguous float64 array, copied only when it must be (a
+    scalar stays 0-dimensional, unlike np.ascontiguousarray)."""
+    a = np.asarray(x, dtype=np.float64)
+    return a if a.flags["C_CONTIGUOUS"] else np.ascontiguousarray(a)
+
+
+class Simulation:
+    """The library's integrator (sphstab_sim): Simulation(n, boundary, params,
+    **kw) with the fields of sphstab_params as keyword arguments.
+
+    In 1D n is the number of particles; in 2D/3D the number of conventional
+    cells per side (size is then the particle count).  State arrays have
+    shape (size,) in 1D and (size, dim) in 2D/3D, particle-major.  A
+    simulation is used by one thread at a time (each call takes it
+    exclusively); close() or a with block frees it at once."""
+
+    def __init__(self, n, boundary="periodic", params=None, **kw):
+        p = _params.make(params, kw)
+        cp = p._to_c()
+        st = c_int(0)
+        b = enums.Boundary.parse(boundary, "boundary")
+        ptr = _c.sphstab_sim_alloc(byref(cp), int(n), int(b), byref(st))
+        if not ptr:
+            _params.raise_for(cp, st.value, "Simulation")
+        self._kernel = p.kernel  # keeps a library-allocated kernel alive
+        self.params = p.copy()
+        self._h = Handle(ptr.value, _c.sphstab_sim_free, "simulation")
+        self._n = int(_c.sphstab_sim_size(ptr.value))
+        self._dim = int(_c.sphstab_sim_dim(ptr.value))
+
+    def close(self):
+        self._h.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def _call(self, fn, *args, context=None):
+        st = self._h.exclusive(fn, *args)
+        if st:
+            raise error(st, context="Simulation.%s" % context)
+        return st
+
+    def _shape(self):
+        return (self._n,) if self._dim == 1 else (self._n, self._dim)
+
+    def _state_in(self, x, what):
+        if x is None:
+            return None
+        a = _f64(x)
+        if a.shape != self._shape():
+            raise ValueError("sphstab: %s has shape %s, the simulation's state %s" % (what, a.shape, self._shape()))
+        return a
+
+    size = property(lambda self: self._n, doc="The particle count.")
+    dim = property(lambda self: self._dim)
+    time = property(lambda self: self._h.exclusive(_c.sphstab_sim_time))
+    steps = property(lambda self: int(self._h.exclusive(_c.sphstab_sim_steps)),
+                     doc="Steps taken since set_state.")
+    rebuilds = property(lambda self: int(self._h.exclusive(_c.sphstab_sim_rebuilds)))
+
+    # -- state -------------------------------------------------------------
+
+    def set_state(self, xi=None, v=None):
+        """Displacements xi from the sites and velocities v at t - dt/2 (None:
+        zero); resets the time to 0."""
+        self._call(_c.sphstab_sim_set_state, self._state_in(xi, "xi"), self._state_in(v, "v"),
+                   context="set_state")
+
+    def get_state(self):
+        """(xi, v) as new arrays."""
+        xi, v = np.empty(self._shape()), np.empty(self._shape())
+        self._call(_c.sphstab_sim_get_state, xi, v, context="get_state")
+        return xi, v
+
+    def step(self, nsteps=1):
+        """Advance nsteps steps.  BlowupError (with .done, the steps completed)
+        when a step would make the state non-finite; the state is then the
+        last finite one."""
+        before = int(self._h.exclusive(_c.sphstab_sim_steps))
+        st = self._h.exclusive(_c.sphstab_sim_step, int(nsteps))
+        if st:
+            e = error(st, context="Simulation.step(%d)" % nsteps)
+            if st == _EBLOWUP:
+                e.done = int(self._h.exclusive(_c.sphstab_sim_steps)) - before
+            raise e
+
+    def density(self):
+        rho = np.empty(self._n)
+        self._call(_c.sphstab_sim_get_density, rho, context="density")
+        return rho
+
+    def set_density(self, rho):
+        """The density state (continuity density only)."""
+        r = _f64(rho)
+        if r.shape != (self._n,):
+            raise ValueError("sphstab: rho has shape %s, want (%d,)" % (r.shape, self._n))
+        self._call(_c.sphstab_sim_set_density, r, context="set_density")
+
+    def set_viscosity(self, mode):
+        """Viscosity.ALWAYS (the analysed form) or Viscosity.APPROACH."""
+        self._call(_c.sphstab_sim_set_viscosity, int(enums.Viscosity.parse(mode, "viscosity")),
+                   context="set_viscosity")
+
+    def momentum(self):
+        """m sum v: a float in 1D, dim components in 2D/3D."""
+        p = np.empty(self._dim)
+        self._call(_c.sphstab_sim_momentum_k, p, context="momentum")
+        return float(p[0]) if self._dim == 1 else p
+
+    def sites(self):
+        x = np.empty(self._shape())
+        self._call(_c.sphstab_sim_sites, x, context="sites")
+        return x
+
+    def box(self):
+        b = np.empty(self._dim)
+        self._call(_c.sphstab_sim_box, b, context="box")
+        return b
+
+    def held(self):
+        """A bool array: the particles held in place (fixed ends)."""
+        return np.array([bool(self._h.exclusive(_c.sphstab_sim_is_held, i)) for i in range(self._n)])
+
+    # -- perturbations and measurement ---------------------------------------
+
+    def add_mode(self, k, amplitude, phase=0.0, field="position"):
+        """amplitude cos(theta i + phase), theta = 2 pi k / n (1D)."""
+        self._call(_c.sphstab_sim_add_mode, int(k), float(amplitude), float(phase),
+                   int(enums.Field.parse(field, "field")), context="add_mode")
+
+    def kick(self, i, dv):
+        self._call(_c.sphstab_sim_kick, int(i), float(dv), context="kick")
+
+    def set_eigenmode(self, scene, k, amplitude):
+        """The growing eigenvector of scene's amplification matrix at
+        theta = 2 pi k / n (1D, periodic)."""
+        def run(ptr):
+            return scene._h.shared(lambda sp: _c.sphstab_sim_set_eigenmode(ptr, sp, int(k), float(amplitude)))
+        st = self._h.exclusive(run)
+        if st:
+            raise error(st, context="Simulation.set_eigenmode")
+
+    def mode_amplitude(self, k, field="position"):
+        """(c, s): the projection of a field on lattice mode k (1D)."""
+        a, b = c_double(), c_double()
+        self._call(_c.sphstab_sim_mode_amplitude, int(k), int(enums.Field.parse(field, "field")),
+                   byref(a), byref(b), context="mode_amplitude")
+        return a.value, b.value
+
+    def _nwave(self, nwave):
+        w = np.ascontiguousarray(nwave, dtype=_lib.LongArray.dtype).reshape(-1)
+        if w.size != self._dim:
+            raise ValueError("sphstab: nwave has %d components, want %d" % (w.size, self._dim))
+        return w
+
+    def _e(self, e):
+        if e is None:
+            return None
+        a = _f64(e).reshape(-1)
+        if a.size != self._dim:
+            raise ValueError("sphstab: e has %d components, want %d" % (a.size, self._dim))
+        return a
+
+    def add_wave(self, nwave, amplitude, e=None, phase=0.0, field="position"):
+        """amplitude e cos(k.X + phase), k_a = 2 pi nwave[a] / box_a; e (dim
+        components) is the direction (None for the density only)."""
+        self._call(_c.sphstab_sim_add_wave, self._nwave(nwave), self._e(e), float(amplitude), float(phase),
+                   int(enums.Field.parse(field, "field")), context="add_wave")
+
+    def wave_amplitude(self, nwave, e=None, field="position"):
+        """(c, s): the least-squares projection of a field on the wave."""
+        a, b = c_double(), c_double()
+        self._call(_c.sphstab_sim_wave_amplitude, self._nwave(nwave), self._e(e),
+                   int(enums.Field.parse(field, "field")), byref(a), byref(b), context="wave_amplitude")
+        return a.value, b.value
+
+    def set_eigenmode_k(self, scene, nwave, amplitude):
+        w = self._nwave(nwave)
+
+        def run(ptr):
+            return scene._h.shared(lambda sp: _c.sphstab_sim_set_eigenmode_k(ptr, sp, w, float(amplitude)))
+        st = self._h.exclusive(run)
+        if st:
+            raise error(st, context="Simulation.set_eigenmode_k")
+
+    def record(self, nsteps, what="mode_position", index=0):
+        """Run nsteps steps recording a quantity before the first and after
+        each (nsteps + 1 values, sphstab_sim_record; 1D).  On a blow-up the
+        BlowupError carries .done and .record (the values up to then)."""
+        out = np.empty(int(nsteps) + 1)
+        done = c_size_t()
+        st = self._h.exclusive(_c.sphstab_sim_record, int(nsteps), int(enums.Record.parse(what, "record")),
+                               int(index), out, byref(done))
+        if st:
+            e = error(st, context="Simulation.record")
+            if isinstance(e, BlowupError):
+                e.done = done.value
+                e.record = out[:done.value + 1].copy()
+            raise e
+        return out

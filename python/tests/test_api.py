@@ -1,0 +1,482 @@
+"""test_api.py: the Python binding against the C library: the C programs' numbers, batch = per-mode to the bit, exceptions for bad input, the integrator's growth, threads and lifetimes.
+
+Run by tests/test_python.sh as: python3 test_api.py BUILD_DIR.  Equality
+(not a tolerance) is asserted wherever both sides run the same C code on
+the same doubles: a C program's shortest round-trip output (stability_map
+--report, --format csv) parses back to the exact double, and the batch
+calls are documented to equal the per-mode calls to the last bit.
+"""
+import gc
+import math
+import os
+import subprocess
+import sys
+import threading
+import weakref
+from ctypes import byref, c_double, c_size_t
+
+import numpy as np
+
+import sphstab
+from sphstab import _lib
+from harness import Test, summary
+
+B = sys.argv[1] if len(sys.argv) > 1 else "build"
+MAP = os.path.join(B, "examples", "stability_map")
+c = _lib.c
+
+
+def report(*args):
+    """stability_map --report as {key: [values...]}; repeated keys (one per
+    mode) collect in order."""
+    out = subprocess.run([MAP, "--report"] + list(args), check=True, capture_output=True, text=True).stdout
+    d = {}
+    for line in out.splitlines():
+        if ": " not in line:
+            continue
+        k, v = line.split(": ", 1)
+        d.setdefault(k, []).append(v.split(" (")[0].split())
+    return d
+
+
+def num(x):
+    return float(x)
+
+
+# ---------------------------------------------------------------------------
+
+with Test("kernels by name, the table's order and names, info, the Gaussian of a chosen cutoff") as t:
+    names = [k.name for k in sphstab.kernels()]
+    t.equal(len(names), c.sphstab_kernel_count(), "kernel count")
+    for i, n in enumerate(names):
+        t.equal(c.sphstab_kernel_name(c.sphstab_kernel_get(i)).decode(), n, "table entry %d" % i)
+        t.check(sphstab.kernel(n) is sphstab.kernels()[i], "kernel(%r) is the table's object" % n)
+        t.check(sphstab.kernel(n.upper()) == sphstab.kernel(n), "any case: %s" % n.upper())
+    t.equal(names[:3], ["cubic", "quartic", "quintic"], "the first three kernels")
+    info = sphstab.kernel("quartic").info()
+    t.equal((info.name, info.support, info.user), ("quartic", 2.5, False), "quartic info")
+    t.equal(info.breaks[-1], info.support, "last break is the support")
+    g3, g = sphstab.Kernel.gaussian(3), sphstab.kernel("gaussian")
+    t.equal(g3.name, "gaussian-3", "name of the Gaussian cut at 3")
+    u = np.linspace(0.0, 3.2, 33) * 0.731
+    for dim in (1, 2, 3):
+        a, b = g3.eval(u, 0.731, dim), g.eval(u, 0.731, dim)
+        t.check(all(np.array_equal(x, y) for x, y in zip(a, b)),
+                "gaussian-3 = the built-in gaussian bit for bit (W, W', W'' in %dD)" % dim)
+    g8 = sphstab.Kernel.gaussian(8)
+    t.equal(g8.name, "gaussian-8", "name of the Gaussian cut at 8")
+    t.equal(g8.support, 8.0, "its support")
+    # The kernel docs' numbers (kernel.h): Sigma of the 3h Gaussian turns
+    # negative at h/dx = 2.148; at 8h it stays positive there.
+    t.check(g.odd_w2_sum(2.2) < 0 < g8.odd_w2_sum(2.2), "Sigma(2.2): negative at cutoff 3, positive at 8")
+    w, dw, d2w = sphstab.kernel("cubic").eval(0.0, 1.0)
+    t.close(w, 2.0 / 3.0, 4 * np.finfo(float).eps, "cubic W(0) in 1D = 2/3 (C_1 = 2/3, f(0) = 1)")
+
+
+with Test("user kernel from Python functions equals the built-in it copies; a raising f is refused") as t:
+    cub = sphstab.kernel("cubic")
+
+    def f(q):
+        return 0.25 * (2 - q) ** 3 - (1 - q) ** 3 if q < 1 else 0.25 * (2 - q) ** 3
+
+    k = sphstab.Kernel.from_function("py-cubic", 2.0, f)
+    ki = k.info()
+    t.check(ki.user and ki.numeric_df and ki.numeric_d2f, "a user kernel with numerical derivatives")
+    # C_1 by quadrature to 1e-12 relative (kernel.h) against the exact 2/3.
+    t.close(ki.norm[0], 2.0 / 3.0, 1e-12, "C_1 of the copy")
+    w1, _, _ = k.eval(0.37, 1.0)
+    w2, _, _ = cub.eval(0.37, 1.0)
+    t.close(w1, w2, 1e-12, "W(0.37) of the copy (the same f, C_1 to 1e-12)")
+
+    def bad(q):
+        raise RuntimeError("boom at %g" % q)
+
+    t.raises(sphstab.DomainError, lambda: sphstab.Kernel.from_function("bad", 2.0, bad),
+             "an f that raises is refused with EDOM", lambda e: isinstance(e.__cause__, RuntimeError))
+
+
+with Test("parameters: the library's defaults, every field round trip through a scene, names of enums") as t:
+    p = sphstab.Params()
+    want = dict(kernel=None, dim=1, dx=1.0, h=1.0, mass=1.0, rho0=1.01, bulk_modulus=1.0, alpha=0.0,
+                epsilon=0.0, dt=0.1, form=sphstab.Form.PAPER, density=sphstab.Density.NEIGHBOUR,
+                lattice=sphstab.Lattice.DEFAULT, as_epsilon=0.0, as_epsilon_c=0.0, as_n=4.0, as_dp=0.0,
+                as_frozen=0, xsph_epsilon=0.0, eos=sphstab.Eos.LINEAR, gamma=7.0,
+                background_pressure=0.0, integrator=sphstab.Integrator.LEAPFROG)
+    t.equal(p.as_dict(), want, "Params() = sphstab_params_init (analysis.h's documented defaults)")
+    # High-entropy values for every field this version analyses.
+    g8 = sphstab.Kernel.gaussian(8)
+    q = sphstab.Params(kernel=g8, dx=0.731, h=1.7 * 0.731, mass=1.37, rho0=1.9, bulk_modulus=2.385,
+                       alpha=0.3, epsilon=0.013, dt=0.0217, form="difference", density="Summation")
+    sc = sphstab.Scene(q)
+    got = sc.params
+    for name in sphstab._params.FIELDS:
+        if name == "lattice":
+            t.equal(got.lattice, sphstab.Lattice.CHAIN, "lattice resolved to the chain")
+        else:
+            t.equal(getattr(got, name), getattr(q, name), "field %s after get_params" % name)
+    t.check(got.kernel is g8, "get_params gives back the same Kernel object")
+    t.equal(sphstab.Form.parse("SYMMETRIC"), sphstab.Form.SYMMETRIC, "enum names in any case")
+    t.equal(sphstab.Boundary.parse("fixed-ends"), sphstab.Boundary.FIXED_ENDS, "'-' for '_'")
+    t.raises(ValueError, lambda: sphstab.Params(form="sideways"), "an unknown enum name")
+    t.raises(TypeError, lambda: sphstab.Params(hh=1.0), "an unknown field",
+             lambda e: "hh" in str(e))
+    t.raises(TypeError, lambda: sphstab.Params(h="big"), "a string for a number")
+    t.raises(TypeError, lambda: sphstab.Params(dim=2.5), "a float for an int field")
+
+
+with Test("exceptions: each status code provoked, with the library's message and the offending field") as t:
+    def has(status, field=None):
+        def ok(e):
+            return (e.status == status and e.message == sphstab.strerror(status)
+                    and e.message in str(e) and (field is None or e.field == field)
+                    and (field is None or (e.reason and e.reason in str(e))))
+        return ok
+    K = _lib.CONSTANTS
+    t.raises(sphstab.DomainError, lambda: sphstab.Scene(h=-1.0), "h < 0", has(K["SPHSTAB_EDOM"], "h"))
+    t.raises(sphstab.DomainError, lambda: sphstab.Scene(dt=float("nan")), "dt NaN", has(K["SPHSTAB_EDOM"], "dt"))
+    t.raises(sphstab.DomainError, lambda: sphstab.Scene(h=5000.0), "beyond the shell limit",
+             has(K["SPHSTAB_EDOM"], "h"))
+    t.raises(sphstab.InvalidError, lambda: sphstab.Scene(form=99), "an unknown form value",
+             has(K["SPHSTAB_EINVAL"], "form"))
+    t.raises(sphstab.InvalidError, lambda: sphstab.Scene(lattice="square"), "a 2D lattice in 1D",
+             has(K["SPHSTAB_EINVAL"], "lattice"))
+    t.raises(sphstab.InvalidError, lambda: sphstab.Scene(kernel="cubical"), "an unknown kernel name",
+             lambda e: e.field == "kernel" and "cubic" in e.reason)
+    t.raises(sphstab.NotSupportedError, lambda: sphstab.Scene(as_epsilon=0.2), "artificial stress (not yet)",
+             has(K["SPHSTAB_ENOTSUP"], "as_epsilon"))
+    t.raises(sphstab.NotSupportedError, lambda: sphstab.Scene(eos="tait"), "the Tait EOS (not yet)",
+             has(K["SPHSTAB_ENOTSUP"], "eos"))
+    t.raises(sphstab.DomainError, lambda: sphstab.Params(h=0.0).check(), "Params.check", has(K["SPHSTAB_EDOM"], "h"))
+    sc = sphstab.Scene(h=1.3)
+    before = sc.params
+    t.raises(sphstab.DomainError, lambda: sc.set_params(mass=-2.0), "set_params with a bad mass",
+             has(K["SPHSTAB_EDOM"], "mass"))
+    t.equal(sc.params, before, "a failed set_params leaves the scene unchanged")
+    t.raises(sphstab.DomainError, lambda: sc.set_material(float("inf"), 1.0), "set_material(inf)",
+             has(K["SPHSTAB_EDOM"]))
+    t.raises(sphstab.DomainError, lambda: sc.growth_rate([0.5, float("nan")]), "a NaN mode in a batch",
+             has(K["SPHSTAB_EDOM"]))
+    t.raises(sphstab.DomainError, lambda: sc.cell(float("inf")), "cell at theta = inf")
+    t.raises(sphstab.DomainError, lambda: sc.material_from_stress(0.5, -1.0), "negative sound speed")
+    t.raises(sphstab.DomainError, lambda: sphstab.Kernel.gaussian(0.5), "Gaussian cutoff below 1")
+    t.raises(sphstab.DomainError, lambda: sphstab.Kernel.gaussian(float("nan")), "Gaussian cutoff NaN")
+    t.raises(sphstab.DomainError, lambda: sphstab.kernel("cubic").odd_w2_sum(-1.0), "Sigma(-1)")
+    t.raises(sphstab.DomainError, lambda: sphstab.kernel("cubic").eval(-1.0, 1.0), "W(-1)")
+    sc2 = sphstab.Scene(h=1.3, dim=2, lattice="hexagonal", density="summation")
+    t.raises(sphstab.NotSupportedError, lambda: sc2.s_roundoff(0.5), "a 1D-only call on a 2D scene",
+             has(K["SPHSTAB_ENOTSUP"]))
+    t.raises(sphstab.NotSupportedError, lambda: sc2.long_wave_speed(), "long_wave_speed in 2D")
+    t.raises(ValueError, lambda: sc2.growth_rate([0.1, 0.2, 0.3]), "theta of the wrong width in 2D")
+    # ENOCONV: no window of ln|a| is straight to 0.01 RMS (lib/fit.c): ln a =
+    # 0.05 i^2 has an RMS residual of 0.05 L^2 / sqrt(180) = 0.24 over every
+    # window of the shortest allowed length L = 8.
+    t.raises(sphstab.NoConvergenceError, lambda: sphstab.fit_growth(np.exp(0.05 * np.arange(40.0) ** 2), 0.1),
+             "fit_growth of a series with no straight window", has(K["SPHSTAB_ENOCONV"]))
+    t.raises(sphstab.DomainError, lambda: sphstab.fit_growth(np.zeros(20), 0.1), "fit_growth of zeros")
+    t.raises(ValueError, lambda: sphstab.fit_recurrence(np.ones(10), 5, 20), "recurrence window beyond")
+    # ENOMEM: a chain the address space cannot hold (api.md: n = SIZE_MAX).
+    t.raises(sphstab.NoMemoryError, lambda: sphstab.Simulation(2 ** 64 - 1, "periodic"), "n = SIZE_MAX",
+             has(K["SPHSTAB_ENOMEM"]))
+    t.raises(sphstab.DomainError, lambda: sphstab.Simulation(3, "periodic", h=1.3), "a chain too short",
+             has(K["SPHSTAB_EDOM"]))
+    t.raises(ValueError, lambda: sphstab.Simulation(16, "sideways"), "an unknown boundary name")
+    # EBLOWUP: the paper's unstable scene with an absurd step.
+    with sphstab.Simulation(64, "periodic", h=1.3, dt=40.0) as sim:
+        x = np.zeros(64)
+        x[::2] = 1e-3
+        sim.set_state(x)
+        t.raises(sphstab.BlowupError, lambda: sim.step(100000), "a blow-up",
+                 lambda e: e.status == K["SPHSTAB_EBLOWUP"] and 0 < e.done < 100000)
+        steps = sim.steps
+        xi, v = sim.get_state()
+        t.check(np.all(np.isfinite(xi)) and np.all(np.isfinite(v)), "the last finite state is kept")
+        sim.set_state(x)
+        t.raises(sphstab.BlowupError, lambda: sim.record(100000, "displacement", 0), "a blow-up while recording",
+                 lambda e: e.record is not None and e.record.size == e.done + 1 and e.done == steps)
+    sc.close()
+    sc.close()
+    t.raises(ValueError, lambda: sc.criterion(), "a closed scene", lambda e: "closed" in str(e))
+    t.equal(sphstab.strerror(0), c.sphstab_strerror(0).decode(), "strerror")
+
+
+with Test("scenes against stability_map --report: searches, verdicts, one-mode values, material from stress") as t:
+    cases = [
+        (["--hdx", "1.3"], {}),
+        (["--hdx", "1.7", "--kernel", "quartic", "--form", "symmetric", "--density", "continuity",
+          "--alpha", "0.5", "--epsilon", "0.01", "--at-theta", "0.5,1", "--at-strain", "0.02"],
+         dict(kernel="quartic", form="symmetric", density="continuity", alpha=0.5, epsilon=0.01)),
+        (["--hdx", "2.21", "--kernel", "wendland-c4", "--density", "summation", "--at-theta", "0.3,0.77",
+          "--at-strain", "-0.05"], dict(kernel="wendland-c4", density="summation")),
+        (["--hdx", "1.45", "--stress", "0.013", "--sound-speed", "1.37", "--dt", "0.0731",
+          "--form", "asymmetric", "--alpha", "0.2"], dict(form="asymmetric", alpha=0.2)),
+    ]
+    for args, kw in cases:
+        r = report(*args)
+        one = lambda k: num(r[k][0][0])
+        kw = dict(kw, dx=1.0, h=one("h_over_dx"), mass=1.0, rho0=one("rho0"), bulk_modulus=one("bulk_modulus"),
+                  dt=one("dt"))
+        sc = sphstab.Scene(**kw)
+        what = " ".join(args)
+        t.equal(sc.density, one("rho"), "%s: density" % what)
+        t.equal(sc.stress, one("stress"), "%s: stress" % what)
+        t.equal(sc.sound_speed, one("sound_speed"), "%s: sound speed" % what)
+        t.equal(sc.shells, int(one("shells")), "%s: shells" % what)
+        t.equal(sc.criterion(), one("criterion"), "%s: criterion" % what)
+        v, dt_max = sc.stability()
+        t.equal(str(v), r["scene_verdict"][0][0], "%s: verdict" % what)
+        t.equal(dt_max, one("dt_max"), "%s: dt_max" % what)
+        t.equal(sc.dt_max(), one("dt_max"), "%s: dt_max()" % what)
+        th, rate = sc.max_growth()
+        t.equal((th, rate), (one("fastest_theta"), one("growth_rate")), "%s: fastest mode" % what)
+        t.equal(sc.long_wave_speed(), one("long_wave_speed"), "%s: long-wave speed" % what)
+        cell = sc.cell()
+        t.equal(str(cell.verdict).replace("_", "-"), r["verdict"][0][0], "%s: the cell's verdict" % what)
+        for i, mt in enumerate(r["mode_theta"]):
+            theta = num(mt[0])
+            rr, ss = sc.rs(theta)
+            t.equal((rr, ss), (num(r["mode_r"][i][0]), num(r["mode_s"][i][0])), "%s: r, s at %g" % (what, theta))
+            t.equal(sc.s_roundoff(theta), num(r["mode_s_roundoff"][i][0]), "%s: s round-off" % what)
+            t.equal(sc.growth_factor(theta), num(r["mode_growth_factor"][i][0]), "%s: factor" % what)
+            t.equal(sc.growth_rate(theta), num(r["mode_growth_rate"][i][0]), "%s: rate" % what)
+            t.equal(sc.growth_semidiscrete(theta), num(r["mode_growth_semidiscrete"][i][0]), "%s: semidiscrete" % what)
+            o = sc.order
+            a = sc.amplification(theta)
+            rows = np.array([[num(x) for x in r["mode_amplification_row_%d" % (j + 1)][i]] for j in range(o)])
+            t.check(np.array_equal(a, rows), "%s: amplification at %g" % (what, theta))
+            ev = sc.eigenvalues(theta)
+            want = np.array([num(r["mode_eigenvalue_%d" % (j + 1)][i][0]) + 1j * num(r["mode_eigenvalue_%d" % (j + 1)][i][1])
+                             for j in range(o)])
+            t.check(np.array_equal(ev, want), "%s: eigenvalues at %g: %s vs %s" % (what, theta, ev, want))
+            mc = sc.cell(theta)
+            t.equal(mc.dt_max, num(r["mode_dt_max"][i][0]), "%s: the mode's dt_max" % what)
+        if "--stress" in args:
+            T = num(args[args.index("--stress") + 1])
+            cs = num(args[args.index("--sound-speed") + 1])
+            t.equal(sc.material_from_stress(T, cs), (one("rho0"), one("bulk_modulus")),
+                    "%s: material_from_stress" % what)
+
+
+with Test("batch calls through numpy = the per-mode calls to the last bit, 1D and 2D, any shape") as t:
+    rng = np.random.default_rng(2385)
+    sc1 = sphstab.Scene(kernel="quintic", h=2.37, alpha=0.4, epsilon=0.01, density="continuity")
+    th = rng.uniform(0.0, math.pi, size=(7, 13))  # the 1D forms take [0, pi]
+    x = c_double()
+    rates = sc1.growth_rate(th)
+    t.equal(rates.shape, th.shape, "the modes' shape is kept")
+    for name in ("growth_rate", "growth_factor", "growth_semidiscrete"):
+        got = getattr(sc1, name)(th)
+        fn = getattr(c, "sphstab_" + name)
+        want = np.empty(th.shape)
+        for i in np.ndindex(th.shape):
+            fn(sc1._h._ptr, th[i], byref(x))
+            want[i] = x.value
+        t.check(np.array_equal(got, want), "1D %s: batch = per mode" % name)
+    r, s = sc1.rs(th)
+    ev = sc1.eigenvalues(th)
+    rr, ss = c_double(), c_double()
+    re, im, n = np.empty(3), np.empty(3), c_size_t()
+    ok_rs = ok_ev = True
+    for i in np.ndindex(th.shape):
+        c.sphstab_rs(sc1._h._ptr, th[i], byref(rr), byref(ss))
+        ok_rs &= (r[i], s[i]) == (rr.value, ss.value)
+        c.sphstab_eigenvalues(sc1._h._ptr, th[i], re, im, byref(n))
+        ok_ev &= n.value == 3 and np.array_equal(ev[i], re + 1j * im)
+    t.check(ok_rs, "1D rs: batch = per mode")
+    t.check(ok_ev, "1D eigenvalues: batch = per mode (order 3)")
+    # Strided input: a non-contiguous view is copied, the result the same.
+    t.check(np.array_equal(sc1.growth_rate(th[:, ::3]), rates[:, ::3]), "a strided view of the modes")
+    t.equal(sc1.growth_rate(np.empty(0)).shape, (0,), "no modes")
+    t.check(isinstance(sc1.growth_rate(0.7), float), "one mode gives a float")
+    # Stress states in one call.
+    rho0 = np.linspace(0.95, 1.05, 11)
+    kk = np.linspace(0.8, 1.3, 11)
+    got = sc1.growth_rate_materials(2.1, rho0, kk)
+    want = []
+    p = sc1.params
+    for a, b in zip(rho0, kk):
+        with sphstab.Scene(p.replace(rho0=a, bulk_modulus=b)) as s2:
+            want.append(s2.growth_rate(2.1))
+    t.check(np.array_equal(got, np.array(want)), "growth_rate_materials = one scene per state")
+    t.check(np.array_equal(sc1.growth_rate_materials(2.1, rho0),
+                           [sc1.growth_rate_materials(2.1, a, sc1.params.bulk_modulus) for a in rho0]),
+            "growth_rate_materials with K None = the scene's K")
+    # 2D: modes of shape (..., 2).
+    sc2 = sphstab.Scene(kernel="wendland-c2", dim=2, lattice="hexagonal", h=1.3, alpha=0.3, epsilon=0.01,
+                        density="summation", form="symmetric", rho0=1.3)
+    th2 = rng.uniform(-3.5, 3.5, size=(5, 4, 2))
+    for name in ("growth_rate", "growth_semidiscrete", "growth_factor"):
+        got = getattr(sc2, name)(th2)
+        fn = getattr(c, "sphstab_%s_k" % name)
+        want = np.empty(th2.shape[:-1])
+        for i in np.ndindex(want.shape):
+            fn(sc2._h._ptr, np.ascontiguousarray(th2[i]), byref(x))
+            want[i] = x.value
+        t.check(got.shape == want.shape and np.array_equal(got, want), "2D %s: batch = per mode" % name)
+    r2, s2m = sc2.rs(th2)
+    ev2 = sc2.eigenvalues(th2)
+    t.equal((r2.shape, ev2.shape), ((5, 4, 2, 2), (5, 4, 4)), "2D shapes of R, S and the eigenvalues")
+    rk, sk = np.empty(4), np.empty(4)
+    re4, im4 = np.empty(4), np.empty(4)
+    ok = True
+    for i in np.ndindex(th2.shape[:-1]):
+        m = np.ascontiguousarray(th2[i])
+        c.sphstab_rs_k(sc2._h._ptr, m, rk, sk)
+        c.sphstab_eigenvalues_k(sc2._h._ptr, m, re4, im4, byref(n))
+        ok &= np.array_equal(r2[i].ravel(), rk) and np.array_equal(s2m[i].ravel(), sk)
+        ok &= np.array_equal(ev2[i], re4 + 1j * im4)
+    t.check(ok, "2D rs and eigenvalues: batch = per mode")
+    th, rate = sc2.max_growth()
+    t.equal(th.shape, (2,), "2D fastest mode has two components")
+    t.equal(sc2.growth_rate(th), rate, "2D growth at the fastest mode = its rate")
+
+
+with Test("the integrator: state arrays, a simulated eigenmode grows at the predicted rate (1e-6)") as t:
+    # tests/test_sim.c's scene, cubic h/dx 1.3, strain -0.05, symmetric form,
+    # summation density; 1e-6 is test_sim.c's tolerance for the measured rate
+    # of a 1e-10 dx eigenmode start (its round-off floor is a few 1e-9).
+    dx, m, K = 0.731, 1.37, 2.385
+    base = dict(kernel="cubic", dx=dx, h=1.3 * dx, mass=m, bulk_modulus=K, form="symmetric", density="summation",
+                rho0=m / dx, dt=0.3 * dx / math.sqrt(K / (m / dx)))
+    with sphstab.Scene(**base) as s0:
+        base["rho0"] = s0.density * (1.0 + 0.05)
+    n = 512
+    sc = sphstab.Scene(**base)
+    sim = sphstab.Simulation(n, "periodic", sc.params)
+    th, rate = sc.max_growth()
+    k = int(math.floor(th / (2 * math.pi) * n + 0.5))
+    thk = math.pi if 2 * k == n else 2 * math.pi * k / n
+    want = sc.growth_rate(thk)
+    nsteps = int(math.log(1e4) / (want * base["dt"])) + 1
+    sim.set_eigenmode(sc, k, 1e-10 * dx)
+    a = sim.record(nsteps, "mode_position", k)
+    fit = sphstab.fit_growth(a, base["dt"])
+    t.close(fit.rate, want, 1e-6, "measured rate at k = %d (theta %.4f), %d steps" % (k, thk, nsteps))
+    t.equal((fit.first, fit.last), (0, nsteps), "the fit's window is the whole run")
+    t.equal(sim.steps, nsteps, "steps")
+    t.close(sim.time, nsteps * base["dt"], 1e-12, "time")
+    x = np.random.default_rng(7).uniform(-1e-3, 1e-3, n) * dx
+    v = np.random.default_rng(8).uniform(-1e-3, 1e-3, n)
+    sim.set_state(x, v)
+    xi, vv = sim.get_state()
+    t.check(np.array_equal(xi, x) and np.array_equal(vv, v), "set_state / get_state round trip")
+    t.equal(sim.steps, 0, "set_state resets the steps")
+    t.close(sim.momentum(), m * v.sum(), 1e-12, "momentum = m sum v")
+    t.check(np.array_equal(sim.sites(), dx * np.arange(n)), "sites i dx")
+    t.close(sim.box()[0], n * dx, 1e-15, "box n dx")
+    t.equal(sim.density().shape, (n,), "density per particle")
+    sim.step(3)
+    t.equal(sim.steps, 3, "three steps")
+    t.raises(ValueError, lambda: sim.set_state(np.zeros(n + 1)), "a state of the wrong length")
+    t.raises(sphstab.NotSupportedError, lambda: sim.set_density(np.ones(n)), "set_density without continuity")
+    sim.close()
+    with sphstab.Simulation(64, "fixed_ends", h=1.3) as fe:
+        held = fe.held()
+        t.equal((int(held.sum()), bool(held[2]), bool(held[3]), bool(held[60]), bool(held[61])),
+                (6, True, False, False, True),
+                "fixed ends hold the particles within one support of each end (i dx < 2.6 dx: 3 at each)")
+    # 2D: a plane wave in, its amplitude out (sim.h: c = A cos p, s = -A sin p).
+    with sphstab.Simulation(8, "periodic", dim=2, lattice="hexagonal", h=1.3, density="summation") as s2:
+        t.equal((s2.size, s2.dim), (8 * 8 * 2, 2), "hexagonal box of 8 cells per side: 128 particles")
+        s2.add_wave([1, 2], 1e-4, e=[0.6, 0.8], phase=0.3)
+        cw, sw = s2.wave_amplitude([1, 2], e=[0.6, 0.8])
+        t.close(cw, 1e-4 * math.cos(0.3), 1e-12, "wave amplitude c")
+        t.close(sw, -1e-4 * math.sin(0.3), 1e-12, "wave amplitude s")
+        t.equal(s2.get_state()[0].shape, (128, 2), "2D state is count x dim")
+        t.equal(s2.sites().shape, (128, 2), "2D sites are count x dim")
+        t.equal(s2.momentum().shape, (2,), "2D momentum has two components")
+
+
+with Test("threads: one scene evaluated by 4 threads while a fifth re-plans it; close waits") as t:
+    sc = sphstab.Scene(kernel="quartic", h=1.9, alpha=0.2)
+    theta = np.linspace(0.01, math.pi, 4000)
+    ref = {1.9: sc.growth_rate(theta)}
+    sc.set_params(h=2.3)
+    ref[2.3] = sc.growth_rate(theta)
+    bad = []
+    stop = threading.Event()
+
+    def reader():
+        while not stop.is_set():
+            g = sc.growth_rate(theta)
+            if not (np.array_equal(g, ref[1.9]) or np.array_equal(g, ref[2.3])):
+                bad.append(g)
+
+    def writer():
+        for i in range(40):
+            sc.set_params(h=1.9 if i % 2 else 2.3)
+
+    ts = [threading.Thread(target=reader) for _ in range(4)]
+    for th in ts:
+        th.start()
+    w = threading.Thread(target=writer)
+    w.start()
+    w.join()
+    stop.set()
+    for th in ts:
+        th.join()
+    t.equal(len(bad), 0, "every result is that of one of the two plans")
+    # close while readers run: they finish their call or see a closed scene.
+    errs = []
+
+    def reader2():
+        try:
+            for _ in range(50):
+                sc.growth_rate(theta)
+        except ValueError as e:
+            errs.append(e)
+
+    ts = [threading.Thread(target=reader2) for _ in range(3)]
+    for th in ts:
+        th.start()
+    sc.close()
+    for th in ts:
+        th.join()
+    t.check(all("closed" in str(e) for e in errs), "readers after close get ValueError('... closed')")
+
+
+with Test("lifetimes: a library-allocated kernel outlives its scenes; each object frees its handle once") as t:
+    g = sphstab.Kernel.gaussian(5.5)
+    ref = weakref.ref(g)
+    sc = sphstab.Scene(kernel=g, h=1.2)
+    want = sc.growth_rate([0.5, 1.5, 3.0])
+    sim = sphstab.Simulation(64, "periodic", kernel=g, h=1.2)
+    del g
+    gc.collect()
+    t.check(ref() is not None, "the kernel is alive while a scene uses it")
+    t.check(np.array_equal(sc.growth_rate([0.5, 1.5, 3.0]), want), "the scene still evaluates")
+    sim.step(2)
+    del sc
+    gc.collect()
+    t.check(ref() is not None, "alive while the simulation uses it")
+    del sim
+    gc.collect()
+    t.check(ref() is None, "freed once nothing uses it")
+    # Many scenes freed by the collector, by close and by with.
+    for i in range(200):
+        s = sphstab.Scene(h=1.0 + i / 100.0)
+        if i % 3 == 0:
+            s.close()
+        elif i % 3 == 1:
+            with s:
+                pass
+    gc.collect()
+    t.check(True, "200 scenes freed without a crash")
+
+
+with Test("fits: fit_growth of an exact exponential and fit_recurrence of an exact recurrence") as t:
+    n = np.arange(200)
+    fit = sphstab.fit_growth(3.7e-10 * np.exp(0.0123 * n), 0.1)
+    # A clean exponential is fitted over the whole series; its slope is exact
+    # to round-off (1e-12 allows the least-squares sums of 200 points).
+    t.close(fit.rate, 0.123, 1e-12, "rate")
+    t.close(fit.factor, math.exp(0.0123), 1e-12, "factor")
+    t.equal((fit.first, fit.last), (0, 199), "window")
+    a = [1.0, 0.7]
+    for i in range(60):
+        a.append(1.7 * a[-1] - 0.9 * a[-2])
+    two_b, cc = sphstab.fit_recurrence(a)
+    t.close(two_b, 1.7, 1e-10, "2B of a_{i+1} = 1.7 a_i - 0.9 a_{i-1}")
+    t.close(cc, 0.9, 1e-10, "C")
+
+
+sys.exit(summary())

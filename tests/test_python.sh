@@ -1,0 +1,105 @@
+#!/bin/sh
+# test_python.sh: the Python binding (python/sphstab) against the C library.
+#   1. its structs, constants and prototypes against the headers
+#      (tests/bind_api.py: sizes, offsets, kinds, values, argument kinds of
+#      every public function), with the check's own negative tests: a member
+#      added to sphstab_params inside its padding, and a parameter added to
+#      a function, must each be reported;
+#   2. python/tests/test_api.py: the C programs' numbers, batch = per mode,
+#      every status as an exception, the integrator's growth, threads;
+#   3. python/tests/test_map.py: strain_map = stability_map's CSV, cell for
+#      cell;
+#   4. the example python/examples/plots.py renders its two figures (into a
+#      scratch directory here).
+# The package is used uninstalled (PYTHONPATH=python) with the build's
+# library (SPHSTAB_LIBRARY=$B/libsphstab.so.1); under make test SANITIZE=1
+# that library needs the sanitizer runtimes first in the process, so they
+# are preloaded (leak checking off: the interpreter's own allocations are
+# not ours).  No bytecode is written into the source tree.
+B=${B:-build}
+PYTHON=${PYTHON:-/usr/bin/python3}
+CC=${CC:-cc}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+ok=1
+fail() { echo "FAIL: $1"; ok=0; }
+export PYTHONPATH=python:python/tests PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY=$B/libsphstab.so.1
+unset PYTHONHOME
+if readelf -d "$B/libsphstab.so.1" 2>/dev/null | grep -q 'libasan'; then
+  LD_PRELOAD="$($CC -print-file-name=libasan.so) $($CC -print-file-name=libubsan.so)"
+  ASAN_OPTIONS=detect_leaks=0
+  export LD_PRELOAD ASAN_OPTIONS
+fi
+py() { "$PYTHON" "$@"; }
+
+# 1. The mirror: C truth from the headers, compiled; the binding's listing.
+layout() { # header-dir out: the C layout listing of the headers in header-dir
+  py tests/bind_api.py c-layout "$1"/sphstab/*.h > "$tmp/layout.c" &&
+    $CC -std=c99 -I"$1" "$tmp/layout.c" -o "$tmp/layout" && "$tmp/layout" > "$2"
+}
+if layout include "$tmp/c.layout" && py python/tests/layout.py layout > "$tmp/py.layout"; then
+  if py tests/bind_api.py compare "$tmp/c.layout" "$tmp/py.layout" > "$tmp/diff"; then
+    n=$(grep -c '^field' "$tmp/c.layout")
+    echo "PASS: python mirror: the sizes of $(grep -c '^struct' "$tmp/c.layout") structs, the offset, size and kind of their $n members and $(grep -c '^const' "$tmp/c.layout") constants equal the C headers'"
+  else
+    fail "python mirror differs from the C headers: $(cat "$tmp/diff")"
+  fi
+else
+  fail "python mirror: could not list the layouts"
+fi
+py tests/bind_api.py c-sigs include/sphstab/*.h > "$tmp/c.sigs"
+py python/tests/layout.py sigs > "$tmp/py.sigs"
+if py tests/bind_api.py compare "$tmp/c.sigs" "$tmp/py.sigs" > "$tmp/diff"; then
+  echo "PASS: python prototypes: all $(wc -l < "$tmp/c.sigs") public functions bound, argument and return kinds as the headers declare them"
+else
+  fail "python prototypes differ from the C headers: $(cat "$tmp/diff")"
+fi
+# The check's negative tests: a header with a member that fits in the
+# padding after as_frozen (no size or offset changes), and one with an
+# extra parameter of sphstab_growth_rate.
+ok=1
+mkdir -p "$tmp/neg/sphstab"
+cp include/sphstab.h "$tmp/neg/"
+cp include/sphstab/*.h "$tmp/neg/sphstab/"
+sed -i 's/^\(  int as_frozen;.*\)$/\1\n  int probe_member;/' "$tmp/neg/sphstab/analysis.h"
+sed -i 's/^int sphstab_growth_rate(const sphstab_scene \*sc, double theta, double \*rate);$/int sphstab_growth_rate(const sphstab_scene *sc, double theta, double *rate, int probe);/' "$tmp/neg/sphstab/analysis.h"
+grep -q probe_member "$tmp/neg/sphstab/analysis.h" && grep -q 'int probe);' "$tmp/neg/sphstab/analysis.h" ||
+  fail "negative test: the probe edits of analysis.h did not apply"
+if layout "$tmp/neg" "$tmp/neg.layout"; then
+  cmp -s "$tmp/neg.layout" "$tmp/c.layout" && fail "negative test: the probe member changed nothing in the C listing"
+  if py tests/bind_api.py compare "$tmp/neg.layout" "$tmp/py.layout" > "$tmp/diff"; then
+    fail "negative test: a member added to sphstab_params (in its padding) was not noticed"
+  elif ! grep -q 'probe_member' "$tmp/diff"; then
+    fail "negative test: the added member is not named: $(cat "$tmp/diff")"
+  fi
+  # The padding really hides it: same size, same offsets of the others.
+  [ "$(grep '^struct sphstab_params' "$tmp/neg.layout")" = "$(grep '^struct sphstab_params' "$tmp/c.layout")" ] ||
+    fail "negative test: the probe member was meant to fit in padding"
+else
+  fail "negative test: the modified headers did not compile"
+fi
+py tests/bind_api.py c-sigs "$tmp/neg"/sphstab/*.h > "$tmp/neg.sigs"
+if py tests/bind_api.py compare "$tmp/neg.sigs" "$tmp/py.sigs" > "$tmp/diff"; then
+  fail "negative test: a parameter added to sphstab_growth_rate was not noticed"
+elif ! grep -q 'sphstab_growth_rate:' "$tmp/diff"; then
+  fail "negative test: the changed function is not named: $(cat "$tmp/diff")"
+fi
+[ $ok = 1 ] && echo "PASS: python mirror check: a member hidden in padding and an added parameter are both reported"
+
+# 2, 3. The binding's own tests (each prints its PASS and FAIL lines).
+py python/tests/test_api.py "$B" || echo "FAIL: python/tests/test_api.py exited with status $?"
+py python/tests/test_map.py "$B" || echo "FAIL: python/tests/test_map.py exited with status $?"
+
+# 4. The example: both figures written where it is told, nothing else.
+ok=1
+mkdir "$tmp/fig"
+if MPLBACKEND=Agg MPLCONFIGDIR=$tmp/mpl py python/examples/plots.py "$tmp/fig" > "$tmp/ex.out" 2>&1; then
+  for f in map.png growth.png; do
+    [ -s "$tmp/fig/$f" ] || fail "python/examples/plots.py did not write $f"
+  done
+  grep -q 'measured' "$tmp/ex.out" || fail "python/examples/plots.py: no measured rate in: $(cat "$tmp/ex.out")"
+else
+  fail "python/examples/plots.py: $(cat "$tmp/ex.out")"
+fi
+[ $ok = 1 ] && echo "PASS: python example: the stability map and the simulated growth against the prediction, as PNGs ($(grep measured "$tmp/ex.out"))"
+exit 0
