@@ -1,7 +1,13 @@
 # bindings.mk: the Python and Fortran bindings (python/sphstab, fortran/sphstab.f90): what make
-# test needs of them.  The tests are tests/test_python*.sh and tests/test_fortran*.sh, which
-# make test runs with the others.
+# test needs of them.
+#   make test       runs tests/test_python*.sh and tests/test_fortran*.sh with the others; they
+#                   need the shared library (the Python package loads it, the Fortran programs
+#                   link it), PYTHON and FC
+# PYTHON: Debian's python3 (the first python3 on PATH may be another build, without numpy).
 PYTHON ?= /usr/bin/python3
+ifeq ($(origin FC),default)
+  FC := gfortran
+endif
+export PYTHON FC
 
-# The Python tests load the shared library (make test builds only the static one otherwise).
 test: $(SHARED)

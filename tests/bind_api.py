@@ -366,6 +366,8 @@ def f_layout(mod):
 def f_sigs(mod):
     lines = []
     for fname, cname, kind, args, decls in sorted(mod["ifaces"], key=lambda x: (x[1], x[0])):
+        if not cname.startswith("sphstab_"):
+            continue  # a C library helper (strlen), not part of the API
         def sig(name, result=False):
             spec, array = decls[name]
             _, k = f_type(spec)
