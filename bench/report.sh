@@ -298,3 +298,10 @@ piece).  At h/dx <= 1.3 (two or three pairs) the costs per particle (the
 rebuild check, the update, the densities) are a visible part of a step.
 EOF
 echo "bench: wrote $out and $fig" >&2
+
+# The Python binding against C (mk/bindings.mk builds bench_pymap and the
+# shared library): its own section, appended to the report.
+echo "bench: a growth-rate map from Python against C (bench_pymap.py) ..." >&2
+printf '\n' >> "$out"
+PYTHONPATH=python PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY="$B/libsphstab.so.1" \
+  "${PYTHON:-/usr/bin/python3}" bench/bench_pymap.py "$B/bench/bench_pymap" >> "$out"

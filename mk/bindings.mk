@@ -11,3 +11,8 @@ endif
 export PYTHON FC
 
 test: $(SHARED)
+
+# make bench: the Python binding's map against the same map from C (bench/bench_pymap.c and
+# bench/bench_pymap.py, a section of bench/report.sh); make test runs bench_pymap's argument checks.
+bench: $(B)/bench/bench_pymap $(SHARED)
+test: $(B)/bench/bench_pymap

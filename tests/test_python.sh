@@ -23,7 +23,9 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 ok=1
 fail() { echo "FAIL: $1"; ok=0; }
-export PYTHONPATH=python:python/tests PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY=$B/libsphstab.so.1
+
+top=$(pwd)
+export PYTHONPATH=$top/python:$top/python/tests PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY=$top/$B/libsphstab.so.1
 unset PYTHONHOME
 if readelf -d "$B/libsphstab.so.1" 2>/dev/null | grep -q 'libasan'; then
   LD_PRELOAD="$($CC -print-file-name=libasan.so) $($CC -print-file-name=libubsan.so)"
@@ -102,4 +104,25 @@ else
   fail "python/examples/plots.py: $(cat "$tmp/ex.out")"
 fi
 [ $ok = 1 ] && echo "PASS: python example: the stability map and the simulated growth against the prediction, as PNGs ($(grep measured "$tmp/ex.out"))"
+
+# 5. make bench's programs refuse what they do not know and write nothing
+#    (as tests/test_bench_args.sh checks the others).
+ok=1
+mkdir "$tmp/cwd"
+
+args() { # status pattern program-and-arguments...
+  want=$1 pat=$2
+  shift 2
+  (cd "$tmp/cwd" && "$@" > "$tmp/out" 2>&1)
+  rc=$?
+  [ "$rc" = "$want" ] && grep -q -- "$pat" "$tmp/out" || fail "$*: status $rc (want $want): $(cat "$tmp/out")"
+  [ -z "$(ls -A "$tmp/cwd")" ] || fail "$*: wrote $(ls -A "$tmp/cwd")"
+}
+args 0 "^Usage: .*bench_pymap MAP.bin" "$top/$B/bench/bench_pymap" --help
+args 2 "unknown option '--bogus'" "$top/$B/bench/bench_pymap" --bogus
+args 2 "give the map's output file" "$top/$B/bench/bench_pymap"
+args 2 "it takes at most" "$top/$B/bench/bench_pymap" a b
+args 2 "usage: bench_pymap.py" py "$top/bench/bench_pymap.py" --help=x
+args 2 "usage: plots.py" py "$top/python/examples/plots.py" --bogus
+[ $ok = 1 ] && echo "PASS: bench_pymap and bench_pymap.py, plots.py: --help, unknown options and missing or extra arguments refused, no file written"
 exit 0

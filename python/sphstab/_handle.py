@@ -41,18 +41,20 @@ class Handle:
         finally:
             with self._lock:
                 self._readers -= 1
-                if self._readers == 0:
+                if self._readers == 0 and self._waiting:
                     self._idle.notify_all()
 
     def _wait_readers(self):
         """With the lock held: wait until no shared call runs."""
+        if not self._readers:
+            return  # nobody to wait for, so no reader was held back either
         self._waiting += 1
         try:
             while self._readers:
                 self._idle.wait()
         finally:
             self._waiting -= 1
-            self._idle.notify_all()
+            self._idle.notify_all()  # the readers held back while waiting
 
     def exclusive(self, fn, *args):
         """fn(ptr, *args) alone."""

@@ -56,9 +56,13 @@ class Kernel:
         return k
 
     def __del__(self):
+        # No scene or simulation refers to it any more (they hold references).
         if getattr(self, "_owned", False) and self._ptr:
             ptr, self._ptr = self._ptr, None
-            _c.sphstab_kernel_free(ptr)
+            try:
+                _c.sphstab_kernel_free(ptr)
+            except Exception:  # interpreter shutdown: the library may be gone
+                pass
 
     @classmethod
     def gaussian(cls, cutoff):
@@ -188,6 +192,8 @@ _builtin_lock = threading.Lock()
 
 
 def _builtins():
+    if _builtin:  # filled once, then only read
+        return list(_builtin.values())
     with _builtin_lock:
         if not _builtin:
             for i in range(_c.sphstab_kernel_count()):
@@ -224,7 +230,8 @@ def from_pointer(ptr, owner=None):
     (the Kernel a scene was built with) when it is that one."""
     if not ptr:
         return None
-    _builtins()
+    if not _builtin:
+        _builtins()
     if ptr in _builtin:
         return _builtin[ptr]
     if owner is not None and owner._ptr == ptr:

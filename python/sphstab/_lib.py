@@ -17,6 +17,9 @@ import ctypes
 import os
 from ctypes import POINTER, c_char_p, c_double, c_int, c_long, c_size_t, c_uint, c_void_p
 
+from numpy import dtype as _np_dtype
+from numpy import ndarray as _ndarray
+
 from . import _config
 
 SONAME = "libsphstab.so.1"
@@ -78,21 +81,29 @@ class _Array:
     def from_param(cls, obj):
         if obj is None:
             return None
-        if hasattr(obj, "__array_interface__"):
-            if obj.dtype != cls.dtype or not obj.flags["C_CONTIGUOUS"]:
+        if isinstance(obj, _ndarray):
+            flags = obj.flags
+            if obj.dtype is not cls.dtype_object or not flags.c_contiguous:
                 raise TypeError("sphstab: internal: array of %s, want C-contiguous %s"
                                 % (obj.dtype, cls.dtype))
+            if flags.writeable and obj.size:
+                # The cheapest address of a writable buffer (a few times
+                # faster than obj.ctypes.data, which a batch call pays per
+                # array).
+                return ctypes.byref(ctypes.c_char.from_buffer(obj))
             return c_void_p(obj.ctypes.data)
         return obj  # byref(c_double()) and friends
 
 
 class DoubleArray(_Array):
     dtype = "float64"
+    dtype_object = _np_dtype(dtype)
     kind = "D*"
 
 
 class LongArray(_Array):
     dtype = "int64" if ctypes.sizeof(c_long) == 8 else "int32"
+    dtype_object = _np_dtype(dtype)
     kind = "L*"
 
 

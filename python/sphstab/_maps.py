@@ -71,7 +71,7 @@ def growth_map(hdx, theta, strain=-0.01, kernel="cubic", **params):
         for ix, x in enumerate(hdx):
             sc.set_params(h=float(x))
             sc.set_material(sc.density * (1.0 - strain), 1.0)
-            out[:, ix] = sc.growth_rate(theta)
+            sc.growth_rate(theta, out=out[:, ix])
     return out
 
 

@@ -15,9 +15,14 @@ _ENUM_FIELDS = {
 }
 _INT_FIELDS = {"dim", "as_frozen"}
 FIELDS = tuple(name for name, _ in _lib.CParams._fields_)
+_FIELD_SET = frozenset(FIELDS)
 
 
-def _convert(name, value):
+def convert(name, value):
+    """The Python value of field name (a TypeError for a field that does not
+    exist or a value of the wrong type)."""
+    if name not in _FIELD_SET:
+        raise TypeError("sphstab: sphstab_params has no field '%s' (fields: %s)" % (name, ", ".join(FIELDS)))
     if name == "kernel":
         return None if value is None else _kernel.kernel(value)
     if name in _ENUM_FIELDS:
@@ -61,9 +66,7 @@ class Params:
         return self
 
     def __setattr__(self, name, value):
-        if name not in FIELDS:
-            raise TypeError("sphstab: sphstab_params has no field '%s' (fields: %s)" % (name, ", ".join(FIELDS)))
-        object.__setattr__(self, name, _convert(name, value))
+        object.__setattr__(self, name, convert(name, value))
 
     def replace(self, **kw):
         p = self.copy()
@@ -101,7 +104,7 @@ class Params:
             v = getattr(cp, name)
             if name == "kernel":
                 v = _kernel.from_pointer(v, owner)
-            object.__setattr__(self, name, _convert(name, v) if name != "kernel" else v)
+            object.__setattr__(self, name, convert(name, v) if name != "kernel" else v)
 
     @classmethod
     def _from_c(cls, cp, owner=None):

@@ -1,5 +1,5 @@
 """scene.py: a planned scene: the analysis per mode on numpy arrays through the batch calls, the searches and the map cells."""
-from ctypes import byref, c_double, c_int, c_size_t
+from ctypes import byref, c_double, c_int, c_size_t, c_void_p
 
 import numpy as np
 
@@ -15,6 +15,9 @@ CELL_DT_MAX = _lib.CONSTANTS["SPHSTAB_CELL_DT_MAX"]
 CELL_CRITERION = _lib.CONSTANTS["SPHSTAB_CELL_CRITERION"]
 CELL_GROWTH = _lib.CONSTANTS["SPHSTAB_CELL_GROWTH"]
 CELL_ALL = _lib.CONSTANTS["SPHSTAB_CELL_ALL"]
+
+
+_F64 = np.dtype(np.float64)
 
 
 def _f64(x):
@@ -76,6 +79,7 @@ class Scene:
         if not ptr:
             _params.raise_for(cp, st.value, "Scene")
         self._kernel = p.kernel  # keeps a library-allocated kernel alive
+        self._cp = cp  # the parameters as given (lattice not resolved): set_params' base
         self._h = Handle(ptr.value, _c.sphstab_scene_free, "scene")
         self._dim = int(_c.sphstab_scene_dim(ptr.value))
         self._order = int(_c.sphstab_scene_order(ptr.value))
@@ -112,16 +116,34 @@ class Scene:
     def set_params(self, params=None, **kw):
         """Re-plan for new parameters: a Params, or changes to the current
         ones as keyword arguments.  Transactional: on failure the scene is
-        unchanged (and the exception names the field)."""
-        p = _params.make(params if params is not None else self.params, kw)
-        cp = p._to_c()
+        unchanged (and the exception names the field).  The changes apply to
+        the parameters as they were given, so a lattice left to its default
+        follows a change of dim."""
+        if params is not None:
+            p = _params.make(params, kw)
+            cp, kern = p._to_c(), p.kernel
+        else:
+            # Changes only: a copy of the current struct with the fields
+            # converted one by one (a map re-plans once per row; no Params
+            # is built).
+            cp, kern = _lib.CParams.from_buffer_copy(self._cp), self._kernel
+            for name, value in kw.items():
+                v = _params.convert(name, value)
+                if name == "kernel":
+                    kern = v
+                    cp.kernel = None if v is None else v._ptr
+                else:
+                    setattr(cp, name, v)
+
+        reshape = params is not None or "dim" in kw or "density" in kw
 
         def run(ptr):
             st = _c.sphstab_scene_set_params(ptr, byref(cp))
             if st == 0:
-                self._kernel = p.kernel
-                self._dim = int(_c.sphstab_scene_dim(ptr))
-                self._order = int(_c.sphstab_scene_order(ptr))
+                self._kernel, self._cp = kern, cp
+                if reshape:  # only dim and density change the order
+                    self._dim = int(_c.sphstab_scene_dim(ptr))
+                    self._order = int(_c.sphstab_scene_order(ptr))
             return st
         st = self._h.exclusive(run)
         if st:
@@ -129,7 +151,14 @@ class Scene:
 
     def set_material(self, rho0, bulk_modulus):
         """New rho0 and K, everything else kept (O(1))."""
-        st = self._h.exclusive(_c.sphstab_scene_set_material, float(rho0), float(bulk_modulus))
+        r, k = float(rho0), float(bulk_modulus)
+
+        def run(ptr):
+            st = _c.sphstab_scene_set_material(ptr, r, k)
+            if st == 0:
+                self._cp.rho0, self._cp.bulk_modulus = r, k
+            return st
+        st = self._h.exclusive(run)
         if st:
             raise error(st, context="Scene.set_material(%r, %r)" % (rho0, bulk_modulus))
 
@@ -150,9 +179,12 @@ class Scene:
 
     def _modes(self, theta):
         """(flat contiguous modes, the modes' shape)."""
-        th = _f64(theta)
+        if type(theta) is np.ndarray and theta.dtype is _F64 and theta.flags.c_contiguous:
+            th = theta  # the common case, without a conversion
+        else:
+            th = _f64(theta)
         if self._dim == 1:
-            return th.reshape(-1), th.shape
+            return (th if th.ndim == 1 else th.reshape(-1)), th.shape
         if th.ndim == 0 or th.shape[-1] != self._dim:
             raise ValueError("sphstab: a %dD scene takes theta of shape (..., %d), not %s"
                              % (self._dim, self._dim, th.shape))
@@ -160,40 +192,69 @@ class Scene:
 
     @staticmethod
     def _out(a, shape):
+        if len(shape) == 1:
+            return a
         a = a.reshape(shape + a.shape[1:])
         return float(a) if a.shape == () else a
 
-    def _rate_like(self, name, theta):
+    def _rate_like(self, name, theta, out):
         th, shape = self._modes(theta)
         n = th.shape[0]
-        out = np.empty(n)
         if self._dim == 1:
-            fn, ts = getattr(_c, "sphstab_%s_n" % name), 1
+            fn, ts = self._batch[name], 1
         else:
-            fn, ts = getattr(_c, "sphstab_%s_kn" % name), self._dim
-        self._call(fn, n, th, ts, out, 1, context="Scene.%s" % name)
-        return self._out(out, shape)
+            fn, ts = self._batch_k[name], self._dim
+        if out is None:
+            res = np.empty(n)
+            st = self._h.shared(fn, n, th, ts, res, 1)
+            if st:
+                raise error(st, context="Scene.%s" % name)
+            return self._out(res, shape)
+        if type(out) is not np.ndarray or out.dtype is not _F64 or out.shape != shape:
+            raise ValueError("sphstab: out must be a float64 array of the modes' shape %s" % (shape,))
+        if not out.flags.writeable:
+            raise ValueError("sphstab: out is read-only")
+        step = out.strides[0] if out.ndim == 1 else 0
+        if step > 0 and step % 8 == 0:
+            # Straight into out, at its stride (the batch calls take one).
+            st = self._h.shared(fn, n, th, ts, c_void_p(out.ctypes.data), step // 8)
+        else:
+            res = np.empty(n)
+            st = self._h.shared(fn, n, th, ts, res, 1)
+            if st == 0:
+                out[...] = res.reshape(shape)
+        if st:
+            raise error(st, context="Scene.%s" % name)
+        return out
 
-    def growth_rate(self, theta):
-        """ln|lambda_max| / dt per mode (sphstab_growth_rate_n / _kn)."""
-        return self._rate_like("growth_rate", theta)
+    def growth_rate(self, theta, out=None):
+        """ln|lambda_max| / dt per mode (sphstab_growth_rate_n / _kn); out: an
+        array of the modes' shape to write into (a 1-D view at any stride is
+        written in place, e.g. a column of a map)."""
+        return self._rate_like("growth_rate", theta, out)
 
-    def growth_semidiscrete(self, theta):
+    def growth_semidiscrete(self, theta, out=None):
         """The dt -> 0 rate per mode (sphstab_growth_semidiscrete_n / _kn)."""
-        return self._rate_like("growth_semidiscrete", theta)
+        return self._rate_like("growth_semidiscrete", theta, out)
 
-    def growth_factor(self, theta):
+    def growth_factor(self, theta, out=None):
         """|lambda_max| per step (sphstab_growth_factor_n; in 2D/3D one
         sphstab_growth_factor_k call per mode: the C API has no _kn form)."""
         if self._dim == 1:
-            return self._rate_like("growth_factor", theta)
+            return self._rate_like("growth_factor", theta, out)
         th, shape = self._modes(theta)
-        out = np.empty(th.shape[0])
+        res = np.empty(th.shape[0])
         x = c_double()
         for i in range(th.shape[0]):
             self._call(_c.sphstab_growth_factor_k, _f64(th[i]), byref(x), context="Scene.growth_factor")
-            out[i] = x.value
-        return self._out(out, shape)
+            res[i] = x.value
+        if out is not None:
+            out[...] = res.reshape(shape)
+            return out
+        return self._out(res, shape)
+
+    _batch = {n: getattr(_c, "sphstab_%s_n" % n) for n in ("growth_rate", "growth_semidiscrete", "growth_factor")}
+    _batch_k = {n: getattr(_c, "sphstab_%s_kn" % n) for n in ("growth_rate", "growth_semidiscrete")}
 
     def rs(self, theta):
         """(r, s) per mode: in 1D two arrays of the modes' shape; in 2D/3D

@@ -152,6 +152,13 @@ with Test("exceptions: each status code provoked, with the library's message and
     t.raises(sphstab.DomainError, lambda: sc.set_params(mass=-2.0), "set_params with a bad mass",
              has(K["SPHSTAB_EDOM"], "mass"))
     t.equal(sc.params, before, "a failed set_params leaves the scene unchanged")
+    with sphstab.Scene(h=1.3) as s3:
+        s3.set_params(dim=2, density="summation")
+        t.equal((s3.dim, s3.order, s3.lattice), (2, 4, sphstab.Lattice.SQUARE),
+                "a default lattice follows a change of dim (the changes apply to the parameters as given)")
+    with sphstab.Scene(h=1.3, lattice="chain") as s3:
+        t.raises(sphstab.InvalidError, lambda: s3.set_params(dim=2, density="summation"),
+                 "an explicit chain does not follow dim", has(K["SPHSTAB_EINVAL"], "lattice"))
     t.raises(sphstab.DomainError, lambda: sc.set_material(float("inf"), 1.0), "set_material(inf)",
              has(K["SPHSTAB_EDOM"]))
     t.raises(sphstab.DomainError, lambda: sc.growth_rate([0.5, float("nan")]), "a NaN mode in a batch",
@@ -286,6 +293,17 @@ with Test("batch calls through numpy = the per-mode calls to the last bit, 1D an
     # Strided input: a non-contiguous view is copied, the result the same.
     t.check(np.array_equal(sc1.growth_rate(th[:, ::3]), rates[:, ::3]), "a strided view of the modes")
     t.equal(sc1.growth_rate(np.empty(0)).shape, (0,), "no modes")
+    # out=: written in place at its stride (a column of a map), or copied.
+    grid = np.full((th.shape[1], 5), -1.0)
+    got = sc1.growth_rate(th[2], out=grid[:, 3])
+    t.check(got is not None and np.array_equal(grid[:, 3], rates[2]), "out= a strided column")
+    t.check(np.all(grid[:, [0, 1, 2, 4]] == -1.0), "out= writes nothing else")
+    o2 = np.empty(th.shape)
+    sc1.growth_rate(th, out=o2)
+    t.check(np.array_equal(o2, rates), "out= of the modes' shape")
+    t.raises(ValueError, lambda: sc1.growth_rate(th, out=np.empty(3)), "out= of the wrong shape")
+    t.raises(ValueError, lambda: sc1.growth_rate(th[0], out=np.empty(th.shape[1], dtype=np.float32)),
+             "out= of the wrong dtype")
     t.check(isinstance(sc1.growth_rate(0.7), float), "one mode gives a float")
     # Stress states in one call.
     rho0 = np.linspace(0.95, 1.05, 11)

@@ -1,0 +1,75 @@
+#!/usr/bin/python3
+"""bench_pymap.py: the Python binding's cost: a 400 x 400 growth-rate map from Python (sphstab.growth_map) against the same map from C (bench_pymap).
+
+Usage: bench_pymap.py BENCH_PYMAP_PROGRAM [REPS]   (make bench: bench/report.sh)
+Runs REPS (7) repetitions, interleaved: the C program (which computes the
+map once untimed and once timed, and prints the timed seconds) and the
+Python map in this process (after one untimed map).  Prints a markdown
+section: the medians, their ratio (target: Python within 1.5x of C) and
+whether the two maps agree bit for bit.  Needs PYTHONPATH to reach the
+package and SPHSTAB_LIBRARY (or the build tree) the library.
+"""
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+import sphstab
+
+N = 400
+
+
+def python_map():
+    hdx = sphstab._maps.grid(0.8, 3.2, N)
+    theta = np.pi * np.arange(1, N + 1) / N
+    return sphstab.growth_map(hdx, theta, strain=-0.01, kernel="cubic", alpha=0.5, epsilon=0.01, dt=0.1)
+
+
+def main(argv):
+    if len(argv) == 2 and argv[1] == "--help":
+        print(__doc__.split("\n\n")[1])
+        return 0
+    if len(argv) not in (2, 3) or argv[1].startswith("-") or (len(argv) == 3 and not argv[2].isdigit()):
+        sys.stderr.write("usage: bench_pymap.py BENCH_PYMAP_PROGRAM [REPS]\n")
+        return 2
+    prog = argv[1]
+    reps = int(argv[2]) if len(argv) == 3 else 7
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "map.bin")
+        t_c, t_py = [], []
+        python_map()
+        for _ in range(reps):
+            r = subprocess.run([prog, out], check=True, capture_output=True, text=True)
+            t_c.append(float(r.stdout))
+            t0 = time.perf_counter()
+            m = python_map()
+            t_py.append(time.perf_counter() - t0)
+        c_map = np.fromfile(out).reshape(N, N)  # rows h/dx, columns theta
+    same = np.array_equal(c_map, m.T)
+    mc, mp = statistics.median(t_c), statistics.median(t_py)
+    ratio = mp / mc
+    verdict = "met" if ratio <= 1.5 else "missed"
+    print("## The Python binding: a growth-rate map from Python against C\n")
+    print("A 400 x 400 map of ln|lambda_max|/dt over h/dx 0.8..3.2 (rows) x theta in (0, pi] (columns): cubic")
+    print("kernel, paper form, neighbour density, dx = m = K = 1, alpha 0.5, epsilon 0.01, dt 0.1, strain")
+    print("-0.01.  Both sides make the same library calls: per h/dx `sphstab_scene_set_params` (a geometry")
+    print("re-plan), `sphstab_scene_set_material` and one `sphstab_growth_rate_n` over the 400 modes; C in")
+    print("`bench/bench_pymap.c`, Python through the package (`sphstab.growth_map`, `bench/bench_pymap.py`).")
+    print("%d repetitions, interleaved, each side warmed by one untimed map; the ratio is of the medians." % reps)
+    print("")
+    print("| | median (s) | min (s) | max (s) |")
+    print("| --- | --- | --- | --- |")
+    print("| C | %.4g | %.4g | %.4g |" % (mc, min(t_c), max(t_c)))
+    print("| Python | %.4g | %.4g | %.4g |" % (mp, min(t_py), max(t_py)))
+    print("")
+    print("Python / C: %.2f (target: within 1.5x, %s).  The two maps are %s." %
+          (ratio, verdict, "equal bit for bit" if same else "NOT equal"))
+    return 0 if same else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
