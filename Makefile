@@ -123,8 +123,10 @@ install: lib $(B)/examples/stability_map
 	    -e 's|@INCLUDEDIR@|$(call PC_REL,$(INCLUDEDIR))|' -e 's|@VERSION@|$(VERSION)|' \
 	    -e 's|@LIBS_PRIVATE@|$(PKG_LIBS_STATIC)|' mk/sphstab.pc.in > $(B)/sphstab.pc
 	@$(INSTALL_ENV) sh mk/install.sh install
+	@$(BINDINGS_INSTALL) install
 
 uninstall:
+	@$(BINDINGS_INSTALL) uninstall
 	@$(INSTALL_ENV) sh mk/install.sh uninstall
 
 INSTALL_ENV = DESTDIR='$(DESTDIR)' PREFIX='$(PREFIX)' BINDIR='$(BINDIR)' LIBDIR='$(LIBDIR)' \
