@@ -313,6 +313,17 @@ module sphstab
       real(c_double), value :: bulk_modulus
       integer(c_int) :: sphstab_scene_set_material
     end function
+    function sphstab_scene_set_threads(sc, threads) bind(C, name="sphstab_scene_set_threads")
+      import
+      type(c_ptr), value :: sc
+      integer(c_int), value :: threads
+      integer(c_int) :: sphstab_scene_set_threads
+    end function
+    function sphstab_scene_threads(sc) bind(C, name="sphstab_scene_threads")
+      import
+      type(c_ptr), value :: sc
+      integer(c_int) :: sphstab_scene_threads
+    end function
     function sphstab_scene_density(sc) bind(C, name="sphstab_scene_density")
       import
       type(c_ptr), value :: sc

@@ -266,6 +266,8 @@ PROTOTYPES = {
     "sphstab_scene_set_params": (I, [S, PP]),
     "sphstab_scene_get_params": (I, [S, PP]),
     "sphstab_scene_set_material": (I, [S, D, D]),
+    "sphstab_scene_set_threads": (I, [S, I]),
+    "sphstab_scene_threads": (I, [S]),
     "sphstab_scene_density": (D, [S]),
     "sphstab_scene_stress": (D, [S]),
     "sphstab_scene_sound_speed": (D, [S]),

@@ -162,6 +162,17 @@ class Scene:
         if st:
             raise error(st, context="Scene.set_material(%r, %r)" % (rho0, bulk_modulus))
 
+    def set_threads(self, threads):
+        """The threads the 2D/3D searches may use: 1 serial (the default),
+        0 every core; the results are the same bit for bit."""
+        n = int(threads)
+        st = self._h.exclusive(lambda ptr: _c.sphstab_scene_set_threads(ptr, n))
+        if st:
+            raise error(st, context="Scene.set_threads(%r)" % (threads,))
+
+    threads = property(lambda self: int(self._real(_c.sphstab_scene_threads)),
+                       doc="The threads of the 2D/3D searches (set_threads).")
+
     def _real(self, fn):
         return self._h.shared(fn)
 
