@@ -44,7 +44,7 @@ void map_explain_params(const options *o, const sphstab_params *p, int status, c
           where);
   if (st != SPHSTAB_OK) {
     fprintf(stderr, "%s", reason);
-    if (strcmp(field, "h") == 0)
+    if (strcmp(field, "h") == 0 && p->dim == 1) /* in 2D/3D the reason names the bound */
       fprintf(stderr, "; kernel %s accepts h/dx below %.17g", sphstab_kernel_name(p->kernel),
               sphstab_h_over_dx_limit(p->kernel));
     fprintf(stderr, " [sphstab_params.%s]\n", field);
@@ -114,7 +114,7 @@ int map_check_work(const options *o, long threads)
     double hdx = map_hdx(o, ix), plan = 0.0, per_cell = 0.0,
            rows = o->map == MAP_KERNEL ? 1.0 : (double)o->ny;
     sphstab_params p = map_params(o, k, hdx, map_strain(o, iy), 1.0);
-    const double *theta = o->map == MAP_THETA || o->theta_pi ? &pi : NULL;
+    const double *theta = map_one_mode(o) ? &pi : NULL; /* the cost model reads no mode */
     if (sphstab_cell_cost(&p, theta, map_mask(o), &plan, &per_cell) == SPHSTAB_OK)
       total += plan + rows * per_cell;
     most = hdx > most ? hdx : most;

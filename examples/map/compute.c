@@ -34,12 +34,17 @@ static double grid_point(double lo, double hi, long i, long n)
   return lo * (1.0 - t) + hi * t;
 }
 
-double map_hdx(const options *o, long ix) { return grid_point(o->x0, o->x1, ix, o->nx); }
+double map_x(const options *o, long ix) { return grid_point(o->x0, o->x1, ix, o->nx); }
+
+double map_hdx(const options *o, long ix)
+{
+  return o->map == MAP_ZONE ? o->zone_hdx : map_x(o, ix);
+}
 
 double map_y(const options *o, long iy)
 {
   double y = grid_point(o->y0, o->y1, iy, o->ny);
-  return o->map == MAP_THETA ? M_PI * y : y; /* theta/pi = 1 gives M_PI exactly */
+  return map_y_in_pi(o) ? M_PI * y : y; /* theta/pi = 1 gives M_PI exactly */
 }
 
 const sphstab_kernel *map_kernel(const options *o, long iy)
@@ -107,10 +112,18 @@ static void convert(const options *o, const sphstab_cell *lc, double hdx, double
   out->growth = lc->rate / c;
   out->dtmax = lc->dt_max * c / hdx;
   out->theta = o->theta_pi ? M_PI : lc->theta[0];
+  memcpy(out->thetav, lc->theta, sizeof out->thetav);
+  if (o->theta_pi)
+    out->thetav[0] = M_PI;
   out->lonely = (signed char)(sphstab_scene_shells(sc) == 0 ? 1 : 0);
   out->lattice = (signed char)sphstab_scene_lattice(sc);
-  /* Which unstable: the 2 dx mode (s(pi) > 0 beyond round-off), or another. */
-  two_dx = o->map == MAP_THETA ? out->theta == M_PI : o->theta_pi || lc->criterion_sign > 0;
+  /* Which unstable: the 2 dx mode (s(pi) > 0 beyond round-off; in 2D/3D the
+   * criterion's zone-boundary modes), or another.  The zone and direction
+   * maps say only that their mode grows. */
+  if (o->map == MAP_ZONE || o->map == MAP_DIRECTION)
+    two_dx = 0;
+  else
+    two_dx = o->map == MAP_THETA ? out->theta == M_PI : o->theta_pi || lc->criterion_sign > 0;
   switch (lc->verdict) {
   case SPHSTAB_CELL_UNSTABLE:
     out->code = (signed char)(two_dx ? CODE_2DX : CODE_OTHER);
@@ -126,8 +139,15 @@ static void convert(const options *o, const sphstab_cell *lc, double hdx, double
   }
 }
 
-/* A task is a strain or theta column (all rows of one h/dx) or, for the
- * kernel map, one cell.  Task t writes only its own cells. */
+/* 1 if the rows of a column share one stress state (the rows are modes). */
+static int rows_are_modes(const options *o)
+{
+  return o->map == MAP_THETA || o->map == MAP_ZONE || o->map == MAP_DIRECTION;
+}
+
+/* A task is a strain or theta column (all rows of one h/dx; a zone map's
+ * columns share its one h/dx) or, for the kernel map, one cell.  Task t
+ * writes only its own cells. */
 long map_task_count(const options *o) { return o->map == MAP_KERNEL ? o->nx * o->ny : o->nx; }
 
 static int run_task(const options *o, long t, cell *cells, task_result *res)
@@ -135,27 +155,29 @@ static int run_task(const options *o, long t, cell *cells, task_result *res)
   long ix = o->map == MAP_KERNEL ? t % o->nx : t;
   long iy0 = o->map == MAP_KERNEL ? t / o->nx : 0;
   long iy1 = o->map == MAP_KERNEL ? iy0 + 1 : o->ny, iy;
-  double hdx = map_hdx(o, ix), rho, c = 0.0, pi = M_PI;
+  double hdx = map_hdx(o, ix), rho, c = 0.0;
   sphstab_params p = map_params(o, map_kernel(o, iy0), hdx, 0.0, 1.0);
   unsigned what = map_mask(o);
   sphstab_scene *sc;
-  int st = SPHSTAB_OK;
+  int st = SPHSTAB_OK, one = map_one_mode(o);
 
   res->ix = ix;
   res->iy = iy0;
   if ((sc = sphstab_scene_alloc(&p, &st)) == NULL)
     return res->status = st;
   rho = sphstab_scene_density(sc);
-  if (o->map == MAP_THETA)
+  if (rows_are_modes(o))
     st = set_state(o, sc, hdx, o->at_strain, rho, &c);
   for (iy = iy0; iy < iy1 && st == SPHSTAB_OK; iy++) {
     sphstab_cell lc;
-    double theta = map_y(o, iy);
+    double theta[3];
     res->iy = iy;
-    if (o->map != MAP_THETA &&
+    if (!rows_are_modes(o) &&
         (st = set_state(o, sc, hdx, map_strain(o, iy), rho, &c)) != SPHSTAB_OK)
       break;
-    st = sphstab_cell_eval(sc, o->map == MAP_THETA ? &theta : o->theta_pi ? &pi : NULL, what, &lc);
+    if (one)
+      map_mode(o, ix, iy, theta);
+    st = sphstab_cell_eval(sc, one ? theta : NULL, what, &lc);
     if (st == SPHSTAB_OK)
       convert(o, &lc, hdx, c, sc, &cells[iy * o->nx + ix]);
   }

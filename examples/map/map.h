@@ -21,7 +21,9 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-enum { MAP_STRAIN, MAP_THETA, MAP_KERNEL };
+/* MAP_ZONE and MAP_DIRECTION (nd.c) map one mode per cell over a plane of
+ * the Brillouin zone and along a direction. */
+enum { MAP_STRAIN, MAP_THETA, MAP_KERNEL, MAP_ZONE, MAP_DIRECTION };
 enum { SHOW_VERDICT, SHOW_GROWTH, SHOW_DTMAX, SHOW_CRITERION };
 enum { FMT_TERM, FMT_CSV, FMT_MATRIX };
 enum { ACT_MAP, ACT_HELP, ACT_LIST_KERNELS, ACT_REPORT };
@@ -37,7 +39,7 @@ enum {
   CODE_DT = 4        /* unstable at this time step: dt > dt_max */
 };
 
-/* Limits that keep a run bounded in memory (40 bytes a cell) and time. */
+/* Limits that keep a run bounded in memory (64 bytes a cell) and time. */
 #define MAX_AXIS 65536L
 #define MAX_CELLS 4194304L
 #define MAX_THREADS 64L
@@ -61,7 +63,13 @@ enum {
   GIVEN_MAP = 1U << 13,
   GIVEN_FORMAT = 1U << 14,
   GIVEN_GRID_OUT = 1U << 15, /* --color, --threads, --progress-after, --timing, --max-time */
-  GIVEN_HDX = 1U << 16
+  GIVEN_HDX = 1U << 16,
+  /* The options of the zone and direction maps (nd.c). */
+  GIVEN_DIRECTION = 1U << 24,
+  GIVEN_PLANE = 1U << 25,
+  GIVEN_ZONE_X = 1U << 26,
+  GIVEN_ZONE_Y = 1U << 27,
+  GIVEN_K_RANGE = 1U << 28
 };
 
 typedef struct {
@@ -86,7 +94,13 @@ typedef struct {
   double stress, sound_speed; /* the state as T and c (GIVEN_STRESS) */
   double dt;                  /* the time step (GIVEN_DT), else from --cfl */
   size_t ntheta;
-  double theta[MAX_REPORT_THETA]; /* in units of pi */
+  double theta[MAX_REPORT_THETA]; /* in units of pi (dim components a mode in 2D/3D) */
+  /* --map zone and --map direction (nd.c) */
+  double zone_hdx;                         /* the h/dx of a zone map (its columns are theta) */
+  double axis[2][3];                       /* unit vectors: the zone map's across and down axes, or
+                                              axis[0] the direction of --map direction */
+  int axis_n[2];                           /* components given for them (0: the defaults) */
+  double zone_x[2], zone_y[2], k_range[2]; /* their ranges, in units of pi */
   unsigned given;
 } options;
 
@@ -101,6 +115,7 @@ typedef struct {
   double growth;       /* ln|lambda_max| / dt in c/dx, as the library returns it */
   double dtmax;        /* c dt_max / h (HUGE_VAL: no limit) */
   double theta;        /* the mode: pi, the row's theta, or the fastest mode */
+  double thetav[3];    /* the same mode's wave vector theta_a = k_a dx (dim components) */
 } cell;
 
 /* Where the map failed: the task's cell and the library's status. */
@@ -138,6 +153,7 @@ int map_fail_option(const char *opt, const char *arg, const char *why);
 
 /* compute.c (the grid) */
 double map_hdx(const options *o, long ix);
+double map_x(const options *o, long ix); /* the column's value: h/dx, or theta/pi of a zone map */
 double map_y(const options *o, long iy); /* strain, or theta in radians */
 double map_strain(const options *o, long iy);
 const sphstab_kernel *map_kernel(const options *o, long iy);
@@ -184,10 +200,44 @@ const char *map_verdict_word(int code);
  * of a neutral mode), the library's value elsewhere. */
 double map_shown_growth(const cell *c);
 
+/* nd.c: the zone and direction maps, and the dimension's words */
+/* Options of the zone and direction maps: 1 if opt is one (0 after it was
+ * read, or *status 2 after a message), 0 if not. */
+int map_nd_option(options *o, const char *opt, const char *arg, int *status);
+/* The checks of the zone and direction maps and of 2D/3D, before the
+ * others: 0, or 2 after a message; *done is 1 when the map is a zone or
+ * direction map, whose checks are then complete. */
+int map_nd_cross_check(options *o, int *done);
+/* 1 if every cell of the map is one mode (theta, zone, direction, --theta pi). */
+int map_one_mode(const options *o);
+/* The mode of cell (ix, iy) of a one-mode map into theta[3]. */
+void map_mode(const options *o, long ix, long iy, double *theta);
+/* 1 if the map's y axis is in units of pi (theta, zone, direction). */
+int map_y_in_pi(const options *o);
+/* Words of the outputs that depend on the map kind and the dimension: the
+ * terminal header after its first line (with the plane or direction of a
+ * one-mode map, and the blank line), the axis names, the modes of a cell
+ * for the matrix output, and a
+ * "# " line with the plane or direction (nothing for other maps). */
+void map_nd_header(const options *o);
+const char *map_x_name(const options *o);
+const char *map_y_name(const options *o);
+const char *map_mode_words(const options *o);
+void map_nd_matrix_comment(const options *o);
+/* The resolved name of the map's lattice (the default of its dimension). */
+const char *map_lattice_name(const options *o);
+/* The legend of a one-mode map (theta, zone, direction) or of a 2D/3D map;
+ * 1 if printed. */
+int map_nd_legend(const options *o);
+
 /* term.c: the terminal map. */
 void map_print_term(const options *o, const cell *cells);
 
 /* report.c: --report; 0 on success, 1 on failure (with a message). */
 int map_report(const options *o);
+/* report_nd.c: its 2D/3D lines: the fastest mode's wave vector; one mode
+ * (theta_pi: dim components theta_a / pi), 0 or a status. */
+void map_report_fastest_nd(const sphstab_scene *sc, const sphstab_cell *cl);
+int map_report_mode_nd(const sphstab_scene *sc, const double *theta_pi);
 
 #endif

@@ -96,7 +96,8 @@ static int option(options *o, const char *opt, const char *arg)
   int x = 0;
   long l;
   if (strcmp(opt, "--map") == 0) {
-    if (map_name_option(opt, arg, map_kind_names, "map (strain, theta or kernel)", &o->map))
+    if (map_name_option(opt, arg, map_kind_names, "map (strain, theta, kernel, zone or direction)",
+                        &o->map))
       return 2;
     o->given |= GIVEN_MAP;
   } else if (strcmp(opt, "--theta") == 0) {
@@ -154,9 +155,9 @@ static int option(options *o, const char *opt, const char *arg)
       BAD("expected a finite number > 0");
     o->given |= GIVEN_DT;
   } else if (strcmp(opt, "--hdx") == 0) {
-    if (!parse_range(arg, &o->x0, &o->x1, o->action == ACT_REPORT) || o->x0 <= 0.0)
+    if (!parse_range(arg, &o->x0, &o->x1, 1) || o->x0 <= 0.0)
       BAD(o->action == ACT_REPORT ? "expected H or H:H with H > 0"
-                                  : "expected LO:HI with 0 < LO <= HI");
+                                  : "expected LO:HI with 0 < LO <= HI, or one value H");
     o->given |= GIVEN_HDX;
   } else if (strcmp(opt, "--cols") == 0) {
     if (!parse_long(arg, 1, MAX_AXIS, &o->nx))
@@ -202,6 +203,8 @@ static int option(options *o, const char *opt, const char *arg)
     if (!parse_long(arg, 1, MAX_THREADS, &o->threads))
       BAD("expected an integer from 1 to 64");
     o->given |= GIVEN_GRID_OUT;
+  } else if (map_nd_option(o, opt, arg, &x)) {
+    return x;
   } else {
     return map_fail_option(opt, NULL, "unknown option (see --help)");
   }
@@ -243,6 +246,11 @@ static const char *given_name(unsigned given, unsigned mask)
 static int cross_check(options *o)
 {
   unsigned g = o->given, bad;
+  int done;
+  if (map_nd_cross_check(o, &done) != 0)
+    return 2;
+  if (done)
+    return 0;
   if (o->action == ACT_REPORT) {
     bad = g & (GIVEN_STRAIN | GIVEN_THETA_RANGE | GIVEN_ROWS | GIVEN_THETA | GIVEN_SHOW |
                GIVEN_COLS | GIVEN_MAP | GIVEN_FORMAT | GIVEN_GRID_OUT);

@@ -43,10 +43,17 @@ static void csv_numbers(int n, const double *x)
 
 static void print_csv(const options *o, const cell *cells)
 {
-  const char *mode = o->map == MAP_THETA ? "fixed" : o->theta_pi ? "pi" : "max";
+  const char *mode = o->map == MAP_THETA || o->map == MAP_ZONE || o->map == MAP_DIRECTION ? "fixed"
+                     : o->theta_pi                                                        ? "pi"
+                                                                                          : "max";
   long ix, iy;
+  /* In 2D/3D theta is the mode's x component and the others follow at the
+   * end, so that the 1D columns keep their places. */
   printf("map,theta_mode,kernel,form,density,alpha,epsilon,cfl,h_over_dx,strain,theta,verdict,"
-         "criterion,criterion_sign,growth,dtmax_cfl,scene_verdict,dim,lattice\n");
+         "criterion,criterion_sign,growth,dtmax_cfl,scene_verdict,dim,lattice%s\n",
+         o->dim == 3   ? ",theta_y,theta_z"
+         : o->dim == 2 ? ",theta_y"
+                       : "");
   for (iy = 0; iy < o->ny; iy++) {
     for (ix = 0; ix < o->nx; ix++) {
       const cell *c = &cells[iy * o->nx + ix];
@@ -66,7 +73,10 @@ static void print_csv(const options *o, const cell *cells)
       a[0] = c->growth;
       a[1] = c->dtmax;
       csv_numbers(2, a);
-      printf(",%s,%d,%s\n", scene_word(c->scene), o->dim, map_lattice_names[c->lattice]);
+      printf(",%s,%d,%s", scene_word(c->scene), o->dim, map_lattice_names[c->lattice]);
+      if (o->dim > 1)
+        csv_numbers(o->dim - 1, c->thetav + 1);
+      printf("\n");
     }
   }
 }
@@ -94,12 +104,37 @@ static void print_matrix(const options *o, const cell *cells)
       "growth rate ln|lambda_max|/dt in c/dx (0 where no mode grows at this dt)",
       "c dt_max / h (0: unstable for every dt; inf: no limit)",
       "sign of c_T T sum_odd W'' (0: zero to round-off)"};
+  /* The same words in 2D/3D and for the maps of one mode a cell. */
+  static const char *const verdict_nd =
+      ("verdict code: 0 stable at this dt, 1 marginal, 2 unstable (not at the criterion's "
+       "zone-boundary modes), 3 unstable (a zone-boundary mode grows), 4 unstable at this "
+       "time step (dt > dt_max)");
+  static const char *const verdict_mode =
+      ("verdict code of the cell's mode: 0 stable at this dt, 1 marginal, 2 unstable "
+       "(S(k) has an eigenvalue > 0), 4 unstable at this time step (dt above the mode's limit)");
+  static const char *const criterion_nd =
+      "sign of the criterion, the largest (c_T T / 4) T(K) at the zone-boundary modes K "
+      "(0: zero to round-off)";
+  const char *value = what[o->show];
   long ix, iy;
+  if (o->map == MAP_ZONE || o->map == MAP_DIRECTION)
+    value = o->show == SHOW_VERDICT ? verdict_mode : value;
+  else if (o->dim > 1)
+    value = o->show == SHOW_VERDICT ? verdict_nd : o->show == SHOW_CRITERION ? criterion_nd : value;
   printf("# sphstab stability_map, gnuplot: plot FILE nonuniform matrix using 1:2:3 with image\n");
-  printf("# value: %s\n", what[o->show]);
-  printf("# x: h/dx; y: %s\n", o->map == MAP_STRAIN  ? "strain (< 0 tension)"
-                               : o->map == MAP_THETA ? "theta = k dx (radians)"
-                                                     : "kernel index");
+  printf("# value: %s\n", value);
+  printf("# x: %s; y: %s\n",
+         o->map == MAP_ZONE
+             ? (o->dim == 3 && (o->given & GIVEN_PLANE) ? "pi a (radians)"
+                                                        : "theta_x = k_x dx (radians)")
+             : "h/dx",
+         o->map == MAP_STRAIN  ? "strain (< 0 tension)"
+         : o->map == MAP_THETA ? "theta = k dx (radians)"
+         : o->map == MAP_ZONE
+             ? (o->dim == 3 && (o->given & GIVEN_PLANE) ? "pi b (radians)"
+                                                        : "theta_y = k_y dx (radians)")
+         : o->map == MAP_DIRECTION ? "|k| dx (radians)"
+                                   : "kernel index");
   if (o->map == MAP_KERNEL) {
     printf("# kernels:");
     for (iy = 0; iy < o->ny; iy++)
@@ -108,14 +143,14 @@ static void print_matrix(const options *o, const cell *cells)
   }
   printf("# kernel %s, %s, form %s, density %s, alpha %g, epsilon %g, cfl %g, strain %s\n",
          o->map == MAP_KERNEL ? "(rows)" : sphstab_kernel_name(sphstab_kernel_get(o->kernel)),
-         o->map == MAP_THETA ? "theta (rows)"
-         : o->theta_pi       ? "theta pi"
-                             : "max over theta",
-         map_form_names[o->form], map_density_names[o->density], o->alpha, o->epsilon, o->cfl,
-         o->map == MAP_STRAIN ? "(rows)" : "fixed");
+         map_mode_words(o), map_form_names[o->form], map_density_names[o->density], o->alpha,
+         o->epsilon, o->cfl, o->map == MAP_STRAIN ? "(rows)" : "fixed");
+  if (o->dim > 1)
+    printf("# dim %d, lattice %s\n", o->dim, map_lattice_name(o));
+  map_nd_matrix_comment(o);
   printf("%ld", o->nx);
   for (ix = 0; ix < o->nx; ix++)
-    printf(" %.10g", map_hdx(o, ix));
+    printf(" %.10g", o->map == MAP_ZONE ? M_PI * map_x(o, ix) : map_hdx(o, ix));
   printf("\n");
   for (iy = 0; iy < o->ny; iy++) {
     printf("%.10g", o->map == MAP_KERNEL ? (double)iy : map_y(o, iy));

@@ -112,16 +112,27 @@ static void print_cell(const sphstab_scene *sc, const sphstab_params *p, const s
   printf("scene_verdict: %s (for every dt)\n", scene_text(cl->scene_verdict));
   num("dt_max", cl->dt_max, isinf(cl->dt_max) ? "no mode limits dt" : NULL);
   num("dt_max_cfl", cl->dt_max * c / p->h, "c dt_max / h");
-  num("criterion", cl->criterion, "c_T T sum_odd W''(j dx)");
-  printf("criterion_sign: %d (%s)\n", cl->criterion_sign,
-         cl->criterion_sign > 0    ? "the 2 dx mode grows for every dt and viscosity"
-         : cl->criterion_sign == 0 ? "zero to round-off: the 2 dx mode is neutral"
-                                   : "the 2 dx mode is stable for small enough dt");
-  num("fastest_theta", cl->theta[0], "theta = k dx of the fastest-growing mode");
-  num("fastest_theta_over_pi", cl->theta[0] / M_PI, NULL);
+  if (p->dim > 1) {
+    num("criterion", cl->criterion, "the largest (c_T T / 4) T(K) at the zone-boundary modes K");
+    printf("criterion_sign: %d (%s)\n", cl->criterion_sign,
+           cl->criterion_sign > 0    ? "a zone-boundary mode grows for every dt and viscosity"
+           : cl->criterion_sign == 0 ? "zero to round-off: the zone-boundary modes are neutral"
+                                     : "the zone-boundary modes are stable for small enough dt");
+    map_report_fastest_nd(sc, cl);
+  } else {
+    num("criterion", cl->criterion, "c_T T sum_odd W''(j dx)");
+    printf("criterion_sign: %d (%s)\n", cl->criterion_sign,
+           cl->criterion_sign > 0    ? "the 2 dx mode grows for every dt and viscosity"
+           : cl->criterion_sign == 0 ? "zero to round-off: the 2 dx mode is neutral"
+                                     : "the 2 dx mode is stable for small enough dt");
+    num("fastest_theta", cl->theta[0], "theta = k dx of the fastest-growing mode");
+    num("fastest_theta_over_pi", cl->theta[0] / M_PI, NULL);
+  }
   num("growth_rate", cl->rate, "ln|lambda_max| / dt, per unit time");
   num("growth_rate_c_dx", cl->rate / c, "in units of c/dx");
-  if ((st = sphstab_long_wave_speed(sc, &lw)) == SPHSTAB_OK) {
+  if (p->dim > 1) {
+    printf("long_wave_speed: none (1D only: in 2D/3D it depends on the direction)\n");
+  } else if ((st = sphstab_long_wave_speed(sc, &lw)) == SPHSTAB_OK) {
     num("long_wave_speed", lw, "the discrete scheme's, theta -> 0");
     num("long_wave_speed_over_c", lw / c, NULL);
   } else {
@@ -217,8 +228,18 @@ int map_report(const options *o)
   print_scene(o, sc, &p);
   printf("\n");
   print_cell(sc, &p, &cl);
-  /* The modes asked for, or the fastest mode (when one grows) and pi. */
-  if (o->ntheta > 0) {
+  /* The modes asked for, or the fastest mode (when one grows) and pi; in
+   * 2D/3D dim numbers a mode, and by default the fastest mode alone. */
+  if (p.dim > 1) {
+    size_t d = (size_t)p.dim;
+    double fast[3];
+    for (i = 0; i < d; i++)
+      fast[i] = cl.theta[i] / M_PI;
+    for (i = 0; i + d <= o->ntheta && st == SPHSTAB_OK; i += d)
+      st = map_report_mode_nd(sc, &o->theta[i]);
+    if (o->ntheta == 0 && cl.rate > 0.0)
+      st = map_report_mode_nd(sc, fast);
+  } else if (o->ntheta > 0) {
     for (i = 0; i < o->ntheta && st == SPHSTAB_OK; i++)
       st = print_mode(sc, o->theta[i] == 1.0 ? M_PI : M_PI * o->theta[i]);
   } else {

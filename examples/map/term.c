@@ -78,8 +78,8 @@ static char glyph(const options *o, const render *rd, const cell *c, const char 
     *color = c->sign > 0 ? C_RED : c->sign == 0 ? C_YELLOW : C_GREEN;
     return "-0+"[c->sign + 1];
   default:
-    /* A theta map shows one mode: unstable is U wherever it is. */
-    if (o->map == MAP_THETA && c->code == CODE_OTHER) {
+    /* A map of one mode a cell: unstable is U wherever it is. */
+    if (map_one_mode(o) && c->code == CODE_OTHER) {
       *color = C_RED;
       return 'U';
     }
@@ -94,7 +94,13 @@ static void print_header(const options *o)
                                      "growth rate ln|lambda_max|/dt in c/dx at the chosen dt",
                                      "largest stable time step, as the CFL number c dt_max / h",
                                      "sign of Swegle's criterion c_T T sum_odd W''(j dx)"};
-  printf("sphstab stability map: %s\n", what[o->show]);
+  printf("sphstab stability map: %s\n", o->show == SHOW_CRITERION && o->dim > 1
+                                            ? "sign of the criterion at the zone-boundary modes"
+                                            : what[o->show]);
+  if (o->dim > 1 || o->map == MAP_ZONE || o->map == MAP_DIRECTION) {
+    map_nd_header(o); /* the rest, in the dimension's words */
+    return;
+  }
   if (o->map == MAP_THETA)
     printf("each mode theta = k dx at strain %g; ", o->at_strain);
   else if (o->theta_pi)
@@ -107,8 +113,8 @@ static void print_header(const options *o)
     printf("kernel %s\n", sphstab_kernel_name(sphstab_kernel_get(o->kernel)));
   printf("form %s, density %s, alpha %g, epsilon %g, CFL c dt/h = %g", map_form_names[o->form],
          map_density_names[o->density], o->alpha, o->epsilon, o->cfl);
-  if (o->dim != 1 || o->lattice != SPHSTAB_LATTICE_DEFAULT)
-    printf(", dim %d, lattice %s", o->dim, map_lattice_names[o->lattice]);
+  if (o->lattice != SPHSTAB_LATTICE_DEFAULT)
+    printf(", dim %d, lattice %s", o->dim, map_lattice_name(o));
   printf("\n\n");
 }
 
@@ -124,7 +130,7 @@ static int row_decimals(const options *o)
   for (; d < 12; d++) {
     char buf[64];
     for (iy = 0; iy < o->ny; iy++) {
-      double v = o->map == MAP_THETA ? map_y(o, iy) / M_PI : map_y(o, iy);
+      double v = map_y_in_pi(o) ? map_y(o, iy) / M_PI : map_y(o, iy);
       snprintf(buf, sizeof buf, "%.*f", d, v);
       if (fabs(strtod(buf, NULL) - v) > 1e-9 * (step > 0.0 ? step : 1.0))
         break;
@@ -140,8 +146,8 @@ static void row_label(const options *o, long iy, int d, char *buf, size_t size)
   double step = o->ny > 1 ? (o->y1 - o->y0) / (double)(o->ny - 1) : 1.0, v = map_y(o, iy);
   if (o->map == MAP_KERNEL)
     snprintf(buf, size, "%s", sphstab_kernel_name(sphstab_kernel_get((size_t)iy)));
-  else if (o->map == MAP_THETA)
-    snprintf(buf, size, "%.*f", d, v / M_PI);
+  else if (map_y_in_pi(o))
+    snprintf(buf, size, "%.*f", d, fabs(v) <= 1e-9 * step * M_PI ? 0.0 : v / M_PI);
   else if (fabs(v) <= 1e-9 * step)
     snprintf(buf, size, " %.*f", d, 0.0);
   else
@@ -161,7 +167,7 @@ static int place_ticks(const options *o, double step, char *rule, char *labels, 
     char t[32];
     long col = lround((v - o->x0) / gap), start;
     int len;
-    if (col < 0 || col >= n || fabs(map_hdx(o, col) - v) > 1e-9 * gap)
+    if (col < 0 || col >= n || fabs(map_x(o, col) - v) > 1e-9 * gap)
       continue; /* not on a column: a label there would misname it */
     len = snprintf(t, sizeof t, "%g", fabs(v) < 1e-12 * step ? 0.0 : v);
     start = col - len / 2 < 0 ? 0 : col - len / 2;
@@ -214,7 +220,12 @@ static void print_x_axis(const options *o, int lw)
   }
   printf("%*s +%s\n", lw, "", rule);
   labels[end > n ? end : n] = '\0';
-  printf("%*s  %s  h/dx\n", lw, "", labels);
+  /* The axis name after the labels, or below their end when that line would
+   * pass 80 columns. */
+  if (lw + 2 + (long)strlen(labels) + 2 + (long)strlen(map_x_name(o)) <= 80)
+    printf("%*s  %s  %s\n", lw, "", labels, map_x_name(o));
+  else
+    printf("%*s  %s\n%*s\n", lw, "", labels, (int)(lw + 2 + n), map_x_name(o));
 }
 
 static void print_legend(const options *o, const render *rd)
@@ -235,11 +246,15 @@ static void print_legend(const options *o, const render *rd)
            o->cfl);
     break;
   case SHOW_CRITERION:
+    if (map_nd_legend(o))
+      break;
     printf("  +  c_T T sum_odd W'' > 0: the 2 dx mode grows for every dt and viscosity\n");
     printf("  0  zero to round-off: the 2 dx mode is neutral\n");
     printf("  -  negative: the 2 dx mode is stable for small enough dt\n");
     break;
   default:
+    if (map_nd_legend(o))
+      break;
     if (o->map == MAP_THETA) {
       printf("  U  s(theta) > 0: this mode grows for every dt and viscosity\n");
       printf("  t  unstable at this time step: dt above this mode's limit\n");
@@ -260,9 +275,7 @@ static void print_legend(const options *o, const render *rd)
 
 void map_print_term(const options *o, const cell *cells)
 {
-  const char *ylabel = o->map == MAP_STRAIN  ? "strain"
-                       : o->map == MAP_THETA ? "theta/pi"
-                                             : "kernel";
+  const char *ylabel = map_y_name(o);
   render rd;
   long ix, iy, n = o->nx * o->ny, i;
   int lw = (int)strlen(ylabel), k, d = row_decimals(o);
