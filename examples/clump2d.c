@@ -11,7 +11,7 @@
  * Usage: clump2d [OUTDIR]
  *
  * A square lattice of 24 x 24 particles, cubic kernel at h/dx = 1.3, the
- * symmetric form with summation density, 5 % tension (rho0 = 0.95 rho), no
+ * symmetric form with summation density, 5 % tension (rho0 = 1.05 rho), no
  * viscosity, dt = 0.3 dx / c.  Every displacement component starts as a
  * deterministic pseudo-random number of size 1e-6 dx.  The run:
  *   1. steps until the largest displacement reaches 1e-3 dx (still linear)
@@ -170,7 +170,7 @@ int main(int argc, char **argv)
   sphstab_sim_get_density(sim, xi);
   rho = xi[0]; /* uniform: every particle's summation density */
   sphstab_sim_free(sim);
-  p.rho0 = 0.95 * rho;
+  p.rho0 = 1.05 * rho; /* strain 1 - rho0/rho = -0.05: tension (0.95 rho was compression) */
   p.dt = 0.3 * p.dx / (sqrt(p.bulk_modulus * p.rho0) / rho);
   sim = sphstab_sim_alloc(&p, N, SPHSTAB_PERIODIC, &st);
   if (sim == NULL)

@@ -2,10 +2,10 @@
 # $(B)/figures/png/ (mk/figures.sh, gnuplot; the data next to them in
 # $(B)/figures/), so that it leaves the source tree as it was;
 # `make update-figures` then copies them over the committed docs/figures/.
-# The PNGs are byte-reproducible (gnuplot 5.4.4, pngcairo: two runs, and the
-# committed docs/figures/ of f17d323, gave identical files for all 19), so
-# after update-figures git shows only the figures whose data or script
-# changed.
+# The PNGs are byte-reproducible (gnuplot 5.4.4, pngcairo: two runs gave
+# identical files for all of them), so after update-figures git shows only
+# the figures whose data or script changed.  The 2D/3D maps (the atlas above
+# all) make it take a few minutes: docs/guide.md's "Figures" has the time.
 .PHONY: figures update-figures
 FIG_OUT := $(B)/figures/png
 
@@ -17,7 +17,7 @@ $(B)/tools/%: tools/%.c $(STATIC)
 # kicked-particle run) is used as soon as its source exists.  The old PNGs
 # are removed first, so that the copy of update-figures never takes a stale
 # one.
-figures: $(B)/tools/figdata $(B)/tools/kick $(EXAMPLE_BIN)
+figures: $(B)/tools/figdata $(B)/tools/kick $(B)/tools/dehnen_aly $(EXAMPLE_BIN)
 	@rm -rf $(FIG_OUT)
 	@sh mk/figures.sh $(B) $(FIG_OUT)
 

@@ -105,3 +105,47 @@ if [ -x "$B/examples/fig13" ]; then
 else
   echo "figures: skipping fig13_kick.png: $B/examples/fig13 does not exist (examples/fig13.c comes with the integrator)"
 fi
+
+# --- Two and three dimensions ---------------------------------------------
+# The analysis in 2D/3D costs more per cell (a zone search over a grid of the
+# Brillouin zone), so these maps use both cores and coarser grids in 3D.
+S="--density summation --form symmetric"
+threads="--threads 2"
+
+# Growth of every mode over the zone of the square and hexagonal lattices
+# (one mode a cell: cheap, a fine grid), in tension and compression.
+for l in square hexagonal; do
+  "$M" --dim 2 --lattice "$l" $S --map zone --show growth --hdx 1.3 --at-strain -0.02 \
+    --cols 241 --rows 241 --format matrix > "$D/zone_${l}_t.dat"
+  "$M" --dim 2 --lattice "$l" $S --map zone --show growth --hdx 1.3 --at-strain 0.02 \
+    --cols 241 --rows 241 --format matrix > "$D/zone_${l}_c.dat"
+done
+plot zone_growth.gp zone_growth.png "ttl='cubic kernel, h/dx = 1.3, symmetric form, summation density, c dt/h = 0.1: the growth rate of each mode'; strain=0.02"
+
+# The atlas: every kernel on every lattice, tension and compression, the
+# library's verdict (maximum over the zone).  1D and 2D: h/dx 0.8 to 3; 3D:
+# 0.8 to 2 in steps of 0.2 (a 3D cell at h/dx 2 takes about a second).
+h3=2
+for e in t c; do
+  st=-0.02
+  [ "$e" = c ] && st=0.02
+  "$M" --dim 1 $S --map kernel --at-strain "$st" --hdx 0.8:3 --cols 45 --format matrix > "$D/atlas_chain_$e.dat"
+  for l in square hexagonal; do
+    "$M" --dim 2 --lattice "$l" $S --map kernel --at-strain "$st" --hdx 0.8:3 --cols 23 $threads \
+      --format matrix > "$D/atlas_${l}_$e.dat"
+  done
+  for l in cubic bcc fcc; do
+    "$M" --dim 3 --lattice "$l" $S --map kernel --at-strain "$st" --hdx "0.8:$h3" --cols 7 $threads \
+      --max-time 600 --format matrix > "$D/atlas_${l}_$e.dat"
+  done
+done
+plot atlas.gp atlas.png "ttl='The stability atlas: every kernel on every lattice (symmetric form, summation density, c dt/h = 0.1; the library verdict, maximum over the zone)'; strain=0.02; h3=$h3; set ytics ($ytics)"
+
+# Dehnen & Aly's FCC pairing: omega^2 / (c^2 k^2), longitudinal and the lower
+# transverse, against |k| d_nn and h (tools/dehnen_aly, from sphstab_rs_k).
+"$B/tools/dehnen_aly" > "$D/dehnen_aly.dat"
+plot dehnen_aly.gp dehnen_aly.png ""
+
+# The 2D integrator: examples/clump2d's particles clumping, and its measured
+# growth against the analysis (mk/figures_sim.sh runs it and renders both).
+sh mk/figures_sim.sh "$B" "$OUT"
