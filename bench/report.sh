@@ -282,7 +282,7 @@ the list's rule in lib/sim.c: the API does not expose the list), in brackets
 the shells inside the support (\`sphstab_scene_shells\`); the last column is
 1e9 / (particle-steps per second x list pairs per particle).
 
-$(cat "$tmp/sim.md")
+$(sed '/^| lattice |/,$d' "$tmp/sim.md")
 
 How to read it.  The cost per particle-step is nearly flat in n from 64 to
 16384 (the step is O(n); there is no cliff over this range, at most a mild
@@ -296,5 +296,90 @@ particle's own density.  The quartic costs more per pair than the cubic (its
 f is a sum of up to three truncated powers, the cubic's one polynomial
 piece).  At h/dx <= 1.3 (two or three pairs) the costs per particle (the
 rebuild check, the update, the densities) are a visible part of a step.
+EOF
+
+# --- The 2D/3D analysis (bench_nd) and the 2D/3D integrator rows of bench_sim ---
+# A section of its own, appended after the 1D report: it is measured after
+# the load average above, so it states its own.
+echo "bench: the 2D/3D analysis (bench_nd) ..." >&2
+ndload0=$(cut -d' ' -f1-3 /proc/loadavg)
+"$B/bench/bench_nd" "$tmp/nd.tsv" > "$tmp/nd.md"
+ndload1=$(cut -d' ' -f1-3 /proc/loadavg)
+# The ND integrator table that bench_sim prints after its 1D rows.
+simnd=$(sed -n '/^| lattice |/,$p' "$tmp/sim.md")
+ndsummary=$(awk -F'\t' '
+  function med(a, k,   i, j, t) {
+    for (i = 1; i <= k; i++) for (j = i + 1; j <= k; j++) if (a[j] < a[i]) { t = a[i]; a[i] = a[j]; a[j] = t }
+    return k % 2 ? a[(k + 1) / 2] : (a[k / 2] + a[k / 2 + 1]) / 2
+  }
+  $1 == "evaluation" { n++; v0[n] = $6 / $4; v1[n] = $7 / $4; g[n] = $7 - $6 }
+  $1 == "search" { m++; if (m == 1 || $10 > er) er = $10; if (m == 1 || $14 > ed) ed = $14
+                   if ($6 > tf) { tf = $6; tfl = $2 " at h/dx " $3 } }
+  END {
+    printf "Over the rows of the first table, one mode costs a median %.3g ns per neighbour on the commuting path ", med(v0, n)
+    printf "(alpha 0) and %.3g ns per neighbour with viscosity, where the general path adds a median %.3g us ", med(v1, n), med(g, n) / 1000
+    printf "of LAPACK per mode.  Over the second, the largest (scan - search) / search of the rate is %.1e ", er
+    printf "and the largest (search - scan) / scan of dt_max %.1e (both must be <= 0 up to round-off); ", ed
+    printf "the slowest first search (the zone grid planned) took %.3g ms (%s).", tf, tfl
+  }' "$tmp/nd.tsv")
+
+cat >> "$out" <<EOF
+
+## The 2D/3D analysis
+
+Measured by \`$B/bench/bench_nd\` (bench/bench_nd.c says how) in the same
+run, after the sections above (load average before / after this section:
+$ndload0 / $ndload1).  Scenes: cubic kernel, summation density,
+dx = m = K = 1.  *neighbours*: the lattice neighbours x_j != 0 within the
+support (\`sphstab_scene_shells\`).
+
+$(cat "$tmp/nd.md")
+
+How to read it.  One mode (first table) is a pass over the neighbour table
+for the lattice sums t, T and V, then small dense algebra: on the commuting
+path (alpha 0, or k on a symmetry line) the eigen-decomposition of the
+d x d matrix S and the cancellation-free 2 x 2 roots per mode, so the cost
+is a few hundred ns plus tens of ns per neighbour; with viscosity at an
+oblique k, S and R do not commute and LAPACK's \`dgeev\` on the 2d x 2d
+matrix adds several microseconds, which dominate below a few hundred
+neighbours.  The zone search (second table) plans the zone grid on its
+first call (the lattice sums at every grid point: *first search*), then
+each search is a pass over the planned grid plus a bounded number of
+refinements (*search*); the dt_max search of the viscous scene evaluates
+every grid point on the general path, hence its higher cost.  The dense
+scan is a Cartesian grid over a box that holds the first zone (601^2
+points in 2D, 81^3 in 3D; each point one \`sphstab_growth_rate_kn\` or one
+one-mode \`sphstab_cell_eval\`): the search must find at least the scan's
+fastest rate and at most its smallest dt limit, and the size of the
+negative errors is what its local refinement adds to the scan's best grid
+point (largest where the scan is coarsest, 3D at h/dx 2).  $ndsummary
+
+## The 2D/3D integrator
+
+Particle-steps per second of \`sphstab_sim_step\` on periodic boxes of n
+conventional cells per side (the 2D/3D rows of bench/bench_sim.c, the same
+run as the 1D table above): cubic kernel, symmetric form, summation
+density, dx 0.731, m 1.37, K 2.385, strain +0.01, alpha 0.3, epsilon 0.01,
+dt 0.2 dx/c, displacements 1e-3 dx; each box's particle count N is given
+with its rate.  *list pairs per particle*: half the sites within the
+neighbour list's reach kappa h + dx/4 of a site; *N-scaling*: the rate at
+the largest box over the rate at the smallest (1 for a step that is O(N));
+the last column is 1e9 / (particle-steps per second x list pairs per
+particle) at the largest box.
+
+$simnd
+
+How to read it.  The cell list makes a step O(N): the rate per particle
+should not fall as the box grows, and the N-scaling column says by how
+much it does.  The cost per pair-step is to be compared with the 1D
+chains' symmetric form with summation density above (the kernel is
+evaluated twice per pair, for the density and the force, and a pair vector
+has d components); the few list pairs at h/dx = 1 leave the per-particle
+costs visible.  (In 2D/3D the strain +0.01 is not stable on every lattice:
+its fastest growth on these lattices and h/dx is at most 0.018 c/dx
+(\`stability_map --report\` of each scene), and the longest timed run,
+the smallest square box at h/dx 1, lasts about 180 dx/c, so the
+displacements of 1e-3 dx grow by at most a factor of about 20 and stay
+below the list's rebuild distance dx/8.)
 EOF
 echo "bench: wrote $out and $fig" >&2
