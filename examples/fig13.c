@@ -12,8 +12,11 @@
  * viscosity, the cubic kernel with h = dx, the paper's scheme, and a
  * velocity perturbation of 1e-10 (in units of the sound speed) on the
  * middle particle.  In tension the velocity grows exponentially by many
- * orders of magnitude and then saturates as the particles clump; in
- * compression it does not grow.
+ * orders of magnitude and then levels off for a while; the particles do
+ * not clump: with this scheme (paper form, neighbour density) they pass
+ * through each other soon after (first at t = 66.6 dx/c at strain -0.04)
+ * and the kinetic energy keeps growing (docs/theory.md section 7,
+ * tools/kick).  In compression the velocity does not grow.
  *
  * Output (CSV, one block per strain, blocks separated by two blank lines
  * for gnuplot's `index`): time,strain,velocity.  examples/fig13.gp plots it.

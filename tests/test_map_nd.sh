@@ -151,3 +151,105 @@ if cmp -s "$tmp/z1" "$tmp/z3" && [ "$(wc -l < "$tmp/z1")" -eq 1892 ]; then
 else
   echo "FAIL: zone map with 1 and 3 threads: $(wc -l < "$tmp/z1") and $(wc -l < "$tmp/z3") lines, cmp $(cmp "$tmp/z1" "$tmp/z3" 2>&1)"
 fi
+
+# 6. The 2D/3D statements of docs/guide.md (question 4) and docs/theory.md
+# (section 8), rerun with the commands the docs show and compared with the
+# output they quote (numdiff: numbers to 1e-12 relative, words exactly; the
+# quoted numbers are the program's shortest exact forms, so only a change
+# of the analysis moves them by more).
+docs() { # name expected-file actual-file
+  awk -v rtol=1e-12 -v atol=0 -v name="docs: $1" -f tests/numdiff.awk "$2" "$3"
+}
+for l in "1 chain" "2 square" "2 hexagonal"; do set -- $l
+  "$M" --dim $1 --lattice $2 --hdx 1.3 --cols 1 --strain -0.02:0.02 --rows 3 --form symmetric \
+    --density summation --alpha 1 --epsilon 0.01 --format csv | tail -3 | cut -d, -f10,12,14,15,16,19
+done > "$tmp/g1"
+cat > "$tmp/w1" <<'EOF'
+-0.02,unstable,1,0.011100032892111674,0,chain
+0,marginal,0,0,0.783871812802582,chain
+0.02,stable,-1,0,0.7792888493114405,chain
+-0.02,unstable,1,0.022271943761514295,0,square
+0,marginal,0,0,1.0150721597581203,square
+0.02,unstable,1,0.0010548326549251865,0,square
+-0.02,unstable,1,0.0027451142540082804,0,hexagonal
+0,marginal,0,0,1.0808140613089097,hexagonal
+0.02,unstable,1,0.012316746146536413,0,hexagonal
+EOF
+docs "guide question 4: chain stable, square and hexagonal unstable in 2% compression" "$tmp/w1" "$tmp/g1"
+"$M" --dim 2 --lattice hexagonal --form symmetric --density summation --map kernel \
+  --at-strain 0.02 --hdx 0.8:3 --cols 23 --color never | sed -n 6,16p > "$tmp/g2"
+cat > "$tmp/w2" <<'EOF'
+kernel
+      cubic |....UUUUuuUUUUUUuuuuUUU
+    quartic |.UUUu..UUUuuuUUUUUUUUUU
+    quintic |....UUUUuuUUUUUUuuuuuuU
+wendland-c2 |.Uu...Uu..uU..uuu..uu..
+wendland-c4 |........u...uu...u...uu
+wendland-c6 |.......................
+   gaussian |..uUUUUUUUUUUUUUUUUUUUU
+  quadratic |Uu..UU..uUU.uUu..uuU.uU
+            +--+----+----+----+----+
+               1   1.5   2   2.5   3  h/dx
+EOF
+docs "guide question 4: the kernel table on the hexagonal lattice in compression, Wendland C6 stable" "$tmp/w2" "$tmp/g2"
+t=$("$M" --dim 2 --lattice hexagonal --form symmetric --density summation --map kernel --at-strain -0.02 \
+      --hdx 0.8:3 --cols 23 --format csv | awk -F, 'NR > 1 && $12 != "unstable" { n++ } END { print n + 0 }')
+if [ "$t" = 0 ]; then
+  echo "PASS: docs: guide question 4: in 2% tension every kernel is unstable at every h/dx on the hexagonal lattice"
+else
+  echo "FAIL: docs: guide question 4: $t cells of the hexagonal kernel table in tension are not unstable"
+fi
+for c in 0.6 0.7; do
+  "$M" --dim 2 --lattice hexagonal --form symmetric --density summation --kernel wendland-c6 --hdx 1.3 \
+    --cols 1 --strain 0.02:0.02 --rows 1 --alpha 1 --epsilon 0.01 --cfl $c --format csv | tail -1 | cut -d, -f8,12,15,16,17
+done > "$tmp/g3"
+printf '0.6,stable,0,0.6498098270209037,stable\n0.7,unstable-dt,0.16585567107713525,0.6498098270209037,stable\n' > "$tmp/w3"
+docs "guide question 4: Wendland C6 on the hexagonal lattice, c dt_max/h = 0.650, unstable-dt at 0.7" "$tmp/w3" "$tmp/g3"
+for k in cubic wendland-c4 wendland-c6; do for h in 1.1 1.3 1.6; do printf "%s %s " $k $h
+  "$M" --dim 3 --lattice fcc --form symmetric --density summation --kernel $k --hdx $h:$h --cols 1 \
+    --strain 0.375:0.375 --rows 1 --format csv | tail -1 | cut -d, -f12,13,15; done; done > "$tmp/g4"
+cat > "$tmp/w4" <<'EOF'
+cubic 1.1 unstable,0.02844551372996081,0.36004051119859143
+cubic 1.3 unstable,0.034982168828565134,0.3970604665094686
+cubic 1.6 unstable,0.00034082863212688577,0.1604436166868175
+wendland-c4 1.1 stable,-0.005978571213484991,0
+wendland-c4 1.3 unstable,-0.004068906636015796,0.057087765660736964
+wendland-c4 1.6 unstable,-0.0006752805734014824,0.0014370220497609554
+wendland-c6 1.1 unstable,-0.02221091407003945,0.07715523509488258
+wendland-c6 1.3 stable,-0.004565570180921068,0
+wendland-c6 1.6 stable,-0.000542379102733986,0
+EOF
+docs "guide question 4: Dehnen & Aly's gas on FCC, the cubic pairs, the Wendland kernels do not" "$tmp/w4" "$tmp/g4"
+for l in "2 square 1,0" "2 hexagonal 1,0" "3 cubic 1,0,0" "3 bcc 1,0,0" "3 fcc 1,0,0"; do set -- $l
+  for e in -0.01 0.01; do printf "%s %s " $2 $e
+    "$M" --dim $1 --lattice $2 --density summation --form symmetric --map direction --direction $3 \
+      --hdx 1.3 --cols 1 --k-range 0.05:0.05 --rows 1 --at-strain $e --format csv | tail -1 | cut -d, -f12,15
+  done
+done > "$tmp/g5"
+cat > "$tmp/w5" <<'EOF'
+square -0.01 unstable,0.004143413062062727
+square 0.01 stable,0
+hexagonal -0.01 stable,0
+hexagonal 0.01 unstable,0.005235603283608293
+cubic -0.01 unstable,0.0037949902403810994
+cubic 0.01 stable,0
+bcc -0.01 stable,0
+bcc 0.01 unstable,0.004214560354286838
+fcc -0.01 stable,0
+fcc 0.01 unstable,0.0047217821855825405
+EOF
+docs "theory 8.6: long transverse waves grow in tension on square and cubic, in compression on hexagonal, BCC, FCC" "$tmp/w5" "$tmp/g5"
+for l in "1 chain" "2 square" "2 hexagonal" "3 cubic" "3 bcc" "3 fcc"; do set -- $l
+  "$M" --dim $1 --lattice $2 --density summation --form symmetric --hdx 1.6 --cols 1 \
+    --strain -0.005:-0.005 --rows 1 --format csv | tail -1 | cut -d, -f12,19
+done > "$tmp/g6"
+printf 'marginal,chain\nunstable,square\nunstable,hexagonal\nunstable,cubic\nunstable,bcc\nunstable,fcc\n' > "$tmp/w6"
+docs "theory 8.7: cubic h/dx 1.6, strain -0.005: marginal on the chain, unstable on every 2D/3D lattice" "$tmp/w6" "$tmp/g6"
+"$M" --dim 2 --density summation --form symmetric --hdx 3 --cols 1 --strain 0.1:0.1 --rows 1 --format csv |
+  cut -d, -f9-15,20 > "$tmp/g7"
+printf 'h_over_dx,strain,theta,verdict,criterion,criterion_sign,growth,theta_y\n3,0.1,1.9654348736697904,unstable,-5.330298888430591e-06,-1,0.028270827016774774,1.507053625828061\n' > "$tmp/w7"
+docs "theory 8.5: the criterion is negative and the square lattice unstable (h/dx 3, strain +0.1)" "$tmp/w7" "$tmp/g7"
+"$M" --dim 2 --lattice hexagonal --form symmetric --density summation --alpha 1 --epsilon 0.01 \
+  --map zone --at-strain 0.02 --zone-x 0:1.4 --zone-y 0:1.2 --cols 29 --rows 13 --show growth --color never > "$tmp/g8"
+sed -n '/^```$/,/^```$/p' docs/guide.md | awk '/--map zone --at-strain 0.02 --zone-x 0:1.4/ { on = 1; next } on && /^```$/ { exit } on' > "$tmp/w8"
+docs "guide question 4: the growth over the hexagonal zone in compression, as quoted" "$tmp/w8" "$tmp/g8"

@@ -108,7 +108,11 @@ static void print_cell(const sphstab_scene *sc, const sphstab_params *p, const s
 {
   double c = sphstab_scene_sound_speed(sc), lw;
   int st;
-  printf("verdict: %s\n", verdict_text[cl->verdict]);
+  if (p->dim > 1 && cl->verdict == SPHSTAB_CELL_UNSTABLE)
+    printf("verdict: unstable (for every dt and viscosity: S(k) has an eigenvalue > 0 at some "
+           "mode)\n");
+  else
+    printf("verdict: %s\n", verdict_text[cl->verdict]);
   printf("scene_verdict: %s (for every dt)\n", scene_text(cl->scene_verdict));
   num("dt_max", cl->dt_max, isinf(cl->dt_max) ? "no mode limits dt" : NULL);
   num("dt_max_cfl", cl->dt_max * c / p->h, "c dt_max / h");
