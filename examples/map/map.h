@@ -200,7 +200,7 @@ const char *map_verdict_word(int code);
  * of a neutral mode), the library's value elsewhere. */
 double map_shown_growth(const cell *c);
 
-/* nd.c: the zone and direction maps, and the dimension's words */
+/* nd.c and nd_words.c: the zone and direction maps, and the dimension's words */
 /* Options of the zone and direction maps: 1 if opt is one (0 after it was
  * read, or *status 2 after a message), 0 if not. */
 int map_nd_option(options *o, const char *opt, const char *arg, int *status);
