@@ -1,4 +1,5 @@
 /* map.c: map cells: the verdict at the scene's dt, criterion sign, growth, dt_max in one call. */
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -132,19 +133,39 @@ int sphstab_cell_eval(const sphstab_scene *sc, const double *theta, unsigned wha
 int sphstab_material_from_stress(const sphstab_scene *sc, double stress, double sound_speed,
                                  double *rho0, double *bulk_modulus)
 {
+  sphstab_params p;
   double rho, c2rho, K, r0;
   if (sc == NULL || rho0 == NULL || bulk_modulus == NULL)
     return SPHSTAB_EINVAL;
   rho = sphstab_scene_density(sc);
   if (!sphstab__finite(stress) || !sphstab__finite(sound_speed) || !(sound_speed > 0.0))
     return SPHSTAB_EDOM;
-  /* K = c^2 rho - T from sigma(rho) = -K + K rho0 / rho = -K + c^2 rho;
-   * rho0 = rho (c^2 rho / K), so that c^2 rho^2 is never formed. */
+  sphstab_scene_get_params(sc, &p);
   c2rho = sound_speed * sound_speed * rho;
-  K = c2rho - stress;
-  if (!sphstab__finite(K) || !(K > 0.0))
-    return SPHSTAB_EDOM;
-  r0 = rho * (c2rho / K);
+  if (p.eos == SPHSTAB_EOS_POLYTROPE) {
+    /* sigma = -K x^gamma and c^2 rho = gamma K x^gamma = -gamma sigma: the
+     * stress fixes the sound speed, and any K, rho0 with K x^gamma = -T
+     * describe the state; rho0 = rho, K = -T is the one returned. */
+    if (!(stress < 0.0) ||
+        !(fabs(c2rho + p.gamma * stress) <= 64.0 * DBL_EPSILON * (c2rho - p.gamma * stress)))
+      return SPHSTAB_EDOM;
+    K = -stress;
+    r0 = rho;
+  } else if (p.eos == SPHSTAB_EOS_TAIT) {
+    /* sigma = -(K / gamma)(x^gamma - 1) - P_b and c^2 rho = K x^gamma give
+     * K = c^2 rho + gamma (T + P_b) and rho0 = rho (K / (c^2 rho))^(1/gamma). */
+    K = c2rho + p.gamma * (stress + p.background_pressure);
+    if (!sphstab__finite(K) || !(K > 0.0))
+      return SPHSTAB_EDOM;
+    r0 = rho * exp(log(K / c2rho) / p.gamma);
+  } else {
+    /* K = c^2 rho - T from sigma(rho) = -K + K rho0 / rho = -K + c^2 rho;
+     * rho0 = rho (c^2 rho / K), so that c^2 rho^2 is never formed. */
+    K = c2rho - stress;
+    if (!sphstab__finite(K) || !(K > 0.0))
+      return SPHSTAB_EDOM;
+    r0 = rho * (c2rho / K);
+  }
   if (!sphstab__finite(r0) || !(r0 > 0.0))
     return SPHSTAB_EDOM;
   *rho0 = r0;

@@ -91,6 +91,29 @@ static int numbers_ok(const sphstab_params *p, verdict *v)
   return 1;
 }
 
+/* The remedy fields beyond their ranges (numbers_ok has checked that they
+ * are finite and of the right sign): the artificial stress divides by
+ * W(dp, h), which must be positive, so dp (as_dp, or dx) must lie inside
+ * the kernel's support. */
+static int remedies_ok(const sphstab_params *p, const sphstab_kernel *k, verdict *v)
+{
+  if (p->as_epsilon > 0.0 || p->as_epsilon_c > 0.0) {
+    double dp = p->as_dp > 0.0 ? p->as_dp : p->dx, f[3];
+    sphstab__kernel_f(k, p->dim, dp / p->h, f);
+    if (!(f[0] > 0.0) || !sphstab__finite(f[0]))
+      return fail(v, SPHSTAB_EDOM, "as_dp",
+                  "W(dp, h) must be > 0: dp (as_dp, or dx when as_dp is 0) must lie inside the "
+                  "kernel's support");
+  }
+  if (p->as_epsilon != 0.0 || p->as_epsilon_c != 0.0 || p->xsph_epsilon != 0.0 ||
+      p->integrator != SPHSTAB_INTEGRATOR_LEAPFROG)
+    return fail(v, SPHSTAB_ENOTSUP, p->integrator != SPHSTAB_INTEGRATOR_LEAPFROG ? "integrator"
+                                    : p->xsph_epsilon != 0.0                      ? "xsph_epsilon"
+                                                                                 : "as_epsilon",
+                "artificial stress, XSPH and other integrators are not analysed in this version");
+  return 1;
+}
+
 /* Structural errors (EINVAL) first, then numbers (EDOM), then what the
  * analysis does not cover (ENOTSUP), so that the most basic problem is the
  * one reported. */
@@ -129,6 +152,14 @@ static verdict check(const sphstab_params *p)
     fail(&v, SPHSTAB_EINVAL, "integrator", "is not a sphstab_integrator");
     return v;
   }
+  /* P_b belongs to the Tait equation only: with another EOS a nonzero
+   * value would be silently ignored, so it is a wrong combination, as a
+   * lattice of another dimension is. */
+  if (p->background_pressure != 0.0 && p->eos != SPHSTAB_EOS_TAIT) {
+    fail(&v, SPHSTAB_EINVAL, "background_pressure",
+         "applies to the Tait equation of state only (must be 0 with another eos)");
+    return v;
+  }
   if (p->as_frozen != 0 && p->as_frozen != 1) {
     fail(&v, SPHSTAB_EINVAL, "as_frozen", "must be 0 or 1");
     return v;
@@ -150,18 +181,8 @@ static verdict check(const sphstab_params *p)
          "h/dx must be finite and > 0, with kappa h/dx below 4097 (at most 4096 shells)");
     return v;
   }
-  if (p->as_epsilon != 0.0 || p->as_epsilon_c != 0.0 || p->xsph_epsilon != 0.0 ||
-      p->eos != SPHSTAB_EOS_LINEAR || p->integrator != SPHSTAB_INTEGRATOR_LEAPFROG ||
-      p->background_pressure != 0.0) {
-    fail(&v, SPHSTAB_ENOTSUP, p->eos != SPHSTAB_EOS_LINEAR ? "eos"
-                              : p->integrator != SPHSTAB_INTEGRATOR_LEAPFROG ? "integrator"
-                              : p->xsph_epsilon != 0.0 ? "xsph_epsilon"
-                              : p->background_pressure != 0.0 ? "background_pressure"
-                                                               : "as_epsilon",
-         "artificial stress, XSPH, other equations of state and integrators are not analysed in "
-         "this version");
+  if (!remedies_ok(p, k, &v))
     return v;
-  }
   if (p->dim > 1 && p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
     fail(&v, SPHSTAB_ENOTSUP, "density",
          "the neighbour-volume density exists in 1D only (use summation or continuity)");

@@ -135,6 +135,43 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
 /* 1 if x is a normal double (not 0, subnormal, infinite or NaN). */
 static int normal(double x) { return sphstab__finite(x) && fabs(x) >= DBL_MIN; }
 
+/* The stress T, the sound speed c and d sigma / d rho of the equation of
+ * state of q (scene units) at the uniform density rho (ir = 1 / rho).  The
+ * analysis depends on the material only through these (docs/theory.md):
+ *
+ *   linear:    sigma = -K (1 - rho0/rho),  sigma' = -K rho0 / rho^2 (paper Eq. 3.17);
+ *   Tait:      sigma = -(K / gamma) (x^gamma - 1) - P_b,  sigma' = -K x^gamma / rho;
+ *   polytrope: sigma = -K x^gamma,  sigma' = -gamma K x^gamma / rho,
+ *
+ * with x = rho / rho0 and c^2 = -sigma'.  Method: x^gamma - 1 as
+ * expm1(gamma log1p((rho - rho0) / rho0)), so that the Tait stress keeps
+ * its relative accuracy at small strains (a few eps, times gamma |log x|
+ * where the exponential is large); the linear EOS keeps the expressions
+ * of the earlier versions bit for bit.  A value that is not finite, or
+ * c^2 <= 0 (an underflow), is caught by the caller (EDOM). */
+static void eos_state(const sphstab_params *q, double rho, double ir, double *T, double *c,
+                      double *dsig)
+{
+  double K = q->bulk_modulus, lx, xg;
+  if (q->eos == SPHSTAB_EOS_LINEAR) {
+    /* sigma = -K (1 - rho0/rho) = -K (rho - rho0)/rho, without cancellation. */
+    *T = -K * ((rho - q->rho0) * ir) + 0.0; /* + 0.0: no -0 at zero stress */
+    *c = sqrt(K * q->rho0) * ir;
+    *dsig = -K * q->rho0 * (ir * ir);
+    return;
+  }
+  lx = log1p((rho - q->rho0) / q->rho0);
+  xg = exp(q->gamma * lx);
+  if (q->eos == SPHSTAB_EOS_TAIT) {
+    *T = -(K / q->gamma) * expm1(q->gamma * lx) - q->background_pressure + 0.0;
+    *dsig = -K * xg * ir;
+  } else {
+    *T = -K * xg + 0.0;
+    *dsig = -q->gamma * K * xg * ir;
+  }
+  *c = sqrt(-*dsig);
+}
+
 /* The scalar layer: the unit exponents eb and ec (ea is the geometry's),
  * the parameters in scene units, and the coefficients.  Returns
  * SPHSTAB_EDOM if a derived quantity is not finite (parameters outside the
@@ -143,7 +180,7 @@ static int normal(double x) { return sphstab__finite(x) && fabs(x) >= DBL_MIN; }
 static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
 {
   sphstab_params q = *p;
-  double rho, ir, ir2, T, c, dsig, cb, cT, g, aK, aP, aV, sb, rb, m, K;
+  double rho, ir, ir2, T, c, dsig, cb, cT, g, aK, aP, aV, sb, rb, m;
   int d = p->dim, ea = s->ea, eb = ilogb(p->mass), ec, lc2;
 
   /* c^2 = K rho0 / rho^2 with rho about m / dx^d: lc2 is about 2 log2 c.
@@ -157,10 +194,12 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
   q.rho0 = ldexp(p->rho0, d * ea - eb);
   q.bulk_modulus = ldexp(p->bulk_modulus, 2 * ec - eb - (2 - d) * ea);
   q.dt = ldexp(p->dt, -ec);
+  q.background_pressure = ldexp(p->background_pressure, 2 * ec - eb - (2 - d) * ea);
   if (!normal(q.rho0) || !normal(q.bulk_modulus) || !normal(q.dt))
     return SPHSTAB_EDOM;
+  if (p->background_pressure != 0.0 && !normal(q.background_pressure))
+    return SPHSTAB_EDOM;
   m = q.mass;
-  K = q.bulk_modulus;
   if (p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
     rho = m / q.dx;
   } else {
@@ -176,10 +215,7 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
     return SPHSTAB_EDOM;
   ir = 1.0 / rho;
   ir2 = ir * ir;
-  /* sigma = -K (1 - rho0/rho) = -K (rho - rho0)/rho, without cancellation. */
-  T = -K * ((rho - q.rho0) * ir) + 0.0; /* + 0.0: no -0 at zero stress */
-  c = sqrt(K * q.rho0) * ir;
-  dsig = -K * q.rho0 * ir2;
+  eos_state(&q, rho, ir, &T, &c, &dsig);
   /* The form: c_T multiplies the kernel term, b = -c_b T / rho^3 adds to g. */
   cT = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_DIFFERENCE ? 0.0 : 1.0;
   cb = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_ASYMMETRIC ? 1.0 : 0.0;
@@ -194,7 +230,7 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
    * then neither is some s or r.  (The roots handle any dt: amplify.c.) */
   sb = 3.0 * (fabs(aK) * s->lw_kabs + fabs(aP) * s->lw_pabs);
   rb = 2.0 * aV * s->vabs;
-  if (!sphstab__finite(T) || !sphstab__finite(c) || !sphstab__finite(g) ||
+  if (!sphstab__finite(T) || !sphstab__finite(c) || !(c > 0.0) || !sphstab__finite(g) ||
       !sphstab__finite(aK) || !sphstab__finite(aP) || !sphstab__finite(aV) ||
       !sphstab__finite(sb) || !sphstab__finite(rb))
     return SPHSTAB_EDOM;

@@ -15,7 +15,10 @@ extern "C" {
  * Conventions (docs/theory.md has the derivations):
  *
  *   - Stress T (sigma) is isotropic and positive in tension.  The equation
- *     of state is sigma(rho) = -K (1 - rho0/rho), so rho < rho0 is tension.
+ *     of state (the field eos) is by default sigma(rho) = -K (1 - rho0/rho),
+ *     so rho < rho0 is tension; the analysis depends on it only through
+ *     sigma and d sigma / d rho at the uniform density, with
+ *     c^2 = -d sigma / d rho.
  *   - dx is the nearest-neighbour distance of the lattice; mass is the
  *     particle mass (in 1D a mass per unit area, in 2D per unit length).
  *   - A mode is the plane wave exp(i k.x); theta[a] = k_a dx, a = 0..dim-1,
@@ -80,7 +83,7 @@ typedef struct {
   const sphstab_kernel *kernel; /* NULL: cubic */
   int dim;                      /* 1, 2 or 3 */
   double dx, h, mass, rho0;
-  double bulk_modulus;          /* K in sigma = -K (1 - rho0/rho) */
+  double bulk_modulus;          /* K of the equation of state (sigma = -K (1 - rho0/rho)) */
   double alpha, epsilon;        /* Q_IJ = alpha rho c h v_IJ.x_IJ / (|x_IJ|^2 + epsilon h^2) */
   double dt;
   sphstab_form form;
@@ -94,9 +97,9 @@ typedef struct {
   double as_dp;                 /* dp in W(dp); 0: dx */
   int as_frozen;                /* 0: R per particle (as PySPH); 1: R of the uniform state */
   double xsph_epsilon;          /* XSPH velocity smoothing; 0 = off */
-  sphstab_eos eos;              /* SPHSTAB_EOS_LINEAR */
-  double gamma;                 /* exponent of the Tait and polytropic EOS (7) */
-  double background_pressure;   /* P_b of the Tait EOS (0) */
+  sphstab_eos eos;              /* SPHSTAB_EOS_LINEAR; Tait: K = rho0 c0^2 */
+  double gamma;                 /* exponent of the Tait and polytropic EOS (7), > 0 */
+  double background_pressure;   /* P_b of the Tait EOS (0; must be 0 with another eos) */
   sphstab_integrator integrator; /* SPHSTAB_INTEGRATOR_LEAPFROG */
 } sphstab_params;
 
@@ -104,16 +107,18 @@ typedef struct {
  * rho0 = 1.01 (strain -0.01), K = 1, alpha = epsilon = 0, dt = 0.1,
  * paper form, neighbour density, default lattice; no artificial stress
  * (as_n 4, as_dp 0, per-particle R), no XSPH, the linear EOS (gamma 7,
- * no background pressure), the leapfrog.  In this version the analysis
- * and the integrator cover only these defaults of the remedy, EOS and
- * integrator fields: any other value is SPHSTAB_ENOTSUP. */
+ * no background pressure), the leapfrog.  (Every equation of state is
+ * analysed; artificial stress, XSPH and the KDK and PEC integrators are
+ * SPHSTAB_ENOTSUP until the parts that analyse them land.) */
 void sphstab_params_init(sphstab_params *p);
 
 /* Check the fields of a parameter set without planning a scene: SPHSTAB_OK,
  * EINVAL (NULL, unknown enum value, a lattice of another dimension than
- * dim), EDOM (a number outside its domain, or kappa h/dx above the shell
- * limit of sphstab_scene_alloc) or ENOTSUP (a combination this version does
- * not analyse). */
+ * dim, a background pressure with another EOS than Tait), EDOM (a number
+ * outside its domain, kappa h/dx above the shell limit of
+ * sphstab_scene_alloc, or, with artificial stress, W(dp, h) = 0: dp
+ * outside the support) or ENOTSUP (a combination this version does not
+ * analyse). */
 int sphstab_params_check(const sphstab_params *p);
 
 /* The same check, naming what is wrong: on failure *field is the name of
@@ -158,7 +163,10 @@ int sphstab_scene_set_material(sphstab_scene *sc, double rho0, double bulk_modul
 
 double sphstab_scene_density(const sphstab_scene *sc);     /* uniform rho of the chosen estimator */
 double sphstab_scene_stress(const sphstab_scene *sc);      /* T, positive in tension */
-double sphstab_scene_sound_speed(const sphstab_scene *sc); /* c, c^2 = K rho0 / rho^2 */
+/* c, with c^2 = -d sigma / d rho at the uniform density (K rho0 / rho^2 for
+ * the linear EOS, (K / rho) (rho / rho0)^gamma for Tait, gamma K (rho /
+ * rho0)^gamma / rho for the polytrope); it sets the viscosity's nu. */
+double sphstab_scene_sound_speed(const sphstab_scene *sc);
 /* 1D: the number of shells j >= 1 with j dx <= kappa h.  2D/3D: the number
  * of lattice neighbours x_j != 0 with |x_j| <= kappa h. */
 size_t sphstab_scene_shells(const sphstab_scene *sc);

@@ -91,18 +91,23 @@ int sphstab_cell_eval(const sphstab_scene *sc, const double *theta, unsigned wha
                       sphstab_cell *cell);
 
 /* The stress state given as a stress T (positive in tension) and a sound
- * speed c, as the material constants of sigma = -K (1 - rho0/rho): with rho
- * the uniform density of sc's estimator (sphstab_scene_density, which does
- * not depend on the material), sigma(rho) = T and c^2 = K rho0 / rho^2 give
+ * speed c, as the material constants rho0 and K of sc's equation of state:
+ * with rho the uniform density of sc's estimator (sphstab_scene_density,
+ * which does not depend on the material), sigma(rho) = T and
+ * c^2 = -sigma'(rho) give, for the linear EOS sigma = -K (1 - rho0/rho),
  *
  *   K = c^2 rho - T,   rho0 = c^2 rho^2 / K = rho (c^2 rho / K),
  *
- * (strain 1 - rho0/rho = -T/K).  Pass them to sphstab_scene_set_material.
- * EINVAL for NULL pointers; EDOM when T or c is not finite, c <= 0, K <= 0
- * (T >= c^2 rho: no material with a positive modulus has that state) or a
- * result is not finite and positive.  Accuracy: K has a relative error of
- * about eps (2 c^2 rho + |T|) / K, rho0 a few eps more; the conversion is
- * ill-conditioned only where K is small against c^2 rho.  O(1). */
+ * (strain 1 - rho0/rho = -T/K); for Tait, K = c^2 rho + gamma (T + P_b)
+ * and rho0 = rho (K / (c^2 rho))^(1/gamma); a polytrope's stress fixes its
+ * sound speed (c^2 rho = -gamma T), and then rho0 = rho, K = -T (EDOM
+ * unless T < 0 and c^2 rho = -gamma T to 64 eps).  Pass them to
+ * sphstab_scene_set_material.  EINVAL for NULL pointers; EDOM when T or c
+ * is not finite, c <= 0, K <= 0 (no material with a positive modulus has
+ * that state) or a result is not finite and positive.  Accuracy (linear):
+ * K has a relative error of about eps (2 c^2 rho + |T|) / K, rho0 a few
+ * eps more; the conversion is ill-conditioned only where K is small
+ * against c^2 rho.  O(1). */
 int sphstab_material_from_stress(const sphstab_scene *sc, double stress, double sound_speed,
                                  double *rho0, double *bulk_modulus);
 
