@@ -146,8 +146,11 @@ void sphstab__roots(double r, double sv, double dt, double re[2], double im[2], 
 
 double sphstab__rate(const sphstab_scene *s, double r, double sv)
 {
-  double re[2], im[2], rate;
-  sphstab__roots(r, sv, s->q.dt, re, im, &rate);
+  double re[4], im[4], rate;
+  if (s->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG)
+    sphstab__scheme_roots(s->p.integrator, r, sv, s->q.dt, re, im, &rate);
+  else
+    sphstab__roots(r, sv, s->q.dt, re, im, &rate);
   /* Continuity density adds the neutral root lambda = 1. */
   if (s->p.density == SPHSTAB_DENSITY_CONTINUITY && rate < 0.0)
     rate = 0.0;
@@ -185,10 +188,19 @@ double sphstab__dt_limit(double r, double sv)
   return d > 0.0 ? 4.0 / d : HUGE_VAL;
 }
 
-/* The matrix at theta from the sums; n = 2 or 3. */
+/* The matrix at theta from the sums; n = sphstab_scene_order (the
+ * leapfrog without a remedy keeps the arithmetic of the earlier versions;
+ * every other scheme is built by schemes.c from the mode's inputs). */
 static void matrix(const sphstab_scene *s, const sphstab__sums *u, double *a, size_t *n)
 {
   double r, sv, dt = s->q.dt, damp;
+  if (s->remedy || s->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG) {
+    sphstab__mode1 m;
+    sphstab__mode1_from_sums(s, u, &m);
+    sphstab__scheme_matrix(s->p.integrator, 1, s->p.density == SPHSTAB_DENSITY_CONTINUITY, &m.r,
+                           &m.kx, &m.krho, &m.p, m.chi, dt, a, n);
+    return;
+  }
   sphstab__rs_from_sums(s, u, &r, &sv);
   damp = 1.0 - r * dt;
   if (s->p.density != SPHSTAB_DENSITY_CONTINUITY) {
@@ -215,14 +227,30 @@ static void matrix(const sphstab_scene *s, const sphstab__sums *u, double *a, si
   }
 }
 
+/* The unit exponent of basis entry i of s's scheme. */
+static int basis_exponent(const sphstab_scene *s, size_t i)
+{
+  int kind = sphstab__scheme_basis(s->p.integrator, (size_t)s->p.dim,
+                                   s->p.density == SPHSTAB_DENSITY_CONTINUITY, i);
+  switch (kind) {
+  case SPHSTAB__BASIS_VELOCITY:
+    return SPHSTAB__E_SPEED(s);
+  case SPHSTAB__BASIS_POSITION:
+    return s->ea;
+  case SPHSTAB__BASIS_DENSITY:
+    return SPHSTAB__E_DENSITY(s);
+  default:
+    return SPHSTAB__E_ACCEL(s);
+  }
+}
+
 int sphstab__to_user(const sphstab_scene *s, const double *m, size_t n, double *a)
 {
-  size_t i, j, d = (size_t)s->p.dim;
+  size_t i, j;
   for (i = 0; i < n; i++) {
     for (j = 0; j < n; j++) {
-      /* Unit exponents of the basis: dv (length/time), dx, -i drho. */
-      int ei = i < d ? SPHSTAB__E_SPEED(s) : i < 2 * d ? s->ea : SPHSTAB__E_DENSITY(s);
-      int ej = j < d ? SPHSTAB__E_SPEED(s) : j < 2 * d ? s->ea : SPHSTAB__E_DENSITY(s);
+      /* Unit exponents of the basis: dv (length/time), dx, -i drho, a. */
+      int ei = basis_exponent(s, i), ej = basis_exponent(s, j);
       if (!sphstab__finite(m[i * n + j]) ||
           sphstab__unscale(m[i * n + j], ei - ej, &a[i * n + j]) != SPHSTAB_OK)
         return SPHSTAB_EDOM;
@@ -234,7 +262,7 @@ int sphstab__to_user(const sphstab_scene *s, const double *m, size_t n, double *
 int sphstab_amplification(const sphstab_scene *s, double theta, double *a, size_t *n)
 {
   sphstab__sums u;
-  double m[9], out[9];
+  double m[36], out[36];
   size_t nn, i;
   if (s == NULL || a == NULL || n == NULL)
     return SPHSTAB_EINVAL;
@@ -278,10 +306,28 @@ static int eig3(double m[9], double re[3], double im[3])
   return SPHSTAB_OK;
 }
 
+/* Order: decreasing modulus, then real part, then imaginary part. */
+static void sort_roots(size_t n, double *re, double *im)
+{
+  size_t i, j;
+  for (i = 1; i < n; i++)
+    for (j = i; j > 0; j--) {
+      double a = hypot(re[j], im[j]), b = hypot(re[j - 1], im[j - 1]), t;
+      if (!(a > b || (a == b && (re[j] > re[j - 1] || (re[j] == re[j - 1] && im[j] > im[j - 1])))))
+        break;
+      t = re[j];
+      re[j] = re[j - 1];
+      re[j - 1] = t;
+      t = im[j];
+      im[j] = im[j - 1];
+      im[j - 1] = t;
+    }
+}
+
 int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double *im, size_t *n)
 {
   sphstab__sums u;
-  double m[9], er[3], ei[3], rate;
+  double m[9], er[6], ei[6], rate;
   size_t nn, i;
   if (s == NULL || re == NULL || im == NULL || n == NULL)
     return SPHSTAB_EINVAL;
@@ -290,7 +336,20 @@ int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double
   if (!sphstab__theta_ok(theta))
     return SPHSTAB_EDOM;
   sphstab__sums_at(s, theta, &u);
-  if (s->p.density != SPHSTAB_DENSITY_CONTINUITY) {
+  if (s->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG) {
+    /* The reduced scalar scheme of (r, s) and the neutral roots of
+     * continuity (schemes.c). */
+    double r, sv;
+    sphstab__rs_from_sums(s, &u, &r, &sv);
+    if (!sphstab__finite(r) || !sphstab__finite(sv))
+      return SPHSTAB_EDOM;
+    nn = sphstab__scheme_roots(s->p.integrator, r, sv, s->q.dt, er, ei, &rate);
+    nn += sphstab__scheme_neutral(s->p.integrator, s->p.density == SPHSTAB_DENSITY_CONTINUITY,
+                                  er + nn, ei + nn);
+    if (!sphstab__finite(rate) && !(rate == -HUGE_VAL))
+      return SPHSTAB_EDOM;
+    sort_roots(nn, er, ei);
+  } else if (s->p.density != SPHSTAB_DENSITY_CONTINUITY) {
     double r, sv;
     sphstab__rs_from_sums(s, &u, &r, &sv);
     sphstab__roots(r, sv, s->q.dt, er, ei, &rate);

@@ -68,7 +68,9 @@ SPHSTAB_HIDDEN double sphstab__shell_q(double kappa, double h_over_dx, size_t j,
  * |sum| <= sphstab__zero_tol(n) * sum |terms|. */
 SPHSTAB_HIDDEN double sphstab__zero_tol(size_t n);
 
-/* Cached trigonometric kernel sums at one theta, see linear.c. */
+/* Cached trigonometric kernel sums at one theta, see linear.c.  The
+ * remedy sums (kas ... xs) are computed only when the scene plans a remedy
+ * (artificial stress or XSPH), and are 0 otherwise. */
 typedef struct {
   double kern;  /* K(theta) = sum W''_j (1 - cos j theta) */
   double kabs;  /* sum |W''_j| (1 - cos j theta), for round-off bounds */
@@ -76,7 +78,23 @@ typedef struct {
   double pabs;  /* round-off scale of P */
   double visc;  /* V(theta) = sum vis_j (cos j theta - 1) >= 0 */
   double s1;    /* S1(theta) = sum W'_j sin(j theta) */
+  double kas;   /* sum a_j (1 - cos j theta), a_j = W_AS''(j dx) (artificial stress) */
+  double kasabs; /* its round-off scale */
+  double s1a;   /* S1A(theta) = sum f_j^n W'_j sin(j theta) */
+  double pas;   /* S1A sin(theta) (neighbour) or S1 S1A (summation, continuity) */
+  double pasabs; /* its round-off scale */
+  double xs;    /* sum W_j (1 - cos j theta) >= 0 (XSPH) */
 } sphstab__sums;
+
+/* One 1D mode from its sums: the matrix inputs of the scheme (schemes.c)
+ * and r, s with the round-off scale of s. */
+typedef struct {
+  double r, s;     /* r and s (s_eff: chi k_x, or chi k_x + p k_rho for continuity) */
+  double scale;    /* round-off scale of s (sphstab__s_scale) */
+  double kx, krho; /* acceleration per dx, and per w = -i drho (continuity) */
+  double chi;      /* the XSPH drift factor (1 without XSPH) */
+  double p;        /* 2 m S1: w' = w + dt p v' (continuity) */
+} sphstab__mode1;
 
 /* The generic path's plan (nd.h). */
 typedef struct sphstab__ndplan sphstab__ndplan;
@@ -97,6 +115,9 @@ struct sphstab_scene {
   double *w1;    /* W'_j */
   double *w2;    /* W''_j */
   double *vis;   /* h (j dx) W'_j / ((j dx)^2 + epsilon h^2) */
+  double *wa;    /* AS shells: a_j = f^n W''_j + n f^(n-1) W'_j^2 / W(dp) (when as_on) */
+  double *wb;    /* f_j^n W'_j */
+  double *waabs, *wbabs; /* their round-off scales, with the kernel's floors */
   double w0;     /* W(0) */
   double wsum;   /* W(0) + 2 sum_j W_j */
   double w1floor, w2floor; /* round-off floors: C_1 h^-2 max|f'|, C_1 h^-3 max|f''| */
@@ -105,6 +126,8 @@ struct sphstab_scene {
   double lw_kern, lw_press; /* long-wave limits of K/(1-cos) and P/(1-cos) */
   double lw_kabs, lw_pabs;
   double vabs;              /* sum of |vis_j|: with lw_kabs, lw_pabs it bounds |r|, |s| */
+  double lw_kas, lw_pas;    /* the same limits of the AS sums kas and pas */
+  double lw_kasabs, lw_pasabs;
   size_t ngrid;            /* search grid theta_i = pi i / ngrid, i = 1..ngrid */
   size_t gcap;
   sphstab__sums *grid;
@@ -117,6 +140,16 @@ struct sphstab_scene {
   double aP; /* s_sigma = aP P(theta) */
   double aV; /* r = aV V(theta) */
   int visc_on;
+  /* Remedies.  as_on and xsph_on are geometry: the AS shells (wa, wb, the
+   * nd table's AS entries) and the XSPH sums are planned only when the
+   * parameters ask for them (as_epsilon or as_epsilon_c > 0, xsph_epsilon
+   * > 0); remedy = as_on || xsph_on selects the remedy path of every
+   * evaluation, and the earlier arithmetic is used, bit for bit, when it
+   * is 0.  Scalars: R0 = kappa(T) T / rho^2 and Rp = dR/drho (0 when
+   * frozen); s_ASK = aKA kas, s_ASR = aPA pas, chi = 1 - ax xs (1D); the
+   * generic path's aTA = 2 m R0, aqA = m Rp, axn = eps_x m / rho. */
+  int as_on, xsph_on, remedy;
+  double R0, Rp, aKA, aPA, ax, aTA, aqA, axn;
   /* The generic path (every dimension; nd.h): its plan, and the scalars
    * M = aT T(k) + aq t(k) delta(k)^T, R = aR V(k) (aT = m F0, aq = m q,
    * aR = m alpha c h / rho).  generic is 1 for dim 2 and 3, and for a 1D
@@ -157,6 +190,9 @@ SPHSTAB_HIDDEN void sphstab__sums_at(const sphstab_scene *s, double theta, sphst
 /* r and s from sums. */
 SPHSTAB_HIDDEN void sphstab__rs_from_sums(const sphstab_scene *s, const sphstab__sums *u,
                                           double *r, double *sv);
+/* The mode of sums u (1D fast path): r, s, its scale and the matrix inputs. */
+SPHSTAB_HIDDEN void sphstab__mode1_from_sums(const sphstab_scene *s, const sphstab__sums *u,
+                                             sphstab__mode1 *m);
 /* Round-off scale of s from sums. */
 SPHSTAB_HIDDEN double sphstab__s_scale(const sphstab_scene *s, const sphstab__sums *u);
 /* s with the round-off rule applied: 0 when |s| is at most
@@ -179,6 +215,41 @@ SPHSTAB_HIDDEN double sphstab__semi(double r, double sv);
  * r = s = 0; 0 for s > 0. */
 SPHSTAB_HIDDEN double sphstab__dt_limit(double r, double sv);
 
+/* The time integrators of one mode (schemes.c).  The order of the state
+ * (the amplification matrix) for d dimensions, and the kind of basis entry
+ * i: velocity, position, density (-i drho) or acceleration (KDK's a^{n-1}). */
+enum {
+  SPHSTAB__BASIS_VELOCITY,
+  SPHSTAB__BASIS_POSITION,
+  SPHSTAB__BASIS_DENSITY,
+  SPHSTAB__BASIS_ACCELERATION
+};
+SPHSTAB_HIDDEN size_t sphstab__scheme_order(sphstab_integrator integ, size_t d, int continuity);
+SPHSTAB_HIDDEN int sphstab__scheme_basis(sphstab_integrator integ, size_t d, int continuity,
+                                         size_t i);
+/* The amplification matrix (row-major, order *n) of the mode with
+ * acceleration -R v + Kx x + Nw w (R, Kx d x d row-major; Nw, p d-vectors,
+ * used with continuity), drift chi v and density rate p.v, at dt. */
+SPHSTAB_HIDDEN void sphstab__scheme_matrix(sphstab_integrator integ, size_t d, int continuity,
+                                           const double *R, const double *Kx, const double *Nw,
+                                           const double *p, double chi, double dt, double *a,
+                                           size_t *n);
+/* The scalar scheme of a decoupled mode (r, s): its roots (2, 3 or 4,
+ * returned; unsorted) and ln|lambda_max| / dt in *rate (NaN when the roots
+ * cannot be formed); the largest stable dt (0 for s > 0, HUGE_VAL when
+ * nothing limits it); an indicator that is negative exactly when the mode
+ * is unstable at dt with s <= 0 (the leapfrog's s dt^2 - 2 r dt + 4). */
+SPHSTAB_HIDDEN size_t sphstab__scheme_roots(sphstab_integrator integ, double r, double sv,
+                                            double dt, double *re, double *im, double *rate);
+SPHSTAB_HIDDEN double sphstab__scheme_dt_limit(sphstab_integrator integ, double r, double sv);
+SPHSTAB_HIDDEN double sphstab__scheme_jury(sphstab_integrator integ, double r, double sv,
+                                           double dt);
+/* The neutral roots continuity density adds (lambda = 1; PEC also 0). */
+SPHSTAB_HIDDEN size_t sphstab__scheme_neutral(sphstab_integrator integ, int continuity, double *re,
+                                              double *im);
+/* The largest order of an amplification matrix (3D, PEC, continuity). */
+#define SPHSTAB__MAX_ORDER 14
+
 /* The answer x, in scene units, times 2^e (the power of the unit it
  * carries): SPHSTAB_OK with the result in *out when it is 0 or a normal
  * double, SPHSTAB_EDOM when it over- or underflows (not representable). */
@@ -193,6 +264,7 @@ SPHSTAB_HIDDEN int sphstab__unscale(double x, int e, double *out);
 #define SPHSTAB__E_DENSITY(s) ((s)->eb - (s)->p.dim * (s)->ea)
 #define SPHSTAB__E_SPEED(s) ((s)->ea - (s)->ec)
 #define SPHSTAB__E_CRITERION(s) ((s)->eb - 2 * (s)->p.dim * (s)->ea - 2 * (s)->ec)
+#define SPHSTAB__E_ACCEL(s) ((s)->ea - 2 * (s)->ec)
 
 /* An amplification matrix of order n in scene units, m, in the caller's
  * units in a: entry (i, j) carries 2^(e_i - e_j) with e the unit exponents

@@ -24,6 +24,53 @@
 
 #define RESTART 16
 
+/* The remedy sums of out at theta in (0, pi) (a second pass over the
+ * shells, the same recurrence, so that the sums of the earlier versions
+ * keep their arithmetic): kas = sum a_j (1 - cos j theta), S1A, pas =
+ * S1A sin theta or S1 S1A, and xs = sum W_j (1 - cos j theta). */
+static void remedy_sums(const sphstab_scene *s, double theta, sphstab__sums *out)
+{
+  double a = 0.5 * theta, sa = sin(a), ca = cos(a);
+  double sj = sa, cj = ca, kas = 0, kasabs = 0, s1a = 0, s1aabs = 0, s1abs = 0, xs = 0;
+  size_t j, n = s->n;
+  for (j = 1; j <= n; j++) {
+    double vers, sn;
+    if (j > 1) {
+      if (j % RESTART == 0) {
+        sj = sin((double)j * a);
+        cj = cos((double)j * a);
+      } else {
+        double t = sj * ca + cj * sa;
+        cj = cj * ca - sj * sa;
+        sj = t;
+      }
+    }
+    vers = 2.0 * sj * sj;
+    sn = 2.0 * sj * cj;
+    if (s->as_on) {
+      kas += s->wa[j - 1] * vers;
+      kasabs += s->waabs[j - 1] * vers;
+      s1a += s->wb[j - 1] * sn;
+      s1aabs += s->wbabs[j - 1] * fabs(sn);
+      s1abs += (fabs(s->w1[j - 1]) + s->w1floor) * fabs(sn);
+    }
+    if (s->xsph_on)
+      xs += s->w[j - 1] * vers;
+  }
+  out->kas = kas;
+  out->kasabs = kasabs;
+  out->s1a = s1a;
+  out->xs = xs;
+  if (s->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
+    double st = 2.0 * sa * ca;
+    out->pas = s1a * st;
+    out->pasabs = s1aabs * fabs(st);
+  } else {
+    out->pas = out->s1 * s1a;
+    out->pasabs = s1abs * s1aabs;
+  }
+}
+
 void sphstab__sums_eval(const sphstab_scene *s, double theta, unsigned what, sphstab__sums *out)
 {
   double a = 0.5 * theta, sa = sin(a), ca = cos(a);
@@ -69,6 +116,10 @@ void sphstab__sums_eval(const sphstab_scene *s, double theta, unsigned what, sph
     out->press = s1 * s1;
     out->pabs = s1abs * s1abs;
   }
+  if (s->remedy)
+    remedy_sums(s, theta, out);
+  else
+    out->kas = out->kasabs = out->s1a = out->pas = out->pasabs = out->xs = 0.0;
 }
 
 void sphstab__sums_at(const sphstab_scene *s, double theta, sphstab__sums *out)
@@ -91,15 +142,81 @@ void sphstab__sums_at(const sphstab_scene *s, double theta, sphstab__sums *out)
   sphstab__sums_eval(s, theta, what, out);
 }
 
+/*
+ * With a remedy (docs/theory.md, the remedies), the mode's acceleration is
+ * k_x dx (+ k_rho w with continuity), the drift chi dv and the density
+ * rate p dv:
+ *
+ *   k_x   = s_K + s_ASK [+ s_sigma + s_ASR without continuity],
+ *   k_rho = 2 m (g S1 + Rp S1A),  p = 2 m S1,  chi = 1 - ax xs,
+ *
+ * s_ASK = aKA kas, s_ASR = aPA pas, and the s that decides every growth
+ * and limit is s = chi k_x (+ p k_rho = s_sigma + s_ASR with continuity:
+ * XSPH scales the kernel terms only, as the density follows the true
+ * velocity).  Its round-off scale counts each term's magnitude, chi's
+ * terms 1 + ax xs included.
+ */
+void sphstab__mode1_from_sums(const sphstab_scene *s, const sphstab__sums *u, sphstab__mode1 *m)
+{
+  double kk, kp, kka, kpa, cs;
+  int continuity = s->p.density == SPHSTAB_DENSITY_CONTINUITY;
+  m->r = s->visc_on ? s->aV * u->visc : 0.0;
+  m->p = 2.0 * s->q.mass * u->s1;
+  m->chi = 1.0;
+  if (!s->remedy) {
+    m->s = s->aK * u->kern + s->aP * u->press;
+    m->scale = fabs(s->aK) * u->kabs + fabs(s->aP) * u->pabs;
+    if (continuity) {
+      m->kx = s->aK * u->kern;
+      m->krho = m->p * s->g;
+    } else {
+      m->kx = m->s;
+      m->krho = 0.0;
+    }
+    return;
+  }
+  kk = s->aK * u->kern + s->aKA * u->kas;
+  kp = s->aP * u->press + s->aPA * u->pas;
+  kka = fabs(s->aK) * u->kabs + fabs(s->aKA) * u->kasabs;
+  kpa = fabs(s->aP) * u->pabs + fabs(s->aPA) * u->pasabs;
+  cs = 1.0;
+  if (s->xsph_on) {
+    m->chi = 1.0 - s->ax * u->xs;
+    cs = fabs(m->chi) + s->ax * u->xs;
+  }
+  if (continuity) {
+    m->kx = kk;
+    m->krho = m->p * s->g + 2.0 * s->q.mass * s->Rp * u->s1a;
+    m->s = m->chi * kk + kp;
+    m->scale = cs * kka + kpa;
+  } else {
+    m->kx = kk + kp;
+    m->krho = 0.0;
+    m->s = m->chi * m->kx;
+    m->scale = cs * (kka + kpa);
+  }
+}
+
 void sphstab__rs_from_sums(const sphstab_scene *s, const sphstab__sums *u, double *r, double *sv)
 {
-  *r = s->visc_on ? s->aV * u->visc : 0.0;
-  *sv = s->aK * u->kern + s->aP * u->press;
+  sphstab__mode1 m;
+  if (!s->remedy) {
+    *r = s->visc_on ? s->aV * u->visc : 0.0;
+    *sv = s->aK * u->kern + s->aP * u->press;
+    return;
+  }
+  sphstab__mode1_from_sums(s, u, &m);
+  *r = m.r;
+  *sv = m.s;
 }
 
 double sphstab__s_scale(const sphstab_scene *s, const sphstab__sums *u)
 {
-  return fabs(s->aK) * u->kabs + fabs(s->aP) * u->pabs;
+  sphstab__mode1 m;
+  if (!s->remedy)
+    return fabs(s->aK) * u->kabs + fabs(s->aP) * u->pabs;
+  sphstab__mode1_from_sums(s, u, &m);
+  return m.scale;
 }
 
 double sphstab__s_clean(const sphstab_scene *s, const sphstab__sums *u, double sv)

@@ -41,7 +41,7 @@ static int reserve(sphstab_scene *s, size_t n)
   size_t ng = grid_size(n);
   if (n > s->cap || s->w == NULL) {
     size_t cap = n > 0 ? n : 1;
-    double *w = (double *)malloc(4 * cap * sizeof *w);
+    double *w = (double *)malloc(8 * cap * sizeof *w);
     if (w == NULL)
       return 0;
     free(s->w);
@@ -49,6 +49,10 @@ static int reserve(sphstab_scene *s, size_t n)
     s->w1 = w + cap;
     s->w2 = w + 2 * cap;
     s->vis = w + 3 * cap;
+    s->wa = w + 4 * cap;
+    s->wb = w + 5 * cap;
+    s->waabs = w + 6 * cap;
+    s->wbabs = w + 7 * cap;
     s->cap = cap;
   }
   if (ng > s->gcap || s->grid == NULL) {
@@ -60,6 +64,54 @@ static int reserve(sphstab_scene *s, size_t n)
     s->gcap = ng;
   }
   return 1;
+}
+
+/* The AS shells of the geometry of p (scene units): with f = W / W(dp),
+ * W_AS = W^{n+1} / ((n + 1) W(dp)^n) has W_AS' = f^n W' (wb) and
+ * W_AS'' = f^n W'' + n f^{n-1} W'^2 / W(dp) (wa), formed so, without the
+ * 0/0 of W'^2 / W at the support edge (docs/theory.md); a shell
+ * on the edge takes half the inner limits of W_AS's derivatives, as the
+ * shells of W do (sphstab__shell_f), and a shell with W = 0 none.  Then
+ * the remedy parts of the pi sums and of the long-wave limits (s1p, s1pa:
+ * sum j W'_j and its scale). */
+static void plan_remedy(sphstab_scene *s, const sphstab_params *p, double s1p, double s1pa)
+{
+  const sphstab_kernel *k = s->k;
+  double eta = p->h / p->dx, c1 = k->norm[0] / p->h, f[3], wdp = 1.0, an = p->as_n;
+  double lwk = 0, lwka = 0, s1ap = 0, s1apa = 0;
+  int neighbour = p->density == SPHSTAB_DENSITY_NEIGHBOUR;
+  size_t j;
+  if (s->as_on) {
+    sphstab__kernel_f(k, 1, (p->as_dp > 0.0 ? p->as_dp : p->dx) / p->h, f);
+    wdp = c1 * f[0];
+  }
+  for (j = 1; j <= s->n; j++) {
+    double q = sphstab__shell_q(k->kappa, eta, j, (double)j * p->dx / p->h);
+    double half = q == k->kappa && !k->user ? 0.5 : 1.0, jj = (double)j * (double)j;
+    double w = s->w[j - 1] / half, w1 = s->w1[j - 1] / half, w2 = s->w2[j - 1] / half;
+    double fr = w / wdp, fn = 0.0, fn1 = 0.0;
+    if (s->as_on && fr > 0.0) {
+      fn1 = pow(fr, an - 1.0);
+      fn = fn1 * fr;
+    }
+    s->wa[j - 1] = half * (fn * w2 + an * fn1 * (w1 * w1) / wdp);
+    s->wb[j - 1] = half * (fn * w1);
+    s->waabs[j - 1] = half * (fn * (fabs(w2) + s->w2floor) + an * fn1 * (w1 * w1) / wdp);
+    s->wbabs[j - 1] = half * (fn * (fabs(w1) + s->w1floor));
+    if (j % 2 == 1) {
+      s->pi_sums.kas += 2.0 * s->wa[j - 1];
+      s->pi_sums.kasabs += 2.0 * s->waabs[j - 1];
+      s->pi_sums.xs += 2.0 * s->w[j - 1];
+    }
+    lwk += jj * s->wa[j - 1];
+    lwka += jj * s->waabs[j - 1];
+    s1ap += (double)j * s->wb[j - 1];
+    s1apa += (double)j * s->wbabs[j - 1];
+  }
+  s->lw_kas = lwk;
+  s->lw_kasabs = lwka;
+  s->lw_pas = neighbour ? 2.0 * s1ap : 2.0 * s1p * s1ap;
+  s->lw_pasabs = neighbour ? 2.0 * s1apa : 2.0 * s1pa * s1apa;
 }
 
 /* Shells, pi sums, long-wave limits and the grid for the geometry of p.
@@ -122,6 +174,8 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
   s->lw_press = neighbour ? 2.0 * s1p : 2.0 * s1p * s1p;
   s->lw_pabs = neighbour ? 2.0 * s1pa : 2.0 * s1pa * s1pa;
 
+  if (s->as_on || s->xsph_on)
+    plan_remedy(s, p, s1p, s1pa);
   s->ngrid = grid_size(s->n);
   for (i = 1; i < s->ngrid; i++)
     sphstab__sums_eval(s, SPHSTAB__PI * (double)i / (double)s->ngrid, SPHSTAB__SUM_ALL,
@@ -172,6 +226,31 @@ static void eos_state(const sphstab_params *q, double rho, double ir, double *T,
   *c = sqrt(-*dsig);
 }
 
+/* The remedies' scalars (internal.h) for the uniform state rho, T,
+ * sigma' (scene units), into c[] = R0, Rp, aKA, aPA, ax, aTA, aqA, axn.
+ * kappa(T) = -eps in tension, +eps_c in compression; at T = 0 exactly R
+ * is not differentiable (the kink of the switch), and the scene is
+ * analysed with kappa = 0, no artificial stress. */
+static void remedy_scalars(const sphstab_scene *s, const sphstab_params *p, double m, double rho,
+                           double T, double dsig, double c[8])
+{
+  double ir = 1.0 / rho, ir2 = ir * ir, kap;
+  memset(c, 0, 8 * sizeof *c);
+  if (s->as_on) {
+    kap = T > 0.0 ? -p->as_epsilon : T < 0.0 ? p->as_epsilon_c : 0.0;
+    c[0] = kap * T * ir2;
+    c[1] = p->as_frozen ? 0.0 : kap * (dsig * ir2 - 2.0 * T * ir2 * ir);
+    c[2] = 4.0 * m * c[0];
+    c[3] = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2.0 * c[1] * rho * rho : 4.0 * m * m * c[1];
+    c[5] = 2.0 * m * c[0];
+    c[6] = m * c[1];
+  }
+  if (s->xsph_on) {
+    c[4] = p->xsph_epsilon * 2.0 * m * ir;
+    c[7] = p->xsph_epsilon * m * ir;
+  }
+}
+
 /* The scalar layer: the unit exponents eb and ec (ea is the geometry's),
  * the parameters in scene units, and the coefficients.  Returns
  * SPHSTAB_EDOM if a derived quantity is not finite (parameters outside the
@@ -180,7 +259,7 @@ static void eos_state(const sphstab_params *q, double rho, double ir, double *T,
 static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
 {
   sphstab_params q = *p;
-  double rho, ir, ir2, T, c, dsig, cb, cT, g, aK, aP, aV, sb, rb, m;
+  double rho, ir, ir2, T, c, dsig, cb, cT, g, aK, aP, aV, sb, rb, m, rc[8];
   int d = p->dim, ea = s->ea, eb = ilogb(p->mass), ec, lc2;
 
   /* c^2 = K rho0 / rho^2 with rho about m / dx^d: lc2 is about 2 log2 c.
@@ -195,6 +274,7 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
   q.bulk_modulus = ldexp(p->bulk_modulus, 2 * ec - eb - (2 - d) * ea);
   q.dt = ldexp(p->dt, -ec);
   q.background_pressure = ldexp(p->background_pressure, 2 * ec - eb - (2 - d) * ea);
+  q.as_dp = ldexp(p->as_dp, -ea);
   if (!normal(q.rho0) || !normal(q.bulk_modulus) || !normal(q.dt))
     return SPHSTAB_EDOM;
   if (p->background_pressure != 0.0 && !normal(q.background_pressure))
@@ -229,10 +309,13 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
    * shell value is not (C_1 / h^3 overflowing even in scene units), and
    * then neither is some s or r.  (The roots handle any dt: amplify.c.) */
   sb = 3.0 * (fabs(aK) * s->lw_kabs + fabs(aP) * s->lw_pabs);
+  remedy_scalars(s, p, m, rho, T, dsig, rc);
+  sb += 3.0 * (fabs(rc[2]) * s->lw_kasabs + fabs(rc[3]) * s->lw_pasabs);
   rb = 2.0 * aV * s->vabs;
   if (!sphstab__finite(T) || !sphstab__finite(c) || !(c > 0.0) || !sphstab__finite(g) ||
       !sphstab__finite(aK) || !sphstab__finite(aP) || !sphstab__finite(aV) ||
-      !sphstab__finite(sb) || !sphstab__finite(rb))
+      !sphstab__finite(sb) || !sphstab__finite(rb) || !sphstab__finite(rc[0]) ||
+      !sphstab__finite(rc[1]) || !sphstab__finite(rc[4]))
     return SPHSTAB_EDOM;
   s->q = q;
   s->eb = eb;
@@ -246,6 +329,14 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
   s->aP = aP;
   s->aV = aV;
   s->visc_on = p->alpha > 0.0;
+  s->R0 = rc[0];
+  s->Rp = rc[1];
+  s->aKA = rc[2];
+  s->aPA = rc[3];
+  s->ax = rc[4];
+  s->aTA = rc[5];
+  s->aqA = rc[6];
+  s->axn = rc[7];
   /* The generic path's scalars (nd.h): M = aT T + aq t delta^T, R = aR V. */
   s->aT = m * cT * T * ir2;
   s->aq = m * g;
@@ -255,8 +346,14 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p)
 
 static int same_geometry(const sphstab_params *a, const sphstab_params *b)
 {
+  /* The remedies are geometry only as far as their shells are: whether
+   * they are on, and the AS kernel's n and dp. */
+  int as_a = a->as_epsilon > 0.0 || a->as_epsilon_c > 0.0;
+  int as_b = b->as_epsilon > 0.0 || b->as_epsilon_c > 0.0;
   return a->kernel == b->kernel && a->dim == b->dim && a->dx == b->dx && a->h == b->h &&
-         a->epsilon == b->epsilon && a->density == b->density && a->lattice == b->lattice;
+         a->epsilon == b->epsilon && a->density == b->density && a->lattice == b->lattice &&
+         as_a == as_b && (!as_a || (a->as_n == b->as_n && a->as_dp == b->as_dp)) &&
+         (a->xsph_epsilon > 0.0) == (b->xsph_epsilon > 0.0);
 }
 
 /* Release what a plan owns. */
@@ -304,6 +401,10 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
   tmp.q = q;
   tmp.q.dx = ldexp(q.dx, -tmp.ea);
   tmp.q.h = ldexp(q.h, -tmp.ea);
+  tmp.q.as_dp = ldexp(q.as_dp, -tmp.ea);
+  tmp.as_on = q.as_epsilon > 0.0 || q.as_epsilon_c > 0.0;
+  tmp.xsph_on = q.xsph_epsilon > 0.0;
+  tmp.remedy = tmp.as_on || tmp.xsph_on;
   if (q.dim == 1)
     plan_geometry(&tmp, &tmp.q);
   if (tmp.generic && (st = sphstab__nd_plan(&tmp, &tmp.q)) != SPHSTAB_OK) {
@@ -455,7 +556,8 @@ size_t sphstab_scene_order(const sphstab_scene *s)
 {
   if (s == NULL)
     return 0;
-  return 2 * (size_t)s->p.dim + (s->p.density == SPHSTAB_DENSITY_CONTINUITY ? 1 : 0);
+  return sphstab__scheme_order(s->p.integrator, (size_t)s->p.dim,
+                               s->p.density == SPHSTAB_DENSITY_CONTINUITY);
 }
 
 sphstab_lattice sphstab_scene_lattice(const sphstab_scene *s)

@@ -87,11 +87,12 @@ static void visit(records *R, const sphstab__sums *u, double theta, mode *md)
   md->vers = 2.0 * a * a;
   md->tol = sphstab__zero_tol(s->n) * sphstab__s_scale(s, u);
   sc = sphstab__s_clean(s, u, md->sv); /* the round-off rule */
-  md->dtl = sphstab__dt_limit(md->r, sc);
+  md->dtl = sphstab__scheme_dt_limit(s->p.integrator, md->r, sc);
   md->rate = sphstab__rate(s, md->r, sc);
-  /* s dt^2 - 2 r dt + 4: negative exactly where a root lies below -1 (or
-   * r dt > 2), the time-step instability of docs/theory.md section 4. */
-  md->jury = sc * dt * dt - 2.0 * md->r * dt + 4.0;
+  /* Leapfrog: s dt^2 - 2 r dt + 4, negative exactly where a root lies
+   * below -1 (or r dt > 2), the time-step instability of docs/theory.md
+   * section 4; the other integrators' indicators are schemes.c's. */
+  md->jury = sphstab__scheme_jury(s->p.integrator, md->r, sc, dt);
   up = (md->sv - md->tol) / md->vers;
   mp = (md->sv + md->tol) / md->vers;
   if (up > R->up)
@@ -289,6 +290,11 @@ static int search(const sphstab_scene *s, records *R)
   /* The long-wave limit theta -> 0: s / (1 - cos theta) and its scale. */
   lw = s->aK * s->lw_kern + s->aP * s->lw_press;
   lwtol = sphstab__zero_tol(s->n) * (fabs(s->aK) * s->lw_kabs + fabs(s->aP) * s->lw_pabs);
+  if (s->as_on) {
+    /* chi -> 1 as theta -> 0: only the AS terms add. */
+    lw += s->aKA * s->lw_kas + s->aPA * s->lw_pas;
+    lwtol += sphstab__zero_tol(s->n) * (fabs(s->aKA) * s->lw_kasabs + fabs(s->aPA) * s->lw_pasabs);
+  }
   R->up = fmax(R->up, lw - lwtol);
   R->mp = fmax(R->mp, lw + lwtol);
   if (!sphstab__finite(R->rate))
@@ -306,8 +312,14 @@ int sphstab_criterion(const sphstab_scene *s, double *value_out)
     if (st != SPHSTAB_OK)
       return st;
   } else {
-    /* pi_sums.kern = 2 sum over odd j of W''_j. */
+    /* pi_sums.kern = 2 sum over odd j of W''_j: s(pi) = (4 m / rho^2) v. */
     v = s->cT * s->T * 0.5 * s->pi_sums.kern;
+    if (s->remedy) {
+      /* The artificial stress adds (rho^2 / 4 m) s_ASK(pi) = R0 rho^2 kas(pi)
+       * and XSPH scales both by chi(pi), so that v keeps the sign of s(pi). */
+      v += s->R0 * s->rho * s->rho * s->pi_sums.kas;
+      v *= 1.0 - s->ax * s->pi_sums.xs;
+    }
   }
   if (!sphstab__finite(v) || sphstab__unscale(v, SPHSTAB__E_CRITERION(s), &v) != SPHSTAB_OK)
     return SPHSTAB_EDOM;

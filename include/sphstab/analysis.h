@@ -71,13 +71,24 @@ typedef enum {
   SPHSTAB_EOS_COUNT
 } sphstab_eos;
 
-/* The time integrator of the scheme. */
+/* The time integrator of the scheme (docs/theory.md, "The time
+ * integrators"), each with one force evaluation per step; a(x, v, rho) is
+ * the acceleration with the viscosity at the velocity v given. */
 typedef enum {
-  SPHSTAB_INTEGRATOR_LEAPFROG = 0, /* the paper's: v^{n+1/2} = v^{n-1/2} + dt a(x^n, v^{n-1/2}) */
-  SPHSTAB_INTEGRATOR_KDK,          /* kick-drift-kick velocity Verlet */
-  SPHSTAB_INTEGRATOR_PEC,          /* predictor-corrector (docs/theory.md) */
+  SPHSTAB_INTEGRATOR_LEAPFROG = 0, /* the paper's: v^{n+1/2} = v^{n-1/2} + dt a(x^n, v^{n-1/2}),
+                                      x^{n+1} = x^n + dt v^{n+1/2}; state (v^{n-1/2}, x^n[, rho^n]) */
+  SPHSTAB_INTEGRATOR_KDK,          /* kick-drift-kick velocity Verlet (GADGET-2, SWIFT, Phantom):
+                                      a^n = a(x^n, v^{n-1/2} + (dt/2) a^{n-1}), then the leapfrog's
+                                      kick and drift; state (v^{n-1/2}, x^n[, rho^n], a^{n-1}) */
+  SPHSTAB_INTEGRATOR_PEC,          /* PySPH's PECIntegrator: y^{n+1/2} = y^n + (dt/2) F(y^{n-1/2}),
+                                      y^{n+1} = y^n + dt F(y^{n+1/2}), y = (v, x[, rho]);
+                                      state (y^n, y^{n-1/2}) */
   SPHSTAB_INTEGRATOR_COUNT
 } sphstab_integrator;
+
+/* The largest order of an amplification matrix: 3D, PEC, continuity
+ * density (sphstab_scene_order). */
+#define SPHSTAB_MAX_ORDER 14
 
 typedef struct {
   const sphstab_kernel *kernel; /* NULL: cubic */
@@ -171,8 +182,10 @@ double sphstab_scene_sound_speed(const sphstab_scene *sc);
  * of lattice neighbours x_j != 0 with |x_j| <= kappa h. */
 size_t sphstab_scene_shells(const sphstab_scene *sc);
 size_t sphstab_scene_dim(const sphstab_scene *sc);   /* dim; 0 for NULL */
-/* The order of the amplification matrix: 2 dim, or 2 dim + 1 with
- * continuity density; 0 for NULL. */
+/* The order of the amplification matrix, the length of the state of the
+ * integrator: with n = 2 dim (+ 1 with continuity density), n for the
+ * leapfrog, n + dim for KDK (its stored acceleration), 2 n for PEC (the
+ * state and its half step); at most SPHSTAB_MAX_ORDER; 0 for NULL. */
 size_t sphstab_scene_order(const sphstab_scene *sc);
 sphstab_lattice sphstab_scene_lattice(const sphstab_scene *sc); /* resolved (never DEFAULT) */
 
@@ -181,7 +194,11 @@ sphstab_lattice sphstab_scene_lattice(const sphstab_scene *sc); /* resolved (nev
 
 /* r(theta) >= 0 (viscous damping) and s(theta) (restoring, < 0 stable) of
  * dv^{n+1/2} = (1 - r dt) dv^{n-1/2} + s dt dx^n (paper Eqs. A.29-A.32,
- * generalised to all shells, forms and density estimators). */
+ * generalised to all shells, forms and density estimators).  With XSPH or
+ * continuity density s is that of the equivalent two-variable scheme,
+ * s = chi k_x (+ 2 m S1 k_rho), the one number that decides growth, dt
+ * limits and the verdict under every integrator (docs/theory.md); it
+ * includes the artificial stress. */
 int sphstab_rs(const sphstab_scene *sc, double theta, double *r, double *s);
 
 /* A bound on the round-off in s(theta): |s| at or below it is zero as far
@@ -193,13 +210,17 @@ int sphstab_rs(const sphstab_scene *sc, double theta, double *r, double *s);
  * compiler uses). */
 int sphstab_s_roundoff(const sphstab_scene *sc, double theta, double *bound);
 
-/* The amplification matrix, row-major, n = 2 (basis dv^{n-1/2}, dx^n) or,
- * for continuity density, n = 3 (basis dv^{n-1/2}, dx^n, -i drho^n).
- * a has room for sphstab_scene_order(sc)^2 values (9 in 1D). */
+/* The amplification matrix, row-major, of order n = sphstab_scene_order(sc),
+ * on the integrator's state: leapfrog (dv^{n-1/2}, dx^n[, -i drho^n]);
+ * KDK (dv^{n-1/2}, dx^n[, -i drho^n], da^{n-1}); PEC (dv^n, dx^n[, -i
+ * drho^n], dv^{n-1/2}, dx^{n-1/2}[, -i drho^{n-1/2}]).  a has room for
+ * sphstab_scene_order(sc)^2 values (in 1D at most 36: PEC, continuity). */
 int sphstab_amplification(const sphstab_scene *sc, double theta, double *a, size_t *n);
 
 /* Eigenvalues of the amplification matrix, by decreasing modulus (room for
- * sphstab_scene_order(sc), 3 in 1D). */
+ * sphstab_scene_order(sc), at most 6 in 1D).  KDK's and PEC's are formed
+ * from the scalar scheme of (r, s) and the neutral roots of continuity
+ * (docs/theory.md), not by a general eigensolver. */
 int sphstab_eigenvalues(const sphstab_scene *sc, double theta, double *re, double *im, size_t *n);
 
 /* Growth: per step |lambda_max|, per unit time ln|lambda_max| / dt, and
@@ -209,7 +230,11 @@ int sphstab_eigenvalues(const sphstab_scene *sc, double theta, double *re, doubl
  * The rate is accurate for every representable dt: below c dt / dx ~
  * 1e-150 it is formed without s dt^2 (it tends to the semi-discrete rate),
  * above ~1e150 from the logarithms (the factor |lambda| ~ s dt^2 may then
- * be out of range: SPHSTAB_EDOM for the factor alone). */
+ * be out of range: SPHSTAB_EDOM for the factor alone).  That is the
+ * leapfrog's; KDK's and PEC's roots are formed in the same three regimes
+ * (docs/theory.md), to a few eps relative to |lambda| - 1 except for a
+ * nearly neutral oscillation, where 1 / |omega dt|^2 of that is lost.  The
+ * semi-discrete rate does not depend on the integrator. */
 int sphstab_growth_factor(const sphstab_scene *sc, double theta, double *factor);
 int sphstab_growth_rate(const sphstab_scene *sc, double theta, double *rate);
 int sphstab_growth_semidiscrete(const sphstab_scene *sc, double theta, double *rate);
@@ -229,12 +254,14 @@ int sphstab_growth_semidiscrete(const sphstab_scene *sc, double theta, double *r
 int sphstab_rs_k(const sphstab_scene *sc, const double *theta, double *r, double *s);
 
 /* The amplification matrix, row-major, of order n = sphstab_scene_order(sc)
- * (room for 49): basis dv^{n-1/2} (dim components), dx^n (dim), then
- * -i drho^n for continuity density. */
+ * (room for its square, at most SPHSTAB_MAX_ORDER^2 = 196): the basis of
+ * sphstab_amplification with dim components per vector (dv, dx, then
+ * -i drho^n for continuity density; KDK then da^{n-1}; PEC then the half
+ * step of the same). */
 int sphstab_amplification_k(const sphstab_scene *sc, const double *theta, double *a, size_t *n);
 
 /* Its eigenvalues by decreasing modulus, then real part, then imaginary
- * part (room for 7). */
+ * part (room for sphstab_scene_order(sc), at most SPHSTAB_MAX_ORDER). */
 int sphstab_eigenvalues_k(const sphstab_scene *sc, const double *theta, double *re, double *im,
                           size_t *n);
 
@@ -291,16 +318,25 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
 /* The summed-W'' criterion: positive means a mode grows for every dt and
  * viscosity.  In 1D it is c_T T sum over odd j of W''(j dx) (paper Eq. 5.1);
  * in 2D/3D the largest eigenvalue of (c_T T / 4) T(K) over the zone-boundary
- * modes K at which every sin(K.x_j) vanishes (docs/theory.md). */
+ * modes K at which every sin(K.x_j) vanishes (docs/theory.md).  With
+ * artificial stress the AS kernel's term is added (1D: 2 kappa(T) T sum
+ * over odd j of W_AS''(j dx)), and with XSPH the value is multiplied by
+ * chi at that mode, so that it keeps the sign of s at the 2 dx mode. */
 int sphstab_criterion(const sphstab_scene *sc, double *value);
 
-/* The largest dt with max over all modes of |lambda| <= 1; 0 when no dt is
- * stable; +inf when no mode limits it (nothing within the support).
+/* The largest dt with max over all modes of |lambda| <= 1 under the
+ * scene's integrator; 0 when no dt is stable; +inf when no mode limits it
+ * (nothing within the support).  Per mode the limit is a closed form
+ * (docs/theory.md): leapfrog 4 / (r + sqrt(r^2 - 4 s)), KDK
+ * 2 / (r + sqrt(r^2 - s)), PEC the root of a cubic; PEC amplifies every
+ * undamped oscillation, so without viscosity its dt_max is 0.
  *
  * The verdict, dt_max and the fastest mode come from one search over the
  * same modes with the same round-off rule, so that they cannot contradict
- * each other: unstable if and only if dt_max = 0, and then the fastest rate
- * is positive; otherwise the fastest rate is positive only for dt > dt_max.
+ * each other: unstable implies dt_max = 0, and then the fastest rate is
+ * positive; otherwise the fastest rate is positive only for dt > dt_max.
+ * With the leapfrog and KDK, dt_max = 0 only when the scene is unstable;
+ * with PEC also when a stable or marginal scene has an undamped mode.
  * Each of the three calls runs that search (cost O(n) per refinement
  * evaluation plus a pass over the planned grid). */
 int sphstab_dt_max(const sphstab_scene *sc, double *dt);
@@ -316,6 +352,9 @@ int sphstab_max_growth(const sphstab_scene *sc, double *theta, double *rate);
  * dim components. */
 int sphstab_max_growth_k(const sphstab_scene *sc, double *theta, double *rate);
 
+/* The verdict does not depend on the integrator: it is the sign of s (of
+ * the semi-discrete system), and a mode with s > 0 grows for every dt
+ * under every integrator. */
 typedef enum {
   SPHSTAB_STABLE = 0, /* s < 0 for every mode: stable for dt <= dt_max */
   SPHSTAB_MARGINAL,   /* max of s is 0 (to round-off): a neutral mode, no exponential
