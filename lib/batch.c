@@ -138,6 +138,7 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
   sphstab_scene tmp;
   sphstab__sums u;
   sphstab__ksums ku;
+  sphstab__kxsums kx;
   double t = 0.0;
   size_t i;
   int a;
@@ -150,7 +151,7 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
    * viscous sums only where their coefficient is 0, which gives the same
    * r and s). */
   if (sc->generic) {
-    sphstab__ksums_eval(sc, theta, &ku);
+    sphstab__ksums_eval(sc, theta, &ku, &kx);
   } else {
     t = sphstab__reduce_theta(theta[0]);
     if (t > 0.0 && t < SPHSTAB__PI)
@@ -168,7 +169,7 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
       return st;
     if (sc->generic) {
       sphstab__mode md;
-      if ((st = sphstab__mode_at(&tmp, &ku, &md)) != SPHSTAB_OK ||
+      if ((st = sphstab__mode_at(&tmp, &ku, &kx, &md)) != SPHSTAB_OK ||
           (st = sphstab__mode_rate(&tmp, &md, &g)) != SPHSTAB_OK)
         return st;
     } else {

@@ -244,6 +244,12 @@ SPHSTAB_HIDDEN size_t sphstab__scheme_roots(sphstab_integrator integ, double r, 
 SPHSTAB_HIDDEN double sphstab__scheme_dt_limit(sphstab_integrator integ, double r, double sv);
 SPHSTAB_HIDDEN double sphstab__scheme_jury(sphstab_integrator integ, double r, double sv,
                                            double dt);
+/* PEC for one root omega = wr + i wi of the semi-discrete system (any
+ * matrices: PEC's blocks are polynomials in F): its two roots lambda,
+ * their largest ln|lambda| (not divided by dt), omega's dt limit and the
+ * indicator of sphstab__scheme_jury. */
+SPHSTAB_HIDDEN void sphstab__pec_omega(double wr, double wi, double dt, double *re, double *im,
+                                       double *lnmax, double *limit, double *jury);
 /* The neutral roots continuity density adds (lambda = 1; PEC also 0). */
 SPHSTAB_HIDDEN size_t sphstab__scheme_neutral(sphstab_integrator integ, int continuity, double *re,
                                               double *im);

@@ -41,6 +41,16 @@ typedef struct {
   double gabs;      /* |W'| with the floor */
 } sphstab__nb;
 
+/* The artificial stress's entry of a neighbour (planned only with AS on):
+ * the kernel W_AS = W^{n+1} / ((n + 1) W(dp)^n) in place of W, W_AS' =
+ * f^n W', W_AS'' = f^n W'' + n f^{n-1} W'^2 / W(dp), f = W / W(dp). */
+typedef struct {
+  double G[3];  /* W_AS' x_j / |x_j| */
+  double H[6];  /* W_AS'' xh xh^T + (W_AS' / r) (I - xh xh^T) */
+  double habs;  /* round-off scale of H, as sphstab__nb's */
+  double gabs;  /* of G */
+} sphstab__nbas;
+
 /* The lattice sums at one wave vector (full-lattice sums from the half
  * table: every term is even in x_j). */
 typedef struct {
@@ -56,18 +66,35 @@ typedef struct {
   double sxerr; /* its error from the rounding of theta_x */
 } sphstab__ksums;
 
-/* A mode: S (= M) and R, M's eigen-decomposition and the path. */
+/* The remedy sums at one wave vector (planned only with a remedy on). */
+typedef struct {
+  double tA[3];  /* sum sin(k.x_j) G_AS_j */
+  double TA[6];  /* sum (1 - cos k.x_j) H_AS_j */
+  double kabsA, tabsA, kerrA, terrA; /* their round-off scales and phase errors */
+  double xs;     /* sum (1 - cos k.x_j) W_j over the lattice (XSPH), >= 0 */
+} sphstab__kxsums;
+
+/* A mode: S (= M) and R, M's eigen-decomposition and the path.  The
+ * acceleration is -R v + K u + N w (w = -i drho, continuity) or
+ * -R v + Ms u, the drift chi v, the density rate m t.v; M is the S that
+ * decides (M = chi Ms, or chi K + m N t^T with continuity), the matrix of
+ * the semi-discrete system u'' = -R u' + M u. */
 typedef struct {
   int d;
   double M[9], R[9];   /* row-major d x d */
   double t[3];         /* t(k), for the continuity matrix */
   double tol;          /* round-off bound of M's eigenvalues */
-  double lam[3];       /* M's eigenvalues, ascending */
+  double lam[3];       /* M's eigenvalues, ascending (real parts on the general path) */
+  double lim[3];       /* their imaginary parts (0 unless general) */
   double Q[9];         /* and eigenvectors (columns) */
   double m[3], r[3];   /* modal values on the commuting path (m cleaned) */
-  double K[9];         /* the kernel term aT T alone (continuity's M) */
+  double K[9];         /* the kernel terms (aT T + aTA T_AS) alone (continuity's) */
+  double Ms[9];        /* the acceleration per u of the summation scheme, K + N delta^T */
+  double N[3];         /* the acceleration per w (aq t + aqA t_AS) */
+  double chi;          /* the XSPH drift factor */
   double Mc[9];        /* M with its eigenvalues within tol set to 0 */
   int commuting;       /* 1: M and R diagonalise together (R = 0 or a symmetry line) */
+  int general;         /* 1: M is not symmetric (per-particle AS in 2D/3D) */
 } sphstab__mode;
 
 struct sphstab__ndplan {
@@ -99,6 +126,11 @@ struct sphstab__ndplan {
   size_t nzone;
   double (*zk)[3];
   sphstab__ksums *zsums;
+  sphstab__kxsums *zxsums; /* the remedy sums of the zone points (NULL without a remedy) */
+  /* The artificial stress: the table's AS entries and long-wave tensors
+   * (NULL and 0 without it). */
+  sphstab__nbas *nba;
+  double AA[6][3][3], BA[3][3], KAA[3][3];
 };
 
 /* Plan the generic geometry of s for the scene-unit parameters q (lattice,
@@ -108,12 +140,14 @@ SPHSTAB_HIDDEN void sphstab__nd_free(sphstab__ndplan *nd);
 /* The zone grid of s, planned on the first call (thread-safe); its status. */
 SPHSTAB_HIDDEN int sphstab__nd_zone(const sphstab_scene *s);
 
-/* Lattice sums at theta (d components). */
+/* Lattice sums at theta (d components), with the remedy sums in *x when
+ * the scene plans a remedy (x may be NULL otherwise). */
 SPHSTAB_HIDDEN void sphstab__ksums_eval(const sphstab_scene *s, const double *theta,
-                                        sphstab__ksums *out);
-/* The mode of sums u; SPHSTAB_EDOM if M or R is not finite. */
+                                        sphstab__ksums *out, sphstab__kxsums *x);
+/* The mode of sums u (and x: the remedy sums, ignored without a remedy);
+ * SPHSTAB_EDOM if M or R is not finite. */
 SPHSTAB_HIDDEN int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u,
-                                    sphstab__mode *md);
+                                    const sphstab__kxsums *x, sphstab__mode *md);
 /* The same at theta. */
 SPHSTAB_HIDDEN int sphstab__mode_theta(const sphstab_scene *s, const double *theta,
                                        sphstab__mode *md);
@@ -154,6 +188,14 @@ SPHSTAB_HIDDEN int sphstab__zone_search(const sphstab_scene *s, sphstab__zone_re
 /* The criterion (scene units) and the round-off bound of its value (NULL:
  * not wanted). */
 SPHSTAB_HIDDEN int sphstab__nd_criterion(const sphstab_scene *s, double *value, double *bound);
+/* The largest eigenvalue of the mode's M as the verdict reads it: M's
+ * largest real eigenvalue; on the general path (M not symmetric) an
+ * eigenvalue pair off the real axis (beyond the round-off bound) is an
+ * oscillation that grows without viscosity, and counts as |Im mu| > 0
+ * without viscosity, and as the square of the mode's semi-discrete rate
+ * with it when that rate is positive (the flutter of per-particle
+ * artificial stress, docs/theory.md). */
+SPHSTAB_HIDDEN double sphstab__mode_lmax(const sphstab_scene *s, const sphstab__mode *md);
 /* The verdict of the one mode theta by the round-off rule, and its dt limit
  * (scene units). */
 SPHSTAB_HIDDEN int sphstab__mode_verdict(const sphstab_scene *s, const double *theta,

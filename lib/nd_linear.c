@@ -3,6 +3,8 @@
 #include <math.h>
 #include <string.h>
 
+#include <lapacke.h>
+
 #include "nd.h"
 
 /*
@@ -27,7 +29,43 @@
  * with the table in place of the shells).
  */
 
-void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__ksums *out)
+/* The remedy sums of x at theta: a second pass over the table (the same
+ * phases), so that the sums of the earlier versions keep their
+ * arithmetic. */
+static void kxsums_eval(const sphstab_scene *s, const double *theta, sphstab__kxsums *x)
+{
+  const sphstab__ndplan *nd = s->nd;
+  size_t j;
+  int d = nd->d, a, p;
+  memset(x, 0, sizeof *x);
+  for (j = 0; j < nd->nnb; j++) {
+    const sphstab__nb *nb = &nd->nb[j];
+    double ph = 0.0, pa = 0.0, sa, ca, vers, sn;
+    for (a = 0; a < d; a++) {
+      ph += theta[a] * nb->e[a];
+      pa += fabs(theta[a] * nb->e[a]);
+    }
+    sa = sin(0.5 * ph);
+    ca = cos(0.5 * ph);
+    vers = 4.0 * sa * sa;
+    sn = 4.0 * sa * ca;
+    if (nd->nba != NULL) {
+      const sphstab__nbas *na = &nd->nba[j];
+      for (a = 0; a < d; a++)
+        x->tA[a] += sn * na->G[a];
+      for (p = 0; p < 6; p++)
+        x->TA[p] += vers * na->H[p];
+      x->kabsA += vers * na->habs;
+      x->tabsA += fabs(sn) * na->gabs;
+      x->terrA += 8.0 * DBL_EPSILON * pa * na->gabs;
+      x->kerrA += 4.0 * DBL_EPSILON * pa * fabs(sn) * na->habs;
+    }
+    x->xs += vers * nb->w;
+  }
+}
+
+void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__ksums *out,
+                         sphstab__kxsums *x)
 {
   const sphstab__ndplan *nd = s->nd;
   size_t j;
@@ -69,6 +107,8 @@ void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__k
   out->phi /= (double)(nd->nfirst > 0 ? nd->nfirst : 1);
   out->sx = sin(theta[0]);
   out->sxerr = 4.0 * DBL_EPSILON * fabs(theta[0]);
+  if (s->remedy && x != NULL)
+    kxsums_eval(s, theta, x);
 }
 
 void sphstab__symeig(int n, const double *a0, double *w, double *Q)
@@ -209,13 +249,50 @@ static void commute(sphstab__mode *md)
   md->commuting = off <= 64.0 * DBL_EPSILON * nR;
 }
 
-int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, sphstab__mode *md)
+/* The general path's M (not symmetric): its eigenvalues by dgeev, sorted
+ * by real part, in lam (real parts) and lim (imaginary parts); m gets the
+ * real parts cleaned by the round-off rule.  0, or -1 if dgeev fails. */
+static int general_eig(sphstab__mode *md)
+{
+  double a[9], wr[3], wi[3], work[64];
+  int d = md->d, i, j;
+  lapack_int info;
+  for (i = 0; i < d; i++)
+    for (j = 0; j < d; j++)
+      a[j * d + i] = md->M[i * d + j]; /* column-major */
+  info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', d, a, d, wr, wi, NULL, 1, NULL, 1, work,
+                            (lapack_int)(sizeof work / sizeof work[0]));
+  if (info != 0)
+    return -1;
+  for (i = 1; i < d; i++)
+    for (j = i; j > 0 && wr[j] < wr[j - 1]; j--) {
+      double t = wr[j];
+      wr[j] = wr[j - 1];
+      wr[j - 1] = t;
+      t = wi[j];
+      wi[j] = wi[j - 1];
+      wi[j - 1] = t;
+    }
+  for (i = 0; i < d; i++) {
+    md->lam[i] = wr[i];
+    md->lim[i] = fabs(wi[i]) <= md->tol ? 0.0 : wi[i];
+    md->m[i] = fabs(wr[i]) <= md->tol && md->lim[i] == 0.0 ? 0.0 : wr[i];
+    md->r[i] = 0.0;
+  }
+  return 0;
+}
+
+int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, const sphstab__kxsums *x,
+                     sphstab__mode *md)
 {
   int d = s->nd->d, a, b, i;
   double m = s->q.mass, dscale, derr, delta[3];
   int cleaned = 0;
   int neighbour = s->p.density == SPHSTAB_DENSITY_NEIGHBOUR;
+  int continuity = s->p.density == SPHSTAB_DENSITY_CONTINUITY;
   md->d = d;
+  md->chi = 1.0;
+  md->general = 0;
   if (neighbour) {
     delta[0] = -(s->rho * s->rho / m) * u->sx; /* the chain only */
     dscale = (s->rho * s->rho / m) * fabs(u->sx);
@@ -228,15 +305,14 @@ int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, sphstab__m
   }
   for (a = 0; a < d; a++) {
     md->t[a] = u->t[a];
+    md->N[a] = s->aq * u->t[a];
+    md->lim[a] = 0.0;
     for (b = 0; b < d; b++) {
       md->K[a * d + b] = s->aT * u->T[sphstab__pk(a, b)];
       md->M[a * d + b] = md->K[a * d + b] + s->aq * u->t[a] * delta[b];
       md->R[a * d + b] = s->visc_on ? s->aR * u->V[sphstab__pk(a, b)] : 0.0;
     }
   }
-  for (i = 0; i < d * d; i++)
-    if (!sphstab__finite(md->M[i]) || !sphstab__finite(md->R[i]))
-      return SPHSTAB_EDOM;
   /* The round-off rule: sphstab__zero_tol of the magnitudes of the terms
    * (each rounded a few eps from exact data), and 8 times the error the
    * phases' rounding causes, which is not relative to those magnitudes
@@ -244,6 +320,53 @@ int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, sphstab__m
   md->tol = sphstab__zero_tol(s->nd->nnb) * (fabs(s->aT) * u->kabs + fabs(s->aq) * u->tabs * dscale) +
             8.0 * (fabs(s->aT) * u->kerr +
                    fabs(s->aq) * (u->terr * dscale + u->tabs * derr + u->terr * derr));
+  if (s->remedy) {
+    /* The remedies (docs/theory.md): K += aTA T_AS, N += aqA t_AS, the
+     * summation scheme's Ms = K + N delta^T; M = chi Ms, or with
+     * continuity chi K + N (m t)^T (XSPH does not scale the density
+     * terms).  Per-particle AS makes N and delta point along different
+     * sums, and M is then not symmetric in 2D/3D. */
+    double zt = sphstab__zero_tol(s->nd->nnb), cs = 1.0, kt, nt;
+    kt = zt * fabs(s->aT) * u->kabs + 8.0 * fabs(s->aT) * u->kerr;
+    nt = zt * fabs(s->aq) * u->tabs * dscale +
+         8.0 * fabs(s->aq) * (u->terr * dscale + u->tabs * derr + u->terr * derr);
+    if (s->as_on) {
+      for (a = 0; a < d; a++) {
+        md->N[a] += s->aqA * x->tA[a];
+        for (b = 0; b < d; b++)
+          md->K[a * d + b] += s->aTA * x->TA[sphstab__pk(a, b)];
+      }
+      kt += zt * fabs(s->aTA) * x->kabsA + 8.0 * fabs(s->aTA) * x->kerrA;
+      nt += zt * fabs(s->aqA) * x->tabsA * dscale +
+            8.0 * fabs(s->aqA) * (x->terrA * dscale + x->tabsA * derr + x->terrA * derr);
+    }
+    if (s->xsph_on) {
+      md->chi = 1.0 - s->axn * x->xs;
+      cs = fabs(md->chi) + s->axn * x->xs;
+    }
+    for (a = 0; a < d; a++)
+      for (b = 0; b < d; b++) {
+        md->Ms[a * d + b] = md->K[a * d + b] + md->N[a] * delta[b];
+        md->M[a * d + b] = continuity ? md->chi * md->K[a * d + b] + md->N[a] * delta[b]
+                                      : md->chi * md->Ms[a * d + b];
+      }
+    md->tol = continuity ? cs * kt + nt : cs * (kt + nt);
+    md->general = d > 1 && s->aqA != 0.0;
+  } else {
+    memcpy(md->Ms, md->M, sizeof md->Ms);
+  }
+  for (i = 0; i < d * d; i++)
+    if (!sphstab__finite(md->M[i]) || !sphstab__finite(md->R[i]))
+      return SPHSTAB_EDOM;
+  if (md->general) {
+    /* No orthogonal decomposition: every rate and limit takes the
+     * general path (nd_modes.c) on M as it is. */
+    memcpy(md->Mc, md->M, sizeof md->Mc);
+    md->commuting = 0;
+    for (i = 0; i < d * d; i++)
+      md->Q[i] = (i % (d + 1)) == 0 ? 1.0 : 0.0;
+    return general_eig(md) == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
+  }
   if (d == 1) {
     md->lam[0] = md->M[0];
     md->Q[0] = 1.0;
@@ -289,6 +412,7 @@ int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, sphstab__m
 int sphstab__mode_theta(const sphstab_scene *s, const double *theta, sphstab__mode *md)
 {
   sphstab__ksums u;
-  sphstab__ksums_eval(s, theta, &u);
-  return sphstab__mode_at(s, &u, md);
+  sphstab__kxsums x;
+  sphstab__ksums_eval(s, theta, &u, &x);
+  return sphstab__mode_at(s, &u, &x, md);
 }

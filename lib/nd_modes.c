@@ -109,16 +109,101 @@ static int omegas(const sphstab__mode *md, const double *M, double dt, double *w
 
 static int continuity(const sphstab_scene *s) { return s->p.density == SPHSTAB_DENSITY_CONTINUITY; }
 
+/* The general path's semi-discrete roots omega (2d of them), the
+ * eigenvalues of [[-R, I], [M, 0]], by dgeev on the companion; parts
+ * within dgeev's backward error (the noise) are 0. */
+static int semi_omegas(const sphstab__mode *md, double *wr, double *wi, double *noise)
+{
+  double c[36];
+  int d = md->d, i, st;
+  companion(d, md->Mc, md->R, c);
+  *noise = 8.0 * (double)(2 * d) * DBL_EPSILON * frob(2 * d, c);
+  if ((st = geev(2 * d, c, wr, wi)) != SPHSTAB_OK)
+    return st;
+  for (i = 0; i < 2 * d; i++) {
+    if (fabs(wr[i]) <= *noise)
+      wr[i] = 0.0;
+    if (fabs(wi[i]) <= *noise)
+      wi[i] = 0.0;
+  }
+  return SPHSTAB_OK;
+}
+
+/* KDK's matrix on the reduced state (v, q, ap), q = the acceleration's
+ * part from the positions (schemes.c): a = -R (v + dt ap / 2) + q,
+ * v' = v + dt a, q' = q + dt M v', ap' = a.  Order 3d, row-major. */
+static void kdk_reduced(const sphstab__mode *md, double dt, double *A)
+{
+  int d = md->d, n = 3 * d, i, j, k;
+  double arow[27];
+  memset(A, 0, (size_t)(n * n) * sizeof *A);
+  memset(arow, 0, sizeof arow);
+  for (i = 0; i < d; i++)
+    for (j = 0; j < d; j++) {
+      arow[i * n + j] = -md->R[i * d + j];
+      arow[i * n + d + j] = i == j ? 1.0 : 0.0;
+      arow[i * n + 2 * d + j] = -0.5 * dt * md->R[i * d + j];
+    }
+  for (i = 0; i < d; i++)
+    for (j = 0; j < n; j++) {
+      A[i * n + j] = (i == j ? 1.0 : 0.0) + dt * arow[i * n + j];
+      A[(2 * d + i) * n + j] = arow[i * n + j];
+    }
+  for (i = 0; i < d; i++)
+    for (j = 0; j < n; j++) {
+      double sum = 0.0;
+      for (k = 0; k < d; k++)
+        sum += md->Mc[i * d + k] * A[k * n + j];
+      A[(d + i) * n + j] = (d + i == j ? 1.0 : 0.0) + dt * sum;
+    }
+}
+
+/* KDK on the general path: the 3d roots of the reduced matrix and the
+ * largest ln|lambda| / dt, 0 within the noise of dgeev's backward error. */
+static int kdk_general(const sphstab__mode *md, double dt, double *re, double *im, double *rate)
+{
+  double A[81];
+  int n = 3 * md->d, i, st;
+  double noise, best = -HUGE_VAL;
+  kdk_reduced(md, dt, A);
+  noise = 8.0 * (double)n * DBL_EPSILON * frob(n, A);
+  if ((st = geev(n, A, re, im)) != SPHSTAB_OK)
+    return st;
+  for (i = 0; i < n; i++) {
+    double m = hypot(re[i], im[i]);
+    double g = fabs(m - 1.0) <= noise ? 0.0 : log(m) / dt;
+    best = fmax(best, g);
+  }
+  *rate = best;
+  return SPHSTAB_OK;
+}
+
 int sphstab__mode_rate(const sphstab_scene *s, const sphstab__mode *md, double *rate)
 {
   double best = -HUGE_VAL, dt = s->q.dt;
+  sphstab_integrator ig = s->p.integrator;
   int i, d = md->d, st;
   if (md->commuting) {
     for (i = 0; i < d; i++) {
-      double re[2], im[2], g;
-      sphstab__roots(md->r[i], md->m[i], dt, re, im, &g);
+      double re[4], im[4], g;
+      sphstab__scheme_roots(ig, md->r[i], md->m[i], dt, re, im, &g);
       best = fmax(best, g);
+      if (g != g)
+        return SPHSTAB_ENOCONV;
     }
+  } else if (ig == SPHSTAB_INTEGRATOR_PEC) {
+    double wr[6], wi[6], noise;
+    if ((st = semi_omegas(md, wr, wi, &noise)) != SPHSTAB_OK)
+      return st;
+    for (i = 0; i < 2 * d; i++) {
+      double re[2], im[2], g, lim, jur;
+      sphstab__pec_omega(wr[i], wi[i], dt, re, im, &g, &lim, &jur);
+      best = fmax(best, g / dt);
+    }
+  } else if (ig == SPHSTAB_INTEGRATOR_KDK) {
+    double re[9], im[9];
+    if ((st = kdk_general(md, dt, re, im, &best)) != SPHSTAB_OK)
+      return st;
   } else {
     double wr[6], wi[6], noise;
     if ((st = omegas(md, md->Mc, dt, wr, wi, &noise)) != SPHSTAB_OK)
@@ -154,32 +239,79 @@ int sphstab__mode_semi(const sphstab_scene *s, const sphstab__mode *md, double *
   return SPHSTAB_OK;
 }
 
+double sphstab__mode_lmax(const sphstab_scene *s, const sphstab__mode *md)
+{
+  double best;
+  int i, d = md->d;
+  if (!md->general)
+    return md->lam[d - 1];
+  best = -HUGE_VAL;
+  for (i = 0; i < d; i++) {
+    if (md->lim[i] == 0.0) {
+      best = fmax(best, md->lam[i]);
+    } else if (!s->visc_on) {
+      best = fmax(best, fabs(md->lim[i]));
+    } else {
+      double g;
+      if (sphstab__mode_semi(s, md, &g) != SPHSTAB_OK)
+        return HUGE_VAL;
+      best = fmax(best, g > 0.0 ? g * g : md->lam[i]);
+    }
+  }
+  return best;
+}
+
+/* The largest real mu of det(c2 mu^2 I - cr mu R + M) = 0 (leapfrog:
+ * c2 = 4, cr = 2; KDK: 4, 4), whose 1 / mu is where a root crosses -1. */
+static int crossing(const sphstab__mode *md, double cr, double *mu)
+{
+  double A[9], B[9], c[36], wr[6], wi[6];
+  int d = md->d, i, st;
+  for (i = 0; i < d * d; i++) {
+    A[i] = -0.25 * md->Mc[i];
+    B[i] = -0.25 * cr * md->R[i];
+  }
+  companion(d, A, B, c);
+  if ((st = geev(2 * d, c, wr, wi)) != SPHSTAB_OK)
+    return st;
+  *mu = 0.0;
+  for (i = 0; i < 2 * d; i++)
+    if (wi[i] == 0.0 && wr[i] > *mu)
+      *mu = wr[i];
+  return SPHSTAB_OK;
+}
+
 int sphstab__mode_dtlimit(const sphstab_scene *s, const sphstab__mode *md, double *dt)
 {
   double best = HUGE_VAL;
+  sphstab_integrator ig = s->p.integrator;
   int i, d = md->d, st;
-  (void)s;
   for (i = 0; i < d; i++) {
     if (md->m[i] > 0.0) {
       *dt = 0.0; /* a growing mode for every dt */
       return SPHSTAB_OK;
     }
   }
+  if (md->general && sphstab__mode_lmax(s, md) > md->tol) {
+    *dt = 0.0; /* an eigenvalue pair off the real axis that grows (flutter) */
+    return SPHSTAB_OK;
+  }
   if (md->commuting) {
     for (i = 0; i < d; i++)
-      best = fmin(best, sphstab__dt_limit(md->r[i], md->m[i]));
-  } else {
-    double A[9], B[9], c[36], wr[6], wi[6], mu = 0.0;
-    for (i = 0; i < d * d; i++) {
-      A[i] = -0.25 * md->Mc[i];
-      B[i] = -0.5 * md->R[i];
-    }
-    companion(d, A, B, c);
-    if ((st = geev(2 * d, c, wr, wi)) != SPHSTAB_OK)
+      best = fmin(best, sphstab__scheme_dt_limit(ig, md->r[i], md->m[i]));
+  } else if (ig == SPHSTAB_INTEGRATOR_PEC) {
+    double wr[6], wi[6], noise;
+    if ((st = semi_omegas(md, wr, wi, &noise)) != SPHSTAB_OK)
       return st;
-    for (i = 0; i < 2 * d; i++)
-      if (wi[i] == 0.0 && wr[i] > mu)
-        mu = wr[i];
+    for (i = 0; i < 2 * d; i++) {
+      double re[2], im[2], g, lim, jur;
+      sphstab__pec_omega(wr[i], wi[i], s->q.dt, re, im, &g, &lim, &jur);
+      best = fmin(best, lim);
+    }
+  } else {
+    double mu;
+    if ((st = crossing(md, ig == SPHSTAB_INTEGRATOR_KDK ? 4.0 : 2.0, &mu)) != SPHSTAB_OK)
+      return st;
     best = mu > 0.0 ? 1.0 / mu : HUGE_VAL;
   }
   *dt = best;
@@ -188,17 +320,39 @@ int sphstab__mode_dtlimit(const sphstab_scene *s, const sphstab__mode *md, doubl
 
 double sphstab__mode_jury(const sphstab_scene *s, const sphstab__mode *md)
 {
-  double J[9], w[3], Q[9], dt = s->q.dt;
+  double J[9], w[3], Q[9], dt = s->q.dt, cr;
+  sphstab_integrator ig = s->p.integrator;
   int d = md->d, i, j;
   if (md->commuting) {
     double best = HUGE_VAL;
     for (i = 0; i < d; i++)
-      best = fmin(best, md->m[i] * dt * dt - 2.0 * md->r[i] * dt + 4.0);
+      best = fmin(best, sphstab__scheme_jury(ig, md->r[i], md->m[i], dt));
     return best;
   }
+  if (ig == SPHSTAB_INTEGRATOR_PEC) {
+    double wr[6], wi[6], noise, best = HUGE_VAL;
+    if (semi_omegas(md, wr, wi, &noise) != SPHSTAB_OK)
+      return -HUGE_VAL;
+    for (i = 0; i < 2 * d; i++) {
+      double re[2], im[2], g, lim, jur;
+      sphstab__pec_omega(wr[i], wi[i], dt, re, im, &g, &lim, &jur);
+      best = fmin(best, jur);
+    }
+    return best;
+  }
+  cr = ig == SPHSTAB_INTEGRATOR_KDK ? 4.0 : 2.0;
   for (i = 0; i < d; i++)
     for (j = 0; j < d; j++)
-      J[i * d + j] = (i == j ? 4.0 : 0.0) - 2.0 * dt * md->R[i * d + j] + dt * dt * md->Mc[i * d + j];
+      J[i * d + j] = (i == j ? 4.0 : 0.0) - cr * dt * md->R[i * d + j] + dt * dt * md->Mc[i * d + j];
+  if (md->general) {
+    /* Not symmetric: the smallest real part of its eigenvalues. */
+    double wr[3], wi[3], best = HUGE_VAL;
+    if (geev(d, J, wr, wi) != SPHSTAB_OK)
+      return -HUGE_VAL;
+    for (i = 0; i < d; i++)
+      best = fmin(best, wr[i]);
+    return best;
+  }
   sphstab__symeig(d, J, w, Q);
   return w[0];
 }
@@ -225,17 +379,34 @@ int sphstab__mode_eigenvalues(const sphstab_scene *s, const sphstab__mode *md, d
                               double *im, size_t *n)
 {
   double dt = s->q.dt;
+  sphstab_integrator ig = s->p.integrator;
   int d = md->d, i, st;
   size_t k = 0;
   if (md->commuting) {
     for (i = 0; i < d; i++) {
-      double r2[2], i2[2], g;
-      sphstab__roots(md->r[i], md->m[i], dt, r2, i2, &g);
-      re[k] = r2[0];
-      im[k++] = i2[0];
-      re[k] = r2[1];
-      im[k++] = i2[1];
+      double r4[4], i4[4], g;
+      size_t m = sphstab__scheme_roots(ig, md->r[i], md->m[i], dt, r4, i4, &g), j;
+      if (g != g)
+        return SPHSTAB_ENOCONV;
+      for (j = 0; j < m; j++) {
+        re[k] = r4[j];
+        im[k++] = i4[j];
+      }
     }
+  } else if (ig == SPHSTAB_INTEGRATOR_PEC) {
+    double wr[6], wi[6], noise;
+    if ((st = semi_omegas(md, wr, wi, &noise)) != SPHSTAB_OK)
+      return st;
+    for (i = 0; i < 2 * d; i++) {
+      double g, lim, jur;
+      sphstab__pec_omega(wr[i], wi[i], dt, re + k, im + k, &g, &lim, &jur);
+      k += 2;
+    }
+  } else if (ig == SPHSTAB_INTEGRATOR_KDK) {
+    double g;
+    if ((st = kdk_general(md, dt, re, im, &g)) != SPHSTAB_OK)
+      return st;
+    k = (size_t)(3 * d);
   } else {
     double wr[6], wi[6], noise;
     if ((st = omegas(md, md->Mc, dt, wr, wi, &noise)) != SPHSTAB_OK)
@@ -245,10 +416,7 @@ int sphstab__mode_eigenvalues(const sphstab_scene *s, const sphstab__mode *md, d
       im[k++] = dt * wi[i];
     }
   }
-  if (continuity(s)) {
-    re[k] = 1.0;
-    im[k++] = 0.0;
-  }
+  k += sphstab__scheme_neutral(ig, continuity(s), re + k, im + k);
   sort_eig(k, re, im);
   *n = k;
   return SPHSTAB_OK;
@@ -259,6 +427,16 @@ void sphstab__mode_matrix(const sphstab_scene *s, const sphstab__mode *md, doubl
   int d = md->d, i, j, l, N = 2 * d + (continuity(s) ? 1 : 0);
   double dt = s->q.dt, L[9];
   const double *M = continuity(s) ? md->K : md->M;
+  if (s->remedy || s->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG) {
+    /* The integrator's state, built by schemes.c from the mode's inputs
+     * (the leapfrog without a remedy keeps the arithmetic below). */
+    double p[3];
+    for (i = 0; i < d; i++)
+      p[i] = s->q.mass * md->t[i];
+    sphstab__scheme_matrix(s->p.integrator, (size_t)d, continuity(s), md->R,
+                           continuity(s) ? md->K : md->Ms, md->N, p, md->chi, dt, a, n);
+    return;
+  }
   for (i = 0; i < d; i++)
     for (j = 0; j < d; j++)
       L[i * d + j] = (i == j ? 1.0 : 0.0) - dt * md->R[i * d + j];

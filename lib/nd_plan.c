@@ -167,6 +167,62 @@ static void entry(const sphstab__lattice *L, const sphstab_kernel *k, const sphs
   nb->gabs = fabs(nb->w1) + floor1;
 }
 
+/* The AS entry of table entry nb (whose W, W', W'' are half the inner
+ * limits on the support edge): f = W / W(dp), W_AS' = f^n W',
+ * W_AS'' = f^n W'' + n f^{n-1} W'^2 / W(dp) from the full values, halved
+ * again on the edge (as scene.c's 1D shells); none where W = 0. */
+static void as_entry(const sphstab__nb *nb, int d, double ra, int edge, double wdp, double an,
+                     double floor1, double floor2, sphstab__nbas *e)
+{
+  double half = edge ? 0.5 : 1.0, w = nb->w / half, w1 = nb->w1 / half, w2 = nb->w2 / half;
+  double fr = w / wdp, fn = 0.0, fn1 = 0.0, wa, wb, wbr, xh[3];
+  int a, b;
+  memset(e, 0, sizeof *e);
+  if (fr > 0.0) {
+    fn1 = pow(fr, an - 1.0);
+    fn = fn1 * fr;
+  }
+  wa = half * (fn * w2 + an * fn1 * (w1 * w1) / wdp);
+  wb = half * (fn * w1);
+  wbr = wb / nb->r;
+  for (a = 0; a < d; a++) {
+    xh[a] = nb->e[a] / ra; /* as entry() forms it */
+    e->G[a] = wb * xh[a];
+  }
+  for (a = 0; a < d; a++)
+    for (b = a; b < d; b++) {
+      double xx = xh[a] * xh[b];
+      e->H[sphstab__pk(a, b)] = wa * xx + wbr * ((a == b ? 1.0 : 0.0) - xx);
+    }
+  e->habs = half * (fn * (fabs(w2) + floor2) + an * fn1 * (w1 * w1) / wdp) +
+            (d > 1 ? half * fn * (fabs(w1) + floor1) / nb->r : 0.0);
+  e->gabs = half * fn * (fabs(w1) + floor1);
+}
+
+/* The long-wave tensors of the AS entries (as long_wave's A, B, KA). */
+static void long_wave_as(sphstab__ndplan *nd)
+{
+  size_t j;
+  int d = nd->d, p, c, e;
+  memset(nd->AA, 0, sizeof nd->AA);
+  memset(nd->BA, 0, sizeof nd->BA);
+  memset(nd->KAA, 0, sizeof nd->KAA);
+  for (j = 0; j < nd->nnb; j++) {
+    const sphstab__nb *nb = &nd->nb[j];
+    const sphstab__nbas *na = &nd->nba[j];
+    for (c = 0; c < d; c++) {
+      for (e = 0; e < d; e++) {
+        double ee = nb->e[c] * nb->e[e];
+        for (p = 0; p < 6; p++)
+          nd->AA[p][c][e] += ee * na->H[p];
+        nd->KAA[c][e] += ee * na->habs;
+      }
+      for (p = 0; p < d; p++)
+        nd->BA[p][c] += 2.0 * na->G[p] * nb->e[c];
+    }
+  }
+}
+
 /* The long-wave tensors of nd.h from the table. */
 static void long_wave(sphstab__ndplan *nd)
 {
@@ -281,7 +337,10 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
   nd->index = (long *)malloc(cells * sizeof *nd->index);
   nd->zk = (double(*)[3])malloc((nz > 0 ? nz : 1) * sizeof *nd->zk);
   nd->zsums = (sphstab__ksums *)malloc((nz > 0 ? nz : 1) * sizeof *nd->zsums);
-  if (nd->index == NULL || nd->zk == NULL || nd->zsums == NULL)
+  if (s->remedy)
+    nd->zxsums = (sphstab__kxsums *)malloc((nz > 0 ? nz : 1) * sizeof *nd->zxsums);
+  if (nd->index == NULL || nd->zk == NULL || nd->zsums == NULL ||
+      (s->remedy && nd->zxsums == NULL))
     return SPHSTAB_ENOMEM;
   nz = 0;
   for (c = 0; c < cells; c++) {
@@ -294,7 +353,7 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
     if (c != 0 && in_zone(L, G, ng, k)) {
       nd->index[c] = (long)nz;
       memcpy(nd->zk[nz], k, sizeof k);
-      sphstab__ksums_eval(s, k, &nd->zsums[nz]);
+      sphstab__ksums_eval(s, k, &nd->zsums[nz], s->remedy ? &nd->zxsums[nz] : NULL);
       nz++;
     } else {
       nd->index[c] = -1;
@@ -354,6 +413,22 @@ int sphstab__nd_plan(sphstab_scene *s, const sphstab_params *q)
     entry(L, k, q, cd, nd->floor1, nd->floor2, &pts[i], &nd->nb[i]);
     sumw += nd->nb[i].w;
   }
+  if (s->as_on) {
+    /* W(dp) of the d-dimensional kernel (params.c has checked it is > 0). */
+    double wdp;
+    sphstab__kernel_f(k, d, (q->as_dp > 0.0 ? q->as_dp : q->dx) / q->h, f);
+    wdp = cd * f[0];
+    nd->nba = (sphstab__nbas *)malloc((size_t)(count > 0 ? count : 1) * sizeof *nd->nba);
+    if (nd->nba == NULL) {
+      free(pts);
+      return SPHSTAB_ENOMEM;
+    }
+    for (i = 0; i < count; i++) {
+      double ra = sqrt((double)pts[i].q / (double)L->gden);
+      int edge = fabs(ra - R) <= SPHSTAB__EDGE_TOL * R && !k->user;
+      as_entry(&nd->nb[i], d, ra, edge, wdp, q->as_n, nd->floor1, nd->floor2, &nd->nba[i]);
+    }
+  }
   free(pts);
   nd->wsum = nd->w0 + 2.0 * sumw;
   /* The first shell of the lattice (|x| = dx), for the normalisation phi. */
@@ -380,6 +455,8 @@ int sphstab__nd_plan(sphstab_scene *s, const sphstab_params *q)
     nd->nhalf++;
   }
   long_wave(nd);
+  if (nd->nba != NULL)
+    long_wave_as(nd);
   if (d > 1) {
     s->wsum = nd->wsum;
     s->w0 = nd->w0;
@@ -412,5 +489,7 @@ void sphstab__nd_free(sphstab__ndplan *nd)
   free(nd->index);
   free(nd->zk);
   free(nd->zsums);
+  free(nd->zxsums);
+  free(nd->nba);
   free(nd);
 }

@@ -71,13 +71,14 @@ static double norm2(int d, const double *k)
 }
 
 /* Every objective of the mode of sums u at k, and the records updated. */
-static void visit(records *R, const sphstab__ksums *u, const double *k, double val[NOBJ])
+static void visit(records *R, const sphstab__ksums *u, const sphstab__kxsums *x, const double *k,
+                  double val[NOBJ])
 {
   const sphstab_scene *s = R->s;
   sphstab__mode md;
   double lmax, up, mp, dtl = HUGE_VAL, rate = -HUGE_VAL;
   int d = s->nd->d, st;
-  st = sphstab__mode_at(s, u, &md);
+  st = sphstab__mode_at(s, u, x, &md);
   if (st == SPHSTAB_OK)
     st = sphstab__mode_dtlimit(s, &md, &dtl);
   if (st == SPHSTAB_OK)
@@ -88,7 +89,7 @@ static void visit(records *R, const sphstab__ksums *u, const double *k, double v
     val[0] = val[1] = val[2] = val[3] = DBL_MAX;
     return;
   }
-  lmax = md.lam[d - 1];
+  lmax = sphstab__mode_lmax(s, &md);
   up = (lmax - md.tol) / u->phi;
   mp = (lmax + md.tol) / u->phi;
   R->up = fmax(R->up, up);
@@ -107,11 +108,12 @@ static void visit(records *R, const sphstab__ksums *u, const double *k, double v
 static double visit_at(records *R, const double *k, int obj)
 {
   sphstab__ksums u;
+  sphstab__kxsums x;
   double val[NOBJ];
-  sphstab__ksums_eval(R->s, k, &u);
+  sphstab__ksums_eval(R->s, k, &u, &x);
   if (!(u.phi > 0.0))
     return DBL_MAX; /* a reciprocal-lattice point: the uniform state */
-  visit(R, &u, k, val);
+  visit(R, &u, &x, k, val);
   return val[obj];
 }
 
@@ -201,6 +203,7 @@ static void long_wave_at(const sphstab_scene *s, const double *n, double *up, do
 {
   const sphstab__ndplan *nd = s->nd;
   double T[9], t[3], delta[3], M[9], w[3], Q[9], kabs = 0.0, tabs = 0.0, phi = 0.0, dscale, tol;
+  double TA[9] = {0}, tA[3] = {0}, kabsA = 0.0, tabsA = 0.0;
   int d = nd->d, a, b, c, e;
   size_t j;
   for (a = 0; a < d; a++) {
@@ -224,6 +227,25 @@ static void long_wave_at(const sphstab_scene *s, const double *n, double *up, do
     for (a = 0; a < d; a++)
       ne += n[a] * nd->nb[j].e[a];
     tabs += 2.0 * fabs(ne) * nd->nb[j].gabs;
+    if (nd->nba != NULL)
+      tabsA += 2.0 * fabs(ne) * nd->nba[j].gabs;
+  }
+  if (nd->nba != NULL) {
+    /* The artificial stress's long-wave T_AS and t_AS (chi -> 1). */
+    for (a = 0; a < d; a++) {
+      tA[a] = 0.0;
+      for (c = 0; c < d; c++)
+        tA[a] += nd->BA[a][c] * n[c];
+      for (b = 0; b < d; b++) {
+        double sum = 0.0;
+        for (c = 0; c < d; c++)
+          for (e = 0; e < d; e++)
+            sum += nd->AA[sphstab__pk(a, b)][c][e] * n[c] * n[e];
+        TA[a * d + b] = sum;
+      }
+      for (c = 0; c < d; c++)
+        kabsA += nd->KAA[a][c] * n[a] * n[c];
+    }
   }
   if (s->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
     delta[0] = -(s->rho * s->rho / s->q.mass) * n[0];
@@ -237,8 +259,17 @@ static void long_wave_at(const sphstab_scene *s, const double *n, double *up, do
     for (b = 0; b < d; b++)
       M[a * d + b] = 0.5 * (s->aT * T[a * d + b] + s->aT * T[b * d + a]) +
                      0.5 * s->aq * (t[a] * delta[b] + t[b] * delta[a]);
-  sphstab__symeig(d, M, w, Q);
   tol = sphstab__zero_tol(nd->nnb) * (fabs(s->aT) * kabs + fabs(s->aq) * tabs * dscale);
+  if (nd->nba != NULL) {
+    /* On every lattice t_AS and t are both along the lattice's isotropic
+     * long-wave response, so the symmetrised M is M. */
+    for (a = 0; a < d; a++)
+      for (b = 0; b < d; b++)
+        M[a * d + b] += 0.5 * (s->aTA * TA[a * d + b] + s->aTA * TA[b * d + a]) +
+                        0.5 * s->aqA * (tA[a] * delta[b] + tA[b] * delta[a]);
+    tol += sphstab__zero_tol(nd->nnb) * (fabs(s->aTA) * kabsA + fabs(s->aqA) * tabsA * dscale);
+  }
+  sphstab__symeig(d, M, w, Q);
   *up = (w[d - 1] - tol) / phi;
   *mp = (w[d - 1] + tol) / phi;
 }
@@ -326,7 +357,8 @@ int sphstab__zone_search(const sphstab_scene *s, sphstab__zone_result *res)
   if (vals == NULL)
     return SPHSTAB_ENOMEM;
   for (z = 0; z < nd->nzone; z++)
-    visit(&R, &nd->zsums[z], nd->zk[z], &vals[at(z, 0)]);
+    visit(&R, &nd->zsums[z], nd->zxsums != NULL ? &nd->zxsums[z] : NULL, nd->zk[z],
+          &vals[at(z, 0)]);
   for (i = 0; i < (int)nd->nhalf; i++)
     visit_at(&R, nd->half[i], OBJ_UP);
   for (obj = 0; obj < NOBJ; obj++)
@@ -367,8 +399,27 @@ int sphstab__nd_criterion(const sphstab_scene *s, double *value, double *bound)
   int d = nd->d, a, b;
   for (i = 0; i < nd->nhalf; i++) {
     sphstab__ksums u;
+    sphstab__kxsums x;
     double T[9], w[3], Q[9], v;
-    sphstab__ksums_eval(s, nd->half[i], &u);
+    sphstab__ksums_eval(s, nd->half[i], &u, &x);
+    if (s->remedy) {
+      /* With the artificial stress, f T(K) + fA T_AS(K), fA = R0 rho^2 / 2
+       * ((rho^2 / 4 m) times aTA), times chi(K): the sign of the mode's
+       * kernel eigenvalue.  Eigenvalues of the sum, scaled after. */
+      double fA = 0.5 * s->R0 * s->rho * s->rho, chi = 1.0 - s->axn * x.xs;
+      for (a = 0; a < d; a++)
+        for (b = 0; b < d; b++)
+          T[a * d + b] = chi * (f * u.T[sphstab__pk(a, b)] + fA * x.TA[sphstab__pk(a, b)]);
+      sphstab__symeig(d, T, w, Q);
+      v = w[d - 1];
+      if (v > best) {
+        best = v;
+        bbest = (fabs(chi) + s->axn * x.xs) *
+                (fabs(f) * (sphstab__zero_tol(nd->nnb) * u.kabs + 8.0 * u.kerr) +
+                 fabs(fA) * (sphstab__zero_tol(nd->nnb) * x.kabsA + 8.0 * x.kerrA));
+      }
+      continue;
+    }
     for (a = 0; a < d; a++)
       for (b = 0; b < d; b++)
         T[a * d + b] = u.T[sphstab__pk(a, b)];
@@ -393,16 +444,19 @@ int sphstab__mode_verdict(const sphstab_scene *s, const double *theta, sphstab_v
   sphstab__mode md;
   double lim;
   int st, a, d = s->nd->d;
+  (void)d;
   for (a = 0; a < d; a++)
     if (!sphstab__finite(theta[a]))
       return SPHSTAB_EDOM;
+  double lmax;
   if ((st = sphstab__mode_theta(s, theta, &md)) != SPHSTAB_OK ||
       (st = sphstab__mode_dtlimit(s, &md, &lim)) != SPHSTAB_OK)
     return st;
-  if (md.lam[d - 1] > md.tol)
+  lmax = sphstab__mode_lmax(s, &md);
+  if (lmax > md.tol)
     *v = SPHSTAB_UNSTABLE;
   else
-    *v = md.lam[d - 1] >= -md.tol ? SPHSTAB_MARGINAL : SPHSTAB_STABLE;
+    *v = lmax >= -md.tol ? SPHSTAB_MARGINAL : SPHSTAB_STABLE;
   *dt = lim;
   return SPHSTAB_OK;
 }

@@ -105,12 +105,6 @@ static int remedies_ok(const sphstab_params *p, const sphstab_kernel *k, verdict
                   "W(dp, h) must be > 0: dp (as_dp, or dx when as_dp is 0) must lie inside the "
                   "kernel's support");
   }
-  if (p->dim > 1 && (p->as_epsilon != 0.0 || p->as_epsilon_c != 0.0 || p->xsph_epsilon != 0.0 ||
-                     p->integrator != SPHSTAB_INTEGRATOR_LEAPFROG))
-    return fail(v, SPHSTAB_ENOTSUP, p->integrator != SPHSTAB_INTEGRATOR_LEAPFROG ? "integrator"
-                                    : p->xsph_epsilon != 0.0                      ? "xsph_epsilon"
-                                                                                 : "as_epsilon",
-                "artificial stress, XSPH and other integrators are analysed in 1D only in this version");
   return 1;
 }
 

@@ -507,6 +507,20 @@ double sphstab__scheme_jury(sphstab_integrator integ, double r, double sv, doubl
   return sv * dt * dt - 2.0 * r * dt + 4.0;
 }
 
+void sphstab__pec_omega(double wr, double wi, double dt, double *re, double *im, double *lnmax,
+                        double *limit, double *jury)
+{
+  cplx w = wr + wi * (cplx)I;
+  *lnmax = pec_pair(dt * w, re, im);
+  *limit = pec_limit(w);
+  if (wi == 0.0) {
+    *jury = wr > 0.0 ? -1.0 : 1.0 + dt * wr;
+  } else {
+    double b = cabs(w), kappa = -wr / b, y = dt * b;
+    *jury = 4.0 * kappa - (y + 3.0 * kappa) * y * y;
+  }
+}
+
 size_t sphstab__scheme_neutral(sphstab_integrator integ, int continuity, double *re, double *im)
 {
   if (!continuity)

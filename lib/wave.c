@@ -83,7 +83,7 @@ int sphstab_rs_k(const sphstab_scene *s, const double *theta, double *r, double 
 int sphstab_amplification_k(const sphstab_scene *s, const double *theta, double *a, size_t *n)
 {
   sphstab__mode md;
-  double t, m[49], out[49];
+  double t, m[SPHSTAB__MAX_ORDER * SPHSTAB__MAX_ORDER], out[SPHSTAB__MAX_ORDER * SPHSTAB__MAX_ORDER];
   size_t nn, i;
   int st;
   if (s == NULL || theta == NULL || a == NULL || n == NULL)
@@ -105,7 +105,7 @@ int sphstab_eigenvalues_k(const sphstab_scene *s, const double *theta, double *r
                           size_t *n)
 {
   sphstab__mode md;
-  double t, er[7], ei[7];
+  double t, er[SPHSTAB__MAX_ORDER], ei[SPHSTAB__MAX_ORDER];
   size_t nn, i;
   int st;
   if (s == NULL || theta == NULL || re == NULL || im == NULL || n == NULL)

@@ -118,9 +118,7 @@ typedef struct {
  * rho0 = 1.01 (strain -0.01), K = 1, alpha = epsilon = 0, dt = 0.1,
  * paper form, neighbour density, default lattice; no artificial stress
  * (as_n 4, as_dp 0, per-particle R), no XSPH, the linear EOS (gamma 7,
- * no background pressure), the leapfrog.  (Every equation of state is
- * analysed; artificial stress, XSPH and the KDK and PEC integrators are
- * SPHSTAB_ENOTSUP until the parts that analyse them land.) */
+ * no background pressure), the leapfrog. */
 void sphstab_params_init(sphstab_params *p);
 
 /* Check the fields of a parameter set without planning a scene: SPHSTAB_OK,
