@@ -4,7 +4,7 @@
 #include <lapacke.h>
 
 #include "check.h"
-#include "internal.h"
+#include "nd.h" /* white-box: the remedy plan */
 #include "oracle_remedies.h"
 
 /*
@@ -471,6 +471,123 @@ static void test_default_paths(void)
     check_true(!sc->remedy && !sc->as_on && !sc->xsph_on && sc->pi_sums.kas == 0.0, "dropped");
     sphstab_scene_free(sc);
   }
+  /* 2D and 3D: no AS table, no remedy zone sums. */
+  for (i = 2; i <= 3; i++) {
+    sphstab_params p;
+    sphstab_scene *sc;
+    sphstab_verdict v;
+    double dt;
+    int st;
+    sphstab_params_init(&p);
+    p.dim = (int)i;
+    p.density = SPHSTAB_DENSITY_SUMMATION;
+    p.h = 1.3;
+    sc = sphstab_scene_alloc(&p, &st);
+    check_true(sc != NULL, "dim %zu", i);
+    if (sc == NULL)
+      continue;
+    sphstab_stability(sc, &v, &dt);
+    check_true(!sc->remedy && sc->nd->nba == NULL && sc->nd->zxsums == NULL, "dim %zu: no remedy plan",
+               i);
+    sphstab_scene_free(sc);
+  }
+  test_end();
+}
+
+/* Bad values of the new fields get a clear status, naming the field. */
+static void test_bad_fields(void)
+{
+  static const struct {
+    const char *what, *field;
+    int status;
+  } cases[] = {
+      {"as_epsilon -0.1", "as_epsilon", SPHSTAB_EDOM},
+      {"as_epsilon NaN", "as_epsilon", SPHSTAB_EDOM},
+      {"as_epsilon_c inf", "as_epsilon_c", SPHSTAB_EDOM},
+      {"as_n 0", "as_n", SPHSTAB_EDOM},
+      {"as_dp -1", "as_dp", SPHSTAB_EDOM},
+      {"as_dp beyond the support", "as_dp", SPHSTAB_EDOM},
+      {"dx beyond the support (dp = dx, h = 0.4 dx)", "as_dp", SPHSTAB_EDOM},
+      {"as_frozen 2", "as_frozen", SPHSTAB_EINVAL},
+      {"xsph_epsilon -1", "xsph_epsilon", SPHSTAB_EDOM},
+      {"eos 7", "eos", SPHSTAB_EINVAL},
+      {"gamma 0", "gamma", SPHSTAB_EDOM},
+      {"background_pressure with the linear EOS", "background_pressure", SPHSTAB_EINVAL},
+      {"background_pressure NaN with Tait", "background_pressure", SPHSTAB_EDOM},
+      {"integrator 3", "integrator", SPHSTAB_EINVAL},
+  };
+  size_t i;
+  test_begin("bad remedy, EOS and integrator fields: EINVAL or EDOM naming the field; no scene");
+  for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    sphstab_params p;
+    const char *field = NULL, *reason = NULL;
+    int st;
+    sphstab_params_init(&p);
+    p.h = 1.3;
+    switch (i) {
+    case 0:
+      p.as_epsilon = -0.1;
+      break;
+    case 1:
+      p.as_epsilon = (double)NAN;
+      break;
+    case 2:
+      p.as_epsilon_c = (double)INFINITY;
+      break;
+    case 3:
+      p.as_n = 0.0;
+      break;
+    case 4:
+      p.as_dp = -1.0;
+      break;
+    case 5:
+      p.as_epsilon = 0.3;
+      p.as_dp = 2.7;
+      break;
+    case 6:
+      p.as_epsilon = 0.3;
+      p.h = 0.4;
+      break;
+    case 7:
+      p.as_frozen = 2;
+      break;
+    case 8:
+      p.xsph_epsilon = -1.0;
+      break;
+    case 9:
+      p.eos = (sphstab_eos)7;
+      break;
+    case 10:
+      p.gamma = 0.0;
+      break;
+    case 11:
+      p.background_pressure = 0.1;
+      break;
+    case 12:
+      p.eos = SPHSTAB_EOS_TAIT;
+      p.background_pressure = (double)NAN;
+      break;
+    default:
+      p.integrator = (sphstab_integrator)3;
+    }
+    st = sphstab_params_check_field(&p, &field, &reason);
+    check_int(st, cases[i].status, "%s: status", cases[i].what);
+    check_true(field != NULL && strcmp(field, cases[i].field) == 0 && reason != NULL,
+               "%s: field %s", cases[i].what, field ? field : "(null)");
+    check_true(sphstab_scene_alloc(&p, &st) == NULL && st == cases[i].status, "%s: alloc",
+               cases[i].what);
+  }
+  /* An EOS state that is not representable: Tait with gamma 1e3 in
+   * compression overflows x^gamma. */
+  {
+    sphstab_params p;
+    int st;
+    sphstab_params_init(&p);
+    p.eos = SPHSTAB_EOS_TAIT;
+    p.gamma = 1e4;
+    p.rho0 = 0.5;
+    check_true(sphstab_scene_alloc(&p, &st) == NULL && st == SPHSTAB_EDOM, "Tait overflow: EDOM");
+  }
   test_end();
 }
 
@@ -483,5 +600,6 @@ int main(void)
   test_tension_all_integrators();
   test_small_dt();
   test_default_paths();
+  test_bad_fields();
   return check_summary();
 }

@@ -364,6 +364,46 @@ typedef enum {
 /* The verdict and dt_max (either output may be NULL). */
 int sphstab_stability(const sphstab_scene *sc, sphstab_verdict *verdict, double *dt_max);
 
+/* ------------------------------------------------------------------------ */
+/* Where is a scene stable along one parameter?                             */
+
+/* The parameter that sphstab_stable_intervals varies. */
+typedef enum {
+  SPHSTAB_AXIS_H_OVER_DX = 0,        /* h = x dx (x > 0) */
+  SPHSTAB_AXIS_STRAIN,               /* rho0 = rho (1 - x) at the estimator's uniform rho (x < 1) */
+  SPHSTAB_AXIS_AS_EPSILON,           /* as_epsilon = x (x >= 0) */
+  SPHSTAB_AXIS_BACKGROUND_PRESSURE,  /* background_pressure = x (the Tait EOS only) */
+  SPHSTAB_AXIS_DT,                   /* dt = x (x > 0) */
+  SPHSTAB_AXIS_COUNT
+} sphstab_axis;
+
+/* The intervals of [lo, hi] along axis where the scene of p (with that one
+ * field changed) is stable or marginal for every mode at p's dt: the full
+ * verdict, sphstab_stability's verdict not unstable and dt <= dt_max (a
+ * map cell's SPHSTAB_CELL_STABLE or SPHSTAB_CELL_MARGINAL), not the 2 dx
+ * criterion alone, which does not certify a remedy.
+ *
+ * Method: the verdict at 65 equispaced points of [lo, hi] (ends
+ * included), each change between neighbours located by bisection on the
+ * same verdict to 1e-10 (hi - lo); every reported end is a point where
+ * the verdict holds (the good side of the final bracket).  Intervals or
+ * gaps narrower than (hi - lo) / 64 may be missed: narrow the range to
+ * resolve them.  The dt axis is exact (one search: [lo, min(hi, dt_max)],
+ * the stable time steps of a scene being [0, dt_max]).  Work: at most
+ * 65 + 2 x 40 x 64 searches over the modes, typically 65 + 40 per end;
+ * the h/dx axis re-plans the geometry at each point.
+ *
+ * bounds receives the intervals as pairs (a0, b0, a1, b1, ...), ascending,
+ * room for cap pairs; *n is the number of intervals, which may exceed cap
+ * (then only the first cap are written, as snprintf does); at most 33.
+ * EINVAL (NULL p or n, bounds NULL with cap > 0, an unknown axis, the
+ * background-pressure axis without the Tait EOS), EDOM (lo or hi not
+ * finite, lo > hi, outside the axis' domain), or the status of the plan
+ * of p itself, of the parameter check at lo and at hi, or of a plan or
+ * search that failed; nothing is written on failure. */
+int sphstab_stable_intervals(const sphstab_params *p, sphstab_axis axis, double lo, double hi,
+                             double *bounds, size_t cap, size_t *n);
+
 #ifdef __cplusplus
 }
 #endif
