@@ -102,6 +102,10 @@ module sphstab
   enum, bind(c)
     enumerator :: SPHSTAB_STABLE = 0, SPHSTAB_MARGINAL, SPHSTAB_UNSTABLE
   end enum
+  enum, bind(c)
+    enumerator :: SPHSTAB_AXIS_H_OVER_DX = 0, SPHSTAB_AXIS_STRAIN, SPHSTAB_AXIS_AS_EPSILON, &
+                  SPHSTAB_AXIS_BACKGROUND_PRESSURE, SPHSTAB_AXIS_DT, SPHSTAB_AXIS_COUNT
+  end enum
 
   ! sphstab_params: set its defaults with sphstab_params_init (the C
   ! defaults; this type has no default initialisation of its own).
@@ -159,6 +163,7 @@ module sphstab
   integer(c_int), parameter :: SPHSTAB_CELL_DT_MAX = 2
   integer(c_int), parameter :: SPHSTAB_CELL_CRITERION = 4
   integer(c_int), parameter :: SPHSTAB_CELL_GROWTH = 8
+  integer(c_int), parameter :: SPHSTAB_MAX_ORDER = 14
   integer(c_int), parameter :: SPHSTAB_CELL_ALL = 15
 
   ! computed is C's unsigned: the masks above fit in its sign-free range.
@@ -630,6 +635,18 @@ module sphstab
       integer(c_int), intent(out) :: verdict
       real(c_double), intent(out) :: dt_max
       integer(c_int) :: sphstab_stability
+    end function
+    function sphstab_stable_intervals(p, axis, lo, hi, bounds, cap, n) &
+        bind(C, name="sphstab_stable_intervals")
+      import
+      type(sphstab_params), intent(in) :: p
+      integer(c_int), value :: axis
+      real(c_double), value :: lo
+      real(c_double), value :: hi
+      real(c_double), intent(out) :: bounds(*)
+      integer(c_size_t), value :: cap
+      integer(c_size_t), intent(out) :: n
+      integer(c_int) :: sphstab_stable_intervals
     end function
     ! sim.h: the integrator
     function sphstab_sim_alloc(p, n, b, status) bind(C, name="sphstab_sim_alloc")

@@ -133,6 +133,16 @@ static inline int loop_1d(const sphstab_scene *sc, size_t count, const double *t
   return SPHSTAB_OK;
 }
 
+/* 1 if the 1D fast path serves output `what` of sc: the leapfrog without a
+ * remedy (r and s, and the semi-discrete rate, do not depend on the
+ * integrator); the other schemes take the per-mode calls. */
+static int fast_1d(const sphstab_scene *sc, int what)
+{
+  if (sc->p.dim != 1 || sc->remedy)
+    return 0;
+  return what == OUT_RS || what == OUT_SEMI || sc->p.integrator == SPHSTAB_INTEGRATOR_LEAPFROG;
+}
+
 /* The 1D fast path over count modes: what selects the output. */
 static int batch_1d(const sphstab_scene *sc, size_t count, const double *theta, size_t ts,
                     int what, double *out, double *out2, size_t os)
@@ -154,7 +164,7 @@ int sphstab_rs_n(const sphstab_scene *sc, size_t count, const double *theta, siz
   size_t i;
   if (sc == NULL || (count > 0 && (theta == NULL || r == NULL || s == NULL)))
     return SPHSTAB_EINVAL;
-  if (sc->p.dim == 1)
+  if (fast_1d(sc, OUT_RS))
     return batch_1d(sc, count, theta, theta_stride, OUT_RS, r, s, out_stride);
   for (i = 0; i < count; i++) {
     int st = sphstab_rs(sc, theta[i * theta_stride], &r[i * out_stride], &s[i * out_stride]);
@@ -183,7 +193,7 @@ static int scalar_n(int (*f)(const sphstab_scene *, double, double *), const sph
 int sphstab_growth_rate_n(const sphstab_scene *sc, size_t count, const double *theta,
                           size_t theta_stride, double *rate, size_t rate_stride)
 {
-  if (sc != NULL && sc->p.dim == 1 && (count == 0 || (theta != NULL && rate != NULL)))
+  if (sc != NULL && fast_1d(sc, OUT_RATE) && (count == 0 || (theta != NULL && rate != NULL)))
     return batch_1d(sc, count, theta, theta_stride, OUT_RATE, rate, NULL, rate_stride);
   return scalar_n(sphstab_growth_rate, sc, count, theta, theta_stride, rate, rate_stride);
 }
@@ -191,7 +201,7 @@ int sphstab_growth_rate_n(const sphstab_scene *sc, size_t count, const double *t
 int sphstab_growth_factor_n(const sphstab_scene *sc, size_t count, const double *theta,
                             size_t theta_stride, double *factor, size_t factor_stride)
 {
-  if (sc != NULL && sc->p.dim == 1 && (count == 0 || (theta != NULL && factor != NULL)))
+  if (sc != NULL && fast_1d(sc, OUT_FACTOR) && (count == 0 || (theta != NULL && factor != NULL)))
     return batch_1d(sc, count, theta, theta_stride, OUT_FACTOR, factor, NULL, factor_stride);
   return scalar_n(sphstab_growth_factor, sc, count, theta, theta_stride, factor, factor_stride);
 }
@@ -199,7 +209,7 @@ int sphstab_growth_factor_n(const sphstab_scene *sc, size_t count, const double 
 int sphstab_growth_semidiscrete_n(const sphstab_scene *sc, size_t count, const double *theta,
                                   size_t theta_stride, double *rate, size_t rate_stride)
 {
-  if (sc != NULL && sc->p.dim == 1 && (count == 0 || (theta != NULL && rate != NULL)))
+  if (sc != NULL && fast_1d(sc, OUT_SEMI) && (count == 0 || (theta != NULL && rate != NULL)))
     return batch_1d(sc, count, theta, theta_stride, OUT_SEMI, rate, NULL, rate_stride);
   return scalar_n(sphstab_growth_semidiscrete, sc, count, theta, theta_stride, rate, rate_stride);
 }
@@ -303,7 +313,7 @@ static int material_1d(const sphstab_scene *sc, sphstab_scene *tmp, const sphsta
   {
     /* sphstab__rate's plain regime inline (roots.h): the same operations. */
     double rdt = r * dt, sdt2 = sv * dt * dt;
-    if (sphstab__roots_plain_ok(sv, rdt, sdt2)) {
+    if (sc->p.integrator == SPHSTAB_INTEGRATOR_LEAPFROG && sphstab__roots_plain_ok(sv, rdt, sdt2)) {
       g = sphstab__rate_plain(rdt, sdt2, dt);
       if (sc->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0)
         g = 0.0;
@@ -326,6 +336,7 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
   sphstab_scene tmp;
   sphstab__sums u;
   sphstab__ksums ku;
+  sphstab__kxsums kx;
   double t = 0.0;
   size_t i;
   int a;
@@ -338,7 +349,7 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
    * viscous sums only where their coefficient is 0, which gives the same
    * r and s). */
   if (sc->generic) {
-    sphstab__ksums_eval(sc, theta, &ku);
+    sphstab__ksums_eval(sc, theta, &ku, &kx);
   } else {
     t = sphstab__reduce_theta(theta[0]);
     if (t > 0.0 && t < SPHSTAB__PI)
@@ -363,7 +374,7 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
       continue;
     }
     if ((st = sphstab__set_material(&tmp, r0, k)) != SPHSTAB_OK ||
-        (st = sphstab__mode_at(&tmp, &ku, &md)) != SPHSTAB_OK ||
+        (st = sphstab__mode_at(&tmp, &ku, &kx, &md)) != SPHSTAB_OK ||
         (st = sphstab__mode_rate(&tmp, &md, &g)) != SPHSTAB_OK)
       return st;
     if (!sphstab__finite(g) || sphstab__unscale(g, SPHSTAB__E_RATE(&tmp), &g) != SPHSTAB_OK)

@@ -36,15 +36,22 @@ static size_t grid_size(size_t n) { return 32 * (n + 1); }
 
 /* Allocate the arrays for n shells and the (empty) search grid of a fresh
  * scene; 0 on failure (what was allocated is released by release()). */
-static int reserve(sphstab_scene *s, size_t n)
+static int reserve(sphstab_scene *s, size_t n, int remedy)
 {
-  size_t ng = grid_size(n), cap = n > 0 ? n : 1;
-  s->w = (double *)malloc(4 * cap * sizeof *s->w);
+  /* Four shell arrays, eight when a remedy needs the AS shells. */
+  size_t ng = grid_size(n), cap = n > 0 ? n : 1, na = remedy ? 8 : 4;
+  s->w = (double *)malloc(na * cap * sizeof *s->w);
   if (s->w == NULL)
     return 0;
   s->w1 = s->w + cap;
   s->w2 = s->w + 2 * cap;
   s->vis = s->w + 3 * cap;
+  if (remedy) {
+    s->wa = s->w + 4 * cap;
+    s->wb = s->w + 5 * cap;
+    s->waabs = s->w + 6 * cap;
+    s->wbabs = s->w + 7 * cap;
+  }
   s->cap = cap;
   s->grid = (sphstab__grid *)malloc(sizeof *s->grid + ng * sizeof(sphstab__sums));
   if (s->grid == NULL)
@@ -77,6 +84,54 @@ const sphstab__sums *sphstab__grid_sums(const sphstab_scene *s)
   }
   pthread_mutex_unlock(&g->lock);
   return g->sums;
+}
+
+/* The AS shells of the geometry of p (scene units): with f = W / W(dp),
+ * W_AS = W^{n+1} / ((n + 1) W(dp)^n) has W_AS' = f^n W' (wb) and
+ * W_AS'' = f^n W'' + n f^{n-1} W'^2 / W(dp) (wa), formed so, without the
+ * 0/0 of W'^2 / W at the support edge (docs/theory.md); a shell
+ * on the edge takes half the inner limits of W_AS's derivatives, as the
+ * shells of W do (sphstab__shell_f), and a shell with W = 0 none.  Then
+ * the remedy parts of the pi sums and of the long-wave limits (s1p, s1pa:
+ * sum j W'_j and its scale). */
+static void plan_remedy(sphstab_scene *s, const sphstab_params *p, double s1p, double s1pa)
+{
+  const sphstab_kernel *k = s->k;
+  double eta = p->h / p->dx, c1 = k->norm[0] / p->h, f[3], wdp = 1.0, an = p->as_n;
+  double lwk = 0, lwka = 0, s1ap = 0, s1apa = 0;
+  int neighbour = p->density == SPHSTAB_DENSITY_NEIGHBOUR;
+  size_t j;
+  if (s->as_on) {
+    sphstab__kernel_f(k, 1, (p->as_dp > 0.0 ? p->as_dp : p->dx) / p->h, f);
+    wdp = c1 * f[0];
+  }
+  for (j = 1; j <= s->n; j++) {
+    double q = sphstab__shell_q(k->kappa, eta, j, (double)j * p->dx / p->h);
+    double half = q == k->kappa && !k->user ? 0.5 : 1.0, jj = (double)j * (double)j;
+    double w = s->w[j - 1] / half, w1 = s->w1[j - 1] / half, w2 = s->w2[j - 1] / half;
+    double fr = w / wdp, fn = 0.0, fn1 = 0.0;
+    if (s->as_on && fr > 0.0) {
+      fn1 = pow(fr, an - 1.0);
+      fn = fn1 * fr;
+    }
+    s->wa[j - 1] = half * (fn * w2 + an * fn1 * (w1 * w1) / wdp);
+    s->wb[j - 1] = half * (fn * w1);
+    s->waabs[j - 1] = half * (fn * (fabs(w2) + s->w2floor) + an * fn1 * (w1 * w1) / wdp);
+    s->wbabs[j - 1] = half * (fn * (fabs(w1) + s->w1floor));
+    if (j % 2 == 1) {
+      s->pi_sums.kas += 2.0 * s->wa[j - 1];
+      s->pi_sums.kasabs += 2.0 * s->waabs[j - 1];
+      s->pi_sums.xs += 2.0 * s->w[j - 1];
+    }
+    lwk += jj * s->wa[j - 1];
+    lwka += jj * s->waabs[j - 1];
+    s1ap += (double)j * s->wb[j - 1];
+    s1apa += (double)j * s->wbabs[j - 1];
+  }
+  s->lw_kas = lwk;
+  s->lw_kasabs = lwka;
+  s->lw_pas = neighbour ? 2.0 * s1ap : 2.0 * s1p * s1ap;
+  s->lw_pasabs = neighbour ? 2.0 * s1apa : 2.0 * s1pa * s1apa;
 }
 
 /* Shells, pi sums, long-wave limits and the grid for the geometry of p.
@@ -144,6 +199,8 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
   s->lw_press = neighbour ? 2.0 * s1p : 2.0 * s1p * s1p;
   s->lw_pabs = neighbour ? 2.0 * s1pa : 2.0 * s1pa * s1pa;
 
+  if (s->as_on || s->xsph_on)
+    plan_remedy(s, p, s1p, s1pa);
   /* The search grid's sums are filled on first use (sphstab__grid_sums). */
   s->ngrid = grid_size(s->n);
 }
@@ -190,14 +247,17 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p, double rho0, 
     return st;
   /* p is the scene's own parameters when only the material changes
    * (sphstab__set_material): then q's other fields stand. */
-  if (p != &s->p)
+  if (p != &s->p) {
     s->q = *p;
+    s->q.as_dp = sphstab__ldexp(p->as_dp, -ea);
+  }
   s->q.dx = q.dx;
   s->q.h = q.h;
   s->q.mass = q.mass;
   s->q.rho0 = q.rho0;
   s->q.bulk_modulus = q.bulk_modulus;
   s->q.dt = q.dt;
+  s->q.background_pressure = co.pb;
   s->eb = eb;
   s->ec = ec;
   s->to_rate = ec > -1000 && ec < 1000 ? sphstab__ldexp(1.0, -ec) : 0.0;
@@ -210,8 +270,14 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p, double rho0, 
 
 static int same_geometry(const sphstab_params *a, const sphstab_params *b)
 {
+  /* The remedies are geometry only as far as their shells are: whether
+   * they are on, and the AS kernel's n and dp. */
+  int as_a = a->as_epsilon > 0.0 || a->as_epsilon_c > 0.0;
+  int as_b = b->as_epsilon > 0.0 || b->as_epsilon_c > 0.0;
   return a->kernel == b->kernel && a->dim == b->dim && a->dx == b->dx && a->h == b->h &&
-         a->epsilon == b->epsilon && a->density == b->density && a->lattice == b->lattice;
+         a->epsilon == b->epsilon && a->density == b->density && a->lattice == b->lattice &&
+         as_a == as_b && (!as_a || (a->as_n == b->as_n && a->as_dp == b->as_dp)) &&
+         (a->xsph_epsilon > 0.0) == (b->xsph_epsilon > 0.0);
 }
 
 /* Release what a plan owns. */
@@ -253,7 +319,11 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
   tmp.k = q.kernel;
   tmp.force_generic = force_generic;
   tmp.generic = q.dim > 1 || force_generic;
-  if (!reserve(&tmp, q.dim == 1 ? sphstab__shell_count(tmp.k->kappa, q.h / q.dx) : 0)) {
+  tmp.as_on = q.as_epsilon > 0.0 || q.as_epsilon_c > 0.0;
+  tmp.xsph_on = q.xsph_epsilon > 0.0;
+  tmp.remedy = tmp.as_on || tmp.xsph_on;
+  if (!reserve(&tmp, q.dim == 1 ? sphstab__shell_count(tmp.k->kappa, q.h / q.dx) : 0,
+               tmp.remedy)) {
     release(&tmp);
     return SPHSTAB_ENOMEM;
   }
@@ -263,6 +333,7 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
   tmp.q = q;
   tmp.q.dx = ldexp(q.dx, -tmp.ea);
   tmp.q.h = ldexp(q.h, -tmp.ea);
+  tmp.q.as_dp = ldexp(q.as_dp, -tmp.ea);
   if (q.dim == 1)
     plan_geometry(&tmp, &tmp.q);
   if (tmp.generic && (st = sphstab__nd_plan(&tmp, &tmp.q)) != SPHSTAB_OK) {
@@ -422,7 +493,8 @@ size_t sphstab_scene_order(const sphstab_scene *s)
 {
   if (s == NULL)
     return 0;
-  return 2 * (size_t)s->p.dim + (s->p.density == SPHSTAB_DENSITY_CONTINUITY ? 1 : 0);
+  return sphstab__scheme_order(s->p.integrator, (size_t)s->p.dim,
+                               s->p.density == SPHSTAB_DENSITY_CONTINUITY);
 }
 
 sphstab_lattice sphstab_scene_lattice(const sphstab_scene *s)

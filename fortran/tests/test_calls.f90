@@ -255,9 +255,12 @@ program test_calls
   st = sphstab_params_check_field(q, field, reason)
   call check(st == SPHSTAB_EINVAL .and. c_string(field) == 'form', 'an unknown form value is EINVAL on form')
   q%form = SPHSTAB_FORM_PAPER
-  q%eos = SPHSTAB_EOS_TAIT
+  q%dim = 2
+  q%density = SPHSTAB_DENSITY_NEIGHBOUR
   st = sphstab_params_check_field(q, field, reason)
-  call check(st == SPHSTAB_ENOTSUP .and. c_string(field) == 'eos', 'the Tait EOS is ENOTSUP in this version')
+  call check(st == SPHSTAB_ENOTSUP .and. c_string(field) == 'density', &
+             'neighbour density in 2D is ENOTSUP, naming density')
+  q%dim = 1
   call check(sphstab_growth_rate(sc, -1.0d0, x) == SPHSTAB_EDOM, 'theta < 0 in 1D: EDOM')
   call check(sphstab_cell_eval(sc, c_null_ptr, 256_c_int, cell) == SPHSTAB_EINVAL, 'unknown mask bits: EINVAL')
   call test_end('errors: statuses, strerror and the offending field from check_field')

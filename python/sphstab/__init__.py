@@ -18,7 +18,7 @@ and, for a bad parameter, .field and .reason.  docs/python.md maps every C
 name to its Python form.
 """
 from . import _lib
-from ._enums import (Boundary, CellVerdict, Density, Eos, Field, Form, Integrator, Lattice, Record,
+from ._enums import (Axis, Boundary, CellVerdict, Density, Eos, Field, Form, Integrator, Lattice, Record,
                     Verdict, Viscosity)
 from ._errors import (BlowupError, DomainError, Error, InvalidError, NoConvergenceError, NoMemoryError,
                      NotSupportedError, strerror)
@@ -27,7 +27,7 @@ from ._kernel import Kernel, KernelInfo, kernel, kernels
 from ._maps import Map, growth_map, strain_map
 from ._params import Params
 from ._scene import (CELL_ALL, CELL_CRITERION, CELL_DT_MAX, CELL_GROWTH, CELL_VERDICT, Cell, Scene,
-                    cell_cost, h_over_dx_limit)
+                    cell_cost, h_over_dx_limit, stable_intervals)
 from ._sim import Simulation
 
 __version__ = _lib.CONSTANTS["SPHSTAB_VERSION"]
@@ -37,10 +37,10 @@ SphstabError = Error
 GAUSSIAN_CUTOFF_MIN = _lib.CONSTANTS["SPHSTAB_GAUSSIAN_CUTOFF_MIN"]
 GAUSSIAN_CUTOFF_MAX = _lib.CONSTANTS["SPHSTAB_GAUSSIAN_CUTOFF_MAX"]
 
-__all__ = ["Boundary", "CellVerdict", "Density", "Eos", "Field", "Form", "Integrator", "Lattice",
+__all__ = ["Axis", "Boundary", "CellVerdict", "Density", "Eos", "Field", "Form", "Integrator", "Lattice",
            "Record", "Verdict", "Viscosity", "BlowupError", "DomainError", "Error", "SphstabError",
            "InvalidError", "NoConvergenceError", "NoMemoryError", "NotSupportedError", "strerror",
            "GrowthFit", "fit_growth", "fit_recurrence", "Kernel", "KernelInfo", "kernel", "kernels",
            "Map", "growth_map", "strain_map", "Params", "CELL_ALL", "CELL_CRITERION", "CELL_DT_MAX",
-           "CELL_GROWTH", "CELL_VERDICT", "Cell", "Scene", "cell_cost", "h_over_dx_limit",
+           "CELL_GROWTH", "CELL_VERDICT", "Cell", "Scene", "cell_cost", "h_over_dx_limit", "stable_intervals",
            "Simulation", "GAUSSIAN_CUTOFF_MIN", "GAUSSIAN_CUTOFF_MAX"]

@@ -209,6 +209,7 @@ CONSTANTS = {
     "SPHSTAB_GAUSSIAN_CUTOFF_MIN": 1.0, "SPHSTAB_GAUSSIAN_CUTOFF_MAX": 26.0,
     "SPHSTAB_CELL_VERDICT": 0x1, "SPHSTAB_CELL_DT_MAX": 0x2, "SPHSTAB_CELL_CRITERION": 0x4,
     "SPHSTAB_CELL_GROWTH": 0x8, "SPHSTAB_CELL_ALL": 0xf,
+    "SPHSTAB_MAX_ORDER": 14,
 }
 # The enumerators: (C prefix, names in order from 0) of each C enum; the
 # Python enums of enums.py are made from this table.
@@ -219,6 +220,8 @@ ENUMS = {
                                      "FCC", "COUNT"]),
     "Eos": ("SPHSTAB_EOS_", ["LINEAR", "TAIT", "POLYTROPE", "COUNT"]),
     "Integrator": ("SPHSTAB_INTEGRATOR_", ["LEAPFROG", "KDK", "PEC", "COUNT"]),
+    "Axis": ("SPHSTAB_AXIS_", ["H_OVER_DX", "STRAIN", "AS_EPSILON", "BACKGROUND_PRESSURE", "DT",
+                               "COUNT"]),
     "Verdict": ("SPHSTAB_", ["STABLE", "MARGINAL", "UNSTABLE"]),
     "CellVerdict": ("SPHSTAB_CELL_", ["STABLE", "MARGINAL", "UNSTABLE_DT", "UNSTABLE", "COUNT"]),
     "Boundary": ("SPHSTAB_", ["PERIODIC", "FIXED_ENDS"]),
@@ -303,6 +306,7 @@ PROTOTYPES = {
     "sphstab_max_growth": (I, [S, DP, DP]),
     "sphstab_max_growth_k": (I, [S, A, DP]),
     "sphstab_stability": (I, [S, IP, DP]),
+    "sphstab_stable_intervals": (I, [PP, I, D, D, DP, Z, ZP]),
     # sim.h
     "sphstab_sim_alloc": (M, [PP, Z, I, IP]),
     "sphstab_sim_free": (None, [M]),
