@@ -18,6 +18,19 @@
  * with the lagged velocity v^{n-1/2}.  Continuity density:
  * rho^{n+1} = rho^n + dt sum_J m (v_I - v_J)^{n+1/2} dW(x_I^n - x_J^n)/dx_I.
  *
+ * The schemes of issue 13 (the shared definitions of the analysis and the
+ * integrator; docs/api.md, "Schemes"), each run term for term:
+ *   - artificial stress: F_IJ of every form gains (R_I + R_J) f_IJ^n with
+ *     f_IJ = W(r_IJ)/W(dp), R_I = kappa_I sigma_I / rho_I^2, kappa_I = -eps
+ *     in tension (sigma_I > 0), +eps_c in compression, 0 at sigma_I = 0;
+ *     or the frozen R0 of the uniform state;
+ *   - XSPH: the drift x^{new} = x + dt [v_I + eps_x sum_J (m / rho_bar_IJ)
+ *     (v_J - v_I) W_IJ] at the positions and densities before the drift;
+ *   - the Tait and polytropic equations of state in sigma_I and c_I;
+ *   - the integrators KDK and PEC ("Time integrators" below).
+ * With every new field at its default, each operation is the one above in
+ * the same order, so results are bit-identical to the leapfrog alone.
+ *
  * Particle i sits at i dx + xi_i; a pair's separation is formed as the
  * lattice part (an integer number of dx, including the periodic image
  * shift) plus the difference of displacements, so perturbations far below
@@ -90,7 +103,7 @@ static void position_keys(sphstab_sim *sim)
 }
 
 /* Make room for pair np: grow the pair list and its per-pair gradients
- * together.  On failure the list is incomplete, so the next step must
+ * and kernel values together.  On failure the list is incomplete, so the next step must
  * rebuild it. */
 static int pair_room(sphstab_sim *sim, size_t np)
 {
@@ -108,11 +121,14 @@ static int pair_room(sphstab_sim *sim, size_t np)
   if (q != NULL)
     sim->pair = q;
   g = q ? (double *)realloc(sim->pgrad, cap * sizeof *g) : NULL;
+  if (g != NULL)
+    sim->pgrad = g;
+  g = g ? (double *)realloc(sim->pw, cap * sizeof *g) : NULL;
   if (g == NULL) {
     sim->invalid = 1;
     return SPHSTAB_ENOMEM;
   }
-  sim->pgrad = g;
+  sim->pw = g;
   sim->pcap = cap;
   return SPHSTAB_OK;
 }
@@ -258,22 +274,34 @@ static void densities(const sphstab_sim *sim, sphstab_density estimator, double 
   }
 }
 
-/* Accelerations a^n of all particles (held ones are ignored later); for
- * continuity density also stores each pair's kernel gradient. */
+/* f^n of the artificial stress: n = 4 (the default) by two squarings. */
+static double as_pow(double f, double n)
+{
+  double f2 = f * f;
+  return n == 4.0 ? f2 * f2 : pow(f, n);
+}
+
+/* Accelerations a^n of all particles (held ones are ignored later), with
+ * sim->v in the viscosity; for continuity density also stores each pair's
+ * kernel gradient, for XSPH its kernel value. */
 static void accelerations(sphstab_sim *sim)
 {
   const sphstab_params *P = &sim->p;
   size_t n = sim->n, i, p;
-  double m = P->mass, K = P->bulk_modulus, hi = 1.0 / P->h, c2 = sim->k->norm[0] * hi * hi;
+  double m = P->mass, hi = 1.0 / P->h, c2 = sim->k->norm[0] * hi * hi, c1 = sim->k->norm[0] / P->h;
   double rb2 = 1.0 / (sim->rho_bar * sim->rho_bar), ah = P->alpha * P->h, eh2 = P->epsilon * P->h * P->h;
-  double sq = sqrt(K * P->rho0);
   int visc = P->alpha > 0.0, approach = sim->visc == SPHSTAB_VISC_APPROACH;
   int cont = P->density == SPHSTAB_DENSITY_CONTINUITY;
 
   for (i = 0; i < n; i++) {
-    sim->sig[i] = -K * ((sim->rho[i] - P->rho0) / sim->rho[i]);
+    sim->sig[i] = sphstab__sim_stress(P, sim->rho[i]);
     sim->acc[i] = 0.0;
   }
+  if (visc)
+    for (i = 0; i < n; i++)
+      sim->cs[i] = sphstab__sim_sound(P, sim->rho[i]);
+  if (sim->as_on)
+    sphstab__sim_as_r(sim);
   for (p = 0; p < sim->npair; p++) {
     const sphstab__pair *q = &sim->pair[p];
     size_t I = q->i, J = q->j;
@@ -283,6 +311,8 @@ static void accelerations(sphstab_sim *sim)
     g = r > 0.0 ? c2 * f[1] : r < 0.0 ? -c2 * f[1] : 0.0; /* dW(x_I - x_J)/dx_I */
     if (cont)
       sim->pgrad[p] = g;
+    if (sim->xsph_on)
+      sim->pw[p] = c1 * f[0];
     if (f[1] == 0.0 && f[0] == 0.0)
       continue; /* outside the support (the list has a skin) */
     ri = sim->rho[I];
@@ -294,7 +324,7 @@ static void accelerations(sphstab_sim *sim)
         if (P->form == SPHSTAB_FORM_PAPER)
           rc = sim->rho_bar * sim->c_bar; /* frozen, as the paper's Q = alpha' rho c dv */
         else
-          rc = 0.5 * (ri + rj) * 0.5 * (sq / ri + sq / rj);
+          rc = 0.5 * (ri + rj) * 0.5 * (sim->cs[I] + sim->cs[J]);
         Q = ah * rc * vx / (r * r + eh2);
       }
     }
@@ -315,77 +345,291 @@ static void accelerations(sphstab_sim *sim)
       fji = (sim->sig[I] + Q) * rb2;
       break;
     }
+    if (sim->as_on) { /* (R_I + R_J) f^n, in every form */
+      double a = (sim->ras[I] + sim->ras[J]) * as_pow(c1 * f[0] / sim->wdp, P->as_n);
+      fij += a;
+      fji += a;
+    }
     sim->acc[I] += m * fij * g;
     sim->acc[J] -= m * fji * g;
   }
 }
 
-/* 1 if the velocity and position updates of the free particles are all
- * finite, the new displacements within the representable range
- * (XI_MAX_BOXES) and the densities finite. */
-static int update_finite(const sphstab_sim *sim)
-{
-  size_t i;
-  double dt = sim->p.dt, xmax = XI_MAX_BOXES * sim->L;
-  for (i = 0; i < sim->n; i++) {
-    double vn, xn;
-    if (sim->held[i])
-      continue;
-    vn = sim->v[i] + dt * sim->acc[i];
-    xn = sim->xi[i] + dt * vn;
-    if (!sphstab__finite(vn) || !(fabs(xn) <= xmax) || !sphstab__finite(sim->rho[i]))
-      return 0;
-  }
-  return 1;
-}
-
-/* Continuity density: rho^{n+1} = rho^n + dt sum_J m (v_I - v_J)^{n+1/2}
- * dW(x_I^n - x_J^n)/dx_I with the gradients of the force pass;
- * SPHSTAB_EBLOWUP (nothing written) if a new density is not finite. */
-static int continuity_update(sphstab_sim *sim)
+/* The drift rate v + XSPH(v) into xdot and the continuity rate
+ * sum_J m (v_I - v_J) dW(x_I - x_J)/dx_I into rdot (either may be NULL),
+ * at the positions and densities of the last force pass (its per-pair W
+ * and gradients); held particles get 0 drift. */
+static void rates_1d(const sphstab_sim *sim, const double *v, double *xdot, double *rdot)
 {
   size_t n = sim->n, i, p;
-  double dt = sim->p.dt, m = sim->p.mass;
-  for (i = 0; i < n; i++)
-    sim->tmp[i] = 0.0;
-  for (p = 0; p < sim->npair; p++) {
-    const sphstab__pair *q = &sim->pair[p];
-    double vi = sim->v[q->i] + (sim->held[q->i] ? 0.0 : dt * sim->acc[q->i]);
-    double vj = sim->v[q->j] + (sim->held[q->j] ? 0.0 : dt * sim->acc[q->j]);
-    double d = m * (vi - vj) * sim->pgrad[p];
-    sim->tmp[q->i] += d;
-    sim->tmp[q->j] += d;
+  double m = sim->p.mass, ex = sim->p.xsph_epsilon;
+  if (xdot) {
+    for (i = 0; i < n; i++)
+      xdot[i] = sim->held[i] ? 0.0 : v[i];
+    for (p = 0; p < sim->npair; p++) {
+      const sphstab__pair *q = &sim->pair[p];
+      double c, dv;
+      if (sim->pw[p] == 0.0)
+        continue;
+      c = ex * m * sim->pw[p] / (0.5 * (sim->rho[q->i] + sim->rho[q->j]));
+      dv = v[q->j] - v[q->i];
+      if (!sim->held[q->i])
+        xdot[q->i] += c * dv;
+      if (!sim->held[q->j])
+        xdot[q->j] -= c * dv;
+    }
   }
-  for (i = 0; i < n; i++)
-    if (!sim->held[i] && !sphstab__finite(sim->drho[i] + dt * sim->tmp[i]))
-      return SPHSTAB_EBLOWUP;
-  for (i = 0; i < n; i++)
-    if (!sim->held[i])
-      sim->drho[i] += dt * sim->tmp[i];
-  return SPHSTAB_OK;
+  if (rdot) {
+    for (i = 0; i < n; i++)
+      rdot[i] = 0.0;
+    for (p = 0; p < sim->npair; p++) {
+      const sphstab__pair *q = &sim->pair[p];
+      double d = m * (v[q->i] - v[q->j]) * sim->pgrad[p];
+      rdot[q->i] += d;
+      rdot[q->j] += d;
+    }
+  }
 }
 
-/* One step; SPHSTAB_EBLOWUP (state unchanged) if it would produce a
- * non-finite value: the whole update is checked before any of it is
- * committed. */
-static int step_once(sphstab_sim *sim)
+/* One force pass at the state the pointers sim->xi, sim->drho show, with
+ * sim->v in the viscosity: rebuild the list if needed, then densities,
+ * stresses and accelerations (ENOMEM if the list cannot grow). */
+static int forces(sphstab_sim *sim)
 {
-  size_t i;
-  double dt = sim->p.dt;
   int st;
+  if (sim->dim > 1)
+    return sphstab__sim_nd_forces(sim);
   if (stale(sim) && (st = build(sim)) != SPHSTAB_OK)
     return st;
   densities(sim, sim->p.density, sim->rho, sim->tmp);
   accelerations(sim);
-  if (!update_finite(sim))
-    return SPHSTAB_EBLOWUP;
-  if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY && (st = continuity_update(sim)) != SPHSTAB_OK)
-    return st;
-  for (i = 0; i < sim->n; i++) {
+  return SPHSTAB_OK;
+}
+
+static void rates(const sphstab_sim *sim, const double *v, double *xdot, double *rdot)
+{
+  if (sim->dim > 1)
+    sphstab__sim_nd_rates(sim, v, xdot, rdot);
+  else
+    rates_1d(sim, v, xdot, rdot);
+}
+
+static void swap(double **a, double **b)
+{
+  double *t = *a;
+  *a = *b;
+  *b = t;
+}
+
+/*
+ * Time integrators (the spec of issue 13; docs/api.md, "Schemes").  The
+ * state lives at step boundaries and each scheme makes one force pass per
+ * step; a(x, v, rho) is the acceleration with v in the viscosity.
+ *
+ *   LEAPFROG  v^{n+1/2} = v^{n-1/2} + dt a(x^n, v^{n-1/2}, rho^n),
+ *             x^{n+1} = x^n + dt [v^{n+1/2} + XSPH(v^{n+1/2})],
+ *             rho^{n+1} = rho^n + dt Drho(x^n, v^{n+1/2});
+ *             state (v^{n-1/2}, x^n [, rho^n]).
+ *   KDK       the same with a^n = a(x^n, v^{n-1/2} + (dt/2) a^{n-1}, rho^n):
+ *             the predicted synchronous velocity in the viscosity (GADGET-2,
+ *             SWIFT, Phantom); state (v^{n-1/2}, x^n [, rho^n], a^{n-1}),
+ *             a^{-1} = a(x^0, v^{-1/2}, rho^0) computed by set_state.
+ *   PEC       y = (v, x [, rho]), F(y) = (a(x, v, rho), v + XSPH(v), Drho(x, v)):
+ *             y^{n+1/2} = y^n + (dt/2) F(y^{n-1/2}),  y^{n+1} = y^n + dt F(y^{n+1/2})
+ *             (PySPH's PECIntegrator with SolidMechStep); state (y^n, y^{n-1/2}),
+ *             y^{-1/2} = y^0.  F(y^{n-1/2}) is the previous step's F(y^{n+1/2}),
+ *             kept (fa, fx, fr); a change of the half state marks it stale and
+ *             the next step recomputes it (one extra force pass).
+ *
+ * Every new value is formed in scratch arrays and checked before any is
+ * committed (EBLOWUP leaves the state as it was); committing swaps
+ * pointers within sim->ibuf or copies.
+ */
+
+/* 1 if, for every free particle, the new velocities vn are finite, the new
+ * displacements xi + dt xs within the representable range and the
+ * densities of the pass finite. */
+static int new_state_ok(const sphstab_sim *sim, const double *x, const double *vn, const double *xs,
+                        double dt)
+{
+  size_t d = sim->dim, i, a;
+  double xmax = 0.0;
+  for (a = 0; a < d; a++)
+    xmax = fmax(xmax, XI_MAX_BOXES * sim->box[a]);
+  for (i = 0; i < sim->count; i++) {
     if (sim->held[i])
       continue;
-    sim->v[i] += dt * sim->acc[i];
-    sim->xi[i] += dt * sim->v[i];
+    if (!sphstab__finite(sim->rho[i]))
+      return 0;
+    for (a = 0; a < d; a++) {
+      double xn = x[i * d + a] + dt * xs[i * d + a];
+      if (!sphstab__finite(vn[i * d + a]) || !(fabs(xn) <= xmax))
+        return 0;
+    }
+  }
+  return 1;
+}
+
+/* 1 if drho + dt rdot is finite for every free particle. */
+static int density_ok(const sphstab_sim *sim, const double *drho, double dt)
+{
+  size_t i;
+  for (i = 0; i < sim->count; i++)
+    if (!sim->held[i] && !sphstab__finite(drho[i] + dt * sim->rdot[i]))
+      return 0;
+  return 1;
+}
+
+/* One leapfrog or KDK step. */
+static int step_kick_drift(sphstab_sim *sim)
+{
+  size_t d = sim->dim, M = sim->count * d, i;
+  double dt = sim->p.dt, *xs;
+  int kdk = sim->p.integrator == SPHSTAB_INTEGRATOR_KDK, st;
+  int cont = sim->p.density == SPHSTAB_DENSITY_CONTINUITY;
+  if (kdk) {
+    for (i = 0; i < M; i++)
+      sim->vt[i] = sim->v[i] + 0.5 * dt * sim->aprev[i];
+    swap(&sim->v, &sim->vt); /* the predicted velocity in the viscosity */
+  }
+  st = forces(sim);
+  if (kdk)
+    swap(&sim->v, &sim->vt);
+  if (st != SPHSTAB_OK)
+    return st;
+  for (i = 0; i < M; i++)
+    sim->vn[i] = sim->held[i / d] ? sim->v[i] : sim->v[i] + dt * sim->acc[i];
+  xs = sim->vn;
+  if (sim->xsph_on) {
+    rates(sim, sim->vn, sim->xdot, NULL);
+    xs = sim->xdot;
+  }
+  if (!new_state_ok(sim, sim->xi, sim->vn, xs, dt))
+    return SPHSTAB_EBLOWUP;
+  if (cont) {
+    rates(sim, sim->vn, NULL, sim->rdot);
+    if (!density_ok(sim, sim->drho, dt))
+      return SPHSTAB_EBLOWUP;
+    for (i = 0; i < sim->count; i++)
+      if (!sim->held[i])
+        sim->drho[i] += dt * sim->rdot[i];
+  }
+  for (i = 0; i < M; i++) {
+    if (sim->held[i / d])
+      continue;
+    sim->v[i] = sim->vn[i];
+    sim->xi[i] += dt * xs[i];
+  }
+  if (kdk)
+    for (i = 0; i < M; i++)
+      sim->aprev[i] = sim->held[i / d] ? 0.0 : sim->acc[i];
+  sim->steps++;
+  return SPHSTAB_OK;
+}
+
+/* F(y) of PEC at the state (x, v, drho) into sim->acc, xdot and (continuity)
+ * rdot; held particles get F = 0. */
+static int pec_eval(sphstab_sim *sim, double *x, double *v, double *drho)
+{
+  size_t d = sim->dim, M = sim->count * d, i;
+  double *sx = sim->xi, *sv = sim->v, *sd = sim->drho;
+  int st, cont = sim->p.density == SPHSTAB_DENSITY_CONTINUITY;
+  sim->xi = x;
+  sim->v = v;
+  sim->drho = drho;
+  st = forces(sim);
+  if (st == SPHSTAB_OK)
+    rates(sim, v, sim->xsph_on ? sim->xdot : NULL, cont ? sim->rdot : NULL);
+  sim->xi = sx;
+  sim->v = sv;
+  sim->drho = sd;
+  if (st != SPHSTAB_OK)
+    return st;
+  for (i = 0; i < M; i++) {
+    if (sim->held[i / d]) {
+      sim->acc[i] = 0.0;
+      sim->xdot[i] = 0.0;
+    } else if (!sim->xsph_on) {
+      sim->xdot[i] = v[i];
+    }
+  }
+  return SPHSTAB_OK;
+}
+
+/* y + h F for every free particle into (vo, xo, drhoo), F = (fa, fx, fr);
+ * held particles copy y. */
+static void pec_advance(const sphstab_sim *sim, double h, const double *fa, const double *fx,
+                        const double *fr, double *vo, double *xo, double *drhoo)
+{
+  size_t d = sim->dim, M = sim->count * d, i;
+  for (i = 0; i < M; i++) {
+    int held = sim->held[i / d];
+    vo[i] = held ? sim->v[i] : sim->v[i] + h * fa[i];
+    xo[i] = held ? sim->xi[i] : sim->xi[i] + h * fx[i];
+  }
+  if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY)
+    for (i = 0; i < sim->count; i++)
+      drhoo[i] = sim->held[i] ? sim->drho[i] : sim->drho[i] + h * fr[i];
+}
+
+/* 1 if the n values are all finite. */
+static int finite_n(const double *a, size_t n)
+{
+  size_t i;
+  for (i = 0; i < n; i++)
+    if (!sphstab__finite(a[i]))
+      return 0;
+  return 1;
+}
+
+/* 1 if the PEC state (vo, xo, drhoo) is finite and in range. */
+static int pec_ok(const sphstab_sim *sim, const double *vo, const double *xo, const double *drhoo)
+{
+  size_t d = sim->dim, i, a;
+  double xmax = 0.0;
+  for (a = 0; a < d; a++)
+    xmax = fmax(xmax, XI_MAX_BOXES * sim->box[a]);
+  for (i = 0; i < sim->count * d; i++)
+    if (!sphstab__finite(vo[i]) || !(fabs(xo[i]) <= xmax))
+      return 0;
+  return sim->p.density != SPHSTAB_DENSITY_CONTINUITY || finite_n(drhoo, sim->count);
+}
+
+/* One PEC step. */
+static int step_pec(sphstab_sim *sim)
+{
+  double dt = sim->p.dt;
+  int st, cont = sim->p.density == SPHSTAB_DENSITY_CONTINUITY;
+  if (!sim->fprev_ok) {
+    if ((st = pec_eval(sim, sim->xh, sim->vh, sim->drhoh)) != SPHSTAB_OK)
+      return st;
+    if (!finite_n(sim->acc, sim->count * sim->dim) || !finite_n(sim->xdot, sim->count * sim->dim) ||
+        (cont && !finite_n(sim->rdot, sim->count)))
+      return SPHSTAB_EBLOWUP;
+    swap(&sim->fa, &sim->acc);
+    swap(&sim->fx, &sim->xdot);
+    if (cont)
+      swap(&sim->fr, &sim->rdot);
+    sim->fprev_ok = 1;
+  }
+  pec_advance(sim, 0.5 * dt, sim->fa, sim->fx, sim->fr, sim->vp, sim->xp, sim->drhop);
+  if (!pec_ok(sim, sim->vp, sim->xp, sim->drhop))
+    return SPHSTAB_EBLOWUP;
+  if ((st = pec_eval(sim, sim->xp, sim->vp, sim->drhop)) != SPHSTAB_OK)
+    return st;
+  pec_advance(sim, dt, sim->acc, sim->xdot, sim->rdot, sim->vn, sim->xn, sim->drhon);
+  if (!pec_ok(sim, sim->vn, sim->xn, sim->drhon))
+    return SPHSTAB_EBLOWUP;
+  swap(&sim->v, &sim->vn);
+  swap(&sim->xi, &sim->xn);
+  swap(&sim->vh, &sim->vp);
+  swap(&sim->xh, &sim->xp);
+  swap(&sim->fa, &sim->acc);
+  swap(&sim->fx, &sim->xdot);
+  if (cont) {
+    swap(&sim->drho, &sim->drhon);
+    swap(&sim->drhoh, &sim->drhop);
+    swap(&sim->fr, &sim->rdot);
   }
   sim->steps++;
   return SPHSTAB_OK;
@@ -397,10 +641,74 @@ int sphstab_sim_step(sphstab_sim *sim, size_t nsteps)
   if (sim == NULL)
     return SPHSTAB_EINVAL;
   for (s = 0; s < nsteps; s++) {
-    int st = sim->dim > 1 ? sphstab__sim_nd_step(sim) : step_once(sim);
+    int st = sim->p.integrator == SPHSTAB_INTEGRATOR_PEC ? step_pec(sim) : step_kick_drift(sim);
     if (st != SPHSTAB_OK)
       return st;
   }
+  return SPHSTAB_OK;
+}
+
+/* The integrator's history from the current state: KDK's a^{-1} =
+ * a(x, v, rho), PEC's y^{-1/2} = y (its F recomputed at the next step);
+ * nothing for the leapfrog.  EBLOWUP (nothing changed) if a is not finite. */
+static int start_history(sphstab_sim *sim)
+{
+  size_t d = sim->dim, M = sim->count * d, N = sim->count, i;
+  int st;
+  if (sim->p.integrator == SPHSTAB_INTEGRATOR_KDK) {
+    if ((st = forces(sim)) != SPHSTAB_OK)
+      return st;
+    for (i = 0; i < M; i++)
+      if (!sim->held[i / d] && !sphstab__finite(sim->acc[i]))
+        return SPHSTAB_EBLOWUP;
+    for (i = 0; i < M; i++)
+      sim->aprev[i] = sim->held[i / d] ? 0.0 : sim->acc[i];
+  } else if (sim->p.integrator == SPHSTAB_INTEGRATOR_PEC) {
+    memcpy(sim->vh, sim->v, M * sizeof *sim->v);
+    memcpy(sim->xh, sim->xi, M * sizeof *sim->xi);
+    memcpy(sim->drhoh, sim->drho, N * sizeof *sim->drho);
+    sim->fprev_ok = 0;
+  }
+  return SPHSTAB_OK;
+}
+
+int sphstab_sim_restart(sphstab_sim *sim)
+{
+  return sim == NULL ? SPHSTAB_EINVAL : start_history(sim);
+}
+
+int sphstab_sim_synchronous_velocity(sphstab_sim *sim, double *v)
+{
+  size_t d, M, i;
+  double dt;
+  int st, kdk;
+  if (sim == NULL || v == NULL)
+    return SPHSTAB_EINVAL;
+  d = sim->dim;
+  M = sim->count * d;
+  dt = sim->p.dt;
+  if (sim->p.integrator == SPHSTAB_INTEGRATOR_PEC) {
+    memcpy(v, sim->v, M * sizeof *v);
+    return SPHSTAB_OK;
+  }
+  /* v^n = (v^{n-1/2} + v^{n+1/2}) / 2 = v^{n-1/2} + (dt/2) a^n with the
+   * acceleration the next step will use. */
+  kdk = sim->p.integrator == SPHSTAB_INTEGRATOR_KDK;
+  if (kdk) {
+    for (i = 0; i < M; i++)
+      sim->vt[i] = sim->v[i] + 0.5 * dt * sim->aprev[i];
+    swap(&sim->v, &sim->vt);
+  }
+  st = forces(sim);
+  if (kdk)
+    swap(&sim->v, &sim->vt);
+  if (st != SPHSTAB_OK)
+    return st;
+  for (i = 0; i < M; i++)
+    if (!sim->held[i / d] && !sphstab__finite(sim->v[i] + 0.5 * dt * sim->acc[i]))
+      return SPHSTAB_EBLOWUP;
+  for (i = 0; i < M; i++)
+    v[i] = sim->held[i / d] ? sim->v[i] : sim->v[i] + 0.5 * dt * sim->acc[i];
   return SPHSTAB_OK;
 }
 
@@ -420,7 +728,127 @@ static void uniform_state(sphstab_sim *sim)
   }
   sim->rho_bar = P->density == SPHSTAB_DENSITY_NEIGHBOUR ? P->mass / P->dx
                                                           : P->mass * (sim->w0 + 2.0 * sumw);
-  sim->c_bar = sqrt(P->bulk_modulus * P->rho0) / sim->rho_bar;
+  sim->c_bar = sphstab__sim_sound(P, sim->rho_bar);
+}
+
+double sphstab__sim_stress(const sphstab_params *p, double rho)
+{
+  switch (p->eos) {
+  case SPHSTAB_EOS_TAIT:
+    return -((p->bulk_modulus / p->gamma) * (pow(rho / p->rho0, p->gamma) - 1.0) +
+             p->background_pressure);
+  case SPHSTAB_EOS_POLYTROPE:
+    return -(p->bulk_modulus * pow(rho / p->rho0, p->gamma));
+  default:
+    return -p->bulk_modulus * ((rho - p->rho0) / rho);
+  }
+}
+
+/* c^2 = -sigma'(rho): linear K rho0 / rho^2; Tait (K / rho0) (rho/rho0)^(gamma-1);
+ * polytrope gamma (K / rho0) (rho/rho0)^(gamma-1). */
+double sphstab__sim_sound(const sphstab_params *p, double rho)
+{
+  double c2;
+  switch (p->eos) {
+  case SPHSTAB_EOS_TAIT:
+    c2 = p->bulk_modulus / p->rho0 * pow(rho / p->rho0, p->gamma - 1.0);
+    break;
+  case SPHSTAB_EOS_POLYTROPE:
+    c2 = p->gamma * p->bulk_modulus / p->rho0 * pow(rho / p->rho0, p->gamma - 1.0);
+    break;
+  default:
+    return sqrt(p->bulk_modulus * p->rho0) / rho;
+  }
+  return c2 > 0.0 ? sqrt(c2) : 0.0;
+}
+
+/* kappa(sigma) sigma / rho^2 of the artificial stress. */
+static double as_r(const sphstab_params *p, double sigma, double rho)
+{
+  double kappa = sigma > 0.0 ? -p->as_epsilon : sigma < 0.0 ? p->as_epsilon_c : 0.0;
+  return kappa * sigma / (rho * rho);
+}
+
+void sphstab__sim_as_r(sphstab_sim *sim)
+{
+  size_t i;
+  for (i = 0; i < sim->count; i++)
+    sim->ras[i] = sim->p.as_frozen ? sim->r0 : as_r(&sim->p, sim->sig[i], sim->rho[i]);
+}
+
+size_t sphstab__sim_order(const sphstab_sim *sim)
+{
+  size_t m = 2 * sim->dim + (sim->p.density == SPHSTAB_DENSITY_CONTINUITY ? 1 : 0);
+  if (sim->p.integrator == SPHSTAB_INTEGRATOR_KDK)
+    return m + sim->dim;
+  return sim->p.integrator == SPHSTAB_INTEGRATOR_PEC ? 2 * m : m;
+}
+
+/* What the schemes of issue 13 need once the uniform state is known: W(dp)
+ * and the frozen R0 of the artificial stress (EDOM if W(dp) is not a
+ * positive number: dp beyond the support), the sound speed check of the
+ * other equations of state (EDOM unless c > 0 at the uniform density), and
+ * the integrator's arrays (one block, ENOMEM). */
+static int scheme_setup(sphstab_sim *sim)
+{
+  const sphstab_params *P = &sim->p;
+  size_t d = sim->dim, M = sim->count * d, N = sim->count, nm = 2, nn = 3, bytes, i;
+  double *b;
+  sim->as_on = P->as_epsilon > 0.0 || P->as_epsilon_c > 0.0;
+  sim->xsph_on = P->xsph_epsilon > 0.0;
+  if (P->eos != SPHSTAB_EOS_LINEAR && !(sim->c_bar > 0.0))
+    return SPHSTAB_EDOM;
+  if (sim->as_on) {
+    double f[3], dp = P->as_dp > 0.0 ? P->as_dp : P->dx;
+    double wn = d > 1 ? sim->wnorm : sim->k->norm[0] / P->h;
+    sphstab__kernel_f(sim->k, (int)d, dp / P->h, f);
+    sim->wdp = wn * f[0];
+    sim->r0 = as_r(P, sphstab__sim_stress(P, sim->rho_bar), sim->rho_bar);
+    if (!sphstab__finite(sim->wdp) || !(sim->wdp > 0.0) || !sphstab__finite(sim->r0))
+      return SPHSTAB_EDOM;
+  }
+  /* vn, xdot (M) and rdot, ras, cs (N); KDK: aprev, vt; PEC: xn, vh, xh,
+   * fa, fx, vp, xp (M) and drhon, drhoh, fr, drhop (N). */
+  if (P->integrator == SPHSTAB_INTEGRATOR_KDK)
+    nm += 2;
+  if (P->integrator == SPHSTAB_INTEGRATOR_PEC) {
+    nm += 7;
+    nn += 4;
+  }
+  if (!mul_size(M, nm, &bytes) || bytes > (size_t)-1 - nn * N || !mul_size(bytes + nn * N, sizeof(double), &bytes))
+    return SPHSTAB_ENOMEM;
+  sim->ibuf = b = (double *)calloc(1, bytes);
+  if (b == NULL)
+    return SPHSTAB_ENOMEM;
+  sim->vn = b;
+  sim->xdot = b + M;
+  b += 2 * M;
+  if (P->integrator == SPHSTAB_INTEGRATOR_KDK) {
+    sim->aprev = b;
+    sim->vt = b + M;
+    b += 2 * M;
+  }
+  if (P->integrator == SPHSTAB_INTEGRATOR_PEC) {
+    double **arr[7];
+    arr[0] = &sim->xn;
+    arr[1] = &sim->vh;
+    arr[2] = &sim->xh;
+    arr[3] = &sim->fa;
+    arr[4] = &sim->fx;
+    arr[5] = &sim->vp;
+    arr[6] = &sim->xp;
+    for (i = 0; i < 7; i++, b += M)
+      *arr[i] = b;
+    sim->drhon = b;
+    sim->drhoh = b + N;
+    sim->fr = b + 2 * N;
+    sim->drhop = b + 3 * N;
+    b += 4 * N;
+  }
+  sim->rdot = b;
+  sim->ras = b + N;
+  sim->cs = b + 2 * N;
+  return SPHSTAB_OK;
 }
 
 /* Summation density of every particle from the current positions (for
@@ -443,15 +871,42 @@ static int summation_now(sphstab_sim *sim)
   return SPHSTAB_OK;
 }
 
+/* The fields of issue 13 at their defaults (for the check below). */
+static void scheme_defaults(sphstab_params *q)
+{
+  sphstab_params d;
+  sphstab_params_init(&d);
+  q->as_epsilon = d.as_epsilon;
+  q->as_epsilon_c = d.as_epsilon_c;
+  q->as_n = d.as_n;
+  q->as_dp = d.as_dp;
+  q->as_frozen = d.as_frozen;
+  q->xsph_epsilon = d.xsph_epsilon;
+  q->eos = d.eos;
+  q->gamma = d.gamma;
+  q->background_pressure = d.background_pressure;
+  q->integrator = d.integrator;
+}
+
 /* The parameter check of the integrator: sphstab_params_check, except that
  * a 2D/3D set that the analysis of this version does not cover (ENOTSUP
  * for dim > 1, all other fields valid) is accepted when its 1D projection
- * is; then what the integrator itself does not run in 2D/3D is ENOTSUP. */
+ * is; then what the integrator itself does not run in 2D/3D is ENOTSUP.
+ * BYPASS (issue 13, until the analysis of the branch `schemes` is merged):
+ * the integrator runs the artificial stress, XSPH, the equations of state
+ * and the integrators that sphstab_params_check still calls ENOTSUP; the
+ * check has validated those fields (EINVAL and EDOM come before ENOTSUP)
+ * and the rest of the set is checked again with them at their defaults. */
 static int check_params(const sphstab_params *p, sphstab_boundary b)
 {
   int st = sphstab_params_check(p);
   if (st == SPHSTAB_OK && (int)b != SPHSTAB_PERIODIC && (int)b != SPHSTAB_FIXED_ENDS)
     return SPHSTAB_EINVAL;
+  if (st == SPHSTAB_ENOTSUP) {
+    sphstab_params q = *p;
+    scheme_defaults(&q);
+    st = sphstab_params_check(&q);
+  }
   if (st == SPHSTAB_ENOTSUP && p->dim > 1) {
     sphstab_params q = *p;
     q.dim = 1;
@@ -485,6 +940,8 @@ static sphstab_sim *alloc_nd(const sphstab_params *p, size_t n, int *status)
   sim->dim = (size_t)p->dim;
   sim->periodic = 1;
   st = sphstab__sim_nd_setup(sim);
+  if (st == SPHSTAB_OK)
+    st = scheme_setup(sim);
   if (st == SPHSTAB_OK)
     st = sphstab_sim_set_state(sim, NULL, NULL);
   if (st != SPHSTAB_OK) {
@@ -554,7 +1011,9 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_bounda
   sim->held = (unsigned char *)calloc(n, 1);
   sim->pair = (sphstab__pair *)malloc(sim->pcap * sizeof *sim->pair);
   sim->pgrad = (double *)malloc(sim->pcap * sizeof(double));
-  if (!sim->buf || !sim->rank || !sim->unwrap || !sim->held || !sim->pair || !sim->pgrad) {
+  sim->pw = (double *)malloc(sim->pcap * sizeof(double));
+  if (!sim->buf || !sim->rank || !sim->unwrap || !sim->held || !sim->pair || !sim->pgrad ||
+      !sim->pw) {
     st = SPHSTAB_ENOMEM;
     goto done;
   }
@@ -578,6 +1037,8 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_bounda
     st = SPHSTAB_EDOM;
     goto done;
   }
+  if ((st = scheme_setup(sim)) != SPHSTAB_OK)
+    goto done;
   st = sphstab_sim_set_state(sim, NULL, NULL);
 done:
   if (st != SPHSTAB_OK) {
@@ -599,6 +1060,8 @@ void sphstab_sim_free(sphstab_sim *sim)
   free(sim->held);
   free(sim->pair);
   free(sim->pgrad);
+  free(sim->pw);
+  free(sim->ibuf);
   sphstab__sim_nd_free(sim);
   free(sim);
 }
@@ -620,6 +1083,7 @@ int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
 {
   size_t i, a, d;
   double bound = 0.0;
+  int st;
   if (sim == NULL)
     return SPHSTAB_EINVAL;
   d = sim->dim;
@@ -638,8 +1102,10 @@ int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
   }
   sim->steps = 0;
   if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY)
-    return summation_now(sim);
-  return d > 1 ? sphstab__sim_nd_build(sim) : build(sim);
+    st = summation_now(sim);
+  else
+    st = d > 1 ? sphstab__sim_nd_build(sim) : build(sim);
+  return st == SPHSTAB_OK ? start_history(sim) : st;
 }
 
 int sphstab_sim_get_state(const sphstab_sim *sim, double *xi, double *v)

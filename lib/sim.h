@@ -50,6 +50,21 @@ struct sphstab_sim {
   double *buf;               /* one block for the per-particle arrays below */
   double *xi, *v, *rho, *sig, *acc, *tmp;
   double *drho;              /* continuity: the state rho - rho_bar (rho = rho_bar + drho) */
+  /* The schemes of issue 13 (one block, sim->ibuf; see sim.c's "Time
+   * integrators").  Per particle: the artificial stress R_I and the sound
+   * speed c_I of the last force pass. */
+  double *ibuf;
+  double *vn, *xn, *drhon;   /* the state after the step being formed (scratch) */
+  double *xdot, *rdot;       /* drift rate v + XSPH(v) and continuity rate of the last pass */
+  double *ras, *cs;          /* R_I, c_I */
+  double *aprev, *vt;        /* KDK: the stored a^{n-1}; the predicted velocity (scratch) */
+  double *vh, *xh, *drhoh;   /* PEC: the half state y^{n-1/2} */
+  double *fa, *fx, *fr;      /* PEC: F(y^{n-1/2}), valid when fprev_ok */
+  double *vp, *xp, *drhop;   /* PEC: the predicted y^{n+1/2} (scratch) */
+  int fprev_ok;
+  double wdp;                /* W(dp) of the artificial stress */
+  double r0;                 /* its frozen R0 = kappa(T) T / rho_bar^2 */
+  int as_on, xsph_on;        /* artificial stress, XSPH in use */
   double *xib;               /* displacements at the last build */
   double *key;               /* sort key: position on the line or ring */
   double *gap0;              /* lattice part of the gap from rank k to rank k + 1 */
@@ -59,24 +74,46 @@ struct sphstab_sim {
   unsigned char *held;
   sphstab__pair *pair;
   double *pgrad;             /* per pair dW/dx_I (continuity density) */
+  double *pw;                /* per pair W (XSPH; 2D/3D too) */
   size_t npair, pcap;
   int invalid;               /* the pair list is incomplete: rebuild */
   size_t steps, rebuilds;
 };
+
+/* The equation of state of p (sim.c): the stress sigma(rho) (positive in
+ * tension) and the sound speed c(rho) = sqrt(-sigma'(rho)) (0 where
+ * -sigma' is not positive); the linear EOS in today's expressions, bit for
+ * bit. */
+SPHSTAB_HIDDEN double sphstab__sim_stress(const sphstab_params *p, double rho);
+SPHSTAB_HIDDEN double sphstab__sim_sound(const sphstab_params *p, double rho);
+
+/* The artificial stress R_I of every particle from sig and rho (sim.c):
+ * the frozen R0 or kappa(sigma_I) sigma_I / rho_I^2. */
+SPHSTAB_HIDDEN void sphstab__sim_as_r(sphstab_sim *sim);
+
+/* The order of the scheme's state on one wave (sim.c): 2 dim, + 1 with
+ * continuity density; KDK + dim; PEC twice that.  The basis is the spec's
+ * order: v, x[, rho], then KDK's a or PEC's v, x[, rho] of the half state. */
+SPHSTAB_HIDDEN size_t sphstab__sim_order(const sphstab_sim *sim);
 
 /* 2D/3D (sim_nd.c).  setup: box, sites, uniform state and arrays of a
  * simulation whose p, k, n and dim are set (EDOM for a box too small for
  * the reach, ENOMEM, EINVAL); build: the cell list and pair list; stale: 1
  * if the list must be rebuilt; summation: m sum_J W of every particle
  * into rho; density: the estimator's densities (rebuilding if needed);
- * step: one leapfrog step (EBLOWUP: state unchanged); free: the 2D/3D
- * arrays. */
+ * forces: rebuild if needed, then the densities, stresses and
+ * accelerations at sim->xi, sim->drho, with sim->v in the viscosity (the
+ * pair data that rates needs is kept); rates: at the positions of the last
+ * forces pass, the drift rate v + XSPH(v) into xdot and the continuity
+ * rate into rdot (either may be NULL); free: the 2D/3D arrays. */
 SPHSTAB_HIDDEN int sphstab__sim_nd_setup(sphstab_sim *sim);
 SPHSTAB_HIDDEN int sphstab__sim_nd_build(sphstab_sim *sim);
 SPHSTAB_HIDDEN int sphstab__sim_nd_stale(const sphstab_sim *sim);
 SPHSTAB_HIDDEN void sphstab__sim_nd_summation(const sphstab_sim *sim, double *rho);
 SPHSTAB_HIDDEN int sphstab__sim_nd_density(sphstab_sim *sim, double *rho);
-SPHSTAB_HIDDEN int sphstab__sim_nd_step(sphstab_sim *sim);
+SPHSTAB_HIDDEN int sphstab__sim_nd_forces(sphstab_sim *sim);
+SPHSTAB_HIDDEN void sphstab__sim_nd_rates(const sphstab_sim *sim, const double *v, double *xdot,
+                                          double *rdot);
 SPHSTAB_HIDDEN void sphstab__sim_nd_free(sphstab_sim *sim);
 
 #endif

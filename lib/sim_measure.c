@@ -29,11 +29,15 @@ static void mode_trig(size_t k, size_t i, size_t n, double *c, double *s)
   *s = sin(a);
 }
 
-/* The state array of a field: positions, velocities, or the density
+/* The state array of a field: positions, velocities, the density
  * perturbation drho = rho - rho_bar of continuity (the only estimator where
- * the density is state; ENOTSUP otherwise). */
+ * the density is state), KDK's stored acceleration, PEC's half state;
+ * ENOTSUP for a field the scheme does not have. */
 static int field_of(const sphstab_sim *sim, sphstab_field field, double **f)
 {
+  int cont = sim->p.density == SPHSTAB_DENSITY_CONTINUITY;
+  int kdk = sim->p.integrator == SPHSTAB_INTEGRATOR_KDK;
+  int pec = sim->p.integrator == SPHSTAB_INTEGRATOR_PEC;
   switch (field) {
   case SPHSTAB_FIELD_POSITION:
     *f = sim->xi;
@@ -42,13 +46,97 @@ static int field_of(const sphstab_sim *sim, sphstab_field field, double **f)
     *f = sim->v;
     return SPHSTAB_OK;
   case SPHSTAB_FIELD_DENSITY:
-    if (sim->p.density != SPHSTAB_DENSITY_CONTINUITY)
-      return SPHSTAB_ENOTSUP;
     *f = sim->drho;
-    return SPHSTAB_OK;
+    return cont ? SPHSTAB_OK : SPHSTAB_ENOTSUP;
+  case SPHSTAB_FIELD_ACCELERATION:
+    *f = sim->aprev;
+    return kdk ? SPHSTAB_OK : SPHSTAB_ENOTSUP;
+  case SPHSTAB_FIELD_HALF_POSITION:
+    *f = sim->xh;
+    return pec ? SPHSTAB_OK : SPHSTAB_ENOTSUP;
+  case SPHSTAB_FIELD_HALF_VELOCITY:
+    *f = sim->vh;
+    return pec ? SPHSTAB_OK : SPHSTAB_ENOTSUP;
+  case SPHSTAB_FIELD_HALF_DENSITY:
+    *f = sim->drhoh;
+    return pec && cont ? SPHSTAB_OK : SPHSTAB_ENOTSUP;
   default:
     return SPHSTAB_EINVAL;
   }
+}
+
+static int is_density(sphstab_field f)
+{
+  return f == SPHSTAB_FIELD_DENSITY || f == SPHSTAB_FIELD_HALF_DENSITY;
+}
+
+static int is_position(sphstab_field f)
+{
+  return f == SPHSTAB_FIELD_POSITION || f == SPHSTAB_FIELD_HALF_POSITION;
+}
+
+/* A change of PEC's half state makes its F(y^{n-1/2}) stale. */
+static void touched(sphstab_sim *sim, sphstab_field f)
+{
+  if (f == SPHSTAB_FIELD_HALF_POSITION || f == SPHSTAB_FIELD_HALF_VELOCITY ||
+      f == SPHSTAB_FIELD_HALF_DENSITY)
+    sim->fprev_ok = 0;
+}
+
+/* The largest displacement a position field may hold. */
+static double position_bound(const sphstab_sim *sim)
+{
+  size_t a;
+  double bound = 0.0;
+  for (a = 0; a < sim->dim; a++)
+    bound = fmax(bound, SPHSTAB__XI_MAX_BOXES * sim->box[a]);
+  return bound;
+}
+
+int sphstab_sim_get_field(const sphstab_sim *sim, sphstab_field f, double *out)
+{
+  double *x;
+  size_t i, nc;
+  int st;
+  if (sim == NULL || out == NULL)
+    return SPHSTAB_EINVAL;
+  if ((st = field_of(sim, f, &x)) != SPHSTAB_OK)
+    return st;
+  if (is_density(f)) {
+    for (i = 0; i < sim->count; i++)
+      out[i] = sim->rho_bar + x[i];
+    return SPHSTAB_OK;
+  }
+  nc = sim->dim;
+  memcpy(out, x, sim->count * nc * sizeof *out);
+  return SPHSTAB_OK;
+}
+
+int sphstab_sim_set_field(sphstab_sim *sim, sphstab_field f, const double *in)
+{
+  double *x, bound;
+  size_t i, a, nc;
+  int st;
+  if (sim == NULL || in == NULL)
+    return SPHSTAB_EINVAL;
+  if ((st = field_of(sim, f, &x)) != SPHSTAB_OK)
+    return st;
+  nc = is_density(f) ? 1 : sim->dim;
+  bound = is_position(f) ? position_bound(sim) : DBL_MAX;
+  for (i = 0; i < sim->count; i++)
+    for (a = 0; a < nc; a++) {
+      double y = in[i * nc + a];
+      if (sim->held[i])
+        continue;
+      if (!(fabs(y) <= bound) || (is_density(f) && !(y > 0.0)))
+        return SPHSTAB_EDOM;
+    }
+  for (i = 0; i < sim->count; i++)
+    for (a = 0; a < nc; a++)
+      if (!sim->held[i])
+        x[i * nc + a] = is_density(f) ? in[i] - sim->rho_bar : in[i * nc + a];
+  touched(sim, f);
+  return SPHSTAB_OK;
 }
 
 int sphstab_sim_add_mode(sphstab_sim *sim, size_t k, double amplitude, double phase,
@@ -67,7 +155,7 @@ int sphstab_sim_add_mode(sphstab_sim *sim, size_t k, double amplitude, double ph
     return st;
   /* The state must stay representable: check every new value first, so
    * that a refused perturbation changes nothing. */
-  bound = field == SPHSTAB_FIELD_POSITION ? SPHSTAB__XI_MAX_BOXES * sim->L : DBL_MAX;
+  bound = is_position(field) ? SPHSTAB__XI_MAX_BOXES * sim->L : DBL_MAX;
   for (pass = 0; pass < 2; pass++) {
     for (i = 0; i < sim->n; i++) {
       double c, s, x;
@@ -82,9 +170,10 @@ int sphstab_sim_add_mode(sphstab_sim *sim, size_t k, double amplitude, double ph
         f[i] = x;
     }
   }
-  if (field == SPHSTAB_FIELD_DENSITY) {
+  touched(sim, field);
+  if (is_density(field)) {
     for (i = 0; i < sim->n; i++)
-      if (!(sim->rho_bar + sim->drho[i] > 0.0))
+      if (!(sim->rho_bar + f[i] > 0.0))
         return SPHSTAB_EDOM; /* (the state is then the caller's to reset) */
   }
   return SPHSTAB_OK;
@@ -108,7 +197,109 @@ static int same_scheme(const sphstab_params *a, const sphstab_params *b)
   return a->kernel == b->kernel && a->dim == b->dim && a->dx == b->dx && a->h == b->h &&
          a->mass == b->mass && a->rho0 == b->rho0 && a->bulk_modulus == b->bulk_modulus &&
          a->alpha == b->alpha && a->epsilon == b->epsilon && a->dt == b->dt &&
-         a->form == b->form && a->density == b->density && a->lattice == b->lattice;
+         a->form == b->form && a->density == b->density && a->lattice == b->lattice &&
+         a->as_epsilon == b->as_epsilon && a->as_epsilon_c == b->as_epsilon_c &&
+         a->as_n == b->as_n && a->as_dp == b->as_dp && a->as_frozen == b->as_frozen &&
+         a->xsph_epsilon == b->xsph_epsilon && a->eos == b->eos && a->gamma == b->gamma &&
+         a->background_pressure == b->background_pressure && a->integrator == b->integrator;
+}
+
+/* 1 if p is a scheme of version 0.2 (the leapfrog without remedies, the
+ * linear EOS), whose eigenmode starts are kept bit for bit. */
+static int plain_scheme(const sphstab_params *p)
+{
+  return p->as_epsilon == 0.0 && p->as_epsilon_c == 0.0 && p->xsph_epsilon == 0.0 &&
+         p->eos == SPHSTAB_EOS_LINEAR && p->integrator == SPHSTAB_INTEGRATOR_LEAPFROG;
+}
+
+static void wave_reduce(const sphstab_sim *sim, const long *nwave, unsigned long long w[3]);
+static void wave_trig(const sphstab_sim *sim, const unsigned long long w[3], size_t q, double *c,
+                      double *s, int *neutral);
+static int growing_eigenvector(const double *a, size_t n, double *vec);
+
+/* The largest order of a scheme's state: PEC with continuity in 3D. */
+#define MAX_ORDER 14
+
+/* Start on the eigenvector vec of the scheme's amplification matrix on the
+ * wave w (reduced), every component of the state scaled by sc: the
+ * positions, velocities and accelerations as cos(k.X) patterns, the
+ * densities (basis -i drho) as -vec sin(k.X).  EDOM (nothing changed) if a
+ * value is not representable; ENOMEM. */
+static int set_from_eigenvector(sphstab_sim *sim, const unsigned long long w[3], const double *vec,
+                                double sc)
+{
+  size_t d = sim->dim, M = sim->count * d, N = sim->count, q, a, i, next;
+  int cont = sim->p.density == SPHSTAB_DENSITY_CONTINUITY, st;
+  double *buf, *cq, *sq, bound = position_bound(sim);
+  buf = (double *)malloc((2 * M + 2 * N) * sizeof *buf);
+  if (buf == NULL)
+    return SPHSTAB_ENOMEM;
+  cq = buf + 2 * M;
+  sq = cq + N;
+  for (q = 0; q < N; q++) {
+    int neutral;
+    wave_trig(sim, w, q, &cq[q], &sq[q], &neutral);
+  }
+  /* Every value first: a start that cannot be represented changes nothing.
+   * Index i of the basis: b = i mod (2d [+1]) within its half (PEC has two:
+   * y^n, y^{n-1/2}); d <= b < 2d a position, b = 2d a density. */
+  next = 2 * d + (cont ? 1 : 0);
+  for (i = 0; i < sphstab__sim_order(sim); i++) {
+    double top = fabs(sc * vec[i]);
+    size_t b = i % next;
+    int kdk_a = sim->p.integrator == SPHSTAB_INTEGRATOR_KDK && i >= next;
+    if (!sphstab__finite(sc * vec[i]) || (!kdk_a && cont && b == 2 * d && !(top < sim->rho_bar)) ||
+        (!kdk_a && b >= d && b < 2 * d && !(top <= bound))) {
+      free(buf);
+      return SPHSTAB_EDOM;
+    }
+  }
+  for (q = 0; q < N; q++)
+    for (a = 0; a < d; a++) {
+      buf[q * d + a] = sc * vec[d + a] * cq[q];
+      buf[M + q * d + a] = sc * vec[a] * cq[q];
+    }
+  st = sphstab_sim_set_state(sim, buf, buf + M);
+  for (q = 0; st == SPHSTAB_OK && q < N; q++) {
+    if (cont)
+      sim->drho[q] = -sc * vec[2 * d] * sq[q];
+    for (a = 0; a < d; a++) {
+      if (sim->p.integrator == SPHSTAB_INTEGRATOR_KDK)
+        sim->aprev[q * d + a] = sc * vec[next + a] * cq[q];
+      if (sim->p.integrator == SPHSTAB_INTEGRATOR_PEC) {
+        sim->vh[q * d + a] = sc * vec[next + a] * cq[q];
+        sim->xh[q * d + a] = sc * vec[next + d + a] * cq[q];
+      }
+    }
+    if (cont && sim->p.integrator == SPHSTAB_INTEGRATOR_PEC)
+      sim->drhoh[q] = -sc * vec[next + 2 * d] * sq[q];
+  }
+  sim->fprev_ok = 0;
+  free(buf);
+  return st;
+}
+
+/* The general start of set_eigenmode(_k): the growing eigenvector of the
+ * scene's matrix A (order m) at the reduced wave w; its position part
+ * scaled to length |amplitude| (1D: to +|amplitude|). */
+static int start_general(sphstab_sim *sim, const unsigned long long w[3], const double *A, size_t m,
+                         double amplitude)
+{
+  double vec[MAX_ORDER], un = 0.0;
+  size_t a, d = sim->dim;
+  int st;
+  if (m != sphstab__sim_order(sim))
+    return SPHSTAB_EINVAL;
+  if ((st = growing_eigenvector(A, m, vec)) != SPHSTAB_OK)
+    return st;
+  for (a = 0; a < d; a++)
+    un += vec[d + a] * vec[d + a];
+  un = sqrt(un);
+  if (!(un > 0.0))
+    return SPHSTAB_EDOM; /* a pure velocity or density mode */
+  if (d == 1 && vec[1] < 0.0)
+    un = -un;
+  return set_from_eigenvector(sim, w, vec, fabs(amplitude) / un);
 }
 
 int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size_t k,
@@ -128,6 +319,18 @@ int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size
   if (!same_scheme(&sp, &sim->p))
     return SPHSTAB_EINVAL;
   theta = k == sim->n - k ? SPHSTAB__PI : 2.0 * SPHSTAB__PI * (double)k / (double)sim->n;
+  if (!plain_scheme(&sim->p)) {
+    double A[MAX_ORDER * MAX_ORDER];
+    unsigned long long w[3] = {0, 0, 0};
+    size_t m = 0;
+    long nw = (long)k;
+    if (sphstab_scene_order(scene) > MAX_ORDER)
+      return SPHSTAB_EINVAL;
+    if ((st = sphstab_amplification(scene, theta, A, &m)) != SPHSTAB_OK)
+      return st;
+    wave_reduce(sim, &nw, w);
+    return start_general(sim, w, A, m, amplitude);
+  }
   st = sphstab_rs(scene, theta, &r, &sv);
   if (st != SPHSTAB_OK)
     return st;
@@ -196,7 +399,7 @@ int sphstab_sim_mode_amplitude(const sphstab_sim *sim, size_t k, sphstab_field f
   w = (k == 0 || k == n - k) ? 1.0 / (double)n : 2.0 / (double)n;
   *c = w * sc;
   *s = w * ss;
-  if (field == SPHSTAB_FIELD_DENSITY && k == 0)
+  if (is_density(field) && k == 0)
     *c += sim->rho_bar; /* the mean of rho = rho_bar + drho */
   return SPHSTAB_OK;
 }
@@ -319,7 +522,7 @@ static void wave_trig(const sphstab_sim *sim, const unsigned long long w[3], siz
 static int field_nd(const sphstab_sim *sim, sphstab_field field, double **f, size_t *nc)
 {
   int st = field_of(sim, field, f);
-  *nc = field == SPHSTAB_FIELD_DENSITY ? 1 : sim->dim;
+  *nc = is_density(field) ? 1 : sim->dim;
   return st;
 }
 
@@ -345,17 +548,17 @@ int sphstab_sim_add_wave(sphstab_sim *sim, const long *nwave, const double *e, d
   const double *dir;
   size_t nc, q, a, d;
   int st, pass;
-  if (sim == NULL || nwave == NULL || (e == NULL && f != SPHSTAB_FIELD_DENSITY))
+  if (sim == NULL || nwave == NULL || (e == NULL && !is_density(f)))
     return SPHSTAB_EINVAL;
   if ((st = field_nd(sim, f, &x, &nc)) != SPHSTAB_OK)
     return st;
   d = sim->dim;
-  dir = f == SPHSTAB_FIELD_DENSITY ? &one : e;
+  dir = is_density(f) ? &one : e;
   if (!sphstab__finite(amplitude) || !sphstab__finite(phase) || !direction_ok(dir, nc, &e2))
     return SPHSTAB_EDOM;
   for (a = 0; a < d; a++)
     bound = fmax(bound, SPHSTAB__XI_MAX_BOXES * sim->box[a]);
-  if (f != SPHSTAB_FIELD_POSITION)
+  if (!is_position(f))
     bound = DBL_MAX;
   wave_reduce(sim, nwave, w);
   cp = cos(phase);
@@ -372,14 +575,14 @@ int sphstab_sim_add_wave(sphstab_sim *sim, const long *nwave, const double *e, d
       pat = amplitude * (c * cp - s * sp); /* cos(k.X + phase) */
       for (a = 0; a < nc; a++) {
         double y = x[q * nc + a] + pat * dir[a];
-        if (pass == 0 && (!(fabs(y) <= bound) ||
-                          (f == SPHSTAB_FIELD_DENSITY && !(sim->rho_bar + y > 0.0))))
+        if (pass == 0 && (!(fabs(y) <= bound) || (is_density(f) && !(sim->rho_bar + y > 0.0))))
           return SPHSTAB_EDOM;
         if (pass == 1)
           x[q * nc + a] = y;
       }
     }
   }
+  touched(sim, f);
   return SPHSTAB_OK;
 }
 
@@ -391,12 +594,11 @@ int sphstab_sim_wave_amplitude(const sphstab_sim *sim, const long *nwave, const 
   const double *dir;
   size_t nc, q, a;
   int st, all_neutral = 1;
-  if (sim == NULL || nwave == NULL || c == NULL || s == NULL ||
-      (e == NULL && f != SPHSTAB_FIELD_DENSITY))
+  if (sim == NULL || nwave == NULL || c == NULL || s == NULL || (e == NULL && !is_density(f)))
     return SPHSTAB_EINVAL;
   if ((st = field_nd(sim, f, &x, &nc)) != SPHSTAB_OK)
     return st;
-  dir = f == SPHSTAB_FIELD_DENSITY ? &one : e;
+  dir = is_density(f) ? &one : e;
   if (!direction_ok(dir, nc, &e2))
     return SPHSTAB_EDOM;
   wave_reduce(sim, nwave, w);
@@ -427,7 +629,7 @@ int sphstab_sim_wave_amplitude(const sphstab_sim *sim, const long *nwave, const 
     *c = (sss * sfc - scs * sfs) / (e2 * det);
     *s = (scc * sfs - scs * sfc) / (e2 * det);
   }
-  if (f == SPHSTAB_FIELD_DENSITY) {
+  if (is_density(f)) {
     int zero = 1;
     for (a = 0; a < sim->dim; a++)
       zero &= w[a] == 0;
@@ -444,7 +646,7 @@ int sphstab_sim_wave_amplitude(const sphstab_sim *sim, const long *nwave, const 
  * eigenvalue is complex or LAPACK fails. */
 static int growing_eigenvector(const double *a, size_t n, double *vec)
 {
-  double m[49], re[7], im[7], vr[49];
+  double m[MAX_ORDER * MAX_ORDER], re[MAX_ORDER], im[MAX_ORDER], vr[MAX_ORDER * MAX_ORDER];
   size_t i, best = 0;
   lapack_int info;
   memcpy(m, a, n * n * sizeof *m);
@@ -467,7 +669,7 @@ int sphstab_sim_set_eigenmode_k(sphstab_sim *sim, const sphstab_scene *scene, co
 {
   sphstab_params sp;
   unsigned long long w[3];
-  double theta[3], A[49], vec[7], un = 0.0, *xv;
+  double theta[3], A[MAX_ORDER * MAX_ORDER], vec[MAX_ORDER], un = 0.0, *xv;
   size_t d, m = 0, a, q, M;
   int st, zero = 1;
   if (sim == NULL || scene == NULL || nwave == NULL)
@@ -489,9 +691,13 @@ int sphstab_sim_set_eigenmode_k(sphstab_sim *sim, const sphstab_scene *scene, co
   }
   if (zero)
     return SPHSTAB_EDOM; /* k = 0 is a translation, not a mode */
+  if (sphstab_scene_order(scene) > MAX_ORDER)
+    return SPHSTAB_EINVAL;
   st = sphstab_amplification_k(scene, theta, A, &m);
   if (st != SPHSTAB_OK)
     return st;
+  if (!plain_scheme(&sim->p))
+    return start_general(sim, w, A, m, amplitude);
   if (m < 2 * d || m > 7)
     return SPHSTAB_EINVAL;
   if ((st = growing_eigenvector(A, m, vec)) != SPHSTAB_OK)

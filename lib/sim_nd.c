@@ -17,7 +17,12 @@
  *   summation: rho_I = m sum_J W(r_IJ), J = I included,
  *   continuity: d rho_I / dt = sum_J m (v_I - v_J).grad_I W, stored as the
  *   deviation drho = rho - rho_bar,
- *   leapfrog v^{n+1/2} = v^{n-1/2} + dt a^n, x^{n+1} = x^n + dt v^{n+1/2}.
+ *   leapfrog v^{n+1/2} = v^{n-1/2} + dt a^n, x^{n+1} = x^n + dt v^{n+1/2};
+ * and the schemes of issue 13 as in 1D (sim.c): the artificial stress
+ * (R_I + R_J) f_IJ^n in F_IJ with f = W(r)/W(dp) of the d-dimensional
+ * kernel, XSPH in the drift, the equations of state, KDK and PEC (the time
+ * integrators are sim.c's, for every dimension; this file gives them the
+ * force pass and the rates).
  *
  * Box: n conventional cells of the lattice per side (lib/lattice.h: edges
  * and basis in units of dx), periodic.  Particle I sits at its site X_I
@@ -119,7 +124,7 @@ static int uniform_state(sphstab_sim *sim, const sphstab__lattice *L, double *nn
   sphstab__kernel_f(sim->k, (int)d, 0.0, f);
   sim->w0 = sim->wnorm * f[0];
   sim->rho_bar = sim->p.mass * (sim->w0 + sum);
-  sim->c_bar = sqrt(sim->p.bulk_modulus * sim->p.rho0) / sim->rho_bar;
+  sim->c_bar = sphstab__sim_sound(&sim->p, sim->rho_bar);
   *nneigh = (double)cnt;
   return SPHSTAB_OK;
 }
@@ -156,8 +161,8 @@ static int make_sites(sphstab_sim *sim, const sphstab__lattice *L)
   return SPHSTAB_OK;
 }
 
-/* Grow the pair list (and its gradients) to hold pair np; ENOMEM (list
- * marked invalid) if it cannot. */
+/* Grow the pair list (and its gradients and kernel values) to hold pair
+ * np; ENOMEM (list marked invalid) if it cannot. */
 static int pair_room(sphstab_sim *sim, size_t np)
 {
   size_t cap, d = dimof(sim);
@@ -165,7 +170,7 @@ static int pair_room(sphstab_sim *sim, size_t np)
   double *gr;
   if (np < sim->pcap)
     return SPHSTAB_OK;
-  if (sim->pcap > ((size_t)-1 / (sizeof *q + d * sizeof *gr) - 16) / 2) {
+  if (sim->pcap > ((size_t)-1 / (sizeof *q + (d + 1) * sizeof *gr) - 16) / 2) {
     sim->invalid = 1;
     return SPHSTAB_ENOMEM;
   }
@@ -174,11 +179,14 @@ static int pair_room(sphstab_sim *sim, size_t np)
   if (q != NULL)
     sim->pnd = q;
   gr = q ? (double *)realloc(sim->gnd, cap * d * sizeof *gr) : NULL;
+  if (gr != NULL)
+    sim->gnd = gr;
+  gr = gr ? (double *)realloc(sim->pw, cap * sizeof *gr) : NULL;
   if (gr == NULL) {
     sim->invalid = 1;
     return SPHSTAB_ENOMEM;
   }
-  sim->gnd = gr;
+  sim->pw = gr;
   sim->pcap = cap;
   return SPHSTAB_OK;
 }
@@ -345,19 +353,32 @@ void sphstab__sim_nd_summation(const sphstab_sim *sim, double *rho)
     rho[i] *= sim->p.mass;
 }
 
-/* Accelerations a^n into acc (count x dim) from rho, xi and v^{n-1/2};
- * for continuity density each pair's grad_I W is kept. */
+/* f^n of the artificial stress: n = 4 (the default) by two squarings. */
+static double as_pow(double f, double n)
+{
+  double f2 = f * f;
+  return n == 4.0 ? f2 * f2 : pow(f, n);
+}
+
+/* Accelerations a^n into acc (count x dim) from rho, xi and the velocity
+ * sim->v in the viscosity; for continuity density each pair's grad_I W is
+ * kept, for XSPH its W. */
 static void accelerations(sphstab_sim *sim)
 {
   const sphstab_params *P = &sim->p;
   size_t d = dimof(sim), N = sim->count, i, p, a;
-  double m = P->mass, K = P->bulk_modulus, hi = 1.0 / P->h, c1 = sim->wnorm * hi;
+  double m = P->mass, hi = 1.0 / P->h, c1 = sim->wnorm * hi;
   double rb2 = 1.0 / (sim->rho_bar * sim->rho_bar), ah = P->alpha * P->h;
-  double eh2 = P->epsilon * P->h * P->h, sq = sqrt(K * P->rho0);
+  double eh2 = P->epsilon * P->h * P->h;
   int visc = P->alpha > 0.0, approach = sim->visc == SPHSTAB_VISC_APPROACH;
   int cont = P->density == SPHSTAB_DENSITY_CONTINUITY;
   for (i = 0; i < N; i++)
-    sim->sig[i] = -K * ((sim->rho[i] - P->rho0) / sim->rho[i]);
+    sim->sig[i] = sphstab__sim_stress(P, sim->rho[i]);
+  if (visc)
+    for (i = 0; i < N; i++)
+      sim->cs[i] = sphstab__sim_sound(P, sim->rho[i]);
+  if (sim->as_on)
+    sphstab__sim_as_r(sim);
   for (i = 0; i < N * d; i++)
     sim->acc[i] = 0.0;
   for (p = 0; p < sim->npair; p++) {
@@ -371,6 +392,8 @@ static void accelerations(sphstab_sim *sim)
     if (cont)
       for (a = 0; a < d; a++)
         sim->gnd[p * d + a] = g[a];
+    if (sim->xsph_on)
+      sim->pw[p] = sim->wnorm * f[0];
     if (f[1] == 0.0 && f[0] == 0.0)
       continue; /* outside the support (the list has a skin) */
     ri = sim->rho[I];
@@ -384,7 +407,7 @@ static void accelerations(sphstab_sim *sim)
         if (P->form == SPHSTAB_FORM_PAPER)
           rc = sim->rho_bar * sim->c_bar;
         else
-          rc = 0.5 * (ri + rj) * 0.5 * (sq / ri + sq / rj);
+          rc = 0.5 * (ri + rj) * 0.5 * (sim->cs[I] + sim->cs[J]);
         Q = ah * rc * vx / (rr * rr + eh2);
       }
     }
@@ -405,6 +428,11 @@ static void accelerations(sphstab_sim *sim)
       fji = (sim->sig[I] + Q) * rb2;
       break;
     }
+    if (sim->as_on) { /* (R_I + R_J) f^n, in every form */
+      double t = (sim->ras[I] + sim->ras[J]) * as_pow(sim->wnorm * f[0] / sim->wdp, P->as_n);
+      fij += t;
+      fji += t;
+    }
     for (a = 0; a < d; a++) {
       sim->acc[I * d + a] += m * fij * g[a];
       sim->acc[J * d + a] -= m * fji * g[a];
@@ -412,52 +440,39 @@ static void accelerations(sphstab_sim *sim)
   }
 }
 
-/* 1 if every new velocity and displacement is finite and in range, and
- * every density finite. */
-static int update_ok(const sphstab_sim *sim)
-{
-  size_t d = dimof(sim), i, a;
-  double dt = sim->p.dt, xmax = 0.0;
-  for (a = 0; a < d; a++)
-    xmax = fmax(xmax, SPHSTAB__XI_MAX_BOXES * sim->box[a]);
-  for (i = 0; i < sim->count; i++) {
-    if (!sphstab__finite(sim->rho[i]))
-      return 0;
-    for (a = 0; a < d; a++) {
-      double vn = sim->v[i * d + a] + dt * sim->acc[i * d + a];
-      double xn = sim->xi[i * d + a] + dt * vn;
-      if (!sphstab__finite(vn) || !(fabs(xn) <= xmax))
-        return 0;
-    }
-  }
-  return 1;
-}
-
-/* Continuity: drho^{n+1} = drho^n + dt sum_J m (v_I - v_J)^{n+1/2}.grad_I W
- * (x^n); EBLOWUP (nothing written) if a new value is not finite. */
-static int continuity_update(sphstab_sim *sim)
+void sphstab__sim_nd_rates(const sphstab_sim *sim, const double *v, double *xdot, double *rdot)
 {
   size_t d = dimof(sim), N = sim->count, i, p, a;
-  double dt = sim->p.dt, m = sim->p.mass;
-  for (i = 0; i < N; i++)
-    sim->tmp[i] = 0.0;
-  for (p = 0; p < sim->npair; p++) {
-    const sphstab__pair_nd *q = &sim->pnd[p];
-    double s = 0.0;
-    for (a = 0; a < d; a++) {
-      double vi = sim->v[q->i * d + a] + dt * sim->acc[q->i * d + a];
-      double vj = sim->v[q->j * d + a] + dt * sim->acc[q->j * d + a];
-      s += (vi - vj) * sim->gnd[p * d + a];
+  double m = sim->p.mass, ex = sim->p.xsph_epsilon;
+  if (xdot) {
+    /* XSPH: v_I + eps_x sum_J (m / rho_bar_IJ) (v_J - v_I) W_IJ. */
+    memcpy(xdot, v, N * d * sizeof *xdot);
+    for (p = 0; p < sim->npair; p++) {
+      const sphstab__pair_nd *q = &sim->pnd[p];
+      double c;
+      if (sim->pw[p] == 0.0)
+        continue;
+      c = ex * m * sim->pw[p] / (0.5 * (sim->rho[q->i] + sim->rho[q->j]));
+      for (a = 0; a < d; a++) {
+        double dv = v[q->j * d + a] - v[q->i * d + a];
+        xdot[q->i * d + a] += c * dv;
+        xdot[q->j * d + a] -= c * dv;
+      }
     }
-    sim->tmp[q->i] += m * s;
-    sim->tmp[q->j] += m * s;
   }
-  for (i = 0; i < N; i++)
-    if (!sphstab__finite(sim->drho[i] + dt * sim->tmp[i]))
-      return SPHSTAB_EBLOWUP;
-  for (i = 0; i < N; i++)
-    sim->drho[i] += dt * sim->tmp[i];
-  return SPHSTAB_OK;
+  if (rdot) {
+    /* Continuity: sum_J m (v_I - v_J).grad_I W at the pass's positions. */
+    for (i = 0; i < N; i++)
+      rdot[i] = 0.0;
+    for (p = 0; p < sim->npair; p++) {
+      const sphstab__pair_nd *q = &sim->pnd[p];
+      double s = 0.0;
+      for (a = 0; a < d; a++)
+        s += (v[q->i * d + a] - v[q->j * d + a]) * sim->gnd[p * d + a];
+      rdot[q->i] += m * s;
+      rdot[q->j] += m * s;
+    }
+  }
 }
 
 /* The densities of the estimator into rho. */
@@ -482,24 +497,13 @@ int sphstab__sim_nd_density(sphstab_sim *sim, double *rho)
   return SPHSTAB_OK;
 }
 
-int sphstab__sim_nd_step(sphstab_sim *sim)
+int sphstab__sim_nd_forces(sphstab_sim *sim)
 {
-  size_t i, M = sim->count * dimof(sim);
-  double dt = sim->p.dt;
   int st;
   if (sphstab__sim_nd_stale(sim) && (st = sphstab__sim_nd_build(sim)) != SPHSTAB_OK)
     return st;
   densities(sim);
   accelerations(sim);
-  if (!update_ok(sim))
-    return SPHSTAB_EBLOWUP;
-  if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY && (st = continuity_update(sim)) != SPHSTAB_OK)
-    return st;
-  for (i = 0; i < M; i++) {
-    sim->v[i] += dt * sim->acc[i];
-    sim->xi[i] += dt * sim->v[i];
-  }
-  sim->steps++;
   return SPHSTAB_OK;
 }
 
@@ -556,12 +560,13 @@ int sphstab__sim_nd_setup(sphstab_sim *sim)
   sim->held = (unsigned char *)calloc(N, 1);
   /* Half of the neighbours per particle, plus room for some clumping. */
   np = (size_t)(0.5 * nneigh + 2.0);
-  if (!mul_size(N, np, &sim->pcap) || sim->pcap > (size_t)-1 / (sizeof *sim->pnd + d * sizeof(double)))
+  if (!mul_size(N, np, &sim->pcap) || sim->pcap > (size_t)-1 / (sizeof *sim->pnd + (d + 1) * sizeof(double)))
     return SPHSTAB_ENOMEM;
   sim->pnd = (sphstab__pair_nd *)malloc(sim->pcap * sizeof *sim->pnd);
   sim->gnd = (double *)malloc(sim->pcap * d * sizeof(double));
+  sim->pw = (double *)malloc(sim->pcap * sizeof(double));
   if (!sim->buf || !sim->X || !sim->g || !sim->cstart || !sim->cidx || !sim->held || !sim->pnd ||
-      !sim->gnd)
+      !sim->gnd || !sim->pw)
     return SPHSTAB_ENOMEM;
   sim->cof = sim->cidx + N;
   sim->xi = sim->buf;

@@ -24,6 +24,22 @@ extern "C" {
  * so that perturbations of 1e-10 dx survive on long chains.  It computes SPH
  * sums only; it never calls the linearisation.
  *
+ * It runs the artificial stress, XSPH, the equations of state and the time
+ * integrators of sphstab_params as docs/api.md ("Schemes") defines them.
+ * The state of each integrator (what set_state, get_state, the fields and
+ * the analysis' amplification matrix mean), in the basis order of
+ * sphstab_amplification(_k):
+ *   LEAPFROG  (v^{n-1/2}, x^n [, rho^n]);
+ *   KDK       (v^{n-1/2}, x^n [, rho^n], a^{n-1}): the stored acceleration is
+ *             SPHSTAB_FIELD_ACCELERATION; set_state computes a^{-1} =
+ *             a(x^0, v^{-1/2}, rho^0) (one force pass);
+ *   PEC       (y^n, y^{n-1/2}), y = (v, x [, rho]): the velocity of the state
+ *             is synchronous (v^n, not v^{n-1/2}); the half state is
+ *             SPHSTAB_FIELD_HALF_*; set_state sets y^{-1/2} = y^0.
+ * get_state, sphstab_sim_momentum(_k) and the RECORD_VELOCITY records give
+ * the state's velocity (v^{n-1/2} for LEAPFROG and KDK, v^n for PEC);
+ * sphstab_sim_synchronous_velocity gives v^n for every integrator.
+ *
  * Boundaries: SPHSTAB_PERIODIC (chain length L = n dx; needs
  * L > 2 (kappa h + dx/4) + dx) and SPHSTAB_FIXED_ENDS (the particles within
  * one support of each end, i dx < kappa h from either end, are held in place
@@ -37,12 +53,13 @@ typedef enum { SPHSTAB_PERIODIC, SPHSTAB_FIXED_ENDS } sphstab_boundary;
 sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_boundary b, int *status);
 void sphstab_sim_free(sphstab_sim *sim);
 
-/* xi: displacement from site i dx; v: velocity at t - dt/2; NULL means zero.
- * Resets the time to 0 and, for continuity density, sets rho by summation
- * over the new positions.  Held particles keep xi = v = 0.  SPHSTAB_EDOM
- * for a non-finite value or a displacement larger than 2^20 box lengths
- * (n dx): the largest the integrator represents (a step that would make
- * one ends with SPHSTAB_EBLOWUP). */
+/* xi: displacement from site i dx; v: velocity at t - dt/2 (PEC: at t);
+ * NULL means zero.  Resets the time to 0 and, for continuity density, sets
+ * rho by summation over the new positions; then the integrator's history
+ * as sphstab_sim_restart does.  Held particles keep xi = v = 0.
+ * SPHSTAB_EDOM for a non-finite value or a displacement larger than 2^20
+ * box lengths (n dx): the largest the integrator represents (a step that
+ * would make one ends with SPHSTAB_EBLOWUP). */
 int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v);
 int sphstab_sim_get_state(const sphstab_sim *sim, double *xi, double *v); /* NULL outputs skipped */
 
@@ -70,7 +87,22 @@ int sphstab_sim_set_density(sphstab_sim *sim, const double *rho); /* continuity 
 typedef enum { SPHSTAB_VISC_ALWAYS, SPHSTAB_VISC_APPROACH } sphstab_viscosity;
 int sphstab_sim_set_viscosity(sphstab_sim *sim, sphstab_viscosity mode);
 
-/* Total momentum m sum v_i (at t - dt/2); 1D only (NaN in 2D/3D). */
+/* The integrator's history from the current state, as for a first step:
+ * KDK's stored acceleration = a(x, v, rho) of the state (one force pass;
+ * SPHSTAB_EBLOWUP, nothing changed, if it is not finite), PEC's half state
+ * = the state; nothing for the leapfrog.  The step count is kept.  (The
+ * perturbations, set_density and set_field change their field only.) */
+int sphstab_sim_restart(sphstab_sim *sim);
+
+/* The synchronous velocity v^n at the current time (count x dim): the
+ * state's for PEC; for LEAPFROG and KDK v^{n-1/2} + (dt/2) a^n =
+ * (v^{n-1/2} + v^{n+1/2}) / 2 with the acceleration the next step will use
+ * (one force pass; the state is unchanged; EBLOWUP, nothing written, if it
+ * is not finite). */
+int sphstab_sim_synchronous_velocity(sphstab_sim *sim, double *v);
+
+/* Total momentum m sum v_i of the state's velocity (at t - dt/2; PEC: at
+ * t); 1D only (NaN in 2D/3D). */
 double sphstab_sim_momentum(const sphstab_sim *sim);
 /* Its dim components into p. */
 int sphstab_sim_momentum_k(const sphstab_sim *sim, double *p);
@@ -84,10 +116,26 @@ int sphstab_sim_box(const sphstab_sim *sim, double *length);
 /* Perturbations and measurement (built on the integrator's public calls)   */
 
 typedef enum {
-  SPHSTAB_FIELD_POSITION, /* xi */
-  SPHSTAB_FIELD_VELOCITY, /* v */
-  SPHSTAB_FIELD_DENSITY   /* rho, the state of continuity density (only there) */
+  SPHSTAB_FIELD_POSITION,      /* xi */
+  SPHSTAB_FIELD_VELOCITY,      /* v */
+  SPHSTAB_FIELD_DENSITY,       /* rho, the state of continuity density (only there) */
+  SPHSTAB_FIELD_ACCELERATION,  /* KDK only: the stored acceleration a^{n-1} (dim components) */
+  SPHSTAB_FIELD_HALF_POSITION, /* PEC only: the half state y^{n-1/2}: xi, */
+  SPHSTAB_FIELD_HALF_VELOCITY, /* v, */
+  SPHSTAB_FIELD_HALF_DENSITY,  /* rho (continuity only) */
+  SPHSTAB_FIELD_COUNT
 } sphstab_field;
+
+/* The values of a field: count x dim (positions, velocities, the
+ * acceleration) or count (densities: rho itself, not its deviation), in
+ * the order of get_state.  ENOTSUP for a field the scheme does not have,
+ * EINVAL for an unknown field or NULL.  set_field changes that field only
+ * (the step count is kept; a change of PEC's half state makes the next step
+ * recompute F(y^{n-1/2})); held particles keep their values; EDOM, nothing
+ * changed, for a non-finite value, a displacement beyond 2^20 box lengths
+ * or a density <= 0. */
+int sphstab_sim_get_field(const sphstab_sim *sim, sphstab_field f, double *out);
+int sphstab_sim_set_field(sphstab_sim *sim, sphstab_field f, const double *in);
 
 /* Add amplitude cos(theta i + phase), theta = 2 pi k / n, to a field of the
  * free particles (k <= n/2). */
@@ -98,8 +146,11 @@ int sphstab_sim_kick(sphstab_sim *sim, size_t i, double dv);
 /* Start on the growing eigenvector of the scene's amplification matrix at
  * theta = 2 pi k / n (the eigenvalue of largest modulus, which must be real,
  * else SPHSTAB_EDOM), scaled so that the position amplitude is |amplitude|.
- * Periodic chains only.  Uses the analysis to choose the initial state; the
- * integrator itself never does. */
+ * Periodic chains only.  With the artificial stress, XSPH, another EOS or
+ * integrator, every component of the scheme's state is set from the
+ * eigenvector of sphstab_amplification (densities as -w sin, the rest as
+ * cos patterns; its order must be the scheme's, else EINVAL).  Uses the
+ * analysis to choose the initial state; the integrator itself never does. */
 int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size_t k,
                               double amplitude);
 
@@ -141,9 +192,12 @@ int sphstab_sim_wave_amplitude(const sphstab_sim *sim, const long *nwave, const 
  * (sphstab_amplification_k) at theta_a = k_a dx, k_a = 2 pi nwave[a] /
  * box_a: the real eigenvalue of largest modulus (a complex one is EDOM),
  * its position part scaled to length |amplitude|, as a cos(k.X) pattern
- * (continuity: the density by summation, set_state's).  The scene must
- * describe the same scheme (EINVAL otherwise); k = 0 is EDOM.  Uses the
- * analysis to choose the initial state; the integrator never does. */
+ * (continuity: the density by summation, set_state's).  With the artificial
+ * stress, XSPH, another EOS or integrator, every component of the scheme's
+ * state comes from the eigenvector (densities as -w sin(k.X)).  The scene
+ * must describe the same scheme (EINVAL otherwise, or if the matrix's order
+ * is not the scheme's); k = 0 is EDOM.  Uses the analysis to choose the
+ * initial state; the integrator never does. */
 int sphstab_sim_set_eigenmode_k(sphstab_sim *sim, const sphstab_scene *scene, const long *nwave,
                                 double amplitude);
 
