@@ -432,12 +432,13 @@ int sphstab_sim_record(sphstab_sim *sim, size_t nsteps, sphstab_record what, siz
     }
   }
   w = (index == 0 || index == n - index) ? 1.0 / (double)n : 2.0 / (double)n;
-  f = (what == SPHSTAB_RECORD_VELOCITY || what == SPHSTAB_RECORD_MODE_VELOCITY) ? sim->v : sim->xi;
   if (done)
     *done = 0;
   for (s = 0; s <= nsteps; s++) {
     if (s > 0 && (st = sphstab_sim_step(sim, 1)) != SPHSTAB_OK)
       break;
+    /* The state's arrays after the step (PEC commits by swapping them). */
+    f = (what == SPHSTAB_RECORD_VELOCITY || what == SPHSTAB_RECORD_MODE_VELOCITY) ? sim->v : sim->xi;
     if (mode) {
       double sum = 0.0;
       for (i = 0; i < n; i++)

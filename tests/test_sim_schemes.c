@@ -778,6 +778,50 @@ static void test_blowup(void)
   test_end();
 }
 
+/* sphstab_sim_record against stepping and reading the state, for every
+ * integrator (PEC commits a step by swapping the state's arrays: a record
+ * that kept the old ones would repeat values every other step). */
+static void test_record(void)
+{
+  size_t ii, w, s;
+  test_begin("record = step and get_state, every integrator and quantity");
+  for (ii = 0; ii < 3; ii++)
+    for (w = 0; w < 4; w++) {
+      scase c;
+      sphstab_sim *s1, *s2;
+      double x[2 * 24], out[13], got[24], gv[24], cc, sn;
+      size_t done = 0;
+      make_case(&c, 1, SPHSTAB_LATTICE_CHAIN, "cubic", 1.3, -0.02, SPHSTAB_FORM_SYMMETRIC,
+                SPHSTAB_DENSITY_SUMMATION, 24);
+      c.p.integrator = (sphstab_integrator)ii;
+      s1 = sphstab_sim_alloc(&c.p, c.n, SPHSTAB_PERIODIC, NULL);
+      s2 = sphstab_sim_alloc(&c.p, c.n, SPHSTAB_PERIODIC, NULL);
+      noisy_state(&c, 24, x, x + 24);
+      sphstab_sim_set_state(s1, x, x + 24);
+      sphstab_sim_set_state(s2, x, x + 24);
+      check_int(sphstab_sim_record(s1, 12, (sphstab_record)w, 5, out, &done), SPHSTAB_OK, "record");
+      check_int((int)done, 12, "12 steps recorded");
+      for (s = 0; s <= 12; s++) {
+        double want;
+        if (s > 0)
+          sphstab_sim_step(s2, 1);
+        sphstab_sim_get_state(s2, got, gv);
+        if (w == SPHSTAB_RECORD_VELOCITY)
+          want = gv[5];
+        else if (w == SPHSTAB_RECORD_DISPLACEMENT)
+          want = got[5];
+        else {
+          sphstab_sim_mode_amplitude(s2, 5, w == SPHSTAB_RECORD_MODE_POSITION ? SPHSTAB_FIELD_POSITION : SPHSTAB_FIELD_VELOCITY, &cc, &sn);
+          want = cc;
+        }
+        check_rel(out[s], want, 16 * DBL_EPSILON, "integrator %zu quantity %zu step %zu", ii, w, s);
+      }
+      sphstab_sim_free(s1);
+      sphstab_sim_free(s2);
+    }
+  test_end();
+}
+
 int main(void)
 {
   test_oracle();
@@ -788,5 +832,6 @@ int main(void)
   test_restart_sync();
   test_refused();
   test_blowup();
+  test_record();
   return check_summary();
 }
