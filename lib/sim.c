@@ -442,8 +442,9 @@ static void swap(double **a, double **b)
  *             the next step recomputes it (one extra force pass).
  *
  * Every new value is formed in scratch arrays and checked before any is
- * committed (EBLOWUP leaves the state as it was); committing swaps
- * pointers within sim->ibuf or copies.
+ * committed (EBLOWUP leaves the state as it was).  Committing copies into
+ * the state's arrays (xi, v, drho keep their addresses outside a step) and
+ * swaps PEC's own arrays (half state, F) within sim->ibuf.
  */
 
 /* 1 if, for every free particle, the new velocities vn are finite, the new
@@ -620,14 +621,16 @@ static int step_pec(sphstab_sim *sim)
   pec_advance(sim, dt, sim->acc, sim->xdot, sim->rdot, sim->vn, sim->xn, sim->drhon);
   if (!pec_ok(sim, sim->vn, sim->xn, sim->drhon))
     return SPHSTAB_EBLOWUP;
-  swap(&sim->v, &sim->vn);
-  swap(&sim->xi, &sim->xn);
+  /* The state is copied (its arrays keep their addresses outside a step);
+   * the half state and F, the scheme's own, are swapped. */
+  memcpy(sim->v, sim->vn, sim->count * sim->dim * sizeof *sim->v);
+  memcpy(sim->xi, sim->xn, sim->count * sim->dim * sizeof *sim->xi);
   swap(&sim->vh, &sim->vp);
   swap(&sim->xh, &sim->xp);
   swap(&sim->fa, &sim->acc);
   swap(&sim->fx, &sim->xdot);
   if (cont) {
-    swap(&sim->drho, &sim->drhon);
+    memcpy(sim->drho, sim->drhon, sim->count * sizeof *sim->drho);
     swap(&sim->drhoh, &sim->drhop);
     swap(&sim->fr, &sim->rdot);
   }

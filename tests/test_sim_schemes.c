@@ -21,6 +21,11 @@
  */
 
 #define TOL_EPS 1000.0
+
+/* SPHSTAB_TEST_QUICK in the environment (make valgrind): in the oracle
+ * test, one integrator and remedy per (form, density, EOS) cell in every
+ * dimension, as 3D always does: the same code paths, fewer repetitions. */
+static int quick;
 #define SPHSTAB_NAN_TEST (0.0 / 0.0)
 
 typedef struct {
@@ -430,7 +435,7 @@ static void test_oracle(void)
               scase c;
               double e;
               /* 3D: one integrator and remedy per (form, density, EOS) cell. */
-              if (geo[ig].dim == 3 && (ii != (f + dn + ie) % 3 || ir != (f + ie) % 2))
+              if ((geo[ig].dim == 3 || quick) && (ii != (f + dn + ie) % 3 || ir != (f + ie) % 2))
                 continue;
               make_case(&c, geo[ig].dim, geo[ig].lat, geo[ig].kernel, geo[ig].hdx,
                         ie == 2 ? 0.0 : (ir ? -0.04 : 0.03), (sphstab_form)f, (sphstab_density)dn,
@@ -824,6 +829,7 @@ static void test_record(void)
 
 int main(void)
 {
+  quick = getenv("SPHSTAB_TEST_QUICK") != NULL;
   test_oracle();
   test_kdk_leapfrog();
   test_momentum();
