@@ -1,0 +1,365 @@
+/* sch_jacobian.c: the integrator's one-step Jacobian = sphstab_amplification(_k) for every scheme of issue 13, and each remedy's own term, in 1D and on every lattice. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "nd_cases.h"
+#include "sch_harness.h"
+
+/*
+ * Issue 13, "What it must show": for every kernel, form, density, h/dx
+ * {1.3, 1.7, 2.2}, strain +-0.02, alpha {0, 0.5}, artificial stress
+ * {off, eps 0.2, eps 0.3} x {per-particle, frozen R} with n = 4, XSPH
+ * {0, 0.5}, each EOS and each integrator, the Jacobian of one step of the
+ * integrator (tests/sch_harness.h) equals sphstab_amplification_k to 1e-8
+ * of the matrix norm, on the chain and on every lattice (the waves of
+ * tests/nd_cases.h: a zone-boundary point, a second symmetry point, an
+ * oblique wave; 1D: theta = pi, 5 and 13 of 48).
+ *
+ * The settings of a case beyond the issue's list, fixed so that each
+ * takes part: per-particle R with eps_c = eps/2 (active in compression),
+ * frozen R with eps_c = 0 (the artificial stress then inert in
+ * compression: its difference must vanish exactly); the Tait EOS with
+ * gamma 7 and P_b = 0.013 K, the polytrope with gamma 1.4 (always in
+ * compression: P > 0); dp = dx.
+ *
+ * The remedy's own term: for a case with the artificial stress (or XSPH),
+ * the Jacobian and the matrix without it (the same case, as_epsilon =
+ * as_epsilon_c = 0, or xsph_epsilon = 0) are subtracted from those with
+ * it; the differences agree to DIFF_TOL of the difference's size.  Why
+ * DIFF_TOL = 1e-5: the two Jacobians share the base state and all but the
+ * remedy's operations, so most of their round-off cancels in the
+ * difference; measured against a test-local linearisation of the spec
+ * (not part of the tree) over the stratified subset, the worst error of a
+ * difference was 8.8e-9 of its size on the chain (11232 differences) and
+ * 8.9e-7 in 2D/3D (FCC, a difference of 9e-5 ||A||; 117 differences), so
+ * 1e-5 leaves a factor of ten; a missing, mis-signed or mis-scaled remedy
+ * term is an O(1) error of the difference.  Where the matrices do not
+ * differ at all (inert artificial stress) the Jacobians must not differ
+ * either, to SAME_TOL = 1e-12 of ||A|| (measured: exactly 0; they are
+ * computed by the same operations but a term (R_I + R_J) f^n = 0 added to
+ * each pair factor).
+ *
+ * Why the harness's eps is 1e-6 (not the 5e-8 of tests/nd_harness.h):
+ * with the polytrope the background stress is about rho c^2 / gamma, 35 to
+ * 50 times that of the linear EOS at 2% strain, and the round-off of the
+ * force sums divided by eps reached 6.5e-8 of ||A|| at eps = 5e-8 (KDK,
+ * theta = pi, where the kernel sums cancel); at eps = 1e-6 the worst error
+ * over the whole 1D product is 2.9e-9 (4e-6: 3.3e-9, the O(eps^2)
+ * truncation appearing).  The leak (the response outside the wave) is
+ * then second order, about 20 eps relative: LEAK_TOL = 1e-3 still fails a
+ * linear response outside the wave, which is O(1).
+ *
+ * Usage: sch_jacobian [--full] [--1d | --nd] [--defaults]
+ *   (none)      the stratified subset (make test-simschemes): 1D, every
+ *               (kernel, form, density) cell with every one of the 90
+ *               scheme settings (5 artificial stress x 2 XSPH x 3 EOS x 3
+ *               integrators), h/dx, strain, alpha and the wave cycled;
+ *               2D/3D, each of the 90 scheme settings once, the lattice,
+ *               kernel, form, density, h/dx, strain, alpha and wave cycled
+ *               so that every value of each appears and every lattice meets
+ *               every integrator, EOS, XSPH and artificial-stress setting.
+ *   --full      1D: the whole product (103680 cases of three waves); 2D/3D:
+ *               every lattice x form x density x the 90 scheme settings
+ *               (3600 cases), kernel, h/dx, strain, alpha and the wave
+ *               cycled (the whole 2D/3D product, 1036800 Jacobians of up to
+ *               14 columns on boxes of up to 1000 particles, would take
+ *               days).
+ *   --defaults  the same cases with every new field at its default (the
+ *               harness on a branch where the analysis of the new schemes
+ *               does not exist yet); also SCH_DEFAULTS=1 in the environment.
+ * Each part prints its case count and worst errors.
+ */
+
+#define JAC_TOL 1e-8
+#define DIFF_TOL 1e-5
+#define SAME_TOL 1e-12
+#define LEAK_TOL 1e-3
+
+static const sphstab_form forms[] = {SPHSTAB_FORM_PAPER, SPHSTAB_FORM_ASYMMETRIC,
+                                     SPHSTAB_FORM_SYMMETRIC, SPHSTAB_FORM_DIFFERENCE};
+static const double hs[] = {1.3, 1.7, 2.2}, strains[] = {-0.02, 0.02}, alphas[] = {0.0, 0.5};
+static const double as_eps[5] = {0.0, 0.2, 0.2, 0.3, 0.3};
+static const int as_frz[5] = {0, 0, 1, 0, 1};
+static int defaults_only;
+
+/* The scheme setting s = 0..89: artificial stress s % 5, XSPH (s / 5) % 2,
+ * EOS (s / 10) % 3, integrator s / 30. */
+static schh_scheme scheme_of(size_t s)
+{
+  schh_scheme sc;
+  size_t ias = s % 5, ie = (s / 10) % 3;
+  memset(&sc, 0, sizeof sc);
+  sc.as_epsilon = as_eps[ias];
+  sc.as_frozen = as_frz[ias];
+  sc.as_epsilon_c = as_frz[ias] ? 0.0 : 0.5 * as_eps[ias];
+  sc.xsph_epsilon = (s / 5) % 2 ? 0.5 : 0.0;
+  sc.eos = (sphstab_eos)ie;
+  sc.gamma = ie == SPHSTAB_EOS_POLYTROPE ? 1.4 : 7.0;
+  sc.background_pressure = ie == SPHSTAB_EOS_TAIT ? 0.013 : 0.0;
+  sc.integrator = (sphstab_integrator)(s / 30);
+  return sc;
+}
+
+/* The reference: the analysis' amplification matrix of the case. */
+static int reference_matrix(const ndh_case *cs, sphstab_sim *sim, double *A, size_t *m)
+{
+  double th[3];
+  int st;
+  sphstab_scene *sc = sphstab_scene_alloc(&cs->p, &st);
+  if (sc == NULL)
+    return st;
+  ndh_theta(cs, sim, th);
+  st = sphstab_amplification_k(sc, th, A, m);
+  sphstab_scene_free(sc);
+  return st;
+}
+
+typedef struct {
+  size_t cases, jacobians, diffs;
+  double worst, wleak, wdiff, wsame, smallest;
+} tally;
+
+/* How often each value of each setting ran (the stratified subset's
+ * promise: every value appears): kernel, form, density, h, strain, alpha,
+ * wave, lattice (chain = 5), scheme. */
+static size_t seen[9][90];
+
+/* The Jacobian and the matrix of a case at one wave (*ok 0 on failure). */
+static int measure(const ndh_case *cs, sphstab_sim *sim, double *J, double *A, size_t *m, int *mask,
+                   double *leak)
+{
+  size_t ma = 0;
+  int st = reference_matrix(cs, sim, A, &ma);
+  if (st != SPHSTAB_OK) {
+    check_int(st, SPHSTAB_OK, "the analysis of the case (%s)", sphstab_strerror(st));
+    return 0;
+  }
+  st = schh_jacobian(sim, cs, J, m, mask, leak);
+  check_int(st, SPHSTAB_OK, "the Jacobian");
+  check_true(st != SPHSTAB_OK || ma == *m, "the matrix's order %zu is the scheme's %zu", ma, *m);
+  return st == SPHSTAB_OK && ma == *m;
+}
+
+/* One case: kernel ik, form f, density d (1, 2: summation, continuity;
+ * 0 neighbour, 1D), h, strain, alpha, scheme s, the waves iw0 .. iw1 - 1,
+ * on lattice il (or the chain for il < 0). */
+static void run_case(int il, size_t ik, size_t f, size_t d, size_t ih, size_t is, size_t ia,
+                     size_t s, size_t iw0, size_t iw1, tally *t)
+{
+  const ndc_lattice *L = il >= 0 ? &ndc_lattices[il] : NULL;
+  const sphstab_kernel *k = sphstab_kernel_get(ik);
+  schh_scheme sc, s0;
+  ndh_case cs, c0;
+  sphstab_sim *sim, *sim0 = NULL;
+  size_t iw, m, m0, r;
+  int st, mask[14];
+  char what[200];
+  if (defaults_only)
+    s = 0; /* the same cases with the scheme of version 0.2 */
+  sc = scheme_of(s);
+  st = schh_setup(&cs, k, L ? L->dim : 1, L ? L->l : SPHSTAB_LATTICE_CHAIN, hs[ih], strains[is],
+                  alphas[ia], forms[f], (sphstab_density)d, L ? L->mult : 48, &sc);
+  check_int(st, SPHSTAB_OK, "setup");
+  if (st != SPHSTAB_OK)
+    return;
+  if (L == NULL && cs.n < 48)
+    cs.n = 48;
+  sim = sphstab_sim_alloc(&cs.p, cs.n, SPHSTAB_PERIODIC, &st);
+  check_true(sim != NULL, "sim (%s)", sphstab_strerror(st));
+  if (sim == NULL)
+    return;
+  t->cases++;
+  seen[0][ik]++;
+  seen[1][f]++;
+  seen[2][d]++;
+  seen[3][ih]++;
+  seen[4][is]++;
+  seen[5][ia]++;
+  seen[7][il >= 0 ? (size_t)il : 5]++;
+  seen[8][s]++;
+  for (iw = iw0; iw < iw1; iw++)
+    seen[6][iw]++;
+  for (iw = iw0; iw < iw1; iw++) {
+    double J[196], A[196], J0[196], A0[196], leak, e, l0;
+    int rem;
+    if (L)
+      ndc_wave((size_t)il, iw, cs.n, cs.nw);
+    else {
+      static const long w1[3] = {24, 5, 13};
+      cs.nw[0] = w1[iw];
+      cs.nw[1] = cs.nw[2] = 0;
+    }
+    snprintf(what, sizeof what, "%s %s form %zu density %zu h/dx %g strain %g alpha %g AS %g%s XSPH %g EOS %d %s wave %zu",
+             L ? L->name : "chain", sphstab_kernel_name(k), f, d, hs[ih], strains[is], alphas[ia],
+             sc.as_epsilon, sc.as_frozen ? " frozen" : "", sc.xsph_epsilon, (int)sc.eos,
+             sc.integrator == SPHSTAB_INTEGRATOR_LEAPFROG ? "leapfrog" : sc.integrator == SPHSTAB_INTEGRATOR_KDK ? "KDK" : "PEC", iw);
+    if (!measure(&cs, sim, J, A, &m, mask, &leak))
+      continue;
+    e = schh_error(J, A, m, mask);
+    t->jacobians++;
+    t->worst = fmax(t->worst, e);
+    check_abs(e, 0, JAC_TOL, "%s", what);
+    if (!ndh_on_edge(sim, &cs)) {
+      t->wleak = fmax(t->wleak, leak);
+      check_abs(leak, 0, LEAK_TOL, "leak %s", what);
+    }
+    /* Each remedy's own term: 0 the artificial stress, 1 XSPH. */
+    for (rem = 0; rem < 2; rem++) {
+      double size, de;
+      if (rem == 0 ? sc.as_epsilon == 0.0 : sc.xsph_epsilon == 0.0)
+        continue;
+      s0 = sc;
+      if (rem == 0)
+        s0.as_epsilon = s0.as_epsilon_c = 0.0;
+      else
+        s0.xsph_epsilon = 0.0;
+      c0 = cs;
+      schh_setup(&c0, k, L ? L->dim : 1, L ? L->l : SPHSTAB_LATTICE_CHAIN, hs[ih], strains[is],
+                 alphas[ia], forms[f], (sphstab_density)d, L ? L->mult : 48, &s0);
+      c0.n = cs.n;
+      memcpy(c0.nw, cs.nw, sizeof c0.nw);
+      sim0 = sphstab_sim_alloc(&c0.p, c0.n, SPHSTAB_PERIODIC, &st);
+      if (sim0 == NULL || !measure(&c0, sim0, J0, A0, &m0, mask, &l0) || m0 != m) {
+        check_true(0, "the case without the remedy: %s", what);
+        sphstab_sim_free(sim0);
+        continue;
+      }
+      de = schh_diff_error(J, J0, A, A0, m, mask, &size);
+      t->diffs++;
+      if (size > 0.0) {
+        t->wdiff = fmax(t->wdiff, de);
+        t->smallest = t->smallest == 0.0 ? size : fmin(t->smallest, size);
+        check_abs(de, 0, DIFF_TOL, "%s term (size %.3g of ||A||): %s", rem ? "XSPH" : "artificial stress", size, what);
+      } else {
+        t->wsame = fmax(t->wsame, de);
+        check_abs(de, 0, SAME_TOL, "inert %s: %s", rem ? "XSPH" : "artificial stress", what);
+      }
+      for (r = 0; r < m * m; r++)
+        J0[r] = A0[r] = 0.0;
+      sphstab_sim_free(sim0);
+      sim0 = NULL;
+    }
+  }
+  sphstab_sim_free(sim);
+}
+
+static void report(const char *name, const tally *t)
+{
+  printf("  %s: %zu cases, %zu Jacobians, worst %.3g of the norm (tolerance %g), worst leak %.3g;\n"
+         "    %zu remedy differences, worst %.3g of their size (tolerance %g; smallest size %.3g of "
+         "||A||), inert ones within %.3g of ||A||\n",
+         name, t->cases, t->jacobians, t->worst, JAC_TOL, t->wleak, t->diffs, t->wdiff, DIFF_TOL,
+         t->smallest, t->wsame);
+  check_true(t->jacobians > 0, "%s: not vacuous", name);
+}
+
+/* 1D: the stratified subset or the whole product. */
+static void chain(int full)
+{
+  size_t ik, f, d, ih, is, ia, s, cell = 0;
+  tally t;
+  memset(&t, 0, sizeof t);
+  test_begin(full ? "1D Jacobian = sphstab_amplification, every scheme, the whole product (1e-8)"
+                  : "1D Jacobian = sphstab_amplification, every scheme, stratified (1e-8)");
+  for (ik = 0; ik < sphstab_kernel_count(); ik++)
+    for (f = 0; f < 4; f++)
+      for (d = 0; d < 3; d++)
+        for (s = 0; s < 90; s++, cell++) {
+          if (full) {
+            for (ih = 0; ih < 3; ih++)
+              for (is = 0; is < 2; is++)
+                for (ia = 0; ia < 2; ia++)
+                  run_case(-1, ik, f, d, ih, is, ia, s, 0, 3, &t);
+          } else {
+            /* h, strain, alpha and the wave cycle with periods 3, 2, 2
+             * (offset) and 3 (offset) over the cells. */
+            run_case(-1, ik, f, d, cell % 3, (cell / 3) % 2, (cell + cell / 2) % 2, s,
+                     (cell + cell / 3) % 3, (cell + cell / 3) % 3 + 1, &t);
+          }
+        }
+  report("chain", &t);
+  test_end();
+}
+
+/* 2D/3D: the stratified subset or the product over lattice, form, density
+ * and scheme. */
+static void lattices(int full)
+{
+  size_t s, il, f, d, n = 0;
+  tally t[NDC_NLAT];
+  memset(t, 0, sizeof t);
+  test_begin(full ? "2D/3D Jacobian = sphstab_amplification_k, every scheme, lattice x form x density x scheme (1e-8)"
+                  : "2D/3D Jacobian = sphstab_amplification_k, every scheme, stratified (1e-8)");
+  if (full) {
+    for (il = 0; il < NDC_NLAT; il++)
+      for (f = 0; f < 4; f++)
+        for (d = 1; d < 3; d++)
+          for (s = 0; s < 90; s++, n++)
+            run_case((int)il, (n * 3 + n / 7) % 8, f, d, n % 3, (n / 3) % 2, (n + n / 2) % 2, s,
+                     (n + n / 3) % 3, (n + n / 3) % 3 + 1, &t[il]);
+  } else {
+    /* Case s: the integrator s % 3 and j = s / 3 = 0..29 the artificial
+     * stress j % 5, XSPH (j / 5) % 2, EOS j / 10 (scheme_of's order), so
+     * every scheme setting runs once; the lattice (j / 5 + 2 (s % 3)) % 5
+     * then meets every integrator, EOS, XSPH and artificial-stress value
+     * (j = a + 5 t: the lattice (t + 2 i) % 5 runs over all five as t does);
+     * the rest cycle with periods prime to those. */
+    for (s = 0; s < 90; s++) {
+      size_t j = s / 3, sch = (s % 3) * 30 + j, il2 = (j / 5 + 2 * (s % 3)) % NDC_NLAT;
+      run_case((int)il2, (s * 3 + s / 8) % 8, (s + s / 4) % 4, 1 + (s / 2) % 2, s % 3, (s / 6) % 2,
+               (s / 5) % 2, sch, (s + s / 3) % 3, (s + s / 3) % 3 + 1, &t[il2]);
+    }
+  }
+  for (il = 0; il < NDC_NLAT; il++)
+    report(ndc_lattices[il].name, &t[il]);
+  test_end();
+}
+
+/* Every value of every setting ran (the densities of 2D/3D are 1 and 2;
+ * the chain adds 0). */
+static void coverage(int one, int nd)
+{
+  static const size_t count[9] = {8, 4, 3, 3, 2, 2, 3, 6, 90};
+  static const char *name[9] = {"kernel", "form", "density", "h/dx", "strain", "alpha", "wave",
+                                "lattice", "scheme setting"};
+  size_t a, v;
+  test_begin("coverage: every value of every setting ran");
+  for (a = 0; a < 9; a++)
+    for (v = 0; v < count[a]; v++) {
+      if ((a == 2 && v == 0 && !one) || (a == 7 && ((v == 5 && !one) || (v < 5 && !nd))))
+        continue;
+      if (defaults_only && a == 8 && v > 0)
+        continue;
+      check_true(seen[a][v] > 0, "%s value %zu ran (%zu times)", name[a], v, seen[a][v]);
+    }
+  test_end();
+}
+
+int main(int argc, char **argv)
+{
+  int full = 0, one = 1, nd = 1, i;
+  const char *env = getenv("SCH_DEFAULTS");
+  defaults_only = env != NULL && strcmp(env, "1") == 0;
+  for (i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "--full") == 0)
+      full = 1;
+    else if (strcmp(argv[i], "--1d") == 0)
+      nd = 0;
+    else if (strcmp(argv[i], "--nd") == 0)
+      one = 0;
+    else if (strcmp(argv[i], "--defaults") == 0)
+      defaults_only = 1;
+    else {
+      fprintf(stderr, "usage: %s [--full] [--1d | --nd] [--defaults]\n", argv[0]);
+      return 2;
+    }
+  }
+  if (one)
+    chain(full);
+  if (nd)
+    lattices(full);
+  coverage(one, nd);
+  return check_summary();
+}
