@@ -267,10 +267,13 @@ static inline double schh_error(const double *J, const double *A, size_t m, cons
 }
 
 /* The remedy's own term: max |(J1 - J0) - (A1 - A0)| / max |A1 - A0| over
- * the measured columns (*size: max |A1 - A0| / ||A1||_inf; when A1 = A0
- * exactly the error is max |J1 - J0| / ||A1||_inf). */
+ * the measured columns (*size: max |A1 - A0| / ||A1||_inf; when
+ * max |A1 - A0| is at most inert ||A1||_inf, a difference of round-off
+ * that is no remedy term, the error is max |(J1 - J0) - (A1 - A0)| /
+ * ||A1||_inf). */
 static inline double schh_diff_error(const double *J1, const double *J0, const double *A1,
-                                     const double *A0, size_t m, const int *mask, double *size)
+                                     const double *A0, size_t m, const int *mask, double inert,
+                                     double *size)
 {
   size_t i, j;
   double err = 0.0, dA = 0.0, norm = 0.0;
@@ -286,7 +289,7 @@ static inline double schh_diff_error(const double *J1, const double *J0, const d
     norm = fmax(norm, row);
   }
   *size = dA / norm;
-  return dA > 0.0 ? err / dA : err / norm;
+  return dA > inert * norm ? err / dA : err / norm;
 }
 
 #endif

@@ -39,7 +39,13 @@
  * differ at all (inert artificial stress) the Jacobians must not differ
  * either, to SAME_TOL = 1e-12 of ||A|| (measured: exactly 0; they are
  * computed by the same operations but a term (R_I + R_J) f^n = 0 added to
- * each pair factor).
+ * each pair factor).  The analysis builds a scene with a remedy by the
+ * general scheme matrix (lib/schemes.c) and one without it by the
+ * leapfrog's own expressions, so an inert artificial stress can leave the
+ * matrices different by round-off (measured up to 1.8e-17 of ||A||, 2D/3D
+ * with continuity density): a difference of at most SAME_TOL of ||A|| is
+ * no remedy term, and is held to the inert rule (the Jacobians' difference
+ * within SAME_TOL of ||A||), not divided by its own round-off size.
  *
  * Why the harness's eps is 1e-6 (not the 5e-8 of tests/nd_harness.h):
  * with the polytrope the background stress is about rho c^2 / gamma, 35 to
@@ -226,9 +232,9 @@ static void run_case(int il, size_t ik, size_t f, size_t d, size_t ih, size_t is
         sphstab_sim_free(sim0);
         continue;
       }
-      de = schh_diff_error(J, J0, A, A0, m, mask, &size);
+      de = schh_diff_error(J, J0, A, A0, m, mask, SAME_TOL, &size);
       t->diffs++;
-      if (size > 0.0) {
+      if (size > SAME_TOL) {
         t->wdiff = fmax(t->wdiff, de);
         t->smallest = t->smallest == 0.0 ? size : fmin(t->smallest, size);
         check_abs(de, 0, DIFF_TOL, "%s term (size %.3g of ||A||): %s", rem ? "XSPH" : "artificial stress", size, what);
