@@ -18,6 +18,8 @@ const char *map_option_of(const options *o, const char *field)
   size_t i;
   if (field == NULL)
     return NULL;
+  if (map_scheme_option_of(field) != NULL)
+    return map_scheme_option_of(field);
   if (strcmp(field, "rho0") == 0 || strcmp(field, "bulk_modulus") == 0) {
     if (o->action == ACT_REPORT)
       return (o->given & GIVEN_STRESS) ? "--stress and --sound-speed" : "--at-strain";
@@ -58,13 +60,16 @@ void map_explain_failure(const options *o, const task_result *r)
   char where[256], h[40], e[40], t[40];
   const sphstab_kernel *k = map_kernel(o, r->iy);
   double hdx = map_hdx(o, r->ix), strain = map_strain(o, r->iy);
-  sphstab_params p = map_params(o, k, hdx, strain, 1.0);
+  sphstab_params p = map_params(o, k, hdx, strain, 1.0, r->iy);
+  const char *row = o->map == MAP_THETA                 ? ", theta = "
+                    : o->map == MAP_AS_EPSILON          ? ", as_epsilon = "
+                    : o->map == MAP_BACKGROUND_PRESSURE ? ", background pressure = "
+                                                        : "";
   map_format_double(h, sizeof h, hdx);
   map_format_double(e, sizeof e, strain);
   map_format_double(t, sizeof t, map_y(o, r->iy));
   snprintf(where, sizeof where, "the scene of kernel %s at h/dx = %s, strain = %s%s%s",
-           sphstab_kernel_name(k), h, e, o->map == MAP_THETA ? ", theta = " : "",
-           o->map == MAP_THETA ? t : "");
+           sphstab_kernel_name(k), h, e, row, *row ? t : "");
   map_explain_params(o, &p, r->status, where);
 }
 
@@ -76,7 +81,8 @@ int map_validate(const options *o, task_result *res)
     long iy0 = o->map == MAP_KERNEL ? t / o->nx : 0;
     long iy1 = o->map == MAP_KERNEL ? iy0 + 1 : o->ny;
     for (iy = iy0; iy < iy1; iy++) {
-      sphstab_params p = map_params(o, map_kernel(o, iy), map_hdx(o, ix), map_strain(o, iy), 1.0);
+      sphstab_params p =
+          map_params(o, map_kernel(o, iy), map_hdx(o, ix), map_strain(o, iy), 1.0, iy);
       int st = sphstab_params_check(&p);
       if (st != SPHSTAB_OK) {
         res->status = st;
@@ -113,12 +119,16 @@ int map_check_work(const options *o, long threads)
     const sphstab_kernel *k = map_kernel(o, iy);
     double hdx = map_hdx(o, ix), plan = 0.0, per_cell = 0.0,
            rows = o->map == MAP_KERNEL ? 1.0 : (double)o->ny;
-    sphstab_params p = map_params(o, k, hdx, map_strain(o, iy), 1.0);
+    /* The last row: on --map as-epsilon the one with artificial stress. */
+    sphstab_params p = map_params(o, k, hdx, map_strain(o, iy), 1.0,
+                                  o->map == MAP_KERNEL ? iy : o->ny - 1);
     const double *theta = map_one_mode(o) ? &pi : NULL; /* the cost model reads no mode */
     if (sphstab_cell_cost(&p, theta, map_mask(o), &plan, &per_cell) == SPHSTAB_OK)
       total += plan + rows * per_cell;
     most = hdx > most ? hdx : most;
   }
+  if (o->with_remedy)
+    total *= 2.0; /* the map without the remedy too */
   secs = total * SECONDS_PER_TERM / (double)(threads > 0 ? threads : 1);
   if (secs <= o->max_time)
     return 0;

@@ -58,7 +58,7 @@ double map_strain(const options *o, long iy)
 }
 
 sphstab_params map_params(const options *o, const sphstab_kernel *k, double hdx, double strain,
-                          double rho)
+                          double rho, long iy)
 {
   sphstab_params p;
   sphstab_params_init(&p);
@@ -75,6 +75,7 @@ sphstab_params map_params(const options *o, const sphstab_kernel *k, double hdx,
   p.dt = 1.0;
   p.form = o->form;
   p.density = o->density;
+  map_scheme_params(o, iy, &p);
   return p;
 }
 
@@ -88,12 +89,21 @@ unsigned map_mask(const options *o)
 }
 
 /* The stress state of strain on sc (K = 1) with dt from the CFL number
- * (which needs the state's sound speed first); *c is that sound speed. */
+ * (which needs the state's sound speed first); *c is that sound speed.  On
+ * the schemes' maps the row's as_epsilon or background pressure first. */
 static int set_state(const options *o, sphstab_scene *sc, double hdx, double strain, double rho,
-                     double *c)
+                     long iy, double *c)
 {
   sphstab_params p;
-  int st = sphstab_scene_set_material(sc, rho * (1.0 - strain), 1.0);
+  int st;
+  if (map_rows_are_schemes(o)) {
+    if ((st = sphstab_scene_get_params(sc, &p)) != SPHSTAB_OK)
+      return st;
+    map_scheme_params(o, iy, &p);
+    if ((st = sphstab_scene_set_params(sc, &p)) != SPHSTAB_OK)
+      return st;
+  }
+  st = sphstab_scene_set_material(sc, rho * (1.0 - strain), 1.0);
   if (st != SPHSTAB_OK || (st = sphstab_scene_get_params(sc, &p)) != SPHSTAB_OK)
     return st;
   *c = sphstab_scene_sound_speed(sc);
@@ -150,39 +160,62 @@ static int rows_are_modes(const options *o)
  * writes only its own cells. */
 long map_task_count(const options *o) { return o->map == MAP_KERNEL ? o->nx * o->ny : o->nx; }
 
-static int run_task(const options *o, long t, cell *cells, task_result *res)
+/* Rows iy0..iy1-1 of column ix of the map of o, into the cells or, for the
+ * half without the remedy of --with-remedy, into their fields of it. */
+static int run_half(const options *o, long ix, long iy0, long iy1, int without, cell *cells,
+                    task_result *res)
 {
-  long ix = o->map == MAP_KERNEL ? t % o->nx : t;
-  long iy0 = o->map == MAP_KERNEL ? t / o->nx : 0;
-  long iy1 = o->map == MAP_KERNEL ? iy0 + 1 : o->ny, iy;
   double hdx = map_hdx(o, ix), rho, c = 0.0;
-  sphstab_params p = map_params(o, map_kernel(o, iy0), hdx, 0.0, 1.0);
+  sphstab_params p = map_params(o, map_kernel(o, iy0), hdx, 0.0, 1.0, iy0);
   unsigned what = map_mask(o);
   sphstab_scene *sc;
   int st = SPHSTAB_OK, one = map_one_mode(o);
+  long iy;
 
-  res->ix = ix;
-  res->iy = iy0;
   if ((sc = sphstab_scene_alloc(&p, &st)) == NULL)
     return res->status = st;
   rho = sphstab_scene_density(sc);
   if (rows_are_modes(o))
-    st = set_state(o, sc, hdx, o->at_strain, rho, &c);
+    st = set_state(o, sc, hdx, o->at_strain, rho, iy0, &c);
   for (iy = iy0; iy < iy1 && st == SPHSTAB_OK; iy++) {
     sphstab_cell lc;
     double theta[3];
     res->iy = iy;
     if (!rows_are_modes(o) &&
-        (st = set_state(o, sc, hdx, map_strain(o, iy), rho, &c)) != SPHSTAB_OK)
+        (st = set_state(o, sc, hdx, map_strain(o, iy), rho, iy, &c)) != SPHSTAB_OK)
       break;
     if (one)
       map_mode(o, ix, iy, theta);
     st = sphstab_cell_eval(sc, one ? theta : NULL, what, &lc);
-    if (st == SPHSTAB_OK)
+    if (st == SPHSTAB_OK && without) {
+      cell tmp, *out = &cells[iy * o->nx + ix];
+      convert(o, &lc, hdx, c, sc, &tmp);
+      out->code0 = tmp.code;
+      out->scene0 = tmp.scene;
+      out->growth0 = tmp.growth;
+      out->dtmax0 = tmp.dtmax;
+    } else if (st == SPHSTAB_OK) {
       convert(o, &lc, hdx, c, sc, &cells[iy * o->nx + ix]);
+    }
   }
   sphstab_scene_free(sc);
   return res->status = st;
+}
+
+static int run_task(const options *o, long t, cell *cells, task_result *res)
+{
+  long ix = o->map == MAP_KERNEL ? t % o->nx : t;
+  long iy0 = o->map == MAP_KERNEL ? t / o->nx : 0;
+  long iy1 = o->map == MAP_KERNEL ? iy0 + 1 : o->ny;
+  res->ix = ix;
+  res->iy = iy0;
+  if (o->with_remedy) {
+    /* The same cells without the remedy first, by the same calls. */
+    options o0 = map_without_remedy(o);
+    if (run_half(&o0, ix, iy0, iy1, 1, cells, res) != SPHSTAB_OK)
+      return res->status;
+  }
+  return run_half(o, ix, iy0, iy1, 0, cells, res);
 }
 
 double map_now(void)

@@ -22,8 +22,11 @@
 #endif
 
 /* MAP_ZONE and MAP_DIRECTION (nd.c) map one mode per cell over a plane of
- * the Brillouin zone and along a direction. */
-enum { MAP_STRAIN, MAP_THETA, MAP_KERNEL, MAP_ZONE, MAP_DIRECTION };
+ * the Brillouin zone and along a direction; MAP_AS_EPSILON and
+ * MAP_BACKGROUND_PRESSURE (schemes.c) have as_epsilon or the Tait EOS's
+ * background pressure down, at one strain. */
+enum { MAP_STRAIN, MAP_THETA, MAP_KERNEL, MAP_ZONE, MAP_DIRECTION, MAP_AS_EPSILON,
+       MAP_BACKGROUND_PRESSURE };
 enum { SHOW_VERDICT, SHOW_GROWTH, SHOW_DTMAX, SHOW_CRITERION };
 enum { FMT_TERM, FMT_CSV, FMT_MATRIX };
 enum { ACT_MAP, ACT_HELP, ACT_LIST_KERNELS, ACT_REPORT };
@@ -39,7 +42,7 @@ enum {
   CODE_DT = 4        /* unstable at this time step: dt > dt_max */
 };
 
-/* Limits that keep a run bounded in memory (64 bytes a cell) and time. */
+/* Limits that keep a run bounded in memory (80 bytes a cell) and time. */
 #define MAX_AXIS 65536L
 #define MAX_CELLS 4194304L
 #define MAX_THREADS 64L
@@ -72,6 +75,23 @@ enum {
   GIVEN_K_RANGE = 1U << 28
 };
 
+/* The options of the schemes (schemes.c), in options.sgiven. */
+enum {
+  SGIVEN_AS_EPSILON = 1U << 0,
+  SGIVEN_AS_EPSILON_C = 1U << 1,
+  SGIVEN_AS_N = 1U << 2,
+  SGIVEN_AS_DP = 1U << 3,
+  SGIVEN_AS_FROZEN = 1U << 4,
+  SGIVEN_XSPH = 1U << 5,
+  SGIVEN_EOS = 1U << 6,
+  SGIVEN_GAMMA = 1U << 7,
+  SGIVEN_PB = 1U << 8,
+  SGIVEN_INTEGRATOR = 1U << 9,
+  SGIVEN_WITH_REMEDY = 1U << 10,
+  SGIVEN_AS_RANGE = 1U << 11, /* --as-epsilon LO:HI */
+  SGIVEN_PB_RANGE = 1U << 12  /* --background-pressure LO:HI */
+};
+
 typedef struct {
   int action;                             /* ACT_* */
   int map, theta_pi, show, format, color; /* color: -1 auto, 0 never, 1 always */
@@ -101,7 +121,15 @@ typedef struct {
                                               axis[0] the direction of --map direction */
   int axis_n[2];                           /* components given for them (0: the defaults) */
   double zone_x[2], zone_y[2], k_range[2]; /* their ranges, in units of pi */
-  unsigned given;
+  /* The schemes (schemes.c): the sphstab_params fields of the same names
+   * (xsph: xsph_epsilon, pb: background_pressure, in units of K = 1). */
+  double as_epsilon, as_epsilon_c, as_n, as_dp, xsph, gamma, pb;
+  int as_frozen;
+  sphstab_eos eos;
+  sphstab_integrator integrator;
+  double as_range[2], pb_range[2]; /* --as-epsilon and --background-pressure as ranges */
+  int with_remedy;                 /* each cell without and with the remedy (remedy.c) */
+  unsigned given, sgiven;
 } options;
 
 /* One computed cell, in the map's units. */
@@ -116,6 +144,9 @@ typedef struct {
   double dtmax;        /* c dt_max / h (HUGE_VAL: no limit) */
   double theta;        /* the mode: pi, the row's theta, or the fastest mode */
   double thetav[3];    /* the same mode's wave vector theta_a = k_a dx (dim components) */
+  /* --with-remedy: the same cell without the remedy (remedy.c) */
+  signed char code0, scene0;
+  double growth0, dtmax0;
 } cell;
 
 /* Where the map failed: the task's cell and the library's status. */
@@ -131,6 +162,8 @@ extern const char *const map_kind_names[];
 extern const char *const map_show_names[];
 extern const char *const map_format_names[];
 extern const char *const map_color_names[];
+extern const char *const map_eos_names[];
+extern const char *const map_integrator_names[];
 
 /* names.c: names in any case, a near miss named in the error */
 /* 1 if a and b are equal ignoring ASCII case. */
@@ -157,10 +190,12 @@ double map_x(const options *o, long ix); /* the column's value: h/dx, or theta/p
 double map_y(const options *o, long iy); /* strain, or theta in radians */
 double map_strain(const options *o, long iy);
 const sphstab_kernel *map_kernel(const options *o, long iy);
-/* The parameters of a cell (dx = m = K = 1); rho is the estimator's uniform
- * density, dt is 1 (set per cell from the CFL number). */
+/* The parameters of a cell (dx = m = K = 1) of row iy (its as_epsilon or
+ * background pressure on those maps; iy < 0: the options' values); rho is
+ * the estimator's uniform density, dt is 1 (set per cell from the CFL
+ * number). */
 sphstab_params map_params(const options *o, const sphstab_kernel *k, double hdx, double strain,
-                          double rho);
+                          double rho, long iy);
 /* Compute every cell (threads as the options say); *threads_used. */
 int map_compute(const options *o, cell *cells, task_result *res, long *threads_used);
 /* What the chosen output needs of sphstab_cell_eval. */
@@ -229,6 +264,53 @@ const char *map_lattice_name(const options *o);
 /* The legend of a one-mode map (theta, zone, direction) or of a 2D/3D map;
  * 1 if printed. */
 int map_nd_legend(const options *o);
+
+/* schemes.c: the options of artificial stress, XSPH, the EOS and the
+ * integrator, the as-epsilon and background-pressure maps, their words */
+/* Options with a value: 1 if opt is one (0 after it was read, or *status 2
+ * after a message), 0 if not. */
+int map_scheme_option(options *o, const char *opt, const char *arg, int *status);
+/* Flags (--as-frozen, --with-remedy; opt may carry "=VALUE"): 1 if opt is
+ * one (*status 0, or 2 after a message), 0 if not. */
+int map_scheme_flag(options *o, const char *opt, int *status);
+/* Their checks, before the others: 0, or 2 after a message. */
+int map_scheme_cross_check(options *o);
+/* The defaults of the scheme fields: sphstab_params_init's. */
+void map_scheme_defaults(options *o);
+/* Set the scheme fields of p, and the row's as_epsilon or background
+ * pressure on those maps (iy >= 0). */
+void map_scheme_params(const options *o, long iy, sphstab_params *p);
+/* 1 if the rows of the map are as_epsilon or the background pressure. */
+int map_rows_are_schemes(const options *o);
+/* The option that sets a scheme field of sphstab_params, or NULL. */
+const char *map_scheme_option_of(const char *field);
+/* 1 if every scheme field is at its default. */
+int map_schemes_default(const options *o);
+/* A line naming the schemes that are not at their default (nothing when
+ * all are), for the terminal header; the matrix's "# " line. */
+void map_scheme_header(const options *o);
+void map_scheme_matrix_comment(const options *o);
+/* The legend line of the y axis of the schemes' maps (nothing otherwise). */
+void map_scheme_axis_note(const options *o);
+/* report.c's lines of the schemes that are not at their default. */
+void map_report_schemes(const sphstab_params *p);
+/* CSV: the header's and a row's columns of the schemes, appended when a
+ * scheme is not at its default, the map is one of the schemes' or
+ * --with-remedy is given (then also the cell without the remedy). */
+void map_csv_scheme_header(const options *o);
+void map_csv_scheme_row(const options *o, long iy, const cell *c);
+
+/* remedy.c: --with-remedy */
+/* The options of the same map without the remedy (as_epsilon, as_epsilon_c
+ * and xsph at 0). */
+options map_without_remedy(const options *o);
+/* The terminal glyph of a cell pair and its colour (an ANSI sequence). */
+char map_remedy_glyph(const cell *c, const char **color);
+/* The legend of the comparison, with the count of cells where the remedy
+ * helps and where it hurts. */
+void map_remedy_legend(const options *o, const cell *cells);
+/* The CSV word of the comparison: helps, hurts or same. */
+const char *map_remedy_word(const cell *c);
 
 /* term.c: the terminal map. */
 void map_print_term(const options *o, const cell *cells);

@@ -8,7 +8,9 @@ const char *const map_density_names[] = {"neighbour", "summation", "continuity",
 /* In the order of sphstab_lattice. */
 const char *const map_lattice_names[] = {"default", "chain", "square", "hexagonal",
                                          "cubic",   "bcc",   "fcc",    NULL};
-const char *const map_kind_names[] = {"strain", "theta", "kernel", "zone", "direction", NULL};
+const char *const map_kind_names[] = {"strain",     "theta",      "kernel",
+                                      "zone",       "direction",  "as-epsilon",
+                                      "background-pressure", NULL};
 const char *const map_show_names[] = {"verdict", "growth", "dtmax", "criterion", NULL};
 const char *const map_format_names[] = {"term", "csv", "matrix", NULL};
 const char *const map_color_names[] = {"never", "always", "auto", NULL};

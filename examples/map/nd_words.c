@@ -52,10 +52,14 @@ void map_nd_header(const options *o)
     break;
   default:
     printf("maximum over the Brillouin zone (the library's verdict)\n");
-    printf("kernel %s\n", kernel);
+    if (map_rows_are_schemes(o))
+      printf("kernel %s, strain %g\n", kernel, o->at_strain);
+    else
+      printf("kernel %s\n", kernel);
   }
   printf("form %s, density %s, alpha %g, epsilon %g, CFL c dt/h = %g\n", map_form_names[o->form],
          map_density_names[o->density], o->alpha, o->epsilon, o->cfl);
+  map_scheme_header(o);
   if (o->map == MAP_ZONE && o->dim == 3)
     printf("theta = pi (a u + b v), u = %s across, v = %s down\n",
            vec_text(o->axis[0], 3, u, sizeof u), vec_text(o->axis[1], 3, v, sizeof v));
@@ -80,6 +84,10 @@ const char *map_y_name(const options *o)
     return "kernel";
   case MAP_ZONE:
     return o->dim == 3 && (o->given & GIVEN_PLANE) ? "b" : "theta_y/pi";
+  case MAP_AS_EPSILON:
+    return "as_epsilon";
+  case MAP_BACKGROUND_PRESSURE:
+    return "P_b/K";
   default:
     return "|k|dx/pi";
   }

@@ -86,6 +86,7 @@ static void default_options(options *o)
   o->at_strain = -0.01; /* the strain of sphstab_params_init */
   o->progress_after = 1.0;
   o->max_time = 60.0;
+  map_scheme_defaults(o);
 }
 
 #define BAD(why) return map_fail_option(opt, arg, why)
@@ -96,7 +97,9 @@ static int option(options *o, const char *opt, const char *arg)
   int x = 0;
   long l;
   if (strcmp(opt, "--map") == 0) {
-    if (map_name_option(opt, arg, map_kind_names, "map (strain, theta, kernel, zone or direction)",
+    if (map_name_option(opt, arg, map_kind_names,
+                        "map (strain, theta, kernel, zone, direction, as-epsilon or "
+                        "background-pressure)",
                         &o->map))
       return 2;
     o->given |= GIVEN_MAP;
@@ -203,6 +206,8 @@ static int option(options *o, const char *opt, const char *arg)
     if (!parse_long(arg, 1, MAX_THREADS, &o->threads))
       BAD("expected an integer from 1 to 64");
     o->given |= GIVEN_GRID_OUT;
+  } else if (map_scheme_option(o, opt, arg, &x)) {
+    return x;
   } else if (map_nd_option(o, opt, arg, &x)) {
     return x;
   } else {
@@ -247,7 +252,7 @@ static int cross_check(options *o)
 {
   unsigned g = o->given, bad;
   int done;
-  if (map_nd_cross_check(o, &done) != 0)
+  if (map_scheme_cross_check(o) != 0 || map_nd_cross_check(o, &done) != 0)
     return 2;
   if (done)
     return 0;
@@ -312,7 +317,7 @@ static int cross_check(options *o)
 
 int map_parse_options(int argc, char **argv, options *o)
 {
-  int i;
+  int i, st;
   default_options(o);
   /* The action first, so that the options can be read in its terms. */
   for (i = 1; i < argc; i++) {
@@ -339,6 +344,11 @@ int map_parse_options(int argc, char **argv, options *o)
     }
     if (strncmp(opt, "--", 2) != 0)
       return map_fail_option(opt, NULL, "not an option (options start with --)");
+    if (map_scheme_flag(o, opt, &st)) { /* --as-frozen, --with-remedy */
+      if (st != 0)
+        return st;
+      continue;
+    }
     eq = strchr(opt, '=');
     if (eq != NULL) {
       size_t len = (size_t)(eq - opt);

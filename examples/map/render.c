@@ -50,10 +50,12 @@ static void print_csv(const options *o, const cell *cells)
   /* In 2D/3D theta is the mode's x component and the others follow at the
    * end, so that the 1D columns keep their places. */
   printf("map,theta_mode,kernel,form,density,alpha,epsilon,cfl,h_over_dx,strain,theta,verdict,"
-         "criterion,criterion_sign,growth,dtmax_cfl,scene_verdict,dim,lattice%s\n",
+         "criterion,criterion_sign,growth,dtmax_cfl,scene_verdict,dim,lattice%s",
          o->dim == 3   ? ",theta_y,theta_z"
          : o->dim == 2 ? ",theta_y"
                        : "");
+  map_csv_scheme_header(o); /* nothing when every scheme is at its default */
+  printf("\n");
   for (iy = 0; iy < o->ny; iy++) {
     for (ix = 0; ix < o->nx; ix++) {
       const cell *c = &cells[iy * o->nx + ix];
@@ -76,6 +78,7 @@ static void print_csv(const options *o, const cell *cells)
       printf(",%s,%d,%s", scene_word(c->scene), o->dim, map_lattice_names[c->lattice]);
       if (o->dim > 1)
         csv_numbers(o->dim - 1, c->thetav + 1);
+      map_csv_scheme_row(o, iy, c);
       printf("\n");
     }
   }
@@ -128,8 +131,10 @@ static void print_matrix(const options *o, const cell *cells)
              ? (o->dim == 3 && (o->given & GIVEN_PLANE) ? "pi a (radians)"
                                                         : "theta_x = k_x dx (radians)")
              : "h/dx",
-         o->map == MAP_STRAIN  ? "strain (< 0 tension)"
-         : o->map == MAP_THETA ? "theta = k dx (radians)"
+         o->map == MAP_STRAIN                ? "strain (< 0 tension)"
+         : o->map == MAP_THETA               ? "theta = k dx (radians)"
+         : o->map == MAP_AS_EPSILON          ? "as_epsilon"
+         : o->map == MAP_BACKGROUND_PRESSURE ? "background pressure P_b / K"
          : o->map == MAP_ZONE
              ? (o->dim == 3 && (o->given & GIVEN_PLANE) ? "pi b (radians)"
                                                         : "theta_y = k_y dx (radians)")
@@ -148,6 +153,7 @@ static void print_matrix(const options *o, const cell *cells)
   if (o->dim > 1)
     printf("# dim %d, lattice %s\n", o->dim, map_lattice_name(o));
   map_nd_matrix_comment(o);
+  map_scheme_matrix_comment(o);
   printf("%ld", o->nx);
   for (ix = 0; ix < o->nx; ix++)
     printf(" %.10g", o->map == MAP_ZONE ? M_PI * map_x(o, ix) : map_hdx(o, ix));

@@ -51,7 +51,7 @@ static sphstab_scene *report_scene(const options *o, sphstab_params *p, int *sta
   sphstab_scene *sc;
   double rho0, K;
   int st;
-  *p = map_params(o, k, o->x0, 0.0, 1.0);
+  *p = map_params(o, k, o->x0, 0.0, 1.0, -1);
   if ((st = sphstab_params_check(p)) != SPHSTAB_OK || (sc = sphstab_scene_alloc(p, &st)) == NULL) {
     *status = st;
     return NULL;
@@ -94,12 +94,17 @@ static void print_scene(const options *o, const sphstab_scene *sc, const sphstab
     num("strain", o->at_strain, "1 - rho0/rho, negative in tension; K = 1");
   }
   num("rho0", p->rho0, NULL);
-  num("bulk_modulus", p->bulk_modulus, "K in sigma = -K (1 - rho0/rho)");
+  num("bulk_modulus", p->bulk_modulus,
+      p->eos == SPHSTAB_EOS_TAIT        ? "K in P = (K/gamma) ((rho/rho0)^gamma - 1) + P_b"
+      : p->eos == SPHSTAB_EOS_POLYTROPE ? "K in P = K (rho/rho0)^gamma"
+                                        : "K in sigma = -K (1 - rho0/rho)");
   num("rho", sphstab_scene_density(sc), "the estimator's uniform density");
   num("stress", T, T > 0.0 ? "tension" : T < 0.0 ? "compression" : "unstressed");
-  num("sound_speed", c, "c^2 = K rho0 / rho^2");
+  num("sound_speed", c,
+      p->eos == SPHSTAB_EOS_LINEAR ? "c^2 = K rho0 / rho^2" : "c^2 = -d sigma / d rho");
   num("alpha", p->alpha, NULL);
   num("epsilon", p->epsilon, NULL);
+  map_report_schemes(p);
   num("dt", p->dt, NULL);
   num("cfl", c * p->dt / p->h, "c dt / h");
 }
@@ -215,8 +220,12 @@ int map_report(const options *o)
     if (st == SPHSTAB_EDOM && (o->given & GIVEN_STRESS))
       fprintf(stderr,
               "stability_map: --stress %g --sound-speed %g: no material has this state "
-              "(K = c^2 rho - T must be > 0), or the state is out of range\n",
-              o->stress, o->sound_speed);
+              "(%s), or the state is out of range\n",
+              o->stress, o->sound_speed,
+              o->eos == SPHSTAB_EOS_TAIT ? "with --eos tait K = c^2 rho + gamma (T + P_b) must be > 0"
+              : o->eos == SPHSTAB_EOS_POLYTROPE
+                  ? "a polytrope's stress fixes its sound speed: T < 0 and c^2 rho = -gamma T"
+                  : "K = c^2 rho - T must be > 0");
     else
       map_explain_params(o, &p, st, where);
     return 1;

@@ -53,6 +53,10 @@ static char glyph(const options *o, const render *rd, const cell *c, const char 
   static const char glyphs[] = {'.', '-', 'u', 'U', 't'};
   static const char *const colors[] = {C_GREEN, C_YELLOW, C_MAGENTA, C_RED, C_BYELLOW};
   double g;
+  if (o->with_remedy) { /* a cell pair: without and with the remedy */
+    char ch = map_remedy_glyph(c, color);
+    return ch == 'u' && map_one_mode(o) ? 'U' : ch; /* as below */
+  }
   switch (o->show) {
   case SHOW_GROWTH:
     g = map_shown_growth(c);
@@ -109,13 +113,18 @@ static void print_header(const options *o)
     printf("maximum over theta in (0, pi] (the library's verdict); ");
   if (o->map == MAP_KERNEL)
     printf("strain %g\n", o->at_strain);
+  else if (map_rows_are_schemes(o))
+    printf("kernel %s, strain %g\n", sphstab_kernel_name(sphstab_kernel_get(o->kernel)),
+           o->at_strain);
   else
     printf("kernel %s\n", sphstab_kernel_name(sphstab_kernel_get(o->kernel)));
   printf("form %s, density %s, alpha %g, epsilon %g, CFL c dt/h = %g", map_form_names[o->form],
          map_density_names[o->density], o->alpha, o->epsilon, o->cfl);
   if (o->lattice != SPHSTAB_LATTICE_DEFAULT)
     printf(", dim %d, lattice %s", o->dim, map_lattice_name(o));
-  printf("\n\n");
+  printf("\n");
+  map_scheme_header(o); /* nothing when every scheme is at its default */
+  printf("\n");
 }
 
 /* Row labels: fixed decimals, as few as tell the rows apart and print each
@@ -150,6 +159,8 @@ static void row_label(const options *o, long iy, int d, char *buf, size_t size)
     snprintf(buf, size, "%.*f", d, fabs(v) <= 1e-9 * step * M_PI ? 0.0 : v / M_PI);
   else if (fabs(v) <= 1e-9 * step)
     snprintf(buf, size, " %.*f", d, 0.0);
+  else if (map_rows_are_schemes(o)) /* no sign: not a strain */
+    snprintf(buf, size, "%.*f", d, v);
   else
     snprintf(buf, size, "%+.*f", d, v);
 }
@@ -228,9 +239,12 @@ static void print_x_axis(const options *o, int lw)
     printf("%*s  %s\n%*s\n", lw, "", labels, (int)(lw + 2 + n), map_x_name(o));
 }
 
-static void print_legend(const options *o, const render *rd)
+static void print_legend(const options *o, const render *rd, const cell *cells)
 {
-  switch (o->show) {
+  switch (o->with_remedy ? -1 : o->show) {
+  case -1:
+    map_remedy_legend(o, cells);
+    break;
   case SHOW_GROWTH:
     printf("  .  no growth at this dt (stable or neutral, and dt <= dt_max)\n");
     printf("  d  growth rate in ((d-1) q, d q] with q = %g c/dx; the largest is %.4g\n"
@@ -271,6 +285,7 @@ static void print_legend(const options *o, const render *rd)
   }
   if (o->map == MAP_STRAIN)
     printf("strain = 1 - rho0/rho: negative is tension, positive compression\n");
+  map_scheme_axis_note(o);
 }
 
 void map_print_term(const options *o, const cell *cells)
@@ -318,5 +333,5 @@ void map_print_term(const options *o, const cell *cells)
   }
   print_x_axis(o, lw);
   putchar('\n');
-  print_legend(o, &rd);
+  print_legend(o, &rd, cells);
 }
