@@ -73,7 +73,9 @@ SPHSTAB_HIDDEN double sphstab__shell_q(double kappa, double h_over_dx, size_t j,
  * |sum| <= sphstab__zero_tol(n) * sum |terms|. */
 SPHSTAB_HIDDEN double sphstab__zero_tol(size_t n);
 
-/* Cached trigonometric kernel sums at one theta, see linear.c. */
+/* Cached trigonometric kernel sums at one theta, see linear.c.  The
+ * remedy sums (kas ... xs) are computed only when the scene plans a remedy
+ * (artificial stress or XSPH), and are 0 otherwise. */
 typedef struct {
   double kern;  /* K(theta) = sum W''_j (1 - cos j theta) */
   double kabs;  /* sum |W''_j| (1 - cos j theta), for round-off bounds */
@@ -81,7 +83,23 @@ typedef struct {
   double pabs;  /* round-off scale of P */
   double visc;  /* V(theta) = sum vis_j (cos j theta - 1) >= 0 */
   double s1;    /* S1(theta) = sum W'_j sin(j theta) */
+  double kas;   /* sum a_j (1 - cos j theta), a_j = W_AS''(j dx) (artificial stress) */
+  double kasabs; /* its round-off scale */
+  double s1a;   /* S1A(theta) = sum f_j^n W'_j sin(j theta) */
+  double pas;   /* S1A sin(theta) (neighbour) or S1 S1A (summation, continuity) */
+  double pasabs; /* its round-off scale */
+  double xs;    /* sum W_j (1 - cos j theta) >= 0 (XSPH) */
 } sphstab__sums;
+
+/* One 1D mode from its sums: the matrix inputs of the scheme (schemes.c)
+ * and r, s with the round-off scale of s. */
+typedef struct {
+  double r, s;     /* r and s (s_eff: chi k_x, or chi k_x + p k_rho for continuity) */
+  double scale;    /* round-off scale of s (sphstab__s_scale) */
+  double kx, krho; /* acceleration per dx, and per w = -i drho (continuity) */
+  double chi;      /* the XSPH drift factor (1 without XSPH) */
+  double p;        /* 2 m S1: w' = w + dt p v' (continuity) */
+} sphstab__mode1;
 
 /* The generic path's plan (nd.h). */
 typedef struct sphstab__ndplan sphstab__ndplan;
@@ -113,6 +131,9 @@ struct sphstab_scene {
   double *w1;    /* W'_j */
   double *w2;    /* W''_j */
   double *vis;   /* h (j dx) W'_j / ((j dx)^2 + epsilon h^2) */
+  double *wa;    /* AS shells: a_j = f^n W''_j + n f^(n-1) W'_j^2 / W(dp) (when as_on) */
+  double *wb;    /* f_j^n W'_j */
+  double *waabs, *wbabs; /* their round-off scales, with the kernel's floors */
   double w0;     /* W(0) */
   double wsum;   /* W(0) + 2 sum_j W_j */
   double w1floor, w2floor; /* round-off floors: C_1 h^-2 max|f'|, C_1 h^-3 max|f''| */
@@ -121,6 +142,8 @@ struct sphstab_scene {
   double lw_kern, lw_press; /* long-wave limits of K/(1-cos) and P/(1-cos) */
   double lw_kabs, lw_pabs;
   double vabs;              /* sum of |vis_j|: with lw_kabs, lw_pabs it bounds |r|, |s| */
+  double lw_kas, lw_pas;    /* the same limits of the AS sums kas and pas */
+  double lw_kasabs, lw_pasabs;
   size_t ngrid;            /* search grid theta_i = pi i / ngrid, i = 1..ngrid */
   size_t gcap;
   sphstab__grid *grid;     /* its sums, on first use */
@@ -133,6 +156,16 @@ struct sphstab_scene {
   double aP; /* s_sigma = aP P(theta) */
   double aV; /* r = aV V(theta) */
   int visc_on;
+  /* Remedies.  as_on and xsph_on are geometry: the AS shells (wa, wb, the
+   * nd table's AS entries) and the XSPH sums are planned only when the
+   * parameters ask for them (as_epsilon or as_epsilon_c > 0, xsph_epsilon
+   * > 0); remedy = as_on || xsph_on selects the remedy path of every
+   * evaluation, and the earlier arithmetic is used, bit for bit, when it
+   * is 0.  Scalars: R0 = kappa(T) T / rho^2 and Rp = dR/drho (0 when
+   * frozen); s_ASK = aKA kas, s_ASR = aPA pas, chi = 1 - ax xs (1D); the
+   * generic path's aTA = 2 m R0, aqA = m Rp, axn = eps_x m / rho. */
+  int as_on, xsph_on, remedy;
+  double R0, Rp, aKA, aPA, ax, aTA, aqA, axn;
   /* The generic path (every dimension; nd.h): its plan, and the scalars
    * M = aT T(k) + aq t(k) delta(k)^T, R = aR V(k) (aT = m F0, aq = m q,
    * aR = m alpha c h / rho).  generic is 1 for dim 2 and 3, and for a 1D
@@ -143,9 +176,21 @@ struct sphstab_scene {
   double aT, aq, aR;
 };
 
+/* The mode of sums u (1D fast path): r, s, its scale and the matrix inputs. */
+SPHSTAB_HIDDEN void sphstab__mode1_from_sums(const sphstab_scene *s, const sphstab__sums *u,
+                                             sphstab__mode1 *m);
+
 static inline void sphstab__rs_from_sums(const sphstab_scene *s, const sphstab__sums *u, double *r,
                                          double *sv)
 {
+  if (s->remedy) {
+    /* The remedy path (linear.c): s of the equivalent two-variable scheme. */
+    sphstab__mode1 m;
+    sphstab__mode1_from_sums(s, u, &m);
+    *r = m.r;
+    *sv = m.s;
+    return;
+  }
   *r = s->visc_on ? s->aV * u->visc : 0.0;
   *sv = s->aK * u->kern + s->aP * u->press;
 }
@@ -254,27 +299,73 @@ static inline int sphstab__unit_ec(int ea, int eb, int d, double rho0, double bu
   return ea - (lc2 >= 0 ? lc2 / 2 : -((1 - lc2) / 2));
 }
 
-/* The material's coefficients of a scene (scene units). */
+/* The material's coefficients of a scene (scene units): those of the
+ * stress terms, then the remedies' (struct sphstab_scene says what each
+ * is), and pb, the background pressure in scene units. */
 typedef struct {
   double T, c, g, cT, aK, aP, aV, aT, aq, aR;
+  double R0, Rp, aKA, aPA, ax, aTA, aqA, axn;
+  double pb;
 } sphstab__coefs;
 
-/* The coefficients for the parameters p (form, density, alpha), the mass
- * m, smoothing length h, uniform density rho, rho0 and K in scene units:
- * sigma = -K (1 - rho0/rho) computed as -K (rho - rho0)/rho without
- * cancellation (+ 0.0: no -0 at zero stress), c = sqrt(K rho0) / rho,
+/* The stress T, the sound speed c and d sigma / d rho of the equation of
+ * state of p at the uniform density rho (ir = 1 / rho; rho0, K and the
+ * background pressure pb in scene units).  The analysis depends on the
+ * material only through these (docs/theory.md):
+ *
+ *   linear:    sigma = -K (1 - rho0/rho),  sigma' = -K rho0 / rho^2 (paper Eq. 3.17);
+ *   Tait:      sigma = -(K / gamma) (x^gamma - 1) - P_b,  sigma' = -K x^gamma / rho;
+ *   polytrope: sigma = -K x^gamma,  sigma' = -gamma K x^gamma / rho,
+ *
+ * with x = rho / rho0 and c^2 = -sigma'.  Method: x^gamma - 1 as
+ * expm1(gamma log1p((rho - rho0) / rho0)), so that the Tait stress keeps
+ * its relative accuracy at small strains (a few eps, times gamma |log x|
+ * where the exponential is large); the linear EOS keeps the expressions of
+ * the earlier versions bit for bit.  A value that is not finite, or
+ * c^2 <= 0 (an underflow), is caught by the caller (EDOM). */
+static inline void sphstab__eos_state(const sphstab_params *p, double rho, double ir, double rho0,
+                                      double K, double pb, double *T, double *c, double *dsig)
+{
+  double lx, xg;
+  if (p->eos == SPHSTAB_EOS_LINEAR) {
+    /* sigma = -K (1 - rho0/rho) = -K (rho - rho0)/rho, without cancellation. */
+    *T = -K * ((rho - rho0) * ir) + 0.0; /* + 0.0: no -0 at zero stress */
+    *c = sqrt(K * rho0) * ir;
+    *dsig = -K * rho0 * (ir * ir);
+    return;
+  }
+  lx = log1p((rho - rho0) / rho0);
+  xg = exp(p->gamma * lx);
+  if (p->eos == SPHSTAB_EOS_TAIT) {
+    *T = -(K / p->gamma) * expm1(p->gamma * lx) - pb + 0.0;
+    *dsig = -K * xg * ir;
+  } else {
+    *T = -K * xg + 0.0;
+    *dsig = -p->gamma * K * xg * ir;
+  }
+  *c = sqrt(-*dsig);
+}
+
+/* The coefficients for the parameters p (form, density, alpha, EOS,
+ * remedies; as_on, xsph_on: the remedies the geometry planned), the mass
+ * m, smoothing length h, uniform density rho, rho0, K and the background
+ * pressure pb in scene units: T, c and sigma' from sphstab__eos_state,
  * g = sigma' / rho^2 - c_b T / rho^3 with c_T, c_b of the form, and the
  * products the 1D and generic paths use: aK, aP, aV (1D) and
- * M = aT T + aq t delta^T, R = aR V (nd.h).  One division; the rest
- * multiplications by 1/rho (the per-state cost of a map over the stress
- * state).  Callers check that the results are finite. */
-static inline void sphstab__coefs_eval(const sphstab_params *p, double m, double h, double rho,
-                                       double rho0, double K, sphstab__coefs *o)
+ * M = aT T + aq t delta^T, R = aR V (nd.h).  The remedies' scalars: with
+ * kappa(T) = -eps in tension, +eps_c in compression (0 at T = 0 exactly,
+ * where R is not differentiable: the kink of the switch), R0 = kappa T /
+ * rho^2, Rp = dR/drho (0 when frozen), aKA = 4 m R0, aPA, ax = 2 eps_x m /
+ * rho (1D), aTA = 2 m R0, aqA = m Rp, axn = eps_x m / rho (generic).  One
+ * division; the rest multiplications by 1/rho (the per-state cost of a map
+ * over the stress state).  Callers check that the results are finite. */
+static inline void sphstab__coefs_eval(const sphstab_params *p, int as_on, int xsph_on, double m,
+                                       double h, double rho, double rho0, double K, double pb,
+                                       sphstab__coefs *o)
 {
   double ir = 1.0 / rho, ir2 = ir * ir, dsig, cb;
-  o->T = -K * ((rho - rho0) * ir) + 0.0;
-  o->c = sqrt(K * rho0) * ir;
-  dsig = -K * rho0 * ir2;
+  sphstab__eos_state(p, rho, ir, rho0, K, pb, &o->T, &o->c, &dsig);
+  o->pb = pb;
   o->cT = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_DIFFERENCE ? 0.0 : 1.0;
   cb = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_ASYMMETRIC ? 1.0 : 0.0;
   o->g = dsig * ir2 - cb * o->T * ir2 * ir;
@@ -284,6 +375,21 @@ static inline void sphstab__coefs_eval(const sphstab_params *p, double m, double
   o->aT = m * o->cT * o->T * ir2;
   o->aq = m * o->g;
   o->aR = m * p->alpha * o->c * h * ir;
+  o->R0 = o->Rp = o->aKA = o->aPA = o->ax = o->aTA = o->aqA = o->axn = 0.0;
+  if (as_on) {
+    double T = o->T, kap = T > 0.0 ? -p->as_epsilon : T < 0.0 ? p->as_epsilon_c : 0.0;
+    o->R0 = kap * T * ir2;
+    o->Rp = p->as_frozen ? 0.0 : kap * (dsig * ir2 - 2.0 * T * ir2 * ir);
+    o->aKA = 4.0 * m * o->R0;
+    o->aPA = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2.0 * o->Rp * rho * rho
+                                                     : 4.0 * m * m * o->Rp;
+    o->aTA = 2.0 * m * o->R0;
+    o->aqA = m * o->Rp;
+  }
+  if (xsph_on) {
+    o->ax = p->xsph_epsilon * 2.0 * m * ir;
+    o->axn = p->xsph_epsilon * m * ir;
+  }
 }
 
 /* Write the coefficients into a scene. */
@@ -299,6 +405,14 @@ static inline void sphstab__coefs_store(sphstab_scene *s, const sphstab__coefs *
   s->aT = o->aT;
   s->aq = o->aq;
   s->aR = o->aR;
+  s->R0 = o->R0;
+  s->Rp = o->Rp;
+  s->aKA = o->aKA;
+  s->aPA = o->aPA;
+  s->ax = o->ax;
+  s->aTA = o->aTA;
+  s->aqA = o->aqA;
+  s->axn = o->axn;
 }
 
 /* 1 if x is finite (x - x is NaN for NaN and infinities). */
@@ -310,32 +424,43 @@ static inline int sphstab__normal(double x) { return x - x == 0.0 && fabs(x) >= 
  * the many-states batch (the same operations, so the same bits): for the
  * state (rho0, K) of a scene with the length exponent s->ea, the mass
  * exponent eb, and m, h and the uniform density rho in scene units, the
- * time exponent *ec, rho0, K and dt in scene units and the coefficients.
- * SPHSTAB_EDOM when a scaled input is not a normal double, or when a
- * coefficient or the bounds on |s| and |r| over theta are not finite:
- * |1 - cos j theta| <= 2 j^2, |S1 sin theta| and S1^2 are below lw_pabs / 2,
- * and |r| <= 2 aV sum |vis_j|; they are not finite when a shell value is
- * not (C_1 / h^3 overflowing even in scene units), and then neither is
- * some s or r.  (The roots handle any dt: amplify.c.) */
+ * time exponent *ec, rho0, K and dt in scene units and the coefficients
+ * (with the background pressure in scene units, co->pb).  SPHSTAB_EDOM
+ * when a scaled input is not a normal double (the background pressure:
+ * unless it is 0), when c is not positive, or when a coefficient or the
+ * bounds on |s| and |r| over theta are not finite: |1 - cos j theta| <=
+ * 2 j^2, |S1 sin theta| and S1^2 are below lw_pabs / 2 (the AS sums
+ * likewise), and |r| <= 2 aV sum |vis_j|; they are not finite when a shell
+ * value is not (C_1 / h^3 overflowing even in scene units), and then
+ * neither is some s or r.  (The roots handle any dt: amplify.c.) */
 static inline int sphstab__material_plan(const sphstab_scene *s, const sphstab_params *p, int eb,
                                          double m, double h, double rho, double rho0, double K,
                                          int *ec, double *qrho0, double *qK, double *qdt,
                                          sphstab__coefs *co)
 {
   int d = p->dim, ea = s->ea, e = sphstab__unit_ec(ea, eb, d, rho0, K);
-  double sb, rb;
+  double sb, rb, pb = 0.0;
   *ec = e;
   *qrho0 = sphstab__ldexp(rho0, d * ea - eb);
   *qK = sphstab__ldexp(K, 2 * e - eb - (2 - d) * ea);
   *qdt = sphstab__ldexp(p->dt, -e);
   if (!sphstab__normal(*qrho0) || !sphstab__normal(*qK) || !sphstab__normal(*qdt))
     return SPHSTAB_EDOM;
-  sphstab__coefs_eval(p, m, h, rho, *qrho0, *qK, co);
+  if (p->background_pressure != 0.0) {
+    /* A pressure: the unit of K. */
+    pb = sphstab__ldexp(p->background_pressure, 2 * e - eb - (2 - d) * ea);
+    if (!sphstab__normal(pb))
+      return SPHSTAB_EDOM;
+  }
+  sphstab__coefs_eval(p, s->as_on, s->xsph_on, m, h, rho, *qrho0, *qK, pb, co);
   sb = 3.0 * (fabs(co->aK) * s->lw_kabs + fabs(co->aP) * s->lw_pabs);
+  if (s->as_on)
+    sb += 3.0 * (fabs(co->aKA) * s->lw_kasabs + fabs(co->aPA) * s->lw_pasabs);
   rb = 2.0 * co->aV * s->vabs;
-  if (!sphstab__finite(co->T) || !sphstab__finite(co->c) || !sphstab__finite(co->g) ||
-      !sphstab__finite(co->aK) || !sphstab__finite(co->aP) || !sphstab__finite(co->aV) ||
-      !sphstab__finite(sb) || !sphstab__finite(rb))
+  if (!sphstab__finite(co->T) || !sphstab__finite(co->c) || !(co->c > 0.0) ||
+      !sphstab__finite(co->g) || !sphstab__finite(co->aK) || !sphstab__finite(co->aP) ||
+      !sphstab__finite(co->aV) || !sphstab__finite(sb) || !sphstab__finite(rb) ||
+      !sphstab__finite(co->R0) || !sphstab__finite(co->Rp) || !sphstab__finite(co->ax))
     return SPHSTAB_EDOM;
   return SPHSTAB_OK;
 }
@@ -352,6 +477,47 @@ SPHSTAB_HIDDEN int sphstab__threads_resolve(int threads);
  * created runs on the calling thread. */
 SPHSTAB_HIDDEN int sphstab__parallel(int threads, size_t n, size_t min_per_part,
                                      sphstab__range_fn fn, void *ctx);
+
+/* The time integrators of one mode (schemes.c).  The order of the state
+ * (the amplification matrix) for d dimensions, and the kind of basis entry
+ * i: velocity, position, density (-i drho) or acceleration (KDK's a^{n-1}). */
+enum {
+  SPHSTAB__BASIS_VELOCITY,
+  SPHSTAB__BASIS_POSITION,
+  SPHSTAB__BASIS_DENSITY,
+  SPHSTAB__BASIS_ACCELERATION
+};
+SPHSTAB_HIDDEN size_t sphstab__scheme_order(sphstab_integrator integ, size_t d, int continuity);
+SPHSTAB_HIDDEN int sphstab__scheme_basis(sphstab_integrator integ, size_t d, int continuity,
+                                         size_t i);
+/* The amplification matrix (row-major, order *n) of the mode with
+ * acceleration -R v + Kx x + Nw w (R, Kx d x d row-major; Nw, p d-vectors,
+ * used with continuity), drift chi v and density rate p.v, at dt. */
+SPHSTAB_HIDDEN void sphstab__scheme_matrix(sphstab_integrator integ, size_t d, int continuity,
+                                           const double *R, const double *Kx, const double *Nw,
+                                           const double *p, double chi, double dt, double *a,
+                                           size_t *n);
+/* The scalar scheme of a decoupled mode (r, s): its roots (2, 3 or 4,
+ * returned; unsorted) and ln|lambda_max| / dt in *rate (NaN when the roots
+ * cannot be formed); the largest stable dt (0 for s > 0, HUGE_VAL when
+ * nothing limits it); an indicator that is negative exactly when the mode
+ * is unstable at dt with s <= 0 (the leapfrog's s dt^2 - 2 r dt + 4). */
+SPHSTAB_HIDDEN size_t sphstab__scheme_roots(sphstab_integrator integ, double r, double sv,
+                                            double dt, double *re, double *im, double *rate);
+SPHSTAB_HIDDEN double sphstab__scheme_dt_limit(sphstab_integrator integ, double r, double sv);
+SPHSTAB_HIDDEN double sphstab__scheme_jury(sphstab_integrator integ, double r, double sv,
+                                           double dt);
+/* PEC for one root omega = wr + i wi of the semi-discrete system (any
+ * matrices: PEC's blocks are polynomials in F): its two roots lambda,
+ * their largest ln|lambda| (not divided by dt), omega's dt limit and the
+ * indicator of sphstab__scheme_jury. */
+SPHSTAB_HIDDEN void sphstab__pec_omega(double wr, double wi, double dt, double *re, double *im,
+                                       double *lnmax, double *limit, double *jury);
+/* The neutral roots continuity density adds (lambda = 1; PEC also 0). */
+SPHSTAB_HIDDEN size_t sphstab__scheme_neutral(sphstab_integrator integ, int continuity, double *re,
+                                              double *im);
+/* The largest order of an amplification matrix (3D, PEC, continuity). */
+#define SPHSTAB__MAX_ORDER 14
 
 /* The answer x, in scene units, times 2^e (the power of the unit it
  * carries): SPHSTAB_OK with the result in *out when it is 0 or a normal
@@ -386,6 +552,7 @@ static inline int sphstab__unscale_by(double x, double scale, int e, double *out
 #define SPHSTAB__E_DENSITY(s) ((s)->eb - (s)->p.dim * (s)->ea)
 #define SPHSTAB__E_SPEED(s) ((s)->ea - (s)->ec)
 #define SPHSTAB__E_CRITERION(s) ((s)->eb - 2 * (s)->p.dim * (s)->ea - 2 * (s)->ec)
+#define SPHSTAB__E_ACCEL(s) ((s)->ea - 2 * (s)->ec)
 
 /* An amplification matrix of order n in scene units, m, in the caller's
  * units in a: entry (i, j) carries 2^(e_i - e_j) with e the unit exponents

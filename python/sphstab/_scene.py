@@ -431,3 +431,23 @@ def h_over_dx_limit(kernel=None):
     if x != x:
         raise DomainError(_EDOM, context="h_over_dx_limit")
     return x
+
+
+def stable_intervals(axis, lo, hi, params=None, **kw):
+    """The intervals of [lo, hi] along axis (an Axis or its name: "h_over_dx",
+    "strain", "as_epsilon", "background_pressure", "dt") where the scene of
+    the parameters (a Params and/or keyword arguments, with that one field
+    changed) is stable or marginal for every mode at its dt
+    (sphstab_stable_intervals: the ends located by bisection to 1e-10 of
+    hi - lo; intervals narrower than (hi - lo) / 64 may be missed).  A list
+    of (a, b) pairs, ascending."""
+    p = _params.make(params, kw)
+    cp = p._to_c()
+    ax = enums.Axis.parse(axis, "axis")
+    cap = 33  # the most the library reports
+    bounds = (c_double * (2 * cap))()
+    n = c_size_t()
+    st = _c.sphstab_stable_intervals(byref(cp), int(ax), float(lo), float(hi), bounds, cap, byref(n))
+    if st:
+        _params.raise_for(cp, st, context="stable_intervals")
+    return [(bounds[2 * i], bounds[2 * i + 1]) for i in range(min(n.value, cap))]

@@ -142,10 +142,13 @@ with Test("exceptions: each status code provoked, with the library's message and
              has(K["SPHSTAB_EINVAL"], "lattice"))
     t.raises(sphstab.InvalidError, lambda: sphstab.Scene(kernel="cubical"), "an unknown kernel name",
              lambda e: e.field == "kernel" and "cubic" in e.reason)
-    t.raises(sphstab.NotSupportedError, lambda: sphstab.Scene(as_epsilon=0.2), "artificial stress (not yet)",
-             has(K["SPHSTAB_ENOTSUP"], "as_epsilon"))
-    t.raises(sphstab.NotSupportedError, lambda: sphstab.Scene(eos="tait"), "the Tait EOS (not yet)",
-             has(K["SPHSTAB_ENOTSUP"], "eos"))
+    t.raises(sphstab.NotSupportedError, lambda: sphstab.Scene(dim=2, density="neighbour"),
+             "neighbour density in 2D", has(K["SPHSTAB_ENOTSUP"], "density"))
+    t.raises(sphstab.DomainError, lambda: sphstab.Scene(as_epsilon=-0.2), "a negative as_epsilon",
+             has(K["SPHSTAB_EDOM"], "as_epsilon"))
+    t.raises(sphstab.DomainError, lambda: sphstab.stable_intervals("dt", 1.0, 0.5), "stable_intervals, lo > hi",
+             has(K["SPHSTAB_EDOM"]))
+    t.raises(ValueError, lambda: sphstab.stable_intervals("h/dx", 1.0, 2.0), "stable_intervals, an unknown axis")
     t.raises(sphstab.DomainError, lambda: sphstab.Params(h=0.0).check(), "Params.check", has(K["SPHSTAB_EDOM"], "h"))
     sc = sphstab.Scene(h=1.3)
     before = sc.params
@@ -347,6 +350,45 @@ with Test("batch calls through numpy = the per-mode calls to the last bit, 1D an
     t.equal(th.shape, (2,), "2D fastest mode has two components")
     t.equal(sc2.growth_rate(th), rate, "2D growth at the fastest mode = its rate")
 
+
+with Test("remedies, EOS and integrators through keywords; stable_intervals = the verdicts it brackets") as t:
+    # Artificial stress in tension (cubic, symmetric form, h = 1.5 dx, 5% stretch).
+    base = dict(form="symmetric", density="summation", h=1.5, dt=1e-3, as_n=4.0)
+    with sphstab.Scene(**base) as s0:
+        rho = s0.density
+    for eps in (0.0, 0.3):
+        with sphstab.Scene(rho0=rho * 1.05, as_epsilon=eps, **base) as sc:
+            v, dtm = sc.stability()
+            t.equal(int(v), 2 if eps == 0.0 else 0,
+                    "5%% tension, as_epsilon %g: the verdict is %s" % (eps, "unstable" if eps == 0 else "stable"))
+    # Tait: the stress and sound speed are the EOS's at the uniform density.
+    # 1e-13: the library's expm1/log1p form is good to a few eps times gamma;
+    # x**7 - 1 here loses about eps / 0.07 to cancellation (x - 1 is 0.01).
+    with sphstab.Scene(eos="tait", gamma=7.0, background_pressure=0.05, rho0=rho * 1.01, **base) as sc:
+        x = sc.density / (rho * 1.01)
+        t.close(sc.stress, -(1.0 / 7.0) * (x ** 7 - 1.0) - 0.05, 1e-13, "Tait stress = -(K/gamma)(x^gamma - 1) - P_b")
+        t.close(sc.sound_speed, math.sqrt(x ** 7 / sc.density), 1e-13, "Tait c^2 = K x^gamma / rho")
+    # The dt axis is exact: [lo, min(hi, dt_max)] (the stable steps are [0, dt_max]).
+    with sphstab.Scene(h=1.3) as s0:
+        comp = dict(h=1.3, alpha=0.5, rho0=0.99 * s0.density)  # 1% compression
+    for integ in ("leapfrog", "kdk", "pec"):
+        with sphstab.Scene(integrator=integ, **comp) as sc:
+            v, dtm = sc.stability()
+        t.check(dtm > 0.01, "1%% compression, %s: dt_max %.6g > 0.01" % (integ, dtm))
+        got = sphstab.stable_intervals("dt", 0.01, 10.0, integrator=integ, **comp)
+        t.equal(got, [(0.01, dtm)], "dt axis, %s: [(0.01, dt_max)] with dt_max = %.6g" % (integ, dtm))
+    # Along as_epsilon every reported end is a good point and just outside it is not.
+    p = dict(base, rho0=rho * 1.05)
+    got = sphstab.stable_intervals(sphstab.Axis.AS_EPSILON, 0.0, 1.0, **p)
+    t.check(len(got) >= 1, "as_epsilon axis at 5%% tension: %d interval(s) %s" % (len(got), got))
+    for a, b in got:
+        for x, want in ((a, 0), (b, 0)):
+            with sphstab.Scene(as_epsilon=x, **p) as sc:
+                t.check(int(sc.stability()[0]) != 2, "as_epsilon %.10g (an end) is not unstable" % x)
+        if a > 1e-6:
+            with sphstab.Scene(as_epsilon=a - 1e-6, **p) as sc:
+                t.check(int(sc.stability()[0]) == 2 or sc.stability()[1] < p["dt"],
+                        "as_epsilon %.10g (below the lower end) fails" % (a - 1e-6))
 
 with Test("the integrator: state arrays, a simulated eigenmode grows at the predicted rate (1e-6)") as t:
     # tests/test_sim.c's scene, cubic h/dx 1.3, strain -0.05, symmetric form,
