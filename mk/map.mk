@@ -13,3 +13,7 @@ $(B)/examples/stability_map: examples/stability_map.c $(MAP_OBJ) $(STATIC)
 	$(CC) $(ALL_CFLAGS) -pthread $< $(MAP_OBJ) -o $@ $(LDFLAGS) $(STATIC) $(LIBS) -pthread
 
 -include $(wildcard $(B)/examples/map/*.d)
+
+# tests/test_map_remedies.sh recomputes the cells of the schemes' maps with this checker (built
+# by the generic rule of tests/%).
+test: $(B)/tests/map_remedies_check

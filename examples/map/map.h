@@ -294,6 +294,9 @@ void map_scheme_matrix_comment(const options *o);
 void map_scheme_axis_note(const options *o);
 /* report.c's lines of the schemes that are not at their default. */
 void map_report_schemes(const sphstab_params *p);
+/* The basis of the amplification matrix of sc's integrator, in words
+ * (sphstab_amplification_k), into buf; returns buf. */
+const char *map_basis_words(const sphstab_scene *sc, char *buf, size_t size);
 /* CSV: the header's and a row's columns of the schemes, appended when a
  * scheme is not at its default, the map is one of the schemes' or
  * --with-remedy is given (then also the cell without the remedy). */

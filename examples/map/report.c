@@ -154,7 +154,9 @@ static void print_cell(const sphstab_scene *sc, const sphstab_params *p, const s
  * and rates; 0 or a status. */
 static int print_mode(const sphstab_scene *sc, double theta0)
 {
-  double theta[3] = {0.0, 0.0, 0.0}, r[9], s[9], bound, a[49], re[7], im[7], g, f, sd;
+  double theta[3] = {0.0, 0.0, 0.0}, r[9], s[9], bound, g, f, sd;
+  double a[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], re[SPHSTAB_MAX_ORDER], im[SPHSTAB_MAX_ORDER];
+  char basis[160];
   size_t n, ne, i, j;
   sphstab_cell cl;
   int st;
@@ -181,8 +183,8 @@ static int print_mode(const sphstab_scene *sc, double theta0)
   num("mode_s_roundoff", bound, "|s| at or below it is 0 to double precision");
   printf("mode_verdict: %s\n", mode_text[cl.verdict]);
   num("mode_dt_max", cl.dt_max, "this mode's limit");
-  printf("mode_amplification: %zu x %zu, row-major, basis dv^{n-1/2}, dx^n%s\n", n, n,
-         n > 2 ? ", -i drho^n" : "");
+  printf("mode_amplification: %zu x %zu, row-major, basis %s\n", n, n,
+         map_basis_words(sc, basis, sizeof basis));
   for (i = 0; i < n; i++) {
     printf("mode_amplification_row_%zu:", i + 1);
     for (j = 0; j < n; j++) {

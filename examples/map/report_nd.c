@@ -53,7 +53,9 @@ void map_report_fastest_nd(const sphstab_scene *sc, const sphstab_cell *cl)
 
 int map_report_mode_nd(const sphstab_scene *sc, const double *theta_pi)
 {
-  double theta[3] = {0.0, 0.0, 0.0}, r[9], s[9], a[49], re[7], im[7], g, f, sd;
+  double theta[3] = {0.0, 0.0, 0.0}, r[9], s[9], g, f, sd;
+  double a[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], re[SPHSTAB_MAX_ORDER], im[SPHSTAB_MAX_ORDER];
+  char basis[160];
   size_t d = sphstab_scene_dim(sc), n, ne, i;
   sphstab_cell cl;
   int st;
@@ -79,8 +81,8 @@ int map_report_mode_nd(const sphstab_scene *sc, const double *theta_pi)
     map_format_double(buf, sizeof buf, cl.dt_max);
     printf("mode_dt_max: %s (this mode's limit)\n", buf);
   }
-  printf("mode_amplification: %zu x %zu, row-major, basis dv^{n-1/2} (%zu), dx^n (%zu)%s\n", n, n,
-         d, d, n > 2 * d ? ", -i drho^n" : "");
+  printf("mode_amplification: %zu x %zu, row-major, basis %s\n", n, n,
+         map_basis_words(sc, basis, sizeof basis));
   matrix("mode_amplification", a, n);
   for (i = 0; i < ne; i++) {
     char key[64], comment[64], mod[40];

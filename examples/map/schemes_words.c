@@ -175,3 +175,25 @@ void map_csv_scheme_row(const options *o, long iy, const cell *c)
     printf(",%s", map_remedy_word(c));
   }
 }
+
+const char *map_basis_words(const sphstab_scene *sc, char *buf, size_t size)
+{
+  sphstab_params p;
+  char dv[16] = "", rho[24] = "";
+  int d = (int)sphstab_scene_dim(sc);
+  if (sphstab_scene_get_params(sc, &p) != SPHSTAB_OK) {
+    snprintf(buf, size, "?");
+    return buf;
+  }
+  if (d > 1) /* the 2D/3D report names the dim components of each vector */
+    snprintf(dv, sizeof dv, " (%d)", d);
+  if (p.density == SPHSTAB_DENSITY_CONTINUITY)
+    snprintf(rho, sizeof rho, ", -i drho^n");
+  if (p.integrator == SPHSTAB_INTEGRATOR_PEC)
+    snprintf(buf, size, "dv^n%s, dx^n%s%s, then the same at the half step n-1/2", dv, dv, rho);
+  else
+    snprintf(buf, size, "dv^{n-1/2}%s, dx^n%s%s%s%s", dv, dv, rho,
+             p.integrator == SPHSTAB_INTEGRATOR_KDK ? ", da^{n-1}" : "",
+             p.integrator == SPHSTAB_INTEGRATOR_KDK ? dv : "");
+  return buf;
+}
