@@ -326,3 +326,20 @@ if grep -q 'artificial stress as_epsilon 0.3 (n 4, dp = dx, R frozen); EOS tait 
 else
   fail "scheme words: header '$(sed -n 4p "$tmp/t")', report $(grep -c -E '^(as_|xsph|eos|integrator|background)' "$tmp/r") lines, --help misses:$miss"
 fi
+
+# 9. What docs/guide.md says of --with-remedy ("Options of the remedies"),
+# rerun with its commands; and a report of the largest amplification matrix
+# (3D, continuity, PEC: order 14) is printed whole (the arrays hold
+# SPHSTAB_MAX_ORDER; SANITIZE=1 would catch an overflow).
+g1=$("$M" --form symmetric --density continuity --as-epsilon 0.3 --with-remedy --color never | grep 'remedy helps in')
+g2=$("$M" --form symmetric --density summation --xsph 2 --with-remedy --color never | grep 'remedy helps in')
+"$M" --report --dim 3 --density continuity --form symmetric --integrator pec --alpha 0.5 > "$tmp/r14" 2>&1
+st=$?
+rows=$(grep -c '^mode_amplification_row' "$tmp/r14")
+if [ "$g1" = "the remedy helps in 313 and hurts in 0 of the 945 cells" ] &&
+   [ "$g2" = "the remedy helps in 0 and hurts in 477 of the 945 cells" ] &&
+   [ "$st" -eq 0 ] && grep -q '^mode_amplification: 14 x 14' "$tmp/r14" && [ "$rows" -eq 14 ]; then
+  pass "guide.md's --with-remedy counts (AS 0.3 helps in 313 of 945 cells, XSPH 2 hurts in 477); a 3D PEC continuity report prints its 14 x 14 matrix"
+else
+  fail "guide.md's counts: '$g1', '$g2'; 3D PEC report exit $st, $rows matrix rows"
+fi
