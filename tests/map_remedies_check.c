@@ -25,8 +25,11 @@
  * difference of one bit would mean different scenes).  With
  * --with-remedy the row is recomputed a second time with as_epsilon,
  * as_epsilon_c and xsph_epsilon at 0 against the *_without columns.
- * Prints "cells N mismatches M" (and each mismatch on stderr); exit 0 if
- * M = 0 and N > 0.
+ * On --map theta (one mode a cell, 1D) the row's mode is checked instead:
+ * its verdict for every dt is the sign of s (sphstab_rs) beyond the
+ * round-off bound of sphstab_s_roundoff.  Other maps of one mode a cell
+ * are refused (exit 2).  Prints "cells N mismatches M" (and
+ * each mismatch on stderr); exit 0 if M = 0 and N > 0.
  */
 
 #define MAXCOL 64
@@ -132,6 +135,50 @@ static int recompute(const row *r, int remedy, const char **verdict, const char 
   return st;
 }
 
+/* --map theta (1D): the scene of the row (as recompute builds it, with
+ * the remedy) at its mode theta: s > bound unstable, |s| <= bound
+ * marginal, else stable, against scene_verdict; 1 if it differs. */
+static int mode_check(const row *r, long line)
+{
+  sphstab_params p;
+  sphstab_scene *sc;
+  double theta = num(r, "theta"), rr, ss, bound;
+  const char *want = "?";
+  int st;
+  sphstab_params_init(&p);
+  p.kernel = sphstab_kernel_find(col(r, "kernel"));
+  p.form = (sphstab_form)lookup(forms, 4, col(r, "form"));
+  p.density = (sphstab_density)lookup(densities, 3, col(r, "density"));
+  p.h = num(r, "h_over_dx");
+  p.alpha = num(r, "alpha");
+  p.epsilon = num(r, "epsilon");
+  p.as_epsilon = num(r, "as_epsilon");
+  p.as_epsilon_c = num(r, "as_epsilon_c");
+  p.as_n = num(r, "as_n");
+  p.as_dp = num(r, "as_dp");
+  p.as_frozen = (int)num(r, "as_frozen");
+  p.xsph_epsilon = num(r, "xsph_epsilon");
+  p.eos = (sphstab_eos)lookup(eoses, 3, col(r, "eos"));
+  p.gamma = num(r, "gamma");
+  p.background_pressure = num(r, "background_pressure");
+  p.integrator = (sphstab_integrator)lookup(integrators, 3, col(r, "integrator"));
+  if ((sc = sphstab_scene_alloc(&p, &st)) == NULL)
+    return 1;
+  p.rho0 = sphstab_scene_density(sc) * (1.0 - num(r, "strain"));
+  if ((st = sphstab_scene_set_params(sc, &p)) == SPHSTAB_OK &&
+      (st = sphstab_rs(sc, theta, &rr, &ss)) == SPHSTAB_OK &&
+      (st = sphstab_s_roundoff(sc, theta, &bound)) == SPHSTAB_OK)
+    want = ss > bound ? "unstable" : ss >= -bound ? "marginal" : "stable";
+  sphstab_scene_free(sc);
+  if (st != SPHSTAB_OK)
+    return 1;
+  if (strcmp(want, col(r, "scene_verdict")) == 0)
+    return 0;
+  fprintf(stderr, "line %ld: theta %.17g: s says %s, the map %s\n", line, theta, want,
+          col(r, "scene_verdict"));
+  return 1;
+}
+
 /* One comparison; 1 if it differs (with a message). */
 static int differs(long line, const char *what, const char *want, const char *got)
 {
@@ -167,6 +214,17 @@ int main(void)
     if (nf != r.nhead) {
       fprintf(stderr, "line %ld: %d fields, the header has %d\n", ln, nf, r.nhead);
       bad++;
+      continue;
+    }
+    if (strcmp(col(&r, "theta_mode"), "max") != 0) {
+      if (strcmp(col(&r, "map"), "theta") != 0) {
+        fprintf(stderr, "line %ld: only maps of every mode and --map theta\n", ln);
+        return 2;
+      }
+      /* --map theta: the mode's verdict for every dt from the sign of s
+       * beyond its round-off bound (sphstab_rs, sphstab_s_roundoff). */
+      n++;
+      bad += mode_check(&r, ln);
       continue;
     }
     n++;

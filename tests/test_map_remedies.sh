@@ -6,7 +6,9 @@
 #     row's own columns with sphstab_params / sphstab_scene_set_params and
 #     asks sphstab_stability and sphstab_criterion (the program uses
 #     sphstab_scene_set_material and sphstab_cell_eval); verdicts, dt_max
-#     and the criterion must be equal to the bit (its header says why);
+#     and the criterion must be equal to the bit (its header says why); on
+#     --map theta each mode's verdict is the sign of s (sphstab_rs) beyond
+#     the round-off bound of sphstab_s_roundoff;
 #   - the Tait EOS's stress in closed form, T = (K/gamma) (1 - (rho0/rho)^gamma)
 #     - P_b, and the cubic's 2 dx criterion at h = dx, whose sum of W'' over
 #     odd shells is W''(dx) = 1/h^3 > 0 (W'' is 0 beyond 2h), so that its
@@ -164,8 +166,12 @@ cell_check --map as-epsilon --dim 2 --density summation --form symmetric --hdx 1
 cell_check $SC --as-epsilon 0.3 --xsph 0.5 --with-remedy --cols 12 --rows 9
 cell_check --form symmetric --density summation --xsph 2 --with-remedy --cols 12 --rows 5
 cell_check --map background-pressure --eos tait --as-epsilon 0.3 --with-remedy --integrator kdk --alpha 0.2 --cols 12 --rows 6
+# --map theta: each mode's verdict from the sign of s (sphstab_rs) beyond its round-off bound.
+cell_check --map theta --as-epsilon 0.3 $SC --at-strain -0.05 --cols 12 --rows 21
+cell_check --map theta --xsph 0.5 --density summation --cols 12 --rows 11
+cell_check --map theta --as-epsilon-c 0.3 --kernel quartic --at-strain 0.05 $SC --cols 12 --rows 11
 if [ "$bad" -eq 0 ] && [ "$cells" -gt 1000 ]; then
-  pass "$n maps ($cells cells: as-epsilon, background-pressure, AS per particle and frozen, compression AS, XSPH, KDK, PEC, Tait, polytrope, 2D, --with-remedy) equal sphstab_stability and sphstab_criterion of each cell's scene"
+  pass "$n maps ($cells cells: as-epsilon, background-pressure, AS per particle and frozen, compression AS, XSPH, KDK, PEC, Tait, polytrope, 2D, --with-remedy) equal sphstab_stability and sphstab_criterion of each cell's scene (--map theta: the sign of each mode's s)"
 else
   fail "$bad of $n maps differ from the library ($cells cells checked)"
 fi
@@ -177,10 +183,14 @@ fi
 awk -F, 'BEGIN { OFS = "," } NR == 3 { $12 = ($12 == "stable" ? "unstable" : "stable") } { print }' "$tmp/a.csv" > "$tmp/m1"
 awk -F, 'BEGIN { OFS = "," } NR == 1 { for (i = 1; i <= NF; i++) if ($i == "as_epsilon") c = i } NR == 3 { $c = $c + 0.01 } { print }' "$tmp/a.csv" > "$tmp/m2"
 awk -F, 'BEGIN { OFS = "," } NR == 1 { for (i = 1; i <= NF; i++) if ($i == "verdict_without") c = i } NR == 2 { $c = ($c == "stable" ? "unstable" : "stable") } { print }' "$tmp/w.csv" > "$tmp/m3"
+# --map theta: the unstable mode of a row called stable.
+"$M" --format csv --map theta --as-epsilon 0.3 $SC --at-strain -0.05 --cols 12 --rows 21 > "$tmp/t.csv"
+awk -F, 'BEGIN { OFS = "," } $17 == "unstable" && !done { $17 = "stable"; done = 1 } { print }' "$tmp/t.csv" > "$tmp/m4"
 if "$C" < "$tmp/a.csv" > /dev/null 2>&1 && "$C" < "$tmp/w.csv" > /dev/null 2>&1 &&
+   "$C" < "$tmp/t.csv" > /dev/null 2>&1 && ! cmp -s "$tmp/t.csv" "$tmp/m4" &&
    ! "$C" < "$tmp/m1" > /dev/null 2>&1 && ! "$C" < "$tmp/m2" > /dev/null 2>&1 &&
-   ! "$C" < "$tmp/m3" > /dev/null 2>&1; then
-  pass "the checker accepts the maps and catches a changed verdict, a changed as_epsilon and a changed verdict_without"
+   ! "$C" < "$tmp/m3" > /dev/null 2>&1 && ! "$C" < "$tmp/m4" > /dev/null 2>&1; then
+  pass "the checker accepts the maps and catches a changed verdict, a changed as_epsilon, a changed verdict_without and an unstable mode called stable"
 else
   fail "the checker does not tell a changed cell from the map's"
 fi
@@ -342,4 +352,19 @@ if [ "$g1" = "the remedy helps in 313 and hurts in 0 of the 945 cells" ] &&
   pass "guide.md's --with-remedy counts (AS 0.3 helps in 313 of 945 cells, XSPH 2 hurts in 477); a 3D PEC continuity report prints its 14 x 14 matrix"
 else
   fail "guide.md's counts: '$g1', '$g2'; 3D PEC report exit $st, $rows matrix rows"
+fi
+
+# 10. The output does not depend on the thread count (columns are dealt
+# round-robin; --with-remedy computes both halves in each column's task).
+bad=0
+for a in "--map as-epsilon $SC" "$SC --as-epsilon 0.3 --with-remedy" \
+         "--map background-pressure --eos tait --xsph 0.5 --with-remedy"; do
+  "$M" $a --format csv --threads 1 > "$tmp/t1"
+  "$M" $a --format csv --threads 3 > "$tmp/t3"
+  cmp -s "$tmp/t1" "$tmp/t3" || { echo "  stability_map $a: --threads 3 differs from --threads 1"; bad=$((bad + 1)); }
+done
+if [ "$bad" -eq 0 ]; then
+  pass "--map as-epsilon, --map background-pressure and --with-remedy: --threads 3 gives the output of --threads 1, byte for byte"
+else
+  fail "$bad maps depend on the thread count"
 fi
