@@ -51,7 +51,7 @@ static sphstab_scene *report_scene(const options *o, sphstab_params *p, int *sta
   sphstab_scene *sc;
   double rho0, K;
   int st;
-  *p = map_params(o, k, o->x0, 0.0, 1.0);
+  *p = map_params(o, k, o->x0, 0.0, 1.0, -1);
   if ((st = sphstab_params_check(p)) != SPHSTAB_OK || (sc = sphstab_scene_alloc(p, &st)) == NULL) {
     *status = st;
     return NULL;
@@ -94,12 +94,17 @@ static void print_scene(const options *o, const sphstab_scene *sc, const sphstab
     num("strain", o->at_strain, "1 - rho0/rho, negative in tension; K = 1");
   }
   num("rho0", p->rho0, NULL);
-  num("bulk_modulus", p->bulk_modulus, "K in sigma = -K (1 - rho0/rho)");
+  num("bulk_modulus", p->bulk_modulus,
+      p->eos == SPHSTAB_EOS_TAIT        ? "K in P = (K/gamma) ((rho/rho0)^gamma - 1) + P_b"
+      : p->eos == SPHSTAB_EOS_POLYTROPE ? "K in P = K (rho/rho0)^gamma"
+                                        : "K in sigma = -K (1 - rho0/rho)");
   num("rho", sphstab_scene_density(sc), "the estimator's uniform density");
   num("stress", T, T > 0.0 ? "tension" : T < 0.0 ? "compression" : "unstressed");
-  num("sound_speed", c, "c^2 = K rho0 / rho^2");
+  num("sound_speed", c,
+      p->eos == SPHSTAB_EOS_LINEAR ? "c^2 = K rho0 / rho^2" : "c^2 = -d sigma / d rho");
   num("alpha", p->alpha, NULL);
   num("epsilon", p->epsilon, NULL);
+  map_report_schemes(p);
   num("dt", p->dt, NULL);
   num("cfl", c * p->dt / p->h, "c dt / h");
 }
@@ -149,7 +154,9 @@ static void print_cell(const sphstab_scene *sc, const sphstab_params *p, const s
  * and rates; 0 or a status. */
 static int print_mode(const sphstab_scene *sc, double theta0)
 {
-  double theta[3] = {0.0, 0.0, 0.0}, r[9], s[9], bound, a[49], re[7], im[7], g, f, sd;
+  double theta[3] = {0.0, 0.0, 0.0}, r[9], s[9], bound, g, f, sd;
+  double a[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], re[SPHSTAB_MAX_ORDER], im[SPHSTAB_MAX_ORDER];
+  char basis[160];
   size_t n, ne, i, j;
   sphstab_cell cl;
   int st;
@@ -176,8 +183,8 @@ static int print_mode(const sphstab_scene *sc, double theta0)
   num("mode_s_roundoff", bound, "|s| at or below it is 0 to double precision");
   printf("mode_verdict: %s\n", mode_text[cl.verdict]);
   num("mode_dt_max", cl.dt_max, "this mode's limit");
-  printf("mode_amplification: %zu x %zu, row-major, basis dv^{n-1/2}, dx^n%s\n", n, n,
-         n > 2 ? ", -i drho^n" : "");
+  printf("mode_amplification: %zu x %zu, row-major, basis %s\n", n, n,
+         map_basis_words(sc, basis, sizeof basis));
   for (i = 0; i < n; i++) {
     printf("mode_amplification_row_%zu:", i + 1);
     for (j = 0; j < n; j++) {
@@ -215,8 +222,12 @@ int map_report(const options *o)
     if (st == SPHSTAB_EDOM && (o->given & GIVEN_STRESS))
       fprintf(stderr,
               "stability_map: --stress %g --sound-speed %g: no material has this state "
-              "(K = c^2 rho - T must be > 0), or the state is out of range\n",
-              o->stress, o->sound_speed);
+              "(%s), or the state is out of range\n",
+              o->stress, o->sound_speed,
+              o->eos == SPHSTAB_EOS_TAIT ? "with --eos tait K = c^2 rho + gamma (T + P_b) must be > 0"
+              : o->eos == SPHSTAB_EOS_POLYTROPE
+                  ? "a polytrope's stress fixes its sound speed: T < 0 and c^2 rho = -gamma T"
+                  : "K = c^2 rho - T must be > 0");
     else
       map_explain_params(o, &p, st, where);
     return 1;
