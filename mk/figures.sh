@@ -1,8 +1,8 @@
 #!/bin/sh
 # figures.sh: generate the figures' data with the project's programs and render docs/figures/*.png with gnuplot.
 # Usage: sh mk/figures.sh BUILD_DIR OUT_DIR   (called by `make figures`)
-# The data come from examples/stability_map, tools/figdata and tools/kick
-# (all on the public API); docs/gp/*.gp turn them into PNGs.  gnuplot (Debian package
+# The data come from examples/stability_map, examples/remedy_figdata,
+# tools/figdata and tools/kick (all on the public API); docs/gp/*.gp turn them into PNGs.  gnuplot (Debian package
 # gnuplot-nox) is installed with apt-get when missing and run as root.
 set -eu
 B=$1
@@ -105,6 +105,24 @@ if [ -x "$B/examples/fig13" ]; then
 else
   echo "figures: skipping fig13_kick.png: $B/examples/fig13 does not exist (examples/fig13.c comes with the integrator)"
 fi
+
+# Artificial stress (docs/guide.md question 5; examples/remedy_figdata, on the
+# public API): the cubic's map without and with it (symmetric form,
+# continuity density, eps 0.3, n 4, dp = dx, R per particle), and its working
+# range in tension over h/dx and eps, in PySPH's rings setting (h and dp fixed
+# at dx0 while the lattice stretches) and at fixed h/dx with dp = dx, with R
+# per particle and frozen (about a minute).
+RF=$B/examples/remedy_figdata
+rmap="--hdx 0.8:3 --cols 221 --strain -0.1:0.1 --rows 81"
+"$RF" map $rmap > "$D/remedy_map_off.dat"
+"$RF" map $rmap --eps 0.3 > "$D/remedy_map_as.dat"
+plot remedy_map.gp remedy_map.png "off='$D/remedy_map_off.dat'; as='$D/remedy_map_as.dat'"
+rrange="--hdx 1:3 --cols 81 --eps 0:1 --rows 41"
+"$RF" range --pysph $rrange > "$D/remedy_range_pp.dat"
+"$RF" range --pysph $rrange --frozen > "$D/remedy_range_pf.dat"
+"$RF" range $rrange > "$D/remedy_range_fp.dat"
+"$RF" range $rrange --frozen > "$D/remedy_range_ff.dat"
+plot remedy_range.gp remedy_range.png "pp='$D/remedy_range_pp.dat'; pf='$D/remedy_range_pf.dat'; fp='$D/remedy_range_fp.dat'; ff='$D/remedy_range_ff.dat'"
 
 # --- Two and three dimensions ---------------------------------------------
 # The analysis in 2D/3D costs more per cell (a zone search over a grid of the
