@@ -480,7 +480,7 @@ static void print_matrix(const options *o, range x, range y, const double *v, co
 
 static int cmd_map(options *o)
 {
-  double *v = malloc((size_t)o->cols * (size_t)o->rows * sizeof *v);
+  double *v = calloc((size_t)o->cols * (size_t)o->rows, sizeof *v);
   int i, j, st = SPHSTAB_OK;
   if (v == NULL)
     return fail("map", SPHSTAB_ENOMEM);
@@ -546,7 +546,7 @@ static int working_range(const sphstab_params *p, double *limit)
 
 static int cmd_range(options *o)
 {
-  double *v = malloc((size_t)o->cols * (size_t)o->rows * sizeof *v);
+  double *v = calloc((size_t)o->cols * (size_t)o->rows, sizeof *v);
   int i, j, st = SPHSTAB_OK;
   if (v == NULL)
     return fail("range", SPHSTAB_ENOMEM);
