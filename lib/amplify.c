@@ -291,24 +291,6 @@ static int eig3(double m[9], double re[3], double im[3])
   return SPHSTAB_OK;
 }
 
-/* Order: decreasing modulus, then real part, then imaginary part. */
-static void sort_roots(size_t n, double *re, double *im)
-{
-  size_t i, j;
-  for (i = 1; i < n; i++)
-    for (j = i; j > 0; j--) {
-      double a = hypot(re[j], im[j]), b = hypot(re[j - 1], im[j - 1]), t;
-      if (!(a > b || (a == b && (re[j] > re[j - 1] || (re[j] == re[j - 1] && im[j] > im[j - 1])))))
-        break;
-      t = re[j];
-      re[j] = re[j - 1];
-      re[j - 1] = t;
-      t = im[j];
-      im[j] = im[j - 1];
-      im[j - 1] = t;
-    }
-}
-
 int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double *im, size_t *n)
 {
   sphstab__sums u;
@@ -333,7 +315,7 @@ int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double
                                   er + nn, ei + nn);
     if (!sphstab__finite(rate) && !(rate == -HUGE_VAL))
       return SPHSTAB_EDOM;
-    sort_roots(nn, er, ei);
+    sphstab__sort_eig(nn, er, ei);
   } else if (s->p.density != SPHSTAB_DENSITY_CONTINUITY) {
     double r, sv;
     sphstab__rs_from_sums(s, &u, &r, &sv);

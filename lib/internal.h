@@ -516,6 +516,9 @@ SPHSTAB_HIDDEN void sphstab__pec_omega(double wr, double wi, double dt, double *
 /* The neutral roots continuity density adds (lambda = 1; PEC also 0). */
 SPHSTAB_HIDDEN size_t sphstab__scheme_neutral(sphstab_integrator integ, int continuity, double *re,
                                               double *im);
+/* Eigenvalues in the library's order: decreasing modulus, then real part,
+ * then imaginary part (insertion sort: n is at most SPHSTAB__MAX_ORDER). */
+SPHSTAB_HIDDEN void sphstab__sort_eig(size_t n, double *re, double *im);
 /* The largest order of an amplification matrix (3D, PEC, continuity). */
 #define SPHSTAB__MAX_ORDER 14
 

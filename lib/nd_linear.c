@@ -29,6 +29,26 @@
  * with the table in place of the shells).
  */
 
+/* The phase phi = k.x_j of a table entry with offset e (in units of dx) at
+ * the mode theta: *pa = sum |theta_a e_a| (its rounding scale), *vers =
+ * 2 (1 - cos phi) and *sn = 2 sin phi (both signs of x_j), from sin and cos
+ * of phi / 2, without cancellation at small phi. */
+static inline void entry_phase(int d, const double *theta, const double *e, double *pa,
+                               double *vers, double *sn)
+{
+  double ph = 0.0, sa, ca;
+  int a;
+  *pa = 0.0;
+  for (a = 0; a < d; a++) {
+    ph += theta[a] * e[a];
+    *pa += fabs(theta[a] * e[a]);
+  }
+  sa = sin(0.5 * ph);
+  ca = cos(0.5 * ph);
+  *vers = 4.0 * sa * sa;
+  *sn = 4.0 * sa * ca;
+}
+
 /* The remedy sums of x at theta: a second pass over the table (the same
  * phases), so that the sums of the earlier versions keep their
  * arithmetic. */
@@ -40,15 +60,8 @@ static void kxsums_eval(const sphstab_scene *s, const double *theta, sphstab__kx
   memset(x, 0, sizeof *x);
   for (j = 0; j < nd->nnb; j++) {
     const sphstab__nb *nb = &nd->nb[j];
-    double ph = 0.0, pa = 0.0, sa, ca, vers, sn;
-    for (a = 0; a < d; a++) {
-      ph += theta[a] * nb->e[a];
-      pa += fabs(theta[a] * nb->e[a]);
-    }
-    sa = sin(0.5 * ph);
-    ca = cos(0.5 * ph);
-    vers = 4.0 * sa * sa;
-    sn = 4.0 * sa * ca;
+    double pa, vers, sn;
+    entry_phase(d, theta, nb->e, &pa, &vers, &sn);
     if (nd->nba != NULL) {
       const sphstab__nbas *na = &nd->nba[j];
       for (a = 0; a < d; a++)
@@ -73,15 +86,8 @@ void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__k
   memset(out, 0, sizeof *out);
   for (j = 0; j < nd->nnb; j++) {
     const sphstab__nb *nb = &nd->nb[j];
-    double ph = 0.0, pa = 0.0, sa, ca, vers, sn;
-    for (a = 0; a < d; a++) {
-      ph += theta[a] * nb->e[a];
-      pa += fabs(theta[a] * nb->e[a]);
-    }
-    sa = sin(0.5 * ph);
-    ca = cos(0.5 * ph);
-    vers = 4.0 * sa * sa; /* 2 (1 - cos phi): both signs of x_j */
-    sn = 4.0 * sa * ca;   /* 2 sin phi */
+    double pa, vers, sn;
+    entry_phase(d, theta, nb->e, &pa, &vers, &sn);
     for (a = 0; a < d; a++)
       out->t[a] += sn * nb->G[a];
     for (p = 0; p < 6; p++) {

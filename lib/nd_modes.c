@@ -357,8 +357,7 @@ double sphstab__mode_jury(const sphstab_scene *s, const sphstab__mode *md)
   return w[0];
 }
 
-/* Order: decreasing modulus, then real part, then imaginary part. */
-static void sort_eig(size_t n, double *re, double *im)
+void sphstab__sort_eig(size_t n, double *re, double *im)
 {
   size_t i, j;
   for (i = 1; i < n; i++)
@@ -417,7 +416,7 @@ int sphstab__mode_eigenvalues(const sphstab_scene *s, const sphstab__mode *md, d
     }
   }
   k += sphstab__scheme_neutral(ig, continuity(s), re + k, im + k);
-  sort_eig(k, re, im);
+  sphstab__sort_eig(k, re, im);
   *n = k;
   return SPHSTAB_OK;
 }
