@@ -138,7 +138,9 @@ module sphstab
     enumerator :: SPHSTAB_VISC_ALWAYS = 0, SPHSTAB_VISC_APPROACH
   end enum
   enum, bind(c)
-    enumerator :: SPHSTAB_FIELD_POSITION = 0, SPHSTAB_FIELD_VELOCITY, SPHSTAB_FIELD_DENSITY
+    enumerator :: SPHSTAB_FIELD_POSITION = 0, SPHSTAB_FIELD_VELOCITY, SPHSTAB_FIELD_DENSITY, &
+                  SPHSTAB_FIELD_ACCELERATION, SPHSTAB_FIELD_HALF_POSITION, SPHSTAB_FIELD_HALF_VELOCITY, &
+                  SPHSTAB_FIELD_HALF_DENSITY, SPHSTAB_FIELD_COUNT
   end enum
   enum, bind(c)
     enumerator :: SPHSTAB_RECORD_VELOCITY = 0, SPHSTAB_RECORD_DISPLACEMENT, SPHSTAB_RECORD_MODE_POSITION, &
@@ -729,6 +731,31 @@ module sphstab
       type(c_ptr), value :: sim
       integer(c_int), value :: mode
       integer(c_int) :: sphstab_sim_set_viscosity
+    end function
+    function sphstab_sim_restart(sim) bind(C, name="sphstab_sim_restart")
+      import
+      type(c_ptr), value :: sim
+      integer(c_int) :: sphstab_sim_restart
+    end function
+    function sphstab_sim_synchronous_velocity(sim, v) bind(C, name="sphstab_sim_synchronous_velocity")
+      import
+      type(c_ptr), value :: sim
+      real(c_double), intent(out) :: v(*)
+      integer(c_int) :: sphstab_sim_synchronous_velocity
+    end function
+    function sphstab_sim_get_field(sim, f, out) bind(C, name="sphstab_sim_get_field")
+      import
+      type(c_ptr), value :: sim
+      integer(c_int), value :: f
+      real(c_double), intent(out) :: out(*)
+      integer(c_int) :: sphstab_sim_get_field
+    end function
+    function sphstab_sim_set_field(sim, f, in) bind(C, name="sphstab_sim_set_field")
+      import
+      type(c_ptr), value :: sim
+      integer(c_int), value :: f
+      real(c_double), intent(in) :: in(*)
+      integer(c_int) :: sphstab_sim_set_field
     end function
     function sphstab_sim_momentum(sim) bind(C, name="sphstab_sim_momentum")
       import

@@ -89,7 +89,8 @@ program test_calls
   real(c_double) :: x, y, crit, dt_max, theta, rate, theta0, rate0, th2(2), r1, s1, kmod
   real(c_double) :: thetas(40), rates(40), rates1(40), re(3), im(3), re40(3, 40), im40(3, 40)
   real(c_double) :: modes(2, 30), rk(30), rk1(30), rho0s(11), ks(11), rm(11), rm0(11)
-  real(c_double), allocatable :: rec(:), xi(:), v(:)
+  real(c_double), allocatable :: rec(:), xi(:), v(:), a0(:), a1(:), v1(:), vs(:), w(:)
+  type(c_ptr) :: lf
   character(kind=c_char), target :: kname(8) = [character(kind=c_char) :: 'f', '-', 'c', 'u', 'b', 'i', 'c', c_null_char]
 
   ! -- the report's scene: quartic, h/dx 1.7, symmetric form, continuity,
@@ -324,6 +325,70 @@ program test_calls
   call check(abs(x - 1d-4 * cos(0.3d0)) <= 1d-16 .and. abs(y + 1d-4 * sin(0.3d0)) <= 1d-16, 'the wave back to 1e-12')
   call sphstab_sim_free(sim)
   call test_end('the integrator: eigenmode growth within 1e-6 of the prediction, state round trip, a 2D wave')
+
+  ! -- the integrator's fields: KDK's stored acceleration after set_state is
+  !    a(x^0, v^{-1/2}, rho^0), the acceleration of the leapfrog's first step
+  !    from the same state ((v^{1/2} - v^{-1/2}) / dt of a leapfrog run, equal
+  !    up to the rounding of v + dt a: at most 2 eps (max|v| + dt max|a|) /
+  !    dt); after one KDK step it is (v^{1/2} - v^{-1/2}) / dt of that step,
+  !    and the synchronous velocity before it (v^{-1/2} + v^{1/2}) / 2
+  !    (docs/api.md); set_field / get_field round trip; restart = set_state's
+  !    a^{-1}; the leapfrog has no acceleration field (ENOTSUP)
+  call sphstab_params_init(q)
+  q%h = 1.3d0
+  q%rho0 = 1.02d0
+  q%alpha = 0.5d0
+  q%epsilon = 0.01d0
+  q%form = SPHSTAB_FORM_SYMMETRIC
+  n = 64
+  lf = sphstab_sim_alloc(q, n, SPHSTAB_PERIODIC, st)
+  call check(st == SPHSTAB_OK, 'leapfrog sim_alloc')
+  q%integrator = SPHSTAB_INTEGRATOR_KDK
+  sim = sphstab_sim_alloc(q, n, SPHSTAB_PERIODIC, st)
+  call check(st == SPHSTAB_OK, 'KDK sim_alloc')
+  deallocate (xi, v)
+  allocate (xi(n), v(n), a0(n), a1(n), v1(n), vs(n), w(n))
+  do i = 1, n
+    xi(i) = 1d-3 * sin(real(7 * i, c_double))
+    v(i) = 1d-3 * cos(real(5 * i, c_double))
+  end do
+  call check(sphstab_sim_set_state(lf, xi, v) == SPHSTAB_OK .and. sphstab_sim_step(lf, 1_c_size_t) == SPHSTAB_OK, &
+             'leapfrog step')
+  call check(sphstab_sim_get_state(lf, w, v1) == SPHSTAB_OK, 'leapfrog get_state')
+  a1 = (v1 - v) / q%dt
+  call check(sphstab_sim_set_state(sim, xi, v) == SPHSTAB_OK, 'KDK set_state')
+  call check(sphstab_sim_get_field(sim, SPHSTAB_FIELD_ACCELERATION, a0) == SPHSTAB_OK, 'get_field acceleration')
+  x = 2 * epsilon(1d0) * (maxval(abs(v)) + q%dt * maxval(abs(a1))) / q%dt
+  call check(maxval(abs(a0 - a1)) <= x .and. maxval(abs(a0)) > 1d-4, &
+             "KDK's a^{-1} = the leapfrog's first acceleration")
+  call value('kdk_acceleration_vs_leapfrog', maxval(abs(a0 - a1)))
+  call check(sphstab_sim_synchronous_velocity(sim, vs) == SPHSTAB_OK, 'synchronous_velocity')
+  call check(sphstab_sim_step(sim, 1_c_size_t) == SPHSTAB_OK, 'KDK step')
+  call check(sphstab_sim_get_state(sim, w, v1) == SPHSTAB_OK, 'KDK get_state')
+  call check(sphstab_sim_get_field(sim, SPHSTAB_FIELD_ACCELERATION, a1) == SPHSTAB_OK, 'get_field after the step')
+  call check(maxval(abs(a1 - (v1 - v) / q%dt)) <= x, 'after a KDK step the stored acceleration is (v1 - v0) / dt')
+  call check(maxval(abs(a1 - a0)) > 1d3 * x, 'the predicted velocity in the viscosity makes a^0 differ from a^{-1}')
+  call check(maxval(abs(vs - (v + v1) / 2)) <= 2 * epsilon(1d0) * maxval(abs(v)) + q%dt * x, &
+             'synchronous velocity = (v^{-1/2} + v^{1/2}) / 2')
+  do i = 1, n
+    w(i) = sin(real(3 * i, c_double))
+  end do
+  call check(sphstab_sim_set_field(sim, SPHSTAB_FIELD_ACCELERATION, w) == SPHSTAB_OK, 'set_field acceleration')
+  call check(sphstab_sim_get_field(sim, SPHSTAB_FIELD_ACCELERATION, a1) == SPHSTAB_OK, 'get_field again')
+  call check(all(a1 == w) .and. sphstab_sim_steps(sim) == 1, 'set_field / get_field round trip, the step count kept')
+  call check(sphstab_sim_set_state(sim, xi, v) == SPHSTAB_OK, 'set_state again')
+  w = 0
+  call check(sphstab_sim_set_field(sim, SPHSTAB_FIELD_ACCELERATION, w) == SPHSTAB_OK, 'zero acceleration')
+  call check(sphstab_sim_restart(sim) == SPHSTAB_OK, 'restart')
+  call check(sphstab_sim_get_field(sim, SPHSTAB_FIELD_ACCELERATION, a1) == SPHSTAB_OK, 'get_field after restart')
+  call check(all(a1 == a0), "restart gives set_state's a^{-1} bit for bit")
+  call check(sphstab_sim_get_field(lf, SPHSTAB_FIELD_ACCELERATION, a1) == SPHSTAB_ENOTSUP, &
+             'the leapfrog has no acceleration field: ENOTSUP')
+  call check(sphstab_sim_get_field(sim, SPHSTAB_FIELD_HALF_POSITION, a1) == SPHSTAB_ENOTSUP, &
+             'KDK has no half state: ENOTSUP')
+  call sphstab_sim_free(sim)
+  call sphstab_sim_free(lf)
+  call test_end("the integrator's fields: KDK's acceleration against the leapfrog's step, restart, synchronous velocity")
 
   call sphstab_scene_free(sc)
 end program test_calls

@@ -119,6 +119,42 @@ class Simulation:
         self._call(_c.sphstab_sim_set_viscosity, int(enums.Viscosity.parse(mode, "viscosity")),
                    context="set_viscosity")
 
+    def restart(self):
+        """The first-step rule on the current state (sphstab_sim_restart):
+        KDK's stored acceleration = a(x, v, rho), PEC's half state = the
+        state; nothing for the leapfrog."""
+        self._call(_c.sphstab_sim_restart, context="restart")
+
+    def synchronous_velocity(self):
+        """v^n at the current time, the state's shape (the state unchanged)."""
+        v = np.empty(self._shape())
+        self._call(_c.sphstab_sim_synchronous_velocity, v, context="synchronous_velocity")
+        return v
+
+    def _field_shape(self, f):
+        dens = f in (enums.Field.DENSITY, enums.Field.HALF_DENSITY)
+        return (self._n,) if dens else self._shape()
+
+    def get_field(self, field):
+        """The values of a field (Field or its name: "position", "velocity",
+        "density", "acceleration" (KDK), "half_position", "half_velocity",
+        "half_density" (PEC)) as a new array: the state's shape, or (size,)
+        for a density (rho itself).  NotSupportedError for a field the
+        scheme does not have."""
+        f = enums.Field.parse(field, "field")
+        out = np.empty(self._field_shape(f))
+        self._call(_c.sphstab_sim_get_field, int(f), out, context="get_field")
+        return out
+
+    def set_field(self, field, values):
+        """Set that field only (sphstab_sim_set_field: the step count kept;
+        held particles keep their values)."""
+        f = enums.Field.parse(field, "field")
+        a = _f64(values)
+        if a.shape != self._field_shape(f):
+            raise ValueError("sphstab: the %s field has shape %s, want %s" % (f, a.shape, self._field_shape(f)))
+        self._call(_c.sphstab_sim_set_field, int(f), a, context="set_field")
+
     def momentum(self):
         """m sum v: a float in 1D, dim components in 2D/3D."""
         p = np.empty(self._dim)

@@ -446,6 +446,94 @@ with Test("the integrator: state arrays, a simulated eigenmode grows at the pred
         t.equal(s2.momentum().shape, (2,), "2D momentum has two components")
 
 
+with Test("the integrator's fields: KDK's acceleration and PEC's half state against the C steps") as t:
+    # A chain with viscosity (so that KDK's stored acceleration enters the
+    # step) from a random state.  KDK's a^{-1} after set_state is
+    # a(x^0, v^{-1/2}, rho^0), the acceleration of the leapfrog's first
+    # step from the same state: (v^{1/2} - v^{-1/2}) / dt of a leapfrog run,
+    # equal up to the rounding of v + dt a and its difference, at most
+    # 2 eps (max|v| + dt max|a|) / dt (tol below).  After one KDK step the
+    # stored acceleration is the one that step used, (v^{1/2} - v^{-1/2}) /
+    # dt of the KDK run, and the synchronous velocity before it was
+    # (v^{-1/2} + v^{1/2}) / 2 (docs/api.md, the integrator table).
+    dx, m, K, n = 0.731, 1.37, 2.385, 64
+    base = dict(kernel="cubic", dx=dx, h=1.3 * dx, mass=m, bulk_modulus=K, form="symmetric", density="summation",
+                rho0=m / dx * 1.02, alpha=0.5, epsilon=0.01, dt=0.3 * dx / math.sqrt(K / (m / dx)))
+    dt = base["dt"]
+    rng = np.random.default_rng(11)
+    x = rng.uniform(-1e-3, 1e-3, n) * dx
+    v = rng.uniform(-1e-3, 1e-3, n)
+    eps = np.finfo(float).eps
+
+    def tol(vel, acc):
+        return 2 * eps * (np.abs(vel).max() + dt * np.abs(acc).max()) / dt
+
+    with sphstab.Simulation(n, "periodic", integrator="leapfrog", **base) as lf, \
+            sphstab.Simulation(n, "periodic", integrator="kdk", **base) as kdk:
+        lf.set_state(x, v)
+        lf.step(1)
+        a_lf = (lf.get_state()[1] - v) / dt
+        kdk.set_state(x, v)
+        a0 = kdk.get_field("acceleration")
+        t.equal(a0.shape, (n,), "the acceleration field of a chain: one value per particle")
+        err = np.abs(a0 - a_lf).max()
+        t.check(err <= tol(v, a_lf), "KDK's a^{-1} = the leapfrog's first acceleration: %.3g (tolerance %.3g)"
+                % (err, tol(v, a_lf)))
+        t.check(np.abs(a0).max() > 1e-4, "the acceleration is not trivially 0 (max %.3g)" % np.abs(a0).max())
+        sync = kdk.synchronous_velocity()
+        kdk.step(1)
+        v1 = kdk.get_state()[1]
+        a1 = kdk.get_field("acceleration")
+        err = np.abs(a1 - (v1 - v) / dt).max()
+        t.check(err <= tol(v, a1), "after a KDK step the stored acceleration is (v1 - v0) / dt: %.3g (tolerance %.3g)"
+                % (err, tol(v, a1)))
+        t.check(np.abs(a1 - a0).max() > 1e3 * tol(v, a1),
+                "the viscosity's predicted velocity makes a^0 differ from a^{-1}: %.3g" % np.abs(a1 - a0).max())
+        err = np.abs(sync - (v + v1) / 2).max()
+        t.check(err <= 2 * eps * np.abs(v).max() + dt * tol(v, a1),
+                "synchronous velocity = (v^{-1/2} + v^{1/2}) / 2: %.3g" % err)
+        # set_field / get_field round trip, bit for bit; restart recomputes
+        # a(x, v, rho) of the state, the same operations as set_state's.
+        junk = rng.uniform(-1.0, 1.0, n)
+        kdk.set_field("acceleration", junk)
+        t.check(np.array_equal(kdk.get_field("acceleration"), junk), "set_field / get_field round trip")
+        t.equal(kdk.steps, 1, "set_field keeps the step count")
+        kdk.set_state(x, v)
+        kdk.set_field(sphstab.Field.ACCELERATION, np.zeros(n))
+        kdk.restart()
+        t.check(np.array_equal(kdk.get_field("acceleration"), a0), "restart gives set_state's a^{-1} bit for bit")
+        t.check(np.array_equal(kdk.get_field("position"), x) and np.array_equal(kdk.get_field("velocity"), v),
+                "the position and velocity fields are get_state's")
+        t.raises(ValueError, lambda: kdk.set_field("acceleration", np.zeros(n + 1)), "a field of the wrong length")
+        t.raises(sphstab.NotSupportedError, lambda: lf.get_field("acceleration"), "the leapfrog has no acceleration")
+        t.raises(sphstab.NotSupportedError, lambda: kdk.get_field("half_position"), "KDK has no half state")
+        t.raises(ValueError, lambda: kdk.get_field("jerk"), "an unknown field name")
+        t.raises(sphstab.DomainError, lambda: kdk.set_field("acceleration", np.full(n, np.nan)),
+                 "a non-finite acceleration is EDOM")
+        t.check(np.array_equal(kdk.get_field("acceleration"), a0), "EDOM changed nothing")
+    # PEC: set_state sets the half state to the state (y^{-1/2} = y^0), in
+    # 2D (count x dim) with continuity density (the half density too).
+    with sphstab.Simulation(6, "periodic", dim=2, lattice="square", h=1.3, density="continuity",
+                            integrator="pec") as pec:
+        xs = np.random.default_rng(12).uniform(-1e-3, 1e-3, (pec.size, 2))
+        vs = np.random.default_rng(13).uniform(-1e-3, 1e-3, (pec.size, 2))
+        pec.set_state(xs, vs)
+        t.check(np.array_equal(pec.get_field("half_position"), xs) and
+                np.array_equal(pec.get_field("half_velocity"), vs), "PEC's half state after set_state is the state")
+        t.check(np.array_equal(pec.get_field("half_density"), pec.get_field("density")),
+                "PEC's half density after set_state is the density")
+        t.equal(pec.get_field("half_density").shape, (pec.size,), "a density field: one value per particle")
+        hp = xs * 0.5
+        pec.set_field("half-position", hp)
+        t.check(np.array_equal(pec.get_field("half_position"), hp), "PEC half position round trip")
+        pec.step(1)
+        pec.restart()
+        t.check(np.array_equal(pec.get_field("half_position"), pec.get_field("position")),
+                "restart: the half state = the state")
+        t.check(np.array_equal(pec.synchronous_velocity(), pec.get_state()[1]),
+                "PEC's synchronous velocity is the state's")
+
+
 with Test("threads: one scene evaluated by 4 threads while a fifth re-plans it; close waits") as t:
     sc = sphstab.Scene(kernel="quartic", h=1.9, alpha=0.2)
     theta = np.linspace(0.01, math.pi, 4000)
