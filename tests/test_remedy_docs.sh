@@ -125,10 +125,10 @@ kdk=$("$RF" dtmax --hdx 1.2 --density summation --strain 0.02 | awk '$1 == "leap
 [ $prose_ok = 1 ] && pass "the rounded numbers of guide.md question 5 and 6 are the program's (25% and 30% stretch, h/dx 1.2, 0.42%, 52%, 4.5% and 6.5% tension; KDK = leapfrog, PEC 0 without viscosity)"
 
 # The integrator's confirmation of the rings limit (guide.md question 5)
-# comes from tests/sch_rings.c, which make test-simschemes builds; its
-# numbers are checked when it is there.
-if [ -x "$B/tests/sch_rings" ]; then
-  "$B/tests/sch_rings" > "$tmp/rings.out" 2>&1
+# comes from tests/test_scheme_rings.c, part of make test (which builds it
+# before running this script).
+if [ -x "$B/tests/test_scheme_rings" ]; then
+  "$B/tests/test_scheme_rings" > "$tmp/rings.out" 2>&1
   miss=""
   for x in "eta -0.2264: 2 dx mode measured |lambda| - 1 = -2.76e-10 (analysis 0)" \
     "largest RMS over 20000 steps 1 times the first" "rate 0.3044784063 c/dx0 units, predicted 0.3044784094" \
@@ -136,10 +136,12 @@ if [ -x "$B/tests/sch_rings" ]; then
     grep -F -q -- "$x" "$tmp/rings.out" || miss="$miss [$x]"
   done
   if [ -z "$miss" ] && ! grep -q '^FAIL' "$tmp/rings.out"; then
-    pass "the integrator's rings numbers quoted in guide.md are what tests/sch_rings prints"
+    pass "the integrator's rings numbers quoted in guide.md are what tests/test_scheme_rings prints"
   else
-    fail "tests/sch_rings does not print what guide.md quotes:$miss"
+    fail "tests/test_scheme_rings does not print what guide.md quotes:$miss"
   fi
+else
+  fail "$B/tests/test_scheme_rings is not built (make test builds it; the rings numbers of guide.md are unchecked)"
 fi
 
 # --- 3. The test counts of theory.md 10.4 ---------------------------------

@@ -1,18 +1,18 @@
-/* sch_jacobian.c: the integrator's one-step Jacobian = sphstab_amplification(_k) for every scheme of issue 13, and each remedy's own term, in 1D and on every lattice. */
+/* test_scheme_jacobian.c: the integrator's one-step Jacobian = sphstab_amplification(_k) for every scheme of issue 13, and each remedy's own term, in 1D and on every lattice. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
 #include "nd_cases.h"
-#include "sch_harness.h"
+#include "scheme_harness.h"
 
 /*
  * Issue 13, "What it must show": for every kernel, form, density, h/dx
  * {1.3, 1.7, 2.2}, strain +-0.02, alpha {0, 0.5}, artificial stress
  * {off, eps 0.2, eps 0.3} x {per-particle, frozen R} with n = 4, XSPH
  * {0, 0.5}, each EOS and each integrator, the Jacobian of one step of the
- * integrator (tests/sch_harness.h) equals sphstab_amplification_k to 1e-8
+ * integrator (tests/scheme_harness.h) equals sphstab_amplification_k to 1e-8
  * of the matrix norm, on the chain and on every lattice (the waves of
  * tests/nd_cases.h: a zone-boundary point, a second symmetry point, an
  * oblique wave; 1D: theta = pi, 5 and 13 of 48).
@@ -57,24 +57,43 @@
  * then second order, about 20 eps relative: LEAK_TOL = 1e-3 still fails a
  * linear response outside the wave, which is O(1).
  *
- * Usage: sch_jacobian [--full] [--1d | --nd] [--defaults]
- *   (none)      the stratified subset (make test-simschemes): 1D, every
- *               (kernel, form, density) cell with every one of the 90
- *               scheme settings (5 artificial stress x 2 XSPH x 3 EOS x 3
- *               integrators), h/dx, strain, alpha and the wave cycled;
- *               2D/3D, each of the 90 scheme settings once, the lattice,
- *               kernel, form, density, h/dx, strain, alpha and wave cycled
- *               so that every value of each appears and every lattice meets
- *               every integrator, EOS, XSPH and artificial-stress setting.
- *   --full      1D: the whole product (103680 cases of three waves); 2D/3D:
- *               every lattice x form x density x the 90 scheme settings
- *               (3600 cases), kernel, h/dx, strain, alpha and the wave
- *               cycled (the whole 2D/3D product, 1036800 Jacobians of up to
- *               14 columns on boxes of up to 1000 particles, would take
- *               days).
- *   --defaults  the same cases with every new field at its default (the
- *               harness on a branch where the analysis of the new schemes
- *               does not exist yet); also SCH_DEFAULTS=1 in the environment.
+ * The product of all those settings is too large for make test (the
+ * whole 1D product, 103680 cases, is 311040 Jacobians), so the program has
+ * tiers, chosen by a flag or SPHSTAB_TEST_QUICK:
+ *   (none)        make test: 1D, the 90 scheme settings (5 artificial
+ *                 stress x 2 XSPH x 3 EOS x 3 integrators, so every pair of
+ *                 remedy, EOS and integrator values), kernel, form,
+ *                 density, h/dx, strain, alpha and the wave cycled so that
+ *                 every value of each appears; 2D/3D, the 15 rows of a
+ *                 covering array of strength 2 of the four scheme factors
+ *                 (array_row: every pair of their values), three rows per
+ *                 lattice with its three integrators, the rest cycled.
+ *                 About 13 s on one core.
+ *   SPHSTAB_TEST_QUICK=1 (make test SANITIZE=1): 1D the covering array's
+ *                 15 rows, 2D/3D one row per lattice (every lattice and
+ *                 every integrator); 2 s (7 s under the sanitizers).
+ *   --stratified  make test-simschemes: 1D, every (kernel, form, density)
+ *                 cell with every one of the 90 scheme settings (8640
+ *                 cases), h/dx, strain, alpha and the wave cycled; 2D/3D,
+ *                 each of the 90 scheme settings once, the lattice, kernel,
+ *                 form, density, h/dx, strain, alpha and wave cycled so that
+ *                 every value of each appears and every lattice meets every
+ *                 integrator, EOS, XSPH and artificial-stress setting.
+ *                 About 9 minutes (7 of them the 2D/3D part).
+ *   --full        make test-simschemes-full: 1D the whole product (103680
+ *                 cases of three waves); 2D/3D every lattice x form x
+ *                 density x the 90 scheme settings (3600 cases), kernel,
+ *                 h/dx, strain, alpha and the wave cycled (the whole 2D/3D
+ *                 product, 1036800 Jacobians of up to 14 columns on boxes of
+ *                 up to 4000 particles, would take days).
+ *   --1d, --nd    only that part.
+ *   --defaults    the same cases with every new field at its default (the
+ *                 harness without the analysis of the new schemes); also
+ *                 SCH_DEFAULTS=1 in the environment.
+ * coverage() checks what the tier promises: every value of every setting
+ * ran (every scheme setting in 1D beyond the quick tier, and in 2D/3D in
+ * --stratified and --full), every pair of values of the scheme factors in
+ * each part (in 2D/3D of the quick tier: every lattice and integrator).
  * Each part prints its case count and worst errors.
  */
 
@@ -132,6 +151,19 @@ typedef struct {
  * wave, lattice (chain = 5), scheme. */
 static size_t seen[9][90];
 
+/* How often each pair of values of two scheme factors ran, per part (0 the
+ * chain, 1 the lattices): the factors artificial stress (5 values), XSPH
+ * (2), EOS (3), integrator (3), as scheme_of numbers them. */
+static size_t pair_seen[2][4][4][5][5];
+
+static void factors_of(size_t s, size_t *v)
+{
+  v[0] = s % 5;
+  v[1] = (s / 5) % 2;
+  v[2] = (s / 10) % 3;
+  v[3] = s / 30;
+}
+
 /* The Jacobian and the matrix of a case at one wave (*ok 0 on failure). */
 static int measure(const ndh_case *cs, sphstab_sim *sim, double *J, double *A, size_t *m, int *mask,
                    double *leak)
@@ -185,6 +217,13 @@ static void run_case(int il, size_t ik, size_t f, size_t d, size_t ih, size_t is
   seen[5][ia]++;
   seen[7][il >= 0 ? (size_t)il : 5]++;
   seen[8][s]++;
+  {
+    size_t v[4], a, b;
+    factors_of(s, v);
+    for (a = 0; a < 4; a++)
+      for (b = 0; b < 4; b++)
+        pair_seen[L != NULL][a][b][v[a]][v[b]]++;
+  }
   for (iw = iw0; iw < iw1; iw++)
     seen[6][iw]++;
   for (iw = iw0; iw < iw1; iw++) {
@@ -261,51 +300,99 @@ static void report(const char *name, const tally *t)
   check_true(t->jacobians > 0, "%s: not vacuous", name);
 }
 
-/* 1D: the stratified subset or the whole product. */
-static void chain(int full)
+/* The tiers: what make test runs (SUITE; QUICK under SPHSTAB_TEST_QUICK=1,
+ * the sanitizer run), --stratified (make test-simschemes) and --full. */
+enum { TIER_QUICK, TIER_SUITE, TIER_STRATIFIED, TIER_FULL };
+static const char *tier_name[] = {"quick", "make test", "stratified", "the whole product"};
+
+/* The scheme setting of a factor tuple (scheme_of's numbering). */
+static size_t scheme_index(size_t as, size_t xsph, size_t eos, size_t integ)
 {
-  size_t ik, f, d, ih, is, ia, s, cell = 0;
+  return as + 5 * xsph + 10 * eos + 30 * integ;
+}
+
+/* Row r = 0..14 of the covering array of strength 2 of the scheme factors:
+ * artificial stress a = r / 3, EOS e = r % 3, XSPH (a + e) % 2, integrator
+ * i = (a + e) % 3.  Every pair of values of two factors is in some row:
+ * (a, e) by construction; for a fixed a (or e) a + e runs over three (or
+ * five) consecutive integers, so x and i take every value; (x, i) is
+ * (a + e) mod 6, and a + e runs over 0..6.  coverage() checks it.  The
+ * lattice of row r is (a + 3 i) % 5: each lattice gets three rows with
+ * the three integrators, one with the artificial stress and one with XSPH
+ * (and the quick tier takes, per lattice l, its row with integrator
+ * 2 l % 3: rows 0, 2, 9, 11, 12, every lattice, integrators 0, 2, 0, 2, 1). */
+static size_t array_row(size_t r, size_t *lattice)
+{
+  size_t a = r / 3, e = r % 3, i = (a + e) % 3;
+  *lattice = (a + 3 * i) % 5;
+  return scheme_index(a, (a + e) % 2, e, i);
+}
+
+/* 1D: the 90 scheme settings (make test), the 15 rows of the covering
+ * array (quick), the stratified subset or the whole product. */
+static void chain(int tier)
+{
+  size_t ik, f, d, ih, is, ia, s, cell = 0, n, il;
+  char name[160];
   tally t;
   memset(&t, 0, sizeof t);
-  test_begin(full ? "1D Jacobian = sphstab_amplification, every scheme, the whole product (1e-8)"
-                  : "1D Jacobian = sphstab_amplification, every scheme, stratified (1e-8)");
-  for (ik = 0; ik < sphstab_kernel_count(); ik++)
-    for (f = 0; f < 4; f++)
-      for (d = 0; d < 3; d++)
-        for (s = 0; s < 90; s++, cell++) {
-          if (full) {
-            for (ih = 0; ih < 3; ih++)
-              for (is = 0; is < 2; is++)
-                for (ia = 0; ia < 2; ia++)
-                  run_case(-1, ik, f, d, ih, is, ia, s, 0, 3, &t);
-          } else {
-            /* h, strain, alpha and the wave cycle with periods 3, 2, 2
-             * (offset) and 3 (offset) over the cells. */
-            run_case(-1, ik, f, d, cell % 3, (cell / 3) % 2, (cell + cell / 2) % 2, s,
-                     (cell + cell / 3) % 3, (cell + cell / 3) % 3 + 1, &t);
+  snprintf(name, sizeof name, "1D Jacobian = sphstab_amplification, every scheme, %s (1e-8)",
+           tier_name[tier]);
+  test_begin(name);
+  if (tier <= TIER_SUITE) {
+    /* Case n: the scheme setting n (every one of the 90, so every pair of
+     * artificial stress, XSPH, EOS and integrator; quick: the covering
+     * array's 15 rows), the kernel, form, density, h/dx, strain, alpha
+     * and wave cycled with periods 8, 4, 3, 3, 2, 2 and 3 (offsets keep
+     * them from moving in step), so that each value of each appears. */
+    size_t cases = tier == TIER_QUICK ? 15 : 90;
+    for (n = 0; n < cases; n++) {
+      s = tier == TIER_QUICK ? array_row(n, &il) : n;
+      run_case(-1, (3 * n + n / 8) % 8, (n + n / 4) % 4, (n + n / 3) % 3, n % 3, (n / 3) % 2,
+               (n + n / 2) % 2, s, (n + n / 3 + 1) % 3, (n + n / 3 + 1) % 3 + 1, &t);
+    }
+  } else {
+    for (ik = 0; ik < sphstab_kernel_count(); ik++)
+      for (f = 0; f < 4; f++)
+        for (d = 0; d < 3; d++)
+          for (s = 0; s < 90; s++, cell++) {
+            if (tier == TIER_FULL) {
+              for (ih = 0; ih < 3; ih++)
+                for (is = 0; is < 2; is++)
+                  for (ia = 0; ia < 2; ia++)
+                    run_case(-1, ik, f, d, ih, is, ia, s, 0, 3, &t);
+            } else {
+              /* h, strain, alpha and the wave cycle with periods 3, 2, 2
+               * (offset) and 3 (offset) over the cells. */
+              run_case(-1, ik, f, d, cell % 3, (cell / 3) % 2, (cell + cell / 2) % 2, s,
+                       (cell + cell / 3) % 3, (cell + cell / 3) % 3 + 1, &t);
+            }
           }
-        }
+  }
   report("chain", &t);
   test_end();
 }
 
-/* 2D/3D: the stratified subset or the product over lattice, form, density
- * and scheme. */
-static void lattices(int full)
+/* 2D/3D: the covering array (make test; quick: one row per lattice), the
+ * stratified subset or the product over lattice, form, density and
+ * scheme. */
+static void lattices(int tier)
 {
-  size_t s, il, f, d, n = 0;
+  size_t s, il, f, d, n = 0, r;
+  char name[200];
   tally t[NDC_NLAT];
   memset(t, 0, sizeof t);
-  test_begin(full ? "2D/3D Jacobian = sphstab_amplification_k, every scheme, lattice x form x density x scheme (1e-8)"
-                  : "2D/3D Jacobian = sphstab_amplification_k, every scheme, stratified (1e-8)");
-  if (full) {
+  snprintf(name, sizeof name, "2D/3D Jacobian = sphstab_amplification_k, every scheme, %s (1e-8)",
+           tier == TIER_FULL ? "lattice x form x density x scheme" : tier_name[tier]);
+  test_begin(name);
+  if (tier == TIER_FULL) {
     for (il = 0; il < NDC_NLAT; il++)
       for (f = 0; f < 4; f++)
         for (d = 1; d < 3; d++)
           for (s = 0; s < 90; s++, n++)
             run_case((int)il, (n * 3 + n / 7) % 8, f, d, n % 3, (n / 3) % 2, (n + n / 2) % 2, s,
                      (n + n / 3) % 3, (n + n / 3) % 3 + 1, &t[il]);
-  } else {
+  } else if (tier == TIER_STRATIFIED) {
     /* Case s: the integrator s % 3 and j = s / 3 = 0..29 the artificial
      * stress j % 5, XSPH (j / 5) % 2, EOS j / 10 (scheme_of's order), so
      * every scheme setting runs once; the lattice (j / 5 + 2 (s % 3)) % 5
@@ -317,6 +404,24 @@ static void lattices(int full)
       run_case((int)il2, (s * 3 + s / 8) % 8, (s + s / 4) % 4, 1 + (s / 2) % 2, s % 3, (s / 6) % 2,
                (s / 5) % 2, sch, (s + s / 3) % 3, (s + s / 3) % 3 + 1, &t[il2]);
     }
+  } else {
+    /* The 15 rows of array_row (quick: per lattice l the row with
+     * integrator 2 l % 3, so every lattice and every integrator), the
+     * kernel, form, density, h/dx, strain, alpha and wave cycled over the
+     * rows so that each value appears.  The phases of the cycles are
+     * chosen for time: the box holds every neighbour of its particles
+     * (tests/nd_harness.h), so a wide kernel at h/dx 2.2 on FCC needs 10
+     * cells per side (4000 particles; one such case took 61 s of the
+     * 74 s of a first choice); with these phases the 3D rows at h/dx 2.2
+     * have a support of 2 h (the quadratic on FCC, the cubic on BCC) and
+     * the 15 rows take about 15 s. */
+    for (r = 0; r < 15; r++) {
+      s = array_row(r, &il);
+      if (tier == TIER_QUICK && s / 30 != (2 * il) % 3)
+        continue;
+      run_case((int)il, (r + 4) % 8, (r + r / 4) % 4, 1 + (r / 2 + 1) % 2, (r + r / 5 + 2) % 3,
+               (r / 2) % 2, (r / 4) % 2, s, (r + r / 3) % 3, (r + r / 3) % 3 + 1, &t[il]);
+    }
   }
   for (il = 0; il < NDC_NLAT; il++)
     report(ndc_lattices[il].name, &t[il]);
@@ -324,33 +429,59 @@ static void lattices(int full)
 }
 
 /* Every value of every setting ran (the densities of 2D/3D are 1 and 2;
- * the chain adds 0). */
-static void coverage(int one, int nd)
+ * the chain adds 0), and every pair of values of the scheme factors
+ * (artificial stress, XSPH, EOS, integrator) in each part that promises
+ * it: the chain always, the lattices beyond the quick tier (there: every
+ * lattice and every integrator). */
+static void coverage(int one, int nd, int tier)
 {
   static const size_t count[9] = {8, 4, 3, 3, 2, 2, 3, 6, 90};
   static const char *name[9] = {"kernel", "form", "density", "h/dx", "strain", "alpha", "wave",
                                 "lattice", "scheme setting"};
-  size_t a, v;
-  test_begin("coverage: every value of every setting ran");
+  static const size_t fcount[4] = {5, 2, 3, 3};
+  static const char *fname[4] = {"artificial stress", "XSPH", "EOS", "integrator"};
+  size_t a, v, part, b, va, vb;
+  test_begin("coverage: every value of every setting ran, every pair of scheme factors");
   for (a = 0; a < 9; a++)
     for (v = 0; v < count[a]; v++) {
       if ((a == 2 && v == 0 && !one) || (a == 7 && ((v == 5 && !one) || (v < 5 && !nd))))
         continue;
-      if (defaults_only && a == 8 && v > 0)
-        continue;
+      if (a == 8 && (defaults_only ? v > 0 : tier == TIER_QUICK || (!one && tier == TIER_SUITE)))
+        continue; /* every setting: the 1D part of make test and beyond */
       check_true(seen[a][v] > 0, "%s value %zu ran (%zu times)", name[a], v, seen[a][v]);
     }
+  for (part = 0; part < 2 && !defaults_only; part++) {
+    if (part == 0 ? !one : !nd)
+      continue;
+    if (part == 1 && tier == TIER_QUICK) {
+      for (v = 0; v < 3; v++) /* the diagonal counts the integrator's value */
+        check_true(pair_seen[1][3][3][v][v] > 0, "2D/3D: integrator %zu ran (%zu times)", v,
+                   pair_seen[1][3][3][v][v]);
+      continue;
+    }
+    for (a = 0; a < 4; a++)
+      for (b = a + 1; b < 4; b++)
+        for (va = 0; va < fcount[a]; va++)
+          for (vb = 0; vb < fcount[b]; vb++)
+            check_true(pair_seen[part][a][b][va][vb] > 0, "%s: %s %zu with %s %zu ran (%zu times)",
+                       part ? "2D/3D" : "chain", fname[a], va, fname[b], vb,
+                       pair_seen[part][a][b][va][vb]);
+  }
   test_end();
 }
 
 int main(int argc, char **argv)
 {
-  int full = 0, one = 1, nd = 1, i;
-  const char *env = getenv("SCH_DEFAULTS");
+  int tier = TIER_SUITE, one = 1, nd = 1, i;
+  const char *env = getenv("SCH_DEFAULTS"), *quick = getenv("SPHSTAB_TEST_QUICK");
   defaults_only = env != NULL && strcmp(env, "1") == 0;
+  if (quick != NULL && strcmp(quick, "1") == 0)
+    tier = TIER_QUICK;
   for (i = 1; i < argc; i++) {
     if (strcmp(argv[i], "--full") == 0)
-      full = 1;
+      tier = TIER_FULL;
+    else if (strcmp(argv[i], "--stratified") == 0)
+      tier = TIER_STRATIFIED;
     else if (strcmp(argv[i], "--1d") == 0)
       nd = 0;
     else if (strcmp(argv[i], "--nd") == 0)
@@ -358,14 +489,14 @@ int main(int argc, char **argv)
     else if (strcmp(argv[i], "--defaults") == 0)
       defaults_only = 1;
     else {
-      fprintf(stderr, "usage: %s [--full] [--1d | --nd] [--defaults]\n", argv[0]);
+      fprintf(stderr, "usage: %s [--stratified | --full] [--1d | --nd] [--defaults]\n", argv[0]);
       return 2;
     }
   }
   if (one)
-    chain(full);
+    chain(tier);
   if (nd)
-    lattices(full);
-  coverage(one, nd);
+    lattices(tier);
+  coverage(one, nd, tier);
   return check_summary();
 }

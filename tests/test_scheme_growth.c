@@ -1,4 +1,4 @@
-/* sch_growth.c: measured growth of eigenmodes = sphstab_growth_rate(_k) for every integrator with the schemes of issue 13; stable modes |lambda| <= 1 + 1e-9. */
+/* test_scheme_growth.c: measured growth of eigenmodes = sphstab_growth_rate(_k) for every integrator with the schemes of issue 13; stable modes |lambda| <= 1 + 1e-9. */
 #include <lapacke.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -6,7 +6,7 @@
 
 #include "check.h"
 #include "nd_cases.h"
-#include "sch_harness.h"
+#include "scheme_harness.h"
 
 /*
  * Issue 13, "Growth test per integrator": for each integrator (leapfrog,
@@ -40,6 +40,17 @@
  * and equal to the analysis' within 1e-6 (test_nd_growth.c's tolerances
  * and reasons).
  *
+ * Tiers (the scans of one class on one lattice cost from 0.01 s to 56 s:
+ * the FCC scan of the per-particle artificial stress with viscosity finds
+ * its case late, after many 3D scenes whose every wave box_max_rate
+ * evaluates):
+ *   (none)      make test: for each integrator every class on the chain
+ *               and the square lattice, on FCC one class (fcc_class: a
+ *               different one per integrator), every dt and the stable
+ *               mode; about 7 s.
+ *   SPHSTAB_TEST_QUICK=1 (make test SANITIZE=1): the same with the plain
+ *               class on FCC; 11 s under the sanitizers.
+ *   --full      (make test-simschemes) every class on FCC too; about 3 min.
  * SCH_DEFAULTS=1 (or --defaults): the leapfrog's plain class only.
  */
 
@@ -397,19 +408,46 @@ static void stable(sphstab_integrator integ)
   check_true(0, "chain %s: no stable case found in the scan", integ_name[integ]);
 }
 
+/* The class that runs on FCC under integrator ii in make test: a different
+ * one per integrator (leapfrog frozen AS + XSPH, KDK Tait P_b + XSPH, PEC
+ * plain), none of them the per-particle artificial stress with viscosity,
+ * whose FCC scan alone takes 56 s per integrator (SPHSTAB_TEST_QUICK=1,
+ * the sanitizer run: the plain class, the quickest, for each). */
+static int quick_tier;
+
+static size_t fcc_class(size_t ii)
+{
+  static const size_t cls[3] = {2, 3, 0};
+  return quick_tier ? 0 : cls[ii];
+}
+
 int main(int argc, char **argv)
 {
-  const char *env = getenv("SCH_DEFAULTS");
+  const char *env = getenv("SCH_DEFAULTS"), *quick = getenv("SPHSTAB_TEST_QUICK");
   size_t ii, cls;
-  int il;
-  defaults_only = (env != NULL && strcmp(env, "1") == 0) || (argc > 1 && strcmp(argv[1], "--defaults") == 0);
+  int il, i, full = 0;
+  defaults_only = env != NULL && strcmp(env, "1") == 0;
+  for (i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "--defaults") == 0)
+      defaults_only = 1;
+    else if (strcmp(argv[i], "--full") == 0)
+      full = 1;
+    else {
+      fprintf(stderr, "usage: %s [--full] [--defaults]\n", argv[0]);
+      return 2;
+    }
+  }
+  quick_tier = quick != NULL && strcmp(quick, "1") == 0 && !full;
   for (ii = 0; ii < (defaults_only ? 1u : 3u); ii++) {
-    char name[120];
-    snprintf(name, sizeof name, "%s: measured growth = sphstab_growth_rate(_k) (1e-6), chain, square, fcc; every dt; stable |lambda|", integ_name[ii]);
+    char name[160];
+    snprintf(name, sizeof name,
+             "%s: measured growth = sphstab_growth_rate(_k) (1e-6), chain, square, fcc (%s); every dt; "
+             "stable |lambda|",
+             integ_name[ii], full ? "every class" : class_name[defaults_only ? 0 : fcc_class(ii)]);
     test_begin(name);
     for (cls = 0; cls < (defaults_only ? 1u : 4u); cls++)
       for (il = -1; il < (int)NDC_NLAT; il++)
-        if (il < 0 || il == 0 || il == 4)
+        if (il < 0 || il == 0 || (il == 4 && (full || defaults_only || cls == fcc_class(ii))))
           scan_unstable(il, cls, (sphstab_integrator)ii);
     every_dt((sphstab_integrator)ii);
     stable((sphstab_integrator)ii);

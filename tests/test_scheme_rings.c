@@ -1,4 +1,4 @@
-/* sch_rings.c: PySPH's rings setting (cubic, symmetric, continuity, artificial stress eps 0.3, n 4, h and dp fixed at 1.5 dx0 and dx0): the analysis' working range, confirmed by simulations on either side. */
+/* test_scheme_rings.c: PySPH's rings setting (cubic, symmetric, continuity, artificial stress eps 0.3, n 4, h and dp fixed at 1.5 dx0 and dx0): the analysis' working range, confirmed by simulations on either side. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

@@ -1,6 +1,6 @@
-/* sch_harness.h: the one-step Jacobian of the integrator on a plane wave for every scheme of issue 13 (artificial stress, XSPH, EOS, integrators), any dim. */
-#ifndef SPHSTAB_SCH_HARNESS_H
-#define SPHSTAB_SCH_HARNESS_H
+/* scheme_harness.h: the one-step Jacobian of the integrator on a plane wave for every scheme of issue 13 (artificial stress, XSPH, EOS, integrators), any dim. */
+#ifndef SPHSTAB_SCHEME_HARNESS_H
+#define SPHSTAB_SCHEME_HARNESS_H
 
 #include <math.h>
 #include <stdlib.h>
