@@ -875,51 +875,18 @@ static int summation_now(sphstab_sim *sim)
 }
 
 /* The fields of issue 13 at their defaults (for the check below). */
-static void scheme_defaults(sphstab_params *q)
-{
-  sphstab_params d;
-  sphstab_params_init(&d);
-  q->as_epsilon = d.as_epsilon;
-  q->as_epsilon_c = d.as_epsilon_c;
-  q->as_n = d.as_n;
-  q->as_dp = d.as_dp;
-  q->as_frozen = d.as_frozen;
-  q->xsph_epsilon = d.xsph_epsilon;
-  q->eos = d.eos;
-  q->gamma = d.gamma;
-  q->background_pressure = d.background_pressure;
-  q->integrator = d.integrator;
-}
-
-/* The parameter check of the integrator: sphstab_params_check, except that
- * a 2D/3D set that the analysis of this version does not cover (ENOTSUP
- * for dim > 1, all other fields valid) is accepted when its 1D projection
- * is; then what the integrator itself does not run in 2D/3D is ENOTSUP.
- * BYPASS (issue 13, until the analysis of the branch `schemes` is merged):
- * the integrator runs the artificial stress, XSPH, the equations of state
- * and the integrators that sphstab_params_check still calls ENOTSUP; the
- * check has validated those fields (EINVAL and EDOM come before ENOTSUP)
- * and the rest of the set is checked again with them at their defaults. */
+/* The parameter check of the integrator: sphstab_params_check (whose only
+ * ENOTSUP, the neighbour density in 2D/3D, is also the integrator's), the
+ * boundary (EINVAL, before that ENOTSUP as before: structural errors
+ * first), then what the integrator itself does not run in 2D/3D. */
 static int check_params(const sphstab_params *p, sphstab_boundary b)
 {
   int st = sphstab_params_check(p);
-  if (st == SPHSTAB_OK && (int)b != SPHSTAB_PERIODIC && (int)b != SPHSTAB_FIXED_ENDS)
+  if ((st == SPHSTAB_OK || st == SPHSTAB_ENOTSUP) && (int)b != SPHSTAB_PERIODIC &&
+      (int)b != SPHSTAB_FIXED_ENDS)
     return SPHSTAB_EINVAL;
-  if (st == SPHSTAB_ENOTSUP) {
-    sphstab_params q = *p;
-    scheme_defaults(&q);
-    st = sphstab_params_check(&q);
-  }
-  if (st == SPHSTAB_ENOTSUP && p->dim > 1) {
-    sphstab_params q = *p;
-    q.dim = 1;
-    q.lattice = SPHSTAB_LATTICE_CHAIN;
-    st = sphstab_params_check(&q);
-  }
   if (st != SPHSTAB_OK)
     return st;
-  if ((int)b != SPHSTAB_PERIODIC && (int)b != SPHSTAB_FIXED_ENDS)
-    return SPHSTAB_EINVAL;
   if (p->dim > 1 && (b == SPHSTAB_FIXED_ENDS || p->density == SPHSTAB_DENSITY_NEIGHBOUR))
     return SPHSTAB_ENOTSUP; /* both are 1D constructions */
   return SPHSTAB_OK;
