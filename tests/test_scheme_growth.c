@@ -50,7 +50,7 @@
  *               mode; about 7 s.
  *   SPHSTAB_TEST_QUICK=1 (make test SANITIZE=1): the same with the plain
  *               class on FCC; 11 s under the sanitizers.
- *   --full      (make test-simschemes) every class on FCC too; about 3 min.
+ *   --full      (make test-simschemes) every class on FCC too; 214 s.
  * SCH_DEFAULTS=1 (or --defaults): the leapfrog's plain class only.
  */
 
@@ -443,7 +443,7 @@ int main(int argc, char **argv)
     snprintf(name, sizeof name,
              "%s: measured growth = sphstab_growth_rate(_k) (1e-6), chain, square, fcc (%s); every dt; "
              "stable |lambda|",
-             integ_name[ii], full ? "every class" : class_name[defaults_only ? 0 : fcc_class(ii)]);
+             integ_name[ii], defaults_only ? class_name[0] : full ? "every class" : class_name[fcc_class(ii)]);
     test_begin(name);
     for (cls = 0; cls < (defaults_only ? 1u : 4u); cls++)
       for (il = -1; il < (int)NDC_NLAT; il++)

@@ -79,7 +79,7 @@
  *                 form, density, h/dx, strain, alpha and wave cycled so that
  *                 every value of each appears and every lattice meets every
  *                 integrator, EOS, XSPH and artificial-stress setting.
- *                 About 9 minutes (7 of them the 2D/3D part).
+ *                 About 400 s (394 s measured), most of it in 2D/3D.
  *   --full        make test-simschemes-full: 1D the whole product (103680
  *                 cases of three waves); 2D/3D every lattice x form x
  *                 density x the 90 scheme settings (3600 cases), kernel,
