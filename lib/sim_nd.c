@@ -8,7 +8,7 @@
 #include "sim.h"
 
 /*
- * The scheme (THEORY-ND section 2), with x_IJ = x_I - x_J here (so that
+ * The scheme (docs/theory.md section 8), with x_IJ = x_I - x_J here (so that
  * grad_I W = W'(r) x_IJ / r):
  *
  *   a_I = sum_J m F_IJ grad_I W,  F_IJ of the form as in 1D,

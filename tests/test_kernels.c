@@ -216,7 +216,7 @@ static void test_inflection(void)
   };
   size_t i;
   gsl_root_fsolver *rs = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  test_begin("kernel inflection points (W'' = 0) against THEORY.md section 5");
+  test_begin("kernel inflection points (W'' = 0) against their exact values");
   for (i = 0; i < sizeof v / sizeof v[0]; i++) {
     kfun f = {sphstab_kernel_find(v[i].name), v[i].dim, 2};
     gsl_function F = {f2_of, &f};
@@ -257,7 +257,7 @@ static void test_sigma(void)
   const sphstab_kernel *quartic = sphstab_kernel_find("quartic");
   const sphstab_kernel *quad = sphstab_kernel_find("quadratic");
   const double tol = 32 * DBL_EPSILON;
-  test_begin("Sigma(h/dx) test vectors of THEORY.md section 5");
+  test_begin("Sigma(h/dx) test vectors (exact rationals)");
   for (i = 0; i < sizeof v / sizeof v[0]; i++)
     check_abs(sphstab_odd_w2_sum(sphstab_kernel_find(v[i].name), v[i].eta), v[i].want,
               tol * v[i].scale, "Sigma of %s at %g", v[i].name, v[i].eta);

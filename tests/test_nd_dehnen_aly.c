@@ -126,7 +126,7 @@ int main(void)
   int unst_o[NKER][NH], unst_l[NKER][NH];
   int lib_ok_all = 1, ik;
 
-  test_begin("Dehnen & Aly: sphstab_h_from_dehnen_aly(dim 3) = the oracle's 2 sigma_W (1e-10), THEORY-ND's ratios");
+  test_begin("Dehnen & Aly: sphstab_h_from_dehnen_aly(dim 3) = the oracle's 2 sigma_W (1e-10), the reference ratios");
   {
     static const double ref[NKER] = {1.0954, 1.2383, 1.3663, 1.0328, 0.9058, 0.8165};
     for (ik = 0; ik < NKER; ik++) {
@@ -136,7 +136,7 @@ int main(void)
       long double ratio = 2 * sqrtl(oracle_sigma2(ok)); /* h_DA/h */
       /* the library integrates by quadrature to ~1e-12: tolerance 1e-10 */
       check_rel(1.0 / h, (double)ratio, 1e-10, "%s h_DA/h", kernels[ik]);
-      check_abs((double)ratio, ref[ik], 0.6e-4, "%s: THEORY-ND's 4 digits", kernels[ik]);
+      check_abs((double)ratio, ref[ik], 0.6e-4, "%s: the reference's 4 digits", kernels[ik]);
     }
   }
   test_end();
@@ -223,7 +223,7 @@ int main(void)
     if (!ok_lib)
       lib_ok_all = 0;
     test_begin(kernels[ik]);
-    printf("  %-12s first unstable h_DA/d_nn: oracle %.3f (N_H %.0f), library %.3f; THEORY-ND onset %.3f; D&A: %s\n",
+    printf("  %-12s first unstable h_DA/d_nn: oracle %.3f (N_H %.0f), library %.3f; reference onset %.3f; D&A: %s\n",
            kernels[ik], onset_o[ik],
            onset_o[ik] > 0 ? n_h(sphstab_kernel_support(k), sphstab_h_from_dehnen_aly(k, 3, onset_o[ik])) : 0.0,
            onset_l[ik], ref_onset[ik], da_text[ik]);
@@ -251,7 +251,7 @@ int main(void)
           break;
         a = b + 1;
       }
-      printf("  %-12s unstable h_DA/d_nn (oracle):%s; THEORY-ND: %s\n", kernels[ik],
+      printf("  %-12s unstable h_DA/d_nn (oracle):%s; reference: %s\n", kernels[ik],
              len ? buf : " none", ref_ranges[ik]);
       for (a = 0; a < NH; a++)
         if (unst_o[ik][a] != unst_l[ik][a])
@@ -266,7 +266,7 @@ int main(void)
         if (want != unst_o[ik][a])
           same = 0;
       }
-      check_true(same, "oracle unstable set = THEORY-ND section 7's reference scan");
+      check_true(same, "oracle unstable set = the reference scan");
     }
     check_true(ok_lib, "library 3D FCC scene and sphstab_rs_k");
     check_abs(worst, 0, 1e-9, "library omega_L^2/(c^2 k^2) = oracle (1e-9: S to 1e-12 of its norm over (k dx)^2 >= 0.01)");

@@ -117,7 +117,7 @@ static void test_rings(void)
   int i, f;
   test_begin("PySPH rings setting: the working range ends at eta = -0.2050, -0.2464, -0.3003 "
              "(eps 0.2, 0.3, 0.5; per-particle and frozen R; the 2 dx mode), as the oracle's "
-             "s(pi) = 0 to 1e-9; the notes' -0.204, -0.246, -0.300 are these truncated");
+             "s(pi) = 0 to 1e-9; the reference's -0.204, -0.246, -0.300 are these truncated");
   for (i = 0; i < 3; i++) {
     double o = rings_limit(eps[i], 0, 1);
     for (f = 0; f < 2; f++) {
@@ -162,7 +162,7 @@ static void test_kernel_design(void)
                {"gaussian", 2, {0.6, 4.0}},
                {"quadratic", 2, {0.6, 2.5}}};
   size_t t;
-  test_begin("kernel design with artificial stress eps 0.3 (notes' table): the 2 dx mode is stable "
+  test_begin("kernel design with artificial stress eps 0.3 (the reference table): the 2 dx mode is stable "
              "in tension on cubic [0.6, 2.896] u [3.217, 4], quartic [0.6, 3.852], Wendland C2 "
              "[0.6, 3.74], quadratic [0.6, 2.5], the others everywhere (steps of 0.001)");
   for (t = 0; t < sizeof table / sizeof table[0]; t++) {
@@ -217,7 +217,7 @@ static void test_working_range(void)
                                         {{1, -0.0875}, {1, -0.1475}, {1, -0.375}},
                                         {{1, 1}, {1, 1}, {1, -0.10}}};
   int i, j, f;
-  test_begin("working range in tension (notes' table, continuity, scan step 0.0025): every entry "
+  test_begin("working range in tension (the reference table, continuity, scan step 0.0025): every entry "
              "within one step; per-particle R fails at small tension for h/dx >= 1.75 where "
              "frozen R works");
   for (i = 0; i < 4; i++)
@@ -263,7 +263,7 @@ static void test_numbers(void)
   sphstab_verdict v;
   double x, y, c, th, g;
   int k;
-  test_begin("the notes' numbers: dt_max c/dx 3.31 -> 1.875, c_eff^2/c^2 0.879 0.908 0.576 1.087 "
+  test_begin("the reference numbers: dt_max c/dx 3.31 -> 1.875, c_eff^2/c^2 0.879 0.908 0.576 1.087 "
              "(1% with continuity); XSPH growth 0.222 -> 0.162, dt_max 2.415 -> 2.680 (summation, "
              "their last digit), continuity 2.412 -> 2.449 (1%); eps_c flips the quartic; chi");
   /* dt_max c/dx (rings setting at fixed h = 1.5 dx, dp = dx, particle R). */

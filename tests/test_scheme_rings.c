@@ -225,7 +225,7 @@ int main(int argc, char **argv)
     test_end();
     return check_summary();
   }
-  test_begin("PySPH rings: the analysis' working range ends at eta = -0.246 (THEORY-REMEDIES, 5e-4)");
+  test_begin("PySPH rings: the analysis' working range ends at eta = -0.246 (the reference value, 5e-4)");
   for (eta = -0.0025; eta > -0.6; eta -= 0.0025)
     if ((u = unstable(eta, 0.3)) != 0)
       break;
