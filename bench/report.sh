@@ -312,6 +312,31 @@ $(cat "$tmp/speed.md")
 
 $threadline
 
+Where the targets above are missed, why (the instruction counts say it
+without the noise of the timings):
+
+- *Batch against NumPy, target 10x.* Even the floor loop, the hand-written
+  loop of the same accuracy with nothing but the sums and the roots, is
+  about ten times NumPy here, so the batch calls can meet it only by doing
+  no more than the floor; they do about twice its instructions per cell.
+- *Batch against the floor, target 1.5x.* What the batch does beyond the
+  floor per mode is what makes an answer trustworthy: the check of theta,
+  the round-off rule on s (a bound test, and a second pass over the shells
+  when s is near zero), the unit scale of the scene, the root regime that
+  stays exact for tiny and huge s dt^2, and the continuity clamp.  Each is a
+  few tens of instructions, and at 1 to 6 shells (the cubic at h/dx up to
+  3.2) the sums themselves are only about as many.
+- *The h/dx x strain map, target 10x.* \`sphstab_growth_rate_materials\`
+  saves the shell sums, but at 1 to 6 shells they are a small part of a
+  cell: each stress state still costs its material plan (unit exponents,
+  the scaling to scene units, the coefficients and their finiteness checks)
+  and its roots with a log1p, which a direct cell pays as well.  The ratio
+  grows with the number of shells.
+- *Threads.* A cell of the 10^6-cell theta map is a fraction of a
+  microsecond, so the map is short and the second core of this shared
+  machine (see the load averages above) gives what the split leaves after
+  the start of the threads; the 3D search, longer per call, gains more.
+
 ## Integrator throughput
 
 Particle-steps per second of \`sphstab_sim_step\` on periodic chains
