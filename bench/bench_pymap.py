@@ -68,6 +68,15 @@ def main(argv):
     print("")
     print("Python / C: %.2f (target: within 1.5x, %s).  The two maps are %s." %
           (ratio, verdict, "equal bit for bit" if same else "NOT equal"))
+    # The difference is the binding's own cost per row (the library calls
+    # are the same): three ctypes calls, the parameter copy of set_params
+    # and the checks of the output view.  It is a fixed cost per row, so
+    # the ratio falls as the rows get longer or the scenes dearer.
+    print("")
+    print("The difference, %.1f us a row of %d modes against C's %.1f us a row, is the binding's own cost "
+          "(three calls through ctypes, the parameter copy of `set_params`, the checks of the output view): "
+          "fixed per row, so the ratio falls as rows get longer or scenes dearer." %
+          ((mp - mc) / N * 1e6, N, mc / N * 1e6))
     return 0 if same else 1
 
 
