@@ -207,16 +207,14 @@ double sphstab__s_clean_at(const sphstab_scene *s, double theta, double sa, doub
    * above that bound's tolerance is kept by the exact rule as well; only
    * an s below it needs the exact scale, from a second pass.  The bound
    * leaves out the remedies' terms: with a remedy, always the exact rule. */
-  double st = 2.0 * sa * ca, pmax;
   sphstab__sums w;
-  if (s->remedy) {
-    sphstab__sums_eval_sc(s, theta, sa, ca, sphstab__sums_what(s), &w);
-    return sphstab__s_clean(s, &w, sv);
+  if (!s->remedy) {
+    double st = 2.0 * sa * ca;
+    double pmax = s->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? s->s1abs_max * fabs(st)
+                                                            : s->s1abs_max * s->s1abs_max;
+    if (fabs(sv) > 1.02 * s->ztol * (fabs(s->aK) * s->kabs_max + fabs(s->aP) * pmax))
+      return sv;
   }
-  pmax = s->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? s->s1abs_max * fabs(st)
-                                                   : s->s1abs_max * s->s1abs_max;
-  if (fabs(sv) > 1.02 * s->ztol * (fabs(s->aK) * s->kabs_max + fabs(s->aP) * pmax))
-    return sv;
   sphstab__sums_eval_sc(s, theta, sa, ca, sphstab__sums_what(s), &w);
   return sphstab__s_clean(s, &w, sv);
 }
