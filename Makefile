@@ -171,7 +171,7 @@ help:
 	@echo 'make test-nd-sim     the 2D/3D integrator against the analysis: the stratified Jacobian set and the growth test'
 	@echo 'make test-nd-sim-full  the full 2D/3D Jacobian matrix (every lattice, kernel, form, density, h/dx, strain, viscosity, k)'
 	@echo 'make test-nd-sim-1d  the same harness on the 1D chain'
-	@echo 'make test-simschemes  the schemes of issue 13 beyond make test: the stratified Jacobian subset, the growth test of every class (test_scheme_*)'
+	@echo 'make test-simschemes  the schemes (remedies, EOS, integrators) beyond make test: the stratified Jacobian subset, the growth test of every class (test_scheme_*)'
 	@echo 'make test-simschemes-full  the whole 1D Jacobian product of those schemes, and every lattice x form x density x scheme'
 	@echo 'make test-simschemes-defaults  the same harnesses on the defaults only (leapfrog, no remedy, linear EOS)'
 	@echo 'make help            this list'

@@ -18,7 +18,7 @@
  * with the lagged velocity v^{n-1/2}.  Continuity density:
  * rho^{n+1} = rho^n + dt sum_J m (v_I - v_J)^{n+1/2} dW(x_I^n - x_J^n)/dx_I.
  *
- * The schemes of issue 13 (the shared definitions of the analysis and the
+ * The schemes (the shared definitions of the analysis and the
  * integrator; docs/api.md, "Schemes"), each run term for term:
  *   - artificial stress: F_IJ of every form gains (R_I + R_J) f_IJ^n with
  *     f_IJ = W(r_IJ)/W(dp), R_I = kappa_I sigma_I / rho_I^2, kappa_I = -eps
@@ -422,7 +422,7 @@ static void swap(double **a, double **b)
 }
 
 /*
- * Time integrators (the spec of issue 13; docs/api.md, "Schemes").  The
+ * Time integrators (docs/api.md, "Schemes").  The
  * state lives at step boundaries and each scheme makes one force pass per
  * step; a(x, v, rho) is the acceleration with v in the viscosity.
  *
@@ -787,7 +787,7 @@ size_t sphstab__sim_order(const sphstab_sim *sim)
   return sim->p.integrator == SPHSTAB_INTEGRATOR_PEC ? 2 * m : m;
 }
 
-/* What the schemes of issue 13 need once the uniform state is known: W(dp)
+/* What the schemes (artificial stress, XSPH, EOS, integrator) need once the uniform state is known: W(dp)
  * and the frozen R0 of the artificial stress (EDOM if W(dp) is not a
  * positive number: dp beyond the support), the sound speed check of the
  * other equations of state (EDOM unless c > 0 at the uniform density), and
@@ -874,7 +874,7 @@ static int summation_now(sphstab_sim *sim)
   return SPHSTAB_OK;
 }
 
-/* The fields of issue 13 at their defaults (for the check below). */
+/* The scheme fields (remedies, EOS, integrator) at their defaults (for the check below). */
 /* The parameter check of the integrator: sphstab_params_check (whose only
  * ENOTSUP, the neighbour density in 2D/3D, is also the integrator's), the
  * boundary (EINVAL, before that ENOTSUP as before: structural errors

@@ -50,7 +50,7 @@ struct sphstab_sim {
   double *buf;               /* one block for the per-particle arrays below */
   double *xi, *v, *rho, *sig, *acc, *tmp;
   double *drho;              /* continuity: the state rho - rho_bar (rho = rho_bar + drho) */
-  /* The schemes of issue 13 (one block, sim->ibuf; see sim.c's "Time
+  /* The schemes: remedies, EOS, integrators (one block, sim->ibuf; see sim.c's "Time
    * integrators").  Per particle: the artificial stress R_I and the sound
    * speed c_I of the last force pass. */
   double *ibuf;

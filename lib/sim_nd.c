@@ -18,7 +18,7 @@
  *   continuity: d rho_I / dt = sum_J m (v_I - v_J).grad_I W, stored as the
  *   deviation drho = rho - rho_bar,
  *   leapfrog v^{n+1/2} = v^{n-1/2} + dt a^n, x^{n+1} = x^n + dt v^{n+1/2};
- * and the schemes of issue 13 as in 1D (sim.c): the artificial stress
+ * and the schemes as in 1D (sim.c): the artificial stress
  * (R_I + R_J) f_IJ^n in F_IJ with f = W(r)/W(dp) of the d-dimensional
  * kernel, XSPH in the drift, the equations of state, KDK and PEC (the time
  * integrators are sim.c's, for every dimension; this file gives them the

@@ -1,4 +1,4 @@
-# simschemes.mk: the integrator against the analysis for the schemes of issue 13 (artificial stress,
+# simschemes.mk: the integrator against the analysis for the schemes (artificial stress,
 # XSPH, equations of state, KDK and PEC) beyond what make test runs.  make test runs
 # tests/test_scheme_jacobian.c, test_scheme_growth.c and test_scheme_rings.c in their make test
 # tier (the Makefile picks up tests/test_*.c; SPHSTAB_TEST_QUICK=1, the SANITIZE=1 run, makes the

@@ -1,4 +1,4 @@
-/* scheme_harness.h: the one-step Jacobian of the integrator on a plane wave for every scheme of issue 13 (artificial stress, XSPH, EOS, integrators), any dim. */
+/* scheme_harness.h: the one-step Jacobian of the integrator on a plane wave for every scheme (artificial stress, XSPH, EOS, integrators), any dim. */
 #ifndef SPHSTAB_SCHEME_HARNESS_H
 #define SPHSTAB_SCHEME_HARNESS_H
 
@@ -29,7 +29,7 @@
  * their rows are 0 in the projection as they are in the analysis (t = 0).
  */
 
-/* The fields of issue 13 that a case sets, beyond ndh_case's. */
+/* The scheme fields that a case sets, beyond ndh_case's. */
 typedef struct {
   double as_epsilon, as_epsilon_c, as_dp;
   int as_frozen;

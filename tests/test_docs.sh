@@ -31,11 +31,12 @@ fi
 bad=$(grep -n '```' docs/guide.md docs/theory.md | grep -v ':[0-9]*: *```[a-z]*$')
 if [ -z "$bad" ]; then pass "every code fence of guide.md and theory.md is alone on its line"; else fail "code fence with text: $bad"; fi
 
-# The project's docs do not cite the shared notes.
-if grep -n 'THEORY\.md\|THEORY'"'"'s' docs/guide.md docs/theory.md > "$tmp/cite"; then
-  fail "guide.md/theory.md cite THEORY.md: $(cat "$tmp/cite")"
+# The project's user-facing files cite neither the shared notes nor issue
+# numbers a user cannot see.
+if grep -rn 'THEORY\.md\|THEORY'"'"'s\|issue [0-9]' README.md NEWS.md Makefile mk include lib examples docs python fortran .ci > "$tmp/cite"; then
+  fail "a user-facing file cites THEORY.md or an issue number: $(cat "$tmp/cite")"
 else
-  pass "guide.md and theory.md cite no THEORY.md"
+  pass "README, NEWS, Makefile, include, lib, examples, docs, python, fortran, .ci cite no THEORY.md and no issue number"
 fi
 
 # Marginal (guide, theory section 5): the neutral mode without viscosity is the

@@ -780,7 +780,7 @@ static int all_are(const int *v, int a, int b, int want)
   return 1;
 }
 
-/* The truncation artefact (issue 8).  Truncated at 8, Sigma(h/dx) is the
+/* The truncation artefact.  Truncated at 8, Sigma(h/dx) is the
  * untruncated Gaussian's (Poisson summation) to round-off and positive on
  * [1, 4].  Verdicts of the default chain at strain -0.04 (compression) and
  * +0.04 (tension), h/dx from 1 to 4 by 0.001, printed by

@@ -8,7 +8,7 @@
 #include "sphstab.h"
 
 /*
- * Issue 10's "What it must show", the analysis part, against
+ * What the ND analysis must show, against
  * tests/oracle_nd.h (proved right by test_oracle_nd.c: on its own and
  * against the library's 1D results):
  *   1. S and R to 1e-12 of their norms: every lattice, kernel, form and

@@ -7,7 +7,7 @@
 #include "nd_cases.h"
 
 /*
- * Issue 11, "Growth test": per lattice, one unstable longitudinal and one
+ * The growth test: per lattice, one unstable longitudinal and one
  * unstable transverse case (the growing eigenvector's displacement along k
  * or perpendicular to it, to 1e-6), found by a scan of a few scenes in
  * tension and waves with the library's sphstab_amplification_k; each starts

@@ -6,7 +6,7 @@
 #include "nd_cases.h"
 
 /*
- * Issue 11, "What it must show": for every lattice, kernel, form, summation
+ * The test: for every lattice, kernel, form, summation
  * and continuity density, h/dx in {1.0, 1.3, 1.7}, strain +-0.05, alpha in
  * {0, 0.5} and three waves (tests/nd_cases.h), the Jacobian of one step
  * (tests/nd_harness.h: Richardson central differences of each Cartesian

@@ -1,4 +1,4 @@
-/* test_regress.c: regression tests for library defects found by the stress sweeps and the fuzzer (issue 5). */
+/* test_regress.c: regression tests for library defects found by the stress sweeps and the fuzzer. */
 #include <stdlib.h>
 
 #include "check.h"

@@ -1,4 +1,4 @@
-/* test_scheme_growth.c: measured growth of eigenmodes = sphstab_growth_rate(_k) for every integrator with the schemes of issue 13; stable modes |lambda| <= 1 + 1e-9. */
+/* test_scheme_growth.c: measured growth of eigenmodes = sphstab_growth_rate(_k) for every integrator with the remedies, EOS and integrators; stable modes |lambda| <= 1 + 1e-9. */
 #include <lapacke.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,7 +9,7 @@
 #include "scheme_harness.h"
 
 /*
- * Issue 13, "Growth test per integrator": for each integrator (leapfrog,
+ * The growth test per integrator: for each integrator (leapfrog,
  * KDK, PEC) and each scheme class (plain; per-particle artificial stress
  * with viscosity; frozen artificial stress with XSPH; the Tait EOS with a
  * background pressure and XSPH), in 1D and on a 2D and a 3D lattice, an

@@ -1,4 +1,4 @@
-/* test_scheme_jacobian.c: the integrator's one-step Jacobian = sphstab_amplification(_k) for every scheme of issue 13, and each remedy's own term, in 1D and on every lattice. */
+/* test_scheme_jacobian.c: the integrator's one-step Jacobian = sphstab_amplification(_k) for every scheme (remedies, EOS, integrators), and each remedy's own term, in 1D and on every lattice. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -8,7 +8,7 @@
 #include "scheme_harness.h"
 
 /*
- * Issue 13, "What it must show": for every kernel, form, density, h/dx
+ * The test: for every kernel, form, density, h/dx
  * {1.3, 1.7, 2.2}, strain +-0.02, alpha {0, 0.5}, artificial stress
  * {off, eps 0.2, eps 0.3} x {per-particle, frozen R} with n = 4, XSPH
  * {0, 0.5}, each EOS and each integrator, the Jacobian of one step of the

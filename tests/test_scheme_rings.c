@@ -7,7 +7,7 @@
 #include "sphstab.h"
 
 /*
- * Issue 13: PySPH's examples/solid_mech/rings.py runs the cubic kernel with
+ * PySPH's examples/solid_mech/rings.py runs the cubic kernel with
  * the symmetric momentum equation, continuity density and Monaghan's
  * artificial stress (eps 0.3, n 4, R per particle), with h = 1.5 dx0 and
  * W(dp) = W(dx0) set once at the initial spacing dx0.  When the lattice

@@ -1,4 +1,4 @@
-/* test_sim_edges.c: the integrator and the fits at the edges of their domain (issue 9): a status, never undefined behaviour or a wrong number. */
+/* test_sim_edges.c: the integrator and the fits at the edges of their domain: a status, never undefined behaviour or a wrong number. */
 #include <stdint.h>
 #include <stdlib.h>
 

@@ -6,7 +6,7 @@
 #include "sphstab.h"
 
 /*
- * What needs no analysis (issue 13).  The oracle below is the spec's
+ * What needs no analysis.  The oracle below is the spec's
  * nonlinear scheme written out plainly: every pair by minimum image over
  * all particles (O(N^2)), the kernel through the public
  * sphstab_kernel_eval, sigma and c from the EOS formulas, F_IJ of the four

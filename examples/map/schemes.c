@@ -8,7 +8,7 @@
 #include "map.h"
 
 /*
- * The sphstab_params fields of issue 13, one option each, read into the
+ * The sphstab_params fields of the schemes (remedies, EOS, integrator), one option each, read into the
  * options and passed to every cell unchanged (map_scheme_params): the
  * library validates them again and map_explain_params names the option
  * behind a field it refuses.  Two map kinds put one of them down the
