@@ -15,14 +15,16 @@ extern "C" {
 /* The integrator                                                           */
 
 /*
- * A thin 1D SPH integrator that runs, term for term, the schemes the analysis
- * linearises (docs/theory.md section 1): the scene's kernel, mass, EOS, form,
+ * A thin SPH integrator, in 1D, 2D and 3D, that runs, term for term, the
+ * schemes the analysis linearises (docs/theory.md sections 1 and 8): the
+ * scene's kernel, lattice, mass, EOS, form,
  * density estimator and viscosity, and the paper's leapfrog
  *   v^{n+1/2} = v^{n-1/2} + dt a(x^n, v^{n-1/2}),  x^{n+1} = x^n + dt v^{n+1/2}
  * (continuity density: rho^{n+1} = rho^n + dt drho/dt(x^n, v^{n+1/2})).
- * Particle i sits at x_i = i dx + xi_i; the state is the displacement xi,
- * so that perturbations of 1e-10 dx survive on long chains.  It computes SPH
- * sums only; it never calls the linearisation.
+ * Particle i sits at its lattice site plus a displacement (1D: x_i = i dx +
+ * xi_i); the state is the displacement xi, so that perturbations of 1e-10 dx
+ * survive on long chains and large boxes.  It computes SPH sums only; it
+ * never calls the linearisation.
  *
  * It runs the artificial stress, XSPH, the equations of state and the time
  * integrators of sphstab_params as docs/api.md ("Schemes") defines them.
@@ -40,11 +42,21 @@ extern "C" {
  * the state's velocity (v^{n-1/2} for LEAPFROG and KDK, v^n for PEC);
  * sphstab_sim_synchronous_velocity gives v^n for every integrator.
  *
- * Boundaries: SPHSTAB_PERIODIC (chain length L = n dx; needs
+ * Boundaries in 1D: SPHSTAB_PERIODIC (chain length L = n dx; needs
  * L > 2 (kappa h + dx/4) + dx) and SPHSTAB_FIXED_ENDS (the particles within
  * one support of each end, i dx < kappa h from either end, are held in place
  * with the uniform density; needs at least one free particle and
  * n dx >= 2 kappa h).
+ *
+ * In 2D and 3D: SPHSTAB_PERIODIC only, a box of n conventional cells per side
+ * of p's lattice (square and cubic 1 particle a cell, hexagonal the
+ * 1 x sqrt 3 rectangle of 2, BCC 2, FCC 4; sphstab_sim_size is the count,
+ * sphstab_sim_sites and sphstab_sim_box give the sites and edges), with a
+ * cell list of O(N) pair work.  Each box edge must exceed twice the list's
+ * reach kappa h + dx/4, else EDOM (e.g. the cubic kernel at h/dx 1.3 needs
+ * n >= 6 on square, hexagonal and cubic boxes, n >= 5 on BCC and FCC).
+ * SPHSTAB_FIXED_ENDS and the neighbour density are ENOTSUP there.  State
+ * arrays are count x dim, particle-major (xi[i * dim + a]).
  */
 
 typedef struct sphstab_sim sphstab_sim; /* opaque */
