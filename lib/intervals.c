@@ -1,4 +1,5 @@
 /* intervals.c: the intervals of one parameter where a scene is stable at its time step (the full verdict over every mode). */
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -18,9 +19,10 @@
  * missed; that is the resolution, stated in the header.  Work: at most
  * NSAMPLE + 2 BISECT_STEPS (NSAMPLE - 1) verdicts, each one search over
  * the modes (and a re-plan of the geometry on the h/dx axis).  The dt
- * axis is exact: the verdict does not depend on dt, and the stable time
- * steps of a scene are [0, dt_max] (each mode's are an interval from 0,
- * docs/theory.md), so one search gives [lo, min(hi, dt_max)].
+ * axis needs no scan: the verdict for every dt does not depend on dt, and
+ * the stable time steps of a scene are [0, dt_max] (each mode's are an
+ * interval from 0, docs/theory.md), so one search gives [lo, min(hi,
+ * dt_max)], its upper end checked as a good point (dt_end).
  */
 
 #define NSAMPLE 65
@@ -119,6 +121,32 @@ static int locate(walker *w, double x0, int g0, double x1, double *edge)
   return SPHSTAB_OK;
 }
 
+/* The dt axis' upper end: x = min(hi, dt_max) of the scene at lo, moved
+ * down to a good point.  dt_max is the smallest limit over the modes the
+ * search evaluates, and which modes it evaluates depends on dt (the rate
+ * and Jury refinements), so the scene at dt = x may find a limit a few
+ * ulps below x (at most 1e-15 relative over 512 scenes of every
+ * integrator, density and form): then x steps down by 1, 2, 4, ... 128
+ * ulps, and past that bisects [lo, x] (40 verdicts).  *good is 0 when not
+ * even lo is good. */
+static int dt_end(walker *w, double lo, double x, double *end, int *good)
+{
+  int st, k;
+  double y = x;
+  for (k = 0; k <= 7 && y >= lo; k++) {
+    if ((st = good_at(w, y, good)) != SPHSTAB_OK)
+      return st;
+    if (*good) {
+      *end = y;
+      return SPHSTAB_OK;
+    }
+    y = x - ldexp(x * DBL_EPSILON, k);
+  }
+  if ((st = good_at(w, lo, good)) != SPHSTAB_OK || !*good)
+    return st;
+  return locate(w, lo, 1, x, end);
+}
+
 static int walk(walker *w, double lo, double hi, double *bounds, size_t cap, size_t *n)
 {
   double xprev = lo, start = lo;
@@ -190,10 +218,12 @@ int sphstab_stable_intervals(const sphstab_params *p, sphstab_axis axis, double 
   }
   if (axis == SPHSTAB_AXIS_DT) {
     sphstab_verdict v;
-    double dtm;
+    double dtm, end = lo;
+    int good = 0;
     st = sphstab_stability(w.sc, &v, &dtm);
-    if (st == SPHSTAB_OK && v != SPHSTAB_UNSTABLE && dtm >= lo)
-      emit(tmp, NSAMPLE / 2 + 1, &count, lo, fmin(hi, dtm));
+    if (st == SPHSTAB_OK && v != SPHSTAB_UNSTABLE && dtm >= lo &&
+        (st = dt_end(&w, lo, fmin(hi, dtm), &end, &good)) == SPHSTAB_OK && good)
+      emit(tmp, NSAMPLE / 2 + 1, &count, lo, end);
   } else {
     st = walk(&w, lo, hi, tmp, NSAMPLE / 2 + 1, &count);
   }

@@ -471,6 +471,64 @@ static void test_intervals(void)
   p.alpha = 0.5;
   p.integrator = SPHSTAB_INTEGRATOR_PEC;
   check_intervals(&p, SPHSTAB_AXIS_DT, 0.01, 3.0, "dt, PEC with viscosity");
+  /* The dt axis' end is dt_max of the scene at lo, and the scene at dt =
+   * that end may find a dt_max a few ulps lower (its search evaluates
+   * other modes): the end must be a good point all the same.  Every
+   * integrator, density and form at three h/dx; the first is the case that
+   * found it (PEC, summation, the paper's form, h 1.3 dx, strain -0.02,
+   * alpha 0.5: an end 1 ulp above the scene's own dt_max before the fix). */
+  {
+    int ig, d, f, ih, bad = 0, runs = 0, moved = 0, st;
+    double worst = 0.0;
+    for (ig = 2; ig >= 0; ig--)
+      for (d = 0; d < 3; d++)
+        for (f = 0; f < 4; f++)
+          for (ih = 0; ih < 3; ih++) {
+            sphstab_params q;
+            double e[4];
+            size_t m;
+            sphstab_params_init(&q);
+            q.integrator = (sphstab_integrator)ig;
+            q.density = (sphstab_density)d;
+            q.form = (sphstab_form)f;
+            q.h = 1.3 + 0.37 * ih;
+            q.rho0 = 0.98;
+            q.alpha = 0.5;
+            if (sphstab_stable_intervals(&q, SPHSTAB_AXIS_DT, 0.01, 3.0, e, 2, &m) != SPHSTAB_OK) {
+              bad++;
+              continue;
+            }
+            runs++;
+            if (m == 1 && good(&q, SPHSTAB_AXIS_DT, e[1]) != 1)
+              bad++;
+            /* How far dt_max moves with the dt it is computed at: the scene
+             * at 0.1 against the scene at its dt_max. */
+            {
+              sphstab_scene *sc = sphstab_scene_alloc(&q, &st);
+              sphstab_verdict v;
+              double d0 = 0, d1 = 0;
+              if (sc != NULL && sphstab_stability(sc, &v, &d0) == SPHSTAB_OK && d0 > 0 &&
+                  d0 < HUGE_VAL) {
+                q.dt = d0;
+                if (sphstab_scene_set_params(sc, &q) == SPHSTAB_OK &&
+                    sphstab_stability(sc, &v, &d1) == SPHSTAB_OK) {
+                  moved += d1 < d0;
+                  worst = fmax(worst, fabs(d1 - d0) / d0);
+                }
+              }
+              sphstab_scene_free(sc);
+            }
+          }
+    check_true(bad == 0 && runs == 108, "dt axis: the end is good in every one of 108 scenes "
+               "(%d bad of %d run)", bad, runs);
+    /* 1e-14: ten times the largest change seen (9.95e-16 over 512 scenes);
+     * dt_max is the smallest closed-form limit over modes refined to 1e-7
+     * in theta, whose value error is second order, (1e-7)^2 of the limit's
+     * curvature. */
+    check_true(worst <= 1e-14, "dt_max moves by %.3g relative with dt (bound 1e-14)", worst);
+    printf("  dt axis, 108 scenes: dt_max(dt = dt_max) below dt_max(dt = 0.1) in %d, by at most "
+           "%.3g relative\n", moved, worst);
+  }
   /* Bad arguments; nothing written. */
   b[0] = 42.0;
   check_int(sphstab_stable_intervals(NULL, SPHSTAB_AXIS_DT, 0.1, 1, b, 2, &n), SPHSTAB_EINVAL, "NULL");

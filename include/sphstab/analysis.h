@@ -402,8 +402,11 @@ typedef enum {
  * same verdict to 1e-10 (hi - lo); every reported end is a point where
  * the verdict holds (the good side of the final bracket).  Intervals or
  * gaps narrower than (hi - lo) / 64 may be missed: narrow the range to
- * resolve them.  The dt axis is exact (one search: [lo, min(hi, dt_max)],
- * the stable time steps of a scene being [0, dt_max]).  Work: at most
+ * resolve them.  The dt axis needs no scan (one search: [lo, min(hi,
+ * dt_max)], the stable time steps of a scene being [0, dt_max]); its end
+ * is checked as a good point and moved down if the scene at that dt finds
+ * a dt_max a few ulps lower (dt_max moves by up to about 1e-15 relative
+ * with the dt it is computed at).  Work: at most
  * 65 + 2 x 40 x 64 searches over the modes, typically 65 + 40 per end;
  * the h/dx axis re-plans the geometry at each point.
  *
