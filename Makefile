@@ -163,7 +163,7 @@ help:
 	@echo 'make cppcheck        cppcheck on lib/, tests/, examples/ and bench/'
 	@echo 'make tidy            clang-tidy on the same files'
 	@echo 'make tsan            the thread test under ThreadSanitizer (build/tsan)'
-	@echo 'make fuzz            libFuzzer on scene planning and the map'"'"'s options, FUZZ_SECONDS=60 each (clang)'
+	@echo 'make fuzz            libFuzzer on scene planning, the map'"'"'s options and the integrator with the fits, FUZZ_SECONDS=60 each (clang)'
 	@echo 'make quality         cppcheck, tidy, tsan, fuzz and valgrind'
 	@echo 'make test-nd         the 2D/3D analysis against the long-double oracle, and Dehnen & Aly (2012)'
 	@echo 'make nd-reference    prints the oracle'"'"'s S, R and criterion of a reference scene on every lattice'

@@ -180,8 +180,16 @@ static void searches(const sphstab_scene *s)
   double x = SENT, th = SENT, rate = SENT;
   sphstab_verdict v = (sphstab_verdict)77;
   int st;
-  REQUIRE(sphstab_scene_density(s) > 0 && isfinite(sphstab_scene_density(s)));
-  REQUIRE(isfinite(sphstab_scene_stress(s)) && isfinite(sphstab_scene_sound_speed(s)));
+  /* rho, T and c are NaN when they are not normal doubles (a scene at
+   * 1e-320 plans in its own units; include/sphstab/analysis.h), never inf
+   * or subnormal. */
+  REQUIRE(isnan(sphstab_scene_density(s)) ||
+          (sphstab_scene_density(s) >= DBL_MIN && isfinite(sphstab_scene_density(s))));
+  REQUIRE(!isinf(sphstab_scene_stress(s)) && !isinf(sphstab_scene_sound_speed(s)));
+  REQUIRE(isnan(sphstab_scene_stress(s)) || fabs(sphstab_scene_stress(s)) == 0 ||
+          fabs(sphstab_scene_stress(s)) >= DBL_MIN);
+  REQUIRE(isnan(sphstab_scene_sound_speed(s)) || sphstab_scene_sound_speed(s) == 0 ||
+          sphstab_scene_sound_speed(s) >= DBL_MIN);
   st = sphstab_criterion(s, &x);
   REQUIRE(known_status(st) && (st == SPHSTAB_OK ? isfinite(x) : x == SENT));
   x = SENT;

@@ -257,6 +257,64 @@ static void test_overflow_rejected(void)
 }
 
 /*
+ * The fuzzer (tests/fuzz_scene.c, whose contract predated the policy of
+ * include/sphstab/analysis.h): scenes that plan in their own units although
+ * rho or T is not a normal double.  The scalars are then NaN (never a
+ * subnormal, 0 or inf) while the verdict, computed in the scene's units,
+ * stands: both scenes are in tension (rho0 / rho > 1), unstable, dt_max 0.
+ */
+static void test_unrepresentable_scalars(void)
+{
+  sphstab_params p;
+  sphstab_scene *s;
+  sphstab_verdict v;
+  double dtm;
+  int st;
+  test_begin("scenes whose rho or T is not a normal double: NaN scalars, the verdict stands "
+             "(two fuzzer inputs)");
+  /* T = -K (1 - rho0 / rho) = 5e-324 x 2047.5, about 1e-320: subnormal. */
+  sphstab_params_init(&p);
+  p.kernel = sphstab_kernel_find("gaussian");
+  p.form = SPHSTAB_FORM_ASYMMETRIC;
+  p.dx = p.h = p.mass = p.bulk_modulus = 4.9406564584124654e-324;
+  p.rho0 = 2048.5;
+  s = sphstab_scene_alloc(&p, &st);
+  check_int(st, SPHSTAB_OK, "T subnormal: plans");
+  if (s != NULL) {
+    check_true(isnan(sphstab_scene_stress(s)), "T subnormal: sphstab_scene_stress is NaN");
+    check_true(isfinite(sphstab_scene_density(s)) && sphstab_scene_density(s) > 0,
+               "T subnormal: rho %g representable", sphstab_scene_density(s));
+    check_true(sphstab_stability(s, &v, &dtm) == SPHSTAB_OK && v == SPHSTAB_UNSTABLE && dtm == 0,
+               "T subnormal: unstable, dt_max 0");
+    sphstab_scene_free(s);
+  }
+  /* The same scene with lengths, mass and K in units of 5e-324 (the
+   * verdict for every dt does not depend on dt). */
+  p.dx = p.h = p.mass = p.bulk_modulus = 1.0;
+  s = sphstab_scene_alloc(&p, &st);
+  check_true(s != NULL && sphstab_stability(s, &v, &dtm) == SPHSTAB_OK && v == SPHSTAB_UNSTABLE,
+             "T subnormal: the same scene in units of 5e-324 is unstable too");
+  sphstab_scene_free(s);
+  /* Neighbour density rho = m / dx = 5e-324 / 2048.5 underflows. */
+  sphstab_params_init(&p);
+  p.density = SPHSTAB_DENSITY_NEIGHBOUR;
+  p.dx = p.h = p.bulk_modulus = 2048.5;
+  p.mass = 4.9406564584124654e-324;
+  p.rho0 = 1.74609e-63;
+  s = sphstab_scene_alloc(&p, &st);
+  check_int(st, SPHSTAB_OK, "rho below DBL_MIN: plans");
+  if (s != NULL) {
+    check_true(isnan(sphstab_scene_density(s)), "rho below DBL_MIN: sphstab_scene_density is NaN");
+    check_true(isfinite(sphstab_scene_stress(s)) && sphstab_scene_stress(s) > 0,
+               "rho below DBL_MIN: T %g > 0 representable", sphstab_scene_stress(s));
+    check_true(sphstab_stability(s, &v, &dtm) == SPHSTAB_OK && v == SPHSTAB_UNSTABLE && dtm == 0,
+               "rho below DBL_MIN: unstable, dt_max 0");
+    sphstab_scene_free(s);
+  }
+  test_end();
+}
+
+/*
  * sphstab.h: when every mode decays, max_growth gives theta = 0, rate = 0.
  * It returned rate = -0.0 (the negation of +0), which prints as "-0".
  */
@@ -284,5 +342,6 @@ int main(void)
   test_shell_limit();
   test_overflow_rejected();
   test_zero_rate_sign();
+  test_unrepresentable_scalars();
   return check_summary();
 }
