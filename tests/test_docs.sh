@@ -31,6 +31,15 @@ fi
 bad=$(grep -n '```' docs/guide.md docs/theory.md | grep -v ':[0-9]*: *```[a-z]*$')
 if [ -z "$bad" ]; then pass "every code fence of guide.md and theory.md is alone on its line"; else fail "code fence with text: $bad"; fi
 
+# The man page names the version the header defines (one source: status.h).
+v=$(sed -n 's/^#define SPHSTAB_VERSION "\(.*\)"$/\1/p' include/sphstab/status.h)
+th=$(sed -n 's/^\.TH .*"sphstab \([^"]*\)".*/\1/p' docs/sphstab-map.1)
+if [ -n "$v" ] && [ "$th" = "$v" ]; then
+  pass "docs/sphstab-map.1 says sphstab $v, as include/sphstab/status.h"
+else
+  fail "the man page's version '$th' is not SPHSTAB_VERSION '$v'"
+fi
+
 # The project's user-facing files cite neither the shared notes nor issue
 # numbers a user cannot see.
 if grep -rn 'THEORY\.md\|THEORY'"'"'s\|issue [0-9]' README.md NEWS.md Makefile mk include lib examples docs python fortran .ci > "$tmp/cite"; then
