@@ -663,6 +663,13 @@ module sphstab
       import
       type(c_ptr), value :: sim
     end subroutine
+    function sphstab_sim_min_size(p, b, n) bind(C, name="sphstab_sim_min_size")
+      import
+      type(sphstab_params), intent(in) :: p
+      integer(c_int), value :: b
+      integer(c_size_t), intent(out) :: n
+      integer(c_int) :: sphstab_sim_min_size
+    end function
     function sphstab_sim_set_state(sim, xi, v) bind(C, name="sphstab_sim_set_state")
       import
       type(c_ptr), value :: sim

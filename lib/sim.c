@@ -922,6 +922,53 @@ static sphstab_sim *alloc_nd(const sphstab_params *p, size_t n, int *status)
   return sim;
 }
 
+/* 1 if n particles (1D) or n cells per side (2D/3D) are enough for p and
+ * b (p and b checked): the size rule of sphstab_sim_alloc. */
+static int size_fits(const sphstab_params *p, size_t n, sphstab_boundary b)
+{
+  const sphstab_kernel *k = p->kernel ? p->kernel : sphstab__kernel_default();
+  size_t nsh;
+  if (p->dim > 1)
+    return sphstab__sim_nd_fits(p, k, n);
+  /* Periodic: a particle must never meet its own image,
+   * L > 2 (kappa h + skin) + dx.  Fixed ends: the nsh + 1 particles within
+   * one support of each end are held; at least one free particle and a
+   * chain of two supports. */
+  if (b == SPHSTAB_PERIODIC)
+    return (double)n * p->dx > 2.0 * (k->kappa * p->h + SKIN * p->dx) + p->dx;
+  nsh = sphstab__shell_count(k->kappa, p->h / p->dx);
+  return n > 2 * (nsh + 1) && (double)n * p->dx >= 2.0 * k->kappa * p->h;
+}
+
+int sphstab_sim_min_size(const sphstab_params *p, sphstab_boundary b, size_t *n)
+{
+  int st;
+  size_t m;
+  if (p == NULL || n == NULL)
+    return SPHSTAB_EINVAL;
+  if ((st = check_params(p, b)) != SPHSTAB_OK)
+    return st;
+  /* kappa h / dx is below 4097 (the shell limit of the check), so the
+   * smallest size is below 2 (4097 + 1/4) + 2 particles or cells (no
+   * conventional cell edge is below dx): a doubling search and a bisection
+   * on the rule itself find it, the 2^20 cap only guarding the loop. */
+  for (m = 1; !size_fits(p, m, b); m *= 2)
+    if (m > ((size_t)1 << 20))
+      return SPHSTAB_EDOM;
+  {
+    size_t lo = m / 2, hi = m; /* lo does not fit (or is 0), hi fits */
+    while (hi - lo > 1) {
+      size_t mid = lo + (hi - lo) / 2;
+      if (size_fits(p, mid, b))
+        hi = mid;
+      else
+        lo = mid;
+    }
+    *n = hi;
+  }
+  return SPHSTAB_OK;
+}
+
 sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_boundary b, int *status)
 {
   sphstab_sim *sim = NULL;
@@ -936,16 +983,8 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_bounda
   }
   kappa = (p->kernel ? p->kernel : sphstab__kernel_default())->kappa;
   nsh = sphstab__shell_count(kappa, p->h / p->dx);
-  if (b == SPHSTAB_PERIODIC) {
-    /* A particle must never meet its own image: L > 2 (kappa h + skin) + dx. */
-    if (!((double)n * p->dx > 2.0 * (kappa * p->h + SKIN * p->dx) + p->dx))
-      st = SPHSTAB_EDOM;
-  } else {
-    /* Held: the nsh + 1 particles within one support of each end; at least
-     * one free particle and a chain of two supports. */
-    if (!(n > 2 * (nsh + 1) && (double)n * p->dx >= 2.0 * kappa * p->h))
-      st = SPHSTAB_EDOM;
-  }
+  if (!size_fits(p, n, b))
+    st = SPHSTAB_EDOM;
   if (st != SPHSTAB_OK)
     goto done;
   sim = (sphstab_sim *)calloc(1, sizeof *sim);

@@ -106,6 +106,10 @@ SPHSTAB_HIDDEN size_t sphstab__sim_order(const sphstab_sim *sim);
  * pair data that rates needs is kept); rates: at the positions of the last
  * forces pass, the drift rate v + XSPH(v) into xdot and the continuity
  * rate into rdot (either may be NULL); free: the 2D/3D arrays. */
+/* 1 if a box of n cells per side of p's lattice holds the pair list's
+ * reach kappa h + dx/4 in less than half of every edge (the 2D/3D size rule
+ * of sphstab_sim_alloc and sphstab_sim_min_size). */
+SPHSTAB_HIDDEN int sphstab__sim_nd_fits(const sphstab_params *p, const sphstab_kernel *k, size_t n);
 SPHSTAB_HIDDEN int sphstab__sim_nd_setup(sphstab_sim *sim);
 SPHSTAB_HIDDEN int sphstab__sim_nd_build(sphstab_sim *sim);
 SPHSTAB_HIDDEN int sphstab__sim_nd_stale(const sphstab_sim *sim);

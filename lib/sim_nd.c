@@ -507,6 +507,19 @@ int sphstab__sim_nd_forces(sphstab_sim *sim)
   return SPHSTAB_OK;
 }
 
+int sphstab__sim_nd_fits(const sphstab_params *p, const sphstab_kernel *k, size_t n)
+{
+  const sphstab__lattice *L = sphstab__lattice_get(sphstab__lattice_resolve(p));
+  double reach = k->kappa * p->h + SKIN * p->dx;
+  int a;
+  if (L == NULL || L->dim != p->dim)
+    return 0;
+  for (a = 0; a < L->dim; a++)
+    if (!(2.0 * reach < (double)n * L->cell[a] * p->dx))
+      return 0;
+  return 1;
+}
+
 int sphstab__sim_nd_setup(sphstab_sim *sim)
 {
   const sphstab__lattice *L = sphstab__lattice_get(sim->p.lattice);
@@ -520,10 +533,10 @@ int sphstab__sim_nd_setup(sphstab_sim *sim)
   sim->kh = sim->k->kappa * sim->p.h;
   sim->skin = SKIN * sim->p.dx;
   /* The box: n cells per side; the reach must be below half of each edge. */
+  if (!sphstab__sim_nd_fits(&sim->p, sim->k, n))
+    return SPHSTAB_EDOM;
   for (a = 0; a < d; a++) {
     sim->box[a] = (double)n * L->cell[a] * sim->p.dx;
-    if (!(2.0 * reach < sim->box[a]))
-      return SPHSTAB_EDOM;
     if (!mul_size(N, n, &N))
       return SPHSTAB_ENOMEM;
   }

@@ -65,6 +65,13 @@ typedef enum { SPHSTAB_PERIODIC, SPHSTAB_FIXED_ENDS } sphstab_boundary;
 sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_boundary b, int *status);
 void sphstab_sim_free(sphstab_sim *sim);
 
+/* The smallest n that sphstab_sim_alloc accepts for p and b (1D: particles;
+ * 2D/3D: cells per side), by the same size rule, so that a program can say
+ * how large a box the support needs; a smaller n is sphstab_sim_alloc's
+ * EDOM.  The status of the parameter check otherwise (EINVAL, EDOM,
+ * ENOTSUP, as sphstab_sim_alloc's). */
+int sphstab_sim_min_size(const sphstab_params *p, sphstab_boundary b, size_t *n);
+
 /* xi: displacement from site i dx; v: velocity at t - dt/2 (PEC: at t);
  * NULL means zero.  Resets the time to 0 and, for continuity density, sets
  * rho by summation over the new positions; then the integrator's history

@@ -311,6 +311,7 @@ PROTOTYPES = {
     # sim.h
     "sphstab_sim_alloc": (M, [PP, Z, I, IP]),
     "sphstab_sim_free": (None, [M]),
+    "sphstab_sim_min_size": (I, [PP, I, ZP]),
     "sphstab_sim_set_state": (I, [M, A, A]),
     "sphstab_sim_get_state": (I, [M, A, A]),
     "sphstab_sim_step": (I, [M, Z]),

@@ -10,6 +10,7 @@ from ._errors import BlowupError, error
 
 _c = _lib.c
 _EBLOWUP = _lib.CONSTANTS["SPHSTAB_EBLOWUP"]
+_EDOM = _lib.CONSTANTS["SPHSTAB_EDOM"]
 
 
 def _f64(x):
@@ -36,6 +37,12 @@ class Simulation:
         b = enums.Boundary.parse(boundary, "boundary")
         ptr = _c.sphstab_sim_alloc(byref(cp), int(n), int(b), byref(st))
         if not ptr:
+            nmin = c_size_t(0)
+            if (st.value == _EDOM and _c.sphstab_params_check(byref(cp)) == 0 and
+                    _c.sphstab_sim_min_size(byref(cp), int(b), byref(nmin)) == 0 and int(n) < nmin.value):
+                raise error(st.value, "n", "%d %s too small for the support: at least %d (sphstab_sim_min_size)"
+                            % (int(n), "particles are" if p.dim == 1 else "cells per side are", nmin.value),
+                            "Simulation")
             _params.raise_for(cp, st.value, "Simulation")
         self._kernel = p.kernel  # keeps a library-allocated kernel alive
         self.params = p.copy()

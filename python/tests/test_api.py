@@ -190,6 +190,13 @@ with Test("exceptions: each status code provoked, with the library's message and
     t.raises(sphstab.DomainError, lambda: sphstab.Simulation(3, "periodic", h=1.3), "a chain too short",
              has(K["SPHSTAB_EDOM"]))
     t.raises(ValueError, lambda: sphstab.Simulation(16, "sideways"), "an unknown boundary name")
+    # The box too small names n and the size sphstab_sim_min_size gives (the
+    # cubic at h/dx 1.3 needs 7 particles in 1D, 6 cells per side on the
+    # square lattice: docs/api.md, "2D and 3D").
+    t.raises(sphstab.DomainError, lambda: sphstab.Simulation(3, "periodic", h=1.3), "a chain too short: n, at least 7",
+             lambda e: e.field == "n" and "at least 7" in str(e))
+    t.raises(sphstab.DomainError, lambda: sphstab.Simulation(5, dim=2, density="summation", h=1.3),
+             "a square box too small: n, at least 6", lambda e: e.field == "n" and "at least 6" in str(e))
     # EBLOWUP: the paper's unstable scene with an absurd step.
     with sphstab.Simulation(64, "periodic", h=1.3, dt=40.0) as sim:
         x = np.zeros(64)
@@ -368,7 +375,10 @@ with Test("remedies, EOS and integrators through keywords; stable_intervals = th
         x = sc.density / (rho * 1.01)
         t.close(sc.stress, -(1.0 / 7.0) * (x ** 7 - 1.0) - 0.05, 1e-13, "Tait stress = -(K/gamma)(x^gamma - 1) - P_b")
         t.close(sc.sound_speed, math.sqrt(x ** 7 / sc.density), 1e-13, "Tait c^2 = K x^gamma / rho")
-    # The dt axis is exact: [lo, min(hi, dt_max)] (the stable steps are [0, dt_max]).
+    # The dt axis: [lo, min(hi, dt_max)] (the stable steps are [0, dt_max]),
+    # the end moved down by a few ulps where the scene at that dt finds a
+    # lower dt_max (docs/api.md: dt_max moves by about 1e-16 relative with
+    # the dt it is computed at; 1e-14 is the C test's bound), and good.
     with sphstab.Scene(h=1.3) as s0:
         comp = dict(h=1.3, alpha=0.5, rho0=0.99 * s0.density)  # 1% compression
     for integ in ("leapfrog", "kdk", "pec"):
@@ -376,7 +386,12 @@ with Test("remedies, EOS and integrators through keywords; stable_intervals = th
             v, dtm = sc.stability()
         t.check(dtm > 0.01, "1%% compression, %s: dt_max %.6g > 0.01" % (integ, dtm))
         got = sphstab.stable_intervals("dt", 0.01, 10.0, integrator=integ, **comp)
-        t.equal(got, [(0.01, dtm)], "dt axis, %s: [(0.01, dt_max)] with dt_max = %.6g" % (integ, dtm))
+        end = got[0][1] if len(got) == 1 else float("nan")
+        t.check(len(got) == 1 and got[0][0] == 0.01 and dtm * (1 - 1e-14) <= end <= dtm,
+                "dt axis, %s: [(0.01, dt_max)] with dt_max = %r: got %r" % (integ, dtm, got))
+        with sphstab.Scene(integrator=integ, dt=end, **comp) as sc:
+            v, dte = sc.stability()
+        t.check(end <= dte, "dt axis, %s: the end %r is stable at its own dt (dt_max %r)" % (integ, end, dte))
     # Along as_epsilon every reported end is a good point and just outside it is not.
     p = dict(base, rho0=rho * 1.05)
     got = sphstab.stable_intervals(sphstab.Axis.AS_EPSILON, 0.0, 1.0, **p)
