@@ -21,15 +21,20 @@ static const struct {
 
 /* A 2D/3D scene of lattice i (cubic kernel, h/dx = 1.3, summation,
  * symmetric form, high-entropy numbers). */
-static sphstab_params scene_h(size_t i, double strain, double h_over_dx)
+static sphstab_params scene_kh(size_t i, const char *kernel, double strain, double h_over_dx)
 {
   ndh_case cs;
-  if (ndh_setup(&cs, sphstab_kernel_find("cubic"), lats[i].dim, lats[i].l, h_over_dx, strain, 0.0,
+  if (ndh_setup(&cs, sphstab_kernel_find(kernel), lats[i].dim, lats[i].l, h_over_dx, strain, 0.0,
                 SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION, 2) != SPHSTAB_OK) {
     printf("FAIL: setup of lattice %zu\n", i);
     exit(1);
   }
   return cs.p;
+}
+
+static sphstab_params scene_h(size_t i, double strain, double h_over_dx)
+{
+  return scene_kh(i, "cubic", strain, h_over_dx);
 }
 
 static sphstab_params scene(size_t i, double strain) { return scene_h(i, strain, 1.3); }
@@ -241,6 +246,295 @@ static void test_momentum(void)
   test_end();
 }
 
+/* The summation density of every particle against an O(N^2) minimum-image
+ * sum over all pairs, computed here from sphstab_sim_sites, the
+ * displacement and sphstab_kernel_eval (the kernel itself is test_kernels'
+ * subject; this checks which pairs the cell list finds and with which
+ * image).  The library forms a pair's vector as d0 + (xi_I - xi_J) with d0
+ * the minimum image at the list build; the test wraps X + xi directly, so
+ * the two distances differ by rounding of the coordinates: |dr| <= 8 eps
+ * xmax with xmax = the largest edge plus the largest |xi|.  Each term then
+ * differs by at most m |W'| dr plus the kernel's own few eps of W, and the
+ * sums' rounding is at most (n + 1) eps sum m W for n terms: the bound
+ * tol_i = eps ((n_i + 8) sum m W + 8 xmax sum m |W'|) per particle.  A
+ * missing or doubled neighbour, or a wrong image, moves rho_i by m W(r) of
+ * that pair, above tol_i for every pair not within ~1e-4 h of the
+ * support edge (where W vanishes as (kappa - q)^3).  Returns the worst
+ * |rho - brute| / rho; *ratio the worst error / tol_i. */
+static double brute_density(sphstab_sim *sim, const sphstab_params *p, double *ratio)
+{
+  size_t N = sphstab_sim_size(sim), d = sphstab_sim_dim(sim), i, j, a;
+  const sphstab_kernel *k = p->kernel ? p->kernel : sphstab_kernel_get(0);
+  double *X = (double *)malloc(3 * N * d * sizeof *X), *xi = X + N * d, *rho = X + 2 * N * d;
+  double L[3], kh = sphstab_kernel_support(k) * p->h, xmax = 0, worst = 0;
+  *ratio = 0;
+  if (X == NULL)
+    return HUGE_VAL;
+  sphstab_sim_sites(sim, X);
+  sphstab_sim_box(sim, L);
+  sphstab_sim_get_state(sim, xi, NULL);
+  if (sphstab_sim_get_density(sim, rho) != SPHSTAB_OK) {
+    free(X);
+    return HUGE_VAL;
+  }
+  {
+    double lmax = 0, ximax = 0;
+    for (a = 0; a < d; a++)
+      lmax = fmax(lmax, L[a]);
+    for (i = 0; i < N * d; i++)
+      ximax = fmax(ximax, fabs(xi[i]));
+    xmax = lmax + ximax;
+  }
+  for (i = 0; i < N; i++) {
+    double s = 0, sw = 0, sdw = 0, e;
+    size_t nt = 0;
+    for (j = 0; j < N; j++) {
+      double r2 = 0, r, w = 0, dw = 0;
+      for (a = 0; a < d; a++) {
+        double x = (X[i * d + a] + xi[i * d + a]) - (X[j * d + a] + xi[j * d + a]);
+        x -= L[a] * nearbyint(x / L[a]);
+        r2 += x * x;
+      }
+      r = sqrt(r2);
+      if (!(r < kh))
+        continue;
+      sphstab_kernel_eval(k, p->dim, r, p->h, &w, &dw, NULL);
+      s += p->mass * w;
+      sw += p->mass * fabs(w);
+      sdw += p->mass * fabs(dw);
+      nt++;
+    }
+    e = fabs(rho[i] - s);
+    worst = fmax(worst, e / s);
+    *ratio = fmax(*ratio, e / (DBL_EPSILON * ((double)(nt + 8) * sw + 8 * xmax * sdw)));
+  }
+  free(X);
+  return worst;
+}
+
+/* Smallest pair distance, minimum image, O(N^2). */
+static double min_pair(sphstab_sim *sim)
+{
+  size_t N = sphstab_sim_size(sim), d = sphstab_sim_dim(sim), i, j, a;
+  double *X = (double *)malloc(2 * N * d * sizeof *X), *xi = X + N * d, L[3], best = HUGE_VAL;
+  if (X == NULL)
+    return 0;
+  sphstab_sim_sites(sim, X);
+  sphstab_sim_box(sim, L);
+  sphstab_sim_get_state(sim, xi, NULL);
+  for (i = 0; i < N; i++)
+    for (j = i + 1; j < N; j++) {
+      double r2 = 0;
+      for (a = 0; a < d; a++) {
+        double x = (X[i * d + a] + xi[i * d + a]) - (X[j * d + a] + xi[j * d + a]);
+        x -= L[a] * nearbyint(x / L[a]);
+        r2 += x * x;
+      }
+      best = fmin(best, r2);
+    }
+  free(X);
+  return sqrt(best);
+}
+
+/* A uniform deviate in [-1, 1) (xorshift64: deterministic on every
+ * platform). */
+static double uniform_pm1(unsigned long long *s)
+{
+  *s ^= *s << 13;
+  *s ^= *s >> 7;
+  *s ^= *s << 17;
+  return 2.0 * (double)(*s >> 11) / 9007199254740992.0 - 1.0;
+}
+
+/* Neighbour lists against brute force on every lattice, in two boxes: the
+ * smallest the reach allows (2 cells per axis, where the -1 and +1
+ * neighbour cells are one cell) and one of at least 3 cells per axis
+ * (h/dx = 1: reach kappa h + dx/4 = 2.25 dx, the cells at least that
+ * wide).  (a) Every displacement component uniform in +-0.45 dx plus a
+ * random whole number of box edges in [-3, 3] (the wrap), set once: the
+ * list built from scratch with particles far from their sites and in
+ * other cells.  (b) A clumping run in 5 % tension (no viscosity, dt = 0.3
+ * dx/c) from a 1e-2 dx random start, checked every 10 steps until a pair
+ * is closer than dx/2: rebuilds after particles crossed cells during the
+ * motion.  SPHSTAB_TEST_QUICK=1 (the sanitizer build, about 30 times
+ * slower) runs (b) on the small boxes only. */
+static void test_neighbours(void)
+{
+  const char *qe = getenv("SPHSTAB_TEST_QUICK");
+  int quick = qe != NULL && strcmp(qe, "1") == 0;
+  size_t i, ib;
+  double worst = 0, wratio = 0;
+  test_begin("neighbour lists: summation density = O(N^2) minimum-image sum after 0.45 dx random "
+             "displacements with box wraps and through a clumping run, every lattice, 2 and >= 3 "
+             "cells per axis");
+  for (i = 0; i < NLAT; i++)
+    for (ib = 0; ib < 2; ib++) {
+      sphstab_params p = scene_h(i, -0.05, ib ? 1.0 : 1.3);
+      size_t n = ndh_cells(&p, 1), N, d = (size_t)p.dim, j, steps = 0, nchk = 0, nb0;
+      double L[3], *xi, err, ratio, reach = sphstab_kernel_support(p.kernel) * p.h + 0.25 * p.dx;
+      unsigned long long seed = 0x9E3779B97F4A7C15ULL + 977 * i + ib;
+      sphstab_sim *sim;
+      int st = SPHSTAB_OK, clumped = 0;
+      if (ib)
+        while ((double)n * fmin(lats[i].cell[0], lats[i].cell[lats[i].dim - 1]) * p.dx < 3 * reach)
+          n++;
+      sim = sphstab_sim_alloc(&p, n, SPHSTAB_PERIODIC, NULL);
+      check_true(sim != NULL, "lattice %zu n %zu", i, n);
+      if (sim == NULL)
+        continue;
+      N = sphstab_sim_size(sim);
+      sphstab_sim_box(sim, L);
+      xi = (double *)malloc(N * d * sizeof *xi);
+      for (j = 0; j < N * d; j++)
+        xi[j] = 0.45 * p.dx * uniform_pm1(&seed) + L[j % d] * nearbyint(3.49 * uniform_pm1(&seed));
+      check_int(sphstab_sim_set_state(sim, xi, NULL), SPHSTAB_OK, "set_state");
+      err = brute_density(sim, &p, &ratio);
+      check_true(ratio <= 1, "lattice %zu, %zu particles: random 0.45 dx + wraps: |rho - brute| / rho "
+                 "= %.3g, %.3g of the bound", i, N, err, ratio);
+      worst = fmax(worst, err);
+      wratio = fmax(wratio, ratio);
+      if (quick && ib) {
+        free(xi);
+        sphstab_sim_free(sim);
+        continue;
+      }
+      for (j = 0; j < N * d; j++)
+        xi[j] = 1e-2 * p.dx * uniform_pm1(&seed);
+      sphstab_sim_set_state(sim, xi, NULL);
+      nb0 = sphstab_sim_rebuilds(sim);
+      while (st == SPHSTAB_OK && steps < 4000 && !(clumped && steps >= 200)) {
+        st = sphstab_sim_step(sim, 10);
+        steps += 10;
+        err = brute_density(sim, &p, &ratio);
+        nchk++;
+        check_true(ratio <= 1, "lattice %zu, %zu particles: clumping, step %zu: |rho - brute| / rho "
+                   "= %.3g, %.3g of the bound", i, N, steps, err, ratio);
+        worst = fmax(worst, err);
+        wratio = fmax(wratio, ratio);
+        clumped |= min_pair(sim) < 0.5 * p.dx;
+      }
+      check_int(st, SPHSTAB_OK, "lattice %zu: steps", i);
+      /* The run must have moved particles across cells (a clump) and
+       * rebuilt the list, or it tested nothing beyond (a). */
+      check_true(clumped && sphstab_sim_rebuilds(sim) >= nb0 + 3, "lattice %zu: clumped after %zu "
+                 "steps, %zu rebuilds", i, steps, sphstab_sim_rebuilds(sim) - nb0);
+      {
+        double umax = 0;
+        sphstab_sim_get_state(sim, xi, NULL);
+        for (j = 0; j < N * d; j++)
+          umax = fmax(umax, fabs(xi[j]));
+        printf("  lattice %zu n %zu (%zu particles): %zu steps, %zu checks, %zu rebuilds, max |xi| "
+               "%.2f dx\n", i, n, N, steps, nchk, sphstab_sim_rebuilds(sim) - nb0, umax / p.dx);
+      }
+      free(xi);
+      sphstab_sim_free(sim);
+    }
+  test_end();
+  printf("  (worst |rho - brute| / rho %.3g, %.3g of the rounding bound)\n", worst, wratio);
+}
+
+/* sphstab_sim_set_eigenmode_k's refusals (docs/api.md): EDOM for k = 0
+ * (also as 2n box wavenumbers, which is k = 0 on every site of every
+ * lattice: 2 pi (2n) (c cell + b) / (n cell) is a multiple of 2 pi for the
+ * basis offsets b of 0 or half an edge), for a complex eigenvalue of
+ * largest modulus (5 % compression without viscosity at the longest x
+ * wave, cubic kernel on square and cubic, Wendland C6 on the others, where
+ * their transverse long waves are stable: every root is on the unit circle
+ * in a complex pair, checked here with sphstab_eigenvalues_k)
+ * and for a non-finite amplitude; EINVAL for NULL arguments and for a
+ * scene of another scheme (h or dt differing).  A refused call leaves the
+ * state as it was, bit for bit.  The control: in tension the fastest
+ * real-root mode is accepted and sets a cos pattern of position amplitude
+ * |A| (the projections on the axes, to 512 eps A as in test_waves). */
+static void test_eigenmode_errors(void)
+{
+  size_t i;
+  test_begin("set_eigenmode_k: EDOM for k = 0 (and 2n wavenumbers), a complex eigenvalue, a NaN "
+             "amplitude; EINVAL for NULL and another scheme; refusals change nothing");
+  for (i = 0; i < NLAT; i++) {
+    sphstab_params pt = scene(i, -0.05), q;
+    sphstab_params pc = scene_kh(i, i == 0 || i == 2 ? "cubic" : "wendland-c6", 0.05, 1.3);
+    size_t n = ndh_cells(&pc, 2), N, d = (size_t)pt.dim, j, a, ne;
+    sphstab_sim *st_sim = sphstab_sim_alloc(&pt, n, SPHSTAB_PERIODIC, NULL);
+    sphstab_sim *sc_sim = sphstab_sim_alloc(&pc, n, SPHSTAB_PERIODIC, NULL);
+    sphstab_scene *ts = sphstab_scene_alloc(&pt, NULL), *cs = sphstab_scene_alloc(&pc, NULL), *other;
+    long k0[3] = {0, 0, 0}, k2n[3] = {0, 0, 0}, k1[3] = {1, 0, 0}, kt[3] = {1, 0, 0};
+    double L[3], th[3] = {0, 0, 0}, re[7], im[7], *x0, *x1, A = 3.1e-5, amp2 = 0, c, s, e[3];
+    int allc = 1;
+    if (st_sim == NULL || sc_sim == NULL || ts == NULL || cs == NULL) {
+      check_true(0, "lattice %zu: allocation", i);
+      sphstab_sim_free(st_sim);
+      sphstab_sim_free(sc_sim);
+      sphstab_scene_free(ts);
+      sphstab_scene_free(cs);
+      continue;
+    }
+    N = sphstab_sim_size(sc_sim);
+    x0 = (double *)malloc(4 * N * d * sizeof *x0);
+    x1 = x0 + 2 * N * d;
+    for (j = 0; j < 2 * N * d; j++) /* a state to keep: deterministic noise */
+      x0[j] = 1e-4 * sin(0.37 * (double)j * (double)j + 1.1) * pt.dx;
+    sphstab_sim_set_state(sc_sim, x0, x0 + N * d);
+    sphstab_sim_get_state(sc_sim, x0, x0 + N * d);
+    /* Compression, wave (1, 0, 0): every root complex (|im| > 1e-6). */
+    sphstab_sim_box(sc_sim, L);
+    th[0] = 2 * M_PI * pc.dx / L[0];
+    check_int(sphstab_eigenvalues_k(cs, th, re, im, &ne), SPHSTAB_OK, "eigenvalues");
+    for (j = 0; j < ne; j++)
+      allc &= fabs(im[j]) > 1e-6;
+    check_true(allc, "lattice %zu: compression, k = (1, 0, 0): every root complex", i);
+    check_int(sphstab_sim_set_eigenmode_k(sc_sim, cs, k1, A), SPHSTAB_EDOM, "complex eigenvalue");
+    check_int(sphstab_sim_set_eigenmode_k(sc_sim, cs, k0, A), SPHSTAB_EDOM, "k = 0");
+    for (a = 0; a < d; a++) {
+      k2n[a] = (a % 2 ? -2 : 2) * (long)n;
+      check_int(sphstab_sim_set_eigenmode_k(sc_sim, cs, k2n, A), SPHSTAB_EDOM, "k = (%ld, %ld, %ld)",
+                k2n[0], k2n[1], k2n[2]);
+    }
+    check_int(sphstab_sim_set_eigenmode_k(NULL, cs, k1, A), SPHSTAB_EINVAL, "NULL sim");
+    check_int(sphstab_sim_set_eigenmode_k(sc_sim, NULL, k1, A), SPHSTAB_EINVAL, "NULL scene");
+    check_int(sphstab_sim_set_eigenmode_k(sc_sim, cs, NULL, A), SPHSTAB_EINVAL, "NULL nwave");
+    check_int(sphstab_sim_set_eigenmode_k(sc_sim, ts, k1, A), SPHSTAB_EINVAL, "the tension scene");
+    q = pc;
+    q.h *= 1.01;
+    other = sphstab_scene_alloc(&q, NULL);
+    check_int(sphstab_sim_set_eigenmode_k(sc_sim, other, k1, A), SPHSTAB_EINVAL, "another h");
+    sphstab_scene_free(other);
+    q = pc;
+    q.dt *= 0.5;
+    other = sphstab_scene_alloc(&q, NULL);
+    check_int(sphstab_sim_set_eigenmode_k(sc_sim, other, k1, A), SPHSTAB_EINVAL, "another dt");
+    sphstab_scene_free(other);
+    check_int(sphstab_sim_set_eigenmode_k(sc_sim, cs, k1, (double)NAN), SPHSTAB_EDOM, "NaN amplitude");
+    check_int(sphstab_sim_set_eigenmode_k(sc_sim, cs, k1, HUGE_VAL), SPHSTAB_EDOM, "inf amplitude");
+    sphstab_sim_get_state(sc_sim, x1, x1 + N * d);
+    check_true(memcmp(x0, x1, 2 * N * d * sizeof *x0) == 0, "lattice %zu: refusals left the state", i);
+    /* Tension: a wave whose root of largest modulus is real and > 1. */
+    for (kt[0] = 1; kt[0] <= (long)n; kt[0]++) {
+      th[0] = 2 * M_PI * (double)kt[0] * pt.dx / L[0];
+      if (sphstab_eigenvalues_k(ts, th, re, im, &ne) == SPHSTAB_OK && im[0] == 0 && re[0] > 1 + 1e-6 &&
+          hypot(re[1], im[1]) < re[0] * (1 - 1e-6))
+        break;
+    }
+    check_true(kt[0] <= (long)n, "lattice %zu: tension has a real growing root on the x axis", i);
+    check_int(sphstab_sim_set_eigenmode_k(st_sim, ts, kt, -A), SPHSTAB_OK, "tension, k = (%ld, 0, 0)",
+              kt[0]);
+    for (a = 0; a < d; a++) {
+      e[0] = e[1] = e[2] = 0;
+      e[a] = 1;
+      sphstab_sim_wave_amplitude(st_sim, kt, e, SPHSTAB_FIELD_POSITION, &c, &s);
+      check_abs(s, 0, 512 * DBL_EPSILON * A, "lattice %zu: a cos pattern", i);
+      amp2 += c * c;
+    }
+    check_rel(sqrt(amp2), A, 512 * DBL_EPSILON, "lattice %zu: position amplitude |A|", i);
+    free(x0);
+    sphstab_sim_free(st_sim);
+    sphstab_sim_free(sc_sim);
+    sphstab_scene_free(ts);
+    sphstab_scene_free(cs);
+  }
+  test_end();
+}
+
 int main(void)
 {
   test_boxes();
@@ -248,5 +542,7 @@ int main(void)
   test_waves();
   test_uniform();
   test_momentum();
+  test_neighbours();
+  test_eigenmode_errors();
   return check_summary();
 }
