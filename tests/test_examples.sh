@@ -1,5 +1,5 @@
 #!/bin/sh
-# test_examples.sh: run examples/fig13 and examples/growth_check and check their output.
+# test_examples.sh: run examples/fig13, examples/growth_check and examples/clump2d and check their output.
 B=${B:-build}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -46,4 +46,55 @@ if "$B/examples/growth_check" > "$tmp/gc.txt" 2>&1; then
   fi
 else
   echo "FAIL: growth_check exited with status $?"; cat "$tmp/gc.txt"
+fi
+
+# clump2d (24 x 24 square, 5% tension, from a 1e-6 dx random start; 0.3 s):
+# the measured growth of the fastest wave within 1e-2 of sphstab_growth_rate_k
+# there.  Not 1e-6 as for growth_check: the start is random, not an
+# eigenmode, so the fitted amplitude of that wave still carries its other
+# (decaying and oscillating) eigenmodes and, near the maximum of a flat
+# rate surface, neighbouring waves, and the fit window ends at 1e-3 dx, where
+# the nonlinear terms are 1e-3 relative; measured 8.3e-4 (0.00083), so 1e-2
+# leaves a factor 12 while a wrong rate (a wrong wave, an unscaled dt) is off
+# by far more.  The four files must exist: before/during/after with one
+# "x y" row per particle (576), inside the 24 x 24 box, and the "after"
+# snapshot clumped as printed (a pair closer than dx/4 = 0.25, minimum
+# image, O(N^2) in awk) while "before" is the lattice (every pair >= dx to
+# the 1e-6 dx start: 0.99999); growth.dat one row per step taken.
+mkdir -p "$tmp/clump"
+if "$B/examples/clump2d" "$tmp/clump" > "$tmp/clump.txt" 2>&1; then
+  rel=$(awk '/relative difference/ { print $NF }' "$tmp/clump.txt")
+  rates=$(awk '/^measured growth rate:/ { m = $4 } /^predicted/ { p = $3; sub(/,$/, "", p) }
+    END { print (m > 0 && p > 0) ? "ok" : "measured " m " predicted " p }' "$tmp/clump.txt")
+  files=ok
+  for f in before during after; do
+    bad=$(awk 'NF != 2 || $1 < 0 || $1 >= 24 || $2 < 0 || $2 >= 24 { b = 1 } END { if (NR != 576 || b) print "bad" }' \
+      "$tmp/clump/clump2d_$f.dat" 2>/dev/null || echo missing)
+    [ -s "$tmp/clump/clump2d_$f.dat" ] && [ -z "$bad" ] || files="clump2d_$f.dat $bad"
+  done
+  minpair() {
+    awk '{ x[NR] = $1; y[NR] = $2 }
+      END { best = 1e300
+            for (i = 1; i <= NR; i++) for (j = i + 1; j <= NR; j++) {
+              dx = x[i] - x[j]; dy = y[i] - y[j]
+              if (dx > 12) dx -= 24; else if (dx < -12) dx += 24
+              if (dy > 12) dy -= 24; else if (dy < -12) dy += 24
+              r2 = dx * dx + dy * dy; if (r2 < best) best = r2 }
+            printf "%.6f\n", sqrt(best) }' "$1"
+  }
+  dafter=$(minpair "$tmp/clump/clump2d_after.dat")
+  dbefore=$(minpair "$tmp/clump/clump2d_before.dat")
+  steps=$(awk '/clumped/ { for (i = 1; i <= NF; i++) if ($i == "after" && $(i + 2) == "steps;") m = $(i + 1)
+                          else if ($i == "after" && $(i + 2) == "steps,") c = $(i + 1) } END { print c }' "$tmp/clump.txt")
+  rows=$(grep -vc '^#' "$tmp/clump/clump2d_growth.dat" 2>/dev/null || echo 0)
+  if [ -n "$rel" ] && awk -v r="$rel" 'BEGIN { exit !(r < 1e-2) }' && [ "$rates" = ok ] &&
+     [ "$files" = ok ] && awk -v a="$dafter" -v b="$dbefore" 'BEGIN { exit !(a < 0.25 && b > 0.99999) }' &&
+     [ -n "$steps" ] && [ "$rows" -eq "$steps" ]; then
+    echo "PASS: clump2d: measured growth within 1e-2 of the prediction (relative difference $rel), snapshots written, clumped (closest pair $dafter dx, lattice $dbefore dx)"
+  else
+    echo "FAIL: clump2d: relative difference '$rel' (< 1e-2), rates $rates, files $files, closest pair after $dafter (< 0.25) before $dbefore (> 0.99999), growth rows $rows for $steps steps"
+    cat "$tmp/clump.txt"
+  fi
+else
+  echo "FAIL: clump2d exited with status $?"; cat "$tmp/clump.txt"
 fi
