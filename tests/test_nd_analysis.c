@@ -19,10 +19,14 @@
  *   4. the commuting-path eigenvalues against LAPACKE (dgeev on the matrix of
  *      sphstab_amplification_k) and the oracle, to 1e-12;
  *   5. the continuity spectrum = the summation spectrum plus lambda = 1;
- *   6. max |lambda| <= 1 at 0.999 dt_max and > 1 at 1.001 dt_max;
+ *   6. max |lambda| <= 1 at 0.999 dt_max; growth found at dt_max (1 + 1e-3,
+ *      1e-5, 1e-8), the narrow bands just above dt_max, on every lattice;
  *   7. sphstab_max_growth_k against a dense zone scan;
  *   8. the ND criterion;
- *   9. THEORY-ND section 8 items 3 and 4 as vectors.
+ *   9. THEORY-ND section 8 items 3 and 4 as vectors;
+ *  10. growth_factor_k against dgeev and the oracle's radius,
+ *      growth_semidiscrete_k against the oracle's S and companion;
+ *  11. the exact double root 1 of the zero modes at zero stress.
  * A failing status makes the check fail, never a crash.
  *
  * Why 1e-12 of the norm: the library sums at most a few thousand terms in
@@ -658,6 +662,7 @@ static const nd_case dt_cases[] = {
     {SPHSTAB_LATTICE_FCC, "cubic", 1.2, -0.05, 0.4, SPHSTAB_FORM_DIFFERENCE},
     {SPHSTAB_LATTICE_SQUARE, "cubic", 1.3, 0.0, 0.0, SPHSTAB_FORM_ASYMMETRIC},
     {SPHSTAB_LATTICE_BCC, "quintic", 1.1, 0.0, 0.3, SPHSTAB_FORM_PAPER},
+    {SPHSTAB_LATTICE_CUBIC, "quartic", 1.6, 0.05, 0.0, SPHSTAB_FORM_SYMMETRIC},
 };
 
 static const nd_case growth_cases[] = {
@@ -675,7 +680,10 @@ static const nd_case growth_cases[] = {
 static void test_dt_max(void)
 {
   size_t i;
-  test_begin("max |lambda| <= 1 at 0.999 dt_max and > 1 at 1.001 dt_max (oracle spectral radius)");
+  static const double above[3] = {1e-3, 1e-5, 1e-8};
+  size_t j;
+  test_begin("max |lambda| <= 1 at 0.999 dt_max; max_growth_k finds growth at dt_max (1 + 1e-3, "
+             "1e-5, 1e-8), the oracle |lambda| > 1 there; every lattice");
   for (i = 0; i < sizeof dt_cases / sizeof dt_cases[0]; i++) {
     int dim = dt_cases[i].l == SPHSTAB_LATTICE_SQUARE || dt_cases[i].l == SPHSTAB_LATTICE_HEXAGONAL ? 2 : 3;
     sphstab_params p = ond_params(dim, dt_cases[i].l, sphstab_kernel_find(dt_cases[i].kernel),
@@ -737,19 +745,33 @@ static void test_dt_max(void)
      * its eigenvalue 0, 64 LDBL_EPSILON |S|, splits it by dt sqrt of that. */
     check_true(worst <= 1 + 1e-12L + o.dt * sqrtl(64 * LDBL_EPSILON * smax),
                "case %zu: max |lambda| at 0.999 dt_max = 1 + %Lg", i, worst - 1);
-    /* 1.001 dt_max: the library's fastest mode grows, and the oracle
-     * confirms it at that mode. */
-    p.dt = 1.001 * dtm;
-    if (sphstab_scene_set_params(sc, &p) == SPHSTAB_OK &&
-        sphstab_max_growth_k(sc, th, &rate) == SPHSTAB_OK) {
-      int a;
-      check_true(rate > 0, "case %zu: growth at 1.001 dt_max (%g)", i, rate);
-      for (a = 0; a < 3; a++)
-        thl[a] = a < dim ? (long double)th[a] : 0;
-      o.dt = (long double)p.dt;
-      check_true(oracle_radius(&o, thl) > 1, "case %zu: the oracle has |lambda| > 1 there", i);
-    } else {
-      check_true(0, "max_growth_k at 1.001 dt_max");
+    /* Just above dt_max: the library's fastest mode grows, and the oracle
+     * confirms it at that mode.  1e-5 and 1e-8 above, the unstable band is
+     * narrow (its width goes like sqrt(dt - dt_max) for the inviscid
+     * scenes: rates about 4e-3 and 1.2e-4 c/dx) and far narrower than the
+     * search grid; the search must still find it (sphstab_max_growth's
+     * narrow-band refinement, test_regress's 1D cases).  The oracle's
+     * |lambda| - 1 there is at least dt times those rates, above its
+     * rounding (1e-18 closed form, 1e-15 dgeev) by orders of magnitude. */
+    for (j = 0; j < 3; j++) {
+      p.dt = dtm * (1 + above[j]);
+      if (sphstab_scene_set_params(sc, &p) == SPHSTAB_OK &&
+          sphstab_max_growth_k(sc, th, &rate) == SPHSTAB_OK) {
+        int a;
+        long double rr;
+        check_true(rate > 0, "case %zu: growth at dt_max (1 + %g) (%g)", i, above[j], rate);
+        for (a = 0; a < 3; a++)
+          thl[a] = a < dim ? (long double)th[a] : 0;
+        o.dt = (long double)p.dt;
+        rr = oracle_radius(&o, thl);
+        check_true(rr > 1, "case %zu, dt_max (1 + %g): the oracle has |lambda| = 1 + %Lg > 1 there",
+                   i, above[j], rr - 1);
+        if (j == 2)
+          printf("  case %zu (%s %s): dt_max %.10g dx/c; rate at dt_max (1 + 1e-8) %.3g c/dx\n", i,
+                 o.L->name, o.k->name, dtm * (double)(o.c / o.dx), rate / (double)(o.c / o.dx));
+      } else {
+        check_true(0, "max_growth_k at dt_max (1 + %g)", above[j]);
+      }
     }
     ond_free(&o);
     sphstab_scene_free(sc);
@@ -911,7 +933,7 @@ static void test_criterion(void)
 /* 9. THEORY-ND section 8 items 3 and 4. */
 static void test_findings(void)
 {
-  test_begin("section 8 item 3: cubic h/dx 1.6, eta -0.005, sym: stable in 1D, unstable in 2D/3D, D_xx(pi, 0)");
+  test_begin("section 8 item 3: cubic h/dx 1.6, eta -0.005, sym: marginal in 1D, unstable in 2D/3D, D_xx(pi, 0)");
   {
     sphstab_params p = ond_params(1, SPHSTAB_LATTICE_CHAIN, NULL, 1.6, -0.005, 0.0,
                                   SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
@@ -920,7 +942,12 @@ static void test_findings(void)
     size_t i;
     if (sc) {
       check_int(sphstab_stability(sc, &v, NULL), SPHSTAB_OK, "1D stability");
-      check_true(v == SPHSTAB_STABLE || v == SPHSTAB_MARGINAL, "1D: not unstable (%d)", (int)v);
+      /* Marginal, not stable: the chain's 2 dx mode has s(pi) = (4 m c_T
+       * T / rho^2) sum_odd W'' and the odd shells dx and 3 dx sit at q =
+       * 5/8 and 15/8, where the cubic's f'' = -3 + 9q/2 and 3 (2 - q)/2
+       * are -3/16 and +3/16: the sum is 0 exactly (docs/theory.md 8.7),
+       * so s(pi) is zero to round-off and every other s < 0. */
+      check_int((int)v, SPHSTAB_MARGINAL, "1D: marginal");
       sphstab_scene_free(sc);
     }
     for (i = 0; i < NLAT; i++) {
@@ -1011,6 +1038,195 @@ static void test_findings(void)
   test_end();
 }
 
+/* 10. sphstab_growth_factor_k and sphstab_growth_semidiscrete_k, every
+ * lattice, two kernels, summation and continuity, tension and compression,
+ * inviscid and viscous, 12 k each in random directions.  The factor
+ * against (a) LAPACKE dgeev on the library's own sphstab_amplification_k
+ * (the same matrix, a different eigen-solver from the library's commuting
+ * roots) and (b) the oracle's spectral radius (oracle_radius: closed-form
+ * long-double roots inviscid, dgeev on the oracle's matrix viscous).  The
+ * semi-discrete rate against the oracle: inviscid sqrt(max(0, max eig S))
+ * by its long-double Jacobi eigenvalues (the companion's roots are +-sqrt
+ * of the eigenvalues of S), viscous the largest real part of dgeev on the
+ * oracle's companion [[0, I], [S, -R]] (rounded to double); for continuity
+ * at least 0 (the neutral density root).  Tolerances: the factor 1e-12 of
+ * itself plus dt sqrt(fS) against the oracle (test_eigenvalues': the
+ * library's phase rounding fS of S moves a root by at most dt sqrt(fS)
+ * near a double root), 1e-12 against dgeev where the largest root is
+ * 1e-5 from every other (dgeev's error eps |A| / separation), else
+ * 16 sqrt(eps) (its sqrt(eps |A|) at a near-double root); the rate to
+ * 1e-12 c/dx plus what fS does to a root of separation sep from the
+ * others, min(sqrt(fS), fS / sep) (sep = 2 sqrt|s| inviscid, from dgeev
+ * viscous), plus, viscous, 16 sqrt(eps) c/dx where the top root of the
+ * companion is within 1e-5 c/dx of another (dgeev's near-double-root
+ * error; elsewhere its error is inside the 1e-12 c/dx). */
+static void test_growth_functions(void)
+{
+  static const char *kern[2] = {"cubic", "wendland-c4"};
+  unsigned long long seed = 88172645463325252ULL;
+  int il, ik, dens, is, ia, t;
+  double wf_l = 0, wf_o = 0, ws = 0;
+  long nskip = 0;
+  test_begin("growth_factor_k = dgeev on amplification_k and = oracle radius; growth_semidiscrete_k "
+             "= oracle (sqrt max eig S, or dgeev on its companion); every lattice, 1e-12");
+  for (il = 0; il < NLAT; il++)
+    for (ik = 0; ik < 2; ik++)
+      for (dens = 0; dens < 2; dens++)
+        for (is = 0; is < 2; is++)
+          for (ia = 0; ia < 2; ia++) {
+            int dim = lat_dim[il];
+            sphstab_params p = ond_params(dim, lats[il], sphstab_kernel_find(kern[ik]),
+                                          1.2 + 0.5 * ond_uniform(&seed), is ? 0.03 : -0.03,
+                                          ia ? 0.5 : 0.0, SPHSTAB_FORM_SYMMETRIC,
+                                          dens ? SPHSTAB_DENSITY_CONTINUITY : SPHSTAB_DENSITY_SUMMATION);
+            sphstab_scene *sc = scene(&p);
+            ond_scene o;
+            double cdx;
+            if (sc == NULL)
+              continue;
+            if (!ond_init(&o, &p, OND_NLAT)) {
+              sphstab_scene_free(sc);
+              continue;
+            }
+            cdx = (double)(o.c / o.dx);
+            for (t = 0; t < 12; t++) {
+              double th[3] = {0, 0, 0}, a[49], re[7], im[7], f, semi, fS, fR, want, sep = HUGE_VAL;
+              long double thl[3] = {0, 0, 0}, rad;
+              size_t n;
+              int c, top = 0;
+              for (c = 0; c < dim; c++) {
+                th[c] = 6.0 * ond_uniform(&seed) - 3.0;
+                thl[c] = (long double)th[c];
+              }
+              if (sphstab_growth_factor_k(sc, th, &f) != SPHSTAB_OK ||
+                  sphstab_growth_semidiscrete_k(sc, th, &semi) != SPHSTAB_OK ||
+                  sphstab_amplification_k(sc, th, a, &n) != SPHSTAB_OK || lapack_eig((int)n, a, re, im) != 0) {
+                check_true(0, "%s: growth_factor_k / semidiscrete_k / amplification_k", o.L->name);
+                continue;
+              }
+              phase_floors(&o, thl, &fS, &fR);
+              /* (a) dgeev on the library's matrix. */
+              for (c = 1; c < (int)n; c++)
+                if (hypot(re[c], im[c]) > hypot(re[top], im[top]))
+                  top = c;
+              for (c = 0; c < (int)n; c++)
+                if (c != top)
+                  sep = fmin(sep, hypot(re[c] - re[top], im[c] - im[top]));
+              want = hypot(re[top], im[top]);
+              if (sep < 1e-5)
+                nskip++;
+              check_abs(f, want, sep >= 1e-5 ? 1e-12 * want : 16 * sqrt(DBL_EPSILON) * want,
+                        "%s %s dens %d strain %s alpha %d: factor vs dgeev", o.L->name, o.k->name, dens,
+                        is ? "+" : "-", ia);
+              if (sep >= 1e-5)
+                wf_l = fmax(wf_l, fabs(f - want) / want);
+              /* (b) the oracle's radius. */
+              rad = oracle_radius(&o, thl);
+              check_abs(f, (double)rad, 1e-12 * (double)rad + p.dt * sqrt(fS),
+                        "%s %s dens %d strain %s alpha %d: factor vs oracle", o.L->name, o.k->name, dens,
+                        is ? "+" : "-", ia);
+              wf_o = fmax(wf_o, fabs(f - (double)rad) / (double)rad);
+              /* The semi-discrete rate. */
+              {
+                long double R[9], S[9], sv[3], Q[9];
+                double tol = 1e-12 * cdx;
+                ond_rs(&o, thl, R, S, NULL);
+                if (ia == 0) {
+                  ond_symeig(dim, S, sv, Q);
+                  want = sv[dim - 1] > 0 ? (double)sqrtl(sv[dim - 1]) : 0.0;
+                  tol += fmin(sqrt(fS), fS / (2 * sqrt(fabs((double)sv[dim - 1]))));
+                } else {
+                  long double C[36];
+                  double cm[36], cre[6], cim[6], csep = HUGE_VAL;
+                  int m = ond_companion(&o, thl, C), b;
+                  for (c = 0; c < m * m; c++)
+                    cm[c] = (double)C[c];
+                  lapack_eig(m, cm, cre, cim);
+                  top = 0;
+                  for (c = 1; c < m; c++)
+                    if (cre[c] > cre[top])
+                      top = c;
+                  for (b = 0; b < m; b++)
+                    if (b != top)
+                      csep = fmin(csep, hypot(cre[b] - cre[top], cim[b] - cim[top]));
+                  want = cre[top];
+                  tol += fmin(sqrt(fS), fS / csep);
+                  tol += csep >= 1e-5 * cdx ? 0.0 : 16 * sqrt(DBL_EPSILON) * cdx;
+                }
+                if (dens == 1 && want < 0)
+                  want = 0; /* the neutral density root */
+                check_abs(semi, want, tol, "%s %s dens %d strain %s alpha %d: semi-discrete %.17g vs %.17g",
+                          o.L->name, o.k->name, dens, is ? "+" : "-", ia, semi, want);
+                ws = fmax(ws, fabs(semi - want) / cdx);
+              }
+            }
+            ond_free(&o);
+            sphstab_scene_free(sc);
+          }
+  test_end();
+  printf("  (worst: factor vs dgeev %.3g (%ld near-double tops at the looser bound), vs oracle %.3g "
+         "relative; semi-discrete %.3g c/dx)\n",
+         wf_l, nskip, wf_o, ws);
+}
+
+/* 11. Zero stress, no viscosity: M = m^2 q t t^T has rank 1 (F0 = 0), so
+ * every k has dim - 1 zero modes, each the double root lambda = 1
+ * (docs/api.md: exactly, on the commuting path, which R = 0 makes every
+ * k); the longitudinal mode is on the unit circle.  So: at least
+ * 2 (dim - 1) roots exactly 1 + 0i (one more for continuity density, the
+ * density root), the factor 1 to 4 eps (the longitudinal pair's modulus
+ * is 1 to its rounding), the rate |rate| <= 4 eps / dt, and the
+ * semi-discrete rate exactly +0 (every s <= 0: the zero modes' s is 0 by
+ * the round-off rule, the longitudinal's roots are imaginary). */
+static void test_zero_modes(void)
+{
+  static const char *kern[2] = {"cubic", "quintic"};
+  unsigned long long seed = 521288629ULL;
+  int il, ik, dens, t;
+  test_begin("zero stress, inviscid: d - 1 double roots exactly 1 at every k, factor 1, rate 0, "
+             "semi-discrete +0; every lattice, summation and continuity");
+  for (il = 0; il < NLAT; il++)
+    for (ik = 0; ik < 2; ik++)
+      for (dens = 0; dens < 2; dens++) {
+        int dim = lat_dim[il];
+        sphstab_params p = ond_params(dim, lats[il], sphstab_kernel_find(kern[ik]), 1.3, 0.0, 0.0,
+                                      SPHSTAB_FORM_SYMMETRIC,
+                                      dens ? SPHSTAB_DENSITY_CONTINUITY : SPHSTAB_DENSITY_SUMMATION);
+        sphstab_scene *sc = scene(&p);
+        if (sc == NULL)
+          continue;
+        /* Zero stress exactly: rho0 = the library's own density (as in
+         * test_dt_max). */
+        p.rho0 = sphstab_scene_density(sc);
+        check_int(sphstab_scene_set_material(sc, p.rho0, p.bulk_modulus), SPHSTAB_OK, "zero stress");
+        check_true(sphstab_scene_stress(sc) == 0.0, "lattice %d: T = 0 exactly", il);
+        for (t = 0; t < 8; t++) {
+          double th[3] = {0, 0, 0}, re[7], im[7], f, r, semi;
+          size_t n, j, ones = 0;
+          int c;
+          for (c = 0; c < dim; c++)
+            th[c] = t == 0 ? (c == 0 ? 0.7 : 0.0) : 6.0 * ond_uniform(&seed) - 3.0;
+          if (sphstab_eigenvalues_k(sc, th, re, im, &n) != SPHSTAB_OK ||
+              sphstab_growth_factor_k(sc, th, &f) != SPHSTAB_OK ||
+              sphstab_growth_rate_k(sc, th, &r) != SPHSTAB_OK ||
+              sphstab_growth_semidiscrete_k(sc, th, &semi) != SPHSTAB_OK) {
+            check_true(0, "lattice %d: eigenvalues / growth", il);
+            continue;
+          }
+          for (j = 0; j < n; j++)
+            ones += re[j] == 1.0 && im[j] == 0.0;
+          check_true(ones >= (size_t)(2 * (dim - 1) + dens), "lattice %d %s dens %d theta (%.3f, %.3f, "
+                     "%.3f): %zu roots exactly 1 (want %d)", il, kern[ik], dens, th[0], th[1], th[2],
+                     ones, 2 * (dim - 1) + dens);
+          check_abs(f, 1.0, 4 * DBL_EPSILON, "lattice %d: factor", il);
+          check_abs(r, 0.0, 4 * DBL_EPSILON / p.dt, "lattice %d: rate", il);
+          check_true(semi == 0.0 && !signbit(semi), "lattice %d: semi-discrete %g is +0", il, semi);
+        }
+        sphstab_scene_free(sc);
+      }
+  test_end();
+}
+
 int main(void)
 {
   test_oracle_scenes();
@@ -1022,5 +1238,7 @@ int main(void)
   test_max_growth();
   test_criterion();
   test_findings();
+  test_growth_functions();
+  test_zero_modes();
   return check_summary();
 }
