@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #ifndef M_PI
@@ -127,6 +128,15 @@ static inline int check_summary(void)
 {
   printf("# %d passed, %d failed\n", check_passed_, check_failed_);
   return check_failed_ ? 1 : 0;
+}
+
+/* 1 when SPHSTAB_TEST_QUICK is "1" (make test SANITIZE=1, make valgrind):
+ * a test then runs its smaller subset.  make test sets it to "0", so its
+ * mere presence means nothing. */
+static inline int check_quick(void)
+{
+  const char *q = getenv("SPHSTAB_TEST_QUICK");
+  return q != NULL && q[0] == '1' && q[1] == '\0';
 }
 
 #endif

@@ -145,7 +145,7 @@ static void test_one_verdict(void)
            {"cubic", 511.3, 0.01}};
   /* The first case costs about 2 s (4096 shells); the quick run (valgrind)
    * keeps the smaller ones. */
-  size_t i, n = sizeof v / sizeof v[0], v0 = getenv("SPHSTAB_TEST_QUICK") ? 1 : 0;
+  size_t i, n = sizeof v / sizeof v[0], v0 = check_quick() ? 1 : 0;
   test_begin("one verdict at large h/dx: verdict, dt_max and max_growth agree");
   for (i = v0; i < n; i++) {
     sphstab_params p;

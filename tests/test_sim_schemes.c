@@ -829,7 +829,7 @@ static void test_record(void)
 
 int main(void)
 {
-  quick = getenv("SPHSTAB_TEST_QUICK") != NULL;
+  quick = check_quick();
   test_oracle();
   test_kdk_leapfrog();
   test_momentum();

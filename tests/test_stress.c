@@ -1019,7 +1019,7 @@ static void test_marginal(void)
 
 int main(void)
 {
-  if (getenv("SPHSTAB_TEST_QUICK") != NULL)
+  if (check_quick())
     quick = QUICK;
   test_sweep_finite();
   test_sweep_eig();
