@@ -2,7 +2,7 @@
 #   make valgrind     memcheck on the test programs (about 5 minutes: test_analysis dominates)
 #   make cppcheck     cppcheck on lib/, tests/, examples/, bench/ (suppressions: mk/cppcheck.supp)
 #   make tidy         clang-tidy on the same files (.clang-tidy, tests/.clang-tidy)
-#   make tsan         tests/test_threads.c under ThreadSanitizer (build/tsan)
+#   make tsan         the thread tests under ThreadSanitizer (build/tsan)
 #   make fuzz         libFuzzer on tests/fuzz_scene.c, tests/fuzz_map_options.c and
 #                     tests/fuzz_sim.c, FUZZ_SECONDS each (build/fuzz)
 #   make quality      all of them (valgrind last: the slowest)
@@ -44,13 +44,17 @@ tidy: build/config.mk
 	$(CLANG_TIDY) --quiet $(QUALITY_SRC) -- $(WARN) -Iinclude -Ilib -Itests $(PKG_CFLAGS)
 
 # ThreadSanitizer: the library and the thread tests rebuilt in build/tsan
-# (test_zone_threads with SPHSTAB_TEST_QUICK: its 2D lattices and bcc).
+# (with SPHSTAB_TEST_QUICK: test_zone_threads its 2D lattices and bcc,
+# test_threads one fresh shared scene per 2D/3D case).  test_map_cell
+# evaluates cells of one const scene from 3 threads.
 TSAN_B := build/tsan
+TSAN_PROGS := $(TSAN_B)/tests/test_threads $(TSAN_B)/tests/test_zone_threads \
+              $(TSAN_B)/tests/test_map_cell
 tsan: build/config.mk
 	@$(MAKE) --no-print-directory B=$(TSAN_B) SANITIZE= CFLAGS='-O1 -g -fsanitize=thread' \
-	    LDFLAGS=-fsanitize=thread $(TSAN_B)/tests/test_threads $(TSAN_B)/tests/test_zone_threads
+	    LDFLAGS=-fsanitize=thread $(TSAN_PROGS)
 	@TSAN_OPTIONS='halt_on_error=1 exitcode=66' B=$(TSAN_B) SPHSTAB_TEST_QUICK=1 sh tests/run.sh \
-	    $(TSAN_B)/tests/test_threads $(TSAN_B)/tests/test_zone_threads
+	    $(TSAN_PROGS)
 
 # libFuzzer: the library rebuilt with clang and coverage instrumentation
 # (fuzzer-no-link) plus ASan and UBSan in build/fuzz, the target linked with
