@@ -16,9 +16,10 @@ extern "C" {
  * A map is a grid of scenes; a cell is one scene evaluated at its own time
  * step dt (the dt of its parameters).  sphstab_cell_eval answers, in one
  * call, the questions a map asks of a cell, and computes only the parts
- * named in a mask, so that a map pays only for what it shows.  It allocates
- * nothing and only reads the scene: threads may evaluate one const scene at
- * once.  It is dimension-general: a mode is a wave vector theta[dim], and
+ * named in a mask, so that a map pays only for what it shows.  It only
+ * reads the scene: threads may evaluate one const scene at once.  It
+ * allocates nothing, except the 2D/3D searches of an every-mode cell (the
+ * zone search's four doubles per grid point, freed before it returns).  It is dimension-general: a mode is a wave vector theta[dim], and
  * the fastest mode comes from sphstab_max_growth_k.
  */
 
@@ -79,7 +80,9 @@ typedef struct {
  * Cost: VERDICT and DT_MAX with theta == NULL are the two searches of
  * sphstab_stability (one when the scene is unstable), GROWTH those of
  * sphstab_max_growth_k; CRITERION and every single-mode part are O(n), and
- * O(1) at theta = 0 and pi.  Nothing is allocated.
+ * O(1) at theta = 0 and pi.  Nothing is allocated, except by the 2D/3D
+ * searches (theta == NULL in 2D/3D: the zone search's work arrays, freed
+ * before it returns; ENOMEM if they cannot be had).
  *
  * SPHSTAB_OK, or EINVAL (NULL sc or cell, unknown bits in what), EDOM (a
  * theta that is not finite, or a result that is not), ENOTSUP (a part this
