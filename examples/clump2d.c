@@ -106,6 +106,35 @@ static double min_pair(const double *X, const double *xi, size_t count, const do
   return sqrt(best);
 }
 
+/* Flush stdout; 0, or 1 after a message when anything failed to be
+ * written (a full disk, a closed pipe), so that the exit status says so. */
+static int finish(void)
+{
+  int err = 0;
+  if (fflush(stdout) != 0)
+    err = errno;
+  else if (!ferror(stdout))
+    return 0;
+  fprintf(stderr, "clump2d: write error on standard output%s%s\n", err ? ": " : "",
+          err ? strerror(err) : "");
+  return 1;
+}
+
+/* Close an output file; 0, or 1 after a message naming it when any write
+ * to it failed (ferror catches a failure that a later flush would not). */
+static int close_file(FILE *f, const char *path)
+{
+  int bad = ferror(f) != 0, err = 0;
+  if (fclose(f) != 0) {
+    bad = 1;
+    err = errno;
+  }
+  if (!bad)
+    return 0;
+  fprintf(stderr, "clump2d: %s: write error%s%s\n", path, err ? ": " : "", err ? strerror(err) : "");
+  return 1;
+}
+
 static int snapshot(const char *dir, const char *name, const double *X, const double *xi,
                     size_t count, const double *L)
 {
@@ -127,11 +156,7 @@ static int snapshot(const char *dir, const char *name, const double *X, const do
     }
     fputc('\n', f);
   }
-  if (fclose(f) != 0) {
-    fprintf(stderr, "clump2d: %s: write error\n", path);
-    return 1;
-  }
-  return 0;
+  return close_file(f, path);
 }
 
 int main(int argc, char **argv)
@@ -225,8 +250,10 @@ int main(int argc, char **argv)
     d = min_pair(X, xi, count, L);
     if (nmid == 0 && max_abs(xi, m) >= 0.1 * p.dx) {
       nmid = step;
-      if (snapshot(dir, "during", X, xi, count, L) != 0)
+      if (snapshot(dir, "during", X, xi, count, L) != 0) {
+        fclose(g);
         goto fail;
+      }
     }
     if (nmid > 0 && step >= nmid + nmid / 4 && d < 0.25 * p.dx)
       break;
@@ -239,10 +266,8 @@ int main(int argc, char **argv)
   for (i = 0; i < done && i < 100000; i++)
     fprintf(g, "%.9g %.9g %.9g\n", (double)i * p.dt, a[i] / p.dx,
             have_pred ? a[nlin] / p.dx * exp(want * ((double)i - (double)nlin) * p.dt) : (double)NAN);
-  if (fclose(g) != 0 || snapshot(dir, "after", X, xi, count, L) != 0) {
-    fprintf(stderr, "clump2d: write error\n");
+  if (close_file(g, path) != 0 || snapshot(dir, "after", X, xi, count, L) != 0)
     goto fail;
-  }
   /* The linear phase: from a quarter of the way to 1e-3 dx (the random
    * start's other modes have faded relative to the fastest) to there. */
   st = sphstab_fit_growth(a + nlin / 4, nlin - nlin / 4 + 1, p.dt, &fit);
@@ -262,7 +287,7 @@ int main(int argc, char **argv)
     printf("predicted: sphstab_growth_rate_k failed\n");
   printf("0.1 dx reached after %zu steps; clumped (a pair closer than dx/4) after %zu steps, t = %.4g; snapshots in %s\n", nmid, done,
          (double)done * p.dt, dir);
-  rc = 0;
+  rc = finish();
 fail:
   sphstab_scene_free(sc);
   sphstab_sim_free(sim);

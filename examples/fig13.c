@@ -1,4 +1,5 @@
 /* fig13.c: the paper's Fig. 1.3: velocity history of a kicked particle for several initial strains. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -35,6 +36,20 @@ static void usage(FILE *f)
              "                (default -0.04,-0.02,-0.01,-0.005,0.005,0.01,0.02,0.04)\n");
 }
 
+/* Flush stdout; 0, or 1 after a message when anything failed to be
+ * written (a full disk, a closed pipe), so that the exit status says so. */
+static int finish(void)
+{
+  int err = 0;
+  if (fflush(stdout) != 0)
+    err = errno;
+  else if (!ferror(stdout))
+    return 0;
+  fprintf(stderr, "fig13: write error on standard output%s%s\n", err ? ": " : "",
+          err ? strerror(err) : "");
+  return 1;
+}
+
 /* Parse a positive number; 0 on failure. */
 static int number(const char *s, double *x)
 {
@@ -54,7 +69,7 @@ int main(int argc, char **argv)
     double x;
     if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
       usage(stdout);
-      return 0;
+      return finish();
     }
     if (i + 1 < argc && strcmp(argv[i], "--n") == 0 && number(argv[i + 1], &x) && x >= 7 &&
                x <= 1e6) {
@@ -147,5 +162,5 @@ int main(int argc, char **argv)
     sphstab_sim_free(sim);
     sphstab_scene_free(s);
   }
-  return 0;
+  return finish();
 }

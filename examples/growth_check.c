@@ -1,4 +1,5 @@
 /* growth_check.c: predicted against measured growth rates for a list of scenes. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -44,6 +45,20 @@ static const scene_row rows[] = {
 static const char *form_name[] = {"paper", "asymmetric", "symmetric", "difference"};
 static const char *density_name[] = {"neighbour", "summation", "continuity"};
 
+/* Flush stdout; 0, or 1 after a message when anything failed to be
+ * written (a full disk, a closed pipe), so that the exit status says so. */
+static int finish(void)
+{
+  int err = 0;
+  if (fflush(stdout) != 0)
+    err = errno;
+  else if (!ferror(stdout))
+    return 0;
+  fprintf(stderr, "growth_check: write error on standard output%s%s\n", err ? ": " : "",
+          err ? strerror(err) : "");
+  return 1;
+}
+
 int main(int argc, char **argv)
 {
   size_t n = 512, i;
@@ -55,7 +70,7 @@ int main(int argc, char **argv)
     if (strcmp(argv[1], "--help") == 0 || *end != '\0' || !(x >= 16 && x <= 1e6)) {
       fprintf(strcmp(argv[1], "--help") == 0 ? stdout : stderr,
               "usage: growth_check [n]   (periodic chain of n particles, default 512, 16..1e6)\n");
-      return strcmp(argv[1], "--help") == 0 ? 0 : 2;
+      return strcmp(argv[1], "--help") == 0 ? finish() : 2;
     }
     n = (size_t)x;
   }
@@ -130,5 +145,5 @@ int main(int argc, char **argv)
     sphstab_scene_free(s);
   }
   printf("worst relative difference: %.2e over periodic chains of %zu particles\n", worst, n);
-  return worst_ok ? 0 : 1;
+  return finish() != 0 || !worst_ok ? 1 : 0;
 }

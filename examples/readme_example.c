@@ -27,5 +27,9 @@ int main(void)
   printf("dt_max = %.6g, fastest mode theta = %.6f with growth rate %.6g per unit time\n",
          dt_max, theta, rate);
   sphstab_scene_free(s);
+  if (fflush(stdout) != 0 || ferror(stdout)) {
+    fprintf(stderr, "sphstab: write error on standard output\n");
+    return 1;
+  }
   return 0;
 }

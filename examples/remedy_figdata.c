@@ -1,4 +1,5 @@
 /* remedy_figdata.c: the numbers and figure data of artificial stress, XSPH, the equations of state and the time integrators (docs/guide.md questions 5 and 6). */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -76,6 +77,20 @@ static void usage(FILE *f)
           "  --cols N, --rows N                grid of map and range (41, 21)\n");
 }
 
+/* Flush stdout; 0, or 1 after a message when anything failed to be
+ * written (a full disk, a closed pipe), so that the exit status says so. */
+static int finish(void)
+{
+  int err = 0;
+  if (fflush(stdout) != 0)
+    err = errno;
+  else if (!ferror(stdout))
+    return 0;
+  fprintf(stderr, "remedy_figdata: write error on standard output%s%s\n", err ? ": " : "",
+          err ? strerror(err) : "");
+  return 1;
+}
+
 static int bad(const char *opt, const char *val, const char *want)
 {
   fprintf(stderr, "remedy_figdata: %s: '%s' is not %s\n", opt, val ? val : "", want);
@@ -147,7 +162,7 @@ static int parse(int argc, char **argv, options *o)
     return bad("COMMAND", "", "given (remedy_figdata --help lists them)");
   if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
     usage(stdout);
-    exit(0);
+    exit(finish());
   }
   if (name_index(argv[1], cmds, 6) < 0)
     return bad("COMMAND", argv[1], "intervals, dtmax, rings, map, range or speed");
@@ -158,7 +173,7 @@ static int parse(int argc, char **argv, options *o)
     int k;
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
       usage(stdout);
-      exit(0);
+      exit(finish());
     }
     if (strcmp(a, "--frozen") == 0) {
       o->p.as_frozen = 1;
@@ -602,5 +617,5 @@ int main(int argc, char **argv)
     ok = cmd_map(&o);
   else
     ok = cmd_range(&o);
-  return ok ? 0 : 1;
+  return finish() != 0 || !ok ? 1 : 0;
 }

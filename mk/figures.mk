@@ -24,7 +24,9 @@ figures: $(B)/tools/figdata $(B)/tools/kick $(B)/tools/dehnen_aly $(EXAMPLE_BIN)
 update-figures: figures
 	cp $(FIG_OUT)/*.png docs/figures/
 
-# tests/test_docs.sh runs the tools behind the documentation's statements.
-test: $(B)/tools/figdata $(B)/tools/kick
+# tests/test_docs.sh runs the tools behind the documentation's statements;
+# tests/test_write_errors.sh runs every tool (dehnen_aly's rule is in
+# mk/ndtest.mk).
+test: $(B)/tools/figdata $(B)/tools/kick $(B)/tools/dehnen_aly
 
 -include $(wildcard $(B)/tools/*.d)

@@ -1,4 +1,5 @@
 /* dehnen_aly.c: data of the FCC omega^2/(c^2 k^2) figure (Dehnen & Aly 2012): longitudinal and transverse, against |k| d_nn and h. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -60,6 +61,20 @@ static void modes(const long double *S, const double *khat, long double *wL, lon
       wT[n++] = -ev[i];
 }
 
+/* Flush stdout; 0, or 1 after a message when anything failed to be
+ * written (a full disk, a closed pipe), so that the exit status says so. */
+static int finish(void)
+{
+  int err = 0;
+  if (fflush(stdout) != 0)
+    err = errno;
+  else if (!ferror(stdout))
+    return 0;
+  fprintf(stderr, "dehnen_aly: write error on standard output%s%s\n", err ? ": " : "",
+          err ? strerror(err) : "");
+  return 1;
+}
+
 static void usage(FILE *f)
 {
   fprintf(f, "usage: dehnen_aly [--oracle] [--nk N] [--dh STEP]\n");
@@ -88,7 +103,7 @@ int main(int argc, char **argv)
       }
     } else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
       usage(stdout);
-      return 0;
+      return finish();
     } else {
       fprintf(stderr, "dehnen_aly: unknown option %s\n", argv[i]);
       usage(stderr);
@@ -175,5 +190,5 @@ int main(int argc, char **argv)
       }
       printf("\n");
     }
-  return 0;
+  return finish();
 }

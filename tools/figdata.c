@@ -1,4 +1,5 @@
 /* figdata.c: kernel, neighbour-shell and single-scene data for the documentation's figures and checked statements (public API). */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -41,6 +42,20 @@
  * dx = 1, mass 1, K = 1, t in units of dx/c (the scenes).  Output is
  * whitespace-separated columns under a '#' header, for gnuplot.
  */
+
+/* Flush stdout; 0, or 1 after a message when anything failed to be
+ * written (a full disk, a closed pipe), so that the exit status says so. */
+static int finish(void)
+{
+  int err = 0;
+  if (fflush(stdout) != 0)
+    err = errno;
+  else if (!ferror(stdout))
+    return 0;
+  fprintf(stderr, "figdata: write error on standard output%s%s\n", err ? ": " : "",
+          err ? strerror(err) : "");
+  return 1;
+}
 
 static int die(const char *msg, const char *arg)
 {
@@ -416,7 +431,8 @@ static int scene_args(char **argv, const sphstab_kernel **k, double *hdx, double
   return 0;
 }
 
-int main(int argc, char **argv)
+/* The command named on the command line; its exit status. */
+static int run(int argc, char **argv)
 {
   if (argc == 2 && strcmp(argv[1], "kernels") == 0) {
     size_t i;
@@ -473,4 +489,10 @@ int main(int argc, char **argv)
              " figdata gaussian CUTOFF [STRAIN [FORM DENSITY]], figdata amplify NAME HDX STRAIN ALPHA THETA,"
              " figdata drift|modes NAME HDX STRAIN ALPHA",
              NULL);
+}
+
+int main(int argc, char **argv)
+{
+  int rc = run(argc, argv);
+  return finish() != 0 ? 1 : rc;
 }
