@@ -92,7 +92,10 @@ typedef struct {
   double Ms[9];        /* the acceleration per u of the summation scheme, K + N delta^T */
   double N[3];         /* the acceleration per w (aq t + aqA t_AS) */
   double chi;          /* the XSPH drift factor */
-  double Mc[9];        /* M with its eigenvalues within tol set to 0 */
+  double Mc[9];        /* M with its eigenvalues within tol set to 0, in the basis of Rc */
+  double Rc[9];        /* R in that basis: Q^T R Q where M was cleaned (then Mc is
+                          diag(m), its zeros exact, so that a cleaned mode's root 0
+                          is exact, not dgeev's noise divided by the damping), else R */
   int commuting;       /* 1: M and R diagonalise together (R = 0 or a symmetry line) */
   int general;         /* 1: M is not symmetric (per-particle AS in 2D/3D) */
 } sphstab__mode;

@@ -369,6 +369,7 @@ int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, const sphs
     /* No orthogonal decomposition: every rate and limit takes the
      * general path (nd_modes.c) on M as it is. */
     memcpy(md->Mc, md->M, sizeof md->Mc);
+    memcpy(md->Rc, md->R, sizeof md->Rc);
     md->commuting = 0;
     for (i = 0; i < d * d; i++)
       md->Q[i] = (i % (d + 1)) == 0 ? 1.0 : 0.0;
@@ -401,17 +402,20 @@ int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, const sphs
   for (i = 0; i < d; i++)
     if (fabs(md->lam[i]) <= md->tol)
       cleaned = 1;
-  /* M cleaned by the round-off rule: Q diag(m) Q^T. */
+  /* M cleaned by the round-off rule, in its eigenbasis: Mc = diag(m) and
+   * Rc = Q^T R Q (every use of the pair is invariant under the orthogonal
+   * change of basis: eigenvalues and determinants).  Q diag(m) Q^T in the
+   * Cartesian basis would put an eps |M| back on the cleaned eigenvalue,
+   * and the general path's root omega ~ (that) / (R along it) would grow
+   * at 1e-14 c/dx in a marginal scene. */
   if (cleaned) {
-    for (a = 0; a < d; a++)
-      for (b = 0; b < d; b++) {
-        double sum = 0.0;
-        for (i = 0; i < d; i++)
-          sum += md->Q[a * d + i] * md->m[i] * md->Q[b * d + i];
-        md->Mc[a * d + b] = sum;
-      }
+    memset(md->Mc, 0, sizeof md->Mc);
+    for (i = 0; i < d; i++)
+      md->Mc[i * d + i] = md->m[i];
+    congruence(d, md->R, md->Q, md->Rc);
   } else {
     memcpy(md->Mc, md->M, sizeof md->Mc);
+    memcpy(md->Rc, md->R, sizeof md->Rc);
   }
   return SPHSTAB_OK;
 }

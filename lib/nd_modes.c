@@ -101,7 +101,7 @@ static int omegas(const sphstab__mode *md, const double *M, double dt, double *w
   double B[9], c[36];
   int d = md->d, i;
   for (i = 0; i < d * d; i++)
-    B[i] = md->R[i] - dt * M[i];
+    B[i] = md->Rc[i] - dt * M[i];
   companion(d, M, B, c);
   *noise = 8.0 * (double)(2 * d) * DBL_EPSILON * frob(2 * d, c);
   return geev(2 * d, c, wr, wi);
@@ -116,7 +116,7 @@ static int semi_omegas(const sphstab__mode *md, double *wr, double *wi, double *
 {
   double c[36];
   int d = md->d, i, st;
-  companion(d, md->Mc, md->R, c);
+  companion(d, md->Mc, md->Rc, c);
   *noise = 8.0 * (double)(2 * d) * DBL_EPSILON * frob(2 * d, c);
   if ((st = geev(2 * d, c, wr, wi)) != SPHSTAB_OK)
     return st;
@@ -140,9 +140,9 @@ static void kdk_reduced(const sphstab__mode *md, double dt, double *A)
   memset(arow, 0, sizeof arow);
   for (i = 0; i < d; i++)
     for (j = 0; j < d; j++) {
-      arow[i * n + j] = -md->R[i * d + j];
+      arow[i * n + j] = -md->Rc[i * d + j];
       arow[i * n + d + j] = i == j ? 1.0 : 0.0;
-      arow[i * n + 2 * d + j] = -0.5 * dt * md->R[i * d + j];
+      arow[i * n + 2 * d + j] = -0.5 * dt * md->Rc[i * d + j];
     }
   for (i = 0; i < d; i++)
     for (j = 0; j < n; j++) {
@@ -226,7 +226,7 @@ int sphstab__mode_semi(const sphstab_scene *s, const sphstab__mode *md, double *
       best = fmax(best, sphstab__semi(md->r[i], md->m[i]));
   } else {
     double c[36], wr[6], wi[6], noise;
-    companion(d, md->Mc, md->R, c);
+    companion(d, md->Mc, md->Rc, c);
     noise = 8.0 * (double)(2 * d) * DBL_EPSILON * frob(2 * d, c);
     if ((st = geev(2 * d, c, wr, wi)) != SPHSTAB_OK)
       return st;
@@ -269,7 +269,7 @@ static int crossing(const sphstab__mode *md, double cr, double *mu)
   int d = md->d, i, st;
   for (i = 0; i < d * d; i++) {
     A[i] = -0.25 * md->Mc[i];
-    B[i] = -0.25 * cr * md->R[i];
+    B[i] = -0.25 * cr * md->Rc[i];
   }
   companion(d, A, B, c);
   if ((st = geev(2 * d, c, wr, wi)) != SPHSTAB_OK)
@@ -343,7 +343,7 @@ double sphstab__mode_jury(const sphstab_scene *s, const sphstab__mode *md)
   cr = ig == SPHSTAB_INTEGRATOR_KDK ? 4.0 : 2.0;
   for (i = 0; i < d; i++)
     for (j = 0; j < d; j++)
-      J[i * d + j] = (i == j ? 4.0 : 0.0) - cr * dt * md->R[i * d + j] + dt * dt * md->Mc[i * d + j];
+      J[i * d + j] = (i == j ? 4.0 : 0.0) - cr * dt * md->Rc[i * d + j] + dt * dt * md->Mc[i * d + j];
   if (md->general) {
     /* Not symmetric: the smallest real part of its eigenvalues. */
     double wr[3], wi[3], best = HUGE_VAL;
