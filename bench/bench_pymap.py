@@ -2,7 +2,7 @@
 """bench_pymap.py: the Python binding's cost: a 400 x 400 growth-rate map from Python (sphstab.growth_map) against the same map from C (bench_pymap).
 
 Usage: bench_pymap.py BENCH_PYMAP_PROGRAM [REPS]   (make bench: bench/report.sh)
-Runs REPS (7) repetitions, interleaved: the C program (which computes the
+Runs REPS (21) repetitions, interleaved: the C program (which computes the
 map once untimed and once timed, and prints the timed seconds) and the
 Python map in this process (after one untimed map).  Prints a markdown
 section: the medians, their ratio (target: Python within 1.5x of C) and
@@ -37,7 +37,10 @@ def main(argv):
         sys.stderr.write("usage: bench_pymap.py BENCH_PYMAP_PROGRAM [REPS]\n")
         return 2
     prog = argv[1]
-    reps = int(argv[2]) if len(argv) == 3 else 7
+    # 21: a repetition costs about 30 ms (a process start and two maps of
+    # 6 ms in C, one map in Python), and a median of 21 moves less than one
+    # of 7 on a shared machine.
+    reps = int(argv[2]) if len(argv) == 3 else 21
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "map.bin")
         t_c, t_py = [], []
@@ -69,14 +72,16 @@ def main(argv):
     print("Python / C: %.2f (target: within 1.5x, %s).  The two maps are %s." %
           (ratio, verdict, "equal bit for bit" if same else "NOT equal"))
     # The difference is the binding's own cost per row (the library calls
-    # are the same): three ctypes calls, the parameter copy of set_params
-    # and the checks of the output view.  It is a fixed cost per row, so
-    # the ratio falls as the rows get longer or the scenes dearer.
+    # are the same, the Python side through the shared library, the C side
+    # linked statically): growth_map's row loop makes four ctypes calls
+    # (set_params, density, set_material, growth_rate_n), bound once with
+    # the addresses computed once (sphstab/_maps.py, _rows).  It is a fixed
+    # cost per row, so the ratio falls as rows get longer or scenes dearer.
     print("")
     print("The difference, %.1f us a row of %d modes against C's %.1f us a row, is the binding's own cost "
-          "(three calls through ctypes, the parameter copy of `set_params`, the checks of the output view): "
-          "fixed per row, so the ratio falls as rows get longer or scenes dearer." %
-          ((mp - mc) / N * 1e6, N, mc / N * 1e6))
+          "(four calls through ctypes a row, bound once, with the addresses computed once; the shared "
+          "library against C's static link): fixed per row, so the ratio falls as rows get longer or "
+          "scenes dearer." % ((mp - mc) / N * 1e6, N, mc / N * 1e6))
     return 0 if same else 1
 
 

@@ -371,6 +371,24 @@ if _missing:
                       % (path, ", ".join(_missing), CONSTANTS["SPHSTAB_VERSION"]))
 
 
+_SCALARS = (c_int, c_uint, c_double, c_size_t, c_long)
+
+
+def raw(name):
+    """A second binding of the C function name, for loops that call it once
+    per map row: the prototype of PROTOTYPES (the one the headers are
+    checked against) with every pointer argument (handles, arrays, structs)
+    taken as a plain address, an int the caller computed once.  It skips
+    the per-call conversions of the checked argument types (about 1 us a
+    call of sphstab_growth_rate_n); the caller must pass valid addresses of
+    the right types, which is why only the package's own loops use it."""
+    res, args = PROTOTYPES[name]
+    f = lib[name]  # a new function object: c's prototypes stay as they are
+    f.restype = res
+    f.argtypes = [t if t in _SCALARS else c_void_p for t in args]
+    return f
+
+
 def kind(t):
     """The signature kind of a ctypes type (tests/bind_api.py's kinds)."""
     if t is None:

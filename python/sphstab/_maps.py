@@ -1,10 +1,13 @@
 """maps.py: stability maps as stability_map computes them: one scene per h/dx, one map cell per stress state."""
 import math
+from ctypes import addressof
 
 import numpy as np
 
 from . import _enums as enums
-from ._scene import CELL_ALL, Scene
+from . import _lib, _params
+from ._errors import error
+from ._scene import _DENSITY, _SET_MATERIAL, _SET_PARAMS, CELL_ALL, Scene
 
 
 def grid(lo, hi, n):
@@ -68,11 +71,50 @@ def growth_map(hdx, theta, strain=-0.01, kernel="cubic", **params):
     out = np.empty((theta.size, hdx.size))
     with Scene(kernel=kernel, dx=1.0, h=float(hdx[0]), mass=1.0, rho0=1.0, bulk_modulus=1.0,
                **params) as sc:
-        for ix, x in enumerate(hdx):
-            sc.set_params(h=float(x))
-            sc.set_material(sc.density * (1.0 - strain), 1.0)
-            sc.growth_rate(theta, out=out[:, ix])
+        if sc.dim == 1 and hdx.ndim == 1 and theta.ndim == 1:
+            sc._h.exclusive(_rows, sc, hdx.tolist(), theta, strain, out)
+        else:  # through the public calls, which say what is wrong
+            for ix, x in enumerate(hdx):
+                sc.set_params(h=float(x))
+                sc.set_material(sc.density * (1.0 - strain), 1.0)
+                sc.growth_rate(theta, out=out[:, ix])
     return out
+
+
+_GROWTH_RATE_N = _lib.raw("sphstab_growth_rate_n")
+
+
+def _rows(ptr, sc, hdx, theta, strain, out):
+    """growth_map's rows on the 1D scene sc (ptr, held exclusively): per
+    row the calls of sc.set_params(h=x), sc.set_material(sc.density *
+    (1 - strain), 1.0) and sc.growth_rate(theta, out=out[:, ix]), with the
+    same results and exceptions (python/tests/test_api.py), but the C
+    functions bound once (_lib.raw), the scene's own parameter struct
+    changed in place (h, then rho0 and K as set_material records them), the
+    addresses of theta and of out's columns computed once instead of a view
+    made and checked per row, and one lock for the whole map instead of
+    four per row (nobody else holds growth_map's scene)."""
+    cp = sc._cp
+    pcp = addressof(cp)
+    n, cols = theta.size, out.shape[1]
+    th = theta.ctypes.data
+    col = out.ctypes.data
+    set_params, set_material, density, rate = _SET_PARAMS, _SET_MATERIAL, _DENSITY, _GROWTH_RATE_N
+    for x in hdx:
+        cp.h = x
+        st = set_params(ptr, pcp)
+        if st:  # (growth_map closes the scene as the exception leaves it)
+            _params.raise_for(cp, st, "Scene.set_params")
+        rho0 = density(ptr) * (1.0 - strain)
+        r = float(rho0)
+        st = set_material(ptr, r, 1.0)
+        if st:
+            raise error(st, context="Scene.set_material(%r, %r)" % (rho0, 1.0))
+        cp.rho0, cp.bulk_modulus = r, 1.0
+        st = rate(ptr, n, th, 1, col, cols)
+        if st:
+            raise error(st, context="Scene.growth_rate")
+        col += 8
 
 
 CELL_WORDS = {enums.CellVerdict.STABLE: "stable", enums.CellVerdict.MARGINAL: "marginal",

@@ -1,5 +1,5 @@
 """scene.py: a planned scene: the analysis per mode on numpy arrays through the batch calls, the searches and the map cells."""
-from ctypes import byref, c_double, c_int, c_size_t, c_void_p
+from ctypes import addressof, byref, c_double, c_int, c_size_t, c_void_p
 
 import numpy as np
 
@@ -15,6 +15,13 @@ CELL_DT_MAX = _lib.CONSTANTS["SPHSTAB_CELL_DT_MAX"]
 CELL_CRITERION = _lib.CONSTANTS["SPHSTAB_CELL_CRITERION"]
 CELL_GROWTH = _lib.CONSTANTS["SPHSTAB_CELL_GROWTH"]
 CELL_ALL = _lib.CONSTANTS["SPHSTAB_CELL_ALL"]
+
+# The calls a map makes once per row, bound once with plain addresses
+# (_lib.raw): set_params, set_material, density and sound_speed.
+_SET_PARAMS = _lib.raw("sphstab_scene_set_params")
+_SET_MATERIAL = _lib.raw("sphstab_scene_set_material")
+_DENSITY = _lib.raw("sphstab_scene_density")
+_SOUND_SPEED = _lib.raw("sphstab_scene_sound_speed")
 
 
 _F64 = np.dtype(np.float64)
@@ -121,40 +128,56 @@ class Scene:
         follows a change of dim."""
         if params is not None:
             p = _params.make(params, kw)
-            cp, kern = p._to_c(), p.kernel
+            new, kern = p._to_c(), p.kernel
+            changes = None
         else:
-            # Changes only: a copy of the current struct with the fields
-            # converted one by one (a map re-plans once per row; no Params
-            # is built).
-            cp, kern = _lib.CParams.from_buffer_copy(self._cp), self._kernel
+            # Changes only (a map re-plans once per row): the values are
+            # converted first (a TypeError changes nothing), then written
+            # into the scene's own struct, field by field, and written back
+            # if the library refuses them; no struct is built or copied.
+            kern, changes = self._kernel, []
             for name, value in kw.items():
                 v = _params.convert(name, value)
                 if name == "kernel":
-                    kern = v
-                    cp.kernel = None if v is None else v._ptr
-                else:
-                    setattr(cp, name, v)
+                    kern, v = v, (None if v is None else v._ptr)
+                changes.append((name, v))
 
         reshape = params is not None or "dim" in kw or "density" in kw
+        refused = []  # the parameters the library refused, for the exception
 
         def run(ptr):
-            st = _c.sphstab_scene_set_params(ptr, byref(cp))
+            if changes is None:
+                st = _SET_PARAMS(ptr, addressof(new))
+                if st == 0:
+                    self._cp = new
+                else:
+                    refused.append(new)
+            else:
+                cp = self._cp
+                old = [(name, getattr(cp, name)) for name, _ in changes]
+                for name, v in changes:
+                    setattr(cp, name, v)
+                st = _SET_PARAMS(ptr, addressof(cp))
+                if st:
+                    refused.append(_lib.CParams.from_buffer_copy(cp))
+                    for name, v in old:
+                        setattr(cp, name, v)
             if st == 0:
-                self._kernel, self._cp = kern, cp
+                self._kernel = kern
                 if reshape:  # only dim and density change the order
                     self._dim = int(_c.sphstab_scene_dim(ptr))
                     self._order = int(_c.sphstab_scene_order(ptr))
             return st
         st = self._h.exclusive(run)
         if st:
-            _params.raise_for(cp, st, "Scene.set_params")
+            _params.raise_for(refused[0], st, "Scene.set_params")
 
     def set_material(self, rho0, bulk_modulus):
         """New rho0 and K, everything else kept (O(1))."""
         r, k = float(rho0), float(bulk_modulus)
 
         def run(ptr):
-            st = _c.sphstab_scene_set_material(ptr, r, k)
+            st = _SET_MATERIAL(ptr, r, k)
             if st == 0:
                 self._cp.rho0, self._cp.bulk_modulus = r, k
             return st
@@ -176,11 +199,11 @@ class Scene:
     def _real(self, fn):
         return self._h.shared(fn)
 
-    density = property(lambda self: self._real(_c.sphstab_scene_density),
+    density = property(lambda self: self._real(_DENSITY),
                        doc="The uniform density of the scene's estimator.")
     stress = property(lambda self: self._real(_c.sphstab_scene_stress),
                       doc="The stress T, positive in tension.")
-    sound_speed = property(lambda self: self._real(_c.sphstab_scene_sound_speed))
+    sound_speed = property(lambda self: self._real(_SOUND_SPEED))
     shells = property(lambda self: int(self._real(_c.sphstab_scene_shells)))
     dim = property(lambda self: self._dim)
     order = property(lambda self: self._order, doc="The order of the amplification matrix.")

@@ -627,4 +627,68 @@ with Test("fits: fit_growth of an exact exponential and fit_recurrence of an exa
     t.close(cc, 0.9, 1e-10, "C")
 
 
+with Test("set_params' changes in place: a refused change leaves the parameters as given, repeatedly") as t:
+    K = _lib.CONSTANTS
+    with sphstab.Scene(h=1.3, alpha=0.5, lattice="default") as sc:
+        before = sc.params
+        ref = sc.growth_rate(np.linspace(0.1, 3.0, 50))
+        for bad in (dict(h=1.9, mass=-2.0), dict(mass=-2.0, h=1.9), dict(kernel="quartic", dx=float("nan"))):
+            t.raises(sphstab.DomainError, lambda: sc.set_params(**bad), "set_params(%r)" % (bad,),
+                     lambda e: e.status == K["SPHSTAB_EDOM"] and e.field in ("mass", "dx"))
+            t.equal(sc.params, before, "after set_params(%r): unchanged" % (bad,))
+        t.raises(TypeError, lambda: sc.set_params(h=1.9, mass="heavy"), "a TypeError in the second change")
+        t.equal(sc.params, before, "after the TypeError: unchanged")
+        t.check(np.array_equal(sc.growth_rate(np.linspace(0.1, 3.0, 50)), ref),
+                "the scene still computes as before the refusals")
+        # A later accepted change starts from the parameters as given: the
+        # refused h = 1.9 and kernel did not stick.
+        sc.set_params(alpha=0.25)
+        with sphstab.Scene(h=1.3, alpha=0.25) as fresh:
+            t.equal(sc.params, fresh.params, "set_params(alpha=0.25) = a fresh scene of h 1.3, alpha 0.25")
+            th = np.linspace(0.1, 3.0, 50)
+            t.check(np.array_equal(sc.growth_rate(th), fresh.growth_rate(th)), "and computes as it")
+        sc.set_params(kernel="quintic", h=1.1)
+        t.equal((sc.params.kernel.name, sc.params.h), ("quintic", 1.1), "two changes together")
+
+
+with Test("growth_map's row loop = the public calls per row, to the bit, with the same exceptions") as t:
+    hdx = sphstab._maps.grid(0.8, 3.2, 23)
+    theta = np.pi * np.arange(1, 31) / 30
+    kw = dict(strain=-0.01, kernel="cubic", alpha=0.5, epsilon=0.01, dt=0.1)
+    fast = sphstab.growth_map(hdx, theta, **kw)
+    # The same map through the public calls, written out.
+    want = np.empty((theta.size, hdx.size))
+    with sphstab.Scene(kernel="cubic", dx=1.0, h=float(hdx[0]), mass=1.0, rho0=1.0, bulk_modulus=1.0,
+                       alpha=0.5, epsilon=0.01, dt=0.1) as sc:
+        for ix, x in enumerate(hdx):
+            sc.set_params(h=float(x))
+            sc.set_material(sc.density * (1.0 - kw["strain"]), 1.0)
+            want[:, ix] = sc.growth_rate(theta)
+    t.check(np.array_equal(fast, want), "growth_map = set_params, set_material, growth_rate per row")
+    # hdx of shape (n, 1) takes growth_map's general path (the public calls).
+    t.check(np.array_equal(sphstab.growth_map(hdx.reshape(-1, 1), theta, **kw), fast),
+            "the general path (hdx of shape (n, 1)) gives the same map")
+    one = sphstab.growth_map(hdx[:1], theta, **kw)
+    t.check(one.shape == (theta.size, 1) and np.array_equal(one[:, 0], fast[:, 0]), "one column")
+    t.equal(sphstab.growth_map(hdx, theta[:0], **kw).shape, (0, hdx.size), "no modes: an empty map")
+
+    def message(f):
+        try:
+            f()
+        except Exception as e:
+            return type(e), str(e), getattr(e, "field", None)
+        return None
+    bad_h = np.array([1.3, 1.5, -1.0, 2.0])
+    bad_theta = np.array([0.5, float("nan")])
+    for what, h, th, exc in (("a negative h/dx", bad_h, theta, sphstab.DomainError),
+                             ("a NaN mode", hdx[:3], bad_theta, sphstab.DomainError),
+                             ("an infinite strain", hdx[:3], theta, sphstab.DomainError)):
+        args = dict(kw, strain=float("-inf")) if what == "an infinite strain" else kw
+        got = message(lambda: sphstab.growth_map(h, th, **args))
+        general = message(lambda: sphstab.growth_map(h.reshape(-1, 1), th, **args))
+        t.check(got is not None and got[0] is exc, "%s: %s, want %s" % (what, got, exc.__name__))
+        t.equal(got, general, "%s: the exception and message of the public calls" % what)
+    t.equal(message(lambda: sphstab.growth_map(bad_h, theta, **kw))[2], "h", "the refused h is named")
+
+
 sys.exit(summary())
