@@ -2,6 +2,9 @@
 import enum
 
 from . import _lib
+from ._errors import InvalidError
+
+_EINVAL = _lib.CONSTANTS["SPHSTAB_EINVAL"]
 
 
 class _Enum(enum.IntEnum):
@@ -9,7 +12,9 @@ class _Enum(enum.IntEnum):
     def parse(cls, value, what=None):
         """A member from a member, an int or a name ("summation", "FIXED_ENDS",
         "fixed-ends"); an int that is not a member is returned as a plain int,
-        for the library to judge (it names the field)."""
+        for the library to judge (it names the field).  An unknown name
+        raises InvalidError (a ValueError) with .field = what (the
+        parameter's name; the enum's name when what is None)."""
         if isinstance(value, cls):
             return value
         if isinstance(value, str):
@@ -17,7 +22,11 @@ class _Enum(enum.IntEnum):
             if key in cls.__members__ and key != "COUNT":
                 return cls.__members__[key]
             names = ", ".join(m.name.lower() for m in cls if m.name != "COUNT")
-            raise ValueError("sphstab: unknown %s '%s' (one of %s)" % (what or cls.__name__, value, names))
+            # As an unknown kernel name: InvalidError (a ValueError) naming
+            # the parameter, the way the library names a wrong field.
+            field = what or cls.__name__
+            raise InvalidError(_EINVAL, field=field,
+                               reason="unknown %s '%s' (one of %s)" % (field, value, names))
         if isinstance(value, bool) or not hasattr(value, "__index__"):
             raise TypeError("sphstab: %s must be a %s, a name or an int, not %r"
                             % (what or cls.__name__, cls.__name__, value))

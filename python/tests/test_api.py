@@ -627,6 +627,31 @@ with Test("fits: fit_growth of an exact exponential and fit_recurrence of an exa
     t.close(cc, 0.9, 1e-10, "C")
 
 
+with Test("an unknown enum name: InvalidError (a ValueError) naming the parameter, as an unknown kernel") as t:
+    K = _lib.CONSTANTS
+
+    def names(field, word):
+        return lambda e: (e.status == K["SPHSTAB_EINVAL"] and e.field == field and isinstance(e, ValueError)
+                          and ("'%s'" % word) in e.reason and field in str(e))
+    t.raises(sphstab.InvalidError, lambda: sphstab.Scene(integrator="foo"), "Scene(integrator='foo')",
+             names("integrator", "foo"))
+    t.raises(sphstab.InvalidError, lambda: sphstab.Params(form="sideways"), "Params(form='sideways')",
+             names("form", "sideways"))
+    sc = sphstab.Scene(h=1.3)
+    before = sc.params
+    t.raises(sphstab.InvalidError, lambda: sc.set_params(h=1.7, eos="ideal"), "set_params(eos='ideal')",
+             names("eos", "ideal"))
+    t.equal(sc.params, before, "a refused enum name changes nothing (h=1.7 given with it is not applied)")
+    t.raises(sphstab.InvalidError, lambda: sphstab.stable_intervals("h/dx", 1.0, 2.0), "an unknown axis",
+             names("axis", "h/dx"))
+    t.raises(sphstab.InvalidError, lambda: sphstab.Simulation(16, "sideways"), "an unknown boundary",
+             names("boundary", "sideways"))
+    t.raises(sphstab.InvalidError, lambda: sphstab.Scene(kernel="nope"), "an unknown kernel (the model)",
+             names("kernel", "nope"))
+    t.equal(sphstab.Integrator.parse("KDK"), sphstab.Integrator.KDK, "a known name still parses")
+    sc.close()
+
+
 with Test("set_params' changes in place: a refused change leaves the parameters as given, repeatedly") as t:
     K = _lib.CONSTANTS
     with sphstab.Scene(h=1.3, alpha=0.5, lattice="default") as sc:
