@@ -28,8 +28,12 @@
  *                every 16 cells), the shells by the rotation recurrence across
  *                j (restarted every 16 shells), r, s and the cancellation-free
  *                root of lib/amplify.c inline; checked against the library;
- *      NumPy:    bench/numpy_map.py (its median, measured in the same make
- *                bench run; its map checked against the library's here).
+ *      NumPy:    bench/numpy_map.py, run (--numpy) once per repetition
+ *                after the library's methods: one untimed map, one timed,
+ *                whose time it prints; the median of those times is taken
+ *                over the same span of the machine's load as the library's
+ *                (a shared machine's load moves between runs), and its map
+ *                is checked against the library's here.
  * 2. The h/dx x strain map at theta = pi, 400 x 400 (strain in [-0.1, 0.1]):
  *      materials: a scene per row, sphstab_growth_rate_materials over the row;
  *      direct:    per cell the formulas with nothing kept (shell values from
@@ -39,8 +43,10 @@
  *    scene cost before, when the grid was planned eagerly).
  * 4. A 3D zone search on 1 and 2 threads (sphstab_scene_set_threads).
  * Output: markdown on stdout (bench/report.sh appends it to the report).
- * Usage: bench_speed [NUMPY_TIMES.tsv NUMPY_VALUES.bin]
+ * Usage: bench_speed [--numpy 'PYTHON bench/numpy_map.py' NUMPY_VALUES.bin]
  *        bench_speed --only per-mode|batch|floor|materials|direct
+ * (--numpy: the command runs as COMMAND 'NUMPY_VALUES.bin' 1 through the
+ * shell, REPS times; make bench: bench/report.sh)
  * (--only runs one method once, for valgrind --tool=callgrind: instruction
  * counts repeat from run to run where timings do not).
  */
@@ -214,19 +220,47 @@ static double rel_diff(const double *a, const double *b)
 
 typedef void (*method)(double *);
 
-/* Medians of REPS interleaved repetitions of the methods. */
-static void time_methods(const method *m, int nm, double **outs, double *med)
+/* NumPy's time for one map: the shell command cmd (numpy_map.py with one
+ * timed repetition) prints "numpy<TAB>seconds<TAB>1".  NAN if it cannot be
+ * run, fails or prints something else. */
+static double numpy_once(const char *cmd)
 {
-  double t[8][REPS];
-  int r, k;
-  for (r = 0; r < REPS; r++)
+  FILE *p = popen(cmd, "r");
+  char name[32];
+  double t = (double)NAN;
+  int reps;
+  if (p == NULL)
+    return t;
+  if (fscanf(p, "%31s %lg %d", name, &t, &reps) != 3 || strcmp(name, "numpy") != 0 || reps != 1)
+    t = (double)NAN;
+  if (pclose(p) != 0)
+    t = (double)NAN;
+  return t;
+}
+
+/* Medians of REPS interleaved repetitions of the methods; with np_cmd, each
+ * repetition also runs NumPy's map once (numpy_once), its median in
+ * *np_med (NAN if any run failed). */
+static void time_methods(const method *m, int nm, double **outs, double *med, const char *np_cmd,
+                         double *np_med)
+{
+  double t[8][REPS], tn[REPS];
+  int r, k, np_ok = np_cmd != NULL;
+  for (r = 0; r < REPS; r++) {
     for (k = 0; k < nm; k++) {
       double t0 = now();
       m[k](outs[k]);
       t[k][r] = now() - t0;
     }
+    if (np_ok) {
+      tn[r] = numpy_once(np_cmd);
+      np_ok = tn[r] == tn[r];
+    }
+  }
   for (k = 0; k < nm; k++)
     med[k] = median(t[k], REPS);
+  if (np_med != NULL)
+    *np_med = np_ok ? median(tn, REPS) : (double)NAN;
 }
 
 /* A 3D zone search (fcc, summation, h/dx 1.5: an unstable scene, about
@@ -293,9 +327,11 @@ static void planning(void)
 
 int main(int argc, char **argv)
 {
-  double *v[5], med[5], np_time = NAN;
-  int k, np_reps = 0;
-  const char *usage = "[NUMPY_TIMES.tsv NUMPY_VALUES.bin] | --only per-mode|batch|floor|materials|direct\n";
+  double *v[5], med[5], np_time = (double)NAN;
+  char np_cmd[4096];
+  int k, np_run = argc == 4 && strcmp(argv[1], "--numpy") == 0;
+  const char *usage = "[--numpy 'PYTHON bench/numpy_map.py' NUMPY_VALUES.bin] | "
+                      "--only per-mode|batch|floor|materials|direct\n";
   if (argc == 2 && strcmp(argv[1], "--help") == 0) {
     printf("Usage: %s %s", argv[0], usage);
     return 0;
@@ -314,9 +350,19 @@ int main(int argc, char **argv)
     fprintf(stderr, "%s: unknown method '%s'\n", argv[0], argv[2]);
     return 2;
   }
-  if (argc != 1 && argc != 3) {
+  if (argc != 1 && !np_run) {
     fprintf(stderr, "Usage: %s %s", argv[0], usage);
     return 2;
+  }
+  if (np_run) {
+    /* The values file is quoted for the shell; a quote in it is refused
+     * rather than escaped. */
+    int len = snprintf(np_cmd, sizeof np_cmd, "%s '%s' 1", argv[2], argv[3]);
+    if (strchr(argv[3], '\'') != NULL || len < 0 || (size_t)len >= sizeof np_cmd) {
+      fprintf(stderr, "%s: --numpy: the values file name has a quote or the command is too long\n",
+              argv[0]);
+      return 2;
+    }
   }
   for (k = 0; k < 5; k++) {
     v[k] = (double *)malloc(N * N * sizeof *v[k]);
@@ -325,24 +371,22 @@ int main(int argc, char **argv)
   }
   {
     method m[3] = {per_mode, batch, floor_loop};
-    time_methods(m, 3, v, med);
+    time_methods(m, 3, v, med, np_run ? np_cmd : NULL, &np_time);
   }
-  if (argc == 3) {
-    FILE *f = fopen(argv[1], "r");
-    FILE *g = fopen(argv[2], "rb");
-    char name[32];
-    if (f == NULL || fscanf(f, "%31s %lg %d", name, &np_time, &np_reps) != 3)
-      np_time = NAN;
+  if (np_run) {
+    FILE *g = fopen(argv[3], "rb");
     if (g == NULL || fread(v[3], sizeof(double), N * N, g) != (size_t)(N * N))
-      np_time = NAN;
-    if (f)
-      fclose(f);
+      np_time = (double)NAN;
     if (g)
       fclose(g);
+    if (np_time != np_time)
+      fprintf(stderr, "%s: the NumPy map (%s) failed; its row is left out\n", argv[0], np_cmd);
   }
   printf("## Speed of the map paths\n\n");
   printf("`%s` (bench/bench_speed.c, medians of %d interleaved repetitions in one run; NumPy:\n"
-         "bench/numpy_map.py with Debian's /usr/bin/python3, in the same make bench run).\n\n",
+         "bench/numpy_map.py with Debian's /usr/bin/python3, run once in each repetition after the\n"
+         "library's methods, one untimed map and one timed, so that all the medians are of the same\n"
+         "span).\n\n",
          argv[0], REPS);
   printf("The 400 x 400 growth-rate map (h/dx 0.8..3.2 x theta, cubic, paper form, neighbour "
          "density, alpha 0.5, c dt/dx 0.1):\n\n");
@@ -356,7 +400,7 @@ int main(int argc, char **argv)
   if (np_time == np_time)
     printf("| NumPy | %.3g | %.3g | %.2g |\n", 1e3 * np_time, N * N / np_time, rel_diff(v[3], v[0]));
   else
-    printf("| NumPy | not run (python3-numpy missing) | | |\n");
+    printf("| NumPy | not run (%s) | | |\n", np_run ? "numpy_map.py failed" : "python3-numpy missing");
   printf("\nRatios (of the medians): per-mode / NumPy %.2fx (target >= 3), batch / NumPy %.2fx "
          "(target >= 10), batch / floor %.2f (target <= 1.5: the batch calls within 1.5x of the "
          "floor).\n\n",
@@ -364,7 +408,7 @@ int main(int argc, char **argv)
   {
     method m[2] = {materials, direct};
     double *o[2] = {v[3], v[4]}, mm[2];
-    time_methods(m, 2, o, mm);
+    time_methods(m, 2, o, mm, NULL, NULL);
     printf("The 400 x 400 h/dx x strain map at theta = pi: sphstab_growth_rate_materials %.3g ms, "
            "direct per-cell evaluation %.3g ms: %.1fx (target >= 10); max difference %.2g "
            "relative.\n\n",

@@ -1,10 +1,14 @@
 #!/usr/bin/python3
 """numpy_map.py: the 400 x 400 growth-rate map of bench/bench_speed.c (h/dx 0.8..3.2 x theta in (0, pi]) vectorised with NumPy, for make bench.
 
-Usage: numpy_map.py VALUES.bin > TIMES.tsv
-Writes the map (400 x 400 float64, row-major: row = h/dx, column = theta)
-to VALUES.bin so that bench_speed can compare it with the library, and
-prints "numpy<TAB>median seconds<TAB>repetitions" to stdout.
+Usage: numpy_map.py VALUES.bin [REPS] > TIMES.tsv
+Maps once untimed (numpy's first calls and allocations), then REPS (5)
+times timed; writes the map (400 x 400 float64, row-major: row = h/dx,
+column = theta) to VALUES.bin so that bench_speed can compare it with the
+library, and prints "numpy<TAB>median seconds<TAB>REPS" to stdout.
+make bench runs it through bench_speed --numpy with REPS 1, once per
+repetition between the library's methods, so that the NumPy median and
+theirs are taken in the same span of the machine's load.
 
 The same scene as bench_speed.c: cubic kernel (support 2h, C_1 = 2/3),
 paper form, neighbour density, dx = m = K = 1, rho0 = 1.01, alpha = 0.5,
@@ -75,21 +79,30 @@ def row(hdx, theta):
     return np.where(D >= 0, real, cplx)
 
 
+def numpy_map(hdx, theta):
+    out = np.empty((N, N))
+    for i in range(N):
+        out[i] = row(hdx[i], theta)
+    return out
+
+
 def main():
-    if len(sys.argv) != 2:
-        sys.stderr.write("usage: numpy_map.py VALUES.bin\n")
+    argv = sys.argv
+    if (len(argv) not in (2, 3) or argv[1].startswith("-")
+            or (len(argv) == 3 and not (argv[2].isdigit() and int(argv[2]) > 0))):
+        sys.stderr.write("usage: numpy_map.py VALUES.bin [REPS]\n")
         return 2
+    reps = int(argv[2]) if len(argv) == 3 else REPS
     hdx = 0.8 + 2.4 * np.arange(N) / (N - 1)
     theta = np.pi * (np.arange(N) + 1) / N
+    out = numpy_map(hdx, theta)  # untimed
     times = []
-    for _ in range(REPS):
+    for _ in range(reps):
         t0 = time.perf_counter()
-        out = np.empty((N, N))
-        for i in range(N):
-            out[i] = row(hdx[i], theta)
+        out = numpy_map(hdx, theta)
         times.append(time.perf_counter() - t0)
-    out.astype(np.float64).tofile(sys.argv[1])
-    print("numpy\t%.9g\t%d" % (float(np.median(times)), REPS))
+    out.astype(np.float64).tofile(argv[1])
+    print("numpy\t%.9g\t%d" % (float(np.median(times)), reps))
     return 0
 
 

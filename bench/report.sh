@@ -29,15 +29,14 @@ echo "bench: run time against error, analysis and simulation (bench_error_time) 
 echo "bench: integrator throughput (bench_sim) ..." >&2
 "$B/bench/bench_sim" "$tmp/sim.tsv" > "$tmp/sim.md"
 echo "bench: map paths against the floor loop and NumPy (bench_speed) ..." >&2
-speed_args=
+# bench_speed runs bench/numpy_map.py once per repetition, between its own
+# methods, so that the NumPy median and the library's are of the same span.
 if /usr/bin/python3 -c 'import numpy' 2>/dev/null; then
-  /usr/bin/python3 bench/numpy_map.py "$tmp/np.bin" > "$tmp/np.tsv"
-  speed_args="$tmp/np.tsv $tmp/np.bin"
+  "$B/bench/bench_speed" --numpy "/usr/bin/python3 bench/numpy_map.py" "$tmp/np.bin" > "$tmp/speed.md"
 else
   echo "bench: /usr/bin/python3 has no numpy (apt-get install python3-numpy); the NumPy row is skipped" >&2
+  "$B/bench/bench_speed" > "$tmp/speed.md"
 fi
-# shellcheck disable=SC2086
-"$B/bench/bench_speed" $speed_args > "$tmp/speed.md"
 # Instruction counts (valgrind --tool=callgrind): they repeat from run to
 # run where the timings above do not.
 if command -v valgrind >/dev/null 2>&1; then
