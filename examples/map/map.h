@@ -36,7 +36,7 @@ enum { ACT_MAP, ACT_HELP, ACT_LIST_KERNELS, ACT_REPORT };
  * chosen time step. */
 enum {
   CODE_STABLE = 0,   /* stable at this dt */
-  CODE_MARGINAL = 1, /* a neutral mode, no growth, at this dt */
+  CODE_MARGINAL = 1, /* a neutral mode (no exponential growth), at this dt */
   CODE_OTHER = 2,    /* unstable for every dt, not through the 2 dx mode */
   CODE_2DX = 3,      /* unstable for every dt, the 2 dx mode grows */
   CODE_DT = 4        /* unstable at this time step: dt > dt_max */

@@ -142,7 +142,8 @@ int map_nd_legend(const options *o)
   printf("  U  unstable for every dt: a zone-boundary mode grows (criterion > 0)\n");
   printf("  u  unstable for every dt, but not at the criterion's zone-boundary modes\n");
   printf("  t  unstable at this time step: dt > dt_max (stable for a smaller dt)\n");
-  printf("  -  marginal: a neutral mode, no growth, and dt <= dt_max\n");
+  printf("  -  marginal: a neutral mode (no exponential growth; the displacement can\n"
+         "     drift linearly), and dt <= dt_max\n");
   printf("  .  stable at this time step: dt <= dt_max\n");
   return 1;
 }

@@ -94,7 +94,8 @@ void map_remedy_legend(const options *o, const cell *cells)
   printf("  !  the remedy hurts: its verdict is worse than without it (e.g. stable\n"
          "     without, unstable with)\n");
   printf("  .  stable at this time step, with the remedy and without it\n");
-  printf("  -  marginal (a neutral mode, no growth), with and without\n");
+  printf("  -  marginal (a neutral mode: no exponential growth, the displacement can\n"
+         "     drift linearly), with and without\n");
   printf("  t  unstable at this time step (dt > dt_max), with and without\n");
   printf("  U  unstable for every dt, with and without (u: with the remedy not through\n"
          "     the %s)\n",

@@ -246,7 +246,7 @@ static void print_legend(const options *o, const render *rd, const cell *cells)
     map_remedy_legend(o, cells);
     break;
   case SHOW_GROWTH:
-    printf("  .  no growth at this dt (stable or neutral, and dt <= dt_max)\n");
+    printf("  .  no exponential growth at this dt (stable or neutral, and dt <= dt_max)\n");
     printf("  d  growth rate in ((d-1) q, d q] with q = %g c/dx; the largest is %.4g\n"
            "     c/dx (digit %d)\n",
            rd->step, rd->vmax, rd->top);
@@ -279,7 +279,8 @@ static void print_legend(const options *o, const render *rd, const cell *cells)
       if (!o->theta_pi)
         printf("  u  unstable for every dt at some theta < pi only\n");
       printf("  t  unstable at this time step: dt > dt_max (stable for a smaller dt)\n");
-      printf("  -  marginal: a neutral mode, no growth, and dt <= dt_max\n");
+      printf("  -  marginal: a neutral mode (no exponential growth; the displacement can\n"
+             "     drift linearly), and dt <= dt_max\n");
       printf("  .  stable at this time step: dt <= dt_max\n");
     }
   }
