@@ -51,22 +51,22 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   if (st != 0 && st != 2)
     abort();
   if (st != 0 || o.action == ACT_HELP || o.action == ACT_LIST_KERNELS)
-    return 0;
+    goto done;
   if (o.action == ACT_REPORT) {
     if (o.x0 <= 8.0 && (st = map_report(&o)) != 0 && st != 1)
       abort();
-    return 0;
+    goto done;
   }
   if (o.nx < 1 || o.ny < 1 || !(o.x0 <= o.x1) || o.nx * o.ny > MAX_CELLS)
     abort();
   res.status = SPHSTAB_OK;
   if (o.nx * o.ny > 100000)
-    return 0;
+    goto done;
   st = map_validate(&o, &res);
   if (st != SPHSTAB_OK && st != SPHSTAB_EINVAL && st != SPHSTAB_EDOM && st != SPHSTAB_ENOTSUP)
     abort();
   if (st != SPHSTAB_OK)
-    return 0;
+    goto done;
   o.threads = 1;
   st = map_check_work(&o, 1);
   if (st != 0 && st != 2)
@@ -75,10 +75,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     cell *cells = (cell *)calloc((size_t)(o.nx * o.ny), sizeof *cells);
     long nthr = 1;
     if (cells == NULL)
-      return 0;
+      goto done;
     if (map_compute(&o, cells, &res, &nthr) == SPHSTAB_OK)
       map_print(&o, cells);
     free(cells);
   }
+done:
+  map_free_options(&o); /* a --kernel gaussian-C */
   return 0;
 }

@@ -68,7 +68,7 @@ fi
 
 # 4. --list-kernels: one line per kernel with its support as documented in
 # sphstab/kernel.h (cubic 2, quartic 2.5, quintic 3, Wendland 2, Gaussian 3,
-# quadratic 2) and a description.
+# quadratic 2) and a description, then the gaussian-C form (two lines).
 "$M" --list-kernels > "$tmp/kernels"
 want="cubic 2
 quartic 2.5
@@ -77,10 +77,11 @@ wendland-c2 2
 wendland-c4 2
 wendland-c6 2
 gaussian 3
-quadratic 2"
+quadratic 2
+gaussian-C C"
 got=$(awk '$2 == "support" && $4 == "h:" && NF > 5 { print $1, $3 }' "$tmp/kernels")
-if [ "$got" = "$want" ] && [ "$(wc -l < "$tmp/kernels")" -eq 8 ]; then
-  pass "--list-kernels: 8 kernels, each with its support and a description"
+if [ "$got" = "$want" ] && [ "$(wc -l < "$tmp/kernels")" -eq 10 ] && grep -q 'C in \[1, 26\]' "$tmp/kernels"; then
+  pass "--list-kernels: 8 kernels, each with its support and a description, and gaussian-C with C in [1, 26]"
 else
   fail "--list-kernels: $(cat "$tmp/kernels")"
 fi
@@ -177,4 +178,64 @@ if [ "$v" = unstable-dt ] && [ "$d" = "$dtmax" ] && [ "$modes" -eq 3 ] &&
   pass "--report: unstable-dt at c dt/h = 5 with the map's dt_max $d; three modes at --at-theta"
 else
   fail "--report: verdict '$v', dt_max_cfl '$d' (map $dtmax), $modes modes"
+fi
+
+# 12. --kernel gaussian-C, the Gaussian truncated at C h
+# (sphstab_kernel_gaussian_alloc).  The 3h truncation's instability in
+# compression is an artefact (docs/theory.md section 6, guide question 3):
+# at h/dx 2.5 and strain +0.01 the table's gaussian is unstable and
+# gaussian-8 stable; in tension (-0.01) gaussian-8 is unstable.  The
+# independent check is tools/figdata, which builds exp(-q^2) truncated at C h
+# as a user kernel (sphstab_kernel_alloc, not gaussian_alloc) and prints the
+# paper scheme's verdict on the same grid point.
+one="--hdx 2.5 --cols 1 --rows 1 --format csv"
+v() { "$M" --kernel "$1" $one --strain "$2:$2" | awk -F, 'NR == 2 { print $3, $12 }'; }
+fd() { "$B/tools/figdata" gaussian "$1" "$2" | awk '$1 == "2.50" { print $4 }'; }
+got="$(v gaussian-8 0.01) / $(v gaussian 0.01) / $(v gaussian-8 -0.01)"
+ind="$(fd 8 0.01) / $(fd 3 0.01) / $(fd 8 -0.01)"
+if [ "$got" = "gaussian-8 stable / gaussian unstable / gaussian-8 unstable" ] &&
+   [ "$ind" = "stable / unstable / unstable" ]; then
+  pass "h/dx 2.5: gaussian-8 stable at strain +0.01 (gaussian, cut at 3h, unstable), unstable at -0.01; figdata's user kernels agree"
+else
+  fail "gaussian-8 at h/dx 2.5: map '$got', figdata '$ind'"
+fi
+# Plain gaussian is the table's kernel, unchanged (name, support 3 h), and
+# gaussian-3 gives the same cells bit for bit (the library's promise for
+# cutoff 3) under another name; names in any case; the last --kernel counts.
+grid="--cols 12 --rows 5 --format csv"
+"$M" --kernel gaussian $grid > "$tmp/g"
+"$M" --kernel Gaussian-3 $grid > "$tmp/g3"
+"$M" --kernel gaussian-8 $grid > "$tmp/g8"
+"$M" --kernel GAUSSIAN-8.0 $grid > "$tmp/g8u"
+"$M" --kernel cubic --kernel gaussian-8 $grid > "$tmp/g8l"
+"$M" --report --kernel gaussian --hdx 2.5 > "$tmp/rg"
+"$M" --report --kernel gaussian-4.5 --hdx 2.5 > "$tmp/rg45"
+names=$(awk -F, 'FNR > 1 { print $3 }' "$tmp/g" "$tmp/g3" "$tmp/g8" | sort | uniq -c | awk '{ s = s (NR > 1 ? " " : "") $1 " " $2 } END { print s }')
+if [ "$(cut -d, -f1-2,4- "$tmp/g")" = "$(cut -d, -f1-2,4- "$tmp/g3")" ] &&
+   [ "$names" = "60 gaussian 60 gaussian-3 60 gaussian-8" ] &&
+   ! cmp -s "$tmp/g" "$tmp/g8" && cmp -s "$tmp/g8" "$tmp/g8u" && cmp -s "$tmp/g8" "$tmp/g8l" &&
+   grep -q '^kernel: gaussian (support 3 h)$' "$tmp/rg" && grep -q '^kernel: gaussian-4.5 (support 4.5 h)$' "$tmp/rg45"; then
+  pass "plain gaussian unchanged (support 3 h), gaussian-3 the same cells under its own name; GAUSSIAN-8.0 = gaussian-8; --report names gaussian-4.5"
+else
+  fail "gaussian names: '$names'; $(head -3 "$tmp/rg" | tail -1) / $(grep '^kernel' "$tmp/rg45")"
+fi
+# A bad C is refused (exit 2, nothing on stdout) with a message naming the
+# option and the range; a near miss is named; --map kernel keeps its table.
+bad=0
+for k in gaussian-0 gaussian-x gaussian-nan gaussian-inf gaussian-27 gaussian- "gaussian- 8" gaussian-8x; do
+  "$M" --kernel "$k" > "$tmp/out" 2> "$tmp/err"
+  rc=$?
+  if [ "$rc" -ne 2 ] || [ -s "$tmp/out" ] ||
+     ! grep -q "^stability_map: --kernel '$k': gaussian-C, .*finite number C in \[1, 26\]" "$tmp/err"; then
+    echo "  --kernel '$k': rc $rc, '$(cat "$tmp/err")'"
+    bad=$((bad + 1))
+  fi
+done
+"$M" --kernel gausian-8 > /dev/null 2> "$tmp/e1"
+"$M" --kernel gaussian-8 --map kernel > /dev/null 2> "$tmp/e2"
+if [ "$bad" -eq 0 ] && grep -q "did you mean 'gaussian-8'?" "$tmp/e1" &&
+   grep -q -- "--kernel: does not apply to --map kernel" "$tmp/e2"; then
+  pass "gaussian-0, -x, -nan, -inf, -27, empty, ' 8', -8x refused naming --kernel and [1, 26]; gausian-8 gets 'gaussian-8'; not with --map kernel"
+else
+  fail "bad gaussian-C: $bad not refused properly; '$(cat "$tmp/e1" "$tmp/e2")'"
 fi

@@ -47,9 +47,14 @@ double map_y(const options *o, long iy)
   return map_y_in_pi(o) ? M_PI * y : y; /* theta/pi = 1 gives M_PI exactly */
 }
 
+const sphstab_kernel *map_chosen_kernel(const options *o)
+{
+  return o->gaussian != NULL ? o->gaussian : sphstab_kernel_get(o->kernel);
+}
+
 const sphstab_kernel *map_kernel(const options *o, long iy)
 {
-  return sphstab_kernel_get(o->map == MAP_KERNEL ? (size_t)iy : o->kernel);
+  return o->map == MAP_KERNEL ? sphstab_kernel_get((size_t)iy) : map_chosen_kernel(o);
 }
 
 double map_strain(const options *o, long iy)

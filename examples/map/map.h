@@ -96,6 +96,7 @@ typedef struct {
   int action;                             /* ACT_* */
   int map, theta_pi, show, format, color; /* color: -1 auto, 0 never, 1 always */
   size_t kernel;                          /* index in the table */
+  sphstab_kernel *gaussian;               /* --kernel gaussian-C (owned; else NULL) */
   sphstab_form form;
   sphstab_density density;
   int dim;
@@ -172,13 +173,18 @@ int map_same_name(const char *a, const char *b);
  * naming opt, with the names within two edits or starting with arg. */
 int map_name_option(const char *opt, const char *arg, const char *const *names, const char *what,
                     int *x);
-/* The same over the kernel table. */
-int map_kernel_option(const char *opt, const char *arg, size_t *k);
+/* The same over the kernel table, and "gaussian-C" (any case): the Gaussian
+ * truncated at C h, allocated into *gaussian (NULL for a table kernel; the
+ * caller frees it with sphstab_kernel_free). */
+int map_kernel_option(const char *opt, const char *arg, size_t *k, sphstab_kernel **gaussian);
 
 /* options.c and usage.c */
 /* Parse argv into o; 0 on success (o->action says what to do), 2 (with a
  * message on stderr) on error. */
 int map_parse_options(int argc, char **argv, options *o);
+/* Free what the options own (a gaussian-C kernel); after a failed parse
+ * there is nothing left to free. */
+void map_free_options(options *o);
 /* The --help text; 0, or -1 on a write error. */
 int map_usage(FILE *f);
 /* Name an option on stderr with a reason (and the --help hint); returns 2. */
@@ -190,6 +196,8 @@ double map_x(const options *o, long ix); /* the column's value: h/dx, or theta/p
 double map_y(const options *o, long iy); /* strain, or theta in radians */
 double map_strain(const options *o, long iy);
 const sphstab_kernel *map_kernel(const options *o, long iy);
+/* The kernel of --kernel: the table's, or the gaussian-C of the options. */
+const sphstab_kernel *map_chosen_kernel(const options *o);
 /* The parameters of a cell (dx = m = K = 1) of row iy (its as_epsilon or
  * background pressure on those maps; iy < 0: the options' values); rho is
  * the estimator's uniform density, dt is 1 (set per cell from the CFL

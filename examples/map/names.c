@@ -1,4 +1,6 @@
 /* names.c: stability_map's names (forms, estimators, kernels, ...): any case, near misses named. */
+#include <ctype.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "map.h"
@@ -32,6 +34,14 @@ int map_same_name(const char *a, const char *b)
   for (; *a != '\0' && lower(*a) == lower(*b); a++, b++)
     ;
   return *a == '\0' && *b == '\0';
+}
+
+/* 1 if s starts with prefix, ignoring case. */
+static int same_prefix(const char *s, const char *prefix)
+{
+  for (; *prefix != '\0' && lower(*s) == lower(*prefix); s++, prefix++)
+    ;
+  return *prefix == '\0';
 }
 
 /* Edit distance with transpositions (optimal string alignment), ignoring
@@ -119,9 +129,55 @@ int map_name_option(const char *opt, const char *arg, const char *const *names, 
   return lookup(opt, arg, table_name, names, count(names), what, x);
 }
 
-int map_kernel_option(const char *opt, const char *arg, size_t *k)
+/* "gaussian-C" (any case): the Gaussian truncated at C h.  C is read whole
+ * by strtod and judged by the library (sphstab_kernel_gaussian_alloc: a
+ * finite C in [SPHSTAB_GAUSSIAN_CUTOFF_MIN, _MAX]), so that the program
+ * accepts exactly what the library does.  0, or 2 after a message. */
+static int gaussian_option(const char *opt, const char *arg, sphstab_kernel **gaussian)
+{
+  const char *num = arg + strlen("gaussian-");
+  char why[160], *end = NULL;
+  double c = 0.0;
+  int st = SPHSTAB_EDOM;
+  if (*num != '\0' && !isspace((unsigned char)*num))
+    c = strtod(num, &end);
+  if (end != NULL && end != num && *end == '\0')
+    *gaussian = sphstab_kernel_gaussian_alloc(c, &st);
+  if (*gaussian != NULL)
+    return 0;
+  if (st != SPHSTAB_EDOM)
+    return map_fail_option(opt, arg, sphstab_strerror(st));
+  snprintf(why, sizeof why,
+           "gaussian-C, the Gaussian truncated at C h, needs a finite number C in [%g, %g]",
+           SPHSTAB_GAUSSIAN_CUTOFF_MIN, SPHSTAB_GAUSSIAN_CUTOFF_MAX);
+  return map_fail_option(opt, arg, why);
+}
+
+/* A near miss of gaussian-C ("gausian-8"): 1 after naming it in the message. */
+static int near_gaussian(const char *opt, const char *arg)
+{
+  const char *dash = strrchr(arg, '-');
+  char head[32], msg[96];
+  size_t n = dash != NULL ? (size_t)(dash - arg) : 0;
+  if (n == 0 || n >= sizeof head || dash[1] == '\0' || strchr("0123456789.", dash[1]) == NULL)
+    return 0;
+  memcpy(head, arg, n);
+  head[n] = '\0';
+  if (distance(head, "gaussian") > 2)
+    return 0;
+  snprintf(msg, sizeof msg, "unknown kernel; did you mean 'gaussian%.40s'?", dash);
+  map_fail_option(opt, arg, msg);
+  return 1;
+}
+
+int map_kernel_option(const char *opt, const char *arg, size_t *k, sphstab_kernel **gaussian)
 {
   int x = 0;
+  *gaussian = NULL;
+  if (same_prefix(arg, "gaussian-"))
+    return gaussian_option(opt, arg, gaussian);
+  if (near_gaussian(opt, arg))
+    return 2;
   if (lookup(opt, arg, kernel_name, NULL, sphstab_kernel_count(),
              "kernel (--list-kernels lists them)", &x))
     return 2;

@@ -35,7 +35,7 @@ static const char *vec_text(const double *v, int dim, char *buf, size_t size)
 void map_nd_header(const options *o)
 {
   char u[80], v[80];
-  const char *kernel = sphstab_kernel_name(sphstab_kernel_get(o->kernel));
+  const char *kernel = sphstab_kernel_name(map_chosen_kernel(o));
   printf("%dD %s lattice: ", o->dim, map_lattice_name(o));
   switch (o->map) {
   case MAP_ZONE:

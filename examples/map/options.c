@@ -124,7 +124,8 @@ static int option(options *o, const char *opt, const char *arg)
     o->color = x == 2 ? -1 : x;
     o->given |= GIVEN_GRID_OUT;
   } else if (strcmp(opt, "--kernel") == 0) {
-    if (map_kernel_option(opt, arg, &o->kernel))
+    sphstab_kernel_free(o->gaussian); /* the last --kernel counts */
+    if (map_kernel_option(opt, arg, &o->kernel, &o->gaussian))
       return 2;
     o->given |= GIVEN_KERNEL;
   } else if (strcmp(opt, "--form") == 0) {
@@ -315,7 +316,7 @@ static int cross_check(options *o)
   return 0;
 }
 
-int map_parse_options(int argc, char **argv, options *o)
+static int parse(int argc, char **argv, options *o)
 {
   int i, st;
   default_options(o);
@@ -367,4 +368,18 @@ int map_parse_options(int argc, char **argv, options *o)
       return 2;
   }
   return cross_check(o);
+}
+
+int map_parse_options(int argc, char **argv, options *o)
+{
+  int st = parse(argc, argv, o);
+  if (st != 0)
+    map_free_options(o);
+  return st;
+}
+
+void map_free_options(options *o)
+{
+  sphstab_kernel_free(o->gaussian);
+  o->gaussian = NULL;
 }

@@ -147,7 +147,7 @@ static void print_matrix(const options *o, const cell *cells)
     printf("\n");
   }
   printf("# kernel %s, %s, form %s, density %s, alpha %g, epsilon %g, cfl %g, strain %s\n",
-         o->map == MAP_KERNEL ? "(rows)" : sphstab_kernel_name(sphstab_kernel_get(o->kernel)),
+         o->map == MAP_KERNEL ? "(rows)" : sphstab_kernel_name(map_chosen_kernel(o)),
          map_mode_words(o), map_form_names[o->form], map_density_names[o->density], o->alpha,
          o->epsilon, o->cfl, o->map == MAP_STRAIN ? "(rows)" : "fixed");
   if (o->dim > 1)

@@ -47,7 +47,7 @@ static void num(const char *key, double x, const char *comment)
  * strain, and K and rho0 for a stress), then the material, then dt. */
 static sphstab_scene *report_scene(const options *o, sphstab_params *p, int *status)
 {
-  const sphstab_kernel *k = sphstab_kernel_get(o->kernel);
+  const sphstab_kernel *k = map_chosen_kernel(o);
   sphstab_scene *sc;
   double rho0, K;
   int st;
@@ -217,7 +217,7 @@ int map_report(const options *o)
   int st;
   char where[160];
   snprintf(where, sizeof where, "the scene of kernel %s at h/dx = %.17g",
-           sphstab_kernel_name(sphstab_kernel_get(o->kernel)), o->x0);
+           sphstab_kernel_name(map_chosen_kernel(o)), o->x0);
   if ((sc = report_scene(o, &p, &st)) == NULL) {
     if (st == SPHSTAB_EDOM && (o->given & GIVEN_STRESS))
       fprintf(stderr,

@@ -114,10 +114,9 @@ static void print_header(const options *o)
   if (o->map == MAP_KERNEL)
     printf("strain %g\n", o->at_strain);
   else if (map_rows_are_schemes(o))
-    printf("kernel %s, strain %g\n", sphstab_kernel_name(sphstab_kernel_get(o->kernel)),
-           o->at_strain);
+    printf("kernel %s, strain %g\n", sphstab_kernel_name(map_chosen_kernel(o)), o->at_strain);
   else
-    printf("kernel %s\n", sphstab_kernel_name(sphstab_kernel_get(o->kernel)));
+    printf("kernel %s\n", sphstab_kernel_name(map_chosen_kernel(o)));
   printf("form %s, density %s, alpha %g, epsilon %g, CFL c dt/h = %g", map_form_names[o->form],
          map_density_names[o->density], o->alpha, o->epsilon, o->cfl);
   if (o->lattice != SPHSTAB_LATTICE_DEFAULT)

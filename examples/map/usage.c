@@ -27,8 +27,13 @@ int map_usage(FILE *f)
         "                             in c/dx; dt_max as c dt_max / h; the sign of\n"
         "                             criterion, not with one-mode maps (verdict)\n"
         "Scene:\n"
-        "  --kernel NAME              kernel, any case (cubic); not with --map kernel\n"
-        "  --form paper|asymmetric|symmetric|difference   momentum equation (paper)\n"
+        "  --kernel NAME              kernel, any case (cubic); not with --map kernel;\n",
+        f);
+  fprintf(f,
+          "                             gaussian-C: the Gaussian truncated at C h (C in\n"
+          "                             [%g, %g]; gaussian is gaussian-3)\n",
+          SPHSTAB_GAUSSIAN_CUTOFF_MIN, SPHSTAB_GAUSSIAN_CUTOFF_MAX);
+  fputs("  --form paper|asymmetric|symmetric|difference   momentum equation (paper)\n"
         "  --density neighbour|summation|continuity       density estimator (neighbour)\n"
         "  --dim 1|2|3                dimension (1); 2D/3D need summation or continuity\n"
         "  --lattice NAME             default|chain|square|hexagonal|cubic|bcc|fcc\n"
@@ -112,6 +117,7 @@ int map_usage(FILE *f)
     fprintf(f, " %s", name);
     col += 1 + len;
   }
+  fputs(col + 12 > 79 ? "\n         gaussian-C" : " gaussian-C", f);
   fputs("\nWith no options: the paper's scene (cubic, paper form, neighbour density),\n"
         "h/dx 0.8..3 against strain -0.1..0.1, the library's verdict at c dt/h = 0.1.\n",
         f);
