@@ -35,7 +35,7 @@ static const char *vec_text(const double *v, int dim, char *buf, size_t size)
 void map_nd_header(const options *o)
 {
   char u[80], v[80];
-  const char *kernel = sphstab_kernel_name(sphstab_kernel_get(o->kernel));
+  const char *kernel = sphstab_kernel_name(map_chosen_kernel(o));
   printf("%dD %s lattice: ", o->dim, map_lattice_name(o));
   switch (o->map) {
   case MAP_ZONE:
@@ -142,7 +142,8 @@ int map_nd_legend(const options *o)
   printf("  U  unstable for every dt: a zone-boundary mode grows (criterion > 0)\n");
   printf("  u  unstable for every dt, but not at the criterion's zone-boundary modes\n");
   printf("  t  unstable at this time step: dt > dt_max (stable for a smaller dt)\n");
-  printf("  -  marginal: a neutral mode, no growth, and dt <= dt_max\n");
+  printf("  -  marginal: a neutral mode (no exponential growth; the displacement can\n"
+         "     drift linearly), and dt <= dt_max\n");
   printf("  .  stable at this time step: dt <= dt_max\n");
   return 1;
 }

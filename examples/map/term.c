@@ -114,10 +114,9 @@ static void print_header(const options *o)
   if (o->map == MAP_KERNEL)
     printf("strain %g\n", o->at_strain);
   else if (map_rows_are_schemes(o))
-    printf("kernel %s, strain %g\n", sphstab_kernel_name(sphstab_kernel_get(o->kernel)),
-           o->at_strain);
+    printf("kernel %s, strain %g\n", sphstab_kernel_name(map_chosen_kernel(o)), o->at_strain);
   else
-    printf("kernel %s\n", sphstab_kernel_name(sphstab_kernel_get(o->kernel)));
+    printf("kernel %s\n", sphstab_kernel_name(map_chosen_kernel(o)));
   printf("form %s, density %s, alpha %g, epsilon %g, CFL c dt/h = %g", map_form_names[o->form],
          map_density_names[o->density], o->alpha, o->epsilon, o->cfl);
   if (o->lattice != SPHSTAB_LATTICE_DEFAULT)
@@ -246,7 +245,7 @@ static void print_legend(const options *o, const render *rd, const cell *cells)
     map_remedy_legend(o, cells);
     break;
   case SHOW_GROWTH:
-    printf("  .  no growth at this dt (stable or neutral, and dt <= dt_max)\n");
+    printf("  .  no exponential growth at this dt (stable or neutral, and dt <= dt_max)\n");
     printf("  d  growth rate in ((d-1) q, d q] with q = %g c/dx; the largest is %.4g\n"
            "     c/dx (digit %d)\n",
            rd->step, rd->vmax, rd->top);
@@ -279,7 +278,8 @@ static void print_legend(const options *o, const render *rd, const cell *cells)
       if (!o->theta_pi)
         printf("  u  unstable for every dt at some theta < pi only\n");
       printf("  t  unstable at this time step: dt > dt_max (stable for a smaller dt)\n");
-      printf("  -  marginal: a neutral mode, no growth, and dt <= dt_max\n");
+      printf("  -  marginal: a neutral mode (no exponential growth; the displacement can\n"
+             "     drift linearly), and dt <= dt_max\n");
       printf("  .  stable at this time step: dt <= dt_max\n");
     }
   }
