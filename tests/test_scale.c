@@ -439,7 +439,7 @@ static void nd_answer(const sphstab_params *p, nd_answers *a)
   sphstab_scene_free(s);
 }
 
-static long n_noise; /* marginal scenes whose rate is not compared (see above) */
+static long n_noise; /* marginal scenes below dt_max whose fastest rate must be +0 */
 
 static void nd_compare(size_t i, const sphstab_params *p, const nd_answers *a,
                        const nd_answers *z, long double lL, long double lM, long double lT,
@@ -459,17 +459,17 @@ static void nd_compare(size_t i, const sphstab_params *p, const nd_answers *a,
   else
     compare("dt_max", i, z->st_stab, z->dtm, a->dtm, factor(D_TIME, lL, lM, lT), exact, TOL10, 0);
   zrate = (double)((long double)z->rate / ft);
-  if (!exact && a->v == SPHSTAB_MARGINAL && p->dt < a->dtm && (a->rate > 0 || zrate > 0) &&
-      a->rate * p->dx / a->c < 1e-12 && zrate * p->dx / a->c < 1e-12) {
-    check_true(z->st_grow == SPHSTAB_OK && z->rate >= 0, "nd scene %zu (%s): marginal: rate", i,
-               lat);
-    printf("  nd scene %zu (%s, %s, form %d, density %d, alpha %.2g): marginal at dt = %.3g "
-           "dt_max, fastest rate %.3g, scaled %.3g (c/dx): not compared\n",
-           i, lat, sphstab_kernel_name(p->kernel), (int)p->form, (int)p->density, p->alpha,
-           p->dt / a->dtm, a->rate * p->dx / a->c, zrate * p->dx / a->c);
+  compare("max rate", i, z->st_grow, z->rate, a->rate, ft, exact, TOL10, 0);
+  /* A marginal scene at a dt below dt_max has only neutral or decaying
+   * modes: its fastest rate is +0 exactly (include/sphstab/analysis.h), in
+   * any units.  (Before the general path took cleaned modes in M's
+   * eigenbasis, 2 of these 20 scenes reported 1e-14 c/dx here.) */
+  if (a->v == SPHSTAB_MARGINAL && p->dt < a->dtm) {
+    check_true(a->st_grow == SPHSTAB_OK && a->rate == 0 && z->st_grow == SPHSTAB_OK &&
+                   z->rate == 0,
+               "nd scene %zu (%s): marginal below dt_max: fastest rate %g, scaled %g, both +0", i,
+               lat, a->rate * p->dx / a->c, zrate * p->dx / a->c);
     n_noise++;
-  } else {
-    compare("max rate", i, z->st_grow, z->rate, a->rate, ft, exact, TOL10, 0);
   }
   if (exact && z->st_grow == SPHSTAB_OK)
     for (k = 0; k < d; k++)
@@ -572,7 +572,7 @@ static void test_scaling_nd(int exact, const sphstab_params *p, const nd_answers
   }
   printf("  %ld scaled scenes compared (%ld stable, %ld marginal, %ld unstable), %ld answers "
          "outside the range of a double (a status each), %ld scenes skipped (no representable "
-         "scaling in 16 draws), %ld marginal rates not compared\n",
+         "scaling in 16 draws), %ld marginal scenes below dt_max with fastest rate +0 checked\n",
          ncompared, nverdict[0], nverdict[1], nverdict[2], n_outside, n_skipped, n_noise);
   n_outside = n_skipped = n_noise = 0;
   test_end();
