@@ -787,11 +787,12 @@ size_t sphstab__sim_order(const sphstab_sim *sim)
   return sim->p.integrator == SPHSTAB_INTEGRATOR_PEC ? 2 * m : m;
 }
 
-/* What the schemes (artificial stress, XSPH, EOS, integrator) need once the uniform state is known: W(dp)
- * and the frozen R0 of the artificial stress (EDOM if W(dp) is not a
- * positive number: dp beyond the support), the sound speed check of the
- * other equations of state (EDOM unless c > 0 at the uniform density), and
- * the integrator's arrays (one block, ENOMEM). */
+/* What the schemes (artificial stress, XSPH, EOS, integrator) need once
+ * the uniform state is known: W(dp) and the frozen R0 of the artificial
+ * stress (EDOM if W(dp) is not a positive number: dp beyond the support),
+ * the sound speed check of the other equations of state (EDOM unless
+ * c > 0 at the uniform density), and the integrator's arrays (one block,
+ * ENOMEM). */
 static int scheme_setup(sphstab_sim *sim)
 {
   const sphstab_params *P = &sim->p;

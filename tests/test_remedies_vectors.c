@@ -519,15 +519,16 @@ static void test_intervals(void)
               sphstab_scene_free(sc);
             }
           }
-    check_true(bad == 0 && runs == 108, "dt axis: the end is good in every one of 108 scenes "
-               "(%d bad of %d run)", bad, runs);
+    check_true(bad == 0 && runs == 108,
+               "dt axis: the end is good in every one of 108 scenes (%d bad of %d run)", bad, runs);
     /* 1e-14: ten times the largest change seen (9.95e-16 over 512 scenes);
      * dt_max is the smallest closed-form limit over modes refined to 1e-7
      * in theta, whose value error is second order, (1e-7)^2 of the limit's
      * curvature. */
     check_true(worst <= 1e-14, "dt_max moves by %.3g relative with dt (bound 1e-14)", worst);
     printf("  dt axis, 108 scenes: dt_max(dt = dt_max) below dt_max(dt = 0.1) in %d, by at most "
-           "%.3g relative\n", moved, worst);
+           "%.3g relative\n",
+           moved, worst);
   }
   /* Bad arguments; nothing written. */
   b[0] = 42.0;

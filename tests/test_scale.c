@@ -143,8 +143,8 @@ static void compare(const char *what, size_t i, int st, double got, double base,
     long double y = fabsl(want);
     /* Clearly outside: must be a status; at the very edge either is fine. */
     if (y > (long double)DBL_MAX * 4.0L || (y < (long double)DBL_MIN / 4.0L && base != 0)) {
-      check_true(st != SPHSTAB_OK || isnan(got), "scene %zu %s: %Lg not representable: a status",
-                 i, what, want);
+      check_true(st != SPHSTAB_OK || isnan(got), "scene %zu %s: %Lg not representable: a status", i,
+                 what, want);
       n_outside++;
     }
     return;
@@ -202,8 +202,7 @@ static void compare_all(size_t i, const answers *a, const answers *z, long doubl
     if (a->st_r[k] != SPHSTAB_OK)
       continue;
     compare("r", i, z->st_r[k], z->r[k], a->r[k], factor(D_RATE, lL, lM, lT), exact, TOL10, 0);
-    compare("s", i, z->st_r[k], z->s[k], a->s[k], factor(D_S, lL, lM, lT), exact, 0,
-            8 * a->b[k]);
+    compare("s", i, z->st_r[k], z->s[k], a->s[k], factor(D_S, lL, lM, lT), exact, 0, 8 * a->b[k]);
     if (a->st_g[k] == SPHSTAB_OK)
       compare("rate", i, z->st_g[k], z->g[k], a->g[k], factor(D_RATE, lL, lM, lT), exact, TOL10,
               sqrt(8 * a->b[k]));
@@ -212,8 +211,8 @@ static void compare_all(size_t i, const answers *a, const answers *z, long doubl
           factor(D_DENSITY, lL, lM, lT), exact, RHO_TOL, 0);
   compare("stress", i, isnan(z->T) ? SPHSTAB_EDOM : 0, z->T, a->T, factor(D_STRESS, lL, lM, lT),
           exact, 0, dT);
-  compare("sound speed", i, isnan(z->c) ? SPHSTAB_EDOM : 0, z->c, a->c,
-          factor(D_SPEED, lL, lM, lT), exact, RHO_TOL, 0);
+  compare("sound speed", i, isnan(z->c) ? SPHSTAB_EDOM : 0, z->c, a->c, factor(D_SPEED, lL, lM, lT),
+          exact, RHO_TOL, 0);
 }
 
 /* SPHSTAB_TEST_QUICK=1 (make test SANITIZE=1; make test sets it to 0):
@@ -297,11 +296,11 @@ static void test_scaling(int exact)
  * every form meets both, each with one of four kernels (cubic, quintic,
  * wendland-c2, gaussian: two supports, compact and truncated) so that
  * every lattice and every form meets all four; random dx, mass, K, strain in
- * -0.05..0.1 (most are unstable in tension at these h/dx), viscosity half the time and dt in 0.01..3 dx/c (dt-limited scenes
- * occur).  kappa h/dx is kept small (1.6..4.4 in 2D, 1.6..2.0 in 3D) for
- * the run time: a 3D search costs about (kappa h/dx)^3 shells times the
- * zone's modes.  Each scene is scaled by factors drawn until every scaled
- * input is a normal double (at most 16 draws), so that few are skipped.
+ * -0.05..0.1 (most are unstable in tension at these h/dx), viscosity half the time and dt in
+ * 0.01..3 dx/c (dt-limited scenes occur).  kappa h/dx is kept small (1.6..4.4 in 2D, 1.6..2.0 in
+ * 3D) for the run time: a 3D search costs about (kappa h/dx)^3 shells times the zone's modes.  Each
+ * scene is scaled by factors drawn until every scaled input is a normal double (at most 16 draws),
+ * so that few are skipped.
  *
  * Tolerances of the powers-of-ten scaling, as in 1D: verdicts and the
  * criterion's sign exactly; dt_max and the rate to TOL10 relative (dt_max
@@ -332,10 +331,11 @@ typedef struct {
   const char *name;
 } nd_lattice;
 
-static const nd_lattice nd_lattices[5] = {
-    {SPHSTAB_LATTICE_SQUARE, 2, "square"}, {SPHSTAB_LATTICE_HEXAGONAL, 2, "hexagonal"},
-    {SPHSTAB_LATTICE_CUBIC, 3, "cubic"},   {SPHSTAB_LATTICE_BCC, 3, "bcc"},
-    {SPHSTAB_LATTICE_FCC, 3, "fcc"}};
+static const nd_lattice nd_lattices[5] = {{SPHSTAB_LATTICE_SQUARE, 2, "square"},
+                                          {SPHSTAB_LATTICE_HEXAGONAL, 2, "hexagonal"},
+                                          {SPHSTAB_LATTICE_CUBIC, 3, "cubic"},
+                                          {SPHSTAB_LATTICE_BCC, 3, "bcc"},
+                                          {SPHSTAB_LATTICE_FCC, 3, "fcc"}};
 static const char *const nd_kernels[4] = {"cubic", "quintic", "wendland-c2", "gaussian"};
 
 #define NSCENE_ND 20
@@ -441,9 +441,8 @@ static void nd_answer(const sphstab_params *p, nd_answers *a)
 
 static long n_noise; /* marginal scenes below dt_max whose fastest rate must be +0 */
 
-static void nd_compare(size_t i, const sphstab_params *p, const nd_answers *a,
-                       const nd_answers *z, long double lL, long double lM, long double lT,
-                       int exact)
+static void nd_compare(size_t i, const sphstab_params *p, const nd_answers *a, const nd_answers *z,
+                       long double lL, long double lM, long double lT, int exact)
 {
   const char *lat = nd_lattices[i % 5].name;
   long double ft = factor(D_RATE, lL, lM, lT);
@@ -465,16 +464,15 @@ static void nd_compare(size_t i, const sphstab_params *p, const nd_answers *a,
    * any units.  (Before the general path took cleaned modes in M's
    * eigenbasis, 2 of these 20 scenes reported 1e-14 c/dx here.) */
   if (a->v == SPHSTAB_MARGINAL && p->dt < a->dtm) {
-    check_true(a->st_grow == SPHSTAB_OK && a->rate == 0 && z->st_grow == SPHSTAB_OK &&
-                   z->rate == 0,
+    check_true(a->st_grow == SPHSTAB_OK && a->rate == 0 && z->st_grow == SPHSTAB_OK && z->rate == 0,
                "nd scene %zu (%s): marginal below dt_max: fastest rate %g, scaled %g, both +0", i,
                lat, a->rate * p->dx / a->c, zrate * p->dx / a->c);
     n_noise++;
   }
   if (exact && z->st_grow == SPHSTAB_OK)
     for (k = 0; k < d; k++)
-      check_true(z->theta[k] == a->theta[k], "nd scene %zu (%s): fastest theta[%d] bit for bit",
-                 i, lat, k);
+      check_true(z->theta[k] == a->theta[k], "nd scene %zu (%s): fastest theta[%d] bit for bit", i,
+                 lat, k);
   /* The sign; the cell fails (EDOM) exactly when the criterion's value is
    * out of range (checked against the factor below, under powers of two). */
   check_int(z->st_cell, z->st_crit, "nd scene %zu (%s): the cell's status is the criterion's", i,
@@ -482,12 +480,12 @@ static void nd_compare(size_t i, const sphstab_params *p, const nd_answers *a,
   if (z->st_cell == SPHSTAB_OK)
     check_int(z->sign, a->sign, "nd scene %zu (%s): criterion sign", i, lat);
   if (exact)
-    compare("criterion", i, z->st_crit, z->crit, a->crit, factor(nd_criterion(d), lL, lM, lT), 1,
-            0, 0);
+    compare("criterion", i, z->st_crit, z->crit, a->crit, factor(nd_criterion(d), lL, lM, lT), 1, 0,
+            0);
   compare("density", i, isnan(z->rho) ? SPHSTAB_EDOM : 0, z->rho, a->rho,
           factor(nd_density(d), lL, lM, lT), exact, RHO_TOL, 0);
-  compare("sound speed", i, isnan(z->c) ? SPHSTAB_EDOM : 0, z->c, a->c,
-          factor(D_SPEED, lL, lM, lT), exact, RHO_TOL, 0);
+  compare("sound speed", i, isnan(z->c) ? SPHSTAB_EDOM : 0, z->c, a->c, factor(D_SPEED, lL, lM, lT),
+          exact, RHO_TOL, 0);
 }
 
 /* The base scenes and their answers, computed once for both scalings;
@@ -533,8 +531,8 @@ static void test_scaling_nd(int exact, const sphstab_params *p, const nd_answers
     nd_answers z;
     long double lL = 0, lM = 0, lT = 0;
     int tries;
-    if (a[i].st_alloc != SPHSTAB_OK || a[i].st_stab != SPHSTAB_OK ||
-        a[i].st_grow != SPHSTAB_OK || a[i].st_crit != SPHSTAB_OK)
+    if (a[i].st_alloc != SPHSTAB_OK || a[i].st_stab != SPHSTAB_OK || a[i].st_grow != SPHSTAB_OK ||
+        a[i].st_crit != SPHSTAB_OK)
       continue; /* not used, or a failure of the base scenes' test */
     for (tries = 0; tries < 16; tries++) {
       double L, M, T;

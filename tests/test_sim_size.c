@@ -34,11 +34,13 @@ static void test_edges(void)
   static const struct {
     int dim;
     sphstab_lattice l;
-  } lat[] = {{1, SPHSTAB_LATTICE_CHAIN},     {2, SPHSTAB_LATTICE_SQUARE}, {2, SPHSTAB_LATTICE_HEXAGONAL},
-             {3, SPHSTAB_LATTICE_CUBIC},     {3, SPHSTAB_LATTICE_BCC},    {3, SPHSTAB_LATTICE_FCC}};
+  } lat[] = {{1, SPHSTAB_LATTICE_CHAIN},     {2, SPHSTAB_LATTICE_SQUARE},
+             {2, SPHSTAB_LATTICE_HEXAGONAL}, {3, SPHSTAB_LATTICE_CUBIC},
+             {3, SPHSTAB_LATTICE_BCC},       {3, SPHSTAB_LATTICE_FCC}};
   size_t il, ik, ih;
-  test_begin("sphstab_sim_min_size: alloc accepts it and refuses one less (every lattice, 4 kernels, "
-             "4 h/dx; 1D periodic and fixed ends)");
+  test_begin(
+      "sphstab_sim_min_size: alloc accepts it and refuses one less (every lattice, 4 kernels, "
+      "4 h/dx; 1D periodic and fixed ends)");
   for (il = 0; il < sizeof lat / sizeof lat[0]; il++)
     for (ik = 0; ik < 4; ik++)
       for (ih = 0; ih < 4; ih++) {
@@ -73,8 +75,10 @@ static void test_values(void)
     int dim;
     sphstab_lattice l;
     size_t n;
-  } v[] = {{2, SPHSTAB_LATTICE_SQUARE, 6}, {2, SPHSTAB_LATTICE_HEXAGONAL, 6},
-           {3, SPHSTAB_LATTICE_CUBIC, 6},  {3, SPHSTAB_LATTICE_BCC, 5},
+  } v[] = {{2, SPHSTAB_LATTICE_SQUARE, 6},
+           {2, SPHSTAB_LATTICE_HEXAGONAL, 6},
+           {3, SPHSTAB_LATTICE_CUBIC, 6},
+           {3, SPHSTAB_LATTICE_BCC, 5},
            {3, SPHSTAB_LATTICE_FCC, 5}};
   size_t i, n;
   sphstab_params p;
