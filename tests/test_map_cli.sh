@@ -239,3 +239,16 @@ if [ "$bad" -eq 0 ] && grep -q "did you mean 'gaussian-8'?" "$tmp/e1" &&
 else
   fail "bad gaussian-C: $bad not refused properly; '$(cat "$tmp/e1" "$tmp/e2")'"
 fi
+
+# 15. The grid is the decimals the ranges ask for: the default map's h/dx
+# and strain columns (0.8:3 in steps of 0.05, -0.1:0.1 in steps of 0.01)
+# have no value longer than 5 characters (1.2999999999999998 and
+# -0.010000000000000002 before; python/tests/test_map.py compares the
+# Python grid with these columns cell for cell).
+"$M" --format csv | awk -F, 'NR > 1 && (length($9) > 5 || length($10) > 5) { n++; if (n == 1) w = $9 " " $10 }
+  END { print n + 0, w }' > "$tmp/long"
+if [ "$(cut -d' ' -f1 "$tmp/long")" = 0 ]; then
+  pass "the default map's h/dx and strain are short decimals (--hdx 0.8:3 has 1.3, not 1.2999999999999998)"
+else
+  fail "grid values are not the decimals asked for: $(cat "$tmp/long")"
+fi

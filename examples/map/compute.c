@@ -1,7 +1,9 @@
 /* compute.c: stability_map's cells: the grid, one sphstab_cell_eval a cell, threads, progress. */
 #define _POSIX_C_SOURCE 200809L
+#include <float.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -24,14 +26,22 @@
 #define PARALLEL_CELLS 1000000L
 
 /* Point i of n from lo to hi, with the end points exact and a symmetric
- * range giving an exact 0 in the middle. */
+ * range's middle an exact 0; a point within 4 ulps of a 15-digit decimal
+ * is that decimal (0.8 + 0.5 is 1.3, not 1.2999999999999998, in the CSV
+ * and in the cell: the grid a user asks for in decimals), so that only
+ * grids finer than 1e-15 relative keep the interpolated value.  The Python
+ * binding's grid (python/sphstab/_maps.py) is the same. */
 static double grid_point(double lo, double hi, long i, long n)
 {
-  double t;
+  char buf[32];
+  double t, g, r;
   if (n == 1)
     return lo;
   t = (double)i / (double)(n - 1);
-  return lo * (1.0 - t) + hi * t;
+  g = lo * (1.0 - t) + hi * t;
+  snprintf(buf, sizeof buf, "%.15g", g);
+  r = strtod(buf, NULL);
+  return fabs(r - g) <= 4.0 * DBL_EPSILON * fabs(g) ? r : g;
 }
 
 double map_x(const options *o, long ix) { return grid_point(o->x0, o->x1, ix, o->nx); }

@@ -10,12 +10,19 @@ from ._errors import error
 from ._scene import _DENSITY, _SET_MATERIAL, _SET_PARAMS, CELL_ALL, Scene
 
 
+def _snap(g):
+    """g, or the 15-digit decimal within 4 ulps of it (stability_map's rule)."""
+    r = float("%.15g" % g)
+    return r if abs(r - g) <= 4.0 * 2.220446049250313e-16 * abs(g) else g
+
+
 def grid(lo, hi, n):
     """n points from lo to hi as stability_map spaces them (the end points
-    exact, a symmetric range with an exact 0 in the middle)."""
+    exact, a symmetric range with an exact 0 in the middle, a point within
+    4 ulps of a 15-digit decimal that decimal)."""
     if n == 1:
         return np.array([float(lo)])
-    return np.array([lo * (1.0 - i / (n - 1)) + hi * (i / (n - 1)) for i in range(n)])
+    return np.array([_snap(lo * (1.0 - i / (n - 1)) + hi * (i / (n - 1))) for i in range(n)])
 
 
 class Map:
