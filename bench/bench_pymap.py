@@ -24,7 +24,9 @@ N = 400
 
 
 def python_map():
-    hdx = sphstab._maps.grid(0.8, 3.2, N)
+    # bench_pymap.c's rows, h/dx = 0.8 (1 - i / 399) + 3.2 i / 399 (not
+    # stability_map's grid, which rounds a point to a nearby decimal).
+    hdx = np.array([0.8 * (1.0 - i / (N - 1.0)) + 3.2 * (i / (N - 1.0)) for i in range(N)])
     theta = np.pi * np.arange(1, N + 1) / N
     return sphstab.growth_map(hdx, theta, strain=-0.01, kernel="cubic", alpha=0.5, epsilon=0.01, dt=0.1)
 

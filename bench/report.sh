@@ -314,6 +314,12 @@ $threadline
 Where the targets above are missed, why (the instruction counts say it
 without the noise of the timings):
 
+- *Per-mode against NumPy, target 3x.* At the target, so that a run may
+  fall a few per cent either side of it (a ratio of two medians on a
+  shared machine): a per-mode call does about 725 instructions a cell
+  against the batch's 533 (the table above), because each call checks the
+  scene and theta again, selects the sums, takes a sin and a cos of
+  theta/2 and calls the roots out of line; the batch calls are the remedy.
 - *Batch against NumPy, target 10x.* Even the floor loop, the hand-written
   loop of the same accuracy with nothing but the sums and the roots, is
   about ten times NumPy here, so the batch calls can meet it only by doing
