@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "sphstab.h"
+#include "finish.h"
 
 /*
  * Usage: clump2d [OUTDIR]
@@ -104,20 +105,6 @@ static double min_pair(const double *X, const double *xi, size_t count, const do
       best = fmin(best, r2);
     }
   return sqrt(best);
-}
-
-/* Flush stdout; 0, or 1 after a message when anything failed to be
- * written (a full disk, a closed pipe), so that the exit status says so. */
-static int finish(void)
-{
-  int err = 0;
-  if (fflush(stdout) != 0)
-    err = errno;
-  else if (!ferror(stdout))
-    return 0;
-  fprintf(stderr, "clump2d: write error on standard output%s%s\n", err ? ": " : "",
-          err ? strerror(err) : "");
-  return 1;
 }
 
 /* Close an output file; 0, or 1 after a message naming it when any write
@@ -287,7 +274,7 @@ int main(int argc, char **argv)
     printf("predicted: sphstab_growth_rate_k failed\n");
   printf("0.1 dx reached after %zu steps; clumped (a pair closer than dx/4) after %zu steps, t = %.4g; snapshots in %s\n", nmid, done,
          (double)done * p.dt, dir);
-  rc = finish();
+  rc = finish_output("clump2d");
 fail:
   sphstab_scene_free(sc);
   sphstab_sim_free(sim);

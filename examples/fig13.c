@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "sphstab.h"
+#include "finish.h"
 
 /*
  * Swegle, Hicks & Attaway's 1D test: a uniform chain under initial stress,
@@ -36,20 +37,6 @@ static void usage(FILE *f)
              "                (default -0.04,-0.02,-0.01,-0.005,0.005,0.01,0.02,0.04)\n");
 }
 
-/* Flush stdout; 0, or 1 after a message when anything failed to be
- * written (a full disk, a closed pipe), so that the exit status says so. */
-static int finish(void)
-{
-  int err = 0;
-  if (fflush(stdout) != 0)
-    err = errno;
-  else if (!ferror(stdout))
-    return 0;
-  fprintf(stderr, "fig13: write error on standard output%s%s\n", err ? ": " : "",
-          err ? strerror(err) : "");
-  return 1;
-}
-
 /* Parse a positive number; 0 on failure. */
 static int number(const char *s, double *x)
 {
@@ -69,7 +56,7 @@ int main(int argc, char **argv)
     double x;
     if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
       usage(stdout);
-      return finish();
+      return finish_output("fig13");
     }
     if (i + 1 < argc && strcmp(argv[i], "--n") == 0 && number(argv[i + 1], &x) && x >= 7 &&
                x <= 1e6) {
@@ -162,5 +149,5 @@ int main(int argc, char **argv)
     sphstab_sim_free(sim);
     sphstab_scene_free(s);
   }
-  return finish();
+  return finish_output("fig13");
 }

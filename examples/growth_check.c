@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "sphstab.h"
+#include "finish.h"
 
 #define PI 3.14159265358979323846
 
@@ -45,20 +46,6 @@ static const scene_row rows[] = {
 static const char *form_name[] = {"paper", "asymmetric", "symmetric", "difference"};
 static const char *density_name[] = {"neighbour", "summation", "continuity"};
 
-/* Flush stdout; 0, or 1 after a message when anything failed to be
- * written (a full disk, a closed pipe), so that the exit status says so. */
-static int finish(void)
-{
-  int err = 0;
-  if (fflush(stdout) != 0)
-    err = errno;
-  else if (!ferror(stdout))
-    return 0;
-  fprintf(stderr, "growth_check: write error on standard output%s%s\n", err ? ": " : "",
-          err ? strerror(err) : "");
-  return 1;
-}
-
 int main(int argc, char **argv)
 {
   size_t n = 512, i;
@@ -70,7 +57,7 @@ int main(int argc, char **argv)
     if (strcmp(argv[1], "--help") == 0 || *end != '\0' || !(x >= 16 && x <= 1e6)) {
       fprintf(strcmp(argv[1], "--help") == 0 ? stdout : stderr,
               "usage: growth_check [n]   (periodic chain of n particles, default 512, 16..1e6)\n");
-      return strcmp(argv[1], "--help") == 0 ? finish() : 2;
+      return strcmp(argv[1], "--help") == 0 ? finish_output("growth_check") : 2;
     }
     n = (size_t)x;
   }
@@ -145,5 +132,5 @@ int main(int argc, char **argv)
     sphstab_scene_free(s);
   }
   printf("worst relative difference: %.2e over periodic chains of %zu particles\n", worst, n);
-  return finish() != 0 || !worst_ok ? 1 : 0;
+  return finish_output("growth_check") != 0 || !worst_ok ? 1 : 0;
 }

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "sphstab.h"
+#include "finish.h"
 
 /*
  * A thin program over the public API (sphstab.h): every number it prints
@@ -75,20 +76,6 @@ static void usage(FILE *f)
           "  --pysph          range: the rings setting (h = H dx0, dp = dx0 fixed, the\n"
           "                   lattice stretching) instead of strain at fixed h/dx and dp = dx\n"
           "  --cols N, --rows N                grid of map and range (41, 21)\n");
-}
-
-/* Flush stdout; 0, or 1 after a message when anything failed to be
- * written (a full disk, a closed pipe), so that the exit status says so. */
-static int finish(void)
-{
-  int err = 0;
-  if (fflush(stdout) != 0)
-    err = errno;
-  else if (!ferror(stdout))
-    return 0;
-  fprintf(stderr, "remedy_figdata: write error on standard output%s%s\n", err ? ": " : "",
-          err ? strerror(err) : "");
-  return 1;
 }
 
 static int bad(const char *opt, const char *val, const char *want)
@@ -162,7 +149,7 @@ static int parse(int argc, char **argv, options *o)
     return bad("COMMAND", "", "given (remedy_figdata --help lists them)");
   if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
     usage(stdout);
-    exit(finish());
+    exit(finish_output("remedy_figdata"));
   }
   if (name_index(argv[1], cmds, 6) < 0)
     return bad("COMMAND", argv[1], "intervals, dtmax, rings, map, range or speed");
@@ -173,7 +160,7 @@ static int parse(int argc, char **argv, options *o)
     int k;
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
       usage(stdout);
-      exit(finish());
+      exit(finish_output("remedy_figdata"));
     }
     if (strcmp(a, "--frozen") == 0) {
       o->p.as_frozen = 1;
@@ -617,5 +604,5 @@ int main(int argc, char **argv)
     ok = cmd_map(&o);
   else
     ok = cmd_range(&o);
-  return finish() != 0 || !ok ? 1 : 0;
+  return finish_output("remedy_figdata") != 0 || !ok ? 1 : 0;
 }

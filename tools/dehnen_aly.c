@@ -11,6 +11,7 @@
 #define M_PI 3.14159265358979323846
 #endif
 #include "sphstab.h"
+#include "../examples/finish.h"
 
 /*
  * Usage: dehnen_aly [--oracle] [--nk N] [--dh STEP]
@@ -61,20 +62,6 @@ static void modes(const long double *S, const double *khat, long double *wL, lon
       wT[n++] = -ev[i];
 }
 
-/* Flush stdout; 0, or 1 after a message when anything failed to be
- * written (a full disk, a closed pipe), so that the exit status says so. */
-static int finish(void)
-{
-  int err = 0;
-  if (fflush(stdout) != 0)
-    err = errno;
-  else if (!ferror(stdout))
-    return 0;
-  fprintf(stderr, "dehnen_aly: write error on standard output%s%s\n", err ? ": " : "",
-          err ? strerror(err) : "");
-  return 1;
-}
-
 static void usage(FILE *f)
 {
   fprintf(f, "usage: dehnen_aly [--oracle] [--nk N] [--dh STEP]\n");
@@ -103,7 +90,7 @@ int main(int argc, char **argv)
       }
     } else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
       usage(stdout);
-      return finish();
+      return finish_output("dehnen_aly");
     } else {
       fprintf(stderr, "dehnen_aly: unknown option %s\n", argv[i]);
       usage(stderr);
@@ -190,5 +177,5 @@ int main(int argc, char **argv)
       }
       printf("\n");
     }
-  return finish();
+  return finish_output("dehnen_aly");
 }

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "sphstab.h"
+#include "../examples/finish.h"
 
 /*
  * Usage:
@@ -42,20 +43,6 @@
  * dx = 1, mass 1, K = 1, t in units of dx/c (the scenes).  Output is
  * whitespace-separated columns under a '#' header, for gnuplot.
  */
-
-/* Flush stdout; 0, or 1 after a message when anything failed to be
- * written (a full disk, a closed pipe), so that the exit status says so. */
-static int finish(void)
-{
-  int err = 0;
-  if (fflush(stdout) != 0)
-    err = errno;
-  else if (!ferror(stdout))
-    return 0;
-  fprintf(stderr, "figdata: write error on standard output%s%s\n", err ? ": " : "",
-          err ? strerror(err) : "");
-  return 1;
-}
 
 static int die(const char *msg, const char *arg)
 {
@@ -494,5 +481,5 @@ static int run(int argc, char **argv)
 int main(int argc, char **argv)
 {
   int rc = run(argc, argv);
-  return finish() != 0 ? 1 : rc;
+  return finish_output("figdata") != 0 ? 1 : rc;
 }

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "sphstab.h"
+#include "../examples/finish.h"
 
 /*
  * The scene of examples/fig13 (cubic, h = dx = 1, mass 1, K = 1, no
@@ -35,20 +36,6 @@ static void usage(FILE *f)
           "  prints t, kinetic energy, smallest gap, largest |v| every T time units (dx/c)\n"
           "  and the time at which two particles first pass through each other\n"
           "  defaults: paper, neighbour, strain -0.04, n 101, time 400, every 10\n");
-}
-
-/* Flush stdout; 0, or 1 after a message when anything failed to be
- * written (a full disk, a closed pipe), so that the exit status says so. */
-static int finish(void)
-{
-  int err = 0;
-  if (fflush(stdout) != 0)
-    err = errno;
-  else if (!ferror(stdout))
-    return 0;
-  fprintf(stderr, "kick: write error on standard output%s%s\n", err ? ": " : "",
-          err ? strerror(err) : "");
-  return 1;
 }
 
 /* Parse a finite number; 0 on failure. */
@@ -103,7 +90,7 @@ int main(int argc, char **argv)
     const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
       usage(stdout);
-      return finish();
+      return finish_output("kick");
     }
     if (val != NULL && strcmp(a, "--form") == 0 && (form = pick(val, form_names, 4)) >= 0) {
     } else if (val != NULL && strcmp(a, "--density") == 0 &&
@@ -183,5 +170,5 @@ int main(int argc, char **argv)
   sphstab_sim_free(sim);
   free(xi);
   free(v);
-  return finish();
+  return finish_output("kick");
 }
