@@ -2,8 +2,10 @@
 #ifndef SPHSTAB_ND_HARNESS_H
 #define SPHSTAB_ND_HARNESS_H
 
+#include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "sphstab.h"
 
@@ -276,6 +278,63 @@ static inline double ndh_error(const double *J, const double *A, size_t m)
     norm = fmax(norm, row);
   }
   return err / norm;
+}
+
+/* The eigenvalue of largest modulus of A (m x m, m <= SPHSTAB_MAX_ORDER)
+ * and its eigenvector (real and imaginary parts), by LAPACKE's dgeev; 0 if
+ * it fails.  For the growth tests' starting states. */
+static inline int ndh_leading(const double *A, size_t m, double *lre, double *lim, double *vre,
+                              double *vim)
+{
+  double a[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], re[SPHSTAB_MAX_ORDER], im[SPHSTAB_MAX_ORDER],
+      vr[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER];
+  size_t i, b = 0;
+  if (m > SPHSTAB_MAX_ORDER)
+    return 0;
+  memcpy(a, A, m * m * sizeof *a);
+  if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', (lapack_int)m, a, (lapack_int)m, re, im, NULL, 1,
+                    vr, (lapack_int)m) != 0)
+    return 0;
+  for (i = 1; i < m; i++)
+    if (hypot(re[i], im[i]) > hypot(re[b], im[b]) * (1 + 1e-12))
+      b = i;
+  if (im[b] < 0 && b > 0)
+    b--; /* the pair's first member holds (Re, Im) in columns b, b + 1 */
+  *lre = re[b];
+  *lim = im[b];
+  for (i = 0; i < m; i++) {
+    vre[i] = vr[i * m + b];
+    vim[i] = im[b] != 0 ? vr[i * m + b + 1] : 0.0;
+  }
+  return 1;
+}
+
+/* The fastest growth rate of sc over every wave of cs's box: k = 2 pi n /
+ * L with |n_a| up to the box's sites per axis in 2D/3D (the whole zone),
+ * n = 0..N/2 on a chain of N (the rest are the same modes by symmetry);
+ * HUGE_VAL if the box cannot be built. */
+static inline double ndh_box_max_rate(const ndh_case *cs, sphstab_scene *sc)
+{
+  sphstab_sim *sim = sphstab_sim_alloc(&cs->p, cs->n, SPHSTAB_PERIODIC, NULL);
+  double L[3] = {1, 1, 1}, best = 0.0;
+  long nmax[3] = {0, 0, 0}, n[3];
+  int a, d = cs->p.dim;
+  if (sim == NULL)
+    return HUGE_VAL;
+  sphstab_sim_box(sim, L);
+  sphstab_sim_free(sim);
+  for (a = 0; a < d; a++)
+    nmax[a] = d == 1 ? (long)cs->n / 2 : (long)(L[a] / cs->p.dx) + 1;
+  for (n[0] = d == 1 ? 0 : -nmax[0]; n[0] <= nmax[0]; n[0]++)
+    for (n[1] = -nmax[1]; n[1] <= nmax[1]; n[1]++)
+      for (n[2] = -nmax[2]; n[2] <= nmax[2]; n[2]++) {
+        double th[3], g;
+        for (a = 0; a < d; a++)
+          th[a] = 2.0 * M_PI * (double)n[a] * cs->p.dx / L[a];
+        if (sphstab_growth_rate_k(sc, th, &g) == SPHSTAB_OK && g > best)
+          best = g;
+      }
+  return best;
 }
 
 #endif

@@ -28,30 +28,6 @@
 static const char *kernels[] = {"cubic", "quartic", "wendland-c2", "quintic"};
 static const double hs[] = {1.3, 1.0, 1.7};
 
-/* The eigenvalue of largest modulus of A (m x m) and its eigenvector
- * (real and imaginary parts). */
-static int leading(const double *A, size_t m, double *lre, double *lim, double *vre, double *vim)
-{
-  double a[49], re[7], im[7], vr[49];
-  size_t i, b = 0;
-  memcpy(a, A, m * m * sizeof *a);
-  if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', (lapack_int)m, a, (lapack_int)m, re, im, NULL, 1, vr,
-                    (lapack_int)m) != 0)
-    return 0;
-  for (i = 1; i < m; i++)
-    if (hypot(re[i], im[i]) > hypot(re[b], im[b]) * (1 + 1e-12))
-      b = i;
-  if (im[b] < 0 && b > 0)
-    b--; /* the pair's first member holds (Re, Im) in columns b, b + 1 */
-  *lre = re[b];
-  *lim = im[b];
-  for (i = 0; i < m; i++) {
-    vre[i] = vr[i * m + b];
-    vim[i] = im[b] != 0 ? vr[i * m + b + 1] : 0.0;
-  }
-  return 1;
-}
-
 /* Run an unstable case for nsteps steps. */
 static void grow(const ndh_case *cs, sphstab_scene *sc, const double *e, size_t nsteps,
                  const char *what)
@@ -130,32 +106,6 @@ static void stable(const ndh_case *cs, const double *vre, double lmod, size_t ns
   sphstab_sim_free(sim);
 }
 
-/* The fastest growth rate over the waves of the box (every k = 2 pi n / L
- * with |n_a| up to the box's sites per axis: the whole zone). */
-static double box_max_rate(const ndh_case *cs, sphstab_scene *sc)
-{
-  sphstab_sim *sim = sphstab_sim_alloc(&cs->p, cs->n, SPHSTAB_PERIODIC, NULL);
-  double L[3] = {1, 1, 1}, best = 0.0;
-  long nmax[3] = {0, 0, 0}, n[3];
-  int a, d = cs->p.dim;
-  if (sim == NULL)
-    return HUGE_VAL;
-  sphstab_sim_box(sim, L);
-  sphstab_sim_free(sim);
-  for (a = 0; a < d; a++)
-    nmax[a] = (long)(L[a] / cs->p.dx) + 1;
-  for (n[0] = -nmax[0]; n[0] <= nmax[0]; n[0]++)
-    for (n[1] = -nmax[1]; n[1] <= nmax[1]; n[1]++)
-      for (n[2] = -nmax[2]; n[2] <= nmax[2]; n[2]++) {
-        double th[3], g;
-        for (a = 0; a < d; a++)
-          th[a] = 2.0 * M_PI * (double)n[a] * cs->p.dx / L[a];
-        if (sphstab_growth_rate_k(sc, th, &g) == SPHSTAB_OK && g > best)
-          best = g;
-      }
-  return best;
-}
-
 /* Scan scenes of lattice L for kind 0 (unstable longitudinal), 1 (unstable
  * transverse, in tension or compression) or 2 (stable); run the first
  * found.  Round-off in the force sums of the uniform lattice (which cancel
@@ -208,7 +158,7 @@ static void scan(const char *name, sphstab_lattice lat, int dim, size_t mult, si
           }
           ndh_theta(&cs, sim, th);
           sphstab_sim_free(sim);
-          if (sphstab_amplification_k(sc, th, A, &m) != SPHSTAB_OK || !leading(A, m, &lre, &lim, vre, vim)) {
+          if (sphstab_amplification_k(sc, th, A, &m) != SPHSTAB_OK || !ndh_leading(A, m, &lre, &lim, vre, vim)) {
             sphstab_scene_free(sc);
             continue;
           }
@@ -234,7 +184,7 @@ static void scan(const char *name, sphstab_lattice lat, int dim, size_t mult, si
               sphstab_scene_free(sc);
               continue;
             }
-            tmax = log(1e8) / box_max_rate(&cs, sc);
+            tmax = log(1e8) / ndh_box_max_rate(&cs, sc);
             nsteps = (size_t)(fmin(log(1e4) / g, tmax) / cs.p.dt) + 1;
             if (g * (double)nsteps * cs.p.dt < log(20.0) || nsteps < 32) {
               sphstab_scene_free(sc);
@@ -246,7 +196,7 @@ static void scan(const char *name, sphstab_lattice lat, int dim, size_t mult, si
           } else {
             /* The run stops before a growing wave of the box (compression
              * has some: FCC pairs) reaches 1e-8 dx, as for growth. */
-            double rf = box_max_rate(&cs, sc);
+            double rf = ndh_box_max_rate(&cs, sc);
             size_t nsteps = rf > 0 ? (size_t)fmin(4000.0, log(1e8) / rf / cs.p.dt) : 4000;
             if (nsteps < 64) {
               sphstab_scene_free(sc);

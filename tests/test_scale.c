@@ -48,6 +48,33 @@ static double unif(void)
 }
 static double logu(double a, double b) { return a * pow(b / a, unif()); }
 
+/* Units of length, mass and time drawn for one scaling: powers of two
+ * 2^-480..2^480 (exact: every answer scales bit for bit) or of ten
+ * 10^-150..10^150, and their base-2 logarithms for the expected factors. */
+static void draw_units(int exact, double *L, double *M, double *T, long double *lL, long double *lM,
+                       long double *lT)
+{
+  if (exact) {
+    int il = (int)(960 * unif()) - 480, im = (int)(960 * unif()) - 480,
+        it = (int)(960 * unif()) - 480;
+    *L = ldexp(1.0, il);
+    *M = ldexp(1.0, im);
+    *T = ldexp(1.0, it);
+    *lL = il;
+    *lM = im;
+    *lT = it;
+  } else {
+    double el = floor(300 * unif()) - 150, em = floor(300 * unif()) - 150,
+           et = floor(300 * unif()) - 150;
+    *L = pow(10.0, el);
+    *M = pow(10.0, em);
+    *T = pow(10.0, et);
+    *lL = log2l((long double)*L);
+    *lM = log2l((long double)*M);
+    *lT = log2l((long double)*T);
+  }
+}
+
 /* A random scene in ordinary units (strain in +-0.1, h/dx in 0.6..4). */
 static sphstab_params random_scene(size_t i)
 {
@@ -240,25 +267,7 @@ static void test_scaling(int exact)
       check_true(0, "scene %zu: base scene plans (%d)", i, a.st_alloc);
       continue;
     }
-    if (exact) {
-      int il = (int)(960 * unif()) - 480, im = (int)(960 * unif()) - 480,
-          it = (int)(960 * unif()) - 480;
-      L = ldexp(1.0, il);
-      M = ldexp(1.0, im);
-      T = ldexp(1.0, it);
-      lL = il;
-      lM = im;
-      lT = it;
-    } else {
-      double el = floor(300 * unif()) - 150, em = floor(300 * unif()) - 150,
-             et = floor(300 * unif()) - 150;
-      L = pow(10.0, el);
-      M = pow(10.0, em);
-      T = pow(10.0, et);
-      lL = log2l((long double)L);
-      lM = log2l((long double)M);
-      lT = log2l((long double)T);
-    }
+    draw_units(exact, &L, &M, &T, &lL, &lM, &lT);
     q = scaled(&p, L, M, T);
     /* Scaled inputs outside the range of a double are not a scene. */
     if (!(isfinite(q.bulk_modulus) && q.bulk_modulus > 0 && isfinite(q.rho0) && q.rho0 > 0 &&
@@ -536,25 +545,7 @@ static void test_scaling_nd(int exact, const sphstab_params *p, const nd_answers
       continue; /* not used, or a failure of the base scenes' test */
     for (tries = 0; tries < 16; tries++) {
       double L, M, T;
-      if (exact) {
-        int il = (int)(960 * unif()) - 480, im = (int)(960 * unif()) - 480,
-            it = (int)(960 * unif()) - 480;
-        L = ldexp(1.0, il);
-        M = ldexp(1.0, im);
-        T = ldexp(1.0, it);
-        lL = il;
-        lM = im;
-        lT = it;
-      } else {
-        double el = floor(300 * unif()) - 150, em = floor(300 * unif()) - 150,
-               et = floor(300 * unif()) - 150;
-        L = pow(10.0, el);
-        M = pow(10.0, em);
-        T = pow(10.0, et);
-        lL = log2l((long double)L);
-        lM = log2l((long double)M);
-        lT = log2l((long double)T);
-      }
+      draw_units(exact, &L, &M, &T, &lL, &lM, &lT);
       q = nd_scaled(&p[i], L, M, T);
       if (nd_inputs_ok(&q))
         break;

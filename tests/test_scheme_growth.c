@@ -42,7 +42,7 @@
  *
  * Tiers (the scans of one class on one lattice cost from 0.01 s to 56 s:
  * the FCC scan of the per-particle artificial stress with viscosity finds
- * its case late, after many 3D scenes whose every wave box_max_rate
+ * its case late, after many 3D scenes whose every wave ndh_box_max_rate
  * evaluates):
  *   (none)      make test: for each integrator every class on the chain
  *               and the square lattice, on FCC one class (fcc_class: a
@@ -87,55 +87,6 @@ static schh_scheme scheme_class(size_t cls, sphstab_integrator integ)
 static const char *class_name[] = {"plain", "particle AS + viscosity", "frozen AS + XSPH",
                                    "Tait P_b + XSPH"};
 static const char *integ_name[] = {"leapfrog", "KDK", "PEC"};
-
-/* The fastest growth rate over every wave of the box. */
-static double box_max_rate(const ndh_case *cs, sphstab_scene *sc)
-{
-  sphstab_sim *sim = sphstab_sim_alloc(&cs->p, cs->n, SPHSTAB_PERIODIC, NULL);
-  double L[3] = {1, 1, 1}, best = 0.0;
-  long nmax[3] = {0, 0, 0}, n[3];
-  int a, d = cs->p.dim;
-  if (sim == NULL)
-    return HUGE_VAL;
-  sphstab_sim_box(sim, L);
-  sphstab_sim_free(sim);
-  for (a = 0; a < d; a++)
-    nmax[a] = d == 1 ? (long)cs->n / 2 : (long)(L[a] / cs->p.dx) + 1;
-  for (n[0] = d == 1 ? 0 : -nmax[0]; n[0] <= nmax[0]; n[0]++)
-    for (n[1] = -nmax[1]; n[1] <= nmax[1]; n[1]++)
-      for (n[2] = -nmax[2]; n[2] <= nmax[2]; n[2]++) {
-        double th[3], g;
-        for (a = 0; a < d; a++)
-          th[a] = 2.0 * M_PI * (double)n[a] * cs->p.dx / L[a];
-        if (sphstab_growth_rate_k(sc, th, &g) == SPHSTAB_OK && g > best)
-          best = g;
-      }
-  return best;
-}
-
-/* The eigenvalue of largest modulus of A (m x m) and its eigenvector (real
- * and imaginary parts); 0 if LAPACK fails. */
-static int leading(const double *A, size_t m, double *lre, double *lim, double *vre, double *vim)
-{
-  double a[196], re[14], im[14], vr[196];
-  size_t i, b = 0;
-  memcpy(a, A, m * m * sizeof *a);
-  if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', (lapack_int)m, a, (lapack_int)m, re, im, NULL, 1, vr,
-                    (lapack_int)m) != 0)
-    return 0;
-  for (i = 1; i < m; i++)
-    if (hypot(re[i], im[i]) > hypot(re[b], im[b]) * (1 + 1e-12))
-      b = i;
-  if (im[b] < 0 && b > 0)
-    b--; /* the pair's first member holds (Re, Im) in columns b, b + 1 */
-  *lre = re[b];
-  *lim = im[b];
-  for (i = 0; i < m; i++) {
-    vre[i] = vr[i * m + b];
-    vim[i] = im[b] != 0 ? vr[i * m + b + 1] : 0.0;
-  }
-  return 1;
-}
 
 /* The projection of the positions on the wave along e. */
 static double projection(const sphstab_sim *sim, const ndh_case *cs, const double *e)
@@ -243,12 +194,12 @@ static void scan_unstable(int il, size_t cls, sphstab_integrator integ)
             ndh_theta(&cs, sim, th);
             sphstab_sim_free(sim);
             if (sphstab_amplification_k(sc, th, A, &m) != SPHSTAB_OK ||
-                !leading(A, m, &lre, &lim, vre, vim) || lim != 0 || !(lre > 1 + 1e-6) ||
+                !ndh_leading(A, m, &lre, &lim, vre, vim) || lim != 0 || !(lre > 1 + 1e-6) ||
                 sphstab_growth_rate_k(sc, th, &g) != SPHSTAB_OK || !(g > 0)) {
               sphstab_scene_free(sc);
               continue;
             }
-            tmax = log(1e8) / box_max_rate(&cs, sc);
+            tmax = log(1e8) / ndh_box_max_rate(&cs, sc);
             nsteps = (size_t)(fmin(log(1e4) / g, tmax) / cs.p.dt) + 1;
             /* A clearly growing mode (rate >= 0.01 c/dx: a slower one needs
              * 1e5 steps and its fit's relative error grows as 1/rate). */
@@ -293,7 +244,7 @@ static void every_dt(sphstab_integrator integ)
       continue;
     check_int(sphstab_growth_rate(sc, M_PI, &g), SPHSTAB_OK, "growth_rate");
     check_true(g > 0.0, "%s at c dt/dx %g: the analysis says it grows", integ_name[integ], cdt[i]);
-    tmax = log(1e8) / box_max_rate(&cs, sc);
+    tmax = log(1e8) / ndh_box_max_rate(&cs, sc);
     nsteps = (size_t)(fmin(log(1e4) / g, tmax) / cs.p.dt) + 1;
     snprintf(what, sizeof what, "chain %s, 2 dx mode in tension, c dt/dx %g", integ_name[integ], cdt[i]);
     if (g > 0.0)
@@ -375,8 +326,8 @@ static void stable(sphstab_integrator integ)
           }
           ndh_theta(&cs, sim, th);
           if (sphstab_amplification_k(sc, th, A, &m) != SPHSTAB_OK ||
-              !leading(A, m, &lre, &lim, vre, vim) || (lmod = hypot(lre, lim)) > 1.0 ||
-              lmod < 0.99 || fabs(lim) < 1e-3 * lmod || box_max_rate(&cs, sc) > 0.0) {
+              !ndh_leading(A, m, &lre, &lim, vre, vim) || (lmod = hypot(lre, lim)) > 1.0 ||
+              lmod < 0.99 || fabs(lim) < 1e-3 * lmod || ndh_box_max_rate(&cs, sc) > 0.0) {
             sphstab_scene_free(sc);
             sphstab_sim_free(sim);
             continue;
