@@ -45,7 +45,7 @@ static void list_kernels(void)
 }
 
 /* Everything after the options: 0, or the exit status after a message. */
-static int run(const options *o)
+static int run(options *o)
 {
   cell *cells;
   task_result res;
@@ -71,6 +71,7 @@ static int run(const options *o)
   nthr = map_threads(o);
   if ((st = map_check_work(o, nthr)) != 0)
     return st;
+  (void)map_plan_grid(o); /* out of memory: each cell computes its point */
   cells = (cell *)calloc((size_t)(o->nx * o->ny), sizeof *cells);
   if (cells == NULL) {
     fprintf(stderr, "stability_map: out of memory for %ld cells\n", o->nx * o->ny);

@@ -44,7 +44,30 @@ static double grid_point(double lo, double hi, long i, long n)
   return fabs(r - g) <= 4.0 * DBL_EPSILON * fabs(g) ? r : g;
 }
 
-double map_x(const options *o, long ix) { return grid_point(o->x0, o->x1, ix, o->nx); }
+int map_plan_grid(options *o)
+{
+  long i;
+  free(o->xs);
+  free(o->ys);
+  o->xs = (double *)malloc((size_t)o->nx * sizeof *o->xs);
+  o->ys = (double *)malloc((size_t)o->ny * sizeof *o->ys);
+  if (o->xs == NULL || o->ys == NULL) {
+    free(o->xs);
+    free(o->ys);
+    o->xs = o->ys = NULL;
+    return -1;
+  }
+  for (i = 0; i < o->nx; i++)
+    o->xs[i] = grid_point(o->x0, o->x1, i, o->nx);
+  for (i = 0; i < o->ny; i++)
+    o->ys[i] = grid_point(o->y0, o->y1, i, o->ny);
+  return 0;
+}
+
+double map_x(const options *o, long ix)
+{
+  return o->xs != NULL ? o->xs[ix] : grid_point(o->x0, o->x1, ix, o->nx);
+}
 
 double map_hdx(const options *o, long ix)
 {
@@ -53,7 +76,7 @@ double map_hdx(const options *o, long ix)
 
 double map_y(const options *o, long iy)
 {
-  double y = grid_point(o->y0, o->y1, iy, o->ny);
+  double y = o->ys != NULL ? o->ys[iy] : grid_point(o->y0, o->y1, iy, o->ny);
   return map_y_in_pi(o) ? M_PI * y : y; /* theta/pi = 1 gives M_PI exactly */
 }
 

@@ -106,6 +106,7 @@ typedef struct {
   long nx;
   double y0, y1; /* strain range, or theta/pi range */
   long ny;
+  double *xs, *ys;  /* the grid's points, once (map_plan_grid; owned; NULL: per call) */
   double at_strain;      /* the strain of theta and kernel maps and of the report */
   long threads;          /* 0: automatic */
   int timing;            /* report the compute time on stderr */
@@ -182,8 +183,8 @@ int map_kernel_option(const char *opt, const char *arg, size_t *k, sphstab_kerne
 /* Parse argv into o; 0 on success (o->action says what to do), 2 (with a
  * message on stderr) on error. */
 int map_parse_options(int argc, char **argv, options *o);
-/* Free what the options own (a gaussian-C kernel); after a failed parse
- * there is nothing left to free. */
+/* Free what the options own (a gaussian-C kernel, the planned grid);
+ * after a failed parse there is nothing left to free. */
 void map_free_options(options *o);
 /* The --help text; 0, or -1 on a write error. */
 int map_usage(FILE *f);
@@ -191,6 +192,10 @@ int map_usage(FILE *f);
 int map_fail_option(const char *opt, const char *arg, const char *why);
 
 /* compute.c (the grid) */
+/* The grid's points of o, computed once into o->xs and o->ys, so that a
+ * cell reads its h/dx and strain instead of rounding them again; 0, or -1
+ * (out of memory; the grid is then computed per call). */
+int map_plan_grid(options *o);
 double map_hdx(const options *o, long ix);
 double map_x(const options *o, long ix); /* the column's value: h/dx, or theta/pi of a zone map */
 double map_y(const options *o, long iy); /* strain, or theta in radians */

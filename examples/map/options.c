@@ -382,4 +382,7 @@ void map_free_options(options *o)
 {
   sphstab_kernel_free(o->gaussian);
   o->gaussian = NULL;
+  free(o->xs);
+  free(o->ys);
+  o->xs = o->ys = NULL;
 }
