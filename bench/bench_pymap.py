@@ -80,10 +80,17 @@ def main(argv):
     # the addresses computed once (sphstab/_maps.py, _rows).  It is a fixed
     # cost per row, so the ratio falls as rows get longer or scenes dearer.
     print("")
-    print("The difference, %.1f us a row of %d modes against C's %.1f us a row, is the binding's own cost "
-          "(four calls through ctypes a row, bound once, with the addresses computed once; the shared "
-          "library against C's static link): fixed per row, so the ratio falls as rows get longer or "
-          "scenes dearer." % ((mp - mc) / N * 1e6, N, mc / N * 1e6))
+    if mp >= mc:
+        print("The difference, %.1f us a row of %d modes against C's %.1f us a row, is the binding's own cost "
+              "(four calls through ctypes a row, bound once, with the addresses computed once; the shared "
+              "library against C's static link): fixed per row, so the ratio falls as rows get longer or "
+              "scenes dearer." % ((mp - mc) / N * 1e6, N, mc / N * 1e6))
+    else:
+        # The binding cannot be faster than the same calls from C: a median
+        # below C's is the noise of this machine (compare the minima).
+        print("Python's median is below C's in this run (%.1f us a row against %.1f): the noise of a shared "
+              "machine, since both make the same library calls; the minima, %.4g s and %.4g s, are the "
+              "better comparison here." % (mp / N * 1e6, mc / N * 1e6, min(t_py), min(t_c)))
     return 0 if same else 1
 
 
