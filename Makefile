@@ -58,8 +58,15 @@ endif
 ALL_CFLAGS := $(WARN) -Iinclude -Ilib $(PKG_CFLAGS) $(CFLAGS) -MMD -MP
 LIBS := $(PKG_LIBS) -lm
 
-LIB_SRC := $(wildcard lib/*.c)
-LIB_OBJ := $(LIB_SRC:lib/%.c=$(B)/lib/%.o)
+# lib/ is built in floors, lowest first (README.md, "Layout"): a floor uses
+# only the floors below it, and the folders of one floor (joined by commas)
+# stand beside each other.  Each object is named folder__file.o, so that
+# mk/layers.sh can tell the floors apart in the archive; the archive is not
+# kept when the check fails.
+LAYERS := core kernel scheme plan analysis,sim bridge map
+LIB_SRC := $(wildcard lib/*/*.c)
+lib_obj = $(B)/lib/$(subst /,__,$(patsubst lib/%.c,%,$(1))).o
+LIB_OBJ := $(foreach s,$(LIB_SRC),$(call lib_obj,$(s)))
 STATIC := $(B)/libsphstab.a
 SHARED := $(B)/libsphstab.so.$(VERSION)
 
@@ -72,13 +79,17 @@ EXAMPLE_BIN := $(EXAMPLE_SRC:examples/%.c=$(B)/examples/%)
 lib: $(STATIC) $(SHARED)
 examples: $(EXAMPLE_BIN)
 
-$(B)/lib/%.o: lib/%.c
-	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -fPIC -c $< -o $@
+define lib_rule
+$(call lib_obj,$(1)): $(1)
+	@mkdir -p $$(@D)
+	$$(CC) $$(ALL_CFLAGS) -fPIC -c $$< -o $$@
+endef
+$(foreach s,$(LIB_SRC),$(eval $(call lib_rule,$(s))))
 
-$(STATIC): $(LIB_OBJ)
+$(STATIC): $(LIB_OBJ) mk/layers.sh
 	@rm -f $@
-	$(AR) rcs $@ $^
+	$(AR) rcs $@ $(LIB_OBJ)
+	@sh mk/layers.sh $@ $(LAYERS) || { rm -f $@; exit 1; }
 
 $(SHARED): $(LIB_OBJ)
 	$(CC) -shared -Wl,-soname,libsphstab.so.$(SOVERSION) $(LDFLAGS) -o $@ $^ $(LIBS)

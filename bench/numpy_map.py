@@ -15,7 +15,7 @@ paper form, neighbour density, dx = m = K = 1, rho0 = 1.01, alpha = 0.5,
 epsilon = 0.01, dt = 0.1.  The formulas are those of docs/theory.md
 section 4, vectorised over theta (one array operation per shell), with
 1 - cos = 2 sin^2 (no cancellation near theta = 0), and the roots of the
-quadratic in the cancellation-free form of lib/amplify.c (ordinary dt).
+quadratic in the cancellation-free form of lib/analysis/amplify.c (ordinary dt).
 """
 import sys
 import time
@@ -72,7 +72,7 @@ def row(hdx, theta):
     B = 1.0 + beta
     D = sdt2 + beta * beta
     q = np.sqrt(np.abs(D))
-    # |lambda_max| - 1 without cancellation (lib/amplify.c, B >= 0 here).
+    # |lambda_max| - 1 without cancellation (lib/analysis/amplify.c, B >= 0 here).
     dm = np.where(beta >= 0, beta + q, sdt2 / np.where(q - beta > 0, q - beta, 1.0))
     real = np.log1p(dm) / dt
     cplx = 0.5 * np.log1p(-rdt) / dt

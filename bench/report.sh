@@ -197,7 +197,7 @@ of \`sphstab_growth_rate\` on theta = pi i / M; *scan-LAPACKE M*: the same
 scan with the eigenvalues of the matrix of \`sphstab_amplification\` from
 \`LAPACKE_dgeev\` (3x3 for continuity density); *max_growth*: the library's
 search (grid of 32 (n + 1) angles, Brent refinement of every local maximum,
-and of the instability bands, see lib/search.c).
+and of the instability bands, see lib/analysis/search.c).
 
 How to read it.  At an interior maximum a scan converges like the square
 of its spacing, a factor 16 in error for every 4x in points and time.  The
@@ -354,7 +354,7 @@ list's rebuild threshold, so the timed steps do not rebuild the neighbour
 list (counted below).  Each cell steps about 1e6 list pairs x steps.  *list
 pairs per particle*: the half list holds the pairs closer than
 kappa h + dx/4, floor(kappa h/dx + 1/4) per particle on these chains (from
-the list's rule in lib/sim.c: the API does not expose the list), in brackets
+the list's rule in lib/sim/sim.c: the API does not expose the list), in brackets
 the shells inside the support (\`sphstab_scene_shells\`); the last column is
 1e9 / (particle-steps per second x list pairs per particle).
 

@@ -33,7 +33,7 @@ valgrind: $(TEST_PROGS)
 	@B=$(B) SPHSTAB_TEST_QUICK=1 sh tests/run.sh -w "$(VALGRIND) $(VALGRIND_FLAGS)" $(TEST_PROGS)
 
 # Static analysis.  The sources are checked as the build compiles them.
-QUALITY_SRC := $(wildcard lib/*.c) $(wildcard tests/*.c) $(wildcard examples/*.c) $(wildcard bench/*.c)
+QUALITY_SRC := $(wildcard lib/*/*.c) $(wildcard tests/*.c) $(wildcard examples/*.c) $(wildcard bench/*.c)
 CPPCHECK_FLAGS := --enable=warning,style,performance,portability --std=c99 --error-exitcode=1 \
                   --inline-suppr --quiet --suppressions-list=mk/cppcheck.supp \
                   -Iinclude -Ilib -Itests

@@ -39,7 +39,7 @@ typedef struct {
 } ndh_case;
 
 /* The smallest even n (a multiple of `mult`) whose box holds the reach
- * kappa h + dx/4 in less than half of every edge (lib/lattice.h's cells:
+ * kappa h + dx/4 in less than half of every edge (lib/kernel/lattice.h's cells:
  * square 1 x 1, hexagonal 1 x sqrt 3, cubic 1, BCC 2/sqrt 3, FCC sqrt 2). */
 static inline size_t ndh_cells(const sphstab_params *p, size_t mult)
 {

@@ -15,11 +15,11 @@
  *   - its own lattice table (primitive vectors of THEORY-ND section 1, the
  *     orientation of include/sphstab/analysis.h), its own neighbour list by
  *     brute force over an index box n_1 a_1 + n_2 a_2 + n_3 a_3, and its own
- *     point groups and reciprocal bases; nothing from lib/lattice.c;
+ *     point groups and reciprocal bases; nothing from lib/kernel/lattice.c;
  *   - its own kernels in long double from closed forms written here (the
  *     B-splines as sums of truncated powers, the Wendland functions as
  *     (1 - q/2)^a P(q) differentiated by the product rule, the Gaussian
- *     renormalised over its truncated support as lib/kernel.c's table is),
+ *     renormalised over its truncated support as lib/kernel/kernel.c's table is),
  *     with the normalisations C_d as exact expressions; test_oracle_nd.c
  *     checks them by quadrature and finite differences;
  *   - the uniform density, stress, sound speed, F0, q, nu, the lattice sums

@@ -122,7 +122,7 @@ static inline int ox_init(ox_scene *o, const sphstab_params *p, int nmax)
  *
  * Error model.  The library forms s = aK K + aP P from sums of n terms
  * (rotation recurrence restarted every 16 shells, relative error about
- * (16 + 4) eps of the sum of absolute values, see lib/linear.c) and
+ * (16 + 4) eps of the sum of absolute values, see lib/analysis/linear.c) and
  * coefficients aK, aP with relative error a few eps plus 4 erho (rho^2 and
  * rho^4 enter them); T enters aK and, through b, aP with absolute error dT.
  * So, with kabs = sum |W''_j| (1 - cos j theta) and pabs the same for P,

@@ -7,8 +7,8 @@
 
 /*
  * Every case here gave a silent wrong answer or a self-contradiction
- * before the scene computed in its own units (lib/scene.c) and the roots
- * handled every dt (lib/amplify.c).  Expected values are the unscaled
+ * before the scene computed in its own units (lib/plan/scene.c) and the roots
+ * handled every dt (lib/analysis/amplify.c).  Expected values are the unscaled
  * scene's, scaled by hand: the analysis is invariant under a change of
  * units, so the verdict is the same and s scales as 1/time^2.
  */

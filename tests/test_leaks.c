@@ -159,7 +159,7 @@ static void test_scene_alloc(void)
  * sphstab_cell_eval (map.h: "It allocates nothing"), counted: after the
  * scene is planned and one warm-up search has filled its lazily planned
  * grid, not one malloc or calloc may be called.  realloc is not wrapped:
- * only the integrator (lib/sim.c, lib/sim_nd.c) calls it (nm -u
+ * only the integrator (lib/sim/sim.c, lib/sim/sim_nd.c) calls it (nm -u
  * build/libsphstab.a), and GSL's and LAPACKE's own allocations are not seen
  * (the library calls only LAPACKE's _work forms here and GSL's minimiser on
  * the stack).  The 1D searches are documented as allocation-free too

@@ -141,7 +141,7 @@ static void test_kernels(void)
         want[0] = ond_norm(k, d) * f[0] / hd;
         want[1] = ond_norm(k, d) * f[1] / (hd * h);
         want[2] = ond_norm(k, d) * f[2] / (hd * h * h);
-        /* A few ulp of the largest value on the support (lib/kernel.c's
+        /* A few ulp of the largest value on the support (lib/kernel/kernel.c's
          * stated accuracy): 64 eps of the W'' scale C_d / h^(d+2) times 10
          * covers max |f| <= 1, |f'| <= 2, |f''| <= 15 of these kernels. */
         wmax = 10 * (double)(ond_norm(k, d) / (hd * h * h) + ond_norm(k, d) / hd);

@@ -4,7 +4,9 @@
 #include <lapacke.h>
 
 #include "check.h"
-#include "nd.h" /* white-box: the remedy plan */
+#include "analysis/linear.h" /* white-box: the remedy plan */
+#include "analysis/nd.h"
+#include "plan/scene.h"
 #include "oracle_remedies.h"
 
 /*

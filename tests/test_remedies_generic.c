@@ -2,12 +2,13 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "nd.h" /* white-box: sphstab__scene_alloc_generic, the generic round-off bound */
+#include "analysis/nd.h" /* white-box: the generic round-off bound */
+#include "plan/scene.h" /* white-box: sphstab__scene_alloc_generic */
 #include "sphstab.h"
 
 /*
  * As tests/test_generic1d.c, for the remedies and the integrators: the two
- * paths of the library (lib/linear.c and amplify.c on the shells, and
+ * paths of the library (lib/analysis/linear.c and amplify.c on the shells, and
  * lib/nd_*.c on the neighbour table) compute the same analysis with
  * different roundings.  Tolerances, as there: s to twice the sum of both
  * round-off bounds; matrix entries to 8 dt ds + 64 eps; eigenvalues and

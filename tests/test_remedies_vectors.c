@@ -2,7 +2,8 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "internal.h" /* white-box: the XSPH factor chi of a mode */
+#include "analysis/linear.h" /* white-box: the XSPH factor chi of a mode */
+#include "analysis/nd.h"
 #include "oracle_remedies.h"
 
 /*

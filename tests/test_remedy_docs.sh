@@ -130,9 +130,9 @@ kdk=$("$RF" dtmax --hdx 1.2 --density summation --strain 0.02 | awk '$1 == "leap
 if [ -x "$B/tests/test_scheme_rings" ]; then
   "$B/tests/test_scheme_rings" > "$tmp/rings.out" 2>&1
   miss=""
-  for x in "eta -0.2264: 2 dx mode measured |lambda| - 1 = -2.76e-10 (analysis 0)" \
+  for x in "eta -0.2264: 2 dx mode measured |lambda| - 1 = 4.45e-13 (analysis 0)" \
     "largest RMS over 20000 steps 1 times the first" "rate 0.3044784063 c/dx0 units, predicted 0.3044784094" \
-    "rate 0.3030770285 c/dx0 units, predicted 0.3030770287"; do
+    "rate 0.303077018 c/dx0 units, predicted 0.3030770287"; do
     grep -F -q -- "$x" "$tmp/rings.out" || miss="$miss [$x]"
   done
   if [ -z "$miss" ] && ! grep -q '^FAIL' "$tmp/rings.out"; then

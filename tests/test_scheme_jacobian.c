@@ -40,7 +40,7 @@
  * either, to SAME_TOL = 1e-12 of ||A|| (measured: exactly 0; they are
  * computed by the same operations but a term (R_I + R_J) f^n = 0 added to
  * each pair factor).  The analysis builds a scene with a remedy by the
- * general scheme matrix (lib/schemes.c) and one without it by the
+ * general scheme matrix (lib/scheme/integrators.c) and one without it by the
  * leapfrog's own expressions, so an inert artificial stress can leave the
  * matrices different by round-off (measured up to 1.8e-17 of ||A||, 2D/3D
  * with continuity density): a difference of at most SAME_TOL of ||A|| is

@@ -28,8 +28,13 @@
  *    beyond the limit the 2 dx eigenmode (sphstab_sim_set_eigenmode at
  *    1e-10 dx) grows at sphstab_growth_rate to 1e-6, and noise of 1e-9 dx
  *    on every particle grows by 1e3 within twice the time the fastest rate
- *    predicts; inside it the 2 dx mode (started as x = a (-1)^i, v = 0:
- *    at theta = pi the density decouples) oscillates: under the leapfrog
+ *    predicts; inside it the 2 dx mode (started as x = a (-1)^i, v = 0,
+ *    a = 1e-7 dx: at theta = pi the density decouples, and the mode's
+ *    symmetry cancels the quadratic terms, so the amplitude can be large
+ *    enough that the stress's rounding, a few eps |sigma| against a
+ *    perturbation of about |sigma' rho| a / dx, stays near 1e-9 of it;
+ *    at 1e-10 dx the fit's |lambda| - 1 was that rounding, -2.8e-10 or
+ *    +1.4e-9 with two equally accurate roundings of the EOS) oscillates: under the leapfrog
  *    with the recurrence fit's |lambda| <= 1 + 1e-9 and within 1e-6 of the
  *    analysis', and the same noise stays within 10 times its initial RMS
  *    over 20000 steps.  Under PEC the same mode grows slowly, as the
@@ -182,7 +187,7 @@ static double two_dx_lambda(const sphstab_params *p, size_t first, double *want)
   check_int(sphstab_eigenvalues(sc, M_PI, re, im, &m), SPHSTAB_OK, "eigenvalues");
   *want = hypot(re[0], im[0]);
   for (i = 0; i < NPART; i++)
-    x[i] = (i % 2 ? -1e-10 : 1e-10) * p->dx;
+    x[i] = (i % 2 ? -1e-7 : 1e-7) * p->dx;
   sphstab_sim_set_state(sim, x, NULL);
   check_int(sphstab_sim_record(sim, 4000, SPHSTAB_RECORD_MODE_POSITION, NPART / 2, rec, &i), SPHSTAB_OK,
             "record");

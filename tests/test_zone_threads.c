@@ -2,7 +2,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "internal.h" /* sphstab__parallel */
+#include "core/parallel.h" /* sphstab__parallel */
 #include "scenes.h"
 #include "sphstab.h"
 

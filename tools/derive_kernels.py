@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Derive the kernel closed forms used in lib/kernel.c with sympy.
+"""Derive the kernel closed forms used in lib/kernel/kernel.c with sympy.
 
 Run: python3 tools/derive_kernels.py
 Prints, for each kernel, f' and f'' factored, the normalisations C_d from

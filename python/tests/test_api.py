@@ -177,7 +177,7 @@ with Test("exceptions: each status code provoked, with the library's message and
              has(K["SPHSTAB_ENOTSUP"]))
     t.raises(sphstab.NotSupportedError, lambda: sc2.long_wave_speed(), "long_wave_speed in 2D")
     t.raises(ValueError, lambda: sc2.growth_rate([0.1, 0.2, 0.3]), "theta of the wrong width in 2D")
-    # ENOCONV: no window of ln|a| is straight to 0.01 RMS (lib/fit.c): ln a =
+    # ENOCONV: no window of ln|a| is straight to 0.01 RMS (lib/sim/fit.c): ln a =
     # 0.05 i^2 has an RMS residual of 0.05 L^2 / sqrt(180) = 0.24 over every
     # window of the shortest allowed length L = 8.
     t.raises(sphstab.NoConvergenceError, lambda: sphstab.fit_growth(np.exp(0.05 * np.arange(40.0) ** 2), 0.1),

@@ -1,0 +1,361 @@
+/* nd_linear.c: the generic linearisation: lattice sums t(k), T(k), V(k) and the mode's S = M and R, diagonalised together where they commute. */
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#include "analysis/nd.h"
+#include "core/eig.h"
+#include "core/num.h"
+
+/*
+ * docs/theory.md, the 2D/3D section: with G_j = W'_j x_j / r_j,
+ * H_j = W''_j xh xh^T + (W'_j / r_j)(I - xh xh^T) and
+ * V_j = (W'_j / r_j) x_j x_j^T / (r_j^2 + epsilon h^2),
+ *
+ *   t(k) = sum_j sin(k.x_j) G_j,  T(k) = sum_j (1 - cos k.x_j) H_j,
+ *   V(k) = sum_j (cos k.x_j - 1) V_j,
+ *   M = m F0 T + m q t delta^T,  R = (m nu / rho^2) V,  nu = alpha rho c h,
+ *
+ * delta the density response (drho = i delta.u): m t for summation and
+ * continuity, -(rho^2 / m) sin(theta) for the chain's neighbour volume.
+ * Each sum runs over the half table and doubles (every term is even in
+ * x_j).  Method: 1 - cos phi = 2 sin^2(phi/2) and sin phi = 2 sin(phi/2)
+ * cos(phi/2), one sin and cos per neighbour, so nothing cancels as k -> 0.
+ * Accuracy: a few eps of the sums of magnitudes, and the rounding of the
+ * phase k.x_j itself (4 eps sum_a |theta_a x_ja|: it dominates the error of
+ * a sine that should vanish), which kabs and tabs carry for the round-off
+ * rule (the bound of an eigenvalue of M is
+ * sphstab__zero_tol(n) (|aT| kabs + |aq| tabs |delta|-scale), the 1D rule
+ * with the table in place of the shells).
+ */
+
+/* The phase phi = k.x_j of a table entry with offset e (in units of dx) at
+ * the mode theta: *pa = sum |theta_a e_a| (its rounding scale), *vers =
+ * 2 (1 - cos phi) and *sn = 2 sin phi (both signs of x_j), from sin and cos
+ * of phi / 2, without cancellation at small phi. */
+static inline void entry_phase(int d, const double *theta, const double *e, double *pa,
+                               double *vers, double *sn)
+{
+  double ph = 0.0, sa, ca;
+  int a;
+  *pa = 0.0;
+  for (a = 0; a < d; a++) {
+    ph += theta[a] * e[a];
+    *pa += fabs(theta[a] * e[a]);
+  }
+  sa = sin(0.5 * ph);
+  ca = cos(0.5 * ph);
+  *vers = 4.0 * sa * sa;
+  *sn = 4.0 * sa * ca;
+}
+
+/* The remedy sums of x at theta: a second pass over the table (the same
+ * phases), so that the sums of the earlier versions keep their
+ * arithmetic. */
+static void kxsums_eval(const sphstab_scene *s, const double *theta, sphstab__kxsums *x)
+{
+  const sphstab__ndplan *nd = s->nd;
+  size_t j;
+  int d = nd->d, a, p;
+  memset(x, 0, sizeof *x);
+  for (j = 0; j < nd->nnb; j++) {
+    const sphstab__nb *nb = &nd->nb[j];
+    double pa, vers, sn;
+    entry_phase(d, theta, nb->e, &pa, &vers, &sn);
+    if (nd->nba != NULL) {
+      const sphstab__nbas *na = &nd->nba[j];
+      for (a = 0; a < d; a++)
+        x->tA[a] += sn * na->G[a];
+      for (p = 0; p < 6; p++)
+        x->TA[p] += vers * na->H[p];
+      x->kabsA += vers * na->habs;
+      x->tabsA += fabs(sn) * na->gabs;
+      x->terrA += 8.0 * DBL_EPSILON * pa * na->gabs;
+      x->kerrA += 4.0 * DBL_EPSILON * pa * fabs(sn) * na->habs;
+    }
+    x->xs += vers * nb->w;
+  }
+}
+
+void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__ksums *out,
+                         sphstab__kxsums *x)
+{
+  const sphstab__ndplan *nd = s->nd;
+  size_t j;
+  int d = nd->d, a, p;
+  memset(out, 0, sizeof *out);
+  for (j = 0; j < nd->nnb; j++) {
+    const sphstab__nb *nb = &nd->nb[j];
+    double pa, vers, sn;
+    entry_phase(d, theta, nb->e, &pa, &vers, &sn);
+    for (a = 0; a < d; a++)
+      out->t[a] += sn * nb->G[a];
+    for (p = 0; p < 6; p++) {
+      out->T[p] += vers * nb->H[p];
+      out->V[p] -= vers * nb->V[p];
+    }
+    out->kabs += vers * nb->habs;
+    out->tabs += fabs(sn) * nb->gabs;
+    /* The phase itself is rounded to about 4 eps pa, which moves 2 sin phi
+     * by twice that and 2 (1 - cos phi) by 2 |sin phi| times that.  Where
+     * sin(k.x_j) should vanish (zone-boundary modes), t is this noise, and
+     * the round-off rule must see it. */
+    out->terr += 8.0 * DBL_EPSILON * pa * nb->gabs;
+    out->kerr += 4.0 * DBL_EPSILON * pa * fabs(sn) * nb->habs;
+  }
+  for (j = 0; j < nd->nfirst; j++) {
+    double ph = 0.0, sa;
+    for (a = 0; a < d; a++)
+      ph += theta[a] * nd->first[j][a];
+    sa = sin(0.5 * ph);
+    out->phi += 2.0 * sa * sa;
+  }
+  out->phi /= (double)(nd->nfirst > 0 ? nd->nfirst : 1);
+  out->sx = sin(theta[0]);
+  out->sxerr = 4.0 * DBL_EPSILON * fabs(theta[0]);
+  if (s->remedy && x != NULL)
+    kxsums_eval(s, theta, x);
+}
+
+
+/* Q^T A Q for symmetric A (n x n). */
+static void congruence(int n, const double *A, const double *Q, double *out)
+{
+  int i, j, k, l;
+  for (i = 0; i < n; i++)
+    for (j = 0; j < n; j++) {
+      double sum = 0.0;
+      for (k = 0; k < n; k++)
+        for (l = 0; l < n; l++)
+          sum += Q[k * n + i] * A[k * n + l] * Q[l * n + j];
+      out[i * n + j] = sum;
+    }
+}
+
+static double frobenius(int n, const double *A)
+{
+  double sum = 0.0;
+  int i;
+  for (i = 0; i < n * n; i++)
+    sum += A[i] * A[i];
+  return sqrt(sum);
+}
+
+/* After M's decomposition: rotate within M's (near-)degenerate clusters
+ * so that R is diagonal there, and decide whether R is diagonal in the
+ * result (to 64 eps of its norm): then M and R commute and each column of
+ * Q is a mode with (m_i, r_i). */
+static void commute(sphstab__mode *md)
+{
+  int n = md->d, i, j, k, lo;
+  double Rq[9], nR = frobenius(n, md->R), nM = frobenius(n, md->M), off = 0.0;
+  double gap = fmax(md->tol, 64.0 * DBL_EPSILON * nM);
+  congruence(n, md->R, md->Q, Rq);
+  for (lo = 0; lo < n;) {
+    int hi = lo + 1, m;
+    while (hi < n && md->lam[hi] - md->lam[hi - 1] <= gap)
+      hi++;
+    m = hi - lo;
+    if (m > 1) {
+      /* Diagonalise the m x m block of R and rotate those columns of Q. */
+      double blk[9], wb[3], W[9], Qn[9];
+      for (i = 0; i < m; i++)
+        for (j = 0; j < m; j++)
+          blk[i * m + j] = Rq[(lo + i) * n + lo + j];
+      sphstab__symeig(m, blk, wb, W);
+      memcpy(Qn, md->Q, sizeof Qn);
+      for (k = 0; k < n; k++)
+        for (j = 0; j < m; j++) {
+          double sum = 0.0;
+          for (i = 0; i < m; i++)
+            sum += md->Q[k * n + lo + i] * W[i * m + j];
+          Qn[k * n + lo + j] = sum;
+        }
+      memcpy(md->Q, Qn, sizeof Qn);
+    }
+    lo = hi;
+  }
+  congruence(n, md->R, md->Q, Rq);
+  {
+    double Mq[9];
+    congruence(n, md->M, md->Q, Mq);
+    for (i = 0; i < n; i++)
+      md->m[i] = fabs(Mq[i * n + i]) <= md->tol ? 0.0 : Mq[i * n + i];
+  }
+  for (i = 0; i < n; i++) {
+    md->r[i] = Rq[i * n + i];
+    for (j = 0; j < n; j++)
+      if (j != i)
+        off = fmax(off, fabs(Rq[i * n + j]));
+  }
+  md->commuting = off <= 64.0 * DBL_EPSILON * nR;
+}
+
+/* The general path's M (not symmetric): its eigenvalues by dgeev, sorted
+ * by real part, in lam (real parts) and lim (imaginary parts); m gets the
+ * real parts cleaned by the round-off rule.  0, or -1 if dgeev fails. */
+static int general_eig(sphstab__mode *md)
+{
+  double a[9], wr[3], wi[3];
+  int d = md->d, i, j;
+  for (i = 0; i < d; i++)
+    for (j = 0; j < d; j++)
+      a[j * d + i] = md->M[i * d + j]; /* column-major */
+  if (sphstab__geev(d, a, wr, wi) != SPHSTAB_OK)
+    return -1;
+  for (i = 1; i < d; i++)
+    for (j = i; j > 0 && wr[j] < wr[j - 1]; j--) {
+      double t = wr[j];
+      wr[j] = wr[j - 1];
+      wr[j - 1] = t;
+      t = wi[j];
+      wi[j] = wi[j - 1];
+      wi[j - 1] = t;
+    }
+  for (i = 0; i < d; i++) {
+    md->lam[i] = wr[i];
+    md->lim[i] = fabs(wi[i]) <= md->tol ? 0.0 : wi[i];
+    md->m[i] = fabs(wr[i]) <= md->tol && md->lim[i] == 0.0 ? 0.0 : wr[i];
+    md->r[i] = 0.0;
+  }
+  return 0;
+}
+
+int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, const sphstab__kxsums *x,
+                     sphstab__mode *md)
+{
+  int d = s->nd->d, a, b, i;
+  double m = s->q.mass, dscale, derr, delta[3];
+  int cleaned = 0;
+  int neighbour = s->p.density == SPHSTAB_DENSITY_NEIGHBOUR;
+  int continuity = s->p.density == SPHSTAB_DENSITY_CONTINUITY;
+  md->d = d;
+  md->chi = 1.0;
+  md->general = 0;
+  if (neighbour) {
+    delta[0] = -(s->rho * s->rho / m) * u->sx; /* the chain only */
+    dscale = (s->rho * s->rho / m) * fabs(u->sx);
+    derr = (s->rho * s->rho / m) * u->sxerr;
+  } else {
+    for (a = 0; a < d; a++)
+      delta[a] = m * u->t[a];
+    dscale = m * u->tabs;
+    derr = m * u->terr;
+  }
+  for (a = 0; a < d; a++) {
+    md->t[a] = u->t[a];
+    md->N[a] = s->aq * u->t[a];
+    md->lim[a] = 0.0;
+    for (b = 0; b < d; b++) {
+      md->K[a * d + b] = s->aT * u->T[sphstab__pk(a, b)];
+      md->M[a * d + b] = md->K[a * d + b] + s->aq * u->t[a] * delta[b];
+      md->R[a * d + b] = s->visc_on ? s->aR * u->V[sphstab__pk(a, b)] : 0.0;
+    }
+  }
+  /* The round-off rule: sphstab__zero_tol of the magnitudes of the terms
+   * (each rounded a few eps from exact data), and 8 times the error the
+   * phases' rounding causes, which is not relative to those magnitudes
+   * (the product of two sines that should vanish is noise times noise). */
+  md->tol = sphstab__zero_tol(s->nd->nnb) * (fabs(s->aT) * u->kabs + fabs(s->aq) * u->tabs * dscale) +
+            8.0 * (fabs(s->aT) * u->kerr +
+                   fabs(s->aq) * (u->terr * dscale + u->tabs * derr + u->terr * derr));
+  if (s->remedy) {
+    /* The remedies (docs/theory.md): K += aTA T_AS, N += aqA t_AS, the
+     * summation scheme's Ms = K + N delta^T; M = chi Ms, or with
+     * continuity chi K + N (m t)^T (XSPH does not scale the density
+     * terms).  Per-particle AS makes N and delta point along different
+     * sums, and M is then not symmetric in 2D/3D. */
+    double zt = sphstab__zero_tol(s->nd->nnb), cs = 1.0, kt, nt;
+    kt = zt * fabs(s->aT) * u->kabs + 8.0 * fabs(s->aT) * u->kerr;
+    nt = zt * fabs(s->aq) * u->tabs * dscale +
+         8.0 * fabs(s->aq) * (u->terr * dscale + u->tabs * derr + u->terr * derr);
+    if (s->as_on) {
+      for (a = 0; a < d; a++) {
+        md->N[a] += s->aqA * x->tA[a];
+        for (b = 0; b < d; b++)
+          md->K[a * d + b] += s->aTA * x->TA[sphstab__pk(a, b)];
+      }
+      kt += zt * fabs(s->aTA) * x->kabsA + 8.0 * fabs(s->aTA) * x->kerrA;
+      nt += zt * fabs(s->aqA) * x->tabsA * dscale +
+            8.0 * fabs(s->aqA) * (x->terrA * dscale + x->tabsA * derr + x->terrA * derr);
+    }
+    if (s->xsph_on) {
+      md->chi = 1.0 - s->axn * x->xs;
+      cs = fabs(md->chi) + s->axn * x->xs;
+    }
+    for (a = 0; a < d; a++)
+      for (b = 0; b < d; b++) {
+        md->Ms[a * d + b] = md->K[a * d + b] + md->N[a] * delta[b];
+        md->M[a * d + b] = continuity ? md->chi * md->K[a * d + b] + md->N[a] * delta[b]
+                                      : md->chi * md->Ms[a * d + b];
+      }
+    md->tol = continuity ? cs * kt + nt : cs * (kt + nt);
+    md->general = d > 1 && s->aqA != 0.0;
+  } else {
+    memcpy(md->Ms, md->M, sizeof md->Ms);
+  }
+  for (i = 0; i < d * d; i++)
+    if (!sphstab__finite(md->M[i]) || !sphstab__finite(md->R[i]))
+      return SPHSTAB_EDOM;
+  if (md->general) {
+    /* No orthogonal decomposition: every rate and limit takes the
+     * general path (nd_modes.c) on M as it is. */
+    memcpy(md->Mc, md->M, sizeof md->Mc);
+    memcpy(md->Rc, md->R, sizeof md->Rc);
+    md->commuting = 0;
+    for (i = 0; i < d * d; i++)
+      md->Q[i] = (i % (d + 1)) == 0 ? 1.0 : 0.0;
+    return general_eig(md) == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
+  }
+  if (d == 1) {
+    md->lam[0] = md->M[0];
+    md->Q[0] = 1.0;
+  } else {
+    /* M is symmetric; its two triangles agree to round-off (t delta^T
+     * with delta = m t is symmetric exactly). */
+    double Ms[9];
+    for (a = 0; a < d; a++)
+      for (b = 0; b < d; b++)
+        Ms[a * d + b] = 0.5 * (md->M[a * d + b] + md->M[b * d + a]);
+    sphstab__symeig(d, Ms, md->lam, md->Q);
+  }
+  for (i = 0; i < d; i++)
+    md->m[i] = fabs(md->lam[i]) <= md->tol ? 0.0 : md->lam[i];
+  if (!s->visc_on || frobenius(d, md->R) == 0.0) {
+    for (i = 0; i < d; i++)
+      md->r[i] = 0.0;
+    md->commuting = 1;
+  } else if (d == 1) {
+    md->r[0] = md->R[0];
+    md->commuting = 1;
+  } else {
+    commute(md);
+  }
+  for (i = 0; i < d; i++)
+    if (fabs(md->lam[i]) <= md->tol)
+      cleaned = 1;
+  /* M cleaned by the round-off rule, in its eigenbasis: Mc = diag(m) and
+   * Rc = Q^T R Q (every use of the pair is invariant under the orthogonal
+   * change of basis: eigenvalues and determinants).  Q diag(m) Q^T in the
+   * Cartesian basis would put an eps |M| back on the cleaned eigenvalue,
+   * and the general path's root omega ~ (that) / (R along it) would grow
+   * at 1e-14 c/dx in a marginal scene. */
+  if (cleaned) {
+    memset(md->Mc, 0, sizeof md->Mc);
+    for (i = 0; i < d; i++)
+      md->Mc[i * d + i] = md->m[i];
+    congruence(d, md->R, md->Q, md->Rc);
+  } else {
+    memcpy(md->Mc, md->M, sizeof md->Mc);
+    memcpy(md->Rc, md->R, sizeof md->Rc);
+  }
+  return SPHSTAB_OK;
+}
+
+int sphstab__mode_theta(const sphstab_scene *s, const double *theta, sphstab__mode *md)
+{
+  sphstab__ksums u;
+  sphstab__kxsums x;
+  sphstab__ksums_eval(s, theta, &u, &x);
+  return sphstab__mode_at(s, &u, &x, md);
+}

@@ -1,0 +1,107 @@
+/* eig.c: small dense eigenproblems: eigenvalue order, the symmetric Jacobi solver and the dgeev call (eig.h). */
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#include <lapacke.h>
+
+#include "core/eig.h"
+#include "core/num.h"
+
+void sphstab__sort_eig(size_t n, double *re, double *im)
+{
+  size_t i, j;
+  for (i = 1; i < n; i++)
+    for (j = i; j > 0; j--) {
+      double a = hypot(re[j], im[j]), b = hypot(re[j - 1], im[j - 1]), t;
+      if (!(a > b || (a == b && (re[j] > re[j - 1] || (re[j] == re[j - 1] && im[j] > im[j - 1])))))
+        break;
+      t = re[j];
+      re[j] = re[j - 1];
+      re[j - 1] = t;
+      t = im[j];
+      im[j] = im[j - 1];
+      im[j - 1] = t;
+    }
+}
+
+void sphstab__symeig(int n, const double *a0, double *w, double *Q)
+{
+  double a[9];
+  int i, j, p, q, sweep;
+  /* cppcheck-suppress uninitvar ; every caller fills n x n entries in a loop cppcheck does not follow */
+  memcpy(a, a0, (size_t)(n * n) * sizeof *a);
+  for (i = 0; i < n; i++)
+    for (j = 0; j < n; j++)
+      Q[i * n + j] = i == j ? 1.0 : 0.0;
+  /* Cyclic Jacobi: each rotation zeroes a_pq; convergence is quadratic and
+   * the result orthogonal to a few eps (Golub & Van Loan, section 8.5). */
+  for (sweep = 0; sweep < 64; sweep++) {
+    double off = 0.0, diag = 0.0;
+    for (p = 0; p < n; p++) {
+      diag += a[p * n + p] * a[p * n + p];
+      for (q = p + 1; q < n; q++)
+        off += a[p * n + q] * a[p * n + q];
+    }
+    if (off == 0.0 || off <= DBL_EPSILON * DBL_EPSILON * 1e-4 * diag)
+      break;
+    for (p = 0; p < n; p++)
+      for (q = p + 1; q < n; q++) {
+        double apq = a[p * n + q], th, t, c, sn;
+        int k;
+        if (apq == 0.0)
+          continue;
+        th = (a[q * n + q] - a[p * n + p]) / (2.0 * apq);
+        t = (th >= 0.0 ? 1.0 : -1.0) / (fabs(th) + sqrt(th * th + 1.0));
+        if (!(fabs(th) < 1e150))
+          t = 0.5 / th; /* th^2 would overflow: t = 1 / (2 th) */
+        c = 1.0 / sqrt(t * t + 1.0);
+        sn = t * c;
+        for (k = 0; k < n; k++) {
+          double akp = a[k * n + p], akq = a[k * n + q];
+          a[k * n + p] = c * akp - sn * akq;
+          a[k * n + q] = sn * akp + c * akq;
+        }
+        for (k = 0; k < n; k++) {
+          double apk = a[p * n + k], aqk = a[q * n + k];
+          a[p * n + k] = c * apk - sn * aqk;
+          a[q * n + k] = sn * apk + c * aqk;
+        }
+        for (k = 0; k < n; k++) {
+          double qkp = Q[k * n + p], qkq = Q[k * n + q];
+          Q[k * n + p] = c * qkp - sn * qkq;
+          Q[k * n + q] = sn * qkp + c * qkq;
+        }
+      }
+  }
+  for (i = 0; i < n; i++)
+    w[i] = a[i * n + i];
+  /* Ascending order, the eigenvectors along. */
+  for (i = 1; i < n; i++)
+    for (j = i; j > 0 && w[j] < w[j - 1]; j--) {
+      double tw = w[j];
+      int k;
+      w[j] = w[j - 1];
+      w[j - 1] = tw;
+      for (k = 0; k < n; k++) {
+        double tq = Q[k * n + j];
+        Q[k * n + j] = Q[k * n + j - 1];
+        Q[k * n + j - 1] = tq;
+      }
+    }
+}
+
+int sphstab__geev(int n, double *a, double *wr, double *wi)
+{
+  double work[64];
+  lapack_int info;
+  int i;
+  for (i = 0; i < n * n; i++)
+    if (!sphstab__finite(a[i]))
+      return SPHSTAB_EDOM;
+  /* 64 doubles of work are more than dgeev's minimum 3n for n <= 12
+   * without eigenvectors, so LAPACKE allocates nothing. */
+  info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', n, a, n, wr, wi, NULL, 1, NULL, 1, work,
+                            (lapack_int)(sizeof work / sizeof work[0]));
+  return info == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
+}

@@ -1,0 +1,21 @@
+/* eig.h: small dense eigenproblems: the library's order of eigenvalues, symmetric 3 x 3 by Jacobi, general ones by LAPACK (not installed). */
+#ifndef SPHSTAB_EIG_H
+#define SPHSTAB_EIG_H
+
+#include "core/internal.h"
+
+/* Eigenvalues in the library's order: decreasing modulus, then real part,
+ * then imaginary part (insertion sort: n is at most SPHSTAB__MAX_ORDER). */
+SPHSTAB_HIDDEN void sphstab__sort_eig(size_t n, double *re, double *im);
+
+/* Eigenvalues (ascending) and eigenvectors (columns of Q) of the symmetric
+ * n x n matrix a (row-major, n <= 3) by cyclic Jacobi rotations. */
+SPHSTAB_HIDDEN void sphstab__symeig(int n, const double *a, double *w, double *Q);
+
+/* Eigenvalues of the n x n matrix a read column-major (a row-major array
+ * read so is its transpose, which has the same eigenvalues), n <= 12, by
+ * LAPACK's dgeev with its workspace on the stack; a is overwritten.
+ * SPHSTAB_EDOM when an entry is not finite, ENOCONV when dgeev fails. */
+SPHSTAB_HIDDEN int sphstab__geev(int n, double *a, double *wr, double *wi);
+
+#endif

@@ -1,0 +1,423 @@
+/* internal.h: the private types of lib/ and their constants, shared by every floor (no functions; not installed). */
+#ifndef SPHSTAB_INTERNAL_H
+#define SPHSTAB_INTERNAL_H
+
+#include <math.h>
+#include <pthread.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "sphstab.h"
+
+/* Symbols shared between files of the library but not part of the API are
+ * hidden from the shared library. */
+#if defined(__GNUC__) && !defined(_WIN32)
+#define SPHSTAB_HIDDEN __attribute__((visibility("hidden")))
+#else
+#define SPHSTAB_HIDDEN
+/* The generic path's plan and modes (plan/table.c, analysis/nd_*.c): in
+ * the scene's units with theta = k dx; packed symmetric 3x3 matrices store
+ * xx, xy, xz, yy, yz, zz (fewer dimensions use the leading entries of the
+ * same layout). */
+/* One entry of the neighbour table. */
+typedef struct {
+  double e[3];      /* x_j / dx */
+  double r;         /* |x_j| */
+  double w, w1, w2; /* W, W', W'' at |x_j| (half the inner limits on the edge) */
+  double G[3];      /* W' x_j / |x_j| */
+  double H[6];      /* W'' xh xh^T + (W' / r) (I - xh xh^T), xh = x_j / |x_j| */
+  double V[6];      /* (W' / r) x_j x_j^T / (r^2 + epsilon h^2) */
+  double habs;      /* |W''| + (|W'| / r in 2D/3D), each with the kernel's floor */
+  double gabs;      /* |W'| with the floor */
+} sphstab__nb;
+
+/* The artificial stress's entry of a neighbour (planned only with AS on):
+ * the kernel W_AS = W^{n+1} / ((n + 1) W(dp)^n) in place of W, W_AS' =
+ * f^n W', W_AS'' = f^n W'' + n f^{n-1} W'^2 / W(dp), f = W / W(dp). */
+typedef struct {
+  double G[3];  /* W_AS' x_j / |x_j| */
+  double H[6];  /* W_AS'' xh xh^T + (W_AS' / r) (I - xh xh^T) */
+  double habs;  /* round-off scale of H, as sphstab__nb's */
+  double gabs;  /* of G */
+} sphstab__nbas;
+
+/* The lattice sums at one wave vector (full-lattice sums from the half
+ * table: every term is even in x_j). */
+typedef struct {
+  double t[3];  /* sum sin(k.x_j) G_j */
+  double T[6];  /* sum (1 - cos k.x_j) H_j */
+  double V[6];  /* sum (cos k.x_j - 1) V_j */
+  double kabs;  /* sum (1 - cos k.x_j) habs_j: round-off scale of T */
+  double tabs;  /* sum |sin k.x_j| gabs_j: round-off scale of t */
+  double kerr;  /* the error of T from the rounding of the phases k.x_j */
+  double terr;  /* the error of t from the same: where sin k.x_j should vanish, t is this noise */
+  double phi;   /* mean of 1 - cos k.x over the first shell: > 0 off the reciprocal lattice */
+  double sx;    /* sin(theta_x) (the neighbour-volume density of the chain) */
+  double sxerr; /* its error from the rounding of theta_x */
+} sphstab__ksums;
+
+/* The remedy sums at one wave vector (planned only with a remedy on). */
+typedef struct {
+  double tA[3];  /* sum sin(k.x_j) G_AS_j */
+  double TA[6];  /* sum (1 - cos k.x_j) H_AS_j */
+  double kabsA, tabsA, kerrA, terrA; /* their round-off scales and phase errors */
+  double xs;     /* sum (1 - cos k.x_j) W_j over the lattice (XSPH), >= 0 */
+} sphstab__kxsums;
+
+/* A mode: S (= M) and R, M's eigen-decomposition and the path.  The
+ * acceleration is -R v + K u + N w (w = -i drho, continuity) or
+ * -R v + Ms u, the drift chi v, the density rate m t.v; M is the S that
+ * decides (M = chi Ms, or chi K + m N t^T with continuity), the matrix of
+ * the semi-discrete system u'' = -R u' + M u. */
+typedef struct {
+  int d;
+  double M[9], R[9];   /* row-major d x d */
+  double t[3];         /* t(k), for the continuity matrix */
+  double tol;          /* round-off bound of M's eigenvalues */
+  double lam[3];       /* M's eigenvalues, ascending (real parts on the general path) */
+  double lim[3];       /* their imaginary parts (0 unless general) */
+  double Q[9];         /* and eigenvectors (columns) */
+  double m[3], r[3];   /* modal values on the commuting path (m cleaned) */
+  double K[9];         /* the kernel terms (aT T + aTA T_AS) alone (continuity's) */
+  double Ms[9];        /* the acceleration per u of the summation scheme, K + N delta^T */
+  double N[3];         /* the acceleration per w (aq t + aqA t_AS) */
+  double chi;          /* the XSPH drift factor */
+  double Mc[9];        /* M with its eigenvalues within tol set to 0, in the basis of Rc */
+  double Rc[9];        /* R in that basis: Q^T R Q where M was cleaned (then Mc is
+                          diag(m), its zeros exact, so that a cleaned mode's root 0
+                          is exact, not dgeev's noise divided by the damping), else R */
+  int commuting;       /* 1: M and R diagonalise together (R = 0 or a symmetry line) */
+  int general;         /* 1: M is not symmetric (per-particle AS in 2D/3D) */
+} sphstab__mode;
+
+struct sphstab__ndplan {
+  int d;
+  size_t nnb;              /* entries of the half table */
+  sphstab__nb *nb;
+  size_t nfirst;           /* first shell of the lattice (half): for phi */
+  double first[6][3];
+  double w0, wsum;         /* W(0) and W(0) + sum over the lattice of W */
+  double floor1, floor2;   /* the kernel's largest |W'|, |W''| on the support */
+  double recip[3][3];      /* reciprocal basis (units of 1/dx) */
+  size_t nhalf;            /* half-reciprocal points K (2K in the reciprocal lattice, K != 0) */
+  double half[7][3];
+  /* Long-wave tensors: as theta -> 0 along n, T ~ sum_cd A[.][c][d] n_c n_d theta^2,
+   * t ~ B n theta, and the scales kabs ~ sum_cd KA[c][d] n_c n_d theta^2,
+   * tabs ~ sum_j |n.e_j| gabs_j theta (from the table), phi ~ n^T P n theta^2. */
+  double A[6][3][3], B[3][3], KA[3][3], P[3][3];
+  /* The zone grid: points of the irreducible wedge inside the Brillouin
+   * zone on a Cartesian grid of spacing hk, indexed in a box.  Only the
+   * searches need it, so it is planned on first use, under lock (a const
+   * scene may be searched from several threads at once). */
+  pthread_mutex_t lock;
+  int zone_ready; /* written under lock; read under lock */
+  int zone_status;
+  double R;       /* kappa h / dx */
+  double hk;
+  size_t box[3];           /* points per axis of the box */
+  long *index;             /* box cell -> zone point, or -1 */
+  size_t nzone;
+  double (*zk)[3];
+  sphstab__ksums *zsums;
+  sphstab__kxsums *zxsums; /* the remedy sums of the zone points (NULL without a remedy) */
+  /* The artificial stress: the table's AS entries and long-wave tensors
+   * (NULL and 0 without it). */
+  sphstab__nbas *nba;
+  double AA[6][3][3], BA[3][3], KAA[3][3];
+};
+
+/* The largest number of entries of the half neighbour table, and of zone
+ * points, that a scene plans: they bound the cost of every evaluation
+ * (O(table)) and of a search (O(zone points x table) to plan the grid). */
+#define SPHSTAB__ND_MAX_NB 32768
+#define SPHSTAB__ND_MAX_ZONE 65536
+
+#endif
+
+/* f, f', f'' of a kernel at 0 <= q < kappa, in out[0..2]. */
+typedef void (*kernel_fn)(const sphstab_kernel *k, double q, double out[3]);
+
+struct sphstab_kernel {
+  const char *name;
+  const char *description;
+  double kappa;
+  double norm[3];
+  double norm_abserr[3];
+  size_t nbreak;
+  double breaks[4];
+  int edge_continuous;
+  kernel_fn fn[3]; /* per dimension */
+  int owned;       /* 1 if allocated: sphstab_kernel_free releases it (0 in the table) */
+  /* User-defined kernels only. */
+  int user;
+  double (*uf)(double q, void *data);
+  double (*udf)(double q, void *data);
+  double (*ud2f)(double q, void *data);
+  void *udata;
+  char *uname; /* allocated kernels: the copy of the name (and the description) */
+};
+
+/* Number of shells j >= 1 with j dx <= kappa h, or (size_t)-1 if more than
+ * SPHSTAB__MAX_SHELLS.  The limit keeps every search bounded: planning the
+ * grid costs O(n^2) (32 (n + 1) grid points of n shells) and a search
+ * O(n) per refinement evaluation, seconds at the limit; it allows h/dx up
+ * to 2048 for the cubic. */
+#define SPHSTAB__MAX_SHELLS ((size_t)4096)
+
+/* A neighbour at distance q h is on the support edge when q is kappa to
+ * within SPHSTAB__EDGE_TOL relative: h and dx given as h = 2.5 dx in
+ * floating point put the fifth shell at 5 dx / h = kappa (1 +- 1 ulp), and
+ * the edge rule (half the inner limit, sphstab__shell_f) must not depend
+ * on which way that rounds. */
+#define SPHSTAB__EDGE_TOL (4.0 * 2.220446049250313e-16)
+
+/* Cached trigonometric kernel sums at one theta, see linear.c.  The
+ * remedy sums (kas ... xs) are computed only when the scene plans a remedy
+ * (artificial stress or XSPH), and are 0 otherwise. */
+typedef struct {
+  double kern;  /* K(theta) = sum W''_j (1 - cos j theta) */
+  double kabs;  /* sum |W''_j| (1 - cos j theta), for round-off bounds */
+  double press; /* P(theta): S1 sin(theta) (neighbour) or S1^2 (summation, continuity) */
+  double pabs;  /* round-off scale of P */
+  double visc;  /* V(theta) = sum vis_j (cos j theta - 1) >= 0 */
+  double s1;    /* S1(theta) = sum W'_j sin(j theta) */
+  double kas;   /* sum a_j (1 - cos j theta), a_j = W_AS''(j dx) (artificial stress) */
+  double kasabs; /* its round-off scale */
+  double s1a;   /* S1A(theta) = sum f_j^n W'_j sin(j theta) */
+  double pas;   /* S1A sin(theta) (neighbour) or S1 S1A (summation, continuity) */
+  double pasabs; /* its round-off scale */
+  double xs;    /* sum W_j (1 - cos j theta) >= 0 (XSPH) */
+} sphstab__sums;
+
+/* One 1D mode from its sums: the matrix inputs of the scheme (schemes.c)
+ * and r, s with the round-off scale of s. */
+typedef struct {
+  double r, s;     /* r and s (s_eff: chi k_x, or chi k_x + p k_rho for continuity) */
+  double scale;    /* round-off scale of s (sphstab__s_scale) */
+  double kx, krho; /* acceleration per dx, and per w = -i drho (continuity) */
+  double chi;      /* the XSPH drift factor (1 without XSPH) */
+  double p;        /* 2 m S1: w' = w + dt p v' (continuity) */
+} sphstab__mode1;
+
+/* The generic path's plan (nd.h). */
+typedef struct sphstab__ndplan sphstab__ndplan;
+
+/* The 1D search grid: sums[i - 1] at theta_i = pi i / ngrid, i = 1..ngrid,
+ * filled on first use under lock (sphstab__grid_sums). */
+typedef struct {
+  pthread_mutex_t lock;
+  int ready;
+  sphstab__sums sums[];
+} sphstab__grid;
+
+struct sphstab_scene {
+  sphstab_params p; /* as given (kernel and lattice resolved) */
+  /* The scene computes in units of length 2^ea, mass 2^eb and time 2^ec,
+   * chosen so that dx, the mass and c / dx are of order one (scene.c); q
+   * is p in those units.  Every evaluation works on q and the scaled
+   * coefficients below, and converts its answer back (sphstab__unscale). */
+  sphstab_params q;
+  int ea, eb, ec;
+  double to_rate, to_s; /* 2^E_RATE and 2^E_S as doubles (0 when out of range) */
+  const sphstab_kernel *k;
+  /* Geometry: depends on kernel, dx, h, mass, epsilon and the estimator. */
+  size_t n;      /* shells */
+  double ztol;   /* sphstab__zero_tol(n): the round-off rule's factor */
+  double kabs_max, s1abs_max; /* sum 2 (|W''_j| + floor), sum (|W'_j| + floor): bounds of the scales */
+  size_t cap;    /* allocated shells */
+  double *w;     /* W_j, j = 1..n at index j - 1 */
+  double *w1;    /* W'_j */
+  double *w2;    /* W''_j */
+  double *vis;   /* h (j dx) W'_j / ((j dx)^2 + epsilon h^2) */
+  double *wa;    /* AS shells: a_j = f^n W''_j + n f^(n-1) W'_j^2 / W(dp) (when as_on) */
+  double *wb;    /* f_j^n W'_j */
+  double *waabs, *wbabs; /* their round-off scales, with the kernel's floors */
+  double w0;     /* W(0) */
+  double wsum;   /* W(0) + 2 sum_j W_j */
+  double w1floor, w2floor; /* round-off floors: C_1 h^-2 max|f'|, C_1 h^-3 max|f''| */
+  double rho;    /* uniform density of the estimator */
+  sphstab__sums pi_sums;   /* sums at theta = pi (odd shells only) */
+  double lw_kern, lw_press; /* long-wave limits of K/(1-cos) and P/(1-cos) */
+  double lw_kabs, lw_pabs;
+  double vabs;              /* sum of |vis_j|: with lw_kabs, lw_pabs it bounds |r|, |s| */
+  double lw_kas, lw_pas;    /* the same limits of the AS sums kas and pas */
+  double lw_kasabs, lw_pasabs;
+  size_t ngrid;            /* search grid theta_i = pi i / ngrid, i = 1..ngrid */
+  size_t gcap;
+  sphstab__grid *grid;     /* its sums, on first use */
+  /* Scalars: material, viscosity, form, dt. */
+  double T;  /* stress, positive in tension */
+  double c;  /* sound speed */
+  double g;  /* sigma'(rho)/rho^2 + b */
+  double cT; /* kernel-term factor of the form */
+  double aK; /* s_K = aK K(theta) */
+  double aP; /* s_sigma = aP P(theta) */
+  double aV; /* r = aV V(theta) */
+  int visc_on;
+  /* Remedies.  as_on and xsph_on are geometry: the AS shells (wa, wb, the
+   * nd table's AS entries) and the XSPH sums are planned only when the
+   * parameters ask for them (as_epsilon or as_epsilon_c > 0, xsph_epsilon
+   * > 0); remedy = as_on || xsph_on selects the remedy path of every
+   * evaluation, and the earlier arithmetic is used, bit for bit, when it
+   * is 0.  Scalars: R0 = kappa(T) T / rho^2 and Rp = dR/drho (0 when
+   * frozen); s_ASK = aKA kas, s_ASR = aPA pas, chi = 1 - ax xs (1D); the
+   * generic path's aTA = 2 m R0, aqA = m Rp, axn = eps_x m / rho. */
+  int as_on, xsph_on, remedy;
+  double R0, Rp, aKA, aPA, ax, aTA, aqA, axn;
+  /* The generic path (every dimension; nd.h): its plan, and the scalars
+   * M = aT T(k) + aq t(k) delta(k)^T, R = aR V(k) (aT = m F0, aq = m q,
+   * aR = m alpha c h / rho).  generic is 1 for dim 2 and 3, and for a 1D
+   * scene planned with sphstab__scene_alloc_generic. */
+  int generic, force_generic;
+  int threads; /* sphstab_scene_set_threads: 0 every core, else the number (1) */
+  sphstab__ndplan *nd;
+  double aT, aq, aR;
+};
+
+/* The material's coefficients of a scene (scene units): those of the
+ * stress terms, then the remedies' (struct sphstab_scene says what each
+ * is), and pb, the background pressure in scene units. */
+typedef struct {
+  double T, c, g, cT, aK, aP, aV, aT, aq, aR;
+  double R0, Rp, aKA, aPA, ax, aTA, aqA, axn;
+  double pb;
+} sphstab__coefs;
+
+/* Threads: at most SPHSTAB__MAX_THREADS parts (core/parallel.c). */
+#define SPHSTAB__MAX_THREADS 64
+
+/* The largest order of an amplification matrix (3D, PEC, continuity). */
+#define SPHSTAB__MAX_ORDER 14
+
+/* Unit exponents of the quantities a scene returns, from its ea, eb, ec:
+ * time, rate (1/time), s (1/time^2), stress, density, speed, criterion. */
+#define SPHSTAB__E_TIME(s) ((s)->ec)
+#define SPHSTAB__E_RATE(s) (-(s)->ec)
+#define SPHSTAB__E_S(s) (-2 * (s)->ec)
+#define SPHSTAB__E_STRESS(s) ((s)->eb + (2 - (s)->p.dim) * (s)->ea - 2 * (s)->ec)
+#define SPHSTAB__E_DENSITY(s) ((s)->eb - (s)->p.dim * (s)->ea)
+#define SPHSTAB__E_SPEED(s) ((s)->ea - (s)->ec)
+#define SPHSTAB__E_CRITERION(s) ((s)->eb - 2 * (s)->p.dim * (s)->ea - 2 * (s)->ec)
+#define SPHSTAB__E_ACCEL(s) ((s)->ea - 2 * (s)->ec)
+
+#define SPHSTAB__PI 3.14159265358979323846
+#define SPHSTAB__NAN ((double)NAN)
+
+/* The generic path's plan and modes (plan/table.c, analysis/nd_*.c): in
+ * the scene's units with theta = k dx; packed symmetric 3x3 matrices store
+ * xx, xy, xz, yy, yz, zz (fewer dimensions use the leading entries of the
+ * same layout). */
+/* One entry of the neighbour table. */
+typedef struct {
+  double e[3];      /* x_j / dx */
+  double r;         /* |x_j| */
+  double w, w1, w2; /* W, W', W'' at |x_j| (half the inner limits on the edge) */
+  double G[3];      /* W' x_j / |x_j| */
+  double H[6];      /* W'' xh xh^T + (W' / r) (I - xh xh^T), xh = x_j / |x_j| */
+  double V[6];      /* (W' / r) x_j x_j^T / (r^2 + epsilon h^2) */
+  double habs;      /* |W''| + (|W'| / r in 2D/3D), each with the kernel's floor */
+  double gabs;      /* |W'| with the floor */
+} sphstab__nb;
+
+/* The artificial stress's entry of a neighbour (planned only with AS on):
+ * the kernel W_AS = W^{n+1} / ((n + 1) W(dp)^n) in place of W, W_AS' =
+ * f^n W', W_AS'' = f^n W'' + n f^{n-1} W'^2 / W(dp), f = W / W(dp). */
+typedef struct {
+  double G[3];  /* W_AS' x_j / |x_j| */
+  double H[6];  /* W_AS'' xh xh^T + (W_AS' / r) (I - xh xh^T) */
+  double habs;  /* round-off scale of H, as sphstab__nb's */
+  double gabs;  /* of G */
+} sphstab__nbas;
+
+/* The lattice sums at one wave vector (full-lattice sums from the half
+ * table: every term is even in x_j). */
+typedef struct {
+  double t[3];  /* sum sin(k.x_j) G_j */
+  double T[6];  /* sum (1 - cos k.x_j) H_j */
+  double V[6];  /* sum (cos k.x_j - 1) V_j */
+  double kabs;  /* sum (1 - cos k.x_j) habs_j: round-off scale of T */
+  double tabs;  /* sum |sin k.x_j| gabs_j: round-off scale of t */
+  double kerr;  /* the error of T from the rounding of the phases k.x_j */
+  double terr;  /* the error of t from the same: where sin k.x_j should vanish, t is this noise */
+  double phi;   /* mean of 1 - cos k.x over the first shell: > 0 off the reciprocal lattice */
+  double sx;    /* sin(theta_x) (the neighbour-volume density of the chain) */
+  double sxerr; /* its error from the rounding of theta_x */
+} sphstab__ksums;
+
+/* The remedy sums at one wave vector (planned only with a remedy on). */
+typedef struct {
+  double tA[3];  /* sum sin(k.x_j) G_AS_j */
+  double TA[6];  /* sum (1 - cos k.x_j) H_AS_j */
+  double kabsA, tabsA, kerrA, terrA; /* their round-off scales and phase errors */
+  double xs;     /* sum (1 - cos k.x_j) W_j over the lattice (XSPH), >= 0 */
+} sphstab__kxsums;
+
+/* A mode: S (= M) and R, M's eigen-decomposition and the path.  The
+ * acceleration is -R v + K u + N w (w = -i drho, continuity) or
+ * -R v + Ms u, the drift chi v, the density rate m t.v; M is the S that
+ * decides (M = chi Ms, or chi K + m N t^T with continuity), the matrix of
+ * the semi-discrete system u'' = -R u' + M u. */
+typedef struct {
+  int d;
+  double M[9], R[9];   /* row-major d x d */
+  double t[3];         /* t(k), for the continuity matrix */
+  double tol;          /* round-off bound of M's eigenvalues */
+  double lam[3];       /* M's eigenvalues, ascending (real parts on the general path) */
+  double lim[3];       /* their imaginary parts (0 unless general) */
+  double Q[9];         /* and eigenvectors (columns) */
+  double m[3], r[3];   /* modal values on the commuting path (m cleaned) */
+  double K[9];         /* the kernel terms (aT T + aTA T_AS) alone (continuity's) */
+  double Ms[9];        /* the acceleration per u of the summation scheme, K + N delta^T */
+  double N[3];         /* the acceleration per w (aq t + aqA t_AS) */
+  double chi;          /* the XSPH drift factor */
+  double Mc[9];        /* M with its eigenvalues within tol set to 0, in the basis of Rc */
+  double Rc[9];        /* R in that basis: Q^T R Q where M was cleaned (then Mc is
+                          diag(m), its zeros exact, so that a cleaned mode's root 0
+                          is exact, not dgeev's noise divided by the damping), else R */
+  int commuting;       /* 1: M and R diagonalise together (R = 0 or a symmetry line) */
+  int general;         /* 1: M is not symmetric (per-particle AS in 2D/3D) */
+} sphstab__mode;
+
+struct sphstab__ndplan {
+  int d;
+  size_t nnb;              /* entries of the half table */
+  sphstab__nb *nb;
+  size_t nfirst;           /* first shell of the lattice (half): for phi */
+  double first[6][3];
+  double w0, wsum;         /* W(0) and W(0) + sum over the lattice of W */
+  double floor1, floor2;   /* the kernel's largest |W'|, |W''| on the support */
+  double recip[3][3];      /* reciprocal basis (units of 1/dx) */
+  size_t nhalf;            /* half-reciprocal points K (2K in the reciprocal lattice, K != 0) */
+  double half[7][3];
+  /* Long-wave tensors: as theta -> 0 along n, T ~ sum_cd A[.][c][d] n_c n_d theta^2,
+   * t ~ B n theta, and the scales kabs ~ sum_cd KA[c][d] n_c n_d theta^2,
+   * tabs ~ sum_j |n.e_j| gabs_j theta (from the table), phi ~ n^T P n theta^2. */
+  double A[6][3][3], B[3][3], KA[3][3], P[3][3];
+  /* The zone grid: points of the irreducible wedge inside the Brillouin
+   * zone on a Cartesian grid of spacing hk, indexed in a box.  Only the
+   * searches need it, so it is planned on first use, under lock (a const
+   * scene may be searched from several threads at once). */
+  pthread_mutex_t lock;
+  int zone_ready; /* written under lock; read under lock */
+  int zone_status;
+  double R;       /* kappa h / dx */
+  double hk;
+  size_t box[3];           /* points per axis of the box */
+  long *index;             /* box cell -> zone point, or -1 */
+  size_t nzone;
+  double (*zk)[3];
+  sphstab__ksums *zsums;
+  sphstab__kxsums *zxsums; /* the remedy sums of the zone points (NULL without a remedy) */
+  /* The artificial stress: the table's AS entries and long-wave tensors
+   * (NULL and 0 without it). */
+  sphstab__nbas *nba;
+  double AA[6][3][3], BA[3][3], KAA[3][3];
+};
+
+/* The largest number of entries of the half neighbour table, and of zone
+ * points, that a scene plans: they bound the cost of every evaluation
+ * (O(table)) and of a search (O(zone points x table) to plan the grid). */
+#define SPHSTAB__ND_MAX_NB 32768
+#define SPHSTAB__ND_MAX_ZONE 65536
+
+#endif

@@ -1,0 +1,37 @@
+/* num.c: the ground floor's numeric helpers that are not inline (num.h). */
+#include <math.h>
+
+#include "core/num.h"
+
+double sphstab__zero_tol(size_t n)
+{
+  /* A sum of n rounded terms, each a few operations from exact data, is off
+   * by at most about (n + 4) eps sum |terms|; 8 times that is the margin. */
+  return 8.0 * ((double)n + 4.0) * 2.220446049250313e-16;
+}
+
+int sphstab__unscale(double x, int e, double *res)
+{
+  double y;
+  if (x == 0.0) {
+    *res = x;
+    return SPHSTAB_OK;
+  }
+  y = sphstab__ldexp(x, e);
+  if (!sphstab__normal(y))
+    return SPHSTAB_EDOM;
+  *res = y;
+  return SPHSTAB_OK;
+}
+
+double sphstab__reduce_theta(double x)
+{
+  if (!(x >= 0.0 && x <= SPHSTAB__PI))
+    x = fabs(remainder(x, 2.0 * SPHSTAB__PI));
+  return x > SPHSTAB__PI ? SPHSTAB__PI : x;
+}
+
+int sphstab__theta_ok(double theta)
+{
+  return sphstab__finite(theta) && theta >= 0.0 && theta <= SPHSTAB__PI;
+}

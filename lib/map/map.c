@@ -1,0 +1,266 @@
+/* map.c: map cells: the verdict at the scene's dt, criterion sign, growth, dt_max in one call. */
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#include "analysis/nd.h"
+#include "core/num.h"
+#include "kernel/kernel.h"
+#include "scheme/eos.h"
+#include "scheme/integrators.h"
+#include "sphstab/map.h"
+
+/*
+ * Built on the public analysis (sphstab_stability, sphstab_max_growth_k,
+ * sphstab_rs, sphstab_s_roundoff, sphstab_criterion) and two private
+ * helpers, the dt limit of one mode (sphstab__dt_limit) and the shell count
+ * (sphstab__shell_count), so that a map states no rule of its own: the
+ * round-off rule, the dt limit and the verdict are the library's.
+ */
+
+/* The sign of the criterion value crit by the round-off rule: in 1D
+ * s(pi) = (2 m c_T T / rho^2) sum_j W''_j (1 - cos j pi) has the sign of
+ * crit = c_T T sum_odd W''_j, and sphstab_s_roundoff at pi bounds the
+ * round-off of s(pi); within the bound (or where crit is 0) the sign is 0.
+ * In 2D/3D the criterion's own bound (nd_zone.c) decides. */
+static int criterion_sign(const sphstab_scene *sc, double crit, int *sign)
+{
+  double r, s, bound;
+  int st;
+  if (sc->generic) {
+    double v;
+    if ((st = sphstab__nd_criterion(sc, &v, &bound)) != SPHSTAB_OK)
+      return st;
+    *sign = fabs(v) <= bound || crit == 0.0 ? 0 : crit > 0.0 ? 1 : -1;
+    return SPHSTAB_OK;
+  }
+  if ((st = sphstab_rs(sc, SPHSTAB__PI, &r, &s)) != SPHSTAB_OK ||
+      (st = sphstab_s_roundoff(sc, SPHSTAB__PI, &bound)) != SPHSTAB_OK)
+    return st;
+  if (crit == 0.0 || fabs(s) <= bound)
+    *sign = 0;
+  else
+    *sign = crit > 0.0 ? 1 : -1;
+  return SPHSTAB_OK;
+}
+
+/* The verdict for every dt and the dt limit of the one mode theta (1D):
+ * the sign of s(theta) by the round-off rule, and the mode's Jury limit
+ * with s set to 0 where it is zero to round-off (a neutral mode). */
+static int mode_stability(const sphstab_scene *sc, const double *theta, sphstab_verdict *v,
+                          double *dt_max)
+{
+  double t, r, s, bound;
+  int st;
+  if (sc->generic) {
+    double dt;
+    if ((st = sphstab__mode_verdict(sc, theta, v, &dt)) != SPHSTAB_OK)
+      return st;
+    if (dt < HUGE_VAL && sphstab__unscale(dt, SPHSTAB__E_TIME(sc), &dt) != SPHSTAB_OK)
+      return SPHSTAB_EDOM;
+    *dt_max = dt;
+    return SPHSTAB_OK;
+  }
+  t = sphstab__reduce_theta(theta[0]);
+  if ((st = sphstab_rs(sc, t, &r, &s)) != SPHSTAB_OK ||
+      (st = sphstab_s_roundoff(sc, t, &bound)) != SPHSTAB_OK)
+    return st;
+  if (fabs(s) <= bound) {
+    s = 0.0;
+    *v = SPHSTAB_MARGINAL;
+  } else {
+    *v = s > 0.0 ? SPHSTAB_UNSTABLE : SPHSTAB_STABLE;
+  }
+  *dt_max = sphstab__scheme_dt_limit(sc->p.integrator, r, s);
+  return SPHSTAB_OK;
+}
+
+/* The cell verdict from the verdict for every dt, dt_max and the scene's dt. */
+static sphstab_cell_verdict cell_verdict(sphstab_verdict v, double dt_max, double dt)
+{
+  if (v == SPHSTAB_UNSTABLE)
+    return SPHSTAB_CELL_UNSTABLE;
+  if (dt > dt_max)
+    return SPHSTAB_CELL_UNSTABLE_DT;
+  return v == SPHSTAB_MARGINAL ? SPHSTAB_CELL_MARGINAL : SPHSTAB_CELL_STABLE;
+}
+
+int sphstab_cell_eval(const sphstab_scene *sc, const double *theta, unsigned what,
+                      sphstab_cell *cell)
+{
+  sphstab_cell c;
+  sphstab_params p;
+  size_t dim, a;
+  int st;
+
+  if (sc == NULL || cell == NULL || (what & ~SPHSTAB_CELL_ALL) != 0)
+    return SPHSTAB_EINVAL;
+  if ((st = sphstab_scene_get_params(sc, &p)) != SPHSTAB_OK)
+    return st;
+  dim = sphstab_scene_dim(sc);
+  memset(&c, 0, sizeof c);
+  if (theta != NULL) {
+    for (a = 0; a < dim && a < 3; a++) {
+      if (!sphstab__finite(theta[a]))
+        return SPHSTAB_EDOM;
+      c.theta[a] = theta[a];
+    }
+  }
+  if (what & (SPHSTAB_CELL_VERDICT | SPHSTAB_CELL_DT_MAX)) {
+    st = theta == NULL ? sphstab_stability(sc, &c.scene_verdict, &c.dt_max)
+                       : mode_stability(sc, theta, &c.scene_verdict, &c.dt_max);
+    if (st != SPHSTAB_OK)
+      return st;
+    c.computed |= SPHSTAB_CELL_DT_MAX;
+    if (what & SPHSTAB_CELL_VERDICT) {
+      c.verdict = cell_verdict(c.scene_verdict, c.dt_max, p.dt);
+      c.computed |= SPHSTAB_CELL_VERDICT;
+    }
+  }
+  if (what & SPHSTAB_CELL_CRITERION) {
+    if ((st = sphstab_criterion(sc, &c.criterion)) != SPHSTAB_OK ||
+        (st = criterion_sign(sc, c.criterion, &c.criterion_sign)) != SPHSTAB_OK)
+      return st;
+    c.computed |= SPHSTAB_CELL_CRITERION;
+  }
+  if (what & SPHSTAB_CELL_GROWTH) {
+    st = theta == NULL ? sphstab_max_growth_k(sc, c.theta, &c.rate)
+                       : sphstab_growth_rate_k(sc, theta, &c.rate);
+    if (st != SPHSTAB_OK)
+      return st;
+    c.computed |= SPHSTAB_CELL_GROWTH;
+  }
+  *cell = c;
+  return SPHSTAB_OK;
+}
+
+int sphstab_material_from_stress(const sphstab_scene *sc, double stress, double sound_speed,
+                                 double *rho0, double *bulk_modulus)
+{
+  sphstab_params p;
+  double rho, c2rho, K, r0;
+  int st;
+  if (sc == NULL || rho0 == NULL || bulk_modulus == NULL)
+    return SPHSTAB_EINVAL;
+  rho = sphstab_scene_density(sc);
+  if (!sphstab__finite(stress) || !sphstab__finite(sound_speed) || !(sound_speed > 0.0))
+    return SPHSTAB_EDOM;
+  sphstab_scene_get_params(sc, &p);
+  c2rho = sound_speed * sound_speed * rho;
+  st = sphstab__eos_get(p.eos)->from_stress(rho, stress, c2rho, p.gamma, p.background_pressure, &r0,
+                                            &K);
+  if (st != SPHSTAB_OK)
+    return st;
+  if (!sphstab__finite(r0) || !(r0 > 0.0))
+    return SPHSTAB_EDOM;
+  *rho0 = r0;
+  *bulk_modulus = K;
+  return SPHSTAB_OK;
+}
+
+double sphstab_h_over_dx_limit(const sphstab_kernel *k)
+{
+  double kappa = sphstab_kernel_support(k != NULL ? k : sphstab__kernel_default());
+  if (!sphstab__finite(kappa) || !(kappa > 0.0))
+    return SPHSTAB__NAN;
+  /* sphstab__shell_count accepts kappa h/dx < SPHSTAB__MAX_SHELLS + 1. */
+  return ((double)SPHSTAB__MAX_SHELLS + 1.0) / kappa;
+}
+
+/*
+ * The cost model, in shell terms (one pass of the shell loop of
+ * sphstab__sums_eval with its three sums: about 5 ns on the machine of
+ * docs/api.md).  Planning evaluates the sums on the 32 (n + 1)-point search
+ * grid; each search scans the grid (a few terms a point) and refines every
+ * strict local minimum with Brent (tens of O(n) evaluations each), and the
+ * number of such minima grows with n, hence the n^2 terms.  The constants
+ * were fitted to the cubic kernel at 2 to 4096 shells (sphstab_cell_eval
+ * with every mask; docs/api.md "Map cells" gives the measurement and the
+ * spread over the other kernels and estimators).
+ */
+#define COST_PLAN0 1000.0   /* fixed part of a plan: kernel samples, allocation */
+#define COST_SEARCH0 300.0  /* fixed part of the verdict and dt_max searches */
+#define COST_SEARCH2 4.0    /* their n^2 coefficient */
+#define COST_GROWTH0 2000.0 /* sphstab_max_growth: three searches */
+#define COST_GROWTH1 300.0
+#define COST_GROWTH2 8.0
+#define COST_MODE0 20.0 /* one mode: call overhead, O(1) from the plan at 0 and pi */
+#define COST_MODE1 2.0  /* and per shell elsewhere */
+
+int sphstab_cell_cost(const sphstab_params *p, const double *theta, unsigned what, double *plan,
+                      double *cell)
+{
+  sphstab_params q;
+  const sphstab_kernel *k;
+  double n, grid, cost = 0.0;
+  int st;
+  if (p == NULL || (what & ~SPHSTAB_CELL_ALL) != 0)
+    return SPHSTAB_EINVAL;
+  q = *p;
+  q.dt = 1.0; /* not part of the cost */
+  if ((st = sphstab_params_check(&q)) != SPHSTAB_OK)
+    return st;
+  k = q.kernel != NULL ? q.kernel : sphstab__kernel_default();
+  n = (double)sphstab__shell_count(k->kappa, q.h / q.dx);
+  grid = 32.0 * (n + 1.0);
+  if (theta == NULL) {
+    if (what & (SPHSTAB_CELL_VERDICT | SPHSTAB_CELL_DT_MAX))
+      cost += COST_SEARCH0 + 2.0 * grid + COST_SEARCH2 * n * n;
+    if (what & SPHSTAB_CELL_GROWTH)
+      cost += COST_GROWTH0 + COST_GROWTH1 * n + COST_GROWTH2 * n * n;
+  } else {
+    double parts = ((what & (SPHSTAB_CELL_VERDICT | SPHSTAB_CELL_DT_MAX)) ? 1.0 : 0.0) +
+                   ((what & SPHSTAB_CELL_GROWTH) ? 1.0 : 0.0);
+    cost += parts * (COST_MODE0 + COST_MODE1 * n);
+  }
+  if (what & SPHSTAB_CELL_CRITERION)
+    cost += COST_MODE0;
+  if (plan)
+    *plan = COST_PLAN0 + grid * n;
+  if (cell)
+    *cell = cost;
+  return SPHSTAB_OK;
+}
+
+/* s(theta) / (1 - cos theta) of a 1D scene, and the round-off bound of the
+ * same ratio; 1 - cos theta = 2 sin^2(theta / 2) without cancellation. */
+static int shat(const sphstab_scene *sc, double theta, double *f, double *bound)
+{
+  double r, s, b, a = sin(0.5 * theta), vers = 2.0 * a * a;
+  int st;
+  if ((st = sphstab_rs(sc, theta, &r, &s)) != SPHSTAB_OK ||
+      (st = sphstab_s_roundoff(sc, theta, &b)) != SPHSTAB_OK)
+    return st;
+  *f = s / vers;
+  *bound = b / vers;
+  return SPHSTAB_OK;
+}
+
+int sphstab_long_wave_speed(const sphstab_scene *sc, double *speed)
+{
+  sphstab_params p;
+  double t, f1, f2, b1, b2, lim, bound, v;
+  int st;
+  if (sc == NULL || speed == NULL)
+    return SPHSTAB_EINVAL;
+  if (sphstab_scene_dim(sc) != 1)
+    return SPHSTAB_ENOTSUP;
+  if ((st = sphstab_scene_get_params(sc, &p)) != SPHSTAB_OK)
+    return st;
+  /* f(theta) = L + a theta^2 + b theta^4 + ..., with a and b of order n^2 L
+   * and n^4 L: at n theta <= 1e-3 the extrapolation (4 f(t/2) - f(t)) / 3
+   * cancels the theta^2 term and leaves (n theta)^4 ~ 1e-12 relative. */
+  t = 1e-3 / ((double)sphstab_scene_shells(sc) + 1.0);
+  if ((st = shat(sc, t, &f1, &b1)) != SPHSTAB_OK ||
+      (st = shat(sc, 0.5 * t, &f2, &b2)) != SPHSTAB_OK)
+    return st;
+  lim = (4.0 * f2 - f1) / 3.0;
+  bound = (4.0 * b2 + b1) / 3.0;
+  if (lim > bound)
+    return SPHSTAB_EDOM;
+  v = lim < -bound ? p.dx * sqrt(-0.5 * lim) : 0.0; /* 0: zero to round-off */
+  if (!sphstab__finite(v))
+    return SPHSTAB_EDOM;
+  *speed = v;
+  return SPHSTAB_OK;
+}

@@ -1,0 +1,124 @@
+/* material.h: the scalar layer of a plan: the material's coefficients of a scene in its units (not installed). */
+#ifndef SPHSTAB_MATERIAL_H
+#define SPHSTAB_MATERIAL_H
+
+#include <math.h>
+#include "core/internal.h"
+#include "core/num.h"
+#include "scheme/eos.h"
+
+/* The coefficients for the parameters p (form, density, alpha, EOS,
+ * remedies; as_on, xsph_on: the remedies the geometry planned), the mass
+ * m, smoothing length h, uniform density rho, rho0, K and the background
+ * pressure pb in scene units: T, c and sigma' from sphstab__eos_state,
+ * g = sigma' / rho^2 - c_b T / rho^3 with c_T, c_b of the form, and the
+ * products the 1D and generic paths use: aK, aP, aV (1D) and
+ * M = aT T + aq t delta^T, R = aR V (nd.h).  The remedies' scalars: with
+ * kappa(T) = -eps in tension, +eps_c in compression (0 at T = 0 exactly,
+ * where R is not differentiable: the kink of the switch), R0 = kappa T /
+ * rho^2, Rp = dR/drho (0 when frozen), aKA = 4 m R0, aPA, ax = 2 eps_x m /
+ * rho (1D), aTA = 2 m R0, aqA = m Rp, axn = eps_x m / rho (generic).  One
+ * division; the rest multiplications by 1/rho (the per-state cost of a map
+ * over the stress state).  Callers check that the results are finite. */
+static inline void sphstab__coefs_eval(const sphstab_params *p, int as_on, int xsph_on, double m,
+                                       double h, double rho, double rho0, double K, double pb,
+                                       sphstab__coefs *o)
+{
+  double ir = 1.0 / rho, ir2 = ir * ir, dsig, cb;
+  sphstab__eos_state(p, rho, ir, rho0, K, pb, &o->T, &o->c, &dsig);
+  o->pb = pb;
+  o->cT = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_DIFFERENCE ? 0.0 : 1.0;
+  cb = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_ASYMMETRIC ? 1.0 : 0.0;
+  o->g = dsig * ir2 - cb * o->T * ir2 * ir;
+  o->aK = 2.0 * m * o->cT * o->T * ir2;
+  o->aP = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2.0 * o->g * rho * rho : 4.0 * o->g * m * m;
+  o->aV = 2.0 * m * p->alpha * o->c * ir;
+  o->aT = m * o->cT * o->T * ir2;
+  o->aq = m * o->g;
+  o->aR = m * p->alpha * o->c * h * ir;
+  o->R0 = o->Rp = o->aKA = o->aPA = o->ax = o->aTA = o->aqA = o->axn = 0.0;
+  if (as_on) {
+    double T = o->T, kap = T > 0.0 ? -p->as_epsilon : T < 0.0 ? p->as_epsilon_c : 0.0;
+    o->R0 = kap * T * ir2;
+    o->Rp = p->as_frozen ? 0.0 : kap * (dsig * ir2 - 2.0 * T * ir2 * ir);
+    o->aKA = 4.0 * m * o->R0;
+    o->aPA = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2.0 * o->Rp * rho * rho
+                                                     : 4.0 * m * m * o->Rp;
+    o->aTA = 2.0 * m * o->R0;
+    o->aqA = m * o->Rp;
+  }
+  if (xsph_on) {
+    o->ax = p->xsph_epsilon * 2.0 * m * ir;
+    o->axn = p->xsph_epsilon * m * ir;
+  }
+}
+
+/* Write the coefficients into a scene. */
+static inline void sphstab__coefs_store(sphstab_scene *s, const sphstab__coefs *o)
+{
+  s->T = o->T;
+  s->c = o->c;
+  s->g = o->g;
+  s->cT = o->cT;
+  s->aK = o->aK;
+  s->aP = o->aP;
+  s->aV = o->aV;
+  s->aT = o->aT;
+  s->aq = o->aq;
+  s->aR = o->aR;
+  s->R0 = o->R0;
+  s->Rp = o->Rp;
+  s->aKA = o->aKA;
+  s->aPA = o->aPA;
+  s->ax = o->ax;
+  s->aTA = o->aTA;
+  s->aqA = o->aqA;
+  s->axn = o->axn;
+}
+
+/* The material layer of the scalar plan, for scene.c's plan_scalars and
+ * the many-states batch (the same operations, so the same bits): for the
+ * state (rho0, K) of a scene with the length exponent s->ea, the mass
+ * exponent eb, and m, h and the uniform density rho in scene units, the
+ * time exponent *ec, rho0, K and dt in scene units and the coefficients
+ * (with the background pressure in scene units, co->pb).  SPHSTAB_EDOM
+ * when a scaled input is not a normal double (the background pressure:
+ * unless it is 0), when c is not positive, or when a coefficient or the
+ * bounds on |s| and |r| over theta are not finite: |1 - cos j theta| <=
+ * 2 j^2, |S1 sin theta| and S1^2 are below lw_pabs / 2 (the AS sums
+ * likewise), and |r| <= 2 aV sum |vis_j|; they are not finite when a shell
+ * value is not (C_1 / h^3 overflowing even in scene units), and then
+ * neither is some s or r.  (The roots handle any dt: amplify.c.) */
+static inline int sphstab__material_plan(const sphstab_scene *s, const sphstab_params *p, int eb,
+                                         double m, double h, double rho, double rho0, double K,
+                                         int *ec, double *qrho0, double *qK, double *qdt,
+                                         sphstab__coefs *co)
+{
+  int d = p->dim, ea = s->ea, e = sphstab__unit_ec(ea, eb, d, rho0, K);
+  double sb, rb, pb = 0.0;
+  *ec = e;
+  *qrho0 = sphstab__ldexp(rho0, d * ea - eb);
+  *qK = sphstab__ldexp(K, 2 * e - eb - (2 - d) * ea);
+  *qdt = sphstab__ldexp(p->dt, -e);
+  if (!sphstab__normal(*qrho0) || !sphstab__normal(*qK) || !sphstab__normal(*qdt))
+    return SPHSTAB_EDOM;
+  if (p->background_pressure != 0.0) {
+    /* A pressure: the unit of K. */
+    pb = sphstab__ldexp(p->background_pressure, 2 * e - eb - (2 - d) * ea);
+    if (!sphstab__normal(pb))
+      return SPHSTAB_EDOM;
+  }
+  sphstab__coefs_eval(p, s->as_on, s->xsph_on, m, h, rho, *qrho0, *qK, pb, co);
+  sb = 3.0 * (fabs(co->aK) * s->lw_kabs + fabs(co->aP) * s->lw_pabs);
+  if (s->as_on)
+    sb += 3.0 * (fabs(co->aKA) * s->lw_kasabs + fabs(co->aPA) * s->lw_pasabs);
+  rb = 2.0 * co->aV * s->vabs;
+  if (!sphstab__finite(co->T) || !sphstab__finite(co->c) || !(co->c > 0.0) ||
+      !sphstab__finite(co->g) || !sphstab__finite(co->aK) || !sphstab__finite(co->aP) ||
+      !sphstab__finite(co->aV) || !sphstab__finite(sb) || !sphstab__finite(rb) ||
+      !sphstab__finite(co->R0) || !sphstab__finite(co->Rp) || !sphstab__finite(co->ax))
+    return SPHSTAB_EDOM;
+  return SPHSTAB_OK;
+}
+
+#endif

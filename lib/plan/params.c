@@ -1,0 +1,206 @@
+/* params.c: default parameters and their validation, naming the offending field. */
+#include <math.h>
+#include <stddef.h>
+
+#include "core/num.h"
+#include "kernel/kernel.h"
+#include "kernel/lattice.h"
+
+void sphstab_params_init(sphstab_params *p)
+{
+  if (p == NULL)
+    return;
+  p->kernel = NULL;
+  p->dim = 1;
+  p->dx = 1.0;
+  p->h = 1.0;
+  p->mass = 1.0;
+  p->rho0 = 1.01;
+  p->bulk_modulus = 1.0;
+  p->alpha = 0.0;
+  p->epsilon = 0.0;
+  p->dt = 0.1;
+  p->form = SPHSTAB_FORM_PAPER;
+  p->density = SPHSTAB_DENSITY_NEIGHBOUR;
+  p->lattice = SPHSTAB_LATTICE_DEFAULT;
+  p->as_epsilon = 0.0;
+  p->as_epsilon_c = 0.0;
+  p->as_n = 4.0;
+  p->as_dp = 0.0;
+  p->as_frozen = 0;
+  p->xsph_epsilon = 0.0;
+  p->eos = SPHSTAB_EOS_LINEAR;
+  p->gamma = 7.0;
+  p->background_pressure = 0.0;
+  p->integrator = SPHSTAB_INTEGRATOR_LEAPFROG;
+}
+
+/* The support radius in units of dx that 2D and 3D scenes allow: it keeps
+ * the half neighbour table below SPHSTAB__ND_MAX_NB entries (about 7400 in
+ * 2D, 5200 in 3D at these radii) and so every evaluation and search
+ * bounded (nd.h). */
+#define ND_MAX_R2 64.0
+#define ND_MAX_R3 12.0
+
+static int positive(double x) { return sphstab__finite(x) && x > 0.0; }
+
+static int nonnegative(double x) { return sphstab__finite(x) && x >= 0.0; }
+
+/* The outcome of a check: status, field and reason. */
+typedef struct {
+  int status;
+  const char *field, *reason;
+} verdict;
+
+static int fail(verdict *v, int status, const char *field, const char *reason)
+{
+  v->status = status;
+  v->field = field;
+  v->reason = reason;
+  return 0;
+}
+
+/* The positive lengths and material constants, in the order of the struct. */
+static int numbers_ok(const sphstab_params *p, verdict *v)
+{
+  static const struct {
+    const char *name;
+    size_t offset;
+    int may_be_zero;
+  } fields[] = {
+      {"dx", offsetof(sphstab_params, dx), 0},
+      {"h", offsetof(sphstab_params, h), 0},
+      {"mass", offsetof(sphstab_params, mass), 0},
+      {"rho0", offsetof(sphstab_params, rho0), 0},
+      {"bulk_modulus", offsetof(sphstab_params, bulk_modulus), 0},
+      {"alpha", offsetof(sphstab_params, alpha), 1},
+      {"epsilon", offsetof(sphstab_params, epsilon), 1},
+      {"dt", offsetof(sphstab_params, dt), 0},
+      {"as_epsilon", offsetof(sphstab_params, as_epsilon), 1},
+      {"as_epsilon_c", offsetof(sphstab_params, as_epsilon_c), 1},
+      {"as_n", offsetof(sphstab_params, as_n), 0},
+      {"as_dp", offsetof(sphstab_params, as_dp), 1},
+      {"xsph_epsilon", offsetof(sphstab_params, xsph_epsilon), 1},
+      {"gamma", offsetof(sphstab_params, gamma), 0},
+  };
+  size_t i;
+  for (i = 0; i < sizeof fields / sizeof fields[0]; i++) {
+    double x = *(const double *)(const void *)((const char *)p + fields[i].offset);
+    if (fields[i].may_be_zero ? !nonnegative(x) : !positive(x))
+      return fail(v, SPHSTAB_EDOM, fields[i].name,
+                  fields[i].may_be_zero ? "must be finite and >= 0" : "must be finite and > 0");
+  }
+  return 1;
+}
+
+/* The remedy fields beyond their ranges (numbers_ok has checked that they
+ * are finite and of the right sign): the artificial stress divides by
+ * W(dp, h), which must be positive, so dp (as_dp, or dx) must lie inside
+ * the kernel's support. */
+static int remedies_ok(const sphstab_params *p, const sphstab_kernel *k, verdict *v)
+{
+  if (p->as_epsilon > 0.0 || p->as_epsilon_c > 0.0) {
+    double dp = p->as_dp > 0.0 ? p->as_dp : p->dx, f[3];
+    sphstab__kernel_f(k, p->dim, dp / p->h, f);
+    if (!(f[0] > 0.0) || !sphstab__finite(f[0]))
+      return fail(v, SPHSTAB_EDOM, "as_dp",
+                  "W(dp, h) must be > 0: dp (as_dp, or dx when as_dp is 0) must lie inside the "
+                  "kernel's support");
+  }
+  return 1;
+}
+
+/* Structural errors (EINVAL) first, then numbers (EDOM), then what the
+ * analysis does not cover (ENOTSUP), so that the most basic problem is the
+ * one reported. */
+static verdict check(const sphstab_params *p)
+{
+  verdict v = {SPHSTAB_OK, NULL, NULL};
+  const sphstab_kernel *k;
+  const sphstab__lattice *L;
+  if (p == NULL) {
+    fail(&v, SPHSTAB_EINVAL, "params", "is NULL");
+    return v;
+  }
+  if (p->dim < 1 || p->dim > 3) {
+    fail(&v, SPHSTAB_EINVAL, "dim", "must be 1, 2 or 3");
+    return v;
+  }
+  if ((int)p->form < (int)SPHSTAB_FORM_PAPER || (int)p->form > (int)SPHSTAB_FORM_DIFFERENCE) {
+    fail(&v, SPHSTAB_EINVAL, "form", "is not a sphstab_form");
+    return v;
+  }
+  if ((int)p->density < (int)SPHSTAB_DENSITY_NEIGHBOUR ||
+      (int)p->density > (int)SPHSTAB_DENSITY_CONTINUITY) {
+    fail(&v, SPHSTAB_EINVAL, "density", "is not a sphstab_density");
+    return v;
+  }
+  if ((int)p->lattice < (int)SPHSTAB_LATTICE_DEFAULT ||
+      (int)p->lattice >= (int)SPHSTAB_LATTICE_COUNT) {
+    fail(&v, SPHSTAB_EINVAL, "lattice", "is not a sphstab_lattice");
+    return v;
+  }
+  if ((int)p->eos < 0 || (int)p->eos >= (int)SPHSTAB_EOS_COUNT) {
+    fail(&v, SPHSTAB_EINVAL, "eos", "is not a sphstab_eos");
+    return v;
+  }
+  if ((int)p->integrator < 0 || (int)p->integrator >= (int)SPHSTAB_INTEGRATOR_COUNT) {
+    fail(&v, SPHSTAB_EINVAL, "integrator", "is not a sphstab_integrator");
+    return v;
+  }
+  /* P_b belongs to the Tait equation only: with another EOS a nonzero
+   * value would be silently ignored, so it is a wrong combination, as a
+   * lattice of another dimension is. */
+  if (p->background_pressure != 0.0 && p->eos != SPHSTAB_EOS_TAIT) {
+    fail(&v, SPHSTAB_EINVAL, "background_pressure",
+         "applies to the Tait equation of state only (must be 0 with another eos)");
+    return v;
+  }
+  if (p->as_frozen != 0 && p->as_frozen != 1) {
+    fail(&v, SPHSTAB_EINVAL, "as_frozen", "must be 0 or 1");
+    return v;
+  }
+  L = sphstab__lattice_get(sphstab__lattice_resolve(p));
+  if (L->dim != p->dim) {
+    fail(&v, SPHSTAB_EINVAL, "lattice", "is a lattice of another dimension than dim");
+    return v;
+  }
+  if (!numbers_ok(p, &v))
+    return v;
+  if (!sphstab__finite(p->background_pressure)) {
+    fail(&v, SPHSTAB_EDOM, "background_pressure", "must be finite");
+    return v;
+  }
+  k = p->kernel ? p->kernel : sphstab__kernel_default();
+  if (!positive(p->h / p->dx) || sphstab__shell_count(k->kappa, p->h / p->dx) == (size_t)-1) {
+    fail(&v, SPHSTAB_EDOM, "h",
+         "h/dx must be finite and > 0, with kappa h/dx below 4097 (at most 4096 shells)");
+    return v;
+  }
+  if (!remedies_ok(p, k, &v))
+    return v;
+  if (p->dim > 1 && p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
+    fail(&v, SPHSTAB_ENOTSUP, "density",
+         "the neighbour-volume density exists in 1D only (use summation or continuity)");
+    return v;
+  }
+  if (p->dim > 1 && !(k->kappa * (p->h / p->dx) <= (p->dim == 2 ? ND_MAX_R2 : ND_MAX_R3))) {
+    fail(&v, SPHSTAB_EDOM, "h",
+         p->dim == 2 ? "kappa h/dx must be at most 64 in 2D (the neighbour table's bound)"
+                     : "kappa h/dx must be at most 12 in 3D (the neighbour table's bound)");
+    return v;
+  }
+  return v;
+}
+
+int sphstab_params_check(const sphstab_params *p) { return check(p).status; }
+
+int sphstab_params_check_field(const sphstab_params *p, const char **field, const char **reason)
+{
+  verdict v = check(p);
+  if (field)
+    *field = v.field;
+  if (reason)
+    *reason = v.reason;
+  return v.status;
+}

@@ -1,0 +1,472 @@
+/* scene.c: planning a scene: validation, neighbour shells, search grid and scalar coefficients. */
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/num.h"
+#include "kernel/kernel.h"
+#include "kernel/lattice.h"
+#include "plan/material.h"
+#include "plan/scene.h"
+#include "plan/table.h"
+#include "scheme/integrators.h"
+
+/*
+ * A scene is planned in two layers.  The geometry layer (kernel, dim, dx, h,
+ * epsilon, density estimator) holds the shells j dx <= kappa h with W_j,
+ * W'_j, W''_j, the viscous shell factors, the sums at theta = pi and at the
+ * long-wave limit, in O(n); the kernel sums on the search grid, O(n ngrid) =
+ * O(n^2), only the searches need, so the first search fills them.  The scalar layer (mass, rho0, K, alpha, dt, form)
+ * turns those sums into r and s with three coefficients and costs O(1), so a
+ * map that varies the stress state re-plans only the scalars.
+ *
+ * Units.  The analysis is invariant under a change of units, so a scene
+ * computes in units of length 2^ea, mass 2^eb and time 2^ec: ea and eb put
+ * dx and the mass in [1, 2), ec puts c/dx within a factor of about 4 of 1.
+ * Powers of two make the change exact: every product, quotient, sum and
+ * square root of the scaled data is the scaled result bit for bit (the
+ * square roots take K rho0, whose unit exponent is even), so a scene in
+ * ordinary units gets the answers it always got, and a scene at 1e110 or
+ * 1e-120 gets the same verdict and scaled answers where the unscaled
+ * intermediates (W'' ~ h^-3, s dt^2, ...) would over- or underflow.  An
+ * answer is converted back on the way out and is SPHSTAB_EDOM (or NaN)
+ * only when it is itself not representable.
+ */
+
+#define FLOOR_SAMPLES 256
+
+/* Search grid size: 32 points per period of the fastest term, cos(2 n theta). */
+static size_t grid_size(size_t n) { return 32 * (n + 1); }
+
+/* Allocate the arrays for n shells and the (empty) search grid of a fresh
+ * scene; 0 on failure (what was allocated is released by release()). */
+static int reserve(sphstab_scene *s, size_t n, int remedy)
+{
+  /* Four shell arrays, eight when a remedy needs the AS shells. */
+  size_t ng = grid_size(n), cap = n > 0 ? n : 1, na = remedy ? 8 : 4;
+  s->w = (double *)malloc(na * cap * sizeof *s->w);
+  if (s->w == NULL)
+    return 0;
+  s->w1 = s->w + cap;
+  s->w2 = s->w + 2 * cap;
+  s->vis = s->w + 3 * cap;
+  if (remedy) {
+    s->wa = s->w + 4 * cap;
+    s->wb = s->w + 5 * cap;
+    s->waabs = s->w + 6 * cap;
+    s->wbabs = s->w + 7 * cap;
+  }
+  s->cap = cap;
+  s->grid = (sphstab__grid *)malloc(sizeof *s->grid + ng * sizeof(sphstab__sums));
+  if (s->grid == NULL)
+    return 0;
+  if (pthread_mutex_init(&s->grid->lock, NULL) != 0) {
+    free(s->grid);
+    s->grid = NULL;
+    return 0;
+  }
+  s->grid->ready = 0;
+  s->gcap = ng;
+  return 1;
+}
+
+/* The AS shells of the geometry of p (scene units): with f = W / W(dp),
+ * W_AS = W^{n+1} / ((n + 1) W(dp)^n) has W_AS' = f^n W' (wb) and
+ * W_AS'' = f^n W'' + n f^{n-1} W'^2 / W(dp) (wa), formed so, without the
+ * 0/0 of W'^2 / W at the support edge (docs/theory.md); a shell
+ * on the edge takes half the inner limits of W_AS's derivatives, as the
+ * shells of W do (sphstab__shell_f), and a shell with W = 0 none.  Then
+ * the remedy parts of the pi sums and of the long-wave limits (s1p, s1pa:
+ * sum j W'_j and its scale). */
+static void plan_remedy(sphstab_scene *s, const sphstab_params *p, double s1p, double s1pa)
+{
+  const sphstab_kernel *k = s->k;
+  double eta = p->h / p->dx, c1 = k->norm[0] / p->h, f[3], wdp = 1.0, an = p->as_n;
+  double lwk = 0, lwka = 0, s1ap = 0, s1apa = 0;
+  int neighbour = p->density == SPHSTAB_DENSITY_NEIGHBOUR;
+  size_t j;
+  if (s->as_on) {
+    sphstab__kernel_f(k, 1, (p->as_dp > 0.0 ? p->as_dp : p->dx) / p->h, f);
+    wdp = c1 * f[0];
+  }
+  for (j = 1; j <= s->n; j++) {
+    double q = sphstab__shell_q(k->kappa, eta, j, (double)j * p->dx / p->h);
+    double half = q == k->kappa && !k->user ? 0.5 : 1.0, jj = (double)j * (double)j;
+    double w = s->w[j - 1] / half, w1 = s->w1[j - 1] / half, w2 = s->w2[j - 1] / half;
+    double fr = w / wdp, fn = 0.0, fn1 = 0.0;
+    if (s->as_on && fr > 0.0) {
+      fn1 = pow(fr, an - 1.0);
+      fn = fn1 * fr;
+    }
+    s->wa[j - 1] = half * (fn * w2 + an * fn1 * (w1 * w1) / wdp);
+    s->wb[j - 1] = half * (fn * w1);
+    s->waabs[j - 1] = half * (fn * (fabs(w2) + s->w2floor) + an * fn1 * (w1 * w1) / wdp);
+    s->wbabs[j - 1] = half * (fn * (fabs(w1) + s->w1floor));
+    if (j % 2 == 1) {
+      s->pi_sums.kas += 2.0 * s->wa[j - 1];
+      s->pi_sums.kasabs += 2.0 * s->waabs[j - 1];
+      s->pi_sums.xs += 2.0 * s->w[j - 1];
+    }
+    lwk += jj * s->wa[j - 1];
+    lwka += jj * s->waabs[j - 1];
+    s1ap += (double)j * s->wb[j - 1];
+    s1apa += (double)j * s->wbabs[j - 1];
+  }
+  s->lw_kas = lwk;
+  s->lw_kasabs = lwka;
+  s->lw_pas = neighbour ? 2.0 * s1ap : 2.0 * s1p * s1ap;
+  s->lw_pasabs = neighbour ? 2.0 * s1apa : 2.0 * s1pa * s1apa;
+}
+
+/* Shells, pi sums, long-wave limits and the grid for the geometry of p.
+ * The arrays must have room (reserve). */
+static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
+{
+  const sphstab_kernel *k = s->k;
+  double eta = p->h / p->dx, c1 = k->norm[0] / p->h, f[3];
+  double lwk = 0, lwka = 0, s1p = 0, s1pa = 0, vabs = 0, kmax = 0, smax = 0;
+  int neighbour = p->density == SPHSTAB_DENSITY_NEIGHBOUR;
+  size_t j;
+
+  s->n = sphstab__shell_count(k->kappa, eta);
+  s->ztol = sphstab__zero_tol(s->n);
+  /* Round-off floors of the shell values: a W'_j or W''_j that should be 0
+   * (a shell on an inflection point) comes out as a few eps of the
+   * function's largest value on the support, not of its own, which depends
+   * on the compiler's contraction of a*b+c into fused multiply-adds. */
+  s->w1floor = s->w2floor = 0.0;
+  for (j = 0; j < FLOOR_SAMPLES; j++) {
+    sphstab__kernel_f(k, 1, k->kappa * (double)j / FLOOR_SAMPLES, f);
+    s->w1floor = fmax(s->w1floor, fabs(f[1]));
+    s->w2floor = fmax(s->w2floor, fabs(f[2]));
+  }
+  s->w1floor *= c1 / p->h;
+  s->w2floor *= c1 / (p->h * p->h);
+  sphstab__kernel_f(k, 1, 0.0, f);
+  s->w0 = c1 * f[0];
+  memset(&s->pi_sums, 0, sizeof s->pi_sums);
+  for (j = 1; j <= s->n; j++) {
+    double u = (double)j * p->dx, jj = (double)j * (double)j;
+    sphstab__shell_f(k, sphstab__shell_q(k->kappa, eta, j, u / p->h), f);
+    s->w[j - 1] = c1 * f[0];
+    s->w1[j - 1] = c1 / p->h * f[1];
+    s->w2[j - 1] = c1 / (p->h * p->h) * f[2];
+    s->vis[j - 1] = p->h * u * s->w1[j - 1] / (u * u + p->epsilon * p->h * p->h);
+    vabs += fabs(s->vis[j - 1]);
+    kmax += 2.0 * (fabs(s->w2[j - 1]) + s->w2floor);
+    smax += fabs(s->w1[j - 1]) + s->w1floor;
+    if (j % 2 == 1) {
+      /* 1 - cos(j pi) = 2 and cos(j pi) - 1 = -2 for odd j, 0 for even j. */
+      s->pi_sums.kern += 2.0 * s->w2[j - 1];
+      s->pi_sums.kabs += 2.0 * (fabs(s->w2[j - 1]) + s->w2floor);
+      s->pi_sums.visc -= 2.0 * s->vis[j - 1];
+    }
+    /* (1 - cos j theta)/(1 - cos theta) -> j^2 and sin(j theta)/theta -> j. */
+    lwk += jj * s->w2[j - 1];
+    lwka += jj * (fabs(s->w2[j - 1]) + s->w2floor);
+    s1p += (double)j * s->w1[j - 1];
+    s1pa += (double)j * (fabs(s->w1[j - 1]) + s->w1floor);
+  }
+  {
+    /* W(0) + 2 sum_j W_j, smallest terms first, for the summation density. */
+    double sumw = 0.0;
+    for (j = s->n; j > 0; j--)
+      sumw += s->w[j - 1];
+    s->wsum = s->w0 + 2.0 * sumw;
+  }
+  s->lw_kern = lwk;
+  s->lw_kabs = lwka;
+  s->vabs = vabs;
+  s->kabs_max = kmax;
+  s->s1abs_max = smax;
+  /* P/(1 - cos theta): S1 sin(theta) ~ s1p theta^2, S1^2 ~ s1p^2 theta^2. */
+  s->lw_press = neighbour ? 2.0 * s1p : 2.0 * s1p * s1p;
+  s->lw_pabs = neighbour ? 2.0 * s1pa : 2.0 * s1pa * s1pa;
+
+  if (s->as_on || s->xsph_on)
+    plan_remedy(s, p, s1p, s1pa);
+  /* The search grid's sums are filled on first use (sphstab__grid_sums). */
+  s->ngrid = grid_size(s->n);
+}
+
+#define RHO_MIN 1e-75
+#define RHO_MAX 1e75
+
+/* The scalar layer: the unit exponents eb and ec (ea is the geometry's),
+ * the parameters in scene units, and the coefficients.  Returns
+ * SPHSTAB_EDOM if a derived quantity is not finite (parameters outside the
+ * representable range even in scene units: a uniform density more than
+ * 1e75 from m / dx^d, or c dt / dx below 1e-308). */
+static int plan_scalars(sphstab_scene *s, const sphstab_params *p, double rho0, double bulk_modulus)
+{
+  struct {
+    double dx, h, mass, rho0, bulk_modulus, dt;
+  } q;
+  sphstab__coefs co;
+  double rho, m;
+  int ea = s->ea, eb = sphstab__ilogb(p->mass), ec, st;
+
+  q.dx = sphstab__ldexp(p->dx, -ea);
+  q.h = sphstab__ldexp(p->h, -ea);
+  q.mass = sphstab__ldexp(p->mass, -eb);
+  m = q.mass;
+  if (p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
+    rho = m / q.dx;
+  } else {
+    /* Summation: rho = m (W(0) + sum over the lattice of W_j); continuity
+     * starts from it. */
+    rho = m * s->wsum;
+  }
+  /* rho^4 enters g: outside RHO_MIN..RHO_MAX (in scene units, where m/dx
+   * is about 1) it would overflow or underflow and the coefficients would
+   * be silently wrong. */
+  if (!(rho > RHO_MIN && rho < RHO_MAX))
+    return SPHSTAB_EDOM;
+  st = sphstab__material_plan(s, p, eb, m, q.h, rho, rho0, bulk_modulus, &ec, &q.rho0,
+                              &q.bulk_modulus, &q.dt, &co);
+  if (st != SPHSTAB_OK)
+    return st;
+  /* p is the scene's own parameters when only the material changes
+   * (sphstab__set_material): then q's other fields stand. */
+  if (p != &s->p) {
+    s->q = *p;
+    s->q.as_dp = sphstab__ldexp(p->as_dp, -ea);
+  }
+  s->q.dx = q.dx;
+  s->q.h = q.h;
+  s->q.mass = q.mass;
+  s->q.rho0 = q.rho0;
+  s->q.bulk_modulus = q.bulk_modulus;
+  s->q.dt = q.dt;
+  s->q.background_pressure = co.pb;
+  s->eb = eb;
+  s->ec = ec;
+  s->to_rate = ec > -1000 && ec < 1000 ? sphstab__ldexp(1.0, -ec) : 0.0;
+  s->to_s = ec > -500 && ec < 500 ? sphstab__ldexp(1.0, -2 * ec) : 0.0;
+  s->rho = rho;
+  sphstab__coefs_store(s, &co);
+  s->visc_on = p->alpha > 0.0;
+  return SPHSTAB_OK;
+}
+
+static int same_geometry(const sphstab_params *a, const sphstab_params *b)
+{
+  /* The remedies are geometry only as far as their shells are: whether
+   * they are on, and the AS kernel's n and dp. */
+  int as_a = a->as_epsilon > 0.0 || a->as_epsilon_c > 0.0;
+  int as_b = b->as_epsilon > 0.0 || b->as_epsilon_c > 0.0;
+  return a->kernel == b->kernel && a->dim == b->dim && a->dx == b->dx && a->h == b->h &&
+         a->epsilon == b->epsilon && a->density == b->density && a->lattice == b->lattice &&
+         as_a == as_b && (!as_a || (a->as_n == b->as_n && a->as_dp == b->as_dp)) &&
+         (a->xsph_epsilon > 0.0) == (b->xsph_epsilon > 0.0);
+}
+
+/* Release what a plan owns. */
+static void release(sphstab_scene *s)
+{
+  free(s->w);
+  if (s->grid != NULL) {
+    pthread_mutex_destroy(&s->grid->lock);
+    free(s->grid);
+  }
+  sphstab__nd_free(s->nd);
+}
+
+/* Plan s for p.  On failure s keeps its previous plan when it had one.
+ * The 1D fast path plans the shells and the theta grid; the generic path
+ * (dim 2 and 3, or a forced 1D scene, which then has both) plans the
+ * neighbour table and the zone grid (nd_plan.c). */
+static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_generic)
+{
+  sphstab_params q = *p;
+  sphstab_scene tmp;
+  int st = sphstab_params_check(p);
+  if (st != SPHSTAB_OK)
+    return st;
+  if (q.kernel == NULL)
+    q.kernel = sphstab__kernel_default();
+  q.lattice = sphstab__lattice_resolve(&q);
+  if (!fresh && same_geometry(&q, &s->p)) {
+    /* plan_scalars writes the scene only once every check has passed. */
+    st = plan_scalars(s, &q, q.rho0, q.bulk_modulus);
+    if (st == SPHSTAB_OK)
+      s->p = q;
+    return st;
+  }
+  /* New geometry: plan into a scratch scene so that a failure leaves s as
+   * it was; the scratch shares nothing with s. */
+  memset(&tmp, 0, sizeof tmp);
+  tmp.threads = fresh ? 1 : s->threads;
+  tmp.k = q.kernel;
+  tmp.force_generic = force_generic;
+  tmp.generic = q.dim > 1 || force_generic;
+  tmp.as_on = q.as_epsilon > 0.0 || q.as_epsilon_c > 0.0;
+  tmp.xsph_on = q.xsph_epsilon > 0.0;
+  tmp.remedy = tmp.as_on || tmp.xsph_on;
+  if (!reserve(&tmp, q.dim == 1 ? sphstab__shell_count(tmp.k->kappa, q.h / q.dx) : 0,
+               tmp.remedy)) {
+    release(&tmp);
+    return SPHSTAB_ENOMEM;
+  }
+  tmp.p = q;
+  /* Lengths in units of 2^ea, dx in [1, 2). */
+  tmp.ea = ilogb(q.dx);
+  tmp.q = q;
+  tmp.q.dx = ldexp(q.dx, -tmp.ea);
+  tmp.q.h = ldexp(q.h, -tmp.ea);
+  tmp.q.as_dp = ldexp(q.as_dp, -tmp.ea);
+  if (q.dim == 1)
+    plan_geometry(&tmp, &tmp.q);
+  if (tmp.generic && (st = sphstab__nd_plan(&tmp, &tmp.q)) != SPHSTAB_OK) {
+    release(&tmp);
+    return st;
+  }
+  st = plan_scalars(&tmp, &q, q.rho0, q.bulk_modulus);
+  if (st != SPHSTAB_OK) {
+    release(&tmp);
+    return st;
+  }
+  release(s);
+  *s = tmp;
+  return SPHSTAB_OK;
+}
+
+static sphstab_scene *alloc(const sphstab_params *p, int *status, int force_generic)
+{
+  sphstab_scene *s;
+  int st = sphstab_params_check(p);
+  if (st == SPHSTAB_OK) {
+    s = (sphstab_scene *)calloc(1, sizeof *s);
+    if (s == NULL) {
+      st = SPHSTAB_ENOMEM;
+    } else {
+      st = plan(s, p, 1, force_generic);
+      if (st != SPHSTAB_OK) {
+        sphstab_scene_free(s);
+        s = NULL;
+      }
+    }
+  } else {
+    s = NULL;
+  }
+  if (status)
+    *status = st;
+  return s;
+}
+
+sphstab_scene *sphstab_scene_alloc(const sphstab_params *p, int *status)
+{
+  return alloc(p, status, 0);
+}
+
+sphstab_scene *sphstab__scene_alloc_generic(const sphstab_params *p, int *status)
+{
+  return alloc(p, status, 1);
+}
+
+size_t sphstab__terms(const sphstab_scene *s) { return s->generic ? s->nd->nnb : s->n; }
+
+void sphstab_scene_free(sphstab_scene *s)
+{
+  if (s == NULL)
+    return;
+  release(s);
+  free(s);
+}
+
+int sphstab_scene_set_params(sphstab_scene *s, const sphstab_params *p)
+{
+  if (s == NULL || p == NULL)
+    return SPHSTAB_EINVAL;
+  return plan(s, p, 0, s->force_generic);
+}
+
+int sphstab_scene_set_threads(sphstab_scene *s, int threads)
+{
+  if (s == NULL)
+    return SPHSTAB_EINVAL;
+  if (threads < 0)
+    return SPHSTAB_EDOM;
+  s->threads = threads;
+  return SPHSTAB_OK;
+}
+
+int sphstab_scene_threads(const sphstab_scene *s) { return s ? s->threads : -1; }
+
+int sphstab_scene_set_material(sphstab_scene *s, double rho0, double bulk_modulus)
+{
+  if (s == NULL)
+    return SPHSTAB_EINVAL;
+  return sphstab__set_material(s, rho0, bulk_modulus);
+}
+
+int sphstab__set_material(sphstab_scene *s, double rho0, double bulk_modulus)
+{
+  int st;
+  if (!sphstab__finite(rho0) || !(rho0 > 0.0) || !sphstab__finite(bulk_modulus) ||
+      !(bulk_modulus > 0.0))
+    return SPHSTAB_EDOM;
+  /* Only the scalar layer depends on them; it writes the scene only once
+   * its checks have passed. */
+  st = plan_scalars(s, &s->p, rho0, bulk_modulus);
+  if (st == SPHSTAB_OK) {
+    s->p.rho0 = rho0;
+    s->p.bulk_modulus = bulk_modulus;
+  }
+  return st;
+}
+
+int sphstab_scene_get_params(const sphstab_scene *s, sphstab_params *p)
+{
+  if (s == NULL || p == NULL)
+    return SPHSTAB_EINVAL;
+  *p = s->p;
+  return SPHSTAB_OK;
+}
+
+/* A scene quantity x with unit exponent e in the caller's units, or NaN
+ * when it is not representable. */
+static double out(double x, int e)
+{
+  double y;
+  return sphstab__unscale(x, e, &y) == SPHSTAB_OK ? y : SPHSTAB__NAN;
+}
+
+double sphstab_scene_density(const sphstab_scene *s)
+{
+  return s ? out(s->rho, SPHSTAB__E_DENSITY(s)) : SPHSTAB__NAN;
+}
+
+double sphstab_scene_stress(const sphstab_scene *s)
+{
+  return s ? out(s->T, SPHSTAB__E_STRESS(s)) : SPHSTAB__NAN;
+}
+
+double sphstab_scene_sound_speed(const sphstab_scene *s)
+{
+  return s ? out(s->c, SPHSTAB__E_SPEED(s)) : SPHSTAB__NAN;
+}
+
+
+size_t sphstab_scene_shells(const sphstab_scene *s)
+{
+  if (s == NULL)
+    return 0;
+  return s->p.dim == 1 ? s->n : 2 * s->nd->nnb;
+}
+
+size_t sphstab_scene_dim(const sphstab_scene *s) { return s ? (size_t)s->p.dim : 0; }
+
+size_t sphstab_scene_order(const sphstab_scene *s)
+{
+  if (s == NULL)
+    return 0;
+  return sphstab__scheme_order(s->p.integrator, (size_t)s->p.dim,
+                               s->p.density == SPHSTAB_DENSITY_CONTINUITY);
+}
+
+sphstab_lattice sphstab_scene_lattice(const sphstab_scene *s)
+{
+  return s ? s->p.lattice : SPHSTAB_LATTICE_DEFAULT;
+}

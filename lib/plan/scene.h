@@ -1,0 +1,19 @@
+/* scene.h: the plan's own entry points beside the public ones (not installed). */
+#ifndef SPHSTAB_SCENE_INTERNAL_H
+#define SPHSTAB_SCENE_INTERNAL_H
+
+#include "core/internal.h"
+
+/* A scene served by the generic path even in 1D (for tests that hold it
+ * against the 1D fast path); as sphstab_scene_alloc otherwise. */
+SPHSTAB_HIDDEN sphstab_scene *sphstab__scene_alloc_generic(const sphstab_params *p, int *status);
+
+/* sphstab_scene_set_material without the NULL check: only the scalar
+ * layer of s is written (so a shallow copy of a scene may use it). */
+SPHSTAB_HIDDEN int sphstab__set_material(sphstab_scene *s, double rho0, double bulk_modulus);
+
+/* The number of terms of the round-off rule of s: shells (1D fast path) or
+ * entries of the half neighbour table. */
+SPHSTAB_HIDDEN size_t sphstab__terms(const sphstab_scene *s);
+
+#endif

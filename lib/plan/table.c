@@ -1,0 +1,355 @@
+/* table.c: the generic plan: the lattice-neighbour table within the support and the long-wave tensors. */
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/num.h"
+#include "kernel/kernel.h"
+#include "kernel/lattice.h"
+#include "plan/table.h"
+
+/*
+ * Neighbours: every lattice vector x = sum n_i a_i != 0 with |x| <= kappa h
+ * (one of each pair +-x: the first nonzero n_i positive), found in the box
+ * |n_i| <= |b_i| kappa h / (2 pi) + 1 (n_i = b_i.x / 2 pi).  |x|^2 / dx^2 is
+ * the exact rational n^T gram n / gden of the lattice table, so that
+ * neighbours at the same distance get the same distance, bit for bit, and
+ * the same side of the support edge: the edge rule of the 1D shells (within
+ * SPHSTAB__EDGE_TOL of kappa h counts as on it, with half the inner limits)
+ * cannot break the lattice's symmetry.  The table is sorted by decreasing
+ * distance (ties by n), so that sums over it add the smallest terms first,
+ * and in 1D it is the shell list j = n..1.
+ */
+
+#define FLOOR_SAMPLES 256
+
+typedef struct {
+  long n[3];
+  long q; /* n^T gram n */
+} lattice_point;
+
+/* Decreasing q, then increasing n: a total order, so the table does not
+ * depend on the sort's implementation. */
+static int by_distance(const void *a, const void *b)
+{
+  const lattice_point *x = (const lattice_point *)a, *y = (const lattice_point *)b;
+  int i;
+  if (x->q != y->q)
+    return x->q > y->q ? -1 : 1;
+  for (i = 0; i < 3; i++)
+    if (x->n[i] != y->n[i])
+      return x->n[i] < y->n[i] ? -1 : 1;
+  return 0;
+}
+
+static long quad(const sphstab__lattice *L, const long *n)
+{
+  long q = 0;
+  int i, j;
+  for (i = 0; i < L->dim; i++)
+    for (j = 0; j < L->dim; j++)
+      q += n[i] * L->gram[i][j] * n[j];
+  return q;
+}
+
+/* 1 if n is the representative of the pair +-n (first nonzero entry > 0). */
+static int first_positive(const long *n, int d)
+{
+  int i;
+  for (i = 0; i < d; i++)
+    if (n[i] != 0)
+      return n[i] > 0;
+  return 0;
+}
+
+/* The half-table points with |x| / dx <= R (or on the edge), into pts
+ * (when not NULL, room for cap); returns their number, or -1 if more than
+ * cap.  With exact = 1, only those with q == qexact. */
+static long enumerate(const sphstab__lattice *L, double R, lattice_point *pts, long cap,
+                      int exact, long qexact)
+{
+  double b[3][3];
+  long cmax[3] = {0, 0, 0}, n[3], count = 0;
+  int d = L->dim, a;
+  sphstab__lattice_reciprocal(L, b);
+  for (a = 0; a < d; a++) {
+    double bn = sqrt(b[a][0] * b[a][0] + b[a][1] * b[a][1] + b[a][2] * b[a][2]);
+    cmax[a] = (long)(bn * R * (1.0 + SPHSTAB__EDGE_TOL) / (2.0 * SPHSTAB__PI)) + 1;
+  }
+  for (n[0] = -cmax[0]; n[0] <= cmax[0]; n[0]++)
+    for (n[1] = -cmax[1]; n[1] <= cmax[1]; n[1]++)
+      for (n[2] = -cmax[2]; n[2] <= cmax[2]; n[2]++) {
+        long q;
+        double ra;
+        if (!first_positive(n, 3))
+          continue;
+        q = quad(L, n);
+        if (exact) {
+          if (q != qexact)
+            continue;
+        } else {
+          ra = sqrt((double)q / (double)L->gden);
+          if (!(ra <= R || fabs(ra - R) <= SPHSTAB__EDGE_TOL * R))
+            continue;
+        }
+        if (pts != NULL) {
+          if (count >= cap)
+            return -1;
+          memcpy(pts[count].n, n, sizeof n);
+          pts[count].q = q;
+        }
+        count++;
+      }
+  return count;
+}
+
+/* f, f', f'' of the d-dimensional kernel function at q for a neighbour,
+ * half the inner limits on the edge (as sphstab__shell_f in 1D). */
+static void neighbour_f(const sphstab_kernel *k, int d, double q, int edge, double f[3])
+{
+  if (edge && !k->user) {
+    int i;
+    k->fn[d - 1](k, k->kappa, f);
+    for (i = 0; i < 3; i++)
+      f[i] *= 0.5;
+  } else {
+    sphstab__kernel_f(k, d, q, f);
+  }
+}
+
+/* Fill table entry nb for the lattice point pt. */
+static void entry(const sphstab__lattice *L, const sphstab_kernel *k, const sphstab_params *q,
+                  double cd, double floor1, double floor2, const lattice_point *pt, sphstab__nb *nb)
+{
+  int d = L->dim, a, b;
+  double R = k->kappa * (q->h / q->dx), ra = sqrt((double)pt->q / (double)L->gden), f[3], xh[3];
+  int edge = fabs(ra - R) <= SPHSTAB__EDGE_TOL * R;
+  double r = ra * q->dx, w1r, den;
+  memset(nb, 0, sizeof *nb);
+  for (a = 0; a < d; a++) {
+    int i;
+    for (i = 0; i < d; i++)
+      nb->e[a] += (double)pt->n[i] * L->prim[i][a];
+  }
+  nb->r = r;
+  neighbour_f(k, d, edge ? k->kappa : r / q->h, edge, f);
+  nb->w = cd * f[0];
+  nb->w1 = cd / q->h * f[1];
+  nb->w2 = cd / (q->h * q->h) * f[2];
+  w1r = nb->w1 / r;
+  den = r * r + q->epsilon * q->h * q->h;
+  for (a = 0; a < d; a++) {
+    xh[a] = nb->e[a] / ra;
+    nb->G[a] = nb->w1 * xh[a];
+  }
+  for (a = 0; a < d; a++)
+    for (b = a; b < d; b++) {
+      double xx = xh[a] * xh[b], ex = nb->e[a] * q->dx * (nb->e[b] * q->dx);
+      nb->H[sphstab__pk(a, b)] = nb->w2 * xx + w1r * ((a == b ? 1.0 : 0.0) - xx);
+      nb->V[sphstab__pk(a, b)] = w1r * ex / den;
+    }
+  /* In 1D the transverse part (I - xh xh^T) is 0 and takes no scale. */
+  nb->habs = fabs(nb->w2) + floor2 + (d > 1 ? (fabs(nb->w1) + floor1) / r : 0.0);
+  nb->gabs = fabs(nb->w1) + floor1;
+}
+
+/* The AS entry of table entry nb (whose W, W', W'' are half the inner
+ * limits on the support edge): f = W / W(dp), W_AS' = f^n W',
+ * W_AS'' = f^n W'' + n f^{n-1} W'^2 / W(dp) from the full values, halved
+ * again on the edge (as scene.c's 1D shells); none where W = 0. */
+static void as_entry(const sphstab__nb *nb, int d, double ra, int edge, double wdp, double an,
+                     double floor1, double floor2, sphstab__nbas *e)
+{
+  double half = edge ? 0.5 : 1.0, w = nb->w / half, w1 = nb->w1 / half, w2 = nb->w2 / half;
+  double fr = w / wdp, fn = 0.0, fn1 = 0.0, wa, wb, wbr, xh[3];
+  int a, b;
+  memset(e, 0, sizeof *e);
+  if (fr > 0.0) {
+    fn1 = pow(fr, an - 1.0);
+    fn = fn1 * fr;
+  }
+  wa = half * (fn * w2 + an * fn1 * (w1 * w1) / wdp);
+  wb = half * (fn * w1);
+  wbr = wb / nb->r;
+  for (a = 0; a < d; a++) {
+    xh[a] = nb->e[a] / ra; /* as entry() forms it */
+    e->G[a] = wb * xh[a];
+  }
+  for (a = 0; a < d; a++)
+    for (b = a; b < d; b++) {
+      double xx = xh[a] * xh[b];
+      e->H[sphstab__pk(a, b)] = wa * xx + wbr * ((a == b ? 1.0 : 0.0) - xx);
+    }
+  e->habs = half * (fn * (fabs(w2) + floor2) + an * fn1 * (w1 * w1) / wdp) +
+            (d > 1 ? half * fn * (fabs(w1) + floor1) / nb->r : 0.0);
+  e->gabs = half * fn * (fabs(w1) + floor1);
+}
+
+/* The long-wave tensors of the AS entries (as long_wave's A, B, KA). */
+static void long_wave_as(sphstab__ndplan *nd)
+{
+  size_t j;
+  int d = nd->d, p, c, e;
+  memset(nd->AA, 0, sizeof nd->AA);
+  memset(nd->BA, 0, sizeof nd->BA);
+  memset(nd->KAA, 0, sizeof nd->KAA);
+  for (j = 0; j < nd->nnb; j++) {
+    const sphstab__nb *nb = &nd->nb[j];
+    const sphstab__nbas *na = &nd->nba[j];
+    for (c = 0; c < d; c++) {
+      for (e = 0; e < d; e++) {
+        double ee = nb->e[c] * nb->e[e];
+        for (p = 0; p < 6; p++)
+          nd->AA[p][c][e] += ee * na->H[p];
+        nd->KAA[c][e] += ee * na->habs;
+      }
+      for (p = 0; p < d; p++)
+        nd->BA[p][c] += 2.0 * na->G[p] * nb->e[c];
+    }
+  }
+}
+
+/* The long-wave tensors of nd.h from the table. */
+static void long_wave(sphstab__ndplan *nd)
+{
+  size_t j;
+  int d = nd->d, p, c, e;
+  memset(nd->A, 0, sizeof nd->A);
+  memset(nd->B, 0, sizeof nd->B);
+  memset(nd->KA, 0, sizeof nd->KA);
+  memset(nd->P, 0, sizeof nd->P);
+  for (j = 0; j < nd->nnb; j++) {
+    const sphstab__nb *nb = &nd->nb[j];
+    for (c = 0; c < d; c++) {
+      for (e = 0; e < d; e++) {
+        double ee = nb->e[c] * nb->e[e];
+        for (p = 0; p < 6; p++)
+          nd->A[p][c][e] += ee * nb->H[p];
+        nd->KA[c][e] += ee * nb->habs;
+      }
+      for (p = 0; p < d; p++)
+        nd->B[p][c] += 2.0 * nb->G[p] * nb->e[c];
+    }
+  }
+  for (j = 0; j < nd->nfirst; j++)
+    for (c = 0; c < d; c++)
+      for (e = 0; e < d; e++)
+        nd->P[c][e] += nd->first[j][c] * nd->first[j][e] / (2.0 * (double)nd->nfirst);
+}
+
+int sphstab__nd_plan(sphstab_scene *s, const sphstab_params *q)
+{
+  const sphstab__lattice *L = sphstab__lattice_get(q->lattice);
+  const sphstab_kernel *k = s->k;
+  sphstab__ndplan *nd;
+  lattice_point *pts = NULL, first[6];
+  double R = k->kappa * (q->h / q->dx), cd = k->norm[L->dim - 1], f[3], sumw = 0.0;
+  long count, i;
+  int d = L->dim, a, st = SPHSTAB_OK;
+  size_t j;
+
+  nd = (sphstab__ndplan *)calloc(1, sizeof *nd);
+  if (nd == NULL)
+    return SPHSTAB_ENOMEM;
+  if (pthread_mutex_init(&nd->lock, NULL) != 0) {
+    free(nd);
+    return SPHSTAB_ENOMEM;
+  }
+  s->nd = nd;
+  nd->d = d;
+  nd->R = R;
+  for (a = 0; a < d; a++)
+    cd /= q->h;
+  /* The kernel's largest |W'| and |W''| on the support: the round-off
+   * floors of a value that should be 0 (scene.c). */
+  for (j = 0; j < FLOOR_SAMPLES; j++) {
+    sphstab__kernel_f(k, d, k->kappa * ((double)j / FLOOR_SAMPLES), f);
+    nd->floor1 = fmax(nd->floor1, fabs(f[1]));
+    nd->floor2 = fmax(nd->floor2, fabs(f[2]));
+  }
+  nd->floor1 *= cd / q->h;
+  nd->floor2 *= cd / (q->h * q->h);
+  sphstab__kernel_f(k, d, 0.0, f);
+  nd->w0 = cd * f[0];
+
+  count = enumerate(L, R, NULL, 0, 0, 0);
+  if (count > SPHSTAB__ND_MAX_NB)
+    return SPHSTAB_EDOM;
+  pts = (lattice_point *)malloc((size_t)(count > 0 ? count : 1) * sizeof *pts);
+  nd->nb = (sphstab__nb *)malloc((size_t)(count > 0 ? count : 1) * sizeof *nd->nb);
+  if (pts == NULL || nd->nb == NULL) {
+    free(pts);
+    return SPHSTAB_ENOMEM;
+  }
+  enumerate(L, R, pts, count, 0, 0);
+  qsort(pts, (size_t)count, sizeof *pts, by_distance);
+  nd->nnb = (size_t)count;
+  for (i = 0; i < count; i++) {
+    entry(L, k, q, cd, nd->floor1, nd->floor2, &pts[i], &nd->nb[i]);
+    sumw += nd->nb[i].w;
+  }
+  if (s->as_on) {
+    /* W(dp) of the d-dimensional kernel (params.c has checked it is > 0). */
+    double wdp;
+    sphstab__kernel_f(k, d, (q->as_dp > 0.0 ? q->as_dp : q->dx) / q->h, f);
+    wdp = cd * f[0];
+    nd->nba = (sphstab__nbas *)malloc((size_t)(count > 0 ? count : 1) * sizeof *nd->nba);
+    if (nd->nba == NULL) {
+      free(pts);
+      return SPHSTAB_ENOMEM;
+    }
+    for (i = 0; i < count; i++) {
+      double ra = sqrt((double)pts[i].q / (double)L->gden);
+      int edge = fabs(ra - R) <= SPHSTAB__EDGE_TOL * R && !k->user;
+      as_entry(&nd->nb[i], d, ra, edge, wdp, q->as_n, nd->floor1, nd->floor2, &nd->nba[i]);
+    }
+  }
+  free(pts);
+  nd->wsum = nd->w0 + 2.0 * sumw;
+  /* The first shell of the lattice (|x| = dx), for the normalisation phi. */
+  nd->nfirst = (size_t)enumerate(L, 1.0, first, 6, 1, L->gden);
+  for (j = 0; j < nd->nfirst; j++) {
+    for (a = 0; a < 3; a++) {
+      int ii;
+      nd->first[j][a] = 0.0;
+      for (ii = 0; ii < d; ii++)
+        nd->first[j][a] += (double)first[j].n[ii] * L->prim[ii][a];
+    }
+  }
+  sphstab__lattice_reciprocal(L, nd->recip);
+  /* K = (1/2) sum u_i b_i, u in {0, 1}^d, u != 0. */
+  nd->nhalf = 0;
+  for (i = 1; i < (1L << d); i++) {
+    for (a = 0; a < 3; a++) {
+      int ii;
+      nd->half[nd->nhalf][a] = 0.0;
+      for (ii = 0; ii < d; ii++)
+        if (i & (1L << ii))
+          nd->half[nd->nhalf][a] += 0.5 * nd->recip[ii][a];
+    }
+    nd->nhalf++;
+  }
+  long_wave(nd);
+  if (nd->nba != NULL)
+    long_wave_as(nd);
+  if (d > 1) {
+    s->wsum = nd->wsum;
+    s->w0 = nd->w0;
+  }
+  return st;
+}
+
+void sphstab__nd_free(sphstab__ndplan *nd)
+{
+  if (nd == NULL)
+    return;
+  pthread_mutex_destroy(&nd->lock);
+  free(nd->nb);
+  free(nd->index);
+  free(nd->zk);
+  free(nd->zsums);
+  free(nd->zxsums);
+  free(nd->nba);
+  free(nd);
+}

@@ -1,0 +1,50 @@
+/* eos.h: the equations of state as a table: the stress, its derivative and the sound speed at a density, and the inverse from a stress and a sound speed (not installed). */
+#ifndef SPHSTAB_EOS_H
+#define SPHSTAB_EOS_H
+
+#include "core/internal.h"
+
+/*
+ * One row per sphstab_eos value (eos.c), used by the scene's plan, the
+ * integrator and sphstab_material_from_stress alike, so that the three
+ * cannot disagree.  With x = rho / rho0 (stress positive in tension):
+ *
+ *   linear:    sigma = -K (1 - rho0/rho),  sigma' = -K rho0 / rho^2 (paper Eq. 3.17);
+ *   Tait:      sigma = -(K / gamma) (x^gamma - 1) - P_b,  sigma' = -K x^gamma / rho;
+ *   polytrope: sigma = -K x^gamma,  sigma' = -gamma K x^gamma / rho,
+ *
+ * and c^2 = -sigma'.  Method: x^gamma - 1 as expm1(gamma log1p((rho -
+ * rho0) / rho0)), so that the Tait stress keeps its relative accuracy at
+ * small strains (a few eps, times gamma |log x| where the exponential is
+ * large); the linear EOS as -K ((rho - rho0) / rho), without cancellation,
+ * and c = sqrt(K rho0) / rho.  A value that is not finite, or c^2 <= 0 (an
+ * underflow), is the caller's to catch (EDOM).
+ */
+typedef struct {
+  const char *name;  /* as the CLI and the bindings spell it */
+  int uses_gamma;    /* the exponent gamma enters */
+  int uses_pressure; /* the background pressure P_b enters (Tait only) */
+  /* sigma, c and sigma' at rho (ir = 1 / rho) of the material (rho0, K,
+   * gamma, P_b), in any consistent units. */
+  void (*state)(double rho, double ir, double rho0, double K, double gamma, double pb,
+                double *sigma, double *c, double *dsig);
+  /* The material (rho0, K) whose state at rho has the stress sigma and the
+   * sound speed c (c2rho = c^2 rho > 0): SPHSTAB_OK, or SPHSTAB_EDOM when
+   * no such material exists (the polytrope fixes c by sigma: then
+   * rho0 = rho, K = -sigma, and c must agree to 64 eps). */
+  int (*from_stress)(double rho, double sigma, double c2rho, double gamma, double pb,
+                     double *rho0, double *K);
+} sphstab__eos_type;
+
+/* The row of e, or NULL for a value out of range. */
+SPHSTAB_HIDDEN const sphstab__eos_type *sphstab__eos_get(sphstab_eos e);
+
+/* The state of p's EOS at rho with rho0, K and P_b given (the scene passes
+ * them in its units, the integrator in the caller's). */
+static inline void sphstab__eos_state(const sphstab_params *p, double rho, double ir, double rho0,
+                                      double K, double pb, double *sigma, double *c, double *dsig)
+{
+  sphstab__eos_get(p->eos)->state(rho, ir, rho0, K, p->gamma, pb, sigma, c, dsig);
+}
+
+#endif
