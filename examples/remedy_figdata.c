@@ -63,6 +63,7 @@ static void usage(FILE *f)
           "  speed     the long-wave speed c_lw of the discrete scheme against c (1D)\n"
           "scene options (defaults: the PySPH rings scheme at h = 1.5 dx, no remedy):\n"
           "  --kernel NAME    cubic           --dim D          1 (2, 3: default lattice)\n"
+          "  --lattice NAME   the dim's default: chain|square|hexagonal|cubic|bcc|fcc (sets --dim)\n"
           "  --hdx X          1.5             --strain X       0 (1 - rho0/rho; < 0 tension)\n"
           "  --form NAME      symmetric       --density NAME   continuity\n"
           "  --alpha A        0               --epsilon E      0 (viscosity)\n"
@@ -131,7 +132,9 @@ static int parse(int argc, char **argv, options *o)
   static const char *const eoses[] = {"linear", "tait", "polytrope"};
   static const char *const axes[] = {"hdx", "strain", "eps", "pb", "dt"};
   static const char *const cmds[] = {"intervals", "dtmax", "rings", "map", "range", "speed"};
-  int i;
+  static const char *const lattices[] = {"chain", "square", "hexagonal", "cubic", "bcc", "fcc"};
+  static const int lattice_dim[] = {1, 2, 2, 3, 3, 3};
+  int i, have_dim = 0;
   memset(o, 0, sizeof *o);
   sphstab_params_init(&o->p);
   o->p.form = SPHSTAB_FORM_SYMMETRIC;
@@ -180,6 +183,13 @@ static int parse(int argc, char **argv, options *o)
       if (!number(v, &x) || (x != 1 && x != 2 && x != 3))
         return bad(a, v, "1, 2 or 3");
       o->p.dim = (int)x;
+      have_dim = 1;
+    } else if (strcmp(a, "--lattice") == 0) {
+      if ((k = name_index(v, lattices, 6)) < 0)
+        return bad(a, v, "chain, square, hexagonal, cubic, bcc or fcc");
+      o->p.lattice = (sphstab_lattice)(k + 1);
+      if (!have_dim)
+        o->p.dim = lattice_dim[k];
     } else if (strcmp(a, "--hdx") == 0) {
       if (!parse_range(v, &o->hdx) || !(o->hdx.lo > 0.0))
         return bad(a, v, "X or A:B with 0 < A <= B");
@@ -390,11 +400,18 @@ static int unstable(sphstab_params *p, int *st)
  * dt is only a positive placeholder. */
 static int rings_unstable(const sphstab_params *base, double H, double eta, int *st)
 {
+  /* The volume per particle of each lattice in units of dx^dim (index:
+   * sphstab_lattice): PySPH's rho0 = m / V at the initial spacing dx0. */
+  static const double vcell[SPHSTAB_LATTICE_COUNT] = {
+      [SPHSTAB_LATTICE_DEFAULT] = 1.0,  [SPHSTAB_LATTICE_CHAIN] = 1.0,
+      [SPHSTAB_LATTICE_SQUARE] = 1.0,   [SPHSTAB_LATTICE_HEXAGONAL] = 0.86602540378443865,
+      [SPHSTAB_LATTICE_CUBIC] = 1.0,    [SPHSTAB_LATTICE_BCC] = 0.76980035891950105,
+      [SPHSTAB_LATTICE_FCC] = 0.70710678118654752};
   sphstab_params p = *base;
   p.dx = 1.0 - eta;
   p.h = H;
   p.as_dp = 1.0;
-  p.rho0 = 1.0;
+  p.rho0 = p.mass / vcell[p.lattice];
   p.dt = 1e-3;
   return unstable(&p, st);
 }

@@ -144,6 +144,31 @@ else
   fail "$B/tests/test_scheme_rings is not built (make test builds it; the rings numbers of guide.md are unchecked)"
 fi
 
+# The per-lattice numbers of guide.md question 5 come from
+# tests/test_as_lattices.c, part of make test.
+if [ -x "$B/tests/test_as_lattices" ]; then
+  "$B/tests/test_as_lattices" > "$tmp/lat.out" 2>&1
+  miss=""
+  for x in "eps 0: S_xx 0.02848, S_yy 4.61e-05 (rate 0.1688); eps 0.3: S_xx -0.02332, S_yy 0.005298 (rate 0.07279)" \
+    "(pi, 0) transverse: measured 0.07278713, predicted 0.07278713 per unit time" \
+    "eta -0.001: stress -0.00143 (compression), fastest theta/pi (0.450, 0.450)" \
+    "eta -0.05: stress 0.0996, fastest (pi, 0) transverse: S_xx -0.0872, S_yy 0.04, rate 0.2"; do
+    grep -F -q -- "$x" "$tmp/lat.out" || miss="$miss [$x]"
+  done
+  for x in "(S_xx = +0.0285 in units dx = m = K = 1, growth 0.169)" "(S_yy = +4.6e-5)" "(S_xx = -0.0233)" \
+    "(S_yy = +0.0053, growth 0.0728 per unit time)" "grows at 0.07278713 per unit" "the analysis' 0.07278713" \
+    "(the stress is -0.00143 K)" "(theta = (0.45," "(S_xx = -0.087 but S_yy = +0.040, growth 0.2 per unit time)"; do
+    grep -F -q -- "$x" docs/guide.md || miss="$miss [guide: $x]"
+  done
+  if [ -z "$miss" ] && ! grep -q '^FAIL' "$tmp/lat.out"; then
+    pass "the per-lattice artificial-stress numbers of guide.md are what tests/test_as_lattices prints"
+  else
+    fail "guide.md and tests/test_as_lattices disagree:$miss"
+  fi
+else
+  fail "$B/tests/test_as_lattices is not built (make test builds it)"
+fi
+
 # --- 3. The test counts of theory.md 10.4 ---------------------------------
 if [ "${SPHSTAB_TEST_QUICK:-0}" = 1 ]; then
   echo "PASS: remedy docs: test counts of theory.md 10.4 not rerun (SPHSTAB_TEST_QUICK=1)"
