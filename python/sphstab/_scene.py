@@ -22,6 +22,11 @@ _SET_PARAMS = _lib.raw("sphstab_scene_set_params")
 _SET_MATERIAL = _lib.raw("sphstab_scene_set_material")
 _DENSITY = _lib.raw("sphstab_scene_density")
 _SOUND_SPEED = _lib.raw("sphstab_scene_sound_speed")
+# The scene's dim and order, asked at every call that sizes something by
+# them (under the same hold as the call, so that a set_params in another
+# thread cannot change them in between): never a cached value.
+_DIM = _lib.raw("sphstab_scene_dim")
+_ORDER = _lib.raw("sphstab_scene_order")
 
 
 _F64 = np.dtype(np.float64)
@@ -32,6 +37,20 @@ def _f64(x):
     scalar stays 0-dimensional, unlike np.ascontiguousarray)."""
     a = np.asarray(x, dtype=np.float64)
     return a if a.flags["C_CONTIGUOUS"] else np.ascontiguousarray(a)
+
+
+def _growth_factor_kn(ptr, n, th, ts, res, rs):
+    """sphstab_growth_factor_kn as the batch calls would have it, by one
+    sphstab_growth_factor_k call per mode (the C API has no _kn form): the
+    modes are the rows of th (n x ts, C-contiguous), the factors go to the
+    array res at stride rs."""
+    x = c_double()
+    for i in range(n):
+        st = _c.sphstab_growth_factor_k(ptr, th[i], byref(x))
+        if st:
+            return st
+        res[i * rs] = x.value
+    return 0
 
 
 class Cell:
@@ -88,8 +107,6 @@ class Scene:
         self._kernel = p.kernel  # keeps a library-allocated kernel alive
         self._cp = cp  # the parameters as given (lattice not resolved): set_params' base
         self._h = Handle(ptr.value, _c.sphstab_scene_free, "scene")
-        self._dim = int(_c.sphstab_scene_dim(ptr.value))
-        self._order = int(_c.sphstab_scene_order(ptr.value))
 
     # -- lifetime ------------------------------------------------------------
 
@@ -142,7 +159,6 @@ class Scene:
                     kern, v = v, (None if v is None else v._ptr)
                 changes.append((name, v))
 
-        reshape = params is not None or "dim" in kw or "density" in kw
         refused = []  # the parameters the library refused, for the exception
 
         def run(ptr):
@@ -164,9 +180,6 @@ class Scene:
                         setattr(cp, name, v)
             if st == 0:
                 self._kernel = kern
-                if reshape:  # only dim and density change the order
-                    self._dim = int(_c.sphstab_scene_dim(ptr))
-                    self._order = int(_c.sphstab_scene_order(ptr))
             return st
         st = self._h.exclusive(run)
         if st:
@@ -205,24 +218,41 @@ class Scene:
                       doc="The stress T, positive in tension.")
     sound_speed = property(lambda self: self._real(_SOUND_SPEED))
     shells = property(lambda self: int(self._real(_c.sphstab_scene_shells)))
-    dim = property(lambda self: self._dim)
-    order = property(lambda self: self._order, doc="The order of the amplification matrix.")
+    dim = property(lambda self: int(self._real(_DIM)), doc="The dimension (sphstab_scene_dim).")
+    order = property(lambda self: int(self._real(_ORDER)),
+                     doc="The order of the amplification matrix (sphstab_scene_order), at most SPHSTAB_MAX_ORDER.")
     lattice = property(lambda self: enums.Lattice.parse(self._real(_c.sphstab_scene_lattice)))
 
     # -- modes -----------------------------------------------------------------
+    #
+    # Each evaluation runs as one function of the scene's pointer under
+    # self._h.shared: it asks the library for the scene's dim and order
+    # there, shapes theta and sizes every buffer by those answers, and makes
+    # its C calls, so that what C writes always fits (a set_params changing
+    # the order, as a change of integrator does, waits for it).
 
-    def _modes(self, theta):
-        """(flat contiguous modes, the modes' shape)."""
-        if type(theta) is np.ndarray and theta.dtype is _F64 and theta.flags.c_contiguous:
-            th = theta  # the common case, without a conversion
-        else:
-            th = _f64(theta)
-        if self._dim == 1:
+    def _eval(self, run, context):
+        """run(ptr) -> (status, result) under a shared hold; raise for a status."""
+        st, res = self._h.shared(run)
+        if st:
+            raise error(st, context=context)
+        return res
+
+    @staticmethod
+    def _theta(th, dim):
+        """(flat contiguous modes, the modes' shape) of the converted theta th
+        for a scene of dimension dim."""
+        if dim == 1:
             return (th if th.ndim == 1 else th.reshape(-1)), th.shape
-        if th.ndim == 0 or th.shape[-1] != self._dim:
-            raise ValueError("sphstab: a %dD scene takes theta of shape (..., %d), not %s"
-                             % (self._dim, self._dim, th.shape))
-        return th.reshape(-1, self._dim), th.shape[:-1]
+        if th.ndim == 0 or th.shape[-1] != dim:
+            raise ValueError("sphstab: a %dD scene takes theta of shape (..., %d), not %s" % (dim, dim, th.shape))
+        return th.reshape(-1, dim), th.shape[:-1]
+
+    @staticmethod
+    def _in(theta):
+        if type(theta) is np.ndarray and theta.dtype is _F64 and theta.flags.c_contiguous:
+            return theta  # the common case, without a conversion
+        return _f64(theta)
 
     @staticmethod
     def _out(a, shape):
@@ -232,34 +262,30 @@ class Scene:
         return float(a) if a.shape == () else a
 
     def _rate_like(self, name, theta, out):
-        th, shape = self._modes(theta)
-        n = th.shape[0]
-        if self._dim == 1:
-            fn, ts = self._batch[name], 1
-        else:
-            fn, ts = self._batch_k[name], self._dim
-        if out is None:
+        th0 = self._in(theta)
+
+        def run(ptr):
+            dim = _DIM(ptr)
+            th, shape = self._theta(th0, dim)
+            n = th.shape[0]
+            fn = self._batch[name] if dim == 1 else self._batch_k[name]
+            if out is not None:
+                if type(out) is not np.ndarray or out.dtype is not _F64 or out.shape != shape:
+                    raise ValueError("sphstab: out must be a float64 array of the modes' shape %s" % (shape,))
+                if not out.flags.writeable:
+                    raise ValueError("sphstab: out is read-only")
+                step = out.strides[0] if out.ndim == 1 else 0
+                if step > 0 and step % 8 == 0 and fn is not _growth_factor_kn:
+                    # Straight into out, at its stride (the batch calls take one).
+                    return fn(ptr, n, th, dim, c_void_p(out.ctypes.data), step // 8), out
             res = np.empty(n)
-            st = self._h.shared(fn, n, th, ts, res, 1)
-            if st:
-                raise error(st, context="Scene.%s" % name)
-            return self._out(res, shape)
-        if type(out) is not np.ndarray or out.dtype is not _F64 or out.shape != shape:
-            raise ValueError("sphstab: out must be a float64 array of the modes' shape %s" % (shape,))
-        if not out.flags.writeable:
-            raise ValueError("sphstab: out is read-only")
-        step = out.strides[0] if out.ndim == 1 else 0
-        if step > 0 and step % 8 == 0:
-            # Straight into out, at its stride (the batch calls take one).
-            st = self._h.shared(fn, n, th, ts, c_void_p(out.ctypes.data), step // 8)
-        else:
-            res = np.empty(n)
-            st = self._h.shared(fn, n, th, ts, res, 1)
+            st = fn(ptr, n, th, dim, res, 1)
+            if out is None:
+                return st, self._out(res, shape)
             if st == 0:
                 out[...] = res.reshape(shape)
-        if st:
-            raise error(st, context="Scene.%s" % name)
-        return out
+            return st, out
+        return self._eval(run, "Scene.%s" % name)
 
     def growth_rate(self, theta, out=None):
         """ln|lambda_max| / dt per mode (sphstab_growth_rate_n / _kn); out: an
@@ -274,66 +300,71 @@ class Scene:
     def growth_factor(self, theta, out=None):
         """|lambda_max| per step (sphstab_growth_factor_n; in 2D/3D one
         sphstab_growth_factor_k call per mode: the C API has no _kn form)."""
-        if self._dim == 1:
-            return self._rate_like("growth_factor", theta, out)
-        th, shape = self._modes(theta)
-        res = np.empty(th.shape[0])
-        x = c_double()
-        for i in range(th.shape[0]):
-            self._call(_c.sphstab_growth_factor_k, _f64(th[i]), byref(x), context="Scene.growth_factor")
-            res[i] = x.value
-        if out is not None:
-            out[...] = res.reshape(shape)
-            return out
-        return self._out(res, shape)
+        return self._rate_like("growth_factor", theta, out)
 
     _batch = {n: getattr(_c, "sphstab_%s_n" % n) for n in ("growth_rate", "growth_semidiscrete", "growth_factor")}
     _batch_k = {n: getattr(_c, "sphstab_%s_kn" % n) for n in ("growth_rate", "growth_semidiscrete")}
+    _batch_k["growth_factor"] = _growth_factor_kn
 
     def rs(self, theta):
         """(r, s) per mode: in 1D two arrays of the modes' shape; in 2D/3D
         the dim x dim matrices R and S, shape (..., dim, dim)."""
-        th, shape = self._modes(theta)
-        n, d = th.shape[0], self._dim
-        if d == 1:
-            r, s = np.empty(n), np.empty(n)
-            self._call(_c.sphstab_rs_n, n, th, 1, r, s, 1, context="Scene.rs")
-            return self._out(r, shape), self._out(s, shape)
-        r, s = np.empty((n, d, d)), np.empty((n, d, d))
-        self._call(_c.sphstab_rs_kn, n, th, d, r, s, d * d, context="Scene.rs")
-        return r.reshape(shape + (d, d)), s.reshape(shape + (d, d))
+        th0 = self._in(theta)
+
+        def run(ptr):
+            d = _DIM(ptr)
+            th, shape = self._theta(th0, d)
+            n = th.shape[0]
+            if d == 1:
+                r, s = np.empty(n), np.empty(n)
+                st = _c.sphstab_rs_n(ptr, n, th, 1, r, s, 1)
+                return st, (self._out(r, shape), self._out(s, shape))
+            r, s = np.empty((n, d, d)), np.empty((n, d, d))
+            st = _c.sphstab_rs_kn(ptr, n, th, d, r, s, d * d)
+            return st, (r.reshape(shape + (d, d)), s.reshape(shape + (d, d)))
+        return self._eval(run, "Scene.rs")
 
     def eigenvalues(self, theta):
         """The eigenvalues of the amplification matrix per mode, complex,
         shape (..., order), by decreasing modulus."""
-        th, shape = self._modes(theta)
-        n, o = th.shape[0], self._order
-        re, im = np.empty((n, o)), np.empty((n, o))
-        if self._dim == 1:
-            self._call(_c.sphstab_eigenvalues_n, n, th, 1, re, im, o, context="Scene.eigenvalues")
-        else:
-            self._call(_c.sphstab_eigenvalues_kn, n, th, self._dim, re, im, o,
-                       context="Scene.eigenvalues")
-        return (re + 1j * im).reshape(shape + (o,))
+        th0 = self._in(theta)
+
+        def run(ptr):
+            d, o = _DIM(ptr), _ORDER(ptr)
+            th, shape = self._theta(th0, d)
+            n = th.shape[0]
+            re, im = np.empty((n, o)), np.empty((n, o))
+            if d == 1:
+                st = _c.sphstab_eigenvalues_n(ptr, n, th, 1, re, im, o)
+            else:
+                st = _c.sphstab_eigenvalues_kn(ptr, n, th, d, re, im, o)
+            return st, (re + 1j * im).reshape(shape + (o,))
+        return self._eval(run, "Scene.eigenvalues")
 
     def amplification(self, theta):
         """The amplification matrix of one mode, order x order (one C call
         per mode: the C API has no batch form; an array of modes gives shape
         (..., order, order))."""
-        th, shape = self._modes(theta)
-        o = self._order
-        out = np.empty((th.shape[0], o, o))
-        n = c_size_t()
-        for i in range(th.shape[0]):
-            a = np.empty(max(9, o * o)) if self._dim == 1 else np.empty(49)
-            if self._dim == 1:
-                self._call(_c.sphstab_amplification, float(th[i]), a, byref(n),
-                           context="Scene.amplification")
-            else:
-                self._call(_c.sphstab_amplification_k, _f64(th[i]), a, byref(n),
-                           context="Scene.amplification")
-            out[i] = a[:o * o].reshape(o, o)
-        return out.reshape(shape + (o, o))
+        th0 = self._in(theta)
+
+        def run(ptr):
+            d, o = _DIM(ptr), _ORDER(ptr)
+            th, shape = self._theta(th0, d)
+            out = np.empty((th.shape[0], o, o))
+            a = np.empty(o * o)  # the room the header asks for: order^2
+            n = c_size_t()
+            for i in range(th.shape[0]):
+                if d == 1:
+                    st = _c.sphstab_amplification(ptr, float(th[i]), a, byref(n))
+                else:
+                    st = _c.sphstab_amplification_k(ptr, th[i], a, byref(n))
+                if st:
+                    return st, None
+                if n.value != o:
+                    raise RuntimeError("sphstab: internal: a matrix of order %d from a scene of order %d" % (n.value, o))
+                out[i] = a.reshape(o, o)
+            return 0, out.reshape(shape + (o, o))
+        return self._eval(run, "Scene.amplification")
 
     def s_roundoff(self, theta):
         """The round-off bound of s(theta) (1D only; one C call per mode)."""
@@ -351,8 +382,6 @@ class Scene:
         rho0 and bulk_modulus (None: the scene's K) broadcast together; one
         call (sphstab_growth_rate_materials)."""
         t = _f64(theta).reshape(-1)
-        if t.size != self._dim:
-            raise ValueError("sphstab: growth_rate_materials takes one mode of %d components" % self._dim)
         if bulk_modulus is None:
             r0 = _f64(rho0)
             k = None
@@ -363,10 +392,14 @@ class Scene:
         r0 = r0.reshape(-1)
         if k is not None:
             k = k.reshape(-1)
-        out = np.empty(r0.size)
-        self._call(_c.sphstab_growth_rate_materials, t, r0.size, r0, k, 1, out, 1,
-                   context="Scene.growth_rate_materials")
-        return self._out(out, shape)
+
+        def run(ptr):
+            d = _DIM(ptr)
+            if t.size != d:
+                raise ValueError("sphstab: growth_rate_materials takes one mode of %d components" % d)
+            out = np.empty(r0.size)
+            return _c.sphstab_growth_rate_materials(ptr, t, r0.size, r0, k, 1, out, 1), self._out(out, shape)
+        return self._eval(run, "Scene.growth_rate_materials")
 
     # -- searches ------------------------------------------------------------------
 
@@ -396,14 +429,17 @@ class Scene:
         """The fastest-growing mode and its rate: (theta, rate), theta a float
         in 1D (sphstab_max_growth) and an array of dim components in 2D/3D
         (sphstab_max_growth_k)."""
-        rate = c_double()
-        if self._dim == 1:
-            th = c_double()
-            self._call(_c.sphstab_max_growth, byref(th), byref(rate), context="Scene.max_growth")
-            return th.value, rate.value
-        th = np.zeros(self._dim)
-        self._call(_c.sphstab_max_growth_k, th, byref(rate), context="Scene.max_growth")
-        return th, rate.value
+        def run(ptr):
+            rate = c_double()
+            d = _DIM(ptr)
+            if d == 1:
+                th = c_double()
+                st = _c.sphstab_max_growth(ptr, byref(th), byref(rate))
+                return st, (th.value, rate.value)
+            th = np.zeros(d)
+            st = _c.sphstab_max_growth_k(ptr, th, byref(rate))
+            return st, (th, rate.value)
+        return self._eval(run, "Scene.max_growth")
 
     # -- map cells --------------------------------------------------------------------
 
@@ -411,12 +447,17 @@ class Scene:
         """sphstab_cell_eval at the scene's dt: every mode (theta None) or the
         one mode theta; what is a mask of CELL_VERDICT, CELL_DT_MAX,
         CELL_CRITERION, CELL_GROWTH (CELL_ALL)."""
-        cc = _lib.CCell()
         th = None if theta is None else _f64(theta).reshape(-1)
-        if th is not None and th.size != self._dim:
-            raise ValueError("sphstab: a cell's mode has %d components" % self._dim)
-        self._call(_c.sphstab_cell_eval, th, int(what), byref(cc), context="Scene.cell")
-        return Cell(cc, self._dim, th is not None)
+        mask = int(what)
+
+        def run(ptr):
+            d = _DIM(ptr)
+            if th is not None and th.size != d:
+                raise ValueError("sphstab: a cell's mode has %d components" % d)
+            cc = _lib.CCell()
+            st = _c.sphstab_cell_eval(ptr, th, mask, byref(cc))
+            return st, (None if st else Cell(cc, d, th is not None))
+        return self._eval(run, "Scene.cell")
 
     def material_from_stress(self, stress, sound_speed):
         """(rho0, K) of the stress state T, c on this scene

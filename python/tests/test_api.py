@@ -358,6 +358,89 @@ with Test("batch calls through numpy = the per-mode calls to the last bit, 1D an
     t.equal(sc2.growth_rate(th), rate, "2D growth at the fastest mode = its rate")
 
 
+with Test("every buffer sized by the scene's order at the call: amplification, eigenvalues after set_params, dims") as t:
+    # The order of each (dim, density, integrator): n = 2 dim (+ 1 with
+    # continuity), n for the leapfrog, n + dim for KDK, 2 n for PEC
+    # (analysis.h), up to SPHSTAB_MAX_ORDER = 14 in 3D.  Each scene is
+    # reached by set_params from a 1D leapfrog scene, so that a cached order
+    # would be stale; the binding's matrix and eigenvalues must equal a C
+    # call into a buffer of SPHSTAB_MAX_ORDER^2 doubles, to the bit.
+    MAXO = _lib.CONSTANTS["SPHSTAB_MAX_ORDER"]
+    lat = {1: "chain", 2: "hexagonal", 3: "fcc"}
+    th_of = {1: 0.731, 2: np.array([0.731, -1.37]), 3: np.array([0.731, -1.37, 2.385])}
+    seen = set()
+    with sphstab.Scene(h=1.3) as sc:
+        for dim in (1, 2, 3):
+            for dens in ("summation", "continuity"):
+                for integ in ("leapfrog", "kdk", "pec"):
+                    sc.set_params(dim=dim, lattice=lat[dim], density=dens, h=1.3)
+                    sc.set_params(integrator=integ)  # the change the order follows
+                    n = 2 * dim + (dens == "continuity")
+                    want_o = {"leapfrog": n, "kdk": n + dim, "pec": 2 * n}[integ]
+                    what = "%dD %s %s" % (dim, dens, integ)
+                    ptr = sc._h._ptr
+                    t.equal((sc.dim, sc.order, c.sphstab_scene_order(ptr)), (dim, want_o, want_o), "%s: dim, order" % what)
+                    seen.add(want_o)
+                    th = th_of[dim]
+                    buf, nn = np.full(MAXO * MAXO, np.nan), c_size_t()
+                    re, im = np.full(MAXO, np.nan), np.full(MAXO, np.nan)
+                    if dim == 1:
+                        c.sphstab_amplification(ptr, th, buf, byref(nn))
+                        c.sphstab_eigenvalues(ptr, th, re, im, byref(nn))
+                    else:
+                        c.sphstab_amplification_k(ptr, th, buf, byref(nn))
+                        c.sphstab_eigenvalues_k(ptr, th, re, im, byref(nn))
+                    o = nn.value
+                    a = sc.amplification(th)
+                    t.check(a.shape == (o, o) and np.array_equal(a, buf[:o * o].reshape(o, o)),
+                            "%s: amplification = the C matrix of order %d (got shape %s)" % (what, o, a.shape))
+                    ev = sc.eigenvalues(th)
+                    t.check(ev.shape == (o,) and np.array_equal(ev, re[:o] + 1j * im[:o]),
+                            "%s: eigenvalues = C's %d (got shape %s)" % (what, o, ev.shape))
+                    ev3 = sc.eigenvalues(np.stack([th] * 3))
+                    t.check(ev3.shape == (3, o) and all(np.array_equal(e, ev) for e in ev3),
+                            "%s: a batch of 3 modes, (3, order)" % what)
+                    a2 = sc.amplification(np.stack([th] * 2))
+                    t.equal(a2.shape, (2, o, o), "%s: two matrices" % what)
+                    th_m, _ = sc.max_growth()
+                    t.equal(np.shape(th_m), () if dim == 1 else (dim,), "%s: the fastest mode's components" % what)
+                    t.equal(np.shape(sc.rs(th)[0]), () if dim == 1 else (dim, dim), "%s: R's shape" % what)
+    t.check(max(seen) == MAXO, "the largest order reached is SPHSTAB_MAX_ORDER = %d (%s)" % (MAXO, sorted(seen)))
+    # A whole Params to set_params, and back: the order follows too.
+    with sphstab.Scene(h=1.3) as sc:
+        sc.set_params(sphstab.Params(dim=3, lattice="bcc", density="continuity", integrator="pec", h=1.3))
+        t.equal((sc.order, sc.amplification(th_of[3]).shape), (14, (14, 14)), "set_params(Params): order 14")
+        sc.set_params(sphstab.Params(h=1.3))
+        t.equal((sc.order, sc.eigenvalues(0.5).shape), (2, (2,)), "and back to the 1D leapfrog: order 2")
+    # Threads: readers of the eigenvalues and matrices while a writer
+    # switches the integrator (order 2 <-> 4): each result is that of one
+    # of the two plans, of its own order (sized under the same hold).
+    with sphstab.Scene(h=1.3, alpha=0.2) as sc:
+        th = np.linspace(0.1, 3.0, 64)
+        ref = {}
+        for integ in ("leapfrog", "pec"):
+            sc.set_params(integrator=integ)
+            ref[sc.order] = (sc.eigenvalues(th), sc.amplification(th[:4]))
+        bad, stop = [], threading.Event()
+
+        def reader():
+            while not stop.is_set():
+                ev, a = sc.eigenvalues(th), sc.amplification(th[:4])
+                r = ref.get(ev.shape[-1])
+                if r is None or not np.array_equal(ev, r[0]) or a.shape[-1] not in ref:
+                    bad.append(ev.shape)
+
+        ts = [threading.Thread(target=reader) for _ in range(3)]
+        for x in ts:
+            x.start()
+        for i in range(40):
+            sc.set_params(integrator="pec" if i % 2 else "leapfrog")
+        stop.set()
+        for x in ts:
+            x.join()
+        t.equal(len(bad), 0, "readers during 40 changes of integrator: every result of one plan's order")
+
+
 with Test("remedies, EOS and integrators through keywords; stable_intervals = the verdicts it brackets") as t:
     # Artificial stress in tension (cubic, symmetric form, h = 1.5 dx, 5% stretch).
     base = dict(form="symmetric", density="summation", h=1.5, dt=1e-3, as_n=4.0)
