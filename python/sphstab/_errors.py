@@ -67,8 +67,9 @@ _BY_STATUS = {
 
 
 def strerror(status):
-    """The library's sentence for a status code."""
-    return _lib.c.sphstab_strerror(int(status)).decode()
+    """The library's sentence for a status code (an int)."""
+    from . import _args  # (_args raises the exceptions of this module)
+    return _lib.c.sphstab_strerror(_args.integer(status, "status", _args.INT_MIN, _args.INT_MAX, "strerror")).decode()
 
 
 def error(status, field=None, reason=None, context=None):

@@ -3,7 +3,7 @@ from ctypes import byref, c_double
 
 import numpy as np
 
-from . import _lib
+from . import _args, _lib
 from ._errors import error
 
 _c = _lib.c
@@ -44,12 +44,12 @@ def fit_recurrence(a, first=0, last=None):
     """(2B, C) of a_{i+1} = 2B a_i - C a_{i-1} fitted over a[first..last]
     (last None: the end)."""
     s = _series(a)
-    if last is None:
-        last = s.size - 1
-    if not 0 <= first <= last < s.size:
-        raise ValueError("sphstab: fit_recurrence window %d..%d outside the series of %d" % (first, last, s.size))
+    # The window lies in the series: first in [0, size - 1], last in
+    # [first, size - 1] (the library judges its length).
+    first = _args.integer(first, "first", 0, s.size - 1, "fit_recurrence")
+    last = s.size - 1 if last is None else _args.integer(last, "last", first, s.size - 1, "fit_recurrence")
     two_b, c = c_double(), c_double()
-    st = _c.sphstab_fit_recurrence(s, int(first), int(last), byref(two_b), byref(c))
+    st = _c.sphstab_fit_recurrence(s, first, last, byref(two_b), byref(c))
     if st:
         raise error(st, context="fit_recurrence")
     return two_b.value, c.value

@@ -5,7 +5,7 @@ from ctypes import byref, c_double, c_int
 
 import numpy as np
 
-from . import _lib
+from . import _args, _lib
 from ._errors import DomainError, InvalidError, check, error
 
 _c = _lib.c
@@ -141,11 +141,12 @@ class Kernel:
     def eval(self, u, h, dim=1):
         """(W, W', W'') at distances u with smoothing length h (arrays
         broadcast) in dimension dim (sphstab_kernel_eval)."""
+        dim = _args.integer(dim, "dim", 1, 3, "Kernel.eval")
         u, h = np.broadcast_arrays(np.asarray(u, dtype=float), np.asarray(h, dtype=float))
         w, dw, d2w = (np.empty(u.shape) for _ in range(3))
         a, b, c2 = c_double(), c_double(), c_double()
         for i in np.ndindex(u.shape):
-            st = _c.sphstab_kernel_eval(self._ptr, int(dim), float(u[i]), float(h[i]),
+            st = _c.sphstab_kernel_eval(self._ptr, dim, float(u[i]), float(h[i]),
                                         byref(a), byref(b), byref(c2))
             if st:
                 raise error(st, context="Kernel.eval(u=%r, h=%r)" % (float(u[i]), float(h[i])))
@@ -169,8 +170,8 @@ class Kernel:
                                                   "h_from_support_radius", x))
 
     def h_from_dehnen_aly(self, h_da, dim=1):
-        return _each(h_da, lambda x: self._real(_c.sphstab_h_from_dehnen_aly,
-                                                "h_from_dehnen_aly", int(dim), x))
+        d = _args.integer(dim, "dim", 1, 3, "Kernel.h_from_dehnen_aly")
+        return _each(h_da, lambda x: self._real(_c.sphstab_h_from_dehnen_aly, "h_from_dehnen_aly", d, x))
 
     def h_over_dx_limit(self):
         """The h/dx that a scene of this kernel must stay below (4096 shells)."""

@@ -3,7 +3,7 @@ from ctypes import addressof, byref, c_double, c_int, c_size_t, c_void_p
 
 import numpy as np
 
-from . import _lib, _enums as enums
+from . import _args, _lib, _enums as enums
 from . import _params
 from ._handle import Handle
 from ._errors import DomainError, error
@@ -201,7 +201,7 @@ class Scene:
     def set_threads(self, threads):
         """The threads the 2D/3D searches may use: 1 serial (the default),
         0 every core; the results are the same bit for bit."""
-        n = int(threads)
+        n = _args.integer(threads, "threads", 0, _args.INT_MAX, "Scene.set_threads")
         st = self._h.exclusive(lambda ptr: _c.sphstab_scene_set_threads(ptr, n))
         if st:
             raise error(st, context="Scene.set_threads(%r)" % (threads,))
@@ -448,7 +448,7 @@ class Scene:
         one mode theta; what is a mask of CELL_VERDICT, CELL_DT_MAX,
         CELL_CRITERION, CELL_GROWTH (CELL_ALL)."""
         th = None if theta is None else _f64(theta).reshape(-1)
-        mask = int(what)
+        mask = _args.integer(what, "what", 0, _args.UINT_MAX, "Scene.cell")
 
         def run(ptr):
             d = _DIM(ptr)
@@ -481,7 +481,8 @@ def cell_cost(params=None, theta=None, what=CELL_ALL, **kw):
     cp = p._to_c()
     plan, cell = c_double(), c_double()
     th = None if theta is None else _f64(theta).reshape(-1)
-    st = _c.sphstab_cell_cost(byref(cp), th, int(what), byref(plan), byref(cell))
+    mask = _args.integer(what, "what", 0, _args.UINT_MAX, "cell_cost")
+    st = _c.sphstab_cell_cost(byref(cp), th, mask, byref(plan), byref(cell))
     if st:
         _params.raise_for(cp, st, "cell_cost")
     return plan.value, cell.value

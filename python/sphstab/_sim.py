@@ -3,7 +3,7 @@ from ctypes import byref, c_double, c_int, c_size_t
 
 import numpy as np
 
-from . import _lib, _enums as enums
+from . import _args, _lib, _enums as enums
 from . import _params
 from ._handle import Handle
 from ._errors import BlowupError, error
@@ -31,17 +31,18 @@ class Simulation:
     exclusively); close() or a with block frees it at once."""
 
     def __init__(self, n, boundary="periodic", params=None, **kw):
+        n = _args.size(n, "n", "Simulation")
         p = _params.make(params, kw)
         cp = p._to_c()
         st = c_int(0)
         b = enums.Boundary.parse(boundary, "boundary")
-        ptr = _c.sphstab_sim_alloc(byref(cp), int(n), int(b), byref(st))
+        ptr = _c.sphstab_sim_alloc(byref(cp), n, int(b), byref(st))
         if not ptr:
             nmin = c_size_t(0)
             if (st.value == _EDOM and _c.sphstab_params_check(byref(cp)) == 0 and
-                    _c.sphstab_sim_min_size(byref(cp), int(b), byref(nmin)) == 0 and int(n) < nmin.value):
+                    _c.sphstab_sim_min_size(byref(cp), int(b), byref(nmin)) == 0 and n < nmin.value):
                 raise error(st.value, "n", "%d %s too small for the support: at least %d (sphstab_sim_min_size)"
-                            % (int(n), "particles are" if p.dim == 1 else "cells per side are", nmin.value),
+                            % (n, "particles are" if p.dim == 1 else "cells per side are", nmin.value),
                             "Simulation")
             _params.raise_for(cp, st.value, "Simulation")
         self._kernel = p.kernel  # keeps a library-allocated kernel alive
@@ -101,8 +102,9 @@ class Simulation:
         """Advance nsteps steps.  BlowupError (with .done, the steps completed)
         when a step would make the state non-finite; the state is then the
         last finite one."""
+        nsteps = _args.size(nsteps, "nsteps", "Simulation.step")
         before = int(self._h.exclusive(_c.sphstab_sim_steps))
-        st = self._h.exclusive(_c.sphstab_sim_step, int(nsteps))
+        st = self._h.exclusive(_c.sphstab_sim_step, nsteps)
         if st:
             e = error(st, context="Simulation.step(%d)" % nsteps)
             if st == _EBLOWUP:
@@ -186,17 +188,19 @@ class Simulation:
 
     def add_mode(self, k, amplitude, phase=0.0, field="position"):
         """amplitude cos(theta i + phase), theta = 2 pi k / n (1D)."""
-        self._call(_c.sphstab_sim_add_mode, int(k), float(amplitude), float(phase),
+        self._call(_c.sphstab_sim_add_mode, _args.size(k, "k", "Simulation.add_mode"), float(amplitude), float(phase),
                    int(enums.Field.parse(field, "field")), context="add_mode")
 
     def kick(self, i, dv):
-        self._call(_c.sphstab_sim_kick, int(i), float(dv), context="kick")
+        self._call(_c.sphstab_sim_kick, _args.size(i, "i", "Simulation.kick"), float(dv), context="kick")
 
     def set_eigenmode(self, scene, k, amplitude):
         """The growing eigenvector of scene's amplification matrix at
         theta = 2 pi k / n (1D, periodic)."""
+        k, amp = _args.size(k, "k", "Simulation.set_eigenmode"), float(amplitude)
+
         def run(ptr):
-            return scene._h.shared(lambda sp: _c.sphstab_sim_set_eigenmode(ptr, sp, int(k), float(amplitude)))
+            return scene._h.shared(lambda sp: _c.sphstab_sim_set_eigenmode(ptr, sp, k, amp))
         st = self._h.exclusive(run)
         if st:
             raise error(st, context="Simulation.set_eigenmode")
@@ -204,7 +208,8 @@ class Simulation:
     def mode_amplitude(self, k, field="position"):
         """(c, s): the projection of a field on lattice mode k (1D)."""
         a, b = c_double(), c_double()
-        self._call(_c.sphstab_sim_mode_amplitude, int(k), int(enums.Field.parse(field, "field")),
+        self._call(_c.sphstab_sim_mode_amplitude, _args.size(k, "k", "Simulation.mode_amplitude"),
+                   int(enums.Field.parse(field, "field")),
                    byref(a), byref(b), context="mode_amplitude")
         return a.value, b.value
 
@@ -248,10 +253,13 @@ class Simulation:
         """Run nsteps steps recording a quantity before the first and after
         each (nsteps + 1 values, sphstab_sim_record; 1D).  On a blow-up the
         BlowupError carries .done and .record (the values up to then)."""
-        out = np.empty(int(nsteps) + 1)
+        # nsteps + 1 values must be addressable, so nsteps < SIZE_MAX.
+        nsteps = _args.size(nsteps, "nsteps", "Simulation.record", hi=_args.SIZE_MAX - 1)
+        index = _args.size(index, "index", "Simulation.record")
+        rec = int(enums.Record.parse(what, "record"))
+        out = _args.empty(nsteps + 1, "Simulation.record")
         done = c_size_t()
-        st = self._h.exclusive(_c.sphstab_sim_record, int(nsteps), int(enums.Record.parse(what, "record")),
-                               int(index), out, byref(done))
+        st = self._h.exclusive(_c.sphstab_sim_record, nsteps, rec, index, out, byref(done))
         if st:
             e = error(st, context="Simulation.record")
             if isinstance(e, BlowupError):

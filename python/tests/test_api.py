@@ -441,6 +441,71 @@ with Test("every buffer sized by the scene's order at the call: amplification, e
         t.equal(len(bad), 0, "readers during 40 changes of integrator: every result of one plan's order")
 
 
+with Test("integer arguments: never wrapped modulo 2^64 or truncated; TypeError for a non-integer, DomainError naming it out of range") as t:
+    K = _lib.CONSTANTS
+
+    def names(field):
+        return lambda e: (e.field == field and e.status == K["SPHSTAB_EDOM"] and isinstance(e, ValueError)
+                          and field in str(e))
+    sc = sphstab.Scene(h=1.3)
+    sim = sphstab.Simulation(64, "periodic", h=1.3)
+    cub = sphstab.kernel("cubic")
+    # (what, call of one integer argument, its name, a valid value, the
+    # smallest and largest value the argument takes)
+    SIZE_MAX = 2 ** 64 - 1
+    calls = [
+        ("Simulation(n)", lambda v: sphstab.Simulation(v, "periodic", h=1.3), "n", 16, 0, SIZE_MAX),
+        ("sim.step(nsteps)", lambda v: sim.step(v), "nsteps", 1, 0, SIZE_MAX),
+        ("sim.record(nsteps)", lambda v: sim.record(v, "displacement", 0), "nsteps", 2, 0, SIZE_MAX - 1),
+        ("sim.record(index)", lambda v: sim.record(2, "displacement", v), "index", 3, 0, SIZE_MAX),
+        ("sim.add_mode(k)", lambda v: sim.add_mode(v, 1e-9), "k", 3, 0, SIZE_MAX),
+        ("sim.kick(i)", lambda v: sim.kick(v, 1e-9), "i", 3, 0, SIZE_MAX),
+        ("sim.mode_amplitude(k)", lambda v: sim.mode_amplitude(v), "k", 3, 0, SIZE_MAX),
+        ("sim.set_eigenmode(k)", lambda v: sim.set_eigenmode(sc, v, 1e-10), "k", 32, 0, SIZE_MAX),
+        ("sc.set_threads(threads)", lambda v: sc.set_threads(v), "threads", 1, 0, 2 ** 31 - 1),
+        ("sc.cell(what)", lambda v: sc.cell(None, v), "what", sphstab.CELL_ALL, 0, 2 ** 32 - 1),
+        ("cell_cost(what)", lambda v: sphstab.cell_cost(what=v), "what", sphstab.CELL_ALL, 0, 2 ** 32 - 1),
+        ("kernel.eval(dim)", lambda v: cub.eval(0.5, 1.0, v), "dim", 2, 1, 3),
+        ("kernel.h_from_dehnen_aly(dim)", lambda v: cub.h_from_dehnen_aly(1.0, v), "dim", 2, 1, 3),
+        ("fit_recurrence(first)", lambda v: sphstab.fit_recurrence(np.cos(0.3 * np.arange(20.0)), v), "first", 2, 0, 19),
+        ("fit_recurrence(last)", lambda v: sphstab.fit_recurrence(np.cos(0.3 * np.arange(20.0)), 0, v), "last", 12, 0, 19),
+        ("strerror(status)", lambda v: sphstab.strerror(v), "status", 2, -2 ** 31, 2 ** 31 - 1),
+    ]
+    for what, call, name, good, lo, hi in calls:
+        call(good)
+        call(np.int64(good))  # numpy integers are integers
+        for bad in (good + 0.9, float(good), "3", None, True, np.float64(good), 1j * good):
+            if bad is None and name == "last":
+                continue  # fit_recurrence's last=None: the end of the series
+            t.raises(TypeError, lambda: call(bad), "%s = %r: a TypeError" % (what, bad), lambda e: name in str(e))
+        for bad in (lo - 1, lo - 2 ** 64, hi + 1, hi + 2 ** 64, 2 ** 200, -2 ** 200):
+            t.raises(sphstab.DomainError, lambda: call(bad), "%s = %r: out of range" % (what, bad), names(name))
+    # Before: Simulation(-1) said out of memory, strerror(2^32) gave
+    # success's sentence, eval in dim 2^32 + 2 the 2D values, kick(2.9)
+    # kicked particle 2 and step(-1) ran 2^64 - 1 steps.
+    sim.set_state()
+    sim.kick(2, 1e-6)
+    v = sim.get_state()[1]
+    t.check(v[2] == 1e-6 and np.count_nonzero(v) == 1, "kick(2) kicks particle 2 only")
+    t.raises(TypeError, lambda: sim.kick(2.9, 1e-6), "kick(2.9) is refused, not particle 2")
+    t.check(np.array_equal(sim.get_state()[1], v), "and changed nothing")
+    with sphstab.Simulation(64, "periodic", h=1.3, dt=40.0) as bl:  # blows up within a few steps
+        x = np.zeros(64)
+        x[::2] = 1e-3
+        bl.set_state(x)
+        t.raises(sphstab.DomainError, lambda: bl.step(-1), "step(-1): refused, not 2^64 - 1 steps", names("nsteps"))
+        t.equal(bl.steps, 0, "no step taken")
+        t.raises(sphstab.DomainError, lambda: bl.record(-1), "record(-1): refused, not nsteps + 1 = 0 values written",
+                 names("nsteps"))
+        t.equal(bl.steps, 0, "no step taken")
+    # A record whose nsteps + 1 values cannot be allocated: NoMemoryError
+    # before any step (numpy's own MemoryError or ValueError translated).
+    t.raises(sphstab.NoMemoryError, lambda: sim.record(SIZE_MAX - 1), "record(2^64 - 2): no memory for its values")
+    t.raises(sphstab.NoMemoryError, lambda: sim.record(2 ** 60), "record(2^60): no memory for its values")
+    sim.close()
+    sc.close()
+
+
 with Test("remedies, EOS and integrators through keywords; stable_intervals = the verdicts it brackets") as t:
     # Artificial stress in tension (cubic, symmetric form, h = 1.5 dx, 5% stretch).
     base = dict(form="symmetric", density="summation", h=1.5, dt=1e-3, as_n=4.0)
