@@ -14,9 +14,10 @@ import operator
 import numpy as np
 
 from . import _lib
-from ._errors import DomainError, NoMemoryError
+from ._errors import DomainError, InvalidError, NoMemoryError
 
 _EDOM = _lib.CONSTANTS["SPHSTAB_EDOM"]
+_EINVAL = _lib.CONSTANTS["SPHSTAB_EINVAL"]
 _ENOMEM = _lib.CONSTANTS["SPHSTAB_ENOMEM"]
 
 
@@ -31,14 +32,15 @@ SIZE_MAX = (1 << _bits(ctypes.c_size_t)) - 1
 F64 = np.dtype(np.float64)
 
 
-def integer(value, name, lo, hi, context=None):
+def integer(value, name, lo, hi, context=None, invalid=False):
     """value as a Python int for the integer argument name of a C call.
 
     Accepted: a Python int or a numpy integer (what operator.index takes),
     not a bool and not a float, even an integral one (2.0): TypeError.  A
     value outside [lo, hi] (the C type's range, or the argument's own) is
     a DomainError (a ValueError) with .field = name and the range in
-    .reason."""
+    .reason; InvalidError (also a ValueError) with invalid=True, for the
+    fields of sphstab_params, which the library judges with EINVAL."""
     if isinstance(value, (bool, np.bool_)):
         raise TypeError("sphstab: %s must be an integer, not the bool %r" % (name, value))
     try:
@@ -46,7 +48,8 @@ def integer(value, name, lo, hi, context=None):
     except TypeError:
         raise TypeError("sphstab: %s must be an integer, not %r" % (name, value)) from None
     if not lo <= i <= hi:
-        raise DomainError(_EDOM, field=name, reason="%d is outside [%d, %d]" % (i, lo, hi), context=context)
+        exc, st = (InvalidError, _EINVAL) if invalid else (DomainError, _EDOM)
+        raise exc(st, field=name, reason="%d is outside [%d, %d]" % (i, lo, hi), context=context)
     return i
 
 

@@ -1,7 +1,7 @@
 """enums.py: the C enums as Python IntEnums, made from the table of _lib.py; names are accepted in any case."""
 import enum
 
-from . import _lib
+from . import _args, _lib
 from ._errors import InvalidError
 
 _EINVAL = _lib.CONSTANTS["SPHSTAB_EINVAL"]
@@ -12,7 +12,8 @@ class _Enum(enum.IntEnum):
     def parse(cls, value, what=None):
         """A member from a member, an int or a name ("summation", "FIXED_ENDS",
         "fixed-ends"); an int that is not a member is returned as a plain int,
-        for the library to judge (it names the field).  An unknown name
+        for the library to judge (it names the field), unless it is outside
+        the range of a C int (InvalidError: it would wrap).  An unknown name
         raises InvalidError (a ValueError) with .field = what (the
         parameter's name; the enum's name when what is None)."""
         if isinstance(value, cls):
@@ -31,6 +32,9 @@ class _Enum(enum.IntEnum):
             raise TypeError("sphstab: %s must be a %s, a name or an int, not %r"
                             % (what or cls.__name__, cls.__name__, value))
         i = value.__index__()
+        if not _args.INT_MIN <= i <= _args.INT_MAX:  # a C enum is an int: never wrapped
+            field = what or cls.__name__
+            raise InvalidError(_EINVAL, field=field, reason="%d is not a value of %s (not even a C int)" % (i, cls.__name__))
         try:
             return cls(i)
         except ValueError:

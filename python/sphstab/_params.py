@@ -1,8 +1,7 @@
 """params.py: sphstab_params as a Python object with keyword arguments and the library's defaults."""
-import operator
 from ctypes import byref, c_char_p
 
-from . import _lib, _enums as enums
+from . import _args, _lib, _enums as enums
 from . import _kernel
 from ._errors import error
 
@@ -28,12 +27,13 @@ def convert(name, value):
     if name in _ENUM_FIELDS:
         return _ENUM_FIELDS[name].parse(value, name)
     if name in _INT_FIELDS:
-        if isinstance(value, bool):
+        # A C int: not wrapped (dim = 2^32 + 2 is not 2) nor truncated
+        # (1.5 is a TypeError); InvalidError beyond a C int, as the
+        # library's for a value it refuses; as_frozen, a flag, also takes
+        # a bool.
+        if name == "as_frozen" and isinstance(value, bool):
             return int(value)
-        try:
-            return operator.index(value)
-        except TypeError:
-            raise TypeError("sphstab: %s must be an int, not %r" % (name, value)) from None
+        return _args.integer(value, name, _args.INT_MIN, _args.INT_MAX, invalid=True)
     try:
         return float(value)
     except (TypeError, ValueError):

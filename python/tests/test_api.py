@@ -506,6 +506,44 @@ with Test("integer arguments: never wrapped modulo 2^64 or truncated; TypeError 
     sc.close()
 
 
+with Test("integer fields and enum values: a value beyond a C int is refused naming it, not taken modulo 2^32") as t:
+    K = _lib.CONSTANTS
+    W = 2 ** 32  # what ctypes used to drop: dim = W + 2 was a 2D scene
+
+    def names(field):
+        return lambda e: e.status == K["SPHSTAB_EINVAL"] and e.field == field and field in str(e)
+    for field, good in (("dim", 2), ("as_frozen", 1), ("form", 2), ("density", 1), ("lattice", 2), ("eos", 1),
+                        ("integrator", 2)):
+        for bad in (W + good, -W + good, 2 ** 31, -2 ** 31 - 1, 2 ** 100):
+            t.raises(sphstab.InvalidError, lambda: sphstab.Params(**{field: bad}), "Params(%s=%d)" % (field, bad),
+                     names(field))
+            t.raises(sphstab.InvalidError, lambda: sphstab.Scene(**{field: bad}), "Scene(%s=%d)" % (field, bad),
+                     names(field))
+        t.equal(int(getattr(sphstab.Params(**{field: np.int32(good)}), field)), good, "%s = a numpy int" % field)
+    t.raises(TypeError, lambda: sphstab.Params(dim=True), "dim = True: a bool is not a dimension")
+    t.raises(TypeError, lambda: sphstab.Params(dim=2.0), "dim = 2.0: a float, even integral")
+    t.equal(sphstab.Params(as_frozen=True).as_frozen, 1, "as_frozen, a flag, takes a bool")
+    with sphstab.Scene(h=1.3) as sc:
+        before = sc.params
+        t.raises(sphstab.InvalidError, lambda: sc.set_params(dim=W + 2, density="summation"), "set_params(dim=2^32 + 2)",
+                 names("dim"))
+        t.equal((sc.params, sc.dim), (before, 1), "the scene unchanged (not 2D)")
+    with sphstab.Simulation(16, "periodic", h=1.3) as sim:
+        for what, call, field in (
+                ("Simulation(boundary=2^32 + 1)", lambda: sphstab.Simulation(16, W + 1, h=1.3), "boundary"),
+                ("get_field(2^32)", lambda: sim.get_field(W), "field"),
+                ("set_field(2^32 + 1)", lambda: sim.set_field(W + 1, np.zeros(16)), "field"),
+                ("set_viscosity(2^32 + 1)", lambda: sim.set_viscosity(W + 1), "viscosity"),
+                ("record(what=2^32 + 1)", lambda: sim.record(2, W + 1), "record"),
+                ("add_mode(field=2^32 + 1)", lambda: sim.add_mode(1, 1e-9, field=W + 1), "field"),
+                ("stable_intervals(axis=2^32 + 4)", lambda: sphstab.stable_intervals(W + 4, 0.01, 1.0), "axis")):
+            t.raises(sphstab.InvalidError, call, what, names(field))
+        t.equal(sim.steps, 0, "no step was taken by a refused record")
+    # A plain int inside the C range is still the library's to judge.
+    t.raises(sphstab.InvalidError, lambda: sphstab.Scene(form=99), "form = 99: the library's EINVAL",
+             lambda e: e.field == "form" and "sphstab_form" in e.reason)
+
+
 with Test("remedies, EOS and integrators through keywords; stable_intervals = the verdicts it brackets") as t:
     # Artificial stress in tension (cubic, symmetric form, h = 1.5 dx, 5% stretch).
     base = dict(form="symmetric", density="summation", h=1.5, dt=1e-3, as_n=4.0)
