@@ -213,11 +213,11 @@ class Simulation:
                    byref(a), byref(b), context="mode_amplitude")
         return a.value, b.value
 
-    def _nwave(self, nwave):
-        w = np.ascontiguousarray(nwave, dtype=_lib.LongArray.dtype).reshape(-1)
-        if w.size != self._dim:
-            raise ValueError("sphstab: nwave has %d components, want %d" % (w.size, self._dim))
-        return w
+    def _nwave(self, nwave, context):
+        """The dim wave numbers as C longs, each an integer (not rounded: [1.5,
+        0.7] is a TypeError, not (1, 0)) within a long."""
+        return _args.integers(nwave, "nwave", self._dim, _lib.LongArray.dtype, _args.LONG_MIN, _args.LONG_MAX,
+                              context)
 
     def _e(self, e):
         if e is None:
@@ -230,18 +230,18 @@ class Simulation:
     def add_wave(self, nwave, amplitude, e=None, phase=0.0, field="position"):
         """amplitude e cos(k.X + phase), k_a = 2 pi nwave[a] / box_a; e (dim
         components) is the direction (None for the density only)."""
-        self._call(_c.sphstab_sim_add_wave, self._nwave(nwave), self._e(e), float(amplitude), float(phase),
+        self._call(_c.sphstab_sim_add_wave, self._nwave(nwave, "Simulation.add_wave"), self._e(e), float(amplitude), float(phase),
                    int(enums.Field.parse(field, "field")), context="add_wave")
 
     def wave_amplitude(self, nwave, e=None, field="position"):
         """(c, s): the least-squares projection of a field on the wave."""
         a, b = c_double(), c_double()
-        self._call(_c.sphstab_sim_wave_amplitude, self._nwave(nwave), self._e(e),
+        self._call(_c.sphstab_sim_wave_amplitude, self._nwave(nwave, "Simulation.wave_amplitude"), self._e(e),
                    int(enums.Field.parse(field, "field")), byref(a), byref(b), context="wave_amplitude")
         return a.value, b.value
 
     def set_eigenmode_k(self, scene, nwave, amplitude):
-        w = self._nwave(nwave)
+        w = self._nwave(nwave, "Simulation.set_eigenmode_k")
 
         def run(ptr):
             return scene._h.shared(lambda sp: _c.sphstab_sim_set_eigenmode_k(ptr, sp, w, float(amplitude)))

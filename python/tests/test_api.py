@@ -544,6 +544,36 @@ with Test("integer fields and enum values: a value beyond a C int is refused nam
              lambda e: e.field == "form" and "sphstab_form" in e.reason)
 
 
+with Test("integer arrays: the wave numbers of add_wave, wave_amplitude and set_eigenmode_k are integers, not rounded") as t:
+    K = _lib.CONSTANTS
+    with sphstab.Simulation(8, "periodic", dim=2, lattice="square", h=1.3, density="summation") as s2, \
+            sphstab.Scene(dim=2, lattice="square", h=1.3, density="summation") as sc2:
+        s2.add_wave([1, 2], 1e-4, e=[0.6, 0.8])
+        ref = s2.get_state()[0]
+        for ok in ((1, 2), np.array([1, 2], dtype=np.int8), np.array([1, 2], dtype=np.uint64), [np.int64(1), 2]):
+            s2.set_state()
+            s2.add_wave(ok, 1e-4, e=[0.6, 0.8])
+            t.check(np.array_equal(s2.get_state()[0], ref), "nwave = %r is (1, 2)" % (ok,))
+        calls = (("add_wave", lambda w: s2.add_wave(w, 1e-4, e=[0.6, 0.8])),
+                 ("wave_amplitude", lambda w: s2.wave_amplitude(w, e=[0.6, 0.8])),
+                 ("set_eigenmode_k", lambda w: s2.set_eigenmode_k(sc2, w, 1e-10)))
+        for name, call in calls:
+            s2.set_state()
+            for bad in ([1.5, 0.7], np.array([1.0, 2.0]), [True, 1], np.array([True, False]), ["1", 2], [None, 1],
+                        [1j, 2]):
+                t.raises(TypeError, lambda: call(bad), "%s(nwave=%r): a TypeError" % (name, bad),
+                         lambda e: "nwave" in str(e))
+            for bad in ([2 ** 63, 0], [0, -2 ** 63 - 1], [2 ** 64 + 1, 1]):
+                t.raises(sphstab.DomainError, lambda: call(bad), "%s(nwave=%r): out of a long" % (name, bad),
+                         lambda e: e.status == K["SPHSTAB_EDOM"] and e.field.startswith("nwave["))
+            for bad in ([1], [1, 2, 3], [[1, 2], [3, 4]]):
+                t.raises(ValueError, lambda: call(bad), "%s(nwave=%r): not 2 components" % (name, bad))
+            t.check(not s2.get_state()[0].any(), "%s: nothing changed by the refusals" % name)
+        # The extremes of a long are wave numbers the library reduces exactly.
+        s2.add_wave([2 ** 63 - 1, -2 ** 63], 1e-4, e=[0.6, 0.8])
+        t.check(np.all(np.isfinite(s2.get_state()[0])), "nwave = (LONG_MAX, LONG_MIN) is accepted")
+
+
 with Test("remedies, EOS and integrators through keywords; stable_intervals = the verdicts it brackets") as t:
     # Artificial stress in tension (cubic, symmetric form, h = 1.5 dx, 5% stretch).
     base = dict(form="symmetric", density="summation", h=1.5, dt=1e-3, as_n=4.0)
