@@ -1,8 +1,6 @@
 """fit.py: growth fits of recorded series (sphstab_fit_growth, sphstab_fit_recurrence)."""
 from ctypes import byref, c_double
 
-import numpy as np
-
 from . import _args, _lib
 from ._errors import error
 
@@ -24,7 +22,7 @@ class GrowthFit:
 
 
 def _series(a):
-    s = np.ascontiguousarray(a, dtype=np.float64)
+    s = _args.f64(a)
     if s.ndim != 1:
         raise ValueError("sphstab: a series is one-dimensional, not of shape %s" % (s.shape,))
     return s

@@ -5,7 +5,7 @@ from ctypes import addressof
 import numpy as np
 
 from . import _enums as enums
-from . import _lib, _params
+from . import _args, _lib, _params
 from ._errors import error
 from ._scene import _DENSITY, _SET_MATERIAL, _SET_PARAMS, CELL_ALL, Scene
 
@@ -74,7 +74,9 @@ def growth_map(hdx, theta, strain=-0.01, kernel="cubic", **params):
     re-planned per h/dx, and one batch call per h/dx for every theta.
     Returns an array of shape (theta, hdx)."""
     hdx = np.asarray(hdx, dtype=float)
-    theta = np.ascontiguousarray(theta, dtype=float)
+    theta = _args.f64(theta)  # C-contiguous and aligned: _rows passes its address
+    if theta.ndim == 0:
+        theta = theta.reshape(1)
     out = np.empty((theta.size, hdx.size))
     with Scene(kernel=kernel, dx=1.0, h=float(hdx[0]), mass=1.0, rho0=1.0, bulk_modulus=1.0,
                **params) as sc:

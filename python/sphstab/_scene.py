@@ -29,14 +29,7 @@ _DIM = _lib.raw("sphstab_scene_dim")
 _ORDER = _lib.raw("sphstab_scene_order")
 
 
-_F64 = np.dtype(np.float64)
-
-
-def _f64(x):
-    """x as a C-contiguous float64 array, copied only when it must be (a
-    scalar stays 0-dimensional, unlike np.ascontiguousarray)."""
-    a = np.asarray(x, dtype=np.float64)
-    return a if a.flags["C_CONTIGUOUS"] else np.ascontiguousarray(a)
+_f64 = _args.f64  # C-contiguous, aligned float64; a scalar stays 0-dimensional
 
 
 def _growth_factor_kn(ptr, n, th, ts, res, rs):
@@ -249,12 +242,6 @@ class Scene:
         return th.reshape(-1, dim), th.shape[:-1]
 
     @staticmethod
-    def _in(theta):
-        if type(theta) is np.ndarray and theta.dtype is _F64 and theta.flags.c_contiguous:
-            return theta  # the common case, without a conversion
-        return _f64(theta)
-
-    @staticmethod
     def _out(a, shape):
         if len(shape) == 1:
             return a
@@ -262,7 +249,7 @@ class Scene:
         return float(a) if a.shape == () else a
 
     def _rate_like(self, name, theta, out):
-        th0 = self._in(theta)
+        th0 = _f64(theta)
 
         def run(ptr):
             dim = _DIM(ptr)
@@ -270,14 +257,11 @@ class Scene:
             n = th.shape[0]
             fn = self._batch[name] if dim == 1 else self._batch_k[name]
             if out is not None:
-                if type(out) is not np.ndarray or out.dtype is not _F64 or out.shape != shape:
-                    raise ValueError("sphstab: out must be a float64 array of the modes' shape %s" % (shape,))
-                if not out.flags.writeable:
-                    raise ValueError("sphstab: out is read-only")
-                step = out.strides[0] if out.ndim == 1 else 0
-                if step > 0 and step % 8 == 0 and fn is not _growth_factor_kn:
+                _args.out_array(out, shape)
+                step = _args.direct_stride(out, th)
+                if step is not None and fn is not _growth_factor_kn:
                     # Straight into out, at its stride (the batch calls take one).
-                    return fn(ptr, n, th, dim, c_void_p(out.ctypes.data), step // 8), out
+                    return fn(ptr, n, th, dim, c_void_p(out.ctypes.data), step), out
             res = np.empty(n)
             st = fn(ptr, n, th, dim, res, 1)
             if out is None:
@@ -309,7 +293,7 @@ class Scene:
     def rs(self, theta):
         """(r, s) per mode: in 1D two arrays of the modes' shape; in 2D/3D
         the dim x dim matrices R and S, shape (..., dim, dim)."""
-        th0 = self._in(theta)
+        th0 = _f64(theta)
 
         def run(ptr):
             d = _DIM(ptr)
@@ -327,7 +311,7 @@ class Scene:
     def eigenvalues(self, theta):
         """The eigenvalues of the amplification matrix per mode, complex,
         shape (..., order), by decreasing modulus."""
-        th0 = self._in(theta)
+        th0 = _f64(theta)
 
         def run(ptr):
             d, o = _DIM(ptr), _ORDER(ptr)
@@ -345,7 +329,7 @@ class Scene:
         """The amplification matrix of one mode, order x order (one C call
         per mode: the C API has no batch form; an array of modes gives shape
         (..., order, order))."""
-        th0 = self._in(theta)
+        th0 = _f64(theta)
 
         def run(ptr):
             d, o = _DIM(ptr), _ORDER(ptr)
@@ -386,8 +370,7 @@ class Scene:
             r0 = _f64(rho0)
             k = None
         else:
-            r0, k = (_f64(a) for a in np.broadcast_arrays(np.asarray(rho0, float),
-                                                          np.asarray(bulk_modulus, float)))
+            r0, k = (_f64(a) for a in np.broadcast_arrays(_f64(rho0), _f64(bulk_modulus)))
         shape = r0.shape
         r0 = r0.reshape(-1)
         if k is not None:

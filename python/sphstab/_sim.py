@@ -7,17 +7,21 @@ from . import _args, _lib, _enums as enums
 from . import _params
 from ._handle import Handle
 from ._errors import BlowupError, error
+from ._scene import Scene
 
 _c = _lib.c
 _EBLOWUP = _lib.CONSTANTS["SPHSTAB_EBLOWUP"]
 _EDOM = _lib.CONSTANTS["SPHSTAB_EDOM"]
 
 
-def _f64(x):
-    """x as a C-contiguous float64 array, copied only when it must be (a
-    scalar stays 0-dimensional, unlike np.ascontiguousarray)."""
-    a = np.asarray(x, dtype=np.float64)
-    return a if a.flags["C_CONTIGUOUS"] else np.ascontiguousarray(a)
+_f64 = _args.f64  # C-contiguous, aligned float64; a scalar stays 0-dimensional
+
+
+def _scene(scene):
+    """scene, the Scene of set_eigenmode(_k), or a TypeError."""
+    if not isinstance(scene, Scene):
+        raise TypeError("sphstab: scene must be a sphstab.Scene, not %r" % (scene,))
+    return scene
 
 
 class Simulation:
@@ -197,6 +201,7 @@ class Simulation:
     def set_eigenmode(self, scene, k, amplitude):
         """The growing eigenvector of scene's amplification matrix at
         theta = 2 pi k / n (1D, periodic)."""
+        scene = _scene(scene)
         k, amp = _args.size(k, "k", "Simulation.set_eigenmode"), float(amplitude)
 
         def run(ptr):
@@ -241,10 +246,12 @@ class Simulation:
         return a.value, b.value
 
     def set_eigenmode_k(self, scene, nwave, amplitude):
+        scene = _scene(scene)
         w = self._nwave(nwave, "Simulation.set_eigenmode_k")
+        amp = float(amplitude)
 
         def run(ptr):
-            return scene._h.shared(lambda sp: _c.sphstab_sim_set_eigenmode_k(ptr, sp, w, float(amplitude)))
+            return scene._h.shared(lambda sp: _c.sphstab_sim_set_eigenmode_k(ptr, sp, w, amp))
         st = self._h.exclusive(run)
         if st:
             raise error(st, context="Simulation.set_eigenmode_k")

@@ -574,6 +574,93 @@ with Test("integer arrays: the wave numbers of add_wave, wave_amplitude and set_
         t.check(np.all(np.isfinite(s2.get_state()[0])), "nwave = (LONG_MAX, LONG_MIN) is accepted")
 
 
+def unaligned(a):
+    """A copy of the float64 array a at an address that is not a multiple
+    of 8 (a view into a byte buffer at offset 1): C must never be handed it."""
+    a = np.asarray(a, dtype=np.float64)
+    buf = bytearray(a.nbytes + 1)
+    u = np.frombuffer(buf, dtype=np.float64, offset=1, count=a.size).reshape(a.shape)
+    u[...] = a
+    assert not u.flags.aligned and u.flags.c_contiguous and u.flags.writeable
+    return u
+
+
+with Test("arrays to C aligned and real, out= checked alike by every method; a Scene where a Scene is wanted") as t:
+    # An unaligned array is copied before C reads it (C's doubles must be
+    # aligned: UBSan reports "load of misaligned address" otherwise), and
+    # an unaligned out= is written through a copy; the results equal
+    # those of aligned arrays to the bit.
+    sc1 = sphstab.Scene(h=1.3, alpha=0.2)
+    sc2 = sphstab.Scene(dim=2, lattice="hexagonal", h=1.3, density="summation", integrator="kdk")
+    th1 = np.linspace(0.1, 3.0, 37)
+    th2 = np.random.default_rng(5).uniform(-3.0, 3.0, (9, 2))
+    for sc, th in ((sc1, th1), (sc2, th2)):
+        u = unaligned(th)
+        d = sc.dim
+        for name in ("growth_rate", "growth_semidiscrete", "growth_factor", "eigenvalues", "amplification"):
+            t.check(np.array_equal(getattr(sc, name)(u), getattr(sc, name)(th)), "%dD %s of unaligned modes" % (d, name))
+        t.check(all(np.array_equal(a, b) for a, b in zip(sc.rs(u), sc.rs(th))), "%dD rs of unaligned modes" % d)
+        one = unaligned(th[1])
+        t.equal(sc.cell(one).rate, sc.cell(th[1]).rate, "%dD cell at an unaligned mode" % d)
+        rho = unaligned(np.linspace(0.9, 1.1, 7))
+        t.check(np.array_equal(sc.growth_rate_materials(one, rho), sc.growth_rate_materials(th[1], rho.copy())),
+                "%dD growth_rate_materials of unaligned inputs" % d)
+        for name in ("growth_rate", "growth_semidiscrete", "growth_factor"):
+            want = getattr(sc, name)(th)
+            o = unaligned(np.full(want.shape, -1.0))
+            t.check(getattr(sc, name)(th, out=o) is o and np.array_equal(o, want), "%dD %s into an unaligned out=" % (d, name))
+            # out= checked the same way by each: the kind, dtype, shape and writability.
+            shape = want.shape
+            t.raises(TypeError, lambda: getattr(sc, name)(th, out=list(want)), "%dD %s: out= a list" % (d, name))
+            t.raises(TypeError, lambda: getattr(sc, name)(th, out=np.matrix(want)), "%dD %s: out= a matrix" % (d, name))
+            t.raises(ValueError, lambda: getattr(sc, name)(th, out=np.empty(shape, np.float32)), "%dD %s: out= float32" % (d, name))
+            t.raises(ValueError, lambda: getattr(sc, name)(th, out=np.empty(shape, ">f8")), "%dD %s: out= big-endian" % (d, name))
+            t.raises(ValueError, lambda: getattr(sc, name)(th, out=np.empty(shape + (1,))), "%dD %s: out= (..., 1)" % (d, name))
+            t.raises(ValueError, lambda: getattr(sc, name)(th, out=np.empty(shape[:-1] + (shape[-1] + 1,))),
+                     "%dD %s: out= one too long" % (d, name))
+            ro = np.empty(shape)
+            ro.flags.writeable = False
+            t.raises(ValueError, lambda: getattr(sc, name)(th, out=ro), "%dD %s: out= read-only" % (d, name))
+        # Complex modes: a TypeError, not their real part with a warning.
+        t.raises(TypeError, lambda: sc.growth_rate(th + 0.5j), "%dD complex theta" % d)
+    # out= the modes themselves: the modes are copied first (C must not read what it writes).
+    th = np.random.default_rng(6).uniform(0.0, 3.0, 40)
+    want = sc1.growth_rate(th)
+    t.check(np.array_equal(sc1.growth_rate(th, out=th), want), "growth_rate(th, out=th)")
+    # The integrator's arrays.
+    with sphstab.Simulation(32, "periodic", h=1.3, density="continuity") as sim:
+        x = np.random.default_rng(7).uniform(-1e-3, 1e-3, 32)
+        sim.set_state(unaligned(x), unaligned(x * 0.5))
+        xi, v = sim.get_state()
+        t.check(np.array_equal(xi, x) and np.array_equal(v, 0.5 * x), "set_state of unaligned arrays")
+        rho = sim.density() * (1 + 1e-4)
+        sim.set_density(unaligned(rho))
+        t.check(np.array_equal(sim.density(), rho), "set_density of an unaligned array")
+        sim.set_field("velocity", unaligned(v * 3))
+        t.check(np.array_equal(sim.get_field("velocity"), v * 3), "set_field of an unaligned array")
+        t.raises(TypeError, lambda: sim.set_state(x + 1j), "a complex state")
+        for bad in (None, "scene", sc2, 3):
+            if bad is not None and bad is sc2:
+                continue  # a 2D scene is a Scene: the library judges it
+            t.raises(TypeError, lambda: sim.set_eigenmode(bad, 1, 1e-10), "set_eigenmode(scene=%r)" % (bad,))
+    with sphstab.Simulation(8, "periodic", dim=2, lattice="square", h=1.3, density="summation") as s2:
+        s2.add_wave([1, 0], 1e-4, e=unaligned([0.6, 0.8]))
+        cw, _ = s2.wave_amplitude([1, 0], e=unaligned([0.6, 0.8]))
+        t.close(cw, 1e-4, 1e-12, "add_wave and wave_amplitude with an unaligned e")
+        t.raises(TypeError, lambda: s2.set_eigenmode_k("scene", [1, 0], 1e-10), "set_eigenmode_k(scene='scene')")
+    a = 3.7e-10 * np.exp(0.0123 * np.arange(200))
+    t.equal(sphstab.fit_growth(unaligned(a), 0.1).rate, sphstab.fit_growth(a, 0.1).rate, "fit_growth of an unaligned series")
+    ra = [1.0, 0.7]
+    for i in range(30):
+        ra.append(1.7 * ra[-1] - 0.9 * ra[-2])
+    t.equal(sphstab.fit_recurrence(unaligned(ra)), sphstab.fit_recurrence(ra), "fit_recurrence of an unaligned series")
+    hdx = np.array([1.2, 1.5])
+    t.check(np.array_equal(sphstab.growth_map(hdx, unaligned(th1)), sphstab.growth_map(hdx, th1)),
+            "growth_map of unaligned modes")
+    sc1.close()
+    sc2.close()
+
+
 with Test("remedies, EOS and integrators through keywords; stable_intervals = the verdicts it brackets") as t:
     # Artificial stress in tension (cubic, symmetric form, h = 1.5 dx, 5% stretch).
     base = dict(form="symmetric", density="summation", h=1.5, dt=1e-3, as_n=4.0)
