@@ -34,6 +34,67 @@ class KernelInfo:
         return "KernelInfo(%s)" % ", ".join("%s=%r" % kv for kv in vars(self).items())
 
 
+class _Raised:
+    """The exceptions raised by the Python functions of one user kernel.
+
+    The library calls them from inside C calls, possibly from several
+    threads at once (the caller's, and its own for the 2D/3D searches); an
+    exception cannot unwind through C, so the callback returns NaN to the
+    library and hands the exception here.  Each Python call that may
+    evaluate the kernel runs under watch(), which holds a slot here for the
+    time of its C calls: an exception goes to every slot that is still
+    empty, so each call that was running when it was raised re-raises it,
+    the same object, once C has returned (and a call that started after
+    it does not)."""
+
+    __slots__ = ("_lock", "_slots")
+
+    def __init__(self):
+        self._lock = threading.Lock()
+        self._slots = []
+
+    def record(self, e):
+        with self._lock:
+            for s in self._slots:
+                if not s:
+                    s.append(e)
+
+    def add(self, slot):
+        with self._lock:
+            self._slots.append(slot)
+
+    def remove(self, slot):
+        with self._lock:
+            self._slots.remove(slot)
+
+
+class watch:
+    """with watch(kernel, ...): the C calls inside may evaluate these
+    kernels (Kernel objects or None); the first exception a Python kernel
+    function raised meanwhile is re-raised, as itself, at the end of the
+    block (in place of the library's status, which saw only a NaN).  Built-in
+    kernels cost nothing."""
+
+    __slots__ = ("_raised", "_slot")
+
+    def __init__(self, *kernels):
+        self._raised = [r for r in (k if isinstance(k, _Raised) else getattr(k, "_raised", None) for k in kernels)
+                        if r is not None]
+        self._slot = []
+
+    def __enter__(self):
+        for r in self._raised:
+            r.add(self._slot)
+        return self
+
+    def __exit__(self, et, ev, tb):
+        for r in self._raised:
+            r.remove(self._slot)
+        if self._slot and ev is not self._slot[0]:
+            raise self._slot[0]
+        return False
+
+
 class Kernel:
     """A kernel of the library: a built-in one (kernel("quartic")), a Gaussian
     of a chosen cutoff (Kernel.gaussian(8)) or a user kernel
@@ -42,17 +103,18 @@ class Kernel:
     reference to their kernel, so it outlives them.  Kernels are immutable
     and may be used from several threads."""
 
-    __slots__ = ("_ptr", "_owned", "_keep", "__weakref__")
+    __slots__ = ("_ptr", "_owned", "_keep", "_raised", "__weakref__")
 
     def __init__(self, *args, **kw):
         raise TypeError("sphstab: use sphstab.kernel(name), Kernel.gaussian(cutoff) or Kernel.from_function(...)")
 
     @classmethod
-    def _wrap(cls, ptr, owned, keep=None):
+    def _wrap(cls, ptr, owned, keep=None, raised=None):
         k = object.__new__(cls)
         k._ptr = ptr
         k._owned = owned
         k._keep = keep
+        k._raised = raised  # a user kernel's _Raised, None for the library's own
         return k
 
     def __del__(self):
@@ -80,10 +142,13 @@ class Kernel:
         optionally f'(q), f''(q) and the normalisations C_1..C_3 (0: computed).
         The functions must be pure; they are called from C, possibly from
         several threads and, for a simulation, at every step (slowly: each
-        call goes through the Python interpreter).  An exception or a value
-        that is not a number is passed to the library as NaN, which refuses
-        the kernel (DomainError, with the first exception as its cause)."""
-        errors = []
+        call goes through the Python interpreter).  An exception raised by
+        one of them (or by float() of its value) is re-raised, the same
+        object, by the call that made the library evaluate the kernel
+        (this one, a Scene, a Simulation step, ...), once the library has
+        returned; the library itself sees a NaN.  A NaN returned refuses
+        the kernel with DomainError."""
+        raised = _Raised()
 
         def wrap(fn):
             if fn is None:
@@ -93,8 +158,7 @@ class Kernel:
                 try:
                     return float(fn(q))
                 except BaseException as e:  # never let an exception unwind into C
-                    if not errors:
-                        errors.append(e)
+                    raised.record(e)
                     return math.nan
             return _lib.KERNEL_FN(cb)
 
@@ -105,11 +169,14 @@ class Kernel:
         d.f, d.df, d.d2f = fns
         d.norm[:] = [float(x) for x in norm]
         st = c_int(0)
-        ptr = _c.sphstab_kernel_alloc(byref(d), byref(st))
-        if not ptr:
-            exc = error(st.value, context="Kernel.from_function(%r)" % (name,))
-            raise exc from (errors[0] if errors else None)
-        return cls._wrap(ptr.value, True, keep=fns)
+        k = None
+        with watch(raised):
+            ptr = _c.sphstab_kernel_alloc(byref(d), byref(st))
+            if ptr:  # freed with k if a callback raised all the same
+                k = cls._wrap(ptr.value, True, keep=fns, raised=raised)
+        if k is None:
+            raise error(st.value, context="Kernel.from_function(%r)" % (name,))
+        return k
 
     # -- properties ------------------------------------------------------
 
@@ -145,18 +212,23 @@ class Kernel:
         u, h = np.broadcast_arrays(np.asarray(u, dtype=float), np.asarray(h, dtype=float))
         w, dw, d2w = (np.empty(u.shape) for _ in range(3))
         a, b, c2 = c_double(), c_double(), c_double()
+        with watch(self):
+            self._eval_loop(dim, u, h, w, dw, d2w, a, b, c2)
+        if w.shape == ():
+            return float(w), float(dw), float(d2w)
+        return w, dw, d2w
+
+    def _eval_loop(self, dim, u, h, w, dw, d2w, a, b, c2):
         for i in np.ndindex(u.shape):
             st = _c.sphstab_kernel_eval(self._ptr, dim, float(u[i]), float(h[i]),
                                         byref(a), byref(b), byref(c2))
             if st:
                 raise error(st, context="Kernel.eval(u=%r, h=%r)" % (float(u[i]), float(h[i])))
             w[i], dw[i], d2w[i] = a.value, b.value, c2.value
-        if w.shape == ():
-            return float(w), float(dw), float(d2w)
-        return w, dw, d2w
 
     def _real(self, fn, what, *args):
-        x = fn(self._ptr, *args)
+        with watch(self):
+            x = fn(self._ptr, *args)
         if math.isnan(x):
             raise DomainError(_EDOM, context="%s%r of %s" % (what, args, self.name))
         return x

@@ -7,6 +7,7 @@ import numpy as np
 from . import _enums as enums
 from . import _args, _lib, _params
 from ._errors import error
+from ._kernel import watch
 from ._scene import _DENSITY, _SET_MATERIAL, _SET_PARAMS, CELL_ALL, Scene
 
 
@@ -81,7 +82,8 @@ def growth_map(hdx, theta, strain=-0.01, kernel="cubic", **params):
     with Scene(kernel=kernel, dx=1.0, h=float(hdx[0]), mass=1.0, rho0=1.0, bulk_modulus=1.0,
                **params) as sc:
         if sc.dim == 1 and hdx.ndim == 1 and theta.ndim == 1:
-            sc._h.exclusive(_rows, sc, hdx.tolist(), theta, strain, out)
+            with watch(sc._kernel):  # each row re-plans: a user kernel's exception, as itself
+                sc._h.exclusive(_rows, sc, hdx.tolist(), theta, strain, out)
         else:  # through the public calls, which say what is wrong
             for ix, x in enumerate(hdx):
                 sc.set_params(h=float(x))

@@ -115,7 +115,8 @@ class Params:
     def check(self):
         """Raise the library's exception (with .field and .reason) unless
         sphstab_params_check accepts these parameters."""
-        raise_for(self._to_c(), None)
+        with _kernel.watch(self.kernel):  # the check evaluates the kernel
+            raise_for(self._to_c(), None)
 
 
 def raise_for(cp, status, context=None):

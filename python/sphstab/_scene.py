@@ -1,4 +1,5 @@
 """scene.py: a planned scene: the analysis per mode on numpy arrays through the batch calls, the searches and the map cells."""
+import ctypes
 from ctypes import addressof, byref, c_double, c_int, c_size_t, c_void_p
 
 import numpy as np
@@ -6,6 +7,7 @@ import numpy as np
 from . import _args, _lib, _enums as enums
 from . import _params
 from ._handle import Handle
+from ._kernel import watch
 from ._errors import DomainError, error
 
 _c = _lib.c
@@ -94,12 +96,14 @@ class Scene:
         p = _params.make(params, kw)
         cp = p._to_c()
         st = c_int(0)
-        ptr = _c.sphstab_scene_alloc(byref(cp), byref(st))
-        if not ptr:
-            _params.raise_for(cp, st.value, "Scene")
+        with watch(p.kernel):  # a user kernel's exception, raised as itself
+            ptr = _c.sphstab_scene_alloc(byref(cp), byref(st))
+            if not ptr:
+                _params.raise_for(cp, st.value, "Scene")
+            # (freed with the object if a kernel function raised all the same)
+            self._h = Handle(ptr.value, _c.sphstab_scene_free, "scene")
         self._kernel = p.kernel  # keeps a library-allocated kernel alive
         self._cp = cp  # the parameters as given (lattice not resolved): set_params' base
-        self._h = Handle(ptr.value, _c.sphstab_scene_free, "scene")
 
     # -- lifetime ------------------------------------------------------------
 
@@ -153,8 +157,10 @@ class Scene:
                 changes.append((name, v))
 
         refused = []  # the parameters the library refused, for the exception
+        w = watch(self._kernel, kern)
 
         def run(ptr):
+            prev = _lib.CParams.from_buffer_copy(self._cp) if w._raised else None
             if changes is None:
                 st = _SET_PARAMS(ptr, addressof(new))
                 if st == 0:
@@ -171,12 +177,20 @@ class Scene:
                     refused.append(_lib.CParams.from_buffer_copy(cp))
                     for name, v in old:
                         setattr(cp, name, v)
+            if st == 0 and w._slot:
+                # A kernel function raised (the library saw a NaN) and the
+                # plan was accepted all the same: back to the previous one,
+                # so that a failed set_params leaves the scene as it was.
+                _SET_PARAMS(ptr, addressof(prev))
+                ctypes.memmove(addressof(self._cp), addressof(prev), ctypes.sizeof(prev))
+                return st
             if st == 0:
                 self._kernel = kern
             return st
-        st = self._h.exclusive(run)
-        if st:
-            _params.raise_for(refused[0], st, "Scene.set_params")
+        with w:
+            st = self._h.exclusive(run)
+            if st:
+                _params.raise_for(refused[0], st, "Scene.set_params")
 
     def set_material(self, rho0, bulk_modulus):
         """New rho0 and K, everything else kept (O(1))."""
@@ -465,9 +479,10 @@ def cell_cost(params=None, theta=None, what=CELL_ALL, **kw):
     plan, cell = c_double(), c_double()
     th = None if theta is None else _f64(theta).reshape(-1)
     mask = _args.integer(what, "what", 0, _args.UINT_MAX, "cell_cost")
-    st = _c.sphstab_cell_cost(byref(cp), th, mask, byref(plan), byref(cell))
-    if st:
-        _params.raise_for(cp, st, "cell_cost")
+    with watch(p.kernel):
+        st = _c.sphstab_cell_cost(byref(cp), th, mask, byref(plan), byref(cell))
+        if st:
+            _params.raise_for(cp, st, "cell_cost")
     return plan.value, cell.value
 
 
@@ -475,7 +490,8 @@ def h_over_dx_limit(kernel=None):
     """The h/dx that a scene of kernel (None: cubic) must stay below."""
     from . import _kernel
     k = None if kernel is None else _kernel.kernel(kernel)
-    x = _c.sphstab_h_over_dx_limit(None if k is None else k._ptr)
+    with watch(k):
+        x = _c.sphstab_h_over_dx_limit(None if k is None else k._ptr)
     if x != x:
         raise DomainError(_EDOM, context="h_over_dx_limit")
     return x
@@ -495,7 +511,8 @@ def stable_intervals(axis, lo, hi, params=None, **kw):
     cap = 33  # the most the library reports
     bounds = (c_double * (2 * cap))()
     n = c_size_t()
-    st = _c.sphstab_stable_intervals(byref(cp), int(ax), float(lo), float(hi), bounds, cap, byref(n))
-    if st:
-        _params.raise_for(cp, st, context="stable_intervals")
+    with watch(p.kernel):
+        st = _c.sphstab_stable_intervals(byref(cp), int(ax), float(lo), float(hi), bounds, cap, byref(n))
+        if st:
+            _params.raise_for(cp, st, context="stable_intervals")
     return [(bounds[2 * i], bounds[2 * i + 1]) for i in range(min(n.value, cap))]

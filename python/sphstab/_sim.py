@@ -7,6 +7,7 @@ from . import _args, _lib, _enums as enums
 from . import _params
 from ._handle import Handle
 from ._errors import BlowupError, error
+from ._kernel import watch
 from ._scene import Scene
 
 _c = _lib.c
@@ -40,6 +41,14 @@ class Simulation:
         cp = p._to_c()
         st = c_int(0)
         b = enums.Boundary.parse(boundary, "boundary")
+        with watch(p.kernel):  # a user kernel's exception, raised as itself
+            self._alloc(p, cp, n, b, st)
+        self._kernel = p.kernel  # keeps a library-allocated kernel alive
+        self.params = p.copy()
+        self._n = int(_c.sphstab_sim_size(self._h._ptr))
+        self._dim = int(_c.sphstab_sim_dim(self._h._ptr))
+
+    def _alloc(self, p, cp, n, b, st):
         ptr = _c.sphstab_sim_alloc(byref(cp), n, int(b), byref(st))
         if not ptr:
             nmin = c_size_t(0)
@@ -49,11 +58,8 @@ class Simulation:
                             % (n, "particles are" if p.dim == 1 else "cells per side are", nmin.value),
                             "Simulation")
             _params.raise_for(cp, st.value, "Simulation")
-        self._kernel = p.kernel  # keeps a library-allocated kernel alive
-        self.params = p.copy()
+        # (freed with the object if a kernel function raised all the same)
         self._h = Handle(ptr.value, _c.sphstab_sim_free, "simulation")
-        self._n = int(_c.sphstab_sim_size(ptr.value))
-        self._dim = int(_c.sphstab_sim_dim(ptr.value))
 
     def close(self):
         self._h.close()
@@ -64,8 +70,14 @@ class Simulation:
     def __exit__(self, *exc):
         self.close()
 
+    def _x(self, fn, *args):
+        """fn(ptr, *args) alone, a user kernel's exception raised as itself
+        (every call on a simulation may evaluate its kernel)."""
+        with watch(self._kernel):
+            return self._h.exclusive(fn, *args)
+
     def _call(self, fn, *args, context=None):
-        st = self._h.exclusive(fn, *args)
+        st = self._x(fn, *args)
         if st:
             raise error(st, context="Simulation.%s" % context)
         return st
@@ -83,10 +95,10 @@ class Simulation:
 
     size = property(lambda self: self._n, doc="The particle count.")
     dim = property(lambda self: self._dim)
-    time = property(lambda self: self._h.exclusive(_c.sphstab_sim_time))
-    steps = property(lambda self: int(self._h.exclusive(_c.sphstab_sim_steps)),
+    time = property(lambda self: self._x(_c.sphstab_sim_time))
+    steps = property(lambda self: int(self._x(_c.sphstab_sim_steps)),
                      doc="Steps taken since set_state.")
-    rebuilds = property(lambda self: int(self._h.exclusive(_c.sphstab_sim_rebuilds)))
+    rebuilds = property(lambda self: int(self._x(_c.sphstab_sim_rebuilds)))
 
     # -- state -------------------------------------------------------------
 
@@ -107,12 +119,12 @@ class Simulation:
         when a step would make the state non-finite; the state is then the
         last finite one."""
         nsteps = _args.size(nsteps, "nsteps", "Simulation.step")
-        before = int(self._h.exclusive(_c.sphstab_sim_steps))
-        st = self._h.exclusive(_c.sphstab_sim_step, nsteps)
+        before = int(self._x(_c.sphstab_sim_steps))
+        st = self._x(_c.sphstab_sim_step, nsteps)
         if st:
             e = error(st, context="Simulation.step(%d)" % nsteps)
             if st == _EBLOWUP:
-                e.done = int(self._h.exclusive(_c.sphstab_sim_steps)) - before
+                e.done = int(self._x(_c.sphstab_sim_steps)) - before
             raise e
 
     def density(self):
@@ -186,7 +198,7 @@ class Simulation:
 
     def held(self):
         """A bool array: the particles held in place (fixed ends)."""
-        return np.array([bool(self._h.exclusive(_c.sphstab_sim_is_held, i)) for i in range(self._n)])
+        return np.array([bool(self._x(_c.sphstab_sim_is_held, i)) for i in range(self._n)])
 
     # -- perturbations and measurement ---------------------------------------
 
@@ -206,7 +218,7 @@ class Simulation:
 
         def run(ptr):
             return scene._h.shared(lambda sp: _c.sphstab_sim_set_eigenmode(ptr, sp, k, amp))
-        st = self._h.exclusive(run)
+        st = self._x(run)
         if st:
             raise error(st, context="Simulation.set_eigenmode")
 
@@ -252,7 +264,7 @@ class Simulation:
 
         def run(ptr):
             return scene._h.shared(lambda sp: _c.sphstab_sim_set_eigenmode_k(ptr, sp, w, amp))
-        st = self._h.exclusive(run)
+        st = self._x(run)
         if st:
             raise error(st, context="Simulation.set_eigenmode_k")
 
@@ -266,7 +278,7 @@ class Simulation:
         rec = int(enums.Record.parse(what, "record"))
         out = _args.empty(nsteps + 1, "Simulation.record")
         done = c_size_t()
-        st = self._h.exclusive(_c.sphstab_sim_record, nsteps, rec, index, out, byref(done))
+        st = self._x(_c.sphstab_sim_record, nsteps, rec, index, out, byref(done))
         if st:
             e = error(st, context="Simulation.record")
             if isinstance(e, BlowupError):

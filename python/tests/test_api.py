@@ -91,8 +91,10 @@ with Test("user kernel from Python functions equals the built-in it copies; a ra
     def bad(q):
         raise RuntimeError("boom at %g" % q)
 
-    t.raises(sphstab.DomainError, lambda: sphstab.Kernel.from_function("bad", 2.0, bad),
-             "an f that raises is refused with EDOM", lambda e: isinstance(e.__cause__, RuntimeError))
+    t.raises(RuntimeError, lambda: sphstab.Kernel.from_function("bad", 2.0, bad),
+             "an f that raises: its exception, as itself", lambda e: str(e) == "boom at 0")
+    t.raises(sphstab.DomainError, lambda: sphstab.Kernel.from_function("nan", 2.0, lambda q: math.nan),
+             "an f that returns NaN: refused with EDOM")
 
 
 with Test("parameters: the library's defaults, every field round trip through a scene, names of enums") as t:
@@ -658,6 +660,130 @@ with Test("arrays to C aligned and real, out= checked alike by every method; a S
     t.check(np.array_equal(sphstab.growth_map(hdx, unaligned(th1)), sphstab.growth_map(hdx, th1)),
             "growth_map of unaligned modes")
     sc1.close()
+    sc2.close()
+
+
+with Test("a Python kernel function's exception is re-raised as itself by every call that evaluated the kernel") as t:
+    class Probe(Exception):
+        pass
+
+    class Stop(BaseException):  # not an Exception: re-raised all the same
+        pass
+
+    state = {"armed": None, "calls": 0}
+
+    def f(q):  # the cubic spline, C_1 = 2/3; raises what state["armed"] holds
+        state["calls"] += 1
+        if state["armed"] is not None:
+            raise state["armed"]
+        return 0.25 * (2 - q) ** 3 - (1 - q) ** 3 if q < 1 else 0.25 * (2 - q) ** 3
+
+    for exc in (Probe("at allocation"), Stop("at allocation")):
+        state["armed"] = exc
+        try:
+            sphstab.Kernel.from_function("probe", 2.0, f)
+            got = None
+        except BaseException as e:
+            got = e
+        t.check(got is exc, "from_function: %r raised as itself, got %r" % (exc, got))
+    state["armed"] = None
+    k = sphstab.Kernel.from_function("py-cubic", 2.0, f)
+    th = np.linspace(0.1, 3.0, 20)
+    sc = sphstab.Scene(kernel=k, h=1.3)
+    sc2 = sphstab.Scene(kernel=k, h=1.3, dim=2, density="summation")
+    sc2.set_threads(4)  # its plan's sums in the library's threads
+    sim = sphstab.Simulation(32, "periodic", kernel=k, h=1.3, integrator="kdk", density="continuity")
+    sc_e = sphstab.Scene(kernel=k, h=1.3)
+    sim_lf = sphstab.Simulation(32, "periodic", sc_e.params)  # sc_e's scheme, for set_eigenmode
+    x = np.random.default_rng(9).uniform(-1e-4, 1e-4, 32)
+    calls = [
+        ("Scene()", lambda: sphstab.Scene(kernel=k, h=1.31)),
+        ("Scene.set_params(h)", lambda: sc.set_params(h=1.45)),
+        ("2D Scene.set_params(h) with 4 threads", lambda: sc2.set_params(h=1.45)),
+        ("Scene.set_material", lambda: sc.set_material(1.02, 1.1)),
+        ("Params.check", lambda: sphstab.Params(kernel=k, h=1.3).check()),
+        ("Kernel.eval", lambda: k.eval(0.5, 1.0)),
+        ("Kernel.odd_w2_sum", lambda: k.odd_w2_sum(1.3)),
+        ("Kernel.h_from_dehnen_aly", lambda: k.h_from_dehnen_aly(1.0, 2)),
+        ("Kernel.h_from_support_radius", lambda: k.h_from_support_radius(2.0)),
+        ("Kernel.h_over_dx_limit", lambda: k.h_over_dx_limit()),
+        ("h_over_dx_limit(k)", lambda: sphstab.h_over_dx_limit(k)),
+        ("cell_cost", lambda: sphstab.cell_cost(kernel=k, h=1.3)),
+        ("stable_intervals", lambda: sphstab.stable_intervals("h_over_dx", 1.2, 1.4, kernel=k)),
+        ("growth_map", lambda: sphstab.growth_map([1.3, 1.4], th, kernel=k)),
+        ("strain_map", lambda: sphstab.strain_map([1.3], [0.0], kernel=k)),
+        ("Simulation()", lambda: sphstab.Simulation(32, "periodic", kernel=k, h=1.3)),
+        ("sim.set_state", lambda: sim.set_state(x)),
+        ("sim.step", lambda: sim.step(2)),
+        ("sim.record", lambda: sim.record(2, "displacement", 3)),
+        ("sim.density", lambda: sim.density()),
+        ("sim.restart", lambda: sim.restart()),
+        ("sim.synchronous_velocity", lambda: sim.synchronous_velocity()),
+        ("sim.set_eigenmode", lambda: sim_lf.set_eigenmode(sc_e, 16, 1e-10)),
+    ] + [("Scene.%s" % n, (lambda n=n: getattr(sc, n)(th))) for n in
+         ("growth_rate", "growth_factor", "growth_semidiscrete", "eigenvalues", "amplification", "rs")] + [
+        ("Scene.stability", lambda: sc.stability()), ("Scene.max_growth", lambda: sc.max_growth()),
+        ("Scene.criterion", lambda: sc.criterion()), ("Scene.cell", lambda: sc.cell()),
+        ("2D Scene.stability", lambda: sc2.stability()), ("sim.get_state", lambda: sim.get_state())]
+    evaluated = 0
+    for what, call in calls:
+        exc = Probe(what)
+        before = sc.params
+        state["armed"], state["calls"] = exc, 0
+        try:
+            call()
+            got = None
+        except BaseException as e:
+            got = e
+        state["armed"] = None
+        if state["calls"]:
+            evaluated += 1
+            t.check(got is exc, "%s called f %d times: raises its exception itself, got %r"
+                    % (what, state["calls"], got))
+            t.equal(sc.params, before, "%s: the scene's parameters as they were" % what)
+        else:
+            t.check(got is None, "%s did not call f and succeeds: got %r" % (what, got))
+    # The plans, the kernel's own functions, the simulation's steps and
+    # force passes call f (15 of these calls in this version): the test
+    # is not vacuous.
+    t.check(evaluated >= 15, "%d of the calls evaluated the kernel" % evaluated)
+    # One exception in a whole plan: the library, which sees one NaN among
+    # thousands of values, may accept the plan; set_params then returns
+    # the scene to its previous plan (transactional, as for a refusal).
+    once = {"at": -1, "n": 0}
+
+    def g(q):
+        once["n"] += 1
+        if once["n"] == once["at"]:
+            raise Probe("call %d" % once["n"])
+        return f(q)
+    kg = sphstab.Kernel.from_function("py-cubic-once", 2.0, g)
+    for dim in (1, 2):
+        with sphstab.Scene(kernel=kg, h=1.3, dim=dim, density="summation") as s1:
+            th1 = th if dim == 1 else np.stack([th, th[::-1]], axis=-1)
+            ref, before = s1.growth_rate(th1), s1.params
+            once["n"] = 0
+            s1.set_params(h=1.45)
+            total = once["n"]
+            s1.set_params(h=1.3)
+            for at in (1, 2, total // 3, total // 2, total - 1, total):
+                once["n"], once["at"] = 0, at
+                t.raises(Probe, lambda: s1.set_params(h=1.45), "%dD: f raising at its call %d of %d" % (dim, at, total),
+                         lambda e: str(e) == "call %d" % at)
+                once["at"] = -1
+                t.equal(s1.params, before, "%dD: after the exception at call %d the parameters as they were" % (dim, at))
+                t.check(np.array_equal(s1.growth_rate(th1), ref), "%dD: and the plan as it was (at %d)" % (dim, at))
+    # Afterwards nothing is left over: the same calls, unarmed, succeed,
+    # and the scene refused above computes as a fresh one.
+    for what, call in calls[:3]:
+        call()
+    sc.set_params(h=1.3)
+    with sphstab.Scene(sc.params) as fresh:
+        t.check(np.array_equal(sc.growth_rate(th), fresh.growth_rate(th)), "the scene after the refusals = a fresh one")
+    sim.close()
+    sim_lf.close()
+    sc_e.close()
+    sc.close()
     sc2.close()
 
 
