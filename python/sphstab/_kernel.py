@@ -209,7 +209,7 @@ class Kernel:
         """(W, W', W'') at distances u with smoothing length h (arrays
         broadcast) in dimension dim (sphstab_kernel_eval)."""
         dim = _args.integer(dim, "dim", 1, 3, "Kernel.eval")
-        u, h = np.broadcast_arrays(np.asarray(u, dtype=float), np.asarray(h, dtype=float))
+        u, h = np.broadcast_arrays(_args.f64(u), _args.f64(h))
         w, dw, d2w = (np.empty(u.shape) for _ in range(3))
         a, b, c2 = c_double(), c_double(), c_double()
         with watch(self):
@@ -251,7 +251,7 @@ class Kernel:
 
 
 def _each(x, fn):
-    a = np.asarray(x, dtype=float)
+    a = _args.f64(x)
     if a.shape == ():
         return fn(float(a))
     out = np.empty(a.shape)

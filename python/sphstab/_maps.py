@@ -42,8 +42,7 @@ def strain_map(hdx, strain, kernel="cubic", cfl=0.1, theta=None, what=CELL_ALL, 
     number (dt = cfl h / c), each cell one sphstab_cell_eval at every mode
     (theta None), at theta = pi (theta "pi") or at one given theta.
     params: further fields of sphstab_params (form, density, alpha, ...)."""
-    hdx = np.asarray(hdx, dtype=float)
-    strain = np.asarray(strain, dtype=float)
+    hdx, strain = _args.f64(hdx), _args.f64(strain)
     shape = (strain.size, hdx.size)
     out = {k: np.empty(shape) for k in ("criterion", "growth", "dtmax_cfl", "theta")}
     for k in ("verdict", "scene_verdict", "criterion_sign"):
@@ -74,7 +73,7 @@ def growth_map(hdx, theta, strain=-0.01, kernel="cubic", **params):
     estimator's density) and the dt of params (default 0.1): one scene,
     re-planned per h/dx, and one batch call per h/dx for every theta.
     Returns an array of shape (theta, hdx)."""
-    hdx = np.asarray(hdx, dtype=float)
+    hdx = _args.f64(hdx)
     theta = _args.f64(theta)  # C-contiguous and aligned: _rows passes its address
     if theta.ndim == 0:
         theta = theta.reshape(1)

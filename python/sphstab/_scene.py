@@ -384,7 +384,9 @@ class Scene:
             r0 = _f64(rho0)
             k = None
         else:
-            r0, k = (_f64(a) for a in np.broadcast_arrays(_f64(rho0), _f64(bulk_modulus)))
+            r0, k = _f64(rho0), _f64(bulk_modulus)
+            both = np.broadcast_shapes(r0.shape, k.shape)  # (read-only views, copied where strided)
+            r0, k = _f64(np.broadcast_to(r0, both)), _f64(np.broadcast_to(k, both))
         shape = r0.shape
         r0 = r0.reshape(-1)
         if k is not None:
@@ -459,7 +461,7 @@ class Scene:
     def material_from_stress(self, stress, sound_speed):
         """(rho0, K) of the stress state T, c on this scene
         (sphstab_material_from_stress); arrays broadcast, one call per state."""
-        t, c = np.broadcast_arrays(np.asarray(stress, float), np.asarray(sound_speed, float))
+        t, c = np.broadcast_arrays(_f64(stress), _f64(sound_speed))
         rho0, k = np.empty(t.shape), np.empty(t.shape)
         a, b = c_double(), c_double()
         for i in np.ndindex(t.shape):

@@ -787,6 +787,28 @@ with Test("a Python kernel function's exception is re-raised as itself by every 
     sc2.close()
 
 
+with Test("found by python/tests/fuzz_api.py: complex values refused by every call that takes reals; no warning from a broadcast") as t:
+    import warnings
+    cub = sphstab.kernel("cubic")
+    z = np.array([1.3 + 0.5j])
+    with sphstab.Scene(h=1.3) as sc:
+        for what, call in (("Kernel.eval(u)", lambda: cub.eval(z * 0.3, 1.0)), ("Kernel.eval(h)", lambda: cub.eval(0.3, z)),
+                           ("odd_w2_sum", lambda: cub.odd_w2_sum(z)), ("h_from_support_radius", lambda: cub.h_from_support_radius(z)),
+                           ("material_from_stress", lambda: sc.material_from_stress(z * 0.01, 1.0)),
+                           ("strain_map(hdx)", lambda: sphstab.strain_map(z, [0.0])),
+                           ("strain_map(strain)", lambda: sphstab.strain_map([1.3], z * 0.01)),
+                           ("growth_map(hdx)", lambda: sphstab.growth_map(z, [0.5, 1.0]))):
+            with warnings.catch_warnings():
+                warnings.simplefilter("error")  # a ComplexWarning (the imaginary part dropped) fails
+                t.raises(TypeError, call, "%s of a complex value: a TypeError" % what)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            got = sc.growth_rate_materials(1.1, np.linspace(0.9, 1.1, 3), np.ones((2, 3)))
+        t.equal(got.shape, (2, 3), "growth_rate_materials of broadcast shapes (3,) and (2, 3), without a warning")
+        t.check(np.array_equal(got[0], got[1]) and np.array_equal(got[0], sc.growth_rate_materials(1.1, np.linspace(0.9, 1.1, 3), 1.0)),
+                "and the values of the unbroadcast call")
+
+
 with Test("remedies, EOS and integrators through keywords; stable_intervals = the verdicts it brackets") as t:
     # Artificial stress in tension (cubic, symmetric form, h = 1.5 dx, 5% stretch).
     base = dict(form="symmetric", density="summation", h=1.5, dt=1e-3, as_n=4.0)
