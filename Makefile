@@ -150,6 +150,7 @@ help:
 	@echo 'make examples        the example programs, in build/examples/'
 	@echo 'make map             the default stability map (builds what it needs first)'
 	@echo 'make test            the test suite, ending with "N passed, N failed"; SANITIZE=1: under ASan and UBSan'
+	@echo 'make test-python-asan  the Python tests and the randomised driver python/tests/fuzz_api.py under ASan and UBSan (mk/pyasan.mk)'
 	@echo 'make check           the same as make test'
 	@echo 'make install         headers, libraries, sphstab.pc, sphstab-map and its man page; PREFIX=/usr/local, DESTDIR='
 	@echo 'make uninstall       removes what make install installed and the directories it created (same variables)'
