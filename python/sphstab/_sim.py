@@ -247,8 +247,8 @@ class Simulation:
     def add_wave(self, nwave, amplitude, e=None, phase=0.0, field="position"):
         """amplitude e cos(k.X + phase), k_a = 2 pi nwave[a] / box_a; e (dim
         components) is the direction (None for the density only)."""
-        self._call(_c.sphstab_sim_add_wave, self._nwave(nwave, "Simulation.add_wave"), self._e(e), float(amplitude), float(phase),
-                   int(enums.Field.parse(field, "field")), context="add_wave")
+        self._call(_c.sphstab_sim_add_wave, self._nwave(nwave, "Simulation.add_wave"), self._e(e), float(amplitude),
+                   float(phase), int(enums.Field.parse(field, "field")), context="add_wave")
 
     def wave_amplitude(self, nwave, e=None, field="position"):
         """(c, s): the least-squares projection of a field on the wave."""

@@ -1,20 +1,25 @@
-"""fuzz_api.py: a randomised driver of the whole Python API: every public function and method, called with wrong types, negative, huge and non-integral counts, wrong out= arrays and scenes made stale by set_params.
+"""fuzz_api.py: every public function and method of the Python binding, called at random with wrong types, counts and out= arrays, on stale scenes.
 
 Usage: fuzz_api.py [--seed N] [--calls N] [--verbose]
 
+Some of the time each argument is wrong: a non-integral, negative or huge
+count or index, a bad real, an array spoiled in value, layout, dtype or
+shape, a wrong out= array, an unknown enum; between calls the scenes are
+re-planned by set_params (their order changes) and objects are closed.
 Each call either answers or raises sphstab.Error, TypeError, ValueError,
 IndexError or OverflowError (or Probe, the exception of the driver's own
 kernel function, re-raised as itself); anything else (an AttributeError, a
-ZeroDivisionError, numpy's own MemoryError, a warning, a wrong result
-shape...) is a failure, printed with its arguments and traceback.  Memory errors in the
-library are the sanitizers' part: tests/test_python_fuzz.sh runs this
-under AddressSanitizer and UBSan when the library is built with them
-(make test SANITIZE=1, make test-python-asan), where a report aborts the
-run.  The table CALLS names every public callable; the check that it is
-complete against dir() of the classes and sphstab.__all__ is the run's
-first test.  Deterministic for a seed (default 2385); the counts a call
-may run (steps, map sizes, h/dx) are kept small, so that --calls 3000
-takes a few seconds.  It prints one PASS or FAIL line per test.
+ZeroDivisionError, numpy's own MemoryError, a warning, a result not of the
+scene's order) is a failure, printed with its arguments and traceback.
+Memory errors in the library are the sanitizers' part:
+tests/test_python_fuzz.sh runs this under AddressSanitizer and UBSan when
+the library is built with them (make test SANITIZE=1, make
+test-python-asan), where a report aborts the run.  The tables MODULE and
+CLASSES name every public callable; the first test checks them against
+sphstab.__all__ and dir() of the classes.  Every entry is called once,
+then at random; deterministic for a seed (default 2385); what a call may
+run (steps, map sizes, h/dx) is kept small, so that 2000 calls take a few
+seconds.  It prints one PASS or FAIL line per test.
 """
 import argparse
 import math
@@ -208,7 +213,8 @@ def scene_fields(r):
     kw = dict(dim=dim, lattice=r.choice(LATTICES[dim] + ["default"]), h=r.uniform(1.0, 1.6),
               density=r.choice(["summation", "continuity"] + (["neighbour"] if dim == 1 else [])),
               integrator=r.choice(["leapfrog", "kdk", "pec"]), form=r.choice(list(sphstab.Form)),
-              alpha=r.choice([0.0, 0.3]), epsilon=r.choice([0.0, 0.01]), kernel=r.choice(["cubic", "quartic", "wendland-c2"]))
+              alpha=r.choice([0.0, 0.3]), epsilon=r.choice([0.0, 0.01]),
+              kernel=r.choice(["cubic", "quartic", "wendland-c2"]))
     if r.random() < 0.2:
         kw.update(as_epsilon=0.2, as_n=4.0)
     if r.random() < 0.2:
@@ -307,9 +313,10 @@ def scene_calls():
     for name in ("eigenvalues", "amplification", "rs", "s_roundoff"):
         per_mode[name] = lambda r, w, sc: A(theta_for(r, sc))
     per_mode.update({
-        "growth_rate_materials": lambda r, w, sc: A(theta_for(r, sc) if not good(r) else one_mode(r, obj_dim(sc)),
-                                                   real(0.8, 1.2)(r) if r.random() < 0.5 else np.linspace(0.9, 1.1, r.randint(0, 5)),
-                                                   *([] if r.random() < 0.5 else [real(0.5, 2.0)(r)])),
+        "growth_rate_materials": lambda r, w, sc: A(
+            theta_for(r, sc) if not good(r) else one_mode(r, obj_dim(sc)),
+            real(0.8, 1.2)(r) if r.random() < 0.5 else np.linspace(0.9, 1.1, r.randint(0, 5)),
+            *([] if r.random() < 0.5 else [real(0.5, 2.0)(r)])),
         "cell": lambda r, w, sc: A(None if r.random() < 0.4 else theta_for(r, sc),
                                    index(0, sphstab.CELL_ALL)(r) if r.random() < 0.7 else sphstab.CELL_ALL),
         "material_from_stress": lambda r, w, sc: A(real(-0.05, 0.05)(r), real(0.5, 2.0)(r)),
@@ -415,27 +422,32 @@ MODULE = {
     "Simulation": lambda r, w: A(index(8, 24)(r) if r.random() < 0.9 else r.choice(HUGE_SIZES),
                                  enum_value(sphstab.Boundary)(r), **param_changes(r)),
     "Params": lambda r, w: A(**param_changes(r)),
-    "kernel": lambda r, w: A(choice(["cubic", "Wendland-C4", sphstab.kernel("quartic")], ["cubical", None, 3, b"cubic", ""])(r)),
+    "kernel": lambda r, w: A(choice(["cubic", "Wendland-C4", sphstab.kernel("quartic")],
+                                    ["cubical", None, 3, b"cubic", ""])(r)),
     "kernels": lambda r, w: A(),
     "strerror": lambda r, w: A(index(-3, 9)(r)),
-    "fit_growth": lambda r, w: A(spoil(r, np.exp(0.1 * np.arange(20.0))) if not good(r) else np.exp(0.1 * np.arange(r.randint(0, 30))),
-                                 real(0.01, 1.0)(r)),
-    "fit_recurrence": lambda r, w: A(np.cos(0.3 * np.arange(r.randint(0, 30))) if good(r) else spoil(r, np.cos(0.3 * np.arange(20.0))),
+    "fit_growth": lambda r, w: A(np.exp(0.1 * np.arange(r.randint(0, 30))) if good(r)
+                                 else spoil(r, np.exp(0.1 * np.arange(20.0))), real(0.01, 1.0)(r)),
+    "fit_recurrence": lambda r, w: A(np.cos(0.3 * np.arange(r.randint(0, 30))) if good(r)
+                                     else spoil(r, np.cos(0.3 * np.arange(20.0))),
                                      index(0, 10)(r), *([] if r.random() < 0.3 else [index(5, 29)(r)])),
     "cell_cost": lambda r, w: A(theta=None if r.random() < 0.5 else theta_for(r, w.scene()),
                                 what=index(0, sphstab.CELL_ALL)(r), **param_changes(r)),
     "h_over_dx_limit": lambda r, w: A(choice([None, "cubic", w.kernels[1]], [3, "nope", b"cubic"])(r)),
     "stable_intervals": lambda r, w: A(enum_value(sphstab.Axis)(r), real(0.9, 1.2)(r), real(1.2, 1.5)(r),
                                        **{k: v for k, v in param_changes(r).items() if k not in ("dim",)}),
-    "strain_map": lambda r, w: A(maps_grid(r), maps_grid(r, -0.05, 0.05), r.choice(["cubic", "quartic"]) if good(r) else 3,
+    "strain_map": lambda r, w: A(maps_grid(r), maps_grid(r, -0.05, 0.05),
+                                 r.choice(["cubic", "quartic"]) if good(r) else 3,
                                  cfl=real(0.05, 0.3)(r), theta=choice([None, "pi", 1.1], ["tau", [1.0, 2.0], 1j])(r),
                                  what=index(0, sphstab.CELL_ALL)(r)),
-    "growth_map": lambda r, w: A(maps_grid(r), np.linspace(0.1, 3.0, r.randint(0, 5)) if good(r) else spoil(r, np.linspace(0.1, 3.0, 4)),
+    "growth_map": lambda r, w: A(maps_grid(r), np.linspace(0.1, 3.0, r.randint(0, 5)) if good(r)
+                                 else spoil(r, np.linspace(0.1, 3.0, 4)),
                                  real(-0.05, 0.05)(r), r.choice(["cubic", w.kernels[2]]) if good(r) else None),
 }
 for _e in ("Axis", "Boundary", "CellVerdict", "Density", "Eos", "Field", "Form", "Integrator", "Lattice", "Record",
            "Verdict", "Viscosity"):
-    MODULE[_e + ".parse"] = (lambda e: lambda r, w: A(enum_value(getattr(sphstab, e))(r), choice([None, "what"], [3])(r)))(_e)
+    MODULE[_e + ".parse"] = (lambda e: lambda r, w: A(enum_value(getattr(sphstab, e))(r),
+                                                      choice([None, "what"], [3])(r)))(_e)
 
 # The names of sphstab.__all__ that are not called, and why.
 NOT_CALLED = {
