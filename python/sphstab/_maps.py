@@ -5,8 +5,9 @@ from ctypes import addressof
 import numpy as np
 
 from . import _enums as enums
-from . import _lib, _params
+from . import _args, _lib, _params
 from ._errors import error
+from ._kernel import watch
 from ._scene import _DENSITY, _SET_MATERIAL, _SET_PARAMS, CELL_ALL, Scene
 
 
@@ -41,8 +42,7 @@ def strain_map(hdx, strain, kernel="cubic", cfl=0.1, theta=None, what=CELL_ALL, 
     number (dt = cfl h / c), each cell one sphstab_cell_eval at every mode
     (theta None), at theta = pi (theta "pi") or at one given theta.
     params: further fields of sphstab_params (form, density, alpha, ...)."""
-    hdx = np.asarray(hdx, dtype=float)
-    strain = np.asarray(strain, dtype=float)
+    hdx, strain = _args.f64(hdx), _args.f64(strain)
     shape = (strain.size, hdx.size)
     out = {k: np.empty(shape) for k in ("criterion", "growth", "dtmax_cfl", "theta")}
     for k in ("verdict", "scene_verdict", "criterion_sign"):
@@ -73,13 +73,16 @@ def growth_map(hdx, theta, strain=-0.01, kernel="cubic", **params):
     estimator's density) and the dt of params (default 0.1): one scene,
     re-planned per h/dx, and one batch call per h/dx for every theta.
     Returns an array of shape (theta, hdx)."""
-    hdx = np.asarray(hdx, dtype=float)
-    theta = np.ascontiguousarray(theta, dtype=float)
+    hdx = _args.f64(hdx)
+    theta = _args.f64(theta)  # C-contiguous and aligned: _rows passes its address
+    if theta.ndim == 0:
+        theta = theta.reshape(1)
     out = np.empty((theta.size, hdx.size))
     with Scene(kernel=kernel, dx=1.0, h=float(hdx[0]), mass=1.0, rho0=1.0, bulk_modulus=1.0,
                **params) as sc:
         if sc.dim == 1 and hdx.ndim == 1 and theta.ndim == 1:
-            sc._h.exclusive(_rows, sc, hdx.tolist(), theta, strain, out)
+            with watch(sc._kernel):  # each row re-plans: a user kernel's exception, as itself
+                sc._h.exclusive(_rows, sc, hdx.tolist(), theta, strain, out)
         else:  # through the public calls, which say what is wrong
             for ix, x in enumerate(hdx):
                 sc.set_params(h=float(x))

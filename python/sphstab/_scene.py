@@ -1,11 +1,13 @@
 """scene.py: a planned scene: the analysis per mode on numpy arrays through the batch calls, the searches and the map cells."""
+import ctypes
 from ctypes import addressof, byref, c_double, c_int, c_size_t, c_void_p
 
 import numpy as np
 
-from . import _lib, _enums as enums
+from . import _args, _lib, _enums as enums
 from . import _params
 from ._handle import Handle
+from ._kernel import watch
 from ._errors import DomainError, error
 
 _c = _lib.c
@@ -22,16 +24,28 @@ _SET_PARAMS = _lib.raw("sphstab_scene_set_params")
 _SET_MATERIAL = _lib.raw("sphstab_scene_set_material")
 _DENSITY = _lib.raw("sphstab_scene_density")
 _SOUND_SPEED = _lib.raw("sphstab_scene_sound_speed")
+# The scene's dim and order, asked at every call that sizes something by
+# them (under the same hold as the call, so that a set_params in another
+# thread cannot change them in between): never a cached value.
+_DIM = _lib.raw("sphstab_scene_dim")
+_ORDER = _lib.raw("sphstab_scene_order")
 
 
-_F64 = np.dtype(np.float64)
+_f64 = _args.f64  # C-contiguous, aligned float64; a scalar stays 0-dimensional
 
 
-def _f64(x):
-    """x as a C-contiguous float64 array, copied only when it must be (a
-    scalar stays 0-dimensional, unlike np.ascontiguousarray)."""
-    a = np.asarray(x, dtype=np.float64)
-    return a if a.flags["C_CONTIGUOUS"] else np.ascontiguousarray(a)
+def _growth_factor_kn(ptr, n, th, ts, res, rs):
+    """sphstab_growth_factor_kn as the batch calls would have it, by one
+    sphstab_growth_factor_k call per mode (the C API has no _kn form): the
+    modes are the rows of th (n x ts, C-contiguous), the factors go to the
+    array res at stride rs."""
+    x = c_double()
+    for i in range(n):
+        st = _c.sphstab_growth_factor_k(ptr, th[i], byref(x))
+        if st:
+            return st
+        res[i * rs] = x.value
+    return 0
 
 
 class Cell:
@@ -82,14 +96,14 @@ class Scene:
         p = _params.make(params, kw)
         cp = p._to_c()
         st = c_int(0)
-        ptr = _c.sphstab_scene_alloc(byref(cp), byref(st))
-        if not ptr:
-            _params.raise_for(cp, st.value, "Scene")
+        with watch(p.kernel):  # a user kernel's exception, raised as itself
+            ptr = _c.sphstab_scene_alloc(byref(cp), byref(st))
+            if not ptr:
+                _params.raise_for(cp, st.value, "Scene")
+            # (freed with the object if a kernel function raised all the same)
+            self._h = Handle(ptr.value, _c.sphstab_scene_free, "scene")
         self._kernel = p.kernel  # keeps a library-allocated kernel alive
         self._cp = cp  # the parameters as given (lattice not resolved): set_params' base
-        self._h = Handle(ptr.value, _c.sphstab_scene_free, "scene")
-        self._dim = int(_c.sphstab_scene_dim(ptr.value))
-        self._order = int(_c.sphstab_scene_order(ptr.value))
 
     # -- lifetime ------------------------------------------------------------
 
@@ -142,10 +156,11 @@ class Scene:
                     kern, v = v, (None if v is None else v._ptr)
                 changes.append((name, v))
 
-        reshape = params is not None or "dim" in kw or "density" in kw
         refused = []  # the parameters the library refused, for the exception
+        w = watch(self._kernel, kern)
 
         def run(ptr):
+            prev = _lib.CParams.from_buffer_copy(self._cp) if w._raised else None
             if changes is None:
                 st = _SET_PARAMS(ptr, addressof(new))
                 if st == 0:
@@ -162,15 +177,20 @@ class Scene:
                     refused.append(_lib.CParams.from_buffer_copy(cp))
                     for name, v in old:
                         setattr(cp, name, v)
+            if st == 0 and w._slot:
+                # A kernel function raised (the library saw a NaN) and the
+                # plan was accepted all the same: back to the previous one,
+                # so that a failed set_params leaves the scene as it was.
+                _SET_PARAMS(ptr, addressof(prev))
+                ctypes.memmove(addressof(self._cp), addressof(prev), ctypes.sizeof(prev))
+                return st
             if st == 0:
                 self._kernel = kern
-                if reshape:  # only dim and density change the order
-                    self._dim = int(_c.sphstab_scene_dim(ptr))
-                    self._order = int(_c.sphstab_scene_order(ptr))
             return st
-        st = self._h.exclusive(run)
-        if st:
-            _params.raise_for(refused[0], st, "Scene.set_params")
+        with w:
+            st = self._h.exclusive(run)
+            if st:
+                _params.raise_for(refused[0], st, "Scene.set_params")
 
     def set_material(self, rho0, bulk_modulus):
         """New rho0 and K, everything else kept (O(1))."""
@@ -188,7 +208,7 @@ class Scene:
     def set_threads(self, threads):
         """The threads the 2D/3D searches may use: 1 serial (the default),
         0 every core; the results are the same bit for bit."""
-        n = int(threads)
+        n = _args.integer(threads, "threads", 0, _args.INT_MAX, "Scene.set_threads")
         st = self._h.exclusive(lambda ptr: _c.sphstab_scene_set_threads(ptr, n))
         if st:
             raise error(st, context="Scene.set_threads(%r)" % (threads,))
@@ -205,24 +225,35 @@ class Scene:
                       doc="The stress T, positive in tension.")
     sound_speed = property(lambda self: self._real(_SOUND_SPEED))
     shells = property(lambda self: int(self._real(_c.sphstab_scene_shells)))
-    dim = property(lambda self: self._dim)
-    order = property(lambda self: self._order, doc="The order of the amplification matrix.")
+    dim = property(lambda self: int(self._real(_DIM)), doc="The dimension (sphstab_scene_dim).")
+    order = property(lambda self: int(self._real(_ORDER)),
+                     doc="The order of the amplification matrix (sphstab_scene_order), at most SPHSTAB_MAX_ORDER.")
     lattice = property(lambda self: enums.Lattice.parse(self._real(_c.sphstab_scene_lattice)))
 
     # -- modes -----------------------------------------------------------------
+    #
+    # Each evaluation runs as one function of the scene's pointer under
+    # self._h.shared: it asks the library for the scene's dim and order
+    # there, shapes theta and sizes every buffer by those answers, and makes
+    # its C calls, so that what C writes always fits (a set_params changing
+    # the order, as a change of integrator does, waits for it).
 
-    def _modes(self, theta):
-        """(flat contiguous modes, the modes' shape)."""
-        if type(theta) is np.ndarray and theta.dtype is _F64 and theta.flags.c_contiguous:
-            th = theta  # the common case, without a conversion
-        else:
-            th = _f64(theta)
-        if self._dim == 1:
+    def _eval(self, run, context):
+        """run(ptr) -> (status, result) under a shared hold; raise for a status."""
+        st, res = self._h.shared(run)
+        if st:
+            raise error(st, context=context)
+        return res
+
+    @staticmethod
+    def _theta(th, dim):
+        """(flat contiguous modes, the modes' shape) of the converted theta th
+        for a scene of dimension dim."""
+        if dim == 1:
             return (th if th.ndim == 1 else th.reshape(-1)), th.shape
-        if th.ndim == 0 or th.shape[-1] != self._dim:
-            raise ValueError("sphstab: a %dD scene takes theta of shape (..., %d), not %s"
-                             % (self._dim, self._dim, th.shape))
-        return th.reshape(-1, self._dim), th.shape[:-1]
+        if th.ndim == 0 or th.shape[-1] != dim:
+            raise ValueError("sphstab: a %dD scene takes theta of shape (..., %d), not %s" % (dim, dim, th.shape))
+        return th.reshape(-1, dim), th.shape[:-1]
 
     @staticmethod
     def _out(a, shape):
@@ -232,34 +263,27 @@ class Scene:
         return float(a) if a.shape == () else a
 
     def _rate_like(self, name, theta, out):
-        th, shape = self._modes(theta)
-        n = th.shape[0]
-        if self._dim == 1:
-            fn, ts = self._batch[name], 1
-        else:
-            fn, ts = self._batch_k[name], self._dim
-        if out is None:
+        th0 = _f64(theta)
+
+        def run(ptr):
+            dim = _DIM(ptr)
+            th, shape = self._theta(th0, dim)
+            n = th.shape[0]
+            fn = self._batch[name] if dim == 1 else self._batch_k[name]
+            if out is not None:
+                _args.out_array(out, shape)
+                step = _args.direct_stride(out, th)
+                if step is not None and fn is not _growth_factor_kn:
+                    # Straight into out, at its stride (the batch calls take one).
+                    return fn(ptr, n, th, dim, c_void_p(out.ctypes.data), step), out
             res = np.empty(n)
-            st = self._h.shared(fn, n, th, ts, res, 1)
-            if st:
-                raise error(st, context="Scene.%s" % name)
-            return self._out(res, shape)
-        if type(out) is not np.ndarray or out.dtype is not _F64 or out.shape != shape:
-            raise ValueError("sphstab: out must be a float64 array of the modes' shape %s" % (shape,))
-        if not out.flags.writeable:
-            raise ValueError("sphstab: out is read-only")
-        step = out.strides[0] if out.ndim == 1 else 0
-        if step > 0 and step % 8 == 0:
-            # Straight into out, at its stride (the batch calls take one).
-            st = self._h.shared(fn, n, th, ts, c_void_p(out.ctypes.data), step // 8)
-        else:
-            res = np.empty(n)
-            st = self._h.shared(fn, n, th, ts, res, 1)
+            st = fn(ptr, n, th, dim, res, 1)
+            if out is None:
+                return st, self._out(res, shape)
             if st == 0:
                 out[...] = res.reshape(shape)
-        if st:
-            raise error(st, context="Scene.%s" % name)
-        return out
+            return st, out
+        return self._eval(run, "Scene.%s" % name)
 
     def growth_rate(self, theta, out=None):
         """ln|lambda_max| / dt per mode (sphstab_growth_rate_n / _kn); out: an
@@ -274,66 +298,71 @@ class Scene:
     def growth_factor(self, theta, out=None):
         """|lambda_max| per step (sphstab_growth_factor_n; in 2D/3D one
         sphstab_growth_factor_k call per mode: the C API has no _kn form)."""
-        if self._dim == 1:
-            return self._rate_like("growth_factor", theta, out)
-        th, shape = self._modes(theta)
-        res = np.empty(th.shape[0])
-        x = c_double()
-        for i in range(th.shape[0]):
-            self._call(_c.sphstab_growth_factor_k, _f64(th[i]), byref(x), context="Scene.growth_factor")
-            res[i] = x.value
-        if out is not None:
-            out[...] = res.reshape(shape)
-            return out
-        return self._out(res, shape)
+        return self._rate_like("growth_factor", theta, out)
 
     _batch = {n: getattr(_c, "sphstab_%s_n" % n) for n in ("growth_rate", "growth_semidiscrete", "growth_factor")}
     _batch_k = {n: getattr(_c, "sphstab_%s_kn" % n) for n in ("growth_rate", "growth_semidiscrete")}
+    _batch_k["growth_factor"] = _growth_factor_kn
 
     def rs(self, theta):
         """(r, s) per mode: in 1D two arrays of the modes' shape; in 2D/3D
         the dim x dim matrices R and S, shape (..., dim, dim)."""
-        th, shape = self._modes(theta)
-        n, d = th.shape[0], self._dim
-        if d == 1:
-            r, s = np.empty(n), np.empty(n)
-            self._call(_c.sphstab_rs_n, n, th, 1, r, s, 1, context="Scene.rs")
-            return self._out(r, shape), self._out(s, shape)
-        r, s = np.empty((n, d, d)), np.empty((n, d, d))
-        self._call(_c.sphstab_rs_kn, n, th, d, r, s, d * d, context="Scene.rs")
-        return r.reshape(shape + (d, d)), s.reshape(shape + (d, d))
+        th0 = _f64(theta)
+
+        def run(ptr):
+            d = _DIM(ptr)
+            th, shape = self._theta(th0, d)
+            n = th.shape[0]
+            if d == 1:
+                r, s = np.empty(n), np.empty(n)
+                st = _c.sphstab_rs_n(ptr, n, th, 1, r, s, 1)
+                return st, (self._out(r, shape), self._out(s, shape))
+            r, s = np.empty((n, d, d)), np.empty((n, d, d))
+            st = _c.sphstab_rs_kn(ptr, n, th, d, r, s, d * d)
+            return st, (r.reshape(shape + (d, d)), s.reshape(shape + (d, d)))
+        return self._eval(run, "Scene.rs")
 
     def eigenvalues(self, theta):
         """The eigenvalues of the amplification matrix per mode, complex,
         shape (..., order), by decreasing modulus."""
-        th, shape = self._modes(theta)
-        n, o = th.shape[0], self._order
-        re, im = np.empty((n, o)), np.empty((n, o))
-        if self._dim == 1:
-            self._call(_c.sphstab_eigenvalues_n, n, th, 1, re, im, o, context="Scene.eigenvalues")
-        else:
-            self._call(_c.sphstab_eigenvalues_kn, n, th, self._dim, re, im, o,
-                       context="Scene.eigenvalues")
-        return (re + 1j * im).reshape(shape + (o,))
+        th0 = _f64(theta)
+
+        def run(ptr):
+            d, o = _DIM(ptr), _ORDER(ptr)
+            th, shape = self._theta(th0, d)
+            n = th.shape[0]
+            re, im = np.empty((n, o)), np.empty((n, o))
+            if d == 1:
+                st = _c.sphstab_eigenvalues_n(ptr, n, th, 1, re, im, o)
+            else:
+                st = _c.sphstab_eigenvalues_kn(ptr, n, th, d, re, im, o)
+            return st, (re + 1j * im).reshape(shape + (o,))
+        return self._eval(run, "Scene.eigenvalues")
 
     def amplification(self, theta):
         """The amplification matrix of one mode, order x order (one C call
         per mode: the C API has no batch form; an array of modes gives shape
         (..., order, order))."""
-        th, shape = self._modes(theta)
-        o = self._order
-        out = np.empty((th.shape[0], o, o))
-        n = c_size_t()
-        for i in range(th.shape[0]):
-            a = np.empty(max(9, o * o)) if self._dim == 1 else np.empty(49)
-            if self._dim == 1:
-                self._call(_c.sphstab_amplification, float(th[i]), a, byref(n),
-                           context="Scene.amplification")
-            else:
-                self._call(_c.sphstab_amplification_k, _f64(th[i]), a, byref(n),
-                           context="Scene.amplification")
-            out[i] = a[:o * o].reshape(o, o)
-        return out.reshape(shape + (o, o))
+        th0 = _f64(theta)
+
+        def run(ptr):
+            d, o = _DIM(ptr), _ORDER(ptr)
+            th, shape = self._theta(th0, d)
+            out = np.empty((th.shape[0], o, o))
+            a = np.empty(o * o)  # the room the header asks for: order^2
+            n = c_size_t()
+            for i in range(th.shape[0]):
+                if d == 1:
+                    st = _c.sphstab_amplification(ptr, float(th[i]), a, byref(n))
+                else:
+                    st = _c.sphstab_amplification_k(ptr, th[i], a, byref(n))
+                if st:
+                    return st, None
+                if n.value != o:
+                    raise RuntimeError("sphstab: internal: a matrix of order %d from a scene of order %d" % (n.value, o))
+                out[i] = a.reshape(o, o)
+            return 0, out.reshape(shape + (o, o))
+        return self._eval(run, "Scene.amplification")
 
     def s_roundoff(self, theta):
         """The round-off bound of s(theta) (1D only; one C call per mode)."""
@@ -351,22 +380,25 @@ class Scene:
         rho0 and bulk_modulus (None: the scene's K) broadcast together; one
         call (sphstab_growth_rate_materials)."""
         t = _f64(theta).reshape(-1)
-        if t.size != self._dim:
-            raise ValueError("sphstab: growth_rate_materials takes one mode of %d components" % self._dim)
         if bulk_modulus is None:
             r0 = _f64(rho0)
             k = None
         else:
-            r0, k = (_f64(a) for a in np.broadcast_arrays(np.asarray(rho0, float),
-                                                          np.asarray(bulk_modulus, float)))
+            r0, k = _f64(rho0), _f64(bulk_modulus)
+            both = np.broadcast_shapes(r0.shape, k.shape)  # (read-only views, copied where strided)
+            r0, k = _f64(np.broadcast_to(r0, both)), _f64(np.broadcast_to(k, both))
         shape = r0.shape
         r0 = r0.reshape(-1)
         if k is not None:
             k = k.reshape(-1)
-        out = np.empty(r0.size)
-        self._call(_c.sphstab_growth_rate_materials, t, r0.size, r0, k, 1, out, 1,
-                   context="Scene.growth_rate_materials")
-        return self._out(out, shape)
+
+        def run(ptr):
+            d = _DIM(ptr)
+            if t.size != d:
+                raise ValueError("sphstab: growth_rate_materials takes one mode of %d components" % d)
+            out = np.empty(r0.size)
+            return _c.sphstab_growth_rate_materials(ptr, t, r0.size, r0, k, 1, out, 1), self._out(out, shape)
+        return self._eval(run, "Scene.growth_rate_materials")
 
     # -- searches ------------------------------------------------------------------
 
@@ -396,14 +428,17 @@ class Scene:
         """The fastest-growing mode and its rate: (theta, rate), theta a float
         in 1D (sphstab_max_growth) and an array of dim components in 2D/3D
         (sphstab_max_growth_k)."""
-        rate = c_double()
-        if self._dim == 1:
-            th = c_double()
-            self._call(_c.sphstab_max_growth, byref(th), byref(rate), context="Scene.max_growth")
-            return th.value, rate.value
-        th = np.zeros(self._dim)
-        self._call(_c.sphstab_max_growth_k, th, byref(rate), context="Scene.max_growth")
-        return th, rate.value
+        def run(ptr):
+            rate = c_double()
+            d = _DIM(ptr)
+            if d == 1:
+                th = c_double()
+                st = _c.sphstab_max_growth(ptr, byref(th), byref(rate))
+                return st, (th.value, rate.value)
+            th = np.zeros(d)
+            st = _c.sphstab_max_growth_k(ptr, th, byref(rate))
+            return st, (th, rate.value)
+        return self._eval(run, "Scene.max_growth")
 
     # -- map cells --------------------------------------------------------------------
 
@@ -411,17 +446,22 @@ class Scene:
         """sphstab_cell_eval at the scene's dt: every mode (theta None) or the
         one mode theta; what is a mask of CELL_VERDICT, CELL_DT_MAX,
         CELL_CRITERION, CELL_GROWTH (CELL_ALL)."""
-        cc = _lib.CCell()
         th = None if theta is None else _f64(theta).reshape(-1)
-        if th is not None and th.size != self._dim:
-            raise ValueError("sphstab: a cell's mode has %d components" % self._dim)
-        self._call(_c.sphstab_cell_eval, th, int(what), byref(cc), context="Scene.cell")
-        return Cell(cc, self._dim, th is not None)
+        mask = _args.integer(what, "what", 0, _args.UINT_MAX, "Scene.cell")
+
+        def run(ptr):
+            d = _DIM(ptr)
+            if th is not None and th.size != d:
+                raise ValueError("sphstab: a cell's mode has %d components" % d)
+            cc = _lib.CCell()
+            st = _c.sphstab_cell_eval(ptr, th, mask, byref(cc))
+            return st, (None if st else Cell(cc, d, th is not None))
+        return self._eval(run, "Scene.cell")
 
     def material_from_stress(self, stress, sound_speed):
         """(rho0, K) of the stress state T, c on this scene
         (sphstab_material_from_stress); arrays broadcast, one call per state."""
-        t, c = np.broadcast_arrays(np.asarray(stress, float), np.asarray(sound_speed, float))
+        t, c = np.broadcast_arrays(_f64(stress), _f64(sound_speed))
         rho0, k = np.empty(t.shape), np.empty(t.shape)
         a, b = c_double(), c_double()
         for i in np.ndindex(t.shape):
@@ -440,9 +480,11 @@ def cell_cost(params=None, theta=None, what=CELL_ALL, **kw):
     cp = p._to_c()
     plan, cell = c_double(), c_double()
     th = None if theta is None else _f64(theta).reshape(-1)
-    st = _c.sphstab_cell_cost(byref(cp), th, int(what), byref(plan), byref(cell))
-    if st:
-        _params.raise_for(cp, st, "cell_cost")
+    mask = _args.integer(what, "what", 0, _args.UINT_MAX, "cell_cost")
+    with watch(p.kernel):
+        st = _c.sphstab_cell_cost(byref(cp), th, mask, byref(plan), byref(cell))
+        if st:
+            _params.raise_for(cp, st, "cell_cost")
     return plan.value, cell.value
 
 
@@ -450,7 +492,8 @@ def h_over_dx_limit(kernel=None):
     """The h/dx that a scene of kernel (None: cubic) must stay below."""
     from . import _kernel
     k = None if kernel is None else _kernel.kernel(kernel)
-    x = _c.sphstab_h_over_dx_limit(None if k is None else k._ptr)
+    with watch(k):
+        x = _c.sphstab_h_over_dx_limit(None if k is None else k._ptr)
     if x != x:
         raise DomainError(_EDOM, context="h_over_dx_limit")
     return x
@@ -470,7 +513,8 @@ def stable_intervals(axis, lo, hi, params=None, **kw):
     cap = 33  # the most the library reports
     bounds = (c_double * (2 * cap))()
     n = c_size_t()
-    st = _c.sphstab_stable_intervals(byref(cp), int(ax), float(lo), float(hi), bounds, cap, byref(n))
-    if st:
-        _params.raise_for(cp, st, context="stable_intervals")
+    with watch(p.kernel):
+        st = _c.sphstab_stable_intervals(byref(cp), int(ax), float(lo), float(hi), bounds, cap, byref(n))
+        if st:
+            _params.raise_for(cp, st, context="stable_intervals")
     return [(bounds[2 * i], bounds[2 * i + 1]) for i in range(min(n.value, cap))]

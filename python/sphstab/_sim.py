@@ -3,21 +3,26 @@ from ctypes import byref, c_double, c_int, c_size_t
 
 import numpy as np
 
-from . import _lib, _enums as enums
+from . import _args, _lib, _enums as enums
 from . import _params
 from ._handle import Handle
 from ._errors import BlowupError, error
+from ._kernel import watch
+from ._scene import Scene
 
 _c = _lib.c
 _EBLOWUP = _lib.CONSTANTS["SPHSTAB_EBLOWUP"]
 _EDOM = _lib.CONSTANTS["SPHSTAB_EDOM"]
 
 
-def _f64(x):
-    """x as a C-contiguous float64 array, copied only when it must be (a
-    scalar stays 0-dimensional, unlike np.ascontiguousarray)."""
-    a = np.asarray(x, dtype=np.float64)
-    return a if a.flags["C_CONTIGUOUS"] else np.ascontiguousarray(a)
+_f64 = _args.f64  # C-contiguous, aligned float64; a scalar stays 0-dimensional
+
+
+def _scene(scene):
+    """scene, the Scene of set_eigenmode(_k), or a TypeError."""
+    if not isinstance(scene, Scene):
+        raise TypeError("sphstab: scene must be a sphstab.Scene, not %r" % (scene,))
+    return scene
 
 
 class Simulation:
@@ -31,24 +36,30 @@ class Simulation:
     exclusively); close() or a with block frees it at once."""
 
     def __init__(self, n, boundary="periodic", params=None, **kw):
+        n = _args.size(n, "n", "Simulation")
         p = _params.make(params, kw)
         cp = p._to_c()
         st = c_int(0)
         b = enums.Boundary.parse(boundary, "boundary")
-        ptr = _c.sphstab_sim_alloc(byref(cp), int(n), int(b), byref(st))
+        with watch(p.kernel):  # a user kernel's exception, raised as itself
+            self._alloc(p, cp, n, b, st)
+        self._kernel = p.kernel  # keeps a library-allocated kernel alive
+        self.params = p.copy()
+        self._n = int(_c.sphstab_sim_size(self._h._ptr))
+        self._dim = int(_c.sphstab_sim_dim(self._h._ptr))
+
+    def _alloc(self, p, cp, n, b, st):
+        ptr = _c.sphstab_sim_alloc(byref(cp), n, int(b), byref(st))
         if not ptr:
             nmin = c_size_t(0)
             if (st.value == _EDOM and _c.sphstab_params_check(byref(cp)) == 0 and
-                    _c.sphstab_sim_min_size(byref(cp), int(b), byref(nmin)) == 0 and int(n) < nmin.value):
+                    _c.sphstab_sim_min_size(byref(cp), int(b), byref(nmin)) == 0 and n < nmin.value):
                 raise error(st.value, "n", "%d %s too small for the support: at least %d (sphstab_sim_min_size)"
-                            % (int(n), "particles are" if p.dim == 1 else "cells per side are", nmin.value),
+                            % (n, "particles are" if p.dim == 1 else "cells per side are", nmin.value),
                             "Simulation")
             _params.raise_for(cp, st.value, "Simulation")
-        self._kernel = p.kernel  # keeps a library-allocated kernel alive
-        self.params = p.copy()
+        # (freed with the object if a kernel function raised all the same)
         self._h = Handle(ptr.value, _c.sphstab_sim_free, "simulation")
-        self._n = int(_c.sphstab_sim_size(ptr.value))
-        self._dim = int(_c.sphstab_sim_dim(ptr.value))
 
     def close(self):
         self._h.close()
@@ -59,8 +70,14 @@ class Simulation:
     def __exit__(self, *exc):
         self.close()
 
+    def _x(self, fn, *args):
+        """fn(ptr, *args) alone, a user kernel's exception raised as itself
+        (every call on a simulation may evaluate its kernel)."""
+        with watch(self._kernel):
+            return self._h.exclusive(fn, *args)
+
     def _call(self, fn, *args, context=None):
-        st = self._h.exclusive(fn, *args)
+        st = self._x(fn, *args)
         if st:
             raise error(st, context="Simulation.%s" % context)
         return st
@@ -78,10 +95,10 @@ class Simulation:
 
     size = property(lambda self: self._n, doc="The particle count.")
     dim = property(lambda self: self._dim)
-    time = property(lambda self: self._h.exclusive(_c.sphstab_sim_time))
-    steps = property(lambda self: int(self._h.exclusive(_c.sphstab_sim_steps)),
+    time = property(lambda self: self._x(_c.sphstab_sim_time))
+    steps = property(lambda self: int(self._x(_c.sphstab_sim_steps)),
                      doc="Steps taken since set_state.")
-    rebuilds = property(lambda self: int(self._h.exclusive(_c.sphstab_sim_rebuilds)))
+    rebuilds = property(lambda self: int(self._x(_c.sphstab_sim_rebuilds)))
 
     # -- state -------------------------------------------------------------
 
@@ -101,12 +118,13 @@ class Simulation:
         """Advance nsteps steps.  BlowupError (with .done, the steps completed)
         when a step would make the state non-finite; the state is then the
         last finite one."""
-        before = int(self._h.exclusive(_c.sphstab_sim_steps))
-        st = self._h.exclusive(_c.sphstab_sim_step, int(nsteps))
+        nsteps = _args.size(nsteps, "nsteps", "Simulation.step")
+        before = int(self._x(_c.sphstab_sim_steps))
+        st = self._x(_c.sphstab_sim_step, nsteps)
         if st:
             e = error(st, context="Simulation.step(%d)" % nsteps)
             if st == _EBLOWUP:
-                e.done = int(self._h.exclusive(_c.sphstab_sim_steps)) - before
+                e.done = int(self._x(_c.sphstab_sim_steps)) - before
             raise e
 
     def density(self):
@@ -180,39 +198,43 @@ class Simulation:
 
     def held(self):
         """A bool array: the particles held in place (fixed ends)."""
-        return np.array([bool(self._h.exclusive(_c.sphstab_sim_is_held, i)) for i in range(self._n)])
+        return np.array([bool(self._x(_c.sphstab_sim_is_held, i)) for i in range(self._n)])
 
     # -- perturbations and measurement ---------------------------------------
 
     def add_mode(self, k, amplitude, phase=0.0, field="position"):
         """amplitude cos(theta i + phase), theta = 2 pi k / n (1D)."""
-        self._call(_c.sphstab_sim_add_mode, int(k), float(amplitude), float(phase),
+        self._call(_c.sphstab_sim_add_mode, _args.size(k, "k", "Simulation.add_mode"), float(amplitude), float(phase),
                    int(enums.Field.parse(field, "field")), context="add_mode")
 
     def kick(self, i, dv):
-        self._call(_c.sphstab_sim_kick, int(i), float(dv), context="kick")
+        self._call(_c.sphstab_sim_kick, _args.size(i, "i", "Simulation.kick"), float(dv), context="kick")
 
     def set_eigenmode(self, scene, k, amplitude):
         """The growing eigenvector of scene's amplification matrix at
         theta = 2 pi k / n (1D, periodic)."""
+        scene = _scene(scene)
+        k, amp = _args.size(k, "k", "Simulation.set_eigenmode"), float(amplitude)
+
         def run(ptr):
-            return scene._h.shared(lambda sp: _c.sphstab_sim_set_eigenmode(ptr, sp, int(k), float(amplitude)))
-        st = self._h.exclusive(run)
+            return scene._h.shared(lambda sp: _c.sphstab_sim_set_eigenmode(ptr, sp, k, amp))
+        st = self._x(run)
         if st:
             raise error(st, context="Simulation.set_eigenmode")
 
     def mode_amplitude(self, k, field="position"):
         """(c, s): the projection of a field on lattice mode k (1D)."""
         a, b = c_double(), c_double()
-        self._call(_c.sphstab_sim_mode_amplitude, int(k), int(enums.Field.parse(field, "field")),
+        self._call(_c.sphstab_sim_mode_amplitude, _args.size(k, "k", "Simulation.mode_amplitude"),
+                   int(enums.Field.parse(field, "field")),
                    byref(a), byref(b), context="mode_amplitude")
         return a.value, b.value
 
-    def _nwave(self, nwave):
-        w = np.ascontiguousarray(nwave, dtype=_lib.LongArray.dtype).reshape(-1)
-        if w.size != self._dim:
-            raise ValueError("sphstab: nwave has %d components, want %d" % (w.size, self._dim))
-        return w
+    def _nwave(self, nwave, context):
+        """The dim wave numbers as C longs, each an integer (not rounded: [1.5,
+        0.7] is a TypeError, not (1, 0)) within a long."""
+        return _args.integers(nwave, "nwave", self._dim, _lib.LongArray.dtype, _args.LONG_MIN, _args.LONG_MAX,
+                              context)
 
     def _e(self, e):
         if e is None:
@@ -225,22 +247,24 @@ class Simulation:
     def add_wave(self, nwave, amplitude, e=None, phase=0.0, field="position"):
         """amplitude e cos(k.X + phase), k_a = 2 pi nwave[a] / box_a; e (dim
         components) is the direction (None for the density only)."""
-        self._call(_c.sphstab_sim_add_wave, self._nwave(nwave), self._e(e), float(amplitude), float(phase),
-                   int(enums.Field.parse(field, "field")), context="add_wave")
+        self._call(_c.sphstab_sim_add_wave, self._nwave(nwave, "Simulation.add_wave"), self._e(e), float(amplitude),
+                   float(phase), int(enums.Field.parse(field, "field")), context="add_wave")
 
     def wave_amplitude(self, nwave, e=None, field="position"):
         """(c, s): the least-squares projection of a field on the wave."""
         a, b = c_double(), c_double()
-        self._call(_c.sphstab_sim_wave_amplitude, self._nwave(nwave), self._e(e),
+        self._call(_c.sphstab_sim_wave_amplitude, self._nwave(nwave, "Simulation.wave_amplitude"), self._e(e),
                    int(enums.Field.parse(field, "field")), byref(a), byref(b), context="wave_amplitude")
         return a.value, b.value
 
     def set_eigenmode_k(self, scene, nwave, amplitude):
-        w = self._nwave(nwave)
+        scene = _scene(scene)
+        w = self._nwave(nwave, "Simulation.set_eigenmode_k")
+        amp = float(amplitude)
 
         def run(ptr):
-            return scene._h.shared(lambda sp: _c.sphstab_sim_set_eigenmode_k(ptr, sp, w, float(amplitude)))
-        st = self._h.exclusive(run)
+            return scene._h.shared(lambda sp: _c.sphstab_sim_set_eigenmode_k(ptr, sp, w, amp))
+        st = self._x(run)
         if st:
             raise error(st, context="Simulation.set_eigenmode_k")
 
@@ -248,10 +272,13 @@ class Simulation:
         """Run nsteps steps recording a quantity before the first and after
         each (nsteps + 1 values, sphstab_sim_record; 1D).  On a blow-up the
         BlowupError carries .done and .record (the values up to then)."""
-        out = np.empty(int(nsteps) + 1)
+        # nsteps + 1 values must be addressable, so nsteps < SIZE_MAX.
+        nsteps = _args.size(nsteps, "nsteps", "Simulation.record", hi=_args.SIZE_MAX - 1)
+        index = _args.size(index, "index", "Simulation.record")
+        rec = int(enums.Record.parse(what, "record"))
+        out = _args.empty(nsteps + 1, "Simulation.record")
         done = c_size_t()
-        st = self._h.exclusive(_c.sphstab_sim_record, int(nsteps), int(enums.Record.parse(what, "record")),
-                               int(index), out, byref(done))
+        st = self._x(_c.sphstab_sim_record, nsteps, rec, index, out, byref(done))
         if st:
             e = error(st, context="Simulation.record")
             if isinstance(e, BlowupError):

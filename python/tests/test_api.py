@@ -91,8 +91,10 @@ with Test("user kernel from Python functions equals the built-in it copies; a ra
     def bad(q):
         raise RuntimeError("boom at %g" % q)
 
-    t.raises(sphstab.DomainError, lambda: sphstab.Kernel.from_function("bad", 2.0, bad),
-             "an f that raises is refused with EDOM", lambda e: isinstance(e.__cause__, RuntimeError))
+    t.raises(RuntimeError, lambda: sphstab.Kernel.from_function("bad", 2.0, bad),
+             "an f that raises: its exception, as itself", lambda e: str(e) == "boom at 0")
+    t.raises(sphstab.DomainError, lambda: sphstab.Kernel.from_function("nan", 2.0, lambda q: math.nan),
+             "an f that returns NaN: refused with EDOM")
 
 
 with Test("parameters: the library's defaults, every field round trip through a scene, names of enums") as t:
@@ -356,6 +358,455 @@ with Test("batch calls through numpy = the per-mode calls to the last bit, 1D an
     th, rate = sc2.max_growth()
     t.equal(th.shape, (2,), "2D fastest mode has two components")
     t.equal(sc2.growth_rate(th), rate, "2D growth at the fastest mode = its rate")
+
+
+with Test("every buffer sized by the scene's order at the call: amplification, eigenvalues after set_params, dims") as t:
+    # The order of each (dim, density, integrator): n = 2 dim (+ 1 with
+    # continuity), n for the leapfrog, n + dim for KDK, 2 n for PEC
+    # (analysis.h), up to SPHSTAB_MAX_ORDER = 14 in 3D.  Each scene is
+    # reached by set_params from a 1D leapfrog scene, so that a cached order
+    # would be stale; the binding's matrix and eigenvalues must equal a C
+    # call into a buffer of SPHSTAB_MAX_ORDER^2 doubles, to the bit.
+    MAXO = _lib.CONSTANTS["SPHSTAB_MAX_ORDER"]
+    lat = {1: "chain", 2: "hexagonal", 3: "fcc"}
+    th_of = {1: 0.731, 2: np.array([0.731, -1.37]), 3: np.array([0.731, -1.37, 2.385])}
+    seen = set()
+    with sphstab.Scene(h=1.3) as sc:
+        for dim in (1, 2, 3):
+            for dens in ("summation", "continuity"):
+                for integ in ("leapfrog", "kdk", "pec"):
+                    sc.set_params(dim=dim, lattice=lat[dim], density=dens, h=1.3)
+                    sc.set_params(integrator=integ)  # the change the order follows
+                    n = 2 * dim + (dens == "continuity")
+                    want_o = {"leapfrog": n, "kdk": n + dim, "pec": 2 * n}[integ]
+                    what = "%dD %s %s" % (dim, dens, integ)
+                    ptr = sc._h._ptr
+                    t.equal((sc.dim, sc.order, c.sphstab_scene_order(ptr)), (dim, want_o, want_o), "%s: dim, order" % what)
+                    seen.add(want_o)
+                    th = th_of[dim]
+                    buf, nn = np.full(MAXO * MAXO, np.nan), c_size_t()
+                    re, im = np.full(MAXO, np.nan), np.full(MAXO, np.nan)
+                    if dim == 1:
+                        c.sphstab_amplification(ptr, th, buf, byref(nn))
+                        c.sphstab_eigenvalues(ptr, th, re, im, byref(nn))
+                    else:
+                        c.sphstab_amplification_k(ptr, th, buf, byref(nn))
+                        c.sphstab_eigenvalues_k(ptr, th, re, im, byref(nn))
+                    o = nn.value
+                    a = sc.amplification(th)
+                    t.check(a.shape == (o, o) and np.array_equal(a, buf[:o * o].reshape(o, o)),
+                            "%s: amplification = the C matrix of order %d (got shape %s)" % (what, o, a.shape))
+                    ev = sc.eigenvalues(th)
+                    t.check(ev.shape == (o,) and np.array_equal(ev, re[:o] + 1j * im[:o]),
+                            "%s: eigenvalues = C's %d (got shape %s)" % (what, o, ev.shape))
+                    ev3 = sc.eigenvalues(np.stack([th] * 3))
+                    t.check(ev3.shape == (3, o) and all(np.array_equal(e, ev) for e in ev3),
+                            "%s: a batch of 3 modes, (3, order)" % what)
+                    a2 = sc.amplification(np.stack([th] * 2))
+                    t.equal(a2.shape, (2, o, o), "%s: two matrices" % what)
+                    th_m, _ = sc.max_growth()
+                    t.equal(np.shape(th_m), () if dim == 1 else (dim,), "%s: the fastest mode's components" % what)
+                    t.equal(np.shape(sc.rs(th)[0]), () if dim == 1 else (dim, dim), "%s: R's shape" % what)
+    t.check(max(seen) == MAXO, "the largest order reached is SPHSTAB_MAX_ORDER = %d (%s)" % (MAXO, sorted(seen)))
+    # A whole Params to set_params, and back: the order follows too.
+    with sphstab.Scene(h=1.3) as sc:
+        sc.set_params(sphstab.Params(dim=3, lattice="bcc", density="continuity", integrator="pec", h=1.3))
+        t.equal((sc.order, sc.amplification(th_of[3]).shape), (14, (14, 14)), "set_params(Params): order 14")
+        sc.set_params(sphstab.Params(h=1.3))
+        t.equal((sc.order, sc.eigenvalues(0.5).shape), (2, (2,)), "and back to the 1D leapfrog: order 2")
+    # Threads: readers of the eigenvalues and matrices while a writer
+    # switches the integrator (order 2 <-> 4): each result is that of one
+    # of the two plans, of its own order (sized under the same hold).
+    with sphstab.Scene(h=1.3, alpha=0.2) as sc:
+        th = np.linspace(0.1, 3.0, 64)
+        ref = {}
+        for integ in ("leapfrog", "pec"):
+            sc.set_params(integrator=integ)
+            ref[sc.order] = (sc.eigenvalues(th), sc.amplification(th[:4]))
+        bad, stop = [], threading.Event()
+
+        def reader():
+            while not stop.is_set():
+                ev, a = sc.eigenvalues(th), sc.amplification(th[:4])
+                r = ref.get(ev.shape[-1])
+                if r is None or not np.array_equal(ev, r[0]) or a.shape[-1] not in ref:
+                    bad.append(ev.shape)
+
+        ts = [threading.Thread(target=reader) for _ in range(3)]
+        for x in ts:
+            x.start()
+        for i in range(40):
+            sc.set_params(integrator="pec" if i % 2 else "leapfrog")
+        stop.set()
+        for x in ts:
+            x.join()
+        t.equal(len(bad), 0, "readers during 40 changes of integrator: every result of one plan's order")
+
+
+with Test("integer arguments: never wrapped modulo 2^64 or truncated; TypeError for a non-integer, DomainError naming it out of range") as t:
+    K = _lib.CONSTANTS
+
+    def names(field):
+        return lambda e: (e.field == field and e.status == K["SPHSTAB_EDOM"] and isinstance(e, ValueError)
+                          and field in str(e))
+    sc = sphstab.Scene(h=1.3)
+    sim = sphstab.Simulation(64, "periodic", h=1.3)
+    cub = sphstab.kernel("cubic")
+    # (what, call of one integer argument, its name, a valid value, the
+    # smallest and largest value the argument takes)
+    SIZE_MAX = 2 ** 64 - 1
+    calls = [
+        ("Simulation(n)", lambda v: sphstab.Simulation(v, "periodic", h=1.3), "n", 16, 0, SIZE_MAX),
+        ("sim.step(nsteps)", lambda v: sim.step(v), "nsteps", 1, 0, SIZE_MAX),
+        ("sim.record(nsteps)", lambda v: sim.record(v, "displacement", 0), "nsteps", 2, 0, SIZE_MAX - 1),
+        ("sim.record(index)", lambda v: sim.record(2, "displacement", v), "index", 3, 0, SIZE_MAX),
+        ("sim.add_mode(k)", lambda v: sim.add_mode(v, 1e-9), "k", 3, 0, SIZE_MAX),
+        ("sim.kick(i)", lambda v: sim.kick(v, 1e-9), "i", 3, 0, SIZE_MAX),
+        ("sim.mode_amplitude(k)", lambda v: sim.mode_amplitude(v), "k", 3, 0, SIZE_MAX),
+        ("sim.set_eigenmode(k)", lambda v: sim.set_eigenmode(sc, v, 1e-10), "k", 32, 0, SIZE_MAX),
+        ("sc.set_threads(threads)", lambda v: sc.set_threads(v), "threads", 1, 0, 2 ** 31 - 1),
+        ("sc.cell(what)", lambda v: sc.cell(None, v), "what", sphstab.CELL_ALL, 0, 2 ** 32 - 1),
+        ("cell_cost(what)", lambda v: sphstab.cell_cost(what=v), "what", sphstab.CELL_ALL, 0, 2 ** 32 - 1),
+        ("kernel.eval(dim)", lambda v: cub.eval(0.5, 1.0, v), "dim", 2, 1, 3),
+        ("kernel.h_from_dehnen_aly(dim)", lambda v: cub.h_from_dehnen_aly(1.0, v), "dim", 2, 1, 3),
+        ("fit_recurrence(first)", lambda v: sphstab.fit_recurrence(np.cos(0.3 * np.arange(20.0)), v), "first", 2, 0, 19),
+        ("fit_recurrence(last)", lambda v: sphstab.fit_recurrence(np.cos(0.3 * np.arange(20.0)), 0, v), "last", 12, 0, 19),
+        ("strerror(status)", lambda v: sphstab.strerror(v), "status", 2, -2 ** 31, 2 ** 31 - 1),
+    ]
+    for what, call, name, good, lo, hi in calls:
+        call(good)
+        call(np.int64(good))  # numpy integers are integers
+        for bad in (good + 0.9, float(good), "3", None, True, np.float64(good), 1j * good):
+            if bad is None and name == "last":
+                continue  # fit_recurrence's last=None: the end of the series
+            t.raises(TypeError, lambda: call(bad), "%s = %r: a TypeError" % (what, bad), lambda e: name in str(e))
+        for bad in (lo - 1, lo - 2 ** 64, hi + 1, hi + 2 ** 64, 2 ** 200, -2 ** 200):
+            t.raises(sphstab.DomainError, lambda: call(bad), "%s = %r: out of range" % (what, bad), names(name))
+    # Before: Simulation(-1) said out of memory, strerror(2^32) gave
+    # success's sentence, eval in dim 2^32 + 2 the 2D values, kick(2.9)
+    # kicked particle 2 and step(-1) ran 2^64 - 1 steps.
+    sim.set_state()
+    sim.kick(2, 1e-6)
+    v = sim.get_state()[1]
+    t.check(v[2] == 1e-6 and np.count_nonzero(v) == 1, "kick(2) kicks particle 2 only")
+    t.raises(TypeError, lambda: sim.kick(2.9, 1e-6), "kick(2.9) is refused, not particle 2")
+    t.check(np.array_equal(sim.get_state()[1], v), "and changed nothing")
+    with sphstab.Simulation(64, "periodic", h=1.3, dt=40.0) as bl:  # blows up within a few steps
+        x = np.zeros(64)
+        x[::2] = 1e-3
+        bl.set_state(x)
+        t.raises(sphstab.DomainError, lambda: bl.step(-1), "step(-1): refused, not 2^64 - 1 steps", names("nsteps"))
+        t.equal(bl.steps, 0, "no step taken")
+        t.raises(sphstab.DomainError, lambda: bl.record(-1), "record(-1): refused, not nsteps + 1 = 0 values written",
+                 names("nsteps"))
+        t.equal(bl.steps, 0, "no step taken")
+    # A record whose nsteps + 1 values cannot be allocated: NoMemoryError
+    # before any step (numpy's own MemoryError or ValueError translated).
+    t.raises(sphstab.NoMemoryError, lambda: sim.record(SIZE_MAX - 1), "record(2^64 - 2): no memory for its values")
+    t.raises(sphstab.NoMemoryError, lambda: sim.record(2 ** 60), "record(2^60): no memory for its values")
+    sim.close()
+    sc.close()
+
+
+with Test("integer fields and enum values: a value beyond a C int is refused naming it, not taken modulo 2^32") as t:
+    K = _lib.CONSTANTS
+    W = 2 ** 32  # what ctypes used to drop: dim = W + 2 was a 2D scene
+
+    def names(field):
+        return lambda e: e.status == K["SPHSTAB_EINVAL"] and e.field == field and field in str(e)
+    for field, good in (("dim", 2), ("as_frozen", 1), ("form", 2), ("density", 1), ("lattice", 2), ("eos", 1),
+                        ("integrator", 2)):
+        for bad in (W + good, -W + good, 2 ** 31, -2 ** 31 - 1, 2 ** 100):
+            t.raises(sphstab.InvalidError, lambda: sphstab.Params(**{field: bad}), "Params(%s=%d)" % (field, bad),
+                     names(field))
+            t.raises(sphstab.InvalidError, lambda: sphstab.Scene(**{field: bad}), "Scene(%s=%d)" % (field, bad),
+                     names(field))
+        t.equal(int(getattr(sphstab.Params(**{field: np.int32(good)}), field)), good, "%s = a numpy int" % field)
+    t.raises(TypeError, lambda: sphstab.Params(dim=True), "dim = True: a bool is not a dimension")
+    t.raises(TypeError, lambda: sphstab.Params(dim=2.0), "dim = 2.0: a float, even integral")
+    t.equal(sphstab.Params(as_frozen=True).as_frozen, 1, "as_frozen, a flag, takes a bool")
+    with sphstab.Scene(h=1.3) as sc:
+        before = sc.params
+        t.raises(sphstab.InvalidError, lambda: sc.set_params(dim=W + 2, density="summation"), "set_params(dim=2^32 + 2)",
+                 names("dim"))
+        t.equal((sc.params, sc.dim), (before, 1), "the scene unchanged (not 2D)")
+    with sphstab.Simulation(16, "periodic", h=1.3) as sim:
+        for what, call, field in (
+                ("Simulation(boundary=2^32 + 1)", lambda: sphstab.Simulation(16, W + 1, h=1.3), "boundary"),
+                ("get_field(2^32)", lambda: sim.get_field(W), "field"),
+                ("set_field(2^32 + 1)", lambda: sim.set_field(W + 1, np.zeros(16)), "field"),
+                ("set_viscosity(2^32 + 1)", lambda: sim.set_viscosity(W + 1), "viscosity"),
+                ("record(what=2^32 + 1)", lambda: sim.record(2, W + 1), "record"),
+                ("add_mode(field=2^32 + 1)", lambda: sim.add_mode(1, 1e-9, field=W + 1), "field"),
+                ("stable_intervals(axis=2^32 + 4)", lambda: sphstab.stable_intervals(W + 4, 0.01, 1.0), "axis")):
+            t.raises(sphstab.InvalidError, call, what, names(field))
+        t.equal(sim.steps, 0, "no step was taken by a refused record")
+    # A plain int inside the C range is still the library's to judge.
+    t.raises(sphstab.InvalidError, lambda: sphstab.Scene(form=99), "form = 99: the library's EINVAL",
+             lambda e: e.field == "form" and "sphstab_form" in e.reason)
+
+
+with Test("integer arrays: the wave numbers of add_wave, wave_amplitude and set_eigenmode_k are integers, not rounded") as t:
+    K = _lib.CONSTANTS
+    with sphstab.Simulation(8, "periodic", dim=2, lattice="square", h=1.3, density="summation") as s2, \
+            sphstab.Scene(dim=2, lattice="square", h=1.3, density="summation") as sc2:
+        s2.add_wave([1, 2], 1e-4, e=[0.6, 0.8])
+        ref = s2.get_state()[0]
+        for ok in ((1, 2), np.array([1, 2], dtype=np.int8), np.array([1, 2], dtype=np.uint64), [np.int64(1), 2]):
+            s2.set_state()
+            s2.add_wave(ok, 1e-4, e=[0.6, 0.8])
+            t.check(np.array_equal(s2.get_state()[0], ref), "nwave = %r is (1, 2)" % (ok,))
+        calls = (("add_wave", lambda w: s2.add_wave(w, 1e-4, e=[0.6, 0.8])),
+                 ("wave_amplitude", lambda w: s2.wave_amplitude(w, e=[0.6, 0.8])),
+                 ("set_eigenmode_k", lambda w: s2.set_eigenmode_k(sc2, w, 1e-10)))
+        for name, call in calls:
+            s2.set_state()
+            for bad in ([1.5, 0.7], np.array([1.0, 2.0]), [True, 1], np.array([True, False]), ["1", 2], [None, 1],
+                        [1j, 2]):
+                t.raises(TypeError, lambda: call(bad), "%s(nwave=%r): a TypeError" % (name, bad),
+                         lambda e: "nwave" in str(e))
+            for bad in ([2 ** 63, 0], [0, -2 ** 63 - 1], [2 ** 64 + 1, 1]):
+                t.raises(sphstab.DomainError, lambda: call(bad), "%s(nwave=%r): out of a long" % (name, bad),
+                         lambda e: e.status == K["SPHSTAB_EDOM"] and e.field.startswith("nwave["))
+            for bad in ([1], [1, 2, 3], [[1, 2], [3, 4]]):
+                t.raises(ValueError, lambda: call(bad), "%s(nwave=%r): not 2 components" % (name, bad))
+            t.check(not s2.get_state()[0].any(), "%s: nothing changed by the refusals" % name)
+        # The extremes of a long are wave numbers the library reduces exactly.
+        s2.add_wave([2 ** 63 - 1, -2 ** 63], 1e-4, e=[0.6, 0.8])
+        t.check(np.all(np.isfinite(s2.get_state()[0])), "nwave = (LONG_MAX, LONG_MIN) is accepted")
+
+
+def unaligned(a):
+    """A copy of the float64 array a at an address that is not a multiple
+    of 8 (a view into a byte buffer at offset 1): C must never be handed it."""
+    a = np.asarray(a, dtype=np.float64)
+    buf = bytearray(a.nbytes + 1)
+    u = np.frombuffer(buf, dtype=np.float64, offset=1, count=a.size).reshape(a.shape)
+    u[...] = a
+    assert not u.flags.aligned and u.flags.c_contiguous and u.flags.writeable
+    return u
+
+
+with Test("arrays to C aligned and real, out= checked alike by every method; a Scene where a Scene is wanted") as t:
+    # An unaligned array is copied before C reads it (C's doubles must be
+    # aligned: UBSan reports "load of misaligned address" otherwise), and
+    # an unaligned out= is written through a copy; the results equal
+    # those of aligned arrays to the bit.
+    sc1 = sphstab.Scene(h=1.3, alpha=0.2)
+    sc2 = sphstab.Scene(dim=2, lattice="hexagonal", h=1.3, density="summation", integrator="kdk")
+    th1 = np.linspace(0.1, 3.0, 37)
+    th2 = np.random.default_rng(5).uniform(-3.0, 3.0, (9, 2))
+    for sc, th in ((sc1, th1), (sc2, th2)):
+        u = unaligned(th)
+        d = sc.dim
+        for name in ("growth_rate", "growth_semidiscrete", "growth_factor", "eigenvalues", "amplification"):
+            t.check(np.array_equal(getattr(sc, name)(u), getattr(sc, name)(th)), "%dD %s of unaligned modes" % (d, name))
+        t.check(all(np.array_equal(a, b) for a, b in zip(sc.rs(u), sc.rs(th))), "%dD rs of unaligned modes" % d)
+        one = unaligned(th[1])
+        t.equal(sc.cell(one).rate, sc.cell(th[1]).rate, "%dD cell at an unaligned mode" % d)
+        rho = unaligned(np.linspace(0.9, 1.1, 7))
+        t.check(np.array_equal(sc.growth_rate_materials(one, rho), sc.growth_rate_materials(th[1], rho.copy())),
+                "%dD growth_rate_materials of unaligned inputs" % d)
+        for name in ("growth_rate", "growth_semidiscrete", "growth_factor"):
+            want = getattr(sc, name)(th)
+            o = unaligned(np.full(want.shape, -1.0))
+            t.check(getattr(sc, name)(th, out=o) is o and np.array_equal(o, want), "%dD %s into an unaligned out=" % (d, name))
+            # out= checked the same way by each: the kind, dtype, shape and writability.
+            shape = want.shape
+            t.raises(TypeError, lambda: getattr(sc, name)(th, out=list(want)), "%dD %s: out= a list" % (d, name))
+            t.raises(TypeError, lambda: getattr(sc, name)(th, out=np.matrix(want)), "%dD %s: out= a matrix" % (d, name))
+            t.raises(ValueError, lambda: getattr(sc, name)(th, out=np.empty(shape, np.float32)), "%dD %s: out= float32" % (d, name))
+            t.raises(ValueError, lambda: getattr(sc, name)(th, out=np.empty(shape, ">f8")), "%dD %s: out= big-endian" % (d, name))
+            t.raises(ValueError, lambda: getattr(sc, name)(th, out=np.empty(shape + (1,))), "%dD %s: out= (..., 1)" % (d, name))
+            t.raises(ValueError, lambda: getattr(sc, name)(th, out=np.empty(shape[:-1] + (shape[-1] + 1,))),
+                     "%dD %s: out= one too long" % (d, name))
+            ro = np.empty(shape)
+            ro.flags.writeable = False
+            t.raises(ValueError, lambda: getattr(sc, name)(th, out=ro), "%dD %s: out= read-only" % (d, name))
+        # Complex modes: a TypeError, not their real part with a warning.
+        t.raises(TypeError, lambda: sc.growth_rate(th + 0.5j), "%dD complex theta" % d)
+    # out= the modes themselves: the modes are copied first (C must not read what it writes).
+    th = np.random.default_rng(6).uniform(0.0, 3.0, 40)
+    want = sc1.growth_rate(th)
+    t.check(np.array_equal(sc1.growth_rate(th, out=th), want), "growth_rate(th, out=th)")
+    # The integrator's arrays.
+    with sphstab.Simulation(32, "periodic", h=1.3, density="continuity") as sim:
+        x = np.random.default_rng(7).uniform(-1e-3, 1e-3, 32)
+        sim.set_state(unaligned(x), unaligned(x * 0.5))
+        xi, v = sim.get_state()
+        t.check(np.array_equal(xi, x) and np.array_equal(v, 0.5 * x), "set_state of unaligned arrays")
+        rho = sim.density() * (1 + 1e-4)
+        sim.set_density(unaligned(rho))
+        t.check(np.array_equal(sim.density(), rho), "set_density of an unaligned array")
+        sim.set_field("velocity", unaligned(v * 3))
+        t.check(np.array_equal(sim.get_field("velocity"), v * 3), "set_field of an unaligned array")
+        t.raises(TypeError, lambda: sim.set_state(x + 1j), "a complex state")
+        for bad in (None, "scene", sc2, 3):
+            if bad is not None and bad is sc2:
+                continue  # a 2D scene is a Scene: the library judges it
+            t.raises(TypeError, lambda: sim.set_eigenmode(bad, 1, 1e-10), "set_eigenmode(scene=%r)" % (bad,))
+    with sphstab.Simulation(8, "periodic", dim=2, lattice="square", h=1.3, density="summation") as s2:
+        s2.add_wave([1, 0], 1e-4, e=unaligned([0.6, 0.8]))
+        cw, _ = s2.wave_amplitude([1, 0], e=unaligned([0.6, 0.8]))
+        t.close(cw, 1e-4, 1e-12, "add_wave and wave_amplitude with an unaligned e")
+        t.raises(TypeError, lambda: s2.set_eigenmode_k("scene", [1, 0], 1e-10), "set_eigenmode_k(scene='scene')")
+    a = 3.7e-10 * np.exp(0.0123 * np.arange(200))
+    t.equal(sphstab.fit_growth(unaligned(a), 0.1).rate, sphstab.fit_growth(a, 0.1).rate, "fit_growth of an unaligned series")
+    ra = [1.0, 0.7]
+    for i in range(30):
+        ra.append(1.7 * ra[-1] - 0.9 * ra[-2])
+    t.equal(sphstab.fit_recurrence(unaligned(ra)), sphstab.fit_recurrence(ra), "fit_recurrence of an unaligned series")
+    hdx = np.array([1.2, 1.5])
+    t.check(np.array_equal(sphstab.growth_map(hdx, unaligned(th1)), sphstab.growth_map(hdx, th1)),
+            "growth_map of unaligned modes")
+    sc1.close()
+    sc2.close()
+
+
+with Test("a Python kernel function's exception is re-raised as itself by every call that evaluated the kernel") as t:
+    class Probe(Exception):
+        pass
+
+    class Stop(BaseException):  # not an Exception: re-raised all the same
+        pass
+
+    state = {"armed": None, "calls": 0}
+
+    def f(q):  # the cubic spline, C_1 = 2/3; raises what state["armed"] holds
+        state["calls"] += 1
+        if state["armed"] is not None:
+            raise state["armed"]
+        return 0.25 * (2 - q) ** 3 - (1 - q) ** 3 if q < 1 else 0.25 * (2 - q) ** 3
+
+    for exc in (Probe("at allocation"), Stop("at allocation")):
+        state["armed"] = exc
+        try:
+            sphstab.Kernel.from_function("probe", 2.0, f)
+            got = None
+        except BaseException as e:
+            got = e
+        t.check(got is exc, "from_function: %r raised as itself, got %r" % (exc, got))
+    state["armed"] = None
+    k = sphstab.Kernel.from_function("py-cubic", 2.0, f)
+    th = np.linspace(0.1, 3.0, 20)
+    sc = sphstab.Scene(kernel=k, h=1.3)
+    sc2 = sphstab.Scene(kernel=k, h=1.3, dim=2, density="summation")
+    sc2.set_threads(4)  # its plan's sums in the library's threads
+    sim = sphstab.Simulation(32, "periodic", kernel=k, h=1.3, integrator="kdk", density="continuity")
+    sc_e = sphstab.Scene(kernel=k, h=1.3)
+    sim_lf = sphstab.Simulation(32, "periodic", sc_e.params)  # sc_e's scheme, for set_eigenmode
+    x = np.random.default_rng(9).uniform(-1e-4, 1e-4, 32)
+    calls = [
+        ("Scene()", lambda: sphstab.Scene(kernel=k, h=1.31)),
+        ("Scene.set_params(h)", lambda: sc.set_params(h=1.45)),
+        ("2D Scene.set_params(h) with 4 threads", lambda: sc2.set_params(h=1.45)),
+        ("Scene.set_material", lambda: sc.set_material(1.02, 1.1)),
+        ("Params.check", lambda: sphstab.Params(kernel=k, h=1.3).check()),
+        ("Kernel.eval", lambda: k.eval(0.5, 1.0)),
+        ("Kernel.odd_w2_sum", lambda: k.odd_w2_sum(1.3)),
+        ("Kernel.h_from_dehnen_aly", lambda: k.h_from_dehnen_aly(1.0, 2)),
+        ("Kernel.h_from_support_radius", lambda: k.h_from_support_radius(2.0)),
+        ("Kernel.h_over_dx_limit", lambda: k.h_over_dx_limit()),
+        ("h_over_dx_limit(k)", lambda: sphstab.h_over_dx_limit(k)),
+        ("cell_cost", lambda: sphstab.cell_cost(kernel=k, h=1.3)),
+        ("stable_intervals", lambda: sphstab.stable_intervals("h_over_dx", 1.2, 1.4, kernel=k)),
+        ("growth_map", lambda: sphstab.growth_map([1.3, 1.4], th, kernel=k)),
+        ("strain_map", lambda: sphstab.strain_map([1.3], [0.0], kernel=k)),
+        ("Simulation()", lambda: sphstab.Simulation(32, "periodic", kernel=k, h=1.3)),
+        ("sim.set_state", lambda: sim.set_state(x)),
+        ("sim.step", lambda: sim.step(2)),
+        ("sim.record", lambda: sim.record(2, "displacement", 3)),
+        ("sim.density", lambda: sim.density()),
+        ("sim.restart", lambda: sim.restart()),
+        ("sim.synchronous_velocity", lambda: sim.synchronous_velocity()),
+        ("sim.set_eigenmode", lambda: sim_lf.set_eigenmode(sc_e, 16, 1e-10)),
+    ] + [("Scene.%s" % n, (lambda n=n: getattr(sc, n)(th))) for n in
+         ("growth_rate", "growth_factor", "growth_semidiscrete", "eigenvalues", "amplification", "rs")] + [
+        ("Scene.stability", lambda: sc.stability()), ("Scene.max_growth", lambda: sc.max_growth()),
+        ("Scene.criterion", lambda: sc.criterion()), ("Scene.cell", lambda: sc.cell()),
+        ("2D Scene.stability", lambda: sc2.stability()), ("sim.get_state", lambda: sim.get_state())]
+    evaluated = 0
+    for what, call in calls:
+        exc = Probe(what)
+        before = sc.params
+        state["armed"], state["calls"] = exc, 0
+        try:
+            call()
+            got = None
+        except BaseException as e:
+            got = e
+        state["armed"] = None
+        if state["calls"]:
+            evaluated += 1
+            t.check(got is exc, "%s called f %d times: raises its exception itself, got %r"
+                    % (what, state["calls"], got))
+            t.equal(sc.params, before, "%s: the scene's parameters as they were" % what)
+        else:
+            t.check(got is None, "%s did not call f and succeeds: got %r" % (what, got))
+    # The plans, the kernel's own functions, the simulation's steps and
+    # force passes call f (15 of these calls in this version): the test
+    # is not vacuous.
+    t.check(evaluated >= 15, "%d of the calls evaluated the kernel" % evaluated)
+    # One exception in a whole plan: the library, which sees one NaN among
+    # thousands of values, may accept the plan; set_params then returns
+    # the scene to its previous plan (transactional, as for a refusal).
+    once = {"at": -1, "n": 0}
+
+    def g(q):
+        once["n"] += 1
+        if once["n"] == once["at"]:
+            raise Probe("call %d" % once["n"])
+        return f(q)
+    kg = sphstab.Kernel.from_function("py-cubic-once", 2.0, g)
+    for dim in (1, 2):
+        with sphstab.Scene(kernel=kg, h=1.3, dim=dim, density="summation") as s1:
+            th1 = th if dim == 1 else np.stack([th, th[::-1]], axis=-1)
+            ref, before = s1.growth_rate(th1), s1.params
+            once["n"] = 0
+            s1.set_params(h=1.45)
+            total = once["n"]
+            s1.set_params(h=1.3)
+            for at in (1, 2, total // 3, total // 2, total - 1, total):
+                once["n"], once["at"] = 0, at
+                t.raises(Probe, lambda: s1.set_params(h=1.45), "%dD: f raising at its call %d of %d" % (dim, at, total),
+                         lambda e: str(e) == "call %d" % at)
+                once["at"] = -1
+                t.equal(s1.params, before, "%dD: after the exception at call %d the parameters as they were" % (dim, at))
+                t.check(np.array_equal(s1.growth_rate(th1), ref), "%dD: and the plan as it was (at %d)" % (dim, at))
+    # Afterwards nothing is left over: the same calls, unarmed, succeed,
+    # and the scene refused above computes as a fresh one.
+    for what, call in calls[:3]:
+        call()
+    sc.set_params(h=1.3)
+    with sphstab.Scene(sc.params) as fresh:
+        t.check(np.array_equal(sc.growth_rate(th), fresh.growth_rate(th)), "the scene after the refusals = a fresh one")
+    sim.close()
+    sim_lf.close()
+    sc_e.close()
+    sc.close()
+    sc2.close()
+
+
+with Test("found by python/tests/fuzz_api.py: complex values refused by every call that takes reals; no warning from a broadcast") as t:
+    import warnings
+    cub = sphstab.kernel("cubic")
+    z = np.array([1.3 + 0.5j])
+    with sphstab.Scene(h=1.3) as sc:
+        for what, call in (("Kernel.eval(u)", lambda: cub.eval(z * 0.3, 1.0)), ("Kernel.eval(h)", lambda: cub.eval(0.3, z)),
+                           ("odd_w2_sum", lambda: cub.odd_w2_sum(z)), ("h_from_support_radius", lambda: cub.h_from_support_radius(z)),
+                           ("material_from_stress", lambda: sc.material_from_stress(z * 0.01, 1.0)),
+                           ("strain_map(hdx)", lambda: sphstab.strain_map(z, [0.0])),
+                           ("strain_map(strain)", lambda: sphstab.strain_map([1.3], z * 0.01)),
+                           ("growth_map(hdx)", lambda: sphstab.growth_map(z, [0.5, 1.0]))):
+            with warnings.catch_warnings():
+                warnings.simplefilter("error")  # a ComplexWarning (the imaginary part dropped) fails
+                t.raises(TypeError, call, "%s of a complex value: a TypeError" % what)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            got = sc.growth_rate_materials(1.1, np.linspace(0.9, 1.1, 3), np.ones((2, 3)))
+        t.equal(got.shape, (2, 3), "growth_rate_materials of broadcast shapes (3,) and (2, 3), without a warning")
+        t.check(np.array_equal(got[0], got[1]) and np.array_equal(got[0], sc.growth_rate_materials(1.1, np.linspace(0.9, 1.1, 3), 1.0)),
+                "and the values of the unbroadcast call")
 
 
 with Test("remedies, EOS and integrators through keywords; stable_intervals = the verdicts it brackets") as t:
