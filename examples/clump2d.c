@@ -1,4 +1,4 @@
-/* clump2d.c: a 2D box in tension from a small random perturbation: the fastest lattice mode's measured growth against the analysis, and particle snapshots of the clumping. */
+/* clump2d.c: a 2D box in tension from a small random perturbation: the dominant wave's measured growth against the analysis, the analysis' fastest wave of the box, and particle snapshots of the clumping. */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -17,17 +17,21 @@
  * deterministic pseudo-random number of size 1e-6 dx.  The run:
  *   1. steps until the largest displacement reaches 1e-3 dx (still linear)
  *      and takes the wave (k_a = 2 pi nwave[a] / L_a) with the largest
- *      displacement amplitude: the fastest lattice mode, found by the
- *      simulation itself;
- *   2. reruns from the same start, recording that wave's amplitude each
- *      step, fits ln|amplitude| over the linear phase (sphstab_fit_growth)
- *      and prints it against sphstab_growth_rate_k, the analysis' rate at
- *      that wave (or says the analysis is not available in this version);
+ *      displacement amplitude: the dominant wave, found by the simulation
+ *      itself.  It need not be the fastest: the random start gives each
+ *      wave its own amplitude, and near the top of a flat rate surface a
+ *      slower wave that started larger can still lead after the linear
+ *      phase; so the program also prints the analysis' fastest wave over
+ *      the box's waves (sphstab_growth_rate_k at each) and its rate;
+ *   2. reruns from the same start, recording the dominant wave's amplitude
+ *      each step, fits ln|amplitude| over the linear phase
+ *      (sphstab_fit_growth) and prints it against sphstab_growth_rate_k,
+ *      the analysis' rate at that wave;
  *   3. runs on until a displacement reaches 0.1 dx (the "during"
  *      snapshot), then a quarter of that time more and until some pair is
  *      closer than dx/4 (clumped), and writes OUTDIR/clump2d_{before,during,after}.dat (x y per particle,
- *      wrapped into the box) and OUTDIR/clump2d_growth.dat (time,
- *      amplitude, predicted amplitude).
+ *      wrapped into the box) and OUTDIR/clump2d_growth.dat (time in dx/c,
+ *      amplitude / dx, predicted amplitude / dx).
  */
 
 #ifndef M_PI
@@ -153,13 +157,20 @@ int main(int argc, char **argv)
   sphstab_sim *sim;
   sphstab_scene *sc = NULL;
   size_t count, m, step, nlin = 0, i, done = 0, nmid = 0;
-  double *X, *xi, *a, L[2], rho, best = 0, theta[2], want = (double)NAN, d;
-  long nw[2] = {0, 0}, k0, k1;
+  double *X, *xi, *a, L[2], rho, best = 0, theta[2], want = (double)NAN, d, c, fast = -HUGE_VAL;
+  long nw[2] = {0, 0}, nf[2] = {0, 0}, k0, k1;
   sphstab_growth_fit fit;
   int st, have_pred, rc = 1;
   FILE *g;
   char path[4096];
 
+  if (argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
+    printf("usage: clump2d [OUTDIR]\n"
+           "A 24 x 24 square lattice in 5%% tension from a 1e-6 dx random start: the dominant\n"
+           "wave's measured growth against the analysis, and particle snapshots of the\n"
+           "clumping in OUTDIR (default .): clump2d_{before,during,after,growth}.dat.\n");
+    return finish_output("clump2d");
+  }
   if (argc > 2 || (argc == 2 && argv[1][0] == '-')) {
     fprintf(stderr, "usage: clump2d [OUTDIR]\n");
     return 2;
@@ -217,9 +228,24 @@ int main(int argc, char **argv)
   for (i = 0; i < 2; i++)
     theta[i] = 2 * M_PI * (double)nw[i] * p.dx / L[i];
 
-  /* 2. Its growth, against the analysis. */
+  /* 2. Its growth, against the analysis; and the analysis' fastest wave
+   * of the box (each real wave once, as above). */
   sc = sphstab_scene_alloc(&p, &st);
   have_pred = sc != NULL && sphstab_growth_rate_k(sc, theta, &want) == SPHSTAB_OK;
+  c = sc != NULL ? sphstab_scene_sound_speed(sc) : (double)NAN;
+  for (k0 = 0; have_pred && k0 < N; k0++)
+    for (k1 = -N / 2 + 1; k1 <= N / 2; k1++) {
+      double th[2], r;
+      if (k0 == 0 && k1 <= 0)
+        continue;
+      th[0] = 2 * M_PI * (double)k0 * p.dx / L[0];
+      th[1] = 2 * M_PI * (double)k1 * p.dx / L[1];
+      if (sphstab_growth_rate_k(sc, th, &r) == SPHSTAB_OK && r > fast) {
+        fast = r;
+        nf[0] = k0;
+        nf[1] = k1;
+      }
+    }
   start(xi, m, p.dx);
   sphstab_sim_set_state(sim, xi, NULL);
   if (snapshot(dir, "before", X, xi, count, L) != 0)
@@ -230,7 +256,8 @@ int main(int argc, char **argv)
     fprintf(stderr, "clump2d: %s: %s\n", path, strerror(errno));
     goto fail;
   }
-  fprintf(g, "# time, amplitude of wave (%ld, %ld) / dx, predicted (NaN: the analysis failed)\n", nw[0], nw[1]);
+  fprintf(g, "# time in dx/c (c = %.6g), amplitude of wave (%ld, %ld) / dx, predicted / dx (NaN: the analysis failed)\n",
+          c, nw[0], nw[1]);
   for (step = 0; step < 100000; step++) {
     a[step] = amplitude(sim, nw);
     sphstab_sim_get_state(sim, xi, NULL);
@@ -251,7 +278,7 @@ int main(int argc, char **argv)
   /* The prediction is anchored at the end of the linear phase (step nlin),
    * past the start-up transient of the random start. */
   for (i = 0; i < done && i < 100000; i++)
-    fprintf(g, "%.9g %.9g %.9g\n", (double)i * p.dt, a[i] / p.dx,
+    fprintf(g, "%.9g %.9g %.9g\n", (double)i * p.dt * c / p.dx, a[i] / p.dx,
             have_pred ? a[nlin] / p.dx * exp(want * ((double)i - (double)nlin) * p.dt) : (double)NAN);
   if (close_file(g, path) != 0 || snapshot(dir, "after", X, xi, count, L) != 0)
     goto fail;
@@ -260,16 +287,17 @@ int main(int argc, char **argv)
   st = sphstab_fit_growth(a + nlin / 4, nlin - nlin / 4 + 1, p.dt, &fit);
   printf("clump2d: square lattice %d x %d, cubic h/dx = %g, symmetric form, summation, 5%% tension\n",
          N, N, p.h / p.dx);
-  printf("fastest wave (measured): nwave = (%ld, %ld), theta = (%.4f, %.4f)\n", nw[0], nw[1],
-         theta[0], theta[1]);
+  printf("dominant wave (largest measured amplitude): nwave = (%ld, %ld), theta = (%.4f, %.4f)\n",
+         nw[0], nw[1], theta[0], theta[1]);
   if (st == SPHSTAB_OK)
     printf("measured growth rate: %.6g per unit time (fit over steps %zu..%zu)\n", fit.rate,
            nlin / 4 + fit.first, nlin / 4 + fit.last);
   else
     printf("measured growth rate: fit failed (%s)\n", sphstab_strerror(st));
   if (have_pred)
-    printf("predicted (sphstab_growth_rate_k): %.6g, relative difference %.2g\n", want,
-           st == SPHSTAB_OK ? fabs(fit.rate / want - 1) : (double)NAN);
+    printf("predicted (sphstab_growth_rate_k): %.6g, relative difference %.2g\n"
+           "fastest wave of the box (analysis): nwave = (%ld, %ld), growth rate %.6g per unit time\n",
+           want, st == SPHSTAB_OK ? fabs(fit.rate / want - 1) : (double)NAN, nf[0], nf[1], fast);
   else
     printf("predicted: sphstab_growth_rate_k failed\n");
   printf("0.1 dx reached after %zu steps; clumped (a pair closer than dx/4) after %zu steps, t = %.4g; snapshots in %s\n", nmid, done,

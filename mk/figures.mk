@@ -6,7 +6,7 @@
 # identical files for all of them), so after update-figures git shows only
 # the figures whose data or script changed.  The 2D/3D maps (the atlas above
 # all) make it take a few minutes: docs/guide.md's "Figures" has the time.
-.PHONY: figures update-figures
+.PHONY: figures update-figures figure-clump2d
 FIG_OUT := $(B)/figures/png
 
 $(B)/tools/%: tools/%.c $(STATIC)
@@ -23,6 +23,11 @@ figures: $(B)/tools/figdata $(B)/tools/kick $(B)/tools/dehnen_aly $(EXAMPLE_BIN)
 
 update-figures: figures
 	cp $(FIG_OUT)/*.png docs/figures/
+
+# One figure's pair without the other 24: examples/clump2d's particles and
+# growth (seconds; make figures takes minutes).
+figure-clump2d: $(B)/examples/clump2d
+	@sh mk/figures_sim.sh $(B) $(FIG_OUT)
 
 # tests/test_docs.sh runs the tools behind the documentation's statements;
 # tests/test_write_errors.sh runs every tool (dehnen_aly's rule is in

@@ -14,16 +14,7 @@ K=$B/tools/kick
 GP=docs/gp
 mkdir -p "$D" "$OUT"
 
-if ! command -v gnuplot > /dev/null 2>&1; then
-  if [ "$(id -u)" = 0 ] && command -v apt-get > /dev/null 2>&1; then
-    echo "figures: installing gnuplot-nox" >&2
-    DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends gnuplot-nox >&2 ||
-      { apt-get update >&2 && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends gnuplot-nox >&2; }
-  else
-    echo "figures: gnuplot is missing; run as root: apt-get install gnuplot-nox" >&2
-    exit 1
-  fi
-fi
+sh mk/need_gnuplot.sh
 
 plot() { # script output [gnuplot assignments]
   script=$1 png=$2

@@ -1,16 +1,13 @@
 #!/bin/sh
 # figures_sim.sh: the integrator's 2D figures: examples/clump2d's particle snapshots and its measured against predicted growth.
-# Usage: sh mk/figures_sim.sh BUILD_DIR OUT_DIR   (the lead wires it into `make figures`;
-# it needs $BUILD_DIR/examples/clump2d built and gnuplot, as mk/figures.sh does)
+# Usage: sh mk/figures_sim.sh BUILD_DIR OUT_DIR   (from mk/figures.sh, and alone by
+# `make figure-clump2d`; it needs $BUILD_DIR/examples/clump2d built, and gnuplot: mk/need_gnuplot.sh)
 set -eu
 B=$1
 OUT=$2
 D=$B/figures/sim
 mkdir -p "$D" "$OUT"
-if ! command -v gnuplot > /dev/null 2>&1; then
-  echo "figures_sim: gnuplot is missing (mk/figures.sh installs gnuplot-nox)" >&2
-  exit 1
-fi
+sh mk/need_gnuplot.sh
 "$B/examples/clump2d" "$D" > "$D/clump2d.txt"
 cat "$D/clump2d.txt"
 gnuplot -e "out='$OUT/clump2d_particles.png'; dir='$D'" docs/gp/clump.gp

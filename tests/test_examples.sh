@@ -49,7 +49,7 @@ else
 fi
 
 # clump2d (24 x 24 square, 5% tension, from a 1e-6 dx random start; 0.3 s):
-# the measured growth of the fastest wave within 1e-2 of sphstab_growth_rate_k
+# the measured growth of the dominant wave within 1e-2 of sphstab_growth_rate_k
 # there.  Not 1e-6 as for growth_check: the start is random, not an
 # eigenmode, so the fitted amplitude of that wave still carries its other
 # (decaying and oscillating) eigenmodes and, near the maximum of a flat
@@ -61,6 +61,13 @@ fi
 # snapshot clumped as printed (a pair closer than dx/4 = 0.25, minimum
 # image, O(N^2) in awk) while "before" is the lattice (every pair >= dx to
 # the 1e-6 dx start: 0.99999); growth.dat one row per step taken.
+# clump2d --help: the usage on stdout, exit 0, nothing on stderr.
+if "$B/examples/clump2d" --help > "$tmp/ch.out" 2> "$tmp/ch.err" && grep -q '^usage: clump2d' "$tmp/ch.out" &&
+   [ ! -s "$tmp/ch.err" ]; then
+  echo "PASS: clump2d --help prints its usage on stdout and exits 0"
+else
+  echo "FAIL: clump2d --help: exit, stdout or stderr wrong"
+fi
 mkdir -p "$tmp/clump"
 if "$B/examples/clump2d" "$tmp/clump" > "$tmp/clump.txt" 2>&1; then
   rel=$(awk '/relative difference/ { print $NF }' "$tmp/clump.txt")

@@ -20,8 +20,8 @@ set multiplot layout 1,3 margins 0.04, 0.91, 0.08, 0.82 spacing 0.045 title "A s
 set title 'start: the lattice, displacements 10^{-6} dx'
 unset colorbox
 plot dir.'/clump2d_before.dat' using 1:2 with points pt 7 ps 0.55 lc rgb '#1b9e77'
-# The fastest lattice modes grow out of the noise: their pattern, drawn 8 times larger.
-set title 'the fastest modes have grown to 0.1 dx: displacements x 8'
+# The unstable modes grow out of the noise: their pattern, drawn 8 times larger.
+set title 'the unstable modes have grown to 0.1 dx: displacements x 8'
 plot dir.'/clump2d_during.dat' using (sx($0)):(sy($0)):(8 * wrap($1 - sx($0))):(8 * wrap($2 - sy($0))) \
        with vectors head size 0.3,20 filled lw 1.5 lc rgb '#7570b3', \
      '' using 1:2 with points pt 7 ps 0.35 lc rgb '#444444'
