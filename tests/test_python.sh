@@ -125,4 +125,14 @@ args 2 "it takes at most" "$top/$B/bench/bench_pymap" a b
 args 2 "usage: bench_pymap.py" py "$top/bench/bench_pymap.py" --help=x
 args 2 "usage: plots.py" py "$top/python/examples/plots.py" --bogus
 [ $ok = 1 ] && echo "PASS: bench_pymap and bench_pymap.py, plots.py: --help, unknown options and missing or extra arguments refused, no file written"
+
+# 5. Without numpy, importing the package names what to install and which
+#    Python (numpy is hidden from Debian's interpreter by a None entry in
+#    sys.modules, which makes its import fail as a missing module would).
+msg=$(py -c "import sys; sys.modules['numpy'] = None; import sphstab" 2>&1)
+case "$msg" in
+*"sphstab needs numpy"*"apt-get install python3-numpy"*"/usr/bin/python3"*)
+  echo "PASS: python: without numpy, import sphstab says to install python3-numpy and use /usr/bin/python3" ;;
+*) echo "FAIL: python: without numpy, import sphstab said: $(echo "$msg" | tail -1)" ;;
+esac
 exit 0

@@ -93,6 +93,34 @@ else
   fail "clump2d${bad}"
 fi
 
+# python/examples/plots.py (Debian's /usr/bin/python3 with numpy and
+# matplotlib, as tests/test_python.sh runs it): stdout on /dev/full, and
+# its first figure written through a link to /dev/full.
+PY=${PYTHON:-/usr/bin/python3}
+bad=""
+mkdir "$tmp/py" "$tmp/pyf"
+ln -s /dev/full "$tmp/pyf/map.png"
+export PYTHONPATH="$(pwd)/python" PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY="$(pwd)/$B/libsphstab.so.1"
+if readelf -d "$B/libsphstab.so.1" 2>/dev/null | grep -q 'libasan'; then
+  LD_PRELOAD="$(${CC:-cc} -print-file-name=libasan.so) $(${CC:-cc} -print-file-name=libubsan.so)"
+  ASAN_OPTIONS=detect_leaks=0
+  export LD_PRELOAD ASAN_OPTIONS
+fi
+"$PY" python/examples/plots.py "$tmp/py" > /dev/full 2> "$tmp/err"
+rc=$?
+[ $rc -eq 1 ] && grep -q "^plots.py: standard output: write error" "$tmp/err" && ! grep -q Traceback "$tmp/err" ||
+  bad="$bad; stdout on /dev/full: exit $rc, '$(head -c 300 "$tmp/err")'"
+"$PY" python/examples/plots.py "$tmp/pyf" > /dev/null 2> "$tmp/err"
+rc=$?
+[ $rc -eq 1 ] && grep -q "map.png: write error" "$tmp/err" && ! grep -q Traceback "$tmp/err" ||
+  bad="$bad; map.png on /dev/full: exit $rc, '$(head -c 300 "$tmp/err")'"
+unset LD_PRELOAD ASAN_OPTIONS
+if [ -z "$bad" ]; then
+  pass "python/examples/plots.py: stdout and a figure on /dev/full exit 1 with one line naming what failed, no traceback"
+else
+  fail "python/examples/plots.py${bad}"
+fi
+
 # Every program of examples/ and tools/ is covered here (stability_map in
 # tests/test_map_cli.sh), so that a new one cannot skip the check.
 missing=""

@@ -43,7 +43,7 @@ def stability_map(path):
     ax.set_ylabel("strain 1 - rho0/rho (< 0: tension)")
     ax.set_title("cubic kernel, paper form, neighbour density, c dt/h = 0.1")
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    save(fig, path)
     plt.close(fig)
     return m
 
@@ -70,9 +70,17 @@ def growth(path):
     ax.set_title("periodic chain of %d, h/dx %g, strain %g" % (n, hdx, strain))
     ax.legend()
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    save(fig, path)
     plt.close(fig)
     return rate, fit.rate
+
+
+def save(fig, path):
+    """fig as a PNG at path; a failed write names the file."""
+    try:
+        fig.savefig(path, dpi=100)
+    except OSError as e:
+        raise OSError(e.errno, e.strerror, path) from e
 
 
 def main(argv):
@@ -93,5 +101,26 @@ def main(argv):
     return 0
 
 
+def run(argv):
+    """main, with every write checked as the C programs check theirs
+    (examples/finish.h): a failed write of a figure or of standard output
+    (a full disk, /dev/full, a closed pipe) is one line on stderr naming
+    it and exit status 1, not a traceback."""
+    try:
+        status = main(argv)
+        sys.stdout.flush()
+    except OSError as e:
+        where = e.filename if getattr(e, "filename", None) else "standard output"
+        try:
+            sys.stderr.write("plots.py: %s: write error: %s\n" % (where, e.strerror or e))
+        except OSError:
+            pass
+        # Nothing more can be written to stdout: point it at /dev/null so
+        # that the interpreter's own flush at exit does not fail again.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
+    return status
+
+
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(run(sys.argv))

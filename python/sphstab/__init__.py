@@ -17,6 +17,14 @@ NotSupportedError, NoConvergenceError, BlowupError), with .status, .message
 and, for a bad parameter, .field and .reason.  docs/python.md maps every C
 name to its Python form.
 """
+import sys as _sys
+
+try:
+    import numpy as _numpy  # noqa: F401  (the binding's arrays; say what to do when it is missing)
+except ImportError as _e:
+    raise ImportError("sphstab needs numpy, which this Python (%s) cannot import (%s). On Debian: apt-get "
+                      "install python3-numpy, and run Debian's /usr/bin/python3" % (_sys.executable, _e)) from _e
+
 from . import _lib
 from ._enums import (Axis, Boundary, CellVerdict, Density, Eos, Field, Form, Integrator, Lattice, Record,
                     Verdict, Viscosity)

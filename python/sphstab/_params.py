@@ -3,7 +3,7 @@ from ctypes import byref, c_char_p
 
 from . import _args, _lib, _enums as enums
 from . import _kernel
-from ._errors import error
+from ._errors import InvalidError, error
 
 _c = _lib.c
 
@@ -40,6 +40,43 @@ def convert(name, value):
         raise TypeError("sphstab: %s must be a number, not %r" % (name, value)) from None
 
 
+# Fields that only some settings read: a value other than the default,
+# given while the setting ignores it, is a mistake the library cannot see
+# (it ignores the field), so it is refused here as stability_map refuses
+# the option: InvalidError naming the field.  A default value passes (so
+# that Params(**p.as_dict()) works whatever p holds).
+_DEFAULTS = {}
+
+
+def _default(name):
+    if not _DEFAULTS:
+        cp = _lib.CParams()
+        _c.sphstab_params_init(byref(cp))
+        _DEFAULTS.update({n: getattr(cp, n) for n in ("gamma", "as_n", "as_dp", "as_frozen")})
+    return _DEFAULTS[name]
+
+
+def _refuse_ignored(p, given):
+    as_on = p.as_epsilon > 0.0 or p.as_epsilon_c > 0.0
+    for name in given:
+        if name == "gamma" and p.eos == enums.Eos.LINEAR and p.gamma != _default("gamma"):
+            why = "applies only to the Tait and polytropic equations of state (eos='tait' or 'polytrope')"
+        elif name in ("as_n", "as_dp", "as_frozen") and not as_on and getattr(p, name) != _default(name):
+            why = "applies only with artificial stress (as_epsilon or as_epsilon_c > 0)"
+        else:
+            continue
+        raise InvalidError(_lib.CONSTANTS["SPHSTAB_EINVAL"], field=name, reason=why)
+
+
+def refuse_ignored_changes(cp, changes):
+    """The same rule for changes (name, converted value) to the C struct cp
+    (Scene.set_params' in-place path), before any is applied."""
+    view = {n: getattr(cp, n) for n in ("eos", "gamma", "as_epsilon", "as_epsilon_c", "as_n", "as_dp",
+                                        "as_frozen")}
+    view.update((n, v) for n, v in changes if n in view)
+    _refuse_ignored(type("view", (), view), [n for n, _ in changes])
+
+
 class Params:
     """The parameters of a scene or simulation (sphstab_params).
 
@@ -63,6 +100,7 @@ class Params:
     def update(self, **kw):
         for name, value in kw.items():
             setattr(self, name, value)
+        _refuse_ignored(self, kw)
         return self
 
     def __setattr__(self, name, value):

@@ -155,6 +155,7 @@ class Scene:
                 if name == "kernel":
                     kern, v = v, (None if v is None else v._ptr)
                 changes.append((name, v))
+            _params.refuse_ignored_changes(self._cp, changes)
 
         refused = []  # the parameters the library refused, for the exception
         w = watch(self._kernel, kern)

@@ -521,10 +521,12 @@ with Test("integer fields and enum values: a value beyond a C int is refused nam
                      names(field))
             t.raises(sphstab.InvalidError, lambda: sphstab.Scene(**{field: bad}), "Scene(%s=%d)" % (field, bad),
                      names(field))
-        t.equal(int(getattr(sphstab.Params(**{field: np.int32(good)}), field)), good, "%s = a numpy int" % field)
+        extra = {"as_epsilon": 0.3} if field == "as_frozen" else {}  # as_frozen applies only with it
+        t.equal(int(getattr(sphstab.Params(**{field: np.int32(good)}, **extra), field)), good,
+                "%s = a numpy int" % field)
     t.raises(TypeError, lambda: sphstab.Params(dim=True), "dim = True: a bool is not a dimension")
     t.raises(TypeError, lambda: sphstab.Params(dim=2.0), "dim = 2.0: a float, even integral")
-    t.equal(sphstab.Params(as_frozen=True).as_frozen, 1, "as_frozen, a flag, takes a bool")
+    t.equal(sphstab.Params(as_frozen=True, as_epsilon=0.3).as_frozen, 1, "as_frozen, a flag, takes a bool")
     with sphstab.Scene(h=1.3) as sc:
         before = sc.params
         t.raises(sphstab.InvalidError, lambda: sc.set_params(dim=W + 2, density="summation"), "set_params(dim=2^32 + 2)",
@@ -1115,6 +1117,29 @@ with Test("an unknown enum name: InvalidError (a ValueError) naming the paramete
     t.raises(sphstab.InvalidError, lambda: sphstab.Scene(kernel="nope"), "an unknown kernel (the model)",
              names("kernel", "nope"))
     t.equal(sphstab.Integrator.parse("KDK"), sphstab.Integrator.KDK, "a known name still parses")
+    sc.close()
+
+
+with Test("a field the setting ignores, given with a value of its own, is refused naming it, as stability_map refuses the option") as t:
+    def ignored(field):
+        return lambda e: e.field == field and "applies only" in e.reason
+
+    t.raises(sphstab.InvalidError, lambda: sphstab.Scene(gamma=5), "gamma with the linear EOS", ignored("gamma"))
+    t.raises(sphstab.InvalidError, lambda: sphstab.Params(as_n=3), "as_n without artificial stress",
+             ignored("as_n"))
+    t.raises(sphstab.InvalidError, lambda: sphstab.Params(as_dp=0.9), "as_dp without artificial stress",
+             ignored("as_dp"))
+    t.raises(sphstab.InvalidError, lambda: sphstab.Params(as_frozen=True), "as_frozen without artificial stress",
+             ignored("as_frozen"))
+    sc = sphstab.Scene(eos="tait", gamma=5, h=1.3)
+    before = sc.params
+    t.raises(sphstab.InvalidError, lambda: sc.set_params(eos="linear", gamma=6), "set_params: gamma with linear",
+             ignored("gamma"))
+    t.equal(sc.params, before, "the refused set_params changes nothing")
+    t.equal(sphstab.Params(as_epsilon=0.3, as_n=3, as_dp=0.9, as_frozen=1).as_n, 3.0, "with artificial stress: taken")
+    t.equal(sphstab.Params(eos="polytrope", gamma=1.4).gamma, 1.4, "gamma with the polytrope: taken")
+    t.equal(sphstab.Params(gamma=7, as_n=4).gamma, 7.0, "the default values pass")
+    t.equal(sphstab.Params(**sphstab.Params(h=1.3).as_dict()).h, 1.3, "Params(**p.as_dict())")
     sc.close()
 
 
