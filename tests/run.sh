@@ -1,6 +1,8 @@
 #!/bin/sh
 # run.sh: run test programs, count their PASS and FAIL lines, end with "N passed, N failed".
 # Usage: tests/run.sh [-w WRAPPER] program...   (WRAPPER e.g. "valgrind -q --error-exitcode=99")
+# A program is a path, or a path and its options as one word
+# ("build/tests/test_nd_jacobian --full": make check-full's tiers).
 # Inside a git work tree it also fails when the run leaves a file that git
 # neither tracks nor ignores (a test writing into the source tree): the
 # untracked files before and after are compared, so a developer's own
@@ -27,9 +29,10 @@ worker() {
   for t in "$@"; do
     i=$((i + 1))
     mkdir "$work/claim.$i" 2>/dev/null || continue
-    case "$t" in
-    *.sh) sh "$t" > "$work/log.$i" 2>&1 ;;
-    *) $wrap "$t" > "$work/log.$i" 2>&1 ;;
+    # $t unquoted: a path and its options split into words.
+    case "${t%% *}" in
+    *.sh) sh $t > "$work/log.$i" 2>&1 ;;
+    *) $wrap $t > "$work/log.$i" 2>&1 ;;
     esac
     echo $? > "$work/rc.$i.tmp" && mv "$work/rc.$i.tmp" "$work/rc.$i"
   done
