@@ -8,7 +8,7 @@ ND_TEST_BIN := $(B)/tests/test_nd_analysis $(B)/tests/test_nd_dehnen_aly
 .PHONY: test-nd dehnen-aly nd-reference
 
 # The tests of the generic path include the oracle and the harnesses.
-$(B)/tests/test_nd_%: tests/test_nd_%.c tests/oracle_nd.h tests/nd_harness.h tests/nd_cases.h $(STATIC)
+$(B)/tests/test_nd_%: tests/test_nd_%.c tests/oracle_nd.h tests/jacobian.h tests/cases.h $(STATIC)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(STATIC) $(LIBS)
 

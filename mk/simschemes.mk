@@ -20,7 +20,7 @@ SCH_PROGS := $(B)/tests/test_scheme_jacobian $(B)/tests/test_scheme_growth $(B)/
 
 # The generic rule of tests/% builds them; the harness headers are prerequisites here so that a
 # first build (before the compiler's .d files exist) sees them too.
-$(SCH_PROGS): tests/scheme_harness.h tests/nd_harness.h tests/nd_cases.h
+$(SCH_PROGS): tests/jacobian.h tests/cases.h
 
 test-simschemes: $(SCH_PROGS)
 	@$(B)/tests/test_scheme_jacobian --stratified && $(B)/tests/test_scheme_growth --full && \

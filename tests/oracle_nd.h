@@ -922,46 +922,4 @@ static inline long double ond_omega2(const ond_scene *o, const long double *thet
   return ns > 0 ? sqrtl(res / ns) : 0;
 }
 
-/* ------------------------------------------------------------------------ */
-/* Helpers shared by the ND tests                                           */
-
-/* A deterministic generator (64-bit LCG, Knuth's constants): uniform in
- * [0, 1). */
-static inline double ond_uniform(unsigned long long *state)
-{
-  *state = *state * 6364136223846793005ULL + 1442695040888963407ULL;
-  return (double)(*state >> 11) * (1.0 / 9007199254740992.0);
-}
-
-/* A scene with high-entropy numbers on lattice l of dimension dim: dx
- * 0.731, mass 1.37, K 2.385, epsilon 0.01, dt 0.05, h = h_over_dx dx, and
- * rho0 chosen so that the strain 1 - rho0/rho is `strain` at the
- * oracle's uniform density (negative: tension). */
-static inline sphstab_params ond_params(int dim, sphstab_lattice l, const sphstab_kernel *k,
-                                        double h_over_dx, double strain, double alpha,
-                                        sphstab_form f, sphstab_density d)
-{
-  sphstab_params p;
-  ond_scene o;
-  sphstab_params_init(&p);
-  p.dim = dim;
-  p.lattice = l;
-  p.kernel = k;
-  p.dx = 0.731;
-  p.h = h_over_dx * p.dx;
-  p.mass = 1.37;
-  p.bulk_modulus = 2.385;
-  p.rho0 = 1.0;
-  p.alpha = alpha;
-  p.epsilon = 0.01;
-  p.dt = 0.05;
-  p.form = f;
-  p.density = d;
-  if (ond_init(&o, &p, OND_NLAT)) {
-    p.rho0 = (double)(o.rho * (1 - (long double)strain));
-    ond_free(&o);
-  }
-  return p;
-}
-
 #endif

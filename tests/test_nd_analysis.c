@@ -3,6 +3,7 @@
 #include <lapacke.h>
 #include <stdlib.h>
 
+#include "cases.h"
 #include "check.h"
 #include "oracle_nd.h"
 #include "sphstab.h"
@@ -138,9 +139,9 @@ static void test_rs_oracle(void)
       for (f = 0; f < 4; f++)
         for (d = 1; d < 3; d++)
           for (is = 0; is < 2; is++) {
-            double hod = 0.9 + 1.3 * ond_uniform(&seed);
-            sphstab_params p = ond_params(lat_dim[il], lats[il], sphstab_kernel_get((size_t)ik), hod,
-                                          strains[is], 0.37, forms[f], (sphstab_density)d);
+            double hod = 0.9 + 1.3 * tc_random(&seed);
+            sphstab_params p = tc_params(lat_dim[il], lats[il], sphstab_kernel_get((size_t)ik), hod,
+                                         strains[is], 0.37, forms[f], (sphstab_density)d);
             sphstab_scene *sc = scene(&p);
             ond_scene o;
             char ctx[160];
@@ -164,7 +165,7 @@ static void test_rs_oracle(void)
               long double thl[3], R[9], S[9];
               int a;
               for (a = 0; a < lat_dim[il]; a++) {
-                th[a] = 8.0 * ond_uniform(&seed) - 4.0;
+                th[a] = 8.0 * tc_random(&seed) - 4.0;
                 thl[a] = (long double)th[a];
               }
               {
@@ -189,9 +190,9 @@ static void test_rs_oracle(void)
   test_begin("S and R = oracle with neighbours exactly on the support edge (h = dx = 1: quadratic, Gaussian)");
   for (il = 0; il < NLAT; il++)
     for (ik = 6; ik < 8; ik++) {
-      sphstab_params p = ond_params(lat_dim[il], lats[il], sphstab_kernel_get((size_t)ik), 1.0,
-                                    -0.043, 0.37, SPHSTAB_FORM_SYMMETRIC,
-                                    SPHSTAB_DENSITY_SUMMATION);
+      sphstab_params p = tc_params(lat_dim[il], lats[il], sphstab_kernel_get((size_t)ik), 1.0,
+                                   -0.043, 0.37, SPHSTAB_FORM_SYMMETRIC,
+                                   SPHSTAB_DENSITY_SUMMATION);
       sphstab_scene *sc;
       ond_scene o;
       p.dx = p.h = 1.0; /* kappa h/dx = 2 or 3 exactly: edge neighbours at integer distances */
@@ -230,8 +231,8 @@ static void test_rs_oracle(void)
 
   test_begin("2D/3D: NEIGHBOUR density is ENOTSUP; the scalar-theta forms are ENOTSUP");
   for (il = 0; il < NLAT; il++) {
-    sphstab_params p = ond_params(lat_dim[il], lats[il], NULL, 1.3, -0.01, 0.0,
-                                  SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_NEIGHBOUR);
+    sphstab_params p = tc_params(lat_dim[il], lats[il], NULL, 1.3, -0.01, 0.0,
+                                 SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_NEIGHBOUR);
     int st;
     sphstab_scene *sc = sphstab_scene_alloc(&p, &st);
     double r, s, a[9], re[3], im[3], g;
@@ -263,9 +264,9 @@ static void test_rs_structure(void)
     for (ik = 0; ik < NKERN; ik += 3)
       for (f = 0; f < 4; f++) {
         int dim = lat_dim[il], rep;
-        sphstab_params p = ond_params(dim, lats[il], sphstab_kernel_get((size_t)ik),
-                                      1.05 + ond_uniform(&seed), -0.021, 0.41, forms[f],
-                                      SPHSTAB_DENSITY_SUMMATION);
+        sphstab_params p = tc_params(dim, lats[il], sphstab_kernel_get((size_t)ik),
+                                     1.05 + tc_random(&seed), -0.021, 0.41, forms[f],
+                                     SPHSTAB_DENSITY_SUMMATION);
         sphstab_scene *sc = scene(&p);
         ond_scene o;
         long double b[3][3], g[OND_MAXG][3][3];
@@ -282,7 +283,7 @@ static void test_rs_structure(void)
           double th[3], t2[3], r[9], s[9], r2[9], s2[9], ns, nr;
           int a, c, e, ig;
           for (a = 0; a < dim; a++)
-            th[a] = 6.4 * ond_uniform(&seed) - 3.2;
+            th[a] = 6.4 * tc_random(&seed) - 3.2;
           if (sphstab_rs_k(sc, th, r, s) != SPHSTAB_OK) {
             check_true(0, "rs_k %s", o.L->name);
             continue;
@@ -362,8 +363,8 @@ static void test_continuum(void)
   for (il = 0; il < NLAT; il++)
     for (f = 0; f < 4; f++) {
       int dim = lat_dim[il], a;
-      sphstab_params p = ond_params(dim, lats[il], sphstab_kernel_find("quintic"), 2.0, -0.05, 0.0,
-                                    forms[f], SPHSTAB_DENSITY_SUMMATION);
+      sphstab_params p = tc_params(dim, lats[il], sphstab_kernel_find("quintic"), 2.0, -0.05, 0.0,
+                                   forms[f], SPHSTAB_DENSITY_SUMMATION);
       sphstab_scene *sc = scene(&p);
       ond_scene o;
       double th[3] = {0.6123e-3, 0.5234e-3, 0.3456e-3}, r[9], s[9], ev[3], k2 = 0, c, ratio;
@@ -498,9 +499,9 @@ static void test_eigenvalues(void)
         double dirs[4][3];
         nd = symmetry_dirs(il, dirs);
         for (alpha = 0; alpha < 2; alpha++) {
-          sphstab_params p = ond_params(dim, lats[il], sphstab_kernel_get((size_t)ik),
-                                        1.1 + 0.8 * ond_uniform(&seed), alpha ? 0.033 : -0.033,
-                                        alpha ? 0.6 : 0.0, forms[f], SPHSTAB_DENSITY_SUMMATION);
+          sphstab_params p = tc_params(dim, lats[il], sphstab_kernel_get((size_t)ik),
+                                       1.1 + 0.8 * tc_random(&seed), alpha ? 0.033 : -0.033,
+                                       alpha ? 0.6 : 0.0, forms[f], SPHSTAB_DENSITY_SUMMATION);
           sphstab_scene *sc = scene(&p);
           ond_scene o;
           if (sc == NULL)
@@ -516,9 +517,9 @@ static void test_eigenvalues(void)
             int c, ns = 0, on;
             if (alpha == 0) { /* R = 0: any k commutes */
               for (c = 0; c < dim; c++)
-                th[c] = 6.0 * ond_uniform(&seed) - 3.0;
+                th[c] = 6.0 * tc_random(&seed) - 3.0;
             } else { /* a symmetry line */
-              double kk = 0.2 + 2.8 * ond_uniform(&seed);
+              double kk = 0.2 + 2.8 * tc_random(&seed);
               for (c = 0; c < dim; c++)
                 th[c] = kk * dirs[rep % nd][c];
             }
@@ -574,7 +575,7 @@ static void test_eigenvalues(void)
             pc.density = SPHSTAB_DENSITY_CONTINUITY;
             scc = scene(&pc);
             for (c = 0; c < dim; c++)
-              th[c] = 5.0 * ond_uniform(&seed) - 2.5;
+              th[c] = 5.0 * tc_random(&seed) - 2.5;
             if (scc && sphstab_eigenvalues_k(sc, th, re, im, &n1) == SPHSTAB_OK &&
                 sphstab_eigenvalues_k(scc, th, rc, ic, &n2) == SPHSTAB_OK) {
               check_int((int)n2, (int)n1 + 1, "continuity order");
@@ -686,9 +687,9 @@ static void test_dt_max(void)
              "1e-5, 1e-8), the oracle |lambda| > 1 there; every lattice");
   for (i = 0; i < sizeof dt_cases / sizeof dt_cases[0]; i++) {
     int dim = dt_cases[i].l == SPHSTAB_LATTICE_SQUARE || dt_cases[i].l == SPHSTAB_LATTICE_HEXAGONAL ? 2 : 3;
-    sphstab_params p = ond_params(dim, dt_cases[i].l, sphstab_kernel_find(dt_cases[i].kernel),
-                                  dt_cases[i].hod, dt_cases[i].strain, dt_cases[i].alpha, dt_cases[i].f,
-                                  SPHSTAB_DENSITY_SUMMATION);
+    sphstab_params p = tc_params(dim, dt_cases[i].l, sphstab_kernel_find(dt_cases[i].kernel),
+                                 dt_cases[i].hod, dt_cases[i].strain, dt_cases[i].alpha, dt_cases[i].f,
+                                 SPHSTAB_DENSITY_SUMMATION);
     sphstab_scene *sc = scene(&p);
     ond_scene o;
     sphstab_verdict v;
@@ -792,8 +793,8 @@ static void test_oracle_scenes(void)
     size_t ndt = sizeof dt_cases / sizeof dt_cases[0];
     const nd_case *cs = i < ndt ? &dt_cases[i] : &growth_cases[i - ndt];
     int dim = cs->l == SPHSTAB_LATTICE_SQUARE || cs->l == SPHSTAB_LATTICE_HEXAGONAL ? 2 : 3;
-    sphstab_params p = ond_params(dim, cs->l, sphstab_kernel_find(cs->kernel), cs->hod, cs->strain,
-                                  cs->alpha, cs->f, SPHSTAB_DENSITY_SUMMATION);
+    sphstab_params p = tc_params(dim, cs->l, sphstab_kernel_find(cs->kernel), cs->hod, cs->strain,
+                                 cs->alpha, cs->f, SPHSTAB_DENSITY_SUMMATION);
     ond_scene o;
     int n = dim == 2 ? 48 : 14, tot = dim == 2 ? n * n : n * n * n, c;
     long double smax = -HUGE_VALL, dtmin = HUGE_VALL, scale, rmax = 0;
@@ -845,9 +846,9 @@ static void test_max_growth(void)
   test_begin("sphstab_max_growth_k >= the best of a dense oracle zone scan, and = the oracle at its mode");
   for (i = 0; i < sizeof growth_cases / sizeof growth_cases[0]; i++) {
     int dim = growth_cases[i].l == SPHSTAB_LATTICE_SQUARE || growth_cases[i].l == SPHSTAB_LATTICE_HEXAGONAL ? 2 : 3;
-    sphstab_params p = ond_params(dim, growth_cases[i].l, sphstab_kernel_find(growth_cases[i].kernel),
-                                  growth_cases[i].hod, growth_cases[i].strain, growth_cases[i].alpha, growth_cases[i].f,
-                                  SPHSTAB_DENSITY_SUMMATION);
+    sphstab_params p = tc_params(dim, growth_cases[i].l, sphstab_kernel_find(growth_cases[i].kernel),
+                                 growth_cases[i].hod, growth_cases[i].strain, growth_cases[i].alpha, growth_cases[i].f,
+                                 SPHSTAB_DENSITY_SUMMATION);
     sphstab_scene *sc = scene(&p);
     ond_scene o;
     double th[3], rate;
@@ -896,9 +897,9 @@ static void test_criterion(void)
     for (ik = 0; ik < NKERN; ik++)
       for (f = 0; f < 4; f++)
         for (is = 0; is < 2; is++) {
-          sphstab_params p = ond_params(lat_dim[il], lats[il], sphstab_kernel_get((size_t)ik),
-                                        1.05 + 0.37 * ik / 7.0 + 0.1 * f, is ? 0.04 : -0.04, 0.0,
-                                        forms[f], SPHSTAB_DENSITY_SUMMATION);
+          sphstab_params p = tc_params(lat_dim[il], lats[il], sphstab_kernel_get((size_t)ik),
+                                       1.05 + 0.37 * ik / 7.0 + 0.1 * f, is ? 0.04 : -0.04, 0.0,
+                                       forms[f], SPHSTAB_DENSITY_SUMMATION);
           sphstab_scene *sc = scene(&p);
           ond_scene o;
           double crit;
@@ -935,8 +936,8 @@ static void test_findings(void)
 {
   test_begin("section 8 item 3: cubic h/dx 1.6, eta -0.005, sym: marginal in 1D, unstable in 2D/3D, D_xx(pi, 0)");
   {
-    sphstab_params p = ond_params(1, SPHSTAB_LATTICE_CHAIN, NULL, 1.6, -0.005, 0.0,
-                                  SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+    sphstab_params p = tc_params(1, SPHSTAB_LATTICE_CHAIN, NULL, 1.6, -0.005, 0.0,
+                                 SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
     sphstab_scene *sc = scene(&p);
     sphstab_verdict v;
     size_t i;
@@ -952,8 +953,8 @@ static void test_findings(void)
     }
     for (i = 0; i < NLAT; i++) {
       ond_scene o;
-      p = ond_params(lat_dim[i], lats[i], NULL, 1.6, -0.005, 0.0, SPHSTAB_FORM_SYMMETRIC,
-                     SPHSTAB_DENSITY_SUMMATION);
+      p = tc_params(lat_dim[i], lats[i], NULL, 1.6, -0.005, 0.0, SPHSTAB_FORM_SYMMETRIC,
+                    SPHSTAB_DENSITY_SUMMATION);
       sc = scene(&p);
       if (sc == NULL)
         continue;
@@ -978,16 +979,16 @@ static void test_findings(void)
       sphstab_scene_free(sc);
     }
     /* quartic at h/dx 2.2: stable in 1D, unstable on hex */
-    p = ond_params(1, SPHSTAB_LATTICE_CHAIN, sphstab_kernel_find("quartic"), 2.2, -0.005, 0.0,
-                   SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+    p = tc_params(1, SPHSTAB_LATTICE_CHAIN, sphstab_kernel_find("quartic"), 2.2, -0.005, 0.0,
+                  SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
     sc = scene(&p);
     if (sc) {
       sphstab_stability(sc, &v, NULL);
       check_true(v != SPHSTAB_UNSTABLE, "quartic 2.2 1D not unstable");
       sphstab_scene_free(sc);
     }
-    p = ond_params(2, SPHSTAB_LATTICE_HEXAGONAL, sphstab_kernel_find("quartic"), 2.2, -0.005, 0.0,
-                   SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+    p = tc_params(2, SPHSTAB_LATTICE_HEXAGONAL, sphstab_kernel_find("quartic"), 2.2, -0.005, 0.0,
+                  SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
     sc = scene(&p);
     if (sc) {
       check_int(sphstab_stability(sc, &v, NULL), SPHSTAB_OK, "stability");
@@ -1004,8 +1005,8 @@ static void test_findings(void)
     for (i = 0; i < NLAT; i++)
       for (is = 0; is < 2; is++) {
         double strain = is ? 0.05 : -0.05;
-        sphstab_params p = ond_params(lat_dim[i], lats[i], NULL, 1.3, strain, 0.0,
-                                      SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+        sphstab_params p = tc_params(lat_dim[i], lats[i], NULL, 1.3, strain, 0.0,
+                                     SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
         sphstab_scene *sc = scene(&p);
         ond_scene o;
         double th[3] = {1e-3, 0, 0}, r[9], s[9];
@@ -1075,10 +1076,10 @@ static void test_growth_functions(void)
         for (is = 0; is < 2; is++)
           for (ia = 0; ia < 2; ia++) {
             int dim = lat_dim[il];
-            sphstab_params p = ond_params(dim, lats[il], sphstab_kernel_find(kern[ik]),
-                                          1.2 + 0.5 * ond_uniform(&seed), is ? 0.03 : -0.03,
-                                          ia ? 0.5 : 0.0, SPHSTAB_FORM_SYMMETRIC,
-                                          dens ? SPHSTAB_DENSITY_CONTINUITY : SPHSTAB_DENSITY_SUMMATION);
+            sphstab_params p = tc_params(dim, lats[il], sphstab_kernel_find(kern[ik]),
+                                         1.2 + 0.5 * tc_random(&seed), is ? 0.03 : -0.03,
+                                         ia ? 0.5 : 0.0, SPHSTAB_FORM_SYMMETRIC,
+                                         dens ? SPHSTAB_DENSITY_CONTINUITY : SPHSTAB_DENSITY_SUMMATION);
             sphstab_scene *sc = scene(&p);
             ond_scene o;
             double cdx;
@@ -1095,7 +1096,7 @@ static void test_growth_functions(void)
               size_t n;
               int c, top = 0;
               for (c = 0; c < dim; c++) {
-                th[c] = 6.0 * ond_uniform(&seed) - 3.0;
+                th[c] = 6.0 * tc_random(&seed) - 3.0;
                 thl[c] = (long double)th[c];
               }
               if (sphstab_growth_factor_k(sc, th, &f) != SPHSTAB_OK ||
@@ -1189,9 +1190,9 @@ static void test_zero_modes(void)
     for (ik = 0; ik < 2; ik++)
       for (dens = 0; dens < 2; dens++) {
         int dim = lat_dim[il];
-        sphstab_params p = ond_params(dim, lats[il], sphstab_kernel_find(kern[ik]), 1.3, 0.0, 0.0,
-                                      SPHSTAB_FORM_SYMMETRIC,
-                                      dens ? SPHSTAB_DENSITY_CONTINUITY : SPHSTAB_DENSITY_SUMMATION);
+        sphstab_params p = tc_params(dim, lats[il], sphstab_kernel_find(kern[ik]), 1.3, 0.0, 0.0,
+                                     SPHSTAB_FORM_SYMMETRIC,
+                                     dens ? SPHSTAB_DENSITY_CONTINUITY : SPHSTAB_DENSITY_SUMMATION);
         sphstab_scene *sc = scene(&p);
         if (sc == NULL)
           continue;
@@ -1205,7 +1206,7 @@ static void test_zero_modes(void)
           size_t n, j, ones = 0;
           int c;
           for (c = 0; c < dim; c++)
-            th[c] = t == 0 ? (c == 0 ? 0.7 : 0.0) : 6.0 * ond_uniform(&seed) - 3.0;
+            th[c] = t == 0 ? (c == 0 ? 0.7 : 0.0) : 6.0 * tc_random(&seed) - 3.0;
           if (sphstab_eigenvalues_k(sc, th, re, im, &n) != SPHSTAB_OK ||
               sphstab_growth_factor_k(sc, th, &f) != SPHSTAB_OK ||
               sphstab_growth_rate_k(sc, th, &r) != SPHSTAB_OK ||

@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "nd_cases.h"
+#include "cases.h"
 
 /*
  * The growth test: per lattice, one unstable longitudinal and one
@@ -29,14 +29,14 @@ static const char *kernels[] = {"cubic", "quartic", "wendland-c2", "quintic"};
 static const double hs[] = {1.3, 1.0, 1.7};
 
 /* Run an unstable case for nsteps steps. */
-static void grow(const ndh_case *cs, sphstab_scene *sc, const double *e, size_t nsteps,
+static void grow(const tc_case *cs, sphstab_scene *sc, const double *e, size_t nsteps,
                  const char *what)
 {
   sphstab_sim *sim = sphstab_sim_alloc(&cs->p, cs->n, SPHSTAB_PERIODIC, NULL);
   double th[3], want, *a, c, s;
   size_t i;
   sphstab_growth_fit fit;
-  ndh_theta(cs, sim, th);
+  tc_theta(cs, sim, th);
   check_int(sphstab_growth_rate_k(sc, th, &want), SPHSTAB_OK, "growth_rate_k");
   a = (double *)malloc((nsteps + 1) * sizeof *a);
   check_int(sphstab_sim_set_eigenmode_k(sim, sc, cs->nw, 1e-10 * cs->p.dx), SPHSTAB_OK, "eigenmode");
@@ -56,7 +56,7 @@ static void grow(const ndh_case *cs, sphstab_scene *sc, const double *e, size_t 
 }
 
 /* A stable case: the recurrence of the leading pair. */
-static void stable(const ndh_case *cs, const double *vre, double lmod, size_t nsteps,
+static void stable(const tc_case *cs, const double *vre, double lmod, size_t nsteps,
                    const char *what)
 {
   sphstab_sim *sim = sphstab_sim_alloc(&cs->p, cs->n, SPHSTAB_PERIODIC, NULL);
@@ -127,20 +127,20 @@ static void scan(const char *name, sphstab_lattice lat, int dim, size_t mult, si
     for (ih = 0; ih < 3; ih++)
       for (f = 0; f < 3; f++)
         for (iw = 0; iw < 7; iw++) {
-          ndh_case cs;
+          tc_case cs;
           sphstab_scene *sc;
           sphstab_sim *sim;
           double th[3], A[49], lre, lim, vre[7], vim[7], un = 0, uk = 0, kn = 0, lmod;
           size_t m = 0, d = (size_t)dim;
           int dens = (int)((ik + ih) % 2) ? SPHSTAB_DENSITY_CONTINUITY : SPHSTAB_DENSITY_SUMMATION;
-          if (ndh_setup(&cs, sphstab_kernel_find(kernels[ik]), dim, lat, hs[ih],
-                        kind == 2 || is == 1 ? 0.05 : -0.05,
-                        kind == 2 ? 0.1 : 0.0, fs[f], (sphstab_density)dens, mult) != SPHSTAB_OK)
+          if (tc_setup(&cs, sphstab_kernel_find(kernels[ik]), dim, lat, hs[ih],
+                       kind == 2 || is == 1 ? 0.05 : -0.05, kind == 2 ? 0.1 : 0.0, fs[f],
+                       (sphstab_density)dens, mult, NULL) != SPHSTAB_OK)
             continue;
           if (dim == 1 && cs.n < 48)
             cs.n = 48;
           if (iw < 3 && dim > 1) {
-            ndc_wave(il, iw, cs.n, cs.nw);
+            tc_wave(il, iw, cs.n, cs.nw);
           } else if (dim == 1) {
             cs.nw[0] = (long)(iw + 1) * 3;
             cs.nw[1] = cs.nw[2] = 0;
@@ -156,9 +156,9 @@ static void scan(const char *name, sphstab_lattice lat, int dim, size_t mult, si
             sphstab_sim_free(sim);
             continue;
           }
-          ndh_theta(&cs, sim, th);
+          tc_theta(&cs, sim, th);
           sphstab_sim_free(sim);
-          if (sphstab_amplification_k(sc, th, A, &m) != SPHSTAB_OK || !ndh_leading(A, m, &lre, &lim, vre, vim)) {
+          if (sphstab_amplification_k(sc, th, A, &m) != SPHSTAB_OK || !tc_leading(A, m, &lre, &lim, vre, vim)) {
             sphstab_scene_free(sc);
             continue;
           }
@@ -184,7 +184,7 @@ static void scan(const char *name, sphstab_lattice lat, int dim, size_t mult, si
               sphstab_scene_free(sc);
               continue;
             }
-            tmax = log(1e8) / ndh_box_max_rate(&cs, sc);
+            tmax = log(1e8) / tc_box_max_rate(&cs, sc);
             nsteps = (size_t)(fmin(log(1e4) / g, tmax) / cs.p.dt) + 1;
             if (g * (double)nsteps * cs.p.dt < log(20.0) || nsteps < 32) {
               sphstab_scene_free(sc);
@@ -196,7 +196,7 @@ static void scan(const char *name, sphstab_lattice lat, int dim, size_t mult, si
           } else {
             /* The run stops before a growing wave of the box (compression
              * has some: FCC pairs) reaches 1e-8 dx, as for growth. */
-            double rf = ndh_box_max_rate(&cs, sc);
+            double rf = tc_box_max_rate(&cs, sc);
             size_t nsteps = rf > 0 ? (size_t)fmin(4000.0, log(1e8) / rf / cs.p.dt) : 4000;
             if (nsteps < 64) {
               sphstab_scene_free(sc);
@@ -220,8 +220,8 @@ int main(int argc, char **argv)
     test_end();
     return check_summary();
   }
-  for (il = 0; il < NDC_NLAT; il++) {
-    const ndc_lattice *L = &ndc_lattices[il];
+  for (il = 0; il < TC_NLAT; il++) {
+    const tc_lattice *L = &tc_lattices[il];
     test_begin(L->name);
     scan(L->name, L->l, L->dim, L->mult, il, 0);
     scan(L->name, L->l, L->dim, L->mult, il, 1);

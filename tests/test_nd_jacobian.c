@@ -3,13 +3,13 @@
 #include <string.h>
 
 #include "check.h"
-#include "nd_cases.h"
+#include "jacobian.h"
 
 /*
  * The test: for every lattice, kernel, form, summation
  * and continuity density, h/dx in {1.0, 1.3, 1.7}, strain +-0.05, alpha in
- * {0, 0.5} and three waves (tests/nd_cases.h), the Jacobian of one step
- * (tests/nd_harness.h: Richardson central differences of each Cartesian
+ * {0, 0.5} and three waves (tests/cases.h), the Jacobian of one step
+ * (tests/jacobian.h: Richardson central differences of each Cartesian
  * component, projected back on the wave) equals sphstab_amplification_k to
  * 1e-8 of the matrix norm, and the leak into other waves is below 1e-6 of
  * the perturbation (where no neighbour sits exactly on the support edge).
@@ -33,18 +33,18 @@ static const double hs[] = {1.0, 1.3, 1.7}, strains[] = {-0.05, 0.05}, alphas[] 
 static int run_case(size_t il, size_t ik, size_t f, size_t d, size_t ih, size_t is, size_t ia,
                     size_t iw, double *err, double *leak)
 {
-  const ndc_lattice *L = &ndc_lattices[il];
+  const tc_lattice *L = &tc_lattices[il];
   const sphstab_kernel *k = sphstab_kernel_get(ik);
-  ndh_case cs;
+  tc_case cs;
   sphstab_sim *sim;
   sphstab_scene *sc;
-  double th[3], A[49], J[49];
-  size_t m = 0;
-  int st;
+  double th[3], A[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], J[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER];
+  size_t m = 0, mj = 0, i, j;
+  int st, mask[SPHSTAB_MAX_ORDER];
   if (strcmp(sphstab_kernel_name(k), "gaussian") == 0 && hs[ih] == 1.0)
     return 0;
-  st = ndh_setup(&cs, k, L->dim, L->l, hs[ih], strains[is], alphas[ia], forms[f],
-                 d ? SPHSTAB_DENSITY_CONTINUITY : SPHSTAB_DENSITY_SUMMATION, L->mult);
+  st = tc_setup(&cs, k, L->dim, L->l, hs[ih], strains[is], alphas[ia], forms[f],
+                d ? SPHSTAB_DENSITY_CONTINUITY : SPHSTAB_DENSITY_SUMMATION, L->mult, NULL);
   check_int(st, SPHSTAB_OK, "setup");
   sim = sphstab_sim_alloc(&cs.p, cs.n, SPHSTAB_PERIODIC, &st);
   sc = sphstab_scene_alloc(&cs.p, &st);
@@ -55,14 +55,20 @@ static int run_case(size_t il, size_t ik, size_t f, size_t d, size_t ih, size_t 
     *err = HUGE_VAL;
     return 1;
   }
-  ndc_wave(il, iw, cs.n, cs.nw);
-  ndh_theta(&cs, sim, th);
+  tc_wave(il, iw, cs.n, cs.nw);
+  tc_theta(&cs, sim, th);
   check_int(sphstab_amplification_k(sc, th, A, &m), SPHSTAB_OK, "amplification_k");
-  check_int(ndh_jacobian(sim, &cs, m, J, leak), SPHSTAB_OK, "jacobian");
-  *err = ndh_error(J, A, m);
+  check_int(jac_jacobian(sim, &cs, 5e-8, J, &mj, mask, leak), SPHSTAB_OK, "jacobian");
+  check_true(mj == m, "the matrix's order %zu is the scheme's %zu", m, mj);
+  /* The column a self-conjugate wave cannot excite (the density's) must
+   * be the identity's in the analysis: compared as such. */
+  for (j = 0; j < m; j++)
+    for (i = 0; i < m && !mask[j]; i++)
+      J[i * m + j] = i == j ? 1.0 : 0.0;
+  *err = jac_error(J, A, m, NULL);
   check_abs(*err, 0, 1e-8, "%s %s %s form %zu density %zu h/dx %g strain %g alpha %g",
             sphstab_kernel_name(k), L->points[iw], L->points[0], f, d, hs[ih], strains[is], alphas[ia]);
-  if (!ndh_on_edge(sim, &cs))
+  if (!tc_on_edge(sim, &cs))
     check_abs(*leak, 0, 1e-6, "leak");
   else
     *leak = 0.0;
@@ -81,12 +87,12 @@ int main(int argc, char **argv)
   const char *quick_env = getenv("SPHSTAB_TEST_QUICK");
   int quick = !full && quick_env != NULL && strcmp(quick_env, "1") == 0;
   size_t il, ik, f, d, ih, is, ia, iw, cases = 0, cell = 0;
-  double worst[NDC_NLAT] = {0}, wleak = 0, err, leak;
+  double worst[TC_NLAT] = {0}, wleak = 0, err, leak;
   test_begin(full    ? "2D/3D Jacobian = sphstab_amplification_k, full matrix (1e-8 of the norm)"
              : quick ? "2D/3D Jacobian = sphstab_amplification_k, a quarter of the stratified subset "
                        "(SPHSTAB_TEST_QUICK; 1e-8 of the norm)"
                      : "2D/3D Jacobian = sphstab_amplification_k, stratified subset (1e-8 of the norm)");
-  for (il = 0; il < NDC_NLAT; il++)
+  for (il = 0; il < TC_NLAT; il++)
     for (ik = 0; ik < sphstab_kernel_count(); ik++)
       for (f = 0; f < 4; f++)
         for (d = 0; d < 2; d++, cell++) {
@@ -114,8 +120,8 @@ int main(int argc, char **argv)
             wleak = fmax(wleak, leak);
           }
         }
-  for (il = 0; il < NDC_NLAT; il++)
-    printf("  %s: worst error %.3g of the norm\n", ndc_lattices[il].name, worst[il]);
+  for (il = 0; il < TC_NLAT; il++)
+    printf("  %s: worst error %.3g of the norm\n", tc_lattices[il].name, worst[il]);
   printf("  %zu cases, worst leak %.3g\n", cases, wleak);
   check_true(cases > 0, "not vacuous");
   test_end();

@@ -2,6 +2,7 @@
 #include <float.h>
 #include <stdlib.h>
 
+#include "cases.h"
 #include "check.h"
 #include "oracle_nd.h"
 #include "scenes.h"
@@ -301,8 +302,8 @@ static void test_1d_library(void)
         for (ih = 0; ih < 4; ih++)
           for (is = 0; is < 2; is++) {
             const sphstab_kernel *lk = sphstab_kernel_get((size_t)ik);
-            sphstab_params p = ond_params(1, SPHSTAB_LATTICE_CHAIN, lk, hs[ih], strains[is], 0.31,
-                                          forms[f], (sphstab_density)d);
+            sphstab_params p = tc_params(1, SPHSTAB_LATTICE_CHAIN, lk, hs[ih], strains[is], 0.31,
+                                         forms[f], (sphstab_density)d);
             sphstab_scene *sc;
             ond_scene o;
             double crit;
@@ -409,9 +410,9 @@ static void test_nd_structure(void)
     for (ik = 0; ik < 3; ik++)
       for (f = 0; f < 4; f++) {
         int dim = il < 2 ? 2 : 3;
-        sphstab_params p = ond_params(dim, lats[il], sphstab_kernel_find(kn[ik]),
-                                      1.1 + 0.9 * ond_uniform(&seed), -0.043, 0.37, forms[f],
-                                      SPHSTAB_DENSITY_SUMMATION);
+        sphstab_params p = tc_params(dim, lats[il], sphstab_kernel_find(kn[ik]),
+                                     1.1 + 0.9 * tc_random(&seed), -0.043, 0.37, forms[f],
+                                     SPHSTAB_DENSITY_SUMMATION);
         ond_scene o;
         long double b[3][3], g[OND_MAXG][3][3];
         int ng, nb;
@@ -425,7 +426,7 @@ static void test_nd_structure(void)
           long double th[3], thm[3], thp[3], R[9], S[9], R2[9], S2[9], ns, nr;
           int a, c, e, ig;
           for (a = 0; a < dim; a++) {
-            th[a] = (long double)(6.2 * ond_uniform(&seed) - 3.1);
+            th[a] = (long double)(6.2 * tc_random(&seed) - 3.1);
             thm[a] = -th[a];
           }
           ond_rs(&o, th, R, S, NULL);
@@ -519,8 +520,8 @@ static void test_nd_continuum(void)
         double err_prev = 1e300;
         for (ih = 0; ih < 4; ih++) {
           int dim = il < 2 ? 2 : 3;
-          sphstab_params p = ond_params(dim, lats[il], sphstab_kernel_find(kn[ik]), hs[ih], -0.05,
-                                        0.0, forms[f], SPHSTAB_DENSITY_SUMMATION);
+          sphstab_params p = tc_params(dim, lats[il], sphstab_kernel_find(kn[ik]), hs[ih], -0.05,
+                                       0.0, forms[f], SPHSTAB_DENSITY_SUMMATION);
           ond_scene o;
           long double th[3] = {0.6123e-3L, 0.5234e-3L, 0.3456e-3L}, k2 = 0, want, ratio;
           long double S[9], R[9], ev[3], Q[9];
@@ -567,8 +568,8 @@ static void test_nd_chain_embedding(void)
   test_begin("oracle ND: the embedded chain: S_xx = 1D s, transverse omega^2 -> c_T sigma k^2/(2 rho)");
   for (f = 0; f < 4; f++)
     for (e = 0; e < 2; e++) {
-      sphstab_params p = ond_params(1, SPHSTAB_LATTICE_CHAIN, sphstab_kernel_find("quintic"), 1.7,
-                                    -0.031, 0.29, forms[f], SPHSTAB_DENSITY_SUMMATION);
+      sphstab_params p = tc_params(1, SPHSTAB_LATTICE_CHAIN, sphstab_kernel_find("quintic"), 1.7,
+                                   -0.031, 0.29, forms[f], SPHSTAB_DENSITY_SUMMATION);
       ond_scene o1, od;
       long double th1[1] = {0.8123L}, thd[3] = {0.8123L, 0.3L, -0.7L}, R1[9], S1[9], R[9], S[9];
       long double ths[3] = {1e-3L, 0, 0}, Rs[9], Ss[9];
@@ -630,8 +631,8 @@ static void test_nd_criterion(void)
   for (il = 0; il < 5; il++)
     for (ik = 0; ik < NKERN; ik++) {
       int dim = il < 2 ? 2 : 3;
-      sphstab_params p = ond_params(dim, lats[il], sphstab_kernel_get((size_t)ik), 1.45, -0.02, 0.0,
-                                    SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+      sphstab_params p = tc_params(dim, lats[il], sphstab_kernel_get((size_t)ik), 1.45, -0.02, 0.0,
+                                   SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
       ond_scene o;
       long double K[3], crit, b[3][3], best = -HUGE_VALL, tscale = 0;
       int nb, mask, j;
@@ -694,8 +695,8 @@ static void test_nd_findings(void)
 {
   test_begin("oracle ND: section 8 item 3: cubic h/dx 1.6, eta -0.005, sym: 1D stable, square unstable at (pi, 0)");
   {
-    sphstab_params p = ond_params(1, SPHSTAB_LATTICE_CHAIN, NULL, 1.6, -0.005, 0.0,
-                                  SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+    sphstab_params p = tc_params(1, SPHSTAB_LATTICE_CHAIN, NULL, 1.6, -0.005, 0.0,
+                                 SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
     ond_scene o;
     long double th[3] = {OND_PI, 0, 0}, R[9], S[9], best = -HUGE_VALL;
     int i;
@@ -714,8 +715,8 @@ static void test_nd_findings(void)
                  best / (o.c * o.c / (o.dx * o.dx)));
       ond_free(&o);
     }
-    p = ond_params(2, SPHSTAB_LATTICE_SQUARE, NULL, 1.6, -0.005, 0.0, SPHSTAB_FORM_SYMMETRIC,
-                   SPHSTAB_DENSITY_SUMMATION);
+    p = tc_params(2, SPHSTAB_LATTICE_SQUARE, NULL, 1.6, -0.005, 0.0, SPHSTAB_FORM_SYMMETRIC,
+                  SPHSTAB_DENSITY_SUMMATION);
     if (ond_init(&o, &p, OND_NLAT)) {
       long double Dxx;
       ond_rs(&o, th, R, S, NULL);
@@ -728,8 +729,8 @@ static void test_nd_findings(void)
     }
     for (i = 0; i < 4; i++) {
       int dim = i == 0 ? 2 : 3;
-      p = ond_params(dim, others[i], NULL, 1.6, -0.005, 0.0, SPHSTAB_FORM_SYMMETRIC,
-                     SPHSTAB_DENSITY_SUMMATION);
+      p = tc_params(dim, others[i], NULL, 1.6, -0.005, 0.0, SPHSTAB_FORM_SYMMETRIC,
+                    SPHSTAB_DENSITY_SUMMATION);
       if (ond_init(&o, &p, OND_NLAT)) {
         long double mx = max_s_scan(&o, dim == 2 ? 32 : 14);
         check_true(mx > 0, "%s unstable: max eig S = %Lg c^2/dx^2", o.L->name,
@@ -739,16 +740,16 @@ static void test_nd_findings(void)
     }
   }
   {
-    sphstab_params p = ond_params(1, SPHSTAB_LATTICE_CHAIN, sphstab_kernel_find("quartic"), 2.2,
-                                  -0.005, 0.0, SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+    sphstab_params p = tc_params(1, SPHSTAB_LATTICE_CHAIN, sphstab_kernel_find("quartic"), 2.2,
+                                 -0.005, 0.0, SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
     ond_scene o;
     if (ond_init(&o, &p, OND_NLAT)) {
       long double mx = max_s_scan(&o, 4000);
       check_true(mx <= 1e-15L * o.c * o.c / (o.dx * o.dx), "quartic 2.2 1D stable: %Lg", mx);
       ond_free(&o);
     }
-    p = ond_params(2, SPHSTAB_LATTICE_HEXAGONAL, sphstab_kernel_find("quartic"), 2.2, -0.005, 0.0,
-                   SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+    p = tc_params(2, SPHSTAB_LATTICE_HEXAGONAL, sphstab_kernel_find("quartic"), 2.2, -0.005, 0.0,
+                  SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
     if (ond_init(&o, &p, OND_NLAT)) {
       long double mx = max_s_scan(&o, 32);
       check_true(mx > 0, "quartic 2.2 hex unstable: %Lg", mx);
@@ -771,8 +772,8 @@ static void test_nd_findings(void)
                   {SPHSTAB_LATTICE_BCC, 3, -0.036}};
     int i;
     for (i = 0; i < 5; i++) {
-      sphstab_params p = ond_params(cases[i].dim, cases[i].l, NULL, 1.3, -0.05, 0.0,
-                                    SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+      sphstab_params p = tc_params(cases[i].dim, cases[i].l, NULL, 1.3, -0.05, 0.0,
+                                   SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
       ond_scene o;
       long double th[3] = {1e-3L, 0, 0}, t[3], T[9], V[9], val;
       if (!ond_init(&o, &p, OND_NLAT))

@@ -3,6 +3,7 @@
 
 #include <lapacke.h>
 
+#include "cases.h"
 #include "check.h"
 #include "oracle_nd_remedies.h"
 
@@ -82,8 +83,8 @@ static sphstab_params scene(size_t i)
   e = (int)(n % 2);
   n /= 2;
   ig = (int)(n % 3);
-  p = ond_params(lats[il].dim, lats[il].l, sphstab_kernel_find(kernels[ik]), hdx, strain, alpha,
-                 (sphstab_form)f, (sphstab_density)d);
+  p = tc_params(lats[il].dim, lats[il].l, sphstab_kernel_find(kernels[ik]), hdx, strain, alpha,
+                (sphstab_form)f, (sphstab_density)d);
   remedy(&p, kind);
   if (e) {
     p.eos = SPHSTAB_EOS_TAIT;
@@ -228,10 +229,10 @@ static void test_dt_max(void)
                                           {"quintic", "wendland-c2"}};
         static const double sh[NLAT][2] = {{1.3, 2.2}, {1.3, 1.7}, {1.3, 1.3}, {1.3, 1.7}, {1.3, 1.7}};
         int rot = il + 3 * ig + 7 * j;
-        sphstab_params p = ond_params(lats[il].dim, lats[il].l, sphstab_kernel_find(sk[il][j]),
-                                      sh[il][j], 0.02, 0.5,
-                                      rot % 2 ? SPHSTAB_FORM_SYMMETRIC : SPHSTAB_FORM_ASYMMETRIC,
-                                      (rot / 2) % 2 ? SPHSTAB_DENSITY_CONTINUITY
+        sphstab_params p = tc_params(lats[il].dim, lats[il].l, sphstab_kernel_find(sk[il][j]),
+                                     sh[il][j], 0.02, 0.5,
+                                     rot % 2 ? SPHSTAB_FORM_SYMMETRIC : SPHSTAB_FORM_ASYMMETRIC,
+                                     (rot / 2) % 2 ? SPHSTAB_DENSITY_CONTINUITY
                                                     : SPHSTAB_DENSITY_SUMMATION);
         sphstab_scene *sc;
         sphstab_verdict v;

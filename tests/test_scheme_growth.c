@@ -5,8 +5,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "nd_cases.h"
-#include "scheme_harness.h"
+#include "jacobian.h"
 
 /*
  * The growth test per integrator: for each integrator (leapfrog,
@@ -42,7 +41,7 @@
  *
  * Tiers (the scans of one class on one lattice cost from 0.01 s to 56 s:
  * the FCC scan of the per-particle artificial stress with viscosity finds
- * its case late, after many 3D scenes whose every wave ndh_box_max_rate
+ * its case late, after many 3D scenes whose every wave tc_box_max_rate
  * evaluates):
  *   (none)      make test: for each integrator every class on the chain
  *               and the square lattice, on FCC one class (fcc_class: a
@@ -62,9 +61,9 @@ static const char *kernels[] = {"cubic", "quartic", "wendland-c2", "quintic"};
 static const double hs[] = {1.3, 1.7, 2.2};
 
 /* The scheme classes. */
-static schh_scheme scheme_class(size_t cls, sphstab_integrator integ)
+static tc_scheme scheme_class(size_t cls, sphstab_integrator integ)
 {
-  schh_scheme s;
+  tc_scheme s;
   memset(&s, 0, sizeof s);
   s.gamma = 7.0;
   s.eos = SPHSTAB_EOS_LINEAR;
@@ -89,7 +88,7 @@ static const char *class_name[] = {"plain", "particle AS + viscosity", "frozen A
 static const char *integ_name[] = {"leapfrog", "KDK", "PEC"};
 
 /* The projection of the positions on the wave along e. */
-static double projection(const sphstab_sim *sim, const ndh_case *cs, const double *e)
+static double projection(const sphstab_sim *sim, const tc_case *cs, const double *e)
 {
   double c = 0.0, s = 0.0;
   sphstab_sim_wave_amplitude(sim, cs->nw, e, SPHSTAB_FIELD_POSITION, &c, &s);
@@ -98,14 +97,14 @@ static double projection(const sphstab_sim *sim, const ndh_case *cs, const doubl
 
 /* Run an unstable case from the library's eigenmode start; *rate the
  * measured rate (0 if it could not run). */
-static void grow(const ndh_case *cs, sphstab_scene *sc, size_t nsteps, const char *what)
+static void grow(const tc_case *cs, sphstab_scene *sc, size_t nsteps, const char *what)
 {
   sphstab_sim *sim = sphstab_sim_alloc(&cs->p, cs->n, SPHSTAB_PERIODIC, NULL);
   double th[3], want = 0.0, *a, e[3] = {0, 0, 0}, un = 0.0;
   size_t i, d = (size_t)cs->p.dim, b;
   sphstab_growth_fit fit;
   int st;
-  ndh_theta(cs, sim, th);
+  tc_theta(cs, sim, th);
   check_int(sphstab_growth_rate_k(sc, th, &want), SPHSTAB_OK, "growth_rate_k");
   if (d == 1)
     st = sphstab_sim_set_eigenmode(sim, sc, (size_t)cs->nw[0], 1e-10 * cs->p.dx);
@@ -141,18 +140,18 @@ static void grow(const ndh_case *cs, sphstab_scene *sc, size_t nsteps, const cha
 }
 
 /* The wave iw of a scan (1D: 3, 6, ..., 21 of 48 and the 2 dx wave). */
-static void scan_wave(const ndh_case *base, int il, size_t iw, long nw[3])
+static void scan_wave(const tc_case *base, int il, size_t iw, long nw[3])
 {
   static const long extra[4][3] = {{1, 0, 0}, {1, 1, 0}, {2, 1, 0}, {1, 1, 1}};
   if (il < 0) {
     nw[0] = iw < 7 ? (long)(iw + 1) * 3 : (long)base->n / 2;
     nw[1] = nw[2] = 0;
   } else if (iw < 3) {
-    ndc_wave((size_t)il, iw, base->n, nw);
+    tc_wave((size_t)il, iw, base->n, nw);
   } else {
     memcpy(nw, extra[iw % 4], 3 * sizeof *nw);
   }
-  if (il >= 0 && ndc_lattices[il].dim < 3)
+  if (il >= 0 && tc_lattices[il].dim < 3)
     nw[2] = 0;
 }
 
@@ -162,8 +161,8 @@ static void scan_unstable(int il, size_t cls, sphstab_integrator integ)
 {
   static const sphstab_form fs[] = {SPHSTAB_FORM_SYMMETRIC, SPHSTAB_FORM_ASYMMETRIC, SPHSTAB_FORM_DIFFERENCE};
   static const double strains[] = {-0.05, -0.1, -0.3};
-  const ndc_lattice *L = il >= 0 ? &ndc_lattices[il] : NULL;
-  schh_scheme s = scheme_class(cls, integ);
+  const tc_lattice *L = il >= 0 ? &tc_lattices[il] : NULL;
+  tc_scheme s = scheme_class(cls, integ);
   size_t ik, ih, f, iw, is;
   char what[200];
   for (is = 0; is < 3; is++)
@@ -171,15 +170,15 @@ static void scan_unstable(int il, size_t cls, sphstab_integrator integ)
       for (ih = 0; ih < 3; ih++)
         for (f = 0; f < 3; f++)
           for (iw = 0; iw < 8; iw++) {
-            ndh_case cs;
+            tc_case cs;
             sphstab_scene *sc;
             sphstab_sim *sim;
-            double th[3], A[196], lre, lim, vre[14], vim[14], g, tmax;
+            double th[3], A[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], lre, lim, vre[SPHSTAB_MAX_ORDER], vim[SPHSTAB_MAX_ORDER], g, tmax;
             size_t m = 0, nsteps;
             int dens = (int)((ik + ih) % 2) ? SPHSTAB_DENSITY_CONTINUITY : SPHSTAB_DENSITY_SUMMATION;
-            if (schh_setup(&cs, sphstab_kernel_find(kernels[ik]), L ? L->dim : 1,
-                           L ? L->l : SPHSTAB_LATTICE_CHAIN, hs[ih], strains[is], cls == 1 ? 0.5 : 0.0,
-                           fs[f], (sphstab_density)dens, L ? L->mult : 1, &s) != SPHSTAB_OK)
+            if (tc_setup(&cs, sphstab_kernel_find(kernels[ik]), L ? L->dim : 1,
+                         L ? L->l : SPHSTAB_LATTICE_CHAIN, hs[ih], strains[is], cls == 1 ? 0.5 : 0.0,
+                         fs[f], (sphstab_density)dens, L ? L->mult : 1, &s) != SPHSTAB_OK)
               continue;
             if (L == NULL && cs.n < 48)
               cs.n = 48;
@@ -191,15 +190,15 @@ static void scan_unstable(int il, size_t cls, sphstab_integrator integ)
               sphstab_sim_free(sim);
               continue;
             }
-            ndh_theta(&cs, sim, th);
+            tc_theta(&cs, sim, th);
             sphstab_sim_free(sim);
             if (sphstab_amplification_k(sc, th, A, &m) != SPHSTAB_OK ||
-                !ndh_leading(A, m, &lre, &lim, vre, vim) || lim != 0 || !(lre > 1 + 1e-6) ||
+                !tc_leading(A, m, &lre, &lim, vre, vim) || lim != 0 || !(lre > 1 + 1e-6) ||
                 sphstab_growth_rate_k(sc, th, &g) != SPHSTAB_OK || !(g > 0)) {
               sphstab_scene_free(sc);
               continue;
             }
-            tmax = log(1e8) / ndh_box_max_rate(&cs, sc);
+            tmax = log(1e8) / tc_box_max_rate(&cs, sc);
             nsteps = (size_t)(fmin(log(1e4) / g, tmax) / cs.p.dt) + 1;
             /* A clearly growing mode (rate >= 0.01 c/dx: a slower one needs
              * 1e5 steps and its fit's relative error grows as 1/rate). */
@@ -223,16 +222,16 @@ static void scan_unstable(int il, size_t cls, sphstab_integrator integ)
 static void every_dt(sphstab_integrator integ)
 {
   static const double cdt[] = {0.05, 0.3, 0.8};
-  schh_scheme s = scheme_class(0, integ);
+  tc_scheme s = scheme_class(0, integ);
   size_t i;
   for (i = 0; i < 3; i++) {
-    ndh_case cs;
+    tc_case cs;
     sphstab_scene *sc;
     double g = 0.0, tmax;
     size_t nsteps;
     char what[160];
-    if (schh_setup(&cs, sphstab_kernel_find("cubic"), 1, SPHSTAB_LATTICE_CHAIN, 1.3, -0.05, 0.0,
-                   SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION, 1, &s) != SPHSTAB_OK)
+    if (tc_setup(&cs, sphstab_kernel_find("cubic"), 1, SPHSTAB_LATTICE_CHAIN, 1.3, -0.05, 0.0,
+                 SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION, 1, &s) != SPHSTAB_OK)
       continue;
     cs.n = 48;
     cs.nw[0] = 24;
@@ -244,7 +243,7 @@ static void every_dt(sphstab_integrator integ)
       continue;
     check_int(sphstab_growth_rate(sc, M_PI, &g), SPHSTAB_OK, "growth_rate");
     check_true(g > 0.0, "%s at c dt/dx %g: the analysis says it grows", integ_name[integ], cdt[i]);
-    tmax = log(1e8) / ndh_box_max_rate(&cs, sc);
+    tmax = log(1e8) / tc_box_max_rate(&cs, sc);
     nsteps = (size_t)(fmin(log(1e4) / g, tmax) / cs.p.dt) + 1;
     snprintf(what, sizeof what, "chain %s, 2 dx mode in tension, c dt/dx %g", integ_name[integ], cdt[i]);
     if (g > 0.0)
@@ -253,40 +252,40 @@ static void every_dt(sphstab_integrator integ)
   }
 }
 
-/* Start on the real part of the eigenvector vec (basis of schh_basis),
- * scaled to position length a, as cos(k.X) patterns (densities -sin). */
-static int start_on(sphstab_sim *sim, const ndh_case *cs, const double *vec, size_t m, double a)
+/* Start on the real part of the eigenvector vec (basis of jac_basis),
+ * scaled to position length a, as cos(k.X) patterns (densities -sin,
+ * about the uniform density). */
+static int start_on(sphstab_sim *sim, const tc_case *cs, const double *vec, size_t m, double a)
 {
   size_t d = (size_t)cs->p.dim, N = sphstab_sim_size(sim), i, j, q, c;
-  double *X = (double *)malloc(N * d * sizeof *X), *f = (double *)malloc(N * d * sizeof *f);
+  double *X = (double *)malloc(N * d * sizeof *X), *f = (double *)malloc(N * m * sizeof *f);
   double L[3], un = 0.0, kk[3];
-  schh_slot b[14];
+  jac_slot b[SPHSTAB_MAX_ORDER];
   int st = SPHSTAB_OK;
-  schh_basis(&cs->p, b);
+  jac_basis(cs, b);
   sphstab_sim_sites(sim, X);
   sphstab_sim_box(sim, L);
   for (c = 0; c < d; c++)
     kk[c] = 2.0 * M_PI * (double)cs->nw[c] / L[c];
   for (i = 0; i < m; i++)
-    if (b[i].f == SPHSTAB_FIELD_POSITION)
+    if (b[i].fd->f == SPHSTAB_FIELD_POSITION)
       un += vec[i] * vec[i];
   un = sqrt(un);
   sphstab_sim_set_state(sim, NULL, NULL);
   for (i = 0; i < m && st == SPHSTAB_OK; i = j) {
-    int dens = schh_is_density(b[i].f);
-    for (j = i; j < m && b[j].f == b[i].f; j++)
+    size_t nc;
+    for (j = i; j < m && b[j].fd == b[i].fd; j++)
       ;
+    nc = j - i;
     for (q = 0; q < N; q++) {
       double ph = 0.0;
       for (c = 0; c < d; c++)
         ph += kk[c] * X[q * d + c];
-      if (dens)
-        f[q] = cs->rho - a / un * vec[i] * sin(ph);
-      else
-        for (c = 0; c < d; c++)
-          f[q * d + c] = a / un * vec[i + c] * cos(ph);
+      for (c = 0; c < nc; c++)
+        f[q * nc + c] = b[i].fd->sin ? cs->rho - a / un * vec[i + c] * sin(ph)
+                                     : a / un * vec[i + c] * cos(ph);
     }
-    st = sphstab_sim_set_field(sim, b[i].f, f);
+    st = sphstab_sim_set_field(sim, b[i].fd->f, f);
   }
   free(X);
   free(f);
@@ -304,15 +303,15 @@ static void stable(sphstab_integrator integ)
     for (ih = 0; ih < 3; ih++)
       for (f = 0; f < 2; f++)
         for (iw = 0; iw < 7; iw++) {
-          schh_scheme s = scheme_class(defaults_only ? 0 : 1 + (ik + ih) % 3, integ);
-          ndh_case cs;
+          tc_scheme s = scheme_class(defaults_only ? 0 : 1 + (ik + ih) % 3, integ);
+          tc_case cs;
           sphstab_scene *sc;
           sphstab_sim *sim;
-          double th[3], A[196], lre, lim, vre[14], vim[14], lmod, *rec, twoB, C, disc, lmax;
+          double th[3], A[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], lre, lim, vre[SPHSTAB_MAX_ORDER], vim[SPHSTAB_MAX_ORDER], lmod, *rec, twoB, C, disc, lmax;
           double e[1] = {1.0};
           size_t m = 0, i, last, nsteps = 3000;
-          if (schh_setup(&cs, sphstab_kernel_find(kernels[ik]), 1, SPHSTAB_LATTICE_CHAIN, hs[ih], 0.05,
-                         0.1, fs[f], SPHSTAB_DENSITY_SUMMATION, 1, &s) != SPHSTAB_OK)
+          if (tc_setup(&cs, sphstab_kernel_find(kernels[ik]), 1, SPHSTAB_LATTICE_CHAIN, hs[ih], 0.05,
+                       0.1, fs[f], SPHSTAB_DENSITY_SUMMATION, 1, &s) != SPHSTAB_OK)
             continue;
           cs.n = 48;
           cs.nw[0] = (long)(iw + 1) * 3;
@@ -324,10 +323,10 @@ static void stable(sphstab_integrator integ)
             sphstab_sim_free(sim);
             continue;
           }
-          ndh_theta(&cs, sim, th);
+          tc_theta(&cs, sim, th);
           if (sphstab_amplification_k(sc, th, A, &m) != SPHSTAB_OK ||
-              !ndh_leading(A, m, &lre, &lim, vre, vim) || (lmod = hypot(lre, lim)) > 1.0 ||
-              lmod < 0.99 || fabs(lim) < 1e-3 * lmod || ndh_box_max_rate(&cs, sc) > 0.0) {
+              !tc_leading(A, m, &lre, &lim, vre, vim) || (lmod = hypot(lre, lim)) > 1.0 ||
+              lmod < 0.99 || fabs(lim) < 1e-3 * lmod || tc_box_max_rate(&cs, sc) > 0.0) {
             sphstab_scene_free(sc);
             sphstab_sim_free(sim);
             continue;
@@ -397,7 +396,7 @@ int main(int argc, char **argv)
              integ_name[ii], defaults_only ? class_name[0] : full ? "every class" : class_name[fcc_class(ii)]);
     test_begin(name);
     for (cls = 0; cls < (defaults_only ? 1u : 4u); cls++)
-      for (il = -1; il < (int)NDC_NLAT; il++)
+      for (il = -1; il < (int)TC_NLAT; il++)
         if (il < 0 || il == 0 || (il == 4 && (full || defaults_only || cls == fcc_class(ii))))
           scan_unstable(il, cls, (sphstab_integrator)ii);
     every_dt((sphstab_integrator)ii);

@@ -4,17 +4,16 @@
 #include <string.h>
 
 #include "check.h"
-#include "nd_cases.h"
-#include "scheme_harness.h"
+#include "jacobian.h"
 
 /*
  * The test: for every kernel, form, density, h/dx
  * {1.3, 1.7, 2.2}, strain +-0.02, alpha {0, 0.5}, artificial stress
  * {off, eps 0.2, eps 0.3} x {per-particle, frozen R} with n = 4, XSPH
  * {0, 0.5}, each EOS and each integrator, the Jacobian of one step of the
- * integrator (tests/scheme_harness.h) equals sphstab_amplification_k to 1e-8
+ * integrator (tests/jacobian.h) equals sphstab_amplification_k to 1e-8
  * of the matrix norm, on the chain and on every lattice (the waves of
- * tests/nd_cases.h: a zone-boundary point, a second symmetry point, an
+ * tests/cases.h: a zone-boundary point, a second symmetry point, an
  * oblique wave; 1D: theta = pi, 5 and 13 of 48).
  *
  * The settings of a case beyond the issue's list, fixed so that each
@@ -47,7 +46,7 @@
  * no remedy term, and is held to the inert rule (the Jacobians' difference
  * within SAME_TOL of ||A||), not divided by its own round-off size.
  *
- * Why the harness's eps is 1e-6 (not the 5e-8 of tests/nd_harness.h):
+ * Why the harness's eps is 1e-6 (not the 5e-8 of tests/test_nd_jacobian.c):
  * with the polytrope the background stress is about rho c^2 / gamma, 35 to
  * 50 times that of the linear EOS at 2% strain, and the round-off of the
  * force sums divided by eps reached 6.5e-8 of ||A|| at eps = 5e-8 (KDK,
@@ -101,6 +100,7 @@
 #define DIFF_TOL 1e-5
 #define SAME_TOL 1e-12
 #define LEAK_TOL 1e-3
+#define JAC_EPS 1e-6
 
 static const sphstab_form forms[] = {SPHSTAB_FORM_PAPER, SPHSTAB_FORM_ASYMMETRIC,
                                      SPHSTAB_FORM_SYMMETRIC, SPHSTAB_FORM_DIFFERENCE};
@@ -111,9 +111,9 @@ static int defaults_only;
 
 /* The scheme setting s = 0..89: artificial stress s % 5, XSPH (s / 5) % 2,
  * EOS (s / 10) % 3, integrator s / 30. */
-static schh_scheme scheme_of(size_t s)
+static tc_scheme scheme_of(size_t s)
 {
-  schh_scheme sc;
+  tc_scheme sc;
   size_t ias = s % 5, ie = (s / 10) % 3;
   memset(&sc, 0, sizeof sc);
   sc.as_epsilon = as_eps[ias];
@@ -128,14 +128,14 @@ static schh_scheme scheme_of(size_t s)
 }
 
 /* The reference: the analysis' amplification matrix of the case. */
-static int reference_matrix(const ndh_case *cs, sphstab_sim *sim, double *A, size_t *m)
+static int reference_matrix(const tc_case *cs, sphstab_sim *sim, double *A, size_t *m)
 {
   double th[3];
   int st;
   sphstab_scene *sc = sphstab_scene_alloc(&cs->p, &st);
   if (sc == NULL)
     return st;
-  ndh_theta(cs, sim, th);
+  tc_theta(cs, sim, th);
   st = sphstab_amplification_k(sc, th, A, m);
   sphstab_scene_free(sc);
   return st;
@@ -165,7 +165,7 @@ static void factors_of(size_t s, size_t *v)
 }
 
 /* The Jacobian and the matrix of a case at one wave (*ok 0 on failure). */
-static int measure(const ndh_case *cs, sphstab_sim *sim, double *J, double *A, size_t *m, int *mask,
+static int measure(const tc_case *cs, sphstab_sim *sim, double *J, double *A, size_t *m, int *mask,
                    double *leak)
 {
   size_t ma = 0;
@@ -174,7 +174,7 @@ static int measure(const ndh_case *cs, sphstab_sim *sim, double *J, double *A, s
     check_int(st, SPHSTAB_OK, "the analysis of the case (%s)", sphstab_strerror(st));
     return 0;
   }
-  st = schh_jacobian(sim, cs, J, m, mask, leak);
+  st = jac_jacobian(sim, cs, JAC_EPS, J, m, mask, leak);
   check_int(st, SPHSTAB_OK, "the Jacobian");
   check_true(st != SPHSTAB_OK || ma == *m, "the matrix's order %zu is the scheme's %zu", ma, *m);
   return st == SPHSTAB_OK && ma == *m;
@@ -186,19 +186,19 @@ static int measure(const ndh_case *cs, sphstab_sim *sim, double *J, double *A, s
 static void run_case(int il, size_t ik, size_t f, size_t d, size_t ih, size_t is, size_t ia,
                      size_t s, size_t iw0, size_t iw1, tally *t)
 {
-  const ndc_lattice *L = il >= 0 ? &ndc_lattices[il] : NULL;
+  const tc_lattice *L = il >= 0 ? &tc_lattices[il] : NULL;
   const sphstab_kernel *k = sphstab_kernel_get(ik);
-  schh_scheme sc, s0;
-  ndh_case cs, c0;
+  tc_scheme sc, s0;
+  tc_case cs, c0;
   sphstab_sim *sim, *sim0 = NULL;
   size_t iw, m, m0, r;
-  int st, mask[14];
+  int st, mask[SPHSTAB_MAX_ORDER];
   char what[200];
   if (defaults_only)
     s = 0; /* the same cases with the scheme of version 0.2 */
   sc = scheme_of(s);
-  st = schh_setup(&cs, k, L ? L->dim : 1, L ? L->l : SPHSTAB_LATTICE_CHAIN, hs[ih], strains[is],
-                  alphas[ia], forms[f], (sphstab_density)d, L ? L->mult : 48, &sc);
+  st = tc_setup(&cs, k, L ? L->dim : 1, L ? L->l : SPHSTAB_LATTICE_CHAIN, hs[ih], strains[is],
+                alphas[ia], forms[f], (sphstab_density)d, L ? L->mult : 48, &sc);
   check_int(st, SPHSTAB_OK, "setup");
   if (st != SPHSTAB_OK)
     return;
@@ -227,10 +227,11 @@ static void run_case(int il, size_t ik, size_t f, size_t d, size_t ih, size_t is
   for (iw = iw0; iw < iw1; iw++)
     seen[6][iw]++;
   for (iw = iw0; iw < iw1; iw++) {
-    double J[196], A[196], J0[196], A0[196], leak, e, l0;
+    double J[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], A[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER],
+        J0[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], A0[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], leak, e, l0;
     int rem;
     if (L)
-      ndc_wave((size_t)il, iw, cs.n, cs.nw);
+      tc_wave((size_t)il, iw, cs.n, cs.nw);
     else {
       static const long w1[3] = {24, 5, 13};
       cs.nw[0] = w1[iw];
@@ -242,11 +243,11 @@ static void run_case(int il, size_t ik, size_t f, size_t d, size_t ih, size_t is
              sc.integrator == SPHSTAB_INTEGRATOR_LEAPFROG ? "leapfrog" : sc.integrator == SPHSTAB_INTEGRATOR_KDK ? "KDK" : "PEC", iw);
     if (!measure(&cs, sim, J, A, &m, mask, &leak))
       continue;
-    e = schh_error(J, A, m, mask);
+    e = jac_error(J, A, m, mask);
     t->jacobians++;
     t->worst = fmax(t->worst, e);
     check_abs(e, 0, JAC_TOL, "%s", what);
-    if (!ndh_on_edge(sim, &cs)) {
+    if (!tc_on_edge(sim, &cs)) {
       t->wleak = fmax(t->wleak, leak);
       check_abs(leak, 0, LEAK_TOL, "leak %s", what);
     }
@@ -261,8 +262,8 @@ static void run_case(int il, size_t ik, size_t f, size_t d, size_t ih, size_t is
       else
         s0.xsph_epsilon = 0.0;
       c0 = cs;
-      schh_setup(&c0, k, L ? L->dim : 1, L ? L->l : SPHSTAB_LATTICE_CHAIN, hs[ih], strains[is],
-                 alphas[ia], forms[f], (sphstab_density)d, L ? L->mult : 48, &s0);
+      tc_setup(&c0, k, L ? L->dim : 1, L ? L->l : SPHSTAB_LATTICE_CHAIN, hs[ih], strains[is],
+               alphas[ia], forms[f], (sphstab_density)d, L ? L->mult : 48, &s0);
       c0.n = cs.n;
       memcpy(c0.nw, cs.nw, sizeof c0.nw);
       sim0 = sphstab_sim_alloc(&c0.p, c0.n, SPHSTAB_PERIODIC, &st);
@@ -271,7 +272,7 @@ static void run_case(int il, size_t ik, size_t f, size_t d, size_t ih, size_t is
         sphstab_sim_free(sim0);
         continue;
       }
-      de = schh_diff_error(J, J0, A, A0, m, mask, SAME_TOL, &size);
+      de = jac_diff_error(J, J0, A, A0, m, mask, SAME_TOL, &size);
       t->diffs++;
       if (size > SAME_TOL) {
         t->wdiff = fmax(t->wdiff, de);
@@ -380,13 +381,13 @@ static void lattices(int tier)
 {
   size_t s, il, f, d, n = 0, r;
   char name[200];
-  tally t[NDC_NLAT];
+  tally t[TC_NLAT];
   memset(t, 0, sizeof t);
   snprintf(name, sizeof name, "2D/3D Jacobian = sphstab_amplification_k, every scheme, %s (1e-8)",
            tier == TIER_FULL ? "lattice x form x density x scheme" : tier_name[tier]);
   test_begin(name);
   if (tier == TIER_FULL) {
-    for (il = 0; il < NDC_NLAT; il++)
+    for (il = 0; il < TC_NLAT; il++)
       for (f = 0; f < 4; f++)
         for (d = 1; d < 3; d++)
           for (s = 0; s < 90; s++, n++)
@@ -400,7 +401,7 @@ static void lattices(int tier)
      * (j = a + 5 t: the lattice (t + 2 i) % 5 runs over all five as t does);
      * the rest cycle with periods prime to those. */
     for (s = 0; s < 90; s++) {
-      size_t j = s / 3, sch = (s % 3) * 30 + j, il2 = (j / 5 + 2 * (s % 3)) % NDC_NLAT;
+      size_t j = s / 3, sch = (s % 3) * 30 + j, il2 = (j / 5 + 2 * (s % 3)) % TC_NLAT;
       run_case((int)il2, (s * 3 + s / 8) % 8, (s + s / 4) % 4, 1 + (s / 2) % 2, s % 3, (s / 6) % 2,
                (s / 5) % 2, sch, (s + s / 3) % 3, (s + s / 3) % 3 + 1, &t[il2]);
     }
@@ -410,7 +411,7 @@ static void lattices(int tier)
      * kernel, form, density, h/dx, strain, alpha and wave cycled over the
      * rows so that each value appears.  The phases of the cycles are
      * chosen for time: the box holds every neighbour of its particles
-     * (tests/nd_harness.h), so a wide kernel at h/dx 2.2 on FCC needs 10
+     * (tests/cases.h), so a wide kernel at h/dx 2.2 on FCC needs 10
      * cells per side (4000 particles; one such case took 61 s of the
      * 74 s of a first choice); with these phases the 3D rows at h/dx 2.2
      * have a support of 2 h (the quadratic on FCC, the cubic on BCC) and
@@ -423,8 +424,8 @@ static void lattices(int tier)
                (r / 2) % 2, (r / 4) % 2, s, (r + r / 3) % 3, (r + r / 3) % 3 + 1, &t[il]);
     }
   }
-  for (il = 0; il < NDC_NLAT; il++)
-    report(ndc_lattices[il].name, &t[il]);
+  for (il = 0; il < TC_NLAT; il++)
+    report(tc_lattices[il].name, &t[il]);
   test_end();
 }
 

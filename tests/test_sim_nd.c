@@ -3,7 +3,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "nd_harness.h"
+#include "cases.h"
 
 static const struct {
   sphstab_lattice l;
@@ -23,9 +23,9 @@ static const struct {
  * symmetric form, high-entropy numbers). */
 static sphstab_params scene_kh(size_t i, const char *kernel, double strain, double h_over_dx)
 {
-  ndh_case cs;
-  if (ndh_setup(&cs, sphstab_kernel_find(kernel), lats[i].dim, lats[i].l, h_over_dx, strain, 0.0,
-                SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION, 2) != SPHSTAB_OK) {
+  tc_case cs;
+  if (tc_setup(&cs, sphstab_kernel_find(kernel), lats[i].dim, lats[i].l, h_over_dx, strain, 0.0,
+               SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION, 2, NULL) != SPHSTAB_OK) {
     printf("FAIL: setup of lattice %zu\n", i);
     exit(1);
   }
@@ -47,7 +47,7 @@ static void test_boxes(void)
   test_begin("2D/3D boxes: count n^d x basis, edges n x cell, nearest neighbours at dx");
   for (i = 0; i < NLAT; i++) {
     sphstab_params p = scene(i, 0.0);
-    size_t n = ndh_cells(&p, 2), N, j, a, d = (size_t)p.dim, want = lats[i].nbasis;
+    size_t n = tc_cells(&p, 2), N, j, a, d = (size_t)p.dim, want = lats[i].nbasis;
     sphstab_sim *sim = sphstab_sim_alloc(&p, n, SPHSTAB_PERIODIC, NULL);
     double L[3], *X, nn = HUGE_VAL;
     for (a = 0; a < d; a++)
@@ -87,7 +87,7 @@ static void test_validation(void)
   test_begin("2D/3D validation: box too small EDOM, fixed ends / neighbour density / 1D calls ENOTSUP");
   for (i = 0; i < NLAT; i++) {
     sphstab_params p = scene(i, -0.01);
-    size_t n = ndh_cells(&p, 1), nb = 0;
+    size_t n = tc_cells(&p, 1), nb = 0;
     double out[4], c, s;
     int st = -1;
     sphstab_sim *sim;
@@ -131,7 +131,7 @@ static void test_waves(void)
   test_begin("waves: add_wave / wave_amplitude round trip, orthogonality, self-conjugate waves");
   for (i = 0; i < NLAT; i++) {
     sphstab_params p = scene(i, 0.0);
-    size_t n = ndh_cells(&p, 2);
+    size_t n = tc_cells(&p, 2);
     sphstab_sim *sim = sphstab_sim_alloc(&p, n, SPHSTAB_PERIODIC, NULL);
     long k1[3] = {1, -2, 3}, k2[3] = {2, 1, -1}, kz[3] = {(long)n, 0, 0};
     double e[3] = {0.36, -0.8, 0.48}, c, s, A = 2.3e-4, ph = 0.977, tol = 512 * DBL_EPSILON * A;
@@ -166,7 +166,7 @@ static void test_waves(void)
 
 /* At rest every particle's summation density equals the lattice sum
  * rho_bar = m (W(0) + sum_j W(|x_j|)) that the integrator uses for
- * continuity (their mean is what nd_harness takes for rho), and a step
+ * continuity (their mean is what tests/cases.h takes for rho), and a step
  * leaves the state at rest exactly (the forces of a uniform lattice cancel
  * to round-off). */
 static void test_uniform(void)
@@ -175,7 +175,7 @@ static void test_uniform(void)
   test_begin("uniform state: summation density = the lattice sum on every particle; rest stays rest");
   for (i = 0; i < NLAT; i++) {
     sphstab_params p = scene(i, -0.03);
-    size_t n = ndh_cells(&p, 2), N, d = (size_t)p.dim;
+    size_t n = tc_cells(&p, 2), N, d = (size_t)p.dim;
     sphstab_sim *sim = sphstab_sim_alloc(&p, n, SPHSTAB_PERIODIC, NULL), *sc;
     double *rho, c, s, *x, vmax = 0;
     long zero[3] = {0, 0, 0};
@@ -219,7 +219,7 @@ static void test_momentum(void)
   for (ip = 0; ip < 2; ip++) {
     size_t i = pick[ip];
     sphstab_params p = scene_h(i, 0.02, 1.0); /* the smallest boxes: 72 and 256 particles */
-    size_t n = ndh_cells(&p, 1), N, d = (size_t)p.dim, j, a, step;
+    size_t n = tc_cells(&p, 1), N, d = (size_t)p.dim, j, a, step;
     sphstab_sim *sim = sphstab_sim_alloc(&p, n, SPHSTAB_PERIODIC, NULL);
     double *x, P0[3], P[3], vsum = 0, drift = 0;
     N = sphstab_sim_size(sim);
@@ -370,7 +370,7 @@ static void test_neighbours(void)
   for (i = 0; i < NLAT; i++)
     for (ib = 0; ib < 2; ib++) {
       sphstab_params p = scene_h(i, -0.05, ib ? 1.0 : 1.3);
-      size_t n = ndh_cells(&p, 1), N, d = (size_t)p.dim, j, steps = 0, nchk = 0, nb0;
+      size_t n = tc_cells(&p, 1), N, d = (size_t)p.dim, j, steps = 0, nchk = 0, nb0;
       double L[3], *xi, err, ratio, reach = sphstab_kernel_support(p.kernel) * p.h + 0.25 * p.dx;
       unsigned long long seed = 0x9E3779B97F4A7C15ULL + 977 * i + ib;
       sphstab_sim *sim;
@@ -454,7 +454,7 @@ static void test_eigenmode_errors(void)
   for (i = 0; i < NLAT; i++) {
     sphstab_params pt = scene(i, -0.05), q;
     sphstab_params pc = scene_kh(i, i == 0 || i == 2 ? "cubic" : "wendland-c6", 0.05, 1.3);
-    size_t n = ndh_cells(&pc, 2), N, d = (size_t)pt.dim, j, a, ne;
+    size_t n = tc_cells(&pc, 2), N, d = (size_t)pt.dim, j, a, ne;
     sphstab_sim *st_sim = sphstab_sim_alloc(&pt, n, SPHSTAB_PERIODIC, NULL);
     sphstab_sim *sc_sim = sphstab_sim_alloc(&pc, n, SPHSTAB_PERIODIC, NULL);
     sphstab_scene *ts = sphstab_scene_alloc(&pt, NULL), *cs = sphstab_scene_alloc(&pc, NULL), *other;

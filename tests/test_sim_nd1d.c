@@ -1,8 +1,8 @@
-/* test_sim_nd1d.c: the dimension-generic Jacobian and growth harness (tests/nd_harness.h) validated in 1D against sphstab_amplification_k. */
+/* test_sim_nd1d.c: the dimension-generic Jacobian harness (tests/jacobian.h) and set_eigenmode_k validated in 1D against sphstab_amplification_k. */
 #include <string.h>
 
 #include "check.h"
-#include "nd_harness.h"
+#include "jacobian.h"
 
 /*
  * The 2D/3D Jacobian and growth tests (tests/test_nd_jacobian.c, test_nd_growth.c,
@@ -37,14 +37,14 @@ static void test_jacobian_1d(void)
           for (f = 0; f < 4; f++)
             for (d = 1; d < 3; d++) {
               const sphstab_kernel *k = sphstab_kernel_get(ik);
-              ndh_case cs;
+              tc_case cs;
               sphstab_sim *sim;
               sphstab_scene *sc;
               int st;
               if (strcmp(sphstab_kernel_name(k), "gaussian") == 0 && hs[ih] == 1.0)
                 continue;
-              st = ndh_setup(&cs, k, 1, SPHSTAB_LATTICE_CHAIN, hs[ih], strains[is], alphas[ia],
-                             forms[f], (sphstab_density)d, 48);
+              st = tc_setup(&cs, k, 1, SPHSTAB_LATTICE_CHAIN, hs[ih], strains[is], alphas[ia],
+                            forms[f], (sphstab_density)d, 48, NULL);
               check_int(st, SPHSTAB_OK, "setup");
               sim = sphstab_sim_alloc(&cs.p, cs.n, SPHSTAB_PERIODIC, NULL);
               sc = sphstab_scene_alloc(&cs.p, NULL);
@@ -53,14 +53,21 @@ static void test_jacobian_1d(void)
                 continue;
               check_rel(cs.rho, sphstab_scene_density(sc), 1e-14, "the uniform densities agree");
               for (iw = 0; iw < 3; iw++) {
-                double th[3], A[49], J[49], leak = 0, e;
-                size_t m = 0;
+                double th[3], A[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER],
+                    J[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], leak = 0, e;
+                size_t m = 0, mj = 0, i, j;
+                int mask[SPHSTAB_MAX_ORDER];
                 cs.nw[0] = waves[iw];
-                ndh_theta(&cs, sim, th);
+                tc_theta(&cs, sim, th);
                 st = sphstab_amplification_k(sc, th, A, &m);
                 check_int(st, SPHSTAB_OK, "amplification_k");
-                check_int(ndh_jacobian(sim, &cs, m, J, &leak), SPHSTAB_OK, "jacobian");
-                e = ndh_error(J, A, m);
+                check_int(jac_jacobian(sim, &cs, 5e-8, J, &mj, mask, &leak), SPHSTAB_OK, "jacobian");
+                check_true(mj == m, "the matrix's order %zu is the scheme's %zu", m, mj);
+                /* theta = pi: the density column is the identity's. */
+                for (j = 0; j < m; j++)
+                  for (i = 0; i < m && !mask[j]; i++)
+                    J[i * m + j] = i == j ? 1.0 : 0.0;
+                e = jac_error(J, A, m, NULL);
                 worst = fmax(worst, e);
                 wleak = fmax(wleak, leak);
                 cases++;
@@ -69,7 +76,7 @@ static void test_jacobian_1d(void)
                 /* The leak is the round-off of one step on a 5e-8 wave,
                  * relative: measured below 1e-7; 1e-6 still rejects any
                  * response outside the wave (it would be O(1)). */
-                if (!ndh_on_edge(sim, &cs))
+                if (!tc_on_edge(sim, &cs))
                   check_abs(leak, 0, 1e-6, "leak %s h/dx %g strain %g alpha %g form %zu density %zu k %ld", sphstab_kernel_name(k), hs[ih], strains[is], alphas[ia], f, d, waves[iw]);
               }
               sphstab_sim_free(sim);
@@ -86,7 +93,7 @@ static void test_jacobian_1d(void)
  * eigen-solvers, then the same growth. */
 static void test_eigenmode_k_1d(void)
 {
-  ndh_case cs;
+  tc_case cs;
   sphstab_sim *a, *b;
   sphstab_scene *sc;
   double xa[64], xb[64], va[64], vb[64], ua = 0, ub = 0;
@@ -94,8 +101,8 @@ static void test_eigenmode_k_1d(void)
   long nw;
   double th, rate;
   test_begin("set_eigenmode_k in 1D = set_eigenmode (1e-12 of the amplitude)");
-  check_int(ndh_setup(&cs, sphstab_kernel_find("cubic"), 1, SPHSTAB_LATTICE_CHAIN, 1.3, -0.05, 0.2,
-                      SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_CONTINUITY, 64),
+  check_int(tc_setup(&cs, sphstab_kernel_find("cubic"), 1, SPHSTAB_LATTICE_CHAIN, 1.3, -0.05, 0.2,
+                     SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_CONTINUITY, 64, NULL),
             SPHSTAB_OK, "setup");
   a = sphstab_sim_alloc(&cs.p, 64, SPHSTAB_PERIODIC, NULL);
   b = sphstab_sim_alloc(&cs.p, 64, SPHSTAB_PERIODIC, NULL);
