@@ -139,4 +139,25 @@ static inline int check_quick(void)
   return q != NULL && q[0] == '1' && q[1] == '\0';
 }
 
+/* The tiers of a test program: CHECK_SUITE is what make test runs,
+ * CHECK_QUICK its smaller subset (check_quick), CHECK_FULL the deep sweep
+ * that make check-full runs (the option --full, which wins over
+ * SPHSTAB_TEST_QUICK).  For a program whose only option is --full; any
+ * other argument prints the usage and exits with status 2, which
+ * tests/run.sh counts as a failure. */
+enum { CHECK_QUICK, CHECK_SUITE, CHECK_FULL };
+
+static inline int check_tier(int argc, char **argv)
+{
+  int i, full = 0;
+  for (i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "--full") != 0) {
+      fprintf(stderr, "usage: %s [--full]\n", argv[0]);
+      exit(2);
+    }
+    full = 1;
+  }
+  return full ? CHECK_FULL : check_quick() ? CHECK_QUICK : CHECK_SUITE;
+}
+
 #endif
