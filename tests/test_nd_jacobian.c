@@ -1,4 +1,5 @@
 /* test_nd_jacobian.c: the one-step Jacobian of the 2D/3D integrator on a plane wave = sphstab_amplification_k. */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -17,12 +18,24 @@
  * section 5 says.  The truncated Gaussian at h/dx = 1.0 is excluded, as in
  * 1D (a neighbour on the truncation: no linear response).
  *
- * `test_nd_jacobian` (in make test) runs a stratified subset: each of the 5 x 8 x 4 x 2
- * (lattice, kernel, form, density) cells once, with h/dx, strain sign,
- * alpha and wave cycling through their values (so every value of each
- * appears with every lattice); `test_nd_jacobian --full` (make test-nd-sim-full) runs the whole matrix
- * of 5 x 8 x 4 x 2 x 3 x 2 x 2 x 3 = 11520 cases (less the Gaussian at 1.0).
- * Both print their count and worst error.
+ * The product is too large for make test, so the program has tiers:
+ *   (none)        make test (and SPHSTAB_TEST_QUICK=1, make test SANITIZE=1):
+ *                 a covering array of strength 2 of the eight factors
+ *                 (lattice, kernel, form, density, h/dx, strain, alpha,
+ *                 wave; tests/cases.h's tc_pairs, the Gaussian at 1.0
+ *                 excluded): every pair of values of two factors runs, in
+ *                 about 45 cases; among rows that add as many pairs the
+ *                 cheapest box is taken (particles x neighbours x order),
+ *                 and a coverage check proves every pair ran.
+ *   --stratified  make check-full: each of the 5 x 8 x 4 x 2 (lattice,
+ *                 kernel, form, density) cells once, with h/dx, strain
+ *                 sign, alpha and wave cycling through their values (so
+ *                 every value of each appears with every lattice): 320
+ *                 cases, about 55 s.
+ *   --full        make check-full: the whole matrix of
+ *                 5 x 8 x 4 x 2 x 3 x 2 x 2 x 3 = 11520 cases (less the
+ *                 Gaussian at 1.0).
+ * Each prints its count and worst error.
  */
 
 static const sphstab_form forms[] = {SPHSTAB_FORM_PAPER, SPHSTAB_FORM_ASYMMETRIC,
@@ -77,22 +90,72 @@ static int run_case(size_t il, size_t ik, size_t f, size_t d, size_t ih, size_t 
   return 1;
 }
 
+enum { F_LATTICE, F_KERNEL, F_FORM, F_DENSITY, F_H, F_STRAIN, F_ALPHA, F_WAVE, NFACTOR };
+
+/* The work of a (partial) row: particles x neighbours x the matrix's
+ * order, once the lattice, kernel and h/dx are set (else 0). */
+static double row_cost(const size_t *row, const int *set)
+{
+  const tc_lattice *L;
+  sphstab_params p;
+  double n, N, reach;
+  if (!set[F_LATTICE] || !set[F_KERNEL] || !set[F_H])
+    return 0.0;
+  L = &tc_lattices[row[F_LATTICE]];
+  tc_base(&p, sphstab_kernel_get(row[F_KERNEL]), L->dim, L->l, hs[row[F_H]], 0.0,
+          SPHSTAB_FORM_PAPER, SPHSTAB_DENSITY_SUMMATION);
+  n = (double)tc_cells(&p, L->mult);
+  N = pow(n, L->dim);
+  reach = sphstab_kernel_support(p.kernel) * hs[row[F_H]];
+  return N * pow(reach, L->dim) * (2.0 * L->dim + (set[F_DENSITY] ? (double)row[F_DENSITY] : 0.0));
+}
+
+/* make test's tier: the greedy covering array of strength 2. */
+static size_t pairwise(double *worst, double *wleak)
+{
+  static tc_pairs t;
+  static const char *names[NFACTOR] = {"lattice", "kernel", "form", "density",
+                                       "h/dx",    "strain", "alpha", "wave"};
+  size_t nv[NFACTOR] = {TC_NLAT, 0, 4, 2, 3, 2, 2, 3}, row[NFACTOR], cases = 0, ik;
+  double err, leak;
+  nv[F_KERNEL] = sphstab_kernel_count();
+  tc_pairs_init(&t, NFACTOR, nv);
+  for (ik = 0; ik < nv[F_KERNEL]; ik++)
+    if (strcmp(sphstab_kernel_name(sphstab_kernel_get(ik)), "gaussian") == 0)
+      tc_pairs_exclude(&t, F_KERNEL, ik, F_H, 0); /* h/dx 1.0 */
+  while (tc_pairs_next(&t, row, row_cost)) {
+    if (!run_case(row[F_LATTICE], row[F_KERNEL], row[F_FORM], row[F_DENSITY], row[F_H],
+                  row[F_STRAIN], row[F_ALPHA], row[F_WAVE], &err, &leak)) {
+      check_true(0, "the covering array chose an excluded case");
+      break;
+    }
+    tc_pairs_add(&t, row);
+    cases++;
+    worst[row[F_LATTICE]] = fmax(worst[row[F_LATTICE]], err);
+    *wleak = fmax(*wleak, leak);
+  }
+  tc_pairs_check(&t, "pairwise", names);
+  return cases;
+}
+
 int main(int argc, char **argv)
 {
   int full = argc > 1 && strcmp(argv[1], "--full") == 0;
-  /* SPHSTAB_TEST_QUICK (make test SANITIZE=1, where a case costs about 30
-   * times as much and the run looks for memory errors and undefined
-   * behaviour rather than numbers): every fourth cell of the subset, which
-   * still has every lattice, kernel and density. */
-  const char *quick_env = getenv("SPHSTAB_TEST_QUICK");
-  int quick = !full && quick_env != NULL && strcmp(quick_env, "1") == 0;
+  int stratified = argc > 1 && strcmp(argv[1], "--stratified") == 0;
   size_t il, ik, f, d, ih, is, ia, iw, cases = 0, cell = 0;
   double worst[TC_NLAT] = {0}, wleak = 0, err, leak;
-  test_begin(full    ? "2D/3D Jacobian = sphstab_amplification_k, full matrix (1e-8 of the norm)"
-             : quick ? "2D/3D Jacobian = sphstab_amplification_k, a quarter of the stratified subset "
-                       "(SPHSTAB_TEST_QUICK; 1e-8 of the norm)"
-                     : "2D/3D Jacobian = sphstab_amplification_k, stratified subset (1e-8 of the norm)");
-  for (il = 0; il < TC_NLAT; il++)
+  if (argc > 2 || (argc == 2 && !full && !stratified)) {
+    fprintf(stderr, "usage: %s [--stratified | --full]\n", argv[0]);
+    return 2;
+  }
+  test_begin(full         ? "2D/3D Jacobian = sphstab_amplification_k, full matrix (1e-8 of the norm)"
+             : stratified ? "2D/3D Jacobian = sphstab_amplification_k, stratified subset (1e-8 of "
+                            "the norm)"
+                          : "2D/3D Jacobian = sphstab_amplification_k, every pair of values of the "
+                            "factors (1e-8 of the norm)");
+  if (!full && !stratified)
+    cases = pairwise(worst, &wleak);
+  for (il = 0; il < TC_NLAT && (full || stratified); il++)
     for (ik = 0; ik < sphstab_kernel_count(); ik++)
       for (f = 0; f < 4; f++)
         for (d = 0; d < 2; d++, cell++) {
@@ -106,7 +169,7 @@ int main(int argc, char **argv)
                       worst[il] = fmax(worst[il], err);
                       wleak = fmax(wleak, leak);
                     }
-          } else if (!quick || cell % 4 == 0) {
+          } else {
             /* Cycle h, strain, alpha and the wave with co-prime periods
              * (3, 2, 2 offset, 3 offset) over the cells. */
             ih = cell % 3;
