@@ -251,9 +251,11 @@ static void test_dt_max(void)
   size_t i, t, nst = 0;
   int ig;
   sphstab_params p;
+  static orem_mode modes[721];
   test_begin("dt_max of the leapfrog, KDK and PEC: spectral radius of the oracle's map <= 1 at "
              "0.999 dt_max (every theta), > 1 at 1.001 dt_max (some theta)");
   for (i = 0; scene_params(i, &p); i += 37) {
+    int planned = 0;
     if (p.alpha == 0.0)
       continue; /* PEC has no stable dt without viscosity; the others are checked there too */
     for (ig = 0; ig < 3; ig++) {
@@ -272,13 +274,16 @@ static void test_dt_max(void)
       if (v == SPHSTAB_UNSTABLE || !(dtm > 0.0) || !(dtm < HUGE_VAL))
         continue;
       nst++;
+      /* The modes depend on neither dt nor the integrator: once a scene. */
+      for (t = 1; t <= 720 && !planned; t++)
+        modes[t] = orem_mode_at(&p, OREM_PI * (long double)t / 720.0L);
+      planned = 1;
       for (side = 0; side < 2; side++) {
         sphstab_params q = p;
         q.dt = dtm * (side ? 1.001 : 0.999);
         for (t = 1; t <= 720; t++) {
-          long double th = OREM_PI * (long double)t / 720.0L, A[36];
-          orem_mode o = orem_mode_at(&q, th);
-          orem_scheme os = orem_scheme_of(&q, &o);
+          long double A[36];
+          orem_scheme os = orem_scheme_of(&q, &modes[t]);
           int no = orem_matrix(&os, A);
           double rho = spectral_radius(A, no);
           if (side)
@@ -591,8 +596,11 @@ static void test_bad_fields(void)
   test_end();
 }
 
-int main(void)
+/* One tier: --full (tests/test_remedy_docs.sh --full, make check-full)
+ * runs the same tests. */
+int main(int argc, char **argv)
 {
+  (void)check_tier(argc, argv);
   test_rs();
   test_matrices();
   test_dt_max();
