@@ -210,16 +210,21 @@ static void test_modes(void)
 /* dt_max against the spectral radius of the oracle's matrix on a grid of
  * the zone's box (2D: 32 x 32; 3D: 10^3), in compression with the
  * viscosity on (the general path): every lattice and integrator, two
- * stable scenes each, the remedy, form, density and EOS rotating. */
-static void test_dt_max(void)
+ * stable scenes each, the remedy, form, density and EOS rotating.  make
+ * test's tier: the first scene of each, and the second ones of an
+ * integrator none of whose first scenes is stable (PEC: of its 10 scenes
+ * only BCC's second is); the stable scenes checked then still have every
+ * lattice, integrator, remedy, form, density and EOS (the planning and the
+ * zone search of a scene cost as much as its grid of modes). */
+static void test_dt_max(int tier)
 {
-  size_t nst = 0;
+  size_t nst = 0, stable_of[3] = {0, 0, 0}, checked[3] = {0, 0, 0};
   int il, ig, j;
   test_begin("2D/3D dt_max of the leapfrog, KDK and PEC (viscosity on: the general path): "
              "spectral radius <= 1 at 0.999 dt_max on a grid of modes, > 1 at 1.02 dt_max somewhere");
-  for (il = 0; il < NLAT; il++)
-    for (ig = 0; ig < 3; ig++)
-      for (j = 0; j < 2; j++) {
+  for (j = 0; j < 2; j++)
+    for (il = 0; il < NLAT; il++)
+      for (ig = 0; ig < 3; ig++) {
         /* Kernels and h/dx at which each lattice is stable in 2% compression
          * (the square and simple cubic lattices are unstable for most). */
         static const char *sk[NLAT][2] = {{"cubic", "cubic"},
@@ -229,6 +234,8 @@ static void test_dt_max(void)
                                           {"quintic", "wendland-c2"}};
         static const double sh[NLAT][2] = {{1.3, 2.2}, {1.3, 1.7}, {1.3, 1.3}, {1.3, 1.7}, {1.3, 1.7}};
         int rot = il + 3 * ig + 7 * j;
+        if (j == 1 && tier != CHECK_FULL && stable_of[ig] > 0)
+          continue;
         sphstab_params p = tc_params(lats[il].dim, lats[il].l, sphstab_kernel_find(sk[il][j]),
                                      sh[il][j], 0.02, 0.5,
                                      rot % 2 ? SPHSTAB_FORM_SYMMETRIC : SPHSTAB_FORM_ASYMMETRIC,
@@ -258,24 +265,26 @@ static void test_dt_max(void)
           continue;
         }
         nst++;
-        for (side = 0; side < 2; side++) {
-          long double dt = (long double)dtm * (side ? 1.02L : 0.999L);
-          for (a = 0; a <= n; a++)
-            for (b = 0; b <= n; b++)
-              for (c = 0; c <= (p.dim == 3 ? n : 0); c++) {
-                long double th[3] = {OND_PI * a / n, OND_PI * b / n, OND_PI * c / n}, A[196];
-                ondr_mode md;
-                double rho;
-                if (a == 0 && b == 0 && c == 0)
-                  continue;
-                md = ondr_mode_at(&o, th);
-                rho = spectral_radius(A, ondr_matrix(&o, &md, dt, A));
+        checked[ig]++;
+        if (j == 0)
+          stable_of[ig]++;
+        for (a = 0; a <= n; a++)
+          for (b = 0; b <= n; b++)
+            for (c = 0; c <= (p.dim == 3 ? n : 0); c++) {
+              long double th[3] = {OND_PI * a / n, OND_PI * b / n, OND_PI * c / n}, A[196];
+              ondr_mode md;
+              if (a == 0 && b == 0 && c == 0)
+                continue;
+              md = ondr_mode_at(&o, th); /* one mode for both time steps */
+              for (side = 0; side < 2; side++) {
+                long double dt = (long double)dtm * (side ? 1.02L : 0.999L);
+                double rho = spectral_radius(A, ondr_matrix(&o, &md, dt, A));
                 if (side)
                   hi = fmax(hi, rho);
                 else
                   lo = fmax(lo, rho);
               }
-        }
+            }
         /* 1e-9: dgeev on a (near-)double root at |lambda| = 1.  The grid may
          * miss the limiting mode by its spacing; 2% above dt_max the
          * unstable modes fill a region wider than that. */
@@ -285,16 +294,34 @@ static void test_dt_max(void)
                    ig, hi, dtm);
         ondr_free(&o);
       }
-  check_true(nst >= 12, "enough stable scenes (%zu)", nst);
+  check_true(nst >= (tier == CHECK_FULL ? 12u : 7u), "enough stable scenes (%zu)", nst);
+  /* make test's subset is chosen as it runs: it proves that it has every
+   * integrator (the full tier runs every scene). */
+  for (ig = 0; ig < 3 && tier != CHECK_FULL; ig++)
+    check_true(checked[ig] > 0, "integrator %d: a stable scene checked", ig);
   test_end();
 }
 
 int main(int argc, char **argv)
 {
-  /* --modes or --dt-max: one of the two (for timing). */
-  if (argc < 2 || strcmp(argv[1], "--dt-max") != 0)
+  /* --modes or --dt-max: one of the two (for timing); --full: make
+   * check-full's tier (both stable scenes of test_dt_max). */
+  int i, modes = 1, dt_max = 1, tier = check_quick() ? CHECK_QUICK : CHECK_SUITE;
+  for (i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "--modes") == 0)
+      dt_max = 0;
+    else if (strcmp(argv[i], "--dt-max") == 0)
+      modes = 0;
+    else if (strcmp(argv[i], "--full") == 0)
+      tier = CHECK_FULL;
+    else {
+      fprintf(stderr, "usage: %s [--modes | --dt-max] [--full]\n", argv[0]);
+      return 2;
+    }
+  }
+  if (modes)
     test_modes();
-  if (argc < 2 || strcmp(argv[1], "--modes") != 0)
-    test_dt_max();
+  if (dt_max)
+    test_dt_max(tier);
   return check_summary();
 }
