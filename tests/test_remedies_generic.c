@@ -138,12 +138,15 @@ static void compare_scene(const sphstab_params *p, const char *what)
   sphstab_scene_free(g);
 }
 
-int main(void)
+/* One tier: --full (tests/test_remedy_docs.sh --full, make check-full)
+ * runs the same test. */
+int main(int argc, char **argv)
 {
   static const double hdx[] = {0.93, 1.5, 2.37};
   static const double strain[] = {-0.031, 0.023};
   size_t i;
   char what[160];
+  (void)check_tier(argc, argv);
   test_begin("generic path = 1D fast path with remedies, every EOS and integrator (a stratified "
              "sample: every value of every setting)");
   for (i = 0; i < NSCENE; i += 7) {

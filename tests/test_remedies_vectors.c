@@ -565,8 +565,11 @@ static void test_intervals(void)
   test_end();
 }
 
-int main(void)
+/* One tier: --full (tests/test_remedy_docs.sh --full, make check-full)
+ * runs the same tests. */
+int main(int argc, char **argv)
 {
+  (void)check_tier(argc, argv);
   test_rings();
   test_kernel_design();
   test_working_range();

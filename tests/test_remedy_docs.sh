@@ -8,11 +8,17 @@
 #    background pressure that cancels a Tait tension) and compared with the
 #    docs; the prose's rounded numbers are compared with the blocks' output.
 # 3. The test counts and worst errors quoted in theory.md 10.4 are those the
-#    remedies' tests print (skipped under SPHSTAB_TEST_QUICK=1, the
-#    sanitizer run, where those tests take minutes and run anyway).
+#    remedies' tests print in their full tier.  This part alone runs with
+#    --full (make check-full), and prints the four programs' own PASS and
+#    FAIL lines too; make test runs those programs' make test tiers on
+#    their own, and parts 1, 2 and 4 here.
 # 4. remedy_figdata refuses bad options (status 2, the option named, nothing
 #    on stdout), and the figures are wired and committed.
 B=${B:-build}
+case "${1:-}" in
+--full | "") ;;
+*) echo "usage: $0 [--full]" >&2; exit 2 ;;
+esac
 RF=$B/examples/remedy_figdata
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -23,6 +29,40 @@ fail() { echo "FAIL: remedy docs: $*"; }
 if [ ! -x "$RF" ]; then
   fail "$RF is not built"
   exit 1
+fi
+
+# --- 3. The test counts of theory.md 10.4 ---------------------------------
+if [ "${1:-}" = --full ]; then
+  for t in '' _generic _nd _vectors; do
+    "$B/tests/test_remedies$t" --full || echo "FAIL: remedy docs: test_remedies$t --full exited with status $?"
+  done > "$tmp/remedies.out" 2>&1
+  grep -v '^# [0-9]* passed' "$tmp/remedies.out"
+  awk '/^### 10.4/ { on = 1; next } /^##/ { on = 0 } on' docs/theory.md | tr "\n" " " | tr -s " " > "$tmp/s104"
+  # Each "N checks" with its "worst W" or "worst relative error W" must be a
+  # pair the tests print.
+  grep -o '[0-9][0-9]* checks\(, worst [0-9.e-]*[0-9]\| where[^,]*, worst relative error [0-9.e-]*[0-9]\|, worst relative error [0-9.e-]*[0-9]\)\{0,1\}' \
+    "$tmp/s104" > "$tmp/claims"
+  missing=""
+  n=0
+  while read -r claim; do
+    n=$((n + 1))
+    cnt=${claim%% checks*}
+    worst=$(echo "$claim" | sed -n 's/.*worst \(relative error \)\{0,1\}\([0-9.e+-]*[0-9]\).*/\2/p')
+    if grep -q "($cnt checks, worst ${worst:-[0-9.e-]*} of tolerance)" "$tmp/remedies.out"; then
+      :
+    elif grep -q "$cnt meaningful checks, worst relative error ${worst:-[0-9.e-]*}\$" "$tmp/remedies.out"; then
+      :
+    else
+      missing="$missing [$claim]"
+    fi
+  done < "$tmp/claims"
+  fails=$(grep -c '^FAIL' "$tmp/remedies.out")
+  if [ "$n" -ge 16 ] && [ -z "$missing" ] && [ "$fails" = 0 ]; then
+    pass "the $n test counts and worst errors quoted in theory.md 10.4 are what test_remedies* print"
+  else
+    fail "theory.md 10.4 quotes counts the tests do not print ($n claims, $fails failing tests):$missing"
+  fi
+  exit 0
 fi
 
 # --- 1. The command blocks ------------------------------------------------
@@ -142,38 +182,6 @@ if [ -x "$B/tests/test_scheme_rings" ]; then
   fi
 else
   fail "$B/tests/test_scheme_rings is not built (make test builds it; the rings numbers of guide.md are unchecked)"
-fi
-
-# --- 3. The test counts of theory.md 10.4 ---------------------------------
-if [ "${SPHSTAB_TEST_QUICK:-0}" = 1 ]; then
-  echo "PASS: remedy docs: test counts of theory.md 10.4 not rerun (SPHSTAB_TEST_QUICK=1)"
-else
-  for t in '' _generic _nd _vectors; do "$B/tests/test_remedies$t"; done > "$tmp/remedies.out" 2>&1
-  awk '/^### 10.4/ { on = 1; next } /^##/ { on = 0 } on' docs/theory.md | tr "\n" " " | tr -s " " > "$tmp/s104"
-  # Each "N checks" with its "worst W" or "worst relative error W" must be a
-  # pair the tests print.
-  grep -o '[0-9][0-9]* checks\(, worst [0-9.e-]*[0-9]\| where[^,]*, worst relative error [0-9.e-]*[0-9]\|, worst relative error [0-9.e-]*[0-9]\)\{0,1\}' \
-    "$tmp/s104" > "$tmp/claims"
-  missing=""
-  n=0
-  while read -r claim; do
-    n=$((n + 1))
-    cnt=${claim%% checks*}
-    worst=$(echo "$claim" | sed -n 's/.*worst \(relative error \)\{0,1\}\([0-9.e+-]*[0-9]\).*/\2/p')
-    if grep -q "($cnt checks, worst ${worst:-[0-9.e-]*} of tolerance)" "$tmp/remedies.out"; then
-      :
-    elif grep -q "$cnt meaningful checks, worst relative error ${worst:-[0-9.e-]*}\$" "$tmp/remedies.out"; then
-      :
-    else
-      missing="$missing [$claim]"
-    fi
-  done < "$tmp/claims"
-  fails=$(grep -c '^FAIL' "$tmp/remedies.out")
-  if [ "$n" -ge 16 ] && [ -z "$missing" ] && [ "$fails" = 0 ]; then
-    pass "the $n test counts and worst errors quoted in theory.md 10.4 are what test_remedies* print"
-  else
-    fail "theory.md 10.4 quotes counts the tests do not print ($n claims, $fails failing tests):$missing"
-  fi
 fi
 
 # --- 4. Bad options and the figures -------------------------------------
