@@ -151,6 +151,8 @@ help:
 	@echo 'make map             the default stability map (builds what it needs first)'
 	@echo 'make test            the test suite, ending with "N passed, N failed"; SANITIZE=1: under ASan and UBSan'
 	@echo 'make check           the same as make test'
+	@echo 'make check-deep      the tests'"'"' deep tier (mk/check.mk) but the two whole Jacobian products; .ci/run runs it after make test'
+	@echo 'make check-full      make check-deep and the whole Jacobian products of test_nd_jacobian and test_scheme_jacobian (hours)'
 	@echo 'make install         headers, libraries, sphstab.pc, sphstab-map and its man page; PREFIX=/usr/local, DESTDIR='
 	@echo 'make uninstall       removes what make install installed and the directories it created (same variables)'
 	@echo 'make clean           removes the build products under build/ (keeps the dependency step'"'"'s build/config.mk)'

@@ -1,0 +1,30 @@
+# check.mk: the tests' deep tier, beyond make test (which stays under 3 CPU minutes: README.md).
+# A test program runs its make test tier with no option; here it runs its deeper ones (each
+# program's opening comment says what each tier runs and why).
+#   make check-deep   every deep sweep but the two whole Jacobian products: the stratified sets of
+#                     test_nd_jacobian and test_scheme_jacobian, every scheme class of
+#                     test_scheme_growth, the counts quoted in docs/theory.md 10.4 (the remedies'
+#                     tests in full, through test_remedy_docs.sh --full) and the full tier of each
+#                     test whose make test tier is a subset; .ci/run runs it after make test
+#   make check-full   check-deep and the whole products (test_nd_jacobian --full, 11520 cases, and
+#                     test_scheme_jacobian --full; hours)
+# Both end with tests/run.sh's "N passed, N failed".  The longest runs come first, so that the
+# two workers of tests/run.sh finish together.
+
+CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
+              '$(B)/tests/test_scheme_growth --full' \
+              '$(B)/tests/test_nd_jacobian --stratified' \
+              'tests/test_remedy_docs.sh --full'
+CHECK_WHOLE := '$(B)/tests/test_nd_jacobian --full' '$(B)/tests/test_scheme_jacobian --full'
+
+# What they run: the programs named, and those test_remedy_docs.sh --full runs.
+CHECK_PROGS = $(sort $(filter $(B)/%,$(subst ',,$(CHECK_DEEP) $(CHECK_WHOLE))) \
+                $(foreach t,'' _generic _nd _vectors,$(B)/tests/test_remedies$(subst ',,$(t))))
+
+.PHONY: check-deep check-full
+
+check-deep: $(CHECK_PROGS) $(B)/examples/remedy_figdata
+	@B=$(B) sh tests/run.sh $(CHECK_DEEP)
+
+check-full: $(CHECK_PROGS) $(B)/examples/remedy_figdata
+	@B=$(B) sh tests/run.sh $(CHECK_DEEP) $(CHECK_WHOLE)
