@@ -355,6 +355,29 @@ static inline double tc_box_max_rate(const tc_case *cs, sphstab_scene *sc)
   return best;
 }
 
+/* The position projection on the case's wave along e, recorded before the
+ * first step and after each of up to nsteps steps into rec, until the
+ * mode has decayed: the run stops at the first sample n >= 2 with
+ * |rec[n - 1]|, |rec[n]| <= 1e-2 |rec[0]| (below that the round-off of the
+ * force sums, 1e-16 dx a step, is more than 1e-6 of the samples and no
+ * recurrence fit can use them).  Returns n (nsteps if never), the samples
+ * rec[0..n] that a recurrence fit of the decaying pair takes. */
+static inline size_t tc_record_decay(sphstab_sim *sim, const tc_case *cs, const double *e,
+                                     size_t nsteps, double *rec)
+{
+  size_t i;
+  double c, s;
+  for (i = 0; i <= nsteps; i++) {
+    if (i > 0)
+      sphstab_sim_step(sim, 1);
+    sphstab_sim_wave_amplitude(sim, cs->nw, e, SPHSTAB_FIELD_POSITION, &c, &s);
+    rec[i] = c;
+    if (i >= 2 && fmax(fabs(rec[i]), fabs(rec[i - 1])) <= 1e-2 * fabs(rec[0]))
+      return i;
+  }
+  return nsteps;
+}
+
 /* ------------------------------------------------------------------------ */
 /* Covering arrays of case factors                                          */
 

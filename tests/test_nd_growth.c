@@ -62,7 +62,7 @@ static void stable(const tc_case *cs, const double *vre, double lmod, size_t nst
   sphstab_sim *sim = sphstab_sim_alloc(&cs->p, cs->n, SPHSTAB_PERIODIC, NULL);
   size_t d = (size_t)cs->p.dim, N = sphstab_sim_size(sim), i, a, last;
   double *x = (double *)malloc(2 * N * d * sizeof *x), *X = (double *)malloc(N * d * sizeof *X);
-  double *rec = (double *)malloc((nsteps + 1) * sizeof *rec), L[3], e[3] = {0, 0, 0}, un = 0, c, s;
+  double *rec = (double *)malloc((nsteps + 1) * sizeof *rec), L[3], e[3] = {0, 0, 0}, un = 0;
   double twoB, C, lmax, disc;
   for (a = 0; a < d; a++)
     un += vre[d + a] * vre[d + a];
@@ -81,14 +81,7 @@ static void stable(const tc_case *cs, const double *vre, double lmod, size_t nst
     }
   }
   check_int(sphstab_sim_set_state(sim, x, x + N * d), SPHSTAB_OK, "set_state");
-  for (i = 0; i <= nsteps; i++) {
-    if (i > 0)
-      sphstab_sim_step(sim, 1);
-    sphstab_sim_wave_amplitude(sim, cs->nw, e, SPHSTAB_FIELD_POSITION, &c, &s);
-    rec[i] = c;
-  }
-  for (last = 2; last < nsteps && fmax(fabs(rec[last]), fabs(rec[last - 1])) > 1e-2 * fabs(rec[0]); last++)
-    ;
+  last = tc_record_decay(sim, cs, e, nsteps, rec);
   check_int(sphstab_fit_recurrence(rec, 0, last, &twoB, &C), SPHSTAB_OK, "recurrence");
   disc = twoB * twoB / 4 - C;
   lmax = disc < 0 ? sqrt(C) : fabs(twoB) / 2 + sqrt(disc);

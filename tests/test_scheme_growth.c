@@ -309,7 +309,7 @@ static void stable(sphstab_integrator integ)
           sphstab_sim *sim;
           double th[3], A[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], lre, lim, vre[SPHSTAB_MAX_ORDER], vim[SPHSTAB_MAX_ORDER], lmod, *rec, twoB, C, disc, lmax;
           double e[1] = {1.0};
-          size_t m = 0, i, last, nsteps = 3000;
+          size_t m = 0, last, nsteps = 3000;
           if (tc_setup(&cs, sphstab_kernel_find(kernels[ik]), 1, SPHSTAB_LATTICE_CHAIN, hs[ih], 0.05,
                        0.1, fs[f], SPHSTAB_DENSITY_SUMMATION, 1, &s) != SPHSTAB_OK)
             continue;
@@ -333,13 +333,7 @@ static void stable(sphstab_integrator integ)
           }
           check_int(start_on(sim, &cs, vre, m, 1e-10 * cs.p.dx), SPHSTAB_OK, "start");
           rec = (double *)malloc((nsteps + 1) * sizeof *rec);
-          for (i = 0; i <= nsteps; i++) {
-            if (i > 0)
-              sphstab_sim_step(sim, 1);
-            rec[i] = projection(sim, &cs, e);
-          }
-          for (last = 2; last < nsteps && fmax(fabs(rec[last]), fabs(rec[last - 1])) > 1e-2 * fabs(rec[0]); last++)
-            ;
+          last = tc_record_decay(sim, &cs, e, nsteps, rec);
           check_int(sphstab_fit_recurrence(rec, 0, last, &twoB, &C), SPHSTAB_OK, "recurrence");
           disc = twoB * twoB / 4 - C;
           lmax = disc < 0 ? sqrt(C) : fabs(twoB) / 2 + sqrt(disc);
