@@ -675,6 +675,25 @@ static const nd_case growth_cases[] = {
       {SPHSTAB_LATTICE_FCC, "gaussian", 1.5, -0.05, 0.5, SPHSTAB_FORM_SYMMETRIC},
 };
 
+/* The largest oracle |lambda| over the dense zone grid of growth case i
+ * (o planned for it), computed once: test_oracle_scenes and
+ * test_max_growth both need it. */
+static long double growth_scan(size_t i, const ond_scene *o)
+{
+  static long double rmax[sizeof growth_cases / sizeof growth_cases[0]];
+  int n = o->dim == 2 ? 48 : 14, tot = o->dim == 2 ? n * n : n * n * n, c;
+  if (rmax[i] > 0)
+    return rmax[i];
+  for (c = 0; c < tot; c++) {
+    long double t[3], rr;
+    grid_theta(o, n, c, t);
+    rr = oracle_radius(o, t);
+    if (rr > rmax[i])
+      rmax[i] = rr;
+  }
+  return rmax[i];
+}
+
 /* 6. dt_max: stable scenes (hexagonal Wendland C6 in compression, THEORY-ND
  * section 8 item 5; the difference form in tension with viscosity; zero
  * strain, square, cubic kernel). */
@@ -784,7 +803,8 @@ static void test_dt_max(void)
  * scenes of the dt_max test are stable (every eig S <= 0 on a dense grid,
  * criterion <= 0), those of the max-growth test unstable, and the oracle's
  * dt_max of the inviscid stable ones, min over the grid of 2/sqrt(-s_i),
- * for the report. */
+ * for the report.  A check of the tests' own scenes, which change only
+ * with this file: --full (make check-deep) runs it. */
 static void test_oracle_scenes(void)
 {
   size_t i;
@@ -814,12 +834,9 @@ static void test_oracle_scenes(void)
         if (lim < dtmin)
           dtmin = lim;
       }
-      if (i >= ndt) {
-        long double rr = oracle_radius(&o, t);
-        if (rr > rmax)
-          rmax = rr;
-      }
     }
+    if (i >= ndt)
+      rmax = growth_scan(i - ndt, &o);
     if (i < ndt) {
       /* stable: max eig S <= 1e-14 c^2/dx^2 (zero modes of diff and of zero
        * strain are 0 to long-double round-off) */
@@ -852,21 +869,15 @@ static void test_max_growth(void)
     sphstab_scene *sc = scene(&p);
     ond_scene o;
     double th[3], rate;
-    int n = dim == 2 ? 48 : 14, tot = dim == 2 ? n * n : n * n * n, c, a;
-    long double best = -HUGE_VALL, thl[3], at;
+    int a;
+    long double best, thl[3], at;
     if (sc == NULL)
       continue;
     if (!ond_init(&o, &p, OND_NLAT)) {
       sphstab_scene_free(sc);
       continue;
     }
-    for (c = 0; c < tot; c++) {
-      long double t[3], r;
-      grid_theta(&o, n, c, t);
-      r = logl(oracle_radius(&o, t)) / o.dt;
-      if (r > best)
-        best = r;
-    }
+    best = logl(growth_scan(i, &o)) / o.dt;
     if (sphstab_max_growth_k(sc, th, &rate) != SPHSTAB_OK) {
       check_true(0, "max_growth_k case %zu", i);
     } else {
@@ -888,8 +899,11 @@ static void test_max_growth(void)
   test_end();
 }
 
-/* 8. The criterion. */
-static void test_criterion(void)
+/* 8. The criterion; where it is positive, the verdict is unstable.  The
+ * verdict is a zone search (0.13 s a scene), so make test asks it of a
+ * quarter of the scenes, (il + ik + f + is) % 4 == 0: still every lattice
+ * with every kernel, and every form on every lattice; --full of all. */
+static void test_criterion(int tier)
 {
   int il, ik, f, is;
   test_begin("sphstab_criterion = oracle (max eig (c_T sigma/4) T(K) over the zone-boundary K), 1e-12");
@@ -922,7 +936,8 @@ static void test_criterion(void)
             check_abs(crit, (double)want, 1e-12 * (double)scale + 1e-300, "%s %s %s strain %s",
                       o.L->name, o.k->name, form_names[f], is ? "+" : "-");
             /* positive criterion: unstable for every dt and viscosity */
-            if (want > 1e-9L * scale && sphstab_stability(sc, &v, NULL) == SPHSTAB_OK)
+            if (want > 1e-9L * scale && (tier == CHECK_FULL || (il + ik + f + is) % 4 == 0) &&
+                sphstab_stability(sc, &v, NULL) == SPHSTAB_OK)
               check_int((int)v, SPHSTAB_UNSTABLE, "%s criterion > 0 -> unstable", o.L->name);
           }
           ond_free(&o);
@@ -1228,16 +1243,18 @@ static void test_zero_modes(void)
   test_end();
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
-  test_oracle_scenes();
+  int tier = check_tier(argc, argv);
+  if (tier == CHECK_FULL)
+    test_oracle_scenes();
   test_rs_oracle();
   test_rs_structure();
   test_continuum();
   test_eigenvalues();
   test_dt_max();
   test_max_growth();
-  test_criterion();
+  test_criterion(tier);
   test_findings();
   test_growth_functions();
   test_zero_modes();
