@@ -14,6 +14,8 @@
 CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
               '$(B)/tests/test_scheme_growth --full' \
               '$(B)/tests/test_nd_jacobian --stratified' \
+              '$(B)/tests/test_nd_analysis --full' \
+              '$(B)/tests/test_nd_dehnen_aly --full' \
               'tests/test_remedy_docs.sh --full'
 CHECK_WHOLE := '$(B)/tests/test_nd_jacobian --full' '$(B)/tests/test_scheme_jacobian --full'
 

@@ -31,7 +31,16 @@
  * scanned point; the cubic, quartic and quintic B-splines unstable at large
  * h (at h_DA/d_nn = 3); the library's omega_L^2 equal to the oracle's (1e-9
  * of c^2 k^2) with the same sign wherever it is not within 1e-10 of 0, and
- * the same onsets.  The onsets are printed beside Dehnen & Aly's numbers.
+ * the same onsets; the library's and the oracle's unstable sets equal to
+ * the reference scan's (THEORY-ND section 7), point for point.  The onsets
+ * are printed beside Dehnen & Aly's numbers.
+ *
+ * Tiers: --full (make check-deep) evaluates the oracle at every point of
+ * the scan (16 s, nearly all in its long-double sums over up to 1700
+ * neighbours); make test evaluates the library at every point and the
+ * oracle on every fourth h_DA (and the last), so that the library's
+ * unstable set, onsets and extremes are held against the reference scan
+ * everywhere and against the oracle on a quarter of the scan.
  */
 
 #define NH 85
@@ -120,11 +129,13 @@ static double n_h(double kappa, double h_over_dnn)
   return 4.0 * M_PI / 3.0 * sqrt(2.0) * H * H * H;
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
-  double onset_o[NKER], onset_l[NKER], minratio_o[NKER], top_o[NKER];
-  int unst_o[NKER][NH], unst_l[NKER][NH];
-  int lib_ok_all = 1, ik;
+  double onset_o[NKER], onset_l[NKER], minratio_o[NKER], top_o[NKER], minratio_l[NKER], top_l[NKER];
+  int unst_o[NKER][NH], unst_l[NKER][NH], with_o[NH];
+  int lib_ok_all = 1, ik, full = check_tier(argc, argv) == CHECK_FULL;
+  for (ik = 0; ik < NH; ik++)
+    with_o[ik] = full || ik % 4 == 0 || ik == NH - 1;
 
   test_begin("Dehnen & Aly: sphstab_h_from_dehnen_aly(dim 3) = the oracle's 2 sigma_W (1e-10), the reference ratios");
   {
@@ -146,15 +157,15 @@ int main(void)
     int ih, ok_lib = 1, nbad_sign = 0;
     double worst = 0;
     onset_o[ik] = onset_l[ik] = 0;
-    minratio_o[ik] = HUGE_VAL;
-    top_o[ik] = 0;
+    minratio_o[ik] = minratio_l[ik] = HUGE_VAL;
+    top_o[ik] = top_l[ik] = 0;
     for (ih = 0; ih < NH; ih++) {
       double hda = 0.9 + 0.025 * ih, h = sphstab_h_from_dehnen_aly(k, 3, hda);
       sphstab_params p;
       sphstab_scene *sc;
       ond_scene o;
       int st, dd, ik2, uo = 0, ul = 0;
-      double ptop = HUGE_VAL;
+      double ptop = HUGE_VAL, ptop_l = HUGE_VAL;
       sphstab_params_init(&p);
       p.dim = 3;
       p.lattice = SPHSTAB_LATTICE_FCC;
@@ -178,13 +189,15 @@ int main(void)
       for (dd = 0; dd < 3; dd++)
         for (ik2 = 0; ik2 < NK; ik2++) {
           double kk = 0.1 * pow(60.0, ik2 / (double)(NK - 1)); /* 0.1 .. 6 */
-          long double ro = oracle_ratio(&o, dd, kk);
-          if ((double)ro < minratio_o[ik])
-            minratio_o[ik] = (double)ro;
-          if (ro < -1e-10L)
-            uo = 1;
-          if (ih == NH - 1 && (double)ro < ptop)
-            ptop = (double)ro;
+          long double ro = with_o[ih] ? oracle_ratio(&o, dd, kk) : 0;
+          if (with_o[ih]) {
+            if ((double)ro < minratio_o[ik])
+              minratio_o[ik] = (double)ro;
+            if (ro < -1e-10L)
+              uo = 1;
+            if (ih == NH - 1 && (double)ro < ptop)
+              ptop = (double)ro;
+          }
           if (sc) {
             int okk = 1;
             double rl = library_ratio(sc, p.dx, dd, kk, &okk);
@@ -192,10 +205,16 @@ int main(void)
               ok_lib = 0;
               continue;
             }
-            if (fabs(rl - (double)ro) > worst)
-              worst = fabs(rl - (double)ro);
+            if (rl < minratio_l[ik])
+              minratio_l[ik] = rl;
+            if (ih == NH - 1 && rl < ptop_l)
+              ptop_l = rl;
             if (rl < -1e-10)
               ul = 1;
+            if (!with_o[ih])
+              continue;
+            if (fabs(rl - (double)ro) > worst)
+              worst = fabs(rl - (double)ro);
             if (fabsl(ro) > 1e-10L && (rl < 0) != (ro < 0))
               nbad_sign++;
           }
@@ -206,8 +225,10 @@ int main(void)
         onset_o[ik] = hda;
       if (ul && onset_l[ik] == 0)
         onset_l[ik] = hda;
-      if (ih == NH - 1)
+      if (ih == NH - 1) {
         top_o[ik] = ptop;
+        top_l[ik] = ptop_l;
+      }
       if (ih == 0 || ih == NH - 1) /* P/(rho c^2) of the oracle's state */
         if (fabsl(-o.sigma / (o.rho * o.c * o.c) - 0.6L) > 1e-15L)
           printf("  P/(rho c^2) = %.17Lg\n", -o.sigma / (o.rho * o.c * o.c));
@@ -223,25 +244,33 @@ int main(void)
     if (!ok_lib)
       lib_ok_all = 0;
     test_begin(kernels[ik]);
-    printf("  %-12s first unstable h_DA/d_nn: oracle %.3f (N_H %.0f), library %.3f; reference onset %.3f; D&A: %s\n",
-           kernels[ik], onset_o[ik],
-           onset_o[ik] > 0 ? n_h(sphstab_kernel_support(k), sphstab_h_from_dehnen_aly(k, 3, onset_o[ik])) : 0.0,
-           onset_l[ik], ref_onset[ik], da_text[ik]);
-    printf("  %-12s min omega_L^2/(c^2 k^2) over the scan %.3g (oracle); at h_DA 3: %.3g\n",
-           kernels[ik], minratio_o[ik], top_o[ik]);
     {
-      /* the unstable ranges of h_DA/d_nn, oracle */
-      int a = 0, same = 1;
+      /* What is reported and judged on its own: the oracle's scan (--full)
+       * or the library's (make test, where the oracle has a quarter). */
+      const char *who = full ? "oracle" : "library";
+      const double onset = full ? onset_o[ik] : onset_l[ik];
+      const double minratio = full ? minratio_o[ik] : minratio_l[ik];
+      const double top = full ? top_o[ik] : top_l[ik];
+      const int *unst = full ? unst_o[ik] : unst_l[ik];
+      int a = 0, same = 1, same_l = 1;
       char buf[400];
       size_t len = 0;
+      printf("  %-12s first unstable h_DA/d_nn: %s %.3f (N_H %.0f)", kernels[ik], who, onset,
+             onset > 0 ? n_h(sphstab_kernel_support(k), sphstab_h_from_dehnen_aly(k, 3, onset)) : 0.0);
+      if (full)
+        printf(", library %.3f", onset_l[ik]);
+      printf("; reference onset %.3f; D&A: %s\n", ref_onset[ik], da_text[ik]);
+      printf("  %-12s min omega_L^2/(c^2 k^2) over the scan %.3g (%s); at h_DA 3: %.3g\n", kernels[ik],
+             minratio, who, top);
+      /* the unstable ranges of h_DA/d_nn */
       buf[0] = 0;
       while (a < NH) {
         int b;
-        if (!unst_o[ik][a]) {
+        if (!unst[a]) {
           a++;
           continue;
         }
-        for (b = a; b + 1 < NH && unst_o[ik][b + 1]; b++)
+        for (b = a; b + 1 < NH && unst[b + 1]; b++)
           ;
         len += (size_t)snprintf(buf + len, sizeof buf - len, " [%.3f, %.3f] (N_H %.0f-%.0f)",
                                 0.9 + 0.025 * a, 0.9 + 0.025 * b,
@@ -251,33 +280,37 @@ int main(void)
           break;
         a = b + 1;
       }
-      printf("  %-12s unstable h_DA/d_nn (oracle):%s; reference: %s\n", kernels[ik],
+      printf("  %-12s unstable h_DA/d_nn (%s):%s; reference: %s\n", kernels[ik], who,
              len ? buf : " none", ref_ranges[ik]);
       for (a = 0; a < NH; a++)
-        if (unst_o[ik][a] != unst_l[ik][a])
+        if (with_o[a] && unst_o[ik][a] != unst_l[ik][a])
           same = 0;
       check_true(same, "library unstable set = oracle's");
-      /* the oracle against THEORY-ND's independent reference scan (same
-       * grid): the same unstable set, point for point */
+      /* the oracle and the library against THEORY-ND's independent
+       * reference scan (same grid): the same unstable set, point for point */
       same = 1;
       for (a = 0; a < NH; a++) {
         int want = (ref_idx[ik][0] >= 0 && a >= ref_idx[ik][0] && a <= ref_idx[ik][1]) ||
                    (ref_idx[ik][2] >= 0 && a >= ref_idx[ik][2] && a <= ref_idx[ik][3]);
-        if (want != unst_o[ik][a])
+        if (with_o[a] && want != unst_o[ik][a])
           same = 0;
+        if (want != unst_l[ik][a])
+          same_l = 0;
       }
       check_true(same, "oracle unstable set = the reference scan");
-    }
-    check_true(ok_lib, "library 3D FCC scene and sphstab_rs_k");
-    check_abs(worst, 0, 1e-9, "library omega_L^2/(c^2 k^2) = oracle (1e-9: S to 1e-12 of its norm over (k dx)^2 >= 0.01)");
-    check_int(nbad_sign, 0, "same sign (and the library's P/(rho c^2) = 3/5)");
-    check_rel(onset_l[ik], onset_o[ik], 0, "library onset = oracle onset");
-    if (ik >= 4) { /* C4, C6 */
-      check_true(onset_o[ik] == 0, "oracle: %s stable at every scanned h", kernels[ik]);
-      check_true(minratio_o[ik] > 0, "oracle: min omega_L^2 > 0 (%g)", minratio_o[ik]);
-    } else if (ik < 3) { /* B-splines: unstable above an onset */
-      check_true(onset_o[ik] > 0, "oracle: %s has an onset", kernels[ik]);
-      check_true(top_o[ik] < 0, "oracle: %s unstable at h_DA/d_nn = 3 (%g)", kernels[ik], top_o[ik]);
+      check_true(same_l, "library unstable set = the reference scan");
+      check_true(ok_lib, "library 3D FCC scene and sphstab_rs_k");
+      check_abs(worst, 0, 1e-9, "library omega_L^2/(c^2 k^2) = oracle (1e-9: S to 1e-12 of its norm over (k dx)^2 >= 0.01)");
+      check_int(nbad_sign, 0, "same sign (and the library's P/(rho c^2) = 3/5)");
+      if (full)
+        check_rel(onset_l[ik], onset_o[ik], 0, "library onset = oracle onset");
+      if (ik >= 4) { /* C4, C6 */
+        check_true(onset == 0, "%s: %s stable at every scanned h", who, kernels[ik]);
+        check_true(minratio > 0, "%s: min omega_L^2 > 0 (%g)", who, minratio);
+      } else if (ik < 3) { /* B-splines: unstable above an onset */
+        check_true(onset > 0, "%s: %s has an onset", who, kernels[ik]);
+        check_true(top < 0, "%s: %s unstable at h_DA/d_nn = 3 (%g)", who, kernels[ik], top);
+      }
     }
     test_end();
   }
