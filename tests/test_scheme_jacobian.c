@@ -408,20 +408,25 @@ static void lattices(int tier)
   } else {
     /* The 15 rows of array_row (quick: per lattice l the row with
      * integrator 2 l % 3, so every lattice and every integrator), the
-     * kernel, form, density, h/dx, strain, alpha and wave cycled over the
-     * rows so that each value appears.  The phases of the cycles are
-     * chosen for time: the box holds every neighbour of its particles
-     * (tests/cases.h), so a wide kernel at h/dx 2.2 on FCC needs 10
-     * cells per side (4000 particles; one such case took 61 s of the
-     * 74 s of a first choice); with these phases the 3D rows at h/dx 2.2
-     * have a support of 2 h (the quadratic on FCC, the cubic on BCC) and
-     * the 15 rows take about 15 s. */
+     * form, density, strain, alpha and wave cycled over the rows and the
+     * kernel and h/dx from a table, so that each value appears.  The table
+     * is chosen for time: the box holds every neighbour of its particles
+     * (tests/cases.h), so a wide kernel at a large h/dx on FCC needs 10
+     * cells per side (4000 particles; one such case took 61 s of the 74 s
+     * of a first choice, and the quadratic at 2.2 on FCC 6.9 s of the
+     * 12.6 s of the cycles used before this table).  The supports of 3 h
+     * and 2.5 h (quintic, Gaussian, quartic) and h/dx 2.2 go to the 2D
+     * rows (0, 2, 5, 8, 10, 13: square and hexagonal), the 3D rows take
+     * the kernels of support 2 h at 1.3, or at 1.7 on the simple cubic
+     * lattice; the 15 rows take about 3 s. */
+    static const size_t row_kernel[15] = {2, 0, 6, 3, 4, 1, 7, 0, 1, 5, 2, 7, 3, 5, 0};
+    static const size_t row_h[15] = {2, 0, 2, 0, 1, 1, 0, 1, 2, 0, 1, 0, 1, 0, 0};
     for (r = 0; r < 15; r++) {
       s = array_row(r, &il);
       if (tier == TIER_QUICK && s / 30 != (2 * il) % 3)
         continue;
-      run_case((int)il, (r + 4) % 8, (r + r / 4) % 4, 1 + (r / 2 + 1) % 2, (r + r / 5 + 2) % 3,
-               (r / 2) % 2, (r / 4) % 2, s, (r + r / 3) % 3, (r + r / 3) % 3 + 1, &t[il]);
+      run_case((int)il, row_kernel[r], (r + r / 4) % 4, 1 + (r / 2 + 1) % 2, row_h[r], (r / 2) % 2,
+               (r / 4) % 2, s, (r + r / 3) % 3, (r + r / 3) % 3 + 1, &t[il]);
     }
   }
   for (il = 0; il < TC_NLAT; il++)
