@@ -77,6 +77,7 @@ int main(void)
   int unstable = 0, stable = 0;
   sphstab_params p;
   test_begin("2D/3D searches: verdict, dt_max and the fastest mode bit for bit on 1, 2, 3 and all threads");
+  check_true(sphstab__threads_resolve(0) >= 1, "every core is at least one thread");
   for (il = 0; il < 5; il++)
     for (d = 1; d < (il < 2 ? 3u : 2u); d++)
       for (ih = 0; ih < 2; ih++) {
@@ -94,6 +95,10 @@ int main(void)
         unstable += one.st_stab == SPHSTAB_OK && one.v == SPHSTAB_UNSTABLE;
         stable += one.st_stab == SPHSTAB_OK && one.v != SPHSTAB_UNSTABLE;
         for (it = 0; it < 3; it++) {
+          /* Every core is a run of its own only when it is not 2 or 3
+           * threads (on the 2-core machine it is the run of 2). */
+          if (nthr[it] == 0 && sphstab__threads_resolve(0) <= 3)
+            continue;
           many = run(&p, nthr[it]);
           check_int(many.st_stab, one.st_stab, "lattice %zu density %zu h %g threads %d: status", il, d,
                     p.h, nthr[it]);
