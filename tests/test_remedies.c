@@ -3,6 +3,7 @@
 
 #include <lapacke.h>
 
+#include "cases.h"
 #include "check.h"
 #include "nd.h" /* white-box: the remedy plan */
 #include "oracle_remedies.h"
@@ -15,6 +16,14 @@
  * particle and frozen), eps 0.2 with eps_c 0.15, n 2.5 and dp 0.9 dx,
  * XSPH 0.5, and AS 0.3 with XSPH 0.5.  High-entropy numbers elsewhere
  * (dx 0.731, m 1.37, K 2.385).
+ *
+ * Tiers: --full (make check-deep, through tests/test_remedy_docs.sh --full,
+ * which holds its counts against docs/theory.md 10.4) runs r and s on the
+ * whole product of those settings (27648 scenes) and each other test on
+ * every n-th scene of it (n = 7, 37, 3, 11, 29 as each says); make test
+ * runs every test on the scenes of a covering array of strength 2 of the
+ * eight settings (tests/cases.h's tc_pairs: every pair of values of two
+ * settings), with the "enough scenes" floors scaled to it.
  */
 
 #define NKIND 6
@@ -103,15 +112,66 @@ static int scene_params(size_t i, sphstab_params *p)
   return n == 0;
 }
 
+/* The scenes of the tier: --full every stride-th scene of the product
+ * (stride 1: all), make test the covering array's (suite, nsuite). */
+static int tier;
+static size_t suite[128], nsuite;
+
+static void plan_suite(void)
+{
+  static const char *const names[8] = {"kernel", "form",  "density", "h/dx",
+                                       "strain", "alpha", "EOS",     "remedy"};
+  static tc_pairs t;
+  size_t nv[8] = {0, 4, 3, 4, 2, 2, NEOS, NKIND}, row[8], f;
+  nv[0] = sphstab_kernel_count();
+  tc_pairs_init(&t, 8, nv);
+  while (nsuite < sizeof suite / sizeof suite[0] && tc_pairs_next(&t, row, NULL)) {
+    size_t i = 0;
+    tc_pairs_add(&t, row);
+    for (f = 8; f-- > 0;) /* scene_params' mixed radix, the kernel least significant */
+      i = i * nv[f] + row[f];
+    suite[nsuite++] = i;
+  }
+  test_begin("make test's scenes: every pair of values of two settings");
+  tc_pairs_check(&t, "scenes", names);
+  test_end();
+}
+
+/* Scene n of a test that takes every stride-th scene of the product: its
+ * index *i and parameters; 0 past the end. */
+static int scene_at(size_t n, size_t stride, size_t *i, sphstab_params *p)
+{
+  if (tier != CHECK_FULL) {
+    if (n >= nsuite)
+      return 0;
+    *i = suite[n];
+  } else {
+    *i = n * stride;
+  }
+  return scene_params(*i, p);
+}
+
+/* The floor f of an "enough" check of --full, for make test's scenes: a
+ * tenth of its share of them, at least 2. */
+static size_t enough(size_t f, size_t stride)
+{
+  size_t m;
+  if (tier == CHECK_FULL)
+    return f;
+  m = f * nsuite * stride / 27648 / 10;
+  return m < 2 ? 2 : m;
+}
+
 /* r, s and the remedy's own term against the oracle. */
 static void test_rs(void)
 {
+  size_t sn;
   size_t i, t, meaningful = 0;
   double worst_own = 0.0;
   sphstab_params p;
   test_begin("r(theta), s(theta) with artificial stress, XSPH and every EOS against the "
              "long-double oracle (64 eps of the terms' magnitudes)");
-  for (i = 0; scene_params(i, &p); i++) {
+  for (sn = 0; scene_at(sn, 1, &i, &p); sn++) {
     sphstab_params q = p;
     sphstab_scene *sc, *s0;
     int st;
@@ -154,7 +214,7 @@ static void test_rs(void)
   }
   printf("  remedy's own term: %zu meaningful checks, worst relative error %.3g\n", meaningful,
          worst_own);
-  check_true(meaningful > 10000, "enough meaningful checks of the remedy's own term");
+  check_true(meaningful > enough(10000, 1), "enough meaningful checks of the remedy's own term");
   test_end();
 }
 
@@ -185,12 +245,13 @@ static double spectral_radius(const long double *a, int n)
  * integrator against the oracle's step-by-step matrix. */
 static void test_matrices(void)
 {
+  size_t sn;
   size_t i, t;
   int ig;
   sphstab_params p;
   test_begin("amplification matrices of the leapfrog, KDK and PEC = the oracle's one-step map "
              "(1e-13 of the norm); eigenvalues and rates = dgeev's of that map");
-  for (i = 0; scene_params(i, &p); i += 7) {
+  for (sn = 0; scene_at(sn, 7, &i, &p); sn++) {
     for (ig = 0; ig < 3; ig++) {
       sphstab_scene *sc;
       int st;
@@ -248,13 +309,14 @@ static void test_matrices(void)
 /* dt_max of each integrator brackets the spectral radius over theta. */
 static void test_dt_max(void)
 {
+  size_t sn;
   size_t i, t, nst = 0;
   int ig;
   sphstab_params p;
   static orem_mode modes[721];
   test_begin("dt_max of the leapfrog, KDK and PEC: spectral radius of the oracle's map <= 1 at "
              "0.999 dt_max (every theta), > 1 at 1.001 dt_max (some theta)");
-  for (i = 0; scene_params(i, &p); i += 37) {
+  for (sn = 0; scene_at(sn, 37, &i, &p); sn++) {
     int planned = 0;
     if (p.alpha == 0.0)
       continue; /* PEC has no stable dt without viscosity; the others are checked there too */
@@ -299,18 +361,19 @@ static void test_dt_max(void)
                  i, ig, worst_hi, dtm);
     }
   }
-  check_true(nst > 20, "enough stable scenes (%zu)", nst);
+  check_true(nst > enough(20, 37), "enough stable scenes (%zu)", nst);
   test_end();
 }
 
 /* KDK without viscosity is the leapfrog exactly. */
 static void test_kdk_is_leapfrog(void)
 {
+  size_t sn;
   size_t i, t;
   sphstab_params p;
   test_begin("KDK without viscosity = the leapfrog: verdict, dt_max, fastest mode bit for bit; "
              "eigenvalues the leapfrog's and 0");
-  for (i = 0; scene_params(i, &p); i += 3) {
+  for (sn = 0; scene_at(sn, 3, &i, &p); sn++) {
     sphstab_params q;
     sphstab_scene *a, *b;
     sphstab_verdict va, vb;
@@ -361,13 +424,14 @@ static void test_kdk_is_leapfrog(void)
 /* s > 0 grows at every dt under every integrator. */
 static void test_tension_all_integrators(void)
 {
+  size_t sn;
   static const double dts[] = {1e-6, 1e-3, 0.05, 0.3, 1.0, 10.0, 1e3};
   size_t i, k, nun = 0;
   int ig;
   sphstab_params p;
   test_begin("a mode with s > 0 grows at every dt (1e-6 to 1e3) under the leapfrog, KDK and PEC, "
              "and dt_max is 0");
-  for (i = 0; scene_params(i, &p); i += 11) {
+  for (sn = 0; scene_at(sn, 11, &i, &p); sn++) {
     sphstab_scene *sc;
     double th, g, dtm;
     sphstab_verdict v;
@@ -402,7 +466,7 @@ static void test_tension_all_integrators(void)
         sphstab_scene_free(sc);
       }
   }
-  check_true(nun > 50, "enough unstable scenes (%zu)", nun);
+  check_true(nun > enough(50, 11), "enough unstable scenes (%zu)", nun);
   test_end();
 }
 
@@ -410,13 +474,14 @@ static void test_tension_all_integrators(void)
  * the roots keep their accuracy there (no s dt^2 lost against 1). */
 static void test_small_dt(void)
 {
+  size_t sn;
   static const double dts[] = {1e-5, 1e-9, 1e-30, 1e-200};
   size_t i, t, k;
   int ig;
   sphstab_params p;
   test_begin("rates of the leapfrog, KDK and PEC tend to the semi-discrete rate as dt -> 0 "
              "(dt 1e-5 to 1e-200: within 1e-12 w + 4 dt w^2, w = |r| + sqrt|s|)");
-  for (i = 0; scene_params(i, &p); i += 29) {
+  for (sn = 0; scene_at(sn, 29, &i, &p); sn++) {
     for (ig = 0; ig < 3; ig++)
       for (k = 0; k < sizeof dts / sizeof dts[0]; k++) {
         sphstab_scene *sc;
@@ -596,11 +661,11 @@ static void test_bad_fields(void)
   test_end();
 }
 
-/* One tier: --full (tests/test_remedy_docs.sh --full, make check-full)
- * runs the same tests. */
 int main(int argc, char **argv)
 {
-  (void)check_tier(argc, argv);
+  tier = check_tier(argc, argv);
+  if (tier != CHECK_FULL)
+    plan_suite();
   test_rs();
   test_matrices();
   test_dt_max();
