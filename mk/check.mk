@@ -16,7 +16,8 @@ CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
               '$(B)/tests/test_nd_jacobian --stratified' \
               '$(B)/tests/test_nd_analysis --full' \
               '$(B)/tests/test_nd_dehnen_aly --full' \
-              'tests/test_remedy_docs.sh --full'
+              'tests/test_remedy_docs.sh --full' \
+              'tests/test_map_nd.sh --full'
 CHECK_WHOLE := '$(B)/tests/test_nd_jacobian --full' '$(B)/tests/test_scheme_jacobian --full'
 
 # What they run: the programs named, and those test_remedy_docs.sh --full runs.
@@ -25,8 +26,8 @@ CHECK_PROGS = $(sort $(filter $(B)/%,$(subst ',,$(CHECK_DEEP) $(CHECK_WHOLE))) \
 
 .PHONY: check-deep check-full
 
-check-deep: $(CHECK_PROGS) $(B)/examples/remedy_figdata
+check-deep: $(CHECK_PROGS) $(B)/examples/remedy_figdata $(B)/examples/stability_map
 	@B=$(B) sh tests/run.sh $(CHECK_DEEP)
 
-check-full: $(CHECK_PROGS) $(B)/examples/remedy_figdata
+check-full: $(CHECK_PROGS) $(B)/examples/remedy_figdata $(B)/examples/stability_map
 	@B=$(B) sh tests/run.sh $(CHECK_DEEP) $(CHECK_WHOLE)

@@ -27,6 +27,22 @@ no_theta() { # blank the fastest-mode theta of the cells where nothing grows (ma
 }
 
 S2="--dim 2 --density summation --form symmetric"
+# --full (make check-deep): the one statement of guide question 4 that costs
+# most, the kernel table in tension (184 zone searches that each find
+# growth: 4.5 s), alone; make test runs the rest.
+case "${1:-}" in
+--full)
+  t=$("$M" --dim 2 --lattice hexagonal --form symmetric --density summation --map kernel --at-strain -0.02 \
+        --hdx 0.8:3 --cols 23 --format csv | awk -F, 'NR > 1 && $12 != "unstable" { n++ } END { print n + 0 }')
+  if [ "$t" = 0 ]; then
+    echo "PASS: docs: guide question 4: in 2% tension every kernel is unstable at every h/dx on the hexagonal lattice"
+  else
+    echo "FAIL: docs: guide question 4: $t cells of the hexagonal kernel table in tension are not unstable"
+  fi
+  exit 0 ;;
+"") ;;
+*) echo "usage: $0 [--full]" >&2; exit 2 ;;
+esac
 regress() { # name baseline args...
   name=$1 base=$2
   shift 2
@@ -192,13 +208,6 @@ wendland-c6 |.......................
                1   1.5   2   2.5   3  h/dx
 EOF
 docs "guide question 4: the kernel table on the hexagonal lattice in compression, Wendland C6 stable" "$tmp/w2" "$tmp/g2"
-t=$("$M" --dim 2 --lattice hexagonal --form symmetric --density summation --map kernel --at-strain -0.02 \
-      --hdx 0.8:3 --cols 23 --format csv | awk -F, 'NR > 1 && $12 != "unstable" { n++ } END { print n + 0 }')
-if [ "$t" = 0 ]; then
-  echo "PASS: docs: guide question 4: in 2% tension every kernel is unstable at every h/dx on the hexagonal lattice"
-else
-  echo "FAIL: docs: guide question 4: $t cells of the hexagonal kernel table in tension are not unstable"
-fi
 for c in 0.6 0.7; do
   "$M" --dim 2 --lattice hexagonal --form symmetric --density summation --kernel wendland-c6 --hdx 1.3 \
     --cols 1 --strain 0.02:0.02 --rows 1 --alpha 1 --epsilon 0.01 --cfl $c --format csv | tail -1 | cut -d, -f8,12,15,16,17
