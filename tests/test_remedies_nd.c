@@ -15,7 +15,11 @@
  * 0.3 frozen, XSPH 0.5, AS 0.3 with XSPH 0.5, AS 0.2 + eps_c 0.15 with n
  * 2.5 and dp 0.9 dx) x EOS (linear, Tait) x integrator: every value of
  * each appears.  Per scene four wave vectors: a zone-boundary one and
- * three oblique ones.
+ * three oblique ones.  --full (make check-deep, through
+ * tests/test_remedy_docs.sh --full, which holds the counts against
+ * docs/theory.md 10.4) takes every 17th scene of the product; make test
+ * the scenes of a covering array of strength 2 of its ten settings
+ * (tests/cases.h's tc_pairs: every pair of values of two settings).
  */
 
 #define NLAT 5
@@ -118,14 +122,41 @@ static double spectral_radius(const long double *a, int n)
   return best;
 }
 
-static void test_modes(void)
+/* make test's scenes: the rows of a covering array of strength 2 of the
+ * ten settings of scene(), as indices of the product; their number. */
+static size_t plan_suite(size_t *idx, size_t room)
 {
-  size_t i, meaningful = 0;
+  static const char *const names[10] = {"lattice", "kernel", "form",   "density", "h/dx",
+                                        "strain",  "alpha",  "remedy", "EOS",     "integrator"};
+  static const size_t nv[10] = {NLAT, 3, 2, 2, 2, 2, 2, 5, 2, 3};
+  static tc_pairs t;
+  size_t row[10], n = 0, f;
+  tc_pairs_init(&t, 10, nv);
+  while (n < room && tc_pairs_next(&t, row, NULL)) {
+    size_t i = 0;
+    tc_pairs_add(&t, row);
+    for (f = 10; f-- > 0;) /* scene()'s mixed radix, the lattice least significant */
+      i = i * nv[f] + row[f];
+    idx[n++] = i;
+  }
+  test_begin("make test's scenes: every pair of values of two settings");
+  tc_pairs_check(&t, "scenes", names);
+  test_end();
+  return n;
+}
+
+static void test_modes(int tier)
+{
+  size_t i, meaningful = 0, idx[128], nscene, is;
   double worst_own = 0.0;
+  nscene = tier == CHECK_FULL ? (NPROD + 16) / 17 : plan_suite(idx, sizeof idx / sizeof idx[0]);
   test_begin("2D/3D: S, the amplification matrix of each integrator, its spectral radius and the "
              "rate against the long-double oracle, with artificial stress, XSPH and Tait");
-  for (i = 0; i < NPROD; i += 17) {
-    sphstab_params p = scene(i), q = p;
+  for (is = 0; is < nscene; is++) {
+    sphstab_params p, q;
+    i = tier == CHECK_FULL ? 17 * is : idx[is];
+    p = scene(i);
+    q = p;
     sphstab_scene *sc, *s0;
     ondr_scene o, o0;
     int st, ik, d = p.dim;
@@ -203,7 +234,8 @@ static void test_modes(void)
   }
   printf("  remedy's own term: %zu meaningful checks, worst relative error %.3g\n", meaningful,
          worst_own);
-  check_true(meaningful > 1000, "enough meaningful checks of the remedy's own term");
+  check_true(meaningful > (tier == CHECK_FULL ? 1000u : 2u * nscene),
+             "enough meaningful checks of the remedy's own term");
   test_end();
 }
 
@@ -320,7 +352,7 @@ int main(int argc, char **argv)
     }
   }
   if (modes)
-    test_modes();
+    test_modes(tier);
   if (dt_max)
     test_dt_max(tier);
   return check_summary();
