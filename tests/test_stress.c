@@ -50,8 +50,10 @@
 
 #define NSCENE 2400 /* random scenes (each kernel x form x density 25 times) */
 
-/* SPHSTAB_TEST_QUICK in the environment (make valgrind) divides the number
- * of scenes and paths by QUICK: the same code paths, fewer repetitions. */
+/* The tiers divide the number of scenes and paths by quick: the same code
+ * paths, fewer repetitions; 10 under SPHSTAB_TEST_QUICK (make valgrind,
+ * make test SANITIZE=1), 2 in make test (each kernel x form x density 12
+ * or 13 times), 1 with --full (make check-deep). */
 #define QUICK 10
 static long quick = 1;
 #define FAR_REL 1e-12L   /* eigenvalue agreement away from double roots */
@@ -1017,10 +1019,10 @@ static void test_marginal(void)
   test_end();
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
-  if (check_quick())
-    quick = QUICK;
+  int tier = check_tier(argc, argv);
+  quick = tier == CHECK_FULL ? 1 : tier == CHECK_SUITE ? 2 : QUICK;
   test_sweep_finite();
   test_sweep_eig();
   test_sweep_growth();
