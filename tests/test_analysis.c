@@ -2,6 +2,7 @@
 #include <lapacke.h>
 #include <stdlib.h>
 
+#include "cases.h"
 #include "check.h"
 #include "internal.h" /* white-box: sphstab__sums_eval for the evenness test */
 #include "oracle.h"
@@ -337,47 +338,67 @@ static void test_dt_max(void)
 /* The fastest-growing mode against a dense scan of 200001 points: the
  * search's rate is >= every scanned rate (to 1e-12 relative) and within
  * the scan's resolution of the scan's maximum. */
-static void test_max_growth(void)
+/* The search against a scan of 200000 theta on one scene. */
+static void max_growth_case(size_t ik, int ie, int is, size_t f, size_t d)
 {
-  size_t ik, f, d;
-  double strains[] = {-0.06, 0.05}, etas[] = {1.0, 1.45, 2.3};
+  static const double strains[] = {-0.06, 0.05}, etas[] = {1.0, 1.45, 2.3};
+  sphstab_params p = scene_params(sphstab_kernel_get(ik), etas[ie], strains[is], 0.3, forms[f],
+                                  densities[d]);
+  sphstab_scene *s;
+  double th, rate, best = -HUGE_VAL, bth = 0;
+  int j;
+  p.dt = 0.2;
+  s = scene_or_exit(&p);
+  check_int(sphstab_max_growth(s, &th, &rate), SPHSTAB_OK, "status");
+  for (j = 1; j <= 200000; j++) {
+    double x = M_PI * j / 200000.0, g;
+    sphstab_growth_rate(s, x, &g);
+    if (g > best) {
+      best = g;
+      bth = x;
+    }
+  }
+  check_true(rate >= best - 1e-12 * fabs(best), "search >= scan (%s: %.17g < %.17g)",
+             sphstab_kernel_name(p.kernel), rate, best);
+  if (th == 0.0) {
+    /* Nothing grows: the supremum is the neutral long-wave limit. */
+    check_true(rate == 0.0 && best <= 0.0, "decaying scene: rate 0 at theta 0");
+    sphstab_scene_free(s);
+    return;
+  }
+  /* The scan is within (pi/2e5)^2 |g''| of the max; 1e-6 relative is ample. */
+  check_abs(rate, best, 1e-6 * fabs(best) + 1e-15, "search ~ scan");
+  if (best > 1e-6)
+    check_abs(th, bth, 1e-2, "theta of the max (%s)", sphstab_kernel_name(p.kernel));
+  sphstab_scene_free(s);
+}
+
+/* --full: every kernel, h/dx, strain, the paper and symmetric forms and
+ * every density (288 scenes, 3 s); make test: the rows of a covering array
+ * of strength 2 of those five settings (tests/cases.h's tc_pairs). */
+static void test_max_growth(int tier)
+{
+  static const char *const names[5] = {"kernel", "h/dx", "strain", "form", "density"};
+  size_t ik, f, d, nv[5] = {0, 3, 2, 2, 3}, row[5];
   int ie, is;
+  static tc_pairs t;
   test_begin("fastest-growing mode against a dense theta scan");
-  for (ik = 0; ik < sphstab_kernel_count(); ik++)
-    for (ie = 0; ie < 3; ie++)
-      for (is = 0; is < 2; is++)
-        for (f = 0; f < 4; f += 2)
-          for (d = 0; d < 3; d++) {
-            sphstab_params p = scene_params(sphstab_kernel_get(ik), etas[ie], strains[is], 0.3,
-                                            forms[f], densities[d]);
-            sphstab_scene *s;
-            double th, rate, best = -HUGE_VAL, bth = 0;
-            int j;
-            p.dt = 0.2;
-            s = scene_or_exit(&p);
-            check_int(sphstab_max_growth(s, &th, &rate), SPHSTAB_OK, "status");
-            for (j = 1; j <= 200000; j++) {
-              double x = M_PI * j / 200000.0, g;
-              sphstab_growth_rate(s, x, &g);
-              if (g > best) {
-                best = g;
-                bth = x;
-              }
-            }
-            check_true(rate >= best - 1e-12 * fabs(best), "search >= scan (%s: %.17g < %.17g)",
-                       sphstab_kernel_name(p.kernel), rate, best);
-            if (th == 0.0) {
-              /* Nothing grows: the supremum is the neutral long-wave limit. */
-              check_true(rate == 0.0 && best <= 0.0, "decaying scene: rate 0 at theta 0");
-              sphstab_scene_free(s);
-              continue;
-            }
-            /* The scan is within (pi/2e5)^2 |g''| of the max; 1e-6 relative is ample. */
-            check_abs(rate, best, 1e-6 * fabs(best) + 1e-15, "search ~ scan");
-            if (best > 1e-6)
-              check_abs(th, bth, 1e-2, "theta of the max (%s)", sphstab_kernel_name(p.kernel));
-            sphstab_scene_free(s);
-          }
+  if (tier == CHECK_FULL) {
+    for (ik = 0; ik < sphstab_kernel_count(); ik++)
+      for (ie = 0; ie < 3; ie++)
+        for (is = 0; is < 2; is++)
+          for (f = 0; f < 4; f += 2)
+            for (d = 0; d < 3; d++)
+              max_growth_case(ik, ie, is, f, d);
+  } else {
+    nv[0] = sphstab_kernel_count();
+    tc_pairs_init(&t, 5, nv);
+    while (tc_pairs_next(&t, row, NULL)) {
+      tc_pairs_add(&t, row);
+      max_growth_case(row[0], (int)row[1], (int)row[2], 2 * row[3], row[4]);
+    }
+    tc_pairs_check(&t, "the scenes", names);
+  }
   test_end();
 }
 
@@ -565,15 +586,16 @@ static void test_replan(void)
   test_end();
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+  int tier = check_tier(argc, argv);
   test_paper_closed_forms();
   test_rs_oracle();
   test_even_and_zero();
   test_eig_lapacke();
   test_continuity_spectrum();
   test_dt_max();
-  test_max_growth();
+  test_max_growth(tier);
   test_criterion_and_verdicts();
   test_semidiscrete();
   test_replan();
