@@ -135,7 +135,7 @@ static void test_semidiscrete_overflow(void)
  * max_growth.  Now: unstable iff dt_max = 0 iff a mode has s above its
  * bound; max_growth > 0 when unstable; and when not, positive only above
  * dt_max. */
-static void test_one_verdict(void)
+static void test_one_verdict(int tier)
 {
   static const struct {
     const char *kernel;
@@ -143,9 +143,10 @@ static void test_one_verdict(void)
   } v[] = {{"cubic", 2048.4, -0.01},      {"quartic", 403.7, -0.002}, {"quintic", 207.9, 0.03},
            {"wendland-c2", 321.1, -0.01}, {"gaussian", 155.3, 0.02},  {"quadratic", 324.37, 0.01},
            {"cubic", 511.3, 0.01}};
-  /* The first case costs about 2 s (4096 shells); the quick run (valgrind)
-   * keeps the smaller ones. */
-  size_t i, n = sizeof v / sizeof v[0], v0 = check_quick() ? 1 : 0;
+  /* The first case, the one of the review, costs about 2 s (4096 shells):
+   * --full (make check-deep) runs it, make test and the quick run
+   * (valgrind) the smaller ones, the same rule at 162 to 1022 shells. */
+  size_t i, n = sizeof v / sizeof v[0], v0 = tier == CHECK_FULL ? 0 : 1;
   test_begin("one verdict at large h/dx: verdict, dt_max and max_growth agree");
   for (i = v0; i < n; i++) {
     sphstab_params p;
@@ -239,13 +240,14 @@ static void test_no_negative_zero(void)
   test_end();
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+  int tier = check_tier(argc, argv);
   test_scaled_default();
   test_tiny_dt();
   test_huge_dt();
   test_semidiscrete_overflow();
-  test_one_verdict();
+  test_one_verdict(tier);
   test_edge_rounding();
   test_no_negative_zero();
   return check_summary();
