@@ -19,6 +19,7 @@ CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
               '$(B)/tests/test_stress --full' \
               '$(B)/tests/test_analysis --full' \
               '$(B)/tests/test_edges_analysis --full' \
+              '$(B)/tests/test_scale --full' \
               'tests/test_remedy_docs.sh --full' \
               'tests/test_map_nd.sh --full'
 CHECK_WHOLE := '$(B)/tests/test_nd_jacobian --full' '$(B)/tests/test_scheme_jacobian --full'

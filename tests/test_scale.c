@@ -242,13 +242,12 @@ static void compare_all(size_t i, const answers *a, const answers *z, long doubl
           exact, RHO_TOL, 0);
 }
 
-/* SPHSTAB_TEST_QUICK=1 (make test SANITIZE=1; make test sets it to 0):
- * an eighth of the 1D scenes, a quarter of the 2D/3D ones. */
-static int quick(void)
-{
-  const char *env = getenv("SPHSTAB_TEST_QUICK");
-  return env != NULL && strcmp(env, "1") == 0;
-}
+/* The tier (check_tier): SPHSTAB_TEST_QUICK=1 (make test SANITIZE=1) runs
+ * an eighth of the 1D scenes and a quarter of the 2D/3D ones, make test
+ * every 1D scene and half the 2D/3D ones, --full (make check-deep) all. */
+static int tier;
+
+static int quick(void) { return tier == CHECK_QUICK; }
 
 static void test_scaling(int exact)
 {
@@ -499,10 +498,11 @@ static void nd_compare(size_t i, const sphstab_params *p, const nd_answers *a, c
 
 /* The base scenes and their answers, computed once for both scalings;
  * the stride between the scenes used (4 under SPHSTAB_TEST_QUICK: scenes
- * 0, 4, ..., 16 still cover every lattice and every form). */
+ * 0, 4, ..., 16 still cover every lattice and every form; 2 in make test,
+ * the same and more). */
 static size_t nd_prepare(sphstab_params *p, nd_answers *a)
 {
-  size_t i, step = quick() ? 4 : 1;
+  size_t i, step = tier == CHECK_FULL ? 1 : tier == CHECK_SUITE ? 2 : 4;
   test_begin("2D/3D base scenes: every lattice, form and density plan and answer");
   for (i = 0; i < NSCENE_ND; i++) {
     if (i % step != 0) {
@@ -567,11 +567,12 @@ static void test_scaling_nd(int exact, const sphstab_params *p, const nd_answers
   test_end();
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
   static sphstab_params nd_p[NSCENE_ND];
   static nd_answers nd_a[NSCENE_ND];
   size_t n;
+  tier = check_tier(argc, argv);
   test_scaling(1);
   test_scaling(0);
   n = nd_prepare(nd_p, nd_a);
