@@ -2,6 +2,7 @@
 #ifndef SPHSTAB_ORACLE_ND_H
 #define SPHSTAB_ORACLE_ND_H
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,11 +33,14 @@
  * Conventions: the project's (docs/theory.md, analysis.h): stress positive
  * in tension, sigma = -K (1 - rho0/rho), c^2 = K rho0/rho^2, nu = alpha rho
  * c h, Q with epsilon h^2; dx the nearest-neighbour distance, mass the
- * particle mass; theta[a] = k_a dx, Cartesian.  A neighbour exactly on the
+ * particle mass; theta[a] = k_a dx, Cartesian.  A neighbour on the
  * support edge counts with half the inner limits of W, W', W'' (the
- * library's rule; it matters for the quadratic and the Gaussian).  "Exactly"
- * is decided in integers: |x_j|^2 / dx^2 = n^T G n / 6 with 6 G the integer
- * Gram matrix of the primitive vectors, against 6 (kappa h/dx)^2.
+ * library's rule; it matters for the quadratic and the Gaussian).  "On the
+ * edge" is analysis.h's documented rule: |x_j|/dx within 4 eps relative of
+ * kappa h/dx, with h/dx and kappa h/dx rounded to double as the caller's
+ * numbers give them (so that h = 2.5 dx is on the edge whichever way h/dx
+ * rounds); |x_j|^2 / dx^2 = n^T G n / 6 is exact, with 6 G the integer Gram
+ * matrix of the primitive vectors.
  *
  * Accuracy: long double (64-bit significand on x86-64, 1.1e-19), a few
  * hundred roundings per sum, so 1e-16 relative to the sums of magnitudes;
@@ -367,7 +371,8 @@ typedef struct {
  * kernel values, the uniform state.  0 on failure (user kernel, no memory). */
 static inline int ond_init(ond_scene *o, const sphstab_params *p, ond_lattice_id lid)
 {
-  long double b[3][3], X, X2x6, f[3], cd;
+  long double b[3][3], X, f[3], cd;
+  double xe; /* kappa h/dx in double: the edge */
   int N[3] = {0, 0, 0}, i, a, i0, i1, i2, cap;
   memset(o, 0, sizeof *o);
   o->L = &ond_lattices[lid == OND_NLAT ? ond_lattice_of(p->dim, p->lattice) : lid];
@@ -386,7 +391,7 @@ static inline int ond_init(ond_scene *o, const sphstab_params *p, ond_lattice_id
   o->form = (int)p->form;
   o->density = (int)p->density;
   X = o->k->kappa * (o->h / o->dx); /* support radius / dx */
-  X2x6 = 6 * X * X;
+  xe = (double)o->k->kappa * (p->h / p->dx);
   if (o->L->nprim == o->L->dim) {
     ond_reciprocal(o->L, b);
   } else {
@@ -407,17 +412,19 @@ static inline int ond_init(ond_scene *o, const sphstab_params *p, ond_lattice_id
   for (i0 = -N[0]; i0 <= N[0]; i0++)
     for (i1 = -N[1]; i1 <= N[1]; i1++)
       for (i2 = -N[2]; i2 <= N[2]; i2++) {
-        int mm[3] = {i0, i1, i2}, g6 = 0, j, l;
+        int mm[3] = {i0, i1, i2}, g6 = 0, j, l, edge;
         ond_nb *e = &o->nb[o->n];
-        long double wt = 1, hh;
+        long double wt = 1, hh, ra;
         if (i0 == 0 && i1 == 0 && i2 == 0)
           continue;
         for (j = 0; j < 3; j++)
           for (l = 0; l < 3; l++)
             g6 += mm[j] * o->L->gram6[j][l] * mm[l];
-        if ((long double)g6 > X2x6)
+        ra = sqrtl((long double)g6 / 6);
+        edge = fabsl(ra - (long double)xe) <= 4 * (long double)DBL_EPSILON * (long double)xe;
+        if (ra > (long double)xe && !edge)
           continue;
-        if ((long double)g6 == X2x6) {
+        if (edge) {
           wt = 0.5L;
           o->on_edge++;
         }
@@ -428,8 +435,8 @@ static inline int ond_init(ond_scene *o, const sphstab_params *p, ond_lattice_id
         for (j = 0; j < o->L->nprim; j++)
           for (a = 0; a < o->dim; a++)
             e->x[a] += (long double)mm[j] * o->L->a[j][a];
-        e->r = sqrtl((long double)g6 / 6) * o->dx;
-        ond_f(o->k, o->L->kdim, e->r / o->h, f);
+        e->r = ra * o->dx;
+        ond_f(o->k, o->L->kdim, edge ? o->k->kappa : e->r / o->h, f);
         hh = ond_ipow(o->h, o->L->kdim);
         e->w = wt * cd * f[0] / hh;
         e->w1 = wt * cd * f[1] / (hh * o->h);
