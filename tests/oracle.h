@@ -1,22 +1,47 @@
-/* oracle.h: slow, obvious long-double re-implementation of THEORY.md section 4, as an oracle for the library. */
+/* oracle.h: the 1D face of the long-double oracle (tests/oracle_nd.h on the chain): shells, W, r(theta), s(theta), the uniform state. */
 #ifndef SPHSTAB_ORACLE_H
 #define SPHSTAB_ORACLE_H
 
 #include <float.h>
 #include <math.h>
+#include <string.h>
 
+#include "oracle_nd.h"
 #include "sphstab.h"
 
 /*
- * Straight from the formulas, with no plan, no recurrence and no
- * cancellation-avoiding rewrites: W'_j and W''_j from sphstab_kernel_eval
- * (double), everything else in long double with cosl/sinl per shell.
- * Only for dim = 1.
+ * The 1D tests ask the oracle by shell j = 1, 2, ... and by a scalar theta;
+ * tests/oracle_nd.h answers for any lattice, the chain included.  This is
+ * that oracle planned on the chain (its own long-double kernels, its
+ * neighbour list, its sums with 1 - cos as 2 sin^2 of the half angle, no
+ * plan of the library's), with the 1D names: r(theta) and s(theta) of
+ * THEORY.md section 4 are R and S of THEORY-ND section 3 at d = 1 (1x1),
+ * and shell j is the neighbour at +j dx.  Only for dim = 1 and the table's
+ * kernels.  test_oracle_nd.c holds the ND oracle on the chain against the
+ * library's 1D analysis.
  */
 
 typedef struct {
   long double rho, T, c, g, cT;
 } oracle_state;
+
+/* The chain oracle of p, planned once for a run of calls with the same
+ * parameters (the tests ask per theta and per shell); NULL if it cannot
+ * be planned (a user kernel, no memory).  Not thread-safe: the tests call
+ * it from one thread. */
+static inline const ond_scene *oracle_chain(const sphstab_params *p)
+{
+  static ond_scene o;
+  static sphstab_params last;
+  static int have;
+  if (have && memcmp(&last, p, sizeof *p) == 0)
+    return &o;
+  if (have)
+    ond_free(&o);
+  have = ond_init(&o, p, OND_CHAIN);
+  last = *p;
+  return have ? &o : NULL;
+}
 
 /* The documented edge rule (include/sphstab/analysis.h): shell j is on the
  * support edge when |j - kappa h/dx| <= 4 eps kappa h/dx, with h/dx and
@@ -28,77 +53,59 @@ static inline int oracle_on_edge(const sphstab_params *p, int j)
   return fabs((double)j - x) <= 4 * DBL_EPSILON * x;
 }
 
-/* W, W', W'' of shell j; a shell on the support edge takes half the
- * inner limit (the library's convention, see sphstab__shell_f), here from
- * the kernel just inside the edge. */
+/* W (which 0), W' (1) or W'' (2) of shell j, with half the inner limit on
+ * the support edge (the library's convention); 0 beyond the support. */
 static inline long double oracle_w(const sphstab_params *p, int which, int j)
 {
-  const sphstab_kernel *k = p->kernel ? p->kernel : sphstab_kernel_find("cubic");
-  double w[3], u = j * p->dx, edge = sphstab_kernel_support(k) * p->h;
-  if (oracle_on_edge(p, j)) {
-    sphstab_kernel_eval(k, 1, nextafter(edge, 0.0), p->h, &w[0], &w[1], &w[2]);
-    return 0.5L * (long double)w[which];
-  }
-  sphstab_kernel_eval(k, 1, u, p->h, &w[0], &w[1], &w[2]);
-  return (long double)w[which];
+  const ond_scene *o = oracle_chain(p);
+  int i;
+  if (o == NULL)
+    return NAN;
+  if (j == 0)
+    return which == 0 ? o->w0 : 0;
+  for (i = 0; i < o->n; i++)
+    if (o->nb[i].m[0] == j)
+      return which == 0 ? o->nb[i].w : which == 1 ? o->nb[i].w1 : o->nb[i].w2;
+  return 0;
 }
 
+/* The number of shells inside the support or on its edge. */
 static inline int oracle_shells(const sphstab_params *p)
 {
-  const sphstab_kernel *k = p->kernel ? p->kernel : sphstab_kernel_find("cubic");
-  int j = 1;
-  while (j * p->dx <= sphstab_kernel_support(k) * p->h || oracle_on_edge(p, j))
-    j++;
-  return j - 1;
+  const ond_scene *o = oracle_chain(p);
+  return o ? o->n / 2 : 0;
 }
 
+/* The uniform state: rho, the stress T, c, g = sigma'/rho^2 - c_b T/rho^3
+ * (the density term's coefficient) and c_T. */
 static inline oracle_state oracle_init(const sphstab_params *p)
 {
-  oracle_state o;
-  long double m = (long double)p->mass, K = (long double)p->bulk_modulus;
-  long double r0 = (long double)p->rho0, b = 0, dx = (long double)p->dx;
-  int j, n = oracle_shells(p);
-  if (p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
-    o.rho = m / dx;
-  } else {
-    long double sum = oracle_w(p, 0, 0);
-    for (j = 1; j <= n; j++)
-      sum += 2 * oracle_w(p, 0, j);
-    o.rho = m * sum;
+  const ond_scene *o = oracle_chain(p);
+  oracle_state s;
+  memset(&s, 0, sizeof s);
+  if (o != NULL) {
+    s.rho = o->rho;
+    s.T = o->sigma;
+    s.c = o->c;
+    s.g = o->q;
+    s.cT = o->cT;
   }
-  o.T = -K * (1 - r0 / o.rho);
-  o.c = sqrtl(K * r0) / o.rho;
-  o.cT = p->form == SPHSTAB_FORM_SYMMETRIC ? 2 : p->form == SPHSTAB_FORM_DIFFERENCE ? 0 : 1;
-  if (p->form == SPHSTAB_FORM_ASYMMETRIC)
-    b = -o.T / (o.rho * o.rho * o.rho);
-  if (p->form == SPHSTAB_FORM_SYMMETRIC)
-    b = -2 * o.T / (o.rho * o.rho * o.rho);
-  o.g = (-K * r0 / (o.rho * o.rho)) / (o.rho * o.rho) + b;
-  return o;
+  return s;
 }
 
-/* r(theta) and s(theta), THEORY.md section 4. */
+/* r(theta) and s(theta), THEORY.md section 4: the chain's R and S. */
 static inline void oracle_rs(const sphstab_params *p, long double theta, long double *r,
                              long double *s)
 {
-  oracle_state o = oracle_init(p);
-  long double m = (long double)p->mass, sK = 0, S1 = 0, rr = 0, ssig;
-  long double h = (long double)p->h, alpha = (long double)p->alpha, eps = (long double)p->epsilon;
-  int j, n = oracle_shells(p);
-  for (j = 1; j <= n; j++) {
-    long double u = (long double)j * (long double)p->dx;
-    long double nu = alpha * o.rho * o.c * h * u * u / (u * u + eps * h * h);
-    sK += oracle_w(p, 2, j) * (1 - cosl(j * theta));
-    S1 += oracle_w(p, 1, j) * sinl(j * theta);
-    rr += nu * oracle_w(p, 1, j) / u * (cosl(j * theta) - 1);
+  const ond_scene *o = oracle_chain(p);
+  long double th[3] = {theta, 0, 0}, R[9], S[9];
+  if (o == NULL) {
+    *r = *s = NAN;
+    return;
   }
-  sK *= 2 * m * o.cT * o.T / (o.rho * o.rho);
-  if (p->density == SPHSTAB_DENSITY_NEIGHBOUR)
-    ssig = -2 * o.g * o.rho * o.rho * S1 * sinl(theta);
-  else
-    ssig = 4 * o.g * m * m * S1 * S1;
-  *s = sK + ssig;
-  *r = 2 * m / (o.rho * o.rho) * rr;
+  ond_rs(o, th, R, S, NULL);
+  *r = R[0];
+  *s = S[0];
 }
 
 /* ln|lambda_max| of lambda^2 - 2B lambda + C in long double (plain formula). */

@@ -14,8 +14,10 @@
  * their definitions (docs/theory.md, "The remedies" and "The time
  * integrators"), in long double, with no plan and no rewriting:
  *
- *   - the uniform state of the estimator (oracle.h's shells and edge
- *     rule), T = sigma(rho) and sigma'(rho) of each EOS by powl;
+ *   - the uniform state of the estimator and W, W', W'' of each shell
+ *     from the long-double oracle on the chain (oracle.h, oracle_nd.h:
+ *     its kernels, shells and edge rule; W(dp) from its kernel too),
+ *     T = sigma(rho) and sigma'(rho) of each EOS by powl;
  *   - per shell, f_j = W_j / W(dp), the AS kernel's second derivative in
  *     the form f_j^n (W''_j + n W'_j^2 / W_j) (not the library's
  *     f^n W'' + n f^(n-1) W'^2 / W(dp)), S1 and S1A by sinl, 1 - cos by cosl;
@@ -50,20 +52,12 @@ typedef struct {
 static inline orem_state orem_init(const sphstab_params *p)
 {
   orem_state o;
-  const sphstab_kernel *k = p->kernel ? p->kernel : sphstab_kernel_find("cubic");
-  long double m = (long double)p->mass, K = (long double)p->bulk_modulus;
-  long double r0 = (long double)p->rho0, dx = (long double)p->dx, gam = (long double)p->gamma;
-  long double b = 0, x;
-  int j, n = oracle_shells(p);
-  double w[3], dp = p->as_dp > 0.0 ? p->as_dp : p->dx;
-  if (p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
-    o.rho = m / dx;
-  } else {
-    long double sum = oracle_w(p, 0, 0);
-    for (j = 1; j <= n; j++)
-      sum += 2 * oracle_w(p, 0, j);
-    o.rho = m * sum;
-  }
+  const ond_kernel *ok = ond_kernel_of(p->kernel);
+  long double K = (long double)p->bulk_modulus;
+  long double r0 = (long double)p->rho0, gam = (long double)p->gamma;
+  long double b = 0, x, w[3], h = (long double)p->h;
+  long double dp = (long double)(p->as_dp > 0.0 ? p->as_dp : p->dx);
+  o.rho = oracle_init(p).rho;
   x = o.rho / r0;
   switch (p->eos) {
   case SPHSTAB_EOS_TAIT:
@@ -85,8 +79,10 @@ static inline orem_state orem_init(const sphstab_params *p)
   if (p->form == SPHSTAB_FORM_SYMMETRIC)
     b = -2 * o.T / (o.rho * o.rho * o.rho);
   o.g = o.dsig / (o.rho * o.rho) + b;
-  sphstab_kernel_eval(k, 1, dp, p->h, &w[0], &w[1], &w[2]);
-  o.wdp = (long double)w[0];
+  /* W(dp, h) = C_1 f(dp/h)/h; f is 0 beyond the support. */
+  if (ok != NULL)
+    ond_f(ok, 1, dp / h, w);
+  o.wdp = ok != NULL ? ond_norm(ok, 1) * w[0] / h : NAN;
   o.kap = 0;
   if (p->as_epsilon > 0.0 || p->as_epsilon_c > 0.0) {
     if (o.T > 0)
