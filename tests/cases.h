@@ -378,6 +378,34 @@ static inline size_t tc_record_decay(sphstab_sim *sim, const tc_case *cs, const 
   return nsteps;
 }
 
+/* A stable mode against the analysis: the run of tc_record_decay from the
+ * state sim holds, and the recurrence fit a_{n+1} = 2B a_n - C a_{n-1} of
+ * its samples (sphstab_fit_recurrence) gives |lambda| (sqrt C for a
+ * complex pair), which must be at most 1 + 1e-9 and equal the analysis'
+ * lmod to 1e-6: the samples carry the round-off of the force sums, about
+ * 1e-16 dx per step, on a wave of 1e-10 dx decaying to 1e-12 dx, 1e-6
+ * relative at the start, which bounds what a fit of C can resolve
+ * (measured: up to 1.8e-7 in 3D).  Prints the measured |lambda| - 1. */
+static inline void tc_check_decay(sphstab_sim *sim, const tc_case *cs, const double *e,
+                                  size_t nsteps, double lmod, const char *what)
+{
+  double *rec = (double *)malloc((nsteps + 1) * sizeof *rec), twoB, C, disc, lmax;
+  size_t last;
+  if (rec == NULL) {
+    check_true(0, "%s: no memory for %zu samples", what, nsteps + 1);
+    return;
+  }
+  last = tc_record_decay(sim, cs, e, nsteps, rec);
+  check_int(sphstab_fit_recurrence(rec, 0, last, &twoB, &C), SPHSTAB_OK, "recurrence");
+  disc = twoB * twoB / 4 - C;
+  lmax = disc < 0 ? sqrt(C) : fabs(twoB) / 2 + sqrt(disc);
+  check_true(lmax <= 1 + 1e-9, "%s: measured |lambda| %.12g", what, lmax);
+  check_abs(lmax, lmod, 1e-6, "%s: |lambda| as the analysis", what);
+  printf("  %s: measured |lambda| - 1 = %.3g (analysis %.3g) over %zu steps\n", what, lmax - 1,
+         lmod - 1, last);
+  free(rec);
+}
+
 /* ------------------------------------------------------------------------ */
 /* Covering arrays of case factors                                          */
 

@@ -60,10 +60,9 @@ static void stable(const tc_case *cs, const double *vre, double lmod, size_t nst
                    const char *what)
 {
   sphstab_sim *sim = sphstab_sim_alloc(&cs->p, cs->n, SPHSTAB_PERIODIC, NULL);
-  size_t d = (size_t)cs->p.dim, N = sphstab_sim_size(sim), i, a, last;
+  size_t d = (size_t)cs->p.dim, N = sphstab_sim_size(sim), i, a;
   double *x = (double *)malloc(2 * N * d * sizeof *x), *X = (double *)malloc(N * d * sizeof *X);
-  double *rec = (double *)malloc((nsteps + 1) * sizeof *rec), L[3], e[3] = {0, 0, 0}, un = 0;
-  double twoB, C, lmax, disc;
+  double L[3], e[3] = {0, 0, 0}, un = 0;
   for (a = 0; a < d; a++)
     un += vre[d + a] * vre[d + a];
   un = sqrt(un);
@@ -81,21 +80,9 @@ static void stable(const tc_case *cs, const double *vre, double lmod, size_t nst
     }
   }
   check_int(sphstab_sim_set_state(sim, x, x + N * d), SPHSTAB_OK, "set_state");
-  last = tc_record_decay(sim, cs, e, nsteps, rec);
-  check_int(sphstab_fit_recurrence(rec, 0, last, &twoB, &C), SPHSTAB_OK, "recurrence");
-  disc = twoB * twoB / 4 - C;
-  lmax = disc < 0 ? sqrt(C) : fabs(twoB) / 2 + sqrt(disc);
-  check_true(lmax <= 1 + 1e-9, "%s: measured |lambda| %.12g", what, lmax);
-  /* |lambda| from the fit against the analysis: the samples carry the
-   * round-off of the force sums, about 1e-16 dx per step, on a wave of
-   * 1e-10 dx decaying to 1e-12 dx: 1e-6 relative at the start, which bounds
-   * what a fit of C can resolve (measured: up to 1.8e-7 in 3D). */
-  check_abs(lmax, lmod, 1e-6, "%s: |lambda| as the analysis", what);
-  printf("  %s: measured |lambda| - 1 = %.3g (analysis %.3g) over %zu steps\n", what, lmax - 1,
-         lmod - 1, last);
+  tc_check_decay(sim, cs, e, nsteps, lmod, what);
   free(x);
   free(X);
-  free(rec);
   sphstab_sim_free(sim);
 }
 

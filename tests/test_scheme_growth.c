@@ -307,9 +307,10 @@ static void stable(sphstab_integrator integ)
           tc_case cs;
           sphstab_scene *sc;
           sphstab_sim *sim;
-          double th[3], A[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], lre, lim, vre[SPHSTAB_MAX_ORDER], vim[SPHSTAB_MAX_ORDER], lmod, *rec, twoB, C, disc, lmax;
+          double th[3], A[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], lre, lim, vre[SPHSTAB_MAX_ORDER],
+              vim[SPHSTAB_MAX_ORDER], lmod;
           double e[1] = {1.0};
-          size_t m = 0, last, nsteps = 3000;
+          size_t m = 0;
           if (tc_setup(&cs, sphstab_kernel_find(kernels[ik]), 1, SPHSTAB_LATTICE_CHAIN, hs[ih], 0.05,
                        0.1, fs[f], SPHSTAB_DENSITY_SUMMATION, 1, &s) != SPHSTAB_OK)
             continue;
@@ -332,19 +333,10 @@ static void stable(sphstab_integrator integ)
             continue;
           }
           check_int(start_on(sim, &cs, vre, m, 1e-10 * cs.p.dx), SPHSTAB_OK, "start");
-          rec = (double *)malloc((nsteps + 1) * sizeof *rec);
-          last = tc_record_decay(sim, &cs, e, nsteps, rec);
-          check_int(sphstab_fit_recurrence(rec, 0, last, &twoB, &C), SPHSTAB_OK, "recurrence");
-          disc = twoB * twoB / 4 - C;
-          lmax = disc < 0 ? sqrt(C) : fabs(twoB) / 2 + sqrt(disc);
           snprintf(what, sizeof what, "chain %s stable %s: %s h/dx %g form %zu wave %ld",
                    integ_name[integ], class_name[s.as_epsilon > 0 ? (s.as_frozen ? 2 : 1) : s.eos ? 3 : 0],
                    kernels[ik], hs[ih], f, cs.nw[0]);
-          check_true(lmax <= 1 + 1e-9, "%s: measured |lambda| %.12g", what, lmax);
-          check_abs(lmax, lmod, 1e-6, "%s: |lambda| as the analysis", what);
-          printf("  %s: measured |lambda| - 1 = %.3g (analysis %.3g) over %zu steps\n", what, lmax - 1,
-                 lmod - 1, last);
-          free(rec);
+          tc_check_decay(sim, &cs, e, 3000, lmod, what);
           sphstab_scene_free(sc);
           sphstab_sim_free(sim);
           return;
