@@ -468,6 +468,19 @@ static inline void tc_pairs_add(tc_pairs *t, const size_t *row)
         t->seen[f][g][row[f]][row[g]]++;
 }
 
+/* The first pair (value a of f, value b of g, f < g) that has not run and
+ * is not excluded, in the order of the factors and values; 0 if none. */
+static inline int tc_pairs_first_(const tc_pairs *t, size_t *f, size_t *a, size_t *g, size_t *b)
+{
+  for (*f = 0; *f < t->nf; (*f)++)
+    for (*g = *f + 1; *g < t->nf; (*g)++)
+      for (*a = 0; *a < t->nv[*f]; (*a)++)
+        for (*b = 0; *b < t->nv[*g]; (*b)++)
+          if (t->seen[*f][*g][*a][*b] == 0)
+            return 1;
+  return 0;
+}
+
 /* The next row of the greedy covering array into row; 0 when every pair
  * not excluded has run (rows are added with tc_pairs_add as they run). */
 static inline int tc_pairs_next(tc_pairs *t, size_t *row,
@@ -475,14 +488,8 @@ static inline int tc_pairs_next(tc_pairs *t, size_t *row,
 {
   size_t f, g, a, b;
   int set[TC_MAXF] = {0};
-  for (f = 0; f < t->nf; f++)
-    for (g = f + 1; g < t->nf; g++)
-      for (a = 0; a < t->nv[f]; a++)
-        for (b = 0; b < t->nv[g]; b++)
-          if (t->seen[f][g][a][b] == 0)
-            goto found;
-  return 0;
-found:
+  if (!tc_pairs_first_(t, &f, &a, &g, &b))
+    return 0;
   row[f] = a;
   row[g] = b;
   set[f] = set[g] = 1;
