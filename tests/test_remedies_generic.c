@@ -1,6 +1,7 @@
 /* test_remedies_generic.c: with artificial stress, XSPH, every EOS and integrator, the generic neighbour-table path equals the 1D fast path on the chain. */
 #include <stdlib.h>
 
+#include "cases.h"
 #include "check.h"
 #include "nd.h" /* white-box: sphstab__scene_alloc_generic, the generic round-off bound */
 #include "sphstab.h"
@@ -17,7 +18,10 @@
  * and the fastest rate to 1e-9 relative (both searches refine to better
  * than 1e-12 in value, on different grids).  A stratified sample of the
  * product of kernel, form, density, h/dx, strain, remedy and integrator
- * (every value of each appears).
+ * (every value of each appears): --full (make check-deep, through
+ * tests/test_remedy_docs.sh --full) every 7th scene of the product, make
+ * test the scenes of a covering array of strength 2 of the seven settings
+ * (tests/cases.h's tc_pairs).
  */
 
 #define SEARCH_TOL 1e-9
@@ -138,21 +142,46 @@ static void compare_scene(const sphstab_params *p, const char *what)
   sphstab_scene_free(g);
 }
 
-/* One tier: --full (tests/test_remedy_docs.sh --full, make check-full)
- * runs the same test. */
+/* make test's scenes: the rows of a covering array of strength 2 of the
+ * seven settings, as indices of the product (kernel least significant);
+ * their number. */
+static size_t plan_suite(size_t *idx, size_t room)
+{
+  static const char *const names[7] = {"kernel", "form",   "density",   "h/dx",
+                                       "strain", "remedy", "integrator"};
+  static const size_t nv[7] = {8, 4, 3, 3, 2, 6, 3};
+  static tc_pairs t;
+  size_t row[7], n = 0, f;
+  tc_pairs_init(&t, 7, nv);
+  while (n < room && tc_pairs_next(&t, row, NULL)) {
+    size_t i = 0;
+    tc_pairs_add(&t, row);
+    for (f = 7; f-- > 0;)
+      i = i * nv[f] + row[f];
+    idx[n++] = i;
+  }
+  test_begin("make test's scenes: every pair of values of two settings");
+  tc_pairs_check(&t, "scenes", names);
+  test_end();
+  return n;
+}
+
 int main(int argc, char **argv)
 {
   static const double hdx[] = {0.93, 1.5, 2.37};
   static const double strain[] = {-0.031, 0.023};
-  size_t i;
+  size_t i, idx[128], nscene, is;
   char what[160];
-  (void)check_tier(argc, argv);
+  int full = check_tier(argc, argv) == CHECK_FULL;
+  nscene = full ? (NSCENE + 6) / 7 : plan_suite(idx, sizeof idx / sizeof idx[0]);
   test_begin("generic path = 1D fast path with remedies, every EOS and integrator (a stratified "
              "sample: every value of every setting)");
-  for (i = 0; i < NSCENE; i += 7) {
+  for (is = 0; is < nscene; is++) {
     sphstab_params p;
-    size_t n = i;
+    size_t n;
     int kind, ig;
+    i = full ? 7 * is : idx[is];
+    n = i;
     sphstab_params_init(&p);
     p.kernel = sphstab_kernel_get(n % 8);
     n /= 8;
