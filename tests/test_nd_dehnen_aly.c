@@ -38,9 +38,9 @@
  * Tiers: --full (make check-deep) evaluates the oracle at every point of
  * the scan (16 s, nearly all in its long-double sums over up to 1700
  * neighbours); make test evaluates the library at every point and the
- * oracle on every fourth h_DA (and the last), so that the library's
+ * oracle on every eighth h_DA (and the last), so that the library's
  * unstable set, onsets and extremes are held against the reference scan
- * everywhere and against the oracle on a quarter of the scan.
+ * everywhere and against the oracle on an eighth of the scan.
  */
 
 #define NH 85
@@ -135,7 +135,7 @@ int main(int argc, char **argv)
   int unst_o[NKER][NH], unst_l[NKER][NH], with_o[NH];
   int lib_ok_all = 1, ik, full = check_tier(argc, argv) == CHECK_FULL;
   for (ik = 0; ik < NH; ik++)
-    with_o[ik] = full || ik % 4 == 0 || ik == NH - 1;
+    with_o[ik] = full || ik % 8 == 0 || ik == NH - 1;
 
   test_begin("Dehnen & Aly: sphstab_h_from_dehnen_aly(dim 3) = the oracle's 2 sigma_W (1e-10), the reference ratios");
   {
