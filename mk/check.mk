@@ -6,8 +6,9 @@
 #                     test_scheme_growth, the counts quoted in docs/theory.md 10.4 (the remedies'
 #                     tests in full, through test_remedy_docs.sh --full) and the full tier of each
 #                     test whose make test tier is a subset; .ci/run runs it after make test
-#   make check-full   check-deep and the whole products (test_nd_jacobian --full, 11520 cases, and
-#                     test_scheme_jacobian --full; hours)
+#   make check-full   check-deep and the whole products: test_nd_jacobian --full (11520 cases, about
+#                     2000 s of CPU time) and test_scheme_jacobian --full (its chain part about 150 s,
+#                     its lattice part, 3600 cases of up to 4000 particles, hours)
 # Both end with tests/run.sh's "N passed, N failed".  The longest runs come first, so that the
 # two workers of tests/run.sh finish together.
 
@@ -22,7 +23,8 @@ CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
               '$(B)/tests/test_scale --full' \
               'tests/test_remedy_docs.sh --full' \
               'tests/test_map_nd.sh --full'
-CHECK_WHOLE := '$(B)/tests/test_nd_jacobian --full' '$(B)/tests/test_scheme_jacobian --full'
+CHECK_WHOLE := '$(B)/tests/test_scheme_jacobian --full --nd' '$(B)/tests/test_nd_jacobian --full' \
+               '$(B)/tests/test_scheme_jacobian --full --1d'
 
 # What they run: the programs named, and those test_remedy_docs.sh --full runs.
 CHECK_PROGS = $(sort $(filter $(B)/%,$(subst ',,$(CHECK_DEEP) $(CHECK_WHOLE))) \
@@ -34,4 +36,4 @@ check-deep: $(CHECK_PROGS) $(B)/examples/remedy_figdata $(B)/examples/stability_
 	@B=$(B) sh tests/run.sh $(CHECK_DEEP)
 
 check-full: $(CHECK_PROGS) $(B)/examples/remedy_figdata $(B)/examples/stability_map
-	@B=$(B) sh tests/run.sh $(CHECK_DEEP) $(CHECK_WHOLE)
+	@B=$(B) sh tests/run.sh $(CHECK_WHOLE) $(CHECK_DEEP)
