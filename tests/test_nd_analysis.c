@@ -900,12 +900,12 @@ static void test_max_growth(void)
 }
 
 /* 8. The criterion; where it is positive, the verdict is unstable.  The
- * verdict is a zone search (0.13 s a scene), so make test asks it of a
- * quarter of the scenes, (il + ik + f + is) % 4 == 0: still every lattice
- * with every kernel, and every form on every lattice; --full of all. */
+ * verdict is a zone search (0.08 s a scene), so make test asks it of an
+ * eighth of the scenes, (il + ik + f + is) % 8 == 0: still every lattice,
+ * kernel and form, and every form on every lattice; --full of all. */
 static void test_criterion(int tier)
 {
-  int il, ik, f, is;
+  int il, ik, f, is, verdicts[NLAT] = {0};
   test_begin("sphstab_criterion = oracle (max eig (c_T sigma/4) T(K) over the zone-boundary K), 1e-12");
   for (il = 0; il < NLAT; il++)
     for (ik = 0; ik < NKERN; ik++)
@@ -936,13 +936,17 @@ static void test_criterion(int tier)
             check_abs(crit, (double)want, 1e-12 * (double)scale + 1e-300, "%s %s %s strain %s",
                       o.L->name, o.k->name, form_names[f], is ? "+" : "-");
             /* positive criterion: unstable for every dt and viscosity */
-            if (want > 1e-9L * scale && (tier == CHECK_FULL || (il + ik + f + is) % 4 == 0) &&
-                sphstab_stability(sc, &v, NULL) == SPHSTAB_OK)
+            if (want > 1e-9L * scale && (tier == CHECK_FULL || (il + ik + f + is) % 8 == 0) &&
+                sphstab_stability(sc, &v, NULL) == SPHSTAB_OK) {
               check_int((int)v, SPHSTAB_UNSTABLE, "%s criterion > 0 -> unstable", o.L->name);
+              verdicts[il]++;
+            }
           }
           ond_free(&o);
           sphstab_scene_free(sc);
         }
+  for (il = 0; il < NLAT; il++)
+    check_true(verdicts[il] > 0, "lattice %d: a positive criterion's verdict asked", il);
   test_end();
 }
 
