@@ -3,6 +3,7 @@
 
 #include <lapacke.h>
 
+#include "cases.h"
 #include "check.h"
 #include "oracle_nd_remedies.h"
 
@@ -14,7 +15,11 @@
  * 0.3 frozen, XSPH 0.5, AS 0.3 with XSPH 0.5, AS 0.2 + eps_c 0.15 with n
  * 2.5 and dp 0.9 dx) x EOS (linear, Tait) x integrator: every value of
  * each appears.  Per scene four wave vectors: a zone-boundary one and
- * three oblique ones.
+ * three oblique ones.  --full (make check-deep, through
+ * tests/test_remedy_docs.sh --full, which holds the counts against
+ * docs/theory.md 10.4) takes every 17th scene of the product; make test
+ * the scenes of a covering array of strength 2 of its ten settings
+ * (tests/cases.h's tc_pairs: every pair of values of two settings).
  */
 
 #define NLAT 5
@@ -82,8 +87,8 @@ static sphstab_params scene(size_t i)
   e = (int)(n % 2);
   n /= 2;
   ig = (int)(n % 3);
-  p = ond_params(lats[il].dim, lats[il].l, sphstab_kernel_find(kernels[ik]), hdx, strain, alpha,
-                 (sphstab_form)f, (sphstab_density)d);
+  p = tc_params(lats[il].dim, lats[il].l, sphstab_kernel_find(kernels[ik]), hdx, strain, alpha,
+                (sphstab_form)f, (sphstab_density)d);
   remedy(&p, kind);
   if (e) {
     p.eos = SPHSTAB_EOS_TAIT;
@@ -117,14 +122,41 @@ static double spectral_radius(const long double *a, int n)
   return best;
 }
 
-static void test_modes(void)
+/* make test's scenes: the rows of a covering array of strength 2 of the
+ * ten settings of scene(), as indices of the product; their number. */
+static size_t plan_suite(size_t *idx, size_t room)
 {
-  size_t i, meaningful = 0;
+  static const char *const names[10] = {"lattice", "kernel", "form",   "density", "h/dx",
+                                        "strain",  "alpha",  "remedy", "EOS",     "integrator"};
+  static const size_t nv[10] = {NLAT, 3, 2, 2, 2, 2, 2, 5, 2, 3};
+  static tc_pairs t;
+  size_t row[10], n = 0, f;
+  tc_pairs_init(&t, 10, nv);
+  while (n < room && tc_pairs_next(&t, row, NULL)) {
+    size_t i = 0;
+    tc_pairs_add(&t, row);
+    for (f = 10; f-- > 0;) /* scene()'s mixed radix, the lattice least significant */
+      i = i * nv[f] + row[f];
+    idx[n++] = i;
+  }
+  test_begin("make test's scenes: every pair of values of two settings");
+  tc_pairs_check(&t, "scenes", names);
+  test_end();
+  return n;
+}
+
+static void test_modes(int tier)
+{
+  size_t i, meaningful = 0, idx[128], nscene, is;
   double worst_own = 0.0;
+  nscene = tier == CHECK_FULL ? (NPROD + 16) / 17 : plan_suite(idx, sizeof idx / sizeof idx[0]);
   test_begin("2D/3D: S, the amplification matrix of each integrator, its spectral radius and the "
              "rate against the long-double oracle, with artificial stress, XSPH and Tait");
-  for (i = 0; i < NPROD; i += 17) {
-    sphstab_params p = scene(i), q = p;
+  for (is = 0; is < nscene; is++) {
+    sphstab_params p, q;
+    i = tier == CHECK_FULL ? 17 * is : idx[is];
+    p = scene(i);
+    q = p;
     sphstab_scene *sc, *s0;
     ondr_scene o, o0;
     int st, ik, d = p.dim;
@@ -202,23 +234,29 @@ static void test_modes(void)
   }
   printf("  remedy's own term: %zu meaningful checks, worst relative error %.3g\n", meaningful,
          worst_own);
-  check_true(meaningful > 1000, "enough meaningful checks of the remedy's own term");
+  check_true(meaningful > (tier == CHECK_FULL ? 1000u : 2u * nscene),
+             "enough meaningful checks of the remedy's own term");
   test_end();
 }
 
 /* dt_max against the spectral radius of the oracle's matrix on a grid of
  * the zone's box (2D: 32 x 32; 3D: 10^3), in compression with the
  * viscosity on (the general path): every lattice and integrator, two
- * stable scenes each, the remedy, form, density and EOS rotating. */
-static void test_dt_max(void)
+ * stable scenes each, the remedy, form, density and EOS rotating.  make
+ * test's tier: the first scene of each, and the second ones of an
+ * integrator none of whose first scenes is stable (PEC: of its 10 scenes
+ * only BCC's second is); the stable scenes checked then still have every
+ * lattice, integrator, remedy, form, density and EOS (the planning and the
+ * zone search of a scene cost as much as its grid of modes). */
+static void test_dt_max(int tier)
 {
-  size_t nst = 0;
+  size_t nst = 0, stable_of[3] = {0, 0, 0}, checked[3] = {0, 0, 0};
   int il, ig, j;
   test_begin("2D/3D dt_max of the leapfrog, KDK and PEC (viscosity on: the general path): "
              "spectral radius <= 1 at 0.999 dt_max on a grid of modes, > 1 at 1.02 dt_max somewhere");
-  for (il = 0; il < NLAT; il++)
-    for (ig = 0; ig < 3; ig++)
-      for (j = 0; j < 2; j++) {
+  for (j = 0; j < 2; j++)
+    for (il = 0; il < NLAT; il++)
+      for (ig = 0; ig < 3; ig++) {
         /* Kernels and h/dx at which each lattice is stable in 2% compression
          * (the square and simple cubic lattices are unstable for most). */
         static const char *sk[NLAT][2] = {{"cubic", "cubic"},
@@ -228,10 +266,12 @@ static void test_dt_max(void)
                                           {"quintic", "wendland-c2"}};
         static const double sh[NLAT][2] = {{1.3, 2.2}, {1.3, 1.7}, {1.3, 1.3}, {1.3, 1.7}, {1.3, 1.7}};
         int rot = il + 3 * ig + 7 * j;
-        sphstab_params p = ond_params(lats[il].dim, lats[il].l, sphstab_kernel_find(sk[il][j]),
-                                      sh[il][j], 0.02, 0.5,
-                                      rot % 2 ? SPHSTAB_FORM_SYMMETRIC : SPHSTAB_FORM_ASYMMETRIC,
-                                      (rot / 2) % 2 ? SPHSTAB_DENSITY_CONTINUITY
+        if (j == 1 && tier != CHECK_FULL && stable_of[ig] > 0)
+          continue;
+        sphstab_params p = tc_params(lats[il].dim, lats[il].l, sphstab_kernel_find(sk[il][j]),
+                                     sh[il][j], 0.02, 0.5,
+                                     rot % 2 ? SPHSTAB_FORM_SYMMETRIC : SPHSTAB_FORM_ASYMMETRIC,
+                                     (rot / 2) % 2 ? SPHSTAB_DENSITY_CONTINUITY
                                                     : SPHSTAB_DENSITY_SUMMATION);
         sphstab_scene *sc;
         sphstab_verdict v;
@@ -257,24 +297,26 @@ static void test_dt_max(void)
           continue;
         }
         nst++;
-        for (side = 0; side < 2; side++) {
-          long double dt = (long double)dtm * (side ? 1.02L : 0.999L);
-          for (a = 0; a <= n; a++)
-            for (b = 0; b <= n; b++)
-              for (c = 0; c <= (p.dim == 3 ? n : 0); c++) {
-                long double th[3] = {OND_PI * a / n, OND_PI * b / n, OND_PI * c / n}, A[196];
-                ondr_mode md;
-                double rho;
-                if (a == 0 && b == 0 && c == 0)
-                  continue;
-                md = ondr_mode_at(&o, th);
-                rho = spectral_radius(A, ondr_matrix(&o, &md, dt, A));
+        checked[ig]++;
+        if (j == 0)
+          stable_of[ig]++;
+        for (a = 0; a <= n; a++)
+          for (b = 0; b <= n; b++)
+            for (c = 0; c <= (p.dim == 3 ? n : 0); c++) {
+              long double th[3] = {OND_PI * a / n, OND_PI * b / n, OND_PI * c / n}, A[196];
+              ondr_mode md;
+              if (a == 0 && b == 0 && c == 0)
+                continue;
+              md = ondr_mode_at(&o, th); /* one mode for both time steps */
+              for (side = 0; side < 2; side++) {
+                long double dt = (long double)dtm * (side ? 1.02L : 0.999L);
+                double rho = spectral_radius(A, ondr_matrix(&o, &md, dt, A));
                 if (side)
                   hi = fmax(hi, rho);
                 else
                   lo = fmax(lo, rho);
               }
-        }
+            }
         /* 1e-9: dgeev on a (near-)double root at |lambda| = 1.  The grid may
          * miss the limiting mode by its spacing; 2% above dt_max the
          * unstable modes fill a region wider than that. */
@@ -284,16 +326,34 @@ static void test_dt_max(void)
                    ig, hi, dtm);
         ondr_free(&o);
       }
-  check_true(nst >= 12, "enough stable scenes (%zu)", nst);
+  check_true(nst >= (tier == CHECK_FULL ? 12u : 7u), "enough stable scenes (%zu)", nst);
+  /* make test's subset is chosen as it runs: it proves that it has every
+   * integrator (the full tier runs every scene). */
+  for (ig = 0; ig < 3 && tier != CHECK_FULL; ig++)
+    check_true(checked[ig] > 0, "integrator %d: a stable scene checked", ig);
   test_end();
 }
 
 int main(int argc, char **argv)
 {
-  /* --modes or --dt-max: one of the two (for timing). */
-  if (argc < 2 || strcmp(argv[1], "--dt-max") != 0)
-    test_modes();
-  if (argc < 2 || strcmp(argv[1], "--modes") != 0)
-    test_dt_max();
+  /* --modes or --dt-max: one of the two (for timing); --full: make
+   * check-full's tier (both stable scenes of test_dt_max). */
+  int i, modes = 1, dt_max = 1, tier = check_quick() ? CHECK_QUICK : CHECK_SUITE;
+  for (i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "--modes") == 0)
+      dt_max = 0;
+    else if (strcmp(argv[i], "--dt-max") == 0)
+      modes = 0;
+    else if (strcmp(argv[i], "--full") == 0)
+      tier = CHECK_FULL;
+    else {
+      fprintf(stderr, "usage: %s [--modes | --dt-max] [--full]\n", argv[0]);
+      return 2;
+    }
+  }
+  if (modes)
+    test_modes(tier);
+  if (dt_max)
+    test_dt_max(tier);
   return check_summary();
 }
