@@ -365,8 +365,6 @@ sphstab_scene *sphstab__scene_alloc_generic(const sphstab_params *p, int *status
   return alloc(p, status, 1);
 }
 
-size_t sphstab__terms(const sphstab_scene *s) { return s->generic ? s->nd->nnb : s->n; }
-
 void sphstab_scene_free(sphstab_scene *s)
 {
   if (s == NULL)

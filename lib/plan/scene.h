@@ -12,8 +12,4 @@ SPHSTAB_HIDDEN sphstab_scene *sphstab__scene_alloc_generic(const sphstab_params 
  * layer of s is written (so a shallow copy of a scene may use it). */
 SPHSTAB_HIDDEN int sphstab__set_material(sphstab_scene *s, double rho0, double bulk_modulus);
 
-/* The number of terms of the round-off rule of s: shells (1D fast path) or
- * entries of the half neighbour table. */
-SPHSTAB_HIDDEN size_t sphstab__terms(const sphstab_scene *s);
-
 #endif
