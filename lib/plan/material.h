@@ -6,12 +6,13 @@
 #include "core/internal.h"
 #include "core/num.h"
 #include "scheme/eos.h"
+#include "scheme/forms.h"
 
 /* The coefficients for the parameters p (form, density, alpha, EOS,
  * remedies; as_on, xsph_on: the remedies the geometry planned), the mass
  * m, smoothing length h, uniform density rho, rho0, K and the background
  * pressure pb in scene units: T, c and sigma' from sphstab__eos_state,
- * g = sigma' / rho^2 - c_b T / rho^3 with c_T, c_b of the form, and the
+ * g = sigma' / rho^2 - c_b T / rho^3 with c_T, c_b of the form (forms.h), and the
  * products the 1D and generic paths use: aK, aP, aV (1D) and
  * M = aT T + aq t delta^T, R = aR V (nd.h).  The remedies' scalars: with
  * kappa(T) = -eps in tension, +eps_c in compression (0 at T = 0 exactly,
@@ -24,12 +25,12 @@ static inline void sphstab__coefs_eval(const sphstab_params *p, int as_on, int x
                                        double h, double rho, double rho0, double K, double pb,
                                        sphstab__coefs *o)
 {
-  double ir = 1.0 / rho, ir2 = ir * ir, dsig, cb;
+  const sphstab__form_type *f = sphstab__form_get(p->form);
+  double ir = 1.0 / rho, ir2 = ir * ir, dsig;
   sphstab__eos_state(p, rho, ir, rho0, K, pb, &o->T, &o->c, &dsig);
   o->pb = pb;
-  o->cT = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_DIFFERENCE ? 0.0 : 1.0;
-  cb = p->form == SPHSTAB_FORM_SYMMETRIC ? 2.0 : p->form == SPHSTAB_FORM_ASYMMETRIC ? 1.0 : 0.0;
-  o->g = dsig * ir2 - cb * o->T * ir2 * ir;
+  o->cT = f->c_T;
+  o->g = dsig * ir2 - f->c_b * o->T * ir2 * ir;
   o->aK = 2.0 * m * o->cT * o->T * ir2;
   o->aP = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2.0 * o->g * rho * rho : 4.0 * o->g * m * m;
   o->aV = 2.0 * m * p->alpha * o->c * ir;
