@@ -11,18 +11,7 @@
 
 double sphstab__rate(const sphstab_scene *s, double r, double sv)
 {
-  double dt = s->q.dt, rdt = r * dt, sdt2 = sv * dt * dt, rate;
-  if (s->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG) {
-    double re[4], im[4];
-    sphstab__scheme_roots(s->p.integrator, r, sv, dt, re, im, &rate);
-  } else if (sphstab__roots_plain_ok(sv, rdt, sdt2)) {
-    /* roots_plain's rate alone (the same operations, so the same bits):
-     * the maps and searches need no eigenvalues. */
-    rate = sphstab__rate_plain(rdt, sdt2, dt);
-  } else {
-    double re[2], im[2];
-    sphstab__roots(r, sv, dt, re, im, &rate);
-  }
+  double rate = s->it->rate(s->it, r, sv, s->q.dt);
   /* Continuity density adds the neutral root lambda = 1. */
   if (s->p.density == SPHSTAB_DENSITY_CONTINUITY && rate < 0.0)
     rate = 0.0;
@@ -37,9 +26,16 @@ static void matrix(const sphstab_scene *s, const sphstab__sums *u, double *a, si
   double r, sv, dt = s->q.dt, damp;
   if (s->remedy || s->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG) {
     sphstab__mode1 m;
+    sphstab__mode md;
     sphstab__mode1_from_sums(s, u, &m);
-    sphstab__scheme_matrix(s->p.integrator, 1, s->p.density == SPHSTAB_DENSITY_CONTINUITY, &m.r,
-                           &m.kx, &m.krho, &m.p, m.chi, dt, a, n);
+    md.d = 1;
+    md.continuity = s->p.density == SPHSTAB_DENSITY_CONTINUITY;
+    md.R[0] = m.r;
+    md.K[0] = md.Ms[0] = m.kx;
+    md.N[0] = m.krho;
+    md.p[0] = m.p;
+    md.chi = m.chi;
+    sphstab__mode_matrix(s->it, &md, dt, a, n);
     return;
   }
   sphstab__rs_from_sums(s, u, &r, &sv);
@@ -71,7 +67,7 @@ static void matrix(const sphstab_scene *s, const sphstab__sums *u, double *a, si
 /* The unit exponent of basis entry i of s's scheme. */
 static int basis_exponent(const sphstab_scene *s, size_t i)
 {
-  int kind = sphstab__scheme_basis(s->p.integrator, (size_t)s->p.dim,
+  int kind = sphstab__scheme_basis(s->it, (size_t)s->p.dim,
                                    s->p.density == SPHSTAB_DENSITY_CONTINUITY, i);
   switch (kind) {
   case SPHSTAB__BASIS_VELOCITY:
@@ -162,9 +158,12 @@ int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double
     sphstab__rs_from_sums(s, &u, &r, &sv);
     if (!sphstab__finite(r) || !sphstab__finite(sv))
       return SPHSTAB_EDOM;
-    nn = sphstab__scheme_roots(s->p.integrator, r, sv, s->q.dt, er, ei, &rate);
-    nn += sphstab__scheme_neutral(s->p.integrator, s->p.density == SPHSTAB_DENSITY_CONTINUITY,
-                                  er + nn, ei + nn);
+    nn = s->it->roots(s->it, r, sv, s->q.dt, er, ei, &rate);
+    if (s->p.density == SPHSTAB_DENSITY_CONTINUITY)
+      for (i = 0; i < s->it->nneutral; i++) {
+        er[nn] = s->it->neutral[i];
+        ei[nn++] = 0.0;
+      }
     if (!sphstab__finite(rate) && !(rate == -HUGE_VAL))
       return SPHSTAB_EDOM;
     sphstab__sort_eig(nn, er, ei);

@@ -380,7 +380,7 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
     }
     if ((st = sphstab__set_material(&tmp, r0, k)) != SPHSTAB_OK ||
         (st = sphstab__mode_at(&tmp, &ku, &kx, &md)) != SPHSTAB_OK ||
-        (st = sphstab__mode_rate(&tmp, &md, &g)) != SPHSTAB_OK)
+        (st = sphstab__mode_rate(tmp.it, &md, tmp.q.dt, &g)) != SPHSTAB_OK)
       return st;
     if (!sphstab__finite(g) || sphstab__unscale(g, SPHSTAB__E_RATE(&tmp), &g) != SPHSTAB_OK)
       return SPHSTAB_EDOM;

@@ -3,6 +3,7 @@
 #define SPHSTAB_ND_H
 
 #include "core/internal.h"
+#include "scheme/integrators.h"
 
 /*
  * The generic path serves every scene of dim 2 and 3 (and a 1D scene when
@@ -17,7 +18,7 @@
  *   nd_linear.c   the lattice sums t(k), T(k), V(k) at a wave vector, and
  *                 from them S = M and R of a mode (with the eigen-decomposition
  *                 of M and the test of whether R commutes with it);
- *   nd_modes.c    from a mode: the amplification matrix, its eigenvalues, the
+ *   scheme/       from a mode: the amplification matrix, its eigenvalues, the
  *                 growth rates, the dt limit and the Jury indicator;
  *   nd_zone.c     the searches over the Brillouin zone (verdict, dt_max, the
  *                 fastest mode) and the criterion.
@@ -42,26 +43,11 @@ SPHSTAB_HIDDEN int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums
 SPHSTAB_HIDDEN int sphstab__mode_theta(const sphstab_scene *s, const double *theta,
                                        sphstab__mode *md);
 
-/* Of a mode (scene units; the round-off rule applied, continuity's
- * neutral root included): ln|lambda_max| / dt; the semi-discrete rate; the
- * largest stable dt (HUGE_VAL: no limit; 0: s > 0); the Jury indicator
- * lambda_min(4 I - 2 dt R + dt^2 M) (negative: a root below -1).  The rate
- * functions return SPHSTAB_OK or ENOCONV (LAPACK). */
-SPHSTAB_HIDDEN int sphstab__mode_rate(const sphstab_scene *s, const sphstab__mode *md,
-                                      double *rate);
-SPHSTAB_HIDDEN int sphstab__mode_semi(const sphstab_scene *s, const sphstab__mode *md,
-                                      double *rate);
-SPHSTAB_HIDDEN int sphstab__mode_dtlimit(const sphstab_scene *s, const sphstab__mode *md,
-                                         double *dt);
-SPHSTAB_HIDDEN double sphstab__mode_jury(const sphstab_scene *s, const sphstab__mode *md);
-/* The eigenvalues of the amplification matrix, sorted, with M's
- * eigenvalues within their round-off bound taken as 0 (a zero mode has the
- * double root 1 exactly, not 1 +- i sqrt(eps)); *n = order. */
-SPHSTAB_HIDDEN int sphstab__mode_eigenvalues(const sphstab_scene *s, const sphstab__mode *md,
-                                             double *re, double *im, size_t *n);
-/* The amplification matrix in scene units, row-major; *n = order. */
-SPHSTAB_HIDDEN void sphstab__mode_matrix(const sphstab_scene *s, const sphstab__mode *md,
-                                         double *a, size_t *n);
+/* The largest stable dt of a mode (scene units): the integrator's
+ * (scheme/integrators.h), and 0 for a flutter on the general path (an
+ * eigenvalue pair of M off the real axis that grows: sphstab__mode_lmax
+ * above the round-off bound). */
+SPHSTAB_HIDDEN int sphstab__mode_limit(const sphstab_scene *s, const sphstab__mode *md, double *dt);
 
 /* The searches and the criterion of the generic path. */
 typedef struct {

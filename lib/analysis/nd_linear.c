@@ -230,6 +230,7 @@ int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, const sphs
   int neighbour = s->p.density == SPHSTAB_DENSITY_NEIGHBOUR;
   int continuity = s->p.density == SPHSTAB_DENSITY_CONTINUITY;
   md->d = d;
+  md->continuity = continuity;
   md->chi = 1.0;
   md->general = 0;
   if (neighbour) {
@@ -244,6 +245,7 @@ int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, const sphs
   }
   for (a = 0; a < d; a++) {
     md->t[a] = u->t[a];
+    md->p[a] = m * u->t[a];
     md->N[a] = s->aq * u->t[a];
     md->lim[a] = 0.0;
     for (b = 0; b < d; b++) {

@@ -83,9 +83,9 @@ static void visit(records *R, const sphstab__ksums *u, const sphstab__kxsums *x,
   int d = s->nd->d, st;
   st = sphstab__mode_at(s, u, x, &md);
   if (st == SPHSTAB_OK)
-    st = sphstab__mode_dtlimit(s, &md, &dtl);
+    st = sphstab__mode_limit(s, &md, &dtl);
   if (st == SPHSTAB_OK)
-    st = sphstab__mode_rate(s, &md, &rate);
+    st = sphstab__mode_rate(s->it, &md, s->q.dt, &rate);
   if (st != SPHSTAB_OK) {
     if (R->st == SPHSTAB_OK)
       R->st = st;
@@ -105,7 +105,7 @@ static void visit(records *R, const sphstab__ksums *u, const sphstab__kxsums *x,
   val[OBJ_UP] = -finite_or_max(up);
   val[OBJ_DTLIM] = finite_or_max(dtl);
   val[OBJ_RATE] = -finite_or_max(rate);
-  val[OBJ_JURY] = finite_or_max(sphstab__mode_jury(s, &md));
+  val[OBJ_JURY] = finite_or_max(sphstab__mode_jury(s->it, &md, s->q.dt));
 }
 
 static double visit_at(records *R, const double *k, int obj)
@@ -495,6 +495,43 @@ int sphstab__nd_criterion(const sphstab_scene *s, double *value, double *bound)
   return SPHSTAB_OK;
 }
 
+double sphstab__mode_lmax(const sphstab_scene *s, const sphstab__mode *md)
+{
+  double best;
+  int i, d = md->d;
+  if (!md->general)
+    return md->lam[d - 1];
+  best = -HUGE_VAL;
+  for (i = 0; i < d; i++) {
+    if (md->lim[i] == 0.0) {
+      best = fmax(best, md->lam[i]);
+    } else if (!s->visc_on) {
+      best = fmax(best, fabs(md->lim[i]));
+    } else {
+      double g;
+      if (sphstab__mode_semi(md, &g) != SPHSTAB_OK)
+        return HUGE_VAL;
+      best = fmax(best, g > 0.0 ? g * g : md->lam[i]);
+    }
+  }
+  return best;
+}
+
+int sphstab__mode_limit(const sphstab_scene *s, const sphstab__mode *md, double *dt)
+{
+  int i;
+  for (i = 0; i < md->d; i++)
+    if (md->m[i] > 0.0) {
+      *dt = 0.0; /* a growing mode for every dt */
+      return SPHSTAB_OK;
+    }
+  if (md->general && sphstab__mode_lmax(s, md) > md->tol) {
+    *dt = 0.0; /* an eigenvalue pair off the real axis that grows (flutter) */
+    return SPHSTAB_OK;
+  }
+  return sphstab__mode_dtlimit(s->it, md, s->q.dt, dt);
+}
+
 int sphstab__mode_verdict(const sphstab_scene *s, const double *theta, sphstab_verdict *v,
                           double *dt)
 {
@@ -507,7 +544,7 @@ int sphstab__mode_verdict(const sphstab_scene *s, const double *theta, sphstab_v
       return SPHSTAB_EDOM;
   double lmax;
   if ((st = sphstab__mode_theta(s, theta, &md)) != SPHSTAB_OK ||
-      (st = sphstab__mode_dtlimit(s, &md, &lim)) != SPHSTAB_OK)
+      (st = sphstab__mode_limit(s, &md, &lim)) != SPHSTAB_OK)
     return st;
   lmax = sphstab__mode_lmax(s, &md);
   if (lmax > md.tol)

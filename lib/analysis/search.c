@@ -92,12 +92,12 @@ static void visit(records *R, const sphstab__sums *u, double theta, mode *md)
   md->vers = 2.0 * a * a;
   md->tol = sphstab__zero_tol(s->n) * sphstab__s_scale(s, u);
   sc = sphstab__s_clean(s, u, md->sv); /* the round-off rule */
-  md->dtl = sphstab__scheme_dt_limit(s->p.integrator, md->r, sc);
+  md->dtl = s->it->dt_limit(s->it, md->r, sc);
   md->rate = sphstab__rate(s, md->r, sc);
   /* Leapfrog: s dt^2 - 2 r dt + 4, negative exactly where a root lies
    * below -1 (or r dt > 2), the time-step instability of docs/theory.md
-   * section 4; the other integrators' indicators are schemes.c's. */
-  md->jury = sphstab__scheme_jury(s->p.integrator, md->r, sc, dt);
+   * section 4; the other integrators' indicators are their rows'. */
+  md->jury = s->it->jury(s->it, md->r, sc, dt);
   up = (md->sv - md->tol) / md->vers;
   mp = (md->sv + md->tol) / md->vers;
   if (up > R->up)

@@ -89,7 +89,7 @@ int sphstab_amplification_k(const sphstab_scene *s, const double *theta, double 
     return (st = enter(s, theta, &t)) != SPHSTAB_OK ? st : sphstab_amplification(s, t, a, n);
   if ((st = mode(s, theta, &md)) != SPHSTAB_OK)
     return st;
-  sphstab__mode_matrix(s, &md, m, &nn);
+  sphstab__mode_matrix(s->it, &md, s->q.dt, m, &nn);
   if (sphstab__to_user(s, m, nn, out) != SPHSTAB_OK)
     return SPHSTAB_EDOM;
   for (i = 0; i < nn * nn; i++)
@@ -110,7 +110,7 @@ int sphstab_eigenvalues_k(const sphstab_scene *s, const double *theta, double *r
   if (!s->generic)
     return (st = enter(s, theta, &t)) != SPHSTAB_OK ? st : sphstab_eigenvalues(s, t, re, im, n);
   if ((st = mode(s, theta, &md)) != SPHSTAB_OK ||
-      (st = sphstab__mode_eigenvalues(s, &md, er, ei, &nn)) != SPHSTAB_OK)
+      (st = sphstab__mode_eigenvalues(s->it, &md, s->q.dt, er, ei, &nn)) != SPHSTAB_OK)
     return st;
   for (i = 0; i < nn; i++)
     if (!sphstab__finite(er[i]) || !sphstab__finite(ei[i]))
@@ -130,7 +130,7 @@ static int rate_of(const sphstab_scene *s, const double *theta, double *g)
   int st = mode(s, theta, &md);
   if (st != SPHSTAB_OK)
     return st;
-  return sphstab__mode_rate(s, &md, g);
+  return sphstab__mode_rate(s->it, &md, s->q.dt, g);
 }
 
 int sphstab_growth_factor_k(const sphstab_scene *s, const double *theta, double *factor)
@@ -176,7 +176,7 @@ int sphstab_growth_semidiscrete_k(const sphstab_scene *s, const double *theta, d
   if (!s->generic)
     return (st = enter(s, theta, &t)) != SPHSTAB_OK ? st
                                                     : sphstab_growth_semidiscrete(s, t, rate);
-  if ((st = mode(s, theta, &md)) != SPHSTAB_OK || (st = sphstab__mode_semi(s, &md, &g)) != SPHSTAB_OK)
+  if ((st = mode(s, theta, &md)) != SPHSTAB_OK || (st = sphstab__mode_semi(&md, &g)) != SPHSTAB_OK)
     return st;
   if (!sphstab__finite(g) || sphstab__unscale(g, SPHSTAB__E_RATE(s), &g) != SPHSTAB_OK)
     return SPHSTAB_EDOM;

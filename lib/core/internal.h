@@ -152,6 +152,7 @@ struct sphstab_scene {
    * aR = m alpha c h / rho).  generic is 1 for dim 2 and 3, and for a 1D
    * scene planned with sphstab__scene_alloc_generic. */
   int generic, force_generic;
+  const struct sphstab__integrator_type *it; /* the integrator's row (scheme/integrators.h) */
   int threads; /* sphstab_scene_set_threads: 0 every core, else the number (1) */
   sphstab__ndplan *nd;
   double aT, aq, aR;
@@ -242,8 +243,10 @@ typedef struct {
  * the semi-discrete system u'' = -R u' + M u. */
 typedef struct {
   int d;
+  int continuity;      /* continuity density: the state carries w = -i drho */
   double M[9], R[9];   /* row-major d x d */
   double t[3];         /* t(k), for the continuity matrix */
+  double p[3];         /* the density rate per velocity, w' = p.v (m t) */
   double tol;          /* round-off bound of M's eigenvalues */
   double lam[3];       /* M's eigenvalues, ascending (real parts on the general path) */
   double lim[3];       /* their imaginary parts (0 unless general) */

@@ -16,6 +16,9 @@ static inline int sphstab__normal(double x) { return x - x == 0.0 && fabs(x) >= 
 /* log1p(x) / x, 1 at x = 0: ln|lambda| / dt = g L(dt g) when |lambda| - 1 = dt g. */
 static inline double sphstab__log1p_ratio(double x) { return x == 0.0 ? 1.0 : log1p(x) / x; }
 
+/* ln|1 + mu| for mu = x + i y, accurate when mu is small. */
+static inline double sphstab__log1p_abs(double x, double y) { return 0.5 * log1p(2.0 * x + (x * x + y * y)); }
+
 /* ldexp(x, e) and ilogb(x) without the library calls on the common path:
  * x times the double 2^e built from its bits when -1022 <= e <= 1023 (one
  * correctly rounded multiplication by an exact power of two, which is

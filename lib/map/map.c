@@ -71,7 +71,7 @@ static int mode_stability(const sphstab_scene *sc, const double *theta, sphstab_
   } else {
     *v = s > 0.0 ? SPHSTAB_UNSTABLE : SPHSTAB_STABLE;
   }
-  *dt_max = sphstab__scheme_dt_limit(sc->p.integrator, r, s);
+  *dt_max = sc->it->dt_limit(sc->it, r, s);
   return SPHSTAB_OK;
 }
 

@@ -247,6 +247,7 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p, double rho0, 
   s->rho = rho;
   sphstab__coefs_store(s, &co);
   s->visc_on = p->alpha > 0.0;
+  s->it = sphstab__integrator_get(p->integrator);
   return SPHSTAB_OK;
 }
 
@@ -460,8 +461,7 @@ size_t sphstab_scene_order(const sphstab_scene *s)
 {
   if (s == NULL)
     return 0;
-  return sphstab__scheme_order(s->p.integrator, (size_t)s->p.dim,
-                               s->p.density == SPHSTAB_DENSITY_CONTINUITY);
+  return sphstab__scheme_order(s->it, (size_t)s->p.dim, s->p.density == SPHSTAB_DENSITY_CONTINUITY);
 }
 
 sphstab_lattice sphstab_scene_lattice(const sphstab_scene *s)

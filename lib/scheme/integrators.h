@@ -1,46 +1,164 @@
-/* integrators.h: the time integrators of one mode: orders, bases, matrices, roots, dt limits (not installed). */
+/* integrators.h: the time integrators as a table: the state of a mode, its amplification matrix, roots, rates, dt limits and Jury indicators (not installed). */
 #ifndef SPHSTAB_INTEGRATORS_H
 #define SPHSTAB_INTEGRATORS_H
 
 #include "core/internal.h"
 
-/* The time integrators of one mode (integrators.c).  The order of the state
- * (the amplification matrix) for d dimensions, and the kind of basis entry
- * i: velocity, position, density (-i drho) or acceleration (KDK's a^{n-1}). */
+/*
+ * One row per sphstab_integrator value, each defined in the file of its
+ * method (leapfrog.c, kdk.c, pec.c) and listed in integrators.c, read by the
+ * analysis of a mode in every dimension (and by the integrator's step,
+ * lib/scheme/step.h, which joins the row at the merge).  A mode is the
+ * semi-discrete system of sphstab__mode (core/internal.h):
+ *
+ *   dv/dt = -R v + Kx x + N w,   dx/dt = chi v,   dw/dt = p.v,
+ *
+ * (w = -i drho with continuity density, absent otherwise; Kx = K with
+ * continuity, Ms otherwise), whose eigenvalues reduce to those of the pair
+ * (R, M), M = chi Kx + N p^T, plus neutral roots for the part of (x, w)
+ * that M does not see (integrators.c has the derivation).  Two paths:
+ *
+ *   - commuting (md->commuting: M and R diagonalise together, always in
+ *     1D): the scalar scheme of each modal pair (r_i, s_i = m_i), in
+ *     closed form (roots, rate, dt limit, Jury indicator: the row's pair
+ *     members);
+ *   - general (M and R do not commute, or M is not symmetric): the row's
+ *     general members on the d x d matrices Mc, Rc (LAPACK).
+ *
+ * Adding an integrator is one row (a file with its members, and its entry
+ * in integrators.c): its state (copies, accel, the neutral roots), its
+ * matrix, its pair members and its general members.  An
+ * integrator whose amplification matrix is a polynomial in dt F (PEC) has
+ * every root from the roots omega of the semi-discrete system: it fills
+ * `omega` and takes the sphstab__fpoly_* members (pec.c).
+ */
+typedef struct sphstab__integrator_type sphstab__integrator_type;
+struct sphstab__integrator_type {
+  const char *name;
+  /* The state, as data: `copies` copies of y = (v, x[, w]) (PEC: y^n and
+   * y^{n-1/2}), then `accel` copies of the acceleration (KDK: a^{n-1});
+   * the order is copies (2 d + c) + accel d. */
+  size_t copies, accel;
+  /* The roots continuity density adds (lambda = 1; PEC also 0). */
+  size_t nneutral;
+  double neutral[2];
+  /* The amplification matrix of the mode md at dt, row-major, of the
+   * order above. */
+  void (*matrix)(const sphstab__integrator_type *it, const sphstab__mode *md, double dt, double *a);
+  /* A decoupled pair (r, s): its npair roots (unsorted) and
+   * ln|lambda_max| / dt in *rate (NaN when the roots cannot be formed);
+   * the rate alone (the same bits); the largest stable dt (0 for s > 0,
+   * HUGE_VAL when nothing limits it); an indicator that is negative
+   * exactly when the pair is unstable at dt with s <= 0. */
+  size_t npair;
+  size_t (*roots)(const sphstab__integrator_type *it, double r, double s, double dt, double *re,
+                  double *im, double *rate);
+  double (*rate)(const sphstab__integrator_type *it, double r, double s, double dt);
+  double (*dt_limit)(const sphstab__integrator_type *it, double r, double s);
+  double (*jury)(const sphstab__integrator_type *it, double r, double s, double dt);
+  /* The general path of a mode: its npair d roots (unsorted) and the
+   * largest ln|lambda| / dt; the largest stable dt; the Jury indicator.
+   * SPHSTAB_OK or ENOCONV (LAPACK); the indicator is -HUGE_VAL when it
+   * cannot be formed. */
+  int (*general_roots)(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
+                       double *re, double *im, double *rate);
+  int (*general_limit)(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
+                       double *limit);
+  double (*general_jury)(const sphstab__integrator_type *it, const sphstab__mode *md, double dt);
+  /* Data of the members: leapfrog and KDK cross lambda = -1 where
+   * 4 I - cross dt R + dt^2 M is singular (cross 2 and 4); PEC's roots
+   * for one semi-discrete root omega = wr + i wi (its two lambda, their
+   * largest ln|lambda| not divided by dt, omega's dt limit and Jury
+   * indicator). */
+  double cross;
+  void (*omega)(double wr, double wi, double dt, double *re, double *im, double *lnmax,
+                double *limit, double *jury);
+  /* [the step of lib/scheme/step.h joins the row here] */
+};
+
+/* The row of ig, or NULL for a value out of range. */
+SPHSTAB_HIDDEN const sphstab__integrator_type *sphstab__integrator_get(sphstab_integrator ig);
+
+/* The order of the state for d dimensions, and the kind of basis entry i
+ * (from the row's copies and accel; general.c). */
 enum {
   SPHSTAB__BASIS_VELOCITY,
   SPHSTAB__BASIS_POSITION,
   SPHSTAB__BASIS_DENSITY,
   SPHSTAB__BASIS_ACCELERATION
 };
-SPHSTAB_HIDDEN size_t sphstab__scheme_order(sphstab_integrator integ, size_t d, int continuity);
-SPHSTAB_HIDDEN int sphstab__scheme_basis(sphstab_integrator integ, size_t d, int continuity,
-                                         size_t i);
-/* The amplification matrix (row-major, order *n) of the mode with
- * acceleration -R v + Kx x + Nw w (R, Kx d x d row-major; Nw, p d-vectors,
- * used with continuity), drift chi v and density rate p.v, at dt. */
-SPHSTAB_HIDDEN void sphstab__scheme_matrix(sphstab_integrator integ, size_t d, int continuity,
-                                           const double *R, const double *Kx, const double *Nw,
-                                           const double *p, double chi, double dt, double *a,
-                                           size_t *n);
-/* The scalar scheme of a decoupled mode (r, s): its roots (2, 3 or 4,
- * returned; unsorted) and ln|lambda_max| / dt in *rate (NaN when the roots
- * cannot be formed); the largest stable dt (0 for s > 0, HUGE_VAL when
- * nothing limits it); an indicator that is negative exactly when the mode
- * is unstable at dt with s <= 0 (the leapfrog's s dt^2 - 2 r dt + 4). */
-SPHSTAB_HIDDEN size_t sphstab__scheme_roots(sphstab_integrator integ, double r, double sv,
-                                            double dt, double *re, double *im, double *rate);
-SPHSTAB_HIDDEN double sphstab__scheme_dt_limit(sphstab_integrator integ, double r, double sv);
-SPHSTAB_HIDDEN double sphstab__scheme_jury(sphstab_integrator integ, double r, double sv,
-                                           double dt);
-/* PEC for one root omega = wr + i wi of the semi-discrete system (any
- * matrices: PEC's blocks are polynomials in F): its two roots lambda,
- * their largest ln|lambda| (not divided by dt), omega's dt limit and the
- * indicator of sphstab__scheme_jury. */
-SPHSTAB_HIDDEN void sphstab__pec_omega(double wr, double wi, double dt, double *re, double *im,
-                                       double *lnmax, double *limit, double *jury);
-/* The neutral roots continuity density adds (lambda = 1; PEC also 0). */
-SPHSTAB_HIDDEN size_t sphstab__scheme_neutral(sphstab_integrator integ, int continuity, double *re,
-                                              double *im);
+SPHSTAB_HIDDEN size_t sphstab__scheme_order(const sphstab__integrator_type *it, size_t d,
+                                            int continuity);
+SPHSTAB_HIDDEN int sphstab__scheme_basis(const sphstab__integrator_type *it, size_t d,
+                                         int continuity, size_t i);
+
+/* Of a mode, in every dimension (scene units, dt the scene's): the
+ * amplification matrix (*n its order); ln|lambda_max| / dt with the
+ * neutral root of continuity; the semi-discrete rate (it does not depend
+ * on the integrator); the largest stable dt (HUGE_VAL: no limit; 0: a
+ * modal value m_i > 0); the Jury indicator; the eigenvalues, sorted
+ * (core/eig.h), neutral roots included (*n = order).  The rate functions
+ * return SPHSTAB_OK or ENOCONV. */
+SPHSTAB_HIDDEN void sphstab__mode_matrix(const sphstab__integrator_type *it,
+                                         const sphstab__mode *md, double dt, double *a, size_t *n);
+SPHSTAB_HIDDEN int sphstab__mode_rate(const sphstab__integrator_type *it, const sphstab__mode *md,
+                                      double dt, double *rate);
+SPHSTAB_HIDDEN int sphstab__mode_semi(const sphstab__mode *md, double *rate);
+SPHSTAB_HIDDEN int sphstab__mode_dtlimit(const sphstab__integrator_type *it,
+                                         const sphstab__mode *md, double dt, double *limit);
+SPHSTAB_HIDDEN double sphstab__mode_jury(const sphstab__integrator_type *it,
+                                         const sphstab__mode *md, double dt);
+SPHSTAB_HIDDEN int sphstab__mode_eigenvalues(const sphstab__integrator_type *it,
+                                             const sphstab__mode *md, double dt, double *re,
+                                             double *im, size_t *n);
+
+/* The mode's system matrix F = [[-R, Kx, N], [chi I, 0, 0], [p^T, 0, 0]]
+ * (general.c), of order *ny = 2 d (+ 1 with continuity): dy/dt = F y. */
+SPHSTAB_HIDDEN void sphstab__mode_F(const sphstab__mode *md, double *F, size_t *ny);
+
+/* The general path's pieces that the rows share (general.c): the
+ * 2d x 2d companion [[0, I], [A, -B]] of omega^2 + omega B - A, the
+ * Frobenius norm, and the semi-discrete roots omega of the mode (the
+ * eigenvalues of [[-Rc, I], [Mc, 0]], parts within dgeev's backward error
+ * *noise set to 0). */
+SPHSTAB_HIDDEN void sphstab__companion(int d, const double *A, const double *B, double *c);
+SPHSTAB_HIDDEN double sphstab__frob(int n, const double *a);
+SPHSTAB_HIDDEN int sphstab__semi_omegas(const sphstab__mode *md, double *wr, double *wi,
+                                        double *noise);
+/* The crossing of -1 of leapfrog and KDK on the general path (the row's
+ * cross): the dt limit, and the Jury indicator, the smallest eigenvalue
+ * (real part) of 4 I - cross dt Rc + dt^2 Mc. */
+SPHSTAB_HIDDEN int sphstab__cross_limit(const sphstab__integrator_type *it, const sphstab__mode *md,
+                                        double dt, double *limit);
+SPHSTAB_HIDDEN double sphstab__cross_jury(const sphstab__integrator_type *it,
+                                          const sphstab__mode *md, double dt);
+
+/* The roots omega of omega^2 + r omega - s = 0 without cancellation or
+ * overflow (general.c), and the members of an integrator that is a
+ * polynomial in dt F (PEC): every root from the row's omega at each
+ * semi-discrete root, of a pair or of a mode on the general path. */
+SPHSTAB_HIDDEN void sphstab__semi_roots(double r, double s, double *wr, double *wi);
+SPHSTAB_HIDDEN size_t sphstab__fpoly_roots(const sphstab__integrator_type *it, double r, double s,
+                                           double dt, double *re, double *im, double *rate);
+SPHSTAB_HIDDEN double sphstab__fpoly_rate(const sphstab__integrator_type *it, double r, double s,
+                                          double dt);
+SPHSTAB_HIDDEN double sphstab__fpoly_limit(const sphstab__integrator_type *it, double r, double s);
+SPHSTAB_HIDDEN double sphstab__fpoly_jury(const sphstab__integrator_type *it, double r, double s,
+                                          double dt);
+SPHSTAB_HIDDEN int sphstab__fpoly_general_roots(const sphstab__integrator_type *it,
+                                                const sphstab__mode *md, double dt, double *re,
+                                                double *im, double *rate);
+SPHSTAB_HIDDEN int sphstab__fpoly_general_limit(const sphstab__integrator_type *it,
+                                                const sphstab__mode *md, double dt, double *limit);
+SPHSTAB_HIDDEN double sphstab__fpoly_general_jury(const sphstab__integrator_type *it,
+                                                  const sphstab__mode *md, double dt);
+
+/* The leapfrog and KDK matrix (leapfrog.c): the kicks and drifts of the
+ * state (the row's accel says whether it carries KDK's a^{n-1}). */
+SPHSTAB_HIDDEN void sphstab__kick_drift_matrix(const sphstab__integrator_type *it,
+                                               const sphstab__mode *md, double dt, double *a);
+
+/* The rows, one file each (leapfrog.c, kdk.c, pec.c). */
+SPHSTAB_HIDDEN extern const sphstab__integrator_type sphstab__leapfrog, sphstab__kdk, sphstab__pec;
 
 #endif

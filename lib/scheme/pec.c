@@ -1,0 +1,158 @@
+/* pec.c: PySPH's predictor-corrector as an integrator row: a polynomial in dt F, so every root, limit and indicator from the roots omega of the semi-discrete system. */
+#include <complex.h>
+#include <math.h>
+#include <string.h>
+
+#include "core/num.h"
+#include "scheme/integrators.h"
+
+/*
+ * docs/theory.md, "The time integrators".  PEC: yh' = y + (dt/2) F yh,
+ * y' = y + dt F yh' on the state (y^n, y^{n-1/2}), y = (v, x[, w]); its
+ * blocks are polynomials in F, so for each root omega of the
+ * semi-discrete system (omega^2 + r omega - s = 0 for a pair, the
+ * companion's eigenvalues on the general path) the two roots solve
+ *
+ *   lambda^2 - (1 + 3 z / 2) lambda + z / 2 = 0,   z = dt omega.
+ *
+ * Stability per omega: real omega < 0: dt <= 1 / |omega|; complex
+ * omega = -a +- i sqrt(b - a^2) (a = r / 2, b = -s): by the Schur-Cohn
+ * conditions on the complex quadratic, stable iff b^2 dt^3 + 3 a b dt^2 -
+ * 4 a < 0, i.e. dt < Y / sqrt(b) with Y the one positive root of
+ * Y^3 + 3 kappa Y^2 - 4 kappa, kappa = a / sqrt(b) < 1; so without
+ * viscosity (a = 0) every oscillating mode grows at every dt, |lambda|^2 =
+ * 1 + (omega dt)^4 / 2 + O((omega dt)^6).  Accuracy: lambda = 1 + mu with
+ * mu from the quadratic in mu (no cancellation) and ln|lambda| as
+ * log1p(2 Re mu + |mu|^2) / 2: a few eps relative to |mu|, except for a
+ * nearly neutral oscillation, where 1 / |mu|^2 of that is lost.
+ */
+
+typedef double complex cplx;
+
+static double ln1p_abs(cplx mu) { return sphstab__log1p_abs(creal(mu), cimag(mu)); }
+
+/* PEC: the two roots of lambda^2 - (1 + 3 z / 2) lambda + z / 2 for
+ * z = dt omega, and their largest ln|lambda|. */
+static double pec_pair(cplx z, double *re, double *im)
+{
+  /* lambda = 1 + mu: mu^2 + (1 - 3 z / 2) mu - z = 0; mu1 = 2 z / (w + sqrt(w^2 + 4 z))
+   * with w = 1 - 3 z / 2 and the root's sign that avoids cancellation; the
+   * other lambda from lambda1 lambda2 = z / 2. */
+  cplx w = 1.0 - 1.5 * z, d, den, mu, l1, l2;
+  double M = fmax(cabs(w), 2.0 * sqrt(cabs(z)));
+  double g1, g2;
+  if (z == 0.0) {
+    re[0] = 1.0;
+    im[0] = 0.0;
+    re[1] = im[1] = 0.0;
+    return 0.0;
+  }
+  d = M * csqrt((w / M) * (w / M) + 4.0 * (z / M) / M);
+  den = creal(conj(w) * d) >= 0.0 ? w + d : w - d;
+  mu = 2.0 * z / den;
+  l1 = 1.0 + mu;
+  l2 = l1 != 0.0 ? 0.5 * z / l1 : 0.0;
+  re[0] = creal(l1);
+  im[0] = cimag(l1);
+  re[1] = creal(l2);
+  im[1] = cimag(l2);
+  g1 = cabs(mu) <= 1.0 ? ln1p_abs(mu) : log(cabs(l1));
+  g2 = l2 != 0.0 ? log(cabs(l2)) : -HUGE_VAL;
+  return fmax(g1, g2);
+}
+
+/* The positive root of Y^3 + 3 kappa Y^2 - 4 kappa (0 < kappa < 1): the
+ * cubic is increasing and convex for Y > 0, so Newton from a point right
+ * of the root, min(1, (4 kappa)^(1/3)), decreases monotonically to it;
+ * stopped when a step no longer decreases Y (full precision). */
+static double pec_root(double kappa)
+{
+  double y = fmin(1.0, cbrt(4.0 * kappa));
+  int it;
+  for (it = 0; it < 100; it++) {
+    double f = (y + 3.0 * kappa) * y * y - 4.0 * kappa, df = (3.0 * y + 6.0 * kappa) * y, yn;
+    if (!(f > 0.0) || !(df > 0.0))
+      break;
+    yn = y - f / df;
+    if (!(yn < y))
+      break;
+    y = yn;
+  }
+  return y;
+}
+
+/* PEC's dt limit of one semi-discrete root omega. */
+static double pec_limit(cplx w)
+{
+  double a = -creal(w), b;
+  if (cimag(w) == 0.0) {
+    if (creal(w) > 0.0)
+      return 0.0;
+    return creal(w) < 0.0 ? 1.0 / fabs(creal(w)) : HUGE_VAL;
+  }
+  if (!(a > 0.0))
+    return 0.0; /* an undamped (or growing) oscillation */
+  b = cabs(w);
+  return pec_root(a / b) / b;
+}
+
+/* The row's omega: the two roots of omega = wr + i wi at dt, their
+ * largest ln|lambda|, omega's dt limit and its Jury indicator (-(Y^3 +
+ * 3 kappa Y^2 - 4 kappa) at Y = dt |omega|, negative beyond the limit; for
+ * a real omega 1 - dt |omega|); each output may be NULL. */
+static void omega(double wr, double wi, double dt, double *re, double *im, double *lnmax,
+                  double *limit, double *jury)
+{
+  cplx w = wr + wi * (cplx)I;
+  if (lnmax != NULL)
+    *lnmax = pec_pair(dt * w, re, im);
+  if (limit != NULL)
+    *limit = pec_limit(w);
+  if (jury != NULL) {
+    if (wi == 0.0) {
+      *jury = wr > 0.0 ? -1.0 : 1.0 + dt * wr;
+    } else {
+      double b = cabs(w), kappa = -wr / b, y = dt * b;
+      *jury = 4.0 * kappa - (y + 3.0 * kappa) * y * y;
+    }
+  }
+}
+
+/* [[I + dt F, dt^2/2 F^2], [I, dt/2 F]] on (y^n, y^{n-1/2}). */
+static void matrix(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
+                   double *a)
+{
+  size_t ny, N, i, j, k;
+  double F[49];
+  sphstab__mode_F(md, F, &ny);
+  N = sphstab__scheme_order(it, (size_t)md->d, md->continuity);
+  memset(a, 0, N * N * sizeof *a);
+  for (i = 0; i < ny; i++)
+    for (j = 0; j < ny; j++) {
+      double f2 = 0.0;
+      for (k = 0; k < ny; k++)
+        f2 += F[i * ny + k] * F[k * ny + j];
+      a[i * N + j] = (i == j ? 1.0 : 0.0) + dt * F[i * ny + j];
+      a[i * N + ny + j] = 0.5 * dt * dt * f2;
+      a[(ny + i) * N + j] = i == j ? 1.0 : 0.0;
+      a[(ny + i) * N + ny + j] = 0.5 * dt * F[i * ny + j];
+    }
+}
+
+const sphstab__integrator_type sphstab__pec = {
+    .name = "pec",
+    .copies = 2,
+    .accel = 0,
+    .nneutral = 2,
+    .neutral = {1.0, 0.0},
+    .matrix = matrix,
+    .npair = 4,
+    .roots = sphstab__fpoly_roots,
+    .rate = sphstab__fpoly_rate,
+    .dt_limit = sphstab__fpoly_limit,
+    .jury = sphstab__fpoly_jury,
+    .general_roots = sphstab__fpoly_general_roots,
+    .general_limit = sphstab__fpoly_general_limit,
+    .general_jury = sphstab__fpoly_general_jury,
+    .omega = omega,
+};
