@@ -6,39 +6,27 @@
 #include "kernel/kernel.h"
 #include "kernel/lattice.h"
 
+/* The defaults (analysis.h): the paper's scene in tension. */
+/* clang-format off */
+static const sphstab_params defaults = {
+    .kernel = NULL, .dim = 1, .dx = 1.0, .h = 1.0, .mass = 1.0, .rho0 = 1.01,
+    .bulk_modulus = 1.0, .alpha = 0.0, .epsilon = 0.0, .dt = 0.1, .form = SPHSTAB_FORM_PAPER,
+    .density = SPHSTAB_DENSITY_NEIGHBOUR, .lattice = SPHSTAB_LATTICE_DEFAULT, .as_epsilon = 0.0,
+    .as_epsilon_c = 0.0, .as_n = 4.0, .as_dp = 0.0, .as_frozen = 0, .xsph_epsilon = 0.0,
+    .eos = SPHSTAB_EOS_LINEAR, .gamma = 7.0, .background_pressure = 0.0,
+    .integrator = SPHSTAB_INTEGRATOR_LEAPFROG};
+/* clang-format on */
+
 void sphstab_params_init(sphstab_params *p)
 {
-  if (p == NULL)
-    return;
-  p->kernel = NULL;
-  p->dim = 1;
-  p->dx = 1.0;
-  p->h = 1.0;
-  p->mass = 1.0;
-  p->rho0 = 1.01;
-  p->bulk_modulus = 1.0;
-  p->alpha = 0.0;
-  p->epsilon = 0.0;
-  p->dt = 0.1;
-  p->form = SPHSTAB_FORM_PAPER;
-  p->density = SPHSTAB_DENSITY_NEIGHBOUR;
-  p->lattice = SPHSTAB_LATTICE_DEFAULT;
-  p->as_epsilon = 0.0;
-  p->as_epsilon_c = 0.0;
-  p->as_n = 4.0;
-  p->as_dp = 0.0;
-  p->as_frozen = 0;
-  p->xsph_epsilon = 0.0;
-  p->eos = SPHSTAB_EOS_LINEAR;
-  p->gamma = 7.0;
-  p->background_pressure = 0.0;
-  p->integrator = SPHSTAB_INTEGRATOR_LEAPFROG;
+  if (p != NULL)
+    *p = defaults;
 }
 
 /* The support radius in units of dx that 2D and 3D scenes allow: it keeps
  * the half neighbour table below SPHSTAB__ND_MAX_NB entries (about 7400 in
  * 2D, 5200 in 3D at these radii) and so every evaluation and search
- * bounded (nd.h). */
+ * bounded (analysis/zone.c). */
 #define ND_MAX_R2 64.0
 #define ND_MAX_R3 12.0
 

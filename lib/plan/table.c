@@ -1,4 +1,4 @@
-/* table.c: the generic plan: the lattice-neighbour table within the support and the long-wave tensors. */
+/* table.c: the neighbour table's plan: the lattice neighbours within the support, the long-wave tensors and the criterion's modes. */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
@@ -66,8 +66,8 @@ static int first_positive(const long *n, int d)
 /* The half-table points with |x| / dx <= R (or on the edge), into pts
  * (when not NULL, room for cap); returns their number, or -1 if more than
  * cap.  With exact = 1, only those with q == qexact. */
-static long enumerate(const sphstab__lattice *L, double R, lattice_point *pts, long cap,
-                      int exact, long qexact)
+static long enumerate(const sphstab__lattice *L, double R, lattice_point *pts, long cap, int exact,
+                      long qexact)
 {
   double b[3][3];
   long cmax[3] = {0, 0, 0}, n[3], count = 0;
@@ -186,51 +186,44 @@ static void as_entry(const sphstab__nb *nb, int d, double ra, int edge, double w
   e->gabs = half * fn * (fabs(w1) + floor1);
 }
 
-/* The long-wave tensors of the AS entries (as long_wave's A, B, KA). */
-static void long_wave_as(sphstab__ndplan *nd)
+/* One table entry's part of the long-wave tensors (A, B and KA of
+ * core/internal.h)
+ * from its offset e and its G, H and round-off scale. */
+static void long_wave_entry(int d, const double *e, const double *G, const double *H, double habs,
+                            double A[6][3][3], double B[3][3], double K[3][3])
+{
+  int p, c, f;
+  for (c = 0; c < d; c++) {
+    for (f = 0; f < d; f++) {
+      double ee = e[c] * e[f];
+      for (p = 0; p < 6; p++)
+        A[p][c][f] += ee * H[p];
+      K[c][f] += ee * habs;
+    }
+    for (p = 0; p < d; p++)
+      B[p][c] += 2.0 * G[p] * e[c];
+  }
+}
+
+/* The long-wave tensors of the table, and of its AS entries (AA, BA, KAA)
+ * when it has them. */
+static void long_wave(sphstab__ndplan *nd)
 {
   size_t j;
-  int d = nd->d, p, c, e;
+  int d = nd->d, c, e;
+  memset(nd->A, 0, sizeof nd->A);
+  memset(nd->B, 0, sizeof nd->B);
+  memset(nd->KA, 0, sizeof nd->KA);
+  memset(nd->P, 0, sizeof nd->P);
   memset(nd->AA, 0, sizeof nd->AA);
   memset(nd->BA, 0, sizeof nd->BA);
   memset(nd->KAA, 0, sizeof nd->KAA);
   for (j = 0; j < nd->nnb; j++) {
     const sphstab__nb *nb = &nd->nb[j];
-    const sphstab__nbas *na = &nd->nba[j];
-    for (c = 0; c < d; c++) {
-      for (e = 0; e < d; e++) {
-        double ee = nb->e[c] * nb->e[e];
-        for (p = 0; p < 6; p++)
-          nd->AA[p][c][e] += ee * na->H[p];
-        nd->KAA[c][e] += ee * na->habs;
-      }
-      for (p = 0; p < d; p++)
-        nd->BA[p][c] += 2.0 * na->G[p] * nb->e[c];
-    }
-  }
-}
-
-/* The long-wave tensors of nd.h from the table. */
-static void long_wave(sphstab__ndplan *nd)
-{
-  size_t j;
-  int d = nd->d, p, c, e;
-  memset(nd->A, 0, sizeof nd->A);
-  memset(nd->B, 0, sizeof nd->B);
-  memset(nd->KA, 0, sizeof nd->KA);
-  memset(nd->P, 0, sizeof nd->P);
-  for (j = 0; j < nd->nnb; j++) {
-    const sphstab__nb *nb = &nd->nb[j];
-    for (c = 0; c < d; c++) {
-      for (e = 0; e < d; e++) {
-        double ee = nb->e[c] * nb->e[e];
-        for (p = 0; p < 6; p++)
-          nd->A[p][c][e] += ee * nb->H[p];
-        nd->KA[c][e] += ee * nb->habs;
-      }
-      for (p = 0; p < d; p++)
-        nd->B[p][c] += 2.0 * nb->G[p] * nb->e[c];
-    }
+    long_wave_entry(d, nb->e, nb->G, nb->H, nb->habs, nd->A, nd->B, nd->KA);
+    if (nd->nba != NULL)
+      long_wave_entry(d, nb->e, nd->nba[j].G, nd->nba[j].H, nd->nba[j].habs, nd->AA, nd->BA,
+                      nd->KAA);
   }
   for (j = 0; j < nd->nfirst; j++)
     for (c = 0; c < d; c++)
@@ -331,8 +324,6 @@ int sphstab__nd_plan(sphstab_scene *s, const sphstab_params *q)
     nd->nhalf++;
   }
   long_wave(nd);
-  if (nd->nba != NULL)
-    long_wave_as(nd);
   if (d > 1) {
     s->wsum = nd->wsum;
     s->w0 = nd->w0;

@@ -1,10 +1,10 @@
-/* table.h: the generic path's plan: the neighbour table of a lattice within the support, with the long-wave tensors and the criterion's points (not installed). */
+/* table.h: the neighbour table's plan: the lattice neighbours within the support, with the long-wave tensors and the criterion's points (not installed). */
 #ifndef SPHSTAB_TABLE_H
 #define SPHSTAB_TABLE_H
 
 #include "core/internal.h"
 
-/* Plan the generic geometry of s for the scene-unit parameters q (lattice,
+/* Plan the neighbour table of s for the scene-unit parameters q (lattice,
  * kernel, dx, h, epsilon, density); SPHSTAB_OK, ENOMEM or EDOM. */
 SPHSTAB_HIDDEN int sphstab__nd_plan(sphstab_scene *s, const sphstab_params *q);
 SPHSTAB_HIDDEN void sphstab__nd_free(sphstab__ndplan *nd);
