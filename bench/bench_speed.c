@@ -7,7 +7,7 @@
 #include <time.h>
 
 #include "bench.h"
-#include "analysis/linear.h" /* sphstab__grid_sums: the planning cost before and after laziness */
+#include "analysis/shells.h" /* sphstab__grid_sums: the planning cost before and after laziness */
 #include "sphstab.h"
 
 #ifndef M_PI
@@ -27,7 +27,7 @@
  *                theta/2 by a rotation recurrence across the row (restarted
  *                every 16 cells), the shells by the rotation recurrence across
  *                j (restarted every 16 shells), r, s and the cancellation-free
- *                root of lib/analysis/amplify.c inline; checked against the library;
+ *                root of lib/core/roots.h inline; checked against the library;
  *      NumPy:    bench/numpy_map.py, run (--numpy) once per repetition
  *                after the library's methods: one untimed map, one timed,
  *                whose time it prints; the median of those times is taken

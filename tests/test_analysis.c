@@ -3,7 +3,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "analysis/linear.h" /* white-box: sphstab__sums_eval for the evenness test */
+#include "analysis/shells.h" /* white-box: sphstab__sums_eval for the evenness test */
 #include "oracle.h"
 #include "scenes.h"
 #include "sphstab.h"

@@ -2,15 +2,16 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "analysis/nd.h" /* white-box: the generic round-off bound */
+#include "analysis/source.h" /* white-box: the generic round-off bound */
 #include "plan/scene.h" /* white-box: sphstab__scene_alloc_generic */
 #include "sphstab.h"
 
 /*
- * A 1D scene planned for the generic path (lib/nd_*.c: the neighbour table,
- * lattice sums by sin/cos per neighbour, the zone search) against the same
- * scene on the 1D fast path (lib/analysis/linear.c etc.: shells, rotation
- * recurrences, the theta grid with Brent).  Both are right to round-off,
+ * A 1D scene planned for the neighbour table's mode source
+ * (lib/analysis/neighbours.c, zone.c: lattice sums by sin/cos per
+ * neighbour, the zone search) against the same scene on the 1D shells
+ * (lib/analysis/shells.c, shells_search.c: rotation recurrences, the theta
+ * grid with Brent).  Both are right to round-off,
  * with different roundings, so:
  *   - r and s agree to R_TOL relative to the magnitude of their terms
  *     (the fast path's round-off bound b = sphstab_s_roundoff for s: the

@@ -4,8 +4,7 @@
 #include <lapacke.h>
 
 #include "check.h"
-#include "analysis/linear.h" /* white-box: the remedy plan */
-#include "analysis/nd.h"
+#include "core/internal.h" /* white-box: the remedy plan */
 #include "plan/scene.h"
 #include "oracle_remedies.h"
 
@@ -133,7 +132,7 @@ static void test_rs(void)
       sphstab_rs(sc, thetas[t], &r, &s);
       sphstab_rs(s0, thetas[t], &r0, &s0v);
       /* The library's s agrees with the terms summed exactly to a few eps
-       * of their magnitudes per shell (linear.c); 64 eps covers the
+       * of their magnitudes per shell (shells.c); 64 eps covers the
        * oracle's rounding too. */
       tol = 64.0 * DBL_EPSILON * (double)(o.scale + o0.scale);
       check_abs(s, (double)o.s, tol, "scene %zu theta %g: s", i, thetas[t]);

@@ -2,14 +2,14 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "analysis/nd.h" /* white-box: the generic round-off bound */
+#include "analysis/source.h" /* white-box: the generic round-off bound */
 #include "plan/scene.h" /* white-box: sphstab__scene_alloc_generic */
 #include "sphstab.h"
 
 /*
  * As tests/test_generic1d.c, for the remedies and the integrators: the two
- * paths of the library (lib/analysis/linear.c and amplify.c on the shells, and
- * lib/nd_*.c on the neighbour table) compute the same analysis with
+ * mode sources of the library (lib/analysis/shells.c on the shells,
+ * lib/analysis/neighbours.c on the neighbour table) compute the same analysis with
  * different roundings.  Tolerances, as there: s to twice the sum of both
  * round-off bounds; matrix entries to 8 dt ds + 64 eps; eigenvalues and
  * rates to dt sqrt(8 ds) (a root moves by the square root of a change of

@@ -2,8 +2,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "analysis/linear.h" /* white-box: the XSPH factor chi of a mode */
-#include "analysis/nd.h"
+#include "analysis/shells.h" /* white-box: the XSPH factor chi of a mode */
 #include "oracle_remedies.h"
 
 /*
@@ -355,14 +354,14 @@ static void test_numbers(void)
         sc = at_strain(&p, 0.0, 1);
         for (t = 1; t < 720; t++) {
           sphstab__sums u;
-          sphstab__mode1 m;
+          sphstab__mode m;
           sphstab__sums_eval(sc, SPHSTAB__PI * t / 720.0, SPHSTAB__SUM_ALL, &u);
-          sphstab__mode1_from_sums(sc, &u, &m);
+          sphstab__shells_mode(sc, &u, SPHSTAB__MODE_FULL, &m);
           cmin = fmin(cmin, m.chi);
         }
         {
-          sphstab__mode1 m;
-          sphstab__mode1_from_sums(sc, &sc->pi_sums, &m);
+          sphstab__mode m;
+          sphstab__shells_mode(sc, &sc->pi_sums, SPHSTAB__MODE_FULL, &m);
           cmin = fmin(cmin, m.chi);
         }
         if (k == 1)

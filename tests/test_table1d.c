@@ -15,7 +15,13 @@
  * 1152 scenes; it turned -0 into +0 in rates and criteria, moved dt_max by
  * at most 5.6e-16 and the fastest rate by at most 5.2e-13 relative (the
  * refinement's resolution), and three marginal scenes now report their
- * neutral mode at theta = 2 pi/3 with rate 0 instead of (0, 0).)  Each line is one
+ * neutral mode at theta = 2 pi/3 with rate 0 instead of (0, 0).  Re-recorded
+ * again when the 1D analysis became the one pipeline's shell source: the
+ * matrices and criteria moved by round-off, at most 3.2e-16 and 4.2e-16
+ * relative, -0 became +0 in s and the matrices, and continuity density's
+ * eigenvalues became the closed-form roots, at most 2.2e-14 from dgeev's,
+ * ties in the documented order; r, s, the bounds, factors, rates, dt_max,
+ * the fastest mode and the verdicts stayed bit-identical.)  Each line is one
  * scene: its index, an FNV-1a hash of the bits of every output (r, s, the
  * round-off bound, the amplification matrix, eigenvalues, growth factor,
  * rate and semi-discrete rate at five theta; criterion, verdict, dt_max,

@@ -1,22 +1,23 @@
-/* shells.h: the 1D fast path's shell loop, inline for the hot loops (not installed). */
+/* shells.h: the 1D shell source's sums and mode, with its shell loop inline for the hot loops (not installed). */
 #ifndef SPHSTAB_SHELLS_H
 #define SPHSTAB_SHELLS_H
 
 #include <math.h>
 
-#include "core/internal.h"
+#include "analysis/source.h"
 
-/* lib/analysis/linear.c has the method: sin and cos of j theta/2 by the rotation
+/* shells.c has the method: sin and cos of j theta/2 by the rotation
  * recurrence across the shells, restarted from sin/cos every RESTART
- * shells.  Shared by linear.c and the batch loop (batch.c) so that both
- * form every sum with the same operations. */
+ * shells.  Inline so that the per-mode path and the batch loop form every
+ * sum with the same operations. */
 #define RESTART 16
 
 /* The shell loop for one combination of wanted sums (constant flags: the
  * compiler specialises each call); want_a also forms the round-off scales
  * kabs and pabs.  a = theta/2, (sa, ca) its sine and cosine. */
-static inline void sphstab__shell_loop(const sphstab_scene *s, double a, double sa, double ca, int want_k,
-                              int want_p, int want_v, int want_a, sphstab__sums *out)
+static inline void sphstab__shell_loop(const sphstab_scene *s, double a, double sa, double ca,
+                                       int want_k, int want_p, int want_v, int want_a,
+                                       sphstab__sums *out)
 {
   double sj = sa, cj = ca, kern = 0, kabs = 0, s1 = 0, s1abs = 0, visc = 0;
   const double *w1 = s->w1, *w2 = s->w2, *vis = s->vis;
@@ -63,6 +64,72 @@ static inline void sphstab__shell_loop(const sphstab_scene *s, double a, double 
     out->press = s1 * s1;
     out->pabs = s1abs * s1abs;
   }
+}
+
+/* r and s of the sums u without a remedy (the hot path's arithmetic). */
+static inline void sphstab__rs_plain(const sphstab_scene *s, const sphstab__sums *u, double *r,
+                                     double *sv)
+{
+  *r = s->visc_on ? s->aV * u->visc : 0.0;
+  *sv = s->aK * u->kern + s->aP * u->press;
+}
+
+/* Which sums to compute. */
+#define SPHSTAB__SUM_KERN 1u
+#define SPHSTAB__SUM_PRESS 2u
+#define SPHSTAB__SUM_VISC 4u
+#define SPHSTAB__SUM_ALL 7u
+#define SPHSTAB__SUM_NOSCALE 8u /* skip the round-off scales kabs, pabs (left 0) */
+/* Sums at theta in (0, pi) for scene s (O(n); no allocation); the sums not
+ * asked for are set to 0.  The _sc form takes sin and cos of theta/2 (a
+ * batch over equispaced theta computes them by a recurrence). */
+SPHSTAB_HIDDEN void sphstab__sums_eval(const sphstab_scene *s, double theta, unsigned what,
+                                       sphstab__sums *out);
+SPHSTAB_HIDDEN void sphstab__sums_eval_sc(const sphstab_scene *s, double theta, double sa,
+                                          double ca, unsigned what, sphstab__sums *out);
+/* Which sums the scalar layer of s needs (it skips the kernel term when
+ * c_T T = 0 and the viscous term when alpha = 0). */
+static inline unsigned sphstab__sums_what(const sphstab_scene *s)
+{
+  return SPHSTAB__SUM_PRESS | (s->aK != 0.0 ? SPHSTAB__SUM_KERN : 0u) |
+         (s->visc_on ? SPHSTAB__SUM_VISC : 0u);
+}
+/* The sums the scalar layer of s needs at theta in [0, pi]; theta = 0 and
+ * theta = pi are served from the plan. */
+SPHSTAB_HIDDEN void sphstab__sums_at(const sphstab_scene *s, double theta, sphstab__sums *out);
+/* The search grid's sums, filled on the first call (thread-safe). */
+SPHSTAB_HIDDEN const sphstab__sums *sphstab__grid_sums(const sphstab_scene *s);
+/* r and s of the sums u (with a remedy, s of the equivalent two-variable
+ * scheme), and the round-off scale of s. */
+SPHSTAB_HIDDEN void sphstab__rs_from_sums(const sphstab_scene *s, const sphstab__sums *u, double *r,
+                                          double *sv);
+SPHSTAB_HIDDEN double sphstab__s_scale(const sphstab_scene *s, const sphstab__sums *u);
+/* s cleaned by the round-off rule at theta (sa, ca: sin and cos of
+ * theta/2) from sums taken without their scales: the scales are formed
+ * only when s is small enough to need them. */
+SPHSTAB_HIDDEN double sphstab__s_clean_at(const sphstab_scene *s, double theta, double sa,
+                                          double ca, double sv);
+/* The mode of the sums u (scales formed). */
+SPHSTAB_HIDDEN int sphstab__shells_mode(const sphstab_scene *s, const sphstab__sums *u,
+                                        unsigned want, sphstab__mode *md);
+/* The RATE part of a 1D mode: (r, s) with s cleaned. */
+static inline void sphstab__shells_pair(const sphstab_scene *s, double r, double sv,
+                                        sphstab__mode *md)
+{
+  md->d = 1;
+  md->continuity = s->p.density == SPHSTAB_DENSITY_CONTINUITY;
+  md->commuting = 1;
+  md->general = 0;
+  md->r[0] = r;
+  md->m[0] = sv;
+}
+
+/* The same with the raw s, which the eigenvalues take (core/internal.h). */
+static inline void sphstab__shells_pair_e(const sphstab_scene *s, double r, double sv, double raw,
+                                          sphstab__mode *md)
+{
+  sphstab__shells_pair(s, r, sv, md);
+  md->e[0] = raw;
 }
 
 #endif

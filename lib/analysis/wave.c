@@ -1,46 +1,32 @@
-/* wave.c: the analysis at a wave vector theta[dim]: the forms valid in every dimension, served by the 1D fast path or the generic path. */
+/* wave.c: the analysis at one wave vector, in every dimension, from the scene's mode source; the scalar 1D forms are wrappers of it. */
 #include <math.h>
 
-#include "analysis/amplify.h"
-#include "analysis/linear.h"
-#include "analysis/nd.h"
-#include "core/num.h"
+#include "analysis/source.h"
 
 /*
- * A 1D scene on the fast path answers with the scalar functions at
- * theta[0] reduced to [0, pi] (the analysis is even and 2 pi periodic;
- * inside [0, pi] theta is used as it is, so that these forms equal the
- * scalar ones bit for bit).  Every other scene (2D, 3D, or a 1D scene
- * planned for the generic path) answers from the neighbour table
- * (nd_linear.c, nd_modes.c), for any finite theta.
+ * Each function takes the mode at theta (dim components, any finite
+ * values: the 1D shells reduce theta to [0, pi] by symmetry, the neighbour
+ * table is periodic over the reciprocal lattice) from the scene's source
+ * (source.h), then the integrator's row (scheme/integrators.h) and the
+ * scene's units (sphstab__unscale).  The scalar 1D forms check dim and
+ * theta in [0, pi] and call the wave-vector form at &theta, so that the two
+ * are equal bit for bit.
  */
 
-
-/* theta[0] of a 1D scene reduced to [0, pi]; SPHSTAB_EDOM if not finite. */
-static int reduce_1d(const double *theta, double *t)
+/* The unit exponent of basis entry i of s's integrator state. */
+static int basis_exponent(const sphstab_scene *s, size_t i)
 {
-  if (!sphstab__finite(theta[0]))
-    return SPHSTAB_EDOM;
-  *t = sphstab__reduce_theta(theta[0]);
-  return SPHSTAB_OK;
-}
-
-/* Common entry of the fast path: the 1D angle in *t. */
-static int enter(const sphstab_scene *s, const double *theta, double *t)
-{
-  if (s == NULL || theta == NULL)
-    return SPHSTAB_EINVAL;
-  return reduce_1d(theta, t);
-}
-
-/* The generic path's mode at theta, validated. */
-static int mode(const sphstab_scene *s, const double *theta, sphstab__mode *md)
-{
-  int a;
-  for (a = 0; a < s->p.dim; a++)
-    if (!sphstab__finite(theta[a]))
-      return SPHSTAB_EDOM;
-  return sphstab__mode_theta(s, theta, md);
+  switch (sphstab__scheme_basis(s->it, (size_t)s->p.dim, s->p.density == SPHSTAB_DENSITY_CONTINUITY,
+                                i)) {
+  case SPHSTAB__BASIS_VELOCITY:
+    return SPHSTAB__E_SPEED(s);
+  case SPHSTAB__BASIS_POSITION:
+    return s->ea;
+  case SPHSTAB__BASIS_DENSITY:
+    return SPHSTAB__E_DENSITY(s);
+  default:
+    return SPHSTAB__E_ACCEL(s);
+  }
 }
 
 /* A d x d matrix in scene units times 2^e into out. */
@@ -59,13 +45,11 @@ static int unscale_matrix(const double *m, int d, int e, double *out)
 int sphstab_rs_k(const sphstab_scene *s, const double *theta, double *r, double *sv)
 {
   sphstab__mode md;
-  double t, rt[9], st9[9];
+  double rt[9], st9[9];
   int st;
   if (s == NULL || theta == NULL || r == NULL || sv == NULL)
     return SPHSTAB_EINVAL;
-  if (!s->generic)
-    return (st = enter(s, theta, &t)) != SPHSTAB_OK ? st : sphstab_rs(s, t, r, sv);
-  if ((st = mode(s, theta, &md)) != SPHSTAB_OK)
+  if ((st = sphstab__mode_at(s, theta, SPHSTAB__MODE_FULL, &md)) != SPHSTAB_OK)
     return st;
   if (unscale_matrix(md.R, md.d, SPHSTAB__E_RATE(s), rt) != SPHSTAB_OK ||
       unscale_matrix(md.M, md.d, SPHSTAB__E_S(s), st9) != SPHSTAB_OK)
@@ -80,18 +64,22 @@ int sphstab_rs_k(const sphstab_scene *s, const double *theta, double *r, double 
 int sphstab_amplification_k(const sphstab_scene *s, const double *theta, double *a, size_t *n)
 {
   sphstab__mode md;
-  double t, m[SPHSTAB__MAX_ORDER * SPHSTAB__MAX_ORDER], out[SPHSTAB__MAX_ORDER * SPHSTAB__MAX_ORDER];
-  size_t nn, i;
+  double m[SPHSTAB__MAX_ORDER * SPHSTAB__MAX_ORDER], out[SPHSTAB__MAX_ORDER * SPHSTAB__MAX_ORDER];
+  size_t nn, i, j;
   int st;
   if (s == NULL || theta == NULL || a == NULL || n == NULL)
     return SPHSTAB_EINVAL;
-  if (!s->generic)
-    return (st = enter(s, theta, &t)) != SPHSTAB_OK ? st : sphstab_amplification(s, t, a, n);
-  if ((st = mode(s, theta, &md)) != SPHSTAB_OK)
+  if ((st = sphstab__mode_at(s, theta, SPHSTAB__MODE_FULL, &md)) != SPHSTAB_OK)
     return st;
   sphstab__mode_matrix(s->it, &md, s->q.dt, m, &nn);
-  if (sphstab__to_user(s, m, nn, out) != SPHSTAB_OK)
-    return SPHSTAB_EDOM;
+  /* Entry (i, j) carries 2^(e_i - e_j), e the unit exponents of the basis
+   * (dv: length/time, dx: length, -i drho: density, a: acceleration). */
+  for (i = 0; i < nn; i++)
+    for (j = 0; j < nn; j++)
+      if (!sphstab__finite(m[i * nn + j]) ||
+          sphstab__unscale(m[i * nn + j], basis_exponent(s, i) - basis_exponent(s, j),
+                           &out[i * nn + j]) != SPHSTAB_OK)
+        return SPHSTAB_EDOM;
   for (i = 0; i < nn * nn; i++)
     a[i] = out[i];
   *n = nn;
@@ -102,14 +90,12 @@ int sphstab_eigenvalues_k(const sphstab_scene *s, const double *theta, double *r
                           size_t *n)
 {
   sphstab__mode md;
-  double t, er[SPHSTAB__MAX_ORDER], ei[SPHSTAB__MAX_ORDER];
+  double er[SPHSTAB__MAX_ORDER], ei[SPHSTAB__MAX_ORDER];
   size_t nn, i;
   int st;
   if (s == NULL || theta == NULL || re == NULL || im == NULL || n == NULL)
     return SPHSTAB_EINVAL;
-  if (!s->generic)
-    return (st = enter(s, theta, &t)) != SPHSTAB_OK ? st : sphstab_eigenvalues(s, t, re, im, n);
-  if ((st = mode(s, theta, &md)) != SPHSTAB_OK ||
+  if ((st = sphstab__mode_at(s, theta, SPHSTAB__MODE_RATE, &md)) != SPHSTAB_OK ||
       (st = sphstab__mode_eigenvalues(s->it, &md, s->q.dt, er, ei, &nn)) != SPHSTAB_OK)
     return st;
   for (i = 0; i < nn; i++)
@@ -123,82 +109,117 @@ int sphstab_eigenvalues_k(const sphstab_scene *s, const double *theta, double *r
   return SPHSTAB_OK;
 }
 
-/* The generic rate of the mode at theta (scene units). */
-static int rate_of(const sphstab_scene *s, const double *theta, double *g)
+/* The growth of the mode at theta: what is SPHSTAB__OUT_RATE (per unit
+ * time, ln|lambda_max| / dt), OUT_FACTOR (per step, |lambda_max|) or
+ * OUT_SEMI (semi-discrete). */
+static inline int growth(const sphstab_scene *s, const double *theta, int what, double *out)
 {
   sphstab__mode md;
-  int st = mode(s, theta, &md);
-  if (st != SPHSTAB_OK)
+  double g;
+  int st;
+  if (s == NULL || theta == NULL || out == NULL)
+    return SPHSTAB_EINVAL;
+  if ((st = sphstab__mode_at(s, theta, SPHSTAB__MODE_RATE, &md)) != SPHSTAB_OK ||
+      (st = what == SPHSTAB__OUT_SEMI ? sphstab__mode_semi(&md, &g)
+                                      : sphstab__mode_rate(s->it, &md, s->q.dt, &g)) != SPHSTAB_OK)
     return st;
-  return sphstab__mode_rate(s->it, &md, s->q.dt, g);
+  return sphstab__growth_out(s, what, g, out);
 }
 
 int sphstab_growth_factor_k(const sphstab_scene *s, const double *theta, double *factor)
 {
-  double t, g;
-  int st;
-  if (s == NULL || theta == NULL || factor == NULL)
-    return SPHSTAB_EINVAL;
-  if (!s->generic)
-    return (st = enter(s, theta, &t)) != SPHSTAB_OK ? st : sphstab_growth_factor(s, t, factor);
-  if ((st = rate_of(s, theta, &g)) != SPHSTAB_OK)
-    return st;
-  g = exp(g * s->q.dt);
-  if (!sphstab__finite(g))
-    return SPHSTAB_EDOM;
-  *factor = g;
-  return SPHSTAB_OK;
+  return growth(s, theta, SPHSTAB__OUT_FACTOR, factor);
 }
 
 int sphstab_growth_rate_k(const sphstab_scene *s, const double *theta, double *rate)
 {
-  double t, g;
-  int st;
-  if (s == NULL || theta == NULL || rate == NULL)
-    return SPHSTAB_EINVAL;
-  if (!s->generic)
-    return (st = enter(s, theta, &t)) != SPHSTAB_OK ? st : sphstab_growth_rate(s, t, rate);
-  if ((st = rate_of(s, theta, &g)) != SPHSTAB_OK)
-    return st;
-  if (!sphstab__finite(g) || sphstab__unscale(g, SPHSTAB__E_RATE(s), &g) != SPHSTAB_OK)
-    return SPHSTAB_EDOM;
-  *rate = g + 0.0;
-  return SPHSTAB_OK;
+  return growth(s, theta, SPHSTAB__OUT_RATE, rate);
 }
 
 int sphstab_growth_semidiscrete_k(const sphstab_scene *s, const double *theta, double *rate)
 {
+  return growth(s, theta, SPHSTAB__OUT_SEMI, rate);
+}
+
+int sphstab__mode_verdict(const sphstab_scene *s, const double *theta, sphstab_verdict *v,
+                          double *dt)
+{
   sphstab__mode md;
-  double t, g;
+  double lmax, lim;
   int st;
-  if (s == NULL || theta == NULL || rate == NULL)
-    return SPHSTAB_EINVAL;
-  if (!s->generic)
-    return (st = enter(s, theta, &t)) != SPHSTAB_OK ? st
-                                                    : sphstab_growth_semidiscrete(s, t, rate);
-  if ((st = mode(s, theta, &md)) != SPHSTAB_OK || (st = sphstab__mode_semi(&md, &g)) != SPHSTAB_OK)
+  if ((st = sphstab__mode_at(s, theta, SPHSTAB__MODE_FULL, &md)) != SPHSTAB_OK ||
+      (st = sphstab__mode_limit(s, &md, &lim)) != SPHSTAB_OK)
     return st;
-  if (!sphstab__finite(g) || sphstab__unscale(g, SPHSTAB__E_RATE(s), &g) != SPHSTAB_OK)
-    return SPHSTAB_EDOM;
-  *rate = g + 0.0;
+  lmax = sphstab__mode_lmax(s, &md);
+  if (lmax > md.tol)
+    *v = SPHSTAB_UNSTABLE;
+  else
+    *v = lmax >= -md.tol ? SPHSTAB_MARGINAL : SPHSTAB_STABLE;
+  *dt = lim;
   return SPHSTAB_OK;
 }
 
-int sphstab_max_growth_k(const sphstab_scene *s, double *theta, double *rate)
+/* ------------------------------------------------------------------------ */
+/* The scalar 1D forms                                                      */
+
+/* The scalar forms' checks: the outputs given, dim 1, theta in [0, pi]. */
+static int scalar(const sphstab_scene *s, int outputs, double theta)
 {
-  sphstab__zone_result zr;
-  double g;
-  int st, a;
-  if (s == NULL || theta == NULL || rate == NULL)
+  if (s == NULL || !outputs)
     return SPHSTAB_EINVAL;
-  if (!s->generic)
-    return sphstab_max_growth(s, theta, rate);
-  if ((st = sphstab__zone_search(s, &zr)) != SPHSTAB_OK)
+  if (s->p.dim != 1)
+    return SPHSTAB_ENOTSUP;
+  return sphstab__theta_ok(theta) ? SPHSTAB_OK : SPHSTAB_EDOM;
+}
+
+int sphstab_rs(const sphstab_scene *s, double theta, double *r, double *s_out)
+{
+  int st = scalar(s, r != NULL && s_out != NULL, theta);
+  return st != SPHSTAB_OK ? st : sphstab_rs_k(s, &theta, r, s_out);
+}
+
+int sphstab_amplification(const sphstab_scene *s, double theta, double *a, size_t *n)
+{
+  int st = scalar(s, a != NULL && n != NULL, theta);
+  return st != SPHSTAB_OK ? st : sphstab_amplification_k(s, &theta, a, n);
+}
+
+int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double *im, size_t *n)
+{
+  int st = scalar(s, re != NULL && im != NULL && n != NULL, theta);
+  return st != SPHSTAB_OK ? st : sphstab_eigenvalues_k(s, &theta, re, im, n);
+}
+
+int sphstab_growth_factor(const sphstab_scene *s, double theta, double *factor)
+{
+  int st = scalar(s, factor != NULL, theta);
+  return st != SPHSTAB_OK ? st : sphstab_growth_factor_k(s, &theta, factor);
+}
+
+int sphstab_growth_rate(const sphstab_scene *s, double theta, double *rate)
+{
+  int st = scalar(s, rate != NULL, theta);
+  return st != SPHSTAB_OK ? st : sphstab_growth_rate_k(s, &theta, rate);
+}
+
+int sphstab_growth_semidiscrete(const sphstab_scene *s, double theta, double *rate)
+{
+  int st = scalar(s, rate != NULL, theta);
+  return st != SPHSTAB_OK ? st : sphstab_growth_semidiscrete_k(s, &theta, rate);
+}
+
+/* The round-off bound of s (sphstab_rs): the mode's bound of M's
+ * eigenvalue, which in 1D is s itself. */
+int sphstab_s_roundoff(const sphstab_scene *s, double theta, double *bound)
+{
+  sphstab__mode md;
+  double b;
+  int st = scalar(s, bound != NULL, theta);
+  if (st != SPHSTAB_OK || (st = sphstab__mode_at(s, &theta, SPHSTAB__MODE_FULL, &md)) != SPHSTAB_OK)
     return st;
-  if (sphstab__unscale(zr.rate, SPHSTAB__E_RATE(s), &g) != SPHSTAB_OK)
+  b = md.tol;
+  if (!sphstab__finite(b) || sphstab__unscale(b, SPHSTAB__E_S(s), &b) != SPHSTAB_OK)
     return SPHSTAB_EDOM;
-  for (a = 0; a < s->p.dim; a++)
-    theta[a] = zr.theta[a];
-  *rate = g + 0.0;
+  *bound = b;
   return SPHSTAB_OK;
 }

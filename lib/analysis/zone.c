@@ -1,10 +1,13 @@
-/* zone.c: the zone grid of the generic searches: the points of the irreducible wedge inside the Brillouin zone and their lattice sums, planned on first use. */
+/* zone.c: the neighbour-table source's part of the one search: the zone grid (planned on first use), its pass, the compass refinements, the long-wave limit over directions and the criterion's modes. */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "analysis/nd.h"
+#include "analysis/source.h"
 #include "core/parallel.h"
+#include "core/eig.h"
+#include "core/num.h"
 #include "kernel/lattice.h"
 
 /*
@@ -13,12 +16,32 @@
  * [0, Kmax_a] that lie in the lattice's irreducible wedge (lattice.h) and in
  * the Brillouin zone (k.G <= |G|^2 / 2 for the reciprocal vectors
  * G = sum c_i b_i, c_i in {-1, 0, 1}), k = 0 excepted.  hk = pi / (N0 (R + 1))
- * with R = kappa h / dx, the grid the 1D fast path uses when N0 = 32 (32
+ * with R = kappa h / dx, the grid the 1D shells use when N0 = 32 (32
  * points per period of the fastest term), N0 = 24 in 2D and 12 in 3D; larger
  * when that would exceed SPHSTAB__ND_MAX_ZONE points.  Kmax_a is the zone's
  * extent along axis a, min |G|^2 / (2 G_a) over the G with G_a > 0 (the
  * extreme points of these zones lie on the axes).
+ *
+ * The search's part (source.h; search.c has the contract): one pass over
+ * the zone grid (its sums are planned; O(1) small dense algebra per point,
+ * plus two dgeev of order 2d on the general path) on the scene's threads,
+ * every point visited into the records; for each of the four objectives
+ * the REFINE best strict local minima of the grid are refined by a compass
+ * search (steps along each axis, halved when none improves, down to
+ * STEP_MIN or MAX_EVAL evaluations).  The long-wave limit k -> 0, where M
+ * and phi vanish together, enters the verdict through the limit of
+ * M / phi along each direction n, M2(n) / (n^T P n) with the plan's
+ * long-wave tensors, maximised over directions by a scan and the same
+ * compass search in angle.  The criterion's modes are the half-reciprocal
+ * points K (2K in the reciprocal lattice), where every sin(K.x_j)
+ * vanishes.  Cost: the pass, and at most 4 REFINE + 2 refinements of
+ * MAX_EVAL evaluations of O(table) each; the pass allocates its scratch
+ * (four doubles per zone point).
  */
+
+#define REFINE 8
+#define MAX_EVAL 200
+#define STEP_MIN 1e-10
 
 #define ZONE_TOL 1e-12
 
@@ -84,6 +107,16 @@ static void zone_sums(void *ctx, size_t lo, size_t hi, int part)
     sphstab__ksums_eval(s, nd->zk[z], &nd->zsums[z], s->remedy ? &nd->zxsums[z] : NULL);
 }
 
+/* The wave vector of box cell c at spacing hk. */
+static void cell_k(const sphstab__ndplan *nd, size_t c, double hk, double k[3])
+{
+  int a;
+  for (a = 0; a < 3; a++) {
+    k[a] = (double)(c % nd->box[a]) * hk;
+    c /= nd->box[a];
+  }
+}
+
 static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R)
 {
   sphstab__ndplan *nd = s->nd;
@@ -109,11 +142,7 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
     nz = 0;
     for (c = 0; c < cells; c++) {
       double k[3];
-      size_t rest = c;
-      for (a = 0; a < 3; a++) {
-        k[a] = (double)(rest % nd->box[a]) * hk;
-        rest /= nd->box[a];
-      }
+      cell_k(nd, c, hk, k);
       if (c != 0 && in_zone(L, G, ng, k))
         nz++;
     }
@@ -128,17 +157,12 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
   nd->zsums = (sphstab__ksums *)malloc((nz > 0 ? nz : 1) * sizeof *nd->zsums);
   if (s->remedy)
     nd->zxsums = (sphstab__kxsums *)malloc((nz > 0 ? nz : 1) * sizeof *nd->zxsums);
-  if (nd->index == NULL || nd->zk == NULL || nd->zsums == NULL ||
-      (s->remedy && nd->zxsums == NULL))
+  if (nd->index == NULL || nd->zk == NULL || nd->zsums == NULL || (s->remedy && nd->zxsums == NULL))
     return SPHSTAB_ENOMEM;
   nz = 0;
   for (c = 0; c < cells; c++) {
     double k[3];
-    size_t rest = c;
-    for (a = 0; a < 3; a++) {
-      k[a] = (double)(rest % nd->box[a]) * hk;
-      rest /= nd->box[a];
-    }
+    cell_k(nd, c, hk, k);
     if (c != 0 && in_zone(L, G, ng, k)) {
       nd->index[c] = (long)nz;
       memcpy(nd->zk[nz], k, sizeof k);
@@ -168,3 +192,348 @@ int sphstab__nd_zone(const sphstab_scene *s)
   pthread_mutex_unlock(&nd->lock);
   return st;
 }
+
+/* ------------------------------------------------------------------------ */
+/* The search's pass over the grid and its refinements                      */
+
+#define NOBJ SPHSTAB__NOBJ
+
+/* Index of objective obj of zone point z in the scratch. */
+static size_t at(size_t z, int obj) { return z * NOBJ + (size_t)obj; }
+
+/* Visit zone point z (its sums are planned). */
+static void visit_point(sphstab__search *S, size_t z, double *val)
+{
+  const sphstab__ndplan *nd = S->s->nd;
+  sphstab__mode md;
+  int st =
+      sphstab__table_mode(S->s, &nd->zsums[z], nd->zxsums != NULL ? &nd->zxsums[z] : NULL, &md);
+  sphstab__visit(S, st, &md, nd->zk[z], val);
+}
+
+/* Objective obj of the mode at k, visited. */
+static double visit_at(sphstab__search *S, const double *k, int obj)
+{
+  sphstab__ksums u;
+  sphstab__kxsums x;
+  sphstab__mode md;
+  double val[SPHSTAB__NOBJ];
+  sphstab__ksums_eval(S->s, k, &u, &x);
+  sphstab__visit(S, sphstab__table_mode(S->s, &u, &x, &md), &md, k, val);
+  return val[obj];
+}
+
+/* Zone points per thread at the least (a visit costs a few microseconds,
+ * a thread tens to start). */
+#define VISIT_PART 64
+
+typedef struct {
+  sphstab__search part[SPHSTAB__MAX_THREADS];
+  double *vals;
+} pass;
+
+/* Visit zone points [lo, hi) into the records of their part. */
+static void visit_range(void *ctx, size_t lo, size_t hi, int p)
+{
+  pass *P = (pass *)ctx;
+  size_t z;
+  for (z = lo; z < hi; z++)
+    visit_point(&P->part[p], z, &P->vals[at(z, 0)]);
+}
+
+/* The pass over the zone grid, on the scene's threads: each part keeps its
+ * own records, merged in part order with the visit's rules (maxima,
+ * minimum, the rate's tie to the larger |k| and then the earlier point,
+ * the first failure), which gives the serial records bit for bit. */
+static void zone_pass(sphstab__search *S, double *vals)
+{
+  const sphstab__ndplan *nd = S->s->nd;
+  int parts, p;
+  pass *P = (pass *)malloc(sizeof *P);
+  if (P == NULL) { /* serial, in place */
+    size_t z;
+    for (z = 0; z < nd->nzone; z++)
+      visit_point(S, z, &vals[at(z, 0)]);
+    return;
+  }
+  for (p = 0; p < SPHSTAB__MAX_THREADS; p++)
+    P->part[p] = *S;
+  P->vals = vals;
+  parts = sphstab__parallel(sphstab__threads_resolve(S->s->threads), nd->nzone, VISIT_PART,
+                            visit_range, P);
+  for (p = 0; p < parts; p++)
+    sphstab__search_merge(S, &P->part[p]);
+  free(P);
+}
+
+/* Compass search on objective obj from k (value f), first step h. */
+static void compass(sphstab__search *S, int obj, const double *k0, double f, double h)
+{
+  double k[3] = {0, 0, 0};
+  int d = S->s->nd->d, n = 0, a;
+  memcpy(k, k0, (size_t)d * sizeof *k);
+  while (h >= STEP_MIN && n < MAX_EVAL) {
+    int moved = 0;
+    for (a = 0; a < d && !moved && n < MAX_EVAL; a++) {
+      int sg;
+      for (sg = -1; sg <= 1 && !moved; sg += 2) {
+        double kt[3], ft;
+        memcpy(kt, k, sizeof kt);
+        kt[a] += sg * h;
+        ft = visit_at(S, kt, obj);
+        n++;
+        if (ft < f) {
+          f = ft;
+          memcpy(k, kt, sizeof k);
+          moved = 1;
+        }
+      }
+    }
+    if (!moved)
+      h *= 0.5;
+  }
+}
+
+/* 1 if zone point z is a strict local minimum of objective obj among its
+ * grid neighbours. */
+static int strict_min(const sphstab__ndplan *nd, const double *vals, size_t z, int obj)
+{
+  double v = vals[at(z, obj)];
+  size_t cell = 0, stride = 1, i[3];
+  int a, sg;
+  if (!(v < DBL_MAX))
+    return 0;
+  /* The box coordinates of z. */
+  for (a = 0; a < 3; a++) {
+    i[a] = (size_t)floor(nd->zk[z][a] / nd->hk + 0.5);
+    cell += i[a] * stride;
+    stride *= nd->box[a];
+  }
+  stride = 1;
+  for (a = 0; a < nd->d; a++) {
+    for (sg = -1; sg <= 1; sg += 2) {
+      long nz;
+      if ((sg < 0 && i[a] == 0) || (sg > 0 && i[a] + 1 >= nd->box[a]))
+        continue;
+      nz = nd->index[sg < 0 ? cell - stride : cell + stride];
+      if (nz >= 0 && !(v < vals[at((size_t)nz, obj)]))
+        return 0;
+    }
+    stride *= nd->box[a];
+  }
+  return 1;
+}
+
+/* The REFINE lowest strict local minima of objective obj on the grid,
+ * refined. */
+static void refine_minima(sphstab__search *S, const double *vals, int obj)
+{
+  const sphstab__ndplan *nd = S->s->nd;
+  size_t best[REFINE], nb = 0, z, j;
+  for (z = 0; z < nd->nzone; z++) {
+    if (!strict_min(nd, vals, z, obj))
+      continue;
+    /* Keep the REFINE lowest (insertion into a short sorted list). */
+    if (nb < REFINE)
+      best[nb++] = z;
+    else if (vals[at(z, obj)] < vals[at(best[REFINE - 1], obj)])
+      best[REFINE - 1] = z;
+    else
+      continue;
+    for (j = nb - 1; j > 0 && vals[at(best[j], obj)] < vals[at(best[j - 1], obj)]; j--) {
+      size_t t = best[j];
+      best[j] = best[j - 1];
+      best[j - 1] = t;
+    }
+  }
+  for (z = 0; z < nb; z++)
+    compass(S, obj, nd->zk[best[z]], vals[at(best[z], obj)], nd->hk);
+}
+
+static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[SPHSTAB__NOBJ])
+{
+  const sphstab__ndplan *nd = S->s->nd;
+  double *vals;
+  size_t z, zb;
+  int obj, st;
+  if ((st = sphstab__nd_zone(S->s)) != SPHSTAB_OK)
+    return st;
+  vals = (double *)malloc((nd->nzone > 0 ? nd->nzone : 1) * (size_t)NOBJ * sizeof *vals);
+  if (vals == NULL)
+    return SPHSTAB_ENOMEM;
+  zone_pass(S, vals);
+  for (obj = 0; obj < NOBJ; obj++)
+    refine_minima(S, vals, obj);
+  /* Each objective's best grid point (the first of equals). */
+  for (obj = 0; obj < NOBJ; obj++) {
+    for (zb = 0, z = 1; z < nd->nzone; z++)
+      if (vals[at(z, obj)] < vals[at(zb, obj)])
+        zb = z;
+    memset(best[obj], 0, sizeof best[obj]);
+    fbest[obj] = DBL_MAX;
+    if (nd->nzone > 0) {
+      memcpy(best[obj], nd->zk[zb], sizeof best[obj]);
+      fbest[obj] = vals[at(zb, obj)];
+    }
+  }
+  free(vals);
+  return SPHSTAB_OK;
+}
+
+/* A band's refinement: the compass from k with half a grid step. */
+static int refine(sphstab__search *S, int obj, const double *k)
+{
+  compass(S, obj, k, visit_at(S, k, obj), 0.5 * S->s->nd->hk);
+  return SPHSTAB_OK;
+}
+
+static size_t points(const sphstab_scene *s, double k[][3])
+{
+  size_t i;
+  for (i = 0; i < s->nd->nhalf; i++)
+    memcpy(k[i], s->nd->half[i], sizeof k[i]);
+  return s->nd->nhalf;
+}
+
+/* ------------------------------------------------------------------------ */
+/* The long-wave limit                                                      */
+
+/* The long-wave T(n) = A n n, t(n) = B n and the scale n^T K n of one set
+ * of the plan's tensors (the kernel's, or the artificial stress's). */
+static void contract(int d, const double A[6][3][3], const double B[3][3], const double K[3][3],
+                     const double *n, double *T, double *t, double *kabs)
+{
+  int a, b, c, e;
+  *kabs = 0.0;
+  for (a = 0; a < d; a++) {
+    t[a] = 0.0;
+    for (c = 0; c < d; c++)
+      t[a] += B[a][c] * n[c];
+    for (b = 0; b < d; b++) {
+      double sum = 0.0;
+      for (c = 0; c < d; c++)
+        for (e = 0; e < d; e++)
+          sum += A[sphstab__pk(a, b)][c][e] * n[c] * n[e];
+      T[a * d + b] = sum;
+    }
+    for (c = 0; c < d; c++)
+      *kabs += K[a][c] * n[a] * n[c];
+  }
+}
+
+/* The long-wave limit of (lambda_max(M) -+ tol) / phi along direction n. */
+static void long_wave_at(const sphstab_scene *s, const double *n, double *up, double *mp)
+{
+  const sphstab__ndplan *nd = s->nd;
+  double T[9], t[3], delta[3], M[9], w[3], Q[9], kabs, tabs = 0.0, phi = 0.0, dscale, tol;
+  double TA[9] = {0}, tA[3] = {0}, kabsA = 0.0, tabsA = 0.0;
+  int d = nd->d, a, b, c;
+  size_t j;
+  contract(d, nd->A, nd->B, nd->KA, n, T, t, &kabs);
+  for (a = 0; a < d; a++)
+    for (c = 0; c < d; c++)
+      phi += nd->P[a][c] * n[a] * n[c];
+  for (j = 0; j < nd->nnb; j++) {
+    double ne = 0.0;
+    for (a = 0; a < d; a++)
+      ne += n[a] * nd->nb[j].e[a];
+    tabs += 2.0 * fabs(ne) * nd->nb[j].gabs;
+    if (nd->nba != NULL)
+      tabsA += 2.0 * fabs(ne) * nd->nba[j].gabs;
+  }
+  if (nd->nba != NULL) /* the artificial stress's long-wave T_AS and t_AS (chi -> 1) */
+    contract(d, nd->AA, nd->BA, nd->KAA, n, TA, tA, &kabsA);
+  if (s->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
+    delta[0] = -(s->rho * s->rho / s->q.mass) * n[0];
+    dscale = (s->rho * s->rho / s->q.mass) * fabs(n[0]);
+  } else {
+    for (a = 0; a < d; a++)
+      delta[a] = s->q.mass * t[a];
+    dscale = s->q.mass * tabs;
+  }
+  for (a = 0; a < d; a++)
+    for (b = 0; b < d; b++)
+      M[a * d + b] = 0.5 * (s->aT * T[a * d + b] + s->aT * T[b * d + a]) +
+                     0.5 * s->aq * (t[a] * delta[b] + t[b] * delta[a]);
+  tol = sphstab__zero_tol(nd->nnb) * (fabs(s->aT) * kabs + fabs(s->aq) * tabs * dscale);
+  if (nd->nba != NULL) {
+    /* On every lattice t_AS and t are both along the lattice's isotropic
+     * long-wave response, so the symmetrised M is M. */
+    for (a = 0; a < d; a++)
+      for (b = 0; b < d; b++)
+        M[a * d + b] += 0.5 * (s->aTA * TA[a * d + b] + s->aTA * TA[b * d + a]) +
+                        0.5 * s->aqA * (tA[a] * delta[b] + tA[b] * delta[a]);
+    tol += sphstab__zero_tol(nd->nnb) * (fabs(s->aTA) * kabsA + fabs(s->aqA) * tabsA * dscale);
+  }
+  sphstab__symeig(d, M, w, Q);
+  *up = (w[d - 1] - tol) / phi;
+  *mp = (w[d - 1] + tol) / phi;
+}
+
+/* Direction of angles (a0[, a1]) in the upper half space. */
+static void direction(int d, const double *ang, double *n)
+{
+  if (d == 1) {
+    n[0] = 1.0;
+  } else if (d == 2) {
+    n[0] = cos(ang[0]);
+    n[1] = sin(ang[0]);
+  } else {
+    n[0] = sin(ang[0]) * cos(ang[1]);
+    n[1] = sin(ang[0]) * sin(ang[1]);
+    n[2] = cos(ang[0]);
+  }
+}
+
+/* The records' up and mp at the direction of angles ang; 1 if it raised
+ * the best up bu (then best holds ang). */
+static int direction_at(sphstab__search *S, const double *ang, double *bu, double best[2])
+{
+  double n[3], up, mp;
+  direction(S->s->nd->d, ang, n);
+  long_wave_at(S->s, n, &up, &mp);
+  S->mp = fmax(S->mp, mp);
+  if (!(up > *bu))
+    return 0;
+  *bu = up;
+  best[0] = ang[0];
+  best[1] = ang[1];
+  return 1;
+}
+
+/* The records' up and mp with the long-wave limit over all directions
+ * (n and -n give the same limit, so half the sphere): a scan, then a
+ * compass search in angle on up. */
+static void long_wave(sphstab__search *S)
+{
+  int d = S->s->nd->d, i, j, ni = d == 1 ? 1 : 64, nj = d == 3 ? 64 : 1, nev = 0;
+  double best[2] = {0, 0}, bu = -HUGE_VAL, h = SPHSTAB__PI / ni;
+  for (i = 0; i < ni; i++)
+    for (j = 0; j < nj; j++) {
+      double ang[2];
+      ang[0] = d == 2 ? SPHSTAB__PI * i / ni : SPHSTAB__PI * (i + 0.5) / ni;
+      ang[1] = 2.0 * SPHSTAB__PI * j / nj;
+      direction_at(S, ang, &bu, best);
+    }
+  S->up = fmax(S->up, bu);
+  while (d > 1 && h >= STEP_MIN && nev < MAX_EVAL) {
+    int moved = 0, a, sg;
+    for (a = 0; a < d - 1 && !moved; a++)
+      for (sg = -1; sg <= 1 && !moved; sg += 2) {
+        double ang[2] = {best[0], best[1]};
+        ang[a] += sg * h;
+        nev++;
+        moved = direction_at(S, ang, &bu, best);
+      }
+    if (!moved)
+      h *= 0.5;
+  }
+  S->up = fmax(S->up, bu);
+}
+
+/* clang-format off */
+const sphstab__source sphstab__table = {
+    .name = "table", .sums = sphstab__table_sums, .mode = sphstab__table_mode_u,
+    .mode_at = sphstab__table_mode_at, .scan = scan, .refine = refine, .long_wave = long_wave,
+    .points = points, .batch = NULL};
+/* clang-format on */

@@ -17,6 +17,14 @@
 #define SPHSTAB_HIDDEN
 #endif
 
+/* The hot loops' pieces that must be inlined for their constant flags to
+ * specialise them (the compiler's size heuristics would not always). */
+#if defined(__GNUC__)
+#define SPHSTAB__INLINE inline __attribute__((always_inline))
+#else
+#define SPHSTAB__INLINE inline
+#endif
+
 /* f, f', f'' of a kernel at 0 <= q < kappa, in out[0..2]. */
 typedef void (*kernel_fn)(const sphstab_kernel *k, double q, double out[3]);
 
@@ -54,7 +62,7 @@ struct sphstab_kernel {
  * on which way that rounds. */
 #define SPHSTAB__EDGE_TOL (4.0 * 2.220446049250313e-16)
 
-/* Cached trigonometric kernel sums at one theta, see linear.c.  The
+/* The 1D shell sums at one theta (analysis/shells.c).  The
  * remedy sums (kas ... xs) are computed only when the scene plans a remedy
  * (artificial stress or XSPH), and are 0 otherwise. */
 typedef struct {
@@ -70,20 +78,15 @@ typedef struct {
   double pas;   /* S1A sin(theta) (neighbour) or S1 S1A (summation, continuity) */
   double pasabs; /* its round-off scale */
   double xs;    /* sum W_j (1 - cos j theta) >= 0 (XSPH) */
+  double phi;   /* 1 - cos theta = 2 sin^2(theta / 2): the verdict's normalisation */
 } sphstab__sums;
 
-/* One 1D mode from its sums: the matrix inputs of the scheme (schemes.c)
- * and r, s with the round-off scale of s. */
-typedef struct {
-  double r, s;     /* r and s (s_eff: chi k_x, or chi k_x + p k_rho for continuity) */
-  double scale;    /* round-off scale of s (sphstab__s_scale) */
-  double kx, krho; /* acceleration per dx, and per w = -i drho (continuity) */
-  double chi;      /* the XSPH drift factor (1 without XSPH) */
-  double p;        /* 2 m S1: w' = w + dt p v' (continuity) */
-} sphstab__mode1;
-
-/* The generic path's plan (nd.h). */
+/* The neighbour table's plan (below). */
 typedef struct sphstab__ndplan sphstab__ndplan;
+
+/* The mode sources (analysis/source.h), by the geometry each evaluates:
+ * the 1D shell recurrence, and the neighbour table of any lattice. */
+enum { SPHSTAB__SOURCE_SHELLS, SPHSTAB__SOURCE_TABLE, SPHSTAB__SOURCE_COUNT };
 
 /* The 1D search grid: sums[i - 1] at theta_i = pi i / ngrid, i = 1..ngrid,
  * filled on first use under lock (sphstab__grid_sums). */
@@ -101,7 +104,7 @@ struct sphstab_scene {
    * coefficients below, and converts its answer back (sphstab__unscale). */
   sphstab_params q;
   int ea, eb, ec;
-  double to_rate, to_s; /* 2^E_RATE and 2^E_S as doubles (0 when out of range) */
+  double to_rate; /* 2^E_RATE as a double (0 when out of range): the rates' way out */
   const sphstab_kernel *k;
   /* Geometry: depends on kernel, dx, h, mass, epsilon and the estimator. */
   size_t n;      /* shells */
@@ -144,14 +147,16 @@ struct sphstab_scene {
    * evaluation, and the earlier arithmetic is used, bit for bit, when it
    * is 0.  Scalars: R0 = kappa(T) T / rho^2 and Rp = dR/drho (0 when
    * frozen); s_ASK = aKA kas, s_ASR = aPA pas, chi = 1 - ax xs (1D); the
-   * generic path's aTA = 2 m R0, aqA = m Rp, axn = eps_x m / rho. */
+   * neighbour table's aTA = 2 m R0, aqA = m Rp, axn = eps_x m / rho. */
   int as_on, xsph_on, remedy;
   double R0, Rp, aKA, aPA, ax, aTA, aqA, axn;
-  /* The generic path (every dimension; nd.h): its plan, and the scalars
+  /* The mode source that serves the scene (SPHSTAB__SOURCE_*, chosen by
+   * the plan: analysis/source.h); force_table: the neighbour table even
+   * in 1D (sphstab__scene_alloc_generic, for tests that hold it against
+   * the shells).  The neighbour table's plan, and its scalars
    * M = aT T(k) + aq t(k) delta(k)^T, R = aR V(k) (aT = m F0, aq = m q,
-   * aR = m alpha c h / rho).  generic is 1 for dim 2 and 3, and for a 1D
-   * scene planned with sphstab__scene_alloc_generic. */
-  int generic, force_generic;
+   * aR = m alpha c h / rho). */
+  int source, force_table;
   const struct sphstab__integrator_type *it; /* the integrator's row (scheme/integrators.h) */
   int threads; /* sphstab_scene_set_threads: 0 every core, else the number (1) */
   sphstab__ndplan *nd;
@@ -187,7 +192,7 @@ typedef struct {
 #define SPHSTAB__PI 3.14159265358979323846
 #define SPHSTAB__NAN ((double)NAN)
 
-/* The generic path's plan and modes (plan/table.c, analysis/nd_*.c): in
+/* The neighbour table's plan and sums (plan/table.c, analysis/neighbours.c): in
  * the scene's units with theta = k dx; packed symmetric 3x3 matrices store
  * xx, xy, xz, yy, yz, zz (fewer dimensions use the leading entries of the
  * same layout). */
@@ -236,11 +241,14 @@ typedef struct {
   double xs;     /* sum (1 - cos k.x_j) W_j over the lattice (XSPH), >= 0 */
 } sphstab__kxsums;
 
-/* A mode: S (= M) and R, M's eigen-decomposition and the path.  The
- * acceleration is -R v + K u + N w (w = -i drho, continuity) or
- * -R v + Ms u, the drift chi v, the density rate m t.v; M is the S that
- * decides (M = chi Ms, or chi K + m N t^T with continuity), the matrix of
- * the semi-discrete system u'' = -R u' + M u. */
+/* A mode, as every mode source fills it (analysis/source.h) and the
+ * integrators read it (scheme/integrators.h): S (= M) and R, M's
+ * eigen-decomposition and the path.  The acceleration is -R v + K u + N w
+ * (w = -i drho, continuity) or -R v + Ms u, the drift chi v, the density
+ * rate p.v (p = m t); M is the S that decides (M = chi Ms, or chi K + N p^T
+ * with continuity), the matrix of the semi-discrete system
+ * u'' = -R u' + M u.  In 1D (d = 1) the mode is always commuting, with the
+ * one modal pair (r, s). */
 typedef struct {
   int d;
   int continuity;      /* continuity density: the state carries w = -i drho */
@@ -248,10 +256,15 @@ typedef struct {
   double t[3];         /* t(k), for the continuity matrix */
   double p[3];         /* the density rate per velocity, w' = p.v (m t) */
   double tol;          /* round-off bound of M's eigenvalues */
+  double ktol;         /* that of chi K's alone (the kernel terms: the criterion's) */
+  double phi;          /* the verdict's normalisation: the mean of 1 - cos k.x over the first shell */
   double lam[3];       /* M's eigenvalues, ascending (real parts on the general path) */
   double lim[3];       /* their imaginary parts (0 unless general) */
   double Q[9];         /* and eigenvectors (columns) */
   double m[3], r[3];   /* modal values on the commuting path (m cleaned) */
+  double e[3];         /* the modal values the eigenvalues take: M's as formed, 0 only where the
+                          eigen-decomposition's noise (8 d eps |M|) is all that separates them
+                          from 0 (a zero mode's double root 1 is exact; in 1D s as it is) */
   double K[9];         /* the kernel terms (aT T + aTA T_AS) alone (continuity's) */
   double Ms[9];        /* the acceleration per u of the summation scheme, K + N delta^T */
   double N[3];         /* the acceleration per w (aq t + aqA t_AS) */

@@ -24,14 +24,8 @@ int sphstab__unscale(double x, int e, double *res)
   return SPHSTAB_OK;
 }
 
-double sphstab__reduce_theta(double x)
+double sphstab__reduce_theta_far(double x)
 {
-  if (!(x >= 0.0 && x <= SPHSTAB__PI))
-    x = fabs(remainder(x, 2.0 * SPHSTAB__PI));
+  x = fabs(remainder(x, 2.0 * SPHSTAB__PI));
   return x > SPHSTAB__PI ? SPHSTAB__PI : x;
-}
-
-int sphstab__theta_ok(double theta)
-{
-  return sphstab__finite(theta) && theta >= 0.0 && theta <= SPHSTAB__PI;
 }

@@ -11,13 +11,19 @@
 /* 1 if x is finite (x - x is NaN for NaN and infinities). */
 static inline int sphstab__finite(double x) { return x - x == 0.0; }
 /* 1 if x is a normal double (not 0, subnormal, infinite or NaN). */
-static inline int sphstab__normal(double x) { return x - x == 0.0 && fabs(x) >= 2.2250738585072014e-308; }
+static inline int sphstab__normal(double x)
+{
+  return x - x == 0.0 && fabs(x) >= 2.2250738585072014e-308;
+}
 
 /* log1p(x) / x, 1 at x = 0: ln|lambda| / dt = g L(dt g) when |lambda| - 1 = dt g. */
 static inline double sphstab__log1p_ratio(double x) { return x == 0.0 ? 1.0 : log1p(x) / x; }
 
 /* ln|1 + mu| for mu = x + i y, accurate when mu is small. */
-static inline double sphstab__log1p_abs(double x, double y) { return 0.5 * log1p(2.0 * x + (x * x + y * y)); }
+static inline double sphstab__log1p_abs(double x, double y)
+{
+  return 0.5 * log1p(2.0 * x + (x * x + y * y));
+}
 
 /* ldexp(x, e) and ilogb(x) without the library calls on the common path:
  * x times the double 2^e built from its bits when -1022 <= e <= 1023 (one
@@ -85,10 +91,14 @@ static inline int sphstab__unscale_by(double x, double scale, int e, double *out
 
 /* theta of a 1D mode reduced to [0, pi] (the analysis is even and 2 pi
  * periodic), unchanged when it is there already; theta must be finite. */
-SPHSTAB_HIDDEN double sphstab__reduce_theta(double theta);
+SPHSTAB_HIDDEN double sphstab__reduce_theta_far(double theta);
+static inline double sphstab__reduce_theta(double theta)
+{
+  return theta >= 0.0 && theta <= SPHSTAB__PI ? theta : sphstab__reduce_theta_far(theta);
+}
 
 /* 1 if theta is finite and in [0, pi]. */
-SPHSTAB_HIDDEN int sphstab__theta_ok(double theta);
+static inline int sphstab__theta_ok(double theta) { return theta >= 0.0 && theta <= SPHSTAB__PI; }
 
 /* Index of (a, b) in a packed symmetric 3x3 matrix. */
 static inline int sphstab__pk(int a, int b)

@@ -3,75 +3,49 @@
 #include <math.h>
 #include <string.h>
 
-#include "analysis/nd.h"
+#include "analysis/source.h"
 #include "core/num.h"
 #include "kernel/kernel.h"
 #include "scheme/eos.h"
-#include "scheme/integrators.h"
 #include "sphstab/map.h"
 
 /*
  * Built on the public analysis (sphstab_stability, sphstab_max_growth_k,
- * sphstab_rs, sphstab_s_roundoff, sphstab_criterion) and two private
- * helpers, the dt limit of one mode (sphstab__dt_limit) and the shell count
- * (sphstab__shell_count), so that a map states no rule of its own: the
- * round-off rule, the dt limit and the verdict are the library's.
+ * sphstab_growth_rate_k) and the analysis' own criterion, verdict
+ * of one mode and their round-off bounds (analysis/source.h), in
+ * every dimension, so that a map states no rule of its own: the round-off
+ * rule, the dt limit and the verdict are the library's.
  */
 
-/* The sign of the criterion value crit by the round-off rule: in 1D
- * s(pi) = (2 m c_T T / rho^2) sum_j W''_j (1 - cos j pi) has the sign of
- * crit = c_T T sum_odd W''_j, and sphstab_s_roundoff at pi bounds the
- * round-off of s(pi); within the bound (or where crit is 0) the sign is 0.
- * In 2D/3D the criterion's own bound (nd_zone.c) decides. */
-static int criterion_sign(const sphstab_scene *sc, double crit, int *sign)
+/* The criterion (sphstab_criterion's value) and its sign by the round-off
+ * rule: within the round-off bound of the kernel terms at the criterion's
+ * mode (or where the value is 0) the sign is 0. */
+static int criterion(const sphstab_scene *sc, double *value, int *sign)
 {
-  double r, s, bound;
-  int st;
-  if (sc->generic) {
-    double v;
-    if ((st = sphstab__nd_criterion(sc, &v, &bound)) != SPHSTAB_OK)
-      return st;
-    *sign = fabs(v) <= bound || crit == 0.0 ? 0 : crit > 0.0 ? 1 : -1;
-    return SPHSTAB_OK;
-  }
-  if ((st = sphstab_rs(sc, SPHSTAB__PI, &r, &s)) != SPHSTAB_OK ||
-      (st = sphstab_s_roundoff(sc, SPHSTAB__PI, &bound)) != SPHSTAB_OK)
+  double v, bound, c;
+  int st = sphstab__criterion(sc, &v, &bound);
+  if (st != SPHSTAB_OK)
     return st;
-  if (crit == 0.0 || fabs(s) <= bound)
-    *sign = 0;
-  else
-    *sign = crit > 0.0 ? 1 : -1;
+  if (!sphstab__finite(v) || sphstab__unscale(v, SPHSTAB__E_CRITERION(sc), &c) != SPHSTAB_OK)
+    return SPHSTAB_EDOM;
+  *value = c + 0.0;
+  *sign = fabs(v) <= bound || c == 0.0 ? 0 : c > 0.0 ? 1 : -1;
   return SPHSTAB_OK;
 }
 
-/* The verdict for every dt and the dt limit of the one mode theta (1D):
- * the sign of s(theta) by the round-off rule, and the mode's Jury limit
- * with s set to 0 where it is zero to round-off (a neutral mode). */
+/* The verdict for every dt and the dt limit of the one mode theta: the
+ * sign of its largest eigenvalue of S by the round-off rule, and its limit
+ * with the neutral modes' S taken as 0. */
 static int mode_stability(const sphstab_scene *sc, const double *theta, sphstab_verdict *v,
                           double *dt_max)
 {
-  double t, r, s, bound;
-  int st;
-  if (sc->generic) {
-    double dt;
-    if ((st = sphstab__mode_verdict(sc, theta, v, &dt)) != SPHSTAB_OK)
-      return st;
-    if (dt < HUGE_VAL && sphstab__unscale(dt, SPHSTAB__E_TIME(sc), &dt) != SPHSTAB_OK)
-      return SPHSTAB_EDOM;
-    *dt_max = dt;
-    return SPHSTAB_OK;
-  }
-  t = sphstab__reduce_theta(theta[0]);
-  if ((st = sphstab_rs(sc, t, &r, &s)) != SPHSTAB_OK ||
-      (st = sphstab_s_roundoff(sc, t, &bound)) != SPHSTAB_OK)
+  double dt;
+  int st = sphstab__mode_verdict(sc, theta, v, &dt);
+  if (st != SPHSTAB_OK)
     return st;
-  if (fabs(s) <= bound) {
-    s = 0.0;
-    *v = SPHSTAB_MARGINAL;
-  } else {
-    *v = s > 0.0 ? SPHSTAB_UNSTABLE : SPHSTAB_STABLE;
-  }
-  *dt_max = sc->it->dt_limit(sc->it, r, s);
+  if (dt < HUGE_VAL && sphstab__unscale(dt, SPHSTAB__E_TIME(sc), &dt) != SPHSTAB_OK)
+    return SPHSTAB_EDOM;
+  *dt_max = dt;
   return SPHSTAB_OK;
 }
 
@@ -118,8 +92,7 @@ int sphstab_cell_eval(const sphstab_scene *sc, const double *theta, unsigned wha
     }
   }
   if (what & SPHSTAB_CELL_CRITERION) {
-    if ((st = sphstab_criterion(sc, &c.criterion)) != SPHSTAB_OK ||
-        (st = criterion_sign(sc, c.criterion, &c.criterion_sign)) != SPHSTAB_OK)
+    if ((st = criterion(sc, &c.criterion, &c.criterion_sign)) != SPHSTAB_OK)
       return st;
     c.computed |= SPHSTAB_CELL_CRITERION;
   }

@@ -13,12 +13,12 @@
  * m, smoothing length h, uniform density rho, rho0, K and the background
  * pressure pb in scene units: T, c and sigma' from sphstab__eos_state,
  * g = sigma' / rho^2 - c_b T / rho^3 with c_T, c_b of the form (forms.h), and the
- * products the 1D and generic paths use: aK, aP, aV (1D) and
- * M = aT T + aq t delta^T, R = aR V (nd.h).  The remedies' scalars: with
+ * products the two mode sources use: aK, aP, aV (the 1D shells) and
+ * M = aT T + aq t delta^T, R = aR V (the neighbour table).  The remedies' scalars: with
  * kappa(T) = -eps in tension, +eps_c in compression (0 at T = 0 exactly,
  * where R is not differentiable: the kink of the switch), R0 = kappa T /
  * rho^2, Rp = dR/drho (0 when frozen), aKA = 4 m R0, aPA, ax = 2 eps_x m /
- * rho (1D), aTA = 2 m R0, aqA = m Rp, axn = eps_x m / rho (generic).  One
+ * rho (1D), aTA = 2 m R0, aqA = m Rp, axn = eps_x m / rho (the table).  One
  * division; the rest multiplications by 1/rho (the per-state cost of a map
  * over the stress state).  Callers check that the results are finite. */
 static inline void sphstab__coefs_eval(const sphstab_params *p, int as_on, int xsph_on, double m,
@@ -43,8 +43,8 @@ static inline void sphstab__coefs_eval(const sphstab_params *p, int as_on, int x
     o->R0 = kap * T * ir2;
     o->Rp = p->as_frozen ? 0.0 : kap * (dsig * ir2 - 2.0 * T * ir2 * ir);
     o->aKA = 4.0 * m * o->R0;
-    o->aPA = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2.0 * o->Rp * rho * rho
-                                                     : 4.0 * m * m * o->Rp;
+    o->aPA =
+        p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2.0 * o->Rp * rho * rho : 4.0 * m * m * o->Rp;
     o->aTA = 2.0 * m * o->R0;
     o->aqA = m * o->Rp;
   }
@@ -77,6 +77,20 @@ static inline void sphstab__coefs_store(sphstab_scene *s, const sphstab__coefs *
   s->axn = o->axn;
 }
 
+/* Write the material layer of a scalar plan into s: the time exponent
+ * ec, rho0, K and dt in scene units and the coefficients co. */
+static inline void sphstab__material_store(sphstab_scene *s, int ec, double qrho0, double qK,
+                                           double qdt, const sphstab__coefs *co)
+{
+  s->q.rho0 = qrho0;
+  s->q.bulk_modulus = qK;
+  s->q.dt = qdt;
+  s->q.background_pressure = co->pb;
+  s->ec = ec;
+  s->to_rate = ec > -1000 && ec < 1000 ? sphstab__ldexp(1.0, -ec) : 0.0;
+  sphstab__coefs_store(s, co);
+}
+
 /* The material layer of the scalar plan, for scene.c's plan_scalars and
  * the many-states batch (the same operations, so the same bits): for the
  * state (rho0, K) of a scene with the length exponent s->ea, the mass
@@ -89,7 +103,7 @@ static inline void sphstab__coefs_store(sphstab_scene *s, const sphstab__coefs *
  * 2 j^2, |S1 sin theta| and S1^2 are below lw_pabs / 2 (the AS sums
  * likewise), and |r| <= 2 aV sum |vis_j|; they are not finite when a shell
  * value is not (C_1 / h^3 overflowing even in scene units), and then
- * neither is some s or r.  (The roots handle any dt: amplify.c.) */
+ * neither is some s or r.  (The roots handle any dt: core/roots.h.) */
 static inline int sphstab__material_plan(const sphstab_scene *s, const sphstab_params *p, int eb,
                                          double m, double h, double rho, double rho0, double K,
                                          int *ec, double *qrho0, double *qK, double *qdt,

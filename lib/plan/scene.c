@@ -17,9 +17,9 @@
  * epsilon, density estimator) holds the shells j dx <= kappa h with W_j,
  * W'_j, W''_j, the viscous shell factors, the sums at theta = pi and at the
  * long-wave limit, in O(n); the kernel sums on the search grid, O(n ngrid) =
- * O(n^2), only the searches need, so the first search fills them.  The scalar layer (mass, rho0, K, alpha, dt, form)
- * turns those sums into r and s with three coefficients and costs O(1), so a
- * map that varies the stress state re-plans only the scalars.
+ * O(n^2), only the searches need, so the first search fills them.  The scalar layer (mass, rho0, K,
+ * alpha, dt, form) turns those sums into r and s with three coefficients and costs O(1), so a map
+ * that varies the stress state re-plans only the scalars.
  *
  * Units.  The analysis is invariant under a change of units, so a scene
  * computes in units of length 2^ea, mass 2^eb and time 2^ec: ea and eb put
@@ -146,6 +146,7 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
   sphstab__kernel_f(k, 1, 0.0, f);
   s->w0 = c1 * f[0];
   memset(&s->pi_sums, 0, sizeof s->pi_sums);
+  s->pi_sums.phi = 2.0; /* 1 - cos pi */
   for (j = 1; j <= s->n; j++) {
     double u = (double)j * p->dx, jj = (double)j * (double)j;
     sphstab__shell_f(k, sphstab__shell_q(k->kappa, eta, j, u / p->h), f);
@@ -197,22 +198,19 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
  * the parameters in scene units, and the coefficients.  Returns
  * SPHSTAB_EDOM if a derived quantity is not finite (parameters outside the
  * representable range even in scene units: a uniform density more than
- * 1e75 from m / dx^d, or c dt / dx below 1e-308). */
+ * 1e75 from m / dx^d, or c dt / dx below 1e-308); s is written only when
+ * every check has passed. */
 static int plan_scalars(sphstab_scene *s, const sphstab_params *p, double rho0, double bulk_modulus)
 {
-  struct {
-    double dx, h, mass, rho0, bulk_modulus, dt;
-  } q;
   sphstab__coefs co;
-  double rho, m;
+  double rho, m, dx, h, qr, qK, qdt;
   int ea = s->ea, eb = sphstab__ilogb(p->mass), ec, st;
 
-  q.dx = sphstab__ldexp(p->dx, -ea);
-  q.h = sphstab__ldexp(p->h, -ea);
-  q.mass = sphstab__ldexp(p->mass, -eb);
-  m = q.mass;
+  dx = sphstab__ldexp(p->dx, -ea);
+  h = sphstab__ldexp(p->h, -ea);
+  m = sphstab__ldexp(p->mass, -eb);
   if (p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
-    rho = m / q.dx;
+    rho = m / dx;
   } else {
     /* Summation: rho = m (W(0) + sum over the lattice of W_j); continuity
      * starts from it. */
@@ -223,31 +221,19 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p, double rho0, 
    * be silently wrong. */
   if (!(rho > RHO_MIN && rho < RHO_MAX))
     return SPHSTAB_EDOM;
-  st = sphstab__material_plan(s, p, eb, m, q.h, rho, rho0, bulk_modulus, &ec, &q.rho0,
-                              &q.bulk_modulus, &q.dt, &co);
+  st = sphstab__material_plan(s, p, eb, m, h, rho, rho0, bulk_modulus, &ec, &qr, &qK, &qdt, &co);
   if (st != SPHSTAB_OK)
     return st;
-  /* p is the scene's own parameters when only the material changes
-   * (sphstab__set_material): then q's other fields stand. */
-  if (p != &s->p) {
-    s->q = *p;
-    s->q.as_dp = sphstab__ldexp(p->as_dp, -ea);
-  }
-  s->q.dx = q.dx;
-  s->q.h = q.h;
-  s->q.mass = q.mass;
-  s->q.rho0 = q.rho0;
-  s->q.bulk_modulus = q.bulk_modulus;
-  s->q.dt = q.dt;
-  s->q.background_pressure = co.pb;
+  s->q = *p;
+  s->q.as_dp = sphstab__ldexp(p->as_dp, -ea);
+  s->q.dx = dx;
+  s->q.h = h;
+  s->q.mass = m;
   s->eb = eb;
-  s->ec = ec;
-  s->to_rate = ec > -1000 && ec < 1000 ? sphstab__ldexp(1.0, -ec) : 0.0;
-  s->to_s = ec > -500 && ec < 500 ? sphstab__ldexp(1.0, -2 * ec) : 0.0;
   s->rho = rho;
-  sphstab__coefs_store(s, &co);
   s->visc_on = p->alpha > 0.0;
   s->it = sphstab__integrator_get(p->integrator);
+  sphstab__material_store(s, ec, qr, qK, qdt, &co);
   return SPHSTAB_OK;
 }
 
@@ -274,11 +260,29 @@ static void release(sphstab_scene *s)
   sphstab__nd_free(s->nd);
 }
 
+/* The mode sources (analysis/source.h) by the dimensions they apply to
+ * (bit d), in order of preference: the first that applies serves the
+ * scene, chosen here once.  The 1D shell recurrence is the chain's fast
+ * path; the neighbour table serves every lattice. */
+static const unsigned source_dims[SPHSTAB__SOURCE_COUNT] = {
+    [SPHSTAB__SOURCE_SHELLS] = 1u << 1,
+    [SPHSTAB__SOURCE_TABLE] = (1u << 1) | (1u << 2) | (1u << 3),
+};
+
+static int source_for(const sphstab_params *q, int force_table)
+{
+  int i = force_table ? SPHSTAB__SOURCE_TABLE : 0;
+  while (i < SPHSTAB__SOURCE_COUNT - 1 && !(source_dims[i] & (1u << q->dim)))
+    i++;
+  return i;
+}
+
 /* Plan s for p.  On failure s keeps its previous plan when it had one.
- * The 1D fast path plans the shells and the theta grid; the generic path
- * (dim 2 and 3, or a forced 1D scene, which then has both) plans the
- * neighbour table and the zone grid (nd_plan.c). */
-static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_generic)
+ * Every 1D scene plans its shells (the scalar layer's range checks read
+ * their sums) and the theta grid, filled on first use; the neighbour
+ * table's source plans the table (plan/table.c), and its zone grid on
+ * first use. */
+static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_table)
 {
   sphstab_params q = *p;
   sphstab_scene tmp;
@@ -300,13 +304,12 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
   memset(&tmp, 0, sizeof tmp);
   tmp.threads = fresh ? 1 : s->threads;
   tmp.k = q.kernel;
-  tmp.force_generic = force_generic;
-  tmp.generic = q.dim > 1 || force_generic;
+  tmp.force_table = force_table;
+  tmp.source = source_for(&q, force_table);
   tmp.as_on = q.as_epsilon > 0.0 || q.as_epsilon_c > 0.0;
   tmp.xsph_on = q.xsph_epsilon > 0.0;
   tmp.remedy = tmp.as_on || tmp.xsph_on;
-  if (!reserve(&tmp, q.dim == 1 ? sphstab__shell_count(tmp.k->kappa, q.h / q.dx) : 0,
-               tmp.remedy)) {
+  if (!reserve(&tmp, q.dim == 1 ? sphstab__shell_count(tmp.k->kappa, q.h / q.dx) : 0, tmp.remedy)) {
     release(&tmp);
     return SPHSTAB_ENOMEM;
   }
@@ -319,7 +322,7 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
   tmp.q.as_dp = ldexp(q.as_dp, -tmp.ea);
   if (q.dim == 1)
     plan_geometry(&tmp, &tmp.q);
-  if (tmp.generic && (st = sphstab__nd_plan(&tmp, &tmp.q)) != SPHSTAB_OK) {
+  if (tmp.source == SPHSTAB__SOURCE_TABLE && (st = sphstab__nd_plan(&tmp, &tmp.q)) != SPHSTAB_OK) {
     release(&tmp);
     return st;
   }
@@ -333,7 +336,7 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
   return SPHSTAB_OK;
 }
 
-static sphstab_scene *alloc(const sphstab_params *p, int *status, int force_generic)
+static sphstab_scene *alloc(const sphstab_params *p, int *status, int force_table)
 {
   sphstab_scene *s;
   int st = sphstab_params_check(p);
@@ -342,7 +345,7 @@ static sphstab_scene *alloc(const sphstab_params *p, int *status, int force_gene
     if (s == NULL) {
       st = SPHSTAB_ENOMEM;
     } else {
-      st = plan(s, p, 1, force_generic);
+      st = plan(s, p, 1, force_table);
       if (st != SPHSTAB_OK) {
         sphstab_scene_free(s);
         s = NULL;
@@ -378,7 +381,7 @@ int sphstab_scene_set_params(sphstab_scene *s, const sphstab_params *p)
 {
   if (s == NULL || p == NULL)
     return SPHSTAB_EINVAL;
-  return plan(s, p, 0, s->force_generic);
+  return plan(s, p, 0, s->force_table);
 }
 
 int sphstab_scene_set_threads(sphstab_scene *s, int threads)
@@ -402,18 +405,23 @@ int sphstab_scene_set_material(sphstab_scene *s, double rho0, double bulk_modulu
 
 int sphstab__set_material(sphstab_scene *s, double rho0, double bulk_modulus)
 {
-  int st;
+  sphstab__coefs co;
+  double qr, qK, qdt;
+  int ec, st;
   if (!sphstab__finite(rho0) || !(rho0 > 0.0) || !sphstab__finite(bulk_modulus) ||
       !(bulk_modulus > 0.0))
     return SPHSTAB_EDOM;
-  /* Only the scalar layer depends on them; it writes the scene only once
-   * its checks have passed. */
-  st = plan_scalars(s, &s->p, rho0, bulk_modulus);
-  if (st == SPHSTAB_OK) {
-    s->p.rho0 = rho0;
-    s->p.bulk_modulus = bulk_modulus;
-  }
-  return st;
+  /* Only the material layer depends on them (the lengths, the mass and
+   * the uniform density stand); it writes the scene only once its checks
+   * have passed. */
+  st = sphstab__material_plan(s, &s->p, s->eb, s->q.mass, s->q.h, s->rho, rho0, bulk_modulus, &ec,
+                              &qr, &qK, &qdt, &co);
+  if (st != SPHSTAB_OK)
+    return st;
+  sphstab__material_store(s, ec, qr, qK, qdt, &co);
+  s->p.rho0 = rho0;
+  s->p.bulk_modulus = bulk_modulus;
+  return SPHSTAB_OK;
 }
 
 int sphstab_scene_get_params(const sphstab_scene *s, sphstab_params *p)
@@ -446,7 +454,6 @@ double sphstab_scene_sound_speed(const sphstab_scene *s)
 {
   return s ? out(s->c, SPHSTAB__E_SPEED(s)) : SPHSTAB__NAN;
 }
-
 
 size_t sphstab_scene_shells(const sphstab_scene *s)
 {

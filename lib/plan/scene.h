@@ -4,8 +4,8 @@
 
 #include "core/internal.h"
 
-/* A scene served by the generic path even in 1D (for tests that hold it
- * against the 1D fast path); as sphstab_scene_alloc otherwise. */
+/* A scene served by the neighbour table's source even in 1D (for tests
+ * that hold it against the 1D shells); as sphstab_scene_alloc otherwise. */
 SPHSTAB_HIDDEN sphstab_scene *sphstab__scene_alloc_generic(const sphstab_params *p, int *status);
 
 /* sphstab_scene_set_material without the NULL check: only the scalar

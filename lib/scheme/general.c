@@ -60,6 +60,13 @@ void sphstab__mode_F(const sphstab__mode *md, double *F, size_t *ny)
   *ny = n;
 }
 
+double sphstab__roots_rate(const sphstab__integrator_type *it, double r, double sv, double dt)
+{
+  double re[4], im[4], rate;
+  it->roots(it, r, sv, dt, re, im, &rate);
+  return rate;
+}
+
 void sphstab__companion(int d, const double *A, const double *B, double *c)
 {
   int n = 2 * d, i, j;
@@ -138,116 +145,4 @@ double sphstab__cross_jury(const sphstab__integrator_type *it, const sphstab__mo
   }
   sphstab__symeig(d, J, w, Q);
   return w[0];
-}
-
-void sphstab__semi_roots(double r, double sv, double *wr, double *wi)
-{
-  double M = fmax(r, 2.0 * sqrt(fabs(sv))), x, d;
-  wr[0] = wr[1] = wi[0] = wi[1] = 0.0;
-  if (M == 0.0)
-    return;
-  x = r / M;
-  d = x * x + 4.0 * (sv / M) / M; /* (r^2 + 4 s) / M^2 */
-  if (d >= 0.0) {
-    double q = -0.5 * (r + M * sqrt(d)); /* the root of larger modulus, <= 0 */
-    wr[0] = q;
-    wr[1] = q != 0.0 ? -sv / q : 0.0;
-  } else {
-    double b = 0.5 * M * sqrt(-d);
-    wr[0] = wr[1] = -0.5 * r;
-    wi[0] = b;
-    wi[1] = -b;
-  }
-}
-
-/* ------------------------------------------------------------------------ */
-/* An integrator that is a polynomial in dt F: its roots are those of a
- * polynomial in lambda for each root omega of the semi-discrete system
- * (the row's omega gives them, with omega's dt limit and Jury indicator),
- * two per omega, 2 per semi-discrete root: 4 per pair, 4d on the general
- * path. */
-
-size_t sphstab__fpoly_roots(const sphstab__integrator_type *it, double r, double sv, double dt,
-                            double *re, double *im, double *rate)
-{
-  double wr[2], wi[2], g0, g1;
-  sphstab__semi_roots(r, sv, wr, wi);
-  it->omega(wr[0], wi[0], dt, re, im, &g0, NULL, NULL);
-  it->omega(wr[1], wi[1], dt, re + 2, im + 2, &g1, NULL, NULL);
-  *rate = fmax(g0, g1) / dt;
-  return 4;
-}
-
-double sphstab__fpoly_rate(const sphstab__integrator_type *it, double r, double sv, double dt)
-{
-  double re[4], im[4], rate;
-  sphstab__fpoly_roots(it, r, sv, dt, re, im, &rate);
-  return rate;
-}
-
-double sphstab__fpoly_limit(const sphstab__integrator_type *it, double r, double sv)
-{
-  double wr[2], wi[2], l0, l1;
-  if (sv > 0.0)
-    return 0.0;
-  sphstab__semi_roots(r, sv, wr, wi);
-  it->omega(wr[0], wi[0], 0.0, NULL, NULL, NULL, &l0, NULL);
-  it->omega(wr[1], wi[1], 0.0, NULL, NULL, NULL, &l1, NULL);
-  return fmin(l0, l1);
-}
-
-double sphstab__fpoly_jury(const sphstab__integrator_type *it, double r, double sv, double dt)
-{
-  double wr[2], wi[2], j0, j1;
-  sphstab__semi_roots(r, sv, wr, wi);
-  it->omega(wr[0], wi[0], dt, NULL, NULL, NULL, NULL, &j0);
-  it->omega(wr[1], wi[1], dt, NULL, NULL, NULL, NULL, &j1);
-  return fmin(j0, j1);
-}
-
-int sphstab__fpoly_general_roots(const sphstab__integrator_type *it, const sphstab__mode *md,
-                                 double dt, double *re, double *im, double *rate)
-{
-  double wr[6], wi[6], noise, best = -HUGE_VAL;
-  int i, st;
-  if ((st = sphstab__semi_omegas(md, wr, wi, &noise)) != SPHSTAB_OK)
-    return st;
-  for (i = 0; i < 2 * md->d; i++) {
-    double g;
-    it->omega(wr[i], wi[i], dt, re + 2 * i, im + 2 * i, &g, NULL, NULL);
-    best = fmax(best, g / dt);
-  }
-  *rate = best;
-  return SPHSTAB_OK;
-}
-
-int sphstab__fpoly_general_limit(const sphstab__integrator_type *it, const sphstab__mode *md,
-                                 double dt, double *limit)
-{
-  double wr[6], wi[6], noise, best = HUGE_VAL;
-  int i, st;
-  if ((st = sphstab__semi_omegas(md, wr, wi, &noise)) != SPHSTAB_OK)
-    return st;
-  for (i = 0; i < 2 * md->d; i++) {
-    double l;
-    it->omega(wr[i], wi[i], dt, NULL, NULL, NULL, &l, NULL);
-    best = fmin(best, l);
-  }
-  *limit = best;
-  return SPHSTAB_OK;
-}
-
-double sphstab__fpoly_general_jury(const sphstab__integrator_type *it, const sphstab__mode *md,
-                                   double dt)
-{
-  double wr[6], wi[6], noise, best = HUGE_VAL;
-  int i;
-  if (sphstab__semi_omegas(md, wr, wi, &noise) != SPHSTAB_OK)
-    return -HUGE_VAL;
-  for (i = 0; i < 2 * md->d; i++) {
-    double j;
-    it->omega(wr[i], wi[i], dt, NULL, NULL, NULL, NULL, &j);
-    best = fmin(best, j);
-  }
-  return best;
 }

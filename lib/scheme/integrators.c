@@ -40,26 +40,13 @@ void sphstab__mode_matrix(const sphstab__integrator_type *it, const sphstab__mod
   *n = sphstab__scheme_order(it, (size_t)md->d, md->continuity);
 }
 
-int sphstab__mode_rate(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
-                       double *rate)
+int sphstab__mode_general_rate(const sphstab__integrator_type *it, const sphstab__mode *md,
+                               double dt, double *rate)
 {
-  double best;
-  int i;
-  if (md->commuting) {
-    best = it->rate(it, md->r[0], md->m[0], dt);
-    for (i = 1; i < md->d; i++) {
-      double g = it->rate(it, md->r[i], md->m[i], dt);
-      if (g > best || g != g)
-        best = g;
-    }
-    if (best != best)
-      return SPHSTAB_ENOCONV;
-  } else {
-    double re[4 * 3], im[4 * 3];
-    int st = it->general_roots(it, md, dt, re, im, &best);
-    if (st != SPHSTAB_OK)
-      return st;
-  }
+  double re[4 * 3], im[4 * 3], best;
+  int st = it->general_roots(it, md, dt, re, im, &best);
+  if (st != SPHSTAB_OK)
+    return st;
   if (md->continuity && best < 0.0)
     best = 0.0; /* the neutral root */
   *rate = best;
@@ -123,7 +110,7 @@ int sphstab__mode_eigenvalues(const sphstab__integrator_type *it, const sphstab_
   double g;
   if (md->commuting) {
     for (i = 0; i < md->d; i++) {
-      k += it->roots(it, md->r[i], md->m[i], dt, re + k, im + k, &g);
+      k += it->roots(it, md->r[i], md->e[i], dt, re + k, im + k, &g);
       if (g != g)
         return SPHSTAB_ENOCONV;
     }

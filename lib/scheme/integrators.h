@@ -30,7 +30,8 @@
  * matrix, its pair members and its general members.  An
  * integrator whose amplification matrix is a polynomial in dt F (PEC) has
  * every root from the roots omega of the semi-discrete system: it fills
- * `omega` and takes the sphstab__fpoly_* members (pec.c).
+ * `omega` and takes pec.c's members for the rest (an EPEC row there would
+ * add only its omega and its matrix).
  */
 typedef struct sphstab__integrator_type sphstab__integrator_type;
 struct sphstab__integrator_type {
@@ -101,8 +102,27 @@ SPHSTAB_HIDDEN int sphstab__scheme_basis(const sphstab__integrator_type *it, siz
  * return SPHSTAB_OK or ENOCONV. */
 SPHSTAB_HIDDEN void sphstab__mode_matrix(const sphstab__integrator_type *it,
                                          const sphstab__mode *md, double dt, double *a, size_t *n);
-SPHSTAB_HIDDEN int sphstab__mode_rate(const sphstab__integrator_type *it, const sphstab__mode *md,
-                                      double dt, double *rate);
+SPHSTAB_HIDDEN int sphstab__mode_general_rate(const sphstab__integrator_type *it,
+                                              const sphstab__mode *md, double dt, double *rate);
+static inline int sphstab__mode_rate(const sphstab__integrator_type *it, const sphstab__mode *md,
+                                     double dt, double *rate)
+{
+  double best, g;
+  int i;
+  if (!md->commuting)
+    return sphstab__mode_general_rate(it, md, dt, rate);
+  /* Inline: the rate of a commuting mode is the per-mode hot path. */
+  best = it->rate(it, md->r[0], md->m[0], dt);
+  for (i = 1; i < md->d; i++)
+    if ((g = it->rate(it, md->r[i], md->m[i], dt)) > best || g != g)
+      best = g;
+  if (best != best)
+    return SPHSTAB_ENOCONV;
+  if (md->continuity && best < 0.0)
+    best = 0.0; /* the neutral root */
+  *rate = best;
+  return SPHSTAB_OK;
+}
 SPHSTAB_HIDDEN int sphstab__mode_semi(const sphstab__mode *md, double *rate);
 SPHSTAB_HIDDEN int sphstab__mode_dtlimit(const sphstab__integrator_type *it,
                                          const sphstab__mode *md, double dt, double *limit);
@@ -111,6 +131,11 @@ SPHSTAB_HIDDEN double sphstab__mode_jury(const sphstab__integrator_type *it,
 SPHSTAB_HIDDEN int sphstab__mode_eigenvalues(const sphstab__integrator_type *it,
                                              const sphstab__mode *md, double dt, double *re,
                                              double *im, size_t *n);
+
+/* A pair's rate from its roots (general.c): the rate member of a row that
+ * has no faster way to it. */
+SPHSTAB_HIDDEN double sphstab__roots_rate(const sphstab__integrator_type *it, double r, double s,
+                                          double dt);
 
 /* The mode's system matrix F = [[-R, Kx, N], [chi I, 0, 0], [p^T, 0, 0]]
  * (general.c), of order *ny = 2 d (+ 1 with continuity): dy/dt = F y. */
@@ -132,26 +157,6 @@ SPHSTAB_HIDDEN int sphstab__cross_limit(const sphstab__integrator_type *it, cons
                                         double dt, double *limit);
 SPHSTAB_HIDDEN double sphstab__cross_jury(const sphstab__integrator_type *it,
                                           const sphstab__mode *md, double dt);
-
-/* The roots omega of omega^2 + r omega - s = 0 without cancellation or
- * overflow (general.c), and the members of an integrator that is a
- * polynomial in dt F (PEC): every root from the row's omega at each
- * semi-discrete root, of a pair or of a mode on the general path. */
-SPHSTAB_HIDDEN void sphstab__semi_roots(double r, double s, double *wr, double *wi);
-SPHSTAB_HIDDEN size_t sphstab__fpoly_roots(const sphstab__integrator_type *it, double r, double s,
-                                           double dt, double *re, double *im, double *rate);
-SPHSTAB_HIDDEN double sphstab__fpoly_rate(const sphstab__integrator_type *it, double r, double s,
-                                          double dt);
-SPHSTAB_HIDDEN double sphstab__fpoly_limit(const sphstab__integrator_type *it, double r, double s);
-SPHSTAB_HIDDEN double sphstab__fpoly_jury(const sphstab__integrator_type *it, double r, double s,
-                                          double dt);
-SPHSTAB_HIDDEN int sphstab__fpoly_general_roots(const sphstab__integrator_type *it,
-                                                const sphstab__mode *md, double dt, double *re,
-                                                double *im, double *rate);
-SPHSTAB_HIDDEN int sphstab__fpoly_general_limit(const sphstab__integrator_type *it,
-                                                const sphstab__mode *md, double dt, double *limit);
-SPHSTAB_HIDDEN double sphstab__fpoly_general_jury(const sphstab__integrator_type *it,
-                                                  const sphstab__mode *md, double dt);
 
 /* The leapfrog and KDK matrix (leapfrog.c): the kicks and drifts of the
  * state (the row's accel says whether it carries KDK's a^{n-1}). */

@@ -212,30 +212,6 @@ static size_t roots(const sphstab__integrator_type *it, double r, double sv, dou
   return 3;
 }
 
-static double rate(const sphstab__integrator_type *it, double r, double sv, double dt)
-{
-  double re[3], im[3], g;
-  roots(it, r, sv, dt, re, im, &g);
-  return g;
-}
-
-static double limit(const sphstab__integrator_type *it, double r, double sv)
-{
-  double den;
-  (void)it;
-  if (sv > 0.0)
-    return 0.0;
-  den = r + hypot(r, sqrt(-sv));
-  return den > 0.0 ? 2.0 / den : HUGE_VAL;
-}
-
-/* s dt^2 - 4 r dt + 4: negative exactly where a root lies below -1. */
-static double jury(const sphstab__integrator_type *it, double r, double sv, double dt)
-{
-  (void)it;
-  return sv * dt * dt - 4.0 * r * dt + 4.0;
-}
-
 /* The matrix on the reduced state (v, q, ap), q = the acceleration's part
  * from the positions: a = -R (v + dt ap / 2) + q, v' = v + dt a,
  * q' = q + dt M v', ap' = a.  Order 3d, row-major. */
@@ -286,20 +262,29 @@ static int general_roots(const sphstab__integrator_type *it, const sphstab__mode
   return SPHSTAB_OK;
 }
 
+static double limit(const sphstab__integrator_type *it, double r, double sv)
+{
+  double den;
+  (void)it;
+  if (sv > 0.0)
+    return 0.0;
+  den = r + hypot(r, sqrt(-sv));
+  return den > 0.0 ? 2.0 / den : HUGE_VAL;
+}
+
+/* s dt^2 - 4 r dt + 4: negative exactly where a root lies below -1. */
+static double jury(const sphstab__integrator_type *it, double r, double sv, double dt)
+{
+  (void)it;
+  return sv * dt * dt - 4.0 * r * dt + 4.0;
+}
+
+/* The row: the leapfrog's state with the stored acceleration, its matrix,
+ * the cubic's roots, and the crossing of -1 at cross = 4. */
+/* clang-format off */
 const sphstab__integrator_type sphstab__kdk = {
-    .name = "kdk",
-    .copies = 1,
-    .accel = 1,
-    .nneutral = 1,
-    .neutral = {1.0},
-    .matrix = sphstab__kick_drift_matrix,
-    .npair = 3,
-    .roots = roots,
-    .rate = rate,
-    .dt_limit = limit,
-    .jury = jury,
-    .general_roots = general_roots,
-    .general_limit = sphstab__cross_limit,
-    .general_jury = sphstab__cross_jury,
-    .cross = 4.0,
-};
+    .name = "kdk", .copies = 1, .accel = 1, .nneutral = 1, .neutral = {1.0},
+    .matrix = sphstab__kick_drift_matrix, .npair = 3, .roots = roots, .rate = sphstab__roots_rate,
+    .dt_limit = limit, .jury = jury, .general_roots = general_roots,
+    .general_limit = sphstab__cross_limit, .general_jury = sphstab__cross_jury, .cross = 4.0};
+/* clang-format on */

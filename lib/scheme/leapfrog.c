@@ -128,20 +128,12 @@ static int general_roots(const sphstab__integrator_type *it, const sphstab__mode
   return SPHSTAB_OK;
 }
 
+/* The row: (v, x[, w]) once, core/roots.h's pair, the omega companion of
+ * the general path and the crossing of -1 at cross = 2. */
+/* clang-format off */
 const sphstab__integrator_type sphstab__leapfrog = {
-    .name = "leapfrog",
-    .copies = 1,
-    .accel = 0,
-    .nneutral = 1,
-    .neutral = {1.0},
-    .matrix = sphstab__kick_drift_matrix,
-    .npair = 2,
-    .roots = roots,
-    .rate = rate,
-    .dt_limit = limit,
-    .jury = jury,
-    .general_roots = general_roots,
-    .general_limit = sphstab__cross_limit,
-    .general_jury = sphstab__cross_jury,
-    .cross = 2.0,
-};
+    .name = "leapfrog", .copies = 1, .accel = 0, .nneutral = 1, .neutral = {1.0},
+    .matrix = sphstab__kick_drift_matrix, .npair = 2, .roots = roots, .rate = rate,
+    .dt_limit = limit, .jury = jury, .general_roots = general_roots,
+    .general_limit = sphstab__cross_limit, .general_jury = sphstab__cross_jury, .cross = 2.0};
+/* clang-format on */

@@ -1,9 +1,9 @@
-/* nd_linear.c: the generic linearisation: lattice sums t(k), T(k), V(k) and the mode's S = M and R, diagonalised together where they commute. */
+/* neighbours.c: the neighbour-table source (every dimension): the lattice sums t(k), T(k), V(k) and the mode's S = M and R, diagonalised together where they commute. */
 #include <float.h>
 #include <math.h>
 #include <string.h>
 
-#include "analysis/nd.h"
+#include "analysis/source.h"
 #include "core/eig.h"
 #include "core/num.h"
 
@@ -49,32 +49,23 @@ static inline void entry_phase(int d, const double *theta, const double *e, doub
   *sn = 4.0 * sa * ca;
 }
 
-/* The remedy sums of x at theta: a second pass over the table (the same
- * phases), so that the sums of the earlier versions keep their
- * arithmetic. */
-static void kxsums_eval(const sphstab_scene *s, const double *theta, sphstab__kxsums *x)
+/* The remedy sums of table entry j into x at its phase (pa, vers, sn). */
+static inline void remedy_entry(const sphstab__ndplan *nd, size_t j, double pa, double vers,
+                                double sn, sphstab__kxsums *x)
 {
-  const sphstab__ndplan *nd = s->nd;
-  size_t j;
-  int d = nd->d, a, p;
-  memset(x, 0, sizeof *x);
-  for (j = 0; j < nd->nnb; j++) {
-    const sphstab__nb *nb = &nd->nb[j];
-    double pa, vers, sn;
-    entry_phase(d, theta, nb->e, &pa, &vers, &sn);
-    if (nd->nba != NULL) {
-      const sphstab__nbas *na = &nd->nba[j];
-      for (a = 0; a < d; a++)
-        x->tA[a] += sn * na->G[a];
-      for (p = 0; p < 6; p++)
-        x->TA[p] += vers * na->H[p];
-      x->kabsA += vers * na->habs;
-      x->tabsA += fabs(sn) * na->gabs;
-      x->terrA += 8.0 * DBL_EPSILON * pa * na->gabs;
-      x->kerrA += 4.0 * DBL_EPSILON * pa * fabs(sn) * na->habs;
-    }
-    x->xs += vers * nb->w;
+  int a, p;
+  if (nd->nba != NULL) {
+    const sphstab__nbas *na = &nd->nba[j];
+    for (a = 0; a < nd->d; a++)
+      x->tA[a] += sn * na->G[a];
+    for (p = 0; p < 6; p++)
+      x->TA[p] += vers * na->H[p];
+    x->kabsA += vers * na->habs;
+    x->tabsA += fabs(sn) * na->gabs;
+    x->terrA += 8.0 * DBL_EPSILON * pa * na->gabs;
+    x->kerrA += 4.0 * DBL_EPSILON * pa * fabs(sn) * na->habs;
   }
+  x->xs += vers * nd->nb[j].w;
 }
 
 void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__ksums *out,
@@ -82,8 +73,10 @@ void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__k
 {
   const sphstab__ndplan *nd = s->nd;
   size_t j;
-  int d = nd->d, a, p;
+  int d = nd->d, a, p, remedy = s->remedy && x != NULL;
   memset(out, 0, sizeof *out);
+  if (remedy)
+    memset(x, 0, sizeof *x);
   for (j = 0; j < nd->nnb; j++) {
     const sphstab__nb *nb = &nd->nb[j];
     double pa, vers, sn;
@@ -102,6 +95,8 @@ void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__k
      * the round-off rule must see it. */
     out->terr += 8.0 * DBL_EPSILON * pa * nb->gabs;
     out->kerr += 4.0 * DBL_EPSILON * pa * fabs(sn) * nb->habs;
+    if (remedy)
+      remedy_entry(nd, j, pa, vers, sn, x);
   }
   for (j = 0; j < nd->nfirst; j++) {
     double ph = 0.0, sa;
@@ -113,10 +108,7 @@ void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__k
   out->phi /= (double)(nd->nfirst > 0 ? nd->nfirst : 1);
   out->sx = sin(theta[0]);
   out->sxerr = 4.0 * DBL_EPSILON * fabs(theta[0]);
-  if (s->remedy && x != NULL)
-    kxsums_eval(s, theta, x);
 }
-
 
 /* Q^T A Q for symmetric A (n x n). */
 static void congruence(int n, const double *A, const double *Q, double *out)
@@ -132,15 +124,6 @@ static void congruence(int n, const double *A, const double *Q, double *out)
     }
 }
 
-static double frobenius(int n, const double *A)
-{
-  double sum = 0.0;
-  int i;
-  for (i = 0; i < n * n; i++)
-    sum += A[i] * A[i];
-  return sqrt(sum);
-}
-
 /* After M's decomposition: rotate within M's (near-)degenerate clusters
  * so that R is diagonal there, and decide whether R is diagonal in the
  * result (to 64 eps of its norm): then M and R commute and each column of
@@ -148,7 +131,7 @@ static double frobenius(int n, const double *A)
 static void commute(sphstab__mode *md)
 {
   int n = md->d, i, j, k, lo;
-  double Rq[9], nR = frobenius(n, md->R), nM = frobenius(n, md->M), off = 0.0;
+  double Rq[9], nR = sphstab__frob(n, md->R), nM = sphstab__frob(n, md->M), off = 0.0;
   double gap = fmax(md->tol, 64.0 * DBL_EPSILON * nM);
   congruence(n, md->R, md->Q, Rq);
   for (lo = 0; lo < n;) {
@@ -179,8 +162,10 @@ static void commute(sphstab__mode *md)
   {
     double Mq[9];
     congruence(n, md->M, md->Q, Mq);
-    for (i = 0; i < n; i++)
+    for (i = 0; i < n; i++) {
       md->m[i] = fabs(Mq[i * n + i]) <= md->tol ? 0.0 : Mq[i * n + i];
+      md->e[i] = fabs(Mq[i * n + i]) <= 8.0 * n * DBL_EPSILON * nM ? 0.0 : Mq[i * n + i];
+    }
   }
   for (i = 0; i < n; i++) {
     md->r[i] = Rq[i * n + i];
@@ -215,14 +200,14 @@ static int general_eig(sphstab__mode *md)
   for (i = 0; i < d; i++) {
     md->lam[i] = wr[i];
     md->lim[i] = fabs(wi[i]) <= md->tol ? 0.0 : wi[i];
-    md->m[i] = fabs(wr[i]) <= md->tol && md->lim[i] == 0.0 ? 0.0 : wr[i];
+    md->e[i] = md->m[i] = fabs(wr[i]) <= md->tol && md->lim[i] == 0.0 ? 0.0 : wr[i];
     md->r[i] = 0.0;
   }
   return 0;
 }
 
-int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, const sphstab__kxsums *x,
-                     sphstab__mode *md)
+int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u, const sphstab__kxsums *x,
+                        sphstab__mode *md)
 {
   int d = s->nd->d, a, b, i;
   double m = s->q.mass, dscale, derr, delta[3];
@@ -233,6 +218,7 @@ int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, const sphs
   md->continuity = continuity;
   md->chi = 1.0;
   md->general = 0;
+  md->phi = u->phi;
   if (neighbour) {
     delta[0] = -(s->rho * s->rho / m) * u->sx; /* the chain only */
     dscale = (s->rho * s->rho / m) * fabs(u->sx);
@@ -258,9 +244,11 @@ int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, const sphs
    * (each rounded a few eps from exact data), and 8 times the error the
    * phases' rounding causes, which is not relative to those magnitudes
    * (the product of two sines that should vanish is noise times noise). */
-  md->tol = sphstab__zero_tol(s->nd->nnb) * (fabs(s->aT) * u->kabs + fabs(s->aq) * u->tabs * dscale) +
-            8.0 * (fabs(s->aT) * u->kerr +
-                   fabs(s->aq) * (u->terr * dscale + u->tabs * derr + u->terr * derr));
+  md->tol =
+      sphstab__zero_tol(s->nd->nnb) * (fabs(s->aT) * u->kabs + fabs(s->aq) * u->tabs * dscale) +
+      8.0 * (fabs(s->aT) * u->kerr +
+             fabs(s->aq) * (u->terr * dscale + u->tabs * derr + u->terr * derr));
+  md->ktol = sphstab__zero_tol(s->nd->nnb) * fabs(s->aT) * u->kabs + 8.0 * fabs(s->aT) * u->kerr;
   if (s->remedy) {
     /* The remedies (docs/theory.md): K += aTA T_AS, N += aqA t_AS, the
      * summation scheme's Ms = K + N delta^T; M = chi Ms, or with
@@ -292,6 +280,7 @@ int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, const sphs
                                       : md->chi * md->Ms[a * d + b];
       }
     md->tol = continuity ? cs * kt + nt : cs * (kt + nt);
+    md->ktol = cs * kt;
     md->general = d > 1 && s->aqA != 0.0;
   } else {
     memcpy(md->Ms, md->M, sizeof md->Ms);
@@ -301,7 +290,7 @@ int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, const sphs
       return SPHSTAB_EDOM;
   if (md->general) {
     /* No orthogonal decomposition: every rate and limit takes the
-     * general path (nd_modes.c) on M as it is. */
+     * general path (scheme/integrators.h) on M as it is. */
     memcpy(md->Mc, md->M, sizeof md->Mc);
     memcpy(md->Rc, md->R, sizeof md->Rc);
     md->commuting = 0;
@@ -321,9 +310,12 @@ int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, const sphs
         Ms[a * d + b] = 0.5 * (md->M[a * d + b] + md->M[b * d + a]);
     sphstab__symeig(d, Ms, md->lam, md->Q);
   }
-  for (i = 0; i < d; i++)
+  for (i = 0; i < d; i++) {
     md->m[i] = fabs(md->lam[i]) <= md->tol ? 0.0 : md->lam[i];
-  if (!s->visc_on || frobenius(d, md->R) == 0.0) {
+    md->e[i] =
+        fabs(md->lam[i]) <= 8.0 * d * DBL_EPSILON * sphstab__frob(d, md->M) ? 0.0 : md->lam[i];
+  }
+  if (!s->visc_on || sphstab__frob(d, md->R) == 0.0) {
     for (i = 0; i < d; i++)
       md->r[i] = 0.0;
     md->commuting = 1;
@@ -354,10 +346,26 @@ int sphstab__mode_at(const sphstab_scene *s, const sphstab__ksums *u, const sphs
   return SPHSTAB_OK;
 }
 
-int sphstab__mode_theta(const sphstab_scene *s, const double *theta, sphstab__mode *md)
+/* The source's members (source.h): every field of the mode, whatever is
+ * asked. */
+void sphstab__table_sums(const sphstab_scene *s, const double *theta, int all, sphstab__wsums *u)
 {
-  sphstab__ksums u;
-  sphstab__kxsums x;
-  sphstab__ksums_eval(s, theta, &u, &x);
-  return sphstab__mode_at(s, &u, &x, md);
+  (void)all;
+  sphstab__ksums_eval(s, theta, &u->table.k, &u->table.x);
+}
+
+int sphstab__table_mode_u(const sphstab_scene *s, const sphstab__wsums *u, unsigned want,
+                          sphstab__mode *md)
+{
+  (void)want;
+  return sphstab__table_mode(s, &u->table.k, &u->table.x, md);
+}
+
+int sphstab__table_mode_at(const sphstab_scene *s, const double *theta, unsigned want,
+                           sphstab__mode *md)
+{
+  sphstab__wsums u;
+  (void)want;
+  sphstab__ksums_eval(s, theta, &u.table.k, &u.table.x);
+  return sphstab__table_mode(s, &u.table.k, &u.table.x, md);
 }

@@ -1,0 +1,144 @@
+/* modes.c: what the analysis reads off a mode of any source: the verdict's eigenvalue, the dt limit with flutter, and the search's records and visit. */
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#include "analysis/source.h"
+
+/*
+ * The one-search contract (search.c): every mode a search evaluates, on
+ * its grid, at the criterion's modes or in a refinement, updates all the
+ * records with the same round-off rule (an eigenvalue of M within tol of
+ * 0 is 0, a neutral mode):
+ *
+ *   up, mp: the largest (lambda_max(M) -+ tol) / phi (phi > 0 off the
+ *           reciprocal lattice, 1 - cos theta in 1D, ~ k^2 as k -> 0):
+ *           unstable iff up > 0, marginal iff up <= 0 <= mp;
+ *   dtl:    the smallest dt limit;  rate: the largest rate, and its k.
+ *
+ * A mode with lambda_max above its round-off bound therefore makes the
+ * verdict unstable, dt_max 0 and the rate positive at once.
+ */
+
+double sphstab__mode_lmax(const sphstab_scene *s, const sphstab__mode *md)
+{
+  double best;
+  int i, d = md->d;
+  if (!md->general)
+    return md->lam[d - 1];
+  best = -HUGE_VAL;
+  for (i = 0; i < d; i++) {
+    if (md->lim[i] == 0.0) {
+      best = fmax(best, md->lam[i]);
+    } else if (!s->visc_on) {
+      best = fmax(best, fabs(md->lim[i]));
+    } else {
+      double g;
+      if (sphstab__mode_semi(md, &g) != SPHSTAB_OK)
+        return HUGE_VAL;
+      best = fmax(best, g > 0.0 ? g * g : md->lam[i]);
+    }
+  }
+  return best;
+}
+
+int sphstab__mode_limit(const sphstab_scene *s, const sphstab__mode *md, double *dt)
+{
+  int i;
+  for (i = 0; i < md->d; i++)
+    if (md->m[i] > 0.0) {
+      *dt = 0.0; /* a growing mode for every dt */
+      return SPHSTAB_OK;
+    }
+  if (md->general && sphstab__mode_lmax(s, md) > md->tol) {
+    *dt = 0.0; /* an eigenvalue pair off the real axis that grows (flutter) */
+    return SPHSTAB_OK;
+  }
+  return sphstab__mode_dtlimit(s->it, md, s->q.dt, dt);
+}
+
+void sphstab__search_init(sphstab__search *S, const sphstab_scene *s)
+{
+  memset(S, 0, sizeof *S);
+  S->s = s;
+  S->up = S->mp = -HUGE_VAL;
+  S->dtl = HUGE_VAL;
+  S->rate = -HUGE_VAL;
+  S->st = SPHSTAB_OK;
+}
+
+static double finite_or_max(double x)
+{
+  if (x > DBL_MAX)
+    return DBL_MAX;
+  if (x < -DBL_MAX)
+    return -DBL_MAX;
+  return x;
+}
+
+static double norm2(int d, const double *k)
+{
+  double sum = 0.0;
+  int a;
+  for (a = 0; a < d; a++)
+    sum += k[a] * k[a];
+  return sum;
+}
+
+/* The rate's record: the larger rate, ties to the larger |k|. */
+static void record_rate(sphstab__search *S, double rate, const double *k)
+{
+  int d = S->s->p.dim;
+  if (rate > S->rate || (rate == S->rate && norm2(d, k) > norm2(d, S->rk))) {
+    S->rate = rate;
+    memcpy(S->rk, k, (size_t)d * sizeof *k);
+  }
+}
+
+void sphstab__visit(sphstab__search *S, int st, const sphstab__mode *md, const double *k,
+                    double val[SPHSTAB__NOBJ])
+{
+  const sphstab_scene *s = S->s;
+  double lmax, up, mp, dtl = HUGE_VAL, rate = -HUGE_VAL;
+  int o;
+  if (!(md->phi > 0.0))
+    st = -1; /* a reciprocal-lattice point: the uniform state, not a mode */
+  if (st == SPHSTAB_OK)
+    st = sphstab__mode_limit(s, md, &dtl);
+  if (st == SPHSTAB_OK)
+    st = sphstab__mode_rate(s->it, md, s->q.dt, &rate);
+  if (st != SPHSTAB_OK) {
+    if (st != -1 && S->st == SPHSTAB_OK)
+      S->st = st;
+    for (o = 0; o < SPHSTAB__NOBJ; o++)
+      val[o] = DBL_MAX;
+    return;
+  }
+  lmax = sphstab__mode_lmax(s, md);
+  up = (lmax - md->tol) / md->phi;
+  mp = (lmax + md->tol) / md->phi;
+  if (up > S->up)
+    S->up = up;
+  if (mp > S->mp)
+    S->mp = mp;
+  if (dtl < S->dtl)
+    S->dtl = dtl;
+  record_rate(S, rate, k);
+  val[SPHSTAB__OBJ_UP] = -finite_or_max(up);
+  val[SPHSTAB__OBJ_DTLIM] = finite_or_max(dtl);
+  val[SPHSTAB__OBJ_RATE] = -finite_or_max(rate);
+  val[SPHSTAB__OBJ_JURY] = finite_or_max(sphstab__mode_jury(s->it, md, s->q.dt));
+}
+
+void sphstab__search_merge(sphstab__search *S, const sphstab__search *part)
+{
+  if (S->st == SPHSTAB_OK)
+    S->st = part->st;
+  if (part->up > S->up)
+    S->up = part->up;
+  if (part->mp > S->mp)
+    S->mp = part->mp;
+  if (part->dtl < S->dtl)
+    S->dtl = part->dtl;
+  record_rate(S, part->rate, part->rk);
+}

@@ -1,0 +1,512 @@
+/* shells.c: the 1D shell source: the kernel sums over the shells by a rotation recurrence, and the mode of a chain (r, s, the round-off rule, the matrix inputs), per mode and in a batch loop. */
+#include <math.h>
+#include <string.h>
+
+#include "analysis/shells.h"
+#include "core/num.h"
+#include "core/roots.h"
+
+/*
+ * docs/theory.md section 4 (paper Eqs. A.31, A.32 for nearest neighbours):
+ *
+ *   s = aK K + aP P,   r = aV V,
+ *   K = sum_j W''_j (1 - cos j theta),    S1 = sum_j W'_j sin j theta,
+ *   P = S1 sin theta (neighbour density) or S1^2 (summation, continuity),
+ *   V = sum_j vis_j (cos j theta - 1),
+ *
+ * with aK = 2 m c_T T / rho^2, aP = -2 g rho^2 or 4 g m^2, aV = 2 m alpha c / rho
+ * (scene.c).  Method: 1 - cos j theta = 2 sin^2(j theta/2) and
+ * sin j theta = 2 sin(j theta/2) cos(j theta/2), with sin and cos of j theta/2
+ * by the rotation recurrence, restarted from sin/cos every RESTART shells.
+ * There is no cancellation as theta -> 0, where all three sums are O(theta^2).
+ * Accuracy: relative error about (RESTART + 4) eps of the sums of absolute
+ * values; kabs and pabs carry those sums for round-off bounds, each shell
+ * counted with at least the round-off floor of its kernel value (scene.c).
+ *
+ * The mode (source.h) is the chain's one modal pair (r, s): always
+ * commuting, in the layout of the neighbour table's modes with d = 1
+ * (t = 2 S1, T = 2 K), so that every consumer reads it as it reads a 2D/3D
+ * mode.  The round-off rule: s is 0 when |s| <= sphstab__zero_tol(n) times
+ * the sum of the magnitudes of its terms (a neutral mode).
+ */
+
+/* The remedy sums of out at theta in (0, pi), a = theta / 2 with sine sa
+ * and cosine ca (a second pass over the shells, the same recurrence, so
+ * that the sums of the earlier versions keep their arithmetic): kas =
+ * sum a_j (1 - cos j theta), S1A, pas = S1A sin theta or S1 S1A, and xs =
+ * sum W_j (1 - cos j theta).  out->s1 must be formed. */
+static void remedy_sums(const sphstab_scene *s, double a, double sa, double ca, sphstab__sums *out)
+{
+  double sj = sa, cj = ca, kas = 0, kasabs = 0, s1a = 0, s1aabs = 0, s1abs = 0, xs = 0;
+  size_t j, n = s->n;
+  for (j = 1; j <= n; j++) {
+    double vers, sn;
+    if (j > 1) {
+      if (j % RESTART == 0) {
+        sj = sin((double)j * a);
+        cj = cos((double)j * a);
+      } else {
+        double t = sj * ca + cj * sa;
+        cj = cj * ca - sj * sa;
+        sj = t;
+      }
+    }
+    vers = 2.0 * sj * sj;
+    sn = 2.0 * sj * cj;
+    if (s->as_on) {
+      kas += s->wa[j - 1] * vers;
+      kasabs += s->waabs[j - 1] * vers;
+      s1a += s->wb[j - 1] * sn;
+      s1aabs += s->wbabs[j - 1] * fabs(sn);
+      s1abs += (fabs(s->w1[j - 1]) + s->w1floor) * fabs(sn);
+    }
+    if (s->xsph_on)
+      xs += s->w[j - 1] * vers;
+  }
+  out->kas = kas;
+  out->kasabs = kasabs;
+  out->s1a = s1a;
+  out->xs = xs;
+  if (s->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
+    double st = 2.0 * sa * ca;
+    out->pas = s1a * st;
+    out->pasabs = s1aabs * fabs(st);
+  } else {
+    out->pas = out->s1 * s1a;
+    out->pasabs = s1abs * s1aabs;
+  }
+}
+
+void sphstab__sums_eval_sc(const sphstab_scene *s, double theta, double sa, double ca,
+                           unsigned what, sphstab__sums *out)
+{
+  double a = 0.5 * theta;
+  int sc = (what & SPHSTAB__SUM_NOSCALE) == 0;
+  switch (what & SPHSTAB__SUM_ALL) {
+  case SPHSTAB__SUM_ALL:
+    if (sc)
+      sphstab__shell_loop(s, a, sa, ca, 1, 1, 1, 1, out);
+    else
+      sphstab__shell_loop(s, a, sa, ca, 1, 1, 1, 0, out);
+    break;
+  case SPHSTAB__SUM_KERN | SPHSTAB__SUM_PRESS:
+    if (sc)
+      sphstab__shell_loop(s, a, sa, ca, 1, 1, 0, 1, out);
+    else
+      sphstab__shell_loop(s, a, sa, ca, 1, 1, 0, 0, out);
+    break;
+  default:
+    sphstab__shell_loop(s, a, sa, ca, (what & SPHSTAB__SUM_KERN) != 0,
+                        (what & SPHSTAB__SUM_PRESS) != 0, (what & SPHSTAB__SUM_VISC) != 0, sc, out);
+    break;
+  }
+  out->phi = 2.0 * sa * sa;
+  if (s->remedy)
+    remedy_sums(s, a, sa, ca, out);
+  else
+    out->kas = out->kasabs = out->s1a = out->pas = out->pasabs = out->xs = 0.0;
+}
+
+void sphstab__sums_eval(const sphstab_scene *s, double theta, unsigned what, sphstab__sums *out)
+{
+  double a = 0.5 * theta;
+  sphstab__sums_eval_sc(s, theta, sin(a), cos(a), what, out);
+}
+
+void sphstab__sums_at(const sphstab_scene *s, double theta, sphstab__sums *out)
+{
+  if (theta == 0.0) {
+    memset(out, 0, sizeof *out);
+    return;
+  }
+  if (theta == SPHSTAB__PI) {
+    *out = s->pi_sums;
+    return;
+  }
+  sphstab__sums_eval(s, theta, sphstab__sums_what(s), out);
+}
+
+/*
+ * With a remedy (docs/theory.md, the remedies), the mode's acceleration is
+ * k_x dx (+ k_rho w with continuity), the drift chi dv and the density
+ * rate p dv:
+ *
+ *   k_x   = s_K + s_ASK [+ s_sigma + s_ASR without continuity],
+ *   k_rho = 2 m (g S1 + Rp S1A),  p = 2 m S1,  chi = 1 - ax xs,
+ *
+ * s_ASK = aKA kas, s_ASR = aPA pas, and the s that decides every growth
+ * and limit is s = chi k_x (+ p k_rho = s_sigma + s_ASR with continuity:
+ * XSPH scales the kernel terms only, as the density follows the true
+ * velocity).  Its round-off scale counts each term's magnitude, chi's
+ * terms 1 + ax xs included.
+ */
+typedef struct {
+  double r, s;   /* r and s (s_eff) */
+  double scale;  /* round-off scale of s */
+  double kk, kp; /* the kernel terms (K) and the stress terms of the acceleration per dx */
+  double kka;    /* the round-off scale of kk */
+  double cs;     /* that of chi: |chi| + ax xs */
+  double krho;   /* the acceleration per w = -i drho */
+  double chi;    /* the XSPH drift factor (1 without XSPH) */
+  double p;      /* 2 m S1: w' = w + dt p v' (continuity) */
+} inputs;
+
+static void inputs_of(const sphstab_scene *s, const sphstab__sums *u, inputs *m)
+{
+  double kpa;
+  int continuity = s->p.density == SPHSTAB_DENSITY_CONTINUITY;
+  m->r = s->visc_on ? s->aV * u->visc : 0.0;
+  m->p = 2.0 * s->q.mass * u->s1;
+  m->chi = m->cs = 1.0;
+  if (!s->remedy) {
+    m->kk = s->aK * u->kern;
+    m->kp = s->aP * u->press;
+    m->s = s->aK * u->kern + s->aP * u->press;
+    m->kka = fabs(s->aK) * u->kabs;
+    m->scale = fabs(s->aK) * u->kabs + fabs(s->aP) * u->pabs;
+    m->krho = m->p * s->g;
+    return;
+  }
+  m->kk = s->aK * u->kern + s->aKA * u->kas;
+  m->kp = s->aP * u->press + s->aPA * u->pas;
+  m->kka = fabs(s->aK) * u->kabs + fabs(s->aKA) * u->kasabs;
+  kpa = fabs(s->aP) * u->pabs + fabs(s->aPA) * u->pasabs;
+  if (s->xsph_on) {
+    m->chi = 1.0 - s->ax * u->xs;
+    m->cs = fabs(m->chi) + s->ax * u->xs;
+  }
+  m->krho = m->p * s->g + 2.0 * s->q.mass * s->Rp * u->s1a;
+  if (continuity) {
+    m->s = m->chi * m->kk + m->kp;
+    m->scale = m->cs * m->kka + kpa;
+  } else {
+    m->s = m->chi * (m->kk + m->kp);
+    m->scale = m->cs * (m->kka + kpa);
+  }
+}
+
+void sphstab__rs_from_sums(const sphstab_scene *s, const sphstab__sums *u, double *r, double *sv)
+{
+  inputs m;
+  if (!s->remedy) {
+    sphstab__rs_plain(s, u, r, sv);
+    return;
+  }
+  inputs_of(s, u, &m);
+  *r = m.r;
+  *sv = m.s;
+}
+
+double sphstab__s_scale(const sphstab_scene *s, const sphstab__sums *u)
+{
+  inputs m;
+  if (!s->remedy)
+    return fabs(s->aK) * u->kabs + fabs(s->aP) * u->pabs;
+  inputs_of(s, u, &m);
+  return m.scale;
+}
+
+double sphstab__s_clean_at(const sphstab_scene *s, double theta, double sa, double ca, double sv)
+{
+  /* The scales are below their largest values over theta (1 - cos <= 2,
+   * |sin| <= 1; 1.02 covers the rounding of the recurrences), so an s
+   * above that bound's tolerance is kept by the exact rule as well; only
+   * an s below it needs the exact scale, from a second pass.  The bound
+   * leaves out the remedies' terms: with a remedy, always the exact rule. */
+  sphstab__sums w;
+  if (!s->remedy) {
+    double st = 2.0 * sa * ca;
+    double pmax = s->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? s->s1abs_max * fabs(st)
+                                                            : s->s1abs_max * s->s1abs_max;
+    if (fabs(sv) > 1.02 * s->ztol * (fabs(s->aK) * s->kabs_max + fabs(s->aP) * pmax))
+      return sv;
+  }
+  sphstab__sums_eval_sc(s, theta, sa, ca, sphstab__sums_what(s), &w);
+  return fabs(sv) <= s->ztol * sphstab__s_scale(s, &w) ? 0.0 : sv;
+}
+
+/* The mode of the sums u (shells.h's sphstab__shells_mode, inline for
+ * the source's member too). */
+static inline int mode_of(const sphstab_scene *s, const sphstab__sums *u, unsigned want,
+                          sphstab__mode *md)
+{
+  inputs m;
+  double tol;
+  md->phi = u->phi;
+  if (want == SPHSTAB__MODE_FULL || s->remedy) {
+    inputs_of(s, u, &m);
+  } else {
+    /* r, s and the scale alone (the hot loops: searches, materials). */
+    sphstab__rs_plain(s, u, &m.r, &m.s);
+    m.scale = fabs(s->aK) * u->kabs + fabs(s->aP) * u->pabs;
+  }
+  if (!sphstab__finite(m.r) || !sphstab__finite(m.s))
+    return SPHSTAB_EDOM;
+  tol = s->ztol * m.scale;
+  sphstab__shells_pair(s, m.r, fabs(m.s) <= tol ? 0.0 : m.s, md);
+  md->tol = tol;
+  md->e[0] = md->lam[0] = m.s;
+  md->lim[0] = 0.0;
+  if (want != SPHSTAB__MODE_FULL)
+    return SPHSTAB_OK;
+  md->M[0] = m.s;
+  md->R[0] = m.r;
+  md->K[0] = m.kk;
+  md->Ms[0] = m.kk + m.kp;
+  md->N[0] = m.krho;
+  md->t[0] = 2.0 * u->s1;
+  md->p[0] = m.p;
+  md->chi = m.chi;
+  md->ktol = s->ztol * m.cs * m.kka;
+  md->Q[0] = 1.0;
+  md->Mc[0] = md->m[0];
+  md->Rc[0] = m.r;
+  return SPHSTAB_OK;
+}
+
+int sphstab__shells_mode(const sphstab_scene *s, const sphstab__sums *u, unsigned want,
+                         sphstab__mode *md)
+{
+  return mode_of(s, u, want, md);
+}
+
+/* The source's members (source.h): theta[0] reduced to [0, pi] (the
+ * analysis is even and 2 pi periodic; inside [0, pi] it is used as it is,
+ * so that the wave-vector forms equal the scalar ones bit for bit). */
+void sphstab__shells_sums(const sphstab_scene *s, const double *theta, int all, sphstab__wsums *u)
+{
+  double t = sphstab__reduce_theta(theta[0]);
+  if (all && t > 0.0 && t < SPHSTAB__PI)
+    sphstab__sums_eval(s, t, SPHSTAB__SUM_ALL, &u->shells);
+  else
+    sphstab__sums_at(s, t, &u->shells);
+}
+
+int sphstab__shells_mode_u(const sphstab_scene *s, const sphstab__wsums *u, unsigned want,
+                           sphstab__mode *md)
+{
+  return mode_of(s, &u->shells, want, md);
+}
+
+/* The bounds of sphstab__s_clean_at's first test (the scales' largest
+ * values over theta, times the rule's factor and 1.02): *ubk for the kernel
+ * term, *ubp for the stress term (times |sin theta| with the neighbour
+ * density). */
+static inline void clean_bounds(const sphstab_scene *sc, double *ubk, double *ubp)
+{
+  *ubk = 1.02 * sc->ztol * fabs(sc->aK) * sc->kabs_max;
+  *ubp =
+      1.02 * sc->ztol * fabs(sc->aP) *
+      (sc->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? sc->s1abs_max : sc->s1abs_max * sc->s1abs_max);
+}
+
+/* r and s cleaned by the round-off rule of the mode at t in (0, pi) of a
+ * scene without a remedy, with sin and cos of t/2 given and the sums the
+ * scene needs as constant flags: the shells' hot path, shared by the
+ * per-mode calls and the batch loop, so that both give the same bits.
+ * The scales are formed only when s is small enough to need them: above
+ * the bounds of their largest values s stands, as the exact rule keeps
+ * it. */
+static SPHSTAB__INLINE int pair_at(const sphstab_scene *sc, double t, double sa, double ca,
+                                   int want_k, int want_v, double ubk, double ubp, double *r,
+                                   double *sv, double *raw)
+{
+  sphstab__sums u;
+  double pmax;
+  sphstab__shell_loop(sc, 0.5 * t, sa, ca, want_k, 1, want_v, 0, &u);
+  sphstab__rs_plain(sc, &u, r, sv);
+  if (!sphstab__finite(*r) || !sphstab__finite(*sv))
+    return SPHSTAB_EDOM;
+  *raw = *sv;
+  pmax = sc->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? ubp * fabs(2.0 * sa * ca) : ubp;
+  if (!(fabs(*sv) > ubk + pmax))
+    *sv = sphstab__s_clean_at(sc, t, sa, ca, *sv);
+  return SPHSTAB_OK;
+}
+
+int sphstab__shells_mode_at(const sphstab_scene *s, const double *theta, unsigned want,
+                            sphstab__mode *md)
+{
+  sphstab__sums u;
+  double t = sphstab__reduce_theta(theta[0]), sa, ca, r, sv, raw, ubk, ubp;
+  unsigned w;
+  int st;
+  if (want == SPHSTAB__MODE_FULL || t == 0.0 || t == SPHSTAB__PI) {
+    sphstab__sums_at(s, t, &u);
+    return mode_of(s, &u, want, md);
+  }
+  sa = sin(0.5 * t);
+  ca = cos(0.5 * t);
+  if (s->remedy) {
+    /* Without the round-off scales, which s_clean_at forms (exactly, with
+     * a remedy) only after s. */
+    sphstab__sums_eval_sc(s, t, sa, ca, sphstab__sums_what(s) | SPHSTAB__SUM_NOSCALE, &u);
+    sphstab__rs_from_sums(s, &u, &r, &sv);
+    if (!sphstab__finite(r) || !sphstab__finite(sv))
+      return SPHSTAB_EDOM;
+    sphstab__shells_pair_e(s, r, sphstab__s_clean_at(s, t, sa, ca, sv), sv, md);
+    return SPHSTAB_OK;
+  }
+  clean_bounds(s, &ubk, &ubp);
+  w = sphstab__sums_what(s);
+  if (w & SPHSTAB__SUM_KERN)
+    st = w & SPHSTAB__SUM_VISC ? pair_at(s, t, sa, ca, 1, 1, ubk, ubp, &r, &sv, &raw)
+                               : pair_at(s, t, sa, ca, 1, 0, ubk, ubp, &r, &sv, &raw);
+  else
+    st = w & SPHSTAB__SUM_VISC ? pair_at(s, t, sa, ca, 0, 1, ubk, ubp, &r, &sv, &raw)
+                               : pair_at(s, t, sa, ca, 0, 0, ubk, ubp, &r, &sv, &raw);
+  if (st == SPHSTAB_OK)
+    sphstab__shells_pair_e(s, r, sv, raw, md);
+  return st;
+}
+
+const sphstab__sums *sphstab__grid_sums(const sphstab_scene *s)
+{
+  /* The grid is a cache of the plan, filled by the first search under the
+   * grid's lock: a scene used only for per-mode calls never pays its
+   * O(n ngrid), and searches on one const scene from several threads fill
+   * it once. */
+  sphstab__grid *g = s->grid;
+  pthread_mutex_lock(&g->lock);
+  if (!g->ready) {
+    size_t i;
+    for (i = 1; i < s->ngrid; i++)
+      sphstab__sums_eval(s, SPHSTAB__PI * (double)i / (double)s->ngrid, SPHSTAB__SUM_ALL,
+                         &g->sums[i - 1]);
+    g->sums[s->ngrid - 1] = s->pi_sums;
+    g->ready = 1;
+  }
+  pthread_mutex_unlock(&g->lock);
+  return g->sums;
+}
+
+/* ------------------------------------------------------------------------ */
+/* Many modes (batch.c's forms): the per-mode path above, with the scene's
+ * validation, the sums selection and the unit scale hoisted out of the
+ * loop, bit for bit the per-mode results; over equispaced theta (every
+ * theta_i within 8 eps of theta_0 + i (theta_1 - theta_0)) the 1D forms
+ * take sin and cos of theta_i / 2 from a rotation recurrence restarted
+ * every RESTART modes instead of a sin and a cos per mode: equal to the
+ * per-mode results to round-off (the recurrence's relative error stays
+ * below RESTART eps, which the shell sums carry into r and s as a few eps
+ * of their terms' magnitudes).  Served: r and s, and the semi-discrete
+ * rate, of any scene without a remedy, and the rate and factor of the
+ * leapfrog's; the rest takes the per-mode calls. */
+
+/* 1 if theta[i * stride] is equispaced to 8 eps. */
+static int equispaced(const double *theta, size_t count, size_t stride)
+{
+  double t0, d;
+  size_t i;
+  if (count < 3)
+    return 0;
+  t0 = theta[0];
+  d = theta[stride] - t0;
+  for (i = 2; i < count; i++) {
+    double want = t0 + (double)i * d, got = theta[i * stride];
+    if (!(fabs(got - want) <= 8.0 * 2.220446049250313e-16 * fabs(got)))
+      return 0;
+  }
+  return 1;
+}
+
+/* One mode with sin and cos of theta/2 given, for the constant flags of
+ * the sums wanted: the result in *o1 (and r, s in *o1, *o2 for OUT_RS).
+ * ubk, ubp: clean_bounds. */
+static SPHSTAB__INLINE int mode_n(const sphstab_scene *sc, double t, double sa, double ca,
+                                  int want_k, int want_v, int what, double ubk, double ubp,
+                                  double *o1, double *o2)
+{
+  sphstab__sums u;
+  double r, sv, raw, g, dt = sc->q.dt;
+  int st;
+  if (what == SPHSTAB__OUT_RS || t == 0.0 || t == SPHSTAB__PI) {
+    if (t == 0.0 || t == SPHSTAB__PI)
+      sphstab__sums_at(sc, t, &u); /* from the plan, as the per-mode path */
+    else
+      sphstab__shell_loop(sc, 0.5 * t, sa, ca, want_k, 1, want_v, 0, &u);
+    sphstab__rs_plain(sc, &u, &r, &sv);
+    if (!sphstab__finite(r) || !sphstab__finite(sv))
+      return SPHSTAB_EDOM;
+    if (what == SPHSTAB__OUT_RS) {
+      if (sphstab__unscale(r, SPHSTAB__E_RATE(sc), &r) != SPHSTAB_OK ||
+          sphstab__unscale(sv, SPHSTAB__E_S(sc), &sv) != SPHSTAB_OK)
+        return SPHSTAB_EDOM;
+      *o1 = r + 0.0;
+      *o2 = sv + 0.0;
+      return SPHSTAB_OK;
+    }
+    sv = fabs(sv) <= sc->ztol * sphstab__s_scale(sc, &u) ? 0.0 : sv;
+  } else if ((st = pair_at(sc, t, sa, ca, want_k, want_v, ubk, ubp, &r, &sv, &raw)) != SPHSTAB_OK) {
+    return st;
+  }
+  if (what == SPHSTAB__OUT_SEMI) {
+    g = sphstab__semi(r, sv);
+  } else {
+    double rdt = r * dt, sdt2 = sv * dt * dt, re[2], im[2];
+    if (sphstab__roots_plain_ok(sv, rdt, sdt2))
+      g = sphstab__rate_plain(rdt, sdt2, dt);
+    else
+      sphstab__roots(r, sv, dt, re, im, &g);
+  }
+  if (sc->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0)
+    g = 0.0; /* the neutral root */
+  return sphstab__growth_out(sc, what, g, o1);
+}
+
+/* The loop over the modes for constant flags. */
+static inline int loop_n(const sphstab_scene *sc, size_t count, const double *theta, size_t ts,
+                         int what, int scalar, double *out, double *out2, size_t os, int want_k,
+                         int want_v)
+{
+  double sd = 0.0, cd = 1.0, sa = 0.0, ca = 1.0, ubk, ubp;
+  int eq = scalar && equispaced(theta, count, ts);
+  size_t i;
+  clean_bounds(sc, &ubk, &ubp); /* once */
+  if (eq) {
+    double half = 0.5 * (theta[ts] - theta[0]);
+    sd = sin(half);
+    cd = cos(half);
+  }
+  for (i = 0; i < count; i++) {
+    double t = theta[i * ts];
+    int st;
+    if (scalar ? !sphstab__theta_ok(t) : !sphstab__finite(t))
+      return SPHSTAB_EDOM;
+    t = sphstab__reduce_theta(t);
+    if (eq && i % RESTART != 0) {
+      double x = sa * cd + ca * sd;
+      ca = ca * cd - sa * sd;
+      sa = x;
+    } else {
+      sa = sin(0.5 * t);
+      ca = cos(0.5 * t);
+    }
+    st = mode_n(sc, t, sa, ca, want_k, want_v, what, ubk, ubp, &out[i * os],
+                out2 != NULL ? &out2[i * os] : NULL);
+    if (st != SPHSTAB_OK)
+      return st;
+  }
+  return SPHSTAB_OK;
+}
+
+int sphstab__shells_batch(const sphstab_scene *sc, size_t count, const double *theta, size_t ts,
+                          int what, int scalar, double *o1, double *o2, size_t os, int *st)
+{
+  unsigned sums = sphstab__sums_what(sc);
+  int k = (sums & SPHSTAB__SUM_KERN) != 0, v = (sums & SPHSTAB__SUM_VISC) != 0;
+  /* r, s and the semi-discrete rate do not depend on the integrator. */
+  if (sc->remedy || what == SPHSTAB__OUT_EIG ||
+      ((what == SPHSTAB__OUT_RATE || what == SPHSTAB__OUT_FACTOR) &&
+       sc->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG))
+    return 0;
+  if (k && v)
+    *st = loop_n(sc, count, theta, ts, what, scalar, o1, o2, os, 1, 1);
+  else if (k)
+    *st = loop_n(sc, count, theta, ts, what, scalar, o1, o2, os, 1, 0);
+  else if (v)
+    *st = loop_n(sc, count, theta, ts, what, scalar, o1, o2, os, 0, 1);
+  else
+    *st = loop_n(sc, count, theta, ts, what, scalar, o1, o2, os, 0, 0);
+  return 1;
+}

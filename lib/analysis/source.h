@@ -1,0 +1,229 @@
+/* source.h: the mode sources, the one analysis pipeline's contract: where a mode at a wave vector comes from, its search grid and its local refinement (not installed). */
+#ifndef SPHSTAB_SOURCE_H
+#define SPHSTAB_SOURCE_H
+
+#include "core/internal.h"
+#include "core/num.h"
+#include "scheme/integrators.h"
+
+/*
+ * The analysis is one pipeline in every dimension:
+ *
+ *   parameters -> kernel table -> plan -> linearisation -> amplification
+ *     -> searches -> maps
+ *
+ * The plan (plan/scene.c) chooses once which mode source serves a scene,
+ * the first of its table that applies: the 1D shell recurrence for the
+ * chain, the neighbour table for every lattice (and for the chain when a
+ * test asks).  A source is a const row (sources.c lists them) that turns a
+ * wave vector into a sphstab__mode (core/internal.h: S = M and R, the
+ * modal values where they commute, the general path's matrices where they
+ * do not), and that knows its own search grid and local refinement.
+ * Everything after the mode is written once for every source: the
+ * integrators' rates, dt limits, eigenvalues and matrices
+ * (scheme/integrators.h), the per-mode answers (wave.c), the batch forms
+ * (batch.c), the one search behind the verdict, dt_max, the fastest mode
+ * and the criterion (search.c) and the map cells (map/map.c).  Nothing on
+ * the evaluation path asks which dimension it is in.
+ *
+ * Why two sources: the shell recurrence (2 sines per 16 shells against a
+ * sine and a cosine per neighbour, the modal pair without an
+ * eigen-decomposition, the theta grid with Brent's refinement) serves the
+ * chain in fewer instructions than the neighbour table on the same chain:
+ * 2.7 times fewer per-mode, 3.6 times fewer in batch calls and 5.3 times
+ * fewer in the searches (callgrind, 100 cubic chains at h/dx 0.8 to 3.2,
+ * planning included), and docs/benchmarks.md's 1D figures are made of it.
+ * The two give the same numbers to round-off (tests/test_generic1d.c holds
+ * them against each other).
+ *
+ * A new physics term (elastic solids' deviatoric stress, a non-symmetric
+ * effective stiffness) enters as more of the mode: a larger state and the
+ * general path (commuting = 0), which every consumer already takes.
+ */
+
+/* What a mode must hold.  RATE: d, continuity, commuting, general and the
+ * modal values m (cleaned by the round-off rule), e and r, with Mc and Rc
+ * on the general path: enough for rates, dt limits, Jury indicators and
+ * eigenvalues.  FULL: every field (M, R, K, Ms, N, t, p, chi, tol, ktol,
+ * lam, lim, Q, phi). */
+#define SPHSTAB__MODE_RATE 1u
+#define SPHSTAB__MODE_FULL 3u
+
+/* The sums of one wave vector, in the member of the source that formed
+ * them. */
+typedef union {
+  sphstab__sums shells;
+  struct {
+    sphstab__ksums k;
+    sphstab__kxsums x;
+  } table;
+} sphstab__wsums;
+
+/* The objectives of the search (each minimised): the verdict's
+ * -(lambda_max(M) - tol) / phi, the dt limit, -rate, and the Jury
+ * indicator. */
+enum { SPHSTAB__OBJ_UP, SPHSTAB__OBJ_DTLIM, SPHSTAB__OBJ_RATE, SPHSTAB__OBJ_JURY, SPHSTAB__NOBJ };
+
+/* The records of one search (modes.c has the rules; scene units). */
+typedef struct {
+  const sphstab_scene *s;
+  double up, mp; /* max (lambda_max(M) -+ tol) / phi */
+  double dtl;    /* min dt limit */
+  double rate;   /* max rate, at rk (ties: the larger |k|) */
+  double rk[3];
+  int st; /* the first failure of an evaluation */
+} sphstab__search;
+
+typedef struct {
+  const char *name;
+  /* The sums at theta (dim components) into the source's member of u:
+   * those the scene's scalars need, or with all every term (for other
+   * scalars on the same geometry: sphstab_growth_rate_materials). */
+  void (*sums)(const sphstab_scene *s, const double *theta, int all, sphstab__wsums *u);
+  /* The mode of sums u (want: SPHSTAB__MODE_*; from sums the source forms
+   * at least RATE, tol, lam, lim and phi); SPHSTAB_EDOM if M or R is not
+   * finite, ENOCONV if an eigensolver fails. */
+  int (*mode)(const sphstab_scene *s, const sphstab__wsums *u, unsigned want, sphstab__mode *md);
+  /* The two at theta (finite), with what the source may skip for RATE. */
+  int (*mode_at)(const sphstab_scene *s, const double *theta, unsigned want, sphstab__mode *md);
+  /* The search over the source's grid: visit every grid point
+   * (sphstab__visit), refine the strict local minima of each objective by
+   * the local method, and give each objective's lowest point (where a band
+   * refinement starts: the refined minimum in 1D, the best grid point in
+   * the zone) with its value; the status of the refinement. */
+  int (*scan)(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[SPHSTAB__NOBJ]);
+  /* The local refinement of objective obj from k (a band's rate). */
+  int (*refine)(sphstab__search *S, int obj, const double *k);
+  /* The long-wave limit k -> 0 of the verdict's records. */
+  void (*long_wave)(sphstab__search *S);
+  /* The criterion's modes (at most 8) into k; their number. */
+  size_t (*points)(const sphstab_scene *s, double k[][3]);
+  /* Many modes of the per-mode function `what` (SPHSTAB__OUT_*) at theta
+   * (scalar: the 1D forms' domain [0, pi], otherwise any finite theta), or
+   * NULL: 1 when the source served them (status in *st), 0 when the
+   * per-mode calls must. */
+  int (*batch)(const sphstab_scene *s, size_t count, const double *theta, size_t ts, int what,
+               int scalar, double *o1, double *o2, size_t os, int *st);
+} sphstab__source;
+
+/* The batch outputs. */
+enum {
+  SPHSTAB__OUT_RS,
+  SPHSTAB__OUT_RATE,
+  SPHSTAB__OUT_FACTOR,
+  SPHSTAB__OUT_SEMI,
+  SPHSTAB__OUT_EIG
+};
+
+/* The sources by SPHSTAB__SOURCE_* (sources.c). */
+SPHSTAB_HIDDEN extern const sphstab__source *const sphstab__sources[SPHSTAB__SOURCE_COUNT];
+
+static inline const sphstab__source *sphstab__source_of(const sphstab_scene *s)
+{
+  return sphstab__sources[s->source];
+}
+
+/* A growth g of a mode (scene units, SPHSTAB__OUT_RATE or _SEMI: a rate,
+ * OUT_FACTOR: the rate, turned into |lambda_max| = exp(g dt)) in the
+ * caller's units into *out; SPHSTAB_EDOM when it is not representable. */
+static inline int sphstab__growth_out(const sphstab_scene *s, int what, double g, double *out)
+{
+  if (what == SPHSTAB__OUT_FACTOR) {
+    g = exp(g * s->q.dt);
+    if (!sphstab__finite(g))
+      return SPHSTAB_EDOM;
+    *out = g;
+    return SPHSTAB_OK;
+  }
+  if (!sphstab__finite(g) ||
+      sphstab__unscale_by(g, s->to_rate, SPHSTAB__E_RATE(s), &g) != SPHSTAB_OK)
+    return SPHSTAB_EDOM;
+  *out = g + 0.0; /* + 0.0: no -0 for a neutral mode */
+  return SPHSTAB_OK;
+}
+
+/* The mode of s at theta (dim components, each finite, else EDOM). */
+static inline int sphstab__mode_at(const sphstab_scene *s, const double *theta, unsigned want,
+                                   sphstab__mode *md)
+{
+  int a;
+  for (a = 0; a < s->p.dim; a++)
+    if (!sphstab__finite(theta[a]))
+      return SPHSTAB_EDOM;
+  return sphstab__source_of(s)->mode_at(s, theta, want, md);
+}
+
+/* Every field of the mode at theta (tests read its round-off bound). */
+static inline int sphstab__mode_theta(const sphstab_scene *s, const double *theta,
+                                      sphstab__mode *md)
+{
+  return sphstab__mode_at(s, theta, SPHSTAB__MODE_FULL, md);
+}
+
+/* What the analysis reads off a mode (modes.c), in scene units.  The
+ * verdict's eigenvalue: M's largest real eigenvalue; on the general path
+ * (M not symmetric) a pair off the real axis (beyond the round-off bound)
+ * is an oscillation that grows without viscosity, and counts as
+ * |Im mu| > 0 without viscosity, as the square of the mode's
+ * semi-discrete rate with it when that rate is positive (the flutter of
+ * per-particle artificial stress, docs/theory.md). */
+SPHSTAB_HIDDEN double sphstab__mode_lmax(const sphstab_scene *s, const sphstab__mode *md);
+/* The largest stable dt: the integrator's, and 0 for a flutter. */
+SPHSTAB_HIDDEN int sphstab__mode_limit(const sphstab_scene *s, const sphstab__mode *md, double *dt);
+/* The verdict of the one mode theta by the round-off rule, and its dt
+ * limit (wave.c). */
+SPHSTAB_HIDDEN int sphstab__mode_verdict(const sphstab_scene *s, const double *theta,
+                                         sphstab_verdict *v, double *dt);
+
+/* A search's records, empty. */
+SPHSTAB_HIDDEN void sphstab__search_init(sphstab__search *S, const sphstab_scene *s);
+/* Visit the mode md at k: the records updated with every objective of it,
+ * and its values (to minimise) in val.  A mode with phi 0 (a
+ * reciprocal-lattice point: the uniform state) is not recorded, and a
+ * failed one (st) counts as the search's failure; both have every value
+ * DBL_MAX.  Every source sets md->phi first, before a failure. */
+SPHSTAB_HIDDEN void sphstab__visit(sphstab__search *S, int st, const sphstab__mode *md,
+                                   const double *k, double val[SPHSTAB__NOBJ]);
+/* Two searches' records merged (the same rules). */
+SPHSTAB_HIDDEN void sphstab__search_merge(sphstab__search *S, const sphstab__search *part);
+
+/* The one search (search.c): verdict, dt_max (scene units; HUGE_VAL: no
+ * limit), the fastest mode and its rate (scene units). */
+typedef struct {
+  sphstab_verdict verdict;
+  double dt_max;
+  double theta[3];
+  double rate;
+} sphstab__result;
+SPHSTAB_HIDDEN int sphstab__search_run(const sphstab_scene *s, sphstab__result *res);
+/* The criterion (scene units) and the round-off bound of its value. */
+SPHSTAB_HIDDEN int sphstab__criterion(const sphstab_scene *s, double *value, double *bound);
+
+/* The rows (shells_search.c, zone.c), and the members they take from the
+ * sums and modes of their source (shells.c, neighbours.c). */
+SPHSTAB_HIDDEN extern const sphstab__source sphstab__shells, sphstab__table;
+SPHSTAB_HIDDEN void sphstab__shells_sums(const sphstab_scene *s, const double *theta, int all,
+                                         sphstab__wsums *u);
+SPHSTAB_HIDDEN int sphstab__shells_mode_u(const sphstab_scene *s, const sphstab__wsums *u,
+                                          unsigned want, sphstab__mode *md);
+SPHSTAB_HIDDEN int sphstab__shells_batch(const sphstab_scene *s, size_t count, const double *theta,
+                                         size_t ts, int what, int scalar, double *o1, double *o2,
+                                         size_t os, int *st);
+SPHSTAB_HIDDEN int sphstab__shells_mode_at(const sphstab_scene *s, const double *theta,
+                                           unsigned want, sphstab__mode *md);
+/* The neighbour table's sums at theta (d components; x may be NULL
+ * without a remedy), its mode from them, and its zone grid, planned on
+ * the first call (thread-safe; its status). */
+SPHSTAB_HIDDEN void sphstab__ksums_eval(const sphstab_scene *s, const double *theta,
+                                        sphstab__ksums *out, sphstab__kxsums *x);
+SPHSTAB_HIDDEN int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u,
+                                       const sphstab__kxsums *x, sphstab__mode *md);
+SPHSTAB_HIDDEN int sphstab__nd_zone(const sphstab_scene *s);
+SPHSTAB_HIDDEN void sphstab__table_sums(const sphstab_scene *s, const double *theta, int all,
+                                        sphstab__wsums *u);
+SPHSTAB_HIDDEN int sphstab__table_mode_u(const sphstab_scene *s, const sphstab__wsums *u,
+                                         unsigned want, sphstab__mode *md);
+SPHSTAB_HIDDEN int sphstab__table_mode_at(const sphstab_scene *s, const double *theta,
+                                          unsigned want, sphstab__mode *md);
+
+#endif
