@@ -331,7 +331,9 @@ int sphstab__shells_mode_at(const sphstab_scene *s, const double *theta, unsigne
   double t = sphstab__reduce_theta(theta[0]), sa, ca, r, sv, raw, ubk, ubp;
   unsigned w;
   int st;
-  if (want == SPHSTAB__MODE_FULL || t == 0.0 || t == SPHSTAB__PI) {
+  if (t == SPHSTAB__PI)
+    return mode_of(s, &s->pi_sums, want, md); /* from the plan */
+  if (want == SPHSTAB__MODE_FULL || t == 0.0) {
     sphstab__sums_at(s, t, &u);
     return mode_of(s, &u, want, md);
   }
