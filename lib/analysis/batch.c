@@ -149,8 +149,11 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
                                      &qr, &qK, &qdt, &co)) != SPHSTAB_OK)
       return st;
     sphstab__material_store(&tmp, ec, qr, qK, qdt, &co);
-    if ((st = src->mode(&tmp, &u, SPHSTAB__MODE_RATE, &md)) != SPHSTAB_OK ||
-        (st = sphstab__mode_rate(tmp.it, &md, tmp.q.dt, &g)) != SPHSTAB_OK)
+    if (src->rate != NULL)
+      st = src->rate(&tmp, &u, &g);
+    else if ((st = src->mode(&tmp, &u, SPHSTAB__MODE_RATE, &md)) == SPHSTAB_OK)
+      st = sphstab__mode_rate(tmp.it, &md, tmp.q.dt, &g);
+    if (st != SPHSTAB_OK)
       return st;
     if (!sphstab__finite(g) ||
         sphstab__unscale_by(g, tmp.to_rate, SPHSTAB__E_RATE(&tmp), &g) != SPHSTAB_OK)

@@ -45,7 +45,7 @@ static void visit_at(sphstab__search *S, const sphstab__source *src, const doubl
   sphstab__mode md;
   double val[SPHSTAB__NOBJ];
   src->sums(S->s, k, 0, &u);
-  sphstab__visit(S, src->mode(S->s, &u, SPHSTAB__MODE_RATE, &md), &md, k, val);
+  sphstab__visit(S, src->mode(S->s, &u, SPHSTAB__MODE_SEARCH, &md), &md, k, val);
 }
 
 int sphstab__search_run(const sphstab_scene *s, sphstab__result *res)

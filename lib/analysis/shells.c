@@ -232,7 +232,8 @@ static inline int mode_of(const sphstab_scene *s, const sphstab__sums *u, unsign
 {
   inputs m;
   double tol;
-  md->phi = u->phi;
+  if (want & 2u)
+    md->phi = u->phi;
   if (want == SPHSTAB__MODE_FULL || s->remedy) {
     inputs_of(s, u, &m);
   } else {
@@ -243,9 +244,11 @@ static inline int mode_of(const sphstab_scene *s, const sphstab__sums *u, unsign
   if (!sphstab__finite(m.r) || !sphstab__finite(m.s))
     return SPHSTAB_EDOM;
   tol = s->ztol * m.scale;
-  sphstab__shells_pair(s, m.r, fabs(m.s) <= tol ? 0.0 : m.s, md);
+  sphstab__shells_pair_e(s, m.r, fabs(m.s) <= tol ? 0.0 : m.s, m.s, md);
+  if (!(want & 2u))
+    return SPHSTAB_OK;
   md->tol = tol;
-  md->e[0] = md->lam[0] = m.s;
+  md->lam[0] = m.s;
   md->lim[0] = 0.0;
   if (want != SPHSTAB__MODE_FULL)
     return SPHSTAB_OK;
@@ -382,6 +385,41 @@ const sphstab__sums *sphstab__grid_sums(const sphstab_scene *s)
   return g->sums;
 }
 
+/* The leapfrog's rate of the pair (r, s cleaned) with continuity's
+ * neutral root: the row's (scheme/leapfrog.c) and sphstab__mode_rate's
+ * operations, inline for the loops below. */
+static inline double lf_rate(const sphstab_scene *sc, double r, double sv, double dt)
+{
+  double rdt = r * dt, sdt2 = sv * dt * dt, g, re[2], im[2];
+  if (sphstab__roots_plain_ok(sv, rdt, sdt2))
+    g = sphstab__rate_plain(rdt, sdt2, dt);
+  else
+    sphstab__roots(r, sv, dt, re, im, &g);
+  return sc->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0 ? 0.0 : g;
+}
+
+/* The source's rate member: the rate of the mode of sums u of the
+ * leapfrog without a remedy from r and s alone (the stress-state loop of
+ * sphstab_growth_rate_materials), the mode's otherwise. */
+int sphstab__shells_rate_u(const sphstab_scene *s, const sphstab__wsums *w, double *g)
+{
+  const sphstab__sums *u = &w->shells;
+  sphstab__mode md;
+  double r, sv;
+  int st;
+  if (s->remedy || s->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG)
+    return (st = mode_of(s, u, SPHSTAB__MODE_RATE, &md)) != SPHSTAB_OK
+               ? st
+               : sphstab__mode_rate(s->it, &md, s->q.dt, g);
+  sphstab__rs_plain(s, u, &r, &sv);
+  if (!sphstab__finite(r) || !sphstab__finite(sv))
+    return SPHSTAB_EDOM;
+  if (fabs(sv) <= s->ztol * (fabs(s->aK) * u->kabs + fabs(s->aP) * u->pabs))
+    sv = 0.0; /* the round-off rule */
+  *g = lf_rate(s, r, sv, s->q.dt);
+  return SPHSTAB_OK;
+}
+
 /* ------------------------------------------------------------------------ */
 /* Many modes (batch.c's forms): the per-mode path above, with the scene's
  * validation, the sums selection and the unit scale hoisted out of the
@@ -444,15 +482,11 @@ static SPHSTAB__INLINE int mode_n(const sphstab_scene *sc, double t, double sa, 
   }
   if (what == SPHSTAB__OUT_SEMI) {
     g = sphstab__semi(r, sv);
+    if (sc->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0)
+      g = 0.0; /* the neutral mode */
   } else {
-    double rdt = r * dt, sdt2 = sv * dt * dt, re[2], im[2];
-    if (sphstab__roots_plain_ok(sv, rdt, sdt2))
-      g = sphstab__rate_plain(rdt, sdt2, dt);
-    else
-      sphstab__roots(r, sv, dt, re, im, &g);
+    g = lf_rate(sc, r, sv, dt);
   }
-  if (sc->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0)
-    g = 0.0; /* the neutral root */
   return sphstab__growth_out(sc, what, g, o1);
 }
 

@@ -54,7 +54,7 @@ static double value_at(double theta, void *params)
   sphstab__mode md;
   double val[SPHSTAB__NOBJ];
   sphstab__sums_at(o->S->s, theta, &u);
-  sphstab__visit(o->S, sphstab__shells_mode(o->S->s, &u, SPHSTAB__MODE_RATE, &md), &md, &theta,
+  sphstab__visit(o->S, sphstab__shells_mode(o->S->s, &u, SPHSTAB__MODE_SEARCH, &md), &md, &theta,
                  val);
   return val[o->obj];
 }
@@ -71,7 +71,7 @@ static void grid_values(sphstab__search *S, const sphstab__sums *grid, size_t i,
 {
   sphstab__mode md;
   double t = grid_theta(S->s, i);
-  sphstab__visit(S, sphstab__shells_mode(S->s, &grid[i - 1], SPHSTAB__MODE_RATE, &md), &md, &t,
+  sphstab__visit(S, sphstab__shells_mode(S->s, &grid[i - 1], SPHSTAB__MODE_SEARCH, &md), &md, &t,
                  val);
 }
 
@@ -146,7 +146,7 @@ static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[
         sphstab__mode md;
         sphstab__wsums u;
         sphstab__shells_sums(s, &lo, 0, &u);
-        sphstab__visit(S, sphstab__shells_mode(s, &u.shells, SPHSTAB__MODE_RATE, &md), &md, &lo,
+        sphstab__visit(S, sphstab__shells_mode(s, &u.shells, SPHSTAB__MODE_SEARCH, &md), &md, &lo,
                        low);
       }
       for (o = 0; o < SPHSTAB__NOBJ; o++)
@@ -227,5 +227,5 @@ static size_t points(const sphstab_scene *s, double k[][3])
 const sphstab__source sphstab__shells = {
     .name = "shells", .sums = sphstab__shells_sums, .mode = sphstab__shells_mode_u,
     .mode_at = sphstab__shells_mode_at, .scan = scan, .refine = refine, .long_wave = long_wave,
-    .points = points, .batch = sphstab__shells_batch};
+    .points = points, .rate = sphstab__shells_rate_u, .batch = sphstab__shells_batch};
 /* clang-format on */

@@ -44,10 +44,11 @@
 /* What a mode must hold.  RATE: d, continuity, commuting, general and the
  * modal values m (cleaned by the round-off rule), e and r, with Mc and Rc
  * on the general path: enough for rates, dt limits, Jury indicators and
- * eigenvalues.  FULL: every field (M, R, K, Ms, N, t, p, chi, tol, ktol,
- * lam, lim, Q, phi). */
+ * eigenvalues.  SEARCH: also what a search's visit reads (tol, lam, lim,
+ * phi).  FULL: every field (also M, R, K, Ms, N, t, p, chi, ktol, Q). */
 #define SPHSTAB__MODE_RATE 1u
-#define SPHSTAB__MODE_FULL 3u
+#define SPHSTAB__MODE_SEARCH 3u
+#define SPHSTAB__MODE_FULL 7u
 
 /* The sums of one wave vector, in the member of the source that formed
  * them. */
@@ -80,9 +81,8 @@ typedef struct {
    * those the scene's scalars need, or with all every term (for other
    * scalars on the same geometry: sphstab_growth_rate_materials). */
   void (*sums)(const sphstab_scene *s, const double *theta, int all, sphstab__wsums *u);
-  /* The mode of sums u (want: SPHSTAB__MODE_*; from sums the source forms
-   * at least RATE, tol, lam, lim and phi); SPHSTAB_EDOM if M or R is not
-   * finite, ENOCONV if an eigensolver fails. */
+  /* The mode of sums u (want: SPHSTAB__MODE_*); SPHSTAB_EDOM if M or R
+   * is not finite, ENOCONV if an eigensolver fails. */
   int (*mode)(const sphstab_scene *s, const sphstab__wsums *u, unsigned want, sphstab__mode *md);
   /* The two at theta (finite), with what the source may skip for RATE. */
   int (*mode_at)(const sphstab_scene *s, const double *theta, unsigned want, sphstab__mode *md);
@@ -98,6 +98,9 @@ typedef struct {
   void (*long_wave)(sphstab__search *S);
   /* The criterion's modes (at most 8) into k; their number. */
   size_t (*points)(const sphstab_scene *s, double k[][3]);
+  /* The rate (scene units) of the mode of sums u, from what the source
+   * can form fastest, or NULL: the mode's (sphstab__mode_rate). */
+  int (*rate)(const sphstab_scene *s, const sphstab__wsums *u, double *g);
   /* Many modes of the per-mode function `what` (SPHSTAB__OUT_*) at theta
    * (scalar: the 1D forms' domain [0, pi], otherwise any finite theta), or
    * NULL: 1 when the source served them (status in *st), 0 when the
@@ -181,7 +184,8 @@ SPHSTAB_HIDDEN void sphstab__search_init(sphstab__search *S, const sphstab_scene
  * and its values (to minimise) in val.  A mode with phi 0 (a
  * reciprocal-lattice point: the uniform state) is not recorded, and a
  * failed one (st) counts as the search's failure; both have every value
- * DBL_MAX.  Every source sets md->phi first, before a failure. */
+ * DBL_MAX.  md holds SEARCH (every source sets phi first, before a
+ * failure). */
 SPHSTAB_HIDDEN void sphstab__visit(sphstab__search *S, int st, const sphstab__mode *md,
                                    const double *k, double val[SPHSTAB__NOBJ]);
 /* Two searches' records merged (the same rules). */
@@ -206,6 +210,8 @@ SPHSTAB_HIDDEN void sphstab__shells_sums(const sphstab_scene *s, const double *t
                                          sphstab__wsums *u);
 SPHSTAB_HIDDEN int sphstab__shells_mode_u(const sphstab_scene *s, const sphstab__wsums *u,
                                           unsigned want, sphstab__mode *md);
+SPHSTAB_HIDDEN int sphstab__shells_rate_u(const sphstab_scene *s, const sphstab__wsums *u,
+                                          double *g);
 SPHSTAB_HIDDEN int sphstab__shells_batch(const sphstab_scene *s, size_t count, const double *theta,
                                          size_t ts, int what, int scalar, double *o1, double *o2,
                                          size_t os, int *st);

@@ -535,5 +535,5 @@ static void long_wave(sphstab__search *S)
 const sphstab__source sphstab__table = {
     .name = "table", .sums = sphstab__table_sums, .mode = sphstab__table_mode_u,
     .mode_at = sphstab__table_mode_at, .scan = scan, .refine = refine, .long_wave = long_wave,
-    .points = points, .batch = NULL};
+    .points = points, .rate = NULL, .batch = NULL};
 /* clang-format on */

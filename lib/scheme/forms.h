@@ -31,8 +31,13 @@ typedef struct {
 /* The number of forms (sphstab_form has no _COUNT of its own). */
 #define SPHSTAB__FORM_COUNT ((int)SPHSTAB_FORM_DIFFERENCE + 1)
 
-/* The row of f, or NULL for a value out of range. */
-SPHSTAB_HIDDEN const sphstab__form_type *sphstab__form_get(sphstab_form f);
+/* The rows (forms.c), and the row of f, or NULL for a value out of range
+ * (inline: the plan reads it for every stress state of a map). */
+SPHSTAB_HIDDEN extern const sphstab__form_type sphstab__forms[SPHSTAB__FORM_COUNT];
+static inline const sphstab__form_type *sphstab__form_get(sphstab_form f)
+{
+  return (unsigned)f < (unsigned)SPHSTAB__FORM_COUNT ? &sphstab__forms[f] : NULL;
+}
 
 /* F_IJ and F_JI of a pair (the integrator's): stresses si, sj, the viscous
  * term q, densities ri, rj, and rb2 = 1 / rho^2 of the uniform state (used
