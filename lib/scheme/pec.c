@@ -169,82 +169,85 @@ static void semi_roots(double r, double sv, double *wr, double *wi)
  * system (the row's omega gives them, with omega's dt limit and Jury
  * indicator), two per omega: 4 per pair, 4d on the general path. */
 
+/* The roots of the n roots omega into re, im (two each) and their largest
+ * ln|lambda| / dt; the smallest dt limit (jury 0) or Jury indicator
+ * (jury 1) of the same. */
+static double omega_roots(const sphstab__integrator_type *it, const double *wr, const double *wi,
+                          int n, double dt, double *re, double *im)
+{
+  double best = -HUGE_VAL, g;
+  int i;
+  for (i = 0; i < n; i++) {
+    it->omega(wr[i], wi[i], dt, re + 2 * i, im + 2 * i, &g, NULL, NULL);
+    best = fmax(best, g);
+  }
+  return best / dt;
+}
+
+static double omega_min(const sphstab__integrator_type *it, const double *wr, const double *wi,
+                        int n, double dt, int jury)
+{
+  double best = HUGE_VAL, v;
+  int i;
+  for (i = 0; i < n; i++) {
+    it->omega(wr[i], wi[i], dt, NULL, NULL, NULL, jury ? NULL : &v, jury ? &v : NULL);
+    best = fmin(best, v);
+  }
+  return best;
+}
+
 static size_t fpoly_roots(const sphstab__integrator_type *it, double r, double sv, double dt,
                           double *re, double *im, double *rate)
 {
-  double wr[2], wi[2], g0, g1;
+  double wr[2], wi[2];
   semi_roots(r, sv, wr, wi);
-  it->omega(wr[0], wi[0], dt, re, im, &g0, NULL, NULL);
-  it->omega(wr[1], wi[1], dt, re + 2, im + 2, &g1, NULL, NULL);
-  *rate = fmax(g0, g1) / dt;
+  *rate = omega_roots(it, wr, wi, 2, dt, re, im);
   return 4;
 }
 
 static double fpoly_limit(const sphstab__integrator_type *it, double r, double sv)
 {
-  double wr[2], wi[2], l0, l1;
+  double wr[2], wi[2];
   if (sv > 0.0)
     return 0.0;
   semi_roots(r, sv, wr, wi);
-  it->omega(wr[0], wi[0], 0.0, NULL, NULL, NULL, &l0, NULL);
-  it->omega(wr[1], wi[1], 0.0, NULL, NULL, NULL, &l1, NULL);
-  return fmin(l0, l1);
+  return omega_min(it, wr, wi, 2, 0.0, 0);
 }
 
 static double fpoly_jury(const sphstab__integrator_type *it, double r, double sv, double dt)
 {
-  double wr[2], wi[2], j0, j1;
+  double wr[2], wi[2];
   semi_roots(r, sv, wr, wi);
-  it->omega(wr[0], wi[0], dt, NULL, NULL, NULL, NULL, &j0);
-  it->omega(wr[1], wi[1], dt, NULL, NULL, NULL, NULL, &j1);
-  return fmin(j0, j1);
+  return omega_min(it, wr, wi, 2, dt, 1);
 }
 
 static int fpoly_general_roots(const sphstab__integrator_type *it, const sphstab__mode *md,
                                double dt, double *re, double *im, double *rate)
 {
-  double wr[6], wi[6], noise, best = -HUGE_VAL;
-  int i, st;
-  if ((st = sphstab__semi_omegas(md, wr, wi, &noise)) != SPHSTAB_OK)
-    return st;
-  for (i = 0; i < 2 * md->d; i++) {
-    double g;
-    it->omega(wr[i], wi[i], dt, re + 2 * i, im + 2 * i, &g, NULL, NULL);
-    best = fmax(best, g / dt);
-  }
-  *rate = best;
-  return SPHSTAB_OK;
+  double wr[6], wi[6], noise;
+  int st = sphstab__semi_omegas(md, wr, wi, &noise);
+  if (st == SPHSTAB_OK)
+    *rate = omega_roots(it, wr, wi, 2 * md->d, dt, re, im);
+  return st;
 }
 
 static int fpoly_general_limit(const sphstab__integrator_type *it, const sphstab__mode *md,
                                double dt, double *limit)
 {
-  double wr[6], wi[6], noise, best = HUGE_VAL;
-  int i, st;
-  if ((st = sphstab__semi_omegas(md, wr, wi, &noise)) != SPHSTAB_OK)
-    return st;
-  for (i = 0; i < 2 * md->d; i++) {
-    double l;
-    it->omega(wr[i], wi[i], dt, NULL, NULL, NULL, &l, NULL);
-    best = fmin(best, l);
-  }
-  *limit = best;
-  return SPHSTAB_OK;
+  double wr[6], wi[6], noise;
+  int st = sphstab__semi_omegas(md, wr, wi, &noise);
+  if (st == SPHSTAB_OK)
+    *limit = omega_min(it, wr, wi, 2 * md->d, dt, 0);
+  return st;
 }
 
 static double fpoly_general_jury(const sphstab__integrator_type *it, const sphstab__mode *md,
                                  double dt)
 {
-  double wr[6], wi[6], noise, best = HUGE_VAL;
-  int i;
+  double wr[6], wi[6], noise;
   if (sphstab__semi_omegas(md, wr, wi, &noise) != SPHSTAB_OK)
     return -HUGE_VAL;
-  for (i = 0; i < 2 * md->d; i++) {
-    double j;
-    it->omega(wr[i], wi[i], dt, NULL, NULL, NULL, NULL, &j);
-    best = fmin(best, j);
-  }
-  return best;
+  return omega_min(it, wr, wi, 2 * md->d, dt, 1);
 }
 
 /* The row: two copies of y, every member from omega. */
