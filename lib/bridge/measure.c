@@ -37,8 +37,9 @@ static void mode_trig(size_t k, size_t i, size_t n, double *c, double *s)
 static int field_of(const sphstab_sim *sim, sphstab_field field, double **f)
 {
   int cont = sim->p.density == SPHSTAB_DENSITY_CONTINUITY;
-  int kdk = sim->p.integrator == SPHSTAB_INTEGRATOR_KDK;
-  int pec = sim->p.integrator == SPHSTAB_INTEGRATOR_PEC;
+  int kdk = sim->step->type->keeps == SPHSTAB__KEEPS_RATE;
+  int pec = sim->step->type->keeps == SPHSTAB__KEEPS_STATE;
+  size_t M = sim->count * sim->dim;
   switch (field) {
   case SPHSTAB_FIELD_POSITION:
     *f = sim->xi;
@@ -50,16 +51,16 @@ static int field_of(const sphstab_sim *sim, sphstab_field field, double **f)
     *f = sim->drho;
     return cont ? SPHSTAB_OK : SPHSTAB_ENOTSUP;
   case SPHSTAB_FIELD_ACCELERATION:
-    *f = sim->aprev;
+    *f = sim->step->kept;
     return kdk ? SPHSTAB_OK : SPHSTAB_ENOTSUP;
   case SPHSTAB_FIELD_HALF_POSITION:
-    *f = sim->xh;
+    *f = sim->step->kept + M;
     return pec ? SPHSTAB_OK : SPHSTAB_ENOTSUP;
   case SPHSTAB_FIELD_HALF_VELOCITY:
-    *f = sim->vh;
+    *f = sim->step->kept;
     return pec ? SPHSTAB_OK : SPHSTAB_ENOTSUP;
   case SPHSTAB_FIELD_HALF_DENSITY:
-    *f = sim->drhoh;
+    *f = sim->step->kept + 2 * M;
     return pec && cont ? SPHSTAB_OK : SPHSTAB_ENOTSUP;
   default:
     return SPHSTAB_EINVAL;
@@ -81,7 +82,7 @@ static void touched(sphstab_sim *sim, sphstab_field f)
 {
   if (f == SPHSTAB_FIELD_HALF_POSITION || f == SPHSTAB_FIELD_HALF_VELOCITY ||
       f == SPHSTAB_FIELD_HALF_DENSITY)
-    sim->fprev_ok = 0;
+    sphstab__step_touch(sim->step);
 }
 
 /* The largest displacement a position field may hold. */
@@ -266,16 +267,16 @@ static int set_from_eigenvector(sphstab_sim *sim, const unsigned long long w[3],
       sim->drho[q] = -sc * vec[2 * d] * sq[q];
     for (a = 0; a < d; a++) {
       if (sim->p.integrator == SPHSTAB_INTEGRATOR_KDK)
-        sim->aprev[q * d + a] = sc * vec[next + a] * cq[q];
+        sim->step->kept[q * d + a] = sc * vec[next + a] * cq[q];
       if (sim->p.integrator == SPHSTAB_INTEGRATOR_PEC) {
-        sim->vh[q * d + a] = sc * vec[next + a] * cq[q];
-        sim->xh[q * d + a] = sc * vec[next + d + a] * cq[q];
+        sim->step->kept[q * d + a] = sc * vec[next + a] * cq[q];
+        sim->step->kept[M + q * d + a] = sc * vec[next + d + a] * cq[q];
       }
     }
     if (cont && sim->p.integrator == SPHSTAB_INTEGRATOR_PEC)
-      sim->drhoh[q] = -sc * vec[next + 2 * d] * sq[q];
+      sim->step->kept[2 * M + q] = -sc * vec[next + 2 * d] * sq[q];
   }
-  sim->fprev_ok = 0;
+  sphstab__step_touch(sim->step);
   free(buf);
   return st;
 }

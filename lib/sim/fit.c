@@ -1,10 +1,12 @@
 /* fit.c: growth fits of recorded series: log-linear (GSL) and the characteristic-polynomial recurrence (GSL QR). */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 
 #include <gsl/gsl_fit.h>
 #include <gsl/gsl_linalg.h>
 
+#include "core/array.h"
 #include "core/num.h"
 
 /*
@@ -74,16 +76,6 @@ static double window_rms(const double *P, size_t i0, size_t i1, double *slope)
 
 /* |x| (the samples are all finite: checked on entry). */
 static double mag(double x) { return fabs(x); }
-
-/* 1 if a[0..n-1] are all finite. */
-static int finite_series(const double *a, size_t n)
-{
-  size_t i;
-  for (i = 0; i < n; i++)
-    if (!sphstab__finite(a[i]))
-      return 0;
-  return 1;
-}
 
 /* y_i = ln max |a_j| over j in [i - w + 1, i], by a
  * monotone deque of indices (O(n)); 0 if some window holds no non-zero
@@ -167,7 +159,7 @@ int sphstab_fit_growth(const double *a, size_t n, double dt, sphstab_growth_fit 
    * samples are read: no array can be that long). */
   if (n > ((size_t)-1 / sizeof *y - 6) / 8)
     return SPHSTAB_ENOMEM;
-  if (!finite_series(a, n))
+  if (!sphstab__all_within(a, n, DBL_MAX))
     return SPHSTAB_EDOM;
   y = (double *)malloc((8 * n + 6) * sizeof *y);
   dq = (size_t *)malloc(n * sizeof *dq);

@@ -4,9 +4,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/array.h"
 #include "core/num.h"
 #include "kernel/kernel.h"
 #include "kernel/lattice.h"
+#include "scheme/step.h"
 #include "sim/sim.h"
 
 /*
@@ -48,15 +50,6 @@
 #define SKIN 0.25 /* in units of dx */
 
 #define XI_MAX_BOXES SPHSTAB__XI_MAX_BOXES
-
-/* a * b into *out without wrapping; 0 if the product does not fit. */
-static int mul_size(size_t a, size_t b, size_t *out)
-{
-  if (b != 0 && a > (size_t)-1 / b)
-    return 0;
-  *out = a * b;
-  return 1;
-}
 
 /* Lattice separation of particles a and b, a's site minus b's image. */
 static double lattice(const sphstab_sim *sim, size_t a, size_t b, long w)
@@ -410,228 +403,61 @@ static void rates(const sphstab_sim *sim, const double *v, double *xdot, double 
     rates_1d(sim, v, xdot, rdot);
 }
 
-static void swap(double **a, double **b)
-{
-  double *t = *a;
-  *a = *b;
-  *b = t;
-}
-
 /*
- * Time integrators (docs/api.md, "Schemes").  The
- * state lives at step boundaries and each scheme makes one force pass per
- * step; a(x, v, rho) is the acceleration with v in the viscosity.
- *
- *   LEAPFROG  v^{n+1/2} = v^{n-1/2} + dt a(x^n, v^{n-1/2}, rho^n),
- *             x^{n+1} = x^n + dt [v^{n+1/2} + XSPH(v^{n+1/2})],
- *             rho^{n+1} = rho^n + dt Drho(x^n, v^{n+1/2});
- *             state (v^{n-1/2}, x^n [, rho^n]).
- *   KDK       the same with a^n = a(x^n, v^{n-1/2} + (dt/2) a^{n-1}, rho^n):
- *             the predicted synchronous velocity in the viscosity (GADGET-2,
- *             SWIFT, Phantom); state (v^{n-1/2}, x^n [, rho^n], a^{n-1}),
- *             a^{-1} = a(x^0, v^{-1/2}, rho^0) computed by set_state.
- *   PEC       y = (v, x [, rho]), F(y) = (a(x, v, rho), v + XSPH(v), Drho(x, v)):
- *             y^{n+1/2} = y^n + (dt/2) F(y^{n-1/2}),  y^{n+1} = y^n + dt F(y^{n+1/2})
- *             (PySPH's PECIntegrator with SolidMechStep); state (y^n, y^{n-1/2}),
- *             y^{-1/2} = y^0.  F(y^{n-1/2}) is the previous step's F(y^{n+1/2}),
- *             kept (fa, fx, fr); a change of the half state marks it stale and
- *             the next step recomputes it (one extra force pass).
- *
- * Every new value is formed in scratch arrays and checked before any is
- * committed (EBLOWUP leaves the state as it was).  Committing copies into
- * the state's arrays (xi, v, drho keep their addresses outside a step) and
- * swaps PEC's own arrays (half state, F) within sim->ibuf.
+ * The system the time integrators step (scheme/step.h): the state
+ * y = (v, xi [, drho]), count x dim velocities, then the displacements and,
+ * for continuity density, the density deviations; a(q, u) is one force
+ * pass at q = (xi [, drho]) with u in the viscosity, r(v) the drift rate
+ * v + XSPH(v) and the continuity rate at that pass's positions.  The
+ * methods themselves (leapfrog, KDK, PEC) are scheme/step.c's.
  */
 
-/* 1 if, for every free particle, the new velocities vn are finite, the new
- * displacements xi + dt xs within the representable range and the
- * densities of the pass finite. */
-static int new_state_ok(const sphstab_sim *sim, const double *x, const double *vn, const double *xs,
-                        double dt)
+/* a(q, u) into a: one force pass (ENOMEM if the list cannot grow,
+ * EBLOWUP if a density of a free particle is not finite). */
+static int sys_accel(void *params, const double *q, const double *u, double *a)
 {
-  size_t d = sim->dim, i, a;
-  double xmax = 0.0;
-  for (a = 0; a < d; a++)
-    xmax = fmax(xmax, XI_MAX_BOXES * sim->box[a]);
-  for (i = 0; i < sim->count; i++) {
-    if (sim->held[i])
-      continue;
-    if (!sphstab__finite(sim->rho[i]))
-      return 0;
-    for (a = 0; a < d; a++) {
-      double xn = x[i * d + a] + dt * xs[i * d + a];
-      if (!sphstab__finite(vn[i * d + a]) || !(fabs(xn) <= xmax))
-        return 0;
-    }
-  }
-  return 1;
-}
-
-/* 1 if drho + dt rdot is finite for every free particle. */
-static int density_ok(const sphstab_sim *sim, const double *drho, double dt)
-{
+  sphstab_sim *sim = (sphstab_sim *)params;
+  double *sx = sim->xi, *sv = sim->v, *sd = sim->drho, *sa = sim->acc;
   size_t i;
-  for (i = 0; i < sim->count; i++)
-    if (!sim->held[i] && !sphstab__finite(drho[i] + dt * sim->rdot[i]))
-      return 0;
-  return 1;
-}
-
-/* One leapfrog or KDK step. */
-static int step_kick_drift(sphstab_sim *sim)
-{
-  size_t d = sim->dim, M = sim->count * d, i;
-  double dt = sim->p.dt, *xs;
-  int kdk = sim->p.integrator == SPHSTAB_INTEGRATOR_KDK, st;
-  int cont = sim->p.density == SPHSTAB_DENSITY_CONTINUITY;
-  if (kdk) {
-    for (i = 0; i < M; i++)
-      sim->vt[i] = sim->v[i] + 0.5 * dt * sim->aprev[i];
-    swap(&sim->v, &sim->vt); /* the predicted velocity in the viscosity */
-  }
+  int st;
+  sim->xi = (double *)q;
+  sim->drho = (double *)q + sim->count * sim->dim;
+  sim->v = (double *)u;
+  sim->acc = a;
   st = forces(sim);
-  if (kdk)
-    swap(&sim->v, &sim->vt);
-  if (st != SPHSTAB_OK)
-    return st;
-  for (i = 0; i < M; i++)
-    sim->vn[i] = sim->held[i / d] ? sim->v[i] : sim->v[i] + dt * sim->acc[i];
-  xs = sim->vn;
-  if (sim->xsph_on) {
-    rates(sim, sim->vn, sim->xdot, NULL);
-    xs = sim->xdot;
-  }
-  if (!new_state_ok(sim, sim->xi, sim->vn, xs, dt))
-    return SPHSTAB_EBLOWUP;
-  if (cont) {
-    rates(sim, sim->vn, NULL, sim->rdot);
-    if (!density_ok(sim, sim->drho, dt))
-      return SPHSTAB_EBLOWUP;
-    for (i = 0; i < sim->count; i++)
-      if (!sim->held[i])
-        sim->drho[i] += dt * sim->rdot[i];
-  }
-  for (i = 0; i < M; i++) {
-    if (sim->held[i / d])
-      continue;
-    sim->v[i] = sim->vn[i];
-    sim->xi[i] += dt * xs[i];
-  }
-  if (kdk)
-    for (i = 0; i < M; i++)
-      sim->aprev[i] = sim->held[i / d] ? 0.0 : sim->acc[i];
-  sim->steps++;
-  return SPHSTAB_OK;
-}
-
-/* F(y) of PEC at the state (x, v, drho) into sim->acc, xdot and (continuity)
- * rdot; held particles get F = 0. */
-static int pec_eval(sphstab_sim *sim, double *x, double *v, double *drho)
-{
-  size_t d = sim->dim, M = sim->count * d, i;
-  double *sx = sim->xi, *sv = sim->v, *sd = sim->drho;
-  int st, cont = sim->p.density == SPHSTAB_DENSITY_CONTINUITY;
-  sim->xi = x;
-  sim->v = v;
-  sim->drho = drho;
-  st = forces(sim);
-  if (st == SPHSTAB_OK)
-    rates(sim, v, sim->xsph_on ? sim->xdot : NULL, cont ? sim->rdot : NULL);
   sim->xi = sx;
   sim->v = sv;
   sim->drho = sd;
-  if (st != SPHSTAB_OK)
-    return st;
-  for (i = 0; i < M; i++) {
-    if (sim->held[i / d]) {
-      sim->acc[i] = 0.0;
-      sim->xdot[i] = 0.0;
-    } else if (!sim->xsph_on) {
-      sim->xdot[i] = v[i];
-    }
-  }
-  return SPHSTAB_OK;
+  sim->acc = sa;
+  for (i = 0; st == SPHSTAB_OK && i < sim->count; i++)
+    if (!sim->held[i] && !sphstab__finite(sim->rho[i]))
+      st = SPHSTAB_EBLOWUP;
+  return st;
 }
 
-/* y + h F for every free particle into (vo, xo, drhoo), F = (fa, fx, fr);
- * held particles copy y. */
-static void pec_advance(const sphstab_sim *sim, double h, const double *fa, const double *fx,
-                        const double *fr, double *vo, double *xo, double *drhoo)
+/* r(v) into r: the drift rate, then (continuity) the density rate. */
+static void sys_rates(void *params, const double *v, double *r)
 {
-  size_t d = sim->dim, M = sim->count * d, i;
-  for (i = 0; i < M; i++) {
-    int held = sim->held[i / d];
-    vo[i] = held ? sim->v[i] : sim->v[i] + h * fa[i];
-    xo[i] = held ? sim->xi[i] : sim->xi[i] + h * fx[i];
-  }
-  if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY)
-    for (i = 0; i < sim->count; i++)
-      drhoo[i] = sim->held[i] ? sim->drho[i] : sim->drho[i] + h * fr[i];
-}
-
-/* 1 if the n values are all finite. */
-static int finite_n(const double *a, size_t n)
-{
-  size_t i;
-  for (i = 0; i < n; i++)
-    if (!sphstab__finite(a[i]))
-      return 0;
-  return 1;
-}
-
-/* 1 if the PEC state (vo, xo, drhoo) is finite and in range. */
-static int pec_ok(const sphstab_sim *sim, const double *vo, const double *xo, const double *drhoo)
-{
-  size_t d = sim->dim, i, a;
-  double xmax = 0.0;
-  for (a = 0; a < d; a++)
-    xmax = fmax(xmax, XI_MAX_BOXES * sim->box[a]);
-  for (i = 0; i < sim->count * d; i++)
-    if (!sphstab__finite(vo[i]) || !(fabs(xo[i]) <= xmax))
-      return 0;
-  return sim->p.density != SPHSTAB_DENSITY_CONTINUITY || finite_n(drhoo, sim->count);
-}
-
-/* One PEC step. */
-static int step_pec(sphstab_sim *sim)
-{
-  double dt = sim->p.dt;
-  int st, cont = sim->p.density == SPHSTAB_DENSITY_CONTINUITY;
-  if (!sim->fprev_ok) {
-    if ((st = pec_eval(sim, sim->xh, sim->vh, sim->drhoh)) != SPHSTAB_OK)
-      return st;
-    if (!finite_n(sim->acc, sim->count * sim->dim) || !finite_n(sim->xdot, sim->count * sim->dim) ||
-        (cont && !finite_n(sim->rdot, sim->count)))
-      return SPHSTAB_EBLOWUP;
-    swap(&sim->fa, &sim->acc);
-    swap(&sim->fx, &sim->xdot);
+  const sphstab_sim *sim = (const sphstab_sim *)params;
+  size_t M = sim->count * sim->dim;
+  int cont = sim->p.density == SPHSTAB_DENSITY_CONTINUITY;
+  if (sim->xsph_on)
+    rates(sim, v, r, cont ? r + M : NULL);
+  else {
+    memcpy(r, v, M * sizeof *r);
     if (cont)
-      swap(&sim->fr, &sim->rdot);
-    sim->fprev_ok = 1;
+      rates(sim, v, NULL, r + M);
   }
-  pec_advance(sim, 0.5 * dt, sim->fa, sim->fx, sim->fr, sim->vp, sim->xp, sim->drhop);
-  if (!pec_ok(sim, sim->vp, sim->xp, sim->drhop))
-    return SPHSTAB_EBLOWUP;
-  if ((st = pec_eval(sim, sim->xp, sim->vp, sim->drhop)) != SPHSTAB_OK)
-    return st;
-  pec_advance(sim, dt, sim->acc, sim->xdot, sim->rdot, sim->vn, sim->xn, sim->drhon);
-  if (!pec_ok(sim, sim->vn, sim->xn, sim->drhon))
-    return SPHSTAB_EBLOWUP;
-  /* The state is copied (its arrays keep their addresses outside a step);
-   * the half state and F, the scheme's own, are swapped. */
-  memcpy(sim->v, sim->vn, sim->count * sim->dim * sizeof *sim->v);
-  memcpy(sim->xi, sim->xn, sim->count * sim->dim * sizeof *sim->xi);
-  swap(&sim->vh, &sim->vp);
-  swap(&sim->xh, &sim->xp);
-  swap(&sim->fa, &sim->acc);
-  swap(&sim->fx, &sim->xdot);
-  if (cont) {
-    memcpy(sim->drho, sim->drhon, sim->count * sizeof *sim->drho);
-    swap(&sim->drhoh, &sim->drhop);
-    swap(&sim->fr, &sim->rdot);
-  }
-  sim->steps++;
-  return SPHSTAB_OK;
+}
+
+/* 1 if the state y is representable: finite, displacements within 2^20
+ * box lengths. */
+static int sys_ok(void *params, const double *y)
+{
+  const sphstab_sim *sim = (const sphstab_sim *)params;
+  size_t M = sim->count * sim->dim;
+  return sphstab__all_within(y, M, DBL_MAX) && sphstab__all_within(y + M, M, sim->xmax) &&
+         sphstab__all_within(y + 2 * M, sim->nq - M, DBL_MAX);
 }
 
 int sphstab_sim_step(sphstab_sim *sim, size_t nsteps)
@@ -640,35 +466,19 @@ int sphstab_sim_step(sphstab_sim *sim, size_t nsteps)
   if (sim == NULL)
     return SPHSTAB_EINVAL;
   for (s = 0; s < nsteps; s++) {
-    int st = sim->p.integrator == SPHSTAB_INTEGRATOR_PEC ? step_pec(sim) : step_kick_drift(sim);
+    int st = sim->step->type->apply(sim->step, &sim->sys, sim->p.dt, sim->y);
     if (st != SPHSTAB_OK)
       return st;
+    sim->steps++;
   }
   return SPHSTAB_OK;
 }
 
-/* The integrator's history from the current state: KDK's a^{-1} =
- * a(x, v, rho), PEC's y^{-1/2} = y (its F recomputed at the next step);
- * nothing for the leapfrog.  EBLOWUP (nothing changed) if a is not finite. */
+/* The integrator's history from the current state (KDK's a^{-1}, PEC's
+ * y^{-1/2}; scheme/step.c). */
 static int start_history(sphstab_sim *sim)
 {
-  size_t d = sim->dim, M = sim->count * d, N = sim->count, i;
-  int st;
-  if (sim->p.integrator == SPHSTAB_INTEGRATOR_KDK) {
-    if ((st = forces(sim)) != SPHSTAB_OK)
-      return st;
-    for (i = 0; i < M; i++)
-      if (!sim->held[i / d] && !sphstab__finite(sim->acc[i]))
-        return SPHSTAB_EBLOWUP;
-    for (i = 0; i < M; i++)
-      sim->aprev[i] = sim->held[i / d] ? 0.0 : sim->acc[i];
-  } else if (sim->p.integrator == SPHSTAB_INTEGRATOR_PEC) {
-    memcpy(sim->vh, sim->v, M * sizeof *sim->v);
-    memcpy(sim->xh, sim->xi, M * sizeof *sim->xi);
-    memcpy(sim->drhoh, sim->drho, N * sizeof *sim->drho);
-    sim->fprev_ok = 0;
-  }
-  return SPHSTAB_OK;
+  return sim->step->type->start(sim->step, &sim->sys, sim->y);
 }
 
 int sphstab_sim_restart(sphstab_sim *sim)
@@ -678,37 +488,9 @@ int sphstab_sim_restart(sphstab_sim *sim)
 
 int sphstab_sim_synchronous_velocity(sphstab_sim *sim, double *v)
 {
-  size_t d, M, i;
-  double dt;
-  int st, kdk;
   if (sim == NULL || v == NULL)
     return SPHSTAB_EINVAL;
-  d = sim->dim;
-  M = sim->count * d;
-  dt = sim->p.dt;
-  if (sim->p.integrator == SPHSTAB_INTEGRATOR_PEC) {
-    memcpy(v, sim->v, M * sizeof *v);
-    return SPHSTAB_OK;
-  }
-  /* v^n = (v^{n-1/2} + v^{n+1/2}) / 2 = v^{n-1/2} + (dt/2) a^n with the
-   * acceleration the next step will use. */
-  kdk = sim->p.integrator == SPHSTAB_INTEGRATOR_KDK;
-  if (kdk) {
-    for (i = 0; i < M; i++)
-      sim->vt[i] = sim->v[i] + 0.5 * dt * sim->aprev[i];
-    swap(&sim->v, &sim->vt);
-  }
-  st = forces(sim);
-  if (kdk)
-    swap(&sim->v, &sim->vt);
-  if (st != SPHSTAB_OK)
-    return st;
-  for (i = 0; i < M; i++)
-    if (!sim->held[i / d] && !sphstab__finite(sim->v[i] + 0.5 * dt * sim->acc[i]))
-      return SPHSTAB_EBLOWUP;
-  for (i = 0; i < M; i++)
-    v[i] = sim->held[i / d] ? sim->v[i] : sim->v[i] + 0.5 * dt * sim->acc[i];
-  return SPHSTAB_OK;
+  return sim->step->type->sync(sim->step, &sim->sys, sim->p.dt, sim->y, v);
 }
 
 /* The uniform state of the estimator, from the same shell sums as the
@@ -732,23 +514,21 @@ static void uniform_state(sphstab_sim *sim)
 
 size_t sphstab__sim_order(const sphstab_sim *sim)
 {
-  size_t m = 2 * sim->dim + (sim->p.density == SPHSTAB_DENSITY_CONTINUITY ? 1 : 0);
-  if (sim->p.integrator == SPHSTAB_INTEGRATOR_KDK)
-    return m + sim->dim;
-  return sim->p.integrator == SPHSTAB_INTEGRATOR_PEC ? 2 * m : m;
+  size_t ny = 2 * sim->dim + (sim->p.density == SPHSTAB_DENSITY_CONTINUITY ? 1 : 0);
+  return ny + sphstab__step_kept(sim->step->type, sim->dim, ny - sim->dim);
 }
 
 /* What the schemes (artificial stress, XSPH, EOS, integrator) need once
  * the uniform state is known: W(dp) and the frozen R0 of the artificial
  * stress (EDOM if W(dp) is not a positive number: dp beyond the support),
  * the sound speed check of the other equations of state (EDOM unless
- * c > 0 at the uniform density), and the integrator's arrays (one block,
- * ENOMEM). */
+ * c > 0 at the uniform density), the per-particle R_I and c_I, the
+ * entries that held particles keep, and the time integrator's work space
+ * and its system (ENOMEM). */
 static int scheme_setup(sphstab_sim *sim)
 {
   const sphstab_params *P = &sim->p;
-  size_t d = sim->dim, M = sim->count * d, N = sim->count, nm = 2, nn = 3, bytes, i;
-  double *b;
+  size_t d = sim->dim, M = sim->count * d, N = sim->count, i, a;
   sim->as_on = P->as_epsilon > 0.0 || P->as_epsilon_c > 0.0;
   sim->xsph_on = P->xsph_epsilon > 0.0;
   if (P->eos != SPHSTAB_EOS_LINEAR && !(sim->c_bar > 0.0))
@@ -762,47 +542,30 @@ static int scheme_setup(sphstab_sim *sim)
     if (!sphstab__finite(sim->wdp) || !(sim->wdp > 0.0) || !sphstab__finite(sim->r0))
       return SPHSTAB_EDOM;
   }
-  /* vn, xdot (M) and rdot, ras, cs (N); KDK: aprev, vt; PEC: xn, vh, xh,
-   * fa, fx, vp, xp (M) and drhon, drhoh, fr, drhop (N). */
-  if (P->integrator == SPHSTAB_INTEGRATOR_KDK)
-    nm += 2;
-  if (P->integrator == SPHSTAB_INTEGRATOR_PEC) {
-    nm += 7;
-    nn += 4;
-  }
-  if (!mul_size(M, nm, &bytes) || bytes > (size_t)-1 - nn * N || !mul_size(bytes + nn * N, sizeof(double), &bytes))
+  for (a = 0; a < d; a++)
+    sim->xmax = fmax(sim->xmax, XI_MAX_BOXES * sim->box[a]);
+  sim->nq = M + (P->density == SPHSTAB_DENSITY_CONTINUITY ? N : 0);
+  sim->ibuf = (double *)calloc(2 * N, sizeof(double));
+  sim->hold = sim->nhold > 0 ? (unsigned char *)calloc(M + sim->nq, 1) : NULL;
+  sim->step = sphstab__step_alloc(sphstab__step_get(P->integrator), M, sim->nq);
+  if (sim->ibuf == NULL || (sim->nhold > 0 && sim->hold == NULL) || sim->step == NULL)
     return SPHSTAB_ENOMEM;
-  sim->ibuf = b = (double *)calloc(1, bytes);
-  if (b == NULL)
-    return SPHSTAB_ENOMEM;
-  sim->vn = b;
-  sim->xdot = b + M;
-  b += 2 * M;
-  if (P->integrator == SPHSTAB_INTEGRATOR_KDK) {
-    sim->aprev = b;
-    sim->vt = b + M;
-    b += 2 * M;
-  }
-  if (P->integrator == SPHSTAB_INTEGRATOR_PEC) {
-    double **arr[7];
-    arr[0] = &sim->xn;
-    arr[1] = &sim->vh;
-    arr[2] = &sim->xh;
-    arr[3] = &sim->fa;
-    arr[4] = &sim->fx;
-    arr[5] = &sim->vp;
-    arr[6] = &sim->xp;
-    for (i = 0; i < 7; i++, b += M)
-      *arr[i] = b;
-    sim->drhon = b;
-    sim->drhoh = b + N;
-    sim->fr = b + 2 * N;
-    sim->drhop = b + 3 * N;
-    b += 4 * N;
-  }
-  sim->rdot = b;
-  sim->ras = b + N;
-  sim->cs = b + 2 * N;
+  sim->ras = sim->ibuf;
+  sim->cs = sim->ibuf + N;
+  for (i = 0; sim->hold && i < N; i++)
+    for (a = 0; a < d && sim->held[i]; a++) {
+      sim->hold[i * d + a] = 1;
+      sim->hold[M + i * d + a] = 1;
+      if (sim->nq > M)
+        sim->hold[2 * M + i] = 1;
+    }
+  sim->sys.nv = M;
+  sim->sys.nq = sim->nq;
+  sim->sys.hold = sim->hold;
+  sim->sys.accel = sys_accel;
+  sim->sys.rates = sys_rates;
+  sim->sys.ok = sys_ok;
+  sim->sys.params = sim;
   return SPHSTAB_OK;
 }
 
@@ -960,7 +723,7 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_bounda
   sim->nhold = sim->periodic ? 0 : nsh + 1;
   /* Every size through a checked multiply: a count the address space cannot
    * hold is ENOMEM, never a wrapped (small) allocation. */
-  if (!mul_size(n, 10 * sizeof(double), &bytes) || !mul_size(n, nsh + 3, &sim->pcap) ||
+  if (!sphstab__mul_size(n, 10 * sizeof(double), &bytes) || !sphstab__mul_size(n, nsh + 3, &sim->pcap) ||
       sim->pcap > (size_t)-1 / sizeof *sim->pair - 16 || n > (size_t)-1 / (2 * sizeof(size_t))) {
     st = SPHSTAB_ENOMEM;
     goto done;
@@ -978,16 +741,16 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_bounda
     st = SPHSTAB_ENOMEM;
     goto done;
   }
-  sim->xi = sim->buf;
-  sim->v = sim->buf + n;
-  sim->rho = sim->buf + 2 * n;
-  sim->sig = sim->buf + 3 * n;
-  sim->acc = sim->buf + 4 * n;
-  sim->tmp = sim->buf + 5 * n;
-  sim->xib = sim->buf + 6 * n;
-  sim->key = sim->buf + 7 * n;
-  sim->gap0 = sim->buf + 8 * n;
-  sim->drho = sim->buf + 9 * n;
+  sim->y = sim->v = sim->buf; /* the state y = (v, xi [, drho]) */
+  sim->xi = sim->buf + n;
+  sim->drho = sim->buf + 2 * n;
+  sim->rho = sim->buf + 3 * n;
+  sim->sig = sim->buf + 4 * n;
+  sim->acc = sim->buf + 5 * n;
+  sim->tmp = sim->buf + 6 * n;
+  sim->xib = sim->buf + 7 * n;
+  sim->key = sim->buf + 8 * n;
+  sim->gap0 = sim->buf + 9 * n;
   sim->gapj = sim->rank + n;
   for (i = 0; i < n; i++) {
     sim->rank[i] = i;
@@ -1023,34 +786,20 @@ void sphstab_sim_free(sphstab_sim *sim)
   free(sim->pgrad);
   free(sim->pw);
   free(sim->ibuf);
+  free(sim->hold);
+  sphstab__step_free(sim->step);
   sphstab__sim_nd_free(sim);
   free(sim);
-}
-
-/* 1 if the n values are all finite and at most bound in magnitude (or the
- * array is NULL). */
-static int all_finite(const double *a, size_t n, double bound)
-{
-  size_t i;
-  if (a == NULL)
-    return 1;
-  for (i = 0; i < n; i++)
-    if (!(fabs(a[i]) <= bound))
-      return 0;
-  return 1;
 }
 
 int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
 {
   size_t i, a, d;
-  double bound = 0.0;
   int st;
   if (sim == NULL)
     return SPHSTAB_EINVAL;
   d = sim->dim;
-  for (a = 0; a < d; a++)
-    bound = fmax(bound, XI_MAX_BOXES * sim->box[a]);
-  if (!all_finite(xi, sim->count * d, bound) || !all_finite(v, sim->count * d, DBL_MAX))
+  if (!sphstab__all_within(xi, sim->count * d, sim->xmax) || !sphstab__all_within(v, sim->count * d, DBL_MAX))
     return SPHSTAB_EDOM;
   for (i = 0; i < sim->count; i++) {
     int h = sim->held[i];

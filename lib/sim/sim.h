@@ -4,6 +4,7 @@
 
 #include "core/internal.h"
 #include "scheme/eos.h"
+#include "scheme/step.h"
 
 /* The largest displacement the integrator represents, in box lengths (the
  * chain length n dx): set_state and the perturbations refuse a larger one
@@ -51,18 +52,19 @@ struct sphstab_sim {
   double *buf;               /* one block for the per-particle arrays below */
   double *xi, *v, *rho, *sig, *acc, *tmp;
   double *drho;              /* continuity: the state rho - rho_bar (rho = rho_bar + drho) */
-  /* The schemes: remedies, EOS, integrators (one block, sim->ibuf; see sim.c's "Time
-   * integrators").  Per particle: the artificial stress R_I and the sound
-   * speed c_I of the last force pass. */
+  /* The schemes: remedies, EOS, integrators.  Per particle (sim->ibuf):
+   * the artificial stress R_I and the sound speed c_I of the last force
+   * pass.  The state y = (v, xi [, drho]) (its nv = count x dim velocities
+   * first, then nq entries) is stepped by a method of scheme/step.h on the
+   * system sys; hold marks the entries of held particles (NULL: none). */
   double *ibuf;
-  double *vn, *xn, *drhon;   /* the state after the step being formed (scratch) */
-  double *xdot, *rdot;       /* drift rate v + XSPH(v) and continuity rate of the last pass */
   double *ras, *cs;          /* R_I, c_I */
-  double *aprev, *vt;        /* KDK: the stored a^{n-1}; the predicted velocity (scratch) */
-  double *vh, *xh, *drhoh;   /* PEC: the half state y^{n-1/2} */
-  double *fa, *fx, *fr;      /* PEC: F(y^{n-1/2}), valid when fprev_ok */
-  double *vp, *xp, *drhop;   /* PEC: the predicted y^{n+1/2} (scratch) */
-  int fprev_ok;
+  double *y;                 /* the state: v, xi, drho point into it */
+  size_t nq;
+  double xmax;               /* the largest displacement: 2^20 box lengths */
+  unsigned char *hold;
+  sphstab__step *step;
+  sphstab__system sys;
   double wdp;                /* W(dp) of the artificial stress */
   double r0;                 /* its frozen R0 = kappa(T) T / rho_bar^2 */
   int as_on, xsph_on;        /* artificial stress, XSPH in use */

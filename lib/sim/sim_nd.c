@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/array.h"
 #include "core/num.h"
 #include "kernel/kernel.h"
 #include "kernel/lattice.h"
@@ -52,15 +53,6 @@
 static size_t dimof(const sphstab_sim *sim) { return sim->dim; }
 
 /* The private entry points are declared in sim.h. */
-
-/* a * b into *out without wrapping; 0 if the product does not fit. */
-static int mul_size(size_t a, size_t b, size_t *out)
-{
-  if (b != 0 && a > (size_t)-1 / b)
-    return 0;
-  *out = a * b;
-  return 1;
-}
 
 /* W of the d-dimensional kernel at distance r, counting a neighbour on the
  * support edge (q within SPHSTAB__EDGE_TOL of kappa, the analysis' rule)
@@ -533,7 +525,7 @@ int sphstab__sim_nd_setup(sphstab_sim *sim)
     return SPHSTAB_EDOM;
   for (a = 0; a < d; a++) {
     sim->box[a] = (double)n * L->cell[a] * sim->p.dx;
-    if (!mul_size(N, n, &N))
+    if (!sphstab__mul_size(N, n, &N))
       return SPHSTAB_ENOMEM;
   }
   sim->count = N;
@@ -551,14 +543,14 @@ int sphstab__sim_nd_setup(sphstab_sim *sim)
     sim->nc[a] = (size_t)t; /* t <= box / (dx/4): bounded by 8 n */
     if (sim->nc[a] < 2)
       sim->nc[a] = 2;
-    if (!mul_size(sim->ncells, sim->nc[a], &sim->ncells))
+    if (!sphstab__mul_size(sim->ncells, sim->nc[a], &sim->ncells))
       return SPHSTAB_ENOMEM;
   }
   /* Arrays: xi, v, acc, xib (count x dim), rho, sig, tmp, drho (count);
    * every size through a checked multiply. */
-  if (!mul_size(N, d, &M) || !mul_size(M, 4 * sizeof(double), &bytes) ||
+  if (!sphstab__mul_size(N, d, &M) || !sphstab__mul_size(M, 4 * sizeof(double), &bytes) ||
       bytes > (size_t)-1 - 4 * N * sizeof(double) || sim->ncells == (size_t)-1 ||
-      !mul_size(M, sizeof(double) + sizeof(size_t), &np))
+      !sphstab__mul_size(M, sizeof(double) + sizeof(size_t), &np))
     return SPHSTAB_ENOMEM;
   bytes += 4 * N * sizeof(double);
   sim->buf = (double *)malloc(bytes);
@@ -569,7 +561,7 @@ int sphstab__sim_nd_setup(sphstab_sim *sim)
   sim->held = (unsigned char *)calloc(N, 1);
   /* Half of the neighbours per particle, plus room for some clumping. */
   np = (size_t)(0.5 * nneigh + 2.0);
-  if (!mul_size(N, np, &sim->pcap) || sim->pcap > (size_t)-1 / (sizeof *sim->pnd + (d + 1) * sizeof(double)))
+  if (!sphstab__mul_size(N, np, &sim->pcap) || sim->pcap > (size_t)-1 / (sizeof *sim->pnd + (d + 1) * sizeof(double)))
     return SPHSTAB_ENOMEM;
   sim->pnd = (sphstab__pair_nd *)malloc(sim->pcap * sizeof *sim->pnd);
   sim->gnd = (double *)malloc(sim->pcap * d * sizeof(double));
@@ -578,14 +570,14 @@ int sphstab__sim_nd_setup(sphstab_sim *sim)
       !sim->gnd || !sim->pw)
     return SPHSTAB_ENOMEM;
   sim->cof = sim->cidx + N;
-  sim->xi = sim->buf;
-  sim->v = sim->buf + M;
-  sim->acc = sim->buf + 2 * M;
-  sim->xib = sim->buf + 3 * M;
-  sim->rho = sim->buf + 4 * M;
+  sim->y = sim->v = sim->buf; /* the state y = (v, xi [, drho]) */
+  sim->xi = sim->buf + M;
+  sim->drho = sim->buf + 2 * M;
+  sim->acc = sim->drho + N;
+  sim->xib = sim->acc + M;
+  sim->rho = sim->xib + M;
   sim->sig = sim->rho + N;
   sim->tmp = sim->rho + 2 * N;
-  sim->drho = sim->rho + 3 * N;
   return make_sites(sim, L);
 }
 

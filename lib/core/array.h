@@ -1,0 +1,31 @@
+/* array.h: the ground floor's array helpers: sizes by checked multiplication, finiteness and bounds of a whole array (not installed). */
+#ifndef SPHSTAB_ARRAY_H
+#define SPHSTAB_ARRAY_H
+
+#include <math.h>
+#include <stddef.h>
+
+/* a * b into *out without wrapping; 0 (and *out untouched) if the product
+ * does not fit a size_t. */
+static inline int sphstab__mul_size(size_t a, size_t b, size_t *out)
+{
+  if (b != 0 && a > (size_t)-1 / b)
+    return 0;
+  *out = a * b;
+  return 1;
+}
+
+/* 1 if every one of the n values is at most bound in magnitude (so finite:
+ * a NaN fails every comparison), or a is NULL. */
+static inline int sphstab__all_within(const double *a, size_t n, double bound)
+{
+  size_t i;
+  if (a == NULL)
+    return 1;
+  for (i = 0; i < n; i++)
+    if (!(fabs(a[i]) <= bound))
+      return 0;
+  return 1;
+}
+
+#endif
