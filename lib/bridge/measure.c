@@ -157,7 +157,7 @@ int sphstab_sim_add_mode(sphstab_sim *sim, size_t k, double amplitude, double ph
     return st;
   /* The state must stay representable: check every new value first, so
    * that a refused perturbation changes nothing. */
-  bound = is_position(field) ? SPHSTAB__XI_MAX_BOXES * sim->L : DBL_MAX;
+  bound = is_position(field) ? sim->xmax : DBL_MAX;
   for (pass = 0; pass < 2; pass++) {
     for (i = 0; i < sim->n; i++) {
       double c, s, x;

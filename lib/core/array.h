@@ -16,16 +16,17 @@ static inline int sphstab__mul_size(size_t a, size_t b, size_t *out)
 }
 
 /* 1 if every one of the n values is at most bound in magnitude (so finite:
- * a NaN fails every comparison), or a is NULL. */
+ * a NaN fails every comparison), or a is NULL.  No early exit: the loop
+ * vectorises, and the answer is almost always 1. */
 static inline int sphstab__all_within(const double *a, size_t n, double bound)
 {
   size_t i;
+  int ok = 1;
   if (a == NULL)
     return 1;
   for (i = 0; i < n; i++)
-    if (!(fabs(a[i]) <= bound))
-      return 0;
-  return 1;
+    ok &= fabs(a[i]) <= bound;
+  return ok;
 }
 
 #endif

@@ -241,7 +241,8 @@ sphstab__step *sphstab__step_alloc(const sphstab__step_type *t, size_t nv, size_
   if (n < nv || !sphstab__mul_size(n, 7 * sizeof *b, &bytes))
     return NULL;
   bytes = (nv + n + kept + (t->keeps == SPHSTAB__KEEPS_RATE ? nv : 0) +
-           (t->keeps == SPHSTAB__KEEPS_STATE ? 3 * n : 0)) * sizeof *b;
+           (t->keeps == SPHSTAB__KEEPS_STATE ? 3 * n : 0)) *
+          sizeof *b;
   s = (sphstab__step *)calloc(1, sizeof *s);
   b = s ? (double *)calloc(1, bytes) : NULL;
   if (b == NULL) {

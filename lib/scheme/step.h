@@ -62,10 +62,10 @@ struct sphstab__step {
   const sphstab__step_type *type;
   size_t nv, nq;
   double *kept;
-  double *a, *u, *yn;   /* scratch: an acceleration, a velocity, a state */
-  double *fk, *yp, *f;  /* KEEPS_STATE: F(kept), the predicted state and its F */
+  double *a, *u, *yn;  /* scratch: an acceleration, a velocity, a state */
+  double *fk, *yp, *f; /* KEEPS_STATE: F(kept), the predicted state and its F */
   int fresh;
-  double *block;        /* the one allocation behind the arrays */
+  double *block; /* the one allocation behind the arrays */
 };
 
 /* The method of an integrator (NULL for a value out of range). */

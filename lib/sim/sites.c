@@ -1,0 +1,167 @@
+/* sites.c: the integrator's box in every dimension: the lattice sites, their exact half-cell coordinates and the uniform state of the estimator. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "core/array.h"
+#include "core/num.h"
+#include "kernel/kernel.h"
+#include "kernel/lattice.h"
+#include "sim/sim.h"
+
+/*
+ * The box is n conventional cells of the lattice per side (lib/kernel/
+ * lattice.h: edges and basis in units of dx; the chain's cell is one dx
+ * with one particle), the particle I of cell c and basis b at the site
+ * X_I = (c_a cell_a + basis_ba) dx.  Every basis position is 0 or half an
+ * edge, so X_Ia / box_a = g_Ia / (2n) with the integer g: the wave phases
+ * of fields.c are exact in integers.
+ *
+ * The uniform state: rho_bar = m/dx for the neighbour density (1D), else
+ * m (W(0) + sum over the infinite lattice of W(|x_j|)), a neighbour on the
+ * support edge counted with half its inner limit (the analysis' rule); on
+ * the chain from the same shell sums as the analysis' scene, outermost
+ * first, so that the two agree to the last bit.
+ */
+
+/* Lattice neighbours per particle (within the reach) beyond which the
+ * integrator refuses a scene: about h/dx = 40 in 3D, far beyond any use and
+ * far below a list that would not fit in memory. */
+#define MAX_NEIGHBOURS 1048576.0
+
+int sphstab__sim_place(sphstab_sim *sim)
+{
+  const sphstab__lattice *L = sphstab__lattice_get(sim->p.lattice);
+  size_t d = sim->dim, n = sim->n, ncell = 1, c, b, a, M;
+  long half[4][3];
+  if (L == NULL || (size_t)L->dim != d)
+    return SPHSTAB_EINVAL;
+  for (a = 0; a < d; a++) {
+    sim->box[a] = (double)n * L->cell[a] * sim->p.dx;
+    if (!sphstab__mul_size(ncell, n, &ncell))
+      return SPHSTAB_ENOMEM;
+  }
+  if (!sphstab__mul_size(ncell, L->nbasis, &sim->count) || !sphstab__mul_size(sim->count, d, &M) ||
+      M > (size_t)-1 / (16 * sizeof(double)))
+    return SPHSTAB_ENOMEM;
+  for (b = 0; b < L->nbasis; b++)
+    for (a = 0; a < d; a++) {
+      double t = 2.0 * L->basis[b][a] / L->cell[a];
+      half[b][a] = t < 0.5 ? 0 : 1;
+      if (fabs(t - (double)half[b][a]) > 1e-12)
+        return SPHSTAB_ENOTSUP;
+    }
+  sim->X = (double *)malloc(M * (sizeof *sim->X + sizeof *sim->g));
+  if (sim->X == NULL)
+    return SPHSTAB_ENOMEM;
+  sim->g = (size_t *)(sim->X + M);
+  for (c = 0; c < ncell; c++) {
+    size_t rest = c, ci[3] = {0, 0, 0};
+    for (a = 0; a < d; a++) {
+      ci[a] = rest % n;
+      rest /= n;
+    }
+    for (b = 0; b < L->nbasis; b++) {
+      size_t I = c * L->nbasis + b;
+      for (a = 0; a < d; a++) {
+        sim->X[I * d + a] = ((double)ci[a] * L->cell[a] + L->basis[b][a]) * sim->p.dx;
+        sim->g[I * d + a] = 2 * ci[a] + (size_t)half[b][a];
+      }
+    }
+  }
+  return SPHSTAB_OK;
+}
+
+/* W at distance r in the simulation's dimension, a neighbour on the support
+ * edge (q within SPHSTAB__EDGE_TOL of kappa, the analysis' rule) with half
+ * its inner limit, as the 1D shells (it matters only for the truncated
+ * Gaussian and, through f'', the quadratic). */
+static double w_lattice(const sphstab_sim *sim, double r)
+{
+  double f[3], q = r / sim->p.h;
+  int d = (int)sim->dim;
+  if (fabs(q - sim->k->kappa) <= SPHSTAB__EDGE_TOL * sim->k->kappa && !sim->k->user) {
+    sim->k->fn[d - 1](sim->k, sim->k->kappa, f);
+    return 0.5 * sim->wnorm * f[0];
+  }
+  sphstab__kernel_f(sim->k, d, q, f);
+  return sim->wnorm * f[0];
+}
+
+/* The lattice sum of W over x_j != 0 in 2D/3D, from one pass in coefficient
+ * order (every term of one sign and at most MAX_NEIGHBOURS of them, so the
+ * relative rounding stays below 1e-12 whatever the order): the coefficient
+ * range |c_i| <= |b_i| reach / (2 pi) + 1 holds every lattice vector within
+ * the reach (c_i = b_i.x / 2 pi).  The vectors within the reach (in dx)
+ * are counted into *nneigh; EDOM when their volume estimate is absurd. */
+static int lattice_sum(const sphstab_sim *sim, const sphstab__lattice *L, double reach, double *sum,
+                       double *nneigh)
+{
+  double b[3][3], est = 1.0;
+  long cmax[3] = {0, 0, 0}, c[3];
+  size_t d = sim->dim, a, cnt = 0;
+  sphstab__lattice_reciprocal(L, b);
+  for (a = 0; a < d; a++) {
+    double bn = sqrt(b[a][0] * b[a][0] + b[a][1] * b[a][1] + b[a][2] * b[a][2]);
+    cmax[a] = (long)(bn * reach / (2.0 * SPHSTAB__PI)) + 1;
+    est *= 2.0 * reach;
+  }
+  if (!(est / L->vcell <= MAX_NEIGHBOURS))
+    return SPHSTAB_EDOM;
+  *sum = 0.0;
+  for (c[0] = -cmax[0]; c[0] <= cmax[0]; c[0]++)
+    for (c[1] = -cmax[1]; c[1] <= cmax[1]; c[1]++)
+      for (c[2] = -cmax[2]; c[2] <= cmax[2]; c[2]++) {
+        double x[3] = {0, 0, 0}, r2 = 0.0, r;
+        size_t i;
+        if (c[0] == 0 && c[1] == 0 && c[2] == 0)
+          continue;
+        for (i = 0; i < d; i++)
+          for (a = 0; a < d; a++)
+            x[a] += (double)c[i] * L->prim[i][a];
+        for (a = 0; a < d; a++)
+          r2 += x[a] * x[a];
+        r = sqrt(r2);
+        if (r < reach)
+          cnt++;
+        *sum += w_lattice(sim, r * sim->p.dx);
+      }
+  *nneigh = (double)cnt;
+  return SPHSTAB_OK;
+}
+
+/* The chain's shell sum 2 sum_j W(j dx), outermost first (the scene's). */
+static double shell_sum(const sphstab_sim *sim, double *nneigh)
+{
+  const sphstab_params *P = &sim->p;
+  double f[3], sumw = 0.0;
+  size_t j, nsh = sphstab__shell_count(sim->k->kappa, P->h / P->dx);
+  for (j = nsh; j > 0; j--) {
+    sphstab__shell_f(sim->k,
+                     sphstab__shell_q(sim->k->kappa, P->h / P->dx, j, (double)j * P->dx / P->h), f);
+    sumw += sim->wnorm * f[0];
+  }
+  *nneigh = 2.0 * (double)(nsh + 1); /* the reach adds at most a shell */
+  return 2.0 * sumw;
+}
+
+int sphstab__sim_uniform(sphstab_sim *sim, double *nneigh)
+{
+  const sphstab__lattice *L = sphstab__lattice_get(sim->p.lattice);
+  double f[3], sum = 0.0, reach = (sim->kh + sim->skin) / sim->p.dx;
+  int d = (int)sim->dim, st;
+  sim->wnorm = sim->k->norm[d - 1] / pow(sim->p.h, (double)d);
+  if (!sphstab__finite(sim->wnorm) || !(sim->wnorm > 0.0))
+    return SPHSTAB_EDOM;
+  if (d == 1)
+    sum = shell_sum(sim, nneigh);
+  else if ((st = lattice_sum(sim, L, reach, &sum, nneigh)) != SPHSTAB_OK)
+    return st;
+  sphstab__kernel_f(sim->k, d, 0.0, f);
+  sim->w0 = sim->wnorm * f[0];
+  sim->rho_bar = sim->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? sim->p.mass / sim->p.dx
+                                                             : sim->p.mass * (sim->w0 + sum);
+  sphstab__sim_stress(&sim->p, sim->rho_bar, &sim->c_bar);
+  if (!sphstab__finite(sim->rho_bar) || !(sim->rho_bar > 0.0) || !sphstab__finite(sim->c_bar))
+    return SPHSTAB_EDOM;
+  return SPHSTAB_OK;
+}
