@@ -210,16 +210,22 @@ static int pec_sync(sphstab__step *s, const sphstab__system *sys, double dt, con
 static const sphstab__step_type table[SPHSTAB_INTEGRATOR_COUNT] = {
     [SPHSTAB_INTEGRATOR_LEAPFROG] = {.name = "leapfrog",
                                      .keeps = SPHSTAB__KEEPS_NOTHING,
+                                     .nvel = 1,
+                                     .nstate = 1,
                                      .start = no_start,
                                      .apply = leapfrog_apply,
                                      .sync = leapfrog_sync},
     [SPHSTAB_INTEGRATOR_KDK] = {.name = "kdk",
                                 .keeps = SPHSTAB__KEEPS_RATE,
+                                .nvel = 3,
+                                .nstate = 1,
                                 .start = kdk_start,
                                 .apply = kdk_apply,
                                 .sync = kdk_sync},
     [SPHSTAB_INTEGRATOR_PEC] = {.name = "pec",
                                 .keeps = SPHSTAB__KEEPS_STATE,
+                                .nvel = 1,
+                                .nstate = 5,
                                 .start = pec_start,
                                 .apply = pec_apply,
                                 .sync = pec_sync},
@@ -232,48 +238,35 @@ const sphstab__step_type *sphstab__step_get(sphstab_integrator i)
 
 sphstab__step *sphstab__step_alloc(const sphstab__step_type *t, size_t nv, size_t nq)
 {
-  size_t n = nv + nq, kept, bytes;
+  /* t->nvel velocity-sized arrays, in the order a, u, kept (KEEPS_RATE), and
+   * t->nstate state-sized ones, yn, yp, f, kept (KEEPS_STATE), fk; at most
+   * 8 n entries in all, after the struct (whose size keeps them aligned). */
+  size_t n = nv + nq, bytes, i;
+  double *b, **vel[3], **state[5];
   sphstab__step *s;
-  double *b;
-  /* a, yn and the kept entries; KDK's u; PEC's F(kept), y^{n+1/2}, its F:
-   * at most 7 n entries, so that 7 n fitting is enough. */
-  kept = sphstab__step_kept(t, nv, nq);
-  if (n < nv || !sphstab__mul_size(n, 7 * sizeof *b, &bytes))
+  if (n < nv || t->nvel > 3 || t->nstate > 5 || !sphstab__mul_size(n, 8 * sizeof *b, &bytes) ||
+      bytes > (size_t)-1 - sizeof *s)
     return NULL;
-  bytes = (nv + n + kept + (t->keeps == SPHSTAB__KEEPS_RATE ? nv : 0) +
-           (t->keeps == SPHSTAB__KEEPS_STATE ? 3 * n : 0)) *
-          sizeof *b;
-  s = (sphstab__step *)calloc(1, sizeof *s);
-  b = s ? (double *)calloc(1, bytes) : NULL;
-  if (b == NULL) {
-    free(s);
+  s = (sphstab__step *)calloc(1, sizeof *s + (t->nvel * nv + t->nstate * n) * sizeof *b);
+  if (s == NULL)
     return NULL;
-  }
   s->type = t;
   s->nv = nv;
   s->nq = nq;
-  s->block = b;
-  s->a = b;
-  s->yn = b + nv;
-  b += nv + n;
-  s->kept = b;
-  b += kept;
-  if (t->keeps == SPHSTAB__KEEPS_RATE) {
-    s->u = b;
-    b += nv;
-  }
-  if (t->keeps == SPHSTAB__KEEPS_STATE) {
-    s->fk = b;
-    s->yp = b + n;
-    s->f = b + 2 * n;
-  }
+  vel[0] = &s->a;
+  vel[1] = &s->u;
+  vel[2] = &s->kept;
+  state[0] = &s->yn;
+  state[1] = &s->yp;
+  state[2] = &s->f;
+  state[3] = &s->kept;
+  state[4] = &s->fk;
+  b = (double *)(s + 1);
+  for (i = 0; i < t->nvel; i++, b += nv)
+    *vel[i] = b;
+  for (i = 0; i < t->nstate; i++, b += n)
+    *state[i] = b;
   return s;
 }
 
-void sphstab__step_free(sphstab__step *s)
-{
-  if (s == NULL)
-    return;
-  free(s->block);
-  free(s);
-}
+void sphstab__step_free(sphstab__step *s) { free(s); }

@@ -40,7 +40,10 @@ typedef enum { SPHSTAB__KEEPS_NOTHING, SPHSTAB__KEEPS_RATE, SPHSTAB__KEEPS_STATE
 
 typedef struct sphstab__step sphstab__step;
 
-/* A method.  start: the history from the state y, as for a first step;
+/* A method.  nvel and nstate: the arrays of its work space (step.c's
+ * alloc: velocity-sized a, u, kept (KEEPS_RATE); state-sized yn, yp, f,
+ * kept (KEEPS_STATE), fk); start: the history from the state y, as for a
+ * first step;
  * apply: one step of length dt, y updated in place (on failure y and the
  * history are as they were); sync: the velocity at the time of y (the
  * state's own, or v^{n-1/2} + (dt/2) a^n for the kick-drift methods) into
@@ -49,12 +52,14 @@ typedef struct sphstab__step sphstab__step;
 typedef struct {
   const char *name;
   sphstab__keeps keeps;
+  size_t nvel, nstate;
   int (*start)(sphstab__step *s, const sphstab__system *sys, const double *y);
   int (*apply)(sphstab__step *s, const sphstab__system *sys, double dt, double *y);
   int (*sync)(sphstab__step *s, const sphstab__system *sys, double dt, const double *y, double *v);
 } sphstab__step_type;
 
-/* A method's work space for one system size, from sphstab__step_alloc.
+/* A method's work space for one system size, from sphstab__step_alloc (one
+ * allocation: the arrays follow the struct).
  * kept is what the method keeps (its state beyond y); fresh is 1 while
  * KEEPS_STATE's stored F(kept) is valid (sphstab__step_touch after
  * changing kept from outside). */
@@ -65,7 +70,6 @@ struct sphstab__step {
   double *a, *u, *yn;  /* scratch: an acceleration, a velocity, a state */
   double *fk, *yp, *f; /* KEEPS_STATE: F(kept), the predicted state and its F */
   int fresh;
-  double *block; /* the one allocation behind the arrays */
 };
 
 /* The method of an integrator (NULL for a value out of range). */

@@ -130,18 +130,12 @@ typedef struct {
 
 PAIR_LOOP pair_view view_of(const sphstab_sim *sim)
 {
-  pair_view L;
-  L.pair = sim->pair;
-  L.d0 = sim->pd0;
-  L.pg = sim->pg;
-  L.pw = sim->pw;
-  L.k = sim->k;
-  L.fn = sim->k->fn[sim->dim - 1];
-  L.kappa = sim->k->kappa;
-  L.hi = 1.0 / sim->p.h;
-  L.wn = sim->wnorm;
-  L.gn = sim->wnorm * L.hi;
-  L.np = sim->npair;
+  pair_view L = {sim->pair,     sim->pd0,
+                 sim->pg,       sim->pw,
+                 sim->k,        sim->k->fn[sim->dim - 1],
+                 sim->k->kappa, 1.0 / sim->p.h,
+                 sim->wnorm,    sim->wnorm * (1.0 / sim->p.h),
+                 sim->npair};
   return L;
 }
 
@@ -312,15 +306,17 @@ PAIR_LOOP void rate_loop(const sphstab_sim *sim, const double *v, double *xdot, 
 }
 
 /* Each dimension's copy of the loops, and of the force loop one per form
- * and per kind of pass (the kernel values fused into it unless a summation
+ * and kind of pass (the kernel values fused into it unless a summation
  * density needed them first): the dimension and the form are constants
- * inside each. */
+ * inside each.  passes[dim] holds them, forces by form and by fused. */
+typedef void (*force_fn)(sphstab_sim *sim, const double *x, const double *u, double *acc);
 #define FORCES(D, F, FU)                                                                           \
   static void forces_##D##_##F##_##FU(sphstab_sim *sim, const double *x, const double *u,          \
                                       double *acc)                                                 \
   {                                                                                                \
     force_loop(sim, x, u, acc, D, FU, SPHSTAB_FORM_##F);                                           \
   }
+#define FUSED(D, F) FORCES(D, F, 0) FORCES(D, F, 1)
 #define DIMENSION(D)                                                                               \
   static void kernels_##D(sphstab_sim *sim, const double *x) { kernel_loop(sim, x, D); }           \
   static int moved_##D(const sphstab_sim *sim, const double *x) { return moved_loop(sim, x, D); }  \
@@ -328,40 +324,22 @@ PAIR_LOOP void rate_loop(const sphstab_sim *sim, const double *v, double *xdot, 
   {                                                                                                \
     rate_loop(sim, v, xdot, rdot, D);                                                              \
   }                                                                                                \
-  FORCES(D, PAPER, 0)                                                                              \
-  FORCES(D, PAPER, 1)                                                                              \
-  FORCES(D, ASYMMETRIC, 0)                                                                         \
-  FORCES(D, ASYMMETRIC, 1)                                                                         \
-  FORCES(D, SYMMETRIC, 0)                                                                          \
-  FORCES(D, SYMMETRIC, 1)                                                                          \
-  FORCES(D, DIFFERENCE, 0)                                                                         \
-  FORCES(D, DIFFERENCE, 1)
+  FUSED(D, PAPER) FUSED(D, ASYMMETRIC) FUSED(D, SYMMETRIC) FUSED(D, DIFFERENCE)
 DIMENSION(1)
 DIMENSION(2)
 DIMENSION(3)
+/* clang-format off */
+#define FORM(D, F) {forces_##D##_##F##_0, forces_##D##_##F##_1}
+#define PASS(D) {kernels_##D, moved_##D, rates_##D,                                                \
+                 {FORM(D, PAPER), FORM(D, ASYMMETRIC), FORM(D, SYMMETRIC), FORM(D, DIFFERENCE)}}
+/* clang-format on */
 
-typedef void (*force_fn)(sphstab_sim *sim, const double *x, const double *u, double *acc);
-#define FUSED(D, F)                                                                                \
-  {                                                                                                \
-    forces_##D##_##F##_0, forces_##D##_##F##_1                                                     \
-  }
-#define FORMS(D)                                                                                   \
-  {                                                                                                \
-    FUSED(D, PAPER), FUSED(D, ASYMMETRIC), FUSED(D, SYMMETRIC), FUSED(D, DIFFERENCE)               \
-  }
-
-/* The pair loops of each dimension, indexed by dim; forces by form and
- * by fused. */
 static const struct {
   void (*kernels)(sphstab_sim *sim, const double *x);
   int (*moved)(const sphstab_sim *sim, const double *x);
   void (*rates)(const sphstab_sim *sim, const double *v, double *xdot, double *rdot);
   force_fn forces[4][2];
-} passes[4] = {
-    [1] = {kernels_1, moved_1, rates_1, FORMS(1)},
-    [2] = {kernels_2, moved_2, rates_2, FORMS(2)},
-    [3] = {kernels_3, moved_3, rates_3, FORMS(3)},
-};
+} passes[4] = {[1] = PASS(1), [2] = PASS(2), [3] = PASS(3)};
 
 int sphstab__sim_list(sphstab_sim *sim, const double *x)
 {

@@ -30,8 +30,9 @@
  * analysis: the velocity, the displacement, the density deviation drho =
  * rho - rho_bar (continuity density), then what the time integrator keeps
  * (KDK's a^{n-1}, PEC's y^{n-1/2}); a new field (a stress tensor) is one
- * more row of y.  With every scheme field at its default each operation is
- * the leapfrog's of version 0.2 in the same order.
+ * more row of y.  With every scheme field at its default the scheme is the
+ * leapfrog's of version 0.2 (its pair factors from the form table, so the
+ * numbers agree to round-off).
  */
 
 /* The scheme's own check of the parameters: sphstab_params_check (whose only
@@ -91,45 +92,26 @@ int sphstab_sim_min_size(const sphstab_params *p, sphstab_boundary b, size_t *n)
   return SPHSTAB_OK;
 }
 
-/* The rows of the state table (sim.h) for the scheme: y's, then the
- * integrator's kept copies. */
+/* The rows of the state table (sim.h) for the scheme: y's, then the copies
+ * the time integrator keeps (KDK's acceleration has the velocity's row). */
 static void make_rows(sphstab_sim *sim)
 {
   static const sphstab_field half[3] = {SPHSTAB_FIELD_HALF_VELOCITY, SPHSTAB_FIELD_HALF_POSITION,
                                         SPHSTAB_FIELD_HALF_DENSITY};
-  size_t d = sim->dim, M = sim->count * d, ny, i;
+  size_t M = sim->count * sim->dim, ny = sim->nq > M ? 3 : 2, i, n = 0;
   sphstab__keeps keeps = sim->step->type->keeps;
-  sphstab__row *r = sim->rows;
-  memset(r, 0, sizeof sim->rows);
-  r[0].field = SPHSTAB_FIELD_VELOCITY;
-  r[1].field = SPHSTAB_FIELD_POSITION;
-  r[1].offset = M;
-  r[0].comps = r[1].comps = d;
-  r[0].bound = DBL_MAX;
-  r[1].bound = sim->xmax;
-  ny = 2;
-  if (sim->nq > M) {
-    r[2].field = SPHSTAB_FIELD_DENSITY;
-    r[2].offset = 2 * M;
-    r[2].comps = 1;
-    r[2].zero = sim->rho_bar;
-    r[2].bound = DBL_MAX;
-    r[2].positive = r[2].quadrature = 1;
-    ny = 3;
+  size_t nk = keeps == SPHSTAB__KEEPS_STATE ? ny : keeps == SPHSTAB__KEEPS_RATE ? 1 : 0;
+  const sphstab__row y[3] = {{SPHSTAB_FIELD_VELOCITY, 0, sim->dim, 0, 0.0, DBL_MAX, 0, 0},
+                             {SPHSTAB_FIELD_POSITION, M, sim->dim, 0, 0.0, sim->xmax, 0, 0},
+                             {SPHSTAB_FIELD_DENSITY, 2 * M, 1, 0, sim->rho_bar, DBL_MAX, 1, 1}};
+  for (i = 0; i < ny; i++)
+    sim->rows[n++] = y[i];
+  for (i = 0; i < nk; i++) {
+    sim->rows[n] = y[i];
+    sim->rows[n].field = keeps == SPHSTAB__KEEPS_RATE ? SPHSTAB_FIELD_ACCELERATION : half[i];
+    sim->rows[n++].in_kept = 1;
   }
-  sim->nrows = ny;
-  if (keeps == SPHSTAB__KEEPS_RATE) {
-    r[ny] = r[0];
-    r[ny].field = SPHSTAB_FIELD_ACCELERATION;
-    r[ny].in_kept = 1;
-    sim->nrows++;
-  }
-  for (i = 0; keeps == SPHSTAB__KEEPS_STATE && i < ny; i++) {
-    r[ny + i] = r[i];
-    r[ny + i].field = half[i];
-    r[ny + i].in_kept = 1;
-    sim->nrows++;
-  }
+  sim->nrows = n;
 }
 
 const sphstab__row *sphstab__sim_row(const sphstab_sim *sim, sphstab_field f)
@@ -211,32 +193,35 @@ static int scheme_setup(sphstab_sim *sim)
   return SPHSTAB_OK;
 }
 
-/* The arrays of a simulation whose count is known: the state y (velocities,
- * displacements, density deviations), the per-particle arrays of the force
- * pass, the held particles and entries, and the pair list for nneigh
- * neighbours per particle (ENOMEM). */
+/* The arrays of a simulation whose count is known, in one block: the state
+ * y (velocities, displacements, density deviations), the sites, the
+ * per-particle arrays of the force pass, the held particles and entries;
+ * and the pair list for nneigh neighbours per particle (ENOMEM). */
 static int make_arrays(sphstab_sim *sim, double nneigh)
 {
   size_t d = sim->dim, N = sim->count, M = N * d, np = (size_t)(0.5 * nneigh + 2.0), cap;
   double *b;
-  /* y (2M + N), xib (M), rho, sig, cs, ras, fa, fu, tmp (7N): 3M + 8N
-   * doubles, which sim_place bounds (M < SIZE_MAX / 128). */
-  sim->y = b = (double *)calloc(3 * M + 8 * N, sizeof *b);
-  sim->held = (unsigned char *)calloc(2 * (N + M), 1);
-  if (b == NULL || sim->held == NULL || !sphstab__mul_size(N, np, &cap) || cap > (size_t)-1 - 16 ||
+  /* 4M + 8N doubles, M size_t, 2 (N + M) bytes: sim_place bounds M below
+   * SIZE_MAX / 128. */
+  sim->y = b = (double *)calloc(1, (4 * M + 8 * N) * sizeof *b + M * sizeof *sim->g + 2 * (N + M));
+  if (b == NULL || !sphstab__mul_size(N, np, &cap) || cap > (size_t)-1 - 16 ||
       sphstab__sim_pairs(sim, cap + 16) != SPHSTAB_OK)
     return SPHSTAB_ENOMEM;
   sim->v = b;
   sim->xi = b + M;
   sim->drho = b + 2 * M;
   sim->xib = sim->drho + N;
-  sim->rho = sim->xib + M;
+  sim->X = sim->xib + M;
+  sim->rho = sim->X + M;
   sim->sig = sim->rho + N;
   sim->cs = sim->rho + 2 * N;
   sim->ras = sim->rho + 3 * N;
   sim->fa = sim->rho + 4 * N;
   sim->fu = sim->rho + 5 * N;
   sim->tmp = sim->rho + 6 * N;
+  sim->g = (size_t *)(sim->rho + 7 * N);
+  sim->held = (unsigned char *)(sim->g + M);
+  sphstab__sim_sites(sim);
   return SPHSTAB_OK;
 }
 
@@ -274,13 +259,12 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_bounda
   if ((st = scheme_setup(sim)) == SPHSTAB_OK)
     st = sphstab_sim_set_state(sim, NULL, NULL);
 done:
-  if (st != SPHSTAB_OK) {
-    sphstab_sim_free(sim);
-    sim = NULL;
-  }
   if (status)
     *status = st;
-  return sim;
+  if (st == SPHSTAB_OK)
+    return sim;
+  sphstab_sim_free(sim);
+  return NULL;
 }
 
 void sphstab_sim_free(sphstab_sim *sim)
@@ -290,8 +274,6 @@ void sphstab_sim_free(sphstab_sim *sim)
   if (sim->nb)
     sim->nb->free(sim);
   sphstab__step_free(sim->step);
-  free(sim->X);
-  free(sim->held);
   free(sim->y);
   free(sim->pair);
   free(sim);

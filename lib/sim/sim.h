@@ -86,7 +86,7 @@ struct sphstab_sim {
   double *X;           /* reference sites, count x dim (one block with g) */
   size_t *g;           /* site coordinates in half conventional cells, count x dim:
                           X_a / box_a = g_a / (2 n) exactly (1D: g = 2 i) */
-  unsigned char *held; /* per particle: held in place (1D fixed ends); one block with hold */
+  unsigned char *held; /* per particle: held in place (1D fixed ends) */
   size_t nhold;        /* held particles at each end */
   /* The uniform state and the kernel's constants. */
   double rho_bar, c_bar, w0; /* uniform density, sound speed, W(0) */
@@ -150,13 +150,14 @@ static inline double sphstab__sim_as(const sphstab_params *p, double sigma, doub
   return kappa * sigma / (rho * rho);
 }
 
-/* sites.c: the box of n cells per side of p's lattice, its count, edges,
- * sites X and half-cell coordinates g (ENOTSUP for a basis off the half
- * cells, ENOMEM); the uniform state rho_bar, c_bar, W(0) and C_d / h^d, and
- * the lattice neighbours within the reach in *nneigh (EDOM for a scene
- * whose numbers are not finite or whose neighbours would be absurdly
- * many). */
+/* sites.c: the box of n cells per side of p's lattice: its count and edges
+ * (ENOTSUP for a basis off the half cells, ENOMEM for a count that cannot
+ * be held); its sites X and half-cell coordinates g; the uniform state
+ * rho_bar, c_bar, W(0) and C_d / h^d, and the lattice neighbours within
+ * the reach in *nneigh (EDOM for a scene whose numbers are not finite or
+ * whose neighbours would be absurdly many). */
 SPHSTAB_HIDDEN int sphstab__sim_place(sphstab_sim *sim);
+SPHSTAB_HIDDEN void sphstab__sim_sites(sphstab_sim *sim);
 SPHSTAB_HIDDEN int sphstab__sim_uniform(sphstab_sim *sim, double *nneigh);
 
 /* forces.c: room for cap pairs in the list (one block: the pairs, then
@@ -180,5 +181,13 @@ SPHSTAB_HIDDEN void sphstab__sim_rates(void *params, const double *v, double *r)
 SPHSTAB_HIDDEN const sphstab__row *sphstab__sim_row(const sphstab_sim *sim, sphstab_field f);
 SPHSTAB_HIDDEN double *sphstab__sim_values(const sphstab_sim *sim, const sphstab__row *r);
 SPHSTAB_HIDDEN size_t sphstab__sim_order(const sphstab_sim *sim);
+
+/* fields.c: the wave k_a = 2 pi nwave[a] / box_a reduced to the integers
+ * w[a] = nwave[a] mod 2n; cos and sin of k.X_q at site q from the exact
+ * integer phase (*neutral = 1 when the sin is exactly 0). */
+SPHSTAB_HIDDEN void sphstab__sim_wave(const sphstab_sim *sim, const long *nwave,
+                                      unsigned long long w[3]);
+SPHSTAB_HIDDEN void sphstab__sim_trig(const sphstab_sim *sim, const unsigned long long w[3],
+                                      size_t q, double *c, double *s, int *neutral);
 
 #endif

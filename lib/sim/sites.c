@@ -31,13 +31,12 @@
 int sphstab__sim_place(sphstab_sim *sim)
 {
   const sphstab__lattice *L = sphstab__lattice_get(sim->p.lattice);
-  size_t d = sim->dim, n = sim->n, ncell = 1, c, b, a, M;
-  long half[4][3];
+  size_t d = sim->dim, ncell = 1, b, a, M;
   if (L == NULL || (size_t)L->dim != d)
     return SPHSTAB_EINVAL;
   for (a = 0; a < d; a++) {
-    sim->box[a] = (double)n * L->cell[a] * sim->p.dx;
-    if (!sphstab__mul_size(ncell, n, &ncell))
+    sim->box[a] = (double)sim->n * L->cell[a] * sim->p.dx;
+    if (!sphstab__mul_size(ncell, sim->n, &ncell))
       return SPHSTAB_ENOMEM;
   }
   if (!sphstab__mul_size(ncell, L->nbasis, &sim->count) || !sphstab__mul_size(sim->count, d, &M) ||
@@ -46,15 +45,17 @@ int sphstab__sim_place(sphstab_sim *sim)
   for (b = 0; b < L->nbasis; b++)
     for (a = 0; a < d; a++) {
       double t = 2.0 * L->basis[b][a] / L->cell[a];
-      half[b][a] = t < 0.5 ? 0 : 1;
-      if (fabs(t - (double)half[b][a]) > 1e-12)
+      if (fabs(t - (t < 0.5 ? 0.0 : 1.0)) > 1e-12)
         return SPHSTAB_ENOTSUP;
     }
-  sim->X = (double *)malloc(M * (sizeof *sim->X + sizeof *sim->g));
-  if (sim->X == NULL)
-    return SPHSTAB_ENOMEM;
-  sim->g = (size_t *)(sim->X + M);
-  for (c = 0; c < ncell; c++) {
+  return SPHSTAB_OK;
+}
+
+void sphstab__sim_sites(sphstab_sim *sim)
+{
+  const sphstab__lattice *L = sphstab__lattice_get(sim->p.lattice);
+  size_t d = sim->dim, n = sim->n, c, b, a;
+  for (c = 0; c < sim->count / L->nbasis; c++) {
     size_t rest = c, ci[3] = {0, 0, 0};
     for (a = 0; a < d; a++) {
       ci[a] = rest % n;
@@ -64,11 +65,10 @@ int sphstab__sim_place(sphstab_sim *sim)
       size_t I = c * L->nbasis + b;
       for (a = 0; a < d; a++) {
         sim->X[I * d + a] = ((double)ci[a] * L->cell[a] + L->basis[b][a]) * sim->p.dx;
-        sim->g[I * d + a] = 2 * ci[a] + (size_t)half[b][a];
+        sim->g[I * d + a] = 2 * ci[a] + (2.0 * L->basis[b][a] / L->cell[a] < 0.5 ? 0 : 1);
       }
     }
   }
-  return SPHSTAB_OK;
 }
 
 /* W at distance r in the simulation's dimension, a neighbour on the support
