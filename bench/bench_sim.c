@@ -30,7 +30,7 @@
  * spoiling one); the median time of a cell gives particle-steps per second.
  *
  * Pairs per particle: the half list holds the pairs closer than
- * kappa h + dx/4 (docs/api.md, lib/sim/sim.c), so on a uniform chain with these
+ * kappa h + dx/4 (docs/api.md, lib/sim/chain.c), so on a uniform chain with these
  * small displacements each particle has floor(kappa h/dx + 1/4) of them
  * (no support edge is within 1e-3 dx of kappa h + dx/4 here); the API does
  * not expose the list, so the count is derived from that rule, and
@@ -109,7 +109,7 @@ static int cell_params(const scheme *sc, double eta, sphstab_params *p, size_t *
 }
 
 /* ------------------------------------------------------------------------ */
-/* 2D and 3D: the cell-list integrator (lib/sim/sim_nd.c)                       */
+/* 2D and 3D: the cell-list integrator (lib/sim/cells.c)                         */
 
 /*
  * The same question in 2D and 3D: square and hexagonal, simple cubic and

@@ -354,7 +354,7 @@ list's rebuild threshold, so the timed steps do not rebuild the neighbour
 list (counted below).  Each cell steps about 1e6 list pairs x steps.  *list
 pairs per particle*: the half list holds the pairs closer than
 kappa h + dx/4, floor(kappa h/dx + 1/4) per particle on these chains (from
-the list's rule in lib/sim/sim.c: the API does not expose the list), in brackets
+the list's rule in lib/sim/chain.c: the API does not expose the list), in brackets
 the shells inside the support (\`sphstab_scene_shells\`); the last column is
 1e9 / (particle-steps per second x list pairs per particle).
 

@@ -23,8 +23,10 @@ extern "C" {
  * (continuity density: rho^{n+1} = rho^n + dt drho/dt(x^n, v^{n+1/2})).
  * Particle i sits at its lattice site plus a displacement (1D: x_i = i dx +
  * xi_i); the state is the displacement xi, so that perturbations of 1e-10 dx
- * survive on long chains and large boxes.  It computes SPH sums only; it
- * never calls the linearisation.
+ * survive on long chains and large boxes.  It computes SPH sums only (one
+ * pair loop for every dimension), steps them with the time integrators as
+ * method objects apart from the forces, and never calls the linearisation
+ * (only the eigenmode starts below use the analysis, to choose a state).
  *
  * It runs the artificial stress, XSPH, the equations of state and the time
  * integrators of sphstab_params as docs/api.md ("Schemes") defines them.
@@ -132,7 +134,7 @@ int sphstab_sim_sites(const sphstab_sim *sim, double *x);
 int sphstab_sim_box(const sphstab_sim *sim, double *length);
 
 /* ------------------------------------------------------------------------ */
-/* Perturbations and measurement (built on the integrator's public calls)   */
+/* Perturbations and measurement (through the integrator's state table)     */
 
 typedef enum {
   SPHSTAB_FIELD_POSITION,      /* xi */
@@ -157,7 +159,8 @@ int sphstab_sim_get_field(const sphstab_sim *sim, sphstab_field f, double *out);
 int sphstab_sim_set_field(sphstab_sim *sim, sphstab_field f, const double *in);
 
 /* Add amplitude cos(theta i + phase), theta = 2 pi k / n, to a field of the
- * free particles (k <= n/2). */
+ * free particles (k <= n/2): sphstab_sim_add_wave with nwave = k, e = 1
+ * (EDOM, nothing changed, for a value it refuses). */
 int sphstab_sim_add_mode(sphstab_sim *sim, size_t k, double amplitude, double phase,
                          sphstab_field field);
 /* The paper's test: add dv to the velocity of particle i. */
@@ -174,7 +177,8 @@ int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size
                               double amplitude);
 
 /* The projection of a field on the lattice mode k: c = (2/n) sum f_i cos(theta i),
- * s = (2/n) sum f_i sin(theta i) (1/n instead of 2/n for k = 0 and k = n/2). */
+ * s = (2/n) sum f_i sin(theta i) (1/n instead of 2/n for k = 0 and k = n/2):
+ * the sums of sphstab_sim_wave_amplitude on the wave nwave = k. */
 int sphstab_sim_mode_amplitude(const sphstab_sim *sim, size_t k, sphstab_field field, double *c,
                                double *s);
 
