@@ -164,22 +164,31 @@ PAIR_LOOP double pair_kernel(const pair_view *L, const double *x, size_t p, size
   if (q < L->kappa)
     L->fn(L->k, q, f);
   L->pw[p] = L->wn * f[0];
-  if (d == 1) /* sign(x_IJ) W', exactly */
+  if (d == 1) { /* sign(x_IJ) W', exactly */
     g[0] = r[0] > 0.0 ? L->gn * f[1] : r[0] < 0.0 ? -L->gn * f[1] : 0.0;
-  else
+  } else {
+    double gs = rr > 0.0 ? L->gn * f[1] / rr : 0.0;
     for (a = 0; a < d; a++)
-      g[a] = rr > 0.0 ? L->gn * f[1] * r[a] / rr : 0.0;
+      g[a] = gs * r[a];
+  }
   return rr;
 }
 
-/* The pair values of every pair at x (before a summation density). */
+/* The pair values of every pair at x, and the sums W(0) + sum_J W_IJ of a
+ * summation density into sim->tmp. */
 PAIR_LOOP void kernel_loop(sphstab_sim *sim, const double *x, size_t d)
 {
   pair_view L = view_of(sim);
-  size_t p;
+  size_t p, i;
+  double *s = sim->tmp;
+  for (i = 0; i < sim->count; i++)
+    s[i] = sim->w0;
   for (p = 0; p < L.np; p++) {
     double r[3];
-    pair_kernel(&L, x, p, L.pair[p].i, L.pair[p].j, r, d);
+    size_t I = L.pair[p].i, J = L.pair[p].j;
+    pair_kernel(&L, x, p, I, J, r, d);
+    s[I] += L.pw[p]; /* the summation's sum_J W, J = I included */
+    s[J] += L.pw[p];
   }
 }
 
@@ -229,11 +238,13 @@ PAIR_LOOP void force_loop(sphstab_sim *sim, const double *x, const double *u, do
     size_t I = L.pair[p].i, J = L.pair[p].j;
     const double *g = L.pg + p * d;
     double uu, fij, fji, Q = 0.0, r[3], rr = fused ? pair_kernel(&L, x, p, I, J, r, d) : 0.0;
-    int zero = L.pw[p] == 0.0;
-    for (a = 0; a < d; a++)
-      zero &= g[a] == 0.0;
-    if (zero)
-      continue; /* outside the support (the list has a skin) */
+    if (L.pw[p] == 0.0) { /* outside the support (the list has a skin)? */
+      int zero = 1;
+      for (a = 0; a < d; a++)
+        zero &= g[a] == 0.0;
+      if (zero)
+        continue;
+    }
     uu = frozen ? rb2 : U[I] * U[J];
     if (visc) {
       double vx = 0.0; /* (u_I - u_J).x_IJ */
@@ -363,21 +374,14 @@ int sphstab__sim_list(sphstab_sim *sim, const double *x)
 static void densities(sphstab_sim *sim, sphstab_density estimator, const double *x,
                       const double *drho, double *rho)
 {
-  size_t i, p;
+  size_t i;
   if (estimator == SPHSTAB_DENSITY_NEIGHBOUR) {
     sim->nb->volume(sim, x, rho);
   } else if (estimator == SPHSTAB_DENSITY_SUMMATION) {
-    /* m sum_J W(r_IJ), J = I included, from the pass's W (kernel_loop). */
-    double *s = sim->tmp;
-    for (i = 0; i < sim->count; i++)
-      s[i] = sim->w0;
-    for (p = 0; p < sim->npair; p++) {
-      s[sim->pair[p].i] += sim->pw[p];
-      s[sim->pair[p].j] += sim->pw[p];
-    }
+    /* m sum_J W(r_IJ), J = I included, from kernel_loop's sums. */
     for (i = 0; i < sim->count; i++)
       if (!sim->held[i])
-        rho[i] = sim->p.mass * s[i];
+        rho[i] = sim->p.mass * sim->tmp[i];
   } else {
     /* Continuity: the state is the deviation drho, kept apart from the
      * uniform value so that increments far below rho_bar's last bit add up
@@ -395,15 +399,17 @@ static void densities(sphstab_sim *sim, sphstab_density estimator, const double 
 static int material(sphstab_sim *sim)
 {
   const sphstab_params *P = &sim->p;
+  const sphstab__eos_type *eos = sphstab__eos_get(P->eos);
   int sq = forms[P->form].a == 2, frozen = forms[P->form].frozen;
   size_t i;
   for (i = 0; i < sim->count; i++) {
-    double rho = sim->rho[i], c, sig;
+    double rho = sim->rho[i], c, sig, dsig;
     if (!sim->held[i] && !sphstab__finite(rho))
       return SPHSTAB_EBLOWUP;
-    sig = sphstab__sim_stress(P, rho, &c);
+    eos->state(rho, 1.0 / rho, P->rho0, P->bulk_modulus, P->gamma, P->background_pressure, &sig, &c,
+               &dsig);
     sim->sig[i] = sig;
-    sim->cs[i] = c;
+    sim->cs[i] = c > 0.0 ? c : 0.0;
     if (sim->as_on)
       sim->ras[i] = P->as_frozen ? sim->r0 : sphstab__sim_as(P, sig, rho);
     sim->fa[i] = sq ? sig / (rho * rho) : sig;
