@@ -207,29 +207,17 @@ static int pec_sync(sphstab__step *s, const sphstab__system *sys, double dt, con
 }
 
 /* Indexed by sphstab_integrator. */
+/* clang-format off */
 static const sphstab__step_type table[SPHSTAB_INTEGRATOR_COUNT] = {
-    [SPHSTAB_INTEGRATOR_LEAPFROG] = {.name = "leapfrog",
-                                     .keeps = SPHSTAB__KEEPS_NOTHING,
-                                     .nvel = 1,
-                                     .nstate = 1,
-                                     .start = no_start,
-                                     .apply = leapfrog_apply,
+    [SPHSTAB_INTEGRATOR_LEAPFROG] = {.name = "leapfrog", .keeps = SPHSTAB__KEEPS_NOTHING, .nvel = 1,
+                                     .nstate = 1, .start = no_start, .apply = leapfrog_apply,
                                      .sync = leapfrog_sync},
-    [SPHSTAB_INTEGRATOR_KDK] = {.name = "kdk",
-                                .keeps = SPHSTAB__KEEPS_RATE,
-                                .nvel = 3,
-                                .nstate = 1,
-                                .start = kdk_start,
-                                .apply = kdk_apply,
-                                .sync = kdk_sync},
-    [SPHSTAB_INTEGRATOR_PEC] = {.name = "pec",
-                                .keeps = SPHSTAB__KEEPS_STATE,
-                                .nvel = 1,
-                                .nstate = 5,
-                                .start = pec_start,
-                                .apply = pec_apply,
-                                .sync = pec_sync},
+    [SPHSTAB_INTEGRATOR_KDK] = {.name = "kdk", .keeps = SPHSTAB__KEEPS_RATE, .nvel = 3, .nstate = 1,
+                                .start = kdk_start, .apply = kdk_apply, .sync = kdk_sync},
+    [SPHSTAB_INTEGRATOR_PEC] = {.name = "pec", .keeps = SPHSTAB__KEEPS_STATE, .nvel = 1, .nstate = 5,
+                                .start = pec_start, .apply = pec_apply, .sync = pec_sync},
 };
+/* clang-format on */
 
 const sphstab__step_type *sphstab__step_get(sphstab_integrator i)
 {

@@ -125,29 +125,53 @@ int sphstab_sim_get_field(const sphstab_sim *sim, sphstab_field f, double *out)
   return SPHSTAB_OK;
 }
 
+/* A wave to add: amplitude dir cos(k.X + phase) at the reduced wave w, with
+ * cp, sp = cos, sin of the phase. */
+typedef struct {
+  const unsigned long long *w;
+  const double *dir;
+  double amplitude, cp, sp;
+} wave;
+
+/* The new values of row r for the free particles, all checked before any is
+ * written (EDOM, nothing changed): in - zero (in given), or the present
+ * values plus the wave wv. */
+static int put(sphstab_sim *sim, const sphstab__row *r, const double *in, const wave *wv)
+{
+  double *x = sphstab__sim_values(sim, r);
+  size_t q, a, nc = r->comps;
+  int pass;
+  for (pass = 0; pass < 2; pass++)
+    for (q = 0; q < sim->count; q++) {
+      double c, s, pat = 0.0;
+      int neutral;
+      if (sim->held[q])
+        continue;
+      if (wv) {
+        sphstab__sim_trig(sim, wv->w, q, &c, &s, &neutral);
+        pat = wv->amplitude * (c * wv->cp - s * wv->sp); /* cos(k.X + phase) */
+      }
+      for (a = 0; a < nc; a++) {
+        double u = in ? in[q * nc + a] - r->zero : x[q * nc + a] + pat * wv->dir[a];
+        if (pass == 0 && !storable(r, u))
+          return SPHSTAB_EDOM;
+        if (pass == 1)
+          x[q * nc + a] = u;
+      }
+    }
+  touched(sim, r);
+  return SPHSTAB_OK;
+}
+
 int sphstab_sim_set_field(sphstab_sim *sim, sphstab_field f, const double *in)
 {
   const sphstab__row *r;
-  double *x;
-  size_t i, a, nc;
-  int st, pass;
+  int st;
   if (sim == NULL || in == NULL)
     return SPHSTAB_EINVAL;
   if ((st = row_of(sim, f, &r)) != SPHSTAB_OK)
     return st;
-  x = sphstab__sim_values(sim, r);
-  nc = r->comps;
-  for (pass = 0; pass < 2; pass++) /* every value checked before any is written */
-    for (i = 0; i < sim->count; i++)
-      for (a = 0; a < nc && !sim->held[i]; a++) {
-        double u = in[i * nc + a] - r->zero;
-        if (pass == 0 && !storable(r, u))
-          return SPHSTAB_EDOM;
-        if (pass == 1)
-          x[i * nc + a] = u;
-      }
-  touched(sim, r);
-  return SPHSTAB_OK;
+  return put(sim, r, in, NULL);
 }
 
 /* 1 if the dim components of e are finite and not all zero; |e|^2 in *e2. */
@@ -169,40 +193,20 @@ static int add_reduced(sphstab_sim *sim, const unsigned long long w[3], const do
                        double amplitude, double phase, sphstab_field f)
 {
   const sphstab__row *r;
-  double *x, e2, cp, sp, one = 1.0;
-  const double *dir;
-  size_t q, a, nc;
-  int st, pass;
+  double e2, one = 1.0;
+  wave wv;
+  int st;
   if ((st = row_of(sim, f, &r)) != SPHSTAB_OK)
     return st;
-  nc = r->comps;
-  dir = scalar(f) ? &one : e;
-  if (!sphstab__finite(amplitude) || !sphstab__finite(phase) || !direction_ok(dir, nc, &e2))
+  wv.w = w;
+  wv.dir = scalar(f) ? &one : e;
+  wv.amplitude = amplitude;
+  if (!sphstab__finite(amplitude) || !sphstab__finite(phase) ||
+      !direction_ok(wv.dir, r->comps, &e2))
     return SPHSTAB_EDOM;
-  x = sphstab__sim_values(sim, r);
-  cp = cos(phase);
-  sp = sin(phase);
-  /* Every new value is checked before any is written: a refused wave
-   * changes nothing. */
-  for (pass = 0; pass < 2; pass++) {
-    for (q = 0; q < sim->count; q++) {
-      double c, s, pat;
-      int neutral;
-      if (sim->held[q])
-        continue;
-      sphstab__sim_trig(sim, w, q, &c, &s, &neutral);
-      pat = amplitude * (c * cp - s * sp); /* cos(k.X + phase) */
-      for (a = 0; a < nc; a++) {
-        double u = x[q * nc + a] + pat * dir[a];
-        if (pass == 0 && !storable(r, u))
-          return SPHSTAB_EDOM;
-        if (pass == 1)
-          x[q * nc + a] = u;
-      }
-    }
-  }
-  touched(sim, r);
-  return SPHSTAB_OK;
+  wv.cp = cos(phase);
+  wv.sp = sin(phase);
+  return put(sim, r, NULL, &wv);
 }
 
 int sphstab_sim_add_wave(sphstab_sim *sim, const long *nwave, const double *e, double amplitude,
