@@ -350,7 +350,7 @@ static const struct {
   int (*moved)(const sphstab_sim *sim, const double *x);
   void (*rates)(const sphstab_sim *sim, const double *v, double *xdot, double *rdot);
   force_fn forces[4][2];
-} passes[4] = {[1] = PASS(1), [2] = PASS(2), [3] = PASS(3)};
+} passes[4] = {{0}, PASS(1), PASS(2), PASS(3)}; /* indexed by dim */
 
 int sphstab__sim_list(sphstab_sim *sim, const double *x)
 {
