@@ -125,7 +125,8 @@ static void test_matrices(void)
             double y[2] = {0, 0};
             if (j < 2)
               y[j] = 1.0;
-            memset(st->kept, 0, nk * sizeof *st->kept);
+            if (nk > 0) /* (the leapfrog keeps nothing: kept is NULL) */
+              memset(st->kept, 0, nk * sizeof *st->kept);
             if (j >= 2)
               st->kept[j - 2] = 1.0;
             sphstab__step_touch(st);
@@ -186,9 +187,11 @@ static void test_rules(void)
       check_true(memcmp(y, z, sizeof y) == 0, "%s = leapfrog bit for bit without damping", t->name);
     o.bound = 0.5 * fabs(y[2]); /* the next step would leave the bound */
     memcpy(z, y, sizeof z);
-    memcpy(keep, st->kept, nk * sizeof *keep);
+    if (nk > 0)
+      memcpy(keep, st->kept, nk * sizeof *keep);
     check_int(t->apply(st, &sys, 0.1, y), SPHSTAB_EBLOWUP, "%s refused", t->name);
-    check_true(memcmp(y, z, sizeof y) == 0 && memcmp(keep, st->kept, nk * sizeof *keep) == 0,
+    check_true(memcmp(y, z, sizeof y) == 0 &&
+                   (nk == 0 || memcmp(keep, st->kept, nk * sizeof *keep) == 0),
                "%s: a refused step changes nothing", t->name);
     sphstab__step_free(st);
     sphstab__step_free(lf);
