@@ -7,7 +7,7 @@
 # make update-bench copies them over the committed docs/.
 GNUPLOT ?= gnuplot
 BENCH_BIN := $(B)/bench/bench_map $(B)/bench/bench_error_time $(B)/bench/bench_sim $(B)/bench/bench_speed
-BENCH_BIN += $(B)/bench/bench_nd
+BENCH_BIN += $(B)/bench/bench_nd $(B)/bench/bench_mapcost
 BENCH_OUT := $(B)/bench/report
 
 .PHONY: bench update-bench

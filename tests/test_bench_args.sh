@@ -30,7 +30,7 @@ expect() {
   fi
   rm -rf "$tmp/cwd"
 }
-for p in bench_map bench_error_time bench_sim bench_nd; do
+for p in bench_map bench_error_time bench_sim bench_nd bench_mapcost; do
   [ -x "$B/bench/$p" ] || { fail "$B/bench/$p is not built"; continue; }
   expect $p 0 "^Usage: .*$p" --help
   expect $p 2 "unknown option '--bogus'" --bogus

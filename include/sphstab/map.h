@@ -19,8 +19,10 @@ extern "C" {
  * named in a mask, so that a map pays only for what it shows.  It only
  * reads the scene: threads may evaluate one const scene at once.  It
  * allocates nothing, except the 2D/3D searches of an every-mode cell (the
- * zone search's four doubles per grid point, freed before it returns).  It is dimension-general: a mode is a wave vector theta[dim], and
- * the fastest mode comes from sphstab_max_growth_k.
+ * zone search's four doubles per grid point, freed before it returns, and
+ * on a scene's first search its zone grid, kept by the scene).  It is
+ * dimension-general: a mode is a wave vector theta[dim], and the fastest
+ * mode comes from sphstab_max_growth_k.
  */
 
 /* The verdict of a cell at its own time step, by increasing danger.  Unlike
@@ -84,12 +86,15 @@ typedef struct {
  * searches (theta == NULL in 2D/3D: the zone search's work arrays, freed
  * before it returns; ENOMEM if they cannot be had).
  *
+ * In 2D/3D the single-mode verdict is the sign of the largest eigenvalue
+ * of S(theta) by the same round-off rule applied to the eigenvalues, and
+ * the criterion's sign comes from the criterion's own bound (docs/api.md,
+ * "Map cells").
+ *
  * SPHSTAB_OK, or EINVAL (NULL sc or cell, unknown bits in what), EDOM (a
- * theta that is not finite, or a result that is not), ENOTSUP (a part this
- * version cannot compute for the scene's dimension: the single-mode
- * verdict and the criterion's sign are 1D only until the library has a
- * round-off rule in 2D/3D), or the status of the analysis call that failed.
- * The cell is written only on success. */
+ * theta that is not finite, or a result that is not), ENOMEM (the work
+ * arrays of a 2D/3D search), or the status of the analysis call that
+ * failed.  The cell is written only on success. */
 int sphstab_cell_eval(const sphstab_scene *sc, const double *theta, unsigned what,
                       sphstab_cell *cell);
 
@@ -133,21 +138,246 @@ int sphstab_long_wave_speed(const sphstab_scene *sc, double *speed);
  * finite positive support. */
 double sphstab_h_over_dx_limit(const sphstab_kernel *k);
 
-/* An estimate of the work of a map over scenes of parameters p, in shell
- * terms (one pass of the analysis' loop over the shells: about 5 ns on the
- * machine of docs/api.md): *plan for planning a scene of p's geometry
- * (sphstab_scene_alloc or a geometry change), *cell for one
- * sphstab_cell_eval(sc, theta, what) on it (theta NULL or not, as the call
- * will have it).  A model of the library's algorithms fitted to the cubic
- * kernel (docs/api.md, "Map cells"), meant for deciding before a long
- * computation, not for timing: most scenes take 0.3 to 5 times the
- * estimate, but where every mode is neutral to round-off at hundreds of
- * shells (wendland-c6 beyond 256 shells) the searches refine round-off
- * noise and take up to 60 times longer.  EINVAL, EDOM or ENOTSUP as
- * sphstab_params_check (p.dt is not used); either output may be NULL.
- * O(1). */
+/* An estimate of the work of a map over scenes of parameters p, in units of
+ * 5 ns (one pass of the 1D shell loop on the machine of 0.1.0, kept as the
+ * unit): *plan for planning a scene of p's geometry (sphstab_scene_alloc
+ * or a geometry change, with the 2D/3D zone grid of its first search over
+ * every mode), *cell for one sphstab_cell_eval(sc, theta, what) on it
+ * (theta NULL or not, as the call will have it).  It is the map plan's
+ * cost model (sphstab_map_plan_cost) for one scene: by dimension and
+ * lattice, from the support radius kappa h/dx, its constants measured on
+ * the machine of docs/benchmarks.md ("The map's cost model"), meant for
+ * deciding before a long computation, not for timing; where every mode is
+ * neutral to round-off at hundreds of shells (wendland-c6 beyond 256
+ * shells) the searches refine round-off noise and take tens of times
+ * longer.  EINVAL, EDOM or ENOTSUP as sphstab_params_check (p.dt is not
+ * used); either output may be NULL.  O(1). */
 int sphstab_cell_cost(const sphstab_params *p, const double *theta, unsigned what, double *plan,
                       double *cell);
+
+/* ------------------------------------------------------------------------ */
+/* Maps: a grid of cells, planned once and evaluated over threads.          */
+
+/*
+ * A map plan (FFTW's plan once, execute many) is a template scene, one or
+ * two axes and the cell questions; sphstab_map_eval fills one record per
+ * cell with sphstab_cell_eval, the scene of each cell built as the
+ * program sphstab-map builds it:
+ *
+ *   - the template's fields, with the axes' fields changed: h = x dx (the
+ *     h/dx axis, in the h convention of the spec), the kernel (the kernel
+ *     axis), as_epsilon, background_pressure, dt;
+ *   - the state from a strain (the strain axis or spec.strain):
+ *     rho0 = rho (1 - strain) with rho the estimator's uniform density
+ *     (sphstab_scene_density) and K = the template's bulk_modulus;
+ *   - dt = cfl h / c of the cell's own state (the CFL axis or spec.cfl >
+ *     0; c = sphstab_scene_sound_speed), the DT axis' value, or the
+ *     template's dt (spec.cfl = 0);
+ *   - every mode (the verdict over the Brillouin zone), or one mode a cell:
+ *     the mode axes (theta, a plane of the zone, |k| along a direction) or
+ *     spec.theta for every cell (spec.one_mode).
+ *
+ * A plan is immutable once made: any number of threads may use one plan at
+ * once.  The library keeps no state between calls; the plan owns only its
+ * grid (its points, rounded once: SPHSTAB_MAP_MAX_AXIS doubles per axis at
+ * most).  Cells are stored row-major, cell (ix, iy) at iy * nx + ix, ix
+ * across (the x axis), iy down.  The grid of lo..hi in n points: point
+ * i = lo (1 - i/(n-1)) + hi (i/(n-1)), the end points exact, and a point
+ * within 4 ulps of a 15-digit decimal is that decimal (--hdx 0.8:3 has
+ * 1.3, not 1.2999999999999998); n = 1 gives lo.
+ */
+
+/* The most points of one axis and cells of one map (a map's records take
+ * sizeof(sphstab_map_cell) bytes each). */
+#define SPHSTAB_MAP_MAX_AXIS 65536
+#define SPHSTAB_MAP_MAX_CELLS 4194304
+
+/* What an axis varies; the unit of its values. */
+typedef enum {
+  SPHSTAB_MAP_AXIS_NONE = 0,            /* no axis: one point (n 0 or 1), the values unused */
+  SPHSTAB_MAP_AXIS_H_OVER_DX,           /* h/dx (> 0) in spec.h_convention; a scene planned per value */
+  SPHSTAB_MAP_AXIS_KERNEL,              /* the kernel table: value i is sphstab_kernel_get(i); n at
+                                           most sphstab_kernel_count(), 0 for all; lo, hi unused */
+  SPHSTAB_MAP_AXIS_STRAIN,              /* strain 1 - rho0/rho (< 1), negative in tension */
+  SPHSTAB_MAP_AXIS_AS_EPSILON,          /* as_epsilon (>= 0) */
+  SPHSTAB_MAP_AXIS_BACKGROUND_PRESSURE, /* background_pressure (the Tait EOS), as the template gives it */
+  SPHSTAB_MAP_AXIS_CFL,                 /* dt = x h / c of each cell's state (x > 0) */
+  SPHSTAB_MAP_AXIS_DT,                  /* dt = x (> 0), in the template's time unit */
+  SPHSTAB_MAP_AXIS_THETA,               /* one mode a cell: theta = (u x, 0, 0), u = angle_unit */
+  SPHSTAB_MAP_AXIS_ZONE_U,              /* one mode a cell: theta = u (a plane_u + b plane_v), a on */
+  SPHSTAB_MAP_AXIS_ZONE_V,              /* this axis and b on that one (0 without it); dim 2 or 3 */
+  SPHSTAB_MAP_AXIS_K,                   /* one mode a cell: theta = u x direction (|k| dx / u) */
+  SPHSTAB_MAP_AXIS_COUNT
+} sphstab_map_axis;
+
+/* The convention of the h/dx axis' values (sphstab_h_from_support_radius,
+ * sphstab_h_from_dehnen_aly convert each to the library's h, per kernel). */
+typedef enum {
+  SPHSTAB_MAP_H_SPHSTAB = 0,    /* the library's h: W(u, h) = C_d h^-d f(u/h), support kappa h */
+  SPHSTAB_MAP_H_SUPPORT_RADIUS, /* the support radius H = kappa h (GADGET's h, SWIFT's H) */
+  SPHSTAB_MAP_H_DEHNEN_ALY,     /* Dehnen & Aly (2012): twice the kernel's standard deviation */
+  SPHSTAB_MAP_H_COUNT
+} sphstab_map_h_convention;
+
+/* A map: plain data (pointers only to arrays the caller keeps). */
+typedef struct {
+  sphstab_map_axis x_axis, y_axis; /* across (columns) and down (rows); not the same twice */
+  double x_lo, x_hi, y_lo, y_hi;   /* the ranges, lo <= hi, lo < hi when n > 1 */
+  size_t nx, ny;                   /* points, 1 to SPHSTAB_MAP_MAX_AXIS (1 without an axis) */
+  const double *x_values;          /* NULL: the grid of x_lo..x_hi; else nx values of the axis
+                                      (kernel indices as whole numbers), used as they are */
+  const double *y_values;          /* the same for y */
+  double strain;                   /* the strain of every cell without a strain axis (< 1) */
+  double cfl;                      /* > 0: dt = cfl h / c per cell; 0: the template's dt (both
+                                      unused with a CFL or DT axis) */
+  int one_mode;                    /* without a mode axis: 0 every mode, 1 the mode theta */
+  double theta[3];                 /* that mode, in angle_unit (dim components, the rest 0) */
+  double angle_unit;               /* the radians of one unit of the mode axes and theta: pi
+                                      (the default: values are theta / pi) or 1 (radians) */
+  double plane_u[3], plane_v[3];   /* the plane of the zone axes, normalised by the plan; they
+                                      must be orthogonal, with components beyond dim 0 */
+  double direction[3];             /* the K axis' direction, normalised by the plan */
+  sphstab_map_h_convention h_convention; /* of the h/dx axis' values */
+  unsigned what;                   /* SPHSTAB_CELL_* of every cell (sphstab_cell_eval) */
+} sphstab_map_spec;
+
+/* The map of sphstab-map without options: h/dx 0.8:3 in 45 columns across,
+ * strain -0.1:0.1 in 21 rows down, strain -0.01 for maps without a strain
+ * axis, cfl 0.1, every mode, angle_unit pi, the zone plane of the x and y
+ * axes, the direction x, the library's h, what SPHSTAB_CELL_ALL. */
+void sphstab_map_spec_init(sphstab_map_spec *spec);
+
+/* Where a map is wrong: the spec's field or the parameter of one cell. */
+typedef struct {
+  int status;         /* SPHSTAB_OK when nothing failed */
+  const char *field;  /* the field at fault: of sphstab_map_spec ("nx", "y_lo", "plane_v", ...)
+                         when in_cell is 0, of sphstab_params ("h", "rho0", "dt", ...) for a
+                         cell; NULL when no one field is (a search that failed) */
+  const char *reason; /* why, a static sentence; NULL when only the status says it */
+  int in_cell;        /* 1: cell (ix, iy) failed (its parameters or its analysis) */
+  size_t ix, iy;
+} sphstab_map_error;
+
+typedef struct sphstab_map_plan sphstab_map_plan; /* opaque */
+
+/* Plan a map of the template scene over spec: the spec's fields checked
+ * (EINVAL: an unknown axis, the same axis twice, two mode axes that do
+ * not go together (theta, K and the zone axes are three kinds), a mode
+ * axis with one_mode, n out of range, more than SPHSTAB_MAP_MAX_CELLS
+ * cells, the zone axes in 1D, a vector with a component beyond dim, a
+ * kernel index that is not one, an unknown h convention or bits of what;
+ * EDOM: a range or value that is not finite or outside its axis' domain,
+ * lo > hi, lo = hi with n > 1, a mode beyond 1e6 pi, a zero vector, a
+ * plane whose axes are not orthogonal to 1e-12, a conversion of h that
+ * fails), and the grid planned.  The template is copied (its kernel must
+ * outlive the plan); its h, kernel, dt, rho0 and the axes' fields are
+ * replaced per cell as above, the rest is every cell's.  The cells'
+ * parameters are not checked here (sphstab_map_plan_check does).  NULL on
+ * failure (ENOMEM included), with the reason in *error (error may be
+ * NULL; in_cell 0).  O(nx + ny), plus one conversion of h per h/dx point
+ * and kernel with another h convention (a quadrature each for Dehnen &
+ * Aly). */
+sphstab_map_plan *sphstab_map_plan_alloc(const sphstab_params *scene, const sphstab_map_spec *spec,
+                                         sphstab_map_error *error);
+void sphstab_map_plan_free(sphstab_map_plan *mp);
+
+/* The plan's spec, resolved: nx and ny as planned (the kernel count for a
+ * kernel axis of n 0), the vectors normalised, and x_values and y_values
+ * pointing to the plan's own grid (valid while the plan lives); and the
+ * template.  EINVAL for NULL. */
+int sphstab_map_plan_spec(const sphstab_map_plan *mp, sphstab_map_spec *spec);
+int sphstab_map_plan_scene(const sphstab_map_plan *mp, sphstab_params *scene);
+
+/* The number of independent tasks of the plan: each is one column (all its
+ * rows on one scene, planned once), or one cell when both axes change the
+ * geometry (h/dx and kernel).  Threads beyond it stay idle.  0 for NULL. */
+size_t sphstab_map_plan_tasks(const sphstab_map_plan *mp);
+
+/* Where cell (ix, iy) is, from the plan's grid. */
+typedef struct {
+  double x, y;                      /* its grid values, in the axes' units (0 without an axis) */
+  double h_over_dx;                 /* the library's h / dx (converted from x on an h/dx axis) */
+  double strain;
+  double as_epsilon, background_pressure;
+  double cfl;                       /* c dt / h when dt follows the state, else 0 */
+  double dt;                        /* the time step when it is given (template or DT axis),
+                                       else 0 (cfl h / c, known once the state is planned) */
+  double theta[3];                  /* the mode in radians (one mode a cell), else 0 */
+  const sphstab_kernel *kernel;     /* the cell's kernel (the template's NULL: the cubic) */
+} sphstab_map_point;
+
+/* The point of cell (ix, iy); EINVAL for NULL or a cell outside the map.
+ * O(1). */
+int sphstab_map_plan_point(const sphstab_map_plan *mp, size_t ix, size_t iy, sphstab_map_point *pt);
+
+/* Check every cell's parameters without planning a scene
+ * (sphstab_params_check_field with the cell's fields; the state as
+ * rho0 = (1 - strain) times the template's rho0, since rho is known only
+ * once planned, and dt 1 when it follows the state): SPHSTAB_OK, or the
+ * status of the first cell refused, in the order of the tasks (column by
+ * column; cell by cell in a map of h/dx and kernel), with in_cell 1, the
+ * cell and the field and reason of the check in *error (NULL allowed).
+ * Each distinct parameter set is checked once: O(nx), or O(nx ny) when
+ * both axes set parameters. */
+int sphstab_map_plan_check(const sphstab_map_plan *mp, sphstab_map_error *error);
+
+/* An estimate of the wall time of sphstab_map_eval(mp, threads, ...) in
+ * seconds, on the machine its constants were measured on, unloaded
+ * (docs/benchmarks.md, "The map's cost model", gives the machine, the
+ * measured-to-estimated ratios and the command that measures them again):
+ * per task the planning of its scene and of the 2D/3D zone grid, per cell
+ * the cell's questions, by dimension and lattice, from the support radius
+ * kappa h / dx (the shells in 1D, the neighbours and the zone grid in 2D/
+ * 3D); the tasks dealt to the threads as sphstab_map_eval deals them, the
+ * busiest thread's sum.  Meant for deciding before a long computation:
+ * within a factor of 3 of the measured time on the model's benchmark
+ * scenes (the cubic, summation density in 2D/3D); scenes whose every mode
+ * is neutral to round-off at hundreds of shells (wendland-c6) take longer.
+ * threads as sphstab_map_eval.  EINVAL for NULL, EDOM for threads < 0.
+ * O(tasks). */
+int sphstab_map_plan_cost(const sphstab_map_plan *mp, int threads, double *seconds);
+
+/* One cell of a map: sphstab_cell's answers in the scene's units, its
+ * state, and the two answers in the map's units. */
+typedef struct {
+  unsigned computed;             /* the parts set, as sphstab_cell.computed */
+  sphstab_cell_verdict verdict;  /* at the cell's dt */
+  sphstab_verdict scene_verdict; /* for every dt (of the mode, for one mode) */
+  int criterion_sign;            /* -1, 0 (zero to round-off) or +1 */
+  double criterion;              /* sphstab_criterion */
+  double dt_max;                 /* largest stable dt; 0 when none, +inf when unlimited */
+  double theta[3];               /* the fastest mode, or the cell's one mode (radians) */
+  double rate;                   /* ln|lambda_max| / dt, per unit time */
+  double growth;                 /* rate dx / c: in units of c / dx */
+  double dt_max_cfl;             /* c dt_max / h (inf when unlimited) */
+  double sound_speed;            /* c of the cell's state */
+  size_t shells;                 /* sphstab_scene_shells: 0, no neighbour within the support */
+} sphstab_map_cell;
+
+/* Evaluate every cell of the plan into cells[0 .. nx ny - 1] (count, the
+ * room, at least nx ny), on threads threads: 1 serial, 0 every online
+ * core, n > 1 up to n (at most 64; never more than the tasks).  The tasks
+ * are dealt round-robin (task t to thread t mod n); each thread plans its
+ * own scenes and writes only its own cells, so the records are the same
+ * bits for any number of threads.  Every cell is written or the call
+ * fails: on failure the cells' contents are unspecified and *error names
+ * the first failing cell in task order (the same whatever the number of
+ * threads), with the field the failing step set ("h" or "kernel" for a
+ * scene that cannot be planned (the check's field when it has one),
+ * "as_epsilon" or "background_pressure" for the row's scheme, "rho0" for
+ * the state, "dt" for the time step; NULL for the analysis itself).
+ *
+ * progress, when not NULL, is called after each task with the cells done
+ * so far and the total: never by two threads at once, but from any of the
+ * map's threads (the caller's among them); it must not use the plan's
+ * cells.  A NULL progress needs no ctx.
+ *
+ * Cost: sphstab_map_plan_cost.  Memory: per thread one scene at a time.
+ * SPHSTAB_OK, EINVAL (NULL mp or cells, count < nx ny), EDOM (threads <
+ * 0), ENOMEM, or the status of the failing cell. */
+int sphstab_map_eval(const sphstab_map_plan *mp, int threads, sphstab_map_cell *cells, size_t count,
+                     sphstab_map_error *error,
+                     void (*progress)(void *ctx, size_t done, size_t total), void *ctx);
 
 #ifdef __cplusplus
 }

@@ -8,6 +8,7 @@
 #include "kernel/kernel.h"
 #include "scheme/eos.h"
 #include "scheme/integrators.h"
+#include "map/mapplan.h"
 #include "sphstab/map.h"
 
 /*
@@ -167,58 +168,25 @@ double sphstab_h_over_dx_limit(const sphstab_kernel *k)
   return ((double)SPHSTAB__MAX_SHELLS + 1.0) / kappa;
 }
 
-/*
- * The cost model, in shell terms (one pass of the shell loop of
- * sphstab__sums_eval with its three sums: about 5 ns on the machine of
- * docs/api.md).  Planning evaluates the sums on the 32 (n + 1)-point search
- * grid; each search scans the grid (a few terms a point) and refines every
- * strict local minimum with Brent (tens of O(n) evaluations each), and the
- * number of such minima grows with n, hence the n^2 terms.  The constants
- * were fitted to the cubic kernel at 2 to 4096 shells (sphstab_cell_eval
- * with every mask; docs/api.md "Map cells" gives the measurement and the
- * spread over the other kernels and estimators).
- */
-#define COST_PLAN0 1000.0   /* fixed part of a plan: kernel samples, allocation */
-#define COST_SEARCH0 300.0  /* fixed part of the verdict and dt_max searches */
-#define COST_SEARCH2 4.0    /* their n^2 coefficient */
-#define COST_GROWTH0 2000.0 /* sphstab_max_growth: three searches */
-#define COST_GROWTH1 300.0
-#define COST_GROWTH2 8.0
-#define COST_MODE0 20.0 /* one mode: call overhead, O(1) from the plan at 0 and pi */
-#define COST_MODE1 2.0  /* and per shell elsewhere */
-
+/* The cost model is the map plan's (mapcost.c), here in units of
+ * SPHSTAB__MAP_SECONDS_PER_TERM. */
 int sphstab_cell_cost(const sphstab_params *p, const double *theta, unsigned what, double *plan,
                       double *cell)
 {
   sphstab_params q;
-  const sphstab_kernel *k;
-  double n, grid, cost = 0.0;
+  double pl, ce;
   int st;
   if (p == NULL || (what & ~SPHSTAB_CELL_ALL) != 0)
     return SPHSTAB_EINVAL;
   q = *p;
   q.dt = 1.0; /* not part of the cost */
-  if ((st = sphstab_params_check(&q)) != SPHSTAB_OK)
+  if ((st = sphstab_params_check(&q)) != SPHSTAB_OK ||
+      (st = sphstab__map_cost_params(&q, theta, what, &pl, &ce)) != SPHSTAB_OK)
     return st;
-  k = q.kernel != NULL ? q.kernel : sphstab__kernel_default();
-  n = (double)sphstab__shell_count(k->kappa, q.h / q.dx);
-  grid = 32.0 * (n + 1.0);
-  if (theta == NULL) {
-    if (what & (SPHSTAB_CELL_VERDICT | SPHSTAB_CELL_DT_MAX))
-      cost += COST_SEARCH0 + 2.0 * grid + COST_SEARCH2 * n * n;
-    if (what & SPHSTAB_CELL_GROWTH)
-      cost += COST_GROWTH0 + COST_GROWTH1 * n + COST_GROWTH2 * n * n;
-  } else {
-    double parts = ((what & (SPHSTAB_CELL_VERDICT | SPHSTAB_CELL_DT_MAX)) ? 1.0 : 0.0) +
-                   ((what & SPHSTAB_CELL_GROWTH) ? 1.0 : 0.0);
-    cost += parts * (COST_MODE0 + COST_MODE1 * n);
-  }
-  if (what & SPHSTAB_CELL_CRITERION)
-    cost += COST_MODE0;
   if (plan)
-    *plan = COST_PLAN0 + grid * n;
+    *plan = pl / SPHSTAB__MAP_SECONDS_PER_TERM;
   if (cell)
-    *cell = cost;
+    *cell = ce / SPHSTAB__MAP_SECONDS_PER_TERM;
   return SPHSTAB_OK;
 }
 

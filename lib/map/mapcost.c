@@ -1,0 +1,245 @@
+/* mapcost.c: the map's cost model: seconds per scene plan and per cell, by dimension and lattice, from the support radius; its constants measured by bench/bench_mapcost --fit. */
+#include <float.h>
+
+#include "map/mapplan.h"
+
+/*
+ * The model follows the library's algorithms (docs/api.md, "Map cells";
+ * lib/analysis/search.c and nd_zone.c), in the support radius
+ * R = kappa h / dx (kappa: sphstab_kernel_support):
+ *
+ *   1D, n = the shells j dx <= R:  a scene's plan evaluates its sums on the
+ *     32 (n + 1)-point search grid, c0 + c1 n + c2 n^2; a search over every
+ *     mode scans that grid and refines each strict local extremum with
+ *     Brent (tens of O(n) evaluations, and the extrema grow with n),
+ *     c0 + c1 n + c2 n^2; the criterion and a single mode O(n), c0 + c1 n
+ *     (a mode at theta = 0 or pi is O(1) from the plan: c0);
+ *   2D/3D, N = R^d (the neighbours, up to the lattice's density, which the
+ *     constants absorb) and Z = min(zone_points (R + 1)^d, 65536) (the
+ *     zone grid: 24 (2D) or 12 (3D) points per period of the fastest term
+ *     over the irreducible wedge, at most SPHSTAB__ND_MAX_ZONE points):
+ *     a plan builds the neighbour table and, on the first search, the
+ *     zone grid's sums, c0 + c1 N + c2 Z N; a search passes over the zone
+ *     grid (small dense algebra a point) and refines a fixed number of
+ *     extrema by O(N) evaluations, c0 + c1 Z + c2 N; the criterion and a
+ *     single mode c0 + c1 N (a scene of single modes plans no zone grid:
+ *     its plan is c0 + c1 N).
+ *
+ * zone_points is (2 N0)^d rho / |G|: the Brillouin zone's volume
+ * (2 pi)^d rho (rho the lattice points per dx^d) over the point group's
+ * order |G| (the wedge) over the grid cell (pi / (N0 (R + 1)))^d.  Every
+ * other constant is measured, not chosen: bench/bench_mapcost --fit times
+ * the library's calls on the cubic kernel (summation density and the
+ * symmetric form in 2D/3D) across h/dx and fits each row by weighted least
+ * squares on the relative error, printing this table; make bench prints
+ * the measured-to-estimated ratios of whole maps (docs/benchmarks.md,
+ * "The map's cost model").  Seconds of one core of the machine named
+ * there, unloaded.
+ */
+
+typedef struct {
+  double zone_points;  /* zone grid points per (R + 1)^d */
+  double plan[3];      /* a scene's plan, zone grid included */
+  double search[3];    /* one search over every mode */
+  double criterion[2]; /* the criterion and its sign */
+  double mode[2];      /* one single-mode part (verdict or growth) */
+} lattice_cost;
+
+/* Measured by bench/bench_mapcost --fit (see docs/benchmarks.md for the
+ * machine and the revision). */
+/* clang-format off */
+static const lattice_cost costs[SPHSTAB_LATTICE_COUNT] = {
+    [SPHSTAB_LATTICE_CHAIN] = {.zone_points = 32,
+        .plan = {4.163e-05, 2.067e-06, 1.397e-07},
+        .search = {5.949e-06, 5.827e-06, 4.935e-08},
+        .criterion = {2.085e-08, 0.000e+00},
+        .mode = {4.137e-08, 5.088e-09}},
+    [SPHSTAB_LATTICE_SQUARE] = {.zone_points = 288,
+        .plan = {1.079e-04, 3.440e-05, 4.048e-08},
+        .search = {5.230e-05, 2.466e-07, 1.937e-04},
+        .criterion = {2.595e-07, 1.754e-07},
+        .mode = {1.536e-07, 2.994e-08}},
+    [SPHSTAB_LATTICE_HEXAGONAL] = {.zone_points = 221.70250336881628,
+        .plan = {1.719e-04, 0.000e+00, 4.222e-08},
+        .search = {4.729e-05, 0.000e+00, 2.675e-04},
+        .criterion = {5.271e-07, 1.984e-07},
+        .mode = {1.534e-07, 3.429e-08}},
+    [SPHSTAB_LATTICE_CUBIC] = {.zone_points = 288,
+        .plan = {6.135e-04, 2.040e-04, 4.931e-08},
+        .search = {2.151e-03, 5.029e-07, 2.698e-04},
+        .criterion = {5.449e-07, 5.870e-07},
+        .mode = {4.527e-07, 3.809e-08}},
+    [SPHSTAB_LATTICE_BCC] = {.zone_points = 374.12316927330318,
+        .plan = {2.329e-03, 6.154e-04, 6.991e-08},
+        .search = {2.641e-03, 5.625e-07, 3.705e-04},
+        .criterion = {1.453e-06, 7.719e-07},
+        .mode = {4.576e-07, 4.884e-08}},
+    [SPHSTAB_LATTICE_FCC] = {.zone_points = 407.29350596782263,
+        .plan = {3.766e-03, 1.494e-04, 8.246e-08},
+        .search = {3.969e-03, 4.685e-07, 4.495e-04},
+        .criterion = {1.732e-06, 8.509e-07},
+        .mode = {4.578e-07, 5.429e-08}}};
+/* clang-format on */
+
+/* Setting a cell's state (sphstab_scene_set_material, set_params for its
+ * dt), and a record's own bookkeeping in sphstab_map_eval (its point, its
+ * parameters, the record), both measured by bench_mapcost --fit. */
+#define CELL_SECONDS 2.478e-07
+#define STATE_SECONDS 1.033e-07
+
+/* The model's parts for one scene geometry. */
+typedef struct {
+  double plan, search, criterion, mode, mode_fast;
+} scene_cost;
+
+/* The lattice of p, the default of its dimension resolved. */
+static sphstab_lattice lattice_of(const sphstab_params *p)
+{
+  if (p->lattice != SPHSTAB_LATTICE_DEFAULT)
+    return p->lattice;
+  return p->dim == 2   ? SPHSTAB_LATTICE_SQUARE
+         : p->dim == 3 ? SPHSTAB_LATTICE_CUBIC
+                       : SPHSTAB_LATTICE_CHAIN;
+}
+
+/* The parts of a scene of p (checked: a known lattice, a kernel with a
+ * support, h/dx within the limit); a scene asked one mode a cell never
+ * plans its zone grid (2D/3D: the first search over every mode does). */
+static void scene_costs(const sphstab_params *p, int one_mode, scene_cost *c)
+{
+  const lattice_cost *L = &costs[lattice_of(p)];
+  const sphstab_kernel *k = p->kernel != NULL ? p->kernel : sphstab_kernel_find("cubic");
+  double R = sphstab_kernel_support(k) * p->h / p->dx, b1, b2, s1, s2, m1;
+  if (p->dim == 1) {
+    double n = floor(R * (1.0 + 4.0 * DBL_EPSILON));
+    b1 = s1 = m1 = n;
+    b2 = s2 = n * n;
+  } else {
+    double N = pow(R, (double)p->dim);
+    double Z = fmin(L->zone_points * pow(R + 1.0, (double)p->dim), (double)SPHSTAB__ND_MAX_ZONE);
+    b1 = m1 = s2 = N;
+    b2 = Z * N;
+    s1 = Z;
+  }
+  c->plan = L->plan[0] + L->plan[1] * b1 + (p->dim > 1 && one_mode ? 0.0 : L->plan[2] * b2);
+  c->search = L->search[0] + L->search[1] * s1 + L->search[2] * s2;
+  c->criterion = L->criterion[0] + L->criterion[1] * m1;
+  c->mode = L->mode[0] + L->mode[1] * m1;
+  c->mode_fast = p->dim == 1 ? L->mode[0] : c->mode;
+}
+
+/* One cell's seconds: fast the share of its modes at theta 0 or pi (1D). */
+static double cell_seconds(const scene_cost *c, unsigned what, int one_mode, double fast)
+{
+  double t = 0.0, parts = ((what & (SPHSTAB_CELL_VERDICT | SPHSTAB_CELL_DT_MAX)) ? 1.0 : 0.0) +
+                          ((what & SPHSTAB_CELL_GROWTH) ? 1.0 : 0.0);
+  if (one_mode)
+    t += parts * (fast * c->mode_fast + (1.0 - fast) * c->mode);
+  else
+    t += parts * c->search;
+  if (what & SPHSTAB_CELL_CRITERION)
+    t += c->criterion;
+  return t;
+}
+
+int sphstab__map_cost_params(const sphstab_params *p, const double *theta, unsigned what,
+                             double *plan, double *cell)
+{
+  scene_cost c;
+  double fast = 0.0;
+  scene_costs(p, theta != NULL, &c);
+  if (theta != NULL && p->dim == 1) {
+    double t = fabs(remainder(theta[0], 2.0 * SPHSTAB__PI));
+    fast = t == 0.0 || t == SPHSTAB__PI ? 1.0 : 0.0;
+  }
+  *plan = c.plan;
+  *cell = cell_seconds(&c, what, theta != NULL, fast);
+  return SPHSTAB_OK;
+}
+
+/* The share of the plan's one-mode cells whose mode is 1D theta 0 or pi. */
+static double fast_share(const sphstab_map_plan *mp)
+{
+  const sphstab_map_spec *s = &mp->spec;
+  size_t i, n, hits = 0;
+  const double *v;
+  double u = s->angle_unit;
+  if (mp->scene.dim != 1 || !sphstab__map_one_mode(mp))
+    return 0.0;
+  if (s->one_mode) {
+    double t = fabs(remainder(u * s->theta[0], 2.0 * SPHSTAB__PI));
+    return t == 0.0 || t == SPHSTAB__PI ? 1.0 : 0.0;
+  }
+  if (s->x_axis == SPHSTAB_MAP_AXIS_THETA || s->x_axis == SPHSTAB_MAP_AXIS_K) {
+    v = mp->xs;
+    n = s->nx;
+  } else {
+    v = mp->ys;
+    n = s->ny;
+  }
+  for (i = 0; i < n; i++) { /* in 1D the direction is +-1 */
+    double t = fabs(remainder(u * v[i], 2.0 * SPHSTAB__PI));
+    hits += t == 0.0 || t == SPHSTAB__PI;
+  }
+  return (double)hits / (double)n;
+}
+
+/* 1 if cells of one column change the state (strain, scheme or dt axes). */
+static int state_per_cell(const sphstab_map_plan *mp)
+{
+  static const int state_axes[] = {SPHSTAB_MAP_AXIS_STRAIN, SPHSTAB_MAP_AXIS_AS_EPSILON,
+                                   SPHSTAB_MAP_AXIS_BACKGROUND_PRESSURE, SPHSTAB_MAP_AXIS_CFL,
+                                   SPHSTAB_MAP_AXIS_DT};
+  size_t i;
+  for (i = 0; i < sizeof state_axes / sizeof state_axes[0]; i++)
+    if ((int)mp->spec.y_axis == state_axes[i] || (int)mp->spec.x_axis == state_axes[i])
+      return 1;
+  return 0;
+}
+
+int sphstab_map_plan_cost(const sphstab_map_plan *mp, int threads, double *seconds)
+{
+  double busy[SPHSTAB__MAX_THREADS], worst = 0.0, fast, state;
+  size_t t, nt, ix, iy, iy0, iy1;
+  int parts, one, p;
+  if (mp == NULL || seconds == NULL)
+    return SPHSTAB_EINVAL;
+  if (threads < 0)
+    return SPHSTAB_EDOM;
+  nt = sphstab_map_plan_tasks(mp);
+  parts = sphstab__map_threads(threads, nt);
+  one = sphstab__map_one_mode(mp);
+  fast = fast_share(mp);
+  state = state_per_cell(mp) ? STATE_SECONDS : 0.0;
+  for (p = 0; p < parts; p++)
+    busy[p] = 0.0;
+  for (t = 0; t < nt; t++) {
+    const sphstab_kernel *k = NULL;
+    double h = 0.0, cell = 0.0, sum = 0.0;
+    sphstab__map_task(mp, t, &ix, &iy0, &iy1);
+    for (iy = iy0; iy < iy1; iy++) {
+      sphstab_map_point pt;
+      sphstab_params q;
+      scene_cost c;
+      sphstab_map_plan_point(mp, ix, iy, &pt);
+      q = sphstab__map_cell_params(mp, &pt);
+      if (iy == iy0 || q.kernel != k || q.h != h) { /* a new scene, as sphstab_map_eval plans it */
+        scene_costs(&q, one, &c);
+        cell = cell_seconds(&c, mp->spec.what, one, fast) + state + CELL_SECONDS;
+        sum += c.plan;
+        k = q.kernel;
+        h = q.h;
+      } else if (iy == iy0 + 1 && (int)mp->spec.y_axis != SPHSTAB_MAP_AXIS_H_OVER_DX &&
+                 (int)mp->spec.y_axis != SPHSTAB_MAP_AXIS_KERNEL) {
+        sum += cell * (double)(iy1 - iy); /* the rest of the column: the same geometry */
+        break;
+      }
+      sum += cell;
+    }
+    busy[t % (size_t)parts] += sum;
+  }
+  for (p = 0; p < parts; p++)
+    worst = busy[p] > worst ? busy[p] : worst;
+  *seconds = worst;
+  return SPHSTAB_OK;
+}
