@@ -23,8 +23,8 @@ VERSION := $(shell sed -n 's/^\#define SPHSTAB_VERSION "\(.*\)"/\1/p' include/sp
 SOVERSION := 1
 B := build
 
-# The first rule is the default goal: plain `make` builds the libraries and
-# every example.
+# The first rule is the default goal: plain `make` builds the libraries,
+# every example and the program sphstab-map (mk/map.mk).
 all: lib examples
 
 WARN := -std=c99 -pedantic -Wall -Wextra -Wshadow -Wconversion -Wstrict-prototypes \
@@ -117,19 +117,19 @@ $(B)/tests/cxx_header: tests/cxx_header.cc include/sphstab.h $(wildcard include/
 TEST_PROGS := $(TEST_BIN) $(B)/tests/cxx_header
 TEST_SCRIPTS := $(wildcard tests/test_*.sh)
 
-test: $(TEST_PROGS) $(EXAMPLE_BIN)
+test: $(TEST_PROGS) $(EXAMPLE_BIN) $(B)/sphstab-map
 	@B=$(B) SPHSTAB_TEST_QUICK=$(if $(filter 1,$(SANITIZE)),1,0) sh tests/run.sh $(TEST_PROGS) $(TEST_SCRIPTS)
 check: test
 
-map: $(B)/examples/stability_map
-	@$(B)/examples/stability_map
+map: $(B)/sphstab-map
+	@$(B)/sphstab-map
 
 # The .pc is written for the variables of the install that installs it
 # (PREFIX, LIBDIR, INCLUDEDIR; the last two relative to ${prefix} when under
 # it), every time, under the build directory; its Libs.private is the static
 # link line mk/deps.sh found to work.  mk/install.sh does the rest.
 PC_REL = $(patsubst $(PREFIX)/%,$${prefix}/%,$(1))
-install: lib $(B)/examples/stability_map
+install: lib $(B)/sphstab-map
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(call PC_REL,$(LIBDIR))|' \
 	    -e 's|@INCLUDEDIR@|$(call PC_REL,$(INCLUDEDIR))|' -e 's|@VERSION@|$(VERSION)|' \
 	    -e 's|@LIBS_PRIVATE@|$(PKG_LIBS_STATIC)|' mk/sphstab.pc.in > $(B)/sphstab.pc
@@ -156,7 +156,7 @@ distclean:
 # One line per target; tests/test_help.sh checks that every phony target of
 # the Makefile and mk/*.mk is here, once.
 help:
-	@echo 'make all             the static and shared libraries and every example (the default: plain make)'
+	@echo 'make all             the static and shared libraries, every example and sphstab-map (the default: plain make)'
 	@echo 'make lib             libsphstab.a and libsphstab.so only'
 	@echo 'make examples        the example programs, in build/examples/'
 	@echo 'make map             the default stability map (builds what it needs first)'
@@ -189,4 +189,5 @@ help:
 
 # Further targets (figures, bench, valgrind, fuzz, ...) live in mk/*.mk.
 -include $(wildcard mk/*.mk)
--include $(wildcard $(B)/lib/*.d $(B)/tests/*.d $(B)/examples/*.d)
+# (stability_map.d: the program's dependencies from before it moved to sphstab-map/.)
+-include $(filter-out $(B)/examples/stability_map.d,$(wildcard $(B)/lib/*.d $(B)/tests/*.d $(B)/examples/*.d))

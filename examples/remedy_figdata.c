@@ -498,7 +498,7 @@ static int cmd_map(options *o)
           (st = sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_VERDICT | SPHSTAB_CELL_CRITERION, &c)) !=
               SPHSTAB_OK)
         break;
-      /* stability_map's codes: 0 stable, 1 marginal, 2 unstable at theta < pi only,
+      /* sphstab-map's codes: 0 stable, 1 marginal, 2 unstable at theta < pi only,
        * 3 unstable with the 2 dx mode, 4 unstable at this time step. */
       v[(size_t)j * (size_t)o->cols + (size_t)i] =
           c.verdict == SPHSTAB_CELL_STABLE     ? 0

@@ -16,7 +16,7 @@ $(B)/bench/%: bench/%.c $(STATIC)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(STATIC) $(LIBS)
 
-bench: $(BENCH_BIN) $(B)/examples/stability_map
+bench: $(BENCH_BIN) $(B)/sphstab-map
 	@if [ "$(SANITIZE)" = 1 ]; then echo "make bench: not with SANITIZE=1 (sanitized timings)"; exit 1; fi
 	@B=$(B) BENCH_OUT=$(BENCH_OUT) BENCH_CC='$(CC)' BENCH_CFLAGS='$(CFLAGS)' GNUPLOT='$(GNUPLOT)' \
 	    sh bench/report.sh

@@ -1,14 +1,14 @@
 #!/bin/sh
 # figures.sh: generate the figures' data with the project's programs and render docs/figures/*.png with gnuplot.
 # Usage: sh mk/figures.sh BUILD_DIR OUT_DIR   (called by `make figures`)
-# The data come from examples/stability_map, examples/remedy_figdata,
+# The data come from sphstab-map, examples/remedy_figdata,
 # tools/figdata and tools/kick (all on the public API); docs/gp/*.gp turn them into PNGs.  gnuplot (Debian package
 # gnuplot-nox) is installed with apt-get when missing and run as root.
 set -eu
 B=$1
 OUT=$2
 D=$B/figures
-M=$B/examples/stability_map
+M=$B/sphstab-map
 F=$B/tools/figdata
 K=$B/tools/kick
 GP=docs/gp

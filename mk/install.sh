@@ -109,7 +109,7 @@ install)
   run ln -sf "libsphstab.so.$VERSION" "$D$LIBDIR/libsphstab.so.$SOVERSION"
   run ln -sf "libsphstab.so.$SOVERSION" "$D$LIBDIR/libsphstab.so"
   run install -m 644 "$B/sphstab.pc" "$D$PKGCONFIGDIR/sphstab.pc"
-  run install -m 755 "$B/examples/stability_map" "$D$BINDIR/sphstab-map"
+  run install -m 755 "$B/sphstab-map" "$D$BINDIR/sphstab-map"
   if [ -f docs/sphstab-map.1 ]; then run install -m 644 docs/sphstab-map.1 "$D$MANDIR/man1/sphstab-map.1"; fi
   {
     echo "# sphstab $VERSION: what make install installed (make uninstall reads it)"

@@ -1,18 +1,26 @@
-# map.mk: stability_map, a thin program over the library's map cells: examples/stability_map.c
-# (main) and its parts in examples/map/ (options, checks, computation with POSIX threads, output,
-# the one-scene report).  MAP_PARTS is also linked into the option fuzzer (mk/quality.mk).
-MAP_PARTS := $(wildcard examples/map/*.c)
-MAP_OBJ := $(MAP_PARTS:examples/map/%.c=$(B)/examples/map/%.o)
+# map.mk: the program sphstab-map (sphstab-map/: options, rendering and the report over the
+# library's map plan), built as $(B)/sphstab-map with POSIX threads.  MAP_PARTS (every source but
+# main.c) is also linked into the option fuzzer (mk/quality.mk).
+MAP_SRC := $(wildcard sphstab-map/*.c)
+MAP_PARTS := $(filter-out sphstab-map/main.c,$(MAP_SRC))
+MAP_OBJ := $(MAP_SRC:sphstab-map/%.c=$(B)/cli/%.o)
 
-$(B)/examples/map/%.o: examples/map/%.c
+$(B)/cli/%.o: sphstab-map/%.c
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -pthread -c $< -o $@
 
-$(B)/examples/stability_map: examples/stability_map.c $(MAP_OBJ) $(STATIC)
-	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -pthread $< $(MAP_OBJ) -o $@ $(LDFLAGS) $(STATIC) $(LIBS) -pthread
+$(B)/sphstab-map: $(MAP_OBJ) $(STATIC)
+	$(CC) $(ALL_CFLAGS) -pthread $(MAP_OBJ) -o $@ $(LDFLAGS) $(STATIC) $(LIBS) -pthread
 
--include $(wildcard $(B)/examples/map/*.d)
+# The old path, for what still runs build/examples/stability_map (python/tests, until the
+# Python phase moves them).
+$(B)/examples/stability_map: $(B)/sphstab-map
+	@mkdir -p $(@D)
+	ln -sf ../sphstab-map $@
+
+all: $(B)/sphstab-map $(B)/examples/stability_map
+
+-include $(wildcard $(B)/cli/*.d)
 
 # tests/test_map_remedies.sh recomputes the cells of the schemes' maps with this checker (built
 # by the generic rule of tests/%).

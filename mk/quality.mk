@@ -1,6 +1,6 @@
 # quality.mk: test programs with special link flags, and the quality targets:
 #   make valgrind     memcheck on the test programs (about 5 minutes: test_analysis dominates)
-#   make cppcheck     cppcheck on lib/, tests/, examples/, bench/ (suppressions: mk/cppcheck.supp)
+#   make cppcheck     cppcheck on lib/, tests/, examples/, sphstab-map/, bench/ (suppressions: mk/cppcheck.supp)
 #   make tidy         clang-tidy on the same files (.clang-tidy, tests/.clang-tidy)
 #   make tsan         the thread tests under ThreadSanitizer (build/tsan)
 #   make fuzz         libFuzzer on tests/fuzz_scene.c, tests/fuzz_map_options.c and
@@ -33,7 +33,8 @@ valgrind: $(TEST_PROGS)
 	@B=$(B) SPHSTAB_TEST_QUICK=1 sh tests/run.sh -w "$(VALGRIND) $(VALGRIND_FLAGS)" $(TEST_PROGS)
 
 # Static analysis.  The sources are checked as the build compiles them.
-QUALITY_SRC := $(wildcard lib/*/*.c) $(wildcard tests/*.c) $(wildcard examples/*.c) $(wildcard bench/*.c)
+QUALITY_SRC := $(wildcard lib/*/*.c) $(wildcard tests/*.c) $(wildcard examples/*.c) $(wildcard bench/*.c) \
+               $(wildcard sphstab-map/*.c)
 CPPCHECK_FLAGS := --enable=warning,style,performance,portability --std=c99 --error-exitcode=1 \
                   --inline-suppr --quiet --suppressions-list=mk/cppcheck.supp \
                   -Iinclude -Ilib -Itests

@@ -1,4 +1,4 @@
-/* map_remedies_check.c: every cell of a stability_map CSV (stdin) recomputed from its own columns through the library's scene and search calls, not the map's. */
+/* map_remedies_check.c: every cell of a sphstab-map CSV (stdin) recomputed from its own columns through the library's scene and search calls, not the map's. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -8,7 +8,7 @@
 
 /*
  * Used by tests/test_map_remedies.sh.  For each row of a CSV written by
- * stability_map --format csv with the scheme columns (as_epsilon ...
+ * sphstab-map --format csv with the scheme columns (as_epsilon ...
  * integrator, and with --with-remedy the *_without columns), the scene is
  * built here from the row's own values: sphstab_params from
  * sphstab_params_init with dx = m = K = 1, h = h_over_dx, the scheme

@@ -1,9 +1,9 @@
 #!/bin/sh
 # test_docs.sh: the corrected statements of docs/guide.md and docs/theory.md, rerun with the commands the docs show.
-# Each check runs the documented command (stability_map, tools/figdata, tools/kick) and
+# Each check runs the documented command (sphstab-map, tools/figdata, tools/kick) and
 # compares with a closed form where there is one, else with the number the docs quote.
 B=${B:-build}
-M=$B/examples/stability_map
+M=$B/sphstab-map
 F=$B/tools/figdata
 K=$B/tools/kick
 tmp=$(mktemp -d)
@@ -42,10 +42,10 @@ fi
 
 # The project's user-facing files cite neither the shared notes nor issue
 # numbers a user cannot see.
-if grep -rn 'THEORY\.md\|THEORY'"'"'s\|issue [0-9]' README.md NEWS.md Makefile mk include lib examples docs python fortran .ci > "$tmp/cite"; then
+if grep -rn 'THEORY\.md\|THEORY'"'"'s\|issue [0-9]' README.md NEWS.md Makefile mk include lib sphstab-map examples docs python fortran .ci > "$tmp/cite"; then
   fail "a user-facing file cites THEORY.md or an issue number: $(cat "$tmp/cite")"
 else
-  pass "README, NEWS, Makefile, include, lib, examples, docs, python, fortran, .ci cite no THEORY.md and no issue number"
+  pass "README, NEWS, Makefile, include, lib, sphstab-map, examples, docs, python, fortran, .ci cite no THEORY.md and no issue number"
 fi
 
 # Marginal (guide, theory section 5): the neutral mode without viscosity is the

@@ -12,7 +12,7 @@
 #      component, and an interface passing a value argument by reference
 #      must each be reported, by name;
 #   4. fortran/tests/test_calls.f90 (its own PASS and FAIL lines), and its
-#      numbers against stability_map --report to the bit;
+#      numbers against sphstab-map --report to the bit;
 #   5. the examples: fortran/examples/check_setup.f90 against the report
 #      and its refusal of a bad argument; fortran/examples/readme.f90
 #      against the C readme_example's numbers.
@@ -121,7 +121,7 @@ fi
 
 # 4. The calls, and their numbers against the C program's report of the same scene.
 ok=1
-report() { "$B/examples/stability_map" --report "$@"; }
+report() { "$B/sphstab-map" --report "$@"; }
 if link "$tmp/test_calls" fortran/tests/test_calls.f90; then
   "$tmp/test_calls" > "$tmp/calls.out" 2>&1
   rc=$?
@@ -135,7 +135,7 @@ if link "$tmp/test_calls" fortran/tests/test_calls.f90; then
     want=$(awk -v k="$1:" -v f="${4:-2}" '$1 == k { print $f; exit }' "$3")
     got=$(awk -v k="$2" '$1 == "value" && $2 == k { print $3; exit }' "$tmp/calls.out")
     awk -v a="$want" -v b="$got" 'BEGIN { exit !(a != "" && b != "" && a + 0 == b + 0) }' ||
-      fail "fortran $2 = $got, stability_map --report $1 = $want"
+      fail "fortran $2 = $got, sphstab-map --report $1 = $want"
   }
   same rho rho "$tmp/r1"
   same sound_speed sound_speed "$tmp/r1"
@@ -151,7 +151,7 @@ if link "$tmp/test_calls" fortran/tests/test_calls.f90; then
   same mode_dt_max mode_dt_max "$tmp/r1"
   same rho0 material_rho0 "$tmp/r2"
   same bulk_modulus material_k "$tmp/r2"
-  [ $ok = 1 ] && echo "PASS: fortran calls = stability_map --report to the bit: density, sound speed, criterion, dt_max, fastest mode, long-wave speed, r, s, an eigenvalue and a mode's dt_max, material_from_stress"
+  [ $ok = 1 ] && echo "PASS: fortran calls = sphstab-map --report to the bit: density, sound speed, criterion, dt_max, fastest mode, long-wave speed, r, s, an eigenvalue and a mode's dt_max, material_from_stress"
 else
   fail "fortran/tests/test_calls.f90 does not build"
 fi
@@ -186,5 +186,5 @@ if link "$tmp/readme" fortran/examples/readme.f90; then
 else
   fail "fortran/examples/readme.f90 does not build"
 fi
-[ $ok = 1 ] && echo "PASS: fortran examples: check_setup = stability_map --report (verdict, criterion, dt_max, fastest mode), refuses h/dx < 0 naming h; readme.f90 = readme_example's numbers"
+[ $ok = 1 ] && echo "PASS: fortran examples: check_setup = sphstab-map --report (verdict, criterion, dt_max, fastest mode), refuses h/dx < 0 naming h; readme.f90 = readme_example's numbers"
 exit 0

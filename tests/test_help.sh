@@ -1,6 +1,6 @@
 #!/bin/sh
 # test_help.sh: `make help` lists every target once, one line each, and
-# plain `make` builds the libraries and every example.
+# plain `make` builds the libraries, every example and the program sphstab-map.
 # The targets are the phony ones declared in the Makefile and mk/*.mk (every
 # user-facing target is declared .PHONY there); a line of make help is
 # "make TARGET  description".  The default goal is read from make's own
@@ -27,7 +27,10 @@ extra=$(sort -u "$tmp/listed" | comm -23 - "$tmp/phony" | tr '\n' ' ')
 make -s -p -n help > "$tmp/db" 2>/dev/null
 goal=$(sed -n 's/^\.DEFAULT_GOAL := //p' "$tmp/db")
 [ "$goal" = all ] || fail "the default goal is '$goal', want all"
-grep -q '^all: lib examples$' "$tmp/db" || fail "all does not depend on lib and examples"
+alldeps=$(sed -n 's/^all: //p' "$tmp/db")
+for d in lib examples build/sphstab-map; do
+  echo " $alldeps " | grep -q " $d " || fail "all does not depend on $d (all: $alldeps)"
+done
 libdeps=$(sed -n 's/^lib: //p' "$tmp/db")
 for l in libsphstab.a libsphstab.so; do
   echo "$libdeps" | grep -q "build/$l" || fail "make lib does not build build/$l* (lib: $libdeps)"
@@ -38,4 +41,4 @@ for f in examples/*.c; do
   echo " $exdeps " | grep -q " $e " || fail "plain make does not build $e"
 done
 n=$(wc -l < "$tmp/phony")
-[ $ok = 1 ] && echo "PASS: make help lists each of the $n targets once; the default goal builds the libraries and every example"
+[ $ok = 1 ] && echo "PASS: make help lists each of the $n targets once; the default goal builds the libraries, every example and sphstab-map"

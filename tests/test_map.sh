@@ -1,5 +1,5 @@
 #!/bin/sh
-# test_map.sh: examples/stability_map against committed baselines, its option checks, colour, threads and progress.
+# test_map.sh: sphstab-map (sphstab-map/) against committed baselines, its option checks, colour, threads and progress.
 #
 # The baselines in tests/expected/ are the example's own output, committed as
 # a regression baseline (tests/expected/README.md says how to regenerate
@@ -21,7 +21,7 @@
 # verdict on exact band edges such as the cubic at h/dx = 1.5.
 set -u
 B=${B:-build}
-M=$B/examples/stability_map
+M=$B/sphstab-map
 E=tests/expected
 RTOL=1e-9
 ATOL=1e-6
@@ -40,15 +40,15 @@ regress() { # name baseline args...
   name=$1 base=$2
   shift 2
   if ! "$M" "$@" > "$tmp/out" 2> "$tmp/err"; then
-    echo "FAIL: baseline $name: stability_map $* exited with an error: $(cat "$tmp/err")"
+    echo "FAIL: baseline $name: sphstab-map $* exited with an error: $(cat "$tmp/err")"
     return
   fi
   case "$base" in
   *.csv)
     no_theta "$E/$base" > "$tmp/want"
     no_theta "$tmp/out" > "$tmp/got"
-    numdiff "baseline $name (stability_map $*)" "$tmp/want" "$tmp/got" ;;
-  *) numdiff "baseline $name (stability_map $*)" "$E/$base" "$tmp/out" ;;
+    numdiff "baseline $name (sphstab-map $*)" "$tmp/want" "$tmp/got" ;;
+  *) numdiff "baseline $name (sphstab-map $*)" "$E/$base" "$tmp/out" ;;
   esac
 }
 regress "default map, terminal" map_default.txt --color never
@@ -91,7 +91,7 @@ badopt() { # option-named-in-message args...
   "$M" "$@" > "$tmp/out" 2> "$tmp/err"
   rc=$?
   if [ "$rc" -eq 0 ] || [ -s "$tmp/out" ] || ! grep -q -- "$want" "$tmp/err"; then
-    echo "  stability_map $*: exit $rc, $(wc -c < "$tmp/out") bytes on stdout, stderr: $(cat "$tmp/err")"
+    echo "  sphstab-map $*: exit $rc, $(wc -c < "$tmp/out") bytes on stdout, stderr: $(cat "$tmp/err")"
     bad=$((bad + 1))
   fi
 }
@@ -155,10 +155,10 @@ wide=0
 for v in "" "--show growth" "--show dtmax" "--show criterion" "--theta pi" "--map theta" "--map kernel" \
          "--cfl 5" "--cfl 5 --show dtmax" "--cfl 5 --show growth" "--map theta --cfl 5"; do
   w=$("$M" $v --color never | awk '{ if (length($0) > m) m = length($0) } END { print m + 0 }')
-  [ "$w" -gt 80 ] && { echo "  stability_map $v: a line of $w characters"; wide=$((wide + 1)); }
+  [ "$w" -gt 80 ] && { echo "  sphstab-map $v: a line of $w characters"; wide=$((wide + 1)); }
 done
 w=$("$M" --help | awk '{ if (length($0) > m) m = length($0) } END { print m + 0 }')
-[ "$w" -gt 80 ] && { echo "  stability_map --help: a line of $w characters"; wide=$((wide + 1)); }
+[ "$w" -gt 80 ] && { echo "  sphstab-map --help: a line of $w characters"; wide=$((wide + 1)); }
 if [ "$wide" -eq 0 ]; then
   echo "PASS: the terminal maps of the default grid and --help fit in 80 columns (12 outputs)"
 else
@@ -216,14 +216,22 @@ else
 fi
 
 # 6. Progress: on stderr once the map has taken --progress-after seconds
-# (1 by default), only when stderr is a terminal.
+# (1 by default), only when stderr is a terminal; --timing times the whole
+# run and its steps.
 if command -v script > /dev/null 2>&1; then
   script -qc "$M --progress-after 0 > /dev/null" "$tmp/ts" > /dev/null 2>&1 < /dev/null
   script -qc "$M --progress-after 0 > /dev/null 2> $tmp/p.err" /dev/null > /dev/null 2>&1 < /dev/null
   script -qc "$M > /dev/null" "$tmp/ts1" > /dev/null 2>&1 < /dev/null
-  if grep -q "% of 945 cells" "$tmp/ts" && [ ! -s "$tmp/p.err" ] && ! grep -q "% of" "$tmp/ts1"; then
-    echo "PASS: progress on a terminal's stderr after --progress-after; none when stderr is a file or the map is fast"
+  if grep -q "% of 945 cells, [0-9.]* s, [0-9.e+]* cells/s, about [0-9]* s left" "$tmp/ts" &&
+     [ ! -s "$tmp/p.err" ] && ! grep -q "% of" "$tmp/ts1"; then
+    echo "PASS: progress on a terminal's stderr after --progress-after, with the time taken, the rate and the time left; none when stderr is a file or the map is fast"
   else
     echo "FAIL: progress: tty $(grep -c 'cells' "$tmp/ts") lines; file stderr $(wc -c < "$tmp/p.err") bytes; fast map $(grep -c '% of' "$tmp/ts1")"
   fi
+fi
+"$M" --cols 12 --rows 5 --timing > /dev/null 2> "$tmp/t.err"
+if grep -q "^sphstab-map: 60 cells in [0-9.]* s with 1 thread (plan, check and estimate [0-9.]* s, cells [0-9.]* s = .* us a cell, output [0-9.]* s; estimated .* s)$" "$tmp/t.err"; then
+  echo "PASS: --timing: the whole run, and its planning, cells and output"
+else
+  echo "FAIL: --timing: $(cat "$tmp/t.err")"
 fi

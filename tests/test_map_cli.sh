@@ -1,12 +1,12 @@
 #!/bin/sh
-# test_map_cli.sh: stability_map answers the user's question: the verdict at the chosen dt, names, messages, axes, legends, write errors and the work limit.
+# test_map_cli.sh: sphstab-map answers the user's question: the verdict at the chosen dt, names, messages, axes, legends, write errors and the work limit.
 #
 # Each check runs the program and looks at what a user sees; the numbers
 # behind the output are checked against the library and closed forms by
 # tests/test_map_csv.c and tests/test_map_report.c.
 set -u
 B=${B:-build}
-M=$B/examples/stability_map
+M=$B/sphstab-map
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -37,10 +37,10 @@ fi
 bad=0
 for args in "--help" "--list-kernels" "" "--format csv" "--format matrix" "--report" "--show dtmax"; do
   if "$M" $args > /dev/full 2> "$tmp/err"; then
-    echo "  stability_map $args > /dev/full exited 0"
+    echo "  sphstab-map $args > /dev/full exited 0"
     bad=$((bad + 1))
   elif ! grep -q "write error" "$tmp/err"; then
-    echo "  stability_map $args > /dev/full: message '$(cat "$tmp/err")'"
+    echo "  sphstab-map $args > /dev/full: message '$(cat "$tmp/err")'"
     bad=$((bad + 1))
   fi
 done
@@ -93,11 +93,11 @@ fi
 "$M" --dim 2 > /dev/null 2> "$tmp/e3"
 "$M" --lattice square > /dev/null 2> "$tmp/e4"
 "$M" --map theta --show criterion > /dev/null 2> "$tmp/e5"
-if [ ! -s "$tmp/out" ] && grep -q "^stability_map: --hdx: .*below 2048.5 \[sphstab_params.h\]" "$tmp/e1" &&
+if [ ! -s "$tmp/out" ] && grep -q "^sphstab-map: --hdx: .*below 2048.5 \[sphstab_params.h\]" "$tmp/e1" &&
    grep -q "kernel quintic accepts h/dx below 1365.66" "$tmp/e2" &&
-   grep -q "^stability_map: --density: .*1D only.*\[sphstab_params.density\]" "$tmp/e3" &&
-   grep -q "^stability_map: --lattice: .*another dimension.*\[sphstab_params.lattice\]" "$tmp/e4" &&
-   grep -q "^stability_map: --show criterion: means nothing on --map theta" "$tmp/e5"; then
+   grep -q "^sphstab-map: --density: .*1D only.*\[sphstab_params.density\]" "$tmp/e3" &&
+   grep -q "^sphstab-map: --lattice: .*another dimension.*\[sphstab_params.lattice\]" "$tmp/e4" &&
+   grep -q "^sphstab-map: --show criterion: means nothing on --map theta" "$tmp/e5"; then
   pass "errors name the option and the library's field: --hdx with its limit, --density in 2D, --lattice; --map theta --show criterion refused"
 else
   fail "messages: $(cat "$tmp/e1" "$tmp/e2" "$tmp/e3" "$tmp/e4" "$tmp/e5")"
@@ -226,7 +226,7 @@ for k in gaussian-0 gaussian-x gaussian-nan gaussian-inf gaussian-27 gaussian- "
   "$M" --kernel "$k" > "$tmp/out" 2> "$tmp/err"
   rc=$?
   if [ "$rc" -ne 2 ] || [ -s "$tmp/out" ] ||
-     ! grep -q "^stability_map: --kernel '$k': gaussian-C, .*finite number C in \[1, 26\]" "$tmp/err"; then
+     ! grep -q "^sphstab-map: --kernel '$k': gaussian-C, .*finite number C in \[1, 26\]" "$tmp/err"; then
     echo "  --kernel '$k': rc $rc, '$(cat "$tmp/err")'"
     bad=$((bad + 1))
   fi
@@ -251,4 +251,54 @@ if [ "$(cut -d' ' -f1 "$tmp/long")" = 0 ]; then
   pass "the default map's h/dx and strain are short decimals (--hdx 0.8:3 has 1.3, not 1.2999999999999998)"
 else
   fail "grid values are not the decimals asked for: $(cat "$tmp/long")"
+fi
+
+# 16. The program's manners: an unknown option given last is unknown (it has no value to need),
+# option names get near misses as kernel names do, --version, and --report blames the option
+# it was given (the time step), not one it was not.
+"$M" --bogus > /dev/null 2> "$tmp/e1"
+"$M" --colr never > /dev/null 2> "$tmp/e2"
+"$M" --cols > /dev/null 2> "$tmp/e3"
+"$M" --report --dt 1e300 > /dev/null 2> "$tmp/e4"
+"$M" --report --cfl 1e300 > /dev/null 2> "$tmp/e5"
+"$M" --thread 2 > /dev/null 2> "$tmp/e6"
+if grep -q "^sphstab-map: --bogus: unknown option" "$tmp/e1" && ! grep -q "needs a value" "$tmp/e1" &&
+   grep -q "'--color'?" "$tmp/e2" && grep -q "^sphstab-map: --cols: needs a value" "$tmp/e3" &&
+   grep -q "^sphstab-map: --dt: .* at this time step" "$tmp/e4" && ! grep -q -- "--at-theta" "$tmp/e4" &&
+   grep -q "^sphstab-map: --cfl: .* at this time step" "$tmp/e5" &&
+   grep -q "did you mean '--threads'" "$tmp/e6" && "$M" --version | grep -q '^sphstab-map (sphstab) '; then
+  pass "unknown options are unknown (also given last), with near misses; --version; --report --dt 1e300 names --dt"
+else
+  fail "manners: $(cat "$tmp/e1" "$tmp/e2" "$tmp/e3" "$tmp/e4" "$tmp/e5" "$tmp/e6")"
+fi
+
+# 17. Converting h: --h-convention support-radius maps H = kappa h (the cubic's kappa is 2, so
+# H/dx 2.6 is h/dx 1.3 exactly), the same cells as the library's h; the report gives h in all
+# three conventions (Dehnen & Aly's h of the cubic is h / 0.866...: sphstab_h_from_dehnen_aly).
+"$M" --format csv --hdx 1.3 --cols 1 > "$tmp/h1"
+"$M" --format csv --hdx 2.6 --cols 1 --h-convention support-radius > "$tmp/h2"
+"$M" --report --hdx 1.3 > "$tmp/r1"
+"$M" --report --hdx 2.6 --h-convention support-radius > "$tmp/r2"
+da=$(awk -F': ' '$1 == "h_dehnen_aly_over_dx" { split($2, a, " "); print a[1] }' "$tmp/r1")
+"$M" --report --hdx "$da" --h-convention dehnen-aly > "$tmp/r3"
+if [ "$(cut -d, -f1-19 "$tmp/h2")" = "$(cat "$tmp/h1")" ] && head -1 "$tmp/h2" | grep -q ',hdx_given$' &&
+   grep -q '^h_support_radius_over_dx: 2.6 ' "$tmp/r1" && cmp -s "$tmp/r1" "$tmp/r2" &&
+   awk -F': ' '$1 == "h_over_dx" { split($2, a, " "); d = a[1] - 1.3; exit !(d * d < 1e-28) }' "$tmp/r3"; then
+  pass "--h-convention: H/dx 2.6 (support radius) = h/dx 1.3 cell for cell; the report's h in three conventions round-trips ($da)"
+else
+  fail "--h-convention: $(head -2 "$tmp/h2" | tail -1); report: $(grep '^h_' "$tmp/r1" "$tmp/r3")"
+fi
+
+# 18. The work limit in every dimension: a 2D 2000 x 2000 map and the default 3D FCC map are
+# refused by the default --max-time (the 1D estimate would have passed both), before anything
+# is computed or printed.
+"$M" --dim 2 --density summation --cols 2000 --rows 2000 > "$tmp/out" 2> "$tmp/w1"
+rc1=$?
+"$M" --dim 3 --lattice fcc --density summation > "$tmp/out2" 2> "$tmp/w2"
+rc2=$?
+if [ "$rc1" = 2 ] && [ "$rc2" = 2 ] && [ ! -s "$tmp/out" ] && [ ! -s "$tmp/out2" ] &&
+   grep -Eq 'would take about [0-9.]+ (h|days)' "$tmp/w1" && grep -q "would take about" "$tmp/w2"; then
+  pass "2D 2000 x 2000 ($(grep -o 'about [^(]*' "$tmp/w1")) and the default 3D FCC map ($(grep -o 'about [^(]*' "$tmp/w2")) refused by --max-time 60"
+else
+  fail "work limit in 2D/3D: rc $rc1 $rc2: $(cat "$tmp/w1" "$tmp/w2")"
 fi

@@ -1,4 +1,4 @@
-/* test_map_csv.c: stability_map's CSV and matrix, cell by cell, against the library. */
+/* test_map_csv.c: sphstab-map's CSV and matrix, cell by cell, against the library. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdlib.h>
 
@@ -7,7 +7,7 @@
 #include "sphstab.h"
 
 /*
- * Runs $B/examples/stability_map (B from the environment, as tests/run.sh is
+ * Runs $B/sphstab-map (B from the environment, as tests/run.sh is
  * called by make) and checks every CSV row against an independent
  * recomputation: a fresh sphstab_scene_alloc per cell (the example re-plans
  * one scene per column with sphstab_scene_set_params), the paper's closed
@@ -58,7 +58,7 @@ static FILE *run_map(const char *args)
 {
   char cmd[1200];
   const char *b = getenv("B");
-  snprintf(cmd, sizeof cmd, "%s/examples/stability_map %s", b ? b : "build", args);
+  snprintf(cmd, sizeof cmd, "%s/sphstab-map %s", b ? b : "build", args);
   return popen(cmd, "r");
 }
 
@@ -362,10 +362,10 @@ static void test_config(const char *what, const char *args, int want_rows, int w
 {
   char name[256];
   int n, i, ndt = 0;
-  snprintf(name, sizeof name, "stability_map CSV against the library: %s", what);
+  snprintf(name, sizeof name, "sphstab-map CSV against the library: %s", what);
   test_begin(name);
   n = read_csv(args, rows, MAXROWS);
-  check_int(n, want_rows, "rows of 'stability_map %s --format csv'", args);
+  check_int(n, want_rows, "rows of 'sphstab-map %s --format csv'", args);
   for (i = 0; i < n; i++) {
     check_row(&rows[i]);
     ndt += strcmp(rows[i].verdict, "unstable-dt") == 0;
@@ -381,7 +381,7 @@ static void test_matrix(void)
   static const char *const shows[] = {"verdict", "dtmax"};
   char line[8192], args[128];
   int n, k;
-  test_begin("stability_map matrix output agrees with its CSV (default map)");
+  test_begin("sphstab-map matrix output agrees with its CSV (default map)");
   n = read_csv("", rows, MAXROWS);
   check_int(n, 945, "CSV rows");
   for (k = 0; k < 2; k++) {
@@ -426,7 +426,7 @@ static void test_matrix(void)
       check_int(ix, 45, "matrix row %d length", iy);
       iy++;
     }
-    check_int(pclose(p), 0, "exit status of stability_map %s", args);
+    check_int(pclose(p), 0, "exit status of sphstab-map %s", args);
     check_int(iy, 21, "matrix rows (%s)", shows[k]);
   }
   test_end();

@@ -1,4 +1,4 @@
-/* test_map_nd.c: stability_map in 2D/3D (zone, direction, strain and kernel maps), cell by cell, against the long-double ND oracle. */
+/* test_map_nd.c: sphstab-map in 2D/3D (zone, direction, strain and kernel maps), cell by cell, against the long-double ND oracle. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdlib.h>
 
@@ -7,7 +7,7 @@
 #include "sphstab.h"
 
 /*
- * Runs $B/examples/stability_map with --format csv (and matrix) and checks
+ * Runs $B/sphstab-map with --format csv (and matrix) and checks
  * what it prints against tests/oracle_nd.h, the long-double ND analysis
  * written for the tests (plain lattice sums, no plan, no fast path):
  *
@@ -58,7 +58,7 @@ static FILE *run_map(const char *args)
 {
   char cmd[1600];
   const char *b = getenv("B");
-  snprintf(cmd, sizeof cmd, "%s/examples/stability_map %s", b ? b : "build", args);
+  snprintf(cmd, sizeof cmd, "%s/sphstab-map %s", b ? b : "build", args);
   return popen(cmd, "r");
 }
 
@@ -85,7 +85,7 @@ static int column(char **names, int n, const char *name)
   return -1;
 }
 
-/* The CSV of stability_map ARGS --format csv; the row count, or -1 (a
+/* The CSV of sphstab-map ARGS --format csv; the row count, or -1 (a
  * header without the columns of dim, or a short row). */
 static int read_csv(const char *args, int dim, row *out, int max)
 {
@@ -311,7 +311,7 @@ static void one_mode_map(const char *name, const scheme *sc, const char *args, d
                                               : "asymmetric",
            sc->density == SPHSTAB_DENSITY_SUMMATION ? "summation" : "continuity", args);
   n = read_csv(full, d, rows, MAXROWS);
-  check_int(n, (int)(nx * ny), "stability_map %s: rows", full);
+  check_int(n, (int)(nx * ny), "sphstab-map %s: rows", full);
   skipped = nunstable = nstable = 0;
   memset(&o, 0, sizeof o);
   for (i = 0; i < n && n == (int)(nx * ny); i++) {
@@ -395,7 +395,7 @@ static void zone_max(const char *name, const scheme *sc, double hdx, double stra
   snprintf(args, sizeof args, "%s --hdx %.17g --cols 1 --strain %.17g:%.17g --rows 1", base, hdx,
            strain, strain);
   n = read_csv(args, d, &cell, 1);
-  check_int(n, 1, "stability_map %s", args);
+  check_int(n, 1, "sphstab-map %s", args);
   if (n != 1 || !oracle_cell(sc, hdx, strain, cell.cfl, &o)) {
     test_end();
     return;
@@ -416,7 +416,7 @@ static void zone_max(const char *name, const scheme *sc, double hdx, double stra
   /* The scan. */
   snprintf(args, sizeof args, "%s %s --at-strain %.17g", base, zone_args, strain);
   n = read_csv(args, d, rows, MAXROWS);
-  check_true(n > 100, "stability_map %s: %d rows", args, n);
+  check_true(n > 100, "sphstab-map %s: %d rows", args, n);
   for (i = 0; i < n; i++) {
     oracle_mode mi;
     if (rows[i].hdx != hdx)
@@ -478,7 +478,7 @@ static void matrix_codes(const char *name, const char *args, int dim, int one_mo
   n = read_csv(args, dim, rows, MAXROWS);
   snprintf(full, sizeof full, "%s --format matrix", args);
   p = run_map(full);
-  check_true(n > 0 && p != NULL, "stability_map %s", args);
+  check_true(n > 0 && p != NULL, "sphstab-map %s", args);
   while (p != NULL && fgets(line, sizeof line, p) != NULL) {
     char *q = line, *end;
     int ix;
@@ -521,7 +521,7 @@ static void same_as_library(const char *name, const scheme *sc, const char *grid
   scheme_args(sc, base, sizeof base);
   snprintf(args, sizeof args, "%s --alpha %.17g --epsilon 0.01 %s", base, alpha, grid);
   n = read_csv(args, d, rows, MAXROWS);
-  check_true(n > 0, "stability_map %s", args);
+  check_true(n > 0, "sphstab-map %s", args);
   for (i = 0; i < n; i++) {
     const row *w = &rows[i];
     sphstab_params p;

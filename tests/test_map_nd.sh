@@ -1,5 +1,5 @@
 #!/bin/sh
-# test_map_nd.sh: stability_map in 2D/3D: the zone and direction maps and the 2D/3D words of every map, against committed baselines; their option checks, widths and threads.
+# test_map_nd.sh: sphstab-map in 2D/3D: the zone and direction maps and the 2D/3D words of every map, against committed baselines; their option checks, widths and threads.
 #
 # The baselines tests/expected/map_nd_*.{txt,csv} are the program's own
 # output (tests/expected/README.md says how to regenerate them), compared by
@@ -11,7 +11,7 @@
 # place of the largest round-off (or the largest of several neutral modes).
 set -u
 B=${B:-build}
-M=$B/examples/stability_map
+M=$B/sphstab-map
 E=tests/expected
 RTOL=1e-9
 ATOL=1e-6
@@ -31,15 +31,15 @@ regress() { # name baseline args...
   name=$1 base=$2
   shift 2
   if ! "$M" "$@" > "$tmp/out" 2> "$tmp/err"; then
-    echo "FAIL: baseline $name: stability_map $* exited with an error: $(cat "$tmp/err")"
+    echo "FAIL: baseline $name: sphstab-map $* exited with an error: $(cat "$tmp/err")"
     return
   fi
   case "$base" in
   *.csv)
     no_theta "$E/$base" > "$tmp/want"
     no_theta "$tmp/out" > "$tmp/got"
-    numdiff "baseline $name (stability_map $*)" "$tmp/want" "$tmp/got" ;;
-  *) numdiff "baseline $name (stability_map $*)" "$E/$base" "$tmp/out" ;;
+    numdiff "baseline $name (sphstab-map $*)" "$tmp/want" "$tmp/got" ;;
+  *) numdiff "baseline $name (sphstab-map $*)" "$E/$base" "$tmp/out" ;;
   esac
 }
 # 1. Regression against the baselines.
@@ -71,7 +71,7 @@ badopt() { # option-named-in-message args...
   "$M" "$@" > "$tmp/out" 2> "$tmp/err"
   rc=$?
   if [ "$rc" -eq 0 ] || [ -s "$tmp/out" ] || ! grep -q -- "$want" "$tmp/err"; then
-    echo "  stability_map $*: exit $rc, $(wc -c < "$tmp/out") bytes on stdout, stderr: $(cat "$tmp/err")"
+    echo "  sphstab-map $*: exit $rc, $(wc -c < "$tmp/out") bytes on stdout, stderr: $(cat "$tmp/err")"
     bad=$((bad + 1))
   fi
 }
@@ -114,7 +114,7 @@ for v in "--map zone" "--map zone --show growth" "--map zone --show dtmax" "--ma
          "--map direction" "--map direction --show growth" "--map direction --direction 1,1"; do
   n=$((n + 1))
   w=$("$M" $S2 $v --color never | awk '{ if (length($0) > m) m = length($0) } END { print m + 0 }')
-  [ "$w" -gt 80 ] && { echo "  stability_map $S2 $v: a line of $w characters"; wide=$((wide + 1)); }
+  [ "$w" -gt 80 ] && { echo "  sphstab-map $S2 $v: a line of $w characters"; wide=$((wide + 1)); }
 done
 n=$((n + 1))
 w=$("$M" --dim 3 --lattice fcc --density summation --kernel wendland-c2 --map zone --plane 1,1,0:0,0,1 --color never |

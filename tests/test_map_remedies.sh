@@ -1,5 +1,5 @@
 #!/bin/sh
-# test_map_remedies.sh: stability_map's options of artificial stress, XSPH, the EOS and the integrator, --map as-epsilon, --map background-pressure and --with-remedy, against the library cell by cell, closed forms and the PySPH rings numbers.
+# test_map_remedies.sh: sphstab-map's options of artificial stress, XSPH, the EOS and the integrator, --map as-epsilon, --map background-pressure and --with-remedy, against the library cell by cell, closed forms and the PySPH rings numbers.
 #
 # Expected values come from outside the program:
 #   - tests/map_remedies_check.c rebuilds every CSV cell's scene from the
@@ -18,7 +18,7 @@
 #     -0.300 for eps 0.2, 0.3, 0.5, truncated to 3 decimals).
 set -u
 B=${B:-build}
-M=$B/examples/stability_map
+M=$B/sphstab-map
 C=$B/tests/map_remedies_check
 E=tests/expected
 tmp=$(mktemp -d)
@@ -40,7 +40,7 @@ refuse() { # status option-named args...
   "$M" "$@" > "$tmp/out" 2> "$tmp/err"
   got=$?
   if [ "$got" -ne "$want" ] || [ -s "$tmp/out" ] || ! grep -q -- "$name" "$tmp/err"; then
-    echo "  stability_map $*: exit $got (want $want), stdout $(wc -c < "$tmp/out") bytes, stderr '$(head -1 "$tmp/err")'"
+    echo "  sphstab-map $*: exit $got (want $want), stdout $(wc -c < "$tmp/out") bytes, stderr '$(head -1 "$tmp/err")'"
     bad=$((bad + 1))
   fi
 }
@@ -103,11 +103,11 @@ same() { # baseline-or-- args...
   "$M" "$@" > "$tmp/plain" 2>&1
   "$M" "$@" $D > "$tmp/dflt" 2>&1
   if ! cmp -s "$tmp/plain" "$tmp/dflt"; then
-    echo "  stability_map $*: differs with $D"
+    echo "  sphstab-map $*: differs with $D"
     bad=$((bad + 1))
   fi
   if [ "$base" != - ] && ! cmp -s "$tmp/plain" "$E/$base"; then
-    echo "  stability_map $*: differs from $E/$base"
+    echo "  sphstab-map $*: differs from $E/$base"
     bad=$((bad + 1))
   fi
 }
@@ -141,12 +141,12 @@ bad=0 n=0 cells=0
 cell_check() { # args... (a CSV map)
   n=$((n + 1))
   if ! "$M" --format csv "$@" > "$tmp/map.csv" 2> "$tmp/err"; then
-    echo "  stability_map $*: exited with an error: $(cat "$tmp/err")"
+    echo "  sphstab-map $*: exited with an error: $(cat "$tmp/err")"
     bad=$((bad + 1))
     return
   fi
   if ! "$C" < "$tmp/map.csv" > "$tmp/res" 2> "$tmp/err"; then
-    echo "  stability_map $*: $(cat "$tmp/res"); $(head -3 "$tmp/err")"
+    echo "  sphstab-map $*: $(cat "$tmp/res"); $(head -3 "$tmp/err")"
     bad=$((bad + 1))
   fi
   cells=$((cells + $(awk '{ print $2 }' "$tmp/res")))
@@ -361,7 +361,7 @@ for a in "--map as-epsilon $SC" "$SC --as-epsilon 0.3 --with-remedy" \
          "--map background-pressure --eos tait --xsph 0.5 --with-remedy"; do
   "$M" $a --format csv --threads 1 > "$tmp/t1"
   "$M" $a --format csv --threads 3 > "$tmp/t3"
-  cmp -s "$tmp/t1" "$tmp/t3" || { echo "  stability_map $a: --threads 3 differs from --threads 1"; bad=$((bad + 1)); }
+  cmp -s "$tmp/t1" "$tmp/t3" || { echo "  sphstab-map $a: --threads 3 differs from --threads 1"; bad=$((bad + 1)); }
 done
 if [ "$bad" -eq 0 ]; then
   pass "--map as-epsilon, --map background-pressure and --with-remedy: --threads 3 gives the output of --threads 1, byte for byte"

@@ -1,4 +1,4 @@
-/* test_map_report.c: stability_map --report against the long-double oracle and closed forms. */
+/* test_map_report.c: sphstab-map --report against the long-double oracle and closed forms. */
 #define _POSIX_C_SOURCE 200809L
 #include <stdlib.h>
 
@@ -8,7 +8,7 @@
 #include "sphstab.h"
 
 /*
- * Runs $B/examples/stability_map --report (B from the environment) for
+ * Runs $B/sphstab-map --report (B from the environment) for
  * scenes over kernels, estimators, forms, viscosity, time steps and both
  * ways of giving the state (a strain with K = 1, or a stress T with a sound
  * speed c), and checks what it prints against what is known independently:
@@ -56,7 +56,7 @@ static int run_report(const char *args)
   FILE *p;
   memset(blocks, 0, sizeof blocks);
   nblocks = 1;
-  snprintf(cmd, sizeof cmd, "%s/examples/stability_map --report %s --at-theta 0.25,0.5,0.9,1",
+  snprintf(cmd, sizeof cmd, "%s/sphstab-map --report %s --at-theta 0.25,0.5,0.9,1",
            b ? b : "build", args);
   if ((p = popen(cmd, "r")) == NULL)
     return -1;
@@ -214,7 +214,7 @@ static void one(const sphstab_params *base, double strain, double T, double c, d
                                                         : "continuity",
            base->alpha, base->epsilon, base->h, cfl);
   if (run_report(args) != 0) {
-    check_true(0, "stability_map --report %s failed", args);
+    check_true(0, "sphstab-map --report %s failed", args);
     return;
   }
   check_rel(num(s, "rho"), rho, 8 * DBL_EPSILON, "rho (%s)", args);
@@ -252,7 +252,7 @@ int main(void)
   static const double hdx[] = {1.2, 1.45, 2.05, 1.8};
   size_t k;
   int d, f, st;
-  test_begin("stability_map --report against the oracle: state, r, s, matrix, roots, verdict");
+  test_begin("sphstab-map --report against the oracle: state, r, s, matrix, roots, verdict");
   for (k = 0; k < 4; k++)
     for (d = 0; d < 3; d++)
       for (f = 0; f < 2; f++)

@@ -7,7 +7,7 @@
 #      a function, must each be reported;
 #   2. python/tests/test_api.py: the C programs' numbers, batch = per mode,
 #      every status as an exception, the integrator's growth, threads;
-#   3. python/tests/test_map.py: strain_map = stability_map's CSV, cell for
+#   3. python/tests/test_map.py: strain_map = sphstab-map's CSV, cell for
 #      cell;
 #   4. the example python/examples/plots.py renders its two figures (into a
 #      scratch directory here).

@@ -7,7 +7,7 @@
 # with status 1 and say "write error" on stderr.  clump2d also writes
 # files: into a directory that does not exist, and into files that are
 # symbolic links to /dev/full (a read-only directory would not do: the
-# tests may run as root).  stability_map has its own checks in
+# tests may run as root).  sphstab-map has its own checks in
 # tests/test_map_cli.sh.  Nothing is written outside a scratch directory.
 set -u
 B=${B:-build}
@@ -93,12 +93,11 @@ else
   fail "clump2d${bad}"
 fi
 
-# Every program of examples/ and tools/ is covered here (stability_map in
-# tests/test_map_cli.sh), so that a new one cannot skip the check.
+# Every program of examples/ and tools/ is covered here (sphstab-map, in
+# sphstab-map/, by tests/test_map_cli.sh), so that a new one cannot skip the check.
 missing=""
 for f in examples/*.c tools/*.c; do
   n=$(basename "$f" .c)
-  [ "$n" = stability_map ] && continue
   grep -q "^check [a-z]*/$n \|^c=\$B/examples/$n\$" "$0" || missing="$missing $f"
 done
 if [ -z "$missing" ]; then

@@ -25,7 +25,7 @@
  *                               C_1 Sigma as `sigma` does; with STRAIN, on the maps' grid
  *                               h/dx = 0.80, 0.81, ..., 3.00 instead, with a fourth column:
  *                               the verdict at that strain of the paper's scheme (or of
- *                               FORM and DENSITY), cells made as stability_map makes them
+ *                               FORM and DENSITY), cells made as sphstab-map makes them
  *   figdata amplify NAME HDX STRAIN ALPHA THETA
  *                               the paper's scheme (paper form, neighbour density,
  *                               epsilon 0, c dt/h = 0.1): r dt, s dt^2, the amplification
@@ -179,7 +179,7 @@ static sphstab_kernel *gaussian_alloc(double cutoff, int *status)
 /* A scene of kernel k at h/dx with dx = 1, mass 1, K = 1, the given form
  * and density, epsilon 0, the strain 1 - rho0/rho of the estimator's uniform
  * rho and alpha, and dt = 0.1 h/c (c of the stressed state), as
- * stability_map makes its cells.  NULL on failure, with the message
+ * sphstab-map makes its cells.  NULL on failure, with the message
  * printed. */
 static sphstab_scene *scheme_scene(const sphstab_kernel *k, double hdx, double strain,
                                    double alpha, sphstab_form form, sphstab_density density,

@@ -1,10 +1,10 @@
-# stable_ranges.awk: from stability_map --map kernel CSV rows (any number of strains, concatenated),
+# stable_ranges.awk: from sphstab-map --map kernel CSV rows (any number of strains, concatenated),
 # print for each kernel the h/dx ranges that are not unstable at any of the strains.  "Not
 # unstable" is any verdict but "unstable": stable, marginal, or "unstable-dt" (unstable only at
 # the map's time step, stable for dt <= dt_max), so the ranges do not depend on --cfl.  Any
 # dimension: the columns used (kernel 3, h/dx 9, verdict 12) are the same in 2D/3D.
-# Usage: (stability_map --map kernel --at-strain -0.01 --format csv;
-#         stability_map --map kernel --at-strain 0.01 --format csv) | awk -f tools/stable_ranges.awk
+# Usage: (sphstab-map --map kernel --at-strain -0.01 --format csv;
+#         sphstab-map --map kernel --at-strain 0.01 --format csv) | awk -f tools/stable_ranges.awk
 BEGIN { FS = "," }
 $1 == "map" { nfile++; next }
 $1 == "kernel" {

@@ -1,4 +1,4 @@
-# atlas.gp: the stability atlas: the verdict of every kernel against h/dx on every lattice, in tension and in compression (stability_map --map kernel --format matrix).
+# atlas.gp: the stability atlas: the verdict of every kernel against h/dx on every lattice, in tension and in compression (sphstab-map --map kernel --format matrix).
 # Variables: out, dir (holding atlas_<lattice>_{t,c}.dat for chain, square, hexagonal,
 # cubic, bcc, fcc), ttl, strain (its magnitude), h3 (the largest h/dx of the 3D maps);
 # the caller sets the kernel ytics.
@@ -8,7 +8,7 @@ set output out
 unset key
 unset colorbox
 set grid noytics
-# The verdict codes of stability_map: 0 stable, 1 marginal, 2 unstable (not at the
+# The verdict codes of sphstab-map: 0 stable, 1 marginal, 2 unstable (not at the
 # 2 dx or zone-boundary modes), 3 unstable (there), 4 unstable at this time step.
 set palette defined (0 '#4daf4a', 1 '#ffd92f', 2 '#c77cc4', 3 '#e41a1c', 4 '#377eb8')
 set palette maxcolors 5

@@ -1,4 +1,4 @@
-# growth_map.gp: a growth-rate map (stability_map --format matrix --show growth).
+# growth_map.gp: a growth-rate map (sphstab-map --format matrix --show growth).
 # Variables: out, data, ttl.
 load 'docs/gp/common.gp'
 unset key

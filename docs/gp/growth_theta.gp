@@ -1,4 +1,4 @@
-# growth_theta.gp: growth rate against theta for several h/dx (stability_map --map theta --format csv).
+# growth_theta.gp: growth rate against theta for several h/dx (sphstab-map --map theta --format csv).
 # Variables: out, dir, hs (space-separated h/dx values).
 load 'docs/gp/common.gp'
 set terminal pngcairo size 860,680 enhanced font 'DejaVu Sans,11'

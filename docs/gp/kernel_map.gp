@@ -1,10 +1,10 @@
 # kernel_map.gp: verdict of every kernel against h/dx, in tension and in compression.
-# Variables: out, tens, comp (matrix files of stability_map --map kernel); ytics set by the caller.
+# Variables: out, tens, comp (matrix files of sphstab-map --map kernel); ytics set by the caller.
 load 'docs/gp/common.gp'
 unset key
 set terminal pngcairo size 860,700 enhanced font 'DejaVu Sans,11'
 set output out
-# Codes 0-4 of stability_map's matrix output; 4 (blue) is unstable at this time step only.
+# Codes 0-4 of sphstab-map's matrix output; 4 (blue) is unstable at this time step only.
 set palette defined (0 '#4daf4a', 1 '#ffd92f', 2 '#c77cc4', 3 '#e41a1c', 4 '#377eb8')
 set palette maxcolors 5
 set cbrange [-0.5:4.5]

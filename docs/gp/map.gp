@@ -1,11 +1,11 @@
-# map.gp: a verdict map (stability_map --format matrix --show verdict): h/dx against strain.
+# map.gp: a verdict map (sphstab-map --format matrix --show verdict): h/dx against strain.
 # Variables: out, data, ttl.
 load 'docs/gp/common.gp'
 unset key
 set title ttl
 set xlabel 'h/dx'
 set ylabel 'strain {/Symbol h} = 1 - {/Symbol r}_0/{/Symbol r}   (< 0: tension)'
-# Codes 0-4 of stability_map's matrix output; 4 (blue) is unstable at this time step only.
+# Codes 0-4 of sphstab-map's matrix output; 4 (blue) is unstable at this time step only.
 set palette defined (0 '#4daf4a', 1 '#ffd92f', 2 '#c77cc4', 3 '#e41a1c', 4 '#377eb8')
 set palette maxcolors 5
 set cbrange [-0.5:4.5]

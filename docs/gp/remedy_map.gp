@@ -4,7 +4,7 @@ load 'docs/gp/common.gp'
 unset key
 set terminal pngcairo size 1100,540 enhanced font 'DejaVu Sans,11'
 set output out
-# Codes 0-4 of stability_map's matrix output; 4 (blue) is unstable at this time step only.
+# Codes 0-4 of sphstab-map's matrix output; 4 (blue) is unstable at this time step only.
 set palette defined (0 '#4daf4a', 1 '#ffd92f', 2 '#c77cc4', 3 '#e41a1c', 4 '#377eb8')
 set palette maxcolors 5
 set cbrange [-0.5:4.5]

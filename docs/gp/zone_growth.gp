@@ -1,4 +1,4 @@
-# zone_growth.gp: growth rate of every mode over the Brillouin zone of the square and hexagonal lattices, in tension and compression (stability_map --map zone --show growth).
+# zone_growth.gp: growth rate of every mode over the Brillouin zone of the square and hexagonal lattices, in tension and compression (sphstab-map --map zone --show growth).
 # Variables: out, dir (holding zone_{square,hexagonal}_{t,c}.dat, matrix output in radians),
 # ttl (the scene), strain (the magnitude of the strain, for the panel titles).
 load 'docs/gp/common.gp'
