@@ -1,6 +1,6 @@
 # quality.mk: test programs with special link flags, and the quality targets:
 #   make valgrind     memcheck on the test programs (about 5 minutes: test_analysis dominates)
-#   make cppcheck     cppcheck on lib/, tests/, examples/, bench/ (suppressions: mk/cppcheck.supp)
+#   make cppcheck     cppcheck on lib/, tests/, examples/, sphstab-map/, bench/ (suppressions: mk/cppcheck.supp)
 #   make tidy         clang-tidy on the same files (.clang-tidy, tests/.clang-tidy)
 #   make tsan         the thread tests under ThreadSanitizer (build/tsan)
 #   make fuzz         libFuzzer on tests/fuzz_scene.c, tests/fuzz_map_options.c and
@@ -33,7 +33,8 @@ valgrind: $(TEST_PROGS)
 	@B=$(B) SPHSTAB_TEST_QUICK=1 sh tests/run.sh -w "$(VALGRIND) $(VALGRIND_FLAGS)" $(TEST_PROGS)
 
 # Static analysis.  The sources are checked as the build compiles them.
-QUALITY_SRC := $(wildcard lib/*/*.c) $(wildcard tests/*.c) $(wildcard examples/*.c) $(wildcard bench/*.c)
+QUALITY_SRC := $(wildcard lib/*/*.c) $(wildcard tests/*.c) $(wildcard examples/*.c) $(wildcard bench/*.c) \
+               $(wildcard sphstab-map/*.c)
 CPPCHECK_FLAGS := --enable=warning,style,performance,portability --std=c99 --error-exitcode=1 \
                   --inline-suppr --quiet --suppressions-list=mk/cppcheck.supp \
                   -Iinclude -Ilib -Itests
@@ -46,10 +47,11 @@ tidy: build/config.mk
 # ThreadSanitizer: the library and the thread tests rebuilt in build/tsan
 # (with SPHSTAB_TEST_QUICK: test_zone_threads its 2D lattices and bcc,
 # test_threads one fresh shared scene per 2D/3D case).  test_map_cell
-# evaluates cells of one const scene from 3 threads.
+# evaluates cells of one const scene from 3 threads, test_map_plan one plan's
+# map on 1 to 3 threads and every core, with a progress callback.
 TSAN_B := build/tsan
 TSAN_PROGS := $(TSAN_B)/tests/test_threads $(TSAN_B)/tests/test_zone_threads \
-              $(TSAN_B)/tests/test_map_cell
+              $(TSAN_B)/tests/test_map_cell $(TSAN_B)/tests/test_map_plan
 tsan: build/config.mk
 	@$(MAKE) --no-print-directory B=$(TSAN_B) SANITIZE= CFLAGS='-O1 -g -fsanitize=thread' \
 	    LDFLAGS=-fsanitize=thread $(TSAN_PROGS)
