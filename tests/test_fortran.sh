@@ -4,9 +4,10 @@
 #   2. its mirror of the C structs and constants: a Fortran program
 #      generated from the module's own type definitions prints each type's
 #      storage size and each component's c_loc offset, size and kind
-#      (tests/bind_api.py f-layout), compared with a C program printing
-#      sizeof, offsetof and the constants of the headers; and the argument
+#      (tools/bind_api.py f-layout), compared with a C program printing
+#      sizeof, offsetof and the constants of the headers; the argument
 #      kinds of every bind(C) interface against the header's prototype;
+#      and the header's names against the module's, name for name;
 #   3. the check's negative tests: a member added to sphstab_params inside
 #      its padding (no size or offset changes), a mirror missing a
 #      component, and an interface passing a value argument by reference
@@ -53,18 +54,18 @@ fi
 
 # 2. The mirror.
 c_layout() { # include-dir out
-  "$PYTHON" tests/bind_api.py c-layout "$1"/sphstab/*.h > "$tmp/layout.c" &&
+  "$PYTHON" tools/bind_api.py c-layout "$1"/sphstab/*.h > "$tmp/layout.c" &&
     $CC -std=c99 -I"$1" "$tmp/layout.c" -o "$tmp/c_layout" && "$tmp/c_layout" > "$2"
 }
 f_layout() { # module-source out: the layout listing of a (possibly altered) module
   rm -rf "$tmp/fl" && mkdir "$tmp/fl" &&
-    "$PYTHON" tests/bind_api.py f-layout "$1" > "$tmp/fl/layout.f90" &&
+    "$PYTHON" tools/bind_api.py f-layout "$1" > "$tmp/fl/layout.f90" &&
     (cd "$tmp/fl" && $FC -std=f2008 $san -c "$1" -o sphstab.o && $FC -std=f2008 $san layout.f90 sphstab.o -o layout) \
       > "$tmp/fc.log" 2>&1 && "$tmp/fl/layout" > "$2"
 }
 c_layout include "$tmp/c.layout" || fail "the C layout program"
 if f_layout "$top/fortran/sphstab.f90" "$tmp/f.layout"; then
-  if "$PYTHON" tests/bind_api.py compare "$tmp/c.layout" "$tmp/f.layout" > "$tmp/diff"; then
+  if "$PYTHON" tools/bind_api.py compare "$tmp/c.layout" "$tmp/f.layout" > "$tmp/diff"; then
     echo "PASS: fortran mirror: the storage sizes of $(grep -c '^struct' "$tmp/c.layout") types, the c_loc offset, size and kind of their $(grep -c '^field' "$tmp/c.layout") components and $(grep -c '^const' "$tmp/c.layout") constants equal the C headers' sizeof, offsetof and values"
   else
     fail "fortran mirror differs from the C headers: $(cat "$tmp/diff")"
@@ -72,12 +73,19 @@ if f_layout "$top/fortran/sphstab.f90" "$tmp/f.layout"; then
 else
   fail "fortran layout program: $(cat "$tmp/fc.log")"
 fi
-"$PYTHON" tests/bind_api.py c-sigs include/sphstab/*.h > "$tmp/c.sigs"
-"$PYTHON" tests/bind_api.py f-sigs fortran/sphstab.f90 > "$tmp/f.sigs"
-if "$PYTHON" tests/bind_api.py compare "$tmp/c.sigs" "$tmp/f.sigs" > "$tmp/diff"; then
+"$PYTHON" tools/bind_api.py c-sigs include/sphstab/*.h > "$tmp/c.sigs"
+"$PYTHON" tools/bind_api.py f-sigs fortran/sphstab.f90 > "$tmp/f.sigs"
+if "$PYTHON" tools/bind_api.py compare "$tmp/c.sigs" "$tmp/f.sigs" > "$tmp/diff"; then
   echo "PASS: fortran interfaces: all $(wc -l < "$tmp/c.sigs") public functions have a bind(C) interface ($(wc -l < "$tmp/f.sigs") with the generic forms) whose argument kinds and passing (value or reference) match the prototype"
 else
   fail "fortran interfaces differ from the C headers: $(cat "$tmp/diff")"
+fi
+"$PYTHON" tools/bind_api.py names "$tmp/c.layout" "$tmp/c.sigs" > "$tmp/c.names"
+"$PYTHON" tools/bind_api.py names "$tmp/f.layout" "$tmp/f.sigs" > "$tmp/f.names"
+if cmp -s "$tmp/c.names" "$tmp/f.names" && [ -s "$tmp/c.names" ]; then
+  echo "PASS: fortran names: the headers' $(grep -c '^function' "$tmp/c.names") functions, $(grep -c '^struct' "$tmp/c.names") structs, $(grep -c '^member' "$tmp/c.names") members and $(grep -c '^constant' "$tmp/c.names") constants are the module's, name for name"
+else
+  fail "fortran names differ from the headers' (< header, > module): $(diff "$tmp/c.names" "$tmp/f.names" | grep '^[<>]' | tr '\n' ' ')"
 fi
 
 # 3. Negative tests of the check.
@@ -89,7 +97,7 @@ sed -i 's/^\(  int as_frozen;.*\)$/\1\n  int probe_member;/' "$tmp/neg/sphstab/a
 if c_layout "$tmp/neg" "$tmp/neg.layout"; then
   [ "$(grep '^struct sphstab_params' "$tmp/neg.layout")" = "$(grep '^struct sphstab_params' "$tmp/c.layout")" ] ||
     fail "negative test: the probe member was meant to fit in padding"
-  if "$PYTHON" tests/bind_api.py compare "$tmp/neg.layout" "$tmp/f.layout" > "$tmp/diff"; then
+  if "$PYTHON" tools/bind_api.py compare "$tmp/neg.layout" "$tmp/f.layout" > "$tmp/diff"; then
     fail "negative test: a member added to sphstab_params in its padding was not noticed"
   elif ! grep -q 'probe_member' "$tmp/diff"; then
     fail "negative test: the added member is not named: $(cat "$tmp/diff")"
@@ -100,7 +108,7 @@ fi
 grep -v '^    integer(c_int) :: as_frozen$' fortran/sphstab.f90 > "$tmp/short.f90"
 cmp -s "$tmp/short.f90" fortran/sphstab.f90 && fail "negative test: as_frozen was not removed from the mirror"
 if f_layout "$tmp/short.f90" "$tmp/short.layout"; then
-  if "$PYTHON" tests/bind_api.py compare "$tmp/c.layout" "$tmp/short.layout" > "$tmp/diff"; then
+  if "$PYTHON" tools/bind_api.py compare "$tmp/c.layout" "$tmp/short.layout" > "$tmp/diff"; then
     fail "negative test: a mirror without as_frozen was not noticed"
   elif ! grep -q 'as_frozen' "$tmp/diff" || ! grep -q 'xsph_epsilon' "$tmp/diff"; then
     fail "negative test: the missing as_frozen and the shifted xsph_epsilon are not both named: $(cat "$tmp/diff")"
@@ -111,8 +119,8 @@ fi
 awk '/function sphstab_growth_rate\(/ { in_f = 1 } in_f && /real\(c_double\), value :: theta/ { sub(/, value/, ", intent(in)"); in_f = 0 } { print }' \
   fortran/sphstab.f90 > "$tmp/byref.f90"
 cmp -s "$tmp/byref.f90" fortran/sphstab.f90 && fail "negative test: the by-reference edit did not apply"
-"$PYTHON" tests/bind_api.py f-sigs "$tmp/byref.f90" > "$tmp/byref.sigs"
-if "$PYTHON" tests/bind_api.py compare "$tmp/c.sigs" "$tmp/byref.sigs" > "$tmp/diff"; then
+"$PYTHON" tools/bind_api.py f-sigs "$tmp/byref.f90" > "$tmp/byref.sigs"
+if "$PYTHON" tools/bind_api.py compare "$tmp/c.sigs" "$tmp/byref.sigs" > "$tmp/diff"; then
   fail "negative test: theta of sphstab_growth_rate passed by reference was not noticed"
 elif ! grep -q 'sphstab_growth_rate:' "$tmp/diff"; then
   fail "negative test: the wrong interface is not named: $(cat "$tmp/diff")"

@@ -1,10 +1,11 @@
 #!/bin/sh
 # test_python.sh: the Python binding (python/sphstab) against the C library.
 #   1. its structs, constants and prototypes against the headers
-#      (tests/bind_api.py: sizes, offsets, kinds, values, argument kinds of
-#      every public function), with the check's own negative tests: a member
-#      added to sphstab_params inside its padding, and a parameter added to
-#      a function, must each be reported;
+#      (tools/bind_api.py: sizes, offsets, kinds, values, argument kinds of
+#      every public function; the header's names and the binding's, name for
+#      name), with the check's own negative tests: a member added to
+#      sphstab_params inside its padding, and a parameter added to a
+#      function, must each be reported;
 #   2. python/tests/test_api.py: the C programs' numbers, batch = per mode,
 #      every status as an exception, the integrator's growth, threads;
 #   3. python/tests/test_map.py: strain_map = stability_map's CSV, cell for
@@ -36,11 +37,11 @@ py() { "$PYTHON" "$@"; }
 
 # 1. The mirror: C truth from the headers, compiled; the binding's listing.
 layout() { # header-dir out: the C layout listing of the headers in header-dir
-  py tests/bind_api.py c-layout "$1"/sphstab/*.h > "$tmp/layout.c" &&
+  py tools/bind_api.py c-layout "$1"/sphstab/*.h > "$tmp/layout.c" &&
     $CC -std=c99 -I"$1" "$tmp/layout.c" -o "$tmp/layout" && "$tmp/layout" > "$2"
 }
 if layout include "$tmp/c.layout" && py python/tests/layout.py layout > "$tmp/py.layout"; then
-  if py tests/bind_api.py compare "$tmp/c.layout" "$tmp/py.layout" > "$tmp/diff"; then
+  if py tools/bind_api.py compare "$tmp/c.layout" "$tmp/py.layout" > "$tmp/diff"; then
     n=$(grep -c '^field' "$tmp/c.layout")
     echo "PASS: python mirror: the sizes of $(grep -c '^struct' "$tmp/c.layout") structs, the offset, size and kind of their $n members and $(grep -c '^const' "$tmp/c.layout") constants equal the C headers'"
   else
@@ -49,12 +50,21 @@ if layout include "$tmp/c.layout" && py python/tests/layout.py layout > "$tmp/py
 else
   fail "python mirror: could not list the layouts"
 fi
-py tests/bind_api.py c-sigs include/sphstab/*.h > "$tmp/c.sigs"
+py tools/bind_api.py c-sigs include/sphstab/*.h > "$tmp/c.sigs"
 py python/tests/layout.py sigs > "$tmp/py.sigs"
-if py tests/bind_api.py compare "$tmp/c.sigs" "$tmp/py.sigs" > "$tmp/diff"; then
+if py tools/bind_api.py compare "$tmp/c.sigs" "$tmp/py.sigs" > "$tmp/diff"; then
   echo "PASS: python prototypes: all $(wc -l < "$tmp/c.sigs") public functions bound, argument and return kinds as the headers declare them"
 else
   fail "python prototypes differ from the C headers: $(cat "$tmp/diff")"
+fi
+# The names alone: every function, struct, member and constant of the
+# headers is the binding's, and the binding has no other.
+py tools/bind_api.py names "$tmp/c.layout" "$tmp/c.sigs" > "$tmp/c.names"
+py tools/bind_api.py names "$tmp/py.layout" "$tmp/py.sigs" > "$tmp/py.names"
+if cmp -s "$tmp/c.names" "$tmp/py.names" && [ -s "$tmp/c.names" ]; then
+  echo "PASS: python names: the headers' $(grep -c '^function' "$tmp/c.names") functions, $(grep -c '^struct' "$tmp/c.names") structs, $(grep -c '^member' "$tmp/c.names") members and $(grep -c '^constant' "$tmp/c.names") constants are the binding's, name for name"
+else
+  fail "python names differ from the headers' (< header, > binding): $(diff "$tmp/c.names" "$tmp/py.names" | grep '^[<>]' | tr '\n' ' ')"
 fi
 # The check's negative tests: a header with a member that fits in the
 # padding after as_frozen (no size or offset changes), and one with an
@@ -69,7 +79,7 @@ grep -q probe_member "$tmp/neg/sphstab/analysis.h" && grep -q 'int probe);' "$tm
   fail "negative test: the probe edits of analysis.h did not apply"
 if layout "$tmp/neg" "$tmp/neg.layout"; then
   cmp -s "$tmp/neg.layout" "$tmp/c.layout" && fail "negative test: the probe member changed nothing in the C listing"
-  if py tests/bind_api.py compare "$tmp/neg.layout" "$tmp/py.layout" > "$tmp/diff"; then
+  if py tools/bind_api.py compare "$tmp/neg.layout" "$tmp/py.layout" > "$tmp/diff"; then
     fail "negative test: a member added to sphstab_params (in its padding) was not noticed"
   elif ! grep -q 'probe_member' "$tmp/diff"; then
     fail "negative test: the added member is not named: $(cat "$tmp/diff")"
@@ -80,8 +90,8 @@ if layout "$tmp/neg" "$tmp/neg.layout"; then
 else
   fail "negative test: the modified headers did not compile"
 fi
-py tests/bind_api.py c-sigs "$tmp/neg"/sphstab/*.h > "$tmp/neg.sigs"
-if py tests/bind_api.py compare "$tmp/neg.sigs" "$tmp/py.sigs" > "$tmp/diff"; then
+py tools/bind_api.py c-sigs "$tmp/neg"/sphstab/*.h > "$tmp/neg.sigs"
+if py tools/bind_api.py compare "$tmp/neg.sigs" "$tmp/py.sigs" > "$tmp/diff"; then
   fail "negative test: a parameter added to sphstab_growth_rate was not noticed"
 elif ! grep -q 'sphstab_growth_rate:' "$tmp/diff"; then
   fail "negative test: the changed function is not named: $(cat "$tmp/diff")"

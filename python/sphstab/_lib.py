@@ -10,7 +10,7 @@ The first that exists is loaded; a failure names every place tried.
 
 The structs mirror include/sphstab/*.h; tests/test_python.sh compares their
 sizes and offsets, the constants and every prototype's argument kinds with
-what the C headers say (tests/bind_api.py), so that a header change the
+what the C headers say (tools/bind_api.py), so that a header change the
 binding misses fails a test instead of corrupting memory.
 """
 import ctypes
@@ -56,7 +56,7 @@ lib, path = _load()
 
 
 # ---------------------------------------------------------------------------
-# Argument types.  Each carries the signature kind that tests/bind_api.py
+# Argument types.  Each carries the signature kind that tools/bind_api.py
 # gives the C type, so that the prototypes below can be checked.
 
 class Kernel_p(c_void_p):
@@ -391,7 +391,7 @@ def raw(name):
 
 
 def kind(t):
-    """The signature kind of a ctypes type (tests/bind_api.py's kinds)."""
+    """The signature kind of a ctypes type (tools/bind_api.py's kinds)."""
     if t is None:
         return "V"
     if hasattr(t, "kind"):

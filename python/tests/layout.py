@@ -1,4 +1,4 @@
-"""layout.py: the binding's view of the C API in tests/bind_api.py's listing format (layout or sigs), to compare with the headers'."""
+"""layout.py: the binding's view of the C API in tools/bind_api.py's listing format (layout or sigs), to compare with the headers'."""
 import ctypes
 import sys
 
