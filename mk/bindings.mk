@@ -35,3 +35,12 @@ BINDINGS_INSTALL = DESTDIR='$(DESTDIR)' LIBDIR='$(LIBDIR)' INCLUDEDIR='$(INCLUDE
 # bench/bench_pymap.py, a section of bench/report.sh); make test runs bench_pymap's argument checks.
 bench: $(B)/bench/bench_pymap $(SHARED)
 test: $(B)/bench/bench_pymap
+
+# make bindings: what the bindings mirror of the headers, written by tools/bindgen.py from
+# include/sphstab.h and the headers it includes: python/sphstab/_api.json (the structs,
+# constants, enums and prototypes python/sphstab/_lib.py makes into ctypes).  Committed, so that
+# neither make install nor a Python user runs the generator; make test fails while they are not
+# what it makes of the headers (tests/test_python.sh).
+.PHONY: bindings
+bindings:
+	$(PYTHON) tools/bindgen.py include/sphstab.h

@@ -7,15 +7,15 @@
 # before, so that the directories mk/install.sh created are empty when it
 # looks at them.
 #
-# install copies python/sphstab/*.py into PYTHONDIR/sphstab, with a
-# _config.py that names LIBDIR/libsphstab.so.1 (so that the package loads
-# the library installed with it), and fortran/sphstab.f90 (and the .mod)
-# into INCLUDEDIR; it lists every file and every directory it had to create
-# in DATADIR/sphstab/bindings.manifest.  uninstall removes those files, the
-# bytecode Python wrote beside the package's modules (__pycache__, when it
-# was imported by a user allowed to write there), and the listed
-# directories that are left empty, deepest first.  Paths must not contain
-# newlines.
+# install copies python/sphstab/*.py and the generated _api.json into
+# PYTHONDIR/sphstab, with a _config.py that names LIBDIR/libsphstab.so.1 (so
+# that the package loads the library installed with it), and
+# fortran/sphstab.f90 (and the .mod) into INCLUDEDIR; it lists every file
+# and every directory it had to create in DATADIR/sphstab/bindings.manifest.
+# uninstall removes those files, the bytecode Python wrote beside the
+# package's modules (__pycache__, when it was imported by a user allowed to
+# write there), and the listed directories that are left empty, deepest
+# first.  Paths must not contain newlines.
 set -eu
 LC_ALL=C
 export LC_ALL
@@ -49,7 +49,7 @@ install)
   files=""
   if [ -f "$D$manifest" ]; then created=$(sed -n 's/^d //p' "$D$manifest")$nl; fi
   for d in "$pkg" "$INCLUDEDIR" "$DATADIR/sphstab"; do mkdirs "$d"; done
-  for f in python/sphstab/*.py; do
+  for f in python/sphstab/*.py python/sphstab/_api.json; do
     b=${f##*/}
     [ "$b" = _config.py ] && continue
     run install -m 644 "$f" "$D$pkg/$b"
@@ -80,7 +80,7 @@ install)
   ;;
 uninstall)
   list="f $INCLUDEDIR/sphstab.f90${nl}f $INCLUDEDIR/sphstab.mod${nl}d $pkg"
-  for f in python/sphstab/*.py; do list="$list${nl}f $pkg/${f##*/}"; done
+  for f in python/sphstab/*.py python/sphstab/_api.json; do list="$list${nl}f $pkg/${f##*/}"; done
   if [ -f "$D$manifest" ]; then list="$list$nl$(grep -v '^#' "$D$manifest")"; fi
   list="$list${nl}f $manifest"
   IFS=$nl

@@ -1,5 +1,9 @@
 #!/bin/sh
 # test_python.sh: the Python binding (python/sphstab) against the C library.
+#   0. its generated part, python/sphstab/_api.json, is what tools/bindgen.py
+#      makes of the headers (else: run make bindings), and the check sees a
+#      header change: a member and a parameter added to a copy of the
+#      headers make the generator's output differ, naming both;
 #   1. its structs, constants and prototypes against the headers
 #      (tools/bind_api.py: sizes, offsets, kinds, values, argument kinds of
 #      every public function; the header's names and the binding's, name for
@@ -35,7 +39,35 @@ if readelf -d "$B/libsphstab.so.1" 2>/dev/null | grep -q 'libasan'; then
 fi
 py() { "$PYTHON" "$@"; }
 
+# Headers with a probe member that fits in the padding after as_frozen (no
+# size or offset changes) and an extra parameter of sphstab_growth_rate,
+# for the negative tests of 0 and 1.
+mkdir -p "$tmp/neg/sphstab"
+cp include/sphstab.h "$tmp/neg/"
+cp include/sphstab/*.h "$tmp/neg/sphstab/"
+sed -i 's/^\(  int as_frozen;.*\)$/\1\n  int probe_member;/' "$tmp/neg/sphstab/analysis.h"
+sed -i 's/^int sphstab_growth_rate(const sphstab_scene \*sc, double theta, double \*rate);$/int sphstab_growth_rate(const sphstab_scene *sc, double theta, double *rate, int probe);/' "$tmp/neg/sphstab/analysis.h"
+grep -q probe_member "$tmp/neg/sphstab/analysis.h" && grep -q 'int probe);' "$tmp/neg/sphstab/analysis.h" ||
+  fail "negative test: the probe edits of analysis.h did not apply"
+
+# 0. The generated part.
+ok=1
+gen=python/sphstab/_api.json
+if py tools/bindgen.py --check $gen include/sphstab.h > "$tmp/gen.out" 2>&1; then
+  echo "PASS: python generated: $gen is what tools/bindgen.py makes of the headers"
+else
+  fail "$(cat "$tmp/gen.out")"
+fi
+ok=1
+if py tools/bindgen.py --check $gen "$tmp/neg/sphstab.h" > "$tmp/gen.out" 2>&1; then
+  fail "negative test: a member and a parameter added to the headers left $gen as the generator makes it"
+elif ! grep -q 'struct sphstab_params: changed (+.*probe_member' "$tmp/gen.out" || ! grep -q 'function sphstab_growth_rate: changed (+.*probe' "$tmp/gen.out"; then
+  fail "negative test: the added member and parameter are not both named: $(cat "$tmp/gen.out")"
+fi
+[ $ok = 1 ] && echo "PASS: python generated: a member and a parameter added to the headers are named as what $gen lacks (make test fails until make bindings)"
+
 # 1. The mirror: C truth from the headers, compiled; the binding's listing.
+ok=1
 layout() { # header-dir out: the C layout listing of the headers in header-dir
   py tools/bind_api.py c-layout "$1"/sphstab/*.h > "$tmp/layout.c" &&
     $CC -std=c99 -I"$1" "$tmp/layout.c" -o "$tmp/layout" && "$tmp/layout" > "$2"
@@ -66,17 +98,8 @@ if cmp -s "$tmp/c.names" "$tmp/py.names" && [ -s "$tmp/c.names" ]; then
 else
   fail "python names differ from the headers' (< header, > binding): $(diff "$tmp/c.names" "$tmp/py.names" | grep '^[<>]' | tr '\n' ' ')"
 fi
-# The check's negative tests: a header with a member that fits in the
-# padding after as_frozen (no size or offset changes), and one with an
-# extra parameter of sphstab_growth_rate.
+# The check's negative tests, on the probe headers.
 ok=1
-mkdir -p "$tmp/neg/sphstab"
-cp include/sphstab.h "$tmp/neg/"
-cp include/sphstab/*.h "$tmp/neg/sphstab/"
-sed -i 's/^\(  int as_frozen;.*\)$/\1\n  int probe_member;/' "$tmp/neg/sphstab/analysis.h"
-sed -i 's/^int sphstab_growth_rate(const sphstab_scene \*sc, double theta, double \*rate);$/int sphstab_growth_rate(const sphstab_scene *sc, double theta, double *rate, int probe);/' "$tmp/neg/sphstab/analysis.h"
-grep -q probe_member "$tmp/neg/sphstab/analysis.h" && grep -q 'int probe);' "$tmp/neg/sphstab/analysis.h" ||
-  fail "negative test: the probe edits of analysis.h did not apply"
 if layout "$tmp/neg" "$tmp/neg.layout"; then
   cmp -s "$tmp/neg.layout" "$tmp/c.layout" && fail "negative test: the probe member changed nothing in the C listing"
   if py tools/bind_api.py compare "$tmp/neg.layout" "$tmp/py.layout" > "$tmp/diff"; then

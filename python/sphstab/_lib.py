@@ -8,12 +8,16 @@ Where the library is looked for, in order:
   4. libsphstab.so.1 through the dynamic loader's own search path.
 The first that exists is loaded; a failure names every place tried.
 
-The structs mirror include/sphstab/*.h; tests/test_python.sh compares their
-sizes and offsets, the constants and every prototype's argument kinds with
-what the C headers say (tools/bind_api.py), so that a header change the
-binding misses fails a test instead of corrupting memory.
+The structs, constants, enums and prototypes are made here from _api.json,
+which tools/bindgen.py generates from include/sphstab/*.h (make bindings);
+tests/test_python.sh fails while _api.json is not what the generator makes
+of the headers, and compares the ctypes structs' sizes and offsets, the
+constants and every prototype's argument kinds with what the C headers say
+(tools/bind_api.py), so that a header change the binding misses fails a
+test instead of corrupting memory.
 """
 import ctypes
+import json
 import os
 from ctypes import POINTER, c_char_p, c_double, c_int, c_long, c_size_t, c_uint, c_void_p
 
@@ -56,24 +60,32 @@ lib, path = _load()
 
 
 # ---------------------------------------------------------------------------
-# Argument types.  Each carries the signature kind that tools/bind_api.py
-# gives the C type, so that the prototypes below can be checked.
+# Where the line falls.  _api.json, beside this file, is generated from the
+# headers by tools/bindgen.py (make bindings): the structs, the constants and
+# enumerators, the enums and every function with the type of its result and
+# of each parameter.  What follows here is written by hand: how each of those
+# types is passed in Python (the table _SCALARS, the argument classes below,
+# which carry the signature kind that tools/bind_api.py gives the C type so
+# that tests/test_python.sh can check every prototype), and the names the
+# package uses for what the file describes (CParams for sphstab_params,
+# Scene_p for a sphstab_scene handle, Form for sphstab_form, ...).  A header
+# change reaches this module through _api.json alone.
 
-class Kernel_p(c_void_p):
-    kind = "H:sphstab_kernel"
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "_api.json")) as _f:
+    API = json.load(_f)
+
+_SCALARS = {"int": c_int, "unsigned": c_uint, "double": c_double, "size_t": c_size_t, "long": c_long}
+_KINDS = {c_int: "I", c_uint: "I", c_double: "D", c_size_t: "Z", c_long: "L"}  # tools/bind_api.py's
 
 
-class Scene_p(c_void_p):
-    kind = "H:sphstab_scene"
-
-
-class Sim_p(c_void_p):
-    kind = "H:sphstab_sim"
+def _camel(c_name):
+    """sphstab_cell_verdict -> CellVerdict."""
+    return "".join(w.capitalize() for w in c_name[len("sphstab_"):].split("_"))
 
 
 class _Array:
-    """A pointer to doubles (or longs) from a C-contiguous numpy array of the
-    right dtype, None (NULL), or a ctypes byref/pointer."""
+    """A pointer to several values (doubles, longs, ...) from a C-contiguous
+    numpy array of the right dtype, None (NULL), or a ctypes byref/pointer."""
     dtype = None
     kind = None
 
@@ -95,261 +107,106 @@ class _Array:
         return obj  # byref(c_double()) and friends
 
 
-class DoubleArray(_Array):
-    dtype = "float64"
-    dtype_object = _np_dtype(dtype)
-    kind = "D*"
+_ARRAYS = {}
 
 
-class LongArray(_Array):
-    dtype = "int64" if ctypes.sizeof(c_long) == 8 else "int32"
-    dtype_object = _np_dtype(dtype)
-    kind = "L*"
+def _array(name):
+    """The argument class of a pointer to several values of the scalar type
+    name: DoubleArray (kind D*) for double, LongArray (L*) for long, ..."""
+    if name not in _ARRAYS:
+        t = _SCALARS[name]
+        _ARRAYS[name] = type(_camel("sphstab_" + name) + "Array", (_Array,),
+                             {"dtype": _np_dtype(t).name, "dtype_object": _np_dtype(t), "kind": _KINDS[t] + "*"})
+    return _ARRAYS[name]
 
 
-# ---------------------------------------------------------------------------
-# The public structs.
+DoubleArray, LongArray = _array("double"), _array("long")
 
-class CParams(ctypes.Structure):
-    _fields_ = [
-        ("kernel", c_void_p),
-        ("dim", c_int),
-        ("dx", c_double), ("h", c_double), ("mass", c_double), ("rho0", c_double),
-        ("bulk_modulus", c_double),
-        ("alpha", c_double), ("epsilon", c_double),
-        ("dt", c_double),
-        ("form", c_int),
-        ("density", c_int),
-        ("lattice", c_int),
-        ("as_epsilon", c_double), ("as_epsilon_c", c_double),
-        ("as_n", c_double),
-        ("as_dp", c_double),
-        ("as_frozen", c_int),
-        ("xsph_epsilon", c_double),
-        ("eos", c_int),
-        ("gamma", c_double),
-        ("background_pressure", c_double),
-        ("integrator", c_int),
-    ]
-    c_name = "sphstab_params"
+# A handle (an opaque struct pointer) of each kind: Scene_p for
+# sphstab_scene, with kind H:sphstab_scene.
+HANDLES = {h: type(_camel(h) + "_p", (c_void_p,), {"kind": "H:" + h}) for h in API["handles"]}
+
+STRUCT = {}  # C name -> ctypes.Structure (CParams for sphstab_params)
+_CALLBACKS = {}
 
 
-class CCell(ctypes.Structure):
-    _fields_ = [
-        ("computed", c_uint),
-        ("verdict", c_int),
-        ("scene_verdict", c_int),
-        ("dt_max", c_double),
-        ("criterion", c_double),
-        ("criterion_sign", c_int),
-        ("theta", c_double * 3),
-        ("rate", c_double),
-    ]
-    c_name = "sphstab_cell"
+def _split(spelling):
+    """The comma-separated types of a callback's parameters."""
+    out, depth, cur = [], 0, ""
+    for ch in spelling:
+        if ch == "," and depth == 0:
+            out.append(cur)
+            cur = ""
+            continue
+        depth += (ch == "(") - (ch == ")")
+        cur += ch
+    return out + [cur] if cur else out
 
 
-class CGrowthFit(ctypes.Structure):
-    _fields_ = [
-        ("factor", c_double),
-        ("rate", c_double),
-        ("rate_stderr", c_double),
-        ("first", c_size_t), ("last", c_size_t),
-        ("max_dev", c_double),
-    ]
-    c_name = "sphstab_growth_fit"
+def _ctype(t, member=False):
+    """The ctypes type of an _api.json type (a struct member's if member:
+    a handle there is a plain c_void_p)."""
+    if t == "void":
+        return None
+    if t in _SCALARS:
+        return _SCALARS[t]
+    if t == "char*":
+        return c_char_p
+    if t == "char**":
+        return POINTER(c_char_p)
+    if t == "void*":
+        return c_void_p
+    if t.startswith("H:"):
+        return c_void_p if member else HANDLES[t[2:]]
+    if t.startswith("F:"):
+        if t not in _CALLBACKS:
+            ret, _, params = t[2:-1].partition("(")
+            _CALLBACKS[t] = ctypes.CFUNCTYPE(_ctype(ret), *[_ctype(p) for p in _split(params)])
+        return _CALLBACKS[t]
+    if t.startswith("S:"):
+        inner = STRUCT[t[2:].rstrip("*[]")]
+        return inner if t[-1] not in "*]" else POINTER(inner)
+    if t.endswith("[]"):
+        return _array(t[:-2])
+    if t.endswith("*"):
+        return POINTER(_SCALARS[t[:-1]])
+    raise ImportError("sphstab: _api.json has a type this package does not know: %r" % t)
 
 
-class CKernelInfo(ctypes.Structure):
-    _fields_ = [
-        ("name", c_char_p),
-        ("description", c_char_p),
-        ("support", c_double),
-        ("norm", c_double * 3),
-        ("norm_abserr", c_double * 3),
-        ("nbreak", c_size_t),
-        ("breaks", POINTER(c_double)),
-        ("edge_continuous", c_int),
-        ("user", c_int),
-        ("numeric_df", c_int),
-        ("numeric_d2f", c_int),
-    ]
-    c_name = "sphstab_kernel_info"
+for _name, _members in API["structs"]:
+    STRUCT[_name] = type("C" + _camel(_name), (ctypes.Structure,), {
+        "_fields_": [(m, _ctype(t, member=True) * n if n > 1 else _ctype(t, member=True))
+                     for m, t, n in _members],
+        "c_name": _name})
+STRUCTS = list(STRUCT.values())
+globals().update({s.__name__: s for s in STRUCTS})
+globals().update({h.__name__: h for h in HANDLES.values()})
+# The type of a kernel's callbacks, as sphstab_kernel_def declares f.
+KERNEL_FN = dict(STRUCT["sphstab_kernel_def"]._fields_)["f"]
+
+# Every constant of the headers (#defines and enumerators), by C name.
+CONSTANTS = dict(API["constants"])
 
 
-KERNEL_FN = ctypes.CFUNCTYPE(c_double, c_double, c_void_p)
+def _enum(c_name, members):
+    """(C prefix, names in order from 0) of a C enum, for _enums.py: the
+    prefix is what its members share up to an underscore (a _COUNT member
+    aside, which is named COUNT)."""
+    names = [n for n, _ in members]
+    core = [n for n in names if not n.endswith("_COUNT")] or names
+    prefix = os.path.commonprefix(core)
+    prefix = prefix[:prefix.rfind("_") + 1]
+    if [v for _, v in members] != list(range(len(members))):
+        raise ImportError("sphstab: the values of %s are not 0, 1, 2, ...: the Python enums need that" % c_name)
+    return prefix, ["COUNT" if n.endswith("_COUNT") and n not in core else n[len(prefix):] for n in names]
 
 
-class CKernelDef(ctypes.Structure):
-    _fields_ = [
-        ("name", c_char_p),
-        ("support", c_double),
-        ("f", KERNEL_FN),
-        ("df", KERNEL_FN),
-        ("d2f", KERNEL_FN),
-        ("norm", c_double * 3),
-        ("data", c_void_p),
-    ]
-    c_name = "sphstab_kernel_def"
+# The enumerators of each named C enum, by the Python enum's name (Form for
+# sphstab_form); the enums of _enums.py are made from this table.
+ENUMS = {_camel(name): _enum(name, members) for name, members in API["enums"]}
 
-
-STRUCTS = [CParams, CCell, CGrowthFit, CKernelInfo, CKernelDef]
-
-
-# ---------------------------------------------------------------------------
-# The constants of the headers (tests/test_python.sh compares every value).
-
-CONSTANTS = {
-    "SPHSTAB_VERSION": "0.2.0",
-    "SPHSTAB_VERSION_MAJOR": 0, "SPHSTAB_VERSION_MINOR": 2, "SPHSTAB_VERSION_PATCH": 0,
-    "SPHSTAB_OK": 0, "SPHSTAB_EINVAL": 1, "SPHSTAB_EDOM": 2, "SPHSTAB_ENOMEM": 3,
-    "SPHSTAB_ENOTSUP": 4, "SPHSTAB_ENOCONV": 5, "SPHSTAB_EBLOWUP": 6,
-    "SPHSTAB_KERNEL_SAMPLES": 1024,
-    "SPHSTAB_KERNEL_QUAD_MAX_CALLS": 10000,
-    "SPHSTAB_KERNEL_ALLOC_MAX_CALLS": 41 * 1024 + 3 * 10000,
-    "SPHSTAB_GAUSSIAN_CUTOFF_MIN": 1.0, "SPHSTAB_GAUSSIAN_CUTOFF_MAX": 26.0,
-    "SPHSTAB_CELL_VERDICT": 0x1, "SPHSTAB_CELL_DT_MAX": 0x2, "SPHSTAB_CELL_CRITERION": 0x4,
-    "SPHSTAB_CELL_GROWTH": 0x8, "SPHSTAB_CELL_ALL": 0xf,
-    "SPHSTAB_MAX_ORDER": 14,
-}
-# The enumerators: (C prefix, names in order from 0) of each C enum; the
-# Python enums of enums.py are made from this table.
-ENUMS = {
-    "Form": ("SPHSTAB_FORM_", ["PAPER", "ASYMMETRIC", "SYMMETRIC", "DIFFERENCE"]),
-    "Density": ("SPHSTAB_DENSITY_", ["NEIGHBOUR", "SUMMATION", "CONTINUITY"]),
-    "Lattice": ("SPHSTAB_LATTICE_", ["DEFAULT", "CHAIN", "SQUARE", "HEXAGONAL", "CUBIC", "BCC",
-                                     "FCC", "COUNT"]),
-    "Eos": ("SPHSTAB_EOS_", ["LINEAR", "TAIT", "POLYTROPE", "COUNT"]),
-    "Integrator": ("SPHSTAB_INTEGRATOR_", ["LEAPFROG", "KDK", "PEC", "COUNT"]),
-    "Axis": ("SPHSTAB_AXIS_", ["H_OVER_DX", "STRAIN", "AS_EPSILON", "BACKGROUND_PRESSURE", "DT",
-                               "COUNT"]),
-    "Verdict": ("SPHSTAB_", ["STABLE", "MARGINAL", "UNSTABLE"]),
-    "CellVerdict": ("SPHSTAB_CELL_", ["STABLE", "MARGINAL", "UNSTABLE_DT", "UNSTABLE", "COUNT"]),
-    "Boundary": ("SPHSTAB_", ["PERIODIC", "FIXED_ENDS"]),
-    "Viscosity": ("SPHSTAB_VISC_", ["ALWAYS", "APPROACH"]),
-    "Field": ("SPHSTAB_FIELD_", ["POSITION", "VELOCITY", "DENSITY", "ACCELERATION", "HALF_POSITION",
-                                 "HALF_VELOCITY", "HALF_DENSITY", "COUNT"]),
-    "Record": ("SPHSTAB_RECORD_", ["VELOCITY", "DISPLACEMENT", "MODE_POSITION", "MODE_VELOCITY"]),
-}
-for _prefix, _names in ENUMS.values():
-    for _i, _n in enumerate(_names):
-        CONSTANTS[_prefix + _n] = _i
-
-
-# ---------------------------------------------------------------------------
 # The prototypes: name -> (restype, argtypes).
-
-D, I, U, Z, L = c_double, c_int, c_uint, c_size_t, c_long
-DP, IP, ZP = POINTER(c_double), POINTER(c_int), POINTER(c_size_t)
-K, S, M = Kernel_p, Scene_p, Sim_p
-A, LA = DoubleArray, LongArray
-PP, CP, FP = POINTER(CParams), POINTER(CCell), POINTER(CGrowthFit)
-
-PROTOTYPES = {
-    # status.h
-    "sphstab_strerror": (c_char_p, [I]),
-    # kernel.h
-    "sphstab_kernel_count": (Z, []),
-    "sphstab_kernel_get": (K, [Z]),
-    "sphstab_kernel_find": (K, [c_char_p]),
-    "sphstab_kernel_name": (c_char_p, [K]),
-    "sphstab_kernel_support": (D, [K]),
-    "sphstab_kernel_get_info": (I, [K, POINTER(CKernelInfo)]),
-    "sphstab_kernel_eval": (I, [K, I, D, D, DP, DP, DP]),
-    "sphstab_odd_w2_sum": (D, [K, D]),
-    "sphstab_kernel_alloc": (K, [POINTER(CKernelDef), IP]),
-    "sphstab_kernel_free": (None, [K]),
-    "sphstab_kernel_gaussian_alloc": (K, [D, IP]),
-    "sphstab_h_from_support_radius": (D, [K, D]),
-    "sphstab_h_from_dehnen_aly": (D, [K, I, D]),
-    # analysis.h
-    "sphstab_params_init": (None, [PP]),
-    "sphstab_params_check": (I, [PP]),
-    "sphstab_params_check_field": (I, [PP, POINTER(c_char_p), POINTER(c_char_p)]),
-    "sphstab_scene_alloc": (S, [PP, IP]),
-    "sphstab_scene_free": (None, [S]),
-    "sphstab_scene_set_params": (I, [S, PP]),
-    "sphstab_scene_get_params": (I, [S, PP]),
-    "sphstab_scene_set_material": (I, [S, D, D]),
-    "sphstab_scene_set_threads": (I, [S, I]),
-    "sphstab_scene_threads": (I, [S]),
-    "sphstab_scene_density": (D, [S]),
-    "sphstab_scene_stress": (D, [S]),
-    "sphstab_scene_sound_speed": (D, [S]),
-    "sphstab_scene_shells": (Z, [S]),
-    "sphstab_scene_dim": (Z, [S]),
-    "sphstab_scene_order": (Z, [S]),
-    "sphstab_scene_lattice": (I, [S]),
-    "sphstab_rs": (I, [S, D, DP, DP]),
-    "sphstab_s_roundoff": (I, [S, D, DP]),
-    "sphstab_amplification": (I, [S, D, A, ZP]),
-    "sphstab_eigenvalues": (I, [S, D, A, A, ZP]),
-    "sphstab_growth_factor": (I, [S, D, DP]),
-    "sphstab_growth_rate": (I, [S, D, DP]),
-    "sphstab_growth_semidiscrete": (I, [S, D, DP]),
-    "sphstab_rs_k": (I, [S, A, A, A]),
-    "sphstab_amplification_k": (I, [S, A, A, ZP]),
-    "sphstab_eigenvalues_k": (I, [S, A, A, A, ZP]),
-    "sphstab_growth_factor_k": (I, [S, A, DP]),
-    "sphstab_growth_rate_k": (I, [S, A, DP]),
-    "sphstab_growth_semidiscrete_k": (I, [S, A, DP]),
-    "sphstab_rs_n": (I, [S, Z, A, Z, A, A, Z]),
-    "sphstab_growth_rate_n": (I, [S, Z, A, Z, A, Z]),
-    "sphstab_growth_factor_n": (I, [S, Z, A, Z, A, Z]),
-    "sphstab_growth_semidiscrete_n": (I, [S, Z, A, Z, A, Z]),
-    "sphstab_eigenvalues_n": (I, [S, Z, A, Z, A, A, Z]),
-    "sphstab_rs_kn": (I, [S, Z, A, Z, A, A, Z]),
-    "sphstab_growth_rate_kn": (I, [S, Z, A, Z, A, Z]),
-    "sphstab_growth_semidiscrete_kn": (I, [S, Z, A, Z, A, Z]),
-    "sphstab_eigenvalues_kn": (I, [S, Z, A, Z, A, A, Z]),
-    "sphstab_growth_rate_materials": (I, [S, A, Z, A, A, Z, A, Z]),
-    "sphstab_criterion": (I, [S, DP]),
-    "sphstab_dt_max": (I, [S, DP]),
-    "sphstab_max_growth": (I, [S, DP, DP]),
-    "sphstab_max_growth_k": (I, [S, A, DP]),
-    "sphstab_stability": (I, [S, IP, DP]),
-    "sphstab_stable_intervals": (I, [PP, I, D, D, DP, Z, ZP]),
-    # sim.h
-    "sphstab_sim_alloc": (M, [PP, Z, I, IP]),
-    "sphstab_sim_free": (None, [M]),
-    "sphstab_sim_min_size": (I, [PP, I, ZP]),
-    "sphstab_sim_set_state": (I, [M, A, A]),
-    "sphstab_sim_get_state": (I, [M, A, A]),
-    "sphstab_sim_step": (I, [M, Z]),
-    "sphstab_sim_time": (D, [M]),
-    "sphstab_sim_size": (Z, [M]),
-    "sphstab_sim_dim": (Z, [M]),
-    "sphstab_sim_steps": (Z, [M]),
-    "sphstab_sim_rebuilds": (Z, [M]),
-    "sphstab_sim_is_held": (I, [M, Z]),
-    "sphstab_sim_get_density": (I, [M, A]),
-    "sphstab_sim_set_density": (I, [M, A]),
-    "sphstab_sim_set_viscosity": (I, [M, I]),
-    "sphstab_sim_restart": (I, [M]),
-    "sphstab_sim_synchronous_velocity": (I, [M, A]),
-    "sphstab_sim_momentum": (D, [M]),
-    "sphstab_sim_momentum_k": (I, [M, A]),
-    "sphstab_sim_sites": (I, [M, A]),
-    "sphstab_sim_box": (I, [M, A]),
-    "sphstab_sim_get_field": (I, [M, I, A]),
-    "sphstab_sim_set_field": (I, [M, I, A]),
-    "sphstab_sim_add_mode": (I, [M, Z, D, D, I]),
-    "sphstab_sim_kick": (I, [M, Z, D]),
-    "sphstab_sim_set_eigenmode": (I, [M, S, Z, D]),
-    "sphstab_sim_mode_amplitude": (I, [M, Z, I, DP, DP]),
-    "sphstab_sim_add_wave": (I, [M, LA, A, D, D, I]),
-    "sphstab_sim_wave_amplitude": (I, [M, LA, A, I, DP, DP]),
-    "sphstab_sim_set_eigenmode_k": (I, [M, S, LA, D]),
-    "sphstab_sim_record": (I, [M, Z, I, Z, A, ZP]),
-    # fit.h
-    "sphstab_fit_growth": (I, [A, Z, D, FP]),
-    "sphstab_fit_recurrence": (I, [A, Z, Z, DP, DP]),
-    # map.h
-    "sphstab_cell_eval": (I, [S, A, U, CP]),
-    "sphstab_material_from_stress": (I, [S, D, D, DP, DP]),
-    "sphstab_long_wave_speed": (I, [S, DP]),
-    "sphstab_h_over_dx_limit": (D, [K]),
-    "sphstab_cell_cost": (I, [PP, A, U, DP, DP]),
-}
+PROTOTYPES = {name: (_ctype(ret), [_ctype(t) for _, t in params]) for name, ret, params in API["functions"]}
 
 
 class _Functions:
@@ -372,9 +229,6 @@ if _missing:
                       % (path, ", ".join(_missing), CONSTANTS["SPHSTAB_VERSION"]))
 
 
-_SCALARS = (c_int, c_uint, c_double, c_size_t, c_long)
-
-
 def raw(name):
     """A second binding of the C function name, for loops that call it once
     per map row: the prototype of PROTOTYPES (the one the headers are
@@ -386,7 +240,7 @@ def raw(name):
     res, args = PROTOTYPES[name]
     f = lib[name]  # a new function object: c's prototypes stay as they are
     f.restype = res
-    f.argtypes = [t if t in _SCALARS else c_void_p for t in args]
+    f.argtypes = [t if t in _SCALARS.values() else c_void_p for t in args]
     return f
 
 
@@ -396,13 +250,15 @@ def kind(t):
         return "V"
     if hasattr(t, "kind"):
         return t.kind
-    scalar = {c_int: "I", c_uint: "I", c_double: "D", c_size_t: "Z", c_long: "L"}
+    scalar = _KINDS
     if t in scalar:
         return scalar[t]
     if t is c_char_p:
         return "C*"
     if t is c_void_p:
         return "*"
+    if issubclass(t, ctypes._CFuncPtr):
+        return "F"
     if hasattr(t, "_type_"):
         inner = t._type_
         if inner is c_char_p:

@@ -21,6 +21,8 @@ def member_kind(t):
         return "ptr", count
     if issubclass(t, ctypes._CFuncPtr):
         return "funptr", count
+    if issubclass(t, ctypes.Structure):
+        return "struct", count
     raise TypeError("no kind for %r" % (t,))
 
 
