@@ -163,7 +163,7 @@ help:
 	@echo 'make test            the test suite, ending with "N passed, N failed"; SANITIZE=1: under ASan and UBSan'
 	@echo 'make test-python-asan  the Python tests and the randomised driver python/tests/fuzz_api.py under ASan and UBSan (mk/pyasan.mk)'
 	@echo 'make check           the same as make test'
-	@echo 'make bindings        regenerates the bindings'"'"' mirror of the headers (python/sphstab/_api.json) with tools/bindgen.py, to commit; make test fails until it is current'
+	@echo 'make bindings        regenerates the bindings'"'"' mirror of the headers (python/sphstab/_api.json, fortran/sphstab_api.inc) with tools/bindgen.py, to commit; make test fails until they are current'
 	@echo 'make install         headers, libraries, sphstab.pc, sphstab-map and its man page, the Python package sphstab, the Fortran module sphstab.f90; PREFIX=/usr/local, DESTDIR='
 	@echo 'make uninstall       removes what make install installed and the directories it created (same variables)'
 	@echo 'make clean           removes the build products under build/ (keeps the dependency step'"'"'s build/config.mk)'

@@ -4,8 +4,8 @@
 #                   need the shared library (the Python package loads it, the Fortran programs
 #                   link it), PYTHON and FC
 #   make install    after mk/install.sh, mk/bindings_install.sh installs the package into
-#                   PYTHONDIR/sphstab and sphstab.f90 (and sphstab.mod, built by FC) into
-#                   INCLUDEDIR; make uninstall removes them first
+#                   PYTHONDIR/sphstab and sphstab.f90 with sphstab_api.inc (and sphstab.mod,
+#                   built by FC) into INCLUDEDIR; make uninstall removes them first
 # PYTHON: Debian's python3 (the first python3 on PATH may be another build, without numpy).
 # PYTHONDIR: where PYTHON looks for packages under PREFIX/lib (Debian's python3 searches
 # /usr/lib/python3/dist-packages for PREFIX=/usr and /usr/local/lib/python3.X/dist-packages for
@@ -22,7 +22,7 @@ export PYTHON FC
 test: $(SHARED)
 
 # The .mod of the module, for make install (compiler-specific: gfortran's own format).
-$(B)/fortran/sphstab.mod: fortran/sphstab.f90
+$(B)/fortran/sphstab.mod: fortran/sphstab.f90 fortran/sphstab_api.inc
 	@mkdir -p $(@D)
 	$(FC) -std=f2003 -J$(@D) -c $< -o $(@D)/sphstab.o
 
@@ -38,9 +38,11 @@ test: $(B)/bench/bench_pymap
 
 # make bindings: what the bindings mirror of the headers, written by tools/bindgen.py from
 # include/sphstab.h and the headers it includes: python/sphstab/_api.json (the structs,
-# constants, enums and prototypes python/sphstab/_lib.py makes into ctypes).  Committed, so that
-# neither make install nor a Python user runs the generator; make test fails while they are not
-# what it makes of the headers (tests/test_python.sh).
+# constants, enums and prototypes python/sphstab/_lib.py makes into ctypes) and
+# fortran/sphstab_api.inc (the types, enumerators, parameters and interfaces that
+# fortran/sphstab.f90 includes).  Committed, so that neither make install nor a user runs the
+# generator; make test fails while they are not what it makes of the headers
+# (tests/test_python.sh, tests/test_fortran.sh).
 .PHONY: bindings
 bindings:
 	$(PYTHON) tools/bindgen.py include/sphstab.h

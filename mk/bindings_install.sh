@@ -10,12 +10,13 @@
 # install copies python/sphstab/*.py and the generated _api.json into
 # PYTHONDIR/sphstab, with a _config.py that names LIBDIR/libsphstab.so.1 (so
 # that the package loads the library installed with it), and
-# fortran/sphstab.f90 (and the .mod) into INCLUDEDIR; it lists every file
-# and every directory it had to create in DATADIR/sphstab/bindings.manifest.
-# uninstall removes those files, the bytecode Python wrote beside the
-# package's modules (__pycache__, when it was imported by a user allowed to
-# write there), and the listed directories that are left empty, deepest
-# first.  Paths must not contain newlines.
+# fortran/sphstab.f90 with the sphstab_api.inc it includes (and the .mod)
+# into INCLUDEDIR; it lists every file and every directory it had to create
+# in DATADIR/sphstab/bindings.manifest.  uninstall removes those files, the
+# bytecode Python wrote beside the package's modules (__pycache__, when it
+# was imported by a user allowed to write there), and the listed
+# directories that are left empty, deepest first.  Paths must not contain
+# newlines.
 set -eu
 LC_ALL=C
 export LC_ALL
@@ -62,8 +63,10 @@ install)
   echo "install _config.py (LIBRARY = $LIBDIR/libsphstab.so.$SOVERSION) $D$pkg/_config.py"
   mv "$D$pkg/_config.py.tmp" "$D$pkg/_config.py"
   files="$files$pkg/_config.py$nl"
-  run install -m 644 fortran/sphstab.f90 "$D$INCLUDEDIR/sphstab.f90"
-  files="$files$INCLUDEDIR/sphstab.f90$nl"
+  for f in sphstab.f90 sphstab_api.inc; do
+    run install -m 644 "fortran/$f" "$D$INCLUDEDIR/$f"
+    files="$files$INCLUDEDIR/$f$nl"
+  done
   if [ -n "${FMOD:-}" ]; then
     run install -m 644 "$FMOD" "$D$INCLUDEDIR/sphstab.mod"
     files="$files$INCLUDEDIR/sphstab.mod$nl"
@@ -79,7 +82,7 @@ install)
   mv "$D$manifest.tmp" "$D$manifest"
   ;;
 uninstall)
-  list="f $INCLUDEDIR/sphstab.f90${nl}f $INCLUDEDIR/sphstab.mod${nl}d $pkg"
+  list="f $INCLUDEDIR/sphstab.f90${nl}f $INCLUDEDIR/sphstab_api.inc${nl}f $INCLUDEDIR/sphstab.mod${nl}d $pkg"
   for f in python/sphstab/*.py python/sphstab/_api.json; do list="$list${nl}f $pkg/${f##*/}"; done
   if [ -f "$D$manifest" ]; then list="$list$nl$(grep -v '^#' "$D$manifest")"; fi
   list="$list${nl}f $manifest"

@@ -1,5 +1,9 @@
 #!/bin/sh
 # test_fortran.sh: the Fortran module fortran/sphstab.f90 with gfortran.
+#   0. its generated part, fortran/sphstab_api.inc, is what tools/bindgen.py
+#      makes of the headers (else: run make bindings), and the check sees a
+#      header change: a member and a parameter added to a copy of the
+#      headers make the generator's output differ, naming both;
 #   1. it compiles as Fortran 2003 without a warning;
 #   2. its mirror of the C structs and constants: a Fortran program
 #      generated from the module's own type definitions prints each type's
@@ -42,11 +46,38 @@ link() { # out source...: a program against the module and the shared library
     -L"$libdir" -lsphstab -Wl,-rpath,"$libdir" > "$tmp/fc.log" 2>&1 || { cat "$tmp/fc.log"; return 1; }
 }
 
+# Headers with a probe member that fits in the padding after as_frozen (no
+# size or offset changes) and an extra parameter of sphstab_growth_rate,
+# for the negative tests of 0 and 3.
+mkdir -p "$tmp/neg/sphstab"
+cp include/sphstab.h "$tmp/neg/"
+cp include/sphstab/*.h "$tmp/neg/sphstab/"
+sed -i 's/^\(  int as_frozen;.*\)$/\1\n  int probe_member;/' "$tmp/neg/sphstab/analysis.h"
+sed -i 's/^int sphstab_growth_rate(const sphstab_scene \*sc, double theta, double \*rate);$/int sphstab_growth_rate(const sphstab_scene *sc, double theta, double *rate, int probe);/' "$tmp/neg/sphstab/analysis.h"
+grep -q probe_member "$tmp/neg/sphstab/analysis.h" && grep -q 'int probe);' "$tmp/neg/sphstab/analysis.h" ||
+  fail "negative test: the probe edits of analysis.h did not apply"
+
+# 0. The generated part.
+ok=1
+gen=fortran/sphstab_api.inc
+if "$PYTHON" tools/bindgen.py --check $gen include/sphstab.h > "$tmp/gen.out" 2>&1; then
+  echo "PASS: fortran generated: $gen is what tools/bindgen.py makes of the headers"
+else
+  fail "$(cat "$tmp/gen.out")"
+fi
+ok=1
+if "$PYTHON" tools/bindgen.py --check $gen "$tmp/neg/sphstab.h" > "$tmp/gen.out" 2>&1; then
+  fail "negative test: a member and a parameter added to the headers left $gen as the generator makes it"
+elif ! grep -q 'type sphstab_params: changed (+.*probe_member' "$tmp/gen.out" || ! grep -q 'interface sphstab_growth_rate: changed (+.*probe' "$tmp/gen.out"; then
+  fail "negative test: the added member and parameter are not both named: $(cat "$tmp/gen.out")"
+fi
+[ $ok = 1 ] && echo "PASS: fortran generated: a member and a parameter added to the headers are named as what $gen lacks (make test fails until make bindings)"
+
 # 1. The module.
 ok=1
 mkdir "$tmp/mod"
 if (cd "$tmp/mod" && $FC -std=f2003 $FFLAGS -c "$top/fortran/sphstab.f90" -o sphstab.o) > "$tmp/fc.log" 2>&1; then
-  echo "PASS: fortran module: fortran/sphstab.f90 compiles as Fortran 2003 with -Wall -Wextra -pedantic -Werror ($($FC --version | head -1))"
+  echo "PASS: fortran module: fortran/sphstab.f90 (with $gen) compiles as Fortran 2003 with -Wall -Wextra -pedantic -Werror ($($FC --version | head -1))"
 else
   fail "fortran/sphstab.f90 does not compile cleanly: $(cat "$tmp/fc.log")"
   exit 0
@@ -90,10 +121,6 @@ fi
 
 # 3. Negative tests of the check.
 ok=1
-mkdir -p "$tmp/neg/sphstab"
-cp include/sphstab.h "$tmp/neg/"
-cp include/sphstab/*.h "$tmp/neg/sphstab/"
-sed -i 's/^\(  int as_frozen;.*\)$/\1\n  int probe_member;/' "$tmp/neg/sphstab/analysis.h"
 if c_layout "$tmp/neg" "$tmp/neg.layout"; then
   [ "$(grep '^struct sphstab_params' "$tmp/neg.layout")" = "$(grep '^struct sphstab_params' "$tmp/c.layout")" ] ||
     fail "negative test: the probe member was meant to fit in padding"
@@ -105,9 +132,14 @@ if c_layout "$tmp/neg" "$tmp/neg.layout"; then
 else
   fail "negative test: the altered header did not compile"
 fi
-grep -v '^    integer(c_int) :: as_frozen$' fortran/sphstab.f90 > "$tmp/short.f90"
-cmp -s "$tmp/short.f90" fortran/sphstab.f90 && fail "negative test: as_frozen was not removed from the mirror"
-if f_layout "$tmp/short.f90" "$tmp/short.layout"; then
+# An altered copy of the module: fortran/sphstab.f90 beside an edited
+# sphstab_api.inc.
+altered() { # dir: the module's copy there, its include file from stdin
+  mkdir -p "$1" && cp fortran/sphstab.f90 "$1/" && cat > "$1/sphstab_api.inc"
+}
+grep -v '^    integer(c_int) :: as_frozen$' $gen | altered "$tmp/short"
+cmp -s "$tmp/short/sphstab_api.inc" $gen && fail "negative test: as_frozen was not removed from the mirror"
+if f_layout "$tmp/short/sphstab.f90" "$tmp/short.layout"; then
   if "$PYTHON" tools/bind_api.py compare "$tmp/c.layout" "$tmp/short.layout" > "$tmp/diff"; then
     fail "negative test: a mirror without as_frozen was not noticed"
   elif ! grep -q 'as_frozen' "$tmp/diff" || ! grep -q 'xsph_epsilon' "$tmp/diff"; then
@@ -117,9 +149,9 @@ else
   fail "negative test: the short mirror did not compile: $(cat "$tmp/fc.log")"
 fi
 awk '/function sphstab_growth_rate\(/ { in_f = 1 } in_f && /real\(c_double\), value :: theta/ { sub(/, value/, ", intent(in)"); in_f = 0 } { print }' \
-  fortran/sphstab.f90 > "$tmp/byref.f90"
-cmp -s "$tmp/byref.f90" fortran/sphstab.f90 && fail "negative test: the by-reference edit did not apply"
-"$PYTHON" tools/bind_api.py f-sigs "$tmp/byref.f90" > "$tmp/byref.sigs"
+  $gen | altered "$tmp/byref"
+cmp -s "$tmp/byref/sphstab_api.inc" $gen && fail "negative test: the by-reference edit did not apply"
+"$PYTHON" tools/bind_api.py f-sigs "$tmp/byref/sphstab.f90" > "$tmp/byref.sigs"
 if "$PYTHON" tools/bind_api.py compare "$tmp/c.sigs" "$tmp/byref.sigs" > "$tmp/diff"; then
   fail "negative test: theta of sphstab_growth_rate passed by reference was not noticed"
 elif ! grep -q 'sphstab_growth_rate:' "$tmp/diff"; then

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""bindgen.py: the bindings' mirror of the C API, written from the headers (make bindings).
+"""bindgen.py: the Python and Fortran bindings' mirror of the C API, written from the headers (make bindings).
 
 Usage: tools/bindgen.py [--out DIR | --check FILE...] include/sphstab.h
 
@@ -12,19 +12,30 @@ tools/bind_api.py) it writes, under DIR (default: the current directory):
                              pointer said to point to one value or several)
                              that python/sphstab/_lib.py turns into ctypes
                              structures and prototypes when it is imported
+  fortran/sphstab_api.inc    the bind(C) derived types, enumerators,
+                             parameters and interfaces that the module
+                             fortran/sphstab.f90 includes
 
-It is committed (so that neither make install nor a Python user needs this
-program); tests/test_python.sh runs the generator with --check, which
-fails, naming each struct, function or constant that differs and how,
-while the committed file is not what it makes of the headers.
+Both are committed (so that neither make install nor a user of either
+binding needs this program); tests/test_python.sh and tests/test_fortran.sh
+run it with --check, which fails, naming each struct, function or constant
+that differs and how, while a committed file is not what it makes of the
+headers.
 
-What a declaration does not say, and the binding needs, is whether a
-pointer to numbers points to one value (a ctypes POINTER) or to several (a
-numpy array).  The rule, the only hand-written knowledge of the C API here:
-a const pointer to numbers is several (one input value is passed by value);
-a non-const pointer to doubles or structs is one value unless its function
-is a batch (it has a size_t parameter named count or cap, or ending in
-_stride) or the table ARRAY_OUTPUTS names it; other pointers are one value.
+What a declaration does not say, and the bindings need, is the only
+hand-written knowledge of the C API here:
+
+  - whether a pointer to numbers points to one value (a scalar
+    intent(out) argument in Fortran, a ctypes POINTER in Python) or to
+    several (an assumed-size array x(*), a numpy array): a const pointer
+    to numbers is several (one input value is passed by value); a
+    non-const pointer to doubles or structs is one value unless its
+    function is a batch (it has a size_t parameter named count or cap, or
+    ending in _stride) or the table ARRAY_OUTPUTS names it; other pointers
+    are one value;
+  - where NULL changes what a call means (the table NULL_FORMS): Fortran
+    gets a generic interface of two specific ones, one taking an array and
+    one taking c_null_ptr.
 
 Everything else (the order of the declarations, the names, the kinds, the
 values of the constants) comes from the headers.  The generator stops,
@@ -56,6 +67,15 @@ ARRAY_OUTPUTS = {
     "sphstab_sim_box": ("length",),
     "sphstab_sim_get_field": ("out",),
     "sphstab_sim_record": ("out",),
+}
+
+# Pointer parameters for which NULL is a request of its own, not "skip this
+# output": function -> (parameter, the Fortran suffix of its array form, of
+# its c_null_ptr form, what NULL asks for).
+NULL_FORMS = {
+    "sphstab_cell_eval": ("theta", "mode", "all", "every mode"),
+    "sphstab_cell_cost": ("theta", "mode", "all", "every mode"),
+    "sphstab_growth_rate_materials": ("K", "k", "scene_k", "the scene's K"),
 }
 
 NUMBERS = ("int", "unsigned", "double", "size_t", "long")
@@ -177,6 +197,186 @@ def python_api(api, source):
     return "\n".join(out) + "\n"
 
 
+# ---------------------------------------------------------------------------
+# Fortran: the module's include file.
+
+F_NUMBER = {"int": "integer(c_int)", "unsigned": "integer(c_int)", "double": "real(c_double)",
+            "size_t": "integer(c_size_t)", "long": "integer(c_long)"}
+WIDTH = 100  # fold a statement longer than this (Fortran's own limit is 132)
+
+
+def f_name(name, where):
+    if not re.match(r"[A-Za-z]\w*$", name) or len(name) > 63:
+        fail("%s: '%s' is not a Fortran name (a letter first, at most 63 characters)" % (where, name))
+    return name
+
+
+def f_member(api, struct, m, t, count):
+    where = "member %s of %s" % (m, struct)
+    if t["base"] == "funptr":
+        spec = "type(c_funptr)"
+    elif t["stars"]:
+        spec = "type(c_ptr)"
+    elif number(api, t):
+        spec = F_NUMBER[number(api, t)]
+    elif t["base"] in api["structs"]:
+        spec = "type(%s)" % t["base"]
+    else:
+        fail("%s: type %s has no Fortran form" % (where, t["base"]))
+    line = "    %s :: %s%s" % (spec, f_name(m, where), "(%d)" % count if count > 1 else "")
+    return line + ("  ! C unsigned" if t["base"] == "unsigned" and not t["stars"] else "")
+
+
+def f_literal(c, name):
+    v, kind = c["value"], c["type"]
+    if kind == "string":
+        if '"' in v or "\n" in v:
+            fail("the string constant %s holds a quote or a newline" % name)
+        return "character(len=*), parameter :: %s = \"%s\"" % (name, v)
+    if kind == "double":
+        text = repr(v)
+        if not re.match(r"-?\d+(\.\d*)?(e[-+]?\d+)?$", text):
+            fail("the constant %s = %s has no Fortran literal" % (name, text))
+        return "real(c_double), parameter :: %s = %s_c_double" % (name, text)
+    if kind == "long":
+        return "integer(c_long), parameter :: %s = %d_c_long" % (name, v)
+    if v > 2 ** 31 - 1:
+        fail("the %s constant %s = %d does not fit a Fortran integer(c_int)" % (kind, name, v))
+    return "integer(c_int), parameter :: %s = %d" % (name, v)
+
+
+def f_constant(name, c):
+    """A parameter statement, with the C expression in a comment where it is not a plain number."""
+    line = "  " + f_literal(c, name)
+    expr = " ".join(c["expr"].split())
+    if c["type"] == "string" or re.fullmatch(r"\d+(\.\d+)?", expr):
+        return [line]
+    note = "  ! C: %s%s" % (expr, " (unsigned)" if c["type"] == "unsigned" else "")
+    return [line + note] if len(line + note) <= WIDTH else ["  ! %s = %s" % (name, expr), line]
+
+
+def f_dummy(api, fname, pname, t, null=False):
+    """The declaration of a dummy argument."""
+    p = passing(api, fname, pname, t)
+    intent = "intent(in)" if t["const"] else "intent(out)"
+    name = f_name(pname, "parameter %s of %s" % (pname, fname))
+    if null:
+        return "type(c_ptr), value :: %s" % name
+    kind = p[0]
+    if kind == "value":
+        return "%s, value :: %s%s" % (F_NUMBER[p[1]], name, "  ! C unsigned" if p[1] == "unsigned" else "")
+    if kind in ("handle", "address"):
+        return "type(c_ptr), value :: %s" % name
+    if kind == "funptr":
+        return "type(c_funptr), value :: %s" % name
+    if kind == "string":
+        return "character(kind=c_char), intent(in) :: %s(*)" % name
+    if kind == "strings":
+        return "type(c_ptr), intent(out) :: %s" % name
+    spec = F_NUMBER[p[1]] if not p[1].startswith("S:") else "type(%s)" % p[1][2:]
+    return "%s, %s :: %s%s" % (spec, intent, name, "(*)" if kind == "array" else "")
+
+
+def f_result(api, fname, t):
+    p = passing(api, fname, None, t)
+    if p[0] == "void":
+        return None
+    if p[0] == "value":
+        return F_NUMBER[p[1]]
+    if p[0] in ("handle", "string", "address"):
+        return "type(c_ptr)"
+    fail("the result of %s has no Fortran form" % fname)
+
+
+def f_fold(head, indent):
+    """A procedure statement, folded at ' bind(' (and between arguments) when long."""
+    if len(indent + head) <= WIDTH:
+        return [indent + head]
+    first, _, bind = head.partition(" bind(")
+    lines, cur = [], indent
+    for i, piece in enumerate(re.split(r"(?<=,) ", first)):
+        if len(cur) + len(piece) + 2 > WIDTH and cur.strip():
+            lines.append(cur.rstrip() + " &")
+            cur = indent + "    "
+        cur += piece + " "
+    lines.append(cur.rstrip() + " &")
+    lines.append(indent + "    bind(" + bind)
+    return lines
+
+
+def f_interface(api, fname, null_form=None):
+    """The interface body of fname; null_form = (suffix, nulled parameter or None)."""
+    f = api["funcs"][fname]
+    spec_name = fname if null_form is None else "%s_%s" % (fname, null_form[0])
+    f_name(spec_name, fname)
+    params = [p for p, _ in f["params"]]
+    if any(p is None for p in params):
+        fail("%s: every parameter needs a name for its Fortran interface" % fname)
+    low = [p.lower() for p in params] + [spec_name.lower()]
+    if len(set(low)) != len(low):
+        fail("%s: parameter names that Fortran cannot tell apart (it ignores case): %s" % (fname, params))
+    result = f_result(api, fname, f["ret"])
+    what = "function" if result else "subroutine"
+    out = f_fold('%s %s(%s) bind(C, name="%s")' % (what, spec_name, ", ".join(params), fname), "    ")
+    out.append("      import")
+    for p, t in f["params"]:
+        out.append("      " + f_dummy(api, fname, p, t, null=null_form is not None and p == null_form[1]))
+    if result:
+        out.append("      %s :: %s" % (result, spec_name))
+    out.append("    end " + what)
+    return out
+
+
+def fortran_api(api, source):
+    """The text of fortran/sphstab_api.inc."""
+    out = ["! sphstab_api.inc: generated by tools/bindgen.py from %s" % source,
+           "! (make bindings); do not edit.",
+           "!",
+           "! The derived types, enumerators, parameters and bind(C) interfaces of",
+           "! the public C API, in the headers' order, for the module of",
+           "! fortran/sphstab.f90, which includes this file.  A pointer to several",
+           "! values is an assumed-size array x(*), to one value a scalar; a const",
+           "! pointer is intent(in), another intent(out).  Where NULL changes what a",
+           "! call means, a generic interface holds the array form and the",
+           "! c_null_ptr form (tools/bindgen.py says how it knows which is which)."]
+    for header in api["headers"]:
+        items = [it for it in api["items"] if it[2] == header and it[0] in ("const", "enum", "struct")]
+        if items:
+            out += ["", "  ! %s" % header]
+        for kind, name, _ in items:
+            if kind == "const":
+                out += f_constant(name, api["consts"][name])
+            elif kind == "enum":
+                e = next(e for e in api["enums"] if e["name"] == name and e["header"] == header)
+                out.append("  enum, bind(c)" + ("  ! " + name if name else ""))
+                out += ["    enumerator :: %s = %d" % (n, v) for n, v in e["members"]]
+                out.append("  end enum")
+            else:
+                out.append("  type, bind(c) :: %s" % f_name(name, "struct %s" % name))
+                out += [f_member(api, name, m, t, n) for m, t, n in api["structs"][name]["members"]]
+                out.append("  end type")
+    out += ["", "  interface"]
+    for header in api["headers"]:
+        funcs = [it[1] for it in api["items"] if it[2] == header and it[0] == "func"]
+        if funcs:
+            out.append("    ! %s" % header)
+        for fname in funcs:
+            if fname not in NULL_FORMS:
+                out += f_interface(api, fname)
+                continue
+            pname, with_array, with_null, means = NULL_FORMS[fname]
+            if pname not in [p for p, _ in api["funcs"][fname]["params"]]:
+                fail("NULL_FORMS names %s of %s, which the header does not declare" % (pname, fname))
+            out += ["  end interface", "  interface %s" % fname,
+                    "    ! %s: an array (_%s), or c_null_ptr for %s (_%s)." % (pname, with_array, means, with_null)]
+            out += f_interface(api, fname, (with_array, None))
+            out += f_interface(api, fname, (with_null, pname))
+            out += ["  end interface", "  interface"]
+    out.append("  end interface")
+    text = "\n".join(out) + "\n"
+    return text.replace("  interface\n  end interface\n", "")
+
+
 def check_tables(api):
     """The tables name only what the headers declare."""
     for fname, params in ARRAY_OUTPUTS.items():
@@ -187,9 +387,12 @@ def check_tables(api):
             t = dict(f["params"]).get(p)
             if t is None or t["const"] or t["stars"] != 1 or not number(api, t):
                 fail("ARRAY_OUTPUTS names %s of %s, not a non-const pointer to numbers there" % (p, fname))
+    for fname in NULL_FORMS:
+        if fname not in api["funcs"]:
+            fail("NULL_FORMS names %s, which no header declares" % fname)
 
 
-FILES = {"python/sphstab/_api.json": python_api}
+FILES = {"python/sphstab/_api.json": python_api, "fortran/sphstab_api.inc": fortran_api}
 
 
 def parts(rel, text):
