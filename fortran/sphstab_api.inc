@@ -100,19 +100,19 @@
     real(c_double) :: alpha
     real(c_double) :: epsilon
     real(c_double) :: dt
-    integer(c_int) :: form
-    integer(c_int) :: density
-    integer(c_int) :: lattice
+    integer(c_int) :: form  ! sphstab_form
+    integer(c_int) :: density  ! sphstab_density
+    integer(c_int) :: lattice  ! sphstab_lattice
     real(c_double) :: as_epsilon
     real(c_double) :: as_epsilon_c
     real(c_double) :: as_n
     real(c_double) :: as_dp
     integer(c_int) :: as_frozen
     real(c_double) :: xsph_epsilon
-    integer(c_int) :: eos
+    integer(c_int) :: eos  ! sphstab_eos
     real(c_double) :: gamma
     real(c_double) :: background_pressure
-    integer(c_int) :: integrator
+    integer(c_int) :: integrator  ! sphstab_integrator
   end type
   enum, bind(c)  ! sphstab_verdict
     enumerator :: SPHSTAB_STABLE = 0
@@ -179,8 +179,8 @@
   integer(c_int), parameter :: SPHSTAB_CELL_ALL = 15  ! C: 0xfU (unsigned)
   type, bind(c) :: sphstab_cell
     integer(c_int) :: computed  ! C unsigned
-    integer(c_int) :: verdict
-    integer(c_int) :: scene_verdict
+    integer(c_int) :: verdict  ! sphstab_cell_verdict
+    integer(c_int) :: scene_verdict  ! sphstab_verdict
     real(c_double) :: dt_max
     real(c_double) :: criterion
     integer(c_int) :: criterion_sign
@@ -633,7 +633,7 @@
     function sphstab_stability(sc, verdict, dt_max) bind(C, name="sphstab_stability")
       import
       type(c_ptr), value :: sc
-      integer(c_int), intent(out) :: verdict
+      integer(c_int), intent(out) :: verdict  ! sphstab_verdict
       real(c_double), intent(out) :: dt_max
       integer(c_int) :: sphstab_stability
     end function
@@ -641,7 +641,7 @@
         bind(C, name="sphstab_stable_intervals")
       import
       type(sphstab_params), intent(in) :: p
-      integer(c_int), value :: axis
+      integer(c_int), value :: axis  ! sphstab_axis
       real(c_double), value :: lo
       real(c_double), value :: hi
       real(c_double), intent(out) :: bounds(*)
@@ -654,7 +654,7 @@
       import
       type(sphstab_params), intent(in) :: p
       integer(c_size_t), value :: n
-      integer(c_int), value :: b
+      integer(c_int), value :: b  ! sphstab_boundary
       integer(c_int), intent(out) :: status
       type(c_ptr) :: sphstab_sim_alloc
     end function
@@ -665,7 +665,7 @@
     function sphstab_sim_min_size(p, b, n) bind(C, name="sphstab_sim_min_size")
       import
       type(sphstab_params), intent(in) :: p
-      integer(c_int), value :: b
+      integer(c_int), value :: b  ! sphstab_boundary
       integer(c_size_t), intent(out) :: n
       integer(c_int) :: sphstab_sim_min_size
     end function
@@ -735,7 +735,7 @@
     function sphstab_sim_set_viscosity(sim, mode) bind(C, name="sphstab_sim_set_viscosity")
       import
       type(c_ptr), value :: sim
-      integer(c_int), value :: mode
+      integer(c_int), value :: mode  ! sphstab_viscosity
       integer(c_int) :: sphstab_sim_set_viscosity
     end function
     function sphstab_sim_restart(sim) bind(C, name="sphstab_sim_restart")
@@ -776,14 +776,14 @@
     function sphstab_sim_get_field(sim, f, out) bind(C, name="sphstab_sim_get_field")
       import
       type(c_ptr), value :: sim
-      integer(c_int), value :: f
+      integer(c_int), value :: f  ! sphstab_field
       real(c_double), intent(out) :: out(*)
       integer(c_int) :: sphstab_sim_get_field
     end function
     function sphstab_sim_set_field(sim, f, in) bind(C, name="sphstab_sim_set_field")
       import
       type(c_ptr), value :: sim
-      integer(c_int), value :: f
+      integer(c_int), value :: f  ! sphstab_field
       real(c_double), intent(in) :: in(*)
       integer(c_int) :: sphstab_sim_set_field
     end function
@@ -794,7 +794,7 @@
       integer(c_size_t), value :: k
       real(c_double), value :: amplitude
       real(c_double), value :: phase
-      integer(c_int), value :: field
+      integer(c_int), value :: field  ! sphstab_field
       integer(c_int) :: sphstab_sim_add_mode
     end function
     function sphstab_sim_kick(sim, i, dv) bind(C, name="sphstab_sim_kick")
@@ -818,7 +818,7 @@
       import
       type(c_ptr), value :: sim
       integer(c_size_t), value :: k
-      integer(c_int), value :: field
+      integer(c_int), value :: field  ! sphstab_field
       real(c_double), intent(out) :: c
       real(c_double), intent(out) :: s
       integer(c_int) :: sphstab_sim_mode_amplitude
@@ -831,7 +831,7 @@
       real(c_double), intent(in) :: e(*)
       real(c_double), value :: amplitude
       real(c_double), value :: phase
-      integer(c_int), value :: f
+      integer(c_int), value :: f  ! sphstab_field
       integer(c_int) :: sphstab_sim_add_wave
     end function
     function sphstab_sim_wave_amplitude(sim, nwave, e, f, c, s) &
@@ -840,7 +840,7 @@
       type(c_ptr), value :: sim
       integer(c_long), intent(in) :: nwave(*)
       real(c_double), intent(in) :: e(*)
-      integer(c_int), value :: f
+      integer(c_int), value :: f  ! sphstab_field
       real(c_double), intent(out) :: c
       real(c_double), intent(out) :: s
       integer(c_int) :: sphstab_sim_wave_amplitude
@@ -859,7 +859,7 @@
       import
       type(c_ptr), value :: sim
       integer(c_size_t), value :: nsteps
-      integer(c_int), value :: what
+      integer(c_int), value :: what  ! sphstab_record
       integer(c_size_t), value :: index
       real(c_double), intent(out) :: out(*)
       integer(c_size_t), intent(out) :: done

@@ -136,8 +136,10 @@ def passing(api, fname, pname, t):
     if target and stars == 0 and num:
         return ("value", num)
     if target and stars == 1 and pname is not None:
-        several = (t["const"] and num or (num == "double" or not num) and not t["const"] and is_batch(f)
-                   or pname in ARRAY_OUTPUTS.get(fname, ()))
+        if t["const"]:
+            several = num is not None  # an input number by reference: several (one goes by value)
+        else:
+            several = num in ("double", None) and is_batch(f) or pname in ARRAY_OUTPUTS.get(fname, ())
         return ("array" if several else "one", target)
     fail("%s: a %s with %d stars is not a type the bindings know" % (where, base, stars))
 
@@ -164,11 +166,14 @@ def py_type(api, t):
 
 
 def py_param(api, fname, pname, t):
-    p = passing(api, fname, pname, t)
-    spell = {"value": lambda: p[1], "handle": lambda: "H:" + p[1], "string": lambda: "char*",
-             "strings": lambda: "char**", "address": lambda: "void*", "void": lambda: "void",
-             "funptr": lambda: py_type(api, p[1]), "one": lambda: p[1] + "*", "array": lambda: p[1] + "[]"}
-    return spell[p[0]]()
+    """The _api.json spelling of a parameter's (or the result's) type."""
+    kind, *what = passing(api, fname, pname, t)
+    if kind == "funptr":
+        return py_type(api, what[0])
+    if kind in ("value", "handle", "one", "array"):
+        return {"value": "", "handle": "H:", "one": "", "array": ""}[kind] + what[0] + \
+            {"value": "", "handle": "", "one": "*", "array": "[]"}[kind]
+    return {"string": "char*", "strings": "char**", "address": "void*", "void": "void"}[kind]
 
 
 def python_api(api, source):
@@ -182,7 +187,7 @@ def python_api(api, source):
     funcs = [[name, py_param(api, name, None, f["ret"]), [[p, py_param(api, name, p, t)] for p, t in f["params"]]]
              for name, f in api["funcs"].items()]
     consts = [[name, c["value"]] for name, c in api["consts"].items()]
-    parts = [("about", about), ("version", api["consts"]["SPHSTAB_VERSION"]["value"]),
+    parts = [("about", about), ("version", api["consts"].get("SPHSTAB_VERSION", {}).get("value")),
              ("headers", api["headers"]), ("handles", api["opaque"])]
     out = ["{"]
     for key, value in parts:
@@ -211,6 +216,13 @@ def f_name(name, where):
     return name
 
 
+def f_note(api, t):
+    """A trailing comment for an integer(c_int) (or a pointer to one) that C declares otherwise."""
+    if t["base"] == "unsigned":
+        return "  ! C unsigned"
+    return "  ! " + t["base"] if t["base"] in api["enum_types"] else ""
+
+
 def f_member(api, struct, m, t, count):
     where = "member %s of %s" % (m, struct)
     if t["base"] == "funptr":
@@ -224,7 +236,7 @@ def f_member(api, struct, m, t, count):
     else:
         fail("%s: type %s has no Fortran form" % (where, t["base"]))
     line = "    %s :: %s%s" % (spec, f_name(m, where), "(%d)" % count if count > 1 else "")
-    return line + ("  ! C unsigned" if t["base"] == "unsigned" and not t["stars"] else "")
+    return line + (f_note(api, t) if spec == "integer(c_int)" else "")
 
 
 def f_literal(c, name):
@@ -264,7 +276,7 @@ def f_dummy(api, fname, pname, t, null=False):
         return "type(c_ptr), value :: %s" % name
     kind = p[0]
     if kind == "value":
-        return "%s, value :: %s%s" % (F_NUMBER[p[1]], name, "  ! C unsigned" if p[1] == "unsigned" else "")
+        return "%s, value :: %s%s" % (F_NUMBER[p[1]], name, f_note(api, t))
     if kind in ("handle", "address"):
         return "type(c_ptr), value :: %s" % name
     if kind == "funptr":
@@ -274,7 +286,8 @@ def f_dummy(api, fname, pname, t, null=False):
     if kind == "strings":
         return "type(c_ptr), intent(out) :: %s" % name
     spec = F_NUMBER[p[1]] if not p[1].startswith("S:") else "type(%s)" % p[1][2:]
-    return "%s, %s :: %s%s" % (spec, intent, name, "(*)" if kind == "array" else "")
+    note = f_note(api, t) if spec == "integer(c_int)" else ""
+    return "%s, %s :: %s%s%s" % (spec, intent, name, "(*)" if kind == "array" else "", note)
 
 
 def f_result(api, fname, t):
@@ -294,7 +307,7 @@ def f_fold(head, indent):
         return [indent + head]
     first, _, bind = head.partition(" bind(")
     lines, cur = [], indent
-    for i, piece in enumerate(re.split(r"(?<=,) ", first)):
+    for piece in re.split(r"(?<=,) ", first):
         if len(cur) + len(piece) + 2 > WIDTH and cur.strip():
             lines.append(cur.rstrip() + " &")
             cur = indent + "    "
