@@ -37,7 +37,7 @@ ifeq ($(SANITIZE),1)
 endif
 
 # The dependency step runs for every goal except these (and their mixes).
-NODEPS := clean distclean uninstall help
+NODEPS := clean distclean uninstall help bindings
 ifneq ($(if $(MAKECMDGOALS),$(filter-out $(NODEPS),$(MAKECMDGOALS)),all),)
 -include build/config.mk
 build/config.mk: mk/deps.sh
@@ -165,6 +165,7 @@ help:
 	@echo 'make check           the same as make test'
 	@echo 'make check-deep      the tests'"'"' deep tier (mk/check.mk) but the two whole Jacobian products; .ci/run runs it after make test'
 	@echo 'make check-full      make check-deep and the whole Jacobian products of test_nd_jacobian and test_scheme_jacobian (hours)'
+	@echo 'make bindings        regenerates the bindings'"'"' mirror of the headers (python/sphstab/_api.json, fortran/sphstab_api.inc) with tools/bindgen.py, to commit; make test fails until they are current'
 	@echo 'make install         headers, libraries, sphstab.pc, sphstab-map and its man page, the Python package sphstab, the Fortran module sphstab.f90; PREFIX=/usr/local, DESTDIR='
 	@echo 'make uninstall       removes what make install installed and the directories it created (same variables)'
 	@echo 'make clean           removes the build products under build/ (keeps the dependency step'"'"'s build/config.mk)'

@@ -7,9 +7,10 @@
 # before, so that the directories mk/install.sh created are empty when it
 # looks at them.
 #
-# install copies python/sphstab/*.py into PYTHONDIR/sphstab, with a
-# _config.py that names LIBDIR/libsphstab.so.1 (so that the package loads
-# the library installed with it), and fortran/sphstab.f90 (and the .mod)
+# install copies python/sphstab/*.py and the generated _api.json into
+# PYTHONDIR/sphstab, with a _config.py that names LIBDIR/libsphstab.so.1 (so
+# that the package loads the library installed with it), and
+# fortran/sphstab.f90 with the sphstab_api.inc it includes (and the .mod)
 # into INCLUDEDIR; it lists every file and every directory it had to create
 # in DATADIR/sphstab/bindings.manifest.  uninstall removes those files, the
 # bytecode Python wrote beside the package's modules (__pycache__, when it
@@ -49,7 +50,7 @@ install)
   files=""
   if [ -f "$D$manifest" ]; then created=$(sed -n 's/^d //p' "$D$manifest")$nl; fi
   for d in "$pkg" "$INCLUDEDIR" "$DATADIR/sphstab"; do mkdirs "$d"; done
-  for f in python/sphstab/*.py; do
+  for f in python/sphstab/*.py python/sphstab/_api.json; do
     b=${f##*/}
     [ "$b" = _config.py ] && continue
     run install -m 644 "$f" "$D$pkg/$b"
@@ -62,8 +63,10 @@ install)
   echo "install _config.py (LIBRARY = $LIBDIR/libsphstab.so.$SOVERSION) $D$pkg/_config.py"
   mv "$D$pkg/_config.py.tmp" "$D$pkg/_config.py"
   files="$files$pkg/_config.py$nl"
-  run install -m 644 fortran/sphstab.f90 "$D$INCLUDEDIR/sphstab.f90"
-  files="$files$INCLUDEDIR/sphstab.f90$nl"
+  for f in sphstab.f90 sphstab_api.inc; do
+    run install -m 644 "fortran/$f" "$D$INCLUDEDIR/$f"
+    files="$files$INCLUDEDIR/$f$nl"
+  done
   if [ -n "${FMOD:-}" ]; then
     run install -m 644 "$FMOD" "$D$INCLUDEDIR/sphstab.mod"
     files="$files$INCLUDEDIR/sphstab.mod$nl"
@@ -79,8 +82,8 @@ install)
   mv "$D$manifest.tmp" "$D$manifest"
   ;;
 uninstall)
-  list="f $INCLUDEDIR/sphstab.f90${nl}f $INCLUDEDIR/sphstab.mod${nl}d $pkg"
-  for f in python/sphstab/*.py; do list="$list${nl}f $pkg/${f##*/}"; done
+  list="f $INCLUDEDIR/sphstab.f90${nl}f $INCLUDEDIR/sphstab_api.inc${nl}f $INCLUDEDIR/sphstab.mod${nl}d $pkg"
+  for f in python/sphstab/*.py python/sphstab/_api.json; do list="$list${nl}f $pkg/${f##*/}"; done
   if [ -f "$D$manifest" ]; then list="$list$nl$(grep -v '^#' "$D$manifest")"; fi
   list="$list${nl}f $manifest"
   IFS=$nl

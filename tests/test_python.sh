@@ -1,10 +1,15 @@
 #!/bin/sh
 # test_python.sh: the Python binding (python/sphstab) against the C library.
+#   0. its generated part, python/sphstab/_api.json, is what tools/bindgen.py
+#      makes of the headers (else: run make bindings), and the check sees a
+#      header change: a member and a parameter added to a copy of the
+#      headers make the generator's output differ, naming both;
 #   1. its structs, constants and prototypes against the headers
-#      (tests/bind_api.py: sizes, offsets, kinds, values, argument kinds of
-#      every public function), with the check's own negative tests: a member
-#      added to sphstab_params inside its padding, and a parameter added to
-#      a function, must each be reported;
+#      (tools/bind_api.py: sizes, offsets, kinds, values, argument kinds of
+#      every public function; the header's names and the binding's, name for
+#      name), with the check's own negative tests: a member added to
+#      sphstab_params inside its padding, and a parameter added to a
+#      function, must each be reported;
 #   2. python/tests/test_api.py: the C programs' numbers, batch = per mode,
 #      every status as an exception, the integrator's growth, threads;
 #   3. python/tests/test_map.py: strain_map = sphstab-map's CSV, cell for
@@ -34,13 +39,41 @@ if readelf -d "$B/libsphstab.so.1" 2>/dev/null | grep -q 'libasan'; then
 fi
 py() { "$PYTHON" "$@"; }
 
+# Headers with a probe member that fits in the padding after as_frozen (no
+# size or offset changes) and an extra parameter of sphstab_growth_rate,
+# for the negative tests of 0 and 1.
+mkdir -p "$tmp/neg/sphstab"
+cp include/sphstab.h "$tmp/neg/"
+cp include/sphstab/*.h "$tmp/neg/sphstab/"
+sed -i 's/^\(  int as_frozen;.*\)$/\1\n  int probe_member;/' "$tmp/neg/sphstab/analysis.h"
+sed -i 's/^int sphstab_growth_rate(const sphstab_scene \*sc, double theta, double \*rate);$/int sphstab_growth_rate(const sphstab_scene *sc, double theta, double *rate, int probe);/' "$tmp/neg/sphstab/analysis.h"
+grep -q probe_member "$tmp/neg/sphstab/analysis.h" && grep -q 'int probe);' "$tmp/neg/sphstab/analysis.h" ||
+  fail "negative test: the probe edits of analysis.h did not apply"
+
+# 0. The generated part.
+ok=1
+gen=python/sphstab/_api.json
+if py tools/bindgen.py --check $gen include/sphstab.h > "$tmp/gen.out" 2>&1; then
+  echo "PASS: python generated: $gen is what tools/bindgen.py makes of the headers"
+else
+  fail "$(cat "$tmp/gen.out")"
+fi
+ok=1
+if py tools/bindgen.py --check $gen "$tmp/neg/sphstab.h" > "$tmp/gen.out" 2>&1; then
+  fail "negative test: a member and a parameter added to the headers left $gen as the generator makes it"
+elif ! grep -q 'struct sphstab_params: changed (+.*probe_member' "$tmp/gen.out" || ! grep -q 'function sphstab_growth_rate: changed (+.*probe' "$tmp/gen.out"; then
+  fail "negative test: the added member and parameter are not both named: $(cat "$tmp/gen.out")"
+fi
+[ $ok = 1 ] && echo "PASS: python generated: a member and a parameter added to the headers are named as what $gen lacks (make test fails until make bindings)"
+
 # 1. The mirror: C truth from the headers, compiled; the binding's listing.
+ok=1
 layout() { # header-dir out: the C layout listing of the headers in header-dir
-  py tests/bind_api.py c-layout "$1"/sphstab/*.h > "$tmp/layout.c" &&
+  py tools/bind_api.py c-layout "$1"/sphstab/*.h > "$tmp/layout.c" &&
     $CC -std=c99 -I"$1" "$tmp/layout.c" -o "$tmp/layout" && "$tmp/layout" > "$2"
 }
 if layout include "$tmp/c.layout" && py python/tests/layout.py layout > "$tmp/py.layout"; then
-  if py tests/bind_api.py compare "$tmp/c.layout" "$tmp/py.layout" > "$tmp/diff"; then
+  if py tools/bind_api.py compare "$tmp/c.layout" "$tmp/py.layout" > "$tmp/diff"; then
     n=$(grep -c '^field' "$tmp/c.layout")
     echo "PASS: python mirror: the sizes of $(grep -c '^struct' "$tmp/c.layout") structs, the offset, size and kind of their $n members and $(grep -c '^const' "$tmp/c.layout") constants equal the C headers'"
   else
@@ -49,27 +82,27 @@ if layout include "$tmp/c.layout" && py python/tests/layout.py layout > "$tmp/py
 else
   fail "python mirror: could not list the layouts"
 fi
-py tests/bind_api.py c-sigs include/sphstab/*.h > "$tmp/c.sigs"
+py tools/bind_api.py c-sigs include/sphstab/*.h > "$tmp/c.sigs"
 py python/tests/layout.py sigs > "$tmp/py.sigs"
-if py tests/bind_api.py compare "$tmp/c.sigs" "$tmp/py.sigs" > "$tmp/diff"; then
+if py tools/bind_api.py compare "$tmp/c.sigs" "$tmp/py.sigs" > "$tmp/diff"; then
   echo "PASS: python prototypes: all $(wc -l < "$tmp/c.sigs") public functions bound, argument and return kinds as the headers declare them"
 else
   fail "python prototypes differ from the C headers: $(cat "$tmp/diff")"
 fi
-# The check's negative tests: a header with a member that fits in the
-# padding after as_frozen (no size or offset changes), and one with an
-# extra parameter of sphstab_growth_rate.
+# The names alone: every function, struct, member and constant of the
+# headers is the binding's, and the binding has no other.
+py tools/bind_api.py names "$tmp/c.layout" "$tmp/c.sigs" > "$tmp/c.names"
+py tools/bind_api.py names "$tmp/py.layout" "$tmp/py.sigs" > "$tmp/py.names"
+if cmp -s "$tmp/c.names" "$tmp/py.names" && [ -s "$tmp/c.names" ]; then
+  echo "PASS: python names: the headers' $(grep -c '^function' "$tmp/c.names") functions, $(grep -c '^struct' "$tmp/c.names") structs, $(grep -c '^member' "$tmp/c.names") members and $(grep -c '^constant' "$tmp/c.names") constants are the binding's, name for name"
+else
+  fail "python names differ from the headers' (< header, > binding): $(diff "$tmp/c.names" "$tmp/py.names" | grep '^[<>]' | tr '\n' ' ')"
+fi
+# The check's negative tests, on the probe headers.
 ok=1
-mkdir -p "$tmp/neg/sphstab"
-cp include/sphstab.h "$tmp/neg/"
-cp include/sphstab/*.h "$tmp/neg/sphstab/"
-sed -i 's/^\(  int as_frozen;.*\)$/\1\n  int probe_member;/' "$tmp/neg/sphstab/analysis.h"
-sed -i 's/^int sphstab_growth_rate(const sphstab_scene \*sc, double theta, double \*rate);$/int sphstab_growth_rate(const sphstab_scene *sc, double theta, double *rate, int probe);/' "$tmp/neg/sphstab/analysis.h"
-grep -q probe_member "$tmp/neg/sphstab/analysis.h" && grep -q 'int probe);' "$tmp/neg/sphstab/analysis.h" ||
-  fail "negative test: the probe edits of analysis.h did not apply"
 if layout "$tmp/neg" "$tmp/neg.layout"; then
   cmp -s "$tmp/neg.layout" "$tmp/c.layout" && fail "negative test: the probe member changed nothing in the C listing"
-  if py tests/bind_api.py compare "$tmp/neg.layout" "$tmp/py.layout" > "$tmp/diff"; then
+  if py tools/bind_api.py compare "$tmp/neg.layout" "$tmp/py.layout" > "$tmp/diff"; then
     fail "negative test: a member added to sphstab_params (in its padding) was not noticed"
   elif ! grep -q 'probe_member' "$tmp/diff"; then
     fail "negative test: the added member is not named: $(cat "$tmp/diff")"
@@ -80,8 +113,8 @@ if layout "$tmp/neg" "$tmp/neg.layout"; then
 else
   fail "negative test: the modified headers did not compile"
 fi
-py tests/bind_api.py c-sigs "$tmp/neg"/sphstab/*.h > "$tmp/neg.sigs"
-if py tests/bind_api.py compare "$tmp/neg.sigs" "$tmp/py.sigs" > "$tmp/diff"; then
+py tools/bind_api.py c-sigs "$tmp/neg"/sphstab/*.h > "$tmp/neg.sigs"
+if py tools/bind_api.py compare "$tmp/neg.sigs" "$tmp/py.sigs" > "$tmp/diff"; then
   fail "negative test: a parameter added to sphstab_growth_rate was not noticed"
 elif ! grep -q 'sphstab_growth_rate:' "$tmp/diff"; then
   fail "negative test: the changed function is not named: $(cat "$tmp/diff")"
