@@ -18,9 +18,10 @@ AR ?= ar
 LDCONFIG ?= ldconfig
 
 # The version has one source, the header; the soname's number changes only
-# when the ABI does (1: sphstab_params grew the lattice field in 0.2.0).
+# when the ABI does (1: sphstab_params grew the lattice field in 0.2.0; 2: it gained
+# its size member in 0.3.0, after which fields are appended without a new soname).
 VERSION := $(shell sed -n 's/^\#define SPHSTAB_VERSION "\(.*\)"/\1/p' include/sphstab/status.h)
-SOVERSION := 1
+SOVERSION := 2
 B := build
 
 # The first rule is the default goal: plain `make` builds the libraries,

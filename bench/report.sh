@@ -486,5 +486,5 @@ echo "bench: wrote $out and $fig" >&2
 # shared library): its own section, appended to the report.
 echo "bench: a growth-rate map from Python against C (bench_pymap.py) ..." >&2
 printf '\n' >> "$out"
-PYTHONPATH=python PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY="$B/libsphstab.so.1" \
+PYTHONPATH=python PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY="$B/libsphstab.so.2" \
   "${PYTHON:-/usr/bin/python3}" bench/bench_pymap.py "$B/bench/bench_pymap" >> "$out"

@@ -10,9 +10,9 @@
 ! c_null_ptr form (tools/bindgen.py says how it knows which is which).
 
   ! status.h
-  character(len=*), parameter :: SPHSTAB_VERSION = "0.2.0"
+  character(len=*), parameter :: SPHSTAB_VERSION = "0.3.0"
   integer(c_int), parameter :: SPHSTAB_VERSION_MAJOR = 0
-  integer(c_int), parameter :: SPHSTAB_VERSION_MINOR = 2
+  integer(c_int), parameter :: SPHSTAB_VERSION_MINOR = 3
   integer(c_int), parameter :: SPHSTAB_VERSION_PATCH = 0
   enum, bind(c)
     enumerator :: SPHSTAB_OK = 0
@@ -86,33 +86,37 @@
     enumerator :: SPHSTAB_INTEGRATOR_LEAPFROG = 0
     enumerator :: SPHSTAB_INTEGRATOR_KDK = 1
     enumerator :: SPHSTAB_INTEGRATOR_PEC = 2
-    enumerator :: SPHSTAB_INTEGRATOR_COUNT = 3
+    enumerator :: SPHSTAB_INTEGRATOR_EPEC = 3
+    enumerator :: SPHSTAB_INTEGRATOR_COUNT = 4
   end enum
   integer(c_int), parameter :: SPHSTAB_MAX_ORDER = 14
   type, bind(c) :: sphstab_params
+    integer(c_size_t) :: size
     type(c_ptr) :: kernel
     integer(c_int) :: dim
+    integer(c_int) :: lattice  ! sphstab_lattice
     real(c_double) :: dx
     real(c_double) :: h
     real(c_double) :: mass
     real(c_double) :: rho0
     real(c_double) :: bulk_modulus
-    real(c_double) :: alpha
-    real(c_double) :: epsilon
-    real(c_double) :: dt
+    integer(c_int) :: eos  ! sphstab_eos
+    real(c_double) :: gamma
+    real(c_double) :: background_pressure
     integer(c_int) :: form  ! sphstab_form
     integer(c_int) :: density  ! sphstab_density
-    integer(c_int) :: lattice  ! sphstab_lattice
+    real(c_double) :: alpha
+    real(c_double) :: epsilon
     real(c_double) :: as_epsilon
     real(c_double) :: as_epsilon_c
     real(c_double) :: as_n
     real(c_double) :: as_dp
     integer(c_int) :: as_frozen
     real(c_double) :: xsph_epsilon
-    integer(c_int) :: eos  ! sphstab_eos
-    real(c_double) :: gamma
-    real(c_double) :: background_pressure
     integer(c_int) :: integrator  ! sphstab_integrator
+    real(c_double) :: dt
+    real(c_double) :: shear_modulus
+    real(c_double) :: deviatoric_prestress(9)
   end type
   enum, bind(c)  ! sphstab_verdict
     enumerator :: SPHSTAB_STABLE = 0
@@ -359,6 +363,12 @@
       import
       type(sphstab_params), intent(out) :: p
     end subroutine
+    function sphstab_params_init_size(p, size) bind(C, name="sphstab_params_init_size")
+      import
+      type(sphstab_params), intent(out) :: p
+      integer(c_size_t), value :: size
+      integer(c_int) :: sphstab_params_init_size
+    end function
     function sphstab_params_check(p) bind(C, name="sphstab_params_check")
       import
       type(sphstab_params), intent(in) :: p
@@ -386,6 +396,14 @@
       type(c_ptr), value :: sc
       type(sphstab_params), intent(in) :: p
       integer(c_int) :: sphstab_scene_set_params
+    end function
+    function sphstab_scene_get_params_size(sc, p, size) &
+        bind(C, name="sphstab_scene_get_params_size")
+      import
+      type(c_ptr), value :: sc
+      type(sphstab_params), intent(out) :: p
+      integer(c_size_t), value :: size
+      integer(c_int) :: sphstab_scene_get_params_size
     end function
     function sphstab_scene_get_params(sc, p) bind(C, name="sphstab_scene_get_params")
       import
@@ -1054,6 +1072,14 @@
       type(c_ptr), value :: mp
       type(sphstab_params), intent(out) :: scene
       integer(c_int) :: sphstab_map_plan_scene
+    end function
+    function sphstab_map_plan_scene_size(mp, scene, size) &
+        bind(C, name="sphstab_map_plan_scene_size")
+      import
+      type(c_ptr), value :: mp
+      type(sphstab_params), intent(out) :: scene
+      integer(c_size_t), value :: size
+      integer(c_int) :: sphstab_map_plan_scene_size
     end function
     function sphstab_map_plan_tasks(mp) bind(C, name="sphstab_map_plan_tasks")
       import

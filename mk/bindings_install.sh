@@ -8,7 +8,7 @@
 # looks at them.
 #
 # install copies python/sphstab/*.py and the generated _api.json into
-# PYTHONDIR/sphstab, with a _config.py that names LIBDIR/libsphstab.so.1 (so
+# PYTHONDIR/sphstab, with a _config.py that names LIBDIR/libsphstab.so.2 (so
 # that the package loads the library installed with it), and
 # fortran/sphstab.f90 with the sphstab_api.inc it includes (and the .mod)
 # into INCLUDEDIR; it lists every file and every directory it had to create

@@ -29,7 +29,7 @@ import bind_api  # noqa: E402
 
 B = sys.argv[1] if len(sys.argv) > 1 else "build"
 API = bind_api.parse_headers(sorted(glob.glob("include/sphstab/*.h")))
-LIB = ctypes.CDLL(os.path.join(B, "libsphstab.so.1"))
+LIB = ctypes.CDLL(os.path.join(B, "libsphstab.so.2"))
 KIND = {"real": ctypes.c_double, "int": ctypes.c_int, "size": ctypes.c_size_t, "long": ctypes.c_long,
         "ptr": ctypes.c_void_p}
 
@@ -188,7 +188,7 @@ compare_cli(["--map", "as-epsilon", "--form", "symmetric", "--density", "continu
 # 2 and 3: Python's maps (they plan their own cells today) against the library's.
 try:
     sys.path.insert(0, "python")
-    os.environ.setdefault("SPHSTAB_LIBRARY", os.path.join(B, "libsphstab.so.1"))
+    os.environ.setdefault("SPHSTAB_LIBRARY", os.path.join(B, "libsphstab.so.2"))
     import numpy as np
     import sphstab
     from sphstab import _maps

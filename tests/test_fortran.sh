@@ -33,7 +33,7 @@ fail() { echo "FAIL: $1"; ok=0; }
 top=$(pwd)
 libdir=$(cd "$B" && pwd)
 san=""
-if readelf -d "$B/libsphstab.so.1" 2>/dev/null | grep -q 'libasan'; then
+if readelf -d "$B/libsphstab.so.2" 2>/dev/null | grep -q 'libasan'; then
   san="-fsanitize=address,undefined"
   ASAN_OPTIONS=detect_leaks=0 # gfortran's runtime keeps its unit buffers
   export ASAN_OPTIONS

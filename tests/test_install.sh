@@ -45,7 +45,7 @@ build() { # README command line; compiled in $tmp/work into readme_example
 P=$tmp/p1
 inst install PREFIX="$P"
 for f in include/sphstab.h include/sphstab/status.h include/sphstab/analysis.h lib/libsphstab.a \
-         lib/libsphstab.so.1 lib/libsphstab.so lib/pkgconfig/sphstab.pc bin/sphstab-map; do
+         lib/libsphstab.so.2 lib/libsphstab.so lib/pkgconfig/sphstab.pc bin/sphstab-map; do
   [ -e "$P/$f" ] || fail "make install did not install $f"
 done
 for h in include/sphstab/*.h; do
@@ -54,8 +54,8 @@ done
 if [ -f docs/sphstab-map.1 ]; then
   [ -f "$P/share/man/man1/sphstab-map.1" ] || fail "make install did not install the man page"
 fi
-soname=$(objdump -p "$P/lib/libsphstab.so.1" 2>/dev/null | awk '/SONAME/ {print $2}')
-[ "$soname" = "libsphstab.so.1" ] || fail "soname is '$soname', want libsphstab.so.1"
+soname=$(objdump -p "$P/lib/libsphstab.so.2" 2>/dev/null | awk '/SONAME/ {print $2}')
+[ "$soname" = "libsphstab.so.2" ] || fail "soname is '$soname', want libsphstab.so.2"
 [ "$(pc_prefix "$P/lib/pkgconfig/sphstab.pc")" = "$P" ] || fail "the .pc of PREFIX=$P says prefix=$(pc_prefix "$P/lib/pkgconfig/sphstab.pc")"
 "$P/bin/sphstab-map" --help > "$tmp/map.out" 2>&1 && grep -q 'Usage' "$tmp/map.out" || fail "installed sphstab-map --help: $(head -3 "$tmp/map.out")"
 
@@ -65,8 +65,8 @@ export PKG_CONFIG_PATH="$P/lib/pkgconfig"
 if build "$shared"; then
   LD_LIBRARY_PATH="$P/lib" "$tmp/work/readme_example" > "$tmp/out" 2>&1 && grep -q "$want" "$tmp/out" ||
     fail "shared build: $(cat "$tmp/out")"
-  "$tmp/work/readme_example" > "$tmp/out" 2>&1 && fail "shared build started without the loader finding libsphstab.so.1"
-  grep -q 'libsphstab.so.1' "$tmp/out" || fail "shared build without loader path: $(cat "$tmp/out")"
+  "$tmp/work/readme_example" > "$tmp/out" 2>&1 && fail "shared build started without the loader finding libsphstab.so.2"
+  grep -q 'libsphstab.so.2' "$tmp/out" || fail "shared build without loader path: $(cat "$tmp/out")"
 else
   fail "README shared link: $shared"
 fi

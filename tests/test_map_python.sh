@@ -9,8 +9,8 @@ if ! "$PYTHON" -c 'import ctypes' 2> /dev/null; then
   echo "PASS: the map through ctypes not checked: no $PYTHON"
   exit 0
 fi
-export PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY=$(pwd)/$B/libsphstab.so.1
-if readelf -d "$B/libsphstab.so.1" 2> /dev/null | grep -q 'libasan'; then
+export PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY=$(pwd)/$B/libsphstab.so.2
+if readelf -d "$B/libsphstab.so.2" 2> /dev/null | grep -q 'libasan'; then
   LD_PRELOAD="$($CC -print-file-name=libasan.so) $($CC -print-file-name=libubsan.so)"
   ASAN_OPTIONS=detect_leaks=0
   export LD_PRELOAD ASAN_OPTIONS

@@ -17,7 +17,7 @@
 #   4. the example python/examples/plots.py renders its two figures (into a
 #      scratch directory here).
 # The package is used uninstalled (PYTHONPATH=python) with the build's
-# library (SPHSTAB_LIBRARY=$B/libsphstab.so.1); under make test SANITIZE=1
+# library (SPHSTAB_LIBRARY=$B/libsphstab.so.2); under make test SANITIZE=1
 # that library needs the sanitizer runtimes first in the process, so they
 # are preloaded (leak checking off: the interpreter's own allocations are
 # not ours).  No bytecode is written into the source tree.
@@ -30,9 +30,9 @@ ok=1
 fail() { echo "FAIL: $1"; ok=0; }
 
 top=$(pwd)
-export PYTHONPATH=$top/python:$top/python/tests PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY=$top/$B/libsphstab.so.1
+export PYTHONPATH=$top/python:$top/python/tests PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY=$top/$B/libsphstab.so.2
 unset PYTHONHOME
-if readelf -d "$B/libsphstab.so.1" 2>/dev/null | grep -q 'libasan'; then
+if readelf -d "$B/libsphstab.so.2" 2>/dev/null | grep -q 'libasan'; then
   LD_PRELOAD="$($CC -print-file-name=libasan.so) $($CC -print-file-name=libubsan.so)"
   ASAN_OPTIONS=detect_leaks=0
   export LD_PRELOAD ASAN_OPTIONS

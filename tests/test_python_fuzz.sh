@@ -16,9 +16,9 @@ CC=${CC:-cc}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 top=$(pwd)
-export PYTHONPATH=$top/python:$top/python/tests PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY=$top/$B/libsphstab.so.1
+export PYTHONPATH=$top/python:$top/python/tests PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY=$top/$B/libsphstab.so.2
 unset PYTHONHOME
-if readelf -d "$B/libsphstab.so.1" 2>/dev/null | grep -q 'libasan'; then
+if readelf -d "$B/libsphstab.so.2" 2>/dev/null | grep -q 'libasan'; then
   LD_PRELOAD="$($CC -print-file-name=libasan.so) $($CC -print-file-name=libubsan.so)"
   ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1
   export LD_PRELOAD ASAN_OPTIONS

@@ -41,14 +41,14 @@ site=$P/lib/python3/dist-packages
 for f in __init__.py _lib.py _config.py _scene.py; do
   [ -f "$site/sphstab/$f" ] || fail "make install did not install sphstab/$f into $site"
 done
-grep -qx "LIBRARY = '$P/lib/libsphstab.so.1'" "$site/sphstab/_config.py" ||
-  fail "the installed _config.py does not name $P/lib/libsphstab.so.1: $(grep LIBRARY "$site/sphstab/_config.py")"
+grep -qx "LIBRARY = '$P/lib/libsphstab.so.2'" "$site/sphstab/_config.py" ||
+  fail "the installed _config.py does not name $P/lib/libsphstab.so.2: $(grep LIBRARY "$site/sphstab/_config.py")"
 mkdir "$tmp/elsewhere"
 cp python/examples/readme.py "$tmp/elsewhere/"
 (cd "$tmp/elsewhere" && PYTHONPATH=$site "$PYTHON" -B readme.py) > "$tmp/py.out" 2>&1
 same_as_c "$tmp/py.out" || fail "README's Python program against the install: $(cat "$tmp/py.out"); C: $(cat "$tmp/c.out")"
 (cd "$tmp/elsewhere" && PYTHONPATH=$site "$PYTHON" -B -c "import sphstab; print(sphstab.library_path); print(sphstab.__file__)") > "$tmp/where" 2>&1
-[ "$(sed -n 1p "$tmp/where")" = "$P/lib/libsphstab.so.1" ] || fail "the installed package loaded $(sed -n 1p "$tmp/where")"
+[ "$(sed -n 1p "$tmp/where")" = "$P/lib/libsphstab.so.2" ] || fail "the installed package loaded $(sed -n 1p "$tmp/where")"
 [ "$(sed -n 2p "$tmp/where")" = "$site/sphstab/__init__.py" ] || fail "imported $(sed -n 2p "$tmp/where")"
 # The one-liner of the issue.
 (cd "$tmp/elsewhere" && PYTHONPATH=$site "$PYTHON" -B -c 'import sphstab; sc = sphstab.Scene(h=1.3); v, dt = sc.stability(); th, r = sc.max_growth(); print("%.6g %s %.6g %.6f %.6g" % (sc.criterion(), v, dt, th, r))') > "$tmp/one" 2>&1

@@ -585,7 +585,7 @@ static void test_bad_fields(void)
       {"gamma 0", "gamma", SPHSTAB_EDOM},
       {"background_pressure with the linear EOS", "background_pressure", SPHSTAB_EINVAL},
       {"background_pressure NaN with Tait", "background_pressure", SPHSTAB_EDOM},
-      {"integrator 3", "integrator", SPHSTAB_EINVAL},
+      {"integrator COUNT", "integrator", SPHSTAB_EINVAL},
   };
   size_t i;
   test_begin("bad remedy, EOS and integrator fields: EINVAL or EDOM naming the field; no scene");
@@ -639,7 +639,7 @@ static void test_bad_fields(void)
       p.background_pressure = (double)NAN;
       break;
     default:
-      p.integrator = (sphstab_integrator)3;
+      p.integrator = SPHSTAB_INTEGRATOR_COUNT;
     }
     st = sphstab_params_check_field(&p, &field, &reason);
     check_int(st, cases[i].status, "%s: status", cases[i].what);

@@ -14,7 +14,9 @@
  *   leapfrog  lambda^2 - (2 + s dt^2 - r dt) lambda + (1 - r dt);
  *   KDK       lambda^3 - (2 + s dt^2 - 3 r dt / 2) lambda^2 + (1 - 2 r dt) lambda + r dt / 2;
  *   PEC       prod over the roots z of z^2 + r dt z - s dt^2 of
- *             lambda^2 - (1 + 3 z / 2) lambda + z / 2,
+ *             lambda^2 - (1 + 3 z / 2) lambda + z / 2;
+ *   EPEC      prod over the roots u of u^2 + r dt u - s dt^2 of
+ *             lambda - (1 + u + u^2 / 2) (the midpoint rule's polynomial),
  * checked at four values of lambda to 64 eps of the terms' size.  The
  * system's ok refuses |x| > bound: a refused step must leave y and the
  * history as they were.
@@ -99,6 +101,13 @@ static double poly(sphstab_integrator it, double r, double s, double dt, double 
   if (it == SPHSTAB_INTEGRATOR_KDK)
     return l * l * l - (2.0 + s * dt * dt - 1.5 * r * dt) * l * l + (1.0 - 2.0 * r * dt) * l +
            0.5 * r * dt;
+  if (it == SPHSTAB_INTEGRATOR_EPEC) {
+    /* (l - P(u1))(l - P(u2)), P(u) = 1 + u + u^2/2 at the roots u of
+     * u^2 + r dt u - s dt^2: u1 + u2 = -r dt, u1 u2 = -s dt^2. */
+    double sg = -r * dt, pr = -s * dt * dt;
+    return l * l - (2.0 + sg + 0.5 * (sg * sg - 2.0 * pr)) * l +
+           (1.0 + sg + 0.5 * sg * sg + 0.5 * pr * sg + 0.25 * pr * pr);
+  }
   /* (A + z1 B)(A + z2 B), z1 + z2 = -r dt, z1 z2 = -s dt^2. */
   return A * A - r * dt * A * B - s * dt * dt * B * B;
 }
@@ -151,7 +160,7 @@ static void test_matrices(void)
 /* Held entries keep their values (and KDK keeps a 0 there); a step that
  * would leave the bound is refused with y and the history unchanged;
  * without damping KDK is the leapfrog bit for bit; sync of the kick-drift
- * methods is v + (dt/2) a, PEC's the state's own v. */
+ * methods is v + (dt/2) a, PEC's and EPEC's the state's own v. */
 static void test_rules(void)
 {
   size_t it;
@@ -165,13 +174,16 @@ static void test_rules(void)
                   *lf = sphstab__step_alloc(sphstab__step_get(SPHSTAB_INTEGRATOR_LEAPFROG), 2, 2);
     double y[4] = {0.31, 0.5, 0.2, -0.4}, z[4], keep[8], v[2];
     size_t k, nk = sphstab__step_kept(t, 2, 2);
+    /* PEC and EPEC step the whole state: sync is its v, and they are not
+     * the leapfrog. */
+    int whole = it == SPHSTAB_INTEGRATOR_PEC || it == SPHSTAB_INTEGRATOR_EPEC;
     if (st == NULL || lf == NULL) {
       check_true(0, "alloc");
       continue;
     }
     check_int(t->start(st, &sys, y), SPHSTAB_OK, "%s start", t->name);
     check_int(t->sync(st, &sys, 0.1, y, v), SPHSTAB_OK, "%s sync", t->name);
-    check_true(v[1] == y[1] && (it == SPHSTAB_INTEGRATOR_PEC ? v[0] == y[0]
+    check_true(v[1] == y[1] && (whole ? v[0] == y[0]
                                                              : v[0] == y[0] + 0.05 * (o.s * y[2])),
                "%s sync", t->name);
     memcpy(z, y, sizeof z);
@@ -183,7 +195,7 @@ static void test_rules(void)
     check_true(y[1] == 0.5 && y[3] == -0.4, "%s held entries kept", t->name);
     if (it == SPHSTAB_INTEGRATOR_KDK)
       check_true(st->kept[1] == 0.0, "KDK keeps a = 0 on the held entry");
-    if (it != SPHSTAB_INTEGRATOR_PEC)
+    if (!whole)
       check_true(memcmp(y, z, sizeof y) == 0, "%s = leapfrog bit for bit without damping", t->name);
     o.bound = 0.5 * fabs(y[2]); /* the next step would leave the bound */
     memcpy(z, y, sizeof z);

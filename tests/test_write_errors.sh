@@ -100,8 +100,8 @@ PY=${PYTHON:-/usr/bin/python3}
 bad=""
 mkdir "$tmp/py" "$tmp/pyf"
 ln -s /dev/full "$tmp/pyf/map.png"
-export PYTHONPATH="$(pwd)/python" PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY="$(pwd)/$B/libsphstab.so.1"
-if readelf -d "$B/libsphstab.so.1" 2>/dev/null | grep -q 'libasan'; then
+export PYTHONPATH="$(pwd)/python" PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY="$(pwd)/$B/libsphstab.so.2"
+if readelf -d "$B/libsphstab.so.2" 2>/dev/null | grep -q 'libasan'; then
   LD_PRELOAD="$(${CC:-cc} -print-file-name=libasan.so) $(${CC:-cc} -print-file-name=libubsan.so)"
   ASAN_OPTIONS=detect_leaks=0
   export LD_PRELOAD ASAN_OPTIONS

@@ -83,6 +83,9 @@ typedef enum {
   SPHSTAB_INTEGRATOR_PEC,          /* PySPH's PECIntegrator: y^{n+1/2} = y^n + (dt/2) F(y^{n-1/2}),
                                       y^{n+1} = y^n + dt F(y^{n+1/2}), y = (v, x[, rho]);
                                       state (y^n, y^{n-1/2}) */
+  SPHSTAB_INTEGRATOR_EPEC,         /* PySPH's EPECIntegrator (its solid scheme's default):
+                                      y^{n+1/2} = y^n + (dt/2) F(y^n), y^{n+1} = y^n + dt F(y^{n+1/2});
+                                      state y^n */
   SPHSTAB_INTEGRATOR_COUNT
 } sphstab_integrator;
 
@@ -90,28 +93,48 @@ typedef enum {
  * density (sphstab_scene_order). */
 #define SPHSTAB_MAX_ORDER 14
 
+/* The parameters of a scene, grouped by what a change re-plans (docs/api.md,
+ * "Parameters").  Set every field through sphstab_params_init first: it
+ * sets `size`, by which the library knows which fields a program built
+ * against an older header has; fields appended after it take their
+ * defaults (docs/api.md, "Binary compatibility"). */
 typedef struct {
+  size_t size;                  /* sizeof(sphstab_params) as the caller compiled it */
+  /* Geometry (re-plans the kernel table and the shells or neighbour table). */
   const sphstab_kernel *kernel; /* NULL: cubic */
   int dim;                      /* 1, 2 or 3 */
-  double dx, h, mass, rho0;
+  sphstab_lattice lattice;      /* SPHSTAB_LATTICE_DEFAULT: the default of dim */
+  double dx, h;
+  /* Material (re-plans the coefficients only). */
+  double mass, rho0;
   double bulk_modulus;          /* K of the equation of state (sigma = -K (1 - rho0/rho)) */
-  double alpha, epsilon;        /* Q_IJ = alpha rho c h v_IJ.x_IJ / (|x_IJ|^2 + epsilon h^2) */
-  double dt;
+  sphstab_eos eos;              /* SPHSTAB_EOS_LINEAR; Tait: K = rho0 c0^2 */
+  double gamma;                 /* exponent of the Tait and polytropic EOS (7), > 0 */
+  double background_pressure;   /* P_b of the Tait EOS (0; must be 0 with another eos) */
+  /* The scheme. */
   sphstab_form form;
   sphstab_density density;
-  sphstab_lattice lattice;      /* SPHSTAB_LATTICE_DEFAULT: the default of dim */
-  /* Artificial stress (Monaghan 2000; Gray, Monaghan & Swift 2001): the
-   * term (R_I + R_J) f_IJ^n, f = W(r)/W(dp), R = -as_epsilon sigma/rho^2 in
-   * tension and +as_epsilon_c sigma/rho^2 in compression; 0 = off. */
+  /* Viscosity. */
+  double alpha, epsilon;        /* Q_IJ = alpha rho c h v_IJ.x_IJ / (|x_IJ|^2 + epsilon h^2) */
+  /* Remedies.  Artificial stress (Monaghan 2000; Gray, Monaghan & Swift
+   * 2001): the term (R_I + R_J) f_IJ^n, f = W(r)/W(dp), R = -as_epsilon
+   * sigma/rho^2 in tension and +as_epsilon_c sigma/rho^2 in compression;
+   * 0 = off. */
   double as_epsilon, as_epsilon_c;
   double as_n;                  /* the exponent n (4) */
   double as_dp;                 /* dp in W(dp); 0: dx */
   int as_frozen;                /* 0: R per particle (as PySPH); 1: R of the uniform state */
   double xsph_epsilon;          /* XSPH velocity smoothing; 0 = off */
-  sphstab_eos eos;              /* SPHSTAB_EOS_LINEAR; Tait: K = rho0 c0^2 */
-  double gamma;                 /* exponent of the Tait and polytropic EOS (7), > 0 */
-  double background_pressure;   /* P_b of the Tait EOS (0; must be 0 with another eos) */
+  /* The time integrator. */
   sphstab_integrator integrator; /* SPHSTAB_INTEGRATOR_LEAPFROG */
+  double dt;
+  /* The elastic solid (0.3.0): the shear modulus G >= 0 and the
+   * deviatoric prestress S0, a symmetric traceless 3 x 3 tensor, row-major
+   * (1D: [0] = xx is read; 2D, plane strain: xx [0], xy [1] = [3], yy [4],
+   * zz = -(xx + yy); 3D: all nine).  The total prestress is
+   * sigma_iso(rho) I + S0.  G = 0 and S0 = 0 (the defaults): the fluid. */
+  double shear_modulus;
+  double deviatoric_prestress[9];
 } sphstab_params;
 
 /* The paper's scene in tension: cubic, dim 1, dx = h = 1, mass 1,
@@ -120,6 +143,18 @@ typedef struct {
  * (as_n 4, as_dp 0, per-particle R), no XSPH, the linear EOS (gamma 7,
  * no background pressure), the leapfrog. */
 void sphstab_params_init(sphstab_params *p);
+
+/* The same defaults for a struct of `size` bytes, sizeof(sphstab_params) as
+ * the caller compiled it: the fields this library knows that fit in size
+ * (the others zero) and p->size = size.  C and C++ programs get it through
+ * sphstab_params_init, a macro below, so that their struct's size is the
+ * one recorded; a binding calls it with its struct's size.  SPHSTAB_EINVAL
+ * (nothing written) for NULL or a size shorter than 0.3.0's struct, the
+ * first with `size`.  A size longer than this library's struct (a program
+ * built against a later header) is recorded, and every call given that
+ * struct refuses it with SPHSTAB_EINVAL naming "size". */
+int sphstab_params_init_size(sphstab_params *p, size_t size);
+#define sphstab_params_init(p) ((void)sphstab_params_init_size((p), sizeof(sphstab_params)))
 
 /* Check the fields of a parameter set without planning a scene: SPHSTAB_OK,
  * EINVAL (NULL, unknown enum value, a lattice of another dimension than
@@ -163,7 +198,16 @@ void sphstab_scene_free(sphstab_scene *sc);
  * failure the scene is unchanged.  A scene must not be re-planned while
  * another thread evaluates it. */
 int sphstab_scene_set_params(sphstab_scene *sc, const sphstab_params *p);
+
+/* The scene's parameters into a struct of `size` bytes (sizeof as the
+ * caller compiled it; p->size = size): the fields that fit, those of a
+ * later header than this library's zero.  C and C++ get it through
+ * sphstab_scene_get_params, a macro with the caller's sizeof; the function
+ * of that name (for bindings) writes this library's struct.  EINVAL for
+ * NULL or a size shorter than 0.3.0's struct. */
+int sphstab_scene_get_params_size(const sphstab_scene *sc, sphstab_params *p, size_t size);
 int sphstab_scene_get_params(const sphstab_scene *sc, sphstab_params *p);
+#define sphstab_scene_get_params(sc, p) sphstab_scene_get_params_size((sc), (p), sizeof(sphstab_params))
 
 /* The fast path of a map over the stress state: new rho0 and K (both
  * finite and > 0, else EDOM), everything else kept; O(1), equal to

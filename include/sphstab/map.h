@@ -284,9 +284,14 @@ void sphstab_map_plan_free(sphstab_map_plan *mp);
 /* The plan's spec, resolved: nx and ny as planned (the kernel count for a
  * kernel axis of n 0), the vectors normalised, and x_values and y_values
  * pointing to the plan's own grid (valid while the plan lives); and the
- * template.  EINVAL for NULL. */
+ * template (into a struct of the caller's size, as sphstab_scene_get_params
+ * does; sphstab_map_plan_scene is a macro with the caller's sizeof).
+ * EINVAL for NULL. */
 int sphstab_map_plan_spec(const sphstab_map_plan *mp, sphstab_map_spec *spec);
 int sphstab_map_plan_scene(const sphstab_map_plan *mp, sphstab_params *scene);
+int sphstab_map_plan_scene_size(const sphstab_map_plan *mp, sphstab_params *scene, size_t size);
+#define sphstab_map_plan_scene(mp, scene) \
+  sphstab_map_plan_scene_size((mp), (scene), sizeof(sphstab_params))
 
 /* The number of independent tasks of the plan: each is one column (all its
  * rows on one scene, planned once), or one cell when both axes change the

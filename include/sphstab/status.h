@@ -7,9 +7,9 @@ extern "C" {
 #endif
 
 /* The one source of the version: the Makefile reads it from here. */
-#define SPHSTAB_VERSION "0.2.0"
+#define SPHSTAB_VERSION "0.3.0"
 #define SPHSTAB_VERSION_MAJOR 0
-#define SPHSTAB_VERSION_MINOR 2
+#define SPHSTAB_VERSION_MINOR 3
 #define SPHSTAB_VERSION_PATCH 0
 
 /*

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "core/num.h"
+#include "plan/params.h"
 
 /*
  * sphstab_stable_intervals (include/sphstab/analysis.h).  A point x of the
@@ -174,17 +175,18 @@ static int walk(walker *w, double lo, double hi, double *bounds, size_t cap, siz
   return SPHSTAB_OK;
 }
 
-int sphstab_stable_intervals(const sphstab_params *p, sphstab_axis axis, double lo, double hi,
+int sphstab_stable_intervals(const sphstab_params *given, sphstab_axis axis, double lo, double hi,
                              double *bounds, size_t cap, size_t *n)
 {
   walker w;
-  sphstab_params q;
+  sphstab_params full, q;
+  const sphstab_params *p = &full;
   /* At most one interval per two samples: the outputs are written only on
    * success, from here. */
   double tmp[NSAMPLE + 1];
   size_t count = 0, i;
   int st;
-  if (p == NULL || n == NULL || (cap > 0 && bounds == NULL))
+  if (n == NULL || (cap > 0 && bounds == NULL) || sphstab__params_import(given, &full) != SPHSTAB_OK)
     return SPHSTAB_EINVAL;
   if ((int)axis < 0 || (int)axis >= (int)SPHSTAB_AXIS_COUNT)
     return SPHSTAB_EINVAL;

@@ -8,6 +8,7 @@
 #include "kernel/kernel.h"
 #include "scheme/eos.h"
 #include "map/mapplan.h"
+#include "plan/params.h"
 #include "sphstab/map.h"
 
 /*
@@ -149,9 +150,8 @@ int sphstab_cell_cost(const sphstab_params *p, const double *theta, unsigned wha
   sphstab_params q;
   double pl, ce;
   int st;
-  if (p == NULL || (what & ~SPHSTAB_CELL_ALL) != 0)
+  if ((what & ~SPHSTAB_CELL_ALL) != 0 || sphstab__params_import(p, &q) != SPHSTAB_OK)
     return SPHSTAB_EINVAL;
-  q = *p;
   q.dt = 1.0; /* not part of the cost */
   if ((st = sphstab_params_check(&q)) != SPHSTAB_OK ||
       (st = sphstab__map_cost_params(&q, theta, what, &pl, &ce)) != SPHSTAB_OK)

@@ -6,6 +6,7 @@
 #include "core/num.h"
 #include "core/parallel.h"
 #include "map/mapplan.h"
+#include "plan/params.h"
 
 /*
  * The spec is checked field by field, in the order of the struct, so that
@@ -286,14 +287,20 @@ sphstab_map_plan *sphstab_map_plan_alloc(const sphstab_params *scene, const sphs
   sphstab_map_error *e = error != NULL ? error : &dummy;
   sphstab_map_plan *mp;
   sphstab_map_spec s;
+  sphstab_params tmpl;
   int geo_x, geo_y;
   fail(e, SPHSTAB_OK, NULL, NULL);
   if (scene == NULL || spec == NULL) {
     fail(e, SPHSTAB_EINVAL, NULL, "NULL scene or spec");
     return NULL;
   }
+  if (sphstab__params_import(scene, &tmpl) != SPHSTAB_OK) {
+    fail(e, SPHSTAB_EINVAL, "size",
+         "the scene's size must be sizeof(sphstab_params) (set by sphstab_params_init)");
+    return NULL;
+  }
   s = *spec;
-  if (check_spec(e, &s, scene->dim) != SPHSTAB_OK)
+  if (check_spec(e, &s, tmpl.dim) != SPHSTAB_OK)
     return NULL;
   s.nx = s.x_axis == SPHSTAB_MAP_AXIS_NONE                  ? 1
          : s.x_axis == SPHSTAB_MAP_AXIS_KERNEL && s.nx == 0 ? sphstab_kernel_count()
@@ -309,7 +316,7 @@ sphstab_map_plan *sphstab_map_plan_alloc(const sphstab_params *scene, const sphs
     fail(e, SPHSTAB_ENOMEM, NULL, NULL);
     return NULL;
   }
-  mp->scene = *scene;
+  mp->scene = tmpl;
   if (mp->scene.kernel == NULL)
     mp->scene.kernel = sphstab_kernel_find("cubic");
   mp->spec = s;
@@ -352,12 +359,17 @@ int sphstab_map_plan_spec(const sphstab_map_plan *mp, sphstab_map_spec *spec)
   return SPHSTAB_OK;
 }
 
-int sphstab_map_plan_scene(const sphstab_map_plan *mp, sphstab_params *scene)
+int sphstab_map_plan_scene_size(const sphstab_map_plan *mp, sphstab_params *scene, size_t size)
 {
-  if (mp == NULL || scene == NULL)
+  if (mp == NULL)
     return SPHSTAB_EINVAL;
-  *scene = mp->scene;
-  return SPHSTAB_OK;
+  return sphstab__params_export(&mp->scene, scene, size);
+}
+
+/* The function behind the header's macro, for bindings. */
+int(sphstab_map_plan_scene)(const sphstab_map_plan *mp, sphstab_params *scene)
+{
+  return sphstab_map_plan_scene_size(mp, scene, sizeof *scene);
 }
 
 size_t sphstab_map_plan_tasks(const sphstab_map_plan *mp)

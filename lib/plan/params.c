@@ -1,26 +1,71 @@
 /* params.c: default parameters and their validation, naming the offending field. */
+#include <float.h>
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 #include "core/num.h"
 #include "kernel/kernel.h"
 #include "kernel/lattice.h"
+#include "plan/params.h"
 
 /* The defaults (analysis.h): the paper's scene in tension. */
 /* clang-format off */
 static const sphstab_params defaults = {
-    .kernel = NULL, .dim = 1, .dx = 1.0, .h = 1.0, .mass = 1.0, .rho0 = 1.01,
+    .size = sizeof(sphstab_params), .kernel = NULL, .dim = 1, .dx = 1.0, .h = 1.0, .mass = 1.0, .rho0 = 1.01,
     .bulk_modulus = 1.0, .alpha = 0.0, .epsilon = 0.0, .dt = 0.1, .form = SPHSTAB_FORM_PAPER,
     .density = SPHSTAB_DENSITY_NEIGHBOUR, .lattice = SPHSTAB_LATTICE_DEFAULT, .as_epsilon = 0.0,
     .as_epsilon_c = 0.0, .as_n = 4.0, .as_dp = 0.0, .as_frozen = 0, .xsph_epsilon = 0.0,
     .eos = SPHSTAB_EOS_LINEAR, .gamma = 7.0, .background_pressure = 0.0,
-    .integrator = SPHSTAB_INTEGRATOR_LEAPFROG};
+    .integrator = SPHSTAB_INTEGRATOR_LEAPFROG, .shear_modulus = 0.0, .deviatoric_prestress = {0}};
 /* clang-format on */
 
-void sphstab_params_init(sphstab_params *p)
+/* The function behind the header's macro, for bindings and for programs
+ * that take its address. */
+void(sphstab_params_init)(sphstab_params *p)
 {
   if (p != NULL)
     *p = defaults;
+}
+
+/* The shortest struct a program may hand in: 0.3.0's, the first with
+ * `size`.  A later release appends fields after deviatoric_prestress and
+ * keeps this bound, so that a 0.3.0 program's shorter struct is read with
+ * the new fields at their defaults. */
+#define PARAMS_MIN_SIZE (offsetof(sphstab_params, deviatoric_prestress) + 9 * sizeof(double))
+
+int sphstab_params_init_size(sphstab_params *p, size_t size)
+{
+  return sphstab__params_export(&defaults, p, size);
+}
+
+static const char size_reason[] =
+    "must be sizeof(sphstab_params) of a program's header (set by sphstab_params_init)";
+
+int sphstab__params_import(const sphstab_params *p, sphstab_params *q)
+{
+  if (p == NULL || q == NULL)
+    return SPHSTAB_EINVAL;
+  if (p->size < PARAMS_MIN_SIZE || p->size > sizeof *q)
+    return SPHSTAB_EINVAL;
+  *q = defaults;
+  memcpy(q, p, p->size);
+  q->size = sizeof *q;
+  return SPHSTAB_OK;
+}
+
+int sphstab__params_export(const sphstab_params *q, sphstab_params *p, size_t size)
+{
+  if (p == NULL || q == NULL || size < PARAMS_MIN_SIZE)
+    return SPHSTAB_EINVAL;
+  if (size <= sizeof *q) {
+    memcpy(p, q, size);
+  } else {
+    *p = *q;
+    memset((char *)p + sizeof *p, 0, size - sizeof *p);
+  }
+  p->size = size;
+  return SPHSTAB_OK;
 }
 
 /* The support radius in units of dx that 2D and 3D scenes allow: it keeps
@@ -70,6 +115,7 @@ static int numbers_ok(const sphstab_params *p, verdict *v)
       {"as_dp", offsetof(sphstab_params, as_dp), 1},
       {"xsph_epsilon", offsetof(sphstab_params, xsph_epsilon), 1},
       {"gamma", offsetof(sphstab_params, gamma), 0},
+      {"shear_modulus", offsetof(sphstab_params, shear_modulus), 1},
   };
   size_t i;
   for (i = 0; i < sizeof fields / sizeof fields[0]; i++) {
@@ -98,16 +144,72 @@ static int remedies_ok(const sphstab_params *p, const sphstab_kernel *k, verdict
   return 1;
 }
 
+/* The deviatoric prestress: finite, and of the shape dim reads (1D: xx
+ * alone; 2D, plane strain: xx, xy = yx, yy, with zz either 0 or -(xx + yy);
+ * 3D: symmetric and traceless), each to 64 eps of its largest entry, so
+ * that a tensor formed by rotating or subtracting a trace passes.  An entry
+ * dim does not read must be 0: it would be ignored. */
+static int prestress_ok(const sphstab_params *p, verdict *v)
+{
+  static const char name[] = "deviatoric_prestress";
+  const double *s = p->deviatoric_prestress;
+  double big = 0.0, tol;
+  int i;
+  for (i = 0; i < 9; i++) {
+    if (!sphstab__finite(s[i]))
+      return fail(v, SPHSTAB_EDOM, name, "must be finite");
+    if (fabs(s[i]) > big)
+      big = fabs(s[i]);
+  }
+  tol = 64.0 * DBL_EPSILON * big;
+  if (p->dim == 1) {
+    for (i = 1; i < 9; i++)
+      if (s[i] != 0.0)
+        return fail(v, SPHSTAB_EINVAL, name, "in 1D only [0] (xx) is read: the other entries must be 0");
+    return 1;
+  }
+  if (fabs(s[1] - s[3]) > tol || fabs(s[2] - s[6]) > tol || fabs(s[5] - s[7]) > tol)
+    return fail(v, SPHSTAB_EDOM, name, "must be symmetric ([1] = [3], [2] = [6], [5] = [7])");
+  if (p->dim == 2) {
+    if (s[2] != 0.0 || s[5] != 0.0 || s[6] != 0.0 || s[7] != 0.0)
+      return fail(v, SPHSTAB_EINVAL, name,
+                  "in 2D (plane strain) xz and yz are not read: [2], [5], [6], [7] must be 0");
+    if (s[8] != 0.0 && fabs(s[8] + s[0] + s[4]) > tol)
+      return fail(v, SPHSTAB_EDOM, name, "in 2D zz ([8]) is -(xx + yy), or 0 to imply it");
+    return 1;
+  }
+  if (fabs(s[0] + s[4] + s[8]) > tol)
+    return fail(v, SPHSTAB_EDOM, name, "must be traceless ([0] + [4] + [8] = 0)");
+  return 1;
+}
+
+static int solid(const sphstab_params *p)
+{
+  int i;
+  if (p->shear_modulus != 0.0)
+    return 1;
+  for (i = 0; i < 9; i++)
+    if (p->deviatoric_prestress[i] != 0.0)
+      return 1;
+  return 0;
+}
+
 /* Structural errors (EINVAL) first, then numbers (EDOM), then what the
  * analysis does not cover (ENOTSUP), so that the most basic problem is the
  * one reported. */
-static verdict check(const sphstab_params *p)
+static verdict check(const sphstab_params *given)
 {
   verdict v = {SPHSTAB_OK, NULL, NULL};
   const sphstab_kernel *k;
   const sphstab__lattice *L;
-  if (p == NULL) {
+  sphstab_params full;
+  const sphstab_params *p = &full;
+  if (given == NULL) {
     fail(&v, SPHSTAB_EINVAL, "params", "is NULL");
+    return v;
+  }
+  if (sphstab__params_import(given, &full) != SPHSTAB_OK) {
+    fail(&v, SPHSTAB_EINVAL, "size", size_reason);
     return v;
   }
   if (p->dim < 1 || p->dim > 3) {
@@ -155,6 +257,8 @@ static verdict check(const sphstab_params *p)
   }
   if (!numbers_ok(p, &v))
     return v;
+  if (!prestress_ok(p, &v))
+    return v;
   if (!sphstab__finite(p->background_pressure)) {
     fail(&v, SPHSTAB_EDOM, "background_pressure", "must be finite");
     return v;
@@ -167,6 +271,15 @@ static verdict check(const sphstab_params *p)
   }
   if (!remedies_ok(p, k, &v))
     return v;
+  if (solid(p)) {
+    fail(&v, SPHSTAB_ENOTSUP, p->shear_modulus != 0.0 ? "shear_modulus" : "deviatoric_prestress",
+         "the elastic solid is not analysed yet: shear_modulus and deviatoric_prestress must be 0");
+    return v;
+  }
+  if (p->integrator == SPHSTAB_INTEGRATOR_EPEC) {
+    fail(&v, SPHSTAB_ENOTSUP, "integrator", "EPEC is not analysed yet");
+    return v;
+  }
   if (p->dim > 1 && p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
     fail(&v, SPHSTAB_ENOTSUP, "density",
          "the neighbour-volume density exists in 1D only (use summation or continuity)");

@@ -8,6 +8,7 @@
 #include "kernel/kernel.h"
 #include "kernel/lattice.h"
 #include "plan/material.h"
+#include "plan/params.h"
 #include "plan/scene.h"
 #include "plan/table.h"
 #include "scheme/integrators.h"
@@ -284,11 +285,12 @@ static int source_for(const sphstab_params *q, int force_table)
  * first use. */
 static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_table)
 {
-  sphstab_params q = *p;
+  sphstab_params q;
   sphstab_scene tmp;
   int st = sphstab_params_check(p);
   if (st != SPHSTAB_OK)
     return st;
+  sphstab__params_import(p, &q); /* (checked: it succeeds) */
   if (q.kernel == NULL)
     q.kernel = sphstab__kernel_default();
   q.lattice = sphstab__lattice_resolve(&q);
@@ -424,12 +426,17 @@ int sphstab__set_material(sphstab_scene *s, double rho0, double bulk_modulus)
   return SPHSTAB_OK;
 }
 
-int sphstab_scene_get_params(const sphstab_scene *s, sphstab_params *p)
+int sphstab_scene_get_params_size(const sphstab_scene *s, sphstab_params *p, size_t size)
 {
-  if (s == NULL || p == NULL)
+  if (s == NULL)
     return SPHSTAB_EINVAL;
-  *p = s->p;
-  return SPHSTAB_OK;
+  return sphstab__params_export(&s->p, p, size);
+}
+
+/* The function behind the header's macro, for bindings. */
+int(sphstab_scene_get_params)(const sphstab_scene *s, sphstab_params *p)
+{
+  return sphstab_scene_get_params_size(s, p, sizeof *p);
 }
 
 /* A scene quantity x with unit exponent e in the caller's units, or NaN

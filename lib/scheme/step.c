@@ -1,4 +1,4 @@
-/* step.c: the time-stepping methods (leapfrog, KDK, PEC) as const type objects over a system: the steps, their histories and their synchronous velocities. */
+/* step.c: the time-stepping methods (leapfrog, KDK, PEC, EPEC) as const type objects over a system: the steps, their histories and their synchronous velocities. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -19,6 +19,9 @@
  *   PEC       y^{n+1/2} = y^n + (dt/2) F(y^{n-1/2}),  y^{n+1} = y^n + dt F(y^{n+1/2})
  *             (PySPH's PECIntegrator); keeps y^{n-1/2} (y^{-1/2} = y^0) and,
  *             while fresh, F(y^{n-1/2}): the previous step's F(y^{n+1/2}).
+ *   EPEC      y^{n+1/2} = y^n + (dt/2) F(y^n),  y^{n+1} = y^n + dt F(y^{n+1/2})
+ *             (PySPH's EPECIntegrator, the explicit midpoint rule); keeps
+ *             nothing, two evaluations of F per step.
  *
  * Each step forms its new values in scratch, asks the system whether the
  * new state is representable and only then copies it over y, so that a
@@ -206,6 +209,24 @@ static int pec_sync(sphstab__step *s, const sphstab__system *sys, double dt, con
   return SPHSTAB_OK;
 }
 
+static int epec_apply(sphstab__step *s, const sphstab__system *sys, double dt, double *y)
+{
+  size_t n = sys->nv + sys->nq;
+  int st;
+  if ((st = eval(sys, y, s->f)) != SPHSTAB_OK)
+    return st;
+  advance(sys->hold, n, y, 0.5 * dt, s->f, s->yp);
+  if (!sys->ok(sys->params, s->yp))
+    return SPHSTAB_EBLOWUP;
+  if ((st = eval(sys, s->yp, s->f)) != SPHSTAB_OK)
+    return st;
+  advance(sys->hold, n, y, dt, s->f, s->yn);
+  if (!sys->ok(sys->params, s->yn))
+    return SPHSTAB_EBLOWUP;
+  memcpy(y, s->yn, n * sizeof *y);
+  return SPHSTAB_OK;
+}
+
 /* Indexed by sphstab_integrator. */
 /* clang-format off */
 static const sphstab__step_type table[SPHSTAB_INTEGRATOR_COUNT] = {
@@ -216,6 +237,9 @@ static const sphstab__step_type table[SPHSTAB_INTEGRATOR_COUNT] = {
                                 .start = kdk_start, .apply = kdk_apply, .sync = kdk_sync},
     [SPHSTAB_INTEGRATOR_PEC] = {.name = "pec", .keeps = SPHSTAB__KEEPS_STATE, .nvel = 1, .nstate = 5,
                                 .start = pec_start, .apply = pec_apply, .sync = pec_sync},
+    [SPHSTAB_INTEGRATOR_EPEC] = {.name = "epec", .keeps = SPHSTAB__KEEPS_NOTHING, .nvel = 0,
+                                 .nstate = 3, .start = no_start, .apply = epec_apply,
+                                 .sync = pec_sync},
 };
 /* clang-format on */
 

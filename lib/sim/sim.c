@@ -8,6 +8,7 @@
 #include "core/num.h"
 #include "kernel/kernel.h"
 #include "kernel/lattice.h"
+#include "plan/params.h"
 #include "sim/sim.h"
 
 /*
@@ -62,12 +63,14 @@ static const sphstab_kernel *kernel_of(const sphstab_params *p)
   return p->kernel ? p->kernel : sphstab__kernel_default();
 }
 
-int sphstab_sim_min_size(const sphstab_params *p, sphstab_boundary b, size_t *n)
+int sphstab_sim_min_size(const sphstab_params *given, sphstab_boundary b, size_t *n)
 {
   const sphstab__finder *f;
+  sphstab_params full;
+  const sphstab_params *p = &full;
   int st;
   size_t m, lo, hi;
-  if (p == NULL || n == NULL)
+  if (n == NULL || sphstab__params_import(given, &full) != SPHSTAB_OK)
     return SPHSTAB_EINVAL;
   if ((st = check_params(p, b)) != SPHSTAB_OK)
     return st;
@@ -225,12 +228,17 @@ static int make_arrays(sphstab_sim *sim, double nneigh)
   return SPHSTAB_OK;
 }
 
-sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_boundary b, int *status)
+sphstab_sim *sphstab_sim_alloc(const sphstab_params *given, size_t n, sphstab_boundary b,
+                               int *status)
 {
   sphstab_sim *sim = NULL;
   double nneigh = 0.0;
   size_t i;
-  int st = check_params(p, b);
+  sphstab_params full;
+  const sphstab_params *p = &full;
+  int st = sphstab__params_import(given, &full);
+  if (st == SPHSTAB_OK)
+    st = check_params(p, b);
   if (st == SPHSTAB_OK && !finder_of(p)->fits(p, kernel_of(p), n, b))
     st = SPHSTAB_EDOM;
   if (st == SPHSTAB_OK && (sim = (sphstab_sim *)calloc(1, sizeof *sim)) == NULL)

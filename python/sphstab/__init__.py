@@ -1,6 +1,6 @@
 """sphstab: will my SPH run blow up?  The von Neumann stability analysis of SPH (Swegle, Hicks & Attaway 1995) from Python.
 
-A thin layer over the C library libsphstab.so.1 (ctypes and numpy):
+A thin layer over the C library libsphstab.so.2 (ctypes and numpy):
 
     import sphstab
     sc = sphstab.Scene(kernel="cubic", h=1.3)   # sphstab_params fields, library defaults

@@ -3,9 +3,9 @@
 Where the library is looked for, in order:
   1. the file named by the environment variable SPHSTAB_LIBRARY;
   2. the library that `make install` recorded in _config.py (LIBRARY);
-  3. the build tree this package sits in: ../../build/libsphstab.so.1 from
+  3. the build tree this package sits in: ../../build/libsphstab.so.2 from
      this file (PYTHONPATH=python in a built clone);
-  4. libsphstab.so.1 through the dynamic loader's own search path.
+  4. libsphstab.so.2 through the dynamic loader's own search path.
 The first that exists is loaded; a failure names every place tried.
 
 The structs, constants, enums and prototypes are made here from _api.json,
@@ -26,7 +26,7 @@ from numpy import ndarray as _ndarray
 
 from . import _config
 
-SONAME = "libsphstab.so.1"
+SONAME = "libsphstab.so.2"
 
 
 def _candidates():
@@ -53,7 +53,7 @@ def _load():
         except OSError as e:
             tried.append("%s (%s)" % (path, e))
     raise ImportError("sphstab: cannot load the C library; tried: %s.  Set SPHSTAB_LIBRARY to the "
-                      "path of libsphstab.so.1 (or PYTHONPATH=python in a built clone)" % "; ".join(tried))
+                      "path of libsphstab.so.2 (or PYTHONPATH=python in a built clone)" % "; ".join(tried))
 
 
 lib, path = _load()

@@ -1,5 +1,5 @@
 """params.py: sphstab_params as a Python object with keyword arguments and the library's defaults."""
-from ctypes import byref, c_char_p
+from ctypes import byref, c_char_p, sizeof
 
 from . import _args, _lib, _enums as enums
 from . import _kernel
@@ -13,7 +13,9 @@ _ENUM_FIELDS = {
     "eos": enums.Eos, "integrator": enums.Integrator,
 }
 _INT_FIELDS = {"dim", "as_frozen"}
-FIELDS = tuple(name for name, _ in _lib.CParams._fields_)
+# size is the library's (sphstab_params_init sets it), not a parameter.
+FIELDS = tuple(name for name, _ in _lib.CParams._fields_ if name != "size")
+_TENSOR_FIELDS = {"deviatoric_prestress"}
 _FIELD_SET = frozenset(FIELDS)
 
 
@@ -26,6 +28,8 @@ def convert(name, value):
         return None if value is None else _kernel.kernel(value)
     if name in _ENUM_FIELDS:
         return _ENUM_FIELDS[name].parse(value, name)
+    if name in _TENSOR_FIELDS:
+        return _tensor(value, name)
     if name in _INT_FIELDS:
         # A C int: not wrapped (dim = 2^32 + 2 is not 2) nor truncated
         # (1.5 is a TypeError); InvalidError beyond a C int, as the
@@ -40,6 +44,20 @@ def convert(name, value):
         raise TypeError("sphstab: %s must be a number, not %r" % (name, value)) from None
 
 
+def _tensor(value, name):
+    """A 3 x 3 tensor as the 9 floats of its rows: 9 numbers, or 3 rows of 3
+    (a nested sequence or an array of shape (3, 3))."""
+    try:
+        rows = [list(r) for r in value] if len(value) == 3 else None
+        flat = [x for r in rows for x in r] if rows is not None else list(value)
+        if len(flat) != 9 or (rows is not None and any(len(r) != 3 for r in rows)):
+            raise ValueError
+        return tuple(float(x) for x in flat)
+    except (TypeError, ValueError):
+        raise TypeError("sphstab: %s must be 9 numbers or 3 rows of 3 (a 3 x 3 tensor), not %r"
+                        % (name, value)) from None
+
+
 # Fields that only some settings read: a value other than the default,
 # given while the setting ignores it, is a mistake the library cannot see
 # (it ignores the field), so it is refused here as stability_map refuses
@@ -51,7 +69,7 @@ _DEFAULTS = {}
 def _default(name):
     if not _DEFAULTS:
         cp = _lib.CParams()
-        _c.sphstab_params_init(byref(cp))
+        _c.sphstab_params_init_size(byref(cp), sizeof(cp))
         _DEFAULTS.update({n: getattr(cp, n) for n in ("gamma", "as_n", "as_dp", "as_frozen")})
     return _DEFAULTS[name]
 
@@ -93,7 +111,7 @@ class Params:
 
     def __init__(self, **kw):
         cp = _lib.CParams()
-        _c.sphstab_params_init(byref(cp))
+        _c.sphstab_params_init_size(byref(cp), sizeof(cp))
         self._set_from_c(cp, None)
         self.update(**kw)
 
@@ -129,10 +147,13 @@ class Params:
 
     def _to_c(self):
         cp = _lib.CParams()
+        _c.sphstab_params_init_size(byref(cp), sizeof(cp))  # (its size)
         for name in FIELDS:
             v = getattr(self, name)
             if name == "kernel":
                 cp.kernel = v._ptr if v is not None else None
+            elif name in _TENSOR_FIELDS:
+                getattr(cp, name)[:] = v
             else:
                 setattr(cp, name, int(v) if name in _ENUM_FIELDS or name in _INT_FIELDS else v)
         return cp

@@ -1,6 +1,6 @@
 """scene.py: a planned scene: the analysis per mode on numpy arrays through the batch calls, the searches and the map cells."""
 import ctypes
-from ctypes import addressof, byref, c_double, c_int, c_size_t, c_void_p
+from ctypes import addressof, byref, c_double, c_int, c_size_t, c_void_p, sizeof
 
 import numpy as np
 
@@ -131,7 +131,7 @@ class Scene:
     def params(self):
         """A copy of the scene's parameters (sphstab_scene_get_params)."""
         cp = _lib.CParams()
-        self._call(_c.sphstab_scene_get_params, byref(cp), context="Scene.params")
+        self._call(_c.sphstab_scene_get_params_size, byref(cp), sizeof(cp), context="Scene.params")
         return _params.Params._from_c(cp, self._kernel)
 
     def set_params(self, params=None, **kw):

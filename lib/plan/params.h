@@ -1,0 +1,19 @@
+/* params.h: the caller's parameters as this library's struct (plan/params.c). */
+#ifndef SPHSTAB_PLAN_PARAMS_H
+#define SPHSTAB_PLAN_PARAMS_H
+
+#include "core/internal.h"
+
+/* Copy the caller's p into q, this library's struct: the first p->size
+ * bytes are the caller's, the fields after them (appended by a later
+ * header than the caller's) their defaults; q->size = sizeof *q.
+ * SPHSTAB_EINVAL when p or q is NULL or p->size is not a header's size.
+ * Every entry point that takes a sphstab_params reads it through this. */
+SPHSTAB_HIDDEN int sphstab__params_import(const sphstab_params *p, sphstab_params *q);
+
+/* Write q into the caller's p of `size` bytes: the fields that fit, any
+ * beyond this library's struct zero, p->size = size (SPHSTAB_EINVAL, nothing
+ * written, for NULL or a size shorter than the first struct with size). */
+SPHSTAB_HIDDEN int sphstab__params_export(const sphstab_params *q, sphstab_params *p, size_t size);
+
+#endif
