@@ -2,9 +2,9 @@
 """map_python.py: the library's map (sphstab_map_eval) called through ctypes from the header as data, against sphstab-map's CSV and Python's strain_map and growth_map, exactly.
 
 Run by tests/test_map_python.sh as: python3 tests/map_python.py BUILD_DIR.
-The ctypes structs and prototypes are made here from include/sphstab/*.h
-by tests/bind_api.py (the way the bindings will be generated): the map's
-API is callable with flat structs, arrays and no callback.  Three checks:
+The ctypes structs and constants are the package's, generated from
+include/sphstab/*.h (tools/bindgen.py); the calls are declared here with
+plain pointers.  Three checks:
   1. sphstab-map --format csv = sphstab_map_eval's records, every column
      of every cell, exactly (the CSV's numbers read back to the same
      double), for strain, theta pi, theta, kernel, zone and as-epsilon maps;
@@ -16,53 +16,22 @@ API is callable with flat structs, arrays and no callback.  Three checks:
 """
 import csv
 import ctypes
-import re
-import glob
 import io
 import math
 import os
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import bind_api  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from sphstab import _lib  # noqa: E402  (the structs and constants generated from the headers)
 
 B = sys.argv[1] if len(sys.argv) > 1 else "build"
-API = bind_api.parse_headers(sorted(glob.glob("include/sphstab/*.h")))
 LIB = ctypes.CDLL(os.path.join(B, "libsphstab.so.1"))
-KIND = {"real": ctypes.c_double, "int": ctypes.c_int, "size": ctypes.c_size_t, "long": ctypes.c_long,
-        "ptr": ctypes.c_void_p}
-
-
-def struct(name):
-    """The ctypes mirror of a public struct, from the header's members."""
-    fields = []
-    for mname, base, ptr, count in API["structs"][name]:
-        t = KIND[bind_api.member_kind(API, base, ptr)]
-        fields.append((mname, t * count if count > 1 else t))
-    return type(name, (ctypes.Structure,), {"_fields_": fields})
-
-
-Params, Spec, Cell, Error, Point = (struct(n) for n in ("sphstab_params", "sphstab_map_spec",
-                                                         "sphstab_map_cell", "sphstab_map_error",
-                                                         "sphstab_map_point"))
-CONST = {}
-for n, v in API["consts"]:
-    if v is not None and v.lstrip("-").isdigit():
-        CONST[n] = int(v)
-ENUM = {}
-for text in [open(p).read() for p in sorted(glob.glob("include/sphstab/*.h"))]:
-    for body in re.findall(r"enum\s*\{(.*?)\}", bind_api.strip_comments(text), flags=re.S):
-        i = 0
-        for item in body.split(","):
-            item = item.strip()
-            if not item:
-                continue
-            if "=" in item:
-                item, v = (x.strip() for x in item.split("="))
-                i = int(v, 0)
-            ENUM[item] = i
-            i += 1
+Params, Spec, Cell, Error, Point = (_lib.STRUCT[n] for n in ("sphstab_params", "sphstab_map_spec",
+                                                             "sphstab_map_cell", "sphstab_map_error",
+                                                             "sphstab_map_point"))
+CONST = {n: v for n, v in _lib.CONSTANTS.items() if isinstance(v, int)}
+ENUM = CONST
 
 P = ctypes.c_void_p
 LIB.sphstab_params_init.argtypes = [P]
@@ -139,6 +108,8 @@ def spec(**kw):
     for k, v in kw.items():
         if k in ("x_axis", "y_axis"):
             v = AX[v]
+        elif k in ("x_values", "y_values"):  # an address: the struct's member is a double *
+            v = ctypes.cast(v, ctypes.POINTER(ctypes.c_double))
         setattr(s, k, v)
     return s
 

@@ -80,7 +80,10 @@ int sphstab_sim_min_size(const sphstab_params *p, sphstab_boundary b, size_t *n)
  * as sphstab_sim_restart does.  Held particles keep xi = v = 0.
  * SPHSTAB_EDOM for a non-finite value or a displacement larger than 2^20
  * box lengths (n dx): the largest the integrator represents (a step that
- * would make one ends with SPHSTAB_EBLOWUP). */
+ * would make one ends with SPHSTAB_EBLOWUP).  SPHSTAB_EBLOWUP when the new
+ * state's density or the history's acceleration is not finite (a user
+ * kernel whose function failed gives NaN): the simulation is then at the
+ * uniform state at rest, with the history of rest (KDK's a^{-1} = 0). */
 int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v);
 int sphstab_sim_get_state(const sphstab_sim *sim, double *xi, double *v); /* NULL outputs skipped */
 

@@ -2,6 +2,8 @@
 #ifndef SPHSTAB_STEP_H
 #define SPHSTAB_STEP_H
 
+#include <string.h>
+
 #include "core/internal.h"
 
 /*
@@ -84,6 +86,17 @@ SPHSTAB_HIDDEN void sphstab__step_free(sphstab__step *s);
 /* The kept entries were changed from outside: recompute what depends on
  * them at the next step. */
 static inline void sphstab__step_touch(sphstab__step *s) { s->fresh = 0; }
+
+/* The history of a system at rest at y without evaluating it: a kept rate
+ * of 0 (KDK's a^{-1}), a kept state y (PEC's y^{-1/2}). */
+static inline void sphstab__step_rest(sphstab__step *s, const double *y)
+{
+  if (s->type->keeps == SPHSTAB__KEEPS_RATE)
+    memset(s->kept, 0, s->nv * sizeof *s->kept);
+  else if (s->type->keeps == SPHSTAB__KEEPS_STATE)
+    memcpy(s->kept, y, (s->nv + s->nq) * sizeof *s->kept);
+  s->fresh = 0;
+}
 
 /* Entries that a method of type t keeps for a state of nv + nq entries. */
 static inline size_t sphstab__step_kept(const sphstab__step_type *t, size_t nv, size_t nq)

@@ -286,16 +286,11 @@ static int start_history(sphstab_sim *sim)
   return sim->step->type->start(sim->step, &sim->sys, sim->y);
 }
 
-int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
+/* The state xi, v (NULL: zero) at time 0, with its density and history. */
+static int load_state(sphstab_sim *sim, const double *xi, const double *v)
 {
-  size_t i, a, d;
+  size_t i, a, d = sim->dim;
   int st;
-  if (sim == NULL)
-    return SPHSTAB_EINVAL;
-  d = sim->dim;
-  if (!sphstab__all_within(xi, sim->count * d, sim->xmax) ||
-      !sphstab__all_within(v, sim->count * d, DBL_MAX))
-    return SPHSTAB_EDOM;
   for (i = 0; i < sim->count; i++) {
     int h = sim->held[i];
     for (a = 0; a < d; a++) {
@@ -316,7 +311,35 @@ int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
   } else if ((st = sphstab__sim_list(sim, sim->xi)) != SPHSTAB_OK) {
     return st;
   }
+  for (i = 0; i < sim->count; i++)
+    if (!sphstab__finite(sim->rho[i]))
+      return SPHSTAB_EBLOWUP;
   return start_history(sim);
+}
+
+int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
+{
+  size_t i;
+  int st;
+  if (sim == NULL)
+    return SPHSTAB_EINVAL;
+  if (!sphstab__all_within(xi, sim->count * sim->dim, sim->xmax) ||
+      !sphstab__all_within(v, sim->count * sim->dim, DBL_MAX))
+    return SPHSTAB_EDOM;
+  if ((st = load_state(sim, xi, v)) == SPHSTAB_OK)
+    return SPHSTAB_OK;
+  /* A density or history that is not finite (a user kernel that failed):
+   * the uniform state at rest, which needs no evaluation, and the status. */
+  for (i = 0; i < sim->count * sim->dim; i++)
+    sim->xi[i] = sim->v[i] = 0.0;
+  for (i = 0; i < sim->count; i++) {
+    sim->rho[i] = sim->rho_bar;
+    sim->drho[i] = 0.0;
+  }
+  sim->steps = 0;
+  sim->invalid = 1;
+  sphstab__step_rest(sim->step, sim->y);
+  return st;
 }
 
 int sphstab_sim_get_state(const sphstab_sim *sim, double *xi, double *v)
