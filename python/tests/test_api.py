@@ -103,7 +103,8 @@ with Test("parameters: the library's defaults, every field round trip through a 
                 epsilon=0.0, dt=0.1, form=sphstab.Form.PAPER, density=sphstab.Density.NEIGHBOUR,
                 lattice=sphstab.Lattice.DEFAULT, as_epsilon=0.0, as_epsilon_c=0.0, as_n=4.0, as_dp=0.0,
                 as_frozen=0, xsph_epsilon=0.0, eos=sphstab.Eos.LINEAR, gamma=7.0,
-                background_pressure=0.0, integrator=sphstab.Integrator.LEAPFROG)
+                background_pressure=0.0, integrator=sphstab.Integrator.LEAPFROG,
+                shear_modulus=0.0, deviatoric_prestress=(0.0,) * 9)
     t.equal(p.as_dict(), want, "Params() = sphstab_params_init (analysis.h's documented defaults)")
     # High-entropy values for every field this version analyses.
     g8 = sphstab.Kernel.gaussian(8)
