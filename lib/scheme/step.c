@@ -168,6 +168,22 @@ static void swap(double **a, double **b)
   *b = t;
 }
 
+/* The predictor-corrector pair of PEC and EPEC: yp = y + (dt/2) f0, then
+ * yn = y + dt F(yp) (F(yp) in s->f, which f0 may be: it is read first). */
+static int midpoint(sphstab__step *s, const sphstab__system *sys, double dt, const double *y,
+                    const double *f0)
+{
+  size_t n = sys->nv + sys->nq;
+  int st;
+  advance(sys->hold, n, y, 0.5 * dt, f0, s->yp);
+  if (!sys->ok(sys->params, s->yp))
+    return SPHSTAB_EBLOWUP;
+  if ((st = eval(sys, s->yp, s->f)) != SPHSTAB_OK)
+    return st;
+  advance(sys->hold, n, y, dt, s->f, s->yn);
+  return sys->ok(sys->params, s->yn) ? SPHSTAB_OK : SPHSTAB_EBLOWUP;
+}
+
 static int pec_start(sphstab__step *s, const sphstab__system *sys, const double *y)
 {
   memcpy(s->kept, y, (sys->nv + sys->nq) * sizeof *y);
@@ -184,14 +200,8 @@ static int pec_apply(sphstab__step *s, const sphstab__system *sys, double dt, do
       return st;
     s->fresh = 1;
   }
-  advance(sys->hold, n, y, 0.5 * dt, s->fk, s->yp);
-  if (!sys->ok(sys->params, s->yp))
-    return SPHSTAB_EBLOWUP;
-  if ((st = eval(sys, s->yp, s->f)) != SPHSTAB_OK)
+  if ((st = midpoint(s, sys, dt, y, s->fk)) != SPHSTAB_OK)
     return st;
-  advance(sys->hold, n, y, dt, s->f, s->yn);
-  if (!sys->ok(sys->params, s->yn))
-    return SPHSTAB_EBLOWUP;
   /* y is copied (it keeps its address); the kept state and its F are the
    * method's own, swapped. */
   memcpy(y, s->yn, n * sizeof *y);
@@ -213,16 +223,8 @@ static int epec_apply(sphstab__step *s, const sphstab__system *sys, double dt, d
 {
   size_t n = sys->nv + sys->nq;
   int st;
-  if ((st = eval(sys, y, s->f)) != SPHSTAB_OK)
+  if ((st = eval(sys, y, s->f)) != SPHSTAB_OK || (st = midpoint(s, sys, dt, y, s->f)) != SPHSTAB_OK)
     return st;
-  advance(sys->hold, n, y, 0.5 * dt, s->f, s->yp);
-  if (!sys->ok(sys->params, s->yp))
-    return SPHSTAB_EBLOWUP;
-  if ((st = eval(sys, s->yp, s->f)) != SPHSTAB_OK)
-    return st;
-  advance(sys->hold, n, y, dt, s->f, s->yn);
-  if (!sys->ok(sys->params, s->yn))
-    return SPHSTAB_EBLOWUP;
   memcpy(y, s->yn, n * sizeof *y);
   return SPHSTAB_OK;
 }
