@@ -62,6 +62,7 @@
     enumerator :: SPHSTAB_FORM_DIFFERENCE = 3
   end enum
   enum, bind(c)  ! sphstab_density
+    enumerator :: SPHSTAB_DENSITY_DEFAULT = -1
     enumerator :: SPHSTAB_DENSITY_NEIGHBOUR = 0
     enumerator :: SPHSTAB_DENSITY_SUMMATION = 1
     enumerator :: SPHSTAB_DENSITY_CONTINUITY = 2

@@ -106,6 +106,7 @@ int cli_y_in_pi(const options *o);  /* the y axis in units of pi (theta, zone, d
 const char *cli_x_name(const options *o);
 const char *cli_y_name(const options *o);
 const char *cli_lattice_name(const options *o);
+const char *cli_density_name(const map *m); /* the plan's density (its default resolved) */
 int cli_schemes_default(const options *o);
 void cli_header(const map *m); /* the terminal header */
 void cli_legend(const map *m, double step, double vmax, int top);

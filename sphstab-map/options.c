@@ -278,7 +278,15 @@ static int cross_check(options *o)
   unsigned ctx = o->action == ACT_REPORT ? A_REPORT : A_MAP(o->map);
   char why[200];
   int i, report = o->action == ACT_REPORT, as_map = !report && o->map == MAP_AS_EPSILON;
-  const char *kind = report ? "--report" : kind_names[o->map];
+  const char *kind = report ? "--report" : kind_names[o->map], *field = NULL, *reason = NULL;
+  /* A lattice of another dimension: the library's reason, which says what
+   * the lattice is and which lattices fit. */
+  if (sphstab_params_check_field(&o->p, &field, &reason) == SPHSTAB_EINVAL && field != NULL &&
+      strcmp(field, "lattice") == 0) {
+    snprintf(why, sizeof why, "--lattice %s with --dim %d%s", lattice_names[o->p.lattice],
+             o->p.dim, o->given[O_DIM] ? "" : " (the default)");
+    return cli_fail(why, NULL, reason);
+  }
   for (i = 0; i < O_COUNT; i++) {
     unsigned a = cli_table[i].applies;
     int k = 0;

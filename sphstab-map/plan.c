@@ -80,17 +80,18 @@ void cli_explain(const options *o, const sphstab_map_plan *mp, const sphstab_map
   cli_format_double(h, sizeof h, pt.h_over_dx);
   cli_format_double(s, sizeof s, pt.strain);
   cli_format_double(y, sizeof y, o->map == MAP_THETA ? pt.theta[0] : pt.y);
-  fprintf(stderr,
-          PROG ": %s%sthe scene of kernel %s at h/dx = %s, strain = %s%s%s cannot be analysed: ",
-          opt ? opt : "", opt ? ": " : "", sphstab_kernel_name(pt.kernel), h, s, row,
-          *row ? y : "");
+  /* The field and its reason first (as the bindings print the library's
+   * messages), then which scene it is. */
+  fprintf(stderr, PROG ": %s%s", opt ? opt : "", opt ? ": " : "");
   if (e->reason == NULL)
-    fprintf(stderr, "%s\n", sphstab_strerror(e->status));
+    fprintf(stderr, "%s", sphstab_strerror(e->status));
   else if (strcmp(e->field, "h") == 0 && o->p.dim == 1) /* in 2D/3D the reason names the bound */
-    fprintf(stderr, "%s; kernel %s accepts h/dx below %.17g [sphstab_params.h]\n", e->reason,
+    fprintf(stderr, "h: %s; kernel %s accepts h/dx below %.17g", e->reason,
             sphstab_kernel_name(pt.kernel), sphstab_h_over_dx_limit(pt.kernel));
   else
-    fprintf(stderr, "%s [sphstab_params.%s]\n", e->reason, e->field);
+    fprintf(stderr, "%s: %s", e->field, e->reason);
+  fprintf(stderr, " (the scene of kernel %s at h/dx = %s, strain = %s%s%s cannot be analysed)\n",
+          sphstab_kernel_name(pt.kernel), h, s, row, *row ? y : "");
 }
 
 /* Progress on a terminal's stderr once the map has taken --progress-after

@@ -96,7 +96,7 @@ static void print_csv(const map *m)
            o->theta_pi       ? "pi"
            : cli_one_mode(o) ? "fixed"
                              : "max",
-           sphstab_kernel_name(pt.kernel), form_names[p->form], density_names[p->density]);
+           sphstab_kernel_name(pt.kernel), form_names[p->form], cli_density_name(m));
     a[0] = p->alpha, a[1] = p->epsilon, a[2] = o->cfl, a[3] = pt.h_over_dx, a[4] = pt.strain;
     a[5] = o->theta_pi ? M_PI : c->theta[0];
     csv(6, a, verdicts[cli_code(m, c)]);

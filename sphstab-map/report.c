@@ -286,11 +286,9 @@ int cli_report(const options *o)
                   ? "a polytrope's stress fixes its sound speed: T < 0 and c^2 rho = -gamma T"
                   : "K = c^2 rho - T must be > 0");
     else
-      fprintf(stderr,
-              PROG ": %s%sthe scene of kernel %s at h/dx = %.17g cannot be analysed: %s%s%s%s\n",
-              opt ? opt : "", opt ? ": " : "", sphstab_kernel_name(p.kernel), p.h,
-              reason ? reason : sphstab_strerror(st), field ? " [sphstab_params." : "",
-              field ? field : "", field ? "]" : "");
+      fprintf(stderr, PROG ": %s%s%s%s%s (the scene of kernel %s at h/dx = %.17g cannot be analysed)\n",
+              opt ? opt : "", opt ? ": " : "", field ? field : "", field ? ": " : "",
+              reason ? reason : sphstab_strerror(st), sphstab_kernel_name(p.kernel), p.h);
     sphstab_scene_free(sc);
     return 1;
   }

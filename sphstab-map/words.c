@@ -45,6 +45,13 @@ const char *cli_lattice_name(const options *o)
   return o->p.dim == 2 ? "square" : o->p.dim == 3 ? "cubic" : "chain";
 }
 
+const char *cli_density_name(const map *m)
+{
+  sphstab_params p;
+  sphstab_map_plan_scene(m->plan, &p); /* the density default of dim resolved */
+  return density_names[p.density];
+}
+
 const char *cli_x_name(const options *o)
 {
   if (o->map == MAP_ZONE)
@@ -151,7 +158,7 @@ void cli_header(const map *m)
   else
     printf("kernel %s\n", k);
   printf("form %s, density %s, alpha %g, epsilon %g, CFL c dt/h = %g", form_names[o->p.form],
-         density_names[o->p.density], o->p.alpha, o->p.epsilon, o->cfl);
+         cli_density_name(m), o->p.alpha, o->p.epsilon, o->cfl);
   if (!nd && o->p.lattice != SPHSTAB_LATTICE_DEFAULT)
     printf(", dim %d, lattice %s", o->p.dim, cli_lattice_name(o));
   printf("\n");
@@ -297,7 +304,7 @@ void cli_matrix_comments(const map *m)
          : o->theta_pi       ? "theta pi"
          : nd                ? "max over the Brillouin zone"
                              : "max over theta",
-         form_names[o->p.form], density_names[o->p.density], o->p.alpha, o->p.epsilon, o->cfl,
+         form_names[o->p.form], cli_density_name(m), o->p.alpha, o->p.epsilon, o->cfl,
          o->map == MAP_STRAIN ? "(rows)" : "fixed");
   if (nd)
     printf("# dim %d, lattice %s\n", o->p.dim, cli_lattice_name(o));

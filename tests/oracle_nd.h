@@ -122,6 +122,15 @@ static inline ond_lattice_id ond_lattice_of(int dim, sphstab_lattice l)
   }
 }
 
+/* The density estimator of p, SPHSTAB_DENSITY_DEFAULT resolved by dim as
+ * analysis.h documents it (neighbour in 1D, summation in 2D/3D). */
+static inline int ond_density_of(const sphstab_params *p)
+{
+  if (p->density != SPHSTAB_DENSITY_DEFAULT)
+    return (int)p->density;
+  return p->dim == 1 ? SPHSTAB_DENSITY_NEIGHBOUR : SPHSTAB_DENSITY_SUMMATION;
+}
+
 /* Inverse of the dim x dim matrix a (rows), padded to 3 x 3 with the
  * identity, by cofactors; returns the determinant of the padded matrix. */
 static inline long double ond_inverse3(const long double a[3][3], int dim, long double inv[3][3])
@@ -389,7 +398,7 @@ static inline int ond_init(ond_scene *o, const sphstab_params *p, ond_lattice_id
   o->eps = (long double)p->epsilon;
   o->dt = (long double)p->dt;
   o->form = (int)p->form;
-  o->density = (int)p->density;
+  o->density = ond_density_of(p);
   X = o->k->kappa * (o->h / o->dx); /* support radius / dx */
   xe = (double)o->k->kappa * (p->h / p->dx);
   if (o->L->nprim == o->L->dim) {

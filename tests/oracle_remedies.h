@@ -120,7 +120,7 @@ static inline orem_mode orem_mode_at(const sphstab_params *p, long double theta)
   long double m = (long double)p->mass, h = (long double)p->h, alpha = (long double)p->alpha;
   long double eps = (long double)p->epsilon, kern = 0, kas = 0, xs = 0, rr = 0, D2, st;
   long double abs_k = 0, abs_a = 0, abs_s1 = 0, abs_s1a = 0;
-  int j, n = oracle_shells(p), cont = p->density == SPHSTAB_DENSITY_CONTINUITY;
+  int j, n = oracle_shells(p), cont = ond_density_of(p) == SPHSTAB_DENSITY_CONTINUITY;
   memset(&md, 0, sizeof md);
   for (j = 1; j <= n; j++) {
     long double u = (long double)j * (long double)p->dx, vers = 1 - cosl(j * theta);
@@ -144,7 +144,7 @@ static inline orem_mode orem_mode_at(const sphstab_params *p, long double theta)
   /* D = drho/dx: neighbour -i rho^2 sin(theta) / m, summation 2 i m S1;
    * s_sigma = -2 i m S1 g D and s_ASR = -2 i m S1A Rp D. */
   st = theta == OREM_PI ? 0 : sinl(theta);
-  if (p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
+  if (ond_density_of(p) == SPHSTAB_DENSITY_NEIGHBOUR) {
     md.ssig = -2 * o.g * o.rho * o.rho * md.S1 * st;
     md.sASR = -2 * o.Rp * o.rho * o.rho * md.S1A * st;
     D2 = o.rho * o.rho * fabsl(st) * (fabsl(o.g) * abs_s1 + fabsl(o.Rp) * abs_s1a) * 2;
@@ -257,7 +257,7 @@ static inline orem_scheme orem_scheme_of(const sphstab_params *p, const orem_mod
   sc.chi = md->chi;
   sc.p = md->p;
   sc.dt = (long double)p->dt;
-  sc.cont = p->density == SPHSTAB_DENSITY_CONTINUITY;
+  sc.cont = ond_density_of(p) == SPHSTAB_DENSITY_CONTINUITY;
   sc.integ = (int)p->integrator;
   return sc;
 }

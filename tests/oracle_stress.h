@@ -67,7 +67,8 @@ static inline int ox_init(ox_scene *o, const sphstab_params *p, int nmax)
   o->alpha = (long double)p->alpha;
   o->eps = (long double)p->epsilon;
   o->dt = (long double)p->dt;
-  o->density = (int)p->density;
+  /* SPHSTAB_DENSITY_DEFAULT as analysis.h resolves it (the sweeps are 1D) */
+  o->density = p->density == SPHSTAB_DENSITY_DEFAULT ? SPHSTAB_DENSITY_NEIGHBOUR : (int)p->density;
   sphstab_kernel_eval(k, 1, 0.0, 1.0, &f[0], &f[1], &f[2]);
   o->w[0] = (long double)f[0] / o->h;
   o->n = 0;
@@ -88,7 +89,7 @@ static inline int ox_init(ox_scene *o, const sphstab_params *p, int nmax)
     o->w2[j] = wt * (long double)f[2] / (o->h * o->h * o->h);
     o->n = j;
   }
-  if (p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
+  if (o->density == SPHSTAB_DENSITY_NEIGHBOUR) {
     o->rho = o->m / o->dx;
     o->erho = 2 * OX_EPS;
   } else {
@@ -106,7 +107,7 @@ static inline int ox_init(ox_scene *o, const sphstab_params *p, int nmax)
   b = -o->cb * o->T / (o->rho * o->rho * o->rho);
   o->g = (-o->K * o->rho0 / (o->rho * o->rho)) / (o->rho * o->rho) + b;
   o->aK = 2 * o->m * o->cT * o->T / (o->rho * o->rho);
-  o->aP = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2 * o->g * o->rho * o->rho
+  o->aP = o->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2 * o->g * o->rho * o->rho
                                                   : 4 * o->g * o->m * o->m;
   o->aV = 2 * o->m * o->alpha * o->c / o->rho;
   /* T = -K (rho - rho0)/rho: dT/drho = -K rho0/rho^2, so an error erho rho

@@ -290,7 +290,7 @@ static void test_params_table(void)
       {P_FORM, 4, SPHSTAB_EINVAL},
       {P_FORM, (double)INT_MAX, SPHSTAB_EINVAL},
       {P_FORM, (double)INT_MIN, SPHSTAB_EINVAL},
-      {P_DENSITY, -1, SPHSTAB_EINVAL},
+      {P_DENSITY, -2, SPHSTAB_EINVAL}, /* -1 is SPHSTAB_DENSITY_DEFAULT */
       {P_DENSITY, 3, SPHSTAB_EINVAL},
       {P_DENSITY, (double)INT_MAX, SPHSTAB_EINVAL},
       {P_DENSITY, (double)INT_MIN, SPHSTAB_EINVAL},
@@ -304,6 +304,9 @@ static void test_params_table(void)
       "parameters: each field NaN, infinite, zero, negative, enums out of range; scene unchanged");
   sphstab_params_init(&good);
   good.h = 1.37;
+  /* The neighbour density named (the default of dim 1), so that dim 2 and 3
+   * are the neighbour density in 2D/3D: ENOTSUP. */
+  good.density = SPHSTAB_DENSITY_NEIGHBOUR;
   s = sphstab_scene_alloc(&good, &st);
 
   for (f = P_DX; f <= P_EPSILON; f++) {

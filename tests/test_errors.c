@@ -56,7 +56,7 @@ static void test_scene_params(void)
       {"dim 0", 8, 0, SPHSTAB_EINVAL},         {"dim 4", 8, 4, SPHSTAB_EINVAL},
       {"dim 2", 8, 2, SPHSTAB_ENOTSUP},        {"dim 3", 8, 3, SPHSTAB_ENOTSUP},
       {"form -1", 9, -1, SPHSTAB_EINVAL},      {"form 4", 9, 4, SPHSTAB_EINVAL},
-      {"density -1", 10, -1, SPHSTAB_EINVAL},  {"density 3", 10, 3, SPHSTAB_EINVAL},
+      {"density -2", 10, -2, SPHSTAB_EINVAL},  {"density 3", 10, 3, SPHSTAB_EINVAL},
   };
   size_t i;
   int st;
@@ -65,6 +65,7 @@ static void test_scene_params(void)
     sphstab_params p;
     sphstab_scene *s;
     sphstab_params_init(&p);
+    p.density = SPHSTAB_DENSITY_NEIGHBOUR; /* named: dim 2 and 3 are then ENOTSUP */
     switch (v[i].field) {
     case 0: p.dx = v[i].value; break;
     case 1: p.h = v[i].value; break;

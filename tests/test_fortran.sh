@@ -213,7 +213,7 @@ if link "$tmp/check_setup" fortran/examples/check_setup.f90; then
   echo "$got $want" | awk '{ exit !($1 + 0 == $3 + 0 && $2 + 0 == $4 + 0) }' || fail "check_setup fastest mode $got, report $want"
   if "$tmp/check_setup" cubic -1 > "$tmp/bad.out" 2>&1; then
     fail "check_setup accepted h/dx = -1"
-  elif ! grep -q '(h: ' "$tmp/bad.out"; then
+  elif ! grep -q '^check_setup: h: must be finite and > 0 (argument outside its domain' "$tmp/bad.out"; then
     fail "check_setup cubic -1 does not name the field h: $(cat "$tmp/bad.out")"
   fi
   "$tmp/check_setup" cubical > "$tmp/bad.out" 2>&1 && fail "check_setup accepted an unknown kernel"
@@ -226,5 +226,5 @@ if link "$tmp/readme" fortran/examples/readme.f90; then
 else
   fail "fortran/examples/readme.f90 does not build"
 fi
-[ $ok = 1 ] && echo "PASS: fortran examples: check_setup = sphstab-map --report (verdict, criterion, dt_max, fastest mode), refuses h/dx < 0 naming h; readme.f90 = readme_example's numbers"
+[ $ok = 1 ] && echo "PASS: fortran examples: check_setup = sphstab-map --report (verdict, criterion, dt_max, fastest mode), refuses h/dx < 0 leading with the field h and its reason; readme.f90 = readme_example's numbers"
 exit 0

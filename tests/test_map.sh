@@ -127,7 +127,7 @@ badopt --kernel --map kernel --kernel cubic
 badopt --strain --map theta --strain -0.1:0
 badopt --at-strain --at-strain -0.1
 badopt --dim --dim 4
-badopt --density --dim 2
+badopt --density --dim 2 --density neighbour
 badopt --lattice --lattice honeycomb
 badopt --lattice --lattice square
 badopt --kernel --kernel wendland

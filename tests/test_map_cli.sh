@@ -90,17 +90,44 @@ fi
 # and, for h/dx, the limit 4097 / kappa.
 "$M" --hdx 1:3000 > "$tmp/out" 2> "$tmp/e1"
 "$M" --kernel quintic --hdx 1000:1400 --cols 2 > /dev/null 2> "$tmp/e2"
-"$M" --dim 2 > /dev/null 2> "$tmp/e3"
-"$M" --lattice square > /dev/null 2> "$tmp/e4"
+"$M" --dim 2 --density neighbour > /dev/null 2> "$tmp/e3"
 "$M" --map theta --show criterion > /dev/null 2> "$tmp/e5"
-if [ ! -s "$tmp/out" ] && grep -q "^sphstab-map: --hdx: .*below 2048.5 \[sphstab_params.h\]" "$tmp/e1" &&
+if [ ! -s "$tmp/out" ] && grep -q "^sphstab-map: --hdx: h: .*below 2048.5 (the scene of kernel cubic at h/dx = [0-9.]*, strain = -0.1 cannot be analysed)\$" "$tmp/e1" &&
    grep -q "kernel quintic accepts h/dx below 1365.66" "$tmp/e2" &&
-   grep -q "^sphstab-map: --density: .*1D only.*\[sphstab_params.density\]" "$tmp/e3" &&
-   grep -q "^sphstab-map: --lattice: .*another dimension.*\[sphstab_params.lattice\]" "$tmp/e4" &&
+   grep -q "^sphstab-map: --density: density: .*1D only.* (the scene of kernel cubic at h/dx = 0.8, strain = -0.1 cannot be analysed)\$" "$tmp/e3" &&
    grep -q "^sphstab-map: --show criterion: means nothing on --map theta" "$tmp/e5"; then
-  pass "errors name the option and the library's field: --hdx with its limit, --density in 2D, --lattice; --map theta --show criterion refused"
+  pass "errors lead with the option, the library's field and its reason, then the scene: --hdx with its limit, --density neighbour in 2D; --map theta --show criterion refused"
 else
-  fail "messages: $(cat "$tmp/e1" "$tmp/e2" "$tmp/e3" "$tmp/e4" "$tmp/e5")"
+  fail "messages: $(cat "$tmp/e1" "$tmp/e2" "$tmp/e3" "$tmp/e5")"
+fi
+
+# 5b. The defaults follow --dim (the density: summation in 2D/3D, as the
+# lattice: square, simple cubic), so --dim 2 and --dim 3 --lattice fcc run
+# with nothing else; a lattice of another dimension is an option error
+# (status 2, nothing on stdout) that says which lattices fit.
+ok=1
+"$M" --dim 2 --cols 8 --rows 4 > "$tmp/d2" 2> "$tmp/d2e" || { ok=0; echo "--dim 2: status $? $(cat "$tmp/d2e")"; }
+grep -q "^form paper, density summation," "$tmp/d2" || { ok=0; echo "--dim 2 header: $(sed -n 4p "$tmp/d2")"; }
+"$M" --dim 3 --lattice fcc --report > "$tmp/d3" 2> "$tmp/d3e" || { ok=0; echo "--dim 3 --lattice fcc --report: $(cat "$tmp/d3e")"; }
+grep -q "^density: summation\$" "$tmp/d3" && grep -q "^lattice: fcc\$" "$tmp/d3" || { ok=0; echo "fcc report: $(sed -n 1,6p "$tmp/d3")"; }
+"$M" --report | grep -q "^density: neighbour\$" || { ok=0; echo "the 1D report's density is not neighbour"; }
+for c in "fcc 2 is a 3D lattice; in 2D use square or hexagonal" "square 1 is a 2D lattice; in 1D use chain" \
+         "chain 3 is the 1D chain; in 3D use cubic, bcc or fcc" "hexagonal 3 is a 2D lattice; in 3D use cubic, bcc or fcc"; do
+  set -- $c
+  l=$1 d=$2
+  shift 2
+  if [ "$d" = 1 ]; then args="--lattice $l" dflt=" (the default)"; else args="--dim $d --lattice $l" dflt=""; fi
+  "$M" $args > "$tmp/lo" 2> "$tmp/le"
+  st=$?
+  if [ $st != 2 ] || [ -s "$tmp/lo" ] || [ "$(sed -n 1p "$tmp/le")" != "sphstab-map: --lattice $l with --dim $d$dflt: $*" ]; then
+    ok=0
+    echo "$args: status $st, $(cat "$tmp/le")"
+  fi
+done
+if [ $ok = 1 ]; then
+  pass "--dim 2 and --dim 3 --lattice fcc run with the defaults (summation density in 2D/3D, neighbour in 1D); a lattice of another dimension is status 2 naming the lattices that fit"
+else
+  fail "defaults that follow --dim"
 fi
 
 # 6. No neighbour within the support (cubic: 2 h < dx, h/dx < 0.5; at 0.5

@@ -116,7 +116,7 @@ badopt "--theta-range" $S2 --map direction --theta-range 0:1
 badopt "--stress" $S2 --map zone --stress 0.1
 badopt "--at-theta" --report $S2 --at-theta 1,0,1
 badopt "--plane" --report --dim 3 --density summation --plane 1,0,0:0,1,0
-badopt "--density" --dim 3 --map zone
+badopt "--density" --dim 3 --map zone --density neighbour
 if [ "$bad" -eq 0 ]; then
   echo "PASS: $nbad invalid 2D/3D option sets: each names its option, exits non-zero, prints no map"
 else

@@ -111,6 +111,7 @@ static void test_values(void)
   check_int(sphstab_sim_min_size(&p, SPHSTAB_PERIODIC, &n), SPHSTAB_EDOM, "h < 0");
   sphstab_params_init(&p);
   p.dim = 2;
+  p.density = SPHSTAB_DENSITY_NEIGHBOUR; /* named: the default of 2D is summation */
   check_int(sphstab_sim_min_size(&p, SPHSTAB_PERIODIC, &n), SPHSTAB_ENOTSUP,
             "2D neighbour density");
   p.density = SPHSTAB_DENSITY_SUMMATION;

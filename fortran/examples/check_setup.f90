@@ -39,8 +39,8 @@ program check_setup
   sc = sphstab_scene_alloc(p, st)
   if (.not. c_associated(sc)) then
     if (sphstab_params_check_field(p, field, reason) /= SPHSTAB_OK) then
-      write (0, '(5a)') 'check_setup: ', c_string(sphstab_strerror(st)), ' (', c_string(field), ': ' // &
-        c_string(reason) // ')'
+      write (0, '(5a)') 'check_setup: ', c_string(field), ': ', c_string(reason), ' (' // &
+        c_string(sphstab_strerror(st)) // ')'
     else
       write (0, '(2a)') 'check_setup: ', c_string(sphstab_strerror(st))
     end if

@@ -41,6 +41,7 @@ typedef enum {
 } sphstab_form;
 
 typedef enum {
+  SPHSTAB_DENSITY_DEFAULT = -1, /* the default of dim: neighbour in 1D, summation in 2D/3D */
   SPHSTAB_DENSITY_NEIGHBOUR,  /* rho_l = 2m/(x_{l+1} - x_{l-1}) (paper Eq. 3.16; 1D only) */
   SPHSTAB_DENSITY_SUMMATION,  /* rho_I = sum_J m W(|x_I - x_J|), J = I included */
   SPHSTAB_DENSITY_CONTINUITY  /* d rho_I/dt = sum_J m (v_I - v_J).grad_I W */
@@ -116,8 +117,9 @@ typedef struct {
 
 /* The paper's scene in tension: cubic, dim 1, dx = h = 1, mass 1,
  * rho0 = 1.01 (strain -0.01), K = 1, alpha = epsilon = 0, dt = 0.1,
- * paper form, neighbour density, default lattice; no artificial stress
- * (as_n 4, as_dp 0, per-particle R), no XSPH, the linear EOS (gamma 7,
+ * paper form, the default density (SPHSTAB_DENSITY_DEFAULT: the paper's
+ * neighbour density in 1D, summation in 2D/3D) and lattice; no artificial
+ * stress (as_n 4, as_dp 0, per-particle R), no XSPH, the linear EOS (gamma 7,
  * no background pressure), the leapfrog. */
 void sphstab_params_init(sphstab_params *p);
 

@@ -284,7 +284,8 @@ void sphstab_map_plan_free(sphstab_map_plan *mp);
 /* The plan's spec, resolved: nx and ny as planned (the kernel count for a
  * kernel axis of n 0), the vectors normalised, and x_values and y_values
  * pointing to the plan's own grid (valid while the plan lives); and the
- * template.  EINVAL for NULL. */
+ * template, its kernel (NULL: cubic) and SPHSTAB_DENSITY_DEFAULT resolved.
+ * EINVAL for NULL. */
 int sphstab_map_plan_spec(const sphstab_map_plan *mp, sphstab_map_spec *spec);
 int sphstab_map_plan_scene(const sphstab_map_plan *mp, sphstab_params *scene);
 

@@ -6,6 +6,7 @@
 #include "core/num.h"
 #include "core/parallel.h"
 #include "map/mapplan.h"
+#include "plan/params.h"
 
 /*
  * The spec is checked field by field, in the order of the struct, so that
@@ -312,6 +313,7 @@ sphstab_map_plan *sphstab_map_plan_alloc(const sphstab_params *scene, const sphs
   mp->scene = *scene;
   if (mp->scene.kernel == NULL)
     mp->scene.kernel = sphstab_kernel_find("cubic");
+  mp->scene.density = sphstab__density_resolve(&mp->scene); /* every cell has the template's dim */
   mp->spec = s;
   if (plan_axis(&s, 0, &mp->xs) != SPHSTAB_OK || plan_axis(&s, 1, &mp->ys) != SPHSTAB_OK) {
     fail(e, SPHSTAB_ENOMEM, NULL, NULL);

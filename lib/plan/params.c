@@ -5,13 +5,14 @@
 #include "core/num.h"
 #include "kernel/kernel.h"
 #include "kernel/lattice.h"
+#include "plan/params.h"
 
 /* The defaults (analysis.h): the paper's scene in tension. */
 /* clang-format off */
 static const sphstab_params defaults = {
     .kernel = NULL, .dim = 1, .dx = 1.0, .h = 1.0, .mass = 1.0, .rho0 = 1.01,
     .bulk_modulus = 1.0, .alpha = 0.0, .epsilon = 0.0, .dt = 0.1, .form = SPHSTAB_FORM_PAPER,
-    .density = SPHSTAB_DENSITY_NEIGHBOUR, .lattice = SPHSTAB_LATTICE_DEFAULT, .as_epsilon = 0.0,
+    .density = SPHSTAB_DENSITY_DEFAULT, .lattice = SPHSTAB_LATTICE_DEFAULT, .as_epsilon = 0.0,
     .as_epsilon_c = 0.0, .as_n = 4.0, .as_dp = 0.0, .as_frozen = 0, .xsph_epsilon = 0.0,
     .eos = SPHSTAB_EOS_LINEAR, .gamma = 7.0, .background_pressure = 0.0,
     .integrator = SPHSTAB_INTEGRATOR_LEAPFROG};
@@ -21,6 +22,13 @@ void sphstab_params_init(sphstab_params *p)
 {
   if (p != NULL)
     *p = defaults;
+}
+
+sphstab_density sphstab__density_resolve(const sphstab_params *p)
+{
+  if (p->density != SPHSTAB_DENSITY_DEFAULT)
+    return p->density;
+  return p->dim == 1 ? SPHSTAB_DENSITY_NEIGHBOUR : SPHSTAB_DENSITY_SUMMATION;
 }
 
 /* The support radius in units of dx that 2D and 3D scenes allow: it keeps
@@ -98,6 +106,17 @@ static int remedies_ok(const sphstab_params *p, const sphstab_kernel *k, verdict
   return 1;
 }
 
+/* The reason of a lattice of another dimension than dim, by the lattice's
+ * dimension and dim (each minus 1): what the lattice is and which fit
+ * (lattice.c's table in 1D, 2D and 3D; SPHSTAB_LATTICE_DEFAULT always
+ * fits). */
+static const char *const mismatch[3][3] = {
+    {NULL, "is the 1D chain; in 2D use square or hexagonal",
+     "is the 1D chain; in 3D use cubic, bcc or fcc"},
+    {"is a 2D lattice; in 1D use chain", NULL, "is a 2D lattice; in 3D use cubic, bcc or fcc"},
+    {"is a 3D lattice; in 1D use chain", "is a 3D lattice; in 2D use square or hexagonal", NULL},
+};
+
 /* Structural errors (EINVAL) first, then numbers (EDOM), then what the
  * analysis does not cover (ENOTSUP), so that the most basic problem is the
  * one reported. */
@@ -118,7 +137,7 @@ static verdict check(const sphstab_params *p)
     fail(&v, SPHSTAB_EINVAL, "form", "is not a sphstab_form");
     return v;
   }
-  if ((int)p->density < (int)SPHSTAB_DENSITY_NEIGHBOUR ||
+  if ((int)p->density < (int)SPHSTAB_DENSITY_DEFAULT ||
       (int)p->density > (int)SPHSTAB_DENSITY_CONTINUITY) {
     fail(&v, SPHSTAB_EINVAL, "density", "is not a sphstab_density");
     return v;
@@ -150,7 +169,7 @@ static verdict check(const sphstab_params *p)
   }
   L = sphstab__lattice_get(sphstab__lattice_resolve(p));
   if (L->dim != p->dim) {
-    fail(&v, SPHSTAB_EINVAL, "lattice", "is a lattice of another dimension than dim");
+    fail(&v, SPHSTAB_EINVAL, "lattice", mismatch[L->dim - 1][p->dim - 1]);
     return v;
   }
   if (!numbers_ok(p, &v))

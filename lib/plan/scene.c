@@ -8,6 +8,7 @@
 #include "kernel/kernel.h"
 #include "kernel/lattice.h"
 #include "plan/material.h"
+#include "plan/params.h"
 #include "plan/scene.h"
 #include "plan/table.h"
 #include "scheme/integrators.h"
@@ -292,6 +293,7 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
   if (q.kernel == NULL)
     q.kernel = sphstab__kernel_default();
   q.lattice = sphstab__lattice_resolve(&q);
+  q.density = sphstab__density_resolve(&q);
   if (!fresh && same_geometry(&q, &s->p)) {
     /* plan_scalars writes the scene only once every check has passed. */
     st = plan_scalars(s, &q, q.rho0, q.bulk_modulus);

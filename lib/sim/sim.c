@@ -8,6 +8,7 @@
 #include "core/num.h"
 #include "kernel/kernel.h"
 #include "kernel/lattice.h"
+#include "plan/params.h"
 #include "sim/sim.h"
 
 /*
@@ -240,6 +241,7 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_bounda
   sim->p = *p;
   sim->p.kernel = sim->k = kernel_of(p);
   sim->p.lattice = sphstab__lattice_resolve(&sim->p);
+  sim->p.density = sphstab__density_resolve(&sim->p);
   sim->nb = finder_of(p);
   sim->n = n;
   sim->dim = (size_t)p->dim;

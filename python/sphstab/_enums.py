@@ -45,8 +45,8 @@ class _Enum(enum.IntEnum):
 
 
 def _make(name):
-    prefix, names = _lib.ENUMS[name]
-    return _Enum(name, [(n, i) for i, n in enumerate(names)], module=__name__)
+    prefix, members = _lib.ENUMS[name]
+    return _Enum(name, members, module=__name__)
 
 
 Form = _make("Form")

@@ -18,9 +18,11 @@ class Error(Exception):
         self.field = field
         self.reason = reason
         self.context = context
+        # The field and its reason first, the status's sentence after them
+        # (as sphstab-map prints the library's messages).
         text = self.message
         if field is not None:
-            text += " (%s: %s)" % (field, reason)
+            text = "%s: %s (%s)" % (field, reason, self.message)
         if context:
             text = "%s: %s" % (context, text)
         super().__init__(text)

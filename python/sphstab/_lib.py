@@ -189,16 +189,18 @@ CONSTANTS = dict(API["constants"])
 
 
 def _enum(c_name, members):
-    """(C prefix, names in order from 0) of a C enum, for _enums.py: the
-    prefix is what its members share up to an underscore (a _COUNT member
-    aside, which is named COUNT)."""
+    """(C prefix, [(name, value)] in the header's order) of a C enum, for
+    _enums.py: the prefix is what its members share up to an underscore (a
+    _COUNT member aside, which is named COUNT).  The values are the C
+    values (SPHSTAB_DENSITY_DEFAULT is -1, the others 0, 1, 2, ...); two
+    members of one value would make one an alias, so that is refused."""
     names = [n for n, _ in members]
     core = [n for n in names if not n.endswith("_COUNT")] or names
     prefix = os.path.commonprefix(core)
     prefix = prefix[:prefix.rfind("_") + 1]
-    if [v for _, v in members] != list(range(len(members))):
-        raise ImportError("sphstab: the values of %s are not 0, 1, 2, ...: the Python enums need that" % c_name)
-    return prefix, ["COUNT" if n.endswith("_COUNT") and n not in core else n[len(prefix):] for n in names]
+    if len({v for _, v in members}) != len(members):
+        raise ImportError("sphstab: two members of %s have one value: the Python enums need distinct values" % c_name)
+    return prefix, [("COUNT" if n.endswith("_COUNT") and n not in core else n[len(prefix):], v) for n, v in members]
 
 
 # The enumerators of each named C enum, by the Python enum's name (Form for

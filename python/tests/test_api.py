@@ -100,7 +100,7 @@ with Test("user kernel from Python functions equals the built-in it copies; a ra
 with Test("parameters: the library's defaults, every field round trip through a scene, names of enums") as t:
     p = sphstab.Params()
     want = dict(kernel=None, dim=1, dx=1.0, h=1.0, mass=1.0, rho0=1.01, bulk_modulus=1.0, alpha=0.0,
-                epsilon=0.0, dt=0.1, form=sphstab.Form.PAPER, density=sphstab.Density.NEIGHBOUR,
+                epsilon=0.0, dt=0.1, form=sphstab.Form.PAPER, density=sphstab.Density.DEFAULT,
                 lattice=sphstab.Lattice.DEFAULT, as_epsilon=0.0, as_epsilon_c=0.0, as_n=4.0, as_dp=0.0,
                 as_frozen=0, xsph_epsilon=0.0, eos=sphstab.Eos.LINEAR, gamma=7.0,
                 background_pressure=0.0, integrator=sphstab.Integrator.LEAPFROG)
@@ -126,6 +126,22 @@ with Test("parameters: the library's defaults, every field round trip through a 
     t.raises(TypeError, lambda: sphstab.Params(dim=2.5), "a float for an int field")
 
 
+with Test("defaults that follow dim: Scene(dim=2), Scene(dim=3, lattice='fcc') plan with the summation density; "
+          "1D keeps the neighbour density") as t:
+    for kw, density, lattice in ((dict(dim=2), "summation", "square"), (dict(dim=3, lattice="fcc"), "summation", "fcc"),
+                                 (dict(h=1.3), "neighbour", "chain")):
+        sc = sphstab.Scene(**kw)
+        t.equal(str(sc.params.density), density, "Scene(%s): density" % kw)
+        t.equal(str(sc.lattice), lattice, "Scene(%s): lattice" % kw)
+        named = sphstab.Scene(**dict(kw, density=density))
+        # the same resolved parameters plan the same scene: equal bit for bit
+        t.equal(sc.stability(), named.stability(), "Scene(%s): the answers of density=%r" % (kw, density))
+    t.equal(int(sphstab.Density.DEFAULT), -1, "Density.DEFAULT is SPHSTAB_DENSITY_DEFAULT (-1)")
+    t.raises(sphstab.InvalidError, lambda: sphstab.Scene(dim=2, lattice="fcc"), "fcc in 2D",
+             lambda e: e.field == "lattice" and e.reason == "is a 3D lattice; in 2D use square or hexagonal"
+             and str(e).startswith("Scene: lattice: is a 3D lattice; in 2D use square or hexagonal (invalid"))
+
+
 with Test("exceptions: each status code provoked, with the library's message and the offending field") as t:
     def has(status, field=None):
         def ok(e):
@@ -135,6 +151,8 @@ with Test("exceptions: each status code provoked, with the library's message and
         return ok
     K = _lib.CONSTANTS
     t.raises(sphstab.DomainError, lambda: sphstab.Scene(h=-1.0), "h < 0", has(K["SPHSTAB_EDOM"], "h"))
+    t.raises(sphstab.DomainError, lambda: sphstab.Scene(h=-1.0), "the message leads with the field and the reason",
+             lambda e: str(e) == "Scene: h: must be finite and > 0 (%s)" % sphstab.strerror(K["SPHSTAB_EDOM"]))
     t.raises(sphstab.DomainError, lambda: sphstab.Scene(dt=float("nan")), "dt NaN", has(K["SPHSTAB_EDOM"], "dt"))
     t.raises(sphstab.DomainError, lambda: sphstab.Scene(h=5000.0), "beyond the shell limit",
              has(K["SPHSTAB_EDOM"], "h"))
