@@ -8,7 +8,7 @@ ND_TEST_BIN := $(B)/tests/test_nd_analysis $(B)/tests/test_nd_dehnen_aly
 .PHONY: test-nd dehnen-aly nd-reference
 
 # The tests of the generic path include the oracle and the harnesses.
-$(B)/tests/test_nd_%: tests/test_nd_%.c tests/oracle_nd.h tests/jacobian.h tests/cases.h $(STATIC)
+$(B)/tests/test_nd_%: tests/test_nd_%.c tests/oracle_nd.h tests/jacobian.h tests/cases.h tests/dehnen_aly.h $(STATIC)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(STATIC) $(LIBS)
 
@@ -19,7 +19,7 @@ $(B)/tests/nd_%: tests/nd_%.c tests/oracle_nd.h $(STATIC)
 test-nd: $(ND_TEST_BIN)
 	@sh tests/run.sh $(ND_TEST_BIN)
 
-$(B)/tools/dehnen_aly: tools/dehnen_aly.c tests/oracle_nd.h $(STATIC)
+$(B)/tools/dehnen_aly: tools/dehnen_aly.c tests/oracle_nd.h tests/dehnen_aly.h $(STATIC)
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(STATIC) $(LIBS)
 

@@ -5,11 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "dehnen_aly.h"
 #include "oracle_nd.h"
-
-#ifndef M_PI
-#define M_PI 3.14159265358979323846
-#endif
 #include "sphstab.h"
 #include "../examples/finish.h"
 
@@ -22,8 +19,9 @@
  * block (separated by two blank lines; index = 3 kernel + direction) per
  * kernel and direction (111), (110), (100), each a grid over
  * h_DA/d_nn in [0.9, 3] (Dehnen & Aly's kernel width, step --dh, default
- * 0.025) and |k| d_nn in [0.1, 6] (log grid of --nk points, default 64),
- * with columns
+ * 0.025) and |k| d_nn from 0.1 to where the line ends, the zone boundary
+ * (tests/dehnen_aly.h: 3.85 along (111), 2 pi along (110), 4.44 along
+ * (100); log grid of --nk points, default 64, with the end), with columns
  *   h_DA/d_nn  N_H  |k| d_nn  omega_L^2/(c^2 k^2)  omega_T1^2/(c^2 k^2)  omega_T2^2/(c^2 k^2)
  * (N_H = (4 pi/3) sqrt(2) (kappa h/d_nn)^3; T1 <= T2 the two transverse
  * modes).  On these symmetry lines k is an eigenvector of S, so the modes
@@ -35,10 +33,6 @@
  */
 
 static const char *kernels[3] = {"cubic", "wendland-c2", "wendland-c4"};
-static const double dirs[3][3] = {{0.57735026918962576, 0.57735026918962576, 0.57735026918962576},
-                                  {0.70710678118654752, 0.70710678118654752, 0},
-                                  {1, 0, 0}};
-static const char *dir_names[3] = {"111", "110", "100"};
 
 /* The longitudinal and the two transverse eigenvalues -s of S (3 x 3) for
  * k along khat: the eigenvector most aligned with khat is longitudinal. */
@@ -103,59 +97,38 @@ int main(int argc, char **argv)
     for (dd = 0; dd < 3; dd++) {
       const sphstab_kernel *k = sphstab_kernel_find(kernels[ik]);
       int nh = (int)floor((3.0 - 0.9) / dh + 1e-9) + 1, ih;
-      printf("# index %d: %s along (%s)\n", 3 * ik + dd, kernels[ik], dir_names[dd]);
+      printf("# index %d: %s along (%s)\n", 3 * ik + dd, kernels[ik], da_dir_names[dd]);
       printf("# h_DA/d_nn N_H |k|d_nn wL2/(c2k2) wT1 wT2\n");
       for (ih = 0; ih < nh; ih++) {
-        double hda = 0.9 + dh * ih, h = sphstab_h_from_dehnen_aly(k, 3, hda), nH, rho;
-        sphstab_params p;
+        double hda = 0.9 + dh * ih, nH = da_n_h(k, hda);
+        sphstab_params p = da_params(k, hda);
         sphstab_scene *sc = NULL;
         ond_scene o;
         int st, j;
-        sphstab_params_init(&p);
-        p.dim = 3;
-        p.lattice = SPHSTAB_LATTICE_FCC;
-        p.kernel = k;
-        p.dx = 1.0;
-        p.h = h;
-        p.mass = 1.0;
-        p.bulk_modulus = 1.0;
-        p.rho0 = 1.0;
-        p.form = SPHSTAB_FORM_SYMMETRIC;
-        p.density = SPHSTAB_DENSITY_SUMMATION;
-        nH = 4.0 * M_PI / 3.0 * sqrt(2.0) * pow(sphstab_kernel_support(k) * h, 3.0);
         if (use_oracle) {
           if (!ond_init(&o, &p, OND_NLAT)) {
             fprintf(stderr, "dehnen_aly: oracle: out of memory\n");
             return 1;
           }
           ond_set_material(&o, o.rho / 1.6L, o.K);
-        } else {
-          sc = sphstab_scene_alloc(&p, &st);
-          if (sc == NULL) {
-            fprintf(stderr, "dehnen_aly: %s\n", sphstab_strerror(st));
-            return 1;
-          }
-          rho = sphstab_scene_density(sc);
-          st = sphstab_scene_set_material(sc, rho / 1.6, p.bulk_modulus);
-          if (st != SPHSTAB_OK) {
-            fprintf(stderr, "dehnen_aly: %s\n", sphstab_strerror(st));
-            return 1;
-          }
+        } else if ((sc = da_scene(k, hda, &st)) == NULL) {
+          fprintf(stderr, "dehnen_aly: %s\n", sphstab_strerror(st));
+          return 1;
         }
         for (j = 0; j < nk; j++) {
-          double kk = 0.1 * pow(60.0, j / (double)(nk - 1)), c2k2;
+          double kk = da_k(dd, j, nk), c2k2;
           long double S[9], wL, wT[2];
           int a;
           if (use_oracle) {
             long double th[3], R[9];
             for (a = 0; a < 3; a++)
-              th[a] = (long double)(kk * dirs[dd][a]);
+              th[a] = (long double)(kk * da_dirs[dd][a]);
             ond_rs(&o, th, R, S, NULL);
             c2k2 = (double)(o.c * o.c) * kk * kk;
           } else {
             double th[3], r[9], s[9], c = sphstab_scene_sound_speed(sc);
             for (a = 0; a < 3; a++)
-              th[a] = kk * dirs[dd][a];
+              th[a] = kk * da_dirs[dd][a];
             st = sphstab_rs_k(sc, th, r, s);
             if (st != SPHSTAB_OK) {
               fprintf(stderr, "dehnen_aly: sphstab_rs_k: %s\n", sphstab_strerror(st));
@@ -166,7 +139,7 @@ int main(int argc, char **argv)
               S[a] = (long double)s[a];
             c2k2 = c * c * kk * kk;
           }
-          modes(S, dirs[dd], &wL, wT);
+          modes(S, da_dirs[dd], &wL, wT);
           printf("%.4f %.2f %.6g %.8g %.8g %.8g\n", hda, nH, kk, (double)wL / c2k2,
                  (double)wT[0] / c2k2, (double)wT[1] / c2k2);
         }

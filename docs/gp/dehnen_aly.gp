@@ -13,7 +13,9 @@ set view map
 unset key
 unset grid
 set logscale x
-set xrange [0.1:6]
+# Each line ends at the zone boundary (tests/dehnen_aly.h): L, X through K, X.
+kend = kdir == 0 ? pi * sqrt(1.5) : kdir == 1 ? 2 * pi : pi * sqrt(2)
+set xrange [0.1:kend]
 set yrange [0.9:3]
 set xtics (0.1, 0.2, 0.5, 1, 2, 5)
 set xlabel '|k| d_{nn}'
