@@ -5,7 +5,7 @@
 #      dist-packages/sphstab, loads the library of that install (not the
 #      build's, not another), and `python3 -c "import sphstab; ..."` as well
 #      as README's program, run outside the tree with only PYTHONPATH set,
-#      print the C readme_example's numbers;
+#      print the C readme_example's output, word for word;
 #   3. the default prefix (under DESTDIR): the package goes where
 #      /usr/bin/python3 searches without PYTHONPATH for /usr/local;
 #   4. uninstall removes the package, the bytecode Python wrote beside it
@@ -28,10 +28,9 @@ sed -n '/^```python$/,/^```$/p' README.md | sed '1d;$d' > "$tmp/readme.py"
 cmp -s "$tmp/readme.py" python/examples/readme.py || fail "README.md's Python program differs from python/examples/readme.py"
 [ "$(wc -l < "$tmp/readme.py")" = 5 ] || fail "README.md's Python program has $(wc -l < "$tmp/readme.py") lines, not five"
 "$B/examples/readme_example" > "$tmp/c.out" || fail "readme_example"
-# Python prints the C program's first and third lines and the verdict's word.
+# Python prints what the C program prints, word for word.
 same_as_c() { # output file
-  [ "$(sed -n 1p "$1")" = "$(sed -n 1p "$tmp/c.out")" ] && [ "$(sed -n 3p "$1")" = "$(sed -n 3p "$tmp/c.out")" ] &&
-    [ "$(sed -n 2p "$1")" = "verdict: unstable" ] && grep -q '^verdict: unstable for every dt$' "$tmp/c.out"
+  cmp -s "$1" "$tmp/c.out" && grep -q '^verdict: unstable for every dt$' "$tmp/c.out"
 }
 
 # 2. A scratch prefix.
@@ -80,5 +79,5 @@ inst install PREFIX="$tmp/p3"
 inst uninstall PREFIX="$tmp/p3"
 left=$(cd "$tmp/p3" && find . | sort | tr '\n' ' ')
 [ "$left" = ". ./include ./lib " ] || fail "uninstall from a prefix with include/ and lib/ left: $left"
-[ $ok = 1 ] && echo "PASS: python install: README's program = python/examples/readme.py (5 lines); installed into PREFIX/lib/python3/dist-packages it loads its own install's library and prints readme_example's numbers; the default prefix's package is on $PYTHON's path; uninstall leaves nothing (bytecode included)"
+[ $ok = 1 ] && echo "PASS: python install: README's program = python/examples/readme.py (5 lines); installed into PREFIX/lib/python3/dist-packages it loads its own install's library and prints readme_example's output word for word; the default prefix's package is on $PYTHON's path; uninstall leaves nothing (bytecode included)"
 exit 0
