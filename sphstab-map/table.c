@@ -32,7 +32,7 @@ const option_def cli_table[O_COUNT] = {
     [O_FORM] = {"--form", "NAME", K_NAME, F(p.form), 0, 0, 0, A_ALL, "form",
         "paper|asymmetric|symmetric|difference: momentum equation (paper)"},
     [O_DENSITY] = {"--density", "NAME", K_NAME, F(p.density), 0, 0, 0, A_ALL, "density",
-        "neighbour|summation|continuity (neighbour, 1D only)"},
+        "neighbour|summation|continuity (neighbour in 1D, summation in 2D/3D)"},
     [O_DIM] = {"--dim", "D", K_INT, F(p.dim), B_LO | B_HI, 1, 3, A_ALL, "dim",
         "1, 2 or 3 (1)"},
     [O_LATTICE] = {"--lattice", "NAME", K_NAME, F(p.lattice), 0, 0, 0, A_ALL, "lattice",
