@@ -40,7 +40,10 @@
  * smallest omega_L^2 over the three lines (each line's grid minimum
  * refined by golden section between its neighbours, so that the boundary
  * is the analysis', not the grid's), and the oracle is asked on both sides
- * of each boundary (at 1e-3 in h_DA: the side must agree).  The table of
+ * of each boundary (at 1e-3 in h_DA: the side must agree; 1e-3 is far
+ * above the bisection's 2e-6, so the oracle's long-double S, equal to the
+ * library's to 1e-12, cannot judge it otherwise, and far below the
+ * narrowest range, the quintic's island of 0.06).  The table of
  * ranges with N_H beside Dehnen & Aly's numbers is what docs/theory.md 8.9
  * shows (tests/test_dehnen_aly_docs.sh reruns it).
  *
