@@ -132,23 +132,25 @@ done
 plot zone_growth.gp zone_growth.png "ttl='cubic kernel, h/dx = 1.3, symmetric form, summation density, c dt/h = 0.1: the growth rate of each mode'; strain=0.02"
 
 # The atlas: every kernel on every lattice, tension and compression, the
-# library's verdict (maximum over the zone).  1D and 2D: h/dx 0.8 to 3; 3D:
-# 0.8 to 2 in steps of 0.2 (a 3D cell at h/dx 2 takes about a second).
+# growth rate of the fastest mode over the zone at c dt/h = 0.1 (the
+# library's search).  1D: h/dx 0.8 to 3 in steps of 0.01; 2D: in steps of
+# 0.025; 3D: 0.8 to 2 in steps of 0.05 (a 3D cell at h/dx 2 takes about a
+# second).
 h3=2
 for e in t c; do
   st=-0.02
   [ "$e" = c ] && st=0.02
-  "$M" --dim 1 $S --map kernel --at-strain "$st" --hdx 0.8:3 --cols 45 --format matrix > "$D/atlas_chain_$e.dat"
+  "$M" --dim 1 $S --map kernel --show growth --at-strain "$st" --hdx 0.8:3 --cols 221 --format matrix > "$D/atlas_chain_$e.dat"
   for l in square hexagonal; do
-    "$M" --dim 2 --lattice "$l" $S --map kernel --at-strain "$st" --hdx 0.8:3 --cols 23 $threads \
+    "$M" --dim 2 --lattice "$l" $S --map kernel --show growth --at-strain "$st" --hdx 0.8:3 --cols 89 $threads \
       --format matrix > "$D/atlas_${l}_$e.dat"
   done
   for l in cubic bcc fcc; do
-    "$M" --dim 3 --lattice "$l" $S --map kernel --at-strain "$st" --hdx "0.8:$h3" --cols 7 $threads \
-      --max-time 600 --format matrix > "$D/atlas_${l}_$e.dat"
+    "$M" --dim 3 --lattice "$l" $S --map kernel --show growth --at-strain "$st" --hdx "0.8:$h3" --cols 25 $threads \
+      --max-time 900 --format matrix > "$D/atlas_${l}_$e.dat"
   done
 done
-plot atlas.gp atlas.png "ttl='The stability atlas: every kernel on every lattice (symmetric form, summation density, c dt/h = 0.1; the library verdict, maximum over the zone)'; strain=0.02; h3=$h3; set ytics ($ytics)"
+plot atlas.gp atlas.png "ttl='The stability atlas: every kernel on every lattice (symmetric form, summation density)'; strain=0.02; h3=$h3; set ytics ($ytics)"
 
 # Dehnen & Aly's FCC pairing: omega^2 / (c^2 k^2), longitudinal and the lower
 # transverse, against |k| d_nn and h (tools/dehnen_aly, from sphstab_rs_k).
