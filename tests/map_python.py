@@ -26,7 +26,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from sphstab import _lib  # noqa: E402  (the structs and constants generated from the headers)
 
 B = sys.argv[1] if len(sys.argv) > 1 else "build"
-LIB = ctypes.CDLL(os.path.join(B, "libsphstab.so.1"))
+LIB = ctypes.CDLL(os.path.join(B, "libsphstab.so.2"))
 Params, Spec, Cell, Error, Point = (_lib.STRUCT[n] for n in ("sphstab_params", "sphstab_map_spec",
                                                              "sphstab_map_cell", "sphstab_map_error",
                                                              "sphstab_map_point"))
@@ -34,7 +34,7 @@ CONST = {n: v for n, v in _lib.CONSTANTS.items() if isinstance(v, int)}
 ENUM = CONST
 
 P = ctypes.c_void_p
-LIB.sphstab_params_init.argtypes = [P]
+LIB.sphstab_params_init_size.argtypes = [P, ctypes.c_size_t]
 LIB.sphstab_map_spec_init.argtypes = [P]
 LIB.sphstab_map_plan_alloc.argtypes = [P, P, P]
 LIB.sphstab_map_plan_alloc.restype = P
@@ -92,7 +92,7 @@ def evaluate(scene, spec):
 
 def cli_scene(dim=1, form="paper", density="neighbour", kernel="cubic", **kw):
     p = Params()
-    LIB.sphstab_params_init(ctypes.byref(p))
+    LIB.sphstab_params_init_size(ctypes.byref(p), ctypes.sizeof(p))
     p.kernel = LIB.sphstab_kernel_find(kernel.encode())
     p.dim, p.form, p.density = dim, FORMS.index(form), DENSITIES.index(density)
     p.dx = p.mass = p.rho0 = p.bulk_modulus = p.dt = 1.0
@@ -159,7 +159,7 @@ compare_cli(["--map", "as-epsilon", "--form", "symmetric", "--density", "continu
 # 2 and 3: Python's maps (they plan their own cells today) against the library's.
 try:
     sys.path.insert(0, "python")
-    os.environ.setdefault("SPHSTAB_LIBRARY", os.path.join(B, "libsphstab.so.1"))
+    os.environ.setdefault("SPHSTAB_LIBRARY", os.path.join(B, "libsphstab.so.2"))
     import numpy as np
     import sphstab
     from sphstab import _maps
