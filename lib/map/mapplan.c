@@ -319,6 +319,7 @@ sphstab_map_plan *sphstab_map_plan_alloc(const sphstab_params *scene, const sphs
   mp->scene = tmpl;
   if (mp->scene.kernel == NULL)
     mp->scene.kernel = sphstab_kernel_find("cubic");
+  mp->scene.density = sphstab__density_resolve(&mp->scene); /* every cell has the template's dim */
   mp->spec = s;
   if (plan_axis(&s, 0, &mp->xs) != SPHSTAB_OK || plan_axis(&s, 1, &mp->ys) != SPHSTAB_OK) {
     fail(e, SPHSTAB_ENOMEM, NULL, NULL);

@@ -1,4 +1,4 @@
-/* params.h: the caller's parameters as this library's struct (plan/params.c). */
+/* params.h: the caller's parameters as this library's struct, and the defaults that follow dim (plan/params.c). */
 #ifndef SPHSTAB_PLAN_PARAMS_H
 #define SPHSTAB_PLAN_PARAMS_H
 
@@ -15,5 +15,12 @@ SPHSTAB_HIDDEN int sphstab__params_import(const sphstab_params *p, sphstab_param
  * beyond this library's struct zero, p->size = size (SPHSTAB_EINVAL, nothing
  * written, for NULL or a size shorter than the first struct with size). */
 SPHSTAB_HIDDEN int sphstab__params_export(const sphstab_params *q, sphstab_params *p, size_t size);
+
+/* The density estimator of p: its own, or for SPHSTAB_DENSITY_DEFAULT the
+ * default of p->dim (the paper's neighbour density in 1D, where it exists,
+ * summation in 2D and 3D), as sphstab__lattice_resolve resolves the
+ * lattice.  The scene and the integrator keep the resolved value, so
+ * nothing after planning sees SPHSTAB_DENSITY_DEFAULT. */
+SPHSTAB_HIDDEN sphstab_density sphstab__density_resolve(const sphstab_params *p);
 
 #endif

@@ -248,6 +248,7 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *given, size_t n, sphstab_bo
   sim->p = *p;
   sim->p.kernel = sim->k = kernel_of(p);
   sim->p.lattice = sphstab__lattice_resolve(&sim->p);
+  sim->p.density = sphstab__density_resolve(&sim->p);
   sim->nb = finder_of(p);
   sim->n = n;
   sim->dim = (size_t)p->dim;
