@@ -18,8 +18,8 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 ok=1
 fail() { echo "FAIL: $1"; ok=0; }
-libs=$(sed -n 's/^PKG_LIBS := //p' "$B/config.mk")
-cflags=$(sed -n 's/^PKG_CFLAGS := //p' "$B/config.mk")
+libs=$(sed -n 's/^PKG_LIBS := //p' build/config.mk) # (the dependency step's, for every $B)
+cflags=$(sed -n 's/^PKG_CFLAGS := //p' build/config.mk)
 
 # The later headers and library.
 cp -r include "$tmp/include"
@@ -49,9 +49,12 @@ done
 $CC -shared -Wl,-soname,libsphstab.so.2 -o "$tmp/later/libsphstab.so.2" "$tmp"/obj/*.o $libs -lm ||
   { fail "abi: the later library does not link"; exit 1; }
 
-# The program against this header; the same against the later header.
-$CC -std=c99 -Iinclude tests/abi_prog.c -o "$tmp/prog" -L"$B" -l:libsphstab.so.2 -lm &&
-  $CC -std=c99 -I"$tmp/include" tests/abi_prog.c -o "$tmp/prog_later" -L"$tmp/later" -l:libsphstab.so.2 -lm ||
+# The program against this header; the same against the later header.  (Under
+# make test SANITIZE=1 this library needs the sanitizers' runtimes in the program.)
+san=""
+readelf -d "$B/libsphstab.so.2" 2> /dev/null | grep -q libasan && san="-fsanitize=address,undefined"
+$CC -std=c99 $san -Iinclude tests/abi_prog.c -o "$tmp/prog" -L"$B" -l:libsphstab.so.2 -lm &&
+  $CC -std=c99 $san -I"$tmp/include" tests/abi_prog.c -o "$tmp/prog_later" -L"$tmp/later" -l:libsphstab.so.2 -lm ||
   { fail "abi: the program does not build"; exit 1; }
 LD_LIBRARY_PATH=$B "$tmp/prog" > "$tmp/now.out" 2>&1
 LD_LIBRARY_PATH=$tmp/later "$tmp/prog" > "$tmp/later.out" 2>&1
