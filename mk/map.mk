@@ -19,6 +19,7 @@ $(B)/examples/stability_map: $(B)/sphstab-map
 	ln -sf ../sphstab-map $@
 
 all: $(B)/sphstab-map $(B)/examples/stability_map
+test: $(B)/examples/stability_map
 
 -include $(wildcard $(B)/cli/*.d)
 
