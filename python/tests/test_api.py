@@ -22,7 +22,7 @@ from sphstab import _lib
 from harness import Test, summary
 
 B = sys.argv[1] if len(sys.argv) > 1 else "build"
-MAP = os.path.join(B, "examples", "stability_map")
+MAP = os.path.join(B, "sphstab-map")
 c = _lib.c
 
 

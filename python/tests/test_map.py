@@ -22,7 +22,7 @@ SCENE_VERDICT = {sphstab.Verdict.STABLE: "stable", sphstab.Verdict.MARGINAL: "ma
 
 
 def c_map(args):
-    out = subprocess.run([B + "/examples/stability_map", "--format", "csv"] + args, check=True,
+    out = subprocess.run([B + "/sphstab-map", "--format", "csv"] + args, check=True,
                          capture_output=True, text=True).stdout
     return list(csv.DictReader(io.StringIO(out)))
 
