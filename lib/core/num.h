@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "core/internal.h"
+#include "core/log1p.h"
 
 /* 1 if x is finite (x - x is NaN for NaN and infinities). */
 static inline int sphstab__finite(double x) { return x - x == 0.0; }
@@ -17,12 +18,12 @@ static inline int sphstab__normal(double x)
 }
 
 /* log1p(x) / x, 1 at x = 0: ln|lambda| / dt = g L(dt g) when |lambda| - 1 = dt g. */
-static inline double sphstab__log1p_ratio(double x) { return x == 0.0 ? 1.0 : log1p(x) / x; }
+static inline double sphstab__log1p_ratio(double x) { return x == 0.0 ? 1.0 : sphstab__log1p(x) / x; }
 
 /* ln|1 + mu| for mu = x + i y, accurate when mu is small. */
 static inline double sphstab__log1p_abs(double x, double y)
 {
-  return 0.5 * log1p(2.0 * x + (x * x + y * y));
+  return 0.5 * sphstab__log1p(2.0 * x + (x * x + y * y));
 }
 
 /* ldexp(x, e) and ilogb(x) without the library calls on the common path:

@@ -41,12 +41,12 @@ static void roots_plain(double r, double sv, double dt, double re[2], double im[
     re[0] = l1;
     re[1] = l1 != 0.0 ? C / l1 : 0.0;
     im[0] = im[1] = 0.0;
-    *rate = log1p(sphstab__excess(B, beta, q, rdt, sdt2)) / dt;
+    *rate = sphstab__log1p(sphstab__excess(B, beta, q, rdt, sdt2)) / dt;
   } else {
     re[0] = re[1] = B;
     im[0] = -q;
     im[1] = q;
-    *rate = 0.5 * log1p(-rdt) / dt;
+    *rate = 0.5 * sphstab__log1p(-rdt) / dt;
   }
 }
 
@@ -69,7 +69,7 @@ static void roots_tiny(double r, double sv, double dt, double re[2], double im[2
       *rate = g * sphstab__log1p_ratio(dt * g);
     } else {
       /* r dt > 2: a root below -1 (damping overshoot), of order r dt. */
-      *rate = log1p(sphstab__excess(B, dt * b1, q, rdt, dt * (sv * dt))) / dt;
+      *rate = sphstab__log1p(sphstab__excess(B, dt * b1, q, rdt, dt * (sv * dt))) / dt;
     }
   } else {
     re[0] = re[1] = B;
@@ -99,7 +99,7 @@ static void roots_huge(double r, double sv, double dt, double re[2], double im[2
     re[0] = re[1] = dt * dt * half;
     im[0] = -dt * dt * disc;
     im[1] = dt * dt * disc;
-    *rate = 0.5 * log1p(-r * dt) / dt;
+    *rate = 0.5 * sphstab__log1p(-r * dt) / dt;
   }
 }
 

@@ -5,6 +5,7 @@
 #include <math.h>
 
 #include "core/internal.h"
+#include "core/log1p.h"
 #include "core/num.h"
 
 /* The quadratic lambda^2 - 2B lambda + C, B = 1 + beta,
@@ -39,7 +40,8 @@ static inline double sphstab__excess(double B, double beta, double q, double rdt
 static inline double sphstab__rate_plain(double rdt, double sdt2, double dt)
 {
   double beta = 0.5 * (sdt2 - rdt), B = 1.0 + beta, q = sphstab__signed_root(sdt2, beta);
-  return q >= 0.0 ? log1p(sphstab__excess(B, beta, q, rdt, sdt2)) / dt : 0.5 * log1p(-rdt) / dt;
+  return q >= 0.0 ? sphstab__log1p(sphstab__excess(B, beta, q, rdt, sdt2)) / dt
+                  : 0.5 * sphstab__log1p(-rdt) / dt;
 }
 
 /* 1 when (r dt, s dt^2) is in the ordinary regime. */
