@@ -57,6 +57,13 @@ endif
 endif
 
 ALL_CFLAGS := $(WARN) -Iinclude -Ilib $(PKG_CFLAGS) $(CFLAGS) -MMD -MP
+# The library never reads errno or the floating-point exception flags: a
+# sqrt that may set errno can neither be inlined as one instruction nor
+# vectorised, and an operation that may trap cannot be computed before the
+# select that keeps it (the batch loop's lanes, lib/analysis/shells.c).
+# Neither flag changes a value (no reassociation, no contraction); gcc and
+# clang both take them.
+LIB_CFLAGS := -fno-math-errno -fno-trapping-math
 LIBS := $(PKG_LIBS) -lm
 
 # lib/ is built in floors, lowest first (README.md, "Layout"): a floor uses
@@ -83,7 +90,7 @@ examples: $(EXAMPLE_BIN)
 define lib_rule
 $(call lib_obj,$(1)): $(1)
 	@mkdir -p $$(@D)
-	$$(CC) $$(ALL_CFLAGS) -fPIC -c $$< -o $$@
+	$$(CC) $$(ALL_CFLAGS) $$(LIB_CFLAGS) -fPIC -c $$< -o $$@
 endef
 $(foreach s,$(LIB_SRC),$(eval $(call lib_rule,$(s))))
 

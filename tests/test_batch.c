@@ -1,10 +1,12 @@
-/* test_batch.c: the batch calls equal the per-mode calls (bit for bit, or to round-off over equispaced 1D theta) for every kernel, form, density and lattice, with strides. */
+/* test_batch.c: the batch calls equal the per-mode calls (bit for bit, or to round-off over equispaced 1D theta) for every kernel, form, density and lattice, with strides, on every vector path of the 1D loop. */
 #include <stdlib.h>
 
 #include "check.h"
 #include "oracle.h"
 #include "scenes.h"
 #include "sphstab.h"
+#include "core/cpu.h"
+#include "plan/scene.h"
 
 #define NT 37
 
@@ -185,6 +187,61 @@ static void check_nd(const sphstab_params *p, const char *what)
   sphstab_scene_free(s);
 }
 
+/*
+ * The 1D batch loop's vector paths (core/cpu.h): on each path this CPU
+ * runs, the batch rates, factors and semi-discrete rates equal the
+ * per-mode calls bit for bit over theta that is not equispaced (0 and pi
+ * included, where lanes take the per-mode path), and over equispaced theta
+ * every path gives the portable path's bits.  A path the CPU lacks is
+ * named as skipped: its code is the same C compiled for other
+ * instructions, and runs on a machine that has them (or under an emulator
+ * such as Intel SDE).  Returns the number of paths run.
+ */
+static int check_lanes(const sphstab_params *p, const char *what, int *skipped)
+{
+  enum { M = 53 };
+  sphstab_scene *s = scene_or_exit(p);
+  double th[M], te[M], g[3][M], ge[3][M], base[3][M], g1;
+  int lanes, k, ran = 0;
+  size_t i;
+  for (i = 0; i < M; i++) {
+    th[i] = 3.14159265358979323846 * (double)i / (M - 1) * (1.0 - 0.013 * (double)(i % 7) / M);
+    te[i] = 3.14159265358979323846 * (double)i / (M - 1);
+  }
+  th[M - 1] = 3.14159265358979323846;
+  for (lanes = 0; lanes < SPHSTAB__LANES_COUNT; lanes++) {
+    if (sphstab__scene_set_lanes(s, lanes) != SPHSTAB_OK) {
+      skipped[lanes] = 1;
+      continue;
+    }
+    ran++;
+    check_int(sphstab_growth_rate_n(s, M, th, 1, g[0], 1), SPHSTAB_OK, "%s: rate_n", what);
+    check_int(sphstab_growth_factor_n(s, M, th, 1, g[1], 1), SPHSTAB_OK, "%s: factor_n", what);
+    check_int(sphstab_growth_semidiscrete_n(s, M, th, 1, g[2], 1), SPHSTAB_OK, "%s: semi_n", what);
+    for (i = 0; i < M; i++) {
+      sphstab_growth_rate(s, th[i], &g1);
+      check_true(same(g[0][i], g1), "%s: path %d rate_n mode %zu", what, lanes, i);
+      sphstab_growth_factor(s, th[i], &g1);
+      check_true(same(g[1][i], g1), "%s: path %d factor_n mode %zu", what, lanes, i);
+      sphstab_growth_semidiscrete(s, th[i], &g1);
+      check_true(same(g[2][i], g1), "%s: path %d semi_n mode %zu", what, lanes, i);
+    }
+    sphstab_growth_rate_n(s, M, te, 1, ge[0], 1);
+    sphstab_growth_factor_n(s, M, te, 1, ge[1], 1);
+    sphstab_growth_semidiscrete_n(s, M, te, 1, ge[2], 1);
+    for (k = 0; k < 3; k++)
+      for (i = 0; i < M; i++) {
+        if (lanes == SPHSTAB__LANES_PORTABLE)
+          base[k][i] = ge[k][i];
+        check_true(same(ge[k][i], base[k][i]), "%s: path %d equispaced output %d mode %zu", what,
+                   lanes, k, i);
+      }
+  }
+  check_int(sphstab__scene_set_lanes(s, SPHSTAB__LANES_COUNT), SPHSTAB_EINVAL, "no such path");
+  sphstab_scene_free(s);
+  return ran;
+}
+
 int main(void)
 {
   static const sphstab_lattice lats[] = {SPHSTAB_LATTICE_SQUARE, SPHSTAB_LATTICE_HEXAGONAL,
@@ -207,6 +264,33 @@ int main(void)
         snprintf(what, sizeof what, "%s form %zu density %zu", sphstab_kernel_name(p.kernel), f, d);
         check_1d(&p, what);
       }
+  test_end();
+  test_begin("1D batch loop, every vector path the CPU runs (portable, AVX2, AVX-512): the per-mode "
+             "bits; every kernel, form, density, tension and compression, 1 to 24 shells");
+  {
+    static const double hs[] = {0.61, 1.37, 2.385, 11.7};
+    static const char *names[] = {"portable", "AVX2", "AVX-512"};
+    int skipped[SPHSTAB__LANES_COUNT] = {0}, l;
+    size_t ih;
+    for (ik = 0; ik < sphstab_kernel_count(); ik++)
+      for (f = 0; f < 4; f++)
+        for (d = 0; d < 3; d++)
+          for (ih = 0; ih < sizeof hs / sizeof hs[0]; ih++) {
+            sphstab_params_init(&p);
+            p.kernel = sphstab_kernel_get(ik);
+            p.form = (sphstab_form)f;
+            p.density = (sphstab_density)d;
+            p.h = hs[ih];
+            p.alpha = (f + ih) % 2 ? 0.31 : 0.0;
+            p.rho0 = ih % 2 ? 1.02 : 0.985; /* compression, tension */
+            snprintf(what, sizeof what, "%s form %zu density %zu h %g", sphstab_kernel_name(p.kernel),
+                     f, d, p.h);
+            check_lanes(&p, what, skipped);
+          }
+    for (l = 0; l < SPHSTAB__LANES_COUNT; l++)
+      if (skipped[l])
+        printf("  the %s path was skipped: this CPU lacks its instructions\n", names[l]);
+  }
   test_end();
   test_begin("batch calls = per-mode calls bit for bit, 2D/3D: every lattice, summation and continuity");
   for (il = 0; il < 5; il++)

@@ -3,6 +3,8 @@
 #include <string.h>
 
 #include "analysis/shells.h"
+#include "core/cpu.h"
+#include "core/log1p.h"
 #include "core/num.h"
 #include "core/roots.h"
 
@@ -450,6 +452,13 @@ static int equispaced(const double *theta, size_t count, size_t stride)
   return 1;
 }
 
+/* The semi-discrete rate of (r, s cleaned) with continuity's neutral mode. */
+static inline double semi_rate(const sphstab_scene *sc, double r, double sv)
+{
+  double g = sphstab__semi(r, sv);
+  return sc->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0 ? 0.0 : g;
+}
+
 /* One mode with sin and cos of theta/2 given, for the constant flags of
  * the sums wanted: the result in *o1 (and r, s in *o1, *o2 for OUT_RS).
  * ubk, ubp: clean_bounds. */
@@ -481,47 +490,232 @@ static SPHSTAB__INLINE int mode_n(const sphstab_scene *sc, double t, double sa, 
     return st;
   }
   if (what == SPHSTAB__OUT_SEMI) {
-    g = sphstab__semi(r, sv);
-    if (sc->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0)
-      g = 0.0; /* the neutral mode */
+    g = semi_rate(sc, r, sv);
   } else {
     g = lf_rate(sc, r, sv, dt);
   }
   return sphstab__growth_out(sc, what, g, o1);
 }
 
-/* The loop over the modes for constant flags. */
+/* ---- Modes in vector lanes ----
+ * LANES modes at a time: the shell sums, r and s, the round-off rule's
+ * bound test, the regime test and the ordinary regime's rate of the
+ * leapfrog (core/roots.h's operations with every branch computed and
+ * selected, and core/log1p.h's log1p) are loops over the lanes that the
+ * compiler vectorises; a lane that leaves the hot path (theta 0 or pi, a
+ * value not finite, an s near enough to 0 to need the exact round-off
+ * rule, a root regime other than the ordinary one) is marked and takes
+ * the per-mode path (mode_n), in order.  Every lane does the per-mode
+ * path's IEEE operations in its order, so the answers are its bits on
+ * every vector path (tests/test_batch.c runs each path the CPU has). */
+#define LANES 8
+
+/* One block: in t, sa, ca (t in [0, pi], sa and ca of t/2), the wanted
+ * sums (want_k, want_v) and whether the leapfrog's rate is wanted (rate;
+ * else r and s cleaned, for the semi-discrete rate); out r, sv, g and
+ * slow (1: the lane takes the per-mode path). */
+static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t, const double *sa,
+                                       const double *ca, int want_k, int want_v, int rate,
+                                       double ubk, double ubp, double *ro, double *svo,
+                                       double *go, int *slow)
+{
+  double sj[LANES], cj[LANES], kern[LANES], s1[LANES], visc[LANES], rl[LANES], sl_[LANES],
+      gl[LANES], fl[LANES], st[LANES], ast[LANES], one[LANES];
+  const double *pf, *pm;
+  const double *w1 = sc->w1, *w2 = sc->w2, *vis = sc->vis;
+  double aK = sc->aK, aP = sc->aP, aV = sc->aV, dt = sc->q.dt;
+  int neighbour = sc->p.density == SPHSTAB_DENSITY_NEIGHBOUR;
+  /* The continuity clamp g < 0 -> 0 as a threshold (below -inf: none). */
+  double lo = sc->p.density == SPHSTAB_DENSITY_CONTINUITY ? 0.0 : -HUGE_VAL;
+  size_t j, n = sc->n, restart = RESTART;
+  int l;
+  for (l = 0; l < LANES; l++) {
+    sj[l] = sa[l];
+    cj[l] = ca[l];
+    kern[l] = s1[l] = visc[l] = 0.0;
+  }
+  for (j = 1; j <= n; j++) {
+    double a2 = w2[j - 1], a1 = w1[j - 1], av = vis[j - 1];
+    if (j > 1) {
+      if (j == restart) {
+        for (l = 0; l < LANES; l++) {
+          sj[l] = sin((double)j * (0.5 * t[l]));
+          cj[l] = cos((double)j * (0.5 * t[l]));
+        }
+        restart += RESTART;
+      } else {
+        for (l = 0; l < LANES; l++) {
+          double x = sj[l] * ca[l] + cj[l] * sa[l];
+          cj[l] = cj[l] * ca[l] - sj[l] * sa[l];
+          sj[l] = x;
+        }
+      }
+    }
+    for (l = 0; l < LANES; l++) {
+      double vers = 2.0 * sj[l] * sj[l];
+      if (want_k)
+        kern[l] += a2 * vers;
+      s1[l] += a1 * (2.0 * sj[l] * cj[l]);
+      if (want_v)
+        visc[l] -= av * vers;
+    }
+  }
+  /* The density's choices as operands chosen once (a select on a
+   * loop-invariant flag does not vectorise): P = S1 sin theta or S1^2,
+   * and pmax = ubp |sin theta| or ubp (times 1, exact).  want_v is
+   * visc_on (sphstab__sums_what). */
+  for (l = 0; l < LANES; l++) {
+    st[l] = 2.0 * sa[l] * ca[l];
+    ast[l] = fabs(st[l]);
+    one[l] = 1.0;
+  }
+  pf = neighbour ? st : s1;
+  pm = neighbour ? ast : one;
+  for (l = 0; l < LANES; l++) {
+    double press = s1[l] * pf[l];
+    double r = want_v ? aV * visc[l] : 0.0, sv = aK * kern[l] + aP * press;
+    double pmax = ubp * pm[l], rdt = r * dt, sdt2 = sv * dt * dt, as = fabs(sdt2);
+    double beta, B, m, mm, x, y, d, q, e1, e2, e3, e4, den1, den2, ex, lg, g;
+    /* (| rather than ||, and every quotient formed before its select: no
+     * branch in the loop, so that it vectorises.) */
+    int64_t sl = (t[l] == 0.0) | (t[l] == SPHSTAB__PI) | !(r - r == 0.0) | !(sv - sv == 0.0) |
+                 !(fabs(sv) > ubk + pmax);
+    rl[l] = r;
+    sl_[l] = sv;
+    {
+      /* sphstab__roots_plain_ok (wanted with the rate), then
+       * sphstab__rate_plain without branches. */
+      sl |= rate & !((as <= SPHSTAB__ROOTS_HUGE) & (rdt <= SPHSTAB__ROOTS_HUGE) & (as - as == 0.0) &
+              (rdt - rdt == 0.0) & !((sv != 0.0) & (as < SPHSTAB__ROOTS_TINY)));
+      beta = 0.5 * (sdt2 - rdt);
+      B = 1.0 + beta;
+      m = fabs(beta) > sqrt(as) ? fabs(beta) : sqrt(as);
+      mm = m == 0.0 ? 1.0 : m;
+      x = beta / mm;
+      y = sdt2 / mm / mm;
+      d = x * x + y;
+      q = d >= 0.0 ? mm * sqrt(fabs(d)) : -mm * sqrt(fabs(d));
+      q = m == 0.0 ? 0.0 : q;
+      den1 = q - beta;
+      den2 = q + 2.0 + beta;
+      e1 = beta + q;
+      e2 = sdt2 / (den1 > 0.0 ? den1 : 1.0);
+      e2 = den1 > 0.0 ? e2 : 0.0;
+      e3 = -(2.0 + beta) + q;
+      e4 = (2.0 * rdt - sdt2 - 4.0) / (den2 != 0.0 ? den2 : 1.0);
+      ex = B >= 0.0 ? (beta >= 0.0 ? e1 : e2) : (2.0 + beta <= 0.0 ? e3 : e4);
+      lg = sphstab__log1p(q >= 0.0 ? ex : -rdt);
+      g = q >= 0.0 ? lg / dt : 0.5 * lg / dt;
+      gl[l] = g < lo ? 0.0 : g;
+    }
+    fl[l] = sl ? 1.0 : 0.0;
+  }
+  /* (Out through local arrays: the loop above then writes no memory that
+   * its inputs could alias.) */
+  for (l = 0; l < LANES; l++) {
+    ro[l] = rl[l];
+    svo[l] = sl_[l];
+    go[l] = gl[l];
+    slow[l] = fl[l] != 0.0;
+  }
+}
+
+typedef void (*block_fn)(const sphstab_scene *sc, const double *t, const double *sa,
+                         const double *ca, int rate, double ubk, double ubp, double *ro,
+                         double *svo, double *go, int *slow);
+
+/* One block function per path and combination of wanted sums (constant
+ * flags, so that each loop is one straight vector body). */
+#define BLOCK_FN(name, k, v, attr)                                                              \
+  attr static void name(const sphstab_scene *sc, const double *t, const double *sa,            \
+                        const double *ca, int rate, double ubk, double ubp, double *ro,        \
+                        double *svo, double *go, int *slow)                                    \
+  {                                                                                            \
+    block_body(sc, t, sa, ca, k, v, rate, ubk, ubp, ro, svo, go, slow);                        \
+  }
+#define BLOCK_FNS(p, attr)                                                                      \
+  BLOCK_FN(p##_00, 0, 0, attr)                                                                 \
+  BLOCK_FN(p##_01, 0, 1, attr)                                                                 \
+  BLOCK_FN(p##_10, 1, 0, attr)                                                                 \
+  BLOCK_FN(p##_11, 1, 1, attr)
+#define BLOCK_ROW(p) {{p##_00, p##_01}, {p##_10, p##_11}}
+#define NO_ATTR
+BLOCK_FNS(portable, NO_ATTR)
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+BLOCK_FNS(avx2, __attribute__((target("avx2"))))
+BLOCK_FNS(avx512, __attribute__((target("avx512f"))))
+#define AVX2_ROW BLOCK_ROW(avx2)
+#define AVX512_ROW BLOCK_ROW(avx512)
+#else
+#define AVX2_ROW BLOCK_ROW(portable)
+#define AVX512_ROW BLOCK_ROW(portable)
+#endif
+
+/* The paths by core/cpu.h's SPHSTAB__LANES_* (the plan chose one), then
+ * want_k and want_v. */
+static const block_fn blocks[SPHSTAB__LANES_COUNT][2][2] = {
+    [SPHSTAB__LANES_PORTABLE] = BLOCK_ROW(portable),
+    [SPHSTAB__LANES_AVX2] = AVX2_ROW,
+    [SPHSTAB__LANES_AVX512] = AVX512_ROW,
+};
+
+/* The loop over the modes for constant flags: blocks of LANES modes
+ * (what RATE, FACTOR or SEMI), the rest one by one. */
 static inline int loop_n(const sphstab_scene *sc, size_t count, const double *theta, size_t ts,
                          int what, int scalar, double *out, double *out2, size_t os, int want_k,
                          int want_v)
 {
   double sd = 0.0, cd = 1.0, sa = 0.0, ca = 1.0, ubk, ubp;
-  int eq = scalar && equispaced(theta, count, ts);
-  size_t i;
+  int eq = scalar && equispaced(theta, count, ts), lanes = what != SPHSTAB__OUT_RS;
+  int rate = what == SPHSTAB__OUT_RATE || what == SPHSTAB__OUT_FACTOR;
+  block_fn block = blocks[sc->lanes][want_k != 0][want_v != 0];
+  size_t i = 0;
   clean_bounds(sc, &ubk, &ubp); /* once */
   if (eq) {
     double half = 0.5 * (theta[ts] - theta[0]);
     sd = sin(half);
     cd = cos(half);
   }
-  for (i = 0; i < count; i++) {
-    double t = theta[i * ts];
-    int st;
-    if (scalar ? !sphstab__theta_ok(t) : !sphstab__finite(t))
-      return SPHSTAB_EDOM;
-    t = sphstab__reduce_theta(t);
-    if (eq && i % RESTART != 0) {
-      double x = sa * cd + ca * sd;
-      ca = ca * cd - sa * sd;
-      sa = x;
-    } else {
-      sa = sin(0.5 * t);
-      ca = cos(0.5 * t);
+  while (i < count) {
+    double bt[LANES], bsa[LANES], bca[LANES], br[LANES], bs[LANES], bg[LANES];
+    int slow[LANES], st, l, nb = 0;
+    /* The block's modes up to the first bad theta (which then fails
+     * alone, after the modes before it, as the per-mode loop would). */
+    while (nb < (lanes ? LANES : 1) && i + (size_t)nb < count) {
+      size_t k = i + (size_t)nb;
+      double t = theta[k * ts];
+      if (scalar ? !sphstab__theta_ok(t) : !sphstab__finite(t))
+        break;
+      t = sphstab__reduce_theta(t);
+      if (eq && k % RESTART != 0) {
+        double x = sa * cd + ca * sd;
+        ca = ca * cd - sa * sd;
+        sa = x;
+      } else {
+        sa = sin(0.5 * t);
+        ca = cos(0.5 * t);
+      }
+      bt[nb] = t;
+      bsa[nb] = sa;
+      bca[nb] = ca;
+      nb++;
     }
-    st = mode_n(sc, t, sa, ca, want_k, want_v, what, ubk, ubp, &out[i * os],
-                out2 != NULL ? &out2[i * os] : NULL);
-    if (st != SPHSTAB_OK)
-      return st;
+    if (nb == 0)
+      return SPHSTAB_EDOM;
+    if (nb == LANES)
+      block(sc, bt, bsa, bca, rate, ubk, ubp, br, bs, bg, slow);
+    for (l = 0; l < nb; l++) {
+      double *o = &out[(i + (size_t)l) * os], *o2 = out2 != NULL ? &out2[(i + (size_t)l) * os] : NULL;
+      if (nb < LANES || slow[l])
+        st = mode_n(sc, bt[l], bsa[l], bca[l], want_k, want_v, what, ubk, ubp, o, o2);
+      else if (rate)
+        st = sphstab__growth_out(sc, what, bg[l], o);
+      else
+        st = sphstab__growth_out(sc, what, semi_rate(sc, br[l], bs[l]), o);
+      if (st != SPHSTAB_OK)
+        return st;
+    }
+    i += (size_t)nb;
   }
   return SPHSTAB_OK;
 }

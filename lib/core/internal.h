@@ -159,6 +159,7 @@ struct sphstab_scene {
   int source, force_table;
   const struct sphstab__integrator_type *it; /* the integrator's row (scheme/integrators.h) */
   int threads; /* sphstab_scene_set_threads: 0 every core, else the number (1) */
+  int lanes;   /* the vector path of the batch loops (core/cpu.h), chosen by the plan */
   sphstab__ndplan *nd;
   double aT, aq, aR;
 };

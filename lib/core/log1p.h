@@ -19,8 +19,10 @@
  *   log1p(x) = k ln2_hi + (f - hfsq + s (hfsq + R) + (k ln2_lo + c)),
  *   ln2_hi with its low 32 bits zero, so that k ln2_hi is exact.
  *
- * Every path is computed and the answer selected, with no branch, so a
- * loop over lanes of it vectorises; the exponent is split off with 64-bit
+ * One branch, k = 0 or not, which scalar code takes and a loop over
+ * lanes if-converts (every operation is safe to compute on either side:
+ * the library is built with -fno-trapping-math), so such a loop
+ * vectorises with the same operations on each lane's side; the exponent is split off with 64-bit
  * integer operations only (no int64 -> double conversion, which AVX2
  * lacks: k is rebuilt as a double from its bits).
  *
@@ -42,22 +44,22 @@ static inline double sphstab__log1p(double x)
                Lg3 = 2.857142874366239149e-01, Lg4 = 2.222219843214978396e-01,
                Lg5 = 1.818357216161805012e-01, Lg6 = 1.531383769920937332e-01,
                Lg7 = 1.479819860511658591e-01;
-  double u = 1.0 + x, m, dk, f, c, hfsq, s, z, w, R, y, kd;
+  double u = 1.0 + x, m, dk = 0.0, f = x, c = 0.0, hfsq, s, z, w, R, y, kd;
   uint64_t iu, ih, im, ik;
-  int small = x < 0.41421356237309503 && x > -0.2928932188134524;
-  memcpy(&iu, &u, sizeof iu);
-  /* u = 2^k m, m in [sqrt(2)/2, sqrt(2)): ih's exponent field is k + 1023. */
-  ih = iu + (UINT64_C(0x3ff0000000000000) - UINT64_C(0x3fe6a09e00000000));
-  im = iu - (ih & UINT64_C(0xfff0000000000000)) + UINT64_C(0x3ff0000000000000);
-  memcpy(&m, &im, sizeof m);
-  ik = (ih >> 52) | UINT64_C(0x4330000000000000); /* 2^52 + k + 1023 */
-  memcpy(&kd, &ik, sizeof kd);
-  dk = kd - (4503599627370496.0 + 1023.0);
-  c = dk >= 2.0 ? 1.0 - (u - x) : x - (u - 1.0);
-  c = dk < 54.0 ? c / u : 0.0;
-  f = small ? x : m - 1.0;
-  c = small ? 0.0 : c;
-  dk = small ? 0.0 : dk;
+  if (!((x < 0.41421356237309503) & (x > -0.2928932188134524))) {
+    memcpy(&iu, &u, sizeof iu);
+    /* u = 2^k m, m in [sqrt(2)/2, sqrt(2)): ih's exponent field is k + 1023. */
+    ih = iu + (UINT64_C(0x3ff0000000000000) - UINT64_C(0x3fe6a09e00000000));
+    im = iu - (ih & UINT64_C(0xfff0000000000000)) + UINT64_C(0x3ff0000000000000);
+    memcpy(&m, &im, sizeof m);
+    ik = (ih >> 52) | UINT64_C(0x4330000000000000); /* 2^52 + k + 1023 */
+    memcpy(&kd, &ik, sizeof kd);
+    dk = kd - (4503599627370496.0 + 1023.0);
+    c = dk >= 2.0 ? 1.0 - (u - x) : x - (u - 1.0);
+    c = c / u; /* (u = 0 only at x = -1, selected below) */
+    c = dk < 54.0 ? c : 0.0;
+    f = m - 1.0;
+  }
   hfsq = 0.5 * f * f;
   s = f / (2.0 + f);
   z = s * s;
@@ -66,8 +68,8 @@ static inline double sphstab__log1p(double x)
   y = s * (hfsq + R) + (dk * ln2_lo + c) - hfsq + f + dk * ln2_hi;
   /* -1, below -1 and NaN, +inf (u's bits are no number there). */
   y = x == -1.0 ? -HUGE_VAL : y;
-  y = x < -1.0 || x != x ? (double)NAN : y;
-  return x == HUGE_VAL || x == 0.0 ? x : y; /* +inf, and -0 keeps its sign */
+  y = (x < -1.0) | (x != x) ? (double)NAN : y;
+  return (x == HUGE_VAL) | (x == 0.0) ? x : y; /* +inf, and -0 keeps its sign */
 }
 
 #endif

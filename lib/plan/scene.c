@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/cpu.h"
 #include "core/num.h"
 #include "kernel/kernel.h"
 #include "kernel/lattice.h"
@@ -305,6 +306,7 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
    * it was; the scratch shares nothing with s. */
   memset(&tmp, 0, sizeof tmp);
   tmp.threads = fresh ? 1 : s->threads;
+  tmp.lanes = fresh ? sphstab__cpu_lanes() : s->lanes;
   tmp.k = q.kernel;
   tmp.force_table = force_table;
   tmp.source = source_for(&q, force_table);
@@ -397,6 +399,16 @@ int sphstab_scene_set_threads(sphstab_scene *s, int threads)
 }
 
 int sphstab_scene_threads(const sphstab_scene *s) { return s ? s->threads : -1; }
+
+int sphstab__scene_set_lanes(sphstab_scene *s, int lanes)
+{
+  if (lanes < 0 || lanes >= SPHSTAB__LANES_COUNT)
+    return SPHSTAB_EINVAL;
+  if (lanes > sphstab__cpu_lanes())
+    return SPHSTAB_ENOTSUP;
+  s->lanes = lanes;
+  return SPHSTAB_OK;
+}
 
 int sphstab_scene_set_material(sphstab_scene *s, double rho0, double bulk_modulus)
 {

@@ -12,4 +12,9 @@ SPHSTAB_HIDDEN sphstab_scene *sphstab__scene_alloc_generic(const sphstab_params 
  * layer of s is written (so a shallow copy of a scene may use it). */
 SPHSTAB_HIDDEN int sphstab__set_material(sphstab_scene *s, double rho0, double bulk_modulus);
 
+/* The vector path of s's batch loops (core/cpu.h: SPHSTAB__LANES_*),
+ * for tests that run each path: EINVAL for no such path, ENOTSUP for one
+ * this CPU lacks; a re-plan keeps it.  The plan's choice is the widest. */
+SPHSTAB_HIDDEN int sphstab__scene_set_lanes(sphstab_scene *s, int lanes);
+
 #endif
