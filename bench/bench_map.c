@@ -25,8 +25,9 @@
  * alpha = 0.5, epsilon = 0.01, dt = 0.1 (viscosity on, so that r is
  * computed as well as s).  Methods:
  *   planned: one scene per row (sphstab_scene_set_params with the row's h:
- *            a geometry re-plan); per cell, for the strain map, set_params
- *            with the cell's rho0 (O(1)) and sphstab_growth_rate(s, pi)
+ *            a geometry re-plan); per cell, for the strain map,
+ *            sphstab_scene_set_material with the cell's rho0 (the O(1)
+ *            update of the stress state alone) and sphstab_growth_rate(s, pi)
  *            (the plan's odd-shell sums, O(1)); for the theta map,
  *            sphstab_growth_rate(s, theta) (one O(n) pass over the shells);
  *   alloc:   sphstab_scene_alloc, sphstab_growth_rate, sphstab_scene_free per
@@ -124,7 +125,7 @@ static long run_planned(const map *m, double *out)
     for (j = 0; j < m->n; j += m->stride) {
       if (!m->theta_map) {
         cell(m, i, j, &p, &theta);
-        sphstab_scene_set_params(s, &p); /* new rho0: O(1) */
+        sphstab_scene_set_material(s, p.rho0, p.bulk_modulus); /* new rho0: O(1) */
       } else {
         theta = col_theta(m, j);
       }

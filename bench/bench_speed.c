@@ -37,14 +37,16 @@
  * 2. The h/dx x strain map at theta = pi, 400 x 400 (strain in [-0.1, 0.1]):
  *      materials: a scene per row, sphstab_growth_rate_materials over the row;
  *      direct:    per cell the formulas with nothing kept (shell values from
- *                 sphstab_kernel_eval, cos and sin per shell, the roots).
+ *                 sphstab_kernel_eval, cos and sin per shell, the roots);
+ *    over the rows h/dx 0.8..3.2 (1 to 6 shells) and 1..1.99 (2 and 3
+ *    shells, the issue's target: materials-23, direct-23).
  * 3. Planning cost against the number of shells: sphstab_scene_alloc alone
  *    (the grid is filled on first use) and alloc + the grid (what every
  *    scene cost before, when the grid was planned eagerly).
  * 4. A 3D zone search on 1 and 2 threads (sphstab_scene_set_threads).
  * Output: markdown on stdout (bench/report.sh appends it to the report).
  * Usage: bench_speed [--numpy 'PYTHON bench/numpy_map.py' NUMPY_VALUES.bin]
- *        bench_speed --only per-mode|batch|floor|materials|direct
+ *        bench_speed --only per-mode|batch|floor|materials|direct|materials-23|direct-23
  * (--numpy: the command runs as COMMAND 'NUMPY_VALUES.bin' 1 through the
  * shell, REPS times; make bench: bench/report.sh)
  * (--only runs one method once, for valgrind --tool=callgrind: instruction
@@ -64,6 +66,8 @@ static void base(sphstab_params *p, double hdx)
 }
 
 static double row_hdx(int i) { return 0.8 + 2.4 * i / (N - 1); }
+/* The rows of the strain map with 2 and 3 shells (cubic: n = floor(2 h/dx)). */
+static double row_hdx23(int i) { return 1.0 + 0.99 * i / (N - 1); }
 static double col_theta(int j) { return M_PI * (j + 1) / N; }
 static double col_strain(int j) { return -0.1 + 0.2 * j / (N - 1); }
 
@@ -159,7 +163,7 @@ static void floor_loop(double *out)
   }
 }
 
-static void materials(double *out)
+static void materials_rows(double *out, double (*row)(int))
 {
   double rho0[N], t[1] = {M_PI};
   int i, j;
@@ -168,21 +172,24 @@ static void materials(double *out)
   for (i = 0; i < N; i++) {
     sphstab_params p;
     sphstab_scene *s;
-    base(&p, row_hdx(i));
+    base(&p, row(i));
     s = sphstab_scene_alloc(&p, NULL);
     sphstab_growth_rate_materials(s, t, N, rho0, NULL, 1, &out[i * N], 1);
     sphstab_scene_free(s);
   }
 }
 
+static void materials(double *out) { materials_rows(out, row_hdx); }
+static void materials23(double *out) { materials_rows(out, row_hdx23); }
+
 /* Per cell, the formulas with nothing kept (bench_map.c's direct method). */
-static void direct(double *out)
+static void direct_rows(double *out, double (*row)(int))
 {
   const sphstab_kernel *k = sphstab_kernel_find("cubic");
   int i, j, l;
   for (i = 0; i < N; i++)
     for (j = 0; j < N; j++) {
-      double hdx = row_hdx(i), h = hdx, rho = 1.0, rho0 = 1.0 - col_strain(j), K = 1.0, m = 1.0;
+      double hdx = row(i), h = hdx, rho = 1.0, rho0 = 1.0 - col_strain(j), K = 1.0, m = 1.0;
       double T = -K * ((rho - rho0) / rho), c = sqrt(K * rho0) / rho, dt = 0.1, theta = M_PI;
       double g = -K * rho0 / (rho * rho) / (rho * rho), kern = 0, s1 = 0, visc = 0, sv, r, rdt,
              sdt2, beta, D, q, dm;
@@ -205,6 +212,9 @@ static void direct(double *out)
       out[i * N + j] = D >= 0 ? log1p(dm) / dt : 0.5 * log1p(-rdt) / dt;
     }
 }
+
+static void direct(double *out) { direct_rows(out, row_hdx); }
+static void direct23(double *out) { direct_rows(out, row_hdx23); }
 
 /* max |a - b| / max |b| over the map. */
 static double rel_diff(const double *a, const double *b)
@@ -331,16 +341,17 @@ int main(int argc, char **argv)
   char np_cmd[4096];
   int k, np_run = argc == 4 && strcmp(argv[1], "--numpy") == 0;
   const char *usage = "[--numpy 'PYTHON bench/numpy_map.py' NUMPY_VALUES.bin] | "
-                      "--only per-mode|batch|floor|materials|direct\n";
+                      "--only per-mode|batch|floor|materials|direct|materials-23|direct-23\n";
   if (argc == 2 && strcmp(argv[1], "--help") == 0) {
     printf("Usage: %s %s", argv[0], usage);
     return 0;
   }
   if (argc == 3 && strcmp(argv[1], "--only") == 0) {
-    static const char *names[] = {"per-mode", "batch", "floor", "materials", "direct"};
-    static const method ms[] = {per_mode, batch, floor_loop, materials, direct};
+    static const char *names[] = {"per-mode",  "batch",  "floor",       "materials",
+                                  "direct",    "materials-23", "direct-23"};
+    static const method ms[] = {per_mode, batch, floor_loop, materials, direct, materials23, direct23};
     double *o = (double *)malloc(N * N * sizeof *o);
-    for (k = 0; k < 5 && o != NULL; k++)
+    for (k = 0; k < 7 && o != NULL; k++)
       if (strcmp(argv[2], names[k]) == 0) {
         ms[k](o);
         free(o);
@@ -401,18 +412,23 @@ int main(int argc, char **argv)
     printf("| NumPy | %.3g | %.3g | %.2g |\n", 1e3 * np_time, N * N / np_time, rel_diff(v[3], v[0]));
   else
     printf("| NumPy | not run (%s) | | |\n", np_run ? "numpy_map.py failed" : "python3-numpy missing");
-  printf("\nRatios (of the medians): per-mode / NumPy %.2fx (target >= 3), batch / NumPy %.2fx "
-         "(target >= 10), batch / floor %.2f (target <= 1.5: the batch calls within 1.5x of the "
-         "floor).\n\n",
-         np_time / med[0], np_time / med[1], med[1] / med[2]);
+  printf("\nRatios (of the medians): per-mode / NumPy %.2fx (target >= 4: %s), batch / NumPy %.2fx "
+         "(target >= 10: %s), batch / floor %.2f (target <= 1.3, the batch calls within 1.3x of "
+         "the floor: %s).\n\n",
+         np_time / med[0], np_time / med[0] >= 4.0 ? "met" : "missed", np_time / med[1],
+         np_time / med[1] >= 10.0 ? "met" : "missed", med[1] / med[2],
+         med[1] / med[2] <= 1.3 ? "met" : "missed");
   {
-    method m[2] = {materials, direct};
-    double *o[2] = {v[3], v[4]}, mm[2];
-    time_methods(m, 2, o, mm, NULL, NULL);
+    method m[4] = {materials, direct, materials23, direct23};
+    double *o[4] = {v[3], v[4], v[0], v[1]}, mm[4];
+    time_methods(m, 4, o, mm, NULL, NULL);
     printf("The 400 x 400 h/dx x strain map at theta = pi: sphstab_growth_rate_materials %.3g ms, "
-           "direct per-cell evaluation %.3g ms: %.1fx (target >= 10); max difference %.2g "
-           "relative.\n\n",
-           1e3 * mm[0], 1e3 * mm[1], mm[1] / mm[0], rel_diff(o[0], o[1]));
+           "direct per-cell evaluation %.3g ms: %.1fx (h/dx 0.8..3.2, 1 to 6 shells); max "
+           "difference %.2g relative.  At 2 and 3 shells (h/dx 1..1.99): %.3g ms and %.3g ms, "
+           "%.1fx (target >= 10: %s); max difference %.2g relative.\n\n",
+           1e3 * mm[0], 1e3 * mm[1], mm[1] / mm[0], rel_diff(o[0], o[1]), 1e3 * mm[2],
+           1e3 * mm[3], mm[3] / mm[2], mm[3] / mm[2] >= 10.0 ? "met" : "missed",
+           rel_diff(o[2], o[3]));
   }
   printf("Planning cost against the number of shells (the search grid is now filled by the "
          "first search; a scene used only for per-mode calls pays the first column):\n\n");

@@ -45,7 +45,7 @@ if command -v valgrind >/dev/null 2>&1; then
     printf '\nInstructions (valgrind --tool=callgrind, `bench_speed --only METHOD`, one map each,\n'
     printf 'including the per-row scenes; repeatable from run to run):\n\n'
     printf '| method | instructions | per cell |\n| --- | --- | --- |\n'
-    for m in per-mode batch floor materials direct; do
+    for m in per-mode batch floor materials direct materials-23 direct-23; do
       n=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null "$B/bench/bench_speed" --only "$m" 2>&1 |
         sed -n 's/.*I *refs: *//p' | tr -d ,)
       printf '| %s | %s | %s |\n' "$m" "$n" "$(awk -v n="$n" 'BEGIN { printf "%.0f", n / 160000 }')"
@@ -57,17 +57,25 @@ fi
 # The 2-thread speed-up of a 10^6-cell map (sphstab-map --timing reports the
 # computation of the cells apart; the CSV of 1 and 2 threads must be identical).
 echo "bench: a 10^6-cell map on 1 and 2 threads (sphstab-map) ..." >&2
+# map_t prints the cells' seconds (--timing) and, after a space, the wall
+# time of the whole program (date before and after: planning, cells, output).
 map_t() {
+  w0=$(date +%s.%N)
   "$B/sphstab-map" --map theta --show growth --cols 1000 --rows 1000 --format csv \
     --threads "$1" --timing > "$tmp/map$1.csv" 2> "$tmp/map$1.err"
-  sed -n 's/.* cells \([0-9.e+-]*\) s = .*/\1/p' "$tmp/map$1.err"
+  w1=$(date +%s.%N)
+  printf '%s %s\n' "$(sed -n 's/.* cells \([0-9.e+-]*\) s = .*/\1/p' "$tmp/map$1.err")" \
+    "$(awk -v a="$w0" -v b="$w1" 'BEGIN { printf "%.4g", b - a }')"
 }
-t1a=$(map_t 1); t2a=$(map_t 2); t1b=$(map_t 1); t2b=$(map_t 2); t1c=$(map_t 1); t2c=$(map_t 2)
+r1a=$(map_t 1); r2a=$(map_t 2); r1b=$(map_t 1); r2b=$(map_t 2); r1c=$(map_t 1); r2c=$(map_t 2)
 med3() { printf '%s\n%s\n%s\n' "$1" "$2" "$3" | sort -g | sed -n 2p; }
-t1=$(med3 "$t1a" "$t1b" "$t1c")
-t2=$(med3 "$t2a" "$t2b" "$t2c")
+t1=$(med3 "${r1a% *}" "${r1b% *}" "${r1c% *}")
+t2=$(med3 "${r2a% *}" "${r2b% *}" "${r2c% *}")
+w1=$(med3 "${r1a#* }" "${r1b#* }" "${r1c#* }")
+wr=$(awk -v a="$w1" -v b="$t1" 'BEGIN { printf "%.2f", a / b }')
+wv=$(awk -v r="$wr" 'BEGIN { print (r <= 1.3) ? "met" : "missed" }')
 if cmp -s "$tmp/map1.csv" "$tmp/map2.csv"; then same="identical"; else same="DIFFERENT (a defect)"; fi
-threadline="A 10^6-cell map (\`sphstab-map --map theta --show growth --cols 1000 --rows 1000\`, \`--timing\`: the cells' computation, without planning and output) takes $t1 s on 1 thread and $t2 s on 2 (medians of 3, interleaved): $(awk -v a="$t1" -v b="$t2" 'BEGIN { printf "%.2f", a / b }')x; the CSVs of the two are $same."
+threadline="A 10^6-cell map (\`sphstab-map --map theta --show growth --cols 1000 --rows 1000\`, \`--timing\`: the cells' computation, without planning and output) takes $t1 s on 1 thread and $t2 s on 2 (medians of 3, interleaved): $(awk -v a="$t1" -v b="$t2" 'BEGIN { printf "%.2f", a / b }')x; the CSVs of the two are $same.  The whole program on 1 thread (wall time, planning and the CSV output included) takes $w1 s, ${wr}x the cells' own compute (target <= 1.3: $wv)."
 load1=$(cut -d' ' -f1-3 /proc/loadavg)
 if command -v "$GNUPLOT" >/dev/null 2>&1; then
   "$GNUPLOT" -e "data='$tmp/et.tsv'; simdata='$tmp/et_sim.tsv'; out='$fig'" bench/error_time.gp
