@@ -237,6 +237,28 @@ static int check_lanes(const sphstab_params *p, const char *what, int *skipped)
                    lanes, k, i);
       }
   }
+  /* Many stress states (tension to compression) at an interior theta and
+   * at pi, against set_material and the per-mode call. */
+  {
+    double rho0[M], tk[2] = {1.234, 3.14159265358979323846};
+    sphstab_scene *c = scene_or_exit(p);
+    for (i = 0; i < M; i++)
+      rho0[i] = p->rho0 * (0.93 + 0.14 * (double)i / M);
+    for (lanes = 0; lanes < SPHSTAB__LANES_COUNT; lanes++) {
+      if (sphstab__scene_set_lanes(s, lanes) != SPHSTAB_OK)
+        continue;
+      for (k = 0; k < 2; k++) {
+        check_int(sphstab_growth_rate_materials(s, &tk[k], M, rho0, NULL, 1, g[0], 1), SPHSTAB_OK,
+                  "%s: materials", what);
+        for (i = 0; i < M; i++) {
+          sphstab_scene_set_material(c, rho0[i], p->bulk_modulus);
+          sphstab_growth_rate_k(c, &tk[k], &g1);
+          check_true(same(g[0][i], g1), "%s: path %d materials state %zu", what, lanes, i);
+        }
+      }
+    }
+    sphstab_scene_free(c);
+  }
   check_int(sphstab__scene_set_lanes(s, SPHSTAB__LANES_COUNT), SPHSTAB_EINVAL, "no such path");
   sphstab_scene_free(s);
   return ran;
@@ -265,8 +287,9 @@ int main(void)
         check_1d(&p, what);
       }
   test_end();
-  test_begin("1D batch loop, every vector path the CPU runs (portable, AVX2, AVX-512): the per-mode "
-             "bits; every kernel, form, density, tension and compression, 1 to 24 shells");
+  test_begin("1D batch loops, every vector path the CPU runs (portable, AVX2, AVX-512): the per-mode "
+             "bits of modes and of stress states; every kernel, form, density, tension and "
+             "compression, 1 to 24 shells");
   {
     static const double hs[] = {0.61, 1.37, 2.385, 11.7};
     static const char *names[] = {"portable", "AVX2", "AVX-512"};

@@ -113,8 +113,10 @@ int sphstab_eigenvalues_kn(const sphstab_scene *sc, size_t count, const double *
 
 /*
  * One mode over many stress states: the sums of the mode once (every
- * term: the coefficients change with the state), then per state the
- * material layer of a shallow copy of the scene re-planned (the plan's
+ * term: the coefficients change with the state), then the source's own
+ * loop over the states when it has one (the 1D shells: the material plans
+ * into locals and the rates in vector lanes, shells.c), else per state
+ * the material layer of a shallow copy of the scene re-planned (the plan's
  * sphstab__material_plan and sphstab__material_store, as
  * sphstab_scene_set_material does; the copy shares the caller's geometry,
  * read only, and owns nothing), the mode from the sums and its rate: the
@@ -128,7 +130,7 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
   sphstab_scene tmp;
   sphstab__wsums u;
   size_t i;
-  int a;
+  int a, st;
   if (sc == NULL || theta == NULL || (count > 0 && (rho0 == NULL || rate == NULL)))
     return SPHSTAB_EINVAL;
   for (a = 0; a < sc->p.dim; a++)
@@ -136,13 +138,16 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
       return SPHSTAB_EDOM;
   src = sphstab__source_of(sc);
   src->sums(sc, theta, 1, &u);
+  if (src->materials != NULL &&
+      src->materials(sc, &u, count, rho0, K, stride, rate, rate_stride, &st))
+    return st;
   tmp = *sc;
   for (i = 0; i < count; i++) {
     double k = K != NULL ? K[i * stride] : sc->p.bulk_modulus, r0 = rho0[i * stride], g, qr, qK,
            qdt;
     sphstab__coefs co;
     sphstab__mode md;
-    int ec, st;
+    int ec;
     if (!sphstab__finite(r0) || !(r0 > 0.0) || !sphstab__finite(k) || !(k > 0.0))
       return SPHSTAB_EDOM;
     if ((st = sphstab__material_plan(sc, &sc->p, sc->eb, sc->q.mass, sc->q.h, sc->rho, r0, k, &ec,

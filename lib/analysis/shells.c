@@ -7,6 +7,7 @@
 #include "core/log1p.h"
 #include "core/num.h"
 #include "core/roots.h"
+#include "plan/material.h"
 
 /*
  * docs/theory.md section 4 (paper Eqs. A.31, A.32 for nearest neighbours):
@@ -510,6 +511,48 @@ static SPHSTAB__INLINE int mode_n(const sphstab_scene *sc, double t, double sa, 
  * every vector path (tests/test_batch.c runs each path the CPU has). */
 #define LANES 8
 
+/* 1.0 when sphstab__roots_plain_ok would say 0, else 0.0: without
+ * branches, as a chain of selects on comparisons of doubles (which
+ * vectorises where integer flags mixed with them do not). */
+static SPHSTAB__INLINE double plain_slow(double sv, double rdt, double sdt2)
+{
+  double as = fabs(sdt2), f = 0.0, t;
+  f = as <= SPHSTAB__ROOTS_HUGE ? f : 1.0;
+  f = rdt <= SPHSTAB__ROOTS_HUGE ? f : 1.0;
+  f = as - as == 0.0 ? f : 1.0;
+  f = rdt - rdt == 0.0 ? f : 1.0;
+  t = as < SPHSTAB__ROOTS_TINY ? 1.0 : f;
+  return sv != 0.0 ? t : f;
+}
+
+/* sphstab__rate_plain's operations with every branch computed and
+ * selected (| rather than ||, each quotient formed before its select, so
+ * that a loop of it vectorises), then the continuity clamp as a threshold
+ * lo (0, or -inf for none): lf_rate's answer in the ordinary regime. */
+static SPHSTAB__INLINE double lane_rate(double rdt, double sdt2, double dt, double lo)
+{
+  double beta = 0.5 * (sdt2 - rdt), B = 1.0 + beta, as = sqrt(fabs(sdt2)), m, mm, x, y, d, q;
+  double den1, den2, e1, e2, e3, e4, ex, lg, g;
+  m = fabs(beta) > as ? fabs(beta) : as;
+  mm = m == 0.0 ? 1.0 : m;
+  x = beta / mm;
+  y = sdt2 / mm / mm;
+  d = x * x + y;
+  q = d >= 0.0 ? mm * sqrt(fabs(d)) : -mm * sqrt(fabs(d));
+  q = m == 0.0 ? 0.0 : q;
+  den1 = q - beta;
+  den2 = q + 2.0 + beta;
+  e1 = beta + q;
+  e2 = sdt2 / (den1 > 0.0 ? den1 : 1.0);
+  e2 = den1 > 0.0 ? e2 : 0.0;
+  e3 = -(2.0 + beta) + q;
+  e4 = (2.0 * rdt - sdt2 - 4.0) / (den2 != 0.0 ? den2 : 1.0);
+  ex = B >= 0.0 ? (beta >= 0.0 ? e1 : e2) : (2.0 + beta <= 0.0 ? e3 : e4);
+  lg = sphstab__log1p(q >= 0.0 ? ex : -rdt);
+  g = q >= 0.0 ? lg / dt : 0.5 * lg / dt;
+  return g < lo ? 0.0 : g;
+}
+
 /* One block: in t, sa, ca (t in [0, pi], sa and ca of t/2), the wanted
  * sums (want_k, want_v) and whether the leapfrog's rate is wanted (rate;
  * else r and s cleaned, for the semi-discrete rate); out r, sv, g and
@@ -574,40 +617,14 @@ static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t,
   for (l = 0; l < LANES; l++) {
     double press = s1[l] * pf[l];
     double r = want_v ? aV * visc[l] : 0.0, sv = aK * kern[l] + aP * press;
-    double pmax = ubp * pm[l], rdt = r * dt, sdt2 = sv * dt * dt, as = fabs(sdt2);
-    double beta, B, m, mm, x, y, d, q, e1, e2, e3, e4, den1, den2, ex, lg, g;
-    /* (| rather than ||, and every quotient formed before its select: no
-     * branch in the loop, so that it vectorises.) */
+    double pmax = ubp * pm[l], rdt = r * dt, sdt2 = sv * dt * dt;
+    /* (| rather than ||: no branch in the loop, so that it vectorises.) */
     int64_t sl = (t[l] == 0.0) | (t[l] == SPHSTAB__PI) | !(r - r == 0.0) | !(sv - sv == 0.0) |
                  !(fabs(sv) > ubk + pmax);
     rl[l] = r;
     sl_[l] = sv;
-    {
-      /* sphstab__roots_plain_ok (wanted with the rate), then
-       * sphstab__rate_plain without branches. */
-      sl |= rate & !((as <= SPHSTAB__ROOTS_HUGE) & (rdt <= SPHSTAB__ROOTS_HUGE) & (as - as == 0.0) &
-              (rdt - rdt == 0.0) & !((sv != 0.0) & (as < SPHSTAB__ROOTS_TINY)));
-      beta = 0.5 * (sdt2 - rdt);
-      B = 1.0 + beta;
-      m = fabs(beta) > sqrt(as) ? fabs(beta) : sqrt(as);
-      mm = m == 0.0 ? 1.0 : m;
-      x = beta / mm;
-      y = sdt2 / mm / mm;
-      d = x * x + y;
-      q = d >= 0.0 ? mm * sqrt(fabs(d)) : -mm * sqrt(fabs(d));
-      q = m == 0.0 ? 0.0 : q;
-      den1 = q - beta;
-      den2 = q + 2.0 + beta;
-      e1 = beta + q;
-      e2 = sdt2 / (den1 > 0.0 ? den1 : 1.0);
-      e2 = den1 > 0.0 ? e2 : 0.0;
-      e3 = -(2.0 + beta) + q;
-      e4 = (2.0 * rdt - sdt2 - 4.0) / (den2 != 0.0 ? den2 : 1.0);
-      ex = B >= 0.0 ? (beta >= 0.0 ? e1 : e2) : (2.0 + beta <= 0.0 ? e3 : e4);
-      lg = sphstab__log1p(q >= 0.0 ? ex : -rdt);
-      g = q >= 0.0 ? lg / dt : 0.5 * lg / dt;
-      gl[l] = g < lo ? 0.0 : g;
-    }
+    sl |= rate & (plain_slow(sv, rdt, sdt2) != 0.0);
+    gl[l] = lane_rate(rdt, sdt2, dt, lo);
     fl[l] = sl ? 1.0 : 0.0;
   }
   /* (Out through local arrays: the loop above then writes no memory that
@@ -718,6 +735,134 @@ static inline int loop_n(const sphstab_scene *sc, size_t count, const double *th
     i += (size_t)nb;
   }
   return SPHSTAB_OK;
+}
+
+/* ---- One mode over many stress states (batch.c's
+ * sphstab_growth_rate_materials) ----
+ * The leapfrog without a remedy: per state its material plan
+ * (plan/material.h: the operations of sphstab_scene_set_material, into
+ * locals, so no copy of the scene), then in lanes r and s from the mode's
+ * sums, the round-off rule and the rate (the operations of
+ * sphstab__shells_rate_u); a lane outside the ordinary root regime takes
+ * lf_rate. */
+
+/* One block of states: in their coefficients aK, aP, aV and time steps
+ * dt (scene units), out r, s (cleaned), the rate g and the flags bad (r or
+ * s not finite) and slow (not the ordinary regime). */
+static SPHSTAB__INLINE void mat_body(const sphstab_scene *sc, const sphstab__sums *u,
+                                     const double *aK, const double *aP, const double *aV,
+                                     const double *dt, double *ro, double *so, double *go,
+                                     int *bad, int *slow)
+{
+  double rl[LANES], sl_[LANES], gl[LANES], fb[LANES], fs[LANES];
+  double kern = u->kern, press = u->press, visc = u->visc, kabs = u->kabs, pabs = u->pabs;
+  double ztol = sc->ztol, lo = sc->p.density == SPHSTAB_DENSITY_CONTINUITY ? 0.0 : -HUGE_VAL;
+  int l;
+  if (sc->visc_on)
+    for (l = 0; l < LANES; l++)
+      rl[l] = aV[l] * visc;
+  else
+    for (l = 0; l < LANES; l++)
+      rl[l] = 0.0;
+  for (l = 0; l < LANES; l++) {
+    double r = rl[l], sv = aK[l] * kern + aP[l] * press, rdt, sdt2, b = 0.0;
+    b = r - r == 0.0 ? b : 1.0;
+    b = sv - sv == 0.0 ? b : 1.0;
+    sv = fabs(sv) <= ztol * (fabs(aK[l]) * kabs + fabs(aP[l]) * pabs) ? 0.0 : sv;
+    rdt = r * dt[l];
+    sdt2 = sv * dt[l] * dt[l];
+    sl_[l] = sv;
+    fs[l] = plain_slow(sv, rdt, sdt2);
+    fb[l] = b;
+    gl[l] = lane_rate(rdt, sdt2, dt[l], lo);
+  }
+  for (l = 0; l < LANES; l++) {
+    ro[l] = rl[l];
+    so[l] = sl_[l];
+    go[l] = gl[l];
+    bad[l] = fb[l] != 0.0;
+    slow[l] = fs[l] != 0.0;
+  }
+}
+
+typedef void (*mat_fn)(const sphstab_scene *sc, const sphstab__sums *u, const double *aK,
+                       const double *aP, const double *aV, const double *dt, double *ro,
+                       double *so, double *go, int *bad, int *slow);
+#define MAT_FN(name, attr)                                                                     \
+  attr static void name(const sphstab_scene *sc, const sphstab__sums *u, const double *aK,    \
+                        const double *aP, const double *aV, const double *dt, double *ro,     \
+                        double *so, double *go, int *bad, int *slow)                          \
+  {                                                                                           \
+    mat_body(sc, u, aK, aP, aV, dt, ro, so, go, bad, slow);                                   \
+  }
+MAT_FN(mat_portable, NO_ATTR)
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+MAT_FN(mat_avx2, __attribute__((target("avx2"))))
+MAT_FN(mat_avx512, __attribute__((target("avx512f"))))
+#else
+#define mat_avx2 mat_portable
+#define mat_avx512 mat_portable
+#endif
+static const mat_fn mats[SPHSTAB__LANES_COUNT] = {
+    [SPHSTAB__LANES_PORTABLE] = mat_portable,
+    [SPHSTAB__LANES_AVX2] = mat_avx2,
+    [SPHSTAB__LANES_AVX512] = mat_avx512,
+};
+
+int sphstab__shells_materials(const sphstab_scene *sc, const sphstab__wsums *w, size_t count,
+                              const double *rho0, const double *K, size_t stride, double *rate,
+                              size_t rate_stride, int *st)
+{
+  const sphstab__sums *u = &w->shells;
+  mat_fn block = mats[sc->lanes];
+  size_t i = 0;
+  if (sc->remedy || sc->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG)
+    return 0;
+  while (i < count) {
+    double aK[LANES], aP[LANES], aV[LANES], dt[LANES], r[LANES], sv[LANES], g[LANES];
+    int ec[LANES], bad[LANES], slow[LANES], nb = 0, l, fail = SPHSTAB_OK;
+    /* The states' material plans up to the first that fails (which then
+     * fails after the states before it, as the per-state loop would). */
+    while (nb < LANES && i + (size_t)nb < count) {
+      size_t k = (i + (size_t)nb) * stride;
+      double kk = K != NULL ? K[k] : sc->p.bulk_modulus, r0 = rho0[k], qr, qK, qdt;
+      sphstab__coefs co;
+      if (!sphstab__finite(r0) || !(r0 > 0.0) || !sphstab__finite(kk) || !(kk > 0.0)) {
+        fail = SPHSTAB_EDOM;
+        break;
+      }
+      if ((fail = sphstab__material_plan(sc, &sc->p, sc->eb, sc->q.mass, sc->q.h, sc->rho, r0, kk,
+                                         &ec[nb], &qr, &qK, &qdt, &co)) != SPHSTAB_OK)
+        break;
+      aK[nb] = co.aK;
+      aP[nb] = co.aP;
+      aV[nb] = co.aV;
+      dt[nb] = qdt;
+      nb++;
+    }
+    for (l = nb; l < LANES; l++) {
+      aK[l] = aP[l] = aV[l] = 0.0; /* unused lanes */
+      dt[l] = 1.0;
+    }
+    if (nb > 0)
+      block(sc, u, aK, aP, aV, dt, r, sv, g, bad, slow);
+    for (l = 0; l < nb; l++) {
+      double gl = slow[l] ? lf_rate(sc, r[l], sv[l], dt[l]) : g[l];
+      if (bad[l] || !sphstab__finite(gl) ||
+          sphstab__unscale_by(gl, sphstab__to_rate(ec[l]), -ec[l], &gl) != SPHSTAB_OK) {
+        *st = SPHSTAB_EDOM;
+        return 1;
+      }
+      rate[(i + (size_t)l) * rate_stride] = gl + 0.0;
+    }
+    if (fail != SPHSTAB_OK) {
+      *st = fail;
+      return 1;
+    }
+    i += (size_t)nb;
+  }
+  *st = SPHSTAB_OK;
+  return 1;
 }
 
 int sphstab__shells_batch(const sphstab_scene *sc, size_t count, const double *theta, size_t ts,

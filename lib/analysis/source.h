@@ -107,6 +107,13 @@ typedef struct {
    * per-mode calls must. */
   int (*batch)(const sphstab_scene *s, size_t count, const double *theta, size_t ts, int what,
                int scalar, double *o1, double *o2, size_t os, int *st);
+  /* The rates (caller's units) of the mode of sums u over count stress
+   * states (rho0, K or the scene's K at a stride), or NULL: 1 when the
+   * source served them (status in *st: sphstab_growth_rate_materials'),
+   * 0 when the per-state loop must. */
+  int (*materials)(const sphstab_scene *s, const sphstab__wsums *u, size_t count,
+                   const double *rho0, const double *K, size_t stride, double *rate,
+                   size_t rate_stride, int *st);
 } sphstab__source;
 
 /* The batch outputs. */
@@ -215,6 +222,10 @@ SPHSTAB_HIDDEN int sphstab__shells_rate_u(const sphstab_scene *s, const sphstab_
 SPHSTAB_HIDDEN int sphstab__shells_batch(const sphstab_scene *s, size_t count, const double *theta,
                                          size_t ts, int what, int scalar, double *o1, double *o2,
                                          size_t os, int *st);
+SPHSTAB_HIDDEN int sphstab__shells_materials(const sphstab_scene *s, const sphstab__wsums *u,
+                                             size_t count, const double *rho0, const double *K,
+                                             size_t stride, double *rate, size_t rate_stride,
+                                             int *st);
 SPHSTAB_HIDDEN int sphstab__shells_mode_at(const sphstab_scene *s, const double *theta,
                                            unsigned want, sphstab__mode *md);
 /* The neighbour table's sums at theta (d components; x may be NULL

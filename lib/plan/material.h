@@ -77,6 +77,13 @@ static inline void sphstab__coefs_store(sphstab_scene *s, const sphstab__coefs *
   s->axn = o->axn;
 }
 
+/* 2^-ec as a double, the rates' way out of a scene of time exponent ec (0
+ * when out of range: sphstab__unscale_by then takes the long way). */
+static inline double sphstab__to_rate(int ec)
+{
+  return ec > -1000 && ec < 1000 ? sphstab__ldexp(1.0, -ec) : 0.0;
+}
+
 /* Write the material layer of a scalar plan into s: the time exponent
  * ec, rho0, K and dt in scene units and the coefficients co. */
 static inline void sphstab__material_store(sphstab_scene *s, int ec, double qrho0, double qK,
@@ -87,7 +94,7 @@ static inline void sphstab__material_store(sphstab_scene *s, int ec, double qrho
   s->q.dt = qdt;
   s->q.background_pressure = co->pb;
   s->ec = ec;
-  s->to_rate = ec > -1000 && ec < 1000 ? sphstab__ldexp(1.0, -ec) : 0.0;
+  s->to_rate = sphstab__to_rate(ec);
   sphstab__coefs_store(s, co);
 }
 
