@@ -3,12 +3,13 @@
 
 #include "core/parallel.h"
 #include "map/mapplan.h"
+#include "plan/scene.h"
 
 /*
  * A task (a column, or a cell of an h/dx by kernel map) plans its scene
  * once and walks its rows; between rows it re-plans only what changed:
- * the scheme's fields (sphstab_scene_set_params), the state
- * (sphstab_scene_set_material, O(1)) and dt; a new h or kernel plans a
+ * the scheme's fields (sphstab_scene_set_params), the state and dt (the
+ * plan's O(1) updates, plan/scene.h); a new h or kernel plans a
  * new scene.  Every number of a record comes from the cell's
  * sphstab_cell_eval, so the map states no rule of its own.  The tasks are
  * dealt round-robin (neighbouring columns cost about the same, and cost
@@ -92,14 +93,16 @@ static int set_cell(const sphstab_map_plan *mp, task_scene *ts, const sphstab_ma
   }
   if (ts->state && pt->strain == ts->strain && pt->cfl == ts->cfl && pt->dt == ts->dt)
     return SPHSTAB_OK;
-  st = sphstab_scene_set_material(ts->sc, ts->rho * (1.0 - pt->strain), mp->scene.bulk_modulus);
+  /* The state and dt alone, O(1) each: no re-validation of the other
+   * fields, no copy of the parameters (the scene a set_params with the
+   * new rho0 and dt would give, bit for bit). */
+  st = sphstab__set_material(ts->sc, ts->rho * (1.0 - pt->strain), mp->scene.bulk_modulus);
   if (st != SPHSTAB_OK)
     return cell_fail(e, st, "rho0", ix, iy);
   ts->c = sphstab_scene_sound_speed(ts->sc);
-  sphstab_scene_get_params(ts->sc, &q);
-  if (pt->cfl > 0.0 || q.dt != pt->dt) {
-    q.dt = pt->cfl > 0.0 ? pt->cfl * q.h / ts->c : pt->dt;
-    if ((st = sphstab_scene_set_params(ts->sc, &q)) != SPHSTAB_OK)
+  if (pt->cfl > 0.0 || ts->sc->p.dt != pt->dt) {
+    double dt = pt->cfl > 0.0 ? pt->cfl * p->h / ts->c : pt->dt;
+    if ((st = sphstab__set_dt(ts->sc, dt)) != SPHSTAB_OK)
       return cell_fail(e, st, "dt", ix, iy);
   }
   ts->strain = pt->strain;

@@ -5,8 +5,9 @@
 #include "core/internal.h"
 
 /*
- * Built on the public API only (sphstab/analysis.h, kernel.h, map.h) and
- * lib/core's helpers: the plan is the template, the resolved spec and the
+ * Built on the public API (sphstab/analysis.h, kernel.h, map.h), lib/core's
+ * helpers and the plan's O(1) state updates (plan/scene.h, for the cells
+ * of mapeval.c): the plan is the template, the resolved spec and the
  * grid, and nothing of a scene.  A cell's scene is the template with the
  * fields of sphstab_map_point changed (mapplan.c's cell_params), so that
  * the check, the evaluation and the cost model build the same scene.

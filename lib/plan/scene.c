@@ -438,6 +438,23 @@ int sphstab__set_material(sphstab_scene *s, double rho0, double bulk_modulus)
   return SPHSTAB_OK;
 }
 
+int sphstab__set_dt(sphstab_scene *s, double dt)
+{
+  /* sphstab_params_check's rule for dt, then the scalar plan's own
+   * (sphstab__material_plan: dt in scene units a normal double); the
+   * coefficients do not depend on dt, so this is what a set_params with
+   * only dt changed would store, bit for bit. */
+  double qdt;
+  if (!sphstab__finite(dt) || !(dt > 0.0))
+    return SPHSTAB_EDOM;
+  qdt = sphstab__ldexp(dt, -s->ec);
+  if (!sphstab__normal(qdt))
+    return SPHSTAB_EDOM;
+  s->p.dt = dt;
+  s->q.dt = qdt;
+  return SPHSTAB_OK;
+}
+
 int sphstab_scene_get_params_size(const sphstab_scene *s, sphstab_params *p, size_t size)
 {
   if (s == NULL)

@@ -12,6 +12,12 @@ SPHSTAB_HIDDEN sphstab_scene *sphstab__scene_alloc_generic(const sphstab_params 
  * layer of s is written (so a shallow copy of a scene may use it). */
 SPHSTAB_HIDDEN int sphstab__set_material(sphstab_scene *s, double rho0, double bulk_modulus);
 
+/* The time step alone, O(1) (the stress-state maps' per-cell update
+ * beside sphstab__set_material): EDOM unless dt is finite and > 0 and
+ * representable in the scene's units, and then s is unchanged; otherwise
+ * the scene a sphstab_scene_set_params with the new dt would give. */
+SPHSTAB_HIDDEN int sphstab__set_dt(sphstab_scene *s, double dt);
+
 /* The vector path of s's batch loops (core/cpu.h: SPHSTAB__LANES_*),
  * for tests that run each path: EINVAL for no such path, ENOTSUP for one
  * this CPU lacks; a re-plan keeps it.  The plan's choice is the widest. */
