@@ -142,6 +142,28 @@ int sphstab_criterion(const sphstab_scene *s, double *value_out)
   return SPHSTAB_OK;
 }
 
+int sphstab__result_dt(const sphstab_scene *s, const sphstab__result *res, double *dt_max)
+{
+  double dt = res->dt_max;
+  if (dt < HUGE_VAL && sphstab__unscale(dt, SPHSTAB__E_TIME(s), &dt) != SPHSTAB_OK)
+    return SPHSTAB_EDOM;
+  *dt_max = dt;
+  return SPHSTAB_OK;
+}
+
+int sphstab__result_rate(const sphstab_scene *s, const sphstab__result *res, double *theta,
+                         double *rate)
+{
+  double g;
+  int a;
+  if (sphstab__unscale(res->rate, SPHSTAB__E_RATE(s), &g) != SPHSTAB_OK)
+    return SPHSTAB_EDOM;
+  for (a = 0; a < s->p.dim; a++)
+    theta[a] = res->theta[a];
+  *rate = g + 0.0; /* +0, not -0, for the neutral cases */
+  return SPHSTAB_OK;
+}
+
 int sphstab_stability(const sphstab_scene *s, sphstab_verdict *verdict, double *dt_max)
 {
   sphstab__result res;
@@ -149,11 +171,9 @@ int sphstab_stability(const sphstab_scene *s, sphstab_verdict *verdict, double *
   int st;
   if (s == NULL)
     return SPHSTAB_EINVAL;
-  if ((st = sphstab__search_run(s, &res)) != SPHSTAB_OK)
+  if ((st = sphstab__search_run(s, &res)) != SPHSTAB_OK ||
+      (st = sphstab__result_dt(s, &res, &dt)) != SPHSTAB_OK)
     return st;
-  dt = res.dt_max;
-  if (dt < HUGE_VAL && sphstab__unscale(dt, SPHSTAB__E_TIME(s), &dt) != SPHSTAB_OK)
-    return SPHSTAB_EDOM;
   if (verdict)
     *verdict = res.verdict;
   if (dt_max)
@@ -171,18 +191,12 @@ int sphstab_dt_max(const sphstab_scene *s, double *dt)
 int sphstab_max_growth_k(const sphstab_scene *s, double *theta, double *rate)
 {
   sphstab__result res;
-  double g;
-  int st, a;
+  int st;
   if (s == NULL || theta == NULL || rate == NULL)
     return SPHSTAB_EINVAL;
   if ((st = sphstab__search_run(s, &res)) != SPHSTAB_OK)
     return st;
-  if (sphstab__unscale(res.rate, SPHSTAB__E_RATE(s), &g) != SPHSTAB_OK)
-    return SPHSTAB_EDOM;
-  for (a = 0; a < s->p.dim; a++)
-    theta[a] = res.theta[a];
-  *rate = g + 0.0; /* +0, not -0, for the neutral cases */
-  return SPHSTAB_OK;
+  return sphstab__result_rate(s, &res, theta, rate);
 }
 
 int sphstab_max_growth(const sphstab_scene *s, double *theta, double *rate)

@@ -207,6 +207,13 @@ typedef struct {
   double rate;
 } sphstab__result;
 SPHSTAB_HIDDEN int sphstab__search_run(const sphstab_scene *s, sphstab__result *res);
+/* A result in the caller's units, as sphstab_stability gives dt_max and
+ * sphstab_max_growth_k the mode and rate (EDOM when not representable):
+ * one search serves both (a map cell that asks for every answer). */
+SPHSTAB_HIDDEN int sphstab__result_dt(const sphstab_scene *s, const sphstab__result *res,
+                                      double *dt_max);
+SPHSTAB_HIDDEN int sphstab__result_rate(const sphstab_scene *s, const sphstab__result *res,
+                                        double *theta, double *rate);
 /* The criterion (scene units) and the round-off bound of its value. */
 SPHSTAB_HIDDEN int sphstab__criterion(const sphstab_scene *s, double *value, double *bound);
 

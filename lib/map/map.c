@@ -13,7 +13,8 @@
 
 /*
  * Built on the public analysis (sphstab_stability, sphstab_max_growth_k,
- * sphstab_growth_rate_k) and the analysis' own criterion, verdict
+ * sphstab_growth_rate_k) and the analysis' own search (one for the
+ * verdict, dt_max and the fastest mode of a cell), criterion, verdict
  * of one mode and their round-off bounds (analysis/source.h), in
  * every dimension, so that a map states no rule of its own: the round-off
  * rule, the dt limit and the verdict are the library's.
@@ -66,8 +67,9 @@ int sphstab_cell_eval(const sphstab_scene *sc, const double *theta, unsigned wha
 {
   sphstab_cell c;
   sphstab_params p;
+  sphstab__result res;
   size_t dim, a;
-  int st;
+  int st, searched = 0;
 
   if (sc == NULL || cell == NULL || (what & ~SPHSTAB_CELL_ALL) != 0)
     return SPHSTAB_EINVAL;
@@ -83,8 +85,17 @@ int sphstab_cell_eval(const sphstab_scene *sc, const double *theta, unsigned wha
     }
   }
   if (what & (SPHSTAB_CELL_VERDICT | SPHSTAB_CELL_DT_MAX)) {
-    st = theta == NULL ? sphstab_stability(sc, &c.scene_verdict, &c.dt_max)
-                       : mode_stability(sc, theta, &c.scene_verdict, &c.dt_max);
+    /* Every mode: the one search (sphstab_stability's), whose result the
+     * growth below reads as sphstab_max_growth_k would, so that each grid
+     * point is visited once per cell. */
+    if (theta == NULL) {
+      if ((st = sphstab__search_run(sc, &res)) == SPHSTAB_OK &&
+          (st = sphstab__result_dt(sc, &res, &c.dt_max)) == SPHSTAB_OK)
+        c.scene_verdict = res.verdict;
+      searched = 1;
+    } else {
+      st = mode_stability(sc, theta, &c.scene_verdict, &c.dt_max);
+    }
     if (st != SPHSTAB_OK)
       return st;
     c.computed |= SPHSTAB_CELL_DT_MAX;
@@ -99,8 +110,9 @@ int sphstab_cell_eval(const sphstab_scene *sc, const double *theta, unsigned wha
     c.computed |= SPHSTAB_CELL_CRITERION;
   }
   if (what & SPHSTAB_CELL_GROWTH) {
-    st = theta == NULL ? sphstab_max_growth_k(sc, c.theta, &c.rate)
-                       : sphstab_growth_rate_k(sc, theta, &c.rate);
+    st = theta != NULL ? sphstab_growth_rate_k(sc, theta, &c.rate)
+         : searched    ? sphstab__result_rate(sc, &res, c.theta, &c.rate)
+                       : sphstab_max_growth_k(sc, c.theta, &c.rate);
     if (st != SPHSTAB_OK)
       return st;
     c.computed |= SPHSTAB_CELL_GROWTH;
