@@ -39,7 +39,7 @@
  *      direct:    per cell the formulas with nothing kept (shell values from
  *                 sphstab_kernel_eval, cos and sin per shell, the roots);
  *    over the rows h/dx 0.8..3.2 (1 to 6 shells) and 1..1.99 (2 and 3
- *    shells, the issue's target: materials-23, direct-23).
+ *    shells, where the target is set: materials-23, direct-23).
  * 3. Planning cost against the number of shells: sphstab_scene_alloc alone
  *    (the grid is filled on first use) and alloc + the grid (what every
  *    scene cost before, when the grid was planned eagerly).

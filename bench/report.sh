@@ -319,32 +319,48 @@ $(cat "$tmp/speed.md")
 
 $threadline
 
-Where the targets above are missed, why (the instruction counts say it
-without the noise of the timings):
+The speed targets, each said met or missed in the lines above, and what limits each figure (the instruction counts say it
+without the noise of the timings; callgrind runs the AVX2 path, since
+valgrind has no AVX-512, while the timings above run the widest path this
+CPU has):
 
-- *Per-mode against NumPy, target 3x.* At the target, so that a run may
-  fall a few per cent either side of it (a ratio of two medians on a
-  shared machine): a per-mode call does about 725 instructions a cell
-  against the batch's 533 (the table above), because each call checks the
-  scene and theta again, selects the sums, takes a sin and a cos of
-  theta/2 and calls the roots out of line; the batch calls are the remedy.
-- *Batch against NumPy, target 10x.* Even the floor loop, the hand-written
-  loop of the same accuracy with nothing but the sums and the roots, is
-  about ten times NumPy here, so the batch calls can meet it only by doing
-  no more than the floor; they do about twice its instructions per cell.
-- *Batch against the floor, target 1.5x.* What the batch does beyond the
-  floor per mode is what makes an answer trustworthy: the check of theta,
-  the round-off rule on s (a bound test, and a second pass over the shells
-  when s is near zero), the unit scale of the scene, the root regime that
-  stays exact for tiny and huge s dt^2, and the continuity clamp.  Each is a
-  few tens of instructions, and at 1 to 6 shells (the cubic at h/dx up to
-  3.2) the sums themselves are only about as many.
-- *The h/dx x strain map, target 10x.* \`sphstab_growth_rate_materials\`
-  saves the shell sums, but at 1 to 6 shells they are a small part of a
-  cell: each stress state still costs its material plan (unit exponents,
-  the scaling to scene units, the coefficients and their finiteness checks)
-  and its roots with a log1p, which a direct cell pays as well.  The ratio
-  grows with the number of shells.
+- *Per-mode against NumPy, target 4x.* A per-mode call does about 700
+  instructions a cell (the table above), of which, by callgrind on
+  \`bench_speed --only per-mode\`: the shell loop about 140 (a quarter), a
+  sincos of theta/2 about 100 (glibc's), the roots with the library's log1p
+  about 130, and the rest the call's own checks (the scene, theta, the
+  round-off rule's bounds, the unit scale) and the row's dispatch.  The
+  vector lanes do not help a single mode; what would is an in-house sincos
+  on [0, pi/2] and a thinner call, which this round did not do.
+- *Batch against NumPy, target 10x, and against the floor, target 1.3x.*
+  The batch calls now put 8 modes in vector lanes (lib/analysis/shells.c):
+  82.2M -> 52.6M instructions on the AVX2 path (328 a cell), the floor
+  38.6M (241).  What the batch still does per mode beyond the floor is
+  scalar: theta's check and the rotation recurrence for sin and cos of
+  theta/2 (one dependent chain across the modes), the copy of each lane's
+  answer and its unit scale, and the per-mode path of the lanes at theta =
+  pi and where s is near 0.  The floor of this bench is the scalar loop
+  (glibc's log1p, no lanes); a floor that puts modes in lanes too is not
+  in the bench, so the ratio to it is not measured here.
+- *The h/dx x strain map at theta = pi, target 10x at 2 and 3 shells.*
+  \`sphstab_growth_rate_materials\` now plans each state into locals and
+  forms the rates in the same lanes: 108.5M -> 89.1M instructions (1 to 6
+  shells; at 2 and 3 shells 108.0M against the direct cells' 177.6M).  What
+  remains is the material plan of each state (the unit exponents, the
+  scaling of rho0, K and dt to scene units, the equation of state through
+  its table, every coefficient and its finiteness check: about 280
+  instructions a state), scalar; the direct cells pay none of it at the
+  cost of their own accuracy and range.  Vectorising the material plan
+  would be the next step.
+- *The 10^6-cell theta map, whole program within 1.3x of the cells.* By
+  callgrind on a 10^5-cell theta map (\`--cols 1000 --rows 100 --format
+  csv\`), the cells' computation (\`sphstab_map_eval\`) is about 3% of the
+  program's instructions and the CSV's shortest round-trip formatting
+  (sphstab-map/render.c, \`cli_format_double\`: snprintf until the number
+  reads back) about 74%: the program's output, not its cells, sets the
+  wall time (the map program's output, not changed in this round).  The grid is rounded once
+  at plan time (lib/map/mapplan.c) and each cell's state and dt are O(1)
+  updates.
 - *Threads.* A cell of the 10^6-cell theta map is a fraction of a
   microsecond, so the map is short and the second core of this shared
   machine (see the load averages above) gives what the split leaves after
