@@ -70,8 +70,9 @@ int main(int argc, char **argv)
   }
   /* The regime thresholds and their neighbours, and x near -1. */
   {
-    static const double edges[] = {0.41421356237309503, -0.2928932188134524, 1.0, 3.0, 0x1p53,
-                                   0x1p54, -0.5, -1.0 + 0x1p-53, -1.0 + 0x1p-30};
+    static const double edges[] = {
+        0.41421356237309503, -0.2928932188134524, 1.0, 3.0, 0x1p53, 0x1p54, -0.5,
+        -1.0 + 0x1p-53,      -1.0 + 0x1p-30};
     size_t e;
     for (e = 0; e < sizeof edges / sizeof edges[0]; e++) {
       double x = edges[e];
@@ -82,8 +83,9 @@ int main(int argc, char **argv)
     }
   }
   test_end();
-  printf("  %ld samples: worst %.3f ulp at x = %.17g (glibc's log1p on the same sample: %.3f ulp)\n",
-         nsample, worst_mine, worst_x, worst_libm);
+  printf(
+      "  %ld samples: worst %.3f ulp at x = %.17g (glibc's log1p on the same sample: %.3f ulp)\n",
+      nsample, worst_mine, worst_x, worst_libm);
 
   test_begin("sphstab__log1p special cases: -1, below -1, NaN, +-inf, +-0, subnormals, DBL_MAX");
   check_true(sphstab__log1p(-1.0) == -HUGE_VAL, "log1p(-1) = -inf");

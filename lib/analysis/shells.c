@@ -559,8 +559,8 @@ static SPHSTAB__INLINE double lane_rate(double rdt, double sdt2, double dt, doub
  * slow (1: the lane takes the per-mode path). */
 static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t, const double *sa,
                                        const double *ca, int want_k, int want_v, int rate,
-                                       double ubk, double ubp, double *ro, double *svo,
-                                       double *go, int *slow)
+                                       double ubk, double ubp, double *ro, double *svo, double *go,
+                                       int *slow)
 {
   double sj[LANES], cj[LANES], kern[LANES], s1[LANES], visc[LANES], rl[LANES], sl_[LANES],
       gl[LANES], fl[LANES], st[LANES], ast[LANES], one[LANES];
@@ -643,19 +643,22 @@ typedef void (*block_fn)(const sphstab_scene *sc, const double *t, const double 
 
 /* One block function per path and combination of wanted sums (constant
  * flags, so that each loop is one straight vector body). */
-#define BLOCK_FN(name, k, v, attr)                                                              \
-  attr static void name(const sphstab_scene *sc, const double *t, const double *sa,            \
-                        const double *ca, int rate, double ubk, double ubp, double *ro,        \
-                        double *svo, double *go, int *slow)                                    \
-  {                                                                                            \
-    block_body(sc, t, sa, ca, k, v, rate, ubk, ubp, ro, svo, go, slow);                        \
+#define BLOCK_FN(name, k, v, attr)                                                                 \
+  attr static void name(const sphstab_scene *sc, const double *t, const double *sa,                \
+                        const double *ca, int rate, double ubk, double ubp, double *ro,            \
+                        double *svo, double *go, int *slow)                                        \
+  {                                                                                                \
+    block_body(sc, t, sa, ca, k, v, rate, ubk, ubp, ro, svo, go, slow);                            \
   }
-#define BLOCK_FNS(p, attr)                                                                      \
-  BLOCK_FN(p##_00, 0, 0, attr)                                                                 \
-  BLOCK_FN(p##_01, 0, 1, attr)                                                                 \
-  BLOCK_FN(p##_10, 1, 0, attr)                                                                 \
+#define BLOCK_FNS(p, attr)                                                                         \
+  BLOCK_FN(p##_00, 0, 0, attr)                                                                     \
+  BLOCK_FN(p##_01, 0, 1, attr)                                                                     \
+  BLOCK_FN(p##_10, 1, 0, attr)                                                                     \
   BLOCK_FN(p##_11, 1, 1, attr)
-#define BLOCK_ROW(p) {{p##_00, p##_01}, {p##_10, p##_11}}
+#define BLOCK_ROW(p)                                                                               \
+  {                                                                                                \
+    {p##_00, p##_01}, { p##_10, p##_11 }                                                           \
+  }
 #define NO_ATTR
 BLOCK_FNS(portable, NO_ATTR)
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
@@ -722,7 +725,8 @@ static inline int loop_n(const sphstab_scene *sc, size_t count, const double *th
     if (nb == LANES)
       block(sc, bt, bsa, bca, rate, ubk, ubp, br, bs, bg, slow);
     for (l = 0; l < nb; l++) {
-      double *o = &out[(i + (size_t)l) * os], *o2 = out2 != NULL ? &out2[(i + (size_t)l) * os] : NULL;
+      double *o = &out[(i + (size_t)l) * os],
+             *o2 = out2 != NULL ? &out2[(i + (size_t)l) * os] : NULL;
       if (nb < LANES || slow[l])
         st = mode_n(sc, bt[l], bsa[l], bca[l], want_k, want_v, what, ubk, ubp, o, o2);
       else if (rate)
@@ -751,8 +755,8 @@ static inline int loop_n(const sphstab_scene *sc, size_t count, const double *th
  * s not finite) and slow (not the ordinary regime). */
 static SPHSTAB__INLINE void mat_body(const sphstab_scene *sc, const sphstab__sums *u,
                                      const double *aK, const double *aP, const double *aV,
-                                     const double *dt, double *ro, double *so, double *go,
-                                     int *bad, int *slow)
+                                     const double *dt, double *ro, double *so, double *go, int *bad,
+                                     int *slow)
 {
   double rl[LANES], sl_[LANES], gl[LANES], fb[LANES], fs[LANES];
   double kern = u->kern, press = u->press, visc = u->visc, kabs = u->kabs, pabs = u->pabs;
@@ -786,14 +790,14 @@ static SPHSTAB__INLINE void mat_body(const sphstab_scene *sc, const sphstab__sum
 }
 
 typedef void (*mat_fn)(const sphstab_scene *sc, const sphstab__sums *u, const double *aK,
-                       const double *aP, const double *aV, const double *dt, double *ro,
-                       double *so, double *go, int *bad, int *slow);
-#define MAT_FN(name, attr)                                                                     \
-  attr static void name(const sphstab_scene *sc, const sphstab__sums *u, const double *aK,    \
-                        const double *aP, const double *aV, const double *dt, double *ro,     \
-                        double *so, double *go, int *bad, int *slow)                          \
-  {                                                                                           \
-    mat_body(sc, u, aK, aP, aV, dt, ro, so, go, bad, slow);                                   \
+                       const double *aP, const double *aV, const double *dt, double *ro, double *so,
+                       double *go, int *bad, int *slow);
+#define MAT_FN(name, attr)                                                                         \
+  attr static void name(const sphstab_scene *sc, const sphstab__sums *u, const double *aK,         \
+                        const double *aP, const double *aV, const double *dt, double *ro,          \
+                        double *so, double *go, int *bad, int *slow)                               \
+  {                                                                                                \
+    mat_body(sc, u, aK, aP, aV, dt, ro, so, go, bad, slow);                                        \
   }
 MAT_FN(mat_portable, NO_ATTR)
 #if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))

@@ -18,7 +18,10 @@ static inline int sphstab__normal(double x)
 }
 
 /* log1p(x) / x, 1 at x = 0: ln|lambda| / dt = g L(dt g) when |lambda| - 1 = dt g. */
-static inline double sphstab__log1p_ratio(double x) { return x == 0.0 ? 1.0 : sphstab__log1p(x) / x; }
+static inline double sphstab__log1p_ratio(double x)
+{
+  return x == 0.0 ? 1.0 : sphstab__log1p(x) / x;
+}
 
 /* ln|1 + mu| for mu = x + i y, accurate when mu is small. */
 static inline double sphstab__log1p_abs(double x, double y)
