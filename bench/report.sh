@@ -147,8 +147,9 @@ neighbour density, dx = m = K = 1, alpha = 0.5, epsilon = 0.01, dt = 0.1.
 
 - *planned*: one scene per h/dx row (\`sphstab_scene_set_params\` with the
   row's h re-plans the geometry); per cell of the strain map
-  \`sphstab_scene_set_params\` with the cell's rho0 (the O(1) scalar layer)
-  and \`sphstab_growth_rate(s, pi)\`, served from the plan's odd-shell sums;
+  \`sphstab_scene_set_material\` with the cell's rho0 (the O(1) update of
+  the stress state alone) and \`sphstab_growth_rate(s, pi)\`, served from
+  the plan's odd-shell sums;
   per cell of the theta map \`sphstab_growth_rate(s, theta)\` (one pass over
   the shells).
 - *alloc per cell*: \`sphstab_scene_alloc\`, \`sphstab_growth_rate\`,
@@ -178,9 +179,10 @@ How to read it.  Against rebuilding the scene per cell the plan wins
 everywhere, by more as the shells grow (planning costs O(32 (n + 1) n)).
 Against direct sums the plan's advantage grows with the number of shells n
 and with the number of cells per row: a planned theta = pi cell is one
-\`sphstab_scene_set_params\` (validation of every field, the scalar layer
-and two copies of the scene structure) plus one O(1) evaluation, a fixed
-cost given above, and each row adds one geometry re-plan that a row of 100
+\`sphstab_scene_set_material\` (the material layer: unit exponents, the
+scaling to scene units, the coefficients and their checks) plus one O(1)
+evaluation, a fixed cost given above, and each row adds one geometry
+re-plan that a row of 100
 cells amortises poorly; a direct cell costs n kernel evaluations and 3n
 trigonometric calls.  The theta maps need no re-plan per cell: their
 planned cost is one pass over the shells with a trigonometric recurrence
@@ -188,11 +190,10 @@ planned cost is one pass over the shells with a trigonometric recurrence
 term and the viscosity when their coefficients vanish, plus a fixed cost
 per call (validation, the roots and the logarithm; growth_rate(theta)
 above).  Where a target against direct sums is missed, a planned cell is
-dominated by such fixed costs (set_params for the strain maps, the call
-for the theta maps) against a direct cell of only a few shells.  Meeting
-10x against direct sums with few shells would take an O(1) update of a
-scene's stress alone (no re-validation, no copies), which the API does not
-have.
+dominated by such fixed costs (set_material and the call for the strain
+maps, the call for the theta maps) against a direct cell of only a few
+shells; the many-states batch (\`sphstab_growth_rate_materials\`, the
+section on the map paths below) is the faster way through a strain map.
 
 ## Run time against error: the fastest-growing mode
 
@@ -319,8 +320,9 @@ $(cat "$tmp/speed.md")
 
 $threadline
 
-The speed targets, each said met or missed in the lines above, and what limits each figure (the instruction counts say it
-without the noise of the timings; callgrind runs the AVX2 path, since
+The speed targets, each said met or missed in the lines above, and what
+limits each figure (the instruction counts say it without the noise of the
+timings; callgrind runs the AVX2 path, since
 valgrind has no AVX-512, while the timings above run the widest path this
 CPU has):
 
@@ -334,7 +336,7 @@ CPU has):
   on [0, pi/2] and a thinner call, which this round did not do.
 - *Batch against NumPy, target 10x, and against the floor, target 1.3x.*
   The batch calls now put 8 modes in vector lanes (lib/analysis/shells.c):
-  82.2M -> 52.6M instructions on the AVX2 path (328 a cell), the floor
+  82.2M -> 52.8M instructions on the AVX2 path (330 a cell), the floor
   38.6M (241).  What the batch still does per mode beyond the floor is
   scalar: theta's check and the rotation recurrence for sin and cos of
   theta/2 (one dependent chain across the modes), the copy of each lane's
@@ -344,9 +346,9 @@ CPU has):
   in the bench, so the ratio to it is not measured here.
 - *The h/dx x strain map at theta = pi, target 10x at 2 and 3 shells.*
   \`sphstab_growth_rate_materials\` now plans each state into locals and
-  forms the rates in the same lanes: 108.5M -> 89.1M instructions (1 to 6
-  shells; at 2 and 3 shells 108.0M against the direct cells' 177.6M).  What
-  remains is the material plan of each state (the unit exponents, the
+  forms the rates in the same lanes: 108.5M -> 89.2M instructions (1 to 6
+  shells); at 2 and 3 shells 108.0M -> 89.0M against the direct cells'
+  177.6M, 2.0x by instructions.  What remains is the material plan of each state (the unit exponents, the
   scaling of rho0, K and dt to scene units, the equation of state through
   its table, every coefficient and its finiteness check: about 280
   instructions a state), scalar; the direct cells pay none of it at the
@@ -358,7 +360,7 @@ CPU has):
   program's instructions and the CSV's shortest round-trip formatting
   (sphstab-map/render.c, \`cli_format_double\`: snprintf until the number
   reads back) about 74%: the program's output, not its cells, sets the
-  wall time (the map program's output, not changed in this round).  The grid is rounded once
+  wall time, and this round did not change it.  The grid is rounded once
   at plan time (lib/map/mapplan.c) and each cell's state and dt are O(1)
   updates.
 - *Threads.* A cell of the 10^6-cell theta map is a fraction of a
