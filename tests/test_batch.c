@@ -202,7 +202,7 @@ static int check_lanes(const sphstab_params *p, const char *what, int *skipped)
   enum { M = 53 };
   sphstab_scene *s = scene_or_exit(p);
   double th[M], te[M], g[3][M], ge[3][M], base[3][M], g1;
-  int lanes, k, ran = 0;
+  int lanes, k, ran = 0, est[3], bst[3] = {0, 0, 0};
   size_t i;
   for (i = 0; i < M; i++) {
     th[i] = 3.14159265358979323846 * (double)i / (M - 1) * (1.0 - 0.013 * (double)(i % 7) / M);
@@ -226,16 +226,23 @@ static int check_lanes(const sphstab_params *p, const char *what, int *skipped)
       sphstab_growth_semidiscrete(s, th[i], &g1);
       check_true(same(g[2][i], g1), "%s: path %d semi_n mode %zu", what, lanes, i);
     }
-    sphstab_growth_rate_n(s, M, te, 1, ge[0], 1);
-    sphstab_growth_factor_n(s, M, te, 1, ge[1], 1);
-    sphstab_growth_semidiscrete_n(s, M, te, 1, ge[2], 1);
-    for (k = 0; k < 3; k++)
+    /* (A factor may overflow, EDOM: then the statuses must agree, and the
+     * modes before the failure, the rest being left as set here.) */
+    memset(ge, 0, sizeof ge);
+    est[0] = sphstab_growth_rate_n(s, M, te, 1, ge[0], 1);
+    est[1] = sphstab_growth_factor_n(s, M, te, 1, ge[1], 1);
+    est[2] = sphstab_growth_semidiscrete_n(s, M, te, 1, ge[2], 1);
+    for (k = 0; k < 3; k++) {
+      if (lanes == SPHSTAB__LANES_PORTABLE)
+        bst[k] = est[k];
+      check_int(est[k], bst[k], "%s: path %d equispaced output %d status", what, lanes, k);
       for (i = 0; i < M; i++) {
         if (lanes == SPHSTAB__LANES_PORTABLE)
           base[k][i] = ge[k][i];
         check_true(same(ge[k][i], base[k][i]), "%s: path %d equispaced output %d mode %zu", what,
                    lanes, k, i);
       }
+    }
   }
   /* Many stress states (tension to compression) at an interior theta and
    * at pi, against set_material and the per-mode call. */
