@@ -45,7 +45,7 @@ if command -v valgrind >/dev/null 2>&1; then
     printf '\nInstructions (valgrind --tool=callgrind, `bench_speed --only METHOD`, one map each,\n'
     printf 'including the per-row scenes; repeatable from run to run):\n\n'
     printf '| method | instructions | per cell |\n| --- | --- | --- |\n'
-    for m in per-mode batch floor materials direct; do
+    for m in per-mode batch floor materials direct materials-23 direct-23; do
       n=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null "$B/bench/bench_speed" --only "$m" 2>&1 |
         sed -n 's/.*I *refs: *//p' | tr -d ,)
       printf '| %s | %s | %s |\n' "$m" "$n" "$(awk -v n="$n" 'BEGIN { printf "%.0f", n / 160000 }')"
@@ -57,17 +57,25 @@ fi
 # The 2-thread speed-up of a 10^6-cell map (sphstab-map --timing reports the
 # computation of the cells apart; the CSV of 1 and 2 threads must be identical).
 echo "bench: a 10^6-cell map on 1 and 2 threads (sphstab-map) ..." >&2
+# map_t prints the cells' seconds (--timing) and, after a space, the wall
+# time of the whole program (date before and after: planning, cells, output).
 map_t() {
+  w0=$(date +%s.%N)
   "$B/sphstab-map" --map theta --show growth --cols 1000 --rows 1000 --format csv \
     --threads "$1" --timing > "$tmp/map$1.csv" 2> "$tmp/map$1.err"
-  sed -n 's/.* cells \([0-9.e+-]*\) s = .*/\1/p' "$tmp/map$1.err"
+  w1=$(date +%s.%N)
+  printf '%s %s\n' "$(sed -n 's/.* cells \([0-9.e+-]*\) s = .*/\1/p' "$tmp/map$1.err")" \
+    "$(awk -v a="$w0" -v b="$w1" 'BEGIN { printf "%.4g", b - a }')"
 }
-t1a=$(map_t 1); t2a=$(map_t 2); t1b=$(map_t 1); t2b=$(map_t 2); t1c=$(map_t 1); t2c=$(map_t 2)
+r1a=$(map_t 1); r2a=$(map_t 2); r1b=$(map_t 1); r2b=$(map_t 2); r1c=$(map_t 1); r2c=$(map_t 2)
 med3() { printf '%s\n%s\n%s\n' "$1" "$2" "$3" | sort -g | sed -n 2p; }
-t1=$(med3 "$t1a" "$t1b" "$t1c")
-t2=$(med3 "$t2a" "$t2b" "$t2c")
+t1=$(med3 "${r1a% *}" "${r1b% *}" "${r1c% *}")
+t2=$(med3 "${r2a% *}" "${r2b% *}" "${r2c% *}")
+w1=$(med3 "${r1a#* }" "${r1b#* }" "${r1c#* }")
+wr=$(awk -v a="$w1" -v b="$t1" 'BEGIN { printf "%.2f", a / b }')
+wv=$(awk -v r="$wr" 'BEGIN { print (r <= 1.3) ? "met" : "missed" }')
 if cmp -s "$tmp/map1.csv" "$tmp/map2.csv"; then same="identical"; else same="DIFFERENT (a defect)"; fi
-threadline="A 10^6-cell map (\`sphstab-map --map theta --show growth --cols 1000 --rows 1000\`, \`--timing\`: the cells' computation, without planning and output) takes $t1 s on 1 thread and $t2 s on 2 (medians of 3, interleaved): $(awk -v a="$t1" -v b="$t2" 'BEGIN { printf "%.2f", a / b }')x; the CSVs of the two are $same."
+threadline="A 10^6-cell map (\`sphstab-map --map theta --show growth --cols 1000 --rows 1000\`, \`--timing\`: the cells' computation, without planning and output) takes $t1 s on 1 thread and $t2 s on 2 (medians of 3, interleaved): $(awk -v a="$t1" -v b="$t2" 'BEGIN { printf "%.2f", a / b }')x; the CSVs of the two are $same.  The whole program on 1 thread (wall time, planning and the CSV output included) takes $w1 s, ${wr}x the cells' own compute (target <= 1.3: $wv)."
 load1=$(cut -d' ' -f1-3 /proc/loadavg)
 if command -v "$GNUPLOT" >/dev/null 2>&1; then
   "$GNUPLOT" -e "data='$tmp/et.tsv'; simdata='$tmp/et_sim.tsv'; out='$fig'" bench/error_time.gp
@@ -139,8 +147,9 @@ neighbour density, dx = m = K = 1, alpha = 0.5, epsilon = 0.01, dt = 0.1.
 
 - *planned*: one scene per h/dx row (\`sphstab_scene_set_params\` with the
   row's h re-plans the geometry); per cell of the strain map
-  \`sphstab_scene_set_params\` with the cell's rho0 (the O(1) scalar layer)
-  and \`sphstab_growth_rate(s, pi)\`, served from the plan's odd-shell sums;
+  \`sphstab_scene_set_material\` with the cell's rho0 (the O(1) update of
+  the stress state alone) and \`sphstab_growth_rate(s, pi)\`, served from
+  the plan's odd-shell sums;
   per cell of the theta map \`sphstab_growth_rate(s, theta)\` (one pass over
   the shells).
 - *alloc per cell*: \`sphstab_scene_alloc\`, \`sphstab_growth_rate\`,
@@ -170,9 +179,10 @@ How to read it.  Against rebuilding the scene per cell the plan wins
 everywhere, by more as the shells grow (planning costs O(32 (n + 1) n)).
 Against direct sums the plan's advantage grows with the number of shells n
 and with the number of cells per row: a planned theta = pi cell is one
-\`sphstab_scene_set_params\` (validation of every field, the scalar layer
-and two copies of the scene structure) plus one O(1) evaluation, a fixed
-cost given above, and each row adds one geometry re-plan that a row of 100
+\`sphstab_scene_set_material\` (the material layer: unit exponents, the
+scaling to scene units, the coefficients and their checks) plus one O(1)
+evaluation, a fixed cost given above, and each row adds one geometry
+re-plan that a row of 100
 cells amortises poorly; a direct cell costs n kernel evaluations and 3n
 trigonometric calls.  The theta maps need no re-plan per cell: their
 planned cost is one pass over the shells with a trigonometric recurrence
@@ -180,11 +190,10 @@ planned cost is one pass over the shells with a trigonometric recurrence
 term and the viscosity when their coefficients vanish, plus a fixed cost
 per call (validation, the roots and the logarithm; growth_rate(theta)
 above).  Where a target against direct sums is missed, a planned cell is
-dominated by such fixed costs (set_params for the strain maps, the call
-for the theta maps) against a direct cell of only a few shells.  Meeting
-10x against direct sums with few shells would take an O(1) update of a
-scene's stress alone (no re-validation, no copies), which the API does not
-have.
+dominated by such fixed costs (set_material and the call for the strain
+maps, the call for the theta maps) against a direct cell of only a few
+shells; the many-states batch (\`sphstab_growth_rate_materials\`, the
+section on the map paths below) is the faster way through a strain map.
 
 ## Run time against error: the fastest-growing mode
 
@@ -311,32 +320,49 @@ $(cat "$tmp/speed.md")
 
 $threadline
 
-Where the targets above are missed, why (the instruction counts say it
-without the noise of the timings):
+The speed targets, each said met or missed in the lines above, and what
+limits each figure (the instruction counts say it without the noise of the
+timings; callgrind runs the AVX2 path, since
+valgrind has no AVX-512, while the timings above run the widest path this
+CPU has):
 
-- *Per-mode against NumPy, target 3x.* At the target, so that a run may
-  fall a few per cent either side of it (a ratio of two medians on a
-  shared machine): a per-mode call does about 725 instructions a cell
-  against the batch's 533 (the table above), because each call checks the
-  scene and theta again, selects the sums, takes a sin and a cos of
-  theta/2 and calls the roots out of line; the batch calls are the remedy.
-- *Batch against NumPy, target 10x.* Even the floor loop, the hand-written
-  loop of the same accuracy with nothing but the sums and the roots, is
-  about ten times NumPy here, so the batch calls can meet it only by doing
-  no more than the floor; they do about twice its instructions per cell.
-- *Batch against the floor, target 1.5x.* What the batch does beyond the
-  floor per mode is what makes an answer trustworthy: the check of theta,
-  the round-off rule on s (a bound test, and a second pass over the shells
-  when s is near zero), the unit scale of the scene, the root regime that
-  stays exact for tiny and huge s dt^2, and the continuity clamp.  Each is a
-  few tens of instructions, and at 1 to 6 shells (the cubic at h/dx up to
-  3.2) the sums themselves are only about as many.
-- *The h/dx x strain map, target 10x.* \`sphstab_growth_rate_materials\`
-  saves the shell sums, but at 1 to 6 shells they are a small part of a
-  cell: each stress state still costs its material plan (unit exponents,
-  the scaling to scene units, the coefficients and their finiteness checks)
-  and its roots with a log1p, which a direct cell pays as well.  The ratio
-  grows with the number of shells.
+- *Per-mode against NumPy, target 4x.* A per-mode call does about 700
+  instructions a cell (the table above), of which, by callgrind on
+  \`bench_speed --only per-mode\`: the shell loop about 140 (a quarter), a
+  sincos of theta/2 about 100 (glibc's), the roots with the library's log1p
+  about 130, and the rest the call's own checks (the scene, theta, the
+  round-off rule's bounds, the unit scale) and the row's dispatch.  The
+  vector lanes do not help a single mode; what would is an in-house sincos
+  on [0, pi/2] and a thinner call, which this round did not do.
+- *Batch against NumPy, target 10x, and against the floor, target 1.3x.*
+  The batch calls now put 8 modes in vector lanes (lib/analysis/shells.c):
+  82.2M -> 52.8M instructions on the AVX2 path (330 a cell), the floor
+  38.6M (241).  What the batch still does per mode beyond the floor is
+  scalar: theta's check and the rotation recurrence for sin and cos of
+  theta/2 (one dependent chain across the modes), the copy of each lane's
+  answer and its unit scale, and the per-mode path of the lanes at theta =
+  pi and where s is near 0.  The floor of this bench is the scalar loop
+  (glibc's log1p, no lanes); a floor that puts modes in lanes too is not
+  in the bench, so the ratio to it is not measured here.
+- *The h/dx x strain map at theta = pi, target 10x at 2 and 3 shells.*
+  \`sphstab_growth_rate_materials\` now plans each state into locals and
+  forms the rates in the same lanes: 108.5M -> 89.2M instructions (1 to 6
+  shells); at 2 and 3 shells 108.0M -> 89.0M against the direct cells'
+  177.6M, 2.0x by instructions.  What remains is the material plan of each state (the unit exponents, the
+  scaling of rho0, K and dt to scene units, the equation of state through
+  its table, every coefficient and its finiteness check: about 280
+  instructions a state), scalar; the direct cells pay none of it at the
+  cost of their own accuracy and range.  Vectorising the material plan
+  would be the next step.
+- *The 10^6-cell theta map, whole program within 1.3x of the cells.* By
+  callgrind on a 10^5-cell theta map (\`--cols 1000 --rows 100 --format
+  csv\`), the cells' computation (\`sphstab_map_eval\`) is about 3% of the
+  program's instructions and the CSV's shortest round-trip formatting
+  (sphstab-map/render.c, \`cli_format_double\`: snprintf until the number
+  reads back) about 74%: the program's output, not its cells, sets the
+  wall time, and this round did not change it.  The grid is rounded once
+  at plan time (lib/map/mapplan.c) and each cell's state and dt are O(1)
+  updates.
 - *Threads.* A cell of the 10^6-cell theta map is a fraction of a
   microsecond, so the map is short and the second core of this shared
   machine (see the load averages above) gives what the split leaves after

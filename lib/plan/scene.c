@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/cpu.h"
 #include "core/num.h"
 #include "kernel/kernel.h"
 #include "kernel/lattice.h"
@@ -306,6 +307,7 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
    * it was; the scratch shares nothing with s. */
   memset(&tmp, 0, sizeof tmp);
   tmp.threads = fresh ? 1 : s->threads;
+  tmp.lanes = fresh ? sphstab__cpu_lanes() : s->lanes;
   tmp.k = q.kernel;
   tmp.force_table = force_table;
   tmp.source = source_for(&q, force_table);
@@ -399,6 +401,16 @@ int sphstab_scene_set_threads(sphstab_scene *s, int threads)
 
 int sphstab_scene_threads(const sphstab_scene *s) { return s ? s->threads : -1; }
 
+int sphstab__scene_set_lanes(sphstab_scene *s, int lanes)
+{
+  if (lanes < 0 || lanes >= SPHSTAB__LANES_COUNT)
+    return SPHSTAB_EINVAL;
+  if (lanes > sphstab__cpu_lanes())
+    return SPHSTAB_ENOTSUP;
+  s->lanes = lanes;
+  return SPHSTAB_OK;
+}
+
 int sphstab_scene_set_material(sphstab_scene *s, double rho0, double bulk_modulus)
 {
   if (s == NULL)
@@ -424,6 +436,23 @@ int sphstab__set_material(sphstab_scene *s, double rho0, double bulk_modulus)
   sphstab__material_store(s, ec, qr, qK, qdt, &co);
   s->p.rho0 = rho0;
   s->p.bulk_modulus = bulk_modulus;
+  return SPHSTAB_OK;
+}
+
+int sphstab__set_dt(sphstab_scene *s, double dt)
+{
+  /* sphstab_params_check's rule for dt, then the scalar plan's own
+   * (sphstab__material_plan: dt in scene units a normal double); the
+   * coefficients do not depend on dt, so this is what a set_params with
+   * only dt changed would store, bit for bit. */
+  double qdt;
+  if (!sphstab__finite(dt) || !(dt > 0.0))
+    return SPHSTAB_EDOM;
+  qdt = sphstab__ldexp(dt, -s->ec);
+  if (!sphstab__normal(qdt))
+    return SPHSTAB_EDOM;
+  s->p.dt = dt;
+  s->q.dt = qdt;
   return SPHSTAB_OK;
 }
 
