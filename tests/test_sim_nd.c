@@ -79,12 +79,12 @@ static void test_boxes(void)
 }
 
 /* What 2D/3D refuses: a box whose half edge does not hold kappa h + dx/4
- * (EDOM), fixed ends and the neighbour density (ENOTSUP: 1D
- * constructions), the 1D-only calls (ENOTSUP). */
+ * (EDOM), a body without a free particle (EDOM), the neighbour density
+ * (ENOTSUP: a 1D construction), the 1D-only calls (ENOTSUP). */
 static void test_validation(void)
 {
   size_t i;
-  test_begin("2D/3D validation: box too small EDOM, fixed ends / neighbour density / 1D calls ENOTSUP");
+  test_begin("2D/3D validation: box or body too small EDOM, neighbour density / 1D calls ENOTSUP");
   for (i = 0; i < NLAT; i++) {
     sphstab_params p = scene(i, -0.01);
     size_t n = tc_cells(&p, 1), nb = 0;
@@ -94,8 +94,17 @@ static void test_validation(void)
     check_true(sphstab_sim_alloc(&p, n - 1, SPHSTAB_PERIODIC, &st) == NULL && st == SPHSTAB_EDOM,
                "lattice %zu: n = %zu too small (%s)", i, n - 1, sphstab_strerror(st));
     check_true(sphstab_sim_alloc(&p, 0, SPHSTAB_PERIODIC, &st) == NULL && st == SPHSTAB_EDOM, "n = 0");
-    check_true(sphstab_sim_alloc(&p, n, SPHSTAB_FIXED_ENDS, &st) == NULL && st == SPHSTAB_ENOTSUP,
-               "fixed ends");
+    {
+      /* A body in vacuum: its minimum size runs, one cell less does not. */
+      size_t nb0 = 0;
+      check_int(sphstab_sim_min_size(&p, SPHSTAB_FIXED_ENDS, &nb0), SPHSTAB_OK, "body size");
+      check_true(sphstab_sim_alloc(&p, nb0 - 1, SPHSTAB_FIXED_ENDS, &st) == NULL &&
+                     st == SPHSTAB_EDOM,
+                 "body of %zu cells: EDOM", nb0 - 1);
+      sim = sphstab_sim_alloc(&p, nb0, SPHSTAB_FIXED_ENDS, &st);
+      check_true(sim != NULL, "body of %zu cells (%s)", nb0, sphstab_strerror(st));
+      sphstab_sim_free(sim);
+    }
     p.density = SPHSTAB_DENSITY_NEIGHBOUR;
     check_true(sphstab_sim_alloc(&p, n, SPHSTAB_PERIODIC, &st) == NULL && st == SPHSTAB_ENOTSUP,
                "neighbour density");

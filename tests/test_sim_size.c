@@ -114,8 +114,11 @@ static void test_values(void)
   check_int(sphstab_sim_min_size(&p, SPHSTAB_PERIODIC, &n), SPHSTAB_ENOTSUP,
             "2D neighbour density");
   p.density = SPHSTAB_DENSITY_SUMMATION;
-  check_int(sphstab_sim_min_size(&p, SPHSTAB_FIXED_ENDS, &n), SPHSTAB_ENOTSUP, "2D fixed ends");
   check_true(n == 42, "nothing written on failure");
+  /* A 2D body: kappa h = 2 dx, the held layer 3 cells (sites 0, 1, 2 dx
+   * from a face), the first free site 3 dx from both faces: 8 cells. */
+  check_int(sphstab_sim_min_size(&p, SPHSTAB_FIXED_ENDS, &n), SPHSTAB_OK, "2D body");
+  check_true(n == 8, "2D body: %zu cells, want 8", n);
   test_end();
 }
 

@@ -147,12 +147,17 @@ typedef enum {
   SPHSTAB_FIELD_HALF_POSITION, /* PEC only: the half state y^{n-1/2}: xi, */
   SPHSTAB_FIELD_HALF_VELOCITY, /* v, */
   SPHSTAB_FIELD_HALF_DENSITY,  /* rho (continuity only) */
+  SPHSTAB_FIELD_STRESS,        /* the deviatoric stress S of an elastic solid (shear_modulus > 0
+                                  or a deviatoric prestress): n_S components, 1D xx; 2D xx, yy,
+                                  xy; 3D xx, yy, zz, xy, xz, yz (tensor, not engineering, shear) */
+  SPHSTAB_FIELD_HALF_STRESS,   /* PEC only: S of the half state y^{n-1/2} (a solid only) */
   SPHSTAB_FIELD_COUNT
 } sphstab_field;
 
 /* The values of a field: count x dim (positions, velocities, the
- * acceleration) or count (densities: rho itself, not its deviation), in
- * the order of get_state.  ENOTSUP for a field the scheme does not have,
+ * acceleration), count (densities: rho itself, not its deviation) or
+ * count x n_S (stresses: S itself, the prestress S0 included), in the
+ * order of get_state.  ENOTSUP for a field the scheme does not have,
  * EINVAL for an unknown field or NULL.  set_field changes that field only
  * (the step count is kept; a change of PEC's half state makes the next step
  * recompute F(y^{n-1/2})); held particles keep their values; EDOM, nothing

@@ -35,14 +35,19 @@ static int same_scheme(const sphstab_params *a, const sphstab_params *b)
          a->as_epsilon_c == b->as_epsilon_c && a->as_n == b->as_n && a->as_dp == b->as_dp &&
          a->as_frozen == b->as_frozen && a->xsph_epsilon == b->xsph_epsilon && a->eos == b->eos &&
          a->gamma == b->gamma && a->background_pressure == b->background_pressure &&
-         a->integrator == b->integrator;
+         a->integrator == b->integrator && a->shear_modulus == b->shear_modulus &&
+         memcmp(a->deviatoric_prestress, b->deviatoric_prestress,
+                sizeof a->deviatoric_prestress) == 0;
 }
 
 /* 1 if p is a scheme of version 0.2, whose eigenmode starts are kept bit
  * for bit. */
 static int plain_scheme(const sphstab_params *p)
 {
-  return p->as_epsilon == 0.0 && p->as_epsilon_c == 0.0 && p->xsph_epsilon == 0.0 &&
+  int i, fluid = p->shear_modulus == 0.0;
+  for (i = 0; i < 9; i++)
+    fluid &= p->deviatoric_prestress[i] == 0.0;
+  return fluid && p->as_epsilon == 0.0 && p->as_epsilon_c == 0.0 && p->xsph_epsilon == 0.0 &&
          p->eos == SPHSTAB_EOS_LINEAR && p->integrator == SPHSTAB_INTEGRATOR_LEAPFROG;
 }
 
@@ -108,7 +113,7 @@ static int set_from_eigenvector(sphstab_sim *sim, const unsigned long long w[3],
     for (a = 0; a < sim->rows[i].comps; a++) {
       const sphstab__row *r = &sim->rows[i];
       double u = sc * vec[b + a];
-      if (!sphstab__finite(u) || !(fabs(u) <= r->bound) || (r->positive && !(fabs(u) < r->zero)))
+      if (!sphstab__finite(u) || !(fabs(u) <= r->bound) || (r->positive && !(fabs(u) < r->zero[0])))
         return SPHSTAB_EDOM;
     }
   for (a = 0; a < d; a++) {

@@ -1,4 +1,4 @@
-/* cells.c: the 2D/3D neighbour finder: a cell list over the periodic box, the pairs by minimum image from the neighbouring cells. */
+/* cells.c: the 2D/3D neighbour finder: a cell list over the periodic box (the pairs by minimum image from the neighbouring cells) or over a body in vacuum. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -26,7 +26,11 @@ static size_t cell_of(const sphstab_sim *sim, const double *x, size_t I)
   for (a = 0; a < d; a++) {
     double pos = sim->X[I * d + a] + x[I * d + a], Lb = sim->box[a], w, t;
     size_t ia;
-    w = pos - Lb * floor(pos / Lb); /* in [0, Lb] (Lb itself by rounding) */
+    /* Periodic: wrapped into [0, Lb] (Lb itself by rounding); a body: a
+     * particle outside the box is in the edge cell (every neighbour it has
+     * within the reach is there or in the next cell, a cell being at
+     * least the reach wide). */
+    w = sim->periodic ? pos - Lb * floor(pos / Lb) : pos;
     t = w / Lb * (double)sim->nc[a];
     ia = t >= (double)sim->nc[a] ? sim->nc[a] - 1 : t > 0.0 ? (size_t)t : 0;
     cell += ia * stride;
@@ -48,7 +52,7 @@ static int pairs_with_cell(sphstab_sim *sim, const double *x, size_t I, size_t c
     for (a = 0; a < d; a++) {
       double s = sim->X[I * d + a] - sim->X[J * d + a];
       double full = s + (x[I * d + a] - x[J * d + a]);
-      d0[a] = s - sim->box[a] * nearbyint(full / sim->box[a]);
+      d0[a] = sim->periodic ? s - sim->box[a] * nearbyint(full / sim->box[a]) : s;
       full = d0[a] + (x[I * d + a] - x[J * d + a]);
       r2 += full * full;
     }
@@ -65,11 +69,12 @@ static size_t neighbour_cells(const sphstab_sim *sim, size_t c, size_t out[27])
 {
   long off[3][3] = {{0}, {0}, {0}};
   size_t noff[3] = {1, 1, 1}, ci[3] = {0, 0, 0}, o[3], a, m = 0;
+  int wrap = sim->periodic;
   for (a = 0; a < sim->dim; a++) {
     ci[a] = c % sim->nc[a];
     c /= sim->nc[a];
-    noff[a] = sim->nc[a] == 2 ? 2 : 3;
-    off[a][0] = sim->nc[a] == 2 ? 0 : -1;
+    noff[a] = wrap && sim->nc[a] == 2 ? 2 : 3;
+    off[a][0] = wrap && sim->nc[a] == 2 ? 0 : -1;
     off[a][1] = off[a][0] + 1;
     off[a][2] = 1;
   }
@@ -77,13 +82,18 @@ static size_t neighbour_cells(const sphstab_sim *sim, size_t c, size_t out[27])
     for (o[1] = 0; o[1] < noff[1]; o[1]++)
       for (o[2] = 0; o[2] < noff[2]; o[2]++) {
         size_t cell = 0, stride = 1;
+        int inside = 1;
         for (a = 0; a < sim->dim; a++) {
           size_t nca = sim->nc[a];
           long oa = off[a][o[a]];
+          /* A body's edge cells have no neighbour beyond the edge. */
+          if (!wrap && ((oa < 0 && ci[a] == 0) || (oa > 0 && ci[a] + 1 == nca)))
+            inside = 0;
           cell += (oa < 0 ? (ci[a] + nca - 1) % nca : (ci[a] + (size_t)oa) % nca) * stride;
           stride *= nca;
         }
-        out[m++] = cell;
+        if (inside)
+          out[m++] = cell;
       }
   return m;
 }
@@ -114,18 +124,25 @@ static int build(sphstab_sim *sim, const double *x)
   return SPHSTAB_OK;
 }
 
-/* The box of n cells per side holds the reach kappa h + dx/4 in less than
- * half of every edge. */
+/* Periodic: the box of n cells per side holds the reach kappa h + dx/4 in
+ * less than half of every edge.  A body (SPHSTAB_FIXED_ENDS): it has a
+ * free particle, the first basis site of cell j in every axis, j the first
+ * cell whose corner lies beyond one support (sites.c's held layer) from
+ * both faces: n >= 2 j + 2. */
 static int fits(const sphstab_params *p, const sphstab_kernel *k, size_t n, sphstab_boundary b)
 {
   const sphstab__lattice *L = sphstab__lattice_get(sphstab__lattice_resolve(p));
   double reach = k->kappa * p->h + SPHSTAB__SKIN * p->dx;
+  double kh = k->kappa * p->h * (1.0 + SPHSTAB__EDGE_TOL);
   int a;
-  if (L == NULL || L->dim != p->dim || b != SPHSTAB_PERIODIC)
+  if (L == NULL || L->dim != p->dim)
     return 0;
-  for (a = 0; a < L->dim; a++)
-    if (!(2.0 * reach < (double)n * L->cell[a] * p->dx))
+  for (a = 0; a < L->dim; a++) {
+    double j = floor(kh / (L->cell[a] * p->dx)) + 1.0;
+    if (b == SPHSTAB_PERIODIC ? !(2.0 * reach < (double)n * L->cell[a] * p->dx)
+                              : !((double)n >= 2.0 * j + 2.0))
       return 0;
+  }
   return 1;
 }
 

@@ -88,7 +88,7 @@ static int row_of(const sphstab_sim *sim, sphstab_field f, const sphstab__row **
  * stays positive. */
 static int storable(const sphstab__row *r, double u)
 {
-  return fabs(u) <= r->bound && (!r->positive || r->zero + u > 0.0);
+  return fabs(u) <= r->bound && (!r->positive || r->zero[0] + u > 0.0);
 }
 
 /* 1 if field f has one value per particle (the densities): a wave's
@@ -117,11 +117,8 @@ int sphstab_sim_get_field(const sphstab_sim *sim, sphstab_field f, double *out)
     return st;
   x = sphstab__sim_values(sim, r);
   n = sim->count * r->comps;
-  if (r->zero == 0.0)
-    memcpy(out, x, n * sizeof *out);
-  else
-    for (i = 0; i < n; i++)
-      out[i] = r->zero + x[i];
+  for (i = 0; i < n; i++)
+    out[i] = r->zero[i % r->comps] + x[i];
   return SPHSTAB_OK;
 }
 
@@ -152,7 +149,7 @@ static int put(sphstab_sim *sim, const sphstab__row *r, const double *in, const 
         pat = wv->amplitude * (c * wv->cp - s * wv->sp); /* cos(k.X + phase) */
       }
       for (a = 0; a < nc; a++) {
-        double u = in ? in[q * nc + a] - r->zero : x[q * nc + a] + pat * wv->dir[a];
+        double u = in ? in[q * nc + a] - r->zero[a] : x[q * nc + a] + pat * wv->dir[a];
         if (pass == 0 && !storable(r, u))
           return SPHSTAB_EDOM;
         if (pass == 1)
@@ -260,15 +257,20 @@ static int project(const sphstab_sim *sim, const sphstab__row *r, const unsigned
   return all_neutral;
 }
 
-/* The mean of the field at k = 0 is its zero plus the mean deviation. */
-static void add_mean(const sphstab__row *r, const unsigned long long w[3], size_t d, double *c)
+/* The mean of the field along dir (|dir|^2 = e2) at k = 0 is its zero's
+ * projection plus the mean deviation's. */
+static void add_mean(const sphstab__row *r, const unsigned long long w[3], size_t d,
+                     const double *dir, double e2, double *c)
 {
   size_t a;
-  int zero = r->zero != 0.0;
+  double z = 0.0;
   for (a = 0; a < d; a++)
-    zero &= w[a] == 0;
-  if (zero)
-    *c += r->zero;
+    if (w[a] != 0)
+      return;
+  for (a = 0; a < r->comps; a++)
+    z += dir[a] * r->zero[a];
+  if (z != 0.0)
+    *c += z / e2;
 }
 
 int sphstab_sim_wave_amplitude(const sphstab_sim *sim, const long *nwave, const double *e,
@@ -301,7 +303,7 @@ int sphstab_sim_wave_amplitude(const sphstab_sim *sim, const long *nwave, const 
     *c = (S[1] * S[3] - S[2] * S[4]) / (e2 * det);
     *s = (S[0] * S[4] - S[2] * S[3]) / (e2 * det);
   }
-  add_mean(r, w, sim->dim, c);
+  add_mean(r, w, sim->dim, dir, e2, c);
   if (!sphstab__finite(*c) || !sphstab__finite(*s))
     return SPHSTAB_EDOM;
   return SPHSTAB_OK;
@@ -331,7 +333,7 @@ int sphstab_sim_mode_amplitude(const sphstab_sim *sim, size_t k, sphstab_field f
   wt = (k == 0 || k == n - k) ? 1.0 / (double)n : 2.0 / (double)n;
   *c = wt * S[3];
   *s = wt * S[4];
-  add_mean(r, w, 1, c);
+  add_mean(r, w, 1, &one, 1.0, c);
   return SPHSTAB_OK;
 }
 

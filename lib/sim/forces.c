@@ -211,13 +211,6 @@ PAIR_LOOP int moved_loop(const sphstab_sim *sim, const double *x, size_t d)
   return 0;
 }
 
-/* f^n of the artificial stress: n = 4 (the default) by two squarings. */
-static double as_pow(double f, double n)
-{
-  double f2 = f * f;
-  return n == 4.0 ? f2 * f2 : pow(f, n);
-}
-
 /* The accelerations at x with u in the viscosity into acc, from the
  * per-particle values of material() and the pair values: kernel_loop's, or
  * (fused) computed and kept here. */
@@ -230,7 +223,9 @@ PAIR_LOOP void force_loop(sphstab_sim *sim, const double *x, const double *u, do
   double m = P->mass, ah = P->alpha * P->h, eh2 = P->epsilon * P->h * P->h;
   double cross = forms[form].cross, rcb = sim->rho_bar * sim->c_bar;
   double rb2 = 1.0 / (sim->rho_bar * sim->rho_bar), wdp = sim->wdp, asn = P->as_n;
-  int visc = P->alpha > 0.0, approach = sim->visc == SPHSTAB_VISC_APPROACH, as_on = sim->as_on;
+  /* A solid's artificial stress is a tensor: solid.c adds all of it. */
+  int visc = P->alpha > 0.0, approach = sim->visc == SPHSTAB_VISC_APPROACH,
+      as_on = sim->as_on && !sim->solid;
   int frozen = forms[form].frozen, scaled = forms[form].scaled;
   const double *A = sim->fa, *U = sim->fu, *rho = sim->rho, *cs = sim->cs, *ras = sim->ras;
   memset(acc, 0, sim->count * d * sizeof *acc);
@@ -267,7 +262,7 @@ PAIR_LOOP void force_loop(sphstab_sim *sim, const double *x, const double *u, do
       fji += Q * uu;
     }
     if (as_on) { /* (R_I + R_J) f^n, in every form */
-      double t = (ras[I] + ras[J]) * as_pow(L.pw[p] / wdp, asn);
+      double t = (ras[I] + ras[J]) * sphstab__sim_as_pow(L.pw[p] / wdp, asn);
       fij += t;
       fji += t;
     }
@@ -446,13 +441,20 @@ int sphstab__sim_accel(void *params, const double *q, const double *u, double *a
   densities(sim, sim->p.density, q, q + M, sim->rho);
   if ((st = material(sim)) != SPHSTAB_OK)
     return st;
+  if (sim->solid)
+    sphstab__solid_material(sim, q + (sim->ds - sim->xi));
   passes[sim->dim].forces[sim->p.form][sim->p.density != SPHSTAB_DENSITY_SUMMATION](sim, q, u, acc);
+  if (sim->solid)
+    sphstab__solid_forces(sim, acc);
   return SPHSTAB_OK;
 }
 
 void sphstab__sim_rates(void *params, const double *v, double *r)
 {
-  const sphstab_sim *sim = (const sphstab_sim *)params;
+  sphstab_sim *sim = (sphstab_sim *)params;
   size_t M = sim->count * sim->dim;
-  passes[sim->dim].rates(sim, v, r, sim->nq > M ? r + M : NULL);
+  int cont = sim->p.density == SPHSTAB_DENSITY_CONTINUITY;
+  passes[sim->dim].rates(sim, v, r, cont ? r + M : NULL);
+  if (sim->solid)
+    sphstab__solid_rates(sim, v, r + (sim->ds - sim->xi));
 }

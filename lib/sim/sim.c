@@ -36,20 +36,52 @@
  * numbers agree to round-off).
  */
 
-/* The scheme's own check of the parameters: sphstab_params_check (whose only
- * ENOTSUP, the neighbour density in 2D/3D, is also the integrator's), the
- * boundary (EINVAL, before that ENOTSUP: structural errors first), then
- * what the integrator does not run in 2D/3D. */
+/* 1 if p describes an elastic solid: G > 0 or a nonzero prestress. */
+static int is_solid(const sphstab_params *p)
+{
+  int i;
+  if (p->shear_modulus != 0.0)
+    return 1;
+  for (i = 0; i < 9; i++)
+    if (p->deviatoric_prestress[i] != 0.0)
+      return 1;
+  return 0;
+}
+
+/* sphstab_params_check as the integrator needs it: what the analysis
+ * refuses because it does not cover it yet (ENOTSUP: the elastic solid,
+ * EPEC) the integrator runs, so for such a p the remaining checks are
+ * those of p with the solid's fields at 0 and the leapfrog (G and S0 have
+ * been checked by then: every EINVAL and EDOM of the solid's fields comes
+ * before that ENOTSUP).  Otherwise sphstab_params_check's status, whose
+ * only other ENOTSUP, the neighbour density in 2D/3D, is also the
+ * integrator's. */
+static int params_status(const sphstab_params *p)
+{
+  sphstab_params q;
+  int st = sphstab_params_check(p);
+  if (st != SPHSTAB_ENOTSUP || (!is_solid(p) && p->integrator != SPHSTAB_INTEGRATOR_EPEC))
+    return st;
+  q = *p;
+  q.shear_modulus = 0.0;
+  memset(q.deviatoric_prestress, 0, sizeof q.deviatoric_prestress);
+  q.integrator = SPHSTAB_INTEGRATOR_LEAPFROG;
+  return sphstab_params_check(&q);
+}
+
+/* The scheme's own check of the parameters: params_status, the boundary
+ * (EINVAL, before that ENOTSUP: structural errors first), then what the
+ * integrator does not run in 2D/3D. */
 static int check_params(const sphstab_params *p, sphstab_boundary b)
 {
-  int st = sphstab_params_check(p);
+  int st = params_status(p);
   if ((st == SPHSTAB_OK || st == SPHSTAB_ENOTSUP) && (int)b != SPHSTAB_PERIODIC &&
       (int)b != SPHSTAB_FIXED_ENDS)
     return SPHSTAB_EINVAL;
   if (st != SPHSTAB_OK)
     return st;
-  if (p->dim > 1 && (b == SPHSTAB_FIXED_ENDS || p->density == SPHSTAB_DENSITY_NEIGHBOUR))
-    return SPHSTAB_ENOTSUP; /* both are 1D constructions */
+  if (p->dim > 1 && p->density == SPHSTAB_DENSITY_NEIGHBOUR)
+    return SPHSTAB_ENOTSUP; /* a 1D construction */
   return SPHSTAB_OK;
 }
 
@@ -95,23 +127,42 @@ int sphstab_sim_min_size(const sphstab_params *given, sphstab_boundary b, size_t
   return SPHSTAB_OK;
 }
 
-/* The rows of the state table (sim.h) for the scheme: y's, then the copies
- * the time integrator keeps (KDK's acceleration has the velocity's row). */
+/* The rows of the state table (sim.h) for the scheme: y's (v, x, the
+ * density of continuity, the stress of a solid), then the copies the time
+ * integrator keeps (KDK's acceleration has the velocity's row). */
 static void make_rows(sphstab_sim *sim)
 {
-  static const sphstab_field half[3] = {SPHSTAB_FIELD_HALF_VELOCITY, SPHSTAB_FIELD_HALF_POSITION,
-                                        SPHSTAB_FIELD_HALF_DENSITY};
-  size_t M = sim->count * sim->dim, ny = sim->nq > M ? 3 : 2, i, n = 0;
+  static const sphstab_field half[4] = {SPHSTAB_FIELD_HALF_VELOCITY, SPHSTAB_FIELD_HALF_POSITION,
+                                        SPHSTAB_FIELD_HALF_DENSITY, SPHSTAB_FIELD_HALF_STRESS};
+  size_t M = sim->count * sim->dim, i, a, n = 0, ny = 0, nk;
   sphstab__keeps keeps = sim->step->type->keeps;
-  size_t nk = keeps == SPHSTAB__KEEPS_STATE ? ny : keeps == SPHSTAB__KEEPS_RATE ? 1 : 0;
-  const sphstab__row y[3] = {{SPHSTAB_FIELD_VELOCITY, 0, sim->dim, 0, 0.0, DBL_MAX, 0, 0},
-                             {SPHSTAB_FIELD_POSITION, M, sim->dim, 0, 0.0, sim->xmax, 0, 0},
-                             {SPHSTAB_FIELD_DENSITY, 2 * M, 1, 0, sim->rho_bar, DBL_MAX, 1, 1}};
+  sphstab__row y[4];
+  sphstab_field yh[4];
+  const sphstab__row v = {SPHSTAB_FIELD_VELOCITY, 0, sim->dim, 0, {0.0}, DBL_MAX, 0, 0};
+  const sphstab__row x = {SPHSTAB_FIELD_POSITION, M, sim->dim, 0, {0.0}, sim->xmax, 0, 0};
+  const sphstab__row r = {SPHSTAB_FIELD_DENSITY, 2 * M, 1, 0, {sim->rho_bar}, DBL_MAX, 1, 1};
+  sphstab__row S = {SPHSTAB_FIELD_STRESS, 0, sim->ns, 0, {0.0}, DBL_MAX, 0, 1};
+  yh[ny] = half[0];
+  y[ny++] = v;
+  yh[ny] = half[1];
+  y[ny++] = x;
+  if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY) {
+    yh[ny] = half[2];
+    y[ny++] = r;
+  }
+  if (sim->solid) {
+    S.offset = (size_t)(sim->ds - sim->y);
+    for (a = 0; a < sim->ns; a++)
+      S.zero[a] = sim->s0c[a];
+    yh[ny] = half[3];
+    y[ny++] = S;
+  }
+  nk = keeps == SPHSTAB__KEEPS_STATE ? ny : keeps == SPHSTAB__KEEPS_RATE ? 1 : 0;
   for (i = 0; i < ny; i++)
     sim->rows[n++] = y[i];
   for (i = 0; i < nk; i++) {
     sim->rows[n] = y[i];
-    sim->rows[n].field = keeps == SPHSTAB__KEEPS_RATE ? SPHSTAB_FIELD_ACCELERATION : half[i];
+    sim->rows[n].field = keeps == SPHSTAB__KEEPS_RATE ? SPHSTAB_FIELD_ACCELERATION : yh[i];
     sim->rows[n++].in_kept = 1;
   }
   sim->nrows = n;
@@ -152,16 +203,19 @@ static int sys_ok(void *params, const double *y)
   return 1;
 }
 
-/* What the schemes (artificial stress, XSPH, EOS, integrator) need once
- * the uniform state is known: W(dp) and the frozen R0 of the artificial
- * stress (EDOM if W(dp) is not a positive number: dp beyond the support),
- * the sound speed check of the other equations of state (EDOM unless
- * c > 0 at the uniform density), the time integrator, its system, the
- * entries that held particles keep and the state table (ENOMEM). */
+/* What the schemes (artificial stress, XSPH, EOS, integrator, the solid)
+ * need once the uniform state is known: W(dp) and the frozen R0 of the
+ * artificial stress (EDOM if W(dp) is not a positive number: dp beyond the
+ * support), the sound speed check of the other equations of state (EDOM
+ * unless c > 0 at the uniform density), the solid's constants, the time
+ * integrator, its system, the entries that held particles keep and the
+ * state table (ENOMEM). */
 static int scheme_setup(sphstab_sim *sim)
 {
   const sphstab_params *P = &sim->p;
-  size_t d = sim->dim, M = sim->count * d, N = sim->count, i, a;
+  size_t d = sim->dim, M = sim->count * d, N = sim->count, ns = sim->ns, i, a;
+  size_t nr = P->density == SPHSTAB_DENSITY_CONTINUITY ? N : 0, off = (size_t)(sim->ds - sim->y);
+  int st;
   sim->as_on = P->as_epsilon > 0.0 || P->as_epsilon_c > 0.0;
   sim->xsph_on = P->xsph_epsilon > 0.0;
   if (P->eos != SPHSTAB_EOS_LINEAR && !(sim->c_bar > 0.0))
@@ -174,17 +228,23 @@ static int scheme_setup(sphstab_sim *sim)
     if (!sphstab__finite(sim->wdp) || !(sim->wdp > 0.0) || !sphstab__finite(sim->r0))
       return SPHSTAB_EDOM;
   }
-  sim->nq = M + (P->density == SPHSTAB_DENSITY_CONTINUITY ? N : 0);
+  if (sim->solid && (st = sphstab__solid_setup(sim)) != SPHSTAB_OK)
+    return st;
+  sim->nq = M + nr + N * ns;
   sim->step = sphstab__step_alloc(sphstab__step_get(P->integrator), M, sim->nq);
   if (sim->step == NULL)
     return SPHSTAB_ENOMEM;
-  sim->hold = sim->nhold > 0 ? sim->held + N : NULL; /* M + nq <= 2M + N entries */
-  for (i = 0; sim->hold && i < N; i++)
-    for (a = 0; a < d && sim->held[i]; a++) {
+  sim->hold = sim->nhold > 0 ? sim->held + N : NULL; /* M + nq entries */
+  for (i = 0; sim->hold && i < N; i++) {
+    if (!sim->held[i])
+      continue;
+    for (a = 0; a < d; a++)
       sim->hold[i * d + a] = sim->hold[M + i * d + a] = 1;
-      if (sim->nq > M)
-        sim->hold[2 * M + i] = 1;
-    }
+    if (nr > 0)
+      sim->hold[2 * M + i] = 1;
+    for (a = 0; a < ns; a++)
+      sim->hold[off + i * ns + a] = 1;
+  }
   sim->sys.nv = M;
   sim->sys.nq = sim->nq;
   sim->sys.hold = sim->hold;
@@ -197,23 +257,34 @@ static int scheme_setup(sphstab_sim *sim)
 }
 
 /* The arrays of a simulation whose count is known, in one block: the state
- * y (velocities, displacements, density deviations), the sites, the
- * per-particle arrays of the force pass, the held particles and entries;
- * and the pair list for nneigh neighbours per particle (ENOMEM). */
+ * y (velocities, displacements, density deviations of continuity, stress
+ * deviations of a solid, contiguous in that order; a summation scheme's
+ * unused density deviations after them), the sites, the per-particle
+ * arrays of the force pass, the held particles and entries; and the pair
+ * list for nneigh neighbours per particle (ENOMEM). */
 static int make_arrays(sphstab_sim *sim, double nneigh)
 {
-  size_t d = sim->dim, N = sim->count, M = N * d, np = (size_t)(0.5 * nneigh + 2.0), cap;
-  double *b;
-  /* 4M + 8N doubles, M size_t, 2 (N + M) bytes: sim_place bounds M below
-   * SIZE_MAX / 128. */
-  sim->y = b = (double *)calloc(1, (4 * M + 8 * N) * sizeof *b + M * sizeof *sim->g + 2 * (N + M));
+  size_t d = sim->dim, N = sim->count, M = N * d, ns = sim->ns, np = (size_t)(0.5 * nneigh + 2.0),
+         cap;
+  double *b, *next;
+  /* 4M + (8 + ns) N doubles, M size_t, 2 (N + M) + ns N bytes: sim_place
+   * bounds M below SIZE_MAX / 128. */
+  sim->y = b = (double *)calloc(1, (4 * M + (8 + ns) * N) * sizeof *b + M * sizeof *sim->g +
+                                       2 * (N + M) + ns * N);
   if (b == NULL || !sphstab__mul_size(N, np, &cap) || cap > (size_t)-1 - 16 ||
       sphstab__sim_pairs(sim, cap + 16) != SPHSTAB_OK)
     return SPHSTAB_ENOMEM;
   sim->v = b;
   sim->xi = b + M;
-  sim->drho = b + 2 * M;
-  sim->xib = sim->drho + N;
+  if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY) {
+    sim->drho = b + 2 * M;
+    sim->ds = sim->drho + N;
+  } else {
+    sim->ds = b + 2 * M;
+    sim->drho = sim->ds + ns * N;
+  }
+  next = b + 2 * M + (1 + ns) * N;
+  sim->xib = next;
   sim->X = sim->xib + M;
   sim->rho = sim->X + M;
   sim->sig = sim->rho + N;
@@ -252,16 +323,15 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *given, size_t n, sphstab_bo
   sim->n = n;
   sim->dim = (size_t)p->dim;
   sim->periodic = b == SPHSTAB_PERIODIC;
+  sim->solid = is_solid(p);
+  sim->ns = sim->solid ? sphstab__solid_components(sim->dim) : 0;
   sim->kh = sim->k->kappa * p->h;
   sim->skin = SPHSTAB__SKIN * p->dx;
   if ((st = sphstab__sim_place(sim)) != SPHSTAB_OK ||
       (st = sphstab__sim_uniform(sim, &nneigh)) != SPHSTAB_OK ||
       (st = make_arrays(sim, nneigh)) != SPHSTAB_OK || (st = sim->nb->setup(sim)) != SPHSTAB_OK)
     goto done;
-  /* Fixed ends: the particles within one support of each end are held. */
-  sim->nhold = sim->periodic ? 0 : sphstab__shell_count(sim->k->kappa, p->h / p->dx) + 1;
-  for (i = 0; i < sim->count; i++)
-    sim->held[i] = i < sim->nhold || i + sim->nhold >= sim->count;
+  sphstab__sim_hold(sim);
   for (i = 0; i < sim->dim; i++)
     sim->xmax = fmax(sim->xmax, SPHSTAB__XI_MAX_BOXES * sim->box[i]);
   if ((st = scheme_setup(sim)) == SPHSTAB_OK)
@@ -282,6 +352,7 @@ void sphstab_sim_free(sphstab_sim *sim)
   if (sim->nb)
     sim->nb->free(sim);
   sphstab__step_free(sim->step);
+  free(sim->ten);
   free(sim->y);
   free(sim->pair);
   free(sim);
@@ -308,6 +379,7 @@ static int load_state(sphstab_sim *sim, const double *xi, const double *v)
     sim->rho[i] = sim->rho_bar;
     sim->drho[i] = 0.0;
   }
+  memset(sim->ds, 0, sim->count * sim->ns * sizeof *sim->ds); /* S = S0 */
   sim->steps = 0;
   sim->invalid = 1; /* a new list for the new positions */
   if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY) {
@@ -344,6 +416,7 @@ int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
     sim->rho[i] = sim->rho_bar;
     sim->drho[i] = 0.0;
   }
+  memset(sim->ds, 0, sim->count * sim->ns * sizeof *sim->ds);
   sim->steps = 0;
   sim->invalid = 1;
   sphstab__step_rest(sim->step, sim->y);

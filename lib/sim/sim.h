@@ -19,6 +19,10 @@
  * skin/2 from its position at the build. */
 #define SPHSTAB__SKIN 0.25
 
+/* The components of the deviatoric stress S per particle: 1, 3 or 6
+ * (sphstab_field's SPHSTAB_FIELD_STRESS order). */
+#define SPHSTAB__MAX_NS 6
+
 /* A pair of the half list: x_I - x_J(image) = d0 + xi_I - xi_J, d0 (dim
  * components, sim->pd0) the lattice part fixed at the build. */
 typedef struct {
@@ -60,19 +64,20 @@ SPHSTAB_HIDDEN extern const sphstab__finder sphstab__cell_finder;  /* 2D, 3D */
  * amplification matrix.  Values are count x comps, particle-major, at
  * x = base + offset when in_kept is 0, else sim->step->kept + offset (PEC
  * swaps its arrays, so the address is taken when used); a stored value u
- * stands for zero + u (the density is stored as its deviation from rho_bar);
- * |u| <= bound; positive: zero + u > 0 is required; quadrature: the
+ * of component a stands for zero[a] + u (the density is stored as its
+ * deviation from rho_bar, the stress as its deviation from the prestress
+ * S0); |u| <= bound; positive: zero + u > 0 is required; quadrature: the
  * analysis' basis holds -i times the field (a wave's sin pattern).
  */
 typedef struct {
   sphstab_field field;
   size_t offset, comps;
   int in_kept;
-  double zero, bound;
+  double zero[SPHSTAB__MAX_NS], bound;
   int positive, quadrature;
 } sphstab__row;
 
-#define SPHSTAB__MAX_ROWS 6 /* v, x, rho and a kept copy of each */
+#define SPHSTAB__MAX_ROWS 8 /* v, x, rho, S and a kept copy of each */
 
 struct sphstab_sim {
   sphstab_params p; /* kernel and lattice resolved */
@@ -86,18 +91,19 @@ struct sphstab_sim {
   double *X;           /* reference sites, count x dim (one block with g) */
   size_t *g;           /* site coordinates in half conventional cells, count x dim:
                           X_a / box_a = g_a / (2 n) exactly (1D: g = 2 i) */
-  unsigned char *held; /* per particle: held in place (1D fixed ends) */
-  size_t nhold;        /* held particles at each end */
+  unsigned char *held; /* per particle: held in place (fixed ends, a body's held layer) */
+  size_t nhold;        /* held particles (1D: at each end) */
   /* The uniform state and the kernel's constants. */
   double rho_bar, c_bar, w0; /* uniform density, sound speed, W(0) */
   double wnorm;              /* C_dim / h^dim */
   double kh, skin;
-  /* The state y = (v, xi [, drho]) (nv = count x dim velocities, then nq
-   * entries; drho = rho - rho_bar for continuity density), stepped by the
-   * time integrator step on the system sys; hold marks the entries of held
+  /* The state y = (v, xi [, drho] [, dS]) (nv = count x dim velocities,
+   * then nq entries; drho = rho - rho_bar for continuity density; dS =
+   * S - S0, ns components per particle, for a solid), stepped by the time
+   * integrator step on the system sys; hold marks the entries of held
    * particles (NULL: none); rows is the state table. */
-  double *y, *v, *xi, *drho;
-  size_t nq;
+  double *y, *v, *xi, *drho, *ds;
+  size_t nq, ns;
   double xmax; /* the largest displacement: 2^20 box lengths */
   unsigned char *hold;
   sphstab__step *step;
@@ -127,6 +133,17 @@ struct sphstab_sim {
   int as_on, xsph_on; /* artificial stress, XSPH in use */
   double wdp;         /* W(dp) of the artificial stress */
   double r0;          /* its frozen R0 = kappa(T) T / rho_bar^2 */
+  /* The elastic solid (solid: G > 0 or S0 != 0; else none of this is
+   * used and the scheme is the fluid's, operation for operation): G, the
+   * prestress S0 (d x d) and its components in the state's order; per
+   * particle (count x d x d, one block) the form's deviatoric factor
+   * S_I / rho_I^a, the artificial stress tensor R_I (the frozen R0 when
+   * as_frozen) and the velocity gradient L_I of the last rates; sq, the
+   * stress deviations of the last accel call (the rates read them). */
+  int solid;
+  double G, s0[9], s0c[SPHSTAB__MAX_NS], r0t[9];
+  double *ten, *sfa, *sras, *lgrad;
+  const double *sq;
   size_t steps, rebuilds;
 };
 
@@ -150,14 +167,38 @@ static inline double sphstab__sim_as(const sphstab_params *p, double sigma, doub
   return kappa * sigma / (rho * rho);
 }
 
+/* f^n of the artificial stress: n = 4 (the default) by two squarings. */
+static inline double sphstab__sim_as_pow(double f, double n)
+{
+  double f2 = f * f;
+  return n == 4.0 ? f2 * f2 : pow(f, n);
+}
+
+/* solid.c: the stress components per particle in dimension d (1, 3, 6);
+ * the solid's constants (G, S0 and its components, the frozen R0 tensor;
+ * EDOM if R0 is not finite) and its per-particle arrays (ENOMEM); the
+ * per-particle deviatoric factors and artificial stress tensors from the
+ * stress deviations ds (count x ns) after forces.c's material pass (ds
+ * kept for the rates); the deviatoric and artificial-stress pair forces
+ * added to acc; the stress rates at the velocities v into sdot (count x
+ * ns; held particles 0), from the pairs, densities and ds of the last
+ * pass. */
+SPHSTAB_HIDDEN size_t sphstab__solid_components(size_t d);
+SPHSTAB_HIDDEN int sphstab__solid_setup(sphstab_sim *sim);
+SPHSTAB_HIDDEN void sphstab__solid_material(sphstab_sim *sim, const double *ds);
+SPHSTAB_HIDDEN void sphstab__solid_forces(const sphstab_sim *sim, double *acc);
+SPHSTAB_HIDDEN void sphstab__solid_rates(sphstab_sim *sim, const double *v, double *sdot);
+
 /* sites.c: the box of n cells per side of p's lattice: its count and edges
  * (ENOTSUP for a basis off the half cells, ENOMEM for a count that cannot
- * be held); its sites X and half-cell coordinates g; the uniform state
+ * be held); its sites X and half-cell coordinates g; the held particles of
+ * a body that is not periodic (sim->held, sim->nhold); the uniform state
  * rho_bar, c_bar, W(0) and C_d / h^d, and the lattice neighbours within
  * the reach in *nneigh (EDOM for a scene whose numbers are not finite or
  * whose neighbours would be absurdly many). */
 SPHSTAB_HIDDEN int sphstab__sim_place(sphstab_sim *sim);
 SPHSTAB_HIDDEN void sphstab__sim_sites(sphstab_sim *sim);
+SPHSTAB_HIDDEN void sphstab__sim_hold(sphstab_sim *sim);
 SPHSTAB_HIDDEN int sphstab__sim_uniform(sphstab_sim *sim, double *nneigh);
 
 /* forces.c: room for cap pairs in the list (one block: the pairs, then

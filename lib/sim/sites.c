@@ -71,6 +71,43 @@ void sphstab__sim_sites(sphstab_sim *sim)
   }
 }
 
+/* The held particles of a body that is not periodic: in 1D the nsh + 1
+ * particles within one support of each end (nsh shells j dx <= kappa h);
+ * in 2D/3D the layer of every site within one support of a face of the
+ * body's bounding box (X_a - min_a or max_a - X_a at most kappa h, to
+ * SPHSTAB__EDGE_TOL), so that every free particle has its whole support
+ * inside the body and the body at rest is the uniform state. */
+void sphstab__sim_hold(sphstab_sim *sim)
+{
+  size_t i, a, d = sim->dim, N = sim->count;
+  double lo[3], hi[3], kh = sim->kh * (1.0 + SPHSTAB__EDGE_TOL);
+  sim->nhold = 0;
+  if (sim->periodic)
+    return;
+  if (d == 1) {
+    size_t nsh = sphstab__shell_count(sim->k->kappa, sim->p.h / sim->p.dx) + 1;
+    for (i = 0; i < N; i++)
+      sim->held[i] = i < nsh || i + nsh >= N;
+    sim->nhold = 2 * nsh;
+    return;
+  }
+  for (a = 0; a < d; a++) {
+    lo[a] = HUGE_VAL;
+    hi[a] = -HUGE_VAL;
+    for (i = 0; i < N; i++) {
+      lo[a] = fmin(lo[a], sim->X[i * d + a]);
+      hi[a] = fmax(hi[a], sim->X[i * d + a]);
+    }
+  }
+  for (i = 0; i < N; i++) {
+    int h = 0;
+    for (a = 0; a < d; a++)
+      h |= sim->X[i * d + a] - lo[a] <= kh || hi[a] - sim->X[i * d + a] <= kh;
+    sim->held[i] = (unsigned char)h;
+    sim->nhold += (size_t)h;
+  }
+}
+
 /* W at distance r in the simulation's dimension, a neighbour on the support
  * edge (q within SPHSTAB__EDGE_TOL of kappa, the analysis' rule) with half
  * its inner limit, as the 1D shells (it matters only for the truncated
