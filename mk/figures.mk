@@ -6,7 +6,7 @@
 # identical files for all of them), so after update-figures git shows only
 # the figures whose data or script changed.  The 2D/3D maps (the atlas above
 # all) make it take a few minutes: docs/guide.md's "Figures" has the time.
-.PHONY: figures update-figures figure-clump2d
+.PHONY: figures update-figures figure-clump2d figure-seed2d
 FIG_OUT := $(B)/figures/png
 
 $(B)/tools/%: tools/%.c $(STATIC)
@@ -27,7 +27,12 @@ update-figures: figures
 # One figure's pair without the other 24: examples/clump2d's particles and
 # growth (seconds; make figures takes minutes).
 figure-clump2d: $(B)/examples/clump2d
-	@sh mk/figures_sim.sh $(B) $(FIG_OUT)
+	@sh mk/figures_sim.sh $(B) $(FIG_OUT) clump2d
+
+# The seed paper's Figs. 1.1-1.2 (examples/seed2d's bodies and kicked
+# particle; about a second).
+figure-seed2d: $(B)/examples/seed2d
+	@sh mk/figures_sim.sh $(B) $(FIG_OUT) seed2d
 
 # tests/test_docs.sh runs the tools behind the documentation's statements;
 # tests/test_write_errors.sh runs every tool (dehnen_aly's rule is in

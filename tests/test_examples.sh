@@ -1,5 +1,5 @@
 #!/bin/sh
-# test_examples.sh: run examples/fig13, examples/growth_check and examples/clump2d and check their output.
+# test_examples.sh: run examples/fig13, examples/growth_check, examples/clump2d and examples/seed2d and check their output.
 B=${B:-build}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -104,4 +104,44 @@ if "$B/examples/clump2d" "$tmp/clump" > "$tmp/clump.txt" 2>&1; then
   fi
 else
   echo "FAIL: clump2d exited with status $?"; cat "$tmp/clump.txt"
+fi
+
+# seed2d (the seed's Figs. 1.1-1.2: a 40 x 40 elastic body, held layer, a
+# 1e-10 c kick; about 1 s): in tension the fit of the kicked particle's
+# t |v| within 5 % of the analysis' fastest growth (the issue's bound for
+# the seed's reproduction; measured 0.7 %, the finite body's modes lying off
+# the zone-boundary point), the body clumped (a pair closer than dx/2 in
+# seed2d_tension.dat, every pair of the start dx apart); in compression the
+# analysis' fastest growth 0 and the kicked particle never faster than the
+# kick (to 1e-9 relative: the kick itself is the first sample).
+if "$B/examples/seed2d" --help > "$tmp/sh.out" 2> "$tmp/sh.err" && grep -q '^usage: seed2d' "$tmp/sh.out" &&
+   [ ! -s "$tmp/sh.err" ]; then
+  echo "PASS: seed2d --help prints its usage on stdout and exits 0"
+else
+  echo "FAIL: seed2d --help: exit, stdout or stderr wrong"
+fi
+mkdir -p "$tmp/seed"
+if "$B/examples/seed2d" "$tmp/seed" > "$tmp/seed.txt" 2>&1; then
+  rel=$(awk '/^tension: measured/ { for (i = 1; i < NF; i++) if ($i == "difference") print $(i + 1) }' "$tmp/seed.txt")
+  comp=$(awk '/^compression: predicted/ { g = $6; sub(/,$/, "", g) } /^compression: largest/ { v = $(NF - 3) }
+    END { print (g == 0 && v <= 1.000000001) ? "ok" : "growth " g " largest " v }' "$tmp/seed.txt")
+  minpair() {
+    awk '!/^#/ { x[++n] = $1; y[n] = $2 }
+      END { best = 1e300
+            for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) {
+              dx = x[i] - x[j]; dy = y[i] - y[j]; r2 = dx * dx + dy * dy; if (r2 < best) best = r2 }
+            printf "%.6f %d\n", sqrt(best), n }' "$1"
+  }
+  t=$(minpair "$tmp/seed/seed2d_tension.dat")
+  i0=$(minpair "$tmp/seed/seed2d_initial.dat")
+  if [ -n "$rel" ] && awk -v r="$rel" 'BEGIN { exit !(r < 0.05 && r > -0.05) }' && [ "$comp" = ok ] &&
+     awk -v a="$t" -v b="$i0" 'BEGIN { split(a, A, " "); split(b, B, " ")
+       exit !(A[1] < 0.5 && A[2] == 1600 && B[1] > 0.999999 && B[2] == 1600) }'; then
+    echo "PASS: seed2d: tension's measured growth within 5% of the analysis (relative difference $rel), clumped (closest pair $t); compression predicted and measured still"
+  else
+    echo "FAIL: seed2d: relative difference '$rel' (|.| < 0.05), compression $comp, tension closest pair/count $t, initial $i0"
+    cat "$tmp/seed.txt"
+  fi
+else
+  echo "FAIL: seed2d exited with status $?"; cat "$tmp/seed.txt"
 fi

@@ -4,7 +4,7 @@
 # Each program runs with its smallest options, once with stdout on
 # /dev/null (it must succeed: the failure below is then the write's) and
 # once on /dev/full (every write fails with ENOSPC): the second must exit
-# with status 1 and say "write error" on stderr.  clump2d also writes
+# with status 1 and say "write error" on stderr.  clump2d and seed2d also write
 # files: into a directory that does not exist, and into files that are
 # symbolic links to /dev/full (a read-only directory would not do: the
 # tests may run as root).  sphstab-map has its own checks in
@@ -55,6 +55,7 @@ check() {
 
 check examples/fig13 "--help" "--n 7 --time 1 --strains -0.01"
 check examples/growth_check "--help" "16"
+check examples/seed2d "--help"
 check examples/readme_example ""
 check examples/remedy_figdata "--help" "dtmax --help" "dtmax" "speed" \
   "intervals --axis hdx --lo 1 --hi 1.5" "map --cols 2 --rows 2"
@@ -91,6 +92,37 @@ if [ -z "$bad" ]; then
   pass "clump2d: stdout, a missing OUTDIR and an output file on /dev/full exit 1 naming what failed; a writable OUTDIR exits 0"
 else
   fail "clump2d${bad}"
+fi
+
+# seed2d: stdout, a missing directory, and its files on /dev/full (the
+# velocity history, written first, and a particle file, written last).
+c=$B/examples/seed2d
+bad=""
+mkdir "$tmp/sok" "$tmp/sout" "$tmp/sv" "$tmp/sp"
+"$c" "$tmp/sok" > /dev/null 2> "$tmp/err" || bad="$bad; to a writable directory it exited $? ($(cat "$tmp/err"))"
+[ -s "$tmp/sok/seed2d_velocity.dat" ] && [ -s "$tmp/sok/seed2d_compression.dat" ] || bad="$bad; no files written"
+"$c" "$tmp/sout" > /dev/full 2> "$tmp/err"
+rc=$?
+[ $rc -eq 1 ] && grep -q "write error on standard output" "$tmp/err" ||
+  bad="$bad; stdout on /dev/full: exit $rc, '$(cat "$tmp/err")'"
+"$c" "$tmp/none/sub" > /dev/null 2> "$tmp/err"
+rc=$?
+[ $rc -eq 1 ] && grep -q "$tmp/none/sub/seed2d_velocity.dat: No such file" "$tmp/err" ||
+  bad="$bad; a missing directory: exit $rc, '$(cat "$tmp/err")'"
+ln -s /dev/full "$tmp/sv/seed2d_velocity.dat"
+"$c" "$tmp/sv" > /dev/null 2> "$tmp/err"
+rc=$?
+[ $rc -eq 1 ] && grep -q "seed2d_velocity.dat: write error" "$tmp/err" ||
+  bad="$bad; seed2d_velocity.dat on /dev/full: exit $rc, '$(cat "$tmp/err")'"
+ln -s /dev/full "$tmp/sp/seed2d_compression.dat"
+"$c" "$tmp/sp" > /dev/null 2> "$tmp/err"
+rc=$?
+[ $rc -eq 1 ] && grep -q "seed2d_compression.dat: write error" "$tmp/err" ||
+  bad="$bad; seed2d_compression.dat on /dev/full: exit $rc, '$(cat "$tmp/err")'"
+if [ -z "$bad" ]; then
+  pass "seed2d: stdout, a missing OUTDIR and an output file on /dev/full exit 1 naming what failed; a writable OUTDIR exits 0"
+else
+  fail "seed2d${bad}"
 fi
 
 # python/examples/plots.py (Debian's /usr/bin/python3 with numpy and
