@@ -13,11 +13,14 @@
  * THEORY-ND section 5, as docs/theory.md states it, for the state of every
  * integrator.  The state is a list of fields (jac_fields, in the basis
  * order of sphstab_amplification(_k), docs/api.md "Schemes"):
- *   LEAPFROG  v, x [, w];   KDK  v, x [, w], a;   PEC  v, x [, w], vh, xh [, wh]
- * (v, x, a with dim components; w = -i drho, one).  Each column perturbs
+ *   LEAPFROG  v, x [, w] [, S];   KDK  v, x [, w] [, S], a;
+ *   PEC  v, x [, w] [, S], vh, xh [, wh] [, Sh];   EPEC  v, x [, w] [, S]
+ * (v, x, a with dim components; w = -i drho, one; S = -i dS of a solid,
+ * n_S = 1, 3, 6 in the order of SPHSTAB_FIELD_STRESS).  Each column perturbs
  * one component of one field by eps cos(k.X) in the field's scale
  * (velocities eps c e_a, positions eps dx e_a, KDK's stored acceleration
- * eps c^2/dx e_a) or a density by -eps rho sin(k.X) (w = eps rho), takes
+ * eps c^2/dx e_a) or a density by -eps rho sin(k.X) (w = eps rho), a
+ * stress component by -eps rho c^2 sin(k.X), takes
  * one step from the uniform state (set_state: KDK's a^{-1} and PEC's half
  * state are then the uniform state's), projects every field of the new
  * state back on the wave (sphstab_sim_wave_amplitude; densities on -sin)
@@ -40,8 +43,12 @@
  * phase and the schemes that carry it.
  */
 
+/* The largest order the harness measures: the header's, or 3D PEC with
+ * continuity density of a solid (2 (3 + 3 + 1 + 6)), whichever is larger. */
+#define JAC_MAX_ORDER (SPHSTAB_MAX_ORDER > 26 ? SPHSTAB_MAX_ORDER : 26)
+
 /* When a field is part of the state: every condition set must hold. */
-enum { JAC_ALWAYS = 0, JAC_CONTINUITY = 1, JAC_KDK = 2, JAC_PEC = 4 };
+enum { JAC_ALWAYS = 0, JAC_CONTINUITY = 1, JAC_KDK = 2, JAC_PEC = 4, JAC_SOLID = 8 };
 
 typedef struct {
   sphstab_field f;
@@ -60,6 +67,12 @@ static const jac_field jac_fields[] = {
      .rhopow = 1,
      .sin = 1,
      .when = JAC_CONTINUITY},
+    {.f = SPHSTAB_FIELD_STRESS,
+     .ncomp = {0, 1, 3, 6},
+     .cpow = 2,
+     .rhopow = 1,
+     .sin = 1,
+     .when = JAC_SOLID},
     {.f = SPHSTAB_FIELD_ACCELERATION,
      .ncomp = {0, 1, 2, 3},
      .cpow = 2,
@@ -72,6 +85,12 @@ static const jac_field jac_fields[] = {
      .rhopow = 1,
      .sin = 1,
      .when = JAC_PEC | JAC_CONTINUITY},
+    {.f = SPHSTAB_FIELD_HALF_STRESS,
+     .ncomp = {0, 1, 3, 6},
+     .cpow = 2,
+     .rhopow = 1,
+     .sin = 1,
+     .when = JAC_PEC | JAC_SOLID},
 };
 #define JAC_NFIELDS (sizeof jac_fields / sizeof jac_fields[0])
 
@@ -86,7 +105,11 @@ typedef struct {
 /* The conditions p satisfies. */
 static inline unsigned jac_conditions(const sphstab_params *p)
 {
+  int i, solid = p->shear_modulus != 0.0;
+  for (i = 0; i < 9; i++)
+    solid |= p->deviatoric_prestress[i] != 0.0;
   return (p->density == SPHSTAB_DENSITY_CONTINUITY ? JAC_CONTINUITY : 0u) |
+         (solid ? JAC_SOLID : 0u) |
          (p->integrator == SPHSTAB_INTEGRATOR_KDK ? JAC_KDK : 0u) |
          (p->integrator == SPHSTAB_INTEGRATOR_PEC ? JAC_PEC : 0u);
 }
@@ -108,7 +131,7 @@ static inline double jac_scale(const tc_case *cs, const jac_field *fd)
   return s;
 }
 
-/* The basis of the case's scheme into b (room for SPHSTAB_MAX_ORDER);
+/* The basis of the case's scheme into b (room for JAC_MAX_ORDER);
  * returns its order. */
 static inline size_t jac_basis(const tc_case *cs, jac_slot *b)
 {
@@ -118,7 +141,7 @@ static inline size_t jac_basis(const tc_case *cs, jac_slot *b)
     const jac_field *fd = &jac_fields[i];
     if ((fd->when & have) != fd->when)
       continue;
-    for (a = 0; a < fd->ncomp[d] && m < SPHSTAB_MAX_ORDER; a++, m++) {
+    for (a = 0; a < fd->ncomp[d] && m < JAC_MAX_ORDER; a++, m++) {
       b[m].fd = fd;
       b[m].a = a;
       b[m].scale = jac_scale(cs, fd);
@@ -183,22 +206,22 @@ static inline int jac_response(sphstab_sim *sim, const tc_case *cs, const jac_sl
                                size_t col, double a, double *out, double *leak, jac_work *w)
 {
   size_t N = sphstab_sim_size(sim), i, r, r1;
-  double e[SPHSTAB_MAX_ORDER] = {0}, c, s;
+  double e[JAC_MAX_ORDER] = {0}, c, s;
   const jac_field *fc = b[col].fd;
   int st = sphstab_sim_set_state(sim, NULL, NULL);
   if (st != SPHSTAB_OK)
     return st;
   e[b[col].a] = 1.0;
-  st = sphstab_sim_add_wave(sim, cs->nw, fc->sin ? NULL : e, a * b[col].scale,
+  st = sphstab_sim_add_wave(sim, cs->nw, e, a * b[col].scale,
                             fc->sin ? M_PI / 2 : 0.0, fc->f);
   if (st != SPHSTAB_OK)
     return st;
   if ((st = sphstab_sim_step(sim, 1)) != SPHSTAB_OK)
     return st;
   for (r = 0; r < m; r++) {
-    double eb[SPHSTAB_MAX_ORDER] = {0};
+    double eb[JAC_MAX_ORDER] = {0};
     eb[b[r].a] = 1.0;
-    st = sphstab_sim_wave_amplitude(sim, cs->nw, b[r].fd->sin ? NULL : eb, b[r].fd->f, &c, &s);
+    st = sphstab_sim_wave_amplitude(sim, cs->nw, eb, b[r].fd->f, &c, &s);
     if (st != SPHSTAB_OK)
       return st;
     out[r] = b[r].fd->sin ? -s : c;
@@ -229,7 +252,7 @@ static inline int jac_jacobian_eps(sphstab_sim *sim, const tc_case *cs, const ja
                                    jac_work *w)
 {
   size_t col, i;
-  double up[SPHSTAB_MAX_ORDER], um[SPHSTAB_MAX_ORDER], lp, lm;
+  double up[JAC_MAX_ORDER], um[JAC_MAX_ORDER], lp, lm;
   int st;
   *leak = 0.0;
   for (col = 0; col < m; col++) {
@@ -249,13 +272,13 @@ static inline int jac_jacobian_eps(sphstab_sim *sim, const tc_case *cs, const ja
 }
 
 /* The Richardson Jacobian 2 J(eps) - J(2 eps) of the case's scheme on its
- * wave (J: room for SPHSTAB_MAX_ORDER^2); *m its order, mask as above,
+ * wave (J: room for JAC_MAX_ORDER^2); *m its order, mask as above,
  * *leak the leak at eps. */
 static inline int jac_jacobian(sphstab_sim *sim, const tc_case *cs, double eps, double *J,
                                size_t *m, int *mask, double *leak)
 {
-  jac_slot b[SPHSTAB_MAX_ORDER];
-  double J2[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], l2;
+  jac_slot b[JAC_MAX_ORDER];
+  double J2[JAC_MAX_ORDER * JAC_MAX_ORDER], l2;
   jac_work w;
   size_t i;
   int st, sc;
