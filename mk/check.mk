@@ -7,8 +7,9 @@
 #                     tests in full, through test_remedy_docs.sh --full) and the full tier of each
 #                     test whose make test tier is a subset; .ci/run runs it after make test
 #   make check-full   check-deep and the whole products: test_nd_jacobian --full (11520 cases, about
-#                     2000 s of CPU time) and test_scheme_jacobian --full (its chain part about 150 s,
-#                     its lattice part, 3600 cases of up to 4000 particles, hours)
+#                     2000 s of CPU time), test_scheme_jacobian --full (its chain part about 150 s,
+#                     its lattice part, 3600 cases of up to 4000 particles, hours) and
+#                     test_solid_jacobian --full (the solid's 7680 cases, one wave each)
 # Both end with tests/run.sh's "N passed, N failed".  The longest runs come first, so that the
 # two workers of tests/run.sh finish together.
 
@@ -24,7 +25,7 @@ CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
               'tests/test_remedy_docs.sh --full' \
               'tests/test_map_nd.sh --full'
 CHECK_WHOLE := '$(B)/tests/test_scheme_jacobian --full --nd' '$(B)/tests/test_nd_jacobian --full' \
-               '$(B)/tests/test_scheme_jacobian --full --1d'
+               '$(B)/tests/test_solid_jacobian --full' '$(B)/tests/test_scheme_jacobian --full --1d'
 
 # What they run: the programs named, and those test_remedy_docs.sh --full runs.
 CHECK_PROGS = $(sort $(filter $(B)/%,$(subst ',,$(CHECK_DEEP) $(CHECK_WHOLE))) \
