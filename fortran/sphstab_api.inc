@@ -149,7 +149,9 @@
     enumerator :: SPHSTAB_FIELD_HALF_POSITION = 4
     enumerator :: SPHSTAB_FIELD_HALF_VELOCITY = 5
     enumerator :: SPHSTAB_FIELD_HALF_DENSITY = 6
-    enumerator :: SPHSTAB_FIELD_COUNT = 7
+    enumerator :: SPHSTAB_FIELD_STRESS = 7
+    enumerator :: SPHSTAB_FIELD_HALF_STRESS = 8
+    enumerator :: SPHSTAB_FIELD_COUNT = 9
   end enum
   enum, bind(c)  ! sphstab_record
     enumerator :: SPHSTAB_RECORD_VELOCITY = 0

@@ -16,7 +16,8 @@
  * which the analysis' zone-wide value can only undercut).
  *
  * A start on an eigenvector v (complex for a pair) of the matrix at the
- * wave k: every field of the state (tests/jacobian.h's basis) set to
+ * wave k (a real one from the analysis: sphstab_sim_set_eigenmode_k, the
+ * library's start; otherwise set here): every field of the state (tests/jacobian.h's basis) set to
  * Re(v e^{ik.X}) (the quadrature fields, densities and stresses, to
  * Re(i v e^{ik.X})).  After n steps the state is Re(lambda^n v e^{ik.X}),
  * so the wave's projections (c, s) of every component satisfy
@@ -256,7 +257,20 @@ static int run_mode(const tc_case *cs, sphstab_sim *sim, int want, size_t nsteps
   if (nsteps == 0)
     nsteps = (size_t)fmin(log(1e4) / log(*lam) + 1.0, MAXSTEP);
   y = (double *)malloc((nsteps + 1) * sizeof *y);
-  if (y == NULL || start(sim, cs, b, m, vre, vim, 1e-10 * cs->p.dx / sqrt(un)) != SPHSTAB_OK) {
+  if (y == NULL)
+    return 0;
+  if (ref == 0 && want == 1) {
+    /* The analysis covers the solid: the library's own start, every row of
+     * the state (S included) from the eigenvector. */
+    sphstab_scene *sc = sphstab_scene_alloc(&cs->p, NULL);
+    int st = sphstab_sim_set_eigenmode_k(sim, sc, cs->nw, 1e-10 * cs->p.dx);
+    sphstab_scene_free(sc);
+    check_int(st, SPHSTAB_OK, "sphstab_sim_set_eigenmode_k");
+    if (st != SPHSTAB_OK) {
+      free(y);
+      return 0;
+    }
+  } else if (start(sim, cs, b, m, vre, vim, 1e-10 * cs->p.dx / sqrt(un)) != SPHSTAB_OK) {
     free(y);
     return 0;
   }

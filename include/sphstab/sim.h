@@ -28,21 +28,31 @@ extern "C" {
  * method objects apart from the forces, and never calls the linearisation
  * (only the eigenmode starts below use the analysis, to choose a state).
  *
- * It runs the artificial stress, XSPH, the equations of state and the time
- * integrators of sphstab_params as docs/api.md ("Schemes") defines them.
- * The state of each integrator (what set_state, get_state, the fields and
- * the analysis' amplification matrix mean), in the basis order of
- * sphstab_amplification(_k):
- *   LEAPFROG  (v^{n-1/2}, x^n [, rho^n]);
- *   KDK       (v^{n-1/2}, x^n [, rho^n], a^{n-1}): the stored acceleration is
- *             SPHSTAB_FIELD_ACCELERATION; set_state computes a^{-1} =
- *             a(x^0, v^{-1/2}, rho^0) (one force pass);
- *   PEC       (y^n, y^{n-1/2}), y = (v, x [, rho]): the velocity of the state
- *             is synchronous (v^n, not v^{n-1/2}); the half state is
- *             SPHSTAB_FIELD_HALF_*; set_state sets y^{-1/2} = y^0.
+ * It runs the artificial stress, XSPH, the equations of state, the time
+ * integrators and the elastic solid of sphstab_params as docs/api.md
+ * ("Schemes", "The elastic solid") defines them.  A solid (shear_modulus
+ * > 0 or a deviatoric prestress S0) carries its deviatoric stress S per
+ * particle (SPHSTAB_FIELD_STRESS), with Hooke's law and the Jaumann rate
+ * dS/dt = 2G (D - tr(D) I/3) + Omega S - S Omega from the SPH velocity
+ * gradient L_I = sum_J (m/rho_J) (v_J - v_I) (x) grad_I W, and the total
+ * stress sigma_iso(rho) I + S in the pair factors of the four forms (and
+ * in Gray et al.'s tensor artificial stress); at rest S = S0.  With G = 0
+ * and S0 = 0 (the defaults) the scheme is the fluid's, operation for
+ * operation.  The state of each integrator (what set_state, get_state,
+ * the fields and the analysis' amplification matrix mean), in the basis
+ * order of sphstab_amplification(_k), with S after the density:
+ *   LEAPFROG  (v^{n-1/2}, x^n [, rho^n] [, S^n]);
+ *   KDK       (v^{n-1/2}, x^n [, rho^n] [, S^n], a^{n-1}): the stored
+ *             acceleration is SPHSTAB_FIELD_ACCELERATION; set_state
+ *             computes a^{-1} = a(x^0, v^{-1/2}, rho^0) (one force pass);
+ *   PEC       (y^n, y^{n-1/2}), y = (v, x [, rho] [, S]): the velocity of the
+ *             state is synchronous (v^n, not v^{n-1/2}); the half state is
+ *             SPHSTAB_FIELD_HALF_*; set_state sets y^{-1/2} = y^0;
+ *   EPEC      y^n, synchronous as PEC's.
  * get_state, sphstab_sim_momentum(_k) and the RECORD_VELOCITY records give
- * the state's velocity (v^{n-1/2} for LEAPFROG and KDK, v^n for PEC);
- * sphstab_sim_synchronous_velocity gives v^n for every integrator.
+ * the state's velocity (v^{n-1/2} for LEAPFROG and KDK, v^n for PEC and
+ * EPEC); sphstab_sim_synchronous_velocity gives v^n for every integrator.
+ * set_state resets S to S0.
  *
  * Boundaries in 1D: SPHSTAB_PERIODIC (chain length L = n dx; needs
  * L > 2 (kappa h + dx/4) + dx) and SPHSTAB_FIXED_ENDS (the particles within
@@ -50,15 +60,22 @@ extern "C" {
  * with the uniform density; needs at least one free particle and
  * n dx >= 2 kappa h).
  *
- * In 2D and 3D: SPHSTAB_PERIODIC only, a box of n conventional cells per side
- * of p's lattice (square and cubic 1 particle a cell, hexagonal the
- * 1 x sqrt 3 rectangle of 2, BCC 2, FCC 4; sphstab_sim_size is the count,
- * sphstab_sim_sites and sphstab_sim_box give the sites and edges), with a
- * cell list of O(N) pair work.  Each box edge must exceed twice the list's
- * reach kappa h + dx/4, else EDOM (e.g. the cubic kernel at h/dx 1.3 needs
+ * In 2D and 3D: a box of n conventional cells per side of p's lattice
+ * (square and cubic 1 particle a cell, hexagonal the 1 x sqrt 3 rectangle
+ * of 2, BCC 2, FCC 4; sphstab_sim_size is the count, sphstab_sim_sites and
+ * sphstab_sim_box give the sites and edges), with a cell list of O(N) pair
+ * work.  SPHSTAB_PERIODIC: each box edge must exceed twice the list's reach
+ * kappa h + dx/4, else EDOM (e.g. the cubic kernel at h/dx 1.3 needs
  * n >= 6 on square, hexagonal and cubic boxes, n >= 5 on BCC and FCC).
- * SPHSTAB_FIXED_ENDS and the neighbour density are ENOTSUP there.  State
- * arrays are count x dim, particle-major (xi[i * dim + a]).
+ * SPHSTAB_FIXED_ENDS: the box is a body in vacuum (no images) whose layer
+ * of sites within kappa h of a face of the sites' bounding box is held in
+ * place (sphstab_sim_is_held), with the uniform density and S0, so that
+ * every free particle has its whole support inside the body and the body
+ * at rest is the uniform state; the body must have a free particle beyond
+ * one support from every face (cells j = floor(kappa h / cell) + 1 per
+ * axis: n >= 2 j + 2, else EDOM; sphstab_sim_min_size gives it).  The
+ * neighbour density is ENOTSUP there.  State arrays are count x dim,
+ * particle-major (xi[i * dim + a]), stresses count x n_S.
  */
 
 typedef struct sphstab_sim sphstab_sim; /* opaque */
@@ -202,8 +219,8 @@ typedef enum {
 /* Plane waves: every dimension                                             */
 
 /* Add amplitude e cos(k.X_i + phase) to a field at every site X_i, with
- * k_a = 2 pi nwave[a] / box_a (e: dim components, ignored and may be NULL
- * for the density).  The phase k.X_i is reduced exactly in integers.
+ * k_a = 2 pi nwave[a] / box_a (e: the field's components per particle,
+ * dim, or n_S for a stress; ignored and may be NULL for the density).  The phase k.X_i is reduced exactly in integers.
  * SPHSTAB_EDOM (nothing changed) for a non-finite amplitude, phase or e,
  * e = 0, a displacement beyond 2^20 box lengths or a density <= 0;
  * ENOTSUP for the density of a scheme without density state. */
@@ -224,8 +241,10 @@ int sphstab_sim_wave_amplitude(const sphstab_sim *sim, const long *nwave, const 
  * box_a: the real eigenvalue of largest modulus (a complex one is EDOM),
  * its position part scaled to length |amplitude|, as a cos(k.X) pattern
  * (continuity: the density by summation, set_state's).  With the artificial
- * stress, XSPH, another EOS or integrator, every component of the scheme's
- * state comes from the eigenvector (densities as -w sin(k.X)).  The scene
+ * stress, XSPH, another EOS or integrator, or a solid, every component of
+ * the scheme's state comes from the eigenvector (densities and the
+ * stress's deviation from S0 as -w sin(k.X): the block is -i dS, as it is
+ * -i drho).  The scene
  * must describe the same scheme (EINVAL otherwise, or if the matrix's order
  * is not the scheme's); k = 0 is EDOM.  Uses the analysis to choose the
  * initial state; the integrator never does. */
