@@ -158,13 +158,16 @@ class Simulation:
 
     def _field_shape(self, f):
         dens = f in (enums.Field.DENSITY, enums.Field.HALF_DENSITY)
+        if f in (enums.Field.STRESS, enums.Field.HALF_STRESS):  # n_S = 1, 3, 6 components
+            return (self._n, (1, 3, 6)[self._dim - 1])
         return (self._n,) if dens else self._shape()
 
     def get_field(self, field):
         """The values of a field (Field or its name: "position", "velocity",
         "density", "acceleration" (KDK), "half_position", "half_velocity",
-        "half_density" (PEC)) as a new array: the state's shape, or (size,)
-        for a density (rho itself).  NotSupportedError for a field the
+        "half_density" (PEC), "stress", "half_stress" (a solid; PEC)) as a
+        new array: the state's shape, (size,) for a density (rho itself),
+        (size, n_S) for a stress (S itself, n_S = 1, 3, 6).  NotSupportedError for a field the
         scheme does not have."""
         f = enums.Field.parse(field, "field")
         out = np.empty(self._field_shape(f))
@@ -236,25 +239,30 @@ class Simulation:
         return _args.integers(nwave, "nwave", self._dim, _lib.LongArray.dtype, _args.LONG_MIN, _args.LONG_MAX,
                               context)
 
-    def _e(self, e):
+    def _e(self, e, field=None):
         if e is None:
             return None
         a = _f64(e).reshape(-1)
-        if a.size != self._dim:
-            raise ValueError("sphstab: e has %d components, want %d" % (a.size, self._dim))
+        want = self._dim
+        if field in (enums.Field.STRESS, enums.Field.HALF_STRESS):
+            want = (1, 3, 6)[self._dim - 1]
+        if a.size != want:
+            raise ValueError("sphstab: e has %d components, want %d" % (a.size, want))
         return a
 
     def add_wave(self, nwave, amplitude, e=None, phase=0.0, field="position"):
         """amplitude e cos(k.X + phase), k_a = 2 pi nwave[a] / box_a; e (dim
         components) is the direction (None for the density only)."""
-        self._call(_c.sphstab_sim_add_wave, self._nwave(nwave, "Simulation.add_wave"), self._e(e), float(amplitude),
-                   float(phase), int(enums.Field.parse(field, "field")), context="add_wave")
+        f = enums.Field.parse(field, "field")
+        self._call(_c.sphstab_sim_add_wave, self._nwave(nwave, "Simulation.add_wave"), self._e(e, f), float(amplitude),
+                   float(phase), int(f), context="add_wave")
 
     def wave_amplitude(self, nwave, e=None, field="position"):
         """(c, s): the least-squares projection of a field on the wave."""
         a, b = c_double(), c_double()
-        self._call(_c.sphstab_sim_wave_amplitude, self._nwave(nwave, "Simulation.wave_amplitude"), self._e(e),
-                   int(enums.Field.parse(field, "field")), byref(a), byref(b), context="wave_amplitude")
+        f = enums.Field.parse(field, "field")
+        self._call(_c.sphstab_sim_wave_amplitude, self._nwave(nwave, "Simulation.wave_amplitude"), self._e(e, f),
+                   int(f), byref(a), byref(b), context="wave_amplitude")
         return a.value, b.value
 
     def set_eigenmode_k(self, scene, nwave, amplitude):
