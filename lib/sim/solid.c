@@ -9,7 +9,7 @@
 #include "sim/sim.h"
 
 /*
- * The scheme (docs/theory.md, "The elastic solid"), in every dimension,
+ * The scheme (docs/api.md, "The elastic solid and held particles"), in every dimension,
  * with the total stress sigma_I = sigma_iso(rho_I) I + S_I (positive in
  * tension) and grad_I W = W'(r) x_IJ / r:
  *
