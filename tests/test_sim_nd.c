@@ -1,4 +1,4 @@
-/* test_sim_nd.c: the 2D/3D integrator without the analysis: boxes, validation, waves, uniform state, momentum conservation. */
+/* test_sim_nd.c: the 2D/3D integrator without the analysis: boxes, validation, waves, uniform state, a body in vacuum with its held layer, momentum conservation. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -209,6 +209,108 @@ static void test_uniform(void)
     free(x);
     sphstab_sim_free(sim);
     sphstab_sim_free(sc);
+  }
+  test_end();
+}
+
+/* A body in vacuum (SPHSTAB_FIXED_ENDS): the held layer is every site
+ * within kappa h of a face of the sites' bounding box (counted here by
+ * brute force), every free particle's summation density is the uniform
+ * one (its support lies inside the body) to 64 eps, the body at rest stays
+ * at rest (fluid and solid, with a deviatoric prestress), and after a kick
+ * the held particles keep their positions, densities and stresses while
+ * the free ones move. */
+static void test_body(void)
+{
+  size_t i, j, a;
+  test_begin("a body in vacuum: its held layer, the uniform state inside, rest stays rest, held particles kept");
+  for (i = 0; i < NLAT; i++) {
+    int solid;
+    for (solid = 0; solid < 2; solid++) {
+      sphstab_params p = scene(i, -0.03);
+      size_t n = 0, N, d = (size_t)p.dim, held = 0, want = 0, ns = d == 2 ? 3 : 6;
+      sphstab_sim *sim;
+      double *X, *rho, *x, *S, lo[3], hi[3], kh, rb = 0.0, vmax = 0.0, moved = 0.0, smax = 0.0;
+      if (solid) {
+        p.shear_modulus = 0.3 * p.bulk_modulus;
+        p.deviatoric_prestress[0] = 0.01;
+        p.deviatoric_prestress[4] = -0.004;
+        p.deviatoric_prestress[1] = p.deviatoric_prestress[3] = 0.003;
+        p.deviatoric_prestress[8] = -0.006;
+      }
+      check_int(sphstab_sim_min_size(&p, SPHSTAB_FIXED_ENDS, &n), SPHSTAB_OK, "min size");
+      n += 2;
+      sim = sphstab_sim_alloc(&p, n, SPHSTAB_FIXED_ENDS, NULL);
+      check_true(sim != NULL, "lattice %zu: a body of %zu cells", i, n);
+      if (sim == NULL)
+        continue;
+      N = sphstab_sim_size(sim);
+      X = (double *)malloc(N * (3 * d + 1 + 2 * ns) * sizeof *X);
+      rho = X + N * d;
+      x = rho + N;
+      S = x + 2 * N * d;
+      sphstab_sim_sites(sim, X);
+      kh = 2.0 * p.h;
+      for (a = 0; a < d; a++) {
+        lo[a] = HUGE_VAL;
+        hi[a] = -HUGE_VAL;
+        for (j = 0; j < N; j++) {
+          lo[a] = fmin(lo[a], X[j * d + a]);
+          hi[a] = fmax(hi[a], X[j * d + a]);
+        }
+      }
+      for (j = 0; j < N; j++) {
+        int h = 0;
+        for (a = 0; a < d; a++)
+          h |= X[j * d + a] - lo[a] <= kh * (1 + 1e-12) || hi[a] - X[j * d + a] <= kh * (1 + 1e-12);
+        want += (size_t)h;
+        held += (size_t)sphstab_sim_is_held(sim, j);
+        check_true(h == sphstab_sim_is_held(sim, j), "lattice %zu: particle %zu held %d", i, j, h);
+      }
+      check_true(held == want && held < N, "lattice %zu: %zu held of %zu (want %zu)", i, held, N, want);
+      sphstab_sim_get_density(sim, rho);
+      for (j = 0; j < N; j++)
+        if (sphstab_sim_is_held(sim, j))
+          rb = rho[j]; /* held: the uniform density */
+      for (j = 0; j < N; j++)
+        check_rel(rho[j], rb, 64 * DBL_EPSILON, "lattice %zu: particle %zu's density", i, j);
+      sphstab_sim_step(sim, 3);
+      sphstab_sim_get_state(sim, x, x + N * d);
+      for (j = 0; j < 2 * N * d; j++)
+        vmax = fmax(vmax, fabs(x[j]));
+      check_abs(vmax, 0, 1e-14, "lattice %zu solid %d: rest stays rest", i, solid);
+      /* A kick of the first free particle: 20 steps. */
+      for (j = 0; j < N && sphstab_sim_is_held(sim, j); j++)
+        ;
+      sphstab_sim_get_field(sim, SPHSTAB_FIELD_VELOCITY, x + N * d);
+      x[N * d + j * d] += 1e-3;
+      check_int(sphstab_sim_set_field(sim, SPHSTAB_FIELD_VELOCITY, x + N * d), SPHSTAB_OK, "kick");
+      if (solid)
+        sphstab_sim_get_field(sim, SPHSTAB_FIELD_STRESS, S + N * ns);
+      sphstab_sim_step(sim, 20);
+      sphstab_sim_get_state(sim, x, NULL);
+      sphstab_sim_get_density(sim, rho);
+      if (solid)
+        sphstab_sim_get_field(sim, SPHSTAB_FIELD_STRESS, S);
+      for (j = 0; j < N; j++) {
+        double u = 0.0;
+        for (a = 0; a < d; a++)
+          u = fmax(u, fabs(x[j * d + a]));
+        if (!sphstab_sim_is_held(sim, j)) {
+          moved = fmax(moved, u);
+          for (a = 0; solid && a < ns; a++)
+            smax = fmax(smax, fabs(S[j * ns + a] - S[N * ns + j * ns + a]));
+          continue;
+        }
+        check_true(u == 0.0 && rho[j] == rb, "lattice %zu: held particle %zu kept", i, j);
+        for (a = 0; solid && a < ns; a++)
+          check_true(S[j * ns + a] == S[N * ns + j * ns + a], "lattice %zu: held stress kept", i);
+      }
+      check_true(moved > 1e-5, "lattice %zu: the free particles moved (%g)", i, moved);
+      check_true(!solid || smax > 0.0, "lattice %zu: the free stresses changed", i);
+      free(X);
+      sphstab_sim_free(sim);
+    }
   }
   test_end();
 }
@@ -550,6 +652,7 @@ int main(void)
   test_validation();
   test_waves();
   test_uniform();
+  test_body();
   test_momentum();
   test_neighbours();
   test_eigenmode_errors();
