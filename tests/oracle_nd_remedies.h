@@ -216,12 +216,36 @@ static inline void ondr_acc(const ondr_scene *r, const ondr_mode *md, const long
   }
 }
 
+/* F(y) = (a(u, v, w), chi v, (m t).v) of the semi-discrete system. */
+static inline void ondr_rhs(const ondr_scene *r, const ondr_mode *md, const long double *y,
+                            long double *F)
+{
+  int d = md->d, c = r->cont, a;
+  ondr_acc(r, md, y, y + d, c ? y[2 * d] : 0, F);
+  for (a = 0; a < d; a++)
+    F[d + a] = md->chi * y[a];
+  if (c) {
+    F[2 * d] = 0;
+    for (a = 0; a < d; a++)
+      F[2 * d] += md->p[a] * y[a];
+  }
+}
+
 /* One step of the integrator on y: (v, u[, w]) [, ap] or (y, yh). */
 static inline void ondr_step(const ondr_scene *r, const ondr_mode *md, long double dt,
                              const long double *y, long double *out)
 {
   int d = md->d, c = r->cont, ny = 2 * d + c, a;
-  if (r->integ == SPHSTAB_INTEGRATOR_PEC) {
+  if (r->integ == SPHSTAB_INTEGRATOR_EPEC) {
+    /* yh = y + dt/2 F(y), y' = y + dt F(yh). */
+    long double F[7] = {0, 0, 0, 0, 0, 0, 0}, yh[7] = {0, 0, 0, 0, 0, 0, 0};
+    ondr_rhs(r, md, y, F);
+    for (a = 0; a < ny; a++)
+      yh[a] = y[a] + 0.5L * dt * F[a];
+    ondr_rhs(r, md, yh, F);
+    for (a = 0; a < ny; a++)
+      out[a] = y[a] + dt * F[a];
+  } else if (r->integ == SPHSTAB_INTEGRATOR_PEC) {
     /* yh' = y + dt/2 F(yh), y' = y + dt F(yh'), F = (a(u, v, w), chi v, (m t).v). */
     long double F[7], Fh[7], yh[7] = {0, 0, 0, 0, 0, 0, 0};
     const long double *yo = y + ny;

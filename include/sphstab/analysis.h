@@ -236,8 +236,9 @@ size_t sphstab_scene_shells(const sphstab_scene *sc);
 size_t sphstab_scene_dim(const sphstab_scene *sc);   /* dim; 0 for NULL */
 /* The order of the amplification matrix, the length of the state of the
  * integrator: with n = 2 dim (+ 1 with continuity density), n for the
- * leapfrog, n + dim for KDK (its stored acceleration), 2 n for PEC (the
- * state and its half step); at most SPHSTAB_MAX_ORDER; 0 for NULL. */
+ * leapfrog and EPEC, n + dim for KDK (its stored acceleration), 2 n for
+ * PEC (the state and its half step); at most SPHSTAB_MAX_ORDER; 0 for
+ * NULL. */
 size_t sphstab_scene_order(const sphstab_scene *sc);
 sphstab_lattice sphstab_scene_lattice(const sphstab_scene *sc); /* resolved (never DEFAULT) */
 
@@ -265,7 +266,8 @@ int sphstab_s_roundoff(const sphstab_scene *sc, double theta, double *bound);
 /* The amplification matrix, row-major, of order n = sphstab_scene_order(sc),
  * on the integrator's state: leapfrog (dv^{n-1/2}, dx^n[, -i drho^n]);
  * KDK (dv^{n-1/2}, dx^n[, -i drho^n], da^{n-1}); PEC (dv^n, dx^n[, -i
- * drho^n], dv^{n-1/2}, dx^{n-1/2}[, -i drho^{n-1/2}]).  a has room for
+ * drho^n], dv^{n-1/2}, dx^{n-1/2}[, -i drho^{n-1/2}]); EPEC (dv^n, dx^n[,
+ * -i drho^n]).  a has room for
  * sphstab_scene_order(sc)^2 values (in 1D at most 36: PEC, continuity). */
 int sphstab_amplification(const sphstab_scene *sc, double theta, double *a, size_t *n);
 
@@ -384,15 +386,18 @@ int sphstab_criterion(const sphstab_scene *sc, double *value);
  * scene's integrator; 0 when no dt is stable; +inf when no mode limits it
  * (nothing within the support).  Per mode the limit is a closed form
  * (docs/theory.md): leapfrog 4 / (r + sqrt(r^2 - 4 s)), KDK
- * 2 / (r + sqrt(r^2 - s)), PEC the root of a cubic; PEC amplifies every
- * undamped oscillation, so without viscosity its dt_max is 0.
+ * 2 / (r + sqrt(r^2 - s)), PEC and EPEC the root of a cubic (for a real
+ * semi-discrete root omega < 0: 1 / |omega| and 2 / |omega|); PEC and
+ * EPEC amplify every undamped oscillation, so without viscosity their
+ * dt_max is 0.
  *
  * The verdict, dt_max and the fastest mode come from one search over the
  * same modes with the same round-off rule, so that they cannot contradict
  * each other: unstable implies dt_max = 0, and then the fastest rate is
  * positive; otherwise the fastest rate is positive only for dt > dt_max.
  * With the leapfrog and KDK, dt_max = 0 only when the scene is unstable;
- * with PEC also when a stable or marginal scene has an undamped mode.
+ * with PEC and EPEC also when a stable or marginal scene has an undamped
+ * mode.
  * Each of the three calls runs that search (cost O(n) per refinement
  * evaluation plus a pass over the planned grid). */
 int sphstab_dt_max(const sphstab_scene *sc, double *dt);

@@ -276,10 +276,6 @@ static verdict check(const sphstab_params *given)
          "the elastic solid is not analysed yet: shear_modulus and deviatoric_prestress must be 0");
     return v;
   }
-  if (p->integrator == SPHSTAB_INTEGRATOR_EPEC) {
-    fail(&v, SPHSTAB_ENOTSUP, "integrator", "EPEC is not analysed yet");
-    return v;
-  }
   if (p->dim > 1 && p->density == SPHSTAB_DENSITY_NEIGHBOUR) {
     fail(&v, SPHSTAB_ENOTSUP, "density",
          "the neighbour-volume density exists in 1D only (use summation or continuity)");

@@ -60,6 +60,20 @@ void sphstab__mode_F(const sphstab__mode *md, double *F, size_t *ny)
   *ny = n;
 }
 
+void sphstab__mode_F2(const sphstab__mode *md, double *F, double *F2, size_t *ny)
+{
+  size_t n, i, j, k;
+  sphstab__mode_F(md, F, &n);
+  for (i = 0; i < n; i++)
+    for (j = 0; j < n; j++) {
+      double sum = 0.0;
+      for (k = 0; k < n; k++)
+        sum += F[i * n + k] * F[k * n + j];
+      F2[i * n + j] = sum;
+    }
+  *ny = n;
+}
+
 double sphstab__roots_rate(const sphstab__integrator_type *it, double r, double sv, double dt)
 {
   double re[4], im[4], rate;
@@ -145,4 +159,114 @@ double sphstab__cross_jury(const sphstab__integrator_type *it, const sphstab__mo
   }
   sphstab__symeig(d, J, w, Q);
   return w[0];
+}
+/* The roots omega of omega^2 + r omega - s = 0 without cancellation or
+ * overflow (as sphstab__semi). */
+static void semi_roots(double r, double sv, double *wr, double *wi)
+{
+  double M = fmax(r, 2.0 * sqrt(fabs(sv))), x, d;
+  wr[0] = wr[1] = wi[0] = wi[1] = 0.0;
+  if (M == 0.0)
+    return;
+  x = r / M;
+  d = x * x + 4.0 * (sv / M) / M; /* (r^2 + 4 s) / M^2 */
+  if (d >= 0.0) {
+    double q = -0.5 * (r + M * sqrt(d)); /* the root of larger modulus, <= 0 */
+    wr[0] = q;
+    wr[1] = q != 0.0 ? -sv / q : 0.0;
+  } else {
+    double b = 0.5 * M * sqrt(-d);
+    wr[0] = wr[1] = -0.5 * r;
+    wi[0] = b;
+    wi[1] = -b;
+  }
+}
+
+/* ------------------------------------------------------------------------ */
+/* The members of an integrator that is a polynomial in dt F (PEC, EPEC):
+ * its roots are those of a polynomial in lambda for each root omega of the
+ * semi-discrete system (the row's omega gives them, with omega's dt limit
+ * and Jury indicator), npair / 2 per omega (PEC two, EPEC one): npair per
+ * pair, npair d on the general path. */
+
+/* The roots of the n roots omega into re, im (npair / 2 each) and their largest
+ * ln|lambda| / dt; the smallest dt limit (jury 0) or Jury indicator
+ * (jury 1) of the same. */
+static double omega_roots(const sphstab__integrator_type *it, const double *wr, const double *wi,
+                          int n, double dt, double *re, double *im)
+{
+  double best = -HUGE_VAL, g;
+  int i;
+  size_t per = it->npair / 2;
+  for (i = 0; i < n; i++) {
+    it->omega(wr[i], wi[i], dt, re + per * (size_t)i, im + per * (size_t)i, &g, NULL, NULL);
+    best = fmax(best, g);
+  }
+  return best / dt;
+}
+
+static double omega_min(const sphstab__integrator_type *it, const double *wr, const double *wi,
+                        int n, double dt, int jury)
+{
+  double best = HUGE_VAL, v;
+  int i;
+  for (i = 0; i < n; i++) {
+    it->omega(wr[i], wi[i], dt, NULL, NULL, NULL, jury ? NULL : &v, jury ? &v : NULL);
+    best = fmin(best, v);
+  }
+  return best;
+}
+
+size_t sphstab__fpoly_roots(const sphstab__integrator_type *it, double r, double sv, double dt,
+                            double *re, double *im, double *rate)
+{
+  double wr[2], wi[2];
+  semi_roots(r, sv, wr, wi);
+  *rate = omega_roots(it, wr, wi, 2, dt, re, im);
+  return it->npair;
+}
+
+double sphstab__fpoly_limit(const sphstab__integrator_type *it, double r, double sv)
+{
+  double wr[2], wi[2];
+  if (sv > 0.0)
+    return 0.0;
+  semi_roots(r, sv, wr, wi);
+  return omega_min(it, wr, wi, 2, 0.0, 0);
+}
+
+double sphstab__fpoly_jury(const sphstab__integrator_type *it, double r, double sv, double dt)
+{
+  double wr[2], wi[2];
+  semi_roots(r, sv, wr, wi);
+  return omega_min(it, wr, wi, 2, dt, 1);
+}
+
+int sphstab__fpoly_general_roots(const sphstab__integrator_type *it, const sphstab__mode *md,
+                                 double dt, double *re, double *im, double *rate)
+{
+  double wr[6], wi[6], noise;
+  int st = sphstab__semi_omegas(md, wr, wi, &noise);
+  if (st == SPHSTAB_OK)
+    *rate = omega_roots(it, wr, wi, 2 * md->d, dt, re, im);
+  return st;
+}
+
+int sphstab__fpoly_general_limit(const sphstab__integrator_type *it, const sphstab__mode *md,
+                                 double dt, double *limit)
+{
+  double wr[6], wi[6], noise;
+  int st = sphstab__semi_omegas(md, wr, wi, &noise);
+  if (st == SPHSTAB_OK)
+    *limit = omega_min(it, wr, wi, 2 * md->d, dt, 0);
+  return st;
+}
+
+double sphstab__fpoly_general_jury(const sphstab__integrator_type *it, const sphstab__mode *md,
+                                   double dt)
+{
+  double wr[6], wi[6], noise;
+  if (sphstab__semi_omegas(md, wr, wi, &noise) != SPHSTAB_OK)
+    return -HUGE_VAL;
+  return omega_min(it, wr, wi, 2 * md->d, dt, 1);
 }

@@ -26,6 +26,7 @@ static const sphstab__integrator_type *const table[SPHSTAB_INTEGRATOR_COUNT] = {
     [SPHSTAB_INTEGRATOR_LEAPFROG] = &sphstab__leapfrog,
     [SPHSTAB_INTEGRATOR_KDK] = &sphstab__kdk,
     [SPHSTAB_INTEGRATOR_PEC] = &sphstab__pec,
+    [SPHSTAB_INTEGRATOR_EPEC] = &sphstab__epec,
 };
 
 const sphstab__integrator_type *sphstab__integrator_get(sphstab_integrator ig)

@@ -30,8 +30,8 @@
  * matrix, its pair members and its general members.  An
  * integrator whose amplification matrix is a polynomial in dt F (PEC) has
  * every root from the roots omega of the semi-discrete system: it fills
- * `omega` and takes pec.c's members for the rest (an EPEC row there would
- * add only its omega and its matrix).
+ * `omega` and takes general.c's polynomial members for the rest (EPEC,
+ * epec.c, adds only its omega and its matrix).
  */
 typedef struct sphstab__integrator_type sphstab__integrator_type;
 struct sphstab__integrator_type {
@@ -158,12 +158,32 @@ SPHSTAB_HIDDEN int sphstab__cross_limit(const sphstab__integrator_type *it, cons
 SPHSTAB_HIDDEN double sphstab__cross_jury(const sphstab__integrator_type *it,
                                           const sphstab__mode *md, double dt);
 
+/* The members of a row whose matrix is a polynomial in dt F (general.c;
+ * PEC and EPEC): from the roots omega of the semi-discrete system and the
+ * row's omega, npair / 2 roots per omega. */
+SPHSTAB_HIDDEN size_t sphstab__fpoly_roots(const sphstab__integrator_type *it, double r, double sv,
+                                           double dt, double *re, double *im, double *rate);
+SPHSTAB_HIDDEN double sphstab__fpoly_limit(const sphstab__integrator_type *it, double r, double sv);
+SPHSTAB_HIDDEN double sphstab__fpoly_jury(const sphstab__integrator_type *it, double r, double sv,
+                                          double dt);
+SPHSTAB_HIDDEN int sphstab__fpoly_general_roots(const sphstab__integrator_type *it,
+                                                const sphstab__mode *md, double dt, double *re,
+                                                double *im, double *rate);
+SPHSTAB_HIDDEN int sphstab__fpoly_general_limit(const sphstab__integrator_type *it,
+                                                const sphstab__mode *md, double dt, double *limit);
+SPHSTAB_HIDDEN double sphstab__fpoly_general_jury(const sphstab__integrator_type *it,
+                                                  const sphstab__mode *md, double dt);
+/* F and F^2 of a mode (general.c), each of order *ny: the polynomial
+ * rows' matrices. */
+SPHSTAB_HIDDEN void sphstab__mode_F2(const sphstab__mode *md, double *F, double *F2, size_t *ny);
+
 /* The leapfrog and KDK matrix (leapfrog.c): the kicks and drifts of the
  * state (the row's accel says whether it carries KDK's a^{n-1}). */
 SPHSTAB_HIDDEN void sphstab__kick_drift_matrix(const sphstab__integrator_type *it,
                                                const sphstab__mode *md, double dt, double *a);
 
-/* The rows, one file each (leapfrog.c, kdk.c, pec.c). */
-SPHSTAB_HIDDEN extern const sphstab__integrator_type sphstab__leapfrog, sphstab__kdk, sphstab__pec;
+/* The rows, one file each (leapfrog.c, kdk.c, pec.c, epec.c). */
+SPHSTAB_HIDDEN extern const sphstab__integrator_type sphstab__leapfrog, sphstab__kdk, sphstab__pec,
+    sphstab__epec;
 
 #endif

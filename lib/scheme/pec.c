@@ -123,138 +123,26 @@ static void omega(double wr, double wi, double dt, double *re, double *im, doubl
 static void matrix(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
                    double *a)
 {
-  size_t ny, N, i, j, k;
-  double F[49];
-  sphstab__mode_F(md, F, &ny);
+  size_t ny, N, i, j;
+  double F[49], F2[49];
+  sphstab__mode_F2(md, F, F2, &ny);
   N = sphstab__scheme_order(it, (size_t)md->d, md->continuity);
   memset(a, 0, N * N * sizeof *a);
   for (i = 0; i < ny; i++)
     for (j = 0; j < ny; j++) {
-      double f2 = 0.0;
-      for (k = 0; k < ny; k++)
-        f2 += F[i * ny + k] * F[k * ny + j];
       a[i * N + j] = (i == j ? 1.0 : 0.0) + dt * F[i * ny + j];
-      a[i * N + ny + j] = 0.5 * dt * dt * f2;
+      a[i * N + ny + j] = 0.5 * dt * dt * F2[i * ny + j];
       a[(ny + i) * N + j] = i == j ? 1.0 : 0.0;
       a[(ny + i) * N + ny + j] = 0.5 * dt * F[i * ny + j];
     }
-}
-
-/* The roots omega of omega^2 + r omega - s = 0 without cancellation or
- * overflow (as sphstab__semi). */
-static void semi_roots(double r, double sv, double *wr, double *wi)
-{
-  double M = fmax(r, 2.0 * sqrt(fabs(sv))), x, d;
-  wr[0] = wr[1] = wi[0] = wi[1] = 0.0;
-  if (M == 0.0)
-    return;
-  x = r / M;
-  d = x * x + 4.0 * (sv / M) / M; /* (r^2 + 4 s) / M^2 */
-  if (d >= 0.0) {
-    double q = -0.5 * (r + M * sqrt(d)); /* the root of larger modulus, <= 0 */
-    wr[0] = q;
-    wr[1] = q != 0.0 ? -sv / q : 0.0;
-  } else {
-    double b = 0.5 * M * sqrt(-d);
-    wr[0] = wr[1] = -0.5 * r;
-    wi[0] = b;
-    wi[1] = -b;
-  }
-}
-
-/* ------------------------------------------------------------------------ */
-/* The members of an integrator that is a polynomial in dt F (PEC; an EPEC
- * row would take them with its own omega and matrix): its roots are those
- * of a polynomial in lambda for each root omega of the semi-discrete
- * system (the row's omega gives them, with omega's dt limit and Jury
- * indicator), two per omega: 4 per pair, 4d on the general path. */
-
-/* The roots of the n roots omega into re, im (two each) and their largest
- * ln|lambda| / dt; the smallest dt limit (jury 0) or Jury indicator
- * (jury 1) of the same. */
-static double omega_roots(const sphstab__integrator_type *it, const double *wr, const double *wi,
-                          int n, double dt, double *re, double *im)
-{
-  double best = -HUGE_VAL, g;
-  int i;
-  for (i = 0; i < n; i++) {
-    it->omega(wr[i], wi[i], dt, re + 2 * i, im + 2 * i, &g, NULL, NULL);
-    best = fmax(best, g);
-  }
-  return best / dt;
-}
-
-static double omega_min(const sphstab__integrator_type *it, const double *wr, const double *wi,
-                        int n, double dt, int jury)
-{
-  double best = HUGE_VAL, v;
-  int i;
-  for (i = 0; i < n; i++) {
-    it->omega(wr[i], wi[i], dt, NULL, NULL, NULL, jury ? NULL : &v, jury ? &v : NULL);
-    best = fmin(best, v);
-  }
-  return best;
-}
-
-static size_t fpoly_roots(const sphstab__integrator_type *it, double r, double sv, double dt,
-                          double *re, double *im, double *rate)
-{
-  double wr[2], wi[2];
-  semi_roots(r, sv, wr, wi);
-  *rate = omega_roots(it, wr, wi, 2, dt, re, im);
-  return 4;
-}
-
-static double fpoly_limit(const sphstab__integrator_type *it, double r, double sv)
-{
-  double wr[2], wi[2];
-  if (sv > 0.0)
-    return 0.0;
-  semi_roots(r, sv, wr, wi);
-  return omega_min(it, wr, wi, 2, 0.0, 0);
-}
-
-static double fpoly_jury(const sphstab__integrator_type *it, double r, double sv, double dt)
-{
-  double wr[2], wi[2];
-  semi_roots(r, sv, wr, wi);
-  return omega_min(it, wr, wi, 2, dt, 1);
-}
-
-static int fpoly_general_roots(const sphstab__integrator_type *it, const sphstab__mode *md,
-                               double dt, double *re, double *im, double *rate)
-{
-  double wr[6], wi[6], noise;
-  int st = sphstab__semi_omegas(md, wr, wi, &noise);
-  if (st == SPHSTAB_OK)
-    *rate = omega_roots(it, wr, wi, 2 * md->d, dt, re, im);
-  return st;
-}
-
-static int fpoly_general_limit(const sphstab__integrator_type *it, const sphstab__mode *md,
-                               double dt, double *limit)
-{
-  double wr[6], wi[6], noise;
-  int st = sphstab__semi_omegas(md, wr, wi, &noise);
-  if (st == SPHSTAB_OK)
-    *limit = omega_min(it, wr, wi, 2 * md->d, dt, 0);
-  return st;
-}
-
-static double fpoly_general_jury(const sphstab__integrator_type *it, const sphstab__mode *md,
-                                 double dt)
-{
-  double wr[6], wi[6], noise;
-  if (sphstab__semi_omegas(md, wr, wi, &noise) != SPHSTAB_OK)
-    return -HUGE_VAL;
-  return omega_min(it, wr, wi, 2 * md->d, dt, 1);
 }
 
 /* The row: two copies of y, every member from omega. */
 /* clang-format off */
 const sphstab__integrator_type sphstab__pec = {
     .name = "pec", .copies = 2, .accel = 0, .nneutral = 2, .neutral = {1.0, 0.0}, .matrix = matrix,
-    .npair = 4, .roots = fpoly_roots, .rate = sphstab__roots_rate, .dt_limit = fpoly_limit,
-    .jury = fpoly_jury, .general_roots = fpoly_general_roots, .general_limit = fpoly_general_limit,
-    .general_jury = fpoly_general_jury, .omega = omega};
+    .npair = 4, .roots = sphstab__fpoly_roots, .rate = sphstab__roots_rate,
+    .dt_limit = sphstab__fpoly_limit, .jury = sphstab__fpoly_jury,
+    .general_roots = sphstab__fpoly_general_roots, .general_limit = sphstab__fpoly_general_limit,
+    .general_jury = sphstab__fpoly_general_jury, .omega = omega};
 /* clang-format on */
