@@ -1012,6 +1012,18 @@
       real(c_double), intent(out) :: bulk_modulus
       integer(c_int) :: sphstab_material_from_stress
     end function
+    function sphstab_material_from_stress_tensor(sc, sigma, sound_speed, rho0, bulk_modulus, &
+        deviatoric) &
+        bind(C, name="sphstab_material_from_stress_tensor")
+      import
+      type(c_ptr), value :: sc
+      real(c_double), value :: sigma
+      real(c_double), value :: sound_speed
+      real(c_double), intent(out) :: rho0
+      real(c_double), intent(out) :: bulk_modulus
+      real(c_double), value :: deviatoric
+      integer(c_int) :: sphstab_material_from_stress_tensor
+    end function
     function sphstab_long_wave_speed(sc, speed) bind(C, name="sphstab_long_wave_speed")
       import
       type(c_ptr), value :: sc

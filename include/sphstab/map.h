@@ -119,6 +119,24 @@ int sphstab_cell_eval(const sphstab_scene *sc, const double *theta, unsigned wha
 int sphstab_material_from_stress(const sphstab_scene *sc, double stress, double sound_speed,
                                  double *rho0, double *bulk_modulus);
 
+/* A total stress tensor sigma (row-major 3 x 3, positive in tension) and a
+ * sound speed c as the material of sc: the isotropic part sigma_iso =
+ * tr(sigma) / 3 through sc's equation of state as
+ * sphstab_material_from_stress gives rho0 and K, and the deviator
+ * sigma - sigma_iso I, in the shape sc's dimension reads, into
+ * deviatoric (for sphstab_params.deviatoric_prestress): 1D (uniaxial
+ * strain) [0] = xx - sigma_iso, the rest 0 (sigma's yy and zz, the lateral
+ * stresses, count through the trace); 2D (plane strain: the caller's zz is
+ * part of sigma) xx, xy = yx, yy and zz = -(xx + yy), xz and yz 0; 3D all
+ * nine.  sigma must be finite and symmetric to 64 eps of its largest
+ * entry, and its entries that the dimension does not read 0 (1D: the
+ * off-diagonal ones; 2D: xz and yz), else EDOM; the rest as
+ * sphstab_material_from_stress (EINVAL for NULL; nothing written on
+ * failure). */
+int sphstab_material_from_stress_tensor(const sphstab_scene *sc, const double sigma[9],
+                                        double sound_speed, double *rho0, double *bulk_modulus,
+                                        double deviatoric[9]);
+
 /* The long-wave sound speed of the discrete scheme: c_lw = dx sqrt(-L / 2)
  * with L the limit of s(theta) / (1 - cos theta) as theta -> 0, so that a
  * long wave exp(i (k x - omega t)) of the semi-discrete scheme has

@@ -133,6 +133,57 @@ int sphstab_material_from_stress(const sphstab_scene *sc, double stress, double 
   return SPHSTAB_OK;
 }
 
+/* The shape of a stress tensor that dim reads (the helper below): finite,
+ * symmetric to 64 eps of its largest entry, and 0 where dim does not
+ * read it. */
+static int stress_tensor_ok(const double *sg, size_t dim)
+{
+  double big = 0.0, tol;
+  int i;
+  for (i = 0; i < 9; i++) {
+    if (!sphstab__finite(sg[i]))
+      return 0;
+    big = fmax(big, fabs(sg[i]));
+  }
+  tol = 64.0 * DBL_EPSILON * big;
+  if (fabs(sg[1] - sg[3]) > tol || fabs(sg[2] - sg[6]) > tol || fabs(sg[5] - sg[7]) > tol)
+    return 0;
+  if (dim == 1)
+    return sg[1] == 0.0 && sg[2] == 0.0 && sg[3] == 0.0 && sg[5] == 0.0 && sg[6] == 0.0 &&
+           sg[7] == 0.0;
+  return dim == 3 || (sg[2] == 0.0 && sg[5] == 0.0 && sg[6] == 0.0 && sg[7] == 0.0);
+}
+
+int sphstab_material_from_stress_tensor(const sphstab_scene *sc, const double sigma[9],
+                                        double sound_speed, double *rho0, double *bulk_modulus,
+                                        double deviatoric[9])
+{
+  double iso, dev[9], r0, K;
+  size_t dim;
+  int i, st;
+  if (sc == NULL || sigma == NULL || rho0 == NULL || bulk_modulus == NULL || deviatoric == NULL)
+    return SPHSTAB_EINVAL;
+  dim = sphstab_scene_dim(sc);
+  if (!stress_tensor_ok(sigma, dim))
+    return SPHSTAB_EDOM;
+  iso = (sigma[0] + sigma[4] + sigma[8]) / 3.0;
+  if ((st = sphstab_material_from_stress(sc, iso, sound_speed, &r0, &K)) != SPHSTAB_OK)
+    return st;
+  /* The deviator, symmetrised (the two triangles agree to 64 eps), and
+   * only what dim reads. */
+  for (i = 0; i < 9; i++)
+    dev[i] = 0.5 * (sigma[i] + sigma[3 * (i % 3) + i / 3]) - (i % 4 == 0 ? iso : 0.0);
+  if (dim == 1)
+    for (i = 1; i < 9; i++)
+      dev[i] = 0.0;
+  if (dim == 2)
+    dev[8] = -(dev[0] + dev[4]);
+  *rho0 = r0;
+  *bulk_modulus = K;
+  memcpy(deviatoric, dev, sizeof dev);
+  return SPHSTAB_OK;
+}
+
 double sphstab_h_over_dx_limit(const sphstab_kernel *k)
 {
   double kappa = sphstab_kernel_support(k != NULL ? k : sphstab__kernel_default());
