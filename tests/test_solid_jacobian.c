@@ -22,7 +22,8 @@
  * per particle} (eps 0.3, eps_c 0.15, n 4; per particle not with a
  * uniaxial stress, whose zero principal stresses are kinks of R), the
  * four integrators; the cubic and Wendland C2 kernels, h/dx 1.3 and 1.7
- * cycled.  dt = 0.3 dx / c_L, c_L^2 = c^2 + 4G/(3 rho).
+ * cycled (in 3D 1.7 only in --full: its boxes of up to 4000 particles
+ * and 26 columns would double make test's time).  dt = 0.3 dx / c_L, c_L^2 = c^2 + 4G/(3 rho).
  *
  * The reference: the library's sphstab_amplification_k where the analysis
  * covers the solid; where it refuses it (ENOTSUP: a library whose
@@ -63,6 +64,7 @@ static const char *const fname[NF] = {"lattice", "form", "density", "G/K", "pres
 static const double gks[2] = {0.3, 1.0};
 static const size_t kernels[2] = {0, 3}; /* cubic, Wendland C2 */
 static const double hs[2] = {1.3, 1.7};
+static int full_tier; /* --full: h/dx 1.7 in 3D too (make test: 1.3 there, for time) */
 #define S_MAG 0.02
 
 /* The total prestress of kind ip in dimension d (3 x 3, row-major). */
@@ -118,7 +120,7 @@ static int make_case(const size_t *row, size_t cyc, tc_case *cs)
   iso = (sig[0] + sig[4] + sig[8]) / 3.0;
   /* sigma_iso = -K (1 - rho0/rho): the strain 1 - rho0/rho = -iso / K. */
   if (tc_setup(cs, sphstab_kernel_get(kernels[cyc % 2]), d, L ? L->l : SPHSTAB_LATTICE_CHAIN,
-               hs[(cyc / 2) % 2], -iso / 2.385, row[F_VISC] ? 0.5 : 0.0, (sphstab_form)row[F_FORM],
+               d == 3 && !full_tier ? hs[0] : hs[(cyc / 2) % 2], -iso / 2.385, row[F_VISC] ? 0.5 : 0.0, (sphstab_form)row[F_FORM],
                (sphstab_density)(1 + row[F_DENS]), L ? L->mult : 48, &sc) != SPHSTAB_OK)
     return 0;
   if (L == NULL && cs->n < 48)
@@ -262,6 +264,52 @@ static void test_jacobian(int tier)
   test_end();
 }
 
+/* EPEC on the fluid (G = 0, S0 = 0), which the analysis covers: the
+ * integrator's Jacobian against sphstab_amplification_k on the chain and
+ * every lattice, both densities, alpha 0 and 0.5 (the artificial stress
+ * off, frozen and per particle, the forms and the waves cycled); the same
+ * tolerances (the round-off of the differences is the same). */
+static void test_epec_fluid(void)
+{
+  size_t il, id, iv, k = 0;
+  double worst = 0.0;
+  test_begin("EPEC on the fluid: the integrator's Jacobian = sphstab_amplification_k to 1e-8");
+  for (il = 0; il < 6; il++)
+    for (id = 0; id < 2; id++)
+      for (iv = 0; iv < 2; iv++, k++) {
+          size_t row[NF] = {il, k % 4, id, 0, 0, iv, (k + il) % 3, SPHSTAB_INTEGRATOR_EPEC}, m = 0,
+                 ma = 0;
+          tc_case cs;
+          sphstab_sim *sim;
+          double J[JAC_MAX_ORDER * JAC_MAX_ORDER], A[JAC_MAX_ORDER * JAC_MAX_ORDER], leak = 0.0;
+          int mask[JAC_MAX_ORDER], st;
+          if (!make_case(row, k, &cs))
+            continue;
+          cs.p.shear_modulus = 0.0;
+          memset(cs.p.deviatoric_prestress, 0, sizeof cs.p.deviatoric_prestress);
+          sim = sphstab_sim_alloc(&cs.p, cs.n, SPHSTAB_PERIODIC, &st);
+          check_true(sim != NULL, "sim");
+          if (sim == NULL)
+            continue;
+          if (reference(&cs, sim, A, &ma) != 0) {
+            check_true(0, "the analysis covers EPEC on the fluid");
+            sphstab_sim_free(sim);
+            continue;
+          }
+          st = jac_jacobian(sim, &cs, JAC_EPS, J, &m, mask, &leak);
+          check_true(st == SPHSTAB_OK && m == ma, "the Jacobian (order %zu, the matrix's %zu)", m, ma);
+          if (st == SPHSTAB_OK && m == ma) {
+            double e = jac_error(J, A, m, mask);
+            worst = fmax(worst, e);
+            check_abs(e, 0, JAC_TOL, "EPEC fluid lattice %zu density %zu alpha %zu AS %zu", il, id, iv,
+                      row[F_AS]);
+          }
+          sphstab_sim_free(sim);
+        }
+  printf("  worst %.3g of the norm (tolerance %g)\n", worst, JAC_TOL);
+  test_end();
+}
+
 /* At rest in the prestressed state: the acceleration (2/dt of the leapfrog's
  * synchronous velocity v + dt/2 a) vanishes to round-off and S stays S0. */
 static void test_rest(void)
@@ -280,7 +328,7 @@ static void test_rest(void)
           int st;
           if ((ip == 1 || ip == 2) && ias == 2)
             continue;
-          if (!make_case(row, il + f + ip, &cs))
+          if (!make_case(row, (il + f + ip) % 2, &cs)) /* h/dx 1.3, the kernel cycled */
             continue;
           sim = sphstab_sim_alloc(&cs.p, cs.n, SPHSTAB_PERIODIC, &st);
           check_true(sim != NULL, "sim (%s)", sphstab_strerror(st));
@@ -319,7 +367,9 @@ static void test_rest(void)
 int main(int argc, char **argv)
 {
   int tier = check_tier(argc, argv);
+  full_tier = tier == CHECK_FULL;
   test_rest();
+  test_epec_fluid();
   test_jacobian(tier);
   return check_summary();
 }
