@@ -303,11 +303,52 @@ static void test_batch_alloc(void)
   test_end();
 }
 
+/* The integrator's solid (its stress arrays are a block of their own) on a
+ * 2D body and a periodic 3D box under PEC: no leak and ENOMEM on each
+ * failing allocation of sphstab_sim_alloc. */
+static void test_sim_alloc(void)
+{
+  int b;
+  test_begin("no leak from sphstab_sim_alloc of a solid (2D body, 3D box), on each failing allocation");
+  for (b = 0; b < 2; b++) {
+    sphstab_params p;
+    long k;
+    int st, done = 0;
+    sphstab_params_init(&p);
+    p.dim = b ? 3 : 2;
+    p.h = 1.3;
+    p.density = SPHSTAB_DENSITY_CONTINUITY;
+    p.integrator = SPHSTAB_INTEGRATOR_PEC;
+    p.shear_modulus = 0.3;
+    p.deviatoric_prestress[0] = 0.01;
+    p.deviatoric_prestress[4] = -0.01;
+    p.as_epsilon = 0.3;
+    for (k = 0; k < 50 && !done; k++) {
+      sphstab_sim *sim;
+      live = 0;
+      countdown = k;
+      sim = sphstab_sim_alloc(&p, b ? 6 : 12, b ? SPHSTAB_PERIODIC : SPHSTAB_FIXED_ENDS, &st);
+      countdown = -1;
+      if (sim != NULL) {
+        check_int(sphstab_sim_step(sim, 2), SPHSTAB_OK, "steps");
+        sphstab_sim_free(sim);
+        done = 1;
+      } else {
+        check_int(st, SPHSTAB_ENOMEM, "failure %ld: status", k);
+      }
+      check_true(live == 0, "allocation %ld failing: %ld blocks left", k, live);
+    }
+    check_true(done && k >= 4, "failures injected at %ld allocations, then success", k - 1);
+  }
+  test_end();
+}
+
 int main(void)
 {
   test_kernel_alloc();
   test_gaussian_alloc();
   test_scene_alloc();
   test_batch_alloc();
+  test_sim_alloc();
   return check_summary();
 }
