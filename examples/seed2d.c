@@ -48,11 +48,11 @@
  * particle in tension and in compression, the predicted exponential).
  */
 
-#define N 40          /* particles per side */
-#define KICK 1e-10    /* the kick, in c */
-#define LINEAR 1e-4   /* the end of the linear phase, in c */
+#define N 40        /* particles per side */
+#define KICK 1e-10  /* the kick, in c */
+#define LINEAR 1e-4 /* the end of the linear phase, in c */
 #define MAXSTEP 4000
-#define GK 0.3        /* G / K */
+#define GK 0.3 /* G / K */
 
 typedef struct {
   double *X, *xi, *v, *vk; /* sites, displacements, velocities, kicked particle's |v| per step */
@@ -206,12 +206,13 @@ int main(int argc, char **argv)
   FILE *f;
 
   if (argc == 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
-    printf("usage: seed2d [OUTDIR]\n"
-           "The seed paper's Figs. 1.1-1.2: a 40 x 40 elastic body (square lattice, cubic kernel,\n"
-           "h = 1.2 dx, G = 0.3 K) in 5%% tension and in 5%% compression, its boundary layer held,\n"
-           "the central particle kicked by 1e-10 c: its velocity against the analysis' fastest\n"
-           "growth, and the particles after the growth, in OUTDIR (default .):\n"
-           "seed2d_{initial,tension,compression,velocity}.dat.\n");
+    printf(
+        "usage: seed2d [OUTDIR]\n"
+        "The seed paper's Figs. 1.1-1.2: a 40 x 40 elastic body (square lattice, cubic kernel,\n"
+        "h = 1.2 dx, G = 0.3 K) in 5%% tension and in 5%% compression, its boundary layer held,\n"
+        "the central particle kicked by 1e-10 c: its velocity against the analysis' fastest\n"
+        "growth, and the particles after the growth, in OUTDIR (default .):\n"
+        "seed2d_{initial,tension,compression,velocity}.dat.\n");
     return finish_output("seed2d");
   }
   if (argc > 2 || (argc == 2 && argv[1][0] == '-')) {
@@ -256,10 +257,12 @@ int main(int argc, char **argv)
   fit.first++;
   fit.last++;
 
-  printf("seed2d: square body %d x %d, cubic kernel h = %.2g dx, G = %.2g K, symmetric form, summation\n"
+  printf("seed2d: square body %d x %d, cubic kernel h = %.2g dx, G = %.2g K, symmetric form, "
+         "summation\n"
          "density, no viscosity, leapfrog dt = %.4g dx/c; held layer %s; kick 1e-10 c along x\n",
          N, N, pt.h, pt.shear_modulus, pt.dt, "3 rows");
-  printf("tension (strain -0.05): predicted fastest growth %.6g per unit time at theta = (%.4f, %.4f)%s\n",
+  printf("tension (strain -0.05): predicted fastest growth %.6g per unit time at theta = (%.4f, "
+         "%.4f)%s\n",
          gt, th_t[0], th_t[1], used_t ? "" : " (the fluid's: see the source)");
   if (st == SPHSTAB_OK)
     printf("tension: measured growth of the kicked particle's t |v| %.6g (steps %zu..%zu), "

@@ -49,9 +49,8 @@ static inline int osl_ns(int d) { return d == 1 ? 1 : d == 2 ? 3 : 6; }
 /* The (a, b) of stress component c in dimension d. */
 static inline void osl_comp(int d, int c, int *a, int *b)
 {
-  static const int ab[3][6][2] = {{{0, 0}},
-                                  {{0, 0}, {1, 1}, {0, 1}},
-                                  {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}};
+  static const int ab[3][6][2] = {
+      {{0, 0}}, {{0, 0}, {1, 1}, {0, 1}}, {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}};
   *a = ab[d - 1][c][0];
   *b = ab[d - 1][c][1];
 }
@@ -102,7 +101,8 @@ static inline int osl_rates(const osl_scene *s, const long double *theta, long d
     F[a] = 0;
   for (a = 0; a < d; a++)
     for (b = 0; b < d; b++)
-      q[a * d + b] = (a == b ? -o->c * o->c / (rho * rho) : 0.0L) - o->cb / (rho * rho * rho) * s->sig0[a * d + b];
+      q[a * d + b] = (a == b ? -o->c * o->c / (rho * rho) : 0.0L) -
+                     o->cb / (rho * rho * rho) * s->sig0[a * d + b];
   for (a = 0; a < d; a++)
     for (b = 0; b < d; b++)
       qt[a] += q[a * d + b] * t[b];
@@ -135,7 +135,8 @@ static inline int osl_rates(const osl_scene *s, const long double *theta, long d
     long double X[9], Am[9], tv = t[b];
     for (a = 0; a < d; a++)
       for (k = 0; k < d; k++) {
-        long double vt = (a == b ? t[k] : 0.0L), tvT = (k == b ? t[a] : 0.0L); /* (v t^T)_ak, (t v^T)_ak */
+        long double vt = (a == b ? t[k] : 0.0L),
+                    tvT = (k == b ? t[a] : 0.0L); /* (v t^T)_ak, (t v^T)_ak */
         Am[a * d + k] = 0.5L * (vt - tvT);
         X[a * d + k] = 2 * s->G * (0.5L * (vt + tvT) - (a == k ? tv / 3 : 0.0L));
       }

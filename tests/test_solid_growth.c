@@ -43,10 +43,9 @@
  * 0.3 K, uniaxial compression sigma0 = -0.02 K e_x e_x, alpha = 1 so that
  * PEC and EPEC, which amplify every undamped oscillation, have a limit),
  * under each integrator: started on the leading eigenvector of the box's
- * limiting wave (not a neutral eigenvalue 1 of the stress), y_n stays within BOUND_TOL = 1e-9 relative of its start
- * over NSTEP steps at 0.999 dt_max (|lambda| <= 1: round-off only) and
- * grows at 1.001 dt_max (|lambda| > 1), by the rate of the matrix at that
- * dt to GROW_TOL.
+ * limiting wave (not a neutral eigenvalue 1 of the stress), y_n stays within BOUND_TOL = 1e-9
+ * relative of its start over NSTEP steps at 0.999 dt_max (|lambda| <= 1: round-off only) and grows
+ * at 1.001 dt_max (|lambda| > 1), by the rate of the matrix at that dt to GROW_TOL.
  */
 
 #define GROW_TOL 1e-6
@@ -118,8 +117,8 @@ static int leading(const double *A, size_t m, int want, double *lre, double *lim
 }
 
 /* The state Re(amp v e^{ik.X}) on every field of the basis b (m slots). */
-static int start(sphstab_sim *sim, const tc_case *cs, const jac_slot *b, size_t m, const double *vre,
-                 const double *vim, double amp)
+static int start(sphstab_sim *sim, const tc_case *cs, const jac_slot *b, size_t m,
+                 const double *vre, const double *vim, double amp)
 {
   size_t N = sphstab_sim_size(sim), d = (size_t)cs->p.dim, r, r1, i, a;
   double *X = (double *)malloc(N * (d + 6) * sizeof *X), *f = X + N * d, L[3];
@@ -185,7 +184,9 @@ static int solid_case(tc_case *cs, size_t il, const char *k, double hdx, double 
   for (a = 0; a < 3; a++)
     for (b = 0; b < 3; b++)
       cs->p.deviatoric_prestress[a * 3 + b] =
-          (a < L->dim && b < L->dim) || (L->dim == 2 && a == 2 && b == 2) ? sig[a * 3 + b] - (a == b ? iso : 0.0) : 0.0;
+          (a < L->dim && b < L->dim) || (L->dim == 2 && a == 2 && b == 2)
+              ? sig[a * 3 + b] - (a == b ? iso : 0.0)
+              : 0.0;
   c2 = cs->c * cs->c + 4.0 * cs->p.shear_modulus / (3.0 * cs->rho);
   cs->p.dt = 0.25 * cs->p.dx / sqrt(c2);
   return 1;
@@ -290,7 +291,8 @@ static void test_growth(void)
   static const char *kern[2] = {"cubic", "wendland-c2"};
   double sig[9] = {0.05 * 2.385, 0, 0, 0, 0, 0, 0, 0, 0};
   size_t il, ik;
-  test_begin("growth from the solid's unstable eigenmodes (uniaxial tension; flutter) = the matrix's");
+  test_begin(
+      "growth from the solid's unstable eigenmodes (uniaxial tension; flutter) = the matrix's");
   for (il = 0; il < 2; il++)
     for (ik = 0; ik < 3; ik++) {
       tc_case cs;
@@ -324,9 +326,10 @@ static void test_growth(void)
         check_rel(rate, want, GROW_TOL, "%s %s%s wave (%ld, %ld) (%s): rate", tc_lattices[il].name,
                   flutter ? "cubic" : kern[ik], flutter ? " flutter" : "", best[0], best[1],
                   ref ? "oracle" : "analysis");
-        printf("  %s %s%s: wave (%ld, %ld) |lambda| %.9g, measured rate %.9g, predicted %.9g (%s)\n",
-               tc_lattices[il].name, flutter ? "cubic" : kern[ik], flutter ? " flutter" : "", best[0],
-               best[1], lam, rate, want, ref ? "oracle" : "analysis");
+        printf(
+            "  %s %s%s: wave (%ld, %ld) |lambda| %.9g, measured rate %.9g, predicted %.9g (%s)\n",
+            tc_lattices[il].name, flutter ? "cubic" : kern[ik], flutter ? " flutter" : "", best[0],
+            best[1], lam, rate, want, ref ? "oracle" : "analysis");
       }
       sphstab_sim_free(sim);
     }
@@ -371,7 +374,8 @@ static void test_dt_max(void)
   static const char *iname[4] = {"leapfrog", "KDK", "PEC", "EPEC"};
   double sig[9] = {-0.02 * 2.385, 0, 0, 0, 0, 0, 0, 0, 0};
   int integ;
-  test_begin("a stable prestressed solid: bounded at 0.999 dt_max, growing at 1.001 dt_max (every integrator)");
+  test_begin("a stable prestressed solid: bounded at 0.999 dt_max, growing at 1.001 dt_max (every "
+             "integrator)");
   for (integ = 0; integ < 4; integ++) {
     tc_case cs;
     sphstab_sim *sim;
@@ -396,7 +400,8 @@ static void test_dt_max(void)
         sphstab_sim_free(sim);
         continue;
       }
-      printf("  %s: dt_max %.9g, at %.3f dt_max wave (%ld, %ld) |lambda| %.12g, y_n/y_0 %.9g after %d steps\n",
+      printf("  %s: dt_max %.9g, at %.3f dt_max wave (%ld, %ld) |lambda| %.12g, y_n/y_0 %.9g after "
+             "%d steps\n",
              iname[integ], dtm, f, crit[0], crit[1], lam, ratio, NSTEP);
       if (i == 0) {
         check_true(lam <= 1.0 + 1e-12, "%s: |lambda| <= 1 at 0.999 dt_max", iname[integ]);
@@ -404,8 +409,7 @@ static void test_dt_max(void)
                    iname[integ], ratio);
       } else {
         check_true(lam > 1.0 && ratio > 1.0, "%s: grows at 1.001 dt_max", iname[integ]);
-        check_rel(rate, log(lam) / cs.p.dt, GROW_TOL, "%s: the rate at 1.001 dt_max",
-                  iname[integ]);
+        check_rel(rate, log(lam) / cs.p.dt, GROW_TOL, "%s: the rate at 1.001 dt_max", iname[integ]);
       }
       sphstab_sim_free(sim);
     }

@@ -59,8 +59,8 @@
 
 enum { F_LAT, F_FORM, F_DENS, F_G, F_PRE, F_VISC, F_AS, F_INT, NF };
 static const size_t nv[NF] = {6, 4, 2, 2, 4, 2, 3, 4};
-static const char *const fname[NF] = {"lattice", "form", "density", "G/K", "prestress",
-                                      "viscosity", "artificial stress", "integrator"};
+static const char *const fname[NF] = {"lattice",   "form",      "density",           "G/K",
+                                      "prestress", "viscosity", "artificial stress", "integrator"};
 static const double gks[2] = {0.3, 1.0};
 static const size_t kernels[2] = {0, 3}; /* cubic, Wendland C2 */
 static const double hs[2] = {1.3, 1.7};
@@ -120,7 +120,8 @@ static int make_case(const size_t *row, size_t cyc, tc_case *cs)
   iso = (sig[0] + sig[4] + sig[8]) / 3.0;
   /* sigma_iso = -K (1 - rho0/rho): the strain 1 - rho0/rho = -iso / K. */
   if (tc_setup(cs, sphstab_kernel_get(kernels[cyc % 2]), d, L ? L->l : SPHSTAB_LATTICE_CHAIN,
-               d == 3 && !full_tier ? hs[0] : hs[(cyc / 2) % 2], -iso / 2.385, row[F_VISC] ? 0.5 : 0.0, (sphstab_form)row[F_FORM],
+               d == 3 && !full_tier ? hs[0] : hs[(cyc / 2) % 2], -iso / 2.385,
+               row[F_VISC] ? 0.5 : 0.0, (sphstab_form)row[F_FORM],
                (sphstab_density)(1 + row[F_DENS]), L ? L->mult : 48, &sc) != SPHSTAB_OK)
     return 0;
   if (L == NULL && cs->n < 48)
@@ -129,8 +130,9 @@ static int make_case(const size_t *row, size_t cyc, tc_case *cs)
   p->shear_modulus = GK * K;
   for (a = 0; a < 3; a++)
     for (b = 0; b < 3; b++)
-      p->deviatoric_prestress[a * 3 + b] =
-          (a < d && b < d) || (d == 2 && a == 2 && b == 2) ? sig[a * 3 + b] - (a == b ? iso : 0.0) : 0.0;
+      p->deviatoric_prestress[a * 3 + b] = (a < d && b < d) || (d == 2 && a == 2 && b == 2)
+                                               ? sig[a * 3 + b] - (a == b ? iso : 0.0)
+                                               : 0.0;
   if (d == 1)
     memset(p->deviatoric_prestress + 1, 0, 8 * sizeof(double));
   c2 = cs->c * cs->c + 4.0 * p->shear_modulus / (3.0 * cs->rho);
@@ -189,7 +191,8 @@ static void run_row(const size_t *row, size_t cyc, tally *t)
     return;
   }
   snprintf(what, sizeof what,
-           "%s %s form %zu %s G/K %g prestress %zu alpha %g AS %zu integrator %zu h/dx %g wave (%ld %ld %ld)",
+           "%s %s form %zu %s G/K %g prestress %zu alpha %g AS %zu integrator %zu h/dx %g wave "
+           "(%ld %ld %ld)",
            row[F_LAT] ? tc_lattices[row[F_LAT] - 1].name : "chain",
            sphstab_kernel_name(cs.p.kernel), row[F_FORM], row[F_DENS] ? "continuity" : "summation",
            gks[row[F_G]], row[F_PRE], cs.p.alpha, row[F_AS], row[F_INT], cs.p.h / cs.p.dx, cs.nw[0],
@@ -229,7 +232,8 @@ static void test_jacobian(int tier)
   size_t row[NF], r = 0, f;
   tally t;
   memset(&t, 0, sizeof t);
-  test_begin("the solid's one-step Jacobian (S included) = the amplification matrix to 1e-8 of its norm");
+  test_begin(
+      "the solid's one-step Jacobian (S included) = the amplification matrix to 1e-8 of its norm");
   tc_pairs_init(&tp, NF, nv);
   tc_pairs_exclude(&tp, F_PRE, 1, F_AS, 2);
   tc_pairs_exclude(&tp, F_PRE, 2, F_AS, 2);
@@ -277,35 +281,36 @@ static void test_epec_fluid(void)
   for (il = 0; il < 6; il++)
     for (id = 0; id < 2; id++)
       for (iv = 0; iv < 2; iv++, k++) {
-          size_t row[NF] = {il, k % 4, id, 0, 0, iv, (k + il) % 3, SPHSTAB_INTEGRATOR_EPEC}, m = 0,
-                 ma = 0;
-          tc_case cs;
-          sphstab_sim *sim;
-          double J[JAC_MAX_ORDER * JAC_MAX_ORDER], A[JAC_MAX_ORDER * JAC_MAX_ORDER], leak = 0.0;
-          int mask[JAC_MAX_ORDER], st;
-          if (!make_case(row, k, &cs))
-            continue;
-          cs.p.shear_modulus = 0.0;
-          memset(cs.p.deviatoric_prestress, 0, sizeof cs.p.deviatoric_prestress);
-          sim = sphstab_sim_alloc(&cs.p, cs.n, SPHSTAB_PERIODIC, &st);
-          check_true(sim != NULL, "sim");
-          if (sim == NULL)
-            continue;
-          if (reference(&cs, sim, A, &ma) != 0) {
-            check_true(0, "the analysis covers EPEC on the fluid");
-            sphstab_sim_free(sim);
-            continue;
-          }
-          st = jac_jacobian(sim, &cs, JAC_EPS, J, &m, mask, &leak);
-          check_true(st == SPHSTAB_OK && m == ma, "the Jacobian (order %zu, the matrix's %zu)", m, ma);
-          if (st == SPHSTAB_OK && m == ma) {
-            double e = jac_error(J, A, m, mask);
-            worst = fmax(worst, e);
-            check_abs(e, 0, JAC_TOL, "EPEC fluid lattice %zu density %zu alpha %zu AS %zu", il, id, iv,
-                      row[F_AS]);
-          }
+        size_t row[NF] = {il, k % 4, id, 0, 0, iv, (k + il) % 3, SPHSTAB_INTEGRATOR_EPEC}, m = 0,
+               ma = 0;
+        tc_case cs;
+        sphstab_sim *sim;
+        double J[JAC_MAX_ORDER * JAC_MAX_ORDER], A[JAC_MAX_ORDER * JAC_MAX_ORDER], leak = 0.0;
+        int mask[JAC_MAX_ORDER], st;
+        if (!make_case(row, k, &cs))
+          continue;
+        cs.p.shear_modulus = 0.0;
+        memset(cs.p.deviatoric_prestress, 0, sizeof cs.p.deviatoric_prestress);
+        sim = sphstab_sim_alloc(&cs.p, cs.n, SPHSTAB_PERIODIC, &st);
+        check_true(sim != NULL, "sim");
+        if (sim == NULL)
+          continue;
+        if (reference(&cs, sim, A, &ma) != 0) {
+          check_true(0, "the analysis covers EPEC on the fluid");
           sphstab_sim_free(sim);
+          continue;
         }
+        st = jac_jacobian(sim, &cs, JAC_EPS, J, &m, mask, &leak);
+        check_true(st == SPHSTAB_OK && m == ma, "the Jacobian (order %zu, the matrix's %zu)", m,
+                   ma);
+        if (st == SPHSTAB_OK && m == ma) {
+          double e = jac_error(J, A, m, mask);
+          worst = fmax(worst, e);
+          check_abs(e, 0, JAC_TOL, "EPEC fluid lattice %zu density %zu alpha %zu AS %zu", il, id,
+                    iv, row[F_AS]);
+        }
+        sphstab_sim_free(sim);
+      }
   printf("  worst %.3g of the norm (tolerance %g)\n", worst, JAC_TOL);
   test_end();
 }
@@ -316,7 +321,8 @@ static void test_rest(void)
 {
   size_t il, f, ip, ias;
   double worst = 0.0;
-  test_begin("the prestressed lattice at rest is the scheme's equilibrium (every lattice, form, prestress, artificial stress)");
+  test_begin("the prestressed lattice at rest is the scheme's equilibrium (every lattice, form, "
+             "prestress, artificial stress)");
   for (il = 0; il < 6; il++)
     for (f = 0; f < 4; f++)
       for (ip = 0; ip < 4; ip++)
@@ -353,10 +359,11 @@ static void test_rest(void)
                        "lattice %zu: the stress field's component %zu is S0's", il, i);
           }
           worst = fmax(worst, amax);
-          check_abs(amax, 0, REST_TOL, "lattice %zu form %zu prestress %zu AS %zu: |a| dx / c_L^2", il,
-                    f, ip, ias);
+          check_abs(amax, 0, REST_TOL, "lattice %zu form %zu prestress %zu AS %zu: |a| dx / c_L^2",
+                    il, f, ip, ias);
           check_abs(dmax / (cs.rho * cl2), 0, REST_TOL,
-                    "lattice %zu form %zu prestress %zu AS %zu: S stays S0 (in rho c_L^2)", il, f, ip, ias);
+                    "lattice %zu form %zu prestress %zu AS %zu: S stays S0 (in rho c_L^2)", il, f,
+                    ip, ias);
           free(v);
           sphstab_sim_free(sim);
         }

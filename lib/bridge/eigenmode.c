@@ -36,8 +36,8 @@ static int same_scheme(const sphstab_params *a, const sphstab_params *b)
          a->as_frozen == b->as_frozen && a->xsph_epsilon == b->xsph_epsilon && a->eos == b->eos &&
          a->gamma == b->gamma && a->background_pressure == b->background_pressure &&
          a->integrator == b->integrator && a->shear_modulus == b->shear_modulus &&
-         memcmp(a->deviatoric_prestress, b->deviatoric_prestress,
-                sizeof a->deviatoric_prestress) == 0;
+         memcmp(a->deviatoric_prestress, b->deviatoric_prestress, sizeof a->deviatoric_prestress) ==
+             0;
 }
 
 /* 1 if p is a scheme of version 0.2, whose eigenmode starts are kept bit

@@ -43,9 +43,8 @@
  * xx, yy, xy; 3D xx, yy, zz, xy, xz, yz. */
 static void component(size_t d, size_t c, size_t *a, size_t *b)
 {
-  static const size_t ab[3][6][2] = {{{0, 0}},
-                                     {{0, 0}, {1, 1}, {0, 1}},
-                                     {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}};
+  static const size_t ab[3][6][2] = {
+      {{0, 0}}, {{0, 0}, {1, 1}, {0, 1}}, {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}};
   *a = ab[d - 1][c][0];
   *b = ab[d - 1][c][1];
 }
