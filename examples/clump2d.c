@@ -111,21 +111,6 @@ static double min_pair(const double *X, const double *xi, size_t count, const do
   return sqrt(best);
 }
 
-/* Close an output file; 0, or 1 after a message naming it when any write
- * to it failed (ferror catches a failure that a later flush would not). */
-static int close_file(FILE *f, const char *path)
-{
-  int bad = ferror(f) != 0, err = 0;
-  if (fclose(f) != 0) {
-    bad = 1;
-    err = errno;
-  }
-  if (!bad)
-    return 0;
-  fprintf(stderr, "clump2d: %s: write error%s%s\n", path, err ? ": " : "", err ? strerror(err) : "");
-  return 1;
-}
-
 static int snapshot(const char *dir, const char *name, const double *X, const double *xi,
                     size_t count, const double *L)
 {
@@ -147,7 +132,7 @@ static int snapshot(const char *dir, const char *name, const double *X, const do
     }
     fputc('\n', f);
   }
-  return close_file(f, path);
+  return finish_file(f, "clump2d", path);
 }
 
 int main(int argc, char **argv)
@@ -280,7 +265,7 @@ int main(int argc, char **argv)
   for (i = 0; i < done && i < 100000; i++)
     fprintf(g, "%.9g %.9g %.9g\n", (double)i * p.dt * c / p.dx, a[i] / p.dx,
             have_pred ? a[nlin] / p.dx * exp(want * ((double)i - (double)nlin) * p.dt) : (double)NAN);
-  if (close_file(g, path) != 0 || snapshot(dir, "after", X, xi, count, L) != 0)
+  if (finish_file(g, "clump2d", path) != 0 || snapshot(dir, "after", X, xi, count, L) != 0)
     goto fail;
   /* The linear phase: from a quarter of the way to 1e-3 dx (the random
    * start's other modes have faded relative to the fastest) to there. */

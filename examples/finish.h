@@ -1,4 +1,4 @@
-/* finish.h: the example and tool programs' last step: stdout flushed and checked, so that the exit status says whether everything was written. */
+/* finish.h: the example and tool programs' last steps: an output file closed and checked, stdout flushed and checked, so that the exit status says whether everything was written. */
 #ifndef SPHSTAB_EXAMPLES_FINISH_H
 #define SPHSTAB_EXAMPLES_FINISH_H
 
@@ -18,6 +18,24 @@ static int finish_output(const char *prog)
   else if (!ferror(stdout))
     return 0;
   fprintf(stderr, "%s: write error on standard output%s%s\n", prog, err ? ": " : "",
+          err ? strerror(err) : "");
+  return 1;
+}
+
+/* Close an output file; 0, or 1 after a message on stderr naming prog and
+ * path when a write to it failed (ferror catches a failure that a later
+ * flush would not; fclose's errno is the reason when it is the flush that
+ * failed). */
+static inline int finish_file(FILE *f, const char *prog, const char *path)
+{
+  int bad = ferror(f) != 0, err = 0;
+  if (fclose(f) != 0) {
+    bad = 1;
+    err = errno;
+  }
+  if (!bad)
+    return 0;
+  fprintf(stderr, "%s: %s: write error%s%s\n", prog, path, err ? ": " : "",
           err ? strerror(err) : "");
   return 1;
 }

@@ -77,21 +77,6 @@ static void scene(sphstab_params *p, double rho, double eta, int g)
   p->dt = 0.25 / sqrt((p->bulk_modulus * p->rho0 / rho + 4.0 * GK / 3.0) / rho);
 }
 
-/* Close an output file; 0, or 1 after a message naming it when a write
- * failed. */
-static int close_file(FILE *f, const char *path)
-{
-  int bad = ferror(f) != 0, err = 0;
-  if (fclose(f) != 0) {
-    bad = 1;
-    err = errno;
-  }
-  if (!bad)
-    return 0;
-  fprintf(stderr, "seed2d: %s: write error%s%s\n", path, err ? ": " : "", err ? strerror(err) : "");
-  return 1;
-}
-
 static FILE *open_file(const char *dir, const char *name, char *path, size_t size)
 {
   FILE *f;
@@ -113,7 +98,7 @@ static int particles(const char *dir, const char *name, const run *r, const sphs
   for (i = 0; i < r->count; i++)
     fprintf(f, "%.9g %.9g %d\n", r->X[2 * i] + r->xi[2 * i], r->X[2 * i + 1] + r->xi[2 * i + 1],
             sphstab_sim_is_held(sim, i));
-  return close_file(f, path);
+  return finish_file(f, "seed2d", path);
 }
 
 /* The smallest distance between two particles, O(count^2). */
@@ -288,7 +273,7 @@ int main(int argc, char **argv)
                 ? rt.vk[fit.last] * exp(gt * pt.dt * ((double)i - (double)fit.last)) *
                       (double)fit.last / (double)i
                 : (double)NAN);
-  if (close_file(f, path) != 0)
+  if (finish_file(f, "seed2d", path) != 0)
     goto fail;
   memset(rc.xi, 0, 2 * rc.count * sizeof *rc.xi);
   if (particles(dir, "initial", &(run){rc.X, rc.xi, NULL, NULL, rc.count, 0, 0}, sc_sim) != 0)
