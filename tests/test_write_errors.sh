@@ -63,67 +63,48 @@ check tools/figdata "kernels" "sigma cubic" "shells cubic 1.3"
 check tools/kick "--help" "--n 7 --time 1"
 check tools/dehnen_aly "--help" "--nk 2 --dh 2.1"
 
-# clump2d: stdout, a missing directory, and each kind of file it writes
-# (the growth history, written at the end, and a snapshot) on /dev/full.
-c=$B/examples/clump2d
-bad=""
-mkdir "$tmp/ok" "$tmp/out" "$tmp/g" "$tmp/s"
-"$c" "$tmp/ok" > /dev/null 2> "$tmp/err" || bad="$bad; to a writable directory it exited $? ($(cat "$tmp/err"))"
-[ -s "$tmp/ok/clump2d_growth.dat" ] && [ -s "$tmp/ok/clump2d_after.dat" ] || bad="$bad; no files written"
-"$c" "$tmp/out" > /dev/full 2> "$tmp/err"
-rc=$?
-[ $rc -eq 1 ] && grep -q "write error on standard output" "$tmp/err" ||
-  bad="$bad; stdout on /dev/full: exit $rc, '$(cat "$tmp/err")'"
-"$c" "$tmp/none/sub" > /dev/null 2> "$tmp/err"
-rc=$?
-[ $rc -eq 1 ] && grep -q "$tmp/none/sub/clump2d_before.dat: No such file" "$tmp/err" ||
-  bad="$bad; a missing directory: exit $rc, '$(cat "$tmp/err")'"
-ln -s /dev/full "$tmp/g/clump2d_growth.dat"
-"$c" "$tmp/g" > /dev/null 2> "$tmp/err"
-rc=$?
-[ $rc -eq 1 ] && grep -q "clump2d_growth.dat: write error" "$tmp/err" ||
-  bad="$bad; clump2d_growth.dat on /dev/full: exit $rc, '$(cat "$tmp/err")'"
-ln -s /dev/full "$tmp/s/clump2d_during.dat"
-"$c" "$tmp/s" > /dev/null 2> "$tmp/err"
-rc=$?
-[ $rc -eq 1 ] && grep -q "clump2d_during.dat: write error" "$tmp/err" ||
-  bad="$bad; clump2d_during.dat on /dev/full: exit $rc, '$(cat "$tmp/err")'"
-if [ -z "$bad" ]; then
-  pass "clump2d: stdout, a missing OUTDIR and an output file on /dev/full exit 1 naming what failed; a writable OUTDIR exits 0"
-else
-  fail "clump2d${bad}"
-fi
+# outdir NAME FIRST LINK1 LINK2: the example NAME [OUTDIR] writes files
+# NAME_*.dat: to a writable directory it exits 0 and writes LINK1 and LINK2;
+# stdout on /dev/full, a missing directory (the message names FIRST, the
+# first file it opens) and LINK1, LINK2 each a link to /dev/full exit 1
+# naming what failed.
+outdir() {
+  name=$1 first=$2
+  shift 2
+  c=$B/examples/$name
+  bad=""
+  mkdir "$tmp/$name.ok" "$tmp/$name.out"
+  "$c" "$tmp/$name.ok" > /dev/null 2> "$tmp/err" || bad="$bad; to a writable directory it exited $? ($(cat "$tmp/err"))"
+  for f in "$@"; do
+    [ -s "$tmp/$name.ok/${name}_$f.dat" ] || bad="$bad; ${name}_$f.dat not written"
+  done
+  "$c" "$tmp/$name.out" > /dev/full 2> "$tmp/err"
+  rc=$?
+  [ $rc -eq 1 ] && grep -q "write error on standard output" "$tmp/err" ||
+    bad="$bad; stdout on /dev/full: exit $rc, '$(cat "$tmp/err")'"
+  "$c" "$tmp/none/sub" > /dev/null 2> "$tmp/err"
+  rc=$?
+  [ $rc -eq 1 ] && grep -q "$tmp/none/sub/${name}_$first.dat: No such file" "$tmp/err" ||
+    bad="$bad; a missing directory: exit $rc, '$(cat "$tmp/err")'"
+  for f in "$@"; do
+    mkdir "$tmp/$name.$f"
+    ln -s /dev/full "$tmp/$name.$f/${name}_$f.dat"
+    "$c" "$tmp/$name.$f" > /dev/null 2> "$tmp/err"
+    rc=$?
+    [ $rc -eq 1 ] && grep -q "${name}_$f.dat: write error" "$tmp/err" ||
+      bad="$bad; ${name}_$f.dat on /dev/full: exit $rc, '$(cat "$tmp/err")'"
+  done
+  if [ -z "$bad" ]; then
+    pass "$name: stdout, a missing OUTDIR and an output file on /dev/full exit 1 naming what failed; a writable OUTDIR exits 0"
+  else
+    fail "$name${bad}"
+  fi
+}
 
-# seed2d: stdout, a missing directory, and its files on /dev/full (the
-# velocity history, written first, and a particle file, written last).
-c=$B/examples/seed2d
-bad=""
-mkdir "$tmp/sok" "$tmp/sout" "$tmp/sv" "$tmp/sp"
-"$c" "$tmp/sok" > /dev/null 2> "$tmp/err" || bad="$bad; to a writable directory it exited $? ($(cat "$tmp/err"))"
-[ -s "$tmp/sok/seed2d_velocity.dat" ] && [ -s "$tmp/sok/seed2d_compression.dat" ] || bad="$bad; no files written"
-"$c" "$tmp/sout" > /dev/full 2> "$tmp/err"
-rc=$?
-[ $rc -eq 1 ] && grep -q "write error on standard output" "$tmp/err" ||
-  bad="$bad; stdout on /dev/full: exit $rc, '$(cat "$tmp/err")'"
-"$c" "$tmp/none/sub" > /dev/null 2> "$tmp/err"
-rc=$?
-[ $rc -eq 1 ] && grep -q "$tmp/none/sub/seed2d_velocity.dat: No such file" "$tmp/err" ||
-  bad="$bad; a missing directory: exit $rc, '$(cat "$tmp/err")'"
-ln -s /dev/full "$tmp/sv/seed2d_velocity.dat"
-"$c" "$tmp/sv" > /dev/null 2> "$tmp/err"
-rc=$?
-[ $rc -eq 1 ] && grep -q "seed2d_velocity.dat: write error" "$tmp/err" ||
-  bad="$bad; seed2d_velocity.dat on /dev/full: exit $rc, '$(cat "$tmp/err")'"
-ln -s /dev/full "$tmp/sp/seed2d_compression.dat"
-"$c" "$tmp/sp" > /dev/null 2> "$tmp/err"
-rc=$?
-[ $rc -eq 1 ] && grep -q "seed2d_compression.dat: write error" "$tmp/err" ||
-  bad="$bad; seed2d_compression.dat on /dev/full: exit $rc, '$(cat "$tmp/err")'"
-if [ -z "$bad" ]; then
-  pass "seed2d: stdout, a missing OUTDIR and an output file on /dev/full exit 1 naming what failed; a writable OUTDIR exits 0"
-else
-  fail "seed2d${bad}"
-fi
+# clump2d: the growth history (written at the end) and a snapshot; seed2d:
+# the velocity history (written first) and a particle file (written last).
+outdir clump2d before growth during
+outdir seed2d velocity velocity compression
 
 # python/examples/plots.py (Debian's /usr/bin/python3 with numpy and
 # matplotlib, as tests/test_python.sh runs it): stdout on /dev/full, and
@@ -158,7 +139,7 @@ fi
 missing=""
 for f in examples/*.c tools/*.c; do
   n=$(basename "$f" .c)
-  grep -q "^check [a-z]*/$n \|^c=\$B/examples/$n\$" "$0" || missing="$missing $f"
+  grep -q "^check [a-z]*/$n \|^outdir $n " "$0" || missing="$missing $f"
 done
 if [ -z "$missing" ]; then
   pass "every program of examples/ and tools/ has its write errors checked"
