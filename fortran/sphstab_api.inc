@@ -89,7 +89,7 @@
     enumerator :: SPHSTAB_INTEGRATOR_EPEC = 3
     enumerator :: SPHSTAB_INTEGRATOR_COUNT = 4
   end enum
-  integer(c_int), parameter :: SPHSTAB_MAX_ORDER = 14
+  integer(c_int), parameter :: SPHSTAB_MAX_ORDER = 26
   type, bind(c) :: sphstab_params
     integer(c_size_t) :: size
     type(c_ptr) :: kernel

@@ -182,8 +182,8 @@ static inline ondr_mode ondr_mode_at(const ondr_scene *r, const long double *the
     for (b = 0; b < d; b++) {
       md.K[a * d + b] = o->m * r->F0 * T[a * d + b] + 2 * o->m * r->R0 * TA[a * d + b];
       md.Ms[a * d + b] = md.K[a * d + b] + md.N[a] * g[b];
-      md.Meff[a * d + b] = r->cont ? md.chi * md.K[a * d + b] + md.N[a] * md.p[b]
-                                   : md.chi * md.Ms[a * d + b];
+      md.Meff[a * d + b] =
+          r->cont ? md.chi * md.K[a * d + b] + md.N[a] * md.p[b] : md.chi * md.Ms[a * d + b];
       md.R[a * d + b] = o->m * r->nu / (o->rho * o->rho) * V[a * d + b];
     }
   {
@@ -200,7 +200,9 @@ static inline ondr_mode ondr_mode_at(const ondr_scene *r, const long double *the
 static inline int ondr_order(const ondr_scene *r)
 {
   int d = r->o.dim, ny = 2 * d + r->cont;
-  return r->integ == SPHSTAB_INTEGRATOR_KDK ? ny + d : r->integ == SPHSTAB_INTEGRATOR_PEC ? 2 * ny : ny;
+  return r->integ == SPHSTAB_INTEGRATOR_KDK   ? ny + d
+         : r->integ == SPHSTAB_INTEGRATOR_PEC ? 2 * ny
+                                              : ny;
 }
 
 /* a = -R v + K u + N w (continuity) or -R v + Ms u. */

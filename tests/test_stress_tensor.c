@@ -82,6 +82,7 @@ static void test_values(void)
                   0, "dim %d case %d: the result's shape is accepted", dim, c);
         {
           sphstab_scene *s2 = sphstab_scene_alloc(&p, &st);
+          check_true(s2 != NULL, "dim %d case %d: the solid's scene plans (%d)", dim, c, st);
           if (s2 != NULL)
             /* The stress of the uniform state is sigma_iso: 64 eps of it
              * for the EOS round trip (rho0, K formed, sigma re-evaluated). */

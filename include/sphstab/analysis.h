@@ -90,8 +90,8 @@ typedef enum {
 } sphstab_integrator;
 
 /* The largest order of an amplification matrix: 3D, PEC, continuity
- * density (sphstab_scene_order). */
-#define SPHSTAB_MAX_ORDER 14
+ * density, an elastic solid (sphstab_scene_order): 2 (3 + 3 + 1 + 6). */
+#define SPHSTAB_MAX_ORDER 26
 
 /* The parameters of a scene, grouped by what a change re-plans (docs/api.md,
  * "Parameters").  Set every field through sphstab_params_init first: it

@@ -83,13 +83,26 @@ int sphstab__search_run(const sphstab_scene *s, sphstab__result *res)
   return sphstab__finite(res->rate) ? SPHSTAB_OK : SPHSTAB_EDOM;
 }
 
-/* The largest eigenvalue of chi K, the kernel terms' part of the mode. */
+/* The largest eigenvalue of chi K, the kernel terms' part of the mode.
+ * A solid's K = m F0 T + 2 m R0 T_AS with a deviatoric prestress is not
+ * symmetric: then the largest real part of its eigenvalues (dgeev), or
+ * -HUGE_VAL if dgeev fails. */
 static double kernel_lmax(const sphstab__mode *md)
 {
   double K[9], w[3], Q[9];
   int i, d = md->d;
   if (d == 1)
     return md->chi * md->K[0];
+  if (md->ns > 0 && md->general) {
+    double best = -HUGE_VAL;
+    for (i = 0; i < d * d; i++)
+      K[i] = md->K[i]; /* (row- or column-major: the same eigenvalues) */
+    if (sphstab__geev(d, K, w, Q) != SPHSTAB_OK)
+      return -HUGE_VAL;
+    for (i = 0; i < d; i++)
+      best = fmax(best, w[i]);
+    return best;
+  }
   for (i = 0; i < d * d; i++)
     K[i] = md->chi * md->K[i];
   sphstab__symeig(d, K, w, Q);

@@ -120,6 +120,7 @@ static inline void sphstab__shells_pair(const sphstab_scene *s, double r, double
   md->continuity = s->p.density == SPHSTAB_DENSITY_CONTINUITY;
   md->commuting = 1;
   md->general = 0;
+  md->ns = 0;
   md->r[0] = r;
   md->m[0] = sv;
 }

@@ -225,6 +225,13 @@ SPHSTAB_HIDDEN void sphstab__ksums_eval(const sphstab_scene *s, const double *th
 SPHSTAB_HIDDEN int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u,
                                        const sphstab__kxsums *x, sphstab__mode *md);
 SPHSTAB_HIDDEN int sphstab__nd_zone(const sphstab_scene *s);
+/* The elastic solid's mode from the table's sums (solid.c), and the tail
+ * every table mode shares (decompose.c): M's eigenvalues, the path
+ * (commuting or general), the cleaned Mc and Rc; SPHSTAB_EDOM if M or R is
+ * not finite, ENOCONV if an eigensolver fails. */
+SPHSTAB_HIDDEN int sphstab__solid_mode(const sphstab_scene *s, const sphstab__ksums *u,
+                                       const sphstab__kxsums *x, sphstab__mode *md);
+SPHSTAB_HIDDEN int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md);
 SPHSTAB_HIDDEN void sphstab__table_sums(const sphstab_scene *s, const double *theta, int all,
                                         sphstab__wsums *u);
 SPHSTAB_HIDDEN int sphstab__table_mode_u(const sphstab_scene *s, const sphstab__wsums *u,

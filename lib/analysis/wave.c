@@ -17,13 +17,15 @@
 static int basis_exponent(const sphstab_scene *s, size_t i)
 {
   switch (sphstab__scheme_basis(s->it, (size_t)s->p.dim, s->p.density == SPHSTAB_DENSITY_CONTINUITY,
-                                i)) {
+                                (size_t)s->ns, i)) {
   case SPHSTAB__BASIS_VELOCITY:
     return SPHSTAB__E_SPEED(s);
   case SPHSTAB__BASIS_POSITION:
     return s->ea;
   case SPHSTAB__BASIS_DENSITY:
     return SPHSTAB__E_DENSITY(s);
+  case SPHSTAB__BASIS_STRESS:
+    return SPHSTAB__E_STRESS(s);
   default:
     return SPHSTAB__E_ACCEL(s);
   }

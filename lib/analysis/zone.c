@@ -421,6 +421,44 @@ static void contract(int d, const double A[6][3][3], const double B[3][3], const
   }
 }
 
+/* The elastic solid's long-wave limit: its mode (solid.c) from the
+ * long-wave sums per theta^2 (T, t, TA, tA full d x d and d; their scales;
+ * sx: the chain's sin(theta) per theta), without viscosity, as the
+ * fluid's below. */
+static void solid_long_wave(const sphstab_scene *s, const double *T, const double *t, double kabs,
+                            double tabs, const double *TA, const double *tA, double kabsA,
+                            double tabsA, double sx, double phi, double *up, double *mp)
+{
+  sphstab__ksums u;
+  sphstab__kxsums x;
+  sphstab__mode md;
+  int d = s->nd->d, a, b;
+  double lmax;
+  memset(&u, 0, sizeof u);
+  memset(&x, 0, sizeof x);
+  for (a = 0; a < d; a++) {
+    u.t[a] = t[a];
+    x.tA[a] = tA[a];
+    for (b = a; b < d; b++) {
+      u.T[sphstab__pk(a, b)] = 0.5 * (T[a * d + b] + T[b * d + a]);
+      x.TA[sphstab__pk(a, b)] = 0.5 * (TA[a * d + b] + TA[b * d + a]);
+    }
+  }
+  u.kabs = kabs;
+  u.tabs = tabs;
+  u.phi = phi;
+  u.sx = sx;
+  x.kabsA = kabsA;
+  x.tabsA = tabsA;
+  if (sphstab__solid_mode(s, &u, &x, &md) != SPHSTAB_OK) {
+    *up = *mp = HUGE_VAL; /* not representable: the search's records say so */
+    return;
+  }
+  lmax = sphstab__mode_lmax(s, &md);
+  *up = (lmax - md.tol) / phi;
+  *mp = (lmax + md.tol) / phi;
+}
+
 /* The long-wave limit of (lambda_max(M) -+ tol) / phi along direction n. */
 static void long_wave_at(const sphstab_scene *s, const double *n, double *up, double *mp)
 {
@@ -443,6 +481,10 @@ static void long_wave_at(const sphstab_scene *s, const double *n, double *up, do
   }
   if (nd->nba != NULL) /* the artificial stress's long-wave T_AS and t_AS (chi -> 1) */
     contract(d, nd->AA, nd->BA, nd->KAA, n, TA, tA, &kabsA);
+  if (s->solid) {
+    solid_long_wave(s, T, t, kabs, tabs, TA, tA, kabsA, tabsA, n[0], phi, up, mp);
+    return;
+  }
   if (s->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
     delta[0] = -(s->rho * s->rho / s->q.mass) * n[0];
     dscale = (s->rho * s->rho / s->q.mass) * fabs(n[0]);

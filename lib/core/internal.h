@@ -96,6 +96,20 @@ typedef struct {
   sphstab__sums sums[];
 } sphstab__grid;
 
+/* The elastic solid's coefficients (scene units, d x d row-major; plan/
+ * solid.h): the tensor forms of aT, aq, aTA, aqA (m F0, m q, 2 m R0, m Rr),
+ * the stress block's ns (m / rho^2 for Sigma t, DGE[c] = DG[E_c] for its
+ * artificial-stress part t_AS), w = m / rho, G and S0 (d x d, of the
+ * velocity gradient's rows P), the total prestress sigma0 and bounds of
+ * the magnitudes (for the round-off rule). */
+typedef struct {
+  double aT[9], aq[9], aTA[9], aqA[9];
+  double ns, w, G, S0[9], sig[9];
+  double DGE[6][9];
+  int dg;                                /* DGE is not all 0 (per-particle artificial stress) */
+  double aTn, aqn, aTAn, aqAn, dgn, S0n; /* max row sums of |.| */
+} sphstab__solidc;
+
 struct sphstab_scene {
   sphstab_params p; /* as given (kernel and lattice resolved) */
   /* The scene computes in units of length 2^ea, mass 2^eb and time 2^ec,
@@ -157,10 +171,14 @@ struct sphstab_scene {
    * M = aT T(k) + aq t(k) delta(k)^T, R = aR V(k) (aT = m F0, aq = m q,
    * aR = m alpha c h / rho). */
   int source, force_table;
+  /* The elastic solid (plan/solid.h): solid = G > 0 or S0 != 0; ns the
+   * components of its stress block (0 for a fluid). */
+  int solid, ns;
   const struct sphstab__integrator_type *it; /* the integrator's row (scheme/integrators.h) */
   int threads; /* sphstab_scene_set_threads: 0 every core, else the number (1) */
   sphstab__ndplan *nd;
   double aT, aq, aR;
+  sphstab__solidc sd; /* solid only: its coefficients */
 };
 
 /* The material's coefficients of a scene (scene units): those of the
@@ -170,13 +188,18 @@ typedef struct {
   double T, c, g, cT, aK, aP, aV, aT, aq, aR;
   double R0, Rp, aKA, aPA, ax, aTA, aqA, axn;
   double pb;
+  double dsig;        /* d sigma / d rho of the EOS */
+  sphstab__solidc sd; /* only when the scene is a solid */
 } sphstab__coefs;
 
 /* Threads: at most SPHSTAB__MAX_THREADS parts (core/parallel.c). */
 #define SPHSTAB__MAX_THREADS 64
 
-/* The largest order of an amplification matrix (3D, PEC, continuity). */
-#define SPHSTAB__MAX_ORDER 14
+/* The largest order of an amplification matrix (3D, PEC, continuity
+ * density, the elastic solid: 2 (3 + 3 + 1 + 6)), and of the state y of
+ * the semi-discrete system (3 + 3 + 1 + 6). */
+#define SPHSTAB__MAX_ORDER 26
+#define SPHSTAB__MAX_NY 13
 
 /* Unit exponents of the quantities a scene returns, from its ea, eb, ec:
  * time, rate (1/time), s (1/time^2), stress, density, speed, criterion. */
@@ -274,7 +297,13 @@ typedef struct {
                           diag(m), its zeros exact, so that a cleaned mode's root 0
                           is exact, not dgeev's noise divided by the damping), else R */
   int commuting;       /* 1: M and R diagonalise together (R = 0 or a symmetry line) */
-  int general;         /* 1: M is not symmetric (per-particle AS in 2D/3D) */
+  int general;         /* 1: M is not symmetric (per-particle AS in 2D/3D, a deviatoric prestress) */
+  /* The elastic solid (ns = 0 for a fluid): the state carries Sigma = -i dS,
+   * ns components (1D xx; 2D xx, yy, xy; 3D xx, yy, zz, xy, xz, yz); the
+   * acceleration gains Ns Sigma (d x ns, row-major) and dSigma/dt = P v
+   * (ns x d); M includes Ns P (the effective stiffness). */
+  int ns;
+  double Ns[18], P[18];
 } sphstab__mode;
 
 struct sphstab__ndplan {

@@ -5,6 +5,7 @@
 #include <math.h>
 #include "core/internal.h"
 #include "core/num.h"
+#include "plan/solid.h"
 #include "scheme/eos.h"
 #include "scheme/forms.h"
 
@@ -29,6 +30,7 @@ static inline void sphstab__coefs_eval(const sphstab_params *p, int as_on, int x
   double ir = 1.0 / rho, ir2 = ir * ir, dsig;
   sphstab__eos_state(p, rho, ir, rho0, K, pb, &o->T, &o->c, &dsig);
   o->pb = pb;
+  o->dsig = dsig;
   o->cT = f->c_T;
   o->g = dsig * ir2 - f->c_b * o->T * ir2 * ir;
   o->aK = 2.0 * m * o->cT * o->T * ir2;
@@ -75,6 +77,8 @@ static inline void sphstab__coefs_store(sphstab_scene *s, const sphstab__coefs *
   s->aTA = o->aTA;
   s->aqA = o->aqA;
   s->axn = o->axn;
+  if (s->solid)
+    s->sd = o->sd;
 }
 
 /* Write the material layer of a scalar plan into s: the time exponent
@@ -124,6 +128,16 @@ static inline int sphstab__material_plan(const sphstab_scene *s, const sphstab_p
       return SPHSTAB_EDOM;
   }
   sphstab__coefs_eval(p, s->as_on, s->xsph_on, m, h, rho, *qrho0, *qK, pb, co);
+  if (sphstab__params_solid(p)) {
+    /* G and S0 are stresses: the unit of K. */
+    double qS0[9], qG = sphstab__ldexp(p->shear_modulus, 2 * e - eb - (2 - d) * ea);
+    int i, st;
+    for (i = 0; i < 9; i++)
+      qS0[i] = sphstab__ldexp(p->deviatoric_prestress[i], 2 * e - eb - (2 - d) * ea);
+    if ((st = sphstab__solid_coefs(p, s->as_on, m, rho, co->T, co->dsig, qG, qS0, &co->sd)) !=
+        SPHSTAB_OK)
+      return st;
+  }
   sb = 3.0 * (fabs(co->aK) * s->lw_kabs + fabs(co->aP) * s->lw_pabs);
   if (s->as_on)
     sb += 3.0 * (fabs(co->aKA) * s->lw_kasabs + fabs(co->aPA) * s->lw_pasabs);

@@ -8,6 +8,7 @@
 #include "kernel/kernel.h"
 #include "kernel/lattice.h"
 #include "plan/params.h"
+#include "plan/solid.h"
 
 /* The defaults (analysis.h): the paper's scene in tension. */
 /* clang-format off */
@@ -165,7 +166,8 @@ static int prestress_ok(const sphstab_params *p, verdict *v)
   if (p->dim == 1) {
     for (i = 1; i < 9; i++)
       if (s[i] != 0.0)
-        return fail(v, SPHSTAB_EINVAL, name, "in 1D only [0] (xx) is read: the other entries must be 0");
+        return fail(v, SPHSTAB_EINVAL, name,
+                    "in 1D only [0] (xx) is read: the other entries must be 0");
     return 1;
   }
   if (fabs(s[1] - s[3]) > tol || fabs(s[2] - s[6]) > tol || fabs(s[5] - s[7]) > tol)
@@ -181,17 +183,6 @@ static int prestress_ok(const sphstab_params *p, verdict *v)
   if (fabs(s[0] + s[4] + s[8]) > tol)
     return fail(v, SPHSTAB_EDOM, name, "must be traceless ([0] + [4] + [8] = 0)");
   return 1;
-}
-
-static int solid(const sphstab_params *p)
-{
-  int i;
-  if (p->shear_modulus != 0.0)
-    return 1;
-  for (i = 0; i < 9; i++)
-    if (p->deviatoric_prestress[i] != 0.0)
-      return 1;
-  return 0;
 }
 
 /* Structural errors (EINVAL) first, then numbers (EDOM), then what the
@@ -271,9 +262,10 @@ static verdict check(const sphstab_params *given)
   }
   if (!remedies_ok(p, k, &v))
     return v;
-  if (solid(p)) {
-    fail(&v, SPHSTAB_ENOTSUP, p->shear_modulus != 0.0 ? "shear_modulus" : "deviatoric_prestress",
-         "the elastic solid is not analysed yet: shear_modulus and deviatoric_prestress must be 0");
+  if (sphstab__params_solid(p) && p->xsph_epsilon > 0.0) {
+    fail(&v, SPHSTAB_ENOTSUP, "xsph_epsilon",
+         "XSPH with the elastic solid's stress is not analysed: xsph_epsilon must be 0 when "
+         "shear_modulus or deviatoric_prestress is set");
     return v;
   }
   if (p->dim > 1 && p->density == SPHSTAB_DENSITY_NEIGHBOUR) {

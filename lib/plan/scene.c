@@ -240,6 +240,9 @@ static int plan_scalars(sphstab_scene *s, const sphstab_params *p, double rho0, 
 
 static int same_geometry(const sphstab_params *a, const sphstab_params *b)
 {
+  /* A solid's state and mode source differ from a fluid's. */
+  if (sphstab__params_solid(a) != sphstab__params_solid(b))
+    return 0;
   /* The remedies are geometry only as far as their shells are: whether
    * they are on, and the AS kernel's n and dp. */
   int as_a = a->as_epsilon > 0.0 || a->as_epsilon_c > 0.0;
@@ -272,7 +275,9 @@ static const unsigned source_dims[SPHSTAB__SOURCE_COUNT] = {
 
 static int source_for(const sphstab_params *q, int force_table)
 {
-  int i = force_table ? SPHSTAB__SOURCE_TABLE : 0;
+  /* The elastic solid is the neighbour table's (its tensor stress block);
+   * the shells' recurrence serves the fluid chain. */
+  int i = force_table || sphstab__params_solid(q) ? SPHSTAB__SOURCE_TABLE : 0;
   while (i < SPHSTAB__SOURCE_COUNT - 1 && !(source_dims[i] & (1u << q->dim)))
     i++;
   return i;
@@ -308,6 +313,8 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
   tmp.k = q.kernel;
   tmp.force_table = force_table;
   tmp.source = source_for(&q, force_table);
+  tmp.solid = sphstab__params_solid(&q);
+  tmp.ns = tmp.solid ? sphstab__solid_ns(q.dim) : 0;
   tmp.as_on = q.as_epsilon > 0.0 || q.as_epsilon_c > 0.0;
   tmp.xsph_on = q.xsph_epsilon > 0.0;
   tmp.remedy = tmp.as_on || tmp.xsph_on;
@@ -475,7 +482,8 @@ size_t sphstab_scene_order(const sphstab_scene *s)
 {
   if (s == NULL)
     return 0;
-  return sphstab__scheme_order(s->it, (size_t)s->p.dim, s->p.density == SPHSTAB_DENSITY_CONTINUITY);
+  return sphstab__scheme_order(s->it, (size_t)s->p.dim, s->p.density == SPHSTAB_DENSITY_CONTINUITY,
+                               (size_t)s->ns);
 }
 
 sphstab_lattice sphstab_scene_lattice(const sphstab_scene *s)

@@ -104,7 +104,7 @@ static void matrix(const sphstab__integrator_type *it, const sphstab__mode *md, 
                    double *a)
 {
   size_t ny, i, j;
-  double F[49], F2[49];
+  double F[SPHSTAB__MAX_NY * SPHSTAB__MAX_NY], F2[SPHSTAB__MAX_NY * SPHSTAB__MAX_NY];
   (void)it;
   sphstab__mode_F2(md, F, F2, &ny);
   for (i = 0; i < ny; i++)

@@ -24,28 +24,39 @@
  * again from a companion.
  */
 
-size_t sphstab__scheme_order(const sphstab__integrator_type *it, size_t d, int continuity)
+size_t sphstab__scheme_order(const sphstab__integrator_type *it, size_t d, int continuity,
+                             size_t ns)
 {
-  return it->copies * (2 * d + (continuity ? 1 : 0)) + it->accel * d;
+  return it->copies * (2 * d + (continuity ? 1 : 0) + ns) + it->accel * d;
 }
 
-int sphstab__scheme_basis(const sphstab__integrator_type *it, size_t d, int continuity, size_t i)
+int sphstab__scheme_basis(const sphstab__integrator_type *it, size_t d, int continuity, size_t ns,
+                          size_t i)
 {
-  size_t ny = 2 * d + (continuity ? 1 : 0);
+  size_t c = continuity ? 1 : 0, ny = 2 * d + c + ns;
   if (i >= it->copies * ny)
     return SPHSTAB__BASIS_ACCELERATION;
   i %= ny;
   if (i < d)
     return SPHSTAB__BASIS_VELOCITY;
-  return i < 2 * d ? SPHSTAB__BASIS_POSITION : SPHSTAB__BASIS_DENSITY;
+  if (i < 2 * d)
+    return SPHSTAB__BASIS_POSITION;
+  return i < 2 * d + c ? SPHSTAB__BASIS_DENSITY : SPHSTAB__BASIS_STRESS;
 }
 
 void sphstab__mode_F(const sphstab__mode *md, double *F, size_t *ny)
 {
-  size_t d = (size_t)md->d, n = 2 * d + (md->continuity ? 1 : 0), i, j;
+  size_t d = (size_t)md->d, c = md->continuity ? 1 : 0, ns = (size_t)md->ns, n = 2 * d + c + ns;
+  size_t i, j;
   const double *Kx = md->continuity ? md->K : md->Ms;
-  /* F = [[-R, Kx, N], [chi I, 0, 0], [p^T, 0, 0]] (n x n). */
+  /* F = [[-R, Kx, N, Ns], [chi I, 0, 0, 0], [p^T, 0, 0, 0], [P, 0, 0, 0]]
+   * (n x n). */
   memset(F, 0, n * n * sizeof *F);
+  for (i = 0; i < d; i++)
+    for (j = 0; j < ns; j++) {
+      F[i * n + 2 * d + c + j] = md->Ns[i * ns + j];
+      F[(2 * d + c + j) * n + i] = md->P[j * d + i];
+    }
   for (i = 0; i < d; i++) {
     for (j = 0; j < d; j++) {
       F[i * n + j] = -md->R[i * d + j];

@@ -38,7 +38,7 @@ void sphstab__mode_matrix(const sphstab__integrator_type *it, const sphstab__mod
                           double *a, size_t *n)
 {
   it->matrix(it, md, dt, a);
-  *n = sphstab__scheme_order(it, (size_t)md->d, md->continuity);
+  *n = sphstab__scheme_order(it, (size_t)md->d, md->continuity, (size_t)md->ns);
 }
 
 int sphstab__mode_general_rate(const sphstab__integrator_type *it, const sphstab__mode *md,
@@ -48,7 +48,7 @@ int sphstab__mode_general_rate(const sphstab__integrator_type *it, const sphstab
   int st = it->general_roots(it, md, dt, re, im, &best);
   if (st != SPHSTAB_OK)
     return st;
-  if (md->continuity && best < 0.0)
+  if ((md->continuity || md->ns > 0) && best < 0.0)
     best = 0.0; /* the neutral root */
   *rate = best;
   return SPHSTAB_OK;
@@ -68,7 +68,7 @@ int sphstab__mode_semi(const sphstab__mode *md, double *rate)
     for (i = 0; i < 2 * md->d; i++)
       best = fmax(best, wr[i]);
   }
-  if (md->continuity && best < 0.0)
+  if ((md->continuity || md->ns > 0) && best < 0.0)
     best = 0.0; /* the neutral mode */
   *rate = best;
   return SPHSTAB_OK;
@@ -107,7 +107,7 @@ int sphstab__mode_eigenvalues(const sphstab__integrator_type *it, const sphstab_
                               double dt, double *re, double *im, size_t *n)
 {
   size_t k = 0, j;
-  int i, st;
+  int i, e, st;
   double g;
   if (md->commuting) {
     for (i = 0; i < md->d; i++) {
@@ -120,7 +120,7 @@ int sphstab__mode_eigenvalues(const sphstab__integrator_type *it, const sphstab_
       return st;
     k = it->npair * (size_t)md->d;
   }
-  if (md->continuity)
+  for (e = 0; e < (md->continuity ? 1 : 0) + md->ns; e++)
     for (j = 0; j < it->nneutral; j++) {
       re[k] = it->neutral[j];
       im[k++] = 0.0;

@@ -40,7 +40,8 @@ struct sphstab__integrator_type {
    * y^{n-1/2}), then `accel` copies of the acceleration (KDK: a^{n-1});
    * the order is copies (2 d + c) + accel d. */
   size_t copies, accel;
-  /* The roots continuity density adds (lambda = 1; PEC also 0). */
+  /* The roots each component of y beyond (v, x) adds (continuity's w, a
+   * solid's Sigma: lambda = 1; PEC also 0). */
   size_t nneutral;
   double neutral[2];
   /* The amplification matrix of the mode md at dt, row-major, of the
@@ -80,18 +81,20 @@ struct sphstab__integrator_type {
 /* The row of ig, or NULL for a value out of range. */
 SPHSTAB_HIDDEN const sphstab__integrator_type *sphstab__integrator_get(sphstab_integrator ig);
 
-/* The order of the state for d dimensions, and the kind of basis entry i
- * (from the row's copies and accel; general.c). */
+/* The order of the state for d dimensions (ns: the elastic solid's stress
+ * components, 0 for a fluid), and the kind of basis entry i (from the
+ * row's copies and accel; general.c). */
 enum {
   SPHSTAB__BASIS_VELOCITY,
   SPHSTAB__BASIS_POSITION,
   SPHSTAB__BASIS_DENSITY,
+  SPHSTAB__BASIS_STRESS,
   SPHSTAB__BASIS_ACCELERATION
 };
 SPHSTAB_HIDDEN size_t sphstab__scheme_order(const sphstab__integrator_type *it, size_t d,
-                                            int continuity);
+                                            int continuity, size_t ns);
 SPHSTAB_HIDDEN int sphstab__scheme_basis(const sphstab__integrator_type *it, size_t d,
-                                         int continuity, size_t i);
+                                         int continuity, size_t ns, size_t i);
 
 /* Of a mode, in every dimension (scene units, dt the scene's): the
  * amplification matrix (*n its order); ln|lambda_max| / dt with the
@@ -118,7 +121,7 @@ static inline int sphstab__mode_rate(const sphstab__integrator_type *it, const s
       best = g;
   if (best != best)
     return SPHSTAB_ENOCONV;
-  if (md->continuity && best < 0.0)
+  if ((md->continuity || md->ns > 0) && best < 0.0)
     best = 0.0; /* the neutral root */
   *rate = best;
   return SPHSTAB_OK;
@@ -137,8 +140,9 @@ SPHSTAB_HIDDEN int sphstab__mode_eigenvalues(const sphstab__integrator_type *it,
 SPHSTAB_HIDDEN double sphstab__roots_rate(const sphstab__integrator_type *it, double r, double s,
                                           double dt);
 
-/* The mode's system matrix F = [[-R, Kx, N], [chi I, 0, 0], [p^T, 0, 0]]
- * (general.c), of order *ny = 2 d (+ 1 with continuity): dy/dt = F y. */
+/* The mode's system matrix F = [[-R, Kx, N, Ns], [chi I, 0, 0, 0],
+ * [p^T, 0, 0, 0], [P, 0, 0, 0]] (general.c), of order *ny = 2 d (+ 1 with
+ * continuity, + ns for a solid; at most SPHSTAB__MAX_NY): dy/dt = F y. */
 SPHSTAB_HIDDEN void sphstab__mode_F(const sphstab__mode *md, double *F, size_t *ny);
 
 /* The general path's pieces that the rows share (general.c): the

@@ -25,8 +25,9 @@
 void sphstab__kick_drift_matrix(const sphstab__integrator_type *it, const sphstab__mode *md,
                                 double dt, double *a)
 {
-  size_t d = (size_t)md->d, ny, N = sphstab__scheme_order(it, d, md->continuity), na, i, j, k;
-  double F[49], av[3 * 49];
+  size_t d = (size_t)md->d, ns = (size_t)md->ns, c = md->continuity ? 1 : 0, ny, na, i, j, k;
+  size_t N = sphstab__scheme_order(it, d, md->continuity, ns);
+  double F[SPHSTAB__MAX_NY * SPHSTAB__MAX_NY], av[3 * SPHSTAB__MAX_ORDER];
   sphstab__mode_F(md, F, &ny);
   memset(a, 0, N * N * sizeof *a);
   /* The velocity rows: v' = v + dt a, with a's row over the state
@@ -43,7 +44,7 @@ void sphstab__kick_drift_matrix(const sphstab__integrator_type *it, const sphsta
   for (i = 0; i < d; i++)
     for (j = 0; j < na; j++)
       a[i * N + j] = (i == j ? 1.0 : 0.0) + dt * av[i * na + j];
-  /* x' = x + dt chi v', w' = w + dt p.v'. */
+  /* x' = x + dt chi v', w' = w + dt p.v', Sigma' = Sigma + dt P v'. */
   for (i = 0; i < d; i++)
     for (j = 0; j < na; j++)
       a[(d + i) * N + j] = (d + i == j ? 1.0 : 0.0) + md->chi * dt * a[i * N + j];
@@ -53,6 +54,13 @@ void sphstab__kick_drift_matrix(const sphstab__integrator_type *it, const sphsta
       for (k = 0; k < d; k++)
         sum += md->p[k] * a[k * N + j];
       a[2 * d * N + j] = (2 * d == j ? 1.0 : 0.0) + dt * sum;
+    }
+  for (i = 0; i < ns; i++)
+    for (j = 0; j < na; j++) {
+      double sum = 0.0;
+      for (k = 0; k < d; k++)
+        sum += md->P[i * d + k] * a[k * N + j];
+      a[(2 * d + c + i) * N + j] = (2 * d + c + i == j ? 1.0 : 0.0) + dt * sum;
     }
   /* KDK's stored acceleration a^n. */
   if (it->accel)

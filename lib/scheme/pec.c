@@ -124,9 +124,9 @@ static void matrix(const sphstab__integrator_type *it, const sphstab__mode *md, 
                    double *a)
 {
   size_t ny, N, i, j;
-  double F[49], F2[49];
+  double F[SPHSTAB__MAX_NY * SPHSTAB__MAX_NY], F2[SPHSTAB__MAX_NY * SPHSTAB__MAX_NY];
   sphstab__mode_F2(md, F, F2, &ny);
-  N = sphstab__scheme_order(it, (size_t)md->d, md->continuity);
+  N = sphstab__scheme_order(it, (size_t)md->d, md->continuity, (size_t)md->ns);
   memset(a, 0, N * N * sizeof *a);
   for (i = 0; i < ny; i++)
     for (j = 0; j < ny; j++) {

@@ -1,0 +1,182 @@
+/* decompose.c: the tail every neighbour-table mode shares (fluid and solid): M's eigen-decomposition, whether M and R commute, the general path's eigenvalues and the cleaned Mc, Rc. */
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#include "analysis/source.h"
+#include "core/eig.h"
+#include "core/num.h"
+
+/*
+ * After a source has formed M, R (and for the general path whether M is
+ * symmetric), the mode's eigenvalues and path follow from them alone:
+ * the symmetric M's eigenvalues and eigenvectors (core/eig.h), rotated
+ * within near-degenerate clusters until R is diagonal there (then M and R
+ * commute and each column is a scalar pair), or dgeev's eigenvalues of a
+ * non-symmetric M (the general path).  The round-off rule cleans the
+ * eigenvalues within md->tol of 0.
+ */
+
+/* Q^T A Q for symmetric A (n x n). */
+static void congruence(int n, const double *A, const double *Q, double *out)
+{
+  int i, j, k, l;
+  for (i = 0; i < n; i++)
+    for (j = 0; j < n; j++) {
+      double sum = 0.0;
+      for (k = 0; k < n; k++)
+        for (l = 0; l < n; l++)
+          sum += Q[k * n + i] * A[k * n + l] * Q[l * n + j];
+      out[i * n + j] = sum;
+    }
+}
+
+/* After M's decomposition: rotate within M's (near-)degenerate clusters
+ * so that R is diagonal there, and decide whether R is diagonal in the
+ * result (to 64 eps of its norm): then M and R commute and each column of
+ * Q is a mode with (m_i, r_i). */
+static void commute(sphstab__mode *md)
+{
+  int n = md->d, i, j, k, lo;
+  double Rq[9], nR = sphstab__frob(n, md->R), nM = sphstab__frob(n, md->M), off = 0.0;
+  double gap = fmax(md->tol, 64.0 * DBL_EPSILON * nM);
+  congruence(n, md->R, md->Q, Rq);
+  for (lo = 0; lo < n;) {
+    int hi = lo + 1, m;
+    while (hi < n && md->lam[hi] - md->lam[hi - 1] <= gap)
+      hi++;
+    m = hi - lo;
+    if (m > 1) {
+      /* Diagonalise the m x m block of R and rotate those columns of Q. */
+      double blk[9], wb[3], W[9], Qn[9];
+      for (i = 0; i < m; i++)
+        for (j = 0; j < m; j++)
+          blk[i * m + j] = Rq[(lo + i) * n + lo + j];
+      sphstab__symeig(m, blk, wb, W);
+      memcpy(Qn, md->Q, sizeof Qn);
+      for (k = 0; k < n; k++)
+        for (j = 0; j < m; j++) {
+          double sum = 0.0;
+          for (i = 0; i < m; i++)
+            sum += md->Q[k * n + lo + i] * W[i * m + j];
+          Qn[k * n + lo + j] = sum;
+        }
+      memcpy(md->Q, Qn, sizeof Qn);
+    }
+    lo = hi;
+  }
+  congruence(n, md->R, md->Q, Rq);
+  {
+    double Mq[9];
+    congruence(n, md->M, md->Q, Mq);
+    for (i = 0; i < n; i++) {
+      md->m[i] = fabs(Mq[i * n + i]) <= md->tol ? 0.0 : Mq[i * n + i];
+      md->e[i] = fabs(Mq[i * n + i]) <= 8.0 * n * DBL_EPSILON * nM ? 0.0 : Mq[i * n + i];
+    }
+  }
+  for (i = 0; i < n; i++) {
+    md->r[i] = Rq[i * n + i];
+    for (j = 0; j < n; j++)
+      if (j != i)
+        off = fmax(off, fabs(Rq[i * n + j]));
+  }
+  md->commuting = off <= 64.0 * DBL_EPSILON * nR;
+}
+
+/* The general path's M (not symmetric): its eigenvalues by dgeev, sorted
+ * by real part, in lam (real parts) and lim (imaginary parts); m gets the
+ * real parts cleaned by the round-off rule.  0, or -1 if dgeev fails. */
+static int general_eig(sphstab__mode *md)
+{
+  double a[9], wr[3], wi[3], itol = md->tol;
+  int d = md->d, i, j;
+  /* A solid's defective pair splits like sqrt(eps) (solid.c): imaginary
+   * parts below 1e-7 |M| are that, not flutter. */
+  if (md->ns > 0)
+    itol = fmax(itol, 1e-7 * sphstab__frob(d, md->M));
+  for (i = 0; i < d; i++)
+    for (j = 0; j < d; j++)
+      a[j * d + i] = md->M[i * d + j]; /* column-major */
+  if (sphstab__geev(d, a, wr, wi) != SPHSTAB_OK)
+    return -1;
+  for (i = 1; i < d; i++)
+    for (j = i; j > 0 && wr[j] < wr[j - 1]; j--) {
+      double t = wr[j];
+      wr[j] = wr[j - 1];
+      wr[j - 1] = t;
+      t = wi[j];
+      wi[j] = wi[j - 1];
+      wi[j - 1] = t;
+    }
+  for (i = 0; i < d; i++) {
+    md->lam[i] = wr[i];
+    md->lim[i] = fabs(wi[i]) <= itol ? 0.0 : wi[i];
+    md->e[i] = md->m[i] = fabs(wr[i]) <= md->tol && md->lim[i] == 0.0 ? 0.0 : wr[i];
+    md->r[i] = 0.0;
+  }
+  return 0;
+}
+
+int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
+{
+  int d = md->d, a, b, i, cleaned = 0;
+  for (i = 0; i < d * d; i++)
+    if (!sphstab__finite(md->M[i]) || !sphstab__finite(md->R[i]))
+      return SPHSTAB_EDOM;
+  if (md->general) {
+    /* No orthogonal decomposition: every rate and limit takes the
+     * general path (scheme/integrators.h) on M as it is. */
+    memcpy(md->Mc, md->M, sizeof md->Mc);
+    memcpy(md->Rc, md->R, sizeof md->Rc);
+    md->commuting = 0;
+    for (i = 0; i < d * d; i++)
+      md->Q[i] = (i % (d + 1)) == 0 ? 1.0 : 0.0;
+    return general_eig(md) == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
+  }
+  if (d == 1) {
+    md->lam[0] = md->M[0];
+    md->Q[0] = 1.0;
+  } else {
+    /* M is symmetric; its two triangles agree to round-off (t delta^T
+     * with delta = m t is symmetric exactly). */
+    double Ms[9] = {0};
+    for (a = 0; a < d; a++)
+      for (b = 0; b < d; b++)
+        Ms[a * d + b] = 0.5 * (md->M[a * d + b] + md->M[b * d + a]);
+    sphstab__symeig(d, Ms, md->lam, md->Q);
+  }
+  for (i = 0; i < d; i++) {
+    md->m[i] = fabs(md->lam[i]) <= md->tol ? 0.0 : md->lam[i];
+    md->e[i] =
+        fabs(md->lam[i]) <= 8.0 * d * DBL_EPSILON * sphstab__frob(d, md->M) ? 0.0 : md->lam[i];
+  }
+  if (!s->visc_on || sphstab__frob(d, md->R) == 0.0) {
+    for (i = 0; i < d; i++)
+      md->r[i] = 0.0;
+    md->commuting = 1;
+  } else if (d == 1) {
+    md->r[0] = md->R[0];
+    md->commuting = 1;
+  } else {
+    commute(md);
+  }
+  for (i = 0; i < d; i++)
+    if (fabs(md->lam[i]) <= md->tol)
+      cleaned = 1;
+  /* M cleaned by the round-off rule, in its eigenbasis: Mc = diag(m) and
+   * Rc = Q^T R Q (every use of the pair is invariant under the orthogonal
+   * change of basis: eigenvalues and determinants).  Q diag(m) Q^T in the
+   * Cartesian basis would put an eps |M| back on the cleaned eigenvalue,
+   * and the general path's root omega ~ (that) / (R along it) would grow
+   * at 1e-14 c/dx in a marginal scene. */
+  if (cleaned) {
+    memset(md->Mc, 0, sizeof md->Mc);
+    for (i = 0; i < d; i++)
+      md->Mc[i * d + i] = md->m[i];
+    congruence(d, md->R, md->Q, md->Rc);
+  } else {
+    memcpy(md->Mc, md->M, sizeof md->Mc);
+    memcpy(md->Rc, md->R, sizeof md->Rc);
+  }
+  return SPHSTAB_OK;
+}
