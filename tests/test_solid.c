@@ -5,6 +5,7 @@
 
 #include "cases.h"
 #include "check.h"
+#include "oracle_nd_remedies.h"
 #include "oracle_solid.h"
 
 /*
@@ -395,11 +396,203 @@ static void test_long_wave(void)
   test_end();
 }
 
+/* The scene of the findings: cubic, h/dx 1.3, symmetric form, summation
+ * density, G/K gk, uniaxial tension s K along x (sigma_iso = s/3 through
+ * the strain). */
+static sphstab_params uniaxial(sphstab_lattice l, double gk, double s)
+{
+  sphstab_params p = tc_params(2, l, sphstab_kernel_find("cubic"), 1.3, -s / 3.0, 0.0,
+                               SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+  prestress(&p, 1, s);
+  p.shear_modulus = gk * p.bulk_modulus;
+  return p;
+}
+
+/* The eigenvector (unit) of the largest real eigenvalue of the d x d S. */
+static void top_vector(int d, const double *S, double *e)
+{
+  double a[9], wr[3], wi[3], vr[9], nrm = 0.0;
+  int i, best = 0;
+  memcpy(a, S, sizeof a);
+  LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', d, a, d, wr, wi, NULL, 1, vr, d);
+  for (i = 1; i < d; i++)
+    if (wr[i] > wr[best])
+      best = i;
+  for (i = 0; i < d; i++)
+    nrm += vr[i * d + best] * vr[i * d + best];
+  for (i = 0; i < d; i++)
+    e[i] = vr[i * d + best] / sqrt(nrm);
+}
+
+static void test_findings(void)
+{
+  static const double gks[3] = {0.1, 1.0, 3.0};
+  double th[3], rate, c, e[2], R[9], S[9], r2, wr[2], wi[2];
+  sphstab_verdict v;
+  sphstab_scene *sc;
+  sphstab_params p;
+  int st, i;
+  test_begin("uniaxial tension unstable, polarised along the load, G-independent at the zone "
+             "boundary; hexagonal flutter; frozen and per-particle tensor artificial stress");
+  /* Square, s = 0.05, G/K 0.3: the fastest mode is the 2 dx mode (pi, 0)
+   * with growth 0.2929 c/dx (the theory's 0.2928955; 1e-4: its numbers
+   * carry 4-7 digits), polarised along the load. */
+  p = uniaxial(SPHSTAB_LATTICE_SQUARE, 0.3, 0.05);
+  sc = sphstab_scene_alloc(&p, &st);
+  check_int(sphstab_stability(sc, &v, NULL), SPHSTAB_OK, "stability");
+  check_int((int)v, SPHSTAB_UNSTABLE, "square uniaxial tension: unstable");
+  check_int(sphstab_max_growth_k(sc, th, &rate), SPHSTAB_OK, "max_growth_k");
+  c = sphstab_scene_sound_speed(sc);
+  check_rel(rate / (c / p.dx), 0.2928955, 1e-4, "square: fastest growth in c/dx");
+  check_abs(fabs(th[0]), 3.14159265358979323846, 1e-6, "at theta_x = pi");
+  check_abs(th[1], 0.0, 1e-6, "theta_y = 0");
+  sphstab_rs_k(sc, th, R, S);
+  top_vector(2, S, e);
+  check_true(e[0] * e[0] >= 0.99, "polarised along the load: |e.x|^2 = %g", e[0] * e[0]);
+  sphstab_scene_free(sc);
+  for (i = 0; i < 3; i++) {
+    /* At the zone-boundary mode t = 0: G and the Jaumann terms drop out
+     * (1e-12: the same sums, other coefficients of 0). */
+    double r1;
+    sphstab_params q = uniaxial(SPHSTAB_LATTICE_SQUARE, gks[i], 0.05);
+    sc = sphstab_scene_alloc(&q, &st);
+    sphstab_growth_rate_k(sc, th, &r1);
+    check_rel(r1, rate, 1e-12, "G/K %g: the zone-boundary growth does not depend on G", gks[i]);
+    sphstab_scene_free(sc);
+  }
+  /* The hexagonal lattice: every one of its fastest modes is polarised
+   * mostly along the load (the theory: |e.x|^2 >= 0.62). */
+  p = uniaxial(SPHSTAB_LATTICE_HEXAGONAL, 0.3, 0.05);
+  sc = sphstab_scene_alloc(&p, &st);
+  sphstab_max_growth_k(sc, th, &rate);
+  check_true(rate > 0.0, "hexagonal uniaxial tension grows (%g)", rate);
+  sphstab_rs_k(sc, th, R, S);
+  top_vector(2, S, e);
+  check_true(e[0] * e[0] >= 0.62, "hexagonal: polarised along the load, |e.x|^2 = %g", e[0] * e[0]);
+  /* Flutter at k = (pi, 2 pi 7 / (4 sqrt 3)): S_eff's eigenvalues
+   * -0.00179 +- 0.00281 i c^2/dx^2 (the theory: -0.00181 +- 0.00284 with
+   * its c; 2%), both real parts negative, and the mode grows at 0.0278
+   * c/dx (1%). */
+  th[0] = 3.14159265358979323846;
+  th[1] = 2.0 * 3.14159265358979323846 * 7.0 / (4.0 * sqrt(3.0));
+  c = sphstab_scene_sound_speed(sc);
+  sphstab_rs_k(sc, th, R, S);
+  LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', 2, S, 2, wr, wi, NULL, 1, NULL, 1);
+  r2 = c * c / (p.dx * p.dx);
+  check_true(wr[0] < 0.0 && wr[1] < 0.0, "flutter: real parts %g %g < 0", wr[0], wr[1]);
+  check_rel(fabs(wi[0]) / r2, 0.00284, 0.02, "flutter: |Im mu| in c^2/dx^2");
+  check_rel(wr[0] / r2, -0.00181, 0.02, "flutter: Re mu in c^2/dx^2");
+  sphstab_growth_rate_k(sc, th, &rate);
+  check_rel(rate / (c / p.dx), 0.0278, 0.01, "flutter: growth rate in c/dx");
+  sphstab_scene_free(sc);
+  /* Frozen R (eps 0.3, n 4) on the square lattice leaves the transverse
+   * zone-boundary mode (0, pi) at 0.174 c/dx (the theory's 0.293 ->
+   * 0.174; 1%); per particle, uniaxial stress (two principal stresses 0)
+   * is refused. */
+  p = uniaxial(SPHSTAB_LATTICE_SQUARE, 0.3, 0.05);
+  p.as_epsilon = 0.3;
+  check_true(sphstab_scene_alloc(&p, &st) == NULL && st == SPHSTAB_EDOM,
+             "per-particle R at a zero principal stress: EDOM (%d)", st);
+  p.as_frozen = 1;
+  sc = sphstab_scene_alloc(&p, &st);
+  check_true(sc != NULL, "frozen R: planned (%d)", st);
+  sphstab_max_growth_k(sc, th, &rate);
+  c = sphstab_scene_sound_speed(sc);
+  check_rel(rate / (c / p.dx), 0.174, 0.01, "frozen R: growth in c/dx");
+  check_abs(th[0], 0.0, 1e-6, "at theta_x = 0");
+  check_abs(fabs(th[1]), 3.14159265358979323846, 1e-6, "theta_y = pi");
+  sphstab_scene_free(sc);
+  /* A lateral compression of 0.2 s (sigma = diag(s, -0.2 s, -0.2 s):
+   * sigma_iso = 0.2 s, deviator 1.2 s (e_x e_x - I/3)) moves the
+   * principal stresses off 0: per particle is planned. */
+  p = tc_params(2, SPHSTAB_LATTICE_SQUARE, sphstab_kernel_find("cubic"), 1.3, -0.2 * 0.05, 0.0,
+                SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+  prestress(&p, 1, 1.2 * 0.05);
+  p.shear_modulus = 0.3 * p.bulk_modulus;
+  p.as_epsilon = 0.3;
+  sc = sphstab_scene_alloc(&p, &st);
+  check_true(sc != NULL, "per particle with a lateral stress: planned (%d)", st);
+  sphstab_scene_free(sc);
+  /* The order of 3D PEC with continuity density: SPHSTAB_MAX_ORDER. */
+  p = tc_params(3, SPHSTAB_LATTICE_FCC, sphstab_kernel_find("cubic"), 1.3, 0.0, 0.0,
+                SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_CONTINUITY);
+  p.shear_modulus = 0.5;
+  p.integrator = SPHSTAB_INTEGRATOR_PEC;
+  sc = sphstab_scene_alloc(&p, &st);
+  check_int((int)sphstab_scene_order(sc), SPHSTAB_MAX_ORDER, "3D PEC continuity solid: order");
+  sphstab_scene_free(sc);
+  test_end();
+}
+
+/* The tensor artificial stress with S0 = 0 is the fluid's: S_eff of the
+ * solid minus S of the fluid is the stress block's term alone, in closed
+ * form -(m^2 / rho^3) G [(t.u) I + t u^T - (2/3) u t^T] with u = t +
+ * kappa t_AS per particle (DG[X] = kappa X) and u = t frozen. */
+static void test_as_fluid(void)
+{
+  int il, fr, ik;
+  test_begin("tensor artificial stress with S0 = 0 (frozen and per particle) is the fluid's "
+             "isotropic one plus the stress block's closed-form term");
+  for (il = 1; il < NLAT; il++)
+    for (fr = 0; fr < 2; fr++) {
+      sphstab_params p = tc_params(lats[il].dim, lats[il].l, sphstab_kernel_find("wendland-c2"),
+                                   1.5, fr ? -0.02 : 0.02, 0.0, SPHSTAB_FORM_SYMMETRIC,
+                                   SPHSTAB_DENSITY_SUMMATION),
+                     q;
+      sphstab_scene *sol, *flu;
+      ondr_scene o;
+      int st, d = p.dim, a, b;
+      p.as_epsilon = 0.3;
+      p.as_epsilon_c = 0.2;
+      p.as_frozen = fr;
+      q = p;
+      p.shear_modulus = 0.3 * p.bulk_modulus;
+      sol = sphstab_scene_alloc(&p, &st);
+      flu = sphstab_scene_alloc(&q, &st);
+      if (sol == NULL || flu == NULL || !ondr_init(&o, &q)) {
+        check_true(0, "plan %d", st);
+        sphstab_scene_free(sol);
+        sphstab_scene_free(flu);
+        continue;
+      }
+      for (ik = 0; ik < 3; ik++) {
+        long double th[3] = {ks[ik][0], ks[ik][1], ks[ik][2]}, tA[3], TA[9], xs, t[3], T[9], V[9];
+        long double kap = fr ? 0 : (o.T > 0 ? -0.3L : 0.2L), w = o.o.m / o.o.rho, u[3], tu = 0;
+        double R[9], Ss[9], Sf[9], nrm = 0.0;
+        ondr_sums(&o, th, tA, TA, &xs);
+        ond_sums(&o.o, th, t, T, V);
+        for (a = 0; a < d; a++) {
+          u[a] = t[a] + kap * tA[a];
+          tu += t[a] * u[a];
+        }
+        sphstab_rs_k(sol, ks[ik], R, Ss);
+        sphstab_rs_k(flu, ks[ik], R, Sf);
+        for (a = 0; a < d * d; a++)
+          nrm = fmax(nrm, fabs(Ss[a]));
+        for (a = 0; a < d; a++)
+          for (b = 0; b < d; b++) {
+            long double want = -w * w / o.o.rho * (long double)p.shear_modulus *
+                               ((a == b ? tu : 0) + t[a] * u[b] - 2.0L / 3.0L * u[a] * t[b]);
+            /* 1e-12 of |S|: two double S's (oracle-checked elsewhere) and
+             * the oracle's sums. */
+            check_abs(Ss[a * d + b] - Sf[a * d + b], (double)want, 1e-12 * nrm,
+                      "lattice %d frozen %d k %d: S[%d]", il, fr, ik, a * d + b);
+          }
+      }
+      ondr_free(&o);
+      sphstab_scene_free(sol);
+      sphstab_scene_free(flu);
+    }
+  test_end();
+}
+
 int main(int argc, char **argv)
 {
   (void)check_tier(argc, argv);
   test_1d();
   test_long_wave();
   test_oracle();
+  test_findings();
+  test_as_fluid();
   return check_summary();
 }
