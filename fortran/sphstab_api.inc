@@ -129,7 +129,9 @@
     enumerator :: SPHSTAB_AXIS_AS_EPSILON = 2
     enumerator :: SPHSTAB_AXIS_BACKGROUND_PRESSURE = 3
     enumerator :: SPHSTAB_AXIS_DT = 4
-    enumerator :: SPHSTAB_AXIS_COUNT = 5
+    enumerator :: SPHSTAB_AXIS_SHEAR_MODULUS = 5
+    enumerator :: SPHSTAB_AXIS_PRESTRESS = 6
+    enumerator :: SPHSTAB_AXIS_COUNT = 7
   end enum
 
   ! sim.h

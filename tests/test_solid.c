@@ -586,6 +586,96 @@ static void test_as_fluid(void)
   test_end();
 }
 
+/* The verdict of p (stable or marginal and dt <= dt_max): 1 good. */
+static int good(const sphstab_params *p)
+{
+  sphstab_verdict v;
+  double dtm;
+  int st, ok;
+  sphstab_scene *sc = sphstab_scene_alloc(p, &st);
+  if (sc == NULL)
+    return -1;
+  ok = sphstab_stability(sc, &v, &dtm) == SPHSTAB_OK && v != SPHSTAB_UNSTABLE && p->dt <= dtm;
+  sphstab_scene_free(sc);
+  return ok;
+}
+
+/* The two new axes of sphstab_stable_intervals: each end is good and a
+ * step of 1e-3 of the range outside it (inside the range) is not. */
+static void test_axes(void)
+{
+  sphstab_params p, q;
+  double b[8], lo, hi, K;
+  size_t n, i;
+  int ax;
+  test_begin("stable_intervals along the shear modulus and the prestress magnitude: ends good, "
+             "1e-3 of the range beyond them unstable");
+  for (ax = 0; ax < 2; ax++) {
+    if (ax == 0) {
+      /* 1D, cubic h/dx 1.5, tension 0.03 K: above the fluid's limit
+       * 0.0261 K, below the limit 0.0365 K at G/K 0.3 (docs/theory.md). */
+      p = tc_params(1, SPHSTAB_LATTICE_CHAIN, sphstab_kernel_find("cubic"), 1.5, -0.03, 0.0,
+                    SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+      p.dt = 0.01;
+      K = p.bulk_modulus;
+      lo = 0.0;
+      hi = K;
+    } else {
+      /* Square, Wendland C2 h/dx 1.5, 5% compression, G/K 0.3 (stable),
+       * then a uniaxial deviator along x of growing magnitude. */
+      p = tc_params(2, SPHSTAB_LATTICE_SQUARE, sphstab_kernel_find("wendland-c2"), 1.5, 0.05, 0.0,
+                    SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+      p.dt = 0.01;
+      K = p.bulk_modulus;
+      p.shear_modulus = 0.3 * K;
+      prestress(&p, 1, 0.01);
+      lo = 0.0;
+      hi = 0.2 * K;
+    }
+    check_int(sphstab_stable_intervals(&p, ax ? SPHSTAB_AXIS_PRESTRESS : SPHSTAB_AXIS_SHEAR_MODULUS,
+                                       lo, hi, b, 4, &n),
+              SPHSTAB_OK, "axis %d: stable_intervals", ax);
+    check_true(n >= 1 && n <= 4, "axis %d: %zu intervals", ax, n);
+    printf("  axis %d: %zu intervals, first [%g, %g] K\n", ax, n, n ? b[0] / K : 0.0,
+           n ? b[1] / K : 0.0);
+    for (i = 0; i < n && i < 4; i++) {
+      int e;
+      for (e = 0; e < 2; e++) {
+        double x = b[2 * i + (size_t)e], out = x + (e ? 1e-3 : -1e-3) * (hi - lo), m;
+        q = p;
+        if (ax == 0) {
+          q.shear_modulus = x;
+        } else {
+          m = x / (0.01 * K);
+          for (int k = 0; k < 9; k++)
+            q.deviatoric_prestress[k] = p.deviatoric_prestress[k] * m;
+        }
+        check_int(good(&q), 1, "axis %d interval %zu end %d at %g: good", ax, i, e, x);
+        if (out < lo || out > hi)
+          continue;
+        q = p;
+        if (ax == 0) {
+          q.shear_modulus = out;
+        } else {
+          m = out / (0.01 * K);
+          for (int k = 0; k < 9; k++)
+            q.deviatoric_prestress[k] = p.deviatoric_prestress[k] * m;
+        }
+        check_int(good(&q), 0, "axis %d interval %zu end %d: 1e-3 beyond %g is not good", ax, i, e,
+                  x);
+      }
+    }
+  }
+  q = p;
+  for (i = 0; i < 9; i++)
+    q.deviatoric_prestress[i] = 0.0;
+  check_int(sphstab_stable_intervals(&q, SPHSTAB_AXIS_PRESTRESS, 0.0, 1.0, b, 4, &n),
+            SPHSTAB_EINVAL, "prestress axis without a direction: EINVAL");
+  check_int(sphstab_stable_intervals(&p, SPHSTAB_AXIS_SHEAR_MODULUS, -1.0, 1.0, b, 4, &n),
+            SPHSTAB_EDOM, "G < 0: EDOM");
+  test_end();
+}
+
 int main(int argc, char **argv)
 {
   (void)check_tier(argc, argv);
@@ -594,5 +684,6 @@ int main(int argc, char **argv)
   test_oracle();
   test_findings();
   test_as_fluid();
+  test_axes();
   return check_summary();
 }

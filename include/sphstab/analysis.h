@@ -437,6 +437,11 @@ typedef enum {
   SPHSTAB_AXIS_AS_EPSILON,           /* as_epsilon = x (x >= 0) */
   SPHSTAB_AXIS_BACKGROUND_PRESSURE,  /* background_pressure = x (the Tait EOS only) */
   SPHSTAB_AXIS_DT,                   /* dt = x (x > 0) */
+  SPHSTAB_AXIS_SHEAR_MODULUS,        /* shear_modulus = x (x >= 0; 0 with S0 = 0: the fluid) */
+  SPHSTAB_AXIS_PRESTRESS,            /* deviatoric_prestress = x S0 / |S0| (x >= 0), S0 p's own
+                                        and |S0| its von Mises magnitude sqrt(3/2 S0:S0) (3 x 3;
+                                        2D zz = -(xx + yy), 1D yy = zz = -xx/2): a uniaxial
+                                        stress s has |s|, a pure shear tau sqrt(3) |tau| */
   SPHSTAB_AXIS_COUNT
 } sphstab_axis;
 
@@ -463,7 +468,8 @@ typedef enum {
  * room for cap pairs; *n is the number of intervals, which may exceed cap
  * (then only the first cap are written, as snprintf does); at most 33.
  * EINVAL (NULL p or n, bounds NULL with cap > 0, an unknown axis, the
- * background-pressure axis without the Tait EOS), EDOM (lo or hi not
+ * background-pressure axis without the Tait EOS, the prestress axis with
+ * p's deviatoric_prestress 0: no direction), EDOM (lo or hi not
  * finite, lo > hi, outside the axis' domain), or the status of the plan
  * of p itself, of the parameter check at lo and at hi, or of a plan or
  * search that failed; nothing is written on failure. */

@@ -35,7 +35,26 @@ typedef struct {
   sphstab_params p;
   sphstab_axis axis;
   double rho; /* the uniform density (strain axis) */
+  double s0[9]; /* p's deviatoric prestress per unit of its magnitude (prestress axis) */
 } walker;
+
+/* The magnitude of a deviatoric prestress S0 of dimension dim: the von
+ * Mises stress sqrt(3/2 S0 : S0) of the 3 x 3 tensor (2D: zz =
+ * -(xx + yy), plane strain), so that a uniaxial stress s has magnitude
+ * |s| and a pure shear tau sqrt(3) |tau|. */
+static double prestress_magnitude(const sphstab_params *p)
+{
+  double S[9], sum = 0.0;
+  int i;
+  memcpy(S, p->deviatoric_prestress, sizeof S);
+  if (p->dim == 2)
+    S[8] = -(S[0] + S[4]);
+  if (p->dim == 1)
+    S[4] = S[8] = -0.5 * S[0];
+  for (i = 0; i < 9; i++)
+    sum += S[i] * S[i];
+  return sqrt(1.5 * sum);
+}
 
 /* The parameters of p with the axis at x. */
 static void set_axis(const walker *w, double x, sphstab_params *q)
@@ -54,6 +73,15 @@ static void set_axis(const walker *w, double x, sphstab_params *q)
   case SPHSTAB_AXIS_BACKGROUND_PRESSURE:
     q->background_pressure = x;
     break;
+  case SPHSTAB_AXIS_SHEAR_MODULUS:
+    q->shear_modulus = x;
+    break;
+  case SPHSTAB_AXIS_PRESTRESS: {
+    int i;
+    for (i = 0; i < 9; i++)
+      q->deviatoric_prestress[i] = x * w->s0[i];
+    break;
+  }
   default:
     q->dt = x;
   }
@@ -85,6 +113,8 @@ static int in_domain(sphstab_axis axis, double x)
   case SPHSTAB_AXIS_STRAIN:
     return x < 1.0;
   case SPHSTAB_AXIS_AS_EPSILON:
+  case SPHSTAB_AXIS_SHEAR_MODULUS:
+  case SPHSTAB_AXIS_PRESTRESS:
     return x >= 0.0;
   default:
     return 1;
@@ -192,12 +222,19 @@ int sphstab_stable_intervals(const sphstab_params *given, sphstab_axis axis, dou
     return SPHSTAB_EINVAL;
   if (axis == SPHSTAB_AXIS_BACKGROUND_PRESSURE && p->eos != SPHSTAB_EOS_TAIT)
     return SPHSTAB_EINVAL;
+  if (axis == SPHSTAB_AXIS_PRESTRESS && !(prestress_magnitude(p) > 0.0))
+    return SPHSTAB_EINVAL; /* no direction to scale */
   if (!sphstab__finite(lo) || !sphstab__finite(hi) || !(lo <= hi) || !in_domain(axis, lo) ||
       !in_domain(axis, hi))
     return SPHSTAB_EDOM;
   memset(&w, 0, sizeof w);
   w.p = *p;
   w.axis = axis;
+  if (axis == SPHSTAB_AXIS_PRESTRESS) {
+    double mag = prestress_magnitude(p);
+    for (i = 0; i < 9; i++)
+      w.s0[i] = p->deviatoric_prestress[i] / mag;
+  }
   /* The scene of p itself (its uniform density is the strain axis' rho:
    * it does not depend on the material), then both ends must be valid
    * parameter sets (the h/dx axis' shell limit). */
