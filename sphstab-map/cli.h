@@ -40,7 +40,8 @@ enum { CODE_STABLE, CODE_MARGINAL, CODE_OTHER, CODE_2DX, CODE_DT };
 enum {
   O_MAP, O_THETA, O_SHOW, O_KERNEL, O_FORM, O_DENSITY, O_DIM, O_LATTICE, O_ALPHA, O_EPSILON,
   O_CFL, O_H_CONVENTION, O_AS_EPSILON, O_AS_EPSILON_C, O_AS_N, O_AS_DP, O_AS_FROZEN, O_XSPH,
-  O_EOS, O_GAMMA, O_PB, O_INTEGRATOR, O_WITH_REMEDY, O_HDX, O_COLS, O_STRAIN, O_THETA_RANGE,
+  O_EOS, O_GAMMA, O_PB, O_INTEGRATOR, O_SHEAR_MODULUS, O_PRESTRESS, O_PRESTRESS_AXIS,
+  O_PRESTRESS_MAGNITUDE, O_WITH_REMEDY, O_HDX, O_COLS, O_STRAIN, O_THETA_RANGE,
   O_ROWS, O_AT_STRAIN, O_ZONE_X, O_ZONE_Y, O_PLANE, O_DIRECTION, O_K_RANGE, O_FORMAT, O_COLOR,
   O_THREADS, O_MAX_TIME, O_PROGRESS_AFTER, O_TIMING, O_REPORT, O_STRESS, O_SOUND_SPEED, O_DT,
   O_AT_THETA, O_LIST_KERNELS, O_HELP, O_VERSION, O_COUNT
@@ -60,6 +61,9 @@ typedef struct {
   double at_strain, cfl, dt, stress, sound_speed;
   double plane[6], direction[3]; /* --plane u:v, --direction (components given: nplane, ndir) */
   size_t nplane, ndir, ntheta;
+  int prestress;                          /* --prestress: PRESTRESS_* */
+  double prestress_axis[3], prestress_mag; /* its direction (components: naxis) and s/K */
+  size_t naxis;
   double theta[MAX_REPORT_THETA]; /* --at-theta, in units of pi */
   double progress_after, max_time, start;
   int timing, with_remedy;
@@ -74,6 +78,14 @@ typedef struct {
   sphstab_map_cell *cells, *cells0;
   size_t nx, ny;
 } map;
+
+/* The kinds of --prestress (the deviator of a total stress s n n^T,
+ * s (I - n n^T) or s (n m^T + m n^T)). */
+enum { PRESTRESS_NONE, PRESTRESS_UNIAXIAL, PRESTRESS_BIAXIAL, PRESTRESS_SHEAR };
+
+/* solid.c: --prestress as p's deviatoric_prestress (0, or 2 after a
+ * message). */
+int cli_prestress(options *o);
 
 /* options.c */
 int cli_parse(int argc, char **argv, options *o); /* 0, or 2 after a message */

@@ -229,7 +229,7 @@ static int set_option(options *o, int i, const char *arg)
                       i == O_AT_THETA ? "expected up to 16 numbers theta/pi, comma-separated"
                                       : "expected X[,Y[,Z]], one component per dimension");
     memcpy(field, x, n * sizeof x[0]);
-    *(i == O_AT_THETA ? &o->ntheta : &o->ndir) = n;
+    *(i == O_AT_THETA ? &o->ntheta : i == O_PRESTRESS_AXIS ? &o->naxis : &o->ndir) = n;
     return 0;
   case K_PLANE:
     if (colon == NULL || (size_t)(colon - arg) >= sizeof u)
@@ -262,6 +262,9 @@ static void defaults(options *o)
                             .as_range = {0.0, 0.5},  /* PySPH's 0.3 in it */
                             .pb_range = {0.0, 0.05}, /* the Tait stress changes sign at 0.0096 */
                             .at_strain = -0.01,
+                            .prestress_axis = {1.0, 0.0, 0.0},
+                            .naxis = 1,
+                            .prestress_mag = 0.01,
                             .cfl = 0.1,
                             .progress_after = 1.0,
                             .max_time = 60.0};
@@ -337,6 +340,8 @@ static int cross_check(options *o)
   if ((report || o->map == MAP_ZONE) && o->hdx[0] != o->hdx[1] && o->given[O_HDX])
     return cli_fail("--hdx", NULL,
                     "needs one value H with --report and --map zone (its columns are theta)");
+  if (cli_prestress(o) != 0)
+    return 2;
   if (!o->given[O_HDX] && (report || o->map == MAP_ZONE))
     o->hdx[0] = o->hdx[1] = report ? 1.0 : 1.3;
   if (report)

@@ -1,4 +1,5 @@
 /* report.c: sphstab-map --report: everything the library knows about one scene, in 1D, 2D and 3D. */
+#include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -115,6 +116,10 @@ static void print_scene(const options *o, const sphstab_scene *sc, const sphstab
     num("background_pressure", p->background_pressure, "P_b of the Tait EOS");
     printf("integrator: %s\n", integrator_names[p->integrator]);
   }
+  if (o->given[O_SHEAR_MODULUS] || o->prestress != PRESTRESS_NONE) {
+    num("shear_modulus", p->shear_modulus, "G of the elastic solid");
+    matrix("deviatoric_prestress", p->deviatoric_prestress, 3);
+  }
   num("dt", p->dt, NULL);
   num("cfl", c * p->dt / p->h, "c dt / h");
 }
@@ -167,6 +172,32 @@ static void print_cell(const sphstab_scene *sc, const sphstab_params *p, const s
 /* The mode theta (radians; over_pi: theta/pi in 1D): r, s (R, S), the
  * verdict, the matrix, eigenvalues and rates.  0, or a status with
  * *failed the quantity that could not be computed. */
+/* An elastic solid's effective stiffness S (the mode's S, d x d): its
+ * eigenvalues and whether they flutter (a pair off the real axis beyond
+ * 1e-7 |S|, the library's round-off rule for a solid: a defective pair
+ * splits like sqrt(eps)); without viscosity the verdict counts flutter as
+ * growth. */
+static void print_stiffness(const double *s, size_t d)
+{
+  double a[9], wr[3], wi[3], nrm = 0.0;
+  size_t i;
+  int flutter = 0;
+  char key[64];
+  memcpy(a, s, d * d * sizeof *a);
+  for (i = 0; i < d * d; i++)
+    nrm += s[i] * s[i];
+  if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', (int)d, a, (int)d, wr, wi, NULL, 1, NULL, 1) != 0)
+    return;
+  for (i = 0; i < d; i++) {
+    double z[2] = {wr[i], wi[i]};
+    snprintf(key, sizeof key, "mode_S_eff_eigenvalue_%zu", i + 1);
+    numbers(key, z, 2, 1.0, "re im");
+    flutter |= fabs(wi[i]) > 1e-7 * sqrt(nrm);
+  }
+  printf("mode_flutter: %s\n",
+         flutter ? "yes (S_eff has complex eigenvalues: grows without viscosity)" : "no");
+}
+
 static int print_mode(const sphstab_scene *sc, const double *theta, double over_pi,
                       const char **failed)
 {
@@ -185,7 +216,12 @@ static int print_mode(const sphstab_scene *sc, const double *theta, double over_
   size_t d = sphstab_scene_dim(sc), n, ne, i;
   char basis[160], key[64], comment[64], mod[40];
   sphstab_cell cl;
-  int st;
+  sphstab_params p;
+  int st, solid, k;
+  sphstab_scene_get_params(sc, &p);
+  solid = p.shear_modulus > 0.0;
+  for (k = 0; k < 9; k++)
+    solid |= p.deviatoric_prestress[k] != 0.0;
   if ((*failed = "r and s", st = sphstab_rs_k(sc, theta, r, s)) != SPHSTAB_OK ||
       (d == 1 && (st = sphstab_s_roundoff(sc, fabs(remainder(theta[0], 2.0 * M_PI)), &bound))) ||
       (*failed = "its verdict",
@@ -212,6 +248,8 @@ static int print_mode(const sphstab_scene *sc, const double *theta, double over_
     matrix("mode_R", r, d);
     matrix("mode_S", s, d);
   }
+  if (solid)
+    print_stiffness(s, d);
   printf("mode_verdict: %s\n", verdicts[d > 1][cl.verdict]);
   num("mode_dt_max", cl.dt_max, "this mode's limit");
   printf("mode_amplification: %zu x %zu, row-major, basis %s\n", n, n,

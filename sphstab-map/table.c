@@ -11,7 +11,8 @@ const char *const lattice_names[] = {"default", "chain", "square", "hexagonal",
 const char *const kind_names[] = {
     "strain", "theta", "kernel", "zone", "direction", "as-epsilon", "background-pressure", NULL};
 const char *const eos_names[] = {"linear", "tait", "polytrope", NULL};
-const char *const integrator_names[] = {"leapfrog", "kdk", "pec", NULL};
+const char *const integrator_names[] = {"leapfrog", "kdk", "pec", "epec", NULL};
+static const char *const prestress_names[] = {"none", "uniaxial", "biaxial", "shear", NULL};
 static const char *const show_names[] = {"verdict", "growth", "dtmax", "criterion", NULL};
 static const char *const format_names[] = {"term", "csv", "matrix", NULL};
 static const char *const color_names[] = {"never", "always", "auto", NULL};
@@ -68,7 +69,18 @@ const option_def cli_table[O_COUNT] = {
         A_ALL, "background_pressure",
         "P_b/K of tait (0); LO:HI on --map background-pressure (0:0.05)"},
     [O_INTEGRATOR] = {"--integrator", "NAME", K_NAME, F(p.integrator), 0, 0, 0, A_ALL, "integrator",
-        "leapfrog|kdk|pec: the time integrator (leapfrog)"},
+        "leapfrog|kdk|pec|epec: the time integrator (leapfrog)"},
+    [O_SHEAR_MODULUS] = {"--shear-modulus", "G", K_NUM, F(p.shear_modulus), B_LO, 0, 0, A_ALL,
+        "shear_modulus", "G/K of an elastic solid (0: a fluid)"},
+    [O_PRESTRESS] = {"--prestress", "KIND", K_NAME, F(prestress), 0, 0, 0, A_ALL,
+        "deviatoric_prestress",
+        "uniaxial|biaxial|shear: a deviatoric prestress, the deviator of s n n^T, s (I - n n^T) "
+        "or s (n m^T + m n^T) (none)"},
+    [O_PRESTRESS_AXIS] = {"--prestress-axis", "X[,Y[,Z]]", K_LIST, F(prestress_axis), 0, 0, 3,
+        A_ALL, NULL, "its direction n (x); m is n turned by 90 degrees about z (in 3D about x "
+        "when n is along z)"},
+    [O_PRESTRESS_MAGNITUDE] = {"--prestress-magnitude", "S", K_NUM, F(prestress_mag), 0, 0, 0,
+        A_ALL, NULL, "its s/K (0.01); the isotropic part stays --at-strain's or --stress's"},
     [O_WITH_REMEDY] = {"--with-remedy", NULL, K_FLAG, F(with_remedy), 0, 0, 0, A_NO_AS, NULL,
         "each cell without and with the remedy (AS, XSPH): + helps, ! hurts"},
     [O_HDX] = {"--hdx", "LO:HI", K_RANGE, F(hdx), B_LO_OPEN | B_ONE, 0, 0, A_ALL, "h",
@@ -154,7 +166,7 @@ const char *const *cli_names_of(int i)
       {O_MAP, kind_names},           {O_THETA, theta_names},     {O_SHOW, show_names},
       {O_FORM, form_names},          {O_DENSITY, density_names}, {O_LATTICE, lattice_names},
       {O_H_CONVENTION, hconv_names}, {O_EOS, eos_names},         {O_INTEGRATOR, integrator_names},
-      {O_FORMAT, format_names},      {O_COLOR, color_names}};
+      {O_FORMAT, format_names},      {O_COLOR, color_names},     {O_PRESTRESS, prestress_names}};
   size_t k = 0;
   while (n[k].opt != i)
     k++;

@@ -302,3 +302,20 @@ if [ "$rc1" = 2 ] && [ "$rc2" = 2 ] && [ ! -s "$tmp/out" ] && [ ! -s "$tmp/out2"
 else
   fail "work limit in 2D/3D: rc $rc1 $rc2: $(cat "$tmp/w1" "$tmp/w2")"
 fi
+
+# The elastic solid: --shear-modulus and --prestress (uniaxial tension s =
+# 0.05 K on the hexagonal lattice, G/K 0.3, the isotropic part s/3 through
+# --at-strain): the report shows S_eff's eigenvalues and flags the
+# flutter mode k = (pi, 2 pi 7/(4 sqrt 3)) (docs/theory.md); shear in 1D
+# and an axis without --prestress are refused, naming the option.
+solid="--report --dim 2 --lattice hexagonal --hdx 1.3 --form symmetric --density summation --shear-modulus 0.3 --prestress uniaxial --prestress-magnitude 0.05 --at-strain -0.016666666666666666"
+"$M" $solid --at-theta 1,2.0207259421636903 > "$tmp/flut" 2>&1
+"$M" $solid --at-theta 1,0 > "$tmp/noflut" 2>&1
+if grep -q '^mode_flutter: yes' "$tmp/flut" && grep -q '^mode_S_eff_eigenvalue_2: ' "$tmp/flut" &&
+   grep -q '^mode_flutter: no' "$tmp/noflut" && grep -q '^scene_verdict: unstable' "$tmp/flut" &&
+   ! "$M" --report --prestress shear > /dev/null 2> "$tmp/e1" && grep -q -- '--prestress shear' "$tmp/e1" &&
+   ! "$M" --report --prestress-axis 1 > /dev/null 2> "$tmp/e2" && grep -q -- '--prestress-axis' "$tmp/e2"; then
+  pass "--prestress uniaxial: S_eff's eigenvalues and the flutter flag in the report (yes at the hexagonal flutter mode, no at (pi, 0)); shear in 1D and a lone axis refused"
+else
+  fail "--prestress: $(grep -E 'flutter|verdict' "$tmp/flut" "$tmp/noflut" | head -4 | tr '\n' ' ') $(cat "$tmp/e1" "$tmp/e2" | head -2)"
+fi
