@@ -89,7 +89,7 @@
     enumerator :: SPHSTAB_INTEGRATOR_EPEC = 3
     enumerator :: SPHSTAB_INTEGRATOR_COUNT = 4
   end enum
-  integer(c_int), parameter :: SPHSTAB_MAX_ORDER = 14
+  integer(c_int), parameter :: SPHSTAB_MAX_ORDER = 26
   type, bind(c) :: sphstab_params
     integer(c_size_t) :: size
     type(c_ptr) :: kernel
@@ -129,7 +129,9 @@
     enumerator :: SPHSTAB_AXIS_AS_EPSILON = 2
     enumerator :: SPHSTAB_AXIS_BACKGROUND_PRESSURE = 3
     enumerator :: SPHSTAB_AXIS_DT = 4
-    enumerator :: SPHSTAB_AXIS_COUNT = 5
+    enumerator :: SPHSTAB_AXIS_SHEAR_MODULUS = 5
+    enumerator :: SPHSTAB_AXIS_PRESTRESS = 6
+    enumerator :: SPHSTAB_AXIS_COUNT = 7
   end enum
 
   ! sim.h

@@ -6,12 +6,12 @@
 
 #include "check.h"
 #include "jacobian.h"
-#include "oracle_solid.h"
+#include "oracle_solid_step.h"
 
 /*
  * The reference is the library's analysis where it covers the solid
  * (sphstab_amplification_k, sphstab_dt_max), else the independent
- * linearisation of tests/oracle_solid.h and, for dt_max, a bisection on
+ * linearisation of tests/oracle_solid_step.h and, for dt_max, a bisection on
  * its spectral radius over the box's waves (then dt_max is the box's,
  * which the analysis' zone-wide value can only undercut).
  *

@@ -5,7 +5,7 @@
 
 #include "check.h"
 #include "jacobian.h"
-#include "oracle_solid.h"
+#include "oracle_solid_step.h"
 
 /*
  * The cases: the chain and the five lattices, the four forms, summation
@@ -28,7 +28,7 @@
  * The reference: the library's sphstab_amplification_k where the analysis
  * covers the solid; where it refuses it (ENOTSUP: a library whose
  * analysis has no solid yet), the independent linearisation of
- * tests/oracle_solid.h (no artificial stress: those cases are then
+ * tests/oracle_solid_step.h (no artificial stress: those cases are then
  * counted as not referenced, and the count is printed).  The tolerance
  * is the schemes' (tests/test_scheme_jacobian.c): JAC_TOL = 1e-8 of the
  * matrix norm, the finite difference at JAC_EPS = 1e-6 with the
@@ -260,7 +260,7 @@ static void test_jacobian(int tier)
   }
   if (tier != CHECK_QUICK)
     tc_pairs_check(&tp, "solid", fname);
-  printf("  %zu cases, %zu Jacobians (%zu against tests/oracle_solid.h, the rest against the "
+  printf("  %zu cases, %zu Jacobians (%zu against tests/oracle_solid_step.h, the rest against the "
          "analysis), %zu without a reference (artificial stress, the analysis refusing the solid); "
          "worst %.3g of the norm (tolerance %g), worst leak %.3g\n",
          t.cases, t.jacobians, t.oracle, t.unreferenced, t.worst, JAC_TOL, t.wleak);
