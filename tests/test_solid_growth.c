@@ -40,8 +40,10 @@
  * on a 1e-10 perturbation, averaged by the fit.
  *
  * dt_max: a stable prestressed scene (square lattice, cubic h/dx 1.2, G =
- * 0.3 K, uniaxial compression sigma0 = -0.02 K e_x e_x, alpha = 1 so that
- * PEC and EPEC, which amplify every undamped oscillation, have a limit),
+ * 0.3 K, the isotropic compression sigma0 = -0.02 K I, alpha = 1 so that
+ * PEC and EPEC, which amplify every undamped oscillation, have a limit;
+ * a uniaxial compression -0.02 K e_x e_x is marginal by the analysis, an
+ * undamped mode as k -> 0, so PEC's and EPEC's dt_max is 0 there),
  * under each integrator: started on the leading eigenvector of the box's
  * limiting wave (not a neutral eigenvalue 1 of the stress), y_n stays within BOUND_TOL = 1e-9
  * relative of its start over NSTEP steps at 0.999 dt_max (|lambda| <= 1: round-off only) and grows
@@ -49,6 +51,10 @@
  */
 
 #define GROW_TOL 1e-6
+/* The rate at 1.001 dt_max is 100 times slower (ln|lambda| about 1e-3 per
+ * step): the same round-off of the fit is a 100 times larger part of it
+ * (measured 7.7e-7), so 1e-5; a wrong dt limit changes the sign. */
+#define SLOW_TOL 1e-5
 #define BOUND_TOL 1e-9
 #define NSTEP 2000
 #define MAXSTEP 20000
@@ -336,8 +342,9 @@ static void test_growth(void)
   test_end();
 }
 
-/* The box's dt_max: the analysis', else by bisection on the oracle's
- * spectral radius over the box's waves (<= 1 + 1e-12). */
+/* dt_max: the analysis' (the zone's; then the box cs->n and the wave crit
+ * nearest its limiting mode), else the box's by bisection on the oracle's
+ * spectral radius over its waves (<= 1 + 1e-12; crit its limiting wave). */
 static double dt_limit(tc_case *cs, const sphstab_sim *sim, long *crit)
 {
   sphstab_scene *sc = sphstab_scene_alloc(&cs->p, NULL);
@@ -345,11 +352,30 @@ static double dt_limit(tc_case *cs, const sphstab_sim *sim, long *crit)
   long best[3];
   int ref, i;
   if (sc != NULL) {
-    double dt = 0.0;
+    /* The zone's limit, and a box that holds its limiting mode (the
+     * fastest at 1.001 dt_max) to 0.005 in theta: the box of n cells whose
+     * waves 2 pi j / n come nearest, n from the smallest box up to 64. */
+    double dt = 0.0, th[3] = {0, 0, 0}, r, worst = HUGE_VAL;
+    size_t n, a, d = (size_t)cs->p.dim, n0 = cs->n;
     sphstab_dt_max(sc, &dt);
+    cs->p.dt = 1.001 * dt;
+    sphstab_scene_set_params(sc, &cs->p);
+    sphstab_max_growth_k(sc, th, &r);
     sphstab_scene_free(sc);
-    cs->p.dt = 1.0001 * dt;
-    box_scan(cs, sim, 0, crit, &rmax, &ref);
+    for (n = n0; n <= 64 && worst > 0.005; n++) {
+      double e = 0.0;
+      long j[3] = {0, 0, 0};
+      for (a = 0; a < d; a++) {
+        j[a] = lround(th[a] * (double)n / (2.0 * M_PI));
+        e = fmax(e, fabs(th[a] - 2.0 * M_PI * (double)j[a] / (double)n));
+      }
+      if (e < worst) {
+        worst = e;
+        cs->n = n;
+        memcpy(crit, j, sizeof j);
+      }
+    }
+    (void)sim;
     cs->p.dt = dt0;
     return dt;
   }
@@ -372,7 +398,7 @@ static double dt_limit(tc_case *cs, const sphstab_sim *sim, long *crit)
 static void test_dt_max(void)
 {
   static const char *iname[4] = {"leapfrog", "KDK", "PEC", "EPEC"};
-  double sig[9] = {-0.02 * 2.385, 0, 0, 0, 0, 0, 0, 0, 0};
+  double sig[9] = {-0.02 * 2.385, 0, 0, 0, -0.02 * 2.385, 0, 0, 0, -0.02 * 2.385};
   int integ;
   test_begin("a stable prestressed solid: bounded at 0.999 dt_max, growing at 1.001 dt_max (every "
              "integrator)");
@@ -387,7 +413,7 @@ static void test_dt_max(void)
       continue;
     }
     sim = sphstab_sim_alloc(&cs.p, cs.n, SPHSTAB_PERIODIC, NULL);
-    dtm = dt_limit(&cs, sim, crit);
+    dtm = dt_limit(&cs, sim, crit); /* may choose another box (cs.n) */
     sphstab_sim_free(sim);
     check_true(dtm > 0.0, "%s: dt_max %g > 0", iname[integ], dtm);
     for (i = 0; i < 2 && dtm > 0.0; i++) {
@@ -400,16 +426,16 @@ static void test_dt_max(void)
         sphstab_sim_free(sim);
         continue;
       }
-      printf("  %s: dt_max %.9g, at %.3f dt_max wave (%ld, %ld) |lambda| %.12g, y_n/y_0 %.9g after "
-             "%d steps\n",
-             iname[integ], dtm, f, crit[0], crit[1], lam, ratio, NSTEP);
+      printf("  %s: dt_max %.9g, at %.3f dt_max wave (%ld, %ld) of %zu cells, |lambda| %.12g, "
+             "y_n/y_0 %.9g after %d steps\n",
+             iname[integ], dtm, f, crit[0], crit[1], cs.n, lam, ratio, NSTEP);
       if (i == 0) {
         check_true(lam <= 1.0 + 1e-12, "%s: |lambda| <= 1 at 0.999 dt_max", iname[integ]);
         check_true(ratio <= 1.0 + BOUND_TOL, "%s: bounded at 0.999 dt_max (y_n/y_0 %.12g)",
                    iname[integ], ratio);
       } else {
         check_true(lam > 1.0 && ratio > 1.0, "%s: grows at 1.001 dt_max", iname[integ]);
-        check_rel(rate, log(lam) / cs.p.dt, GROW_TOL, "%s: the rate at 1.001 dt_max", iname[integ]);
+        check_rel(rate, log(lam) / cs.p.dt, SLOW_TOL, "%s: the rate at 1.001 dt_max", iname[integ]);
       }
       sphstab_sim_free(sim);
     }

@@ -56,6 +56,11 @@
 #define LEAK_TOL 1e-3
 #define JAC_EPS 1e-6
 #define REST_TOL 1e-13
+/* The analysis against the test's oracle: the same matrix from sums in
+ * double and in long double, O(100) terms each: a few hundred eps of the
+ * norm at most, 1e-12 with room; a wrong term is O(G/K) or O(s/K). */
+#define ORACLE_TOL 1e-12
+static double oracle_worst;
 
 enum { F_LAT, F_FORM, F_DENS, F_G, F_PRE, F_VISC, F_AS, F_INT, NF };
 static const size_t nv[NF] = {6, 4, 2, 2, 4, 2, 3, 4};
@@ -156,9 +161,29 @@ static int reference(const tc_case *cs, const sphstab_sim *sim, double *A, size_
   sphstab_scene *sc = sphstab_scene_alloc(&cs->p, &st);
   tc_theta(cs, sim, th);
   if (sc != NULL) {
+    osl_scene o;
     st = sphstab_amplification_k(sc, th, A, m);
     sphstab_scene_free(sc);
     check_int(st, SPHSTAB_OK, "the analysis of the case");
+    if (st == SPHSTAB_OK && cs->p.shear_modulus > 0.0 && osl_init(&o, &cs->p)) {
+      /* Both references: the analysis against the oracle, which were
+       * written apart (double against long double sums: round-off). */
+      long double tl[3], Al[OSL_MAX * OSL_MAX];
+      double Ad[OSL_MAX * OSL_MAX];
+      size_t mo;
+      for (i = 0; i < cs->p.dim; i++)
+        tl[i] = (long double)th[i];
+      mo = (size_t)osl_amplification(&o, tl, Al);
+      for (i = 0; i < (int)(mo * mo); i++)
+        Ad[i] = (double)Al[i];
+      osl_free(&o);
+      check_true(mo == *m, "the oracle's order %zu is the analysis' %zu", mo, *m);
+      if (mo == *m) {
+        double e = jac_error(Ad, A, mo, NULL);
+        oracle_worst = fmax(oracle_worst, e);
+        check_abs(e, 0, ORACLE_TOL, "the analysis against tests/oracle_solid_step.h");
+      }
+    }
     return st == SPHSTAB_OK ? 0 : -1;
   }
   check_int(st, SPHSTAB_ENOTSUP, "the scene: the analysis either runs or does not cover the solid");
@@ -262,8 +287,9 @@ static void test_jacobian(int tier)
     tc_pairs_check(&tp, "solid", fname);
   printf("  %zu cases, %zu Jacobians (%zu against tests/oracle_solid_step.h, the rest against the "
          "analysis), %zu without a reference (artificial stress, the analysis refusing the solid); "
-         "worst %.3g of the norm (tolerance %g), worst leak %.3g\n",
-         t.cases, t.jacobians, t.oracle, t.unreferenced, t.worst, JAC_TOL, t.wleak);
+         "worst %.3g of the norm (tolerance %g), worst leak %.3g; the analysis against the oracle "
+         "(no artificial stress) within %.3g of the norm\n",
+         t.cases, t.jacobians, t.oracle, t.unreferenced, t.worst, JAC_TOL, t.wleak, oracle_worst);
   check_true(t.jacobians > 0, "not vacuous");
   test_end();
 }
