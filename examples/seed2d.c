@@ -60,8 +60,8 @@ typedef struct {
 } run;
 
 /* The scene at volume strain eta = 1 - rho0/rho (negative: tension), with
- * G = 0.3 K (g = 0: the fluid of the same stress). */
-static void scene(sphstab_params *p, double rho, double eta, int g)
+ * G = 0.3 K. */
+static void scene(sphstab_params *p, double rho, double eta)
 {
   sphstab_params_init(p);
   p->dim = 2;
@@ -70,7 +70,7 @@ static void scene(sphstab_params *p, double rho, double eta, int g)
   p->h = 1.2;
   p->mass = 1.0;
   p->bulk_modulus = 1.0;
-  p->shear_modulus = g ? GK : 0.0;
+  p->shear_modulus = GK * p->bulk_modulus;
   p->form = SPHSTAB_FORM_SYMMETRIC;
   p->density = SPHSTAB_DENSITY_SUMMATION;
   p->rho0 = rho * (1.0 - eta);
@@ -153,22 +153,12 @@ done:
   return st;
 }
 
-/* The analysis' fastest mode of p (the fluid's of the same stress, g = 0,
- * if the analysis does not cover the solid: its rate is the solid's
- * wherever the fastest mode lies at a zone-boundary point, as here, and no
- * smaller elsewhere); *used 1 for the solid. */
-static int predict(const sphstab_params *p, double *theta, double *rate, double *dtmax, int *used)
+/* The analysis' fastest mode of p: its theta and rate, and dt_max. */
+static int predict(const sphstab_params *p, double *theta, double *rate, double *dtmax)
 {
-  sphstab_params q = *p;
   sphstab_scene *sc;
   int st;
-  *used = 1;
-  if ((sc = sphstab_scene_alloc(&q, &st)) == NULL && st == SPHSTAB_ENOTSUP) {
-    q.shear_modulus = 0.0;
-    *used = 0;
-    sc = sphstab_scene_alloc(&q, &st);
-  }
-  if (sc == NULL)
+  if ((sc = sphstab_scene_alloc(p, &st)) == NULL)
     return st;
   if ((st = sphstab_max_growth_k(sc, theta, rate)) == SPHSTAB_OK)
     st = sphstab_dt_max(sc, dtmax);
@@ -186,7 +176,7 @@ int main(int argc, char **argv)
   sphstab_growth_fit fit, plain;
   double rho, th_t[2], th_c[2], gt, gc, dtt, dtc, vmax = 0.0, *buf;
   size_t i, nlin;
-  int st, used_t, used_c, status = 1;
+  int st, status = 1;
   char path[4096];
   FILE *f;
 
@@ -204,16 +194,16 @@ int main(int argc, char **argv)
     fprintf(stderr, "usage: seed2d [OUTDIR]\n");
     return 2;
   }
-  /* The uniform density of the lattice (a fluid scene of the same scheme). */
-  scene(&p, 1.0, 0.0, 0);
+  /* The uniform density of the lattice (the scene's at any strain). */
+  scene(&p, 1.0, 0.0);
   if ((sc = sphstab_scene_alloc(&p, &st)) == NULL) {
     fprintf(stderr, "seed2d: %s\n", sphstab_strerror(st));
     return 1;
   }
   rho = sphstab_scene_density(sc);
   sphstab_scene_free(sc);
-  scene(&pt, rho, -0.05, 1);
-  scene(&pc, rho, 0.05, 1);
+  scene(&pt, rho, -0.05);
+  scene(&pc, rho, 0.05);
   buf = (double *)malloc((2 * 3 * 2 * N * N + 2 * (MAXSTEP + 1)) * sizeof *buf);
   if (buf == NULL)
     return 1;
@@ -225,8 +215,8 @@ int main(int argc, char **argv)
   rc.v = rc.xi + 2 * N * N;
   rt.vk = rc.v + 2 * N * N;
   rc.vk = rt.vk + MAXSTEP + 1;
-  if ((st = predict(&pt, th_t, &gt, &dtt, &used_t)) != SPHSTAB_OK ||
-      (st = predict(&pc, th_c, &gc, &dtc, &used_c)) != SPHSTAB_OK ||
+  if ((st = predict(&pt, th_t, &gt, &dtt)) != SPHSTAB_OK ||
+      (st = predict(&pc, th_c, &gc, &dtc)) != SPHSTAB_OK ||
       (st = body(&pt, 0, &rt, &st_sim)) != SPHSTAB_OK ||
       (st = body(&pc, rt.steps, &rc, &sc_sim)) != SPHSTAB_OK) {
     fprintf(stderr, "seed2d: %s\n", sphstab_strerror(st));
@@ -247,8 +237,8 @@ int main(int argc, char **argv)
          "density, no viscosity, leapfrog dt = %.4g dx/c; held layer %s; kick 1e-10 c along x\n",
          N, N, pt.h, pt.shear_modulus, pt.dt, "3 rows");
   printf("tension (strain -0.05): predicted fastest growth %.6g per unit time at theta = (%.4f, "
-         "%.4f)%s\n",
-         gt, th_t[0], th_t[1], used_t ? "" : " (the fluid's: see the source)");
+         "%.4f)\n",
+         gt, th_t[0], th_t[1]);
   if (st == SPHSTAB_OK)
     printf("tension: measured growth of the kicked particle's t |v| %.6g (steps %zu..%zu), "
            "relative difference %.3g (of |v| alone: %.6g, %.3g)\n",
@@ -257,8 +247,7 @@ int main(int argc, char **argv)
     printf("tension: fit failed (%s)\n", sphstab_strerror(st));
   printf("tension: clumped (a pair closer than dx/2) after %zu steps, t = %.4g dx/c\n", rt.steps,
          (double)rt.steps * pt.dt);
-  printf("compression (strain +0.05): predicted fastest growth %.6g, dt_max %.4g%s\n", gc, dtc,
-         used_c ? "" : " (the fluid's)");
+  printf("compression (strain +0.05): predicted fastest growth %.6g, dt_max %.4g\n", gc, dtc);
   printf("compression: largest |v| of the kicked particle over %zu steps %.4g of the kick\n",
          rc.steps, vmax / KICK);
 

@@ -9,6 +9,7 @@
 #include "kernel/kernel.h"
 #include "kernel/lattice.h"
 #include "plan/params.h"
+#include "plan/solid.h"
 #include "sim/sim.h"
 
 /*
@@ -36,31 +37,21 @@
  * numbers agree to round-off).
  */
 
-/* 1 if p describes an elastic solid: G > 0 or a nonzero prestress. */
-static int is_solid(const sphstab_params *p)
-{
-  int i;
-  if (p->shear_modulus != 0.0)
-    return 1;
-  for (i = 0; i < 9; i++)
-    if (p->deviatoric_prestress[i] != 0.0)
-      return 1;
-  return 0;
-}
-
 /* sphstab_params_check as the integrator needs it: what the analysis
- * refuses because it does not cover it yet (ENOTSUP: the elastic solid,
- * EPEC) the integrator runs, so for such a p the remaining checks are
- * those of p with the solid's fields at 0 and the leapfrog (G and S0 have
- * been checked by then: every EINVAL and EDOM of the solid's fields comes
- * before that ENOTSUP).  Otherwise sphstab_params_check's status, whose
- * only other ENOTSUP, the neighbour density in 2D/3D, is also the
- * integrator's. */
+ * refuses for a solid or EPEC because it does not cover it (ENOTSUP: XSPH
+ * with a solid; in a library whose analysis lacks them, the solid and
+ * EPEC themselves) the integrator runs, so for such a p the remaining
+ * checks are those of p with the solid's fields at 0 and the leapfrog (G
+ * and S0 have been checked by then: every EINVAL and EDOM of the solid's
+ * fields comes before that ENOTSUP).  Otherwise sphstab_params_check's
+ * status, whose only other ENOTSUP, the neighbour density in 2D/3D, is
+ * also the integrator's. */
 static int params_status(const sphstab_params *p)
 {
   sphstab_params q;
   int st = sphstab_params_check(p);
-  if (st != SPHSTAB_ENOTSUP || (!is_solid(p) && p->integrator != SPHSTAB_INTEGRATOR_EPEC))
+  if (st != SPHSTAB_ENOTSUP ||
+      (!sphstab__params_solid(p) && p->integrator != SPHSTAB_INTEGRATOR_EPEC))
     return st;
   q = *p;
   q.shear_modulus = 0.0;
@@ -323,7 +314,7 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *given, size_t n, sphstab_bo
   sim->n = n;
   sim->dim = (size_t)p->dim;
   sim->periodic = b == SPHSTAB_PERIODIC;
-  sim->solid = is_solid(p);
+  sim->solid = sphstab__params_solid(p);
   sim->ns = sim->solid ? sphstab__solid_components(sim->dim) : 0;
   sim->kh = sim->k->kappa * p->h;
   sim->skin = SPHSTAB__SKIN * p->dx;

@@ -5,6 +5,7 @@
 
 #include "core/eig.h"
 #include "core/num.h"
+#include "plan/solid.h"
 #include "scheme/forms.h"
 #include "sim/sim.h"
 
@@ -39,17 +40,17 @@
  * untouched.
  */
 
-/* The (a, b) of the state's stress component c in dimension d: 1D xx; 2D
- * xx, yy, xy; 3D xx, yy, zz, xy, xz, yz. */
+/* The (a, b) of the state's stress component c in dimension d, as the
+ * analysis orders its block (plan/solid.h). */
 static void component(size_t d, size_t c, size_t *a, size_t *b)
 {
-  static const size_t ab[3][6][2] = {
-      {{0, 0}}, {{0, 0}, {1, 1}, {0, 1}}, {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}};
-  *a = ab[d - 1][c][0];
-  *b = ab[d - 1][c][1];
+  int ia, ib;
+  sphstab__solid_pair((int)d, (int)c, &ia, &ib);
+  *a = (size_t)ia;
+  *b = (size_t)ib;
 }
 
-size_t sphstab__solid_components(size_t d) { return d == 1 ? 1 : d == 2 ? 3 : 6; }
+size_t sphstab__solid_components(size_t d) { return (size_t)sphstab__solid_ns((int)d); }
 
 /* The d x d tensor of ns state components u (symmetric) plus base into t. */
 static void tensor_of(size_t d, const double *base, const double *u, double *t)
