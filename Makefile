@@ -174,6 +174,7 @@ help:
 	@echo 'make figures         renders the documentation'"'"'s figures into build/figures/png/ (gnuplot)'
 	@echo 'make update-figures  make figures, then copies the PNGs over docs/figures/ (to commit)'
 	@echo 'make figure-clump2d  only the 2D clumping figures of examples/clump2d (particles, growth), into build/figures/png/'
+	@echo 'make figure-seed2d   only the seed paper'"'"'s Figs. 1.1-1.2 of examples/seed2d (bodies, kicked particle), into build/figures/png/'
 	@echo 'make bench           runs the benchmarks into build/bench/report/ (minutes; never part of make test)'
 	@echo 'make update-bench    make bench, then copies the report over docs/benchmarks.md and its figure'
 	@echo 'make valgrind        the test programs under valgrind memcheck (several minutes)'

@@ -364,7 +364,8 @@ with Test("batch calls through numpy = the per-mode calls to the last bit, 1D an
 with Test("every buffer sized by the scene's order at the call: amplification, eigenvalues after set_params, dims") as t:
     # The order of each (dim, density, integrator): n = 2 dim (+ 1 with
     # continuity), n for the leapfrog, n + dim for KDK, 2 n for PEC
-    # (analysis.h), up to SPHSTAB_MAX_ORDER = 14 in 3D.  Each scene is
+    # (analysis.h), 14 in 3D; a solid's stress block (6 in 3D) takes it to
+    # SPHSTAB_MAX_ORDER = 26.  Each scene is
     # reached by set_params from a 1D leapfrog scene, so that a cached order
     # would be stale; the binding's matrix and eigenvalues must equal a C
     # call into a buffer of SPHSTAB_MAX_ORDER^2 doubles, to the bit.
@@ -408,6 +409,17 @@ with Test("every buffer sized by the scene's order at the call: amplification, e
                     th_m, _ = sc.max_growth()
                     t.equal(np.shape(th_m), () if dim == 1 else (dim,), "%s: the fastest mode's components" % what)
                     t.equal(np.shape(sc.rs(th)[0]), () if dim == 1 else (dim, dim), "%s: R's shape" % what)
+        # The largest order: a 3D solid (G > 0: the stress block of 6 after
+        # v, x, rho) under PEC with continuity density, 2 (3 + 3 + 1 + 6).
+        sc.set_params(dim=3, lattice="fcc", density="continuity", integrator="pec", shear_modulus=0.3)
+        o = sc.order
+        seen.add(o)
+        buf, nn = np.full(MAXO * MAXO, np.nan), c_size_t()
+        c.sphstab_amplification_k(sc._h._ptr, th_of[3], buf, byref(nn))
+        a = sc.amplification(th_of[3])
+        t.check(o == 26 and nn.value == o and np.array_equal(a, buf[:o * o].reshape(o, o)),
+                "3D solid continuity pec: order %d (want 26), amplification = the C matrix" % o)
+        sc.set_params(shear_modulus=0.0)
     t.check(max(seen) == MAXO, "the largest order reached is SPHSTAB_MAX_ORDER = %d (%s)" % (MAXO, sorted(seen)))
     # A whole Params to set_params, and back: the order follows too.
     with sphstab.Scene(h=1.3) as sc:
