@@ -14,11 +14,15 @@ extern "C" {
 /*
  * Conventions (docs/theory.md has the derivations):
  *
- *   - Stress T (sigma) is isotropic and positive in tension.  The equation
- *     of state (the field eos) is by default sigma(rho) = -K (1 - rho0/rho),
- *     so rho < rho0 is tension; the analysis depends on it only through
- *     sigma and d sigma / d rho at the uniform density, with
- *     c^2 = -d sigma / d rho.
+ *   - Stress T (sigma) is positive in tension.  Its isotropic part comes
+ *     from the equation of state (the field eos), by default sigma(rho) =
+ *     -K (1 - rho0/rho), so rho < rho0 is tension; the analysis depends on
+ *     it only through sigma and d sigma / d rho at the uniform density,
+ *     with c^2 = -d sigma / d rho.  An elastic solid (shear_modulus G > 0
+ *     or a deviatoric_prestress S0 != 0) has the total prestress
+ *     sigma I + S0, its deviatoric stress as state (Hooke's law with the
+ *     Jaumann rate) and the effective stiffness S_eff of docs/theory.md,
+ *     "The elastic solid", in place of the fluid's S.
  *   - dx is the nearest-neighbour distance of the lattice; mass is the
  *     particle mass (in 1D a mass per unit area, in 2D per unit length).
  *   - A mode is the plane wave exp(i k.x); theta[a] = k_a dx, a = 0..dim-1,
@@ -187,7 +191,12 @@ typedef struct sphstab_scene sphstab_scene; /* opaque */
  * scene's units: a uniform density of the estimator more than 1e75 from
  * m / dx^d (the summation density of a kernel far narrower than dx), rho0
  * or K more than 1e308 from their natural scale (m / dx^d, rho c^2), or
- * c dt / dx below 1e-308.  NULL on failure, with the reason in *status
+ * c dt / dx below 1e-308; and for an elastic solid with per-particle
+ * artificial stress (as_frozen 0) when a principal stress of the total
+ * prestress is 0 to round-off (64 eps of the largest; uniaxial stress has
+ * two), where R is not differentiable: set as_frozen (R of the uniform
+ * state) or add a small lateral stress.  (sphstab_params_check cannot see
+ * that case: it needs the uniform density.)  NULL on failure, with the reason in *status
  * (status may be NULL). */
 sphstab_scene *sphstab_scene_alloc(const sphstab_params *p, int *status);
 void sphstab_scene_free(sphstab_scene *sc);
@@ -238,7 +247,8 @@ size_t sphstab_scene_dim(const sphstab_scene *sc);   /* dim; 0 for NULL */
  * integrator: with n = 2 dim (+ 1 with continuity density), n for the
  * leapfrog and EPEC, n + dim for KDK (its stored acceleration), 2 n for
  * PEC (the state and its half step); at most SPHSTAB_MAX_ORDER; 0 for
- * NULL. */
+ * NULL.  An elastic solid adds its stress block to n: 1, 3 or 6 components
+ * (3D PEC with continuity density: 2 (3 + 3 + 1 + 6) = SPHSTAB_MAX_ORDER). */
 size_t sphstab_scene_order(const sphstab_scene *sc);
 sphstab_lattice sphstab_scene_lattice(const sphstab_scene *sc); /* resolved (never DEFAULT) */
 
@@ -267,12 +277,14 @@ int sphstab_s_roundoff(const sphstab_scene *sc, double theta, double *bound);
  * on the integrator's state: leapfrog (dv^{n-1/2}, dx^n[, -i drho^n]);
  * KDK (dv^{n-1/2}, dx^n[, -i drho^n], da^{n-1}); PEC (dv^n, dx^n[, -i
  * drho^n], dv^{n-1/2}, dx^{n-1/2}[, -i drho^{n-1/2}]); EPEC (dv^n, dx^n[,
- * -i drho^n]).  a has room for
- * sphstab_scene_order(sc)^2 values (in 1D at most 36: PEC, continuity). */
+ * -i drho^n]).  An elastic solid appends -i dS (its deviatoric stress:
+ * 1D xx; 2D xx, yy, xy; 3D xx, yy, zz, xy, xz, yz) after the density in
+ * each copy of the state (before KDK's da^{n-1}).  a has room for
+ * sphstab_scene_order(sc)^2 values (in 1D at most 64: PEC, continuity, a solid). */
 int sphstab_amplification(const sphstab_scene *sc, double theta, double *a, size_t *n);
 
 /* Eigenvalues of the amplification matrix, by decreasing modulus (room for
- * sphstab_scene_order(sc), at most 6 in 1D).  KDK's and PEC's are formed
+ * sphstab_scene_order(sc), at most 8 in 1D).  KDK's and PEC's are formed
  * from the scalar scheme of (r, s) and the neutral roots of continuity
  * (docs/theory.md), not by a general eigensolver. */
 int sphstab_eigenvalues(const sphstab_scene *sc, double theta, double *re, double *im, size_t *n);
@@ -304,11 +316,12 @@ int sphstab_growth_semidiscrete(const sphstab_scene *sc, double theta, double *r
  * dv^{n+1/2} = (I - R dt) dv^{n-1/2} + S dt dx^n: R >= 0 the viscous
  * damping, S the restoring matrix (a positive eigenvalue grows).  For
  * continuity density S is the matrix of the equivalent summation scheme,
- * as sphstab_rs gives s. */
+ * as sphstab_rs gives s; for an elastic solid S is the effective stiffness
+ * S_eff (not symmetric under a deviatoric prestress). */
 int sphstab_rs_k(const sphstab_scene *sc, const double *theta, double *r, double *s_out);
 
 /* The amplification matrix, row-major, of order n = sphstab_scene_order(sc)
- * (room for its square, at most SPHSTAB_MAX_ORDER^2 = 196): the basis of
+ * (room for its square, at most SPHSTAB_MAX_ORDER^2 = 676): the basis of
  * sphstab_amplification with dim components per vector (dv, dx, then
  * -i drho^n for continuity density; KDK then da^{n-1}; PEC then the half
  * step of the same). */
@@ -376,7 +389,10 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
 /* The summed-W'' criterion: positive means a mode grows for every dt and
  * viscosity.  In 1D it is c_T T sum over odd j of W''(j dx) (paper Eq. 5.1);
  * in 2D/3D the largest eigenvalue of (c_T T / 4) T(K) over the zone-boundary
- * modes K at which every sin(K.x_j) vanishes (docs/theory.md).  With
+ * modes K at which every sin(K.x_j) vanishes (docs/theory.md); for an
+ * elastic solid the largest real part of the eigenvalues of
+ * (c_T sigma0 / 4) T(K), sigma0 = T I + S0 (G does not enter: its terms
+ * vanish with t at those modes).  With
  * artificial stress the AS kernel's term is added (1D: 2 kappa(T) T sum
  * over odd j of W_AS''(j dx)), and with XSPH the value is multiplied by
  * chi at that mode, so that it keeps the sign of s at the 2 dx mode. */
@@ -415,7 +431,11 @@ int sphstab_max_growth_k(const sphstab_scene *sc, double *theta, double *rate);
 
 /* The verdict does not depend on the integrator: it is the sign of s (of
  * the semi-discrete system), and a mode with s > 0 grows for every dt
- * under every integrator. */
+ * under every integrator.  Where S is not symmetric (per-particle
+ * artificial stress in 2D/3D, an elastic solid's deviatoric prestress) a
+ * pair of eigenvalues of S off the real axis (flutter) counts as growth
+ * without viscosity; with viscosity the mode's semi-discrete rate decides
+ * (damped flutter can be stable). */
 typedef enum {
   SPHSTAB_STABLE = 0, /* s < 0 for every mode: stable for dt <= dt_max */
   SPHSTAB_MARGINAL,   /* max of s is 0 (to round-off): a neutral mode, no exponential
