@@ -75,6 +75,34 @@ static const tc_lattice tc_lattices[] = {
 };
 #define TC_NLAT (sizeof tc_lattices / sizeof tc_lattices[0])
 
+/* Every lattice with its dimension, the chain first (the analysis suites
+ * that run 1D, 2D and 3D alike). */
+#define TC_NALL 6
+static const struct {
+  int dim;
+  sphstab_lattice l;
+} tc_all_lattices[TC_NALL] = {{1, SPHSTAB_LATTICE_CHAIN},     {2, SPHSTAB_LATTICE_SQUARE},
+                              {2, SPHSTAB_LATTICE_HEXAGONAL}, {3, SPHSTAB_LATTICE_CUBIC},
+                              {3, SPHSTAB_LATTICE_BCC},       {3, SPHSTAB_LATTICE_FCC}};
+
+/* The spectral radius of the n x n row-major a (n <= SPHSTAB_MAX_ORDER)
+ * by LAPACK's dgeev; NaN if it fails. */
+static inline double tc_spectral_radius(const double *a, int n)
+{
+  double m[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], wr[SPHSTAB_MAX_ORDER], wi[SPHSTAB_MAX_ORDER],
+      work[2048], best = 0.0;
+  int i, j;
+  for (i = 0; i < n; i++)
+    for (j = 0; j < n; j++)
+      m[j * n + i] = a[i * n + j];
+  if (LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', n, m, n, wr, wi, NULL, 1, NULL, 1, work,
+                         2048) != 0)
+    return (double)NAN;
+  for (i = 0; i < n; i++)
+    best = fmax(best, hypot(wr[i], wi[i]));
+  return best;
+}
+
 /* The wave iw (0, 1, 2) of lattice il on a box of n cells per side. */
 static inline void tc_wave(size_t il, size_t iw, size_t n, long nw[3])
 {

@@ -21,29 +21,19 @@
  * grows at every dt (|lambda|^2 = 1 + (omega dt)^4 / 4), so dt_max is 0.
  */
 
-#define NLAT 6
-static const struct {
-  int dim;
-  sphstab_lattice l;
-} lats[NLAT] = {{1, SPHSTAB_LATTICE_CHAIN},     {2, SPHSTAB_LATTICE_SQUARE},
-                {2, SPHSTAB_LATTICE_HEXAGONAL}, {3, SPHSTAB_LATTICE_CUBIC},
-                {3, SPHSTAB_LATTICE_BCC},       {3, SPHSTAB_LATTICE_FCC}};
+#define NLAT TC_NALL
+#define lats tc_all_lattices
 static const double ks[4][3] = {
     {3.14159265358979323846, 0.0, 0.0}, {0.7, 1.3, 0.4}, {2.1, 0.35, 1.9}, {0.21, 0.05, 0.11}};
 
-static double spectral_radius(const long double *a, int n)
+/* The spectral radius of the oracle's long-double matrix. */
+static double radius_l(const long double *A, int n)
 {
-  double m[196], wr[14], wi[14], work[512], best = 0.0;
-  int i, j;
-  for (i = 0; i < n; i++)
-    for (j = 0; j < n; j++)
-      m[j * n + i] = (double)a[i * n + j];
-  if (LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', n, m, n, wr, wi, NULL, 1, NULL, 1, work,
-                         512) != 0)
-    return (double)NAN;
-  for (i = 0; i < n; i++)
-    best = fmax(best, hypot(wr[i], wi[i]));
-  return best;
+  double a[196];
+  int i;
+  for (i = 0; i < n * n; i++)
+    a[i] = (double)A[i];
+  return tc_spectral_radius(a, n);
 }
 
 /* Scene i of the 48 (lattice, density, viscosity, artificial stress). */
@@ -105,7 +95,7 @@ static void test_matrix(void)
           check_abs(a1[k], (double)A[k], 1e-12 * (double)sqrtl(nl), "scene %d k %d: 1D A[%zu]", i,
                     ik, k);
       }
-      rho = spectral_radius(A, no);
+      rho = radius_l(A, no);
       check_int(sphstab_eigenvalues_k(sc, ks[ik], re, im, &ne), SPHSTAB_OK, "eigenvalues_k");
       check_int((int)ne, no, "scene %d: eigenvalue count", i);
       for (k = 0; k < ne; k++)
@@ -138,7 +128,7 @@ static double grid_radius(const ondr_scene *o, int d, int n, long double dt)
         if (a == 0 && b == 0 && c == 0)
           continue;
         md = ondr_mode_at(o, th);
-        best = fmax(best, spectral_radius(A, ondr_matrix(o, &md, dt, A)));
+        best = fmax(best, radius_l(A, ondr_matrix(o, &md, dt, A)));
       }
   return best;
 }

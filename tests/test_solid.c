@@ -35,13 +35,8 @@
  *     with continuity density is SPHSTAB_MAX_ORDER.
  */
 
-#define NLAT 6
-static const struct {
-  int dim;
-  sphstab_lattice l;
-} lats[NLAT] = {{1, SPHSTAB_LATTICE_CHAIN},     {2, SPHSTAB_LATTICE_SQUARE},
-                {2, SPHSTAB_LATTICE_HEXAGONAL}, {3, SPHSTAB_LATTICE_CUBIC},
-                {3, SPHSTAB_LATTICE_BCC},       {3, SPHSTAB_LATTICE_FCC}};
+#define NLAT TC_NALL
+#define lats tc_all_lattices
 static const double ks[3][3] = {{0.7, 1.3, 0.4}, {2.1, 0.35, 1.9}, {3.14159265358979323846, 0, 0}};
 
 /* Prestress kinds, in units of K: 0 isotropic tension (S0 = 0), 1
@@ -72,22 +67,6 @@ static void prestress(sphstab_params *p, int kind, double s)
     for (a = 2; a < 9; a++)
       if (a != 3 && a != 4 && a != 8)
         p->deviatoric_prestress[a] = 0.0;
-}
-
-static double spectral_radius(const double *a, int n)
-{
-  double m[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], wr[SPHSTAB_MAX_ORDER], wi[SPHSTAB_MAX_ORDER],
-      work[2048], best = 0.0;
-  int i, j;
-  for (i = 0; i < n; i++)
-    for (j = 0; j < n; j++)
-      m[j * n + i] = a[i * n + j];
-  if (LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', n, m, n, wr, wi, NULL, 1, NULL, 1, work,
-                         2048) != 0)
-    return (double)NAN;
-  for (i = 0; i < n; i++)
-    best = fmax(best, hypot(wr[i], wi[i]));
-  return best;
 }
 
 /* ------------------------------------------------------------------------ */
@@ -284,9 +263,9 @@ static void test_oracle(void)
           }
           check_int(sphstab_amplification_k(sc, ks[ik], A, &n), SPHSTAB_OK, "amplification_k");
           check_int((int)n, (int)sphstab_scene_order(sc), "order");
-          full = spectral_radius(A, (int)n);
+          full = tc_spectral_radius(A, (int)n);
           reduced_matrix(ig, d, Rd, Sd, p.dt, B, &nr);
-          red = fmax(spectral_radius(B, nr), 1.0); /* the neutral roots of Sigma (and w) */
+          red = fmax(tc_spectral_radius(B, nr), 1.0); /* the neutral roots of Sigma (and w) */
           /* 1e-7: dgeev on a (near-)double root; the reduced scheme's
            * S_eff from the oracle. */
           check_abs(full, red, 1e-7, "lat %d kind %d ig %d k %d: full radius against reduced", il,

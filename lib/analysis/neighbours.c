@@ -115,7 +115,6 @@ int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u, const s
 {
   int d = s->nd->d, a, b;
   double m = s->q.mass, dscale, derr, delta[3];
-  int neighbour = s->p.density == SPHSTAB_DENSITY_NEIGHBOUR;
   int continuity = s->p.density == SPHSTAB_DENSITY_CONTINUITY;
   if (s->solid)
     return sphstab__solid_mode(s, u, x, md);
@@ -125,16 +124,7 @@ int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u, const s
   md->general = 0;
   md->ns = 0;
   md->phi = u->phi;
-  if (neighbour) {
-    delta[0] = -(s->rho * s->rho / m) * u->sx; /* the chain only */
-    dscale = (s->rho * s->rho / m) * fabs(u->sx);
-    derr = (s->rho * s->rho / m) * u->sxerr;
-  } else {
-    for (a = 0; a < d; a++)
-      delta[a] = m * u->t[a];
-    dscale = m * u->tabs;
-    derr = m * u->terr;
-  }
+  sphstab__density_response(s, u, delta, &dscale, &derr);
   for (a = 0; a < d; a++) {
     md->t[a] = u->t[a];
     md->p[a] = m * u->t[a];

@@ -103,16 +103,7 @@ int sphstab__solid_mode(const sphstab_scene *s, const sphstab__ksums *u, const s
   md->chi = 1.0;
   md->ns = s->ns;
   md->phi = u->phi;
-  if (s->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
-    delta[0] = -(s->rho * s->rho / m) * u->sx; /* the chain only */
-    dscale = (s->rho * s->rho / m) * fabs(u->sx);
-    derr = (s->rho * s->rho / m) * u->sxerr;
-  } else {
-    for (a = 0; a < d; a++)
-      delta[a] = m * u->t[a];
-    dscale = m * u->tabs;
-    derr = m * u->terr;
-  }
+  sphstab__density_response(s, u, delta, &dscale, &derr);
   if (as)
     memcpy(tA, x->tA, sizeof tA);
   memset(md->K, 0, sizeof md->K);

@@ -225,6 +225,27 @@ SPHSTAB_HIDDEN void sphstab__ksums_eval(const sphstab_scene *s, const double *th
 SPHSTAB_HIDDEN int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u,
                                        const sphstab__kxsums *x, sphstab__mode *md);
 SPHSTAB_HIDDEN int sphstab__nd_zone(const sphstab_scene *s);
+/* The density response of a table mode, drho = i delta.u: m t for
+ * summation and continuity, -(rho^2 / m) sin(theta) for the chain's
+ * neighbour volume; with the scale of its magnitude and its error from
+ * the phases' rounding (the round-off rule's). */
+static inline void sphstab__density_response(const sphstab_scene *s, const sphstab__ksums *u,
+                                             double *delta, double *dscale, double *derr)
+{
+  double m = s->q.mass, f = s->rho * s->rho / m;
+  int a;
+  if (s->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
+    delta[0] = -f * u->sx; /* the chain only */
+    *dscale = f * fabs(u->sx);
+    *derr = f * u->sxerr;
+    return;
+  }
+  for (a = 0; a < s->nd->d; a++)
+    delta[a] = m * u->t[a];
+  *dscale = m * u->tabs;
+  *derr = m * u->terr;
+}
+
 /* The elastic solid's mode from the table's sums (solid.c), and the tail
  * every table mode shares (decompose.c): M's eigenvalues, the path
  * (commuting or general), the cleaned Mc and Rc; SPHSTAB_EDOM if M or R is

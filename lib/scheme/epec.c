@@ -42,21 +42,18 @@ static double epec_g(double kappa, double y)
   return ((0.25 * y - kappa) * y + 2.0 * kappa * kappa) * y - 2.0 * kappa;
 }
 
-/* The positive root Y* of g (0 < kappa <= 1). */
+/* g and its derivative. */
+static void epec_gdg(double kappa, double y, double *f, double *df)
+{
+  *f = epec_g(kappa, y);
+  *df = (0.75 * y - 2.0 * kappa) * y + 2.0 * kappa * kappa;
+}
+
+/* The positive root Y* of g (0 < kappa <= 1), from Y0 = 4 kappa +
+ * 2 cbrt(kappa) (header comment). */
 static double epec_root(double kappa)
 {
-  double y = 4.0 * kappa + 2.0 * cbrt(kappa);
-  int it;
-  for (it = 0; it < 200; it++) {
-    double f = epec_g(kappa, y), df = (0.75 * y - 2.0 * kappa) * y + 2.0 * kappa * kappa, yn;
-    if (!(f > 0.0) || !(df > 0.0))
-      break;
-    yn = y - f / df;
-    if (!(yn < y))
-      break;
-    y = yn;
-  }
-  return y;
+  return sphstab__newton_down(epec_gdg, kappa, 4.0 * kappa + 2.0 * cbrt(kappa));
 }
 
 /* EPEC's dt limit of one semi-discrete root omega. */

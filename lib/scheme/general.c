@@ -85,6 +85,23 @@ void sphstab__mode_F2(const sphstab__mode *md, double *F, double *F2, size_t *ny
   *ny = n;
 }
 
+double sphstab__newton_down(void (*fdf)(double kappa, double y, double *f, double *df),
+                            double kappa, double y)
+{
+  int it;
+  for (it = 0; it < 200; it++) {
+    double f, df, yn;
+    fdf(kappa, y, &f, &df);
+    if (!(f > 0.0) || !(df > 0.0))
+      break;
+    yn = y - f / df;
+    if (!(yn < y))
+      break;
+    y = yn;
+  }
+  return y;
+}
+
 double sphstab__roots_rate(const sphstab__integrator_type *it, double r, double sv, double dt)
 {
   double re[4], im[4], rate;

@@ -177,6 +177,14 @@ SPHSTAB_HIDDEN int sphstab__fpoly_general_limit(const sphstab__integrator_type *
                                                 const sphstab__mode *md, double dt, double *limit);
 SPHSTAB_HIDDEN double sphstab__fpoly_general_jury(const sphstab__integrator_type *it,
                                                   const sphstab__mode *md, double dt);
+/* The root of an increasing function f(kappa, .) that is convex right of
+ * it, by Newton from y right of the root (f(y) > 0): the iterates
+ * decrease monotonically; stopped when a step no longer decreases y (full
+ * precision) or f, f' stop being positive (general.c; PEC's and EPEC's dt
+ * limits). */
+SPHSTAB_HIDDEN double sphstab__newton_down(void (*fdf)(double kappa, double y, double *f,
+                                                       double *df),
+                                           double kappa, double y);
 /* F and F^2 of a mode (general.c), each of order *ny: the polynomial
  * rows' matrices. */
 SPHSTAB_HIDDEN void sphstab__mode_F2(const sphstab__mode *md, double *F, double *F2, size_t *ny);

@@ -62,24 +62,20 @@ static double pec_pair(cplx z, double *re, double *im)
   return fmax(g1, g2);
 }
 
+/* The cubic Y^3 + 3 kappa Y^2 - 4 kappa and its derivative. */
+static void pec_cubic(double kappa, double y, double *f, double *df)
+{
+  *f = (y + 3.0 * kappa) * y * y - 4.0 * kappa;
+  *df = (3.0 * y + 6.0 * kappa) * y;
+}
+
 /* The positive root of Y^3 + 3 kappa Y^2 - 4 kappa (0 < kappa < 1): the
  * cubic is increasing and convex for Y > 0, so Newton from a point right
- * of the root, min(1, (4 kappa)^(1/3)), decreases monotonically to it;
- * stopped when a step no longer decreases Y (full precision). */
+ * of the root, min(1, (4 kappa)^(1/3)), decreases monotonically to it
+ * (sphstab__newton_down). */
 static double pec_root(double kappa)
 {
-  double y = fmin(1.0, cbrt(4.0 * kappa));
-  int it;
-  for (it = 0; it < 100; it++) {
-    double f = (y + 3.0 * kappa) * y * y - 4.0 * kappa, df = (3.0 * y + 6.0 * kappa) * y, yn;
-    if (!(f > 0.0) || !(df > 0.0))
-      break;
-    yn = y - f / df;
-    if (!(yn < y))
-      break;
-    y = yn;
-  }
-  return y;
+  return sphstab__newton_down(pec_cubic, kappa, fmin(1.0, cbrt(4.0 * kappa)));
 }
 
 /* PEC's dt limit of one semi-discrete root omega. */
