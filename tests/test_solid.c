@@ -579,6 +579,19 @@ static int good(const sphstab_params *p)
   return ok;
 }
 
+/* p with the shear modulus x (axis 0) or its prestress times x (axis 1). */
+static sphstab_params at_axis(const sphstab_params *p, int ax, double x)
+{
+  sphstab_params q = *p;
+  int k;
+  if (ax == 0)
+    q.shear_modulus = x;
+  else
+    for (k = 0; k < 9; k++)
+      q.deviatoric_prestress[k] = p->deviatoric_prestress[k] * x;
+  return q;
+}
+
 /* The two new axes of sphstab_stable_intervals: each end is good and a
  * step of 1e-3 of the range outside it (inside the range) is not. */
 static void test_axes(void)
@@ -620,26 +633,12 @@ static void test_axes(void)
     for (i = 0; i < n && i < 4; i++) {
       int e;
       for (e = 0; e < 2; e++) {
-        double x = b[2 * i + (size_t)e], out = x + (e ? 1e-3 : -1e-3) * (hi - lo), m;
-        q = p;
-        if (ax == 0) {
-          q.shear_modulus = x;
-        } else {
-          m = x / (0.01 * K);
-          for (int k = 0; k < 9; k++)
-            q.deviatoric_prestress[k] = p.deviatoric_prestress[k] * m;
-        }
+        double x = b[2 * i + (size_t)e], out = x + (e ? 1e-3 : -1e-3) * (hi - lo);
+        q = at_axis(&p, ax, x / (ax ? 0.01 * K : 1.0));
         check_int(good(&q), 1, "axis %d interval %zu end %d at %g: good", ax, i, e, x);
         if (out < lo || out > hi)
           continue;
-        q = p;
-        if (ax == 0) {
-          q.shear_modulus = out;
-        } else {
-          m = out / (0.01 * K);
-          for (int k = 0; k < 9; k++)
-            q.deviatoric_prestress[k] = p.deviatoric_prestress[k] * m;
-        }
+        q = at_axis(&p, ax, out / (ax ? 0.01 * K : 1.0));
         check_int(good(&q), 0, "axis %d interval %zu end %d: 1e-3 beyond %g is not good", ax, i, e,
                   x);
       }
