@@ -35,13 +35,8 @@
  *     with continuity density is SPHSTAB_MAX_ORDER.
  */
 
-#define NLAT 6
-static const struct {
-  int dim;
-  sphstab_lattice l;
-} lats[NLAT] = {{1, SPHSTAB_LATTICE_CHAIN},     {2, SPHSTAB_LATTICE_SQUARE},
-                {2, SPHSTAB_LATTICE_HEXAGONAL}, {3, SPHSTAB_LATTICE_CUBIC},
-                {3, SPHSTAB_LATTICE_BCC},       {3, SPHSTAB_LATTICE_FCC}};
+#define NLAT TC_NALL
+#define lats tc_all_lattices
 static const double ks[3][3] = {{0.7, 1.3, 0.4}, {2.1, 0.35, 1.9}, {3.14159265358979323846, 0, 0}};
 
 /* Prestress kinds, in units of K: 0 isotropic tension (S0 = 0), 1
@@ -72,22 +67,6 @@ static void prestress(sphstab_params *p, int kind, double s)
     for (a = 2; a < 9; a++)
       if (a != 3 && a != 4 && a != 8)
         p->deviatoric_prestress[a] = 0.0;
-}
-
-static double spectral_radius(const double *a, int n)
-{
-  double m[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], wr[SPHSTAB_MAX_ORDER], wi[SPHSTAB_MAX_ORDER],
-      work[2048], best = 0.0;
-  int i, j;
-  for (i = 0; i < n; i++)
-    for (j = 0; j < n; j++)
-      m[j * n + i] = a[i * n + j];
-  if (LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', n, m, n, wr, wi, NULL, 1, NULL, 1, work,
-                         2048) != 0)
-    return (double)NAN;
-  for (i = 0; i < n; i++)
-    best = fmax(best, hypot(wr[i], wi[i]));
-  return best;
 }
 
 /* ------------------------------------------------------------------------ */
@@ -284,9 +263,9 @@ static void test_oracle(void)
           }
           check_int(sphstab_amplification_k(sc, ks[ik], A, &n), SPHSTAB_OK, "amplification_k");
           check_int((int)n, (int)sphstab_scene_order(sc), "order");
-          full = spectral_radius(A, (int)n);
+          full = tc_spectral_radius(A, (int)n);
           reduced_matrix(ig, d, Rd, Sd, p.dt, B, &nr);
-          red = fmax(spectral_radius(B, nr), 1.0); /* the neutral roots of Sigma (and w) */
+          red = fmax(tc_spectral_radius(B, nr), 1.0); /* the neutral roots of Sigma (and w) */
           /* 1e-7: dgeev on a (near-)double root; the reduced scheme's
            * S_eff from the oracle. */
           check_abs(full, red, 1e-7, "lat %d kind %d ig %d k %d: full radius against reduced", il,
@@ -600,6 +579,19 @@ static int good(const sphstab_params *p)
   return ok;
 }
 
+/* p with the shear modulus x (axis 0) or its prestress times x (axis 1). */
+static sphstab_params at_axis(const sphstab_params *p, int ax, double x)
+{
+  sphstab_params q = *p;
+  int k;
+  if (ax == 0)
+    q.shear_modulus = x;
+  else
+    for (k = 0; k < 9; k++)
+      q.deviatoric_prestress[k] = p->deviatoric_prestress[k] * x;
+  return q;
+}
+
 /* The two new axes of sphstab_stable_intervals: each end is good and a
  * step of 1e-3 of the range outside it (inside the range) is not. */
 static void test_axes(void)
@@ -641,26 +633,12 @@ static void test_axes(void)
     for (i = 0; i < n && i < 4; i++) {
       int e;
       for (e = 0; e < 2; e++) {
-        double x = b[2 * i + (size_t)e], out = x + (e ? 1e-3 : -1e-3) * (hi - lo), m;
-        q = p;
-        if (ax == 0) {
-          q.shear_modulus = x;
-        } else {
-          m = x / (0.01 * K);
-          for (int k = 0; k < 9; k++)
-            q.deviatoric_prestress[k] = p.deviatoric_prestress[k] * m;
-        }
+        double x = b[2 * i + (size_t)e], out = x + (e ? 1e-3 : -1e-3) * (hi - lo);
+        q = at_axis(&p, ax, x / (ax ? 0.01 * K : 1.0));
         check_int(good(&q), 1, "axis %d interval %zu end %d at %g: good", ax, i, e, x);
         if (out < lo || out > hi)
           continue;
-        q = p;
-        if (ax == 0) {
-          q.shear_modulus = out;
-        } else {
-          m = out / (0.01 * K);
-          for (int k = 0; k < 9; k++)
-            q.deviatoric_prestress[k] = p.deviatoric_prestress[k] * m;
-        }
+        q = at_axis(&p, ax, out / (ax ? 0.01 * K : 1.0));
         check_int(good(&q), 0, "axis %d interval %zu end %d: 1e-3 beyond %g is not good", ax, i, e,
                   x);
       }
