@@ -213,13 +213,17 @@ static void test_uniform(void)
   test_end();
 }
 
+static void body_lists(sphstab_sim *sim, const sphstab_params *p, const double *X, double *xi,
+                       size_t il);
+
 /* A body in vacuum (SPHSTAB_FIXED_ENDS): the held layer is every site
  * within kappa h of a face of the sites' bounding box (counted here by
  * brute force), every free particle's summation density is the uniform
  * one (its support lies inside the body) to 64 eps, the body at rest stays
- * at rest (fluid and solid, with a deviatoric prestress), and after a kick
+ * at rest (fluid and solid, with a deviatoric prestress), after a kick
  * the held particles keep their positions, densities and stresses while
- * the free ones move. */
+ * the free ones move, and the body's cell list finds every pair
+ * (body_lists: against brute force, some particles outside the box). */
 static void test_body(void)
 {
   size_t i, j, a;
@@ -308,6 +312,8 @@ static void test_body(void)
       }
       check_true(moved > 1e-5, "lattice %zu: the free particles moved (%g)", i, moved);
       check_true(!solid || smax > 0.0, "lattice %zu: the free stresses changed", i);
+      if (!solid)
+        body_lists(sim, &p, X, x, i);
       free(X);
       sphstab_sim_free(sim);
     }
@@ -372,7 +378,17 @@ static void test_momentum(void)
  * that pair, above tol_i for every pair not within ~1e-4 h of the
  * support edge (where W vanishes as (kappa - q)^3).  Returns the worst
  * |rho - brute| / rho; *ratio the worst error / tol_i. */
+static double brute_density_b(sphstab_sim *sim, const sphstab_params *p, int periodic,
+                              double *ratio);
 static double brute_density(sphstab_sim *sim, const sphstab_params *p, double *ratio)
+{
+  return brute_density_b(sim, p, 1, ratio);
+}
+
+/* The same for a periodic box or (periodic 0) a body: no images, and its
+ * held particles, at the uniform density by construction, not compared. */
+static double brute_density_b(sphstab_sim *sim, const sphstab_params *p, int periodic,
+                              double *ratio)
 {
   size_t N = sphstab_sim_size(sim), d = sphstab_sim_dim(sim), i, j, a;
   const sphstab_kernel *k = p->kernel ? p->kernel : sphstab_kernel_get(0);
@@ -403,7 +419,8 @@ static double brute_density(sphstab_sim *sim, const sphstab_params *p, double *r
       double r2 = 0, r, w = 0, dw = 0;
       for (a = 0; a < d; a++) {
         double x = (X[i * d + a] + xi[i * d + a]) - (X[j * d + a] + xi[j * d + a]);
-        x -= L[a] * nearbyint(x / L[a]);
+        if (periodic)
+          x -= L[a] * nearbyint(x / L[a]);
         r2 += x * x;
       }
       r = sqrt(r2);
@@ -415,6 +432,8 @@ static double brute_density(sphstab_sim *sim, const sphstab_params *p, double *r
       sdw += p->mass * fabs(dw);
       nt++;
     }
+    if (!periodic && sphstab_sim_is_held(sim, i))
+      continue;
     e = fabs(rho[i] - s);
     worst = fmax(worst, e / s);
     *ratio = fmax(*ratio, e / (DBL_EPSILON * ((double)(nt + 8) * sw + 8 * xmax * sdw)));
@@ -455,6 +474,29 @@ static double uniform_pm1(unsigned long long *s)
   *s ^= *s >> 7;
   *s ^= *s << 17;
   return 2.0 * (double)(*s >> 11) / 9007199254740992.0 - 1.0;
+}
+
+/* The body's cell list against brute force (no images): the free
+ * particles displaced by up to 0.45 dx per component, and every 7th one
+ * moved out of the box, 0.7 dx beyond the face at 0 of its first axis
+ * (into the edge cell by clamping); the summation density of every free
+ * particle to brute_density's bound. */
+static void body_lists(sphstab_sim *sim, const sphstab_params *p, const double *X, double *xi,
+                       size_t il)
+{
+  size_t N = sphstab_sim_size(sim), d = (size_t)p->dim, j, a, nf = 0;
+  unsigned long long seed = 0x9e3779b97f4a7c15ULL + il;
+  double ratio = 0.0, worst;
+  for (j = 0; j < N; j++)
+    for (a = 0; a < d; a++)
+      xi[j * d + a] = sphstab_sim_is_held(sim, j) ? 0.0 : 0.45 * p->dx * uniform_pm1(&seed);
+  for (j = 0; j < N; j++)
+    if (!sphstab_sim_is_held(sim, j) && nf++ % 7 == 0)
+      xi[j * d] = -X[j * d] - 0.7 * p->dx;
+  check_int(sphstab_sim_set_state(sim, xi, NULL), SPHSTAB_OK, "body: displaced");
+  worst = brute_density_b(sim, p, 0, &ratio);
+  check_abs(ratio, 0, 1.0, "lattice %zu: the body's densities = brute force (worst %.3g relative)", il,
+            worst);
 }
 
 /* Neighbour lists against brute force on every lattice, in two boxes: the
