@@ -988,6 +988,7 @@ with Test("the integrator's fields: KDK's acceleration and PEC's half state agai
         t.raises(ValueError, lambda: kdk.set_field("acceleration", np.zeros(n + 1)), "a field of the wrong length")
         t.raises(sphstab.NotSupportedError, lambda: lf.get_field("acceleration"), "the leapfrog has no acceleration")
         t.raises(sphstab.NotSupportedError, lambda: kdk.get_field("half_position"), "KDK has no half state")
+        t.raises(sphstab.NotSupportedError, lambda: kdk.get_field("stress"), "a fluid has no stress field")
         t.raises(ValueError, lambda: kdk.get_field("jerk"), "an unknown field name")
         t.raises(sphstab.DomainError, lambda: kdk.set_field("acceleration", np.full(n, np.nan)),
                  "a non-finite acceleration is EDOM")
@@ -1013,6 +1014,24 @@ with Test("the integrator's fields: KDK's acceleration and PEC's half state agai
                 "restart: the half state = the state")
         t.check(np.array_equal(pec.synchronous_velocity(), pec.get_state()[1]),
                 "PEC's synchronous velocity is the state's")
+
+
+
+with Test("a solid's stress field: (size, n_S) arrays, n_S-component waves, PEC's half stress") as t:
+    # A solid's stress: (size, n_S) arrays of S itself (S0 at rest), n_S
+    # components for a stress wave's direction, the half stress of PEC.
+    s0 = [0.01, 0.003, 0, 0.003, -0.004, 0, 0, 0, -0.006]
+    with sphstab.Simulation(8, "periodic", dim=2, lattice="square", h=1.3, density="summation", rho0=1.0,
+                            shear_modulus=0.3, deviatoric_prestress=s0, integrator="pec") as sol:
+        S = sol.get_field("stress")
+        t.check(S.shape == (sol.size, 3) and np.array_equal(S[0], [0.01, -0.004, 0.003]),
+                "the stress field: (size, 3), xx yy xy of S0 at rest (got %s, %s)" % (S.shape, S[0]))
+        t.equal(sol.get_field("half_stress").shape, (sol.size, 3), "PEC's half stress")
+        sol.add_wave([1, 0], 1e-4, e=[0, 0, 1], field="stress")
+        c_, s_ = sol.wave_amplitude([1, 0], e=[0, 0, 1], field="stress")
+        t.check(abs(c_ - 1e-4) < 1e-18 and abs(s_) < 1e-18, "a stress wave's projection: (%r, %r)" % (c_, s_))
+        t.raises(ValueError, lambda: sol.add_wave([1, 0], 1e-4, e=[0, 1], field="stress"), "e of dim, not n_S, components")
+        t.raises(ValueError, lambda: sol.set_field("stress", np.zeros((sol.size, 2))), "a stress of the wrong shape")
 
 
 with Test("threads: one scene evaluated by 4 threads while a fifth re-plans it; close waits") as t:
