@@ -1,8 +1,9 @@
 # check.mk: the tests' deep tier, beyond make test (which stays under 3 CPU minutes: README.md).
 # A test program runs its make test tier with no option; here it runs its deeper ones (each
 # program's opening comment says what each tier runs and why).
-#   make check-deep   every deep sweep but the two whole Jacobian products: the stratified sets of
-#                     test_nd_jacobian and test_scheme_jacobian, every scheme class of
+#   make check-deep   every deep sweep but the whole Jacobian products: the stratified sets of
+#                     test_nd_jacobian, test_scheme_jacobian and test_solid_jacobian (192 cases,
+#                     about 65 s), every scheme class of
 #                     test_scheme_growth, the counts quoted in docs/theory.md 10.4 (the remedies'
 #                     tests in full, through test_remedy_docs.sh --full) and the full tier of each
 #                     test whose make test tier is a subset; .ci/run runs it after make test
@@ -14,6 +15,7 @@
 # two workers of tests/run.sh finish together.
 
 CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
+              '$(B)/tests/test_solid_jacobian --stratified' \
               '$(B)/tests/test_scheme_growth --full' \
               '$(B)/tests/test_nd_jacobian --stratified' \
               '$(B)/tests/test_nd_analysis --full' \

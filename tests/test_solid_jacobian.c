@@ -22,7 +22,7 @@
  * per particle} (eps 0.3, eps_c 0.15, n 4; per particle not with a
  * uniaxial stress, whose zero principal stresses are kinks of R), the
  * four integrators; the cubic and Wendland C2 kernels, h/dx 1.3 and 1.7
- * cycled (in 3D 1.7 only in --full: its boxes of up to 4000 particles
+ * cycled (in 3D 1.7 only in --stratified and --full: its boxes of up to 4000 particles
  * and 26 columns would double make test's time).  dt = 0.3 dx / c_L, c_L^2 = c^2 + 4G/(3 rho).
  *
  * The reference: the library's sphstab_amplification_k where the analysis
@@ -53,6 +53,7 @@
  */
 
 #define JAC_TOL 1e-8
+enum { TIER_STRATIFIED = CHECK_FULL + 1 };
 #define LEAK_TOL 1e-3
 #define JAC_EPS 1e-6
 #define REST_TOL 1e-13
@@ -69,7 +70,8 @@ static const char *const fname[NF] = {"lattice",   "form",      "density",      
 static const double gks[2] = {0.3, 1.0};
 static const size_t kernels[2] = {0, 3}; /* cubic, Wendland C2 */
 static const double hs[2] = {1.3, 1.7};
-static int full_tier; /* --full: h/dx 1.7 in 3D too (make test: 1.3 there, for time) */
+static int
+    full_tier; /* --full, --stratified: h/dx 1.7 in 3D too (make test: 1.3 there, for time) */
 #define S_MAG 0.02
 
 /* The total prestress of kind ip in dimension d (3 x 3, row-major). */
@@ -262,7 +264,27 @@ static void test_jacobian(int tier)
   tc_pairs_init(&tp, NF, nv);
   tc_pairs_exclude(&tp, F_PRE, 1, F_AS, 2);
   tc_pairs_exclude(&tp, F_PRE, 2, F_AS, 2);
-  if (tier == CHECK_FULL) {
+  if (tier == TIER_STRATIFIED) {
+    /* Every (lattice, form, density, integrator) cell once, G/K, the
+     * prestress, the viscosity and the artificial stress cycled with
+     * coprime periods (a per-particle R with a uniaxial stress moved to the
+     * frozen one). */
+    size_t idx;
+    for (idx = 0; idx < 6 * 4 * 2 * 4; idx++) {
+      row[F_LAT] = idx % 6;
+      row[F_FORM] = (idx / 6) % 4;
+      row[F_DENS] = (idx / 24) % 2;
+      row[F_INT] = idx / 48;
+      row[F_G] = idx % 2;
+      row[F_PRE] = (idx / 3) % 4;
+      row[F_VISC] = (idx / 5) % 2;
+      row[F_AS] = (idx / 7) % 3;
+      if ((row[F_PRE] == 1 || row[F_PRE] == 2) && row[F_AS] == 2)
+        row[F_AS] = 1;
+      run_row(row, idx, &t);
+      tc_pairs_add(&tp, row);
+    }
+  } else if (tier == CHECK_FULL) {
     size_t idx, total = 1;
     for (f = 0; f < NF; f++)
       total *= nv[f];
@@ -283,7 +305,7 @@ static void test_jacobian(int tier)
       tc_pairs_add(&tp, row);
     }
   }
-  if (tier != CHECK_QUICK)
+  if (tier == CHECK_SUITE || tier == CHECK_FULL)
     tc_pairs_check(&tp, "solid", fname);
   printf("  %zu cases, %zu Jacobians (%zu against tests/oracle_solid_step.h, the rest against the "
          "analysis), %zu without a reference (artificial stress, the analysis refusing the solid); "
@@ -399,8 +421,9 @@ static void test_rest(void)
 
 int main(int argc, char **argv)
 {
-  int tier = check_tier(argc, argv);
-  full_tier = tier == CHECK_FULL;
+  int tier =
+      argc == 2 && strcmp(argv[1], "--stratified") == 0 ? TIER_STRATIFIED : check_tier(argc, argv);
+  full_tier = tier == CHECK_FULL || tier == TIER_STRATIFIED;
   test_rest();
   test_epec_fluid();
   test_jacobian(tier);
