@@ -10,7 +10,8 @@
 #   make check-full   check-deep and the whole products: test_nd_jacobian --full (11520 cases, about
 #                     2000 s of CPU time), test_scheme_jacobian --full (its chain part about 150 s,
 #                     its lattice part, 3600 cases of up to 4000 particles, hours) and
-#                     test_solid_jacobian --full (the solid's 7680 cases, one wave each)
+#                     test_solid_jacobian --full (the solid's 7680 cases, one wave each: about 45 min
+#                     of CPU time by the stratified tier's rate; not yet run whole)
 # Both end with tests/run.sh's "N passed, N failed".  The longest runs come first, so that the
 # two workers of tests/run.sh finish together.
 
