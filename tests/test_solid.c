@@ -579,6 +579,77 @@ static int good(const sphstab_params *p)
   return ok;
 }
 
+/* dt_max of a stable solid (5% compression, G/K 0.3, viscosity 0.5, a
+ * uniaxial deviator 0.01 K; square Wendland C2 h/dx 1.5 and the chain
+ * cubic 1.3) under every integrator: the spectral radius of the library's
+ * amplification matrix (whose reduction to (R, S_eff) test_oracle holds)
+ * on a grid of modes is at most 1 at 0.999 dt_max and above 1 at 1.02
+ * dt_max; where PEC and EPEC have dt_max 0 (an undamped oscillation),
+ * above 1 at the scene's dt. */
+static void test_dt_max(void)
+{
+  int dim, ig;
+  test_begin("a stable solid's dt_max under each integrator: radius <= 1 at 0.999 dt_max on a "
+             "grid of modes, > 1 at 1.02 dt_max");
+  for (dim = 1; dim <= 2; dim++)
+    for (ig = 0; ig < SPHSTAB_INTEGRATOR_COUNT; ig++) {
+      sphstab_params p =
+          tc_params(dim, dim == 1 ? SPHSTAB_LATTICE_CHAIN : SPHSTAB_LATTICE_SQUARE,
+                    sphstab_kernel_find(dim == 1 ? "cubic" : "wendland-c2"), dim == 1 ? 1.3 : 1.5,
+                    0.05, 0.5, SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+      sphstab_scene *sc;
+      sphstab_verdict v;
+      double dtm, lo = 0.0, hi = 0.0;
+      int st, a, b, side, pe, n = dim == 1 ? 200 : 24;
+      p.shear_modulus = 0.3 * p.bulk_modulus;
+      prestress(&p, 1, 0.01);
+      p.integrator = (sphstab_integrator)ig;
+      sc = sphstab_scene_alloc(&p, &st);
+      if (sc == NULL || sphstab_stability(sc, &v, &dtm) != SPHSTAB_OK) {
+        check_true(0, "dim %d integ %d: plan %d", dim, ig, st);
+        sphstab_scene_free(sc);
+        continue;
+      }
+      check_true(v == SPHSTAB_STABLE && dtm < HUGE_VAL, "dim %d integ %d: stable (%d), dt_max %g",
+                 dim, ig, (int)v, dtm);
+      /* PEC and EPEC grow on an undamped oscillation at every dt (the 2D
+       * viscosity leaves one, growing by (omega dt)^4 / 4 per step, below
+       * what dgeev resolves on the grid): dt_max 0, and the fastest mode
+       * grows at the scene's dt. */
+      pe = dtm == 0.0 && ig >= SPHSTAB_INTEGRATOR_PEC;
+      check_true(dtm > 0.0 || pe, "dim %d integ %d: dt_max > 0 (or PEC/EPEC's 0)", dim, ig);
+      if (pe) {
+        double th[3], rate;
+        check_int(sphstab_max_growth_k(sc, th, &rate), SPHSTAB_OK, "max_growth_k");
+        check_true(rate > 0.0, "dim %d integ %d: dt_max 0 and a mode grows (%g)", dim, ig, rate);
+        sphstab_scene_free(sc);
+        continue;
+      }
+      for (side = 0; side < 2 && dtm > 0.0 && dtm < HUGE_VAL; side++) {
+        p.dt = dtm * (side ? 1.02 : 0.999);
+        sphstab_scene_set_params(sc, &p);
+        for (a = 0; a <= n; a++)
+          for (b = 0; b <= (dim > 1 ? n : 0); b++) {
+            double th[3] = {3.14159265358979323846 * a / n, 3.14159265358979323846 * b / n, 0},
+                   A[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], r;
+            size_t no;
+            if ((a == 0 && b == 0) || sphstab_amplification_k(sc, th, A, &no) != SPHSTAB_OK)
+              continue;
+            r = tc_spectral_radius(A, (int)no);
+            if (side)
+              hi = fmax(hi, r);
+            else
+              lo = fmax(lo, r);
+          }
+      }
+      /* 1e-9: dgeev on a (near-)double root at |lambda| = 1. */
+      check_true(lo <= 1.0 + 1e-9, "dim %d integ %d: radius %.17g at 0.999 dt_max", dim, ig, lo);
+      check_true(hi > 1.0 + 1e-12, "dim %d integ %d: radius %.17g at 1.02 dt_max", dim, ig, hi);
+      sphstab_scene_free(sc);
+    }
+  test_end();
+}
+
 /* p with the shear modulus x (axis 0) or its prestress times x (axis 1). */
 static sphstab_params at_axis(const sphstab_params *p, int ax, double x)
 {
@@ -663,5 +734,6 @@ int main(int argc, char **argv)
   test_findings();
   test_as_fluid();
   test_axes();
+  test_dt_max();
   return check_summary();
 }

@@ -28,10 +28,11 @@
  * 4 kappa / 3 < Y* (g(4 kappa / 3) = 40 kappa^3 / 27 - 2 kappa < 0), so
  * the iterates decrease monotonically to Y*; stopped when a step no
  * longer decreases Y (full precision).  Accuracy of the root: mu =
- * lambda - 1 = z (1 + z / 2) has no cancellation, and ln|lambda| is
- * log1p(2 Re mu + |mu|^2) / 2 for |mu| <= 1: a few eps relative to |mu|,
- * except for a nearly neutral oscillation, where 1 / |mu|^2 of that is
- * lost (as PEC's).
+ * lambda - 1 = z (1 + z / 2) has no cancellation, and for |mu| <= 1
+ * ln|lambda| = log1p(q) / 2 with q = |lambda|^2 - 1 = dt sqrt(b) g(Y)
+ * formed from omega (2 Re mu + |mu|^2 would cancel its z and z^2 / 2
+ * terms: an undamped oscillation's q = Y^4 / 4 would be lost below Y ~
+ * 1e-8): a few eps of the terms of g, so exact in sign for a = 0.
  */
 
 typedef double complex cplx;
@@ -82,7 +83,13 @@ static void omega(double wr, double wi, double dt, double *re, double *im, doubl
   if (lnmax != NULL) {
     re[0] = creal(l);
     im[0] = cimag(l);
-    *lnmax = cabs(mu) <= 1.0 ? sphstab__log1p_abs(creal(mu), cimag(mu)) : log(cabs(l));
+    /* |lambda|^2 - 1 = dt (-2a + 2 a^2 dt - a b dt^2 + b^2 dt^3 / 4), a =
+     * -Re omega, b = |omega|^2: the z and z^2 / 2 terms of mu cancel in
+     * 2 Re mu + |mu|^2 (an undamped oscillation: -Y^2 + Y^2 + Y^4 / 4), so
+     * it is formed from omega. */
+    double a = -wr, b = wr * wr + wi * wi;
+    double q = dt * (-2.0 * a + dt * (2.0 * a * a + dt * b * (0.25 * b * dt - a)));
+    *lnmax = cabs(mu) <= 1.0 ? 0.5 * log1p(q) : log(cabs(l));
   }
   if (limit != NULL)
     *limit = epec_limit(w);

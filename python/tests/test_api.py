@@ -362,9 +362,10 @@ with Test("batch calls through numpy = the per-mode calls to the last bit, 1D an
 
 
 with Test("every buffer sized by the scene's order at the call: amplification, eigenvalues after set_params, dims") as t:
-    # The order of each (dim, density, integrator): n = 2 dim (+ 1 with
-    # continuity), n for the leapfrog, n + dim for KDK, 2 n for PEC
-    # (analysis.h), up to SPHSTAB_MAX_ORDER = 14 in 3D.  Each scene is
+    # The order of each (dim, density, integrator, fluid or solid): n = 2 dim
+    # (+ 1 with continuity, + 1, 3, 6 stress components for a solid), n for
+    # the leapfrog and EPEC, n + dim for KDK, 2 n for PEC (analysis.h), up
+    # to SPHSTAB_MAX_ORDER = 26 in 3D.  Each scene is
     # reached by set_params from a 1D leapfrog scene, so that a cached order
     # would be stale; the binding's matrix and eigenvalues must equal a C
     # call into a buffer of SPHSTAB_MAX_ORDER^2 doubles, to the bit.
@@ -375,12 +376,12 @@ with Test("every buffer sized by the scene's order at the call: amplification, e
     with sphstab.Scene(h=1.3) as sc:
         for dim in (1, 2, 3):
             for dens in ("summation", "continuity"):
-                for integ in ("leapfrog", "kdk", "pec"):
-                    sc.set_params(dim=dim, lattice=lat[dim], density=dens, h=1.3)
-                    sc.set_params(integrator=integ)  # the change the order follows
-                    n = 2 * dim + (dens == "continuity")
-                    want_o = {"leapfrog": n, "kdk": n + dim, "pec": 2 * n}[integ]
-                    what = "%dD %s %s" % (dim, dens, integ)
+                for integ, g in [(i, g) for i in ("leapfrog", "kdk", "pec", "epec") for g in (0.0, 0.5)]:
+                    sc.set_params(dim=dim, lattice=lat[dim], density=dens, h=1.3, shear_modulus=0.0)
+                    sc.set_params(integrator=integ, shear_modulus=g)  # the changes the order follows
+                    n = 2 * dim + (dens == "continuity") + ({1: 1, 2: 3, 3: 6}[dim] if g else 0)
+                    want_o = {"leapfrog": n, "kdk": n + dim, "pec": 2 * n, "epec": n}[integ]
+                    what = "%dD %s %s G %g" % (dim, dens, integ, g)
                     ptr = sc._h._ptr
                     t.equal((sc.dim, sc.order, c.sphstab_scene_order(ptr)), (dim, want_o, want_o), "%s: dim, order" % what)
                     seen.add(want_o)
