@@ -161,6 +161,14 @@ void cli_header(const map *m)
   scheme_words(o, buf, sizeof buf);
   if (!cli_schemes_default(o) && buf[0] != '\0')
     printf("%s\n", buf);
+  if (o->p.shear_modulus > 0.0 || o->prestress != PRESTRESS_NONE) {
+    static const char *const kinds[] = {"none", "uniaxial", "biaxial", "shear"};
+    printf("elastic solid: G/K %g, prestress %s", o->p.shear_modulus, kinds[o->prestress]);
+    if (o->prestress != PRESTRESS_NONE)
+      printf(" s/K %g along %s", o->prestress_mag,
+             vec_text(o->prestress_axis, o->p.dim, u, sizeof u));
+    printf(" (the deviator; the isotropic part is the strain's)\n");
+  }
   if (o->with_remedy)
     printf("each cell: the scene without the remedy (as_epsilon, as_epsilon_c, xsph 0) "
            "against with it\n");
