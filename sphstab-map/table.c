@@ -12,7 +12,7 @@ const char *const kind_names[] = {
     "strain", "theta", "kernel", "zone", "direction", "as-epsilon", "background-pressure", NULL};
 const char *const eos_names[] = {"linear", "tait", "polytrope", NULL};
 const char *const integrator_names[] = {"leapfrog", "kdk", "pec", "epec", NULL};
-static const char *const prestress_names[] = {"none", "uniaxial", "biaxial", "shear", NULL};
+const char *const prestress_names[] = {"none", "uniaxial", "biaxial", "shear", NULL};
 static const char *const show_names[] = {"verdict", "growth", "dtmax", "criterion", NULL};
 static const char *const format_names[] = {"term", "csv", "matrix", NULL};
 static const char *const color_names[] = {"never", "always", "auto", NULL};

@@ -162,8 +162,8 @@ void cli_header(const map *m)
   if (!cli_schemes_default(o) && buf[0] != '\0')
     printf("%s\n", buf);
   if (o->p.shear_modulus > 0.0 || o->prestress != PRESTRESS_NONE) {
-    static const char *const kinds[] = {"none", "uniaxial", "biaxial", "shear"};
-    printf("elastic solid: G/K %g, prestress %s", o->p.shear_modulus, kinds[o->prestress]);
+    printf("elastic solid: G/K %g, prestress %s", o->p.shear_modulus,
+           prestress_names[o->prestress]);
     if (o->prestress != PRESTRESS_NONE)
       printf(" s/K %g along %s", o->prestress_mag,
              vec_text(o->prestress_axis, o->p.dim, u, sizeof u));
