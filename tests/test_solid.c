@@ -20,7 +20,9 @@
  *     matrix of every integrator reduces to the scheme on (v, q) with
  *     (R, S_eff): its spectral radius against that of the reduced scheme
  *     built here, and the library's eigenvalues against dgeev of its
- *     matrix;
+ *     matrix; in 2D the EPEC matrix entry by entry against the theory's
+ *     written-out stress blocks Ns and P (oracle_solid.h's osol_F2d);
+ *   - a stable solid's dt_max under each integrator;
  *   - the long-wave speeds beta sqrt((rho c^2 + 4G/3)/rho) and beta
  *     sqrt(G/rho) (beta the lattice's first moment, from the oracle's
  *     neighbours), and along a principal axis of S0 the Jaumann shift
@@ -279,6 +281,62 @@ static void test_oracle(void)
         ond_free(&o);
         sphstab_scene_free(sc);
       }
+  test_end();
+}
+
+/* The 2D EPEC matrix, I + dt F + dt^2 F^2 / 2, against the oracle's F of
+ * the theory's written-out blocks (oracle_solid.h): each entry of every
+ * block, the stress rows and columns included. */
+static void test_blocks(void)
+{
+  int il, kind, f, dens, ik;
+  test_begin("2D: the amplification matrix (EPEC: I + dt F + dt^2 F^2 / 2) entry by entry against "
+             "F from the written-out Ns and P (square, hexagonal; forms, densities, prestresses)");
+  for (il = 1; il <= 2; il++)
+    for (kind = 0; kind < 4; kind++)
+      for (f = 0; f < 4; f++)
+        for (dens = 1; dens <= 2; dens++) {
+          sphstab_params p =
+              tc_params(2, lats[il].l, sphstab_kernel_find("quintic"), 1.3, -0.05 / 3.0,
+                        (f + kind) % 2 ? 0.5 : 0.0, (sphstab_form)f, (sphstab_density)dens);
+          sphstab_scene *sc;
+          ond_scene o;
+          int st;
+          prestress(&p, kind, 0.05);
+          p.shear_modulus = 0.3 * p.bulk_modulus;
+          p.integrator = SPHSTAB_INTEGRATOR_EPEC;
+          sc = sphstab_scene_alloc(&p, &st);
+          if (sc == NULL || !ond_init(&o, &p, OND_NLAT)) {
+            check_true(0, "plan %d", st);
+            sphstab_scene_free(sc);
+            continue;
+          }
+          for (ik = 0; ik < 3; ik++) {
+            long double th[3] = {ks[ik][0], ks[ik][1], ks[ik][2]}, F[100], A[100], nl = 0;
+            double a[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER];
+            size_t n, k;
+            int ny, i, j, l;
+            osol_F2d(&o, th, (long double)p.shear_modulus, p.deviatoric_prestress, dens == 2, F,
+                     &ny);
+            for (i = 0; i < ny; i++)
+              for (j = 0; j < ny; j++) {
+                long double f2 = 0;
+                for (l = 0; l < ny; l++)
+                  f2 += F[i * ny + l] * F[l * ny + j];
+                A[i * ny + j] = (i == j) + p.dt * F[i * ny + j] + 0.5L * p.dt * p.dt * f2;
+                nl += A[i * ny + j] * A[i * ny + j];
+              }
+            check_int(sphstab_amplification_k(sc, ks[ik], a, &n), SPHSTAB_OK, "amplification_k");
+            check_int((int)n, ny, "order");
+            /* 1e-12 of the norm, as test_epec.c's fluid matrices. */
+            for (k = 0; k < n * n && (int)n == ny; k++)
+              check_abs(a[k], (double)A[k], 1e-12 * (double)sqrtl(nl),
+                        "lattice %d kind %d form %d dens %d k %d: A[%zu]", il, kind, f, dens, ik,
+                        k);
+          }
+          ond_free(&o);
+          sphstab_scene_free(sc);
+        }
   test_end();
 }
 
@@ -731,6 +789,7 @@ int main(int argc, char **argv)
   test_1d();
   test_long_wave();
   test_oracle();
+  test_blocks();
   test_findings();
   test_as_fluid();
   test_axes();
