@@ -312,6 +312,15 @@ int cli_report(const options *o)
     const char *field = NULL, *reason = NULL, *opt;
     p.dt = 1.0; /* dt follows the state: its own failures are the scene's */
     sphstab_params_check_field(&p, &field, &reason);
+    if (field == NULL && st == SPHSTAB_EDOM && !p.as_frozen &&
+        (p.as_epsilon > 0.0 || p.as_epsilon_c > 0.0) &&
+        (p.shear_modulus > 0.0 || o->prestress != PRESTRESS_NONE)) {
+      /* The one EDOM of planning that the parameter check cannot see
+       * (analysis.h, sphstab_scene_alloc). */
+      field = "as_frozen";
+      reason = "per-particle artificial stress has no derivative where a principal stress is 0 "
+               "(uniaxial stress): use --as-frozen, or add a small lateral stress";
+    }
     opt = cli_option_of(o, field != NULL ? field : sc == NULL && !o->given[O_STRESS] ? "dt" : NULL);
     if (sc == NULL && field == NULL && o->given[O_STRESS])
       fprintf(stderr,

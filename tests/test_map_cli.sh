@@ -314,8 +314,10 @@ solid="--report --dim 2 --lattice hexagonal --hdx 1.3 --form symmetric --density
 if grep -q '^mode_flutter: yes' "$tmp/flut" && grep -q '^mode_S_eff_eigenvalue_2: ' "$tmp/flut" &&
    grep -q '^mode_flutter: no' "$tmp/noflut" && grep -q '^scene_verdict: unstable' "$tmp/flut" &&
    ! "$M" --report --prestress shear > /dev/null 2> "$tmp/e1" && grep -q -- '--prestress shear' "$tmp/e1" &&
-   ! "$M" --report --prestress-axis 1 > /dev/null 2> "$tmp/e2" && grep -q -- '--prestress-axis' "$tmp/e2"; then
-  pass "--prestress uniaxial: S_eff's eigenvalues and the flutter flag in the report (yes at the hexagonal flutter mode, no at (pi, 0)); shear in 1D and a lone axis refused"
+   ! "$M" --report --prestress-axis 1 > /dev/null 2> "$tmp/e2" && grep -q -- '--prestress-axis' "$tmp/e2" &&
+   ! "$M" $solid --as-epsilon 0.3 > /dev/null 2> "$tmp/e3" && grep -q -- '--as-frozen: .*principal stress is 0' "$tmp/e3" &&
+   "$M" $solid --as-epsilon 0.3 --as-frozen > /dev/null 2>&1; then
+  pass "--prestress uniaxial: S_eff's eigenvalues and the flutter flag in the report (yes at the hexagonal flutter mode, no at (pi, 0)); shear in 1D and a lone axis refused; per-particle AS under uniaxial stress names --as-frozen, frozen runs"
 else
-  fail "--prestress: $(grep -E 'flutter|verdict' "$tmp/flut" "$tmp/noflut" | head -4 | tr '\n' ' ') $(cat "$tmp/e1" "$tmp/e2" | head -2)"
+  fail "--prestress: $(grep -E 'flutter|verdict' "$tmp/flut" "$tmp/noflut" | head -4 | tr '\n' ' ') $(cat "$tmp/e1" "$tmp/e2" "$tmp/e3" | head -3)"
 fi
