@@ -17,20 +17,6 @@
  * eigenvalues within md->tol of 0.
  */
 
-/* Q^T A Q for symmetric A (n x n). */
-static void congruence(int n, const double *A, const double *Q, double *out)
-{
-  int i, j, k, l;
-  for (i = 0; i < n; i++)
-    for (j = 0; j < n; j++) {
-      double sum = 0.0;
-      for (k = 0; k < n; k++)
-        for (l = 0; l < n; l++)
-          sum += Q[k * n + i] * A[k * n + l] * Q[l * n + j];
-      out[i * n + j] = sum;
-    }
-}
-
 /* After M's decomposition: rotate within M's (near-)degenerate clusters
  * so that R is diagonal there, and decide whether R is diagonal in the
  * result (to 64 eps of its norm): then M and R commute and each column of
@@ -40,7 +26,7 @@ static void commute(sphstab__mode *md)
   int n = md->d, i, j, k, lo;
   double Rq[9], nR = sphstab__frob(n, md->R), nM = sphstab__frob(n, md->M), off = 0.0;
   double gap = fmax(md->tol, 64.0 * DBL_EPSILON * nM);
-  congruence(n, md->R, md->Q, Rq);
+  sphstab__rotate(n, md->Q, md->R, 0, Rq);
   for (lo = 0; lo < n;) {
     int hi = lo + 1, m;
     while (hi < n && md->lam[hi] - md->lam[hi - 1] <= gap)
@@ -65,10 +51,10 @@ static void commute(sphstab__mode *md)
     }
     lo = hi;
   }
-  congruence(n, md->R, md->Q, Rq);
+  sphstab__rotate(n, md->Q, md->R, 0, Rq);
   {
     double Mq[9];
-    congruence(n, md->M, md->Q, Mq);
+    sphstab__rotate(n, md->Q, md->M, 0, Mq);
     for (i = 0; i < n; i++) {
       md->m[i] = fabs(Mq[i * n + i]) <= md->tol ? 0.0 : Mq[i * n + i];
       md->e[i] = fabs(Mq[i * n + i]) <= 8.0 * n * DBL_EPSILON * nM ? 0.0 : Mq[i * n + i];
@@ -173,7 +159,7 @@ int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
     memset(md->Mc, 0, sizeof md->Mc);
     for (i = 0; i < d; i++)
       md->Mc[i * d + i] = md->m[i];
-    congruence(d, md->R, md->Q, md->Rc);
+    sphstab__rotate(d, md->Q, md->R, 0, md->Rc);
   } else {
     memcpy(md->Mc, md->M, sizeof md->Mc);
     memcpy(md->Rc, md->R, sizeof md->Rc);

@@ -29,7 +29,8 @@ void sphstab__symeig(int n, const double *a0, double *w, double *Q)
 {
   double a[9];
   int i, j, p, q, sweep;
-  /* cppcheck-suppress uninitvar ; every caller fills n x n entries in a loop cppcheck does not follow */
+  /* cppcheck-suppress uninitvar ; every caller fills n x n entries in a loop cppcheck does not
+   * follow */
   memcpy(a, a0, (size_t)(n * n) * sizeof *a);
   for (i = 0; i < n; i++)
     for (j = 0; j < n; j++)
@@ -104,4 +105,18 @@ int sphstab__geev(int n, double *a, double *wr, double *wi)
   info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', n, a, n, wr, wi, NULL, 1, NULL, 1, work,
                             (lapack_int)(sizeof work / sizeof work[0]));
   return info == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
+}
+
+void sphstab__rotate(int n, const double *Q, const double *X, int mode, double *out)
+{
+  int i, j, k, l;
+  for (i = 0; i < n; i++)
+    for (j = 0; j < n; j++) {
+      double sum = 0.0;
+      for (k = 0; k < n; k++)
+        for (l = 0; l < n; l++)
+          sum += mode ? Q[i * n + k] * X[k * n + l] * Q[j * n + l]
+                      : Q[k * n + i] * X[k * n + l] * Q[l * n + j];
+      out[i * n + j] = sum;
+    }
 }

@@ -12,6 +12,11 @@ SPHSTAB_HIDDEN void sphstab__sort_eig(size_t n, double *re, double *im);
  * n x n matrix a (row-major, n <= 3) by cyclic Jacobi rotations. */
 SPHSTAB_HIDDEN void sphstab__symeig(int n, const double *a, double *w, double *Q);
 
+/* Q^T X Q (mode 0) or Q X Q^T (mode 1) of n x n row-major matrices
+ * (n <= 3): a matrix into or out of the basis of Q's columns; the sum over
+ * k, l in that order. */
+SPHSTAB_HIDDEN void sphstab__rotate(int n, const double *Q, const double *X, int mode, double *out);
+
 /* Eigenvalues of the n x n matrix a read column-major (a row-major array
  * read so is its transpose, which has the same eigenvalues), n <= 12, by
  * LAPACK's dgeev with its workspace on the stack; a is overwritten.

@@ -54,21 +54,6 @@ static double rownorm(int d, const double *a)
   return best;
 }
 
-/* Q X Q^T (mode 1) or Q^T X Q (mode 0), d x d. */
-static void rotate(int d, const double *Q, const double *X, int mode, double *out)
-{
-  int i, j, k, l;
-  for (i = 0; i < d; i++)
-    for (j = 0; j < d; j++) {
-      double sum = 0.0;
-      for (k = 0; k < d; k++)
-        for (l = 0; l < d; l++)
-          sum += mode ? Q[i * d + k] * X[k * d + l] * Q[j * d + l]
-                      : Q[k * d + i] * X[k * d + l] * Q[l * d + j];
-      out[i * d + j] = sum;
-    }
-}
-
 /* The artificial stress of sigma0 (row-major d x d): R0, and per particle
  * Rr and DG[E_c]; 0, or -1 where a principal stress is 0 to round-off. */
 static int artificial(const sphstab_params *p, double rho, double dsig, const double *sig,
@@ -85,7 +70,7 @@ static int artificial(const sphstab_params *p, double rho, double dsig, const do
   memset(X, 0, sizeof X);
   for (i = 0; i < d; i++)
     X[i * d + i] = g[i] * ir2;
-  rotate(d, Q, X, 1, Y);
+  sphstab__rotate(d, Q, X, 1, Y);
   for (i = 0; i < d * d; i++)
     o->aTA[i] = 2.0 * Y[i]; /* 2 m R0 without m: scaled below */
   memset(o->DGE, 0, sizeof o->DGE);
@@ -105,16 +90,16 @@ static int artificial(const sphstab_params *p, double rho, double dsig, const do
     sphstab__solid_pair(d, c, &a, &b);
     E[a * d + b] = 1.0;
     E[b * d + a] = 1.0;
-    rotate(d, Q, E, 0, X);
+    sphstab__rotate(d, Q, E, 0, X);
     for (i = 0; i < d * d; i++)
       X[i] *= g1[i];
-    rotate(d, Q, X, 1, o->DGE[c]);
+    sphstab__rotate(d, Q, X, 1, o->DGE[c]);
   }
   /* Rr = -2 R0 / rho + (dsig / rho^2) DG[I], DG[I] = Q diag(kappa) Q^T. */
   memset(X, 0, sizeof X);
   for (i = 0; i < d; i++)
     X[i * d + i] = kap[i];
-  rotate(d, Q, X, 1, Y);
+  sphstab__rotate(d, Q, X, 1, Y);
   for (i = 0; i < d * d; i++)
     o->aqA[i] = -o->aTA[i] / rho + dsig * ir2 * Y[i]; /* Rr (scaled by m below) */
   o->dg = 1;
