@@ -43,9 +43,9 @@
  * phase and the schemes that carry it.
  */
 
-/* The largest order the harness measures: the header's, or 3D PEC with
- * continuity density of a solid (2 (3 + 3 + 1 + 6)), whichever is larger. */
-#define JAC_MAX_ORDER (SPHSTAB_MAX_ORDER > 26 ? SPHSTAB_MAX_ORDER : 26)
+/* The largest order the harness measures: the header's (3D PEC with
+ * continuity density of a solid, 2 (3 + 3 + 1 + 6) = 26). */
+#define JAC_MAX_ORDER SPHSTAB_MAX_ORDER
 
 /* When a field is part of the state: every condition set must hold. */
 enum { JAC_ALWAYS = 0, JAC_CONTINUITY = 1, JAC_KDK = 2, JAC_PEC = 4, JAC_SOLID = 8 };
