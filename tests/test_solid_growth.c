@@ -443,9 +443,65 @@ static void test_dt_max(void)
   test_end();
 }
 
+/* The chain: a 1D solid (G = 0.3 K) in tension 0.05 K, cubic h/dx 1.3,
+ * started by sphstab_sim_set_eigenmode (the 1D start, every row of the
+ * state, S included, from sphstab_amplification's eigenvector) on the
+ * growing mode k = 22 of 48 (theta = 11 pi / 12, where sin(theta j) does not
+ * vanish, so the stress takes part): the position mode's growth (the
+ * 1e-10 dx start grown by 1e4, sphstab_sim_record) at
+ * sphstab_growth_rate to GROW_TOL. */
+static void test_chain(void)
+{
+  sphstab_params p;
+  sphstab_scene *sc;
+  sphstab_sim *sim;
+  double rate = 0.0, theta = 2.0 * M_PI * 22.0 / 48.0, *a;
+  sphstab_growth_fit fit;
+  size_t n, done = 0;
+  int st;
+  test_begin("the chain's solid from sphstab_sim_set_eigenmode grows at sphstab_growth_rate");
+  sphstab_params_init(&p);
+  p.h = 1.3;
+  p.density = SPHSTAB_DENSITY_SUMMATION;
+  p.form = SPHSTAB_FORM_SYMMETRIC;
+  p.shear_modulus = 0.3;
+  p.rho0 = 1.0;
+  sc = sphstab_scene_alloc(&p, &st);
+  check_true(sc != NULL, "scene (%s)", sphstab_strerror(st));
+  if (sc == NULL) {
+    test_end();
+    return;
+  }
+  /* 5% tension of the uniform density, dt = 0.25 dx / c_L. */
+  p.rho0 = 1.05 * sphstab_scene_density(sc);
+  p.dt = 0.25 / sqrt((p.rho0 / (sphstab_scene_density(sc) * sphstab_scene_density(sc))) +
+                     4.0 * 0.3 / (3.0 * sphstab_scene_density(sc)));
+  sphstab_scene_set_params(sc, &p);
+  sphstab_growth_rate(sc, theta, &rate);
+  check_true(rate > 0.01, "the mode grows (%g)", rate);
+  sim = sphstab_sim_alloc(&p, 48, SPHSTAB_PERIODIC, &st);
+  n = rate > 0.01 ? (size_t)(log(1e4) / (rate * p.dt)) + 1 : 8;
+  a = (double *)malloc((n + 1) * sizeof *a);
+  if (sim != NULL && a != NULL) {
+    check_int(sphstab_sim_set_eigenmode(sim, sc, 22, 1e-10), SPHSTAB_OK, "set_eigenmode");
+    check_int(sphstab_sim_record(sim, n, SPHSTAB_RECORD_MODE_POSITION, 22, a, &done), SPHSTAB_OK,
+              "record");
+    check_int(sphstab_fit_growth(a, n + 1, p.dt, &fit), SPHSTAB_OK, "fit");
+    check_rel(fit.rate, rate, GROW_TOL, "the chain's solid: measured rate");
+    printf("  chain: k = 22 of 48, measured %.9g, predicted %.9g\n", fit.rate, rate);
+  } else {
+    check_true(0, "sim (%s)", sphstab_strerror(st));
+  }
+  free(a);
+  sphstab_sim_free(sim);
+  sphstab_scene_free(sc);
+  test_end();
+}
+
 int main(void)
 {
   test_growth();
+  test_chain();
   test_dt_max();
   return check_summary();
 }
