@@ -90,7 +90,7 @@
     enumerator :: SPHSTAB_INTEGRATOR_EPEC = 3
     enumerator :: SPHSTAB_INTEGRATOR_COUNT = 4
   end enum
-  integer(c_int), parameter :: SPHSTAB_MAX_ORDER = 14
+  integer(c_int), parameter :: SPHSTAB_MAX_ORDER = 26
   type, bind(c) :: sphstab_params
     integer(c_size_t) :: size
     type(c_ptr) :: kernel
@@ -130,7 +130,9 @@
     enumerator :: SPHSTAB_AXIS_AS_EPSILON = 2
     enumerator :: SPHSTAB_AXIS_BACKGROUND_PRESSURE = 3
     enumerator :: SPHSTAB_AXIS_DT = 4
-    enumerator :: SPHSTAB_AXIS_COUNT = 5
+    enumerator :: SPHSTAB_AXIS_SHEAR_MODULUS = 5
+    enumerator :: SPHSTAB_AXIS_PRESTRESS = 6
+    enumerator :: SPHSTAB_AXIS_COUNT = 7
   end enum
 
   ! sim.h
@@ -150,7 +152,9 @@
     enumerator :: SPHSTAB_FIELD_HALF_POSITION = 4
     enumerator :: SPHSTAB_FIELD_HALF_VELOCITY = 5
     enumerator :: SPHSTAB_FIELD_HALF_DENSITY = 6
-    enumerator :: SPHSTAB_FIELD_COUNT = 7
+    enumerator :: SPHSTAB_FIELD_STRESS = 7
+    enumerator :: SPHSTAB_FIELD_HALF_STRESS = 8
+    enumerator :: SPHSTAB_FIELD_COUNT = 9
   end enum
   enum, bind(c)  ! sphstab_record
     enumerator :: SPHSTAB_RECORD_VELOCITY = 0
@@ -1012,6 +1016,18 @@
       real(c_double), intent(out) :: rho0
       real(c_double), intent(out) :: bulk_modulus
       integer(c_int) :: sphstab_material_from_stress
+    end function
+    function sphstab_material_from_stress_tensor(sc, sigma, sound_speed, rho0, bulk_modulus, &
+        deviatoric) &
+        bind(C, name="sphstab_material_from_stress_tensor")
+      import
+      type(c_ptr), value :: sc
+      real(c_double), value :: sigma
+      real(c_double), value :: sound_speed
+      real(c_double), intent(out) :: rho0
+      real(c_double), intent(out) :: bulk_modulus
+      real(c_double), value :: deviatoric
+      integer(c_int) :: sphstab_material_from_stress_tensor
     end function
     function sphstab_long_wave_speed(sc, speed) bind(C, name="sphstab_long_wave_speed")
       import

@@ -1,18 +1,22 @@
 # check.mk: the tests' deep tier, beyond make test (which stays under 3 CPU minutes: README.md).
 # A test program runs its make test tier with no option; here it runs its deeper ones (each
 # program's opening comment says what each tier runs and why).
-#   make check-deep   every deep sweep but the two whole Jacobian products: the stratified sets of
-#                     test_nd_jacobian and test_scheme_jacobian, every scheme class of
+#   make check-deep   every deep sweep but the whole Jacobian products: the stratified sets of
+#                     test_nd_jacobian, test_scheme_jacobian and test_solid_jacobian (192 cases,
+#                     about 65 s), every scheme class of
 #                     test_scheme_growth, the counts quoted in docs/theory.md 10.4 (the remedies'
 #                     tests in full, through test_remedy_docs.sh --full) and the full tier of each
 #                     test whose make test tier is a subset; .ci/run runs it after make test
 #   make check-full   check-deep and the whole products: test_nd_jacobian --full (11520 cases, about
-#                     2000 s of CPU time) and test_scheme_jacobian --full (its chain part about 150 s,
-#                     its lattice part, 3600 cases of up to 4000 particles, hours)
+#                     2000 s of CPU time), test_scheme_jacobian --full (its chain part about 150 s,
+#                     its lattice part, 3600 cases of up to 4000 particles, hours) and
+#                     test_solid_jacobian --full (the solid's 7680 cases, one wave each: about 45 min
+#                     of CPU time by the stratified tier's rate; not yet run whole)
 # Both end with tests/run.sh's "N passed, N failed".  The longest runs come first, so that the
 # two workers of tests/run.sh finish together.
 
 CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
+              '$(B)/tests/test_solid_jacobian --stratified' \
               '$(B)/tests/test_scheme_growth --full' \
               '$(B)/tests/test_nd_jacobian --stratified' \
               '$(B)/tests/test_nd_analysis --full' \
@@ -24,7 +28,7 @@ CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
               'tests/test_remedy_docs.sh --full' \
               'tests/test_map_nd.sh --full'
 CHECK_WHOLE := '$(B)/tests/test_scheme_jacobian --full --nd' '$(B)/tests/test_nd_jacobian --full' \
-               '$(B)/tests/test_scheme_jacobian --full --1d'
+               '$(B)/tests/test_solid_jacobian --full' '$(B)/tests/test_scheme_jacobian --full --1d'
 
 # What they run: the programs named, and those test_remedy_docs.sh --full runs.
 CHECK_PROGS = $(sort $(filter $(B)/%,$(subst ',,$(CHECK_DEEP) $(CHECK_WHOLE))) \

@@ -1,4 +1,4 @@
-/* test_sim_nd.c: the 2D/3D integrator without the analysis: boxes, validation, waves, uniform state, momentum conservation. */
+/* test_sim_nd.c: the 2D/3D integrator without the analysis: boxes, validation, waves, uniform state, a body in vacuum with its held layer, momentum conservation. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -79,12 +79,12 @@ static void test_boxes(void)
 }
 
 /* What 2D/3D refuses: a box whose half edge does not hold kappa h + dx/4
- * (EDOM), fixed ends and the neighbour density (ENOTSUP: 1D
- * constructions), the 1D-only calls (ENOTSUP). */
+ * (EDOM), a body without a free particle (EDOM), the neighbour density
+ * (ENOTSUP: a 1D construction), the 1D-only calls (ENOTSUP). */
 static void test_validation(void)
 {
   size_t i;
-  test_begin("2D/3D validation: box too small EDOM, fixed ends / neighbour density / 1D calls ENOTSUP");
+  test_begin("2D/3D validation: box or body too small EDOM, neighbour density / 1D calls ENOTSUP");
   for (i = 0; i < NLAT; i++) {
     sphstab_params p = scene(i, -0.01);
     size_t n = tc_cells(&p, 1), nb = 0;
@@ -94,8 +94,17 @@ static void test_validation(void)
     check_true(sphstab_sim_alloc(&p, n - 1, SPHSTAB_PERIODIC, &st) == NULL && st == SPHSTAB_EDOM,
                "lattice %zu: n = %zu too small (%s)", i, n - 1, sphstab_strerror(st));
     check_true(sphstab_sim_alloc(&p, 0, SPHSTAB_PERIODIC, &st) == NULL && st == SPHSTAB_EDOM, "n = 0");
-    check_true(sphstab_sim_alloc(&p, n, SPHSTAB_FIXED_ENDS, &st) == NULL && st == SPHSTAB_ENOTSUP,
-               "fixed ends");
+    {
+      /* A body in vacuum: its minimum size runs, one cell less does not. */
+      size_t nb0 = 0;
+      check_int(sphstab_sim_min_size(&p, SPHSTAB_FIXED_ENDS, &nb0), SPHSTAB_OK, "body size");
+      check_true(sphstab_sim_alloc(&p, nb0 - 1, SPHSTAB_FIXED_ENDS, &st) == NULL &&
+                     st == SPHSTAB_EDOM,
+                 "body of %zu cells: EDOM", nb0 - 1);
+      sim = sphstab_sim_alloc(&p, nb0, SPHSTAB_FIXED_ENDS, &st);
+      check_true(sim != NULL, "body of %zu cells (%s)", nb0, sphstab_strerror(st));
+      sphstab_sim_free(sim);
+    }
     p.density = SPHSTAB_DENSITY_NEIGHBOUR;
     check_true(sphstab_sim_alloc(&p, n, SPHSTAB_PERIODIC, &st) == NULL && st == SPHSTAB_ENOTSUP,
                "neighbour density");
@@ -204,6 +213,114 @@ static void test_uniform(void)
   test_end();
 }
 
+static void body_lists(sphstab_sim *sim, const sphstab_params *p, const double *X, double *xi,
+                       size_t il);
+
+/* A body in vacuum (SPHSTAB_FIXED_ENDS): the held layer is every site
+ * within kappa h of a face of the sites' bounding box (counted here by
+ * brute force), every free particle's summation density is the uniform
+ * one (its support lies inside the body) to 64 eps, the body at rest stays
+ * at rest (fluid and solid, with a deviatoric prestress), after a kick
+ * the held particles keep their positions, densities and stresses while
+ * the free ones move, and the body's cell list finds every pair
+ * (body_lists: against brute force, some particles outside the box). */
+static void test_body(void)
+{
+  size_t i, j, a;
+  test_begin("a body in vacuum: its held layer, the uniform state inside, rest stays rest, held particles kept");
+  for (i = 0; i < NLAT; i++) {
+    int solid;
+    for (solid = 0; solid < 2; solid++) {
+      sphstab_params p = scene(i, -0.03);
+      size_t n = 0, N, d = (size_t)p.dim, held = 0, want = 0, ns = d == 2 ? 3 : 6;
+      sphstab_sim *sim;
+      double *X, *rho, *x, *S, lo[3], hi[3], kh, rb = 0.0, vmax = 0.0, moved = 0.0, smax = 0.0;
+      if (solid) {
+        p.shear_modulus = 0.3 * p.bulk_modulus;
+        p.deviatoric_prestress[0] = 0.01;
+        p.deviatoric_prestress[4] = -0.004;
+        p.deviatoric_prestress[1] = p.deviatoric_prestress[3] = 0.003;
+        p.deviatoric_prestress[8] = -0.006;
+      }
+      check_int(sphstab_sim_min_size(&p, SPHSTAB_FIXED_ENDS, &n), SPHSTAB_OK, "min size");
+      n += 2;
+      sim = sphstab_sim_alloc(&p, n, SPHSTAB_FIXED_ENDS, NULL);
+      check_true(sim != NULL, "lattice %zu: a body of %zu cells", i, n);
+      if (sim == NULL)
+        continue;
+      N = sphstab_sim_size(sim);
+      X = (double *)malloc(N * (3 * d + 1 + 2 * ns) * sizeof *X);
+      rho = X + N * d;
+      x = rho + N;
+      S = x + 2 * N * d;
+      sphstab_sim_sites(sim, X);
+      kh = 2.0 * p.h;
+      for (a = 0; a < d; a++) {
+        lo[a] = HUGE_VAL;
+        hi[a] = -HUGE_VAL;
+        for (j = 0; j < N; j++) {
+          lo[a] = fmin(lo[a], X[j * d + a]);
+          hi[a] = fmax(hi[a], X[j * d + a]);
+        }
+      }
+      for (j = 0; j < N; j++) {
+        int h = 0;
+        for (a = 0; a < d; a++)
+          h |= X[j * d + a] - lo[a] <= kh * (1 + 1e-12) || hi[a] - X[j * d + a] <= kh * (1 + 1e-12);
+        want += (size_t)h;
+        held += (size_t)sphstab_sim_is_held(sim, j);
+        check_true(h == sphstab_sim_is_held(sim, j), "lattice %zu: particle %zu held %d", i, j, h);
+      }
+      check_true(held == want && held < N, "lattice %zu: %zu held of %zu (want %zu)", i, held, N, want);
+      sphstab_sim_get_density(sim, rho);
+      for (j = 0; j < N; j++)
+        if (sphstab_sim_is_held(sim, j))
+          rb = rho[j]; /* held: the uniform density */
+      for (j = 0; j < N; j++)
+        check_rel(rho[j], rb, 64 * DBL_EPSILON, "lattice %zu: particle %zu's density", i, j);
+      sphstab_sim_step(sim, 3);
+      sphstab_sim_get_state(sim, x, x + N * d);
+      for (j = 0; j < 2 * N * d; j++)
+        vmax = fmax(vmax, fabs(x[j]));
+      check_abs(vmax, 0, 1e-14, "lattice %zu solid %d: rest stays rest", i, solid);
+      /* A kick of the first free particle: 20 steps. */
+      for (j = 0; j < N && sphstab_sim_is_held(sim, j); j++)
+        ;
+      sphstab_sim_get_field(sim, SPHSTAB_FIELD_VELOCITY, x + N * d);
+      x[N * d + j * d] += 1e-3;
+      check_int(sphstab_sim_set_field(sim, SPHSTAB_FIELD_VELOCITY, x + N * d), SPHSTAB_OK, "kick");
+      if (solid)
+        sphstab_sim_get_field(sim, SPHSTAB_FIELD_STRESS, S + N * ns);
+      sphstab_sim_step(sim, 20);
+      sphstab_sim_get_state(sim, x, NULL);
+      sphstab_sim_get_density(sim, rho);
+      if (solid)
+        sphstab_sim_get_field(sim, SPHSTAB_FIELD_STRESS, S);
+      for (j = 0; j < N; j++) {
+        double u = 0.0;
+        for (a = 0; a < d; a++)
+          u = fmax(u, fabs(x[j * d + a]));
+        if (!sphstab_sim_is_held(sim, j)) {
+          moved = fmax(moved, u);
+          for (a = 0; solid && a < ns; a++)
+            smax = fmax(smax, fabs(S[j * ns + a] - S[N * ns + j * ns + a]));
+          continue;
+        }
+        check_true(u == 0.0 && rho[j] == rb, "lattice %zu: held particle %zu kept", i, j);
+        for (a = 0; solid && a < ns; a++)
+          check_true(S[j * ns + a] == S[N * ns + j * ns + a], "lattice %zu: held stress kept", i);
+      }
+      check_true(moved > 1e-5, "lattice %zu: the free particles moved (%g)", i, moved);
+      check_true(!solid || smax > 0.0, "lattice %zu: the free stresses changed", i);
+      if (!solid)
+        body_lists(sim, &p, X, x, i);
+      free(X);
+      sphstab_sim_free(sim);
+    }
+  }
+  test_end();
+}
+
 /* Symmetric form, periodic box, no viscosity: every momentum component is
  * conserved to round-off over 10^4 steps.  The pair forces are exactly
  * antisymmetric, so the only change is the rounding of the per-particle
@@ -261,7 +378,17 @@ static void test_momentum(void)
  * that pair, above tol_i for every pair not within ~1e-4 h of the
  * support edge (where W vanishes as (kappa - q)^3).  Returns the worst
  * |rho - brute| / rho; *ratio the worst error / tol_i. */
+static double brute_density_b(sphstab_sim *sim, const sphstab_params *p, int periodic,
+                              double *ratio);
 static double brute_density(sphstab_sim *sim, const sphstab_params *p, double *ratio)
+{
+  return brute_density_b(sim, p, 1, ratio);
+}
+
+/* The same for a periodic box or (periodic 0) a body: no images, and its
+ * held particles, at the uniform density by construction, not compared. */
+static double brute_density_b(sphstab_sim *sim, const sphstab_params *p, int periodic,
+                              double *ratio)
 {
   size_t N = sphstab_sim_size(sim), d = sphstab_sim_dim(sim), i, j, a;
   const sphstab_kernel *k = p->kernel ? p->kernel : sphstab_kernel_get(0);
@@ -292,7 +419,8 @@ static double brute_density(sphstab_sim *sim, const sphstab_params *p, double *r
       double r2 = 0, r, w = 0, dw = 0;
       for (a = 0; a < d; a++) {
         double x = (X[i * d + a] + xi[i * d + a]) - (X[j * d + a] + xi[j * d + a]);
-        x -= L[a] * nearbyint(x / L[a]);
+        if (periodic)
+          x -= L[a] * nearbyint(x / L[a]);
         r2 += x * x;
       }
       r = sqrt(r2);
@@ -304,6 +432,8 @@ static double brute_density(sphstab_sim *sim, const sphstab_params *p, double *r
       sdw += p->mass * fabs(dw);
       nt++;
     }
+    if (!periodic && sphstab_sim_is_held(sim, i))
+      continue;
     e = fabs(rho[i] - s);
     worst = fmax(worst, e / s);
     *ratio = fmax(*ratio, e / (DBL_EPSILON * ((double)(nt + 8) * sw + 8 * xmax * sdw)));
@@ -344,6 +474,29 @@ static double uniform_pm1(unsigned long long *s)
   *s ^= *s >> 7;
   *s ^= *s << 17;
   return 2.0 * (double)(*s >> 11) / 9007199254740992.0 - 1.0;
+}
+
+/* The body's cell list against brute force (no images): the free
+ * particles displaced by up to 0.45 dx per component, and every 7th one
+ * moved out of the box, 0.7 dx beyond the face at 0 of its first axis
+ * (into the edge cell by clamping); the summation density of every free
+ * particle to brute_density's bound. */
+static void body_lists(sphstab_sim *sim, const sphstab_params *p, const double *X, double *xi,
+                       size_t il)
+{
+  size_t N = sphstab_sim_size(sim), d = (size_t)p->dim, j, a, nf = 0;
+  unsigned long long seed = 0x9e3779b97f4a7c15ULL + il;
+  double ratio = 0.0, worst;
+  for (j = 0; j < N; j++)
+    for (a = 0; a < d; a++)
+      xi[j * d + a] = sphstab_sim_is_held(sim, j) ? 0.0 : 0.45 * p->dx * uniform_pm1(&seed);
+  for (j = 0; j < N; j++)
+    if (!sphstab_sim_is_held(sim, j) && nf++ % 7 == 0)
+      xi[j * d] = -X[j * d] - 0.7 * p->dx;
+  check_int(sphstab_sim_set_state(sim, xi, NULL), SPHSTAB_OK, "body: displaced");
+  worst = brute_density_b(sim, p, 0, &ratio);
+  check_abs(ratio, 0, 1.0, "lattice %zu: the body's densities = brute force (worst %.3g relative)", il,
+            worst);
 }
 
 /* Neighbour lists against brute force on every lattice, in two boxes: the
@@ -541,6 +694,7 @@ int main(void)
   test_validation();
   test_waves();
   test_uniform();
+  test_body();
   test_momentum();
   test_neighbours();
   test_eigenmode_errors();

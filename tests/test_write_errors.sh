@@ -4,7 +4,7 @@
 # Each program runs with its smallest options, once with stdout on
 # /dev/null (it must succeed: the failure below is then the write's) and
 # once on /dev/full (every write fails with ENOSPC): the second must exit
-# with status 1 and say "write error" on stderr.  clump2d also writes
+# with status 1 and say "write error" on stderr.  clump2d and seed2d also write
 # files: into a directory that does not exist, and into files that are
 # symbolic links to /dev/full (a read-only directory would not do: the
 # tests may run as root).  sphstab-map has its own checks in
@@ -55,6 +55,7 @@ check() {
 
 check examples/fig13 "--help" "--n 7 --time 1 --strains -0.01"
 check examples/growth_check "--help" "16"
+check examples/seed2d "--help"
 check examples/readme_example ""
 check examples/remedy_figdata "--help" "dtmax --help" "dtmax" "speed" \
   "intervals --axis hdx --lo 1 --hi 1.5" "map --cols 2 --rows 2"
@@ -62,36 +63,48 @@ check tools/figdata "kernels" "sigma cubic" "shells cubic 1.3"
 check tools/kick "--help" "--n 7 --time 1"
 check tools/dehnen_aly "--help" "--nk 2 --dh 2.1"
 
-# clump2d: stdout, a missing directory, and each kind of file it writes
-# (the growth history, written at the end, and a snapshot) on /dev/full.
-c=$B/examples/clump2d
-bad=""
-mkdir "$tmp/ok" "$tmp/out" "$tmp/g" "$tmp/s"
-"$c" "$tmp/ok" > /dev/null 2> "$tmp/err" || bad="$bad; to a writable directory it exited $? ($(cat "$tmp/err"))"
-[ -s "$tmp/ok/clump2d_growth.dat" ] && [ -s "$tmp/ok/clump2d_after.dat" ] || bad="$bad; no files written"
-"$c" "$tmp/out" > /dev/full 2> "$tmp/err"
-rc=$?
-[ $rc -eq 1 ] && grep -q "write error on standard output" "$tmp/err" ||
-  bad="$bad; stdout on /dev/full: exit $rc, '$(cat "$tmp/err")'"
-"$c" "$tmp/none/sub" > /dev/null 2> "$tmp/err"
-rc=$?
-[ $rc -eq 1 ] && grep -q "$tmp/none/sub/clump2d_before.dat: No such file" "$tmp/err" ||
-  bad="$bad; a missing directory: exit $rc, '$(cat "$tmp/err")'"
-ln -s /dev/full "$tmp/g/clump2d_growth.dat"
-"$c" "$tmp/g" > /dev/null 2> "$tmp/err"
-rc=$?
-[ $rc -eq 1 ] && grep -q "clump2d_growth.dat: write error" "$tmp/err" ||
-  bad="$bad; clump2d_growth.dat on /dev/full: exit $rc, '$(cat "$tmp/err")'"
-ln -s /dev/full "$tmp/s/clump2d_during.dat"
-"$c" "$tmp/s" > /dev/null 2> "$tmp/err"
-rc=$?
-[ $rc -eq 1 ] && grep -q "clump2d_during.dat: write error" "$tmp/err" ||
-  bad="$bad; clump2d_during.dat on /dev/full: exit $rc, '$(cat "$tmp/err")'"
-if [ -z "$bad" ]; then
-  pass "clump2d: stdout, a missing OUTDIR and an output file on /dev/full exit 1 naming what failed; a writable OUTDIR exits 0"
-else
-  fail "clump2d${bad}"
-fi
+# outdir NAME FIRST LINK1 LINK2: the example NAME [OUTDIR] writes files
+# NAME_*.dat: to a writable directory it exits 0 and writes LINK1 and LINK2;
+# stdout on /dev/full, a missing directory (the message names FIRST, the
+# first file it opens) and LINK1, LINK2 each a link to /dev/full exit 1
+# naming what failed.
+outdir() {
+  name=$1 first=$2
+  shift 2
+  c=$B/examples/$name
+  bad=""
+  mkdir "$tmp/$name.ok" "$tmp/$name.out"
+  "$c" "$tmp/$name.ok" > /dev/null 2> "$tmp/err" || bad="$bad; to a writable directory it exited $? ($(cat "$tmp/err"))"
+  for f in "$@"; do
+    [ -s "$tmp/$name.ok/${name}_$f.dat" ] || bad="$bad; ${name}_$f.dat not written"
+  done
+  "$c" "$tmp/$name.out" > /dev/full 2> "$tmp/err"
+  rc=$?
+  [ $rc -eq 1 ] && grep -q "write error on standard output" "$tmp/err" ||
+    bad="$bad; stdout on /dev/full: exit $rc, '$(cat "$tmp/err")'"
+  "$c" "$tmp/none/sub" > /dev/null 2> "$tmp/err"
+  rc=$?
+  [ $rc -eq 1 ] && grep -q "$tmp/none/sub/${name}_$first.dat: No such file" "$tmp/err" ||
+    bad="$bad; a missing directory: exit $rc, '$(cat "$tmp/err")'"
+  for f in "$@"; do
+    mkdir "$tmp/$name.$f"
+    ln -s /dev/full "$tmp/$name.$f/${name}_$f.dat"
+    "$c" "$tmp/$name.$f" > /dev/null 2> "$tmp/err"
+    rc=$?
+    [ $rc -eq 1 ] && grep -q "${name}_$f.dat: write error" "$tmp/err" ||
+      bad="$bad; ${name}_$f.dat on /dev/full: exit $rc, '$(cat "$tmp/err")'"
+  done
+  if [ -z "$bad" ]; then
+    pass "$name: stdout, a missing OUTDIR and an output file on /dev/full exit 1 naming what failed; a writable OUTDIR exits 0"
+  else
+    fail "$name${bad}"
+  fi
+}
+
+# clump2d: the growth history (written at the end) and a snapshot; seed2d:
+# the velocity history (written first) and a particle file (written last).
+outdir clump2d before growth during
+outdir seed2d velocity velocity compression
 
 # python/examples/plots.py (Debian's /usr/bin/python3 with numpy and
 # matplotlib, as tests/test_python.sh runs it): stdout on /dev/full, and
@@ -126,7 +139,7 @@ fi
 missing=""
 for f in examples/*.c tools/*.c; do
   n=$(basename "$f" .c)
-  grep -q "^check [a-z]*/$n \|^c=\$B/examples/$n\$" "$0" || missing="$missing $f"
+  grep -q "^check [a-z]*/$n \|^outdir $n " "$0" || missing="$missing $f"
 done
 if [ -z "$missing" ]; then
   pass "every program of examples/ and tools/ has its write errors checked"

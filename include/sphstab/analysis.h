@@ -14,11 +14,15 @@ extern "C" {
 /*
  * Conventions (docs/theory.md has the derivations):
  *
- *   - Stress T (sigma) is isotropic and positive in tension.  The equation
- *     of state (the field eos) is by default sigma(rho) = -K (1 - rho0/rho),
- *     so rho < rho0 is tension; the analysis depends on it only through
- *     sigma and d sigma / d rho at the uniform density, with
- *     c^2 = -d sigma / d rho.
+ *   - Stress T (sigma) is positive in tension.  Its isotropic part comes
+ *     from the equation of state (the field eos), by default sigma(rho) =
+ *     -K (1 - rho0/rho), so rho < rho0 is tension; the analysis depends on
+ *     it only through sigma and d sigma / d rho at the uniform density,
+ *     with c^2 = -d sigma / d rho.  An elastic solid (shear_modulus G > 0
+ *     or a deviatoric_prestress S0 != 0) has the total prestress
+ *     sigma I + S0, its deviatoric stress as state (Hooke's law with the
+ *     Jaumann rate) and the effective stiffness S_eff of docs/theory.md,
+ *     "The elastic solid", in place of the fluid's S.
  *   - dx is the nearest-neighbour distance of the lattice; mass is the
  *     particle mass (in 1D a mass per unit area, in 2D per unit length).
  *   - A mode is the plane wave exp(i k.x); theta[a] = k_a dx, a = 0..dim-1,
@@ -91,8 +95,8 @@ typedef enum {
 } sphstab_integrator;
 
 /* The largest order of an amplification matrix: 3D, PEC, continuity
- * density (sphstab_scene_order). */
-#define SPHSTAB_MAX_ORDER 14
+ * density, an elastic solid (sphstab_scene_order): 2 (3 + 3 + 1 + 6). */
+#define SPHSTAB_MAX_ORDER 26
 
 /* The parameters of a scene, grouped by what a change re-plans (docs/api.md,
  * "Parameters").  Set every field through sphstab_params_init first: it
@@ -189,7 +193,12 @@ typedef struct sphstab_scene sphstab_scene; /* opaque */
  * scene's units: a uniform density of the estimator more than 1e75 from
  * m / dx^d (the summation density of a kernel far narrower than dx), rho0
  * or K more than 1e308 from their natural scale (m / dx^d, rho c^2), or
- * c dt / dx below 1e-308.  NULL on failure, with the reason in *status
+ * c dt / dx below 1e-308; and for an elastic solid with per-particle
+ * artificial stress (as_frozen 0) when a principal stress of the total
+ * prestress is 0 to round-off (64 eps of the largest; uniaxial stress has
+ * two), where R is not differentiable: set as_frozen (R of the uniform
+ * state) or add a small lateral stress.  (sphstab_params_check cannot see
+ * that case: it needs the uniform density.)  NULL on failure, with the reason in *status
  * (status may be NULL). */
 sphstab_scene *sphstab_scene_alloc(const sphstab_params *p, int *status);
 void sphstab_scene_free(sphstab_scene *sc);
@@ -238,8 +247,10 @@ size_t sphstab_scene_shells(const sphstab_scene *sc);
 size_t sphstab_scene_dim(const sphstab_scene *sc);   /* dim; 0 for NULL */
 /* The order of the amplification matrix, the length of the state of the
  * integrator: with n = 2 dim (+ 1 with continuity density), n for the
- * leapfrog, n + dim for KDK (its stored acceleration), 2 n for PEC (the
- * state and its half step); at most SPHSTAB_MAX_ORDER; 0 for NULL. */
+ * leapfrog and EPEC, n + dim for KDK (its stored acceleration), 2 n for
+ * PEC (the state and its half step); at most SPHSTAB_MAX_ORDER; 0 for
+ * NULL.  An elastic solid adds its stress block to n: 1, 3 or 6 components
+ * (3D PEC with continuity density: 2 (3 + 3 + 1 + 6) = SPHSTAB_MAX_ORDER). */
 size_t sphstab_scene_order(const sphstab_scene *sc);
 sphstab_lattice sphstab_scene_lattice(const sphstab_scene *sc); /* resolved (never DEFAULT) */
 
@@ -267,12 +278,15 @@ int sphstab_s_roundoff(const sphstab_scene *sc, double theta, double *bound);
 /* The amplification matrix, row-major, of order n = sphstab_scene_order(sc),
  * on the integrator's state: leapfrog (dv^{n-1/2}, dx^n[, -i drho^n]);
  * KDK (dv^{n-1/2}, dx^n[, -i drho^n], da^{n-1}); PEC (dv^n, dx^n[, -i
- * drho^n], dv^{n-1/2}, dx^{n-1/2}[, -i drho^{n-1/2}]).  a has room for
- * sphstab_scene_order(sc)^2 values (in 1D at most 36: PEC, continuity). */
+ * drho^n], dv^{n-1/2}, dx^{n-1/2}[, -i drho^{n-1/2}]); EPEC (dv^n, dx^n[,
+ * -i drho^n]).  An elastic solid appends -i dS (its deviatoric stress:
+ * 1D xx; 2D xx, yy, xy; 3D xx, yy, zz, xy, xz, yz) after the density in
+ * each copy of the state (before KDK's da^{n-1}).  a has room for
+ * sphstab_scene_order(sc)^2 values (in 1D at most 64: PEC, continuity, a solid). */
 int sphstab_amplification(const sphstab_scene *sc, double theta, double *a, size_t *n);
 
 /* Eigenvalues of the amplification matrix, by decreasing modulus (room for
- * sphstab_scene_order(sc), at most 6 in 1D).  KDK's and PEC's are formed
+ * sphstab_scene_order(sc), at most 8 in 1D).  KDK's and PEC's are formed
  * from the scalar scheme of (r, s) and the neutral roots of continuity
  * (docs/theory.md), not by a general eigensolver. */
 int sphstab_eigenvalues(const sphstab_scene *sc, double theta, double *re, double *im, size_t *n);
@@ -304,11 +318,12 @@ int sphstab_growth_semidiscrete(const sphstab_scene *sc, double theta, double *r
  * dv^{n+1/2} = (I - R dt) dv^{n-1/2} + S dt dx^n: R >= 0 the viscous
  * damping, S the restoring matrix (a positive eigenvalue grows).  For
  * continuity density S is the matrix of the equivalent summation scheme,
- * as sphstab_rs gives s. */
+ * as sphstab_rs gives s; for an elastic solid S is the effective stiffness
+ * S_eff (not symmetric under a deviatoric prestress). */
 int sphstab_rs_k(const sphstab_scene *sc, const double *theta, double *r, double *s_out);
 
 /* The amplification matrix, row-major, of order n = sphstab_scene_order(sc)
- * (room for its square, at most SPHSTAB_MAX_ORDER^2 = 196): the basis of
+ * (room for its square, at most SPHSTAB_MAX_ORDER^2 = 676): the basis of
  * sphstab_amplification with dim components per vector (dv, dx, then
  * -i drho^n for continuity density; KDK then da^{n-1}; PEC then the half
  * step of the same). */
@@ -376,7 +391,10 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
 /* The summed-W'' criterion: positive means a mode grows for every dt and
  * viscosity.  In 1D it is c_T T sum over odd j of W''(j dx) (paper Eq. 5.1);
  * in 2D/3D the largest eigenvalue of (c_T T / 4) T(K) over the zone-boundary
- * modes K at which every sin(K.x_j) vanishes (docs/theory.md).  With
+ * modes K at which every sin(K.x_j) vanishes (docs/theory.md); for an
+ * elastic solid the largest real part of the eigenvalues of
+ * (c_T sigma0 / 4) T(K), sigma0 = T I + S0 (G does not enter: its terms
+ * vanish with t at those modes).  With
  * artificial stress the AS kernel's term is added (1D: 2 kappa(T) T sum
  * over odd j of W_AS''(j dx)), and with XSPH the value is multiplied by
  * chi at that mode, so that it keeps the sign of s at the 2 dx mode. */
@@ -386,15 +404,18 @@ int sphstab_criterion(const sphstab_scene *sc, double *value);
  * scene's integrator; 0 when no dt is stable; +inf when no mode limits it
  * (nothing within the support).  Per mode the limit is a closed form
  * (docs/theory.md): leapfrog 4 / (r + sqrt(r^2 - 4 s)), KDK
- * 2 / (r + sqrt(r^2 - s)), PEC the root of a cubic; PEC amplifies every
- * undamped oscillation, so without viscosity its dt_max is 0.
+ * 2 / (r + sqrt(r^2 - s)), PEC and EPEC the root of a cubic (for a real
+ * semi-discrete root omega < 0: 1 / |omega| and 2 / |omega|); PEC and
+ * EPEC amplify every undamped oscillation, so without viscosity their
+ * dt_max is 0.
  *
  * The verdict, dt_max and the fastest mode come from one search over the
  * same modes with the same round-off rule, so that they cannot contradict
  * each other: unstable implies dt_max = 0, and then the fastest rate is
  * positive; otherwise the fastest rate is positive only for dt > dt_max.
  * With the leapfrog and KDK, dt_max = 0 only when the scene is unstable;
- * with PEC also when a stable or marginal scene has an undamped mode.
+ * with PEC and EPEC also when a stable or marginal scene has an undamped
+ * mode.
  * Each of the three calls runs that search (cost O(n) per refinement
  * evaluation plus a pass over the planned grid). */
 int sphstab_dt_max(const sphstab_scene *sc, double *dt);
@@ -412,7 +433,11 @@ int sphstab_max_growth_k(const sphstab_scene *sc, double *theta, double *rate);
 
 /* The verdict does not depend on the integrator: it is the sign of s (of
  * the semi-discrete system), and a mode with s > 0 grows for every dt
- * under every integrator. */
+ * under every integrator.  Where S is not symmetric (per-particle
+ * artificial stress in 2D/3D, an elastic solid's deviatoric prestress) a
+ * pair of eigenvalues of S off the real axis (flutter) counts as growth
+ * without viscosity; with viscosity the mode's semi-discrete rate decides
+ * (damped flutter can be stable). */
 typedef enum {
   SPHSTAB_STABLE = 0, /* s < 0 for every mode: stable for dt <= dt_max */
   SPHSTAB_MARGINAL,   /* max of s is 0 (to round-off): a neutral mode, no exponential
@@ -434,6 +459,11 @@ typedef enum {
   SPHSTAB_AXIS_AS_EPSILON,           /* as_epsilon = x (x >= 0) */
   SPHSTAB_AXIS_BACKGROUND_PRESSURE,  /* background_pressure = x (the Tait EOS only) */
   SPHSTAB_AXIS_DT,                   /* dt = x (x > 0) */
+  SPHSTAB_AXIS_SHEAR_MODULUS,        /* shear_modulus = x (x >= 0; 0 with S0 = 0: the fluid) */
+  SPHSTAB_AXIS_PRESTRESS,            /* deviatoric_prestress = x S0 / |S0| (x >= 0), S0 p's own
+                                        and |S0| its von Mises magnitude sqrt(3/2 S0:S0) (3 x 3;
+                                        2D zz = -(xx + yy), 1D yy = zz = -xx/2): a uniaxial
+                                        stress s has |s|, a pure shear tau sqrt(3) |tau| */
   SPHSTAB_AXIS_COUNT
 } sphstab_axis;
 
@@ -460,7 +490,8 @@ typedef enum {
  * room for cap pairs; *n is the number of intervals, which may exceed cap
  * (then only the first cap are written, as snprintf does); at most 33.
  * EINVAL (NULL p or n, bounds NULL with cap > 0, an unknown axis, the
- * background-pressure axis without the Tait EOS), EDOM (lo or hi not
+ * background-pressure axis without the Tait EOS, the prestress axis with
+ * p's deviatoric_prestress 0: no direction), EDOM (lo or hi not
  * finite, lo > hi, outside the axis' domain), or the status of the plan
  * of p itself, of the parameter check at lo and at hi, or of a plan or
  * search that failed; nothing is written on failure. */

@@ -30,8 +30,8 @@
  * matrix, its pair members and its general members.  An
  * integrator whose amplification matrix is a polynomial in dt F (PEC) has
  * every root from the roots omega of the semi-discrete system: it fills
- * `omega` and takes pec.c's members for the rest (an EPEC row there would
- * add only its omega and its matrix).
+ * `omega` and takes general.c's polynomial members for the rest (EPEC,
+ * epec.c, adds only its omega and its matrix).
  */
 typedef struct sphstab__integrator_type sphstab__integrator_type;
 struct sphstab__integrator_type {
@@ -40,7 +40,8 @@ struct sphstab__integrator_type {
    * y^{n-1/2}), then `accel` copies of the acceleration (KDK: a^{n-1});
    * the order is copies (2 d + c) + accel d. */
   size_t copies, accel;
-  /* The roots continuity density adds (lambda = 1; PEC also 0). */
+  /* The roots each component of y beyond (v, x) adds (continuity's w, a
+   * solid's Sigma: lambda = 1; PEC also 0). */
   size_t nneutral;
   double neutral[2];
   /* The amplification matrix of the mode md at dt, row-major, of the
@@ -80,18 +81,20 @@ struct sphstab__integrator_type {
 /* The row of ig, or NULL for a value out of range. */
 SPHSTAB_HIDDEN const sphstab__integrator_type *sphstab__integrator_get(sphstab_integrator ig);
 
-/* The order of the state for d dimensions, and the kind of basis entry i
- * (from the row's copies and accel; general.c). */
+/* The order of the state for d dimensions (ns: the elastic solid's stress
+ * components, 0 for a fluid), and the kind of basis entry i (from the
+ * row's copies and accel; general.c). */
 enum {
   SPHSTAB__BASIS_VELOCITY,
   SPHSTAB__BASIS_POSITION,
   SPHSTAB__BASIS_DENSITY,
+  SPHSTAB__BASIS_STRESS,
   SPHSTAB__BASIS_ACCELERATION
 };
 SPHSTAB_HIDDEN size_t sphstab__scheme_order(const sphstab__integrator_type *it, size_t d,
-                                            int continuity);
+                                            int continuity, size_t ns);
 SPHSTAB_HIDDEN int sphstab__scheme_basis(const sphstab__integrator_type *it, size_t d,
-                                         int continuity, size_t i);
+                                         int continuity, size_t ns, size_t i);
 
 /* Of a mode, in every dimension (scene units, dt the scene's): the
  * amplification matrix (*n its order); ln|lambda_max| / dt with the
@@ -118,7 +121,7 @@ static inline int sphstab__mode_rate(const sphstab__integrator_type *it, const s
       best = g;
   if (best != best)
     return SPHSTAB_ENOCONV;
-  if (md->continuity && best < 0.0)
+  if ((md->continuity || md->ns > 0) && best < 0.0)
     best = 0.0; /* the neutral root */
   *rate = best;
   return SPHSTAB_OK;
@@ -137,8 +140,9 @@ SPHSTAB_HIDDEN int sphstab__mode_eigenvalues(const sphstab__integrator_type *it,
 SPHSTAB_HIDDEN double sphstab__roots_rate(const sphstab__integrator_type *it, double r, double s,
                                           double dt);
 
-/* The mode's system matrix F = [[-R, Kx, N], [chi I, 0, 0], [p^T, 0, 0]]
- * (general.c), of order *ny = 2 d (+ 1 with continuity): dy/dt = F y. */
+/* The mode's system matrix F = [[-R, Kx, N, Ns], [chi I, 0, 0, 0],
+ * [p^T, 0, 0, 0], [P, 0, 0, 0]] (general.c), of order *ny = 2 d (+ 1 with
+ * continuity, + ns for a solid; at most SPHSTAB__MAX_NY): dy/dt = F y. */
 SPHSTAB_HIDDEN void sphstab__mode_F(const sphstab__mode *md, double *F, size_t *ny);
 
 /* The general path's pieces that the rows share (general.c): the
@@ -158,12 +162,40 @@ SPHSTAB_HIDDEN int sphstab__cross_limit(const sphstab__integrator_type *it, cons
 SPHSTAB_HIDDEN double sphstab__cross_jury(const sphstab__integrator_type *it,
                                           const sphstab__mode *md, double dt);
 
+/* The members of a row whose matrix is a polynomial in dt F (general.c;
+ * PEC and EPEC): from the roots omega of the semi-discrete system and the
+ * row's omega, npair / 2 roots per omega. */
+SPHSTAB_HIDDEN size_t sphstab__fpoly_roots(const sphstab__integrator_type *it, double r, double sv,
+                                           double dt, double *re, double *im, double *rate);
+SPHSTAB_HIDDEN double sphstab__fpoly_limit(const sphstab__integrator_type *it, double r, double sv);
+SPHSTAB_HIDDEN double sphstab__fpoly_jury(const sphstab__integrator_type *it, double r, double sv,
+                                          double dt);
+SPHSTAB_HIDDEN int sphstab__fpoly_general_roots(const sphstab__integrator_type *it,
+                                                const sphstab__mode *md, double dt, double *re,
+                                                double *im, double *rate);
+SPHSTAB_HIDDEN int sphstab__fpoly_general_limit(const sphstab__integrator_type *it,
+                                                const sphstab__mode *md, double dt, double *limit);
+SPHSTAB_HIDDEN double sphstab__fpoly_general_jury(const sphstab__integrator_type *it,
+                                                  const sphstab__mode *md, double dt);
+/* The root of an increasing function f(kappa, .) that is convex right of
+ * it, by Newton from y right of the root (f(y) > 0): the iterates
+ * decrease monotonically; stopped when a step no longer decreases y (full
+ * precision) or f, f' stop being positive (general.c; PEC's and EPEC's dt
+ * limits). */
+SPHSTAB_HIDDEN double sphstab__newton_down(void (*fdf)(double kappa, double y, double *f,
+                                                       double *df),
+                                           double kappa, double y);
+/* F and F^2 of a mode (general.c), each of order *ny: the polynomial
+ * rows' matrices. */
+SPHSTAB_HIDDEN void sphstab__mode_F2(const sphstab__mode *md, double *F, double *F2, size_t *ny);
+
 /* The leapfrog and KDK matrix (leapfrog.c): the kicks and drifts of the
  * state (the row's accel says whether it carries KDK's a^{n-1}). */
 SPHSTAB_HIDDEN void sphstab__kick_drift_matrix(const sphstab__integrator_type *it,
                                                const sphstab__mode *md, double dt, double *a);
 
-/* The rows, one file each (leapfrog.c, kdk.c, pec.c). */
-SPHSTAB_HIDDEN extern const sphstab__integrator_type sphstab__leapfrog, sphstab__kdk, sphstab__pec;
+/* The rows, one file each (leapfrog.c, kdk.c, pec.c, epec.c). */
+SPHSTAB_HIDDEN extern const sphstab__integrator_type sphstab__leapfrog, sphstab__kdk, sphstab__pec,
+    sphstab__epec;
 
 #endif
