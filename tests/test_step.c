@@ -183,8 +183,7 @@ static void test_rules(void)
     }
     check_int(t->start(st, &sys, y), SPHSTAB_OK, "%s start", t->name);
     check_int(t->sync(st, &sys, 0.1, y, v), SPHSTAB_OK, "%s sync", t->name);
-    check_true(v[1] == y[1] && (whole ? v[0] == y[0]
-                                                             : v[0] == y[0] + 0.05 * (o.s * y[2])),
+    check_true(v[1] == y[1] && (whole ? v[0] == y[0] : v[0] == y[0] + 0.05 * (o.s * y[2])),
                "%s sync", t->name);
     memcpy(z, y, sizeof z);
     lf->type->start(lf, &sys, z);

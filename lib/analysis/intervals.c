@@ -34,7 +34,7 @@ typedef struct {
   sphstab_scene *sc;
   sphstab_params p;
   sphstab_axis axis;
-  double rho; /* the uniform density (strain axis) */
+  double rho;   /* the uniform density (strain axis) */
   double s0[9]; /* p's deviatoric prestress per unit of its magnitude (prestress axis) */
 } walker;
 
@@ -216,7 +216,8 @@ int sphstab_stable_intervals(const sphstab_params *given, sphstab_axis axis, dou
   double tmp[NSAMPLE + 1];
   size_t count = 0, i;
   int st;
-  if (n == NULL || (cap > 0 && bounds == NULL) || sphstab__params_import(given, &full) != SPHSTAB_OK)
+  if (n == NULL || (cap > 0 && bounds == NULL) ||
+      sphstab__params_import(given, &full) != SPHSTAB_OK)
     return SPHSTAB_EINVAL;
   if ((int)axis < 0 || (int)axis >= (int)SPHSTAB_AXIS_COUNT)
     return SPHSTAB_EINVAL;
