@@ -651,6 +651,39 @@
       integer(c_size_t), value :: out_stride
       integer(c_int) :: sphstab_eigenvalues_kn
     end function
+    function sphstab_amplification_n(sc, count, theta, theta_stride, a, a_stride) &
+        bind(C, name="sphstab_amplification_n")
+      import
+      type(c_ptr), value :: sc
+      integer(c_size_t), value :: count
+      real(c_double), intent(in) :: theta(*)
+      integer(c_size_t), value :: theta_stride
+      real(c_double), intent(out) :: a(*)
+      integer(c_size_t), value :: a_stride
+      integer(c_int) :: sphstab_amplification_n
+    end function
+    function sphstab_amplification_kn(sc, count, theta, theta_stride, a, a_stride) &
+        bind(C, name="sphstab_amplification_kn")
+      import
+      type(c_ptr), value :: sc
+      integer(c_size_t), value :: count
+      real(c_double), intent(in) :: theta(*)
+      integer(c_size_t), value :: theta_stride
+      real(c_double), intent(out) :: a(*)
+      integer(c_size_t), value :: a_stride
+      integer(c_int) :: sphstab_amplification_kn
+    end function
+    function sphstab_growth_factor_kn(sc, count, theta, theta_stride, factor, factor_stride) &
+        bind(C, name="sphstab_growth_factor_kn")
+      import
+      type(c_ptr), value :: sc
+      integer(c_size_t), value :: count
+      real(c_double), intent(in) :: theta(*)
+      integer(c_size_t), value :: theta_stride
+      real(c_double), intent(out) :: factor(*)
+      integer(c_size_t), value :: factor_stride
+      integer(c_int) :: sphstab_growth_factor_kn
+    end function
   end interface
   interface sphstab_growth_rate_materials
     ! K: an array (_k), or c_null_ptr for the scene's K (_scene_k).

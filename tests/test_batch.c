@@ -1,4 +1,4 @@
-/* test_batch.c: the batch calls equal the per-mode calls (bit for bit, or to round-off over equispaced 1D theta) for every kernel, form, density and lattice, with strides. */
+/* test_batch.c: the batch calls equal the per-mode calls (bit for bit, or to round-off over equispaced 1D theta) for every kernel, form, density and lattice, with strides; their bad arguments are refused. */
 #include <stdlib.h>
 
 #include "check.h"
@@ -78,7 +78,8 @@ static void check_1d_equispaced(const sphstab_params *p, sphstab_scene *s, const
 static void check_1d(const sphstab_params *p, const char *what)
 {
   sphstab_scene *s = scene_or_exit(p);
-  double th[2 * NT], r[3 * NT], sv[3 * NT], g[2 * NT], re[5 * NT], im[5 * NT], rho0[3 * NT], K[3 * NT];
+  double th[2 * NT], r[3 * NT], sv[3 * NT], g[2 * NT], re[5 * NT], im[5 * NT], rho0[3 * NT], K[3 * NT],
+      a[11 * NT];
   size_t i, k, n;
   for (i = 0; i < NT; i++)
     th[2 * i] = 3.14159265358979323846 * (double)i / (NT - 1) * (1.0 - 0.01 * (double)(i % 5) / NT);
@@ -113,6 +114,13 @@ static void check_1d(const sphstab_params *p, const char *what)
     for (k = 0; k < n; k++)
       check_true(same(re[5 * i + k], e[k]) && same(im[5 * i + k], f[k]), "%s: eig_n %zu", what, i);
   }
+  check_int(sphstab_amplification_n(s, NT, th, 2, a, 11), SPHSTAB_OK, "%s: amplification_n", what);
+  for (i = 0; i < NT; i++) {
+    double a1[9];
+    sphstab_amplification(s, fabs(th[2 * i]), a1, &n);
+    for (k = 0; k < n * n; k++)
+      check_true(same(a[11 * i + k], a1[k]), "%s: amplification_n %zu", what, i);
+  }
   /* Many stress states at one theta = set_material then the per-mode call. */
   for (i = 0; i < NT; i++) {
     rho0[3 * i] = p->rho0 * (0.9 + 0.2 * (double)i / NT);
@@ -135,11 +143,15 @@ static void check_1d(const sphstab_params *p, const char *what)
   sphstab_scene_free(s);
 }
 
-static void check_nd(const sphstab_params *p, const char *what)
+/* The _kn forms over 16 modes at a stride of 4 (any dim), outputs at
+ * strides beyond their sizes: each equals its _k call bit for bit. */
+static void check_kn(const sphstab_params *p, const char *what)
 {
+  enum { AS = SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER + 3 };
   sphstab_scene *s = scene_or_exit(p);
   int d = p->dim;
-  double th[4 * 16], r[10 * 16], sv[10 * 16], g[16], re[8 * 16], im[8 * 16], rho0[16];
+  static double a[AS * 16];
+  double th[4 * 16], r[10 * 16], sv[10 * 16], g[3 * 16], re[16 * 16], im[16 * 16], rho0[16];
   size_t i, k, n;
   for (i = 0; i < 16; i++)
     for (k = 0; k < 4; k++)
@@ -157,18 +169,32 @@ static void check_nd(const sphstab_params *p, const char *what)
     sphstab_growth_rate_k(s, &th[4 * i], &g1);
     check_true(same(g[i], g1), "%s: rate_kn %zu", what, i);
   }
+  check_int(sphstab_growth_factor_kn(s, 16, th, 4, g, 3), SPHSTAB_OK, "%s: factor_kn", what);
+  for (i = 0; i < 16; i++) {
+    double g1;
+    sphstab_growth_factor_k(s, &th[4 * i], &g1);
+    check_true(same(g[3 * i], g1), "%s: factor_kn %zu", what, i);
+  }
   check_int(sphstab_growth_semidiscrete_kn(s, 16, th, 4, g, 1), SPHSTAB_OK, "%s: semi_kn", what);
   for (i = 0; i < 16; i++) {
     double g1;
     sphstab_growth_semidiscrete_k(s, &th[4 * i], &g1);
     check_true(same(g[i], g1), "%s: semi_kn %zu", what, i);
   }
-  check_int(sphstab_eigenvalues_kn(s, 16, th, 4, re, im, 8), SPHSTAB_OK, "%s: eigenvalues_kn", what);
+  check_int(sphstab_eigenvalues_kn(s, 16, th, 4, re, im, 16), SPHSTAB_OK, "%s: eigenvalues_kn", what);
   for (i = 0; i < 16; i++) {
-    double e[7], f[7];
+    double e[SPHSTAB_MAX_ORDER], f[SPHSTAB_MAX_ORDER];
     sphstab_eigenvalues_k(s, &th[4 * i], e, f, &n);
     for (k = 0; k < n; k++)
-      check_true(same(re[8 * i + k], e[k]) && same(im[8 * i + k], f[k]), "%s: eig_kn %zu", what, i);
+      check_true(same(re[16 * i + k], e[k]) && same(im[16 * i + k], f[k]), "%s: eig_kn %zu", what, i);
+  }
+  check_int(sphstab_amplification_kn(s, 16, th, 4, a, AS), SPHSTAB_OK, "%s: amplification_kn", what);
+  for (i = 0; i < 16; i++) {
+    double a1[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER];
+    sphstab_amplification_k(s, &th[4 * i], a1, &n);
+    check_true(n == sphstab_scene_order(s), "%s: amplification_k's order %zu", what, n);
+    for (k = 0; k < n * n; k++)
+      check_true(same(a[AS * i + k], a1[k]), "%s: amplification_kn %zu entry %zu", what, i, k);
   }
   for (i = 0; i < 16; i++)
     rho0[i] = p->rho0 * (0.95 + 0.01 * (double)i);
@@ -185,6 +211,57 @@ static void check_nd(const sphstab_params *p, const char *what)
   sphstab_scene_free(s);
 }
 
+/* Bad arguments of every batch form: NULL scene or arrays, a count whose
+ * last mode lies beyond what a size_t addresses, and a stride that would
+ * overlap a mode's several outputs with the next's are EINVAL and write
+ * nothing; count 0 is OK with NULL arrays; a stride of exactly the output's
+ * size is accepted. */
+static void check_bad(const sphstab_params *p, const char *what)
+{
+  sphstab_scene *s = scene_or_exit(p);
+  size_t o = sphstab_scene_order(s), d = (size_t)p->dim, huge = (size_t)-1 / 2, i;
+  static double a[2 * SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER];
+  double th[6] = {0.4, 0.5, 0.6, 1.1, 1.2, 1.3}, g[2], re[2 * SPHSTAB_MAX_ORDER],
+         im[2 * SPHSTAB_MAX_ORDER], r[18], sv[18];
+  for (i = 0; i < 2 * o * o; i++)
+    a[i] = -7.0;
+  g[0] = g[1] = -7.0;
+  check_int(sphstab_amplification_kn(s, 2, NULL, d, a, o * o), SPHSTAB_EINVAL, "%s: NULL theta", what);
+  check_int(sphstab_amplification_kn(s, 2, th, d, NULL, o * o), SPHSTAB_EINVAL, "%s: NULL a", what);
+  check_int(sphstab_amplification_kn(NULL, 2, th, d, a, o * o), SPHSTAB_EINVAL, "%s: NULL scene", what);
+  check_int(sphstab_growth_factor_kn(s, 2, th, d, NULL, 1), SPHSTAB_EINVAL, "%s: NULL factor", what);
+  check_int(sphstab_growth_factor_kn(s, 2, NULL, d, g, 1), SPHSTAB_EINVAL, "%s: NULL theta", what);
+  check_int(sphstab_amplification_kn(s, 0, NULL, d, NULL, 0), SPHSTAB_OK, "%s: count 0", what);
+  check_int(sphstab_growth_factor_kn(s, 0, NULL, d, NULL, 0), SPHSTAB_OK, "%s: count 0", what);
+  /* (size_t)-1 / 2 modes at a stride of 2 doubles end beyond any address. */
+  check_int(sphstab_growth_factor_kn(s, huge, th, 2, g, 0), SPHSTAB_EINVAL, "%s: theta overflow", what);
+  check_int(sphstab_growth_factor_kn(s, huge, th, 0, g, 2), SPHSTAB_EINVAL, "%s: factor overflow", what);
+  check_int(sphstab_growth_rate_kn(s, huge, th, 2, g, 1), SPHSTAB_EINVAL, "%s: rate overflow", what);
+  check_int(sphstab_amplification_kn(s, huge, th, 0, a, o * o), SPHSTAB_EINVAL, "%s: a overflow", what);
+  check_int(sphstab_eigenvalues_kn(s, huge, th, 0, re, im, o), SPHSTAB_EINVAL, "%s: eig overflow", what);
+  check_int(sphstab_amplification_kn(s, 2, th, d, a, o * o - 1), SPHSTAB_EINVAL, "%s: a stride", what);
+  check_int(sphstab_eigenvalues_kn(s, 2, th, d, re, im, o - 1), SPHSTAB_EINVAL, "%s: eig stride", what);
+  if (d > 1)
+    check_int(sphstab_rs_kn(s, 2, th, d, r, sv, d * d - 1), SPHSTAB_EINVAL, "%s: rs stride", what);
+  for (i = 0; i < 2 * o * o; i++)
+    check_true(a[i] == -7.0, "%s: a refused call wrote a[%zu]", what, i);
+  check_true(g[0] == -7.0 && g[1] == -7.0, "%s: a refused call wrote the factors", what);
+  check_int(sphstab_amplification_kn(s, 1, th, 0, a, 0), SPHSTAB_OK, "%s: one mode, any stride", what);
+  check_int(sphstab_amplification_kn(s, 2, th, d, a, o * o), SPHSTAB_OK, "%s: stride n^2", what);
+  check_int(sphstab_eigenvalues_kn(s, 2, th, d, re, im, o), SPHSTAB_OK, "%s: stride n", what);
+  check_int(sphstab_rs_kn(s, 2, th, d, r, sv, d * d), SPHSTAB_OK, "%s: stride dim^2", what);
+  check_int(sphstab_growth_factor_kn(s, 2, th, d, g, 0), SPHSTAB_OK, "%s: one value, stride 0", what);
+  if (d == 1) {
+    check_int(sphstab_amplification_n(s, 2, th, 1, a, o * o - 1), SPHSTAB_EINVAL, "%s: _n a stride", what);
+    check_int(sphstab_amplification_n(s, huge, th, 2, a, o * o), SPHSTAB_EINVAL, "%s: _n overflow", what);
+    check_int(sphstab_amplification_n(s, 2, th, 1, NULL, o * o), SPHSTAB_EINVAL, "%s: _n NULL a", what);
+    check_int(sphstab_amplification_n(s, 2, th, 1, a, o * o), SPHSTAB_OK, "%s: _n", what);
+  } else {
+    check_int(sphstab_amplification_n(s, 2, th, 1, a, o * o), SPHSTAB_ENOTSUP, "%s: _n in %zuD", what, d);
+  }
+  sphstab_scene_free(s);
+}
+
 int main(void)
 {
   static const sphstab_lattice lats[] = {SPHSTAB_LATTICE_SQUARE, SPHSTAB_LATTICE_HEXAGONAL,
@@ -194,7 +271,7 @@ int main(void)
   char what[96];
   sphstab_params p;
   int st;
-  test_begin("batch calls = per-mode calls, 1D: bit for bit, and to round-off over equispaced theta; every kernel, form, density");
+  test_begin("batch calls = per-mode calls, 1D: bit for bit (the _kn forms, and the _n forms but over equispaced theta, to round-off there); every kernel, form, density");
   for (ik = 0; ik < sphstab_kernel_count(); ik++)
     for (f = 0; f < 4; f++)
       for (d = 0; d < 3; d++) {
@@ -206,6 +283,7 @@ int main(void)
         p.alpha = f % 2 ? 0.31 : 0.0;
         snprintf(what, sizeof what, "%s form %zu density %zu", sphstab_kernel_name(p.kernel), f, d);
         check_1d(&p, what);
+        check_kn(&p, what);
       }
   test_end();
   test_begin("batch calls = per-mode calls bit for bit, 2D/3D: every lattice, summation and continuity");
@@ -219,10 +297,22 @@ int main(void)
       p.density = (sphstab_density)d;
       p.alpha = d == 2 ? 0.4 : 0.0;
       snprintf(what, sizeof what, "lattice %zu density %zu", il, d);
-      check_nd(&p, what);
+      check_kn(&p, what);
     }
   test_end();
-  test_begin("batch calls: NULL arrays are EINVAL, count 0 is OK, a failing mode stops the batch");
+  test_begin("batch calls: NULL arrays, counts beyond memory and overlapping strides are EINVAL, count 0 is OK, a failing mode stops the batch");
+  for (d = 1; d <= 3; d++) {
+    size_t it;
+    for (it = 0; it < SPHSTAB_INTEGRATOR_COUNT; it++) {
+      sphstab_params_init(&p);
+      p.dim = (int)d;
+      p.density = d == 1 ? SPHSTAB_DENSITY_NEIGHBOUR : SPHSTAB_DENSITY_CONTINUITY;
+      p.integrator = (sphstab_integrator)it;
+      p.h = 1.21;
+      snprintf(what, sizeof what, "%zuD integrator %zu", d, it);
+      check_bad(&p, what);
+    }
+  }
   sphstab_params_init(&p);
   {
     sphstab_scene *s = scene_or_exit(&p);

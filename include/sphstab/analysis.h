@@ -294,6 +294,11 @@ int sphstab_growth_semidiscrete_k(const sphstab_scene *sc, const double *theta, 
  * allocate nothing and only read the scene (several threads may use one
  * const scene).  On failure they return the status of the first failing
  * mode; the outputs of the modes before it are written, the rest are not.
+ * EINVAL, nothing written, for a NULL scene or array (count > 0), for a
+ * count and stride whose last element lies beyond what a size_t addresses,
+ * and, when count > 1, for an output of several values a mode (r and s of
+ * the _kn forms in 2D/3D, eigenvalues, amplification matrices) at a stride
+ * below that number, which would overlap one mode's outputs with the next's.
  */
 int sphstab_rs_n(const sphstab_scene *sc, size_t count, const double *theta, size_t theta_stride,
                  double *r, double *s, size_t out_stride);
@@ -313,6 +318,16 @@ int sphstab_growth_semidiscrete_kn(const sphstab_scene *sc, size_t count, const 
                                    size_t theta_stride, double *rate, size_t rate_stride);
 int sphstab_eigenvalues_kn(const sphstab_scene *sc, size_t count, const double *theta,
                            size_t theta_stride, double *re, double *im, size_t out_stride);
+
+/* The amplification matrix of each mode (order n = sphstab_scene_order(sc):
+ * n^2 values row-major at a stride of at least n^2) and the growth factor
+ * of the _kn family, with the conventions above. */
+int sphstab_amplification_n(const sphstab_scene *sc, size_t count, const double *theta,
+                            size_t theta_stride, double *a, size_t a_stride);
+int sphstab_amplification_kn(const sphstab_scene *sc, size_t count, const double *theta,
+                             size_t theta_stride, double *a, size_t a_stride);
+int sphstab_growth_factor_kn(const sphstab_scene *sc, size_t count, const double *theta,
+                             size_t theta_stride, double *factor, size_t factor_stride);
 
 /* The growth rate of the one mode theta (dim components) over count stress
  * states: rho0[i * stride] and K[i * stride] (K NULL: the scene's K) in place

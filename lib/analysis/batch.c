@@ -2,6 +2,7 @@
 #include <math.h>
 
 #include "analysis/source.h"
+#include "core/array.h"
 #include "plan/material.h"
 
 /*
@@ -11,7 +12,8 @@
  * shells hoist the validation, the sums selection and the unit scale out
  * of the loop, bit for bit the per-mode results, and over equispaced
  * theta take sin and cos of theta/2 from a recurrence, to round-off);
- * otherwise each mode calls its twin.
+ * otherwise each mode calls its twin (always for the amplification
+ * matrix, whose per-mode work is the matrix itself).
  */
 
 /* Mode i of what at theta (scalar: the 1D forms). */
@@ -29,25 +31,61 @@ static int one(const sphstab_scene *sc, const double *theta, int what, int scala
   case SPHSTAB__OUT_SEMI:
     return scalar ? sphstab_growth_semidiscrete(sc, *theta, o1)
                   : sphstab_growth_semidiscrete_k(sc, theta, o1);
+  case SPHSTAB__OUT_AMP:
+    return scalar ? sphstab_amplification(sc, *theta, o1, &n)
+                  : sphstab_amplification_k(sc, theta, o1, &n);
   default:
     return scalar ? sphstab_eigenvalues(sc, *theta, o1, o2, &n)
                   : sphstab_eigenvalues_k(sc, theta, o1, o2, &n);
   }
 }
 
+/* The doubles one mode of what writes to each output array (scalar: the
+ * 1D forms, whose r and s are single values). */
+static size_t width(const sphstab_scene *sc, int what, int scalar)
+{
+  size_t d = (size_t)sc->p.dim, n = sphstab_scene_order(sc);
+  switch (what) {
+  case SPHSTAB__OUT_RS:
+    return scalar ? 1 : d * d;
+  case SPHSTAB__OUT_EIG:
+    return n;
+  case SPHSTAB__OUT_AMP:
+    return n * n;
+  default:
+    return 1;
+  }
+}
+
+/* 1 if count blocks of w doubles at a stride of stride doubles have
+ * indices that a size_t holds in bytes (the last block's end is
+ * (count - 1) stride + w doubles from the start). */
+static int fits(size_t count, size_t stride, size_t w)
+{
+  size_t last;
+  return count == 0 || (sphstab__mul_size(count - 1, stride, &last) &&
+                        last <= (size_t)-1 / sizeof(double) - w);
+}
+
 /* count modes of what: theta at a stride ts, outputs at os; o2 the second
- * output (r and s, the eigenvalues' imaginary parts), or NULL. */
+ * output (r and s, the eigenvalues' imaginary parts), or NULL.  EINVAL
+ * for NULL arrays, for arrays that no address range holds, and for a
+ * stride that would overlap one mode's several outputs with the next's. */
 static int batch(const sphstab_scene *sc, size_t count, const double *theta, size_t ts, int what,
                  int scalar, double *o1, double *o2, size_t os)
 {
   const sphstab__source *src;
-  size_t i;
+  size_t i, w;
   int st;
   int two = what == SPHSTAB__OUT_RS || what == SPHSTAB__OUT_EIG;
   if (sc == NULL || (count > 0 && (theta == NULL || o1 == NULL || (two && o2 == NULL))))
     return SPHSTAB_EINVAL;
+  w = width(sc, what, scalar);
+  if (!fits(count, ts, scalar ? 1 : (size_t)sc->p.dim) || !fits(count, os, w) ||
+      (count > 1 && w > 1 && os < w))
+    return SPHSTAB_EINVAL;
   src = sphstab__source_of(sc);
-  if ((!scalar || sc->p.dim == 1) && src->batch != NULL &&
+  if (what != SPHSTAB__OUT_AMP && (!scalar || sc->p.dim == 1) && src->batch != NULL &&
       src->batch(sc, count, theta, ts, what, scalar, o1, o2, os, &st))
     return st;
   for (i = 0; i < count; i++)
@@ -87,6 +125,12 @@ int sphstab_eigenvalues_n(const sphstab_scene *sc, size_t count, const double *t
   return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_EIG, 1, re, im, out_stride);
 }
 
+int sphstab_amplification_n(const sphstab_scene *sc, size_t count, const double *theta,
+                            size_t theta_stride, double *a, size_t a_stride)
+{
+  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_AMP, 1, a, NULL, a_stride);
+}
+
 int sphstab_rs_kn(const sphstab_scene *sc, size_t count, const double *theta, size_t theta_stride,
                   double *r, double *s, size_t out_stride)
 {
@@ -99,6 +143,12 @@ int sphstab_growth_rate_kn(const sphstab_scene *sc, size_t count, const double *
   return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_RATE, 0, rate, NULL, rate_stride);
 }
 
+int sphstab_growth_factor_kn(const sphstab_scene *sc, size_t count, const double *theta,
+                             size_t theta_stride, double *factor, size_t factor_stride)
+{
+  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_FACTOR, 0, factor, NULL, factor_stride);
+}
+
 int sphstab_growth_semidiscrete_kn(const sphstab_scene *sc, size_t count, const double *theta,
                                    size_t theta_stride, double *rate, size_t rate_stride)
 {
@@ -109,6 +159,12 @@ int sphstab_eigenvalues_kn(const sphstab_scene *sc, size_t count, const double *
                            size_t theta_stride, double *re, double *im, size_t out_stride)
 {
   return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_EIG, 0, re, im, out_stride);
+}
+
+int sphstab_amplification_kn(const sphstab_scene *sc, size_t count, const double *theta,
+                             size_t theta_stride, double *a, size_t a_stride)
+{
+  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_AMP, 0, a, NULL, a_stride);
 }
 
 /*

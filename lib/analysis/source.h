@@ -109,13 +109,15 @@ typedef struct {
                int scalar, double *o1, double *o2, size_t os, int *st);
 } sphstab__source;
 
-/* The batch outputs. */
+/* The batch outputs (the amplification matrix is batch.c's alone: a
+ * source's batch member never sees SPHSTAB__OUT_AMP). */
 enum {
   SPHSTAB__OUT_RS,
   SPHSTAB__OUT_RATE,
   SPHSTAB__OUT_FACTOR,
   SPHSTAB__OUT_SEMI,
-  SPHSTAB__OUT_EIG
+  SPHSTAB__OUT_EIG,
+  SPHSTAB__OUT_AMP
 };
 
 /* The sources by SPHSTAB__SOURCE_* (sources.c). */

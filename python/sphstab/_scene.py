@@ -34,20 +34,6 @@ _ORDER = _lib.raw("sphstab_scene_order")
 _f64 = _args.f64  # C-contiguous, aligned float64; a scalar stays 0-dimensional
 
 
-def _growth_factor_kn(ptr, n, th, ts, res, rs):
-    """sphstab_growth_factor_kn as the batch calls would have it, by one
-    sphstab_growth_factor_k call per mode (the C API has no _kn form): the
-    modes are the rows of th (n x ts, C-contiguous), the factors go to the
-    array res at stride rs."""
-    x = c_double()
-    for i in range(n):
-        st = _c.sphstab_growth_factor_k(ptr, th[i], byref(x))
-        if st:
-            return st
-        res[i * rs] = x.value
-    return 0
-
-
 class Cell:
     """sphstab_cell: the parts named in computed are set, the others are None.
 
@@ -274,7 +260,7 @@ class Scene:
             if out is not None:
                 _args.out_array(out, shape)
                 step = _args.direct_stride(out, th)
-                if step is not None and fn is not _growth_factor_kn:
+                if step is not None:
                     # Straight into out, at its stride (the batch calls take one).
                     return fn(ptr, n, th, dim, c_void_p(out.ctypes.data), step), out
             res = np.empty(n)
@@ -297,13 +283,12 @@ class Scene:
         return self._rate_like("growth_semidiscrete", theta, out)
 
     def growth_factor(self, theta, out=None):
-        """|lambda_max| per step (sphstab_growth_factor_n; in 2D/3D one
-        sphstab_growth_factor_k call per mode: the C API has no _kn form)."""
+        """|lambda_max| per step (sphstab_growth_factor_n / _kn)."""
         return self._rate_like("growth_factor", theta, out)
 
-    _batch = {n: getattr(_c, "sphstab_%s_n" % n) for n in ("growth_rate", "growth_semidiscrete", "growth_factor")}
-    _batch_k = {n: getattr(_c, "sphstab_%s_kn" % n) for n in ("growth_rate", "growth_semidiscrete")}
-    _batch_k["growth_factor"] = _growth_factor_kn
+    _NAMES = ("growth_rate", "growth_semidiscrete", "growth_factor")
+    _batch = {n: getattr(_c, "sphstab_%s_n" % n) for n in _NAMES}
+    _batch_k = {n: getattr(_c, "sphstab_%s_kn" % n) for n in _NAMES}
 
     def rs(self, theta):
         """(r, s) per mode: in 1D two arrays of the modes' shape; in 2D/3D
@@ -341,28 +326,17 @@ class Scene:
         return self._eval(run, "Scene.eigenvalues")
 
     def amplification(self, theta):
-        """The amplification matrix of one mode, order x order (one C call
-        per mode: the C API has no batch form; an array of modes gives shape
-        (..., order, order))."""
+        """The amplification matrix per mode, shape (..., order, order)
+        (sphstab_amplification_n / _kn: one C call for all modes)."""
         th0 = _f64(theta)
 
         def run(ptr):
             d, o = _DIM(ptr), _ORDER(ptr)
             th, shape = self._theta(th0, d)
             out = np.empty((th.shape[0], o, o))
-            a = np.empty(o * o)  # the room the header asks for: order^2
-            n = c_size_t()
-            for i in range(th.shape[0]):
-                if d == 1:
-                    st = _c.sphstab_amplification(ptr, float(th[i]), a, byref(n))
-                else:
-                    st = _c.sphstab_amplification_k(ptr, th[i], a, byref(n))
-                if st:
-                    return st, None
-                if n.value != o:
-                    raise RuntimeError("sphstab: internal: a matrix of order %d from a scene of order %d" % (n.value, o))
-                out[i] = a.reshape(o, o)
-            return 0, out.reshape(shape + (o, o))
+            fn = _c.sphstab_amplification_n if d == 1 else _c.sphstab_amplification_kn
+            st = fn(ptr, th.shape[0], th, d, out, o * o)
+            return st, out.reshape(shape + (o, o))
         return self._eval(run, "Scene.amplification")
 
     def s_roundoff(self, theta):

@@ -302,6 +302,13 @@ with Test("batch calls through numpy = the per-mode calls to the last bit, 1D an
         ok_ev &= n.value == 3 and np.array_equal(ev[i], re + 1j * im)
     t.check(ok_rs, "1D rs: batch = per mode")
     t.check(ok_ev, "1D eigenvalues: batch = per mode (order 3)")
+    amp, buf = sc1.amplification(th), np.empty(9)
+    ok_a = amp.shape == th.shape + (3, 3)
+    for i in np.ndindex(th.shape):
+        c.sphstab_amplification(sc1._h._ptr, th[i], buf, byref(n))
+        ok_a &= n.value == 3 and np.array_equal(amp[i].ravel(), buf)
+    t.check(ok_a, "1D amplification: one batch call (sphstab_amplification_n) = per mode, shape (..., 3, 3)")
+    t.equal(sc1.amplification(0.7).shape, (3, 3), "1D amplification of one mode: one matrix")
     # Strided input: a non-contiguous view is copied, the result the same.
     t.check(np.array_equal(sc1.growth_rate(th[:, ::3]), rates[:, ::3]), "a strided view of the modes")
     t.equal(sc1.growth_rate(np.empty(0)).shape, (0,), "no modes")
@@ -355,6 +362,13 @@ with Test("batch calls through numpy = the per-mode calls to the last bit, 1D an
         ok &= np.array_equal(r2[i].ravel(), rk) and np.array_equal(s2m[i].ravel(), sk)
         ok &= np.array_equal(ev2[i], re4 + 1j * im4)
     t.check(ok, "2D rs and eigenvalues: batch = per mode")
+    amp2, buf = sc2.amplification(th2), np.empty(16)
+    ok = amp2.shape == (5, 4, 4, 4)
+    for i in np.ndindex(th2.shape[:-1]):
+        c.sphstab_amplification_k(sc2._h._ptr, np.ascontiguousarray(th2[i]), buf, byref(n))
+        ok &= n.value == 4 and np.array_equal(amp2[i].ravel(), buf)
+    t.check(ok, "2D amplification: one batch call (sphstab_amplification_kn) = per mode, shape (..., 4, 4)")
+    t.equal(sc2.amplification(th2[0, 0]).shape, (4, 4), "2D amplification of one mode (shape (2,)): one matrix")
     th, rate = sc2.max_growth()
     t.equal(th.shape, (2,), "2D fastest mode has two components")
     t.equal(sc2.growth_rate(th), rate, "2D growth at the fastest mode = its rate")
