@@ -479,8 +479,10 @@ def f_layout(mod):
         out.append("  print '(a,1x,a,1x,i0)', 'struct', '%s', c_sizeof(%s)" % (t, v))
         for name, kind, count in mod["types"][t]:
             out.append("  print '(a,1x,a,1x,a,1x,i0,1x,i0,1x,a,1x,i0)', 'field', '%s', '%s', &" % (t, name))
-            out.append("    transfer(c_loc(%s%%%s), base) - base, c_sizeof(%s%%%s), '%s', %d"
-                       % (v, name, v, name, kind, count))
+            # Two lines for the offset and the size: one would pass Fortran's
+            # 132 characters for a long struct and member name.
+            out.append("    transfer(c_loc(%s%%%s), base) - base, &" % (v, name))
+            out.append("    c_sizeof(%s%%%s), '%s', %d" % (v, name, kind, count))
     for c in mod["consts"]:
         out.append("  call show_%s('%s', %s)" % ("s" if c in mod["strings"] else "n", c, c))
     out += ["contains",
