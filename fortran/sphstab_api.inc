@@ -60,11 +60,13 @@
     enumerator :: SPHSTAB_FORM_ASYMMETRIC = 1
     enumerator :: SPHSTAB_FORM_SYMMETRIC = 2
     enumerator :: SPHSTAB_FORM_DIFFERENCE = 3
+    enumerator :: SPHSTAB_FORM_COUNT = 4
   end enum
   enum, bind(c)  ! sphstab_density
     enumerator :: SPHSTAB_DENSITY_NEIGHBOUR = 0
     enumerator :: SPHSTAB_DENSITY_SUMMATION = 1
     enumerator :: SPHSTAB_DENSITY_CONTINUITY = 2
+    enumerator :: SPHSTAB_DENSITY_COUNT = 3
   end enum
   enum, bind(c)  ! sphstab_lattice
     enumerator :: SPHSTAB_LATTICE_DEFAULT = 0
@@ -118,6 +120,7 @@
     enumerator :: SPHSTAB_STABLE = 0
     enumerator :: SPHSTAB_MARGINAL = 1
     enumerator :: SPHSTAB_UNSTABLE = 2
+    enumerator :: SPHSTAB_VERDICT_COUNT = 3
   end enum
   enum, bind(c)  ! sphstab_axis
     enumerator :: SPHSTAB_AXIS_H_OVER_DX = 0
@@ -132,10 +135,12 @@
   enum, bind(c)  ! sphstab_boundary
     enumerator :: SPHSTAB_PERIODIC = 0
     enumerator :: SPHSTAB_FIXED_ENDS = 1
+    enumerator :: SPHSTAB_BOUNDARY_COUNT = 2
   end enum
   enum, bind(c)  ! sphstab_viscosity
     enumerator :: SPHSTAB_VISC_ALWAYS = 0
     enumerator :: SPHSTAB_VISC_APPROACH = 1
+    enumerator :: SPHSTAB_VISC_COUNT = 2
   end enum
   enum, bind(c)  ! sphstab_field
     enumerator :: SPHSTAB_FIELD_POSITION = 0
@@ -152,6 +157,7 @@
     enumerator :: SPHSTAB_RECORD_DISPLACEMENT = 1
     enumerator :: SPHSTAB_RECORD_MODE_POSITION = 2
     enumerator :: SPHSTAB_RECORD_MODE_VELOCITY = 3
+    enumerator :: SPHSTAB_RECORD_COUNT = 4
   end enum
 
   ! fit.h
@@ -265,6 +271,30 @@
     real(c_double) :: dt_max_cfl
     real(c_double) :: sound_speed
     integer(c_size_t) :: shells
+  end type
+
+  ! names.h
+  enum, bind(c)  ! sphstab_enum_kind
+    enumerator :: SPHSTAB_ENUM_KERNEL = 0
+    enumerator :: SPHSTAB_ENUM_FORM = 1
+    enumerator :: SPHSTAB_ENUM_DENSITY = 2
+    enumerator :: SPHSTAB_ENUM_LATTICE = 3
+    enumerator :: SPHSTAB_ENUM_EOS = 4
+    enumerator :: SPHSTAB_ENUM_INTEGRATOR = 5
+    enumerator :: SPHSTAB_ENUM_VERDICT = 6
+    enumerator :: SPHSTAB_ENUM_AXIS = 7
+    enumerator :: SPHSTAB_ENUM_CELL_VERDICT = 8
+    enumerator :: SPHSTAB_ENUM_MAP_AXIS = 9
+    enumerator :: SPHSTAB_ENUM_MAP_H_CONVENTION = 10
+    enumerator :: SPHSTAB_ENUM_BOUNDARY = 11
+    enumerator :: SPHSTAB_ENUM_VISCOSITY = 12
+    enumerator :: SPHSTAB_ENUM_FIELD = 13
+    enumerator :: SPHSTAB_ENUM_RECORD = 14
+    enumerator :: SPHSTAB_ENUM_COUNT = 15
+  end enum
+  type, bind(c) :: sphstab_name_list
+    type(c_ptr) :: names
+    integer(c_size_t) :: count
   end type
 
   interface
@@ -1125,5 +1155,45 @@
       type(c_funptr), value :: progress
       type(c_ptr), value :: ctx
       integer(c_int) :: sphstab_map_eval
+    end function
+    ! names.h
+    function sphstab_enum_values(kind) bind(C, name="sphstab_enum_values")
+      import
+      integer(c_int), value :: kind  ! sphstab_enum_kind
+      integer(c_size_t) :: sphstab_enum_values
+    end function
+    function sphstab_enum_name(kind, value) bind(C, name="sphstab_enum_name")
+      import
+      integer(c_int), value :: kind  ! sphstab_enum_kind
+      integer(c_int), value :: value
+      type(c_ptr) :: sphstab_enum_name
+    end function
+    function sphstab_enum_find(kind, name, value) bind(C, name="sphstab_enum_find")
+      import
+      integer(c_int), value :: kind  ! sphstab_enum_kind
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_int), intent(out) :: value
+      integer(c_int) :: sphstab_enum_find
+    end function
+    function sphstab_enum_suggest(kind, name, i) bind(C, name="sphstab_enum_suggest")
+      import
+      integer(c_int), value :: kind  ! sphstab_enum_kind
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_size_t), value :: i
+      type(c_ptr) :: sphstab_enum_suggest
+    end function
+    function sphstab_name_find(list, name, index) bind(C, name="sphstab_name_find")
+      import
+      type(sphstab_name_list), intent(in) :: list
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_size_t), intent(out) :: index
+      integer(c_int) :: sphstab_name_find
+    end function
+    function sphstab_name_suggest(list, name, i) bind(C, name="sphstab_name_suggest")
+      import
+      type(sphstab_name_list), intent(in) :: list
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_size_t), value :: i
+      type(c_ptr) :: sphstab_name_suggest
     end function
   end interface

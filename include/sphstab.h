@@ -8,6 +8,7 @@
 #include "sphstab/analysis.h" /* parameters, scenes, the analysis and its searches */
 #include "sphstab/sim.h"      /* the integrator, perturbations, measurement */
 #include "sphstab/fit.h"      /* growth fits */
-#include "sphstab/map.h"      /* map cells */
+#include "sphstab/map.h"      /* map cells and map plans */
+#include "sphstab/names.h"    /* the enums' names, near misses */
 
 #endif /* SPHSTAB_H */

@@ -37,13 +37,15 @@ typedef enum {
   SPHSTAB_FORM_PAPER,      /* (sigma_J + Q_IJ)/rho^2, denominators frozen (paper Eq. 3.7) */
   SPHSTAB_FORM_ASYMMETRIC, /* (sigma_J + Q_IJ)/(rho_I rho_J) (paper Eq. 2.9) */
   SPHSTAB_FORM_SYMMETRIC,  /* sigma_I/rho_I^2 + sigma_J/rho_J^2 + Q_IJ/(rho_I rho_J) */
-  SPHSTAB_FORM_DIFFERENCE  /* (sigma_J - sigma_I + Q_IJ)/(rho_I rho_J) */
+  SPHSTAB_FORM_DIFFERENCE, /* (sigma_J - sigma_I + Q_IJ)/(rho_I rho_J) */
+  SPHSTAB_FORM_COUNT
 } sphstab_form;
 
 typedef enum {
   SPHSTAB_DENSITY_NEIGHBOUR,  /* rho_l = 2m/(x_{l+1} - x_{l-1}) (paper Eq. 3.16; 1D only) */
   SPHSTAB_DENSITY_SUMMATION,  /* rho_I = sum_J m W(|x_I - x_J|), J = I included */
-  SPHSTAB_DENSITY_CONTINUITY  /* d rho_I/dt = sum_J m (v_I - v_J).grad_I W */
+  SPHSTAB_DENSITY_CONTINUITY, /* d rho_I/dt = sum_J m (v_I - v_J).grad_I W */
+  SPHSTAB_DENSITY_COUNT
 } sphstab_density;
 
 /* The particle lattice of the uniform state.  Each is oriented by its
@@ -387,7 +389,8 @@ typedef enum {
   SPHSTAB_MARGINAL,   /* max of s is 0 (to round-off): a neutral mode, no exponential
                          growth, but a double root lambda = 1 (a Jordan block without
                          viscosity) whose displacement can drift linearly in time */
-  SPHSTAB_UNSTABLE    /* s > 0 somewhere: unstable for every dt and viscosity */
+  SPHSTAB_UNSTABLE,   /* s > 0 somewhere: unstable for every dt and viscosity */
+  SPHSTAB_VERDICT_COUNT
 } sphstab_verdict;
 
 /* The verdict and dt_max (either output may be NULL). */

@@ -62,7 +62,7 @@ extern "C" {
  */
 
 typedef struct sphstab_sim sphstab_sim; /* opaque */
-typedef enum { SPHSTAB_PERIODIC, SPHSTAB_FIXED_ENDS } sphstab_boundary;
+typedef enum { SPHSTAB_PERIODIC, SPHSTAB_FIXED_ENDS, SPHSTAB_BOUNDARY_COUNT } sphstab_boundary;
 
 sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_boundary b, int *status);
 void sphstab_sim_free(sphstab_sim *sim);
@@ -105,7 +105,7 @@ int sphstab_sim_set_density(sphstab_sim *sim, const double *rho); /* continuity 
 
 /* Viscosity: always on (the analysed, linear form; the default) or
  * Monaghan's approach-only switch (Q_IJ = 0 for separating pairs). */
-typedef enum { SPHSTAB_VISC_ALWAYS, SPHSTAB_VISC_APPROACH } sphstab_viscosity;
+typedef enum { SPHSTAB_VISC_ALWAYS, SPHSTAB_VISC_APPROACH, SPHSTAB_VISC_COUNT } sphstab_viscosity;
 int sphstab_sim_set_viscosity(sphstab_sim *sim, sphstab_viscosity mode);
 
 /* The integrator's history from the current state, as for a first step:
@@ -187,7 +187,8 @@ typedef enum {
   SPHSTAB_RECORD_VELOCITY,      /* v of particle index */
   SPHSTAB_RECORD_DISPLACEMENT,  /* xi of particle index */
   SPHSTAB_RECORD_MODE_POSITION, /* cos projection of xi on mode index */
-  SPHSTAB_RECORD_MODE_VELOCITY  /* cos projection of v on mode index */
+  SPHSTAB_RECORD_MODE_VELOCITY, /* cos projection of v on mode index */
+  SPHSTAB_RECORD_COUNT
 } sphstab_record;
 
 /* ------------------------------------------------------------------------ */
