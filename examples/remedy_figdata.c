@@ -47,8 +47,6 @@ typedef struct {
   int pysph;              /* range: the rings setting (h and dp fixed at dx0) */
 } options;
 
-static const char *const integrator_names[] = {"leapfrog", "kdk", "pec"};
-
 static void usage(FILE *f)
 {
   fprintf(f,
@@ -127,13 +125,9 @@ static int name_index(const char *s, const char *const *names, int count)
 
 static int parse(int argc, char **argv, options *o)
 {
-  static const char *const forms[] = {"paper", "asymmetric", "symmetric", "difference"};
-  static const char *const densities[] = {"neighbour", "summation", "continuity"};
-  static const char *const eoses[] = {"linear", "tait", "polytrope"};
   static const char *const axes[] = {"hdx", "strain", "eps", "pb", "dt"};
   static const char *const cmds[] = {"intervals", "dtmax", "rings", "map", "range", "speed"};
-  static const char *const lattices[] = {"chain", "square", "hexagonal", "cubic", "bcc", "fcc"};
-  static const int lattice_dim[] = {1, 2, 2, 3, 3, 3};
+  static const int lattice_dim[SPHSTAB_LATTICE_COUNT] = {0, 1, 2, 2, 3, 3, 3}; /* default: none */
   int i, have_dim = 0;
   memset(o, 0, sizeof *o);
   sphstab_params_init(&o->p);
@@ -185,9 +179,9 @@ static int parse(int argc, char **argv, options *o)
       o->p.dim = (int)x;
       have_dim = 1;
     } else if (strcmp(a, "--lattice") == 0) {
-      if ((k = name_index(v, lattices, 6)) < 0)
+      if (sphstab_enum_find(SPHSTAB_ENUM_LATTICE, v, &k) != SPHSTAB_OK || k == SPHSTAB_LATTICE_DEFAULT)
         return bad(a, v, "chain, square, hexagonal, cubic, bcc or fcc");
-      o->p.lattice = (sphstab_lattice)(k + 1);
+      o->p.lattice = (sphstab_lattice)k;
       if (!have_dim)
         o->p.dim = lattice_dim[k];
     } else if (strcmp(a, "--hdx") == 0) {
@@ -198,19 +192,19 @@ static int parse(int argc, char **argv, options *o)
         return bad(a, v, "X or A:B with A <= B < 1");
       o->strain = o->strain_r.lo;
     } else if (strcmp(a, "--form") == 0) {
-      if ((k = name_index(v, forms, 4)) < 0)
+      if (sphstab_enum_find(SPHSTAB_ENUM_FORM, v, &k) != SPHSTAB_OK)
         return bad(a, v, "paper, asymmetric, symmetric or difference");
       o->p.form = (sphstab_form)k;
     } else if (strcmp(a, "--density") == 0) {
-      if ((k = name_index(v, densities, 3)) < 0)
+      if (sphstab_enum_find(SPHSTAB_ENUM_DENSITY, v, &k) != SPHSTAB_OK)
         return bad(a, v, "neighbour, summation or continuity");
       o->p.density = (sphstab_density)k;
     } else if (strcmp(a, "--eos") == 0) {
-      if ((k = name_index(v, eoses, 3)) < 0)
+      if (sphstab_enum_find(SPHSTAB_ENUM_EOS, v, &k) != SPHSTAB_OK)
         return bad(a, v, "linear, tait or polytrope");
       o->p.eos = (sphstab_eos)k;
     } else if (strcmp(a, "--integrator") == 0) {
-      if ((k = name_index(v, integrator_names, 3)) < 0)
+      if (sphstab_enum_find(SPHSTAB_ENUM_INTEGRATOR, v, &k) != SPHSTAB_OK)
         return bad(a, v, "leapfrog, kdk or pec");
       o->p.integrator = (sphstab_integrator)k;
     } else if (strcmp(a, "--axis") == 0) {
@@ -351,16 +345,11 @@ static int cmd_speed(options *o)
   return 1;
 }
 
-static const char *verdict_name(sphstab_verdict v)
-{
-  return v == SPHSTAB_STABLE ? "stable" : v == SPHSTAB_MARGINAL ? "marginal" : "unstable";
-}
-
 static int cmd_dtmax(options *o)
 {
   int k, st;
-  char line[3][96];
-  for (k = 0; k < 3; k++) {
+  char line[SPHSTAB_INTEGRATOR_COUNT][96];
+  for (k = 0; k < SPHSTAB_INTEGRATOR_COUNT; k++) {
     sphstab_params p = o->p;
     sphstab_scene *sc;
     sphstab_verdict v;
@@ -370,14 +359,15 @@ static int cmd_dtmax(options *o)
       return fail("scene", st);
     st = sphstab_stability(sc, &v, &dt);
     if (st == SPHSTAB_OK)
-      snprintf(line[k], sizeof line[k], "%-8s %-8s %.4f", integrator_names[k], verdict_name(v),
+      snprintf(line[k], sizeof line[k], "%-8s %-8s %.4f", sphstab_enum_name(SPHSTAB_ENUM_INTEGRATOR, k),
+               sphstab_enum_name(SPHSTAB_ENUM_VERDICT, (int)v),
                dt * sphstab_scene_sound_speed(sc) / p.h);
     sphstab_scene_free(sc);
     if (st != SPHSTAB_OK)
       return fail("sphstab_stability", st);
   }
   printf("# integrator verdict c*dt_max/h\n");
-  for (k = 0; k < 3; k++)
+  for (k = 0; k < SPHSTAB_INTEGRATOR_COUNT; k++)
     printf("%s\n", line[k]);
   return 1;
 }

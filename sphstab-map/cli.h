@@ -80,8 +80,9 @@ int cli_parse(int argc, char **argv, options *o); /* 0, or 2 after a message */
 void cli_free(options *o);
 int cli_fail(const char *opt, const char *arg, const char *why); /* a message; returns 2 */
 int cli_usage(FILE *f);
-extern const char *const form_names[], *const density_names[], *const lattice_names[];
-extern const char *const kind_names[], *const eos_names[], *const integrator_names[];
+extern const char *const kind_names[MAP_KINDS]; /* --map's words */
+/* The library's name of value of kind (sphstab_enum_name), "?" for none. */
+const char *cli_enum(sphstab_enum_kind kind, int value);
 /* The option of a field of sphstab_params or of sphstab_map_spec, or NULL. */
 const char *cli_option_of(const options *o, const char *field);
 /* h/dx of the library from a value of --hdx in its convention, for kernel k; NaN if none. */

@@ -1,4 +1,4 @@
-/* options.c: sphstab-map's command line: one number parser, names with near misses, each option read by its row of the table, the checks between options. */
+/* options.c: sphstab-map's command line: one number parser, names read and near misses named by the library (sphstab/names.h), each option read by its row of the table, the checks between options. */
 #include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
@@ -49,87 +49,54 @@ static size_t numbers(const char *s, char sep, double *x, size_t max)
   }
 }
 
-static int lower(int c) { return c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c; }
-
-static int same_name(const char *a, const char *b)
-{
-  for (; *a != '\0' && lower(*a) == lower(*b); a++, b++)
-    ;
-  return *a == '\0' && *b == '\0';
-}
-
-/* Edit distance with transpositions, ignoring case (names of at most 31). */
-static size_t distance(const char *a, const char *b)
-{
-  size_t d[33][33], i, j, la = strlen(a), lb = strlen(b);
-  if (la > 31 || lb > 31)
-    return 99;
-  for (i = 0; i <= la; i++)
-    for (j = 0; j <= lb; j++) {
-      size_t v = i == 0 ? j : j == 0 ? i : d[i - 1][j - 1] + (lower(a[i - 1]) != lower(b[j - 1]));
-      if (i > 0 && j > 0) {
-        v = d[i - 1][j] + 1 < v ? d[i - 1][j] + 1 : v;
-        v = d[i][j - 1] + 1 < v ? d[i][j - 1] + 1 : v;
-      }
-      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
-          lower(a[i - 2]) == lower(b[j - 1]) && d[i - 2][j - 2] + 1 < v)
-        v = d[i - 2][j - 2] + 1;
-      d[i][j] = v;
-    }
-  return d[la][lb];
-}
-
-/* s among the n names, any case: its index, or -1 after a message naming
- * opt (or s itself, an option's name) with the names within two edits of s
- * or starting with it ("did you mean"). */
-static int lookup(const char *opt, const char *s, const char *const *names, size_t n,
-                  const char *what)
+/* The message for an unknown s (of option opt, or itself an option's
+ * name): "unknown WHAT", with the library's near misses of it among the
+ * names of src ("; did you mean 'a' or 'b'?"); -1. */
+static int unknown(const char *opt, const char *s, const cli_names *src, const char *what)
 {
   char msg[512];
-  size_t i, best = 3, len, ls = strlen(s);
-  int found = 0;
-  for (i = 0; i < n; i++)
-    if (same_name(s, names[i]))
-      return (int)i;
-  for (i = 0; i < n; i++)
-    best = distance(s, names[i]) < best ? distance(s, names[i]) : best;
-  len = (size_t)snprintf(msg, sizeof msg, "unknown %s", what);
-  for (i = 0; i < n && len < sizeof msg - 64; i++) {
-    size_t lc = strlen(names[i]);
-    if ((best <= 2 && distance(s, names[i]) == best) ||
-        (ls > 0 && lc > ls && distance(s, names[i]) == lc - ls)) { /* a prefix */
-      len += (size_t)snprintf(msg + len, sizeof msg - len, "%s'%s'",
-                              found ? " or " : "; did you mean ", names[i]);
-      found = 1;
-    }
-  }
-  snprintf(msg + len, sizeof msg - len, "%s", found ? "?" : "");
+  const char *c;
+  size_t i, len = (size_t)snprintf(msg, sizeof msg, "unknown %s", what);
+  for (i = 0; len < sizeof msg - 64 &&
+              (c = src->kind >= 0 ? sphstab_enum_suggest((sphstab_enum_kind)src->kind, s, i)
+                                  : sphstab_name_suggest(&src->list, s, i)) != NULL;
+       i++)
+    len += (size_t)snprintf(msg + len, sizeof msg - len, "%s'%s'", i ? " or " : "; did you mean ",
+                            c);
+  snprintf(msg + len, sizeof msg - len, "%s", i ? "?" : "");
   cli_fail(opt != NULL ? opt : s, opt != NULL ? s : NULL, msg);
   return -1;
 }
 
-static size_t count(const char *const *names)
+/* s among the names of src, read by the library (any case, '_' for '-'):
+ * its value, or -1 after unknown()'s message. */
+static int lookup(const char *opt, const char *s, const cli_names *src, const char *what)
 {
-  size_t n = 0;
-  while (names[n] != NULL)
-    n++;
-  return n;
+  size_t i;
+  int v;
+  if (src->kind >= 0 && sphstab_enum_find((sphstab_enum_kind)src->kind, s, &v) == SPHSTAB_OK)
+    return v;
+  if (src->kind < 0 && sphstab_name_find(&src->list, s, &i) == SPHSTAB_OK)
+    return (int)i;
+  return unknown(opt, s, src, what);
 }
 
 /* --kernel NAME: the table's, or gaussian-C (any case; C judged by the
  * library, sphstab_kernel_gaussian_alloc), a near miss of it named. */
 static int kernel_option(options *o, const char *arg)
 {
-  const char *dash = strrchr(arg, '-'), *names[64];
+  static const char *const word[] = {"gaussian"};
+  static const cli_names gaussian = {-1, {word, 1}}, table = {SPHSTAB_ENUM_KERNEL, {NULL, 0}};
+  const char *dash = strrchr(arg, '-');
   char why[160], head[32] = "";
-  size_t n = dash != NULL ? (size_t)(dash - arg) : 0;
+  size_t n = dash != NULL ? (size_t)(dash - arg) : 0, i;
   double c = 0.0;
   int st = SPHSTAB_EDOM, k;
   sphstab_kernel_free(o->gaussian); /* the last --kernel counts */
   o->gaussian = NULL;
   if (n > 0 && n < sizeof head)
     memcpy(head, arg, n);
-  if (n == 8 && same_name(head, "gaussian")) {
+  if (n > 0 && sphstab_name_find(&gaussian.list, head, &i) == SPHSTAB_OK) {
     if (number(dash + 1, &c))
       o->gaussian = sphstab_kernel_gaussian_alloc(c, &st);
     if ((o->p.kernel = o->gaussian) != NULL)
@@ -140,13 +107,11 @@ static int kernel_option(options *o, const char *arg)
     return cli_fail("--kernel", arg, st != SPHSTAB_EDOM ? sphstab_strerror(st) : why);
   }
   if (n > 0 && dash[1] != '\0' && strchr("0123456789.", dash[1]) &&
-      distance(head, "gaussian") <= 2) {
+      sphstab_name_suggest(&gaussian.list, head, 0) != NULL) {
     snprintf(why, sizeof why, "unknown kernel; did you mean 'gaussian%.40s'?", dash);
     return cli_fail("--kernel", arg, why);
   }
-  for (n = 0; n < sphstab_kernel_count() && n < 64; n++)
-    names[n] = sphstab_kernel_name(sphstab_kernel_get(n));
-  if ((k = lookup("--kernel", arg, names, n, "kernel (--list-kernels lists them)")) < 0)
+  if ((k = lookup("--kernel", arg, &table, "kernel (--list-kernels lists them)")) < 0)
     return 2;
   o->p.kernel = sphstab_kernel_get((size_t)k);
   return 0;
@@ -190,12 +155,14 @@ static int set_option(options *o, int i, const char *arg)
   int k;
   o->given[i] = 1;
   switch (t->kind) {
-  case K_NAME:
-    if ((k = lookup(t->name, arg, cli_names_of(i), count(cli_names_of(i)), t->name + 2)) < 0)
+  case K_NAME: {
+    cli_names src = cli_names_of(i);
+    if ((k = lookup(t->name, arg, &src, t->name + 2)) < 0)
       return 2;
     k = i == O_COLOR && k == 2 ? -1 : k; /* auto */
     memcpy(field, &k, sizeof k);
     return 0;
+  }
   case K_KERNEL:
     return kernel_option(o, arg);
   case K_NUM:
@@ -369,6 +336,7 @@ static int cross_check(options *o)
 static int parse(int argc, char **argv, options *o)
 {
   const char *names[O_COUNT];
+  cli_names all = {-1, {names, O_COUNT}};
   int i, k;
   defaults(o);
   for (i = 1; i < argc; i++) /* the action first, so that options read in its terms */
@@ -387,7 +355,7 @@ static int parse(int argc, char **argv, options *o)
       ;
     k = strcmp(name, "--colour") == 0 ? O_COLOR : strcmp(name, "-h") == 0 ? O_HELP : k;
     if (k == O_COUNT) /* the name first: an unknown option given last has no value to need */
-      return lookup(NULL, name, names, O_COUNT, "option (see --help)") + 3;
+      return unknown(NULL, name, &all, "option (see --help)") + 3;
     if (cli_table[k].arg == NULL && eq != NULL)
       return cli_fail(name, NULL, "takes no value (it is a switch)");
     if (cli_table[k].kind == K_ACTION && k != O_REPORT) {

@@ -46,11 +46,6 @@ const char *cli_remedy_word(const map *m, size_t i)
   return d1 < d0 ? "helps" : d1 > d0 ? "hurts" : "same";
 }
 
-static const char *scene_word(int v)
-{
-  return v == SPHSTAB_UNSTABLE ? "unstable" : v == SPHSTAB_MARGINAL ? "marginal" : "stable";
-}
-
 /* ",x" for each of n numbers, then ",word" unless word is NULL. */
 static void csv(size_t n, const double *x, const char *word)
 {
@@ -96,26 +91,26 @@ static void print_csv(const map *m)
            o->theta_pi       ? "pi"
            : cli_one_mode(o) ? "fixed"
                              : "max",
-           sphstab_kernel_name(pt.kernel), form_names[p->form], density_names[p->density]);
+           sphstab_kernel_name(pt.kernel), cli_enum(SPHSTAB_ENUM_FORM, p->form), cli_enum(SPHSTAB_ENUM_DENSITY, p->density));
     a[0] = p->alpha, a[1] = p->epsilon, a[2] = o->cfl, a[3] = pt.h_over_dx, a[4] = pt.strain;
     a[5] = o->theta_pi ? M_PI : c->theta[0];
     csv(6, a, verdicts[cli_code(m, c)]);
     csv(1, &c->criterion, NULL);
     printf(",%d", c->criterion_sign);
     a[0] = c->growth, a[1] = c->dt_max_cfl;
-    csv(2, a, scene_word(c->scene_verdict));
+    csv(2, a, cli_enum(SPHSTAB_ENUM_VERDICT, c->scene_verdict));
     printf(",%d,%s", dim, cli_lattice_name(o));
     csv((size_t)(dim - 1), c->theta + 1, NULL);
     if (schemes) {
       a[0] = pt.as_epsilon, a[1] = p->as_epsilon_c, a[2] = p->as_n, a[3] = p->as_dp;
       csv(4, a, NULL);
       printf(",%d", p->as_frozen);
-      csv(1, &p->xsph_epsilon, eos_names[p->eos]);
+      csv(1, &p->xsph_epsilon, cli_enum(SPHSTAB_ENUM_EOS, p->eos));
       a[0] = p->gamma, a[1] = pt.background_pressure;
-      csv(2, a, integrator_names[p->integrator]);
+      csv(2, a, cli_enum(SPHSTAB_ENUM_INTEGRATOR, p->integrator));
     }
     if (c0 != NULL) {
-      printf(",%s,%s", verdicts[cli_code(m, c0)], scene_word(c0->scene_verdict));
+      printf(",%s,%s", verdicts[cli_code(m, c0)], cli_enum(SPHSTAB_ENUM_VERDICT, c0->scene_verdict));
       a[0] = c0->growth, a[1] = c0->dt_max_cfl;
       csv(2, a, cli_remedy_word(m, i));
     }

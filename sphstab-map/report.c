@@ -79,8 +79,9 @@ static void print_scene(const options *o, const sphstab_scene *sc, const sphstab
   printf("sphstab report: one scene (units: dx = 1, mass = 1)\n");
   printf("kernel: %s (support %g h)\n", sphstab_kernel_name(p->kernel),
          sphstab_kernel_support(p->kernel));
-  printf("form: %s\ndensity: %s\ndim: %d\nlattice: %s\n", form_names[p->form],
-         density_names[p->density], p->dim, lattice_names[sphstab_scene_lattice(sc)]);
+  printf("form: %s\ndensity: %s\ndim: %d\nlattice: %s\n", cli_enum(SPHSTAB_ENUM_FORM, p->form),
+         cli_enum(SPHSTAB_ENUM_DENSITY, p->density), p->dim,
+         cli_enum(SPHSTAB_ENUM_LATTICE, sphstab_scene_lattice(sc)));
   num("h_over_dx", hdx, NULL);
   num("h_support_radius_over_dx", sphstab_kernel_support(p->kernel) * hdx,
       "H = kappa h: GADGET's h, SWIFT's H");
@@ -110,10 +111,10 @@ static void print_scene(const options *o, const sphstab_scene *sc, const sphstab
     printf("as_frozen: %d (%s)\n", p->as_frozen,
            p->as_frozen ? "R frozen at the uniform state" : "R per particle, as PySPH");
     num("xsph_epsilon", p->xsph_epsilon, "XSPH velocity smoothing");
-    printf("eos: %s\n", eos_names[p->eos]);
+    printf("eos: %s\n", cli_enum(SPHSTAB_ENUM_EOS, p->eos));
     num("gamma", p->gamma, NULL);
     num("background_pressure", p->background_pressure, "P_b of the Tait EOS");
-    printf("integrator: %s\n", integrator_names[p->integrator]);
+    printf("integrator: %s\n", cli_enum(SPHSTAB_ENUM_INTEGRATOR, p->integrator));
   }
   num("dt", p->dt, NULL);
   num("cfl", c * p->dt / p->h, "c dt / h");
@@ -136,9 +137,7 @@ static void print_cell(const sphstab_scene *sc, const sphstab_params *p, const s
   double c = sphstab_scene_sound_speed(sc), lw;
   int st, nd = p->dim > 1;
   printf("verdict: %s\n", verdicts[cl->verdict + (nd && cl->verdict == SPHSTAB_CELL_UNSTABLE)]);
-  printf("scene_verdict: %s (for every dt)\n", cl->scene_verdict == SPHSTAB_UNSTABLE   ? "unstable"
-                                               : cl->scene_verdict == SPHSTAB_MARGINAL ? "marginal"
-                                                                                       : "stable");
+  printf("scene_verdict: %s (for every dt)\n", cli_enum(SPHSTAB_ENUM_VERDICT, cl->scene_verdict));
   num("dt_max", cl->dt_max, isinf(cl->dt_max) ? "no mode limits dt" : NULL);
   num("dt_max_cfl", cl->dt_max * c / p->h, "c dt_max / h");
   num("criterion", cl->criterion,

@@ -4,19 +4,14 @@
 
 #include "table.h"
 
-const char *const form_names[] = {"paper", "asymmetric", "symmetric", "difference", NULL};
-const char *const density_names[] = {"neighbour", "summation", "continuity", NULL};
-const char *const lattice_names[] = {"default", "chain", "square", "hexagonal",
-                                     "cubic",   "bcc",   "fcc",    NULL};
-const char *const kind_names[] = {
-    "strain", "theta", "kernel", "zone", "direction", "as-epsilon", "background-pressure", NULL};
-const char *const eos_names[] = {"linear", "tait", "polytrope", NULL};
-const char *const integrator_names[] = {"leapfrog", "kdk", "pec", NULL};
-static const char *const show_names[] = {"verdict", "growth", "dtmax", "criterion", NULL};
-static const char *const format_names[] = {"term", "csv", "matrix", NULL};
-static const char *const color_names[] = {"never", "always", "auto", NULL};
-static const char *const theta_names[] = {"max", "pi", NULL};
-static const char *const hconv_names[] = {"sphstab", "support-radius", "dehnen-aly", NULL};
+/* The program's own words; the scene's names (forms, densities, lattices, equations of state,
+ * integrators, h conventions, kernels) are the library's (sphstab/names.h). */
+const char *const kind_names[MAP_KINDS] = {
+    "strain", "theta", "kernel", "zone", "direction", "as-epsilon", "background-pressure"};
+static const char *const show_names[] = {"verdict", "growth", "dtmax", "criterion"};
+static const char *const format_names[] = {"term", "csv", "matrix"};
+static const char *const color_names[] = {"never", "always", "auto"};
+static const char *const theta_names[] = {"max", "pi"};
 
 /* clang-format off */
 #define F(x) offsetof(options, x)
@@ -145,16 +140,26 @@ static const struct {
                 {O_REPORT, "One scene, and the rest:"}};
 
 /* The names a K_NAME option takes. */
-const char *const *cli_names_of(int i)
+cli_names cli_names_of(int i)
 {
+#define OWN(o, t) {o, {-1, {t, sizeof t / sizeof t[0]}}}
+#define LIB(o, k) {o, {k, {NULL, 0}}}
   static const struct {
     int opt;
-    const char *const *names;
-  } n[] = {
-      {O_MAP, kind_names},           {O_THETA, theta_names},     {O_SHOW, show_names},
-      {O_FORM, form_names},          {O_DENSITY, density_names}, {O_LATTICE, lattice_names},
-      {O_H_CONVENTION, hconv_names}, {O_EOS, eos_names},         {O_INTEGRATOR, integrator_names},
-      {O_FORMAT, format_names},      {O_COLOR, color_names}};
+    cli_names names;
+  } n[] = {OWN(O_MAP, kind_names),
+           OWN(O_THETA, theta_names),
+           OWN(O_SHOW, show_names),
+           OWN(O_FORMAT, format_names),
+           OWN(O_COLOR, color_names),
+           LIB(O_FORM, SPHSTAB_ENUM_FORM),
+           LIB(O_DENSITY, SPHSTAB_ENUM_DENSITY),
+           LIB(O_LATTICE, SPHSTAB_ENUM_LATTICE),
+           LIB(O_H_CONVENTION, SPHSTAB_ENUM_MAP_H_CONVENTION),
+           LIB(O_EOS, SPHSTAB_ENUM_EOS),
+           LIB(O_INTEGRATOR, SPHSTAB_ENUM_INTEGRATOR)};
+#undef OWN
+#undef LIB
   size_t k = 0;
   while (n[k].opt != i)
     k++;

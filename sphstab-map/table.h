@@ -31,7 +31,12 @@ typedef struct {
 } option_def;
 
 extern const option_def cli_table[O_COUNT];
-/* The names a K_NAME option takes (NULL-terminated). */
-const char *const *cli_names_of(int i);
+/* The names a K_NAME option takes: a library enum's (kind >= 0, a sphstab_enum_kind), or the
+ * program's own list (kind -1). */
+typedef struct {
+  int kind;
+  sphstab_name_list list;
+} cli_names;
+cli_names cli_names_of(int i);
 
 #endif

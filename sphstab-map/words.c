@@ -38,10 +38,16 @@ static int rows_are_schemes(const options *o) { return o->map >= MAP_AS_EPSILON;
 /* 1 if the 3D zone map's axes are the plane's a and b (--plane). */
 static int plane(const options *o) { return o->map == MAP_ZONE && o->p.dim == 3 && o->nplane; }
 
+const char *cli_enum(sphstab_enum_kind kind, int value)
+{
+  const char *s = sphstab_enum_name(kind, value);
+  return s != NULL ? s : "?";
+}
+
 const char *cli_lattice_name(const options *o)
 {
   if (o->p.lattice != SPHSTAB_LATTICE_DEFAULT)
-    return lattice_names[o->p.lattice];
+    return cli_enum(SPHSTAB_ENUM_LATTICE, o->p.lattice);
   return o->p.dim == 2 ? "square" : o->p.dim == 3 ? "cubic" : "chain";
 }
 
@@ -99,7 +105,7 @@ static void scheme_words(const options *o, char *buf, size_t size)
   else if (p->eos == SPHSTAB_EOS_POLYTROPE)
     n += (size_t)snprintf(buf + n, size - n, "%sEOS polytrope (gamma %g)", n ? "; " : "", p->gamma);
   if (p->integrator != SPHSTAB_INTEGRATOR_LEAPFROG && n < size)
-    snprintf(buf + n, size - n, "%sintegrator %s", n ? "; " : "", integrator_names[p->integrator]);
+    snprintf(buf + n, size - n, "%sintegrator %s", n ? "; " : "", cli_enum(SPHSTAB_ENUM_INTEGRATOR, p->integrator));
 }
 
 /* A unit vector as "(0.7071, 0.7071)" with dim components. */
@@ -150,8 +156,8 @@ void cli_header(const map *m)
     printf("kernel %s, strain %g\n", k, o->at_strain);
   else
     printf("kernel %s\n", k);
-  printf("form %s, density %s, alpha %g, epsilon %g, CFL c dt/h = %g", form_names[o->p.form],
-         density_names[o->p.density], o->p.alpha, o->p.epsilon, o->cfl);
+  printf("form %s, density %s, alpha %g, epsilon %g, CFL c dt/h = %g", cli_enum(SPHSTAB_ENUM_FORM, o->p.form),
+         cli_enum(SPHSTAB_ENUM_DENSITY, o->p.density), o->p.alpha, o->p.epsilon, o->cfl);
   if (!nd && o->p.lattice != SPHSTAB_LATTICE_DEFAULT)
     printf(", dim %d, lattice %s", o->p.dim, cli_lattice_name(o));
   printf("\n");
@@ -297,7 +303,7 @@ void cli_matrix_comments(const map *m)
          : o->theta_pi       ? "theta pi"
          : nd                ? "max over the Brillouin zone"
                              : "max over theta",
-         form_names[o->p.form], density_names[o->p.density], o->p.alpha, o->p.epsilon, o->cfl,
+         cli_enum(SPHSTAB_ENUM_FORM, o->p.form), cli_enum(SPHSTAB_ENUM_DENSITY, o->p.density), o->p.alpha, o->p.epsilon, o->cfl,
          o->map == MAP_STRAIN ? "(rows)" : "fixed");
   if (nd)
     printf("# dim %d, lattice %s\n", o->p.dim, cli_lattice_name(o));
