@@ -12,10 +12,9 @@ program check_setup
   implicit none
   type(sphstab_params) :: p
   type(c_ptr) :: sc, field, reason
-  integer(c_int) :: st, verdict
+  integer(c_int) :: st, verdict, k
   real(c_double) :: hdx, strain, alpha, crit, dt_max, theta, rate
   character(len=64) :: kname
-  character(len=*), parameter :: words(0:2) = [character(len=8) :: "stable", "marginal", "unstable"]
 
   kname = "cubic"
   hdx = 1.3d0
@@ -28,11 +27,17 @@ program check_setup
   if (command_argument_count() >= 4) alpha = number(4)
 
   call sphstab_params_init(p)
-  p%kernel = sphstab_kernel_find(trim(kname) // c_null_char)
-  if (.not. c_associated(p%kernel)) then
-    write (0, '(3a)') 'check_setup: unknown kernel "', trim(kname), '"'
+  ! The kernel's name as the library reads it (any case), with its near miss when unknown.
+  if (sphstab_enum_find(SPHSTAB_ENUM_KERNEL, trim(kname) // c_null_char, k) /= SPHSTAB_OK) then
+    field = sphstab_enum_suggest(SPHSTAB_ENUM_KERNEL, trim(kname) // c_null_char, 0_c_size_t)
+    if (c_associated(field)) then
+      write (0, '(5a)') 'check_setup: unknown kernel "', trim(kname), '"; did you mean "', c_string(field), '"?'
+    else
+      write (0, '(3a)') 'check_setup: unknown kernel "', trim(kname), '"'
+    end if
     stop 2
   end if
+  p%kernel = sphstab_kernel_get(int(k, c_size_t))
   p%h = hdx * p%dx
   p%rho0 = (1 - strain) * p%mass / p%dx
   p%alpha = alpha
@@ -51,7 +56,7 @@ program check_setup
   call check(sphstab_max_growth(sc, theta, rate))
   write (*, '(a,a,a,f0.3,a,f7.4)') 'kernel ', trim(kname), ', h/dx ', hdx, ', strain ', strain
   write (*, '(a,es24.16)') 'criterion: ', crit
-  write (*, '(2a)') 'verdict: ', trim(words(verdict))
+  write (*, '(2a)') 'verdict: ', c_string(sphstab_enum_name(SPHSTAB_ENUM_VERDICT, verdict))
   write (*, '(a,es24.16)') 'dt_max: ', dt_max
   write (*, '(a,es24.16,a,es24.16)') 'fastest mode: theta ', theta, ' rate ', rate
   call sphstab_scene_free(sc)

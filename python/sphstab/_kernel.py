@@ -5,12 +5,11 @@ from ctypes import byref, c_double, c_int
 
 import numpy as np
 
-from . import _args, _lib
-from ._errors import DomainError, InvalidError, check, error
+from . import _args, _enums, _lib
+from ._errors import DomainError, check, error
 
 _c = _lib.c
 _EDOM = _lib.CONSTANTS["SPHSTAB_EDOM"]
-_EINVAL = _lib.CONSTANTS["SPHSTAB_EINVAL"]
 
 
 class KernelInfo:
@@ -287,15 +286,10 @@ def kernel(name):
         return name
     if not isinstance(name, str):
         raise TypeError("sphstab: a kernel is a name or a Kernel, not %r" % (name,))
-    for k in _builtins():
-        if k.name.lower() == name.lower():  # any case, as stability_map takes them
-            return k
-    ptr = _c.sphstab_kernel_find(name.encode())
-    if not ptr:
-        known = ", ".join(k.name for k in _builtins())
-        raise InvalidError(_EINVAL, field="kernel", reason="unknown kernel '%s' (one of %s)" % (name, known))
-    _builtins()
-    return _builtin[ptr.value]
+    i = _enums.find(_enums.KERNEL, name)  # the library's reading: any case, '_' for '-'
+    if i is None:
+        raise _enums.unknown(_enums.KERNEL, name, "kernel")
+    return _builtins()[i]
 
 
 def from_pointer(ptr, owner=None):

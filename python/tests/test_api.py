@@ -1134,6 +1134,31 @@ with Test("an unknown enum name: InvalidError (a ValueError) naming the paramete
     sc.close()
 
 
+with Test("the enums' names are the library's: str and parse round-trip every member through sphstab_enum_name and _find; near misses named") as t:
+    from sphstab import _enums
+    for e in (sphstab.Form, sphstab.Density, sphstab.Lattice, sphstab.Eos, sphstab.Integrator, sphstab.Axis,
+              sphstab.Verdict, sphstab.CellVerdict, sphstab.Boundary, sphstab.Viscosity, sphstab.Field, sphstab.Record):
+        members = [m for m in e if m.name != "COUNT"]
+        t.equal([str(m) for m in members], _enums.names(e._kind), "%s: str is the library's name" % e.__name__)
+        t.equal(len(members), c.sphstab_enum_values(e._kind), "%s: every value has a member" % e.__name__)
+        for m in members:
+            t.check(e.parse(str(m)) is m and e.parse(str(m).upper().replace("-", "_")) is m and e.parse(m.name) is m,
+                    "%s.%s: its name, upper case with '_', and the member name parse back" % (e.__name__, m.name))
+    t.equal((str(sphstab.CellVerdict.UNSTABLE_DT), str(sphstab.Boundary.FIXED_ENDS), str(sphstab.Axis.H_OVER_DX)),
+            ("unstable-dt", "fixed-ends", "h-over-dx"), "words joined by '-', as sphstab-map prints them")
+
+    def near(field, words):
+        return lambda e: e.field == field and ("did you mean %s?" % " or ".join("'%s'" % w for w in words)) in e.reason
+    t.raises(sphstab.InvalidError, lambda: sphstab.Params(density="sumation"), "density='sumation'",
+             near("density", ["summation"]))
+    t.raises(sphstab.InvalidError, lambda: sphstab.kernel("wendland"), "kernel('wendland')",
+             near("kernel", ["wendland-c2", "wendland-c4", "wendland-c6"]))
+    t.raises(sphstab.InvalidError, lambda: sphstab.Params(form="paper\0x"), "a name with a NUL in it is refused",
+             lambda e: e.field == "form")
+    t.equal(sphstab.kernel("Wendland_C2").name, "wendland-c2", "kernel names in any case, '_' for '-'")
+    t.equal(sphstab.Params(lattice=" Hexagonal ").lattice, sphstab.Lattice.HEXAGONAL, "surrounding spaces ignored, as before")
+
+
 with Test("a field the setting ignores, given with a value of its own, is refused naming it, as stability_map refuses the option") as t:
     def ignored(field):
         return lambda e: e.field == field and "applies only" in e.reason
