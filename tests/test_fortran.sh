@@ -20,7 +20,7 @@
 #      numbers against sphstab-map --report to the bit;
 #   5. the examples: fortran/examples/check_setup.f90 against the report
 #      and its refusal of a bad argument; fortran/examples/readme.f90
-#      against the C readme_example's numbers.
+#      prints exactly what the C readme_example prints (tests/readme_check.sh).
 # Programs link the build's shared library with an rpath (under make test
 # SANITIZE=1 with the sanitizers, whose runtime must come first).
 B=${B:-build}
@@ -222,9 +222,9 @@ else
 fi
 if link "$tmp/readme" fortran/examples/readme.f90; then
   "$tmp/readme" > "$tmp/readme.out" 2>&1 || fail "readme.f90: $(cat "$tmp/readme.out")"
-  sh tests/fortran_readme_check.sh "$tmp/readme.out" "$B/examples/readme_example" || fail "readme.f90's numbers differ from readme_example's"
+  sh tests/readme_check.sh "$tmp/readme.out" "$B/examples/readme_example" > "$tmp/chk" || fail "readme.f90 does not print what readme_example prints: $(cat "$tmp/chk")"
 else
   fail "fortran/examples/readme.f90 does not build"
 fi
-[ $ok = 1 ] && echo "PASS: fortran examples: check_setup = sphstab-map --report (verdict, criterion, dt_max, fastest mode), refuses h/dx < 0 naming h; readme.f90 = readme_example's numbers"
+[ $ok = 1 ] && echo "PASS: fortran examples: check_setup = sphstab-map --report (verdict, criterion, dt_max, fastest mode), refuses h/dx < 0 naming h; readme.f90 prints readme_example's output, byte for byte"
 exit 0

@@ -6,7 +6,7 @@
 #   2. into a scratch prefix: sphstab.f90 and sphstab.mod beside sphstab.h
 #      (the installed sphstab.f90 is the source's), each README line builds
 #      the program (pkg-config finding the install's .pc), and the program
-#      prints the C readme_example's numbers;
+#      prints exactly what the C readme_example prints;
 #   3. uninstall removes both and leaves no directory behind.
 B=${B:-build}
 FC=${FC:-gfortran}
@@ -44,8 +44,8 @@ for v in mod src; do
   c=$(printf '%s\n' "$c" | sed "s|^gfortran |$FC |")
   if (cd "$tmp/work" && eval "$c") > "$tmp/fc.log" 2>&1; then
     if LD_LIBRARY_PATH="$P/lib" "$tmp/work/readme" > "$tmp/out" 2>&1; then
-      sh tests/fortran_readme_check.sh "$tmp/out" "$B/examples/readme_example" > "$tmp/chk" ||
-        fail "README's Fortran program ($v build) prints other numbers than readme_example: $(cat "$tmp/chk")"
+      sh tests/readme_check.sh "$tmp/out" "$B/examples/readme_example" > "$tmp/chk" ||
+        fail "README's Fortran program ($v build) does not print what readme_example prints: $(cat "$tmp/chk")"
     else
       fail "README's Fortran program ($v build): $(cat "$tmp/out")"
     fi
@@ -56,5 +56,5 @@ done
 unset PKG_CONFIG_PATH
 inst uninstall PREFIX="$P"
 [ -e "$P" ] && fail "make uninstall left $(find "$P" | head -5 | tr '\n' ' ')"
-[ $ok = 1 ] && echo "PASS: fortran install: sphstab.f90 and sphstab.mod installed beside sphstab.h; README's program = fortran/examples/readme.f90, built with the installed .mod and from the installed source, prints readme_example's numbers; uninstall removes them"
+[ $ok = 1 ] && echo "PASS: fortran install: sphstab.f90 and sphstab.mod installed beside sphstab.h; README's program = fortran/examples/readme.f90, built with the installed .mod and from the installed source, prints readme_example's output byte for byte; uninstall removes them"
 exit 0

@@ -21,7 +21,7 @@ inst() { # make install|uninstall VAR=VALUE...: quiet unless it fails
   make -s "$@" SANITIZE= > "$tmp/log" 2>&1 || { cat "$tmp/log"; fail "make $*"; return 1; }
 }
 pc_prefix() { sed -n 's/^prefix=//p' "$1"; }
-want="verdict: unstable for every dt"
+want="verdict: unstable"
 
 # The README's program and its build commands, taken from README.md.
 sed -n '/^```c$/,/^```$/p' README.md | sed '1d;$d' > "$tmp/readme.c"

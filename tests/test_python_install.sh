@@ -1,11 +1,11 @@
 #!/bin/sh
 # test_python_install.sh: make install and uninstall of the Python package, and README.md's Python program against it.
-#   1. README.md's ```python block is python/examples/readme.py, five lines;
+#   1. README.md's ```python block is python/examples/readme.py, six lines;
 #   2. into a scratch prefix: the package lands in PREFIX/lib/python3/
 #      dist-packages/sphstab, loads the library of that install (not the
 #      build's, not another), and `python3 -c "import sphstab; ..."` as well
 #      as README's program, run outside the tree with only PYTHONPATH set,
-#      print the C readme_example's numbers;
+#      print exactly what the C readme_example prints;
 #   3. the default prefix (under DESTDIR): the package goes where
 #      /usr/bin/python3 searches without PYTHONPATH for /usr/local;
 #   4. uninstall removes the package, the bytecode Python wrote beside it
@@ -26,12 +26,9 @@ top=$(pwd)
 # 1. The README's program.
 sed -n '/^```python$/,/^```$/p' README.md | sed '1d;$d' > "$tmp/readme.py"
 cmp -s "$tmp/readme.py" python/examples/readme.py || fail "README.md's Python program differs from python/examples/readme.py"
-[ "$(wc -l < "$tmp/readme.py")" = 5 ] || fail "README.md's Python program has $(wc -l < "$tmp/readme.py") lines, not five"
-"$B/examples/readme_example" > "$tmp/c.out" || fail "readme_example"
-# Python prints the C program's first and third lines and the verdict's word.
-same_as_c() { # output file
-  [ "$(sed -n 1p "$1")" = "$(sed -n 1p "$tmp/c.out")" ] && [ "$(sed -n 3p "$1")" = "$(sed -n 3p "$tmp/c.out")" ] &&
-    [ "$(sed -n 2p "$1")" = "verdict: unstable" ] && grep -q '^verdict: unstable for every dt$' "$tmp/c.out"
+[ "$(wc -l < "$tmp/readme.py")" = 6 ] || fail "README.md's Python program has $(wc -l < "$tmp/readme.py") lines, not six"
+same_as_c() { # output file: the C program's output, byte for byte
+  sh tests/readme_check.sh "$1" "$B/examples/readme_example" > "$tmp/chk"
 }
 
 # 2. A scratch prefix.
@@ -46,7 +43,7 @@ grep -qx "LIBRARY = '$P/lib/libsphstab.so.1'" "$site/sphstab/_config.py" ||
 mkdir "$tmp/elsewhere"
 cp python/examples/readme.py "$tmp/elsewhere/"
 (cd "$tmp/elsewhere" && PYTHONPATH=$site "$PYTHON" -B readme.py) > "$tmp/py.out" 2>&1
-same_as_c "$tmp/py.out" || fail "README's Python program against the install: $(cat "$tmp/py.out"); C: $(cat "$tmp/c.out")"
+same_as_c "$tmp/py.out" || fail "README's Python program against the install: $(cat "$tmp/chk")"
 (cd "$tmp/elsewhere" && PYTHONPATH=$site "$PYTHON" -B -c "import sphstab; print(sphstab.library_path); print(sphstab.__file__)") > "$tmp/where" 2>&1
 [ "$(sed -n 1p "$tmp/where")" = "$P/lib/libsphstab.so.1" ] || fail "the installed package loaded $(sed -n 1p "$tmp/where")"
 [ "$(sed -n 2p "$tmp/where")" = "$site/sphstab/__init__.py" ] || fail "imported $(sed -n 2p "$tmp/where")"
@@ -69,7 +66,7 @@ elif [ ! -f "$tmp/d$want/sphstab/__init__.py" ]; then
   fail "the default prefix's package is not in $want (a directory $PYTHON searches): $(cd "$tmp/d" && find . -name __init__.py -path '*sphstab*')"
 else
   (cd "$tmp/elsewhere" && PYTHONPATH="$tmp/d$want" LD_LIBRARY_PATH="$tmp/d/usr/local/lib" "$PYTHON" -B readme.py) > "$tmp/py.out" 2>&1
-  same_as_c "$tmp/py.out" || fail "README's Python program against the default prefix: $(cat "$tmp/py.out")"
+  same_as_c "$tmp/py.out" || fail "README's Python program against the default prefix: $(cat "$tmp/chk")"
 fi
 inst uninstall DESTDIR="$tmp/d"
 [ -e "$tmp/d/usr" ] && fail "make uninstall DESTDIR left $(find "$tmp/d/usr" | head -5 | tr '\n' ' ')"
@@ -80,5 +77,5 @@ inst install PREFIX="$tmp/p3"
 inst uninstall PREFIX="$tmp/p3"
 left=$(cd "$tmp/p3" && find . | sort | tr '\n' ' ')
 [ "$left" = ". ./include ./lib " ] || fail "uninstall from a prefix with include/ and lib/ left: $left"
-[ $ok = 1 ] && echo "PASS: python install: README's program = python/examples/readme.py (5 lines); installed into PREFIX/lib/python3/dist-packages it loads its own install's library and prints readme_example's numbers; the default prefix's package is on $PYTHON's path; uninstall leaves nothing (bytecode included)"
+[ $ok = 1 ] && echo "PASS: python install: README's program = python/examples/readme.py (6 lines); installed into PREFIX/lib/python3/dist-packages it loads its own install's library and prints readme_example's numbers; the default prefix's package is on $PYTHON's path; uninstall leaves nothing (bytecode included)"
 exit 0
