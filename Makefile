@@ -194,5 +194,4 @@ help:
 
 # Further targets (figures, bench, valgrind, fuzz, ...) live in mk/*.mk.
 -include $(wildcard mk/*.mk)
-# (stability_map.d: the program's dependencies from before it moved to sphstab-map/.)
--include $(filter-out $(B)/examples/stability_map.d,$(wildcard $(B)/lib/*.d $(B)/tests/*.d $(B)/examples/*.d))
+-include $(wildcard $(B)/lib/*.d $(B)/tests/*.d $(B)/examples/*.d)

@@ -1,4 +1,4 @@
-/* bench_pymap.c: the C side of make bench's Python comparison: a 400 x 400 growth-rate map through the batch calls, timed. */
+/* bench_pymap.c: the C side of make bench's Python comparison: a 400 x 400 growth-rate map through the library's map plan, timed. */
 #define _POSIX_C_SOURCE 199309L /* clock_gettime */
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,14 +15,14 @@
  * map through the Python package (sphstab.growth_map) in turn: rows h/dx
  * = 0.8 + 2.4 i / 399, columns theta = pi (j + 1) / 400; cubic kernel,
  * paper form, neighbour density, dx = m = K = 1, alpha 0.5, epsilon 0.01,
- * dt 0.1, strain -0.01 of the estimator's density.  One scene: per row
- * sphstab_scene_set_params with the row's h (a geometry re-plan),
- * sphstab_scene_set_material with rho0 = rho (1 - strain), and one
- * sphstab_growth_rate_n over the row's 400 modes.  The map is computed
- * once untimed (first touches of memory and caches), then once timed; the
- * time goes to stdout, the map (rows of 400 doubles, native byte order)
- * to the file named by the argument, for the Python side to compare bit
- * for bit.
+ * dt 0.1, strain -0.01 of the estimator's density.  One map plan of h/dx
+ * (across) by theta (down, in radians) at the template's dt, what
+ * SPHSTAB_CELL_GROWTH, evaluated on one thread (sphstab_map_eval: per
+ * h/dx one scene, then one sphstab_cell_eval a mode): the calls that
+ * growth_map makes.  The map is computed once untimed (first touches of
+ * memory and caches), then once timed; the time goes to stdout, the map
+ * (rows of 400 doubles, one h/dx a row, native byte order) to the file
+ * named by the argument, for the Python side to compare bit for bit.
  */
 
 #define N 400
@@ -31,28 +31,39 @@
 
 static int map(double *out)
 {
+  static sphstab_map_cell cells[CELLS];
   sphstab_params p;
-  sphstab_scene *sc;
-  double theta[N];
-  int i, st = SPHSTAB_OK;
-  for (i = 0; i < N; i++)
-    theta[i] = M_PI * (i + 1) / N;
+  sphstab_map_spec s;
+  sphstab_map_plan *mp;
+  double hdx[N], theta[N];
+  size_t i, j;
+  int st;
+  for (i = 0; i < N; i++) {
+    hdx[i] = 0.8 * (1.0 - (double)i / (N - 1.0)) + 3.2 * ((double)i / (N - 1.0));
+    theta[i] = M_PI * (double)(i + 1) / N;
+  }
   sphstab_params_init(&p);
   p.alpha = 0.5;
   p.epsilon = 0.01;
   p.dt = 0.1;
-  p.rho0 = 1.0;
-  p.h = 0.8;
-  if ((sc = sphstab_scene_alloc(&p, &st)) == NULL)
-    return st;
-  for (i = 0; i < N && st == SPHSTAB_OK; i++) {
-    p.h = 0.8 * (1.0 - i / (N - 1.0)) + 3.2 * (i / (N - 1.0));
-    if ((st = sphstab_scene_set_params(sc, &p)) == SPHSTAB_OK &&
-        (st = sphstab_scene_set_material(sc, sphstab_scene_density(sc) * (1.0 - STRAIN), 1.0)) ==
-            SPHSTAB_OK)
-      st = sphstab_growth_rate_n(sc, N, theta, 1, out + (size_t)i * N, 1);
-  }
-  sphstab_scene_free(sc);
+  p.dx = p.mass = p.rho0 = p.bulk_modulus = p.h = 1.0;
+  sphstab_map_spec_init(&s);
+  s.x_values = hdx;
+  s.nx = N;
+  s.y_axis = SPHSTAB_MAP_AXIS_THETA;
+  s.y_values = theta;
+  s.ny = N;
+  s.angle_unit = 1.0;
+  s.cfl = 0.0; /* the template's dt */
+  s.strain = STRAIN;
+  s.what = SPHSTAB_CELL_GROWTH;
+  if ((mp = sphstab_map_plan_alloc(&p, &s, NULL)) == NULL)
+    return SPHSTAB_EINVAL;
+  st = sphstab_map_eval(mp, 1, cells, CELLS, NULL, NULL, NULL);
+  sphstab_map_plan_free(mp);
+  for (i = 0; i < N && st == SPHSTAB_OK; i++)
+    for (j = 0; j < N; j++)
+      out[i * N + j] = cells[j * N + i].rate; /* h/dx i, theta j */
   return st;
 }
 

@@ -25,7 +25,7 @@ N = 400
 
 def python_map():
     # bench_pymap.c's rows, h/dx = 0.8 (1 - i / 399) + 3.2 i / 399 (not
-    # stability_map's grid, which rounds a point to a nearby decimal).
+    # sphstab-map's grid, sphstab.Grid, which rounds a point to a nearby decimal).
     hdx = np.array([0.8 * (1.0 - i / (N - 1.0)) + 3.2 * (i / (N - 1.0)) for i in range(N)])
     theta = np.pi * np.arange(1, N + 1) / N
     return sphstab.growth_map(hdx, theta, strain=-0.01, kernel="cubic", alpha=0.5, epsilon=0.01, dt=0.1)
@@ -61,8 +61,8 @@ def main(argv):
     print("## The Python binding: a growth-rate map from Python against C\n")
     print("A 400 x 400 map of ln|lambda_max|/dt over h/dx 0.8..3.2 (rows) x theta in (0, pi] (columns): cubic")
     print("kernel, paper form, neighbour density, dx = m = K = 1, alpha 0.5, epsilon 0.01, dt 0.1, strain")
-    print("-0.01.  Both sides make the same library calls: per h/dx `sphstab_scene_set_params` (a geometry")
-    print("re-plan), `sphstab_scene_set_material` and one `sphstab_growth_rate_n` over the 400 modes; C in")
+    print("-0.01.  Both sides make the same library calls: one map plan of h/dx by theta, evaluated by")
+    print("`sphstab_map_eval` on one thread (per h/dx a scene, then one `sphstab_cell_eval` a mode); C in")
     print("`bench/bench_pymap.c`, Python through the package (`sphstab.growth_map`, `bench/bench_pymap.py`).")
     print("%d repetitions, interleaved, each side warmed by one untimed map; the ratio is of the medians." % reps)
     print("")
@@ -73,18 +73,15 @@ def main(argv):
     print("")
     print("Python / C: %.2f (target: within 1.5x, %s).  The two maps are %s." %
           (ratio, verdict, "equal bit for bit" if same else "NOT equal"))
-    # The difference is the binding's own cost per row (the library calls
+    # The difference is the binding's own cost per map (the library calls
     # are the same, the Python side through the shared library, the C side
-    # linked statically): growth_map's row loop makes four ctypes calls
-    # (set_params, density, set_material, growth_rate_n), bound once with
-    # the addresses computed once (sphstab/_maps.py, _rows).  It is a fixed
-    # cost per row, so the ratio falls as rows get longer or scenes dearer.
+    # linked statically): growth_map's few ctypes calls (plan, check, spec,
+    # eval, free) and the copy of the rates out of the records.
     print("")
     if mp >= mc:
         print("The difference, %.1f us a row of %d modes against C's %.1f us a row, is the binding's own cost "
-              "(four calls through ctypes a row, bound once, with the addresses computed once; the shared "
-              "library against C's static link): fixed per row, so the ratio falls as rows get longer or "
-              "scenes dearer." % ((mp - mc) / N * 1e6, N, mc / N * 1e6))
+              "(a few calls through ctypes a map, the rates copied out of the records; the shared library "
+              "against C's static link)." % ((mp - mc) / N * 1e6, N, mc / N * 1e6))
     else:
         # The binding cannot be faster than the same calls from C: a median
         # below C's is the noise of this machine (compare the minima).

@@ -32,8 +32,8 @@ CHECK_PROGS = $(sort $(filter $(B)/%,$(subst ',,$(CHECK_DEEP) $(CHECK_WHOLE))) \
 
 .PHONY: check-deep check-full
 
-check-deep: $(CHECK_PROGS) $(B)/examples/remedy_figdata $(B)/examples/stability_map
+check-deep: $(CHECK_PROGS) $(B)/examples/remedy_figdata $(B)/sphstab-map
 	@B=$(B) sh tests/run.sh $(CHECK_DEEP)
 
-check-full: $(CHECK_PROGS) $(B)/examples/remedy_figdata $(B)/examples/stability_map
+check-full: $(CHECK_PROGS) $(B)/examples/remedy_figdata $(B)/sphstab-map
 	@B=$(B) sh tests/run.sh $(CHECK_WHOLE) $(CHECK_DEEP)

@@ -12,13 +12,7 @@ $(B)/cli/%.o: sphstab-map/%.c
 $(B)/sphstab-map: $(MAP_OBJ) $(STATIC)
 	$(CC) $(ALL_CFLAGS) -pthread $(MAP_OBJ) -o $@ $(LDFLAGS) $(STATIC) $(LIBS) -pthread
 
-# The old path, for what still runs build/examples/stability_map (python/tests, until the
-# Python phase moves them).
-$(B)/examples/stability_map: $(B)/sphstab-map
-	@mkdir -p $(@D)
-	ln -sf ../sphstab-map $@
-
-all: $(B)/sphstab-map $(B)/examples/stability_map
+all: $(B)/sphstab-map
 
 -include $(wildcard $(B)/cli/*.d)
 

@@ -1,89 +1,48 @@
 #!/usr/bin/python3
-"""map_python.py: the library's map (sphstab_map_eval) called through ctypes from the header as data, against sphstab-map's CSV and Python's strain_map and growth_map, exactly.
+"""map_python.py: the library's map (sphstab_map_eval) called through ctypes, against sphstab-map's CSV and Python's strain_map and growth_map, exactly.
 
 Run by tests/test_map_python.sh as: python3 tests/map_python.py BUILD_DIR.
-The ctypes structs and prototypes are made here from include/sphstab/*.h
-by tests/bind_api.py (the way the bindings will be generated): the map's
-API is callable with flat structs, arrays and no callback.  Three checks:
+The ctypes structs and prototypes are the package's, generated from
+include/sphstab/*.h (python/sphstab/_api.json, tools/bindgen.py): the
+map's API is callable with flat structs, arrays and no callback.  Three
+checks:
   1. sphstab-map --format csv = sphstab_map_eval's records, every column
      of every cell, exactly (the CSV's numbers read back to the same
      double), for strain, theta pi, theta, kernel, zone and as-epsilon maps;
-  2. Python's strain_map (python/sphstab/_maps.py, which still plans its
-     own cells) = sphstab_map_eval on the same grid, exactly;
+  2. Python's strain_map (python/sphstab/_maps.py, through the package's
+     own binding of the plan) = sphstab_map_eval on the same grid, exactly;
   3. Python's growth_map = sphstab_map_eval in radians at the template's
-     dt, to 1e-12 of the largest rate (its batch call is another path
-     than the per-mode one, 3e-14 apart).
+     dt, exactly.
 """
 import csv
 import ctypes
-import re
-import glob
 import io
 import math
 import os
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import bind_api  # noqa: E402
-
 B = sys.argv[1] if len(sys.argv) > 1 else "build"
-API = bind_api.parse_headers(sorted(glob.glob("include/sphstab/*.h")))
-LIB = ctypes.CDLL(os.path.join(B, "libsphstab.so.1"))
-KIND = {"real": ctypes.c_double, "int": ctypes.c_int, "size": ctypes.c_size_t, "long": ctypes.c_long,
-        "ptr": ctypes.c_void_p}
+sys.path.insert(0, "python")
+os.environ.setdefault("SPHSTAB_LIBRARY", os.path.join(B, "libsphstab.so.1"))
+try:
+    import numpy as np
+    import sphstab
+    from sphstab import _lib
+except ImportError as exc:
+    print("PASS: the map through ctypes not checked: %s (python3-numpy is needed)" % exc)
+    sys.exit(0)
 
+LIB = _lib.c
+Params, Spec, Cell, Error, Point = (_lib.STRUCT[n] for n in ("sphstab_params", "sphstab_map_spec",
+                                                             "sphstab_map_cell", "sphstab_map_error",
+                                                             "sphstab_map_point"))
+ENUM = _lib.CONSTANTS
+NO_PROGRESS = _lib.PROTOTYPES["sphstab_map_eval"][1][5]()  # NULL
 
-def struct(name):
-    """The ctypes mirror of a public struct, from the header's members."""
-    fields = []
-    for mname, base, ptr, count in API["structs"][name]:
-        t = KIND[bind_api.member_kind(API, base, ptr)]
-        fields.append((mname, t * count if count > 1 else t))
-    return type(name, (ctypes.Structure,), {"_fields_": fields})
-
-
-Params, Spec, Cell, Error, Point = (struct(n) for n in ("sphstab_params", "sphstab_map_spec",
-                                                         "sphstab_map_cell", "sphstab_map_error",
-                                                         "sphstab_map_point"))
-CONST = {}
-for n, v in API["consts"]:
-    if v is not None and v.lstrip("-").isdigit():
-        CONST[n] = int(v)
-ENUM = {}
-for text in [open(p).read() for p in sorted(glob.glob("include/sphstab/*.h"))]:
-    for body in re.findall(r"enum\s*\{(.*?)\}", bind_api.strip_comments(text), flags=re.S):
-        i = 0
-        for item in body.split(","):
-            item = item.strip()
-            if not item:
-                continue
-            if "=" in item:
-                item, v = (x.strip() for x in item.split("="))
-                i = int(v, 0)
-            ENUM[item] = i
-            i += 1
-
-P = ctypes.c_void_p
-LIB.sphstab_params_init.argtypes = [P]
-LIB.sphstab_map_spec_init.argtypes = [P]
-LIB.sphstab_map_plan_alloc.argtypes = [P, P, P]
-LIB.sphstab_map_plan_alloc.restype = P
-LIB.sphstab_map_plan_free.argtypes = [P]
-LIB.sphstab_map_plan_spec.argtypes = [P, P]
-LIB.sphstab_map_plan_point.argtypes = [P, ctypes.c_size_t, ctypes.c_size_t, P]
-LIB.sphstab_map_eval.argtypes = [P, ctypes.c_int, P, ctypes.c_size_t, P, P, P]
-LIB.sphstab_kernel_find.argtypes = [ctypes.c_char_p]
-LIB.sphstab_kernel_find.restype = P
-LIB.sphstab_kernel_get.argtypes = [ctypes.c_size_t]
-LIB.sphstab_kernel_get.restype = P
-LIB.sphstab_kernel_name.argtypes = [P]
-LIB.sphstab_kernel_name.restype = ctypes.c_char_p
-
-FORMS = ["paper", "asymmetric", "symmetric", "difference"]
-DENSITIES = ["neighbour", "summation", "continuity"]
-VERDICT = {0: "stable", 1: "marginal", 2: "unstable-dt", 3: "unstable"}
-SCENE = {0: "stable", 1: "marginal", 2: "unstable"}
+# The words of the CSV are the library's names (sphstab_enum_name).
+VERDICT = {int(v): str(v) for v in sphstab.CellVerdict if v.name != "COUNT"}
+SCENE = {int(v): str(v) for v in sphstab.Verdict if v.name != "COUNT"}
 AX = {k[len("SPHSTAB_MAP_AXIS_"):].lower(): v for k, v in ENUM.items() if k.startswith("SPHSTAB_MAP_AXIS_")}
 
 failures = 0
@@ -108,7 +67,7 @@ def evaluate(scene, spec):
     s = Spec()
     LIB.sphstab_map_plan_spec(plan, ctypes.byref(s))
     cells = (Cell * (s.nx * s.ny))()
-    st = LIB.sphstab_map_eval(plan, 2, cells, s.nx * s.ny, ctypes.byref(err), None, None)
+    st = LIB.sphstab_map_eval(plan, 2, cells, s.nx * s.ny, ctypes.byref(err), NO_PROGRESS, None)
     if st:
         raise SystemExit("sphstab_map_eval: status %d" % st)
     pts = []
@@ -124,8 +83,8 @@ def evaluate(scene, spec):
 def cli_scene(dim=1, form="paper", density="neighbour", kernel="cubic", **kw):
     p = Params()
     LIB.sphstab_params_init(ctypes.byref(p))
-    p.kernel = LIB.sphstab_kernel_find(kernel.encode())
-    p.dim, p.form, p.density = dim, FORMS.index(form), DENSITIES.index(density)
+    p.kernel = LIB.sphstab_kernel_find(kernel.encode()).value
+    p.dim, p.form, p.density = dim, sphstab.Form.parse(form), sphstab.Density.parse(density)
     p.dx = p.mass = p.rho0 = p.bulk_modulus = p.dt = 1.0
     p.h = kw.pop("h", 1.0)
     for k, v in kw.items():
@@ -185,23 +144,14 @@ compare_cli(["--map", "as-epsilon", "--form", "symmetric", "--density", "continu
              "--rows", "5"], cli_scene(form="symmetric", density="continuity"),
             spec(y_axis="as_epsilon", y_lo=0.0, y_hi=0.5, nx=6, ny=5), "as-epsilon")
 
-# 2 and 3: Python's maps (they plan their own cells today) against the library's.
-try:
-    sys.path.insert(0, "python")
-    os.environ.setdefault("SPHSTAB_LIBRARY", os.path.join(B, "libsphstab.so.1"))
-    import numpy as np
-    import sphstab
-    from sphstab import _maps
-except ImportError as exc:
-    print("PASS: Python's maps not compared: %s (python3-numpy is needed)" % exc)
-    sys.exit(1 if failures else 0)
+# 2 and 3: Python's maps against the library's.
 
 for kw, (x0, x1, nx), (y0, y1, ny) in [
         (dict(), (0.8, 3.0, 45), (-0.1, 0.1, 21)),
         (dict(kernel="quartic", form="symmetric", density="summation", alpha=0.5, epsilon=0.01, cfl=0.3,
               theta="pi"), (1.0, 2.5, 16), (-0.05, 0.05, 11)),
         (dict(kernel="wendland-c2", form="difference", cfl=0.25, alpha=0.1), (1.2, 3.2, 21), (-0.1, 0.1, 9))]:
-    m = sphstab.strain_map(_maps.grid(x0, x1, nx), _maps.grid(y0, y1, ny), **kw)
+    m = sphstab.strain_map(sphstab.Grid(x0, x1, nx), sphstab.Grid(y0, y1, ny), **kw)
     sc = cli_scene(kernel=kw.get("kernel", "cubic"), form=kw.get("form", "paper"),
                    density=kw.get("density", "neighbour"), alpha=kw.get("alpha", 0.0),
                    epsilon=kw.get("epsilon", 0.0))
@@ -221,19 +171,13 @@ for kw, (x0, x1, nx), (y0, y1, ny) in [
 hdx = np.array([0.9, 1.3, 1.77, 2.385])
 theta = np.linspace(0.0, math.pi, 17)
 g = sphstab.growth_map(hdx, theta, strain=-0.02, kernel="quintic", alpha=0.3)
-sp = spec(x_values=hdx.ctypes.data, nx=4, y_axis="theta", y_values=theta.ctypes.data, ny=17, angle_unit=1.0, cfl=0.0,
+sp = spec(x_values=hdx.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), nx=4, y_axis="theta",
+          y_values=theta.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), ny=17, angle_unit=1.0, cfl=0.0,
           strain=-0.02, what=8)
 p = cli_scene(kernel="quintic", alpha=0.3)
 p.dt = 0.1
 s, cells, pts = evaluate(p, sp)
 rate = np.array([c.rate for c in cells]).reshape(17, 4)
-# growth_map takes its rates from the batch call (sphstab_growth_rate_n), the map from
-# sphstab_cell_eval per mode (sphstab_growth_rate_k): the two paths compute a decaying mode's
-# rate differently (3e-14 of the largest rate apart here), so BATCH_TOL = 1e-12 of the largest
-# rate; growth_map's arrays become the map's exactly when it calls sphstab_map_eval.
-BATCH_TOL = 1e-12
-err = float(np.max(np.abs(g - rate) / np.maximum(np.abs(rate), 1e-300 + np.abs(rate).max())))
-result(err <= BATCH_TOL, "growth_map (radians, the template's dt) = sphstab_map_eval's rates, %d cells, to "
-       "%.3g of the largest rate (within 1e-12: its batch call is another path than the per-mode one)"
-       % (rate.size, err))
+result(np.array_equal(g, rate), "growth_map (radians, the template's dt) = sphstab_map_eval's rates, %d cells, "
+       "exactly" % rate.size)
 sys.exit(1 if failures else 0)

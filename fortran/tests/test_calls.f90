@@ -4,7 +4,7 @@
 ! not order the evaluation of an expression's operands, so a check such as
 ! f(x) == 0 .and. x > 0 may read x before f has set it.
 ! Prints one PASS or FAIL line per test (tests/run.sh counts them) and, for
-! tests/test_fortran.sh to compare with stability_map --report, lines
+! tests/test_fortran.sh to compare with sphstab-map --report, lines
 ! "value NAME X" with X to 17 significant digits (which read back as the
 ! same double).  Argument: none.
 module calls_support
@@ -132,7 +132,7 @@ program test_calls
   call check(q%h == p%h .and. q%rho0 == p%rho0 .and. q%dt == p%dt .and. q%form == p%form .and. &
              q%density == p%density .and. q%lattice == SPHSTAB_LATTICE_CHAIN .and. c_associated(q%kernel, p%kernel), &
              'get_params returns the fields (lattice resolved)')
-  call test_end('a scene through the interfaces (values compared with stability_map --report)')
+  call test_end('a scene through the interfaces (values compared with sphstab-map --report)')
 
   ! -- batch calls = per-mode calls, bit for bit
   do i = 1, 40

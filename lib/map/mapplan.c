@@ -46,7 +46,7 @@ void sphstab_map_spec_init(sphstab_map_spec *spec)
  * range's middle an exact 0; a point within 4 ulps of a 15-digit decimal
  * is that decimal (0.8 + 0.5 is 1.3, not 1.2999999999999998), so that
  * only grids finer than 1e-15 relative keep the interpolated value.
- * Python's grid (python/sphstab/_maps.py) is the same. */
+ * Python asks the plan for it (sphstab.Grid). */
 static double grid_point(double lo, double hi, size_t i, size_t n)
 {
   char buf[32];

@@ -8,8 +8,8 @@ With an uninstalled build, run from the top of the tree with PYTHONPATH=python.
 
 map.png: the paper's scene (cubic kernel, paper form, neighbour density,
 dx = m = K = 1, c dt / h = 0.1) over h/dx 0.8..3 and strain -0.1..0.1,
-stability_map's default map, from the library's map cells
-(sphstab.strain_map: one sphstab_cell_eval per cell).
+sphstab-map's default map, from the library's map plan
+(sphstab.strain_map on sphstab-map's grid, sphstab.Grid).
 
 growth.png: a periodic chain of 256 particles at h/dx 1.3 in tension
 (strain -0.05), started on the growing eigenvector of the lattice mode
@@ -30,10 +30,9 @@ import numpy as np  # noqa: E402
 import sphstab  # noqa: E402
 
 
-def stability_map(path):
-    hdx = sphstab._maps.grid(0.8, 3.0, 45)
-    strain = sphstab._maps.grid(-0.1, 0.1, 21)
-    m = sphstab.strain_map(hdx, strain)
+def verdict_map(path):
+    m = sphstab.strain_map(sphstab.Grid(0.8, 3.0, 45), sphstab.Grid(-0.1, 0.1, 21))
+    hdx, strain = m.hdx, m.strain
     fig, ax = plt.subplots(figsize=(7, 4))
     colours = matplotlib.colors.ListedColormap(["#2c7bb6", "#abd9e9", "#fdae61", "#d7191c"])
     im = ax.pcolormesh(hdx, strain, m.verdict, cmap=colours, vmin=-0.5, vmax=3.5, shading="nearest")
@@ -92,7 +91,7 @@ def main(argv):
         return 2
     out = argv[1] if len(argv) == 2 else os.path.join("build", "python-examples")
     os.makedirs(out, exist_ok=True)
-    m = stability_map(os.path.join(out, "map.png"))
+    m = verdict_map(os.path.join(out, "map.png"))
     print("map: %d cells, %d unstable for every dt -> %s" % (m.verdict.size, int((m.verdict == 3).sum()),
                                                               os.path.join(out, "map.png")))
     want, got = growth(os.path.join(out, "growth.png"))

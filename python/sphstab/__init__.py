@@ -10,8 +10,8 @@ A thin layer over the C library libsphstab.so.1 (ctypes and numpy):
 
 Kernels: kernel(name), kernels(), Kernel.gaussian(cutoff), Kernel.from_function.
 Scenes: Params, Scene (per-mode calls on arrays, searches, map cells),
-cell_cost, h_over_dx_limit; maps: strain_map, growth_map (stability_map's
-conventions).  Integrator: Simulation.  Fits: fit_growth, fit_recurrence.
+cell_cost, h_over_dx_limit; maps: strain_map, growth_map through the
+library's map plan (sphstab-map's grid: Grid; threads, progress).  Integrator: Simulation.  Fits: fit_growth, fit_recurrence.
 Errors: Error and its subclasses (InvalidError, DomainError, NoMemoryError,
 NotSupportedError, NoConvergenceError, BlowupError), with .status, .message
 and, for a bad parameter, .field and .reason.  docs/python.md maps every C
@@ -32,7 +32,7 @@ from ._errors import (BlowupError, DomainError, Error, InvalidError, NoConvergen
                      NotSupportedError, strerror)
 from ._fit import GrowthFit, fit_growth, fit_recurrence
 from ._kernel import Kernel, KernelInfo, kernel, kernels
-from ._maps import Map, growth_map, strain_map
+from ._maps import Grid, Map, growth_map, strain_map
 from ._params import Params
 from ._scene import (CELL_ALL, CELL_CRITERION, CELL_DT_MAX, CELL_GROWTH, CELL_VERDICT, Cell, Scene,
                     cell_cost, h_over_dx_limit, stable_intervals)
@@ -49,6 +49,6 @@ __all__ = ["Axis", "Boundary", "CellVerdict", "Density", "Eos", "Field", "Form",
            "Record", "Verdict", "Viscosity", "BlowupError", "DomainError", "Error", "SphstabError",
            "InvalidError", "NoConvergenceError", "NoMemoryError", "NotSupportedError", "strerror",
            "GrowthFit", "fit_growth", "fit_recurrence", "Kernel", "KernelInfo", "kernel", "kernels",
-           "Map", "growth_map", "strain_map", "Params", "CELL_ALL", "CELL_CRITERION", "CELL_DT_MAX",
+           "Grid", "Map", "growth_map", "strain_map", "Params", "CELL_ALL", "CELL_CRITERION", "CELL_DT_MAX",
            "CELL_GROWTH", "CELL_VERDICT", "Cell", "Scene", "cell_cost", "h_over_dx_limit", "stable_intervals",
            "Simulation", "GAUSSIAN_CUTOFF_MIN", "GAUSSIAN_CUTOFF_MAX"]

@@ -42,7 +42,7 @@ def convert(name, value):
 
 # Fields that only some settings read: a value other than the default,
 # given while the setting ignores it, is a mistake the library cannot see
-# (it ignores the field), so it is refused here as stability_map refuses
+# (it ignores the field), so it is refused here as sphstab-map refuses
 # the option: InvalidError naming the field.  A default value passes (so
 # that Params(**p.as_dict()) works whatever p holds).
 _DEFAULTS = {}

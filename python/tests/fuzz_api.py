@@ -212,7 +212,7 @@ def scene_fields(r):
     dim = r.choice([1, 1, 2, 3])
     kw = dict(dim=dim, lattice=r.choice(LATTICES[dim] + ["default"]), h=r.uniform(1.0, 1.6),
               density=r.choice(["summation", "continuity"] + (["neighbour"] if dim == 1 else [])),
-              integrator=r.choice(["leapfrog", "kdk", "pec"]), form=r.choice(list(sphstab.Form)),
+              integrator=r.choice(["leapfrog", "kdk", "pec"]), form=r.choice([f for f in sphstab.Form if f.name != "COUNT"]),
               alpha=r.choice([0.0, 0.3]), epsilon=r.choice([0.0, 0.01]),
               kernel=r.choice(["cubic", "quartic", "wendland-c2"]))
     if r.random() < 0.2:
@@ -412,9 +412,20 @@ def params_calls():
 
 
 def maps_grid(r, lo=1.0, hi=1.6):
+    """An axis of a map: its values, or a Grid (the plan's grid), each
+    sometimes spoiled (a Grid with a bad range or count)."""
+    if r.random() < 0.3:
+        return sphstab.Grid(*grid_args(r, lo, hi))
     if good(r):
         return np.linspace(lo, hi, r.randint(1, 3))
     return spoil(r, np.linspace(lo, hi, 2))
+
+
+def grid_args(r, lo=1.0, hi=1.6):
+    if good(r):
+        return lo, hi, r.randint(1, 3)
+    return r.choice([(hi, lo, 2), (lo, lo, 2), (lo, float("nan"), 2), (lo, hi, 70000), (lo, hi, -1), (lo, hi, 2.5),
+                     ("a", hi, 2), (lo, hi, None)])
 
 
 MODULE = {
@@ -439,10 +450,13 @@ MODULE = {
     "strain_map": lambda r, w: A(maps_grid(r), maps_grid(r, -0.05, 0.05),
                                  r.choice(["cubic", "quartic"]) if good(r) else 3,
                                  cfl=real(0.05, 0.3)(r), theta=choice([None, "pi", 1.1], ["tau", [1.0, 2.0], 1j])(r),
-                                 what=index(0, sphstab.CELL_ALL)(r)),
+                                 what=index(0, sphstab.CELL_ALL)(r),
+                                 progress=choice([None, lambda d, n: None], [3, "yes", lambda: None])(r)),
     "growth_map": lambda r, w: A(maps_grid(r), np.linspace(0.1, 3.0, r.randint(0, 5)) if good(r)
                                  else spoil(r, np.linspace(0.1, 3.0, 4)),
-                                 real(-0.05, 0.05)(r), r.choice(["cubic", w.kernels[2]]) if good(r) else None),
+                                 real(-0.05, 0.05)(r), r.choice(["cubic", w.kernels[2]]) if good(r) else None,
+                                 threads=choice([1, 2, 0], [-1, 65, 1.5, "2"])(r)),
+    "Grid": lambda r, w: A(*grid_args(r)),
 }
 for _e in ("Axis", "Boundary", "CellVerdict", "Density", "Eos", "Field", "Form", "Integrator", "Lattice", "Record",
            "Verdict", "Viscosity"):

@@ -2,7 +2,7 @@
 
 Run by tests/test_python.sh as: python3 test_api.py BUILD_DIR.  Equality
 (not a tolerance) is asserted wherever both sides run the same C code on
-the same doubles: a C program's shortest round-trip output (stability_map
+the same doubles: a C program's shortest round-trip output (sphstab-map
 --report, --format csv) parses back to the exact double, and the batch
 calls are documented to equal the per-mode calls to the last bit.
 """
@@ -22,12 +22,12 @@ from sphstab import _lib
 from harness import Test, summary
 
 B = sys.argv[1] if len(sys.argv) > 1 else "build"
-MAP = os.path.join(B, "examples", "stability_map")
+MAP = os.path.join(B, "sphstab-map")
 c = _lib.c
 
 
 def report(*args):
-    """stability_map --report as {key: [values...]}; repeated keys (one per
+    """sphstab-map --report as {key: [values...]}; repeated keys (one per
     mode) collect in order."""
     out = subprocess.run([MAP, "--report"] + list(args), check=True, capture_output=True, text=True).stdout
     d = {}
@@ -218,7 +218,7 @@ with Test("exceptions: each status code provoked, with the library's message and
     t.equal(sphstab.strerror(0), c.sphstab_strerror(0).decode(), "strerror")
 
 
-with Test("scenes against stability_map --report: searches, verdicts, one-mode values, material from stress") as t:
+with Test("scenes against sphstab-map --report: searches, verdicts, one-mode values, material from stress") as t:
     cases = [
         (["--hdx", "1.3"], {}),
         (["--hdx", "1.7", "--kernel", "quartic", "--form", "symmetric", "--density", "continuity",
@@ -1159,7 +1159,7 @@ with Test("the enums' names are the library's: str and parse round-trip every me
     t.equal(sphstab.Params(lattice=" Hexagonal ").lattice, sphstab.Lattice.HEXAGONAL, "surrounding spaces ignored, as before")
 
 
-with Test("a field the setting ignores, given with a value of its own, is refused naming it, as stability_map refuses the option") as t:
+with Test("a field the setting ignores, given with a value of its own, is refused naming it, as sphstab-map refuses the option") as t:
     def ignored(field):
         return lambda e: e.field == field and "applies only" in e.reason
 
@@ -1206,44 +1206,44 @@ with Test("set_params' changes in place: a refused change leaves the parameters 
         t.equal((sc.params.kernel.name, sc.params.h), ("quintic", 1.1), "two changes together")
 
 
-with Test("growth_map's row loop = the public calls per row, to the bit, with the same exceptions") as t:
-    hdx = sphstab._maps.grid(0.8, 3.2, 23)
+with Test("growth_map = one Scene.cell(theta, CELL_GROWTH) a cell, to the bit (the library's map plan); its refusals name the argument") as t:
+    hdx = np.array([0.8 + 0.1 * i for i in range(23)])
     theta = np.pi * np.arange(1, 31) / 30
     kw = dict(strain=-0.01, kernel="cubic", alpha=0.5, epsilon=0.01, dt=0.1)
     fast = sphstab.growth_map(hdx, theta, **kw)
     # The same map through the public calls, written out.
-    want = np.empty((theta.size, hdx.size))
+    want, batch = np.empty((theta.size, hdx.size)), np.empty((theta.size, hdx.size))
     with sphstab.Scene(kernel="cubic", dx=1.0, h=float(hdx[0]), mass=1.0, rho0=1.0, bulk_modulus=1.0,
                        alpha=0.5, epsilon=0.01, dt=0.1) as sc:
         for ix, x in enumerate(hdx):
             sc.set_params(h=float(x))
             sc.set_material(sc.density * (1.0 - kw["strain"]), 1.0)
-            want[:, ix] = sc.growth_rate(theta)
-    t.check(np.array_equal(fast, want), "growth_map = set_params, set_material, growth_rate per row")
-    # hdx of shape (n, 1) takes growth_map's general path (the public calls).
+            want[:, ix] = [sc.cell(th, sphstab.CELL_GROWTH).rate for th in theta]
+            batch[:, ix] = sc.growth_rate(theta)
+    t.check(np.array_equal(fast, want), "growth_map = set_params, set_material, one cell a mode")
+    # The batch call takes sin and cos of equispaced modes from a recurrence
+    # (sphstab/analysis.h): the same rates to round-off, 1e-12 of the largest.
+    t.check(np.max(np.abs(fast - batch)) <= 1e-12 * np.max(np.abs(batch)), "= growth_rate's batch to 1e-12")
     t.check(np.array_equal(sphstab.growth_map(hdx.reshape(-1, 1), theta, **kw), fast),
-            "the general path (hdx of shape (n, 1)) gives the same map")
+            "hdx of shape (n, 1): flattened, the same map")
     one = sphstab.growth_map(hdx[:1], theta, **kw)
     t.check(one.shape == (theta.size, 1) and np.array_equal(one[:, 0], fast[:, 0]), "one column")
     t.equal(sphstab.growth_map(hdx, theta[:0], **kw).shape, (0, hdx.size), "no modes: an empty map")
+    t.check(np.array_equal(sphstab.growth_map(hdx, theta, threads=2, **kw), fast), "2 threads: the same bits")
 
     def message(f):
         try:
             f()
         except Exception as e:
-            return type(e), str(e), getattr(e, "field", None)
+            return type(e), getattr(e, "field", None)
         return None
-    bad_h = np.array([1.3, 1.5, -1.0, 2.0])
-    bad_theta = np.array([0.5, float("nan")])
-    for what, h, th, exc in (("a negative h/dx", bad_h, theta, sphstab.DomainError),
-                             ("a NaN mode", hdx[:3], bad_theta, sphstab.DomainError),
-                             ("an infinite strain", hdx[:3], theta, sphstab.DomainError)):
-        args = dict(kw, strain=float("-inf")) if what == "an infinite strain" else kw
-        got = message(lambda: sphstab.growth_map(h, th, **args))
-        general = message(lambda: sphstab.growth_map(h.reshape(-1, 1), th, **args))
-        t.check(got is not None and got[0] is exc, "%s: %s, want %s" % (what, got, exc.__name__))
-        t.equal(got, general, "%s: the exception and message of the public calls" % what)
-    t.equal(message(lambda: sphstab.growth_map(bad_h, theta, **kw))[2], "h", "the refused h is named")
+    for what, h, th, args, want_e in (("a negative h/dx", np.array([1.3, -1.0]), theta, kw, (sphstab.DomainError, "hdx")),
+                                      ("a NaN mode", hdx[:3], np.array([0.5, np.nan]), kw, (sphstab.DomainError, "theta")),
+                                      ("an infinite strain", hdx[:3], theta, dict(kw, strain=-np.inf),
+                                       (sphstab.DomainError, "strain")),
+                                      ("h/dx beyond the kernel's limit", np.array([1.3, 3000.0]), theta, kw,
+                                       (sphstab.DomainError, "h"))):
+        t.equal(message(lambda: sphstab.growth_map(h, th, **args)), want_e, what)
 
 
 sys.exit(summary())
