@@ -102,6 +102,24 @@ with Test("strain_map on 2 threads, with a progress callback, and with the grid 
     t.raises(Stop, lambda: sphstab.strain_map(*grid, progress=stop), "a progress callback's exception, re-raised",
              lambda e: e.args == (7,))  # its first report: the first column's 7 cells
     t.raises(TypeError, lambda: sphstab.strain_map(*grid, progress=3), "progress=3")
+    # progress=True's line, on a terminal after a second (a fake stderr that says it is one).
+    from sphstab import _maps
+
+    class Tty(io.StringIO):
+        def isatty(self):
+            return True
+    err, sys.stderr = sys.stderr, Tty()
+    try:
+        line = _maps._Progress()
+        line.start -= 2.0
+        line(50, 200)
+        line(60, 200)  # within 0.2 s of the last: not shown
+        line.close()
+        out = sys.stderr.getvalue()
+    finally:
+        sys.stderr = err
+    t.check(out.startswith("\rsphstab:  25% of 200 cells, 2.0 s, ") and "cells/s, about " in out and
+            out.count("%") == 1 and out.endswith("\r%79s\r" % ""), "progress=True: sphstab-map's line, then erased: %r" % out)
 
 with Test("a map's bad arguments name the argument (the spec's field as the Python name) or the cell") as t:
     t.raises(sphstab.DomainError, lambda: sphstab.strain_map([1.3, -1.0], [0.0]), "h/dx -1",
