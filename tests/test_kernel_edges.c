@@ -784,7 +784,7 @@ static int all_are(const int *v, int a, int b, int want)
  * untruncated Gaussian's (Poisson summation) to round-off and positive on
  * [1, 4].  Verdicts of the default chain at strain -0.04 (compression) and
  * +0.04 (tension), h/dx from 1 to 4 by 0.001, printed by
- * `build/tests/test_kernel_edges gaussian_truncation` (docs/api.md quotes
+ * `build/tests/test_kernel_edges gaussian_truncation` (NEWS.md quotes
  * them): truncated at 3 (the built-in) the chain is unstable in compression
  * on [2.148, 2.333] and [2.431, 4], where Sigma < 0, and has stable windows
  * in tension; truncated at 8 it is never unstable in compression and never
