@@ -2,7 +2,7 @@
 #   make test-nd-sim        tests/test_nd_jacobian.c (every pair of values of its factors, 40
 #                           cases) and tests/test_nd_growth.c alone, as make test runs them
 #                           (make check-deep runs test_nd_jacobian --stratified, 320 cases)
-#   make test-nd-sim-full   the whole Jacobian matrix (11520 cases; long: see docs/api.md; also
+#   make test-nd-sim-full   the whole Jacobian matrix (11520 cases; long: see NEWS.md; also
 #                           part of make check-full)
 #   make test-nd-sim-1d     test_nd_growth --1d: the growth harness on the chain
 

@@ -8,7 +8,7 @@
 #                                   scheme setting once), test_scheme_growth --full (every scheme
 #                                   class on FCC) and test_scheme_rings
 #   make test-simschemes-full       test_scheme_jacobian --full (1D: the whole product; 2D/3D:
-#                                   lattice x form x density x scheme; long, see docs/api.md)
+#                                   lattice x form x density x scheme; long, see NEWS.md)
 #   make test-simschemes-defaults   test-simschemes on the defaults only (leapfrog, no remedy,
 #                                   linear EOS; SCH_DEFAULTS=1 in the environment, or --defaults)
 # tests/test_sim_schemes.c (the integrator against a brute-force oracle of the definitions) is part
