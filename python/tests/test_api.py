@@ -729,12 +729,17 @@ with Test("a Python kernel function's exception is re-raised as itself by every 
         ("growth_map", lambda: sphstab.growth_map([1.3, 1.4], th, kernel=k)),
         ("strain_map", lambda: sphstab.strain_map([1.3], [0.0], kernel=k)),
         ("Simulation()", lambda: sphstab.Simulation(32, "periodic", kernel=k, h=1.3)),
-        ("sim.set_state", lambda: sim.set_state(x)),
         ("sim.step", lambda: sim.step(2)),
         ("sim.record", lambda: sim.record(2, "displacement", 3)),
         ("sim.density", lambda: sim.density()),
         ("sim.restart", lambda: sim.restart()),
         ("sim.synchronous_velocity", lambda: sim.synchronous_velocity()),
+        # After the calls above: a set_state whose kernel raised keeps the
+        # NaN density and pair values it computed (sphstab_sim_set_state
+        # does not promise to leave the state as it was when the kernel
+        # gives NaN), so a later step would report that, not whether it
+        # evaluates f.
+        ("sim.set_state", lambda: sim.set_state(x)),
         ("sim.set_eigenmode", lambda: sim_lf.set_eigenmode(sc_e, 16, 1e-10)),
     ] + [("Scene.%s" % n, (lambda n=n: getattr(sc, n)(th))) for n in
          ("growth_rate", "growth_factor", "growth_semidiscrete", "eigenvalues", "amplification", "rs")] + [
