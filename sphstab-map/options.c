@@ -61,8 +61,8 @@ static int unknown(const char *opt, const char *s, const cli_names *src, const c
               (c = src->kind >= 0 ? sphstab_enum_suggest((sphstab_enum_kind)src->kind, s, i)
                                   : sphstab_name_suggest(&src->list, s, i)) != NULL;
        i++)
-    len += (size_t)snprintf(msg + len, sizeof msg - len, "%s'%s'", i ? " or " : "; did you mean ",
-                            c);
+    len +=
+        (size_t)snprintf(msg + len, sizeof msg - len, "%s'%s'", i ? " or " : "; did you mean ", c);
   snprintf(msg + len, sizeof msg - len, "%s", i ? "?" : "");
   cli_fail(opt != NULL ? opt : s, opt != NULL ? s : NULL, msg);
   return -1;

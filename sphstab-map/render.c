@@ -91,7 +91,8 @@ static void print_csv(const map *m)
            o->theta_pi       ? "pi"
            : cli_one_mode(o) ? "fixed"
                              : "max",
-           sphstab_kernel_name(pt.kernel), cli_enum(SPHSTAB_ENUM_FORM, p->form), cli_enum(SPHSTAB_ENUM_DENSITY, p->density));
+           sphstab_kernel_name(pt.kernel), cli_enum(SPHSTAB_ENUM_FORM, p->form),
+           cli_enum(SPHSTAB_ENUM_DENSITY, p->density));
     a[0] = p->alpha, a[1] = p->epsilon, a[2] = o->cfl, a[3] = pt.h_over_dx, a[4] = pt.strain;
     a[5] = o->theta_pi ? M_PI : c->theta[0];
     csv(6, a, verdicts[cli_code(m, c)]);
@@ -110,7 +111,8 @@ static void print_csv(const map *m)
       csv(2, a, cli_enum(SPHSTAB_ENUM_INTEGRATOR, p->integrator));
     }
     if (c0 != NULL) {
-      printf(",%s,%s", verdicts[cli_code(m, c0)], cli_enum(SPHSTAB_ENUM_VERDICT, c0->scene_verdict));
+      printf(",%s,%s", verdicts[cli_code(m, c0)],
+             cli_enum(SPHSTAB_ENUM_VERDICT, c0->scene_verdict));
       a[0] = c0->growth, a[1] = c0->dt_max_cfl;
       csv(2, a, cli_remedy_word(m, i));
     }

@@ -142,22 +142,24 @@ static const struct {
 /* The names a K_NAME option takes. */
 cli_names cli_names_of(int i)
 {
-#define OWN(o, t) {o, {-1, {t, sizeof t / sizeof t[0]}}}
-#define LIB(o, k) {o, {k, {NULL, 0}}}
+/* clang-format off */
+#define OWN(t) {-1, {t, sizeof t / sizeof t[0]}}
+#define LIB(k) {k, {NULL, 0}}
+  /* clang-format on */
   static const struct {
     int opt;
     cli_names names;
-  } n[] = {OWN(O_MAP, kind_names),
-           OWN(O_THETA, theta_names),
-           OWN(O_SHOW, show_names),
-           OWN(O_FORMAT, format_names),
-           OWN(O_COLOR, color_names),
-           LIB(O_FORM, SPHSTAB_ENUM_FORM),
-           LIB(O_DENSITY, SPHSTAB_ENUM_DENSITY),
-           LIB(O_LATTICE, SPHSTAB_ENUM_LATTICE),
-           LIB(O_H_CONVENTION, SPHSTAB_ENUM_MAP_H_CONVENTION),
-           LIB(O_EOS, SPHSTAB_ENUM_EOS),
-           LIB(O_INTEGRATOR, SPHSTAB_ENUM_INTEGRATOR)};
+  } n[] = {{O_MAP, OWN(kind_names)},
+           {O_THETA, OWN(theta_names)},
+           {O_SHOW, OWN(show_names)},
+           {O_FORMAT, OWN(format_names)},
+           {O_COLOR, OWN(color_names)},
+           {O_FORM, LIB(SPHSTAB_ENUM_FORM)},
+           {O_DENSITY, LIB(SPHSTAB_ENUM_DENSITY)},
+           {O_LATTICE, LIB(SPHSTAB_ENUM_LATTICE)},
+           {O_H_CONVENTION, LIB(SPHSTAB_ENUM_MAP_H_CONVENTION)},
+           {O_EOS, LIB(SPHSTAB_ENUM_EOS)},
+           {O_INTEGRATOR, LIB(SPHSTAB_ENUM_INTEGRATOR)}};
 #undef OWN
 #undef LIB
   size_t k = 0;

@@ -105,7 +105,8 @@ static void scheme_words(const options *o, char *buf, size_t size)
   else if (p->eos == SPHSTAB_EOS_POLYTROPE)
     n += (size_t)snprintf(buf + n, size - n, "%sEOS polytrope (gamma %g)", n ? "; " : "", p->gamma);
   if (p->integrator != SPHSTAB_INTEGRATOR_LEAPFROG && n < size)
-    snprintf(buf + n, size - n, "%sintegrator %s", n ? "; " : "", cli_enum(SPHSTAB_ENUM_INTEGRATOR, p->integrator));
+    snprintf(buf + n, size - n, "%sintegrator %s", n ? "; " : "",
+             cli_enum(SPHSTAB_ENUM_INTEGRATOR, p->integrator));
 }
 
 /* A unit vector as "(0.7071, 0.7071)" with dim components. */
@@ -156,8 +157,9 @@ void cli_header(const map *m)
     printf("kernel %s, strain %g\n", k, o->at_strain);
   else
     printf("kernel %s\n", k);
-  printf("form %s, density %s, alpha %g, epsilon %g, CFL c dt/h = %g", cli_enum(SPHSTAB_ENUM_FORM, o->p.form),
-         cli_enum(SPHSTAB_ENUM_DENSITY, o->p.density), o->p.alpha, o->p.epsilon, o->cfl);
+  printf("form %s, density %s, alpha %g, epsilon %g, CFL c dt/h = %g",
+         cli_enum(SPHSTAB_ENUM_FORM, o->p.form), cli_enum(SPHSTAB_ENUM_DENSITY, o->p.density),
+         o->p.alpha, o->p.epsilon, o->cfl);
   if (!nd && o->p.lattice != SPHSTAB_LATTICE_DEFAULT)
     printf(", dim %d, lattice %s", o->p.dim, cli_lattice_name(o));
   printf("\n");
@@ -303,8 +305,8 @@ void cli_matrix_comments(const map *m)
          : o->theta_pi       ? "theta pi"
          : nd                ? "max over the Brillouin zone"
                              : "max over theta",
-         cli_enum(SPHSTAB_ENUM_FORM, o->p.form), cli_enum(SPHSTAB_ENUM_DENSITY, o->p.density), o->p.alpha, o->p.epsilon, o->cfl,
-         o->map == MAP_STRAIN ? "(rows)" : "fixed");
+         cli_enum(SPHSTAB_ENUM_FORM, o->p.form), cli_enum(SPHSTAB_ENUM_DENSITY, o->p.density),
+         o->p.alpha, o->p.epsilon, o->cfl, o->map == MAP_STRAIN ? "(rows)" : "fixed");
   if (nd)
     printf("# dim %d, lattice %s\n", o->p.dim, cli_lattice_name(o));
   if (o->map == MAP_ZONE)

@@ -96,8 +96,8 @@ static void check_round_trips(void)
       check_true(name != NULL, "%s %d has no name", kinds[k].what, v);
       if (name == NULL)
         continue;
-      for (p = name; *p != '\0' && (islower((unsigned char)*p) || isdigit((unsigned char)*p) ||
-                                    *p == '-');
+      for (p = name;
+           *p != '\0' && (islower((unsigned char)*p) || isdigit((unsigned char)*p) || *p == '-');
            p++)
         ;
       check_true(*p == '\0' && *name != '\0', "%s '%s': lowercase, digits and '-' only",
@@ -106,12 +106,12 @@ static void check_round_trips(void)
       check_int(sphstab_enum_find(kinds[k].kind, name, &w), SPHSTAB_OK, "%s '%s' found",
                 kinds[k].what, name);
       check_int(w, v, "%s '%s' reads back as its value", kinds[k].what, name);
-      check_true(sphstab_enum_name(kinds[k].kind, w) == name, "%s %d: value -> name -> value -> name",
-                 kinds[k].what, v);
+      check_true(sphstab_enum_name(kinds[k].kind, w) == name,
+                 "%s %d: value -> name -> value -> name", kinds[k].what, v);
       variant(name, up, sizeof up);
       w = -1;
-      check_int(sphstab_enum_find(kinds[k].kind, up, &w), SPHSTAB_OK, "%s '%s' found", kinds[k].what,
-                up);
+      check_int(sphstab_enum_find(kinds[k].kind, up, &w), SPHSTAB_OK, "%s '%s' found",
+                kinds[k].what, up);
       check_int(w, v, "%s '%s' (upper case, '_') is '%s'", kinds[k].what, up, name);
       for (w = 0; w < v; w++)
         check_true(strcmp(sphstab_enum_name(kinds[k].kind, w), name) != 0, "%s: '%s' twice",
@@ -141,7 +141,8 @@ static void check_refusals(void)
   size_t i;
   int v = 12345;
   for (i = 0; i < sizeof bad / sizeof bad[0]; i++)
-    check_int(sphstab_enum_find(SPHSTAB_ENUM_FORM, bad[i], &v), SPHSTAB_EINVAL, "form '%s'", bad[i]);
+    check_int(sphstab_enum_find(SPHSTAB_ENUM_FORM, bad[i], &v), SPHSTAB_EINVAL, "form '%s'",
+              bad[i]);
   check_int(sphstab_enum_find(SPHSTAB_ENUM_FORM, NULL, &v), SPHSTAB_EINVAL, "a NULL name");
   check_int(sphstab_enum_find(SPHSTAB_ENUM_FORM, "paper", NULL), SPHSTAB_EINVAL, "a NULL value");
   check_int(sphstab_enum_find(SPHSTAB_ENUM_KERNEL, "gaussian-8", &v), SPHSTAB_EINVAL,
@@ -213,13 +214,16 @@ static void check_lists(void)
 
 int main(void)
 {
-  test_begin("enums as data: every value of every kind round-trips name -> value -> name, in any case and with '_'; sphstab-map's names; a table per _COUNT");
+  test_begin("enums as data: every value of every kind round-trips name -> value -> name, in any "
+             "case and with '_'; sphstab-map's names; a table per _COUNT");
   check_round_trips();
   test_end();
-  test_begin("enums as data: unknown names, kinds and values are refused (EINVAL, NULL), nothing written");
+  test_begin(
+      "enums as data: unknown names, kinds and values are refused (EINVAL, NULL), nothing written");
   check_refusals();
   test_end();
-  test_begin("enums as data: near misses within two edits (a swap is one) or by prefix, none for a stranger");
+  test_begin("enums as data: near misses within two edits (a swap is one) or by prefix, none for a "
+             "stranger");
   check_suggestions();
   test_end();
   test_begin("a caller's own list of names: the same reading and near-miss rule");

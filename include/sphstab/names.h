@@ -23,21 +23,21 @@ extern "C" {
 
 /* The enums, by the name of their C type without its prefix. */
 typedef enum {
-  SPHSTAB_ENUM_KERNEL = 0,      /* the built-in kernel table: value i is sphstab_kernel_get(i) */
-  SPHSTAB_ENUM_FORM,            /* sphstab_form */
-  SPHSTAB_ENUM_DENSITY,         /* sphstab_density */
-  SPHSTAB_ENUM_LATTICE,         /* sphstab_lattice */
-  SPHSTAB_ENUM_EOS,             /* sphstab_eos */
-  SPHSTAB_ENUM_INTEGRATOR,      /* sphstab_integrator */
-  SPHSTAB_ENUM_VERDICT,         /* sphstab_verdict */
-  SPHSTAB_ENUM_AXIS,            /* sphstab_axis */
-  SPHSTAB_ENUM_CELL_VERDICT,    /* sphstab_cell_verdict */
-  SPHSTAB_ENUM_MAP_AXIS,        /* sphstab_map_axis */
+  SPHSTAB_ENUM_KERNEL = 0,       /* the built-in kernel table: value i is sphstab_kernel_get(i) */
+  SPHSTAB_ENUM_FORM,             /* sphstab_form */
+  SPHSTAB_ENUM_DENSITY,          /* sphstab_density */
+  SPHSTAB_ENUM_LATTICE,          /* sphstab_lattice */
+  SPHSTAB_ENUM_EOS,              /* sphstab_eos */
+  SPHSTAB_ENUM_INTEGRATOR,       /* sphstab_integrator */
+  SPHSTAB_ENUM_VERDICT,          /* sphstab_verdict */
+  SPHSTAB_ENUM_AXIS,             /* sphstab_axis */
+  SPHSTAB_ENUM_CELL_VERDICT,     /* sphstab_cell_verdict */
+  SPHSTAB_ENUM_MAP_AXIS,         /* sphstab_map_axis */
   SPHSTAB_ENUM_MAP_H_CONVENTION, /* sphstab_map_h_convention */
-  SPHSTAB_ENUM_BOUNDARY,        /* sphstab_boundary */
-  SPHSTAB_ENUM_VISCOSITY,       /* sphstab_viscosity */
-  SPHSTAB_ENUM_FIELD,           /* sphstab_field */
-  SPHSTAB_ENUM_RECORD,          /* sphstab_record */
+  SPHSTAB_ENUM_BOUNDARY,         /* sphstab_boundary */
+  SPHSTAB_ENUM_VISCOSITY,        /* sphstab_viscosity */
+  SPHSTAB_ENUM_FIELD,            /* sphstab_field */
+  SPHSTAB_ENUM_RECORD,           /* sphstab_record */
   SPHSTAB_ENUM_COUNT
 } sphstab_enum_kind;
 

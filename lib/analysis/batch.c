@@ -63,8 +63,8 @@ static size_t width(const sphstab_scene *sc, int what, int scalar)
 static int fits(size_t count, size_t stride, size_t w)
 {
   size_t last;
-  return count == 0 || (sphstab__mul_size(count - 1, stride, &last) &&
-                        last <= (size_t)-1 / sizeof(double) - w);
+  return count == 0 ||
+         (sphstab__mul_size(count - 1, stride, &last) && last <= (size_t)-1 / sizeof(double) - w);
 }
 
 /* count modes of what: theta at a stride ts, outputs at os; o2 the second

@@ -16,6 +16,7 @@
  * support-radius, ...); the names of the kernels are the kernel table's.
  */
 
+/* clang-format off */
 static const char *const forms[SPHSTAB_FORM_COUNT] = {
     [SPHSTAB_FORM_PAPER] = "paper",
     [SPHSTAB_FORM_ASYMMETRIC] = "asymmetric",
@@ -104,6 +105,7 @@ static const sphstab_name_list tables[SPHSTAB_ENUM_COUNT] = {
     [SPHSTAB_ENUM_FIELD] = LIST(fields),
     [SPHSTAB_ENUM_RECORD] = LIST(records)};
 #undef LIST
+/* clang-format on */
 
 /* The longest name the near-miss rule compares (its work rows). */
 #define MAX_NAME 63
@@ -131,10 +133,7 @@ static const char *source_name(const source *s, size_t i)
 }
 
 /* A character as names compare it: lowercase, '_' as '-'. */
-static int fold(int c)
-{
-  return c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c == '_' ? '-' : c;
-}
+static int fold(int c) { return c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c == '_' ? '-' : c; }
 
 static int same(const char *a, const char *b)
 {
