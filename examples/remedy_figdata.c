@@ -345,6 +345,7 @@ static int cmd_speed(options *o)
   return 1;
 }
 
+/* Each integrator the analysis takes (one it refuses, ENOTSUP, has no line). */
 static int cmd_dtmax(options *o)
 {
   int k, st;
@@ -355,6 +356,9 @@ static int cmd_dtmax(options *o)
     sphstab_verdict v;
     double dt;
     p.integrator = (sphstab_integrator)k;
+    line[k][0] = '\0';
+    if (sphstab_params_check(&p) == SPHSTAB_ENOTSUP)
+      continue;
     if ((sc = scene(&p, o->strain, o->cfl, &st)) == NULL)
       return fail("scene", st);
     st = sphstab_stability(sc, &v, &dt);
@@ -368,7 +372,8 @@ static int cmd_dtmax(options *o)
   }
   printf("# integrator verdict c*dt_max/h\n");
   for (k = 0; k < SPHSTAB_INTEGRATOR_COUNT; k++)
-    printf("%s\n", line[k]);
+    if (line[k][0] != '\0')
+      printf("%s\n", line[k]);
   return 1;
 }
 

@@ -24,7 +24,7 @@ import sys
 
 B = sys.argv[1] if len(sys.argv) > 1 else "build"
 sys.path.insert(0, "python")
-os.environ.setdefault("SPHSTAB_LIBRARY", os.path.join(B, "libsphstab.so.1"))
+os.environ.setdefault("SPHSTAB_LIBRARY", os.path.join(B, "libsphstab.so.2"))
 try:
     import numpy as np
     import sphstab
@@ -82,7 +82,7 @@ def evaluate(scene, spec):
 
 def cli_scene(dim=1, form="paper", density="neighbour", kernel="cubic", **kw):
     p = Params()
-    LIB.sphstab_params_init(ctypes.byref(p))
+    LIB.sphstab_params_init_size(ctypes.byref(p), ctypes.sizeof(p))
     p.kernel = LIB.sphstab_kernel_find(kernel.encode()).value
     p.dim, p.form, p.density = dim, sphstab.Form.parse(form), sphstab.Density.parse(density)
     p.dx = p.mass = p.rho0 = p.bulk_modulus = p.dt = 1.0
@@ -98,6 +98,8 @@ def spec(**kw):
     for k, v in kw.items():
         if k in ("x_axis", "y_axis"):
             v = AX[v]
+        elif k in ("x_values", "y_values"):  # an address: the struct's member is a double *
+            v = ctypes.cast(v, ctypes.POINTER(ctypes.c_double))
         setattr(s, k, v)
     return s
 

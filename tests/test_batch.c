@@ -309,6 +309,8 @@ int main(void)
       p.density = d == 1 ? SPHSTAB_DENSITY_NEIGHBOUR : SPHSTAB_DENSITY_CONTINUITY;
       p.integrator = (sphstab_integrator)it;
       p.h = 1.21;
+      if (sphstab_params_check(&p) == SPHSTAB_ENOTSUP)
+        continue; /* an integrator the analysis does not take (the integrator's only) */
       snprintf(what, sizeof what, "%zuD integrator %zu", d, it);
       check_bad(&p, what);
     }

@@ -28,7 +28,8 @@ static const struct {
 #define NKINDS (sizeof kinds / sizeof kinds[0])
 
 /* The names sphstab-map accepted before the library had them (its option
- * table of 0.2.0), and the values they must be. */
+ * table of 0.2.0; and epec, the integrator of 0.3.0), and the values they
+ * must be. */
 static const struct {
   sphstab_enum_kind kind;
   const char *name;
@@ -53,6 +54,7 @@ static const struct {
            {SPHSTAB_ENUM_INTEGRATOR, "leapfrog", SPHSTAB_INTEGRATOR_LEAPFROG},
            {SPHSTAB_ENUM_INTEGRATOR, "kdk", SPHSTAB_INTEGRATOR_KDK},
            {SPHSTAB_ENUM_INTEGRATOR, "pec", SPHSTAB_INTEGRATOR_PEC},
+           {SPHSTAB_ENUM_INTEGRATOR, "epec", SPHSTAB_INTEGRATOR_EPEC},
            {SPHSTAB_ENUM_MAP_H_CONVENTION, "sphstab", SPHSTAB_MAP_H_SPHSTAB},
            {SPHSTAB_ENUM_MAP_H_CONVENTION, "support-radius", SPHSTAB_MAP_H_SUPPORT_RADIUS},
            {SPHSTAB_ENUM_MAP_H_CONVENTION, "dehnen-aly", SPHSTAB_MAP_H_DEHNEN_ALY},

@@ -33,13 +33,13 @@ grep -q 'dim=2' python/examples/readme.py || fail "python/examples/readme.py is 
 # 2. The outputs.
 ok=1
 san=""
-if readelf -d "$B/libsphstab.so.1" 2>/dev/null | grep -q 'libasan'; then # make test SANITIZE=1
+if readelf -d "$B/libsphstab.so.2" 2>/dev/null | grep -q 'libasan'; then # make test SANITIZE=1
   san="-fsanitize=address,undefined"
   LD_PRELOAD="$($CC -print-file-name=libasan.so) $($CC -print-file-name=libubsan.so)"
   ASAN_OPTIONS=detect_leaks=0
   export ASAN_OPTIONS
 fi
-(PYTHONPATH=$top/python PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY=$libdir/libsphstab.so.1 LD_PRELOAD=$LD_PRELOAD \
+(PYTHONPATH=$top/python PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY=$libdir/libsphstab.so.2 LD_PRELOAD=$LD_PRELOAD \
   "$PYTHON" python/examples/readme.py) > "$tmp/py.out" 2>&1 || fail "readme.py: $(cat "$tmp/py.out")"
 sh tests/readme_check.sh "$tmp/py.out" "$B/examples/readme_example" > "$tmp/chk" ||
   fail "python/examples/readme.py does not print what readme_example prints: $(cat "$tmp/chk")"

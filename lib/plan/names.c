@@ -37,7 +37,8 @@ static const char *const eoses[SPHSTAB_EOS_COUNT] = {[SPHSTAB_EOS_LINEAR] = "lin
 static const char *const integrators[SPHSTAB_INTEGRATOR_COUNT] = {
     [SPHSTAB_INTEGRATOR_LEAPFROG] = "leapfrog",
     [SPHSTAB_INTEGRATOR_KDK] = "kdk",
-    [SPHSTAB_INTEGRATOR_PEC] = "pec"};
+    [SPHSTAB_INTEGRATOR_PEC] = "pec",
+    [SPHSTAB_INTEGRATOR_EPEC] = "epec"};
 static const char *const verdicts[SPHSTAB_VERDICT_COUNT] = {
     [SPHSTAB_STABLE] = "stable", [SPHSTAB_MARGINAL] = "marginal", [SPHSTAB_UNSTABLE] = "unstable"};
 static const char *const axes[SPHSTAB_AXIS_COUNT] = {

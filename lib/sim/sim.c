@@ -8,6 +8,7 @@
 #include "core/num.h"
 #include "kernel/kernel.h"
 #include "kernel/lattice.h"
+#include "plan/params.h"
 #include "sim/sim.h"
 
 /*
@@ -62,12 +63,14 @@ static const sphstab_kernel *kernel_of(const sphstab_params *p)
   return p->kernel ? p->kernel : sphstab__kernel_default();
 }
 
-int sphstab_sim_min_size(const sphstab_params *p, sphstab_boundary b, size_t *n)
+int sphstab_sim_min_size(const sphstab_params *given, sphstab_boundary b, size_t *n)
 {
   const sphstab__finder *f;
+  sphstab_params full;
+  const sphstab_params *p = &full;
   int st;
   size_t m, lo, hi;
-  if (p == NULL || n == NULL)
+  if (n == NULL || sphstab__params_import(given, &full) != SPHSTAB_OK)
     return SPHSTAB_EINVAL;
   if ((st = check_params(p, b)) != SPHSTAB_OK)
     return st;
@@ -225,12 +228,17 @@ static int make_arrays(sphstab_sim *sim, double nneigh)
   return SPHSTAB_OK;
 }
 
-sphstab_sim *sphstab_sim_alloc(const sphstab_params *p, size_t n, sphstab_boundary b, int *status)
+sphstab_sim *sphstab_sim_alloc(const sphstab_params *given, size_t n, sphstab_boundary b,
+                               int *status)
 {
   sphstab_sim *sim = NULL;
   double nneigh = 0.0;
   size_t i;
-  int st = check_params(p, b);
+  sphstab_params full;
+  const sphstab_params *p = &full;
+  int st = sphstab__params_import(given, &full);
+  if (st == SPHSTAB_OK)
+    st = check_params(p, b);
   if (st == SPHSTAB_OK && !finder_of(p)->fits(p, kernel_of(p), n, b))
     st = SPHSTAB_EDOM;
   if (st == SPHSTAB_OK && (sim = (sphstab_sim *)calloc(1, sizeof *sim)) == NULL)
@@ -286,16 +294,11 @@ static int start_history(sphstab_sim *sim)
   return sim->step->type->start(sim->step, &sim->sys, sim->y);
 }
 
-int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
+/* The state xi, v (NULL: zero) at time 0, with its density and history. */
+static int load_state(sphstab_sim *sim, const double *xi, const double *v)
 {
-  size_t i, a, d;
+  size_t i, a, d = sim->dim;
   int st;
-  if (sim == NULL)
-    return SPHSTAB_EINVAL;
-  d = sim->dim;
-  if (!sphstab__all_within(xi, sim->count * d, sim->xmax) ||
-      !sphstab__all_within(v, sim->count * d, DBL_MAX))
-    return SPHSTAB_EDOM;
   for (i = 0; i < sim->count; i++) {
     int h = sim->held[i];
     for (a = 0; a < d; a++) {
@@ -316,7 +319,35 @@ int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
   } else if ((st = sphstab__sim_list(sim, sim->xi)) != SPHSTAB_OK) {
     return st;
   }
+  for (i = 0; i < sim->count; i++)
+    if (!sphstab__finite(sim->rho[i]))
+      return SPHSTAB_EBLOWUP;
   return start_history(sim);
+}
+
+int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
+{
+  size_t i;
+  int st;
+  if (sim == NULL)
+    return SPHSTAB_EINVAL;
+  if (!sphstab__all_within(xi, sim->count * sim->dim, sim->xmax) ||
+      !sphstab__all_within(v, sim->count * sim->dim, DBL_MAX))
+    return SPHSTAB_EDOM;
+  if ((st = load_state(sim, xi, v)) == SPHSTAB_OK)
+    return SPHSTAB_OK;
+  /* A density or history that is not finite (a user kernel that failed):
+   * the uniform state at rest, which needs no evaluation, and the status. */
+  for (i = 0; i < sim->count * sim->dim; i++)
+    sim->xi[i] = sim->v[i] = 0.0;
+  for (i = 0; i < sim->count; i++) {
+    sim->rho[i] = sim->rho_bar;
+    sim->drho[i] = 0.0;
+  }
+  sim->steps = 0;
+  sim->invalid = 1;
+  sphstab__step_rest(sim->step, sim->y);
+  return st;
 }
 
 int sphstab_sim_get_state(const sphstab_sim *sim, double *xi, double *v)
