@@ -161,7 +161,8 @@ static void check_kn(const sphstab_params *p, const char *what)
     double r1[9], s1[9];
     sphstab_rs_k(s, &th[4 * i], r1, s1);
     for (k = 0; k < (size_t)(d * d); k++)
-      check_true(same(r[10 * i + k], r1[k]) && same(sv[10 * i + k], s1[k]), "%s: rs_kn %zu", what, i);
+      check_true(same(r[10 * i + k], r1[k]) && same(sv[10 * i + k], s1[k]), "%s: rs_kn %zu", what,
+                 i);
   }
   check_int(sphstab_growth_rate_kn(s, 16, th, 4, g, 1), SPHSTAB_OK, "%s: rate_kn", what);
   for (i = 0; i < 16; i++) {
@@ -181,14 +182,17 @@ static void check_kn(const sphstab_params *p, const char *what)
     sphstab_growth_semidiscrete_k(s, &th[4 * i], &g1);
     check_true(same(g[i], g1), "%s: semi_kn %zu", what, i);
   }
-  check_int(sphstab_eigenvalues_kn(s, 16, th, 4, re, im, 16), SPHSTAB_OK, "%s: eigenvalues_kn", what);
+  check_int(sphstab_eigenvalues_kn(s, 16, th, 4, re, im, 16), SPHSTAB_OK, "%s: eigenvalues_kn",
+            what);
   for (i = 0; i < 16; i++) {
     double e[SPHSTAB_MAX_ORDER], f[SPHSTAB_MAX_ORDER];
     sphstab_eigenvalues_k(s, &th[4 * i], e, f, &n);
     for (k = 0; k < n; k++)
-      check_true(same(re[16 * i + k], e[k]) && same(im[16 * i + k], f[k]), "%s: eig_kn %zu", what, i);
+      check_true(same(re[16 * i + k], e[k]) && same(im[16 * i + k], f[k]), "%s: eig_kn %zu", what,
+                 i);
   }
-  check_int(sphstab_amplification_kn(s, 16, th, 4, a, AS), SPHSTAB_OK, "%s: amplification_kn", what);
+  check_int(sphstab_amplification_kn(s, 16, th, 4, a, AS), SPHSTAB_OK, "%s: amplification_kn",
+            what);
   for (i = 0; i < 16; i++) {
     double a1[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER];
     sphstab_amplification_k(s, &th[4 * i], a1, &n);
@@ -226,38 +230,54 @@ static void check_bad(const sphstab_params *p, const char *what)
   for (i = 0; i < 2 * o * o; i++)
     a[i] = -7.0;
   g[0] = g[1] = -7.0;
-  check_int(sphstab_amplification_kn(s, 2, NULL, d, a, o * o), SPHSTAB_EINVAL, "%s: NULL theta", what);
+  check_int(sphstab_amplification_kn(s, 2, NULL, d, a, o * o), SPHSTAB_EINVAL, "%s: NULL theta",
+            what);
   check_int(sphstab_amplification_kn(s, 2, th, d, NULL, o * o), SPHSTAB_EINVAL, "%s: NULL a", what);
-  check_int(sphstab_amplification_kn(NULL, 2, th, d, a, o * o), SPHSTAB_EINVAL, "%s: NULL scene", what);
-  check_int(sphstab_growth_factor_kn(s, 2, th, d, NULL, 1), SPHSTAB_EINVAL, "%s: NULL factor", what);
+  check_int(sphstab_amplification_kn(NULL, 2, th, d, a, o * o), SPHSTAB_EINVAL, "%s: NULL scene",
+            what);
+  check_int(sphstab_growth_factor_kn(s, 2, th, d, NULL, 1), SPHSTAB_EINVAL, "%s: NULL factor",
+            what);
   check_int(sphstab_growth_factor_kn(s, 2, NULL, d, g, 1), SPHSTAB_EINVAL, "%s: NULL theta", what);
   check_int(sphstab_amplification_kn(s, 0, NULL, d, NULL, 0), SPHSTAB_OK, "%s: count 0", what);
   check_int(sphstab_growth_factor_kn(s, 0, NULL, d, NULL, 0), SPHSTAB_OK, "%s: count 0", what);
   /* (size_t)-1 / 2 modes at a stride of 2 doubles end beyond any address. */
-  check_int(sphstab_growth_factor_kn(s, huge, th, 2, g, 0), SPHSTAB_EINVAL, "%s: theta overflow", what);
-  check_int(sphstab_growth_factor_kn(s, huge, th, 0, g, 2), SPHSTAB_EINVAL, "%s: factor overflow", what);
-  check_int(sphstab_growth_rate_kn(s, huge, th, 2, g, 1), SPHSTAB_EINVAL, "%s: rate overflow", what);
-  check_int(sphstab_amplification_kn(s, huge, th, 0, a, o * o), SPHSTAB_EINVAL, "%s: a overflow", what);
-  check_int(sphstab_eigenvalues_kn(s, huge, th, 0, re, im, o), SPHSTAB_EINVAL, "%s: eig overflow", what);
-  check_int(sphstab_amplification_kn(s, 2, th, d, a, o * o - 1), SPHSTAB_EINVAL, "%s: a stride", what);
-  check_int(sphstab_eigenvalues_kn(s, 2, th, d, re, im, o - 1), SPHSTAB_EINVAL, "%s: eig stride", what);
+  check_int(sphstab_growth_factor_kn(s, huge, th, 2, g, 0), SPHSTAB_EINVAL, "%s: theta overflow",
+            what);
+  check_int(sphstab_growth_factor_kn(s, huge, th, 0, g, 2), SPHSTAB_EINVAL, "%s: factor overflow",
+            what);
+  check_int(sphstab_growth_rate_kn(s, huge, th, 2, g, 1), SPHSTAB_EINVAL, "%s: rate overflow",
+            what);
+  check_int(sphstab_amplification_kn(s, huge, th, 0, a, o * o), SPHSTAB_EINVAL, "%s: a overflow",
+            what);
+  check_int(sphstab_eigenvalues_kn(s, huge, th, 0, re, im, o), SPHSTAB_EINVAL, "%s: eig overflow",
+            what);
+  check_int(sphstab_amplification_kn(s, 2, th, d, a, o * o - 1), SPHSTAB_EINVAL, "%s: a stride",
+            what);
+  check_int(sphstab_eigenvalues_kn(s, 2, th, d, re, im, o - 1), SPHSTAB_EINVAL, "%s: eig stride",
+            what);
   if (d > 1)
     check_int(sphstab_rs_kn(s, 2, th, d, r, sv, d * d - 1), SPHSTAB_EINVAL, "%s: rs stride", what);
   for (i = 0; i < 2 * o * o; i++)
     check_true(a[i] == -7.0, "%s: a refused call wrote a[%zu]", what, i);
   check_true(g[0] == -7.0 && g[1] == -7.0, "%s: a refused call wrote the factors", what);
-  check_int(sphstab_amplification_kn(s, 1, th, 0, a, 0), SPHSTAB_OK, "%s: one mode, any stride", what);
+  check_int(sphstab_amplification_kn(s, 1, th, 0, a, 0), SPHSTAB_OK, "%s: one mode, any stride",
+            what);
   check_int(sphstab_amplification_kn(s, 2, th, d, a, o * o), SPHSTAB_OK, "%s: stride n^2", what);
   check_int(sphstab_eigenvalues_kn(s, 2, th, d, re, im, o), SPHSTAB_OK, "%s: stride n", what);
   check_int(sphstab_rs_kn(s, 2, th, d, r, sv, d * d), SPHSTAB_OK, "%s: stride dim^2", what);
-  check_int(sphstab_growth_factor_kn(s, 2, th, d, g, 0), SPHSTAB_OK, "%s: one value, stride 0", what);
+  check_int(sphstab_growth_factor_kn(s, 2, th, d, g, 0), SPHSTAB_OK, "%s: one value, stride 0",
+            what);
   if (d == 1) {
-    check_int(sphstab_amplification_n(s, 2, th, 1, a, o * o - 1), SPHSTAB_EINVAL, "%s: _n a stride", what);
-    check_int(sphstab_amplification_n(s, huge, th, 2, a, o * o), SPHSTAB_EINVAL, "%s: _n overflow", what);
-    check_int(sphstab_amplification_n(s, 2, th, 1, NULL, o * o), SPHSTAB_EINVAL, "%s: _n NULL a", what);
+    check_int(sphstab_amplification_n(s, 2, th, 1, a, o * o - 1), SPHSTAB_EINVAL, "%s: _n a stride",
+              what);
+    check_int(sphstab_amplification_n(s, huge, th, 2, a, o * o), SPHSTAB_EINVAL, "%s: _n overflow",
+              what);
+    check_int(sphstab_amplification_n(s, 2, th, 1, NULL, o * o), SPHSTAB_EINVAL, "%s: _n NULL a",
+              what);
     check_int(sphstab_amplification_n(s, 2, th, 1, a, o * o), SPHSTAB_OK, "%s: _n", what);
   } else {
-    check_int(sphstab_amplification_n(s, 2, th, 1, a, o * o), SPHSTAB_ENOTSUP, "%s: _n in %zuD", what, d);
+    check_int(sphstab_amplification_n(s, 2, th, 1, a, o * o), SPHSTAB_ENOTSUP, "%s: _n in %zuD",
+              what, d);
   }
   sphstab_scene_free(s);
 }
@@ -300,7 +320,8 @@ int main(void)
       check_kn(&p, what);
     }
   test_end();
-  test_begin("batch calls: NULL arrays, counts beyond memory and overlapping strides are EINVAL, count 0 is OK, a failing mode stops the batch");
+  test_begin("batch calls: NULL arrays, counts beyond memory and overlapping strides are EINVAL, "
+             "count 0 is OK, a failing mode stops the batch");
   for (d = 1; d <= 3; d++) {
     size_t it;
     for (it = 0; it < SPHSTAB_INTEGRATOR_COUNT; it++) {
