@@ -4,20 +4,15 @@
 
 #include "table.h"
 
-const char *const form_names[] = {"paper", "asymmetric", "symmetric", "difference", NULL};
-const char *const density_names[] = {"neighbour", "summation", "continuity", NULL};
-const char *const lattice_names[] = {"default", "chain", "square", "hexagonal",
-                                     "cubic",   "bcc",   "fcc",    NULL};
-const char *const kind_names[] = {
-    "strain", "theta", "kernel", "zone", "direction", "as-epsilon", "background-pressure", NULL};
-const char *const eos_names[] = {"linear", "tait", "polytrope", NULL};
-const char *const integrator_names[] = {"leapfrog", "kdk", "pec", "epec", NULL};
-const char *const prestress_names[] = {"none", "uniaxial", "biaxial", "shear", NULL};
-static const char *const show_names[] = {"verdict", "growth", "dtmax", "criterion", NULL};
-static const char *const format_names[] = {"term", "csv", "matrix", NULL};
-static const char *const color_names[] = {"never", "always", "auto", NULL};
-static const char *const theta_names[] = {"max", "pi", NULL};
-static const char *const hconv_names[] = {"sphstab", "support-radius", "dehnen-aly", NULL};
+/* The program's own words; the scene's names (forms, densities, lattices, equations of state,
+ * integrators, h conventions, kernels) are the library's (sphstab/names.h). */
+const char *const kind_names[MAP_KINDS] = {
+    "strain", "theta", "kernel", "zone", "direction", "as-epsilon", "background-pressure"};
+static const char *const show_names[] = {"verdict", "growth", "dtmax", "criterion"};
+static const char *const format_names[] = {"term", "csv", "matrix"};
+static const char *const color_names[] = {"never", "always", "auto"};
+static const char *const theta_names[] = {"max", "pi"};
+const char *const prestress_names[PRESTRESS_KINDS] = {"none", "uniaxial", "biaxial", "shear"};
 
 /* clang-format off */
 #define F(x) offsetof(options, x)
@@ -157,16 +152,29 @@ static const struct {
                 {O_REPORT, "One scene, and the rest:"}};
 
 /* The names a K_NAME option takes. */
-const char *const *cli_names_of(int i)
+cli_names cli_names_of(int i)
 {
+/* clang-format off */
+#define OWN(t) {-1, {t, sizeof t / sizeof t[0]}}
+#define LIB(k) {k, {NULL, 0}}
+  /* clang-format on */
   static const struct {
     int opt;
-    const char *const *names;
-  } n[] = {
-      {O_MAP, kind_names},           {O_THETA, theta_names},     {O_SHOW, show_names},
-      {O_FORM, form_names},          {O_DENSITY, density_names}, {O_LATTICE, lattice_names},
-      {O_H_CONVENTION, hconv_names}, {O_EOS, eos_names},         {O_INTEGRATOR, integrator_names},
-      {O_FORMAT, format_names},      {O_COLOR, color_names},     {O_PRESTRESS, prestress_names}};
+    cli_names names;
+  } n[] = {{O_MAP, OWN(kind_names)},
+           {O_THETA, OWN(theta_names)},
+           {O_SHOW, OWN(show_names)},
+           {O_FORMAT, OWN(format_names)},
+           {O_COLOR, OWN(color_names)},
+           {O_PRESTRESS, OWN(prestress_names)},
+           {O_FORM, LIB(SPHSTAB_ENUM_FORM)},
+           {O_DENSITY, LIB(SPHSTAB_ENUM_DENSITY)},
+           {O_LATTICE, LIB(SPHSTAB_ENUM_LATTICE)},
+           {O_H_CONVENTION, LIB(SPHSTAB_ENUM_MAP_H_CONVENTION)},
+           {O_EOS, LIB(SPHSTAB_ENUM_EOS)},
+           {O_INTEGRATOR, LIB(SPHSTAB_ENUM_INTEGRATOR)}};
+#undef OWN
+#undef LIB
   size_t k = 0;
   while (n[k].opt != i)
     k++;

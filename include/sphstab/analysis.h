@@ -41,14 +41,16 @@ typedef enum {
   SPHSTAB_FORM_PAPER,      /* (sigma_J + Q_IJ)/rho^2, denominators frozen (paper Eq. 3.7) */
   SPHSTAB_FORM_ASYMMETRIC, /* (sigma_J + Q_IJ)/(rho_I rho_J) (paper Eq. 2.9) */
   SPHSTAB_FORM_SYMMETRIC,  /* sigma_I/rho_I^2 + sigma_J/rho_J^2 + Q_IJ/(rho_I rho_J) */
-  SPHSTAB_FORM_DIFFERENCE  /* (sigma_J - sigma_I + Q_IJ)/(rho_I rho_J) */
+  SPHSTAB_FORM_DIFFERENCE, /* (sigma_J - sigma_I + Q_IJ)/(rho_I rho_J) */
+  SPHSTAB_FORM_COUNT
 } sphstab_form;
 
 typedef enum {
   SPHSTAB_DENSITY_DEFAULT = -1, /* the default of dim: neighbour in 1D, summation in 2D/3D */
   SPHSTAB_DENSITY_NEIGHBOUR,  /* rho_l = 2m/(x_{l+1} - x_{l-1}) (paper Eq. 3.16; 1D only) */
   SPHSTAB_DENSITY_SUMMATION,  /* rho_I = sum_J m W(|x_I - x_J|), J = I included */
-  SPHSTAB_DENSITY_CONTINUITY  /* d rho_I/dt = sum_J m (v_I - v_J).grad_I W */
+  SPHSTAB_DENSITY_CONTINUITY, /* d rho_I/dt = sum_J m (v_I - v_J).grad_I W */
+  SPHSTAB_DENSITY_COUNT
 } sphstab_density;
 
 /* The particle lattice of the uniform state.  Each is oriented by its
@@ -355,6 +357,11 @@ int sphstab_growth_semidiscrete_k(const sphstab_scene *sc, const double *theta, 
  * allocate nothing and only read the scene (several threads may use one
  * const scene).  On failure they return the status of the first failing
  * mode; the outputs of the modes before it are written, the rest are not.
+ * EINVAL, nothing written, for a NULL scene or array (count > 0), for a
+ * count and stride whose last element lies beyond what a size_t addresses,
+ * and, when count > 1, for an output of several values a mode (r and s of
+ * the _kn forms in 2D/3D, eigenvalues, amplification matrices) at a stride
+ * below that number, which would overlap one mode's outputs with the next's.
  */
 int sphstab_rs_n(const sphstab_scene *sc, size_t count, const double *theta, size_t theta_stride,
                  double *r, double *s, size_t out_stride);
@@ -374,6 +381,16 @@ int sphstab_growth_semidiscrete_kn(const sphstab_scene *sc, size_t count, const 
                                    size_t theta_stride, double *rate, size_t rate_stride);
 int sphstab_eigenvalues_kn(const sphstab_scene *sc, size_t count, const double *theta,
                            size_t theta_stride, double *re, double *im, size_t out_stride);
+
+/* The amplification matrix of each mode (order n = sphstab_scene_order(sc):
+ * n^2 values row-major at a stride of at least n^2) and the growth factor
+ * of the _kn family, with the conventions above. */
+int sphstab_amplification_n(const sphstab_scene *sc, size_t count, const double *theta,
+                            size_t theta_stride, double *a, size_t a_stride);
+int sphstab_amplification_kn(const sphstab_scene *sc, size_t count, const double *theta,
+                             size_t theta_stride, double *a, size_t a_stride);
+int sphstab_growth_factor_kn(const sphstab_scene *sc, size_t count, const double *theta,
+                             size_t theta_stride, double *factor, size_t factor_stride);
 
 /* The growth rate of the one mode theta (dim components) over count stress
  * states: rho0[i * stride] and K[i * stride] (K NULL: the scene's K) in place
@@ -443,7 +460,8 @@ typedef enum {
   SPHSTAB_MARGINAL,   /* max of s is 0 (to round-off): a neutral mode, no exponential
                          growth, but a double root lambda = 1 (a Jordan block without
                          viscosity) whose displacement can drift linearly in time */
-  SPHSTAB_UNSTABLE    /* s > 0 somewhere: unstable for every dt and viscosity */
+  SPHSTAB_UNSTABLE,   /* s > 0 somewhere: unstable for every dt and viscosity */
+  SPHSTAB_VERDICT_COUNT
 } sphstab_verdict;
 
 /* The verdict and dt_max (either output may be NULL). */
