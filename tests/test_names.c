@@ -119,7 +119,15 @@ static void check_round_trips(void)
         check_true(strcmp(sphstab_enum_name(kinds[k].kind, w), name) != 0, "%s: '%s' twice",
                    kinds[k].what, name);
     }
-    check_true(sphstab_enum_name(kinds[k].kind, -1) == NULL, "%s -1 has a name", kinds[k].what);
+    /* -1 is a value only of sphstab_density: SPHSTAB_DENSITY_DEFAULT, "default". */
+    if (kinds[k].kind == SPHSTAB_ENUM_DENSITY) {
+      const char *d = sphstab_enum_name(kinds[k].kind, -1);
+      check_true(d != NULL && strcmp(d, "default") == 0, "density -1 is 'default'");
+      check_int(sphstab_enum_find(kinds[k].kind, "DEFAULT", &w), SPHSTAB_OK, "density 'DEFAULT' found");
+      check_int(w, SPHSTAB_DENSITY_DEFAULT, "density 'DEFAULT' is SPHSTAB_DENSITY_DEFAULT");
+    } else {
+      check_true(sphstab_enum_name(kinds[k].kind, -1) == NULL, "%s -1 has a name", kinds[k].what);
+    }
     check_true(sphstab_enum_name(kinds[k].kind, (int)n) == NULL, "%s %zu (its count) has a name",
                kinds[k].what, n);
     check_true(sphstab_enum_name(kinds[k].kind, INT_MAX) == NULL, "%s INT_MAX has a name",

@@ -1176,12 +1176,15 @@ with Test("the enums' names are the library's: str and parse round-trip every me
     from sphstab import _enums
     for e in (sphstab.Form, sphstab.Density, sphstab.Lattice, sphstab.Eos, sphstab.Integrator, sphstab.Axis,
               sphstab.Verdict, sphstab.CellVerdict, sphstab.Boundary, sphstab.Viscosity, sphstab.Field, sphstab.Record):
-        members = [m for m in e if m.name != "COUNT"]
+        # (Density.DEFAULT, -1, is named outside the values 0, 1, ... that names() lists.)
+        members = [m for m in e if m.name != "COUNT" and int(m) >= 0]
         t.equal([str(m) for m in members], _enums.names(e._kind), "%s: str is the library's name" % e.__name__)
         t.equal(len(members), c.sphstab_enum_values(e._kind), "%s: every value has a member" % e.__name__)
         for m in members:
             t.check(e.parse(str(m)) is m and e.parse(str(m).upper().replace("-", "_")) is m and e.parse(m.name) is m,
                     "%s.%s: its name, upper case with '_', and the member name parse back" % (e.__name__, m.name))
+    t.check(str(sphstab.Density.DEFAULT) == "default" and sphstab.Density.parse("default") is sphstab.Density.DEFAULT,
+            "Density.DEFAULT is the library's 'default' both ways")
     t.equal((str(sphstab.CellVerdict.UNSTABLE_DT), str(sphstab.Boundary.FIXED_ENDS), str(sphstab.Axis.H_OVER_DX)),
             ("unstable-dt", "fixed-ends", "h-over-dx"), "words joined by '-', as sphstab-map prints them")
 
