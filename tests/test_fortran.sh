@@ -46,16 +46,9 @@ link() { # out source...: a program against the module and the shared library
     -L"$libdir" -lsphstab -Wl,-rpath,"$libdir" > "$tmp/fc.log" 2>&1 || { cat "$tmp/fc.log"; return 1; }
 }
 
-# Headers with a probe member that fits in the padding after as_frozen (no
-# size or offset changes) and an extra parameter of sphstab_growth_rate,
-# for the negative tests of 0 and 3.
-mkdir -p "$tmp/neg/sphstab"
-cp include/sphstab.h "$tmp/neg/"
-cp include/sphstab/*.h "$tmp/neg/sphstab/"
-sed -i 's/^\(  int as_frozen;.*\)$/\1\n  int probe_member;/' "$tmp/neg/sphstab/analysis.h"
-sed -i 's/^int sphstab_growth_rate(const sphstab_scene \*sc, double theta, double \*rate);$/int sphstab_growth_rate(const sphstab_scene *sc, double theta, double *rate, int probe);/' "$tmp/neg/sphstab/analysis.h"
-grep -q probe_member "$tmp/neg/sphstab/analysis.h" && grep -q 'int probe);' "$tmp/neg/sphstab/analysis.h" ||
-  fail "negative test: the probe edits of analysis.h did not apply"
+# The probe headers (tests/probe_headers.sh) for the negative tests of 0 and 3.
+. tests/probe_headers.sh
+probe_headers "$tmp/neg"
 
 # 0. The generated part.
 ok=1

@@ -39,16 +39,9 @@ if readelf -d "$B/libsphstab.so.2" 2>/dev/null | grep -q 'libasan'; then
 fi
 py() { "$PYTHON" "$@"; }
 
-# Headers with a probe member that fits in the padding after as_frozen (no
-# size or offset changes) and an extra parameter of sphstab_growth_rate,
-# for the negative tests of 0 and 1.
-mkdir -p "$tmp/neg/sphstab"
-cp include/sphstab.h "$tmp/neg/"
-cp include/sphstab/*.h "$tmp/neg/sphstab/"
-sed -i 's/^\(  int as_frozen;.*\)$/\1\n  int probe_member;/' "$tmp/neg/sphstab/analysis.h"
-sed -i 's/^int sphstab_growth_rate(const sphstab_scene \*sc, double theta, double \*rate);$/int sphstab_growth_rate(const sphstab_scene *sc, double theta, double *rate, int probe);/' "$tmp/neg/sphstab/analysis.h"
-grep -q probe_member "$tmp/neg/sphstab/analysis.h" && grep -q 'int probe);' "$tmp/neg/sphstab/analysis.h" ||
-  fail "negative test: the probe edits of analysis.h did not apply"
+# The probe headers (tests/probe_headers.sh) for the negative tests of 0 and 1.
+. tests/probe_headers.sh
+probe_headers "$tmp/neg"
 
 # 0. The generated part.
 ok=1
