@@ -175,8 +175,8 @@ static void print_cell(const sphstab_scene *sc, const sphstab_params *p, const s
  * eigenvalues and whether they flutter (a pair off the real axis beyond
  * 1e-7 |S|, the library's round-off rule for a solid: a defective pair
  * splits like sqrt(eps)); without viscosity the verdict counts flutter as
- * growth. */
-static void print_stiffness(const double *s, size_t d)
+ * growth.  Returns 1 for flutter. */
+static int print_stiffness(const double *s, size_t d)
 {
   double a[9], wr[3], wi[3], nrm = 0.0;
   size_t i;
@@ -186,7 +186,7 @@ static void print_stiffness(const double *s, size_t d)
   for (i = 0; i < d * d; i++)
     nrm += s[i] * s[i];
   if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', (int)d, a, (int)d, wr, wi, NULL, 1, NULL, 1) != 0)
-    return;
+    return 0;
   for (i = 0; i < d; i++) {
     double z[2] = {wr[i], wi[i]};
     snprintf(key, sizeof key, "mode_S_eff_eigenvalue_%zu", i + 1);
@@ -195,6 +195,7 @@ static void print_stiffness(const double *s, size_t d)
   }
   printf("mode_flutter: %s\n",
          flutter ? "yes (S_eff has complex eigenvalues: grows without viscosity)" : "no");
+  return flutter;
 }
 
 static int print_mode(const sphstab_scene *sc, const double *theta, double over_pi,
@@ -216,7 +217,7 @@ static int print_mode(const sphstab_scene *sc, const double *theta, double over_
   char basis[160], key[64], comment[64], mod[40];
   sphstab_cell cl;
   sphstab_params p;
-  int st, solid, k;
+  int st, solid, k, flutter = 0;
   sphstab_scene_get_params(sc, &p);
   solid = p.shear_modulus > 0.0;
   for (k = 0; k < 9; k++)
@@ -248,8 +249,11 @@ static int print_mode(const sphstab_scene *sc, const double *theta, double over_
     matrix("mode_S", s, d);
   }
   if (solid)
-    print_stiffness(s, d);
-  printf("mode_verdict: %s\n", verdicts[d > 1][cl.verdict]);
+    flutter = print_stiffness(s, d);
+  printf("mode_verdict: %s\n",
+         flutter && cl.verdict == SPHSTAB_CELL_UNSTABLE
+             ? "unstable (S_eff has complex eigenvalues: this mode flutters and grows for every dt)"
+             : verdicts[d > 1][cl.verdict]);
   num("mode_dt_max", cl.dt_max, "this mode's limit");
   printf("mode_amplification: %zu x %zu, row-major, basis %s\n", n, n,
          cli_basis_words(sc, basis, sizeof basis));
@@ -363,18 +367,26 @@ int cli_report(const options *o)
 const char *cli_basis_words(const sphstab_scene *sc, char *buf, size_t size)
 {
   sphstab_params p;
-  char dv[16] = "";
-  int d = (int)sphstab_scene_dim(sc), kdk;
+  char dv[16] = "", ds[24] = "";
+  int d = (int)sphstab_scene_dim(sc), kdk, k, solid;
   sphstab_scene_get_params(sc, &p);
   kdk = p.integrator == SPHSTAB_INTEGRATOR_KDK;
+  solid = p.shear_modulus > 0.0;
+  for (k = 0; k < 9; k++)
+    solid |= p.deviatoric_prestress[k] != 0.0;
   if (d > 1) /* the 2D/3D report names the dim components of each vector */
     snprintf(dv, sizeof dv, " (%d)", d);
+  if (solid) /* the solid's stress block: xx; xx, yy, xy; xx, yy, zz, xy, xz, yz */
+    snprintf(ds, sizeof ds, ", -i dS (%d)", d == 1 ? 1 : d == 2 ? 3 : 6);
   if (p.integrator == SPHSTAB_INTEGRATOR_PEC)
-    snprintf(buf, size, "dv^n%s, dx^n%s%s, then the same at the half step n-1/2", dv, dv,
-             p.density == SPHSTAB_DENSITY_CONTINUITY ? ", -i drho^n" : "");
+    snprintf(buf, size, "dv^n%s, dx^n%s%s%s, then the same at the half step n-1/2", dv, dv,
+             p.density == SPHSTAB_DENSITY_CONTINUITY ? ", -i drho^n" : "", ds);
+  else if (p.integrator == SPHSTAB_INTEGRATOR_EPEC)
+    snprintf(buf, size, "dv^n%s, dx^n%s%s%s", dv, dv,
+             p.density == SPHSTAB_DENSITY_CONTINUITY ? ", -i drho^n" : "", ds);
   else
-    snprintf(buf, size, "dv^{n-1/2}%s, dx^n%s%s%s%s", dv, dv,
-             p.density == SPHSTAB_DENSITY_CONTINUITY ? ", -i drho^n" : "", kdk ? ", da^{n-1}" : "",
-             kdk ? dv : "");
+    snprintf(buf, size, "dv^{n-1/2}%s, dx^n%s%s%s%s%s", dv, dv,
+             p.density == SPHSTAB_DENSITY_CONTINUITY ? ", -i drho^n" : "", ds,
+             kdk ? ", da^{n-1}" : "", kdk ? dv : "");
   return buf;
 }
