@@ -105,3 +105,37 @@ int sphstab__geev(int n, double *a, double *wr, double *wi)
                             (lapack_int)(sizeof work / sizeof work[0]));
   return info == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
 }
+
+/* dgeev or dggev with or without right vectors (v NULL). */
+static int eig_pencil(int n, double *a, double *b, double *wr, double *wi, double *be, double *v)
+{
+  /* dggev needs 8n doubles of work, dgeev 4n with right vectors; 16n and
+   * 64 more are more than either asks at these orders, so LAPACKE
+   * allocates nothing. */
+  double work[16 * SPHSTAB__EIGVEC_MAX + 64];
+  lapack_int info, lw = (lapack_int)(sizeof work / sizeof work[0]);
+  char jv = v != NULL ? 'V' : 'N';
+  int i;
+  for (i = 0; i < n * n; i++)
+    if (!sphstab__finite(a[i]) || (b != NULL && !sphstab__finite(b[i])))
+      return SPHSTAB_EDOM;
+  if (b == NULL) {
+    info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', jv, n, a, n, wr, wi, NULL, 1, v, n, work, lw);
+    for (i = 0; i < n; i++)
+      be[i] = 1.0;
+  } else {
+    info = LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', jv, n, a, n, b, n, wr, wi, be, NULL, 1, v, n,
+                              work, lw);
+  }
+  return info == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
+}
+
+int sphstab__eigvec(int n, double *a, double *b, double *wr, double *wi, double *be, double *v)
+{
+  return eig_pencil(n, a, b, wr, wi, be, v);
+}
+
+int sphstab__eigval(int n, double *a, double *b, double *wr, double *wi, double *be)
+{
+  return eig_pencil(n, a, b, wr, wi, be, NULL);
+}

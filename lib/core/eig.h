@@ -18,4 +18,20 @@ SPHSTAB_HIDDEN void sphstab__symeig(int n, const double *a, double *w, double *Q
  * SPHSTAB_EDOM when an entry is not finite, ENOCONV when dgeev fails. */
 SPHSTAB_HIDDEN int sphstab__geev(int n, double *a, double *wr, double *wi);
 
+/* The largest order of sphstab__eigvec. */
+#define SPHSTAB__EIGVEC_MAX 12
+
+/* Eigenvalues and right eigenvectors of the n x n pencil (a, b), or of the
+ * matrix a when b is NULL (n <= SPHSTAB__EIGVEC_MAX, both column-major,
+ * overwritten), by LAPACK's dggev (dgeev) with its workspace on the stack:
+ * eigenvalue j is (wr[j] + i wi[j]) / be[j] (be[j] = 1 for a matrix;
+ * be[j] >= 0, 0 for an infinite one), its vector column j of v (n x n,
+ * column-major) when wi[j] = 0, and v_j +- i v_{j+1} for the pair j, j + 1
+ * when wi[j] > 0 (LAPACK's convention).  SPHSTAB_EDOM when an entry is not
+ * finite, ENOCONV when LAPACK fails. */
+SPHSTAB_HIDDEN int sphstab__eigvec(int n, double *a, double *b, double *wr, double *wi,
+                                   double *be, double *v);
+/* The same without the vectors. */
+SPHSTAB_HIDDEN int sphstab__eigval(int n, double *a, double *b, double *wr, double *wi, double *be);
+
 #endif

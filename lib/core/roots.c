@@ -28,10 +28,20 @@
  * with M = max(|beta|, sqrt|s| dt) so that beta^2 cannot overflow.
  */
 
+/* Of real roots, ln|lambda| / dt of each: the larger's is the rate g, the
+ * smaller's ln|C| / dt - g (lambda_1 lambda_2 = C = 1 - r dt exactly, so
+ * nothing cancels near |lambda_2| = 1); -HUGE_VAL for a root 0. */
+static void second_ln(double rdt, double dt, double g, double ln[2])
+{
+  ln[0] = g;
+  ln[1] = rdt == 1.0 ? -HUGE_VAL : (rdt < 1.0 ? log1p(-rdt) : log(rdt - 1.0)) / dt - g;
+}
+
 /* The regime of ordinary time steps: s dt^2 and r dt representable with
  * full precision (or exactly 0).  This is the formulation of the comment
  * at the top; the other two regimes factor dt out. */
-static void roots_plain(double r, double sv, double dt, double re[2], double im[2], double *rate)
+static void roots_plain(double r, double sv, double dt, double re[2], double im[2], double *rate,
+                        double ln[2])
 {
   double rdt = r * dt, sdt2 = sv * dt * dt;
   double beta = 0.5 * (sdt2 - rdt), B = 1.0 + beta, C = 1.0 - rdt;
@@ -42,11 +52,15 @@ static void roots_plain(double r, double sv, double dt, double re[2], double im[
     re[1] = l1 != 0.0 ? C / l1 : 0.0;
     im[0] = im[1] = 0.0;
     *rate = log1p(sphstab__excess(B, beta, q, rdt, sdt2)) / dt;
+    if (ln != NULL)
+      second_ln(rdt, dt, *rate, ln);
   } else {
     re[0] = re[1] = B;
     im[0] = -q;
     im[1] = q;
     *rate = 0.5 * log1p(-rdt) / dt;
+    if (ln != NULL)
+      ln[0] = ln[1] = *rate;
   }
 }
 
@@ -55,7 +69,8 @@ static void roots_plain(double r, double sv, double dt, double re[2], double im[
  * q1 = sqrt(s + b1^2), so nothing of order dt^2 is formed; when
  * |lambda_max| - 1 = dt g, ln|lambda_max| / dt = g log1p(dt g) / (dt g).
  * As dt -> 0 the rate tends to the semi-discrete one, to a few eps. */
-static void roots_tiny(double r, double sv, double dt, double re[2], double im[2], double *rate)
+static void roots_tiny(double r, double sv, double dt, double re[2], double im[2], double *rate,
+                       double ln[2])
 {
   double b1 = 0.5 * (sv * dt - r), q1 = sphstab__signed_root(sv, b1), rdt = r * dt;
   double B = 1.0 + dt * b1, C = 1.0 - rdt;
@@ -71,11 +86,19 @@ static void roots_tiny(double r, double sv, double dt, double re[2], double im[2
       /* r dt > 2: a root below -1 (damping overshoot), of order r dt. */
       *rate = log1p(sphstab__excess(B, dt * b1, q, rdt, dt * (sv * dt))) / dt;
     }
+    if (ln != NULL) {
+      /* ln|C| / dt = -r log1p(-r dt) / (-r dt): no 1 / dt of a rounded 1. */
+      ln[0] = *rate;
+      ln[1] = rdt == 1.0 ? -HUGE_VAL
+                         : (rdt < 1.0 ? -r * sphstab__log1p_ratio(-rdt) : log(rdt - 1.0) / dt) - *rate;
+    }
   } else {
     re[0] = re[1] = B;
     im[0] = -dt * q1;
     im[1] = dt * q1;
     *rate = -0.5 * r * sphstab__log1p_ratio(-rdt);
+    if (ln != NULL)
+      ln[0] = ln[1] = *rate;
   }
 }
 
@@ -84,7 +107,8 @@ static void roots_tiny(double r, double sv, double dt, double re[2], double im[2
  * ln|lambda_max| = 2 ln dt + ln|mu_1|.  The larger root itself may not be
  * representable (re[0] is then infinite and the callers say so); its
  * logarithm, and so the rate, is. */
-static void roots_huge(double r, double sv, double dt, double re[2], double im[2], double *rate)
+static void roots_huge(double r, double sv, double dt, double re[2], double im[2], double *rate,
+                       double ln[2])
 {
   double e = 1.0 / dt, pt = sv - r * e + 2.0 * e * e, qt = e * e - r * e;
   double half = 0.5 * pt, disc = sphstab__signed_root(-qt * e * e, half);
@@ -94,24 +118,36 @@ static void roots_huge(double r, double sv, double dt, double re[2], double im[2
     re[1] = mu1 != 0.0 ? qt / mu1 : 0.0;
     im[0] = im[1] = 0.0;
     *rate = (2.0 * log(dt) + log(fabs(mu1))) / dt;
+    if (ln != NULL) {
+      ln[0] = *rate;
+      ln[1] = re[1] != 0.0 ? log(fabs(re[1])) / dt : -HUGE_VAL; /* qt / mu1: not near 1 */
+    }
   } else {
     /* A complex pair: |lambda|^2 = C = 1 - r dt (then r dt < 1). */
     re[0] = re[1] = dt * dt * half;
     im[0] = -dt * dt * disc;
     im[1] = dt * dt * disc;
     *rate = 0.5 * log1p(-r * dt) / dt;
+    if (ln != NULL)
+      ln[0] = ln[1] = *rate;
   }
+}
+
+void sphstab__roots_ln(double r, double sv, double dt, double re[2], double im[2], double *rate,
+                       double ln[2])
+{
+  double rdt = r * dt, sdt2 = fabs(sv * dt * dt);
+  if (sdt2 > SPHSTAB__ROOTS_HUGE || rdt > SPHSTAB__ROOTS_HUGE || !sphstab__finite(sdt2) || !sphstab__finite(rdt))
+    roots_huge(r, sv, dt, re, im, rate, ln);
+  else if (sv != 0.0 && sdt2 < SPHSTAB__ROOTS_TINY)
+    roots_tiny(r, sv, dt, re, im, rate, ln);
+  else
+    roots_plain(r, sv, dt, re, im, rate, ln);
 }
 
 void sphstab__roots(double r, double sv, double dt, double re[2], double im[2], double *rate)
 {
-  double rdt = r * dt, sdt2 = fabs(sv * dt * dt);
-  if (sdt2 > SPHSTAB__ROOTS_HUGE || rdt > SPHSTAB__ROOTS_HUGE || !sphstab__finite(sdt2) || !sphstab__finite(rdt))
-    roots_huge(r, sv, dt, re, im, rate);
-  else if (sv != 0.0 && sdt2 < SPHSTAB__ROOTS_TINY)
-    roots_tiny(r, sv, dt, re, im, rate);
-  else
-    roots_plain(r, sv, dt, re, im, rate);
+  sphstab__roots_ln(r, sv, dt, re, im, rate, NULL);
 }
 
 double sphstab__semi(double r, double sv)
@@ -131,6 +167,26 @@ double sphstab__semi(double r, double sv)
     double M = fmax(r, 2.0 * sqrt(fabs(sv))), x = r / M;
     d = x * x + 4.0 * (sv / M) / M;
     return d >= 0.0 ? 2.0 * sv / (r + M * sqrt(d)) : -0.5 * r;
+  }
+}
+
+void sphstab__semi_roots(double r, double sv, double wr[2], double wi[2])
+{
+  double M = fmax(r, 2.0 * sqrt(fabs(sv))), x, d;
+  wr[0] = wr[1] = wi[0] = wi[1] = 0.0;
+  if (M == 0.0)
+    return;
+  x = r / M;
+  d = x * x + 4.0 * (sv / M) / M; /* (r^2 + 4 s) / M^2 */
+  if (d >= 0.0) {
+    double q = -0.5 * (r + M * sqrt(d)); /* the root of larger modulus, <= 0 */
+    wr[0] = q;
+    wr[1] = q != 0.0 ? -sv / q : 0.0;
+  } else {
+    double b = 0.5 * M * sqrt(-d);
+    wr[0] = wr[1] = -0.5 * r;
+    wi[0] = b;
+    wi[1] = -b;
   }
 }
 

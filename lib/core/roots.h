@@ -58,8 +58,15 @@ static inline int sphstab__roots_plain_ok(double sv, double rdt, double sdt2)
  * representable dt (roots.c). */
 SPHSTAB_HIDDEN void sphstab__roots(double r, double sv, double dt, double re[2], double im[2],
                                    double *rate);
+/* The same, with ln|lambda| / dt of each root in ln (as accurate as the
+ * rate: the smaller real root's from lambda_1 lambda_2 = C). */
+SPHSTAB_HIDDEN void sphstab__roots_ln(double r, double sv, double dt, double re[2], double im[2],
+                                      double *rate, double ln[2]);
 /* The semi-discrete rate Re (-r + sqrt(r^2 + 4 s)) / 2 without overflow. */
 SPHSTAB_HIDDEN double sphstab__semi(double r, double sv);
+/* The two semi-discrete roots omega of omega^2 + r omega - s = 0 (wr + i
+ * wi), without cancellation or overflow, the larger modulus first. */
+SPHSTAB_HIDDEN void sphstab__semi_roots(double r, double sv, double wr[2], double wi[2]);
 /* The dt limit at (r, s): 4 / (r + sqrt(r^2 - 4 s)) for s <= 0; +inf when
  * r = s = 0; 0 for s > 0. */
 SPHSTAB_HIDDEN double sphstab__dt_limit(double r, double sv);

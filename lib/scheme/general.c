@@ -5,23 +5,54 @@
 
 #include "core/eig.h"
 #include "core/num.h"
+#include "core/roots.h"
 #include "scheme/integrators.h"
 
 /*
  * The general path (integrators.h) works on a mode whose M and R do not
  * diagonalise together, with the d x d matrices Mc and Rc of the mode
  * (M cleaned by the round-off rule in its eigenbasis, and R in the same
- * basis: core/internal.h).  Method: the semi-discrete roots omega are the
- * eigenvalues of the 2d x 2d companion [[0, I], [Mc, -Rc]] of
- * det(omega^2 I + omega Rc - Mc) = 0, by LAPACK's dgeev on the stack
- * (core/eig.h; the row-major array read as column-major is the transpose,
- * with the same eigenvalues); parts within dgeev's backward error,
- * 8 (2d) eps |companion|_F, are 0.  The leapfrog and KDK lose stability
- * where a root crosses -1, where 4 I - cross dt R + dt^2 M becomes singular
- * (for symmetric R >= 0, M <= 0 the scheme is stable exactly while that
- * matrix is positive semi-definite, by the discrete energy): the dt limit
- * is 1 / mu for the largest real mu of det(4 mu^2 I - cross mu R + M) = 0,
- * again from a companion.
+ * basis: core/internal.h).
+ *
+ * Roots.  Each row writes its roots as those of a matrix polynomial
+ * P(nu) = sum_j nu^j P_j in a variable that vanishes with the mode: the
+ * leapfrog and KDK in nu = (lambda - 1) / dt, PEC in the semi-discrete
+ * omega, so that the double root lambda = 1 of long waves and small dt is
+ * never formed.  Its companion pencil, of order deg d, is solved with its
+ * right eigenvectors by LAPACK (dgeev when P is monic, dggev for KDK's
+ * leading dt I: core/eig.h).  LAPACK's roots are backward stable, which is
+ * an absolute error of about eps |pencil| in each root: at long waves
+ * (M and R ~ |k|^2, nu ~ |k|) the damping Re nu ~ |k|^2 would be lost
+ * below |k| ~ 1e-8, and a rate near 0 would take the sign of the noise.
+ * So each root is refined by the pair of its eigenvector x,
+ * r = x^H Rc x / x^H x, s = x^H Mc x / x^H x: P(nu) x = 0 gives
+ * x^H P(nu) x = 0, which is the scalar scheme of the pair (r, s) (the
+ * coefficients are combinations of I, Rc and Mc), so nu is exactly one of
+ * the pair's roots, and the row's closed forms give those in every regime
+ * of dt with the 1D path's accuracy (core/roots.h, kdk.c, pec.c): for
+ * symmetric Rc >= 0, Mc <= 0, r >= 0 and s <= 0, so the sign of a rate is
+ * that of the scheme, and a rate is 0 only where the pair's is (s = 0, or
+ * r = 0 with an oscillation).  An error of eps in x moves r and s by eps
+ * of their scales, not of the pencil's.  Where Mc is not symmetric (per-
+ * particle artificial stress in 2D/3D) s is complex; its imaginary part
+ * (from Mc's antisymmetric part) within the round-off bound tol of M's
+ * eigenvalues counts as 0, and beyond it the root is LAPACK's (such a mode
+ * is not a long wave: there Mc is symmetric to O(|k|^4)).  The root of the
+ * pair is the one nearest LAPACK's in ln|lambda| / dt and arg(lambda) / dt
+ * (both O(|nu|) and formed without cancellation at any dt).  Where dt^2
+ * |Mc| or dt |Rc| exceeds 2^900 the pencil would overflow; there every
+ * growing root is of order dt^2 Mc - hr dt Rc (relative corrections below
+ * 2^-900), whose eigenvalues are formed in scaled units (general_huge).
+ *
+ * The dt limit: the leapfrog and KDK lose stability where a root crosses
+ * -1, where 4 I - cross dt R + dt^2 M becomes singular (for symmetric
+ * R >= 0, M <= 0 the scheme is stable exactly while that matrix is
+ * positive semi-definite, by the discrete energy): the dt limit is 1 / mu
+ * for the largest real mu of det(4 mu^2 I - cross mu R + M) = 0, from a
+ * companion.  For symmetric R >= 0, M <= 0 every such mu is real (the
+ * quadratic x^H (...) x has the discriminant cross^2 r^2 - 16 s >= 0), so
+ * the imaginary parts LAPACK gives a double root are dropped; otherwise a
+ * mu counts as real within 1e-6 of its modulus.
  */
 
 size_t sphstab__scheme_order(const sphstab__integrator_type *it, size_t d, int continuity)
@@ -63,21 +94,8 @@ void sphstab__mode_F(const sphstab__mode *md, double *F, size_t *ny)
 double sphstab__roots_rate(const sphstab__integrator_type *it, double r, double sv, double dt)
 {
   double re[4], im[4], rate;
-  it->roots(it, r, sv, dt, re, im, &rate);
+  it->roots(it, r, sv, dt, re, im, &rate, NULL);
   return rate;
-}
-
-void sphstab__companion(int d, const double *A, const double *B, double *c)
-{
-  int n = 2 * d, i, j;
-  memset(c, 0, (size_t)(n * n) * sizeof *c);
-  for (i = 0; i < d; i++) {
-    c[i * n + d + i] = 1.0;
-    for (j = 0; j < d; j++) {
-      c[(d + i) * n + j] = A[i * d + j];
-      c[(d + i) * n + d + j] = -B[i * d + j];
-    }
-  }
 }
 
 double sphstab__frob(int n, const double *a)
@@ -89,19 +107,261 @@ double sphstab__frob(int n, const double *a)
   return sqrt(sum);
 }
 
-int sphstab__semi_omegas(const sphstab__mode *md, double *wr, double *wi, double *noise)
+/* The companion pencil of P (deg blocks of d, column-major of order
+ * n = deg d): a = [[0, I, 0], [0, 0, I], [-P_0, -P_1, -P_2]] (deg 3),
+ * b = diag(I, I, lead I); b is left out (NULL) when lead is 1. */
+static void pencil(int d, int deg, const double *P, double lead, double *a, double *b)
 {
-  double c[36];
+  int n = deg * d, i, j, k;
+  memset(a, 0, (size_t)(n * n) * sizeof *a);
+  for (i = 0; i < (deg - 1) * d; i++)
+    a[i + (i + d) * n] = 1.0;
+  for (k = 0; k < deg; k++)
+    for (i = 0; i < d; i++)
+      for (j = 0; j < d; j++)
+        a[((deg - 1) * d + i) + (k * d + j) * n] = -P[k * d * d + i * d + j];
+  if (b != NULL) {
+    memset(b, 0, (size_t)(n * n) * sizeof *b);
+    for (i = 0; i < n; i++)
+      b[i + i * n] = i < (deg - 1) * d ? 1.0 : lead;
+  }
+}
+
+/* x^T A y of the d x d row-major A. */
+static double form(int d, const double *A, const double *x, const double *y)
+{
+  double sum = 0.0;
+  int i, j;
+  for (i = 0; i < d; i++)
+    for (j = 0; j < d; j++)
+      sum += x[i] * A[i * d + j] * y[j];
+  return sum;
+}
+
+/* The pair of the eigenvector xr + i xi (d components) of root g. */
+static void rayleigh(const sphstab__mode *md, const double *xr, const double *xi,
+                     sphstab__groot *g)
+{
+  int d = md->d, i;
+  double a = 0.0, sim;
+  for (i = 0; i < d; i++)
+    a += xr[i] * xr[i] + xi[i] * xi[i];
+  g->exact = a > 0.0;
+  if (!g->exact)
+    return;
+  g->r = (form(d, md->Rc, xr, xr) + form(d, md->Rc, xi, xi)) / a;
+  g->s = (form(d, md->Mc, xr, xr) + form(d, md->Mc, xi, xi)) / a;
+  /* Im x^H Mc x: Mc's antisymmetric part along x (0 when Mc is symmetric). */
+  sim = (form(d, md->Mc, xr, xi) - form(d, md->Mc, xi, xr)) / a;
+  g->exact = sphstab__finite(g->r) && sphstab__finite(g->s) && (!md->general || fabs(sim) <= md->tol);
+}
+
+/* ln|1 + dt nu| / dt (dt > 0: nu form) or Re omega (dt = 0): what a
+ * root's rate is made of. */
+static double root_ln(double nr, double ni, double dt);
+
+/* The roots of the pencil (phase 1: values, and 1 when a root is near the
+ * unit circle; phase 2: with vectors, and the pairs of the near roots). */
+static int poly_pass(const sphstab__mode *md, int deg, const double *P, double lead, double dt,
+                     int vectors, sphstab__groot *out)
+{
+  double a[SPHSTAB__EIGVEC_MAX * SPHSTAB__EIGVEC_MAX], b[SPHSTAB__EIGVEC_MAX * SPHSTAB__EIGVEC_MAX];
+  double v[SPHSTAB__EIGVEC_MAX * SPHSTAB__EIGVEC_MAX], wr[SPHSTAB__EIGVEC_MAX],
+      wi[SPHSTAB__EIGVEC_MAX], be[SPHSTAB__EIGVEC_MAX], na, nb, eps;
+  double Q[4 * 9], mm = 0.0, rm = 0.0;
+  int d = md->d, n = deg * d, j, st, near = 0, e = 0, k;
+  double *bp;
+  /* nu = 2^e xi with 2^e about the roots' scale sqrt|Mc| + |Rc|: the
+   * pencil of xi has entries of order 1 (dggev permutes but does not
+   * scale), so each root is off by eps of its own scale, not of 1. */
+  for (j = 0; j < d * d; j++) {
+    mm = fmax(mm, fabs(md->Mc[j]));
+    rm = fmax(rm, fabs(md->Rc[j]));
+  }
+  if (sqrt(mm) + rm > 0.0)
+    e = ilogb(sqrt(mm) + rm);
+  for (k = 0; k < deg; k++)
+    for (j = 0; j < d * d; j++)
+      Q[k * d * d + j] = ldexp(P[k * d * d + j], e * (k - 2));
+  lead = ldexp(lead, e * (deg - 2));
+  bp = lead == 1.0 ? NULL : b;
+  pencil(d, deg, Q, lead, a, bp);
+  na = sphstab__frob(n, a);
+  nb = bp != NULL ? sphstab__frob(n, b) : sqrt((double)n);
+  if ((st = vectors ? sphstab__eigvec(n, a, bp, wr, wi, be, v)
+                    : sphstab__eigval(n, a, bp, wr, wi, be)) != SPHSTAB_OK)
+    return st;
+  /* LAPACK's backward error, 64 n eps of the pencil, as an error of each
+   * root (its condition number taken as 1: the margin covers a few). */
+  eps = 64.0 * (double)n * DBL_EPSILON;
+  for (j = 0; j < n; j++) {
+    double xr = be[j] > 0.0 ? wr[j] / be[j] : -HUGE_VAL, xim = be[j] > 0.0 ? wi[j] / be[j] : 0.0;
+    double re = ldexp(xr, e), im = ldexp(xim, e);
+    out[j].re = re;
+    out[j].im = im;
+    out[j].exact = 0;
+    out[j].mirror = wi[j] < 0.0 && j > 0;
+    out[j].near = sphstab__finite(re) && sphstab__finite(im) &&
+                  fabs(root_ln(re, im, dt)) <= ldexp(eps * (na + hypot(xr, xim) * nb), e);
+    near |= out[j].near;
+  }
+  if (!vectors)
+    return near ? 1 : SPHSTAB_OK;
+  for (j = 0; j < n; j++) {
+    /* The vector z = (x, nu x, nu^2 x): x from its largest block (the
+     * same direction in each). */
+    const double *zr, *zi = NULL;
+    double xi[3] = {0, 0, 0}, best = -1.0;
+    int blk, pick = 0, i;
+    if (!out[j].near || out[j].mirror)
+      continue;
+    zr = v + (size_t)j * (size_t)n;
+    if (wi[j] > 0.0)
+      zi = v + (size_t)(j + 1) * (size_t)n;
+    for (blk = 0; blk < deg; blk++) {
+      double sum = 0.0;
+      for (i = 0; i < d; i++)
+        sum += zr[blk * d + i] * zr[blk * d + i] + (zi ? zi[blk * d + i] * zi[blk * d + i] : 0.0);
+      if (sum > best) {
+        best = sum;
+        pick = blk;
+      }
+    }
+    for (i = 0; i < d && zi != NULL; i++)
+      xi[i] = zi[pick * d + i];
+    rayleigh(md, zr + pick * d, xi, &out[j]);
+  }
+  return SPHSTAB_OK;
+}
+
+int sphstab__poly_roots(const sphstab__mode *md, int deg, const double *P, double lead, double dt,
+                        sphstab__groot *out)
+{
+  /* The vectors only where a root is within LAPACK's error of the unit
+   * circle (rate 0): elsewhere its root is as good as the pair's. */
+  int st = poly_pass(md, deg, P, lead, dt, 0, out);
+  return st == 1 ? poly_pass(md, deg, P, lead, dt, 1, out) : st;
+}
+
+/* ln|1 + dt nu| / dt and arg(1 + dt nu) / dt (|arg|: the pair's conjugate
+ * roots are told apart by the sign of Im), without cancellation. */
+static void nu_coords(double nr, double ni, double dt, double *ln, double *ph)
+{
+  double am = hypot(nr, ni), g;
+  if (!sphstab__finite(am)) {
+    *ln = -HUGE_VAL;
+    *ph = 0.0;
+    return;
+  }
+  if (dt * am > 1e100) {
+    *ln = (log(dt) + log(hypot(nr + 1.0 / dt, ni))) / dt;
+    *ph = atan2(fabs(ni), nr + 1.0 / dt) / dt;
+    return;
+  }
+  g = nr + 0.5 * dt * am * am;
+  *ln = g * sphstab__log1p_ratio(2.0 * dt * g);
+  *ph = atan2(dt * fabs(ni), 1.0 + dt * nr) / dt;
+}
+
+static double root_ln(double nr, double ni, double dt)
+{
+  double ln, ph;
+  if (dt == 0.0)
+    return nr;
+  nu_coords(nr, ni, dt, &ln, &ph);
+  return ln;
+}
+
+double sphstab__general_root(const sphstab__integrator_type *it, sphstab__groot *g, int i, double dt,
+                             double *re, double *im)
+{
+  double pr[4], pi[4], pl[4], rate, l0, p0, best = HUGE_VAL, ln;
+  size_t n, j;
+  if (g[i].mirror) {
+    re[i] = re[i - 1];
+    im[i] = -im[i - 1];
+    return g[i].ln = g[i - 1].ln;
+  }
+  nu_coords(g[i].re, g[i].im, dt, &l0, &p0);
+  re[i] = 1.0 + dt * g[i].re;
+  im[i] = dt * g[i].im;
+  ln = l0;
+  if (g[i].exact) {
+    n = it->roots(it, g[i].r, g[i].s, dt, pr, pi, &rate, pl);
+    for (j = 0; j < n; j++) {
+      double ph = atan2(fabs(pi[j]), pr[j]) / dt, dist = fabs(pl[j] - l0) + fabs(ph - p0);
+      if (pl[j] == l0)
+        dist = fabs(ph - p0); /* both -HUGE_VAL */
+      if (dist < best) {
+        best = dist;
+        re[i] = pr[j];
+        im[i] = g[i].im < 0.0 ? -fabs(pi[j]) : fabs(pi[j]);
+        ln = pl[j];
+      }
+    }
+  }
+  return g[i].ln = ln;
+}
+
+int sphstab__general_huge(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
+                          double hr, double *re, double *im, double *rate, int *st)
+{
+  double H[9], wr[3], wi[3], mmax = 0.0, rmax = 0.0, dts, best = -HUGE_VAL;
+  int d = md->d, i, e = ilogb(dt);
+  size_t k;
+  for (i = 0; i < d * d; i++) {
+    mmax = fmax(mmax, fabs(md->Mc[i]));
+    rmax = fmax(rmax, fabs(md->Rc[i]));
+  }
+  if (!((mmax > 0.0 && 2 * e + ilogb(mmax) > 900) || (rmax > 0.0 && e + ilogb(rmax) > 900)))
+    return 0;
+  /* dt^2 Mc - hr dt Rc = 2^(2e) (dts^2 Mc - hr dts 2^-e Rc), dts = dt 2^-e in [1, 2). */
+  dts = ldexp(dt, -e);
+  for (i = 0; i < d * d; i++)
+    H[i] = dts * dts * md->Mc[i] - hr * dts * ldexp(md->Rc[i], -e);
+  if ((*st = sphstab__geev(d, H, wr, wi)) != SPHSTAB_OK)
+    return 1;
+  for (i = 0; i < d; i++) {
+    double m = hypot(wr[i], wi[i]);
+    re[i] = ldexp(wr[i], 2 * e);
+    im[i] = ldexp(wi[i], 2 * e);
+    if (m > 0.0)
+      best = fmax(best, (2.0 * e * 0.69314718055994530942 + log(m)) / dt);
+  }
+  for (k = (size_t)d; k < it->npair * (size_t)d; k++)
+    re[k] = im[k] = 0.0;
+  *rate = best;
+  return 1;
+}
+
+int sphstab__semi_omegas(const sphstab__mode *md, double *wr, double *wi)
+{
+  sphstab__groot g[6];
+  double P[27];
   int d = md->d, i, st;
-  sphstab__companion(d, md->Mc, md->Rc, c);
-  *noise = 8.0 * (double)(2 * d) * DBL_EPSILON * sphstab__frob(2 * d, c);
-  if ((st = sphstab__geev(2 * d, c, wr, wi)) != SPHSTAB_OK)
+  /* omega^2 I + omega Rc - Mc. */
+  for (i = 0; i < d * d; i++) {
+    P[i] = -md->Mc[i];
+    P[d * d + i] = md->Rc[i];
+  }
+  if ((st = sphstab__poly_roots(md, 2, P, 1.0, 0.0, g)) != SPHSTAB_OK)
     return st;
   for (i = 0; i < 2 * d; i++) {
-    if (fabs(wr[i]) <= *noise)
-      wr[i] = 0.0;
-    if (fabs(wi[i]) <= *noise)
-      wi[i] = 0.0;
+    wr[i] = g[i].re;
+    wi[i] = g[i].im;
+    if (g[i].mirror) {
+      wr[i] = wr[i - 1];
+      wi[i] = -wi[i - 1];
+    } else if (g[i].exact) {
+      double pr[2], pi[2];
+      int j = 0;
+      sphstab__semi_roots(g[i].r, g[i].s, pr, pi);
+      if (hypot(pr[1] - g[i].re, fabs(pi[1]) - fabs(g[i].im)) <
+          hypot(pr[0] - g[i].re, fabs(pi[0]) - fabs(g[i].im)))
+        j = 1;
+      wr[i] = pr[j];
+      wi[i] = g[i].im < 0.0 ? -fabs(pi[j]) : fabs(pi[j]);
+    }
   }
   return SPHSTAB_OK;
 }
@@ -109,18 +369,19 @@ int sphstab__semi_omegas(const sphstab__mode *md, double *wr, double *wi, double
 int sphstab__cross_limit(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
                          double *limit)
 {
-  double A[9], B[9], c[36], wr[6], wi[6], mu = 0.0;
+  double P[18], c[36], wr[6], wi[6], be[6], mu = 0.0;
   int d = md->d, i, st;
   (void)dt;
+  /* mu^2 I - (cross / 4) mu Rc + Mc / 4. */
   for (i = 0; i < d * d; i++) {
-    A[i] = -0.25 * md->Mc[i];
-    B[i] = -0.25 * it->cross * md->Rc[i];
+    P[i] = 0.25 * md->Mc[i];
+    P[d * d + i] = -0.25 * it->cross * md->Rc[i];
   }
-  sphstab__companion(d, A, B, c);
-  if ((st = sphstab__geev(2 * d, c, wr, wi)) != SPHSTAB_OK)
+  pencil(d, 2, P, 1.0, c, NULL);
+  if ((st = sphstab__eigval(2 * d, c, NULL, wr, wi, be)) != SPHSTAB_OK)
     return st;
   for (i = 0; i < 2 * d; i++)
-    if (wi[i] == 0.0 && wr[i] > mu)
+    if ((!md->general || fabs(wi[i]) <= 1e-6 * fabs(wr[i])) && wr[i] > mu)
       mu = wr[i];
   *limit = mu > 0.0 ? 1.0 / mu : HUGE_VAL;
   return SPHSTAB_OK;

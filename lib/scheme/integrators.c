@@ -61,8 +61,8 @@ int sphstab__mode_semi(const sphstab__mode *md, double *rate)
     for (i = 0; i < md->d; i++)
       best = fmax(best, sphstab__semi(md->r[i], md->m[i]));
   } else {
-    double wr[6], wi[6], noise;
-    if ((st = sphstab__semi_omegas(md, wr, wi, &noise)) != SPHSTAB_OK)
+    double wr[6], wi[6];
+    if ((st = sphstab__semi_omegas(md, wr, wi)) != SPHSTAB_OK)
       return st;
     for (i = 0; i < 2 * md->d; i++)
       best = fmax(best, wr[i]);
@@ -110,7 +110,7 @@ int sphstab__mode_eigenvalues(const sphstab__integrator_type *it, const sphstab_
   double g;
   if (md->commuting) {
     for (i = 0; i < md->d; i++) {
-      k += it->roots(it, md->r[i], md->e[i], dt, re + k, im + k, &g);
+      k += it->roots(it, md->r[i], md->e[i], dt, re + k, im + k, &g, NULL);
       if (g != g)
         return SPHSTAB_ENOCONV;
     }

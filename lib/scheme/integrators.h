@@ -46,14 +46,15 @@ struct sphstab__integrator_type {
   /* The amplification matrix of the mode md at dt, row-major, of the
    * order above. */
   void (*matrix)(const sphstab__integrator_type *it, const sphstab__mode *md, double dt, double *a);
-  /* A decoupled pair (r, s): its npair roots (unsorted) and
-   * ln|lambda_max| / dt in *rate (NaN when the roots cannot be formed);
-   * the rate alone (the same bits); the largest stable dt (0 for s > 0,
-   * HUGE_VAL when nothing limits it); an indicator that is negative
+  /* A decoupled pair (r, s): its npair roots (unsorted),
+   * ln|lambda_max| / dt in *rate (NaN when the roots cannot be formed) and,
+   * when ln is not NULL, ln|lambda| / dt of each root, as accurate as the
+   * rate; the rate alone (the same bits); the largest stable dt (0 for
+   * s > 0, HUGE_VAL when nothing limits it); an indicator that is negative
    * exactly when the pair is unstable at dt with s <= 0. */
   size_t npair;
   size_t (*roots)(const sphstab__integrator_type *it, double r, double s, double dt, double *re,
-                  double *im, double *rate);
+                  double *im, double *rate, double *ln);
   double (*rate)(const sphstab__integrator_type *it, double r, double s, double dt);
   double (*dt_limit)(const sphstab__integrator_type *it, double r, double s);
   double (*jury)(const sphstab__integrator_type *it, double r, double s, double dt);
@@ -69,10 +70,10 @@ struct sphstab__integrator_type {
   /* Data of the members: leapfrog and KDK cross lambda = -1 where
    * 4 I - cross dt R + dt^2 M is singular (cross 2 and 4); PEC's roots
    * for one semi-discrete root omega = wr + i wi (its two lambda, their
-   * largest ln|lambda| not divided by dt, omega's dt limit and Jury
-   * indicator). */
+   * largest ln|lambda| and each, not divided by dt, omega's dt limit and
+   * Jury indicator). */
   double cross;
-  void (*omega)(double wr, double wi, double dt, double *re, double *im, double *lnmax,
+  void (*omega)(double wr, double wi, double dt, double *re, double *im, double *lnmax, double *ln,
                 double *limit, double *jury);
   /* [the step of lib/scheme/step.h joins the row here] */
 };
@@ -141,15 +142,46 @@ SPHSTAB_HIDDEN double sphstab__roots_rate(const sphstab__integrator_type *it, do
  * (general.c), of order *ny = 2 d (+ 1 with continuity): dy/dt = F y. */
 SPHSTAB_HIDDEN void sphstab__mode_F(const sphstab__mode *md, double *F, size_t *ny);
 
-/* The general path's pieces that the rows share (general.c): the
- * 2d x 2d companion [[0, I], [A, -B]] of omega^2 + omega B - A, the
- * Frobenius norm, and the semi-discrete roots omega of the mode (the
- * eigenvalues of [[-Rc, I], [Mc, 0]], parts within dgeev's backward error
- * *noise set to 0). */
-SPHSTAB_HIDDEN void sphstab__companion(int d, const double *A, const double *B, double *c);
+/* The general path's pieces that the rows share (general.c).  A root of
+ * the mode's matrix polynomial P(nu) = sum_j nu^j P_j (the row's form of
+ * its roots: lambda = 1 + dt nu for the leapfrog and KDK, the
+ * semi-discrete omega for PEC) with the pair of its eigenvector x,
+ * r = x^H Rc x / x^H x and s = Re x^H Mc x / x^H x: where Mc is symmetric
+ * along x (exact), x^H P(nu) x = 0 is the scalar scheme of the pair
+ * (r, s), so the root is one of the pair's, which the row's closed forms
+ * give without cancellation at every dt (general.c has the method). */
+typedef struct {
+  double re, im; /* the root, from LAPACK */
+  double r, s;   /* its pair (near roots only) */
+  int near;      /* 1: within LAPACK's error of the unit circle (rate 0), so refined */
+  int exact;     /* 1: the root is a root of the pair (r, s) */
+  int mirror;    /* 1: the conjugate of the root before it (take that one's, conjugated) */
+  double ln;     /* its ln|lambda| / dt, once sphstab__general_root has formed it */
+} sphstab__groot;
+/* The deg d roots of P (deg 2 or 3; P_0 .. P_(deg-1) d x d row-major,
+ * P_deg = lead I) into out, in LAPACK's order (a conjugate pair together,
+ * Im > 0 first); dt > 0: the nu form (the rate from ln|1 + dt nu|), 0:
+ * the semi-discrete omega (Re omega).  SPHSTAB_OK, EDOM or ENOCONV. */
+SPHSTAB_HIDDEN int sphstab__poly_roots(const sphstab__mode *md, int deg, const double *P, double lead,
+                                       double dt, sphstab__groot *out);
+/* Root i of g (nu form) as the row's: lambda into re[i], im[i] and
+ * ln|lambda| / dt returned (and kept in g[i].ln): the root of the row's
+ * pair (r, s) nearest to it where it is exact, LAPACK's otherwise; a
+ * mirror takes its partner's, conjugated (call in order). */
+SPHSTAB_HIDDEN double sphstab__general_root(const sphstab__integrator_type *it, sphstab__groot *g,
+                                            int i, double dt, double *re, double *im);
+/* Where dt^2 |Mc| or dt |Rc| is beyond 2^900 (the nu form would
+ * overflow): the d largest roots of the leapfrog and KDK, those of
+ * dt^2 Mc - hr dt Rc to relative 2^-900, the others 0 (hr: 1 and 3/2);
+ * 1 when this regime applies (and the roots are written), 0 otherwise,
+ * -ENOCONV-style status in *st. */
+SPHSTAB_HIDDEN int sphstab__general_huge(const sphstab__integrator_type *it, const sphstab__mode *md,
+                                         double dt, double hr, double *re, double *im,
+                                         double *rate, int *st);
+/* The Frobenius norm, and the semi-discrete roots omega of the mode (the
+ * roots of omega^2 + omega Rc - Mc, each refined by its pair). */
 SPHSTAB_HIDDEN double sphstab__frob(int n, const double *a);
-SPHSTAB_HIDDEN int sphstab__semi_omegas(const sphstab__mode *md, double *wr, double *wi,
-                                        double *noise);
+SPHSTAB_HIDDEN int sphstab__semi_omegas(const sphstab__mode *md, double *wr, double *wi);
 /* The crossing of -1 of leapfrog and KDK on the general path (the row's
  * cross): the dt limit, and the Jury indicator, the smallest eigenvalue
  * (real part) of 4 I - cross dt Rc + dt^2 Mc. */

@@ -36,8 +36,8 @@
  * scaled by a power of two (the rate from the logarithms, as the
  * leapfrog's).  The cubic's roots come from LAPACK's dgeev on its
  * companion and up to three Newton steps on the cubic itself.  The general
- * path: the 3d roots of the reduced matrix on (v, q, ap), q = the
- * acceleration's part from the positions, by dgeev.
+ * path: the 3d roots nu of the cubic matrix polynomial of general_roots,
+ * each refined by the pair of its eigenvector (general.c).
  */
 
 typedef double complex cplx;
@@ -88,7 +88,8 @@ static int cubic_roots(double c2, double c1, double c0, cplx z[3])
  * polished by Newton on the cubic; the third is -c2 / dt minus the other
  * two (the sum of the roots).  ln|lambda| / dt = g log1p(2 dt g) / (2 dt g)
  * with g = Re nu + dt |nu|^2 / 2. */
-static void kdk_tiny(double r, double sv, double dt, double *re, double *im, double *rate)
+static void kdk_tiny(double r, double sv, double dt, double *re, double *im, double *rate,
+                     double *ln)
 {
   double c2 = 1.0 - sv * dt * dt + 1.5 * r * dt, c1 = r - 2.0 * sv * dt, c0 = -sv;
   double disc = c1 * c1 - 4.0 * c2 * c0, best = -HUGE_VAL;
@@ -122,13 +123,18 @@ static void kdk_tiny(double r, double sv, double dt, double *re, double *im, dou
   for (i = 0; i < 2; i++) {
     double g =
         creal(nu[i]) + 0.5 * dt * (creal(nu[i]) * creal(nu[i]) + cimag(nu[i]) * cimag(nu[i]));
-    best = fmax(best, g * sphstab__log1p_ratio(2.0 * dt * g));
+    double l = g * sphstab__log1p_ratio(2.0 * dt * g);
+    best = fmax(best, l);
+    if (ln != NULL)
+      ln[i] = l;
     re[i] = 1.0 + dt * creal(nu[i]);
     im[i] = dt * cimag(nu[i]);
   }
   /* The third root, lambda = 1 + dt nu3 = 1 - c2 - dt (nu1 + nu2), near -r dt / 2. */
   re[2] = 1.0 - c2 - dt * creal(nu[0] + nu[1]);
   im[2] = 0.0;
+  if (ln != NULL)
+    ln[2] = re[2] != 0.0 ? log(fabs(re[2])) / dt : -HUGE_VAL;
   *rate = best;
 }
 
@@ -137,7 +143,8 @@ static void kdk_tiny(double r, double sv, double dt, double *re, double *im, dou
  * by L, L^2, L^3 without forming s dt^2; ln|lambda| = ln L + ln|nu|.  The
  * roots far below L underflow to 0 (only the largest matters for the
  * rate; the others are reported as L nu, which may be 0). */
-static int kdk_huge(double r, double sv, double dt, double *re, double *im, double *rate)
+static int kdk_huge(double r, double sv, double dt, double *re, double *im, double *rate,
+                    double *ln)
 {
   int es = sv != 0.0 ? ilogb(sv) + 2 * ilogb(dt) : INT_MIN / 2;
   int er = r != 0.0 ? ilogb(r) + ilogb(dt) : INT_MIN / 2, e = es > er ? es : er;
@@ -151,8 +158,10 @@ static int kdk_huge(double r, double sv, double dt, double *re, double *im, doub
       0)
     return -1;
   for (i = 0; i < 3; i++) {
-    if (z[i] != 0.0)
-      best = fmax(best, ((double)e * M_LN2 + log(cabs(z[i]))) / dt);
+    double l = z[i] != 0.0 ? ((double)e * M_LN2 + log(cabs(z[i]))) / dt : -HUGE_VAL;
+    best = fmax(best, l);
+    if (ln != NULL)
+      ln[i] = l;
     re[i] = ldexp(creal(z[i]), e);
     im[i] = ldexp(cimag(z[i]), e);
   }
@@ -162,102 +171,79 @@ static int kdk_huge(double r, double sv, double dt, double *re, double *im, doub
 
 /* KDK: the three roots and the rate. */
 static size_t roots(const sphstab__integrator_type *it, double r, double sv, double dt, double *re,
-                    double *im, double *rate)
+                    double *im, double *rate, double *ln)
 {
   double alpha = r * dt, sigma = sv * dt * dt, best = -HUGE_VAL;
   cplx z[3];
   size_t i;
+  int mu_form;
   (void)it;
   if (r == 0.0) {
     /* KDK without viscosity is the leapfrog (a^n does not depend on the
      * predicted velocity), with the stored acceleration's root 0. */
-    sphstab__roots(r, sv, dt, re, im, rate);
+    sphstab__roots_ln(r, sv, dt, re, im, rate, ln);
     re[2] = im[2] = 0.0;
+    if (ln != NULL)
+      ln[2] = -HUGE_VAL;
     return 3;
   }
   if (!sphstab__finite(sigma) || fabs(sigma) > 0x1p900 || !(alpha <= 0x1p900)) {
-    if (kdk_huge(r, sv, dt, re, im, rate) != 0) {
+    if (kdk_huge(r, sv, dt, re, im, rate, ln) != 0) {
       *rate = SPHSTAB__NAN;
       return 0;
     }
     return 3;
   }
   if (alpha <= 1e-3 && fabs(sigma) <= 1e-6) {
-    kdk_tiny(r, sv, dt, re, im, rate);
+    kdk_tiny(r, sv, dt, re, im, rate, ln);
     return 3;
   }
-  if (alpha <= 1.0 && fabs(sigma) <= 1.0) {
-    /* lambda = 1 + mu: mu^3 + (1 - sigma + 3 alpha / 2) mu^2 + (alpha - 2 sigma) mu - sigma. */
-    if (cubic_roots(1.0 - sigma + 1.5 * alpha, alpha - 2.0 * sigma, -sigma, z) != 0) {
-      *rate = SPHSTAB__NAN;
-      return 0;
-    }
-    for (i = 0; i < 3; i++) {
-      best = fmax(best, ln1p_abs(z[i]) / dt);
-      re[i] = 1.0 + creal(z[i]);
-      im[i] = cimag(z[i]);
-    }
-  } else {
-    if (cubic_roots(-(2.0 + sigma - 1.5 * alpha), 1.0 - 2.0 * alpha, 0.5 * alpha, z) != 0) {
-      *rate = SPHSTAB__NAN;
-      return 0;
-    }
-    for (i = 0; i < 3; i++) {
-      best = fmax(best, log(cabs(z[i])) / dt);
-      re[i] = creal(z[i]);
-      im[i] = cimag(z[i]);
-    }
+  /* lambda = 1 + mu where |s| dt^2 and r dt are at most 1:
+   * mu^3 + (1 - sigma + 3 alpha / 2) mu^2 + (alpha - 2 sigma) mu - sigma;
+   * lambda itself beyond. */
+  mu_form = alpha <= 1.0 && fabs(sigma) <= 1.0;
+  if ((mu_form ? cubic_roots(1.0 - sigma + 1.5 * alpha, alpha - 2.0 * sigma, -sigma, z)
+               : cubic_roots(-(2.0 + sigma - 1.5 * alpha), 1.0 - 2.0 * alpha, 0.5 * alpha, z)) !=
+      0) {
+    *rate = SPHSTAB__NAN;
+    return 0;
+  }
+  for (i = 0; i < 3; i++) {
+    double l = (mu_form ? ln1p_abs(z[i]) : log(cabs(z[i]))) / dt;
+    best = fmax(best, l);
+    if (ln != NULL)
+      ln[i] = l;
+    re[i] = (mu_form ? 1.0 : 0.0) + creal(z[i]);
+    im[i] = cimag(z[i]);
   }
   *rate = best;
   return 3;
 }
 
-/* The matrix on the reduced state (v, q, ap), q = the acceleration's part
- * from the positions: a = -R (v + dt ap / 2) + q, v' = v + dt a,
- * q' = q + dt M v', ap' = a.  Order 3d, row-major. */
-static void reduced(const sphstab__mode *md, double dt, double *A)
-{
-  int d = md->d, n = 3 * d, i, j, k;
-  double arow[27];
-  memset(A, 0, (size_t)(n * n) * sizeof *A);
-  memset(arow, 0, sizeof arow);
-  for (i = 0; i < d; i++)
-    for (j = 0; j < d; j++) {
-      arow[i * n + j] = -md->Rc[i * d + j];
-      arow[i * n + d + j] = i == j ? 1.0 : 0.0;
-      arow[i * n + 2 * d + j] = -0.5 * dt * md->Rc[i * d + j];
-    }
-  for (i = 0; i < d; i++)
-    for (j = 0; j < n; j++) {
-      A[i * n + j] = (i == j ? 1.0 : 0.0) + dt * arow[i * n + j];
-      A[(2 * d + i) * n + j] = arow[i * n + j];
-    }
-  for (i = 0; i < d; i++)
-    for (j = 0; j < n; j++) {
-      double sum = 0.0;
-      for (k = 0; k < d; k++)
-        sum += md->Mc[i * d + k] * A[k * n + j];
-      A[(d + i) * n + j] = (d + i == j ? 1.0 : 0.0) + dt * sum;
-    }
-}
-
-/* The 3d roots of the reduced matrix and the largest ln|lambda| / dt, 0
- * within the noise of dgeev's backward error. */
+/* The general path (general.c): lambda = 1 + dt nu with
+ * dt nu^3 I + nu^2 (I + 3 dt Rc / 2 - dt^2 Mc) + nu (Rc - 2 dt Mc) - Mc = 0
+ * (the characteristic polynomial on the state (v, q, ap), q the
+ * acceleration's part from the positions, divided by dt^2: the pair's
+ * cubic of kdk_tiny with Rc and Mc), each root refined by its pair;
+ * beyond 2^900 the scaled form. */
 static int general_roots(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
                          double *re, double *im, double *rate_out)
 {
-  double A[81], noise, best = -HUGE_VAL;
-  int n = 3 * md->d, i, st;
-  (void)it;
-  reduced(md, dt, A);
-  noise = 8.0 * (double)n * DBL_EPSILON * sphstab__frob(n, A);
-  if ((st = sphstab__geev(n, A, re, im)) != SPHSTAB_OK)
+  sphstab__groot g[9];
+  double P[27], best = -HUGE_VAL;
+  int d = md->d, i, st;
+  if (sphstab__general_huge(it, md, dt, 1.5, re, im, rate_out, &st))
     return st;
-  for (i = 0; i < n; i++) {
-    double m = hypot(re[i], im[i]);
-    double g = fabs(m - 1.0) <= noise ? 0.0 : log(m) / dt;
-    best = fmax(best, g);
+  for (i = 0; i < d * d; i++) {
+    double id = (i % (d + 1)) == 0 ? 1.0 : 0.0;
+    P[i] = -md->Mc[i];
+    P[d * d + i] = md->Rc[i] - 2.0 * dt * md->Mc[i];
+    P[2 * d * d + i] = id + 1.5 * dt * md->Rc[i] - dt * dt * md->Mc[i];
   }
+  if ((st = sphstab__poly_roots(md, 3, P, dt, dt, g)) != SPHSTAB_OK)
+    return st;
+  for (i = 0; i < 3 * d; i++)
+    best = fmax(best, sphstab__general_root(it, g, i, dt, re, im));
   *rate_out = best;
   return SPHSTAB_OK;
 }

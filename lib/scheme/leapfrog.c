@@ -15,11 +15,10 @@
  * lambda^2 - (2 + s dt^2 - r dt) lambda + (1 - r dt) = 0, whose roots,
  * rate and Jury limit dt <= 4 / (r + sqrt(r^2 - 4 s)) are core/roots.h's,
  * cancellation-free at every dt.  On the general path lambda = 1 + dt
- * omega, where omega solves det(omega^2 I + omega (Rc - dt Mc) - Mc) = 0
- * (the characteristic polynomial divided by dt^2: nothing cancels near
- * lambda = 1 at small dt), from dgeev on its companion; ln|lambda| / dt =
- * g log1p(2 dt g) / (2 dt g), g = Re omega + dt |omega|^2 / 2, 0 within
- * dgeev's backward error (8 (2d) eps |companion|_F).
+ * nu, where nu solves det(nu^2 I + nu (Rc - dt Mc) - Mc) = 0 (the
+ * characteristic polynomial divided by dt^2: nothing cancels near
+ * lambda = 1 at small dt or long waves), each root refined by the pair of
+ * its eigenvector (general.c).
  */
 
 void sphstab__kick_drift_matrix(const sphstab__integrator_type *it, const sphstab__mode *md,
@@ -62,10 +61,10 @@ void sphstab__kick_drift_matrix(const sphstab__integrator_type *it, const sphsta
 }
 
 static size_t roots(const sphstab__integrator_type *it, double r, double sv, double dt, double *re,
-                    double *im, double *rate)
+                    double *im, double *rate, double *ln)
 {
   (void)it;
-  sphstab__roots(r, sv, dt, re, im, rate);
+  sphstab__roots_ln(r, sv, dt, re, im, rate, ln);
   return 2;
 }
 
@@ -95,35 +94,25 @@ static double jury(const sphstab__integrator_type *it, double r, double sv, doub
   return sv * dt * dt - 2.0 * r * dt + 4.0;
 }
 
-/* ln|1 + dt omega| / dt, 0 within noise of the unit circle. */
-static double omega_rate(double wr, double wi, double dt, double noise)
-{
-  double g, am = hypot(wr, wi);
-  if (dt * am > 1e100)
-    return (log(dt) + log(hypot(wr + 1.0 / dt, wi))) / dt;
-  g = wr + 0.5 * dt * am * am;
-  if (fabs(g) <= noise)
-    return 0.0;
-  return g * sphstab__log1p_ratio(2.0 * dt * g);
-}
-
+/* The general path (general.c): lambda = 1 + dt nu with
+ * nu^2 I + nu (Rc - dt Mc) - Mc = 0 (the characteristic polynomial divided
+ * by dt^2), each root refined by its pair; beyond 2^900 the scaled form. */
 static int general_roots(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
                          double *re, double *im, double *rate_out)
 {
-  double B[9], c[36], wr[6], wi[6], noise, best = -HUGE_VAL;
+  sphstab__groot g[6];
+  double P[18], best = -HUGE_VAL;
   int d = md->d, i, st;
-  (void)it;
-  for (i = 0; i < d * d; i++)
-    B[i] = md->Rc[i] - dt * md->Mc[i];
-  sphstab__companion(d, md->Mc, B, c);
-  noise = 8.0 * (double)(2 * d) * DBL_EPSILON * sphstab__frob(2 * d, c);
-  if ((st = sphstab__geev(2 * d, c, wr, wi)) != SPHSTAB_OK)
+  if (sphstab__general_huge(it, md, dt, 1.0, re, im, rate_out, &st))
     return st;
-  for (i = 0; i < 2 * d; i++) {
-    best = fmax(best, omega_rate(wr[i], wi[i], dt, noise));
-    re[i] = 1.0 + dt * wr[i];
-    im[i] = dt * wi[i];
+  for (i = 0; i < d * d; i++) {
+    P[i] = -md->Mc[i];
+    P[d * d + i] = md->Rc[i] - dt * md->Mc[i];
   }
+  if ((st = sphstab__poly_roots(md, 2, P, 1.0, dt, g)) != SPHSTAB_OK)
+    return st;
+  for (i = 0; i < 2 * d; i++)
+    best = fmax(best, sphstab__general_root(it, g, i, dt, re, im));
   *rate_out = best;
   return SPHSTAB_OK;
 }

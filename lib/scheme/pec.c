@@ -5,6 +5,7 @@
 
 #include "core/num.h"
 #include "core/eig.h"
+#include "core/roots.h"
 #include "scheme/integrators.h"
 
 /*
@@ -33,8 +34,9 @@ typedef double complex cplx;
 static double ln1p_abs(cplx mu) { return sphstab__log1p_abs(creal(mu), cimag(mu)); }
 
 /* PEC: the two roots of lambda^2 - (1 + 3 z / 2) lambda + z / 2 for
- * z = dt omega, and their largest ln|lambda|. */
-static double pec_pair(cplx z, double *re, double *im)
+ * z = dt omega, their ln|lambda| in ln[2] (ln may be NULL) and the
+ * largest. */
+static double pec_pair(cplx z, double *re, double *im, double *ln)
 {
   /* lambda = 1 + mu: mu^2 + (1 - 3 z / 2) mu - z = 0; mu1 = 2 z / (w + sqrt(w^2 + 4 z))
    * with w = 1 - 3 z / 2 and the root's sign that avoids cancellation; the
@@ -46,6 +48,10 @@ static double pec_pair(cplx z, double *re, double *im)
     re[0] = 1.0;
     im[0] = 0.0;
     re[1] = im[1] = 0.0;
+    if (ln != NULL) {
+      ln[0] = 0.0;
+      ln[1] = -HUGE_VAL;
+    }
     return 0.0;
   }
   d = M * csqrt((w / M) * (w / M) + 4.0 * (z / M) / M);
@@ -59,6 +65,10 @@ static double pec_pair(cplx z, double *re, double *im)
   im[1] = cimag(l2);
   g1 = cabs(mu) <= 1.0 ? ln1p_abs(mu) : log(cabs(l1));
   g2 = l2 != 0.0 ? log(cabs(l2)) : -HUGE_VAL;
+  if (ln != NULL) {
+    ln[0] = g1;
+    ln[1] = g2;
+  }
   return fmax(g1, g2);
 }
 
@@ -98,15 +108,15 @@ static double pec_limit(cplx w)
 }
 
 /* The row's omega: the two roots of omega = wr + i wi at dt, their
- * largest ln|lambda|, omega's dt limit and its Jury indicator (-(Y^3 +
+ * largest ln|lambda| (and each in ln, which may be NULL), omega's dt limit and its Jury indicator (-(Y^3 +
  * 3 kappa Y^2 - 4 kappa) at Y = dt |omega|, negative beyond the limit; for
  * a real omega 1 - dt |omega|); each output may be NULL. */
 static void omega(double wr, double wi, double dt, double *re, double *im, double *lnmax,
-                  double *limit, double *jury)
+                  double *ln, double *limit, double *jury)
 {
   cplx w = wr + wi * (cplx)I;
   if (lnmax != NULL)
-    *lnmax = pec_pair(dt * w, re, im);
+    *lnmax = pec_pair(dt * w, re, im, ln);
   if (limit != NULL)
     *limit = pec_limit(w);
   if (jury != NULL) {
@@ -140,28 +150,6 @@ static void matrix(const sphstab__integrator_type *it, const sphstab__mode *md, 
     }
 }
 
-/* The roots omega of omega^2 + r omega - s = 0 without cancellation or
- * overflow (as sphstab__semi). */
-static void semi_roots(double r, double sv, double *wr, double *wi)
-{
-  double M = fmax(r, 2.0 * sqrt(fabs(sv))), x, d;
-  wr[0] = wr[1] = wi[0] = wi[1] = 0.0;
-  if (M == 0.0)
-    return;
-  x = r / M;
-  d = x * x + 4.0 * (sv / M) / M; /* (r^2 + 4 s) / M^2 */
-  if (d >= 0.0) {
-    double q = -0.5 * (r + M * sqrt(d)); /* the root of larger modulus, <= 0 */
-    wr[0] = q;
-    wr[1] = q != 0.0 ? -sv / q : 0.0;
-  } else {
-    double b = 0.5 * M * sqrt(-d);
-    wr[0] = wr[1] = -0.5 * r;
-    wi[0] = b;
-    wi[1] = -b;
-  }
-}
-
 /* ------------------------------------------------------------------------ */
 /* The members of an integrator that is a polynomial in dt F (PEC; an EPEC
  * row would take them with its own omega and matrix): its roots are those
@@ -173,13 +161,17 @@ static void semi_roots(double r, double sv, double *wr, double *wi)
  * ln|lambda| / dt; the smallest dt limit (jury 0) or Jury indicator
  * (jury 1) of the same. */
 static double omega_roots(const sphstab__integrator_type *it, const double *wr, const double *wi,
-                          int n, double dt, double *re, double *im)
+                          int n, double dt, double *re, double *im, double *ln)
 {
   double best = -HUGE_VAL, g;
-  int i;
+  int i, j;
   for (i = 0; i < n; i++) {
-    it->omega(wr[i], wi[i], dt, re + 2 * i, im + 2 * i, &g, NULL, NULL);
+    it->omega(wr[i], wi[i], dt, re + 2 * i, im + 2 * i, &g, ln != NULL ? ln + 2 * i : NULL, NULL,
+              NULL);
     best = fmax(best, g);
+    if (ln != NULL)
+      for (j = 0; j < 2; j++)
+        ln[2 * i + j] /= dt;
   }
   return best / dt;
 }
@@ -190,18 +182,18 @@ static double omega_min(const sphstab__integrator_type *it, const double *wr, co
   double best = HUGE_VAL, v;
   int i;
   for (i = 0; i < n; i++) {
-    it->omega(wr[i], wi[i], dt, NULL, NULL, NULL, jury ? NULL : &v, jury ? &v : NULL);
+    it->omega(wr[i], wi[i], dt, NULL, NULL, NULL, NULL, jury ? NULL : &v, jury ? &v : NULL);
     best = fmin(best, v);
   }
   return best;
 }
 
 static size_t fpoly_roots(const sphstab__integrator_type *it, double r, double sv, double dt,
-                          double *re, double *im, double *rate)
+                          double *re, double *im, double *rate, double *ln)
 {
   double wr[2], wi[2];
-  semi_roots(r, sv, wr, wi);
-  *rate = omega_roots(it, wr, wi, 2, dt, re, im);
+  sphstab__semi_roots(r, sv, wr, wi);
+  *rate = omega_roots(it, wr, wi, 2, dt, re, im, ln);
   return 4;
 }
 
@@ -210,32 +202,32 @@ static double fpoly_limit(const sphstab__integrator_type *it, double r, double s
   double wr[2], wi[2];
   if (sv > 0.0)
     return 0.0;
-  semi_roots(r, sv, wr, wi);
+  sphstab__semi_roots(r, sv, wr, wi);
   return omega_min(it, wr, wi, 2, 0.0, 0);
 }
 
 static double fpoly_jury(const sphstab__integrator_type *it, double r, double sv, double dt)
 {
   double wr[2], wi[2];
-  semi_roots(r, sv, wr, wi);
+  sphstab__semi_roots(r, sv, wr, wi);
   return omega_min(it, wr, wi, 2, dt, 1);
 }
 
 static int fpoly_general_roots(const sphstab__integrator_type *it, const sphstab__mode *md,
                                double dt, double *re, double *im, double *rate)
 {
-  double wr[6], wi[6], noise;
-  int st = sphstab__semi_omegas(md, wr, wi, &noise);
+  double wr[6], wi[6];
+  int st = sphstab__semi_omegas(md, wr, wi);
   if (st == SPHSTAB_OK)
-    *rate = omega_roots(it, wr, wi, 2 * md->d, dt, re, im);
+    *rate = omega_roots(it, wr, wi, 2 * md->d, dt, re, im, NULL);
   return st;
 }
 
 static int fpoly_general_limit(const sphstab__integrator_type *it, const sphstab__mode *md,
                                double dt, double *limit)
 {
-  double wr[6], wi[6], noise;
-  int st = sphstab__semi_omegas(md, wr, wi, &noise);
+  double wr[6], wi[6];
+  int st = sphstab__semi_omegas(md, wr, wi);
   if (st == SPHSTAB_OK)
     *limit = omega_min(it, wr, wi, 2 * md->d, dt, 0);
   return st;
@@ -244,8 +236,8 @@ static int fpoly_general_limit(const sphstab__integrator_type *it, const sphstab
 static double fpoly_general_jury(const sphstab__integrator_type *it, const sphstab__mode *md,
                                  double dt)
 {
-  double wr[6], wi[6], noise;
-  if (sphstab__semi_omegas(md, wr, wi, &noise) != SPHSTAB_OK)
+  double wr[6], wi[6];
+  if (sphstab__semi_omegas(md, wr, wi) != SPHSTAB_OK)
     return -HUGE_VAL;
   return omega_min(it, wr, wi, 2 * md->d, dt, 1);
 }

@@ -1,0 +1,165 @@
+/* oracle_eig.h: the reliability suites' oracles on the library's matrices (LAPACKE on the amplification matrix and on the semi-discrete companion) and their random scenes of the general eigen path. */
+#ifndef SPHSTAB_ORACLE_EIG_H
+#define SPHSTAB_ORACLE_EIG_H
+
+#include <lapacke.h>
+#include <math.h>
+#include <string.h>
+
+#include "cases.h"
+#include "sphstab.h"
+
+/*
+ * The oracles read only the matrices the library returns
+ * (sphstab_amplification_k, sphstab_rs_k) and solve them here with
+ * LAPACKE's dgeev, which is none of the library's root code: the growth
+ * factor is the largest |lambda| of the amplification matrix, the
+ * semi-discrete rate the largest real part of the roots of
+ * omega^2 + omega R - S (the companion [[0, I], [S, -R]]).  dgeev is
+ * backward stable: an eigenvalue is off by about eps |A| times its
+ * condition number, so the suites take modes away from the reciprocal
+ * lattice (|k| >= 0.1 from it), where the double root lambda = 1 of the
+ * long waves would make that sqrt(eps), and state their tolerances in
+ * those terms.
+ */
+
+/* The eigenvalues of the n x n row-major a (n <= SPHSTAB_MAX_ORDER);
+ * 0 on success. */
+static inline int eo_eig(const double *a0, size_t n, double *re, double *im)
+{
+  double a[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER];
+  if (n == 0 || n > SPHSTAB_MAX_ORDER)
+    return -1;
+  memcpy(a, a0, n * n * sizeof *a);
+  return LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', (lapack_int)n, a, (lapack_int)n, re, im, NULL, 1,
+                       NULL, 1) == 0
+             ? 0
+             : -1;
+}
+
+/* max |lambda| of the amplification matrix at theta; 0 on success. */
+static inline int eo_factor(const sphstab_scene *sc, const double *theta, double *lmax)
+{
+  double a[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], re[SPHSTAB_MAX_ORDER], im[SPHSTAB_MAX_ORDER];
+  size_t n, i;
+  if (sphstab_amplification_k(sc, theta, a, &n) != SPHSTAB_OK || eo_eig(a, n, re, im) != 0)
+    return -1;
+  *lmax = 0.0;
+  for (i = 0; i < n; i++)
+    *lmax = fmax(*lmax, hypot(re[i], im[i]));
+  return 0;
+}
+
+/* The largest real part of the semi-discrete roots at theta, and the
+ * scale sqrt|S| + |R| (Frobenius norms) of the companion's roots; *zero
+ * (may be NULL) is the oracle's own error where S has an eigenvalue
+ * within 1e3 eps |S| of 0 (a zero mode: the companion's double root 0,
+ * which dgeev splits by sqrt(eps |S|)), else 0.  0 on success. */
+static inline int eo_semi(const sphstab_scene *sc, const double *theta, double *g, double *scale,
+                          double *zero)
+{
+  double R[9], S[9], c[36], re[6], im[6], ns = 0.0, nr = 0.0;
+  int d = (int)sphstab_scene_dim(sc), n = 2 * d, i, j;
+  if (sphstab_rs_k(sc, theta, R, S) != SPHSTAB_OK)
+    return -1;
+  memset(c, 0, sizeof c);
+  for (i = 0; i < d; i++) {
+    c[i * n + d + i] = 1.0;
+    for (j = 0; j < d; j++) {
+      c[(d + i) * n + j] = S[i * d + j];
+      c[(d + i) * n + d + j] = -R[i * d + j];
+      ns += S[i * d + j] * S[i * d + j];
+      nr += R[i * d + j] * R[i * d + j];
+    }
+  }
+  if (eo_eig(c, (size_t)n, re, im) != 0)
+    return -1;
+  *g = -HUGE_VAL;
+  for (i = 0; i < n; i++)
+    *g = fmax(*g, re[i]);
+  *scale = sqrt(sqrt(ns)) + sqrt(nr);
+  if (zero != NULL) {
+    *zero = 0.0;
+    if (eo_eig(S, (size_t)d, re, im) != 0)
+      return -1;
+    for (i = 0; i < d; i++)
+      if (hypot(re[i], im[i]) <= 1e3 * DBL_EPSILON * sqrt(ns))
+        *zero = sqrt(1e3 * DBL_EPSILON * sqrt(ns));
+  }
+  return 0;
+}
+
+/* A random direction of d components scaled to |theta| = len. */
+static inline void eo_direction(unsigned long long *rng, int d, double len, double *theta)
+{
+  double n2 = 0.0;
+  int a;
+  do {
+    n2 = 0.0;
+    for (a = 0; a < d; a++) {
+      theta[a] = 2.0 * tc_random(rng) - 1.0;
+      n2 += theta[a] * theta[a];
+    }
+  } while (n2 < 0.05 || n2 > 1.0);
+  for (a = 0; a < d; a++)
+    theta[a] *= len / sqrt(n2);
+}
+
+/* A random scene of the general eigen path (2D/3D, viscosity on, or
+ * per-particle artificial stress): lattice, kernel, h/dx, form, density
+ * estimator, EOS, strain (tension or compression), viscosity, remedy and
+ * integrator drawn from rng, rho0 set from the scene's own density; the
+ * scene (NULL if planning failed) and its parameters in *p.  The
+ * description goes into what (room for 160). */
+static inline sphstab_scene *eo_scene(unsigned long long *rng, int three_d, sphstab_params *p,
+                                      char *what)
+{
+  static const sphstab_form forms[] = {SPHSTAB_FORM_PAPER, SPHSTAB_FORM_ASYMMETRIC,
+                                       SPHSTAB_FORM_SYMMETRIC, SPHSTAB_FORM_DIFFERENCE};
+  size_t il = three_d ? 2 + (size_t)(3 * tc_random(rng)) : (size_t)(2 * tc_random(rng));
+  const tc_lattice *L = &tc_lattices[il < TC_NLAT ? il : TC_NLAT - 1];
+  const sphstab_kernel *k =
+      sphstab_kernel_get((size_t)(tc_random(rng) * (double)sphstab_kernel_count()));
+  double hdx = three_d ? 1.0 + 0.35 * tc_random(rng) : 0.9 + 0.9 * tc_random(rng);
+  double strain = (tc_random(rng) < 0.5 ? -1.0 : 1.0) * pow(10.0, -3.0 + 1.7 * tc_random(rng));
+  sphstab_form f = forms[(size_t)(4 * tc_random(rng)) % 4];
+  sphstab_density dn =
+      tc_random(rng) < 0.5 ? SPHSTAB_DENSITY_SUMMATION : SPHSTAB_DENSITY_CONTINUITY;
+  int eos = (int)(3 * tc_random(rng)) % 3, as = tc_random(rng) < 0.3;
+  sphstab_integrator ig = (sphstab_integrator)((int)(3 * tc_random(rng)) % 3);
+  double alpha = as && tc_random(rng) < 0.3 ? 0.0 : 0.2 + 1.8 * tc_random(rng), rho;
+  sphstab_scene *sc;
+  int st;
+  tc_base(p, k, L->dim, L->l, hdx, alpha, f, dn);
+  p->integrator = ig;
+  p->eos = (sphstab_eos)eos;
+  p->gamma = eos == SPHSTAB_EOS_POLYTROPE ? 5.0 / 3.0 : 7.0;
+  if (as)
+    p->as_epsilon = 0.3;
+  if ((sc = sphstab_scene_alloc(p, &st)) == NULL)
+    return NULL;
+  rho = sphstab_scene_density(sc);
+  /* rho0 from the strain 1 - rho0/rho at the scene's density (the
+   * polytrope is always compressed: its rho0 only scales the pressure). */
+  tc_strain(p, rho, strain);
+  if (sphstab_scene_set_params(sc, p) != SPHSTAB_OK) {
+    sphstab_scene_free(sc);
+    return NULL;
+  }
+  snprintf(what, 160, "%s %s h/dx %.4g form %d %s eos %d strain %.3g alpha %.3g as %g %s",
+           L->name, sphstab_kernel_name(k), hdx, (int)f,
+           dn == SPHSTAB_DENSITY_SUMMATION ? "summation" : "continuity", eos, strain, alpha,
+           p->as_epsilon, ig == SPHSTAB_INTEGRATOR_LEAPFROG ? "leapfrog"
+                          : ig == SPHSTAB_INTEGRATOR_KDK    ? "kdk"
+                                                            : "pec");
+  return sc;
+}
+
+/* dt = cfl dx / c for the scene's sound speed, set on sc and p. */
+static inline int eo_set_cfl(sphstab_scene *sc, sphstab_params *p, double cfl)
+{
+  p->dt = cfl * p->dx / sphstab_scene_sound_speed(sc);
+  return sphstab_scene_set_params(sc, p);
+}
+
+#endif
