@@ -27,10 +27,20 @@ void sphstab__sort_eig(size_t n, double *re, double *im)
 
 void sphstab__symeig(int n, const double *a0, double *w, double *Q)
 {
-  double a[9];
-  int i, j, p, q, sweep;
+  double a[9], top = 0.0;
+  int i, j, p, q, sweep, e = 0;
   /* cppcheck-suppress uninitvar ; every caller fills n x n entries in a loop cppcheck does not follow */
   memcpy(a, a0, (size_t)(n * n) * sizeof *a);
+  /* Scaled by a power of two near the largest entry (exact), so that the
+   * sums of squares of the convergence test neither overflow nor
+   * underflow (entries beyond 1e154 stopped it before any rotation). */
+  for (i = 0; i < n * n; i++)
+    top = fmax(top, fabs(a[i]));
+  if (top > 0.0 && sphstab__finite(top)) {
+    e = ilogb(top);
+    for (i = 0; i < n * n; i++)
+      a[i] = ldexp(a[i], -e);
+  }
   for (i = 0; i < n; i++)
     for (j = 0; j < n; j++)
       Q[i * n + j] = i == j ? 1.0 : 0.0;
@@ -75,7 +85,7 @@ void sphstab__symeig(int n, const double *a0, double *w, double *Q)
       }
   }
   for (i = 0; i < n; i++)
-    w[i] = a[i * n + i];
+    w[i] = ldexp(a[i * n + i], e);
   /* Ascending order, the eigenvectors along. */
   for (i = 1; i < n; i++)
     for (j = i; j > 0 && w[j] < w[j - 1]; j--) {

@@ -1,5 +1,6 @@
 /* general.c: what the integrator rows share: the state's order and basis, the mode's system matrix F, the companion matrices and crossings of the general path, and the members of an integrator that is a polynomial in dt F. */
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <string.h>
 
@@ -100,11 +101,20 @@ double sphstab__roots_rate(const sphstab__integrator_type *it, double r, double 
 
 double sphstab__frob(int n, const double *a)
 {
-  double sum = 0.0;
-  int i;
+  /* Scaled by the largest entry (a power of two: exact), so that the
+   * squares neither overflow nor underflow. */
+  double sum = 0.0, top = 0.0;
+  int i, e;
   for (i = 0; i < n * n; i++)
-    sum += a[i] * a[i];
-  return sqrt(sum);
+    top = fmax(top, fabs(a[i]));
+  if (!(top > 0.0) || !sphstab__finite(top))
+    return top;
+  e = ilogb(top);
+  for (i = 0; i < n * n; i++) {
+    double x = ldexp(a[i], -e);
+    sum += x * x;
+  }
+  return ldexp(sqrt(sum), e);
 }
 
 /* The companion pencil of P (deg blocks of d, column-major of order
@@ -169,21 +179,34 @@ static int poly_pass(const sphstab__mode *md, int deg, const double *P, double l
   double v[SPHSTAB__EIGVEC_MAX * SPHSTAB__EIGVEC_MAX], wr[SPHSTAB__EIGVEC_MAX],
       wi[SPHSTAB__EIGVEC_MAX], be[SPHSTAB__EIGVEC_MAX], na, nb, eps;
   double Q[4 * 9], mm = 0.0, rm = 0.0;
-  int d = md->d, n = deg * d, j, st, near = 0, e = 0, k;
+  int d = md->d, n = deg * d, j, st, near = 0, e = 0, f, k;
   double *bp;
-  /* nu = 2^e xi with 2^e about the roots' scale sqrt|Mc| + |Rc|: the
-   * pencil of xi has entries of order 1 (dggev permutes but does not
-   * scale), so each root is off by eps of its own scale, not of 1. */
+  /* nu = 2^e xi with 2^e above the largest root's scale, sqrt|Mc| + |Rc|
+   * + dt |Mc| (KDK's roots near lambda = 0, nu ~ -1 / dt, left out), and
+   * the polynomial divided by 2^f, its largest coefficient's scale: the
+   * pencil of xi has entries of order 1 or less (dggev permutes but does
+   * not scale), so the largest root is off by eps of its own size, and
+   * the near roots are refined (below).  A monic quadratic stays monic. */
   for (j = 0; j < d * d; j++) {
     mm = fmax(mm, fabs(md->Mc[j]));
     rm = fmax(rm, fabs(md->Rc[j]));
   }
-  if (sqrt(mm) + rm > 0.0)
-    e = ilogb(sqrt(mm) + rm);
+  if (sqrt(mm) + rm + dt * mm > 0.0)
+    e = ilogb(sqrt(mm) + rm + dt * mm) + 1;
+  f = INT_MIN;
+  for (k = 0; k <= deg; k++) {
+    double pk = 0.0;
+    for (j = 0; j < d * d && k < deg; j++)
+      pk = fmax(pk, fabs(P[k * d * d + j]));
+    if (k == deg)
+      pk = lead;
+    if (pk > 0.0 && ilogb(pk) + e * k > f)
+      f = ilogb(pk) + e * k; /* in exponents: tau^k |P_k| may overflow */
+  }
   for (k = 0; k < deg; k++)
     for (j = 0; j < d * d; j++)
-      Q[k * d * d + j] = ldexp(P[k * d * d + j], e * (k - 2));
-  lead = ldexp(lead, e * (deg - 2));
+      Q[k * d * d + j] = ldexp(P[k * d * d + j], e * k - f);
+  lead = ldexp(lead, e * deg - f);
   bp = lead == 1.0 ? NULL : b;
   pencil(d, deg, Q, lead, a, bp);
   na = sphstab__frob(n, a);
@@ -201,8 +224,10 @@ static int poly_pass(const sphstab__mode *md, int deg, const double *P, double l
     out[j].im = im;
     out[j].exact = 0;
     out[j].mirror = wi[j] < 0.0 && j > 0;
+    /* An error dnu moves ln|1 + dt nu| / dt by dnu / |1 + dt nu|. */
     out[j].near = sphstab__finite(re) && sphstab__finite(im) &&
-                  fabs(root_ln(re, im, dt)) <= ldexp(eps * (na + hypot(xr, xim) * nb), e);
+                  fabs(root_ln(re, im, dt)) * fmax(1.0, hypot(1.0 + dt * re, dt * im)) <=
+                      ldexp(eps * (na + hypot(xr, xim) * nb), e);
     near |= out[j].near;
   }
   if (!vectors)
