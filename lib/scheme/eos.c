@@ -16,10 +16,23 @@ static void linear_state(double rho, double ir, double rho0, double K, double ga
   *dsig = -K * rho0 * (ir * ir);
 }
 
+/* ln(rho / rho0): log1p of the relative difference near rho0 (no
+ * cancellation at small strains), the logarithm of the ratio (or the
+ * difference of logarithms) elsewhere, where log1p(-1 + x) would lose x
+ * below eps. */
+static double log_ratio(double rho, double rho0)
+{
+  double u = (rho - rho0) / rho0, x;
+  if (fabs(u) <= 0.5)
+    return log1p(u);
+  x = rho / rho0;
+  return sphstab__normal(x) ? log(x) : log(rho) - log(rho0);
+}
+
 static void tait_state(double rho, double ir, double rho0, double K, double gamma, double pb,
                        double *sigma, double *c, double *dsig)
 {
-  double lx = log1p((rho - rho0) / rho0);
+  double lx = log_ratio(rho, rho0);
   *sigma = -(K / gamma) * expm1(gamma * lx) - pb + 0.0;
   *dsig = -K * exp(gamma * lx) * ir;
   *c = sqrt(-*dsig);
@@ -28,7 +41,7 @@ static void tait_state(double rho, double ir, double rho0, double K, double gamm
 static void polytrope_state(double rho, double ir, double rho0, double K, double gamma, double pb,
                             double *sigma, double *c, double *dsig)
 {
-  double xg = exp(gamma * log1p((rho - rho0) / rho0));
+  double xg = exp(gamma * log_ratio(rho, rho0));
   (void)pb;
   *sigma = -K * xg + 0.0;
   *dsig = -gamma * K * xg * ir;
@@ -76,13 +89,30 @@ static int polytrope_from(double rho, double sigma, double c2rho, double gamma, 
   return SPHSTAB_OK;
 }
 
+/* log2 of c^2 / (K rho0 / rho^2): 0, (gamma + 1) log2 x, and log2 gamma more. */
+static double linear_excess(double log2x, double gamma)
+{
+  (void)log2x;
+  (void)gamma;
+  return 0.0;
+}
+
+static double tait_excess(double log2x, double gamma) { return (gamma + 1.0) * log2x; }
+
+static double polytrope_excess(double log2x, double gamma)
+{
+  return (gamma + 1.0) * log2x + log2(gamma);
+}
+
 static const sphstab__eos_type table[SPHSTAB_EOS_COUNT] = {
     [SPHSTAB_EOS_LINEAR] = {.name = "linear", .uses_gamma = 0, .uses_pressure = 0,
-                            .state = linear_state, .from_stress = linear_from},
+                            .state = linear_state, .from_stress = linear_from,
+                            .c2_excess = linear_excess},
     [SPHSTAB_EOS_TAIT] = {.name = "tait", .uses_gamma = 1, .uses_pressure = 1,
-                          .state = tait_state, .from_stress = tait_from},
+                          .state = tait_state, .from_stress = tait_from, .c2_excess = tait_excess},
     [SPHSTAB_EOS_POLYTROPE] = {.name = "polytrope", .uses_gamma = 1, .uses_pressure = 0,
-                               .state = polytrope_state, .from_stress = polytrope_from},
+                               .state = polytrope_state, .from_stress = polytrope_from,
+                               .c2_excess = polytrope_excess},
 };
 
 const sphstab__eos_type *sphstab__eos_get(sphstab_eos e)
