@@ -51,13 +51,15 @@ static inline int sphstab__ilogb(double x)
 }
 
 /* The time unit's exponent ec of a scene with length and mass exponents
- * ea, eb (scene.c): c^2 = K rho0 / rho^2 with rho about m / dx^d, so lc2
- * is about 2 log2 c in the length and mass units, and ec = ea -
- * floor(lc2 / 2), so that scaling the inputs by powers of two shifts ec by
- * exactly the time unit's power. */
-static inline int sphstab__unit_ec(int ea, int eb, int d, double rho0, double bulk_modulus)
+ * ea, eb (scene.c): c^2 = 2^excess K rho0 / rho^2 with rho about m / dx^d
+ * (excess the EOS's, an integer that does not depend on the units: 0 for
+ * the linear EOS), so lc2 is about 2 log2 c in the length and mass units,
+ * and ec = ea - floor(lc2 / 2), so that scaling the inputs by powers of
+ * two shifts ec by exactly the time unit's power. */
+static inline int sphstab__unit_ec(int ea, int eb, int d, double rho0, double bulk_modulus,
+                                   int excess)
 {
-  int lc2 = sphstab__ilogb(bulk_modulus) + sphstab__ilogb(rho0) - 2 * (eb - d * ea);
+  int lc2 = sphstab__ilogb(bulk_modulus) + sphstab__ilogb(rho0) - 2 * (eb - d * ea) + excess;
   return ea - (lc2 >= 0 ? lc2 / 2 : -((1 - lc2) / 2));
 }
 

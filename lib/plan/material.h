@@ -96,7 +96,8 @@ static inline void sphstab__material_store(sphstab_scene *s, int ec, double qrho
  * state (rho0, K) of a scene with the length exponent s->ea, the mass
  * exponent eb, and m, h and the uniform density rho in scene units, the
  * time exponent *ec, rho0, K and dt in scene units and the coefficients
- * (with the background pressure in scene units, co->pb).  SPHSTAB_EDOM
+ * (with the background pressure in scene units, co->pb), the time unit
+ * from the EOS's own sound speed.  SPHSTAB_EDOM
  * when a scaled input is not a normal double (the background pressure:
  * unless it is 0), when c is not positive, or when a coefficient or the
  * bounds on |s| and |r| over theta are not finite: |1 - cos j theta| <=
@@ -109,10 +110,18 @@ static inline int sphstab__material_plan(const sphstab_scene *s, const sphstab_p
                                          int *ec, double *qrho0, double *qK, double *qdt,
                                          sphstab__coefs *co)
 {
-  int d = p->dim, ea = s->ea, e = sphstab__unit_ec(ea, eb, d, rho0, K);
-  double sb, rb, pb = 0.0;
-  *ec = e;
+  int d = p->dim, ea = s->ea, e;
+  double sb, rb, pb = 0.0, lx, excess;
   *qrho0 = sphstab__ldexp(rho0, d * ea - eb);
+  /* The time unit from the EOS's own sound speed: its excess over the
+   * linear EOS's K rho0 / rho^2 at x = rho / rho0 (scene units, so the
+   * same for every power-of-two change of units), rounded down and
+   * clamped to what any representable scene needs. */
+  lx = sphstab__normal(*qrho0) ? log2(rho) - log2(*qrho0) : 0.0;
+  excess = sphstab__finite(lx) ? sphstab__eos_get(p->eos)->c2_excess(lx, p->gamma) : 0.0;
+  excess = floor(fmax(-8192.0, fmin(8192.0, excess)));
+  e = sphstab__unit_ec(ea, eb, d, rho0, K, (int)excess);
+  *ec = e;
   *qK = sphstab__ldexp(K, 2 * e - eb - (2 - d) * ea);
   *qdt = sphstab__ldexp(p->dt, -e);
   if (!sphstab__normal(*qrho0) || !sphstab__normal(*qK) || !sphstab__normal(*qdt))

@@ -24,7 +24,10 @@
  *
  * Units.  The analysis is invariant under a change of units, so a scene
  * computes in units of length 2^ea, mass 2^eb and time 2^ec: ea and eb put
- * dx and the mass in [1, 2), ec puts c/dx within a factor of about 4 of 1.
+ * dx and the mass in [1, 2), ec puts c/dx within a factor of about 4 of 1,
+ * c the scheme's own sound speed (the Tait and polytropic c^2 is
+ * x^(gamma + 1) times the linear EOS's K rho0 / rho^2, x = rho / rho0:
+ * plan/material.h).
  * Powers of two make the change exact: every product, quotient, sum and
  * square root of the scaled data is the scaled result bit for bit (the
  * square roots take K rho0, whose unit exponent is even), so a scene in

@@ -18,7 +18,9 @@
  * small strains (a few eps, times gamma |log x| where the exponential is
  * large); the linear EOS as -K ((rho - rho0) / rho), without cancellation,
  * and c = sqrt(K rho0) / rho.  A value that is not finite, or c^2 <= 0 (an
- * underflow), is the caller's to catch (EDOM).
+ * underflow), is the caller's to catch (EDOM).  In terms of the linear
+ * EOS's K rho0 / rho^2, the Tait c^2 is x^(gamma + 1) times it and the
+ * polytrope's gamma x^(gamma + 1) times it.
  */
 typedef struct {
   const char *name;  /* as the CLI and the bindings spell it */
@@ -34,6 +36,10 @@ typedef struct {
    * rho0 = rho, K = -sigma, and c must agree to 64 eps). */
   int (*from_stress)(double rho, double sigma, double c2rho, double gamma, double pb,
                      double *rho0, double *K);
+  /* log2 of c^2 / (K rho0 / rho^2) at x = rho / rho0 given as log2 x:
+   * how far the sound speed is from the linear EOS's (the scene's units
+   * take c from it: plan/material.h); 0 for the linear EOS. */
+  double (*c2_excess)(double log2x, double gamma);
 } sphstab__eos_type;
 
 /* The row of e, or NULL for a value out of range. */
