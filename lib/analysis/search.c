@@ -27,32 +27,101 @@
  *      the rate is refined there too;
  *   3. the criterion's modes (the source's zone-boundary modes);
  *   4. the long-wave limit k -> 0, where M and phi vanish together, from
- *      the plan's limits.
+ *      the plan's limits, and where it is unstable the rate toward it
+ *      along its most unstable direction (a band that may end before the
+ *      grid's first point).
  *
  * What this guarantees: every grid point, every criterion mode and the
  * long-wave limit are in the records, so the fastest rate is at least the
  * best of the grid and dt_max at most its smallest limit; the refinements
- * only improve on them.  A band narrower than the grid spacing that falls
+ * only improve on them; an unstable long-wave limit comes with a growing
+ * mode.  A band narrower than the grid spacing that falls
  * between grid points, and that does not show in a neighbouring grid
  * point's indicators, can be missed.  Cost: the source's pass over its
  * planned grid and a bounded number of refinement evaluations.
  */
 
-/* Visit the mode at k (the criterion's modes). */
-static void visit_at(sphstab__search *S, const sphstab__source *src, const double *k)
+/* Visit the mode at k (the criterion's modes, the long-wave ray): its
+ * rate (-DBL_MAX where it failed). */
+static double visit_at(sphstab__search *S, const sphstab__source *src, const double *k)
 {
   sphstab__wsums u;
   sphstab__mode md;
   double val[SPHSTAB__NOBJ];
   src->sums(S->s, k, 0, &u);
   sphstab__visit(S, src->mode(S->s, &u, SPHSTAB__MODE_SEARCH, &md), &md, k, val);
+  return -val[SPHSTAB__OBJ_RATE];
+}
+
+#define RAY_STEPS 64
+#define RAY_GOLDEN 40
+
+/* The rate at t n, visited. */
+static double ray_at(sphstab__search *S, const sphstab__source *src, const double *n, double t)
+{
+  double k[3] = {t * n[0], t * n[1], t * n[2]};
+  return visit_at(S, src, k);
+}
+
+/*
+ * The long-wave band: where the long-wave limit is unstable, every mode
+ * along its most unstable direction n grows as k -> 0 (M ~ |k|^2 M2(n)
+ * with M2(n) above its round-off bound), but the band may end before the
+ * grid's first point (FCC with per-particle artificial stress in tension:
+ * |k| dx < 0.04).  So the rate is visited at t n for t = t0 2^-j, down
+ * until it has been positive and falls again (inside the band the rate
+ * rises from its edge and falls as t -> 0, like t), and the best is
+ * refined by golden section on its bracket.  At most RAY_STEPS +
+ * RAY_GOLDEN visits.
+ */
+static void long_wave_ray(sphstab__search *S, const sphstab__source *src, const double *n,
+                          double t0)
+{
+  const double gr = 0.6180339887498949;
+  double best = -HUGE_VAL, tb = 0.0, prev = -HUGE_VAL, lo, hi, a, b, fa, fb;
+  int j;
+  for (j = 1; j <= RAY_STEPS; j++) {
+    double t = ldexp(t0, -j), g = ray_at(S, src, n, t);
+    if (g > best) {
+      best = g;
+      tb = t;
+    }
+    if (best > 0.0 && g < prev)
+      break;
+    prev = g;
+  }
+  if (!(best > 0.0))
+    return;
+  /* Golden section for the largest rate on [tb / 2, 2 tb] (the records
+   * keep the best visited). */
+  lo = 0.5 * tb;
+  hi = 2.0 * tb;
+  a = hi - gr * (hi - lo);
+  b = lo + gr * (hi - lo);
+  fa = ray_at(S, src, n, a);
+  fb = ray_at(S, src, n, b);
+  for (j = 0; j < RAY_GOLDEN; j++) {
+    if (fa >= fb) {
+      hi = b;
+      b = a;
+      fb = fa;
+      a = hi - gr * (hi - lo);
+      fa = ray_at(S, src, n, a);
+    } else {
+      lo = a;
+      a = b;
+      fa = fb;
+      b = lo + gr * (hi - lo);
+      fb = ray_at(S, src, n, b);
+    }
+  }
 }
 
 int sphstab__search_run(const sphstab_scene *s, sphstab__result *res)
 {
   const sphstab__source *src = sphstab__source_of(s);
   sphstab__search S;
-  double best[SPHSTAB__NOBJ][3], f[SPHSTAB__NOBJ], k[8][3];
+  double best[SPHSTAB__NOBJ][3], f[SPHSTAB__NOBJ], k[8][3], dir[3], t0;
   size_t i, n;
   int st;
   sphstab__search_init(&S, s);
@@ -66,7 +135,8 @@ int sphstab__search_run(const sphstab_scene *s, sphstab__result *res)
   n = src->points(s, k);
   for (i = 0; i < n; i++)
     visit_at(&S, src, k[i]);
-  src->long_wave(&S);
+  if (src->long_wave(&S, dir, &t0))
+    long_wave_ray(&S, src, dir, t0);
   if (S.st != SPHSTAB_OK)
     return S.st;
   res->verdict = S.up > 0.0 ? SPHSTAB_UNSTABLE : S.mp >= 0.0 ? SPHSTAB_MARGINAL : SPHSTAB_STABLE;

@@ -201,7 +201,7 @@ static int refine(sphstab__search *S, int obj, const double *k)
 }
 
 /* The long-wave limit theta -> 0: s / (1 - cos theta) and its scale. */
-static void long_wave(sphstab__search *S)
+static int long_wave(sphstab__search *S, double n[3], double *t0)
 {
   const sphstab_scene *s = S->s;
   double lw = s->aK * s->lw_kern + s->aP * s->lw_press;
@@ -213,6 +213,10 @@ static void long_wave(sphstab__search *S)
   }
   S->up = fmax(S->up, lw - lwtol);
   S->mp = fmax(S->mp, lw + lwtol);
+  n[0] = 1.0;
+  n[1] = n[2] = 0.0;
+  *t0 = SPHSTAB__PI / (double)s->ngrid; /* the grid's first point */
+  return lw - lwtol > 0.0;
 }
 
 /* The criterion's mode: theta = pi, where every sin j theta vanishes. */

@@ -94,8 +94,11 @@ typedef struct {
   int (*scan)(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[SPHSTAB__NOBJ]);
   /* The local refinement of objective obj from k (a band's rate). */
   int (*refine)(sphstab__search *S, int obj, const double *k);
-  /* The long-wave limit k -> 0 of the verdict's records. */
-  void (*long_wave)(sphstab__search *S);
+  /* The long-wave limit k -> 0 of the verdict's records; 1 when it is
+   * unstable (up > 0 there), with its most unstable direction n (a unit
+   * vector) and the grid's spacing along it in *t0, from which the search
+   * refines the rate toward k = 0 (search.c), else 0. */
+  int (*long_wave)(sphstab__search *S, double n[3], double *t0);
   /* The criterion's modes (at most 8) into k; their number. */
   size_t (*points)(const sphstab_scene *s, double k[][3]);
   /* The rate (scene units) of the mode of sums u, from what the source

@@ -503,8 +503,9 @@ static int direction_at(sphstab__search *S, const double *ang, double *bu, doubl
 
 /* The records' up and mp with the long-wave limit over all directions
  * (n and -n give the same limit, so half the sphere): a scan, then a
- * compass search in angle on up. */
-static void long_wave(sphstab__search *S)
+ * compass search in angle on up; the most unstable direction where the
+ * limit is unstable (source.h). */
+static int long_wave(sphstab__search *S, double nbest[3], double *t0)
 {
   int d = S->s->nd->d, i, j, ni = d == 1 ? 1 : 64, nj = d == 3 ? 64 : 1, nev = 0;
   double best[2] = {0, 0}, bu = -HUGE_VAL, h = SPHSTAB__PI / ni;
@@ -529,6 +530,10 @@ static void long_wave(sphstab__search *S)
       h *= 0.5;
   }
   S->up = fmax(S->up, bu);
+  nbest[0] = nbest[1] = nbest[2] = 0.0;
+  direction(d, best, nbest);
+  *t0 = S->s->nd->hk;
+  return bu > 0.0;
 }
 
 /* clang-format off */
