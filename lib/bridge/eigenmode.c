@@ -126,7 +126,7 @@ static int set_from_eigenvector(sphstab_sim *sim, const unsigned long long w[3],
       int neutral;
       sphstab__sim_trig(sim, w, q, &c, &s, &neutral);
       for (a = 0; a < r->comps; a++)
-        x[q * r->comps + a] = sc * vec[b + a] * (r->quadrature ? -s : c);
+        x[q * r->comps + a] = sphstab__row_store(r, sc * vec[b + a] * (r->quadrature ? -s : c));
     }
   }
   sphstab__step_touch(sim->step);

@@ -111,16 +111,12 @@ static inline int sphstab__material_plan(const sphstab_scene *s, const sphstab_p
                                          sphstab__coefs *co)
 {
   int d = p->dim, ea = s->ea, e;
-  double sb, rb, pb = 0.0, lx, excess;
+  double sb, rb, pb = 0.0;
   *qrho0 = sphstab__ldexp(rho0, d * ea - eb);
-  /* The time unit from the EOS's own sound speed: its excess over the
-   * linear EOS's K rho0 / rho^2 at x = rho / rho0 (scene units, so the
-   * same for every power-of-two change of units), rounded down and
-   * clamped to what any representable scene needs. */
-  lx = sphstab__normal(*qrho0) ? log2(rho) - log2(*qrho0) : 0.0;
-  excess = sphstab__finite(lx) ? sphstab__eos_get(p->eos)->c2_excess(lx, p->gamma) : 0.0;
-  excess = floor(fmax(-8192.0, fmin(8192.0, excess)));
-  e = sphstab__unit_ec(ea, eb, d, rho0, K, (int)excess);
+  /* The time unit from the EOS's own sound speed (its excess over the
+   * linear EOS's K rho0 / rho^2, at rho / rho0 in scene units). */
+  e = sphstab__unit_ec(ea, eb, d, rho0, K,
+                       sphstab__normal(*qrho0) ? sphstab__eos_unit_excess(p, rho, *qrho0) : 0);
   *ec = e;
   *qK = sphstab__ldexp(K, 2 * e - eb - (2 - d) * ea);
   *qdt = sphstab__ldexp(p->dt, -e);

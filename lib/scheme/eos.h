@@ -2,6 +2,8 @@
 #ifndef SPHSTAB_EOS_H
 #define SPHSTAB_EOS_H
 
+#include <math.h>
+
 #include "core/internal.h"
 
 /*
@@ -51,6 +53,19 @@ static inline void sphstab__eos_state(const sphstab_params *p, double rho, doubl
                                       double K, double pb, double *sigma, double *c, double *dsig)
 {
   sphstab__eos_get(p->eos)->state(rho, ir, rho0, K, p->gamma, pb, sigma, c, dsig);
+}
+
+/* The excess (an integer, log2 of c^2 / (K rho0 / rho^2) rounded down,
+ * clamped to what any representable state needs) of p's EOS at the
+ * density rho and rho0 given in the same mass and length units: what a
+ * time unit taken from K rho0 / rho^2 must add to be the EOS's own sound
+ * speed's (plan/material.h, the integrator's sites.c).  It depends on
+ * rho / rho0 only, so on no power-of-two change of units. */
+static inline int sphstab__eos_unit_excess(const sphstab_params *p, double rho, double rho0)
+{
+  double lx = rho0 > 0.0 && rho > 0.0 ? log2(rho) - log2(rho0) : 0.0, ex;
+  ex = lx - lx == 0.0 ? sphstab__eos_get(p->eos)->c2_excess(lx, p->gamma) : 0.0;
+  return ex - ex == 0.0 ? (int)floor(fmax(-8192.0, fmin(8192.0, ex))) : 0;
 }
 
 #endif

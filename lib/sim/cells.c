@@ -39,7 +39,8 @@ static size_t cell_of(const sphstab_sim *sim, const double *x, size_t I)
 static int pairs_with_cell(sphstab_sim *sim, const double *x, size_t I, size_t c)
 {
   size_t d = sim->dim, k, a;
-  double reach = sim->kh + sim->skin, reach2 = reach * reach;
+  /* Squares in the force pass's units (sim.h): no overflow at any scale. */
+  double reach = (sim->kh + sim->skin) * sim->xs, reach2 = reach * reach;
   for (k = sim->cstart[c]; k < sim->cstart[c + 1]; k++) {
     size_t J = sim->cidx[k];
     double d0[3] = {0, 0, 0}, r2 = 0.0;
@@ -49,7 +50,7 @@ static int pairs_with_cell(sphstab_sim *sim, const double *x, size_t I, size_t c
       double s = sim->X[I * d + a] - sim->X[J * d + a];
       double full = s + (x[I * d + a] - x[J * d + a]);
       d0[a] = s - sim->box[a] * nearbyint(full / sim->box[a]);
-      full = d0[a] + (x[I * d + a] - x[J * d + a]);
+      full = (d0[a] + (x[I * d + a] - x[J * d + a])) * sim->xs;
       r2 += full * full;
     }
     if (r2 < reach2 && sphstab__sim_push(sim, I, J, d0) != SPHSTAB_OK)

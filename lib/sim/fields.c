@@ -117,11 +117,11 @@ int sphstab_sim_get_field(const sphstab_sim *sim, sphstab_field f, double *out)
     return st;
   x = sphstab__sim_values(sim, r);
   n = sim->count * r->comps;
-  if (r->zero == 0.0)
+  if (r->zero == 0.0 && r->unit == 0)
     memcpy(out, x, n * sizeof *out);
   else
     for (i = 0; i < n; i++)
-      out[i] = r->zero + x[i];
+      out[i] = r->zero + sphstab__row_value(r, x[i]);
   return SPHSTAB_OK;
 }
 
@@ -152,7 +152,8 @@ static int put(sphstab_sim *sim, const sphstab__row *r, const double *in, const 
         pat = wv->amplitude * (c * wv->cp - s * wv->sp); /* cos(k.X + phase) */
       }
       for (a = 0; a < nc; a++) {
-        double u = in ? in[q * nc + a] - r->zero : x[q * nc + a] + pat * wv->dir[a];
+        double u = in ? sphstab__row_store(r, in[q * nc + a] - r->zero)
+                      : x[q * nc + a] + sphstab__row_store(r, pat * wv->dir[a]);
         if (pass == 0 && !storable(r, u))
           return SPHSTAB_EDOM;
         if (pass == 1)
@@ -174,18 +175,32 @@ int sphstab_sim_set_field(sphstab_sim *sim, sphstab_field f, const double *in)
   return put(sim, r, in, NULL);
 }
 
-/* 1 if the dim components of e are finite and not all zero; |e|^2 in *e2. */
-static int direction_ok(const double *e, size_t d, double *e2)
+/* 1 if the d components of e are finite and not all zero; the unit vector
+ * e / |e| into u (d <= 3) and |e| into *norm, both formed scaled by the
+ * largest component (a power of two), so that no square over- or
+ * underflows: (1e-200, 0) and (1e200, 1e200) are directions. */
+static int direction_ok(const double *e, size_t d, double *u, double *norm)
 {
   size_t a;
-  double s = 0.0;
+  double s = 0.0, top = 0.0;
+  int k;
   for (a = 0; a < d; a++) {
     if (!sphstab__finite(e[a]))
       return 0;
-    s += e[a] * e[a];
+    top = fmax(top, fabs(e[a]));
   }
-  *e2 = s;
-  return sphstab__finite(s) && s > 0.0;
+  if (!(top > 0.0))
+    return 0;
+  k = ilogb(top);
+  for (a = 0; a < d; a++) {
+    u[a] = ldexp(e[a], -k);
+    s += u[a] * u[a];
+  }
+  s = sqrt(s);
+  for (a = 0; a < d; a++)
+    u[a] /= s;
+  *norm = ldexp(s, k);
+  return 1;
 }
 
 /* add_wave on the reduced wave w, the arguments checked but for e. */
@@ -193,7 +208,7 @@ static int add_reduced(sphstab_sim *sim, const unsigned long long w[3], const do
                        double amplitude, double phase, sphstab_field f)
 {
   const sphstab__row *r;
-  double e2, one = 1.0;
+  double unit[3], norm, one = 1.0;
   wave wv;
   int st;
   if ((st = row_of(sim, f, &r)) != SPHSTAB_OK)
@@ -202,7 +217,7 @@ static int add_reduced(sphstab_sim *sim, const unsigned long long w[3], const do
   wv.dir = scalar(f) ? &one : e;
   wv.amplitude = amplitude;
   if (!sphstab__finite(amplitude) || !sphstab__finite(phase) ||
-      !direction_ok(wv.dir, r->comps, &e2))
+      !direction_ok(wv.dir, r->comps, unit, &norm))
     return SPHSTAB_EDOM;
   wv.cp = cos(phase);
   wv.sp = sin(phase);
@@ -250,7 +265,7 @@ static int project(const sphstab_sim *sim, const sphstab__row *r, const unsigned
     sphstab__sim_trig(sim, w, q, &cc, &ss, &neutral);
     all_neutral &= neutral;
     for (a = 0; a < nc; a++)
-      proj += dir[a] * x[q * nc + a];
+      proj += dir[a] * sphstab__row_value(r, x[q * nc + a]);
     s[0] += cc * cc;
     s[1] += ss * ss;
     s[2] += cc * ss;
@@ -276,30 +291,29 @@ int sphstab_sim_wave_amplitude(const sphstab_sim *sim, const long *nwave, const 
 {
   const sphstab__row *r;
   unsigned long long w[3];
-  double e2, one = 1.0, S[5], det;
-  const double *dir;
+  double unit[3], norm, one = 1.0, S[5], det;
   int st;
   if (sim == NULL || nwave == NULL || c == NULL || s == NULL || (e == NULL && !scalar(f)))
     return SPHSTAB_EINVAL;
   if ((st = row_of(sim, f, &r)) != SPHSTAB_OK)
     return st;
-  dir = scalar(f) ? &one : e;
-  if (!direction_ok(dir, r->comps, &e2))
+  if (!direction_ok(scalar(f) ? &one : e, r->comps, unit, &norm))
     return SPHSTAB_EDOM;
   sphstab__sim_wave(sim, nwave, w);
   /* The least-squares fit f = e (c cos + s sin) + rest: the normal
    * equations of the (cos, sin) pair, which are orthogonal with equal norms
    * N/2 except for waves whose double 2k lies in the box's reciprocal
    * lattice; for a self-conjugate wave sin vanishes and s = 0. */
-  if (project(sim, r, w, dir, S)) {
-    *c = S[3] / (e2 * S[0]);
+  /* Along the unit vector, then over |e| (f = e c cos = (e / |e|) |e| c cos). */
+  if (project(sim, r, w, unit, S)) {
+    *c = S[3] / S[0] / norm;
     *s = 0.0;
   } else {
     det = S[0] * S[1] - S[2] * S[2];
     if (!(det > 1e-12 * S[0] * S[1]))
       return SPHSTAB_EDOM; /* cos and sin patterns parallel on the sites */
-    *c = (S[1] * S[3] - S[2] * S[4]) / (e2 * det);
-    *s = (S[0] * S[4] - S[2] * S[3]) / (e2 * det);
+    *c = (S[1] * S[3] - S[2] * S[4]) / det / norm;
+    *s = (S[0] * S[4] - S[2] * S[3]) / det / norm;
   }
   add_mean(r, w, sim->dim, c);
   if (!sphstab__finite(*c) || !sphstab__finite(*s))

@@ -27,7 +27,13 @@
  * the pairs once for W and grad_I W (kept per pair: the density, the force
  * and the rates read them), once per particle for the density, stress,
  * sound speed and the form's factors, and once over the pairs for the
- * accelerations.  Each pair loop is written once for dim components and
+ * accelerations.  It computes in the simulation's units (sim.h): each
+ * pair vector times xs and each velocity difference times us on the way
+ * in, the densities by 2^(d ea - eb), and its rates per the time unit
+ * 2^ec on the way out (the accelerations times 2^(ea - ec), the drift
+ * times 2^ec, the density rates times 2^(eb - (d + 1) ea + ec)), so that
+ * nothing of order h^-(d+1) or m / dx^d is formed in the caller's units
+ * (powers of two: the same bits at any scale).  Each pair loop is written once for dim components and
  * compiled for d = 1, 2, 3 (the table passes[]), so that the dimension is
  * a constant inside it.
  *
@@ -125,6 +131,7 @@ typedef struct {
   kernel_fn fn;     /* the kernel's f, f', f'' in the simulation's dimension */
   double kappa, hi; /* the support, 1/h */
   double wn, gn;    /* C_d / h^d and C_d / h^(d+1) */
+  double xs;        /* lengths into the pass's units */
   size_t np;
 } pair_view;
 
@@ -133,20 +140,21 @@ PAIR_LOOP pair_view view_of(const sphstab_sim *sim)
   pair_view L = {sim->pair,     sim->pd0,
                  sim->pg,       sim->pw,
                  sim->k,        sim->k->fn[sim->dim - 1],
-                 sim->k->kappa, 1.0 / sim->p.h,
-                 sim->wnorm,    sim->wnorm * (1.0 / sim->p.h),
-                 sim->npair};
+                 sim->k->kappa, 1.0 / sim->q.h,
+                 sim->wnorm,    sim->gnorm,
+                 sim->xs,       sim->npair};
   return L;
 }
 
-/* The pair vector x_I - x_J of pair p at x into r; its length. */
+/* The pair vector x_I - x_J of pair p at x (the caller's units) into r, in
+ * the pass's; its length. */
 PAIR_LOOP double pair_vec(const pair_view *L, const double *x, size_t p, size_t I, size_t J,
                           double *r, size_t d)
 {
   size_t a;
   double r2 = 0.0;
   for (a = 0; a < d; a++) {
-    r[a] = L->d0[p * d + a] + (x[I * d + a] - x[J * d + a]);
+    r[a] = (L->d0[p * d + a] + (x[I * d + a] - x[J * d + a])) * L->xs;
     r2 += r[a] * r[a];
   }
   return d == 1 ? fabs(r[0]) : sqrt(r2);
@@ -198,11 +206,11 @@ PAIR_LOOP int moved_loop(const sphstab_sim *sim, const double *x, size_t d)
 {
   size_t i, a, N = sim->count;
   const double *xb = sim->xib;
-  double half2 = 0.25 * sim->skin * sim->skin;
+  double sk = sim->skin * sim->xs, half2 = 0.25 * sk * sk; /* in the pass's units: no overflow */
   for (i = 0; i < N; i++) {
     double m2 = 0.0;
     for (a = 0; a < d; a++) {
-      double u = x[i * d + a] - xb[i * d + a];
+      double u = (x[i * d + a] - xb[i * d + a]) * sim->xs;
       m2 += u * u;
     }
     if (!(m2 <= half2))
@@ -218,21 +226,35 @@ static double as_pow(double f, double n)
   return n == 4.0 ? f2 * f2 : pow(f, n);
 }
 
+/* The n values of a in the pass's units times 2^e: the caller's. */
+static void to_caller(double *a, size_t n, int e)
+{
+  size_t i;
+  if (e >= -1022 && e <= 1023) {
+    double f = sphstab__ldexp(1.0, e);
+    for (i = 0; i < n; i++)
+      a[i] *= f; /* exact, as ldexp, where the result is normal */
+  } else {
+    for (i = 0; i < n; i++)
+      a[i] = ldexp(a[i], e);
+  }
+}
+
 /* The accelerations at x with u in the viscosity into acc, from the
  * per-particle values of material() and the pair values: kernel_loop's, or
  * (fused) computed and kept here. */
 PAIR_LOOP void force_loop(sphstab_sim *sim, const double *x, const double *u, double *acc, size_t d,
                           int fused, sphstab_form form)
 {
-  const sphstab_params *P = &sim->p;
+  const sphstab_params *P = &sim->q;
   pair_view L = view_of(sim);
   size_t p, a;
-  double m = P->mass, ah = P->alpha * P->h, eh2 = P->epsilon * P->h * P->h;
-  double cross = forms[form].cross, rcb = sim->rho_bar * sim->c_bar;
-  double rb2 = 1.0 / (sim->rho_bar * sim->rho_bar), wdp = sim->wdp, asn = P->as_n;
+  double m = P->mass, ah = P->alpha * P->h, eh2 = P->epsilon * P->h * P->h, us = sim->us;
+  double cross = forms[form].cross, rcb = sim->rhos_bar * sim->cs_bar;
+  double rb2 = 1.0 / (sim->rhos_bar * sim->rhos_bar), wdp = sim->wdp, asn = P->as_n;
   int visc = P->alpha > 0.0, approach = sim->visc == SPHSTAB_VISC_APPROACH, as_on = sim->as_on;
   int frozen = forms[form].frozen, scaled = forms[form].scaled;
-  const double *A = sim->fa, *U = sim->fu, *rho = sim->rho, *cs = sim->cs, *ras = sim->ras;
+  const double *A = sim->fa, *U = sim->fu, *rho = sim->rhos, *cs = sim->cs, *ras = sim->ras;
   memset(acc, 0, sim->count * d * sizeof *acc);
   for (p = 0; p < L.np; p++) {
     size_t I = L.pair[p].i, J = L.pair[p].j;
@@ -252,6 +274,7 @@ PAIR_LOOP void force_loop(sphstab_sim *sim, const double *x, const double *u, do
         rr = pair_vec(&L, x, p, I, J, r, d);
       for (a = 0; a < d; a++)
         vx += (u[I * d + a] - u[J * d + a]) * r[a];
+      vx *= us; /* the velocities into the pass's units */
       if (!approach || vx < 0.0) {
         double rc = frozen ? rcb : 0.5 * (rho[I] + rho[J]) * 0.5 * (cs[I] + cs[J]);
         Q = ah * rc * vx / (rr * rr + eh2);
@@ -276,6 +299,7 @@ PAIR_LOOP void force_loop(sphstab_sim *sim, const double *x, const double *u, do
       acc[J * d + a] -= m * fji * g[a];
     }
   }
+  to_caller(acc, sim->count * d, sim->ea - sim->ec); /* per the time unit: a 2^ec */
 }
 
 /* The drift rate v + XSPH(v) into xdot and the continuity rate
@@ -286,10 +310,10 @@ PAIR_LOOP void rate_loop(const sphstab_sim *sim, const double *v, double *xdot, 
 {
   pair_view L = view_of(sim);
   size_t p, a;
-  double m = sim->p.mass, ex = sim->p.xsph_epsilon;
-  const double *rho = sim->rho;
+  double m = sim->q.mass, ex = sim->p.xsph_epsilon;
+  const double *rho = sim->rhos;
   if (xdot) {
-    memcpy(xdot, v, sim->count * d * sizeof *xdot);
+    memcpy(xdot, v, sim->count * d * sizeof *xdot); /* times 2^ec below */
     for (p = 0; p < (sim->xsph_on ? L.np : 0); p++) {
       size_t I = L.pair[p].i, J = L.pair[p].j;
       double c;
@@ -302,6 +326,7 @@ PAIR_LOOP void rate_loop(const sphstab_sim *sim, const double *v, double *xdot, 
         xdot[J * d + a] -= c * dv;
       }
     }
+    to_caller(xdot, sim->count * d, sim->ec); /* per the time unit */
   }
   if (rdot) {
     memset(rdot, 0, sim->count * sizeof *rdot);
@@ -313,6 +338,9 @@ PAIR_LOOP void rate_loop(const sphstab_sim *sim, const double *v, double *xdot, 
       rdot[I] += m * s;
       rdot[J] += m * s;
     }
+    /* m grad W in the pass's units, the velocities the caller's; per the
+     * time unit. */
+    to_caller(rdot, sim->count, sim->eb - ((int)d + 1) * sim->ea + sim->ec);
   }
 }
 
@@ -378,10 +406,12 @@ static void densities(sphstab_sim *sim, sphstab_density estimator, const double 
   if (estimator == SPHSTAB_DENSITY_NEIGHBOUR) {
     sim->nb->volume(sim, x, rho);
   } else if (estimator == SPHSTAB_DENSITY_SUMMATION) {
-    /* m sum_J W(r_IJ), J = I included, from kernel_loop's sums. */
+    /* m sum_J W(r_IJ), J = I included, from kernel_loop's sums (the
+     * pass's units, then the caller's). */
+    int e = sim->eb - (int)sim->dim * sim->ea;
     for (i = 0; i < sim->count; i++)
       if (!sim->held[i])
-        rho[i] = sim->p.mass * sim->tmp[i];
+        rho[i] = sphstab__ldexp(sim->q.mass * sim->tmp[i], e);
   } else {
     /* Continuity: the state is the deviation drho, kept apart from the
      * uniform value so that increments far below rho_bar's last bit add up
@@ -398,17 +428,20 @@ static void densities(sphstab_sim *sim, sphstab_density estimator, const double 
  * the density of a free particle is not finite. */
 static int material(sphstab_sim *sim)
 {
-  const sphstab_params *P = &sim->p;
+  const sphstab_params *P = &sim->q;
   const sphstab__eos_type *eos = sphstab__eos_get(P->eos);
   int sq = forms[P->form].a == 2, frozen = forms[P->form].frozen;
+  int e = (int)sim->dim * sim->ea - sim->eb;
   size_t i;
   for (i = 0; i < sim->count; i++) {
-    double rho = sim->rho[i], c, sig, dsig;
-    if (!sim->held[i] && !sphstab__finite(rho))
+    double rho, c, sig, dsig;
+    if (!sim->held[i] && !sphstab__finite(sim->rho[i]))
       return SPHSTAB_EBLOWUP;
+    /* The density in the pass's units (exact), and everything from it. */
+    rho = sim->held[i] ? sim->rhos_bar : sphstab__ldexp(sim->rho[i], e);
     eos->state(rho, 1.0 / rho, P->rho0, P->bulk_modulus, P->gamma, P->background_pressure, &sig, &c,
                &dsig);
-    sim->sig[i] = sig;
+    sim->rhos[i] = rho;
     sim->cs[i] = c > 0.0 ? c : 0.0;
     if (sim->as_on)
       sim->ras[i] = P->as_frozen ? sim->r0 : sphstab__sim_as(P, sig, rho);

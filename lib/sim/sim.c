@@ -104,14 +104,16 @@ static void make_rows(sphstab_sim *sim)
   size_t M = sim->count * sim->dim, ny = sim->nq > M ? 3 : 2, i, n = 0;
   sphstab__keeps keeps = sim->step->type->keeps;
   size_t nk = keeps == SPHSTAB__KEEPS_STATE ? ny : keeps == SPHSTAB__KEEPS_RATE ? 1 : 0;
-  const sphstab__row y[3] = {{SPHSTAB_FIELD_VELOCITY, 0, sim->dim, 0, 0.0, DBL_MAX, 0, 0},
-                             {SPHSTAB_FIELD_POSITION, M, sim->dim, 0, 0.0, sim->xmax, 0, 0},
-                             {SPHSTAB_FIELD_DENSITY, 2 * M, 1, 0, sim->rho_bar, DBL_MAX, 1, 1}};
+  const sphstab__row y[3] = {{SPHSTAB_FIELD_VELOCITY, 0, sim->dim, 0, 0.0, DBL_MAX, 0, 0, 0},
+                             {SPHSTAB_FIELD_POSITION, M, sim->dim, 0, 0.0, sim->xmax, 0, 0, 0},
+                             {SPHSTAB_FIELD_DENSITY, 2 * M, 1, 0, sim->rho_bar, DBL_MAX, 1, 1, 0}};
   for (i = 0; i < ny; i++)
     sim->rows[n++] = y[i];
   for (i = 0; i < nk; i++) {
     sim->rows[n] = y[i];
     sim->rows[n].field = keeps == SPHSTAB__KEEPS_RATE ? SPHSTAB_FIELD_ACCELERATION : half[i];
+    /* The kept acceleration is the system's, per the force pass's time unit. */
+    sim->rows[n].unit = keeps == SPHSTAB__KEEPS_RATE ? sim->ec : 0;
     sim->rows[n++].in_kept = 1;
   }
   sim->nrows = n;
@@ -167,13 +169,19 @@ static int scheme_setup(sphstab_sim *sim)
   if (P->eos != SPHSTAB_EOS_LINEAR && !(sim->c_bar > 0.0))
     return SPHSTAB_EDOM;
   if (sim->as_on) {
+    /* W(dp) and R0 in the force pass's units. */
     double f[3], dp = P->as_dp > 0.0 ? P->as_dp : P->dx;
     sphstab__kernel_f(sim->k, (int)d, dp / P->h, f);
     sim->wdp = sim->wnorm * f[0];
-    sim->r0 = sphstab__sim_as(P, sphstab__sim_stress(P, sim->rho_bar, NULL), sim->rho_bar);
+    sim->r0 = sphstab__sim_as(P, sphstab__sim_stress(sim, sim->rhos_bar, NULL), sim->rhos_bar);
     if (!sphstab__finite(sim->wdp) || !(sim->wdp > 0.0) || !sphstab__finite(sim->r0))
       return SPHSTAB_EDOM;
   }
+  /* The system's rates are per the force pass's time unit 2^ec: the step
+   * takes dt in it. */
+  sim->dts = sphstab__ldexp(P->dt, -sim->ec);
+  if (!sphstab__normal(sim->dts))
+    return SPHSTAB_EDOM;
   sim->nq = M + (P->density == SPHSTAB_DENSITY_CONTINUITY ? N : 0);
   sim->step = sphstab__step_alloc(sphstab__step_get(P->integrator), M, sim->nq);
   if (sim->step == NULL)
@@ -216,7 +224,7 @@ static int make_arrays(sphstab_sim *sim, double nneigh)
   sim->xib = sim->drho + N;
   sim->X = sim->xib + M;
   sim->rho = sim->X + M;
-  sim->sig = sim->rho + N;
+  sim->rhos = sim->rho + N;
   sim->cs = sim->rho + 2 * N;
   sim->ras = sim->rho + 3 * N;
   sim->fa = sim->rho + 4 * N;
@@ -403,7 +411,7 @@ int sphstab_sim_step(sphstab_sim *sim, size_t nsteps)
   if (sim == NULL)
     return SPHSTAB_EINVAL;
   for (s = 0; s < nsteps; s++) {
-    int st = sim->step->type->apply(sim->step, &sim->sys, sim->p.dt, sim->y);
+    int st = sim->step->type->apply(sim->step, &sim->sys, sim->dts, sim->y);
     if (st != SPHSTAB_OK)
       return st;
     sim->steps++;
@@ -420,7 +428,7 @@ int sphstab_sim_synchronous_velocity(sphstab_sim *sim, double *v)
 {
   if (sim == NULL || v == NULL)
     return SPHSTAB_EINVAL;
-  return sim->step->type->sync(sim->step, &sim->sys, sim->p.dt, sim->y, v);
+  return sim->step->type->sync(sim->step, &sim->sys, sim->dts, sim->y, v);
 }
 
 double sphstab_sim_time(const sphstab_sim *sim)

@@ -60,7 +60,8 @@ SPHSTAB_HIDDEN extern const sphstab__finder sphstab__cell_finder;  /* 2D, 3D */
  * amplification matrix.  Values are count x comps, particle-major, at
  * x = base + offset when in_kept is 0, else sim->step->kept + offset (PEC
  * swaps its arrays, so the address is taken when used); a stored value u
- * stands for zero + u (the density is stored as its deviation from rho_bar);
+ * stands for zero + u 2^-unit (the density is stored as its deviation from
+ * rho_bar, KDK's acceleration per the time unit of the force pass);
  * |u| <= bound; positive: zero + u > 0 is required; quadrature: the
  * analysis' basis holds -i times the field (a wave's sin pattern).
  */
@@ -70,7 +71,18 @@ typedef struct {
   int in_kept;
   double zero, bound;
   int positive, quadrature;
+  int unit; /* a stored value is the field's times 2^unit (KDK's a^{n-1}: per the pass's time unit) */
 } sphstab__row;
+
+/* A field's value as row r stores it, and back (exact powers of two). */
+static inline double sphstab__row_store(const sphstab__row *r, double x)
+{
+  return r->unit == 0 ? x : ldexp(x, r->unit);
+}
+static inline double sphstab__row_value(const sphstab__row *r, double x)
+{
+  return r->unit == 0 ? x : ldexp(x, -r->unit);
+}
 
 #define SPHSTAB__MAX_ROWS 6 /* v, x, rho and a kept copy of each */
 
@@ -88,9 +100,25 @@ struct sphstab_sim {
                           X_a / box_a = g_a / (2 n) exactly (1D: g = 2 i) */
   unsigned char *held; /* per particle: held in place (1D fixed ends) */
   size_t nhold;        /* held particles at each end */
-  /* The uniform state and the kernel's constants. */
-  double rho_bar, c_bar, w0; /* uniform density, sound speed, W(0) */
-  double wnorm;              /* C_dim / h^dim */
+  /* The force pass computes in units of its own (sites.c, forces.c):
+   * lengths 2^ea, masses 2^eb and times 2^ec, chosen as a scene's (dx and
+   * the mass in [1, 2), c / dx near 1, c the EOS's own), so that W ~ h^-d,
+   * W' ~ h^-(d+1) and the products of the pass are of order one at any
+   * scale; q is p in them (dx, h, mass, rho0, bulk_modulus,
+   * background_pressure, as_dp), xs = 2^-ea and us = 2^(ec - ea) take
+   * lengths and velocities into them.  The pass reads the state in the
+   * caller's units and writes its rates in them per time unit 2^ec (the
+   * time integrator steps dt 2^-ec: the same products dt a, dt v), so that
+   * a rate whose step is representable is, too; all exact powers of two,
+   * so the state, the fields and every answer are the caller's. */
+  int ea, eb, ec;
+  sphstab_params q;
+  double xs, us, dts; /* and dt 2^-ec, the step's */
+  /* The uniform state (the caller's units) and the kernel's constants (the
+   * pass's units). */
+  double rho_bar, c_bar;     /* uniform density, sound speed */
+  double rhos_bar, cs_bar;   /* the same in the pass's units */
+  double w0, wnorm, gnorm;   /* W(0), C_dim / h^dim, C_dim / h^(dim + 1) */
   double kh, skin;
   /* The state y = (v, xi [, drho]) (nv = count x dim velocities, then nq
    * entries; drho = rho - rho_bar for continuity density), stepped by the
@@ -104,9 +132,10 @@ struct sphstab_sim {
   sphstab__system sys;
   sphstab__row rows[SPHSTAB__MAX_ROWS];
   size_t nrows;
-  /* The force pass, per particle: density, stress, sound speed, artificial
-   * stress R_I, the form's factors A_I and U_I (forces.c), scratch. */
-  double *rho, *sig, *cs, *ras, *fa, *fu, *tmp;
+  /* The force pass, per particle: density (the caller's units), then in
+   * the pass's units density, sound speed, artificial stress R_I, the
+   * form's factors A_I and U_I (forces.c), scratch. */
+  double *rho, *rhos, *cs, *ras, *fa, *fu, *tmp;
   double *xib; /* displacements at the last build */
   /* The half pair list and, per pair, grad_I W (dim values) and W at the
    * positions of the last pass. */
@@ -125,18 +154,19 @@ struct sphstab_sim {
   /* The schemes. */
   sphstab_viscosity visc;
   int as_on, xsph_on; /* artificial stress, XSPH in use */
-  double wdp;         /* W(dp) of the artificial stress */
-  double r0;          /* its frozen R0 = kappa(T) T / rho_bar^2 */
+  double wdp;         /* W(dp) of the artificial stress (the pass's units) */
+  double r0;          /* its frozen R0 = kappa(T) T / rho_bar^2 (the pass's units) */
   size_t steps, rebuilds;
 };
 
 /* The stress sigma(rho) (positive in tension) and the sound speed
- * c(rho) = sqrt(-sigma'(rho)) of p's equation of state, in the caller's
- * units: the table the analysis uses (scheme/eos.h). */
-static inline double sphstab__sim_stress(const sphstab_params *p, double rho, double *c)
+ * c(rho) = sqrt(-sigma'(rho)) of the simulation's equation of state in the
+ * pass's units (rho in them): the table the analysis uses (scheme/eos.h). */
+static inline double sphstab__sim_stress(const sphstab_sim *sim, double rho, double *c)
 {
+  const sphstab_params *q = &sim->q;
   double sig, cc, dsig;
-  sphstab__eos_state(p, rho, 1.0 / rho, p->rho0, p->bulk_modulus, p->background_pressure, &sig, &cc,
+  sphstab__eos_state(q, rho, 1.0 / rho, q->rho0, q->bulk_modulus, q->background_pressure, &sig, &cc,
                      &dsig);
   if (c)
     *c = cc > 0.0 ? cc : 0.0;
@@ -152,10 +182,11 @@ static inline double sphstab__sim_as(const sphstab_params *p, double sigma, doub
 
 /* sites.c: the box of n cells per side of p's lattice: its count and edges
  * (ENOTSUP for a basis off the half cells, ENOMEM for a count that cannot
- * be held); its sites X and half-cell coordinates g; the uniform state
- * rho_bar, c_bar, W(0) and C_d / h^d, and the lattice neighbours within
- * the reach in *nneigh (EDOM for a scene whose numbers are not finite or
- * whose neighbours would be absurdly many). */
+ * be held); its sites X and half-cell coordinates g; the pass's units, the
+ * uniform state rho_bar, c_bar (and in the pass's units), W(0), C_d / h^d
+ * and C_d / h^(d+1), and the lattice neighbours within the reach in
+ * *nneigh (EDOM for a scene whose numbers are not representable even in
+ * the pass's units or whose neighbours would be absurdly many). */
 SPHSTAB_HIDDEN int sphstab__sim_place(sphstab_sim *sim);
 SPHSTAB_HIDDEN void sphstab__sim_sites(sphstab_sim *sim);
 SPHSTAB_HIDDEN int sphstab__sim_uniform(sphstab_sim *sim, double *nneigh);

@@ -20,7 +20,10 @@
  * m (W(0) + sum over the infinite lattice of W(|x_j|)), a neighbour on the
  * support edge counted with half its inner limit (the analysis' rule); on
  * the chain from the same shell sums as the analysis' scene, outermost
- * first, so that the two agree to the last bit.
+ * first, so that the two agree to the last bit.  Both are formed in the
+ * force pass's units (sim.h): lengths 2^ea and masses 2^eb with dx and the
+ * mass in [1, 2), times 2^ec with c / dx near 1 (the scene's rule,
+ * core/num.h, with the EOS's excess: scheme/eos.h), and converted.
  */
 
 /* Lattice neighbours per particle (within the reach) beyond which the
@@ -77,7 +80,7 @@ void sphstab__sim_sites(sphstab_sim *sim)
  * Gaussian and, through f'', the quadratic). */
 static double w_lattice(const sphstab_sim *sim, double r)
 {
-  double f[3], q = r / sim->p.h;
+  double f[3], q = r / sim->q.h;
   int d = (int)sim->dim;
   if (fabs(q - sim->k->kappa) <= SPHSTAB__EDGE_TOL * sim->k->kappa && !sim->k->user) {
     sim->k->fn[d - 1](sim->k, sim->k->kappa, f);
@@ -123,7 +126,7 @@ static int lattice_sum(const sphstab_sim *sim, const sphstab__lattice *L, double
         r = sqrt(r2);
         if (r < reach)
           cnt++;
-        *sum += w_lattice(sim, r * sim->p.dx);
+        *sum += w_lattice(sim, r * sim->q.dx);
       }
   *nneigh = (double)cnt;
   return SPHSTAB_OK;
@@ -132,7 +135,7 @@ static int lattice_sum(const sphstab_sim *sim, const sphstab__lattice *L, double
 /* The chain's shell sum 2 sum_j W(j dx), outermost first (the scene's). */
 static double shell_sum(const sphstab_sim *sim, double *nneigh)
 {
-  const sphstab_params *P = &sim->p;
+  const sphstab_params *P = &sim->q;
   double f[3], sumw = 0.0;
   size_t j, nsh = sphstab__shell_count(sim->k->kappa, P->h / P->dx);
   for (j = nsh; j > 0; j--) {
@@ -144,12 +147,51 @@ static double shell_sum(const sphstab_sim *sim, double *nneigh)
   return 2.0 * sumw;
 }
 
+/* The pass's units of p (sim.h), the ones that do not need the uniform
+ * density: ea, eb and p's lengths and mass in them. */
+static void units_of_length_mass(sphstab_sim *sim)
+{
+  const sphstab_params *p = &sim->p;
+  sim->ea = ilogb(p->dx);
+  sim->eb = ilogb(p->mass);
+  sim->q = *p;
+  sim->q.dx = ldexp(p->dx, -sim->ea);
+  sim->q.h = ldexp(p->h, -sim->ea);
+  sim->q.as_dp = ldexp(p->as_dp, -sim->ea);
+  sim->q.mass = ldexp(p->mass, -sim->eb);
+}
+
+/* The time unit from the uniform density rhos (the pass's units), and the
+ * material in the units: EDOM when a scaled input is not a normal double
+ * (the background pressure: unless it is 0) or a unit's factor is not. */
+static int units_of_time(sphstab_sim *sim, double rhos)
+{
+  const sphstab_params *p = &sim->p;
+  int d = (int)sim->dim, ea = sim->ea, eb = sim->eb, es;
+  double rho0 = sphstab__ldexp(p->rho0, d * ea - eb);
+  sim->ec = sphstab__unit_ec(ea, eb, d, p->rho0, p->bulk_modulus,
+                             sphstab__normal(rho0) ? sphstab__eos_unit_excess(p, rhos, rho0) : 0);
+  es = eb + (2 - d) * ea - 2 * sim->ec; /* a stress */
+  sim->q.rho0 = rho0;
+  sim->q.bulk_modulus = sphstab__ldexp(p->bulk_modulus, -es);
+  sim->q.background_pressure = sphstab__ldexp(p->background_pressure, -es);
+  sim->xs = sphstab__ldexp(1.0, -ea);
+  sim->us = sphstab__ldexp(1.0, sim->ec - ea);
+  if (!sphstab__normal(sim->q.rho0) || !sphstab__normal(sim->q.bulk_modulus) ||
+      (p->background_pressure != 0.0 && !sphstab__normal(sim->q.background_pressure)) ||
+      !sphstab__normal(sim->xs) || !sphstab__normal(sim->us))
+    return SPHSTAB_EDOM;
+  return SPHSTAB_OK;
+}
+
 int sphstab__sim_uniform(sphstab_sim *sim, double *nneigh)
 {
   const sphstab__lattice *L = sphstab__lattice_get(sim->p.lattice);
   double f[3], sum = 0.0, reach = (sim->kh + sim->skin) / sim->p.dx;
   int d = (int)sim->dim, st;
-  sim->wnorm = sim->k->norm[d - 1] / pow(sim->p.h, (double)d);
+  units_of_length_mass(sim);
+  sim->wnorm = sim->k->norm[d - 1] / pow(sim->q.h, (double)d);
+  sim->gnorm = sim->wnorm / sim->q.h;
   if (!sphstab__finite(sim->wnorm) || !(sim->wnorm > 0.0))
     return SPHSTAB_EDOM;
   if (d == 1)
@@ -158,10 +200,16 @@ int sphstab__sim_uniform(sphstab_sim *sim, double *nneigh)
     return st;
   sphstab__kernel_f(sim->k, d, 0.0, f);
   sim->w0 = sim->wnorm * f[0];
-  sim->rho_bar = sim->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? sim->p.mass / sim->p.dx
-                                                             : sim->p.mass * (sim->w0 + sum);
-  sphstab__sim_stress(&sim->p, sim->rho_bar, &sim->c_bar);
-  if (!sphstab__finite(sim->rho_bar) || !(sim->rho_bar > 0.0) || !sphstab__finite(sim->c_bar))
+  sim->rhos_bar = sim->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? sim->q.mass / sim->q.dx
+                                                              : sim->q.mass * (sim->w0 + sum);
+  if (!sphstab__finite(sim->rhos_bar) || !(sim->rhos_bar > 0.0) ||
+      (st = units_of_time(sim, sim->rhos_bar)) != SPHSTAB_OK)
+    return SPHSTAB_EDOM;
+  sphstab__sim_stress(sim, sim->rhos_bar, &sim->cs_bar);
+  sim->rho_bar = sphstab__ldexp(sim->rhos_bar, sim->eb - d * sim->ea);
+  sim->c_bar = sphstab__ldexp(sim->cs_bar, sim->ea - sim->ec);
+  if (!sphstab__finite(sim->cs_bar) || !sphstab__normal(sim->rho_bar) ||
+      !sphstab__finite(sim->c_bar))
     return SPHSTAB_EDOM;
   return SPHSTAB_OK;
 }
