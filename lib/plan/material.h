@@ -99,7 +99,7 @@ static inline void sphstab__material_store(sphstab_scene *s, int ec, double qrho
  * (with the background pressure in scene units, co->pb), the time unit
  * from the EOS's own sound speed.  SPHSTAB_EDOM
  * when a scaled input is not a normal double (the background pressure:
- * unless it is 0), when c is not positive, or when a coefficient or the
+ * when it overflows), when c is not positive, or when a coefficient or the
  * bounds on |s| and |r| over theta are not finite: |1 - cos j theta| <=
  * 2 j^2, |S1 sin theta| and S1^2 are below lw_pabs / 2 (the AS sums
  * likewise), and |r| <= 2 aV sum |vis_j|; they are not finite when a shell
@@ -123,9 +123,11 @@ static inline int sphstab__material_plan(const sphstab_scene *s, const sphstab_p
   if (!sphstab__normal(*qrho0) || !sphstab__normal(*qK) || !sphstab__normal(*qdt))
     return SPHSTAB_EDOM;
   if (p->background_pressure != 0.0) {
-    /* A pressure: the unit of K. */
+    /* A pressure: the unit of K.  Below the unit's 2^-1022 it is kept as
+     * the subnormal (or 0) it becomes: its weight in the stress is below
+     * 1e-300 of the unit's, and no answer sees its lost bits. */
     pb = sphstab__ldexp(p->background_pressure, 2 * e - eb - (2 - d) * ea);
-    if (!sphstab__normal(pb))
+    if (!sphstab__finite(pb))
       return SPHSTAB_EDOM;
   }
   sphstab__coefs_eval(p, s->as_on, s->xsph_on, m, h, rho, *qrho0, *qK, pb, co);

@@ -127,6 +127,10 @@ static int numbers_ok(const sphstab_params *p, verdict *v)
   return 1;
 }
 
+/* log2 of the largest factor n f^n of the artificial stress a scene plans
+ * (remedies_ok). */
+#define AS_LOG2_MAX 900.0
+
 /* The remedy fields beyond their ranges (numbers_ok has checked that they
  * are finite and of the right sign): the artificial stress divides by
  * W(dp, h), which must be positive, so dp (as_dp, or dx) must lie inside
@@ -134,12 +138,22 @@ static int numbers_ok(const sphstab_params *p, verdict *v)
 static int remedies_ok(const sphstab_params *p, const sphstab_kernel *k, verdict *v)
 {
   if (p->as_epsilon > 0.0 || p->as_epsilon_c > 0.0) {
-    double dp = p->as_dp > 0.0 ? p->as_dp : p->dx, f[3];
+    double dp = p->as_dp > 0.0 ? p->as_dp : p->dx, f[3], f1[3];
     sphstab__kernel_f(k, p->dim, dp / p->h, f);
     if (!(f[0] > 0.0) || !sphstab__finite(f[0]))
       return fail(v, SPHSTAB_EDOM, "as_dp",
                   "W(dp, h) must be > 0: dp (as_dp, or dx when as_dp is 0) must lie inside the "
                   "kernel's support");
+    /* The factor f^n, f = W(r) / W(dp), is largest at the nearest
+     * neighbour r = dx on every lattice; the AS terms carry n f^n times
+     * the kernel's sums, which a scene forms in units where they are of
+     * order one: beyond 2^AS_LOG2_MAX they would overflow, in every
+     * dimension (in logarithms: f^n itself may not be representable). */
+    sphstab__kernel_f(k, p->dim, p->dx / p->h, f1);
+    if (f1[0] > 0.0 && log2(p->as_n) + p->as_n * (log2(f1[0]) - log2(f[0])) > AS_LOG2_MAX)
+      return fail(v, SPHSTAB_EDOM, "as_n",
+                  "the artificial stress's factor n (W(dx) / W(dp))^n must be below 2^900 (a "
+                  "smaller as_n, or as_dp nearer dx)");
   }
   return 1;
 }
@@ -240,7 +254,12 @@ static verdict check(const sphstab_params *given)
   }
   /* P_b belongs to the Tait equation only: with another EOS a nonzero
    * value would be silently ignored, so it is a wrong combination, as a
-   * lattice of another dimension is. */
+   * lattice of another dimension is.  A value that is not a number at all
+   * is named as such first (it is not "nonzero"). */
+  if (!sphstab__finite(p->background_pressure) && p->eos != SPHSTAB_EOS_TAIT) {
+    fail(&v, SPHSTAB_EDOM, "background_pressure", "must be finite (and 0 with another eos than tait)");
+    return v;
+  }
   if (p->background_pressure != 0.0 && p->eos != SPHSTAB_EOS_TAIT) {
     fail(&v, SPHSTAB_EINVAL, "background_pressure",
          "applies to the Tait equation of state only (must be 0 with another eos)");

@@ -163,7 +163,8 @@ static void units_of_length_mass(sphstab_sim *sim)
 
 /* The time unit from the uniform density rhos (the pass's units), and the
  * material in the units: EDOM when a scaled input is not a normal double
- * (the background pressure: unless it is 0) or a unit's factor is not. */
+ * (the background pressure: when it overflows; below the unit it stays
+ * the subnormal it becomes, as in a scene) or a unit's factor is not. */
 static int units_of_time(sphstab_sim *sim, double rhos)
 {
   const sphstab_params *p = &sim->p;
@@ -178,7 +179,7 @@ static int units_of_time(sphstab_sim *sim, double rhos)
   sim->xs = sphstab__ldexp(1.0, -ea);
   sim->us = sphstab__ldexp(1.0, sim->ec - ea);
   if (!sphstab__normal(sim->q.rho0) || !sphstab__normal(sim->q.bulk_modulus) ||
-      (p->background_pressure != 0.0 && !sphstab__normal(sim->q.background_pressure)) ||
+      !sphstab__finite(sim->q.background_pressure) ||
       !sphstab__normal(sim->xs) || !sphstab__normal(sim->us))
     return SPHSTAB_EDOM;
   return SPHSTAB_OK;
