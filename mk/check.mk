@@ -21,6 +21,11 @@ CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
               '$(B)/tests/test_analysis --full' \
               '$(B)/tests/test_edges_analysis --full' \
               '$(B)/tests/test_scale --full' \
+              '$(B)/tests/test_general_roots --full' \
+              '$(B)/tests/test_long_wave_band --full' \
+              '$(B)/tests/test_sim_scales --full' \
+              '$(B)/tests/test_plan_validation --full' \
+              '$(B)/tests/test_eos_units --full' \
               'tests/test_remedy_docs.sh --full' \
               'tests/test_map_nd.sh --full'
 CHECK_WHOLE := '$(B)/tests/test_scheme_jacobian --full --nd' '$(B)/tests/test_nd_jacobian --full' \
