@@ -17,7 +17,9 @@
 #      component, and an interface passing a value argument by reference
 #      must each be reported, by name;
 #   4. fortran/tests/test_calls.f90 (its own PASS and FAIL lines), and its
-#      numbers against sphstab-map --report to the bit;
+#      numbers against sphstab-map --report to the bit; fortran/tests/
+#      test_counts.f90: a negative count refused (EINVAL) by every entry
+#      point that takes one;
 #   5. the examples: fortran/examples/check_setup.f90 against the report
 #      and its refusal of a bad argument; fortran/examples/readme.f90
 #      against the C readme_example's numbers.
@@ -194,6 +196,16 @@ if link "$tmp/test_calls" fortran/tests/test_calls.f90; then
   [ $ok = 1 ] && echo "PASS: fortran calls = sphstab-map --report to the bit: density, sound speed, criterion, dt_max, fastest mode, long-wave speed, r, s, an eigenvalue and a mode's dt_max, material_from_stress"
 else
   fail "fortran/tests/test_calls.f90 does not build"
+fi
+
+# 4b. fortran/tests/test_counts.f90: -1 as integer(c_size_t) (SIZE_MAX in C)
+#     refused with EINVAL by every entry point that takes a count.
+if link "$tmp/test_counts" fortran/tests/test_counts.f90; then
+  "$tmp/test_counts" 2>&1
+  rc=$?
+  [ $rc = 0 ] || echo "FAIL: fortran/tests/test_counts exited with status $rc"
+else
+  echo "FAIL: fortran/tests/test_counts.f90 does not build"
 fi
 
 # 5. The examples.

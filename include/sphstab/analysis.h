@@ -457,7 +457,8 @@ typedef enum {
  * bounds receives the intervals as pairs (a0, b0, a1, b1, ...), ascending,
  * room for cap pairs; *n is the number of intervals, which may exceed cap
  * (then only the first cap are written, as snprintf does); at most 33.
- * EINVAL (NULL p or n, bounds NULL with cap > 0, an unknown axis, the
+ * EINVAL (NULL p or n, bounds NULL with cap > 0, a cap of more pairs than
+ * any array holds (a negative count converted), an unknown axis, the
  * background-pressure axis without the Tait EOS), EDOM (lo or hi not
  * finite, lo > hi, outside the axis' domain), or the status of the plan
  * of p itself, of the parameter check at lo and at hi, or of a plan or

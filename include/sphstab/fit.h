@@ -19,9 +19,11 @@ extern "C" {
  * SPHSTAB_ENOCONV if no window is that straight (e.g. an oscillating
  * series: use sphstab_fit_recurrence).  SPHSTAB_EDOM for a non-finite
  * sample (a NaN is not read as zero), a series that is zero over the
- * envelope width, or a dt so small that the rate overflows; ENOMEM for an n
- * whose work space cannot be addressed.  The work is bounded: O(n) plus at
- * most 201^2 candidate windows, no iteration. */
+ * envelope width, or a dt so small that the rate overflows; EINVAL for an
+ * n beyond PTRDIFF_MAX / 8 (no array is that long: a negative count
+ * converted to size_t), ENOMEM for an n whose work space cannot be
+ * addressed.  The work is bounded: O(n) plus at most 201^2 candidate
+ * windows, no iteration. */
 typedef struct {
   double factor;       /* per-step growth factor exp(slope) */
   double rate;         /* per unit time, slope / dt */
@@ -37,7 +39,9 @@ int sphstab_fit_growth(const double *a, size_t n, double dt, sphstab_growth_fit 
  * characteristic polynomial lambda^2 - 2B lambda + C.  Needs
  * last - first >= 4 (checked without wraparound) and a[first..last] finite
  * and not all zero, else SPHSTAB_EDOM; a rank-deficient system (a single
- * real mode) is EDOM too.  One direct QR solve, no iteration. */
+ * real mode) is EDOM too; EINVAL for a first or last beyond PTRDIFF_MAX / 8
+ * (no array's index: a negative count converted).  One direct QR solve, no
+ * iteration. */
 int sphstab_fit_recurrence(const double *a, size_t first, size_t last, double *twoB, double *C);
 
 #ifdef __cplusplus

@@ -378,7 +378,8 @@ typedef struct {
  * cells.  A NULL progress needs no ctx.
  *
  * Cost: sphstab_map_plan_cost.  Memory: per thread one scene at a time.
- * SPHSTAB_OK, EINVAL (NULL mp or cells, count < nx ny), EDOM (threads <
+ * SPHSTAB_OK, EINVAL (NULL mp or cells, count < nx ny or beyond what any
+ * array holds: a negative count converted), EDOM (threads <
  * 0), ENOMEM, or the status of the failing cell. */
 int sphstab_map_eval(const sphstab_map_plan *mp, int threads, sphstab_map_cell *cells, size_t count,
                      sphstab_map_error *error,

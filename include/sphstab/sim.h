@@ -59,6 +59,13 @@ extern "C" {
  * n >= 6 on square, hexagonal and cubic boxes, n >= 5 on BCC and FCC).
  * SPHSTAB_FIXED_ENDS and the neighbour density are ENOTSUP there.  State
  * arrays are count x dim, particle-major (xi[i * dim + a]).
+ *
+ * Counts: a count or index argument that no array could hold (beyond
+ * PTRDIFF_MAX / 8: a negative integer converted to size_t, as -1 from
+ * Fortran or ctypes is SIZE_MAX) is SPHSTAB_EINVAL before anything else,
+ * not a size that the memory lacks: sphstab_sim_alloc's n,
+ * sphstab_sim_step's nsteps (beyond PTRDIFF_MAX), sphstab_sim_record's
+ * nsteps and index.
  */
 
 typedef struct sphstab_sim sphstab_sim; /* opaque */

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "core/array.h"
 #include "core/num.h"
 #include "plan/params.h"
 
@@ -186,7 +187,9 @@ int sphstab_stable_intervals(const sphstab_params *given, sphstab_axis axis, dou
   double tmp[NSAMPLE + 1];
   size_t count = 0, i;
   int st;
-  if (n == NULL || (cap > 0 && bounds == NULL) || sphstab__params_import(given, &full) != SPHSTAB_OK)
+  /* cap pairs: a cap that no array holds is a negative count converted. */
+  if (n == NULL || (cap > 0 && bounds == NULL) || !sphstab__count_ok(cap, 2 * sizeof *bounds) ||
+      sphstab__params_import(given, &full) != SPHSTAB_OK)
     return SPHSTAB_EINVAL;
   if ((int)axis < 0 || (int)axis >= (int)SPHSTAB_AXIS_COUNT)
     return SPHSTAB_EINVAL;

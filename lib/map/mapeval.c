@@ -1,6 +1,7 @@
 /* mapeval.c: a map's cells over threads: one scene per task, the state set only where it changes, one sphstab_cell_eval a cell. */
 #include <stdint.h>
 
+#include "core/array.h"
 #include "core/parallel.h"
 #include "map/mapplan.h"
 
@@ -190,7 +191,8 @@ int sphstab_map_eval(const sphstab_map_plan *mp, int threads, sphstab_map_cell *
     memset(error, 0, sizeof *error);
     error->status = SPHSTAB_OK;
   }
-  if (mp == NULL || cells == NULL || count < mp->spec.nx * mp->spec.ny) {
+  if (mp == NULL || cells == NULL || !sphstab__count_ok(count, sizeof *cells) ||
+      count < mp->spec.nx * mp->spec.ny) {
     if (error != NULL)
       error->status = SPHSTAB_EINVAL;
     return SPHSTAB_EINVAL;

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/array.h"
 #include "core/num.h"
 #include "sim/sim.h"
 
@@ -368,7 +369,10 @@ int sphstab_sim_record(sphstab_sim *sim, size_t nsteps, sphstab_record what, siz
   double *cosk = NULL, wt;
   const double *f;
   int st = SPHSTAB_OK, mode;
-  if (sim == NULL || out == NULL)
+  /* out holds nsteps + 1 doubles: an nsteps that no array could hold is a
+   * negative count converted (EINVAL), as an index beyond PTRDIFF_MAX. */
+  if (sim == NULL || out == NULL || nsteps >= (size_t)PTRDIFF_MAX / sizeof *out ||
+      !sphstab__count_ok(index, 1))
     return SPHSTAB_EINVAL;
   if ((int)what < (int)SPHSTAB_RECORD_VELOCITY || (int)what > (int)SPHSTAB_RECORD_MODE_VELOCITY)
     return SPHSTAB_EINVAL;

@@ -151,8 +151,8 @@ int sphstab_fit_growth(const double *a, size_t n, double dt, sphstab_growth_fit 
   double *y, *x, *P, c0, c1, cov11, dev;
   size_t i, w, i0 = 0, i1 = 0, *dq;
   int ok;
-  if (a == NULL || fit == NULL)
-    return SPHSTAB_EINVAL;
+  if (a == NULL || fit == NULL || !sphstab__count_ok(n, sizeof *a))
+    return SPHSTAB_EINVAL; /* n: beyond PTRDIFF_MAX / 8 a negative count converted */
   if (n < 8 || !sphstab__finite(dt) || dt <= 0.0)
     return SPHSTAB_EDOM;
   /* 8 n + 6 doubles and n indices, without wrapping (checked before the
@@ -205,8 +205,9 @@ int sphstab_fit_recurrence(const double *a, size_t first, size_t last, double *t
   double *buf, scale = 0.0, p, q;
   gsl_matrix_view A;
   gsl_vector_view tau, b, xs, res;
-  if (a == NULL || twoB == NULL || C == NULL)
-    return SPHSTAB_EINVAL;
+  if (a == NULL || twoB == NULL || C == NULL || !sphstab__count_ok(last, sizeof *a) ||
+      !sphstab__count_ok(first, sizeof *a))
+    return SPHSTAB_EINVAL; /* first, last: indices of no array (negative, converted) */
   /* last - first, never first + 4 (which wraps near SIZE_MAX). */
   if (last < first || last - first < 4)
     return SPHSTAB_EDOM;

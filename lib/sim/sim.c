@@ -247,6 +247,8 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *given, size_t n, sphstab_bo
   int st = sphstab__params_import(given, &full);
   if (st == SPHSTAB_OK)
     st = check_params(p, b);
+  if (st == SPHSTAB_OK && !sphstab__count_ok(n, sizeof(double)))
+    st = SPHSTAB_EINVAL; /* n: a negative count converted, not a size */
   if (st == SPHSTAB_OK && !finder_of(p)->fits(p, kernel_of(p), n, b))
     st = SPHSTAB_EDOM;
   if (st == SPHSTAB_OK && (sim = (sphstab_sim *)calloc(1, sizeof *sim)) == NULL)
@@ -408,8 +410,8 @@ int sphstab_sim_set_viscosity(sphstab_sim *sim, sphstab_viscosity mode)
 int sphstab_sim_step(sphstab_sim *sim, size_t nsteps)
 {
   size_t s;
-  if (sim == NULL)
-    return SPHSTAB_EINVAL;
+  if (sim == NULL || !sphstab__count_ok(nsteps, 1))
+    return SPHSTAB_EINVAL; /* nsteps beyond PTRDIFF_MAX: a negative count converted */
   for (s = 0; s < nsteps; s++) {
     int st = sim->step->type->apply(sim->step, &sim->sys, sim->dts, sim->y);
     if (st != SPHSTAB_OK)

@@ -1,0 +1,86 @@
+! test_counts.f90: a negative count from Fortran (integer(c_size_t) is signed, so -1 arrives in C as SIZE_MAX) is refused with EINVAL by every entry point that takes a count, before it runs, allocates or writes anything.
+!
+! Prints one PASS or FAIL line (tests/run.sh counts them).  Argument: none.
+program test_counts
+  use sphstab
+  implicit none
+  integer :: nfail = 0, ncheck = 0
+  type(sphstab_params) :: p
+  type(sphstab_growth_fit) :: fit
+  type(sphstab_map_spec) :: spec
+  type(sphstab_map_error) :: merr, merrs(1)
+  type(sphstab_map_cell) :: cells(1)
+  type(c_ptr) :: sim, mp
+  integer(c_int) :: st
+  integer(c_size_t) :: done, n, neg = -1_c_size_t, neg2 = -2_c_size_t
+  real(c_double) :: a(16), bounds(2), rec(4), twoB, C
+  integer :: i
+
+  call sphstab_params_init(p)
+  p%h = 1.3d0
+  do i = 1, 16
+    a(i) = exp(0.1d0 * i)
+  end do
+
+  ! sphstab_sim_alloc(n = -1): EINVAL (not ENOMEM), no simulation.
+  sim = sphstab_sim_alloc(p, neg, SPHSTAB_PERIODIC, st)
+  call check(st == SPHSTAB_EINVAL .and. .not. c_associated(sim), 'sim_alloc(n = -1): EINVAL, NULL')
+  sim = sphstab_sim_alloc(p, neg2, SPHSTAB_PERIODIC, st)
+  call check(st == SPHSTAB_EINVAL .and. .not. c_associated(sim), 'sim_alloc(n = -2): EINVAL, NULL')
+
+  sim = sphstab_sim_alloc(p, 32_c_size_t, SPHSTAB_PERIODIC, st)
+  call check(st == SPHSTAB_OK, 'sim_alloc(n = 32)')
+  ! sphstab_sim_step(nsteps = -1): EINVAL at once, no step taken.
+  call check(sphstab_sim_step(sim, neg) == SPHSTAB_EINVAL, 'sim_step(nsteps = -1): EINVAL')
+  call check(sphstab_sim_steps(sim) == 0, 'sim_step(-1): no step taken')
+  ! sphstab_sim_record(nsteps = -1, and index = -1): EINVAL, nothing written.
+  rec = 7
+  done = 5
+  st = sphstab_sim_record(sim, neg, SPHSTAB_RECORD_DISPLACEMENT, 0_c_size_t, rec, done)
+  call check(st == SPHSTAB_EINVAL .and. all(rec == 7) .and. done == 5, 'sim_record(nsteps = -1): EINVAL')
+  st = sphstab_sim_record(sim, 2_c_size_t, SPHSTAB_RECORD_DISPLACEMENT, neg, rec, done)
+  call check(st == SPHSTAB_EINVAL .and. all(rec == 7), 'sim_record(index = -1): EINVAL')
+  call check(sphstab_sim_steps(sim) == 0, 'sim_record(-1): no step taken')
+  call sphstab_sim_free(sim)
+
+  ! The fits: n = -1, first or last = -1.
+  call check(sphstab_fit_growth(a, neg, 0.1d0, fit) == SPHSTAB_EINVAL, 'fit_growth(n = -1): EINVAL')
+  call check(sphstab_fit_recurrence(a, 0_c_size_t, neg, twoB, C) == SPHSTAB_EINVAL, &
+             'fit_recurrence(last = -1): EINVAL')
+  call check(sphstab_fit_recurrence(a, neg, 8_c_size_t, twoB, C) == SPHSTAB_EINVAL, &
+             'fit_recurrence(first = -1): EINVAL')
+
+  ! sphstab_stable_intervals(cap = -1): EINVAL, nothing written.
+  bounds = 7
+  n = 3
+  st = sphstab_stable_intervals(p, SPHSTAB_AXIS_H_OVER_DX, 1d0, 2d0, bounds, neg, n)
+  call check(st == SPHSTAB_EINVAL .and. all(bounds == 7) .and. n == 3, 'stable_intervals(cap = -1): EINVAL')
+
+  ! sphstab_map_eval(count = -1): EINVAL.
+  call sphstab_map_spec_init(spec)
+  spec%nx = 2
+  spec%ny = 2
+  mp = sphstab_map_plan_alloc(p, spec, merr)
+  call check(c_associated(mp), 'map_plan_alloc')
+  st = sphstab_map_eval(mp, 1_c_int, cells, neg, merrs, c_null_funptr, c_null_ptr)
+  call check(st == SPHSTAB_EINVAL, 'map_eval(count = -1): EINVAL')
+  call sphstab_map_plan_free(mp)
+
+  if (nfail == 0) then
+    write (*, '(a,i0,a)') 'PASS: fortran: a negative count (-1 as integer(c_size_t)) is EINVAL everywhere (', &
+      ncheck, ' checks)'
+  else
+    write (*, '(a,i0,a,i0,a)') 'FAIL: fortran: negative counts (', nfail, ' of ', ncheck, ' checks failed)'
+  end if
+
+contains
+  subroutine check(ok, what)
+    logical, intent(in) :: ok
+    character(len=*), intent(in) :: what
+    ncheck = ncheck + 1
+    if (.not. ok) then
+      nfail = nfail + 1
+      write (*, '(2a)') '  failed: ', what
+    end if
+  end subroutine
+end program test_counts
