@@ -451,8 +451,12 @@ typedef enum {
  * is checked as a good point and moved down if the scene at that dt finds
  * a dt_max a few ulps lower (dt_max moves by up to about 1e-15 relative
  * with the dt it is computed at).  Work: at most
- * 65 + 2 x 40 x 64 searches over the modes, typically 65 + 40 per end;
- * the h/dx axis re-plans the geometry at each point.
+ * 65 + 40 x 64 searches over the modes, typically 65 + 40 per end.  The
+ * h/dx axis re-plans the geometry at each point (seconds a point in 3D at
+ * h/dx 5), so there the bisections share a budget of 320 points: the
+ * first 8 ends to 1e-10 (hi - lo), later ones to the bisection step the
+ * budget left them (at worst the sample spacing), each still a point
+ * where the verdict holds; at most 65 + 320 re-plans.
  *
  * bounds receives the intervals as pairs (a0, b0, a1, b1, ...), ascending,
  * room for cap pairs; *n is the number of intervals, which may exceed cap

@@ -19,8 +19,13 @@
  * reported, so that every reported end is a good point).  Intervals or
  * gaps narrower than the sample spacing (hi - lo) / (NSAMPLE - 1) may be
  * missed; that is the resolution, stated in the header.  Work: at most
- * NSAMPLE + 2 BISECT_STEPS (NSAMPLE - 1) verdicts, each one search over
- * the modes (and a re-plan of the geometry on the h/dx axis).  The dt
+ * NSAMPLE + BISECT_STEPS (NSAMPLE - 1) verdicts, each one search over the
+ * modes.  On the h/dx axis each verdict is also a re-plan of the geometry
+ * (in 3D at h/dx 5, seconds), so there the bisections share a budget of
+ * H_BISECTIONS verdicts: the first 8 changes are located to BISECT_TOL,
+ * and once the budget is spent a change is reported at its bracket's good
+ * side, at the sample spacing or the bisection's last step (still a good
+ * point); at most NSAMPLE + H_BISECTIONS re-plans.  The dt
  * axis needs no scan: the verdict for every dt does not depend on dt, and
  * the stable time steps of a scene are [0, dt_max] (each mode's are an
  * interval from 0, docs/theory.md), so one search gives [lo, min(hi,
@@ -30,12 +35,14 @@
 #define NSAMPLE 65
 #define BISECT_TOL 1e-10
 #define BISECT_STEPS 40 /* 2^-40 of a spacing of 1/64 is below 1e-10 of the range */
+#define H_BISECTIONS (8 * BISECT_STEPS)
 
 typedef struct {
   sphstab_scene *sc;
   sphstab_params p;
   sphstab_axis axis;
-  double rho; /* the uniform density (strain axis) */
+  double rho;  /* the uniform density (strain axis) */
+  int budget; /* the bisection verdicts left (the h/dx axis' re-plans) */
 } walker;
 
 /* The parameters of p with the axis at x. */
@@ -108,10 +115,12 @@ static void emit(double *bounds, size_t cap, size_t *n, double a, double b)
 static int locate(walker *w, double x0, int g0, double x1, double *edge)
 {
   int i, st, g;
-  for (i = 0; i < BISECT_STEPS; i++) {
+  for (i = 0; i < BISECT_STEPS && w->budget > 0; i++) {
     double m = 0.5 * (x0 + x1);
     if (m == x0 || m == x1)
       break;
+    if (w->axis == SPHSTAB_AXIS_H_OVER_DX)
+      w->budget--;
     if ((st = good_at(w, m, &g)) != SPHSTAB_OK)
       return st;
     if (g == g0)
@@ -201,6 +210,7 @@ int sphstab_stable_intervals(const sphstab_params *given, sphstab_axis axis, dou
   memset(&w, 0, sizeof w);
   w.p = *p;
   w.axis = axis;
+  w.budget = H_BISECTIONS;
   /* The scene of p itself (its uniform density is the strain axis' rho:
    * it does not depend on the material), then both ends must be valid
    * parameter sets (the h/dx axis' shell limit). */
