@@ -354,8 +354,12 @@ static const map_case cases[] = {
      -0.02, 0.02, 4, 3, 0, TERM},
     {"--dim 3 --lattice fcc --hdx 1:1.6 --cols 4 --rows 3", 3, SPHSTAB_LATTICE_FCC, H, S, 1, 1.6,
      -0.02, 0.02, 4, 3, 0, TERM},
+    {"--dim 2 --lattice hexagonal --hdx 16 --cols 1 --rows 2", 2, SPHSTAB_LATTICE_HEXAGONAL, H, S,
+     16, 16, -0.02, 0.02, 1, 2, 0, TERM},
     {"--dim 3 --lattice fcc --hdx 2.5 --cols 1 --rows 2", 3, SPHSTAB_LATTICE_FCC, H, S, 2.5, 2.5,
-     -0.02, 0.02, 1, 2, 0, TERM}};
+     -0.02, 0.02, 1, 2, 0, TERM},
+    {"--dim 3 --lattice fcc --hdx 5 --cols 1 --rows 1", 3, SPHSTAB_LATTICE_FCC, H, S, 5, 5, -0.02,
+     -0.02, 1, 1, 0, TERM}};
 #undef H
 #undef S
 

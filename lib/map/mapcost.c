@@ -50,42 +50,42 @@ typedef struct {
 /* clang-format off */
 static const lattice_cost costs[SPHSTAB_LATTICE_COUNT] = {
     [SPHSTAB_LATTICE_CHAIN] = {.zone_points = 32,
-        .plan = {4.163e-05, 2.067e-06, 1.397e-07},
-        .search = {5.949e-06, 5.827e-06, 4.935e-08},
-        .criterion = {2.085e-08, 0.000e+00},
-        .mode = {4.137e-08, 5.088e-09}},
+        .plan = {5.928e-06, 3.525e-06, 1.182e-07},
+        .search = {2.222e-06, 1.750e-06, 3.598e-08},
+        .criterion = {2.301e-08, 0.000e+00},
+        .mode = {3.734e-08, 3.470e-09}},
     [SPHSTAB_LATTICE_SQUARE] = {.zone_points = 288,
-        .plan = {1.079e-04, 3.440e-05, 4.048e-08},
-        .search = {5.230e-05, 2.466e-07, 1.937e-04},
-        .criterion = {2.595e-07, 1.754e-07},
-        .mode = {1.536e-07, 2.994e-08}},
+        .plan = {6.156e-05, 4.673e-05, 4.016e-08},
+        .search = {9.944e-05, 3.759e-07, 1.844e-04},
+        .criterion = {5.494e-07, 8.902e-08},
+        .mode = {2.206e-07, 3.021e-08}},
     [SPHSTAB_LATTICE_HEXAGONAL] = {.zone_points = 221.70250336881628,
-        .plan = {1.719e-04, 0.000e+00, 4.222e-08},
-        .search = {4.729e-05, 0.000e+00, 2.675e-04},
-        .criterion = {5.271e-07, 1.984e-07},
-        .mode = {1.534e-07, 3.429e-08}},
+        .plan = {1.410e-04, 0.000e+00, 4.341e-08},
+        .search = {4.992e-05, 1.427e-07, 2.597e-04},
+        .criterion = {8.036e-07, 1.050e-07},
+        .mode = {2.170e-07, 3.516e-08}},
     [SPHSTAB_LATTICE_CUBIC] = {.zone_points = 288,
-        .plan = {6.135e-04, 2.040e-04, 4.931e-08},
-        .search = {2.151e-03, 5.029e-07, 2.698e-04},
-        .criterion = {5.449e-07, 5.870e-07},
-        .mode = {4.527e-07, 3.809e-08}},
+        .plan = {7.376e-04, 1.610e-04, 5.063e-08},
+        .search = {3.368e-03, 6.872e-07, 2.739e-04},
+        .criterion = {2.499e-06, 3.007e-07},
+        .mode = {6.593e-07, 4.032e-08}},
     [SPHSTAB_LATTICE_BCC] = {.zone_points = 374.12316927330318,
-        .plan = {2.329e-03, 6.154e-04, 6.991e-08},
-        .search = {2.641e-03, 5.625e-07, 3.705e-04},
-        .criterion = {1.453e-06, 7.719e-07},
-        .mode = {4.576e-07, 4.884e-08}},
+        .plan = {2.142e-03, 6.576e-04, 7.235e-08},
+        .search = {3.824e-03, 8.183e-07, 3.866e-04},
+        .criterion = {3.286e-06, 4.204e-07},
+        .mode = {6.636e-07, 5.176e-08}},
     [SPHSTAB_LATTICE_FCC] = {.zone_points = 407.29350596782263,
-        .plan = {3.766e-03, 1.494e-04, 8.246e-08},
-        .search = {3.969e-03, 4.685e-07, 4.495e-04},
-        .criterion = {1.732e-06, 8.509e-07},
-        .mode = {4.578e-07, 5.429e-08}}};
+        .plan = {3.627e-03, 1.576e-04, 8.146e-08},
+        .search = {4.912e-03, 7.336e-07, 4.179e-04},
+        .criterion = {3.680e-06, 4.466e-07},
+        .mode = {6.576e-07, 5.587e-08}}};
 /* clang-format on */
 
 /* Setting a cell's state (sphstab_scene_set_material, set_params for its
  * dt), and a record's own bookkeeping in sphstab_map_eval (its point, its
  * parameters, the record), both measured by bench_mapcost --fit. */
-#define CELL_SECONDS 2.478e-07
-#define STATE_SECONDS 1.033e-07
+#define CELL_SECONDS 2.407e-07
+#define STATE_SECONDS 1.544e-07
 
 /* The model's parts for one scene geometry. */
 typedef struct {
