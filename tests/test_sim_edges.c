@@ -104,32 +104,43 @@ static void test_huge_mode(void)
 }
 
 /* fit_recurrence(a, SIZE_MAX - 1, SIZE_MAX): first + 4 wrapped and the
- * length check passed (then read out of bounds). */
+ * length check passed (then read out of bounds).  Indices beyond what any
+ * array holds are EINVAL (a negative count converted); below that the
+ * window's length is checked as last - first. */
 static void test_recurrence_wrap(void)
 {
   double a[8] = {1, 2, 3, 4, 5, 6, 7, 8}, p = -1, q = -1;
+  size_t big = (size_t)PTRDIFF_MAX / sizeof(double);
   test_begin("fit_recurrence: window length checked as last - first (no wraparound)");
-  check_int(sphstab_fit_recurrence(a, SIZE_MAX - 1, SIZE_MAX, &p, &q), SPHSTAB_EDOM,
+  check_int(sphstab_fit_recurrence(a, SIZE_MAX - 1, SIZE_MAX, &p, &q), SPHSTAB_EINVAL,
             "SIZE_MAX - 1, SIZE_MAX");
-  check_int(sphstab_fit_recurrence(a, SIZE_MAX - 3, 2, &p, &q), SPHSTAB_EDOM, "last < first");
+  check_int(sphstab_fit_recurrence(a, SIZE_MAX - 3, 2, &p, &q), SPHSTAB_EINVAL,
+            "first beyond any array");
+  check_int(sphstab_fit_recurrence(a, big - 1, big, &p, &q), SPHSTAB_EDOM, "big - 1, big");
+  check_int(sphstab_fit_recurrence(a, big - 3, 2, &p, &q), SPHSTAB_EDOM, "last < first");
   check_int(sphstab_fit_recurrence(a, 5, 5, &p, &q), SPHSTAB_EDOM, "empty");
   check_true(p == -1 && q == -1, "outputs untouched on failure");
   test_end();
 }
 
 /* sim_alloc(SIZE_MAX) computed 10 n sizeof(double) wrapped (saved only by
- * a later calloc); now every size goes through a checked multiply. */
+ * a later calloc); now every size goes through a checked multiply, and an
+ * n beyond what any array holds (a negative count converted) is EINVAL. */
 static void test_alloc_huge(void)
 {
   sphstab_params p;
   int st = -1;
+  size_t big = (size_t)PTRDIFF_MAX / sizeof(double);
   test_begin("sim_alloc with n near SIZE_MAX: ENOMEM from a checked size, no wrapped allocation");
   sphstab_params_init(&p);
   check_true(sphstab_sim_alloc(&p, SIZE_MAX, SPHSTAB_PERIODIC, &st) == NULL, "periodic SIZE_MAX");
+  check_int(st, SPHSTAB_EINVAL, "status: SIZE_MAX is -1, not a size");
+  st = -1;
+  check_true(sphstab_sim_alloc(&p, big, SPHSTAB_PERIODIC, &st) == NULL, "periodic PTRDIFF_MAX/8");
   check_int(st, SPHSTAB_ENOMEM, "status");
   st = -1;
-  check_true(sphstab_sim_alloc(&p, SIZE_MAX / 8, SPHSTAB_FIXED_ENDS, &st) == NULL,
-             "fixed ends SIZE_MAX/8");
+  check_true(sphstab_sim_alloc(&p, big, SPHSTAB_FIXED_ENDS, &st) == NULL,
+             "fixed ends PTRDIFF_MAX/8");
   check_int(st, SPHSTAB_ENOMEM, "status");
   test_end();
 }
@@ -154,8 +165,10 @@ static void test_fit_growth_edges(void)
   check_int(sphstab_fit_growth(a, 64, 0.1, &fit), SPHSTAB_EDOM, "an infinite sample");
   a[30] = 1e-10 * exp(0.0371 * 30);
   check_int(sphstab_fit_growth(a, 64, 0.1, &fit), SPHSTAB_OK, "restored series");
-  check_int(sphstab_fit_growth(a, SIZE_MAX, 0.1, &fit), SPHSTAB_ENOMEM,
-            "n = SIZE_MAX: the work space size is checked first");
+  check_int(sphstab_fit_growth(a, SIZE_MAX, 0.1, &fit), SPHSTAB_EINVAL,
+            "n = SIZE_MAX: -1, not a size");
+  check_int(sphstab_fit_growth(a, (size_t)PTRDIFF_MAX / sizeof(double), 0.1, &fit),
+            SPHSTAB_ENOMEM, "n = PTRDIFF_MAX / 8: the work space size is checked first");
   test_end();
 }
 

@@ -33,13 +33,13 @@ program test_counts
   ! sphstab_sim_step(nsteps = -1): EINVAL at once, no step taken.
   call check(sphstab_sim_step(sim, neg) == SPHSTAB_EINVAL, 'sim_step(nsteps = -1): EINVAL')
   call check(sphstab_sim_steps(sim) == 0, 'sim_step(-1): no step taken')
-  ! sphstab_sim_record(nsteps = -1, and index = -1): EINVAL, nothing written.
+  ! sphstab_sim_record(nsteps = -1): EINVAL, nothing written (index = -1: EDOM).
   rec = 7
   done = 5
   st = sphstab_sim_record(sim, neg, SPHSTAB_RECORD_DISPLACEMENT, 0_c_size_t, rec, done)
   call check(st == SPHSTAB_EINVAL .and. all(rec == 7) .and. done == 5, 'sim_record(nsteps = -1): EINVAL')
   st = sphstab_sim_record(sim, 2_c_size_t, SPHSTAB_RECORD_DISPLACEMENT, neg, rec, done)
-  call check(st == SPHSTAB_EINVAL .and. all(rec == 7), 'sim_record(index = -1): EINVAL')
+  call check(st == SPHSTAB_EDOM .and. all(rec == 7), 'sim_record(index = -1): EDOM (a particle beyond the chain)')
   call check(sphstab_sim_steps(sim) == 0, 'sim_record(-1): no step taken')
   call sphstab_sim_free(sim)
 

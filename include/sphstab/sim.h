@@ -65,7 +65,7 @@ extern "C" {
  * Fortran or ctypes is SIZE_MAX) is SPHSTAB_EINVAL before anything else,
  * not a size that the memory lacks: sphstab_sim_alloc's n,
  * sphstab_sim_step's nsteps (beyond PTRDIFF_MAX), sphstab_sim_record's
- * nsteps and index.
+ * nsteps.  A particle or mode number beyond the simulation's is EDOM.
  */
 
 typedef struct sphstab_sim sphstab_sim; /* opaque */

@@ -370,9 +370,9 @@ int sphstab_sim_record(sphstab_sim *sim, size_t nsteps, sphstab_record what, siz
   const double *f;
   int st = SPHSTAB_OK, mode;
   /* out holds nsteps + 1 doubles: an nsteps that no array could hold is a
-   * negative count converted (EINVAL), as an index beyond PTRDIFF_MAX. */
-  if (sim == NULL || out == NULL || nsteps >= (size_t)PTRDIFF_MAX / sizeof *out ||
-      !sphstab__count_ok(index, 1))
+   * negative count converted (EINVAL; the index is a particle or mode
+   * number, EDOM beyond the simulation's below). */
+  if (sim == NULL || out == NULL || nsteps >= (size_t)PTRDIFF_MAX / sizeof *out)
     return SPHSTAB_EINVAL;
   if ((int)what < (int)SPHSTAB_RECORD_VELOCITY || (int)what > (int)SPHSTAB_RECORD_MODE_VELOCITY)
     return SPHSTAB_EINVAL;

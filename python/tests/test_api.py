@@ -187,9 +187,12 @@ with Test("exceptions: each status code provoked, with the library's message and
              "fit_growth of a series with no straight window", has(K["SPHSTAB_ENOCONV"]))
     t.raises(sphstab.DomainError, lambda: sphstab.fit_growth(np.zeros(20), 0.1), "fit_growth of zeros")
     t.raises(ValueError, lambda: sphstab.fit_recurrence(np.ones(10), 5, 20), "recurrence window beyond")
-    # ENOMEM: a chain the address space cannot hold (api.md: n = SIZE_MAX).
-    t.raises(sphstab.NoMemoryError, lambda: sphstab.Simulation(2 ** 64 - 1, "periodic"), "n = SIZE_MAX",
+    # ENOMEM: a chain the address space cannot hold (api.md: n = SIZE_MAX / 16;
+    # SIZE_MAX itself is a negative count converted, EINVAL).
+    t.raises(sphstab.NoMemoryError, lambda: sphstab.Simulation(2 ** 60 - 1, "periodic"), "n = SIZE_MAX / 16",
              has(K["SPHSTAB_ENOMEM"]))
+    t.raises(sphstab.InvalidError, lambda: sphstab.Simulation(2 ** 64 - 1, "periodic"), "n = SIZE_MAX",
+             has(K["SPHSTAB_EINVAL"]))
     t.raises(sphstab.DomainError, lambda: sphstab.Simulation(3, "periodic", h=1.3), "a chain too short",
              has(K["SPHSTAB_EDOM"]))
     t.raises(ValueError, lambda: sphstab.Simulation(16, "sideways"), "an unknown boundary name")
