@@ -146,12 +146,13 @@ static inline sphstab_scene *eo_scene(unsigned long long *rng, int three_d, sphs
     sphstab_scene_free(sc);
     return NULL;
   }
-  snprintf(what, 160, "%s %s h/dx %.4g form %d %s eos %d strain %.3g alpha %.3g as %g %s",
-           L->name, sphstab_kernel_name(k), hdx, (int)f,
+  snprintf(what, 160, "%s %s h/dx %.4g form %d %s eos %d strain %.3g alpha %.3g as %g %s", L->name,
+           sphstab_kernel_name(k), hdx, (int)f,
            dn == SPHSTAB_DENSITY_SUMMATION ? "summation" : "continuity", eos, strain, alpha,
-           p->as_epsilon, ig == SPHSTAB_INTEGRATOR_LEAPFROG ? "leapfrog"
-                          : ig == SPHSTAB_INTEGRATOR_KDK    ? "kdk"
-                                                            : "pec");
+           p->as_epsilon,
+           ig == SPHSTAB_INTEGRATOR_LEAPFROG ? "leapfrog"
+           : ig == SPHSTAB_INTEGRATOR_KDK    ? "kdk"
+                                             : "pec");
   return sc;
 }
 

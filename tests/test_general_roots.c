@@ -187,7 +187,8 @@ static void test_huge_dt(void)
 {
   unsigned long long rng = 4242;
   int i, n = tier == CHECK_FULL ? 400 : tier == CHECK_QUICK ? 8 : 32;
-  test_begin("huge dt (c dt/dx 1e15..1e300): the factor against dgeev, the rate against the leading root");
+  test_begin(
+      "huge dt (c dt/dx 1e15..1e300): the factor against dgeev, the rate against the leading root");
   for (i = 0; i < n; i++) {
     sphstab_params p;
     char what[160];
@@ -274,7 +275,8 @@ static void test_stable(void)
 {
   unsigned long long rng = 99;
   int i, found = 0, want = tier == CHECK_FULL ? 60 : tier == CHECK_QUICK ? 2 : 5;
-  test_begin("stable scenes: fastest rate <= 0 below dt_max, dt_max > 0 and bracketing |lambda| = 1");
+  test_begin(
+      "stable scenes: fastest rate <= 0 below dt_max, dt_max > 0 and bracketing |lambda| = 1");
   for (i = 0; found < want && i < 50 * want; i++) {
     sphstab_params p;
     char what[160];
@@ -336,7 +338,8 @@ static void test_cases(void)
     sc = scene_or_exit(&p);
     tc_strain(&p, sphstab_scene_density(sc), i ? -0.02 : 0.02);
     sphstab_scene_set_params(sc, &p);
-    snprintf(what, sizeof what, "PEC, Wendland C2, %s", i ? "artificial stress, tension" : "compression");
+    snprintf(what, sizeof what, "PEC, Wendland C2, %s",
+             i ? "artificial stress, tension" : "compression");
     check_stable(sc, &p, what, 0.5);
     sphstab_scene_free(sc);
   }

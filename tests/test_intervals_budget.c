@@ -96,8 +96,8 @@ int main(int argc, char **argv)
     tight = !good(x + out * EDGE_TOL * (hi - lo));
     if (changes <= 8)
       check_true(tight, "change %zu (h/dx %.12g) located to 1e-10 of the range", changes, x);
-    check_true(tight || !good(x + out * spacing), "change %zu (h/dx %.12g) within a spacing", changes,
-               x);
+    check_true(tight || !good(x + out * spacing), "change %zu (h/dx %.12g) within a spacing",
+               changes, x);
   }
   check_true(changes > 8, "%zu changes", changes);
   test_end();
@@ -111,8 +111,8 @@ int main(int argc, char **argv)
     check_true(k != NULL, "the counting kernel");
     p.kernel = k;
     zero_calls = 0;
-    check_int(sphstab_stable_intervals(&p, SPHSTAB_AXIS_H_OVER_DX, lo, hi, b, 64, &n2),
-              SPHSTAB_OK, "stable_intervals");
+    check_int(sphstab_stable_intervals(&p, SPHSTAB_AXIS_H_OVER_DX, lo, hi, b, 64, &n2), SPHSTAB_OK,
+              "stable_intervals");
     plans = zero_calls / 2;
     check_true(n2 == n, "the same %zu intervals as the built-in kernel's %zu", n2, n);
     check_true(plans > 65 && plans <= 65 + 320 + 1, "%ld plans (at most 65 + 320 and p's own)",

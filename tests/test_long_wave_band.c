@@ -28,9 +28,9 @@
  * PROBE_TOL 1e-8: the probe's threshold, relative to |S|, far above dgeev's
  * error (a few eps |S|); GROW_TOL 2e-13 = 1e3 eps, above that error and
  * below the band's best mode's eigenvalue (delta times its |S|); STEP_TOL
- * 1e-6, above dgeev's sqrt(eps) splitting of the long waves' double root.  Before the fix (0.2.0's search: the
- * grid, the refinements, the long-wave limit of the verdict only) every
- * scene below delta ~ 1e-3 had the verdict UNSTABLE and the rate 0.
+ * 1e-6, above dgeev's sqrt(eps) splitting of the long waves' double root.  Before the fix (0.2.0's
+ * search: the grid, the refinements, the long-wave limit of the verdict only) every scene below
+ * delta ~ 1e-3 had the verdict UNSTABLE and the rate 0.
  */
 
 #define PROBE_TOL 1e-8
@@ -88,7 +88,8 @@ static int run(unsigned long long *rng, int deep)
   /* make test: FCC (the issue's); deep: the square, cubic and BCC lattices too. */
   const tc_lattice *L = &tc_lattices[lats[deep ? (size_t)(4 * tc_random(rng)) % 4 : 3]];
   const sphstab_kernel *k = sphstab_kernel_find(kernels[(size_t)(4 * tc_random(rng)) % 4]);
-  double hdx = deep ? 1.1 + 0.3 * tc_random(rng) : 1.1 + 0.15 * tc_random(rng), strain = -pow(10.0, -2.5 + 1.5 * tc_random(rng));
+  double hdx = deep ? 1.1 + 0.3 * tc_random(rng) : 1.1 + 0.15 * tc_random(rng),
+         strain = -pow(10.0, -2.5 + 1.5 * tc_random(rng));
   double delta = pow(10.0, -5.0 + 2.0 * tc_random(rng)), lo = 0.01, hi = 1.0, th[3] = {0, 0, 0};
   double g;
   sphstab_params p;
@@ -133,7 +134,8 @@ static int run(unsigned long long *rng, int deep)
              sqrt(th[0] * th[0] + th[1] * th[1] + th[2] * th[2]));
   check_true(grows_at(sc, p.dim, th), "%s: the oracle: the fastest mode grows", what);
   if (getenv("VERBOSE"))
-    printf("  %s: rate %g at |k| %g\n", what, g, sqrt(th[0] * th[0] + th[1] * th[1] + th[2] * th[2]));
+    printf("  %s: rate %g at |k| %g\n", what, g,
+           sqrt(th[0] * th[0] + th[1] * th[1] + th[2] * th[2]));
   check_int(sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_ALL, &cell), SPHSTAB_OK, "%s: cell", what);
   check_int((int)cell.verdict, SPHSTAB_CELL_UNSTABLE, "%s: the long-wave limit makes it unstable",
             what);
@@ -150,7 +152,8 @@ int main(int argc, char **argv)
   test_begin("an unstable long-wave band inside the grid's first cell: the fastest mode grows");
   for (i = 0; found < want && i < 40 * want; i++)
     found += run(&rng, tier == CHECK_FULL);
-  check_true(found == want, "%d of %d scenes with a long-wave threshold (%d drawn)", found, want, i);
+  check_true(found == want, "%d of %d scenes with a long-wave threshold (%d drawn)", found, want,
+             i);
   test_end();
   return check_summary();
 }

@@ -56,7 +56,8 @@ static void test_as_factor(int n)
 {
   unsigned long long rng = 515;
   int i, below = 0, above = 0;
-  test_begin("the artificial stress's factor: refused beyond the bound naming as_n, in every dimension");
+  test_begin(
+      "the artificial stress's factor: refused beyond the bound naming as_n, in every dimension");
   for (i = 0; i < n; i++) {
     sphstab_params p;
     sphstab_scene *sc;
@@ -113,7 +114,8 @@ static void test_background_pressure(void)
   static const double pbs[] = {4.9e-324, 1e-310, -2.2e-309};
   int dim;
   size_t i;
-  test_begin("background pressure: subnormal values plan in every dimension, non-finite ones are named");
+  test_begin(
+      "background pressure: subnormal values plan in every dimension, non-finite ones are named");
   for (dim = 1; dim <= 3; dim++) {
     sphstab_params p;
     sphstab_scene *s0, *s;

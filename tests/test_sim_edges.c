@@ -167,8 +167,8 @@ static void test_fit_growth_edges(void)
   check_int(sphstab_fit_growth(a, 64, 0.1, &fit), SPHSTAB_OK, "restored series");
   check_int(sphstab_fit_growth(a, SIZE_MAX, 0.1, &fit), SPHSTAB_EINVAL,
             "n = SIZE_MAX: -1, not a size");
-  check_int(sphstab_fit_growth(a, (size_t)PTRDIFF_MAX / sizeof(double), 0.1, &fit),
-            SPHSTAB_ENOMEM, "n = PTRDIFF_MAX / 8: the work space size is checked first");
+  check_int(sphstab_fit_growth(a, (size_t)PTRDIFF_MAX / sizeof(double), 0.1, &fit), SPHSTAB_ENOMEM,
+            "n = PTRDIFF_MAX / 8: the work space size is checked first");
   test_end();
 }
 

@@ -69,7 +69,8 @@ static int draw(unsigned long long *rng, sphstab_params *p, size_t *n, long nw[3
   const sphstab_kernel *k =
       sphstab_kernel_get((size_t)(tc_random(rng) * (double)sphstab_kernel_count()));
   double hdx = dim == 3 ? 1.0 + 0.3 * tc_random(rng) : 1.0 + 0.8 * tc_random(rng), n2 = 0.0;
-  sphstab_density dn = tc_random(rng) < 0.5 ? SPHSTAB_DENSITY_SUMMATION : SPHSTAB_DENSITY_CONTINUITY;
+  sphstab_density dn =
+      tc_random(rng) < 0.5 ? SPHSTAB_DENSITY_SUMMATION : SPHSTAB_DENSITY_CONTINUITY;
   sphstab_scene *sc;
   int st;
   tc_base(p, k, dim, lat, hdx, tc_random(rng) < 0.5 ? 0.0 : 0.8,
@@ -187,12 +188,12 @@ static void test_directions(void)
       check_abs(xb[j], xa[j], 4 * DBL_EPSILON * 1e-3, "s = %g: entry %zu", s, j);
     check_int(sphstab_sim_wave_amplitude(a, nw, e, SPHSTAB_FIELD_POSITION, &c, &sn), SPHSTAB_OK,
               "project on e");
-    check_int(sphstab_sim_wave_amplitude(a, nw, es, SPHSTAB_FIELD_POSITION, &c1, &sn1),
-              SPHSTAB_OK, "project on %g e", s);
+    check_int(sphstab_sim_wave_amplitude(a, nw, es, SPHSTAB_FIELD_POSITION, &c1, &sn1), SPHSTAB_OK,
+              "project on %g e", s);
     check_rel(c1 * s, c, 8 * DBL_EPSILON, "s = %g: c", s);
     check_rel(sn1 * s, sn, 8 * DBL_EPSILON, "s = %g: s", s);
-    check_int(sphstab_sim_wave_amplitude(a, nw, ex, SPHSTAB_FIELD_POSITION, &c1, &sn1),
-              SPHSTAB_OK, "project on (%g, 0)", s);
+    check_int(sphstab_sim_wave_amplitude(a, nw, ex, SPHSTAB_FIELD_POSITION, &c1, &sn1), SPHSTAB_OK,
+              "project on (%g, 0)", s);
   }
   free(xa);
   sphstab_sim_free(a);

@@ -29,8 +29,8 @@ SPHSTAB_HIDDEN int sphstab__geev(int n, double *a, double *wr, double *wi);
  * column-major) when wi[j] = 0, and v_j +- i v_{j+1} for the pair j, j + 1
  * when wi[j] > 0 (LAPACK's convention).  SPHSTAB_EDOM when an entry is not
  * finite, ENOCONV when LAPACK fails. */
-SPHSTAB_HIDDEN int sphstab__eigvec(int n, double *a, double *b, double *wr, double *wi,
-                                   double *be, double *v);
+SPHSTAB_HIDDEN int sphstab__eigvec(int n, double *a, double *b, double *wr, double *wi, double *be,
+                                   double *v);
 /* The same without the vectors. */
 SPHSTAB_HIDDEN int sphstab__eigval(int n, double *a, double *b, double *wr, double *wi, double *be);
 

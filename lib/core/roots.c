@@ -89,8 +89,9 @@ static void roots_tiny(double r, double sv, double dt, double re[2], double im[2
     if (ln != NULL) {
       /* ln|C| / dt = -r log1p(-r dt) / (-r dt): no 1 / dt of a rounded 1. */
       ln[0] = *rate;
-      ln[1] = rdt == 1.0 ? -HUGE_VAL
-                         : (rdt < 1.0 ? -r * sphstab__log1p_ratio(-rdt) : log(rdt - 1.0) / dt) - *rate;
+      ln[1] = rdt == 1.0
+                  ? -HUGE_VAL
+                  : (rdt < 1.0 ? -r * sphstab__log1p_ratio(-rdt) : log(rdt - 1.0) / dt) - *rate;
     }
   } else {
     re[0] = re[1] = B;

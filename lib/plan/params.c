@@ -257,7 +257,8 @@ static verdict check(const sphstab_params *given)
    * lattice of another dimension is.  A value that is not a number at all
    * is named as such first (it is not "nonzero"). */
   if (!sphstab__finite(p->background_pressure) && p->eos != SPHSTAB_EOS_TAIT) {
-    fail(&v, SPHSTAB_EDOM, "background_pressure", "must be finite (and 0 with another eos than tait)");
+    fail(&v, SPHSTAB_EDOM, "background_pressure",
+         "must be finite (and 0 with another eos than tait)");
     return v;
   }
   if (p->background_pressure != 0.0 && p->eos != SPHSTAB_EOS_TAIT) {

@@ -149,8 +149,7 @@ static double form(int d, const double *A, const double *x, const double *y)
 }
 
 /* The pair of the eigenvector xr + i xi (d components) of root g. */
-static void rayleigh(const sphstab__mode *md, const double *xr, const double *xi,
-                     sphstab__groot *g)
+static void rayleigh(const sphstab__mode *md, const double *xr, const double *xi, sphstab__groot *g)
 {
   int d = md->d, i;
   double a = 0.0, sim;
@@ -163,7 +162,8 @@ static void rayleigh(const sphstab__mode *md, const double *xr, const double *xi
   g->s = (form(d, md->Mc, xr, xr) + form(d, md->Mc, xi, xi)) / a;
   /* Im x^H Mc x: Mc's antisymmetric part along x (0 when Mc is symmetric). */
   sim = (form(d, md->Mc, xr, xi) - form(d, md->Mc, xi, xr)) / a;
-  g->exact = sphstab__finite(g->r) && sphstab__finite(g->s) && (!md->general || fabs(sim) <= md->tol);
+  g->exact =
+      sphstab__finite(g->r) && sphstab__finite(g->s) && (!md->general || fabs(sim) <= md->tol);
 }
 
 /* ln|1 + dt nu| / dt (dt > 0: nu form) or Re omega (dt = 0): what a
@@ -297,8 +297,8 @@ static double root_ln(double nr, double ni, double dt)
   return ln;
 }
 
-double sphstab__general_root(const sphstab__integrator_type *it, sphstab__groot *g, int i, double dt,
-                             double *re, double *im)
+double sphstab__general_root(const sphstab__integrator_type *it, sphstab__groot *g, int i,
+                             double dt, double *re, double *im)
 {
   double pr[4], pi[4], pl[4], rate, l0, p0, best = HUGE_VAL, ln;
   size_t n, j;

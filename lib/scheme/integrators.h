@@ -162,8 +162,8 @@ typedef struct {
  * P_deg = lead I) into out, in LAPACK's order (a conjugate pair together,
  * Im > 0 first); dt > 0: the nu form (the rate from ln|1 + dt nu|), 0:
  * the semi-discrete omega (Re omega).  SPHSTAB_OK, EDOM or ENOCONV. */
-SPHSTAB_HIDDEN int sphstab__poly_roots(const sphstab__mode *md, int deg, const double *P, double lead,
-                                       double dt, sphstab__groot *out);
+SPHSTAB_HIDDEN int sphstab__poly_roots(const sphstab__mode *md, int deg, const double *P,
+                                       double lead, double dt, sphstab__groot *out);
 /* Root i of g (nu form) as the row's: lambda into re[i], im[i] and
  * ln|lambda| / dt returned (and kept in g[i].ln): the root of the row's
  * pair (r, s) nearest to it where it is exact, LAPACK's otherwise; a
@@ -175,9 +175,9 @@ SPHSTAB_HIDDEN double sphstab__general_root(const sphstab__integrator_type *it, 
  * dt^2 Mc - hr dt Rc to relative 2^-900, the others 0 (hr: 1 and 3/2);
  * 1 when this regime applies (and the roots are written), 0 otherwise,
  * -ENOCONV-style status in *st. */
-SPHSTAB_HIDDEN int sphstab__general_huge(const sphstab__integrator_type *it, const sphstab__mode *md,
-                                         double dt, double hr, double *re, double *im,
-                                         double *rate, int *st);
+SPHSTAB_HIDDEN int sphstab__general_huge(const sphstab__integrator_type *it,
+                                         const sphstab__mode *md, double dt, double hr, double *re,
+                                         double *im, double *rate, int *st);
 /* The Frobenius norm, and the semi-discrete roots omega of the mode (the
  * roots of omega^2 + omega Rc - Mc, each refined by its pair). */
 SPHSTAB_HIDDEN double sphstab__frob(int n, const double *a);

@@ -202,9 +202,9 @@ static size_t roots(const sphstab__integrator_type *it, double r, double sv, dou
    * mu^3 + (1 - sigma + 3 alpha / 2) mu^2 + (alpha - 2 sigma) mu - sigma;
    * lambda itself beyond. */
   mu_form = alpha <= 1.0 && fabs(sigma) <= 1.0;
-  if ((mu_form ? cubic_roots(1.0 - sigma + 1.5 * alpha, alpha - 2.0 * sigma, -sigma, z)
-               : cubic_roots(-(2.0 + sigma - 1.5 * alpha), 1.0 - 2.0 * alpha, 0.5 * alpha, z)) !=
-      0) {
+  if ((mu_form
+           ? cubic_roots(1.0 - sigma + 1.5 * alpha, alpha - 2.0 * sigma, -sigma, z)
+           : cubic_roots(-(2.0 + sigma - 1.5 * alpha), 1.0 - 2.0 * alpha, 0.5 * alpha, z)) != 0) {
     *rate = SPHSTAB__NAN;
     return 0;
   }

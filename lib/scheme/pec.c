@@ -108,9 +108,9 @@ static double pec_limit(cplx w)
 }
 
 /* The row's omega: the two roots of omega = wr + i wi at dt, their
- * largest ln|lambda| (and each in ln, which may be NULL), omega's dt limit and its Jury indicator (-(Y^3 +
- * 3 kappa Y^2 - 4 kappa) at Y = dt |omega|, negative beyond the limit; for
- * a real omega 1 - dt |omega|); each output may be NULL. */
+ * largest ln|lambda| (and each in ln, which may be NULL), omega's dt limit and its Jury indicator
+ * (-(Y^3 + 3 kappa Y^2 - 4 kappa) at Y = dt |omega|, negative beyond the limit; for a real omega 1
+ * - dt |omega|); each output may be NULL. */
 static void omega(double wr, double wi, double dt, double *re, double *im, double *lnmax,
                   double *ln, double *limit, double *jury)
 {

@@ -33,9 +33,8 @@
  * 2^ec on the way out (the accelerations times 2^(ea - ec), the drift
  * times 2^ec, the density rates times 2^(eb - (d + 1) ea + ec)), so that
  * nothing of order h^-(d+1) or m / dx^d is formed in the caller's units
- * (powers of two: the same bits at any scale).  Each pair loop is written once for dim components and
- * compiled for d = 1, 2, 3 (the table passes[]), so that the dimension is
- * a constant inside it.
+ * (powers of two: the same bits at any scale).  Each pair loop is written once for dim components
+ * and compiled for d = 1, 2, 3 (the table passes[]), so that the dimension is a constant inside it.
  *
  * The forms (a table until the analysis' form table is shared): with the
  * per-particle A_I = sigma_I / rho_I^a and U_I = 1 / rho_I, and the pair's
@@ -137,12 +136,9 @@ typedef struct {
 
 PAIR_LOOP pair_view view_of(const sphstab_sim *sim)
 {
-  pair_view L = {sim->pair,     sim->pd0,
-                 sim->pg,       sim->pw,
-                 sim->k,        sim->k->fn[sim->dim - 1],
-                 sim->k->kappa, 1.0 / sim->q.h,
-                 sim->wnorm,    sim->gnorm,
-                 sim->xs,       sim->npair};
+  pair_view L = {
+      sim->pair,     sim->pd0,       sim->pg,    sim->pw,    sim->k,  sim->k->fn[sim->dim - 1],
+      sim->k->kappa, 1.0 / sim->q.h, sim->wnorm, sim->gnorm, sim->xs, sim->npair};
   return L;
 }
 

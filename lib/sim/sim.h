@@ -71,7 +71,8 @@ typedef struct {
   int in_kept;
   double zero, bound;
   int positive, quadrature;
-  int unit; /* a stored value is the field's times 2^unit (KDK's a^{n-1}: per the pass's time unit) */
+  int unit; /* a stored value is the field's times 2^unit (KDK's a^{n-1}: per the pass's time unit)
+             */
 } sphstab__row;
 
 /* A field's value as row r stores it, and back (exact powers of two). */
@@ -116,9 +117,9 @@ struct sphstab_sim {
   double xs, us, dts; /* and dt 2^-ec, the step's */
   /* The uniform state (the caller's units) and the kernel's constants (the
    * pass's units). */
-  double rho_bar, c_bar;     /* uniform density, sound speed */
-  double rhos_bar, cs_bar;   /* the same in the pass's units */
-  double w0, wnorm, gnorm;   /* W(0), C_dim / h^dim, C_dim / h^(dim + 1) */
+  double rho_bar, c_bar;   /* uniform density, sound speed */
+  double rhos_bar, cs_bar; /* the same in the pass's units */
+  double w0, wnorm, gnorm; /* W(0), C_dim / h^dim, C_dim / h^(dim + 1) */
   double kh, skin;
   /* The state y = (v, xi [, drho]) (nv = count x dim velocities, then nq
    * entries; drho = rho - rho_bar for continuity density), stepped by the

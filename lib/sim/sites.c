@@ -179,8 +179,8 @@ static int units_of_time(sphstab_sim *sim, double rhos)
   sim->xs = sphstab__ldexp(1.0, -ea);
   sim->us = sphstab__ldexp(1.0, sim->ec - ea);
   if (!sphstab__normal(sim->q.rho0) || !sphstab__normal(sim->q.bulk_modulus) ||
-      !sphstab__finite(sim->q.background_pressure) ||
-      !sphstab__normal(sim->xs) || !sphstab__normal(sim->us))
+      !sphstab__finite(sim->q.background_pressure) || !sphstab__normal(sim->xs) ||
+      !sphstab__normal(sim->us))
     return SPHSTAB_EDOM;
   return SPHSTAB_OK;
 }
