@@ -89,6 +89,50 @@ static inline int eo_semi(const sphstab_scene *sc, const double *theta, double *
   return 0;
 }
 
+/* Of p, the same scene with lengths (dx, h, as_dp), the mass and dt
+ * times L: densities and stresses (units M L^-d and M L^(2-d) T^-2) times
+ * L^(1-d), so that c and c dt / dx are unchanged and rates scale as
+ * 1 / L. */
+static inline sphstab_params eo_scaled(const sphstab_params *p, double L)
+{
+  sphstab_params q = *p;
+  double f = p->dim == 1 ? 1.0 : p->dim == 2 ? 1.0 / L : 1.0 / (L * L);
+  q.dx *= L;
+  q.h *= L;
+  q.mass *= L;
+  q.dt *= L;
+  q.as_dp *= L;
+  q.rho0 *= f;
+  q.bulk_modulus *= f;
+  q.background_pressure *= f;
+  return q;
+}
+
+/* The growth factor and rate of the mode theta against dgeev on the
+ * amplification matrix (c dt / dx up to about 1.5, |k| >= 0.3 from the
+ * reciprocal lattice): EO_FACTOR_TOL 1e-9 of max(1, |lambda|) (dgeev's
+ * error below 1e-11 there, |A| < 10), and EO_ZERO_TOL 1e-7 more where S
+ * has a zero mode (its double root lambda = 1 is a Jordan block, which
+ * dgeev splits by sqrt(eps |A|)).  0 if the oracle's matrices fail (then
+ * a failed check), 1 otherwise; the factor and rate in *f, *g. */
+#define EO_FACTOR_TOL 1e-9
+#define EO_ZERO_TOL 1e-7
+static inline int eo_check_factor(const sphstab_scene *sc, const sphstab_params *p,
+                                  const double *th, const char *what, double *f, double *g)
+{
+  double lmax, gs, scale, zero, tol;
+  if (eo_factor(sc, th, &lmax) != 0 || eo_semi(sc, th, &gs, &scale, &zero) != 0) {
+    check_true(0, "%s: the oracle's matrices", what);
+    return 0;
+  }
+  tol = EO_FACTOR_TOL * fmax(1.0, lmax) + (zero > 0.0 ? EO_ZERO_TOL : 0.0);
+  check_int(sphstab_growth_factor_k(sc, th, f), SPHSTAB_OK, "%s: factor", what);
+  check_int(sphstab_growth_rate_k(sc, th, g), SPHSTAB_OK, "%s: rate", what);
+  check_abs(*f, lmax, tol, "%s: factor = |lambda|max", what);
+  check_abs(*g * p->dt, log(lmax), tol / lmax, "%s: rate dt = ln|lambda|max", what);
+  return 1;
+}
+
 /* A random direction of d components scaled to |theta| = len. */
 static inline void eo_direction(unsigned long long *rng, int d, double len, double *theta)
 {

@@ -20,9 +20,8 @@
  *
  *   C_TOL      1e-12  relative, the sound speed (formed here from the
  *                     definitions: a few roundings of pow and sqrt);
- *   FACTOR_TOL 1e-9   as tests/test_general_roots.c (dgeev's error below
- *                     1e-11 at |k| >= 0.3, |A| < 10), ZERO_TOL at a zero
- *                     mode of S.
+ *   FACTOR_TOL 1e-9   tests/oracle_eig.h's (dgeev's error below 1e-11 at
+ *                     |k| >= 0.3, |A| < 10; 1e-7 more at a zero mode of S).
  *
  * Before the fix (the time unit from K rho0 / rho^2), 0.2.0 refused the
  * scenes beyond x^(gamma + 1) ~ 1e+-300 with EDOM at planning, and gave
@@ -30,8 +29,7 @@
  */
 
 #define C_TOL 1e-12
-#define FACTOR_TOL 1e-9
-#define ZERO_TOL 1e-7
+#define FACTOR_TOL EO_FACTOR_TOL
 
 /* The sound speed of p at the scene's density, from the definitions. */
 static double sound(const sphstab_params *p, double rho)
@@ -96,7 +94,7 @@ static void test_random(int n)
     sphstab_params p;
     sphstab_scene *sc;
     char what[320];
-    double th[3], f, g, lmax, gs, scale, zero, tol;
+    double th[3], f, g;
     if (!make_scene(&rng, &p, &sc, what))
       continue;
     eo_set_cfl(sc, &p, pow(10.0, -3.0 + 3.0 * tc_random(&rng)));
@@ -104,16 +102,10 @@ static void test_random(int n)
       th[0] = 0.3 + 2.8 * tc_random(&rng);
     else
       eo_direction(&rng, p.dim, 0.3 + 2.2 * tc_random(&rng), th);
-    if (eo_factor(sc, th, &lmax) != 0 || eo_semi(sc, th, &gs, &scale, &zero) != 0) {
-      check_true(0, "%s: the oracle's matrices", what);
+    if (!eo_check_factor(sc, &p, th, what, &f, &g)) {
       sphstab_scene_free(sc);
       continue;
     }
-    tol = FACTOR_TOL * fmax(1.0, lmax) + (zero > 0.0 ? ZERO_TOL : 0.0);
-    check_int(sphstab_growth_factor_k(sc, th, &f), SPHSTAB_OK, "%s: factor", what);
-    check_int(sphstab_growth_rate_k(sc, th, &g), SPHSTAB_OK, "%s: rate", what);
-    check_abs(f, lmax, tol, "%s: factor = |lambda|max", what);
-    check_abs(g * p.dt, log(lmax), tol / lmax, "%s: rate dt = ln|lambda|max", what);
     done++;
     sphstab_scene_free(sc);
   }

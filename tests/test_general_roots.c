@@ -15,10 +15,8 @@
  * scan.  Tolerances (the oracle is dgeev: an eigenvalue off by about
  * eps |A| kappa, kappa its condition number, below 1e4 at |k| >= 0.3):
  *
- *   FACTOR_TOL 1e-9   |lambda|max at c dt / dx in [1e-3, 1.5] (|A| < 10);
- *   ZERO_TOL   1e-7   more where S has a zero mode: its double root
- *                     lambda = 1 is a Jordan block, which dgeev splits by
- *                     sqrt(eps |A|);
+ *   FACTOR_TOL 1e-9   |lambda|max at c dt / dx in [1e-3, 1.5] (|A| < 10),
+ *                     1e-7 more at a zero mode of S (tests/oracle_eig.h);
  *   SEMI_TOL   1e-9   of the scale sqrt|S| + |R| of the semi-discrete roots,
  *                     and sqrt(1e3 eps |S|) more at a zero mode of S (the
  *                     companion's double root 0, split so by dgeev);
@@ -40,8 +38,7 @@
  * failed.
  */
 
-#define FACTOR_TOL 1e-9
-#define ZERO_TOL 1e-7
+#define FACTOR_TOL EO_FACTOR_TOL
 #define SEMI_TOL 1e-9
 #define HUGE_TOL 1e-9
 #define SCALE_TOL 1e-9
@@ -58,23 +55,6 @@ static sphstab_scene *draw(unsigned long long *rng, int three_d, sphstab_params 
   return sc;
 }
 
-/* Of p, the same scene with lengths, the mass and dt times L: densities
- * and stresses (units M L^-d and M L^(2-d) T^-2) times L^(1-d), so that
- * c and c dt / dx are unchanged and rates scale as 1 / L. */
-static sphstab_params scaled(const sphstab_params *p, double L)
-{
-  sphstab_params q = *p;
-  double f = p->dim == 2 ? 1.0 / L : 1.0 / (L * L);
-  q.dx *= L;
-  q.h *= L;
-  q.mass *= L;
-  q.dt *= L;
-  q.rho0 *= f;
-  q.bulk_modulus *= f;
-  q.background_pressure *= f;
-  return q;
-}
-
 /* The factor and rate of random modes at ordinary dt against dgeev on
  * the amplification matrix, and in other units. */
 static void test_factor_rate(void)
@@ -87,22 +67,14 @@ static void test_factor_rate(void)
     sphstab_params p, q;
     char what[160];
     sphstab_scene *sc = draw(&rng, i % 4 == 3, &p, what), *s2;
-    double th[3], f, g, lmax, f2, g2, L = Ls[i % 4], gs, scale, zero, tol;
+    double th[3], f, g, f2, g2, L = Ls[i % 4];
     eo_set_cfl(sc, &p, pow(10.0, -3.0 + 3.2 * tc_random(&rng)));
     eo_direction(&rng, p.dim, 0.3 + 2.2 * tc_random(&rng), th);
-    if (eo_factor(sc, th, &lmax) != 0 || eo_semi(sc, th, &gs, &scale, &zero) != 0) {
-      check_true(0, "%s: the oracle's matrix", what);
+    if (!eo_check_factor(sc, &p, th, what, &f, &g)) {
       sphstab_scene_free(sc);
       continue;
     }
-    /* A zero mode of S is a double root lambda = 1 (a Jordan block: linear
-     * growth), which dgeev splits by sqrt(eps |A|) < 1e-7. */
-    tol = FACTOR_TOL * fmax(1.0, lmax) + (zero > 0.0 ? ZERO_TOL : 0.0);
-    check_int(sphstab_growth_factor_k(sc, th, &f), SPHSTAB_OK, "%s: factor", what);
-    check_int(sphstab_growth_rate_k(sc, th, &g), SPHSTAB_OK, "%s: rate", what);
-    check_abs(f, lmax, tol, "%s: factor = |lambda|max", what);
-    check_abs(g * p.dt, log(lmax), tol / lmax, "%s: rate dt = ln|lambda|max", what);
-    q = scaled(&p, L);
+    q = eo_scaled(&p, L);
     s2 = scene_or_exit(&q);
     check_int(sphstab_growth_factor_k(s2, th, &f2), SPHSTAB_OK, "%s: factor, L = %g", what, L);
     check_int(sphstab_growth_rate_k(s2, th, &g2), SPHSTAB_OK, "%s: rate, L = %g", what, L);

@@ -3,6 +3,7 @@
 
 #include "cases.h"
 #include "check.h"
+#include "oracle_eig.h"
 #include "scenes.h"
 #include "sphstab.h"
 
@@ -38,23 +39,6 @@
 #define NSTEPS 12
 #define POW2_TOL (4.0 * DBL_EPSILON)
 #define DEC_TOL 1e-7
-
-/* Of p, the same scene in units scaled by L (tests/test_general_roots.c's
- * rule): rates scale as 1 / L. */
-static sphstab_params scaled(const sphstab_params *p, double L)
-{
-  sphstab_params q = *p;
-  double f = p->dim == 1 ? 1.0 : p->dim == 2 ? 1.0 / L : 1.0 / (L * L);
-  q.dx *= L;
-  q.h *= L;
-  q.mass *= L;
-  q.dt *= L;
-  q.as_dp *= L;
-  q.rho0 *= f;
-  q.bulk_modulus *= f;
-  q.background_pressure *= f;
-  return q;
-}
 
 /* A random scene of any dimension and its box (cells per side), the wave
  * nw and a unit direction e; 0 if it cannot be set up. */
@@ -146,7 +130,7 @@ static void test_scales(int n)
     done++;
     for (l = 0; l < sizeof Ls / sizeof Ls[0]; l++) {
       double L = Ls[l], tol = l < 2 ? POW2_TOL : DEC_TOL;
-      sphstab_params q = scaled(&p, L);
+      sphstab_params q = eo_scaled(&p, L);
       st = run(&q, cells, nw, e, 1e-6 * q.dx, c1);
       check_int(st, SPHSTAB_OK, "%s: run at L = %g", what, L);
       for (j = 0; j < NSTEPS && st == SPHSTAB_OK; j++)

@@ -4,7 +4,10 @@
 program test_counts
   use sphstab
   implicit none
-  integer :: nfail = 0, ncheck = 0
+  ! The checks' results and names, in order (printed when one fails).
+  logical :: ok(16) = .true.
+  character(len=64) :: names(16) = ''
+  integer :: nc = 0
   type(sphstab_params) :: p
   type(sphstab_growth_fit) :: fit
   type(sphstab_map_spec) :: spec
@@ -66,21 +69,23 @@ program test_counts
   call check(st == SPHSTAB_EINVAL, 'map_eval(count = -1): EINVAL')
   call sphstab_map_plan_free(mp)
 
-  if (nfail == 0) then
+  do i = 1, nc
+    if (.not. ok(i)) write (*, '(2a)') '  failed: ', trim(names(i))
+  end do
+  if (all(ok(1:nc))) then
     write (*, '(a,i0,a)') 'PASS: fortran: a negative count (-1 as integer(c_size_t)) is EINVAL everywhere (', &
-      ncheck, ' checks)'
+      nc, ' checks)'
   else
-    write (*, '(a,i0,a,i0,a)') 'FAIL: fortran: negative counts (', nfail, ' of ', ncheck, ' checks failed)'
+    write (*, '(a,i0,a,i0,a)') 'FAIL: fortran: negative counts (', count(.not. ok(1:nc)), ' of ', nc, &
+      ' checks failed)'
   end if
 
 contains
-  subroutine check(ok, what)
-    logical, intent(in) :: ok
+  subroutine check(cond, what)
+    logical, intent(in) :: cond
     character(len=*), intent(in) :: what
-    ncheck = ncheck + 1
-    if (.not. ok) then
-      nfail = nfail + 1
-      write (*, '(2a)') '  failed: ', what
-    end if
+    nc = nc + 1
+    ok(nc) = cond
+    names(nc) = what
   end subroutine
 end program test_counts
