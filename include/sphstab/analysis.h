@@ -501,13 +501,18 @@ typedef enum {
  * is checked as a good point and moved down if the scene at that dt finds
  * a dt_max a few ulps lower (dt_max moves by up to about 1e-15 relative
  * with the dt it is computed at).  Work: at most
- * 65 + 2 x 40 x 64 searches over the modes, typically 65 + 40 per end;
- * the h/dx axis re-plans the geometry at each point.
+ * 65 + 40 x 64 searches over the modes, typically 65 + 40 per end.  The
+ * h/dx axis re-plans the geometry at each point (seconds a point in 3D at
+ * h/dx 5), so there the bisections share a budget of 320 points: the
+ * first 8 ends to 1e-10 (hi - lo), later ones to the bisection step the
+ * budget left them (at worst the sample spacing), each still a point
+ * where the verdict holds; at most 65 + 320 re-plans.
  *
  * bounds receives the intervals as pairs (a0, b0, a1, b1, ...), ascending,
  * room for cap pairs; *n is the number of intervals, which may exceed cap
  * (then only the first cap are written, as snprintf does); at most 33.
- * EINVAL (NULL p or n, bounds NULL with cap > 0, an unknown axis, the
+ * EINVAL (NULL p or n, bounds NULL with cap > 0, a cap of more pairs than
+ * any array holds (a negative count converted), an unknown axis, the
  * background-pressure axis without the Tait EOS, the prestress axis with
  * p's deviatoric_prestress 0: no direction), EDOM (lo or hi not
  * finite, lo > hi, outside the axis' domain), or the status of the plan

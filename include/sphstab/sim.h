@@ -76,6 +76,13 @@ extern "C" {
  * axis: n >= 2 j + 2, else EDOM; sphstab_sim_min_size gives it).  The
  * neighbour density is ENOTSUP there.  State arrays are count x dim,
  * particle-major (xi[i * dim + a]), stresses count x n_S.
+ *
+ * Counts: a count or index argument that no array could hold (beyond
+ * PTRDIFF_MAX / 8: a negative integer converted to size_t, as -1 from
+ * Fortran or ctypes is SIZE_MAX) is SPHSTAB_EINVAL before anything else,
+ * not a size that the memory lacks: sphstab_sim_alloc's n,
+ * sphstab_sim_step's nsteps (beyond PTRDIFF_MAX), sphstab_sim_record's
+ * nsteps.  A particle or mode number beyond the simulation's is EDOM.
  */
 
 typedef struct sphstab_sim sphstab_sim; /* opaque */

@@ -27,11 +27,20 @@ void sphstab__sort_eig(size_t n, double *re, double *im)
 
 void sphstab__symeig(int n, const double *a0, double *w, double *Q)
 {
-  double a[9];
-  int i, j, p, q, sweep;
-  /* cppcheck-suppress uninitvar ; every caller fills n x n entries in a loop cppcheck does not
-   * follow */
+  double a[9], top = 0.0;
+  int i, j, p, q, sweep, e = 0;
+  /* cppcheck-suppress uninitvar ; every caller fills n x n entries in a loop cppcheck does not follow */
   memcpy(a, a0, (size_t)(n * n) * sizeof *a);
+  /* Scaled by a power of two near the largest entry (exact), so that the
+   * sums of squares of the convergence test neither overflow nor
+   * underflow (entries beyond 1e154 stopped it before any rotation). */
+  for (i = 0; i < n * n; i++)
+    top = fmax(top, fabs(a[i]));
+  if (top > 0.0 && sphstab__finite(top)) {
+    e = ilogb(top);
+    for (i = 0; i < n * n; i++)
+      a[i] = ldexp(a[i], -e);
+  }
   for (i = 0; i < n; i++)
     for (j = 0; j < n; j++)
       Q[i * n + j] = i == j ? 1.0 : 0.0;
@@ -76,7 +85,7 @@ void sphstab__symeig(int n, const double *a0, double *w, double *Q)
       }
   }
   for (i = 0; i < n; i++)
-    w[i] = a[i * n + i];
+    w[i] = ldexp(a[i * n + i], e);
   /* Ascending order, the eigenvectors along. */
   for (i = 1; i < n; i++)
     for (j = i; j > 0 && w[j] < w[j - 1]; j--) {
@@ -119,4 +128,38 @@ void sphstab__rotate(int n, const double *Q, const double *X, int mode, double *
                       : Q[k * n + i] * X[k * n + l] * Q[l * n + j];
       out[i * n + j] = sum;
     }
+}
+
+/* dgeev or dggev with or without right vectors (v NULL). */
+static int eig_pencil(int n, double *a, double *b, double *wr, double *wi, double *be, double *v)
+{
+  /* dggev needs 8n doubles of work, dgeev 4n with right vectors; 16n and
+   * 64 more are more than either asks at these orders, so LAPACKE
+   * allocates nothing. */
+  double work[16 * SPHSTAB__EIGVEC_MAX + 64];
+  lapack_int info, lw = (lapack_int)(sizeof work / sizeof work[0]);
+  char jv = v != NULL ? 'V' : 'N';
+  int i;
+  for (i = 0; i < n * n; i++)
+    if (!sphstab__finite(a[i]) || (b != NULL && !sphstab__finite(b[i])))
+      return SPHSTAB_EDOM;
+  if (b == NULL) {
+    info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', jv, n, a, n, wr, wi, NULL, 1, v, n, work, lw);
+    for (i = 0; i < n; i++)
+      be[i] = 1.0;
+  } else {
+    info = LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', jv, n, a, n, b, n, wr, wi, be, NULL, 1, v, n,
+                              work, lw);
+  }
+  return info == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
+}
+
+int sphstab__eigvec(int n, double *a, double *b, double *wr, double *wi, double *be, double *v)
+{
+  return eig_pencil(n, a, b, wr, wi, be, v);
+}
+
+int sphstab__eigval(int n, double *a, double *b, double *wr, double *wi, double *be)
+{
+  return eig_pencil(n, a, b, wr, wi, be, NULL);
 }

@@ -107,9 +107,10 @@ static inline void sphstab__material_store(sphstab_scene *s, int ec, double qrho
  * state (rho0, K) of a scene with the length exponent s->ea, the mass
  * exponent eb, and m, h and the uniform density rho in scene units, the
  * time exponent *ec, rho0, K and dt in scene units and the coefficients
- * (with the background pressure in scene units, co->pb).  SPHSTAB_EDOM
+ * (with the background pressure in scene units, co->pb), the time unit
+ * from the EOS's own sound speed.  SPHSTAB_EDOM
  * when a scaled input is not a normal double (the background pressure:
- * unless it is 0), when c is not positive, or when a coefficient or the
+ * when it overflows), when c is not positive, or when a coefficient or the
  * bounds on |s| and |r| over theta are not finite: |1 - cos j theta| <=
  * 2 j^2, |S1 sin theta| and S1^2 are below lw_pabs / 2 (the AS sums
  * likewise), and |r| <= 2 aV sum |vis_j|; they are not finite when a shell
@@ -120,18 +121,24 @@ static inline int sphstab__material_plan(const sphstab_scene *s, const sphstab_p
                                          int *ec, double *qrho0, double *qK, double *qdt,
                                          sphstab__coefs *co)
 {
-  int d = p->dim, ea = s->ea, e = sphstab__unit_ec(ea, eb, d, rho0, K);
+  int d = p->dim, ea = s->ea, e;
   double sb, rb, pb = 0.0;
-  *ec = e;
   *qrho0 = sphstab__ldexp(rho0, d * ea - eb);
+  /* The time unit from the EOS's own sound speed (its excess over the
+   * linear EOS's K rho0 / rho^2, at rho / rho0 in scene units). */
+  e = sphstab__unit_ec(ea, eb, d, rho0, K,
+                       sphstab__normal(*qrho0) ? sphstab__eos_unit_excess(p, rho, *qrho0) : 0);
+  *ec = e;
   *qK = sphstab__ldexp(K, 2 * e - eb - (2 - d) * ea);
   *qdt = sphstab__ldexp(p->dt, -e);
   if (!sphstab__normal(*qrho0) || !sphstab__normal(*qK) || !sphstab__normal(*qdt))
     return SPHSTAB_EDOM;
   if (p->background_pressure != 0.0) {
-    /* A pressure: the unit of K. */
+    /* A pressure: the unit of K.  Below the unit's 2^-1022 it is kept as
+     * the subnormal (or 0) it becomes: its weight in the stress is below
+     * 1e-300 of the unit's, and no answer sees its lost bits. */
     pb = sphstab__ldexp(p->background_pressure, 2 * e - eb - (2 - d) * ea);
-    if (!sphstab__normal(pb))
+    if (!sphstab__finite(pb))
       return SPHSTAB_EDOM;
   }
   sphstab__coefs_eval(p, s->as_on, s->xsph_on, m, h, rho, *qrho0, *qK, pb, co);

@@ -2,6 +2,8 @@
 #ifndef SPHSTAB_EOS_H
 #define SPHSTAB_EOS_H
 
+#include <math.h>
+
 #include "core/internal.h"
 
 /*
@@ -18,7 +20,9 @@
  * small strains (a few eps, times gamma |log x| where the exponential is
  * large); the linear EOS as -K ((rho - rho0) / rho), without cancellation,
  * and c = sqrt(K rho0) / rho.  A value that is not finite, or c^2 <= 0 (an
- * underflow), is the caller's to catch (EDOM).
+ * underflow), is the caller's to catch (EDOM).  In terms of the linear
+ * EOS's K rho0 / rho^2, the Tait c^2 is x^(gamma + 1) times it and the
+ * polytrope's gamma x^(gamma + 1) times it.
  */
 typedef struct {
   const char *name;  /* as the CLI and the bindings spell it */
@@ -34,6 +38,10 @@ typedef struct {
    * rho0 = rho, K = -sigma, and c must agree to 64 eps). */
   int (*from_stress)(double rho, double sigma, double c2rho, double gamma, double pb,
                      double *rho0, double *K);
+  /* log2 of c^2 / (K rho0 / rho^2) at x = rho / rho0 given as log2 x:
+   * how far the sound speed is from the linear EOS's (the scene's units
+   * take c from it: plan/material.h); 0 for the linear EOS. */
+  double (*c2_excess)(double log2x, double gamma);
 } sphstab__eos_type;
 
 /* The row of e, or NULL for a value out of range. */
@@ -45,6 +53,19 @@ static inline void sphstab__eos_state(const sphstab_params *p, double rho, doubl
                                       double K, double pb, double *sigma, double *c, double *dsig)
 {
   sphstab__eos_get(p->eos)->state(rho, ir, rho0, K, p->gamma, pb, sigma, c, dsig);
+}
+
+/* The excess (an integer, log2 of c^2 / (K rho0 / rho^2) rounded down,
+ * clamped to what any representable state needs) of p's EOS at the
+ * density rho and rho0 given in the same mass and length units: what a
+ * time unit taken from K rho0 / rho^2 must add to be the EOS's own sound
+ * speed's (plan/material.h, the integrator's sites.c).  It depends on
+ * rho / rho0 only, so on no power-of-two change of units. */
+static inline int sphstab__eos_unit_excess(const sphstab_params *p, double rho, double rho0)
+{
+  double lx = rho0 > 0.0 && rho > 0.0 ? log2(rho) - log2(rho0) : 0.0, ex;
+  ex = lx - lx == 0.0 ? sphstab__eos_get(p->eos)->c2_excess(lx, p->gamma) : 0.0;
+  return ex - ex == 0.0 ? (int)floor(fmax(-8192.0, fmin(8192.0, ex))) : 0;
 }
 
 #endif

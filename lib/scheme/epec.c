@@ -72,12 +72,12 @@ static double epec_limit(cplx w)
   return epec_root(-creal(w) / b) / b;
 }
 
-/* The row's omega: the root lambda = P(dt omega), its ln|lambda|, omega's
- * dt limit and its Jury indicator (-g(dt |omega|), negative beyond the
+/* The row's omega: the root lambda = P(dt omega), its ln|lambda| (in
+ * *lnmax, and in ln[0] when ln is not NULL), omega's dt limit and its Jury indicator (-g(dt |omega|), negative beyond the
  * limit; for a real omega 2 + dt omega, and -1 for omega > 0); each
  * output may be NULL. */
 static void omega(double wr, double wi, double dt, double *re, double *im, double *lnmax,
-                  double *limit, double *jury)
+                  double *ln, double *limit, double *jury)
 {
   cplx w = wr + wi * (cplx)I, z = dt * w, mu = z * (1.0 + 0.5 * z), l = 1.0 + mu;
   if (lnmax != NULL) {
@@ -90,6 +90,8 @@ static void omega(double wr, double wi, double dt, double *re, double *im, doubl
     double a = -wr, b = wr * wr + wi * wi;
     double q = dt * (-2.0 * a + dt * (2.0 * a * a + dt * b * (0.25 * b * dt - a)));
     *lnmax = cabs(mu) <= 1.0 ? 0.5 * log1p(q) : log(cabs(l));
+    if (ln != NULL)
+      ln[0] = *lnmax;
   }
   if (limit != NULL)
     *limit = epec_limit(w);

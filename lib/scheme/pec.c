@@ -5,6 +5,7 @@
 
 #include "core/num.h"
 #include "core/eig.h"
+#include "core/roots.h"
 #include "scheme/integrators.h"
 
 /*
@@ -33,8 +34,9 @@ typedef double complex cplx;
 static double ln1p_abs(cplx mu) { return sphstab__log1p_abs(creal(mu), cimag(mu)); }
 
 /* PEC: the two roots of lambda^2 - (1 + 3 z / 2) lambda + z / 2 for
- * z = dt omega, and their largest ln|lambda|. */
-static double pec_pair(cplx z, double *re, double *im)
+ * z = dt omega, their ln|lambda| in ln[2] (ln may be NULL) and the
+ * largest. */
+static double pec_pair(cplx z, double *re, double *im, double *ln)
 {
   /* lambda = 1 + mu: mu^2 + (1 - 3 z / 2) mu - z = 0; mu1 = 2 z / (w + sqrt(w^2 + 4 z))
    * with w = 1 - 3 z / 2 and the root's sign that avoids cancellation; the
@@ -46,6 +48,10 @@ static double pec_pair(cplx z, double *re, double *im)
     re[0] = 1.0;
     im[0] = 0.0;
     re[1] = im[1] = 0.0;
+    if (ln != NULL) {
+      ln[0] = 0.0;
+      ln[1] = -HUGE_VAL;
+    }
     return 0.0;
   }
   d = M * csqrt((w / M) * (w / M) + 4.0 * (z / M) / M);
@@ -59,6 +65,10 @@ static double pec_pair(cplx z, double *re, double *im)
   im[1] = cimag(l2);
   g1 = cabs(mu) <= 1.0 ? ln1p_abs(mu) : log(cabs(l1));
   g2 = l2 != 0.0 ? log(cabs(l2)) : -HUGE_VAL;
+  if (ln != NULL) {
+    ln[0] = g1;
+    ln[1] = g2;
+  }
   return fmax(g1, g2);
 }
 
@@ -94,15 +104,15 @@ static double pec_limit(cplx w)
 }
 
 /* The row's omega: the two roots of omega = wr + i wi at dt, their
- * largest ln|lambda|, omega's dt limit and its Jury indicator (-(Y^3 +
- * 3 kappa Y^2 - 4 kappa) at Y = dt |omega|, negative beyond the limit; for
- * a real omega 1 - dt |omega|); each output may be NULL. */
+ * largest ln|lambda| (and each in ln, which may be NULL), omega's dt limit and its Jury indicator
+ * (-(Y^3 + 3 kappa Y^2 - 4 kappa) at Y = dt |omega|, negative beyond the limit; for a real omega 1
+ * - dt |omega|); each output may be NULL. */
 static void omega(double wr, double wi, double dt, double *re, double *im, double *lnmax,
-                  double *limit, double *jury)
+                  double *ln, double *limit, double *jury)
 {
   cplx w = wr + wi * (cplx)I;
   if (lnmax != NULL)
-    *lnmax = pec_pair(dt * w, re, im);
+    *lnmax = pec_pair(dt * w, re, im, ln);
   if (limit != NULL)
     *limit = pec_limit(w);
   if (jury != NULL) {

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/array.h"
 #include "core/num.h"
 #include "sim/sim.h"
 
@@ -118,7 +119,7 @@ int sphstab_sim_get_field(const sphstab_sim *sim, sphstab_field f, double *out)
   x = sphstab__sim_values(sim, r);
   n = sim->count * r->comps;
   for (i = 0; i < n; i++)
-    out[i] = r->zero[i % r->comps] + x[i];
+    out[i] = r->zero[i % r->comps] + sphstab__row_value(r, x[i]);
   return SPHSTAB_OK;
 }
 
@@ -149,7 +150,8 @@ static int put(sphstab_sim *sim, const sphstab__row *r, const double *in, const 
         pat = wv->amplitude * (c * wv->cp - s * wv->sp); /* cos(k.X + phase) */
       }
       for (a = 0; a < nc; a++) {
-        double u = in ? in[q * nc + a] - r->zero[a] : x[q * nc + a] + pat * wv->dir[a];
+        double u = in ? sphstab__row_store(r, in[q * nc + a] - r->zero[a])
+                      : x[q * nc + a] + sphstab__row_store(r, pat * wv->dir[a]);
         if (pass == 0 && !storable(r, u))
           return SPHSTAB_EDOM;
         if (pass == 1)
@@ -171,18 +173,33 @@ int sphstab_sim_set_field(sphstab_sim *sim, sphstab_field f, const double *in)
   return put(sim, r, in, NULL);
 }
 
-/* 1 if the dim components of e are finite and not all zero; |e|^2 in *e2. */
-static int direction_ok(const double *e, size_t d, double *e2)
+/* 1 if the d components of e are finite and not all zero; the unit vector
+ * e / |e| into u (d <= SPHSTAB__MAX_NS: a 3D stress has 6) and |e| into
+ * *norm, both formed scaled by the largest component (a power of two), so
+ * that no square over- or underflows: (1e-200, 0) and (1e200, 1e200) are
+ * directions. */
+static int direction_ok(const double *e, size_t d, double *u, double *norm)
 {
   size_t a;
-  double s = 0.0;
+  double s = 0.0, top = 0.0;
+  int k;
   for (a = 0; a < d; a++) {
     if (!sphstab__finite(e[a]))
       return 0;
-    s += e[a] * e[a];
+    top = fmax(top, fabs(e[a]));
   }
-  *e2 = s;
-  return sphstab__finite(s) && s > 0.0;
+  if (!(top > 0.0))
+    return 0;
+  k = ilogb(top);
+  for (a = 0; a < d; a++) {
+    u[a] = ldexp(e[a], -k);
+    s += u[a] * u[a];
+  }
+  s = sqrt(s);
+  for (a = 0; a < d; a++)
+    u[a] /= s;
+  *norm = ldexp(s, k);
+  return 1;
 }
 
 /* add_wave on the reduced wave w, the arguments checked but for e. */
@@ -190,7 +207,7 @@ static int add_reduced(sphstab_sim *sim, const unsigned long long w[3], const do
                        double amplitude, double phase, sphstab_field f)
 {
   const sphstab__row *r;
-  double e2, one = 1.0;
+  double unit[SPHSTAB__MAX_NS], norm, one = 1.0;
   wave wv;
   int st;
   if ((st = row_of(sim, f, &r)) != SPHSTAB_OK)
@@ -199,7 +216,7 @@ static int add_reduced(sphstab_sim *sim, const unsigned long long w[3], const do
   wv.dir = scalar(f) ? &one : e;
   wv.amplitude = amplitude;
   if (!sphstab__finite(amplitude) || !sphstab__finite(phase) ||
-      !direction_ok(wv.dir, r->comps, &e2))
+      !direction_ok(wv.dir, r->comps, unit, &norm))
     return SPHSTAB_EDOM;
   wv.cp = cos(phase);
   wv.sp = sin(phase);
@@ -247,7 +264,7 @@ static int project(const sphstab_sim *sim, const sphstab__row *r, const unsigned
     sphstab__sim_trig(sim, w, q, &cc, &ss, &neutral);
     all_neutral &= neutral;
     for (a = 0; a < nc; a++)
-      proj += dir[a] * x[q * nc + a];
+      proj += dir[a] * sphstab__row_value(r, x[q * nc + a]);
     s[0] += cc * cc;
     s[1] += ss * ss;
     s[2] += cc * ss;
@@ -257,10 +274,10 @@ static int project(const sphstab_sim *sim, const sphstab__row *r, const unsigned
   return all_neutral;
 }
 
-/* The mean of the field along dir (|dir|^2 = e2) at k = 0 is its zero's
- * projection plus the mean deviation's. */
+/* The mean of the field along e = norm u (u a unit vector) at k = 0 is
+ * its zero's projection plus the mean deviation's. */
 static void add_mean(const sphstab__row *r, const unsigned long long w[3], size_t d,
-                     const double *dir, double e2, double *c)
+                     const double *u, double norm, double *c)
 {
   size_t a;
   double z = 0.0;
@@ -268,9 +285,9 @@ static void add_mean(const sphstab__row *r, const unsigned long long w[3], size_
     if (w[a] != 0)
       return;
   for (a = 0; a < r->comps; a++)
-    z += dir[a] * r->zero[a];
+    z += u[a] * r->zero[a];
   if (z != 0.0)
-    *c += z / e2;
+    *c += z / norm;
 }
 
 int sphstab_sim_wave_amplitude(const sphstab_sim *sim, const long *nwave, const double *e,
@@ -278,32 +295,31 @@ int sphstab_sim_wave_amplitude(const sphstab_sim *sim, const long *nwave, const 
 {
   const sphstab__row *r;
   unsigned long long w[3];
-  double e2, one = 1.0, S[5], det;
-  const double *dir;
+  double unit[SPHSTAB__MAX_NS], norm, one = 1.0, S[5], det;
   int st;
   if (sim == NULL || nwave == NULL || c == NULL || s == NULL || (e == NULL && !scalar(f)))
     return SPHSTAB_EINVAL;
   if ((st = row_of(sim, f, &r)) != SPHSTAB_OK)
     return st;
-  dir = scalar(f) ? &one : e;
-  if (!direction_ok(dir, r->comps, &e2))
+  if (!direction_ok(scalar(f) ? &one : e, r->comps, unit, &norm))
     return SPHSTAB_EDOM;
   sphstab__sim_wave(sim, nwave, w);
   /* The least-squares fit f = e (c cos + s sin) + rest: the normal
    * equations of the (cos, sin) pair, which are orthogonal with equal norms
    * N/2 except for waves whose double 2k lies in the box's reciprocal
    * lattice; for a self-conjugate wave sin vanishes and s = 0. */
-  if (project(sim, r, w, dir, S)) {
-    *c = S[3] / (e2 * S[0]);
+  /* Along the unit vector, then over |e| (f = e c cos = (e / |e|) |e| c cos). */
+  if (project(sim, r, w, unit, S)) {
+    *c = S[3] / S[0] / norm;
     *s = 0.0;
   } else {
     det = S[0] * S[1] - S[2] * S[2];
     if (!(det > 1e-12 * S[0] * S[1]))
       return SPHSTAB_EDOM; /* cos and sin patterns parallel on the sites */
-    *c = (S[1] * S[3] - S[2] * S[4]) / (e2 * det);
-    *s = (S[0] * S[4] - S[2] * S[3]) / (e2 * det);
+    *c = (S[1] * S[3] - S[2] * S[4]) / det / norm;
+    *s = (S[0] * S[4] - S[2] * S[3]) / det / norm;
   }
-  add_mean(r, w, sim->dim, dir, e2, c);
+  add_mean(r, w, sim->dim, unit, norm, c);
   if (!sphstab__finite(*c) || !sphstab__finite(*s))
     return SPHSTAB_EDOM;
   return SPHSTAB_OK;
@@ -356,7 +372,10 @@ int sphstab_sim_record(sphstab_sim *sim, size_t nsteps, sphstab_record what, siz
   double *cosk = NULL, wt;
   const double *f;
   int st = SPHSTAB_OK, mode;
-  if (sim == NULL || out == NULL)
+  /* out holds nsteps + 1 doubles: an nsteps that no array could hold is a
+   * negative count converted (EINVAL; the index is a particle or mode
+   * number, EDOM beyond the simulation's below). */
+  if (sim == NULL || out == NULL || nsteps >= (size_t)PTRDIFF_MAX / sizeof *out)
     return SPHSTAB_EINVAL;
   if ((int)what < (int)SPHSTAB_RECORD_VELOCITY || (int)what > (int)SPHSTAB_RECORD_MODE_VELOCITY)
     return SPHSTAB_EINVAL;

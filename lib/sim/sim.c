@@ -129,10 +129,10 @@ static void make_rows(sphstab_sim *sim)
   sphstab__keeps keeps = sim->step->type->keeps;
   sphstab__row y[4];
   sphstab_field yh[4];
-  const sphstab__row v = {SPHSTAB_FIELD_VELOCITY, 0, sim->dim, 0, {0.0}, DBL_MAX, 0, 0};
-  const sphstab__row x = {SPHSTAB_FIELD_POSITION, M, sim->dim, 0, {0.0}, sim->xmax, 0, 0};
-  const sphstab__row r = {SPHSTAB_FIELD_DENSITY, 2 * M, 1, 0, {sim->rho_bar}, DBL_MAX, 1, 1};
-  sphstab__row S = {SPHSTAB_FIELD_STRESS, 0, sim->ns, 0, {0.0}, DBL_MAX, 0, 1};
+  const sphstab__row v = {SPHSTAB_FIELD_VELOCITY, 0, sim->dim, 0, {0.0}, DBL_MAX, 0, 0, 0};
+  const sphstab__row x = {SPHSTAB_FIELD_POSITION, M, sim->dim, 0, {0.0}, sim->xmax, 0, 0, 0};
+  const sphstab__row r = {SPHSTAB_FIELD_DENSITY, 2 * M, 1, 0, {sim->rho_bar}, DBL_MAX, 1, 1, 0};
+  sphstab__row S = {SPHSTAB_FIELD_STRESS, 0, sim->ns, 0, {0.0}, DBL_MAX, 0, 1, 0};
   yh[ny] = half[0];
   y[ny++] = v;
   yh[ny] = half[1];
@@ -154,6 +154,8 @@ static void make_rows(sphstab_sim *sim)
   for (i = 0; i < nk; i++) {
     sim->rows[n] = y[i];
     sim->rows[n].field = keeps == SPHSTAB__KEEPS_RATE ? SPHSTAB_FIELD_ACCELERATION : yh[i];
+    /* The kept acceleration is the system's, per the force pass's time unit. */
+    sim->rows[n].unit = keeps == SPHSTAB__KEEPS_RATE ? sim->ec : 0;
     sim->rows[n++].in_kept = 1;
   }
   sim->nrows = n;
@@ -212,15 +214,21 @@ static int scheme_setup(sphstab_sim *sim)
   if (P->eos != SPHSTAB_EOS_LINEAR && !(sim->c_bar > 0.0))
     return SPHSTAB_EDOM;
   if (sim->as_on) {
+    /* W(dp) and R0 in the force pass's units. */
     double f[3], dp = P->as_dp > 0.0 ? P->as_dp : P->dx;
     sphstab__kernel_f(sim->k, (int)d, dp / P->h, f);
     sim->wdp = sim->wnorm * f[0];
-    sim->r0 = sphstab__sim_as(P, sphstab__sim_stress(P, sim->rho_bar, NULL), sim->rho_bar);
+    sim->r0 = sphstab__sim_as(P, sphstab__sim_stress(sim, sim->rhos_bar, NULL), sim->rhos_bar);
     if (!sphstab__finite(sim->wdp) || !(sim->wdp > 0.0) || !sphstab__finite(sim->r0))
       return SPHSTAB_EDOM;
   }
   if (sim->solid && (st = sphstab__solid_setup(sim)) != SPHSTAB_OK)
     return st;
+  /* The system's rates are per the force pass's time unit 2^ec: the step
+   * takes dt in it. */
+  sim->dts = sphstab__ldexp(P->dt, -sim->ec);
+  if (!sphstab__normal(sim->dts))
+    return SPHSTAB_EDOM;
   sim->nq = M + nr + N * ns;
   sim->step = sphstab__step_alloc(sphstab__step_get(P->integrator), M, sim->nq);
   if (sim->step == NULL)
@@ -258,9 +266,9 @@ static int make_arrays(sphstab_sim *sim, double nneigh)
   size_t d = sim->dim, N = sim->count, M = N * d, ns = sim->ns, np = (size_t)(0.5 * nneigh + 2.0),
          cap;
   double *b, *next;
-  /* 4M + (8 + ns) N doubles, M size_t, 2 (N + M) + ns N bytes: sim_place
-   * bounds M below SIZE_MAX / 128. */
-  sim->y = b = (double *)calloc(1, (4 * M + (8 + ns) * N) * sizeof *b + M * sizeof *sim->g +
+  /* 4M + (9 + ns) N doubles, M size_t, 2 (N + M) + ns N bytes (at most
+   * 125 M bytes, 1D): sim_place bounds M below SIZE_MAX / 128. */
+  sim->y = b = (double *)calloc(1, (4 * M + (9 + ns) * N) * sizeof *b + M * sizeof *sim->g +
                                        2 * (N + M) + ns * N);
   if (b == NULL || !sphstab__mul_size(N, np, &cap) || cap > (size_t)-1 - 16 ||
       sphstab__sim_pairs(sim, cap + 16) != SPHSTAB_OK)
@@ -278,13 +286,14 @@ static int make_arrays(sphstab_sim *sim, double nneigh)
   sim->xib = next;
   sim->X = sim->xib + M;
   sim->rho = sim->X + M;
-  sim->sig = sim->rho + N;
-  sim->cs = sim->rho + 2 * N;
-  sim->ras = sim->rho + 3 * N;
-  sim->fa = sim->rho + 4 * N;
-  sim->fu = sim->rho + 5 * N;
-  sim->tmp = sim->rho + 6 * N;
-  sim->g = (size_t *)(sim->rho + 7 * N);
+  sim->rhos = sim->rho + N;
+  sim->sig = sim->rho + 2 * N;
+  sim->cs = sim->rho + 3 * N;
+  sim->ras = sim->rho + 4 * N;
+  sim->fa = sim->rho + 5 * N;
+  sim->fu = sim->rho + 6 * N;
+  sim->tmp = sim->rho + 7 * N;
+  sim->g = (size_t *)(sim->rho + 8 * N);
   sim->held = (unsigned char *)(sim->g + M);
   sphstab__sim_sites(sim);
   return SPHSTAB_OK;
@@ -301,6 +310,8 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *given, size_t n, sphstab_bo
   int st = sphstab__params_import(given, &full);
   if (st == SPHSTAB_OK)
     st = check_params(p, b);
+  if (st == SPHSTAB_OK && !sphstab__count_ok(n, sizeof(double)))
+    st = SPHSTAB_EINVAL; /* n: a negative count converted, not a size */
   if (st == SPHSTAB_OK && !finder_of(p)->fits(p, kernel_of(p), n, b))
     st = SPHSTAB_EDOM;
   if (st == SPHSTAB_OK && (sim = (sphstab_sim *)calloc(1, sizeof *sim)) == NULL)
@@ -465,10 +476,10 @@ int sphstab_sim_set_viscosity(sphstab_sim *sim, sphstab_viscosity mode)
 int sphstab_sim_step(sphstab_sim *sim, size_t nsteps)
 {
   size_t s;
-  if (sim == NULL)
-    return SPHSTAB_EINVAL;
+  if (sim == NULL || !sphstab__count_ok(nsteps, 1))
+    return SPHSTAB_EINVAL; /* nsteps beyond PTRDIFF_MAX: a negative count converted */
   for (s = 0; s < nsteps; s++) {
-    int st = sim->step->type->apply(sim->step, &sim->sys, sim->p.dt, sim->y);
+    int st = sim->step->type->apply(sim->step, &sim->sys, sim->dts, sim->y);
     if (st != SPHSTAB_OK)
       return st;
     sim->steps++;
@@ -485,7 +496,7 @@ int sphstab_sim_synchronous_velocity(sphstab_sim *sim, double *v)
 {
   if (sim == NULL || v == NULL)
     return SPHSTAB_EINVAL;
-  return sim->step->type->sync(sim->step, &sim->sys, sim->p.dt, sim->y, v);
+  return sim->step->type->sync(sim->step, &sim->sys, sim->dts, sim->y, v);
 }
 
 double sphstab_sim_time(const sphstab_sim *sim)

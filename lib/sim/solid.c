@@ -38,6 +38,11 @@
  * perturbation keeps its digits beside the prestress.  With G = 0 and
  * S0 = 0 nothing here runs (sim->solid is 0): the fluid's scheme is
  * untouched.
+ *
+ * As forces.c, it computes in the pass's units (sim.h): G, S0 and R0 are
+ * held in them, the state's dS (the caller's units) is taken into them by
+ * 2^-es, the velocity differences by us, and the stress rates leave per
+ * the time unit by 2^es (exact powers of two).
  */
 
 /* The (a, b) of the state's stress component c in dimension d, as the
@@ -52,17 +57,19 @@ static void component(size_t d, size_t c, size_t *a, size_t *b)
 
 size_t sphstab__solid_components(size_t d) { return (size_t)sphstab__solid_ns((int)d); }
 
-/* The d x d tensor of ns state components u (symmetric) plus base into t. */
-static void tensor_of(size_t d, const double *base, const double *u, double *t)
+/* The d x d tensor of ns state components u 2^e (symmetric) plus base
+ * into t. */
+static void tensor_of(size_t d, const double *base, const double *u, int e, double *t)
 {
   size_t c, a, b, ns = sphstab__solid_components(d);
   for (a = 0; a < d * d; a++)
     t[a] = base[a];
   for (c = 0; c < ns; c++) {
     component(d, c, &a, &b);
-    t[a * d + b] += u[c];
+    double x = sphstab__ldexp(u[c], e);
+    t[a * d + b] += x;
     if (a != b)
-      t[b * d + a] += u[c];
+      t[b * d + a] += x;
   }
 }
 
@@ -87,7 +94,7 @@ static void as_tensor(const sphstab_params *P, size_t d, const double *sig, doub
 
 int sphstab__solid_setup(sphstab_sim *sim)
 {
-  const sphstab_params *P = &sim->p;
+  const sphstab_params *P = &sim->q;
   size_t d = sim->dim, N = sim->count, a, b, c;
   double sig[9] = {0};
   sim->G = P->shear_modulus;
@@ -96,14 +103,14 @@ int sphstab__solid_setup(sphstab_sim *sim)
       sim->s0[a * d + b] = P->deviatoric_prestress[a * 3 + b];
   for (c = 0; c < sim->ns; c++) {
     component(d, c, &a, &b);
-    sim->s0c[c] = sim->s0[a * d + b];
+    sim->s0c[c] = sim->p.deviatoric_prestress[a * 3 + b]; /* the caller's units */
   }
   /* The frozen R0 of the total prestress sigma_iso(rho_bar) I + S0. */
   for (a = 0; a < d * d; a++)
     sig[a] = sim->s0[a];
   for (a = 0; a < d; a++)
-    sig[a * d + a] += sphstab__sim_stress(P, sim->rho_bar, NULL);
-  as_tensor(P, d, sig, sim->rho_bar, sim->r0t);
+    sig[a * d + a] += sphstab__sim_stress(sim, sim->rhos_bar, NULL);
+  as_tensor(P, d, sig, sim->rhos_bar, sim->r0t);
   for (a = 0; a < d * d; a++)
     if (!sphstab__finite(sim->r0t[a]))
       return SPHSTAB_EDOM;
@@ -118,15 +125,15 @@ int sphstab__solid_setup(sphstab_sim *sim)
 
 void sphstab__solid_material(sphstab_sim *sim, const double *ds)
 {
-  const sphstab_params *P = &sim->p;
+  const sphstab_params *P = &sim->q;
   const sphstab__form_type *form = sphstab__form_get(P->form);
   size_t d = sim->dim, dd = d * d, ns = sim->ns, i, a;
   int per_particle = sim->as_on && !P->as_frozen;
   sim->sq = ds;
   for (i = 0; i < sim->count; i++) {
-    double S[9], *fa = sim->sfa + i * dd, rho = sim->rho[i];
+    double S[9], *fa = sim->sfa + i * dd, rho = sim->rhos[i];
     double w = form->squared ? 1.0 / (rho * rho) : 1.0;
-    tensor_of(d, sim->s0, ds + i * ns, S);
+    tensor_of(d, sim->s0, ds + i * ns, -sim->es, S);
     for (a = 0; a < dd; a++)
       fa[a] = form->squared ? S[a] * w : S[a];
     if (per_particle) {
@@ -139,12 +146,12 @@ void sphstab__solid_material(sphstab_sim *sim, const double *ds)
 
 void sphstab__solid_forces(const sphstab_sim *sim, double *acc)
 {
-  const sphstab_params *P = &sim->p;
+  const sphstab_params *P = &sim->q;
   const sphstab__form_type *form = sphstab__form_get(P->form);
   size_t d = sim->dim, dd = d * d, p, a, b;
-  double m = P->mass, rb2 = 1.0 / (sim->rho_bar * sim->rho_bar);
+  double m = P->mass, rb2 = 1.0 / (sim->rhos_bar * sim->rhos_bar);
   int as_on = sim->as_on;
-  const double *rho = sim->rho;
+  const double *rho = sim->rhos;
   for (p = 0; p < sim->npair; p++) {
     size_t I = sim->pair[p].i, J = sim->pair[p].j;
     const double *g = sim->pg + p * d, *fi = sim->sfa + I * dd, *fj = sim->sfa + J * dd;
@@ -180,15 +187,15 @@ void sphstab__solid_forces(const sphstab_sim *sim, double *acc)
 void sphstab__solid_rates(sphstab_sim *sim, const double *v, double *sdot)
 {
   size_t d = sim->dim, dd = d * d, ns = sim->ns, N = sim->count, p, a, b, i, c;
-  double m = sim->p.mass, G = sim->G, *L = sim->lgrad;
-  const double *rho = sim->rho;
+  double m = sim->q.mass, G = sim->G, us = sim->us, *L = sim->lgrad;
+  const double *rho = sim->rhos;
   memset(L, 0, N * dd * sizeof *L);
   for (p = 0; p < sim->npair; p++) {
     size_t I = sim->pair[p].i, J = sim->pair[p].j;
     const double *g = sim->pg + p * d;
     double wi = m / rho[J], wj = m / rho[I];
     for (a = 0; a < d; a++) {
-      double dv = v[J * d + a] - v[I * d + a];
+      double dv = (v[J * d + a] - v[I * d + a]) * us; /* into the pass's units */
       for (b = 0; b < d; b++) {
         L[I * dd + a * d + b] += wi * dv * g[b];
         L[J * dd + a * d + b] += wj * dv * g[b];
@@ -203,7 +210,7 @@ void sphstab__solid_rates(sphstab_sim *sim, const double *v, double *sdot)
         sdot[i * ns + c] = 0.0;
       continue;
     }
-    tensor_of(d, sim->s0, sim->sq + i * ns, S);
+    tensor_of(d, sim->s0, sim->sq + i * ns, -sim->es, S);
     for (a = 0; a < d; a++)
       tr += Li[a * d + a];
     for (c = 0; c < ns; c++) {
@@ -218,4 +225,5 @@ void sphstab__solid_rates(sphstab_sim *sim, const double *v, double *sdot)
       sdot[i * ns + c] = 2.0 * G * (a == b ? Dab - tr / 3.0 : Dab) + jau;
     }
   }
+  sphstab__sim_to_caller(sdot, N * ns, sim->es); /* per the time unit: dS/dt 2^ec */
 }
