@@ -5,18 +5,18 @@ program test_counts
   use sphstab
   implicit none
   ! The checks' results and names, in order (printed when one fails).
-  logical :: ok(16) = .true.
-  character(len=64) :: names(16) = ''
+  logical :: ok(24) = .true.
+  character(len=64) :: names(24) = ''
   integer :: nc = 0
   type(sphstab_params) :: p
   type(sphstab_growth_fit) :: fit
   type(sphstab_map_spec) :: spec
   type(sphstab_map_error) :: merr, merrs(1)
   type(sphstab_map_cell) :: cells(1)
-  type(c_ptr) :: sim, mp
+  type(c_ptr) :: sim, mp, sc
   integer(c_int) :: st
   integer(c_size_t) :: done, n, neg = -1_c_size_t, neg2 = -2_c_size_t
-  real(c_double) :: a(16), bounds(2), rec(4), twoB, C
+  real(c_double) :: a(16), bounds(2), rec(4), twoB, C, theta(1), rates(2), rho0(2)
   integer :: i
 
   call sphstab_params_init(p)
@@ -58,6 +58,20 @@ program test_counts
   n = 3
   st = sphstab_stable_intervals(p, SPHSTAB_AXIS_H_OVER_DX, 1d0, 2d0, bounds, neg, n)
   call check(st == SPHSTAB_EINVAL .and. all(bounds == 7) .and. n == 3, 'stable_intervals(cap = -1): EINVAL')
+
+  ! The batch calls and the materials' rate (count = -1): EINVAL, nothing written.
+  sc = sphstab_scene_alloc(p, st)
+  call check(c_associated(sc), 'scene_alloc')
+  theta = 1d0
+  rho0 = p%rho0
+  rates = 7
+  st = sphstab_growth_rate_kn(sc, neg, theta, 1_c_size_t, rates, 1_c_size_t)
+  call check(st == SPHSTAB_EINVAL .and. all(rates == 7), 'growth_rate_kn(count = -1): EINVAL')
+  st = sphstab_growth_rate_n(sc, neg, theta, 1_c_size_t, rates, 1_c_size_t)
+  call check(st == SPHSTAB_EINVAL .and. all(rates == 7), 'growth_rate_n(count = -1): EINVAL')
+  st = sphstab_growth_rate_materials(sc, theta, neg, rho0, c_null_ptr, 1_c_size_t, rates, 1_c_size_t)
+  call check(st == SPHSTAB_EINVAL .and. all(rates == 7), 'growth_rate_materials(count = -1): EINVAL')
+  call sphstab_scene_free(sc)
 
   ! sphstab_map_eval(count = -1): EINVAL.
   call sphstab_map_spec_init(spec)

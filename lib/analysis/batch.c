@@ -187,7 +187,10 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
   sphstab__wsums u;
   size_t i;
   int a, st;
-  if (sc == NULL || theta == NULL || (count > 0 && (rho0 == NULL || rate == NULL)))
+  /* A count or stride whose last element no address holds (a negative
+   * count converted, as -1 from Fortran) is refused before any is read. */
+  if (sc == NULL || theta == NULL || (count > 0 && (rho0 == NULL || rate == NULL)) ||
+      !fits(count, stride, 1) || !fits(count, rate_stride, 1))
     return SPHSTAB_EINVAL;
   for (a = 0; a < sc->p.dim; a++)
     if (!sphstab__finite(theta[a]))
