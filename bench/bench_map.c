@@ -32,7 +32,7 @@
  *            sphstab_growth_rate(s, theta) (one O(n) pass over the shells);
  *   alloc:   sphstab_scene_alloc, sphstab_growth_rate, sphstab_scene_free per
  *            cell (rebuilds the plan, including its search grid, every time);
- *   direct:  the formulas of docs/theory.md section 4 per cell with nothing kept:
+ *   direct:  the formulas of docs/theory.md sections 4 and 12 per cell with nothing kept:
  *            W' and W'' from sphstab_kernel_eval for every shell, cos and sin
  *            of j theta for every shell and every term, the roots of the
  *            quadratic (what an implementation without a plan does).

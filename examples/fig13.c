@@ -17,7 +17,7 @@
  * orders of magnitude and then levels off for a while; the particles do
  * not clump: with this scheme (paper form, neighbour density) they pass
  * through each other soon after (first at t = 66.6 dx/c at strain -0.04)
- * and the kinetic energy keeps growing (docs/theory.md section 7,
+ * and the kinetic energy keeps growing (docs/theory.md section 16,
  * tools/kick).  In compression the velocity does not grow.
  *
  * Output (CSV, one block per strain, blocks separated by two blank lines

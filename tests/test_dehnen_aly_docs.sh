@@ -1,5 +1,5 @@
 #!/bin/sh
-# test_dehnen_aly_docs.sh: docs/theory.md 8.9 (Dehnen & Aly's pairing instability) against the test that measures it.
+# test_dehnen_aly_docs.sh: docs/theory.md 17.3 (Dehnen & Aly's pairing instability) against the test that measures it.
 # 1. The section's command block (build/tests/test_nd_dehnen_aly, the ranges
 #    of h_DA with N_H and the unstable band of each range) is rerun and its
 #    output compared with the text, line for line.
@@ -18,35 +18,35 @@ pass() { echo "PASS: dehnen-aly docs: $*"; }
 fail() { echo "FAIL: dehnen-aly docs: $*"; }
 [ -x "$T" ] || { fail "$T is not built"; exit 1; }
 
-awk '/^### 8.9/ { on = 1; next } /^### / { on = 0 } on' docs/theory.md > "$tmp/s89"
+awk '/^### 17.3/ { on = 1; next } /^### / { on = 0 } on' docs/theory.md > "$tmp/s89"
 # The block: its "$ " line is the command, the lines up to the fence its output.
 awk '/^```/ { n++; next } n == 1 && /^\$ / { print substr($0, 3) > "'"$tmp"'/cmd"; next } n == 1 { print > "'"$tmp"'/want" }' "$tmp/s89"
 if [ ! -s "$tmp/cmd" ] || [ ! -s "$tmp/want" ]; then
-  fail "no command block in theory.md 8.9"
+  fail "no command block in theory.md 17.3"
   exit 0
 fi
 sed "s#build/tests/#$B/tests/#g" "$tmp/cmd" > "$tmp/run"
 sh "$tmp/run" > "$tmp/got" 2>&1
 if cmp -s "$tmp/got" "$tmp/want"; then
-  pass "theory.md 8.9's block is what $(cat "$tmp/cmd") prints ($(wc -l < "$tmp/want") lines)"
+  pass "theory.md 17.3's block is what $(cat "$tmp/cmd") prints ($(wc -l < "$tmp/want") lines)"
 else
-  fail "theory.md 8.9's block differs from the test's output: $(diff "$tmp/want" "$tmp/got" | head -8)"
+  fail "theory.md 17.3's block differs from the test's output: $(diff "$tmp/want" "$tmp/got" | head -8)"
 fi
 
 # The prose after the block.
 awk '/^```/ { n++; next } n >= 2' "$tmp/s89" | tr '\n' ' ' > "$tmp/prose"
 da55=$(awk 'BEGIN { c = 4 * atan2(0, -1) / 3 * sqrt(2); printf "%.3f", sqrt(1.2) * (55 / c) ^ (1 / 3) / 2 }')
-# Numbers of the output (ranges split at '-'), and those named here: 8.6
+# Numbers of the output (ranges split at '-'), and those named here: 17.1
 # (a section), 6 (the old scan's end), 2, 4 and 6 of the kernels' names
 # (C2, C4, C6 are preceded by a letter and not taken), 110 (a direction).
 tr -c '0-9.\n' ' ' < "$tmp/got" | tr ' ' '\n' | sed 's/\.$//' | grep -v '^$' | sort -u > "$tmp/known"
-printf '%s\n' 8.6 6 "$da55" 110 3 2 >> "$tmp/known"
+printf '%s\n' 17.1 6 "$da55" 110 3 2 >> "$tmp/known"
 missing=""
 for x in $(grep -o '[^A-Za-z0-9._][0-9][0-9.]*' "$tmp/prose" | sed 's/^.//; s/\.$//'); do
   grep -qx "$x" "$tmp/known" || missing="$missing $x"
 done
 if [ -z "$missing" ]; then
-  pass "every number of theory.md 8.9's prose after the block is one the test prints or a closed form (their N_H 55 is h_DA $da55)"
+  pass "every number of theory.md 17.3's prose after the block is one the test prints or a closed form (their N_H 55 is h_DA $da55)"
 else
-  fail "numbers in theory.md 8.9's prose that the test does not print:$missing"
+  fail "numbers in theory.md 17.3's prose that the test does not print:$missing"
 fi

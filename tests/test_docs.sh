@@ -48,8 +48,8 @@ else
   pass "README, NEWS, Makefile, include, lib, sphstab-map, examples, docs, python, fortran, .ci cite no THEORY.md and no issue number"
 fi
 
-# Marginal (guide, theory section 5): the neutral mode without viscosity is the
-# Jordan block [[1, 0], [dt, 1]] (r = s = 0 in A of theory section 4), exactly.
+# Marginal (guide, theory section 14): the neutral mode without viscosity is the
+# Jordan block [[1, 0], [dt, 1]] (r = s = 0 in A of theory section 12.2), exactly.
 "$F" amplify cubic 1.7 -0.01 0 pi > "$tmp/amp"
 check "marginal cell: A = [[1, 0], [dt, 1]] exactly, double eigenvalue 1 (cubic, h/dx 1.7, strain -0.01, alpha 0)" \
   "$(awk '$1 == "verdict" { v = $2 } $1 == "dt" { dt = $2 } $1 == "A_row1" { a = $2; b = $3 }
@@ -72,7 +72,7 @@ check "marginal cell with alpha = 0.5 settles at a bounded offset (simulated = A
             d = (x - x1) / x1; e = ($2 - $3) / $3; if (d > 1e-6 || -d > 1e-6 || e > 1e-6 || -e > 1e-6) bad = bad " " $0 }
           END { print (n == 10 && bad == "") ? "ok" : "rows " n ":" bad }' "$tmp/drift5")"
 
-# theory.md section 3 item 5: in a stable scene modes with D > 0 decay.  The
+# theory.md section 13 item 5: in a stable scene modes with D > 0 decay.  The
 # test recomputes |lambda_max| from the printed r dt and s dt^2 (the roots of
 # lambda^2 - 2B lambda + C, B = 1 + (s dt^2 - r dt)/2, C = 1 - r dt) to check
 # the figdata column, then counts the D > 0 modes with |lambda| <= 1.  The
@@ -87,27 +87,27 @@ check "Eq. A.49 is false: paper's scheme, h = dx, strain +0.01, alpha 1 is stabl
             if ($4 > 0) { np++; if ($5 >= 1) bad = bad " D > 0 and |lambda| >= 1 at " $1 } }
           END { print (v == "stable;" && n == 360 && np == 108 && bad == "") ? "ok" : "verdict " v " modes " n " D>0 " np bad }' "$tmp/modes")"
 
-# theory.md section 5: the onset of the intermediate-wavelength instability.
+# theory.md section 14: the onset of the intermediate-wavelength instability.
 "$M" --cols 221 --rows 21 --format csv |
   awk -F, 'NR > 1 && $9 > 1.5 && $12 == "unstable" && !($10 in on) { on[$10] = 1; printf "%+.2f %.2f\n", $10, $9 }' |
   sed -n '1p;11p;21p' | tr '\n' ';' > "$tmp/onset"
 if [ "$(cat "$tmp/onset")" = "-0.10 1.82;+0.00 2.01;+0.10 2.13;" ]; then
-  pass "section 5: the theta < pi onset is h/dx 1.82 at -10%, 2.01 at 0, 2.13 at +10%"
+  pass "section 14: the theta < pi onset is h/dx 1.82 at -10%, 2.01 at 0, 2.13 at +10%"
 else
-  fail "section 5 onsets: $(cat "$tmp/onset")"
+  fail "section 14 onsets: $(cat "$tmp/onset")"
 fi
 
-# theory.md section 6: the cubic pair's negative effective modulus.  Closed
+# theory.md section 15: the cubic pair's negative effective modulus.  Closed
 # form: the slope is -6.75 u^2 + 10.5 u - 3 (u < h), root (10.5 - sqrt(29.25))/13.5,
 # and (2 - u)(3 - 2.25 u) (h < u < 2h), root 4/3; figdata's grid step is 0.0025.
 "$F" effstress cubic > "$tmp/eff"
-check "section 6 / Fig. 4.1: negative effective modulus for u < 0.377 h and u > 4h/3 (closed form, to the 0.0025 grid)" \
+check "section 15 / Fig. 4.1: negative effective modulus for u < 0.377 h and u > 4h/3 (closed form, to the 0.0025 grid)" \
   "$(awk 'NR > 1 { neg = $5 < 0; if (neg && !was) a[++k] = $1; if (!neg && was) b[k] = prev; was = neg; prev = $1 }
           END { r1 = (10.5 - sqrt(29.25)) / 13.5; r2 = 4 / 3
                 if (k == 2 && a[1] == 0 && b[1] <= r1 && r1 - b[1] < 0.0025 && a[2] >= r2 && a[2] - r2 < 0.0025) print "ok"
                 else print k " ranges: " a[1] "-" b[1] ", " a[2] "-" b[2] }' "$tmp/eff")"
 
-# theory.md section 6 and guide question 3: the truncated Gaussian.  The
+# theory.md section 15 and guide question 3: the truncated Gaussian.  The
 # Gaussian cut at 3h as a user kernel reproduces the table's Gaussian cell for
 # cell (both schemes of the guide, both strains).
 same=ok
@@ -143,7 +143,7 @@ check "Gaussian odd-shell sum at 8h = Poisson closed form, h/dx 1 to 3.5 (1001 p
           f == 2 && ($1 == "2.200000" || $1 == "3.000000") { m++; if ($2 >= 0) bad = bad " 3h sum at " $1 " is " $2 }
           END { print (n == 1001 && m == 2 && bad == "") ? "ok" : "points " n "/" m ":" bad }' "$tmp/g8" "$tmp/g3s")"
 
-# theory.md section 7: the kicked particles of Fig. 1.3 cross, the kinetic
+# theory.md section 16: the kicked particles of Fig. 1.3 cross, the kinetic
 # energy keeps growing (paper form, neighbour density, strain -0.04); with
 # the symmetric form and summation density they clump and never cross.
 "$K" --strain -0.04 --time 800 --every 200 > "$tmp/kick"

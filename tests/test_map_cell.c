@@ -18,7 +18,7 @@
  *     (ln|lambda| > GROWS_TOL);
  *   - a single mode's dt limit by the oracle's |lambda| at 1 -/+ 1e-6 of it;
  *   - the criterion's sign by the paper's closed form for the cubic
- *     (Sigma(h/dx), THEORY's section 5 of docs/theory.md), which is 0 on
+ *     (Sigma(h/dx), section 14 of docs/theory.md), which is 0 on
  *     1.5 <= h/dx <= 2.5, and by the long-double odd-shell sum elsewhere
  *     (where it is clearly away from 0: 1e-9 of its absolute sum);
  *   - the stress conversion by its round trip through a planned scene
@@ -171,7 +171,7 @@ static void test_cfl5(void)
   test_end();
 }
 
-/* Sigma(eta) of the cubic (docs/theory.md section 5): sum over odd j < 2 eta of f''(j/eta). */
+/* Sigma(eta) of the cubic (docs/theory.md section 14): sum over odd j < 2 eta of f''(j/eta). */
 static double cubic_sigma(double eta)
 {
   if (eta <= 1.0)

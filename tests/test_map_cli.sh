@@ -209,7 +209,7 @@ fi
 
 # 12. --kernel gaussian-C, the Gaussian truncated at C h
 # (sphstab_kernel_gaussian_alloc).  The 3h truncation's instability in
-# compression is an artefact (docs/theory.md section 6, guide question 3):
+# compression is an artefact (docs/theory.md section 15, guide question 3):
 # at h/dx 2.5 and strain +0.01 the table's gaussian is unstable and
 # gaussian-8 stable; in tension (-0.01) gaussian-8 is unstable.  The
 # independent check is tools/figdata, which builds exp(-q^2) truncated at C h

@@ -11,7 +11,7 @@
  * called by make) and checks every CSV row against an independent
  * recomputation: a fresh sphstab_scene_alloc per cell (the example re-plans
  * one scene per column with sphstab_scene_set_params), the paper's closed
- * form of the criterion for the cubic (docs/theory.md section 5), and the
+ * form of the criterion for the cubic (docs/theory.md section 14), and the
  * time-step limits against the eigenvalues of the amplification matrix on
  * either side of the reported dt_max.  The verdict at the row's dt: where the
  * CSV says "unstable-dt" the reported fastest mode must grow at that dt by
@@ -230,7 +230,7 @@ static void check_mode_limit(const row *w, double rho, double c, double theta, i
   }
 }
 
-/* Sigma(eta) of the cubic (docs/theory.md section 5, from the paper's Fig. 5.1
+/* Sigma(eta) of the cubic (docs/theory.md section 14, from the paper's Fig. 5.1
  * geometry): sum over odd j < 2 eta of f''(j/eta). */
 static double cubic_sigma(double eta)
 {

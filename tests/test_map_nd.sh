@@ -169,7 +169,7 @@ else
 fi
 
 # 6. The 2D/3D statements of docs/guide.md (question 4) and docs/theory.md
-# (section 8), rerun with the commands the docs show and compared with the
+# (sections 7 and 17), rerun with the commands the docs show and compared with the
 # output they quote (numdiff: numbers to 1e-12 relative, words exactly; the
 # quoted numbers are the program's shortest exact forms, so only a change
 # of the analysis moves them by more).
@@ -247,17 +247,17 @@ bcc 0.01 unstable,0.004214560354286838
 fcc -0.01 stable,0
 fcc 0.01 unstable,0.0047217821855825405
 EOF
-docs "theory 8.6: long transverse waves grow in tension on square and cubic, in compression on hexagonal, BCC, FCC" "$tmp/w5" "$tmp/g5"
+docs "theory 17.1: long transverse waves grow in tension on square and cubic, in compression on hexagonal, BCC, FCC" "$tmp/w5" "$tmp/g5"
 for l in "1 chain" "2 square" "2 hexagonal" "3 cubic" "3 bcc" "3 fcc"; do set -- $l
   "$M" --dim $1 --lattice $2 --density summation --form symmetric --hdx 1.6 --cols 1 \
     --strain -0.005:-0.005 --rows 1 --format csv | tail -1 | cut -d, -f12,19
 done > "$tmp/g6"
 printf 'marginal,chain\nunstable,square\nunstable,hexagonal\nunstable,cubic\nunstable,bcc\nunstable,fcc\n' > "$tmp/w6"
-docs "theory 8.7: cubic h/dx 1.6, strain -0.005: marginal on the chain, unstable on every 2D/3D lattice" "$tmp/w6" "$tmp/g6"
+docs "theory 17.2: cubic h/dx 1.6, strain -0.005: marginal on the chain, unstable on every 2D/3D lattice" "$tmp/w6" "$tmp/g6"
 "$M" --dim 2 --density summation --form symmetric --hdx 3 --cols 1 --strain 0.1:0.1 --rows 1 --format csv |
   cut -d, -f9-15,20 > "$tmp/g7"
 printf 'h_over_dx,strain,theta,verdict,criterion,criterion_sign,growth,theta_y\n3,0.1,1.9654348736697904,unstable,-5.330298888430591e-06,-1,0.028270827016774774,1.507053625828061\n' > "$tmp/w7"
-docs "theory 8.5: the criterion is negative and the square lattice unstable (h/dx 3, strain +0.1)" "$tmp/w7" "$tmp/g7"
+docs "theory 7: the criterion is negative and the square lattice unstable (h/dx 3, strain +0.1)" "$tmp/w7" "$tmp/g7"
 "$M" --dim 2 --lattice hexagonal --form symmetric --density summation --alpha 1 --epsilon 0.01 \
   --map zone --at-strain 0.02 --zone-x 0:1.4 --zone-y 0:1.2 --cols 29 --rows 13 --show growth --color never > "$tmp/g8"
 sed -n '/^```$/,/^```$/p' docs/guide.md | awk '/--map zone --at-strain 0.02 --zone-x 0:1.4/ { on = 1; next } on && /^```$/ { exit } on' > "$tmp/w8"

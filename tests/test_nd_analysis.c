@@ -965,7 +965,7 @@ static void test_findings(void)
       /* Marginal, not stable: the chain's 2 dx mode has s(pi) = (4 m c_T
        * T / rho^2) sum_odd W'' and the odd shells dx and 3 dx sit at q =
        * 5/8 and 15/8, where the cubic's f'' = -3 + 9q/2 and 3 (2 - q)/2
-       * are -3/16 and +3/16: the sum is 0 exactly (docs/theory.md 8.7),
+       * are -3/16 and +3/16: the sum is 0 exactly (docs/theory.md 17.2),
        * so s(pi) is zero to round-off and every other s < 0. */
       check_int((int)v, SPHSTAB_MARGINAL, "1D: marginal");
       sphstab_scene_free(sc);

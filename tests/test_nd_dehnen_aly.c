@@ -44,7 +44,7 @@
  * above the bisection's 2e-6, so the oracle's long-double S, equal to the
  * library's to 1e-12, cannot judge it otherwise, and far below the
  * narrowest range, the quintic's island of 0.06).  The table of
- * ranges with N_H beside Dehnen & Aly's numbers is what docs/theory.md 8.9
+ * ranges with N_H beside Dehnen & Aly's numbers is what docs/theory.md 17.3
  * shows (tests/test_dehnen_aly_docs.sh reruns it).
  *
  * Tiers: --full (make check-deep) evaluates the oracle at every point of

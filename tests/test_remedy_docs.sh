@@ -1,5 +1,5 @@
 #!/bin/sh
-# test_remedy_docs.sh: the statements of docs/theory.md sections 9-10 and docs/guide.md questions 5-6, rerun against the library.
+# test_remedy_docs.sh: the statements of docs/theory.md sections 9, 10 and 12.4 and docs/guide.md questions 5-6, rerun against the library.
 # 1. Every command block of those docs that runs examples/remedy_figdata is
 #    rerun and its output compared with the text, line for line, so that no
 #    number shown there can drift from the library.
@@ -99,7 +99,7 @@ if [ "$nblocks" -lt 9 ]; then
 elif [ -n "$bad" ]; then
   fail "blocks whose output differs from the docs ($nblocks blocks):$bad"
 else
-  pass "each of the $nblocks remedy_figdata command blocks of theory.md 9-10 and guide.md 5-6 prints what the docs show"
+  pass "each of the $nblocks remedy_figdata command blocks of theory.md 9, 10 and 12.4 and guide.md 5-6 prints what the docs show"
 fi
 
 # --- 2. Closed forms and prose -------------------------------------------
