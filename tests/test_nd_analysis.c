@@ -953,7 +953,7 @@ static void test_criterion(int tier)
 /* 9. THEORY-ND section 8 items 3 and 4. */
 static void test_findings(void)
 {
-  test_begin("section 8 item 3: cubic h/dx 1.6, eta -0.005, sym: marginal in 1D, unstable in 2D/3D, D_xx(pi, 0)");
+  test_begin("theory.md 17.2: cubic h/dx 1.6, eta -0.005, sym: marginal in 1D, unstable in 2D/3D, D_xx(pi, 0)");
   {
     sphstab_params p = tc_params(1, SPHSTAB_LATTICE_CHAIN, NULL, 1.6, -0.005, 0.0,
                                  SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
@@ -1017,7 +1017,7 @@ static void test_findings(void)
   }
   test_end();
 
-  test_begin("section 8 item 4: long-wave transverse (m/rho) T_perp/k^2 per lattice and its sign in tension/compression");
+  test_begin("theory.md 17.1: long-wave transverse (m/rho) T_perp/k^2 per lattice and its sign in tension/compression");
   {
     size_t i;
     int is;
