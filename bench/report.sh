@@ -155,7 +155,7 @@ neighbour density, dx = m = K = 1, alpha = 0.5, epsilon = 0.01, dt = 0.1.
 - *alloc per cell*: \`sphstab_scene_alloc\`, \`sphstab_growth_rate\`,
   \`sphstab_scene_free\` for every cell (the plan, including its search
   grid, rebuilt every time).
-- *direct sums per cell*: the formulas of docs/theory.md section 4 with nothing
+- *direct sums per cell*: the formulas of docs/theory.md section 12.1 with nothing
   kept: \`sphstab_kernel_eval\` for every shell, cos and sin of j theta for
   every shell and term, the roots of the quadratic.
 
@@ -220,7 +220,7 @@ convergence.  LAPACKE's eigenvalues agree with the closed form to round-off
 
 The integrator's rows (table \`sim_methods\` in bench/bench_error_time.c):
 the rate measured with \`sphstab_sim_*\` and \`sphstab_fit_*\` the way
-docs/theory.md section 7 and tests/test_sim.c do it.  A simulated answer costs
+docs/theory.md section 16 and tests/test_sim.c do it.  A simulated answer costs
 thousands of analysed ones, so these rows run on the cubic scenes of the set
 only (the rows *analysis: ...* repeat three of the table above on the same
 scenes, in the same run, for comparison), with 3 repetitions (median) instead

@@ -241,10 +241,13 @@ static void test_eig_lapacke(void)
   test_end();
 }
 
-/* Continuity density: the 3x3 spectrum (LAPACKE inside the library) is the
- * summation spectrum plus lambda = 1.  Checked for theta >= 0.4, where the
- * three roots are separated (the summation roots approach 1 as theta -> 0);
- * tolerance 1e-12 of |lambda_max| (eigenvalue condition numbers < 1e2). */
+/* Continuity density: the 3x3 spectrum (the pair's closed-form roots and
+ * the neutral root inside the library) is the summation spectrum plus
+ * lambda = 1, and it is LAPACKE's dgeev of the library's 3x3 matrix.
+ * Checked for theta >= 0.4, where the three roots are separated (the
+ * summation roots approach 1 as theta -> 0); tolerance 1e-12 of
+ * |lambda_max| (eigenvalue condition numbers < 1e2, dgeev's backward
+ * error a few eps of |A| ~ 1). */
 static void test_continuity_spectrum(void)
 {
   double etas[] = {1.0, 1.3, 2.2}, strains[] = {-0.05, 0.04};
@@ -262,7 +265,8 @@ static void test_continuity_spectrum(void)
           sc = scene_or_exit(&p);
           check_rel(sphstab_scene_density(sc), sphstab_scene_density(ss), 0, "same uniform rho");
           for (j = 0; j <= 12; j++) {
-            double th = 0.4 + (M_PI - 0.4) * j / 12.0, re[3], im[3], cr[3], ci[3], a[9];
+            double th = 0.4 + (M_PI - 0.4) * j / 12.0, re[3], im[3], cr[3], ci[3], a[9], lr[3],
+                   li[3];
             size_t n2, n3, k;
             sphstab_eigenvalues(ss, th, re, im, &n2);
             re[2] = 1.0;
@@ -271,9 +275,14 @@ static void test_continuity_spectrum(void)
             check_int((int)n3, 3, "3 eigenvalues");
             sphstab_amplification(sc, th, a, &n3);
             check_int((int)n3, 3, "3x3 matrix");
-            for (k = 0; k < 3; k++)
+            lapacke_eig(a, 3, lr, li);
+            for (k = 0; k < 3; k++) {
               check_abs(nearest(cr[k], ci[k], re, im, 3), 0.0, 1e-12 * hypot(cr[0], ci[0]),
                         "%s th %g eig %zu", sphstab_kernel_name(p.kernel), th, k);
+              check_abs(nearest(cr[k], ci[k], lr, li, 3), 0.0, 1e-12 * hypot(cr[0], ci[0]),
+                        "%s th %g eig %zu against dgeev of the matrix", sphstab_kernel_name(p.kernel),
+                        th, k);
+            }
           }
           sphstab_scene_free(ss);
           sphstab_scene_free(sc);

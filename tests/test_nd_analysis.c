@@ -953,7 +953,7 @@ static void test_criterion(int tier)
 /* 9. THEORY-ND section 8 items 3 and 4. */
 static void test_findings(void)
 {
-  test_begin("section 8 item 3: cubic h/dx 1.6, eta -0.005, sym: marginal in 1D, unstable in 2D/3D, D_xx(pi, 0)");
+  test_begin("theory.md 17.2: cubic h/dx 1.6, eta -0.005, sym: marginal in 1D, unstable in 2D/3D, D_xx(pi, 0)");
   {
     sphstab_params p = tc_params(1, SPHSTAB_LATTICE_CHAIN, NULL, 1.6, -0.005, 0.0,
                                  SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
@@ -965,7 +965,7 @@ static void test_findings(void)
       /* Marginal, not stable: the chain's 2 dx mode has s(pi) = (4 m c_T
        * T / rho^2) sum_odd W'' and the odd shells dx and 3 dx sit at q =
        * 5/8 and 15/8, where the cubic's f'' = -3 + 9q/2 and 3 (2 - q)/2
-       * are -3/16 and +3/16: the sum is 0 exactly (docs/theory.md 8.7),
+       * are -3/16 and +3/16: the sum is 0 exactly (docs/theory.md 17.2),
        * so s(pi) is zero to round-off and every other s < 0. */
       check_int((int)v, SPHSTAB_MARGINAL, "1D: marginal");
       sphstab_scene_free(sc);
@@ -1017,7 +1017,7 @@ static void test_findings(void)
   }
   test_end();
 
-  test_begin("section 8 item 4: long-wave transverse (m/rho) T_perp/k^2 per lattice and its sign in tension/compression");
+  test_begin("theory.md 17.1: long-wave transverse (m/rho) T_perp/k^2 per lattice and its sign in tension/compression");
   {
     size_t i;
     int is;

@@ -35,7 +35,7 @@ typedef struct {
 int sphstab_fit_growth(const double *a, size_t n, double dt, sphstab_growth_fit *fit);
 
 /* Least-squares fit of a_{i+1} = p a_i - q a_{i-1} over i in [first+1, last-1]
- * (docs/theory.md section 7): in the linear regime p = 2B and q = C of the
+ * (docs/theory.md section 16): in the linear regime p = 2B and q = C of the
  * characteristic polynomial lambda^2 - 2B lambda + C.  Needs
  * last - first >= 4 (checked without wraparound) and a[first..last] finite
  * and not all zero, else SPHSTAB_EDOM; a rank-deficient system (a single

@@ -16,7 +16,7 @@ extern "C" {
 
 /*
  * A thin SPH integrator, in 1D, 2D and 3D, that runs, term for term, the
- * schemes the analysis linearises (docs/theory.md sections 1 and 8): the
+ * schemes the analysis linearises (docs/theory.md section 1): the
  * scene's kernel, lattice, mass, EOS, form,
  * density estimator and viscosity, and the paper's leapfrog
  *   v^{n+1/2} = v^{n-1/2} + dt a(x^n, v^{n-1/2}),  x^{n+1} = x^n + dt v^{n+1/2}

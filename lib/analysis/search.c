@@ -180,7 +180,7 @@ static double kernel_lmax(const sphstab__mode *md)
 }
 
 /*
- * The summed-W'' criterion (docs/theory.md sections 5 and 8.5): at the
+ * The summed-W'' criterion (docs/theory.md sections 7 and 14): at the
  * modes K where every sin(K.x_j) vanishes (theta = pi in 1D, the
  * half-reciprocal points in 2D/3D) the stress terms of M vanish with t,
  * and the mode grows for every dt and viscosity when the kernel terms

@@ -9,7 +9,7 @@
 #include "scheme/integrators.h"
 
 /*
- * docs/theory.md sections 4 and 8.3.  With the velocity of the viscous
+ * docs/theory.md sections 5, 6 and 12.2.  With the velocity of the viscous
  * term lagged, v' = v + dt a(x, v, w), x' = x + dt chi v', w' = w + dt p.v'
  * on the state (v^{n-1/2}, x^n[, w^n]).  A decoupled pair (r, s) has
  * lambda^2 - (2 + s dt^2 - r dt) lambda + (1 - r dt) = 0, whose roots,
@@ -95,7 +95,7 @@ static double limit(const sphstab__integrator_type *it, double r, double sv)
 }
 
 /* s dt^2 - 2 r dt + 4: negative exactly where a root lies below -1 (or
- * r dt > 2), the time-step instability of docs/theory.md section 4. */
+ * r dt > 2), the time-step instability of docs/theory.md section 12.2. */
 static double jury(const sphstab__integrator_type *it, double r, double sv, double dt)
 {
   (void)it;

@@ -10,7 +10,7 @@
 #include "sim/sim.h"
 
 /*
- * The scheme (docs/theory.md sections 1 and 8; paper Eqs. 3.7, 3.10-3.18),
+ * The scheme (docs/theory.md section 1; paper Eqs. 3.7, 3.10-3.18),
  * with x_IJ = x_I - x_J (so that grad_I W = W'(r) x_IJ / r):
  *
  *   a_I = sum_J m F_IJ grad_I W,
