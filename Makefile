@@ -60,7 +60,7 @@ ALL_CFLAGS := $(WARN) -Iinclude -Ilib $(PKG_CFLAGS) $(CFLAGS) -MMD -MP
 # The library never reads errno or the floating-point exception flags: a
 # sqrt that may set errno can neither be inlined as one instruction nor
 # vectorised, and an operation that may trap cannot be computed before the
-# select that keeps it (the batch loop's lanes, lib/analysis/shells.c).
+# select that keeps it (the batch loop's lanes, lib/analysis/shells_batch.c).
 # Neither flag changes a value (no reassociation, no contraction); gcc and
 # clang both take them.
 LIB_CFLAGS := -fno-math-errno -fno-trapping-math

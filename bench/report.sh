@@ -335,7 +335,7 @@ CPU has):
   vector lanes do not help a single mode; what would is an in-house sincos
   on [0, pi/2] and a thinner call, which this round did not do.
 - *Batch against NumPy, target 10x, and against the floor, target 1.3x.*
-  The batch calls now put 8 modes in vector lanes (lib/analysis/shells.c):
+  The batch calls now put 8 modes in vector lanes (lib/analysis/shells_batch.c):
   82.2M -> 52.8M instructions on the AVX2 path (330 a cell), the floor
   38.6M (241).  What the batch still does per mode beyond the floor is
   scalar: theta's check and the rotation recurrence for sin and cos of

@@ -95,83 +95,45 @@ static int batch(const sphstab_scene *sc, size_t count, const double *theta, siz
   return SPHSTAB_OK;
 }
 
-int sphstab_rs_n(const sphstab_scene *sc, size_t count, const double *theta, size_t theta_stride,
-                 double *r, double *s, size_t out_stride)
-{
-  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_RS, 1, r, s, out_stride);
-}
-
-int sphstab_growth_rate_n(const sphstab_scene *sc, size_t count, const double *theta,
-                          size_t theta_stride, double *rate, size_t rate_stride)
-{
-  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_RATE, 1, rate, NULL, rate_stride);
-}
-
-int sphstab_growth_factor_n(const sphstab_scene *sc, size_t count, const double *theta,
-                            size_t theta_stride, double *factor, size_t factor_stride)
-{
-  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_FACTOR, 1, factor, NULL, factor_stride);
-}
-
-int sphstab_growth_semidiscrete_n(const sphstab_scene *sc, size_t count, const double *theta,
-                                  size_t theta_stride, double *rate, size_t rate_stride)
-{
-  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_SEMI, 1, rate, NULL, rate_stride);
-}
-
-int sphstab_eigenvalues_n(const sphstab_scene *sc, size_t count, const double *theta,
-                          size_t theta_stride, double *re, double *im, size_t out_stride)
-{
-  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_EIG, 1, re, im, out_stride);
-}
-
-int sphstab_amplification_n(const sphstab_scene *sc, size_t count, const double *theta,
-                            size_t theta_stride, double *a, size_t a_stride)
-{
-  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_AMP, 1, a, NULL, a_stride);
-}
-
-int sphstab_rs_kn(const sphstab_scene *sc, size_t count, const double *theta, size_t theta_stride,
-                  double *r, double *s, size_t out_stride)
-{
-  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_RS, 0, r, s, out_stride);
-}
-
-int sphstab_growth_rate_kn(const sphstab_scene *sc, size_t count, const double *theta,
-                           size_t theta_stride, double *rate, size_t rate_stride)
-{
-  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_RATE, 0, rate, NULL, rate_stride);
-}
-
-int sphstab_growth_factor_kn(const sphstab_scene *sc, size_t count, const double *theta,
-                             size_t theta_stride, double *factor, size_t factor_stride)
-{
-  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_FACTOR, 0, factor, NULL, factor_stride);
-}
-
-int sphstab_growth_semidiscrete_kn(const sphstab_scene *sc, size_t count, const double *theta,
-                                   size_t theta_stride, double *rate, size_t rate_stride)
-{
-  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_SEMI, 0, rate, NULL, rate_stride);
-}
-
-int sphstab_eigenvalues_kn(const sphstab_scene *sc, size_t count, const double *theta,
-                           size_t theta_stride, double *re, double *im, size_t out_stride)
-{
-  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_EIG, 0, re, im, out_stride);
-}
-
-int sphstab_amplification_kn(const sphstab_scene *sc, size_t count, const double *theta,
-                             size_t theta_stride, double *a, size_t a_stride)
-{
-  return batch(sc, count, theta, theta_stride, SPHSTAB__OUT_AMP, 0, a, NULL, a_stride);
-}
+/* Each question's two batch forms: _n over scalar theta (1D), _kn over
+ * theta[dim] (the prototypes are the header's): sphstab_rs_n, _kn,
+ * sphstab_eigenvalues_n, _kn (two outputs), sphstab_growth_rate_n, _kn,
+ * sphstab_growth_factor_n, _kn, sphstab_growth_semidiscrete_n, _kn,
+ * sphstab_amplification_n, _kn (one). */
+#define BATCH_ONE(q, what)                                                                         \
+  int sphstab_##q##_n(const sphstab_scene *sc, size_t count, const double *theta,                  \
+                      size_t theta_stride, double *out, size_t out_stride)                         \
+  {                                                                                                \
+    return batch(sc, count, theta, theta_stride, what, 1, out, NULL, out_stride);                  \
+  }                                                                                                \
+  int sphstab_##q##_kn(const sphstab_scene *sc, size_t count, const double *theta,                 \
+                       size_t theta_stride, double *out, size_t out_stride)                        \
+  {                                                                                                \
+    return batch(sc, count, theta, theta_stride, what, 0, out, NULL, out_stride);                  \
+  }
+#define BATCH_TWO(q, what)                                                                         \
+  int sphstab_##q##_n(const sphstab_scene *sc, size_t count, const double *theta,                  \
+                      size_t theta_stride, double *o1, double *o2, size_t out_stride)              \
+  {                                                                                                \
+    return batch(sc, count, theta, theta_stride, what, 1, o1, o2, out_stride);                     \
+  }                                                                                                \
+  int sphstab_##q##_kn(const sphstab_scene *sc, size_t count, const double *theta,                 \
+                       size_t theta_stride, double *o1, double *o2, size_t out_stride)             \
+  {                                                                                                \
+    return batch(sc, count, theta, theta_stride, what, 0, o1, o2, out_stride);                     \
+  }
+BATCH_TWO(rs, SPHSTAB__OUT_RS)
+BATCH_TWO(eigenvalues, SPHSTAB__OUT_EIG)
+BATCH_ONE(growth_rate, SPHSTAB__OUT_RATE)
+BATCH_ONE(growth_factor, SPHSTAB__OUT_FACTOR)
+BATCH_ONE(growth_semidiscrete, SPHSTAB__OUT_SEMI)
+BATCH_ONE(amplification, SPHSTAB__OUT_AMP)
 
 /*
  * One mode over many stress states: the sums of the mode once (every
  * term: the coefficients change with the state), then the source's own
  * loop over the states when it has one (the 1D shells: the material plans
- * into locals and the rates in vector lanes, shells.c), else per state
+ * into locals and the rates in vector lanes, shells_batch.c), else per state
  * the material layer of a shallow copy of the scene re-planned (the plan's
  * sphstab__material_plan and sphstab__material_store, as
  * sphstab_scene_set_material does; the copy shares the caller's geometry,

@@ -5,6 +5,8 @@
 #include <math.h>
 
 #include "analysis/source.h"
+#include "core/num.h"
+#include "core/roots.h"
 
 /* shells.c has the method: sin and cos of j theta/2 by the rotation
  * recurrence across the shells, restarted from sin/cos every RESTART
@@ -131,6 +133,59 @@ static inline void sphstab__shells_pair_e(const sphstab_scene *s, double r, doub
 {
   sphstab__shells_pair(s, r, sv, md);
   md->e[0] = raw;
+}
+
+/* What the per-mode path (shells.c) and the batch loop (shells_batch.c)
+ * share, inline so that both take the same operations. */
+
+/* The bounds of sphstab__s_clean_at's first test (the scales' largest
+ * values over theta, times the rule's factor and 1.02): *ubk for the kernel
+ * term, *ubp for the stress term (times |sin theta| with the neighbour
+ * density). */
+static inline void sphstab__shells_clean_bounds(const sphstab_scene *sc, double *ubk, double *ubp)
+{
+  *ubk = 1.02 * sc->ztol * fabs(sc->aK) * sc->kabs_max;
+  *ubp =
+      1.02 * sc->ztol * fabs(sc->aP) *
+      (sc->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? sc->s1abs_max : sc->s1abs_max * sc->s1abs_max);
+}
+
+/* r and s cleaned by the round-off rule of the mode at t in (0, pi) of a
+ * scene without a remedy, with sin and cos of t/2 given and the sums the
+ * scene needs as constant flags: the shells' hot path, shared by the
+ * per-mode calls and the batch loop, so that both give the same bits.
+ * The scales are formed only when s is small enough to need them: above
+ * the bounds of their largest values s stands, as the exact rule keeps
+ * it. */
+static SPHSTAB__INLINE int sphstab__shells_pair_at(const sphstab_scene *sc, double t, double sa,
+                                                   double ca, int want_k, int want_v, double ubk,
+                                                   double ubp, double *r, double *sv, double *raw)
+{
+  sphstab__sums u;
+  double pmax;
+  sphstab__shell_loop(sc, 0.5 * t, sa, ca, want_k, 1, want_v, 0, &u);
+  sphstab__rs_plain(sc, &u, r, sv);
+  if (!sphstab__finite(*r) || !sphstab__finite(*sv))
+    return SPHSTAB_EDOM;
+  *raw = *sv;
+  pmax = sc->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? ubp * fabs(2.0 * sa * ca) : ubp;
+  if (!(fabs(*sv) > ubk + pmax))
+    *sv = sphstab__s_clean_at(sc, t, sa, ca, *sv);
+  return SPHSTAB_OK;
+}
+
+/* The leapfrog's rate of the pair (r, s cleaned) with continuity's
+ * neutral root: the row's (scheme/leapfrog.c) and sphstab__mode_rate's
+ * operations, inline for the loops below. */
+static inline double sphstab__shells_lf_rate(const sphstab_scene *sc, double r, double sv,
+                                             double dt)
+{
+  double rdt = r * dt, sdt2 = sv * dt * dt, g, re[2], im[2];
+  if (sphstab__roots_plain_ok(sv, rdt, sdt2))
+    g = sphstab__rate_plain(rdt, sdt2, dt);
+  else
+    sphstab__roots(r, sv, dt, re, im, &g);
+  return sc->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0 ? 0.0 : g;
 }
 
 #endif

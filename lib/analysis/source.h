@@ -223,7 +223,8 @@ SPHSTAB_HIDDEN int sphstab__result_rate(const sphstab_scene *s, const sphstab__r
 SPHSTAB_HIDDEN int sphstab__criterion(const sphstab_scene *s, double *value, double *bound);
 
 /* The rows (shells_search.c, zone.c), and the members they take from the
- * sums and modes of their source (shells.c, neighbours.c). */
+ * sums and modes of their source (shells.c and shells_batch.c,
+ * neighbours.c). */
 SPHSTAB_HIDDEN extern const sphstab__source sphstab__shells, sphstab__table;
 SPHSTAB_HIDDEN void sphstab__shells_sums(const sphstab_scene *s, const double *theta, int all,
                                          sphstab__wsums *u);

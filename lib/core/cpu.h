@@ -4,7 +4,7 @@
 
 #include "core/internal.h"
 
-/* The paths of a loop over vector lanes (analysis/shells.c's batch): the
+/* The paths of a loop over vector lanes (analysis/shells_batch.c's batch): the
  * portable one (what the default flags give: SSE2 on x86-64), AVX2 and
  * AVX-512.  Every path does the same IEEE operations in the same order,
  * so their answers are the same bits; only the speed differs. */

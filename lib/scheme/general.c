@@ -179,6 +179,23 @@ static void pencil(int d, int deg, const double *P, double lead, double *a, doub
   }
 }
 
+/* A root of
+ * the mode's matrix polynomial P(nu) = sum_j nu^j P_j (the row's form of
+ * its roots: lambda = 1 + dt nu for the leapfrog and KDK, the
+ * semi-discrete omega for PEC) with the pair of its eigenvector x,
+ * r = x^H Rc x / x^H x and s = Re x^H Mc x / x^H x: where Mc is symmetric
+ * along x (exact), x^H P(nu) x = 0 is the scalar scheme of the pair
+ * (r, s), so the root is one of the pair's, which the row's closed forms
+ * give without cancellation at every dt (the method above). */
+typedef struct {
+  double re, im; /* the root, from LAPACK */
+  double r, s;   /* its pair (near roots only) */
+  int near;      /* 1: within LAPACK's error of the unit circle (rate 0), so refined */
+  int exact;     /* 1: the root is a root of the pair (r, s) */
+  int mirror;    /* 1: the conjugate of the root before it (take that one's, conjugated) */
+  double ln;     /* its ln|lambda| / dt, once general_root has formed it */
+} groot;
+
 /* x^T A y of the d x d row-major A. */
 static double form(int d, const double *A, const double *x, const double *y)
 {
@@ -191,7 +208,7 @@ static double form(int d, const double *A, const double *x, const double *y)
 }
 
 /* The pair of the eigenvector xr + i xi (d components) of root g. */
-static void rayleigh(const sphstab__mode *md, const double *xr, const double *xi, sphstab__groot *g)
+static void rayleigh(const sphstab__mode *md, const double *xr, const double *xi, groot *g)
 {
   int d = md->d, i;
   double a = 0.0, sim;
@@ -215,7 +232,7 @@ static double root_ln(double nr, double ni, double dt);
 /* The roots of the pencil (phase 1: values, and 1 when a root is near the
  * unit circle; phase 2: with vectors, and the pairs of the near roots). */
 static int poly_pass(const sphstab__mode *md, int deg, const double *P, double lead, double dt,
-                     int vectors, sphstab__groot *out)
+                     int vectors, groot *out)
 {
   double a[SPHSTAB__EIGVEC_MAX * SPHSTAB__EIGVEC_MAX], b[SPHSTAB__EIGVEC_MAX * SPHSTAB__EIGVEC_MAX];
   double v[SPHSTAB__EIGVEC_MAX * SPHSTAB__EIGVEC_MAX], wr[SPHSTAB__EIGVEC_MAX],
@@ -301,8 +318,8 @@ static int poly_pass(const sphstab__mode *md, int deg, const double *P, double l
   return SPHSTAB_OK;
 }
 
-int sphstab__poly_roots(const sphstab__mode *md, int deg, const double *P, double lead, double dt,
-                        sphstab__groot *out)
+static int poly_roots(const sphstab__mode *md, int deg, const double *P, double lead, double dt,
+                      groot *out)
 {
   /* The vectors only where a root is within LAPACK's error of the unit
    * circle (rate 0): elsewhere its root is as good as the pair's. */
@@ -339,8 +356,8 @@ static double root_ln(double nr, double ni, double dt)
   return ln;
 }
 
-double sphstab__general_root(const sphstab__integrator_type *it, sphstab__groot *g, int i,
-                             double dt, double *re, double *im)
+static double general_root(const sphstab__integrator_type *it, groot *g, int i, double dt,
+                           double *re, double *im)
 {
   double pr[4], pi[4], pl[4], rate, l0, p0, best = HUGE_VAL, ln;
   size_t n, j;
@@ -374,8 +391,8 @@ double sphstab__general_root(const sphstab__integrator_type *it, sphstab__groot 
   return g[i].ln = ln;
 }
 
-int sphstab__general_huge(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
-                          double hr, double *re, double *im, double *rate, int *st)
+static int general_huge(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
+                        double hr, double *re, double *im, double *rate, int *st)
 {
   double H[9], wr[3], wi[3], mmax = 0.0, rmax = 0.0, dts, best = -HUGE_VAL;
   int d = md->d, i, e = ilogb(dt);
@@ -405,9 +422,26 @@ int sphstab__general_huge(const sphstab__integrator_type *it, const sphstab__mod
   return 1;
 }
 
+int sphstab__general_nu(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
+                        double hr, int deg, const double *P, double lead, double *re, double *im,
+                        double *rate)
+{
+  groot g[9];
+  double best = -HUGE_VAL;
+  int i, st;
+  if (general_huge(it, md, dt, hr, re, im, rate, &st))
+    return st;
+  if ((st = poly_roots(md, deg, P, lead, dt, g)) != SPHSTAB_OK)
+    return st;
+  for (i = 0; i < deg * md->d; i++)
+    best = fmax(best, general_root(it, g, i, dt, re, im));
+  *rate = best;
+  return SPHSTAB_OK;
+}
+
 int sphstab__semi_omegas(const sphstab__mode *md, double *wr, double *wi)
 {
-  sphstab__groot g[6];
+  groot g[6];
   double P[27];
   int d = md->d, i, st;
   /* omega^2 I + omega Rc - Mc. */
@@ -415,7 +449,7 @@ int sphstab__semi_omegas(const sphstab__mode *md, double *wr, double *wi)
     P[i] = -md->Mc[i];
     P[d * d + i] = md->Rc[i];
   }
-  if ((st = sphstab__poly_roots(md, 2, P, 1.0, 0.0, g)) != SPHSTAB_OK)
+  if ((st = poly_roots(md, 2, P, 1.0, 0.0, g)) != SPHSTAB_OK)
     return st;
   for (i = 0; i < 2 * d; i++) {
     wr[i] = g[i].re;

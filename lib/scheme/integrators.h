@@ -146,42 +146,17 @@ SPHSTAB_HIDDEN double sphstab__roots_rate(const sphstab__integrator_type *it, do
  * continuity, + ns for a solid; at most SPHSTAB__MAX_NY): dy/dt = F y. */
 SPHSTAB_HIDDEN void sphstab__mode_F(const sphstab__mode *md, double *F, size_t *ny);
 
-/* The general path's pieces that the rows share (general.c).  A root of
- * the mode's matrix polynomial P(nu) = sum_j nu^j P_j (the row's form of
- * its roots: lambda = 1 + dt nu for the leapfrog and KDK, the
- * semi-discrete omega for PEC) with the pair of its eigenvector x,
- * r = x^H Rc x / x^H x and s = Re x^H Mc x / x^H x: where Mc is symmetric
- * along x (exact), x^H P(nu) x = 0 is the scalar scheme of the pair
- * (r, s), so the root is one of the pair's, which the row's closed forms
- * give without cancellation at every dt (general.c has the method). */
-typedef struct {
-  double re, im; /* the root, from LAPACK */
-  double r, s;   /* its pair (near roots only) */
-  int near;      /* 1: within LAPACK's error of the unit circle (rate 0), so refined */
-  int exact;     /* 1: the root is a root of the pair (r, s) */
-  int mirror;    /* 1: the conjugate of the root before it (take that one's, conjugated) */
-  double ln;     /* its ln|lambda| / dt, once sphstab__general_root has formed it */
-} sphstab__groot;
-/* The deg d roots of P (deg 2 or 3; P_0 .. P_(deg-1) d x d row-major,
- * P_deg = lead I) into out, in LAPACK's order (a conjugate pair together,
- * Im > 0 first); dt > 0: the nu form (the rate from ln|1 + dt nu|), 0:
- * the semi-discrete omega (Re omega).  SPHSTAB_OK, EDOM or ENOCONV. */
-SPHSTAB_HIDDEN int sphstab__poly_roots(const sphstab__mode *md, int deg, const double *P,
-                                       double lead, double dt, sphstab__groot *out);
-/* Root i of g (nu form) as the row's: lambda into re[i], im[i] and
- * ln|lambda| / dt returned (and kept in g[i].ln): the root of the row's
- * pair (r, s) nearest to it where it is exact, LAPACK's otherwise; a
- * mirror takes its partner's, conjugated (call in order). */
-SPHSTAB_HIDDEN double sphstab__general_root(const sphstab__integrator_type *it, sphstab__groot *g,
-                                            int i, double dt, double *re, double *im);
-/* Where dt^2 |Mc| or dt |Rc| is beyond 2^900 (the nu form would
- * overflow): the d largest roots of the leapfrog and KDK, those of
- * dt^2 Mc - hr dt Rc to relative 2^-900, the others 0 (hr: 1 and 3/2);
- * 1 when this regime applies (and the roots are written), 0 otherwise,
- * -ENOCONV-style status in *st. */
-SPHSTAB_HIDDEN int sphstab__general_huge(const sphstab__integrator_type *it,
-                                         const sphstab__mode *md, double dt, double hr, double *re,
-                                         double *im, double *rate, int *st);
+/* The general path of the leapfrog (deg 2, lead 1, hr 1) and KDK (deg 3,
+ * lead dt, hr 3/2) in the nu form, lambda = 1 + dt nu: the deg d roots of
+ * P(nu) = lead nu^deg I + sum_k P_k nu^k (P_0 .. P_(deg-1) d x d
+ * row-major) by LAPACK, each near the unit circle refined to the row's
+ * root of its eigenvector's pair, into re, im (lambda), and the largest
+ * ln|lambda| / dt in *rate; where dt^2 |Mc| or dt |Rc| is beyond 2^900
+ * (P would overflow) the d largest roots, those of dt^2 Mc - hr dt Rc to
+ * relative 2^-900, the others 0.  SPHSTAB_OK, EDOM or ENOCONV. */
+SPHSTAB_HIDDEN int sphstab__general_nu(const sphstab__integrator_type *it, const sphstab__mode *md,
+                                       double dt, double hr, int deg, const double *P, double lead,
+                                       double *re, double *im, double *rate);
 /* The Frobenius norm, and the semi-discrete roots omega of the mode (the
  * roots of omega^2 + omega Rc - Mc, each refined by its pair). */
 SPHSTAB_HIDDEN double sphstab__frob(int n, const double *a);

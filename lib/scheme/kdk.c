@@ -229,23 +229,15 @@ static size_t roots(const sphstab__integrator_type *it, double r, double sv, dou
 static int general_roots(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
                          double *re, double *im, double *rate_out)
 {
-  sphstab__groot g[9];
-  double P[27], best = -HUGE_VAL;
-  int d = md->d, i, st;
-  if (sphstab__general_huge(it, md, dt, 1.5, re, im, rate_out, &st))
-    return st;
+  double P[27];
+  int d = md->d, i;
   for (i = 0; i < d * d; i++) {
     double id = (i % (d + 1)) == 0 ? 1.0 : 0.0;
     P[i] = -md->Mc[i];
     P[d * d + i] = md->Rc[i] - 2.0 * dt * md->Mc[i];
     P[2 * d * d + i] = id + 1.5 * dt * md->Rc[i] - dt * dt * md->Mc[i];
   }
-  if ((st = sphstab__poly_roots(md, 3, P, dt, dt, g)) != SPHSTAB_OK)
-    return st;
-  for (i = 0; i < 3 * d; i++)
-    best = fmax(best, sphstab__general_root(it, g, i, dt, re, im));
-  *rate_out = best;
-  return SPHSTAB_OK;
+  return sphstab__general_nu(it, md, dt, 1.5, 3, P, dt, re, im, rate_out);
 }
 
 static double limit(const sphstab__integrator_type *it, double r, double sv)

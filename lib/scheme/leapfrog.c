@@ -108,21 +108,13 @@ static double jury(const sphstab__integrator_type *it, double r, double sv, doub
 static int general_roots(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
                          double *re, double *im, double *rate_out)
 {
-  sphstab__groot g[6];
-  double P[18], best = -HUGE_VAL;
-  int d = md->d, i, st;
-  if (sphstab__general_huge(it, md, dt, 1.0, re, im, rate_out, &st))
-    return st;
+  double P[18];
+  int d = md->d, i;
   for (i = 0; i < d * d; i++) {
     P[i] = -md->Mc[i];
     P[d * d + i] = md->Rc[i] - dt * md->Mc[i];
   }
-  if ((st = sphstab__poly_roots(md, 2, P, 1.0, dt, g)) != SPHSTAB_OK)
-    return st;
-  for (i = 0; i < 2 * d; i++)
-    best = fmax(best, sphstab__general_root(it, g, i, dt, re, im));
-  *rate_out = best;
-  return SPHSTAB_OK;
+  return sphstab__general_nu(it, md, dt, 1.0, 2, P, 1.0, re, im, rate_out);
 }
 
 /* The row: (v, x[, w]) once, core/roots.h's pair, the omega companion of
