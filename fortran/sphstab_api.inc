@@ -562,6 +562,16 @@
       real(c_double), intent(out) :: s_out(*)
       integer(c_int) :: sphstab_rs_k
     end function
+    function sphstab_stiffness_eigenvalues_k(sc, theta, re, im, flutter) &
+        bind(C, name="sphstab_stiffness_eigenvalues_k")
+      import
+      type(c_ptr), value :: sc
+      real(c_double), intent(in) :: theta(*)
+      real(c_double), intent(out) :: re(*)
+      real(c_double), intent(out) :: im(*)
+      integer(c_int), intent(out) :: flutter
+      integer(c_int) :: sphstab_stiffness_eigenvalues_k
+    end function
     function sphstab_amplification_k(sc, theta, a, n) bind(C, name="sphstab_amplification_k")
       import
       type(c_ptr), value :: sc

@@ -1,5 +1,4 @@
 /* report.c: sphstab-map --report: everything the library knows about one scene, in 1D, 2D and 3D. */
-#include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -171,27 +170,22 @@ static void print_cell(const sphstab_scene *sc, const sphstab_params *p, const s
 /* The mode theta (radians; over_pi: theta/pi in 1D): r, s (R, S), the
  * verdict, the matrix, eigenvalues and rates.  0, or a status with
  * *failed the quantity that could not be computed. */
-/* An elastic solid's effective stiffness S (the mode's S, d x d): its
- * eigenvalues and whether they flutter (a pair off the real axis beyond
- * 1e-7 |S|, the library's round-off rule for a solid: a defective pair
- * splits like sqrt(eps)); without viscosity the verdict counts flutter as
- * growth.  Returns 1 for flutter. */
-static int print_stiffness(const double *s, size_t d)
+/* An elastic solid's effective stiffness S_eff at theta: its eigenvalues
+ * and whether they flutter, both the library's (the verdict's round-off
+ * rule); without viscosity the verdict counts flutter as growth.  Returns
+ * 1 for flutter. */
+static int print_stiffness(const sphstab_scene *sc, const double *theta, size_t d)
 {
-  double a[9], wr[3], wi[3], nrm = 0.0;
+  double wr[3], wi[3];
   size_t i;
   int flutter = 0;
   char key[64];
-  memcpy(a, s, d * d * sizeof *a);
-  for (i = 0; i < d * d; i++)
-    nrm += s[i] * s[i];
-  if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', (int)d, a, (int)d, wr, wi, NULL, 1, NULL, 1) != 0)
+  if (sphstab_stiffness_eigenvalues_k(sc, theta, wr, wi, &flutter) != SPHSTAB_OK)
     return 0;
   for (i = 0; i < d; i++) {
     double z[2] = {wr[i], wi[i]};
     snprintf(key, sizeof key, "mode_S_eff_eigenvalue_%zu", i + 1);
     numbers(key, z, 2, 1.0, "re im");
-    flutter |= fabs(wi[i]) > 1e-7 * sqrt(nrm);
   }
   printf("mode_flutter: %s\n",
          flutter ? "yes (S_eff has complex eigenvalues: grows without viscosity)" : "no");
@@ -249,7 +243,7 @@ static int print_mode(const sphstab_scene *sc, const double *theta, double over_
     matrix("mode_S", s, d);
   }
   if (solid)
-    flutter = print_stiffness(s, d);
+    flutter = print_stiffness(sc, theta, d);
   printf("mode_verdict: %s\n",
          flutter && cl.verdict == SPHSTAB_CELL_UNSTABLE
              ? "unstable (S_eff has complex eigenvalues: this mode flutters and grows for every dt)"

@@ -783,6 +783,98 @@ static void test_axes(void)
   test_end();
 }
 
+/* sphstab_stiffness_eigenvalues_k against LAPACKE's dgeev of sphstab_rs_k's
+ * S (the oracle; the library decomposes the same S in scene units, so the
+ * two agree to a few eps of |S|: 1e-12 of its Frobenius norm, the pair's
+ * condition number being at most about 1e2 here), sorted by real part;
+ * the flutter flag against the rule written out (an imaginary part beyond
+ * 1e-7 |S|_F), judged only away from the threshold (a factor 2 either
+ * side); and the arguments refused. */
+static void test_stiffness(void)
+{
+  int il, kind, ik, fl, nflutter = 0, nreal = 0;
+  double th[3], re[3], im[3];
+  sphstab_scene *sc;
+  sphstab_params p;
+  int st;
+  test_begin("sphstab_stiffness_eigenvalues_k: dgeev of S_eff sorted by real part, the flutter "
+             "flag by the 1e-7 |S| rule (every lattice, four prestresses, three modes); bad "
+             "arguments");
+  for (il = 0; il < NLAT; il++)
+    for (kind = 0; kind < 4; kind++) {
+      p = tc_params(lats[il].dim, lats[il].l, sphstab_kernel_find("cubic"), 1.3, -0.05 / 3.0, 0.0,
+                    SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+      prestress(&p, kind, 0.05);
+      p.shear_modulus = (kind % 2 ? 0.3 : 1.0) * p.bulk_modulus;
+      if ((sc = sphstab_scene_alloc(&p, &st)) == NULL) {
+        check_true(0, "lattice %d kind %d: plan %d", il, kind, st);
+        continue;
+      }
+      for (ik = 0; ik < 3; ik++) {
+        double R[9], S[9], a[9], wr[3], wi[3], nrm = 0.0;
+        int d = p.dim, i, j, want = 0, near = 0;
+        for (i = 0; i < 3; i++)
+          th[i] = ks[ik][i];
+        check_int(sphstab_rs_k(sc, th, R, S), SPHSTAB_OK, "rs_k");
+        check_int(sphstab_stiffness_eigenvalues_k(sc, th, re, im, &fl), SPHSTAB_OK,
+                  "stiffness_eigenvalues_k");
+        memcpy(a, S, sizeof a);
+        LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', d, a, d, wr, wi, NULL, 1, NULL, 1);
+        for (i = 0; i < d * d; i++)
+          nrm += S[i] * S[i];
+        nrm = sqrt(nrm);
+        for (i = 1; i < d; i++) /* by real part, then imaginary part */
+          for (j = i; j > 0 && (wr[j] < wr[j - 1] || (wr[j] == wr[j - 1] && wi[j] < wi[j - 1]));
+               j--) {
+            double t = wr[j];
+            wr[j] = wr[j - 1];
+            wr[j - 1] = t;
+            t = wi[j];
+            wi[j] = wi[j - 1];
+            wi[j - 1] = t;
+          }
+        for (i = 0; i < d; i++) {
+          want |= fabs(wi[i]) > 1e-7 * nrm;
+          near |= fabs(wi[i]) > 0.5e-7 * nrm && fabs(wi[i]) < 2e-7 * nrm;
+          check_abs(re[i], wr[i], 1e-12 * nrm, "lattice %d kind %d k %d: Re mu_%d", il, kind, ik,
+                    i);
+          /* A conjugate pair's order within equal real parts is the
+           * sign's: compare |Im| where the library keeps it. */
+          if (im[i] != 0.0)
+            check_abs(fabs(im[i]), fabs(wi[i]), 1e-12 * nrm, "lattice %d kind %d k %d: |Im mu_%d|",
+                      il, kind, ik, i);
+          else
+            check_true(fabs(wi[i]) <= 2e-7 * nrm, "lattice %d kind %d k %d: Im mu_%d %g cleaned",
+                       il, kind, ik, i, wi[i]);
+        }
+        if (!near)
+          check_int(fl, want, "lattice %d kind %d k %d: flutter", il, kind, ik);
+        nflutter += fl;
+        nreal += !fl;
+      }
+      sphstab_scene_free(sc);
+    }
+  /* The guide's flutter mode (hexagonal, uniaxial 0.05 K, G/K 0.3). */
+  p = uniaxial(SPHSTAB_LATTICE_HEXAGONAL, 0.3, 0.05);
+  sc = sphstab_scene_alloc(&p, &st);
+  th[0] = 3.14159265358979323846;
+  th[1] = 2.0 * 3.14159265358979323846 * 7.0 / (4.0 * sqrt(3.0));
+  check_int(sphstab_stiffness_eigenvalues_k(sc, th, re, im, &fl), SPHSTAB_OK, "hexagonal");
+  check_true(fl == 1 && re[0] < 0.0 && re[1] < 0.0 && im[0] == -im[1] && im[0] != 0.0,
+             "hexagonal flutter mode: a complex pair with negative real parts (%g %+gi)", re[0],
+             im[0]);
+  check_int(sphstab_stiffness_eigenvalues_k(NULL, th, re, im, &fl), SPHSTAB_EINVAL, "NULL scene");
+  check_int(sphstab_stiffness_eigenvalues_k(sc, NULL, re, im, &fl), SPHSTAB_EINVAL, "NULL theta");
+  check_int(sphstab_stiffness_eigenvalues_k(sc, th, NULL, im, &fl), SPHSTAB_EINVAL, "NULL re");
+  check_int(sphstab_stiffness_eigenvalues_k(sc, th, re, NULL, &fl), SPHSTAB_EINVAL, "NULL im");
+  check_int(sphstab_stiffness_eigenvalues_k(sc, th, re, im, NULL), SPHSTAB_EINVAL, "NULL flag");
+  th[1] = NAN;
+  check_int(sphstab_stiffness_eigenvalues_k(sc, th, re, im, &fl), SPHSTAB_EDOM, "NaN theta");
+  sphstab_scene_free(sc);
+  check_true(nflutter > 0 && nreal > 0, "both kinds met: %d fluttering, %d real", nflutter, nreal);
+  test_end();
+}
+
 int main(int argc, char **argv)
 {
   (void)check_tier(argc, argv);
@@ -794,5 +886,6 @@ int main(int argc, char **argv)
   test_as_fluid();
   test_axes();
   test_dt_max();
+  test_stiffness();
   return check_summary();
 }

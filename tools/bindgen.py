@@ -58,6 +58,7 @@ ARRAY_OUTPUTS = {
     "sphstab_rs_k": ("r", "s_out"),
     "sphstab_amplification_k": ("a",),
     "sphstab_eigenvalues_k": ("re", "im"),
+    "sphstab_stiffness_eigenvalues_k": ("re", "im"),
     "sphstab_max_growth_k": ("theta",),
     "sphstab_sim_get_state": ("xi", "v"),
     "sphstab_sim_get_density": ("rho",),

@@ -324,6 +324,18 @@ int sphstab_growth_semidiscrete(const sphstab_scene *sc, double theta, double *r
  * S_eff (not symmetric under a deviatoric prestress). */
 int sphstab_rs_k(const sphstab_scene *sc, const double *theta, double *r, double *s_out);
 
+/* The eigenvalues of that S, by increasing real part, into re[dim] and
+ * im[dim], as the verdict reads them: an imaginary part within the
+ * round-off rule is 0 (for an elastic solid 1e-7 of the Frobenius norm of
+ * S: a defective pair splits like sqrt(eps)), and *flutter is 1 when a
+ * pair stands off the real axis beyond it (without viscosity such a mode
+ * grows for every dt, even where every real part is negative), else 0.
+ * Where S is symmetric (a fluid but for per-particle artificial stress
+ * in 2D/3D, a solid without prestress) they are real and *flutter is 0.
+ * EDOM if one is not representable in the caller's units. */
+int sphstab_stiffness_eigenvalues_k(const sphstab_scene *sc, const double *theta, double *re,
+                                    double *im, int *flutter);
+
 /* The amplification matrix, row-major, of order n = sphstab_scene_order(sc)
  * (room for its square, at most SPHSTAB_MAX_ORDER^2 = 676): the basis of
  * sphstab_amplification with dim components per vector (dv, dx, then

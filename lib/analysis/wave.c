@@ -63,6 +63,34 @@ int sphstab_rs_k(const sphstab_scene *s, const double *theta, double *r, double 
   return SPHSTAB_OK;
 }
 
+int sphstab_stiffness_eigenvalues_k(const sphstab_scene *s, const double *theta, double *re,
+                                    double *im, int *flutter)
+{
+  sphstab__mode md;
+  double lr[3], li[3];
+  int st, i, e, fl = 0;
+  if (s == NULL || theta == NULL || re == NULL || im == NULL || flutter == NULL)
+    return SPHSTAB_EINVAL;
+  e = SPHSTAB__E_S(s);
+  if ((st = sphstab__mode_at(s, theta, SPHSTAB__MODE_FULL, &md)) != SPHSTAB_OK)
+    return st;
+  /* mode_finish: lam the eigenvalues (the real parts on the general path,
+   * ascending), lim the imaginary parts cleaned by the rule. */
+  for (i = 0; i < md.d; i++) {
+    double y = md.general ? md.lim[i] : 0.0;
+    if (!sphstab__finite(md.lam[i]) || sphstab__unscale(md.lam[i], e, &lr[i]) != SPHSTAB_OK ||
+        sphstab__unscale(y, e, &li[i]) != SPHSTAB_OK)
+      return SPHSTAB_EDOM;
+    fl |= y != 0.0;
+  }
+  for (i = 0; i < md.d; i++) {
+    re[i] = lr[i] + 0.0;
+    im[i] = li[i] + 0.0;
+  }
+  *flutter = fl;
+  return SPHSTAB_OK;
+}
+
 int sphstab_amplification_k(const sphstab_scene *s, const double *theta, double *a, size_t *n)
 {
   sphstab__mode md;

@@ -308,6 +308,31 @@ class Scene:
             return st, (r.reshape(shape + (d, d)), s.reshape(shape + (d, d)))
         return self._eval(run, "Scene.rs")
 
+    def stiffness_eigenvalues(self, theta):
+        """(mu, flutter) per mode: the eigenvalues of the mode's S (S_eff
+        for an elastic solid), complex, shape (..., dim), by increasing real
+        part, and whether the mode flutters (a pair off the real axis beyond
+        the round-off rule), bool of the modes' shape
+        (sphstab_stiffness_eigenvalues_k, one C call per mode)."""
+        th0 = _f64(theta)
+
+        def run(ptr):
+            d = _DIM(ptr)
+            th, shape = self._theta(th0, d)
+            th = np.ascontiguousarray(th.reshape(-1, d))
+            n = th.shape[0]
+            re, im = np.empty((n, d)), np.empty((n, d))
+            fl = np.zeros(n, dtype=bool)
+            f = c_int()
+            for i in range(n):
+                st = _c.sphstab_stiffness_eigenvalues_k(ptr, th[i], re[i], im[i], byref(f))
+                if st != 0:
+                    return st, None
+                fl[i] = f.value != 0
+            mu = (re + 1j * im).reshape(shape + (d,))
+            return 0, (mu, bool(fl[0]) if shape == () else fl.reshape(shape))
+        return self._eval(run, "Scene.stiffness_eigenvalues")
+
     def eigenvalues(self, theta):
         """The eigenvalues of the amplification matrix per mode, complex,
         shape (..., order), by decreasing modulus."""

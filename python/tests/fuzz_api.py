@@ -310,7 +310,7 @@ def scene_calls():
             out = out_for(r, sc, th)
             return A(th) if out is None else A(th, out=out)
         per_mode[name] = gen
-    for name in ("eigenvalues", "amplification", "rs", "s_roundoff"):
+    for name in ("eigenvalues", "amplification", "rs", "s_roundoff", "stiffness_eigenvalues"):
         per_mode[name] = lambda r, w, sc: A(theta_for(r, sc))
     per_mode.update({
         "growth_rate_materials": lambda r, w, sc: A(
@@ -520,6 +520,11 @@ def check_result(name, obj, res, args):
         return "eigenvalues of shape %s from a scene of order %d" % (np.shape(res), order)
     if name == "amplification" and np.shape(res)[-2:] != (order, order):
         return "amplification of shape %s from a scene of order %d" % (np.shape(res), order)
+    if name == "stiffness_eigenvalues":
+        dim = obj_dim(obj)
+        mu, fl = res
+        if np.shape(mu)[-1:] != (dim,) or np.shape(fl) != np.shape(mu)[:-1]:
+            return "stiffness_eigenvalues of shapes %s, %s in %dD" % (np.shape(mu), np.shape(fl), dim)
     return None
 
 

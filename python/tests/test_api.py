@@ -1057,6 +1057,33 @@ with Test("a solid's stress field: (size, n_S) arrays, n_S-component waves, PEC'
         t.raises(ValueError, lambda: sol.set_field("stress", np.zeros((sol.size, 2))), "a stress of the wrong shape")
 
 
+with Test("stiffness_eigenvalues: S_eff's eigenvalues (numpy's of Scene.rs's S) and the flutter flag") as t:
+    # The flutter mode of docs/theory.md 11.3 (test_solid.c): hexagonal,
+    # uniaxial tension 0.05 K along x, G = 0.3 K; a complex pair with negative real parts there, none at
+    # (pi, 0).  numpy's eigvals of rs's S is the oracle (the same matrix:
+    # 1e-12 of its norm).
+    K = 1.0
+    s0 = [0.05 * K * 2 / 3, 0, 0, 0, -0.05 * K / 3, 0, 0, 0, -0.05 * K / 3]
+    with sphstab.Scene(dim=2, lattice="hexagonal", h=1.3, density="summation", bulk_modulus=K,
+                       shear_modulus=0.3 * K, deviatoric_prestress=s0) as sol:
+        sol.set_params(rho0=sol.density * (1 + 0.05 / 3))  # the isotropic part -s/3 by the strain
+        th = np.array([[math.pi, 2 * math.pi * 7 / (4 * math.sqrt(3))], [math.pi, 0.0], [0.7, 1.1]])
+        mu, fl = sol.stiffness_eigenvalues(th)
+        _, S = sol.rs(th)
+        t.equal(mu.shape, (3, 2), "shape (..., dim)")
+        t.check(fl[0] and mu[0, 0].imag != 0 and mu[0, 0].real < 0 and mu[0, 1].real < 0,
+                "the flutter mode: a complex pair with negative real parts (%s)" % mu[0])
+        t.check(not fl[1] and np.all(mu[1].imag == 0), "(pi, 0): real (%s)" % mu[1])
+        ok = True
+        for i in range(3):
+            want = np.linalg.eigvals(S[i])
+            want = want[np.lexsort((want.imag, want.real))]
+            ok &= bool(np.all(np.abs(np.sort_complex(mu[i]) - np.sort_complex(want)) <= 1e-12 * np.linalg.norm(S[i])))
+        t.check(ok, "numpy's eigvals of S to 1e-12 of |S|")
+        one, f1 = sol.stiffness_eigenvalues(th[0])
+        t.check(one.shape == (2,) and f1 is True, "one mode: shape (dim,) and a bool")
+
+
 with Test("threads: one scene evaluated by 4 threads while a fifth re-plans it; close waits") as t:
     sc = sphstab.Scene(kernel="quartic", h=1.9, alpha=0.2)
     theta = np.linspace(0.01, math.pi, 4000)
