@@ -111,7 +111,7 @@ double cli_now(void);
 /* render.c, term.c, words.c */
 void cli_print(const map *m);
 void cli_print_term(const map *m);
-void cli_format_double(char *buf, size_t size, double x); /* shortest of %.15g .. %.17g exact */
+void cli_format_double(char *buf, size_t size, double x); /* format.c: the first of %.15g .. %.17g exact */
 int cli_code(const map *m, const sphstab_map_cell *c);    /* CODE_* */
 const char *cli_remedy_word(const map *m, size_t i);      /* helps, hurts or same */
 double cli_shown_growth(const map *m, const sphstab_map_cell *c);
