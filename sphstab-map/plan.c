@@ -1,9 +1,11 @@
 /* plan.c: sphstab-map's map: the options as the library's template and spec, the plan checked and estimated, the cells over threads with progress, failures named by option. */
+#define _DEFAULT_SOURCE /* MADV_HUGEPAGE */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -144,9 +146,11 @@ static void no_neighbours(const map *m)
   double top = 0.0;
   for (i = 0; i < n; i++) {
     sphstab_map_point pt;
+    if (m->cells[i].shells != 0)
+      continue;
     sphstab_map_plan_point(m->plan, i % m->nx, i / m->nx, &pt);
-    lonely += m->cells[i].shells == 0;
-    top = m->cells[i].shells == 0 && pt.h_over_dx > top ? pt.h_over_dx : top;
+    lonely++;
+    top = pt.h_over_dx > top ? pt.h_over_dx : top;
   }
   if (lonely > 0)
     fprintf(stderr,
@@ -154,6 +158,23 @@ static void no_neighbours(const map *m)
                  "the kernel's support (kappa h < dx): their particles do not interact, and what\n"
                  "the map shows there says nothing about SPH.\n",
             lonely, n, top);
+}
+
+/* Room for n records; with transparent huge pages in 2 MiB pages, since a
+ * 10^6-cell map's 96 MB would otherwise take 24,000 page faults (about
+ * 0.1 s) as its cells are written. */
+static sphstab_map_cell *records(size_t n)
+{
+  size_t bytes = n * sizeof(sphstab_map_cell);
+#ifdef MADV_HUGEPAGE
+  size_t huge = (size_t)2 << 20, whole = (bytes + huge - 1) / huge * huge;
+  void *p = NULL;
+  if (bytes >= huge && posix_memalign(&p, huge, whole) == 0) {
+    (void)madvise(p, whole, MADV_HUGEPAGE); /* a hint: without it, small pages */
+    return (sphstab_map_cell *)p;
+  }
+#endif
+  return (sphstab_map_cell *)malloc(bytes);
 }
 
 int cli_map(const options *o, map *m)
@@ -203,9 +224,8 @@ int cli_map(const options *o, map *m)
             nthr == 1 ? "" : "s", o->max_time, ceil(est));
     return 2;
   }
-  m->cells = (sphstab_map_cell *)malloc(m->nx * m->ny * sizeof *m->cells);
-  m->cells0 =
-      m->plan0 != NULL ? (sphstab_map_cell *)malloc(m->nx * m->ny * sizeof *m->cells) : NULL;
+  m->cells = records(m->nx * m->ny);
+  m->cells0 = m->plan0 != NULL ? records(m->nx * m->ny) : NULL;
   if (m->cells == NULL || (m->plan0 != NULL && m->cells0 == NULL)) {
     fprintf(stderr, PROG ": out of memory for %zu cells\n", m->nx * m->ny);
     return 1;
