@@ -103,8 +103,6 @@ static void fixed(char *s, size_t size, size_t n, const double *x, const char *w
 
 static void print_csv(const map *m)
 {
-  static const char *const verdicts[] = {"stable", "marginal", "unstable", "unstable",
-                                         "unstable-dt"};
   static const char *const signs[] = {"-1", "0", "1"};
   static csv_out out;
   const options *o = m->o;
@@ -154,7 +152,7 @@ static void print_csv(const map *m)
     memcpy(w->buf + w->len, head, nhead);
     w->len += nhead;
     a[0] = pt.h_over_dx, a[1] = pt.strain, a[2] = o->theta_pi ? M_PI : c->theta[0];
-    csv(w, 3, a, verdicts[cli_code(m, c)]);
+    csv(w, 3, a, cli_enum(SPHSTAB_ENUM_CELL_VERDICT, (int)c->verdict));
     csv(w, 1, &c->criterion, signs[c->criterion_sign + 1]);
     a[0] = c->growth, a[1] = c->dt_max_cfl;
     csv(w, 2, a, cli_enum(SPHSTAB_ENUM_VERDICT, c->scene_verdict));
@@ -167,7 +165,7 @@ static void print_csv(const map *m)
     }
     if (c0 != NULL) {
       a[0] = c0->growth, a[1] = c0->dt_max_cfl;
-      csv(w, 0, a, verdicts[cli_code(m, c0)]);
+      csv(w, 0, a, cli_enum(SPHSTAB_ENUM_CELL_VERDICT, (int)c0->verdict));
       csv(w, 0, a, cli_enum(SPHSTAB_ENUM_VERDICT, c0->scene_verdict));
       csv(w, 2, a, cli_remedy_word(m, i));
     }
