@@ -354,15 +354,21 @@ CPU has):
   instructions a state), scalar; the direct cells pay none of it at the
   cost of their own accuracy and range.  Vectorising the material plan
   would be the next step.
-- *The 10^6-cell theta map, whole program within 1.3x of the cells.* By
-  callgrind on a 10^5-cell theta map (\`--cols 1000 --rows 100 --format
-  csv\`), the cells' computation (\`sphstab_map_eval\`) is about 3% of the
-  program's instructions and the CSV's shortest round-trip formatting
-  (sphstab-map/render.c, \`cli_format_double\`: snprintf until the number
-  reads back) about 74%: the program's output, not its cells, sets the
-  wall time, and this round did not change it.  The grid is rounded once
-  at plan time (lib/map/mapplan.c) and each cell's state and dt are O(1)
-  updates.
+- *The 10^6-cell theta map, whole program within 1.3x of the cells.* The
+  CSV's numbers were formatted by snprintf until strtod read them back
+  (74% of 69.4G instructions); they are now formatted by exact integer
+  arithmetic with the same bytes (sphstab-map/format.c, held against the
+  old loop by tests/test_map_format.c), each repeated number once, rows
+  built in a buffer, and the records sit in huge pages (23,930 page faults
+  -> 538): 3.62G instructions, of which the cells (\`sphstab_map_eval\`)
+  2.12G and the CSV 1.47G (callgrind, \`--threads 1 --format csv\`).
+  By CPU time the cells take 0.18 s and the CSV 0.16 s to a file (0.125 s
+  to /dev/null), the whole 1.9x the cells: missed.  What is left is the
+  output's size, 149 MB (149 bytes and one fresh shortest exact number a
+  row, about 1,500 instructions; the write(2) copies alone 0.035 s)
+  against cells of 0.18 us.  The grid is
+  rounded once at plan time (lib/map/mapplan.c) and each cell's state and
+  dt are O(1) updates.
 - *Threads.* A cell of the 10^6-cell theta map is a fraction of a
   microsecond, so the map is short and the second core of this shared
   machine (see the load averages above) gives what the split leaves after
