@@ -9,19 +9,21 @@
 /*
  * The text is what the loop of the slow path gives: snprintf "%.15g",
  * "%.16g" until strtod reads the number back, else "%.17g".  The fast
- * path gets the same bytes without either.  Method: a double x = m 2^q
- * (m < 2^53, normal) with 1e-13 <= |x| < 1e16 is scaled exactly to
- * X = |x| 10^s, s = 16 - E, E = floor(log10 |x|), held as the integer
+ * path gets the same bytes without either.  Method: a normal double
+ * x = m 2^q (2^52 <= m < 2^53) with 1e-13 <= |x| < 1e16 is scaled exactly
+ * to X = |x| 10^s, s = 16 - E, E = floor(log10 |x|), held as the integer
  * X 2^T = m 5^s 2^(q + s + T) in 128 bits (T >= 2 bits of fraction; at
  * most 2^126).  Its 17, 16 and 15 significant digits are X rounded half
  * to even, as glibc's printf rounds in the default rounding mode; a
- * rounded D reads back as x iff |D - X| is below half an ulp, 5^s
- * 2^(q + s - 1), the half-ulp below x halved when m = 2^52 (D is never
- * at half an ulp here, where strtod's ties would matter: a midpoint of
- * two doubles has 54 significant bits, more than 16 digits hold below
- * 2^53, and above it D - x is even where the half-ulp is 1).  Every other number (zero aside,
- * "0" or "-0"), and a compiler without 128-bit integers, takes the slow
- * path.  tests/test_map_format.c holds both against the old loop over
+ * rounded D reads back as x iff |D - X| is below half an ulp,
+ * 5^s 2^(q + s - 1), the half-ulp below x halved when m = 2^52.  (D is
+ * never at half an ulp here, where strtod's ties would matter: below 2^53
+ * a midpoint of two doubles has more significant digits than 16, and
+ * above it D - X is even where the half-ulp is 1.)  The text is then
+ * printf's %g layout of the digits.  0, -0 and inf are written directly;
+ * every other number (NaN, subnormals, the rest of the range), and a
+ * compiler without 128-bit integers, takes the slow path.
+ * tests/test_map_format.c holds the two against the old loop over
  * millions of values, boundaries and ties.
  */
 
@@ -40,12 +42,14 @@ static void slow(char *buf, size_t size, double x)
 __extension__ typedef unsigned __int128 u128;
 
 /* clang-format off */
+/* 5^s for s < 28; five(s) up to 5^29. */
 static const uint64_t pow5[28] = {1ULL, 5ULL, 25ULL, 125ULL, 625ULL, 3125ULL, 15625ULL, 78125ULL,
   390625ULL, 1953125ULL, 9765625ULL, 48828125ULL, 244140625ULL, 1220703125ULL, 6103515625ULL,
   30517578125ULL, 152587890625ULL, 762939453125ULL, 3814697265625ULL, 19073486328125ULL,
   95367431640625ULL, 476837158203125ULL, 2384185791015625ULL, 11920928955078125ULL,
   59604644775390625ULL, 298023223876953125ULL, 1490116119384765625ULL, 7450580596923828125ULL};
 /* clang-format on */
+static u128 five(int s) { return (u128)pow5[s < 28 ? s : 27] * (s < 28 ? 1U : s == 28 ? 5U : 25U); }
 #define TEN17 100000000000000000ULL
 static const char pairs[] =
     "00010203040506070809101112131415161718192021222324252627282930313233343536"
@@ -133,7 +137,7 @@ static size_t fast(char *buf, double x)
     s = 16 - E;
     u = q + s;
     T = (u < 0 ? -u : 0) + 2;
-    X = (u128)m * pow5[s < 28 ? s : 27] * (s < 28 ? 1U : s == 28 ? 5U : 25U) << (u + T);
+    X = (u128)m * five(s) << (u + T);
     I = (uint64_t)(X >> T);
     if (I >= TEN17 / 10 && I < TEN17)
       break;
@@ -141,7 +145,7 @@ static size_t fast(char *buf, double x)
       return 0;
   }
   frac = X & (((u128)1 << T) - 1);
-  H = (u128)pow5[s < 28 ? s : 27] * (s < 28 ? 1U : s == 28 ? 5U : 25U) << (u + T - 1);
+  H = five(s) << (u + T - 1);
   lo = m == 1ULL << 52 ? H >> 1 : H; /* the half-ulp below a power of 2 */
   for (j = 2; j >= 0; j--) {         /* 15, 16, 17 digits */
     a = j == 2 ? round_to(I, frac, T, 100, &D)
