@@ -250,12 +250,14 @@ int cli_map(const options *o, map *m)
   no_neighbours(m);
   errno = 0; /* see main.c's finish */
   cli_print(m);
-  if (o->timing)
+  if (o->timing) {
+    (void)fflush(stdout); /* the whole run: the output written (a failure: main.c's finish) */
     fprintf(stderr,
             PROG ": %zu cells in %.3f s with %ld thread%s (plan, check and estimate %.3f s, cells "
                  "%.3f s = %.3g us a cell, output %.3f s; estimated %.3g s)\n",
             m->nx * m->ny, cli_now() - o->start, nthr, nthr == 1 ? "" : "s", t1 - t0, t2 - t1,
             1e6 * (t2 - t1) / (double)(m->nx * m->ny), cli_now() - t2, est);
+  }
   return 0;
 }
 
