@@ -220,16 +220,22 @@ typedef struct {
  * the scene's units with theta = k dx; packed symmetric 3x3 matrices store
  * xx, xy, xz, yy, yz, zz (fewer dimensions use the leading entries of the
  * same layout). */
-/* One entry of the neighbour table. */
+/* One entry of the neighbour table: first what a mode's sums read
+ * (analysis/neighbours.c), together. */
 typedef struct {
-  double e[3];      /* x_j / dx */
-  double r;         /* |x_j| */
-  double w, w1, w2; /* W, W', W'' at |x_j| (half the inner limits on the edge) */
   double G[3];      /* W' x_j / |x_j| */
   double H[6];      /* W'' xh xh^T + (W' / r) (I - xh xh^T), xh = x_j / |x_j| */
   double V[6];      /* (W' / r) x_j x_j^T / (r^2 + epsilon h^2) */
   double habs;      /* |W''| + (|W'| / r in 2D/3D), each with the kernel's floor */
   double gabs;      /* |W'| with the floor */
+  double hn[3];     /* |n_a| habs, x_ja = n_a step_a on the lattice's Cartesian grid */
+  int oa, ob;       /* e^{i k.x_j / 2} is the product of two factors of a mode's factor
+                       table (analysis/phases.h), their sines at these doubles of it */
+  double e[3];      /* x_j / dx */
+  double r;         /* |x_j| */
+  double w, w1, w2; /* W, W', W'' at |x_j| (half the inner limits on the edge) */
+  double na[3];     /* |n_a| */
+  int n[3];         /* n_a: the offset on the grid (kernel/lattice.h's step) */
 } sphstab__nb;
 
 /* The artificial stress's entry of a neighbour (planned only with AS on):
@@ -313,6 +319,24 @@ struct sphstab__ndplan {
   sphstab__nb *nb;
   size_t nfirst;           /* first shell of the lattice (half): for phi */
   double first[6][3];
+  int firstn[6][3];        /* its grid coordinates n and factors, as sphstab__nb's */
+  int firsto[6][2];
+  /* The factorised phases (analysis/phases.h): the steps of the lattice's
+   * Cartesian grid as rows diag(step) (/ dx); the largest |n_a| over the
+   * table and the first shell (at least 1); where the run of factors
+   * n = -nmax_a .. nmax_a of axis a starts in a mode's factor table, where
+   * its unit factor (1D) and its
+   * products of the first two axes' factors (3D) start, and the table's
+   * length; whether the factor table is used (zlen <= SPHSTAB__ND_MAX_Z:
+   * always in 2D and 3D, whose kappa h / dx is capped; otherwise, on a
+   * long chain, each entry's phase is formed on its own); and
+   * sum_j |n_ja| gabs_j over the entries and over their AS entries (the
+   * phases' error in t, formed in O(d) a mode). */
+  double prim[3][3];
+  int nmax[3], zbase[3], zunit, zpair;
+  size_t zlen;
+  int factored;
+  double ngabs[3], ngabsA[3];
   double w0, wsum;         /* W(0) and W(0) + sum over the lattice of W */
   double floor1, floor2;   /* the kernel's largest |W'|, |W''| on the support */
   double recip[3][3];      /* reciprocal basis (units of 1/dx) */
@@ -348,5 +372,11 @@ struct sphstab__ndplan {
  * (O(table)) and of a search (O(zone points x table) to plan the grid). */
 #define SPHSTAB__ND_MAX_NB 32768
 #define SPHSTAB__ND_MAX_ZONE 65536
+/* The longest factor table of a mode's phases (analysis/phases.h), on the
+ * stack of every evaluation: sum_a (2 nmax_a + 1) + 1 at the caps of
+ * kappa h / dx (64 in 2D, 12 in 3D), with the (2 nmax_0 + 1)
+ * (2 nmax_1 + 1) pair products in 3D, is what tests/test_phases.c
+ * checks fits. */
+#define SPHSTAB__ND_MAX_Z 2048
 
 #endif

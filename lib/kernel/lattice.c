@@ -25,6 +25,7 @@ static const sphstab__lattice table[SPHSTAB_LATTICE_COUNT] = {
             .wedge = {{1.0}},
             .gram = {{1}},
             .gden = 1,
+            .step = {1.0},
         },
     [SPHSTAB_LATTICE_SQUARE] =
         {
@@ -40,6 +41,7 @@ static const sphstab__lattice table[SPHSTAB_LATTICE_COUNT] = {
             .wedge = {{0.0, 1.0}, {1.0, -1.0}},
             .gram = {{1, 0}, {0, 1}},
             .gden = 1,
+            .step = {1.0, 1.0},
         },
     [SPHSTAB_LATTICE_HEXAGONAL] =
         {
@@ -56,6 +58,7 @@ static const sphstab__lattice table[SPHSTAB_LATTICE_COUNT] = {
             .wedge = {{1.0, 0.0}, {-R3, 1.0}},
             .gram = {{2, 1}, {1, 2}},
             .gden = 2,
+            .step = {0.5, 0.5 * R3},
         },
     [SPHSTAB_LATTICE_CUBIC] =
         {
@@ -71,6 +74,7 @@ static const sphstab__lattice table[SPHSTAB_LATTICE_COUNT] = {
             .wedge = {{0.0, 0.0, 1.0}, {0.0, 1.0, -1.0}, {1.0, -1.0, 0.0}},
             .gram = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
             .gden = 1,
+            .step = {1.0, 1.0, 1.0},
         },
     [SPHSTAB_LATTICE_BCC] =
         {
@@ -85,6 +89,7 @@ static const sphstab__lattice table[SPHSTAB_LATTICE_COUNT] = {
             .wedge = {{0.0, 0.0, 1.0}, {0.0, 1.0, -1.0}, {1.0, -1.0, 0.0}},
             .gram = {{3, -1, -1}, {-1, 3, -1}, {-1, -1, 3}},
             .gden = 3,
+            .step = {IR3, IR3, IR3},
         },
     [SPHSTAB_LATTICE_FCC] =
         {
@@ -99,6 +104,7 @@ static const sphstab__lattice table[SPHSTAB_LATTICE_COUNT] = {
             .wedge = {{0.0, 0.0, 1.0}, {0.0, 1.0, -1.0}, {1.0, -1.0, 0.0}},
             .gram = {{2, 1, 1}, {1, 2, 1}, {1, 1, 2}},
             .gden = 2,
+            .step = {IR2, IR2, IR2},
         },
 };
 

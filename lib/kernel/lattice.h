@@ -27,6 +27,10 @@ typedef struct {
    * and the support-edge test cannot break the lattice's symmetry. */
   long gram[3][3];
   long gden;
+  /* Steps of the Cartesian grid that holds the lattice: every lattice
+   * vector has x_a = m_a step_a / dx with integer m_a (the neighbour
+   * table's factorised phases, analysis/phases.h). */
+  double step[3];
 } sphstab__lattice;
 
 /* The entry of a resolved lattice (never SPHSTAB_LATTICE_DEFAULT), or NULL

@@ -118,6 +118,19 @@ static void neighbour_f(const sphstab_kernel *k, int d, double q, int edge, doub
   }
 }
 
+/* The coordinates m of the lattice vector sum_i n_i a_i on the lattice's
+ * Cartesian grid (x_a = m_a step_a): each a_i's are integers. */
+static void cartesian(const sphstab__lattice *L, const long *n, int *m)
+{
+  int a, i;
+  for (a = 0; a < 3; a++) {
+    long c = 0;
+    for (i = 0; i < L->dim && a < L->dim; i++)
+      c += n[i] * lround(L->prim[i][a] / L->step[a]);
+    m[a] = (int)c;
+  }
+}
+
 /* Fill table entry nb for the lattice point pt. */
 static void entry(const sphstab__lattice *L, const sphstab_kernel *k, const sphstab_params *q,
                   double cd, double floor1, double floor2, const lattice_point *pt, sphstab__nb *nb)
@@ -132,6 +145,9 @@ static void entry(const sphstab__lattice *L, const sphstab_kernel *k, const sphs
     for (i = 0; i < d; i++)
       nb->e[a] += (double)pt->n[i] * L->prim[i][a];
   }
+  cartesian(L, pt->n, nb->n);
+  for (a = 0; a < d; a++)
+    nb->na[a] = fabs((double)nb->n[a]);
   nb->r = r;
   neighbour_f(k, d, edge ? k->kappa : r / q->h, edge, f);
   nb->w = cd * f[0];
@@ -152,6 +168,8 @@ static void entry(const sphstab__lattice *L, const sphstab_kernel *k, const sphs
   /* In 1D the transverse part (I - xh xh^T) is 0 and takes no scale. */
   nb->habs = fabs(nb->w2) + floor2 + (d > 1 ? (fabs(nb->w1) + floor1) / r : 0.0);
   nb->gabs = fabs(nb->w1) + floor1;
+  for (a = 0; a < d; a++)
+    nb->hn[a] = nb->na[a] * nb->habs;
 }
 
 /* The AS entry of table entry nb (whose W, W', W'' are half the inner
@@ -229,6 +247,83 @@ static void long_wave(sphstab__ndplan *nd)
     for (c = 0; c < d; c++)
       for (e = 0; e < d; e++)
         nd->P[c][e] += nd->first[j][c] * nd->first[j][e] / (2.0 * (double)nd->nfirst);
+}
+
+/* The factors (oa, ob) of the lattice vector n in the factor table of
+ * nd (analysis/phases.h): in 1D axis 0's and the unit, in 2D axis 0's
+ * and axis 1's, in 3D the pair product of axes 0 and 1 and axis 2's; as
+ * indices of their sines in the table's doubles (twice the row). */
+static void factor_of(const sphstab__ndplan *nd, const int *n, int *oa, int *ob)
+{
+  int i0 = nd->nmax[0] + n[0], i1 = nd->nmax[1] + n[1];
+  if (!nd->factored) {
+    *oa = *ob = 0;
+  } else if (nd->d == 1) {
+    *oa = 2 * (nd->zbase[0] + i0);
+    *ob = 2 * nd->zunit;
+  } else if (nd->d == 2) {
+    *oa = 2 * (nd->zbase[0] + i0);
+    *ob = 2 * (nd->zbase[1] + i1);
+  } else {
+    *oa = 2 * (nd->zpair + i0 * (2 * nd->nmax[1] + 1) + i1);
+    *ob = 2 * (nd->zbase[2] + nd->nmax[2] + n[2]);
+  }
+}
+
+/* The factor table of the phases: nmax_m over the entries and the first
+ * shell, the runs' offsets, every entry's factors, and the sums
+ * sum_j |n_jm| gabs_j. */
+static void plan_factors(sphstab__ndplan *nd, const sphstab__lattice *L)
+{
+  size_t j;
+  int d = nd->d, m, a;
+  int exact = 1;
+  memset(nd->prim, 0, sizeof nd->prim);
+  memset(nd->nmax, 0, sizeof nd->nmax);
+  memset(nd->ngabs, 0, sizeof nd->ngabs);
+  memset(nd->ngabsA, 0, sizeof nd->ngabsA);
+  for (m = 0; m < d; m++) {
+    nd->prim[m][m] = L->step[m];
+    nd->nmax[m] = 1;
+  }
+  /* Every offset on the grid: n_a step_a = x_a to the rounding of x_a, a
+   * sum of d products n_i a_ia (entry()), within 1e-12 (a wrong grid
+   * coordinate is a step off). */
+  for (j = 0; j < nd->nnb; j++)
+    for (a = 0; a < d; a++)
+      if (!(fabs((double)nd->nb[j].n[a] * L->step[a] - nd->nb[j].e[a]) <=
+            1e-12 * (fabs(nd->nb[j].e[a]) + 1.0)))
+        exact = 0;
+  for (j = 0; j < nd->nnb; j++)
+    for (m = 0; m < d; m++) {
+      int n = nd->nb[j].n[m];
+      if (n > nd->nmax[m] || -n > nd->nmax[m])
+        nd->nmax[m] = n > 0 ? n : -n;
+      nd->ngabs[m] += nd->nb[j].na[m] * nd->nb[j].gabs;
+      if (nd->nba != NULL)
+        nd->ngabsA[m] += nd->nb[j].na[m] * nd->nba[j].gabs;
+    }
+  for (j = 0; j < nd->nfirst; j++)
+    for (m = 0; m < d; m++) {
+      int n = nd->firstn[j][m];
+      if (n > nd->nmax[m] || -n > nd->nmax[m])
+        nd->nmax[m] = n > 0 ? n : -n;
+    }
+  nd->zlen = 0;
+  for (m = 0; m < d; m++) {
+    nd->zbase[m] = (int)nd->zlen;
+    nd->zlen += 2 * (size_t)nd->nmax[m] + 1;
+  }
+  nd->zunit = (int)nd->zlen;
+  nd->zlen++;
+  nd->zpair = (int)nd->zlen;
+  if (d == 3)
+    nd->zlen += (2 * (size_t)nd->nmax[0] + 1) * (2 * (size_t)nd->nmax[1] + 1);
+  nd->factored = exact && nd->zlen <= SPHSTAB__ND_MAX_Z;
+  for (j = 0; j < nd->nnb; j++)
+    factor_of(nd, nd->nb[j].n, &nd->nb[j].oa, &nd->nb[j].ob);
+  for (j = 0; j < nd->nfirst; j++)
+    factor_of(nd, nd->firstn[j], &nd->firsto[j][0], &nd->firsto[j][1]);
 }
 
 int sphstab__nd_plan(sphstab_scene *s, const sphstab_params *q)
@@ -309,7 +404,9 @@ int sphstab__nd_plan(sphstab_scene *s, const sphstab_params *q)
       for (ii = 0; ii < d; ii++)
         nd->first[j][a] += (double)first[j].n[ii] * L->prim[ii][a];
     }
+    cartesian(L, first[j].n, nd->firstn[j]);
   }
+  plan_factors(nd, L);
   sphstab__lattice_reciprocal(L, nd->recip);
   /* K = (1/2) sum u_i b_i, u in {0, 1}^d, u != 0. */
   nd->nhalf = 0;
