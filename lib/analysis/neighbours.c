@@ -3,7 +3,9 @@
 #include <math.h>
 #include <string.h>
 
+#include "analysis/phases.h"
 #include "analysis/source.h"
+#include "core/cpu.h"
 #include "core/eig.h"
 #include "core/num.h"
 
@@ -19,95 +21,238 @@
  * delta the density response (drho = i delta.u): m t for summation and
  * continuity, -(rho^2 / m) sin(theta) for the chain's neighbour volume.
  * Each sum runs over the half table and doubles (every term is even in
- * x_j).  Method: 1 - cos phi = 2 sin^2(phi/2) and sin phi = 2 sin(phi/2)
- * cos(phi/2), one sin and cos per neighbour, so nothing cancels as k -> 0.
- * Accuracy: a few eps of the sums of magnitudes, and the rounding of the
- * phase k.x_j itself (4 eps sum_a |theta_a x_ja|: it dominates the error of
- * a sine that should vanish), which kabs and tabs carry for the round-off
- * rule (the bound of an eigenvalue of M is
- * sphstab__zero_tol(n) (|aT| kabs + |aq| tabs |delta|-scale), the 1D rule
- * with the table in place of the shells).
+ * x_j).  Method: the phases 2 (1 - cos k.x_j) and 2 sin k.x_j of the
+ * entries come from phases.c, in blocks, from O(R d) sines and cosines a
+ * mode (the products of the factors e^{i n k.a_m / 2}, in half-angle
+ * form, so that nothing cancels as k -> 0); the sums add them in the
+ * table's order (smallest terms first), with only the d (d + 1) / 2
+ * entries of T and V that the dimension has, and V only where the
+ * viscosity is on (or a caller keeps the sums for other scalars).
+ * Accuracy: a few eps of the sums of magnitudes, and the phases' error,
+ * bounded by phases.h: u E_SN P_j on 2 sin k.x_j and u E_VP P_j
+ * |2 sin k.x_j| on 2 (1 - cos k.x_j), P_j the entry's rounding scale (it
+ * dominates the error of a sine that should vanish), which terr and kerr
+ * carry for the round-off rule (the bound of an eigenvalue of M is
+ * sphstab__zero_tol(n) (|aT| kabs + |aq| tabs |delta|-scale) plus 8 times
+ * the phases' error, the 1D rule with the table in place of the shells).
  */
 
-/* The phase phi = k.x_j of a table entry with offset e (in units of dx) at
- * the mode theta: *pa = sum |theta_a e_a| (its rounding scale), *vers =
- * 2 (1 - cos phi) and *sn = 2 sin phi (both signs of x_j), from sin and cos
- * of phi / 2, without cancellation at small phi. */
-static inline void entry_phase(int d, const double *theta, const double *e, double *pa,
-                               double *vers, double *sn)
+/* Entries per block of the unfactored path (a long chain): their phases
+ * sit in arrays on the stack between the two passes. */
+#define BLOCK 64
+
+/* The running sums of the fluid's terms (K: kerr's per axis, without A_m
+ * and the constant). */
+typedef struct {
+  double t[3], T[6], V[6], kabs, tabs, K[3];
+} acc;
+
+/* Add entry nb at its phases v = 2 (1 - cos k.x_j), w = 2 sin k.x_j to a
+ * (d and visc constant where inlined).  Written out per dimension, so
+ * that the compiler pairs the components into vector operations (the
+ * same operations, in the same order, on each). */
+static SPHSTAB__INLINE void add_entry(const sphstab__nb *nb, double v, double w, int d, int visc,
+                                      acc *a)
 {
-  double ph = 0.0, sa, ca;
-  int a;
-  *pa = 0.0;
-  for (a = 0; a < d; a++) {
-    ph += theta[a] * e[a];
-    *pa += fabs(theta[a] * e[a]);
+  const double *H = nb->H, *V = nb->V, *G = nb->G, *hn = nb->hn;
+  double aw = fabs(w);
+  if (d == 3) {
+    a->t[0] += w * G[0];
+    a->t[1] += w * G[1];
+    a->t[2] += w * G[2];
+    a->T[0] += v * H[0];
+    a->T[1] += v * H[1];
+    a->T[2] += v * H[2];
+    a->T[3] += v * H[3];
+    a->T[4] += v * H[4];
+    a->T[5] += v * H[5];
+    if (visc) {
+      a->V[0] -= v * V[0];
+      a->V[1] -= v * V[1];
+      a->V[2] -= v * V[2];
+      a->V[3] -= v * V[3];
+      a->V[4] -= v * V[4];
+      a->V[5] -= v * V[5];
+    }
+    a->K[0] += aw * hn[0];
+    a->K[1] += aw * hn[1];
+    a->K[2] += aw * hn[2];
+  } else if (d == 2) {
+    a->t[0] += w * G[0];
+    a->t[1] += w * G[1];
+    a->T[0] += v * H[0];
+    a->T[1] += v * H[1];
+    a->T[3] += v * H[3];
+    if (visc) {
+      a->V[0] -= v * V[0];
+      a->V[1] -= v * V[1];
+      a->V[3] -= v * V[3];
+    }
+    a->K[0] += aw * hn[0];
+    a->K[1] += aw * hn[1];
+  } else {
+    a->t[0] += w * G[0];
+    a->T[0] += v * H[0];
+    if (visc)
+      a->V[0] -= v * V[0];
+    a->K[0] += aw * hn[0];
   }
-  sa = sin(0.5 * ph);
-  ca = cos(0.5 * ph);
-  *vers = 4.0 * sa * sa;
-  *sn = 4.0 * sa * ca;
+  a->kabs += v * nb->habs;
+  a->tabs += aw * nb->gabs;
 }
 
-/* The remedy sums of table entry j into x at its phase (pa, vers, sn). */
-static inline void remedy_entry(const sphstab__ndplan *nd, size_t j, double pa, double vers,
-                                double sn, sphstab__kxsums *x)
+/* The remedy sums of entry j at its phases (v, w) into x (kerrA without
+ * the constant). */
+static SPHSTAB__INLINE void remedy_entry(const sphstab__ndplan *nd, const sphstab__factors *f,
+                                         size_t j, double v, double w, sphstab__kxsums *x)
 {
   int a, p;
   if (nd->nba != NULL) {
     const sphstab__nbas *na = &nd->nba[j];
-    for (a = 0; a < nd->d; a++)
-      x->tA[a] += sn * na->G[a];
+    double P = 0.0;
+    for (a = 0; a < nd->d; a++) {
+      x->tA[a] += w * na->G[a];
+      P += nd->nb[j].na[a] * f->A[a];
+    }
     for (p = 0; p < 6; p++)
-      x->TA[p] += vers * na->H[p];
-    x->kabsA += vers * na->habs;
-    x->tabsA += fabs(sn) * na->gabs;
-    x->terrA += 8.0 * DBL_EPSILON * pa * na->gabs;
-    x->kerrA += 4.0 * DBL_EPSILON * pa * fabs(sn) * na->habs;
+      x->TA[p] += v * na->H[p];
+    x->kabsA += v * na->habs;
+    x->tabsA += fabs(w) * na->gabs;
+    x->kerrA += P * fabs(w) * na->habs;
   }
-  x->xs += vers * nd->nb[j].w;
+  x->xs += v * nd->nb[j].w;
+}
+
+/* The sums and their errors from the running sums a (phases.h's bound:
+ * kerr = u E_VP sum_j P_j |sn_j| habs_j and terr = u E_SN sum_j P_j gabs_j,
+ * P_j = sum_m |n_jm| A_m, from the per-axis sums, terr's from the plan). */
+static void finish(const sphstab__ndplan *nd, const sphstab__factors *f, const acc *a,
+                   sphstab__ksums *out, sphstab__kxsums *x)
+{
+  double u = 0.5 * DBL_EPSILON;
+  int d = nd->d, m;
+  memcpy(out->t, a->t, sizeof a->t);
+  memcpy(out->T, a->T, sizeof a->T);
+  memcpy(out->V, a->V, sizeof a->V);
+  out->kabs = a->kabs;
+  out->tabs = a->tabs;
+  out->kerr = out->terr = 0.0;
+  for (m = 0; m < d; m++) {
+    out->kerr += u * SPHSTAB__PHASE_EVP(d) * f->A[m] * a->K[m];
+    out->terr += u * SPHSTAB__PHASE_ESN(d) * f->A[m] * nd->ngabs[m];
+  }
+  if (x != NULL) {
+    x->kerrA *= u * SPHSTAB__PHASE_EVP(d);
+    for (m = 0; m < d; m++)
+      x->terrA += u * SPHSTAB__PHASE_ESN(d) * f->A[m] * nd->ngabsA[m];
+  }
+}
+
+/* The sums of the whole table at the factors f (factored: each entry's
+ * phases from its two factors, phases.h) into a and x (d, visc and
+ * remedy constant where inlined). */
+static SPHSTAB__INLINE void sum_factored(const sphstab__ndplan *nd, const sphstab__factors *f,
+                                         int d, int visc, int remedy, acc *a, sphstab__kxsums *x)
+{
+  const sphstab__nb *nb = nd->nb;
+  acc l = *a; /* a local: its sums stay in registers */
+  size_t j;
+  for (j = 0; j < nd->nnb; j++) {
+    double v, w;
+    sphstab__phase_of(f, nb[j].oa, nb[j].ob, &v, &w);
+    add_entry(&nb[j], v, w, d, visc, &l);
+    if (remedy)
+      remedy_entry(nd, f, j, v, w, x);
+  }
+  *a = l;
+}
+
+/* The same for a table that is not factored (each entry's phases on its
+ * own, phases.c), in blocks. */
+static void sum_unfactored(const sphstab__ndplan *nd, const sphstab__factors *f, int visc, acc *a,
+                           sphstab__kxsums *x)
+{
+  double vers[BLOCK], sn[BLOCK];
+  size_t lo, j;
+  for (lo = 0; lo < nd->nnb; lo += BLOCK) {
+    size_t n = nd->nnb - lo < BLOCK ? nd->nnb - lo : BLOCK;
+    sphstab__phases(nd, f, lo, lo + n, vers, sn);
+    for (j = 0; j < n; j++) {
+      add_entry(&nd->nb[lo + j], vers[j], sn[j], nd->d, visc, a);
+      if (x != NULL)
+        remedy_entry(nd, f, lo + j, vers[j], sn[j], x);
+    }
+  }
+}
+
+/* One sum function per vector path (core/cpu.h: the same operations in
+ * the same order on every path), dimension, viscous sum and remedy
+ * (constant flags, so that each loop is one straight body). */
+typedef void (*sum_fn)(const sphstab__ndplan *nd, const sphstab__factors *f, acc *a,
+                       sphstab__kxsums *x);
+#define SUM_FN(p, d, v, r, attr)                                                                   \
+  attr static void sum_##p##d##v##r(const sphstab__ndplan *nd, const sphstab__factors *f, acc *a, \
+                                    sphstab__kxsums *x)                                            \
+  {                                                                                                \
+    sum_factored(nd, f, d, v, r, a, x);                                                            \
+  }
+#define SUM_FNS_D(p, d, attr)                                                                      \
+  SUM_FN(p, d, 0, 0, attr) SUM_FN(p, d, 0, 1, attr) SUM_FN(p, d, 1, 0, attr) SUM_FN(p, d, 1, 1, attr)
+#define SUM_FNS(p, attr) SUM_FNS_D(p, 1, attr) SUM_FNS_D(p, 2, attr) SUM_FNS_D(p, 3, attr)
+#define SUM_ROW_D(p, d)                                                                            \
+  {                                                                                                \
+    {sum_##p##d##00, sum_##p##d##01}, { sum_##p##d##10, sum_##p##d##11 }                           \
+  }
+#define SUM_ROW(p)                                                                                 \
+  {                                                                                                \
+    SUM_ROW_D(p, 1), SUM_ROW_D(p, 2), SUM_ROW_D(p, 3)                                              \
+  }
+#define NO_ATTR
+SUM_FNS(portable_, NO_ATTR)
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+SUM_FNS(avx2_, __attribute__((target("avx2"))))
+#define AVX2_ROW SUM_ROW(avx2_)
+#else
+#define AVX2_ROW SUM_ROW(portable_)
+#endif
+static const sum_fn sum_fns[SPHSTAB__LANES_COUNT][3][2][2] = {
+    [SPHSTAB__LANES_PORTABLE] = SUM_ROW(portable_),
+    [SPHSTAB__LANES_AVX2] = AVX2_ROW,
+    [SPHSTAB__LANES_AVX512] = AVX2_ROW,
+};
+
+/* The sums at theta; V only with visc (else 0). */
+static void eval(const sphstab_scene *s, const double *theta, int visc, sphstab__ksums *out,
+                 sphstab__kxsums *x)
+{
+  const sphstab__ndplan *nd = s->nd;
+  sphstab__factors f;
+  acc a;
+  memset(&a, 0, sizeof a);
+  memset(out, 0, sizeof *out);
+  if (!(s->remedy && x != NULL))
+    x = NULL;
+  else
+    memset(x, 0, sizeof *x);
+  sphstab__phase_factors(nd, theta, &f);
+  if (nd->factored)
+    sum_fns[s->lanes][nd->d - 1][visc != 0][x != NULL](nd, &f, &a, x);
+  else
+    sum_unfactored(nd, &f, visc, &a, x);
+  finish(nd, &f, &a, out, x);
+  out->phi = sphstab__phase_first(nd, &f);
+  if (s->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
+    out->sx = sin(theta[0]);
+    out->sxerr = 4.0 * DBL_EPSILON * fabs(theta[0]);
+  }
 }
 
 void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__ksums *out,
                          sphstab__kxsums *x)
 {
-  const sphstab__ndplan *nd = s->nd;
-  size_t j;
-  int d = nd->d, a, p, remedy = s->remedy && x != NULL;
-  memset(out, 0, sizeof *out);
-  if (remedy)
-    memset(x, 0, sizeof *x);
-  for (j = 0; j < nd->nnb; j++) {
-    const sphstab__nb *nb = &nd->nb[j];
-    double pa, vers, sn;
-    entry_phase(d, theta, nb->e, &pa, &vers, &sn);
-    for (a = 0; a < d; a++)
-      out->t[a] += sn * nb->G[a];
-    for (p = 0; p < 6; p++) {
-      out->T[p] += vers * nb->H[p];
-      out->V[p] -= vers * nb->V[p];
-    }
-    out->kabs += vers * nb->habs;
-    out->tabs += fabs(sn) * nb->gabs;
-    /* The phase itself is rounded to about 4 eps pa, which moves 2 sin phi
-     * by twice that and 2 (1 - cos phi) by 2 |sin phi| times that.  Where
-     * sin(k.x_j) should vanish (zone-boundary modes), t is this noise, and
-     * the round-off rule must see it. */
-    out->terr += 8.0 * DBL_EPSILON * pa * nb->gabs;
-    out->kerr += 4.0 * DBL_EPSILON * pa * fabs(sn) * nb->habs;
-    if (remedy)
-      remedy_entry(nd, j, pa, vers, sn, x);
-  }
-  for (j = 0; j < nd->nfirst; j++) {
-    double ph = 0.0, sa;
-    for (a = 0; a < d; a++)
-      ph += theta[a] * nd->first[j][a];
-    sa = sin(0.5 * ph);
-    out->phi += 2.0 * sa * sa;
-  }
-  out->phi /= (double)(nd->nfirst > 0 ? nd->nfirst : 1);
-  out->sx = sin(theta[0]);
-  out->sxerr = 4.0 * DBL_EPSILON * fabs(theta[0]);
+  /* V always: the zone grid keeps these sums while the viscosity, a
+   * scalar, may be turned on later. */
+  eval(s, theta, 1, out, x);
 }
 
 int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u, const sphstab__kxsums *x,
@@ -185,11 +330,10 @@ int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u, const s
 }
 
 /* The source's members (source.h): every field of the mode, whatever is
- * asked. */
+ * asked (V where the viscosity is on, or with all). */
 void sphstab__table_sums(const sphstab_scene *s, const double *theta, int all, sphstab__wsums *u)
 {
-  (void)all;
-  sphstab__ksums_eval(s, theta, &u->table.k, &u->table.x);
+  eval(s, theta, all || s->visc_on, &u->table.k, &u->table.x);
 }
 
 int sphstab__table_mode_u(const sphstab_scene *s, const sphstab__wsums *u, unsigned want,
@@ -204,6 +348,6 @@ int sphstab__table_mode_at(const sphstab_scene *s, const double *theta, unsigned
 {
   sphstab__wsums u;
   (void)want;
-  sphstab__ksums_eval(s, theta, &u.table.k, &u.table.x);
+  eval(s, theta, s->visc_on, &u.table.k, &u.table.x);
   return sphstab__table_mode(s, &u.table.k, &u.table.x, md);
 }

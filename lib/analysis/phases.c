@@ -1,0 +1,95 @@
+/* phases.c: the factorised phases of the neighbour table (phases.h states the method and the error bound). */
+#include <math.h>
+
+#include "analysis/phases.h"
+
+void sphstab__phase_factors(const sphstab__ndplan *nd, const double *theta, sphstab__factors *f)
+{
+  int d = nd->d, m, a, n, i, k;
+  for (m = 0; m < d; m++) {
+    double phi = 0.0, A = 0.0;
+    for (a = 0; a < d; a++) {
+      phi += theta[a] * nd->prim[m][a];
+      A += fabs(theta[a] * nd->prim[m][a]);
+    }
+    f->phi[m] = phi;
+    f->A[m] = A;
+    if (nd->factored) {
+      /* x = n (phi / 2): 0.5 fl(n phi) exactly (a power of two). */
+      double(*z)[2] = f->z + nd->zbase[m] + nd->nmax[m], hphi = 0.5 * phi, dn = 0.0;
+      z[0][0] = 0.0;
+      z[0][1] = 1.0;
+      for (n = 1; n <= nd->nmax[m]; n++) {
+        double x, sx, cx;
+        dn += 1.0;
+        x = dn * hphi;
+        sx = sin(x);
+        cx = cos(x);
+        z[n][0] = sx;
+        z[n][1] = cx;
+        z[-n][0] = -sx;
+        z[-n][1] = cx;
+      }
+    }
+  }
+  if (!nd->factored)
+    return;
+  f->z[nd->zunit][0] = 0.0;
+  f->z[nd->zunit][1] = 1.0;
+  if (d == 3) {
+    /* The pair products, as an entry's product of three would form its
+     * first two factors. */
+    double(*z0)[2] = f->z + nd->zbase[0], (*z1)[2] = f->z + nd->zbase[1];
+    double(*zp)[2] = f->z + nd->zpair;
+    for (i = 0; i <= 2 * nd->nmax[0]; i++)
+      for (k = 0; k <= 2 * nd->nmax[1]; k++, zp++)
+        sphstab__phase_product(z0[i], z1[k], &zp[0][0], &zp[0][1]);
+  }
+}
+
+/* The half-angle pair (sin, cos)(k.x / 2) of the lattice vector with
+ * coordinates n and factors (oa, ob). */
+static SPHSTAB__INLINE void half_angle(const sphstab__ndplan *nd, const sphstab__factors *f,
+                                       const int *n, int oa, int ob, double *s, double *c)
+{
+  if (nd->factored) {
+    sphstab__phase_product(f->z[0] + oa, f->z[0] + ob, s, c);
+  } else {
+    double ph = 0.0;
+    int m;
+    for (m = 0; m < nd->d; m++)
+      ph += (double)n[m] * f->phi[m];
+    *s = sin(0.5 * ph);
+    *c = cos(0.5 * ph);
+  }
+}
+
+void sphstab__phases(const sphstab__ndplan *nd, const sphstab__factors *f, size_t lo, size_t hi,
+                     double *vers, double *sn)
+{
+  const sphstab__nb *nb = nd->nb;
+  size_t j;
+  if (nd->factored) {
+    for (j = lo; j < hi; j++)
+      sphstab__phase_of(f, nb[j].oa, nb[j].ob, &vers[j - lo], &sn[j - lo]);
+  } else {
+    for (j = lo; j < hi; j++) {
+      double s, c;
+      half_angle(nd, f, nb[j].n, 0, 0, &s, &c);
+      vers[j - lo] = 4.0 * s * s;
+      sn[j - lo] = 4.0 * s * c;
+    }
+  }
+}
+
+double sphstab__phase_first(const sphstab__ndplan *nd, const sphstab__factors *f)
+{
+  double phi = 0.0;
+  size_t j;
+  for (j = 0; j < nd->nfirst; j++) {
+    double s, c;
+    half_angle(nd, f, nd->firstn[j], nd->firsto[j][0], nd->firsto[j][1], &s, &c);
+    phi += 2.0 * s * s;
+  }
+  return phi / (double)(nd->nfirst > 0 ? nd->nfirst : 1);
+}
