@@ -131,10 +131,12 @@ int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
         Ms[a * d + b] = 0.5 * (md->M[a * d + b] + md->M[b * d + a]);
     sphstab__symeig(d, Ms, md->lam, md->Q);
   }
-  for (i = 0; i < d; i++) {
-    md->m[i] = fabs(md->lam[i]) <= md->tol ? 0.0 : md->lam[i];
-    md->e[i] =
-        fabs(md->lam[i]) <= 8.0 * d * DBL_EPSILON * sphstab__frob(d, md->M) ? 0.0 : md->lam[i];
+  {
+    double noise = 8.0 * d * DBL_EPSILON * sphstab__frob(d, md->M);
+    for (i = 0; i < d; i++) {
+      md->m[i] = fabs(md->lam[i]) <= md->tol ? 0.0 : md->lam[i];
+      md->e[i] = fabs(md->lam[i]) <= noise ? 0.0 : md->lam[i];
+    }
   }
   if (!s->visc_on || sphstab__frob(d, md->R) == 0.0) {
     for (i = 0; i < d; i++)

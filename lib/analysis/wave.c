@@ -31,14 +31,25 @@ static int basis_exponent(const sphstab_scene *s, size_t i)
   }
 }
 
-/* A d x d matrix in scene units times 2^e into out. */
+/* A d x d matrix in scene units times 2^e into out: EDOM unless every
+ * entry is 0 or a normal double once scaled (sphstab__unscale's rule;
+ * the power of two formed once, its product is sphstab__unscale's), and
+ * then out holds them (no -0). */
 static int unscale_matrix(const double *m, int d, int e, double *out)
 {
-  double tmp[9];
-  int i;
-  for (i = 0; i < d * d; i++)
-    if (!sphstab__finite(m[i]) || sphstab__unscale(m[i], e, &tmp[i]) != SPHSTAB_OK)
-      return SPHSTAB_EDOM;
+  double tmp[9], scale = e > -1000 && e < 1000 ? sphstab__ldexp(1.0, e) : 0.0;
+  int i, bad = 0;
+  if (scale == 0.0) {
+    for (i = 0; i < d * d; i++)
+      bad |= !sphstab__finite(m[i]) || sphstab__unscale(m[i], e, &tmp[i]) != SPHSTAB_OK;
+  } else {
+    for (i = 0; i < d * d; i++) {
+      tmp[i] = m[i] * scale;
+      bad |= m[i] != 0.0 && !sphstab__normal(tmp[i]);
+    }
+  }
+  if (bad)
+    return SPHSTAB_EDOM;
   for (i = 0; i < d * d; i++)
     out[i] = tmp[i] + 0.0;
   return SPHSTAB_OK;
