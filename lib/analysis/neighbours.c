@@ -255,14 +255,15 @@ void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__k
   eval(s, theta, 1, out, x);
 }
 
-int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u, const sphstab__kxsums *x,
-                        sphstab__mode *md)
+/* A fluid's mode from the sums u (and x), finished by mode_finish, or
+ * with finish 0 only M and R (and every field formed before the
+ * decomposition), EDOM unless they are finite. */
+static int fluid_mode(const sphstab_scene *s, const sphstab__ksums *u, const sphstab__kxsums *x,
+                      sphstab__mode *md, int finish)
 {
   int d = s->nd->d, a, b;
   double m = s->q.mass, dscale, derr, delta[3];
   int continuity = s->p.density == SPHSTAB_DENSITY_CONTINUITY;
-  if (s->solid)
-    return sphstab__solid_mode(s, u, x, md);
   md->d = d;
   md->continuity = continuity;
   md->chi = 1.0;
@@ -326,7 +327,21 @@ int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u, const s
   } else {
     memcpy(md->Ms, md->M, sizeof md->Ms);
   }
+  if (!finish) {
+    for (a = 0; a < d * d; a++)
+      if (!sphstab__finite(md->M[a]) || !sphstab__finite(md->R[a]))
+        return SPHSTAB_EDOM;
+    return SPHSTAB_OK;
+  }
   return sphstab__mode_finish(s, md);
+}
+
+int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u, const sphstab__kxsums *x,
+                        sphstab__mode *md)
+{
+  if (s->solid)
+    return sphstab__solid_mode(s, u, x, md);
+  return fluid_mode(s, u, x, md, 1);
 }
 
 /* The source's members (source.h): every field of the mode, whatever is
@@ -347,7 +362,9 @@ int sphstab__table_mode_at(const sphstab_scene *s, const double *theta, unsigned
                            sphstab__mode *md)
 {
   sphstab__wsums u;
-  (void)want;
   eval(s, theta, s->visc_on, &u.table.k, &u.table.x);
+  /* M and R alone: a fluid's skip the decomposition. */
+  if (want == SPHSTAB__MODE_MATRICES && !s->solid)
+    return fluid_mode(s, &u.table.k, &u.table.x, md, 0);
   return sphstab__table_mode(s, &u.table.k, &u.table.x, md);
 }

@@ -235,6 +235,7 @@ static inline int mode_of(const sphstab_scene *s, const sphstab__sums *u, unsign
 {
   inputs m;
   double tol;
+  want &= SPHSTAB__MODE_FULL; /* MATRICES is FULL here */
   if (want & 2u)
     md->phi = u->phi;
   if (want == SPHSTAB__MODE_FULL || s->remedy) {
@@ -337,6 +338,7 @@ int sphstab__shells_mode_at(const sphstab_scene *s, const double *theta, unsigne
   double t = sphstab__reduce_theta(theta[0]), sa, ca, r, sv, raw, ubk, ubp;
   unsigned w;
   int st;
+  want &= SPHSTAB__MODE_FULL; /* MATRICES is FULL here */
   if (t == SPHSTAB__PI)
     return mode_of(s, &s->pi_sums, want, md); /* from the plan */
   if (want == SPHSTAB__MODE_FULL || t == 0.0) {

@@ -49,6 +49,9 @@
 #define SPHSTAB__MODE_RATE 1u
 #define SPHSTAB__MODE_SEARCH 3u
 #define SPHSTAB__MODE_FULL 7u
+/* FULL, of which the caller reads only d, M and R (sphstab_rs_k): a
+ * source may skip the decomposition (a source that does not is FULL's). */
+#define SPHSTAB__MODE_MATRICES 15u
 
 /* The sums of one wave vector, in the member of the source that formed
  * them. */

@@ -62,7 +62,7 @@ int sphstab_rs_k(const sphstab_scene *s, const double *theta, double *r, double 
   int st;
   if (s == NULL || theta == NULL || r == NULL || sv == NULL)
     return SPHSTAB_EINVAL;
-  if ((st = sphstab__mode_at(s, theta, SPHSTAB__MODE_FULL, &md)) != SPHSTAB_OK)
+  if ((st = sphstab__mode_at(s, theta, SPHSTAB__MODE_MATRICES, &md)) != SPHSTAB_OK)
     return st;
   if (unscale_matrix(md.R, md.d, SPHSTAB__E_RATE(s), rt) != SPHSTAB_OK ||
       unscale_matrix(md.M, md.d, SPHSTAB__E_S(s), st9) != SPHSTAB_OK)
