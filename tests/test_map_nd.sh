@@ -223,7 +223,7 @@ cubic 1.3 unstable,0.034982168828565134,0.3970604665094686
 cubic 1.6 unstable,0.00034082863212688577,0.1604436166868175
 wendland-c4 1.1 stable,-0.005978571213484991,0
 wendland-c4 1.3 unstable,-0.004068906636015796,0.057087765660736964
-wendland-c4 1.6 unstable,-0.0006752805734014824,0.0014370220497609554
+wendland-c4 1.6 unstable,-0.000675280573401479,0.0014370220497577095
 wendland-c6 1.1 unstable,-0.02221091407003945,0.07715523509488258
 wendland-c6 1.3 stable,-0.004565570180921068,0
 wendland-c6 1.6 stable,-0.000542379102733986,0
@@ -256,7 +256,7 @@ printf 'marginal,chain\nunstable,square\nunstable,hexagonal\nunstable,cubic\nuns
 docs "theory 17.2: cubic h/dx 1.6, strain -0.005: marginal on the chain, unstable on every 2D/3D lattice" "$tmp/w6" "$tmp/g6"
 "$M" --dim 2 --density summation --form symmetric --hdx 3 --cols 1 --strain 0.1:0.1 --rows 1 --format csv |
   cut -d, -f9-15,20 > "$tmp/g7"
-printf 'h_over_dx,strain,theta,verdict,criterion,criterion_sign,growth,theta_y\n3,0.1,1.9654348736697904,unstable,-5.330298888430591e-06,-1,0.028270827016774774,1.507053625828061\n' > "$tmp/w7"
+printf 'h_over_dx,strain,theta,verdict,criterion,criterion_sign,growth,theta_y\n3,0.1,1.9654349001416411,unstable,-5.330298888430591e-06,-1,0.028270827016774587,1.5070535876528652\n' > "$tmp/w7"
 docs "theory 7: the criterion is negative and the square lattice unstable (h/dx 3, strain +0.1)" "$tmp/w7" "$tmp/g7"
 "$M" --dim 2 --lattice hexagonal --form symmetric --density summation --alpha 1 --epsilon 0.01 \
   --map zone --at-strain 0.02 --zone-x 0:1.4 --zone-y 0:1.2 --cols 29 --rows 13 --show growth --color never > "$tmp/g8"

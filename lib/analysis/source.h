@@ -26,13 +26,13 @@
  * and the criterion (search.c) and the map cells (map/map.c).  Nothing on
  * the evaluation path asks which dimension it is in.
  *
- * Why two sources: the shell recurrence (2 sines per 16 shells against a
- * sine and a cosine per neighbour, the modal pair without an
+ * Why two sources: the shell recurrence (2 sines per 16 shells against
+ * the table's per-axis phase factors, the modal pair without an
  * eigen-decomposition, the theta grid with Brent's refinement) serves the
  * chain in fewer instructions than the neighbour table on the same chain:
  * 2.7 times fewer per-mode, 3.6 times fewer in batch calls and 5.3 times
  * fewer in the searches (callgrind, 100 cubic chains at h/dx 0.8 to 3.2,
- * planning included), and docs/benchmarks.md's 1D figures are made of it.
+ * planning included; measured before the table's phases were factorised), and docs/benchmarks.md's 1D figures are made of it.
  * The two give the same numbers to round-off (tests/test_generic1d.c holds
  * them against each other).
  *
@@ -49,6 +49,9 @@
 #define SPHSTAB__MODE_RATE 1u
 #define SPHSTAB__MODE_SEARCH 3u
 #define SPHSTAB__MODE_FULL 7u
+/* FULL, of which the caller reads only d, M and R (sphstab_rs_k): a
+ * source may skip the decomposition (a source that does not is FULL's). */
+#define SPHSTAB__MODE_MATRICES 15u
 
 /* The sums of one wave vector, in the member of the source that formed
  * them. */
