@@ -248,6 +248,10 @@ SPHSTAB_HIDDEN void sphstab__ksums_eval(const sphstab_scene *s, const double *th
 SPHSTAB_HIDDEN int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u,
                                        const sphstab__kxsums *x, sphstab__mode *md);
 SPHSTAB_HIDDEN int sphstab__nd_zone(const sphstab_scene *s);
+/* The zone grids s's neighbour table has planned (0 before its first
+ * search, then 1, however many scenes share the table): for tests that
+ * check a shared table is not planned again.  0 without a table. */
+SPHSTAB_HIDDEN int sphstab__nd_zone_plans(const sphstab_scene *s);
 /* The density response of a table mode, drho = i delta.u: m t for
  * summation and continuity, -(rho^2 / m) sin(theta) for the chain's
  * neighbour volume; with the scale of its magnitude and its error from

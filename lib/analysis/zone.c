@@ -180,17 +180,31 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
 int sphstab__nd_zone(const sphstab_scene *s)
 {
   /* The plan is logically const: the zone grid is a cache of it, built
-   * once under the plan's lock. */
+   * once under the plan's lock, by whichever of the scenes that share the
+   * plan searches first (its threads; the same bits on any number). */
   sphstab__ndplan *nd = s->nd;
   int st;
   pthread_mutex_lock(&nd->lock);
   if (!nd->zone_ready) {
     nd->zone_status = plan_zone(s, sphstab__lattice_get(s->p.lattice), nd->R);
     nd->zone_ready = 1;
+    nd->zone_plans++;
   }
   st = nd->zone_status;
   pthread_mutex_unlock(&nd->lock);
   return st;
+}
+
+int sphstab__nd_zone_plans(const sphstab_scene *s)
+{
+  sphstab__ndplan *nd = s->nd;
+  int n;
+  if (nd == NULL)
+    return 0;
+  pthread_mutex_lock(&nd->lock);
+  n = nd->zone_plans;
+  pthread_mutex_unlock(&nd->lock);
+  return n;
 }
 
 /* ------------------------------------------------------------------------ */

@@ -329,6 +329,12 @@ struct sphstab__ndplan {
   pthread_mutex_t lock;
   int zone_ready; /* written under lock; read under lock */
   int zone_status;
+  int zone_plans; /* zone grids planned (0 or 1; under lock): tests read it */
+  /* The plan is read-only once planned (the zone grid a cache of it), so
+   * the scenes of one geometry may share it (plan/scene.h,
+   * sphstab__scene_alloc_shared): refs counts them, under lock, and the
+   * last one frees it. */
+  int refs;
   double R;       /* kappa h / dx */
   double hk;
   size_t box[3];           /* points per axis of the box */

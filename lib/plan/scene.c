@@ -287,12 +287,30 @@ static int source_for(const sphstab_params *q, int force_table)
   return i;
 }
 
+/* The neighbour table of tmp (its q planned): share's when share has one
+ * of the same geometry (read-only, the zone grid with it, planned once
+ * whichever of the two searches first), else a table of its own. */
+static int plan_table(sphstab_scene *tmp, const sphstab_scene *share)
+{
+  if (share == NULL || share->nd == NULL || share->source != tmp->source ||
+      !same_geometry(&tmp->p, &share->p))
+    return sphstab__nd_plan(tmp, &tmp->q);
+  /* What sphstab__nd_plan writes into the scene beside its table. */
+  tmp->nd = sphstab__nd_ref(share->nd);
+  if (tmp->p.dim > 1) {
+    tmp->wsum = tmp->nd->wsum;
+    tmp->w0 = tmp->nd->w0;
+  }
+  return SPHSTAB_OK;
+}
+
 /* Plan s for p.  On failure s keeps its previous plan when it had one.
  * Every 1D scene plans its shells (the scalar layer's range checks read
  * their sums) and the theta grid, filled on first use; the neighbour
  * table's source plans the table (plan/table.c), and its zone grid on
- * first use. */
-static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_table)
+ * first use, or shares share's (NULL: none) when it has the geometry. */
+static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_table,
+                const sphstab_scene *share)
 {
   sphstab_params q;
   sphstab_scene tmp;
@@ -337,7 +355,7 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
   tmp.q.as_dp = ldexp(q.as_dp, -tmp.ea);
   if (q.dim == 1)
     plan_geometry(&tmp, &tmp.q);
-  if (tmp.source == SPHSTAB__SOURCE_TABLE && (st = sphstab__nd_plan(&tmp, &tmp.q)) != SPHSTAB_OK) {
+  if (tmp.source == SPHSTAB__SOURCE_TABLE && (st = plan_table(&tmp, share)) != SPHSTAB_OK) {
     release(&tmp);
     return st;
   }
@@ -351,7 +369,8 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
   return SPHSTAB_OK;
 }
 
-static sphstab_scene *alloc(const sphstab_params *p, int *status, int force_table)
+static sphstab_scene *alloc(const sphstab_params *p, int *status, int force_table,
+                            const sphstab_scene *share)
 {
   sphstab_scene *s;
   int st = sphstab_params_check(p);
@@ -360,7 +379,7 @@ static sphstab_scene *alloc(const sphstab_params *p, int *status, int force_tabl
     if (s == NULL) {
       st = SPHSTAB_ENOMEM;
     } else {
-      st = plan(s, p, 1, force_table);
+      st = plan(s, p, 1, force_table, share);
       if (st != SPHSTAB_OK) {
         sphstab_scene_free(s);
         s = NULL;
@@ -376,12 +395,23 @@ static sphstab_scene *alloc(const sphstab_params *p, int *status, int force_tabl
 
 sphstab_scene *sphstab_scene_alloc(const sphstab_params *p, int *status)
 {
-  return alloc(p, status, 0);
+  return alloc(p, status, 0, NULL);
 }
 
 sphstab_scene *sphstab__scene_alloc_generic(const sphstab_params *p, int *status)
 {
-  return alloc(p, status, 1);
+  return alloc(p, status, 1, NULL);
+}
+
+sphstab_scene *sphstab__scene_alloc_shared(const sphstab_params *p, const sphstab_scene *geometry,
+                                           int *status)
+{
+  return alloc(p, status, geometry != NULL ? geometry->force_table : 0, geometry);
+}
+
+int sphstab__scene_shares(const sphstab_scene *a, const sphstab_scene *b)
+{
+  return a->nd != NULL && a->nd == b->nd;
 }
 
 void sphstab_scene_free(sphstab_scene *s)
@@ -396,7 +426,7 @@ int sphstab_scene_set_params(sphstab_scene *s, const sphstab_params *p)
 {
   if (s == NULL || p == NULL)
     return SPHSTAB_EINVAL;
-  return plan(s, p, 0, s->force_table);
+  return plan(s, p, 0, s->force_table, NULL);
 }
 
 int sphstab_scene_set_threads(sphstab_scene *s, int threads)

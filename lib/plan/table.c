@@ -249,6 +249,7 @@ int sphstab__nd_plan(sphstab_scene *s, const sphstab_params *q)
     free(nd);
     return SPHSTAB_ENOMEM;
   }
+  nd->refs = 1;
   s->nd = nd;
   nd->d = d;
   nd->R = R;
@@ -331,9 +332,23 @@ int sphstab__nd_plan(sphstab_scene *s, const sphstab_params *q)
   return st;
 }
 
+sphstab__ndplan *sphstab__nd_ref(sphstab__ndplan *nd)
+{
+  pthread_mutex_lock(&nd->lock);
+  nd->refs++;
+  pthread_mutex_unlock(&nd->lock);
+  return nd;
+}
+
 void sphstab__nd_free(sphstab__ndplan *nd)
 {
+  int last;
   if (nd == NULL)
+    return;
+  pthread_mutex_lock(&nd->lock);
+  last = --nd->refs == 0;
+  pthread_mutex_unlock(&nd->lock);
+  if (!last)
     return;
   pthread_mutex_destroy(&nd->lock);
   free(nd->nb);
