@@ -383,7 +383,12 @@ typedef struct {
  * core, n > 1 up to n (at most 64; never more than the tasks).  The tasks
  * are dealt round-robin (task t to thread t mod n); each thread plans its
  * own scenes and writes only its own cells, so the records are the same
- * bits for any number of threads.  Every cell is written or the call
+ * bits for any number of threads.  When the columns repeat each other's
+ * geometries (an x axis that does not change it: strain, as_epsilon,
+ * background pressure, CFL or dt), each geometry's neighbour table and
+ * 2D/3D zone grid is planned once, by the first task that needs it, and
+ * the other tasks' scenes of that geometry share it read-only: the same
+ * table, so the same bits.  Every cell is written or the call
  * fails: on failure the cells' contents are unspecified and *error names
  * the first failing cell in task order (the same whatever the number of
  * threads), with the field the failing step set ("h" or "kernel" for a
@@ -396,7 +401,10 @@ typedef struct {
  * map's threads (the caller's among them); it must not use the plan's
  * cells.  A NULL progress needs no ctx.
  *
- * Cost: sphstab_map_plan_cost.  Memory: per thread one scene at a time.
+ * Cost: sphstab_map_plan_cost.  Memory: per thread one scene at a time,
+ * and, when the columns repeat their geometries, the planned geometries of
+ * a column (one per distinct h/dx or kernel of the y axis) until the call
+ * returns.
  * SPHSTAB_OK, EINVAL (NULL mp or cells, count < nx ny or beyond what any
  * array holds: a negative count converted), EDOM (threads <
  * 0), ENOMEM, or the status of the failing cell. */

@@ -1,5 +1,6 @@
 /* mapeval.c: a map's cells over threads: one scene per task, the state set only where it changes, one sphstab_cell_eval a cell. */
 #include <stdint.h>
+#include <stdlib.h>
 
 #include "core/array.h"
 #include "core/parallel.h"
@@ -16,6 +17,15 @@
  * dealt round-robin (neighbouring columns cost about the same, and cost
  * grows along h/dx), each thread writing only its own tasks' cells: the
  * records do not depend on the number of threads.
+ *
+ * When the columns repeat each other's geometries (an x axis that does
+ * not change it: strain, as_epsilon, background pressure, time step), a
+ * scene's geometry is a function of its row, so the first task to plan
+ * the geometry of a row keeps it as that row's model, and every other
+ * task's scene of that row refers to the model's neighbour table and zone
+ * grid (read-only, plan/scene.h's sphstab__scene_alloc_shared) instead of
+ * planning them again: one plan per geometry, as the same table gives the
+ * same bits.  The models live until the map is done.
  */
 
 typedef struct {
@@ -29,6 +39,9 @@ typedef struct {
   void *ctx;
   size_t failed[SPHSTAB__MAX_THREADS]; /* per part: its first failing task, or SIZE_MAX */
   sphstab_map_error err[SPHSTAB__MAX_THREADS];
+  sphstab_scene **models; /* per row: the planned geometry the columns share (under lock), or NULL
+                             when the columns do not repeat their geometries */
+  size_t planned;         /* geometries planned (scenes with a table of their own; under lock) */
 } run;
 
 /* The failure of cell (ix, iy) at a step that sets field; returns status. */
@@ -65,15 +78,45 @@ typedef struct {
   int state;
 } task_scene;
 
-/* Bring ts to the scene of point pt (parameters p); 0 or a status in *e. */
-static int set_cell(const sphstab_map_plan *mp, task_scene *ts, const sphstab_map_point *pt,
-                    const sphstab_params *p, size_t ix, size_t iy, sphstab_map_error *e)
+/* 1 if sc has a neighbour table (its own or shared). */
+static int has_table(const sphstab_scene *sc) { return sphstab__scene_shares(sc, sc); }
+
+/* A scene of p for row iy: on row iy's model's geometry when r keeps
+ * models (planning the model when it is the row's first), else planned
+ * alone; NULL and the status in *st on failure. */
+static sphstab_scene *scene_for(run *r, const sphstab_params *p, size_t iy, int *st)
 {
+  sphstab_scene *sc;
+  if (r->models == NULL) {
+    sc = sphstab_scene_alloc(p, st);
+    pthread_mutex_lock(&r->lock);
+    r->planned += (size_t)(sc != NULL && has_table(sc));
+    pthread_mutex_unlock(&r->lock);
+    return sc;
+  }
+  /* Under the lock, so that two threads never plan one row's geometry
+   * twice: the table's plan is milliseconds (the zone grid, the dear
+   * part, is planned outside it, by the first search). */
+  pthread_mutex_lock(&r->lock);
+  if (r->models[iy] == NULL && (r->models[iy] = sphstab_scene_alloc(p, st)) != NULL)
+    r->planned += (size_t)has_table(r->models[iy]);
+  sc = r->models[iy] != NULL ? sphstab__scene_alloc_shared(p, r->models[iy], st) : NULL;
+  if (sc != NULL && has_table(sc) && !sphstab__scene_shares(sc, r->models[iy]))
+    r->planned++; /* another geometry than the model's (an x axis of as_epsilon from 0) */
+  pthread_mutex_unlock(&r->lock);
+  return sc;
+}
+
+/* Bring ts to the scene of point pt (parameters p); 0 or a status in *e. */
+static int set_cell(run *r, task_scene *ts, const sphstab_map_point *pt, const sphstab_params *p,
+                    size_t ix, size_t iy, sphstab_map_error *e)
+{
+  const sphstab_map_plan *mp = r->mp;
   sphstab_params q;
   int st;
   if (ts->sc == NULL || p->kernel != ts->kernel || p->h != ts->h) {
     sphstab_scene_free(ts->sc);
-    if ((ts->sc = sphstab_scene_alloc(p, &st)) == NULL)
+    if ((ts->sc = scene_for(r, p, iy, &st)) == NULL)
       return plan_fail(e, st, p, ix, iy);
     ts->kernel = p->kernel;
     ts->h = p->h;
@@ -114,9 +157,10 @@ static int set_cell(const sphstab_map_plan *mp, task_scene *ts, const sphstab_ma
 }
 
 /* The cells of task t; 0 or a status in *e. */
-static int run_task(const sphstab_map_plan *mp, size_t t, sphstab_map_cell *cells,
-                    sphstab_map_error *e)
+static int run_task(run *r, size_t t, sphstab_map_error *e)
 {
+  const sphstab_map_plan *mp = r->mp;
+  sphstab_map_cell *cells = r->cells;
   task_scene ts;
   size_t ix, iy, iy0, iy1;
   int one = sphstab__map_one_mode(mp), st = SPHSTAB_OK;
@@ -129,7 +173,7 @@ static int run_task(const sphstab_map_plan *mp, size_t t, sphstab_map_cell *cell
     sphstab_map_cell *out = &cells[iy * mp->spec.nx + ix];
     sphstab_map_plan_point(mp, ix, iy, &pt);
     p = sphstab__map_cell_params(mp, &pt);
-    if ((st = set_cell(mp, &ts, &pt, &p, ix, iy, e)) != SPHSTAB_OK)
+    if ((st = set_cell(r, &ts, &pt, &p, ix, iy, e)) != SPHSTAB_OK)
       break;
     if ((st = sphstab_cell_eval(ts.sc, one ? pt.theta : NULL, mp->spec.what, &lc)) != SPHSTAB_OK) {
       cell_fail(e, st, NULL, ix, iy);
@@ -168,7 +212,7 @@ static void run_part(void *arg, size_t lo, size_t hi, int part)
     pthread_mutex_unlock(&r->lock);
     if (later)
       return;
-    if (run_task(r->mp, t, r->cells, &r->err[part]) != SPHSTAB_OK) {
+    if (run_task(r, t, &r->err[part]) != SPHSTAB_OK) {
       r->failed[part] = t;
       pthread_mutex_lock(&r->lock);
       r->stop = t < r->stop ? t : r->stop;
@@ -188,7 +232,25 @@ int sphstab_map_eval(const sphstab_map_plan *mp, int threads, sphstab_map_cell *
                      sphstab_map_error *error,
                      void (*progress)(void *ctx, size_t done, size_t total), void *ctx)
 {
+  return sphstab__map_eval_reuse(mp, threads, cells, count, error, progress, ctx, 1, NULL);
+}
+
+/* 1 if the columns of mp repeat each other's geometries: an x axis that
+ * does not change it, and more than one column. */
+static int columns_repeat(const sphstab_map_plan *mp)
+{
+  int x = (int)mp->spec.x_axis;
+  return !mp->cell_tasks && x != SPHSTAB_MAP_AXIS_H_OVER_DX && x != SPHSTAB_MAP_AXIS_KERNEL &&
+         mp->spec.nx > 1;
+}
+
+int sphstab__map_eval_reuse(const sphstab_map_plan *mp, int threads, sphstab_map_cell *cells,
+                            size_t count, sphstab_map_error *error,
+                            void (*progress)(void *ctx, size_t done, size_t total), void *ctx,
+                            int reuse, size_t *planned)
+{
   run r;
+  size_t iy;
   int p, best = -1;
   if (error != NULL) {
     memset(error, 0, sizeof *error);
@@ -214,10 +276,21 @@ int sphstab_map_eval(const sphstab_map_plan *mp, int threads, sphstab_map_cell *
   r.stop = SIZE_MAX;
   r.progress = progress;
   r.ctx = ctx;
+  if (reuse && columns_repeat(mp) &&
+      (r.models = (sphstab_scene **)calloc(mp->spec.ny, sizeof *r.models)) == NULL) {
+    if (error != NULL)
+      error->status = SPHSTAB_ENOMEM;
+    return SPHSTAB_ENOMEM;
+  }
   pthread_mutex_init(&r.lock, NULL);
   /* One item per part: run_part deals the tasks itself. */
   sphstab__parallel(r.parts, (size_t)r.parts, 1, run_part, &r);
   pthread_mutex_destroy(&r.lock);
+  for (iy = 0; r.models != NULL && iy < mp->spec.ny; iy++)
+    sphstab_scene_free(r.models[iy]);
+  free(r.models);
+  if (planned != NULL)
+    *planned = r.planned;
   for (p = 0; p < r.parts; p++)
     if (r.failed[p] != SIZE_MAX && (best < 0 || r.failed[p] < r.failed[best]))
       best = p;

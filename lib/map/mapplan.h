@@ -42,6 +42,16 @@ SPHSTAB_HIDDEN int sphstab__map_cost_params(const sphstab_params *p, const doubl
                                             unsigned what, double *plan, double *cell);
 /* sphstab_cell_cost's unit: 5 ns, a pass of the 1D shell loop on the machine of 0.1.0. */
 #define SPHSTAB__MAP_SECONDS_PER_TERM 5e-9
+/* sphstab_map_eval, with reuse 0 planning every task's scenes alone (as
+ * before the columns shared their geometries: the tests' reference), and
+ * the geometries the map planned (scenes with a neighbour table of their
+ * own, each planning its zone grid at most once) in *planned (NULL
+ * allowed). */
+SPHSTAB_HIDDEN int sphstab__map_eval_reuse(const sphstab_map_plan *mp, int threads,
+                                           sphstab_map_cell *cells, size_t count,
+                                           sphstab_map_error *error,
+                                           void (*progress)(void *ctx, size_t done, size_t total),
+                                           void *ctx, int reuse, size_t *planned);
 /* The number of threads a map of ntask tasks uses for `threads`. */
 SPHSTAB_HIDDEN int sphstab__map_threads(int threads, size_t ntask);
 
