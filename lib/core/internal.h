@@ -332,8 +332,10 @@ struct sphstab__ndplan {
   int zone_plans; /* zone grids planned (0 or 1; under lock): tests read it */
   /* The plan is read-only once planned (the zone grid a cache of it), so
    * the scenes of one geometry may share it (plan/scene.h,
-   * sphstab__scene_alloc_shared): refs counts them, under lock, and the
-   * last one frees it. */
+   * sphstab__scene_alloc_shared): refs counts them, under ref_lock (not
+   * lock, which a zone grid's plan holds for up to seconds), and the last
+   * one frees it. */
+  pthread_mutex_t ref_lock;
   int refs;
   double R;       /* kappa h / dx */
   double hk;

@@ -249,6 +249,11 @@ int sphstab__nd_plan(sphstab_scene *s, const sphstab_params *q)
     free(nd);
     return SPHSTAB_ENOMEM;
   }
+  if (pthread_mutex_init(&nd->ref_lock, NULL) != 0) {
+    pthread_mutex_destroy(&nd->lock);
+    free(nd);
+    return SPHSTAB_ENOMEM;
+  }
   nd->refs = 1;
   s->nd = nd;
   nd->d = d;
@@ -334,9 +339,9 @@ int sphstab__nd_plan(sphstab_scene *s, const sphstab_params *q)
 
 sphstab__ndplan *sphstab__nd_ref(sphstab__ndplan *nd)
 {
-  pthread_mutex_lock(&nd->lock);
+  pthread_mutex_lock(&nd->ref_lock);
   nd->refs++;
-  pthread_mutex_unlock(&nd->lock);
+  pthread_mutex_unlock(&nd->ref_lock);
   return nd;
 }
 
@@ -345,11 +350,12 @@ void sphstab__nd_free(sphstab__ndplan *nd)
   int last;
   if (nd == NULL)
     return;
-  pthread_mutex_lock(&nd->lock);
+  pthread_mutex_lock(&nd->ref_lock);
   last = --nd->refs == 0;
-  pthread_mutex_unlock(&nd->lock);
+  pthread_mutex_unlock(&nd->ref_lock);
   if (!last)
     return;
+  pthread_mutex_destroy(&nd->ref_lock);
   pthread_mutex_destroy(&nd->lock);
   free(nd->nb);
   free(nd->index);
