@@ -79,6 +79,8 @@ static double noise(unsigned long *state)
   return (double)(*state >> 11) / 4503599627370496.0 - 1.0;
 }
 
+#include "sim_floor.h" /* the hand-written floor (--floor, --only) */
+
 /* The scene of a cell: the scheme at h/dx eta, strain +0.01 of the
  * estimator's own uniform density, dt 0.2 dx/c.  0 on failure. */
 static int cell_params(const scheme *sc, double eta, sphstab_params *p, size_t *shells)
@@ -263,11 +265,18 @@ int main(int argc, char **argv)
   FILE *tsv = NULL;
   unsigned long seed = 2385;
   size_t isc, ie, in, i;
-  int rep;
-  int st = bench_args(argc, argv, 1,
-                      "[TSV]\nIntegrator throughput against chain length and h/dx; the markdown "
-                      "table on\nstandard output, the TSV into the file TSV (skipped when not given).\n"
-                      "Run by make bench (bench/report.sh).\n");
+  int rep, st;
+  if (argc == 2 && strcmp(argv[1], "--floor") == 0)
+    return floor_table();
+  if (argc == 4 && strcmp(argv[1], "--only") == 0)
+    return floor_only(argv[2], argv[3]);
+  st = bench_args(argc, argv, 1,
+                  "[TSV] | --floor | --only lib|floor CASE\nIntegrator throughput against chain "
+                  "length and h/dx; the markdown table on\nstandard output, the TSV into the file "
+                  "TSV (skipped when not given).\nRun by make bench (bench/report.sh).  --floor: "
+                  "the library against the hand-written\nfloor of bench/sim_floor.h (CPU time, "
+                  "interleaved medians); --only: case CASE's\ntimed steps once, for valgrind "
+                  "--tool=callgrind --toggle-collect=lib_run (or floor_run).\n");
   if (st >= 0)
     return st;
   if (argc > 1 && (tsv = bench_open(argv[1])) == NULL)
