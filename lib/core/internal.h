@@ -38,6 +38,8 @@ struct sphstab_kernel {
   double breaks[4];
   int edge_continuous;
   kernel_fn fn[3]; /* per dimension */
+  int inl;         /* its f and f' inline in the integrator's pair loops (kernel/kernel.h's
+                      SPHSTAB__INL_*); 0 (user and allocated kernels): through fn */
   int owned;       /* 1 if allocated: sphstab_kernel_free releases it (0 in the table) */
   /* User-defined kernels only. */
   int user;

@@ -18,50 +18,27 @@
 
 #define PI SPHSTAB__PI
 
-/* M4 cubic B-spline, support 2 (Monaghan & Lattanzio 1985). */
+/* M4 cubic B-spline, support 2 (Monaghan & Lattanzio 1985); f and f' are
+ * kernel.h's sphstab__cubic_fd (the integrator's pair loops inline it). */
 static void cubic(const sphstab_kernel *k, double q, double o[3])
 {
   (void)k;
-  if (q < 1.0) {
-    o[0] = 1.0 - q * q * (1.5 - 0.75 * q);
-    o[1] = q * (2.25 * q - 3.0);
-    o[2] = 4.5 * q - 3.0;
-  } else {
-    double t = 2.0 - q;
-    o[0] = 0.25 * t * t * t;
-    o[1] = -0.75 * t * t;
-    o[2] = 1.5 * t;
-  }
+  sphstab__cubic_fd(q, &o[0], &o[1]);
+  o[2] = q < 1.0 ? 4.5 * q - 3.0 : 1.5 * (2.0 - q);
 }
 
-/* M5 quartic B-spline, support 2.5: sum of truncated powers. */
+/* M5 quartic B-spline, support 2.5: sum of truncated powers (kernel.h). */
 static void quartic(const sphstab_kernel *k, double q, double o[3])
 {
-  static const double knot[3] = {2.5, 1.5, 0.5}, coef[3] = {1.0, -5.0, 10.0};
-  int i;
   (void)k;
-  o[0] = o[1] = o[2] = 0.0;
-  for (i = 0; i < 3 && q < knot[i]; i++) {
-    double t = knot[i] - q, t2 = t * t;
-    o[0] += coef[i] * t2 * t2;
-    o[1] -= 4.0 * coef[i] * t2 * t;
-    o[2] += 12.0 * coef[i] * t2;
-  }
+  sphstab__bspline_fd(0, q, &o[0], &o[1], &o[2]);
 }
 
-/* M6 quintic B-spline, support 3: sum of truncated powers. */
+/* M6 quintic B-spline, support 3: sum of truncated powers (kernel.h). */
 static void quintic(const sphstab_kernel *k, double q, double o[3])
 {
-  static const double knot[3] = {3.0, 2.0, 1.0}, coef[3] = {1.0, -6.0, 15.0};
-  int i;
   (void)k;
-  o[0] = o[1] = o[2] = 0.0;
-  for (i = 0; i < 3 && q < knot[i]; i++) {
-    double t = knot[i] - q, t2 = t * t;
-    o[0] += coef[i] * t2 * t2 * t;
-    o[1] -= 5.0 * coef[i] * t2 * t2;
-    o[2] += 20.0 * coef[i] * t2 * t;
-  }
+  sphstab__bspline_fd(1, q, &o[0], &o[1], &o[2]);
 }
 
 /* Wendland functions in the support-2 convention, t = 1 - q/2.  The 1D
@@ -158,7 +135,8 @@ static const sphstab_kernel table[] = {
      .nbreak = 2,
      .breaks = {1.0, 2.0},
      .edge_continuous = 1,
-     .fn = {cubic, cubic, cubic}},
+     .fn = {cubic, cubic, cubic},
+     .inl = SPHSTAB__INL_CUBIC},
     {.name = "quartic",
      .description = "M5 quartic B-spline, support 2.5h",
      .kappa = 2.5,
@@ -166,7 +144,8 @@ static const sphstab_kernel table[] = {
      .nbreak = 3,
      .breaks = {0.5, 1.5, 2.5},
      .edge_continuous = 1,
-     .fn = {quartic, quartic, quartic}},
+     .fn = {quartic, quartic, quartic},
+     .inl = SPHSTAB__INL_QUARTIC},
     {.name = "quintic",
      .description = "M6 quintic B-spline, support 3h",
      .kappa = 3.0,
@@ -174,7 +153,8 @@ static const sphstab_kernel table[] = {
      .nbreak = 3,
      .breaks = {1.0, 2.0, 3.0},
      .edge_continuous = 1,
-     .fn = {quintic, quintic, quintic}},
+     .fn = {quintic, quintic, quintic},
+     .inl = SPHSTAB__INL_QUINTIC},
     {.name = "wendland-c2",
      .description = "Wendland C2 (1D: psi_{2,1}; 2D/3D: psi_{3,1}), support 2h",
      .kappa = 2.0,
@@ -377,8 +357,8 @@ void sphstab__shell_f(const sphstab_kernel *k, double q, double out[3])
   }
 }
 
-int sphstab_kernel_eval(const sphstab_kernel *k, int dim, double u, double h, double *w,
-                        double *dw, double *d2w)
+int sphstab_kernel_eval(const sphstab_kernel *k, int dim, double u, double h, double *w, double *dw,
+                        double *d2w)
 {
   double f[3], c, hi;
   if (k == NULL)

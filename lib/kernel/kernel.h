@@ -12,6 +12,53 @@ SPHSTAB_HIDDEN void sphstab__kernel_f(const sphstab_kernel *k, int dim, double q
  * it is the average of the inner limit and 0. */
 SPHSTAB_HIDDEN void sphstab__shell_f(const sphstab_kernel *k, double q, double out[3]);
 
+/* The kernels whose f and f' the integrator's pair loops evaluate inline
+ * (sphstab_kernel.inl; 0: through fn), in any dimension: the B-splines,
+ * the same function in every dimension.  Each kernel.c function calls the
+ * same inline code, so that the pair loops and the table give the same bits. */
+enum { SPHSTAB__INL_NONE = 0, SPHSTAB__INL_CUBIC, SPHSTAB__INL_QUARTIC, SPHSTAB__INL_QUINTIC };
+
+/* f and f' of the M4 cubic B-spline at 0 <= q < 2 (the table's "cubic"). */
+static inline void sphstab__cubic_fd(double q, double *f, double *df)
+{
+  if (q < 1.0) {
+    *f = 1.0 - q * q * (1.5 - 0.75 * q);
+    *df = q * (2.25 * q - 3.0);
+  } else {
+    double t = 2.0 - q;
+    *f = 0.25 * t * t * t;
+    *df = -0.75 * t * t;
+  }
+}
+
+/* f and f' of the M5 quartic (knots 2.5, 1.5, 0.5; nt = 3) or M6 quintic
+ * (3, 2, 1; nt = 5) B-spline at 0 <= q < the first knot, as the sum of
+ * the truncated powers coef_i (knot_i - q)^(nt + 1); f'' into d2f when it
+ * is not NULL. */
+static inline void sphstab__bspline_fd(int quintic, double q, double *f, double *df, double *d2f)
+{
+  static const double knot[2][3] = {{2.5, 1.5, 0.5}, {3.0, 2.0, 1.0}},
+                      coef[2][3] = {{1.0, -5.0, 10.0}, {1.0, -6.0, 15.0}};
+  int i;
+  double o0 = 0.0, o1 = 0.0, o2 = 0.0;
+  for (i = 0; i < 3 && q < knot[quintic][i]; i++) {
+    double t = knot[quintic][i] - q, t2 = t * t, c = coef[quintic][i];
+    if (quintic) {
+      o0 += c * t2 * t2 * t;
+      o1 -= 5.0 * c * t2 * t2;
+      o2 += 20.0 * c * t2 * t;
+    } else {
+      o0 += c * t2 * t2;
+      o1 -= 4.0 * c * t2 * t;
+      o2 += 12.0 * c * t2;
+    }
+  }
+  *f = o0;
+  *df = o1;
+  if (d2f)
+    *d2f = o2;
+}
+
 /* The cubic kernel (the default of sphstab_params). */
 SPHSTAB_HIDDEN const sphstab_kernel *sphstab__kernel_default(void);
 

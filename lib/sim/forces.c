@@ -160,13 +160,22 @@ PAIR_LOOP double pair_vec(const pair_view *L, const double *x, size_t p, size_t 
  * kernel zero outside its support, as sphstab__kernel_f); the pair's vector
  * into r, its length returned. */
 PAIR_LOOP double pair_kernel(const pair_view *L, const double *x, size_t p, size_t I, size_t J,
-                             double *r, size_t d)
+                             double *r, size_t d, int inl)
 {
   size_t a;
   double f[3] = {0.0, 0.0, 0.0}, rr = pair_vec(L, x, p, I, J, r, d), q = rr * L->hi;
   double *g = L->pg + p * d;
-  if (q < L->kappa)
-    L->fn(L->k, q, f);
+  if (q < L->kappa) {
+    /* f and f' inline for the kernels kernel.h has them for (inl, a
+     * constant in each copy of the loops: the same bits as fn), else
+     * through fn (which forms f'' too). */
+    if (inl == SPHSTAB__INL_CUBIC)
+      sphstab__cubic_fd(q, &f[0], &f[1]);
+    else if (inl == SPHSTAB__INL_QUARTIC || inl == SPHSTAB__INL_QUINTIC)
+      sphstab__bspline_fd(inl == SPHSTAB__INL_QUINTIC, q, &f[0], &f[1], NULL);
+    else
+      L->fn(L->k, q, f);
+  }
   L->pw[p] = L->wn * f[0];
   if (d == 1) { /* sign(x_IJ) W', exactly */
     g[0] = r[0] > 0.0 ? L->gn * f[1] : r[0] < 0.0 ? -L->gn * f[1] : 0.0;
@@ -180,7 +189,7 @@ PAIR_LOOP double pair_kernel(const pair_view *L, const double *x, size_t p, size
 
 /* The pair values of every pair at x, and the sums W(0) + sum_J W_IJ of a
  * summation density into sim->tmp. */
-PAIR_LOOP void kernel_loop(sphstab_sim *sim, const double *x, size_t d)
+PAIR_LOOP void kernel_loop(sphstab_sim *sim, const double *x, size_t d, int inl)
 {
   pair_view L = view_of(sim);
   size_t p, i;
@@ -190,7 +199,7 @@ PAIR_LOOP void kernel_loop(sphstab_sim *sim, const double *x, size_t d)
   for (p = 0; p < L.np; p++) {
     double r[3];
     size_t I = L.pair[p].i, J = L.pair[p].j;
-    pair_kernel(&L, x, p, I, J, r, d);
+    pair_kernel(&L, x, p, I, J, r, d, inl);
     s[I] += L.pw[p]; /* the summation's sum_J W, J = I included */
     s[J] += L.pw[p];
   }
@@ -219,7 +228,7 @@ PAIR_LOOP int moved_loop(const sphstab_sim *sim, const double *x, size_t d)
  * units), from the per-particle values of material() and the pair values:
  * kernel_loop's, or (fused) computed and kept here. */
 PAIR_LOOP void force_loop(sphstab_sim *sim, const double *x, const double *u, double *acc, size_t d,
-                          int fused, sphstab_form form)
+                          int fused, sphstab_form form, int inl)
 {
   const sphstab_params *P = &sim->q;
   pair_view L = view_of(sim);
@@ -236,7 +245,7 @@ PAIR_LOOP void force_loop(sphstab_sim *sim, const double *x, const double *u, do
   for (p = 0; p < L.np; p++) {
     size_t I = L.pair[p].i, J = L.pair[p].j;
     const double *g = L.pg + p * d;
-    double uu, fij, fji, Q = 0.0, r[3], rr = fused ? pair_kernel(&L, x, p, I, J, r, d) : 0.0;
+    double uu, fij, fji, Q = 0.0, r[3], rr = fused ? pair_kernel(&L, x, p, I, J, r, d, inl) : 0.0;
     if (L.pw[p] == 0.0) { /* outside the support (the list has a skin)? */
       int zero = 1;
       for (a = 0; a < d; a++)
@@ -322,18 +331,27 @@ PAIR_LOOP void rate_loop(const sphstab_sim *sim, const double *v, double *xdot, 
 
 /* Each dimension's copy of the loops, and of the force loop one per form
  * and kind of pass (the kernel values fused into it unless a summation
- * density needed them first): the dimension and the form are constants
- * inside each.  passes[dim] holds them, forces by form and by fused. */
+ * density needed them first), and of the loops that evaluate the kernel
+ * one per inline kernel (INL, kernel.h; 0 through the table's fn): the
+ * dimension, the form and the kernel are constants inside each.
+ * passes[dim] holds them, kernels by inl, forces by form, by fused and
+ * (fused) by inl. */
 typedef void (*force_fn)(sphstab_sim *sim, const double *x, const double *u, double *acc);
-#define FORCES(D, F, FU)                                                                           \
-  static void forces_##D##_##F##_##FU(sphstab_sim *sim, const double *x, const double *u,          \
-                                      double *acc)                                                 \
+typedef void (*kernels_fn)(sphstab_sim *sim, const double *x);
+#define NINL 4 /* SPHSTAB__INL_NONE ... SPHSTAB__INL_QUINTIC */
+#define FORCES(D, F, FU, K)                                                                        \
+  static void forces_##D##_##F##_##FU##_##K(sphstab_sim *sim, const double *x, const double *u,    \
+                                            double *acc)                                           \
   {                                                                                                \
-    force_loop(sim, x, u, acc, D, FU, SPHSTAB_FORM_##F);                                           \
+    force_loop(sim, x, u, acc, D, FU, SPHSTAB_FORM_##F, K);                                        \
   }
-#define FUSED(D, F) FORCES(D, F, 0) FORCES(D, F, 1)
+#define FUSED(D, F)                                                                                \
+  FORCES(D, F, 0, 0) FORCES(D, F, 1, 0) FORCES(D, F, 1, 1) FORCES(D, F, 1, 2) FORCES(D, F, 1, 3)
+#define KERNELS(D, K)                                                                              \
+  static void kernels_##D##_##K(sphstab_sim *sim, const double *x) { kernel_loop(sim, x, D, K); }
+#define ALL_KERNELS(D) KERNELS(D, 0) KERNELS(D, 1) KERNELS(D, 2) KERNELS(D, 3)
 #define DIMENSION(D)                                                                               \
-  static void kernels_##D(sphstab_sim *sim, const double *x) { kernel_loop(sim, x, D); }           \
+  ALL_KERNELS(D)                                                                                   \
   static int moved_##D(const sphstab_sim *sim, const double *x) { return moved_loop(sim, x, D); }  \
   static void rates_##D(const sphstab_sim *sim, const double *v, double *xdot, double *rdot)       \
   {                                                                                                \
@@ -344,17 +362,27 @@ DIMENSION(1)
 DIMENSION(2)
 DIMENSION(3)
 /* clang-format off */
-#define FORM(D, F) {forces_##D##_##F##_0, forces_##D##_##F##_1}
-#define PASS(D) {kernels_##D, moved_##D, rates_##D,                                                \
+#define FORM(D, F) {{forces_##D##_##F##_0_0, forces_##D##_##F##_0_0,                                  \
+                     forces_##D##_##F##_0_0, forces_##D##_##F##_0_0},                                 \
+                    {forces_##D##_##F##_1_0, forces_##D##_##F##_1_1,                                  \
+                     forces_##D##_##F##_1_2, forces_##D##_##F##_1_3}}
+#define PASS(D) {{kernels_##D##_0, kernels_##D##_1, kernels_##D##_2, kernels_##D##_3},                 \
+                 moved_##D, rates_##D,                                                               \
                  {FORM(D, PAPER), FORM(D, ASYMMETRIC), FORM(D, SYMMETRIC), FORM(D, DIFFERENCE)}}
 /* clang-format on */
 
 static const struct {
-  void (*kernels)(sphstab_sim *sim, const double *x);
+  kernels_fn kernels[NINL];
   int (*moved)(const sphstab_sim *sim, const double *x);
   void (*rates)(const sphstab_sim *sim, const double *v, double *xdot, double *rdot);
-  force_fn forces[4][2];
-} passes[4] = {{0}, PASS(1), PASS(2), PASS(3)}; /* indexed by dim */
+  force_fn forces[4][2][NINL];
+} passes[4] = {{{0}, 0, 0, {{{0}}}}, PASS(1), PASS(2), PASS(3)}; /* indexed by dim */
+
+/* The inline kernel of sim's pass (0: through fn). */
+static int inl_of(const sphstab_sim *sim)
+{
+  return sim->k->inl > 0 && sim->k->inl < NINL ? sim->k->inl : SPHSTAB__INL_NONE;
+}
 
 int sphstab__sim_list(sphstab_sim *sim, const double *x)
 {
@@ -436,7 +464,7 @@ int sphstab__sim_density(sphstab_sim *sim, sphstab_density estimator, double *rh
       (st = sphstab__sim_list(sim, sim->xi)) != SPHSTAB_OK)
     return st;
   if (estimator == SPHSTAB_DENSITY_SUMMATION)
-    passes[sim->dim].kernels(sim, sim->xi);
+    passes[sim->dim].kernels[inl_of(sim)](sim, sim->xi);
   densities(sim, estimator, sim->xi, sim->drho, rho);
   return SPHSTAB_OK;
 }
@@ -452,13 +480,14 @@ int sphstab__sim_accel(void *params, const double *q, const double *u, double *a
   if (st != SPHSTAB_OK)
     return st;
   if (sim->p.density == SPHSTAB_DENSITY_SUMMATION)
-    passes[sim->dim].kernels(sim, q);
+    passes[sim->dim].kernels[inl_of(sim)](sim, q);
   densities(sim, sim->p.density, q, q + M, sim->rho);
   if ((st = material(sim)) != SPHSTAB_OK)
     return st;
   if (sim->solid)
     sphstab__solid_material(sim, q + (sim->ds - sim->xi));
-  passes[sim->dim].forces[sim->p.form][sim->p.density != SPHSTAB_DENSITY_SUMMATION](sim, q, u, acc);
+  passes[sim->dim].forces[sim->p.form][sim->p.density != SPHSTAB_DENSITY_SUMMATION][inl_of(sim)](
+      sim, q, u, acc);
   if (sim->solid)
     sphstab__solid_forces(sim, acc);
   sphstab__sim_to_caller(acc, M, sim->ea - sim->ec); /* per the time unit: a 2^ec */
