@@ -1,6 +1,7 @@
 /* cells.c: the 2D/3D neighbour finder: a cell list over the periodic box (the pairs by minimum image from the neighbouring cells) or over a body in vacuum. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "core/array.h"
 #include "kernel/lattice.h"
@@ -99,6 +100,58 @@ static size_t neighbour_cells(const sphstab_sim *sim, size_t c, size_t out[27])
   return m;
 }
 
+/* The pairs of the list and their d0 put in the order of (I, J), J
+ * ascending within each I (the build leaves them by I, J in the order of
+ * the cells): the force pass then walks the particles' arrays in order,
+ * which on a lattice repeats the same pattern of support branches for
+ * every I (measured: the FCC box of bench_sim --floor at h/dx 1.3 takes
+ * 2.3 times the floor's time in the cells' order and about its time in
+ * this one).  Method: two stable counting sorts, by J then by I, O(pairs
+ * + count); scratch: cof (free after the binning), pw (one size_t per
+ * pair) and pg (dim doubles per pair, room for a pair when dim >= 2): the
+ * pass recomputes both before anything reads them.  Skipped (the cells'
+ * order kept) where the types do not fit. */
+static void sort_pairs(sphstab_sim *sim)
+{
+  size_t np = sim->npair, N = sim->count, d = sim->dim, p, q, i, a, run;
+  size_t *start = sim->cof, *order = (size_t *)(void *)sim->pg, *dest = (size_t *)(void *)sim->pw;
+  sphstab__pair *tp = (sphstab__pair *)(void *)sim->pg;
+  double *td = sim->pg;
+  if (sizeof(size_t) > sizeof(double) || sizeof *tp > d * sizeof(double))
+    return;
+  for (i = 0; i < N; i++)
+    start[i] = 0;
+  for (p = 0; p < np; p++)
+    start[sim->pair[p].j]++;
+  for (i = 0, run = 0; i < N; i++) {
+    size_t c = start[i];
+    start[i] = run;
+    run += c;
+  }
+  for (p = 0; p < np; p++)
+    order[start[sim->pair[p].j]++] = p; /* the pairs by J */
+  for (i = 0; i < N; i++)
+    start[i] = 0;
+  for (p = 0; p < np; p++)
+    start[sim->pair[p].i]++;
+  for (i = 0, run = 0; i < N; i++) {
+    size_t c = start[i];
+    start[i] = run;
+    run += c;
+  }
+  for (q = 0; q < np; q++) {
+    p = order[q];
+    dest[p] = start[sim->pair[p].i]++; /* by I, stably: by (I, J) */
+  }
+  for (p = 0; p < np; p++)
+    tp[dest[p]] = sim->pair[p];
+  memcpy(sim->pair, tp, np * sizeof *tp);
+  for (p = 0; p < np; p++)
+    for (a = 0; a < d; a++)
+      td[dest[p] * d + a] = sim->pd0[p * d + a];
+  memcpy(sim->pd0, td, np * d * sizeof *td);
+}
+
 static int build(sphstab_sim *sim, const double *x)
 {
   size_t I, c, N = sim->count;
@@ -122,6 +175,7 @@ static int build(sphstab_sim *sim, const double *x)
       if (pairs_with_cell(sim, x, I, cells[k]) != SPHSTAB_OK)
         return SPHSTAB_ENOMEM;
   }
+  sort_pairs(sim);
   return SPHSTAB_OK;
 }
 
