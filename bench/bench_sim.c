@@ -40,6 +40,11 @@
  * 1e9 / (particle-steps per second x list pairs per particle).
  *
  * Output: a TSV file (argv[1]); the markdown table on stdout.
+ *
+ * bench_sim --floor: the 2D/3D rows' scheme (and the same scheme on
+ * chains) against the hand-written floor of sim_floor.h, CPU time, with
+ * the agreement of one step; bench_sim --only lib|floor CASE: one case's
+ * timed steps, for callgrind's instruction counts (sim_floor.h).
  */
 
 #define REPS 3

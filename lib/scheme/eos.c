@@ -11,7 +11,7 @@ static void linear_state(double rho, double ir, double rho0, double K, double ga
   (void)gamma;
   (void)pb;
   /* sigma = -K (1 - rho0/rho) = -K (rho - rho0)/rho, without cancellation. */
-  *sigma = -K * ((rho - rho0) * ir) + 0.0; /* + 0.0: no -0 at zero stress */
+  *sigma = sphstab__eos_linear_sigma(rho, ir, rho0, K);
   *c = sqrt(K * rho0) * ir;
   *dsig = -K * rho0 * (ir * ir);
 }

@@ -47,6 +47,15 @@ typedef struct {
 /* The row of e, or NULL for a value out of range. */
 SPHSTAB_HIDDEN const sphstab__eos_type *sphstab__eos_get(sphstab_eos e);
 
+/* The linear EOS's stress at rho (ir = 1 / rho): -K ((rho - rho0) / rho)
+ * without cancellation, + 0.0 so that a zero stress is +0.  Its table
+ * row (eos.c) and the integrator's per-particle pass (sim/forces.c) both
+ * call it, so they give the same bits. */
+static inline double sphstab__eos_linear_sigma(double rho, double ir, double rho0, double K)
+{
+  return -K * ((rho - rho0) * ir) + 0.0;
+}
+
 /* The state of p's EOS at rho with rho0, K and P_b given (the scene passes
  * them in its units, the integrator in the caller's). */
 static inline void sphstab__eos_state(const sphstab_params *p, double rho, double ir, double rho0,

@@ -435,16 +435,25 @@ static int material(sphstab_sim *sim)
   const sphstab_params *P = &sim->q;
   const sphstab__eos_type *eos = sphstab__eos_get(P->eos);
   int sq = forms[P->form].a == 2, frozen = forms[P->form].frozen;
-  int e = (int)sim->dim * sim->ea - sim->eb;
+  int e = (int)sim->dim * sim->ea - sim->eb, linear = P->eos == SPHSTAB_EOS_LINEAR;
+  /* The linear EOS's sound speed sqrt(K rho0) / rho, its constant once
+   * (eos.c's linear row forms it the same way: the same bits). */
+  double ck = linear ? sqrt(P->bulk_modulus * P->rho0) : 0.0;
   size_t i;
   for (i = 0; i < sim->count; i++) {
-    double rho, c, sig, dsig;
+    double rho, ir, c, sig, dsig;
     if (!sim->held[i] && !sphstab__finite(sim->rho[i]))
       return SPHSTAB_EBLOWUP;
     /* The density in the pass's units (exact), and everything from it. */
     rho = sim->held[i] ? sim->rhos_bar : sphstab__ldexp(sim->rho[i], e);
-    eos->state(rho, 1.0 / rho, P->rho0, P->bulk_modulus, P->gamma, P->background_pressure, &sig, &c,
-               &dsig);
+    ir = 1.0 / rho;
+    if (linear) { /* the table's linear row inline (no sigma' here) */
+      sig = sphstab__eos_linear_sigma(rho, ir, P->rho0, P->bulk_modulus);
+      c = ck * ir;
+    } else {
+      eos->state(rho, ir, P->rho0, P->bulk_modulus, P->gamma, P->background_pressure, &sig, &c,
+                 &dsig);
+    }
     sim->rhos[i] = rho;
     sim->sig[i] = sig;
     sim->cs[i] = c > 0.0 ? c : 0.0;
@@ -452,7 +461,7 @@ static int material(sphstab_sim *sim)
       sim->ras[i] = P->as_frozen ? sim->r0 : sphstab__sim_as(P, sig, rho);
     sim->fa[i] = sq ? sig / (rho * rho) : sig;
     if (!frozen)
-      sim->fu[i] = 1.0 / rho;
+      sim->fu[i] = ir;
   }
   return SPHSTAB_OK;
 }
