@@ -484,6 +484,45 @@ the smallest square box at h/dx 1, lasts about 180 dx/c, so the
 displacements of 1e-3 dx grow by at most a factor of about 20 and stay
 below the list's rebuild distance dx/8.)
 EOF
+# --- The integrator against its hand-written floor (bench_sim --floor, --only) ---
+echo "bench: the integrator against its hand-written floor (bench_sim --floor) ..." >&2
+floorload0=$(cut -d' ' -f1-3 /proc/loadavg)
+"$B/bench/bench_sim" --floor > "$tmp/floor.md"
+floorload1=$(cut -d' ' -f1-3 /proc/loadavg)
+floorcg=
+if command -v valgrind >/dev/null 2>&1; then
+  echo "bench: instruction counts of the integrator and its floor (callgrind) ..." >&2
+  floorcg=$(
+    printf '\nInstructions of the timed steps (valgrind --tool=callgrind --toggle-collect=lib_run\n'
+    printf 'or floor_run, `bench_sim --only lib|floor CASE`; repeatable from run to run):\n\n'
+    printf '| case | library | floor | library / floor |\n| --- | --- | --- | --- |\n'
+    for c in 0 2 4 6; do
+      l=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null --toggle-collect=lib_run \
+        "$B/bench/bench_sim" --only lib $c 2>&1 | sed -n 's/.*Collected *: *//p' | tr -d ,)
+      f=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null --toggle-collect=floor_run \
+        "$B/bench/bench_sim" --only floor $c 2>&1 | sed -n 's/.*Collected *: *//p' | tr -d ,)
+      name=$(sed -n "$((c + 3))p" "$tmp/floor.md" | awk -F'|' '{ gsub(/ /, "", $2); gsub(/ /, "", $3); print $2 " h/dx " $3 }')
+      printf '| %s | %s | %s | %s |\n' "$name" "$l" "$f" "$(awk -v l="$l" -v f="$f" 'BEGIN { printf "%.2f", l / f }')"
+    done
+  )
+fi
+cat >> "$out" <<EOF
+
+## The integrator against its hand-written floor
+
+\`$B/bench/bench_sim --floor\`: the 2D/3D rows' scheme (cubic kernel, symmetric
+form, summation density, linear EOS, alpha 0.3, epsilon 0.01, leapfrog; the
+same scheme on chains) against bench/sim_floor.h, the same step written as
+plain C loops over a pair list built once with the library's rule, the
+kernel inline and no library call in the step.  CPU time per step, medians
+of 7 runs interleaved over the cases and the two (load average before /
+after $floorload0 / $floorload1); the last column is the agreement of one
+step (the bench fails above 1e-12).  Targets (issue 23): 2D/3D within 1.5x
+of the floor, 1D within 1.2x.
+
+$(cat "$tmp/floor.md")
+$floorcg
+EOF
 # --- The map's cost model (bench_mapcost): whole maps against sphstab_map_plan_cost ---
 echo "bench: the map's cost model against measured maps (bench_mapcost) ..." >&2
 costload0=$(cut -d' ' -f1-3 /proc/loadavg)

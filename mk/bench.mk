@@ -1,7 +1,8 @@
 # bench.mk: make bench: the benchmarks of docs/benchmarks.md (bench/).  Not
 # part of make test: timings never are.  Takes about two minutes of CPU (most
 # of it the simulated rows of bench_error_time, plus the callgrind counts of
-# bench_speed when valgrind is installed; longer on a loaded machine).
+# bench_speed and of bench_sim --only, about a minute, when valgrind is
+# installed; longer on a loaded machine).
 # make bench writes the report under $(B)/bench/report/ (benchmarks.md and
 # figures/bench_error_time.png), since its timings change on every run;
 # make update-bench copies them over the committed docs/.

@@ -104,9 +104,9 @@ static size_t neighbour_cells(const sphstab_sim *sim, size_t c, size_t out[27])
  * ascending within each I (the build leaves them by I, J in the order of
  * the cells): the force pass then walks the particles' arrays in order,
  * which on a lattice repeats the same pattern of support branches for
- * every I (measured: the FCC box of bench_sim --floor at h/dx 1.3 takes
- * 2.3 times the floor's time in the cells' order and about its time in
- * this one).  Method: two stable counting sorts, by J then by I, O(pairs
+ * every I (measured: the FCC box of bench_sim --floor at h/dx 1.3 took
+ * 2.3 times the floor's CPU time in the cells' order, 1.15 times in this
+ * one).  Method: two stable counting sorts, by J then by I, O(pairs
  * + count); scratch: cof (free after the binning), pw (one size_t per
  * pair) and pg (dim doubles per pair, room for a pair when dim >= 2): the
  * pass recomputes both before anything reads them.  Skipped (the cells'
