@@ -7,6 +7,8 @@
 #include <stdlib.h>
 
 #include "check.h"
+#include "core/internal.h" /* white-box: the table's fd and inl */
+#include "kernel/kernel.h"
 #include "sphstab.h"
 
 /* A high-entropy smoothing length, so that h-scaling errors cannot hide. */
@@ -489,6 +491,45 @@ static void test_user(void)
   test_end();
 }
 
+/* White box: the f and f' of the integrator's pair loops (kernel.h's
+ * inline B-splines for a kernel with inl, the table's fd otherwise) are
+ * fn's to the bit, for every table kernel and dimension, on a grid of q
+ * over the support and at its breaks; every table kernel has one of
+ * them (the pair loops need no f''). */
+static void test_fd(void)
+{
+  size_t i, b;
+  int d, j;
+  test_begin("kernels: the pair loops' f and f' (inline or fd) are fn's bit for bit");
+  for (i = 0; i < sphstab_kernel_count(); i++) {
+    const sphstab_kernel *k = sphstab_kernel_get(i);
+    check_true(k->inl != SPHSTAB__INL_NONE || (k->fd[0] && k->fd[1] && k->fd[2]),
+               "%s has an inline f, f' or fd in every dimension", k->name);
+    for (d = 0; d < 3; d++)
+      for (j = 0; j < 1000 + (int)k->nbreak; j++) {
+        double q, o[3], g[3] = {0.0, 0.0, 0.0};
+        b = (size_t)(j - 1000);
+        q = j < 1000 ? k->kappa * ((double)j + 0.385) / 1000.0 : k->breaks[b];
+        if (!(q < k->kappa))
+          continue;
+        k->fn[d](k, q, o);
+        if (k->inl == SPHSTAB__INL_CUBIC) {
+          sphstab__cubic_fd(q, &g[0], &g[1]);
+        } else if (k->inl == SPHSTAB__INL_QUARTIC || k->inl == SPHSTAB__INL_QUINTIC) {
+          sphstab__bspline_fd(k->inl == SPHSTAB__INL_QUINTIC, q, &g[0], &g[1], &g[2]);
+          check_true(g[2] == o[2], "%s d %d q %.17g: f'' %.17g, fn %.17g", k->name, d + 1, q, g[2],
+                     o[2]);
+        } else if (k->fd[d]) {
+          k->fd[d](k, q, g);
+        }
+        check_true(g[0] == o[0] && g[1] == o[1],
+                   "%s d %d q %.17g: f, f' %.17g %.17g, fn %.17g %.17g", k->name, d + 1, q, g[0],
+                   g[1], o[0], o[1]);
+      }
+  }
+  test_end();
+}
+
 int main(void)
 {
   size_t i;
@@ -506,6 +547,7 @@ int main(void)
   test_eval_errors();
   test_conversions();
   test_user();
+  test_fd();
   for (i = 0; i < NGAUSS; i++)
     sphstab_kernel_free(gauss[i]);
   return check_summary();

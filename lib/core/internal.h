@@ -38,6 +38,7 @@ struct sphstab_kernel {
   double breaks[4];
   int edge_continuous;
   kernel_fn fn[3]; /* per dimension */
+  kernel_fn fd[3]; /* f and f' only (out[2] untouched), the same bits as fn; NULL: use fn */
   int inl;         /* its f and f' inline in the integrator's pair loops (kernel/kernel.h's
                       SPHSTAB__INL_*); 0 (user and allocated kernels): through fn */
   int owned;       /* 1 if allocated: sphstab_kernel_free releases it (0 in the table) */

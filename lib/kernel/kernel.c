@@ -43,58 +43,96 @@ static void quintic(const sphstab_kernel *k, double q, double o[3])
 
 /* Wendland functions in the support-2 convention, t = 1 - q/2.  The 1D
  * forms are Wendland's psi_{k+1,k}, the 2D/3D forms psi_{k+2,k} (with
- * l = floor(d/2) + k + 1), in r = q/2. */
-static void wendland_c2_1d(const sphstab_kernel *k, double q, double o[3])
+ * l = floor(d/2) + k + 1), in r = q/2.  Here and below, NAME_fd forms f
+ * and f' only (the table's .fd, for the integrator's pair loops, which
+ * need no f''), NAME all three: the same operations, so the same bits. */
+static void wendland_c2_1d_fd(const sphstab_kernel *k, double q, double o[3])
 {
   double t = 1.0 - 0.5 * q;
   (void)k;
   o[0] = t * t * t * (1.0 + 1.5 * q);
   o[1] = -3.0 * q * t * t;
+}
+
+static void wendland_c2_1d(const sphstab_kernel *k, double q, double o[3])
+{
+  double t = 1.0 - 0.5 * q;
+  wendland_c2_1d_fd(k, q, o);
   o[2] = 1.5 * t * (3.0 * q - 2.0);
 }
 
-static void wendland_c2_3d(const sphstab_kernel *k, double q, double o[3])
+static void wendland_c2_3d_fd(const sphstab_kernel *k, double q, double o[3])
 {
   double t = 1.0 - 0.5 * q, t2 = t * t;
   (void)k;
   o[0] = t2 * t2 * (1.0 + 2.0 * q);
   o[1] = -5.0 * q * t2 * t;
+}
+
+static void wendland_c2_3d(const sphstab_kernel *k, double q, double o[3])
+{
+  double t = 1.0 - 0.5 * q, t2 = t * t;
+  wendland_c2_3d_fd(k, q, o);
   o[2] = 5.0 * t2 * (2.0 * q - 1.0);
 }
 
-static void wendland_c4_1d(const sphstab_kernel *k, double q, double o[3])
+static void wendland_c4_1d_fd(const sphstab_kernel *k, double q, double o[3])
 {
   double t = 1.0 - 0.5 * q, t3 = t * t * t;
   (void)k;
   o[0] = t3 * t * t * (1.0 + q * (2.5 + 2.0 * q));
   o[1] = -3.5 * q * (1.0 + 2.0 * q) * t3 * t;
+}
+
+static void wendland_c4_1d(const sphstab_kernel *k, double q, double o[3])
+{
+  double t = 1.0 - 0.5 * q, t3 = t * t * t;
+  wendland_c4_1d_fd(k, q, o);
   o[2] = 1.75 * t3 * (q * (12.0 * q - 3.0) - 2.0);
 }
 
-static void wendland_c4_3d(const sphstab_kernel *k, double q, double o[3])
+static void wendland_c4_3d_fd(const sphstab_kernel *k, double q, double o[3])
 {
   double t = 1.0 - 0.5 * q, t2 = t * t, t4 = t2 * t2;
   (void)k;
   o[0] = t4 * t2 * (1.0 + q * (3.0 + q * (35.0 / 12.0)));
   o[1] = -(7.0 / 3.0) * q * (2.0 + 5.0 * q) * t4 * t;
+}
+
+static void wendland_c4_3d(const sphstab_kernel *k, double q, double o[3])
+{
+  double t = 1.0 - 0.5 * q, t2 = t * t, t4 = t2 * t2;
+  wendland_c4_3d_fd(k, q, o);
   o[2] = (7.0 / 6.0) * t4 * (q * (35.0 * q - 8.0) - 4.0);
 }
 
-static void wendland_c6_1d(const sphstab_kernel *k, double q, double o[3])
+static void wendland_c6_1d_fd(const sphstab_kernel *k, double q, double o[3])
 {
   double t = 1.0 - 0.5 * q, t2 = t * t, t5 = t2 * t2 * t;
   (void)k;
   o[0] = t5 * t2 * (1.0 + q * (3.5 + q * (4.75 + 2.625 * q)));
   o[1] = -0.375 * q * (12.0 + q * (36.0 + 35.0 * q)) * t5 * t;
+}
+
+static void wendland_c6_1d(const sphstab_kernel *k, double q, double o[3])
+{
+  double t = 1.0 - 0.5 * q, t2 = t * t, t5 = t2 * t2 * t;
+  wendland_c6_1d_fd(k, q, o);
   o[2] = 0.5625 * t5 * (q * (q * (105.0 * q + 26.0) - 20.0) - 8.0);
 }
 
-static void wendland_c6_3d(const sphstab_kernel *k, double q, double o[3])
+static void wendland_c6_3d_fd(const sphstab_kernel *k, double q, double o[3])
 {
   double t = 1.0 - 0.5 * q, t2 = t * t, t6 = t2 * t2 * t2;
   (void)k;
   o[0] = t6 * t2 * (1.0 + q * (4.0 + q * (6.25 + 4.0 * q)));
   o[1] = -2.75 * q * (2.0 + q * (7.0 + 8.0 * q)) * t6 * t;
+}
+
+static void wendland_c6_3d(const sphstab_kernel *k, double q, double o[3])
+{
+  double t = 1.0 - 0.5 * q, t2 = t * t, t6 = t2 * t2 * t2;
+  wendland_c6_3d_fd(k, q, o);
   o[2] = 1.375 * t6 * (q * (q * (80.0 * q + 15.0) - 12.0) - 4.0);
 }
 
@@ -103,23 +141,33 @@ static void wendland_c6_3d(const sphstab_kernel *k, double q, double o[3])
  * exactly; f jumps by e^-9 = 1.2e-4 of f(0) at the truncation at 3.  The
  * same function serves sphstab_kernel_gaussian_alloc, whose kernels differ
  * from the table's only in kappa and C_d. */
-static void gaussian(const sphstab_kernel *k, double q, double o[3])
+static void gaussian_fd(const sphstab_kernel *k, double q, double o[3])
 {
   double e = exp(-q * q);
   (void)k;
   o[0] = e;
   o[1] = -2.0 * q * e;
-  o[2] = (4.0 * q * q - 2.0) * e;
+}
+
+static void gaussian(const sphstab_kernel *k, double q, double o[3])
+{
+  gaussian_fd(k, q, o);
+  o[2] = (4.0 * q * q - 2.0) * o[0]; /* o[0] is exp(-q^2) */
 }
 
 /* Johnson, Stryk & Beissel (1996) quadratic 3/16 q^2 - 3/4 q + 3/4 =
  * 3/16 (2 - q)^2: f'' = 3/8 everywhere inside the support. */
-static void quadratic(const sphstab_kernel *k, double q, double o[3])
+static void quadratic_fd(const sphstab_kernel *k, double q, double o[3])
 {
   double t = 2.0 - q;
   (void)k;
   o[0] = 0.1875 * t * t;
   o[1] = -0.375 * t;
+}
+
+static void quadratic(const sphstab_kernel *k, double q, double o[3])
+{
+  quadratic_fd(k, q, o);
   o[2] = 0.375;
 }
 
@@ -162,7 +210,8 @@ static const sphstab_kernel table[] = {
      .nbreak = 1,
      .breaks = {2.0},
      .edge_continuous = 1,
-     .fn = {wendland_c2_1d, wendland_c2_3d, wendland_c2_3d}},
+     .fn = {wendland_c2_1d, wendland_c2_3d, wendland_c2_3d},
+     .fd = {wendland_c2_1d_fd, wendland_c2_3d_fd, wendland_c2_3d_fd}},
     {.name = "wendland-c4",
      .description = "Wendland C4 (1D: psi_{3,2}; 2D/3D: psi_{4,2}), support 2h",
      .kappa = 2.0,
@@ -170,7 +219,8 @@ static const sphstab_kernel table[] = {
      .nbreak = 1,
      .breaks = {2.0},
      .edge_continuous = 1,
-     .fn = {wendland_c4_1d, wendland_c4_3d, wendland_c4_3d}},
+     .fn = {wendland_c4_1d, wendland_c4_3d, wendland_c4_3d},
+     .fd = {wendland_c4_1d_fd, wendland_c4_3d_fd, wendland_c4_3d_fd}},
     {.name = "wendland-c6",
      .description = "Wendland C6 (1D: psi_{4,3}; 2D/3D: psi_{5,3}), support 2h",
      .kappa = 2.0,
@@ -178,7 +228,8 @@ static const sphstab_kernel table[] = {
      .nbreak = 1,
      .breaks = {2.0},
      .edge_continuous = 1,
-     .fn = {wendland_c6_1d, wendland_c6_3d, wendland_c6_3d}},
+     .fn = {wendland_c6_1d, wendland_c6_3d, wendland_c6_3d},
+     .fd = {wendland_c6_1d_fd, wendland_c6_3d_fd, wendland_c6_3d_fd}},
     {.name = "gaussian",
      .description = "Gaussian exp(-q^2) truncated at 3h, renormalised over the truncated support",
      .kappa = 3.0,
@@ -186,7 +237,8 @@ static const sphstab_kernel table[] = {
      .nbreak = 1,
      .breaks = {3.0},
      .edge_continuous = 0,
-     .fn = {gaussian, gaussian, gaussian}},
+     .fn = {gaussian, gaussian, gaussian},
+     .fd = {gaussian_fd, gaussian_fd, gaussian_fd}},
     {.name = "quadratic",
      .description = "quadratic of Johnson, Stryk & Beissel (1996), support 2h",
      .kappa = 2.0,
@@ -194,7 +246,8 @@ static const sphstab_kernel table[] = {
      .nbreak = 1,
      .breaks = {2.0},
      .edge_continuous = 1,
-     .fn = {quadratic, quadratic, quadratic}},
+     .fn = {quadratic, quadratic, quadratic},
+     .fd = {quadratic_fd, quadratic_fd, quadratic_fd}},
 };
 
 #define NKERNEL (sizeof table / sizeof table[0])
@@ -267,6 +320,7 @@ sphstab_kernel *sphstab_kernel_gaussian_alloc(double cutoff, int *status)
   k->breaks[0] = cutoff;
   k->edge_continuous = 0;
   k->fn[0] = k->fn[1] = k->fn[2] = gaussian;
+  k->fd[0] = k->fd[1] = k->fd[2] = gaussian_fd;
   k->user = 0; /* analytic f, f', f''; the edge is treated as the table's Gaussian's */
 done:
   if (st != SPHSTAB_OK) {

@@ -127,7 +127,7 @@ typedef struct {
   const double *d0;
   double *pg, *pw;
   const sphstab_kernel *k;
-  kernel_fn fn;     /* the kernel's f, f', f'' in the simulation's dimension */
+  kernel_fn fn; /* the kernel's f, f' (and f'' unless it has fd) in the simulation's dimension */
   double kappa, hi; /* the support, 1/h */
   double wn, gn;    /* C_d / h^d and C_d / h^(d+1) */
   double xs;        /* lengths into the pass's units */
@@ -137,8 +137,12 @@ typedef struct {
 PAIR_LOOP pair_view view_of(const sphstab_sim *sim)
 {
   pair_view L = {
-      sim->pair,     sim->pd0,       sim->pg,    sim->pw,    sim->k,  sim->k->fn[sim->dim - 1],
-      sim->k->kappa, 1.0 / sim->q.h, sim->wnorm, sim->gnorm, sim->xs, sim->npair};
+      sim->pair,     sim->pd0,
+      sim->pg,       sim->pw,
+      sim->k,        sim->k->fd[sim->dim - 1] ? sim->k->fd[sim->dim - 1] : sim->k->fn[sim->dim - 1],
+      sim->k->kappa, 1.0 / sim->q.h,
+      sim->wnorm,    sim->gnorm,
+      sim->xs,       sim->npair};
   return L;
 }
 
@@ -168,7 +172,8 @@ PAIR_LOOP double pair_kernel(const pair_view *L, const double *x, size_t p, size
   if (q < L->kappa) {
     /* f and f' inline for the kernels kernel.h has them for (inl, a
      * constant in each copy of the loops: the same bits as fn), else
-     * through fn (which forms f'' too). */
+     * through the table's fd (f and f' only) or, for a kernel without
+     * one (user kernels), fn. */
     if (inl == SPHSTAB__INL_CUBIC)
       sphstab__cubic_fd(q, &f[0], &f[1]);
     else if (inl == SPHSTAB__INL_QUARTIC || inl == SPHSTAB__INL_QUINTIC)
