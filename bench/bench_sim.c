@@ -40,6 +40,11 @@
  * 1e9 / (particle-steps per second x list pairs per particle).
  *
  * Output: a TSV file (argv[1]); the markdown table on stdout.
+ *
+ * bench_sim --floor: the 2D/3D rows' scheme (and the same scheme on
+ * chains) against the hand-written floor of sim_floor.h, CPU time, with
+ * the agreement of one step; bench_sim --only lib|floor CASE: one case's
+ * timed steps, for callgrind's instruction counts (sim_floor.h).
  */
 
 #define REPS 3
@@ -78,6 +83,8 @@ static double noise(unsigned long *state)
   *state = *state * 6364136223846793005UL + 1442695040888963407UL;
   return (double)(*state >> 11) / 4503599627370496.0 - 1.0;
 }
+
+#include "sim_floor.h" /* the hand-written floor (--floor, --only) */
 
 /* The scene of a cell: the scheme at h/dx eta, strain +0.01 of the
  * estimator's own uniform density, dt 0.2 dx/c.  0 on failure. */
@@ -263,11 +270,18 @@ int main(int argc, char **argv)
   FILE *tsv = NULL;
   unsigned long seed = 2385;
   size_t isc, ie, in, i;
-  int rep;
-  int st = bench_args(argc, argv, 1,
-                      "[TSV]\nIntegrator throughput against chain length and h/dx; the markdown "
-                      "table on\nstandard output, the TSV into the file TSV (skipped when not given).\n"
-                      "Run by make bench (bench/report.sh).\n");
+  int rep, st;
+  if (argc == 2 && strcmp(argv[1], "--floor") == 0)
+    return floor_table();
+  if (argc == 4 && strcmp(argv[1], "--only") == 0)
+    return floor_only(argv[2], argv[3]);
+  st = bench_args(argc, argv, 1,
+                  "[TSV] | --floor | --only lib|floor CASE\nIntegrator throughput against chain "
+                  "length and h/dx; the markdown table on\nstandard output, the TSV into the file "
+                  "TSV (skipped when not given).\nRun by make bench (bench/report.sh).  --floor: "
+                  "the library against the hand-written\nfloor of bench/sim_floor.h (CPU time, "
+                  "interleaved medians); --only: case CASE's\ntimed steps once, for valgrind "
+                  "--tool=callgrind --toggle-collect=lib_run (or floor_run).\n");
   if (st >= 0)
     return st;
   if (argc > 1 && (tsv = bench_open(argv[1])) == NULL)
