@@ -523,7 +523,7 @@ plain C loops over a pair list built once with the library's rule, the
 kernel inline and no library call in the step.  CPU time per step, medians
 of 7 runs interleaved over the cases and the two (load average before /
 after $floorload0 / $floorload1); the last column is the agreement of one
-step (the bench fails above 1e-12).  Targets (issue 23): 2D/3D within 1.5x
+step (the bench fails above 1e-12).  Targets: 2D/3D within 1.5x
 of the floor, 1D within 1.2x.
 
 $(cat "$tmp/floor.md")
