@@ -1,4 +1,5 @@
 /* test_batch.c: the batch calls equal the per-mode calls (bit for bit, or to round-off over equispaced 1D theta) for every kernel, form, density and lattice, with strides, on every vector path of the 1D loop; their bad arguments are refused. */
+#include <stdint.h>
 #include <stdlib.h>
 
 #include "check.h"
@@ -337,6 +338,14 @@ static void check_bad(const sphstab_params *p, const char *what)
             what);
   check_int(sphstab_eigenvalues_kn(s, huge, th, 0, re, im, o), SPHSTAB_EINVAL, "%s: eig overflow",
             what);
+  /* A negative count converted (SIZE_MAX, PTRDIFF_MAX / 8 + 1) at strides
+   * 0, where every array would fit: refused, not 2^64 - 1 modes run. */
+  check_int(sphstab_growth_rate_kn(s, (size_t)-1, th, 0, g, 0), SPHSTAB_EINVAL,
+            "%s: count -1 at strides 0", what);
+  check_int(sphstab_growth_rate_kn(s, (size_t)PTRDIFF_MAX / 8 + 1, th, 0, g, 0), SPHSTAB_EINVAL,
+            "%s: count PTRDIFF_MAX / 8 + 1 at strides 0", what);
+  check_int(sphstab_growth_rate_materials(s, th, (size_t)-1, th, NULL, 0, g, 0), SPHSTAB_EINVAL,
+            "%s: materials, count -1 at strides 0", what);
   check_int(sphstab_amplification_kn(s, 2, th, d, a, o * o - 1), SPHSTAB_EINVAL, "%s: a stride",
             what);
   check_int(sphstab_eigenvalues_kn(s, 2, th, d, re, im, o - 1), SPHSTAB_EINVAL, "%s: eig stride",

@@ -370,7 +370,9 @@ int sphstab_growth_semidiscrete_k(const sphstab_scene *sc, const double *theta, 
  * const scene).  On failure they return the status of the first failing
  * mode; the outputs of the modes before it are written, the rest are not.
  * EINVAL, nothing written, for a NULL scene or array (count > 0), for a
- * count and stride whose last element lies beyond what a size_t addresses,
+ * count beyond PTRDIFF_MAX / 8 (a negative count converted, whatever the
+ * strides), for a count and stride whose last element lies beyond what a
+ * size_t addresses,
  * and, when count > 1, for an output of several values a mode (r and s of
  * the _kn forms in 2D/3D, eigenvalues, amplification matrices) at a stride
  * below that number, which would overlap one mode's outputs with the next's.

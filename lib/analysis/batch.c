@@ -81,7 +81,11 @@ static int batch(const sphstab_scene *sc, size_t count, const double *theta, siz
   if (sc == NULL || (count > 0 && (theta == NULL || o1 == NULL || (two && o2 == NULL))))
     return SPHSTAB_EINVAL;
   w = width(sc, what, scalar);
-  if (!fits(count, ts, scalar ? 1 : (size_t)sc->p.dim) || !fits(count, os, w) ||
+  /* A count that no array of modes could hold is a negative count
+   * converted (-1 from Fortran or ctypes), even at strides 0, where the
+   * arrays would fit: 2^64 - 1 modes would run for ever. */
+  if (!sphstab__count_ok(count, sizeof(double)) ||
+      !fits(count, ts, scalar ? 1 : (size_t)sc->p.dim) || !fits(count, os, w) ||
       (count > 1 && w > 1 && os < w))
     return SPHSTAB_EINVAL;
   src = sphstab__source_of(sc);
@@ -152,7 +156,8 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
   /* A count or stride whose last element no address holds (a negative
    * count converted, as -1 from Fortran) is refused before any is read. */
   if (sc == NULL || theta == NULL || (count > 0 && (rho0 == NULL || rate == NULL)) ||
-      !fits(count, stride, 1) || !fits(count, rate_stride, 1))
+      !sphstab__count_ok(count, sizeof(double)) || !fits(count, stride, 1) ||
+      !fits(count, rate_stride, 1))
     return SPHSTAB_EINVAL;
   for (a = 0; a < sc->p.dim; a++)
     if (!sphstab__finite(theta[a]))
