@@ -258,9 +258,14 @@ static void rings(void)
   test_end();
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
-  intervals();
+  /* The interval scans (part 1, about 8 s of CPU) in make test and --full;
+   * the quick tier (SPHSTAB_TEST_QUICK=1: the sanitizers' runs, and
+   * test_remedy_docs.sh, which reads the other parts' numbers) leaves
+   * them out. */
+  if (check_tier(argc, argv) != CHECK_QUICK)
+    intervals();
   transverse();
   confirmed();
   rings();

@@ -74,9 +74,12 @@ static void around(double x, int n)
   }
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
-  long i, n = check_quick() ? 20000 : 200000;
+  /* Random values per class: 50000 in make test, 200000 in the deep tier
+   * (--full), 20000 in the quick one. */
+  int tier = check_tier(argc, argv);
+  long i, n = tier == CHECK_FULL ? 200000 : tier == CHECK_QUICK ? 20000 : 50000;
   int k, e;
   char buf[64];
   test_begin("cli_format_double: special values, powers of two and ten, exact halves");

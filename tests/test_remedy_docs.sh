@@ -185,9 +185,11 @@ else
 fi
 
 # The per-lattice numbers of guide.md question 5 come from
-# tests/test_as_lattices.c, part of make test.
+# tests/test_as_lattices.c, part of make test (its quick tier: the parts
+# these numbers come from, without part 1's interval scans, which make
+# test runs in the program itself).
 if [ -x "$B/tests/test_as_lattices" ]; then
-  "$B/tests/test_as_lattices" > "$tmp/lat.out" 2>&1
+  SPHSTAB_TEST_QUICK=1 "$B/tests/test_as_lattices" > "$tmp/lat.out" 2>&1
   miss=""
   for x in "eps 0: S_xx 0.02848, S_yy 4.61e-05 (rate 0.1688); eps 0.3: S_xx -0.02332, S_yy 0.005298 (rate 0.07279)" \
     "(pi, 0) transverse: measured 0.07278713, predicted 0.07278713 per unit time" \

@@ -877,14 +877,18 @@ static void test_stiffness(void)
 
 int main(int argc, char **argv)
 {
-  (void)check_tier(argc, argv);
+  /* The interval scans along the solid's two axes (about 4 s of CPU) run
+   * in the deep tier (--full, make check-deep), which CI runs after make
+   * test; everything else in every tier. */
+  int tier = check_tier(argc, argv);
   test_1d();
   test_long_wave();
   test_oracle();
   test_blocks();
   test_findings();
   test_as_fluid();
-  test_axes();
+  if (tier == CHECK_FULL)
+    test_axes();
   test_dt_max();
   test_stiffness();
   return check_summary();
