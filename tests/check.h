@@ -26,6 +26,10 @@ static const char *check_name_ = "";
 static int check_nfail_ = 0;  /* failing checks in the current test */
 static long check_ncheck_ = 0; /* checks in the current test */
 static double check_worst_ = 0.0;
+/* With CHECK_WORST=1 in the environment, the check that set the worst
+ * ratio and its values, printed under the PASS line: which check a
+ * recorded "worst" is, and why it moved when it moves. */
+static char check_worst_at_[320] = "";
 static int check_passed_ = 0, check_failed_ = 0;
 
 static inline void test_begin(const char *name)
@@ -34,6 +38,7 @@ static inline void test_begin(const char *name)
   check_nfail_ = 0;
   check_ncheck_ = 0;
   check_worst_ = 0.0;
+  check_worst_at_[0] = '\0';
 }
 
 static inline void test_end(void)
@@ -41,6 +46,8 @@ static inline void test_end(void)
   if (check_nfail_ == 0) {
     printf("PASS: %s (%ld checks, worst %.3g of tolerance)\n", check_name_, check_ncheck_,
            check_worst_);
+    if (check_worst_at_[0] != '\0')
+      printf("  worst: %s\n", check_worst_at_);
     check_passed_++;
   } else {
     printf("FAIL: %s (%d of %ld checks failed)\n", check_name_, check_nfail_, check_ncheck_);
@@ -61,8 +68,19 @@ CHECK_PRINTF_(3)
 static inline void check_report_(int ok, double ratio, const char *fmt, va_list ap, const char *what)
 {
   check_ncheck_++;
-  if (ratio > check_worst_ && ratio == ratio)
+  if (ratio > check_worst_ && ratio == ratio) {
+    const char *w = getenv("CHECK_WORST");
     check_worst_ = ratio;
+    if (w != NULL && w[0] == '1') {
+      va_list aq;
+      int len;
+      va_copy(aq, ap);
+      len = vsnprintf(check_worst_at_, sizeof check_worst_at_ - 100, fmt, aq);
+      va_end(aq);
+      if (len > 0)
+        snprintf(check_worst_at_ + strlen(check_worst_at_), 100, ": %s", what);
+    }
+  }
   if (!ok) {
     if (check_nfail_ < 8) {
       printf("  failed: ");

@@ -173,7 +173,7 @@ static void test_modes(int tier)
       long double th[3] = {(long double)ks[ik][0], (long double)ks[ik][1], (long double)ks[ik][2]};
       ondr_mode md = ondr_mode_at(&o, th), m0 = ondr_mode_at(&o0, th);
       long double A[196];
-      double r[9], S[9], r0[9], S0[9], a[196], nrm, snrm = 0.0, rate, rho;
+      double r[9], S[9], r0[9], S0[9], a[196], nrm, snrm = 0.0, rnrm = 0.0, rate, rho;
       size_t n, k;
       int no = ondr_matrix(&o, &md, (long double)p.dt, A);
       check_int(sphstab_rs_k(sc, ks[ik], r, S), SPHSTAB_OK, "rs_k");
@@ -181,6 +181,8 @@ static void test_modes(int tier)
       for (k = 0; k < (size_t)(d * d); k++)
         snrm = fmax(snrm, fabs((double)md.Meff[k]) + fabs((double)m0.Meff[k]) +
                               fabs((double)(md.K[k])) + fabs((double)md.Ms[k]));
+      for (k = 0; k < (size_t)(d * d); k++)
+        rnrm = fmax(rnrm, fabs((double)md.R[k]));
       for (k = 0; k < (size_t)(d * d); k++) {
         /* The library's round-off rule: 8 (n + 4) eps of the magnitudes of
          * the terms for each side (n up to a few hundred neighbours), here
@@ -189,7 +191,12 @@ static void test_modes(int tier)
         double dw = (double)(md.Meff[k] - m0.Meff[k]);
         double tol = 4096 * DBL_EPSILON * (double)(md.scale + m0.scale) + 1e-13 * snrm;
         check_abs(S[k], (double)md.Meff[k], tol, "scene %zu k %d: S[%zu]", i, ik, k);
-        check_abs(r[k], (double)md.R[k], 1e-12 * (fabs((double)md.R[k]) + snrm), "R[%zu]", k);
+        /* R's entries are sums of terms of R's own scale (not S's: the
+         * viscosity and the stress are independent), so 1e-12 of R's
+         * largest entry, which covers the phases' rounding (1e-13) with a
+         * margin; an off-diagonal entry that vanishes in exact arithmetic
+         * is round-off of that scale. */
+        check_abs(r[k], (double)md.R[k], 1e-12 * rnrm, "R[%zu]", k);
         /* The remedy's own term, S with it minus S without it. */
         check_abs(S[k] - S0[k], dw, tol, "scene %zu k %d: the remedy's own term S[%zu]", i, ik, k);
         if (fabs(dw) > 1e4 * tol) {
