@@ -25,27 +25,14 @@ void sphstab__sort_eig(size_t n, double *re, double *im)
     }
 }
 
-void sphstab__symeig(int n, const double *a0, double *w, double *Q)
+/* Cyclic Jacobi on the n x n a (scaled, row-major), accumulating the
+ * rotations in Q: each rotation zeroes a_pq; convergence is quadratic and
+ * the result orthogonal to a few eps (Golub & Van Loan, section 8.5).
+ * Inlined with n a constant for n = 2 and 3, the loops the compiler
+ * unrolls; the operations, and so the bits, are those of any n. */
+static SPHSTAB__INLINE void jacobi(int n, double *a, double *Q)
 {
-  double a[9], top = 0.0;
-  int i, j, p, q, sweep, e = 0;
-  /* cppcheck-suppress uninitvar ; every caller fills n x n entries in a loop cppcheck does not follow */
-  memcpy(a, a0, (size_t)(n * n) * sizeof *a);
-  /* Scaled by a power of two near the largest entry (exact), so that the
-   * sums of squares of the convergence test neither overflow nor
-   * underflow (entries beyond 1e154 stopped it before any rotation). */
-  for (i = 0; i < n * n; i++)
-    top = fmax(top, fabs(a[i]));
-  if (top > 0.0 && sphstab__finite(top)) {
-    e = ilogb(top);
-    for (i = 0; i < n * n; i++)
-      a[i] = ldexp(a[i], -e);
-  }
-  for (i = 0; i < n; i++)
-    for (j = 0; j < n; j++)
-      Q[i * n + j] = i == j ? 1.0 : 0.0;
-  /* Cyclic Jacobi: each rotation zeroes a_pq; convergence is quadratic and
-   * the result orthogonal to a few eps (Golub & Van Loan, section 8.5). */
+  int p, q, k, sweep;
   for (sweep = 0; sweep < 64; sweep++) {
     double off = 0.0, diag = 0.0;
     for (p = 0; p < n; p++) {
@@ -58,7 +45,6 @@ void sphstab__symeig(int n, const double *a0, double *w, double *Q)
     for (p = 0; p < n; p++)
       for (q = p + 1; q < n; q++) {
         double apq = a[p * n + q], th, t, c, sn;
-        int k;
         if (apq == 0.0)
           continue;
         th = (a[q * n + q] - a[p * n + p]) / (2.0 * apq);
@@ -84,8 +70,39 @@ void sphstab__symeig(int n, const double *a0, double *w, double *Q)
         }
       }
   }
+}
+
+void sphstab__symeig(int n, const double *a0, double *w, double *Q)
+{
+  double a[9], top = 0.0, down, up;
+  int i, j, e = 0, mul;
+  /* cppcheck-suppress uninitvar ; every caller fills n x n entries in a loop cppcheck does not follow */
+  memcpy(a, a0, (size_t)(n * n) * sizeof *a);
+  /* Scaled by a power of two near the largest entry (exact), so that the
+   * sums of squares of the convergence test neither overflow nor
+   * underflow (entries beyond 1e154 stopped it before any rotation).  By
+   * a product with 2^-e where 2^-e and 2^e are normal numbers (the same
+   * correctly rounded result as ldexp, without its call), else ldexp. */
+  for (i = 0; i < n * n; i++)
+    top = fmax(top, fabs(a[i]));
+  if (top > 0.0 && sphstab__finite(top))
+    e = ilogb(top);
+  mul = e >= DBL_MIN_EXP && e <= -DBL_MIN_EXP;
+  down = ldexp(1.0, -e);
+  up = ldexp(1.0, e);
+  for (i = 0; i < n * n; i++)
+    a[i] = mul ? a[i] * down : ldexp(a[i], -e);
   for (i = 0; i < n; i++)
-    w[i] = ldexp(a[i * n + i], e);
+    for (j = 0; j < n; j++)
+      Q[i * n + j] = i == j ? 1.0 : 0.0;
+  if (n == 3)
+    jacobi(3, a, Q);
+  else if (n == 2)
+    jacobi(2, a, Q);
+  else
+    jacobi(n, a, Q);
+  for (i = 0; i < n; i++)
+    w[i] = mul ? a[i * n + i] * up : ldexp(a[i * n + i], e);
   /* Ascending order, the eigenvectors along. */
   for (i = 1; i < n; i++)
     for (j = i; j > 0 && w[j] < w[j - 1]; j--) {
