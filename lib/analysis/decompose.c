@@ -105,7 +105,7 @@ static int general_eig(sphstab__mode *md)
 
 int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
 {
-  int d = md->d, a, b, i, cleaned = 0;
+  int d = md->d, a, b, i, cleaned = 0, rzero;
   for (i = 0; i < d * d; i++)
     if (!sphstab__finite(md->M[i]) || !sphstab__finite(md->R[i]))
       return SPHSTAB_EDOM;
@@ -119,17 +119,19 @@ int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
       md->Q[i] = (i % (d + 1)) == 0 ? 1.0 : 0.0;
     return general_eig(md) == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
   }
+  rzero = sphstab__frob(d, md->R) == 0.0;
   if (d == 1) {
     md->lam[0] = md->M[0];
     md->Q[0] = 1.0;
   } else {
     /* M is symmetric; its two triangles agree to round-off (t delta^T
-     * with delta = m t is symmetric exactly). */
+     * with delta = m t is symmetric exactly).  Q is read only to rotate R
+     * (below), so where R = 0 the eigenvalues alone. */
     double Ms[9] = {0};
     for (a = 0; a < d; a++)
       for (b = 0; b < d; b++)
         Ms[a * d + b] = 0.5 * (md->M[a * d + b] + md->M[b * d + a]);
-    sphstab__symeig(d, Ms, md->lam, md->Q);
+    sphstab__symeig(d, Ms, md->lam, rzero ? NULL : md->Q);
   }
   {
     double noise = 8.0 * d * DBL_EPSILON * sphstab__frob(d, md->M);
@@ -138,7 +140,7 @@ int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
       md->e[i] = fabs(md->lam[i]) <= noise ? 0.0 : md->lam[i];
     }
   }
-  if (!s->visc_on || sphstab__frob(d, md->R) == 0.0) {
+  if (!s->visc_on || rzero) {
     for (i = 0; i < d; i++)
       md->r[i] = 0.0;
     md->commuting = 1;
@@ -161,7 +163,10 @@ int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
     memset(md->Mc, 0, sizeof md->Mc);
     for (i = 0; i < d; i++)
       md->Mc[i * d + i] = md->m[i];
-    sphstab__rotate(d, md->Q, md->R, 0, md->Rc);
+    if (rzero)
+      memset(md->Rc, 0, sizeof md->Rc); /* Q^T 0 Q, +0 in every entry */
+    else
+      sphstab__rotate(d, md->Q, md->R, 0, md->Rc);
   } else {
     memcpy(md->Mc, md->M, sizeof md->Mc);
     memcpy(md->Rc, md->R, sizeof md->Rc);

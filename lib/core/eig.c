@@ -26,10 +26,11 @@ void sphstab__sort_eig(size_t n, double *re, double *im)
 }
 
 /* Cyclic Jacobi on the n x n a (scaled, row-major), accumulating the
- * rotations in Q: each rotation zeroes a_pq; convergence is quadratic and
- * the result orthogonal to a few eps (Golub & Van Loan, section 8.5).
- * Inlined with n a constant for n = 2 and 3, the loops the compiler
- * unrolls; the operations, and so the bits, are those of any n. */
+ * rotations in Q unless Q is NULL: each rotation zeroes a_pq; convergence
+ * is quadratic and the result orthogonal to a few eps (Golub & Van Loan,
+ * section 8.5).  Inlined with n and whether Q is NULL constant for n = 2
+ * and 3, the loops the compiler unrolls; the operations on a, and so the
+ * eigenvalues' bits, are the same for any n and with or without Q. */
 static SPHSTAB__INLINE void jacobi(int n, double *a, double *Q)
 {
   int p, q, k, sweep;
@@ -63,7 +64,7 @@ static SPHSTAB__INLINE void jacobi(int n, double *a, double *Q)
           a[p * n + k] = c * apk - sn * aqk;
           a[q * n + k] = sn * apk + c * aqk;
         }
-        for (k = 0; k < n; k++) {
+        for (k = 0; k < n && Q != NULL; k++) {
           double qkp = Q[k * n + p], qkq = Q[k * n + q];
           Q[k * n + p] = c * qkp - sn * qkq;
           Q[k * n + q] = sn * qkp + c * qkq;
@@ -92,11 +93,12 @@ void sphstab__symeig(int n, const double *a0, double *w, double *Q)
   up = ldexp(1.0, e);
   for (i = 0; i < n * n; i++)
     a[i] = mul ? a[i] * down : ldexp(a[i], -e);
-  for (i = 0; i < n; i++)
-    for (j = 0; j < n; j++)
-      Q[i * n + j] = i == j ? 1.0 : 0.0;
-  if (n == 3)
+  for (i = 0; i < n * n && Q != NULL; i++)
+    Q[i] = i % (n + 1) == 0 ? 1.0 : 0.0;
+  if (n == 3 && Q != NULL)
     jacobi(3, a, Q);
+  else if (n == 3)
+    jacobi(3, a, NULL);
   else if (n == 2)
     jacobi(2, a, Q);
   else
@@ -110,7 +112,7 @@ void sphstab__symeig(int n, const double *a0, double *w, double *Q)
       int k;
       w[j] = w[j - 1];
       w[j - 1] = tw;
-      for (k = 0; k < n; k++) {
+      for (k = 0; k < n && Q != NULL; k++) {
         double tq = Q[k * n + j];
         Q[k * n + j] = Q[k * n + j - 1];
         Q[k * n + j - 1] = tq;

@@ -9,7 +9,8 @@
 SPHSTAB_HIDDEN void sphstab__sort_eig(size_t n, double *re, double *im);
 
 /* Eigenvalues (ascending) and eigenvectors (columns of Q) of the symmetric
- * n x n matrix a (row-major, n <= 3) by cyclic Jacobi rotations. */
+ * n x n matrix a (row-major, n <= 3) by cyclic Jacobi rotations; Q NULL:
+ * the eigenvalues alone (the same bits, a third less work). */
 SPHSTAB_HIDDEN void sphstab__symeig(int n, const double *a, double *w, double *Q);
 
 /* Q^T X Q (mode 0) or Q X Q^T (mode 1) of n x n row-major matrices

@@ -293,7 +293,8 @@ typedef struct {
   double phi;          /* the verdict's normalisation: the mean of 1 - cos k.x over the first shell */
   double lam[3];       /* M's eigenvalues, ascending (real parts on the general path) */
   double lim[3];       /* their imaginary parts (0 unless general) */
-  double Q[9];         /* and eigenvectors (columns) */
+  double Q[9];         /* and eigenvectors (columns; not formed in 2D/3D where R = 0,
+                          since only R's rotation reads them) */
   double m[3], r[3];   /* modal values on the commuting path (m cleaned) */
   double e[3];         /* the modal values the eigenvalues take: M's as formed, 0 only where the
                           eigen-decomposition's noise (8 d eps |M|) is all that separates them
