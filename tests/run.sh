@@ -10,7 +10,8 @@
 # Tests run TEST_JOBS at a time (default: the number of cores), each
 # claimed by the first free worker (mkdir is atomic); their output is
 # printed in the order given, each test's as soon as it and those before it
-# have finished.
+# have finished.  With TEST_TIMES=1 each test's wall time (whole seconds)
+# goes to stderr as "time: N s  test", for keeping the tiers in budget.
 wrap=""
 if [ "${1:-}" = "-w" ]; then wrap=$2; shift 2; fi
 passed=0; failed=0
@@ -29,12 +30,15 @@ worker() {
   for t in "$@"; do
     i=$((i + 1))
     mkdir "$work/claim.$i" 2>/dev/null || continue
+    t0=$(date +%s)
     # $t unquoted: a path and its options split into words.
     case "${t%% *}" in
     *.sh) sh $t > "$work/log.$i" 2>&1 ;;
     *) $wrap $t > "$work/log.$i" 2>&1 ;;
     esac
-    echo $? > "$work/rc.$i.tmp" && mv "$work/rc.$i.tmp" "$work/rc.$i"
+    rc=$?
+    echo $(($(date +%s) - t0)) > "$work/time.$i"
+    echo $rc > "$work/rc.$i.tmp" && mv "$work/rc.$i.tmp" "$work/rc.$i"
   done
 }
 w=0
@@ -48,6 +52,7 @@ for t in "$@"; do
   name=$(basename "$t")
   while [ ! -e "$work/rc.$i" ]; do sleep 1; done
   rc=$(cat "$work/rc.$i")
+  [ "${TEST_TIMES:-0}" != 1 ] || echo "time: $(cat "$work/time.$i") s  $t" >&2
   cat "$work/log.$i"
   p=$(grep -c '^PASS: ' "$work/log.$i")
   f=$(grep -c '^FAIL: ' "$work/log.$i")
