@@ -357,7 +357,7 @@ CPU has):
 - *The 10^6-cell theta map, whole program within 1.3x of the cells.* The
   CSV's numbers were formatted by snprintf until strtod read them back
   (74% of 69.4G instructions); they are now formatted by exact integer
-  arithmetic with the same bytes (sphstab-map/format.c, held against the
+  arithmetic with the same bytes (lib/core/format.c, held against the
   old loop by tests/test_map_format.c), each repeated number once, rows
   built in a buffer, and the records sit in huge pages (23,930 page faults
   -> 538): 3.62G instructions, of which the cells (\`sphstab_map_eval\`)

@@ -202,6 +202,13 @@
     real(c_double) :: theta(3)
     real(c_double) :: rate
   end type
+  enum, bind(c)  ! sphstab_prestress
+    enumerator :: SPHSTAB_PRESTRESS_NONE = 0
+    enumerator :: SPHSTAB_PRESTRESS_UNIAXIAL = 1
+    enumerator :: SPHSTAB_PRESTRESS_BIAXIAL = 2
+    enumerator :: SPHSTAB_PRESTRESS_SHEAR = 3
+    enumerator :: SPHSTAB_PRESTRESS_COUNT = 4
+  end enum
   integer(c_int), parameter :: SPHSTAB_MAP_MAX_AXIS = 65536
   integer(c_int), parameter :: SPHSTAB_MAP_MAX_CELLS = 4194304
   enum, bind(c)  ! sphstab_map_axis
@@ -299,12 +306,22 @@
     enumerator :: SPHSTAB_ENUM_VISCOSITY = 12
     enumerator :: SPHSTAB_ENUM_FIELD = 13
     enumerator :: SPHSTAB_ENUM_RECORD = 14
-    enumerator :: SPHSTAB_ENUM_COUNT = 15
+    enumerator :: SPHSTAB_ENUM_PRESTRESS = 15
+    enumerator :: SPHSTAB_ENUM_COUNT = 16
   end enum
   type, bind(c) :: sphstab_name_list
     type(c_ptr) :: names
     integer(c_size_t) :: count
   end type
+
+  ! report.h
+  integer(c_int), parameter :: SPHSTAB_NUMBER_TEXT = 32
+  integer(c_int), parameter :: SPHSTAB_MAP_CSV_ROW_SIZE = 4096
+  integer(c_int), parameter :: SPHSTAB_MAP_CODE_STABLE = 0
+  integer(c_int), parameter :: SPHSTAB_MAP_CODE_MARGINAL = 1
+  integer(c_int), parameter :: SPHSTAB_MAP_CODE_UNSTABLE = 2
+  integer(c_int), parameter :: SPHSTAB_MAP_CODE_2DX = 3
+  integer(c_int), parameter :: SPHSTAB_MAP_CODE_UNSTABLE_DT = 4
 
   interface
     ! status.h
@@ -1102,6 +1119,16 @@
       real(c_double), value :: deviatoric
       integer(c_int) :: sphstab_material_from_stress_tensor
     end function
+    function sphstab_prestress_deviator(kind, dim, axis, magnitude, deviatoric) &
+        bind(C, name="sphstab_prestress_deviator")
+      import
+      integer(c_int), value :: kind  ! sphstab_prestress
+      integer(c_int), value :: dim
+      real(c_double), intent(in) :: axis(*)
+      real(c_double), value :: magnitude
+      real(c_double), value :: deviatoric
+      integer(c_int) :: sphstab_prestress_deviator
+    end function
     function sphstab_long_wave_speed(sc, speed) bind(C, name="sphstab_long_wave_speed")
       import
       type(c_ptr), value :: sc
@@ -1248,5 +1275,90 @@
       character(kind=c_char), intent(in) :: name(*)
       integer(c_size_t), value :: i
       type(c_ptr) :: sphstab_name_suggest
+    end function
+    ! report.h
+    function sphstab_format_double(x, buf, size) bind(C, name="sphstab_format_double")
+      import
+      real(c_double), value :: x
+      character(kind=c_char), intent(out) :: buf(*)
+      integer(c_size_t), value :: size
+      integer(c_int) :: sphstab_format_double
+    end function
+    function sphstab_report_cell(sc, cell, buf, size, length) bind(C, name="sphstab_report_cell")
+      import
+      type(c_ptr), value :: sc
+      type(sphstab_cell), intent(in) :: cell
+      character(kind=c_char), intent(out) :: buf(*)
+      integer(c_size_t), value :: size
+      integer(c_size_t), intent(out) :: length
+      integer(c_int) :: sphstab_report_cell
+    end function
+    function sphstab_report_mode(sc, theta, buf, size, length, failed) &
+        bind(C, name="sphstab_report_mode")
+      import
+      type(c_ptr), value :: sc
+      real(c_double), intent(in) :: theta(*)
+      character(kind=c_char), intent(out) :: buf(*)
+      integer(c_size_t), value :: size
+      integer(c_size_t), intent(out) :: length
+      type(c_ptr), intent(out) :: failed
+      integer(c_int) :: sphstab_report_mode
+    end function
+    function sphstab_report_basis(sc, buf, size, length) bind(C, name="sphstab_report_basis")
+      import
+      type(c_ptr), value :: sc
+      character(kind=c_char), intent(out) :: buf(*)
+      integer(c_size_t), value :: size
+      integer(c_size_t), intent(out) :: length
+      integer(c_int) :: sphstab_report_basis
+    end function
+    function sphstab_map_csv_alloc(mp, without, status) bind(C, name="sphstab_map_csv_alloc")
+      import
+      type(c_ptr), value :: mp
+      integer(c_int), value :: without
+      integer(c_int), intent(out) :: status
+      type(c_ptr) :: sphstab_map_csv_alloc
+    end function
+    subroutine sphstab_map_csv_free(w) bind(C, name="sphstab_map_csv_free")
+      import
+      type(c_ptr), value :: w
+    end subroutine
+    function sphstab_map_csv_header(w, buf, size, length) bind(C, name="sphstab_map_csv_header")
+      import
+      type(c_ptr), value :: w
+      character(kind=c_char), intent(out) :: buf(*)
+      integer(c_size_t), value :: size
+      integer(c_size_t), intent(out) :: length
+      integer(c_int) :: sphstab_map_csv_header
+    end function
+    function sphstab_map_csv_row(w, i, cell, without, buf, size, length) &
+        bind(C, name="sphstab_map_csv_row")
+      import
+      type(c_ptr), value :: w
+      integer(c_size_t), value :: i
+      type(sphstab_map_cell), intent(in) :: cell
+      type(sphstab_map_cell), intent(in) :: without
+      character(kind=c_char), intent(out) :: buf(*)
+      integer(c_size_t), value :: size
+      integer(c_size_t), intent(out) :: length
+      integer(c_int) :: sphstab_map_csv_row
+    end function
+    function sphstab_params_schemes_default(p) bind(C, name="sphstab_params_schemes_default")
+      import
+      type(sphstab_params), intent(in) :: p
+      integer(c_int) :: sphstab_params_schemes_default
+    end function
+    function sphstab_map_cell_code(mp, cell) bind(C, name="sphstab_map_cell_code")
+      import
+      type(c_ptr), value :: mp
+      type(sphstab_map_cell), intent(in) :: cell
+      integer(c_int) :: sphstab_map_cell_code
+    end function
+    function sphstab_map_remedy_effect(mp, with, without) bind(C, name="sphstab_map_remedy_effect")
+      import
+      type(c_ptr), value :: mp
+      type(sphstab_map_cell), intent(in) :: with
+      type(sphstab_map_cell), intent(in) :: without
+      type(c_ptr) :: sphstab_map_remedy_effect
     end function
   end interface

@@ -10,5 +10,6 @@
 #include "sphstab/fit.h"      /* growth fits */
 #include "sphstab/map.h"      /* map cells and map plans */
 #include "sphstab/names.h"    /* the enums' names, near misses */
+#include "sphstab/report.h"   /* numbers as text, a scene's report */
 
 #endif /* SPHSTAB_H */

@@ -32,10 +32,6 @@ enum { FMT_TERM, FMT_CSV, FMT_MATRIX };
 enum { ACT_MAP, ACT_HELP, ACT_VERSION, ACT_LIST_KERNELS, ACT_REPORT };
 enum { HCONV_SPHSTAB, HCONV_SUPPORT, HCONV_DEHNEN_ALY };
 
-/* Cell codes of the matrix output and the terminal glyphs; 0-3 as in
- * earlier versions (figures depend on them), 4 unstable at this dt. */
-enum { CODE_STABLE, CODE_MARGINAL, CODE_OTHER, CODE_2DX, CODE_DT };
-
 /* The options, in the order of the table of options.c (o->given[O_x]). */
 enum {
   O_MAP, O_THETA, O_SHOW, O_KERNEL, O_FORM, O_DENSITY, O_DIM, O_LATTICE, O_ALPHA, O_EPSILON,
@@ -61,7 +57,7 @@ typedef struct {
   double at_strain, cfl, dt, stress, sound_speed;
   double plane[6], direction[3]; /* --plane u:v, --direction (components given: nplane, ndir) */
   size_t nplane, ndir, ntheta;
-  int prestress;                          /* --prestress: PRESTRESS_* */
+  int prestress;                          /* --prestress: a sphstab_prestress */
   double prestress_axis[3], prestress_mag; /* its direction (components: naxis) and s/K */
   size_t naxis;
   double theta[MAX_REPORT_THETA]; /* --at-theta, in units of pi */
@@ -79,21 +75,12 @@ typedef struct {
   size_t nx, ny;
 } map;
 
-/* The kinds of --prestress (the deviator of a total stress s n n^T,
- * s (I - n n^T) or s (n m^T + m n^T)). */
-enum { PRESTRESS_NONE, PRESTRESS_UNIAXIAL, PRESTRESS_BIAXIAL, PRESTRESS_SHEAR, PRESTRESS_KINDS };
-
-/* solid.c: --prestress as p's deviatoric_prestress (0, or 2 after a
- * message). */
-int cli_prestress(options *o);
-
 /* options.c */
 int cli_parse(int argc, char **argv, options *o); /* 0, or 2 after a message */
 void cli_free(options *o);
 int cli_fail(const char *opt, const char *arg, const char *why); /* a message; returns 2 */
 int cli_usage(FILE *f);
 extern const char *const kind_names[MAP_KINDS]; /* --map's words */
-extern const char *const prestress_names[PRESTRESS_KINDS]; /* --prestress's words */
 /* The library's name of value of kind (sphstab_enum_name), "?" for none. */
 const char *cli_enum(sphstab_enum_kind kind, int value);
 /* The option of a field of sphstab_params or of sphstab_map_spec, or NULL. */
@@ -111,8 +98,7 @@ double cli_now(void);
 /* render.c, term.c, words.c */
 void cli_print(const map *m);
 void cli_print_term(const map *m);
-void cli_format_double(char *buf, size_t size, double x); /* format.c: the first of %.15g .. %.17g exact */
-int cli_code(const map *m, const sphstab_map_cell *c);    /* CODE_* */
+int cli_code(const map *m, const sphstab_map_cell *c);    /* SPHSTAB_MAP_CODE_* */
 const char *cli_remedy_word(const map *m, size_t i);      /* helps, hurts or same */
 double cli_shown_growth(const map *m, const sphstab_map_cell *c);
 int cli_one_mode(const options *o); /* every cell one mode (theta, zone, direction, --theta pi) */
@@ -125,7 +111,6 @@ int cli_schemes_default(const options *o);
 void cli_header(const map *m); /* the terminal header */
 void cli_legend(const map *m, double step, double vmax, int top);
 void cli_matrix_comments(const map *m);
-const char *cli_basis_words(const sphstab_scene *sc, char *buf, size_t size);
 
 /* report.c: --report; 0, or 1 after a message. */
 int cli_report(const options *o);

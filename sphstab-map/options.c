@@ -241,6 +241,32 @@ static void defaults(options *o)
   o->p.kernel = sphstab_kernel_find("cubic");
 }
 
+/* --prestress KIND along --prestress-axis with --prestress-magnitude as
+ * p's deviatoric_prestress (the library's, K = 1: the magnitude is s/K);
+ * 0, or 2 after a message. */
+static int prestress(options *o)
+{
+  char why[120];
+  int st, d = o->p.dim;
+  if (o->prestress == SPHSTAB_PRESTRESS_NONE) {
+    if (o->given[O_PRESTRESS_AXIS] || o->given[O_PRESTRESS_MAGNITUDE])
+      return cli_fail(o->given[O_PRESTRESS_AXIS] ? "--prestress-axis" : "--prestress-magnitude",
+                      NULL, "applies only with --prestress uniaxial, biaxial or shear");
+    return 0;
+  }
+  if (o->given[O_PRESTRESS_AXIS] && o->naxis != (size_t)d) {
+    snprintf(why, sizeof why, "expected %d components (--dim %d), got %zu", d, d, o->naxis);
+    return cli_fail("--prestress-axis", NULL, why);
+  }
+  st = sphstab_prestress_deviator((sphstab_prestress)o->prestress, d, o->prestress_axis,
+                                  o->prestress_mag, o->p.deviatoric_prestress);
+  if (st == SPHSTAB_ENOTSUP)
+    return cli_fail("--prestress shear", NULL, "needs two dimensions (--dim 2 or 3)");
+  if (st != SPHSTAB_OK)
+    return cli_fail("--prestress-axis", NULL, "must be a nonzero finite direction");
+  return 0;
+}
+
 /* Options that the chosen map or --report does not use are errors, never
  * silently ignored; so are combinations that mean nothing. */
 static int cross_check(options *o)
@@ -315,7 +341,7 @@ static int cross_check(options *o)
   if ((report || o->map == MAP_ZONE) && o->hdx[0] != o->hdx[1] && o->given[O_HDX])
     return cli_fail("--hdx", NULL,
                     "needs one value H with --report and --map zone (its columns are theta)");
-  if (cli_prestress(o) != 0)
+  if (prestress(o) != 0)
     return 2;
   if (!o->given[O_HDX] && (report || o->map == MAP_ZONE))
     o->hdx[0] = o->hdx[1] = report ? 1.0 : 1.3;

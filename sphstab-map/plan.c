@@ -79,9 +79,9 @@ void cli_explain(const options *o, const sphstab_map_plan *mp, const sphstab_map
   if (!e->in_cell)
     return;
   sphstab_map_plan_point(mp, e->ix, e->iy, &pt);
-  cli_format_double(h, sizeof h, pt.h_over_dx);
-  cli_format_double(s, sizeof s, pt.strain);
-  cli_format_double(y, sizeof y, o->map == MAP_THETA ? pt.theta[0] : pt.y);
+  sphstab_format_double(pt.h_over_dx, h, sizeof h);
+  sphstab_format_double(pt.strain, s, sizeof s);
+  sphstab_format_double(o->map == MAP_THETA ? pt.theta[0] : pt.y, y, sizeof y);
   /* The field and its reason first (as the bindings print the library's
    * messages), then which scene it is. */
   fprintf(stderr, PROG ": %s%s", opt ? opt : "", opt ? ": " : "");

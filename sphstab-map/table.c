@@ -5,14 +5,13 @@
 #include "table.h"
 
 /* The program's own words; the scene's names (forms, densities, lattices, equations of state,
- * integrators, h conventions, kernels) are the library's (sphstab/names.h). */
+ * integrators, h conventions, prestresses, kernels) are the library's (sphstab/names.h). */
 const char *const kind_names[MAP_KINDS] = {
     "strain", "theta", "kernel", "zone", "direction", "as-epsilon", "background-pressure"};
 static const char *const show_names[] = {"verdict", "growth", "dtmax", "criterion"};
 static const char *const format_names[] = {"term", "csv", "matrix"};
 static const char *const color_names[] = {"never", "always", "auto"};
 static const char *const theta_names[] = {"max", "pi"};
-const char *const prestress_names[PRESTRESS_KINDS] = {"none", "uniaxial", "biaxial", "shear"};
 
 /* clang-format off */
 #define F(x) offsetof(options, x)
@@ -166,7 +165,7 @@ cli_names cli_names_of(int i)
            {O_SHOW, OWN(show_names)},
            {O_FORMAT, OWN(format_names)},
            {O_COLOR, OWN(color_names)},
-           {O_PRESTRESS, OWN(prestress_names)},
+           {O_PRESTRESS, LIB(SPHSTAB_ENUM_PRESTRESS)},
            {O_FORM, LIB(SPHSTAB_ENUM_FORM)},
            {O_DENSITY, LIB(SPHSTAB_ENUM_DENSITY)},
            {O_LATTICE, LIB(SPHSTAB_ENUM_LATTICE)},

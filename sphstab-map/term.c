@@ -11,7 +11,7 @@
 #define C_YELLOW "\033[33m"
 #define C_GREEN "\033[32m"
 #define C_RESET "\033[0m"
-/* The colours of the codes (CODE_*): green, yellow, magenta, red, bright yellow. */
+/* The colours of the codes (SPHSTAB_MAP_CODE_*): green, yellow, magenta, red, bright yellow. */
 static const char *const colors[] = {C_GREEN, C_YELLOW, "\033[35m", C_RED, "\033[1;33m"};
 
 /* The smallest of 1, 2, 2.5, 5 times a power of ten that is >= x (x > 0). */
@@ -48,7 +48,7 @@ static char glyph(const map *m, double step, size_t i, const char **color)
     *color = w[1] == 'e' ? "\033[1;32m" : "\033[1;35m";
     return w[1] == 'e' ? '+' : '!';
   }
-  if (code == CODE_OTHER && (one || m->o->with_remedy))
+  if (code == SPHSTAB_MAP_CODE_UNSTABLE && (one || m->o->with_remedy))
     *color = C_RED; /* a map of one mode a cell: unstable is U, wherever */
   switch (m->o->with_remedy ? SHOW_VERDICT : m->o->show) {
   case SHOW_GROWTH:
@@ -56,18 +56,18 @@ static char glyph(const map *m, double step, size_t i, const char **color)
     return !(g > 0.0) ? '.' : "0123456789"[digit(1, g, step)];
   case SHOW_DTMAX:
     d = digit(0, c->dt_max_cfl, step);
-    *color = code == CODE_OTHER || code == CODE_2DX ? C_RED
-             : !isfinite(c->dt_max_cfl)             ? "\033[36m"
-             : code == CODE_DT                      ? C_YELLOW
+    *color = code == SPHSTAB_MAP_CODE_UNSTABLE || code == SPHSTAB_MAP_CODE_2DX ? C_RED
+             : !isfinite(c->dt_max_cfl)                                        ? "\033[36m"
+             : code == SPHSTAB_MAP_CODE_UNSTABLE_DT                            ? C_YELLOW
                                                     : C_GREEN; /* within the chosen CFL number */
-    return code == CODE_OTHER || code == CODE_2DX ? 'U'
-           : !isfinite(c->dt_max_cfl)             ? '*'
-                                                  : "0123456789"[d];
+    return code == SPHSTAB_MAP_CODE_UNSTABLE || code == SPHSTAB_MAP_CODE_2DX ? 'U'
+           : !isfinite(c->dt_max_cfl)                                        ? '*'
+                                                                             : "0123456789"[d];
   case SHOW_CRITERION:
     *color = c->criterion_sign > 0 ? C_RED : c->criterion_sign == 0 ? C_YELLOW : C_GREEN;
     return "-0+"[c->criterion_sign + 1];
   default:
-    return code == CODE_OTHER && one ? 'U' : ".-uUt"[code];
+    return code == SPHSTAB_MAP_CODE_UNSTABLE && one ? 'U' : ".-uUt"[code];
   }
 }
 

@@ -72,14 +72,7 @@ const char *cli_y_name(const options *o) { return plane(o) ? "b" : kinds[o->map]
 /* By value, so that options given at their defaults change nothing. */
 int cli_schemes_default(const options *o)
 {
-  sphstab_params d;
-  const sphstab_params *p = &o->p;
-  sphstab_params_init(&d);
-  return !rows_are_schemes(o) && !o->with_remedy && p->as_epsilon == d.as_epsilon &&
-         p->as_epsilon_c == d.as_epsilon_c && p->as_n == d.as_n && p->as_dp == d.as_dp &&
-         p->as_frozen == d.as_frozen && p->xsph_epsilon == d.xsph_epsilon && p->eos == d.eos &&
-         p->gamma == d.gamma && p->background_pressure == d.background_pressure &&
-         p->integrator == d.integrator;
+  return !rows_are_schemes(o) && !o->with_remedy && sphstab_params_schemes_default(&o->p);
 }
 
 /* The schemes that are not at their default, in words (empty if none),
@@ -176,10 +169,10 @@ void cli_header(const map *m)
   scheme_words(o, buf, sizeof buf);
   if (!cli_schemes_default(o) && buf[0] != '\0')
     printf("%s\n", buf);
-  if (o->p.shear_modulus > 0.0 || o->prestress != PRESTRESS_NONE) {
+  if (o->p.shear_modulus > 0.0 || o->prestress != SPHSTAB_PRESTRESS_NONE) {
     printf("elastic solid: G/K %g, prestress %s", o->p.shear_modulus,
-           prestress_names[o->prestress]);
-    if (o->prestress != PRESTRESS_NONE)
+           cli_enum(SPHSTAB_ENUM_PRESTRESS, o->prestress));
+    if (o->prestress != SPHSTAB_PRESTRESS_NONE)
       printf(" s/K %g along %s", o->prestress_mag,
              vec_text(o->prestress_axis, o->p.dim, u, sizeof u));
     printf(" (the deviator; the isotropic part is the strain's)\n");

@@ -1,13 +1,13 @@
-/* test_map_format.c: sphstab-map's number formatter (sphstab-map/format.c) against the loop it replaces, byte for byte. */
+/* test_map_format.c: the library's number formatter (lib/core/format.c, sphstab_format_double) against the loop it replaces, byte for byte. */
 #include <stdint.h>
 
 #include "check.h"
-#include "../sphstab-map/format.c"
+#include "../lib/core/format.c"
 
 /*
  * The oracle is the formatter of sphstab-map 0.3.0 and before, kept here
  * verbatim: snprintf "%.15g", "%.16g" until strtod reads the number back,
- * else "%.17g".  cli_format_double must give the same bytes for every
+ * else "%.17g".  sphstab_format_double must give the same bytes for every
  * double: random bit patterns over the whole range (subnormals, huge
  * numbers, NaN and inf among them), log-uniform values where the fast path
  * applies and across its edges, decimals of 15, 16 and 17 digits and their
@@ -49,7 +49,7 @@ static long nfast, nrange; /* values taken by the fast path; values inside its r
 static void same(double x)
 {
   char got[40], want[40], fb[40];
-  cli_format_double(got, sizeof got, x);
+  sphstab_format_double(x, got, sizeof got);
   old_format(want, sizeof want, x);
   check_true(strcmp(got, want) == 0, "%a: '%s', the old formatter '%s'", x, got, want);
   if (fabs(x) >= 1e-13 && fabs(x) < 1e16) {
@@ -82,7 +82,7 @@ int main(int argc, char **argv)
   long i, n = tier == CHECK_FULL ? 200000 : tier == CHECK_QUICK ? 20000 : 50000;
   int k, e;
   char buf[64];
-  test_begin("cli_format_double: special values, powers of two and ten, exact halves");
+  test_begin("sphstab_format_double: special values, powers of two and ten, exact halves");
   same(0.0);
   same(-0.0);
   same(HUGE_VAL);
@@ -106,7 +106,7 @@ int main(int argc, char **argv)
   }
   test_end();
 
-  test_begin("cli_format_double: decimals of 15, 16 and 17 digits and their neighbours");
+  test_begin("sphstab_format_double: decimals of 15, 16 and 17 digits and their neighbours");
   for (i = 0; i < n; i++) {
     int digits = 15 + (int)(i % 3), ex = (int)(next() % 40) - 20;
     uint64_t mant = next() % 900000000000000000ULL + 100000000000000000ULL;
@@ -117,7 +117,7 @@ int main(int argc, char **argv)
   }
   test_end();
 
-  test_begin("cli_format_double: random bits, and log-uniform values across the fast range");
+  test_begin("sphstab_format_double: random bits, and log-uniform values across the fast range");
   for (i = 0; i < n; i++) {
     double u = (double)(next() >> 11) / 9007199254740992.0;
     same(from_bits(next()));
@@ -132,9 +132,22 @@ int main(int argc, char **argv)
   }
   test_end();
 
-  test_begin("cli_format_double: the fast path is the one taken inside its range");
+  test_begin("sphstab_format_double: the fast path is the one taken inside its range");
   check_true(nrange > 100000 && nfast == nrange, "the fast path took %ld of %ld values", nfast,
              nrange);
+  test_end();
+
+  test_begin("sphstab_format_double: its contract (SPHSTAB_NUMBER_TEXT bytes hold any double; EINVAL)");
+  {
+    char text[SPHSTAB_NUMBER_TEXT] = "untouched";
+    check_int(sphstab_format_double(2.385, NULL, sizeof text), SPHSTAB_EINVAL, "a NULL buffer");
+    check_int(sphstab_format_double(2.385, text, sizeof text - 1), SPHSTAB_EINVAL,
+              "a buffer shorter than SPHSTAB_NUMBER_TEXT");
+    check_true(strcmp(text, "untouched") == 0, "nothing written on EINVAL");
+    check_int(sphstab_format_double(-2.2250738585072014e-308, text, sizeof text), SPHSTAB_OK,
+              "the longest text, the smallest normal");
+    check_true(strcmp(text, "-2.2250738585072014e-308") == 0, "'%s'", text);
+  }
   test_end();
   return check_summary();
 }

@@ -113,8 +113,8 @@ def is_batch(f):
 
 def passing(api, fname, pname, t):
     """How a parameter (or, with pname None, a return value) crosses: one of
-    ("value", NUMBER), ("handle", TYPE), ("string",), ("strings",),
-    ("address",), ("funptr", TYPE), ("one", BASE), ("array", BASE), ("void",);
+    ("value", NUMBER), ("handle", TYPE), ("string",), ("buffer",) (a
+    char * the function writes text into), ("strings",), ("address",), ("funptr", TYPE), ("one", BASE), ("array", BASE), ("void",);
     BASE is a number or "S:" and a struct's name."""
     f = api["funcs"][fname]
     where = "%s of %s" % (pname or "the result", fname)
@@ -130,6 +130,8 @@ def passing(api, fname, pname, t):
         return ("handle", base)
     if base == "char" and stars == 1 and (t["const"] or pname is None):
         return ("string",)
+    if base == "char" and stars == 1:
+        return ("buffer",)
     if base == "char" and stars == 2:
         return ("strings",)
     num = number(api, t)
@@ -174,7 +176,8 @@ def py_param(api, fname, pname, t):
     if kind in ("value", "handle", "one", "array"):
         return {"value": "", "handle": "H:", "one": "", "array": ""}[kind] + what[0] + \
             {"value": "", "handle": "", "one": "*", "array": "[]"}[kind]
-    return {"string": "char*", "strings": "char**", "address": "void*", "void": "void"}[kind]
+    return {"string": "char*", "buffer": "char*", "strings": "char**", "address": "void*",
+            "void": "void"}[kind]
 
 
 def python_api(api, source):
@@ -282,8 +285,8 @@ def f_dummy(api, fname, pname, t, null=False):
         return "type(c_ptr), value :: %s" % name
     if kind == "funptr":
         return "type(c_funptr), value :: %s" % name
-    if kind == "string":
-        return "character(kind=c_char), intent(in) :: %s(*)" % name
+    if kind in ("string", "buffer"):
+        return "character(kind=c_char), %s :: %s(*)" % ("intent(in)" if kind == "string" else "intent(out)", name)
     if kind == "strings":
         return "type(c_ptr), intent(out) :: %s" % name
     spec = F_NUMBER[p[1]] if not p[1].startswith("S:") else "type(%s)" % p[1][2:]

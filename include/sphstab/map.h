@@ -137,6 +137,31 @@ int sphstab_material_from_stress_tensor(const sphstab_scene *sc, const double si
                                         double sound_speed, double *rho0, double *bulk_modulus,
                                         double deviatoric[9]);
 
+/* The kinds of a prestress given by a unit axis n and a magnitude s: the
+ * total stress before its isotropic part is taken out (positive in
+ * tension). */
+typedef enum {
+  SPHSTAB_PRESTRESS_NONE = 0, /* no prestress */
+  SPHSTAB_PRESTRESS_UNIAXIAL, /* s n n^T */
+  SPHSTAB_PRESTRESS_BIAXIAL,  /* s (I - n n^T): equal stress in the plane normal to n */
+  SPHSTAB_PRESTRESS_SHEAR,    /* s (n m^T + m n^T), m: n turned by 90 degrees about z
+                                 (about x when n is along z); 2D and 3D */
+  SPHSTAB_PRESTRESS_COUNT
+} sphstab_prestress;
+
+/* The deviator sigma - tr(sigma) I / 3 of the total stress sigma of kind
+ * along axis[0 .. dim-1] (any nonzero length: it is normalised) with
+ * magnitude s, in the shape of sphstab_params.deviatoric_prestress for
+ * dim: 1D [0] = xx, the rest 0; 2D the in-plane block and zz = -(xx + yy)
+ * (plane strain), xz and yz 0; 3D all nine; every entry 0 for
+ * SPHSTAB_PRESTRESS_NONE.  The isotropic part is the state's own (a strain
+ * or sphstab_material_from_stress).  The checks in this order: EINVAL for
+ * NULL pointers, an unknown kind or dim outside 1 .. 3; ENOTSUP for shear
+ * in 1D; EDOM for an axis of zero or non-finite length or a non-finite
+ * magnitude.  Nothing is written on failure.  O(1). */
+int sphstab_prestress_deviator(sphstab_prestress kind, int dim, const double *axis,
+                               double magnitude, double deviatoric[9]);
+
 /* The long-wave sound speed of the discrete scheme: c_lw = dx sqrt(-L / 2)
  * with L the limit of s(theta) / (1 - cos theta) as theta -> 0, so that a
  * long wave exp(i (k x - omega t)) of the semi-discrete scheme has

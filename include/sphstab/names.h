@@ -38,6 +38,7 @@ typedef enum {
   SPHSTAB_ENUM_VISCOSITY,        /* sphstab_viscosity */
   SPHSTAB_ENUM_FIELD,            /* sphstab_field */
   SPHSTAB_ENUM_RECORD,           /* sphstab_record */
+  SPHSTAB_ENUM_PRESTRESS,        /* sphstab_prestress */
   SPHSTAB_ENUM_COUNT
 } sphstab_enum_kind;
 

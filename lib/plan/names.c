@@ -90,6 +90,11 @@ static const char *const records[SPHSTAB_RECORD_COUNT] = {
     [SPHSTAB_RECORD_DISPLACEMENT] = "displacement",
     [SPHSTAB_RECORD_MODE_POSITION] = "mode-position",
     [SPHSTAB_RECORD_MODE_VELOCITY] = "mode-velocity"};
+static const char *const prestresses[SPHSTAB_PRESTRESS_COUNT] = {
+    [SPHSTAB_PRESTRESS_NONE] = "none",
+    [SPHSTAB_PRESTRESS_UNIAXIAL] = "uniaxial",
+    [SPHSTAB_PRESTRESS_BIAXIAL] = "biaxial",
+    [SPHSTAB_PRESTRESS_SHEAR] = "shear"};
 
 #define LIST(t) {t, sizeof t / sizeof t[0]}
 /* The kernels' entry is empty: their names are the kernel table's. */
@@ -108,7 +113,8 @@ static const sphstab_name_list tables[SPHSTAB_ENUM_COUNT] = {
     [SPHSTAB_ENUM_BOUNDARY] = LIST(boundaries),
     [SPHSTAB_ENUM_VISCOSITY] = LIST(viscosities),
     [SPHSTAB_ENUM_FIELD] = LIST(fields),
-    [SPHSTAB_ENUM_RECORD] = LIST(records)};
+    [SPHSTAB_ENUM_RECORD] = LIST(records),
+    [SPHSTAB_ENUM_PRESTRESS] = LIST(prestresses)};
 #undef LIST
 /* clang-format on */
 

@@ -1,10 +1,11 @@
-/* format.c: sphstab-map's numbers as text: the first of %.15g, %.16g, %.17g that reads back exactly, by exact integer arithmetic where it applies. */
+/* format.c: a double as text, the first of %.15g, %.16g, %.17g that reads back exactly, by exact integer arithmetic where it applies (sphstab/report.h). */
 #include <math.h>
+#include <stdio.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
+#include "sphstab/report.h"
 
 /*
  * The text is what the loop of the slow path gives: snprintf "%.15g",
@@ -160,11 +161,14 @@ static size_t fast(char *buf, double x)
 }
 #endif
 
-void cli_format_double(char *buf, size_t size, double x)
+int sphstab_format_double(double x, char *buf, size_t size)
 {
+  if (buf == NULL || size < SPHSTAB_NUMBER_TEXT)
+    return SPHSTAB_EINVAL;
 #ifdef __SIZEOF_INT128__
-  if (size >= 32 && fast(buf, x) > 0)
-    return;
+  if (fast(buf, x) > 0)
+    return SPHSTAB_OK;
 #endif
   slow(buf, size, x);
+  return SPHSTAB_OK;
 }

@@ -1,0 +1,294 @@
+/* csv.c: a map's CSV as sphstab-map writes it, row by row, each number formatted once where it repeats; the cell codes and the remedy's effect (sphstab/report.h). */
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/internal.h"
+#include "kernel/lattice.h"
+#include "sphstab/names.h"
+#include "sphstab/report.h"
+
+/*
+ * A row's text is the scene's (kernel, form, density, alpha, epsilon,
+ * cfl), the cell's point and answers, the dimension and lattice, and, when
+ * the scene has remedies, another EOS or integrator or the map varies
+ * them, the schemes' columns; with the map without the remedy, its
+ * answers and the remedy's effect; with another h convention, the h/dx
+ * given.  In 2D/3D theta is the mode's x component and the others follow
+ * the lattice, so that the 1D columns keep their places.  Each number is
+ * formatted once where it repeats along a row (the previous row's value of
+ * its field) or down a column of the map (the value of the cell above, for
+ * maps of at most MEMO_NX columns): the same text, without formatting the
+ * same double again, which halves the time of a 10^6-cell map's CSV.
+ */
+
+#define FIELDS 24
+#define MEMO_NX 4096
+
+typedef struct {
+  uint64_t bits; /* the double's */
+  size_t n;      /* the text's length; 0: none yet */
+  char s[SPHSTAB_NUMBER_TEXT];
+} memo;
+
+struct sphstab_map_csv {
+  const sphstab_map_plan *mp;
+  sphstab_map_spec spec;
+  sphstab_params p;
+  int without, schemes, given;
+  const char *word, *mode; /* the map column's word, theta_mode's */
+  const sphstab_kernel *k; /* the kernel of head */
+  char head[256], mid[160], tail[32], sch[256];
+  memo last[FIELDS], *col; /* col: FIELDS per column of the map, or NULL */
+  char *buf;               /* the row being written */
+  size_t len, ix, f;       /* its length, the cell's column, the next number's field */
+};
+
+static const char *name(sphstab_enum_kind kind, int value)
+{
+  const char *s = sphstab_enum_name(kind, value);
+  return s != NULL ? s : "?";
+}
+
+static int mode_axis(sphstab_map_axis a)
+{
+  return a == SPHSTAB_MAP_AXIS_THETA || a == SPHSTAB_MAP_AXIS_ZONE_U ||
+         a == SPHSTAB_MAP_AXIS_ZONE_V || a == SPHSTAB_MAP_AXIS_K;
+}
+
+int sphstab_params_schemes_default(const sphstab_params *p)
+{
+  sphstab_params d;
+  if (p == NULL)
+    return 0;
+  sphstab_params_init(&d);
+  return p->as_epsilon == d.as_epsilon && p->as_epsilon_c == d.as_epsilon_c && p->as_n == d.as_n &&
+         p->as_dp == d.as_dp && p->as_frozen == d.as_frozen && p->xsph_epsilon == d.xsph_epsilon &&
+         p->eos == d.eos && p->gamma == d.gamma &&
+         p->background_pressure == d.background_pressure && p->integrator == d.integrator;
+}
+
+int sphstab_map_cell_code(const sphstab_map_plan *mp, const sphstab_map_cell *cell)
+{
+  sphstab_map_spec s;
+  int two_dx;
+  if (cell == NULL || sphstab_map_plan_spec(mp, &s) != SPHSTAB_OK)
+    return -1;
+  /* Which unstable: the 2 dx mode (in 2D/3D the criterion's zone-boundary
+   * modes), or another; the zone and direction maps say only that their
+   * mode grows. */
+  two_dx = s.y_axis == SPHSTAB_MAP_AXIS_THETA           ? cell->theta[0] == SPHSTAB__PI
+           : mode_axis(s.x_axis) || mode_axis(s.y_axis) ? 0
+                                                        : s.one_mode || cell->criterion_sign > 0;
+  return cell->verdict == SPHSTAB_CELL_UNSTABLE
+             ? (two_dx ? SPHSTAB_MAP_CODE_2DX : SPHSTAB_MAP_CODE_UNSTABLE)
+         : cell->verdict == SPHSTAB_CELL_UNSTABLE_DT ? SPHSTAB_MAP_CODE_UNSTABLE_DT
+         : cell->verdict == SPHSTAB_CELL_MARGINAL    ? SPHSTAB_MAP_CODE_MARGINAL
+                                                     : SPHSTAB_MAP_CODE_STABLE;
+}
+
+/* The danger of a code: 0 stable, 1 marginal, 2 unstable at this dt, 3 for every dt. */
+static int danger(int code)
+{
+  return code == SPHSTAB_MAP_CODE_UNSTABLE_DT ? 2 : code >= SPHSTAB_MAP_CODE_UNSTABLE ? 3 : code;
+}
+
+const char *sphstab_map_remedy_effect(const sphstab_map_plan *mp, const sphstab_map_cell *with,
+                                      const sphstab_map_cell *without)
+{
+  int d0, d1;
+  if (with == NULL || without == NULL || mp == NULL)
+    return NULL;
+  d0 = danger(sphstab_map_cell_code(mp, without));
+  d1 = danger(sphstab_map_cell_code(mp, with));
+  return d1 < d0 ? "helps" : d1 > d0 ? "hurts" : "same";
+}
+
+/* ",x" for each of n numbers, then ",word" unless word is NULL, into s: the
+ * fields that are every row's, formatted once. */
+static void fixed(char *s, size_t size, size_t n, const double *x, const char *word)
+{
+  size_t len = strlen(s), i;
+  for (i = 0; i < n; i++, len += strlen(s + len)) {
+    s[len++] = ',';
+    sphstab_format_double(x[i], s + len, size - len);
+  }
+  snprintf(s + len, size - len, "%s%s", word ? "," : "", word ? word : "");
+}
+
+/* The map column's word: the y axis as sphstab-map's --map names it. */
+static const char *map_word(const sphstab_map_spec *s)
+{
+  static const char *const words[SPHSTAB_MAP_AXIS_COUNT] = {
+      [SPHSTAB_MAP_AXIS_NONE] = "none",
+      [SPHSTAB_MAP_AXIS_H_OVER_DX] = "h-over-dx",
+      [SPHSTAB_MAP_AXIS_KERNEL] = "kernel",
+      [SPHSTAB_MAP_AXIS_STRAIN] = "strain",
+      [SPHSTAB_MAP_AXIS_AS_EPSILON] = "as-epsilon",
+      [SPHSTAB_MAP_AXIS_BACKGROUND_PRESSURE] = "background-pressure",
+      [SPHSTAB_MAP_AXIS_CFL] = "cfl",
+      [SPHSTAB_MAP_AXIS_DT] = "dt",
+      [SPHSTAB_MAP_AXIS_THETA] = "theta",
+      [SPHSTAB_MAP_AXIS_ZONE_U] = "zone",
+      [SPHSTAB_MAP_AXIS_ZONE_V] = "zone",
+      [SPHSTAB_MAP_AXIS_K] = "direction"};
+  return s->x_axis == SPHSTAB_MAP_AXIS_ZONE_U ? "zone" : words[s->y_axis];
+}
+
+sphstab_map_csv *sphstab_map_csv_alloc(const sphstab_map_plan *mp, int without, int *status)
+{
+  sphstab_map_csv *w;
+  double a[6];
+  int st = SPHSTAB_EINVAL, dim;
+  if (mp == NULL || (w = (sphstab_map_csv *)calloc(1, sizeof *w)) == NULL) {
+    st = mp == NULL ? SPHSTAB_EINVAL : SPHSTAB_ENOMEM;
+    goto fail;
+  }
+  w->mp = mp;
+  sphstab_map_plan_spec(mp, &w->spec);
+  sphstab_map_plan_scene(mp, &w->p);
+  w->without = without != 0;
+  w->schemes = w->spec.y_axis == SPHSTAB_MAP_AXIS_AS_EPSILON ||
+               w->spec.y_axis == SPHSTAB_MAP_AXIS_BACKGROUND_PRESSURE || w->without ||
+               !sphstab_params_schemes_default(&w->p);
+  w->given =
+      w->spec.h_convention != SPHSTAB_MAP_H_SPHSTAB && w->spec.x_axis == SPHSTAB_MAP_AXIS_H_OVER_DX;
+  w->word = map_word(&w->spec);
+  w->mode =
+      w->spec.one_mode && w->p.dim == 1 && w->spec.theta[0] * w->spec.angle_unit == SPHSTAB__PI
+          ? "pi"
+      : w->spec.one_mode || mode_axis(w->spec.x_axis) || mode_axis(w->spec.y_axis) ? "fixed"
+                                                                                   : "max";
+  w->col = w->spec.nx <= MEMO_NX ? (memo *)calloc(w->spec.nx * FIELDS, sizeof(memo)) : NULL;
+  dim = w->p.dim;
+  a[0] = w->p.alpha, a[1] = w->p.epsilon, a[2] = w->spec.cfl;
+  a[3] = w->p.as_epsilon_c, a[4] = w->p.as_n, a[5] = w->p.as_dp;
+  fixed(w->mid, sizeof w->mid, 3, a, NULL);
+  snprintf(w->tail, sizeof w->tail, ",%d,%s", dim,
+           name(SPHSTAB_ENUM_LATTICE, (int)sphstab__lattice_resolve(&w->p)));
+  fixed(w->sch, sizeof w->sch, 3, a + 3, NULL);
+  snprintf(w->sch + strlen(w->sch), sizeof w->sch - strlen(w->sch), ",%d", w->p.as_frozen);
+  fixed(w->sch, sizeof w->sch, 1, &w->p.xsph_epsilon, name(SPHSTAB_ENUM_EOS, w->p.eos));
+  fixed(w->sch, sizeof w->sch, 1, &w->p.gamma, NULL);
+  if (status != NULL)
+    *status = SPHSTAB_OK;
+  return w;
+fail:
+  if (status != NULL)
+    *status = st;
+  return NULL;
+}
+
+void sphstab_map_csv_free(sphstab_map_csv *w)
+{
+  if (w == NULL)
+    return;
+  free(w->col);
+  free(w);
+}
+
+int sphstab_map_csv_header(const sphstab_map_csv *w, char *buf, size_t size, size_t *length)
+{
+  int n;
+  if (w == NULL || length == NULL || (buf == NULL && size > 0))
+    return SPHSTAB_EINVAL;
+  n = snprintf(
+      buf, size,
+      "map,theta_mode,kernel,form,density,alpha,epsilon,cfl,h_over_dx,strain,theta,"
+      "verdict,criterion,criterion_sign,growth,dtmax_cfl,scene_verdict,dim,lattice%s%s%s%s\n",
+      w->p.dim == 3   ? ",theta_y,theta_z"
+      : w->p.dim == 2 ? ",theta_y"
+                      : "",
+      w->schemes ? ",as_epsilon,as_epsilon_c,as_n,as_dp,as_frozen,xsph_epsilon,eos,gamma,"
+                   "background_pressure,integrator"
+                 : "",
+      w->without ? ",verdict_without,scene_verdict_without,growth_without,"
+                   "dtmax_cfl_without,remedy"
+                 : "",
+      w->given ? ",hdx_given" : "");
+  *length = n > 0 ? (size_t)n : 0;
+  return SPHSTAB_OK;
+}
+
+static void text(sphstab_map_csv *w, const char *s)
+{
+  size_t n = strlen(s);
+  memcpy(w->buf + w->len, s, n);
+  w->len += n;
+}
+
+/* ",x" for each of n numbers, then ",word" unless word is NULL. */
+static void csv(sphstab_map_csv *w, size_t n, const double *x, const char *word)
+{
+  size_t i;
+  for (i = 0; i < n; i++, w->f++) {
+    memo *l = &w->last[w->f], *c = w->col != NULL ? &w->col[w->ix * FIELDS + w->f] : l;
+    uint64_t b;
+    memcpy(&b, &x[i], sizeof b);
+    if (l->n == 0 || l->bits != b) {
+      if (c->n == 0 || c->bits != b) {
+        c->bits = b;
+        sphstab_format_double(x[i], c->s, sizeof c->s);
+        c->n = strlen(c->s);
+      }
+      *l = *c;
+    }
+    w->buf[w->len++] = ',';
+    memcpy(w->buf + w->len, l->s, sizeof l->s); /* all of it: the row has room */
+    w->len += l->n;
+  }
+  if (word != NULL) {
+    w->buf[w->len++] = ',';
+    text(w, word);
+  }
+}
+
+int sphstab_map_csv_row(sphstab_map_csv *w, size_t i, const sphstab_map_cell *cell,
+                        const sphstab_map_cell *without, char *buf, size_t size, size_t *length)
+{
+  static const char *const signs[] = {"-1", "0", "1"};
+  const sphstab_map_cell *c = cell, *c0 = without;
+  sphstab_map_point pt;
+  double a[3];
+  size_t nx;
+  if (w == NULL || c == NULL || buf == NULL || length == NULL || size < SPHSTAB_MAP_CSV_ROW_SIZE ||
+      (w->without && c0 == NULL) || c->criterion_sign < -1 || c->criterion_sign > 1 ||
+      sphstab_map_plan_point(w->mp, i % w->spec.nx, i / w->spec.nx, &pt) != SPHSTAB_OK)
+    return SPHSTAB_EINVAL;
+  nx = w->spec.nx;
+  if (pt.kernel != w->k) /* the fields before h/dx: the kernel's own in a kernel map */
+    snprintf(w->head, sizeof w->head, "%s,%s,%s,%s,%s%s", w->word, w->mode,
+             sphstab_kernel_name(w->k = pt.kernel), name(SPHSTAB_ENUM_FORM, w->p.form),
+             name(SPHSTAB_ENUM_DENSITY, w->p.density), w->mid);
+  w->buf = buf;
+  w->len = 0;
+  w->ix = i % nx;
+  w->f = 0;
+  text(w, w->head);
+  a[0] = pt.h_over_dx, a[1] = pt.strain;
+  a[2] = w->spec.one_mode ? w->spec.theta[0] * w->spec.angle_unit : c->theta[0];
+  csv(w, 3, a, name(SPHSTAB_ENUM_CELL_VERDICT, (int)c->verdict));
+  csv(w, 1, &c->criterion, signs[c->criterion_sign + 1]);
+  a[0] = c->growth, a[1] = c->dt_max_cfl;
+  csv(w, 2, a, name(SPHSTAB_ENUM_VERDICT, c->scene_verdict));
+  text(w, w->tail);
+  csv(w, (size_t)(w->p.dim - 1), c->theta + 1, NULL);
+  if (w->schemes) {
+    csv(w, 1, &pt.as_epsilon, NULL);
+    text(w, w->sch);
+    csv(w, 1, &pt.background_pressure, name(SPHSTAB_ENUM_INTEGRATOR, w->p.integrator));
+  }
+  if (w->without) {
+    a[0] = c0->growth, a[1] = c0->dt_max_cfl;
+    csv(w, 0, a, name(SPHSTAB_ENUM_CELL_VERDICT, (int)c0->verdict));
+    csv(w, 0, a, name(SPHSTAB_ENUM_VERDICT, c0->scene_verdict));
+    csv(w, 2, a, sphstab_map_remedy_effect(w->mp, c, c0));
+  }
+  if (w->given)
+    csv(w, 1, &pt.x, NULL);
+  w->buf[w->len++] = '\n';
+  w->buf[w->len] = '\0';
+  *length = w->len;
+  return SPHSTAB_OK;
+}

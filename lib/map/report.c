@@ -1,0 +1,297 @@
+/* report.c: a scene's report as text, a cell's lines and a mode's, every number the library's (sphstab/report.h). */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "core/internal.h"
+#include "sphstab/names.h"
+#include "sphstab/report.h"
+
+/*
+ * Every number is the public API's: the verdicts, dt_max, criterion and
+ * fastest mode of one sphstab_cell_eval, the long-wave speed of
+ * sphstab_long_wave_speed, and per mode r and s (R and S in 2D/3D), the
+ * amplification matrix, its eigenvalues and the rates of the _k
+ * functions.  The text is built as snprintf builds it, so that a caller's
+ * buffer that is too small is told the length it needs.
+ */
+
+/* The text so far: buf of size bytes, len the length of the whole text. */
+typedef struct {
+  char *buf;
+  size_t size, len;
+} text;
+
+static void put(text *t, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* Append as printf would; past the buffer's end only the length grows. */
+static void put(text *t, const char *fmt, ...)
+{
+  va_list ap;
+  size_t room = t->len < t->size ? t->size - t->len : 0;
+  int n;
+  va_start(ap, fmt);
+  n = vsnprintf(room > 0 ? t->buf + t->len : NULL, room, fmt, ap);
+  va_end(ap);
+  t->len += n > 0 ? (size_t)n : 0;
+}
+
+/* "key: x y z" with n numbers in their shortest exact form, times f, and a comment. */
+static void numbers(text *t, const char *key, const double *x, size_t n, double f,
+                    const char *comment)
+{
+  size_t i;
+  put(t, "%s:", key);
+  for (i = 0; i < n; i++) {
+    char s[SPHSTAB_NUMBER_TEXT];
+    sphstab_format_double(f * x[i], s, sizeof s);
+    put(t, " %s", s);
+  }
+  put(t, "%s%s%s\n", comment ? " (" : "", comment ? comment : "", comment ? ")" : "");
+}
+
+static void num(text *t, const char *key, double x, const char *comment)
+{
+  numbers(t, key, &x, 1, 1.0, comment);
+}
+
+/* The rows of an n x n row-major matrix as key_row_1, key_row_2, ... */
+static void matrix(text *t, const char *key, const double *a, size_t n)
+{
+  size_t i;
+  char k[64];
+  for (i = 0; i < n; i++) {
+    snprintf(k, sizeof k, "%s_row_%zu", key, i + 1);
+    numbers(t, k, a + i * n, n, 1.0, NULL);
+  }
+}
+
+/* The end of a report call: the length out, the text terminated. */
+static int done(const text *t, size_t *length)
+{
+  if (t->size > 0)
+    t->buf[t->len < t->size ? t->len : t->size - 1] = '\0';
+  *length = t->len;
+  return SPHSTAB_OK;
+}
+
+static const char *name(sphstab_enum_kind kind, int value)
+{
+  const char *s = sphstab_enum_name(kind, value);
+  return s != NULL ? s : "?";
+}
+
+/* Whether sc is an elastic solid: a shear modulus or a prestress. */
+static int solid(const sphstab_params *p)
+{
+  int k, yes = p->shear_modulus > 0.0;
+  for (k = 0; k < 9; k++)
+    yes |= p->deviatoric_prestress[k] != 0.0;
+  return yes;
+}
+
+int sphstab_report_cell(const sphstab_scene *sc, const sphstab_cell *cell, char *buf, size_t size,
+                        size_t *length)
+{
+  static const char *const verdicts[] = {
+      "stable (at this time step: dt <= dt_max)",
+      "marginal (a neutral mode, no exponential growth; dt <= dt_max)",
+      "unstable-dt (unstable at this time step: dt > dt_max; stable for dt <= dt_max)",
+      "unstable (for every dt and viscosity: s > 0 for some mode)",
+      "unstable (for every dt and viscosity: S(k) has an eigenvalue > 0 at some mode)"};
+  static const char *const signs[2][3] = {
+      {"the 2 dx mode is stable for small enough dt", "zero to round-off: the 2 dx mode is neutral",
+       "the 2 dx mode grows for every dt and viscosity"},
+      {"the zone-boundary modes are stable for small enough dt",
+       "zero to round-off: the zone-boundary modes are neutral",
+       "a zone-boundary mode grows for every dt and viscosity"}};
+  text t = {buf, size, 0};
+  sphstab_params p;
+  double c, lw;
+  int st, nd;
+  if (sc == NULL || cell == NULL || length == NULL || (buf == NULL && size > 0) ||
+      (cell->computed & SPHSTAB_CELL_ALL) != SPHSTAB_CELL_ALL ||
+      (unsigned)cell->verdict >= (unsigned)SPHSTAB_CELL_COUNT || cell->criterion_sign < -1 ||
+      cell->criterion_sign > 1)
+    return SPHSTAB_EINVAL;
+  sphstab_scene_get_params(sc, &p);
+  c = sphstab_scene_sound_speed(sc);
+  nd = p.dim > 1;
+  put(&t, "verdict: %s\n",
+      verdicts[cell->verdict + (nd && cell->verdict == SPHSTAB_CELL_UNSTABLE)]);
+  put(&t, "scene_verdict: %s (for every dt)\n", name(SPHSTAB_ENUM_VERDICT, cell->scene_verdict));
+  num(&t, "dt_max", cell->dt_max, isinf(cell->dt_max) ? "no mode limits dt" : NULL);
+  num(&t, "dt_max_cfl", cell->dt_max * c / p.h, "c dt_max / h");
+  num(&t, "criterion", cell->criterion,
+      nd ? "the largest (c_T T / 4) T(K) at the zone-boundary modes K" : "c_T T sum_odd W''(j dx)");
+  put(&t, "criterion_sign: %d (%s)\n", cell->criterion_sign, signs[nd][cell->criterion_sign + 1]);
+  numbers(&t, "fastest_theta", cell->theta, (size_t)p.dim, 1.0,
+          nd ? "theta_a = k_a dx of the fastest-growing mode"
+             : "theta = k dx of the fastest-growing mode");
+  if (nd)
+    numbers(&t, "fastest_theta_over_pi", cell->theta, (size_t)p.dim, 1.0 / SPHSTAB__PI, NULL);
+  else /* theta / pi, as the 1D report has always divided */
+    num(&t, "fastest_theta_over_pi", cell->theta[0] / SPHSTAB__PI, NULL);
+  num(&t, "growth_rate", cell->rate, "ln|lambda_max| / dt, per unit time");
+  num(&t, "growth_rate_c_dx", cell->rate / c, "in units of c/dx");
+  if (nd) {
+    put(&t, "long_wave_speed: none (1D only: in 2D/3D it depends on the direction)\n");
+  } else if ((st = sphstab_long_wave_speed(sc, &lw)) == SPHSTAB_OK) {
+    num(&t, "long_wave_speed", lw, "the discrete scheme's, theta -> 0");
+    num(&t, "long_wave_speed_over_c", lw / c, NULL);
+  } else {
+    put(&t, "long_wave_speed: none (%s)\n",
+        st == SPHSTAB_EDOM ? "long waves grow: s > 0 as theta -> 0" : sphstab_strerror(st));
+  }
+  return done(&t, length);
+}
+
+/* An elastic solid's effective stiffness S_eff at theta: its eigenvalues
+ * and whether they flutter, both the library's (the verdict's round-off
+ * rule); without viscosity the verdict counts flutter as growth.  Returns
+ * 1 for flutter. */
+static int stiffness(text *t, const sphstab_scene *sc, const double *theta, size_t d)
+{
+  double wr[3], wi[3];
+  size_t i;
+  int flutter = 0;
+  char key[64];
+  if (sphstab_stiffness_eigenvalues_k(sc, theta, wr, wi, &flutter) != SPHSTAB_OK)
+    return 0;
+  for (i = 0; i < d; i++) {
+    double z[2] = {wr[i], wi[i]};
+    snprintf(key, sizeof key, "mode_S_eff_eigenvalue_%zu", i + 1);
+    numbers(t, key, z, 2, 1.0, "re im");
+  }
+  put(t, "mode_flutter: %s\n",
+      flutter ? "yes (S_eff has complex eigenvalues: grows without viscosity)" : "no");
+  return flutter;
+}
+
+/* The quantities of a mode, computed before any of them is written. */
+typedef struct {
+  double r[9], s[9], bound, g, f, sd;
+  double a[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], re[SPHSTAB_MAX_ORDER], im[SPHSTAB_MAX_ORDER];
+  size_t n, ne;
+  sphstab_cell cl;
+} mode;
+
+static int compute(const sphstab_scene *sc, const double *theta, size_t d, mode *m,
+                   const char **failed)
+{
+  int st;
+  m->bound = 0.0;
+  if ((*failed = "r and s", st = sphstab_rs_k(sc, theta, m->r, m->s)) != SPHSTAB_OK ||
+      (d == 1 &&
+       (st = sphstab_s_roundoff(sc, fabs(remainder(theta[0], 2.0 * SPHSTAB__PI)), &m->bound))) ||
+      (*failed = "its verdict",
+       st = sphstab_cell_eval(sc, theta, SPHSTAB_CELL_VERDICT | SPHSTAB_CELL_GROWTH, &m->cl)) ||
+      (*failed = "the amplification matrix",
+       st = sphstab_amplification_k(sc, theta, m->a, &m->n)) ||
+      (*failed = "its eigenvalues", st = sphstab_eigenvalues_k(sc, theta, m->re, m->im, &m->ne)) ||
+      (*failed = "its growth factor", st = sphstab_growth_factor_k(sc, theta, &m->f)) ||
+      (*failed = "its growth rate", st = sphstab_growth_rate_k(sc, theta, &m->g)) ||
+      (*failed = "its semi-discrete rate", st = sphstab_growth_semidiscrete_k(sc, theta, &m->sd)))
+    return st;
+  return SPHSTAB_OK;
+}
+
+int sphstab_report_mode(const sphstab_scene *sc, const double *theta, char *buf, size_t size,
+                        size_t *length, const char **failed)
+{
+  static const char *const verdicts[2][4] = {
+      {"stable (s < 0 and dt within this mode's limit)",
+       "marginal (s zero to round-off: neutral; dt within this mode's limit)",
+       "unstable-dt (unstable at this time step: dt above this mode's limit)",
+       "unstable (s > 0: this mode grows for every dt and viscosity)"},
+      {"stable (S(k) negative definite and dt within this mode's limit)",
+       "marginal (the largest eigenvalue of S(k) zero to round-off: neutral; dt within this mode's "
+       "limit)",
+       "unstable-dt (unstable at this time step: dt above this mode's limit)",
+       "unstable (S(k) has an eigenvalue > 0: this mode grows for every dt and viscosity)"}};
+  text t = {buf, size, 0};
+  mode m;
+  size_t d, i, blen;
+  char basis[160], key[64], comment[64], mod[SPHSTAB_NUMBER_TEXT];
+  const char *what;
+  sphstab_params p;
+  int st, flutter = 0;
+  if (sc == NULL || theta == NULL || length == NULL || (buf == NULL && size > 0))
+    return SPHSTAB_EINVAL;
+  d = sphstab_scene_dim(sc);
+  if ((st = compute(sc, theta, d, &m, &what)) != SPHSTAB_OK) {
+    if (failed != NULL)
+      *failed = what;
+    return st;
+  }
+  sphstab_scene_get_params(sc, &p);
+  put(&t, "\n");
+  if (d == 1) {
+    num(&t, "mode_theta_over_pi", theta[0] / SPHSTAB__PI, NULL);
+    num(&t, "mode_theta", theta[0], "k dx");
+    num(&t, "mode_r", m.r[0], "viscous damping");
+    num(&t, "mode_s", m.s[0],
+        m.s[0] > m.bound    ? "grows for every dt"
+        : m.s[0] < -m.bound ? "restoring"
+                            : "zero to round-off");
+    num(&t, "mode_s_roundoff", m.bound, "|s| at or below it is 0 to double precision");
+  } else {
+    numbers(&t, "mode_theta_over_pi", theta, d, 1.0 / SPHSTAB__PI, NULL);
+    numbers(&t, "mode_theta", theta, d, 1.0, "k_a dx");
+    matrix(&t, "mode_R", m.r, d);
+    matrix(&t, "mode_S", m.s, d);
+  }
+  if (solid(&p))
+    flutter = stiffness(&t, sc, theta, d);
+  put(&t, "mode_verdict: %s\n",
+      flutter && m.cl.verdict == SPHSTAB_CELL_UNSTABLE
+          ? "unstable (S_eff has complex eigenvalues: this mode flutters and grows for every dt)"
+          : verdicts[d > 1][m.cl.verdict]);
+  num(&t, "mode_dt_max", m.cl.dt_max, "this mode's limit");
+  sphstab_report_basis(sc, basis, sizeof basis, &blen);
+  put(&t, "mode_amplification: %zu x %zu, row-major, basis %s\n", m.n, m.n, basis);
+  matrix(&t, "mode_amplification", m.a, m.n);
+  for (i = 0; i < m.ne; i++) {
+    double z[2] = {m.re[i], m.im[i]};
+    sphstab_format_double(hypot(m.re[i], m.im[i]), mod, sizeof mod);
+    snprintf(key, sizeof key, "mode_eigenvalue_%zu", i + 1);
+    snprintf(comment, sizeof comment, "re im; |lambda| = %s", mod);
+    numbers(&t, key, z, 2, 1.0, comment);
+  }
+  num(&t, "mode_growth_factor", m.f, "|lambda_max| per step");
+  num(&t, "mode_growth_rate", m.g, "ln|lambda_max| / dt");
+  num(&t, "mode_growth_semidiscrete", m.sd, "dt -> 0");
+  return done(&t, length);
+}
+
+int sphstab_report_basis(const sphstab_scene *sc, char *buf, size_t size, size_t *length)
+{
+  text t = {buf, size, 0};
+  sphstab_params p;
+  char dv[16] = "", ds[24] = "";
+  const char *rho;
+  int d, kdk;
+  if (sc == NULL || length == NULL || (buf == NULL && size > 0))
+    return SPHSTAB_EINVAL;
+  sphstab_scene_get_params(sc, &p);
+  d = (int)sphstab_scene_dim(sc);
+  kdk = p.integrator == SPHSTAB_INTEGRATOR_KDK;
+  rho = p.density == SPHSTAB_DENSITY_CONTINUITY ? ", -i drho^n" : "";
+  if (d > 1) /* the 2D/3D report names the dim components of each vector */
+    snprintf(dv, sizeof dv, " (%d)", d);
+  if (solid(&p)) /* the solid's stress block: xx; xx, yy, xy; xx, yy, zz, xy, xz, yz */
+    snprintf(ds, sizeof ds, ", -i dS (%d)", d == 1 ? 1 : d == 2 ? 3 : 6);
+  if (p.integrator == SPHSTAB_INTEGRATOR_PEC)
+    put(&t, "dv^n%s, dx^n%s%s%s, then the same at the half step n-1/2", dv, dv, rho, ds);
+  else if (p.integrator == SPHSTAB_INTEGRATOR_EPEC)
+    put(&t, "dv^n%s, dx^n%s%s%s", dv, dv, rho, ds);
+  else
+    put(&t, "dv^{n-1/2}%s, dx^n%s%s%s%s%s", dv, dv, rho, ds, kdk ? ", da^{n-1}" : "",
+        kdk ? dv : "");
+  return done(&t, length);
+}
