@@ -96,7 +96,7 @@ void cli_explain(const options *o, const sphstab_map_plan *mp, const sphstab_map
 double cli_now(void);
 
 /* render.c, term.c, words.c */
-void cli_print(const map *m);
+int cli_print(const map *m); /* 0, or 1 after a message */
 void cli_print_term(const map *m);
 int cli_code(const map *m, const sphstab_map_cell *c);    /* SPHSTAB_MAP_CODE_* */
 const char *cli_remedy_word(const map *m, size_t i);      /* helps, hurts or same */

@@ -249,7 +249,8 @@ int cli_map(const options *o, map *m)
   t2 = cli_now();
   no_neighbours(m);
   errno = 0; /* see main.c's finish */
-  cli_print(m);
+  if (cli_print(m) != 0)
+    return 1;
   if (o->timing) {
     (void)fflush(stdout); /* the whole run: the output written (a failure: main.c's finish) */
     fprintf(stderr,

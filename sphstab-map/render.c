@@ -16,8 +16,9 @@ const char *cli_remedy_word(const map *m, size_t i)
   return sphstab_map_remedy_effect(m->plan, &m->cells[i], &m->cells0[i]);
 }
 
-/* The CSV, the library's rows (sphstab_map_csv_row) written in blocks. */
-static void print_csv(const map *m)
+/* The CSV, the library's rows (sphstab_map_csv_row) written in blocks; 0,
+ * or 1 after a message when the writer cannot be had. */
+static int print_csv(const map *m)
 {
   static char buf[1 << 16];
   size_t i, n = m->nx * m->ny, len = 0, row;
@@ -25,7 +26,7 @@ static void print_csv(const map *m)
   sphstab_map_csv *w = sphstab_map_csv_alloc(m->plan, m->o->with_remedy, &st);
   if (w == NULL) {
     fprintf(stderr, PROG ": the CSV: %s\n", sphstab_strerror(st));
-    return;
+    return 1;
   }
   sphstab_map_csv_header(w, buf, sizeof buf, &len);
   for (i = 0; i < n; i++) {
@@ -38,6 +39,7 @@ static void print_csv(const map *m)
     }
   }
   sphstab_map_csv_free(w);
+  return 0;
 }
 
 /* The value of a cell in the matrix output. */
@@ -74,12 +76,13 @@ static void print_matrix(const map *m)
   printf("\n");
 }
 
-void cli_print(const map *m)
+int cli_print(const map *m)
 {
   if (m->o->format == FMT_CSV)
-    print_csv(m);
-  else if (m->o->format == FMT_MATRIX)
+    return print_csv(m);
+  if (m->o->format == FMT_MATRIX)
     print_matrix(m);
   else
     cli_print_term(m);
+  return 0;
 }

@@ -9,6 +9,8 @@ checks:
   1. sphstab-map --format csv = sphstab_map_eval's records, every column
      of every cell, exactly (the CSV's numbers read back to the same
      double), for strain, theta pi, theta, kernel, zone and as-epsilon maps;
+     and the CSV the library writes of those records through ctypes
+     (sphstab_map_csv_row) is sphstab-map's, byte for byte;
   2. Python's strain_map (python/sphstab/_maps.py, through the package's
      own binding of the plan) = sphstab_map_eval on the same grid, exactly;
   3. Python's growth_map = sphstab_map_eval in radians at the template's
@@ -58,8 +60,23 @@ def result(ok, what):
         failures += 1
 
 
-def evaluate(scene, spec):
-    """The records of the plan of scene and spec, with its points."""
+def library_csv(plan, cells):
+    """The CSV of the records as the library writes it (sphstab_map_csv)."""
+    st = ctypes.c_int()
+    w = LIB.sphstab_map_csv_alloc(plan, 0, ctypes.byref(st))
+    buf, n = ctypes.create_string_buffer(_lib.CONSTANTS["SPHSTAB_MAP_CSV_ROW_SIZE"]), ctypes.c_size_t()
+    LIB.sphstab_map_csv_header(w, buf, len(buf), ctypes.byref(n))
+    text = [buf.value.decode()]
+    for i in range(len(cells)):
+        LIB.sphstab_map_csv_row(w, i, ctypes.byref(cells[i]), None, buf, len(buf), ctypes.byref(n))
+        text.append(buf.value.decode())
+    LIB.sphstab_map_csv_free(w)
+    return "".join(text)
+
+
+def evaluate(scene, spec, csv_text=None):
+    """The records of the plan of scene and spec, with its points (and in
+    csv_text, a list, the library's CSV of them)."""
     err = Error()
     plan = LIB.sphstab_map_plan_alloc(ctypes.byref(scene), ctypes.byref(spec), ctypes.byref(err))
     if not plan:
@@ -76,6 +93,8 @@ def evaluate(scene, spec):
             pt = Point()
             LIB.sphstab_map_plan_point(plan, ix, iy, ctypes.byref(pt))
             pts.append(pt)
+    if csv_text is not None:
+        csv_text.append(library_csv(plan, cells))
     LIB.sphstab_map_plan_free(plan)
     return s, cells, pts
 
@@ -108,8 +127,9 @@ def compare_cli(args, scene, sp, name):
     out = subprocess.run([os.path.join(B, "sphstab-map"), "--format", "csv"] + args, check=True,
                          capture_output=True, text=True).stdout
     rows = list(csv.DictReader(io.StringIO(out)))
-    s, cells, pts = evaluate(scene, sp)
-    bad = []
+    text = []
+    s, cells, pts = evaluate(scene, sp, text)
+    bad = [] if text[0] == out else ["the library's CSV differs from sphstab-map's"]
     if len(rows) != len(cells):
         bad.append("%d rows, %d cells" % (len(rows), len(cells)))
     for r, c, pt in zip(rows, cells, pts):
@@ -127,7 +147,8 @@ def compare_cli(args, scene, sp, name):
         for a, col in ((1, "theta_y"), (2, "theta_z")):
             if col in r and float(r[col]) != c.theta[a]:
                 bad.append(col)
-    result(not bad, "sphstab-map --format csv %s = sphstab_map_eval through ctypes, %d cells exactly%s"
+    result(not bad, "sphstab-map --format csv %s = sphstab_map_eval through ctypes, %d cells exactly, and "
+           "= the library's CSV of them (sphstab_map_csv_row) byte for byte%s"
            % (" ".join(args) or "(the default map)", len(cells), (": " + "; ".join(bad[:3])) if bad else ""))
 
 
