@@ -100,6 +100,20 @@ static size_t neighbour_cells(const sphstab_sim *sim, size_t c, size_t out[27])
   return m;
 }
 
+/* The end of each key's run in a counting sort of the np pairs by I
+ * (by_i) or by J into end[N]: end[k] = the pairs whose key is at most k.
+ * The sort then fills each run from its end, the pairs taken last first,
+ * so that the pairs of one key keep their order (a stable sort). */
+static void run_ends(size_t *end, size_t N, const sphstab__pair *pair, size_t np, int by_i)
+{
+  size_t p, k;
+  memset(end, 0, N * sizeof *end);
+  for (p = 0; p < np; p++)
+    end[by_i ? pair[p].i : pair[p].j]++;
+  for (k = 1; k < N; k++)
+    end[k] += end[k - 1];
+}
+
 /* The pairs of the list and their d0 put in the order of (I, J), J
  * ascending within each I (the build leaves them by I, J in the order of
  * the cells): the force pass then walks the particles' arrays in order,
@@ -113,35 +127,19 @@ static size_t neighbour_cells(const sphstab_sim *sim, size_t c, size_t out[27])
  * order kept) where the types do not fit. */
 static void sort_pairs(sphstab_sim *sim)
 {
-  size_t np = sim->npair, N = sim->count, d = sim->dim, p, q, i, a, run;
-  size_t *start = sim->cof, *order = (size_t *)(void *)sim->pg, *dest = (size_t *)(void *)sim->pw;
+  size_t np = sim->npair, N = sim->count, d = sim->dim, p, q, a;
+  size_t *end = sim->cof, *order = (size_t *)(void *)sim->pg, *dest = (size_t *)(void *)sim->pw;
   sphstab__pair *tp = (sphstab__pair *)(void *)sim->pg;
   double *td = sim->pg;
   if (sizeof(size_t) > sizeof(double) || sizeof *tp > d * sizeof(double))
     return;
-  for (i = 0; i < N; i++)
-    start[i] = 0;
-  for (p = 0; p < np; p++)
-    start[sim->pair[p].j]++;
-  for (i = 0, run = 0; i < N; i++) {
-    size_t c = start[i];
-    start[i] = run;
-    run += c;
-  }
-  for (p = 0; p < np; p++)
-    order[start[sim->pair[p].j]++] = p; /* the pairs by J */
-  for (i = 0; i < N; i++)
-    start[i] = 0;
-  for (p = 0; p < np; p++)
-    start[sim->pair[p].i]++;
-  for (i = 0, run = 0; i < N; i++) {
-    size_t c = start[i];
-    start[i] = run;
-    run += c;
-  }
-  for (q = 0; q < np; q++) {
+  run_ends(end, N, sim->pair, np, 0);
+  for (p = np; p-- > 0;)
+    order[--end[sim->pair[p].j]] = p; /* the pairs by J */
+  run_ends(end, N, sim->pair, np, 1);
+  for (q = np; q-- > 0;) {
     p = order[q];
-    dest[p] = start[sim->pair[p].i]++; /* by I, stably: by (I, J) */
+    dest[p] = --end[sim->pair[p].i]; /* by I, stably: by (I, J) */
   }
   for (p = 0; p < np; p++)
     tp[dest[p]] = sim->pair[p];
@@ -155,20 +153,18 @@ static void sort_pairs(sphstab_sim *sim)
 static int build(sphstab_sim *sim, const double *x)
 {
   size_t I, c, N = sim->count;
-  /* Counting sort of the particles by cell. */
-  for (c = 0; c <= sim->ncells; c++)
-    sim->cstart[c] = 0;
+  /* Counting sort of the particles by cell, as sort_pairs' (each run
+   * filled from its end): cstart[c] ends as the start of cell c's run and
+   * cstart[ncells] as N. */
+  memset(sim->cstart, 0, (sim->ncells + 1) * sizeof *sim->cstart);
   for (I = 0; I < N; I++) {
     sim->cof[I] = cell_of(sim, x, I);
-    sim->cstart[sim->cof[I] + 1]++;
+    sim->cstart[sim->cof[I]]++;
   }
-  for (c = 0; c < sim->ncells; c++)
-    sim->cstart[c + 1] += sim->cstart[c];
-  for (I = 0; I < N; I++)
-    sim->cidx[sim->cstart[sim->cof[I]]++] = I;
-  for (c = sim->ncells; c > 0; c--)
-    sim->cstart[c] = sim->cstart[c - 1];
-  sim->cstart[0] = 0;
+  for (c = 1; c <= sim->ncells; c++)
+    sim->cstart[c] += sim->cstart[c - 1];
+  for (I = N; I-- > 0;)
+    sim->cidx[--sim->cstart[sim->cof[I]]] = I;
   for (I = 0; I < N; I++) {
     size_t cells[27], m = neighbour_cells(sim, sim->cof[I], cells), k;
     for (k = 0; k < m; k++)
