@@ -368,11 +368,12 @@ static int start_history(sphstab_sim *sim)
   return sim->step->type->start(sim->step, &sim->sys, sim->y);
 }
 
-/* The state xi, v (NULL: zero) at time 0, with its density and history. */
-static int load_state(sphstab_sim *sim, const double *xi, const double *v)
+/* The state xi, v (NULL: zero; held particles at rest) at time 0, the
+ * density uniform and S = S0, the list to be rebuilt: needs no
+ * evaluation. */
+static void put_state(sphstab_sim *sim, const double *xi, const double *v)
 {
   size_t i, a, d = sim->dim;
-  int st;
   for (i = 0; i < sim->count; i++) {
     int h = sim->held[i];
     for (a = 0; a < d; a++) {
@@ -385,6 +386,14 @@ static int load_state(sphstab_sim *sim, const double *xi, const double *v)
   memset(sim->ds, 0, sim->count * sim->ns * sizeof *sim->ds); /* S = S0 */
   sim->steps = 0;
   sim->invalid = 1; /* a new list for the new positions */
+}
+
+/* put_state, with its density and history. */
+static int load_state(sphstab_sim *sim, const double *xi, const double *v)
+{
+  size_t i;
+  int st;
+  put_state(sim, xi, v);
   if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY) {
     /* rho by summation over the new positions; held particles rho_bar. */
     if ((st = sphstab__sim_density(sim, SPHSTAB_DENSITY_SUMMATION, sim->rho)) != SPHSTAB_OK)
@@ -402,7 +411,6 @@ static int load_state(sphstab_sim *sim, const double *xi, const double *v)
 
 int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
 {
-  size_t i;
   int st;
   if (sim == NULL)
     return SPHSTAB_EINVAL;
@@ -412,16 +420,8 @@ int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
   if ((st = load_state(sim, xi, v)) == SPHSTAB_OK)
     return SPHSTAB_OK;
   /* A density or history that is not finite (a user kernel that failed):
-   * the uniform state at rest, which needs no evaluation, and the status. */
-  for (i = 0; i < sim->count * sim->dim; i++)
-    sim->xi[i] = sim->v[i] = 0.0;
-  for (i = 0; i < sim->count; i++) {
-    sim->rho[i] = sim->rho_bar;
-    sim->drho[i] = 0.0;
-  }
-  memset(sim->ds, 0, sim->count * sim->ns * sizeof *sim->ds);
-  sim->steps = 0;
-  sim->invalid = 1;
+   * the uniform state at rest, and the status. */
+  put_state(sim, NULL, NULL);
   sphstab__step_rest(sim->step, sim->y);
   return st;
 }
