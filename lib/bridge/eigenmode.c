@@ -138,16 +138,22 @@ static int set_from_eigenvector(sphstab_sim *sim, const unsigned long long w[3],
   return SPHSTAB_OK;
 }
 
-/* The start on the growing eigenvector of the scene's matrix A (order m) at
- * the reduced wave w, its position part scaled to length |amplitude|: with
- * every row of the state table (1D: the position part +|amplitude|), or
- * for a plain scheme as displacements and velocities only. */
-static int start_eigen(sphstab_sim *sim, const unsigned long long w[3], const double *A, size_t m,
-                       double amplitude, int plain)
+/* The start on the growing eigenvector of the scene's amplification
+ * matrix at theta (one per axis) on the reduced wave w, its position part
+ * scaled to length |amplitude|: with every row of the state table (1D: the
+ * position part +|amplitude|), or for a plain scheme as displacements and
+ * velocities only.  EINVAL for a matrix of another order than the
+ * simulation's state (a plain scheme: not 2 d to 7). */
+static int start_eigen(sphstab_sim *sim, const sphstab_scene *scene, const unsigned long long w[3],
+                       const double *theta, double amplitude, int plain)
 {
-  double vec[SPHSTAB_MAX_ORDER], un = 0.0, px[3], pv[3];
-  size_t a, d = sim->dim;
+  double A[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], vec[SPHSTAB_MAX_ORDER], un = 0.0, px[3], pv[3];
+  size_t a, d = sim->dim, m = 0;
   int st;
+  if (sphstab_scene_order(scene) > SPHSTAB_MAX_ORDER)
+    return SPHSTAB_EINVAL;
+  if ((st = sphstab_amplification_k(scene, theta, A, &m)) != SPHSTAB_OK)
+    return st;
   if (plain ? m < 2 * d || m > 7 : m != sphstab__sim_order(sim))
     return SPHSTAB_EINVAL;
   if ((st = growing_eigenvector(A, m, vec)) != SPHSTAB_OK)
@@ -194,15 +200,8 @@ int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size
     return st;
   theta = k == sim->n - k ? SPHSTAB__PI : 2.0 * SPHSTAB__PI * (double)k / (double)sim->n;
   w[0] = k;
-  if (!plain_scheme(&sim->p)) {
-    double A[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER];
-    size_t m = 0;
-    if (sphstab_scene_order(scene) > SPHSTAB_MAX_ORDER)
-      return SPHSTAB_EINVAL;
-    if ((st = sphstab_amplification(scene, theta, A, &m)) != SPHSTAB_OK)
-      return st;
-    return start_eigen(sim, w, A, m, amplitude, 0);
-  }
+  if (!plain_scheme(&sim->p))
+    return start_eigen(sim, scene, w, &theta, amplitude, 0); /* the scene's dim is 1 */
   if ((st = sphstab_rs(scene, theta, &r, &sv)) != SPHSTAB_OK)
     return st;
   /* The 2x2 matrix on (dv, dx); for continuity density its eigenvectors are
@@ -238,8 +237,8 @@ int sphstab_sim_set_eigenmode_k(sphstab_sim *sim, const sphstab_scene *scene, co
                                 double amplitude)
 {
   unsigned long long w[3];
-  double theta[3], A[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER];
-  size_t d, m = 0, a;
+  double theta[3];
+  size_t d, a;
   int st, zero = 1;
   if (sim == NULL || scene == NULL || nwave == NULL)
     return SPHSTAB_EINVAL;
@@ -259,9 +258,5 @@ int sphstab_sim_set_eigenmode_k(sphstab_sim *sim, const sphstab_scene *scene, co
   }
   if (zero)
     return SPHSTAB_EDOM; /* k = 0 is a translation, not a mode */
-  if (sphstab_scene_order(scene) > SPHSTAB_MAX_ORDER)
-    return SPHSTAB_EINVAL;
-  if ((st = sphstab_amplification_k(scene, theta, A, &m)) != SPHSTAB_OK)
-    return st;
-  return start_eigen(sim, w, A, m, amplitude, plain_scheme(&sim->p));
+  return start_eigen(sim, scene, w, theta, amplitude, plain_scheme(&sim->p));
 }
