@@ -296,8 +296,11 @@ sphstab_kernel *sphstab_kernel_gaussian_alloc(double cutoff, int *status)
     st = SPHSTAB_EDOM; /* NaN fails both comparisons */
     goto done;
   }
-  k = (sphstab_kernel *)calloc(1, sizeof *k);
+  k = (sphstab_kernel *)malloc(sizeof *k);
   if (k != NULL) {
+    /* The table's Gaussian but for the cutoff and the text: the same f,
+     * f', f'' and edge rule (not a user kernel). */
+    *k = *sphstab_kernel_find("gaussian");
     k->owned = 1; /* from here on sphstab_kernel_free releases it */
     k->uname = (char *)malloc(GAUSSIAN_TEXT);
   }
@@ -316,12 +319,7 @@ sphstab_kernel *sphstab_kernel_gaussian_alloc(double cutoff, int *status)
   k->description = k->uname + len;
   k->kappa = cutoff;
   gaussian_norms(cutoff, k->norm);
-  k->nbreak = 1;
   k->breaks[0] = cutoff;
-  k->edge_continuous = 0;
-  k->fn[0] = k->fn[1] = k->fn[2] = gaussian;
-  k->fd[0] = k->fd[1] = k->fd[2] = gaussian_fd;
-  k->user = 0; /* analytic f, f', f''; the edge is treated as the table's Gaussian's */
 done:
   if (st != SPHSTAB_OK) {
     sphstab_kernel_free(k);
