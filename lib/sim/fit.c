@@ -57,7 +57,7 @@ static void line(const double *y, const double *x, size_t i0, size_t i1, double 
  * keep the sums well conditioned. */
 static double window_rms(const double *P, size_t i0, size_t i1, double *slope)
 {
-  double S[6], n, sx, sy, sxx, sxy, syy, vx, cxy, res;
+  double S[6], n, sx, sy, sxx, sxy, syy, vx, res;
   int c;
   for (c = 0; c < 6; c++)
     S[c] = P[6 * (i1 + 1) + (size_t)c] - P[6 * i0 + (size_t)c];
@@ -68,14 +68,10 @@ static double window_rms(const double *P, size_t i0, size_t i1, double *slope)
   sxy = S[4] / n - sx * sy;
   syy = S[5] / n - sy * sy;
   vx = sxx > 0.0 ? sxx : 1e-300;
-  cxy = sxy;
-  *slope = cxy / vx;
-  res = syy - cxy * cxy / vx;
+  *slope = sxy / vx;
+  res = syy - sxy * sxy / vx;
   return res > 0.0 ? sqrt(res) : 0.0;
 }
-
-/* |x| (the samples are all finite: checked on entry). */
-static double mag(double x) { return fabs(x); }
 
 /* y_i = ln max |a_j| over j in [i - w + 1, i], by a
  * monotone deque of indices (O(n)); 0 if some window holds no non-zero
@@ -84,13 +80,13 @@ static int log_envelope(const double *a, size_t n, size_t w, size_t *dq, double 
 {
   size_t i, head = 0, tail = 0; /* dq[head..tail): indices of decreasing |a| */
   for (i = 0; i < n; i++) {
-    double v = mag(a[i]);
-    while (tail > head && mag(a[dq[tail - 1]]) <= v)
+    double v = fabs(a[i]); /* finite: checked on entry */
+    while (tail > head && fabs(a[dq[tail - 1]]) <= v)
       tail--;
     dq[tail++] = i;
     while (dq[head] + w <= i)
       head++;
-    v = mag(a[dq[head]]);
+    v = fabs(a[dq[head]]);
     if (!(v > 0.0))
       return 0;
     y[i] = log(v);
@@ -107,13 +103,9 @@ static void prefix_sums(const double *y, size_t n, double *P)
   for (c = 0; c < 6; c++)
     P[c] = 0.0;
   for (i = 0; i < n; i++) {
-    double t = (double)i, v = y[i] - y[0];
-    P[6 * (i + 1) + 0] = P[6 * i + 0] + 1.0;
-    P[6 * (i + 1) + 1] = P[6 * i + 1] + t;
-    P[6 * (i + 1) + 2] = P[6 * i + 2] + t * t;
-    P[6 * (i + 1) + 3] = P[6 * i + 3] + v;
-    P[6 * (i + 1) + 4] = P[6 * i + 4] + t * v;
-    P[6 * (i + 1) + 5] = P[6 * i + 5] + v * v;
+    double t = (double)i, v = y[i] - y[0], term[6] = {1.0, t, t * t, v, t * v, v * v};
+    for (c = 0; c < 6; c++)
+      P[6 * (i + 1) + (size_t)c] = P[6 * i + (size_t)c] + term[c];
   }
 }
 
