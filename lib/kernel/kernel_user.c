@@ -83,9 +83,7 @@ static double df_odd(double q, void *data)
   if (k->udf) {
     d = k->udf(a, k->udata);
   } else {
-    gsl_function F;
-    F.function = f_even;
-    F.params = data;
+    gsl_function F = {.function = f_even, .params = data};
     gsl_deriv_central(&F, a, DERIV_STEP * k->kappa, &d, &err);
   }
   return q < 0.0 ? -d : d;
@@ -112,10 +110,8 @@ static void user_fn(const sphstab_kernel *k, double q, double o[3])
   if (k->ud2f) {
     o[2] = k->ud2f(q, k->udata);
   } else {
-    gsl_function F;
+    gsl_function F = {.function = k->udf ? df_odd : df_fixed, .params = (void *)k};
     double err;
-    F.function = k->udf ? df_odd : df_fixed;
-    F.params = (void *)k;
     gsl_deriv_central(&F, q, DERIV_STEP * k->kappa, &o[2], &err);
   }
 }
@@ -212,21 +208,13 @@ static int moment(const sphstab_kernel *k, int dim, double power, double scale, 
                   double *abserr)
 {
   gsl_integration_cquad_workspace ws;
-  gsl_function F;
-  moment_data m;
+  moment_data m = {.k = k, .dim = dim, .power = power, .scale = scale, .why = SPHSTAB_OK};
+  gsl_function F = {.function = moment_integrand, .params = &m};
   double a = 0.0, sum = 0.0, err = 0.0;
   size_t i;
   int st = SPHSTAB_OK;
   if (!cquad_ws(&ws))
     return SPHSTAB_ENOMEM;
-  m.k = k;
-  m.dim = dim;
-  m.power = power;
-  m.scale = scale;
-  m.nevals = 0;
-  m.why = SPHSTAB_OK;
-  F.function = moment_integrand;
-  F.params = &m;
   for (i = 0; i < k->nbreak && st == SPHSTAB_OK; i++) {
     double b = i + 1 == k->nbreak ? 1.0 : k->breaks[i] / k->kappa, r = 0.0, e = 0.0;
     st = cquad_run(&F, &m, a, b, &ws, &r, &e);
