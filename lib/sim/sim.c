@@ -123,42 +123,36 @@ int sphstab_sim_min_size(const sphstab_params *given, sphstab_boundary b, size_t
  * integrator keeps (KDK's acceleration has the velocity's row). */
 static void make_rows(sphstab_sim *sim)
 {
+  /* y's candidate rows in order, whether the scheme has each, and the
+   * field of each in PEC's kept half state. */
+  size_t M = sim->count * sim->dim, i, a, ny = 0, nk;
+  sphstab__keeps keeps = sim->step->type->keeps;
+  sphstab__row y[4] = {
+      {SPHSTAB_FIELD_VELOCITY, 0, sim->dim, 0, {0.0}, DBL_MAX, 0, 0, 0},
+      {SPHSTAB_FIELD_POSITION, M, sim->dim, 0, {0.0}, sim->xmax, 0, 0, 0},
+      {SPHSTAB_FIELD_DENSITY, 2 * M, 1, 0, {sim->rho_bar}, DBL_MAX, 1, 1, 0},
+      {SPHSTAB_FIELD_STRESS, (size_t)(sim->ds - sim->y), sim->ns, 0, {0.0}, DBL_MAX, 0, 1, 0}};
+  const int has[4] = {1, 1, sim->p.density == SPHSTAB_DENSITY_CONTINUITY, sim->solid};
   static const sphstab_field half[4] = {SPHSTAB_FIELD_HALF_VELOCITY, SPHSTAB_FIELD_HALF_POSITION,
                                         SPHSTAB_FIELD_HALF_DENSITY, SPHSTAB_FIELD_HALF_STRESS};
-  size_t M = sim->count * sim->dim, i, a, n = 0, ny = 0, nk;
-  sphstab__keeps keeps = sim->step->type->keeps;
-  sphstab__row y[4];
   sphstab_field yh[4];
-  const sphstab__row v = {SPHSTAB_FIELD_VELOCITY, 0, sim->dim, 0, {0.0}, DBL_MAX, 0, 0, 0};
-  const sphstab__row x = {SPHSTAB_FIELD_POSITION, M, sim->dim, 0, {0.0}, sim->xmax, 0, 0, 0};
-  const sphstab__row r = {SPHSTAB_FIELD_DENSITY, 2 * M, 1, 0, {sim->rho_bar}, DBL_MAX, 1, 1, 0};
-  sphstab__row S = {SPHSTAB_FIELD_STRESS, 0, sim->ns, 0, {0.0}, DBL_MAX, 0, 1, 0};
-  yh[ny] = half[0];
-  y[ny++] = v;
-  yh[ny] = half[1];
-  y[ny++] = x;
-  if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY) {
-    yh[ny] = half[2];
-    y[ny++] = r;
-  }
-  if (sim->solid) {
-    S.offset = (size_t)(sim->ds - sim->y);
-    for (a = 0; a < sim->ns; a++)
-      S.zero[a] = sim->s0c[a];
-    yh[ny] = half[3];
-    y[ny++] = S;
-  }
+  for (a = 0; a < sim->ns; a++)
+    y[3].zero[a] = sim->s0c[a];
+  for (i = 0; i < 4; i++)
+    if (has[i]) {
+      yh[ny] = half[i];
+      sim->rows[ny++] = y[i];
+    }
   nk = keeps == SPHSTAB__KEEPS_STATE ? ny : keeps == SPHSTAB__KEEPS_RATE ? 1 : 0;
-  for (i = 0; i < ny; i++)
-    sim->rows[n++] = y[i];
   for (i = 0; i < nk; i++) {
-    sim->rows[n] = y[i];
-    sim->rows[n].field = keeps == SPHSTAB__KEEPS_RATE ? SPHSTAB_FIELD_ACCELERATION : yh[i];
+    sphstab__row *r = &sim->rows[ny + i];
+    *r = sim->rows[i];
+    r->field = keeps == SPHSTAB__KEEPS_RATE ? SPHSTAB_FIELD_ACCELERATION : yh[i];
     /* The kept acceleration is the system's, per the force pass's time unit. */
-    sim->rows[n].unit = keeps == SPHSTAB__KEEPS_RATE ? sim->ec : 0;
-    sim->rows[n++].in_kept = 1;
+    r->unit = keeps == SPHSTAB__KEEPS_RATE ? sim->ec : 0;
+    r->in_kept = 1;
   }
-  sim->nrows = n;
+  sim->nrows = ny + nk;
 }
 
 const sphstab__row *sphstab__sim_row(const sphstab_sim *sim, sphstab_field f)
