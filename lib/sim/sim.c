@@ -258,8 +258,10 @@ static int scheme_setup(sphstab_sim *sim)
 static int make_arrays(sphstab_sim *sim, double nneigh)
 {
   size_t d = sim->dim, N = sim->count, M = N * d, ns = sim->ns, np = (size_t)(0.5 * nneigh + 2.0),
-         cap;
+         cap, i;
   double *b, *next;
+  double **pass[8] = {&sim->rho, &sim->rhos, &sim->sig, &sim->cs,
+                      &sim->ras, &sim->fa,   &sim->fu,  &sim->tmp};
   /* 4M + (9 + ns) N doubles, M size_t, 2 (N + M) + ns N bytes (at most
    * 125 M bytes, 1D): sim_place bounds M below SIZE_MAX / 128. */
   sim->y = b = (double *)calloc(1, (4 * M + (9 + ns) * N) * sizeof *b + M * sizeof *sim->g +
@@ -279,14 +281,8 @@ static int make_arrays(sphstab_sim *sim, double nneigh)
   next = b + 2 * M + (1 + ns) * N;
   sim->xib = next;
   sim->X = sim->xib + M;
-  sim->rho = sim->X + M;
-  sim->rhos = sim->rho + N;
-  sim->sig = sim->rho + 2 * N;
-  sim->cs = sim->rho + 3 * N;
-  sim->ras = sim->rho + 4 * N;
-  sim->fa = sim->rho + 5 * N;
-  sim->fu = sim->rho + 6 * N;
-  sim->tmp = sim->rho + 7 * N;
+  for (i = 0; i < 8; i++) /* the force pass's per-particle arrays */
+    *pass[i] = sim->X + M + i * N;
   sim->g = (size_t *)(sim->rho + 8 * N);
   sim->held = (unsigned char *)(sim->g + M);
   sphstab__sim_sites(sim);
