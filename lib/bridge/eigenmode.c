@@ -6,6 +6,7 @@
 #include <lapacke.h>
 
 #include "core/num.h"
+#include "plan/solid.h"
 #include "sim/sim.h"
 
 /*
@@ -44,11 +45,9 @@ static int same_scheme(const sphstab_params *a, const sphstab_params *b)
  * for bit. */
 static int plain_scheme(const sphstab_params *p)
 {
-  int i, fluid = p->shear_modulus == 0.0;
-  for (i = 0; i < 9; i++)
-    fluid &= p->deviatoric_prestress[i] == 0.0;
-  return fluid && p->as_epsilon == 0.0 && p->as_epsilon_c == 0.0 && p->xsph_epsilon == 0.0 &&
-         p->eos == SPHSTAB_EOS_LINEAR && p->integrator == SPHSTAB_INTEGRATOR_LEAPFROG;
+  return !sphstab__params_solid(p) && p->as_epsilon == 0.0 && p->as_epsilon_c == 0.0 &&
+         p->xsph_epsilon == 0.0 && p->eos == SPHSTAB_EOS_LINEAR &&
+         p->integrator == SPHSTAB_INTEGRATOR_LEAPFROG;
 }
 
 /* The eigenvector of the real eigenvalue of largest modulus of the n x n
