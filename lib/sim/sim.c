@@ -123,42 +123,36 @@ int sphstab_sim_min_size(const sphstab_params *given, sphstab_boundary b, size_t
  * integrator keeps (KDK's acceleration has the velocity's row). */
 static void make_rows(sphstab_sim *sim)
 {
+  /* y's candidate rows in order, whether the scheme has each, and the
+   * field of each in PEC's kept half state. */
+  size_t M = sim->count * sim->dim, i, a, ny = 0, nk;
+  sphstab__keeps keeps = sim->step->type->keeps;
+  sphstab__row y[4] = {
+      {SPHSTAB_FIELD_VELOCITY, 0, sim->dim, 0, {0.0}, DBL_MAX, 0, 0, 0},
+      {SPHSTAB_FIELD_POSITION, M, sim->dim, 0, {0.0}, sim->xmax, 0, 0, 0},
+      {SPHSTAB_FIELD_DENSITY, 2 * M, 1, 0, {sim->rho_bar}, DBL_MAX, 1, 1, 0},
+      {SPHSTAB_FIELD_STRESS, (size_t)(sim->ds - sim->y), sim->ns, 0, {0.0}, DBL_MAX, 0, 1, 0}};
+  const int has[4] = {1, 1, sim->p.density == SPHSTAB_DENSITY_CONTINUITY, sim->solid};
   static const sphstab_field half[4] = {SPHSTAB_FIELD_HALF_VELOCITY, SPHSTAB_FIELD_HALF_POSITION,
                                         SPHSTAB_FIELD_HALF_DENSITY, SPHSTAB_FIELD_HALF_STRESS};
-  size_t M = sim->count * sim->dim, i, a, n = 0, ny = 0, nk;
-  sphstab__keeps keeps = sim->step->type->keeps;
-  sphstab__row y[4];
   sphstab_field yh[4];
-  const sphstab__row v = {SPHSTAB_FIELD_VELOCITY, 0, sim->dim, 0, {0.0}, DBL_MAX, 0, 0, 0};
-  const sphstab__row x = {SPHSTAB_FIELD_POSITION, M, sim->dim, 0, {0.0}, sim->xmax, 0, 0, 0};
-  const sphstab__row r = {SPHSTAB_FIELD_DENSITY, 2 * M, 1, 0, {sim->rho_bar}, DBL_MAX, 1, 1, 0};
-  sphstab__row S = {SPHSTAB_FIELD_STRESS, 0, sim->ns, 0, {0.0}, DBL_MAX, 0, 1, 0};
-  yh[ny] = half[0];
-  y[ny++] = v;
-  yh[ny] = half[1];
-  y[ny++] = x;
-  if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY) {
-    yh[ny] = half[2];
-    y[ny++] = r;
-  }
-  if (sim->solid) {
-    S.offset = (size_t)(sim->ds - sim->y);
-    for (a = 0; a < sim->ns; a++)
-      S.zero[a] = sim->s0c[a];
-    yh[ny] = half[3];
-    y[ny++] = S;
-  }
+  for (a = 0; a < sim->ns; a++)
+    y[3].zero[a] = sim->s0c[a];
+  for (i = 0; i < 4; i++)
+    if (has[i]) {
+      yh[ny] = half[i];
+      sim->rows[ny++] = y[i];
+    }
   nk = keeps == SPHSTAB__KEEPS_STATE ? ny : keeps == SPHSTAB__KEEPS_RATE ? 1 : 0;
-  for (i = 0; i < ny; i++)
-    sim->rows[n++] = y[i];
   for (i = 0; i < nk; i++) {
-    sim->rows[n] = y[i];
-    sim->rows[n].field = keeps == SPHSTAB__KEEPS_RATE ? SPHSTAB_FIELD_ACCELERATION : yh[i];
+    sphstab__row *r = &sim->rows[ny + i];
+    *r = sim->rows[i];
+    r->field = keeps == SPHSTAB__KEEPS_RATE ? SPHSTAB_FIELD_ACCELERATION : yh[i];
     /* The kept acceleration is the system's, per the force pass's time unit. */
-    sim->rows[n].unit = keeps == SPHSTAB__KEEPS_RATE ? sim->ec : 0;
-    sim->rows[n++].in_kept = 1;
+    r->unit = keeps == SPHSTAB__KEEPS_RATE ? sim->ec : 0;
+    r->in_kept = 1;
   }
-  sim->nrows = n;
+  sim->nrows = ny + nk;
 }
 
 const sphstab__row *sphstab__sim_row(const sphstab_sim *sim, sphstab_field f)
@@ -264,8 +258,10 @@ static int scheme_setup(sphstab_sim *sim)
 static int make_arrays(sphstab_sim *sim, double nneigh)
 {
   size_t d = sim->dim, N = sim->count, M = N * d, ns = sim->ns, np = (size_t)(0.5 * nneigh + 2.0),
-         cap;
+         cap, i;
   double *b, *next;
+  double **pass[8] = {&sim->rho, &sim->rhos, &sim->sig, &sim->cs,
+                      &sim->ras, &sim->fa,   &sim->fu,  &sim->tmp};
   /* 4M + (9 + ns) N doubles, M size_t, 2 (N + M) + ns N bytes (at most
    * 125 M bytes, 1D): sim_place bounds M below SIZE_MAX / 128. */
   sim->y = b = (double *)calloc(1, (4 * M + (9 + ns) * N) * sizeof *b + M * sizeof *sim->g +
@@ -285,14 +281,8 @@ static int make_arrays(sphstab_sim *sim, double nneigh)
   next = b + 2 * M + (1 + ns) * N;
   sim->xib = next;
   sim->X = sim->xib + M;
-  sim->rho = sim->X + M;
-  sim->rhos = sim->rho + N;
-  sim->sig = sim->rho + 2 * N;
-  sim->cs = sim->rho + 3 * N;
-  sim->ras = sim->rho + 4 * N;
-  sim->fa = sim->rho + 5 * N;
-  sim->fu = sim->rho + 6 * N;
-  sim->tmp = sim->rho + 7 * N;
+  for (i = 0; i < 8; i++) /* the force pass's per-particle arrays */
+    *pass[i] = sim->X + M + i * N;
   sim->g = (size_t *)(sim->rho + 8 * N);
   sim->held = (unsigned char *)(sim->g + M);
   sphstab__sim_sites(sim);
@@ -368,11 +358,12 @@ static int start_history(sphstab_sim *sim)
   return sim->step->type->start(sim->step, &sim->sys, sim->y);
 }
 
-/* The state xi, v (NULL: zero) at time 0, with its density and history. */
-static int load_state(sphstab_sim *sim, const double *xi, const double *v)
+/* The state xi, v (NULL: zero; held particles at rest) at time 0, the
+ * density uniform and S = S0, the list to be rebuilt: needs no
+ * evaluation. */
+static void put_state(sphstab_sim *sim, const double *xi, const double *v)
 {
   size_t i, a, d = sim->dim;
-  int st;
   for (i = 0; i < sim->count; i++) {
     int h = sim->held[i];
     for (a = 0; a < d; a++) {
@@ -385,6 +376,14 @@ static int load_state(sphstab_sim *sim, const double *xi, const double *v)
   memset(sim->ds, 0, sim->count * sim->ns * sizeof *sim->ds); /* S = S0 */
   sim->steps = 0;
   sim->invalid = 1; /* a new list for the new positions */
+}
+
+/* put_state, with its density and history. */
+static int load_state(sphstab_sim *sim, const double *xi, const double *v)
+{
+  size_t i;
+  int st;
+  put_state(sim, xi, v);
   if (sim->p.density == SPHSTAB_DENSITY_CONTINUITY) {
     /* rho by summation over the new positions; held particles rho_bar. */
     if ((st = sphstab__sim_density(sim, SPHSTAB_DENSITY_SUMMATION, sim->rho)) != SPHSTAB_OK)
@@ -402,7 +401,6 @@ static int load_state(sphstab_sim *sim, const double *xi, const double *v)
 
 int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
 {
-  size_t i;
   int st;
   if (sim == NULL)
     return SPHSTAB_EINVAL;
@@ -412,16 +410,8 @@ int sphstab_sim_set_state(sphstab_sim *sim, const double *xi, const double *v)
   if ((st = load_state(sim, xi, v)) == SPHSTAB_OK)
     return SPHSTAB_OK;
   /* A density or history that is not finite (a user kernel that failed):
-   * the uniform state at rest, which needs no evaluation, and the status. */
-  for (i = 0; i < sim->count * sim->dim; i++)
-    sim->xi[i] = sim->v[i] = 0.0;
-  for (i = 0; i < sim->count; i++) {
-    sim->rho[i] = sim->rho_bar;
-    sim->drho[i] = 0.0;
-  }
-  memset(sim->ds, 0, sim->count * sim->ns * sizeof *sim->ds);
-  sim->steps = 0;
-  sim->invalid = 1;
+   * the uniform state at rest, and the status. */
+  put_state(sim, NULL, NULL);
   sphstab__step_rest(sim->step, sim->y);
   return st;
 }
