@@ -27,6 +27,7 @@ CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
               '$(B)/tests/test_edges_analysis --full' \
               '$(B)/tests/test_scale --full' \
               '$(B)/tests/test_general_roots --full' \
+              '$(B)/tests/test_small_eig --full' \
               '$(B)/tests/test_long_wave_band --full' \
               '$(B)/tests/test_sim_scales --full' \
               '$(B)/tests/test_plan_validation --full' \

@@ -1,4 +1,4 @@
-/* eig.c: small dense eigenproblems: eigenvalue order, the symmetric Jacobi solver and the dgeev call (eig.h). */
+/* eig.c: small dense eigenproblems: eigenvalue order, the symmetric Jacobi solver, and the general matrix (hqr.c) and pencil (dggev) calls (eig.h). */
 #include <float.h>
 #include <math.h>
 #include <string.h>
@@ -29,7 +29,8 @@ void sphstab__symeig(int n, const double *a0, double *w, double *Q)
 {
   double a[9], top = 0.0;
   int i, j, p, q, sweep, e = 0;
-  /* cppcheck-suppress uninitvar ; every caller fills n x n entries in a loop cppcheck does not follow */
+  /* cppcheck-suppress uninitvar ; every caller fills n x n entries in a loop cppcheck does not
+   * follow */
   memcpy(a, a0, (size_t)(n * n) * sizeof *a);
   /* Scaled by a power of two near the largest entry (exact), so that the
    * sums of squares of the convergence test neither overflow nor
@@ -103,17 +104,7 @@ void sphstab__symeig(int n, const double *a0, double *w, double *Q)
 
 int sphstab__geev(int n, double *a, double *wr, double *wi)
 {
-  double work[64];
-  lapack_int info;
-  int i;
-  for (i = 0; i < n * n; i++)
-    if (!sphstab__finite(a[i]))
-      return SPHSTAB_EDOM;
-  /* 64 doubles of work are more than dgeev's minimum 3n for n <= 12
-   * without eigenvectors, so LAPACKE allocates nothing. */
-  info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', n, a, n, wr, wi, NULL, 1, NULL, 1, work,
-                            (lapack_int)(sizeof work / sizeof work[0]));
-  return info == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
+  return sphstab__hqr(n, a, wr, wi, NULL);
 }
 
 void sphstab__rotate(int n, const double *Q, const double *X, int mode, double *out)
@@ -130,27 +121,33 @@ void sphstab__rotate(int n, const double *Q, const double *X, int mode, double *
     }
 }
 
-/* dgeev or dggev with or without right vectors (v NULL). */
+/* Our QR (a matrix) or dggev (a pencil), with or without right vectors
+ * (v NULL).  The pencil stays with LAPACK: it is KDK's, whose leading
+ * coefficient (dt over the roots' scale) is far below 1 wherever dt is
+ * stable, so that dividing by it (the reduction to a matrix) would put
+ * entries of order 1 / (dt |nu|) into the companion and scale the absolute
+ * error of every root by as much; dggev's error is relative to the
+ * pencil's own entries, of order 1, and a leading coefficient below its
+ * resolution gives an infinite root (beta 0), which general.c reads as
+ * lambda = 0. */
 static int eig_pencil(int n, double *a, double *b, double *wr, double *wi, double *be, double *v)
 {
-  /* dggev needs 8n doubles of work, dgeev 4n with right vectors; 16n and
-   * 64 more are more than either asks at these orders, so LAPACKE
-   * allocates nothing. */
+  /* dggev needs 8n doubles of work; 16n and 64 more are more than it asks
+   * at these orders, so LAPACKE allocates nothing. */
   double work[16 * SPHSTAB__EIGVEC_MAX + 64];
   lapack_int info, lw = (lapack_int)(sizeof work / sizeof work[0]);
-  char jv = v != NULL ? 'V' : 'N';
-  int i;
-  for (i = 0; i < n * n; i++)
-    if (!sphstab__finite(a[i]) || (b != NULL && !sphstab__finite(b[i])))
-      return SPHSTAB_EDOM;
+  int i, st;
   if (b == NULL) {
-    info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', jv, n, a, n, wr, wi, NULL, 1, v, n, work, lw);
+    st = sphstab__hqr(n, a, wr, wi, v);
     for (i = 0; i < n; i++)
       be[i] = 1.0;
-  } else {
-    info = LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', jv, n, a, n, b, n, wr, wi, be, NULL, 1, v, n,
-                              work, lw);
+    return st;
   }
+  for (i = 0; i < n * n; i++)
+    if (!sphstab__finite(a[i]) || !sphstab__finite(b[i]))
+      return SPHSTAB_EDOM;
+  info = LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', v != NULL ? 'V' : 'N', n, a, n, b, n, wr, wi, be,
+                            NULL, 1, v, n, work, lw);
   return info == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
 }
 

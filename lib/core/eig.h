@@ -1,4 +1,4 @@
-/* eig.h: small dense eigenproblems: the library's order of eigenvalues, symmetric 3 x 3 by Jacobi, general ones by LAPACK (not installed). */
+/* eig.h: small dense eigenproblems: the library's order of eigenvalues, symmetric 3 x 3 by Jacobi, general ones by our QR (hqr.c) and pencils by LAPACK (not installed). */
 #ifndef SPHSTAB_EIG_H
 #define SPHSTAB_EIG_H
 
@@ -19,16 +19,26 @@ SPHSTAB_HIDDEN void sphstab__rotate(int n, const double *Q, const double *X, int
 
 /* Eigenvalues of the n x n matrix a read column-major (a row-major array
  * read so is its transpose, which has the same eigenvalues), n <= 12, by
- * LAPACK's dgeev with its workspace on the stack; a is overwritten.
- * SPHSTAB_EDOM when an entry is not finite, ENOCONV when dgeev fails. */
+ * sphstab__hqr; a is overwritten.  SPHSTAB_EDOM when an entry is not
+ * finite, ENOCONV when the QR iteration does not converge. */
 SPHSTAB_HIDDEN int sphstab__geev(int n, double *a, double *wr, double *wi);
 
 /* The largest order of sphstab__eigvec. */
 #define SPHSTAB__EIGVEC_MAX 12
 
+/* Eigenvalues and, when v is not NULL, right eigenvectors of the n x n
+ * matrix a (column-major, overwritten; 1 <= n <= SPHSTAB__EIGVEC_MAX) by
+ * balancing, Hessenberg reduction and Francis double-shift QR (hqr.c):
+ * dgeev's conventions (below, sphstab__eigvec) and backward stability,
+ * each vector of unit Euclidean norm, no allocation and no machine-constant
+ * queries.  SPHSTAB_EDOM when an entry is not finite, ENOCONV past the
+ * iteration cap, EINVAL for an order out of range. */
+SPHSTAB_HIDDEN int sphstab__hqr(int n, double *a, double *wr, double *wi, double *v);
+
 /* Eigenvalues and right eigenvectors of the n x n pencil (a, b), or of the
  * matrix a when b is NULL (n <= SPHSTAB__EIGVEC_MAX, both column-major,
- * overwritten), by LAPACK's dggev (dgeev) with its workspace on the stack:
+ * overwritten), by LAPACK's dggev with its workspace on the stack
+ * (sphstab__hqr for a matrix):
  * eigenvalue j is (wr[j] + i wi[j]) / be[j] (be[j] = 1 for a matrix;
  * be[j] >= 0, 0 for an infinite one), its vector column j of v (n x n,
  * column-major) when wi[j] = 0, and v_j +- i v_{j+1} for the pair j, j + 1
