@@ -129,19 +129,22 @@ static void permute(schur *S, int *perm)
   }
 }
 
-/* The power of two f = 2^k that brings c f and r / f within a factor 2
- * of each other (dgebal's two loops in closed form: the smallest k >= 0
- * with 2^(2k+1) c >= r, else the smallest k > 0 with 2^(2k+1) r > c). */
+/* The power of two f that brings c f and r / f within a factor 2 of
+ * each other, as dgebal's two loops: the smallest f >= 1 with
+ * 2 c f^2 >= r, else the largest f <= 1 with c f^2 < 2 r (products by
+ * powers of two: exact, c and r being norms of the scaled matrix). */
 static double balance_factor(double c, double r)
 {
-  int k = 0;
-  while (ldexp(c, 2 * k + 1) < r)
-    k++;
-  while (k == 0 && c >= ldexp(r, 1)) {
-    c = ldexp(c, -2);
-    k--;
+  double f = 1.0, cf = 2.0 * c, rf = 2.0 * r; /* 2 c f^2 and 2 r / f^2 */
+  while (cf < r) {
+    f *= 2.0;
+    cf *= 4.0;
   }
-  return ldexp(1.0, k);
+  while (f <= 1.0 && c >= rf) {
+    f *= 0.5;
+    rf *= 4.0;
+  }
+  return f;
 }
 
 /* Step 2b (dgebal's scaling): D^-1 H D in place over lo..hi, D's
@@ -670,13 +673,14 @@ int sphstab__hqr(int n, double *a, double *wr, double *wi, double *v)
   for (i = 0; i < n * n; i++) {
     if (!sphstab__finite(a[i]))
       return SPHSTAB_EDOM;
-    top = fmax(top, fabs(a[i]));
+    if (fabs(a[i]) > top)
+      top = fabs(a[i]);
   }
   /* Step 1 (exact): the largest entry in [1, 2). */
   if (top > 0.0) {
-    e = ilogb(top);
+    e = sphstab__ilogb(top);
     for (i = 0; i < n * n; i++)
-      a[i] = ldexp(a[i], -e);
+      a[i] = sphstab__ldexp(a[i], -e);
   }
   S.n = n;
   S.h = a;
@@ -691,8 +695,8 @@ int sphstab__hqr(int n, double *a, double *wr, double *wi, double *v)
   if (v != NULL)
     vectors(&S, wr, wi, d, perm, v);
   for (i = 0; i < n; i++) {
-    wr[i] = ldexp(wr[i], e);
-    wi[i] = ldexp(wi[i], e);
+    wr[i] = sphstab__ldexp(wr[i], e);
+    wi[i] = sphstab__ldexp(wi[i], e);
   }
   return SPHSTAB_OK;
 }
