@@ -48,12 +48,14 @@
  * For callgrind and CPU-time comparisons across versions (the program
  * builds against any library since 0.2.0):
  *
- *   bench_nd --only rs_k|rate_k|rate_k_visc|search LATTICE H_OVER_DX
+ *   bench_nd --only rs_k|rate_k|rate_k_visc|search|dt_max LATTICE H_OVER_DX
  *
  * runs one piece of the above once on the scene of table 1 (rs_k, rate_k:
  * alpha 0; rate_k_visc: alpha 0.5; NMODE modes each) or of table 2
  * (search: the first sphstab_max_growth_k of the rate scene, which plans
- * its zone grid), and prints the CPU time of that part alone
+ * its zone grid; dt_max: a sphstab_dt_max of the viscous dt scene after a
+ * first one, untimed, has planned its grid: the general path at every
+ * grid point), and prints the CPU time of that part alone
  * (CLOCK_PROCESS_CPUTIME_ID).
  */
 
@@ -330,29 +332,36 @@ static int only(const char *what, const char *lat, const char *eta_s)
   double eta, t0, t1, out[9], theta[3];
   char *end;
   size_t il;
-  int i, st = SPHSTAB_OK, search = strcmp(what, "search") == 0;
+  int i, st = SPHSTAB_OK, search = strcmp(what, "search") == 0, dtm = strcmp(what, "dt_max") == 0;
   for (il = 0; il < NLAT; il++)
     if (strcmp(lat, lattices[il].name) == 0)
       L = &lattices[il];
   eta = strtod(eta_s, &end);
   if (L == NULL || *end != '\0' || !(eta > 0.0) ||
-      (!search && strcmp(what, "rs_k") != 0 && strcmp(what, "rate_k") != 0 &&
+      (!search && !dtm && strcmp(what, "rs_k") != 0 && strcmp(what, "rate_k") != 0 &&
        strcmp(what, "rate_k_visc") != 0)) {
-    fprintf(stderr, "bench_nd: --only rs_k|rate_k|rate_k_visc|search LATTICE H_OVER_DX: got '%s "
-                    "%s %s'\n",
+    fprintf(stderr, "bench_nd: --only rs_k|rate_k|rate_k_visc|search|dt_max LATTICE H_OVER_DX: "
+                    "got '%s %s %s'\n",
             what, lat, eta_s);
     return 2;
   }
   for (i = 0; i < 3 * NMODE; i++)
     th[i] = 3.0 * (2.0 * uniform(&seed) - 1.0); /* table 1's modes */
-  sc = search ? scene(L, eta, SPHSTAB_FORM_SYMMETRIC, -0.02, 0.0, 0.1)
-              : scene(L, eta, SPHSTAB_FORM_SYMMETRIC, -0.01,
-                      strcmp(what, "rate_k_visc") == 0 ? 0.5 : 0.0, 0.1);
+  if (dtm)
+    sc = scene(L, eta, SPHSTAB_FORM_DIFFERENCE, 0.02, 0.5, 0.1); /* table 2's dt scene */
+  else
+    sc = search ? scene(L, eta, SPHSTAB_FORM_SYMMETRIC, -0.02, 0.0, 0.1)
+                : scene(L, eta, SPHSTAB_FORM_SYMMETRIC, -0.01,
+                        strcmp(what, "rate_k_visc") == 0 ? 0.5 : 0.0, 0.1);
   if (sc == NULL)
     return 1;
+  if (dtm)
+    st = sphstab_dt_max(sc, out); /* plans the grid */
   t0 = cpu_now();
   if (search)
     st = sphstab_max_growth_k(sc, theta, out);
+  else if (dtm)
+    st = st == SPHSTAB_OK ? sphstab_dt_max(sc, out) : st;
   else
     for (i = 0; i < NMODE && st == SPHSTAB_OK; i++)
       st = strcmp(what, "rs_k") == 0 ? rs_call(sc, th + 3 * i, out)
@@ -363,7 +372,7 @@ static int only(const char *what, const char *lat, const char *eta_s)
     fprintf(stderr, "bench_nd: %s %s h/dx %g: %s\n", what, L->name, eta, sphstab_strerror(st));
     return 1;
   }
-  if (search)
+  if (search || dtm)
     printf("%s %s h/dx %g: %.6f s CPU\n", what, L->name, eta, t1 - t0);
   else
     printf("%s %s h/dx %g: %.6f s CPU for %d modes\n", what, L->name, eta, t1 - t0, NMODE);
@@ -383,7 +392,7 @@ int main(int argc, char **argv)
     return only(argv[2], argv[3], argv[4]);
   }
   st = bench_args(argc, argv, 1,
-                      "[TSV] | --only rs_k|rate_k|rate_k_visc|search LATTICE H_OVER_DX\nThe "
+                      "[TSV] | --only rs_k|rate_k|rate_k_visc|search|dt_max LATTICE H_OVER_DX\nThe "
                       "2D/3D analysis: one mode's cost against the neighbours, the zone "
                       "search's\ncost and its error against a dense scan; the markdown tables on "
                       "standard output,\nthe TSV into the file TSV (skipped when not given).  Run "
