@@ -20,11 +20,13 @@
  * leapfrog and KDK in nu = (lambda - 1) / dt, PEC in the semi-discrete
  * omega, so that the double root lambda = 1 of long waves and small dt is
  * never formed.  Its companion pencil, of order deg d, is solved with its
- * right eigenvectors by LAPACK (dgeev when P is monic, dggev for KDK's
- * leading dt I: core/eig.h).  LAPACK's roots are backward stable, which is
- * an absolute error of about eps |pencil| in each root: at long waves
- * (M and R ~ |k|^2, nu ~ |k|) the damping Re nu ~ |k|^2 would be lost
- * below |k| ~ 1e-8, and a rate near 0 would take the sign of the noise.
+ * right eigenvectors by the library's small QR when P is monic
+ * (core/hqr.c: balancing, Hessenberg form, Francis double shifts) and by
+ * LAPACK's dggev for KDK's leading dt I (core/eig.c says why).  Both are
+ * backward stable, which is an absolute error of about eps |pencil| in
+ * each root: at long waves (M and R ~ |k|^2, nu ~ |k|) the damping
+ * Re nu ~ |k|^2 would be lost below |k| ~ 1e-8, and a rate near 0 would
+ * take the sign of the noise.
  * So each root is refined by the pair of its eigenvector x,
  * r = x^H Rc x / x^H x, s = x^H Mc x / x^H x: P(nu) x = 0 gives
  * x^H P(nu) x = 0, which is the scalar scheme of the pair (r, s) (the
@@ -37,9 +39,9 @@
  * of their scales, not of the pencil's.  Where Mc is not symmetric (per-
  * particle artificial stress in 2D/3D) s is complex; its imaginary part
  * (from Mc's antisymmetric part) within the round-off bound tol of M's
- * eigenvalues counts as 0, and beyond it the root is LAPACK's (such a mode
+ * eigenvalues counts as 0, and beyond it the root is the solver's (such a mode
  * is not a long wave: there Mc is symmetric to O(|k|^4)).  The root of the
- * pair is the one nearest LAPACK's in ln|lambda| / dt and arg(lambda) / dt
+ * pair is the one nearest the solver's in ln|lambda| / dt and arg(lambda) / dt
  * (both O(|nu|) and formed without cancellation at any dt).  Where dt^2
  * |Mc| or dt |Rc| exceeds 2^900 the pencil would overflow; there every
  * growing root is of order dt^2 Mc - hr dt Rc (relative corrections below
@@ -52,7 +54,7 @@
  * for the largest real mu of det(4 mu^2 I - cross mu R + M) = 0, from a
  * companion.  For symmetric R >= 0, M <= 0 every such mu is real (the
  * quadratic x^H (...) x has the discriminant cross^2 r^2 - 16 s >= 0), so
- * the imaginary parts LAPACK gives a double root are dropped; otherwise a
+ * the imaginary parts the solver gives a double root are dropped; otherwise a
  * mu counts as real within 1e-6 of its modulus.
  */
 
@@ -151,12 +153,12 @@ double sphstab__frob(int n, const double *a)
     top = fmax(top, fabs(a[i]));
   if (!(top > 0.0) || !sphstab__finite(top))
     return top;
-  e = ilogb(top);
+  e = sphstab__ilogb(top);
   for (i = 0; i < n * n; i++) {
-    double x = ldexp(a[i], -e);
+    double x = sphstab__ldexp(a[i], -e);
     sum += x * x;
   }
-  return ldexp(sqrt(sum), e);
+  return sphstab__ldexp(sqrt(sum), e);
 }
 
 /* The companion pencil of P (deg blocks of d, column-major of order
@@ -188,9 +190,9 @@ static void pencil(int d, int deg, const double *P, double lead, double *a, doub
  * (r, s), so the root is one of the pair's, which the row's closed forms
  * give without cancellation at every dt (the method above). */
 typedef struct {
-  double re, im; /* the root, from LAPACK */
+  double re, im; /* the root, from the eigensolver */
   double r, s;   /* its pair (near roots only) */
-  int near;      /* 1: within LAPACK's error of the unit circle (rate 0), so refined */
+  int near;      /* 1: within the solver's error of the unit circle (rate 0), so refined */
   int exact;     /* 1: the root is a root of the pair (r, s) */
   int mirror;    /* 1: the conjugate of the root before it (take that one's, conjugated) */
   double ln;     /* its ln|lambda| / dt, once general_root has formed it */
@@ -251,7 +253,7 @@ static int poly_pass(const sphstab__mode *md, int deg, const double *P, double l
     rm = fmax(rm, fabs(md->Rc[j]));
   }
   if (sqrt(mm) + rm + dt * mm > 0.0)
-    e = ilogb(sqrt(mm) + rm + dt * mm) + 1;
+    e = sphstab__ilogb(sqrt(mm) + rm + dt * mm) + 1;
   f = INT_MIN;
   for (k = 0; k <= deg; k++) {
     double pk = 0.0;
@@ -259,13 +261,13 @@ static int poly_pass(const sphstab__mode *md, int deg, const double *P, double l
       pk = fmax(pk, fabs(P[k * d * d + j]));
     if (k == deg)
       pk = lead;
-    if (pk > 0.0 && ilogb(pk) + e * k > f)
-      f = ilogb(pk) + e * k; /* in exponents: tau^k |P_k| may overflow */
+    if (pk > 0.0 && sphstab__ilogb(pk) + e * k > f)
+      f = sphstab__ilogb(pk) + e * k; /* in exponents: tau^k |P_k| may overflow */
   }
   for (k = 0; k < deg; k++)
     for (j = 0; j < d * d; j++)
-      Q[k * d * d + j] = ldexp(P[k * d * d + j], e * k - f);
-  lead = ldexp(lead, e * deg - f);
+      Q[k * d * d + j] = sphstab__ldexp(P[k * d * d + j], e * k - f);
+  lead = sphstab__ldexp(lead, e * deg - f);
   bp = lead == 1.0 ? NULL : b;
   pencil(d, deg, Q, lead, a, bp);
   na = sphstab__frob(n, a);
@@ -273,12 +275,12 @@ static int poly_pass(const sphstab__mode *md, int deg, const double *P, double l
   if ((st = vectors ? sphstab__eigvec(n, a, bp, wr, wi, be, v)
                     : sphstab__eigval(n, a, bp, wr, wi, be)) != SPHSTAB_OK)
     return st;
-  /* LAPACK's backward error, 64 n eps of the pencil, as an error of each
+  /* The solver's backward error, 64 n eps of the pencil, as an error of each
    * root (its condition number taken as 1: the margin covers a few). */
   eps = 64.0 * (double)n * DBL_EPSILON;
   for (j = 0; j < n; j++) {
     double xr = be[j] > 0.0 ? wr[j] / be[j] : -HUGE_VAL, xim = be[j] > 0.0 ? wi[j] / be[j] : 0.0;
-    double re = ldexp(xr, e), im = ldexp(xim, e);
+    double re = sphstab__ldexp(xr, e), im = sphstab__ldexp(xim, e);
     out[j].re = re;
     out[j].im = im;
     out[j].exact = 0;
@@ -286,7 +288,7 @@ static int poly_pass(const sphstab__mode *md, int deg, const double *P, double l
     /* An error dnu moves ln|1 + dt nu| / dt by dnu / |1 + dt nu|. */
     out[j].near = sphstab__finite(re) && sphstab__finite(im) &&
                   fabs(root_ln(re, im, dt)) * fmax(1.0, hypot(1.0 + dt * re, dt * im)) <=
-                      ldexp(eps * (na + hypot(xr, xim) * nb), e);
+                      sphstab__ldexp(eps * (na + hypot(xr, xim) * nb), e);
     near |= out[j].near;
   }
   if (!vectors)
@@ -321,7 +323,7 @@ static int poly_pass(const sphstab__mode *md, int deg, const double *P, double l
 static int poly_roots(const sphstab__mode *md, int deg, const double *P, double lead, double dt,
                       groot *out)
 {
-  /* The vectors only where a root is within LAPACK's error of the unit
+  /* The vectors only where a root is within the solver's error of the unit
    * circle (rate 0): elsewhere its root is as good as the pair's. */
   int st = poly_pass(md, deg, P, lead, dt, 0, out);
   return st == 1 ? poly_pass(md, deg, P, lead, dt, 1, out) : st;
