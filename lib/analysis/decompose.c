@@ -12,7 +12,7 @@
  * symmetric), the mode's eigenvalues and path follow from them alone:
  * the symmetric M's eigenvalues and eigenvectors (core/eig.h), rotated
  * within near-degenerate clusters until R is diagonal there (then M and R
- * commute and each column is a scalar pair), or dgeev's eigenvalues of a
+ * commute and each column is a scalar pair), or the QR's eigenvalues of a
  * non-symmetric M (the general path).  The round-off rule cleans the
  * eigenvalues within md->tol of 0.
  */
@@ -69,9 +69,9 @@ static void commute(sphstab__mode *md)
   md->commuting = off <= 64.0 * DBL_EPSILON * nR;
 }
 
-/* The general path's M (not symmetric): its eigenvalues by dgeev, sorted
+/* The general path's M (not symmetric): its eigenvalues by the QR, sorted
  * by real part, in lam (real parts) and lim (imaginary parts); m gets the
- * real parts cleaned by the round-off rule.  0, or -1 if dgeev fails. */
+ * real parts cleaned by the round-off rule.  0, or -1 if the QR fails. */
 static int general_eig(sphstab__mode *md)
 {
   double a[9], wr[3], wi[3], itol = md->tol;

@@ -155,8 +155,8 @@ int sphstab__search_run(const sphstab_scene *s, sphstab__result *res)
 
 /* The largest eigenvalue of chi K, the kernel terms' part of the mode.
  * A solid's K = m F0 T + 2 m R0 T_AS with a deviatoric prestress is not
- * symmetric: then the largest real part of its eigenvalues (dgeev), or
- * -HUGE_VAL if dgeev fails. */
+ * symmetric: then the largest real part of its eigenvalues (the QR of
+ * core/hqr.c), or -HUGE_VAL if the QR fails. */
 static double kernel_lmax(const sphstab__mode *md)
 {
   double K[9], w[3], Q[9];

@@ -24,7 +24,7 @@
  *
  * The search's part (source.h; search.c has the contract): one pass over
  * the zone grid (its sums are planned; O(1) small dense algebra per point,
- * plus two dgeev of order 2d on the general path) on the scene's threads,
+ * plus two eigen-solves of order 2d on the general path) on the scene's threads,
  * every point visited into the records; for each of the four objectives
  * the REFINE best strict local minima of the grid are refined by a compass
  * search (steps along each axis, halved when none improves, down to

@@ -43,7 +43,7 @@ SPHSTAB_HIDDEN int sphstab__hqr(int n, double *a, double *wr, double *wi, double
  * be[j] >= 0, 0 for an infinite one), its vector column j of v (n x n,
  * column-major) when wi[j] = 0, and v_j +- i v_{j+1} for the pair j, j + 1
  * when wi[j] > 0 (LAPACK's convention).  SPHSTAB_EDOM when an entry is not
- * finite, ENOCONV when LAPACK fails. */
+ * finite, ENOCONV when dggev or the QR fails. */
 SPHSTAB_HIDDEN int sphstab__eigvec(int n, double *a, double *b, double *wr, double *wi, double *be,
                                    double *v);
 /* The same without the vectors. */

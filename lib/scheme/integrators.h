@@ -23,7 +23,7 @@
  *     closed form (roots, rate, dt limit, Jury indicator: the row's pair
  *     members);
  *   - general (M and R do not commute, or M is not symmetric): the row's
- *     general members on the d x d matrices Mc, Rc (LAPACK).
+ *     general members on the d x d matrices Mc, Rc (core/eig.h's solvers).
  *
  * Adding an integrator is one row (a file with its members, and its entry
  * in integrators.c): its state (copies, accel, the neutral roots), its
@@ -61,7 +61,7 @@ struct sphstab__integrator_type {
   double (*jury)(const sphstab__integrator_type *it, double r, double s, double dt);
   /* The general path of a mode: its npair d roots (unsorted) and the
    * largest ln|lambda| / dt; the largest stable dt; the Jury indicator.
-   * SPHSTAB_OK or ENOCONV (LAPACK); the indicator is -HUGE_VAL when it
+   * SPHSTAB_OK or ENOCONV (the eigensolver); the indicator is -HUGE_VAL when it
    * cannot be formed. */
   int (*general_roots)(const sphstab__integrator_type *it, const sphstab__mode *md, double dt,
                        double *re, double *im, double *rate);
@@ -149,8 +149,9 @@ SPHSTAB_HIDDEN void sphstab__mode_F(const sphstab__mode *md, double *F, size_t *
 /* The general path of the leapfrog (deg 2, lead 1, hr 1) and KDK (deg 3,
  * lead dt, hr 3/2) in the nu form, lambda = 1 + dt nu: the deg d roots of
  * P(nu) = lead nu^deg I + sum_k P_k nu^k (P_0 .. P_(deg-1) d x d
- * row-major) by LAPACK, each near the unit circle refined to the row's
- * root of its eigenvector's pair, into re, im (lambda), and the largest
+ * row-major) by the eigensolvers of core/eig.h, each near the unit
+ * circle refined to the row's root of its eigenvector's pair, into re, im
+ * (lambda), and the largest
  * ln|lambda| / dt in *rate; where dt^2 |Mc| or dt |Rc| is beyond 2^900
  * (P would overflow) the d largest roots, those of dt^2 Mc - hr dt Rc to
  * relative 2^-900, the others 0.  SPHSTAB_OK, EDOM or ENOCONV. */

@@ -34,8 +34,8 @@
  * relative to |mu|, except that a nearly neutral oscillation
  * (2 Re mu ~ -|mu|^2) loses a factor 1 / |mu|^2; above 2^900 the cubic is
  * scaled by a power of two (the rate from the logarithms, as the
- * leapfrog's).  The cubic's roots come from LAPACK's dgeev on its
- * companion and up to three Newton steps on the cubic itself.  The general
+ * leapfrog's).  The cubic's roots come from the small QR (core/hqr.c) on
+ * its companion and up to three Newton steps on the cubic itself.  The general
  * path: the 3d roots nu of the cubic matrix polynomial of general_roots,
  * each refined by the pair of its eigenvector (general.c).
  */
@@ -50,7 +50,7 @@ typedef double complex cplx;
 static double ln1p_abs(cplx mu) { return sphstab__log1p_abs(creal(mu), cimag(mu)); }
 
 /* The roots of the monic cubic z^3 + c2 z^2 + c1 z + c0 (real coefficients)
- * into z[3]: dgeev on the companion, then Newton on the cubic (at most
+ * into z[3]: the QR on the companion, then Newton on the cubic (at most
  * three steps, each kept only when it lowers |value|).  0 on success. */
 static int cubic_roots(double c2, double c1, double c0, cplx z[3])
 {
