@@ -2,7 +2,6 @@
 #include <complex.h>
 #include <float.h>
 #include <math.h>
-#include <string.h>
 
 #include "core/eig.h"
 #include "core/num.h"
@@ -14,29 +13,26 @@
  * JAMA EigenvalueDecomposition, for orders n <= SPHSTAB__EIGVEC_MAX:
  *
  *  1. the matrix is scaled by a power of two to a largest entry in [1, 2)
- *     (exact; undone on the eigenvalues), so that inputs near 1e+-300
- *     neither overflow nor underflow in the sums of squares below;
+ *     (exact), so that no sum of squares below overflows or underflows;
  *  2. balancing as LAPACK's dgebal does by default (dgeev's): a
  *     permutation that isolates the eigenvalues of rows and columns that
  *     are 0 off the diagonal (exactly: a mode's cleaned M gives such
  *     columns, whose root 0 must stay 0), then D^-1 A D over the rest with
  *     D a diagonal of powers of two (exact) that makes each row's and
  *     column's norms comparable;
- *  3. Householder reduction to upper Hessenberg form H = Q^T A Q, with Q
- *     accumulated when the vectors are wanted;
+ *  3. Householder reduction to Hessenberg form H = Q^T A Q (Q kept for
+ *     the vectors);
  *  4. Francis double-shift QR on H with deflation where a subdiagonal
  *     entry falls below DBL_EPSILON of its diagonal neighbours, the two
  *     exceptional shifts of EISPACK and MATLAB after 10 and 30 iterations
  *     without deflation (repeated every 40), and a cap of 30 max(10, n)
  *     iterations per eigenvalue, as LAPACK's dlahqr: beyond it ENOCONV.
  *     Without vectors only the active window is updated (hqr), with them
- *     the whole quasi-triangular Schur form T and Q (hqr2); the window
- *     gets the same operations either way, so the eigenvalues are the
- *     same bits with or without vectors;
- *  5. the eigenvectors of T by back-substitution (a 2 x 2 block's complex
- *     pair in complex arithmetic), scaled down where they would overflow,
- *     then multiplied by Q, D and the permutation and normalised to unit
- *     Euclidean norm (a complex pair jointly; its phase is not fixed).
+ *     the Schur form T and Q (hqr2); the window gets the same operations
+ *     either way: the same eigenvalues, bit for bit;
+ *  5. the eigenvectors of T by back-substitution (complex pairs in complex
+ *     arithmetic, scaled down where they would overflow), times Q, D and
+ *     the permutation, of unit norm (a pair jointly; its phase free).
  *
  * Conventions are LAPACK's dgeev's: eigenvalue j is wr[j] + i wi[j], in
  * the order of T's diagonal, a complex pair at j, j + 1 with wi[j] > 0
@@ -51,17 +47,17 @@
  * balancing's D does to them (|D| |D^-1|): what dgeev gives
  * (tests/test_small_eig.c holds the two side by side).
  *
- * Machine constants are compile-time (DBL_EPSILON); the workspace lives on
- * the stack; nothing is allocated and nothing global is touched.
+ * Special cases: a non-finite entry is SPHSTAB_EDOM; the zero matrix has
+ * the eigenvalues 0 and the unit vectors.  Constants are compile-time
+ * (DBL_EPSILON), the workspace on the stack.
  */
 
 #define NMAX SPHSTAB__EIGVEC_MAX
 #define EPS DBL_EPSILON
 
-/* The state of the reduction: H (column-major, order n), the
- * accumulated transformation Q (NULL for values only), |H|_1 of the
- * Hessenberg part (the deflation test's fallback scale), and the block
- * lo..hi left by the permutation (H upper triangular outside it). */
+/* The reduction: H (column-major, order n), its transformation Q (NULL
+ * for values only), |H|_1 of its Hessenberg part (the deflation test's
+ * fallback scale), the block lo..hi the permutation leaves. */
 typedef struct {
   int n, lo, hi;
   double *h, *q, norm;
@@ -89,7 +85,7 @@ static void exchange(schur *S, int j, int m)
 }
 
 /* 1 when row j (col 0) or column j (col 1) of H is 0 off the diagonal
- * over the indices from to hi. */
+ * over the indices from..hi. */
 static int isolated(const schur *S, int j, int from, int col)
 {
   int i;
@@ -321,10 +317,9 @@ static void deflate_pair(schur *S, int en, double exshift, double *wr, double *w
   rotate(S, en - 1, p / r, q / r);
 }
 
-/* The shifts of a sweep on the window l..en (l <= en - 2) as the
- * trace-and-determinant data x, y, w of its trailing 2 x 2 block, or the
- * exceptional ones after 10 and 30 iterations without deflation (the
- * shifted diagonal's offset added to exshift). */
+/* The shifts of a sweep on the window ..en: x, y, w of its trailing 2 x 2
+ * block, or the exceptional ones after 10 and 30 iterations without
+ * deflation (the diagonal's shift added to exshift). */
 static void shifts(schur *S, int en, int iter, double *exshift, double *x, double *y, double *w)
 {
   int i;
