@@ -17,8 +17,9 @@
  *    at NMODE pseudo-random oblique wave vectors, cubic kernel, symmetric
  *    form, summation density, strain -0.01, each with alpha = 0 (R = 0: the
  *    commuting path, the eigen-decomposition of S and the 2 x 2 roots per
- *    mode) and alpha = 0.5 (R and S do not commute at an oblique k: LAPACK
- *    on the 2d x 2d matrix); h/dx from 1 to 4 (2D) or 3 (3D).  The time per
+ *    mode) and alpha = 0.5 (R and S do not commute at an oblique k: the
+ *    general path's QR on the 2d x 2d companion); h/dx from 1 to 4 (2D) or
+ *    3 (3D).  The time per
  *    call is the median of REPS passes over the modes; ns per neighbour is
  *    that over sphstab_scene_shells (the neighbours x_j != 0 within
  *    kappa h).
@@ -340,8 +341,9 @@ static int only(const char *what, const char *lat, const char *eta_s)
   if (L == NULL || *end != '\0' || !(eta > 0.0) ||
       (!search && !dtm && strcmp(what, "rs_k") != 0 && strcmp(what, "rate_k") != 0 &&
        strcmp(what, "rate_k_visc") != 0)) {
-    fprintf(stderr, "bench_nd: --only rs_k|rate_k|rate_k_visc|search|dt_max LATTICE H_OVER_DX: "
-                    "got '%s %s %s'\n",
+    fprintf(stderr,
+            "bench_nd: --only rs_k|rate_k|rate_k_visc|search|dt_max LATTICE H_OVER_DX: "
+            "got '%s %s %s'\n",
             what, lat, eta_s);
     return 2;
   }

@@ -425,8 +425,8 @@ ndsummary=$(awk -F'\t' '
                    if ($6 > tf) { tf = $6; tfl = $2 " at h/dx " $3 } }
   END {
     printf "Over the rows of the first table, one mode costs a median %.3g ns per neighbour on the commuting path ", med(v0, n)
-    printf "(alpha 0) and %.3g ns per neighbour with viscosity, where the general path adds a median %.3g us ", med(v1, n), med(g, n) / 1000
-    printf "of LAPACK per mode.  Over the second, the largest (scan - search) / search of the rate is %.1e ", er
+    printf "(alpha 0) and %.3g ns per neighbour with viscosity, where the general path (the viscous sums, the eigen-solves and the refinement) adds a median %.3g us ", med(v1, n), med(g, n) / 1000
+    printf "per mode.  Over the second, the largest (scan - search) / search of the rate is %.1e ", er
     printf "and the largest (search - scan) / scan of dt_max %.1e (both must be <= 0 up to round-off); ", ed
     printf "the slowest first search (the zone grid planned) took %.3g ms (%s).", tf, tfl
   }' "$tmp/nd.tsv")
@@ -448,8 +448,9 @@ for the lattice sums t, T and V, then small dense algebra: on the commuting
 path (alpha 0, or k on a symmetry line) the eigen-decomposition of the
 d x d matrix S and the cancellation-free 2 x 2 roots per mode, so the cost
 is a few hundred ns plus tens of ns per neighbour; with viscosity at an
-oblique k, S and R do not commute and LAPACK's \`dgeev\` on the 2d x 2d
-matrix adds several microseconds, which dominate below a few hundred
+oblique k, S and R do not commute and the general path (the library's QR,
+\`lib/core/hqr.c\`, on the 2d x 2d companion, and the refinement of the roots
+near the unit circle) adds microseconds, which dominate below a few hundred
 neighbours.  The zone search (second table) plans the zone grid on its
 first call (the lattice sums at every grid point: *first search*), then
 each search is a pass over the planned grid plus a bounded number of
