@@ -117,23 +117,16 @@ static void fixed(char *s, size_t size, size_t n, const double *x, const char *w
   snprintf(s + len, size - len, "%s%s", word ? "," : "", word ? word : "");
 }
 
-/* The map column's word: the y axis as sphstab-map's --map names it. */
+/* The map column's word: the y axis as sphstab-map's --map names it, the
+ * enum's name but "zone" for the zone's axes and "direction" for k. */
 static const char *map_word(const sphstab_map_spec *s)
 {
-  static const char *const words[SPHSTAB_MAP_AXIS_COUNT] = {
-      [SPHSTAB_MAP_AXIS_NONE] = "none",
-      [SPHSTAB_MAP_AXIS_H_OVER_DX] = "h-over-dx",
-      [SPHSTAB_MAP_AXIS_KERNEL] = "kernel",
-      [SPHSTAB_MAP_AXIS_STRAIN] = "strain",
-      [SPHSTAB_MAP_AXIS_AS_EPSILON] = "as-epsilon",
-      [SPHSTAB_MAP_AXIS_BACKGROUND_PRESSURE] = "background-pressure",
-      [SPHSTAB_MAP_AXIS_CFL] = "cfl",
-      [SPHSTAB_MAP_AXIS_DT] = "dt",
-      [SPHSTAB_MAP_AXIS_THETA] = "theta",
-      [SPHSTAB_MAP_AXIS_ZONE_U] = "zone",
-      [SPHSTAB_MAP_AXIS_ZONE_V] = "zone",
-      [SPHSTAB_MAP_AXIS_K] = "direction"};
-  return s->x_axis == SPHSTAB_MAP_AXIS_ZONE_U ? "zone" : words[s->y_axis];
+  if (s->x_axis == SPHSTAB_MAP_AXIS_ZONE_U || s->y_axis == SPHSTAB_MAP_AXIS_ZONE_U ||
+      s->y_axis == SPHSTAB_MAP_AXIS_ZONE_V)
+    return "zone";
+  if (s->y_axis == SPHSTAB_MAP_AXIS_K)
+    return "direction";
+  return sphstab_enum_name(SPHSTAB_ENUM_MAP_AXIS, (int)s->y_axis);
 }
 
 sphstab_map_csv *sphstab_map_csv_alloc(const sphstab_map_plan *mp, int without, int *status)
