@@ -75,24 +75,20 @@ static SPHSTAB__INLINE void jacobi(int n, double *a, double *Q)
 
 void sphstab__symeig(int n, const double *a0, double *w, double *Q)
 {
-  double a[9], top = 0.0, down, up;
-  int i, j, e = 0, mul;
+  double a[9], top = 0.0;
+  int i, j, e = 0;
   /* cppcheck-suppress uninitvar ; every caller fills n x n entries in a loop cppcheck does not follow */
   memcpy(a, a0, (size_t)(n * n) * sizeof *a);
   /* Scaled by a power of two near the largest entry (exact), so that the
    * sums of squares of the convergence test neither overflow nor
-   * underflow (entries beyond 1e154 stopped it before any rotation).  By
-   * a product with 2^-e where 2^-e and 2^e are normal numbers (the same
-   * correctly rounded result as ldexp, without its call), else ldexp. */
+   * underflow (entries beyond 1e154 stopped it before any rotation);
+   * num.h's inline ldexp, a product where the power is a normal number. */
   for (i = 0; i < n * n; i++)
     top = fmax(top, fabs(a[i]));
   if (top > 0.0 && sphstab__finite(top))
-    e = ilogb(top);
-  mul = e >= DBL_MIN_EXP && e <= -DBL_MIN_EXP;
-  down = ldexp(1.0, -e);
-  up = ldexp(1.0, e);
+    e = sphstab__ilogb(top);
   for (i = 0; i < n * n; i++)
-    a[i] = mul ? a[i] * down : ldexp(a[i], -e);
+    a[i] = sphstab__ldexp(a[i], -e);
   for (i = 0; i < n * n && Q != NULL; i++)
     Q[i] = i % (n + 1) == 0 ? 1.0 : 0.0;
   if (n == 3 && Q != NULL)
@@ -104,7 +100,7 @@ void sphstab__symeig(int n, const double *a0, double *w, double *Q)
   else
     jacobi(n, a, Q);
   for (i = 0; i < n; i++)
-    w[i] = mul ? a[i * n + i] * up : ldexp(a[i * n + i], e);
+    w[i] = sphstab__ldexp(a[i * n + i], e);
   /* Ascending order, the eigenvectors along. */
   for (i = 1; i < n; i++)
     for (j = i; j > 0 && w[j] < w[j - 1]; j--) {
