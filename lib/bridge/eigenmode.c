@@ -6,6 +6,7 @@
 #include <lapacke.h>
 
 #include "core/num.h"
+#include "plan/params.h"
 #include "plan/solid.h"
 #include "sim/sim.h"
 
@@ -25,21 +26,6 @@
  * density by summation in set_state; the eigenvectors with lambda != 1
  * have zeta = m t.u, so that is theirs).
  */
-
-/* 1 if scene and simulation describe the same scheme. */
-static int same_scheme(const sphstab_params *a, const sphstab_params *b)
-{
-  return a->kernel == b->kernel && a->dim == b->dim && a->dx == b->dx && a->h == b->h &&
-         a->mass == b->mass && a->rho0 == b->rho0 && a->bulk_modulus == b->bulk_modulus &&
-         a->alpha == b->alpha && a->epsilon == b->epsilon && a->dt == b->dt && a->form == b->form &&
-         a->density == b->density && a->lattice == b->lattice && a->as_epsilon == b->as_epsilon &&
-         a->as_epsilon_c == b->as_epsilon_c && a->as_n == b->as_n && a->as_dp == b->as_dp &&
-         a->as_frozen == b->as_frozen && a->xsph_epsilon == b->xsph_epsilon && a->eos == b->eos &&
-         a->gamma == b->gamma && a->background_pressure == b->background_pressure &&
-         a->integrator == b->integrator && a->shear_modulus == b->shear_modulus &&
-         memcmp(a->deviatoric_prestress, b->deviatoric_prestress, sizeof a->deviatoric_prestress) ==
-             0;
-}
 
 /* 1 if p is a scheme of version 0.2, whose eigenmode starts are kept bit
  * for bit. */
@@ -180,7 +166,7 @@ static int scene_ok(const sphstab_sim *sim, const sphstab_scene *scene)
 {
   sphstab_params sp;
   sphstab_scene_get_params(scene, &sp);
-  return same_scheme(&sp, &sim->p) ? SPHSTAB_OK : SPHSTAB_EINVAL;
+  return sphstab__params_equal(&sp, &sim->p) ? SPHSTAB_OK : SPHSTAB_EINVAL;
 }
 
 int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size_t k,

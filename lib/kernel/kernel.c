@@ -321,6 +321,11 @@ sphstab_kernel *sphstab_kernel_gaussian_alloc(double cutoff, int *status)
   gaussian_norms(cutoff, k->norm);
   k->breaks[0] = cutoff;
 done:
+  return sphstab__kernel_done(k, st, status);
+}
+
+sphstab_kernel *sphstab__kernel_done(sphstab_kernel *k, int st, int *status)
+{
   if (st != SPHSTAB_OK) {
     sphstab_kernel_free(k);
     k = NULL;

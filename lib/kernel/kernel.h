@@ -59,6 +59,11 @@ static inline void sphstab__bspline_fd(int quintic, double q, double *f, double 
     *d2f = o2;
 }
 
+/* A kernel constructor's last step: k when st is SPHSTAB_OK, else NULL
+ * with k released (sphstab_kernel_free); st into *status unless status is
+ * NULL. */
+SPHSTAB_HIDDEN sphstab_kernel *sphstab__kernel_done(sphstab_kernel *k, int st, int *status);
+
 /* The cubic kernel (the default of sphstab_params). */
 SPHSTAB_HIDDEN const sphstab_kernel *sphstab__kernel_default(void);
 

@@ -321,13 +321,7 @@ sphstab_kernel *sphstab_kernel_alloc(const sphstab_kernel_def *def, int *status)
     }
   }
 done:
-  if (st != SPHSTAB_OK) {
-    sphstab_kernel_free(k);
-    k = NULL;
-  }
-  if (status)
-    *status = st;
-  return k;
+  return sphstab__kernel_done(k, st, status);
 }
 
 double sphstab_h_from_support_radius(const sphstab_kernel *k, double support_radius)

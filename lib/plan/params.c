@@ -101,36 +101,96 @@ static int fail(verdict *v, int status, const char *field, const char *reason)
   return 0;
 }
 
-/* The positive lengths and material constants, in the order of the struct. */
+/* Every field but size: its name, place and kind, and for the numbers the
+ * range numbers_ok checks; one row per field, in the order numbers_ok
+ * names the first offending one. */
+enum { F_DOUBLE, F_INT, F_PTR, F_TENSOR };
+enum { R_ANY, R_POSITIVE, R_NONNEGATIVE };
+#define FIELD(name, kind, range) #name, offsetof(sphstab_params, name), kind, range
+static const struct {
+  const char *name;
+  size_t offset;
+  unsigned char kind, range;
+} fields[] = {
+    {FIELD(dx, F_DOUBLE, R_POSITIVE)},
+    {FIELD(h, F_DOUBLE, R_POSITIVE)},
+    {FIELD(mass, F_DOUBLE, R_POSITIVE)},
+    {FIELD(rho0, F_DOUBLE, R_POSITIVE)},
+    {FIELD(bulk_modulus, F_DOUBLE, R_POSITIVE)},
+    {FIELD(alpha, F_DOUBLE, R_NONNEGATIVE)},
+    {FIELD(epsilon, F_DOUBLE, R_NONNEGATIVE)},
+    {FIELD(dt, F_DOUBLE, R_POSITIVE)},
+    {FIELD(as_epsilon, F_DOUBLE, R_NONNEGATIVE)},
+    {FIELD(as_epsilon_c, F_DOUBLE, R_NONNEGATIVE)},
+    {FIELD(as_n, F_DOUBLE, R_POSITIVE)},
+    {FIELD(as_dp, F_DOUBLE, R_NONNEGATIVE)},
+    {FIELD(xsph_epsilon, F_DOUBLE, R_NONNEGATIVE)},
+    {FIELD(gamma, F_DOUBLE, R_POSITIVE)},
+    {FIELD(shear_modulus, F_DOUBLE, R_NONNEGATIVE)},
+    {FIELD(background_pressure, F_DOUBLE, R_ANY)},
+    {FIELD(kernel, F_PTR, R_ANY)},
+    {FIELD(dim, F_INT, R_ANY)},
+    {FIELD(lattice, F_INT, R_ANY)},
+    {FIELD(eos, F_INT, R_ANY)},
+    {FIELD(form, F_INT, R_ANY)},
+    {FIELD(density, F_INT, R_ANY)},
+    {FIELD(as_frozen, F_INT, R_ANY)},
+    {FIELD(integrator, F_INT, R_ANY)},
+    {FIELD(deviatoric_prestress, F_TENSOR, R_ANY)},
+};
+#undef FIELD
+/* F_INT reads the enums as int: a build where one is not int-sized fails here. */
+typedef char enums_are_int_sized[sizeof(sphstab_lattice) == sizeof(int) &&
+                                         sizeof(sphstab_eos) == sizeof(int) &&
+                                         sizeof(sphstab_form) == sizeof(int) &&
+                                         sizeof(sphstab_density) == sizeof(int) &&
+                                         sizeof(sphstab_integrator) == sizeof(int)
+                                     ? 1
+                                     : -1];
+
+/* The field of row i of `fields` in p, as bytes. */
+static const void *field_at(const sphstab_params *p, size_t i)
+{
+  return (const char *)p + fields[i].offset;
+}
+
+int sphstab__params_equal(const sphstab_params *a, const sphstab_params *b)
+{
+  size_t i, j;
+  for (i = 0; i < sizeof fields / sizeof fields[0]; i++) {
+    const void *x = field_at(a, i), *y = field_at(b, i);
+    switch (fields[i].kind) {
+    case F_DOUBLE:
+    case F_TENSOR:
+      for (j = 0; j < (fields[i].kind == F_TENSOR ? 9u : 1u); j++)
+        if (((const double *)x)[j] != ((const double *)y)[j])
+          return 0;
+      break;
+    case F_INT: /* the enums are int-sized (enums_are_int_sized) */
+      if (*(const int *)x != *(const int *)y)
+        return 0;
+      break;
+    default:
+      if (*(const void *const *)x != *(const void *const *)y)
+        return 0;
+    }
+  }
+  return 1;
+}
+
+/* The positive lengths and material constants. */
 static int numbers_ok(const sphstab_params *p, verdict *v)
 {
-  static const struct {
-    const char *name;
-    size_t offset;
-    int may_be_zero;
-  } fields[] = {
-      {"dx", offsetof(sphstab_params, dx), 0},
-      {"h", offsetof(sphstab_params, h), 0},
-      {"mass", offsetof(sphstab_params, mass), 0},
-      {"rho0", offsetof(sphstab_params, rho0), 0},
-      {"bulk_modulus", offsetof(sphstab_params, bulk_modulus), 0},
-      {"alpha", offsetof(sphstab_params, alpha), 1},
-      {"epsilon", offsetof(sphstab_params, epsilon), 1},
-      {"dt", offsetof(sphstab_params, dt), 0},
-      {"as_epsilon", offsetof(sphstab_params, as_epsilon), 1},
-      {"as_epsilon_c", offsetof(sphstab_params, as_epsilon_c), 1},
-      {"as_n", offsetof(sphstab_params, as_n), 0},
-      {"as_dp", offsetof(sphstab_params, as_dp), 1},
-      {"xsph_epsilon", offsetof(sphstab_params, xsph_epsilon), 1},
-      {"gamma", offsetof(sphstab_params, gamma), 0},
-      {"shear_modulus", offsetof(sphstab_params, shear_modulus), 1},
-  };
   size_t i;
   for (i = 0; i < sizeof fields / sizeof fields[0]; i++) {
-    double x = *(const double *)(const void *)((const char *)p + fields[i].offset);
-    if (fields[i].may_be_zero ? !nonnegative(x) : !positive(x))
+    double x;
+    if (fields[i].kind != F_DOUBLE || fields[i].range == R_ANY)
+      continue;
+    x = *(const double *)field_at(p, i);
+    if (fields[i].range == R_NONNEGATIVE ? !nonnegative(x) : !positive(x))
       return fail(v, SPHSTAB_EDOM, fields[i].name,
-                  fields[i].may_be_zero ? "must be finite and >= 0" : "must be finite and > 0");
+                  fields[i].range == R_NONNEGATIVE ? "must be finite and >= 0"
+                                                   : "must be finite and > 0");
   }
   return 1;
 }

@@ -16,6 +16,10 @@ SPHSTAB_HIDDEN int sphstab__params_import(const sphstab_params *p, sphstab_param
  * written, for NULL or a size shorter than the first struct with size). */
 SPHSTAB_HIDDEN int sphstab__params_export(const sphstab_params *q, sphstab_params *p, size_t size);
 
+/* 1 if a and b are the same parameters, field by field (the numbers by
+ * ==, so 0 and -0 are equal and a NaN equals nothing), size aside. */
+SPHSTAB_HIDDEN int sphstab__params_equal(const sphstab_params *a, const sphstab_params *b);
+
 /* The density estimator of p: its own, or for SPHSTAB_DENSITY_DEFAULT the
  * default of p->dim (the paper's neighbour density in 1D, where it exists,
  * summation in 2D and 3D), as sphstab__lattice_resolve resolves the
