@@ -177,4 +177,5 @@ const sphstab__finder sphstab__chain_finder = {.name = "chain",
                                                .build = build,
                                                .stale = stale,
                                                .volume = volume,
-                                               .free = release};
+                                               .free = release,
+                                               .order_of_build = 1};

@@ -327,6 +327,7 @@ sphstab_sim *sphstab_sim_alloc(const sphstab_params *given, size_t n, sphstab_bo
   sphstab__sim_hold(sim);
   for (i = 0; i < sim->dim; i++)
     sim->xmax = fmax(sim->xmax, SPHSTAB__XI_MAX_BOXES * sim->box[i]);
+  sim->invalid = 1; /* no list yet */
   if ((st = scheme_setup(sim)) == SPHSTAB_OK)
     st = sphstab_sim_set_state(sim, NULL, NULL);
 done:
@@ -359,8 +360,14 @@ static int start_history(sphstab_sim *sim)
 }
 
 /* The state xi, v (NULL: zero; held particles at rest) at time 0, the
- * density uniform and S = S0, the list to be rebuilt: needs no
- * evaluation. */
+ * density uniform and S = S0: needs no evaluation.  The cell list stays
+ * where it still holds: the next pass rebuilds it, as after any step, when
+ * a particle is more than skin/2 from its place at the build
+ * (sphstab__sim_list), and a list that holds gives the sums a new one
+ * would, bit for bit (the same pairs in the same (I, J) order with the same
+ * images, and beyond the support pairs that add exact zeros).  The chain's
+ * pairs follow the ring order of its build's positions, so its list is
+ * rebuilt. */
 static void put_state(sphstab_sim *sim, const double *xi, const double *v)
 {
   size_t i, a, d = sim->dim;
@@ -375,7 +382,8 @@ static void put_state(sphstab_sim *sim, const double *xi, const double *v)
   }
   memset(sim->ds, 0, sim->count * sim->ns * sizeof *sim->ds); /* S = S0 */
   sim->steps = 0;
-  sim->invalid = 1; /* a new list for the new positions */
+  if (sim->nb->order_of_build)
+    sim->invalid = 1;
 }
 
 /* put_state, with its density and history. */

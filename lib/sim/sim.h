@@ -44,7 +44,12 @@ typedef struct {
  *           is forces.c's; NULL: none);
  *   volume: the neighbour-volume density at x into rho of the free
  *           particles (NULL: the finder has no order to take it from);
- *   free:   its arrays.
+ *   free:   its arrays;
+ *   order_of_build: 1 if the pairs' order follows the positions at the
+ *           build (the chain's ring order), so that a new state must
+ *           rebuild the list for its sums to have the bits of a new
+ *           simulation's; 0 if it follows the indices alone (the cells'
+ *           (I, J) order), so that a list that still holds is kept.
  */
 typedef struct {
   const char *name;
@@ -54,6 +59,7 @@ typedef struct {
   int (*stale)(const sphstab_sim *sim, const double *x);
   void (*volume)(const sphstab_sim *sim, const double *x, double *rho);
   void (*free)(sphstab_sim *sim);
+  int order_of_build;
 } sphstab__finder;
 
 SPHSTAB_HIDDEN extern const sphstab__finder sphstab__chain_finder; /* 1D */
