@@ -480,6 +480,8 @@ def cell_cost(params=None, theta=None, what=CELL_ALL, **kw):
     cp = p._to_c()
     plan, cell = c_double(), c_double()
     th = None if theta is None else _f64(theta).reshape(-1)
+    if th is not None and th.size != cp.dim:
+        raise ValueError("sphstab: cell_cost's mode has %d components, not %d" % (cp.dim, th.size))
     mask = _args.integer(what, "what", 0, _args.UINT_MAX, "cell_cost")
     with watch(p.kernel):
         st = _c.sphstab_cell_cost(byref(cp), th, mask, byref(plan), byref(cell))

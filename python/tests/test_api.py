@@ -702,6 +702,15 @@ with Test("arrays to C aligned and real, out= checked alike by every method; a S
     sc2.close()
 
 
+with Test("found by python/tests/fuzz_api.py --seed 7: cell_cost's mode of the wrong length is refused (it read beyond it)") as t:
+    for dim in (1, 2, 3):
+        for bad in ([], np.zeros(dim + 1), np.zeros((dim, 2))):
+            t.raises(ValueError, lambda: sphstab.cell_cost(dim=dim, theta=bad),
+                     "%dD cell_cost(theta of %d values)" % (dim, np.size(bad)), lambda e: "components" in str(e))
+        plan, cell = sphstab.cell_cost(dim=dim, theta=np.full(dim, 0.5))
+        t.check(plan > 0 and cell > 0, "%dD cell_cost with a mode of %d components answers" % (dim, dim))
+
+
 with Test("a Python kernel function's exception is re-raised as itself by every call that evaluated the kernel") as t:
     class Probe(Exception):
         pass
