@@ -1284,6 +1284,17 @@
       integer(c_size_t), value :: size
       integer(c_int) :: sphstab_format_double
     end function
+    function sphstab_report_scene(sc, strain, stress, buf, size, length) &
+        bind(C, name="sphstab_report_scene")
+      import
+      type(c_ptr), value :: sc
+      real(c_double), value :: strain
+      real(c_double), intent(in) :: stress(*)
+      character(kind=c_char), intent(out) :: buf(*)
+      integer(c_size_t), value :: size
+      integer(c_size_t), intent(out) :: length
+      integer(c_int) :: sphstab_report_scene
+    end function
     function sphstab_report_cell(sc, cell, buf, size, length) bind(C, name="sphstab_report_cell")
       import
       type(c_ptr), value :: sc

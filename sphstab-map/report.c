@@ -8,41 +8,13 @@
 /*
  * Every number comes from the library: the state from the scene (a stress
  * and sound speed through sphstab_material_from_stress), and the lines of
- * the cell (sphstab_cell_eval) and of each mode as the library writes them
- * (sphstab_report_cell, sphstab_report_mode), so that a Python or Fortran
+ * the scene, of the cell (sphstab_cell_eval) and of each mode as the
+ * library writes them (sphstab_report_scene, sphstab_report_cell,
+ * sphstab_report_mode), so that a Python or Fortran
  * program reports a scene in the same words.  Lines are "key: value", the
  * value a number (shortest exact form), a vector or a word, maybe a
  * comment in parentheses, so that a script reads them with awk -F': '.
  */
-
-/* "key: x y z" with n numbers in their shortest exact form, times f, and a comment. */
-static void numbers(const char *key, const double *x, size_t n, double f, const char *comment)
-{
-  size_t i;
-  printf("%s:", key);
-  for (i = 0; i < n; i++) {
-    char buf[40];
-    sphstab_format_double(f * x[i], buf, sizeof buf);
-    printf(" %s", buf);
-  }
-  printf("%s%s%s\n", comment ? " (" : "", comment ? comment : "", comment ? ")" : "");
-}
-
-static void num(const char *key, double x, const char *comment)
-{
-  numbers(key, &x, 1, 1.0, comment);
-}
-
-/* The rows of an n x n row-major matrix as key_row_1, key_row_2, ... */
-static void matrix(const char *key, const double *a, size_t n)
-{
-  size_t i;
-  char k[64];
-  for (i = 0; i < n; i++) {
-    snprintf(k, sizeof k, "%s_row_%zu", key, i + 1);
-    numbers(k, a + i * n, n, 1.0, NULL);
-  }
-}
 
 /* The scene of the options: geometry first (its density fixes rho0 for a
  * strain, and K and rho0 for a stress), then the material, then dt. */
@@ -67,60 +39,6 @@ static sphstab_scene *report_scene(const options *o, sphstab_params *p, int *st)
     return sc;
   sphstab_scene_free(sc);
   return NULL;
-}
-
-static void print_scene(const options *o, const sphstab_scene *sc, const sphstab_params *p)
-{
-  static const char *const K_words[] = {"K in sigma = -K (1 - rho0/rho)",
-                                        "K in P = (K/gamma) ((rho/rho0)^gamma - 1) + P_b",
-                                        "K in P = K (rho/rho0)^gamma"};
-  double c = sphstab_scene_sound_speed(sc), T = sphstab_scene_stress(sc), hdx = p->h / p->dx;
-  printf("sphstab report: one scene (units: dx = 1, mass = 1)\n");
-  printf("kernel: %s (support %g h)\n", sphstab_kernel_name(p->kernel),
-         sphstab_kernel_support(p->kernel));
-  printf("form: %s\ndensity: %s\ndim: %d\nlattice: %s\n", cli_enum(SPHSTAB_ENUM_FORM, p->form),
-         cli_enum(SPHSTAB_ENUM_DENSITY, p->density), p->dim,
-         cli_enum(SPHSTAB_ENUM_LATTICE, sphstab_scene_lattice(sc)));
-  num("h_over_dx", hdx, NULL);
-  num("h_support_radius_over_dx", sphstab_kernel_support(p->kernel) * hdx,
-      "H = kappa h: GADGET's h, SWIFT's H");
-  num("h_dehnen_aly_over_dx", hdx / sphstab_h_from_dehnen_aly(p->kernel, p->dim, 1.0),
-      "Dehnen & Aly's h: twice the standard deviation");
-  printf("shells: %zu%s\n", sphstab_scene_shells(sc),
-         sphstab_scene_shells(sc) == 0 ? " (warning: no neighbour within the support)" : "");
-  if (o->given[O_STRESS]) {
-    num("given_stress", o->stress, "T, positive in tension");
-    num("given_sound_speed", o->sound_speed, "c: K = c^2 rho - T, rho0 = c^2 rho^2 / K");
-  } else {
-    num("strain", o->at_strain, "1 - rho0/rho, negative in tension; K = 1");
-  }
-  num("rho0", p->rho0, NULL);
-  num("bulk_modulus", p->bulk_modulus, K_words[p->eos]);
-  num("rho", sphstab_scene_density(sc), "the estimator's uniform density");
-  num("stress", T, T > 0.0 ? "tension" : T < 0.0 ? "compression" : "unstressed");
-  num("sound_speed", c,
-      p->eos == SPHSTAB_EOS_LINEAR ? "c^2 = K rho0 / rho^2" : "c^2 = -d sigma / d rho");
-  num("alpha", p->alpha, NULL);
-  num("epsilon", p->epsilon, NULL);
-  if (!cli_schemes_default(o)) { /* the schemes, unless all at their default */
-    num("as_epsilon", p->as_epsilon, "artificial stress R = -as_epsilon sigma/rho^2 in tension");
-    num("as_epsilon_c", p->as_epsilon_c, "R = +as_epsilon_c sigma/rho^2 in compression");
-    num("as_n", p->as_n, "the exponent of f = W(r)/W(dp)");
-    num("as_dp", p->as_dp, p->as_dp > 0.0 ? "dp" : "0: dp = dx");
-    printf("as_frozen: %d (%s)\n", p->as_frozen,
-           p->as_frozen ? "R frozen at the uniform state" : "R per particle, as PySPH");
-    num("xsph_epsilon", p->xsph_epsilon, "XSPH velocity smoothing");
-    printf("eos: %s\n", cli_enum(SPHSTAB_ENUM_EOS, p->eos));
-    num("gamma", p->gamma, NULL);
-    num("background_pressure", p->background_pressure, "P_b of the Tait EOS");
-    printf("integrator: %s\n", cli_enum(SPHSTAB_ENUM_INTEGRATOR, p->integrator));
-  }
-  if (o->given[O_SHEAR_MODULUS] || o->prestress != SPHSTAB_PRESTRESS_NONE) {
-    num("shear_modulus", p->shear_modulus, "G of the elastic solid");
-    matrix("deviatoric_prestress", p->deviatoric_prestress, 3);
-  }
-  num("dt", p->dt, NULL);
-  num("cfl", c * p->dt / p->h, "c dt / h");
 }
 
 /* What a report function of the library wrote into a buffer of n bytes,
@@ -170,10 +88,12 @@ int cli_report(const options *o)
   sphstab_scene *sc;
   sphstab_cell cl;
   size_t i, d = (size_t)o->p.dim;
-  double fast[3], pi1 = 1.0;
+  double fast[3], pi1 = 1.0, given[2];
   char text[4096];
   size_t len;
   int st;
+  given[0] = o->stress;
+  given[1] = o->sound_speed;
   if ((sc = report_scene(o, &p, &st)) == NULL ||
       (st = sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_ALL, &cl))) {
     const char *field = NULL, *reason = NULL, *opt;
@@ -209,7 +129,9 @@ int cli_report(const options *o)
   if (sphstab_scene_shells(sc) == 0)
     fprintf(stderr, PROG ": warning: no neighbour lies within the kernel's support "
                          "(kappa h < dx): the particles do not interact\n");
-  print_scene(o, sc, &p);
+  st = sphstab_report_scene(sc, o->at_strain, o->given[O_STRESS] ? given : NULL, text, sizeof text,
+                            &len);
+  put(st, text, len, sizeof text);
   printf("\n");
   st = sphstab_report_cell(sc, &cl, text, sizeof text, &len);
   put(st, text, len, sizeof text);

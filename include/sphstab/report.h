@@ -41,6 +41,21 @@ int sphstab_format_double(double x, char *buf, size_t size);
  * calls they make allocate.
  */
 
+/* The lines of scene sc that open sphstab-map --report: the kernel (and
+ * its support), form, density, dimension and lattice; h/dx, also as the
+ * support radius H = kappa h and in Dehnen & Aly's convention; the shells
+ * (a warning when there is none); the state as it was given: the strain
+ * (1 - rho0/rho) when stress is NULL, else the stress stress[0] and sound
+ * speed stress[1] that sphstab_material_from_stress made it from; rho0,
+ * K (the EOS's), the estimator's rho, the stress and the sound speed; alpha
+ * and epsilon; the remedies, EOS and integrator unless all are at their
+ * defaults (sphstab_params_schemes_default); an elastic solid's (a shear
+ * modulus or a prestress) shear modulus and deviatoric prestress by rows;
+ * dt and c dt / h.  SPHSTAB_OK, or EINVAL (NULL sc or length, NULL buf
+ * with size > 0). */
+int sphstab_report_scene(const sphstab_scene *sc, double strain, const double *stress, char *buf,
+                         size_t size, size_t *length);
+
 /* The lines of cell, sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_ALL, cell)
  * of scene sc: the verdict at sc's dt (with its meaning) and for every dt,
  * dt_max (also as c dt_max / h), the criterion and its sign, the fastest

@@ -1,10 +1,9 @@
 /* report.c: a scene's report as text, a cell's lines and a mode's, every number the library's (sphstab/report.h). */
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "core/internal.h"
+#include "core/text.h"
 #include "sphstab/names.h"
 #include "sphstab/report.h"
 
@@ -16,69 +15,6 @@
  * functions.  The text is built as snprintf builds it, so that a caller's
  * buffer that is too small is told the length it needs.
  */
-
-/* The text so far: buf of size bytes, len the length of the whole text. */
-typedef struct {
-  char *buf;
-  size_t size, len;
-} text;
-
-static void put(text *t, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-
-/* Append as printf would; past the buffer's end only the length grows. */
-static void put(text *t, const char *fmt, ...)
-{
-  va_list ap;
-  size_t room = t->len < t->size ? t->size - t->len : 0;
-  int n;
-  va_start(ap, fmt);
-  n = vsnprintf(room > 0 ? t->buf + t->len : NULL, room, fmt, ap);
-  va_end(ap);
-  t->len += n > 0 ? (size_t)n : 0;
-}
-
-/* "key: x y z" with n numbers in their shortest exact form, times f, and a comment. */
-static void numbers(text *t, const char *key, const double *x, size_t n, double f,
-                    const char *comment)
-{
-  size_t i;
-  put(t, "%s:", key);
-  for (i = 0; i < n; i++) {
-    char s[SPHSTAB_NUMBER_TEXT];
-    sphstab_format_double(f * x[i], s, sizeof s);
-    put(t, " %s", s);
-  }
-  put(t, "%s%s%s\n", comment ? " (" : "", comment ? comment : "", comment ? ")" : "");
-}
-
-static void num(text *t, const char *key, double x, const char *comment)
-{
-  numbers(t, key, &x, 1, 1.0, comment);
-}
-
-/* The rows of an n x n row-major matrix as key_row_1, key_row_2, ... */
-static void matrix(text *t, const char *key, const double *a, size_t n)
-{
-  size_t i;
-  char k[64];
-  for (i = 0; i < n; i++) {
-    snprintf(k, sizeof k, "%s_row_%zu", key, i + 1);
-    numbers(t, k, a + i * n, n, 1.0, NULL);
-  }
-}
-
-/* The end of a report call: the length out, the text terminated. */
-static int done(const text *t, size_t *length)
-{
-  if (t->size > 0)
-    t->buf[t->len < t->size ? t->len : t->size - 1] = '\0';
-  *length = t->len;
-  return SPHSTAB_OK;
-}
 
 static const char *name(sphstab_enum_kind kind, int value)
 {
@@ -93,6 +29,80 @@ static int solid(const sphstab_params *p)
   for (k = 0; k < 9; k++)
     yes |= p->deviatoric_prestress[k] != 0.0;
   return yes;
+}
+
+int sphstab_report_scene(const sphstab_scene *sc, double strain, const double *stress, char *buf,
+                         size_t size, size_t *length)
+{
+  static const char *const K_words[SPHSTAB_EOS_COUNT] = {
+      "K in sigma = -K (1 - rho0/rho)", "K in P = (K/gamma) ((rho/rho0)^gamma - 1) + P_b",
+      "K in P = K (rho/rho0)^gamma"};
+  sphstab__text t = {buf, size, 0};
+  sphstab_params p;
+  double c, T, hdx, kappa;
+  size_t shells;
+  if (sc == NULL || length == NULL || (buf == NULL && size > 0))
+    return SPHSTAB_EINVAL;
+  sphstab_scene_get_params(sc, &p);
+  c = sphstab_scene_sound_speed(sc);
+  T = sphstab_scene_stress(sc);
+  hdx = p.h / p.dx;
+  kappa = sphstab_kernel_support(p.kernel);
+  shells = sphstab_scene_shells(sc);
+  sphstab__put(&t, "sphstab report: one scene (units: dx = 1, mass = 1)\n");
+  sphstab__put(&t, "kernel: %s (support %g h)\n", sphstab_kernel_name(p.kernel), kappa);
+  sphstab__put(&t, "form: %s\ndensity: %s\ndim: %d\nlattice: %s\n", name(SPHSTAB_ENUM_FORM, p.form),
+               name(SPHSTAB_ENUM_DENSITY, p.density), p.dim,
+               name(SPHSTAB_ENUM_LATTICE, sphstab_scene_lattice(sc)));
+  sphstab__put_number(&t, "h_over_dx", hdx, NULL);
+  sphstab__put_number(&t, "h_support_radius_over_dx", kappa * hdx,
+                      "H = kappa h: GADGET's h, SWIFT's H");
+  sphstab__put_number(&t, "h_dehnen_aly_over_dx",
+                      hdx / sphstab_h_from_dehnen_aly(p.kernel, p.dim, 1.0),
+                      "Dehnen & Aly's h: twice the standard deviation");
+  sphstab__put(&t, "shells: %zu%s\n", shells,
+               shells == 0 ? " (warning: no neighbour within the support)" : "");
+  if (stress != NULL) {
+    sphstab__put_number(&t, "given_stress", stress[0], "T, positive in tension");
+    sphstab__put_number(&t, "given_sound_speed", stress[1],
+                        "c: K = c^2 rho - T, rho0 = c^2 rho^2 / K");
+  } else {
+    sphstab__put_number(&t, "strain", strain, "1 - rho0/rho, negative in tension; K = 1");
+  }
+  sphstab__put_number(&t, "rho0", p.rho0, NULL);
+  sphstab__put_number(&t, "bulk_modulus", p.bulk_modulus, K_words[p.eos]);
+  sphstab__put_number(&t, "rho", sphstab_scene_density(sc), "the estimator's uniform density");
+  sphstab__put_number(&t, "stress", T,
+                      T > 0.0   ? "tension"
+                      : T < 0.0 ? "compression"
+                                : "unstressed");
+  sphstab__put_number(&t, "sound_speed", c,
+                      p.eos == SPHSTAB_EOS_LINEAR ? "c^2 = K rho0 / rho^2"
+                                                  : "c^2 = -d sigma / d rho");
+  sphstab__put_number(&t, "alpha", p.alpha, NULL);
+  sphstab__put_number(&t, "epsilon", p.epsilon, NULL);
+  if (!sphstab_params_schemes_default(&p)) { /* the schemes, unless all at their default */
+    sphstab__put_number(&t, "as_epsilon", p.as_epsilon,
+                        "artificial stress R = -as_epsilon sigma/rho^2 in tension");
+    sphstab__put_number(&t, "as_epsilon_c", p.as_epsilon_c,
+                        "R = +as_epsilon_c sigma/rho^2 in compression");
+    sphstab__put_number(&t, "as_n", p.as_n, "the exponent of f = W(r)/W(dp)");
+    sphstab__put_number(&t, "as_dp", p.as_dp, p.as_dp > 0.0 ? "dp" : "0: dp = dx");
+    sphstab__put(&t, "as_frozen: %d (%s)\n", p.as_frozen,
+                 p.as_frozen ? "R frozen at the uniform state" : "R per particle, as PySPH");
+    sphstab__put_number(&t, "xsph_epsilon", p.xsph_epsilon, "XSPH velocity smoothing");
+    sphstab__put(&t, "eos: %s\n", name(SPHSTAB_ENUM_EOS, p.eos));
+    sphstab__put_number(&t, "gamma", p.gamma, NULL);
+    sphstab__put_number(&t, "background_pressure", p.background_pressure, "P_b of the Tait EOS");
+    sphstab__put(&t, "integrator: %s\n", name(SPHSTAB_ENUM_INTEGRATOR, p.integrator));
+  }
+  if (solid(&p)) {
+    sphstab__put_number(&t, "shear_modulus", p.shear_modulus, "G of the elastic solid");
+    sphstab__put_matrix(&t, "deviatoric_prestress", p.deviatoric_prestress, 3);
+  }
+  sphstab__put_number(&t, "dt", p.dt, NULL);
+  sphstab__put_number(&t, "cfl", c * p.dt / p.h, "c dt / h");
+  return sphstab__text_end(&t, length);
 }
 
 int sphstab_report_cell(const sphstab_scene *sc, const sphstab_cell *cell, char *buf, size_t size,
@@ -110,7 +120,7 @@ int sphstab_report_cell(const sphstab_scene *sc, const sphstab_cell *cell, char 
       {"the zone-boundary modes are stable for small enough dt",
        "zero to round-off: the zone-boundary modes are neutral",
        "a zone-boundary mode grows for every dt and viscosity"}};
-  text t = {buf, size, 0};
+  sphstab__text t = {buf, size, 0};
   sphstab_params p;
   double c, lw;
   int st, nd;
@@ -122,40 +132,45 @@ int sphstab_report_cell(const sphstab_scene *sc, const sphstab_cell *cell, char 
   sphstab_scene_get_params(sc, &p);
   c = sphstab_scene_sound_speed(sc);
   nd = p.dim > 1;
-  put(&t, "verdict: %s\n",
-      verdicts[cell->verdict + (nd && cell->verdict == SPHSTAB_CELL_UNSTABLE)]);
-  put(&t, "scene_verdict: %s (for every dt)\n", name(SPHSTAB_ENUM_VERDICT, cell->scene_verdict));
-  num(&t, "dt_max", cell->dt_max, isinf(cell->dt_max) ? "no mode limits dt" : NULL);
-  num(&t, "dt_max_cfl", cell->dt_max * c / p.h, "c dt_max / h");
-  num(&t, "criterion", cell->criterion,
-      nd ? "the largest (c_T T / 4) T(K) at the zone-boundary modes K" : "c_T T sum_odd W''(j dx)");
-  put(&t, "criterion_sign: %d (%s)\n", cell->criterion_sign, signs[nd][cell->criterion_sign + 1]);
-  numbers(&t, "fastest_theta", cell->theta, (size_t)p.dim, 1.0,
-          nd ? "theta_a = k_a dx of the fastest-growing mode"
-             : "theta = k dx of the fastest-growing mode");
+  sphstab__put(&t, "verdict: %s\n",
+               verdicts[cell->verdict + (nd && cell->verdict == SPHSTAB_CELL_UNSTABLE)]);
+  sphstab__put(&t, "scene_verdict: %s (for every dt)\n",
+               name(SPHSTAB_ENUM_VERDICT, cell->scene_verdict));
+  sphstab__put_number(&t, "dt_max", cell->dt_max, isinf(cell->dt_max) ? "no mode limits dt" : NULL);
+  sphstab__put_number(&t, "dt_max_cfl", cell->dt_max * c / p.h, "c dt_max / h");
+  sphstab__put_number(&t, "criterion", cell->criterion,
+                      nd ? "the largest (c_T T / 4) T(K) at the zone-boundary modes K"
+                         : "c_T T sum_odd W''(j dx)");
+  sphstab__put(&t, "criterion_sign: %d (%s)\n", cell->criterion_sign,
+               signs[nd][cell->criterion_sign + 1]);
+  sphstab__put_numbers(&t, "fastest_theta", cell->theta, (size_t)p.dim, 1.0,
+                       nd ? "theta_a = k_a dx of the fastest-growing mode"
+                          : "theta = k dx of the fastest-growing mode");
   if (nd)
-    numbers(&t, "fastest_theta_over_pi", cell->theta, (size_t)p.dim, 1.0 / SPHSTAB__PI, NULL);
+    sphstab__put_numbers(&t, "fastest_theta_over_pi", cell->theta, (size_t)p.dim, 1.0 / SPHSTAB__PI,
+                         NULL);
   else /* theta / pi, as the 1D report has always divided */
-    num(&t, "fastest_theta_over_pi", cell->theta[0] / SPHSTAB__PI, NULL);
-  num(&t, "growth_rate", cell->rate, "ln|lambda_max| / dt, per unit time");
-  num(&t, "growth_rate_c_dx", cell->rate / c, "in units of c/dx");
+    sphstab__put_number(&t, "fastest_theta_over_pi", cell->theta[0] / SPHSTAB__PI, NULL);
+  sphstab__put_number(&t, "growth_rate", cell->rate, "ln|lambda_max| / dt, per unit time");
+  sphstab__put_number(&t, "growth_rate_c_dx", cell->rate / c, "in units of c/dx");
   if (nd) {
-    put(&t, "long_wave_speed: none (1D only: in 2D/3D it depends on the direction)\n");
+    sphstab__put(&t, "long_wave_speed: none (1D only: in 2D/3D it depends on the direction)\n");
   } else if ((st = sphstab_long_wave_speed(sc, &lw)) == SPHSTAB_OK) {
-    num(&t, "long_wave_speed", lw, "the discrete scheme's, theta -> 0");
-    num(&t, "long_wave_speed_over_c", lw / c, NULL);
+    sphstab__put_number(&t, "long_wave_speed", lw, "the discrete scheme's, theta -> 0");
+    sphstab__put_number(&t, "long_wave_speed_over_c", lw / c, NULL);
   } else {
-    put(&t, "long_wave_speed: none (%s)\n",
-        st == SPHSTAB_EDOM ? "long waves grow: s > 0 as theta -> 0" : sphstab_strerror(st));
+    sphstab__put(&t, "long_wave_speed: none (%s)\n",
+                 st == SPHSTAB_EDOM ? "long waves grow: s > 0 as theta -> 0"
+                                    : sphstab_strerror(st));
   }
-  return done(&t, length);
+  return sphstab__text_end(&t, length);
 }
 
 /* An elastic solid's effective stiffness S_eff at theta: its eigenvalues
  * and whether they flutter, both the library's (the verdict's round-off
  * rule); without viscosity the verdict counts flutter as growth.  Returns
  * 1 for flutter. */
-static int stiffness(text *t, const sphstab_scene *sc, const double *theta, size_t d)
+static int stiffness(sphstab__text *t, const sphstab_scene *sc, const double *theta, size_t d)
 {
   double wr[3], wi[3];
   size_t i;
@@ -166,10 +181,10 @@ static int stiffness(text *t, const sphstab_scene *sc, const double *theta, size
   for (i = 0; i < d; i++) {
     double z[2] = {wr[i], wi[i]};
     snprintf(key, sizeof key, "mode_S_eff_eigenvalue_%zu", i + 1);
-    numbers(t, key, z, 2, 1.0, "re im");
+    sphstab__put_numbers(t, key, z, 2, 1.0, "re im");
   }
-  put(t, "mode_flutter: %s\n",
-      flutter ? "yes (S_eff has complex eigenvalues: grows without viscosity)" : "no");
+  sphstab__put(t, "mode_flutter: %s\n",
+               flutter ? "yes (S_eff has complex eigenvalues: grows without viscosity)" : "no");
   return flutter;
 }
 
@@ -214,7 +229,7 @@ int sphstab_report_mode(const sphstab_scene *sc, const double *theta, char *buf,
        "limit)",
        "unstable-dt (unstable at this time step: dt above this mode's limit)",
        "unstable (S(k) has an eigenvalue > 0: this mode grows for every dt and viscosity)"}};
-  text t = {buf, size, 0};
+  sphstab__text t = {buf, size, 0};
   mode m;
   size_t d, i, blen;
   char basis[160], key[64], comment[64], mod[SPHSTAB_NUMBER_TEXT];
@@ -230,48 +245,50 @@ int sphstab_report_mode(const sphstab_scene *sc, const double *theta, char *buf,
     return st;
   }
   sphstab_scene_get_params(sc, &p);
-  put(&t, "\n");
+  sphstab__put(&t, "\n");
   if (d == 1) {
-    num(&t, "mode_theta_over_pi", theta[0] / SPHSTAB__PI, NULL);
-    num(&t, "mode_theta", theta[0], "k dx");
-    num(&t, "mode_r", m.r[0], "viscous damping");
-    num(&t, "mode_s", m.s[0],
-        m.s[0] > m.bound    ? "grows for every dt"
-        : m.s[0] < -m.bound ? "restoring"
-                            : "zero to round-off");
-    num(&t, "mode_s_roundoff", m.bound, "|s| at or below it is 0 to double precision");
+    sphstab__put_number(&t, "mode_theta_over_pi", theta[0] / SPHSTAB__PI, NULL);
+    sphstab__put_number(&t, "mode_theta", theta[0], "k dx");
+    sphstab__put_number(&t, "mode_r", m.r[0], "viscous damping");
+    sphstab__put_number(&t, "mode_s", m.s[0],
+                        m.s[0] > m.bound    ? "grows for every dt"
+                        : m.s[0] < -m.bound ? "restoring"
+                                            : "zero to round-off");
+    sphstab__put_number(&t, "mode_s_roundoff", m.bound,
+                        "|s| at or below it is 0 to double precision");
   } else {
-    numbers(&t, "mode_theta_over_pi", theta, d, 1.0 / SPHSTAB__PI, NULL);
-    numbers(&t, "mode_theta", theta, d, 1.0, "k_a dx");
-    matrix(&t, "mode_R", m.r, d);
-    matrix(&t, "mode_S", m.s, d);
+    sphstab__put_numbers(&t, "mode_theta_over_pi", theta, d, 1.0 / SPHSTAB__PI, NULL);
+    sphstab__put_numbers(&t, "mode_theta", theta, d, 1.0, "k_a dx");
+    sphstab__put_matrix(&t, "mode_R", m.r, d);
+    sphstab__put_matrix(&t, "mode_S", m.s, d);
   }
   if (solid(&p))
     flutter = stiffness(&t, sc, theta, d);
-  put(&t, "mode_verdict: %s\n",
+  sphstab__put(
+      &t, "mode_verdict: %s\n",
       flutter && m.cl.verdict == SPHSTAB_CELL_UNSTABLE
           ? "unstable (S_eff has complex eigenvalues: this mode flutters and grows for every dt)"
           : verdicts[d > 1][m.cl.verdict]);
-  num(&t, "mode_dt_max", m.cl.dt_max, "this mode's limit");
+  sphstab__put_number(&t, "mode_dt_max", m.cl.dt_max, "this mode's limit");
   sphstab_report_basis(sc, basis, sizeof basis, &blen);
-  put(&t, "mode_amplification: %zu x %zu, row-major, basis %s\n", m.n, m.n, basis);
-  matrix(&t, "mode_amplification", m.a, m.n);
+  sphstab__put(&t, "mode_amplification: %zu x %zu, row-major, basis %s\n", m.n, m.n, basis);
+  sphstab__put_matrix(&t, "mode_amplification", m.a, m.n);
   for (i = 0; i < m.ne; i++) {
     double z[2] = {m.re[i], m.im[i]};
     sphstab_format_double(hypot(m.re[i], m.im[i]), mod, sizeof mod);
     snprintf(key, sizeof key, "mode_eigenvalue_%zu", i + 1);
     snprintf(comment, sizeof comment, "re im; |lambda| = %s", mod);
-    numbers(&t, key, z, 2, 1.0, comment);
+    sphstab__put_numbers(&t, key, z, 2, 1.0, comment);
   }
-  num(&t, "mode_growth_factor", m.f, "|lambda_max| per step");
-  num(&t, "mode_growth_rate", m.g, "ln|lambda_max| / dt");
-  num(&t, "mode_growth_semidiscrete", m.sd, "dt -> 0");
-  return done(&t, length);
+  sphstab__put_number(&t, "mode_growth_factor", m.f, "|lambda_max| per step");
+  sphstab__put_number(&t, "mode_growth_rate", m.g, "ln|lambda_max| / dt");
+  sphstab__put_number(&t, "mode_growth_semidiscrete", m.sd, "dt -> 0");
+  return sphstab__text_end(&t, length);
 }
 
 int sphstab_report_basis(const sphstab_scene *sc, char *buf, size_t size, size_t *length)
 {
-  text t = {buf, size, 0};
+  sphstab__text t = {buf, size, 0};
   sphstab_params p;
   char dv[16] = "", ds[24] = "";
   const char *rho;
@@ -287,11 +304,11 @@ int sphstab_report_basis(const sphstab_scene *sc, char *buf, size_t size, size_t
   if (solid(&p)) /* the solid's stress block: xx; xx, yy, xy; xx, yy, zz, xy, xz, yz */
     snprintf(ds, sizeof ds, ", -i dS (%d)", d == 1 ? 1 : d == 2 ? 3 : 6);
   if (p.integrator == SPHSTAB_INTEGRATOR_PEC)
-    put(&t, "dv^n%s, dx^n%s%s%s, then the same at the half step n-1/2", dv, dv, rho, ds);
+    sphstab__put(&t, "dv^n%s, dx^n%s%s%s, then the same at the half step n-1/2", dv, dv, rho, ds);
   else if (p.integrator == SPHSTAB_INTEGRATOR_EPEC)
-    put(&t, "dv^n%s, dx^n%s%s%s", dv, dv, rho, ds);
+    sphstab__put(&t, "dv^n%s, dx^n%s%s%s", dv, dv, rho, ds);
   else
-    put(&t, "dv^{n-1/2}%s, dx^n%s%s%s%s%s", dv, dv, rho, ds, kdk ? ", da^{n-1}" : "",
-        kdk ? dv : "");
-  return done(&t, length);
+    sphstab__put(&t, "dv^{n-1/2}%s, dx^n%s%s%s%s%s", dv, dv, rho, ds, kdk ? ", da^{n-1}" : "",
+                 kdk ? dv : "");
+  return sphstab__text_end(&t, length);
 }
