@@ -307,7 +307,8 @@
     enumerator :: SPHSTAB_ENUM_FIELD = 13
     enumerator :: SPHSTAB_ENUM_RECORD = 14
     enumerator :: SPHSTAB_ENUM_PRESTRESS = 15
-    enumerator :: SPHSTAB_ENUM_COUNT = 16
+    enumerator :: SPHSTAB_ENUM_MAP_SHOW = 16
+    enumerator :: SPHSTAB_ENUM_COUNT = 17
   end enum
   type, bind(c) :: sphstab_name_list
     type(c_ptr) :: names
@@ -322,6 +323,20 @@
   integer(c_int), parameter :: SPHSTAB_MAP_CODE_UNSTABLE = 2
   integer(c_int), parameter :: SPHSTAB_MAP_CODE_2DX = 3
   integer(c_int), parameter :: SPHSTAB_MAP_CODE_UNSTABLE_DT = 4
+  enum, bind(c)  ! sphstab_map_show
+    enumerator :: SPHSTAB_MAP_SHOW_VERDICT = 0
+    enumerator :: SPHSTAB_MAP_SHOW_GROWTH = 1
+    enumerator :: SPHSTAB_MAP_SHOW_DTMAX = 2
+    enumerator :: SPHSTAB_MAP_SHOW_CRITERION = 3
+    enumerator :: SPHSTAB_MAP_SHOW_COUNT = 4
+  end enum
+  type, bind(c) :: sphstab_map_view
+    integer(c_int) :: show  ! sphstab_map_show
+    integer(c_int) :: color
+    integer(c_int) :: prestress  ! sphstab_prestress
+    real(c_double) :: prestress_axis(3)
+    real(c_double) :: prestress_magnitude
+  end type
 
   interface
     ! status.h
@@ -1371,5 +1386,32 @@
       type(sphstab_map_cell), intent(in) :: with
       type(sphstab_map_cell), intent(in) :: without
       type(c_ptr) :: sphstab_map_remedy_effect
+    end function
+    subroutine sphstab_map_view_init(view) bind(C, name="sphstab_map_view_init")
+      import
+      type(sphstab_map_view), intent(out) :: view
+    end subroutine
+    function sphstab_map_text(mp, view, cells, without, buf, size, length) &
+        bind(C, name="sphstab_map_text")
+      import
+      type(c_ptr), value :: mp
+      type(sphstab_map_view), intent(in) :: view
+      type(sphstab_map_cell), intent(in) :: cells
+      type(sphstab_map_cell), intent(in) :: without
+      character(kind=c_char), intent(out) :: buf(*)
+      integer(c_size_t), value :: size
+      integer(c_size_t), intent(out) :: length
+      integer(c_int) :: sphstab_map_text
+    end function
+    function sphstab_map_matrix(mp, view, cells, buf, size, length) &
+        bind(C, name="sphstab_map_matrix")
+      import
+      type(c_ptr), value :: mp
+      type(sphstab_map_view), intent(in) :: view
+      type(sphstab_map_cell), intent(in) :: cells
+      character(kind=c_char), intent(out) :: buf(*)
+      integer(c_size_t), value :: size
+      integer(c_size_t), intent(out) :: length
+      integer(c_int) :: sphstab_map_matrix
     end function
   end interface

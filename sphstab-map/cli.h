@@ -12,8 +12,9 @@
  * plan (sphstab_map_plan_alloc, _check, _cost, sphstab_map_eval):
  * options.c turns argv into the options (a table of every option, one
  * number parser, names with near misses), plan.c turns them into the
- * library's template and spec and runs the map, render.c and term.c print
- * it, words.c says what a map shows and report.c prints one scene.  Units:
+ * library's template and spec and runs the map, render.c prints it in the
+ * library's words (sphstab_map_csv_row, sphstab_map_text,
+ * sphstab_map_matrix) and report.c prints one scene.  Units:
  * dx = 1, m = 1 and, for a strain, K = 1, so lengths are in dx, growth
  * rates in c/dx and time steps as CFL numbers c dt / h.
  */
@@ -27,7 +28,6 @@
 /* The map kinds, and with --report the eighth context of an option. */
 enum { MAP_STRAIN, MAP_THETA, MAP_KERNEL, MAP_ZONE, MAP_DIRECTION, MAP_AS_EPSILON,
        MAP_BACKGROUND_PRESSURE, MAP_KINDS };
-enum { SHOW_VERDICT, SHOW_GROWTH, SHOW_DTMAX, SHOW_CRITERION };
 enum { FMT_TERM, FMT_CSV, FMT_MATRIX };
 enum { ACT_MAP, ACT_HELP, ACT_VERSION, ACT_LIST_KERNELS, ACT_REPORT };
 enum { HCONV_SPHSTAB, HCONV_SUPPORT, HCONV_DEHNEN_ALY };
@@ -47,7 +47,8 @@ enum {
 #define MAX_REPORT_THETA 16
 
 typedef struct {
-  int action, map, theta_pi, show, format, color; /* color: -1 auto, 0 never, 1 always */
+  int action, map, theta_pi, format, color; /* color: -1 auto, 0 never, 1 always */
+  int show;                                 /* a sphstab_map_show */
   sphstab_params p;         /* the scene options, as the library's fields (kernel included) */
   sphstab_kernel *gaussian; /* --kernel gaussian-C (owned; p.kernel then points to it) */
   int h_convention;         /* HCONV_*: of --hdx */
@@ -81,8 +82,6 @@ void cli_free(options *o);
 int cli_fail(const char *opt, const char *arg, const char *why); /* a message; returns 2 */
 int cli_usage(FILE *f);
 extern const char *const kind_names[MAP_KINDS]; /* --map's words */
-/* The library's name of value of kind (sphstab_enum_name), "?" for none. */
-const char *cli_enum(sphstab_enum_kind kind, int value);
 /* The option of a field of sphstab_params or of sphstab_map_spec, or NULL. */
 const char *cli_option_of(const options *o, const char *field);
 /* h/dx of the library from a value of --hdx in its convention, for kernel k; NaN if none. */
@@ -95,22 +94,8 @@ void cli_map_free(map *m);
 void cli_explain(const options *o, const sphstab_map_plan *mp, const sphstab_map_error *e);
 double cli_now(void);
 
-/* render.c, term.c, words.c */
-int cli_print(const map *m); /* 0, or 1 after a message */
-void cli_print_term(const map *m);
-int cli_code(const map *m, const sphstab_map_cell *c);    /* SPHSTAB_MAP_CODE_* */
-const char *cli_remedy_word(const map *m, size_t i);      /* helps, hurts or same */
-double cli_shown_growth(const map *m, const sphstab_map_cell *c);
-int cli_one_mode(const options *o); /* every cell one mode (theta, zone, direction, --theta pi) */
-int cli_y_in_pi(const options *o);  /* the y axis in units of pi (theta, zone, direction) */
-const char *cli_x_name(const options *o);
-const char *cli_y_name(const options *o);
-const char *cli_lattice_name(const options *o);
-const char *cli_density_name(const map *m); /* the plan's density (its default resolved) */
-int cli_schemes_default(const options *o);
-void cli_header(const map *m); /* the terminal header */
-void cli_legend(const map *m, double step, double vmax, int top);
-void cli_matrix_comments(const map *m);
+/* render.c: the map in its --format; 0, or 1 after a message. */
+int cli_print(const map *m);
 
 /* report.c: --report; 0, or 1 after a message. */
 int cli_report(const options *o);

@@ -279,7 +279,7 @@ static int cross_check(options *o)
    * the lattice is and which lattices fit. */
   if (sphstab_params_check_field(&o->p, &field, &reason) == SPHSTAB_EINVAL && field != NULL &&
       strcmp(field, "lattice") == 0) {
-    snprintf(why, sizeof why, "--lattice %s with --dim %d%s", cli_enum(SPHSTAB_ENUM_LATTICE, o->p.lattice),
+    snprintf(why, sizeof why, "--lattice %s with --dim %d%s", sphstab_enum_name(SPHSTAB_ENUM_LATTICE, o->p.lattice),
              o->p.dim, o->given[O_DIM] ? "" : " (the default)");
     return cli_fail(why, NULL, reason);
   }
@@ -323,7 +323,7 @@ static int cross_check(options *o)
                     "needs a remedy to compare: --as-epsilon, --as-epsilon-c or --xsph > 0");
   if (o->with_remedy && o->format == FMT_MATRIX)
     return cli_fail("--with-remedy", NULL, "has a terminal and a CSV view, not --format matrix");
-  if (o->with_remedy && o->format == FMT_TERM && o->show != SHOW_VERDICT)
+  if (o->with_remedy && o->format == FMT_TERM && o->show != SPHSTAB_MAP_SHOW_VERDICT)
     return cli_fail("--with-remedy", NULL,
                     "compares verdicts: with --show growth, dtmax or criterion use --format csv");
   if (o->given[O_STRESS] && o->given[O_AT_STRAIN])
@@ -347,7 +347,7 @@ static int cross_check(options *o)
     o->hdx[0] = o->hdx[1] = report ? 1.0 : 1.3;
   if (report)
     return 0;
-  if (o->show == SHOW_CRITERION &&
+  if (o->show == SPHSTAB_MAP_SHOW_CRITERION &&
       (o->map == MAP_THETA || o->map == MAP_ZONE || o->map == MAP_DIRECTION)) {
     snprintf(why, sizeof why,
              "means nothing on --map %s: the criterion is a property of the scene, the "

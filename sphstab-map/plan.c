@@ -55,8 +55,8 @@ static sphstab_map_spec spec_of(const options *o)
   s.h_convention = (sphstab_map_h_convention)(o->map == MAP_ZONE ? HCONV_SPHSTAB : o->h_convention);
   s.what = o->format == FMT_CSV
                ? SPHSTAB_CELL_ALL
-               : SPHSTAB_CELL_CRITERION | (o->show != SHOW_CRITERION ? SPHSTAB_CELL_VERDICT : 0U) |
-                     (o->show == SHOW_GROWTH ? SPHSTAB_CELL_GROWTH : 0U);
+               : SPHSTAB_CELL_CRITERION | (o->show != SPHSTAB_MAP_SHOW_CRITERION ? SPHSTAB_CELL_VERDICT : 0U) |
+                     (o->show == SPHSTAB_MAP_SHOW_GROWTH ? SPHSTAB_CELL_GROWTH : 0U);
   return s;
 }
 

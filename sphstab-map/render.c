@@ -1,23 +1,13 @@
-/* render.c: sphstab-map's CSV and gnuplot matrix, the rows, numbers and cell codes the library's (sphstab/report.h). */
+/* render.c: sphstab-map's outputs, the library's: the CSV row by row (sphstab_map_csv_row), the terminal map and the gnuplot matrix (sphstab_map_text, sphstab_map_matrix; sphstab/report.h). */
 #define _POSIX_C_SOURCE 200809L
-#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 
-int cli_code(const map *m, const sphstab_map_cell *c) { return sphstab_map_cell_code(m->plan, c); }
-
-double cli_shown_growth(const map *m, const sphstab_map_cell *c)
-{
-  return cli_code(m, c) <= SPHSTAB_MAP_CODE_MARGINAL ? 0.0 : c->growth;
-}
-
-const char *cli_remedy_word(const map *m, size_t i)
-{
-  return sphstab_map_remedy_effect(m->plan, &m->cells[i], &m->cells0[i]);
-}
-
-/* The CSV, the library's rows (sphstab_map_csv_row) written in blocks; 0,
- * or 1 after a message when the writer cannot be had. */
+/* The CSV, the library's rows written in blocks; 0, or 1 after a message
+ * when the writer cannot be had. */
 static int print_csv(const map *m)
 {
   static char buf[1 << 16];
@@ -42,47 +32,39 @@ static int print_csv(const map *m)
   return 0;
 }
 
-/* The value of a cell in the matrix output. */
-static double matrix_value(const map *m, const sphstab_map_cell *c)
+/* The terminal map or the matrix (the library's text, its length asked
+ * first); 0, or 1 after a message. */
+static int print_text(const map *m, const sphstab_map_view *v, char *buf, size_t size,
+                      size_t *len)
 {
-  switch (m->o->show) {
-  case SHOW_GROWTH:
-    return cli_shown_growth(m, c);
-  case SHOW_DTMAX:
-    return c->dt_max_cfl;
-  case SHOW_CRITERION:
-    return (double)c->criterion_sign;
-  default:
-    return (double)cli_code(m, c);
-  }
-}
-
-static void print_matrix(const map *m)
-{
-  size_t ix, iy;
-  sphstab_map_point pt;
-  cli_matrix_comments(m);
-  printf("%zu", m->nx);
-  for (ix = 0; ix < m->nx; ix++) {
-    sphstab_map_plan_point(m->plan, ix, 0, &pt);
-    printf(" %.10g", m->o->map == MAP_ZONE ? M_PI * pt.x : pt.x);
-  }
-  for (iy = 0; iy < m->ny; iy++) {
-    sphstab_map_plan_point(m->plan, 0, iy, &pt);
-    printf("\n%.10g", cli_y_in_pi(m->o) ? M_PI * pt.y : pt.y);
-    for (ix = 0; ix < m->nx; ix++)
-      printf(" %.10g", matrix_value(m, &m->cells[iy * m->nx + ix]));
-  }
-  printf("\n");
+  return m->o->format == FMT_MATRIX ? sphstab_map_matrix(m->plan, v, m->cells, buf, size, len)
+                                    : sphstab_map_text(m->plan, v, m->cells, m->cells0, buf, size,
+                                                       len);
 }
 
 int cli_print(const map *m)
 {
-  if (m->o->format == FMT_CSV)
+  const options *o = m->o;
+  sphstab_map_view v;
+  size_t len = 0;
+  char *buf = NULL;
+  int st;
+  if (o->format == FMT_CSV)
     return print_csv(m);
-  if (m->o->format == FMT_MATRIX)
-    print_matrix(m);
-  else
-    cli_print_term(m);
-  return 0;
+  sphstab_map_view_init(&v);
+  v.show = (sphstab_map_show)o->show;
+  v.color = o->color < 0 ? isatty(STDOUT_FILENO) && getenv("NO_COLOR") == NULL : o->color;
+  v.prestress = (sphstab_prestress)o->prestress;
+  memcpy(v.prestress_axis, o->prestress_axis, sizeof v.prestress_axis);
+  v.prestress_magnitude = o->prestress_mag;
+  if ((st = print_text(m, &v, NULL, 0, &len)) == SPHSTAB_OK &&
+      (buf = (char *)malloc(len + 1)) == NULL)
+    st = SPHSTAB_ENOMEM;
+  if (st == SPHSTAB_OK && (st = print_text(m, &v, buf, len + 1, &len)) == SPHSTAB_OK)
+    fwrite(buf, 1, len, stdout);
+  free(buf);
+  if (st == SPHSTAB_OK)
+    return 0;
+  fprintf(stderr, PROG ": the map's text: %s\n", sphstab_strerror(st));
+  return 1;
 }

@@ -5,10 +5,10 @@
 #include "table.h"
 
 /* The program's own words; the scene's names (forms, densities, lattices, equations of state,
- * integrators, h conventions, prestresses, kernels) are the library's (sphstab/names.h). */
+ * integrators, h conventions, prestresses, kernels) and --show's are the library's
+ * (sphstab/names.h). */
 const char *const kind_names[MAP_KINDS] = {
     "strain", "theta", "kernel", "zone", "direction", "as-epsilon", "background-pressure"};
-static const char *const show_names[] = {"verdict", "growth", "dtmax", "criterion"};
 static const char *const format_names[] = {"term", "csv", "matrix"};
 static const char *const color_names[] = {"never", "always", "auto"};
 static const char *const theta_names[] = {"max", "pi"};
@@ -162,7 +162,7 @@ cli_names cli_names_of(int i)
     cli_names names;
   } n[] = {{O_MAP, OWN(kind_names)},
            {O_THETA, OWN(theta_names)},
-           {O_SHOW, OWN(show_names)},
+           {O_SHOW, LIB(SPHSTAB_ENUM_MAP_SHOW)},
            {O_FORMAT, OWN(format_names)},
            {O_COLOR, OWN(color_names)},
            {O_PRESTRESS, LIB(SPHSTAB_ENUM_PRESTRESS)},

@@ -25,7 +25,8 @@ static const struct {
              {SPHSTAB_ENUM_VISCOSITY, SPHSTAB_VISC_COUNT, "viscosity"},
              {SPHSTAB_ENUM_FIELD, SPHSTAB_FIELD_COUNT, "field"},
              {SPHSTAB_ENUM_RECORD, SPHSTAB_RECORD_COUNT, "record"},
-             {SPHSTAB_ENUM_PRESTRESS, SPHSTAB_PRESTRESS_COUNT, "prestress"}};
+             {SPHSTAB_ENUM_PRESTRESS, SPHSTAB_PRESTRESS_COUNT, "prestress"},
+             {SPHSTAB_ENUM_MAP_SHOW, SPHSTAB_MAP_SHOW_COUNT, "map show"}};
 #define NKINDS (sizeof kinds / sizeof kinds[0])
 
 /* The names sphstab-map accepted before the library had them (its option

@@ -19,8 +19,13 @@
  *   - every error: EINVAL for NULL and for a cell without every part,
  *     EDOM for a mode that is not finite with *failed "r and s" and the
  *     buffer untouched.
- * The CSV writer's rows read back to the records they write; the codes
- * and the remedy's effect on cells made for the purpose.
+ * sphstab_report_scene: the state as given (a strain, or a stress and a
+ * sound speed) and the scene's numbers bit for bit, the snprintf rule, the
+ * errors.  The CSV writer's rows read back to the records they write; the
+ * codes and the remedy's effect on cells made for the purpose.  The map's
+ * text and matrix: the snprintf rule, a row of glyphs per y value, the
+ * matrix's values the codes, and every error (EINVAL, ENOTSUP for a plan
+ * that is none of sphstab-map's maps).
  * sphstab_prestress_deviator against the closed forms s (n n^T - I/3),
  * s (I/3 - n n^T) and s (n m^T + m n^T) with m a unit vector normal to n,
  * to TOL = 16 eps of |s| (a few roundings of the normalised axis), over
@@ -258,9 +263,93 @@ out:
   test_end();
 }
 
+static void test_scene_lines(void)
+{
+  static char buf[4096], cut[40];
+  sphstab_scene *sc = scene(2);
+  double given[2] = {0.01, 1.25};
+  size_t len, len0;
+  test_begin("sphstab_report_scene: the state as given, the scene's numbers, the errors");
+  check_int(sphstab_report_scene(sc, -0.01, NULL, NULL, 0, &len0), SPHSTAB_OK, "the length alone");
+  check_int(sphstab_report_scene(sc, -0.01, NULL, buf, sizeof buf, &len), SPHSTAB_OK, "a strain");
+  check_true(len == len0 && strlen(buf) == len &&
+                 strncmp(buf, "sphstab report: one scene", 25) == 0 &&
+                 value(buf, "strain") == -0.01 && value(buf, "rho") == sphstab_scene_density(sc) &&
+                 value(buf, "sound_speed") == sphstab_scene_sound_speed(sc) &&
+                 strstr(buf, "given_stress") == NULL && strstr(buf, "\nas_epsilon: ") == NULL,
+             "the strain, rho and c exactly, no schemes at their defaults");
+  check_int(sphstab_report_scene(sc, 0.0, given, buf, sizeof buf, &len), SPHSTAB_OK, "a stress");
+  check_true(value(buf, "given_stress") == 0.01 && value(buf, "given_sound_speed") == 1.25 &&
+                 strstr(buf, "\nstrain: ") == NULL,
+             "the stress and sound speed as given");
+  check_int(sphstab_report_scene(sc, -0.01, NULL, cut, sizeof cut, &len), SPHSTAB_OK, "cut");
+  check_true(strlen(cut) == sizeof cut - 1 && len == len0, "a cut text, the whole length");
+  check_int(sphstab_report_scene(NULL, 0.0, NULL, buf, sizeof buf, &len), SPHSTAB_EINVAL,
+            "NULL scene");
+  check_int(sphstab_report_scene(sc, 0.0, NULL, NULL, 8, &len), SPHSTAB_EINVAL, "NULL buffer");
+  check_int(sphstab_report_scene(sc, 0.0, NULL, buf, sizeof buf, NULL), SPHSTAB_EINVAL,
+            "NULL length");
+  sphstab_scene_free(sc);
+  test_end();
+}
+
+static void test_text(void)
+{
+  static char buf[1 << 14];
+  sphstab_params p;
+  sphstab_map_spec s;
+  sphstab_map_error e;
+  sphstab_map_plan *mp, *other;
+  sphstab_map_cell cells[12];
+  sphstab_map_view v;
+  size_t len, len0, rows = 0;
+  const char *c;
+  test_begin("sphstab_map_text and _matrix: the snprintf rule, rows, codes, errors");
+  sphstab_params_init(&p);
+  sphstab_map_spec_init(&s);
+  s.nx = 4, s.ny = 3;
+  mp = sphstab_map_plan_alloc(&p, &s, &e);
+  s.y_axis = SPHSTAB_MAP_AXIS_CFL; /* no map of sphstab-map's */
+  s.y_lo = 0.1, s.y_hi = 0.3;
+  other = sphstab_map_plan_alloc(&p, &s, &e);
+  check_true(mp != NULL && other != NULL, "the plans");
+  if (mp == NULL || other == NULL)
+    goto out;
+  check_int(sphstab_map_eval(mp, 1, cells, 12, &e, NULL, NULL), SPHSTAB_OK, "the records");
+  sphstab_map_view_init(&v);
+  check_int(sphstab_map_text(mp, &v, cells, NULL, NULL, 0, &len0), SPHSTAB_OK, "the length");
+  check_int(sphstab_map_text(mp, &v, cells, NULL, buf, sizeof buf, &len), SPHSTAB_OK, "the text");
+  for (c = buf; (c = strstr(c, " |")) != NULL; c++)
+    rows++;
+  check_true(len == len0 && strlen(buf) == len && rows == 3 &&
+                 strncmp(buf, "sphstab stability map: verdict", 30) == 0,
+             "the header and one row a strain (%zu rows)", rows);
+  check_int(sphstab_map_matrix(mp, &v, cells, buf, sizeof buf, &len), SPHSTAB_OK, "the matrix");
+  c = strrchr(buf, ' ');
+  check_true(buf[0] == '#' && c != NULL &&
+                 strtod(c, NULL) == (double)sphstab_map_cell_code(mp, &cells[11]),
+             "the last value is the last cell's code");
+  check_int(sphstab_map_text(other, &v, cells, NULL, buf, sizeof buf, &len), SPHSTAB_ENOTSUP,
+            "a CFL axis is none of sphstab-map's maps");
+  check_int(sphstab_map_text(NULL, &v, cells, NULL, buf, sizeof buf, &len), SPHSTAB_EINVAL,
+            "NULL plan");
+  check_int(sphstab_map_matrix(mp, &v, NULL, buf, sizeof buf, &len), SPHSTAB_EINVAL, "NULL cells");
+  check_int(sphstab_map_text(mp, &v, cells, NULL, NULL, 8, &len), SPHSTAB_EINVAL, "NULL buffer");
+  v.show = SPHSTAB_MAP_SHOW_COUNT;
+  check_int(sphstab_map_text(mp, &v, cells, NULL, buf, sizeof buf, &len), SPHSTAB_EINVAL,
+            "a show out of range");
+  sphstab_map_view_init(NULL);
+out:
+  sphstab_map_plan_free(mp);
+  sphstab_map_plan_free(other);
+  test_end();
+}
+
 int main(void)
 {
   test_lines();
+  test_scene_lines();
+  test_text();
   test_prestress();
   test_csv();
   return check_summary();

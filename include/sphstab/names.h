@@ -1,4 +1,5 @@
-/* sphstab/names.h: the enums as data: the name of every value of every public enum, names read back, and near misses ("did you mean"). */
+/* sphstab/names.h: the enums as data: the name of every value of every public enum, names read
+ * back, and near misses ("did you mean"). */
 #ifndef SPHSTAB_NAMES_H
 #define SPHSTAB_NAMES_H
 
@@ -39,6 +40,7 @@ typedef enum {
   SPHSTAB_ENUM_FIELD,            /* sphstab_field */
   SPHSTAB_ENUM_RECORD,           /* sphstab_record */
   SPHSTAB_ENUM_PRESTRESS,        /* sphstab_prestress */
+  SPHSTAB_ENUM_MAP_SHOW,         /* sphstab_map_show */
   SPHSTAB_ENUM_COUNT
 } sphstab_enum_kind;
 

@@ -170,6 +170,62 @@ int sphstab_map_cell_code(const sphstab_map_plan *mp, const sphstab_map_cell *ce
 const char *sphstab_map_remedy_effect(const sphstab_map_plan *mp, const sphstab_map_cell *with,
                                       const sphstab_map_cell *without);
 
+/*
+ * A map as text, as sphstab-map writes it: the terminal map (--format
+ * term: a header naming the scene and what the cells show, the rows of
+ * one glyph a cell with their labels, the x axis, the legend) and the
+ * gnuplot matrix (--format matrix: comments, then "nonuniform matrix"
+ * rows), from the plan and the records of sphstab_map_eval, so that a
+ * Python or Fortran program prints sphstab-map's bytes.  The plan must be
+ * one of sphstab-map's maps (--map): x the h/dx axis and y strain, theta,
+ * the kernel table, K (direction), as_epsilon or the background pressure,
+ * or the zone's axes U across and V down; spec.cfl > 0 and angle_unit pi;
+ * one_mode only with the mode pi in 1D (--theta pi).  A 3D zone map names
+ * its axes a and b unless its plane is that of the x and y axes.  Both
+ * write as snprintf does (at most size - 1 characters and a NUL into buf,
+ * which may be NULL when size is 0; the whole length into *length, so that
+ * a call with *length + 1 bytes gets all of it) and allocate only the x
+ * axis' two lines (ENOMEM).
+ */
+
+/* What the cells of a map's text show (sphstab-map --show). */
+typedef enum {
+  SPHSTAB_MAP_SHOW_VERDICT = 0, /* the verdict at the cell's dt (SPHSTAB_MAP_CODE_*) */
+  SPHSTAB_MAP_SHOW_GROWTH,      /* the growth rate in c/dx (0 where no mode grows at this dt) */
+  SPHSTAB_MAP_SHOW_DTMAX,       /* c dt_max / h */
+  SPHSTAB_MAP_SHOW_CRITERION,   /* the sign of the criterion */
+  SPHSTAB_MAP_SHOW_COUNT
+} sphstab_map_show;
+
+/* What a map's text says that its plan does not hold. */
+typedef struct {
+  sphstab_map_show show;       /* what a cell shows */
+  int color;                   /* the terminal map's glyphs in ANSI colours (1) or not (0) */
+  sphstab_prestress prestress; /* the prestress the template's deviator was made from */
+  double prestress_axis[3];    /* (sphstab_prestress_deviator), named in the header: its */
+  double prestress_magnitude;  /* kind, axis (dim components, as given) and s/K */
+} sphstab_map_view;
+
+/* The view of sphstab-map without options: the verdict, no colour, no
+ * prestress (axis x, magnitude 0).  Nothing for NULL. */
+void sphstab_map_view_init(sphstab_map_view *view);
+
+/* The terminal map of plan mp: cells (nx ny records, as sphstab_map_eval
+ * writes them) and, to compare a remedy, without (the cells of the same
+ * map without it, as sphstab-map --with-remedy: the glyphs then say what
+ * the remedy does, sphstab_map_remedy_effect; NULL otherwise).
+ * SPHSTAB_OK; EINVAL for NULL mp, view, cells or length, a NULL buf with
+ * size > 0, or a show or prestress out of range; ENOTSUP for a plan that
+ * is none of sphstab-map's maps; ENOMEM. */
+int sphstab_map_text(const sphstab_map_plan *mp, const sphstab_map_view *view,
+                     const sphstab_map_cell *cells, const sphstab_map_cell *without, char *buf,
+                     size_t size, size_t *length);
+
+/* The gnuplot matrix of plan mp's cells, with the same statuses (the
+ * view's color is not used). */
+int sphstab_map_matrix(const sphstab_map_plan *mp, const sphstab_map_view *view,
+                       const sphstab_map_cell *cells, char *buf, size_t size, size_t *length);
+
 #ifdef __cplusplus
 }
 #endif

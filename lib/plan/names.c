@@ -6,6 +6,7 @@
 #include "sphstab/kernel.h"
 #include "sphstab/map.h"
 #include "sphstab/names.h"
+#include "sphstab/report.h"
 #include "sphstab/sim.h"
 
 /*
@@ -95,6 +96,11 @@ static const char *const prestresses[SPHSTAB_PRESTRESS_COUNT] = {
     [SPHSTAB_PRESTRESS_UNIAXIAL] = "uniaxial",
     [SPHSTAB_PRESTRESS_BIAXIAL] = "biaxial",
     [SPHSTAB_PRESTRESS_SHEAR] = "shear"};
+static const char *const map_shows[SPHSTAB_MAP_SHOW_COUNT] = {
+    [SPHSTAB_MAP_SHOW_VERDICT] = "verdict",
+    [SPHSTAB_MAP_SHOW_GROWTH] = "growth",
+    [SPHSTAB_MAP_SHOW_DTMAX] = "dtmax",
+    [SPHSTAB_MAP_SHOW_CRITERION] = "criterion"};
 
 #define LIST(t) {t, sizeof t / sizeof t[0]}
 /* The kernels' entry is empty: their names are the kernel table's. */
@@ -114,7 +120,8 @@ static const sphstab_name_list tables[SPHSTAB_ENUM_COUNT] = {
     [SPHSTAB_ENUM_VISCOSITY] = LIST(viscosities),
     [SPHSTAB_ENUM_FIELD] = LIST(fields),
     [SPHSTAB_ENUM_RECORD] = LIST(records),
-    [SPHSTAB_ENUM_PRESTRESS] = LIST(prestresses)};
+    [SPHSTAB_ENUM_PRESTRESS] = LIST(prestresses),
+    [SPHSTAB_ENUM_MAP_SHOW] = LIST(map_shows)};
 #undef LIST
 /* clang-format on */
 
@@ -245,7 +252,8 @@ int sphstab_enum_find(sphstab_enum_kind kind, const char *name, int *value)
 {
   source s = {NULL, kind};
   size_t i;
-  if (kind == SPHSTAB_ENUM_DENSITY && name != NULL && value != NULL && same(name, density_default)) {
+  if (kind == SPHSTAB_ENUM_DENSITY && name != NULL && value != NULL &&
+      same(name, density_default)) {
     *value = SPHSTAB_DENSITY_DEFAULT;
     return SPHSTAB_OK;
   }

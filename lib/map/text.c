@@ -1,11 +1,11 @@
-/* term.c: sphstab-map's terminal map: glyphs, colours, axes of grid values. */
-#define _POSIX_C_SOURCE 200809L
+/* text.c: a map as text: sphstab-map's terminal map (glyphs, colours, axes of grid values) and its gnuplot matrix (sphstab/report.h). */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
-#include "cli.h"
+#include "map/text.h"
+#include "sphstab/report.h"
 
 #define C_RED "\033[1;31m"
 #define C_YELLOW "\033[33m"
@@ -36,25 +36,31 @@ static int digit(int growth, double v, double step)
   return d < growth ? growth : d > 9 ? 9 : d;
 }
 
+/* The growth rate a cell shows: 0 where no mode grows at its dt. */
+static double shown_growth(const sphstab__map_text *m, const sphstab_map_cell *c)
+{
+  return sphstab_map_cell_code(m->mp, c) <= SPHSTAB_MAP_CODE_MARGINAL ? 0.0 : c->growth;
+}
+
 /* The character and colour of cell i. */
-static char glyph(const map *m, double step, size_t i, const char **color)
+static char glyph(sphstab__map_text *m, double step, size_t i, const char **color)
 {
   const sphstab_map_cell *c = &m->cells[i];
-  int code = cli_code(m, c), one = cli_one_mode(m->o), d;
-  double g = cli_shown_growth(m, c);
-  const char *w = m->o->with_remedy ? cli_remedy_word(m, i) : "same";
+  int code = sphstab_map_cell_code(m->mp, c), one = (sphstab__map_y_in_pi(m) || m->theta_pi), d;
+  double g = shown_growth(m, c);
+  const char *w = (m->cells0 != NULL) ? sphstab_map_remedy_effect(m->mp, c, &m->cells0[i]) : "same";
   *color = colors[code];
   if (w[0] == 'h') { /* a cell pair the remedy changes: helps or hurts */
     *color = w[1] == 'e' ? "\033[1;32m" : "\033[1;35m";
     return w[1] == 'e' ? '+' : '!';
   }
-  if (code == SPHSTAB_MAP_CODE_UNSTABLE && (one || m->o->with_remedy))
+  if (code == SPHSTAB_MAP_CODE_UNSTABLE && (one || (m->cells0 != NULL)))
     *color = C_RED; /* a map of one mode a cell: unstable is U, wherever */
-  switch (m->o->with_remedy ? SHOW_VERDICT : m->o->show) {
-  case SHOW_GROWTH:
+  switch ((m->cells0 != NULL) ? SPHSTAB_MAP_SHOW_VERDICT : m->v->show) {
+  case SPHSTAB_MAP_SHOW_GROWTH:
     *color = !(g > 0.0) ? C_GREEN : digit(1, g, step) <= 3 ? C_YELLOW : C_RED;
     return !(g > 0.0) ? '.' : "0123456789"[digit(1, g, step)];
-  case SHOW_DTMAX:
+  case SPHSTAB_MAP_SHOW_DTMAX:
     d = digit(0, c->dt_max_cfl, step);
     *color = code == SPHSTAB_MAP_CODE_UNSTABLE || code == SPHSTAB_MAP_CODE_2DX ? C_RED
              : !isfinite(c->dt_max_cfl)                                        ? "\033[36m"
@@ -63,7 +69,7 @@ static char glyph(const map *m, double step, size_t i, const char **color)
     return code == SPHSTAB_MAP_CODE_UNSTABLE || code == SPHSTAB_MAP_CODE_2DX ? 'U'
            : !isfinite(c->dt_max_cfl)                                        ? '*'
                                                                              : "0123456789"[d];
-  case SHOW_CRITERION:
+  case SPHSTAB_MAP_SHOW_CRITERION:
     *color = c->criterion_sign > 0 ? C_RED : c->criterion_sign == 0 ? C_YELLOW : C_GREEN;
     return "-0+"[c->criterion_sign + 1];
   default:
@@ -73,16 +79,16 @@ static char glyph(const map *m, double step, size_t i, const char **color)
 
 /* The row's value as the program has always computed it (radians for the
  * modes, divided by pi again for the label). */
-static double y_value(const map *m, size_t iy)
+static double y_value(sphstab__map_text *m, size_t iy)
 {
   sphstab_map_point pt;
-  sphstab_map_plan_point(m->plan, 0, iy, &pt);
-  return cli_y_in_pi(m->o) ? M_PI * pt.y : pt.y;
+  sphstab_map_plan_point(m->mp, 0, iy, &pt);
+  return sphstab__map_y_in_pi(m) ? SPHSTAB__PI * pt.y : pt.y;
 }
 
 /* Row labels: fixed decimals, as few as tell the rows apart and print each
  * value exactly to 1e-9 of a row step (0.025 is "0.025", not "0.03"). */
-static int row_decimals(const map *m, double step, double lo)
+static int row_decimals(sphstab__map_text *m, double step, double lo)
 {
   double q = m->ny > 1 ? step : fabs(lo), tol = 1e-9 * (q > 0.0 ? q : 1.0);
   int d = q > 0.0 ? (int)ceil(-log10(q) - 1e-9) : 2;
@@ -90,7 +96,7 @@ static int row_decimals(const map *m, double step, double lo)
   for (d = d < 1 ? 1 : d; d < 12; d++) {
     char buf[64];
     for (iy = 0; iy < m->ny; iy++) {
-      double v = cli_y_in_pi(m->o) ? y_value(m, iy) / M_PI : y_value(m, iy);
+      double v = sphstab__map_y_in_pi(m) ? y_value(m, iy) / SPHSTAB__PI : y_value(m, iy);
       snprintf(buf, sizeof buf, "%.*f", d, v);
       if (fabs(strtod(buf, NULL) - v) > tol)
         break;
@@ -102,17 +108,17 @@ static int row_decimals(const map *m, double step, double lo)
 }
 
 /* A row's label; a zero strain has no sign, nor has a scheme's value. */
-static void row_label(const map *m, double step, size_t iy, int d, char *buf, size_t size)
+static void row_label(sphstab__map_text *m, double step, size_t iy, int d, char *buf, size_t size)
 {
   double v = y_value(m, iy);
-  if (m->o->map == MAP_KERNEL)
+  if (m->map == MAP_KERNEL)
     snprintf(buf, size, "%s", sphstab_kernel_name(sphstab_kernel_get(iy)));
-  else if (cli_y_in_pi(m->o))
-    snprintf(buf, size, "%.*f", d, fabs(v) <= 1e-9 * step * M_PI ? 0.0 : v / M_PI);
+  else if (sphstab__map_y_in_pi(m))
+    snprintf(buf, size, "%.*f", d, fabs(v) <= 1e-9 * step * SPHSTAB__PI ? 0.0 : v / SPHSTAB__PI);
   else if (fabs(v) <= 1e-9 * step)
     snprintf(buf, size, " %.*f", d, 0.0);
   else
-    snprintf(buf, size, m->o->map >= MAP_AS_EPSILON ? "%.*f" : "%+.*f", d, v);
+    snprintf(buf, size, m->map >= MAP_AS_EPSILON ? "%.*f" : "%+.*f", d, v);
 }
 
 /* Ticks at the multiples of step that are columns (to 1e-9 of the column
@@ -141,14 +147,16 @@ static int place_ticks(const sphstab_map_spec *s, double step, char *rule, char 
 
 /* The x axis: a rule with a '+' at each tick and the values below, at nice
  * values that are grid columns; failing those, the first and last columns. */
-static void print_x_axis(const map *m, const sphstab_map_spec *s, int lw)
+static int print_x_axis(sphstab__map_text *m, const sphstab_map_spec *s, int lw)
 {
-  static char rule[SPHSTAB_MAP_MAX_AXIS + 2], labels[SPHSTAB_MAP_MAX_AXIS + 64];
   static const double tries[] = {5.0, 10.0, 4.0, 3.0, 2.0};
+  char *rule = (char *)malloc(2 * s->nx + 66), *labels = rule + s->nx + 2;
   long n = (long)s->nx, end = -1;
-  const char *name = cli_x_name(m->o);
+  const char *name = sphstab__map_x_name(m);
   size_t i;
   int placed = 0;
+  if (rule == NULL)
+    return SPHSTAB_ENOMEM;
   for (i = 0; n > 1 && s->x_hi > s->x_lo && i < 5 && placed < 2; i++) {
     memset(rule, '-', (size_t)n);
     memset(labels, ' ', (size_t)n + 63);
@@ -173,28 +181,31 @@ static void print_x_axis(const map *m, const sphstab_map_spec *s, int lw)
   }
   rule[n] = '\0';
   labels[end > n ? end : n] = '\0';
-  printf("%*s +%s\n", lw, "", rule);
+  sphstab__put(&m->t, "%*s +%s\n", lw, "", rule);
   /* The axis name after the labels, or below their end past 80 columns. */
   if (lw + 2 + (long)strlen(labels) + 2 + (long)strlen(name) <= 80)
-    printf("%*s  %s  %s\n", lw, "", labels, name);
+    sphstab__put(&m->t, "%*s  %s  %s\n", lw, "", labels, name);
   else
-    printf("%*s  %s\n%*s\n", lw, "", labels, (int)(lw + 2 + n), name);
+    sphstab__put(&m->t, "%*s  %s\n%*s\n", lw, "", labels, (int)(lw + 2 + n), name);
+  free(rule);
+  return SPHSTAB_OK;
 }
 
-void cli_print_term(const map *m)
+/* The terminal map: the header, the rows (y upwards, the kernels in table
+ * order), the x axis and the legend. */
+static int print_term(sphstab__map_text *m)
 {
-  const options *o = m->o;
-  sphstab_map_spec s;
+  const sphstab_map_spec s = m->s;
   size_t ix, iy, k, n = m->nx * m->ny;
-  int lw = (int)strlen(cli_y_name(o)), d, top, growth = o->show == SHOW_GROWTH;
-  int color = o->color < 0 ? isatty(STDOUT_FILENO) && getenv("NO_COLOR") == NULL : o->color;
+  int lw = (int)strlen(sphstab__map_y_name(m)), d, top,
+      growth = m->v->show == SPHSTAB_MAP_SHOW_GROWTH;
+  int color = m->v->color, st;
   double vmax = 0.0, step, ystep;
   char label[64];
-  sphstab_map_plan_spec(m->plan, &s);
   ystep = m->ny > 1 ? (s.y_hi - s.y_lo) / (double)(m->ny - 1) : 1.0;
   d = row_decimals(m, ystep, s.y_lo);
   for (k = 0; k < n; k++) {
-    double v = growth ? cli_shown_growth(m, &m->cells[k]) : m->cells[k].dt_max_cfl;
+    double v = growth ? shown_growth(m, &m->cells[k]) : m->cells[k].dt_max_cfl;
     vmax = isfinite(v) && v > vmax ? v : vmax;
   }
   step = nice_step(vmax / (growth ? 9.0 : 10.0));
@@ -203,23 +214,101 @@ void cli_print_term(const map *m)
     row_label(m, ystep, iy, d, label, sizeof label);
     lw = (int)strlen(label) > lw ? (int)strlen(label) : lw;
   }
-  cli_header(m);
-  printf("%s\n", cli_y_name(o));
+  sphstab__map_header(m);
+  sphstab__put(&m->t, "%s\n", sphstab__map_y_name(m));
   for (k = 0; k < m->ny; k++) { /* the kernel map in table order, the others y upwards */
     const char *cur = NULL;
-    iy = o->map == MAP_KERNEL ? k : m->ny - 1 - k;
+    iy = m->map == MAP_KERNEL ? k : m->ny - 1 - k;
     row_label(m, ystep, iy, d, label, sizeof label);
-    printf("%*s |", lw, label);
+    sphstab__put(&m->t, "%*s |", lw, label);
     for (ix = 0; ix < m->nx; ix++) {
       const char *col;
       char ch = glyph(m, step, iy * m->nx + ix, &col);
       if (color && col != cur)
-        fputs(cur = col, stdout);
-      putchar(ch);
+        sphstab__put(&m->t, "%s", cur = col);
+      sphstab__put(&m->t, "%c", ch);
     }
-    printf("%s\n", color ? C_RESET : "");
+    sphstab__put(&m->t, "%s\n", color ? C_RESET : "");
   }
-  print_x_axis(m, &s, lw);
-  putchar('\n');
-  cli_legend(m, step, vmax, top);
+  if ((st = print_x_axis(m, &s, lw)) != SPHSTAB_OK)
+    return st;
+  sphstab__put(&m->t, "\n");
+  sphstab__map_legend(m, step, vmax, top);
+  return SPHSTAB_OK;
+}
+
+/* The value of a cell in the matrix output. */
+static double matrix_value(const sphstab__map_text *m, const sphstab_map_cell *c)
+{
+  switch (m->v->show) {
+  case SPHSTAB_MAP_SHOW_GROWTH:
+    return shown_growth(m, c);
+  case SPHSTAB_MAP_SHOW_DTMAX:
+    return c->dt_max_cfl;
+  case SPHSTAB_MAP_SHOW_CRITERION:
+    return (double)c->criterion_sign;
+  default:
+    return (double)sphstab_map_cell_code(m->mp, c);
+  }
+}
+
+/* gnuplot's nonuniform matrix: its comments, nx and the x values, then per
+ * row its y value and the cells' (the modes in radians). */
+static int print_matrix(sphstab__map_text *m)
+{
+  size_t ix, iy;
+  sphstab_map_point pt;
+  sphstab__map_matrix_comments(m);
+  sphstab__put(&m->t, "%zu", m->nx);
+  for (ix = 0; ix < m->nx; ix++) {
+    sphstab_map_plan_point(m->mp, ix, 0, &pt);
+    sphstab__put(&m->t, " %.10g", m->map == MAP_ZONE ? SPHSTAB__PI * pt.x : pt.x);
+  }
+  for (iy = 0; iy < m->ny; iy++) {
+    sphstab_map_plan_point(m->mp, 0, iy, &pt);
+    sphstab__put(&m->t, "\n%.10g", sphstab__map_y_in_pi(m) ? SPHSTAB__PI * pt.y : pt.y);
+    for (ix = 0; ix < m->nx; ix++)
+      sphstab__put(&m->t, " %.10g", matrix_value(m, &m->cells[iy * m->nx + ix]));
+  }
+  sphstab__put(&m->t, "\n");
+  return SPHSTAB_OK;
+}
+
+/* The checks and the writer common to both texts. */
+static int write_text(int (*print)(sphstab__map_text *), const sphstab_map_plan *mp,
+                      const sphstab_map_view *view, const sphstab_map_cell *cells,
+                      const sphstab_map_cell *without, char *buf, size_t size, size_t *length)
+{
+  sphstab__map_text m;
+  int st;
+  if (mp == NULL || view == NULL || cells == NULL || length == NULL || (buf == NULL && size > 0) ||
+      (unsigned)view->show >= (unsigned)SPHSTAB_MAP_SHOW_COUNT ||
+      (unsigned)view->prestress >= (unsigned)SPHSTAB_PRESTRESS_COUNT)
+    return SPHSTAB_EINVAL;
+  if ((st = sphstab__map_text_init(&m, mp, view, cells, without, buf, size)) != SPHSTAB_OK ||
+      (st = print(&m)) != SPHSTAB_OK)
+    return st;
+  return sphstab__text_end(&m.t, length);
+}
+
+int sphstab_map_text(const sphstab_map_plan *mp, const sphstab_map_view *view,
+                     const sphstab_map_cell *cells, const sphstab_map_cell *without, char *buf,
+                     size_t size, size_t *length)
+{
+  return write_text(print_term, mp, view, cells, without, buf, size, length);
+}
+
+int sphstab_map_matrix(const sphstab_map_plan *mp, const sphstab_map_view *view,
+                       const sphstab_map_cell *cells, char *buf, size_t size, size_t *length)
+{
+  return write_text(print_matrix, mp, view, cells, NULL, buf, size, length);
+}
+
+void sphstab_map_view_init(sphstab_map_view *view)
+{
+  static const sphstab_map_view d = {.show = SPHSTAB_MAP_SHOW_VERDICT,
+                                     .prestress = SPHSTAB_PRESTRESS_NONE,
+                                     .prestress_axis = {1.0, 0.0, 0.0}};
+  if (view != NULL)
+    *view = d;
 }
