@@ -112,45 +112,45 @@ static int schemes_default(const sphstab__map_text *m)
 static void scheme_words(const sphstab__map_text *m, char *buf, size_t size)
 {
   const sphstab_params *p = &m->p;
-  size_t n = 0;
+  sphstab__text w = {buf, size, 0};
+  const char *sep = "";
   buf[0] = '\0';
   if (m->map == MAP_AS_EPSILON || p->as_epsilon > 0.0 || p->as_epsilon_c > 0.0) {
     if (m->map == MAP_AS_EPSILON)
-      n += (size_t)snprintf(buf + n, size - n, "artificial stress as_epsilon (rows)");
+      sphstab__put(&w, "artificial stress as_epsilon (rows)");
     else
-      n += (size_t)snprintf(buf + n, size - n, "artificial stress as_epsilon %g", p->as_epsilon);
+      sphstab__put(&w, "artificial stress as_epsilon %g", p->as_epsilon);
     if (p->as_epsilon_c > 0.0)
-      n += (size_t)snprintf(buf + n, size - n, ", as_epsilon_c %g", p->as_epsilon_c);
-    n += (size_t)snprintf(buf + n, size - n, " (n %g, dp ", p->as_n);
-    n += (size_t)(p->as_dp > 0.0 ? snprintf(buf + n, size - n, "%g dx", p->as_dp)
-                                 : snprintf(buf + n, size - n, "= dx"));
-    n += (size_t)snprintf(buf + n, size - n, ", R %s)", p->as_frozen ? "frozen" : "per particle");
+      sphstab__put(&w, ", as_epsilon_c %g", p->as_epsilon_c);
+    sphstab__put(&w, " (n %g, dp ", p->as_n);
+    if (p->as_dp > 0.0)
+      sphstab__put(&w, "%g dx", p->as_dp);
+    else
+      sphstab__put(&w, "= dx");
+    sphstab__put(&w, ", R %s)", p->as_frozen ? "frozen" : "per particle");
+    sep = "; ";
   }
   if (p->xsph_epsilon > 0.0)
-    n += (size_t)snprintf(buf + n, size - n, "%sXSPH %g", n ? "; " : "", p->xsph_epsilon);
+    sphstab__put(&w, "%sXSPH %g", sep, p->xsph_epsilon), sep = "; ";
   if (p->eos == SPHSTAB_EOS_TAIT && m->map == MAP_BACKGROUND_PRESSURE)
-    n += (size_t)snprintf(buf + n, size - n, "%sEOS tait (gamma %g, P_b/K (rows))", n ? "; " : "",
-                          p->gamma);
+    sphstab__put(&w, "%sEOS tait (gamma %g, P_b/K (rows))", sep, p->gamma), sep = "; ";
   else if (p->eos == SPHSTAB_EOS_TAIT)
-    n += (size_t)snprintf(buf + n, size - n, "%sEOS tait (gamma %g, P_b %g K)", n ? "; " : "",
-                          p->gamma, p->background_pressure);
+    sphstab__put(&w, "%sEOS tait (gamma %g, P_b %g K)", sep, p->gamma, p->background_pressure),
+        sep = "; ";
   else if (p->eos == SPHSTAB_EOS_POLYTROPE)
-    n += (size_t)snprintf(buf + n, size - n, "%sEOS polytrope (gamma %g)", n ? "; " : "", p->gamma);
-  if (p->integrator != SPHSTAB_INTEGRATOR_LEAPFROG && n < size)
-    snprintf(buf + n, size - n, "%sintegrator %s", n ? "; " : "",
-             name(SPHSTAB_ENUM_INTEGRATOR, p->integrator));
+    sphstab__put(&w, "%sEOS polytrope (gamma %g)", sep, p->gamma), sep = "; ";
+  if (p->integrator != SPHSTAB_INTEGRATOR_LEAPFROG)
+    sphstab__put(&w, "%sintegrator %s", sep, name(SPHSTAB_ENUM_INTEGRATOR, p->integrator));
 }
 
 /* A unit vector as "(0.7071, 0.7071)" with dim components. */
 static const char *vec_text(const double *v, int dim, char *buf, size_t size)
 {
-  size_t len = (size_t)snprintf(buf, size, "(");
+  sphstab__text w = {buf, size, 0};
   int a;
-  for (a = 0; a < dim && len < size; a++)
-    len += (size_t)snprintf(buf + len, size - len, "%s%.4g", a ? ", " : "",
-                            fabs(v[a]) < 5e-17 ? 0.0 : v[a]);
-  if (len < size)
-    snprintf(buf + len, size - len, ")");
+  for (a = 0; a < dim; a++)
+    sphstab__put(&w, "%s%.4g", a ? ", " : "(", fabs(v[a]) < 5e-17 ? 0.0 : v[a]);
+  sphstab__put(&w, ")");
   return buf;
 }
 
