@@ -331,6 +331,24 @@ static void test_text(void)
              "the last value is the last cell's code");
   check_int(sphstab_map_text(other, &v, cells, NULL, buf, sizeof buf, &len), SPHSTAB_ENOTSUP,
             "a CFL axis is none of sphstab-map's maps");
+  sphstab_map_plan_free(other);
+  s.y_axis = SPHSTAB_MAP_AXIS_STRAIN, s.y_lo = -0.1, s.y_hi = 0.1;
+  s.one_mode = 1, s.theta[0] = 1.0; /* --theta pi, in units of pi */
+  other = sphstab_map_plan_alloc(&p, &s, &e);
+  check_int(sphstab_map_eval(other, 1, cells, 12, &e, NULL, NULL), SPHSTAB_OK, "theta pi");
+  check_int(sphstab_map_text(other, &v, cells, NULL, buf, sizeof buf, &len0), SPHSTAB_OK, "pi");
+  sphstab_map_plan_free(other);
+  s.angle_unit = 1.0, s.theta[0] = 3.14159265358979323846; /* the same mode in radians */
+  other = sphstab_map_plan_alloc(&p, &s, &e);
+  check_int(sphstab_map_text(other, &v, cells, NULL, buf + len0 + 1, sizeof buf - len0 - 1, &len),
+            SPHSTAB_OK, "radians");
+  check_true(len == len0 && memcmp(buf, buf + len0 + 1, len) == 0 && strstr(buf, "2 dx mode only"),
+             "the mode pi in either angle unit: the same text, the 2 dx mode's words");
+  s.theta[0] = 1.0; /* one radian: no map of sphstab-map's */
+  sphstab_map_plan_free(other);
+  other = sphstab_map_plan_alloc(&p, &s, &e);
+  check_int(sphstab_map_text(other, &v, cells, NULL, buf, sizeof buf, &len), SPHSTAB_ENOTSUP,
+            "one mode a cell other than pi");
   check_int(sphstab_map_text(NULL, &v, cells, NULL, buf, sizeof buf, &len), SPHSTAB_EINVAL,
             "NULL plan");
   check_int(sphstab_map_matrix(mp, &v, NULL, buf, sizeof buf, &len), SPHSTAB_EINVAL, "NULL cells");

@@ -179,8 +179,9 @@ const char *sphstab_map_remedy_effect(const sphstab_map_plan *mp, const sphstab_
  * Python or Fortran program prints sphstab-map's bytes.  The plan must be
  * one of sphstab-map's maps (--map): x the h/dx axis and y strain, theta,
  * the kernel table, K (direction), as_epsilon or the background pressure,
- * or the zone's axes U across and V down; spec.cfl > 0 and angle_unit pi;
- * one_mode only with the mode pi in 1D (--theta pi).  A 3D zone map names
+ * or the zone's axes U across and V down; spec.cfl > 0; angle_unit pi
+ * on the mode axes (theta, K, the zone's); one_mode only with the mode pi
+ * in 1D (--theta pi).  A 3D zone map names
  * its axes a and b unless its plane is that of the x and y axes.  Both
  * write as snprintf does (at most size - 1 characters and a NUL into buf,
  * which may be NULL when size is 0; the whole length into *length, so that

@@ -32,13 +32,16 @@ static const struct {
     [MAP_BACKGROUND_PRESSURE] = {SPHSTAB_MAP_AXIS_BACKGROUND_PRESSURE, "P_b/K",
                                  "background pressure P_b / K", NULL}};
 
+/* Whether map kind k's y axis is a mode (theta, zone, direction). */
+static int mode_kind(int k) { return k == MAP_THETA || k == MAP_ZONE || k == MAP_DIRECTION; }
+
 int sphstab__map_text_init(sphstab__map_text *m, const sphstab_map_plan *mp,
                            const sphstab_map_view *v, const sphstab_map_cell *cells,
                            const sphstab_map_cell *without, char *buf, size_t size)
 {
   static const double u[3] = {1.0, 0.0, 0.0}, w[3] = {0.0, 1.0, 0.0};
   sphstab_map_point pt;
-  size_t k = 0;
+  size_t k = 0, i;
   memset(m, 0, sizeof *m);
   sphstab_map_plan_spec(mp, &m->s);
   sphstab_map_plan_scene(mp, &m->p);
@@ -47,7 +50,7 @@ int sphstab__map_text_init(sphstab__map_text *m, const sphstab_map_plan *mp,
     k++;
   if (k == sizeof kinds / sizeof kinds[0] ||
       m->s.x_axis != (k == MAP_ZONE ? SPHSTAB_MAP_AXIS_ZONE_U : SPHSTAB_MAP_AXIS_H_OVER_DX) ||
-      m->s.angle_unit != SPHSTAB__PI || !(m->s.cfl > 0.0))
+      (mode_kind((int)k) && m->s.angle_unit != SPHSTAB__PI) || !(m->s.cfl > 0.0))
     return SPHSTAB_ENOTSUP;
   m->mp = mp;
   m->v = v;
@@ -56,21 +59,19 @@ int sphstab__map_text_init(sphstab__map_text *m, const sphstab_map_plan *mp,
   m->nx = m->s.nx;
   m->ny = m->s.ny;
   m->map = (int)k;
-  m->theta_pi = m->s.one_mode && m->s.theta[0] == 1.0 && m->p.dim == 1;
+  m->theta_pi = m->s.one_mode && m->s.theta[0] * m->s.angle_unit == SPHSTAB__PI && m->p.dim == 1;
   if (m->s.one_mode && !m->theta_pi)
     return SPHSTAB_ENOTSUP;
-  m->plane = k == MAP_ZONE && m->p.dim == 3 &&
-             (memcmp(m->s.plane_u, u, sizeof u) != 0 || memcmp(m->s.plane_v, w, sizeof w) != 0);
+  for (i = 0; i < 3; i++)
+    m->plane |=
+        k == MAP_ZONE && m->p.dim == 3 && (m->s.plane_u[i] != u[i] || m->s.plane_v[i] != w[i]);
   m->hdx = pt.h_over_dx;
   m->t.buf = buf;
   m->t.size = size;
   return SPHSTAB_OK;
 }
 
-int sphstab__map_y_in_pi(const sphstab__map_text *m)
-{
-  return m->map == MAP_THETA || m->map == MAP_ZONE || m->map == MAP_DIRECTION;
-}
+int sphstab__map_y_in_pi(const sphstab__map_text *m) { return mode_kind(m->map); }
 
 static int rows_are_schemes(const sphstab__map_text *m) { return m->map >= MAP_AS_EPSILON; }
 
