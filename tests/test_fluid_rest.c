@@ -101,6 +101,11 @@ static void background_pressure(void)
     check_abs(th[1], 0.0, 1e-6, "theta_y = 0");
     check_int(sphstab_rs_k(sc, th, r, s), SPHSTAB_OK, "rs_k");
     check_true(s[0] < 0.0 && s[3] > 0.0, "S_xx %.3g < 0 < S_yy %.3g", s[0], s[3]);
+    /* The figures guide.md quotes, each to the half unit of its last
+     * digit: S_yy = +0.0015, S_xx = -0.070, growth 0.0215 per unit time. */
+    check_abs(s[3], 0.0015, 0.5e-4, "S_yy as the guide quotes it");
+    check_abs(s[0], -0.070, 0.5e-3, "S_xx as the guide quotes it");
+    check_abs(rate, 0.0215, 0.5e-4, "the growth rate as the guide quotes it");
     printf("  square, wendland-c2, h/dx 1.3, P_b 0.05 K: fastest (pi, 0), S_xx %.3g, S_yy %.3g, rate %.3g\n",
            s[0], s[3], rate);
   }
