@@ -123,9 +123,7 @@ $(B)/tests/cxx_header: tests/cxx_header.cc include/sphstab.h $(wildcard include/
 	$(CXX) -std=c++11 -Wall -Wextra -pedantic -Iinclude $(CXXFLAGS) $< -o $@ $(LDFLAGS) $(STATIC) $(LIBS)
 
 TEST_PROGS := $(TEST_BIN) $(B)/tests/cxx_header
-# test_solid_docs.sh runs in make check-deep (mk/check.mk), to keep make test
-# under 3 CPU minutes.
-TEST_SCRIPTS := $(filter-out tests/test_solid_docs.sh,$(wildcard tests/test_*.sh))
+TEST_SCRIPTS := $(wildcard tests/test_*.sh)
 
 test: $(TEST_PROGS) $(EXAMPLE_BIN) $(B)/sphstab-map
 	@B=$(B) SPHSTAB_TEST_QUICK=$(if $(filter 1,$(SANITIZE)),1,0) sh tests/run.sh $(TEST_PROGS) $(TEST_SCRIPTS)

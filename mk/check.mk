@@ -6,8 +6,7 @@
 #                     about 65 s), every scheme class of
 #                     test_scheme_growth, the counts quoted in docs/theory.md 10.4 (the remedies'
 #                     tests in full, through test_remedy_docs.sh --full), the full tier of each
-#                     test whose make test tier is a subset, and test_solid_docs.sh (guide question
-#                     7's commands, 10 s of CPU); .ci/run runs it after make test
+#                     test whose make test tier is a subset; .ci/run runs it after make test
 #   make check-full   check-deep and the whole products: test_nd_jacobian --full (11520 cases, about
 #                     2000 s of CPU time), test_scheme_jacobian --full (its chain part about 150 s,
 #                     its lattice part, 3600 cases of up to 4000 particles, hours) and
@@ -34,7 +33,6 @@ CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
               '$(B)/tests/test_eos_units --full' \
               '$(B)/tests/test_solid --full' \
               '$(B)/tests/test_map_format --full' \
-              'tests/test_solid_docs.sh' \
               'tests/test_remedy_docs.sh --full' \
               'tests/test_map_nd.sh --full'
 CHECK_WHOLE := '$(B)/tests/test_scheme_jacobian --full --nd' '$(B)/tests/test_nd_jacobian --full' \

@@ -313,6 +313,9 @@ static void test_jacobian(int tier)
          "(no artificial stress) within %.3g of the norm\n",
          t.cases, t.jacobians, t.oracle, t.unreferenced, t.worst, JAC_TOL, t.wleak, oracle_worst);
   check_true(t.jacobians > 0, "not vacuous");
+  /* The analysis covers every case of the table (or, refusing a solid,
+   * the oracle does): a case without a reference is a gap, not a skip. */
+  check_true(t.unreferenced == 0, "%zu cases without a reference", t.unreferenced);
   test_end();
 }
 
