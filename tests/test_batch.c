@@ -1,4 +1,4 @@
-/* test_batch.c: the batch calls equal the per-mode calls (bit for bit, or to round-off over equispaced 1D theta) for every kernel, form, density and lattice, with strides, on every vector path of the 1D loop; their bad arguments are refused. */
+/* test_batch.c: the batch calls equal the per-mode calls bit for bit (equispaced 1D theta included) for every kernel, form, density and lattice, with strides, on every vector path of the 1D loop; their bad arguments are refused. */
 #include <stdint.h>
 #include <stdlib.h>
 
@@ -13,37 +13,19 @@
 
 static int same(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
 
-/* Largest |x_i| over n values at a stride. */
-static double amax(const double *x, size_t n, size_t stride)
-{
-  double m = 0.0;
-  size_t i;
-  for (i = 0; i < n; i++)
-    m = fmax(m, fabs(x[i * stride]));
-  return m;
-}
-
 /*
- * Equispaced theta: the batch takes sin and cos of theta/2 from a rotation
- * recurrence, so its r and s are the per-mode ones to round-off.  The
- * check is against the long-double oracle with test_analysis's tolerance
- * for the per-mode calls (64 eps of the largest |r|, |s| over the modes:
- * the shell sums' round-off), so that batch and per-mode calls meet the
- * same bound on the same modes.  The rates are functions of (r, s): a root
- * of the amplification quadratic moves by at most about sqrt(|ds|) + |dr|
- * when s, r move by ds, dr (Hoelder-1/2 near a double root), so batch and
- * per-mode rates agree to 2 (sqrt(ds) + dr) with ds, dr twice the r, s
- * tolerance (both calls within it of the oracle), plus 1e-12 of the
- * largest rate for the root formulas' own round-off (the rate functions'
- * tolerance in test_analysis).  The factor exp(rate dt) moves by factor dt
- * times that.
+ * Equispaced theta (the maps' columns): the batch takes sin and cos of
+ * theta/2 in its lanes from core/sincos.h, as the per-mode path does (no
+ * recurrence across the modes), so every output is the per-mode call's
+ * bit for bit here too; r and s are also held against the long-double
+ * oracle with test_analysis's tolerance for the per-mode calls (64 eps of
+ * the largest |r|, |s| over the modes: the shell sums' round-off).
  */
 static void check_1d_equispaced(const sphstab_params *p, sphstab_scene *s, const char *what)
 {
-  double th[NT], r[NT], sv[NT], g[NT], gm[NT], rs_scale = 0.0, ss_scale = 0.0, tr, ts, tg;
+  double th[NT], r[NT], sv[NT], g[NT], rs_scale = 0.0, ss_scale = 0.0, tr, ts;
   long double ro[NT], so[NT];
   size_t i;
-  double dt = p->dt;
   for (i = 0; i < NT; i++) {
     th[i] = 3.14159265358979323846 * (double)i / (NT - 1);
     oracle_rs(p, (long double)th[i], &ro[i], &so[i]);
@@ -54,25 +36,29 @@ static void check_1d_equispaced(const sphstab_params *p, sphstab_scene *s, const
   ts = 64 * DBL_EPSILON * ss_scale;
   check_int(sphstab_rs_n(s, NT, th, 1, r, sv, 1), SPHSTAB_OK, "%s: rs_n", what);
   for (i = 0; i < NT; i++) {
+    double r1, s1;
     check_abs(r[i], (double)ro[i], tr, "%s: equispaced rs_n r, mode %zu", what, i);
     check_abs(sv[i], (double)so[i], ts, "%s: equispaced rs_n s, mode %zu", what, i);
+    sphstab_rs(s, th[i], &r1, &s1);
+    check_true(same(r[i], r1) && same(sv[i], s1), "%s: equispaced rs_n mode %zu", what, i);
   }
-  tg = 2.0 * (sqrt(2.0 * ts) + 2.0 * tr);
   check_int(sphstab_growth_rate_n(s, NT, th, 1, g, 1), SPHSTAB_OK, "%s: rate_n", what);
-  for (i = 0; i < NT; i++)
-    sphstab_growth_rate(s, th[i], &gm[i]);
-  for (i = 0; i < NT; i++)
-    check_abs(g[i], gm[i], tg + 1e-12 * amax(gm, NT, 1), "%s: equispaced rate_n, mode %zu", what, i);
+  for (i = 0; i < NT; i++) {
+    double g1;
+    sphstab_growth_rate(s, th[i], &g1);
+    check_true(same(g[i], g1), "%s: equispaced rate_n, mode %zu", what, i);
+  }
   check_int(sphstab_growth_semidiscrete_n(s, NT, th, 1, g, 1), SPHSTAB_OK, "%s: semi_n", what);
-  for (i = 0; i < NT; i++)
-    sphstab_growth_semidiscrete(s, th[i], &gm[i]);
-  for (i = 0; i < NT; i++)
-    check_abs(g[i], gm[i], tg + 1e-12 * amax(gm, NT, 1), "%s: equispaced semi_n, mode %zu", what, i);
+  for (i = 0; i < NT; i++) {
+    double g1;
+    sphstab_growth_semidiscrete(s, th[i], &g1);
+    check_true(same(g[i], g1), "%s: equispaced semi_n, mode %zu", what, i);
+  }
   check_int(sphstab_growth_factor_n(s, NT, th, 1, g, 1), SPHSTAB_OK, "%s: factor_n", what);
   for (i = 0; i < NT; i++) {
     double f;
     sphstab_growth_factor(s, th[i], &f);
-    check_abs(g[i], f, f * dt * tg + 1e-12 * f, "%s: equispaced factor_n, mode %zu", what, i);
+    check_true(same(g[i], f), "%s: equispaced factor_n, mode %zu", what, i);
   }
 }
 
@@ -223,7 +209,7 @@ static void check_kn(const sphstab_params *p, const char *what)
  * runs, the batch rates, factors and semi-discrete rates equal the
  * per-mode calls bit for bit over theta that is not equispaced (0 and pi
  * included, where lanes take the per-mode path), and over equispaced theta
- * every path gives the portable path's bits.  A path the CPU lacks is
+ * every path gives the portable path's bits and the per-mode calls'.  A path the CPU lacks is
  * named as skipped: its code is the same C compiled for other
  * instructions, and runs on a machine that has them (or under an emulator
  * such as Intel SDE).  Returns the number of paths run.
@@ -270,7 +256,12 @@ static int check_lanes(const sphstab_params *p, const char *what, int *skipped)
       for (i = 0; i < M; i++) {
         if (lanes == SPHSTAB__LANES_PORTABLE)
           base[k][i] = ge[k][i];
-        check_true(same(ge[k][i], base[k][i]), "%s: path %d equispaced output %d mode %zu", what,
+        check_true(same(ge[k][i], base[k][i]) &&
+                       (est[k] != SPHSTAB_OK ||
+                        same(ge[k][i], k == 0   ? (sphstab_growth_rate(s, te[i], &g1), g1)
+                                       : k == 1 ? (sphstab_growth_factor(s, te[i], &g1), g1)
+                                                : (sphstab_growth_semidiscrete(s, te[i], &g1), g1))),
+                   "%s: path %d equispaced output %d mode %zu", what,
                    lanes, k, i);
       }
     }
@@ -386,7 +377,7 @@ int main(void)
   char what[96];
   sphstab_params p;
   int st;
-  test_begin("batch calls = per-mode calls, 1D: bit for bit (the _kn forms, and the _n forms but over equispaced theta, to round-off there); every kernel, form, density");
+  test_begin("batch calls = per-mode calls, 1D: bit for bit (the _kn and _n forms, equispaced theta included); every kernel, form, density");
   for (ik = 0; ik < sphstab_kernel_count(); ik++)
     for (f = 0; f < 4; f++)
       for (d = 0; d < 3; d++) {

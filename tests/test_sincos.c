@@ -101,11 +101,13 @@ int main(int argc, char **argv)
          nsample, worst_s, worst_xs, worst_c, worst_xc, libm_s, libm_c, ndiff,
          100.0 * (double)ndiff / (double)nsample);
 
-  test_begin("sphstab__sincos_half special cases: 0, the smallest subnormal, pi/4, pi/2 rounded");
+  test_begin("sphstab__sincos_half special cases: +-0, the smallest subnormal, pi/4, pi/2 rounded");
   {
     double s, c;
     sphstab__sincos_half(0.0, &s, &c);
     check_true(s == 0.0 && !signbit(s) && c == 1.0, "a = 0: sin +0, cos 1");
+    sphstab__sincos_half(-0.0, &s, &c);
+    check_true(s == 0.0 && signbit(s) && c == 1.0, "a = -0: sin -0, cos 1");
     sphstab__sincos_half(0x1p-1074, &s, &c);
     check_true(s == 0x1p-1074 && c == 1.0, "a = 2^-1074: sin a = a, cos 1");
     sphstab__sincos_half(1.57079632679489655800, &s, &c);
@@ -114,6 +116,15 @@ int main(int argc, char **argv)
     sphstab__sincos_half(0.785398163397448309616, &s, &c);
     check_true(s == sin(0.785398163397448309616) && c == cos(0.785398163397448309616),
                "a = pi/4 rounded: glibc's correctly rounded values");
+  }
+  test_end();
+
+  test_begin("sphstab__sincos_half odd (sine) and even (cosine) in a, bit for bit, on [-pi/2, 0)");
+  for (i = 0; i < 100000; i++) {
+    double a = 1.57079632679489655800 * (double)(next(&st) >> 11) * 0x1p-53, s, c, sm, cm;
+    sphstab__sincos_half(a, &s, &c);
+    sphstab__sincos_half(-a, &sm, &cm);
+    check_true(sm == -s && cm == c, "sincos(-%.17g)", a);
   }
   test_end();
   return check_summary();

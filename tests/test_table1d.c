@@ -21,7 +21,15 @@
  * relative, -0 became +0 in s and the matrices, and continuity density's
  * eigenvalues became the closed-form roots, at most 2.2e-14 from dgeev's,
  * ties in the documented order; r, s, the bounds, factors, rates, dt_max,
- * the fastest mode and the verdicts stayed bit-identical.)  Each line is one
+ * the fastest mode and the verdicts stayed bit-identical.  Re-recorded a
+ * third time when sin and cos of theta/2 became the library's own
+ * (lib/core/sincos.h, within 1 ulp; glibc's differ from it in 4% of
+ * arguments): in 165 of the 1152 scenes only the search's results moved,
+ * dt_max by at most 5.6e-16 relative (114 scenes), the fastest rate by at
+ * most 2.9e-13 (47) and its theta by at most 3.0e-8 (49: the refinement's
+ * resolution of a flat maximum); r, s, the bounds, matrices, eigenvalues,
+ * factors, rates at the five theta, the criteria and the verdicts stayed
+ * bit-identical.)  Each line is one
  * scene: its index, an FNV-1a hash of the bits of every output (r, s, the
  * round-off bound, the amplification matrix, eigenvalues, growth factor,
  * rate and semi-discrete rate at five theta; criterion, verdict, dt_max,
@@ -30,7 +38,8 @@
  *
  * The comparison is exact (no tolerance): the claim is bit-identity, on a
  * machine and compiler that have not changed (x86-64 SSE2 arithmetic, no
- * contraction into fused multiply-adds, glibc's libm).
+ * contraction into fused multiply-adds, glibc's libm for what the library
+ * does not compute itself).
  */
 
 #define NTHETA 5

@@ -7,6 +7,7 @@
 #include "core/log1p.h"
 #include "core/num.h"
 #include "core/roots.h"
+#include "core/sincos.h"
 #include "plan/material.h"
 
 /*
@@ -20,7 +21,9 @@
  * with aK = 2 m c_T T / rho^2, aP = -2 g rho^2 or 4 g m^2, aV = 2 m alpha c / rho
  * (scene.c).  Method: 1 - cos j theta = 2 sin^2(j theta/2) and
  * sin j theta = 2 sin(j theta/2) cos(j theta/2), with sin and cos of j theta/2
- * by the rotation recurrence, restarted from sin/cos every RESTART shells.
+ * by the rotation recurrence, restarted from sin/cos every RESTART shells;
+ * sin and cos of theta/2 itself by core/sincos.h (theta/2 in [0, pi/2]),
+ * the batch loop's lanes' function too.
  * There is no cancellation as theta -> 0, where all three sums are O(theta^2).
  * Accuracy: relative error about (RESTART + 4) eps of the sums of absolute
  * values; kabs and pabs carry those sums for round-off bounds, each shell
@@ -112,8 +115,9 @@ void sphstab__sums_eval_sc(const sphstab_scene *s, double theta, double sa, doub
 
 void sphstab__sums_eval(const sphstab_scene *s, double theta, unsigned what, sphstab__sums *out)
 {
-  double a = 0.5 * theta;
-  sphstab__sums_eval_sc(s, theta, sin(a), cos(a), what, out);
+  double sa, ca;
+  sphstab__sincos_half(0.5 * theta, &sa, &ca);
+  sphstab__sums_eval_sc(s, theta, sa, ca, what, out);
 }
 
 void sphstab__sums_at(const sphstab_scene *s, double theta, sphstab__sums *out)
@@ -309,8 +313,7 @@ int sphstab__shells_mode_at(const sphstab_scene *s, const double *theta, unsigne
     sphstab__sums_at(s, t, &u);
     return mode_of(s, &u, want, md);
   }
-  sa = sin(0.5 * t);
-  ca = cos(0.5 * t);
+  sphstab__sincos_half(0.5 * t, &sa, &ca);
   if (s->remedy) {
     /* Without the round-off scales, which s_clean_at forms (exactly, with
      * a remedy) only after s. */

@@ -1,4 +1,4 @@
-/* shells_batch.c: the 1D shell source over many modes: the batch loop of batch.c's forms (modes in vector lanes, the equispaced recurrence) and one mode over many stress states. */
+/* shells_batch.c: the 1D shell source over many modes: the batch loop of batch.c's forms (modes in vector lanes) and one mode over many stress states. */
 #include <math.h>
 #include <string.h>
 
@@ -7,37 +7,17 @@
 #include "core/log1p.h"
 #include "core/num.h"
 #include "core/roots.h"
+#include "core/sincos.h"
 #include "plan/material.h"
 
 /* ------------------------------------------------------------------------ */
 /* Many modes (batch.c's forms): the per-mode path above, with the scene's
  * validation, the sums selection and the unit scale hoisted out of the
- * loop, bit for bit the per-mode results; over equispaced theta (every
- * theta_i within 8 eps of theta_0 + i (theta_1 - theta_0)) the 1D forms
- * take sin and cos of theta_i / 2 from a rotation recurrence restarted
- * every RESTART modes instead of a sin and a cos per mode: equal to the
- * per-mode results to round-off (the recurrence's relative error stays
- * below RESTART eps, which the shell sums carry into r and s as a few eps
- * of their terms' magnitudes).  Served: r and s, and the semi-discrete
- * rate, of any scene without a remedy, and the rate and factor of the
- * leapfrog's; the rest takes the per-mode calls. */
-
-/* 1 if theta[i * stride] is equispaced to 8 eps. */
-static int equispaced(const double *theta, size_t count, size_t stride)
-{
-  double t0, d;
-  size_t i;
-  if (count < 3)
-    return 0;
-  t0 = theta[0];
-  d = theta[stride] - t0;
-  for (i = 2; i < count; i++) {
-    double want = t0 + (double)i * d, got = theta[i * stride];
-    if (!(fabs(got - want) <= 8.0 * 2.220446049250313e-16 * fabs(got)))
-      return 0;
-  }
-  return 1;
-}
+ * loop, bit for bit the per-mode results (sin and cos of theta_i / 2 from
+ * core/sincos.h, in the lanes, as the per-mode path takes them).  Served:
+ * r and s, and the semi-discrete rate, of any scene without a remedy, and
+ * the rate and factor of the leapfrog's; the rest takes the per-mode
+ * calls. */
 
 /* The semi-discrete rate of (r, s cleaned) with continuity's neutral mode. */
 static inline double semi_rate(const sphstab_scene *sc, double r, double sv)
@@ -140,17 +120,16 @@ static SPHSTAB__INLINE double lane_rate(double rdt, double sdt2, double dt, doub
   return g < lo ? 0.0 : g;
 }
 
-/* One block: in t, sa, ca (t in [0, pi], sa and ca of t/2), the wanted
- * sums (want_k, want_v) and whether the leapfrog's rate is wanted (rate;
- * else r and s cleaned, for the semi-discrete rate); out r, sv, g and
+/* One block: in t (t in [0, pi]), the wanted sums (want_k, want_v) and
+ * whether the leapfrog's rate is wanted (rate; else r and s cleaned, for
+ * the semi-discrete rate); out sin and cos of t/2 (sao, cao), r, sv, g and
  * slow (1: the lane takes the per-mode path). */
-static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t, const double *sa,
-                                       const double *ca, int want_k, int want_v, int rate,
-                                       double ubk, double ubp, double *ro, double *svo, double *go,
-                                       int *slow)
+static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t, double *sao,
+                                       double *cao, int want_k, int want_v, int rate, double ubk,
+                                       double ubp, double *ro, double *svo, double *go, int *slow)
 {
-  double sj[LANES], cj[LANES], kern[LANES], s1[LANES], visc[LANES], rl[LANES], sl_[LANES],
-      gl[LANES], fl[LANES], st[LANES], ast[LANES], one[LANES];
+  double sa[LANES], ca[LANES], sj[LANES], cj[LANES], kern[LANES], s1[LANES], visc[LANES],
+      rl[LANES], sl_[LANES], gl[LANES], fl[LANES], st[LANES], ast[LANES], one[LANES];
   const double *pf, *pm;
   const double *w1 = sc->w1, *w2 = sc->w2, *vis = sc->vis;
   double aK = sc->aK, aP = sc->aP, aV = sc->aV, dt = sc->q.dt;
@@ -160,6 +139,7 @@ static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t,
   size_t j, n = sc->n, restart = RESTART;
   int l;
   for (l = 0; l < LANES; l++) {
+    sphstab__sincos_half(0.5 * t[l], &sa[l], &ca[l]);
     sj[l] = sa[l];
     cj[l] = ca[l];
     kern[l] = s1[l] = visc[l] = 0.0;
@@ -217,6 +197,8 @@ static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t,
   /* (Out through local arrays: the loop above then writes no memory that
    * its inputs could alias.) */
   for (l = 0; l < LANES; l++) {
+    sao[l] = sa[l];
+    cao[l] = ca[l];
     ro[l] = rl[l];
     svo[l] = sl_[l];
     go[l] = gl[l];
@@ -224,16 +206,16 @@ static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t,
   }
 }
 
-typedef void (*block_fn)(const sphstab_scene *sc, const double *t, const double *sa,
-                         const double *ca, int rate, double ubk, double ubp, double *ro,
-                         double *svo, double *go, int *slow);
+typedef void (*block_fn)(const sphstab_scene *sc, const double *t, double *sa, double *ca,
+                         int rate, double ubk, double ubp, double *ro, double *svo, double *go,
+                         int *slow);
 
 /* One block function per path and combination of wanted sums (constant
  * flags, so that each loop is one straight vector body). */
 #define BLOCK_FN(name, k, v, attr)                                                                 \
-  attr static void name(const sphstab_scene *sc, const double *t, const double *sa,                \
-                        const double *ca, int rate, double ubk, double ubp, double *ro,            \
-                        double *svo, double *go, int *slow)                                        \
+  attr static void name(const sphstab_scene *sc, const double *t, double *sa, double *ca,         \
+                        int rate, double ubk, double ubp, double *ro, double *svo, double *go,     \
+                        int *slow)                                                                 \
   {                                                                                                \
     block_body(sc, t, sa, ca, k, v, rate, ubk, ubp, ro, svo, go, slow);                            \
   }
@@ -272,45 +254,30 @@ static inline int loop_n(const sphstab_scene *sc, size_t count, const double *th
                          int what, int scalar, double *out, double *out2, size_t os, int want_k,
                          int want_v)
 {
-  double sd = 0.0, cd = 1.0, sa = 0.0, ca = 1.0, ubk, ubp;
-  int eq = scalar && equispaced(theta, count, ts), lanes = what != SPHSTAB__OUT_RS;
+  double ubk, ubp;
+  int lanes = what != SPHSTAB__OUT_RS;
   int rate = what == SPHSTAB__OUT_RATE || what == SPHSTAB__OUT_FACTOR;
   block_fn block = blocks[sc->lanes][want_k != 0][want_v != 0];
   size_t i = 0;
   sphstab__shells_clean_bounds(sc, &ubk, &ubp); /* once */
-  if (eq) {
-    double half = 0.5 * (theta[ts] - theta[0]);
-    sd = sin(half);
-    cd = cos(half);
-  }
   while (i < count) {
     double bt[LANES], bsa[LANES], bca[LANES], br[LANES], bs[LANES], bg[LANES];
     int slow[LANES], st, l, nb = 0;
     /* The block's modes up to the first bad theta (which then fails
      * alone, after the modes before it, as the per-mode loop would). */
     while (nb < (lanes ? LANES : 1) && i + (size_t)nb < count) {
-      size_t k = i + (size_t)nb;
-      double t = theta[k * ts];
+      double t = theta[(i + (size_t)nb) * ts];
       if (scalar ? !sphstab__theta_ok(t) : !sphstab__finite(t))
         break;
-      t = sphstab__reduce_theta(t);
-      if (eq && k % RESTART != 0) {
-        double x = sa * cd + ca * sd;
-        ca = ca * cd - sa * sd;
-        sa = x;
-      } else {
-        sa = sin(0.5 * t);
-        ca = cos(0.5 * t);
-      }
-      bt[nb] = t;
-      bsa[nb] = sa;
-      bca[nb] = ca;
-      nb++;
+      bt[nb++] = sphstab__reduce_theta(t);
     }
     if (nb == 0)
       return SPHSTAB_EDOM;
     if (nb == LANES)
       block(sc, bt, bsa, bca, rate, ubk, ubp, br, bs, bg, slow);
+    else
+      for (l = 0; l < nb; l++)
+        sphstab__sincos_half(0.5 * bt[l], &bsa[l], &bca[l]);
     for (l = 0; l < nb; l++) {
       double *o = &out[(i + (size_t)l) * os],
              *o2 = out2 != NULL ? &out2[(i + (size_t)l) * os] : NULL;

@@ -2,6 +2,8 @@
 #ifndef SPHSTAB_SINCOS_H
 #define SPHSTAB_SINCOS_H
 
+#include <math.h>
+
 /*
  * sin a and cos a for a in [0, pi/2] (a = theta/2 of a 1D mode, theta in
  * [0, pi]), the method of musl's and FreeBSD's __sin.c and __cos.c
@@ -25,10 +27,13 @@
  * multiply-adds under -std=c99), so the bits are the same on every machine
  * and in every vector width.
  *
- * Special cases: a = 0 gives sin 0 = +0 and cos 0 = 1; a = pio2_hi (theta
- * = pi rounded) gives cos a = 6.123e-17, the correctly rounded value.
- * Outside [0, pi/2] the results are not sin and cos (the callers reduce
- * theta to [0, pi] first).
+ * The sine is odd and the cosine even in a exactly (both are formed at |a|
+ * and the sine takes a's sign), so [-pi/2, pi/2] is served: the shell sums
+ * at -theta are those at theta with S1 negated, bit for bit, as with
+ * glibc's sin and cos.  Special cases: a = +-0 gives sin a = a and cos 1;
+ * a = pio2_hi (theta = pi rounded) gives cos a = 6.123e-17, the correctly
+ * rounded value.  Beyond pi/2 the results are not sin and cos (the callers
+ * reduce theta to [0, pi] first).
  *
  * Accuracy: tests/test_sincos.c measures the largest error of each against
  * long double sinl and cosl on a dense sample of [0, pi/2] (every binade
@@ -49,9 +54,9 @@ static inline void sphstab__sincos_half(double a, double *sa, double *ca)
   const double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
                C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
                C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
-  double d = pio2_hi - a, hi = d + pio2_lo, lo = pio2_lo - (hi - d);
-  int low = a <= pio4;
-  double x = low ? a : hi, y = low ? 0.0 : lo;
+  double aa = fabs(a), d = pio2_hi - aa, hi = d + pio2_lo, lo = pio2_lo - (hi - d);
+  int low = aa <= pio4;
+  double x = low ? aa : hi, y = low ? 0.0 : lo;
   double z = x * x, w = z * z, v = z * x, r, R, hz, u, sn, cs;
   r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
   sn = x - ((z * (0.5 * y - v * r) - y) - v * S1);
@@ -59,7 +64,7 @@ static inline void sphstab__sincos_half(double a, double *sa, double *ca)
   hz = 0.5 * z;
   u = 1.0 - hz;
   cs = u + (((1.0 - u) - hz) + (z * R - x * y));
-  *sa = low ? sn : cs;
+  *sa = copysign(low ? sn : cs, a);
   *ca = low ? cs : sn;
 }
 
