@@ -120,13 +120,17 @@ static SPHSTAB__INLINE double lane_rate(double rdt, double sdt2, double dt, doub
   return g < lo ? 0.0 : g;
 }
 
-/* One block: in t (t in [0, pi]), the wanted sums (want_k, want_v) and
+/* One block: in t (t in [0, pi]), the wanted sums (want_k, want_v),
  * whether the leapfrog's rate is wanted (rate; else r and s cleaned, for
- * the semi-discrete rate); out sin and cos of t/2 (sao, cao), r, sv, g and
- * slow (1: the lane takes the per-mode path). */
+ * the semi-discrete rate) and whether it is wanted in the caller's units
+ * (unit: sphstab__growth_out's OUT_RATE, by the scene's to_rate, nonzero);
+ * out sin and cos of t/2 (sao, cao), r, sv, g (the answer with unit) and
+ * slow (1: the lane takes the per-mode path, also for an answer that
+ * growth_out would refuse). */
 static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t, double *sao,
-                                       double *cao, int want_k, int want_v, int rate, double ubk,
-                                       double ubp, double *ro, double *svo, double *go, int *slow)
+                                       double *cao, int want_k, int want_v, int rate, int unit,
+                                       double ubk, double ubp, double *ro, double *svo, double *go,
+                                       int *slow)
 {
   double sa[LANES], ca[LANES], sj[LANES], cj[LANES], kern[LANES], s1[LANES], visc[LANES],
       rl[LANES], sl_[LANES], gl[LANES], fl[LANES], st[LANES], ast[LANES], one[LANES];
@@ -136,6 +140,7 @@ static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t,
   int neighbour = sc->p.density == SPHSTAB_DENSITY_NEIGHBOUR;
   /* The continuity clamp g < 0 -> 0 as a threshold (below -inf: none). */
   double lo = sc->p.density == SPHSTAB_DENSITY_CONTINUITY ? 0.0 : -HUGE_VAL;
+  double scale = unit ? sc->to_rate : 1.0;
   size_t j, n = sc->n, restart = RESTART;
   int l;
   for (l = 0; l < LANES; l++) {
@@ -188,10 +193,15 @@ static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t,
     /* (| rather than ||: no branch in the loop, so that it vectorises.) */
     int64_t sl = (t[l] == 0.0) | (t[l] == SPHSTAB__PI) | !(r - r == 0.0) | !(sv - sv == 0.0) |
                  !(fabs(sv) > ubk + pmax);
+    double g, y;
     rl[l] = r;
     sl_[l] = sv;
     sl |= rate & (plain_slow(sv, rdt, sdt2) != 0.0);
-    gl[l] = lane_rate(rdt, sdt2, dt, lo);
+    g = lane_rate(rdt, sdt2, dt, lo);
+    /* growth_out's unit: g 0, or g to_rate a normal double (finite g). */
+    y = g * scale;
+    sl |= unit & !((g == 0.0) | ((fabs(y) >= 2.2250738585072014e-308) & (y - y == 0.0)));
+    gl[l] = y + 0.0; /* + 0.0: no -0, as growth_out */
     fl[l] = sl ? 1.0 : 0.0;
   }
   /* (Out through local arrays: the loop above then writes no memory that
@@ -207,17 +217,17 @@ static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t,
 }
 
 typedef void (*block_fn)(const sphstab_scene *sc, const double *t, double *sa, double *ca,
-                         int rate, double ubk, double ubp, double *ro, double *svo, double *go,
-                         int *slow);
+                         int rate, int unit, double ubk, double ubp, double *ro, double *svo,
+                         double *go, int *slow);
 
 /* One block function per path and combination of wanted sums (constant
  * flags, so that each loop is one straight vector body). */
 #define BLOCK_FN(name, k, v, attr)                                                                 \
   attr static void name(const sphstab_scene *sc, const double *t, double *sa, double *ca,         \
-                        int rate, double ubk, double ubp, double *ro, double *svo, double *go,     \
-                        int *slow)                                                                 \
+                        int rate, int unit, double ubk, double ubp, double *ro, double *svo,       \
+                        double *go, int *slow)                                                     \
   {                                                                                                \
-    block_body(sc, t, sa, ca, k, v, rate, ubk, ubp, ro, svo, go, slow);                            \
+    block_body(sc, t, sa, ca, k, v, rate, unit, ubk, ubp, ro, svo, go, slow);                      \
   }
 #define BLOCK_FNS(p, attr)                                                                         \
   BLOCK_FN(p##_00, 0, 0, attr)                                                                     \
@@ -257,15 +267,27 @@ static inline int loop_n(const sphstab_scene *sc, size_t count, const double *th
   double ubk, ubp;
   int lanes = what != SPHSTAB__OUT_RS;
   int rate = what == SPHSTAB__OUT_RATE || what == SPHSTAB__OUT_FACTOR;
+  int unit = what == SPHSTAB__OUT_RATE && sc->to_rate != 0.0; /* the lanes give the answer */
   block_fn block = blocks[sc->lanes][want_k != 0][want_v != 0];
   size_t i = 0;
   sphstab__shells_clean_bounds(sc, &ubk, &ubp); /* once */
   while (i < count) {
     double bt[LANES], bsa[LANES], bca[LANES], br[LANES], bs[LANES], bg[LANES];
     int slow[LANES], st, l, nb = 0;
-    /* The block's modes up to the first bad theta (which then fails
-     * alone, after the modes before it, as the per-mode loop would). */
-    while (nb < (lanes ? LANES : 1) && i + (size_t)nb < count) {
+    /* A whole block of theta in [0, pi] (reduce_theta leaves them as they
+     * are) is taken in one test; otherwise the block's modes up to the
+     * first bad theta (which then fails alone, after the modes before it,
+     * as the per-mode loop would). */
+    if (lanes && count - i >= LANES) {
+      int bad = 0;
+      for (l = 0; l < LANES; l++) {
+        double t = theta[(i + (size_t)l) * ts];
+        bt[l] = t;
+        bad |= !((t >= 0.0) & (t <= SPHSTAB__PI));
+      }
+      nb = bad ? 0 : LANES;
+    }
+    while (nb == 0 || (nb < (lanes ? LANES : 1) && i + (size_t)nb < count)) {
       double t = theta[(i + (size_t)nb) * ts];
       if (scalar ? !sphstab__theta_ok(t) : !sphstab__finite(t))
         break;
@@ -273,8 +295,22 @@ static inline int loop_n(const sphstab_scene *sc, size_t count, const double *th
     }
     if (nb == 0)
       return SPHSTAB_EDOM;
+    if (nb == LANES && unit) {
+      /* The lanes' answers, the slow lanes' from the per-mode path. */
+      block(sc, bt, bsa, bca, rate, unit, ubk, ubp, br, bs, bg, slow);
+      for (l = 0; l < LANES; l++) {
+        double *o = &out[(i + (size_t)l) * os];
+        if (!slow[l])
+          *o = bg[l];
+        else if ((st = mode_n(sc, bt[l], bsa[l], bca[l], want_k, want_v, what, ubk, ubp, o,
+                              NULL)) != SPHSTAB_OK)
+          return st;
+      }
+      i += LANES;
+      continue;
+    }
     if (nb == LANES)
-      block(sc, bt, bsa, bca, rate, ubk, ubp, br, bs, bg, slow);
+      block(sc, bt, bsa, bca, rate, unit, ubk, ubp, br, bs, bg, slow);
     else
       for (l = 0; l < nb; l++)
         sphstab__sincos_half(0.5 * bt[l], &bsa[l], &bca[l]);
