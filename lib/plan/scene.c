@@ -142,9 +142,14 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
    * on the compiler's contraction of a*b+c into fused multiply-adds. */
   s->w1floor = s->w2floor = 0.0;
   for (j = 0; j < FLOOR_SAMPLES; j++) {
+    double a1, a2;
     sphstab__kernel_f(k, 1, k->kappa * (double)j / FLOOR_SAMPLES, f);
-    s->w1floor = fmax(s->w1floor, fabs(f[1]));
-    s->w2floor = fmax(s->w2floor, fabs(f[2]));
+    /* fmax's values without its call (the floors start at 0 and stay
+     * numbers: a NaN sample is skipped by both). */
+    a1 = fabs(f[1]);
+    a2 = fabs(f[2]);
+    s->w1floor = a1 > s->w1floor ? a1 : s->w1floor;
+    s->w2floor = a2 > s->w2floor ? a2 : s->w2floor;
   }
   s->w1floor *= c1 / p->h;
   s->w2floor *= c1 / (p->h * p->h);
