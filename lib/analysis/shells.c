@@ -339,6 +339,54 @@ int sphstab__shells_mode_at(const sphstab_scene *s, const double *theta, unsigne
   return st;
 }
 
+/* The source's growth member: at t in (0, pi) of a scene without a
+ * remedy, the leapfrog's rate and factor and the semi-discrete rate from
+ * sphstab__shells_mode_at's r and s (the same calls), with the operations
+ * of sphstab__mode_rate and the leapfrog row's rate (or of
+ * sphstab__mode_semi) on them: their bits and statuses; theta 0 and pi,
+ * served from the plan, take the mode's path. */
+int sphstab__shells_growth(const sphstab_scene *s, const double *theta, int what, double *out,
+                           int *st)
+{
+  double t = theta[0], sa, ca, r, sv, raw, ubk, ubp, g;
+  unsigned w;
+  int e;
+  if (s->remedy || (what != SPHSTAB__OUT_SEMI && s->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG) ||
+      !sphstab__finite(t))
+    return 0;
+  t = sphstab__reduce_theta(t);
+  if (!(t > 0.0 && t < SPHSTAB__PI))
+    return 0;
+  sphstab__sincos_half(0.5 * t, &sa, &ca);
+  sphstab__shells_clean_bounds(s, &ubk, &ubp);
+  w = sphstab__sums_what(s);
+  if (w & SPHSTAB__SUM_KERN)
+    e = w & SPHSTAB__SUM_VISC
+            ? sphstab__shells_pair_at(s, t, sa, ca, 1, 1, ubk, ubp, &r, &sv, &raw)
+            : sphstab__shells_pair_at(s, t, sa, ca, 1, 0, ubk, ubp, &r, &sv, &raw);
+  else
+    e = w & SPHSTAB__SUM_VISC
+            ? sphstab__shells_pair_at(s, t, sa, ca, 0, 1, ubk, ubp, &r, &sv, &raw)
+            : sphstab__shells_pair_at(s, t, sa, ca, 0, 0, ubk, ubp, &r, &sv, &raw);
+  if (e != SPHSTAB_OK) {
+    *st = e;
+    return 1;
+  }
+  if (what == SPHSTAB__OUT_SEMI) {
+    g = sphstab__semi(r, sv);
+    g = g != g ? -HUGE_VAL : g; /* mode_semi's fmax(-inf, g) */
+    g = s->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0 ? 0.0 : g;
+  } else {
+    g = sphstab__shells_lf_rate(s, r, sv, s->q.dt);
+    if (g != g) {
+      *st = SPHSTAB_ENOCONV; /* mode_rate's status */
+      return 1;
+    }
+  }
+  *st = sphstab__growth_out(s, what, g, out);
+  return 1;
+}
+
 const sphstab__sums *sphstab__grid_sums(const sphstab_scene *s)
 {
   /* The grid is a cache of the plan, filled by the first search under the

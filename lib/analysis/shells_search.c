@@ -232,5 +232,5 @@ const sphstab__source sphstab__shells = {
     .name = "shells", .sums = sphstab__shells_sums, .mode = sphstab__shells_mode_u,
     .mode_at = sphstab__shells_mode_at, .scan = scan, .refine = refine, .long_wave = long_wave,
     .points = points, .rate = sphstab__shells_rate_u, .batch = sphstab__shells_batch,
-    .materials = sphstab__shells_materials};
+    .growth = sphstab__shells_growth, .materials = sphstab__shells_materials};
 /* clang-format on */

@@ -113,6 +113,11 @@ typedef struct {
    * per-mode calls must. */
   int (*batch)(const sphstab_scene *s, size_t count, const double *theta, size_t ts, int what,
                int scalar, double *o1, double *o2, size_t os, int *st);
+  /* One mode's growth (what SPHSTAB__OUT_RATE, _FACTOR or _SEMI) at theta
+   * (dim components, any values), or NULL: 1 when the source served it
+   * (status in *st, the result in *out: the bits and statuses of the
+   * mode's path, wave.c's growth), 0 when that path must. */
+  int (*growth)(const sphstab_scene *s, const double *theta, int what, double *out, int *st);
   /* The rates (caller's units) of the mode of sums u over count stress
    * states (rho0, K or the scene's K at a stride), or NULL: 1 when the
    * source served them (status in *st: sphstab_growth_rate_materials'),
@@ -238,6 +243,8 @@ SPHSTAB_HIDDEN int sphstab__shells_rate_u(const sphstab_scene *s, const sphstab_
 SPHSTAB_HIDDEN int sphstab__shells_batch(const sphstab_scene *s, size_t count, const double *theta,
                                          size_t ts, int what, int scalar, double *o1, double *o2,
                                          size_t os, int *st);
+SPHSTAB_HIDDEN int sphstab__shells_growth(const sphstab_scene *s, const double *theta, int what,
+                                          double *out, int *st);
 SPHSTAB_HIDDEN int sphstab__shells_materials(const sphstab_scene *s, const sphstab__wsums *u,
                                              size_t count, const double *rho0, const double *K,
                                              size_t stride, double *rate, size_t rate_stride,

@@ -152,14 +152,21 @@ int sphstab_eigenvalues_k(const sphstab_scene *s, const double *theta, double *r
 
 /* The growth of the mode at theta: what is SPHSTAB__OUT_RATE (per unit
  * time, ln|lambda_max| / dt), OUT_FACTOR (per step, |lambda_max|) or
- * OUT_SEMI (semi-discrete). */
+ * OUT_SEMI (semi-discrete).  A source with a growth member serves the
+ * mode itself where it can (the 1D shells: r and s, the rate and the
+ * units without the mode record and the integrator row's indirect
+ * call, the bits and statuses of the path below). */
 static inline int growth(const sphstab_scene *s, const double *theta, int what, double *out)
 {
+  const sphstab__source *src;
   sphstab__mode md;
   double g;
   int st;
   if (s == NULL || theta == NULL || out == NULL)
     return SPHSTAB_EINVAL;
+  src = sphstab__source_of(s);
+  if (src->growth != NULL && src->growth(s, theta, what, out, &st))
+    return st;
   if ((st = sphstab__mode_at(s, theta, SPHSTAB__MODE_RATE, &md)) != SPHSTAB_OK ||
       (st = what == SPHSTAB__OUT_SEMI ? sphstab__mode_semi(&md, &g)
                                       : sphstab__mode_rate(s->it, &md, s->q.dt, &g)) != SPHSTAB_OK)
@@ -234,19 +241,19 @@ int sphstab_eigenvalues(const sphstab_scene *s, double theta, double *re, double
 int sphstab_growth_factor(const sphstab_scene *s, double theta, double *factor)
 {
   int st = scalar(s, factor != NULL, theta);
-  return st != SPHSTAB_OK ? st : sphstab_growth_factor_k(s, &theta, factor);
+  return st != SPHSTAB_OK ? st : growth(s, &theta, SPHSTAB__OUT_FACTOR, factor); /* sphstab_growth_factor_k's */
 }
 
 int sphstab_growth_rate(const sphstab_scene *s, double theta, double *rate)
 {
   int st = scalar(s, rate != NULL, theta);
-  return st != SPHSTAB_OK ? st : sphstab_growth_rate_k(s, &theta, rate);
+  return st != SPHSTAB_OK ? st : growth(s, &theta, SPHSTAB__OUT_RATE, rate); /* sphstab_growth_rate_k's */
 }
 
 int sphstab_growth_semidiscrete(const sphstab_scene *s, double theta, double *rate)
 {
   int st = scalar(s, rate != NULL, theta);
-  return st != SPHSTAB_OK ? st : sphstab_growth_semidiscrete_k(s, &theta, rate);
+  return st != SPHSTAB_OK ? st : growth(s, &theta, SPHSTAB__OUT_SEMI, rate); /* sphstab_growth_semidiscrete_k's */
 }
 
 /* The round-off bound of s (sphstab_rs): the mode's bound of M's
