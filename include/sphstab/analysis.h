@@ -361,12 +361,8 @@ int sphstab_growth_semidiscrete_k(const sphstab_scene *sc, const double *theta, 
  * doubles) and writes its outputs at out + i * out_stride (strides in
  * doubles; r and s of the _kn forms are dim x dim at a stride of at least
  * dim^2, eigenvalues sphstab_scene_order values at a stride of at least
- * that).  Each output equals the per-mode call's to the last bit, except
- * that the 1D forms over equispaced theta (theta_i within 8 eps of
- * theta_0 + i (theta_1 - theta_0)) take sin and cos of theta/2 from a
- * rotation recurrence (restarted every 16 modes): then they equal it to
- * round-off, a few eps of the magnitudes of the terms of r and s.  They
- * allocate nothing and only read the scene (several threads may use one
+ * that).  Each output equals the per-mode call's to the last bit, for
+ * every theta (equispaced theta included).  They allocate nothing and only read the scene (several threads may use one
  * const scene).  On failure they return the status of the first failing
  * mode; the outputs of the modes before it are written, the rest are not.
  * EINVAL, nothing written, for a NULL scene or array (count > 0), for a

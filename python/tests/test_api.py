@@ -1292,9 +1292,8 @@ with Test("growth_map = one Scene.cell(theta, CELL_GROWTH) a cell, to the bit (t
             want[:, ix] = [sc.cell(th, sphstab.CELL_GROWTH).rate for th in theta]
             batch[:, ix] = sc.growth_rate(theta)
     t.check(np.array_equal(fast, want), "growth_map = set_params, set_material, one cell a mode")
-    # The batch call takes sin and cos of equispaced modes from a recurrence
-    # (sphstab/analysis.h): the same rates to round-off, 1e-12 of the largest.
-    t.check(np.max(np.abs(fast - batch)) <= 1e-12 * np.max(np.abs(batch)), "= growth_rate's batch to 1e-12")
+    # The batch call gives the per-mode bits for every theta (sphstab/analysis.h).
+    t.check(np.array_equal(fast, batch), "= growth_rate's batch, bit for bit")
     t.check(np.array_equal(sphstab.growth_map(hdx.reshape(-1, 1), theta, **kw), fast),
             "hdx of shape (n, 1): flattened, the same map")
     one = sphstab.growth_map(hdx[:1], theta, **kw)
