@@ -68,8 +68,8 @@ static inline double sphstab__log1p(double x)
   y = s * (hfsq + R) + (dk * ln2_lo + c) - hfsq + f + dk * ln2_hi;
   /* -1, below -1 and NaN, +inf (u's bits are no number there). */
   y = x == -1.0 ? -HUGE_VAL : y;
-  y = (x < -1.0) | (x != x) ? (double)NAN : y;
-  return (x == HUGE_VAL) | (x == 0.0) ? x : y; /* +inf, and -0 keeps its sign */
+  y = ((x < -1.0) | (x != x)) ? (double)NAN : y;
+  return ((x == HUGE_VAL) | (x == 0.0)) ? x : y; /* +inf, and -0 keeps its sign */
 }
 
 #endif
