@@ -326,24 +326,31 @@ timings; callgrind runs the AVX2 path, since
 valgrind has no AVX-512, while the timings above run the widest path this
 CPU has):
 
-- *Per-mode against NumPy, target 4x.* A per-mode call does about 700
-  instructions a cell (the table above), of which, by callgrind on
-  \`bench_speed --only per-mode\`: the shell loop about 140 (a quarter), a
-  sincos of theta/2 about 100 (glibc's), the roots with the library's log1p
-  about 130, and the rest the call's own checks (the scene, theta, the
-  round-off rule's bounds, the unit scale) and the row's dispatch.  The
-  vector lanes do not help a single mode; what would is an in-house sincos
-  on [0, pi/2] and a thinner call, which this round did not do.
+- *Per-mode against NumPy, target 4x.* A per-mode call does about 545
+  instructions a cell, 630 with the row's scene and the program's start
+  (the table above), of which, by callgrind on
+  \`bench_speed --only per-mode\`: the shell loop with r, s and the
+  round-off rule's bound test about 170, the library's sincos of theta/2
+  (lib/core/sincos.h, in place of glibc's 113) about 73, the roots with the
+  library's log1p about 135, the source's own growth member (the checks of
+  the scene and theta, the flags, the unit scale) about 110, the public
+  wrappers about 50, and the row's scene 47.  The call is a straight scalar
+  chain of a few hundred operations; the vector lanes do not help a single
+  mode.  What is left beyond it: the scene per row (the round-off floors'
+  256 kernel samples) and the clean bounds, formed per call from the
+  scene's scalars.
 - *Batch against NumPy, target 10x, and against the floor, target 1.3x.*
-  The batch calls now put 8 modes in vector lanes (lib/analysis/shells_batch.c):
-  82.2M -> 52.8M instructions on the AVX2 path (330 a cell), the floor
-  38.6M (241).  What the batch still does per mode beyond the floor is
-  scalar: theta's check and the rotation recurrence for sin and cos of
-  theta/2 (one dependent chain across the modes), the copy of each lane's
-  answer and its unit scale, and the per-mode path of the lanes at theta =
-  pi and where s is near 0.  The floor of this bench is the scalar loop
-  (glibc's log1p, no lanes); a floor that puts modes in lanes too is not
-  in the bench, so the ratio to it is not measured here.
+  The batch calls put 8 modes in vector lanes (lib/analysis/shells_batch.c),
+  sin and cos of theta/2 included (the per-mode function, so the same
+  bits: no recurrence across the modes), and convert the rates to the
+  caller's units there: 53.1M -> 41.7M instructions on the AVX2 path (261 a
+  cell), the floor 38.6M (241), 1.08x by instructions.  Of the 261: the
+  lanes about 150 (the shells, the roots, log1p 22, sincos 16), the loop
+  over the blocks about 36 (theta's check, the block call, the stores), the
+  row's scene 47 (the round-off floors' kernel samples, which the floor
+  loop does not pay) and the program's start.  The floor of this bench is
+  the scalar loop (glibc's log1p, no lanes); a floor that puts modes in
+  lanes too is not in the bench, so the ratio to it is not measured here.
 - *The h/dx x strain map at theta = pi, target 10x at 2 and 3 shells.*
   \`sphstab_growth_rate_materials\` now plans each state into locals and
   forms the rates in the same lanes: 108.5M -> 89.2M instructions (1 to 6
