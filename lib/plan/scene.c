@@ -140,16 +140,21 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
    * (a shell on an inflection point) comes out as a few eps of the
    * function's largest value on the support, not of its own, which depends
    * on the compiler's contraction of a*b+c into fused multiply-adds. */
-  s->w1floor = s->w2floor = 0.0;
-  for (j = 0; j < FLOOR_SAMPLES; j++) {
-    double a1, a2;
-    sphstab__kernel_f(k, 1, k->kappa * (double)j / FLOOR_SAMPLES, f);
+  {
     /* fmax's values without its call (the floors start at 0 and stay
-     * numbers: a NaN sample is skipped by both). */
-    a1 = fabs(f[1]);
-    a2 = fabs(f[2]);
-    s->w1floor = a1 > s->w1floor ? a1 : s->w1floor;
-    s->w2floor = a2 > s->w2floor ? a2 : s->w2floor;
+     * numbers: a NaN sample is skipped by both), in locals that the
+     * kernel's call cannot alias. */
+    double m1 = 0.0, m2 = 0.0;
+    for (j = 0; j < FLOOR_SAMPLES; j++) {
+      double a1, a2;
+      sphstab__kernel_f(k, 1, k->kappa * (double)j / FLOOR_SAMPLES, f);
+      a1 = fabs(f[1]);
+      a2 = fabs(f[2]);
+      m1 = a1 > m1 ? a1 : m1;
+      m2 = a2 > m2 ? a2 : m2;
+    }
+    s->w1floor = m1;
+    s->w2floor = m2;
   }
   s->w1floor *= c1 / p->h;
   s->w2floor *= c1 / (p->h * p->h);
