@@ -327,14 +327,14 @@ valgrind has no AVX-512, while the timings above run the widest path this
 CPU has):
 
 - *Per-mode against NumPy, target 4x.* A per-mode call does about 545
-  instructions a cell, 630 with the row's scene and the program's start
+  instructions a cell, 626 with the row's scene and the program's start
   (the table above), of which, by callgrind on
   \`bench_speed --only per-mode\`: the shell loop with r, s and the
   round-off rule's bound test about 170, the library's sincos of theta/2
   (lib/core/sincos.h, in place of glibc's 113) about 73, the roots with the
   library's log1p about 135, the source's own growth member (the checks of
   the scene and theta, the flags, the unit scale) about 110, the public
-  wrappers about 50, and the row's scene 47.  The call is a straight scalar
+  wrappers about 50, and the row's scene 42.  The call is a straight scalar
   chain of a few hundred operations; the vector lanes do not help a single
   mode.  What is left beyond it: the scene per row (the round-off floors'
   256 kernel samples) and the clean bounds, formed per call from the
@@ -343,11 +343,11 @@ CPU has):
   The batch calls put 8 modes in vector lanes (lib/analysis/shells_batch.c),
   sin and cos of theta/2 included (the per-mode function, so the same
   bits: no recurrence across the modes), and convert the rates to the
-  caller's units there: 53.1M -> 41.7M instructions on the AVX2 path (261 a
-  cell), the floor 38.6M (241), 1.08x by instructions.  Of the 261: the
+  caller's units there: 53.1M -> 41.0M instructions on the AVX2 path (256 a
+  cell), the floor 38.6M (241), 1.06x by instructions.  Of the 256: the
   lanes about 150 (the shells, the roots, log1p 22, sincos 16), the loop
   over the blocks about 36 (theta's check, the block call, the stores), the
-  row's scene 47 (the round-off floors' kernel samples, which the floor
+  row's scene 42 (the round-off floors' kernel samples, which the floor
   loop does not pay) and the program's start.  The floor of this bench is
   the scalar loop (glibc's log1p, no lanes); a floor that puts modes in
   lanes too is not in the bench, so the ratio to it is not measured here.
