@@ -1,4 +1,4 @@
-/* test_batch.c: the batch calls equal the per-mode calls bit for bit (equispaced 1D theta included) for every kernel, form, density and lattice, with strides, on every vector path of the 1D loop; their bad arguments are refused. */
+/* test_batch.c: the batch calls equal the per-mode calls bit for bit (equispaced 1D theta included), and the 1D per-mode growth member the mode path, for every kernel, form, density and lattice, with strides, on every vector path of the 1D loop; their bad arguments are refused. */
 #include <stdint.h>
 #include <stdlib.h>
 
@@ -6,6 +6,7 @@
 #include "oracle.h"
 #include "scenes.h"
 #include "sphstab.h"
+#include "analysis/source.h"
 #include "core/cpu.h"
 #include "plan/scene.h"
 
@@ -368,6 +369,51 @@ static void check_bad(const sphstab_params *p, const char *what)
   sphstab_scene_free(s);
 }
 
+/*
+ * The per-mode growth calls of a 1D scene are served by the shell source's
+ * growth member (lib/analysis/shells.c) where it applies: its answers and
+ * statuses must be the mode path's (sphstab__mode_at, the integrator row's
+ * rate or the semi-discrete rate, sphstab__growth_out) bit for bit, at
+ * theta 0 and pi, over (0, pi) and beyond it, and at time steps from the
+ * tiny to the huge regime of the roots.
+ */
+static void check_member(const sphstab_params *p, const char *what)
+{
+  static const double dts[] = {1e-150, 0.0371, 2.385, 1e150};
+  static const int outs[] = {SPHSTAB__OUT_RATE, SPHSTAB__OUT_FACTOR, SPHSTAB__OUT_SEMI};
+  size_t id, i, k;
+  for (id = 0; id < sizeof dts / sizeof dts[0]; id++) {
+    sphstab_params q = *p;
+    sphstab_scene *s;
+    q.dt = dts[id];
+    if ((s = sphstab_scene_alloc(&q, NULL)) == NULL)
+      continue; /* a dt the plan refuses (units) */
+    for (i = 0; i <= 40; i++) {
+      double t = 3.14159265358979323846 * (double)i / 40.0 * (i % 4 == 3 ? 1.7 : 1.0);
+      for (k = 0; k < 3; k++) {
+        sphstab__mode md;
+        double got = -1.0, want = -1.0, g;
+        int sg, sw;
+        if (outs[k] == SPHSTAB__OUT_RATE)
+          sg = sphstab_growth_rate_k(s, &t, &got);
+        else if (outs[k] == SPHSTAB__OUT_FACTOR)
+          sg = sphstab_growth_factor_k(s, &t, &got);
+        else
+          sg = sphstab_growth_semidiscrete_k(s, &t, &got);
+        if ((sw = sphstab__mode_at(s, &t, SPHSTAB__MODE_RATE, &md)) == SPHSTAB_OK &&
+            (sw = outs[k] == SPHSTAB__OUT_SEMI ? sphstab__mode_semi(&md, &g)
+                                               : sphstab__mode_rate(s->it, &md, s->q.dt, &g)) ==
+                SPHSTAB_OK)
+          sw = sphstab__growth_out(s, outs[k], g, &want);
+        check_int(sg, sw, "%s: dt %g theta %zu/40 output %zu status", what, dts[id], i, k);
+        check_true(same(got, want), "%s: dt %g theta %zu/40 output %zu: %.17g, mode path %.17g",
+                   what, dts[id], i, k, got, want);
+      }
+    }
+    sphstab_scene_free(s);
+  }
+}
+
 int main(void)
 {
   static const sphstab_lattice lats[] = {SPHSTAB_LATTICE_SQUARE, SPHSTAB_LATTICE_HEXAGONAL,
@@ -390,6 +436,28 @@ int main(void)
         snprintf(what, sizeof what, "%s form %zu density %zu", sphstab_kernel_name(p.kernel), f, d);
         check_1d(&p, what);
         check_kn(&p, what);
+      }
+  test_end();
+  test_begin("1D per-mode growth (the shell source's growth member) = the mode path bit for bit, "
+             "statuses included: every kernel, form, density, leapfrog and KDK, dt from 1e-150 "
+             "to 1e150");
+  for (ik = 0; ik < sphstab_kernel_count(); ik++)
+    for (f = 0; f < 4; f++)
+      for (d = 0; d < 3; d++) {
+        int ig;
+        for (ig = 0; ig < 2; ig++) {
+          sphstab_params_init(&p);
+          p.kernel = sphstab_kernel_get(ik);
+          p.form = (sphstab_form)f;
+          p.density = (sphstab_density)d;
+          p.h = f % 2 ? 2.385 : 1.37;
+          p.alpha = (f + d) % 2 ? 0.31 : 0.0;
+          p.rho0 = d % 2 ? 1.02 : 0.985;
+          p.integrator = ig ? SPHSTAB_INTEGRATOR_KDK : SPHSTAB_INTEGRATOR_LEAPFROG;
+          snprintf(what, sizeof what, "%s form %zu density %zu integrator %d",
+                   sphstab_kernel_name(p.kernel), f, d, ig);
+          check_member(&p, what);
+        }
       }
   test_end();
   test_begin("1D batch loops, every vector path the CPU runs (portable, AVX2, AVX-512): the per-mode "
