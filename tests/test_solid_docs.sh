@@ -84,5 +84,114 @@ grep -q '^growth_rate_c_dx: 0\.16275' "$tmp/as_square_1.2" && grep -q '^growth_r
   --as-epsilon 0.3 > "$tmp/pp" 2>&1 && fail "solid docs: per-particle AS under uniaxial stress was not refused"
 grep -q -- '--as-frozen' "$tmp/pp" || fail "solid docs: the refusal does not name --as-frozen: $(head -c 200 "$tmp/pp")"
 
-[ $ok = 1 ] && echo "PASS: guide.md question 7: uniaxial tension unstable on 96 configurations, the bar's (pi, 0) mode, the seed's growth, G and the hourglass modes, flutter, Gray et al.'s remedy per lattice: each command run and each number quoted as printed"
+# The guide's loops, as printed there (sphstab-map is $M here).
+# want_cmd TEXT...: each TEXT (a line of the command) in the guide.
+want_cmd() {
+  for x in "$@"; do
+    grep -F -q -- "$x" "$G" || fail "solid docs: guide.md does not show the command line '$x'"
+  done
+}
+
+# Uniaxial tension in 3D: the cubic kernel on three lattices, three h/dx.
+for l in cubic bcc fcc; do for h in 1 1.5 2; do
+  "$M" --report --dim 3 --lattice $l --density summation --form symmetric --hdx $h \
+    --shear-modulus 0.3 --prestress uniaxial --prestress-magnitude 0.05 \
+    --at-strain -0.0166666666666667 | awk '/^verdict:/ { print $2 }'; done; done | sort | uniq -c > "$tmp/t3d"
+want "$tmp/t3d" "      9 unstable"
+[ "$(wc -l < "$tmp/t3d")" -eq 1 ] || fail "solid docs: the 3D tension loop: $(tr '\n' ' ' < "$tmp/t3d")"
+want_cmd "for l in cubic bcc fcc; do for h in 1 1.5 2; do" \
+  "--at-strain -0.0166666666666667 | awk '/^verdict:/ { print \$2 }'; done; done | sort | uniq -c" \
+  "so all 105 configurations run here are unstable"
+
+# 1D: the tension limit at h/dx 1.5 with G.
+for g in "0 0.0265 0.0266" "0.3 0.0371 0.0372" "1 0.0619 0.0620" "3 0.1327 0.1328"; do set -- $g
+  for t in $2 $3; do printf "G %s, tension %s: " $1 $t
+    "$M" --report --dim 1 --density summation --form symmetric --hdx 1.5 \
+      --shear-modulus $1 --at-strain -$t | awk '/^verdict:/ { print $2 }'; done; done > "$tmp/lim"
+[ "$(wc -l < "$tmp/lim")" -eq 8 ] || fail "solid docs: the 1D limit loop printed $(wc -l < "$tmp/lim") lines"
+while IFS= read -r line; do want "$tmp/lim" "$line"; done < "$tmp/lim"
+want "$tmp/lim" "G 0, tension 0.0265: marginal" "G 0, tension 0.0266: unstable" "G 3, tension 0.1328: unstable"
+want_cmd 'for g in "0 0.0265 0.0266" "0.3 0.0371 0.0372" "1 0.0619 0.0620" "3 0.1327 0.1328"; do set -- $g' \
+  "--shear-modulus \$1 --at-strain -\$t | awk '/^verdict:/ { print \$2 }'; done; done"
+# The brackets quoted beside it: the fluid's (0.0265, 0.0266] times 1.4, 7/3, 5.
+for x in "0.0371 to 0.03724" "0.06183 to 0.06207" "0.1325 to 0.1330"; do
+  set -- $x
+  grep -F -q -- "$x" "$G" || fail "solid docs: guide.md's bracket '$x'"
+done
+awk 'BEGIN { r[1] = 1.4; r[2] = 7 / 3; r[3] = 5
+  printf "%.4f to %.5f\n%.5f to %.5f\n%.4f to %.4f\n", 0.0265 * r[1], 0.0266 * r[1], 0.0265 * r[2], 0.0266 * r[2], 0.0265 * r[3], 0.0266 * r[3] }' > "$tmp/br"
+want "$tmp/br" "0.0371 to 0.03724" "0.06183 to 0.06207" "0.1325 to 0.1330"
+
+# Gray et al.'s remedy, frozen R, on the 3D lattices.
+for L in cubic bcc fcc; do
+  for h in 1.2 1.5; do
+    "$M" --report --dim 3 --lattice $L $S --hdx $h --stress 0.0166666666666667 --sound-speed 1 \
+      --as-epsilon 0.3 --as-frozen > "$tmp/as3_${L}_$h" 2>&1
+  done
+done
+for h in 1.2 1.5; do
+  grep -q '^verdict: unstable' "$tmp/as3_cubic_$h" && grep -q '^fastest_theta_over_pi: 0 1 1$' "$tmp/as3_cubic_$h" ||
+    fail "solid docs: frozen AS on the simple cubic lattice at h/dx $h: $(grep -E '^verdict|^fastest_theta_over_pi' "$tmp/as3_cubic_$h" | tr '\n' ' ')"
+  for L in bcc fcc; do
+    grep -q '^verdict: marginal' "$tmp/as3_${L}_$h" ||
+      fail "solid docs: frozen AS on the $L lattice at h/dx $h: $(grep '^verdict' "$tmp/as3_${L}_$h")"
+  done
+done
+grep -q '^growth_rate_c_dx: 0\.17118' "$tmp/as3_cubic_1.2" && grep -q '^growth_rate_c_dx: 0\.071433' "$tmp/as3_cubic_1.5" &&
+  grep -F -q "| simple cubic | unstable: (0, pi, pi) at 0.1712 c/dx | unstable: (0, pi, pi) at 0.07143 c/dx |" "$G" &&
+  grep -F -q "| BCC | marginal (no mode grows) | marginal (no mode grows) |" "$G" &&
+  grep -F -q "| FCC | marginal (no mode grows) | marginal (no mode grows) |" "$G" ||
+  fail "solid docs: the 3D rows of the frozen AS table"
+
+# A marginal report that steps over a band of flutter (square, h/dx 1.7).
+"$M" --report --dim 2 --lattice square $S --hdx 1.7 --stress 0.0166666666666667 --sound-speed 1 \
+  --as-epsilon 0.3 --as-frozen --at-theta 0.4,0.675 > "$tmp/band" 2>&1
+want "$tmp/band" "verdict: marginal" "mode_flutter: yes"
+grep -q '^mode_growth_rate: 0\.0083' "$tmp/band" && grep -F -q "\`mode_growth_rate\` of 0.0083" "$G" ||
+  fail "solid docs: the flutter band at h/dx 1.7: $(grep '^mode_growth_rate' "$tmp/band")"
+want_cmd "on the square lattice at h/dx 1.7 (the same bar, frozen R)" "\`--at-theta 0.4,0.675\`"
+
+# Per-particle R with a lateral compression of 0.2 s.
+for ld in square:2 hexagonal:2 cubic:3 bcc:3 fcc:3; do for h in 1 1.5; do printf "%s %s: " ${ld%:*} $h
+  "$M" --report --dim ${ld#*:} --lattice ${ld%:*} --density summation --form symmetric \
+    --hdx $h --shear-modulus 0.3 --prestress uniaxial --prestress-magnitude 0.06 --stress 0.01 \
+    --sound-speed 1 --as-epsilon 0.3 | awk '/^verdict:/ { print $2 }'; done; done > "$tmp/pp10"
+[ "$(wc -l < "$tmp/pp10")" -eq 10 ] && [ "$(grep -c ': stable$' "$tmp/pp10")" -eq 1 ] &&
+  [ "$(grep -c ': unstable$' "$tmp/pp10")" -eq 9 ] ||
+  fail "solid docs: the per-particle loop: $(tr '\n' ' ' < "$tmp/pp10")"
+while IFS= read -r line; do want "$tmp/pp10" "$line"; done < "$tmp/pp10"
+want "$tmp/pp10" "hexagonal 1: stable"
+want_cmd 'for ld in square:2 hexagonal:2 cubic:3 bcc:3 fcc:3; do for h in 1 1.5; do printf "%s %s: " ${ld%:*} $h' \
+  "--hdx \$h --shear-modulus 0.3 --prestress uniaxial --prestress-magnitude 0.06 --stress 0.01 \\" \
+  "Per-particle R stabilises 1 of these 10"
+
+# PySPH's elastic rings: square, cubic, h/dx 1.5, continuity, G/K 0.22, AS 0.3, alpha 1, EPEC.
+RG="--report --dim 2 --lattice square --hdx 1.5 --density continuity --form symmetric --shear-modulus 0.22 --prestress uniaxial"
+RA="--as-epsilon 0.3 --alpha 1 --epsilon 0.01 --integrator epec --cfl 0.054"
+"$M" $RG --prestress-magnitude 0.06 --at-strain -0.01 $RA > "$tmp/rpp" 2>&1
+"$M" $RG --prestress-magnitude 0.05 --at-strain -0.0166666666666667 $RA --as-frozen > "$tmp/rfz" 2>&1
+"$M" $RG --prestress-magnitude 0.012 --at-strain -0.002 $RA > "$tmp/r01" 2>&1
+"$M" $RG --prestress-magnitude 0.06 --at-strain -0.01 $RA --prestress-axis 1,1 > "$tmp/rdg" 2>&1
+for f in rpp rfz r01; do
+  grep -q '^verdict: unstable' "$tmp/$f" && grep -q '^fastest_theta_over_pi: 0 1$' "$tmp/$f" ||
+    fail "solid docs: the rings ($f): $(grep -E '^verdict|^fastest_theta_over_pi' "$tmp/$f" | tr '\n' ' ')"
+done
+grep -q '^verdict: unstable' "$tmp/rdg" || fail "solid docs: the rings along the diagonal: $(grep '^verdict' "$tmp/rdg")"
+grep -q '^growth_rate_c_dx: 0\.015108' "$tmp/rpp" && grep -F -q "\`growth_rate_c_dx\` of 0.01511" "$G" &&
+  grep -q '^growth_rate_c_dx: 0\.015012' "$tmp/rfz" && grep -F -q "leaves the same mode at
+0.01501" "$G" && grep -q '^growth_rate_c_dx: 0\.0031087' "$tmp/r01" && grep -F -q "grows at 0.003109" "$G" &&
+  grep -q '^growth_rate_c_dx: 0\.0041324' "$tmp/rdg" && grep -F -q "oblique mode growing at 0.004132" "$G" ||
+  fail "solid docs: the rings' rates: $(grep -h '^growth_rate_c_dx' "$tmp/rpp" "$tmp/rfz" "$tmp/r01" "$tmp/rdg" | tr '\n' ' ')"
+want_cmd '$ sphstab-map --report --dim 2 --lattice square --hdx 1.5 --density continuity --form symmetric \' \
+  "--shear-modulus 0.22 --prestress uniaxial --prestress-magnitude 0.06 --at-strain -0.01 \\" \
+  "--as-epsilon 0.3 --alpha 1 --epsilon 0.01 --integrator epec --cfl 0.054"
+# The rings' own numbers from PySPH's E = 1e7, nu = 0.3975, dx = 0.0005, h = 1.5 dx, dt = 1e-8, tf = 5e-5, u = 0.059 c0.
+awk 'BEGIN { E = 1e7; nu = 0.3975; K = E / (3 * (1 - 2 * nu)); Gm = E / (2 * (1 + nu)); c = sqrt(K)
+  printf "%.4f\n%.4f\n%.0f dx/c0\n%.3f K\n", Gm / K, c * 1e-8 / (1.5 * 0.0005), c * 5e-5 / 0.0005, 0.059 * sqrt(1 + 4 * Gm / (3 * K)) }' > "$tmp/rn"
+want "$tmp/rn" "0.2200" "0.0538" "403 dx/c0" "0.067 K"
+awk '/^growth_rate_c_dx:/ { printf "e-folds in %.0f dx/c0\n", 1 / $2 }' "$tmp/rpp" > "$tmp/ef"
+want "$tmp/ef" "e-folds in 66 dx/c0"
+grep -F -q -- "--shear-modulus 0.22 " "$G" || fail "solid docs: the rings' G/K in the command"
+
+[ $ok = 1 ] && echo "PASS: guide.md question 7: uniaxial tension unstable on 96 2D and 9 3D configurations, the bar's (pi, 0) mode, the seed's growth, G and the 1D tension limit, the hourglass modes, flutter, Gray et al.'s remedy per lattice (frozen in 2D and 3D, per particle on 10), a marginal report's missed band, PySPH's rings: each command run and each number quoted as printed"
 [ $ok = 1 ]
