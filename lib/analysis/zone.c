@@ -1,6 +1,7 @@
 /* zone.c: the neighbour-table source's part of the one search: the zone grid (planned on first use), its pass, the compass refinements, the long-wave limit over directions and the criterion's modes. */
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -280,8 +281,99 @@ static void zone_pass(sphstab__search *S, double *vals)
   free(P);
 }
 
-/* Compass search on objective obj from k (value f), first step h. */
-static void compass(sphstab__search *S, int obj, const double *k0, double f, double h)
+/* The points a scan's compass searches have evaluated, with their
+ * values: a search that steps back to a point (k + h - h is k in most
+ * bits), or that another objective's search has visited, reads them
+ * instead of visiting again.  Exact: a visit is a function of the bits of
+ * k, and visiting a point twice leaves the records as once (maxima,
+ * minimum, the rate's tie to the larger |k|, the first failure), so only
+ * bit-for-bit equal wave vectors match.  The grid's own points (a first
+ * step from a grid point often lands on its neighbour's bits) are read
+ * from the pass's values.  Open addressing on a hash of the bits; at most
+ * 4 REFINE MAX_EVAL entries, under 40% of the slots. */
+#define MEMO_SLOTS 16384
+
+typedef struct {
+  const double *vals; /* the pass's values of the zone points */
+  size_t n;
+  unsigned char used[MEMO_SLOTS];
+  double k[MEMO_SLOTS][3];
+  double val[MEMO_SLOTS][NOBJ];
+} memo;
+
+/* The slot of k in m: its own if k is there, else the empty one where it
+ * goes (none: MEMO_SLOTS, the table full). */
+static size_t memo_slot(const memo *m, int d, const double *k)
+{
+  uint64_t h = 0x9e3779b97f4a7c15u, b;
+  size_t i, n;
+  int a;
+  for (a = 0; a < d; a++) {
+    memcpy(&b, &k[a], sizeof b);
+    h = (h ^ b) * 0xff51afd7ed558ccdu;
+    h ^= h >> 32;
+  }
+  i = (size_t)(h & (MEMO_SLOTS - 1));
+  for (n = 0; n < MEMO_SLOTS; n++, i = (i + 1) & (MEMO_SLOTS - 1))
+    if (!m->used[i] || memcmp(m->k[i], k, (size_t)d * sizeof *k) == 0)
+      return i;
+  return MEMO_SLOTS;
+}
+
+/* The zone point whose wave vector has k's bits, or -1. */
+static long grid_point(const sphstab__ndplan *nd, const double *k)
+{
+  size_t cell = 0, stride = 1;
+  long z;
+  int a;
+  for (a = 0; a < nd->d; a++) {
+    double i = floor(k[a] / nd->hk + 0.5);
+    if (!(i >= 0.0 && i < (double)nd->box[a]))
+      return -1;
+    cell += (size_t)i * stride;
+    stride *= nd->box[a];
+  }
+  z = nd->index[cell];
+  if (z < 0 || memcmp(nd->zk[z], k, (size_t)nd->d * sizeof *k) != 0)
+    return -1;
+  return z;
+}
+
+/* Objective obj at k, from the memo m when it has k (m may be NULL). */
+static double memo_at(sphstab__search *S, memo *m, const double *k, int obj)
+{
+  const sphstab__ndplan *nd = S->s->nd;
+  double val[SPHSTAB__NOBJ];
+  size_t i;
+  long z;
+  int d = nd->d;
+  if (m == NULL)
+    return visit_at(S, k, obj);
+  if ((z = grid_point(nd, k)) >= 0)
+    return m->vals[at((size_t)z, obj)];
+  i = memo_slot(m, d, k);
+  if (i < MEMO_SLOTS && m->used[i])
+    return m->val[i][obj];
+  {
+    sphstab__ksums u;
+    sphstab__kxsums x;
+    sphstab__mode md;
+    sphstab__ksums_eval(S->s, k, &u, &x);
+    sphstab__visit(S, sphstab__table_mode(S->s, &u, &x, &md), &md, k, val);
+  }
+  if (i < MEMO_SLOTS) {
+    m->used[i] = 1;
+    memset(m->k[i], 0, sizeof m->k[i]);
+    memcpy(m->k[i], k, (size_t)d * sizeof *k);
+    memcpy(m->val[i], val, sizeof val);
+    m->n++;
+  }
+  return val[obj];
+}
+
+/* Compass search on objective obj from k (value f), first step h; the
+ * evaluations through the memo m (NULL: none). */
+static void compass(sphstab__search *S, memo *m, int obj, const double *k0, double f, double h)
 {
   double k[3] = {0, 0, 0};
   int d = S->s->nd->d, n = 0, a;
@@ -294,7 +386,7 @@ static void compass(sphstab__search *S, int obj, const double *k0, double f, dou
         double kt[3], ft;
         memcpy(kt, k, sizeof kt);
         kt[a] += sg * h;
-        ft = visit_at(S, kt, obj);
+        ft = memo_at(S, m, kt, obj);
         n++;
         if (ft < f) {
           f = ft;
@@ -340,7 +432,7 @@ static int strict_min(const sphstab__ndplan *nd, const double *vals, size_t z, i
 
 /* The REFINE lowest strict local minima of objective obj on the grid,
  * refined. */
-static void refine_minima(sphstab__search *S, const double *vals, int obj)
+static void refine_minima(sphstab__search *S, memo *m, const double *vals, int obj)
 {
   const sphstab__ndplan *nd = S->s->nd;
   size_t best[REFINE], nb = 0, z, j;
@@ -361,13 +453,14 @@ static void refine_minima(sphstab__search *S, const double *vals, int obj)
     }
   }
   for (z = 0; z < nb; z++)
-    compass(S, obj, nd->zk[best[z]], vals[at(best[z], obj)], nd->hk);
+    compass(S, m, obj, nd->zk[best[z]], vals[at(best[z], obj)], nd->hk);
 }
 
 static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[SPHSTAB__NOBJ])
 {
   const sphstab__ndplan *nd = S->s->nd;
   double *vals;
+  memo *m;
   size_t z, zb;
   int obj, st;
   if ((st = sphstab__nd_zone(S->s)) != SPHSTAB_OK)
@@ -376,8 +469,15 @@ static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[
   if (vals == NULL)
     return SPHSTAB_ENOMEM;
   zone_pass(S, vals);
+  /* Without room for the memo the compass visits every point. */
+  if ((m = (memo *)malloc(sizeof *m)) != NULL) {
+    m->vals = vals;
+    m->n = 0;
+    memset(m->used, 0, sizeof m->used);
+  }
   for (obj = 0; obj < NOBJ; obj++)
-    refine_minima(S, vals, obj);
+    refine_minima(S, m, vals, obj);
+  free(m);
   /* Each objective's best grid point (the first of equals). */
   for (obj = 0; obj < NOBJ; obj++) {
     for (zb = 0, z = 1; z < nd->nzone; z++)
@@ -397,7 +497,7 @@ static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[
 /* A band's refinement: the compass from k with half a grid step. */
 static int refine(sphstab__search *S, int obj, const double *k)
 {
-  compass(S, obj, k, visit_at(S, k, obj), 0.5 * S->s->nd->hk);
+  compass(S, NULL, obj, k, visit_at(S, k, obj), 0.5 * S->s->nd->hk);
   return SPHSTAB_OK;
 }
 
