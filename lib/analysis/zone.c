@@ -178,6 +178,8 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
   return SPHSTAB_OK;
 }
 
+static void plan_long_wave(sphstab__ndplan *nd);
+
 int sphstab__nd_zone(const sphstab_scene *s)
 {
   /* The plan is logically const: the zone grid is a cache of it, built
@@ -188,6 +190,8 @@ int sphstab__nd_zone(const sphstab_scene *s)
   pthread_mutex_lock(&nd->lock);
   if (!nd->zone_ready) {
     nd->zone_status = plan_zone(s, sphstab__lattice_get(s->p.lattice), nd->R);
+    if (nd->zone_status == SPHSTAB_OK)
+      plan_long_wave(nd);
     nd->zone_ready = 1;
     nd->zone_plans++;
   }
@@ -573,28 +577,39 @@ static void solid_long_wave(const sphstab_scene *s, const double *T, const doubl
   *mp = (lmax + md.tol) / phi;
 }
 
-/* The long-wave limit of (lambda_max(M) -+ tol) / phi along direction n. */
-static void long_wave_at(const sphstab_scene *s, const double *n, double *up, double *mp)
+/* What the long-wave limit along direction n takes from the geometry
+ * alone, into g. */
+static void long_wave_geometry(const sphstab__ndplan *nd, const double *n, sphstab__lwdir *g)
 {
-  const sphstab__ndplan *nd = s->nd;
-  double T[9], t[3], delta[3], M[9], w[3], Q[9], kabs, tabs = 0.0, phi = 0.0, dscale, tol;
-  double TA[9] = {0}, tA[3] = {0}, kabsA = 0.0, tabsA = 0.0;
-  int d = nd->d, a, b, c;
+  int d = nd->d, a, c;
   size_t j;
-  contract(d, nd->A, nd->B, nd->KA, n, T, t, &kabs);
+  memset(g, 0, sizeof *g);
+  memcpy(g->n, n, (size_t)d * sizeof *n);
+  contract(d, nd->A, nd->B, nd->KA, n, g->T, g->t, &g->kabs);
   for (a = 0; a < d; a++)
     for (c = 0; c < d; c++)
-      phi += nd->P[a][c] * n[a] * n[c];
+      g->phi += nd->P[a][c] * n[a] * n[c];
   for (j = 0; j < nd->nnb; j++) {
     double ne = 0.0;
     for (a = 0; a < d; a++)
       ne += n[a] * nd->nb[j].e[a];
-    tabs += 2.0 * fabs(ne) * nd->nb[j].gabs;
+    g->tabs += 2.0 * fabs(ne) * nd->nb[j].gabs;
     if (nd->nba != NULL)
-      tabsA += 2.0 * fabs(ne) * nd->nba[j].gabs;
+      g->tabsA += 2.0 * fabs(ne) * nd->nba[j].gabs;
   }
   if (nd->nba != NULL) /* the artificial stress's long-wave T_AS and t_AS (chi -> 1) */
-    contract(d, nd->AA, nd->BA, nd->KAA, n, TA, tA, &kabsA);
+    contract(d, nd->AA, nd->BA, nd->KAA, n, g->TA, g->tA, &g->kabsA);
+}
+
+/* The long-wave limit of (lambda_max(M) -+ tol) / phi along the direction
+ * of g (its geometry planned). */
+static void long_wave_of(const sphstab_scene *s, const sphstab__lwdir *g, double *up, double *mp)
+{
+  const sphstab__ndplan *nd = s->nd;
+  const double *T = g->T, *t = g->t, *TA = g->TA, *tA = g->tA, *n = g->n;
+  double delta[3], M[9], w[3], Q[9], kabs = g->kabs, tabs = g->tabs, phi = g->phi, dscale, tol;
+  double kabsA = g->kabsA, tabsA = g->tabsA;
+  int d = nd->d, a, b;
   if (s->solid) {
     solid_long_wave(s, T, t, kabs, tabs, TA, tA, kabsA, tabsA, n[0], phi, up, mp);
     return;
@@ -626,6 +641,26 @@ static void long_wave_at(const sphstab_scene *s, const double *n, double *up, do
   *mp = (w[d - 1] + tol) / phi;
 }
 
+/* The long-wave limit of (lambda_max(M) -+ tol) / phi along direction n. */
+static void long_wave_at(const sphstab_scene *s, const double *n, double *up, double *mp)
+{
+  sphstab__lwdir g;
+  long_wave_geometry(s->nd, n, &g);
+  long_wave_of(s, &g, up, mp);
+}
+
+/* The long-wave scan's grid of directions: ni polar angles by nj
+ * azimuths (1 by 1 in 1D, 64 by 1 in 2D, 64 by 64 in 3D), and the angles
+ * of its point (i, j). */
+static int scan_ni(int d) { return d == 1 ? 1 : 64; }
+static int scan_nj(int d) { return d == 3 ? 64 : 1; }
+static void scan_angles(int d, int i, int j, double ang[2])
+{
+  int ni = scan_ni(d), nj = scan_nj(d);
+  ang[0] = d == 2 ? SPHSTAB__PI * i / ni : SPHSTAB__PI * (i + 0.5) / ni;
+  ang[1] = 2.0 * SPHSTAB__PI * j / nj;
+}
+
 /* Direction of angles (a0[, a1]) in the upper half space. */
 static void direction(int d, const double *ang, double *n)
 {
@@ -641,13 +676,30 @@ static void direction(int d, const double *ang, double *n)
   }
 }
 
-/* The records' up and mp at the direction of angles ang; 1 if it raised
- * the best up bu (then best holds ang). */
-static int direction_at(sphstab__search *S, const double *ang, double *bu, double best[2])
+/* The geometry of the long-wave scan's directions into nd->lw (left NULL
+ * without room: the scan then forms each direction's on its own, the
+ * same bits).  Planned with the zone grid, under its lock. */
+static void plan_long_wave(sphstab__ndplan *nd)
 {
-  double n[3], up, mp;
-  direction(S->s->nd->d, ang, n);
-  long_wave_at(S->s, n, &up, &mp);
+  int d = nd->d, i, j, ni = scan_ni(d), nj = scan_nj(d);
+  nd->lw = (sphstab__lwdir *)malloc((size_t)(ni * nj) * sizeof *nd->lw);
+  if (nd->lw == NULL)
+    return;
+  nd->nlw = (size_t)(ni * nj);
+  for (i = 0; i < ni; i++)
+    for (j = 0; j < nj; j++) {
+      double ang[2], n[3];
+      scan_angles(d, i, j, ang);
+      direction(d, ang, n);
+      long_wave_geometry(nd, n, &nd->lw[i * nj + j]);
+    }
+}
+
+/* The records' up and mp with the limit (up, mp) at the direction of
+ * angles ang; 1 if it raised the best up bu (then best holds ang). */
+static int direction_record(sphstab__search *S, const double *ang, double up, double mp,
+                            double *bu, double best[2])
+{
   S->mp = fmax(S->mp, mp);
   if (!(up > *bu))
     return 0;
@@ -657,20 +709,35 @@ static int direction_at(sphstab__search *S, const double *ang, double *bu, doubl
   return 1;
 }
 
+/* The records' up and mp at the direction of angles ang; 1 if it raised
+ * the best up bu (then best holds ang). */
+static int direction_at(sphstab__search *S, const double *ang, double *bu, double best[2])
+{
+  double n[3], up, mp;
+  direction(S->s->nd->d, ang, n);
+  long_wave_at(S->s, n, &up, &mp);
+  return direction_record(S, ang, up, mp, bu, best);
+}
+
 /* The records' up and mp with the long-wave limit over all directions
  * (n and -n give the same limit, so half the sphere): a scan, then a
  * compass search in angle on up; the most unstable direction where the
  * limit is unstable (source.h). */
 static int long_wave(sphstab__search *S, double nbest[3], double *t0)
 {
-  int d = S->s->nd->d, i, j, ni = d == 1 ? 1 : 64, nj = d == 3 ? 64 : 1, nev = 0;
+  const sphstab__ndplan *nd = S->s->nd;
+  int d = nd->d, i, j, ni = scan_ni(d), nj = scan_nj(d), nev = 0;
   double best[2] = {0, 0}, bu = -HUGE_VAL, h = SPHSTAB__PI / ni;
   for (i = 0; i < ni; i++)
     for (j = 0; j < nj; j++) {
-      double ang[2];
-      ang[0] = d == 2 ? SPHSTAB__PI * i / ni : SPHSTAB__PI * (i + 0.5) / ni;
-      ang[1] = 2.0 * SPHSTAB__PI * j / nj;
-      direction_at(S, ang, &bu, best);
+      double ang[2], up, mp;
+      scan_angles(d, i, j, ang);
+      if (nd->lw != NULL) { /* the geometry planned with the zone grid */
+        long_wave_of(S->s, &nd->lw[i * nj + j], &up, &mp);
+        direction_record(S, ang, up, mp, &bu, best);
+      } else {
+        direction_at(S, ang, &bu, best);
+      }
     }
   S->up = fmax(S->up, bu);
   while (d > 1 && h >= STEP_MIN && nev < MAX_EVAL) {

@@ -317,6 +317,15 @@ typedef struct {
   double Ns[18], P[18];
 } sphstab__mode;
 
+/* One direction n of the long-wave scan and what its limit takes from
+ * the geometry alone (analysis/zone.c): the long-wave T(n), t(n), the
+ * scales n^T K n, sum_j 2 |n.e_j| gabs_j and n^T P n, and the same of
+ * the artificial stress's tensors (0 without it). */
+typedef struct {
+  double n[3], T[9], t[3], kabs, tabs, phi;
+  double TA[9], tA[3], kabsA, tabsA;
+} sphstab__lwdir;
+
 struct sphstab__ndplan {
   int d;
   size_t nnb;              /* entries of the half table */
@@ -377,6 +386,10 @@ struct sphstab__ndplan {
    * (NULL and 0 without it). */
   sphstab__nbas *nba;
   double AA[6][3][3], BA[3][3], KAA[3][3];
+  /* The long-wave scan's directions and their geometry (analysis/zone.c),
+   * planned with the zone grid; NULL before, or when there was no room. */
+  size_t nlw;
+  sphstab__lwdir *lw;
 };
 
 /* The largest number of entries of the half neighbour table, and of zone

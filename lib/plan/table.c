@@ -459,6 +459,7 @@ void sphstab__nd_free(sphstab__ndplan *nd)
   free(nd->zk);
   free(nd->zsums);
   free(nd->zxsums);
+  free(nd->lw);
   free(nd->nba);
   free(nd);
 }
