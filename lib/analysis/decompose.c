@@ -64,7 +64,7 @@ static void commute(sphstab__mode *md)
     md->r[i] = Rq[i * n + i];
     for (j = 0; j < n; j++)
       if (j != i)
-        off = fmax(off, fabs(Rq[i * n + j]));
+        off = sphstab__absmax(off, Rq[i * n + j]);
   }
   md->commuting = off <= 64.0 * DBL_EPSILON * nR;
 }
@@ -103,6 +103,18 @@ static int general_eig(sphstab__mode *md)
   return 0;
 }
 
+/* 1 if every entry of the n x n a is 0 (of either sign): sphstab__frob(n,
+ * a) == 0 exactly (the Frobenius norm of a scaled by its largest entry is
+ * 0 only then), without the norm. */
+static int all_zero(int n, const double *a)
+{
+  int i;
+  for (i = 0; i < n * n; i++)
+    if (a[i] != 0.0)
+      return 0;
+  return 1;
+}
+
 int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
 {
   int d = md->d, a, b, i, cleaned = 0, rzero;
@@ -119,7 +131,7 @@ int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
       md->Q[i] = (i % (d + 1)) == 0 ? 1.0 : 0.0;
     return general_eig(md) == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
   }
-  rzero = sphstab__frob(d, md->R) == 0.0;
+  rzero = all_zero(d, md->R);
   if (d == 1) {
     md->lam[0] = md->M[0];
     md->Q[0] = 1.0;

@@ -84,7 +84,7 @@ void sphstab__symeig(int n, const double *a0, double *w, double *Q)
    * underflow (entries beyond 1e154 stopped it before any rotation);
    * num.h's inline ldexp, a product where the power is a normal number. */
   for (i = 0; i < n * n; i++)
-    top = fmax(top, fabs(a[i]));
+    top = sphstab__absmax(top, a[i]);
   if (top > 0.0 && sphstab__finite(top))
     e = sphstab__ilogb(top);
   for (i = 0; i < n * n; i++)

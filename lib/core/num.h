@@ -17,6 +17,15 @@ static inline int sphstab__normal(double x)
   return x - x == 0.0 && fabs(x) >= 2.2250738585072014e-308;
 }
 
+/* fmax(top, |x|) for a top that is not NaN (a running maximum of
+ * magnitudes from 0): the same value for every x, a NaN x included (fmax
+ * ignores it, the comparison is false), without fmax's library call. */
+static inline double sphstab__absmax(double top, double x)
+{
+  double a = fabs(x);
+  return a > top ? a : top;
+}
+
 /* log1p(x) / x, 1 at x = 0: ln|lambda| / dt = g L(dt g) when |lambda| - 1 = dt g. */
 static inline double sphstab__log1p_ratio(double x)
 {

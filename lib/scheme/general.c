@@ -150,7 +150,7 @@ double sphstab__frob(int n, const double *a)
   double sum = 0.0, top = 0.0;
   int i, e;
   for (i = 0; i < n * n; i++)
-    top = fmax(top, fabs(a[i]));
+    top = sphstab__absmax(top, a[i]);
   if (!(top > 0.0) || !sphstab__finite(top))
     return top;
   e = sphstab__ilogb(top);
@@ -249,8 +249,8 @@ static int poly_pass(const sphstab__mode *md, int deg, const double *P, double l
    * not scale), so the largest root is off by eps of its own size, and
    * the near roots are refined (below).  A monic quadratic stays monic. */
   for (j = 0; j < d * d; j++) {
-    mm = fmax(mm, fabs(md->Mc[j]));
-    rm = fmax(rm, fabs(md->Rc[j]));
+    mm = sphstab__absmax(mm, md->Mc[j]);
+    rm = sphstab__absmax(rm, md->Rc[j]);
   }
   if (sqrt(mm) + rm + dt * mm > 0.0)
     e = sphstab__ilogb(sqrt(mm) + rm + dt * mm) + 1;
@@ -258,7 +258,7 @@ static int poly_pass(const sphstab__mode *md, int deg, const double *P, double l
   for (k = 0; k <= deg; k++) {
     double pk = 0.0;
     for (j = 0; j < d * d && k < deg; j++)
-      pk = fmax(pk, fabs(P[k * d * d + j]));
+      pk = sphstab__absmax(pk, P[k * d * d + j]);
     if (k == deg)
       pk = lead;
     if (pk > 0.0 && sphstab__ilogb(pk) + e * k > f)
@@ -400,8 +400,8 @@ static int general_huge(const sphstab__integrator_type *it, const sphstab__mode 
   int d = md->d, i, e = ilogb(dt);
   size_t k;
   for (i = 0; i < d * d; i++) {
-    mmax = fmax(mmax, fabs(md->Mc[i]));
-    rmax = fmax(rmax, fabs(md->Rc[i]));
+    mmax = sphstab__absmax(mmax, md->Mc[i]);
+    rmax = sphstab__absmax(rmax, md->Rc[i]);
   }
   if (!((mmax > 0.0 && 2 * e + ilogb(mmax) > 900) || (rmax > 0.0 && e + ilogb(rmax) > 900)))
     return 0;
