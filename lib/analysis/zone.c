@@ -66,8 +66,28 @@ static int zone_planes(const sphstab__ndplan *nd, double G[26][3])
   return n;
 }
 
+/* The zone's bounding planes: the reciprocal vectors G and the bound of
+ * k.G, |G|^2 (1 + ZONE_TOL) / 2 (formed once, as in_zone formed it per
+ * point). */
+typedef struct {
+  double G[26][3], lim[26];
+  int ng;
+} zone_planes_t;
+
+static void planes_init(const sphstab__ndplan *nd, zone_planes_t *Z)
+{
+  int i, a;
+  Z->ng = zone_planes(nd, Z->G);
+  for (i = 0; i < Z->ng; i++) {
+    double gg = 0.0;
+    for (a = 0; a < nd->d; a++)
+      gg += Z->G[i][a] * Z->G[i][a];
+    Z->lim[i] = 0.5 * gg * (1.0 + ZONE_TOL);
+  }
+}
+
 /* 1 if k is in the wedge and the zone (boundaries included). */
-static int in_zone(const sphstab__lattice *L, double G[26][3], int ng, const double *k)
+static int in_zone(const sphstab__lattice *L, const zone_planes_t *Z, const double *k)
 {
   double kk = 0.0;
   int a, i;
@@ -80,13 +100,11 @@ static int in_zone(const sphstab__lattice *L, double G[26][3], int ng, const dou
     if (dot < -ZONE_TOL * sqrt(kk))
       return 0;
   }
-  for (i = 0; i < ng; i++) {
-    double dot = 0.0, gg = 0.0;
-    for (a = 0; a < L->dim; a++) {
-      dot += k[a] * G[i][a];
-      gg += G[i][a] * G[i][a];
-    }
-    if (dot > 0.5 * gg * (1.0 + ZONE_TOL))
+  for (i = 0; i < Z->ng; i++) {
+    double dot = 0.0;
+    for (a = 0; a < L->dim; a++)
+      dot += k[a] * Z->G[i][a];
+    if (dot > Z->lim[i])
       return 0;
   }
   return 1;
@@ -121,15 +139,17 @@ static void cell_k(const sphstab__ndplan *nd, size_t c, double hk, double k[3])
 static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R)
 {
   sphstab__ndplan *nd = s->nd;
-  double G[26][3], kmax[3] = {0, 0, 0}, hk;
-  int ng = zone_planes(nd, G), d = nd->d, a, i;
+  double kmax[3] = {0, 0, 0}, hk;
+  zone_planes_t Z;
+  int d = nd->d, a, i;
   size_t cells, c, nz;
+  planes_init(nd, &Z);
   for (a = 0; a < d; a++) {
     kmax[a] = HUGE_VAL;
-    for (i = 0; i < ng; i++) {
-      double gg = G[i][0] * G[i][0] + G[i][1] * G[i][1] + G[i][2] * G[i][2];
-      if (G[i][a] > ZONE_TOL)
-        kmax[a] = fmin(kmax[a], 0.5 * gg / G[i][a]);
+    for (i = 0; i < Z.ng; i++) {
+      double gg = Z.G[i][0] * Z.G[i][0] + Z.G[i][1] * Z.G[i][1] + Z.G[i][2] * Z.G[i][2];
+      if (Z.G[i][a] > ZONE_TOL)
+        kmax[a] = fmin(kmax[a], 0.5 * gg / Z.G[i][a]);
     }
   }
   hk = SPHSTAB__PI / (grid_n0(d) * (R + 1.0));
@@ -139,13 +159,15 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
       nd->box[a] = a < d ? (size_t)floor(kmax[a] / hk * (1.0 + ZONE_TOL)) + 1 : 1;
       cells *= nd->box[a];
     }
-    /* Count the zone points of this spacing. */
+    /* Mark and count the zone points of this spacing. */
+    free(nd->index);
+    if ((nd->index = (long *)malloc(cells * sizeof *nd->index)) == NULL)
+      return SPHSTAB_ENOMEM;
     nz = 0;
     for (c = 0; c < cells; c++) {
       double k[3];
       cell_k(nd, c, hk, k);
-      if (c != 0 && in_zone(L, G, ng, k))
-        nz++;
+      nd->index[c] = c != 0 && in_zone(L, &Z, k) ? (long)nz++ : -1;
     }
     if (nz <= SPHSTAB__ND_MAX_ZONE)
       break;
@@ -153,25 +175,15 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
   }
   nd->hk = hk;
   nd->nzone = nz;
-  nd->index = (long *)malloc(cells * sizeof *nd->index);
   nd->zk = (double(*)[3])malloc((nz > 0 ? nz : 1) * sizeof *nd->zk);
   nd->zsums = (sphstab__ksums *)malloc((nz > 0 ? nz : 1) * sizeof *nd->zsums);
   if (s->remedy)
     nd->zxsums = (sphstab__kxsums *)malloc((nz > 0 ? nz : 1) * sizeof *nd->zxsums);
-  if (nd->index == NULL || nd->zk == NULL || nd->zsums == NULL || (s->remedy && nd->zxsums == NULL))
+  if (nd->zk == NULL || nd->zsums == NULL || (s->remedy && nd->zxsums == NULL))
     return SPHSTAB_ENOMEM;
-  nz = 0;
-  for (c = 0; c < cells; c++) {
-    double k[3];
-    cell_k(nd, c, hk, k);
-    if (c != 0 && in_zone(L, G, ng, k)) {
-      nd->index[c] = (long)nz;
-      memcpy(nd->zk[nz], k, sizeof k);
-      nz++;
-    } else {
-      nd->index[c] = -1;
-    }
-  }
+  for (c = 0; c < cells; c++)
+    if (nd->index[c] >= 0)
+      cell_k(nd, c, hk, nd->zk[nd->index[c]]);
   /* The sums of each point: independent, each into its own slot, so the
    * same bits on any number of threads. */
   sphstab__parallel(sphstab__threads_resolve(s->threads), nz, ZONE_PART, zone_sums, (void *)s);
