@@ -36,6 +36,24 @@ SPHSTAB_HIDDEN int sphstab__geev(int n, double *a, double *wr, double *wi);
  * iteration cap, EINVAL for an order out of range. */
 SPHSTAB_HIDDEN int sphstab__hqr(int n, double *a, double *wr, double *wi, double *v);
 
+/* sphstab__hqr in two steps, for a caller that decides from the
+ * eigenvalues whether it needs the vectors: the eigenvalues of a (as
+ * sphstab__hqr's, the same bits with or without vectors) with the Schur
+ * form and its transformation kept in w and a (a must outlive w's use),
+ * then, if wanted, the vectors (as sphstab__hqr's with v) from them.  The
+ * QR updates the whole Schur form either way, so the first step costs a
+ * little more than sphstab__hqr without vectors, and the two together
+ * the same as sphstab__hqr with them. */
+typedef struct {
+  int n, lo, hi, e, perm[SPHSTAB__EIGVEC_MAX];
+  double norm, *h;
+  double q[SPHSTAB__EIGVEC_MAX * SPHSTAB__EIGVEC_MAX], d[SPHSTAB__EIGVEC_MAX];
+  double wr[SPHSTAB__EIGVEC_MAX], wi[SPHSTAB__EIGVEC_MAX]; /* scaled by 2^-e */
+} sphstab__hqr_work;
+SPHSTAB_HIDDEN int sphstab__hqr_schur(sphstab__hqr_work *w, int n, double *a, double *wr,
+                                      double *wi);
+SPHSTAB_HIDDEN void sphstab__hqr_vectors(sphstab__hqr_work *w, double *v);
+
 /* Eigenvalues and right eigenvectors of the n x n pencil (a, b), or of the
  * matrix a when b is NULL (n <= SPHSTAB__EIGVEC_MAX, both column-major,
  * overwritten), by LAPACK's dggev with its workspace on the stack

@@ -658,11 +658,71 @@ static void vectors(schur *S, const double *wr, const double *wi, const double *
   }
 }
 
+int sphstab__hqr_schur(sphstab__hqr_work *w, int n, double *a, double *wr, double *wi)
+{
+  double top = 0.0;
+  schur S;
+  int i, st;
+  if (n < 1 || n > NMAX)
+    return SPHSTAB_EINVAL;
+  for (i = 0; i < n * n; i++) {
+    if (!sphstab__finite(a[i]))
+      return SPHSTAB_EDOM;
+    if (fabs(a[i]) > top)
+      top = fabs(a[i]);
+  }
+  /* Step 1 (exact): the largest entry in [1, 2). */
+  w->e = 0;
+  if (top > 0.0) {
+    w->e = sphstab__ilogb(top);
+    for (i = 0; i < n * n; i++)
+      a[i] = sphstab__ldexp(a[i], -w->e);
+  }
+  S.n = n;
+  S.h = a;
+  S.q = w->q;
+  for (i = 0; i < n; i++)
+    w->perm[i] = i;
+  permute(&S, w->perm);
+  balance(&S, w->d);
+  hessenberg(&S);
+  if ((st = qr(&S, w->wr, w->wi)) != SPHSTAB_OK)
+    return st;
+  w->n = n;
+  w->lo = S.lo;
+  w->hi = S.hi;
+  w->norm = S.norm;
+  w->h = a;
+  for (i = 0; i < n; i++) {
+    wr[i] = sphstab__ldexp(w->wr[i], w->e);
+    wi[i] = sphstab__ldexp(w->wi[i], w->e);
+  }
+  return SPHSTAB_OK;
+}
+
+void sphstab__hqr_vectors(sphstab__hqr_work *w, double *v)
+{
+  schur S;
+  S.n = w->n;
+  S.lo = w->lo;
+  S.hi = w->hi;
+  S.norm = w->norm;
+  S.h = w->h;
+  S.q = w->q;
+  vectors(&S, w->wr, w->wi, w->d, w->perm, v);
+}
+
 int sphstab__hqr(int n, double *a, double *wr, double *wi, double *v)
 {
-  double d[NMAX], q[NMAX * NMAX], top = 0.0;
+  double d[NMAX], top = 0.0;
   schur S;
   int perm[NMAX], i, e = 0, st;
+  if (v != NULL) {
+    sphstab__hqr_work w;
+    if ((st = sphstab__hqr_schur(&w, n, a, wr, wi)) == SPHSTAB_OK)
+      sphstab__hqr_vectors(&w, v);
+    return st;
+  }
   if (n < 1 || n > NMAX)
     return SPHSTAB_EINVAL;
   for (i = 0; i < n * n; i++) {
@@ -679,7 +739,7 @@ int sphstab__hqr(int n, double *a, double *wr, double *wi, double *v)
   }
   S.n = n;
   S.h = a;
-  S.q = v != NULL ? q : NULL;
+  S.q = NULL;
   for (i = 0; i < n; i++)
     perm[i] = i;
   permute(&S, perm);
@@ -687,8 +747,6 @@ int sphstab__hqr(int n, double *a, double *wr, double *wi, double *v)
   hessenberg(&S);
   if ((st = qr(&S, wr, wi)) != SPHSTAB_OK)
     return st;
-  if (v != NULL)
-    vectors(&S, wr, wi, d, perm, v);
   for (i = 0; i < n; i++) {
     wr[i] = sphstab__ldexp(wr[i], e);
     wi[i] = sphstab__ldexp(wi[i], e);

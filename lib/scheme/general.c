@@ -232,7 +232,10 @@ static void rayleigh(const sphstab__mode *md, const double *xr, const double *xi
 static double root_ln(double nr, double ni, double dt);
 
 /* The roots of the pencil (phase 1: values, and 1 when a root is near the
- * unit circle; phase 2: with vectors, and the pairs of the near roots). */
+ * unit circle; phase 2: with vectors, and the pairs of the near roots).  A
+ * matrix (lead 1) takes both phases in one call: its QR's eigenvalues are
+ * the same bits with or without vectors (hqr.c), so its vectors come from
+ * the same Schur form, and phase 1 never returns 1 for it. */
 static int poly_pass(const sphstab__mode *md, int deg, const double *P, double lead, double dt,
                      int vectors, groot *out)
 {
@@ -240,6 +243,7 @@ static int poly_pass(const sphstab__mode *md, int deg, const double *P, double l
   double v[SPHSTAB__EIGVEC_MAX * SPHSTAB__EIGVEC_MAX], wr[SPHSTAB__EIGVEC_MAX],
       wi[SPHSTAB__EIGVEC_MAX], be[SPHSTAB__EIGVEC_MAX], na, nb, eps;
   double Q[4 * 9], mm = 0.0, rm = 0.0;
+  sphstab__hqr_work w;
   int d = md->d, n = deg * d, j, st, near = 0, e = 0, f, k;
   double *bp;
   /* nu = 2^e xi with 2^e above the largest root's scale, sqrt|Mc| + |Rc|
@@ -272,8 +276,17 @@ static int poly_pass(const sphstab__mode *md, int deg, const double *P, double l
   pencil(d, deg, Q, lead, a, bp);
   na = sphstab__frob(n, a);
   nb = bp != NULL ? sphstab__frob(n, b) : sqrt((double)n);
-  if ((st = vectors ? sphstab__eigvec(n, a, bp, wr, wi, be, v)
-                    : sphstab__eigval(n, a, bp, wr, wi, be)) != SPHSTAB_OK)
+  /* A matrix (lead 1): one QR, its vectors below only where a root is
+   * near; a pencil: dggev without vectors, and again with them (phase
+   * 2). */
+  if (bp == NULL) {
+    st = sphstab__hqr_schur(&w, n, a, wr, wi);
+    for (j = 0; j < n; j++)
+      be[j] = 1.0;
+  } else {
+    st = vectors ? sphstab__eigvec(n, a, bp, wr, wi, be, v) : sphstab__eigval(n, a, bp, wr, wi, be);
+  }
+  if (st != SPHSTAB_OK)
     return st;
   /* The solver's backward error, 64 n eps of the pencil, as an error of each
    * root (its condition number taken as 1: the margin covers a few). */
@@ -291,8 +304,12 @@ static int poly_pass(const sphstab__mode *md, int deg, const double *P, double l
                       sphstab__ldexp(eps * (na + hypot(xr, xim) * nb), e);
     near |= out[j].near;
   }
-  if (!vectors)
-    return near ? 1 : SPHSTAB_OK;
+  if (!near)
+    return SPHSTAB_OK; /* phase 2's pass finds the same near roots */
+  if (bp == NULL)
+    sphstab__hqr_vectors(&w, v);
+  else if (!vectors)
+    return 1;
   for (j = 0; j < n; j++) {
     /* The vector z = (x, nu x, nu^2 x): x from its largest block (the
      * same direction in each). */
