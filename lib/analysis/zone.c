@@ -242,15 +242,23 @@ static void visit_point(sphstab__search *S, size_t z, double *val)
   sphstab__visit(S, st, &md, nd->zk[z], val);
 }
 
+/* The mode at k visited, its values into val.  The sums the scene's
+ * scalars need (V only with the viscosity: the others are the same bits
+ * either way, neighbours.c), unlike the grid's, which keep V for the
+ * other scenes of the geometry. */
+static void visit_k(sphstab__search *S, const double *k, double val[SPHSTAB__NOBJ])
+{
+  sphstab__wsums u;
+  sphstab__mode md;
+  sphstab__table_sums(S->s, k, 0, &u);
+  sphstab__visit(S, sphstab__table_mode(S->s, &u.table.k, &u.table.x, &md), &md, k, val);
+}
+
 /* Objective obj of the mode at k, visited. */
 static double visit_at(sphstab__search *S, const double *k, int obj)
 {
-  sphstab__ksums u;
-  sphstab__kxsums x;
-  sphstab__mode md;
   double val[SPHSTAB__NOBJ];
-  sphstab__ksums_eval(S->s, k, &u, &x);
-  sphstab__visit(S, sphstab__table_mode(S->s, &u, &x, &md), &md, k, val);
+  visit_k(S, k, val);
   return val[obj];
 }
 
@@ -370,13 +378,7 @@ static double memo_at(sphstab__search *S, memo *m, const double *k, int obj)
   i = memo_slot(m, d, k);
   if (i < MEMO_SLOTS && m->used[i])
     return m->val[i][obj];
-  {
-    sphstab__ksums u;
-    sphstab__kxsums x;
-    sphstab__mode md;
-    sphstab__ksums_eval(S->s, k, &u, &x);
-    sphstab__visit(S, sphstab__table_mode(S->s, &u, &x, &md), &md, k, val);
-  }
+  visit_k(S, k, val);
   if (i < MEMO_SLOTS) {
     m->used[i] = 1;
     memset(m->k[i], 0, sizeof m->k[i]);
