@@ -134,6 +134,39 @@ static void test_scenes(const char *name, int dim, sphstab_lattice lat)
   sphstab_scene_free(c);
 }
 
+/* A zone grid planned by an inviscid scene holds no viscous sums V (zone.c
+ * adds them for the first viscous scene that searches it): a viscous scene
+ * that shares the grid afterwards, and the inviscid one again, answer as
+ * scenes planned alone, bit for bit, and the grid is planned once. */
+static void test_visc_later(const char *name, int dim, sphstab_lattice lat)
+{
+  sphstab_params p = base(dim, lat, dim == 3 ? 1.05 : 1.3), q;
+  sphstab_scene *a, *b;
+  answers aa, ab, pa, pq;
+  int st;
+  p.alpha = 0.0;
+  q = p;
+  q.alpha = 0.615;
+  a = sphstab_scene_alloc(&p, &st);
+  b = a != NULL ? sphstab__scene_alloc_shared(&q, a, &st) : NULL;
+  if (a == NULL || b == NULL)
+    exit(2);
+  check_true(sphstab__scene_shares(a, b), "%s: the viscous scene shares the table", name);
+  aa = ask(a); /* plans the grid without V */
+  ab = ask(b); /* adds V */
+  pa = alone(&p);
+  pq = alone(&q);
+  check_int(sphstab__nd_zone_plans(b), 1, "%s: one zone grid for both", name);
+  check_true(same_answers(&aa, &pa), "%s: the inviscid scene's answers = a scene alone", name);
+  check_true(same_answers(&ab, &pq), "%s: the viscous scene after it = a scene alone", name);
+  check_true(!same_answers(&pa, &pq), "%s: the viscosity changes the answers (the test can tell)",
+             name);
+  aa = ask(a);
+  check_true(same_answers(&aa, &pa), "%s: the inviscid scene again, the grid with V", name);
+  sphstab_scene_free(a);
+  sphstab_scene_free(b);
+}
+
 /* The map of spec s on template p with and without shared geometries, on
  * 1 and 2 threads: the same records bit for bit; want_shared geometries
  * planned with reuse, want_alone without. */
@@ -230,6 +263,8 @@ int main(void)
   test_begin("scenes of one geometry share the table and its zone grid, with the same answers");
   test_scenes("2D hexagonal", 2, SPHSTAB_LATTICE_HEXAGONAL);
   test_scenes("3D FCC", 3, SPHSTAB_LATTICE_FCC);
+  test_visc_later("2D hexagonal, viscous after inviscid", 2, SPHSTAB_LATTICE_HEXAGONAL);
+  test_visc_later("3D cubic, viscous after inviscid", 3, SPHSTAB_LATTICE_CUBIC);
   test_end();
   test_begin("a map whose columns repeat their geometries plans each once, the same bits");
   test_maps();

@@ -255,6 +255,12 @@ void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__k
   eval(s, theta, 1, out, x);
 }
 
+void sphstab__ksums_eval_v(const sphstab_scene *s, const double *theta, int visc,
+                           sphstab__ksums *out, sphstab__kxsums *x)
+{
+  eval(s, theta, visc, out, x);
+}
+
 /* A fluid's mode from the sums u (and x), finished by mode_finish, or
  * with finish 0 only M and R (and every field formed before the
  * decomposition), EDOM unless they are finite. */

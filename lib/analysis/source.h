@@ -249,6 +249,10 @@ SPHSTAB_HIDDEN int sphstab__shells_mode_at(const sphstab_scene *s, const double 
  * the first call (thread-safe; its status). */
 SPHSTAB_HIDDEN void sphstab__ksums_eval(const sphstab_scene *s, const double *theta,
                                         sphstab__ksums *out, sphstab__kxsums *x);
+/* The same with V only when visc is not 0 (else V is 0); the other sums
+ * are the same bits either way. */
+SPHSTAB_HIDDEN void sphstab__ksums_eval_v(const sphstab_scene *s, const double *theta, int visc,
+                                          sphstab__ksums *out, sphstab__kxsums *x);
 SPHSTAB_HIDDEN int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u,
                                        const sphstab__kxsums *x, sphstab__mode *md);
 SPHSTAB_HIDDEN int sphstab__nd_zone(const sphstab_scene *s);

@@ -115,7 +115,8 @@ static int in_zone(const sphstab__lattice *L, const zone_planes_t *Z, const doub
  * thread tens of microseconds to start. */
 #define ZONE_PART 256
 
-/* The sums of zone points [lo, hi). */
+/* The sums of zone points [lo, hi), V only when the planning scene's
+ * viscosity is on (zone_v adds it for the first viscous scene). */
 static void zone_sums(void *ctx, size_t lo, size_t hi, int part)
 {
   const sphstab_scene *s = (const sphstab_scene *)ctx;
@@ -123,7 +124,23 @@ static void zone_sums(void *ctx, size_t lo, size_t hi, int part)
   size_t z;
   (void)part;
   for (z = lo; z < hi; z++)
-    sphstab__ksums_eval(s, nd->zk[z], &nd->zsums[z], s->remedy ? &nd->zxsums[z] : NULL);
+    sphstab__ksums_eval_v(s, nd->zk[z], s->visc_on, &nd->zsums[z],
+                          s->remedy ? &nd->zxsums[z] : NULL);
+}
+
+/* V of zone points [lo, hi) into their sums (the others' bits do not
+ * change: only V is written, which no inviscid scene reads). */
+static void zone_v(void *ctx, size_t lo, size_t hi, int part)
+{
+  const sphstab_scene *s = (const sphstab_scene *)ctx;
+  sphstab__ndplan *nd = s->nd;
+  size_t z;
+  (void)part;
+  for (z = lo; z < hi; z++) {
+    sphstab__ksums u;
+    sphstab__ksums_eval_v(s, nd->zk[z], 1, &u, NULL);
+    memcpy(nd->zsums[z].V, u.V, sizeof u.V);
+  }
 }
 
 /* The wave vector of box cell c at spacing hk. */
@@ -205,7 +222,12 @@ int sphstab__nd_zone(const sphstab_scene *s)
     if (nd->zone_status == SPHSTAB_OK)
       plan_long_wave(nd);
     nd->zone_ready = 1;
+    nd->zone_visc = s->visc_on;
     nd->zone_plans++;
+  } else if (s->visc_on && !nd->zone_visc && nd->zone_status == SPHSTAB_OK) {
+    sphstab__parallel(sphstab__threads_resolve(s->threads), nd->nzone, ZONE_PART, zone_v,
+                      (void *)s);
+    nd->zone_visc = 1;
   }
   st = nd->zone_status;
   pthread_mutex_unlock(&nd->lock);

@@ -367,6 +367,7 @@ struct sphstab__ndplan {
   int zone_ready; /* written under lock; read under lock */
   int zone_status;
   int zone_plans; /* zone grids planned (0 or 1; under lock): tests read it */
+  int zone_visc;  /* 1 once zsums hold V (a viscous scene searched; under lock) */
   /* The plan is read-only once planned (the zone grid a cache of it), so
    * the scenes of one geometry may share it (plan/scene.h,
    * sphstab__scene_alloc_shared): refs counts them, under ref_lock (not
