@@ -46,6 +46,12 @@
 
 #define ZONE_TOL 1e-12
 
+/* The plan's cache of sums (internal.h): KC_SLOTS slots, filled up to
+ * half.  Exact: the sums are a function of the bits of k (and of the
+ * geometry, which the cache's plan is), so an entry gives what the
+ * evaluation would; V counts only where it was formed (state 2). */
+#define KC_SLOTS 8192
+
 /* The zone's N0 per dimension. */
 static double grid_n0(int d) { return d == 1 ? 32.0 : d == 2 ? 24.0 : 12.0; }
 
@@ -219,8 +225,12 @@ int sphstab__nd_zone(const sphstab_scene *s)
   pthread_mutex_lock(&nd->lock);
   if (!nd->zone_ready) {
     nd->zone_status = plan_zone(s, sphstab__lattice_get(s->p.lattice), nd->R);
-    if (nd->zone_status == SPHSTAB_OK)
+    if (nd->zone_status == SPHSTAB_OK) {
       plan_long_wave(nd);
+      /* The cache of sums (without room, none: every step evaluates). */
+      nd->kc = (sphstab__kcentry *)calloc(KC_SLOTS, sizeof *nd->kc);
+      nd->kc_n = 0;
+    }
     nd->zone_ready = 1;
     nd->zone_visc = s->visc_on;
     nd->zone_plans++;
@@ -264,15 +274,75 @@ static void visit_point(sphstab__search *S, size_t z, double *val)
   sphstab__visit(S, st, &md, nd->zk[z], val);
 }
 
-/* The mode at k visited, its values into val.  The sums the scene's
- * scalars need (V only with the viscosity: the others are the same bits
- * either way, neighbours.c), unlike the grid's, which keep V for the
+/* A hash of the bits of k's d components. */
+static size_t k_hash(int d, const double *k)
+{
+  uint64_t h = 0x9e3779b97f4a7c15u, b;
+  int a;
+  for (a = 0; a < d; a++) {
+    memcpy(&b, &k[a], sizeof b);
+    h = (h ^ b) * 0xff51afd7ed558ccdu;
+    h ^= h >> 32;
+  }
+  return (size_t)h;
+}
+
+/* The slot of k in nd's cache: its own if k is there, else the empty
+ * one where it goes (none: KC_SLOTS).  Under kc_lock. */
+static size_t kc_slot(const sphstab__ndplan *nd, const double *k)
+{
+  size_t i = k_hash(nd->d, k) & (KC_SLOTS - 1), n;
+  for (n = 0; n < KC_SLOTS; n++, i = (i + 1) & (KC_SLOTS - 1))
+    if (nd->kc[i].state == 0 || memcmp(nd->kc[i].k, k, (size_t)nd->d * sizeof *k) == 0)
+      return i;
+  return KC_SLOTS;
+}
+
+/* The sums at k the scene s needs (V only with the viscosity: the others
+ * are the same bits either way, neighbours.c), from the plan's cache
+ * when it has them, else evaluated and, while there is room, kept. */
+static void cached_sums(const sphstab_scene *s, const double *k, sphstab__wsums *u)
+{
+  sphstab__ndplan *nd = s->nd;
+  int want = s->visc_on ? 2 : 1;
+  size_t i;
+  if (nd->kc == NULL) {
+    sphstab__table_sums(s, k, 0, u);
+    return;
+  }
+  pthread_mutex_lock(&nd->kc_lock);
+  i = kc_slot(nd, k);
+  if (i < KC_SLOTS && nd->kc[i].state >= want) {
+    u->table.k = nd->kc[i].u;
+    u->table.x = nd->kc[i].x;
+    pthread_mutex_unlock(&nd->kc_lock);
+    return;
+  }
+  pthread_mutex_unlock(&nd->kc_lock);
+  sphstab__table_sums(s, k, 0, u);
+  pthread_mutex_lock(&nd->kc_lock);
+  i = kc_slot(nd, k); /* another thread may have added entries */
+  if (i < KC_SLOTS && (nd->kc[i].state != 0 || nd->kc_n < KC_SLOTS / 2) &&
+      nd->kc[i].state < want) {
+    if (nd->kc[i].state == 0)
+      nd->kc_n++;
+    memset(nd->kc[i].k, 0, sizeof nd->kc[i].k);
+    memcpy(nd->kc[i].k, k, (size_t)nd->d * sizeof *k);
+    nd->kc[i].u = u->table.k;
+    nd->kc[i].x = u->table.x;
+    nd->kc[i].state = want;
+  }
+  pthread_mutex_unlock(&nd->kc_lock);
+}
+
+/* The mode at k visited, its values into val, from the sums the scene's
+ * scalars need (cached_sums), unlike the grid's, which keep V for the
  * other scenes of the geometry. */
 static void visit_k(sphstab__search *S, const double *k, double val[SPHSTAB__NOBJ])
 {
   sphstab__wsums u;
   sphstab__mode md;
-  sphstab__table_sums(S->s, k, 0, &u);
+  cached_sums(S->s, k, &u);
   sphstab__visit(S, sphstab__table_mode(S->s, &u.table.k, &u.table.x, &md), &md, k, val);
 }
 
@@ -351,15 +421,7 @@ typedef struct {
  * goes (none: MEMO_SLOTS, the table full). */
 static size_t memo_slot(const memo *m, int d, const double *k)
 {
-  uint64_t h = 0x9e3779b97f4a7c15u, b;
-  size_t i, n;
-  int a;
-  for (a = 0; a < d; a++) {
-    memcpy(&b, &k[a], sizeof b);
-    h = (h ^ b) * 0xff51afd7ed558ccdu;
-    h ^= h >> 32;
-  }
-  i = (size_t)(h & (MEMO_SLOTS - 1));
+  size_t i = k_hash(d, k) & (MEMO_SLOTS - 1), n;
   for (n = 0; n < MEMO_SLOTS; n++, i = (i + 1) & (MEMO_SLOTS - 1))
     if (!m->used[i] || memcmp(m->k[i], k, (size_t)d * sizeof *k) == 0)
       return i;

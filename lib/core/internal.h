@@ -326,6 +326,15 @@ typedef struct {
   double TA[9], tA[3], kabsA, tabsA;
 } sphstab__lwdir;
 
+/* One entry of the plan's cache of sums (zone.c): its wave vector, 0 for
+ * an empty slot, 1 with the sums but V, 2 with V, and the sums. */
+typedef struct {
+  double k[3];
+  int state;
+  sphstab__ksums u;
+  sphstab__kxsums x;
+} sphstab__kcentry;
+
 struct sphstab__ndplan {
   int d;
   size_t nnb;              /* entries of the half table */
@@ -391,6 +400,14 @@ struct sphstab__ndplan {
    * planned with the zone grid; NULL before, or when there was no room. */
   size_t nlw;
   sphstab__lwdir *lw;
+  /* The sums at the off-grid wave vectors the searches' compass steps
+   * have evaluated (analysis/zone.c), for the other scenes of the
+   * geometry (a map's strain rows, whose steps often repeat): open
+   * addressing on the bits of k, under kc_lock, filled up to half its
+   * slots; NULL before the zone grid, or without room. */
+  pthread_mutex_t kc_lock;
+  size_t kc_n;
+  sphstab__kcentry *kc;
 };
 
 /* The largest number of entries of the half neighbour table, and of zone

@@ -349,6 +349,12 @@ int sphstab__nd_plan(sphstab_scene *s, const sphstab_params *q)
     free(nd);
     return SPHSTAB_ENOMEM;
   }
+  if (pthread_mutex_init(&nd->kc_lock, NULL) != 0) {
+    pthread_mutex_destroy(&nd->ref_lock);
+    pthread_mutex_destroy(&nd->lock);
+    free(nd);
+    return SPHSTAB_ENOMEM;
+  }
   nd->refs = 1;
   s->nd = nd;
   nd->d = d;
@@ -452,6 +458,7 @@ void sphstab__nd_free(sphstab__ndplan *nd)
   pthread_mutex_unlock(&nd->ref_lock);
   if (!last)
     return;
+  pthread_mutex_destroy(&nd->kc_lock);
   pthread_mutex_destroy(&nd->ref_lock);
   pthread_mutex_destroy(&nd->lock);
   free(nd->nb);
@@ -460,6 +467,7 @@ void sphstab__nd_free(sphstab__ndplan *nd)
   free(nd->zsums);
   free(nd->zxsums);
   free(nd->lw);
+  free(nd->kc);
   free(nd->nba);
   free(nd);
 }
