@@ -121,7 +121,10 @@ int sphstab__geev(int n, double *a, double *wr, double *wi)
   return sphstab__hqr(n, a, wr, wi, NULL);
 }
 
-void sphstab__rotate(int n, const double *Q, const double *X, int mode, double *out)
+/* sphstab__rotate's loops, inlined with n and mode constant for the
+ * orders 2 and 3 (unrolled by the compiler: the same operations in the
+ * same order, so the same bits). */
+static SPHSTAB__INLINE void rotate(int n, const double *Q, const double *X, int mode, double *out)
 {
   int i, j, k, l;
   for (i = 0; i < n; i++)
@@ -133,6 +136,20 @@ void sphstab__rotate(int n, const double *Q, const double *X, int mode, double *
                       : Q[k * n + i] * X[k * n + l] * Q[l * n + j];
       out[i * n + j] = sum;
     }
+}
+
+void sphstab__rotate(int n, const double *Q, const double *X, int mode, double *out)
+{
+  if (n == 3 && mode)
+    rotate(3, Q, X, 1, out);
+  else if (n == 3)
+    rotate(3, Q, X, 0, out);
+  else if (n == 2 && mode)
+    rotate(2, Q, X, 1, out);
+  else if (n == 2)
+    rotate(2, Q, X, 0, out);
+  else
+    rotate(n, Q, X, mode, out);
 }
 
 /* Our QR (a matrix) or dggev (a pencil), with or without right vectors
