@@ -159,6 +159,31 @@ static void cell_k(const sphstab__ndplan *nd, size_t c, double hk, double k[3])
   }
 }
 
+/* The zone points next to zone point z along each axis (-a, +a, for the
+ * d axes; -1: none, outside the box or the zone) into nb: the box
+ * coordinates of z from its wave vector, rounded. */
+static void zone_neighbours(const sphstab__ndplan *nd, size_t z, int32_t nb[6])
+{
+  size_t cell = 0, stride = 1, i[3];
+  int a, sg;
+  for (a = 0; a < 3; a++) {
+    i[a] = (size_t)floor(nd->zk[z][a] / nd->hk + 0.5);
+    cell += i[a] * stride;
+    stride *= nd->box[a];
+  }
+  stride = 1;
+  for (a = 0; a < 3; a++) {
+    for (sg = -1; sg <= 1; sg += 2) {
+      int32_t *o = &nb[2 * a + (sg > 0)];
+      *o = -1;
+      if (a >= nd->d || (sg < 0 && i[a] == 0) || (sg > 0 && i[a] + 1 >= nd->box[a]))
+        continue;
+      *o = (int32_t)nd->index[sg < 0 ? cell - stride : cell + stride];
+    }
+    stride *= nd->box[a];
+  }
+}
+
 static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R)
 {
   sphstab__ndplan *nd = s->nd;
@@ -207,6 +232,10 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
   for (c = 0; c < cells; c++)
     if (nd->index[c] >= 0)
       cell_k(nd, c, hk, nd->zk[nd->index[c]]);
+  if ((nd->znb = (int32_t *)malloc((nz > 0 ? nz : 1) * 6 * sizeof *nd->znb)) == NULL)
+    return SPHSTAB_ENOMEM;
+  for (c = 0; c < nz; c++)
+    zone_neighbours(nd, c, nd->znb + c * 6);
   /* The sums of each point: independent, each into its own slot, so the
    * same bits on any number of threads. */
   sphstab__parallel(sphstab__threads_resolve(s->threads), nz, ZONE_PART, zone_sums, (void *)s);
@@ -503,32 +532,17 @@ static void compass(sphstab__search *S, memo *m, int obj, const double *k0, doub
 }
 
 /* 1 if zone point z is a strict local minimum of objective obj among its
- * grid neighbours. */
+ * grid neighbours (planned: nd->znb). */
 static int strict_min(const sphstab__ndplan *nd, const double *vals, size_t z, int obj)
 {
   double v = vals[at(z, obj)];
-  size_t cell = 0, stride = 1, i[3];
-  int a, sg;
+  const int32_t *nb = nd->znb + z * 6;
+  int j;
   if (!(v < DBL_MAX))
     return 0;
-  /* The box coordinates of z. */
-  for (a = 0; a < 3; a++) {
-    i[a] = (size_t)floor(nd->zk[z][a] / nd->hk + 0.5);
-    cell += i[a] * stride;
-    stride *= nd->box[a];
-  }
-  stride = 1;
-  for (a = 0; a < nd->d; a++) {
-    for (sg = -1; sg <= 1; sg += 2) {
-      long nz;
-      if ((sg < 0 && i[a] == 0) || (sg > 0 && i[a] + 1 >= nd->box[a]))
-        continue;
-      nz = nd->index[sg < 0 ? cell - stride : cell + stride];
-      if (nz >= 0 && !(v < vals[at((size_t)nz, obj)]))
-        return 0;
-    }
-    stride *= nd->box[a];
-  }
+  for (j = 0; j < 2 * nd->d; j++)
+    if (nb[j] >= 0 && !(v < vals[at((size_t)nb[j], obj)]))
+      return 0;
   return 1;
 }
 

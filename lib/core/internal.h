@@ -390,6 +390,7 @@ struct sphstab__ndplan {
   long *index;             /* box cell -> zone point, or -1 */
   size_t nzone;
   double (*zk)[3];
+  int32_t *znb;            /* per zone point, its neighbours' indices (-a, +a per axis; -1: none) */
   sphstab__ksums *zsums;
   sphstab__kxsums *zxsums; /* the remedy sums of the zone points (NULL without a remedy) */
   /* The artificial stress: the table's AS entries and long-wave tensors

@@ -464,6 +464,7 @@ void sphstab__nd_free(sphstab__ndplan *nd)
   free(nd->nb);
   free(nd->index);
   free(nd->zk);
+  free(nd->znb);
   free(nd->zsums);
   free(nd->zxsums);
   free(nd->lw);
