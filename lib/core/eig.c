@@ -31,9 +31,72 @@ void sphstab__sort_eig(size_t n, double *re, double *im)
  * section 8.5).  Inlined with n and whether Q is NULL constant for n = 2
  * and 3, the loops the compiler unrolls; the operations on a, and so the
  * eigenvalues' bits, are the same for any n and with or without Q. */
+/* One rotation of the cyclic Jacobi (below) in the plane (p, q): zero
+ * a_pq, accumulating the rotation in Q unless Q is NULL. */
+static SPHSTAB__INLINE void jacobi_rotate(int n, double *a, double *Q, int p, int q)
+{
+  double apq = a[p * n + q], th, t, c, sn;
+  int k;
+  if (apq == 0.0)
+    return;
+  th = (a[q * n + q] - a[p * n + p]) / (2.0 * apq);
+  t = (th >= 0.0 ? 1.0 : -1.0) / (fabs(th) + sqrt(th * th + 1.0));
+  if (!(fabs(th) < 1e150))
+    t = 0.5 / th; /* th^2 would overflow: t = 1 / (2 th) */
+  c = 1.0 / sqrt(t * t + 1.0);
+  sn = t * c;
+  /* The columns p, q, then the rows p, q, then Q's columns, each k in
+   * turn (written out for n = 2 and 3: the compiler does not unroll
+   * them). */
+#define JACOBI_COL(k)                                                                              \
+  do {                                                                                             \
+    double akp = a[(k)*n + p], akq = a[(k)*n + q];                                                 \
+    a[(k)*n + p] = c * akp - sn * akq;                                                             \
+    a[(k)*n + q] = sn * akp + c * akq;                                                             \
+  } while (0)
+#define JACOBI_ROW(k)                                                                              \
+  do {                                                                                             \
+    double apk = a[p * n + (k)], aqk = a[q * n + (k)];                                             \
+    a[p * n + (k)] = c * apk - sn * aqk;                                                           \
+    a[q * n + (k)] = sn * apk + c * aqk;                                                           \
+  } while (0)
+  if (n == 3) {
+    JACOBI_COL(0);
+    JACOBI_COL(1);
+    JACOBI_COL(2);
+    JACOBI_ROW(0);
+    JACOBI_ROW(1);
+    JACOBI_ROW(2);
+  } else if (n == 2) {
+    JACOBI_COL(0);
+    JACOBI_COL(1);
+    JACOBI_ROW(0);
+    JACOBI_ROW(1);
+  } else {
+    for (k = 0; k < n; k++)
+      JACOBI_COL(k);
+    for (k = 0; k < n; k++)
+      JACOBI_ROW(k);
+  }
+#undef JACOBI_COL
+#undef JACOBI_ROW
+  for (k = 0; k < n && Q != NULL; k++) {
+    double qkp = Q[k * n + p], qkq = Q[k * n + q];
+    Q[k * n + p] = c * qkp - sn * qkq;
+    Q[k * n + q] = sn * qkp + c * qkq;
+  }
+}
+
+/* Cyclic Jacobi on the n x n a (scaled, row-major), accumulating the
+ * rotations in Q unless Q is NULL: each rotation zeroes a_pq; convergence
+ * is quadratic and the result orthogonal to a few eps (Golub & Van Loan,
+ * section 8.5).  Inlined with n and whether Q is NULL constant for n = 2
+ * and 3, the sweep's rotations written out for them (constant planes: the
+ * compiler unrolls each rotation's loops); the operations on a, and so
+ * the eigenvalues' bits, are the same for any n and with or without Q. */
 static SPHSTAB__INLINE void jacobi(int n, double *a, double *Q)
 {
-  int p, q, k, sweep;
+  int p, q, sweep;
   for (sweep = 0; sweep < 64; sweep++) {
     double off = 0.0, diag = 0.0;
     for (p = 0; p < n; p++) {
@@ -43,33 +106,17 @@ static SPHSTAB__INLINE void jacobi(int n, double *a, double *Q)
     }
     if (off == 0.0 || off <= DBL_EPSILON * DBL_EPSILON * 1e-4 * diag)
       break;
-    for (p = 0; p < n; p++)
-      for (q = p + 1; q < n; q++) {
-        double apq = a[p * n + q], th, t, c, sn;
-        if (apq == 0.0)
-          continue;
-        th = (a[q * n + q] - a[p * n + p]) / (2.0 * apq);
-        t = (th >= 0.0 ? 1.0 : -1.0) / (fabs(th) + sqrt(th * th + 1.0));
-        if (!(fabs(th) < 1e150))
-          t = 0.5 / th; /* th^2 would overflow: t = 1 / (2 th) */
-        c = 1.0 / sqrt(t * t + 1.0);
-        sn = t * c;
-        for (k = 0; k < n; k++) {
-          double akp = a[k * n + p], akq = a[k * n + q];
-          a[k * n + p] = c * akp - sn * akq;
-          a[k * n + q] = sn * akp + c * akq;
-        }
-        for (k = 0; k < n; k++) {
-          double apk = a[p * n + k], aqk = a[q * n + k];
-          a[p * n + k] = c * apk - sn * aqk;
-          a[q * n + k] = sn * apk + c * aqk;
-        }
-        for (k = 0; k < n && Q != NULL; k++) {
-          double qkp = Q[k * n + p], qkq = Q[k * n + q];
-          Q[k * n + p] = c * qkp - sn * qkq;
-          Q[k * n + q] = sn * qkp + c * qkq;
-        }
-      }
+    if (n == 3) {
+      jacobi_rotate(3, a, Q, 0, 1);
+      jacobi_rotate(3, a, Q, 0, 2);
+      jacobi_rotate(3, a, Q, 1, 2);
+    } else if (n == 2) {
+      jacobi_rotate(2, a, Q, 0, 1);
+    } else {
+      for (p = 0; p < n; p++)
+        for (q = p + 1; q < n; q++)
+          jacobi_rotate(n, a, Q, p, q);
+    }
   }
 }
 
