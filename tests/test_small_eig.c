@@ -52,7 +52,12 @@
  * column that is 0 off the diagonal, whose diagonal entry must come out
  * exactly (the permutation isolates it, as dgebal's does).  Non-finite input gives
  * SPHSTAB_EDOM (through each routed entry point), an order beyond 12
- * EINVAL.  The make test tier runs NQUICK matrices per order and family
+ * EINVAL.  Two fast paths are held to the bits of the plain calls: the
+ * QR in two steps (sphstab__hqr_schur, then sphstab__hqr_vectors: general.c
+ * takes the vectors only for near roots) against sphstab__hqr with and
+ * without vectors, and the symmetric Jacobi on two matrices at once
+ * (sphstab__symeig_pair, the zone pass's) against two sphstab__symeig
+ * calls.  The make test tier runs NQUICK matrices per order and family
  * (well under a second); --full runs NFULL (make check-deep).
  */
 
@@ -437,6 +442,81 @@ static void test_errors(void)
   test_end();
 }
 
+static int same_bits(const double *a, const double *b, int n)
+{
+  return memcmp(a, b, (size_t)n * sizeof *a) == 0;
+}
+
+/* The two-step QR (sphstab__hqr_schur, then sphstab__hqr_vectors, as
+ * general.c's companions take it) against sphstab__hqr with and without
+ * vectors: the same eigenvalues and vectors bit for bit, on random
+ * matrices of every order and companions with a zero block. */
+static void test_split(int count)
+{
+  unsigned long long seed = 4711;
+  int n, c, i;
+  test_begin("small eig: the two-step QR gives sphstab__hqr's bits");
+  for (n = 1; n <= NMAX; n++)
+    for (c = 0; c < 4 * count; c++) {
+      double a[NMAX * NMAX], b[NMAX * NMAX], v[NMAX * NMAX], v2[NMAX * NMAX];
+      double wr[NMAX], wi[NMAX], wr2[NMAX], wi2[NMAX], wr3[NMAX], wi3[NMAX];
+      double scale = ldexp(1.0, (int)(40.0 * urand(&seed)));
+      sphstab__hqr_work w;
+      int st, st2, st3;
+      for (i = 0; i < n * n; i++)
+        a[i] = (c % 4 == 3 && i % n < n / 2 ? 0.0 : urand(&seed)) * scale;
+      memcpy(b, a, sizeof a);
+      st = sphstab__hqr(n, b, wr, wi, v);
+      memcpy(b, a, sizeof a);
+      st2 = sphstab__hqr(n, b, wr3, wi3, NULL);
+      memcpy(b, a, sizeof a);
+      st3 = sphstab__hqr_schur(&w, n, b, wr2, wi2);
+      if (st3 == SPHSTAB_OK)
+        sphstab__hqr_vectors(&w, v2);
+      check_true(st == SPHSTAB_OK && st2 == SPHSTAB_OK && st3 == SPHSTAB_OK &&
+                     same_bits(wr, wr2, n) && same_bits(wi, wi2, n) && same_bits(wr, wr3, n) &&
+                     same_bits(wi, wi3, n) && same_bits(v, v2, n * n),
+                 "n %d case %d: the same bits in two steps", n, c);
+    }
+  test_end();
+}
+
+/* sphstab__symeig_pair against two sphstab__symeig calls without vectors:
+ * the same eigenvalues bit for bit, on random symmetric matrices of orders
+ * 2 and 3 at scales 2^-1000..2^1000, with zero entries (rotations
+ * skipped), diagonal matrices (no sweep) beside full ones (several), and
+ * repeated eigenvalues. */
+static void test_symeig_pair(int count)
+{
+  unsigned long long seed = 2385;
+  int n, c, i, j;
+  test_begin("symmetric eig: two at once give each one's bits");
+  for (n = 2; n <= 3; n++)
+    for (c = 0; c < 40 * count; c++) {
+      double a[9], b[9], wa[3], wb[3], pa[3], pb[3];
+      double sa = ldexp(1.0, (int)(1000.0 * urand(&seed)));
+      double sb = ldexp(1.0, (int)(1000.0 * urand(&seed)));
+      for (i = 0; i < n; i++)
+        for (j = i; j < n; j++) {
+          double x = urand(&seed), y = urand(&seed);
+          if (c % 5 == 1 && i != j)
+            x = 0.0; /* a diagonal a */
+          if (c % 5 == 2 && (i + j) % 2 == 1)
+            y = 0.0; /* zeros in b */
+          if (c % 5 == 3)
+            x = i == j ? 1.0 : 0.0; /* a = I: repeated, no sweep */
+          a[i * n + j] = a[j * n + i] = x * sa;
+          b[i * n + j] = b[j * n + i] = y * sb;
+        }
+      sphstab__symeig(n, a, wa, NULL);
+      sphstab__symeig(n, b, wb, NULL);
+      sphstab__symeig_pair(n, a, pa, b, pb);
+      check_true(same_bits(wa, pa, n) && same_bits(wb, pb, n), "n %d case %d: the same bits", n,
+                 c);
+    }
+  test_end();
+}
+
 int main(int argc, char **argv)
 {
   int tier = check_tier(argc, argv), count = tier == CHECK_FULL ? NFULL : NQUICK;
@@ -445,5 +525,7 @@ int main(int argc, char **argv)
   test_structured(count);
   test_isolated(count);
   test_errors();
+  test_split(count);
+  test_symeig_pair(count);
   return check_summary();
 }

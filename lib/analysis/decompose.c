@@ -115,12 +115,17 @@ static int all_zero(int n, const double *a)
   return 1;
 }
 
-int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
+/* mode_finish up to the symmetric decomposition: 0 when *st is the
+ * answer (M or R not finite, the general path), 1 when Ms (M's symmetric
+ * part) is to be decomposed, 2 when lam is set (d = 1); R = 0 in *rzero. */
+static int finish_head(sphstab__mode *md, double Ms[9], int *rzero, int *st)
 {
-  int d = md->d, a, b, i, cleaned = 0, rzero;
+  int d = md->d, a, b, i;
   for (i = 0; i < d * d; i++)
-    if (!sphstab__finite(md->M[i]) || !sphstab__finite(md->R[i]))
-      return SPHSTAB_EDOM;
+    if (!sphstab__finite(md->M[i]) || !sphstab__finite(md->R[i])) {
+      *st = SPHSTAB_EDOM;
+      return 0;
+    }
   if (md->general) {
     /* No orthogonal decomposition: every rate and limit takes the
      * general path (scheme/integrators.h) on M as it is. */
@@ -129,22 +134,29 @@ int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
     md->commuting = 0;
     for (i = 0; i < d * d; i++)
       md->Q[i] = (i % (d + 1)) == 0 ? 1.0 : 0.0;
-    return general_eig(md) == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
+    *st = general_eig(md) == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
+    return 0;
   }
-  rzero = all_zero(d, md->R);
+  *rzero = all_zero(d, md->R);
   if (d == 1) {
     md->lam[0] = md->M[0];
     md->Q[0] = 1.0;
-  } else {
-    /* M is symmetric; its two triangles agree to round-off (t delta^T
-     * with delta = m t is symmetric exactly).  Q is read only to rotate R
-     * (below), so where R = 0 the eigenvalues alone. */
-    double Ms[9] = {0};
-    for (a = 0; a < d; a++)
-      for (b = 0; b < d; b++)
-        Ms[a * d + b] = 0.5 * (md->M[a * d + b] + md->M[b * d + a]);
-    sphstab__symeig(d, Ms, md->lam, rzero ? NULL : md->Q);
+    return 2;
   }
+  /* M is symmetric; its two triangles agree to round-off (t delta^T
+   * with delta = m t is symmetric exactly).  Q is read only to rotate R
+   * (below), so where R = 0 the eigenvalues alone. */
+  memset(Ms, 0, 9 * sizeof *Ms);
+  for (a = 0; a < d; a++)
+    for (b = 0; b < d; b++)
+      Ms[a * d + b] = 0.5 * (md->M[a * d + b] + md->M[b * d + a]);
+  return 1;
+}
+
+/* mode_finish after M's eigenvalues (and, unless rzero, Q). */
+static int finish_tail(const sphstab_scene *s, sphstab__mode *md, int rzero)
+{
+  int d = md->d, i, cleaned = 0;
   {
     double noise = 8.0 * d * DBL_EPSILON * sphstab__frob(d, md->M);
     for (i = 0; i < d; i++) {
@@ -184,4 +196,37 @@ int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
     memcpy(md->Rc, md->R, sizeof md->Rc);
   }
   return SPHSTAB_OK;
+}
+
+int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
+{
+  double Ms[9];
+  int rzero = 0, st = SPHSTAB_OK, h = finish_head(md, Ms, &rzero, &st);
+  if (h == 0)
+    return st;
+  if (h == 1)
+    sphstab__symeig(md->d, Ms, md->lam, rzero ? NULL : md->Q);
+  return finish_tail(s, md, rzero);
+}
+
+void sphstab__mode_finish_pair(const sphstab_scene *s, sphstab__mode *m0, sphstab__mode *m1,
+                               int st[2])
+{
+  double Ms0[9], Ms1[9];
+  int rz0 = 0, rz1 = 0, h0, h1;
+  st[0] = st[1] = SPHSTAB_OK;
+  h0 = finish_head(m0, Ms0, &rz0, &st[0]);
+  h1 = finish_head(m1, Ms1, &rz1, &st[1]);
+  if (h0 == 1 && h1 == 1 && rz0 && rz1 && m0->d == m1->d) {
+    sphstab__symeig_pair(m0->d, Ms0, m0->lam, Ms1, m1->lam);
+  } else {
+    if (h0 == 1)
+      sphstab__symeig(m0->d, Ms0, m0->lam, rz0 ? NULL : m0->Q);
+    if (h1 == 1)
+      sphstab__symeig(m1->d, Ms1, m1->lam, rz1 ? NULL : m1->Q);
+  }
+  if (h0 != 0)
+    st[0] = finish_tail(s, m0, rz0);
+  if (h1 != 0)
+    st[1] = finish_tail(s, m1, rz1);
 }

@@ -350,6 +350,30 @@ int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u, const s
   return fluid_mode(s, u, x, md, 1);
 }
 
+void sphstab__table_mode_pair(const sphstab_scene *s, const sphstab__ksums *u0,
+                              const sphstab__kxsums *x0, sphstab__mode *m0,
+                              const sphstab__ksums *u1, const sphstab__kxsums *x1,
+                              sphstab__mode *m1, int st[2])
+{
+  int f[2];
+  if (s->solid) {
+    st[0] = sphstab__solid_mode(s, u0, x0, m0);
+    st[1] = sphstab__solid_mode(s, u1, x1, m1);
+    return;
+  }
+  /* fluid_mode without its finish, then the finish of both: fluid_mode's
+   * own test of M and R is the finish's first, so a mode it refuses gets
+   * the same status (EDOM) and is left as the finish would leave it. */
+  f[0] = fluid_mode(s, u0, x0, m0, 0);
+  f[1] = fluid_mode(s, u1, x1, m1, 0);
+  if (f[0] == SPHSTAB_OK && f[1] == SPHSTAB_OK) {
+    sphstab__mode_finish_pair(s, m0, m1, st);
+    return;
+  }
+  st[0] = f[0] == SPHSTAB_OK ? sphstab__mode_finish(s, m0) : f[0];
+  st[1] = f[1] == SPHSTAB_OK ? sphstab__mode_finish(s, m1) : f[1];
+}
+
 /* The source's members (source.h): every field of the mode, whatever is
  * asked (V where the viscosity is on, or with all). */
 void sphstab__table_sums(const sphstab_scene *s, const double *theta, int all, sphstab__wsums *u)

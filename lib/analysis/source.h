@@ -255,6 +255,13 @@ SPHSTAB_HIDDEN void sphstab__ksums_eval_v(const sphstab_scene *s, const double *
                                           sphstab__ksums *out, sphstab__kxsums *x);
 SPHSTAB_HIDDEN int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u,
                                        const sphstab__kxsums *x, sphstab__mode *md);
+/* sphstab__table_mode of two sums (u0, x0) and (u1, x1): the same modes and
+ * statuses (st), a fluid's two decompositions side by side
+ * (sphstab__mode_finish_pair). */
+SPHSTAB_HIDDEN void sphstab__table_mode_pair(const sphstab_scene *s, const sphstab__ksums *u0,
+                                             const sphstab__kxsums *x0, sphstab__mode *m0,
+                                             const sphstab__ksums *u1, const sphstab__kxsums *x1,
+                                             sphstab__mode *m1, int st[2]);
 SPHSTAB_HIDDEN int sphstab__nd_zone(const sphstab_scene *s);
 /* The zone grids s's neighbour table has planned (0 before its first
  * search, then 1, however many scenes share the table): for tests that
@@ -288,6 +295,11 @@ static inline void sphstab__density_response(const sphstab_scene *s, const sphst
 SPHSTAB_HIDDEN int sphstab__solid_mode(const sphstab_scene *s, const sphstab__ksums *u,
                                        const sphstab__kxsums *x, sphstab__mode *md);
 SPHSTAB_HIDDEN int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md);
+/* sphstab__mode_finish of two modes, their statuses into st: the same
+ * modes and statuses, the two symmetric eigen-solves interleaved where
+ * both take the eigenvalues alone (core/eig.h). */
+SPHSTAB_HIDDEN void sphstab__mode_finish_pair(const sphstab_scene *s, sphstab__mode *m0,
+                                              sphstab__mode *m1, int st[2]);
 SPHSTAB_HIDDEN void sphstab__table_sums(const sphstab_scene *s, const double *theta, int all,
                                         sphstab__wsums *u);
 SPHSTAB_HIDDEN int sphstab__table_mode_u(const sphstab_scene *s, const sphstab__wsums *u,

@@ -392,13 +392,26 @@ typedef struct {
   double *vals;
 } pass;
 
-/* Visit zone points [lo, hi) into the records of their part. */
+/* Visit zone points [lo, hi) into the records of their part: two at a
+ * time, their modes formed together (sphstab__table_mode_pair: the same
+ * modes) and visited in order. */
 static void visit_range(void *ctx, size_t lo, size_t hi, int p)
 {
   pass *P = (pass *)ctx;
+  sphstab__search *S = &P->part[p];
+  const sphstab__ndplan *nd = S->s->nd;
   size_t z;
-  for (z = lo; z < hi; z++)
-    visit_point(&P->part[p], z, &P->vals[at(z, 0)]);
+  for (z = lo; z + 1 < hi; z += 2) {
+    sphstab__mode md[2];
+    int st[2];
+    sphstab__table_mode_pair(S->s, &nd->zsums[z], nd->zxsums != NULL ? &nd->zxsums[z] : NULL,
+                             &md[0], &nd->zsums[z + 1],
+                             nd->zxsums != NULL ? &nd->zxsums[z + 1] : NULL, &md[1], st);
+    sphstab__visit(S, st[0], &md[0], nd->zk[z], &P->vals[at(z, 0)]);
+    sphstab__visit(S, st[1], &md[1], nd->zk[z + 1], &P->vals[at(z + 1, 0)]);
+  }
+  if (z < hi)
+    visit_point(S, z, &P->vals[at(z, 0)]);
 }
 
 /* The pass over the zone grid, on the scene's threads: each part keeps its
@@ -435,8 +448,9 @@ static void zone_pass(sphstab__search *S, double *vals)
  * bit-for-bit equal wave vectors match.  The grid's own points (a first
  * step from a grid point often lands on its neighbour's bits) are read
  * from the pass's values.  Open addressing on a hash of the bits; at most
- * 4 REFINE MAX_EVAL entries, under 40% of the slots. */
-#define MEMO_SLOTS 16384
+ * 4 REFINE MAX_EVAL = 6400 entries in its 8192 slots (a full table
+ * evaluates without keeping: the same values). */
+#define MEMO_SLOTS 8192
 
 typedef struct {
   const double *vals; /* the pass's values of the zone points */

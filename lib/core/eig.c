@@ -120,10 +120,62 @@ static SPHSTAB__INLINE void jacobi(int n, double *a, double *Q)
   }
 }
 
-void sphstab__symeig(int n, const double *a0, double *w, double *Q)
+/* The convergence test of a sweep: 1 when a's off-diagonal part is 0 or
+ * negligible. */
+static SPHSTAB__INLINE int jacobi_done(int n, const double *a)
 {
-  double a[9], top = 0.0;
-  int i, j, e = 0;
+  double off = 0.0, diag = 0.0;
+  int p, q;
+  for (p = 0; p < n; p++) {
+    diag += a[p * n + p] * a[p * n + p];
+    for (q = p + 1; q < n; q++)
+      off += a[p * n + q] * a[p * n + q];
+  }
+  return off == 0.0 || off <= DBL_EPSILON * DBL_EPSILON * 1e-4 * diag;
+}
+
+/* jacobi (above) on two matrices at once, without vectors, for n = 2 or
+ * 3: each sweep's test and rotations of a and of b in turn, the two
+ * dependency chains side by side (a rotation waits on divisions and square
+ * roots: the processor overlaps the other matrix's).  Each matrix gets
+ * exactly its own jacobi's operations (the same tests, the same sweeps, at
+ * most 64), so the same bits. */
+static SPHSTAB__INLINE void jacobi_pair(int n, double *a, double *b)
+{
+  int sweep, on_a = 1, on_b = 1;
+  for (sweep = 0; sweep < 64 && (on_a || on_b); sweep++) {
+    if (on_a && jacobi_done(n, a))
+      on_a = 0;
+    if (on_b && jacobi_done(n, b))
+      on_b = 0;
+    if (n == 3) {
+      if (on_a)
+        jacobi_rotate(3, a, NULL, 0, 1);
+      if (on_b)
+        jacobi_rotate(3, b, NULL, 0, 1);
+      if (on_a)
+        jacobi_rotate(3, a, NULL, 0, 2);
+      if (on_b)
+        jacobi_rotate(3, b, NULL, 0, 2);
+      if (on_a)
+        jacobi_rotate(3, a, NULL, 1, 2);
+      if (on_b)
+        jacobi_rotate(3, b, NULL, 1, 2);
+    } else {
+      if (on_a)
+        jacobi_rotate(2, a, NULL, 0, 1);
+      if (on_b)
+        jacobi_rotate(2, b, NULL, 0, 1);
+    }
+  }
+}
+
+/* symeig's scaling of a0 into a, by 2^-e. */
+static void symeig_scale(int n, const double *a0, double *a, int *e)
+{
+  double top = 0.0;
+  int i;
+  *e = 0;
   /* cppcheck-suppress uninitvar ; every caller fills n x n entries in a loop cppcheck does not follow */
   memcpy(a, a0, (size_t)(n * n) * sizeof *a);
   /* Scaled by a power of two near the largest entry (exact), so that the
@@ -133,22 +185,18 @@ void sphstab__symeig(int n, const double *a0, double *w, double *Q)
   for (i = 0; i < n * n; i++)
     top = sphstab__absmax(top, a[i]);
   if (top > 0.0 && sphstab__finite(top))
-    e = sphstab__ilogb(top);
+    *e = sphstab__ilogb(top);
   for (i = 0; i < n * n; i++)
-    a[i] = sphstab__ldexp(a[i], -e);
-  for (i = 0; i < n * n && Q != NULL; i++)
-    Q[i] = i % (n + 1) == 0 ? 1.0 : 0.0;
-  if (n == 3 && Q != NULL)
-    jacobi(3, a, Q);
-  else if (n == 3)
-    jacobi(3, a, NULL);
-  else if (n == 2)
-    jacobi(2, a, Q);
-  else
-    jacobi(n, a, Q);
+    a[i] = sphstab__ldexp(a[i], -*e);
+}
+
+/* symeig's eigenvalues from the diagonal of the rotated a, scaled back
+ * by 2^e, in ascending order, the eigenvectors along. */
+static void symeig_out(int n, const double *a, int e, double *w, double *Q)
+{
+  int i, j;
   for (i = 0; i < n; i++)
     w[i] = sphstab__ldexp(a[i * n + i], e);
-  /* Ascending order, the eigenvectors along. */
   for (i = 1; i < n; i++)
     for (j = i; j > 0 && w[j] < w[j - 1]; j--) {
       double tw = w[j];
@@ -161,6 +209,43 @@ void sphstab__symeig(int n, const double *a0, double *w, double *Q)
         Q[k * n + j - 1] = tq;
       }
     }
+}
+
+void sphstab__symeig(int n, const double *a0, double *w, double *Q)
+{
+  double a[9];
+  int i, e;
+  symeig_scale(n, a0, a, &e);
+  for (i = 0; i < n * n && Q != NULL; i++)
+    Q[i] = i % (n + 1) == 0 ? 1.0 : 0.0;
+  if (n == 3 && Q != NULL)
+    jacobi(3, a, Q);
+  else if (n == 3)
+    jacobi(3, a, NULL);
+  else if (n == 2)
+    jacobi(2, a, Q);
+  else
+    jacobi(n, a, Q);
+  symeig_out(n, a, e, w, Q);
+}
+
+void sphstab__symeig_pair(int n, const double *a0, double *wa, const double *b0, double *wb)
+{
+  double a[9], b[9];
+  int ea, eb;
+  if (n != 2 && n != 3) {
+    sphstab__symeig(n, a0, wa, NULL);
+    sphstab__symeig(n, b0, wb, NULL);
+    return;
+  }
+  symeig_scale(n, a0, a, &ea);
+  symeig_scale(n, b0, b, &eb);
+  if (n == 3)
+    jacobi_pair(3, a, b);
+  else
+    jacobi_pair(2, a, b);
+  symeig_out(n, a, ea, wa, NULL);
+  symeig_out(n, b, eb, wb, NULL);
 }
 
 int sphstab__geev(int n, double *a, double *wr, double *wi)

@@ -12,6 +12,11 @@ SPHSTAB_HIDDEN void sphstab__sort_eig(size_t n, double *re, double *im);
  * n x n matrix a (row-major, n <= 3) by cyclic Jacobi rotations; Q NULL:
  * the eigenvalues alone (the same bits, a third less work). */
 SPHSTAB_HIDDEN void sphstab__symeig(int n, const double *a, double *w, double *Q);
+/* The eigenvalues of two symmetric n x n matrices (no vectors): each
+ * sphstab__symeig(n, ., ., NULL)'s bits, the two solves interleaved (for
+ * n = 2 and 3) so that their latencies overlap. */
+SPHSTAB_HIDDEN void sphstab__symeig_pair(int n, const double *a, double *wa, const double *b,
+                                         double *wb);
 
 /* Q^T X Q (mode 0) or Q X Q^T (mode 1) of n x n row-major matrices
  * (n <= 3): a matrix into or out of the basis of Q's columns; the sum over
