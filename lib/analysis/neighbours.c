@@ -255,6 +255,12 @@ void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__k
   eval(s, theta, 1, out, x);
 }
 
+void sphstab__ksums_eval_v(const sphstab_scene *s, const double *theta, int visc,
+                           sphstab__ksums *out, sphstab__kxsums *x)
+{
+  eval(s, theta, visc, out, x);
+}
+
 /* A fluid's mode from the sums u (and x), finished by mode_finish, or
  * with finish 0 only M and R (and every field formed before the
  * decomposition), EDOM unless they are finite. */
@@ -342,6 +348,30 @@ int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u, const s
   if (s->solid)
     return sphstab__solid_mode(s, u, x, md);
   return fluid_mode(s, u, x, md, 1);
+}
+
+void sphstab__table_mode_pair(const sphstab_scene *s, const sphstab__ksums *u0,
+                              const sphstab__kxsums *x0, sphstab__mode *m0,
+                              const sphstab__ksums *u1, const sphstab__kxsums *x1,
+                              sphstab__mode *m1, int st[2])
+{
+  int f[2];
+  if (s->solid) {
+    st[0] = sphstab__solid_mode(s, u0, x0, m0);
+    st[1] = sphstab__solid_mode(s, u1, x1, m1);
+    return;
+  }
+  /* fluid_mode without its finish, then the finish of both: fluid_mode's
+   * own test of M and R is the finish's first, so a mode it refuses gets
+   * the same status (EDOM) and is left as the finish would leave it. */
+  f[0] = fluid_mode(s, u0, x0, m0, 0);
+  f[1] = fluid_mode(s, u1, x1, m1, 0);
+  if (f[0] == SPHSTAB_OK && f[1] == SPHSTAB_OK) {
+    sphstab__mode_finish_pair(s, m0, m1, st);
+    return;
+  }
+  st[0] = f[0] == SPHSTAB_OK ? sphstab__mode_finish(s, m0) : f[0];
+  st[1] = f[1] == SPHSTAB_OK ? sphstab__mode_finish(s, m1) : f[1];
 }
 
 /* The source's members (source.h): every field of the mode, whatever is

@@ -1,6 +1,7 @@
 /* zone.c: the neighbour-table source's part of the one search: the zone grid (planned on first use), its pass, the compass refinements, the long-wave limit over directions and the criterion's modes. */
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -45,6 +46,12 @@
 
 #define ZONE_TOL 1e-12
 
+/* The plan's cache of sums (internal.h): KC_SLOTS slots, filled up to
+ * half.  Exact: the sums are a function of the bits of k (and of the
+ * geometry, which the cache's plan is), so an entry gives what the
+ * evaluation would; V counts only where it was formed (state 2). */
+#define KC_SLOTS 8192
+
 /* The zone's N0 per dimension. */
 static double grid_n0(int d) { return d == 1 ? 32.0 : d == 2 ? 24.0 : 12.0; }
 
@@ -65,8 +72,28 @@ static int zone_planes(const sphstab__ndplan *nd, double G[26][3])
   return n;
 }
 
+/* The zone's bounding planes: the reciprocal vectors G and the bound of
+ * k.G, |G|^2 (1 + ZONE_TOL) / 2 (formed once, as in_zone formed it per
+ * point). */
+typedef struct {
+  double G[26][3], lim[26];
+  int ng;
+} zone_planes_t;
+
+static void planes_init(const sphstab__ndplan *nd, zone_planes_t *Z)
+{
+  int i, a;
+  Z->ng = zone_planes(nd, Z->G);
+  for (i = 0; i < Z->ng; i++) {
+    double gg = 0.0;
+    for (a = 0; a < nd->d; a++)
+      gg += Z->G[i][a] * Z->G[i][a];
+    Z->lim[i] = 0.5 * gg * (1.0 + ZONE_TOL);
+  }
+}
+
 /* 1 if k is in the wedge and the zone (boundaries included). */
-static int in_zone(const sphstab__lattice *L, double G[26][3], int ng, const double *k)
+static int in_zone(const sphstab__lattice *L, const zone_planes_t *Z, const double *k)
 {
   double kk = 0.0;
   int a, i;
@@ -79,13 +106,11 @@ static int in_zone(const sphstab__lattice *L, double G[26][3], int ng, const dou
     if (dot < -ZONE_TOL * sqrt(kk))
       return 0;
   }
-  for (i = 0; i < ng; i++) {
-    double dot = 0.0, gg = 0.0;
-    for (a = 0; a < L->dim; a++) {
-      dot += k[a] * G[i][a];
-      gg += G[i][a] * G[i][a];
-    }
-    if (dot > 0.5 * gg * (1.0 + ZONE_TOL))
+  for (i = 0; i < Z->ng; i++) {
+    double dot = 0.0;
+    for (a = 0; a < L->dim; a++)
+      dot += k[a] * Z->G[i][a];
+    if (dot > Z->lim[i])
       return 0;
   }
   return 1;
@@ -96,7 +121,8 @@ static int in_zone(const sphstab__lattice *L, double G[26][3], int ng, const dou
  * thread tens of microseconds to start. */
 #define ZONE_PART 256
 
-/* The sums of zone points [lo, hi). */
+/* The sums of zone points [lo, hi), V only when the planning scene's
+ * viscosity is on (zone_v adds it for the first viscous scene). */
 static void zone_sums(void *ctx, size_t lo, size_t hi, int part)
 {
   const sphstab_scene *s = (const sphstab_scene *)ctx;
@@ -104,7 +130,23 @@ static void zone_sums(void *ctx, size_t lo, size_t hi, int part)
   size_t z;
   (void)part;
   for (z = lo; z < hi; z++)
-    sphstab__ksums_eval(s, nd->zk[z], &nd->zsums[z], s->remedy ? &nd->zxsums[z] : NULL);
+    sphstab__ksums_eval_v(s, nd->zk[z], s->visc_on, &nd->zsums[z],
+                          s->remedy ? &nd->zxsums[z] : NULL);
+}
+
+/* V of zone points [lo, hi) into their sums (the others' bits do not
+ * change: only V is written, which no inviscid scene reads). */
+static void zone_v(void *ctx, size_t lo, size_t hi, int part)
+{
+  const sphstab_scene *s = (const sphstab_scene *)ctx;
+  sphstab__ndplan *nd = s->nd;
+  size_t z;
+  (void)part;
+  for (z = lo; z < hi; z++) {
+    sphstab__ksums u;
+    sphstab__ksums_eval_v(s, nd->zk[z], 1, &u, NULL);
+    memcpy(nd->zsums[z].V, u.V, sizeof u.V);
+  }
 }
 
 /* The wave vector of box cell c at spacing hk. */
@@ -117,18 +159,45 @@ static void cell_k(const sphstab__ndplan *nd, size_t c, double hk, double k[3])
   }
 }
 
+/* The zone points next to zone point z along each axis (-a, +a, for the
+ * d axes; -1: none, outside the box or the zone) into nb: the box
+ * coordinates of z from its wave vector, rounded. */
+static void zone_neighbours(const sphstab__ndplan *nd, size_t z, int32_t nb[6])
+{
+  size_t cell = 0, stride = 1, i[3];
+  int a, sg;
+  for (a = 0; a < 3; a++) {
+    i[a] = (size_t)floor(nd->zk[z][a] / nd->hk + 0.5);
+    cell += i[a] * stride;
+    stride *= nd->box[a];
+  }
+  stride = 1;
+  for (a = 0; a < 3; a++) {
+    for (sg = -1; sg <= 1; sg += 2) {
+      int32_t *o = &nb[2 * a + (sg > 0)];
+      *o = -1;
+      if (a >= nd->d || (sg < 0 && i[a] == 0) || (sg > 0 && i[a] + 1 >= nd->box[a]))
+        continue;
+      *o = (int32_t)nd->index[sg < 0 ? cell - stride : cell + stride];
+    }
+    stride *= nd->box[a];
+  }
+}
+
 static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R)
 {
   sphstab__ndplan *nd = s->nd;
-  double G[26][3], kmax[3] = {0, 0, 0}, hk;
-  int ng = zone_planes(nd, G), d = nd->d, a, i;
+  double kmax[3] = {0, 0, 0}, hk;
+  zone_planes_t Z;
+  int d = nd->d, a, i;
   size_t cells, c, nz;
+  planes_init(nd, &Z);
   for (a = 0; a < d; a++) {
     kmax[a] = HUGE_VAL;
-    for (i = 0; i < ng; i++) {
-      double gg = G[i][0] * G[i][0] + G[i][1] * G[i][1] + G[i][2] * G[i][2];
-      if (G[i][a] > ZONE_TOL)
-        kmax[a] = fmin(kmax[a], 0.5 * gg / G[i][a]);
+    for (i = 0; i < Z.ng; i++) {
+      double gg = Z.G[i][0] * Z.G[i][0] + Z.G[i][1] * Z.G[i][1] + Z.G[i][2] * Z.G[i][2];
+      if (Z.G[i][a] > ZONE_TOL)
+        kmax[a] = fmin(kmax[a], 0.5 * gg / Z.G[i][a]);
     }
   }
   hk = SPHSTAB__PI / (grid_n0(d) * (R + 1.0));
@@ -138,13 +207,15 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
       nd->box[a] = a < d ? (size_t)floor(kmax[a] / hk * (1.0 + ZONE_TOL)) + 1 : 1;
       cells *= nd->box[a];
     }
-    /* Count the zone points of this spacing. */
+    /* Mark and count the zone points of this spacing. */
+    free(nd->index);
+    if ((nd->index = (long *)malloc(cells * sizeof *nd->index)) == NULL)
+      return SPHSTAB_ENOMEM;
     nz = 0;
     for (c = 0; c < cells; c++) {
       double k[3];
       cell_k(nd, c, hk, k);
-      if (c != 0 && in_zone(L, G, ng, k))
-        nz++;
+      nd->index[c] = c != 0 && in_zone(L, &Z, k) ? (long)nz++ : -1;
     }
     if (nz <= SPHSTAB__ND_MAX_ZONE)
       break;
@@ -152,30 +223,26 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
   }
   nd->hk = hk;
   nd->nzone = nz;
-  nd->index = (long *)malloc(cells * sizeof *nd->index);
   nd->zk = (double(*)[3])malloc((nz > 0 ? nz : 1) * sizeof *nd->zk);
   nd->zsums = (sphstab__ksums *)malloc((nz > 0 ? nz : 1) * sizeof *nd->zsums);
   if (s->remedy)
     nd->zxsums = (sphstab__kxsums *)malloc((nz > 0 ? nz : 1) * sizeof *nd->zxsums);
-  if (nd->index == NULL || nd->zk == NULL || nd->zsums == NULL || (s->remedy && nd->zxsums == NULL))
+  if (nd->zk == NULL || nd->zsums == NULL || (s->remedy && nd->zxsums == NULL))
     return SPHSTAB_ENOMEM;
-  nz = 0;
-  for (c = 0; c < cells; c++) {
-    double k[3];
-    cell_k(nd, c, hk, k);
-    if (c != 0 && in_zone(L, G, ng, k)) {
-      nd->index[c] = (long)nz;
-      memcpy(nd->zk[nz], k, sizeof k);
-      nz++;
-    } else {
-      nd->index[c] = -1;
-    }
-  }
+  for (c = 0; c < cells; c++)
+    if (nd->index[c] >= 0)
+      cell_k(nd, c, hk, nd->zk[nd->index[c]]);
+  if ((nd->znb = (int32_t *)malloc((nz > 0 ? nz : 1) * 6 * sizeof *nd->znb)) == NULL)
+    return SPHSTAB_ENOMEM;
+  for (c = 0; c < nz; c++)
+    zone_neighbours(nd, c, nd->znb + c * 6);
   /* The sums of each point: independent, each into its own slot, so the
    * same bits on any number of threads. */
   sphstab__parallel(sphstab__threads_resolve(s->threads), nz, ZONE_PART, zone_sums, (void *)s);
   return SPHSTAB_OK;
 }
+
+static void plan_long_wave(sphstab__ndplan *nd);
 
 int sphstab__nd_zone(const sphstab_scene *s)
 {
@@ -187,8 +254,19 @@ int sphstab__nd_zone(const sphstab_scene *s)
   pthread_mutex_lock(&nd->lock);
   if (!nd->zone_ready) {
     nd->zone_status = plan_zone(s, sphstab__lattice_get(s->p.lattice), nd->R);
+    if (nd->zone_status == SPHSTAB_OK) {
+      plan_long_wave(nd);
+      /* The cache of sums (without room, none: every step evaluates). */
+      nd->kc = (sphstab__kcentry *)calloc(KC_SLOTS, sizeof *nd->kc);
+      nd->kc_n = 0;
+    }
     nd->zone_ready = 1;
+    nd->zone_visc = s->visc_on;
     nd->zone_plans++;
+  } else if (s->visc_on && !nd->zone_visc && nd->zone_status == SPHSTAB_OK) {
+    sphstab__parallel(sphstab__threads_resolve(s->threads), nd->nzone, ZONE_PART, zone_v,
+                      (void *)s);
+    nd->zone_visc = 1;
   }
   st = nd->zone_status;
   pthread_mutex_unlock(&nd->lock);
@@ -225,15 +303,83 @@ static void visit_point(sphstab__search *S, size_t z, double *val)
   sphstab__visit(S, st, &md, nd->zk[z], val);
 }
 
+/* A hash of the bits of k's d components. */
+static size_t k_hash(int d, const double *k)
+{
+  uint64_t h = 0x9e3779b97f4a7c15u, b;
+  int a;
+  for (a = 0; a < d; a++) {
+    memcpy(&b, &k[a], sizeof b);
+    h = (h ^ b) * 0xff51afd7ed558ccdu;
+    h ^= h >> 32;
+  }
+  return (size_t)h;
+}
+
+/* The slot of k in nd's cache: its own if k is there, else the empty
+ * one where it goes (none: KC_SLOTS).  Under kc_lock. */
+static size_t kc_slot(const sphstab__ndplan *nd, const double *k)
+{
+  size_t i = k_hash(nd->d, k) & (KC_SLOTS - 1), n;
+  for (n = 0; n < KC_SLOTS; n++, i = (i + 1) & (KC_SLOTS - 1))
+    if (nd->kc[i].state == 0 || memcmp(nd->kc[i].k, k, (size_t)nd->d * sizeof *k) == 0)
+      return i;
+  return KC_SLOTS;
+}
+
+/* The sums at k the scene s needs (V only with the viscosity: the others
+ * are the same bits either way, neighbours.c), from the plan's cache
+ * when it has them, else evaluated and, while there is room, kept. */
+static void cached_sums(const sphstab_scene *s, const double *k, sphstab__wsums *u)
+{
+  sphstab__ndplan *nd = s->nd;
+  int want = s->visc_on ? 2 : 1;
+  size_t i;
+  if (nd->kc == NULL) {
+    sphstab__table_sums(s, k, 0, u);
+    return;
+  }
+  pthread_mutex_lock(&nd->kc_lock);
+  i = kc_slot(nd, k);
+  if (i < KC_SLOTS && nd->kc[i].state >= want) {
+    u->table.k = nd->kc[i].u;
+    u->table.x = nd->kc[i].x;
+    pthread_mutex_unlock(&nd->kc_lock);
+    return;
+  }
+  pthread_mutex_unlock(&nd->kc_lock);
+  sphstab__table_sums(s, k, 0, u);
+  pthread_mutex_lock(&nd->kc_lock);
+  i = kc_slot(nd, k); /* another thread may have added entries */
+  if (i < KC_SLOTS && (nd->kc[i].state != 0 || nd->kc_n < KC_SLOTS / 2) &&
+      nd->kc[i].state < want) {
+    if (nd->kc[i].state == 0)
+      nd->kc_n++;
+    memset(nd->kc[i].k, 0, sizeof nd->kc[i].k);
+    memcpy(nd->kc[i].k, k, (size_t)nd->d * sizeof *k);
+    nd->kc[i].u = u->table.k;
+    nd->kc[i].x = u->table.x;
+    nd->kc[i].state = want;
+  }
+  pthread_mutex_unlock(&nd->kc_lock);
+}
+
+/* The mode at k visited, its values into val, from the sums the scene's
+ * scalars need (cached_sums), unlike the grid's, which keep V for the
+ * other scenes of the geometry. */
+static void visit_k(sphstab__search *S, const double *k, double val[SPHSTAB__NOBJ])
+{
+  sphstab__wsums u;
+  sphstab__mode md;
+  cached_sums(S->s, k, &u);
+  sphstab__visit(S, sphstab__table_mode(S->s, &u.table.k, &u.table.x, &md), &md, k, val);
+}
+
 /* Objective obj of the mode at k, visited. */
 static double visit_at(sphstab__search *S, const double *k, int obj)
 {
-  sphstab__ksums u;
-  sphstab__kxsums x;
-  sphstab__mode md;
   double val[SPHSTAB__NOBJ];
-  sphstab__ksums_eval(S->s, k, &u, &x);
-  sphstab__visit(S, sphstab__table_mode(S->s, &u, &x, &md), &md, k, val);
+  visit_k(S, k, val);
   return val[obj];
 }
 
@@ -246,13 +392,26 @@ typedef struct {
   double *vals;
 } pass;
 
-/* Visit zone points [lo, hi) into the records of their part. */
+/* Visit zone points [lo, hi) into the records of their part: two at a
+ * time, their modes formed together (sphstab__table_mode_pair: the same
+ * modes) and visited in order. */
 static void visit_range(void *ctx, size_t lo, size_t hi, int p)
 {
   pass *P = (pass *)ctx;
+  sphstab__search *S = &P->part[p];
+  const sphstab__ndplan *nd = S->s->nd;
   size_t z;
-  for (z = lo; z < hi; z++)
-    visit_point(&P->part[p], z, &P->vals[at(z, 0)]);
+  for (z = lo; z + 1 < hi; z += 2) {
+    sphstab__mode md[2];
+    int st[2];
+    sphstab__table_mode_pair(S->s, &nd->zsums[z], nd->zxsums != NULL ? &nd->zxsums[z] : NULL,
+                             &md[0], &nd->zsums[z + 1],
+                             nd->zxsums != NULL ? &nd->zxsums[z + 1] : NULL, &md[1], st);
+    sphstab__visit(S, st[0], &md[0], nd->zk[z], &P->vals[at(z, 0)]);
+    sphstab__visit(S, st[1], &md[1], nd->zk[z + 1], &P->vals[at(z + 1, 0)]);
+  }
+  if (z < hi)
+    visit_point(S, z, &P->vals[at(z, 0)]);
 }
 
 /* The pass over the zone grid, on the scene's threads: each part keeps its
@@ -280,8 +439,86 @@ static void zone_pass(sphstab__search *S, double *vals)
   free(P);
 }
 
-/* Compass search on objective obj from k (value f), first step h. */
-static void compass(sphstab__search *S, int obj, const double *k0, double f, double h)
+/* The points a scan's compass searches have evaluated, with their
+ * values: a search that steps back to a point (k + h - h is k in most
+ * bits), or that another objective's search has visited, reads them
+ * instead of visiting again.  Exact: a visit is a function of the bits of
+ * k, and visiting a point twice leaves the records as once (maxima,
+ * minimum, the rate's tie to the larger |k|, the first failure), so only
+ * bit-for-bit equal wave vectors match.  The grid's own points (a first
+ * step from a grid point often lands on its neighbour's bits) are read
+ * from the pass's values.  Open addressing on a hash of the bits; at most
+ * 4 REFINE MAX_EVAL = 6400 entries in its 8192 slots (a full table
+ * evaluates without keeping: the same values). */
+#define MEMO_SLOTS 8192
+
+typedef struct {
+  const double *vals; /* the pass's values of the zone points */
+  size_t n;
+  unsigned char used[MEMO_SLOTS];
+  double k[MEMO_SLOTS][3];
+  double val[MEMO_SLOTS][NOBJ];
+} memo;
+
+/* The slot of k in m: its own if k is there, else the empty one where it
+ * goes (none: MEMO_SLOTS, the table full). */
+static size_t memo_slot(const memo *m, int d, const double *k)
+{
+  size_t i = k_hash(d, k) & (MEMO_SLOTS - 1), n;
+  for (n = 0; n < MEMO_SLOTS; n++, i = (i + 1) & (MEMO_SLOTS - 1))
+    if (!m->used[i] || memcmp(m->k[i], k, (size_t)d * sizeof *k) == 0)
+      return i;
+  return MEMO_SLOTS;
+}
+
+/* The zone point whose wave vector has k's bits, or -1. */
+static long grid_point(const sphstab__ndplan *nd, const double *k)
+{
+  size_t cell = 0, stride = 1;
+  long z;
+  int a;
+  for (a = 0; a < nd->d; a++) {
+    double i = floor(k[a] / nd->hk + 0.5);
+    if (!(i >= 0.0 && i < (double)nd->box[a]))
+      return -1;
+    cell += (size_t)i * stride;
+    stride *= nd->box[a];
+  }
+  z = nd->index[cell];
+  if (z < 0 || memcmp(nd->zk[z], k, (size_t)nd->d * sizeof *k) != 0)
+    return -1;
+  return z;
+}
+
+/* Objective obj at k, from the memo m when it has k (m may be NULL). */
+static double memo_at(sphstab__search *S, memo *m, const double *k, int obj)
+{
+  const sphstab__ndplan *nd = S->s->nd;
+  double val[SPHSTAB__NOBJ];
+  size_t i;
+  long z;
+  int d = nd->d;
+  if (m == NULL)
+    return visit_at(S, k, obj);
+  if ((z = grid_point(nd, k)) >= 0)
+    return m->vals[at((size_t)z, obj)];
+  i = memo_slot(m, d, k);
+  if (i < MEMO_SLOTS && m->used[i])
+    return m->val[i][obj];
+  visit_k(S, k, val);
+  if (i < MEMO_SLOTS) {
+    m->used[i] = 1;
+    memset(m->k[i], 0, sizeof m->k[i]);
+    memcpy(m->k[i], k, (size_t)d * sizeof *k);
+    memcpy(m->val[i], val, sizeof val);
+    m->n++;
+  }
+  return val[obj];
+}
+
+/* Compass search on objective obj from k (value f), first step h; the
+ * evaluations through the memo m (NULL: none). */
+static void compass(sphstab__search *S, memo *m, int obj, const double *k0, double f, double h)
 {
   double k[3] = {0, 0, 0};
   int d = S->s->nd->d, n = 0, a;
@@ -294,7 +531,7 @@ static void compass(sphstab__search *S, int obj, const double *k0, double f, dou
         double kt[3], ft;
         memcpy(kt, k, sizeof kt);
         kt[a] += sg * h;
-        ft = visit_at(S, kt, obj);
+        ft = memo_at(S, m, kt, obj);
         n++;
         if (ft < f) {
           f = ft;
@@ -309,38 +546,23 @@ static void compass(sphstab__search *S, int obj, const double *k0, double f, dou
 }
 
 /* 1 if zone point z is a strict local minimum of objective obj among its
- * grid neighbours. */
+ * grid neighbours (planned: nd->znb). */
 static int strict_min(const sphstab__ndplan *nd, const double *vals, size_t z, int obj)
 {
   double v = vals[at(z, obj)];
-  size_t cell = 0, stride = 1, i[3];
-  int a, sg;
+  const int32_t *nb = nd->znb + z * 6;
+  int j;
   if (!(v < DBL_MAX))
     return 0;
-  /* The box coordinates of z. */
-  for (a = 0; a < 3; a++) {
-    i[a] = (size_t)floor(nd->zk[z][a] / nd->hk + 0.5);
-    cell += i[a] * stride;
-    stride *= nd->box[a];
-  }
-  stride = 1;
-  for (a = 0; a < nd->d; a++) {
-    for (sg = -1; sg <= 1; sg += 2) {
-      long nz;
-      if ((sg < 0 && i[a] == 0) || (sg > 0 && i[a] + 1 >= nd->box[a]))
-        continue;
-      nz = nd->index[sg < 0 ? cell - stride : cell + stride];
-      if (nz >= 0 && !(v < vals[at((size_t)nz, obj)]))
-        return 0;
-    }
-    stride *= nd->box[a];
-  }
+  for (j = 0; j < 2 * nd->d; j++)
+    if (nb[j] >= 0 && !(v < vals[at((size_t)nb[j], obj)]))
+      return 0;
   return 1;
 }
 
 /* The REFINE lowest strict local minima of objective obj on the grid,
  * refined. */
-static void refine_minima(sphstab__search *S, const double *vals, int obj)
+static void refine_minima(sphstab__search *S, memo *m, const double *vals, int obj)
 {
   const sphstab__ndplan *nd = S->s->nd;
   size_t best[REFINE], nb = 0, z, j;
@@ -361,13 +583,14 @@ static void refine_minima(sphstab__search *S, const double *vals, int obj)
     }
   }
   for (z = 0; z < nb; z++)
-    compass(S, obj, nd->zk[best[z]], vals[at(best[z], obj)], nd->hk);
+    compass(S, m, obj, nd->zk[best[z]], vals[at(best[z], obj)], nd->hk);
 }
 
 static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[SPHSTAB__NOBJ])
 {
   const sphstab__ndplan *nd = S->s->nd;
   double *vals;
+  memo *m;
   size_t z, zb;
   int obj, st;
   if ((st = sphstab__nd_zone(S->s)) != SPHSTAB_OK)
@@ -376,8 +599,15 @@ static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[
   if (vals == NULL)
     return SPHSTAB_ENOMEM;
   zone_pass(S, vals);
+  /* Without room for the memo the compass visits every point. */
+  if ((m = (memo *)malloc(sizeof *m)) != NULL) {
+    m->vals = vals;
+    m->n = 0;
+    memset(m->used, 0, sizeof m->used);
+  }
   for (obj = 0; obj < NOBJ; obj++)
-    refine_minima(S, vals, obj);
+    refine_minima(S, m, vals, obj);
+  free(m);
   /* Each objective's best grid point (the first of equals). */
   for (obj = 0; obj < NOBJ; obj++) {
     for (zb = 0, z = 1; z < nd->nzone; z++)
@@ -397,7 +627,7 @@ static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[
 /* A band's refinement: the compass from k with half a grid step. */
 static int refine(sphstab__search *S, int obj, const double *k)
 {
-  compass(S, obj, k, visit_at(S, k, obj), 0.5 * S->s->nd->hk);
+  compass(S, NULL, obj, k, visit_at(S, k, obj), 0.5 * S->s->nd->hk);
   return SPHSTAB_OK;
 }
 
@@ -473,28 +703,39 @@ static void solid_long_wave(const sphstab_scene *s, const double *T, const doubl
   *mp = (lmax + md.tol) / phi;
 }
 
-/* The long-wave limit of (lambda_max(M) -+ tol) / phi along direction n. */
-static void long_wave_at(const sphstab_scene *s, const double *n, double *up, double *mp)
+/* What the long-wave limit along direction n takes from the geometry
+ * alone, into g. */
+static void long_wave_geometry(const sphstab__ndplan *nd, const double *n, sphstab__lwdir *g)
 {
-  const sphstab__ndplan *nd = s->nd;
-  double T[9], t[3], delta[3], M[9], w[3], Q[9], kabs, tabs = 0.0, phi = 0.0, dscale, tol;
-  double TA[9] = {0}, tA[3] = {0}, kabsA = 0.0, tabsA = 0.0;
-  int d = nd->d, a, b, c;
+  int d = nd->d, a, c;
   size_t j;
-  contract(d, nd->A, nd->B, nd->KA, n, T, t, &kabs);
+  memset(g, 0, sizeof *g);
+  memcpy(g->n, n, (size_t)d * sizeof *n);
+  contract(d, nd->A, nd->B, nd->KA, n, g->T, g->t, &g->kabs);
   for (a = 0; a < d; a++)
     for (c = 0; c < d; c++)
-      phi += nd->P[a][c] * n[a] * n[c];
+      g->phi += nd->P[a][c] * n[a] * n[c];
   for (j = 0; j < nd->nnb; j++) {
     double ne = 0.0;
     for (a = 0; a < d; a++)
       ne += n[a] * nd->nb[j].e[a];
-    tabs += 2.0 * fabs(ne) * nd->nb[j].gabs;
+    g->tabs += 2.0 * fabs(ne) * nd->nb[j].gabs;
     if (nd->nba != NULL)
-      tabsA += 2.0 * fabs(ne) * nd->nba[j].gabs;
+      g->tabsA += 2.0 * fabs(ne) * nd->nba[j].gabs;
   }
   if (nd->nba != NULL) /* the artificial stress's long-wave T_AS and t_AS (chi -> 1) */
-    contract(d, nd->AA, nd->BA, nd->KAA, n, TA, tA, &kabsA);
+    contract(d, nd->AA, nd->BA, nd->KAA, n, g->TA, g->tA, &g->kabsA);
+}
+
+/* The long-wave limit of (lambda_max(M) -+ tol) / phi along the direction
+ * of g (its geometry planned). */
+static void long_wave_of(const sphstab_scene *s, const sphstab__lwdir *g, double *up, double *mp)
+{
+  const sphstab__ndplan *nd = s->nd;
+  const double *T = g->T, *t = g->t, *TA = g->TA, *tA = g->tA, *n = g->n;
+  double delta[3], M[9], w[3], Q[9], kabs = g->kabs, tabs = g->tabs, phi = g->phi, dscale, tol;
+  double kabsA = g->kabsA, tabsA = g->tabsA;
+  int d = nd->d, a, b;
   if (s->solid) {
     solid_long_wave(s, T, t, kabs, tabs, TA, tA, kabsA, tabsA, n[0], phi, up, mp);
     return;
@@ -526,6 +767,26 @@ static void long_wave_at(const sphstab_scene *s, const double *n, double *up, do
   *mp = (w[d - 1] + tol) / phi;
 }
 
+/* The long-wave limit of (lambda_max(M) -+ tol) / phi along direction n. */
+static void long_wave_at(const sphstab_scene *s, const double *n, double *up, double *mp)
+{
+  sphstab__lwdir g;
+  long_wave_geometry(s->nd, n, &g);
+  long_wave_of(s, &g, up, mp);
+}
+
+/* The long-wave scan's grid of directions: ni polar angles by nj
+ * azimuths (1 by 1 in 1D, 64 by 1 in 2D, 64 by 64 in 3D), and the angles
+ * of its point (i, j). */
+static int scan_ni(int d) { return d == 1 ? 1 : 64; }
+static int scan_nj(int d) { return d == 3 ? 64 : 1; }
+static void scan_angles(int d, int i, int j, double ang[2])
+{
+  int ni = scan_ni(d), nj = scan_nj(d);
+  ang[0] = d == 2 ? SPHSTAB__PI * i / ni : SPHSTAB__PI * (i + 0.5) / ni;
+  ang[1] = 2.0 * SPHSTAB__PI * j / nj;
+}
+
 /* Direction of angles (a0[, a1]) in the upper half space. */
 static void direction(int d, const double *ang, double *n)
 {
@@ -541,13 +802,30 @@ static void direction(int d, const double *ang, double *n)
   }
 }
 
-/* The records' up and mp at the direction of angles ang; 1 if it raised
- * the best up bu (then best holds ang). */
-static int direction_at(sphstab__search *S, const double *ang, double *bu, double best[2])
+/* The geometry of the long-wave scan's directions into nd->lw (left NULL
+ * without room: the scan then forms each direction's on its own, the
+ * same bits).  Planned with the zone grid, under its lock. */
+static void plan_long_wave(sphstab__ndplan *nd)
 {
-  double n[3], up, mp;
-  direction(S->s->nd->d, ang, n);
-  long_wave_at(S->s, n, &up, &mp);
+  int d = nd->d, i, j, ni = scan_ni(d), nj = scan_nj(d);
+  nd->lw = (sphstab__lwdir *)malloc((size_t)(ni * nj) * sizeof *nd->lw);
+  if (nd->lw == NULL)
+    return;
+  nd->nlw = (size_t)(ni * nj);
+  for (i = 0; i < ni; i++)
+    for (j = 0; j < nj; j++) {
+      double ang[2], n[3];
+      scan_angles(d, i, j, ang);
+      direction(d, ang, n);
+      long_wave_geometry(nd, n, &nd->lw[i * nj + j]);
+    }
+}
+
+/* The records' up and mp with the limit (up, mp) at the direction of
+ * angles ang; 1 if it raised the best up bu (then best holds ang). */
+static int direction_record(sphstab__search *S, const double *ang, double up, double mp,
+                            double *bu, double best[2])
+{
   S->mp = fmax(S->mp, mp);
   if (!(up > *bu))
     return 0;
@@ -557,20 +835,35 @@ static int direction_at(sphstab__search *S, const double *ang, double *bu, doubl
   return 1;
 }
 
+/* The records' up and mp at the direction of angles ang; 1 if it raised
+ * the best up bu (then best holds ang). */
+static int direction_at(sphstab__search *S, const double *ang, double *bu, double best[2])
+{
+  double n[3], up, mp;
+  direction(S->s->nd->d, ang, n);
+  long_wave_at(S->s, n, &up, &mp);
+  return direction_record(S, ang, up, mp, bu, best);
+}
+
 /* The records' up and mp with the long-wave limit over all directions
  * (n and -n give the same limit, so half the sphere): a scan, then a
  * compass search in angle on up; the most unstable direction where the
  * limit is unstable (source.h). */
 static int long_wave(sphstab__search *S, double nbest[3], double *t0)
 {
-  int d = S->s->nd->d, i, j, ni = d == 1 ? 1 : 64, nj = d == 3 ? 64 : 1, nev = 0;
+  const sphstab__ndplan *nd = S->s->nd;
+  int d = nd->d, i, j, ni = scan_ni(d), nj = scan_nj(d), nev = 0;
   double best[2] = {0, 0}, bu = -HUGE_VAL, h = SPHSTAB__PI / ni;
   for (i = 0; i < ni; i++)
     for (j = 0; j < nj; j++) {
-      double ang[2];
-      ang[0] = d == 2 ? SPHSTAB__PI * i / ni : SPHSTAB__PI * (i + 0.5) / ni;
-      ang[1] = 2.0 * SPHSTAB__PI * j / nj;
-      direction_at(S, ang, &bu, best);
+      double ang[2], up, mp;
+      scan_angles(d, i, j, ang);
+      if (nd->lw != NULL) { /* the geometry planned with the zone grid */
+        long_wave_of(S->s, &nd->lw[i * nj + j], &up, &mp);
+        direction_record(S, ang, up, mp, &bu, best);
+      } else {
+        direction_at(S, ang, &bu, best);
+      }
     }
   S->up = fmax(S->up, bu);
   while (d > 1 && h >= STEP_MIN && nev < MAX_EVAL) {

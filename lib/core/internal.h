@@ -317,6 +317,24 @@ typedef struct {
   double Ns[18], P[18];
 } sphstab__mode;
 
+/* One direction n of the long-wave scan and what its limit takes from
+ * the geometry alone (analysis/zone.c): the long-wave T(n), t(n), the
+ * scales n^T K n, sum_j 2 |n.e_j| gabs_j and n^T P n, and the same of
+ * the artificial stress's tensors (0 without it). */
+typedef struct {
+  double n[3], T[9], t[3], kabs, tabs, phi;
+  double TA[9], tA[3], kabsA, tabsA;
+} sphstab__lwdir;
+
+/* One entry of the plan's cache of sums (zone.c): its wave vector, 0 for
+ * an empty slot, 1 with the sums but V, 2 with V, and the sums. */
+typedef struct {
+  double k[3];
+  int state;
+  sphstab__ksums u;
+  sphstab__kxsums x;
+} sphstab__kcentry;
+
 struct sphstab__ndplan {
   int d;
   size_t nnb;              /* entries of the half table */
@@ -358,6 +376,7 @@ struct sphstab__ndplan {
   int zone_ready; /* written under lock; read under lock */
   int zone_status;
   int zone_plans; /* zone grids planned (0 or 1; under lock): tests read it */
+  int zone_visc;  /* 1 once zsums hold V (a viscous scene searched; under lock) */
   /* The plan is read-only once planned (the zone grid a cache of it), so
    * the scenes of one geometry may share it (plan/scene.h,
    * sphstab__scene_alloc_shared): refs counts them, under ref_lock (not
@@ -371,12 +390,25 @@ struct sphstab__ndplan {
   long *index;             /* box cell -> zone point, or -1 */
   size_t nzone;
   double (*zk)[3];
+  int32_t *znb;            /* per zone point, its neighbours' indices (-a, +a per axis; -1: none) */
   sphstab__ksums *zsums;
   sphstab__kxsums *zxsums; /* the remedy sums of the zone points (NULL without a remedy) */
   /* The artificial stress: the table's AS entries and long-wave tensors
    * (NULL and 0 without it). */
   sphstab__nbas *nba;
   double AA[6][3][3], BA[3][3], KAA[3][3];
+  /* The long-wave scan's directions and their geometry (analysis/zone.c),
+   * planned with the zone grid; NULL before, or when there was no room. */
+  size_t nlw;
+  sphstab__lwdir *lw;
+  /* The sums at the off-grid wave vectors the searches' compass steps
+   * have evaluated (analysis/zone.c), for the other scenes of the
+   * geometry (a map's strain rows, whose steps often repeat): open
+   * addressing on the bits of k, under kc_lock, filled up to half its
+   * slots; NULL before the zone grid, or without room. */
+  pthread_mutex_t kc_lock;
+  size_t kc_n;
+  sphstab__kcentry *kc;
 };
 
 /* The largest number of entries of the half neighbour table, and of zone
