@@ -336,6 +336,46 @@ static void test_zero_rate_sign(void)
   test_end();
 }
 
+/*
+ * Found by make fuzz (tests/fuzz_scene.c, the every-dimension decoder):
+ * clang's UBSan reported "index 28 out of bounds for type 'const double[2]'"
+ * in half_angle (lib/analysis/phases.c), called by sphstab__phase_first
+ * from the criterion's zone-boundary modes, on the fuzzer's input 23 3f 74:
+ * 3D cubic lattice, cubic kernel, dx 0.5, h 0.25 (kappa h = dx: the six
+ * nearest neighbours on the support edge), mass, rho0 and K 0.5, dt 0.05.
+ * The phase factors of a factored plan are offsets in doubles into the flat
+ * z array; half_angle indexed the row z[0] by them, formally out of its
+ * bounds (sphstab__phase_of already took the flat view).  The value was
+ * right; the sanitizer build aborted on every 2D/3D criterion and search.
+ * Under a clang UBSan build this test aborts without the fix.
+ */
+static void test_phase_first_bounds(void)
+{
+  sphstab_params p;
+  sphstab_scene *s;
+  sphstab_verdict v;
+  double x = -1.0, dt = -1.0;
+  int st = -1, dim;
+  test_begin("criterion of factored 2D/3D plans: the half-angle phases within bounds (fuzzer)");
+  for (dim = 2; dim <= 3; dim++) {
+    sphstab_params_init(&p);
+    p.dim = dim;
+    p.dx = 0.5;
+    p.h = 0.25;
+    p.mass = p.rho0 = p.bulk_modulus = 0.5;
+    p.dt = 0.05;
+    s = sphstab_scene_alloc(&p, &st);
+    check_int(st, SPHSTAB_OK, "plan, dim %d", dim);
+    if (s == NULL)
+      continue;
+    check_int(sphstab_criterion(s, &x), SPHSTAB_OK, "criterion status, dim %d", dim);
+    check_true(isfinite(x), "criterion %g finite, dim %d", x, dim);
+    check_int(sphstab_stability(s, &v, &dt), SPHSTAB_OK, "stability status, dim %d", dim);
+    sphstab_scene_free(s);
+  }
+  test_end();
+}
+
 int main(void)
 {
   test_narrow_bands();
@@ -343,5 +383,6 @@ int main(void)
   test_overflow_rejected();
   test_zero_rate_sign();
   test_unrepresentable_scalars();
+  test_phase_first_bounds();
   return check_summary();
 }

@@ -53,7 +53,11 @@ static SPHSTAB__INLINE void half_angle(const sphstab__ndplan *nd, const sphstab_
                                        const int *n, int oa, int ob, double *s, double *c)
 {
   if (nd->factored) {
-    sphstab__phase_product(f->z[0] + oa, f->z[0] + ob, s, c);
+    /* The flat view of z, as sphstab__phase_of takes it: oa and ob are
+     * offsets in doubles, not indices of z's rows (indexing the row z[0]
+     * by them is out of its bounds for UBSan). */
+    const double *z = f->z[0];
+    sphstab__phase_product(z + oa, z + ob, s, c);
   } else {
     double ph = 0.0;
     int m;
