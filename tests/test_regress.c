@@ -376,6 +376,54 @@ static void test_phase_first_bounds(void)
   test_end();
 }
 
+/*
+ * Found by make fuzz (tests/fuzz_scene.c): sphstab_growth_rate_materials,
+ * documented equal to sphstab_growth_rate_k after set_material to the last
+ * bit, was 1 ulp off (0.72885097342254823 against ...834) for a 1D quartic
+ * Tait scene with the leapfrog (dx 0.5134, h/dx 2.9875, mass 1.0134, rho0
+ * 1.0714 -> 0.5357, K 0.6161, dt 0.10536, theta 3.8956) in a clang build on
+ * an AVX-512 machine: the AVX-512 lanes of lib/analysis/shells_batch.c
+ * (target("avx512f"), which implies FMA) were contracted to fused
+ * multiply-adds by clang's default -ffp-contract=on, the per-mode path not.
+ * GCC (-std=c99) does not contract, so this passes there either way; under
+ * clang on such a machine it failed before the fix.
+ */
+static void test_materials_bits(void)
+{
+  static const double theta[] = {3.8955748904513432, 2.387610416728243, 0.7301, 3.14159};
+  sphstab_params p;
+  sphstab_scene *s;
+  double rho0 = 0.5357142857142857, got, want;
+  size_t e, t;
+  int st = -1;
+  test_begin("growth_rate_materials equals set_material + growth_rate_k bit for bit (fuzzer)");
+  for (e = 0; e < SPHSTAB_EOS_COUNT; e++)
+    for (t = 0; t < sizeof theta / sizeof theta[0]; t++) {
+      sphstab_params_init(&p);
+      p.kernel = sphstab_kernel_find("quartic");
+      p.eos = (sphstab_eos)e;
+      p.dx = 0.5133928571428571;
+      p.h = 1.5337611607142856;
+      p.mass = 1.0133928571428572;
+      p.rho0 = 1.0714285714285714;
+      p.bulk_modulus = 0.6160714285714286;
+      p.dt = 0.10535714285714287;
+      s = sphstab_scene_alloc(&p, &st);
+      check_int(st, SPHSTAB_OK, "plan, eos %zu", e);
+      if (s == NULL)
+        continue;
+      got = want = -1.0;
+      check_int(sphstab_growth_rate_materials(s, &theta[t], 1, &rho0, NULL, 1, &got, 1),
+                SPHSTAB_OK, "materials, eos %zu", e);
+      check_int(sphstab_scene_set_material(s, rho0, p.bulk_modulus), SPHSTAB_OK, "set_material");
+      check_int(sphstab_growth_rate_k(s, &theta[t], &want), SPHSTAB_OK, "growth_rate_k");
+      check_true(memcmp(&got, &want, sizeof got) == 0, "eos %zu theta %.17g: %.17g against %.17g",
+                 e, theta[t], got, want);
+      sphstab_scene_free(s);
+    }
+  test_end();
+}
+
 int main(void)
 {
   test_narrow_bands();
@@ -384,5 +432,6 @@ int main(void)
   test_zero_rate_sign();
   test_unrepresentable_scalars();
   test_phase_first_bounds();
+  test_materials_bits();
   return check_summary();
 }

@@ -9,6 +9,17 @@
 #include "core/roots.h"
 #include "plan/material.h"
 
+/* No fused multiply-adds in this file: its lanes are compiled for AVX2 and
+ * AVX-512 (target attributes), and AVX-512 implies FMA, which clang's
+ * default -ffp-contract=on then uses for a * b + c, while the per-mode
+ * path they must equal bit for bit is compiled for the baseline without
+ * FMA (found by make fuzz: sphstab_growth_rate_materials 1 ulp off the
+ * per-mode rate with the Tait EOS on an AVX-512 machine).  GCC in ISO C
+ * mode (-std=c99) does not contract. */
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
+
 /* ------------------------------------------------------------------------ */
 /* Many modes (batch.c's forms): the per-mode path above, with the scene's
  * validation, the sums selection and the unit scale hoisted out of the
