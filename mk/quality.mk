@@ -4,7 +4,8 @@
 #   make tidy         clang-tidy on the same files (.clang-tidy, tests/.clang-tidy)
 #   make tsan         the thread tests under ThreadSanitizer (build/tsan)
 #   make fuzz         libFuzzer on tests/fuzz_scene.c, tests/fuzz_map_options.c and
-#                     tests/fuzz_sim.c, FUZZ_SECONDS each (build/fuzz)
+#                     tests/fuzz_sim.c, FUZZ_SECONDS each, one after the other (build/fuzz);
+#                     make fuzz-scene, fuzz-map, fuzz-sim run one
 #   make quality      all of them (valgrind last: the slowest)
 # make test SANITIZE=1 (ASan + UBSan) lives in the main Makefile.
 
@@ -61,33 +62,49 @@ tsan: build/config.mk
 	    $(TSAN_PROGS)
 
 # libFuzzer: the library rebuilt with clang and coverage instrumentation
-# (fuzzer-no-link) plus ASan and UBSan in build/fuzz, the target linked with
-# -fsanitize=fuzzer.  The corpus grows in build/fuzz/corpus across runs; a
-# crash is written to build/fuzz/crash-* and replayed with
-# build/fuzz/fuzz_scene build/fuzz/crash-*.  Each crash found becomes a test
-# in tests/test_regress.c.
+# (fuzzer-no-link) plus ASan and UBSan in build/fuzz, each target linked with
+# -fsanitize=fuzzer and run FUZZ_SECONDS, one after the other (make fuzz), or
+# alone (make fuzz-scene, fuzz-map, fuzz-sim).  The corpora grow in
+# build/fuzz/corpus* across runs; a crash is written to build/fuzz/crash-*
+# (map-crash-*, sim-crash-*) and replayed with build/fuzz/fuzz_scene
+# build/fuzz/crash-*.  Each crash found becomes a test in
+# tests/test_regress.c.  The scene and sim targets run with -len_control=0:
+# their decoders read 100 to 400 bytes before they reach the 2D/3D calls,
+# and libFuzzer's default length control, which lengthens inputs by a few
+# bytes per thousand runs, kept a 60-second run of fuzz_scene from an empty
+# corpus at 4-byte inputs (1284 runs).
 FUZZ_B := build/fuzz
 FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all
-fuzz: build/config.mk
-	@$(MAKE) --no-print-directory B=$(FUZZ_B) SANITIZE= CC=$(CLANG) \
+FUZZ_RUN := -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+FUZZ_LINK := $(CLANG) $(WARN) -Iinclude -O1 -g -fsanitize=fuzzer $(FUZZ_SAN)
+.PHONY: fuzz-scene fuzz-map fuzz-sim
+FUZZ_LIB = @$(MAKE) --no-print-directory B=$(FUZZ_B) SANITIZE= CC=$(CLANG) \
 	    CFLAGS='-O1 -g -fsanitize=fuzzer-no-link $(FUZZ_SAN)' LDFLAGS='$(FUZZ_SAN)' $(FUZZ_B)/libsphstab.a
-	$(CLANG) $(WARN) -Iinclude -O1 -g -fsanitize=fuzzer $(FUZZ_SAN) tests/fuzz_scene.c \
-	    -o $(FUZZ_B)/fuzz_scene $(FUZZ_B)/libsphstab.a $(LIBS)
+fuzz: build/config.mk
+	@$(MAKE) --no-print-directory fuzz-scene
+	@$(MAKE) --no-print-directory fuzz-map
+	@$(MAKE) --no-print-directory fuzz-sim
+fuzz-scene: build/config.mk
+	$(FUZZ_LIB)
+	$(FUZZ_LINK) tests/fuzz_scene.c -o $(FUZZ_B)/fuzz_scene $(FUZZ_B)/libsphstab.a $(LIBS)
 	@mkdir -p $(FUZZ_B)/corpus
-	$(FUZZ_B)/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
-	    -print_final_stats=1 -artifact_prefix=$(FUZZ_B)/ $(FUZZ_B)/corpus
-	$(CLANG) $(WARN) -Iinclude -O1 -g -pthread -fsanitize=fuzzer $(FUZZ_SAN) tests/fuzz_map_options.c \
+	$(FUZZ_B)/fuzz_scene $(FUZZ_RUN) -len_control=0 -max_len=1024 \
+	    -artifact_prefix=$(FUZZ_B)/ $(FUZZ_B)/corpus
+fuzz-map: build/config.mk
+	$(FUZZ_LIB)
+	$(FUZZ_LINK) -pthread tests/fuzz_map_options.c \
 	    $(MAP_PARTS) -o $(FUZZ_B)/fuzz_map_options $(FUZZ_B)/libsphstab.a $(LIBS)
 	@mkdir -p $(FUZZ_B)/corpus-map
 	@printf -- '--kernel\nquartic\n--format\ncsv\n--cols\n4\n--rows\n3' > $(FUZZ_B)/corpus-map/seed1
 	@printf -- '--map\ntheta\n--hdx\n1:2\n--cols\n3\n--rows\n2\n--show\ngrowth' > $(FUZZ_B)/corpus-map/seed2
 	@printf -- '--report\n--hdx\n1.2\n--stress\n-0.02\n--sound-speed\n1\n--at-theta\n0.5,1' > $(FUZZ_B)/corpus-map/seed3
-	$(FUZZ_B)/fuzz_map_options -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
-	    -close_fd_mask=3 -print_final_stats=1 -artifact_prefix=$(FUZZ_B)/map- $(FUZZ_B)/corpus-map
-	$(CLANG) $(WARN) -Iinclude -O1 -g -fsanitize=fuzzer $(FUZZ_SAN) tests/fuzz_sim.c \
-	    -o $(FUZZ_B)/fuzz_sim $(FUZZ_B)/libsphstab.a $(LIBS)
+	$(FUZZ_B)/fuzz_map_options $(FUZZ_RUN) -close_fd_mask=3 \
+	    -artifact_prefix=$(FUZZ_B)/map- $(FUZZ_B)/corpus-map
+fuzz-sim: build/config.mk
+	$(FUZZ_LIB)
+	$(FUZZ_LINK) tests/fuzz_sim.c -o $(FUZZ_B)/fuzz_sim $(FUZZ_B)/libsphstab.a $(LIBS)
 	@mkdir -p $(FUZZ_B)/corpus-sim
-	$(FUZZ_B)/fuzz_sim -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
-	    -print_final_stats=1 -artifact_prefix=$(FUZZ_B)/sim- $(FUZZ_B)/corpus-sim
+	$(FUZZ_B)/fuzz_sim $(FUZZ_RUN) -len_control=0 -max_len=1024 \
+	    -artifact_prefix=$(FUZZ_B)/sim- $(FUZZ_B)/corpus-sim
 
 quality: cppcheck tidy tsan fuzz valgrind

@@ -678,6 +678,36 @@ static void batch_k(const sphstab_scene *sc, const double *theta, size_t count, 
   free(one2);
 }
 
+/* sphstab_growth_rate_materials over two stress states at theta: each rate
+ * that of growth_rate_k after set_material, to the last bit (analysis.h);
+ * the scene is then set back to its own material. */
+static void materials(reader *r, sphstab_scene *sc, const double *theta)
+{
+  sphstab_params p;
+  double rho0[4], K[4], rate[2] = {SENT, SENT}, one = SENT;
+  int st, st1, with_k;
+  sphstab_scene_get_params(sc, &p);
+  rho0[0] = p.rho0 * param(r, 1.0);
+  rho0[2] = byte(r) < 240 ? p.rho0 * param(r, 1.0) : field(r);
+  K[0] = p.bulk_modulus * param(r, 1.0);
+  K[2] = byte(r) < 240 ? p.bulk_modulus * param(r, 1.0) : field(r);
+  rho0[1] = rho0[3] = K[1] = K[3] = SENT; /* the stride is 2 */
+  with_k = byte(r) & 1;
+  st = sphstab_growth_rate_materials(sc, theta, 2, rho0, with_k ? K : NULL, 2, rate, 1);
+  REQUIRE(known_status(st));
+  if (st != SPHSTAB_OK) {
+    REQUIRE(rate[1] == SENT);
+    return;
+  }
+  REQUIRE(isfinite(rate[0]) && isfinite(rate[1]));
+  /* A state the batch accepts is one set_material accepts (EDOM "as
+   * set_material gives"). */
+  st1 = sphstab_scene_set_material(sc, rho0[0], with_k ? K[0] : p.bulk_modulus);
+  REQUIRE(st1 == SPHSTAB_OK);
+  REQUIRE(sphstab_growth_rate_k(sc, theta, &one) == SPHSTAB_OK && same_bits(one, rate[0]));
+  REQUIRE(sphstab_scene_set_material(sc, p.rho0, p.bulk_modulus) == SPHSTAB_OK);
+}
+
 /* The stress-state conversions and the material re-plans they feed. */
 static void stress_state(reader *r, sphstab_scene *sc)
 {
@@ -907,6 +937,8 @@ static sphstab_scene *exercise(reader *r, sphstab_scene *sc)
   batch_k(sc, theta, count, tstride);
   if (dim == 1)
     per_theta(sc, theta[0]);
+  if (finite_theta(theta, dim))
+    materials(r, sc, theta);
 
   /* The searches, where they are fast (the bounds above). */
   if (dim == 1) {
