@@ -424,6 +424,50 @@ static void test_materials_bits(void)
   test_end();
 }
 
+/*
+ * Found by make fuzz (tests/fuzz_scene.c): sphstab_material_from_stress_tensor
+ * returned OK with an infinite deviator for a finite stress near DBL_MAX: a
+ * 2D scene with sigma_xx = -DBL_MAX (the rest 0) and c = 0.5 gave
+ * deviatoric xx = -inf and zz = +inf (the symmetrised 0.5 (a + a)
+ * overflowed), where the deviator (-2/3, 1/3, 1/3) DBL_MAX is representable;
+ * and a 3D tensor diag(DBL_MAX, -DBL_MAX, -DBL_MAX), whose xx - sigma_iso is
+ * 4/3 DBL_MAX, is not representable: EDOM, as the header says of a result
+ * that is not finite.
+ */
+static void test_stress_tensor_overflow(void)
+{
+  sphstab_params p;
+  sphstab_scene *s;
+  double sg[9] = {0}, dev[9], r0 = -1.0, K = -1.0;
+  int i, st = -1;
+  test_begin("material_from_stress_tensor near DBL_MAX: a finite deviator, or EDOM (fuzzer)");
+  sphstab_params_init(&p);
+  p.dim = 2;
+  s = sphstab_scene_alloc(&p, &st);
+  check_int(st, SPHSTAB_OK, "plan 2D");
+  sg[0] = -DBL_MAX;
+  st = sphstab_material_from_stress_tensor(s, sg, 0.5, &r0, &K, dev);
+  check_int(st, SPHSTAB_OK, "2D, xx = -DBL_MAX: status");
+  if (st == SPHSTAB_OK) {
+    for (i = 0; i < 9; i++)
+      check_true(isfinite(dev[i]), "2D deviator [%d] = %g finite", i, dev[i]);
+    check_rel(dev[0], -2.0 / 3.0 * DBL_MAX, 4.0 * DBL_EPSILON, "2D deviator xx");
+    check_rel(dev[8], DBL_MAX / 3.0, 4.0 * DBL_EPSILON, "2D deviator zz");
+  }
+  sphstab_scene_free(s);
+  p.dim = 3;
+  s = sphstab_scene_alloc(&p, &st);
+  check_int(st, SPHSTAB_OK, "plan 3D");
+  sg[0] = DBL_MAX;
+  sg[4] = sg[8] = -DBL_MAX;
+  dev[0] = 77.0;
+  check_int(sphstab_material_from_stress_tensor(s, sg, 0.5, &r0, &K, dev), SPHSTAB_EDOM,
+            "3D, diag(DBL_MAX, -DBL_MAX, -DBL_MAX): xx - sigma_iso overflows");
+  check_true(dev[0] == 77.0, "nothing written on failure");
+  sphstab_scene_free(s);
+  test_end();
+}
+
 int main(void)
 {
   test_narrow_bands();
@@ -433,5 +477,6 @@ int main(void)
   test_unrepresentable_scalars();
   test_phase_first_bounds();
   test_materials_bits();
+  test_stress_tensor_overflow();
   return check_summary();
 }

@@ -130,7 +130,8 @@ int sphstab_material_from_stress(const sphstab_scene *sc, double stress, double 
  * part of sigma) xx, xy = yx, yy and zz = -(xx + yy), xz and yz 0; 3D all
  * nine.  sigma must be finite and symmetric to 64 eps of its largest
  * entry, and its entries that the dimension does not read 0 (1D: the
- * off-diagonal ones; 2D: xz and yz), else EDOM; the rest as
+ * off-diagonal ones; 2D: xz and yz), else EDOM; EDOM too for a deviator
+ * entry that is not representable (beyond DBL_MAX); the rest as
  * sphstab_material_from_stress (EINVAL for NULL; nothing written on
  * failure). */
 int sphstab_material_from_stress_tensor(const sphstab_scene *sc, const double sigma[9],

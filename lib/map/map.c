@@ -181,15 +181,23 @@ int sphstab_material_from_stress_tensor(const sphstab_scene *sc, const double si
   iso = (sigma[0] + sigma[4] + sigma[8]) / 3.0;
   if ((st = sphstab_material_from_stress(sc, iso, sound_speed, &r0, &K)) != SPHSTAB_OK)
     return st;
-  /* The deviator, symmetrised (the two triangles agree to 64 eps), and
-   * only what dim reads. */
-  for (i = 0; i < 9; i++)
-    dev[i] = 0.5 * (sigma[i] + sigma[3 * (i % 3) + i / 3]) - (i % 4 == 0 ? iso : 0.0);
+  /* The deviator, symmetrised (the two triangles agree to 64 eps) as the
+   * midpoint a + (b - a) / 2, which does not overflow where a + b would
+   * (a diagonal entry near DBL_MAX), and only what dim reads.  A deviator
+   * that is not representable (sigma_xx - sigma_iso, or 2D's
+   * -(xx + yy), beyond DBL_MAX) is EDOM, not an infinity with OK. */
+  for (i = 0; i < 9; i++) {
+    double a = sigma[i], b = sigma[3 * (i % 3) + i / 3];
+    dev[i] = a + 0.5 * (b - a) - (i % 4 == 0 ? iso : 0.0);
+  }
   if (dim == 1)
     for (i = 1; i < 9; i++)
       dev[i] = 0.0;
   if (dim == 2)
     dev[8] = -(dev[0] + dev[4]);
+  for (i = 0; i < 9; i++)
+    if (!sphstab__finite(dev[i]))
+      return SPHSTAB_EDOM;
   *rho0 = r0;
   *bulk_modulus = K;
   memcpy(deviatoric, dev, sizeof dev);
