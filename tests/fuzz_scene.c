@@ -805,6 +805,9 @@ static void searches_k(const sphstab_scene *sc, reader *r)
      * fastest mode (analysis.h, sphstab_dt_max). */
     if (stv == SPHSTAB_OK && stg == SPHSTAB_OK && v == SPHSTAB_UNSTABLE)
       REQUIRE(rate > 0);
+    /* ... and otherwise the fastest rate is positive only for dt > dt_max. */
+    if (stv == SPHSTAB_OK && stg == SPHSTAB_OK && v != SPHSTAB_UNSTABLE && p.dt <= dtm)
+      REQUIRE(rate == 0);
   }
   st = sphstab_max_growth(sc, th, &rate);
   REQUIRE(known_status(st) && (dim == 1 || st == SPHSTAB_ENOTSUP));
