@@ -71,8 +71,9 @@
  *     three searches (dt_max, the fastest mode, the every-mode cell): in
  *     1D all four, each a few milliseconds;
  *   - sphstab_stable_intervals (up to 65 + 2 x 40 x 64 searches, the h/dx
- *     axis re-planning at each point) along every axis in 1D for scenes of
- *     at most 16 shells and h/dx ranges of at most 16 shells, and in 2D/3D
+ *     axis re-planning at each point: up to 0.8 s under ASan in 1D with
+ *     PEC) for one input in four, along every axis in 1D for scenes of at
+ *     most 16 shells and h/dx ranges of at most 16 shells, and in 2D/3D
  *     along the dt axis only (one search).
  * Inputs beyond these bounds are skipped, not refused: they are valid, just
  * slow (issue 21, class 6, is the cost model that would say how slow).
@@ -955,8 +956,8 @@ static sphstab_scene *exercise(reader *r, sphstab_scene *sc)
   /* The searches, where they are fast (the bounds above). */
   if (dim == 1) {
     searches_k(sc, r);
-    if ((double)sphstab_scene_shells(sc) <= MAX_INTERVAL_SHELLS)
-      intervals(r, &p, dim);
+    if ((double)sphstab_scene_shells(sc) <= MAX_INTERVAL_SHELLS && (byte(r) & 3) == 0)
+      intervals(r, &p, dim); /* tens of milliseconds to 0.8 s under ASan: one input in four */
   } else if ((byte(r) & 3) == 0 && sphstab_scene_shells(sc) <= MAX_SEARCH_NEIGHBOURS &&
              sphstab_cell_cost(&p, NULL, SPHSTAB_CELL_ALL, NULL, &cost_cell) == SPHSTAB_OK &&
              cost_cell * 5e-9 <= MAX_SEARCH_SECONDS) {
