@@ -89,7 +89,7 @@
 #define MAX_SEARCH_NEIGHBOURS 64
 #define MAX_SEARCH_SECONDS 0.01
 #define MAX_INTERVAL_SHELLS 16.0
-#define MAX_BATCH 4
+#define MAX_BATCH ((size_t)4)
 
 typedef struct {
   const uint8_t *p;
@@ -150,10 +150,7 @@ static double param(reader *r, double typical)
 }
 
 /* 0 half of the time, else param(typical). */
-static double maybe(reader *r, double typical)
-{
-  return byte(r) < 128 ? 0.0 : param(r, typical);
-}
+static double maybe(reader *r, double typical) { return byte(r) < 128 ? 0.0 : param(r, typical); }
 
 /* The 1D-era decoder of 0.1.0 (kept as it was, for its coverage). */
 static void decode_1d(reader *r, sphstab_params *p)
@@ -230,8 +227,8 @@ static void prestress(reader *r, int dim, double s0[9])
   default:
     for (i = 0; i < 3; i++)
       axis[i] = (double)(int8_t)byte(r);
-    st = sphstab_prestress_deviator((sphstab_prestress)(int)(byte(r) % (SPHSTAB_PRESTRESS_COUNT + 1)),
-                                    dim, axis, t, s0);
+    st = sphstab_prestress_deviator(
+        (sphstab_prestress)(int)(byte(r) % (SPHSTAB_PRESTRESS_COUNT + 1)), dim, axis, t, s0);
     (void)st; /* checked in stress_state(); here a failure leaves zeros */
     return;
   }
@@ -249,7 +246,8 @@ static void decode_nd(reader *r, sphstab_params *p)
   b = byte(r);
   p->form = (sphstab_form)(int)(b < 240 ? b % SPHSTAB_FORM_COUNT : (int)(int8_t)b);
   b = byte(r);
-  p->density = (sphstab_density)(b < 240 ? (int)(b % (SPHSTAB_DENSITY_COUNT + 1)) - 1 : (int)(int8_t)b);
+  p->density =
+      (sphstab_density)(b < 240 ? (int)(b % (SPHSTAB_DENSITY_COUNT + 1)) - 1 : (int)(int8_t)b);
   b = byte(r);
   p->eos = (sphstab_eos)(int)(b < 240 ? b % SPHSTAB_EOS_COUNT : (int)(int8_t)b);
   if (byte(r) >= 192)
@@ -257,7 +255,8 @@ static void decode_nd(reader *r, sphstab_params *p)
   if (byte(r) >= 192)
     p->background_pressure = param(r, 0.1);
   b = byte(r);
-  p->integrator = (sphstab_integrator)(int)(b < 240 ? b % SPHSTAB_INTEGRATOR_COUNT : (int)(int8_t)b);
+  p->integrator =
+      (sphstab_integrator)(int)(b < 240 ? b % SPHSTAB_INTEGRATOR_COUNT : (int)(int8_t)b);
   p->dx = param(r, 1.0);
   b = byte(r);
   p->h = b < 240 ? p->dx * (0.5 + (double)b / 80.0) : field(r); /* h/dx 0.5 .. 3.5 */
@@ -298,10 +297,7 @@ static int known_status(int st)
          st == SPHSTAB_ENOTSUP || st == SPHSTAB_ENOCONV;
 }
 
-static int same_bits(double a, double b)
-{
-  return memcmp(&a, &b, sizeof a) == 0;
-}
+static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
 
 /* The support radius kappa h/dx is beyond what the fuzzer plans in its dimension. */
 static int too_big(const sphstab_params *p)
@@ -772,7 +768,7 @@ static void searches_k(const sphstab_scene *sc, reader *r)
   sphstab_verdict v = (sphstab_verdict)77;
   sphstab_cell cell;
   int st, stv, stg;
-  unsigned what = byte(r) & 0x1fU; /* 0x10: an unknown bit */
+  unsigned what = byte(r) & 0x1fU;                     /* 0x10: an unknown bit */
   unsigned pick = dim == 1 ? 7U : 1U << (byte(r) % 3); /* which of the other three searches */
   sphstab_scene_get_params(sc, &p);
 

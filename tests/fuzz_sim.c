@@ -163,7 +163,7 @@ static void decode(reader *r, sphstab_params *p, size_t *n, sphstab_boundary *b)
   uint8_t k = byte(r), d = byte(r), x;
   sphstab_params_init(p);
   p->kernel = sphstab_kernel_get(k % sphstab_kernel_count());
-  p->form = (sphstab_form)(int)(byte(r) % 5);                 /* 4 is invalid */
+  p->form = (sphstab_form)(int)(byte(r) % 5);             /* 4 is invalid */
   p->density = (sphstab_density)((int)(byte(r) % 5) - 1); /* DEFAULT .. COUNT (invalid) */
   p->dim = 1 + d % 3;
   p->lattice = lattice_of(r, p->dim);
@@ -336,8 +336,9 @@ static void fuzz_fits(reader *r)
   int st;
   for (i = 0; i < n; i++) {
     uint8_t sel = byte(r);
-    a[i] = sel < 192 ? 1e-3 * exp(0.01 * (double)(sel % 64) * (double)i) * cos((double)sel * (double)i)
-                     : number(r);
+    a[i] = sel < 192
+               ? 1e-3 * exp(0.01 * (double)(sel % 64) * (double)i) * cos((double)sel * (double)i)
+               : number(r);
   }
   st = sphstab_fit_growth(a, n, number(r), &fit);
   REQUIRE(known_status(st));
@@ -355,9 +356,9 @@ static void fuzz_fits(reader *r)
     st = sphstab_fit_recurrence(a, first, last, &x, &y);
     REQUIRE(st == SPHSTAB_EINVAL);
     return;
-  } else if (last >= n || first >= n) {
-    return; /* an honest caller's window lies in its array */
   }
+  if (last >= n || first >= n)
+    return; /* an honest caller's window lies in its array */
   st = sphstab_fit_recurrence(a, first, last, &x, &y);
   REQUIRE(known_status(st));
   REQUIRE(st != SPHSTAB_OK || (isfinite(x) && isfinite(y)));
@@ -482,8 +483,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         for (i = 0; i < count * ns; i++) {
           uint8_t sel = byte(&r);
           if (sel < 128)
-            fbuf[i] += 1e-4 * (double)(int8_t)byte(&r) *
-                       (f == SPHSTAB_FIELD_DENSITY || f == SPHSTAB_FIELD_HALF_DENSITY ? fbuf[i] : p.dx);
+            fbuf[i] +=
+                1e-4 * (double)(int8_t)byte(&r) *
+                (f == SPHSTAB_FIELD_DENSITY || f == SPHSTAB_FIELD_HALF_DENSITY ? fbuf[i] : p.dx);
           else if (sel >= 252)
             fbuf[i] = number(&r);
         }
@@ -515,7 +517,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         st = SPHSTAB_OK;
         break;
       }
-      st = sphstab_sim_set_eigenmode(sim, sc, idx % (count + 2), byte(&r) < 224 ? 1e-3 * p.dx : number(&r));
+      st = sphstab_sim_set_eigenmode(sim, sc, idx % (count + 2),
+                                     byte(&r) < 224 ? 1e-3 * p.dx : number(&r));
       if (other)
         REQUIRE(st != SPHSTAB_OK);
       sphstab_scene_free(sc);
@@ -535,7 +538,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
       st = sphstab_sim_restart(sim);
       break;
     case 15:
-      st = sphstab_sim_set_viscosity(sim, (sphstab_viscosity)(int)(byte(&r) % (SPHSTAB_VISC_COUNT + 1)));
+      st = sphstab_sim_set_viscosity(sim,
+                                     (sphstab_viscosity)(int)(byte(&r) % (SPHSTAB_VISC_COUNT + 1)));
       break;
     case 16: /* a plane wave along a scaled moderate direction of a moderate amplitude: accepted */
       if (ns == 0 || (f != SPHSTAB_FIELD_POSITION && f != SPHSTAB_FIELD_VELOCITY)) {

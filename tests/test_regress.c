@@ -413,8 +413,8 @@ static void test_materials_bits(void)
       if (s == NULL)
         continue;
       got = want = -1.0;
-      check_int(sphstab_growth_rate_materials(s, &theta[t], 1, &rho0, NULL, 1, &got, 1),
-                SPHSTAB_OK, "materials, eos %zu", e);
+      check_int(sphstab_growth_rate_materials(s, &theta[t], 1, &rho0, NULL, 1, &got, 1), SPHSTAB_OK,
+                "materials, eos %zu", e);
       check_int(sphstab_scene_set_material(s, rho0, p.bulk_modulus), SPHSTAB_OK, "set_material");
       check_int(sphstab_growth_rate_k(s, &theta[t], &want), SPHSTAB_OK, "growth_rate_k");
       check_true(memcmp(&got, &want, sizeof got) == 0, "eos %zu theta %.17g: %.17g against %.17g",
