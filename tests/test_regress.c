@@ -336,6 +336,138 @@ static void test_zero_rate_sign(void)
   test_end();
 }
 
+/*
+ * Found by make fuzz (tests/fuzz_scene.c, the every-dimension decoder):
+ * clang's UBSan reported "index 28 out of bounds for type 'const double[2]'"
+ * in half_angle (lib/analysis/phases.c), called by sphstab__phase_first
+ * from the criterion's zone-boundary modes, on the fuzzer's input 23 3f 74:
+ * 3D cubic lattice, cubic kernel, dx 0.5, h 0.25 (kappa h = dx: the six
+ * nearest neighbours on the support edge), mass, rho0 and K 0.5, dt 0.05.
+ * The phase factors of a factored plan are offsets in doubles into the flat
+ * z array; half_angle indexed the row z[0] by them, formally out of its
+ * bounds (sphstab__phase_of already took the flat view).  The value was
+ * right; the sanitizer build aborted on every 2D/3D criterion and search.
+ * Under a clang UBSan build this test aborts without the fix.
+ */
+static void test_phase_first_bounds(void)
+{
+  sphstab_params p;
+  sphstab_scene *s;
+  sphstab_verdict v;
+  double x = -1.0, dt = -1.0;
+  int st = -1, dim;
+  test_begin("criterion of factored 2D/3D plans: the half-angle phases within bounds (fuzzer)");
+  for (dim = 2; dim <= 3; dim++) {
+    sphstab_params_init(&p);
+    p.dim = dim;
+    p.dx = 0.5;
+    p.h = 0.25;
+    p.mass = p.rho0 = p.bulk_modulus = 0.5;
+    p.dt = 0.05;
+    s = sphstab_scene_alloc(&p, &st);
+    check_int(st, SPHSTAB_OK, "plan, dim %d", dim);
+    if (s == NULL)
+      continue;
+    check_int(sphstab_criterion(s, &x), SPHSTAB_OK, "criterion status, dim %d", dim);
+    check_true(isfinite(x), "criterion %g finite, dim %d", x, dim);
+    check_int(sphstab_stability(s, &v, &dt), SPHSTAB_OK, "stability status, dim %d", dim);
+    sphstab_scene_free(s);
+  }
+  test_end();
+}
+
+/*
+ * Found by make fuzz (tests/fuzz_scene.c): sphstab_growth_rate_materials,
+ * documented equal to sphstab_growth_rate_k after set_material to the last
+ * bit, was 1 ulp off (0.72885097342254823 against ...834) for a 1D quartic
+ * Tait scene with the leapfrog (dx 0.5134, h/dx 2.9875, mass 1.0134, rho0
+ * 1.0714 -> 0.5357, K 0.6161, dt 0.10536, theta 3.8956) in a clang build on
+ * an AVX-512 machine: the AVX-512 lanes of lib/analysis/shells_batch.c
+ * (target("avx512f"), which implies FMA) were contracted to fused
+ * multiply-adds by clang's default -ffp-contract=on, the per-mode path not.
+ * GCC (-std=c99) does not contract, so this passes there either way; under
+ * clang on such a machine it failed before the fix.
+ */
+static void test_materials_bits(void)
+{
+  static const double theta[] = {3.8955748904513432, 2.387610416728243, 0.7301, 3.14159};
+  sphstab_params p;
+  sphstab_scene *s;
+  double rho0 = 0.5357142857142857, got, want;
+  size_t e, t;
+  int st = -1;
+  test_begin("growth_rate_materials equals set_material + growth_rate_k bit for bit (fuzzer)");
+  for (e = 0; e < SPHSTAB_EOS_COUNT; e++)
+    for (t = 0; t < sizeof theta / sizeof theta[0]; t++) {
+      sphstab_params_init(&p);
+      p.kernel = sphstab_kernel_find("quartic");
+      p.eos = (sphstab_eos)e;
+      p.dx = 0.5133928571428571;
+      p.h = 1.5337611607142856;
+      p.mass = 1.0133928571428572;
+      p.rho0 = 1.0714285714285714;
+      p.bulk_modulus = 0.6160714285714286;
+      p.dt = 0.10535714285714287;
+      s = sphstab_scene_alloc(&p, &st);
+      check_int(st, SPHSTAB_OK, "plan, eos %zu", e);
+      if (s == NULL)
+        continue;
+      got = want = -1.0;
+      check_int(sphstab_growth_rate_materials(s, &theta[t], 1, &rho0, NULL, 1, &got, 1), SPHSTAB_OK,
+                "materials, eos %zu", e);
+      check_int(sphstab_scene_set_material(s, rho0, p.bulk_modulus), SPHSTAB_OK, "set_material");
+      check_int(sphstab_growth_rate_k(s, &theta[t], &want), SPHSTAB_OK, "growth_rate_k");
+      check_true(memcmp(&got, &want, sizeof got) == 0, "eos %zu theta %.17g: %.17g against %.17g",
+                 e, theta[t], got, want);
+      sphstab_scene_free(s);
+    }
+  test_end();
+}
+
+/*
+ * Found by make fuzz (tests/fuzz_scene.c): sphstab_material_from_stress_tensor
+ * returned OK with an infinite deviator for a finite stress near DBL_MAX: a
+ * 2D scene with sigma_xx = -DBL_MAX (the rest 0) and c = 0.5 gave
+ * deviatoric xx = -inf and zz = +inf (the symmetrised 0.5 (a + a)
+ * overflowed), where the deviator (-2/3, 1/3, 1/3) DBL_MAX is representable;
+ * and a 3D tensor diag(DBL_MAX, -DBL_MAX, -DBL_MAX), whose xx - sigma_iso is
+ * 4/3 DBL_MAX, is not representable: EDOM, as the header says of a result
+ * that is not finite.
+ */
+static void test_stress_tensor_overflow(void)
+{
+  sphstab_params p;
+  sphstab_scene *s;
+  double sg[9] = {0}, dev[9], r0 = -1.0, K = -1.0;
+  int i, st = -1;
+  test_begin("material_from_stress_tensor near DBL_MAX: a finite deviator, or EDOM (fuzzer)");
+  sphstab_params_init(&p);
+  p.dim = 2;
+  s = sphstab_scene_alloc(&p, &st);
+  check_int(st, SPHSTAB_OK, "plan 2D");
+  sg[0] = -DBL_MAX;
+  st = sphstab_material_from_stress_tensor(s, sg, 0.5, &r0, &K, dev);
+  check_int(st, SPHSTAB_OK, "2D, xx = -DBL_MAX: status");
+  if (st == SPHSTAB_OK) {
+    for (i = 0; i < 9; i++)
+      check_true(isfinite(dev[i]), "2D deviator [%d] = %g finite", i, dev[i]);
+    check_rel(dev[0], -2.0 / 3.0 * DBL_MAX, 4.0 * DBL_EPSILON, "2D deviator xx");
+    check_rel(dev[8], DBL_MAX / 3.0, 4.0 * DBL_EPSILON, "2D deviator zz");
+  }
+  sphstab_scene_free(s);
+  p.dim = 3;
+  s = sphstab_scene_alloc(&p, &st);
+  check_int(st, SPHSTAB_OK, "plan 3D");
+  sg[0] = DBL_MAX;
+  sg[4] = sg[8] = -DBL_MAX;
+  dev[0] = 77.0;
+  check_int(sphstab_material_from_stress_tensor(s, sg, 0.5, &r0, &K, dev), SPHSTAB_EDOM,
+            "3D, diag(DBL_MAX, -DBL_MAX, -DBL_MAX): xx - sigma_iso overflows");
+  check_true(dev[0] == 77.0, "nothing written on failure");
+  sphstab_scene_free(s);
+  test_end();
+}
+
 int main(void)
 {
   test_narrow_bands();
@@ -343,5 +475,8 @@ int main(void)
   test_overflow_rejected();
   test_zero_rate_sign();
   test_unrepresentable_scalars();
+  test_phase_first_bounds();
+  test_materials_bits();
+  test_stress_tensor_overflow();
   return check_summary();
 }
