@@ -103,6 +103,35 @@ static int general_eig(sphstab__mode *md)
   return 0;
 }
 
+/* The general path's Mc where R = 0: the real normal form of M's
+ * eigenvalues as general_eig cleaned them, diag(m) with a block
+ * [[lam, |lim|], [-|lim|, lam]] for each pair off the real axis.  Without
+ * damping every integrator's matrix polynomial is a polynomial in M alone
+ * (scheme/integrators.h), so its roots are functions of M's spectrum and
+ * this similar matrix has the same ones; but an eigenvalue that the
+ * round-off rule cleaned is now an exact 0, whose pencil block decouples,
+ * so its double root lambda = 1 is exact rather than split by the QR's
+ * sqrt(eps |M|) (a marginal solid reported 1e-9 to 1e-7 c/dx at its
+ * neutral modes).  A pair whose imaginary part general_eig took as the
+ * round-off of a defective pair is the double real root the verdict
+ * reads.  Rc stays 0, and no consumer reads Mc in the Cartesian basis
+ * (the amplification matrix is formed from M). */
+static void normal_form(sphstab__mode *md)
+{
+  int d = md->d, i;
+  memset(md->Mc, 0, sizeof md->Mc);
+  for (i = 0; i < d; i++) {
+    md->Mc[i * d + i] = md->m[i];
+    if (md->lim[i] != 0.0 && i + 1 < d && md->lim[i + 1] != 0.0) {
+      double b = fabs(md->lim[i]);
+      md->Mc[i * d + i] = md->Mc[(i + 1) * d + i + 1] = md->lam[i];
+      md->Mc[i * d + i + 1] = b;
+      md->Mc[(i + 1) * d + i] = -b;
+      i++;
+    }
+  }
+}
+
 int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
 {
   int d = md->d, a, b, i, cleaned = 0, rzero;
@@ -111,13 +140,18 @@ int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
       return SPHSTAB_EDOM;
   if (md->general) {
     /* No orthogonal decomposition: every rate and limit takes the
-     * general path (scheme/integrators.h) on M as it is. */
+     * general path (scheme/integrators.h), on M as it is where R is not
+     * 0, else on M's spectrum as the verdict reads it (normal_form). */
     memcpy(md->Mc, md->M, sizeof md->Mc);
     memcpy(md->Rc, md->R, sizeof md->Rc);
     md->commuting = 0;
     for (i = 0; i < d * d; i++)
       md->Q[i] = (i % (d + 1)) == 0 ? 1.0 : 0.0;
-    return general_eig(md) == 0 ? SPHSTAB_OK : SPHSTAB_ENOCONV;
+    if (general_eig(md) != 0)
+      return SPHSTAB_ENOCONV;
+    if (sphstab__frob(d, md->R) == 0.0)
+      normal_form(md);
+    return SPHSTAB_OK;
   }
   rzero = sphstab__frob(d, md->R) == 0.0;
   if (d == 1) {

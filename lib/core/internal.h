@@ -306,7 +306,9 @@ typedef struct {
   double Mc[9];        /* M with its eigenvalues within tol set to 0, in the basis of Rc */
   double Rc[9];        /* R in that basis: Q^T R Q where M was cleaned (then Mc is
                           diag(m), its zeros exact, so that a cleaned mode's root 0
-                          is exact, not the QR's noise divided by the damping), else R */
+                          is exact, not the QR's noise divided by the damping), else R;
+                          on the general path with R = 0, Mc is the real normal form of
+                          M's cleaned eigenvalues (analysis/decompose.c) and Rc 0 */
   int commuting;       /* 1: M and R diagonalise together (R = 0 or a symmetry line) */
   int general;         /* 1: M is not symmetric (per-particle AS in 2D/3D, a deviatoric prestress) */
   /* The elastic solid (ns = 0 for a fluid): the state carries Sigma = -i dS,

@@ -37,9 +37,11 @@
  * that of the scheme, and a rate is 0 only where the pair's is (s = 0, or
  * r = 0 with an oscillation).  An error of eps in x moves r and s by eps
  * of their scales, not of the pencil's.  Where Mc is not symmetric (per-
- * particle artificial stress in 2D/3D) s is complex; its imaginary part
- * (from Mc's antisymmetric part) within the round-off bound tol of M's
- * eigenvalues counts as 0, and beyond it the root is the solver's (such a mode
+ * particle artificial stress in 2D/3D, a solid's prestress) s is complex;
+ * its imaginary part (from Mc's antisymmetric part) within the round-off
+ * bound tol of M's eigenvalues counts as 0, and so does its real part
+ * (Mc is not cleaned in an eigenbasis there), and beyond it the root is
+ * the solver's (such a mode
  * is not a long wave: there Mc is symmetric to O(|k|^4)).  The root of the
  * pair is the one nearest the solver's in ln|lambda| / dt and arg(lambda) / dt
  * (both O(|nu|) and formed without cancellation at any dt).  Where dt^2
@@ -225,6 +227,10 @@ static void rayleigh(const sphstab__mode *md, const double *xr, const double *xi
   sim = (form(d, md->Mc, xr, xi) - form(d, md->Mc, xi, xr)) / a;
   g->exact =
       sphstab__finite(g->r) && sphstab__finite(g->s) && (!md->general || fabs(sim) <= md->tol);
+  /* A non-symmetric Mc is not cleaned in an eigenbasis where R != 0
+   * (analysis/decompose.c), so s within the same bound is 0 here. */
+  if (md->general && fabs(g->s) <= md->tol)
+    g->s = 0.0;
 }
 
 /* ln|1 + dt nu| / dt (dt > 0: nu form) or Re omega (dt = 0): what a
