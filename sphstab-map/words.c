@@ -220,7 +220,7 @@ static void verdict_legend(const options *o)
            "  .  %s and dt within this mode's limit: stable\n",
            theta ? "s(theta) > 0" : "S(k) has an eigenvalue > 0",
            theta ? "s(theta) = 0" : "the largest eigenvalue of S(k) is 0",
-           theta ? "s(theta) < 0" : "S(k) negative definite");
+           theta ? "s(theta) < 0" : "every eigenvalue of S(k) has Re < 0");
     return;
   }
   printf("  U  unstable for every dt: %s\n", nd ? "a zone-boundary mode grows (criterion > 0)"

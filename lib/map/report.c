@@ -209,7 +209,8 @@ int sphstab_report_mode(const sphstab_scene *sc, const double *theta, char *buf,
        "marginal (s zero to round-off: neutral; dt within this mode's limit)",
        "unstable-dt (unstable at this time step: dt above this mode's limit)",
        "unstable (s > 0: this mode grows for every dt and viscosity)"},
-      {"stable (S(k) negative definite and dt within this mode's limit)",
+      {"stable (the eigenvalues of S(k) have negative real parts and dt within this mode's "
+       "limit)",
        "marginal (the largest eigenvalue of S(k) zero to round-off: neutral; dt within this mode's "
        "limit)",
        "unstable-dt (unstable at this time step: dt above this mode's limit)",
@@ -248,9 +249,14 @@ int sphstab_report_mode(const sphstab_scene *sc, const double *theta, char *buf,
   }
   if (solid(&p))
     flutter = stiffness(&t, sc, theta, d);
+  /* A flutter that the viscosity damps is stable: S_eff is then neither
+   * negative definite nor real, only its eigenvalues' real parts negative. */
   put(&t, "mode_verdict: %s\n",
       flutter && m.cl.verdict == SPHSTAB_CELL_UNSTABLE
           ? "unstable (S_eff has complex eigenvalues: this mode flutters and grows for every dt)"
+      : flutter && m.cl.verdict == SPHSTAB_CELL_STABLE
+          ? "stable (S_eff has complex eigenvalues with negative real parts: a flutter that the "
+            "viscosity damps; dt within this mode's limit)"
           : verdicts[d > 1][m.cl.verdict]);
   num(&t, "mode_dt_max", m.cl.dt_max, "this mode's limit");
   sphstab_report_basis(sc, basis, sizeof basis, &blen);
