@@ -204,6 +204,55 @@ static inline sphstab_scene *eo_scene(unsigned long long *rng, int three_d, sphs
   return sc;
 }
 
+/* The scene sc of eo_scene made an elastic solid: G = (0.1 .. 1) K, a
+ * deviatoric prestress of a random kind (uniaxial, biaxial, pure shear),
+ * direction and magnitude (+- 10^(-2.5 .. -1.3) rho c^2) added to the
+ * strain's isotropic stress, or (one draw in three) the whole stress
+ * uniaxial, s n n^T, through sphstab_material_from_stress_tensor: rank
+ * one, so that the zone-boundary modes have a zero eigenvalue of S_eff
+ * (neutral, often a marginal scene); viscosity off in half the draws (the
+ * path where R = 0), per-particle artificial stress frozen where a
+ * principal stress is 0.  0 on success (p and sc updated, the description
+ * appended to what), -1 when the scene cannot be planned. */
+static inline int eo_solid(unsigned long long *rng, sphstab_scene *sc, sphstab_params *p,
+                           char *what)
+{
+  static const sphstab_prestress kinds[3] = {SPHSTAB_PRESTRESS_UNIAXIAL, SPHSTAB_PRESTRESS_BIAXIAL,
+                                             SPHSTAB_PRESTRESS_SHEAR};
+  double n[3] = {0, 0, 0}, rc2 = sphstab_scene_density(sc) * pow(sphstab_scene_sound_speed(sc), 2);
+  double s = (tc_random(rng) < 0.5 ? -1.0 : 1.0) * pow(10.0, -2.5 + 1.2 * tc_random(rng));
+  int kind = (int)(3 * tc_random(rng)) % 3, total = tc_random(rng) < 1.0 / 3.0, a;
+  size_t len = strlen(what);
+  eo_direction(rng, p->dim, 1.0, n);
+  if (tc_random(rng) < 0.5)
+    p->alpha = 0.0;
+  if (total) {
+    double sig[9], rho0, K;
+    for (a = 0; a < 9; a++)
+      sig[a] = a / 3 < p->dim && a % 3 < p->dim ? s * rc2 * n[a / 3] * n[a % 3] : 0.0;
+    if (sphstab_material_from_stress_tensor(sc, sig, sphstab_scene_sound_speed(sc), &rho0, &K,
+                                            p->deviatoric_prestress) != SPHSTAB_OK)
+      return -1;
+    p->rho0 = rho0;
+    p->bulk_modulus = K;
+    p->as_frozen = 1; /* two principal stresses are 0: per particle is EDOM */
+  } else if (sphstab_prestress_deviator(kinds[kind], p->dim, n, s * rc2,
+                                        p->deviatoric_prestress) != SPHSTAB_OK) {
+    return -1;
+  }
+  p->shear_modulus = (0.1 + 0.9 * tc_random(rng)) * p->bulk_modulus;
+  if (sphstab_scene_set_params(sc, p) != SPHSTAB_OK) {
+    p->as_frozen = 1; /* a principal stress 0 by the draw */
+    if (sphstab_scene_set_params(sc, p) != SPHSTAB_OK)
+      return -1;
+  }
+  snprintf(what + len, len < 240 ? 240 - len : 0, " solid G/K %.3g %s %.3g%s alpha %g",
+           p->shear_modulus / p->bulk_modulus,
+           total ? "uniaxial total" : kind == 0 ? "uniaxial" : kind == 1 ? "biaxial" : "shear", s,
+           p->as_frozen ? " frozen" : "", p->alpha);
+  return 0;
+}
+
 /* dt = cfl dx / c for the scene's sound speed, set on sc and p. */
 static inline int eo_set_cfl(sphstab_scene *sc, sphstab_params *p, double cfl)
 {

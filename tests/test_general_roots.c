@@ -265,6 +265,63 @@ static void test_stable(void)
   test_end();
 }
 
+/* Random elastic solids (oracle_eig.h's eo_solid: a deviatoric prestress
+ * on the general path, or a rank-one uniaxial stress whose zone-boundary
+ * modes are neutral; viscosity on and off): the factor and rate of random
+ * modes against dgeev, and the one search's answers against each other:
+ * unstable has dt_max 0 and a growing fastest mode; marginal at dt <=
+ * dt_max a fastest rate of exactly 0 (the neutral double root is exact:
+ * 0.3.0 before its fix gave 1e-16 to 3e-7 here); stable at dt <= dt_max a
+ * fastest rate <= 0 and dgeev's |lambda| <= 1 + FACTOR_TOL + EO_ZERO_TOL
+ * at that mode.  3D solids in the deep tier (their searches take a
+ * second). */
+static void test_solids(void)
+{
+  unsigned long long rng = 31337;
+  int i, n = tier == CHECK_FULL ? 60 : tier == CHECK_QUICK ? 3 : 12, count[3] = {0, 0, 0};
+  test_begin("random solids: factor and rate against dgeev; verdict, dt_max and the fastest rate "
+             "agree (marginal: exactly 0)");
+  for (i = 0; i < n; i++) {
+    sphstab_params p;
+    char what[240];
+    sphstab_scene *sc = draw(&rng, tier == CHECK_FULL && i % 5 == 4, &p, what);
+    sphstab_verdict v;
+    double th[3], f, g, dtm, l;
+    int k;
+    if (eo_solid(&rng, sc, &p, what) != 0) {
+      sphstab_scene_free(sc);
+      continue;
+    }
+    eo_set_cfl(sc, &p, 0.05 + 0.45 * tc_random(&rng));
+    for (k = 0; k < 2; k++) {
+      eo_direction(&rng, p.dim, 0.3 + 2.2 * tc_random(&rng), th);
+      eo_check_factor(sc, &p, th, what, &f, &g);
+    }
+    if (sphstab_stability(sc, &v, &dtm) != SPHSTAB_OK ||
+        sphstab_max_growth_k(sc, th, &g) != SPHSTAB_OK) {
+      check_true(0, "%s: the searches", what);
+      sphstab_scene_free(sc);
+      continue;
+    }
+    count[v]++;
+    if (v == SPHSTAB_UNSTABLE) {
+      check_true(dtm == 0.0 && g > 0.0, "%s: unstable, dt_max %g = 0, rate %g > 0", what, dtm, g);
+    } else if (p.dt <= dtm) {
+      if (v == SPHSTAB_MARGINAL)
+        check_true(g == 0.0, "%s: marginal at dt <= dt_max: fastest rate %g == 0", what, g);
+      else
+        check_true(g <= 0.0, "%s: stable at dt <= dt_max: fastest rate %g <= 0", what, g);
+      if (eo_factor(sc, th, &l) == 0)
+        check_true(l <= 1.0 + FACTOR_TOL + EO_ZERO_TOL, "%s: dgeev |lambda| %.17g <= 1 there",
+                   what, l);
+    }
+    sphstab_scene_free(sc);
+  }
+  check_true(count[SPHSTAB_MARGINAL] > 0, "verdicts met: %d stable, %d marginal, %d unstable",
+             count[0], count[1], count[2]);
+  test_end();
+}
+
 /* The cases of issue 21 (class 1), each as found. */
 static void test_cases(void)
 {
@@ -345,6 +402,7 @@ int main(int argc, char **argv)
   test_tiny_dt();
   test_huge_dt();
   test_stable();
+  test_solids();
   if (tier == CHECK_FULL)
     test_fcc_case();
   return check_summary();

@@ -22,24 +22,25 @@
 
 double sphstab__mode_lmax(const sphstab_scene *s, const sphstab__mode *md)
 {
-  double best;
-  int i, d = md->d;
+  double best, g;
+  int i, d = md->d, pair = 0;
   if (!md->general)
     return md->lam[d - 1];
   best = -HUGE_VAL;
   for (i = 0; i < d; i++) {
-    if (md->lim[i] == 0.0) {
-      best = fmax(best, md->lam[i]);
-    } else if (!s->visc_on) {
-      best = fmax(best, fabs(md->lim[i]));
-    } else {
-      double g;
-      if (sphstab__mode_semi(md, &g) != SPHSTAB_OK)
-        return HUGE_VAL;
-      best = fmax(best, g > 0.0 ? g * g : md->lam[i]);
-    }
+    best = fmax(best, md->lim[i] == 0.0 || s->visc_on ? md->lam[i] : fabs(md->lim[i]));
+    pair |= md->lim[i] != 0.0;
   }
-  return best;
+  if (!s->visc_on || (best > md->tol && !pair))
+    return best; /* (growing already: the semi-discrete rate is not needed) */
+  /* With viscosity and M not symmetric the damping can destabilise a mode
+   * whose eigenvalues of M all have negative real parts (a flutter pair,
+   * or a real spectrum whose non-symmetric coupling the damping breaks:
+   * dissipation-induced instability), so the semi-discrete rate decides:
+   * a growing one counts as its square. */
+  if (sphstab__mode_semi(md, &g) != SPHSTAB_OK)
+    return HUGE_VAL;
+  return g > 0.0 ? fmax(best, g * g) : best;
 }
 
 int sphstab__mode_limit(const sphstab_scene *s, const sphstab__mode *md, double *dt)

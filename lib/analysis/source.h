@@ -182,9 +182,11 @@ static inline int sphstab__mode_theta(const sphstab_scene *s, const double *thet
  * verdict's eigenvalue: M's largest real eigenvalue; on the general path
  * (M not symmetric) a pair off the real axis (beyond the round-off bound)
  * is an oscillation that grows without viscosity, and counts as
- * |Im mu| > 0 without viscosity, as the square of the mode's
- * semi-discrete rate with it when that rate is positive (the flutter of
- * per-particle artificial stress, docs/theory.md). */
+ * |Im mu| > 0 without viscosity; with viscosity the largest real part,
+ * or the square of the mode's semi-discrete rate where that is positive
+ * (damped flutter can be stable, and damping can destabilise a
+ * non-symmetric M whose eigenvalues are all real and <= 0,
+ * docs/theory.md). */
 SPHSTAB_HIDDEN double sphstab__mode_lmax(const sphstab_scene *s, const sphstab__mode *md);
 /* The largest stable dt: the integrator's, and 0 for a flutter. */
 SPHSTAB_HIDDEN int sphstab__mode_limit(const sphstab_scene *s, const sphstab__mode *md, double *dt);
