@@ -111,7 +111,7 @@ static int general_eig(sphstab__mode *md)
  * this similar matrix has the same ones; but an eigenvalue that the
  * round-off rule cleaned is now an exact 0, whose pencil block decouples,
  * so its double root lambda = 1 is exact rather than split by the QR's
- * sqrt(eps |M|) (a marginal solid reported 1e-9 to 1e-7 c/dx at its
+ * sqrt(eps |M|) (a marginal solid reported 1e-10 to 3e-7 c/dx at its
  * neutral modes).  A pair whose imaginary part general_eig took as the
  * round-off of a defective pair is the double real root the verdict
  * reads.  Rc stays 0, and no consumer reads Mc in the Cartesian basis
