@@ -1,4 +1,4 @@
-/* test_batch.c: the batch calls equal the per-mode calls (bit for bit, or to round-off over equispaced 1D theta) for every kernel, form, density and lattice, with strides, on every vector path of the 1D loop; their bad arguments are refused. */
+/* test_batch.c: the batch calls equal the per-mode calls bit for bit (equispaced 1D theta included), and the 1D per-mode growth member the mode path, for every kernel, form, density and lattice, with strides, on every vector path of the 1D loop; their bad arguments are refused. */
 #include <stdint.h>
 #include <stdlib.h>
 
@@ -6,6 +6,7 @@
 #include "oracle.h"
 #include "scenes.h"
 #include "sphstab.h"
+#include "analysis/source.h"
 #include "core/cpu.h"
 #include "plan/scene.h"
 
@@ -13,37 +14,19 @@
 
 static int same(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
 
-/* Largest |x_i| over n values at a stride. */
-static double amax(const double *x, size_t n, size_t stride)
-{
-  double m = 0.0;
-  size_t i;
-  for (i = 0; i < n; i++)
-    m = fmax(m, fabs(x[i * stride]));
-  return m;
-}
-
 /*
- * Equispaced theta: the batch takes sin and cos of theta/2 from a rotation
- * recurrence, so its r and s are the per-mode ones to round-off.  The
- * check is against the long-double oracle with test_analysis's tolerance
- * for the per-mode calls (64 eps of the largest |r|, |s| over the modes:
- * the shell sums' round-off), so that batch and per-mode calls meet the
- * same bound on the same modes.  The rates are functions of (r, s): a root
- * of the amplification quadratic moves by at most about sqrt(|ds|) + |dr|
- * when s, r move by ds, dr (Hoelder-1/2 near a double root), so batch and
- * per-mode rates agree to 2 (sqrt(ds) + dr) with ds, dr twice the r, s
- * tolerance (both calls within it of the oracle), plus 1e-12 of the
- * largest rate for the root formulas' own round-off (the rate functions'
- * tolerance in test_analysis).  The factor exp(rate dt) moves by factor dt
- * times that.
+ * Equispaced theta (the maps' columns): the batch takes sin and cos of
+ * theta/2 in its lanes from core/sincos.h, as the per-mode path does (no
+ * recurrence across the modes), so every output is the per-mode call's
+ * bit for bit here too; r and s are also held against the long-double
+ * oracle with test_analysis's tolerance for the per-mode calls (64 eps of
+ * the largest |r|, |s| over the modes: the shell sums' round-off).
  */
 static void check_1d_equispaced(const sphstab_params *p, sphstab_scene *s, const char *what)
 {
-  double th[NT], r[NT], sv[NT], g[NT], gm[NT], rs_scale = 0.0, ss_scale = 0.0, tr, ts, tg;
+  double th[NT], r[NT], sv[NT], g[NT], rs_scale = 0.0, ss_scale = 0.0, tr, ts;
   long double ro[NT], so[NT];
   size_t i;
-  double dt = p->dt;
   for (i = 0; i < NT; i++) {
     th[i] = 3.14159265358979323846 * (double)i / (NT - 1);
     oracle_rs(p, (long double)th[i], &ro[i], &so[i]);
@@ -54,25 +37,29 @@ static void check_1d_equispaced(const sphstab_params *p, sphstab_scene *s, const
   ts = 64 * DBL_EPSILON * ss_scale;
   check_int(sphstab_rs_n(s, NT, th, 1, r, sv, 1), SPHSTAB_OK, "%s: rs_n", what);
   for (i = 0; i < NT; i++) {
+    double r1, s1;
     check_abs(r[i], (double)ro[i], tr, "%s: equispaced rs_n r, mode %zu", what, i);
     check_abs(sv[i], (double)so[i], ts, "%s: equispaced rs_n s, mode %zu", what, i);
+    sphstab_rs(s, th[i], &r1, &s1);
+    check_true(same(r[i], r1) && same(sv[i], s1), "%s: equispaced rs_n mode %zu", what, i);
   }
-  tg = 2.0 * (sqrt(2.0 * ts) + 2.0 * tr);
   check_int(sphstab_growth_rate_n(s, NT, th, 1, g, 1), SPHSTAB_OK, "%s: rate_n", what);
-  for (i = 0; i < NT; i++)
-    sphstab_growth_rate(s, th[i], &gm[i]);
-  for (i = 0; i < NT; i++)
-    check_abs(g[i], gm[i], tg + 1e-12 * amax(gm, NT, 1), "%s: equispaced rate_n, mode %zu", what, i);
+  for (i = 0; i < NT; i++) {
+    double g1;
+    sphstab_growth_rate(s, th[i], &g1);
+    check_true(same(g[i], g1), "%s: equispaced rate_n, mode %zu", what, i);
+  }
   check_int(sphstab_growth_semidiscrete_n(s, NT, th, 1, g, 1), SPHSTAB_OK, "%s: semi_n", what);
-  for (i = 0; i < NT; i++)
-    sphstab_growth_semidiscrete(s, th[i], &gm[i]);
-  for (i = 0; i < NT; i++)
-    check_abs(g[i], gm[i], tg + 1e-12 * amax(gm, NT, 1), "%s: equispaced semi_n, mode %zu", what, i);
+  for (i = 0; i < NT; i++) {
+    double g1;
+    sphstab_growth_semidiscrete(s, th[i], &g1);
+    check_true(same(g[i], g1), "%s: equispaced semi_n, mode %zu", what, i);
+  }
   check_int(sphstab_growth_factor_n(s, NT, th, 1, g, 1), SPHSTAB_OK, "%s: factor_n", what);
   for (i = 0; i < NT; i++) {
     double f;
     sphstab_growth_factor(s, th[i], &f);
-    check_abs(g[i], f, f * dt * tg + 1e-12 * f, "%s: equispaced factor_n, mode %zu", what, i);
+    check_true(same(g[i], f), "%s: equispaced factor_n, mode %zu", what, i);
   }
 }
 
@@ -223,7 +210,7 @@ static void check_kn(const sphstab_params *p, const char *what)
  * runs, the batch rates, factors and semi-discrete rates equal the
  * per-mode calls bit for bit over theta that is not equispaced (0 and pi
  * included, where lanes take the per-mode path), and over equispaced theta
- * every path gives the portable path's bits.  A path the CPU lacks is
+ * every path gives the portable path's bits and the per-mode calls'.  A path the CPU lacks is
  * named as skipped: its code is the same C compiled for other
  * instructions, and runs on a machine that has them (or under an emulator
  * such as Intel SDE).  Returns the number of paths run.
@@ -270,7 +257,12 @@ static int check_lanes(const sphstab_params *p, const char *what, int *skipped)
       for (i = 0; i < M; i++) {
         if (lanes == SPHSTAB__LANES_PORTABLE)
           base[k][i] = ge[k][i];
-        check_true(same(ge[k][i], base[k][i]), "%s: path %d equispaced output %d mode %zu", what,
+        check_true(same(ge[k][i], base[k][i]) &&
+                       (est[k] != SPHSTAB_OK ||
+                        same(ge[k][i], k == 0   ? (sphstab_growth_rate(s, te[i], &g1), g1)
+                                       : k == 1 ? (sphstab_growth_factor(s, te[i], &g1), g1)
+                                                : (sphstab_growth_semidiscrete(s, te[i], &g1), g1))),
+                   "%s: path %d equispaced output %d mode %zu", what,
                    lanes, k, i);
       }
     }
@@ -377,6 +369,51 @@ static void check_bad(const sphstab_params *p, const char *what)
   sphstab_scene_free(s);
 }
 
+/*
+ * The per-mode growth calls of a 1D scene are served by the shell source's
+ * growth member (lib/analysis/shells.c) where it applies: its answers and
+ * statuses must be the mode path's (sphstab__mode_at, the integrator row's
+ * rate or the semi-discrete rate, sphstab__growth_out) bit for bit, at
+ * theta 0 and pi, over (0, pi) and beyond it, and at time steps from the
+ * tiny to the huge regime of the roots.
+ */
+static void check_member(const sphstab_params *p, const char *what)
+{
+  static const double dts[] = {1e-150, 0.0371, 2.385, 1e150};
+  static const int outs[] = {SPHSTAB__OUT_RATE, SPHSTAB__OUT_FACTOR, SPHSTAB__OUT_SEMI};
+  size_t id, i, k;
+  for (id = 0; id < sizeof dts / sizeof dts[0]; id++) {
+    sphstab_params q = *p;
+    sphstab_scene *s;
+    q.dt = dts[id];
+    if ((s = sphstab_scene_alloc(&q, NULL)) == NULL)
+      continue; /* a dt the plan refuses (units) */
+    for (i = 0; i <= 40; i++) {
+      double t = 3.14159265358979323846 * (double)i / 40.0 * (i % 4 == 3 ? 1.7 : 1.0);
+      for (k = 0; k < 3; k++) {
+        sphstab__mode md;
+        double got = -1.0, want = -1.0, g;
+        int sg, sw;
+        if (outs[k] == SPHSTAB__OUT_RATE)
+          sg = sphstab_growth_rate_k(s, &t, &got);
+        else if (outs[k] == SPHSTAB__OUT_FACTOR)
+          sg = sphstab_growth_factor_k(s, &t, &got);
+        else
+          sg = sphstab_growth_semidiscrete_k(s, &t, &got);
+        if ((sw = sphstab__mode_at(s, &t, SPHSTAB__MODE_RATE, &md)) == SPHSTAB_OK &&
+            (sw = outs[k] == SPHSTAB__OUT_SEMI ? sphstab__mode_semi(&md, &g)
+                                               : sphstab__mode_rate(s->it, &md, s->q.dt, &g)) ==
+                SPHSTAB_OK)
+          sw = sphstab__growth_out(s, outs[k], g, &want);
+        check_int(sg, sw, "%s: dt %g theta %zu/40 output %zu status", what, dts[id], i, k);
+        check_true(same(got, want), "%s: dt %g theta %zu/40 output %zu: %.17g, mode path %.17g",
+                   what, dts[id], i, k, got, want);
+      }
+    }
+    sphstab_scene_free(s);
+  }
+}
+
 int main(void)
 {
   static const sphstab_lattice lats[] = {SPHSTAB_LATTICE_SQUARE, SPHSTAB_LATTICE_HEXAGONAL,
@@ -386,7 +423,7 @@ int main(void)
   char what[96];
   sphstab_params p;
   int st;
-  test_begin("batch calls = per-mode calls, 1D: bit for bit (the _kn forms, and the _n forms but over equispaced theta, to round-off there); every kernel, form, density");
+  test_begin("batch calls = per-mode calls, 1D: bit for bit (the _kn and _n forms, equispaced theta included); every kernel, form, density");
   for (ik = 0; ik < sphstab_kernel_count(); ik++)
     for (f = 0; f < 4; f++)
       for (d = 0; d < 3; d++) {
@@ -399,6 +436,28 @@ int main(void)
         snprintf(what, sizeof what, "%s form %zu density %zu", sphstab_kernel_name(p.kernel), f, d);
         check_1d(&p, what);
         check_kn(&p, what);
+      }
+  test_end();
+  test_begin("1D per-mode growth (the shell source's growth member) = the mode path bit for bit, "
+             "statuses included: every kernel, form, density, leapfrog and KDK, dt from 1e-150 "
+             "to 1e150");
+  for (ik = 0; ik < sphstab_kernel_count(); ik++)
+    for (f = 0; f < 4; f++)
+      for (d = 0; d < 3; d++) {
+        int ig;
+        for (ig = 0; ig < 2; ig++) {
+          sphstab_params_init(&p);
+          p.kernel = sphstab_kernel_get(ik);
+          p.form = (sphstab_form)f;
+          p.density = (sphstab_density)d;
+          p.h = f % 2 ? 2.385 : 1.37;
+          p.alpha = (f + d) % 2 ? 0.31 : 0.0;
+          p.rho0 = d % 2 ? 1.02 : 0.985;
+          p.integrator = ig ? SPHSTAB_INTEGRATOR_KDK : SPHSTAB_INTEGRATOR_LEAPFROG;
+          snprintf(what, sizeof what, "%s form %zu density %zu integrator %d",
+                   sphstab_kernel_name(p.kernel), f, d, ig);
+          check_member(&p, what);
+        }
       }
   test_end();
   test_begin("1D batch loops, every vector path the CPU runs (portable, AVX2, AVX-512): the per-mode "

@@ -7,6 +7,7 @@
 #include "core/log1p.h"
 #include "core/num.h"
 #include "core/roots.h"
+#include "core/sincos.h"
 #include "plan/material.h"
 
 /*
@@ -20,7 +21,9 @@
  * with aK = 2 m c_T T / rho^2, aP = -2 g rho^2 or 4 g m^2, aV = 2 m alpha c / rho
  * (scene.c).  Method: 1 - cos j theta = 2 sin^2(j theta/2) and
  * sin j theta = 2 sin(j theta/2) cos(j theta/2), with sin and cos of j theta/2
- * by the rotation recurrence, restarted from sin/cos every RESTART shells.
+ * by the rotation recurrence, restarted from sin/cos every RESTART shells;
+ * sin and cos of theta/2 itself by core/sincos.h (theta/2 in [0, pi/2]),
+ * the batch loop's lanes' function too.
  * There is no cancellation as theta -> 0, where all three sums are O(theta^2).
  * Accuracy: relative error about (RESTART + 4) eps of the sums of absolute
  * values; kabs and pabs carry those sums for round-off bounds, each shell
@@ -112,8 +115,9 @@ void sphstab__sums_eval_sc(const sphstab_scene *s, double theta, double sa, doub
 
 void sphstab__sums_eval(const sphstab_scene *s, double theta, unsigned what, sphstab__sums *out)
 {
-  double a = 0.5 * theta;
-  sphstab__sums_eval_sc(s, theta, sin(a), cos(a), what, out);
+  double sa, ca;
+  sphstab__sincos_half(0.5 * theta, &sa, &ca);
+  sphstab__sums_eval_sc(s, theta, sa, ca, what, out);
 }
 
 void sphstab__sums_at(const sphstab_scene *s, double theta, sphstab__sums *out)
@@ -309,8 +313,7 @@ int sphstab__shells_mode_at(const sphstab_scene *s, const double *theta, unsigne
     sphstab__sums_at(s, t, &u);
     return mode_of(s, &u, want, md);
   }
-  sa = sin(0.5 * t);
-  ca = cos(0.5 * t);
+  sphstab__sincos_half(0.5 * t, &sa, &ca);
   if (s->remedy) {
     /* Without the round-off scales, which s_clean_at forms (exactly, with
      * a remedy) only after s. */
@@ -334,6 +337,54 @@ int sphstab__shells_mode_at(const sphstab_scene *s, const double *theta, unsigne
   if (st == SPHSTAB_OK)
     sphstab__shells_pair_e(s, r, sv, raw, md);
   return st;
+}
+
+/* The source's growth member: at t in (0, pi) of a scene without a
+ * remedy, the leapfrog's rate and factor and the semi-discrete rate from
+ * sphstab__shells_mode_at's r and s (the same calls), with the operations
+ * of sphstab__mode_rate and the leapfrog row's rate (or of
+ * sphstab__mode_semi) on them: their bits and statuses; theta 0 and pi,
+ * served from the plan, take the mode's path. */
+int sphstab__shells_growth(const sphstab_scene *s, const double *theta, int what, double *out,
+                           int *st)
+{
+  double t = theta[0], sa, ca, r, sv, raw, ubk, ubp, g;
+  unsigned w;
+  int e;
+  if (s->remedy || (what != SPHSTAB__OUT_SEMI && s->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG) ||
+      !sphstab__finite(t))
+    return 0;
+  t = sphstab__reduce_theta(t);
+  if (!(t > 0.0 && t < SPHSTAB__PI))
+    return 0;
+  sphstab__sincos_half(0.5 * t, &sa, &ca);
+  sphstab__shells_clean_bounds(s, &ubk, &ubp);
+  w = sphstab__sums_what(s);
+  if (w & SPHSTAB__SUM_KERN)
+    e = w & SPHSTAB__SUM_VISC
+            ? sphstab__shells_pair_at(s, t, sa, ca, 1, 1, ubk, ubp, &r, &sv, &raw)
+            : sphstab__shells_pair_at(s, t, sa, ca, 1, 0, ubk, ubp, &r, &sv, &raw);
+  else
+    e = w & SPHSTAB__SUM_VISC
+            ? sphstab__shells_pair_at(s, t, sa, ca, 0, 1, ubk, ubp, &r, &sv, &raw)
+            : sphstab__shells_pair_at(s, t, sa, ca, 0, 0, ubk, ubp, &r, &sv, &raw);
+  if (e != SPHSTAB_OK) {
+    *st = e;
+    return 1;
+  }
+  if (what == SPHSTAB__OUT_SEMI) {
+    g = sphstab__semi(r, sv);
+    g = g != g ? -HUGE_VAL : g; /* mode_semi's fmax(-inf, g) */
+    g = s->p.density == SPHSTAB_DENSITY_CONTINUITY && g < 0.0 ? 0.0 : g;
+  } else {
+    g = sphstab__shells_lf_rate(s, r, sv, s->q.dt);
+    if (g != g) {
+      *st = SPHSTAB_ENOCONV; /* mode_rate's status */
+      return 1;
+    }
+  }
+  *st = sphstab__growth_out(s, what, g, out);
+  return 1;
 }
 
 const sphstab__sums *sphstab__grid_sums(const sphstab_scene *s)
