@@ -263,6 +263,18 @@ SPHSTAB_HIDDEN int sphstab__nd_zone(const sphstab_scene *s);
  * search, then 1, however many scenes share the table): for tests that
  * check a shared table is not planned again.  0 without a table. */
 SPHSTAB_HIDDEN int sphstab__nd_zone_plans(const sphstab_scene *s);
+/* The images of the zone's wedge that a search visits besides the wedge
+ * itself (images.c): one lattice operation g (d x d row-major, into g[i])
+ * for each distinct prestress g^T sigma0 g that the mode g k sees, the
+ * identity first; their number (1 for a fluid or an isotropic stress, at
+ * most SPHSTAB__MAX_IMAGES: half the largest point group). */
+#define SPHSTAB__MAX_IMAGES 24
+SPHSTAB_HIDDEN int sphstab__scene_images(const sphstab_scene *s, double g[][9]);
+/* The wave vector g k (3 entries, those past d 0) and the sums there from
+ * the sums u (and x, or NULL) at k: the same sums turned by g. */
+SPHSTAB_HIDDEN void sphstab__ksums_image(int d, const double *g, const double *k,
+                                         const sphstab__ksums *u, const sphstab__kxsums *x,
+                                         double *gk, sphstab__ksums *gu, sphstab__kxsums *gx);
 /* The density response of a table mode, drho = i delta.u: m t for
  * summation and continuity, -(rho^2 / m) sin(theta) for the chain's
  * neighbour volume; with the scale of its magnitude and its error from

@@ -215,14 +215,25 @@ int sphstab__nd_zone_plans(const sphstab_scene *s)
 /* Index of objective obj of zone point z in the scratch. */
 static size_t at(size_t z, int obj) { return z * NOBJ + (size_t)obj; }
 
-/* Visit zone point z (its sums are planned). */
-static void visit_point(sphstab__search *S, size_t z, double *val)
+/* Visit zone point z (its sums are planned), or with g its image g k
+ * (images.c: the planned sums turned). */
+static void visit_point(sphstab__search *S, size_t z, const double *g, double *val)
 {
   const sphstab__ndplan *nd = S->s->nd;
+  const sphstab__kxsums *x = nd->zxsums != NULL ? &nd->zxsums[z] : NULL;
+  sphstab__ksums gu;
+  sphstab__kxsums gx;
   sphstab__mode md;
-  int st =
-      sphstab__table_mode(S->s, &nd->zsums[z], nd->zxsums != NULL ? &nd->zxsums[z] : NULL, &md);
-  sphstab__visit(S, st, &md, nd->zk[z], val);
+  double gk[3];
+  int st;
+  if (g == NULL) {
+    st = sphstab__table_mode(S->s, &nd->zsums[z], x, &md);
+    sphstab__visit(S, st, &md, nd->zk[z], val);
+    return;
+  }
+  sphstab__ksums_image(nd->d, g, nd->zk[z], &nd->zsums[z], x, gk, &gu, &gx);
+  st = sphstab__table_mode(S->s, &gu, x != NULL ? &gx : NULL, &md);
+  sphstab__visit(S, st, &md, gk, val);
 }
 
 /* Objective obj of the mode at k, visited. */
@@ -244,6 +255,7 @@ static double visit_at(sphstab__search *S, const double *k, int obj)
 typedef struct {
   sphstab__search part[SPHSTAB__MAX_THREADS];
   double *vals;
+  const double *g; /* the image (NULL: the wedge) */
 } pass;
 
 /* Visit zone points [lo, hi) into the records of their part. */
@@ -252,14 +264,14 @@ static void visit_range(void *ctx, size_t lo, size_t hi, int p)
   pass *P = (pass *)ctx;
   size_t z;
   for (z = lo; z < hi; z++)
-    visit_point(&P->part[p], z, &P->vals[at(z, 0)]);
+    visit_point(&P->part[p], z, P->g, &P->vals[at(z, 0)]);
 }
 
 /* The pass over the zone grid, on the scene's threads: each part keeps its
  * own records, merged in part order with the visit's rules (maxima,
  * minimum, the rate's tie to the larger |k| and then the earlier point,
  * the first failure), which gives the serial records bit for bit. */
-static void zone_pass(sphstab__search *S, double *vals)
+static void zone_pass(sphstab__search *S, const double *g, double *vals)
 {
   const sphstab__ndplan *nd = S->s->nd;
   int parts, p;
@@ -267,12 +279,13 @@ static void zone_pass(sphstab__search *S, double *vals)
   if (P == NULL) { /* serial, in place */
     size_t z;
     for (z = 0; z < nd->nzone; z++)
-      visit_point(S, z, &vals[at(z, 0)]);
+      visit_point(S, z, g, &vals[at(z, 0)]);
     return;
   }
   for (p = 0; p < SPHSTAB__MAX_THREADS; p++)
     P->part[p] = *S;
   P->vals = vals;
+  P->g = g;
   parts = sphstab__parallel(sphstab__threads_resolve(S->s->threads), nd->nzone, VISIT_PART,
                             visit_range, P);
   for (p = 0; p < parts; p++)
@@ -338,9 +351,20 @@ static int strict_min(const sphstab__ndplan *nd, const double *vals, size_t z, i
   return 1;
 }
 
-/* The REFINE lowest strict local minima of objective obj on the grid,
- * refined. */
-static void refine_minima(sphstab__search *S, const double *vals, int obj)
+/* The wave vector of zone point z, or with g its image g k. */
+static void point_k(const sphstab__ndplan *nd, size_t z, const double *g, double k[3])
+{
+  sphstab__ksums gu;
+  sphstab__kxsums gx;
+  if (g == NULL)
+    memcpy(k, nd->zk[z], 3 * sizeof *k);
+  else
+    sphstab__ksums_image(nd->d, g, nd->zk[z], &nd->zsums[z], NULL, k, &gu, &gx);
+}
+
+/* The REFINE lowest strict local minima of objective obj on the grid of
+ * image g (NULL: the wedge), refined. */
+static void refine_minima(sphstab__search *S, const double *vals, int obj, const double *g)
 {
   const sphstab__ndplan *nd = S->s->nd;
   size_t best[REFINE], nb = 0, z, j;
@@ -360,34 +384,48 @@ static void refine_minima(sphstab__search *S, const double *vals, int obj)
       best[j - 1] = t;
     }
   }
-  for (z = 0; z < nb; z++)
-    compass(S, obj, nd->zk[best[z]], vals[at(best[z], obj)], nd->hk);
+  for (z = 0; z < nb; z++) {
+    double k[3];
+    point_k(nd, best[z], g, k);
+    compass(S, obj, k, vals[at(best[z], obj)], nd->hk);
+  }
 }
 
+/* The pass over the grid and the refinements of its minima, on the wedge
+ * and then on each of its images that the scene needs (images.c: a scene
+ * with less symmetry than its lattice; none otherwise), so that the
+ * wedge's search is done as without images and the images only add to
+ * the records; each objective's lowest grid point over all of them (the
+ * first of equals). */
 static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[SPHSTAB__NOBJ])
 {
   const sphstab__ndplan *nd = S->s->nd;
-  double *vals;
+  double *vals, g[SPHSTAB__MAX_IMAGES][9];
   size_t z, zb;
-  int obj, st;
+  int obj, st, i, ni;
   if ((st = sphstab__nd_zone(S->s)) != SPHSTAB_OK)
     return st;
   vals = (double *)malloc((nd->nzone > 0 ? nd->nzone : 1) * (size_t)NOBJ * sizeof *vals);
   if (vals == NULL)
     return SPHSTAB_ENOMEM;
-  zone_pass(S, vals);
-  for (obj = 0; obj < NOBJ; obj++)
-    refine_minima(S, vals, obj);
-  /* Each objective's best grid point (the first of equals). */
+  ni = sphstab__scene_images(S->s, g);
   for (obj = 0; obj < NOBJ; obj++) {
-    for (zb = 0, z = 1; z < nd->nzone; z++)
-      if (vals[at(z, obj)] < vals[at(zb, obj)])
-        zb = z;
     memset(best[obj], 0, sizeof best[obj]);
     fbest[obj] = DBL_MAX;
-    if (nd->nzone > 0) {
-      memcpy(best[obj], nd->zk[zb], sizeof best[obj]);
-      fbest[obj] = vals[at(zb, obj)];
+  }
+  for (i = 0; i < ni; i++) {
+    const double *gi = i == 0 ? NULL : g[i]; /* the identity first */
+    zone_pass(S, gi, vals);
+    for (obj = 0; obj < NOBJ; obj++)
+      refine_minima(S, vals, obj, gi);
+    for (obj = 0; obj < NOBJ && nd->nzone > 0; obj++) {
+      for (zb = 0, z = 1; z < nd->nzone; z++)
+        if (vals[at(z, obj)] < vals[at(zb, obj)])
+          zb = z;
+      if (i == 0 || vals[at(zb, obj)] < fbest[obj]) {
+        point_k(nd, zb, gi, best[obj]);
+        fbest[obj] = vals[at(zb, obj)];
+      }
     }
   }
   free(vals);
