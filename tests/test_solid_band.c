@@ -1,0 +1,244 @@
+/* test_solid_band.c: an elastic solid whose anisotropic prestress breaks the lattice's symmetry has its unstable bands found by the zone search (verdict, dt_max and the fastest mode), outside the lattice's irreducible wedge as inside it. */
+#include <lapacke.h>
+
+#include "check.h"
+#include "sphstab.h"
+
+/*
+ * The zone search visits the irreducible wedge of the lattice's point
+ * group; a deviatoric prestress keeps only part of that group (a uniaxial
+ * load along x: 4 of the square's 8 operations, 16 of the cubic lattices'
+ * 48), and the search must also visit the images of the wedge that the
+ * prestress makes distinct (lib/analysis/images.c).  Before it did (0.3.0
+ * as released), the six scenes below (cubic kernel, symmetric form,
+ * summation density, G = 0.3, uniaxial tension s along x with the
+ * isotropic part s/3, c = 1, frozen artificial stress eps 0.3, n 4) had
+ * the verdict MARGINAL, or (FCC h/dx 2) UNSTABLE with a fastest rate of
+ * 8.7e-5 for a band that grows at 0.0097: every growing mode lay outside
+ * the wedge (flutter bands where two eigenvalues of S_eff meet, and on FCC
+ * at h/dx 2 a real positive eigenvalue around (0, 0.75, 0.75) pi).
+ *
+ * For each scene, from one search (sphstab_cell_eval, every part):
+ *   - the verdict is UNSTABLE and dt_max 0 (the one-search contract);
+ *   - the fastest mode grows, at the rate of an independent evaluation at
+ *     that mode: sphstab_growth_rate_k to RATE_TOL, and ln of the largest
+ *     |lambda| of LAPACK's dgeev on sphstab_amplification_k, over dt, to
+ *     EIG_TOL;
+ *   - the fastest rate is at least that of a growing mode found by a
+ *     dense scan of [0, pi]^d (40 points per pi in 3D, 200 in 2D: the mode
+ *     written here), less SCAN_TOL.
+ * RATE_TOL 1e-9: the search's rate at a grid image comes from the planned
+ * sums turned by a lattice operation, which differ from sums formed at
+ * that mode by round-off (1e-15 relative), here amplified by at most
+ * 1 / (|lambda| - 1) ~ 1e4 in ln|lambda|.  EIG_TOL 1e-7: dgeev's and the
+ * library's eigenvalues of a non-symmetric matrix of order 7 or 13 agree
+ * to a few eps |A| times the eigenvalue's condition; ln|lambda| ~ 1e-4 to
+ * 3e-3 makes that relative error 1e-12 or less for a simple eigenvalue, and
+ * 1e-7 leaves room for the near-double roots of these modes.  SCAN_TOL
+ * 1e-9 relative: the scan's mode is visited by no search, so the search
+ * must only be at least as good as it.
+ *
+ * And solids that must stay as they were: three anisotropically
+ * prestressed solids that are marginal (no mode of a 121 x 121 scan of
+ * [0, 2 pi)^2 grows by more than NEUTRAL c/dx: the neutral long waves'
+ * round-off rates are 1e-9 to 1e-7) keep the verdict MARGINAL and a
+ * dt_max > 0; and a prestress along an axis of no symmetry (6 images on
+ * the hexagonal lattice) gives a fastest rate at least the best of a dense
+ * scan of the half zone, which no image but the right one holds.
+ */
+
+#define RATE_TOL 1e-9
+#define EIG_TOL 1e-7
+#define SCAN_TOL 1e-9
+#define NEUTRAL 1e-6
+
+typedef struct {
+  sphstab_lattice lattice;
+  double hdx, s;      /* h/dx; the uniaxial tension along x (the deviator's magnitude) */
+  double mode[3];     /* a growing mode of a dense scan, / pi */
+  const char *name;
+} band_scene;
+
+static const band_scene bands[] = {
+    {SPHSTAB_LATTICE_SQUARE, 1.7, 0.05, {0.405, 0.67, 0}, "square h/dx 1.7 s 0.05 (flutter)"},
+    {SPHSTAB_LATTICE_SQUARE, 2.0, 0.01, {0.465, 0.64, 0}, "square h/dx 2 s 0.01 (flutter)"},
+    {SPHSTAB_LATTICE_BCC, 1.7, 0.01, {0.175, 0.675, 0.675}, "BCC h/dx 1.7 s 0.01"},
+    {SPHSTAB_LATTICE_FCC, 1.0, 0.01, {0.95, 0.625, 0.625}, "FCC h/dx 1 s 0.01"},
+    {SPHSTAB_LATTICE_FCC, 1.5, 0.01, {0.55, 0.725, 0.725}, "FCC h/dx 1.5 s 0.01"},
+    {SPHSTAB_LATTICE_FCC, 2.0, 0.01, {0, 0.75, 0.75}, "FCC h/dx 2 s 0.01 (a real eigenvalue)"},
+};
+
+static int dim_of(sphstab_lattice l)
+{
+  return l == SPHSTAB_LATTICE_SQUARE || l == SPHSTAB_LATTICE_HEXAGONAL ? 2 : 3;
+}
+
+/* The audit's scene: uniaxial stress s along axis (ax), the total stress
+ * diag(s, 0, 0) + iso I through the EOS with c = 1, G = 0.3, frozen AS
+ * (as_eps > 0), viscosity alpha, dt = 0.1 h / c; NULL if it fails. */
+static sphstab_scene *scene(sphstab_lattice l, double hdx, double s, double iso, double angle,
+                            double as_eps, double alpha)
+{
+  sphstab_params p;
+  double axis[3] = {cos(angle), sin(angle), 0}, r0, K;
+  sphstab_scene *sc;
+  int st;
+  sphstab_params_init(&p);
+  p.dim = dim_of(l);
+  p.lattice = l;
+  p.density = SPHSTAB_DENSITY_SUMMATION;
+  p.form = SPHSTAB_FORM_SYMMETRIC;
+  p.h = hdx;
+  p.alpha = alpha;
+  p.shear_modulus = 0.3;
+  p.as_epsilon = as_eps;
+  p.as_frozen = 1;
+  p.dt = 0.1 * hdx;
+  if (sphstab_prestress_deviator(SPHSTAB_PRESTRESS_UNIAXIAL, p.dim, axis, s,
+                                 p.deviatoric_prestress) != SPHSTAB_OK)
+    return NULL;
+  sc = sphstab_scene_alloc(&p, &st);
+  if (sc == NULL)
+    return NULL;
+  if (sphstab_material_from_stress(sc, iso, 1.0, &r0, &K) != SPHSTAB_OK ||
+      sphstab_scene_set_material(sc, r0, K) != SPHSTAB_OK) {
+    sphstab_scene_free(sc);
+    return NULL;
+  }
+  return sc;
+}
+
+/* ln of the largest |lambda| of dgeev on the amplification matrix at
+ * theta, over dt; NaN if it fails. */
+static double dgeev_rate(const sphstab_scene *sc, const double *theta, double dt)
+{
+  double a[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER], wr[SPHSTAB_MAX_ORDER], wi[SPHSTAB_MAX_ORDER];
+  double best = 0.0;
+  size_t n, i;
+  if (sphstab_amplification_k(sc, theta, a, &n) != SPHSTAB_OK ||
+      LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', (lapack_int)n, a, (lapack_int)n, wr, wi, NULL, 1,
+                    NULL, 1) != 0)
+    return NAN;
+  for (i = 0; i < n; i++)
+    best = fmax(best, hypot(wr[i], wi[i]));
+  return log(best) / dt;
+}
+
+static void test_bands(void)
+{
+  size_t i;
+  test_begin("anisotropic prestress: the bands outside the lattice's wedge are found (six "
+             "scenes: unstable, dt_max 0, the fastest rate = growth_rate_k and dgeev there, >= a "
+             "dense scan's growing mode)");
+  for (i = 0; i < sizeof bands / sizeof bands[0]; i++) {
+    const band_scene *b = &bands[i];
+    sphstab_scene *sc = scene(b->lattice, b->hdx, b->s, b->s / 3.0, 0.0, 0.3, 0.0);
+    sphstab_cell c;
+    double th[3], g, dt = 0.1 * b->hdx;
+    int a;
+    if (sc == NULL) {
+      check_true(0, "%s: plan", b->name);
+      continue;
+    }
+    check_int(sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_ALL, &c), SPHSTAB_OK, "%s: cell", b->name);
+    check_int((int)c.scene_verdict, (int)SPHSTAB_UNSTABLE, "%s: verdict", b->name);
+    check_true(c.dt_max == 0.0, "%s: dt_max %g", b->name, c.dt_max);
+    check_true(c.rate > 0.0, "%s: the fastest rate %g", b->name, c.rate);
+    check_int(sphstab_growth_rate_k(sc, c.theta, &g), SPHSTAB_OK, "%s: rate_k", b->name);
+    check_rel(c.rate, g, RATE_TOL, "%s: the fastest rate against growth_rate_k", b->name);
+    check_rel(c.rate, dgeev_rate(sc, c.theta, dt), EIG_TOL,
+              "%s: the fastest rate against dgeev of the amplification matrix", b->name);
+    for (a = 0; a < 3; a++)
+      th[a] = M_PI * b->mode[a];
+    check_int(sphstab_growth_rate_k(sc, th, &g), SPHSTAB_OK, "%s: the scan's mode", b->name);
+    check_true(g > 0.0 && c.rate >= g * (1.0 - SCAN_TOL),
+               "%s: the fastest rate %.9g at least the scan's mode's %.9g", b->name, c.rate, g);
+    sphstab_scene_free(sc);
+  }
+  test_end();
+}
+
+/* The largest rate over an nx x ny scan of theta_x in [x0, x1),
+ * theta_y in [y0, y1), and its mode. */
+static double scan2d(const sphstab_scene *sc, int nx, int ny, double x0, double x1, double y0,
+                     double y1, double *at)
+{
+  double best = -HUGE_VAL;
+  int i, j;
+  for (i = 0; i < nx; i++)
+    for (j = 0; j < ny; j++) {
+      double th[2] = {x0 + (x1 - x0) * i / nx, y0 + (y1 - y0) * j / ny}, g;
+      if ((i == 0 && j == 0 && x0 == 0.0 && y0 == 0.0) ||
+          sphstab_growth_rate_k(sc, th, &g) != SPHSTAB_OK)
+        continue;
+      if (g > best) {
+        best = g;
+        at[0] = th[0];
+        at[1] = th[1];
+      }
+    }
+  return best;
+}
+
+static void test_kept(void)
+{
+  static const struct {
+    sphstab_lattice l;
+    double hdx, s, iso, as, alpha;
+    const char *name;
+  } kept[] = {
+      {SPHSTAB_LATTICE_SQUARE, 1.7, 0.01, 0.01 / 3.0, 0.3, 0.0, "square h/dx 1.7 s 0.01, AS"},
+      {SPHSTAB_LATTICE_HEXAGONAL, 1.2, 0.05, 0.05 / 3.0, 0.3, 0.0, "hexagonal h/dx 1.2 s 0.05, AS"},
+      {SPHSTAB_LATTICE_SQUARE, 1.2, -0.05, -0.05 / 3.0, 0.0, 1.0,
+       "square h/dx 1.2 uniaxial compression, alpha 1"},
+  };
+  size_t i;
+  test_begin("anisotropic prestress: marginal solids stay marginal (a dense scan finds no growth), "
+             "and a prestress along an axis of no symmetry is searched over the whole zone");
+  for (i = 0; i < sizeof kept / sizeof kept[0]; i++) {
+    sphstab_scene *sc = scene(kept[i].l, kept[i].hdx, kept[i].s, kept[i].iso, 0.0, kept[i].as,
+                              kept[i].alpha);
+    sphstab_cell c;
+    double at[2] = {0, 0}, best;
+    if (sc == NULL) {
+      check_true(0, "%s: plan", kept[i].name);
+      continue;
+    }
+    best = scan2d(sc, 121, 121, 0.0, 2.0 * M_PI, 0.0, 2.0 * M_PI, at);
+    check_true(best <= NEUTRAL, "%s: the scan's largest rate %g at (%g, %g) pi", kept[i].name,
+               best, at[0] / M_PI, at[1] / M_PI);
+    check_int(sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_ALL, &c), SPHSTAB_OK, "%s: cell",
+              kept[i].name);
+    check_int((int)c.scene_verdict, (int)SPHSTAB_MARGINAL, "%s: verdict", kept[i].name);
+    check_true(c.dt_max > 0.0 && c.rate <= NEUTRAL, "%s: dt_max %g, rate %g", kept[i].name,
+               c.dt_max, c.rate);
+    sphstab_scene_free(sc);
+  }
+  {
+    /* Uniaxial tension along 0.3 rad on the hexagonal lattice: k -> -k is
+     * its only symmetry, so the half zone theta_x >= 0 (the zone lies in
+     * |theta| <= 4 pi / 3). */
+    sphstab_scene *sc = scene(SPHSTAB_LATTICE_HEXAGONAL, 1.3, 0.05, 0.05 / 3.0, 0.3, 0.3, 0.0);
+    sphstab_cell c;
+    double at[2] = {0, 0}, best, lim = 4.2;
+    if (sc == NULL) {
+      check_true(0, "oblique axis: plan");
+    } else {
+      best = scan2d(sc, 100, 200, 0.0, lim, -lim, lim, at);
+      check_int(sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_ALL, &c), SPHSTAB_OK, "oblique: cell");
+      check_true(best > 0.0 && c.rate >= best * (1.0 - SCAN_TOL),
+                 "oblique axis: the fastest rate %.9g at least the scan's %.9g at (%g, %g) pi",
+                 c.rate, best, at[0] / M_PI, at[1] / M_PI);
+      check_int((int)c.scene_verdict, (int)SPHSTAB_UNSTABLE, "oblique axis: verdict");
+      sphstab_scene_free(sc);
+    }
+  }
+  test_end();
+}
+
+int main(void)
+{
+  test_bands();
+  test_kept();
+  return check_summary();
+}
