@@ -9,8 +9,8 @@
  * group; a deviatoric prestress keeps only part of that group (a uniaxial
  * load along x: 4 of the square's 8 operations, 16 of the cubic lattices'
  * 48), and the search must also visit the images of the wedge that the
- * prestress makes distinct (lib/analysis/images.c).  Before it did (0.3.0
- * as released), the six scenes below (cubic kernel, symmetric form,
+ * prestress makes distinct (lib/analysis/images.c).  Before it did (the
+ * unreleased tree that brought the solid), the six scenes below (cubic kernel, symmetric form,
  * summation density, G = 0.3, uniaxial tension s along x with the
  * isotropic part s/3, c = 1, frozen artificial stress eps 0.3, n 4) had
  * the verdict MARGINAL, or (FCC h/dx 2) UNSTABLE with a fastest rate of

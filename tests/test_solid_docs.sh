@@ -71,8 +71,12 @@ for L in square hexagonal; do
       --as-epsilon 0.3 --as-frozen > "$tmp/as_${L}_$h" 2>&1
   done
 done
+# (0, pi) to 1e-7: the compass from the image of the wedge (the load makes
+# (0, pi) and (pi, 0) different modes) ends within 2e-8 of pi, at a rate
+# that differs from pi's by round-off.
+PI1='0 1\(\.0000000[0-9]*\)\{0,1\}$'
 for h in 1.2 1.5; do
-  grep -q '^verdict: unstable' "$tmp/as_square_$h" && grep -q '^fastest_theta_over_pi: 0 1$' "$tmp/as_square_$h" ||
+  grep -q '^verdict: unstable' "$tmp/as_square_$h" && grep -q "^fastest_theta_over_pi: $PI1" "$tmp/as_square_$h" ||
     fail "solid docs: frozen AS on the square lattice at h/dx $h: $(grep -E '^verdict|^fastest_theta_over_pi' "$tmp/as_square_$h" | tr '\n' ' ')"
   grep -q '^verdict: marginal' "$tmp/as_hexagonal_$h" ||
     fail "solid docs: frozen AS on the hexagonal lattice at h/dx $h: $(grep '^verdict' "$tmp/as_hexagonal_$h")"
@@ -129,24 +133,36 @@ for L in cubic bcc fcc; do
       --as-epsilon 0.3 --as-frozen > "$tmp/as3_${L}_$h" 2>&1
   done
 done
-for h in 1.2 1.5; do
-  grep -q '^verdict: unstable' "$tmp/as3_cubic_$h" && grep -q '^fastest_theta_over_pi: 0 1 1$' "$tmp/as3_cubic_$h" ||
-    fail "solid docs: frozen AS on the simple cubic lattice at h/dx $h: $(grep -E '^verdict|^fastest_theta_over_pi' "$tmp/as3_cubic_$h" | tr '\n' ' ')"
-  for L in bcc fcc; do
-    grep -q '^verdict: marginal' "$tmp/as3_${L}_$h" ||
-      fail "solid docs: frozen AS on the $L lattice at h/dx $h: $(grep '^verdict' "$tmp/as3_${L}_$h")"
-  done
+# The simple cubic lattice's fastest mode: (0, pi, pi) at h/dx 1.2, and
+# (0, pi, 0.5425 pi) at 1.5 (its first component 0 to 1e-8: the compass's
+# end); BCC marginal at both, FCC at 1.2, and FCC at 1.5 a narrow band.
+grep -q '^verdict: unstable' "$tmp/as3_cubic_1.2" && grep -q '^fastest_theta_over_pi: 0 1 1$' "$tmp/as3_cubic_1.2" &&
+  grep -q '^verdict: unstable' "$tmp/as3_cubic_1.5" &&
+  grep -q '^fastest_theta_over_pi: -\{0,1\}[0-9.]*e-0[89] 1 0\.5424[0-9]*$' "$tmp/as3_cubic_1.5" ||
+  fail "solid docs: frozen AS on the simple cubic lattice: $(grep -h -E '^verdict|^fastest_theta_over_pi' "$tmp/as3_cubic_1.2" "$tmp/as3_cubic_1.5" | tr '\n' ' ')"
+for f in bcc_1.2 bcc_1.5 fcc_1.2; do
+  grep -q '^verdict: marginal' "$tmp/as3_$f" ||
+    fail "solid docs: frozen AS on $f: $(grep '^verdict' "$tmp/as3_$f")"
 done
-grep -q '^growth_rate_c_dx: 0\.17118' "$tmp/as3_cubic_1.2" && grep -q '^growth_rate_c_dx: 0\.071433' "$tmp/as3_cubic_1.5" &&
-  grep -F -q "| simple cubic | unstable: (0, pi, pi) at 0.1712 c/dx | unstable: (0, pi, pi) at 0.07143 c/dx |" "$G" &&
+grep -q '^verdict: unstable' "$tmp/as3_fcc_1.5" &&
+  grep -q '^fastest_theta_over_pi: 0\.565[0-9]* 0\.718[0-9]* 0\.718[0-9]*$' "$tmp/as3_fcc_1.5" ||
+  fail "solid docs: frozen AS on fcc_1.5: $(grep -E '^verdict|^fastest_theta_over_pi' "$tmp/as3_fcc_1.5" | tr '\n' ' ')"
+grep -q '^growth_rate_c_dx: 0\.17118' "$tmp/as3_cubic_1.2" && grep -q '^growth_rate_c_dx: 0\.080054' "$tmp/as3_cubic_1.5" &&
+  grep -q '^growth_rate_c_dx: 0\.0012289' "$tmp/as3_fcc_1.5" &&
+  grep -F -q "| simple cubic | unstable: (0, pi, pi) at 0.1712 c/dx | unstable: (0, pi, 0.5425 pi) at 0.08005 c/dx |" "$G" &&
   grep -F -q "| BCC | marginal (no mode grows) | marginal (no mode grows) |" "$G" &&
-  grep -F -q "| FCC | marginal (no mode grows) | marginal (no mode grows) |" "$G" ||
+  grep -F -q "| FCC | marginal (no mode grows) | unstable: a narrow band, (0.565, 0.718, 0.718) pi at 0.001229 c/dx |" "$G" ||
   fail "solid docs: the 3D rows of the frozen AS table"
 
-# A marginal report that steps over a band of flutter (square, h/dx 1.7).
+# A band of flutter outside the lattice's wedge (square, h/dx 1.7): the
+# mode the guide names flutters, and the search finds the band (until the
+# fix, NEWS.md, it printed "verdict: marginal" here).
 "$M" --report --dim 2 --lattice square $S --hdx 1.7 --stress 0.0166666666666667 --sound-speed 1 \
   --as-epsilon 0.3 --as-frozen --at-theta 0.4,0.675 > "$tmp/band" 2>&1
-want "$tmp/band" "verdict: marginal" "mode_flutter: yes"
+want "$tmp/band" "verdict: unstable" "mode_flutter: yes" "growth_rate_c_dx: 0.008319"
+grep -q '^fastest_theta_over_pi: -\{0,1\}0\.4028[0-9]* 0\.6723[0-9]*$' "$tmp/band" &&
+  grep -F -q "theta/pi = (-0.4028, 0.6723)" "$G" ||
+  fail "solid docs: the band's fastest mode at h/dx 1.7: $(grep '^fastest_theta_over_pi' "$tmp/band")"
 grep -q '^mode_growth_rate: 0\.0083' "$tmp/band" && grep -F -q "\`mode_growth_rate\` of 0.0083" "$G" ||
   fail "solid docs: the flutter band at h/dx 1.7: $(grep '^mode_growth_rate' "$tmp/band")"
 want_cmd "on the square lattice at h/dx 1.7 (the same bar, frozen R)" "\`--at-theta 0.4,0.675\`"
@@ -173,7 +189,7 @@ RA="--as-epsilon 0.3 --alpha 1 --epsilon 0.01 --integrator epec --cfl 0.054"
 "$M" $RG --prestress-magnitude 0.012 --at-strain -0.002 $RA > "$tmp/r01" 2>&1
 "$M" $RG --prestress-magnitude 0.06 --at-strain -0.01 $RA --prestress-axis 1,1 > "$tmp/rdg" 2>&1
 for f in rpp rfz r01; do
-  grep -q '^verdict: unstable' "$tmp/$f" && grep -q '^fastest_theta_over_pi: 0 1$' "$tmp/$f" ||
+  grep -q '^verdict: unstable' "$tmp/$f" && grep -q "^fastest_theta_over_pi: $PI1" "$tmp/$f" ||
     fail "solid docs: the rings ($f): $(grep -E '^verdict|^fastest_theta_over_pi' "$tmp/$f" | tr '\n' ' ')"
 done
 grep -q '^verdict: unstable' "$tmp/rdg" || fail "solid docs: the rings along the diagonal: $(grep '^verdict' "$tmp/rdg")"
@@ -193,5 +209,5 @@ awk '/^growth_rate_c_dx:/ { printf "e-folds in %.0f dx/c0\n", 1 / $2 }' "$tmp/rp
 want "$tmp/ef" "e-folds in 66 dx/c0"
 grep -F -q -- "--shear-modulus 0.22 " "$G" || fail "solid docs: the rings' G/K in the command"
 
-[ $ok = 1 ] && echo "PASS: guide.md question 7: uniaxial tension unstable on 96 2D and 9 3D configurations, the bar's (pi, 0) mode, the seed's growth, G and the 1D tension limit, the hourglass modes, flutter, Gray et al.'s remedy per lattice (frozen in 2D and 3D, per particle on 10), a marginal report's missed band, PySPH's rings: each command run and each number quoted as printed"
+[ $ok = 1 ] && echo "PASS: guide.md question 7: uniaxial tension unstable on 96 2D and 9 3D configurations, the bar's (pi, 0) mode, the seed's growth, G and the 1D tension limit, the hourglass modes, flutter, Gray et al.'s remedy per lattice (frozen in 2D and 3D, per particle on 10), a band outside the lattice's wedge found, PySPH's rings: each command run and each number quoted as printed"
 [ $ok = 1 ]
