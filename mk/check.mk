@@ -28,6 +28,7 @@ CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
               '$(B)/tests/test_general_roots --full' \
               '$(B)/tests/test_small_eig --full' \
               '$(B)/tests/test_long_wave_band --full' \
+              '$(B)/tests/test_solid_band --full' \
               '$(B)/tests/test_sim_scales --full' \
               '$(B)/tests/test_plan_validation --full' \
               '$(B)/tests/test_eos_units --full' \

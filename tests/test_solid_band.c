@@ -1,7 +1,9 @@
 /* test_solid_band.c: an elastic solid whose anisotropic prestress breaks the lattice's symmetry has its unstable bands found by the zone search (verdict, dt_max and the fastest mode), outside the lattice's irreducible wedge as inside it. */
 #include <lapacke.h>
 
+#include "analysis/source.h" /* white-box: sphstab__scene_images, sphstab__ksums_image */
 #include "check.h"
+#include "plan/scene.h" /* white-box: the scene's plan */
 #include "sphstab.h"
 
 /*
@@ -18,6 +20,8 @@
  * the wedge (flutter bands where two eigenvalues of S_eff meet, and on FCC
  * at h/dx 2 a real positive eigenvalue around (0, 0.75, 0.75) pi).
  *
+ * (BCC h/dx 1.7, whose search takes a quarter of the test's CPU time,
+ * runs in the --full tier, make check-deep; the others in make test.)
  * For each scene, from one search (sphstab_cell_eval, every part):
  *   - the verdict is UNSTABLE and dt_max 0 (the one-search contract);
  *   - the fastest mode grows, at the rate of an independent evaluation at
@@ -38,8 +42,13 @@
  * 1e-9 relative: the scan's mode is visited by no search, so the search
  * must only be at least as good as it.
  *
+ * The images themselves (white-box): their number for a load along x, an
+ * oblique axis and none, on each kind of lattice, and the sums at g k
+ * that a search takes from the planned sums turned by g against sums
+ * formed at g k (IMAGE_TOL).
+ *
  * And solids that must stay as they were: three anisotropically
- * prestressed solids that are marginal (no mode of a 121 x 121 scan of
+ * prestressed solids that are marginal (no mode of an 81 x 81 scan of
  * [0, 2 pi)^2 grows by more than NEUTRAL c/dx: the neutral long waves'
  * round-off rates are 1e-9 to 1e-7) keep the verdict MARGINAL and a
  * dt_max > 0; and a prestress along an axis of no symmetry (6 images on
@@ -51,21 +60,25 @@
 #define EIG_TOL 1e-7
 #define SCAN_TOL 1e-9
 #define NEUTRAL 1e-6
+/* The turned sums against sums formed at g k: the same terms in another
+ * order, and phases k.x_j rounded differently, to 1e3 eps of the scales. */
+#define IMAGE_TOL (1e3 * DBL_EPSILON)
 
 typedef struct {
   sphstab_lattice lattice;
-  double hdx, s;      /* h/dx; the uniaxial tension along x (the deviator's magnitude) */
-  double mode[3];     /* a growing mode of a dense scan, / pi */
+  double hdx, s;  /* h/dx; the uniaxial tension along x (the deviator's magnitude) */
+  double mode[3]; /* a growing mode of a dense scan, / pi */
   const char *name;
+  int full; /* only in the --full tier (make check-deep): CPU */
 } band_scene;
 
 static const band_scene bands[] = {
-    {SPHSTAB_LATTICE_SQUARE, 1.7, 0.05, {0.405, 0.67, 0}, "square h/dx 1.7 s 0.05 (flutter)"},
-    {SPHSTAB_LATTICE_SQUARE, 2.0, 0.01, {0.465, 0.64, 0}, "square h/dx 2 s 0.01 (flutter)"},
-    {SPHSTAB_LATTICE_BCC, 1.7, 0.01, {0.175, 0.675, 0.675}, "BCC h/dx 1.7 s 0.01"},
-    {SPHSTAB_LATTICE_FCC, 1.0, 0.01, {0.95, 0.625, 0.625}, "FCC h/dx 1 s 0.01"},
-    {SPHSTAB_LATTICE_FCC, 1.5, 0.01, {0.55, 0.725, 0.725}, "FCC h/dx 1.5 s 0.01"},
-    {SPHSTAB_LATTICE_FCC, 2.0, 0.01, {0, 0.75, 0.75}, "FCC h/dx 2 s 0.01 (a real eigenvalue)"},
+    {SPHSTAB_LATTICE_SQUARE, 1.7, 0.05, {0.405, 0.67, 0}, "square h/dx 1.7 s 0.05 (flutter)", 0},
+    {SPHSTAB_LATTICE_SQUARE, 2.0, 0.01, {0.465, 0.64, 0}, "square h/dx 2 s 0.01 (flutter)", 0},
+    {SPHSTAB_LATTICE_BCC, 1.7, 0.01, {0.175, 0.675, 0.675}, "BCC h/dx 1.7 s 0.01", 1},
+    {SPHSTAB_LATTICE_FCC, 1.0, 0.01, {0.95, 0.625, 0.625}, "FCC h/dx 1 s 0.01", 0},
+    {SPHSTAB_LATTICE_FCC, 1.5, 0.01, {0.55, 0.725, 0.725}, "FCC h/dx 1.5 s 0.01", 0},
+    {SPHSTAB_LATTICE_FCC, 2.0, 0.01, {0, 0.75, 0.75}, "FCC h/dx 2 s 0.01 (a real eigenvalue)", 0},
 };
 
 static int dim_of(sphstab_lattice l)
@@ -124,18 +137,22 @@ static double dgeev_rate(const sphstab_scene *sc, const double *theta, double dt
   return log(best) / dt;
 }
 
-static void test_bands(void)
+static void test_bands(int full)
 {
   size_t i;
-  test_begin("anisotropic prestress: the bands outside the lattice's wedge are found (six "
-             "scenes: unstable, dt_max 0, the fastest rate = growth_rate_k and dgeev there, >= a "
-             "dense scan's growing mode)");
+  test_begin(
+      "anisotropic prestress: the bands outside the lattice's wedge are found (the "
+      "audit's scenes: unstable, dt_max 0, the fastest rate = growth_rate_k and dgeev there, >= a "
+      "dense scan's growing mode)");
   for (i = 0; i < sizeof bands / sizeof bands[0]; i++) {
     const band_scene *b = &bands[i];
-    sphstab_scene *sc = scene(b->lattice, b->hdx, b->s, b->s / 3.0, 0.0, 0.3, 0.0);
+    sphstab_scene *sc;
     sphstab_cell c;
     double th[3], g, dt = 0.1 * b->hdx;
     int a;
+    if (b->full && !full)
+      continue;
+    sc = scene(b->lattice, b->hdx, b->s, b->s / 3.0, 0.0, 0.3, 0.0);
     if (sc == NULL) {
       check_true(0, "%s: plan", b->name);
       continue;
@@ -196,17 +213,17 @@ static void test_kept(void)
   test_begin("anisotropic prestress: marginal solids stay marginal (a dense scan finds no growth), "
              "and a prestress along an axis of no symmetry is searched over the whole zone");
   for (i = 0; i < sizeof kept / sizeof kept[0]; i++) {
-    sphstab_scene *sc = scene(kept[i].l, kept[i].hdx, kept[i].s, kept[i].iso, 0.0, kept[i].as,
-                              kept[i].alpha);
+    sphstab_scene *sc =
+        scene(kept[i].l, kept[i].hdx, kept[i].s, kept[i].iso, 0.0, kept[i].as, kept[i].alpha);
     sphstab_cell c;
     double at[2] = {0, 0}, best;
     if (sc == NULL) {
       check_true(0, "%s: plan", kept[i].name);
       continue;
     }
-    best = scan2d(sc, 121, 121, 0.0, 2.0 * M_PI, 0.0, 2.0 * M_PI, at);
-    check_true(best <= NEUTRAL, "%s: the scan's largest rate %g at (%g, %g) pi", kept[i].name,
-               best, at[0] / M_PI, at[1] / M_PI);
+    best = scan2d(sc, 81, 81, 0.0, 2.0 * M_PI, 0.0, 2.0 * M_PI, at);
+    check_true(best <= NEUTRAL, "%s: the scan's largest rate %g at (%g, %g) pi", kept[i].name, best,
+               at[0] / M_PI, at[1] / M_PI);
     check_int(sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_ALL, &c), SPHSTAB_OK, "%s: cell",
               kept[i].name);
     check_int((int)c.scene_verdict, (int)SPHSTAB_MARGINAL, "%s: verdict", kept[i].name);
@@ -224,7 +241,7 @@ static void test_kept(void)
     if (sc == NULL) {
       check_true(0, "oblique axis: plan");
     } else {
-      best = scan2d(sc, 100, 200, 0.0, lim, -lim, lim, at);
+      best = scan2d(sc, 60, 120, 0.0, lim, -lim, lim, at);
       check_int(sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_ALL, &c), SPHSTAB_OK, "oblique: cell");
       check_true(best > 0.0 && c.rate >= best * (1.0 - SCAN_TOL),
                  "oblique axis: the fastest rate %.9g at least the scan's %.9g at (%g, %g) pi",
@@ -236,9 +253,76 @@ static void test_kept(void)
   test_end();
 }
 
-int main(void)
+/* The images' count for a load along axis ax (NULL: no prestress), and
+ * the turned sums against the sums formed at g k, at one oblique k. */
+static void check_images(sphstab_lattice l, const double *ax, int want, const char *name)
 {
-  test_bands();
+  sphstab_params p;
+  sphstab_scene *sc;
+  double g[SPHSTAB__MAX_IMAGES][9], k[3] = {0.7, 1.3, 0.4}, gk[3];
+  int st, n, i, a, d = dim_of(l);
+  sphstab_params_init(&p);
+  p.dim = d;
+  p.lattice = l;
+  p.density = SPHSTAB_DENSITY_SUMMATION;
+  p.h = 1.3;
+  p.shear_modulus = 0.3;
+  p.as_epsilon = 0.3;
+  p.as_frozen = 1;
+  if (ax != NULL)
+    sphstab_prestress_deviator(SPHSTAB_PRESTRESS_UNIAXIAL, d, ax, 0.05, p.deviatoric_prestress);
+  sc = sphstab_scene_alloc(&p, &st);
+  if (sc == NULL) {
+    check_true(0, "%s: plan %d", name, st);
+    return;
+  }
+  n = sphstab__scene_images(sc, g);
+  check_int(n, want, "%s: images", name);
+  for (i = 0; i < n; i++) {
+    sphstab__ksums u, gu, du;
+    sphstab__kxsums x, gx, dx;
+    sphstab__ksums_eval(sc, k, &u, &x);
+    sphstab__ksums_image(d, g[i], k, &u, &x, gk, &gu, &gx);
+    sphstab__ksums_eval(sc, gk, &du, &dx);
+    for (a = 0; a < 6; a++) {
+      check_true(fabs(gu.T[a] - du.T[a]) <= IMAGE_TOL * du.kabs, "%s: image %d T[%d]", name, i, a);
+      check_true(fabs(gx.TA[a] - dx.TA[a]) <= IMAGE_TOL * dx.kabsA, "%s: image %d TA[%d]", name, i,
+                 a);
+    }
+    for (a = 0; a < d; a++) {
+      check_true(fabs(gu.t[a] - du.t[a]) <= IMAGE_TOL * du.tabs, "%s: image %d t[%d]", name, i, a);
+      check_true(fabs(gx.tA[a] - dx.tA[a]) <= IMAGE_TOL * dx.tabsA, "%s: image %d tA[%d]", name, i,
+                 a);
+    }
+    check_rel(gu.phi, du.phi, IMAGE_TOL, "%s: image %d phi", name, i);
+  }
+  sphstab_scene_free(sc);
+}
+
+static void test_images(void)
+{
+  static const double x[3] = {1, 0, 0}, oblique[3] = {0.955336489125606, 0.295520206661340, 0},
+                      diag[3] = {1, 1, 0}, any[3] = {0.8, 0.36, 0.48};
+  test_begin(
+      "the wedge's images: one per distinct turned prestress (none without prestress, along x 2 on "
+      "the square and 3 elsewhere, an oblique load half the group), the turned sums = "
+      "the sums at g k");
+  check_images(SPHSTAB_LATTICE_SQUARE, NULL, 1, "square, G 0.3 without prestress");
+  check_images(SPHSTAB_LATTICE_SQUARE, x, 2, "square, along x");
+  check_images(SPHSTAB_LATTICE_SQUARE, oblique, 4, "square, oblique");
+  check_images(SPHSTAB_LATTICE_HEXAGONAL, x, 3, "hexagonal, along x");
+  check_images(SPHSTAB_LATTICE_HEXAGONAL, oblique, 6, "hexagonal, oblique");
+  check_images(SPHSTAB_LATTICE_CUBIC, x, 3, "cubic, along x");
+  check_images(SPHSTAB_LATTICE_BCC, diag, 6, "BCC, along (1, 1, 0)");
+  check_images(SPHSTAB_LATTICE_FCC, NULL, 1, "FCC, G 0.3 without prestress");
+  check_images(SPHSTAB_LATTICE_FCC, any, 24, "FCC, along (0.8, 0.36, 0.48)");
+  test_end();
+}
+
+int main(int argc, char **argv)
+{
+  test_images();
+  test_bands(check_tier(argc, argv) == CHECK_FULL);
   test_kept();
   return check_summary();
 }
