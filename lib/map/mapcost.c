@@ -50,42 +50,42 @@ typedef struct {
 /* clang-format off */
 static const lattice_cost costs[SPHSTAB_LATTICE_COUNT] = {
     [SPHSTAB_LATTICE_CHAIN] = {.zone_points = 32,
-        .plan = {5.928e-06, 3.525e-06, 1.182e-07},
-        .search = {2.222e-06, 1.750e-06, 3.598e-08},
-        .criterion = {2.301e-08, 0.000e+00},
-        .mode = {3.734e-08, 3.470e-09}},
+        .plan = {5.863e-06, 3.033e-06, 1.244e-07},
+        .search = {2.341e-06, 1.795e-06, 3.563e-08},
+        .criterion = {2.413e-08, 0.000e+00},
+        .mode = {3.061e-08, 3.427e-09}},
     [SPHSTAB_LATTICE_SQUARE] = {.zone_points = 288,
-        .plan = {6.156e-05, 4.673e-05, 4.016e-08},
-        .search = {9.944e-05, 3.759e-07, 1.844e-04},
-        .criterion = {5.494e-07, 8.902e-08},
-        .mode = {2.206e-07, 3.021e-08}},
+        .plan = {1.636e-04, 1.963e-04, 4.657e-09},
+        .search = {2.879e-04, 2.049e-07, 0.000e+00},
+        .criterion = {4.867e-07, 1.606e-08},
+        .mode = {2.272e-07, 5.435e-09}},
     [SPHSTAB_LATTICE_HEXAGONAL] = {.zone_points = 221.70250336881628,
-        .plan = {1.410e-04, 0.000e+00, 4.341e-08},
-        .search = {4.992e-05, 1.427e-07, 2.597e-04},
-        .criterion = {8.036e-07, 1.050e-07},
-        .mode = {2.170e-07, 3.516e-08}},
+        .plan = {1.186e-04, 1.056e-04, 6.083e-09},
+        .search = {1.164e-04, 2.332e-07, 0.000e+00},
+        .criterion = {8.343e-07, 2.055e-08},
+        .mode = {2.447e-07, 7.031e-09}},
     [SPHSTAB_LATTICE_CUBIC] = {.zone_points = 288,
-        .plan = {7.376e-04, 1.610e-04, 5.063e-08},
-        .search = {3.368e-03, 6.872e-07, 2.739e-04},
-        .criterion = {2.499e-06, 3.007e-07},
-        .mode = {6.593e-07, 4.032e-08}},
+        .plan = {1.013e-03, 2.571e-04, 8.729e-09},
+        .search = {2.163e-03, 4.124e-07, 0.000e+00},
+        .criterion = {1.631e-06, 6.873e-08},
+        .mode = {5.427e-07, 9.193e-09}},
     [SPHSTAB_LATTICE_BCC] = {.zone_points = 374.12316927330318,
-        .plan = {2.142e-03, 6.576e-04, 7.235e-08},
-        .search = {3.824e-03, 8.183e-07, 3.866e-04},
-        .criterion = {3.286e-06, 4.204e-07},
-        .mode = {6.636e-07, 5.176e-08}},
+        .plan = {5.435e-03, 5.024e-04, 1.601e-08},
+        .search = {2.288e-03, 4.225e-07, 6.348e-06},
+        .criterion = {2.669e-06, 1.077e-07},
+        .mode = {6.005e-07, 1.343e-08}},
     [SPHSTAB_LATTICE_FCC] = {.zone_points = 407.29350596782263,
-        .plan = {3.627e-03, 1.576e-04, 8.146e-08},
-        .search = {4.912e-03, 7.336e-07, 4.179e-04},
-        .criterion = {3.680e-06, 4.466e-07},
-        .mode = {6.576e-07, 5.587e-08}}};
+        .plan = {1.567e-03, 5.247e-04, 1.044e-08},
+        .search = {2.733e-03, 3.749e-07, 1.920e-05},
+        .criterion = {2.859e-06, 1.086e-07},
+        .mode = {5.504e-07, 1.386e-08}}};
 /* clang-format on */
 
 /* Setting a cell's state (sphstab_scene_set_material, set_params for its
  * dt), and a record's own bookkeeping in sphstab_map_eval (its point, its
  * parameters, the record), both measured by bench_mapcost --fit. */
-#define CELL_SECONDS 2.407e-07
-#define STATE_SECONDS 1.544e-07
+#define CELL_SECONDS 2.345e-07
+#define STATE_SECONDS 1.827e-07
 
 /* The model's parts for one scene geometry. */
 typedef struct {
