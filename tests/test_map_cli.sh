@@ -316,16 +316,16 @@ else
   fail "--h-convention: $(head -2 "$tmp/h2" | tail -1); report: $(grep '^h_' "$tmp/r1" "$tmp/r3")"
 fi
 
-# 18. The work limit in every dimension: a 2D 2000 x 2000 map and the default 3D FCC map are
-# refused by the default --max-time (the 1D estimate would have passed both), before anything
-# is computed or printed.
+# 18. The work limit in every dimension: a 2D 2000 x 2000 map and a 3D FCC map of ten times the
+# default's rows (the default takes about 30 s, docs/benchmarks.md) are refused by the default
+# --max-time (the 1D estimate would have passed both), before anything is computed or printed.
 "$M" --dim 2 --density summation --cols 2000 --rows 2000 > "$tmp/out" 2> "$tmp/w1"
 rc1=$?
-"$M" --dim 3 --lattice fcc --density summation > "$tmp/out2" 2> "$tmp/w2"
+"$M" --dim 3 --lattice fcc --density summation --rows 210 > "$tmp/out2" 2> "$tmp/w2"
 rc2=$?
 if [ "$rc1" = 2 ] && [ "$rc2" = 2 ] && [ ! -s "$tmp/out" ] && [ ! -s "$tmp/out2" ] &&
-   grep -Eq 'would take about [0-9.]+ (h|days)' "$tmp/w1" && grep -q "would take about" "$tmp/w2"; then
-  pass "2D 2000 x 2000 ($(grep -o 'about [^(]*' "$tmp/w1")) and the default 3D FCC map ($(grep -o 'about [^(]*' "$tmp/w2")) refused by --max-time 60"
+   grep -Eq 'would take about [0-9.]+ (min|h|days)' "$tmp/w1" && grep -q "would take about" "$tmp/w2"; then
+  pass "2D 2000 x 2000 ($(grep -o 'about [^(]*' "$tmp/w1")) and a 3D FCC map of 210 rows ($(grep -o 'about [^(]*' "$tmp/w2")) refused by --max-time 60"
 else
   fail "work limit in 2D/3D: rc $rc1 $rc2: $(cat "$tmp/w1" "$tmp/w2")"
 fi

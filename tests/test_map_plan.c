@@ -529,16 +529,19 @@ static void test_cost(void)
   check_int(sphstab_map_plan_cost(NULL, 1, &x), SPHSTAB_EINVAL, "NULL");
   sphstab_map_plan_free(mp);
   /* The estimate of a large 2D and 3D map is not the 1D one: a 2000 x 2000
-   * 2D map and the default 3D FCC map are refused by a 60 s limit. */
-  check_true(estimate(2, SPHSTAB_LATTICE_SQUARE, 0.8, 2000, 2000, 1, term) > 3600.0,
-             "2000 x 2000 in 2D: hours");
+   * 2D map is refused by a 60 s limit, ten times over, and the default 3D
+   * FCC map, which takes about 30 s of one core (docs/benchmarks.md), is
+   * estimated within the model's factor of 3 of that: between 10 s and
+   * 90 s (the 1D estimate of its cells would be well under a second). */
+  check_true(estimate(2, SPHSTAB_LATTICE_SQUARE, 0.8, 2000, 2000, 1, term) > 600.0,
+             "2000 x 2000 in 2D: over ten minutes");
   {
     sphstab_params q = base(3, SPHSTAB_LATTICE_FCC);
     double sec;
     sphstab_map_spec_init(&s);
     mp = sphstab_map_plan_alloc(&q, &s, NULL);
     sphstab_map_plan_cost(mp, 1, &sec);
-    check_true(sec > 60.0, "the default map in 3D FCC: %g s, over a minute", sec);
+    check_true(sec > 10.0 && sec < 90.0, "the default map in 3D FCC: %g s, 10 s to 90 s", sec);
     sphstab_map_plan_free(mp);
   }
   test_end();

@@ -272,6 +272,18 @@ SPHSTAB_HIDDEN void sphstab__table_mode_pair(const sphstab_scene *s, const sphst
                                              const sphstab__ksums *u1, const sphstab__kxsums *x1,
                                              sphstab__mode *m1, int st[2]);
 SPHSTAB_HIDDEN int sphstab__nd_zone(const sphstab_scene *s);
+
+/* The compass searches' limits (zone.c, longwave.c): the smallest step
+ * and the most evaluations of one search. */
+#define SPHSTAB__COMPASS_STEP_MIN 1e-10
+#define SPHSTAB__COMPASS_MAX_EVAL 200
+
+/* The long-wave scan's directions planned into nd->lw, with the zone grid
+ * (left NULL without room; longwave.c). */
+SPHSTAB_HIDDEN void sphstab__plan_long_wave(sphstab__ndplan *nd);
+
+/* The neighbour table's long_wave member (source.h's contract; longwave.c). */
+SPHSTAB_HIDDEN int sphstab__table_long_wave(sphstab__search *S, double nbest[3], double *t0);
 /* The zone grids s's neighbour table has planned (0 before its first
  * search, then 1, however many scenes share the table): for tests that
  * check a shared table is not planned again.  0 without a table. */
