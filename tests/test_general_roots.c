@@ -317,8 +317,12 @@ static void test_solids(void)
     }
     sphstab_scene_free(sc);
   }
-  check_true(count[SPHSTAB_MARGINAL] > 0, "verdicts met: %d stable, %d marginal, %d unstable",
-             count[0], count[1], count[2]);
+  /* The draws of make test and the deep tier meet a marginal solid (the
+   * case this test is for); the quick tier's three (the sanitizer run)
+   * need not. */
+  if (tier != CHECK_QUICK)
+    check_true(count[SPHSTAB_MARGINAL] > 0, "verdicts met: %d stable, %d marginal, %d unstable",
+               count[0], count[1], count[2]);
   test_end();
 }
 
