@@ -281,6 +281,22 @@ int sphstab__shells_mode(const sphstab_scene *s, const sphstab__sums *u, unsigne
   return mode_of(s, u, want, md);
 }
 
+/* sphstab__shells_pair_at at t (sin and cos of t/2 in sa, ca) with the
+ * scene's clean bounds, its sums' kernel and viscosity parts as constants
+ * (one inlined copy each): r, s and the raw s. */
+static inline int pair_of(const sphstab_scene *s, double t, double sa, double ca, double *r,
+                          double *sv, double *raw)
+{
+  double ubk, ubp;
+  unsigned w = sphstab__sums_what(s);
+  sphstab__shells_clean_bounds(s, &ubk, &ubp);
+  if (w & SPHSTAB__SUM_KERN)
+    return w & SPHSTAB__SUM_VISC ? sphstab__shells_pair_at(s, t, sa, ca, 1, 1, ubk, ubp, r, sv, raw)
+                                 : sphstab__shells_pair_at(s, t, sa, ca, 1, 0, ubk, ubp, r, sv, raw);
+  return w & SPHSTAB__SUM_VISC ? sphstab__shells_pair_at(s, t, sa, ca, 0, 1, ubk, ubp, r, sv, raw)
+                               : sphstab__shells_pair_at(s, t, sa, ca, 0, 0, ubk, ubp, r, sv, raw);
+}
+
 /* The source's members (source.h): theta[0] reduced to [0, pi] (the
  * analysis is even and 2 pi periodic; inside [0, pi] it is used as it is,
  * so that the wave-vector forms equal the scalar ones bit for bit). */
@@ -303,8 +319,7 @@ int sphstab__shells_mode_at(const sphstab_scene *s, const double *theta, unsigne
                             sphstab__mode *md)
 {
   sphstab__sums u;
-  double t = sphstab__reduce_theta(theta[0]), sa, ca, r, sv, raw, ubk, ubp;
-  unsigned w;
+  double t = sphstab__reduce_theta(theta[0]), sa, ca, r, sv, raw;
   int st;
   want &= SPHSTAB__MODE_FULL; /* MATRICES is FULL here */
   if (t == SPHSTAB__PI)
@@ -324,16 +339,7 @@ int sphstab__shells_mode_at(const sphstab_scene *s, const double *theta, unsigne
     sphstab__shells_pair_e(s, r, sphstab__s_clean_at(s, t, sa, ca, sv), sv, md);
     return SPHSTAB_OK;
   }
-  sphstab__shells_clean_bounds(s, &ubk, &ubp);
-  w = sphstab__sums_what(s);
-  if (w & SPHSTAB__SUM_KERN)
-    st = w & SPHSTAB__SUM_VISC
-             ? sphstab__shells_pair_at(s, t, sa, ca, 1, 1, ubk, ubp, &r, &sv, &raw)
-             : sphstab__shells_pair_at(s, t, sa, ca, 1, 0, ubk, ubp, &r, &sv, &raw);
-  else
-    st = w & SPHSTAB__SUM_VISC
-             ? sphstab__shells_pair_at(s, t, sa, ca, 0, 1, ubk, ubp, &r, &sv, &raw)
-             : sphstab__shells_pair_at(s, t, sa, ca, 0, 0, ubk, ubp, &r, &sv, &raw);
+  st = pair_of(s, t, sa, ca, &r, &sv, &raw);
   if (st == SPHSTAB_OK)
     sphstab__shells_pair_e(s, r, sv, raw, md);
   return st;
@@ -348,8 +354,7 @@ int sphstab__shells_mode_at(const sphstab_scene *s, const double *theta, unsigne
 int sphstab__shells_growth(const sphstab_scene *s, const double *theta, int what, double *out,
                            int *st)
 {
-  double t = theta[0], sa, ca, r, sv, raw, ubk, ubp, g;
-  unsigned w;
+  double t = theta[0], sa, ca, r, sv, raw, g;
   int e;
   if (s->remedy || (what != SPHSTAB__OUT_SEMI && s->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG) ||
       !sphstab__finite(t))
@@ -358,16 +363,7 @@ int sphstab__shells_growth(const sphstab_scene *s, const double *theta, int what
   if (!(t > 0.0 && t < SPHSTAB__PI))
     return 0;
   sphstab__sincos_half(0.5 * t, &sa, &ca);
-  sphstab__shells_clean_bounds(s, &ubk, &ubp);
-  w = sphstab__sums_what(s);
-  if (w & SPHSTAB__SUM_KERN)
-    e = w & SPHSTAB__SUM_VISC
-            ? sphstab__shells_pair_at(s, t, sa, ca, 1, 1, ubk, ubp, &r, &sv, &raw)
-            : sphstab__shells_pair_at(s, t, sa, ca, 1, 0, ubk, ubp, &r, &sv, &raw);
-  else
-    e = w & SPHSTAB__SUM_VISC
-            ? sphstab__shells_pair_at(s, t, sa, ca, 0, 1, ubk, ubp, &r, &sv, &raw)
-            : sphstab__shells_pair_at(s, t, sa, ca, 0, 0, ubk, ubp, &r, &sv, &raw);
+  e = pair_of(s, t, sa, ca, &r, &sv, &raw);
   if (e != SPHSTAB_OK) {
     *st = e;
     return 1;
