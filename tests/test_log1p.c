@@ -2,32 +2,12 @@
 #include <stdint.h>
 
 #include "check.h"
+#include "ulps.h"
 #include "core/log1p.h"
 
 /* The bound held (log1p.h states it): the largest error measured on the
  * sample below is about 0.8 ulp; fdlibm's method promises < 1. */
 #define SPHSTAB_LOG1P_ULPS 1.0
-
-/* The error of y against the reference ref, in ulps of ref (as a double). */
-static double ulps(double y, long double ref)
-{
-  double r = (double)ref;
-  int e;
-  if (r == 0.0)
-    return y == 0.0 ? 0.0 : HUGE_VAL;
-  frexp(r, &e);
-  /* ulp of a double in [2^(e-1), 2^e): 2^(e - 53), subnormals 2^-1074. */
-  return (double)(fabsl((long double)y - ref) / ldexpl(1.0L, e - 53 < -1074 ? -1074 : e - 53));
-}
-
-/* A deterministic 64-bit generator (splitmix64). */
-static uint64_t next(uint64_t *st)
-{
-  uint64_t z = (*st += UINT64_C(0x9e3779b97f4a7c15));
-  z = (z ^ (z >> 30)) * UINT64_C(0xbf58476d1ce4e5b9);
-  z = (z ^ (z >> 27)) * UINT64_C(0x94d049bb133111eb);
-  return z ^ (z >> 31);
-}
 
 static double worst_mine = 0.0, worst_libm = 0.0, worst_x = 0.0;
 static long nsample = 0;
@@ -57,14 +37,14 @@ int main(int argc, char **argv)
    * negative down to -1), 400 per binade. */
   for (k = -1074; k <= 1023; k++)
     for (i = 0; i < 400; i++) {
-      double m = 1.0 + (double)(next(&st) >> 12) * 0x1p-52, x = ldexp(m, k);
+      double m = 1.0 + (double)(splitmix64(&st) >> 12) * 0x1p-52, x = ldexp(m, k);
       sample(x);
       if (x < 1.0)
         sample(-x);
     }
   /* Dense uniform samples where the result is O(1) and k changes. */
   for (i = 0; i < 400000; i++) {
-    double x = -1.0 + 5.0 * (double)(next(&st) >> 11) * 0x1p-53;
+    double x = -1.0 + 5.0 * (double)(splitmix64(&st) >> 11) * 0x1p-53;
     if (x > -1.0)
       sample(x);
   }

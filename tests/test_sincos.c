@@ -2,6 +2,7 @@
 #include <stdint.h>
 
 #include "check.h"
+#include "ulps.h"
 #include "core/sincos.h"
 
 /* The bound held (sincos.h states it): the largest error measured on the
@@ -9,27 +10,6 @@
  * is below 2^-58 and the argument pi/2 - a carries about 2^-106, so the
  * rounding of the last additions dominates. */
 #define SPHSTAB_SINCOS_ULPS 1.0
-
-/* The error of y against the reference ref, in ulps of ref (as a double). */
-static double ulps(double y, long double ref)
-{
-  double r = (double)ref;
-  int e;
-  if (r == 0.0)
-    return y == 0.0 ? 0.0 : HUGE_VAL;
-  frexp(r, &e);
-  /* ulp of a double in [2^(e-1), 2^e): 2^(e - 53), subnormals 2^-1074. */
-  return (double)(fabsl((long double)y - ref) / ldexpl(1.0L, e - 53 < -1074 ? -1074 : e - 53));
-}
-
-/* A deterministic 64-bit generator (splitmix64). */
-static uint64_t next(uint64_t *st)
-{
-  uint64_t z = (*st += UINT64_C(0x9e3779b97f4a7c15));
-  z = (z ^ (z >> 30)) * UINT64_C(0xbf58476d1ce4e5b9);
-  z = (z ^ (z >> 27)) * UINT64_C(0x94d049bb133111eb);
-  return z ^ (z >> 31);
-}
 
 static double worst_s = 0.0, worst_c = 0.0, worst_xs = 0.0, worst_xc = 0.0, libm_s = 0.0,
               libm_c = 0.0;
@@ -73,10 +53,10 @@ int main(int argc, char **argv)
   /* Random mantissas in every binade of a (up to pi/2), 400 per binade. */
   for (k = -1074; k <= 0; k++)
     for (i = 0; i < 400; i++)
-      sample(ldexp(1.0 + (double)(next(&st) >> 12) * 0x1p-52, k));
+      sample(ldexp(1.0 + (double)(splitmix64(&st) >> 12) * 0x1p-52, k));
   /* Dense uniform samples of [0, pi/2]. */
   for (i = 0; i < 1000000; i++)
-    sample(1.57079632679489655800 * (double)(next(&st) >> 11) * 0x1p-53);
+    sample(1.57079632679489655800 * (double)(splitmix64(&st) >> 11) * 0x1p-53);
   /* theta/2 of equispaced theta (the maps' columns), and the switch at
    * pi/4 and both ends, with their neighbours. */
   for (i = 0; i <= 4000; i++)
@@ -121,7 +101,7 @@ int main(int argc, char **argv)
 
   test_begin("sphstab__sincos_half odd (sine) and even (cosine) in a, bit for bit, on [-pi/2, 0)");
   for (i = 0; i < 100000; i++) {
-    double a = 1.57079632679489655800 * (double)(next(&st) >> 11) * 0x1p-53, s, c, sm, cm;
+    double a = 1.57079632679489655800 * (double)(splitmix64(&st) >> 11) * 0x1p-53, s, c, sm, cm;
     sphstab__sincos_half(a, &s, &c);
     sphstab__sincos_half(-a, &sm, &cm);
     check_true(sm == -s && cm == c, "sincos(-%.17g)", a);

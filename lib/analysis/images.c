@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "analysis/source.h"
+#include "core/eig.h"
 #include "kernel/lattice.h"
 
 /*
@@ -89,20 +90,6 @@ static int in_group(const sphstab__lattice *L, double b[3][3], int d, const doub
   return 1;
 }
 
-/* g^T A g (d x d). */
-static void turn_back(int d, const double *g, const double *A, double *out)
-{
-  int a, b, c, e;
-  for (a = 0; a < d; a++)
-    for (b = 0; b < d; b++) {
-      double sum = 0.0;
-      for (c = 0; c < d; c++)
-        for (e = 0; e < d; e++)
-          sum += g[c * d + a] * A[c * d + e] * g[e * d + b];
-      out[a * d + b] = sum;
-    }
-}
-
 int sphstab__scene_images(const sphstab_scene *s, double g[][9])
 {
   const sphstab__lattice *L;
@@ -124,7 +111,7 @@ int sphstab__scene_images(const sphstab_scene *s, double g[][9])
     int j, fresh = 1;
     if (!in_group(L, b, d, gc))
       continue;
-    turn_back(d, gc, s->sd.sig, turned);
+    sphstab__rotate(d, gc, s->sd.sig, 0, turned); /* gc^T sigma gc */
     for (j = 0; j < n && fresh; j++) {
       double diff = 0.0;
       for (i = 0; i < d * d; i++)
@@ -154,17 +141,6 @@ static void turn_packed(int d, const double *g, const double *A, double *out)
     }
 }
 
-/* y = g x (d). */
-static void turn_vec(int d, const double *g, const double *x, double *y)
-{
-  int a, c;
-  for (a = 0; a < d; a++) {
-    y[a] = 0.0;
-    for (c = 0; c < d; c++)
-      y[a] += g[a * d + c] * x[c];
-  }
-}
-
 void sphstab__ksums_image(int d, const double *g, const double *k, const sphstab__ksums *u,
                           const sphstab__kxsums *x, double *gk, sphstab__ksums *gu,
                           sphstab__kxsums *gx)
@@ -173,13 +149,13 @@ void sphstab__ksums_image(int d, const double *g, const double *k, const sphstab
   *gu = *u;
   for (a = d; a < 3; a++)
     gk[a] = 0.0;
-  turn_vec(d, g, k, gk);
-  turn_vec(d, g, u->t, gu->t);
+  sphstab__matvec(d, g, k, gk);
+  sphstab__matvec(d, g, u->t, gu->t);
   turn_packed(d, g, u->T, gu->T);
   turn_packed(d, g, u->V, gu->V);
   if (x != NULL) {
     *gx = *x;
-    turn_vec(d, g, x->tA, gx->tA);
+    sphstab__matvec(d, g, x->tA, gx->tA);
     turn_packed(d, g, x->TA, gx->TA);
   }
 }

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "analysis/source.h"
+#include "core/eig.h"
 #include "plan/solid.h"
 
 /*
@@ -34,17 +35,6 @@
  * defective pair by round-off (it splits like sqrt(eps)), not as flutter.
  */
 
-/* y = A x (d x d times d). */
-static void matvec(int d, const double *A, const double *x, double *y)
-{
-  int a, b;
-  for (a = 0; a < d; a++) {
-    y[a] = 0.0;
-    for (b = 0; b < d; b++)
-      y[a] += A[a * d + b] * x[b];
-  }
-}
-
 /* C += A B with B symmetric packed (d x d). */
 static void matmul_packed(int d, const double *A, const double *B, double *C)
 {
@@ -68,7 +58,7 @@ static void stress_block(const sphstab_scene *s, const double *t, const double *
     double dg[3] = {0, 0, 0};
     sphstab__solid_pair(d, c, &a, &b);
     if (sd->dg)
-      matvec(d, sd->DGE[c], tA, dg);
+      sphstab__matvec(d, sd->DGE[c], tA, dg);
     for (e = 0; e < d; e++) {
       /* (E_c t)_e: E_c = e_a e_b^T (+ e_b e_a^T off the diagonal). */
       double et = (e == a ? t[b] : 0.0) + (a != b && e == b ? t[a] : 0.0);
@@ -110,10 +100,10 @@ int sphstab__solid_mode(const sphstab_scene *s, const sphstab__ksums *u, const s
   matmul_packed(d, sd->aT, u->T, md->K);
   if (as)
     matmul_packed(d, sd->aTA, x->TA, md->K);
-  matvec(d, sd->aq, u->t, md->N);
+  sphstab__matvec(d, sd->aq, u->t, md->N);
   if (as) {
     double nA[3];
-    matvec(d, sd->aqA, tA, nA);
+    sphstab__matvec(d, sd->aqA, tA, nA);
     for (a = 0; a < d; a++)
       md->N[a] += nA[a];
   }

@@ -23,6 +23,17 @@ SPHSTAB_HIDDEN void sphstab__symeig_pair(int n, const double *a, double *wa, con
  * k, l in that order. */
 SPHSTAB_HIDDEN void sphstab__rotate(int n, const double *Q, const double *X, int mode, double *out);
 
+/* y = A x for the n x n row-major A (y not x). */
+static SPHSTAB__INLINE void sphstab__matvec(int n, const double *A, const double *x, double *y)
+{
+  int a, b;
+  for (a = 0; a < n; a++) {
+    y[a] = 0.0;
+    for (b = 0; b < n; b++)
+      y[a] += A[a * n + b] * x[b];
+  }
+}
+
 /* Eigenvalues of the n x n matrix a read column-major (a row-major array
  * read so is its transpose, which has the same eigenvalues), n <= 12, by
  * sphstab__hqr; a is overwritten.  SPHSTAB_EDOM when an entry is not
