@@ -19,8 +19,9 @@
  * first search over every mode less a later one (the plan: the search grid
  * in 1D, the neighbour table and the zone grid in 2D/3D), of a later
  * search (sphstab_cell_eval with SPHSTAB_CELL_VERDICT), of the criterion
- * (SPHSTAB_CELL_CRITERION) and of one part of an oblique mode (half of
- * VERDICT and GROWTH at theta),
+ * (SPHSTAB_CELL_CRITERION), of one part of an oblique mode (half of
+ * VERDICT and GROWTH at theta) and of sphstab_scene_alloc with its state
+ * alone (the plan of a scene of single modes),
  * of setting a cell's state (set_material, set_params for its dt) and of
  * a record's own bookkeeping in sphstab_map_eval.
  * Each row of the model (lib/map/mapcost.c's basis: 1D 1, n, n^2; 2D/3D
@@ -63,7 +64,7 @@ static sphstab_params scene_of(int dim, sphstab_lattice lat, double hdx)
 
 #define MAXS 24
 typedef struct {
-  double R, plan, search, criterion, mode;
+  double R, plan, search, criterion, mode, alloc;
 } sample;
 
 /* The state of strain with dt = 0.1 h / c. */
@@ -96,6 +97,28 @@ static double eval_time(const sphstab_scene *sc, const double *theta, unsigned w
   }
 }
 
+/* The mean CPU time of sphstab_scene_alloc(p) and its state at strain (a
+ * scene of single modes: 2D/3D plan no zone grid for it), batches doubled
+ * until one takes 0.05 s; a negative time if the scene fails. */
+static double alloc_time(const sphstab_params *p, double strain)
+{
+  long n = 1, i;
+  for (;;) {
+    double t0 = cpu(), t;
+    for (i = 0; i < n; i++) {
+      sphstab_scene *sc = sphstab_scene_alloc(p, NULL);
+      int st = sc != NULL ? set_state(sc, strain) : SPHSTAB_ENOMEM;
+      sphstab_scene_free(sc);
+      if (st != SPHSTAB_OK)
+        return -1.0;
+    }
+    t = cpu() - t0;
+    if (t >= 0.05 || n >= 1L << 20)
+      return t / (double)n;
+    n *= 2;
+  }
+}
+
 /* One sample: the mean over the two strains. */
 static int measure(int dim, sphstab_lattice lat, double hdx, sample *s)
 {
@@ -123,6 +146,7 @@ static int measure(int dim, sphstab_lattice lat, double hdx, sample *s)
     s->criterion += 0.5 * eval_time(sc, NULL, SPHSTAB_CELL_CRITERION);
     s->mode += 0.25 * eval_time(sc, theta, SPHSTAB_CELL_VERDICT | SPHSTAB_CELL_GROWTH); /* a part */
     sphstab_scene_free(sc);
+    s->alloc += 0.5 * alloc_time(&p, strains[i]);
   }
   return 0;
 }
@@ -229,10 +253,10 @@ static int fit_all(void)
   size_t l, i;
   sample warm;
   measure(1, SPHSTAB_LATTICE_CHAIN, 1.0, &warm); /* the process's first calls, not counted */
-  printf("/* bench_mapcost --fit: worst measured / fitted per row in the comments */\n");
+  printf("/* bench_mapcost --fit: worst measured / fitted per row in the comment after each */\n");
   for (l = 0; l < sizeof L / sizeof L[0]; l++) {
     sample s[MAXS];
-    double f[4][MAXS][3], t[4][MAXS], c[4][3], w[4], b[3][3];
+    double f[5][MAXS][3], t[5][MAXS], c[5][3], w[5], b[3][3];
     int ns = 0, q;
     for (i = 0; i < sizeof hs / sizeof hs[0] && hs[i] <= L[l].hmax && ns < MAXS; i++) {
       if (measure(L[l].dim, L[l].lat, hs[i], &s[ns]) != 0)
@@ -241,27 +265,30 @@ static int fit_all(void)
       for (q = 0; q < 3; q++) {
         f[0][ns][q] = b[0][q];
         f[1][ns][q] = b[1][q];
-        f[2][ns][q] = f[3][ns][q] = b[2][q];
+        f[2][ns][q] = f[3][ns][q] = f[4][ns][q] = b[2][q];
       }
       t[0][ns] = s[ns].plan > 0.0 ? s[ns].plan : 1e-9;
       t[1][ns] = s[ns].search;
       t[2][ns] = s[ns].criterion;
       t[3][ns] = s[ns].mode;
+      t[4][ns] = s[ns].alloc > 0.0 ? s[ns].alloc : 1e-9;
       fprintf(
           stderr,
-          "bench_mapcost: %s h/dx %g: plan %.3g s, search %.3g s, criterion %.3g s, mode %.3g s\n",
-          L[l].name, hs[i], s[ns].plan, s[ns].search, s[ns].criterion, s[ns].mode);
+          "bench_mapcost: %s h/dx %g: plan %.3g s, search %.3g s, criterion %.3g s, mode %.3g s, "
+          "alloc %.3g s\n",
+          L[l].name, hs[i], s[ns].plan, s[ns].search, s[ns].criterion, s[ns].mode, s[ns].alloc);
       ns++;
     }
-    for (q = 0; q < 4; q++)
+    for (q = 0; q < 5; q++)
       w[q] = fit(ns, q < 2 ? 3 : 2, f[q], t[q], c[q]);
-    printf("    [%s] = {.zone_points = %.17g,\n", L[l].init, L[l].zone_points);
-    printf("        .plan = {%.3e, %.3e, %.3e},      /* worst %.2f */\n", c[0][0], c[0][1], c[0][2],
-           w[0]);
-    printf("        .search = {%.3e, %.3e, %.3e},    /* worst %.2f */\n", c[1][0], c[1][1], c[1][2],
-           w[1]);
-    printf("        .criterion = {%.3e, %.3e},       /* worst %.2f */\n", c[2][0], c[2][1], w[2]);
-    printf("        .mode = {%.3e, %.3e}},           /* worst %.2f */\n", c[3][0], c[3][1], w[3]);
+    printf("    [%s] = {%.17g,\n", L[l].init, L[l].zone_points);
+    printf("        {%.3e, %.3e, %.3e}, {%.3e, %.3e, %.3e},\n", c[0][0], c[0][1], c[0][2],
+           c[1][0], c[1][1], c[1][2]);
+    printf("        {%.3e, %.3e}, {%.3e, %.3e}, {%.3e, %.3e}},\n", c[2][0], c[2][1], c[3][0],
+           c[3][1], c[4][0], c[4][1]);
+    printf("    /* worst measured / fitted: plan %.2f, search %.2f, criterion %.2f, mode %.2f, "
+           "alloc %.2f */\n",
+           w[0], w[1], w[2], w[3], w[4]);
     fflush(stdout);
   }
   { /* a cell's state: sphstab_scene_set_material and set_params for its dt */

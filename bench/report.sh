@@ -549,7 +549,8 @@ cat >> "$out" <<EOF
 \`sphstab_map_plan_cost\` (lib/map/mapcost.c, behind \`sphstab-map --max-time\` and
 \`sphstab_cell_cost\`) estimates a map from the support radius kappa h / dx by
 dimension and lattice: per scene its plan (1D: the search grid; 2D/3D: the
-neighbour table and the zone grid), per cell the searches, the criterion or
+neighbour table and the zone grid, or the neighbour table alone for a scene
+asked single modes), per cell the searches, the criterion or
 the single modes.  Its constants are measured, not chosen: \`$B/bench/bench_mapcost
 --fit\` times the library's calls across h/dx on every lattice and prints the
 table of lib/map/mapcost.c (rerun it when the analysis changes speed).  Below,
