@@ -283,13 +283,16 @@ int sphstab__shells_mode(const sphstab_scene *s, const sphstab__sums *u, unsigne
 
 /* sphstab__shells_pair_at at t (sin and cos of t/2 in sa, ca) with the
  * scene's clean bounds, its sums' kernel and viscosity parts as constants
- * (one inlined copy each): r, s and the raw s. */
-static inline int pair_of(const sphstab_scene *s, double t, double sa, double ca, double *r,
-                          double *sv, double *raw)
+ * (one inlined copy each): r, s and the raw s.  Inlined into each caller,
+ * as the two copies it replaced were (left to the compiler it was a call,
+ * 5.9% more instructions on bench_speed --only per-mode). */
+static SPHSTAB__INLINE int pair_of(const sphstab_scene *s, double t, double sa, double ca,
+                                   double *r, double *sv, double *raw)
 {
   double ubk, ubp;
-  unsigned w = sphstab__sums_what(s);
+  unsigned w;
   sphstab__shells_clean_bounds(s, &ubk, &ubp);
+  w = sphstab__sums_what(s);
   if (w & SPHSTAB__SUM_KERN)
     return w & SPHSTAB__SUM_VISC ? sphstab__shells_pair_at(s, t, sa, ca, 1, 1, ubk, ubp, r, sv, raw)
                                  : sphstab__shells_pair_at(s, t, sa, ca, 1, 0, ubk, ubp, r, sv, raw);
