@@ -186,7 +186,8 @@ double sphstab_h_over_dx_limit(const sphstab_kernel *k);
  * 5 ns (one pass of the 1D shell loop on the machine of 0.1.0, kept as the
  * unit): *plan for planning a scene of p's geometry (sphstab_scene_alloc
  * or a geometry change, with the 2D/3D zone grid of its first search over
- * every mode), *cell for one sphstab_cell_eval(sc, theta, what) on it
+ * every mode when theta is NULL; a scene asked single modes plans none),
+ * *cell for one sphstab_cell_eval(sc, theta, what) on it
  * (theta NULL or not, as the call will have it).  It is the map plan's
  * cost model (sphstab_map_plan_cost) for one scene: by dimension and
  * lattice, from the support radius kappa h/dx, its constants measured on
