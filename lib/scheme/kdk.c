@@ -169,11 +169,59 @@ static int kdk_huge(double r, double sv, double dt, double *re, double *im, doub
   return 0;
 }
 
+/* The damped pair at small r dt (alpha = r dt <= 1e-3, |s| dt^2 <= 8):
+ * where the roots re, im (3) hold a complex pair and a real root, the
+ * pair's ln|lambda| / dt and the real root from the product of the roots,
+ * |lambda|^2 rho = -alpha / 2, written without cancellation.  The cubic is
+ * lambda q0(lambda) + (alpha / 2)(3 lambda - 1)(lambda - 1), q0 = lambda^2
+ * - (2 + sigma) lambda + 1, so its real root rho = -(alpha / 2)(1 + alpha
+ * e) with
+ *
+ *   e = (1 + alpha e)(1 - sigma / 2 - rho) / q0(rho),
+ *
+ * a fixed point that contracts by about alpha (from e = 1 - sigma / 2,
+ * the first order), and |lambda|^2 = 1 / (1 + alpha e): ln|lambda| / dt =
+ * -(r e / 2) log1p(alpha e) / (alpha e), negative for every r > 0 however
+ * small (from the roots themselves 2 Re mu + |mu|^2 is -alpha (2 - sigma)
+ * plus the round-off of mu, a few eps |mu|, which wins below alpha ~
+ * 1e-17).  Rewrites re[2] (the real root, moved there), ln (3) and *rate;
+ * nothing when there is no complex pair. */
+static void kdk_damped(double r, double sv, double dt, double *re, double *im, double *ln,
+                       double *rate)
+{
+  double a = r * dt, sg = sv * dt * dt, e = 1.0 - 0.5 * sg, rho = -0.5 * a, t;
+  int i, k = -1, it;
+  if (!(a <= 1e-3) || !(fabs(sg) <= 8.0))
+    return;
+  for (i = 0; i < 3; i++)
+    if (im[i] == 0.0)
+      k = k < 0 ? i : 3; /* the one real root (3: more than one) */
+  if (k < 0 || k > 2)
+    return;
+  for (it = 0; it < 40; it++) {
+    double en;
+    rho = -0.5 * a * (1.0 + a * e);
+    en = (1.0 + a * e) * (1.0 - 0.5 * sg - rho) / (1.0 - (2.0 + sg) * rho + rho * rho);
+    if (en == e)
+      break;
+    e = en;
+  }
+  if (k != 2) {
+    t = re[k], re[k] = re[2], re[2] = t;
+    t = im[k], im[k] = im[2], im[2] = t;
+    t = ln[k], ln[k] = ln[2], ln[2] = t;
+  }
+  re[2] = rho;
+  ln[0] = ln[1] = -0.5 * r * e * sphstab__log1p_ratio(a * e);
+  ln[2] = rho != 0.0 ? log(-rho) / dt : -HUGE_VAL;
+  *rate = fmax(ln[0], ln[2]);
+}
+
 /* KDK: the three roots and the rate. */
 static size_t roots(const sphstab__integrator_type *it, double r, double sv, double dt, double *re,
                     double *im, double *rate, double *ln)
 {
-  double alpha = r * dt, sigma = sv * dt * dt, best = -HUGE_VAL;
+  double alpha = r * dt, sigma = sv * dt * dt, best = -HUGE_VAL, l[3];
   cplx z[3];
   size_t i;
   int mu_form;
@@ -195,7 +243,10 @@ static size_t roots(const sphstab__integrator_type *it, double r, double sv, dou
     return 3;
   }
   if (alpha <= 1e-3 && fabs(sigma) <= 1e-6) {
-    kdk_tiny(r, sv, dt, re, im, rate, ln);
+    kdk_tiny(r, sv, dt, re, im, rate, l);
+    kdk_damped(r, sv, dt, re, im, l, rate);
+    if (ln != NULL)
+      memcpy(ln, l, sizeof l);
     return 3;
   }
   /* lambda = 1 + mu where |s| dt^2 and r dt are at most 1:
@@ -209,14 +260,15 @@ static size_t roots(const sphstab__integrator_type *it, double r, double sv, dou
     return 0;
   }
   for (i = 0; i < 3; i++) {
-    double l = (mu_form ? ln1p_abs(z[i]) : log(cabs(z[i]))) / dt;
-    best = fmax(best, l);
-    if (ln != NULL)
-      ln[i] = l;
+    l[i] = (mu_form ? ln1p_abs(z[i]) : log(cabs(z[i]))) / dt;
+    best = fmax(best, l[i]);
     re[i] = (mu_form ? 1.0 : 0.0) + creal(z[i]);
     im[i] = cimag(z[i]);
   }
   *rate = best;
+  kdk_damped(r, sv, dt, re, im, l, rate);
+  if (ln != NULL)
+    memcpy(ln, l, sizeof l);
   return 3;
 }
 

@@ -33,6 +33,37 @@ typedef double complex cplx;
 
 static double ln1p_abs(cplx mu) { return sphstab__log1p_abs(creal(mu), cimag(mu)); }
 
+/* ln|lambda| of PEC's root near 1 for a complex z = dt omega with |z| <=
+ * 1/4, where 2 Re mu + |mu|^2 loses its terms' size (|z|^2) to round-off
+ * and what remains, the damping 2 Re z against the growth |z|^4 / 2, is
+ * smaller: lambda = P + tau with P = 1 + z + z^2 / 2 (EPEC's root) and
+ * tau the small root of tau^2 + B tau + c, B = 1 + z / 2 + z^2, c = z^3 (1
+ * + z) / 4 (lambda's quadratic in tau), tau = -c / D, D = B + tau, written
+ * tau = -(z^3 / 4) t, t = 1 + t1, t1 = (z / 2 - z^2 - tau) / D.  Then
+ *
+ *   |lambda|^2 - 1 = (|P|^2 - 1) + 2 Re(conj(P) tau) + |tau|^2,
+ *   |P|^2 - 1 = 2x + 2x^2 + x |z|^2 + |z|^4 / 4,
+ *   2 Re(conj(P) tau) = -(Re A (1 + Re t1) - Im A Im t1) / 2,
+ *   A = conj(P) z^3 = z^3 + |z|^2 z^2 + |z|^4 z / 2,
+ *
+ * x = Re z, every real and imaginary part written out in x and y = Im z,
+ * so that the terms without x (which cancel to y^4 / 2) are formed exactly
+ * as such and the damping keeps its own terms: a few eps of |x| + |z|^4,
+ * exact in sign.  A and t1 are of order |z|^3 and |z|, tau of |z|^3. */
+static double pec_ln_near(cplx z)
+{
+  double x = creal(z), y = cimag(z), n2 = x * x + y * y;
+  cplx B = 1.0 + 0.5 * z + z * z, c = 0.25 * z * z * z * (1.0 + z), tau, t1;
+  double qp = 2.0 * x + 2.0 * x * x + x * n2 + 0.25 * n2 * n2, ra, ia, q;
+  tau = -2.0 * c / (B + csqrt(B * B - 4.0 * c));
+  t1 = (0.5 * z - z * z - tau) / (B + tau);
+  ra = x * (x * x - 3.0 * y * y) + n2 * (x * x - y * y) + 0.5 * n2 * n2 * x;
+  ia = y * (3.0 * x * x - y * y) + 2.0 * x * y * n2 + 0.5 * n2 * n2 * y;
+  q = qp - 0.5 * (ra * (1.0 + creal(t1)) - ia * cimag(t1)) +
+      0.0625 * n2 * n2 * n2 * ((1.0 + creal(t1)) * (1.0 + creal(t1)) + cimag(t1) * cimag(t1));
+  return 0.5 * sphstab__log1p(q);
+}
+
 /* PEC: the two roots of lambda^2 - (1 + 3 z / 2) lambda + z / 2 for
  * z = dt omega, their ln|lambda| in ln[2] (ln may be NULL) and the
  * largest. */
@@ -63,7 +94,10 @@ static double pec_pair(cplx z, double *re, double *im, double *ln)
   im[0] = cimag(l1);
   re[1] = creal(l2);
   im[1] = cimag(l2);
-  g1 = cabs(mu) <= 1.0 ? ln1p_abs(mu) : log(cabs(l1));
+  if (cimag(z) != 0.0 && cabs(z) <= 0.25)
+    g1 = pec_ln_near(z);
+  else
+    g1 = cabs(mu) <= 1.0 ? ln1p_abs(mu) : log(cabs(l1));
   g2 = l2 != 0.0 ? log(cabs(l2)) : -HUGE_VAL;
   if (ln != NULL) {
     ln[0] = g1;
