@@ -32,7 +32,9 @@
  * dt -> 0; below |s| dt^2 = 1e-6 as 1 + dt nu, nothing of order dt^2
  * formed), and ln|lambda| as log1p(2 Re mu + |mu|^2) / 2: a few eps
  * relative to |mu|, except that a nearly neutral oscillation
- * (2 Re mu ~ -|mu|^2) loses a factor 1 / |mu|^2; above 2^900 the cubic is
+ * (2 Re mu ~ -|mu|^2) loses a factor 1 / |mu|^2, except that a complex
+ * pair at r dt <= 1e-3 has its modulus from the product of the roots
+ * (kdk_damped: a few eps of its damping, negative for every r > 0); above 2^900 the cubic is
  * scaled by a power of two (the rate from the logarithms, as the
  * leapfrog's).  The cubic's roots come from the small QR (core/hqr.c) on
  * its companion and up to three Newton steps on the cubic itself.  The general

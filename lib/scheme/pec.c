@@ -26,7 +26,10 @@
  * 1 + (omega dt)^4 / 2 + O((omega dt)^6).  Accuracy: lambda = 1 + mu with
  * mu from the quadratic in mu (no cancellation) and ln|lambda| as
  * log1p(2 Re mu + |mu|^2) / 2: a few eps relative to |mu|, except for a
- * nearly neutral oscillation, where 1 / |mu|^2 of that is lost.
+ * nearly neutral oscillation, where 1 / |mu|^2 of that is lost; so for a
+ * complex z with |z| <= 1/4 |lambda|^2 - 1 is formed term by term instead
+ * (pec_ln_near: a few eps of the damping and of the growth |z|^4 / 2,
+ * exact in sign).
  */
 
 typedef double complex cplx;
