@@ -1,4 +1,5 @@
 /* test_regress.c: regression tests for library defects found by the stress sweeps and the fuzzer. */
+#include <complex.h>
 #include <stdlib.h>
 
 #include "check.h"
@@ -468,6 +469,186 @@ static void test_stress_tensor_overflow(void)
   test_end();
 }
 
+/*
+ * Found by make fuzz (tests/fuzz_scene.c): 1D KDK with a viscosity so small
+ * that r dt is below the round-off of the cubic's roots (alpha 1e-300 to
+ * 1e-20; alpha = 0 was exact) reported a stable scene's decaying
+ * oscillations as growing at dt < dt_max: Wendland C2, symmetric form,
+ * summation density, Tait, dx 1.116, h/dx 2.8875, dt 0.1116 gave a fastest
+ * rate of 4.3e-17 (the fuzzer's scene 3.9e-18) for 0, and a rate > 0 on a
+ * third of the modes; PEC the same below its own dt_max (1.1e-116 at alpha
+ * 1e-300, dt = dt_max / 2).  |lambda|^2 - 1 came from 2 Re mu + |mu|^2,
+ * lambda = 1 + mu, whose round-off (a few eps |mu|^2) beat the damping
+ * (of order r dt).  Checked here for KDK (at three dt: the kdk_tiny, mu
+ * and lambda forms of kdk.c), PEC and EPEC (at dt_max / 2, which scales
+ * as alpha^(1/3)): the verdict STABLE, dt < dt_max, the fastest rate
+ * exactly +0 (analysis.h: positive only for dt > dt_max), and the rate at
+ * three modes against values derived here in long double, not by the
+ * library's forms, from the library's r and s (sphstab_rs: the inputs,
+ * not under test):
+ *
+ *   KDK (the damped pair of lambda^3 - (2 + sigma - 3a/2) lambda^2 +
+ *   (1 - 2a) lambda + a/2, a = r dt, sigma = s dt^2): for a <= 1e-9 the
+ *   perturbation series about a = 0, where lambda0 = e^{i phi}, cos phi =
+ *   1 + sigma / 2, is exactly on the unit circle: ln|lambda| = a Re(l1) +
+ *   a^2 Re(l2 - l1^2 / 2) + O(a^3), l1 = lambda1 / lambda0, l2 =
+ *   lambda2 / lambda0 from implicit differentiation of the cubic
+ *   (truncation a^2 relative, below 1e-18); above, Newton on the cubic in
+ *   long double from that series, ln|lambda| = log|lambda| (error about
+ *   1e-19 absolute, so below 1e-15 relative for the a >= 1e-4 used);
+ *   PEC (lambda^2 - (1 + 3z/2) lambda + z/2, z = dt omega, omega = -r/2 +
+ *   i sqrt(-s - r^2/4)): for |z|^2 <= 1e-6 |lambda|^2 - 1 as the series in
+ *   x = Re z, y = Im z to total degree 8 (from lambda's series 1 + z +
+ *   z^2/2 - z^3/4 - z^4/8 + 5z^5/16 - 3z^6/32 - 21z^7/64 + 51z^8/128, its
+ *   |.|^2 expanded by sympy; the pure-y terms start at y^4 / 2, the
+ *   truncation is y^10 or x y^8, below 1e-18 relative here); above, mu in
+ *   long double by the stable quadratic formula and 2 Re mu + |mu|^2
+ *   (error about 1e-19 |z|^2 against a damping of order r dt);
+ *   EPEC (lambda = 1 + z + z^2 / 2): |lambda|^2 - 1 = 2x + 2x^2 + x^3 +
+ *   x y^2 + x^2 y^2 + (x^2 - y^2)^2 / 4, exact, in long double.
+ *
+ * Tolerance 1e-12 relative: the library's rates are a few eps of the
+ * damping (kdk.c, pec.c; against 60-digit roots the worst of 9000 random
+ * pairs was 9.4e-14); the references are better than 1e-15.  Before the
+ * fix alpha <= 1e-20 had the wrong sign and alpha 1e-12 was off by 1e-5
+ * (KDK) to 1e-2 (PEC).  Where |lambda|^2 - 1 is below DBL_MIN / eps (PEC
+ * and EPEC at alpha 1e-300: r dt ~ 1e-400) the double result is 0 or a
+ * subnormal remnant: only reference <= rate <= 0 is checked.  Alpha 0.01
+ * is the moderate case the fix must not move beyond round-off (r dt 1e-3
+ * to 2e-3 at dt 0.1116: both sides of kdk.c's 1e-3).
+ */
+typedef long double complex ld_cplx;
+
+/* KDK's damped-pair rate ln|lambda| / dt at (r, s, dt), by the method
+ * above. */
+static long double kdk_reference(long double r, long double s, long double dt)
+{
+  long double a = r * dt, sg = s * dt * dt, c = 1 + sg / 2, sn = sqrtl(-sg * (1 + sg / 4));
+  ld_cplx l0 = c + sn * I, pl, pa, pll, pla, l1, l2, x;
+  int i;
+  pl = 3 * l0 * l0 - 2 * (2 + sg) * l0 + 1;
+  pa = 1.5L * l0 * l0 - 2 * l0 + 0.5L;
+  pll = 6 * l0 - 2 * (2 + sg);
+  pla = 3 * l0 - 2;
+  l1 = -pa / pl;
+  l2 = -(0.5L * pll * l1 * l1 + pla * l1) / pl;
+  if (a <= 1e-9L)
+    return r * (creall(l1 / l0) + a * creall(l2 / l0 - 0.5L * (l1 / l0) * (l1 / l0)));
+  x = l0 + a * l1 + a * a * l2;
+  for (i = 0; i < 60; i++) {
+    ld_cplx f = ((x - (2 + sg - 1.5L * a)) * x + (1 - 2 * a)) * x + 0.5L * a;
+    ld_cplx df = (3 * x - 2 * (2 + sg - 1.5L * a)) * x + (1 - 2 * a);
+    x -= f / df;
+  }
+  return logl(cabsl(x)) / dt;
+}
+
+/* |lambda|^2 - 1 of PEC's root near 1 (which = 0) or of EPEC's root
+ * (which = 1) at (r, s, dt), by the method above. */
+static long double fpoly_reference_q(int which, long double r, long double s, long double dt)
+{
+  ld_cplx z = dt * (-r / 2 + sqrtl(-s - r * r / 4) * I), w, mu;
+  long double x = creall(z), y = cimagl(z), x2 = x * x, y2 = y * y;
+  if (which == 1)
+    return 2 * x + 2 * x2 + x2 * x + x * y2 + x2 * y2 + (x2 - y2) * (x2 - y2) / 4;
+  if (x2 + y2 <= 1e-6L) {
+    long double y4 = y2 * y2, x3 = x2 * x;
+    return 2 * x + 2 * x2 + x3 / 2 - x2 * x2 / 2 + x3 * x2 / 8 + 3 * x3 * x3 / 8 -
+           15 * x3 * x2 * x2 / 32 - 3 * x2 * x2 * x2 * x2 / 32 + y4 / 2 + y4 * y2 + 49 * y4 * y4 / 32 +
+           x * (2.5L * y2 + 29 * y4 / 8 + 89 * y4 * y2 / 32) + x2 * (2 * y2 - 45 * y4 / 8 - 123 * y4 * y2 / 4) +
+           x3 * (-25 * y2 / 4 - 749 * y4 / 32) + x2 * x2 * (-y2 / 4 + 909 * y4 / 16) + x3 * x2 * 491 * y2 / 32 -
+           13 * x3 * x3 * y2;
+  }
+  w = 1 - 1.5L * z;
+  mu = 2 * z / (w + csqrtl(w * w + 4 * z));
+  return 2 * creall(mu) + cabsl(mu) * cabsl(mu);
+}
+
+static void test_tiny_viscosity(void)
+{
+  static const double alphas[] = {1e-300, 1e-100, 1e-20, 1e-12, 0.01};
+  static const double theta[] = {0.547, 1.5, 2.9};
+  static const sphstab_integrator ig[] = {SPHSTAB_INTEGRATOR_KDK, SPHSTAB_INTEGRATOR_PEC,
+                                          SPHSTAB_INTEGRATOR_EPEC};
+  static const char *const name[] = {"kdk", "pec", "epec"};
+  sphstab_params p;
+  sphstab_scene *s;
+  sphstab_verdict v;
+  double dtm, dts[3], th, rate, got, r, sv;
+  size_t a, g, t, j, nd;
+  int st;
+  test_begin("a tiny viscosity: a stable scene's fastest rate is 0, KDK, PEC and EPEC (fuzzer)");
+  for (g = 0; g < 3; g++)
+    for (a = 0; a < sizeof alphas / sizeof alphas[0]; a++) {
+      sphstab_params_init(&p);
+      p.kernel = sphstab_kernel_find("wendland-c2");
+      p.form = SPHSTAB_FORM_SYMMETRIC;
+      p.density = SPHSTAB_DENSITY_SUMMATION;
+      p.eos = SPHSTAB_EOS_TAIT;
+      p.dx = 1.116;
+      p.h = 2.8875 * p.dx;
+      p.mass = 1.37;
+      p.bulk_modulus = 2.385;
+      p.rho0 = 1.0;
+      p.alpha = alphas[a];
+      p.epsilon = 0.01;
+      p.integrator = ig[g];
+      p.dt = 0.1116;
+      s = sphstab_scene_alloc(&p, &st);
+      dtm = -1.0;
+      check_true(s != NULL && sphstab_dt_max(s, &dtm) == SPHSTAB_OK && dtm > 0, "%s alpha %g: dt_max %g",
+                 name[g], alphas[a], dtm);
+      sphstab_scene_free(s);
+      if (!(dtm > 0))
+        continue;
+      nd = 1;
+      dts[0] = 0.5 * dtm;
+      if (g == 0) {
+        dts[1] = 0.1116; /* the fuzzer's: mu form (|s| dt^2 up to 0.1) */
+        dts[2] = 1e-4;   /* kdk_tiny (|s| dt^2 below 1e-6); dt_max / 2 is the lambda form */
+        nd = 3;
+      }
+      for (j = 0; j < nd; j++) {
+        p.dt = dts[j];
+        s = sphstab_scene_alloc(&p, &st);
+        if (s == NULL) {
+          check_true(0, "%s alpha %g dt %g: plan %d", name[g], alphas[a], p.dt, st);
+          continue;
+        }
+        check_true(sphstab_stability(s, &v, &dtm) == SPHSTAB_OK && v == SPHSTAB_STABLE && p.dt < dtm,
+                   "%s alpha %g dt %g: stable, dt < dt_max %g", name[g], alphas[a], p.dt, dtm);
+        th = rate = -1.0;
+        check_true(sphstab_max_growth(s, &th, &rate) == SPHSTAB_OK && rate == 0.0 && !signbit(rate),
+                   "%s alpha %g dt %g: fastest rate %g at theta %g, want +0", name[g], alphas[a], p.dt,
+                   rate, th);
+        for (t = 0; t < sizeof theta / sizeof theta[0]; t++) {
+          long double want, q = 0;
+          got = 1.0;
+          if (sphstab_rs(s, theta[t], &r, &sv) != SPHSTAB_OK ||
+              sphstab_growth_rate(s, theta[t], &got) != SPHSTAB_OK) {
+            check_true(0, "%s alpha %g theta %g: status", name[g], alphas[a], theta[t]);
+            continue;
+          }
+          if (g == 0) {
+            want = kdk_reference(r, sv, p.dt);
+          } else {
+            q = fpoly_reference_q(g == 2, r, sv, p.dt);
+            want = log1pl(q) / (2 * (long double)p.dt);
+          }
+          if (g != 0 && fabsl(q) < DBL_MIN / DBL_EPSILON)
+            check_true(got <= 0.0 && got >= (double)want * (1.0 + 1e-12),
+                       "%s alpha %g theta %g: rate %g in [%Lg, 0] (|lambda|^2 - 1 below DBL_MIN / eps)",
+                       name[g], alphas[a], theta[t], got, want);
+          else
+            check_rel(got, (double)want, 1e-12, "%s alpha %g dt %g theta %g: rate", name[g], alphas[a],
+                      p.dt, theta[t]);
+        }
+        sphstab_scene_free(s);
+      }
+    }
+  test_end();
+}
+
 int main(void)
 {
   test_narrow_bands();
@@ -478,5 +659,6 @@ int main(void)
   test_phase_first_bounds();
   test_materials_bits();
   test_stress_tensor_overflow();
+  test_tiny_viscosity();
   return check_summary();
 }
