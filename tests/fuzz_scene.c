@@ -802,18 +802,15 @@ static void searches_k(const sphstab_scene *sc, reader *r)
      * fastest mode (analysis.h, sphstab_dt_max). */
     if (stv == SPHSTAB_OK && stg == SPHSTAB_OK && v == SPHSTAB_UNSTABLE)
       REQUIRE(rate > 0);
-    /* ... and otherwise the fastest rate is positive only for dt > dt_max.
-     * Exactly so for the leapfrog; for KDK, PEC and EPEC only to
-     * |lambda| - 1 <= 1e-12, because of an open defect this fuzzer found
-     * (reported 2026-12-24, issue 21 class 1): 1D KDK with a viscosity
-     * so small that r dt is below the round-off of the cubic's roots
-     * (alpha 1e-300 .. 1e-20, r == 0 is exact) reports a decaying or
-     * neutral mode as growing by a few 1e-18 (wendland-c2, symmetric form,
-     * summation, Tait, dx 1.116, h/dx 2.8875, dt 0.1116 < dt_max 6.04:
-     * STABLE, fastest rate 3.9e-18 at theta 0.547).  Make this exact for
-     * every integrator when that is fixed. */
+    /* ... and otherwise the fastest rate is positive only for dt > dt_max,
+     * exactly, under every integrator.  (KDK and PEC once reported a
+     * decaying oscillation as growing by a few 1e-18 where r dt was below
+     * the round-off of their roots, alpha 1e-300 .. 1e-20: wendland-c2,
+     * symmetric form, summation, Tait, dx 1.116, h/dx 2.8875, dt 0.1116 <
+     * dt_max 6.04, KDK: STABLE, fastest rate 3.9e-18 at theta 0.547;
+     * tests/test_regress.c, test_tiny_viscosity.) */
     if (stv == SPHSTAB_OK && stg == SPHSTAB_OK && v != SPHSTAB_UNSTABLE && p.dt <= dtm)
-      REQUIRE(p.integrator == SPHSTAB_INTEGRATOR_LEAPFROG ? rate == 0 : rate * p.dt <= 1e-12);
+      REQUIRE(rate == 0);
   }
   st = sphstab_max_growth(sc, th, &rate);
   REQUIRE(known_status(st) && (dim == 1 || st == SPHSTAB_ENOTSUP));

@@ -493,9 +493,10 @@ static void test_stress_tensor_overflow(void)
  *   1 + sigma / 2, is exactly on the unit circle: ln|lambda| = a Re(l1) +
  *   a^2 Re(l2 - l1^2 / 2) + O(a^3), l1 = lambda1 / lambda0, l2 =
  *   lambda2 / lambda0 from implicit differentiation of the cubic
- *   (truncation a^2 relative, below 1e-18); above, Newton on the cubic in
- *   long double from that series, ln|lambda| = log|lambda| (error about
- *   1e-19 absolute, so below 1e-15 relative for the a >= 1e-4 used);
+ *   (truncation a^2 relative, below 1e-18); above, Newton in long double
+ *   from that series on the cubic in mu = lambda - 1, ln|lambda| =
+ *   log1p(2 Re mu + |mu|^2) / 2 (its round-off, about 1e-19 |mu|^2, is
+ *   below 1e-15 of the damping for the a >= 2e-6 used);
  *   PEC (lambda^2 - (1 + 3z/2) lambda + z/2, z = dt omega, omega = -r/2 +
  *   i sqrt(-s - r^2/4)): for |z|^2 <= 1e-6 |lambda|^2 - 1 as the series in
  *   x = Re z, y = Im z to total degree 8 (from lambda's series 1 + z +
@@ -509,9 +510,11 @@ static void test_stress_tensor_overflow(void)
  *
  * Tolerance 1e-12 relative: the library's rates are a few eps of the
  * damping (kdk.c, pec.c; against 60-digit roots the worst of 9000 random
- * pairs was 9.4e-14); the references are better than 1e-15.  Before the
- * fix alpha <= 1e-20 had the wrong sign and alpha 1e-12 was off by 1e-5
- * (KDK) to 1e-2 (PEC).  Where |lambda|^2 - 1 is below DBL_MIN / eps (PEC
+ * pairs was 9.4e-14, here 9.5e-16); the references are better than 1e-15.
+ * Before the fix 58 of these checks failed: a fastest rate > 0 at alpha <=
+ * 1e-20 (KDK) and <= 1e-100 (PEC), rates of the wrong sign or size there,
+ * PEC's off by 4.9e-3 at 1e-20, and at 1e-12 by up to 1.4e-5 (KDK) and
+ * 2.7e-8 (PEC); EPEC and alpha 0.01 passed.  Where |lambda|^2 - 1 is below DBL_MIN / eps (PEC
  * and EPEC at alpha 1e-300: r dt ~ 1e-400) the double result is 0 or a
  * subnormal remnant: only reference <= rate <= 0 is checked.  Alpha 0.01
  * is the moderate case the fix must not move beyond round-off (r dt 1e-3
@@ -521,10 +524,10 @@ typedef long double complex ld_cplx;
 
 /* KDK's damped-pair rate ln|lambda| / dt at (r, s, dt), by the method
  * above. */
-static long double kdk_reference(long double r, long double s, long double dt)
+static long double kdk_reference(double rd, double sd, double dtd)
 {
-  long double a = r * dt, sg = s * dt * dt, c = 1 + sg / 2, sn = sqrtl(-sg * (1 + sg / 4));
-  ld_cplx l0 = c + sn * I, pl, pa, pll, pla, l1, l2, x;
+  long double r = (long double)rd, s = (long double)sd, dt = (long double)dtd, a = r * dt, sg = s * dt * dt, c = 1 + sg / 2, sn = sqrtl(-sg * (1 + sg / 4));
+  ld_cplx l0 = c + sn * (ld_cplx)I, pl, pa, pll, pla, l1, l2, x;
   int i;
   pl = 3 * l0 * l0 - 2 * (2 + sg) * l0 + 1;
   pa = 1.5L * l0 * l0 - 2 * l0 + 0.5L;
@@ -534,20 +537,24 @@ static long double kdk_reference(long double r, long double s, long double dt)
   l2 = -(0.5L * pll * l1 * l1 + pla * l1) / pl;
   if (a <= 1e-9L)
     return r * (creall(l1 / l0) + a * creall(l2 / l0 - 0.5L * (l1 / l0) * (l1 / l0)));
-  x = l0 + a * l1 + a * a * l2;
+  /* mu = lambda - 1 from lambda0 - 1 = sigma / 2 + i sin(phi) and the
+   * series: Newton on the cubic in mu (lambda = 1 + mu substituted),
+   * mu^3 + (1 - sigma + 3a/2) mu^2 + (a - 2 sigma) mu - sigma. */
+  x = sg / 2 + sn * (ld_cplx)I + a * l1 + a * a * l2;
   for (i = 0; i < 60; i++) {
-    ld_cplx f = ((x - (2 + sg - 1.5L * a)) * x + (1 - 2 * a)) * x + 0.5L * a;
-    ld_cplx df = (3 * x - 2 * (2 + sg - 1.5L * a)) * x + (1 - 2 * a);
+    ld_cplx f = ((x + (1 - sg + 1.5L * a)) * x + (a - 2 * sg)) * x - sg;
+    ld_cplx df = (3 * x + 2 * (1 - sg + 1.5L * a)) * x + (a - 2 * sg);
     x -= f / df;
   }
-  return logl(cabsl(x)) / dt;
+  return log1pl(2 * creall(x) + cabsl(x) * cabsl(x)) / (2 * dt);
 }
 
 /* |lambda|^2 - 1 of PEC's root near 1 (which = 0) or of EPEC's root
  * (which = 1) at (r, s, dt), by the method above. */
-static long double fpoly_reference_q(int which, long double r, long double s, long double dt)
+static long double fpoly_reference_q(int which, double rd, double sd, double dtd)
 {
-  ld_cplx z = dt * (-r / 2 + sqrtl(-s - r * r / 4) * I), w, mu;
+  long double r = (long double)rd, s = (long double)sd, dt = (long double)dtd;
+  ld_cplx z = dt * (-r / 2 + sqrtl(-s - r * r / 4) * (ld_cplx)I), w, mu;
   long double x = creall(z), y = cimagl(z), x2 = x * x, y2 = y * y;
   if (which == 1)
     return 2 * x + 2 * x2 + x2 * x + x * y2 + x2 * y2 + (x2 - y2) * (x2 - y2) / 4;
@@ -596,8 +603,9 @@ static void test_tiny_viscosity(void)
       p.dt = 0.1116;
       s = sphstab_scene_alloc(&p, &st);
       dtm = -1.0;
-      check_true(s != NULL && sphstab_dt_max(s, &dtm) == SPHSTAB_OK && dtm > 0, "%s alpha %g: dt_max %g",
-                 name[g], alphas[a], dtm);
+      st = s != NULL ? sphstab_dt_max(s, &dtm) : st;
+      check_true(s != NULL && st == SPHSTAB_OK && dtm > 0, "%s alpha %g: dt_max %g (status %d)",
+                 name[g], alphas[a], dtm, st);
       sphstab_scene_free(s);
       if (!(dtm > 0))
         continue;
@@ -615,12 +623,15 @@ static void test_tiny_viscosity(void)
           check_true(0, "%s alpha %g dt %g: plan %d", name[g], alphas[a], p.dt, st);
           continue;
         }
-        check_true(sphstab_stability(s, &v, &dtm) == SPHSTAB_OK && v == SPHSTAB_STABLE && p.dt < dtm,
-                   "%s alpha %g dt %g: stable, dt < dt_max %g", name[g], alphas[a], p.dt, dtm);
+        st = sphstab_stability(s, &v, &dtm);
+        check_true(st == SPHSTAB_OK && v == SPHSTAB_STABLE && p.dt < dtm,
+                   "%s alpha %g dt %g: stable (%d, status %d), dt < dt_max %g", name[g], alphas[a],
+                   p.dt, (int)v, st, dtm);
         th = rate = -1.0;
-        check_true(sphstab_max_growth(s, &th, &rate) == SPHSTAB_OK && rate == 0.0 && !signbit(rate),
-                   "%s alpha %g dt %g: fastest rate %g at theta %g, want +0", name[g], alphas[a], p.dt,
-                   rate, th);
+        st = sphstab_max_growth(s, &th, &rate);
+        check_true(st == SPHSTAB_OK && rate == 0.0 && !signbit(rate),
+                   "%s alpha %g dt %g: fastest rate %g at theta %g (status %d), want +0", name[g],
+                   alphas[a], p.dt, rate, th, st);
         for (t = 0; t < sizeof theta / sizeof theta[0]; t++) {
           long double want, q = 0;
           got = 1.0;
@@ -635,7 +646,7 @@ static void test_tiny_viscosity(void)
             q = fpoly_reference_q(g == 2, r, sv, p.dt);
             want = log1pl(q) / (2 * (long double)p.dt);
           }
-          if (g != 0 && fabsl(q) < DBL_MIN / DBL_EPSILON)
+          if (g != 0 && fabsl(q) < (long double)(DBL_MIN / DBL_EPSILON))
             check_true(got <= 0.0 && got >= (double)want * (1.0 + 1e-12),
                        "%s alpha %g theta %g: rate %g in [%Lg, 0] (|lambda|^2 - 1 below DBL_MIN / eps)",
                        name[g], alphas[a], theta[t], got, want);
