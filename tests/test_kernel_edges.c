@@ -9,6 +9,7 @@
 
 #include "check.h"
 #include "sphstab.h"
+#include "kernel/kernel.h" /* sphstab__kernel_floors */
 
 /*
  * Each test here failed (or hung) before the fix it guards; `test_kernel_edges
@@ -889,6 +890,39 @@ static void test_gaussian_wide(void)
   test_end();
 }
 
+/* The round-off floors a scene takes from the two samples its kernel
+ * names (kernel.c's floor_at) are those of every sample, bit for bit:
+ * every kernel of the table, and the Gaussian of cutoffs across the range
+ * (whose samples are found at allocation). */
+static void test_floor_samples(void)
+{
+  static const double cutoffs[] = {SPHSTAB_GAUSSIAN_CUTOFF_MIN, 1.7, 3.0, 4.5, 9.25,
+                                   SPHSTAB_GAUSSIAN_CUTOFF_MAX};
+  size_t i, n = sphstab_kernel_count();
+  if (!wanted("floor_samples"))
+    return;
+  test_begin("the round-off floors from the named samples equal those of every sample");
+  for (i = 0; i < n + sizeof cutoffs / sizeof cutoffs[0]; i++) {
+    sphstab_kernel *g = NULL;
+    const sphstab_kernel *k = sphstab_kernel_get(i);
+    double m[2], all[2];
+    int st = -1;
+    if (i >= n) {
+      k = g = sphstab_kernel_gaussian_alloc(cutoffs[i - n], &st);
+      check_int(st, SPHSTAB_OK, "gaussian_alloc(%g)", cutoffs[i - n]);
+      if (g == NULL)
+        continue;
+    }
+    sphstab__kernel_floors(k, 0, m);
+    sphstab__kernel_floors(k, 1, all);
+    check_true(same(m[0], all[0]) && same(m[1], all[1]) && all[0] > 0.0 && all[1] > 0.0,
+               "%s: floors %.17g %.17g, from every sample %.17g %.17g", sphstab_kernel_name(k),
+               m[0], m[1], all[0], all[1]);
+    sphstab_kernel_free(g);
+  }
+  test_end();
+}
+
 int main(int argc, char **argv)
 {
   if (argc > 1)
@@ -907,5 +941,6 @@ int main(int argc, char **argv)
   test_gaussian_input();
   test_gaussian_truncation();
   test_gaussian_wide();
+  test_floor_samples();
   return check_summary();
 }

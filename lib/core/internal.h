@@ -42,6 +42,11 @@ struct sphstab_kernel {
   int inl;         /* its f and f' inline in the integrator's pair loops (kernel/kernel.h's
                       SPHSTAB__INL_*); 0 (user and allocated kernels): through fn */
   int owned;       /* 1 if allocated: sphstab_kernel_free releases it (0 in the table) */
+  /* The 1D round-off floors' samples (sphstab__kernel_floors): 1 + the j of
+   * q = kappa j / 256 where |f'| and where |f''| are first largest among
+   * the 256 samples, -1 when none is above 0; 0: not known (user kernels),
+   * every sample is taken. */
+  int floor_at[2];
   /* User-defined kernels only. */
   int user;
   double (*uf)(double q, void *data);

@@ -171,7 +171,10 @@ static void quadratic(const sphstab_kernel *k, double q, double o[3])
   o[2] = 0.375;
 }
 
-/* The table.  Normalisations: exact rationals times powers of pi, except the
+/* The table.  floor_at: the samples of the floors' largest |f'| and |f''|
+ * (every other sample is below them by 3e-5 relative or more, the
+ * quadratic's constant f'' excepted: far beyond a change of rounding).
+ * Normalisations: exact rationals times powers of pi, except the
  * truncated Gaussian's: 1/(sqrt(pi) erf 3), 1/(pi (1 - e^-9)),
  * 1/(pi^(3/2) erf 3 - 6 pi e^-9), correctly rounded (gaussian_norms below
  * gives the same doubles at cutoff 3, tests/test_kernel_edges.c checks it). */
@@ -184,7 +187,8 @@ static const sphstab_kernel table[] = {
      .breaks = {1.0, 2.0},
      .edge_continuous = 1,
      .fn = {cubic, cubic, cubic},
-     .inl = SPHSTAB__INL_CUBIC},
+     .inl = SPHSTAB__INL_CUBIC,
+     .floor_at = {86, 1}},
     {.name = "quartic",
      .description = "M5 quartic B-spline, support 2.5h",
      .kappa = 2.5,
@@ -193,7 +197,8 @@ static const sphstab_kernel table[] = {
      .breaks = {0.5, 1.5, 2.5},
      .edge_continuous = 1,
      .fn = {quartic, quartic, quartic},
-     .inl = SPHSTAB__INL_QUARTIC},
+     .inl = SPHSTAB__INL_QUARTIC,
+     .floor_at = {72, 1}},
     {.name = "quintic",
      .description = "M6 quintic B-spline, support 3h",
      .kappa = 3.0,
@@ -202,7 +207,8 @@ static const sphstab_kernel table[] = {
      .breaks = {1.0, 2.0, 3.0},
      .edge_continuous = 1,
      .fn = {quintic, quintic, quintic},
-     .inl = SPHSTAB__INL_QUINTIC},
+     .inl = SPHSTAB__INL_QUINTIC,
+     .floor_at = {66, 1}},
     {.name = "wendland-c2",
      .description = "Wendland C2 (1D: psi_{2,1}; 2D/3D: psi_{3,1}), support 2h",
      .kappa = 2.0,
@@ -211,7 +217,8 @@ static const sphstab_kernel table[] = {
      .breaks = {2.0},
      .edge_continuous = 1,
      .fn = {wendland_c2_1d, wendland_c2_3d, wendland_c2_3d},
-     .fd = {wendland_c2_1d_fd, wendland_c2_3d_fd, wendland_c2_3d_fd}},
+     .fd = {wendland_c2_1d_fd, wendland_c2_3d_fd, wendland_c2_3d_fd},
+     .floor_at = {86, 1}},
     {.name = "wendland-c4",
      .description = "Wendland C4 (1D: psi_{3,2}; 2D/3D: psi_{4,2}), support 2h",
      .kappa = 2.0,
@@ -220,7 +227,8 @@ static const sphstab_kernel table[] = {
      .breaks = {2.0},
      .edge_continuous = 1,
      .fn = {wendland_c4_1d, wendland_c4_3d, wendland_c4_3d},
-     .fd = {wendland_c4_1d_fd, wendland_c4_3d_fd, wendland_c4_3d_fd}},
+     .fd = {wendland_c4_1d_fd, wendland_c4_3d_fd, wendland_c4_3d_fd},
+     .floor_at = {72, 1}},
     {.name = "wendland-c6",
      .description = "Wendland C6 (1D: psi_{4,3}; 2D/3D: psi_{5,3}), support 2h",
      .kappa = 2.0,
@@ -229,7 +237,8 @@ static const sphstab_kernel table[] = {
      .breaks = {2.0},
      .edge_continuous = 1,
      .fn = {wendland_c6_1d, wendland_c6_3d, wendland_c6_3d},
-     .fd = {wendland_c6_1d_fd, wendland_c6_3d_fd, wendland_c6_3d_fd}},
+     .fd = {wendland_c6_1d_fd, wendland_c6_3d_fd, wendland_c6_3d_fd},
+     .floor_at = {62, 1}},
     {.name = "gaussian",
      .description = "Gaussian exp(-q^2) truncated at 3h, renormalised over the truncated support",
      .kappa = 3.0,
@@ -238,7 +247,8 @@ static const sphstab_kernel table[] = {
      .breaks = {3.0},
      .edge_continuous = 0,
      .fn = {gaussian, gaussian, gaussian},
-     .fd = {gaussian_fd, gaussian_fd, gaussian_fd}},
+     .fd = {gaussian_fd, gaussian_fd, gaussian_fd},
+     .floor_at = {61, 1}},
     {.name = "quadratic",
      .description = "quadratic of Johnson, Stryk & Beissel (1996), support 2h",
      .kappa = 2.0,
@@ -247,7 +257,8 @@ static const sphstab_kernel table[] = {
      .breaks = {2.0},
      .edge_continuous = 1,
      .fn = {quadratic, quadratic, quadratic},
-     .fd = {quadratic_fd, quadratic_fd, quadratic_fd}},
+     .fd = {quadratic_fd, quadratic_fd, quadratic_fd},
+     .floor_at = {1, 1}},
 };
 
 #define NKERNEL (sizeof table / sizeof table[0])
@@ -324,8 +335,65 @@ done:
   return sphstab__kernel_done(k, st, status);
 }
 
+/* The largest |f'| and |f''| of the 1D function over every floor sample
+ * into m (fmax's values without its call: they start at 0 and stay
+ * numbers, a NaN sample is skipped) and, unless at is NULL, 1 + the first
+ * j where each is reached into at (-1 when none is above 0). */
+static void floor_scan(const sphstab_kernel *k, double m[2], int at[2])
+{
+  double m1 = 0.0, m2 = 0.0, f[3];
+  int j, j1 = -1, j2 = -1;
+  for (j = 0; j < SPHSTAB__FLOOR_SAMPLES; j++) {
+    double a1, a2;
+    sphstab__kernel_f(k, 1, k->kappa * (double)j / SPHSTAB__FLOOR_SAMPLES, f);
+    a1 = fabs(f[1]);
+    a2 = fabs(f[2]);
+    if (a1 > m1) {
+      m1 = a1;
+      j1 = j + 1;
+    }
+    if (a2 > m2) {
+      m2 = a2;
+      j2 = j + 1;
+    }
+  }
+  m[0] = m1;
+  m[1] = m2;
+  if (at != NULL) {
+    at[0] = j1;
+    at[1] = j2;
+  }
+}
+
+void sphstab__kernel_floors(const sphstab_kernel *k, int all, double m[2])
+{
+  int i;
+  if (all || k->floor_at[0] == 0 || k->floor_at[1] == 0) {
+    floor_scan(k, m, NULL);
+    return;
+  }
+  for (i = 0; i < 2; i++) {
+    double f[3];
+    int j = k->floor_at[i] - 1;
+    m[i] = 0.0;
+    if (j >= 0) {
+      sphstab__kernel_f(k, 1, k->kappa * (double)j / SPHSTAB__FLOOR_SAMPLES, f);
+      m[i] = fabs(f[i + 1]);
+    }
+  }
+}
+
 sphstab_kernel *sphstab__kernel_done(sphstab_kernel *k, int st, int *status)
 {
+  /* A kernel of the library's own functions (the Gaussian of a cutoff)
+   * finds its floors' samples once; a user kernel's callbacks are not
+   * called more than the header states, and its scenes take every sample. */
+  if (st == SPHSTAB_OK && !k->user) {
+    double m[2];
+    floor_scan(k, m, k->floor_at);
+  } else if (st == SPHSTAB_OK) {
+    k->floor_at[0] = k->floor_at[1] = 0;
+  }
   if (st != SPHSTAB_OK) {
     sphstab_kernel_free(k);
     k = NULL;

@@ -7,6 +7,17 @@
 /* Evaluate f, f', f'' of k in dimension dim (1..3) at q >= 0; zero outside. */
 SPHSTAB_HIDDEN void sphstab__kernel_f(const sphstab_kernel *k, int dim, double q, double out[3]);
 
+/* The round-off floors' samples of the 1D function: q = kappa j / N,
+ * j = 0 .. N - 1. */
+#define SPHSTAB__FLOOR_SAMPLES 256
+
+/* The largest |f'| and |f''| of the 1D function over the floors' samples
+ * into m (0 when none is above 0; a NaN sample is skipped): with all, or
+ * where k->floor_at is not known, from every sample, else from the two it
+ * names: the same values (tests/test_kernel_edges.c checks every kernel
+ * of the table and the Gaussian of any cutoff). */
+SPHSTAB_HIDDEN void sphstab__kernel_floors(const sphstab_kernel *k, int all, double m[2]);
+
 /* f, f', f'' of the 1D function for a neighbour shell at q: as
  * sphstab__kernel_f, except exactly on the support edge (q == kappa), where
  * it is the average of the inner limit and 0. */

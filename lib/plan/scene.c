@@ -39,8 +39,6 @@
  * only when it is itself not representable.
  */
 
-#define FLOOR_SAMPLES 256
-
 /* Search grid size: 32 points per period of the fastest term, cos(2 n theta). */
 static size_t grid_size(size_t n) { return 32 * (n + 1); }
 
@@ -139,22 +137,14 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
   /* Round-off floors of the shell values: a W'_j or W''_j that should be 0
    * (a shell on an inflection point) comes out as a few eps of the
    * function's largest value on the support, not of its own, which depends
-   * on the compiler's contraction of a*b+c into fused multiply-adds. */
+   * on the compiler's contraction of a*b+c into fused multiply-adds: the
+   * largest |f'| and |f''| over kernel/kernel.h's floor samples (of a
+   * built-in kernel, from the two samples where they are). */
   {
-    /* fmax's values without its call (the floors start at 0 and stay
-     * numbers: a NaN sample is skipped by both), in locals that the
-     * kernel's call cannot alias. */
-    double m1 = 0.0, m2 = 0.0;
-    for (j = 0; j < FLOOR_SAMPLES; j++) {
-      double a1, a2;
-      sphstab__kernel_f(k, 1, k->kappa * (double)j / FLOOR_SAMPLES, f);
-      a1 = fabs(f[1]);
-      a2 = fabs(f[2]);
-      m1 = a1 > m1 ? a1 : m1;
-      m2 = a2 > m2 ? a2 : m2;
-    }
-    s->w1floor = m1;
-    s->w2floor = m2;
+    double m[2];
+    sphstab__kernel_floors(k, 0, m);
+    s->w1floor = m[0];
+    s->w2floor = m[1];
   }
   s->w1floor *= c1 / p->h;
   s->w2floor *= c1 / (p->h * p->h);
