@@ -359,12 +359,16 @@ int sphstab__shells_growth(const sphstab_scene *s, const double *theta, int what
 {
   double t = theta[0], sa, ca, r, sv, raw, g;
   int e;
-  if (s->remedy || (what != SPHSTAB__OUT_SEMI && s->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG) ||
-      !sphstab__finite(t))
+  if (s->remedy || (what != SPHSTAB__OUT_SEMI && s->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG))
     return 0;
-  t = sphstab__reduce_theta(t);
-  if (!(t > 0.0 && t < SPHSTAB__PI))
-    return 0;
+  if (!(t > 0.0 && t < SPHSTAB__PI)) {
+    /* (A t in (0, pi) is finite, and reduce_theta leaves it as it is.) */
+    if (!sphstab__finite(t))
+      return 0;
+    t = sphstab__reduce_theta(t);
+    if (!(t > 0.0 && t < SPHSTAB__PI))
+      return 0;
+  }
   sphstab__sincos_half(0.5 * t, &sa, &ca);
   e = pair_of(s, t, sa, ca, &r, &sv, &raw);
   if (e != SPHSTAB_OK) {

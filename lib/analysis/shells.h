@@ -76,12 +76,7 @@ static inline void sphstab__rs_plain(const sphstab_scene *s, const sphstab__sums
   *sv = s->aK * u->kern + s->aP * u->press;
 }
 
-/* Which sums to compute. */
-#define SPHSTAB__SUM_KERN 1u
-#define SPHSTAB__SUM_PRESS 2u
-#define SPHSTAB__SUM_VISC 4u
-#define SPHSTAB__SUM_ALL 7u
-#define SPHSTAB__SUM_NOSCALE 8u /* skip the round-off scales kabs, pabs (left 0) */
+/* Which sums to compute: core/internal.h's SPHSTAB__SUM_*. */
 /* Sums at theta in (0, pi) for scene s (O(n); no allocation); the sums not
  * asked for are set to 0.  The _sc form takes sin and cos of theta/2 (a
  * batch over equispaced theta computes them by a recurrence). */
@@ -93,8 +88,7 @@ SPHSTAB_HIDDEN void sphstab__sums_eval_sc(const sphstab_scene *s, double theta, 
  * c_T T = 0 and the viscous term when alpha = 0). */
 static inline unsigned sphstab__sums_what(const sphstab_scene *s)
 {
-  return SPHSTAB__SUM_PRESS | (s->aK != 0.0 ? SPHSTAB__SUM_KERN : 0u) |
-         (s->visc_on ? SPHSTAB__SUM_VISC : 0u);
+  return s->sums; /* formed with the scalars (plan/material.h) */
 }
 /* The sums the scalar layer of s needs at theta in [0, pi]; theta = 0 and
  * theta = pi are served from the plan. */
@@ -141,13 +135,12 @@ static inline void sphstab__shells_pair_e(const sphstab_scene *s, double r, doub
 /* The bounds of sphstab__s_clean_at's first test (the scales' largest
  * values over theta, times the rule's factor and 1.02): *ubk for the kernel
  * term, *ubp for the stress term (times |sin theta| with the neighbour
- * density). */
+ * density); formed with the scalars (plan/material.h's
+ * sphstab__shells_consts). */
 static inline void sphstab__shells_clean_bounds(const sphstab_scene *sc, double *ubk, double *ubp)
 {
-  *ubk = 1.02 * sc->ztol * fabs(sc->aK) * sc->kabs_max;
-  *ubp =
-      1.02 * sc->ztol * fabs(sc->aP) *
-      (sc->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? sc->s1abs_max : sc->s1abs_max * sc->s1abs_max);
+  *ubk = sc->ubk;
+  *ubp = sc->ubp;
 }
 
 /* r and s cleaned by the round-off rule of the mode at t in (0, pi) of a
@@ -177,8 +170,8 @@ static SPHSTAB__INLINE int sphstab__shells_pair_at(const sphstab_scene *sc, doub
 /* The leapfrog's rate of the pair (r, s cleaned) with continuity's
  * neutral root: the row's (scheme/leapfrog.c) and sphstab__mode_rate's
  * operations, inline for the loops below. */
-static inline double sphstab__shells_lf_rate(const sphstab_scene *sc, double r, double sv,
-                                             double dt)
+static SPHSTAB__INLINE double sphstab__shells_lf_rate(const sphstab_scene *sc, double r, double sv,
+                                                      double dt)
 {
   double rdt = r * dt, sdt2 = sv * dt * dt, g, re[2], im[2];
   if (sphstab__roots_plain_ok(sv, rdt, sdt2))

@@ -150,28 +150,39 @@ int sphstab_eigenvalues_k(const sphstab_scene *s, const double *theta, double *r
   return SPHSTAB_OK;
 }
 
+/* The mode's path of growth (below): the mode at theta, the integrator
+ * row's rate (or the semi-discrete rate) and the caller's units.  Out of
+ * line, so that its mode record's frame is not set up on the growth
+ * member's path. */
+static int growth_mode(const sphstab_scene *s, const double *theta, int what, double *out)
+{
+  sphstab__mode md;
+  double g;
+  int st;
+  if ((st = sphstab__mode_at(s, theta, SPHSTAB__MODE_RATE, &md)) != SPHSTAB_OK ||
+      (st = what == SPHSTAB__OUT_SEMI ? sphstab__mode_semi(&md, &g)
+                                      : sphstab__mode_rate(s->it, &md, s->q.dt, &g)) != SPHSTAB_OK)
+    return st;
+  return sphstab__growth_out(s, what, g, out);
+}
+
 /* The growth of the mode at theta: what is SPHSTAB__OUT_RATE (per unit
  * time, ln|lambda_max| / dt), OUT_FACTOR (per step, |lambda_max|) or
  * OUT_SEMI (semi-discrete).  A source with a growth member serves the
  * mode itself where it can (the 1D shells: r and s, the rate and the
  * units without the mode record and the integrator row's indirect
  * call, the bits and statuses of the path below). */
-static inline int growth(const sphstab_scene *s, const double *theta, int what, double *out)
+static SPHSTAB__INLINE int growth(const sphstab_scene *s, const double *theta, int what,
+                                  double *out)
 {
   const sphstab__source *src;
-  sphstab__mode md;
-  double g;
   int st;
   if (s == NULL || theta == NULL || out == NULL)
     return SPHSTAB_EINVAL;
   src = sphstab__source_of(s);
   if (src->growth != NULL && src->growth(s, theta, what, out, &st))
     return st;
-  if ((st = sphstab__mode_at(s, theta, SPHSTAB__MODE_RATE, &md)) != SPHSTAB_OK ||
-      (st = what == SPHSTAB__OUT_SEMI ? sphstab__mode_semi(&md, &g)
-                                      : sphstab__mode_rate(s->it, &md, s->q.dt, &g)) != SPHSTAB_OK)
-    return st;
-  return sphstab__growth_out(s, what, g, out);
+  return growth_mode(s, theta, what, out);
 }
 
 int sphstab_growth_factor_k(const sphstab_scene *s, const double *theta, double *factor)

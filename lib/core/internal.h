@@ -70,6 +70,13 @@ struct sphstab_kernel {
  * on which way that rounds. */
 #define SPHSTAB__EDGE_TOL (4.0 * 2.220446049250313e-16)
 
+/* Which 1D shell sums to compute (analysis/shells.h; a scene's sums). */
+#define SPHSTAB__SUM_KERN 1u
+#define SPHSTAB__SUM_PRESS 2u
+#define SPHSTAB__SUM_VISC 4u
+#define SPHSTAB__SUM_ALL 7u
+#define SPHSTAB__SUM_NOSCALE 8u /* skip the round-off scales kabs, pabs (left 0) */
+
 /* The 1D shell sums at one theta (analysis/shells.c).  The
  * remedy sums (kas ... xs) are computed only when the scene plans a remedy
  * (artificial stress or XSPH), and are 0 otherwise. */
@@ -126,6 +133,7 @@ struct sphstab_scene {
    * coefficients below, and converts its answer back (sphstab__unscale). */
   sphstab_params q;
   int ea, eb, ec;
+  unsigned sums;  /* the 1D shell sums the scalars need (SPHSTAB__SUM_*; with ubk below) */
   double to_rate; /* 2^E_RATE as a double (0 when out of range): the rates' way out */
   const sphstab_kernel *k;
   /* Geometry: depends on kernel, dx, h, mass, epsilon and the estimator. */
@@ -172,6 +180,11 @@ struct sphstab_scene {
    * neighbour table's aTA = 2 m R0, aqA = m Rp, axn = eps_x m / rho. */
   int as_on, xsph_on, remedy;
   double R0, Rp, aKA, aPA, ax, aTA, aqA, axn;
+  /* Formed with the scalars (plan/material.h's sphstab__material_store),
+   * for the 1D shells' per-mode calls: the bounds of the round-off rule's
+   * first test (analysis/shells.h's sphstab__shells_clean_bounds; with
+   * sums, above: its sphstab__sums_what). */
+  double ubk, ubp;
   /* The mode source that serves the scene (SPHSTAB__SOURCE_*, chosen by
    * the plan: analysis/source.h); force_table: the neighbour table even
    * in 1D (sphstab__scene_alloc_generic, for tests that hold it against

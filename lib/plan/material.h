@@ -56,6 +56,23 @@ static inline void sphstab__coefs_eval(const sphstab_params *p, int as_on, int x
   }
 }
 
+/* The shells' per-call constants of a scene whose geometry (ztol,
+ * kabs_max, s1abs_max), q.density, visc_on and coefficients are formed
+ * (struct sphstab_scene's ubk, ubp and sums): the bounds of the largest
+ * round-off scales over theta times the rule's factor and 1.02, ubk for
+ * the kernel term and ubp for the stress term (to be multiplied by
+ * |sin theta| with the neighbour density), and the sums: the stress
+ * term's always, the kernel term's unless aK = 0, the viscous term's with
+ * viscosity (the flags of analysis/shells.h). */
+static inline void sphstab__shells_consts(sphstab_scene *s)
+{
+  s->ubk = 1.02 * s->ztol * fabs(s->aK) * s->kabs_max;
+  s->ubp = 1.02 * s->ztol * fabs(s->aP) *
+           (s->q.density == SPHSTAB_DENSITY_NEIGHBOUR ? s->s1abs_max : s->s1abs_max * s->s1abs_max);
+  s->sums = SPHSTAB__SUM_PRESS | (s->aK != 0.0 ? SPHSTAB__SUM_KERN : 0u) |
+            (s->visc_on ? SPHSTAB__SUM_VISC : 0u);
+}
+
 /* Write the coefficients into a scene. */
 static inline void sphstab__coefs_store(sphstab_scene *s, const sphstab__coefs *o)
 {
@@ -100,6 +117,7 @@ static inline void sphstab__material_store(sphstab_scene *s, int ec, double qrho
   s->ec = ec;
   s->to_rate = sphstab__to_rate(ec);
   sphstab__coefs_store(s, co);
+  sphstab__shells_consts(s);
 }
 
 /* The material layer of the scalar plan, for scene.c's plan_scalars and

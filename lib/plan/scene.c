@@ -304,7 +304,9 @@ static int plan_table(sphstab_scene *tmp, const sphstab_scene *share)
   return SPHSTAB_OK;
 }
 
-/* Plan s for p.  On failure s keeps its previous plan when it had one.
+/* Plan s for p (fresh: s is not yet a scene, its bytes are not read, and
+ * p was checked by alloc).  On failure s keeps its previous plan when it
+ * had one.
  * Every 1D scene plans its shells (the scalar layer's range checks read
  * their sums) and the theta grid, filled on first use; the neighbour
  * table's source plans the table (plan/table.c), and its zone grid on
@@ -314,7 +316,7 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
 {
   sphstab_params q;
   sphstab_scene tmp;
-  int st = sphstab_params_check(p);
+  int st = fresh ? SPHSTAB_OK : sphstab_params_check(p);
   if (st != SPHSTAB_OK)
     return st;
   sphstab__params_import(p, &q); /* (checked: it succeeds) */
@@ -364,7 +366,8 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
     release(&tmp);
     return st;
   }
-  release(s);
+  if (!fresh)
+    release(s);
   *s = tmp;
   return SPHSTAB_OK;
 }
@@ -375,13 +378,14 @@ static sphstab_scene *alloc(const sphstab_params *p, int *status, int force_tabl
   sphstab_scene *s;
   int st = sphstab_params_check(p);
   if (st == SPHSTAB_OK) {
-    s = (sphstab_scene *)calloc(1, sizeof *s);
+    /* (Not cleared: a fresh plan writes the whole scene, or nothing.) */
+    s = (sphstab_scene *)malloc(sizeof *s);
     if (s == NULL) {
       st = SPHSTAB_ENOMEM;
     } else {
       st = plan(s, p, 1, force_table, share);
       if (st != SPHSTAB_OK) {
-        sphstab_scene_free(s);
+        free(s);
         s = NULL;
       }
     }
