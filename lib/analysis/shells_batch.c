@@ -110,7 +110,7 @@ static SPHSTAB__INLINE double plain_slow(double sv, double rdt, double sdt2)
 static SPHSTAB__INLINE double lane_rate(double rdt, double sdt2, double dt, double lo)
 {
   double beta = 0.5 * (sdt2 - rdt), B = 1.0 + beta, as = sqrt(fabs(sdt2)), m, mm, x, y, d, q;
-  double den1, den2, e1, e2, e3, e4, ex, lg, g;
+  double den1, den2, num, den, e1, e2, e3, e4, ex, lg, g;
   m = fabs(beta) > as ? fabs(beta) : as;
   mm = m == 0.0 ? 1.0 : m;
   x = beta / mm;
@@ -121,30 +121,37 @@ static SPHSTAB__INLINE double lane_rate(double rdt, double sdt2, double dt, doub
   den1 = q - beta;
   den2 = q + 2.0 + beta;
   e1 = beta + q;
-  e2 = sdt2 / (den1 > 0.0 ? den1 : 1.0);
-  e2 = den1 > 0.0 ? e2 : 0.0;
+  /* The two quotients of excess's branches as one: the branch's operands
+   * chosen, then divided (the same operation on the same operands). */
+  num = 2.0 * rdt - sdt2 - 4.0;
+  num = B >= 0.0 ? sdt2 : num;
+  den2 = den2 != 0.0 ? den2 : 1.0;
+  den = den1 > 0.0 ? den1 : 1.0;
+  den = B >= 0.0 ? den : den2;
+  e4 = num / den;
+  e2 = den1 > 0.0 ? e4 : 0.0;
   e3 = -(2.0 + beta) + q;
-  e4 = (2.0 * rdt - sdt2 - 4.0) / (den2 != 0.0 ? den2 : 1.0);
   ex = B >= 0.0 ? (beta >= 0.0 ? e1 : e2) : (2.0 + beta <= 0.0 ? e3 : e4);
   lg = sphstab__log1p(q >= 0.0 ? ex : -rdt);
-  g = q >= 0.0 ? lg / dt : 0.5 * lg / dt;
+  g = (q >= 0.0 ? lg : 0.5 * lg) / dt; /* (one quotient likewise) */
   return g < lo ? 0.0 : g;
 }
 
-/* One block: in t (t in [0, pi]), the wanted sums (want_k, want_v),
+/* One block: in t (any values), the wanted sums (want_k, want_v),
  * whether the leapfrog's rate is wanted (rate; else r and s cleaned, for
- * the semi-discrete rate) and whether it is wanted in the caller's units
- * (unit: sphstab__growth_out's OUT_RATE, by the scene's to_rate, nonzero);
- * out sin and cos of t/2 (sao, cao), r, sv, g (the answer with unit) and
- * slow (1: the lane takes the per-mode path, also for an answer that
- * growth_out would refuse). */
-static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t, double *sao,
-                                       double *cao, int want_k, int want_v, int rate, int unit,
-                                       double ubk, double ubp, double *ro, double *svo, double *go,
-                                       int *slow)
+ * the semi-discrete rate, into ro and svo) and whether it is wanted in
+ * the caller's units (unit: sphstab__growth_out's OUT_RATE, by the
+ * scene's to_rate, nonzero); out g (the answer with unit) and slow (1.0:
+ * the lane takes the per-mode path, also for a t outside [0, pi], which
+ * the caller checks, and for an answer that growth_out would refuse;
+ * else 0.0). */
+static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *tin, int want_k,
+                                       int want_v, int rate, int unit, double ubk, double ubp,
+                                       double *ro, double *svo, double *go, double *slow)
 {
   double sa[LANES], ca[LANES], sj[LANES], cj[LANES], kern[LANES], s1[LANES], visc[LANES],
-      rl[LANES], sl_[LANES], gl[LANES], fl[LANES], st[LANES], ast[LANES], one[LANES];
+      rl[LANES], sl_[LANES], gl[LANES], fl[LANES], st[LANES], ast[LANES], one[LANES], t[LANES],
+      outside[LANES];
   const double *pf, *pm;
   const double *w1 = sc->w1, *w2 = sc->w2, *vis = sc->vis;
   double aK = sc->aK, aP = sc->aP, aV = sc->aV, dt = sc->q.dt;
@@ -154,6 +161,14 @@ static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t,
   double scale = unit ? sc->to_rate : 1.0;
   size_t j, n = sc->n, restart = RESTART;
   int l;
+  /* A t outside (0, pi) (0 and pi from the plan, or one the caller
+   * refuses or reduces) is a slow lane, computed at 1 (no sin of an
+   * infinity, no NaN) and its answer not used. */
+  for (l = 0; l < LANES; l++) {
+    int in = (tin[l] > 0.0) & (tin[l] < SPHSTAB__PI);
+    t[l] = in ? tin[l] : 1.0;
+    outside[l] = in ? 0.0 : 1.0;
+  }
   for (l = 0; l < LANES; l++) {
     sphstab__sincos_half(0.5 * t[l], &sa[l], &ca[l]);
     sj[l] = sa[l];
@@ -202,7 +217,7 @@ static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t,
     double r = want_v ? aV * visc[l] : 0.0, sv = aK * kern[l] + aP * press;
     double pmax = ubp * pm[l], rdt = r * dt, sdt2 = sv * dt * dt;
     /* (| rather than ||: no branch in the loop, so that it vectorises.) */
-    int64_t sl = (t[l] == 0.0) | (t[l] == SPHSTAB__PI) | !(r - r == 0.0) | !(sv - sv == 0.0) |
+    int64_t sl = (outside[l] != 0.0) | !(r - r == 0.0) | !(sv - sv == 0.0) |
                  !(fabs(sv) > ubk + pmax);
     double g, y;
     rl[l] = r;
@@ -218,27 +233,26 @@ static SPHSTAB__INLINE void block_body(const sphstab_scene *sc, const double *t,
   /* (Out through local arrays: the loop above then writes no memory that
    * its inputs could alias.) */
   for (l = 0; l < LANES; l++) {
-    sao[l] = sa[l];
-    cao[l] = ca[l];
-    ro[l] = rl[l];
-    svo[l] = sl_[l];
     go[l] = gl[l];
-    slow[l] = fl[l] != 0.0;
+    slow[l] = fl[l];
   }
+  if (!rate)
+    for (l = 0; l < LANES; l++) {
+      ro[l] = rl[l];
+      svo[l] = sl_[l];
+    }
 }
 
-typedef void (*block_fn)(const sphstab_scene *sc, const double *t, double *sa, double *ca,
-                         int rate, int unit, double ubk, double ubp, double *ro, double *svo,
-                         double *go, int *slow);
+typedef void (*block_fn)(const sphstab_scene *sc, const double *t, int rate, int unit, double ubk,
+                         double ubp, double *ro, double *svo, double *go, double *slow);
 
 /* One block function per path and combination of wanted sums (constant
  * flags, so that each loop is one straight vector body). */
 #define BLOCK_FN(name, k, v, attr)                                                                 \
-  attr static void name(const sphstab_scene *sc, const double *t, double *sa, double *ca,         \
-                        int rate, int unit, double ubk, double ubp, double *ro, double *svo,       \
-                        double *go, int *slow)                                                     \
+  attr static void name(const sphstab_scene *sc, const double *t, int rate, int unit, double ubk, \
+                        double ubp, double *ro, double *svo, double *go, double *slow)             \
   {                                                                                                \
-    block_body(sc, t, sa, ca, k, v, rate, unit, ubk, ubp, ro, svo, go, slow);                      \
+    block_body(sc, t, k, v, rate, unit, ubk, ubp, ro, svo, go, slow);                              \
   }
 #define BLOCK_FNS(p, attr)                                                                         \
   BLOCK_FN(p##_00, 0, 0, attr)                                                                     \
@@ -270,7 +284,10 @@ static const block_fn blocks[SPHSTAB__LANES_COUNT][2][2] = {
 };
 
 /* The loop over the modes for constant flags: blocks of LANES modes
- * (what RATE, FACTOR or SEMI), the rest one by one. */
+ * (what RATE, FACTOR or SEMI), the rest one by one.  A block's slow lane
+ * takes the per-mode path, after the lanes before it, as the per-mode
+ * loop: its theta checked (EDOM, after the modes before it) and reduced,
+ * sin and cos of its half formed (the lanes' function). */
 static inline int loop_n(const sphstab_scene *sc, size_t count, const double *theta, size_t ts,
                          int what, int scalar, double *out, double *out2, size_t os, int want_k,
                          int want_v)
@@ -282,62 +299,42 @@ static inline int loop_n(const sphstab_scene *sc, size_t count, const double *th
   block_fn block = blocks[sc->lanes][want_k != 0][want_v != 0];
   size_t i = 0;
   sphstab__shells_clean_bounds(sc, &ubk, &ubp); /* once */
-  while (i < count) {
-    double bt[LANES], bsa[LANES], bca[LANES], br[LANES], bs[LANES], bg[LANES];
-    int slow[LANES], st, l, nb = 0;
-    /* A whole block of theta in [0, pi] (reduce_theta leaves them as they
-     * are) is taken in one test; otherwise the block's modes up to the
-     * first bad theta (which then fails alone, after the modes before it,
-     * as the per-mode loop would). */
-    if (lanes && count - i >= LANES) {
-      int bad = 0;
+  if (lanes)
+    for (; count - i >= LANES; i += LANES) {
+      double bt[LANES], br[LANES], bs[LANES], bg[LANES], slow[LANES];
+      int st = SPHSTAB_OK, l;
+      /* (Every theta of the block read before any answer is written.) */
+      for (l = 0; l < LANES; l++)
+        bt[l] = theta[(i + (size_t)l) * ts];
+      block(sc, bt, rate, unit, ubk, ubp, br, bs, bg, slow);
       for (l = 0; l < LANES; l++) {
-        double t = theta[(i + (size_t)l) * ts];
-        bt[l] = t;
-        bad |= !((t >= 0.0) & (t <= SPHSTAB__PI));
-      }
-      nb = bad ? 0 : LANES;
-    }
-    while (nb == 0 || (nb < (lanes ? LANES : 1) && i + (size_t)nb < count)) {
-      double t = theta[(i + (size_t)nb) * ts];
-      if (scalar ? !sphstab__theta_ok(t) : !sphstab__finite(t))
-        break;
-      bt[nb++] = sphstab__reduce_theta(t);
-    }
-    if (nb == 0)
-      return SPHSTAB_EDOM;
-    if (nb == LANES && unit) {
-      /* The lanes' answers, the slow lanes' from the per-mode path. */
-      block(sc, bt, bsa, bca, rate, unit, ubk, ubp, br, bs, bg, slow);
-      for (l = 0; l < LANES; l++) {
-        double *o = &out[(i + (size_t)l) * os];
-        if (!slow[l])
-          *o = bg[l];
-        else if ((st = mode_n(sc, bt[l], bsa[l], bca[l], want_k, want_v, what, ubk, ubp, o,
-                              NULL)) != SPHSTAB_OK)
+        double *o = &out[(i + (size_t)l) * os], t = bt[l], sa, ca;
+        if (slow[l] == 0.0) {
+          if (unit)
+            *o = bg[l];
+          else
+            st = sphstab__growth_out(sc, what, rate ? bg[l] : semi_rate(sc, br[l], bs[l]), o);
+        } else {
+          if (scalar ? !sphstab__theta_ok(t) : !sphstab__finite(t))
+            return SPHSTAB_EDOM;
+          t = sphstab__reduce_theta(t);
+          sphstab__sincos_half(0.5 * t, &sa, &ca);
+          st = mode_n(sc, t, sa, ca, want_k, want_v, what, ubk, ubp, o, NULL);
+        }
+        if (st != SPHSTAB_OK)
           return st;
       }
-      i += LANES;
-      continue;
     }
-    if (nb == LANES)
-      block(sc, bt, bsa, bca, rate, unit, ubk, ubp, br, bs, bg, slow);
-    else
-      for (l = 0; l < nb; l++)
-        sphstab__sincos_half(0.5 * bt[l], &bsa[l], &bca[l]);
-    for (l = 0; l < nb; l++) {
-      double *o = &out[(i + (size_t)l) * os],
-             *o2 = out2 != NULL ? &out2[(i + (size_t)l) * os] : NULL;
-      if (nb < LANES || slow[l])
-        st = mode_n(sc, bt[l], bsa[l], bca[l], want_k, want_v, what, ubk, ubp, o, o2);
-      else if (rate)
-        st = sphstab__growth_out(sc, what, bg[l], o);
-      else
-        st = sphstab__growth_out(sc, what, semi_rate(sc, br[l], bs[l]), o);
-      if (st != SPHSTAB_OK)
-        return st;
-    }
-    i += (size_t)nb;
+  for (; i < count; i++) {
+    double t = theta[i * ts], sa, ca;
+    int st;
+    if (scalar ? !sphstab__theta_ok(t) : !sphstab__finite(t))
+      return SPHSTAB_EDOM;
+    t = sphstab__reduce_theta(t);
+    sphstab__sincos_half(0.5 * t, &sa, &ca);
+    if ((st = mode_n(sc, t, sa, ca, want_k, want_v, what, ubk, ubp, &out[i * os],
+                     out2 != NULL ? &out2[i * os] : NULL)) != SPHSTAB_OK)
+      return st;
   }
   return SPHSTAB_OK;
 }
