@@ -307,6 +307,17 @@ static inline int loop_n(const sphstab_scene *sc, size_t count, const double *th
       for (l = 0; l < LANES; l++)
         bt[l] = theta[(i + (size_t)l) * ts];
       block(sc, bt, rate, unit, ubk, ubp, br, bs, bg, slow);
+      if (unit) {
+        /* A block of lanes' answers alone (the usual case): stored. */
+        double any = 0.0;
+        for (l = 0; l < LANES; l++)
+          any += slow[l]; /* (0 and 1: exact) */
+        if (any == 0.0) {
+          for (l = 0; l < LANES; l++)
+            out[(i + (size_t)l) * os] = bg[l];
+          continue;
+        }
+      }
       for (l = 0; l < LANES; l++) {
         double *o = &out[(i + (size_t)l) * os], t = bt[l], sa, ca;
         if (slow[l] == 0.0) {
