@@ -414,6 +414,54 @@ static void check_member(const sphstab_params *p, const char *what)
   }
 }
 
+/* The batch forms over every count from 1 to 80 (whole blocks of the
+ * lanes, a last block partly filled, a few modes after them), thetas 0
+ * and pi among them and, for every third count, a NaN: each answer the
+ * per-mode call's bits, the per-mode loop's status, and nothing written
+ * after the failing mode. */
+static void check_counts(void)
+{
+  typedef int (*one_fn)(const sphstab_scene *, double, double *);
+  typedef int (*n_fn)(const sphstab_scene *, size_t, const double *, size_t, double *, size_t);
+  static const one_fn one[] = {sphstab_growth_rate, sphstab_growth_factor,
+                               sphstab_growth_semidiscrete};
+  static const n_fn many[] = {sphstab_growth_rate_n, sphstab_growth_factor_n,
+                              sphstab_growth_semidiscrete_n};
+  sphstab_params p;
+  sphstab_scene *s;
+  double th[80], g[80];
+  size_t count, i, f;
+  sphstab_params_init(&p);
+  p.h = 1.7;
+  p.alpha = 0.4;
+  s = scene_or_exit(&p);
+  for (count = 1; count <= 80; count++)
+    for (f = 0; f < 3; f++) {
+      int st, want = SPHSTAB_OK, ok = 1;
+      size_t stop = count;
+      for (i = 0; i < count; i++) {
+        th[i] = 3.14159265358979323846 * (double)((i * 7 + count) % 41) / 40.0;
+        g[i] = -7.0;
+      }
+      if (count % 3 == 0)
+        th[stop = count * 5 / 7] = NAN; /* (below count) */
+      st = many[f](s, count, th, 1, g, 1);
+      for (i = 0; i < count; i++) {
+        double g1 = -7.0;
+        if (i < stop) {
+          int st1 = one[f](s, th[i], &g1);
+          ok &= st1 == SPHSTAB_OK;
+        } else if (i == stop) {
+          want = SPHSTAB_EDOM;
+        }
+        ok &= same(g[i], g1);
+      }
+      check_int(st, want, "count %zu form %zu: status", count, f);
+      check_true(ok, "count %zu form %zu: the per-mode bits, nothing after a failure", count, f);
+    }
+  sphstab_scene_free(s);
+}
+
 int main(void)
 {
   static const sphstab_lattice lats[] = {SPHSTAB_LATTICE_SQUARE, SPHSTAB_LATTICE_HEXAGONAL,
@@ -530,6 +578,9 @@ int main(void)
     check_true(g[0] != -1 && g[2] == -1, "modes before the failure written, after it not");
     sphstab_scene_free(s);
   }
+  test_end();
+  test_begin("batch calls over every count to 80: the per-mode bits and statuses, nothing written after a failure");
+  check_counts();
   test_end();
   test_begin("materials batch: extreme and invalid states give the status of set_material and the per-mode call");
   {

@@ -87,7 +87,11 @@ static SPHSTAB__INLINE int mode_n(const sphstab_scene *sc, double t, double sa, 
  * the per-mode path (mode_n), in order.  Every lane does the per-mode
  * path's IEEE operations in its order, so the answers are its bits on
  * every vector path (tests/test_batch.c runs each path the CPU has). */
-#define LANES 8
+/* 32: the lanes' long chains of divisions and square roots side by side
+ * (the 400 x 400 map of bench_speed, CPU time: 8 lanes 3.23 ms on the
+ * AVX-512 path, 3.25 AVX2, 5.65 portable; 16: 1.85, 2.85, 5.49; 32: 1.60,
+ * 2.64, 5.34; 64: 1.76, 2.75, 5.58). */
+#define LANES 32
 
 /* 1.0 when sphstab__roots_plain_ok would say 0, else 0.0: without
  * branches, as a chain of selects on comparisons of doubles (which
@@ -284,41 +288,40 @@ static const block_fn blocks[SPHSTAB__LANES_COUNT][2][2] = {
 };
 
 /* The loop over the modes for constant flags: blocks of LANES modes
- * (what RATE, FACTOR or SEMI), the rest one by one.  A block's slow lane
- * takes the per-mode path, after the lanes before it, as the per-mode
- * loop: its theta checked (EDOM, after the modes before it) and reduced,
- * sin and cos of its half formed (the lanes' function). */
+ * (what RATE, FACTOR or SEMI; a last block of LANES / 4 modes or more
+ * with its lanes past count at theta 1, their answers not used), else one
+ * by one.  A block's slow lane takes
+ * the per-mode path, after the lanes before it, as the per-mode loop: its
+ * theta checked (EDOM, after the modes before it) and reduced, sin and cos
+ * of its half formed (the lanes' function). */
 static inline int loop_n(const sphstab_scene *sc, size_t count, const double *theta, size_t ts,
                          int what, int scalar, double *out, double *out2, size_t os, int want_k,
                          int want_v)
 {
   double ubk, ubp;
-  int lanes = what != SPHSTAB__OUT_RS;
   int rate = what == SPHSTAB__OUT_RATE || what == SPHSTAB__OUT_FACTOR;
   int unit = what == SPHSTAB__OUT_RATE && sc->to_rate != 0.0; /* the lanes give the answer */
   block_fn block = blocks[sc->lanes][want_k != 0][want_v != 0];
   size_t i = 0;
   sphstab__shells_clean_bounds(sc, &ubk, &ubp); /* once */
-  if (lanes)
-    for (; count - i >= LANES; i += LANES) {
-      double bt[LANES], br[LANES], bs[LANES], bg[LANES], slow[LANES];
-      int st = SPHSTAB_OK, l;
-      /* (Every theta of the block read before any answer is written.) */
-      for (l = 0; l < LANES; l++)
-        bt[l] = theta[(i + (size_t)l) * ts];
-      block(sc, bt, rate, unit, ubk, ubp, br, bs, bg, slow);
-      if (unit) {
-        /* A block of lanes' answers alone (the usual case): stored. */
-        double any = 0.0;
-        for (l = 0; l < LANES; l++)
-          any += slow[l]; /* (0 and 1: exact) */
-        if (any == 0.0) {
-          for (l = 0; l < LANES; l++)
-            out[(i + (size_t)l) * os] = bg[l];
-          continue;
-        }
-      }
-      for (l = 0; l < LANES; l++) {
+  /* (count - i >= 0 always: i advances by the block's nb.) */
+  while (what != SPHSTAB__OUT_RS && count - i >= LANES / 4) {
+    double bt[LANES], br[LANES], bs[LANES], bg[LANES], slow[LANES], any = 0.0;
+    int st = SPHSTAB_OK, l, nb = count - i < LANES ? (int)(count - i) : LANES;
+    /* (Every theta of the block read before any answer is written.) */
+    for (l = 0; l < nb; l++)
+      bt[l] = theta[(i + (size_t)l) * ts];
+    for (; l < LANES; l++)
+      bt[l] = 1.0;
+    block(sc, bt, rate, unit, ubk, ubp, br, bs, bg, slow);
+    for (l = 0; l < nb; l++)
+      any += slow[l]; /* (0 and 1: exact) */
+    if (unit && any == 0.0) {
+      /* The lanes' answers alone (the usual case): stored. */
+      for (l = 0; l < nb; l++)
+        out[(i + (size_t)l) * os] = bg[l];
+    } else {
+      for (l = 0; l < nb; l++) {
         double *o = &out[(i + (size_t)l) * os], t = bt[l], sa, ca;
         if (slow[l] == 0.0) {
           if (unit)
@@ -336,6 +339,9 @@ static inline int loop_n(const sphstab_scene *sc, size_t count, const double *th
           return st;
       }
     }
+    i += (size_t)nb;
+  }
+  /* r and s, and the few modes after the blocks, one by one. */
   for (; i < count; i++) {
     double t = theta[i * ts], sa, ca;
     int st;
@@ -359,6 +365,9 @@ static inline int loop_n(const sphstab_scene *sc, size_t count, const double *th
  * sphstab__shells_rate_u); a lane outside the ordinary root regime takes
  * lf_rate. */
 
+/* The states of one block (the stress-state loop's own lanes). */
+#define MAT_LANES 8
+
 /* One block of states: in their coefficients aK, aP, aV and time steps
  * dt (scene units), out r, s (cleaned), the rate g and the flags bad (r or
  * s not finite) and slow (not the ordinary regime). */
@@ -367,17 +376,17 @@ static SPHSTAB__INLINE void mat_body(const sphstab_scene *sc, const sphstab__sum
                                      const double *dt, double *ro, double *so, double *go, int *bad,
                                      int *slow)
 {
-  double rl[LANES], sl_[LANES], gl[LANES], fb[LANES], fs[LANES];
+  double rl[MAT_LANES], sl_[MAT_LANES], gl[MAT_LANES], fb[MAT_LANES], fs[MAT_LANES];
   double kern = u->kern, press = u->press, visc = u->visc, kabs = u->kabs, pabs = u->pabs;
   double ztol = sc->ztol, lo = sc->p.density == SPHSTAB_DENSITY_CONTINUITY ? 0.0 : -HUGE_VAL;
   int l;
   if (sc->visc_on)
-    for (l = 0; l < LANES; l++)
+    for (l = 0; l < MAT_LANES; l++)
       rl[l] = aV[l] * visc;
   else
-    for (l = 0; l < LANES; l++)
+    for (l = 0; l < MAT_LANES; l++)
       rl[l] = 0.0;
-  for (l = 0; l < LANES; l++) {
+  for (l = 0; l < MAT_LANES; l++) {
     double r = rl[l], sv = aK[l] * kern + aP[l] * press, rdt, sdt2, b = 0.0;
     b = r - r == 0.0 ? b : 1.0;
     b = sv - sv == 0.0 ? b : 1.0;
@@ -389,7 +398,7 @@ static SPHSTAB__INLINE void mat_body(const sphstab_scene *sc, const sphstab__sum
     fb[l] = b;
     gl[l] = lane_rate(rdt, sdt2, dt[l], lo);
   }
-  for (l = 0; l < LANES; l++) {
+  for (l = 0; l < MAT_LANES; l++) {
     ro[l] = rl[l];
     so[l] = sl_[l];
     go[l] = gl[l];
@@ -432,11 +441,11 @@ int sphstab__shells_materials(const sphstab_scene *sc, const sphstab__wsums *w, 
   if (sc->remedy || sc->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG)
     return 0;
   while (i < count) {
-    double aK[LANES], aP[LANES], aV[LANES], dt[LANES], r[LANES], sv[LANES], g[LANES];
-    int ec[LANES], bad[LANES], slow[LANES], nb = 0, l, fail = SPHSTAB_OK;
+    double aK[MAT_LANES], aP[MAT_LANES], aV[MAT_LANES], dt[MAT_LANES], r[MAT_LANES], sv[MAT_LANES], g[MAT_LANES];
+    int ec[MAT_LANES], bad[MAT_LANES], slow[MAT_LANES], nb = 0, l, fail = SPHSTAB_OK;
     /* The states' material plans up to the first that fails (which then
      * fails after the states before it, as the per-state loop would). */
-    while (nb < LANES && i + (size_t)nb < count) {
+    while (nb < MAT_LANES && i + (size_t)nb < count) {
       size_t k = (i + (size_t)nb) * stride;
       double kk = K != NULL ? K[k] : sc->p.bulk_modulus, r0 = rho0[k], qr, qK, qdt;
       sphstab__coefs co;
@@ -453,7 +462,7 @@ int sphstab__shells_materials(const sphstab_scene *sc, const sphstab__wsums *w, 
       dt[nb] = qdt;
       nb++;
     }
-    for (l = nb; l < LANES; l++) {
+    for (l = nb; l < MAT_LANES; l++) {
       aK[l] = aP[l] = aV[l] = 0.0; /* unused lanes */
       dt[l] = 1.0;
     }
