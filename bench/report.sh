@@ -326,31 +326,37 @@ timings; callgrind runs the AVX2 path, since
 valgrind has no AVX-512, while the timings above run the widest path this
 CPU has):
 
-- *Per-mode against NumPy, target 4x.* A per-mode call does about 545
-  instructions a cell, 626 with the row's scene and the program's start
-  (the table above), of which, by callgrind on
+- *Per-mode against NumPy, target 4x.* A per-mode call does about 492
+  instructions a cell (545 before), 541 with the row's scene and the
+  program's start (the table above), of which, by callgrind on
   \`bench_speed --only per-mode\`: the shell loop with r, s and the
-  round-off rule's bound test about 170, the library's sincos of theta/2
-  (lib/core/sincos.h, in place of glibc's 113) about 73, the roots with the
-  library's log1p about 135, the source's own growth member (the checks of
-  the scene and theta, the flags, the unit scale) about 110, the public
-  wrappers about 50, and the row's scene 42.  The call is a straight scalar
-  chain of a few hundred operations; the vector lanes do not help a single
-  mode.  What is left beyond it: the scene per row (the round-off floors'
-  256 kernel samples) and the clean bounds, formed per call from the
-  scene's scalars.
+  round-off rule's bound test about 160, the library's sincos of theta/2
+  (lib/core/sincos.h, in place of glibc's 113) about 74, the roots with the
+  library's log1p about 120, the source's own growth member (its checks,
+  the unit scale) about 100, the public wrapper about 40, and the row's
+  scene 10 (42 before).  The scene's round-off floors come from the two
+  kernel samples where they are (each built-in kernel names them,
+  lib/kernel/kernel.c's floor_at; 256 samples before, the same values),
+  the clean bounds and the sums' flags are formed with the scalars
+  (plan/material.h) instead of per call, and wave.c's wrapper calls the
+  growth member without setting up the mode record's frame.  The call is
+  a straight scalar chain of a few hundred operations; the vector lanes
+  do not help a single mode.
 - *Batch against NumPy, target 10x, and against the floor, target 1.3x.*
-  The batch calls put 8 modes in vector lanes (lib/analysis/shells_batch.c),
+  The batch calls put 32 modes in vector lanes (lib/analysis/shells_batch.c;
+  8 before: 32 keeps the lanes' long chains of divisions and square roots
+  side by side, 3.23 -> 1.60 ms on the AVX-512 path, 3.25 -> 2.64 on AVX2),
   sin and cos of theta/2 included (the per-mode function, so the same
   bits: no recurrence across the modes), and convert the rates to the
-  caller's units there: 53.1M -> 41.0M instructions on the AVX2 path (256 a
-  cell), the floor 38.6M (241), 1.06x by instructions.  Of the 256: the
-  lanes about 150 (the shells, the roots, log1p 22, sincos 16), the loop
-  over the blocks about 36 (theta's check, the block call, the stores), the
-  row's scene 42 (the round-off floors' kernel samples, which the floor
-  loop does not pay) and the program's start.  The floor of this bench is
-  the scalar loop (glibc's log1p, no lanes); a floor that puts modes in
-  lanes too is not in the bench, so the ratio to it is not measured here.
+  caller's units there: 41.1M -> 29.8M instructions on the AVX2 path (186 a
+  cell), the floor 38.6M (241), 0.77x by instructions.  Of the 186: the
+  lanes about 130 (the shells, the roots with two divisions fewer, each
+  quotient's operands chosen first, log1p, sincos), the loop over the
+  blocks about 17 (a block of fast lanes stored in one loop; theta's
+  range is checked in the lanes), the row's scene 10 and the program's
+  start.  The floor of this bench is the scalar loop (glibc's log1p, no
+  lanes); a floor that puts modes in lanes too is not in the bench, so the
+  ratio to it is not measured here.
 - *The h/dx x strain map at theta = pi, target 10x at 2 and 3 shells.*
   \`sphstab_growth_rate_materials\` now plans each state into locals and
   forms the rates in the same lanes: 108.5M -> 89.2M instructions (1 to 6
