@@ -39,8 +39,6 @@
  * only when it is itself not representable.
  */
 
-#define FLOOR_SAMPLES 256
-
 /* Search grid size: 32 points per period of the fastest term, cos(2 n theta). */
 static size_t grid_size(size_t n) { return 32 * (n + 1); }
 
@@ -139,22 +137,14 @@ static void plan_geometry(sphstab_scene *s, const sphstab_params *p)
   /* Round-off floors of the shell values: a W'_j or W''_j that should be 0
    * (a shell on an inflection point) comes out as a few eps of the
    * function's largest value on the support, not of its own, which depends
-   * on the compiler's contraction of a*b+c into fused multiply-adds. */
+   * on the compiler's contraction of a*b+c into fused multiply-adds: the
+   * largest |f'| and |f''| over kernel/kernel.h's floor samples (of a
+   * built-in kernel, from the two samples where they are). */
   {
-    /* fmax's values without its call (the floors start at 0 and stay
-     * numbers: a NaN sample is skipped by both), in locals that the
-     * kernel's call cannot alias. */
-    double m1 = 0.0, m2 = 0.0;
-    for (j = 0; j < FLOOR_SAMPLES; j++) {
-      double a1, a2;
-      sphstab__kernel_f(k, 1, k->kappa * (double)j / FLOOR_SAMPLES, f);
-      a1 = fabs(f[1]);
-      a2 = fabs(f[2]);
-      m1 = a1 > m1 ? a1 : m1;
-      m2 = a2 > m2 ? a2 : m2;
-    }
-    s->w1floor = m1;
-    s->w2floor = m2;
+    double m[2];
+    sphstab__kernel_floors(k, 0, m);
+    s->w1floor = m[0];
+    s->w2floor = m[1];
   }
   s->w1floor *= c1 / p->h;
   s->w2floor *= c1 / (p->h * p->h);
@@ -314,7 +304,9 @@ static int plan_table(sphstab_scene *tmp, const sphstab_scene *share)
   return SPHSTAB_OK;
 }
 
-/* Plan s for p.  On failure s keeps its previous plan when it had one.
+/* Plan s for p (fresh: s is not yet a scene, its bytes are not read, and
+ * p was checked by alloc).  On failure s keeps its previous plan when it
+ * had one.
  * Every 1D scene plans its shells (the scalar layer's range checks read
  * their sums) and the theta grid, filled on first use; the neighbour
  * table's source plans the table (plan/table.c), and its zone grid on
@@ -324,7 +316,7 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
 {
   sphstab_params q;
   sphstab_scene tmp;
-  int st = sphstab_params_check(p);
+  int st = fresh ? SPHSTAB_OK : sphstab_params_check(p);
   if (st != SPHSTAB_OK)
     return st;
   sphstab__params_import(p, &q); /* (checked: it succeeds) */
@@ -374,7 +366,8 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
     release(&tmp);
     return st;
   }
-  release(s);
+  if (!fresh)
+    release(s);
   *s = tmp;
   return SPHSTAB_OK;
 }
@@ -385,13 +378,14 @@ static sphstab_scene *alloc(const sphstab_params *p, int *status, int force_tabl
   sphstab_scene *s;
   int st = sphstab_params_check(p);
   if (st == SPHSTAB_OK) {
-    s = (sphstab_scene *)calloc(1, sizeof *s);
+    /* (Not cleared: a fresh plan writes the whole scene, or nothing.) */
+    s = (sphstab_scene *)malloc(sizeof *s);
     if (s == NULL) {
       st = SPHSTAB_ENOMEM;
     } else {
       st = plan(s, p, 1, force_table, share);
       if (st != SPHSTAB_OK) {
-        sphstab_scene_free(s);
+        free(s);
         s = NULL;
       }
     }
