@@ -517,6 +517,143 @@ static void test_symeig_pair(int count)
   test_end();
 }
 
+/* A random orthogonal 3 x 3 (row-major): Gram-Schmidt of random columns. */
+static void random_orthogonal(unsigned long long *seed, double *Q)
+{
+  int i, j, k;
+  for (j = 0; j < 3; j++) {
+    double nn = 0.0;
+    for (i = 0; i < 3; i++)
+      Q[i * 3 + j] = urand(seed);
+    for (k = 0; k < j; k++) {
+      double dot = 0.0;
+      for (i = 0; i < 3; i++)
+        dot += Q[i * 3 + k] * Q[i * 3 + j];
+      for (i = 0; i < 3; i++)
+        Q[i * 3 + j] -= dot * Q[i * 3 + k];
+    }
+    for (i = 0; i < 3; i++)
+      nn += Q[i * 3 + j] * Q[i * 3 + j];
+    for (i = 0; i < 3; i++)
+      Q[i * 3 + j] /= sqrt(nn);
+  }
+}
+
+/* A symmetric 3 x 3 of family f (case c): random entries; Q diag(l) Q^T
+ * with a close pair (1e-16..1 apart), a close triple, an exact double
+ * eigenvalue, one eigenvalue near 0, graded ones (1e3, 1, 1e-3), a double
+ * 0; a random matrix plus a scaled rank one (the fluid's M = aT T +
+ * b t t^T), with zeros among its entries; a diagonal one. */
+static void sym3_case(unsigned long long *seed, int f, int c, double *a)
+{
+  double Q[9], l[3], g = pow(10.0, -16.0 * fabs(urand(seed)));
+  int i, j, k;
+  if (f == 0 || f >= 7) {
+    double t[3], be = pow(10.0, 8.0 * urand(seed));
+    for (i = 0; i < 3; i++)
+      t[i] = urand(seed);
+    for (i = 0; i < 3; i++)
+      for (j = i; j < 3; j++) {
+        double x = urand(seed);
+        if (f == 7)
+          x = (i + j) % 3 == c % 3 ? 0.0 : x + be * t[i] * t[j];
+        if (f == 8 && i != j)
+          x = 0.0;
+        a[i * 3 + j] = a[j * 3 + i] = x;
+      }
+    return;
+  }
+  random_orthogonal(seed, Q);
+  for (i = 0; i < 3; i++)
+    l[i] = urand(seed);
+  if (f == 1)
+    l[1] = l[0] + g * urand(seed);
+  else if (f == 2)
+    l[1] = l[0] * (1.0 + g * urand(seed)), l[2] = l[0] * (1.0 + g * urand(seed));
+  else if (f == 3)
+    l[0] = l[1] = 1.0;
+  else if (f == 4)
+    l[2] = g * urand(seed);
+  else if (f == 5)
+    l[0] *= 1e3, l[2] *= 1e-3;
+  else
+    l[0] = l[2] = 0.0;
+  for (i = 0; i < 3; i++)
+    for (j = i; j < 3; j++) {
+      double sum = 0.0;
+      for (k = 0; k < 3; k++)
+        sum += Q[i * 3 + k] * l[k] * Q[j * 3 + k];
+      a[i * 3 + j] = a[j * 3 + i] = sum;
+    }
+}
+
+/* sphstab__symvals3 (the zone search's eigenvalues without vectors)
+ * against LAPACK's dsyev and against sphstab__symeig (Jacobi), on the
+ * families of sym3_case at scales 2^-960..2^960 (the rank-one family is up
+ * to 1e8 larger): ascending, and each
+ * eigenvalue within SYM3_TOL eps |A|_F of dsyev's, SYM3_TOL = 16.  Why 16:
+ * dsyev is backward stable, within a few eps |A| of the exact eigenvalues
+ * (Weyl: a symmetric perturbation E moves each by at most |E|_2), and the
+ * cubic's route is within 2.5 eps |A|_F of exact on 1.6M such matrices
+ * against long-double Jacobi (its errors: C = (A - qI) / p's rounding,
+ * a few eps, through the extreme root's slope 1/3 and the deflated pair's
+ * |D|_F, formed from the entries, so not through the pair's gap); 16 is
+ * the sum with margin.  Against Jacobi the tolerance is 128 eps |A|_F:
+ * cyclic Jacobi's own error reaches 93 eps |A|_F on close pairs (the same
+ * survey).  A diagonal A gives its diagonal sorted, bit for bit; 0, or an
+ * entry not finite, Jacobi's answer. */
+#define SYM3_TOL 16.0
+static void test_symvals3(int count)
+{
+  unsigned long long seed = 4711;
+  double worst = 0.0, worstj = 0.0;
+  int f, c, i;
+  test_begin("symmetric 3 x 3 eigenvalues from the cubic against dsyev and Jacobi");
+  for (f = 0; f <= 8; f++)
+    for (c = 0; c < 200 * count; c++) {
+      double a[9], b[9], w[3], wj[3], wl[3], s = ldexp(1.0, (int)(960.0 * urand(&seed)));
+      double na, top = 0.0, err = 0.0, errj = 0.0;
+      lapack_int info;
+      sym3_case(&seed, f, c, a);
+      for (i = 0; i < 9; i++) {
+        a[i] = c % 3 == 0 ? a[i] * s : a[i];
+        top = fmax(top, fabs(a[i]));
+      }
+      memcpy(b, a, sizeof b);
+      info = LAPACKE_dsyev(LAPACK_COL_MAJOR, 'N', 'U', 3, b, 3, wl);
+      sphstab__symvals3(a, w);
+      sphstab__symeig(3, a, wj, NULL);
+      na = 0.0;
+      for (i = 0; i < 9 && top > 0.0; i++)
+        na += (a[i] / top) * (a[i] / top);
+      na = top * sqrt(na);
+      for (i = 0; i < 3; i++) {
+        err = fmax(err, fabs(w[i] - wl[i]) / (DBL_EPSILON * na));
+        errj = fmax(errj, fabs(w[i] - wj[i]) / (DBL_EPSILON * na));
+      }
+      worst = fmax(worst, err);
+      worstj = fmax(worstj, errj);
+      check_true(info == 0 && w[0] <= w[1] && w[1] <= w[2] && err <= SYM3_TOL &&
+                     errj <= 8.0 * SYM3_TOL,
+                 "family %d case %d: ascending, %.3g eps |A| from dsyev, %.3g from Jacobi %.17g %.17g %.17g %d", f, c,
+                 err, errj, w[0], w[1], w[2], info);
+      if (f == 8)
+        check_true(same_bits(w, wj, 3), "family 8 case %d: a diagonal A's diagonal", c);
+    }
+  {
+    double z[9] = {0}, w[3], wj[3], nf[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    sphstab__symvals3(z, w);
+    check_true(w[0] == 0.0 && w[1] == 0.0 && w[2] == 0.0, "A = 0: eigenvalues 0");
+    nf[1] = nf[3] = HUGE_VAL;
+    sphstab__symvals3(nf, w);
+    sphstab__symeig(3, nf, wj, NULL);
+    check_true(memcmp(w, wj, sizeof w) == 0, "an infinite entry: Jacobi's answer");
+  }
+  printf("  worst %.3g eps |A|_F from dsyev (tolerance %g), %.3g from Jacobi\n", worst, SYM3_TOL,
+         worstj);
+  test_end();
+}
+
 int main(int argc, char **argv)
 {
   int tier = check_tier(argc, argv), count = tier == CHECK_FULL ? NFULL : NQUICK;
@@ -527,5 +664,6 @@ int main(int argc, char **argv)
   test_errors();
   test_split(count);
   test_symeig_pair(count);
+  test_symvals3(count);
   return check_summary();
 }

@@ -248,6 +248,147 @@ void sphstab__symeig_pair(int n, const double *a0, double *wa, const double *b0,
   symeig_out(n, b, eb, wb, NULL);
 }
 
+/* The largest root of x^3 - 3 x = 2 r for r in [0, 1] (it lies in
+ * [sqrt 3, 2], where the cubic's slope 3 (x^2 - 1) is at least 6): a
+ * degree-5 fit of 2 cos(acos(r) / 3) (least squares, off by e0 <= 1.2e-6)
+ * and three steps with the slope at the fit (one division): the first is
+ * Newton's (to 0.87 e0^2, 1.2e-12), each further one multiplies the error
+ * by |1 - f'(x) / f'(x0)| <= 6 x e0 / 6 (2.3e-6: 3e-18, then less), all
+ * below the rounding of the cubic's value, a few eps. */
+static SPHSTAB__INLINE double cubic_top(double r)
+{
+  double x = 1.7320519648963821 +
+             r * (0.3332451278684757 +
+                  r * (-0.095107251581874 +
+                       r * (0.043955570613302984 +
+                            r * (-0.018108343307837876 + r * 0.003963812960511424))));
+  double x2 = x * x, ir = 1.0 / (3.0 * (x2 - 1.0));
+  int i;
+  for (i = 0; i < 3; i++) {
+    x -= ((x2 - 3.0) * x - 2.0 * r) * ir;
+    x2 = x * x;
+  }
+  return x;
+}
+
+/* sphstab__symvals3 on a whose largest entry is within 2^+-400 (no
+ * square or product below overflows or loses digits to underflow): the
+ * eigenvalues in ascending order into w; 0 (w not set) where the
+ * eigenvector of the extreme root could not be formed, which rounding
+ * cannot cause (the caller then takes Jacobi's). */
+static int symvals3(const double *a, double *w)
+{
+  double a01 = a[1], a02 = a[2], a12 = a[5], q, t, b0, b1, b2, p, ip, c00, c11, c22, c01, c02, c12;
+  double r, x1, x2, x3, n00, n11, n22, v[3][3], vv[3], h, al, d00, d11, d22, d01, d02, d12, dl;
+  int j;
+  if (a01 == 0.0 && a02 == 0.0 && a12 == 0.0) { /* diagonal: exact, as Jacobi's */
+    symeig_out(3, a, 0, w, NULL);
+    return 1;
+  }
+  q = (a[0] + a[4] + a[8]) * (1.0 / 3.0);
+  b0 = a[0] - q;
+  b1 = a[4] - q;
+  b2 = a[8] - q;
+  /* q's rounding leaves A - qI a trace of up to a few eps |A|, which is
+   * not small against A - qI itself where the eigenvalues agree to a few
+   * digits: centred again (the cubic below takes tr C = 0), q + t the
+   * shift. */
+  t = (b0 + b1 + b2) * (1.0 / 3.0);
+  b0 -= t;
+  b1 -= t;
+  b2 -= t;
+  /* p^2 = |A - qI|_F^2 / 6 > 0 (an off-diagonal entry is not 0);
+   * C = (A - qI) / p has |C|_F^2 = 6 and eigenvalues x in [-2, 2], the
+   * roots of x^3 - 3x = det C. */
+  p = sqrt((b0 * b0 + b1 * b1 + b2 * b2 + 2.0 * (a01 * a01 + a02 * a02 + a12 * a12)) *
+           (1.0 / 6.0));
+  ip = 1.0 / p;
+  c00 = b0 * ip;
+  c11 = b1 * ip;
+  c22 = b2 * ip;
+  c01 = a01 * ip;
+  c02 = a02 * ip;
+  c12 = a12 * ip;
+  r = 0.5 * (c00 * (c11 * c22 - c12 * c12) - c01 * (c01 * c22 - c12 * c02) +
+             c02 * (c01 * c12 - c11 * c02));
+  r = r > 1.0 ? 1.0 : r < -1.0 ? -1.0 : r;
+  /* The extreme root on det C's side: at least sqrt 3 from both others,
+   * so well conditioned whatever the other two do. */
+  x1 = r >= 0.0 ? cubic_top(r) : -cubic_top(-r);
+  /* Its eigenvector: the longest column of adj(C - x1 I) (each is a cross
+   * product of two rows; C - x1 I has rank 2 with both other eigenvalues
+   * at least sqrt 3 away, so the longest is at least sqrt 3 long). */
+  n00 = c00 - x1;
+  n11 = c11 - x1;
+  n22 = c22 - x1;
+  v[0][0] = n11 * n22 - c12 * c12;
+  v[0][1] = c12 * c02 - c01 * n22;
+  v[0][2] = c01 * c12 - n11 * c02;
+  v[1][0] = v[0][1];
+  v[1][1] = n00 * n22 - c02 * c02;
+  v[1][2] = c01 * c02 - n00 * c12;
+  v[2][0] = v[0][2];
+  v[2][1] = v[1][2];
+  v[2][2] = n00 * n11 - c01 * c01;
+  for (j = 0; j < 3; j++)
+    vv[j] = v[j][0] * v[j][0] + v[j][1] * v[j][1] + v[j][2] * v[j][2];
+  j = vv[0] >= vv[1] ? (vv[0] >= vv[2] ? 0 : 2) : (vv[1] >= vv[2] ? 1 : 2);
+  if (!(vv[j] >= 1.0)) /* at least 3 up to rounding: never, but Jacobi if so */
+    return 0;
+  /* The other two: their mean h = (tr C - x1) / 2 and half their
+   * distance, |D|_F / sqrt 2 for D = C - h I - (x1 - h) v v^T / |v|^2,
+   * whose eigenvalues are 0 and +-(x2 - x3) / 2: formed from the entries,
+   * so accurate to a few eps of |C| however close the two are (the cubic
+   * alone would give their distance to sqrt(eps)). */
+  h = 0.5 * (c00 + c11 + c22 - x1);
+  al = (x1 - h) / vv[j];
+  d00 = c00 - h - al * v[j][0] * v[j][0];
+  d11 = c11 - h - al * v[j][1] * v[j][1];
+  d22 = c22 - h - al * v[j][2] * v[j][2];
+  d01 = c01 - al * v[j][0] * v[j][1];
+  d02 = c02 - al * v[j][0] * v[j][2];
+  d12 = c12 - al * v[j][1] * v[j][2];
+  dl = sqrt(0.5 * (d00 * d00 + d11 * d11 + d22 * d22 + 2.0 * (d01 * d01 + d02 * d02 + d12 * d12)));
+  x2 = h + dl;
+  x3 = h - dl;
+  if (r >= 0.0) {
+    w[0] = q + (t + p * x3);
+    w[1] = q + (t + p * x2);
+    w[2] = q + (t + p * x1);
+  } else {
+    w[0] = q + (t + p * x1);
+    w[1] = q + (t + p * x3);
+    w[2] = q + (t + p * x2);
+  }
+  return 1;
+}
+
+void sphstab__symvals3(const double *a0, double *w)
+{
+  double top = 0.0, a[9];
+  int i, e;
+  for (i = 0; i < 9; i++)
+    top = sphstab__absmax(top, a0[i]);
+  if (top >= 0x1p-400 && top <= 0x1p400) {
+    if (!symvals3(a0, w))
+      sphstab__symeig(3, a0, w, NULL);
+    return;
+  }
+  if (!(top > 0.0 && sphstab__finite(top))) { /* 0, or not finite: Jacobi's answer */
+    sphstab__symeig(3, a0, w, NULL);
+    return;
+  }
+  e = sphstab__ilogb(top);
+  for (i = 0; i < 9; i++)
+    a[i] = sphstab__ldexp(a0[i], -e);
+  if (!symvals3(a, w)) {
+    sphstab__symeig(3, a0, w, NULL);
+    return;
+  }
+  for (i = 0; i < 3; i++)
+    w[i] = sphstab__ldexp(w[i], e);
+}
+
 int sphstab__geev(int n, double *a, double *wr, double *wi)
 {
   return sphstab__hqr(n, a, wr, wi, NULL);

@@ -18,6 +18,20 @@ SPHSTAB_HIDDEN void sphstab__symeig(int n, const double *a, double *w, double *Q
 SPHSTAB_HIDDEN void sphstab__symeig_pair(int n, const double *a, double *wa, const double *b,
                                          double *wb);
 
+/* The eigenvalues (ascending) of the symmetric 3 x 3 matrix a (row-major,
+ * its upper triangle read), without vectors, from the characteristic
+ * cubic (eig.c): its extreme root by a fit and three steps on one slope,
+ * the other two from the deflated matrix; no iteration to convergence,
+ * three divisions and two square roots, against cyclic Jacobi's dozen or
+ * so rotations of three and two.  Accuracy: within 2.5 eps |a|_F of the exact
+ * eigenvalues, separated, close or equal, on 1.6M matrices against
+ * long-double Jacobi (random, close pairs and triples, doubles, graded,
+ * near 0, rank one plus random, scales 2^+-1000), where sphstab__symeig
+ * reaches 93 eps |a|_F on close pairs; tests/test_small_eig.c holds it to
+ * 16 eps |a|_F of LAPACK's dsyev.  A diagonal a gives its diagonal
+ * exactly, sorted; non-finite entries or a = 0 give sphstab__symeig's. */
+SPHSTAB_HIDDEN void sphstab__symvals3(const double *a, double *w);
+
 /* Q^T X Q (mode 0) or Q X Q^T (mode 1) of n x n row-major matrices
  * (n <= 3): a matrix into or out of the basis of Q's columns; the sum over
  * k, l in that order. */
