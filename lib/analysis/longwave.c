@@ -107,7 +107,7 @@ static void long_wave_of(const sphstab_scene *s, const sphstab__lwdir *g, double
 {
   const sphstab__ndplan *nd = s->nd;
   const double *T = g->T, *t = g->t, *TA = g->TA, *tA = g->tA, *n = g->n;
-  double delta[3], M[9], w[3], Q[9], kabs = g->kabs, tabs = g->tabs, phi = g->phi, dscale, tol;
+  double delta[3], M[9], w[3], kabs = g->kabs, tabs = g->tabs, phi = g->phi, dscale, tol;
   double kabsA = g->kabsA, tabsA = g->tabsA;
   int d = nd->d, a, b;
   if (s->solid) {
@@ -136,7 +136,7 @@ static void long_wave_of(const sphstab_scene *s, const sphstab__lwdir *g, double
                         0.5 * s->aqA * (tA[a] * delta[b] + tA[b] * delta[a]);
     tol += sphstab__zero_tol(nd->nnb) * (fabs(s->aTA) * kabsA + fabs(s->aqA) * tabsA * dscale);
   }
-  sphstab__symeig(d, M, w, Q);
+  sphstab__symeig(d, M, w, NULL); /* the eigenvalues alone: the same bits */
   *up = (w[d - 1] - tol) / phi;
   *mp = (w[d - 1] + tol) / phi;
 }
