@@ -234,6 +234,21 @@ static int finish_tail(const sphstab_scene *s, sphstab__mode *md, int rzero)
   return SPHSTAB_OK;
 }
 
+/* The zone pass's M eigenvalues (and, unless rzero, Q) from its
+ * symmetric part Ms: without vectors in 3D the characteristic cubic's
+ * (core/eig.h: within 2.5 eps |M|_F, where Jacobi's are within 93;
+ * tests/test_small_eig.c), else Jacobi's.  Only the pass's grid points
+ * take it: the compass steps and every per-mode call keep Jacobi's bits,
+ * so that a refined answer (a flat objective's optimum moves with the
+ * last bits of its values) is the one it was. */
+static void decompose(sphstab__mode *md, const double *Ms, int rzero)
+{
+  if (rzero && md->d == 3)
+    sphstab__symvals3(Ms, md->lam);
+  else
+    sphstab__symeig(md->d, Ms, md->lam, rzero ? NULL : md->Q);
+}
+
 int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
 {
   double Ms[9];
@@ -245,6 +260,17 @@ int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
   return finish_tail(s, md, rzero);
 }
 
+int sphstab__mode_finish_grid(const sphstab_scene *s, sphstab__mode *md)
+{
+  double Ms[9];
+  int rzero = 0, st = SPHSTAB_OK, h = finish_head(md, Ms, &rzero, &st);
+  if (h == 0)
+    return st;
+  if (h == 1)
+    decompose(md, Ms, rzero);
+  return finish_tail(s, md, rzero);
+}
+
 void sphstab__mode_finish_pair(const sphstab_scene *s, sphstab__mode *m0, sphstab__mode *m1,
                                int st[2])
 {
@@ -253,13 +279,13 @@ void sphstab__mode_finish_pair(const sphstab_scene *s, sphstab__mode *m0, sphsta
   st[0] = st[1] = SPHSTAB_OK;
   h0 = finish_head(m0, Ms0, &rz0, &st[0]);
   h1 = finish_head(m1, Ms1, &rz1, &st[1]);
-  if (h0 == 1 && h1 == 1 && rz0 && rz1 && m0->d == m1->d) {
-    sphstab__symeig_pair(m0->d, Ms0, m0->lam, Ms1, m1->lam);
+  if (h0 == 1 && h1 == 1 && rz0 && rz1 && m0->d == m1->d && m0->d == 2) {
+    sphstab__symeig_pair(2, Ms0, m0->lam, Ms1, m1->lam);
   } else {
     if (h0 == 1)
-      sphstab__symeig(m0->d, Ms0, m0->lam, rz0 ? NULL : m0->Q);
+      decompose(m0, Ms0, rz0);
     if (h1 == 1)
-      sphstab__symeig(m1->d, Ms1, m1->lam, rz1 ? NULL : m1->Q);
+      decompose(m1, Ms1, rz1);
   }
   if (h0 != 0)
     st[0] = finish_tail(s, m0, rz0);

@@ -370,8 +370,18 @@ void sphstab__table_mode_pair(const sphstab_scene *s, const sphstab__ksums *u0,
     sphstab__mode_finish_pair(s, m0, m1, st);
     return;
   }
-  st[0] = f[0] == SPHSTAB_OK ? sphstab__mode_finish(s, m0) : f[0];
-  st[1] = f[1] == SPHSTAB_OK ? sphstab__mode_finish(s, m1) : f[1];
+  st[0] = f[0] == SPHSTAB_OK ? sphstab__mode_finish_grid(s, m0) : f[0];
+  st[1] = f[1] == SPHSTAB_OK ? sphstab__mode_finish_grid(s, m1) : f[1];
+}
+
+int sphstab__table_mode_grid(const sphstab_scene *s, const sphstab__ksums *u,
+                             const sphstab__kxsums *x, sphstab__mode *md)
+{
+  int st;
+  if (s->solid)
+    return sphstab__solid_mode(s, u, x, md);
+  st = fluid_mode(s, u, x, md, 0); /* its test of M and R is the finish's first */
+  return st == SPHSTAB_OK ? sphstab__mode_finish_grid(s, md) : st;
 }
 
 /* The source's members (source.h): every field of the mode, whatever is

@@ -264,9 +264,13 @@ SPHSTAB_HIDDEN void sphstab__ksums_eval_v(const sphstab_scene *s, const double *
                                           sphstab__ksums *out, sphstab__kxsums *x);
 SPHSTAB_HIDDEN int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u,
                                        const sphstab__kxsums *x, sphstab__mode *md);
-/* sphstab__table_mode of two sums (u0, x0) and (u1, x1): the same modes and
- * statuses (st), a fluid's two decompositions side by side
+/* sphstab__table_mode at a zone grid point (sphstab__mode_finish_grid's
+ * eigenvalues for a fluid; a solid's as sphstab__table_mode), and the
+ * same of two sums (u0, x0) and (u1, x1): the same modes and statuses
+ * (st) as one at a time, a fluid's two decompositions side by side
  * (sphstab__mode_finish_pair). */
+SPHSTAB_HIDDEN int sphstab__table_mode_grid(const sphstab_scene *s, const sphstab__ksums *u,
+                                            const sphstab__kxsums *x, sphstab__mode *md);
 SPHSTAB_HIDDEN void sphstab__table_mode_pair(const sphstab_scene *s, const sphstab__ksums *u0,
                                              const sphstab__kxsums *x0, sphstab__mode *m0,
                                              const sphstab__ksums *u1, const sphstab__kxsums *x1,
@@ -328,8 +332,15 @@ static inline void sphstab__density_response(const sphstab_scene *s, const sphst
 SPHSTAB_HIDDEN int sphstab__solid_mode(const sphstab_scene *s, const sphstab__ksums *u,
                                        const sphstab__kxsums *x, sphstab__mode *md);
 SPHSTAB_HIDDEN int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md);
-/* sphstab__mode_finish of two modes, their statuses into st: the same
- * modes and statuses, the two symmetric eigen-solves interleaved where
+/* sphstab__mode_finish for the zone pass's grid points: the same but for
+ * M's eigenvalues where R = 0 in 3D, from the characteristic cubic
+ * (core/eig.h: within 2.5 eps |M|_F of exact) instead of Jacobi (within
+ * 93), so not the same bits.  The grid only ranks the starting points of
+ * the refinements, whose steps keep Jacobi's (a flat optimum's place
+ * follows the last bits of its values). */
+SPHSTAB_HIDDEN int sphstab__mode_finish_grid(const sphstab_scene *s, sphstab__mode *md);
+/* sphstab__mode_finish_grid of two modes, their statuses into st: the
+ * same modes and statuses, the two 2D Jacobi solves interleaved where
  * both take the eigenvalues alone (core/eig.h). */
 SPHSTAB_HIDDEN void sphstab__mode_finish_pair(const sphstab_scene *s, sphstab__mode *m0,
                                               sphstab__mode *m1, int st[2]);

@@ -292,7 +292,8 @@ int sphstab__nd_zone_plans(const sphstab_scene *s)
 static size_t at(size_t z, int obj) { return z * NOBJ + (size_t)obj; }
 
 /* Visit zone point z (its sums are planned), or with g its image g k
- * (images.c: the planned sums turned). */
+ * (images.c: the planned sums turned), its mode the grid's
+ * (sphstab__table_mode_grid, as the pairs of visit_range). */
 static void visit_point(sphstab__search *S, size_t z, const double *g, double *val)
 {
   const sphstab__ndplan *nd = S->s->nd;
@@ -303,12 +304,12 @@ static void visit_point(sphstab__search *S, size_t z, const double *g, double *v
   double gk[3];
   int st;
   if (g == NULL) {
-    st = sphstab__table_mode(S->s, &nd->zsums[z], x, &md);
+    st = sphstab__table_mode_grid(S->s, &nd->zsums[z], x, &md);
     sphstab__visit(S, st, &md, nd->zk[z], val);
     return;
   }
   sphstab__ksums_image(nd->d, g, nd->zk[z], &nd->zsums[z], x, gk, &gu, &gx);
-  st = sphstab__table_mode(S->s, &gu, x != NULL ? &gx : NULL, &md);
+  st = sphstab__table_mode_grid(S->s, &gu, x != NULL ? &gx : NULL, &md);
   sphstab__visit(S, st, &md, gk, val);
 }
 
