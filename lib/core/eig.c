@@ -1,4 +1,4 @@
-/* eig.c: small dense eigenproblems: eigenvalue order, the symmetric Jacobi solver, and the general matrix (hqr.c) and pencil (dggev) calls (eig.h). */
+/* eig.c: small dense eigenproblems: eigenvalue order, the symmetric Jacobi solver, the symmetric 3 x 3 eigenvalues from the characteristic cubic, and the general matrix (hqr.c) and pencil (dggev) calls (eig.h). */
 #include <float.h>
 #include <math.h>
 #include <string.h>

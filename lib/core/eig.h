@@ -1,4 +1,4 @@
-/* eig.h: small dense eigenproblems: the library's order of eigenvalues, symmetric 3 x 3 by Jacobi, general ones by our QR (hqr.c) and pencils by LAPACK (not installed). */
+/* eig.h: small dense eigenproblems: the library's order of eigenvalues, symmetric 3 x 3 by Jacobi (the eigenvalues alone also from the characteristic cubic), general ones by our QR (hqr.c) and pencils by LAPACK (not installed). */
 #ifndef SPHSTAB_EIG_H
 #define SPHSTAB_EIG_H
 
