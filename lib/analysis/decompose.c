@@ -249,26 +249,26 @@ static void decompose(sphstab__mode *md, const double *Ms, int rzero)
     sphstab__symeig(md->d, Ms, md->lam, rzero ? NULL : md->Q);
 }
 
-int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md)
+/* finish_head and finish_tail around the symmetric solve: the zone
+ * pass's (decompose) when grid, else Jacobi's. */
+static int finish(const sphstab_scene *s, sphstab__mode *md, int grid)
 {
   double Ms[9];
   int rzero = 0, st = SPHSTAB_OK, h = finish_head(md, Ms, &rzero, &st);
   if (h == 0)
     return st;
-  if (h == 1)
+  if (h == 1 && grid)
+    decompose(md, Ms, rzero);
+  else if (h == 1)
     sphstab__symeig(md->d, Ms, md->lam, rzero ? NULL : md->Q);
   return finish_tail(s, md, rzero);
 }
 
+int sphstab__mode_finish(const sphstab_scene *s, sphstab__mode *md) { return finish(s, md, 0); }
+
 int sphstab__mode_finish_grid(const sphstab_scene *s, sphstab__mode *md)
 {
-  double Ms[9];
-  int rzero = 0, st = SPHSTAB_OK, h = finish_head(md, Ms, &rzero, &st);
-  if (h == 0)
-    return st;
-  if (h == 1)
-    decompose(md, Ms, rzero);
-  return finish_tail(s, md, rzero);
+  return finish(s, md, 1);
 }
 
 void sphstab__mode_finish_pair(const sphstab_scene *s, sphstab__mode *m0, sphstab__mode *m1,
