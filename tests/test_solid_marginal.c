@@ -62,11 +62,12 @@
 #define CRIT_TOL 1e-12
 
 /* The scene of lattice l at h/dx (tc_base's dx, mass) with the total
- * stress diag(sx, sy, 0) rho c^2 (c = 1) and G = 0.3 K,
+ * stress [[sx, sxy], [sxy, sy]] (zz 0) rho c^2 (c = 1) and G = 0.3 K,
  * frozen artificial stress eps 0.3 when as, viscosity alpha, integrator
  * ig; NULL on failure (a failed check). */
-static sphstab_scene *scene(sphstab_lattice l, int dim, double hdx, double sx, double sy, int as,
-                            double alpha, sphstab_integrator ig, sphstab_params *p)
+static sphstab_scene *scene_xy(sphstab_lattice l, int dim, double hdx, double sx, double sy,
+                               double sxy, int as, double alpha, sphstab_integrator ig,
+                               sphstab_params *p)
 {
   double sig[9] = {0}, rho0, K;
   sphstab_scene *sc;
@@ -82,6 +83,7 @@ static sphstab_scene *scene(sphstab_lattice l, int dim, double hdx, double sx, d
     /* Stresses in units of rho c^2 (about K). */
     sig[0] = sx * sphstab_scene_density(sc);
     sig[4] = sy * sphstab_scene_density(sc);
+    sig[1] = sig[3] = sxy * sphstab_scene_density(sc);
   }
   if (sc == NULL ||
       sphstab_material_from_stress_tensor(sc, sig, 1.0, &rho0, &K, p->deviatoric_prestress) !=
@@ -100,6 +102,13 @@ static sphstab_scene *scene(sphstab_lattice l, int dim, double hdx, double sx, d
     return NULL;
   }
   return sc;
+}
+
+/* scene_xy without the shear stress. */
+static sphstab_scene *scene(sphstab_lattice l, int dim, double hdx, double sx, double sy, int as,
+                            double alpha, sphstab_integrator ig, sphstab_params *p)
+{
+  return scene_xy(l, dim, hdx, sx, sy, 0.0, as, alpha, ig, p);
 }
 
 static void test_marginal(void)
@@ -430,6 +439,104 @@ static void test_damped_flutter(void)
   test_end();
 }
 
+/* The damped positive stiffness: two modes of the square lattice (h/dx
+ * 1.0 and 1.5) under a total stress with a shear part, where S_eff has
+ * an eigenvalue with a positive real part (two real positive ones; a
+ * complex pair with Re mu > 0) and the viscosity (alpha 1; 0.3) damps
+ * the mode: the semi-discrete companion of the oracle's long-double S_eff
+ * and R, by dgeev, has every real part below -MARGIN.  Found by a random
+ * search over 900000 modes of 3000 2D solids (uniaxial to biaxial,
+ * sheared, alpha 0.1 to 20), 15 such real-positive modes and 480 complex
+ * ones; before the fix their one-mode verdict was UNSTABLE with dt_max
+ * 0 while their rate was 0. */
+static void test_damped_positive(void)
+{
+  /* Both margins: the oracle's values are 0.047, 0.05 and 0.008, 3e-4
+   * (of |S| ~ 0.1); the library's matrices differ from it by a few eps
+   * |S|, and MARGIN is 1e-5 of the nearest. */
+  static const struct {
+    double hdx, alpha, sx, sy, sxy, th[2];
+    int pair;
+  } cs[] = {{1.0, 1.0, 0.056, 0.036, -0.034, {-0.215, 2.8}, 0},
+            {1.5, 0.3, 0.032, 0.052, -0.041, {0.77, 2.79}, 1}};
+  const double MARGIN = 1e-5;
+  size_t i, ig;
+  test_begin("damped positive stiffness: S_eff with an eigenvalue of positive real part that "
+             "the viscosity damps is stable (verdict, dt_max, rate; dgeev), every integrator");
+  for (i = 0; i < sizeof cs / sizeof cs[0]; i++)
+    for (ig = 0; ig < SPHSTAB_INTEGRATOR_COUNT; ig++) {
+      sphstab_params p;
+      sphstab_scene *sc = scene_xy(SPHSTAB_LATTICE_SQUARE, 2, cs[i].hdx, cs[i].sx, cs[i].sy,
+                                   cs[i].sxy, 0, cs[i].alpha, (sphstab_integrator)ig, &p);
+      long double tl[2] = {(long double)cs[i].th[0], (long double)cs[i].th[1]}, S[9], R[9], tr,
+                  det, disc;
+      double C[16] = {0}, re[4], im[4], w = -HUGE_VAL, A[SPHSTAB_MAX_ORDER * SPHSTAB_MAX_ORDER],
+             rad, dtm, g;
+      sphstab_cell cell;
+      size_t n, a, b;
+      ond_scene o;
+      if (sc == NULL)
+        continue;
+      if (ig == 0) {
+        /* The oracle: S_eff's eigenvalues in closed form, the companion
+         * [[0, I], [S, -R]] by dgeev. */
+        if (!ond_init(&o, &p, OND_NLAT)) {
+          check_true(0, "the oracle's scene");
+        } else {
+          osol_seff(&o, tl, (long double)p.shear_modulus, p.deviatoric_prestress, S, R);
+          ond_free(&o);
+          tr = S[0] + S[3];
+          det = S[0] * S[3] - S[1] * S[2];
+          disc = tr * tr - 4 * det;
+          if (cs[i].pair)
+            check_true(disc < 0 && tr / 2 > MARGIN,
+                       "case %zu: S_eff has a pair with Re mu %Lg > 0 (disc %Lg)", i, tr / 2, disc);
+          else
+            check_true(disc > 0 && tr > 0 && det > 0 && (tr - sqrtl(disc)) / 2 > MARGIN,
+                       "case %zu: S_eff has two real positive eigenvalues (%Lg, %Lg)", i,
+                       (tr - sqrtl(disc)) / 2, (tr + sqrtl(disc)) / 2);
+          for (a = 0; a < 2; a++) {
+            C[a * 4 + 2 + a] = 1.0;
+            for (b = 0; b < 2; b++) {
+              C[(2 + a) * 4 + b] = (double)S[a * 2 + b];
+              C[(2 + a) * 4 + 2 + b] = -(double)R[a * 2 + b];
+            }
+          }
+          if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', 4, C, 4, re, im, NULL, 1, NULL, 1) != 0)
+            check_true(0, "dgeev");
+          for (a = 0; a < 4; a++)
+            w = fmax(w, re[a]);
+          check_true(w < -MARGIN, "case %zu: the oracle's companion decays (Re omega %g)", i, w);
+        }
+      }
+      check_int(sphstab_cell_eval(sc, cs[i].th, SPHSTAB_CELL_VERDICT | SPHSTAB_CELL_GROWTH, &cell),
+                SPHSTAB_OK, "cell");
+      check_int(sphstab_growth_rate_k(sc, cs[i].th, &g), SPHSTAB_OK, "rate");
+      check_true(cell.scene_verdict == SPHSTAB_STABLE && cell.verdict == SPHSTAB_CELL_STABLE &&
+                     cell.dt_max > p.dt && g <= 0.0,
+                 "case %zu, integrator %zu: verdict %d/%d (stable), dt_max %g > dt %g, rate %g <= 0",
+                 i, ig, (int)cell.scene_verdict, (int)cell.verdict, cell.dt_max, p.dt, g);
+      /* dt_max: bounded at 0.999 of it, growing at 1.02 (1e-7: the
+       * stress block's neutral roots 1, which dgeev may split by
+       * sqrt(eps); measured growth at 1.02 dt_max 0.026 to 0.04). */
+      dtm = cell.dt_max;
+      for (a = 0; a < 2 && dtm > 0.0 && dtm < HUGE_VAL; a++) {
+        p.dt = (a == 0 ? 0.999 : 1.02) * dtm;
+        if (sphstab_scene_set_params(sc, &p) != SPHSTAB_OK ||
+            sphstab_amplification_k(sc, cs[i].th, A, &n) != SPHSTAB_OK) {
+          check_true(0, "the amplification matrix at %g dt_max", p.dt / dtm);
+          continue;
+        }
+        rad = tc_spectral_radius(A, (int)n);
+        check_true(a == 0 ? rad <= 1.0 + 1e-7 : rad > 1.0 + 1e-3,
+                   "case %zu, integrator %zu: |lambda| %.12g at %g dt_max", i, ig, rad,
+                   p.dt / dtm);
+      }
+      sphstab_scene_free(sc);
+    }
+  test_end();
+}
+
 int main(int argc, char **argv)
 {
   (void)check_tier(argc, argv);
@@ -437,5 +544,6 @@ int main(int argc, char **argv)
   test_slow_growth();
   test_criterion();
   test_damped_flutter();
+  test_damped_positive();
   return check_summary();
 }

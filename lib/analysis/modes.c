@@ -20,32 +20,69 @@
  * verdict unstable, dt_max 0 and the rate positive at once.
  */
 
+/* 1 when the semi-discrete pencil omega^2 I + omega R - M has a real root
+ * omega > 0 whatever R is: no eigenvalue of M is 0 by the round-off rule
+ * and an odd number of them are real and positive, so that det(-M), the
+ * pencil's value at omega = 0, is negative while it tends to +inf as
+ * omega does (complex pairs add |mu|^2 > 0 to the product).  Every
+ * integrator's characteristic polynomial has that sign at lambda = 1
+ * (docs/theory.md 11.2), so such a mode grows for every dt and viscosity. */
+static int forced_growth(const sphstab__mode *md)
+{
+  int i, npos = 0;
+  for (i = 0; i < md->d; i++) {
+    if (md->lim[i] != 0.0)
+      continue;
+    if (fabs(md->lam[i]) <= md->tol)
+      return 0;
+    npos += md->lam[i] > 0.0;
+  }
+  return npos % 2 == 1;
+}
+
 double sphstab__mode_lmax(const sphstab_scene *s, const sphstab__mode *md)
 {
-  double best, g;
-  int i, d = md->d, pair = 0;
+  double best, w, wr[6], wi[6];
+  int i, d = md->d;
   if (!md->general)
     return md->lam[d - 1];
   best = -HUGE_VAL;
-  for (i = 0; i < d; i++) {
+  for (i = 0; i < d; i++)
     best = fmax(best, md->lim[i] == 0.0 || s->visc_on ? md->lam[i] : fabs(md->lim[i]));
-    pair |= md->lim[i] != 0.0;
-  }
-  if (!s->visc_on || (best > md->tol && !pair))
+  if (!s->visc_on || (best > md->tol && forced_growth(md)))
     return best; /* (growing already: the semi-discrete rate is not needed) */
-  /* With viscosity and M not symmetric the damping can destabilise a mode
+  /* With viscosity and M not symmetric an eigenvalue of M with a positive
+   * real part does not decide: the damping can stabilise it (two real
+   * positive eigenvalues in 2D, a pair with Re mu > 0, not only the damped
+   * flutter of a pair with Re mu < 0), and it can destabilise a mode
    * whose eigenvalues of M all have negative real parts (a flutter pair,
    * or a real spectrum whose non-symmetric coupling the damping breaks:
-   * dissipation-induced instability), so the semi-discrete rate decides:
-   * a growing one counts as its square. */
-  if (sphstab__mode_semi(md, &g) != SPHSTAB_OK)
+   * dissipation-induced instability).  So the companion's largest real
+   * part w (the semi-discrete rate, without the stress block's neutral
+   * roots) decides: a growing one counts as w^2, a decaying one, where
+   * M's real parts say otherwise, as -w^2. */
+  if (sphstab__semi_omegas(md, wr, wi) != SPHSTAB_OK)
     return HUGE_VAL;
-  return g > 0.0 ? fmax(best, g * g) : best;
+  w = -HUGE_VAL;
+  for (i = 0; i < 2 * d; i++)
+    w = fmax(w, wr[i]);
+  if (w > 0.0)
+    return fmax(best, w * w);
+  return best > md->tol ? -w * w : best;
 }
 
 int sphstab__mode_limit(const sphstab_scene *s, const sphstab__mode *md, double *dt)
 {
   int i;
+  if (md->general && s->visc_on) {
+    /* The verdict's eigenvalue decides whether some dt is stable (a
+     * positive real part of M alone does not, above). */
+    if (sphstab__mode_lmax(s, md) > md->tol) {
+      *dt = 0.0;
+      return SPHSTAB_OK;
+    }
+    return s->it->general_limit(s->it, md, s->q.dt, dt);
+  }
   for (i = 0; i < md->d; i++)
     if (md->m[i] > 0.0) {
       *dt = 0.0; /* a growing mode for every dt */
