@@ -446,7 +446,7 @@ static void test_damped_flutter(void)
  * the mode: the semi-discrete companion of the oracle's long-double S_eff
  * and R, by dgeev, has every real part below -MARGIN.  Found by a random
  * search over 900000 modes of 3000 2D solids (uniaxial to biaxial,
- * sheared, alpha 0.1 to 20), 15 such real-positive modes and 480 complex
+ * sheared, alpha 0.1 to 20), 15 such real-positive modes and 482 complex
  * ones; before the fix their one-mode verdict was UNSTABLE with dt_max
  * 0 while their rate was 0. */
 static void test_damped_positive(void)
@@ -516,6 +516,17 @@ static void test_damped_positive(void)
                      cell.dt_max > p.dt && g <= 0.0,
                  "case %zu, integrator %zu: verdict %d/%d (stable), dt_max %g > dt %g, rate %g <= 0",
                  i, ig, (int)cell.scene_verdict, (int)cell.verdict, cell.dt_max, p.dt, g);
+      if (ig == 0) {
+        char buf[8192];
+        size_t len;
+        const char *failed;
+        check_int(sphstab_report_mode(sc, cs[i].th, buf, sizeof buf, &len, &failed), SPHSTAB_OK,
+                  "report");
+        check_true(strstr(buf, "mode_verdict: stable") != NULL &&
+                       strstr(buf, "viscosity damps") != NULL &&
+                       strstr(buf, "negative real parts") == NULL,
+                   "case %zu: the report says stable, damped, not 'negative real parts'", i);
+      }
       /* dt_max: bounded at 0.999 of it, growing at 1.02 (1e-7: the
        * stress block's neutral roots 1, which dgeev may split by
        * sqrt(eps); measured growth at 1.02 dt_max 0.026 to 0.04). */

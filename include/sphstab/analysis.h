@@ -318,7 +318,8 @@ int sphstab_growth_semidiscrete(const sphstab_scene *sc, double theta, double *r
 
 /* The dim x dim matrices, row-major, of
  * dv^{n+1/2} = (I - R dt) dv^{n-1/2} + S dt dx^n: R >= 0 the viscous
- * damping, S the restoring matrix (a positive eigenvalue grows).  For
+ * damping, S the restoring matrix (a positive eigenvalue grows where S is
+ * symmetric; where it is not, without viscosity).  For
  * continuity density S is the matrix of the equivalent summation scheme,
  * as sphstab_rs gives s; for an elastic solid S is the effective stiffness
  * S_eff (not symmetric under a deviatoric prestress). */
@@ -416,7 +417,8 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
 /* Searches over all modes                                                  */
 
 /* The summed-W'' criterion: positive means a mode grows for every dt and
- * viscosity.  In 1D it is c_T T sum over odd j of W''(j dx) (paper Eq. 5.1);
+ * viscosity (an elastic solid under a deviatoric prestress: for every dt
+ * without viscosity; with viscosity its damped roots decide, the verdict).  In 1D it is c_T T sum over odd j of W''(j dx) (paper Eq. 5.1);
  * in 2D/3D the largest eigenvalue of (c_T T / 4) T(K) over the zone-boundary
  * modes K at which every sin(K.x_j) vanishes (docs/theory.md); for an
  * elastic solid the largest real part of the eigenvalues of
@@ -464,13 +466,16 @@ int sphstab_max_growth_k(const sphstab_scene *sc, double *theta, double *rate);
  * artificial stress in 2D/3D, an elastic solid's deviatoric prestress) a
  * pair of eigenvalues of S off the real axis (flutter) counts as growth
  * without viscosity; with viscosity the mode's semi-discrete rate decides
- * (damped flutter can be stable). */
+ * (damped flutter can be stable, and so can a mode with two real positive
+ * eigenvalues of S or a pair of positive real part), but for a mode where
+ * det(-S) < 0 forces a growing real root at every viscosity. */
 typedef enum {
   SPHSTAB_STABLE = 0, /* s < 0 for every mode: stable for dt <= dt_max */
   SPHSTAB_MARGINAL,   /* max of s is 0 (to round-off): a neutral mode, no exponential
                          growth, but a double root lambda = 1 (a Jordan block without
                          viscosity) whose displacement can drift linearly in time */
-  SPHSTAB_UNSTABLE,   /* s > 0 somewhere: unstable for every dt and viscosity */
+  SPHSTAB_UNSTABLE,   /* s > 0 somewhere: unstable for every dt and viscosity (S not
+                         symmetric: some mode grows at this viscosity however small dt) */
   SPHSTAB_VERDICT_COUNT
 } sphstab_verdict;
 

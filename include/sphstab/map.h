@@ -34,7 +34,8 @@ typedef enum {
                                exponential growth (a Jordan block may drift linearly) */
   SPHSTAB_CELL_UNSTABLE_DT, /* unstable at this time step: stable or marginal for
                                dt <= dt_max, but dt > dt_max */
-  SPHSTAB_CELL_UNSTABLE,    /* SPHSTAB_UNSTABLE: unstable for every dt and viscosity */
+  SPHSTAB_CELL_UNSTABLE,    /* SPHSTAB_UNSTABLE: unstable for every dt and viscosity (S not
+                               symmetric: at this viscosity, however small dt) */
   SPHSTAB_CELL_COUNT
 } sphstab_cell_verdict;
 

@@ -95,6 +95,15 @@ int sphstab__mode_limit(const sphstab_scene *s, const sphstab__mode *md, double 
   return sphstab__mode_dtlimit(s->it, md, s->q.dt, dt);
 }
 
+int sphstab__s_symmetric(const sphstab_scene *s)
+{
+  if (s->p.dim == 1)
+    return 1;
+  if (s->solid)
+    return s->sd.S0n == 0.0 && !s->sd.dg;
+  return s->aqA == 0.0;
+}
+
 void sphstab__search_init(sphstab__search *S, const sphstab_scene *s)
 {
   memset(S, 0, sizeof *S);

@@ -185,15 +185,24 @@ static inline int sphstab__mode_theta(const sphstab_scene *s, const double *thet
 
 /* What the analysis reads off a mode (modes.c), in scene units.  The
  * verdict's eigenvalue: M's largest real eigenvalue; on the general path
- * (M not symmetric) a pair off the real axis (beyond the round-off bound)
- * is an oscillation that grows without viscosity, and counts as
- * |Im mu| > 0 without viscosity; with viscosity the largest real part,
- * or the square of the mode's semi-discrete rate where that is positive
- * (damped flutter can be stable, and damping can destabilise a
- * non-symmetric M whose eigenvalues are all real and <= 0,
- * docs/theory.md). */
+ * (M not symmetric) without viscosity the largest real part, or |Im mu|
+ * for a pair off the real axis beyond the round-off bound (an
+ * oscillation that grows); with viscosity the largest real part only
+ * where the pencil is forced to a growing real root (no zero eigenvalue
+ * and an odd number real and positive), else the sign of the mode's
+ * semi-discrete rate w, as w^2 or -w^2 (damping can stabilise a pair
+ * or two real eigenvalues of positive real part, and destabilise a
+ * non-symmetric M whose eigenvalues all have negative real parts,
+ * docs/theory.md 11.2). */
 SPHSTAB_HIDDEN double sphstab__mode_lmax(const sphstab_scene *s, const sphstab__mode *md);
-/* The largest stable dt: the integrator's, and 0 for a flutter. */
+/* 1 when S(k) is symmetric at every mode of s (1D; a fluid but for
+ * per-particle artificial stress in 2D/3D; a solid without deviatoric
+ * prestress or per-particle artificial stress): only then does every
+ * unstable verdict mean growth for every dt and viscosity (the words of
+ * the verdicts say so only then). */
+SPHSTAB_HIDDEN int sphstab__s_symmetric(const sphstab_scene *s);
+/* The largest stable dt: the integrator's, and 0 where the verdict's
+ * eigenvalue says the mode grows for every dt. */
 SPHSTAB_HIDDEN int sphstab__mode_limit(const sphstab_scene *s, const sphstab__mode *md, double *dt);
 /* The verdict of the one mode theta by the round-off rule, and its dt
  * limit (wave.c). */

@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "analysis/source.h"
 #include "core/text.h"
 #include "sphstab/names.h"
 #include "sphstab/report.h"
@@ -113,17 +114,26 @@ int sphstab_report_cell(const sphstab_scene *sc, const sphstab_cell *cell, char 
       "marginal (a neutral mode, no exponential growth; dt <= dt_max)",
       "unstable-dt (unstable at this time step: dt > dt_max; stable for dt <= dt_max)",
       "unstable (for every dt and viscosity: s > 0 for some mode)",
-      "unstable (for every dt and viscosity: S(k) has an eigenvalue > 0 at some mode)"};
-  static const char *const signs[2][3] = {
+      "unstable (for every dt and viscosity: S(k) has an eigenvalue > 0 at some mode)",
+      "unstable (for every dt: S(k) has an eigenvalue of positive real part, or a complex pair, "
+      "at some mode; S(k) is not symmetric, so viscosity could damp it)",
+      "unstable (at this viscosity some mode grows however small dt is; S(k) is not symmetric, "
+      "so its eigenvalues alone do not decide)"};
+  static const char *const signs[3][3] = {
       {"the 2 dx mode is stable for small enough dt", "zero to round-off: the 2 dx mode is neutral",
        "the 2 dx mode grows for every dt and viscosity"},
       {"the zone-boundary modes are stable for small enough dt",
        "zero to round-off: the zone-boundary modes are neutral",
-       "a zone-boundary mode grows for every dt and viscosity"}};
+       "a zone-boundary mode grows for every dt and viscosity"},
+      {"every eigenvalue of S(k) at the zone-boundary modes has a negative real part (S(k) is "
+       "not symmetric: the verdict decides stability)",
+       "zero to round-off: the largest real part of S(k)'s eigenvalues there is 0",
+       "a zone-boundary mode's S(k) has an eigenvalue of positive real part: it grows for every "
+       "dt without viscosity (S(k) is not symmetric: with viscosity the verdict decides)"}};
   sphstab__text t = {buf, size, 0};
   sphstab_params p;
   double c, lw;
-  int st, nd;
+  int st, nd, general;
   if (sc == NULL || cell == NULL || length == NULL || (buf == NULL && size > 0) ||
       (cell->computed & SPHSTAB_CELL_ALL) != SPHSTAB_CELL_ALL ||
       (unsigned)cell->verdict >= (unsigned)SPHSTAB_CELL_COUNT || cell->criterion_sign < -1 ||
@@ -132,8 +142,17 @@ int sphstab_report_cell(const sphstab_scene *sc, const sphstab_cell *cell, char 
   sphstab_scene_get_params(sc, &p);
   c = sphstab_scene_sound_speed(sc);
   nd = p.dim > 1;
+  /* The words of a non-symmetric S(k) (docs/theory.md 11.2): without
+   * viscosity every mode with an eigenvalue of positive real part or a
+   * complex pair grows for every dt, with viscosity its damped roots
+   * decide. */
+  general = nd && !sphstab__s_symmetric(sc);
   sphstab__put(&t, "verdict: %s\n",
-               verdicts[cell->verdict + (nd && cell->verdict == SPHSTAB_CELL_UNSTABLE)]);
+               verdicts[cell->verdict + (cell->verdict != SPHSTAB_CELL_UNSTABLE ? 0
+                                         : !nd                                ? 0
+                                         : !general                           ? 1
+                                         : p.alpha > 0.0                      ? 3
+                                                                              : 2)]);
   sphstab__put(&t, "scene_verdict: %s (for every dt)\n",
                name(SPHSTAB_ENUM_VERDICT, cell->scene_verdict));
   sphstab__put_number(&t, "dt_max", cell->dt_max, isinf(cell->dt_max) ? "no mode limits dt" : NULL);
@@ -142,7 +161,7 @@ int sphstab_report_cell(const sphstab_scene *sc, const sphstab_cell *cell, char 
                       nd ? "the largest (c_T T / 4) T(K) at the zone-boundary modes K"
                          : "c_T T sum_odd W''(j dx)");
   sphstab__put(&t, "criterion_sign: %d (%s)\n", cell->criterion_sign,
-               signs[nd][cell->criterion_sign + 1]);
+               signs[nd + general][cell->criterion_sign + 1]);
   sphstab__put_numbers(&t, "fastest_theta", cell->theta, (size_t)p.dim, 1.0,
                        nd ? "theta_a = k_a dx of the fastest-growing mode"
                           : "theta = k dx of the fastest-growing mode");
@@ -169,15 +188,19 @@ int sphstab_report_cell(const sphstab_scene *sc, const sphstab_cell *cell, char 
 /* An elastic solid's effective stiffness S_eff at theta: its eigenvalues
  * and whether they flutter, both the library's (the verdict's round-off
  * rule); without viscosity the verdict counts flutter as growth.  Returns
- * 1 for flutter. */
-static int stiffness(sphstab__text *t, const sphstab_scene *sc, const double *theta, size_t d)
+ * 1 for flutter; *remax the largest real part (-inf if not formed). */
+static int stiffness(sphstab__text *t, const sphstab_scene *sc, const double *theta, size_t d,
+                     double *remax)
 {
   double wr[3], wi[3];
   size_t i;
   int flutter = 0;
   char key[64];
+  *remax = -HUGE_VAL;
   if (sphstab_stiffness_eigenvalues_k(sc, theta, wr, wi, &flutter) != SPHSTAB_OK)
     return 0;
+  for (i = 0; i < d; i++)
+    *remax = fmax(*remax, wr[i]);
   for (i = 0; i < d; i++) {
     double z[2] = {wr[i], wi[i]};
     snprintf(key, sizeof key, "mode_S_eff_eigenvalue_%zu", i + 1);
@@ -216,6 +239,36 @@ static int compute(const sphstab_scene *sc, const double *theta, size_t d, mode 
   return SPHSTAB_OK;
 }
 
+/* The one-mode verdict's words: words[] (indexed by the cell verdict)
+ * where S(k) is symmetric at every mode, else what holds for a
+ * non-symmetric S_eff with the largest real part remax of its
+ * eigenvalues: a flutter, or with viscosity an eigenvalue of positive
+ * real part, can be damped (the mode stable), and with viscosity an
+ * unstable mode is known to grow only however small dt is. */
+static const char *mode_words(const sphstab_scene *sc, const sphstab_params *p, const mode *m,
+                              int flutter, double remax, const char *const *words)
+{
+  int visc = p->alpha > 0.0, v = (int)m->cl.verdict;
+  if (p->dim == 1 || sphstab__s_symmetric(sc))
+    return words[v];
+  if (v == SPHSTAB_CELL_UNSTABLE)
+    return visc ? "unstable (at this viscosity this mode grows however small dt is; S(k) is not "
+                  "symmetric, so its eigenvalues alone do not decide)"
+           : flutter ? "unstable (S_eff has complex eigenvalues: this mode flutters and grows for "
+                       "every dt)"
+                     : "unstable (S(k) has an eigenvalue > 0: without viscosity this mode grows "
+                       "for every dt)";
+  if (v != SPHSTAB_CELL_STABLE || !(remax >= 0.0))
+    return flutter && v == SPHSTAB_CELL_STABLE
+               ? "stable (S_eff has complex eigenvalues with negative real parts: a flutter that "
+                 "the viscosity damps; dt within this mode's limit)"
+               : words[v];
+  return flutter ? "stable (S_eff has complex eigenvalues of positive real part, a pair that the "
+                   "viscosity damps; dt within this mode's limit)"
+                 : "stable (S_eff has an eigenvalue > 0 but is not symmetric, and the viscosity "
+                   "damps every root of the mode; dt within this mode's limit)";
+}
+
 int sphstab_report_mode(const sphstab_scene *sc, const double *theta, char *buf, size_t size,
                         size_t *length, const char **failed)
 {
@@ -236,6 +289,7 @@ int sphstab_report_mode(const sphstab_scene *sc, const double *theta, char *buf,
   char basis[160], key[64], comment[64], mod[SPHSTAB_NUMBER_TEXT];
   const char *what;
   sphstab_params p;
+  double remax = -HUGE_VAL;
   int st, flutter = 0;
   if (sc == NULL || theta == NULL || length == NULL || (buf == NULL && size > 0))
     return SPHSTAB_EINVAL;
@@ -264,17 +318,8 @@ int sphstab_report_mode(const sphstab_scene *sc, const double *theta, char *buf,
     sphstab__put_matrix(&t, "mode_S", m.s, d);
   }
   if (solid(&p))
-    flutter = stiffness(&t, sc, theta, d);
-  /* A flutter that the viscosity damps is stable: S_eff is then neither
-   * negative definite nor real, only its eigenvalues' real parts negative. */
-  sphstab__put(
-      &t, "mode_verdict: %s\n",
-      flutter && m.cl.verdict == SPHSTAB_CELL_UNSTABLE
-          ? "unstable (S_eff has complex eigenvalues: this mode flutters and grows for every dt)"
-      : flutter && m.cl.verdict == SPHSTAB_CELL_STABLE
-          ? "stable (S_eff has complex eigenvalues with negative real parts: a flutter that the "
-            "viscosity damps; dt within this mode's limit)"
-          : verdicts[d > 1][m.cl.verdict]);
+    flutter = stiffness(&t, sc, theta, d, &remax);
+  sphstab__put(&t, "mode_verdict: %s\n", mode_words(sc, &p, &m, flutter, remax, verdicts[d > 1]));
   sphstab__put_number(&t, "mode_dt_max", m.cl.dt_max, "this mode's limit");
   sphstab_report_basis(sc, basis, sizeof basis, &blen);
   sphstab__put(&t, "mode_amplification: %zu x %zu, row-major, basis %s\n", m.n, m.n, basis);

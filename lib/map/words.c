@@ -245,19 +245,44 @@ static void remedy_legend(sphstab__map_text *m)
                m->p.dim > 1 ? "criterion's zone-boundary modes" : "2 dx mode", helps, hurts, n);
 }
 
+/* 1 when the template's S(k) may be non-symmetric (2D/3D with a
+ * deviatoric prestress, or per-particle artificial stress, the map's
+ * as_epsilon axis included): a positive real part then grows for every
+ * dt only without viscosity, and with it the mode's damped roots decide. */
+static int nonsymmetric(const sphstab__map_text *m)
+{
+  int k, yes = 0;
+  if (m->p.dim == 1)
+    return 0;
+  for (k = 0; k < 9; k++)
+    yes |= m->p.deviatoric_prestress[k] != 0.0;
+  return yes || (!m->p.as_frozen && (m->p.as_epsilon > 0.0 || m->p.as_epsilon_c > 0.0 ||
+                                     m->map == MAP_AS_EPSILON));
+}
+
 /* The verdict legend: of one mode a cell, or of the maximum over modes. */
 static void verdict_legend(sphstab__map_text *m)
 {
-  int theta = m->map == MAP_THETA, nd = m->p.dim > 1;
+  int theta = m->map == MAP_THETA, nd = m->p.dim > 1, gen = nonsymmetric(m);
   if (sphstab__map_y_in_pi(m)) {
     sphstab__put(&m->t,
-                 "  U  %s: this mode grows for every dt and viscosity\n"
+                 "  U  %s\n"
                  "  t  unstable at this time step: dt above this mode's limit\n"
                  "  -  %s to round-off: neutral\n"
                  "  .  %s and dt within this mode's limit: stable\n",
-                 theta ? "s(theta) > 0" : "S(k) has an eigenvalue > 0",
-                 theta ? "s(theta) = 0" : "the largest eigenvalue of S(k) is 0",
-                 theta ? "s(theta) < 0" : "every eigenvalue of S(k) has Re < 0");
+                 theta  ? "s(theta) > 0: this mode grows for every dt and viscosity"
+                 : !gen ? "S(k) has an eigenvalue > 0: this mode grows for every dt and viscosity"
+                 : m->p.alpha > 0.0
+                     ? "this mode grows however small dt is (S(k) is not symmetric: at this\n"
+                       "     viscosity its damped roots decide, not its eigenvalues alone)"
+                     : "S(k) has an eigenvalue of positive real part or a complex pair: this\n"
+                       "     mode grows for every dt",
+                 theta  ? "s(theta) = 0"
+                 : gen  ? "the mode's largest root is 0"
+                        : "the largest eigenvalue of S(k) is 0",
+                 theta  ? "s(theta) < 0"
+                 : !gen ? "every eigenvalue of S(k) has Re < 0"
+                        : "every root of the mode decays");
     return;
   }
   sphstab__put(&m->t, "  U  unstable for every dt: %s\n",
@@ -293,10 +318,13 @@ void sphstab__map_legend(sphstab__map_text *m, double step, double vmax, int top
   else if (m->v->show == SPHSTAB_MAP_SHOW_CRITERION && m->p.dim > 1)
     sphstab__put(&m->t,
                  "  +  criterion > 0: a zone-boundary mode K (every sin K.x_j = 0) grows for\n"
-                 "     every dt and viscosity\n"
+                 "     %s\n"
                  "  0  zero to round-off: the largest such mode is neutral\n"
                  "  -  negative: the zone-boundary modes are stable for small enough dt\n"
-                 "criterion: the largest eigenvalue of (c_T T / 4) T(K) over those K\n");
+                 "criterion: the largest eigenvalue of (c_T T / 4) T(K) over those K\n",
+                 nonsymmetric(m) ? "every dt without viscosity (S(k) is not symmetric: with\n"
+                                   "     viscosity the verdict decides)"
+                                 : "every dt and viscosity");
   else if (m->v->show == SPHSTAB_MAP_SHOW_CRITERION)
     sphstab__put(&m->t,
                  "  +  c_T T sum_odd W'' > 0: the 2 dx mode grows for every dt and viscosity\n"
@@ -327,8 +355,9 @@ void sphstab__map_matrix_comments(sphstab__map_text *m)
   if ((m->map == MAP_ZONE || m->map == MAP_DIRECTION) && m->v->show == SPHSTAB_MAP_SHOW_VERDICT)
     sphstab__put(
         &m->t,
-        "verdict code of the cell's mode: 0 stable at this dt, 1 marginal, 2 unstable (S(k) has "
-        "an eigenvalue > 0), 4 unstable at this time step (dt above the mode's limit)\n");
+        "verdict code of the cell's mode: 0 stable at this dt, 1 marginal, 2 unstable (%s), 4 "
+        "unstable at this time step (dt above the mode's limit)\n",
+        nonsymmetric(m) ? "the mode grows however small dt is" : "S(k) has an eigenvalue > 0");
   else if (m->v->show == SPHSTAB_MAP_SHOW_VERDICT)
     sphstab__put(
         &m->t,
