@@ -319,10 +319,118 @@ static void test_images(void)
   test_end();
 }
 
+/* The collision bands' scene: tests/cases.h's tc_base units (dx 0.731,
+ * mass 1.37), cubic kernel, symmetric form, summation density, the total
+ * stress sig (3 x 3, units rho c^2, c = 1) through
+ * sphstab_material_from_stress_tensor, G = 0.3 K, frozen artificial
+ * stress eps 0.3, inviscid, dt = 0.1 h; NULL if it fails. */
+static sphstab_scene *scene_total(sphstab_lattice l, double hdx, const double *sig)
+{
+  sphstab_params p;
+  sphstab_scene *sc;
+  double s[9], r0, K;
+  int st, i;
+  sphstab_params_init(&p);
+  p.kernel = sphstab_kernel_find("cubic");
+  p.dim = dim_of(l);
+  p.lattice = l;
+  p.dx = 0.731;
+  p.h = hdx * p.dx;
+  p.mass = 1.37;
+  p.bulk_modulus = 2.385;
+  p.form = SPHSTAB_FORM_SYMMETRIC;
+  p.density = SPHSTAB_DENSITY_SUMMATION;
+  p.as_epsilon = p.as_epsilon_c = 0.3;
+  p.as_frozen = 1;
+  if ((sc = sphstab_scene_alloc(&p, &st)) == NULL)
+    return NULL;
+  for (i = 0; i < 9; i++)
+    s[i] = sig[i] * sphstab_scene_density(sc);
+  if (sphstab_material_from_stress_tensor(sc, s, 1.0, &r0, &K, p.deviatoric_prestress) !=
+      SPHSTAB_OK) {
+    sphstab_scene_free(sc);
+    return NULL;
+  }
+  p.rho0 = r0;
+  p.bulk_modulus = K;
+  p.shear_modulus = 0.3 * K;
+  p.dt = 0.1 * p.h;
+  if (sphstab_scene_set_params(sc, &p) != SPHSTAB_OK) {
+    sphstab_scene_free(sc);
+    return NULL;
+  }
+  return sc;
+}
+
+/*
+ * Flutter bands narrower than the zone grid, where two real eigenvalues
+ * of S_eff collide: before the search refined the pair gap (source.h's
+ * SPHSTAB__OBJ_PAIR) toward such collisions, the scenes below were called
+ * MARGINAL with a fastest rate 0 (hexagonal h/dx 1.0, uniaxial 0.01 rho
+ * c^2 along (1, 2) / sqrt 5: a band about 0.015 wide in theta, the grid's
+ * spacing 0.044; found by a scan of 20000 random modes over the zone of
+ * each of 1152 hexagonal scenes).  The oracle: a local scan of 41 x 41
+ * modes 0.001 apart around the mode of that random scan (written here),
+ * sphstab_growth_rate_k at each, and LAPACK's dgeev on the amplification
+ * matrix at its best; the search must be unstable with dt_max 0 and a
+ * fastest rate at least the scan's best, less SCAN_TOL (the search's
+ * compass climbs to the band's maximum; the scan's grid is below it).
+ */
+static void test_collisions(void)
+{
+  static const struct {
+    sphstab_lattice l;
+    double hdx, n[2], s, mode[2];
+    const char *name;
+  } cs[] = {
+      {SPHSTAB_LATTICE_HEXAGONAL, 1.0, {1, 2}, 0.01, {3.0089017892464636, -1.6295364839119519},
+       "hexagonal h/dx 1, uniaxial 0.01 along (1, 2)"},
+  };
+  size_t i;
+  test_begin("collision bands: flutter bands narrower than the zone grid, where two eigenvalues of "
+             "S_eff collide, are found (unstable, dt_max 0, the fastest rate >= a local scan's)");
+  for (i = 0; i < sizeof cs / sizeof cs[0]; i++) {
+    double nn = hypot(cs[i].n[0], cs[i].n[1]), sig[9] = {0}, best = -HUGE_VAL, at[2] = {0, 0}, g;
+    sphstab_scene *sc;
+    sphstab_cell c;
+    int a, b;
+    for (a = 0; a < 2; a++)
+      for (b = 0; b < 2; b++)
+        sig[a * 3 + b] = cs[i].s * cs[i].n[a] * cs[i].n[b] / (nn * nn);
+    if ((sc = scene_total(cs[i].l, cs[i].hdx, sig)) == NULL) {
+      check_true(0, "%s: plan", cs[i].name);
+      continue;
+    }
+    for (a = -20; a <= 20; a++)
+      for (b = -20; b <= 20; b++) {
+        double th[2] = {cs[i].mode[0] + 0.001 * a, cs[i].mode[1] + 0.001 * b};
+        if (sphstab_growth_rate_k(sc, th, &g) == SPHSTAB_OK && g > best) {
+          best = g;
+          at[0] = th[0];
+          at[1] = th[1];
+        }
+      }
+    check_true(best > 1e-3, "%s: the local scan's mode grows (%g)", cs[i].name, best);
+    check_rel(best, dgeev_rate(sc, at, 0.1 * cs[i].hdx * 0.731), EIG_TOL,
+              "%s: the scan's best against dgeev", cs[i].name);
+    check_int(sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_ALL, &c), SPHSTAB_OK, "%s: cell",
+              cs[i].name);
+    check_int((int)c.scene_verdict, (int)SPHSTAB_UNSTABLE, "%s: verdict", cs[i].name);
+    check_true(c.dt_max == 0.0, "%s: dt_max %g", cs[i].name, c.dt_max);
+    check_true(c.rate >= best * (1.0 - SCAN_TOL),
+               "%s: the fastest rate %.9g at least the local scan's %.9g", cs[i].name, c.rate, best);
+    check_int(sphstab_growth_rate_k(sc, c.theta, &g), SPHSTAB_OK, "%s: rate_k", cs[i].name);
+    check_rel(c.rate, g, RATE_TOL, "%s: the fastest rate against growth_rate_k", cs[i].name);
+    sphstab_scene_free(sc);
+  }
+  test_end();
+}
+
 int main(int argc, char **argv)
 {
   test_images();
   test_bands(check_tier(argc, argv) == CHECK_FULL);
   test_kept();
+  test_collisions();
   return check_summary();
 }

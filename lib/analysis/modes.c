@@ -142,6 +142,31 @@ static void record_rate(sphstab__search *S, double rate, const double *k)
   }
 }
 
+/* The pair gap of md (source.h's SPHSTAB__OBJ_PAIR), DBL_MAX unless M is
+ * not symmetric. */
+static double pair_gap(const sphstab__mode *md)
+{
+  const double *M = md->M;
+  double n2 = 0.0, best = HUGE_VAL;
+  int i, j, d = md->d;
+  if (!md->general || d < 2)
+    return DBL_MAX;
+  for (i = 0; i < d * d; i++)
+    n2 += M[i] * M[i];
+  if (!(n2 > 0.0) || !sphstab__finite(n2))
+    return DBL_MAX;
+  if (d == 2) {
+    double h = 0.5 * (M[0] - M[3]);
+    return finite_or_max((h * h + M[1] * M[2]) / n2);
+  }
+  for (i = 0; i < d; i++)
+    for (j = i + 1; j < d; j++) {
+      double dr = md->lam[i] - md->lam[j], di = md->lim[i] - md->lim[j];
+      best = fmin(best, 0.25 * (dr * dr - di * di));
+    }
+  return finite_or_max(best / n2);
+}
+
 void sphstab__visit(sphstab__search *S, int st, const sphstab__mode *md, const double *k,
                     double val[SPHSTAB__NOBJ])
 {
@@ -175,6 +200,7 @@ void sphstab__visit(sphstab__search *S, int st, const sphstab__mode *md, const d
   val[SPHSTAB__OBJ_DTLIM] = finite_or_max(dtl);
   val[SPHSTAB__OBJ_RATE] = -finite_or_max(rate);
   val[SPHSTAB__OBJ_JURY] = finite_or_max(sphstab__mode_jury(s->it, md, s->q.dt));
+  val[SPHSTAB__OBJ_PAIR] = pair_gap(md);
 }
 
 void sphstab__search_merge(sphstab__search *S, const sphstab__search *part)

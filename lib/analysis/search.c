@@ -130,7 +130,9 @@ int sphstab__search_run(const sphstab_scene *s, sphstab__result *res)
   if ((f[SPHSTAB__OBJ_UP] < 0.0 &&
        (st = src->refine(&S, SPHSTAB__OBJ_RATE, best[SPHSTAB__OBJ_UP])) != SPHSTAB_OK) ||
       (f[SPHSTAB__OBJ_JURY] < 0.0 &&
-       (st = src->refine(&S, SPHSTAB__OBJ_RATE, best[SPHSTAB__OBJ_JURY])) != SPHSTAB_OK))
+       (st = src->refine(&S, SPHSTAB__OBJ_RATE, best[SPHSTAB__OBJ_JURY])) != SPHSTAB_OK) ||
+      (f[SPHSTAB__OBJ_PAIR] < 0.0 &&
+       (st = src->refine(&S, SPHSTAB__OBJ_RATE, best[SPHSTAB__OBJ_PAIR])) != SPHSTAB_OK))
     return st;
   n = src->points(s, k);
   for (i = 0; i < n; i++)

@@ -64,9 +64,20 @@ typedef union {
 } sphstab__wsums;
 
 /* The objectives of the search (each minimised): the verdict's
- * -(lambda_max(M) - tol) / phi, the dt limit, -rate, and the Jury
- * indicator. */
-enum { SPHSTAB__OBJ_UP, SPHSTAB__OBJ_DTLIM, SPHSTAB__OBJ_RATE, SPHSTAB__OBJ_JURY, SPHSTAB__NOBJ };
+ * -(lambda_max(M) - tol) / phi, the dt limit, -rate, the Jury indicator,
+ * and where M is not symmetric the pair gap: the least over pairs of its
+ * eigenvalues of Re ((mu_i - mu_j) / 2)^2, over |M|^2, which falls to 0
+ * where two real eigenvalues collide and is negative across the flutter
+ * band they open (in 2D the discriminant of M over 4 |M|^2, smooth);
+ * DBL_MAX where M is symmetric. */
+enum {
+  SPHSTAB__OBJ_UP,
+  SPHSTAB__OBJ_DTLIM,
+  SPHSTAB__OBJ_RATE,
+  SPHSTAB__OBJ_JURY,
+  SPHSTAB__OBJ_PAIR,
+  SPHSTAB__NOBJ
+};
 
 /* The records of one search (modes.c has the rules; scene units). */
 typedef struct {

@@ -26,8 +26,9 @@
  * The search's part (source.h; search.c has the contract): one pass over
  * the zone grid (its sums are planned; O(1) small dense algebra per point,
  * plus two eigen-solves of order 2d on the general path) on the scene's threads,
- * every point visited into the records; for each of the four objectives
- * the REFINE best strict local minima of the grid are refined by a compass
+ * every point visited into the records; for each of the five objectives
+ * (the fifth, the pair gap, only where M is not symmetric) the REFINE
+ * best strict local minima of the grid are refined by a compass
  * search (steps along each axis, halved when none improves, down to
  * STEP_MIN or MAX_EVAL evaluations).  The long-wave limit k -> 0, where M
  * and phi vanish together, enters the verdict through the limit of
@@ -35,9 +36,9 @@
  * long-wave tensors, maximised over directions by a scan and the same
  * compass search in angle.  The criterion's modes are the half-reciprocal
  * points K (2K in the reciprocal lattice), where every sin(K.x_j)
- * vanishes.  Cost: the pass, and at most 4 REFINE + 2 refinements of
- * MAX_EVAL evaluations of O(table) each; the pass allocates its scratch
- * (four doubles per zone point).
+ * vanishes.  Cost: the pass, and at most 5 REFINE + 3 refinements of
+ * MAX_EVAL evaluations of O(table) each, per image; the pass allocates
+ * its scratch (five doubles per zone point).
  */
 
 #define REFINE 8
@@ -55,26 +56,9 @@
 /* The zone's N0 per dimension. */
 static double grid_n0(int d) { return d == 1 ? 32.0 : d == 2 ? 24.0 : 12.0; }
 
-/* The reciprocal vectors sum c_i b_i, c_i in {-1, 0, 1}, not all 0, into G
- * (room for 26); their number. */
-static int zone_planes(const sphstab__ndplan *nd, double G[26][3])
-{
-  int c[3], n = 0, d = nd->d, a;
-  for (c[0] = -1; c[0] <= 1; c[0]++)
-    for (c[1] = d > 1 ? -1 : 0; c[1] <= (d > 1 ? 1 : 0); c[1]++)
-      for (c[2] = d > 2 ? -1 : 0; c[2] <= (d > 2 ? 1 : 0); c[2]++) {
-        if (c[0] == 0 && c[1] == 0 && c[2] == 0)
-          continue;
-        for (a = 0; a < 3; a++)
-          G[n][a] = c[0] * nd->recip[0][a] + c[1] * nd->recip[1][a] + c[2] * nd->recip[2][a];
-        n++;
-      }
-  return n;
-}
-
-/* The zone's bounding planes: the reciprocal vectors G and the bound of
- * k.G, |G|^2 (1 + ZONE_TOL) / 2 (formed once, as in_zone formed it per
- * point). */
+/* The zone's bounding planes: the reciprocal vectors G = sum c_i b_i,
+ * c_i in {-1, 0, 1}, not all 0 (at most 26), and the bound of k.G,
+ * |G|^2 (1 + ZONE_TOL) / 2 (formed once, as in_zone formed it per point). */
 typedef struct {
   double G[26][3], lim[26];
   int ng;
@@ -82,14 +66,20 @@ typedef struct {
 
 static void planes_init(const sphstab__ndplan *nd, zone_planes_t *Z)
 {
-  int i, a;
-  Z->ng = zone_planes(nd, Z->G);
-  for (i = 0; i < Z->ng; i++) {
-    double gg = 0.0;
-    for (a = 0; a < nd->d; a++)
-      gg += Z->G[i][a] * Z->G[i][a];
-    Z->lim[i] = 0.5 * gg * (1.0 + ZONE_TOL);
-  }
+  int c[3], d = nd->d, a, n = 0;
+  for (c[0] = -1; c[0] <= 1; c[0]++)
+    for (c[1] = d > 1 ? -1 : 0; c[1] <= (d > 1 ? 1 : 0); c[1]++)
+      for (c[2] = d > 2 ? -1 : 0; c[2] <= (d > 2 ? 1 : 0); c[2]++) {
+        double gg = 0.0;
+        if (c[0] == 0 && c[1] == 0 && c[2] == 0)
+          continue;
+        for (a = 0; a < 3; a++)
+          Z->G[n][a] = c[0] * nd->recip[0][a] + c[1] * nd->recip[1][a] + c[2] * nd->recip[2][a];
+        for (a = 0; a < d; a++)
+          gg += Z->G[n][a] * Z->G[n][a];
+        Z->lim[n++] = 0.5 * gg * (1.0 + ZONE_TOL);
+      }
+  Z->ng = n;
 }
 
 /* 1 if k is in the wedge and the zone (boundaries included). */
@@ -116,7 +106,6 @@ static int in_zone(const sphstab__lattice *L, const zone_planes_t *Z, const doub
   return 1;
 }
 
-/* The zone grid and its sums (s->nd->recip must be set). */
 /* Zone points per thread at the least: a point's sums cost O(table), a
  * thread tens of microseconds to start. */
 #define ZONE_PART 256
@@ -464,9 +453,9 @@ static void zone_pass(sphstab__search *S, const double *g, double *vals)
  * bit-for-bit equal wave vectors match.  The grid's own points (a first
  * step from a grid point often lands on its neighbour's bits) are read
  * from the pass's values.  Open addressing on a hash of the bits; at most
- * 4 REFINE MAX_EVAL = 6400 entries in its 8192 slots (a full table
+ * 5 REFINE MAX_EVAL = 8000 entries in its 16384 slots (a full table
  * evaluates without keeping: the same values). */
-#define MEMO_SLOTS 8192
+#define MEMO_SLOTS 16384
 
 typedef struct {
   const double *vals; /* the wedge pass's values of its zone points (NULL: in an image's pass) */
@@ -533,8 +522,10 @@ static double memo_at(sphstab__search *S, memo *m, const double *k, int obj)
 }
 
 /* Compass search on objective obj from k (value f), first step h; the
- * evaluations through the memo m (NULL: none). */
-static void compass(sphstab__search *S, memo *m, int obj, const double *k0, double f, double h)
+ * evaluations through the memo m (NULL: none); the lowest value, at kout
+ * (NULL: not wanted). */
+static double compass(sphstab__search *S, memo *m, int obj, const double *k0, double f, double h,
+                      double *kout)
 {
   double k[3] = {0, 0, 0};
   int d = S->s->nd->d, n = 0, a;
@@ -559,6 +550,9 @@ static void compass(sphstab__search *S, memo *m, int obj, const double *k0, doub
     if (!moved)
       h *= 0.5;
   }
+  if (kout != NULL)
+    memcpy(kout, k, 3 * sizeof *k);
+  return f;
 }
 
 /* 1 if zone point z is a strict local minimum of objective obj among its
@@ -589,9 +583,10 @@ static void point_k(const sphstab__ndplan *nd, size_t z, const double *g, double
 
 /* The REFINE lowest strict local minima of objective obj on the grid of
  * image g (NULL: the wedge), refined, the compass's evaluations through
- * the memo m. */
+ * the memo m; the lowest refined value into *fb and its k into kb where
+ * it is below *fb. */
 static void refine_minima(sphstab__search *S, memo *m, const double *vals, int obj,
-                          const double *g)
+                          const double *g, double *fb, double *kb)
 {
   const sphstab__ndplan *nd = S->s->nd;
   size_t best[REFINE], nb = 0, z, j;
@@ -612,9 +607,13 @@ static void refine_minima(sphstab__search *S, memo *m, const double *vals, int o
     }
   }
   for (z = 0; z < nb; z++) {
-    double k[3];
+    double k[3], kr[3], f;
     point_k(nd, best[z], g, k);
-    compass(S, m, obj, k, vals[at(best[z], obj)], nd->hk);
+    f = compass(S, m, obj, k, vals[at(best[z], obj)], nd->hk, kr);
+    if (f < *fb) {
+      *fb = f;
+      memcpy(kb, kr, sizeof kr);
+    }
   }
 }
 
@@ -627,7 +626,7 @@ static void refine_minima(sphstab__search *S, memo *m, const double *vals, int o
 static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[SPHSTAB__NOBJ])
 {
   const sphstab__ndplan *nd = S->s->nd;
-  double *vals, g[SPHSTAB__MAX_IMAGES][9];
+  double *vals, g[SPHSTAB__MAX_IMAGES][9], fr[SPHSTAB__NOBJ], kr[SPHSTAB__NOBJ][3];
   memo *m;
   size_t z, zb;
   int obj, st, i, ni;
@@ -644,7 +643,8 @@ static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[
   ni = sphstab__scene_images(S->s, g);
   for (obj = 0; obj < NOBJ; obj++) {
     memset(best[obj], 0, sizeof best[obj]);
-    fbest[obj] = DBL_MAX;
+    memset(kr[obj], 0, sizeof kr[obj]);
+    fbest[obj] = fr[obj] = DBL_MAX;
   }
   for (i = 0; i < ni; i++) {
     const double *gi = i == 0 ? NULL : g[i]; /* the identity first */
@@ -654,7 +654,7 @@ static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[
     if (m != NULL)
       m->vals = gi == NULL ? vals : NULL;
     for (obj = 0; obj < NOBJ; obj++)
-      refine_minima(S, m, vals, obj, gi);
+      refine_minima(S, m, vals, obj, gi, &fr[obj], kr[obj]);
     for (obj = 0; obj < NOBJ && nd->nzone > 0; obj++) {
       for (zb = 0, z = 1; z < nd->nzone; z++)
         if (vals[at(z, obj)] < vals[at(zb, obj)])
@@ -665,6 +665,12 @@ static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[
       }
     }
   }
+  /* The pair gap's lowest point is a refined one (a flutter band opens
+   * between grid points where two eigenvalues collide). */
+  if (fr[SPHSTAB__OBJ_PAIR] < fbest[SPHSTAB__OBJ_PAIR]) {
+    fbest[SPHSTAB__OBJ_PAIR] = fr[SPHSTAB__OBJ_PAIR];
+    memcpy(best[SPHSTAB__OBJ_PAIR], kr[SPHSTAB__OBJ_PAIR], sizeof kr[0]);
+  }
   free(m);
   free(vals);
   return SPHSTAB_OK;
@@ -673,7 +679,7 @@ static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[
 /* A band's refinement: the compass from k with half a grid step. */
 static int refine(sphstab__search *S, int obj, const double *k)
 {
-  compass(S, NULL, obj, k, visit_at(S, k, obj), 0.5 * S->s->nd->hk);
+  compass(S, NULL, obj, k, visit_at(S, k, obj), 0.5 * S->s->nd->hk, NULL);
   return SPHSTAB_OK;
 }
 
