@@ -15,16 +15,19 @@
  * search, written once for every source (source.h):
  *
  *   1. the source's grid: every point visited, and every strict local
- *      minimum of each of the four objectives (-(lambda_max - tol) / phi,
- *      the dt limit, -rate, the Jury indicator) refined by the source's
+ *      minimum of each of the objectives (-(lambda_max - tol) / phi,
+ *      the dt limit, -rate, the Jury indicator, and where M is not
+ *      symmetric the pair gap of source.h) refined by the source's
  *      local method (1D: Brent on the bracket of grid neighbours; the
  *      zone: a compass search from the 8 best);
  *   2. the bands: a mode grows where lambda_max > 0 or where the Jury
- *      indicator is negative, and a band of either kind narrower than the
+ *      indicator is negative, and flutter where the pair gap is negative
+ *      (a growth without viscosity), and a band of any kind narrower than the
  *      grid spacing is invisible to the rate's scan (between grid points
- *      the rate is flat or monotone); both indicators are smooth with
- *      strict extrema, so where the lowest point of either shows a band,
- *      the rate is refined there too;
+ *      the rate is flat or monotone); the indicators are smooth with
+ *      strict extrema, so where the lowest point of one shows a band, the
+ *      rate is refined there too (the pair gap's from its refined
+ *      minimum: such a band opens between grid points);
  *   3. the criterion's modes (the source's zone-boundary modes);
  *   4. the long-wave limit k -> 0, where M and phi vanish together, from
  *      the plan's limits, and where it is unstable the rate toward it
