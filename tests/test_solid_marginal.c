@@ -44,6 +44,10 @@
  *     and stable at alpha 1 (its one-mode verdict, and dgeev on the
  *     amplification matrix and on the semi-discrete companion [[0, I],
  *     [S, -R]] of sphstab_rs_k's matrices).
+ *   - damped positive stiffness: two square-lattice modes under a sheared
+ *     biaxial tension where S_eff has two real positive eigenvalues, or a
+ *     pair with Re mu > 0, and the viscosity damps every root: stable,
+ *     dt_max bracketed, under every integrator (test_damped_positive).
  */
 
 /* |mu| of the oracle's zero eigenvalue, of |S|: the inputs are doubles,
