@@ -44,7 +44,6 @@
 #define REFINE 8
 #define MAX_EVAL SPHSTAB__COMPASS_MAX_EVAL
 #define STEP_MIN SPHSTAB__COMPASS_STEP_MIN
-
 #define ZONE_TOL 1e-12
 
 /* The plan's cache of sums (internal.h): KC_SLOTS slots, filled up to
