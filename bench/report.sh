@@ -153,8 +153,10 @@ neighbour density, dx = m = K = 1, alpha = 0.5, epsilon = 0.01, dt = 0.1.
   per cell of the theta map \`sphstab_growth_rate(s, theta)\` (one pass over
   the shells).
 - *alloc per cell*: \`sphstab_scene_alloc\`, \`sphstab_growth_rate\`,
-  \`sphstab_scene_free\` for every cell (the plan, including its search
-  grid, rebuilt every time).
+  \`sphstab_scene_free\` for every cell (the plan rebuilt every time: the
+  neighbour shells, the round-off floors from two kernel samples and the
+  coefficients; the search grid is filled by a scene's first search, which
+  a cell of one mode never runs).
 - *direct sums per cell*: the formulas of docs/theory.md section 12.1 with nothing
   kept: \`sphstab_kernel_eval\` for every shell, cos and sin of j theta for
   every shell and term, the roots of the quadratic.
@@ -176,7 +178,12 @@ $parts
 $mapsummary
 
 How to read it.  Against rebuilding the scene per cell the plan wins
-everywhere, by more as the shells grow (planning costs O(32 (n + 1) n)).
+everywhere, by more as the shells grow.  Since the round-off floors come
+from two kernel samples instead of 256, a scene's plan is cheap: a cell
+that rebuilds it costs about 0.34 us on the first map (1.2 us before),
+4 to 9 times a planned cell, so the strain maps' 10x targets against it,
+met before, are missed; the planned cells did not slow down (9.7e6 ->
+1.05e7 cells per second on the first map), the baseline sped up.
 Against direct sums the plan's advantage grows with the number of shells n
 and with the number of cells per row: a planned theta = pi cell is one
 \`sphstab_scene_set_material\` (the material layer: unit exponents, the
