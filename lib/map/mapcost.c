@@ -50,27 +50,32 @@ typedef struct {
  * machine and the revision). */
 /* clang-format off */
 static const lattice_cost costs[SPHSTAB_LATTICE_COUNT] = {
-    /* [lattice] = {zone_points,
-     *     plan (1, N, Z N; 1D 1, n, n^2), search (1, Z, N; 1D 1, n, n^2),
-     *     criterion (1, N), mode (1, N), alloc (1, N)}, N and n as above */
-    [SPHSTAB_LATTICE_CHAIN] = {32,
-        {5.863e-06, 3.033e-06, 1.244e-07}, {2.341e-06, 1.795e-06, 3.563e-08},
-        {2.413e-08, 0.000e+00}, {3.061e-08, 3.427e-09}, {1.289e-06, 1.092e-08}},
-    [SPHSTAB_LATTICE_SQUARE] = {288,
-        {1.636e-04, 1.963e-04, 4.657e-09}, {2.879e-04, 2.049e-07, 0.000e+00},
-        {4.867e-07, 1.606e-08}, {2.272e-07, 5.435e-09}, {2.433e-06, 1.595e-07}},
-    [SPHSTAB_LATTICE_HEXAGONAL] = {221.70250336881628,
-        {1.186e-04, 1.056e-04, 6.083e-09}, {1.164e-04, 2.332e-07, 0.000e+00},
-        {8.343e-07, 2.055e-08}, {2.447e-07, 7.031e-09}, {2.355e-06, 1.880e-07}},
-    [SPHSTAB_LATTICE_CUBIC] = {288,
-        {1.013e-03, 2.571e-04, 8.729e-09}, {2.163e-03, 4.124e-07, 0.000e+00},
-        {1.631e-06, 6.873e-08}, {5.427e-07, 9.193e-09}, {3.568e-06, 3.343e-07}},
-    [SPHSTAB_LATTICE_BCC] = {374.12316927330318,
-        {5.435e-03, 5.024e-04, 1.601e-08}, {2.288e-03, 4.225e-07, 6.348e-06},
-        {2.669e-06, 1.077e-07}, {6.005e-07, 1.343e-08}, {3.401e-06, 4.737e-07}},
-    [SPHSTAB_LATTICE_FCC] = {407.29350596782263,
-        {1.567e-03, 5.247e-04, 1.044e-08}, {2.733e-03, 3.749e-07, 1.920e-05},
-        {2.859e-06, 1.086e-07}, {5.504e-07, 1.386e-08}, {3.244e-06, 5.128e-07}}};
+    /* The bases, N and n as above: plan 1, N, Z N (1D 1, n, n^2); search
+     * 1, Z, N (1D 1, n, n^2); criterion, mode and alloc 1, N (1D 1, n). */
+    [SPHSTAB_LATTICE_CHAIN] = {.zone_points = 32,
+        .plan = {5.863e-06, 3.033e-06, 1.244e-07}, .search = {2.341e-06, 1.795e-06, 3.563e-08},
+        .criterion = {2.413e-08, 0.000e+00}, .mode = {3.061e-08, 3.427e-09},
+        .alloc = {1.289e-06, 1.092e-08}},
+    [SPHSTAB_LATTICE_SQUARE] = {.zone_points = 288,
+        .plan = {1.636e-04, 1.963e-04, 4.657e-09}, .search = {2.879e-04, 2.049e-07, 0.000e+00},
+        .criterion = {4.867e-07, 1.606e-08}, .mode = {2.272e-07, 5.435e-09},
+        .alloc = {2.433e-06, 1.595e-07}},
+    [SPHSTAB_LATTICE_HEXAGONAL] = {.zone_points = 221.70250336881628,
+        .plan = {1.186e-04, 1.056e-04, 6.083e-09}, .search = {1.164e-04, 2.332e-07, 0.000e+00},
+        .criterion = {8.343e-07, 2.055e-08}, .mode = {2.447e-07, 7.031e-09},
+        .alloc = {2.355e-06, 1.880e-07}},
+    [SPHSTAB_LATTICE_CUBIC] = {.zone_points = 288,
+        .plan = {1.013e-03, 2.571e-04, 8.729e-09}, .search = {2.163e-03, 4.124e-07, 0.000e+00},
+        .criterion = {1.631e-06, 6.873e-08}, .mode = {5.427e-07, 9.193e-09},
+        .alloc = {3.568e-06, 3.343e-07}},
+    [SPHSTAB_LATTICE_BCC] = {.zone_points = 374.12316927330318,
+        .plan = {5.435e-03, 5.024e-04, 1.601e-08}, .search = {2.288e-03, 4.225e-07, 6.348e-06},
+        .criterion = {2.669e-06, 1.077e-07}, .mode = {6.005e-07, 1.343e-08},
+        .alloc = {3.401e-06, 4.737e-07}},
+    [SPHSTAB_LATTICE_FCC] = {.zone_points = 407.29350596782263,
+        .plan = {1.567e-03, 5.247e-04, 1.044e-08}, .search = {2.733e-03, 3.749e-07, 1.920e-05},
+        .criterion = {2.859e-06, 1.086e-07}, .mode = {5.504e-07, 1.386e-08},
+        .alloc = {3.244e-06, 5.128e-07}}};
 /* clang-format on */
 
 /* Setting a cell's state (sphstab_scene_set_material, set_params for its
