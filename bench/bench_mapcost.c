@@ -282,10 +282,10 @@ static int fit_all(void)
     for (q = 0; q < 5; q++)
       w[q] = fit(ns, q < 2 ? 3 : 2, f[q], t[q], c[q]);
     printf("    [%s] = {.zone_points = %.17g,\n", L[l].init, L[l].zone_points);
-    printf("        .plan = {%.3e, %.3e, %.3e}, .search = {%.3e, %.3e, %.3e},\n", c[0][0],
-           c[0][1], c[0][2], c[1][0], c[1][1], c[1][2]);
-    printf("        .criterion = {%.3e, %.3e}, .mode = {%.3e, %.3e},\n", c[2][0], c[2][1],
-           c[3][0], c[3][1]);
+    printf("        .plan = {%.3e, %.3e, %.3e}, .search = {%.3e, %.3e, %.3e},\n", c[0][0], c[0][1],
+           c[0][2], c[1][0], c[1][1], c[1][2]);
+    printf("        .criterion = {%.3e, %.3e}, .mode = {%.3e, %.3e},\n", c[2][0], c[2][1], c[3][0],
+           c[3][1]);
     printf("        .alloc = {%.3e, %.3e}},\n", c[4][0], c[4][1]);
     printf("    /* worst measured / fitted: plan %.2f, search %.2f, criterion %.2f, mode %.2f, "
            "alloc %.2f */\n",

@@ -6,7 +6,7 @@
 
 #include "check.h"
 #include "analysis/source.h" /* white-box: the generic round-off bound */
-#include "plan/scene.h" /* white-box: sphstab__scene_alloc_generic */
+#include "plan/scene.h"      /* white-box: sphstab__scene_alloc_generic */
 #include "sphstab.h"
 
 /*
@@ -57,7 +57,8 @@ static void generic_compare(const sphstab_params *p, double eig_split, const cha
   check_int((int)sphstab_scene_shells(g), (int)sphstab_scene_shells(f), "%s: shells", what);
   check_int((int)sphstab_scene_order(g), (int)sphstab_scene_order(f), "%s: order", what);
   for (i = 0; i < sizeof generic_thetas / sizeof generic_thetas[0]; i++) {
-    double th[1] = {generic_thetas[i]}, rf, sf, rg, sg, b, af[36], ag[36], ef[6], fi[6], eg[6], gi[6];
+    double th[1] = {generic_thetas[i]}, rf, sf, rg, sg, b, af[36], ag[36], ef[6], fi[6], eg[6],
+           gi[6];
     double gf, gg, ds;
     size_t nf, ng;
     sphstab_rs_k(f, th, &rf, &sf);
@@ -70,7 +71,8 @@ static void generic_compare(const sphstab_params *p, double eig_split, const cha
       ds = 2 * (b + ldexp(md.tol, -2 * g->ec)) + 4 * DBL_EPSILON * fabs(sf);
     }
     check_abs(sg, sf, ds, "%s: s at theta %g", what, generic_thetas[i]);
-    check_abs(rg, rf, 64 * DBL_EPSILON * fabs(rf) + 1e-300, "%s: r at theta %g", what, generic_thetas[i]);
+    check_abs(rg, rf, 64 * DBL_EPSILON * fabs(rf) + 1e-300, "%s: r at theta %g", what,
+              generic_thetas[i]);
     sphstab_amplification_k(f, th, af, &nf);
     check_int(sphstab_amplification_k(g, th, ag, &ng), SPHSTAB_OK, "%s: generic matrix", what);
     check_int((int)ng, (int)nf, "%s: order", what);
@@ -81,7 +83,8 @@ static void generic_compare(const sphstab_params *p, double eig_split, const cha
       check_abs(ag[j], af[j], tol, "%s: A[%zu] at theta %g", what, j, generic_thetas[i]);
     }
     sphstab_eigenvalues_k(f, th, ef, fi, &nf);
-    check_int(sphstab_eigenvalues_k(g, th, eg, gi, &ng), SPHSTAB_OK, "%s: generic eigenvalues", what);
+    check_int(sphstab_eigenvalues_k(g, th, eg, gi, &ng), SPHSTAB_OK, "%s: generic eigenvalues",
+              what);
     check_int((int)ng, (int)nf, "%s: number of eigenvalues", what);
     for (j = 0; j < nf && j < 6; j++) {
       /* As sets: each fast eigenvalue has a generic one within tol. */
@@ -94,7 +97,8 @@ static void generic_compare(const sphstab_params *p, double eig_split, const cha
     }
     sphstab_growth_rate_k(f, th, &gf);
     check_int(sphstab_growth_rate_k(g, th, &gg), SPHSTAB_OK, "%s: generic rate", what);
-    check_abs(gg, gf, 1e-12 * fabs(gf) + sqrt(8 * ds), "%s: rate at theta %g", what, generic_thetas[i]);
+    check_abs(gg, gf, 1e-12 * fabs(gf) + sqrt(8 * ds), "%s: rate at theta %g", what,
+              generic_thetas[i]);
     sphstab_growth_semidiscrete_k(f, th, &gf);
     sphstab_growth_semidiscrete_k(g, th, &gg);
     check_abs(gg, gf, 1e-12 * fabs(gf) + sqrt(8 * ds), "%s: semi-discrete at theta %g", what,

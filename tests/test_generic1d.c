@@ -37,8 +37,8 @@ int main(void)
             p.dt = 0.05;
             snprintf(what, sizeof what, "%s form %zu density %zu h/dx %g strain %g alpha %g",
                      sphstab_kernel_name(p.kernel), f, d, hdx[ih], strain[is], p.alpha);
-            generic_compare(&p, p.density == SPHSTAB_DENSITY_CONTINUITY ? 4 * sqrt(DBL_EPSILON) : 0.0,
-                            what);
+            generic_compare(
+                &p, p.density == SPHSTAB_DENSITY_CONTINUITY ? 4 * sqrt(DBL_EPSILON) : 0.0, what);
           }
   test_end();
   return check_summary();

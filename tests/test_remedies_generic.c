@@ -114,7 +114,8 @@ int main(int argc, char **argv)
     p.epsilon = p.alpha > 0 ? 0.01 : 0.0;
     p.dt = 0.05;
     set_remedy(&p, kind);
-    snprintf(what, sizeof what, "%s form %d density %d h/dx %g strain %g remedy %d integ %d alpha %g",
+    snprintf(what, sizeof what,
+             "%s form %d density %d h/dx %g strain %g remedy %d integ %d alpha %g",
              sphstab_kernel_name(p.kernel), (int)p.form, (int)p.density, p.h / p.dx,
              1 - p.rho0 * p.dx / p.mass, kind, ig, p.alpha);
     generic_compare(&p, p.density == SPHSTAB_DENSITY_CONTINUITY ? 4 * sqrt(DBL_EPSILON) : 0.0,
