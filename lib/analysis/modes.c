@@ -71,13 +71,16 @@ double sphstab__mode_lmax(const sphstab_scene *s, const sphstab__mode *md)
   return best > md->tol ? -w * w : best;
 }
 
-int sphstab__mode_limit(const sphstab_scene *s, const sphstab__mode *md, double *dt)
+/* sphstab__mode_limit with lmax, the mode's sphstab__mode_lmax (read only
+ * on the general path), given: the search's visit has it already, and
+ * with viscosity it costs an eigen-solve of the companion. */
+static int limit_of(const sphstab_scene *s, const sphstab__mode *md, double lmax, double *dt)
 {
   int i;
   if (md->general && s->visc_on) {
     /* The verdict's eigenvalue decides whether some dt is stable (a
      * positive real part of M alone does not, above). */
-    if (sphstab__mode_lmax(s, md) > md->tol) {
+    if (lmax > md->tol) {
       *dt = 0.0;
       return SPHSTAB_OK;
     }
@@ -88,11 +91,16 @@ int sphstab__mode_limit(const sphstab_scene *s, const sphstab__mode *md, double 
       *dt = 0.0; /* a growing mode for every dt */
       return SPHSTAB_OK;
     }
-  if (md->general && sphstab__mode_lmax(s, md) > md->tol) {
+  if (md->general && lmax > md->tol) {
     *dt = 0.0; /* an eigenvalue pair off the real axis that grows (flutter) */
     return SPHSTAB_OK;
   }
   return sphstab__mode_dtlimit(s->it, md, s->q.dt, dt);
+}
+
+int sphstab__mode_limit(const sphstab_scene *s, const sphstab__mode *md, double *dt)
+{
+  return limit_of(s, md, md->general ? sphstab__mode_lmax(s, md) : 0.0, dt);
 }
 
 int sphstab__s_symmetric(const sphstab_scene *s)
@@ -175,8 +183,10 @@ void sphstab__visit(sphstab__search *S, int st, const sphstab__mode *md, const d
   int o;
   if (!(md->phi > 0.0))
     st = -1; /* a reciprocal-lattice point: the uniform state, not a mode */
-  if (st == SPHSTAB_OK)
-    st = sphstab__mode_limit(s, md, &dtl);
+  if (st == SPHSTAB_OK) {
+    lmax = sphstab__mode_lmax(s, md); /* once: the dt limit reads it too */
+    st = limit_of(s, md, lmax, &dtl);
+  }
   if (st == SPHSTAB_OK)
     st = sphstab__mode_rate(s->it, md, s->q.dt, &rate);
   if (st != SPHSTAB_OK) {
@@ -186,7 +196,6 @@ void sphstab__visit(sphstab__search *S, int st, const sphstab__mode *md, const d
       val[o] = DBL_MAX;
     return;
   }
-  lmax = sphstab__mode_lmax(s, md);
   up = (lmax - md->tol) / md->phi;
   mp = (lmax + md->tol) / md->phi;
   if (up > S->up)
