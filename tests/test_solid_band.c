@@ -426,11 +426,105 @@ static void test_collisions(void)
   test_end();
 }
 
+/*
+ * Wedges at a half-reciprocal point: on the square lattice at h/dx 1.5
+ * with frozen artificial stress and a load along (1, 1), M(K) at K = (pi,
+ * 0) and (0, pi) has an exact zero eigenvalue (the density terms vanish
+ * there and the prestress leaves M(K) of rank one), and the modes grow in
+ * a wedge from K about 3e-3 wide in angle, along the zone's edge: no grid
+ * point lands in it.  Before the search followed the least stable
+ * direction out of such points (search.c's half_ray), these six scenes
+ * (uniaxial 0.01, 0.03, -0.05, -0.1 and biaxial 0.01, -0.1 rho c^2; found
+ * among 192 square scenes by a scan of 20000 random modes each) were
+ * called MARGINAL with a fastest rate 0.  The oracle is that random
+ * scan's mode (written here) and the leapfrog's root for the largest
+ * eigenvalue mu of sphstab_rs_k's 2 x 2 S_eff there, both in long double
+ * in the test (lambda - 1 = x + sqrt(x (x + 2)), x = mu dt^2 / 2, the rate
+ * ln(lambda) / dt): not dgeev on the amplification matrix, whose double
+ * root near 1 it resolves only to sqrt(eps), 1e-5 relative at these
+ * rates.  The search must be unstable with dt_max 0, a fastest rate at
+ * least the scan's mode's less WEDGE_TOL, and the oracle's rate at its own
+ * mode to ROOT_TOL.  ROOT_TOL 1e-6: mu (1e-10 to 3e-9 c^2/dx^2) is off
+ * by at most a few eps |S| (|S| 0.04), 4e-8 relative, and the rate
+ * (sqrt mu) by half that; the library's own eigenvalue of the same S the
+ * same.  WEDGE_TOL 1e-3: the random scan's mode is below the wedge's
+ * crest, and the search follows the crest by parabolas across it, three
+ * steps (search.c's crest): it is to find the wedge's rate, not to better
+ * a scan by more than that.
+ */
+#define WEDGE_TOL 1e-3
+#define ROOT_TOL 1e-6
+
+/* The leapfrog's rate of the largest eigenvalue of the 2 x 2 S_eff at
+ * theta (real eigenvalues), in long double; NaN if they are not real. */
+static double root_rate(const sphstab_scene *sc, const double *theta, double dt)
+{
+  double R[4], S[4];
+  long double tr, det, disc, mu, x, lm1, ldt = (long double)dt;
+  if (sphstab_rs_k(sc, theta, R, S) != SPHSTAB_OK)
+    return NAN;
+  tr = (long double)S[0] + S[3];
+  det = (long double)S[0] * S[3] - (long double)S[1] * S[2];
+  disc = tr * tr - 4 * det;
+  if (!(disc >= 0))
+    return NAN;
+  disc = sqrtl(disc);
+  /* The larger root without cancellation: by the product where tr < 0. */
+  mu = tr < 0 ? 2 * det / (tr - disc) : 0.5L * (tr + disc);
+  x = mu * ldt * ldt / 2;
+  lm1 = x + sqrtl(x * (x + 2));
+  return (double)(log1pl(lm1) / ldt);
+}
+static void test_wedges(void)
+{
+  static const struct {
+    int biaxial;
+    double s, mode[2], rate;
+  } cs[] = {
+      {0, 0.01, {-3.1406564545426208, -0.27656108334785134}, 4.33023e-05},
+      {0, 0.03, {0.30185094336627677, 3.1406767612991624}, 2.47283e-05},
+      {0, -0.05, {-0.24970562894426759, -3.1409402792221446}, 1.12665e-05},
+      {0, -0.1, {-0.40223527308076978, -3.1402983135167308}, 5.07007e-05},
+      {1, 0.01, {0.26312735383171526, -3.1408841674261287}, 3.94184e-05},
+      {1, -0.1, {0.32902048402404699, -3.1406438909546401}, 4.96146e-05},
+  };
+  size_t i;
+  test_begin("half-point wedges: growing wedges from a marginal zone-edge mode, narrower than the "
+             "grid, are found (square h/dx 1.5, a load along (1, 1): unstable, dt_max 0, the "
+             "fastest rate >= a random scan's, the leapfrog root of S_eff in long double)");
+  for (i = 0; i < sizeof cs / sizeof cs[0]; i++) {
+    double sig[9] = {0}, g, dt = 0.1 * 1.5 * 0.731;
+    sphstab_scene *sc;
+    sphstab_cell c;
+    int a, b;
+    for (a = 0; a < 2; a++)
+      for (b = 0; b < 2; b++)
+        sig[a * 3 + b] = cs[i].s * (cs[i].biaxial ? (a == b) - 0.5 : 0.5);
+    if ((sc = scene_total(SPHSTAB_LATTICE_SQUARE, 1.5, sig)) == NULL) {
+      check_true(0, "case %zu: plan", i);
+      continue;
+    }
+    check_int(sphstab_growth_rate_k(sc, cs[i].mode, &g), SPHSTAB_OK, "case %zu: rate_k", i);
+    check_rel(g, cs[i].rate, 1e-5, "case %zu: the scan's mode's rate as the scan found it", i);
+    check_rel(g, root_rate(sc, cs[i].mode, dt), ROOT_TOL, "case %zu: the scan's mode's root", i);
+    check_int(sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_ALL, &c), SPHSTAB_OK, "case %zu: cell", i);
+    check_int((int)c.scene_verdict, (int)SPHSTAB_UNSTABLE, "case %zu: verdict", i);
+    check_true(c.dt_max == 0.0, "case %zu: dt_max %g", i, c.dt_max);
+    check_true(c.rate >= g * (1.0 - WEDGE_TOL),
+               "case %zu: the fastest rate %.9g at least the scan's %.9g", i, c.rate, g);
+    check_rel(c.rate, root_rate(sc, c.theta, dt), ROOT_TOL,
+              "case %zu: the fastest rate against the root at its mode", i);
+    sphstab_scene_free(sc);
+  }
+  test_end();
+}
+
 int main(int argc, char **argv)
 {
   test_images();
   test_bands(check_tier(argc, argv) == CHECK_FULL);
   test_kept();
   test_collisions();
+  test_wedges();
   return check_summary();
 }
