@@ -1251,6 +1251,21 @@
       type(c_ptr), value :: ctx
       integer(c_int) :: sphstab_map_eval
     end function
+    function sphstab_map_eval_rows(mp, threads, cells, count, error, progress, ctx, rows, &
+        rows_ctx) &
+        bind(C, name="sphstab_map_eval_rows")
+      import
+      type(c_ptr), value :: mp
+      integer(c_int), value :: threads
+      type(sphstab_map_cell), intent(out) :: cells(*)
+      integer(c_size_t), value :: count
+      type(sphstab_map_error), intent(out) :: error(*)
+      type(c_funptr), value :: progress
+      type(c_ptr), value :: ctx
+      type(c_funptr), value :: rows
+      type(c_ptr), value :: rows_ctx
+      integer(c_int) :: sphstab_map_eval_rows
+    end function
     ! names.h
     function sphstab_enum_values(kind) bind(C, name="sphstab_enum_values")
       import

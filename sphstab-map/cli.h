@@ -39,7 +39,7 @@ enum {
   O_EOS, O_GAMMA, O_PB, O_INTEGRATOR, O_SHEAR_MODULUS, O_PRESTRESS, O_PRESTRESS_AXIS,
   O_PRESTRESS_MAGNITUDE, O_WITH_REMEDY, O_HDX, O_COLS, O_STRAIN, O_THETA_RANGE,
   O_ROWS, O_AT_STRAIN, O_ZONE_X, O_ZONE_Y, O_PLANE, O_DIRECTION, O_K_RANGE, O_FORMAT, O_COLOR,
-  O_THREADS, O_MAX_TIME, O_PROGRESS_AFTER, O_TIMING, O_REPORT, O_STRESS, O_SOUND_SPEED, O_DT,
+  O_THREADS, O_MAX_TIME, O_PROGRESS_AFTER, O_TIMING, O_NO_OVERLAP, O_REPORT, O_STRESS, O_SOUND_SPEED, O_DT,
   O_AT_THETA, O_LIST_KERNELS, O_HELP, O_VERSION, O_COUNT
 };
 
@@ -63,7 +63,7 @@ typedef struct {
   size_t naxis;
   double theta[MAX_REPORT_THETA]; /* --at-theta, in units of pi */
   double progress_after, max_time, start;
-  int timing, with_remedy;
+  int timing, no_overlap, with_remedy;
   unsigned char given[O_COUNT];
 } options;
 
@@ -96,6 +96,20 @@ double cli_now(void);
 
 /* render.c: the map in its --format; 0, or 1 after a message. */
 int cli_print(const map *m);
+/* The CSV as the rows of m's cells are computed (sphstab_map_eval_rows):
+ * open (the header into the buffer; 0, or 1 after a message), the rows
+ * [iy0, iy1) (sphstab_map_eval_rows' rows: 0, or 1 on a failed write, its
+ * errno in err), close. */
+typedef struct {
+  const map *m;
+  sphstab_map_csv *w;
+  size_t len; /* of buf */
+  int err;    /* errno of a failed write, or 0 */
+  char buf[1 << 16];
+} cli_csv;
+int cli_csv_open(const map *m, cli_csv *c);
+int cli_csv_rows(void *ctx, size_t iy0, size_t iy1);
+void cli_csv_close(cli_csv *c);
 
 /* report.c: --report; 0, or 1 after a message. */
 int cli_report(const options *o);

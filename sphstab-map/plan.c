@@ -99,17 +99,24 @@ void cli_explain(const options *o, const sphstab_map_plan *mp, const sphstab_map
 /* Progress on a terminal's stderr once the map has taken --progress-after
  * seconds, at most five updates a second: done, elapsed, rate, time left. */
 typedef struct {
-  double start, last, after;
-  size_t offset, total; /* cells of the plans before this one; of every plan */
+  double start, last, after, finished; /* finished: when the last cell was written */
+  size_t offset, total;                /* cells of the plans before this one; of every plan */
   int tty, shown;
 } progress;
 
 static void show_progress(void *ctx, size_t done, size_t total)
 {
   progress *pg = (progress *)ctx;
-  double t = cli_now(), el = t - pg->start, rate = (double)(done += pg->offset) / el;
+  double t, el, rate;
   (void)total;
-  if (!pg->tty || el < pg->after || (pg->shown && t - pg->last < 0.2) || done == 0)
+  if ((done += pg->offset) == pg->total)
+    pg->finished = cli_now();
+  if (!pg->tty)
+    return;
+  t = cli_now();
+  el = t - pg->start;
+  rate = (double)done / el;
+  if (el < pg->after || (pg->shown && t - pg->last < 0.2) || done == 0)
     return;
   fprintf(stderr, "\r" PROG ": %3.0f%% of %zu cells, %.1f s, %.3g cells/s, about %.0f s left  ",
           100.0 * (double)done / (double)pg->total, pg->total, el, rate,
@@ -181,7 +188,9 @@ int cli_map(const options *o, map *m)
 {
   sphstab_map_error e;
   sphstab_map_spec s;
-  progress pg = {0.0, 0.0, 0.0, 0, 0, 0, 0};
+  progress pg = {0.0, 0.0, 0.0, 0.0, 0, 0, 0, 0};
+  static cli_csv csv; /* 64 KiB: not on the stack */
+  int stream = o->format == FMT_CSV && !o->no_overlap;
   double est = 0.0, est0 = 0.0, t0 = cli_now(), t1, t2;
   long nthr = sysconf(_SC_NPROCESSORS_ONLN);
   int st = SPHSTAB_OK;
@@ -238,18 +247,29 @@ int cli_map(const options *o, map *m)
     st = sphstab_map_eval(m->plan0, (int)nthr, m->cells0, m->nx * m->ny, &e, show_progress, &pg);
     pg.offset = m->nx * m->ny;
   }
+  /* The CSV's rows are formatted and written by the library's hand-over
+   * thread as they are computed (cli_csv_rows), the rest after the map. */
+  if (st == SPHSTAB_OK && stream && cli_csv_open(m, &csv) != 0)
+    return 1;
+  errno = 0; /* see main.c's finish */
   if (st == SPHSTAB_OK)
-    st = sphstab_map_eval(m->plan, (int)nthr, m->cells, m->nx * m->ny, &e, show_progress, &pg);
+    st = sphstab_map_eval_rows(m->plan, (int)nthr, m->cells, m->nx * m->ny, &e, show_progress, &pg,
+                               stream ? cli_csv_rows : NULL, &csv);
+  if (stream)
+    cli_csv_close(&csv);
   if (pg.shown)
     fprintf(stderr, "\r%79s\r", "");
+  if (stream && st == 1 && csv.err != 0 && e.status == 1) {
+    errno = csv.err; /* the writer's (a thread of its own): main.c's finish says it */
+    return 0;
+  }
   if (st != SPHSTAB_OK) {
     cli_explain(o, m->plan, &e);
     return 1;
   }
-  t2 = cli_now();
+  t2 = stream ? pg.finished : cli_now();
   no_neighbours(m);
-  errno = 0; /* see main.c's finish */
-  if (cli_print(m) != 0)
+  if (!stream && cli_print(m) != 0)
     return 1;
   if (o->timing) {
     (void)fflush(stdout); /* the whole run: the output written (a failure: main.c's finish) */

@@ -1,34 +1,67 @@
 /* render.c: sphstab-map's outputs, the library's: the CSV row by row (sphstab_map_csv_row), the terminal map and the gnuplot matrix (sphstab_map_text, sphstab_map_matrix; sphstab/report.h). */
 #define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "cli.h"
 
-/* The CSV, the library's rows written in blocks; 0, or 1 after a message
- * when the writer cannot be had. */
-static int print_csv(const map *m)
+int cli_csv_open(const map *m, cli_csv *c)
 {
-  static char buf[1 << 16];
-  size_t i, n = m->nx * m->ny, len = 0, row;
   int st;
-  sphstab_map_csv *w = sphstab_map_csv_alloc(m->plan, m->o->with_remedy, &st);
-  if (w == NULL) {
+  memset(c, 0, sizeof *c);
+  c->m = m;
+  if ((c->w = sphstab_map_csv_alloc(m->plan, m->o->with_remedy, &st)) == NULL) {
     fprintf(stderr, PROG ": the CSV: %s\n", sphstab_strerror(st));
     return 1;
   }
-  sphstab_map_csv_header(w, buf, sizeof buf, &len);
-  for (i = 0; i < n; i++) {
-    sphstab_map_csv_row(w, i, &m->cells[i], m->cells0 != NULL ? &m->cells0[i] : NULL, buf + len,
-                        sizeof buf - len, &row);
-    len += row;
-    if (len > sizeof buf - SPHSTAB_MAP_CSV_ROW_SIZE || i + 1 == n) {
-      fwrite(buf, 1, len, stdout);
-      len = 0;
-    }
+  sphstab_map_csv_header(c->w, c->buf, sizeof c->buf, &c->len);
+  return 0;
+}
+
+/* c's buffer to stdout; 0, or 1 with errno kept in c->err. */
+static int flush_csv(cli_csv *c)
+{
+  size_t n = c->len;
+  c->len = 0;
+  if (n == 0 || (fwrite(c->buf, 1, n, stdout) == n && !ferror(stdout)))
+    return 0;
+  c->err = errno;
+  return 1;
+}
+
+int cli_csv_rows(void *ctx, size_t iy0, size_t iy1)
+{
+  cli_csv *c = (cli_csv *)ctx;
+  const map *m = c->m;
+  size_t i, n = iy1 * m->nx, row;
+  for (i = iy0 * m->nx; i < n; i++) {
+    if (c->len > sizeof c->buf - SPHSTAB_MAP_CSV_ROW_SIZE && flush_csv(c) != 0)
+      return 1;
+    sphstab_map_csv_row(c->w, i, &m->cells[i], m->cells0 != NULL ? &m->cells0[i] : NULL,
+                        c->buf + c->len, sizeof c->buf - c->len, &row);
+    c->len += row;
   }
-  sphstab_map_csv_free(w);
+  return iy1 == m->ny ? flush_csv(c) : 0;
+}
+
+void cli_csv_close(cli_csv *c)
+{
+  sphstab_map_csv_free(c->w);
+  c->w = NULL;
+}
+
+/* The CSV of the computed map, the library's rows written in blocks; 0,
+ * or 1 after a message when the writer cannot be had (a failed write:
+ * main.c's finish). */
+static int print_csv(const map *m)
+{
+  static cli_csv c;
+  if (cli_csv_open(m, &c) != 0)
+    return 1;
+  (void)cli_csv_rows(&c, 0, m->ny);
+  cli_csv_close(&c);
   return 0;
 }
 

@@ -118,6 +118,8 @@ const option_def cli_table[O_COUNT] = {
         "progress on a terminal after S seconds (1)"},
     [O_TIMING] = {"--timing", NULL, K_FLAG, F(timing), 0, 0, 0, A_MAPS, NULL,
         "the run's time and its steps' on stderr"},
+    [O_NO_OVERLAP] = {"--no-overlap", NULL, K_FLAG, F(no_overlap), 0, 0, 0, A_MAPS, NULL,
+        "CSV: every cell computed before the first row is written"},
     [O_REPORT] = {"--report", NULL, K_ACTION, ACT_REPORT, 0, 0, 0, A_ALL, NULL,
         "everything about one scene, instead of a map"},
     [O_STRESS] = {"--stress", "T", K_NUM, F(stress), 0, 0, 0, A_REPORT, NULL,

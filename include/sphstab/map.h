@@ -440,6 +440,35 @@ int sphstab_map_eval(const sphstab_map_plan *mp, int threads, sphstab_map_cell *
                      sphstab_map_error *error,
                      void (*progress)(void *ctx, size_t done, size_t total), void *ctx);
 
+/* sphstab_map_eval, with the rows handed over in order while the rest
+ * compute, so that a caller writes the first rows of a map as the later
+ * ones are computed (sphstab-map's CSV).  rows, when not NULL, is called
+ * with consecutive ranges of rows [iy0, iy1) from 0 up to ny, each once
+ * every cell of its rows is written (cells[iy0 nx .. iy1 nx - 1] are then
+ * final and the computation writes no other cell of them), in order and
+ * never two at once, from a thread of its own beside the `threads` that
+ * compute (the caller's among neither: the computing threads are the
+ * caller's and threads - 1 more), with rows_ctx, possibly while progress
+ * runs on another thread.  The blocks of rows: a row a block in a
+ * map of h/dx and kernel (a task is a cell); about 1/64 of the rows a
+ * block when the cells are single modes (a mode axis or one_mode), each
+ * column keeping its scene between its blocks; the whole map, one call,
+ * when every cell searches every mode (a cell's search costs far more
+ * than handing it over, and a column's scene holds its search grid).
+ * rows returns 0 to go on; any other value stops the map: no further
+ * call of rows, the computing threads stop after their current block, and
+ * the call returns that value (in error->status too, in_cell 0).  When a
+ * cell fails, rows is not called for its rows or any after (earlier rows
+ * may have been handed over), and the call fails as sphstab_map_eval
+ * would, naming the same cell.  rows NULL: sphstab_map_eval.  The records
+ * are the same bits as sphstab_map_eval's, for any number of threads.
+ * Memory: as sphstab_map_eval, and in a map of single modes one scene per
+ * column until the column's last block. */
+int sphstab_map_eval_rows(const sphstab_map_plan *mp, int threads, sphstab_map_cell *cells,
+                          size_t count, sphstab_map_error *error,
+                          void (*progress)(void *ctx, size_t done, size_t total), void *ctx,
+                          int (*rows)(void *rows_ctx, size_t iy0, size_t iy1), void *rows_ctx);
+
 #ifdef __cplusplus
 }
 #endif
