@@ -57,16 +57,30 @@ static const char pairs[] =
     "37383940414243444546474849505152535455565758596061626364656667686970717273"
     "7475767778798081828384858687888990919293949596979899";
 
-/* printf's %.Pg of the P digits of a (a < 10^P) whose first has exponent e,
- * after the sign; the length. */
+/* The 8 digits of v (v < 10^8) into d, two at a time in 32 bits. */
+static void eight(char *d, uint32_t v)
+{
+  uint32_t hi = v / 10000, lo = v % 10000;
+  memcpy(d, pairs + 2 * (hi / 100), 2);
+  memcpy(d + 2, pairs + 2 * (hi % 100), 2);
+  memcpy(d + 4, pairs + 2 * (lo / 100), 2);
+  memcpy(d + 6, pairs + 2 * (lo % 100), 2);
+}
+
+/* printf's %.Pg of the P digits of a (a < 10^P, P <= 17) whose first has
+ * exponent e, after the sign; the length. */
 static size_t g_text(char *buf, int neg, uint64_t a, int P, int e)
 {
-  char d[20], *p = buf;
+  char d[24], *p = buf;
   int k = P, i;
-  for (i = P - 2; i >= 0; i -= 2, a /= 100) /* two digits at a time */
-    memcpy(d + i, pairs + 2 * (a % 100), 2);
-  if (i == -1)
-    d[0] = (char)('0' + a);
+  /* The 17 digits of a, leading zeros included (d[0] is 0 below 10^16),
+   * as 1 + 8 + 8; then the P that a has, from d + 17 - P. */
+  uint64_t top = a / 100000000U;
+  eight(d + 9, (uint32_t)(a % 100000000U));
+  eight(d + 1, (uint32_t)(top % 100000000U));
+  d[0] = (char)('0' + top / 100000000U);
+  if (P < 17)
+    memmove(d, d + 17 - P, (size_t)P);
   while (k > 1 && d[k - 1] == '0') /* %g drops trailing zeros */
     k--;
   if (neg)
@@ -92,10 +106,11 @@ static size_t g_text(char *buf, int neg, uint64_t a, int P, int e)
   } else { /* ddd.ddd, or ddd000 */
     for (i = 0; i <= e; i++)
       *p++ = i < k ? d[i] : '0';
-    if (k > e + 1)
+    if (k > e + 1) {
       *p++ = '.';
-    for (; i < k; i++)
-      *p++ = d[i];
+      memcpy(p, d + i, (size_t)(k - i));
+      p += k - i;
+    }
   }
   *p = '\0';
   return (size_t)(p - buf);
@@ -133,7 +148,9 @@ static size_t fast(char *buf, double x)
     return 0; /* subnormal, or outside 2^-44 .. 2^54 (1e-13 .. 1e16 and a little more) */
   m |= 1ULL << 52;
   q -= 1075;                                              /* |x| = m 2^q */
-  E = (int)floor((double)(q + 52) * 0.30102999566398120); /* floor(log10 |x|), or 1 low */
+  /* floor(log10 |x|), or 1 low: floor of the product, |q + 52| < 100, by the
+   * truncation of a positive number. */
+  E = (int)((double)(q + 52) * 0.30102999566398120 + 100.0) - 100;
   for (E = E < -13 ? -13 : E > 15 ? 15 : E;;) {
     s = 16 - E;
     u = q + s;
