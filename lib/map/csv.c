@@ -32,6 +32,14 @@ typedef struct {
   char s[SPHSTAB_NUMBER_TEXT];
 } memo;
 
+/* A word of a row and its length: in s when it fits (copied whole, as the
+ * numbers are), else at p. */
+typedef struct {
+  char s[24];
+  const char *p;
+  size_t n;
+} word;
+
 struct sphstab_map_csv {
   const sphstab_map_plan *mp;
   sphstab_map_spec spec;
@@ -40,15 +48,31 @@ struct sphstab_map_csv {
   const char *word, *mode; /* the map column's word, theta_mode's */
   const sphstab_kernel *k; /* the kernel of head */
   char head[256], mid[160], tail[32], sch[256];
-  memo last[FIELDS], *col; /* col: FIELDS per column of the map, or NULL */
-  char *buf;               /* the row being written */
-  size_t len, ix, f;       /* its length, the cell's column, the next number's field */
+  size_t nhead, ntail, nsch; /* their lengths */
+  /* The words of the cell verdicts, the verdicts and the criterion's
+   * signs, "?" last for a value out of range. */
+  word cell_words[SPHSTAB_CELL_COUNT + 1], verdict_words[SPHSTAB_VERDICT_COUNT + 1], signs[3];
+  memo own[FIELDS], *col; /* col: FIELDS per column of the map, or NULL (then own) */
+  const memo *last[FIELDS]; /* per field: the memo of its previous row, or NULL */
+  char *buf;                /* the row being written */
+  size_t len, ix, f;        /* its length, the cell's column, the next number's field */
 };
 
 static const char *name(sphstab_enum_kind kind, int value)
 {
   const char *s = sphstab_enum_name(kind, value);
   return s != NULL ? s : "?";
+}
+
+static word word_of(const char *s)
+{
+  word wd;
+  memset(&wd, 0, sizeof wd);
+  wd.p = s;
+  wd.n = strlen(s);
+  if (wd.n < sizeof wd.s)
+    memcpy(wd.s, s, wd.n);
+  return wd;
 }
 
 static int mode_axis(sphstab_map_axis a)
@@ -105,16 +129,16 @@ const char *sphstab_map_remedy_effect(const sphstab_map_plan *mp, const sphstab_
   return d1 < d0 ? "helps" : d1 > d0 ? "hurts" : "same";
 }
 
-/* ",x" for each of n numbers, then ",word" unless word is NULL, into s: the
+/* ",x" for each of n numbers, then ",last" unless last is NULL, into s: the
  * fields that are every row's, formatted once. */
-static void fixed(char *s, size_t size, size_t n, const double *x, const char *word)
+static void fixed(char *s, size_t size, size_t n, const double *x, const char *last)
 {
   size_t len = strlen(s), i;
   for (i = 0; i < n; i++, len += strlen(s + len)) {
     s[len++] = ',';
     sphstab_format_double(x[i], s + len, size - len);
   }
-  snprintf(s + len, size - len, "%s%s", word ? "," : "", word ? word : "");
+  snprintf(s + len, size - len, "%s%s", last ? "," : "", last ? last : "");
 }
 
 /* The map column's word: the y axis as sphstab-map's --map names it, the
@@ -133,7 +157,7 @@ sphstab_map_csv *sphstab_map_csv_alloc(const sphstab_map_plan *mp, int without, 
 {
   sphstab_map_csv *w;
   double a[6];
-  int st = SPHSTAB_EINVAL, dim;
+  int st = SPHSTAB_EINVAL, dim, i;
   if (mp == NULL || (w = (sphstab_map_csv *)calloc(1, sizeof *w)) == NULL) {
     st = mp == NULL ? SPHSTAB_EINVAL : SPHSTAB_ENOMEM;
     goto fail;
@@ -154,6 +178,12 @@ sphstab_map_csv *sphstab_map_csv_alloc(const sphstab_map_plan *mp, int without, 
       : w->spec.one_mode || mode_axis(w->spec.x_axis) || mode_axis(w->spec.y_axis) ? "fixed"
                                                                                    : "max";
   w->col = w->spec.nx <= MEMO_NX ? (memo *)calloc(w->spec.nx * FIELDS, sizeof(memo)) : NULL;
+  for (i = 0; i <= SPHSTAB_CELL_COUNT; i++)
+    w->cell_words[i] = word_of(name(SPHSTAB_ENUM_CELL_VERDICT, (int)i));
+  for (i = 0; i <= SPHSTAB_VERDICT_COUNT; i++)
+    w->verdict_words[i] = word_of(name(SPHSTAB_ENUM_VERDICT, (int)i));
+  for (i = 0; i < 3; i++)
+    w->signs[i] = word_of(i == 0 ? "-1" : i == 1 ? "0" : "1");
   dim = w->p.dim;
   a[0] = w->p.alpha, a[1] = w->p.epsilon, a[2] = w->spec.cfl;
   a[3] = w->p.as_epsilon_c, a[4] = w->p.as_n, a[5] = w->p.as_dp;
@@ -164,6 +194,8 @@ sphstab_map_csv *sphstab_map_csv_alloc(const sphstab_map_plan *mp, int without, 
   snprintf(w->sch + strlen(w->sch), sizeof w->sch - strlen(w->sch), ",%d", w->p.as_frozen);
   fixed(w->sch, sizeof w->sch, 1, &w->p.xsph_epsilon, name(SPHSTAB_ENUM_EOS, w->p.eos));
   fixed(w->sch, sizeof w->sch, 1, &w->p.gamma, NULL);
+  w->ntail = strlen(w->tail);
+  w->nsch = strlen(w->sch);
   if (status != NULL)
     *status = SPHSTAB_OK;
   return w;
@@ -204,44 +236,71 @@ int sphstab_map_csv_header(const sphstab_map_csv *w, char *buf, size_t size, siz
   return SPHSTAB_OK;
 }
 
-static void text(sphstab_map_csv *w, const char *s)
+static void text(sphstab_map_csv *w, const char *s, size_t n)
 {
-  size_t n = strlen(s);
   memcpy(w->buf + w->len, s, n);
   w->len += n;
 }
 
-/* ",x" for each of n numbers, then ",word" unless word is NULL. */
-static void csv(sphstab_map_csv *w, size_t n, const double *x, const char *word)
+/* The text of x as the next number's field: the memo of the field's
+ * previous row when it holds x, else the column's (formatted anew unless
+ * it holds x).  Each memo's text is always that of its bits, so any memo
+ * that holds x gives x's text. */
+static const memo *number(sphstab_map_csv *w, double x)
 {
+  const memo *l = w->last[w->f];
+  memo *c;
+  uint64_t b;
+  memcpy(&b, &x, sizeof b);
+  if (l != NULL && l->bits == b)
+    return l;
+  c = w->col != NULL ? &w->col[w->ix * FIELDS + w->f] : &w->own[w->f];
+  if (c->n == 0 || c->bits != b) {
+    c->bits = b;
+    sphstab_format_double(x, c->s, sizeof c->s);
+    c->n = strlen(c->s);
+  }
+  return w->last[w->f] = c;
+}
+
+/* ",x" for each of n numbers, then ",word" unless wd is NULL. */
+static void csv(sphstab_map_csv *w, size_t n, const double *x, const word *wd)
+{
+  char *out = w->buf + w->len;
   size_t i;
   for (i = 0; i < n; i++, w->f++) {
-    memo *l = &w->last[w->f], *c = w->col != NULL ? &w->col[w->ix * FIELDS + w->f] : l;
-    uint64_t b;
-    memcpy(&b, &x[i], sizeof b);
-    if (l->n == 0 || l->bits != b) {
-      if (c->n == 0 || c->bits != b) {
-        c->bits = b;
-        sphstab_format_double(x[i], c->s, sizeof c->s);
-        c->n = strlen(c->s);
-      }
-      *l = *c;
-    }
-    w->buf[w->len++] = ',';
-    memcpy(w->buf + w->len, l->s, sizeof l->s); /* all of it: the row has room */
-    w->len += l->n;
+    const memo *m = number(w, x[i]);
+    *out++ = ',';
+    memcpy(out, m->s, sizeof m->s); /* all of it: the row has room */
+    out += m->n;
   }
-  if (word != NULL) {
-    w->buf[w->len++] = ',';
-    text(w, word);
+  if (wd != NULL) {
+    *out++ = ',';
+    if (wd->n < sizeof wd->s)
+      memcpy(out, wd->s, sizeof wd->s); /* all of it: the row has room */
+    else
+      memcpy(out, wd->p, wd->n);
+    out += wd->n;
   }
+  w->len = (size_t)(out - w->buf);
+}
+
+/* The word of a cell verdict and of a verdict ("?" out of range). */
+static const word *cell_word(const sphstab_map_csv *w, sphstab_cell_verdict v)
+{
+  return &w->cell_words[(unsigned)v < SPHSTAB_CELL_COUNT ? (int)v : SPHSTAB_CELL_COUNT];
+}
+
+static const word *verdict_word(const sphstab_map_csv *w, sphstab_verdict v)
+{
+  return &w->verdict_words[(unsigned)v < SPHSTAB_VERDICT_COUNT ? (int)v : SPHSTAB_VERDICT_COUNT];
 }
 
 int sphstab_map_csv_row(sphstab_map_csv *w, size_t i, const sphstab_map_cell *cell,
                         const sphstab_map_cell *without, char *buf, size_t size, size_t *length)
 {
-  static const char *const signs[] = {"-1", "0", "1"};
   const sphstab_map_cell *c = cell, *c0 = without;
+  word wd;
   sphstab_map_point pt;
   double a[3];
   size_t nx;
@@ -250,33 +309,37 @@ int sphstab_map_csv_row(sphstab_map_csv *w, size_t i, const sphstab_map_cell *ce
       sphstab_map_plan_point(w->mp, i % w->spec.nx, i / w->spec.nx, &pt) != SPHSTAB_OK)
     return SPHSTAB_EINVAL;
   nx = w->spec.nx;
-  if (pt.kernel != w->k) /* the fields before h/dx: the kernel's own in a kernel map */
+  if (pt.kernel != w->k) { /* the fields before h/dx: the kernel's own in a kernel map */
     snprintf(w->head, sizeof w->head, "%s,%s,%s,%s,%s%s", w->word, w->mode,
              sphstab_kernel_name(w->k = pt.kernel), name(SPHSTAB_ENUM_FORM, w->p.form),
              name(SPHSTAB_ENUM_DENSITY, w->p.density), w->mid);
+    w->nhead = strlen(w->head);
+  }
   w->buf = buf;
   w->len = 0;
   w->ix = i % nx;
   w->f = 0;
-  text(w, w->head);
+  text(w, w->head, w->nhead);
   a[0] = pt.h_over_dx, a[1] = pt.strain;
   a[2] = w->spec.one_mode ? w->spec.theta[0] * w->spec.angle_unit : c->theta[0];
-  csv(w, 3, a, name(SPHSTAB_ENUM_CELL_VERDICT, (int)c->verdict));
-  csv(w, 1, &c->criterion, signs[c->criterion_sign + 1]);
+  csv(w, 3, a, cell_word(w, c->verdict));
+  csv(w, 1, &c->criterion, &w->signs[c->criterion_sign + 1]);
   a[0] = c->growth, a[1] = c->dt_max_cfl;
-  csv(w, 2, a, name(SPHSTAB_ENUM_VERDICT, c->scene_verdict));
-  text(w, w->tail);
+  csv(w, 2, a, verdict_word(w, c->scene_verdict));
+  text(w, w->tail, w->ntail);
   csv(w, (size_t)(w->p.dim - 1), c->theta + 1, NULL);
   if (w->schemes) {
     csv(w, 1, &pt.as_epsilon, NULL);
-    text(w, w->sch);
-    csv(w, 1, &pt.background_pressure, name(SPHSTAB_ENUM_INTEGRATOR, w->p.integrator));
+    text(w, w->sch, w->nsch);
+    wd = word_of(name(SPHSTAB_ENUM_INTEGRATOR, w->p.integrator));
+    csv(w, 1, &pt.background_pressure, &wd);
   }
   if (w->without) {
     a[0] = c0->growth, a[1] = c0->dt_max_cfl;
-    csv(w, 0, a, name(SPHSTAB_ENUM_CELL_VERDICT, (int)c0->verdict));
-    csv(w, 0, a, name(SPHSTAB_ENUM_VERDICT, c0->scene_verdict));
-    csv(w, 2, a, sphstab_map_remedy_effect(w->mp, c, c0));
+    csv(w, 0, a, cell_word(w, c0->verdict));
+    csv(w, 0, a, verdict_word(w, c0->scene_verdict));
+    wd = word_of(sphstab_map_remedy_effect(w->mp, c, c0));
+    csv(w, 2, a, &wd);
   }
   if (w->given)
     csv(w, 1, &pt.x, NULL);
