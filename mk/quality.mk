@@ -50,11 +50,12 @@ tidy: build/config.mk
 # test_threads one fresh shared scene per 2D/3D case).  test_map_cell
 # evaluates cells of one const scene from 3 threads, test_map_plan one plan's
 # map on 1 to 3 threads and every core, with a progress callback;
-# test_zone_reuse maps whose tasks share planned geometries on 2 threads.
+# test_zone_reuse maps whose tasks share planned geometries on 2 threads;
+# test_map_stream maps whose rows are handed over while the rest compute.
 TSAN_B := build/tsan
 TSAN_PROGS := $(TSAN_B)/tests/test_threads $(TSAN_B)/tests/test_zone_threads \
               $(TSAN_B)/tests/test_map_cell $(TSAN_B)/tests/test_map_plan \
-              $(TSAN_B)/tests/test_zone_reuse
+              $(TSAN_B)/tests/test_zone_reuse $(TSAN_B)/tests/test_map_stream
 tsan: build/config.mk
 	@$(MAKE) --no-print-directory B=$(TSAN_B) SANITIZE= CFLAGS='-O1 -g -fsanitize=thread' \
 	    LDFLAGS=-fsanitize=thread $(TSAN_PROGS)

@@ -43,7 +43,7 @@ int cli_csv_rows(void *ctx, size_t iy0, size_t iy1)
                         c->buf + c->len, sizeof c->buf - c->len, &row);
     c->len += row;
   }
-  return iy1 == m->ny ? flush_csv(c) : 0;
+  return flush_csv(c); /* whole rows: a map that fails later ends at a row's end */
 }
 
 void cli_csv_close(cli_csv *c)
