@@ -54,28 +54,60 @@ if command -v valgrind >/dev/null 2>&1; then
 else
   echo "bench: valgrind not found; no instruction counts" >&2
 fi
-# The 2-thread speed-up of a 10^6-cell map (sphstab-map --timing reports the
-# computation of the cells apart; the CSV of 1 and 2 threads must be identical).
+# The 10^6-cell theta map, on 1 and 2 threads: the cells' own compute is --timing's cells of a
+# run with --no-overlap (every cell before the first row, nothing else running in the process),
+# the whole program the wall time of the default run (the CSV formatted and written by the
+# library's hand-over thread while the later rows compute), the same --threads for both; the
+# CSVs of every run must be identical.
 echo "bench: a 10^6-cell map on 1 and 2 threads (sphstab-map) ..." >&2
-# map_t prints the cells' seconds (--timing) and, after a space, the wall
-# time of the whole program (date before and after: planning, cells, output).
+MAPARGS="--map theta --show growth --cols 1000 --rows 1000 --format csv"
+# map_t THREADS [--no-overlap]: --timing's cells seconds, a space, the wall time of the whole
+# program (date before and after: planning, cells, output), into $tmp/map*.csv.
 map_t() {
   w0=$(date +%s.%N)
-  "$B/sphstab-map" --map theta --show growth --cols 1000 --rows 1000 --format csv \
-    --threads "$1" --timing > "$tmp/map$1.csv" 2> "$tmp/map$1.err"
+  "$B/sphstab-map" $MAPARGS --threads "$1" --timing ${2:-} > "$tmp/map$1${2:-}.csv" 2> "$tmp/map$1.err"
   w1=$(date +%s.%N)
   printf '%s %s\n' "$(sed -n 's/.* cells \([0-9.e+-]*\) s = .*/\1/p' "$tmp/map$1.err")" \
     "$(awk -v a="$w0" -v b="$w1" 'BEGIN { printf "%.4g", b - a }')"
 }
-r1a=$(map_t 1); r2a=$(map_t 2); r1b=$(map_t 1); r2b=$(map_t 2); r1c=$(map_t 1); r2c=$(map_t 2)
-med3() { printf '%s\n%s\n%s\n' "$1" "$2" "$3" | sort -g | sed -n 2p; }
-t1=$(med3 "${r1a% *}" "${r1b% *}" "${r1c% *}")
-t2=$(med3 "${r2a% *}" "${r2b% *}" "${r2c% *}")
-w1=$(med3 "${r1a#* }" "${r1b#* }" "${r1c#* }")
-wr=$(awk -v a="$w1" -v b="$t1" 'BEGIN { printf "%.2f", a / b }')
-wv=$(awk -v r="$wr" 'BEGIN { print (r <= 1.3) ? "met" : "missed" }')
-if cmp -s "$tmp/map1.csv" "$tmp/map2.csv"; then same="identical"; else same="DIFFERENT (a defect)"; fi
-threadline="A 10^6-cell map (\`sphstab-map --map theta --show growth --cols 1000 --rows 1000\`, \`--timing\`: the cells' computation, without planning and output) takes $t1 s on 1 thread and $t2 s on 2 (medians of 3, interleaved): $(awk -v a="$t1" -v b="$t2" 'BEGIN { printf "%.2f", a / b }')x; the CSVs of the two are $same.  The whole program on 1 thread (wall time, planning and the CSV output included) takes $w1 s, ${wr}x the cells' own compute (target <= 1.3: $wv)."
+mapload0=$(cut -d' ' -f1-3 /proc/loadavg)
+for i in 1 2 3 4 5; do
+  map_t 1 --no-overlap >> "$tmp/c1"; map_t 1 >> "$tmp/s1"
+  map_t 2 --no-overlap >> "$tmp/c2"; map_t 2 >> "$tmp/s2"
+done
+mapload1=$(cut -d' ' -f1-3 /proc/loadavg)
+same="identical" # the last run of each against the first kind's
+for f in map1 map2--no-overlap map2; do
+  cmp -s "$tmp/$f.csv" "$tmp/map1--no-overlap.csv" || same="DIFFERENT (a defect)"
+done
+med() { awk -v f="$2" '{ print $f }' "$1" | sort -g | sed -n 3p; } # the median of 5
+t1=$(med "$tmp/c1" 1); t2=$(med "$tmp/c2" 1)     # the cells alone (--no-overlap)
+o1=$(med "$tmp/c1" 2); o2=$(med "$tmp/c2" 2)     # the whole program, --no-overlap
+w1=$(med "$tmp/s1" 2); w2=$(med "$tmp/s2" 2)     # the whole program, the output overlapped
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
+verdict() { awk -v r="$1" 'BEGIN { print (r <= 1.3) ? "met" : "missed" }'; }
+wr1=$(ratio "$w1" "$t1"); wr2=$(ratio "$w2" "$t2")
+# Instructions of one run (callgrind --separate-threads=yes, --threads 1): the whole program,
+# the computing thread (the caller's: planning and the cells, run_part's part 0) and the
+# writer (the hand-over thread: cli_csv_rows, the rows and their writes).  By instructions, the
+# whole program on 1 computing thread and the writer on an idle second core takes the
+# computing thread and the last block of rows (1/64 of the CSV), against the cells alone; on 2
+# computing threads and the writer sharing 2 cores, half of everything against half the cells.
+cgline=""
+if command -v valgrind >/dev/null 2>&1 && command -v callgrind_annotate >/dev/null 2>&1; then
+  valgrind --tool=callgrind --separate-threads=yes --callgrind-out-file="$tmp/map.cg" \
+    "$B/sphstab-map" $MAPARGS --threads 1 > /dev/null 2> "$tmp/map.cgerr"
+  cgall=$(sed -n 's/.*I *refs: *//p' "$tmp/map.cgerr" | tr -d ,)
+  cgof() { callgrind_annotate --inclusive=yes "$1" 2>/dev/null | grep -m1 "$2" | awk '{ print $1 }' | tr -d ,; }
+  cgmain=$(sed -n 's/^summary: //p' "$tmp/map.cg-01")
+  cgcsv=$(sed -n 's/^summary: //p' "$tmp/map.cg-02")
+  cgcells=$(cgof "$tmp/map.cg-01" 'mapeval.c:run_part')
+  g() { awk -v n="$1" 'BEGIN { printf "%.2fG", n / 1e9 }'; }
+  cgr1=$(awk -v m="$cgmain" -v w="$cgcsv" -v c="$cgcells" 'BEGIN { printf "%.2f", (m + w / 64) / c }')
+  cgr2=$(awk -v a="$cgall" -v c="$cgcells" 'BEGIN { printf "%.2f", a / c }')
+  cgline="  By callgrind (\`--separate-threads=yes\`, \`--threads 1\`): $(g "$cgall") instructions; the computing thread $(g "$cgmain"), of which the cells $(g "$cgcells"), and the writer $(g "$cgcsv") ($(awk -v n="$cgcsv" 'BEGIN { printf "%.0f", n / 1e6 }') a row, formatting and writes included).  By these counts the writer keeps up with the cells, and the whole program with 1 computing thread and the writer on an idle second core would take ${cgr1}x the cells (the computing thread and the last block's rows), with 2 computing threads and the writer sharing 2 cores ${cgr2}x (all the work over both cores, against the cells over both)."
+fi
+threadline="A 10^6-cell map (\`sphstab-map $MAPARGS\`), medians of 5 interleaved runs of each (load average before / after: $mapload0 / $mapload1): the cells' own compute (\`--timing\`'s cells with \`--no-overlap\`: every cell computed before the first row is written) takes $t1 s on 1 thread and $t2 s on 2: $(ratio "$t1" "$t2")x; the CSVs of every run are $same.  The whole program (wall time: planning, cells and the CSV), its output formatted and written by the library's hand-over thread while the later rows compute (\`sphstab_map_eval_rows\`), takes $w2 s with \`--threads 2\` (2 computing threads and the writer on 2 cores), ${wr2}x the cells' own compute on 2 threads (target <= 1.3: $(verdict "$wr2")); with \`--threads 1\` (1 computing thread plus the writer on the second core) $w1 s, ${wr1}x the cells on 1 thread ($(verdict "$wr1")).  Without the overlap (\`--no-overlap\`) the whole program takes $o1 s on 1 thread ($(ratio "$o1" "$t1")x) and $o2 s on 2 ($(ratio "$o2" "$t2")x).$cgline"
 load1=$(cut -d' ' -f1-3 /proc/loadavg)
 if command -v "$GNUPLOT" >/dev/null 2>&1; then
   "$GNUPLOT" -e "data='$tmp/et.tsv'; simdata='$tmp/et_sim.tsv'; out='$fig'" bench/error_time.gp
@@ -375,18 +407,27 @@ CPU has):
   cost of their own accuracy and range.  Vectorising the material plan
   would be the next step.
 - *The 10^6-cell theta map, whole program within 1.3x of the cells.* The
-  CSV's numbers were formatted by snprintf until strtod read them back
-  (74% of 69.4G instructions); they are now formatted by exact integer
-  arithmetic with the same bytes (lib/core/format.c, held against the
-  old loop by tests/test_map_format.c), each repeated number once, rows
-  built in a buffer, and the records sit in huge pages (23,930 page faults
-  -> 538): 3.62G instructions, of which the cells (\`sphstab_map_eval\`)
-  2.12G and the CSV 1.47G (callgrind, \`--threads 1 --format csv\`).
-  By CPU time the cells take 0.18 s and the CSV 0.16 s to a file (0.125 s
-  to /dev/null), the whole 1.9x the cells: missed.  What is left is the
-  output's size, 149 MB (149 bytes and one fresh shortest exact number a
-  row, about 1,500 instructions; the write(2) copies alone 0.035 s)
-  against cells of 0.18 us.  The grid is
+  CSV is formatted and written while the later rows compute:
+  \`sphstab_map_eval_rows\` hands each run of finished blocks of rows
+  (about 1/64 of the map here; each column keeps its scene between its
+  blocks, so the records are the same bits) to a thread of its own, where
+  sphstab-map formats and writes them (the same bytes as \`--no-overlap\`,
+  the old order: \`cmp\` in tests/test_map_stream.sh).  The CSV is also
+  cheaper: lib/core/format.c's digits in two 8-digit halves (630 -> 499
+  instructions a number, held bit for bit against snprintf and strtod by
+  tests/test_map_format.c) and lib/map/csv.c's memos by pointer and words
+  found once (1,584 -> 1,190 instructions a row, its writes included;
+  the whole program 3.54G -> 3.16G).  What limits the figure: the CSV is
+  still about 0.6 of the cells' instructions (149 MB: 149 bytes and one
+  fresh 17-digit number a row, and the write(2) copies into the page
+  cache), so with \`--threads 2\` the two cores share the cells and the
+  CSV, and the whole program comes within 1.3x of the cells' 2-thread
+  compute only if the CSV costs under about 0.3 of the cells (some 590
+  instructions a row, writes included): missed.  The overlap hides the CSV
+  behind the cells only where a core is otherwise idle, as with
+  \`--threads 1\` and the writer on the second core; on this shared machine
+  the second core is often busy with other work (the load averages
+  above), and then the overlap gains little.  The grid is
   rounded once at plan time (lib/map/mapplan.c) and each cell's state and
   dt are O(1) updates.
 - *Threads.* A cell of the 10^6-cell theta map is a fraction of a
