@@ -264,7 +264,7 @@ static const memo *number(sphstab_map_csv *w, double x)
 }
 
 /* ",x" for each of n numbers, then ",word" unless wd is NULL. */
-static void csv(sphstab_map_csv *w, size_t n, const double *x, const word *wd)
+static inline void csv(sphstab_map_csv *w, size_t n, const double *x, const word *wd)
 {
   char *out = w->buf + w->len;
   size_t i;
