@@ -416,9 +416,10 @@ CPU has):
   cheaper: lib/core/format.c's digits in two 8-digit halves (630 -> 499
   instructions a number, held bit for bit against snprintf and strtod by
   tests/test_map_format.c) and lib/map/csv.c's memos by pointer and words
-  found once (1,584 -> 1,190 instructions a row, its writes included;
-  the whole program 3.54G -> 3.16G).  What limits the figure: the CSV is
-  still about 0.6 of the cells' instructions (149 MB: 149 bytes and one
+  found once, csv() inlined (1,584 -> 1,079 instructions a row, its
+  writes included; the whole program 3.54G -> 3.05G).  What limits the
+  figure: the CSV is still about 0.55 of the cells' instructions (149 MB:
+  149 bytes and one
   fresh 17-digit number a row, and the write(2) copies into the page
   cache), so with \`--threads 2\` the two cores share the cells and the
   CSV, and the whole program comes within 1.3x of the cells' 2-thread
