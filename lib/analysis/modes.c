@@ -208,7 +208,14 @@ void sphstab__visit(sphstab__search *S, int st, const sphstab__mode *md, const d
   val[SPHSTAB__OBJ_UP] = -finite_or_max(up);
   val[SPHSTAB__OBJ_DTLIM] = finite_or_max(dtl);
   val[SPHSTAB__OBJ_RATE] = -finite_or_max(rate);
-  val[SPHSTAB__OBJ_JURY] = finite_or_max(sphstab__mode_jury(s->it, md, s->q.dt));
+  /* A non-symmetric viscous mode of leapfrog or KDK: the Jury indicator is
+   * that of its limit (general.c's cross_jury, the same bits where the
+   * mode does not grow at every dt; where it does, the limit is 0 and the
+   * indicator negative at every dt), which the visit has. */
+  if (md->general && s->visc_on && !md->commuting && s->it->general_jury == sphstab__cross_jury)
+    val[SPHSTAB__OBJ_JURY] = finite_or_max(sphstab__limit_jury(s->q.dt, dtl));
+  else
+    val[SPHSTAB__OBJ_JURY] = finite_or_max(sphstab__mode_jury(s->it, md, s->q.dt));
   val[SPHSTAB__OBJ_PAIR] = pair_gap(md);
 }
 

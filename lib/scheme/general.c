@@ -57,7 +57,10 @@
  * companion.  For symmetric R >= 0, M <= 0 every such mu is real (the
  * quadratic x^H (...) x has the discriminant cross^2 r^2 - 16 s >= 0), so
  * the imaginary parts the solver gives a double root are dropped; otherwise a
- * mu counts as real within 1e-6 of its modulus.
+ * mu counts as real within 1e-6 of its modulus, and, with no energy to
+ * rule it out, a complex pair can leave the circle off -1: the limit is
+ * also at most the smallest dt at which two roots meet on the circle
+ * (crossing.c), and the Jury indicator is that of the limit.
  */
 
 size_t sphstab__scheme_order(const sphstab__integrator_type *it, size_t d, int continuity,
@@ -514,6 +517,13 @@ int sphstab__cross_limit(const sphstab__integrator_type *it, const sphstab__mode
     if ((!md->general || fabs(wi[i]) <= 1e-6 * fabs(wr[i])) && wr[i] > mu)
       mu = wr[i];
   *limit = mu > 0.0 ? 1.0 / mu : HUGE_VAL;
+  if (md->general) {
+    /* A complex pair can leave the circle off -1 (crossing.c). */
+    double lp;
+    if ((st = sphstab__pair_limit(it, md, &lp)) != SPHSTAB_OK)
+      return st;
+    *limit = fmin(*limit, lp);
+  }
   return SPHSTAB_OK;
 }
 
@@ -526,13 +536,13 @@ double sphstab__cross_jury(const sphstab__integrator_type *it, const sphstab__mo
       J[i * d + j] =
           (i == j ? 4.0 : 0.0) - it->cross * dt * md->Rc[i * d + j] + dt * dt * md->Mc[i * d + j];
   if (md->general) {
-    /* Not symmetric: the smallest real part of its eigenvalues. */
-    double wr[3], wi[3], best = HUGE_VAL;
-    if (sphstab__geev(d, J, wr, wi) != SPHSTAB_OK)
+    /* Not symmetric: no matrix of dt tells the side of a crossing off -1,
+     * so the limit does, in the units of the symmetric indicator (4 at
+     * dt = 0). */
+    double lim;
+    if (sphstab__cross_limit(it, md, dt, &lim) != SPHSTAB_OK)
       return -HUGE_VAL;
-    for (i = 0; i < d; i++)
-      best = fmin(best, wr[i]);
-    return best;
+    return sphstab__limit_jury(dt, lim);
   }
   sphstab__symeig(d, J, w, Q);
   return w[0];

@@ -162,13 +162,31 @@ SPHSTAB_HIDDEN int sphstab__general_nu(const sphstab__integrator_type *it, const
  * roots of omega^2 + omega Rc - Mc, each refined by its pair). */
 SPHSTAB_HIDDEN double sphstab__frob(int n, const double *a);
 SPHSTAB_HIDDEN int sphstab__semi_omegas(const sphstab__mode *md, double *wr, double *wi);
-/* The crossing of -1 of leapfrog and KDK on the general path (the row's
- * cross): the dt limit, and the Jury indicator, the smallest eigenvalue
- * (real part) of 4 I - cross dt Rc + dt^2 Mc. */
+/* The dt limit of leapfrog and KDK on the general path: the crossing of
+ * -1 (the row's cross) and, where Mc is not symmetric, the smallest dt at
+ * which a pair of roots meets on the unit circle (crossing.c); the Jury
+ * indicator, the smallest eigenvalue of 4 I - cross dt Rc + dt^2 Mc (Mc
+ * symmetric) or 4 (1 - dt / limit) (not), negative exactly beyond the
+ * limit. */
 SPHSTAB_HIDDEN int sphstab__cross_limit(const sphstab__integrator_type *it, const sphstab__mode *md,
                                         double dt, double *limit);
 SPHSTAB_HIDDEN double sphstab__cross_jury(const sphstab__integrator_type *it,
                                           const sphstab__mode *md, double dt);
+/* The Jury indicator of a mode whose dt limit is lim: 4 (1 - dt / lim),
+ * 4 at dt = 0 as the symmetric indicator, negative exactly beyond lim
+ * (-HUGE_VAL for lim 0: unstable at every dt; cross_jury's where Mc is
+ * not symmetric; the search's visit forms it from the limit it has). */
+static inline double sphstab__limit_jury(double dt, double lim)
+{
+  if (!(lim > 0.0))
+    return -HUGE_VAL;
+  return lim < HUGE_VAL ? 4.0 * (1.0 - dt / lim) : 4.0;
+}
+/* The smallest dt > 0 at which two roots of the amplification matrix of
+ * leapfrog or KDK (the row's accel) have lambda_i lambda_j = 1 (HUGE_VAL:
+ * none; crossing.c): SPHSTAB_OK, EDOM or ENOCONV. */
+SPHSTAB_HIDDEN int sphstab__pair_limit(const sphstab__integrator_type *it, const sphstab__mode *md,
+                                       double *limit);
 
 /* The members of a row whose matrix is a polynomial in dt F (general.c;
  * PEC and EPEC): from the roots omega of the semi-discrete system and the
