@@ -57,12 +57,17 @@
  *
  *   - leapfrog: T^ = T1 + dt T2, and T2 is 0 but on the pairs of two
  *     velocities and of two q (C2(K1) and C2(E1)), r = d(d - 1) rows, so
- *     the nonzero 1 / dt are the eigenvalues of an r x r matrix (reduced():
+ *     the nonzero 1 / dt are the eigenvalues of an r x r matrix (reduced_linear():
  *     T1 solved by elimination, 2 x 2 in closed form, 6 x 6 by our QR);
  *     where a pivot of T1 vanishes, the pencil by dggev;
- *   - KDK: the companion of the quadratic, of order 3d(3d - 1), by LAPACK's
- *     dggev (30 x 30 in 2D, 72 x 72 in 3D: dearer, but only KDK's non-symmetric
- *     viscous modes pay it).
+ *   - KDK: T^ stays quadratic, but its leading coefficient is C2(K1) on
+ *     the pairs with a b and K1's rows of b repeat its rows of v, so it is
+ *     U Vt of rank s = d(d - 1)/2 (Cauchy-Binet); with w = dt Vt x the
+ *     problem is linear of order np + s (16 in 2D, 39 in 3D), solved as a
+ *     matrix by elimination and LAPACK's dgeev (reduced_quadratic()), or
+ *     where a pivot vanishes as the pencil by dggev.  Dearer than the
+ *     leapfrog's (4x on a 2D search), but only KDK's non-symmetric viscous
+ *     modes pay it.
  *
  * Accuracy: the solvers are backward stable (the elimination with partial
  * pivoting in practice), so a simple crossing comes with a relative error
@@ -74,10 +79,10 @@
  * 0 / 0 eigenvalues, which are skipped; non-finite input is EDOM.
  */
 
-/* The largest orders: n = 9 (KDK in 3D), 36 pairs, 72 in the companion. */
+/* The largest orders: n = 9 (KDK in 3D), 36 pairs, 39 with KDK's w. */
 #define NMAX 9
 #define PMAX (NMAX * (NMAX - 1) / 2)
-#define LMAX (2 * PMAX)
+#define QMAX (PMAX + 3)
 
 /* Of the n x n row-major Y on the pairs (i < j) (np x np, row-major),
  * with the diagonal x of a diagonal X: B(X, Y), the mixed minors X_ik Y_jl
@@ -224,7 +229,7 @@ static int nonzero_rows(int np, const double *T, int *S)
  * none.  1, or 0 where the solver fails. */
 static int tau_min(int m, double *G, double *dt)
 {
-  double wr[LMAX], wi[LMAX], work[8 * LMAX], best = HUGE_VAL;
+  double wr[QMAX], wi[QMAX], work[8 * QMAX], best = HUGE_VAL;
   int i;
   if (m == 2) {
     /* tr / 2 +- sqrt(h^2 + G01 G10), h = (G00 - G11) / 2. */
@@ -304,7 +309,7 @@ static void minors(int r, int c, const double *X, double *out)
 static int reduced_quadratic(int np, const double *Q0, const double *Q1, int s, const double *U,
                              const double *Vt, double *dt)
 {
-  double X[PMAX * LMAX], G[LMAX * LMAX];
+  double X[PMAX * QMAX], G[QMAX * QMAX];
   int m = np + s, i, j;
   /* X = Q0^-1 [Q1, U] (np x (np + s), row-major). */
   for (i = 0; i < np; i++) {
@@ -326,15 +331,31 @@ static int reduced_quadratic(int np, const double *Q0, const double *Q1, int s, 
   return tau_min(m, G, dt);
 }
 
-/* The smallest real positive eigenvalue dt of the pencil (a, b) (m x m,
- * column-major, overwritten) by dggev; 0 / 0 eigenvalues (a singular
- * pencil) skipped. */
-static int pencil_min(int m, double *a, double *b, double *dt)
+/* The same polynomial (s = 0: the leapfrog's Q0 + dt Q1) as the pencil
+ * [[Q0, 0], [0, I]] z = -dt [[Q1, U], [-Vt, 0]] z of order np + s by LAPACK's
+ * dggev, where the elimination of reduced_*() fails; 0 / 0 eigenvalues
+ * (a singular pencil) skipped.  SPHSTAB_OK, EDOM or ENOCONV. */
+static int pencil_min(int np, const double *Q0, const double *Q1, int s, const double *U,
+                      const double *Vt, double *dt)
 {
-  double wr[LMAX], wi[LMAX], be[LMAX], work[16 * LMAX + 64], an = 0.0, bn = 0.0;
-  double best = HUGE_VAL;
+  double a[QMAX * QMAX], b[QMAX * QMAX], wr[QMAX], wi[QMAX], be[QMAX], work[16 * QMAX + 64];
+  double an = 0.0, bn = 0.0, best = HUGE_VAL;
   lapack_int info;
-  int i;
+  int m = np + s, i, j;
+  memset(a, 0, (size_t)(m * m) * sizeof *a);
+  memset(b, 0, (size_t)(m * m) * sizeof *b);
+  for (i = 0; i < np; i++) {
+    for (j = 0; j < np; j++) {
+      a[i + j * m] = Q0[i * np + j];
+      b[i + j * m] = -Q1[i * np + j];
+    }
+    for (j = 0; j < s; j++) {
+      b[i + (np + j) * m] = -U[i * s + j];
+      b[(np + j) + i * m] = Vt[j * np + i];
+    }
+  }
+  for (j = 0; j < s; j++)
+    a[(np + j) + (np + j) * m] = 1.0;
   for (i = 0; i < m * m; i++) {
     if (!sphstab__finite(a[i]) || !sphstab__finite(b[i]))
       return SPHSTAB_EDOM;
@@ -358,11 +379,11 @@ static int pencil_min(int m, double *a, double *b, double *dt)
 
 int sphstab__pair_limit(const sphstab__integrator_type *it, const sphstab__mode *md, double *limit)
 {
-  double Rs[9], Ms[9], E1[NMAX * NMAX], K0[NMAX * NMAX], K1[NMAX * NMAX], k0[NMAX] = {0},
-                                                                          one[NMAX] = {0};
-  double T[3][PMAX * PMAX], Q[3][PMAX * PMAX], a[LMAX * LMAX], b[LMAX * LMAX];
+  double Rs[9], Ms[9], E1[NMAX * NMAX], K0[NMAX * NMAX], K1[NMAX * NMAX];
+  double k0[NMAX] = {0}, one[NMAX] = {0};
+  double T[3][PMAX * PMAX];
   double mm = 0.0, rm = 0.0, best;
-  int d = md->d, n, np, m, i, j, p, e, st, low[PMAX];
+  int d = md->d, n, np, i, j, p, e, st, low[PMAX];
   for (i = 0; i < d * d; i++) {
     mm = sphstab__absmax(mm, md->Mc[i]);
     rm = sphstab__absmax(rm, md->Rc[i]);
@@ -391,70 +412,42 @@ int sphstab__pair_limit(const sphstab__integrator_type *it, const sphstab__mode 
   mixed_diag(n, one, E1, -1.0, T[1]);
   compound(n, K1, 1.0, T[2]);
   compound(n, E1, -1.0, T[2]);
-  m = np;
   for (i = 0, p = 0; i < n; i++)
-    for (j = i + 1; j < n; j++, p++) {
+    for (j = i + 1; j < n; j++, p++)
       T[0][p * np + p] = k0[i] * k0[j] - 1.0;
-      low[p] = T[0][p * np + p] == 0.0; /* a pair of the waves: divided by dt */
-      if (!low[p])
-        m = 2 * np; /* KDK: a quadratic, its companion */
-    }
-  if (m == np && reduced_linear(np, T[1], T[2], &best)) {
-    *limit = best < HUGE_VAL ? sphstab__ldexp(best, -e) : HUGE_VAL;
-    return SPHSTAB_OK;
-  }
-  if (m == 2 * np) {
-    /* T^'s coefficients: T's rows, or (T1, T2, 0) where T0's row is 0. */
-    for (i = 0; i < np; i++)
-      for (j = 0; j < np; j++) {
-        Q[0][i * np + j] = low[i] ? T[1][i * np + j] : T[0][i * np + j];
-        Q[1][i * np + j] = low[i] ? T[2][i * np + j] : T[1][i * np + j];
-        Q[2][i * np + j] = low[i] ? 0.0 : T[2][i * np + j];
-      }
+  if (!it->accel) {
+    /* Every pair is one of the waves: T^ = T1 + dt T2. */
+    if (!reduced_linear(np, T[1], T[2], &best) &&
+        (st = pencil_min(np, T[1], T[2], 0, NULL, NULL, &best)) != SPHSTAB_OK)
+      return st;
+  } else {
     /* Q2 = T2 on the pairs with a b, where it is C2(K1) (E1's rows of b
      * are 0), and K1 = P rho (rho its rows of v, which its rows of b
      * repeat): C2(K1) = C2(P) C2(rho) (Cauchy-Binet), of rank d(d - 1)/2. */
     double P[NMAX * 3], U[PMAX * 3], Vt[3 * PMAX];
     int s = d * (d - 1) / 2;
+    /* T^ = Q0 + dt Q1 + dt^2 Q2 in place: on a pair of the waves (T0's
+     * row 0) T's rows divided by dt, (T1, T2, 0); the others keep theirs. */
+    for (p = 0; p < np; p++) {
+      low[p] = T[0][p * np + p] == 0.0;
+      if (!low[p])
+        continue;
+      memcpy(T[0] + p * np, T[1] + p * np, (size_t)np * sizeof T[0][0]);
+      memcpy(T[1] + p * np, T[2] + p * np, (size_t)np * sizeof T[0][0]);
+      memset(T[2] + p * np, 0, (size_t)np * sizeof T[0][0]);
+    }
     memset(P, 0, sizeof P);
     for (i = 0; i < d; i++)
       P[i * d + i] = P[(2 * d + i) * d + i] = 1.0;
     minors(n, d, P, U);
     minors(d, n, K1, Vt);
-    for (i = 0; i < np; i++)
-      for (j = 0; j < s && low[i]; j++)
-        U[i * s + j] = 0.0;
-    if (reduced_quadratic(np, Q[0], Q[1], s, U, Vt, &best)) {
-      *limit = best < HUGE_VAL ? sphstab__ldexp(best, -e) : HUGE_VAL;
-      return SPHSTAB_OK;
-    }
+    for (p = 0; p < np; p++)
+      for (j = 0; j < s && low[p]; j++)
+        U[p * s + j] = 0.0;
+    if (!reduced_quadratic(np, T[0], T[1], s, U, Vt, &best) &&
+        (st = pencil_min(np, T[0], T[1], s, U, Vt, &best)) != SPHSTAB_OK)
+      return st;
   }
-  /* The rows of T^ = T^0 + dt T^1 + dt^2 T^2: T's own, or (T1, T2, 0) where T0's row is 0. */
-  memset(a, 0, (size_t)(m * m) * sizeof *a);
-  memset(b, 0, (size_t)(m * m) * sizeof *b);
-  for (i = 0; i < np; i++)
-    for (j = 0; j < np; j++) {
-      double t0 = low[i] ? T[1][i * np + j] : T[0][i * np + j];
-      double t1 = low[i] ? T[2][i * np + j] : T[1][i * np + j];
-      double t2 = low[i] ? 0.0 : T[2][i * np + j];
-      if (m == np) {
-        /* (T^0 + dt T^1) x = 0: a x = dt b x with a = T^0, b = -T^1 (column-major). */
-        a[i + j * m] = t0;
-        b[i + j * m] = -t1;
-      } else {
-        /* z = (x, dt x): [[0, I], [-T^0, -T^1]] z = dt [[I, 0], [0, T^2]] z. */
-        a[(np + i) + j * m] = -t0;
-        a[(np + i) + (np + j) * m] = -t1;
-        b[(np + i) + (np + j) * m] = t2;
-      }
-    }
-  if (m == 2 * np)
-    for (i = 0; i < np; i++) {
-      a[i + (np + i) * m] = 1.0;
-      b[i + i * m] = 1.0;
-    }
-  if ((st = pencil_min(m, a, b, &best)) != SPHSTAB_OK)
-    return st;
   *limit = best < HUGE_VAL ? sphstab__ldexp(best, -e) : HUGE_VAL;
   return SPHSTAB_OK;
 }
