@@ -26,6 +26,7 @@ CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
               '$(B)/tests/test_edges_analysis --full' \
               '$(B)/tests/test_scale --full' \
               '$(B)/tests/test_general_roots --full' \
+              '$(B)/tests/test_viscous_flutter --full' \
               '$(B)/tests/test_small_eig --full' \
               '$(B)/tests/test_long_wave_band --full' \
               '$(B)/tests/test_solid_band --full' \

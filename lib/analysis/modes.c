@@ -17,7 +17,11 @@
  *   dtl:    the smallest dt limit;  rate: the largest rate, and its k.
  *
  * A mode with lambda_max above its round-off bound therefore makes the
- * verdict unstable, dt_max 0 and the rate positive at once.
+ * verdict unstable, dt_max 0 and the rate positive at once.  With
+ * viscosity where M is not symmetric, lambda_max is read off the
+ * semi-discrete roots, each against its own error bound
+ * (sphstab__mode_lmax), on the same scale: above tol exactly where a
+ * root grows beyond its error, within tol where a root is 0 to its error.
  */
 
 /* 1 when the semi-discrete pencil omega^2 I + omega R - M has a real root
@@ -42,8 +46,8 @@ static int forced_growth(const sphstab__mode *md)
 
 double sphstab__mode_lmax(const sphstab_scene *s, const sphstab__mode *md)
 {
-  double best, w, wr[6], wi[6];
-  int i, d = md->d;
+  double best, w, g, wr[6], wi[6], err[6];
+  int i, d = md->d, zero = 0;
   if (!md->general)
     return md->lam[d - 1];
   best = -HUGE_VAL;
@@ -57,18 +61,30 @@ double sphstab__mode_lmax(const sphstab_scene *s, const sphstab__mode *md)
    * flutter of a pair with Re mu < 0), and it can destabilise a mode
    * whose eigenvalues of M all have negative real parts (a flutter pair,
    * or a real spectrum whose non-symmetric coupling the damping breaks:
-   * dissipation-induced instability).  So the companion's largest real
-   * part w (the semi-discrete rate, without the stress block's neutral
-   * roots) decides: a growing one counts as w^2, a decaying one, where
-   * M's real parts say otherwise, as -w^2. */
+   * dissipation-induced instability).  So the companion's roots omega
+   * (without the stress block's neutral roots) decide, each against its
+   * own error bound err (M's round-off bound tol through the root's
+   * condition, and the solver's: scheme/semierr.c): the mode grows when
+   * some Re omega > err, and counts as tol g, g = max Re omega / err > 1
+   * (or w^2, w = max Re omega, or M's eigenvalue, when larger), so that it
+   * is above tol exactly then.  Otherwise a root with |omega| <= err is a
+   * zero root, the neutral double root lambda = 1: 0, marginal.  Else
+   * every root decays or oscillates beyond its error: below -tol, as -w^2
+   * or M's eigenvalue where that is, else tol (g - 2). */
   if (sphstab__semi_omegas(md, wr, wi) != SPHSTAB_OK)
     return HUGE_VAL;
-  w = -HUGE_VAL;
-  for (i = 0; i < 2 * d; i++)
+  sphstab__semi_errors(md, wr, wi, err);
+  w = g = -HUGE_VAL;
+  for (i = 0; i < 2 * d; i++) {
     w = fmax(w, wr[i]);
-  if (w > 0.0)
-    return fmax(best, w * w);
-  return best > md->tol ? -w * w : best;
+    g = fmax(g, wr[i] / err[i]); /* (0 / 0, a zero pencil's exact root, is NaN: not taken) */
+    zero |= fabs(wr[i]) <= err[i] && fabs(wi[i]) <= err[i] && hypot(wr[i], wi[i]) <= err[i];
+  }
+  if (g > 1.0)
+    return fmax(best, fmax(w * w, md->tol * g));
+  if (zero)
+    return 0.0;
+  return fmin(best > md->tol ? -w * w : best, md->tol * (g - 2.0));
 }
 
 /* sphstab__mode_limit with lmax, the mode's sphstab__mode_lmax (read only

@@ -162,6 +162,12 @@ SPHSTAB_HIDDEN int sphstab__general_nu(const sphstab__integrator_type *it, const
  * roots of omega^2 + omega Rc - Mc, each refined by its pair). */
 SPHSTAB_HIDDEN double sphstab__frob(int n, const double *a);
 SPHSTAB_HIDDEN int sphstab__semi_omegas(const sphstab__mode *md, double *wr, double *wi);
+/* For each of those 2 d roots (wr, wi as sphstab__semi_omegas gives them)
+ * a bound err of its distance from the root of the mode's exact matrices:
+ * M's round-off bound tol and the solver's backward error, through the
+ * root's condition (scheme/semierr.c). */
+SPHSTAB_HIDDEN void sphstab__semi_errors(const sphstab__mode *md, const double *wr,
+                                         const double *wi, double *err);
 /* The crossing of -1 of leapfrog and KDK on the general path (the row's
  * cross): the dt limit, and the Jury indicator, the smallest eigenvalue
  * (real part) of 4 I - cross dt Rc + dt^2 Mc. */
