@@ -1,4 +1,4 @@
-/* test_small_eig.c: the small dense eigensolver (lib/core/hqr.c) against LAPACK's dgeev as the oracle: eigenvalues to the backward-error bound, eigenvector residuals, dgeev's conventions, every order 1..12 and the matrices the general path builds. */
+/* test_small_eig.c: the small dense eigensolver (lib/core/hqr.c) against LAPACK's dgeev as the oracle: eigenvalues to the backward-error bound, eigenvector residuals, dgeev's conventions, every order 1..40 (SPHSTAB__EIGVEC_MAX) and the matrices the general path builds. */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
@@ -42,7 +42,7 @@
  *     6e-13 on the cubic nu^3 + 0.8 nu^2 + 6e-5 nu + 7e-9 of a long
  *     wave, where G is 1e4); G = 1 for a matrix balancing leaves alone.
  *
- * The families: random entries in [-1, 1) at every order 1..12; the
+ * The families: random entries in [-1, 1) at every order 1..40; the
  * companion matrices of general.c's pencil() (blocks of d = 1..3, degree
  * 2..4, order <= 12) with symmetric blocks of the viscous modes' signs
  * (M <= 0, R >= 0, at the scales of a long wave and of an ordinary one);

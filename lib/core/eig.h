@@ -49,13 +49,17 @@ static SPHSTAB__INLINE void sphstab__matvec(int n, const double *A, const double
 }
 
 /* Eigenvalues of the n x n matrix a read column-major (a row-major array
- * read so is its transpose, which has the same eigenvalues), n <= 12, by
+ * read so is its transpose, which has the same eigenvalues), n <=
+ * SPHSTAB__EIGVEC_MAX, by
  * sphstab__hqr; a is overwritten.  SPHSTAB_EDOM when an entry is not
  * finite, ENOCONV when the QR iteration does not converge. */
 SPHSTAB_HIDDEN int sphstab__geev(int n, double *a, double *wr, double *wi);
 
-/* The largest order of sphstab__eigvec. */
-#define SPHSTAB__EIGVEC_MAX 12
+/* The largest order of the library's own QR (sphstab__hqr and what uses
+ * it); the largest it is asked is 39, the pair crossings of KDK in 3D
+ * (scheme/crossing.c).  The work arrays are on the stack: 40 x 40 is
+ * 12.8 kB. */
+#define SPHSTAB__EIGVEC_MAX 40
 
 /* Eigenvalues and, when v is not NULL, right eigenvectors of the n x n
  * matrix a (column-major, overwritten; 1 <= n <= SPHSTAB__EIGVEC_MAX) by

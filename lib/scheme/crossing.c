@@ -64,10 +64,10 @@
  *     the pairs with a b and K1's rows of b repeat its rows of v, so it is
  *     U Vt of rank s = d(d - 1)/2 (Cauchy-Binet); with w = dt Vt x the
  *     problem is linear of order np + s (16 in 2D, 39 in 3D), solved as a
- *     matrix by elimination and LAPACK's dgeev (reduced_quadratic()), or
- *     where a pivot vanishes as the pencil by dggev.  Dearer than the
- *     leapfrog's (4x on a 2D search), but only KDK's non-symmetric viscous
- *     modes pay it.
+ *     matrix by elimination and our QR (reduced_quadratic()), or where a
+ *     pivot vanishes as the pencil by dggev.  Dearer than the leapfrog's
+ *     (2.7x on a 2D search), but only KDK's non-symmetric viscous modes
+ *     pay it.
  *
  * Accuracy: the solvers are backward stable (the elimination with partial
  * pivoting in practice), so a simple crossing comes with a relative error
@@ -224,12 +224,13 @@ static int nonzero_rows(int np, const double *T, int *S)
 }
 
 /* The smallest dt = 1 / tau over the real positive eigenvalues tau of the
- * m x m matrix G (column-major, overwritten): 2 x 2 in closed form, up to
- * SPHSTAB__EIGVEC_MAX by our QR, beyond by LAPACK's dgeev; HUGE_VAL for
- * none.  1, or 0 where the solver fails. */
+ * m x m matrix G (column-major, overwritten): 2 x 2 in closed form, else
+ * by our QR (m <= QMAX <= SPHSTAB__EIGVEC_MAX); HUGE_VAL for none.  1, or
+ * 0 where the solver fails. */
+typedef char qmax_fits_the_qr[QMAX <= SPHSTAB__EIGVEC_MAX ? 1 : -1];
 static int tau_min(int m, double *G, double *dt)
 {
-  double wr[QMAX], wi[QMAX], work[8 * QMAX], best = HUGE_VAL;
+  double wr[QMAX], wi[QMAX], best = HUGE_VAL;
   int i;
   if (m == 2) {
     /* tr / 2 +- sqrt(h^2 + G01 G10), h = (G00 - G11) / 2. */
@@ -239,16 +240,8 @@ static int tau_min(int m, double *G, double *dt)
     wr[1] = c - (disc >= 0.0 ? sq : 0.0);
     wi[0] = disc >= 0.0 ? 0.0 : sq;
     wi[1] = -wi[0];
-  } else if (m <= SPHSTAB__EIGVEC_MAX) {
-    if (sphstab__geev(m, G, wr, wi) != SPHSTAB_OK)
-      return 0;
-  } else {
-    for (i = 0; i < m * m; i++)
-      if (!sphstab__finite(G[i]))
-        return 0;
-    if (LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', m, G, m, wr, wi, NULL, 1, NULL, 1, work,
-                           (lapack_int)(sizeof work / sizeof work[0])) != 0)
-      return 0;
+  } else if (sphstab__geev(m, G, wr, wi) != SPHSTAB_OK) {
+    return 0;
   }
   for (i = 0; i < m; i++)
     if (wr[i] > 0.0 && fabs(wi[i]) <= 1e-6 * hypot(wr[i], wi[i]))
