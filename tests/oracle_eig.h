@@ -50,6 +50,30 @@ static inline int eo_factor(const sphstab_scene *sc, const double *theta, double
   return 0;
 }
 
+/* The semi-discrete companion [[0, I], [S, -R]] at theta (n x n
+ * row-major into c, n = 2 d) from sphstab_rs_k, and S and R (d x d);
+ * |S|^2 and |R|^2 (Frobenius) into *ns2 and *nr2.  0 on success. */
+static inline int eo_companion(const sphstab_scene *sc, const double *theta, double *c, int *n,
+                               double *S, double *R, double *ns2, double *nr2)
+{
+  int d = (int)sphstab_scene_dim(sc), i, j;
+  *n = 2 * d;
+  *ns2 = *nr2 = 0.0;
+  if (sphstab_rs_k(sc, theta, R, S) != SPHSTAB_OK)
+    return -1;
+  memset(c, 0, (size_t)(*n * *n) * sizeof *c);
+  for (i = 0; i < d; i++) {
+    c[i * *n + d + i] = 1.0;
+    for (j = 0; j < d; j++) {
+      c[(d + i) * *n + j] = S[i * d + j];
+      c[(d + i) * *n + d + j] = -R[i * d + j];
+      *ns2 += S[i * d + j] * S[i * d + j];
+      *nr2 += R[i * d + j] * R[i * d + j];
+    }
+  }
+  return 0;
+}
+
 /* The largest real part of the semi-discrete roots at theta, and the
  * scale sqrt|S| + |R| (Frobenius norms) of the companion's roots; *zero
  * (may be NULL) is the oracle's own error where S has an eigenvalue
@@ -58,21 +82,9 @@ static inline int eo_factor(const sphstab_scene *sc, const double *theta, double
 static inline int eo_semi(const sphstab_scene *sc, const double *theta, double *g, double *scale,
                           double *zero)
 {
-  double R[9], S[9], c[36], re[6], im[6], ns = 0.0, nr = 0.0;
-  int d = (int)sphstab_scene_dim(sc), n = 2 * d, i, j;
-  if (sphstab_rs_k(sc, theta, R, S) != SPHSTAB_OK)
-    return -1;
-  memset(c, 0, sizeof c);
-  for (i = 0; i < d; i++) {
-    c[i * n + d + i] = 1.0;
-    for (j = 0; j < d; j++) {
-      c[(d + i) * n + j] = S[i * d + j];
-      c[(d + i) * n + d + j] = -R[i * d + j];
-      ns += S[i * d + j] * S[i * d + j];
-      nr += R[i * d + j] * R[i * d + j];
-    }
-  }
-  if (eo_eig(c, (size_t)n, re, im) != 0)
+  double R[9], S[9], c[36], re[6], im[6], ns, nr;
+  int d = (int)sphstab_scene_dim(sc), n, i;
+  if (eo_companion(sc, theta, c, &n, S, R, &ns, &nr) != 0 || eo_eig(c, (size_t)n, re, im) != 0)
     return -1;
   *g = -HUGE_VAL;
   for (i = 0; i < n; i++)

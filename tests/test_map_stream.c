@@ -136,26 +136,28 @@ static void same_records(const char *name, sphstab_map_plan *mp)
 
 static void test_records(void)
 {
-  sphstab_map_plan *mp;
+  static const struct {
+    int dim;
+    sphstab_map_axis x, y;
+    size_t nx, ny;
+    const char *name;
+  } maps[] = {
+      {1, SPHSTAB_MAP_AXIS_H_OVER_DX, SPHSTAB_MAP_AXIS_THETA, 37, 301, "h/dx x theta, 37 x 301"},
+      {1, SPHSTAB_MAP_AXIS_H_OVER_DX, SPHSTAB_MAP_AXIS_THETA, 5, 1, "h/dx x theta, one row"},
+      {1, SPHSTAB_MAP_AXIS_H_OVER_DX, SPHSTAB_MAP_AXIS_STRAIN, 9, 7, "h/dx x strain (every mode)"},
+      {1, SPHSTAB_MAP_AXIS_STRAIN, SPHSTAB_MAP_AXIS_H_OVER_DX, 6, 5,
+       "strain x h/dx (shared geometries)"},
+      {1, SPHSTAB_MAP_AXIS_H_OVER_DX, SPHSTAB_MAP_AXIS_KERNEL, 4, 0,
+       "h/dx x kernel (a task a cell)"},
+      {2, SPHSTAB_MAP_AXIS_ZONE_U, SPHSTAB_MAP_AXIS_ZONE_V, 9, 70, "2D zone map"},
+  };
+  size_t i;
   test_begin("sphstab_map_eval_rows: the records of sphstab_map_eval, rows in order");
-  mp = plan(1, SPHSTAB_MAP_AXIS_H_OVER_DX, SPHSTAB_MAP_AXIS_THETA, 37, 301);
-  same_records("h/dx x theta, 37 x 301", mp);
-  sphstab_map_plan_free(mp);
-  mp = plan(1, SPHSTAB_MAP_AXIS_H_OVER_DX, SPHSTAB_MAP_AXIS_THETA, 5, 1);
-  same_records("h/dx x theta, one row", mp);
-  sphstab_map_plan_free(mp);
-  mp = plan(1, SPHSTAB_MAP_AXIS_H_OVER_DX, SPHSTAB_MAP_AXIS_STRAIN, 9, 7);
-  same_records("h/dx x strain (every mode)", mp);
-  sphstab_map_plan_free(mp);
-  mp = plan(1, SPHSTAB_MAP_AXIS_STRAIN, SPHSTAB_MAP_AXIS_H_OVER_DX, 6, 5);
-  same_records("strain x h/dx (shared geometries)", mp);
-  sphstab_map_plan_free(mp);
-  mp = plan(1, SPHSTAB_MAP_AXIS_H_OVER_DX, SPHSTAB_MAP_AXIS_KERNEL, 4, 0);
-  same_records("h/dx x kernel (a task a cell)", mp);
-  sphstab_map_plan_free(mp);
-  mp = plan(2, SPHSTAB_MAP_AXIS_ZONE_U, SPHSTAB_MAP_AXIS_ZONE_V, 9, 70);
-  same_records("2D zone map", mp);
-  sphstab_map_plan_free(mp);
+  for (i = 0; i < sizeof maps / sizeof maps[0]; i++) {
+    sphstab_map_plan *mp = plan(maps[i].dim, maps[i].x, maps[i].y, maps[i].nx, maps[i].ny);
+    same_records(maps[i].name, mp);
+    sphstab_map_plan_free(mp);
+  }
   test_end();
 }
 

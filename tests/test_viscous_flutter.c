@@ -7,6 +7,7 @@
 
 #include "cases.h"
 #include "check.h"
+#include "oracle_eig.h"
 
 /*
  * Scenes: the five lattices of cases.h, a kernel of the table, h/dx 1 ..
@@ -89,20 +90,11 @@ typedef struct {
 static int oracle_semi(const sphstab_scene *sc, const double *theta, double sscale, oracle *o)
 {
   double R[9], S[9], c[36], wr[6], wi[6], vl[36], vr[36], scl[6], rce[6], rcv[6], abnrm;
-  double sr[3], si[3], s2 = 0.0, c2 = 0.0, ns, nc;
+  double sr[3], si[3], s2, r2, c2 = 0.0, ns, nc;
   lapack_int ilo, ihi;
-  int d = (int)sphstab_scene_dim(sc), n = 2 * d, i, j;
-  if (sphstab_rs_k(sc, theta, R, S) != SPHSTAB_OK)
+  int d = (int)sphstab_scene_dim(sc), n, i;
+  if (eo_companion(sc, theta, c, &n, S, R, &s2, &r2) != 0)
     return -1;
-  memset(c, 0, sizeof c);
-  for (i = 0; i < d; i++) {
-    c[i * n + d + i] = 1.0;
-    for (j = 0; j < d; j++) {
-      c[(d + i) * n + j] = S[i * d + j];
-      c[(d + i) * n + d + j] = -R[i * d + j];
-      s2 += S[i * d + j] * S[i * d + j];
-    }
-  }
   for (i = 0; i < n * n; i++)
     c2 += c[i] * c[i];
   ns = sqrt(s2);
