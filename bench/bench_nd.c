@@ -50,6 +50,7 @@
  * builds against any library since 0.2.0):
  *
  *   bench_nd --only rs_k|rate_k|rate_k_visc|search|dt_max LATTICE H_OVER_DX
+ *   bench_nd --only solid_search LATTICE H_OVER_DX [leapfrog|kdk]   (0.3.0 on)
  *
  * runs one piece of the above once on the scene of table 1 (rs_k, rate_k:
  * alpha 0; rate_k_visc: alpha 0.5; NMODE modes each) or of table 2
@@ -57,7 +58,15 @@
  * its zone grid; dt_max: a sphstab_dt_max of the viscous dt scene after a
  * first one, untimed, has planned its grid: the general path at every
  * grid point), and prints the CPU time of that part alone
- * (CLOCK_PROCESS_CPUTIME_ID).
+ * (CLOCK_PROCESS_CPUTIME_ID).  solid_search is a viscous elastic solid
+ * whose M is not symmetric (the general path with the exact dt limit):
+ * the symmetric form, summation density, shear modulus 0.3 K, total
+ * stress diag(0.05, 0.01, 0) times the
+ * scene's density, alpha 1, dt 0.1 h (c = 1), the integrator KDK unless
+ * leapfrog is given; timed: sphstab_stability (verdict and dt_max) and
+ * sphstab_max_growth_k, the grid planned by the first of them.  It prints
+ * the verdict, dt_max, the rate and its mode to 17 digits, so that two
+ * builds can be compared for the same answers.
  */
 
 #ifndef M_PI
@@ -323,8 +332,67 @@ static double cpu_now(void)
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
+#if SPHSTAB_VERSION_MAJOR > 0 || SPHSTAB_VERSION_MINOR >= 3
+/* --only solid_search: the viscous solid above on lattice L at h/dx eta in
+ * the units of the tests' scenes (dx 0.731, mass 1.37, epsilon 0.01;
+ * tests/cases.h's tc_base), so that the figures compare with theirs. */
+static int solid_search(const lattice *L, double eta, int kdk)
+{
+  const double stress[9] = {0.05, 0, 0, 0, 0.01, 0, 0, 0, 0};
+  double sig[9], rho0, K, dtm, rate, t0, t1, theta[3] = {0, 0, 0};
+  sphstab_params p;
+  sphstab_scene *sc;
+  sphstab_verdict v;
+  int st, i;
+  sphstab_params_init(&p);
+  p.kernel = sphstab_kernel_find("cubic");
+  p.dim = L->dim;
+  p.lattice = L->l;
+  p.dx = 0.731;
+  p.h = eta * p.dx;
+  p.mass = 1.37;
+  p.bulk_modulus = 2.385;
+  p.alpha = 1.0;
+  p.epsilon = 0.01;
+  p.rho0 = 1.0;
+  p.dt = 0.05;
+  p.form = SPHSTAB_FORM_SYMMETRIC;
+  p.density = SPHSTAB_DENSITY_SUMMATION;
+  p.integrator = kdk ? SPHSTAB_INTEGRATOR_KDK : SPHSTAB_INTEGRATOR_LEAPFROG;
+  if ((sc = sphstab_scene_alloc(&p, &st)) == NULL)
+    goto fail;
+  for (i = 0; i < 9; i++)
+    sig[i] = stress[i] * sphstab_scene_density(sc);
+  if ((st = sphstab_material_from_stress_tensor(sc, sig, 1.0, &rho0, &K, p.deviatoric_prestress)) !=
+      SPHSTAB_OK)
+    goto fail;
+  p.rho0 = rho0;
+  p.bulk_modulus = K;
+  p.shear_modulus = 0.3 * K;
+  p.dt = 0.1 * p.h;
+  if ((st = sphstab_scene_set_params(sc, &p)) != SPHSTAB_OK)
+    goto fail;
+  t0 = cpu_now();
+  if ((st = sphstab_stability(sc, &v, &dtm)) == SPHSTAB_OK)
+    st = sphstab_max_growth_k(sc, theta, &rate);
+  t1 = cpu_now();
+  if (st != SPHSTAB_OK)
+    goto fail;
+  sphstab_scene_free(sc);
+  printf("solid_search %s h/dx %g %s: %.6f s CPU\nverdict %d dt_max %.17g rate %.17g at "
+         "%.17g %.17g %.17g\n",
+         L->name, eta, kdk ? "kdk" : "leapfrog", t1 - t0, (int)v, dtm, rate, theta[0], theta[1],
+         theta[2]);
+  return 0;
+fail:
+  fprintf(stderr, "bench_nd: solid_search %s h/dx %g: %s\n", L->name, eta, sphstab_strerror(st));
+  sphstab_scene_free(sc);
+  return 1;
+}
+#endif
+
 /* --only WHAT LATTICE H_OVER_DX: one piece, its CPU time on stdout. */
-static int only(const char *what, const char *lat, const char *eta_s)
+static int only(const char *what, const char *lat, const char *eta_s, const char *ig)
 {
   static double th[3 * NMODE];
   unsigned long long seed = 2385;
@@ -338,13 +406,18 @@ static int only(const char *what, const char *lat, const char *eta_s)
     if (strcmp(lat, lattices[il].name) == 0)
       L = &lattices[il];
   eta = strtod(eta_s, &end);
-  if (L == NULL || *end != '\0' || !(eta > 0.0) ||
+#if SPHSTAB_VERSION_MAJOR > 0 || SPHSTAB_VERSION_MINOR >= 3
+  if (strcmp(what, "solid_search") == 0 && L != NULL && *end == '\0' && eta > 0.0 &&
+      (ig == NULL || strcmp(ig, "kdk") == 0 || strcmp(ig, "leapfrog") == 0))
+    return solid_search(L, eta, ig == NULL || strcmp(ig, "kdk") == 0);
+#endif
+  if (ig != NULL || L == NULL || *end != '\0' || !(eta > 0.0) ||
       (!search && !dtm && strcmp(what, "rs_k") != 0 && strcmp(what, "rate_k") != 0 &&
        strcmp(what, "rate_k_visc") != 0)) {
     fprintf(stderr,
-            "bench_nd: --only rs_k|rate_k|rate_k_visc|search|dt_max LATTICE H_OVER_DX: "
-            "got '%s %s %s'\n",
-            what, lat, eta_s);
+            "bench_nd: --only rs_k|rate_k|rate_k_visc|search|dt_max LATTICE H_OVER_DX, or "
+            "solid_search LATTICE H_OVER_DX [leapfrog|kdk]: got '%s %s %s%s%s'\n",
+            what, lat, eta_s, ig != NULL ? " " : "", ig != NULL ? ig : "");
     return 2;
   }
   for (i = 0; i < 3 * NMODE; i++)
@@ -386,19 +459,21 @@ int main(int argc, char **argv)
   FILE *tsv = NULL;
   int st;
   if (argc >= 2 && strcmp(argv[1], "--only") == 0) {
-    if (argc != 5) {
-      fprintf(stderr, "bench_nd: --only takes WHAT LATTICE H_OVER_DX\nTry '%s --help'.\n",
+    if (argc != 5 && argc != 6) {
+      fprintf(stderr,
+              "bench_nd: --only takes WHAT LATTICE H_OVER_DX [INTEGRATOR]\nTry '%s --help'.\n",
               argv[0]);
       return 2;
     }
-    return only(argv[2], argv[3], argv[4]);
+    return only(argv[2], argv[3], argv[4], argc == 6 ? argv[5] : NULL);
   }
   st = bench_args(argc, argv, 1,
-                      "[TSV] | --only rs_k|rate_k|rate_k_visc|search|dt_max LATTICE H_OVER_DX\nThe "
-                      "2D/3D analysis: one mode's cost against the neighbours, the zone "
-                      "search's\ncost and its error against a dense scan; the markdown tables on "
-                      "standard output,\nthe TSV into the file TSV (skipped when not given).  Run "
-                      "by make bench\n(bench/report.sh).\n");
+                  "[TSV] | --only rs_k|rate_k|rate_k_visc|search|dt_max LATTICE H_OVER_DX\n"
+                  "  | --only solid_search LATTICE H_OVER_DX [leapfrog|kdk]\nThe "
+                  "2D/3D analysis: one mode's cost against the neighbours, the zone "
+                  "search's\ncost and its error against a dense scan; the markdown tables on "
+                  "standard output,\nthe TSV into the file TSV (skipped when not given).  Run "
+                  "by make bench\n(bench/report.sh).\n");
   if (st >= 0)
     return st;
   if (argc > 1 && (tsv = bench_open(argv[1])) == NULL)
