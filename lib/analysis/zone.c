@@ -452,9 +452,9 @@ static void zone_pass(sphstab__search *S, const double *g, double *vals)
  * minimum, the rate's tie to the larger |k|, the first failure), so only
  * bit-for-bit equal wave vectors match.  The grid's own points (a first
  * step from a grid point often lands on its neighbour's bits) are read
- * from the pass's values.  Open addressing on a hash of the bits; at most
- * 5 REFINE MAX_EVAL = 8000 entries in its 16384 slots (a full table
- * evaluates without keeping: the same values). */
+ * from the pass's values.  Open addressing on a hash of the bits, kept
+ * over the passes (one per image), filled to half its 16384 slots at most
+ * (so a miss ends in a few probes; beyond, a visit is not kept). */
 #define MEMO_SLOTS 16384
 
 typedef struct {
@@ -466,7 +466,7 @@ typedef struct {
 } memo;
 
 /* The slot of k in m: its own if k is there, else the empty one where it
- * goes (none: MEMO_SLOTS, the table full). */
+ * goes (none: MEMO_SLOTS, never at half filling). */
 static size_t memo_slot(const memo *m, int d, const double *k)
 {
   size_t i = k_hash(d, k) & (MEMO_SLOTS - 1), n;
@@ -511,7 +511,7 @@ static double memo_at(sphstab__search *S, memo *m, const double *k, int obj)
   if (i < MEMO_SLOTS && m->used[i])
     return m->val[i][obj];
   visit_k(S, k, val);
-  if (i < MEMO_SLOTS) {
+  if (i < MEMO_SLOTS && m->n < MEMO_SLOTS / 2) {
     m->used[i] = 1;
     memset(m->k[i], 0, sizeof m->k[i]);
     memcpy(m->k[i], k, (size_t)d * sizeof *k);

@@ -56,18 +56,19 @@
  * q -> 2^-e q: the same roots, exactly):
  *
  *   - leapfrog: T^ = T1 + dt T2, and T2 is 0 but on the pairs of two
- *     velocities and of two q (C2(K1) and C2(E1)), r = d(d - 1) rows, so
- *     the nonzero 1 / dt are the eigenvalues of an r x r matrix (reduced_linear():
- *     T1 solved by elimination, 2 x 2 in closed form, 6 x 6 by our QR);
- *     where a pivot of T1 vanishes, the pencil by dggev;
+ *     velocities and of two q (C2(K1) and C2(E1)), r = d(d - 1) rows;
  *   - KDK: T^ stays quadratic, but its leading coefficient is C2(K1) on
  *     the pairs with a b and K1's rows of b repeat its rows of v, so it is
  *     U Vt of rank s = d(d - 1)/2 (Cauchy-Binet); with w = dt Vt x the
- *     problem is linear of order np + s (16 in 2D, 39 in 3D), solved as a
- *     matrix by elimination and our QR (reduced_quadratic()), or where a
- *     pivot vanishes as the pencil by dggev.  Dearer than the leapfrog's
- *     (2.7x on a 2D search), but only KDK's non-symmetric viscous modes
- *     pay it.
+ *     problem is linear, and its dt-dependent part is 0 on the d^2 pairs
+ *     of a velocity and a q;
+ *
+ *   so in both the nonzero 1 / dt are the eigenvalues of a matrix of the
+ *   order of those rows plus s (reduced(): 2 and 6 for the leapfrog in 2D
+ *   and 3D, 12 and 30 for KDK), formed by elimination on T^'s constant
+ *   part and solved in closed form (2 x 2) or by our QR; where a pivot
+ *   vanishes, the pencil by dggev.  Only the leapfrog's and KDK's
+ *   non-symmetric viscous modes pay it.
  *
  * Accuracy: the solvers are backward stable (the elimination with partial
  * pivoting in practice), so a simple crossing comes with a relative error
@@ -209,20 +210,6 @@ static int solve(int np, const double *A, int nc, double *X)
   return 1;
 }
 
-/* The rows S of the np x np row-major T where it is not 0; their number. */
-static int nonzero_rows(int np, const double *T, int *S)
-{
-  int i, j, r = 0;
-  for (i = 0; i < np; i++) {
-    int nz = 0;
-    for (j = 0; j < np; j++)
-      nz |= T[i * np + j] != 0.0;
-    if (nz)
-      S[r++] = i;
-  }
-  return r;
-}
-
 /* The smallest dt = 1 / tau over the real positive eigenvalues tau of the
  * m x m matrix G (column-major, overwritten): 2 x 2 in closed form, else
  * by our QR (m <= QMAX <= SPHSTAB__EIGVEC_MAX); HUGE_VAL for none.  1, or
@@ -250,35 +237,59 @@ static int tau_min(int m, double *G, double *dt)
   return 1;
 }
 
-/* The leapfrog's T1 + dt T2 (np x np, row-major) through the r rows S
- * where T2 is not 0 (T2 = P^T Z, Z its rows S): T1 x = -dt P^T Z x gives,
- * with y = Z x, -Z T1^-1 P^T y = (1 / dt) y, an r x r matrix (r = d(d -
- * 1): the pairs of two velocities and of two q).  1 and *dt (HUGE_VAL:
- * none) where it applies, 0 where T1 is singular to round-off or the QR
- * fails (for the pencil's solver). */
-static int reduced_linear(int np, const double *T1, const double *T2, double *dt)
+/* The pencil Q0 + dt (Q1 + dt U Vt) (np x np, row-major; U np x s, Vt
+ * s x np; s = 0: the leapfrog's T1 + dt T2) through the r rows S where
+ * [Q1, U] is not 0, [Q1, U] = P^T [Z1, Z2] (P the rows S of I): with
+ * w = dt Vt x and tau = 1 / dt, tau x = -Q0^-1 P^T (Z1 x + Z2 w) and
+ * tau w = Vt x, and with y = Z1 x + Z2 w, Y = Q0^-1 P^T (np x r), the
+ * nonzero tau are the eigenvalues of
+ *
+ *   [[-Z1 Y, Z2], [-Vt Y, 0]]     (order r + s: F H's as H F's),
+ *
+ * r = d(d - 1) for the leapfrog (the pairs of two velocities and of two
+ * q: 2 in 2D, 6 in 3D), for KDK np less the d^2 pairs of a velocity and a
+ * q (11 + 1 in 2D, 27 + 3 in 3D, where the full matrix had 16 and 39).
+ * 1 and *dt (HUGE_VAL: none) where it applies, 0 where Q0 is singular to
+ * round-off or the QR fails (for the pencil's solver). */
+static int reduced(int np, const double *Q0, const double *Q1, int s, const double *U,
+                   const double *Vt, double *dt)
 {
-  double X[PMAX * PMAX], G[PMAX * PMAX];
-  int S[PMAX], r = nonzero_rows(np, T2, S), i, j, k;
+  double Y[PMAX * PMAX], G[QMAX * QMAX];
+  int S[PMAX], r = 0, m, i, j, k;
+  for (i = 0; i < np; i++) {
+    int nz = 0;
+    for (j = 0; j < np; j++)
+      nz |= Q1[i * np + j] != 0.0;
+    for (j = 0; j < s; j++)
+      nz |= U[i * s + j] != 0.0;
+    if (nz)
+      S[r++] = i;
+  }
   *dt = HUGE_VAL;
   if (r == 0)
     return 1;
-  /* X = T1^-1 P^T: the columns S of T1's inverse (np x r, row-major). */
-  memset(X, 0, (size_t)(np * r) * sizeof *X);
+  m = r + s;
+  /* Y = Q0^-1 P^T: the columns S of Q0's inverse (np x r, row-major). */
+  memset(Y, 0, (size_t)(np * r) * sizeof *Y);
   for (j = 0; j < r; j++)
-    X[S[j] * r + j] = 1.0;
-  if (!solve(np, T1, r, X))
+    Y[S[j] * r + j] = 1.0;
+  if (!solve(np, Q0, r, Y))
     return 0;
-  /* G = -Z X (r x r), row-major, read column-major: its transpose, the
-   * same eigenvalues. */
-  for (i = 0; i < r; i++)
+  /* The matrix row-major, read column-major: its transpose, the same
+   * eigenvalues. */
+  memset(G, 0, (size_t)(m * m) * sizeof *G);
+  for (i = 0; i < m; i++)
     for (j = 0; j < r; j++) {
+      const double *row = i < r ? Q1 + S[i] * np : Vt + (i - r) * np;
       double sum = 0.0;
       for (k = 0; k < np; k++)
-        sum += T2[S[i] * np + k] * X[k * r + j];
-      G[i * r + j] = -sum;
+        sum += row[k] * Y[k * r + j];
+      G[i * m + j] = -sum;
     }
-  return tau_min(r, G, dt);
+  for (i = 0; i < r; i++)
+    for (j = 0; j < s; j++)
+      G[i * m + r + j] = U[S[i] * s + j];
+  return tau_min(m, G, dt);
 }
 
 /* The 2 x 2 minors of the r x c row-major X on the pairs of its rows and
@@ -295,38 +306,9 @@ static void minors(int r, int c, const double *X, double *out)
     }
 }
 
-/* KDK's Q0 + dt Q1 + dt^2 Q2 (np x np, row-major) with Q2 = U Vt of rank
- * s (U np x s, Vt s x np): with w = dt Vt x and tau = 1 / dt, tau x =
- * -Q0^-1 (Q1 x + U w), tau w = Vt x, a matrix of order np + s.  As
- * reduced_linear's. */
-static int reduced_quadratic(int np, const double *Q0, const double *Q1, int s, const double *U,
-                             const double *Vt, double *dt)
-{
-  double X[PMAX * QMAX], G[QMAX * QMAX];
-  int m = np + s, i, j;
-  /* X = Q0^-1 [Q1, U] (np x (np + s), row-major). */
-  for (i = 0; i < np; i++) {
-    for (j = 0; j < np; j++)
-      X[i * m + j] = Q1[i * np + j];
-    for (j = 0; j < s; j++)
-      X[i * m + np + j] = U[i * s + j];
-  }
-  if (!solve(np, Q0, m, X))
-    return 0;
-  /* G = [[-X], [Vt, 0]] (column-major). */
-  memset(G, 0, (size_t)(m * m) * sizeof *G);
-  for (i = 0; i < np; i++)
-    for (j = 0; j < m; j++)
-      G[i + j * m] = -X[i * m + j];
-  for (i = 0; i < s; i++)
-    for (j = 0; j < np; j++)
-      G[(np + i) + j * m] = Vt[i * np + j];
-  return tau_min(m, G, dt);
-}
-
 /* The same polynomial (s = 0: the leapfrog's Q0 + dt Q1) as the pencil
  * [[Q0, 0], [0, I]] z = -dt [[Q1, U], [-Vt, 0]] z of order np + s by LAPACK's
- * dggev, where the elimination of reduced_*() fails; 0 / 0 eigenvalues
+ * dggev, where the elimination of reduced() fails; 0 / 0 eigenvalues
  * (a singular pencil) skipped.  SPHSTAB_OK, EDOM or ENOCONV. */
 static int pencil_min(int np, const double *Q0, const double *Q1, int s, const double *U,
                       const double *Vt, double *dt)
@@ -410,7 +392,7 @@ int sphstab__pair_limit(const sphstab__integrator_type *it, const sphstab__mode 
       T[0][p * np + p] = k0[i] * k0[j] - 1.0;
   if (!it->accel) {
     /* Every pair is one of the waves: T^ = T1 + dt T2. */
-    if (!reduced_linear(np, T[1], T[2], &best) &&
+    if (!reduced(np, T[1], T[2], 0, NULL, NULL, &best) &&
         (st = pencil_min(np, T[1], T[2], 0, NULL, NULL, &best)) != SPHSTAB_OK)
       return st;
   } else {
@@ -437,7 +419,7 @@ int sphstab__pair_limit(const sphstab__integrator_type *it, const sphstab__mode 
     for (p = 0; p < np; p++)
       for (j = 0; j < s && low[p]; j++)
         U[p * s + j] = 0.0;
-    if (!reduced_quadratic(np, T[0], T[1], s, U, Vt, &best) &&
+    if (!reduced(np, T[0], T[1], s, U, Vt, &best) &&
         (st = pencil_min(np, T[0], T[1], s, U, Vt, &best)) != SPHSTAB_OK)
       return st;
   }
