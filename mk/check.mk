@@ -37,7 +37,8 @@ CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
               '$(B)/tests/test_solid --full' \
               '$(B)/tests/test_map_format --full' \
               'tests/test_remedy_docs.sh --full' \
-              'tests/test_map_nd.sh --full'
+              'tests/test_map_nd.sh --full' \
+              'tests/test_solid_docs.sh --full'
 CHECK_WHOLE := '$(B)/tests/test_scheme_jacobian --full --nd' '$(B)/tests/test_nd_jacobian --full' \
                '$(B)/tests/test_solid_jacobian --full' '$(B)/tests/test_scheme_jacobian --full --1d'
 

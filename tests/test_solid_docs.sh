@@ -23,19 +23,56 @@ want() {
   done
 }
 S="--density summation --form symmetric --shear-modulus 0.3 --prestress uniaxial --prestress-magnitude 0.05"
+# --full (make check-deep): the two sweeps that cost most, alone and as
+# the guide prints them (the kernel maps' 96 cells: 5 s; the 3D loop's 9
+# searches: 3 s); make test runs each at a subset (the kernel maps at 2
+# of the 6 h/dx columns, the 3D loop at h/dx 1.5), and everything else.
+case "${1:-}" in
+--full) cols=6 h3="1 1.5 2" n3=9 ;;
+"") cols=2 h3=1.5 n3=3 ;;
+*) echo "usage: $0 [--full]" >&2; exit 2 ;;
+esac
 
 # Uniaxial tension: every cell of the kernel maps unstable.
+n2=0
 for L in square hexagonal; do
-  "$M" --dim 2 --lattice $L $S --at-strain -0.0166666666666667 --map kernel --cols 6 --color never \
+  "$M" --dim 2 --lattice $L $S --at-strain -0.0166666666666667 --map kernel --cols $cols --color never \
     > "$tmp/$L.map" 2>&1 || fail "solid docs: the $L kernel map exited with an error: $(head -c 200 "$tmp/$L.map")"
   rows=$(grep -c '^ *[a-z0-9-]* |[Uu]*$' "$tmp/$L.map")
   other=$(grep '^ *[a-z0-9-]* |' "$tmp/$L.map" | grep -v '|[Uu]*$' | head -1)
-  [ "$rows" -ge 8 ] && [ -z "$other" ] ||
-    fail "solid docs: the $L kernel map under uniaxial tension has a cell that is not unstable ($rows rows; '$other')"
+  cells=$(grep '^ *[a-z0-9-]* |' "$tmp/$L.map" | sed 's/.*|//' | tr -d '\n' | wc -c)
+  [ "$rows" -ge 8 ] && [ -z "$other" ] && [ "$cells" -eq $((rows * cols)) ] ||
+    fail "solid docs: the $L kernel map under uniaxial tension has a cell that is not unstable ($rows rows, $cells cells; '$other')"
+  n2=$((n2 + cells))
 done
 grep -F -q -- "--lattice square --density summation --form symmetric \\" "$G" &&
   grep -F -q -- "--at-strain -0.0166666666666667 --map kernel --cols 6" "$G" ||
   fail "solid docs: guide.md does not show the kernel map's command as run here"
+
+# The guide's loops, as printed there (sphstab-map is $M here).
+# want_cmd TEXT...: each TEXT (a line of the command) in the guide.
+want_cmd() {
+  for x in "$@"; do
+    grep -F -q -- "$x" "$G" || fail "solid docs: guide.md does not show the command line '$x'"
+  done
+}
+
+# Uniaxial tension in 3D: the cubic kernel on three lattices, three h/dx.
+for l in cubic bcc fcc; do for h in $h3; do
+  "$M" --report --dim 3 --lattice $l --density summation --form symmetric --hdx $h \
+    --shear-modulus 0.3 --prestress uniaxial --prestress-magnitude 0.05 \
+    --at-strain -0.0166666666666667 | awk '/^verdict:/ { print $2 }'; done; done | sort | uniq -c > "$tmp/t3d"
+grep -F -q -- "      $n3 unstable" "$tmp/t3d" || fail "solid docs: the 3D tension loop: $(tr '\n' ' ' < "$tmp/t3d")"
+grep -F -q -- "      9 unstable" "$G" || fail "solid docs: '      9 unstable' not in guide.md question 7"
+[ "$(wc -l < "$tmp/t3d")" -eq 1 ] || fail "solid docs: the 3D tension loop: $(tr '\n' ' ' < "$tmp/t3d")"
+want_cmd "for l in cubic bcc fcc; do for h in 1 1.5 2; do" \
+  "--at-strain -0.0166666666666667 | awk '/^verdict:/ { print \$2 }'; done; done | sort | uniq -c" \
+  "so all 105 configurations run here are unstable"
+
+if [ "$n3" = 9 ]; then
+  [ $ok = 1 ] && echo "PASS: guide.md question 7 (its sweeps in full): uniaxial tension unstable on $n2 2D and $n3 3D configurations, each command run as printed"
+  exit 0
+fi
 
 # The fastest mode of the bar on the square lattice.
 "$M" --report --dim 2 --lattice square $S --hdx 1.2 --stress 0.0166666666666667 --sound-speed 1 > "$tmp/bar" 2>&1
@@ -88,24 +125,6 @@ grep -q '^growth_rate_c_dx: 0\.16275' "$tmp/as_square_1.2" && grep -q '^growth_r
   --as-epsilon 0.3 > "$tmp/pp" 2>&1 && fail "solid docs: per-particle AS under uniaxial stress was not refused"
 grep -q -- '--as-frozen' "$tmp/pp" || fail "solid docs: the refusal does not name --as-frozen: $(head -c 200 "$tmp/pp")"
 
-# The guide's loops, as printed there (sphstab-map is $M here).
-# want_cmd TEXT...: each TEXT (a line of the command) in the guide.
-want_cmd() {
-  for x in "$@"; do
-    grep -F -q -- "$x" "$G" || fail "solid docs: guide.md does not show the command line '$x'"
-  done
-}
-
-# Uniaxial tension in 3D: the cubic kernel on three lattices, three h/dx.
-for l in cubic bcc fcc; do for h in 1 1.5 2; do
-  "$M" --report --dim 3 --lattice $l --density summation --form symmetric --hdx $h \
-    --shear-modulus 0.3 --prestress uniaxial --prestress-magnitude 0.05 \
-    --at-strain -0.0166666666666667 | awk '/^verdict:/ { print $2 }'; done; done | sort | uniq -c > "$tmp/t3d"
-want "$tmp/t3d" "      9 unstable"
-[ "$(wc -l < "$tmp/t3d")" -eq 1 ] || fail "solid docs: the 3D tension loop: $(tr '\n' ' ' < "$tmp/t3d")"
-want_cmd "for l in cubic bcc fcc; do for h in 1 1.5 2; do" \
-  "--at-strain -0.0166666666666667 | awk '/^verdict:/ { print \$2 }'; done; done | sort | uniq -c" \
-  "so all 105 configurations run here are unstable"
 
 # 1D: the tension limit at h/dx 1.5 with G.
 for g in "0 0.0265 0.0266" "0.3 0.0371 0.0372" "1 0.0619 0.0620" "3 0.1327 0.1328"; do set -- $g
@@ -209,5 +228,5 @@ awk '/^growth_rate_c_dx:/ { printf "e-folds in %.0f dx/c0\n", 1 / $2 }' "$tmp/rp
 want "$tmp/ef" "e-folds in 66 dx/c0"
 grep -F -q -- "--shear-modulus 0.22 " "$G" || fail "solid docs: the rings' G/K in the command"
 
-[ $ok = 1 ] && echo "PASS: guide.md question 7: uniaxial tension unstable on 96 2D and 9 3D configurations, the bar's (pi, 0) mode, the seed's growth, G and the 1D tension limit, the hourglass modes, flutter, Gray et al.'s remedy per lattice (frozen in 2D and 3D, per particle on 10), a band outside the lattice's wedge found, PySPH's rings: each command run and each number quoted as printed"
+[ $ok = 1 ] && echo "PASS: guide.md question 7: uniaxial tension unstable on $n2 2D and $n3 3D configurations, the bar's (pi, 0) mode, the seed's growth, G and the 1D tension limit, the hourglass modes, flutter, Gray et al.'s remedy per lattice (frozen in 2D and 3D, per particle on 10), a band outside the lattice's wedge found, PySPH's rings: each command run and each number quoted as printed"
 [ $ok = 1 ]
