@@ -168,8 +168,15 @@ static int finish_head(sphstab__mode *md, double Ms[9], int *rzero, int *st)
       *st = SPHSTAB_ENOCONV;
       return 0;
     }
-    if (all_zero(d, md->R))
+    if (all_zero(d, md->R)) {
       normal_form(md);
+      /* A real spectrum: Mc = diag(m) and R = 0 are the commuting case
+       * exactly, each column the scalar pair (0, m_i) in closed form
+       * (the QR of the companion gave the same roots to its round-off). */
+      md->commuting = 1;
+      for (i = 0; i < d; i++)
+        md->commuting &= md->lim[i] == 0.0;
+    }
     *st = SPHSTAB_OK;
     return 0;
   }
