@@ -150,6 +150,7 @@ static int all_zero(int n, const double *a)
 static int finish_head(sphstab__mode *md, double Ms[9], int *rzero, int *st)
 {
   int d = md->d, a, b, i;
+  md->nomega = 0;
   for (i = 0; i < d * d; i++)
     if (!sphstab__finite(md->M[i]) || !sphstab__finite(md->R[i])) {
       *st = SPHSTAB_EDOM;

@@ -191,7 +191,7 @@ static double pair_gap(const sphstab__mode *md)
   return finite_or_max(best / n2);
 }
 
-void sphstab__visit(sphstab__search *S, int st, const sphstab__mode *md, const double *k,
+void sphstab__visit(sphstab__search *S, int st, sphstab__mode *md, const double *k,
                     double val[SPHSTAB__NOBJ])
 {
   const sphstab_scene *s = S->s;
@@ -199,6 +199,11 @@ void sphstab__visit(sphstab__search *S, int st, const sphstab__mode *md, const d
   int o;
   if (!(md->phi > 0.0))
     st = -1; /* a reciprocal-lattice point: the uniform state, not a mode */
+  /* PEC's and EPEC's members on the general path with viscosity each
+   * solve the semi-discrete roots: once here, for all of them. */
+  if (st == SPHSTAB_OK && md->general && s->visc_on && s->it->omega != NULL &&
+      sphstab__semi_omegas(md, md->omega_re, md->omega_im) == SPHSTAB_OK)
+    md->nomega = 2 * md->d;
   if (st == SPHSTAB_OK) {
     lmax = sphstab__mode_lmax(s, md); /* once: the dt limit reads it too */
     st = limit_of(s, md, lmax, &dtl);

@@ -273,7 +273,7 @@ static int fluid_mode(const sphstab_scene *s, const sphstab__ksums *u, const sph
   md->d = d;
   md->continuity = continuity;
   md->chi = 1.0;
-  md->general = 0;
+  md->general = md->nomega = 0;
   md->ns = 0;
   md->phi = u->phi;
   sphstab__density_response(s, u, delta, &dscale, &derr);

@@ -140,5 +140,6 @@ int sphstab__solid_mode(const sphstab_scene *s, const sphstab__ksums *u, const s
       kt + nt + zt * ps * u->tabs * tq + 8.0 * ps * (u->terr * tq + u->tabs * te + u->terr * te);
   md->ktol = kt;
   md->general = d > 1 && (sd->S0n != 0.0 || sd->dg);
+  md->nomega = 0;
   return sphstab__mode_finish(s, md);
 }

@@ -227,9 +227,9 @@ SPHSTAB_HIDDEN void sphstab__search_init(sphstab__search *S, const sphstab_scene
  * reciprocal-lattice point: the uniform state) is not recorded, and a
  * failed one (st) counts as the search's failure; both have every value
  * DBL_MAX.  md holds SEARCH (every source sets phi first, before a
- * failure). */
-SPHSTAB_HIDDEN void sphstab__visit(sphstab__search *S, int st, const sphstab__mode *md,
-                                   const double *k, double val[SPHSTAB__NOBJ]);
+ * failure); the visit may keep its semi-discrete roots in it (nomega). */
+SPHSTAB_HIDDEN void sphstab__visit(sphstab__search *S, int st, sphstab__mode *md, const double *k,
+                                   double val[SPHSTAB__NOBJ]);
 /* Two searches' records merged (the same rules). */
 SPHSTAB_HIDDEN void sphstab__search_merge(sphstab__search *S, const sphstab__search *part);
 

@@ -335,6 +335,13 @@ typedef struct {
    * (ns x d); M includes Ns P (the effective stiffness). */
   int ns;
   double Ns[18], P[18];
+  /* The semi-discrete roots omega of the general path as
+   * sphstab__semi_omegas gives them, kept by the search's visit for PEC
+   * and EPEC, whose verdict, dt limit, rate and Jury indicator all read
+   * them: nomega = 2 d when they are held, else 0 (the same values
+   * either way; read only where general is 1). */
+  int nomega;
+  double omega_re[6], omega_im[6];
 } sphstab__mode;
 
 /* One direction n of the long-wave scan and what its limit takes from

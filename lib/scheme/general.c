@@ -472,6 +472,11 @@ int sphstab__semi_omegas(const sphstab__mode *md, double *wr, double *wi)
   groot g[6];
   double P[27];
   int d = md->d, i, st;
+  if (md->general && md->nomega == 2 * d) {
+    memcpy(wr, md->omega_re, (size_t)(2 * d) * sizeof *wr);
+    memcpy(wi, md->omega_im, (size_t)(2 * d) * sizeof *wi);
+    return SPHSTAB_OK;
+  }
   /* omega^2 I + omega Rc - Mc. */
   for (i = 0; i < d * d; i++) {
     P[i] = -md->Mc[i];
