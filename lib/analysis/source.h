@@ -216,7 +216,8 @@ SPHSTAB_HIDDEN int sphstab__s_symmetric(const sphstab_scene *s);
  * eigenvalue says the mode grows for every dt. */
 SPHSTAB_HIDDEN int sphstab__mode_limit(const sphstab_scene *s, const sphstab__mode *md, double *dt);
 /* The verdict of the one mode theta by the round-off rule, and its dt
- * limit (wave.c). */
+ * limit (wave.c); dt NULL: the verdict alone, without the limit's cost
+ * (with viscosity and M not symmetric, the integrator's general limit). */
 SPHSTAB_HIDDEN int sphstab__mode_verdict(const sphstab_scene *s, const double *theta,
                                          sphstab_verdict *v, double *dt);
 

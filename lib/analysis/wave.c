@@ -204,17 +204,18 @@ int sphstab__mode_verdict(const sphstab_scene *s, const double *theta, sphstab_v
                           double *dt)
 {
   sphstab__mode md;
-  double lmax, lim;
+  double lmax, lim = 0.0;
   int st;
   if ((st = sphstab__mode_at(s, theta, SPHSTAB__MODE_FULL, &md)) != SPHSTAB_OK ||
-      (st = sphstab__mode_limit(s, &md, &lim)) != SPHSTAB_OK)
+      (dt != NULL && (st = sphstab__mode_limit(s, &md, &lim)) != SPHSTAB_OK))
     return st;
   lmax = sphstab__mode_lmax(s, &md);
   if (lmax > md.tol)
     *v = SPHSTAB_UNSTABLE;
   else
     *v = lmax >= -md.tol ? SPHSTAB_MARGINAL : SPHSTAB_STABLE;
-  *dt = lim;
+  if (dt != NULL)
+    *dt = lim;
   return SPHSTAB_OK;
 }
 
