@@ -201,6 +201,7 @@
     integer(c_int) :: criterion_sign
     real(c_double) :: theta(3)
     real(c_double) :: rate
+    integer(c_int) :: boundary_grows
   end type
   enum, bind(c)  ! sphstab_prestress
     enumerator :: SPHSTAB_PRESTRESS_NONE = 0
@@ -287,6 +288,7 @@
     real(c_double) :: dt_max_cfl
     real(c_double) :: sound_speed
     integer(c_size_t) :: shells
+    integer(c_int) :: boundary_grows
   end type
 
   ! names.h

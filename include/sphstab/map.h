@@ -58,6 +58,9 @@ typedef struct {
   double theta[3];               /* GROWTH (and always for one mode): the mode; dim
                                     components, the rest 0 */
   double rate;                   /* GROWTH: ln|lambda_max| / dt at the scene's dt */
+  int boundary_grows;            /* CRITERION: 1 when a zone-boundary mode of the criterion
+                                    (theta = pi in 1D) grows for every dt, else 0; -1 when not
+                                    computed (below) */
 } sphstab_cell;
 
 /* Evaluate a cell of scene sc at its dt.
@@ -79,6 +82,15 @@ typedef struct {
  * The criterion is the scene's (it does not depend on theta or dt); its
  * sign is 0 where it is zero to round-off: in 1D s(pi) has the criterion's
  * sign, and sphstab_s_roundoff at pi bounds its round-off.
+ * boundary_grows says whether one of the criterion's modes grows for
+ * every dt.  Where S is symmetric (1D; in 2D/3D a fluid or solid without
+ * per-particle artificial stress, the solid without deviatoric prestress)
+ * or without viscosity it is criterion_sign > 0, by the theory.  With
+ * viscosity and S not symmetric the damping decides (it can stabilise a
+ * mode of positive criterion and make one of criterion 0 or below grow),
+ * so it is each mode's own verdict: 1 when one of them is
+ * SPHSTAB_UNSTABLE, as the single-mode scene_verdict below gives it (one
+ * such verdict per mode, in those scenes only).
  *
  * Cost: VERDICT and DT_MAX with theta == NULL are the two searches of
  * sphstab_stability (one when the scene is unstable), GROWTH those of
@@ -404,6 +416,8 @@ typedef struct {
   double dt_max_cfl;             /* c dt_max / h (inf when unlimited) */
   double sound_speed;            /* c of the cell's state */
   size_t shells;                 /* sphstab_scene_shells: 0, no neighbour within the support */
+  int boundary_grows;            /* a zone-boundary mode of the criterion grows for every dt:
+                                    1 or 0, -1 not computed (sphstab_cell's) */
 } sphstab_map_cell;
 
 /* Evaluate every cell of the plan into cells[0 .. nx ny - 1] (count, the

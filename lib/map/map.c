@@ -36,6 +36,38 @@ static int criterion(const sphstab_scene *sc, double *value, int *sign)
   return SPHSTAB_OK;
 }
 
+/* Whether one of the criterion's zone-boundary modes (the source's points:
+ * theta = pi in 1D) grows for every dt: 1 or 0, into *grows, from sign,
+ * the criterion's.  Where S is symmetric or without viscosity the sign
+ * decides (docs/theory.md sections 7 and 14: a positive eigenvalue, or
+ * real part, of the kernel terms there grows for every dt).  With
+ * viscosity and S not symmetric it does not: the damping can stabilise a
+ * mode whose kernel terms have an eigenvalue of positive real part, and
+ * destabilise one whose eigenvalues all have negative real parts
+ * (docs/theory.md 11.2), so there each mode's own verdict decides
+ * (sphstab__mode_verdict: UNSTABLE), at the cost of one mode and its
+ * semi-discrete roots per point, and only in such scenes, so that the
+ * rest keep the sign's answer. */
+static int boundary_grows(const sphstab_scene *sc, int sign, int *grows)
+{
+  const sphstab__source *src = sphstab__source_of(sc);
+  double k[8][3];
+  size_t i, n;
+  sphstab_verdict v;
+  int st;
+  *grows = sign > 0;
+  if (!sc->visc_on || sphstab__s_symmetric(sc))
+    return SPHSTAB_OK;
+  n = src->points(sc, k);
+  *grows = 0;
+  for (i = 0; i < n && !*grows; i++) {
+    if ((st = sphstab__mode_verdict(sc, k[i], &v, NULL)) != SPHSTAB_OK)
+      return st;
+    *grows = v == SPHSTAB_UNSTABLE;
+  }
+  return SPHSTAB_OK;
+}
+
 /* The verdict for every dt and the dt limit of the one mode theta: the
  * sign of its largest eigenvalue of S by the round-off rule, and its limit
  * with the neutral modes' S taken as 0. */
@@ -105,9 +137,12 @@ int sphstab_cell_eval(const sphstab_scene *sc, const double *theta, unsigned wha
     }
   }
   if (what & SPHSTAB_CELL_CRITERION) {
-    if ((st = criterion(sc, &c.criterion, &c.criterion_sign)) != SPHSTAB_OK)
+    if ((st = criterion(sc, &c.criterion, &c.criterion_sign)) != SPHSTAB_OK ||
+        (st = boundary_grows(sc, c.criterion_sign, &c.boundary_grows)) != SPHSTAB_OK)
       return st;
     c.computed |= SPHSTAB_CELL_CRITERION;
+  } else {
+    c.boundary_grows = -1;
   }
   if (what & SPHSTAB_CELL_GROWTH) {
     st = theta != NULL ? sphstab_growth_rate_k(sc, theta, &c.rate)

@@ -187,7 +187,7 @@ static int run_rows(run *r, task_scene *ts, size_t ix, size_t iy0, size_t iy1, s
     sphstab_map_point pt;
     sphstab_params p;
     sphstab_cell lc;
-    sphstab_map_cell *out = &r->cells[iy * mp->spec.nx + ix];
+    sphstab_map_cell rec, *out = &rec;
     sphstab_map_plan_point(mp, ix, iy, &pt);
     p = sphstab__map_cell_params(mp, &pt);
     if ((st = set_cell(r, ts, &pt, &p, ix, iy, e)) != SPHSTAB_OK)
@@ -196,6 +196,9 @@ static int run_rows(run *r, task_scene *ts, size_t ix, size_t iy0, size_t iy1, s
       cell_fail(e, st, NULL, ix, iy);
       break;
     }
+    /* The record built whole, its padding (after boundary_grows) zeroed,
+     * then copied: the same bytes for any number of threads. */
+    memset(&rec, 0, sizeof rec);
     out->computed = lc.computed;
     out->verdict = lc.verdict;
     out->scene_verdict = lc.scene_verdict;
@@ -208,6 +211,8 @@ static int run_rows(run *r, task_scene *ts, size_t ix, size_t iy0, size_t iy1, s
     out->dt_max_cfl = lc.dt_max * ts->c / ts->h;
     out->sound_speed = ts->c;
     out->shells = sphstab_scene_shells(ts->sc);
+    out->boundary_grows = lc.boundary_grows;
+    memcpy(&r->cells[iy * mp->spec.nx + ix], &rec, sizeof rec);
   }
   return st;
 }

@@ -39,10 +39,11 @@ class Cell:
 
     verdict (CellVerdict) and scene_verdict (Verdict), dt_max (inf: no
     limit), criterion and criterion_sign, theta (an array of dim
-    components) and rate."""
+    components), rate, and boundary_grows (with the criterion: True when
+    a zone-boundary mode of the criterion grows for every dt)."""
 
     __slots__ = ("computed", "verdict", "scene_verdict", "dt_max", "criterion",
-                 "criterion_sign", "theta", "rate")
+                 "criterion_sign", "theta", "rate", "boundary_grows")
 
     def __init__(self, cc, dim, one_mode):
         m = cc.computed
@@ -55,6 +56,7 @@ class Cell:
         self.criterion_sign = cc.criterion_sign if m & CELL_CRITERION else None
         self.theta = np.array(cc.theta[:dim]) if (m & CELL_GROWTH or one_mode) else None
         self.rate = cc.rate if m & CELL_GROWTH else None
+        self.boundary_grows = bool(cc.boundary_grows > 0) if m & CELL_CRITERION else None
 
     def __repr__(self):
         return "Cell(%s)" % ", ".join("%s=%r" % (n, getattr(self, n)) for n in self.__slots__)
