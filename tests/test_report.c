@@ -246,10 +246,11 @@ static void test_csv(void)
   check_true(sphstab_map_csv_alloc(NULL, 0, &st) == NULL && st == SPHSTAB_EINVAL, "NULL plan");
   memset(&c0, 0, sizeof c0);
   c1 = c0;
-  c0.verdict = SPHSTAB_CELL_UNSTABLE, c0.criterion_sign = 1;
+  c0.verdict = SPHSTAB_CELL_UNSTABLE, c0.criterion_sign = 1, c0.boundary_grows = 1;
   c1.verdict = SPHSTAB_CELL_UNSTABLE_DT;
-  check_int(sphstab_map_cell_code(mp, &c0), SPHSTAB_MAP_CODE_2DX, "unstable, criterion > 0");
-  c0.criterion_sign = -1;
+  check_int(sphstab_map_cell_code(mp, &c0), SPHSTAB_MAP_CODE_2DX,
+            "unstable, a zone-boundary mode grows");
+  c0.criterion_sign = -1, c0.boundary_grows = 0;
   check_int(sphstab_map_cell_code(mp, &c0), SPHSTAB_MAP_CODE_UNSTABLE, "unstable elsewhere");
   check_int(sphstab_map_cell_code(mp, &c1), SPHSTAB_MAP_CODE_UNSTABLE_DT, "unstable at dt");
   check_true(strcmp(sphstab_map_remedy_effect(mp, &c1, &c0), "helps") == 0 &&

@@ -160,7 +160,9 @@ int sphstab_params_schemes_default(const sphstab_params *p);
 /* The code of a cell of the map of plan mp (SPHSTAB_MAP_CODE_*): an
  * unstable cell is 2DX on a theta axis when its mode is pi, never on the
  * zone or k axes (their one mode grows), and otherwise when the map asks
- * one mode (pi) or the criterion is positive.  -1 for NULL. */
+ * one mode (pi) or the cell's boundary_grows is 1 (a zone-boundary mode
+ * of the criterion grows: with viscosity and S not symmetric a positive
+ * criterion alone does not say so).  -1 for NULL. */
 int sphstab_map_cell_code(const sphstab_map_plan *mp, const sphstab_map_cell *cell);
 
 /* What the remedy does to a cell: "helps" when the cell with it is less

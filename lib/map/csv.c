@@ -101,10 +101,12 @@ int sphstab_map_cell_code(const sphstab_map_plan *mp, const sphstab_map_cell *ce
     return -1;
   /* Which unstable: the 2 dx mode (in 2D/3D the criterion's zone-boundary
    * modes), or another; the zone and direction maps say only that their
-   * mode grows. */
+   * mode grows.  A positive criterion is not enough: with viscosity and S
+   * not symmetric the damping can stabilise the zone-boundary modes, so
+   * the cell's boundary_grows (the criterion's sign elsewhere) decides. */
   two_dx = s.y_axis == SPHSTAB_MAP_AXIS_THETA           ? cell->theta[0] == SPHSTAB__PI
            : mode_axis(s.x_axis) || mode_axis(s.y_axis) ? 0
-                                                        : s.one_mode || cell->criterion_sign > 0;
+                                                        : s.one_mode || cell->boundary_grows > 0;
   return cell->verdict == SPHSTAB_CELL_UNSTABLE
              ? (two_dx ? SPHSTAB_MAP_CODE_2DX : SPHSTAB_MAP_CODE_UNSTABLE)
          : cell->verdict == SPHSTAB_CELL_UNSTABLE_DT ? SPHSTAB_MAP_CODE_UNSTABLE_DT

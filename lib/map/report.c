@@ -162,6 +162,16 @@ int sphstab_report_cell(const sphstab_scene *sc, const sphstab_cell *cell, char 
                          : "c_T T sum_odd W''(j dx)");
   sphstab__put(&t, "criterion_sign: %d (%s)\n", cell->criterion_sign,
                signs[nd + general][cell->criterion_sign + 1]);
+  /* Only where the sign does not decide (the cell's boundary_grows is
+   * criterion_sign > 0 elsewhere), so that the other reports keep their
+   * lines. */
+  if (general && p.alpha > 0.0)
+    sphstab__put(&t, "boundary_mode_grows: %s\n",
+                 cell->boundary_grows > 0
+                     ? "yes (a zone-boundary mode of the criterion grows for every dt at this "
+                       "viscosity: its own verdict)"
+                     : "no (every zone-boundary mode of the criterion is stable or marginal for "
+                       "small enough dt at this viscosity: their own verdicts)");
   sphstab__put_numbers(&t, "fastest_theta", cell->theta, (size_t)p.dim, 1.0,
                        nd ? "theta_a = k_a dx of the fastest-growing mode"
                           : "theta = k dx of the fastest-growing mode");

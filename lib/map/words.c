@@ -286,8 +286,12 @@ static void verdict_legend(sphstab__map_text *m)
     return;
   }
   sphstab__put(&m->t, "  U  unstable for every dt: %s\n",
-               nd ? "a zone-boundary mode grows (criterion > 0)"
-                  : "the 2 dx mode grows (T sum_odd W'' > 0)");
+               !nd                       ? "the 2 dx mode grows (T sum_odd W'' > 0)"
+               : gen && m->p.alpha > 0.0 ? "a zone-boundary mode of the criterion grows (its\n"
+                                           "     own verdict: with viscosity and S(k) not "
+                                           "symmetric the criterion's sign\n"
+                                           "     does not decide)"
+                                         : "a zone-boundary mode grows (criterion > 0)");
   if (!m->theta_pi)
     sphstab__put(&m->t, "  u  %s\n",
                  nd ? "unstable for every dt, but not at the criterion's zone-boundary modes"
