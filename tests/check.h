@@ -64,9 +64,33 @@ static inline void test_end(void)
 #define CHECK_PRINTF_V(i)
 #endif
 
-CHECK_PRINTF_(3)
-static inline void check_report_(int ok, double ratio, const char *fmt, va_list ap, const char *what)
+/* What a check compared, for its message: formatted only when the
+ * message is printed (a failure, or the worst under CHECK_WORST=1), since
+ * a test makes up to millions of checks and formatting two 17-digit
+ * numbers costs more than most of them. */
+typedef struct {
+  int kind; /* 0: a condition, 1: relative, 2: absolute, 3: integers */
+  double got, want, err, tol;
+} check_values_;
+
+static inline void check_values_text_(const check_values_ *v, char *out, size_t n)
 {
+  if (v->kind == 1)
+    snprintf(out, n, "got %.17g, want %.17g, relative error %.3g > %.3g", v->got, v->want, v->err,
+             v->tol);
+  else if (v->kind == 2)
+    snprintf(out, n, "got %.17g, want %.17g, error %.3g > %.3g", v->got, v->want, v->err, v->tol);
+  else if (v->kind == 3)
+    snprintf(out, n, "got %d, want %d", (int)v->got, (int)v->want);
+  else
+    snprintf(out, n, "condition is false");
+}
+
+CHECK_PRINTF_(3)
+static inline void check_report_(int ok, double ratio, const char *fmt, va_list ap,
+                                 const check_values_ *v)
+{
+  char what[160];
   check_ncheck_++;
   if (ratio > check_worst_ && ratio == ratio) {
     const char *w = getenv("CHECK_WORST");
@@ -77,12 +101,14 @@ static inline void check_report_(int ok, double ratio, const char *fmt, va_list 
       va_copy(aq, ap);
       len = vsnprintf(check_worst_at_, sizeof check_worst_at_ - 100, fmt, aq);
       va_end(aq);
+      check_values_text_(v, what, sizeof what);
       if (len > 0)
-        snprintf(check_worst_at_ + strlen(check_worst_at_), 100, ": %s", what);
+        snprintf(check_worst_at_ + strlen(check_worst_at_), 100, ": %.96s", what);
     }
   }
   if (!ok) {
     if (check_nfail_ < 8) {
+      check_values_text_(v, what, sizeof what);
       printf("  failed: ");
       vprintf(fmt, ap);
       printf(": %s\n", what);
@@ -95,9 +121,10 @@ static inline void check_report_(int ok, double ratio, const char *fmt, va_list 
 CHECK_PRINTF_V(2)
 static inline void check_true(int cond, const char *fmt, ...)
 {
+  check_values_ v = {0, 0.0, 0.0, 0.0, 0.0};
   va_list ap;
   va_start(ap, fmt);
-  check_report_(cond != 0, cond ? 0.0 : 1.0, fmt, ap, "condition is false");
+  check_report_(cond != 0, cond ? 0.0 : 1.0, fmt, ap, &v);
   va_end(ap);
 }
 
@@ -105,14 +132,17 @@ static inline void check_true(int cond, const char *fmt, ...)
 CHECK_PRINTF_V(4)
 static inline void check_rel(double got, double want, double tol, const char *fmt, ...)
 {
-  char what[160];
   va_list ap;
   double err = fabs(got - want), den = want != 0.0 ? fabs(want) : 1.0;
   int ok = err <= tol * den && got == got && want == want;
-  snprintf(what, sizeof what, "got %.17g, want %.17g, relative error %.3g > %.3g", got, want,
-           err / den, tol);
+  check_values_ v;
+  v.kind = 1;
+  v.got = got;
+  v.want = want;
+  v.err = err / den;
+  v.tol = tol;
   va_start(ap, fmt);
-  check_report_(ok, tol > 0 ? err / den / tol : (err > 0 ? 1e300 : 0.0), fmt, ap, what);
+  check_report_(ok, tol > 0 ? err / den / tol : (err > 0 ? 1e300 : 0.0), fmt, ap, &v);
   va_end(ap);
 }
 
@@ -120,13 +150,17 @@ static inline void check_rel(double got, double want, double tol, const char *fm
 CHECK_PRINTF_V(4)
 static inline void check_abs(double got, double want, double tol, const char *fmt, ...)
 {
-  char what[160];
   va_list ap;
   double err = fabs(got - want);
   int ok = err <= tol && got == got && want == want;
-  snprintf(what, sizeof what, "got %.17g, want %.17g, error %.3g > %.3g", got, want, err, tol);
+  check_values_ v;
+  v.kind = 2;
+  v.got = got;
+  v.want = want;
+  v.err = err;
+  v.tol = tol;
   va_start(ap, fmt);
-  check_report_(ok, tol > 0 ? err / tol : (err > 0 ? 1e300 : 0.0), fmt, ap, what);
+  check_report_(ok, tol > 0 ? err / tol : (err > 0 ? 1e300 : 0.0), fmt, ap, &v);
   va_end(ap);
 }
 
@@ -134,11 +168,14 @@ static inline void check_abs(double got, double want, double tol, const char *fm
 CHECK_PRINTF_V(3)
 static inline void check_int(int got, int want, const char *fmt, ...)
 {
-  char what[96];
+  check_values_ v;
   va_list ap;
-  snprintf(what, sizeof what, "got %d, want %d", got, want);
+  v.kind = 3;
+  v.got = (double)got;
+  v.want = (double)want;
+  v.err = v.tol = 0.0;
   va_start(ap, fmt);
-  check_report_(got == want, got == want ? 0.0 : 1.0, fmt, ap, what);
+  check_report_(got == want, got == want ? 0.0 : 1.0, fmt, ap, &v);
   va_end(ap);
 }
 
