@@ -206,6 +206,75 @@ static void run_case(const scene_case *t)
   sphstab_scene_free(sc);
 }
 
+/* A one-mode map's cell (spec.one_mode, the mode theta) of case t: its
+ * code and cell verdict.  0 on success. */
+static int one_mode_cell(const scene_case *t, const double *theta, int *code, int *verdict)
+{
+  sphstab_map_spec spec;
+  sphstab_map_plan *mp;
+  sphstab_map_error err;
+  sphstab_map_cell cell;
+  int st;
+  sphstab_map_spec_init(&spec);
+  spec.x_axis = SPHSTAB_MAP_AXIS_H_OVER_DX, spec.y_axis = SPHSTAB_MAP_AXIS_NONE;
+  spec.x_lo = spec.x_hi = t->hdx, spec.nx = spec.ny = 1;
+  spec.strain = t->strain, spec.cfl = 0.1, spec.what = SPHSTAB_CELL_ALL;
+  spec.one_mode = 1, spec.angle_unit = 1.0; /* theta in radians */
+  memcpy(spec.theta, theta, 3 * sizeof *theta);
+  if ((mp = sphstab_map_plan_alloc(&t->p, &spec, &err)) == NULL)
+    return -1;
+  memset(&cell, 0, sizeof cell);
+  st = sphstab_map_eval(mp, 1, &cell, 1, &err, NULL, NULL);
+  *code = sphstab_map_cell_code(mp, &cell);
+  *verdict = cell.verdict;
+  sphstab_map_plan_free(mp);
+  return st == SPHSTAB_OK ? 0 : -1;
+}
+
+/* One-mode maps: code 3 exactly where the map's mode is the 2 dx mode (pi
+ * in 1D, a zone-boundary mode of the lattice's table above in 2D), 2 at
+ * another unstable mode.  Each kind must occur (an unstable boundary mode
+ * and an unstable mode elsewhere), so that neither branch goes unchecked. */
+static void test_one_mode(const scene_case *c1, const scene_case *c2)
+{
+  static const double others[][3] = {{2.0, 0, 0},   {2.5, 0, 0},   {2.8, 0, 0},
+                                     {3.0, 0.4, 0}, {2.6, 1.1, 0}, {1.9, 0.3, 0}};
+  const scene_case *cs[2] = {c1, c2};
+  int c, nb = 0, no = 0;
+  for (c = 0; c < 2; c++) {
+    const scene_case *t = cs[c];
+    boundary b = boundary_of(t->p.lattice);
+    size_t i;
+    int code, verdict;
+    for (i = 0; i < b.n; i++) {
+      double th[3] = {b.k[i][0], b.k[i][1], 0.0};
+      if (one_mode_cell(t, th, &code, &verdict) != 0) {
+        check_true(0, "%s: the one-mode map at K%zu", t->name, i);
+        continue;
+      }
+      if (verdict == SPHSTAB_CELL_UNSTABLE) {
+        nb++;
+        check_int(code, SPHSTAB_MAP_CODE_2DX, "%s: one-mode map at K%zu = (%g, %g)", t->name, i,
+                  th[0], th[1]);
+      }
+    }
+    for (i = 0; i < sizeof others / sizeof others[0]; i++) {
+      double th[3] = {others[i][0], t->p.dim > 1 ? others[i][1] : 0.0, 0.0};
+      if (one_mode_cell(t, th, &code, &verdict) != 0) {
+        check_true(0, "%s: the one-mode map at (%g, %g)", t->name, th[0], th[1]);
+        continue;
+      }
+      if (verdict == SPHSTAB_CELL_UNSTABLE) {
+        no++;
+        check_int(code, SPHSTAB_MAP_CODE_UNSTABLE,
+                  "%s: one-mode map at (%g, %g), not a boundary mode", t->name, th[0], th[1]);
+      }
+    }
+  }
+  check_true(nb > 0 && no > 0,
+             "one-mode maps: %d unstable boundary modes and %d other unstable modes", nb, no);
+}
+
 int main(void)
 {
   scene_case t[6];
@@ -260,6 +329,10 @@ int main(void)
   check_int((int)n, 6, "the cases were built");
   for (i = 0; i < n; i++)
     run_case(&t[i]);
+  test_end();
+  test_begin("map code 3 on a one-mode map: only where its mode is the 2 dx mode");
+  if (n == 6)
+    test_one_mode(&t[2], &t[4]); /* the 1D fluid and the viscous square fluid */
   test_end();
   return check_summary();
 }

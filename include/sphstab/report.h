@@ -159,10 +159,13 @@ int sphstab_params_schemes_default(const sphstab_params *p);
 
 /* The code of a cell of the map of plan mp (SPHSTAB_MAP_CODE_*): an
  * unstable cell is 2DX on a theta axis when its mode is pi, never on the
- * zone or k axes (their one mode grows), and otherwise when the map asks
- * one mode (pi) or the cell's boundary_grows is 1 (a zone-boundary mode
- * of the criterion grows: with viscosity and S not symmetric a positive
- * criterion alone does not say so).  -1 for NULL. */
+ * zone or k axes (their one mode grows), on a one-mode map when its mode
+ * is the 2 dx mode (pi in 1D; in 2D/3D a zone-boundary mode, K . a a
+ * multiple of pi for every primitive vector a, not of 2 pi for all, to
+ * 16 eps of |K . a| + 1), and otherwise when the cell's boundary_grows is
+ * 1 (a zone-boundary mode of the criterion grows: with viscosity and S
+ * not symmetric a positive criterion alone does not say so).  -1 for
+ * NULL. */
 int sphstab_map_cell_code(const sphstab_map_plan *mp, const sphstab_map_cell *cell);
 
 /* What the remedy does to a cell: "helps" when the cell with it is less

@@ -1,4 +1,6 @@
 /* csv.c: a map's CSV as sphstab-map writes it, row by row, each number formatted once where it repeats; the cell codes and the remedy's effect (sphstab/report.h). */
+#include <float.h>
+#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -6,6 +8,7 @@
 
 #include "core/internal.h"
 #include "kernel/lattice.h"
+#include "map/mapplan.h"
 #include "sphstab/names.h"
 #include "sphstab/report.h"
 
@@ -93,6 +96,30 @@ int sphstab_params_schemes_default(const sphstab_params *p)
          p->background_pressure == d.background_pressure && p->integrator == d.integrator;
 }
 
+/* Whether a one-mode map's mode (spec s of plan mp) is the 2 dx mode: pi
+ * in 1D (as the CSV's label says), in 2D/3D a zone-boundary mode of the
+ * criterion, K . a_i a multiple of pi for every primitive vector a_i (to
+ * 16 eps of |K . a_i| + 1: a caller's decimals of pi rounded once or
+ * twice) and not of 2 pi for all of them (a reciprocal-lattice point is
+ * the uniform state). */
+static int one_mode_boundary(const sphstab_map_plan *mp, const sphstab_map_spec *s)
+{
+  const sphstab__lattice *L = sphstab__lattice_get(sphstab__lattice_resolve(&mp->scene));
+  int d = mp->scene.dim, a, i, odd = 0;
+  if (d == 1 || L == NULL)
+    return d == 1 && s->theta[0] * s->angle_unit == SPHSTAB__PI;
+  for (i = 0; i < d; i++) {
+    double x = 0.0, m;
+    for (a = 0; a < d; a++)
+      x += s->theta[a] * s->angle_unit * L->prim[i][a];
+    m = nearbyint(x / SPHSTAB__PI);
+    if (!(fabs(x - m * SPHSTAB__PI) <= 16.0 * DBL_EPSILON * (fabs(x) + 1.0)))
+      return 0;
+    odd |= fmod(m, 2.0) != 0.0;
+  }
+  return odd;
+}
+
 int sphstab_map_cell_code(const sphstab_map_plan *mp, const sphstab_map_cell *cell)
 {
   sphstab_map_spec s;
@@ -106,7 +133,8 @@ int sphstab_map_cell_code(const sphstab_map_plan *mp, const sphstab_map_cell *ce
    * the cell's boundary_grows (the criterion's sign elsewhere) decides. */
   two_dx = s.y_axis == SPHSTAB_MAP_AXIS_THETA           ? cell->theta[0] == SPHSTAB__PI
            : mode_axis(s.x_axis) || mode_axis(s.y_axis) ? 0
-                                                        : s.one_mode || cell->boundary_grows > 0;
+           : s.one_mode                                 ? one_mode_boundary(mp, &s)
+                                                        : cell->boundary_grows > 0;
   return cell->verdict == SPHSTAB_CELL_UNSTABLE
              ? (two_dx ? SPHSTAB_MAP_CODE_2DX : SPHSTAB_MAP_CODE_UNSTABLE)
          : cell->verdict == SPHSTAB_CELL_UNSTABLE_DT ? SPHSTAB_MAP_CODE_UNSTABLE_DT
