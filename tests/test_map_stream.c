@@ -46,6 +46,18 @@ static int on_rows(void *ctx, size_t iy0, size_t iy1)
   return w->calls == w->stop_at ? w->stop_with : 0;
 }
 
+/* A watch over the map of ref's nx x ny records, written into cells. */
+static void watch_start(watch *w, const sphstab_map_cell *ref, const sphstab_map_cell *cells,
+                        size_t nx, size_t ny)
+{
+  memset(w, 0, sizeof *w);
+  pthread_mutex_init(&w->lock, NULL);
+  w->ref = ref;
+  w->cells = cells;
+  w->nx = nx;
+  w->ny = ny;
+}
+
 /* progress counts its calls; it may run beside rows. */
 static void on_progress(void *ctx, size_t done, size_t total)
 {
@@ -105,13 +117,8 @@ static void same_records(const char *name, sphstab_map_plan *mp)
     watch w;
     sphstab_map_error e;
     size_t progress = 0;
-    memset(&w, 0, sizeof w);
     memset(cells, 0xa5, n * sizeof *cells); /* not a record: a cell left unwritten shows */
-    pthread_mutex_init(&w.lock, NULL);
-    w.ref = ref;
-    w.cells = cells;
-    w.nx = s.nx;
-    w.ny = s.ny;
+    watch_start(&w, ref, cells, s.nx, s.ny);
     check_int(sphstab_map_eval_rows(mp, t, cells, n, &e, on_progress, &progress, on_rows, &w),
               SPHSTAB_OK, "%s on %d threads", name, t);
     check_true(e.status == SPHSTAB_OK, "%s: no error", name);
@@ -181,12 +188,7 @@ static void test_stops(void)
   sphstab_map_eval(mp, 1, ref, n, NULL, NULL, NULL);
   for (t = 1; t <= 3; t++) {
     watch w;
-    memset(&w, 0, sizeof w);
-    pthread_mutex_init(&w.lock, NULL);
-    w.ref = ref;
-    w.cells = cells;
-    w.nx = s.nx;
-    w.ny = s.ny;
+    watch_start(&w, ref, cells, s.nx, s.ny);
     w.stop_at = 1;
     w.stop_with = 7;
     check_int(sphstab_map_eval_rows(mp, t, cells, n, &e, NULL, NULL, on_rows, &w), 7,
@@ -213,12 +215,7 @@ static void test_stops(void)
   check_int(sphstab_map_eval(mp, 1, ref, n, &e0, NULL, NULL), SPHSTAB_EDOM, "eval fails");
   for (t = 1; t <= 3; t++) {
     watch w;
-    memset(&w, 0, sizeof w);
-    pthread_mutex_init(&w.lock, NULL);
-    w.ref = ref;
-    w.cells = cells;
-    w.nx = s.nx;
-    w.ny = s.ny;
+    watch_start(&w, ref, cells, s.nx, s.ny);
     check_int(sphstab_map_eval_rows(mp, t, cells, n, &e, NULL, NULL, on_rows, &w), SPHSTAB_EDOM,
               "eval_rows fails on %d threads", t);
     check_true(e.in_cell && e.ix == e0.ix && e.iy == e0.iy && e.field != NULL &&
