@@ -87,6 +87,20 @@ static SPHSTAB__INLINE void jacobi_rotate(int n, double *a, double *Q, int p, in
   }
 }
 
+/* The convergence test of a sweep: 1 when a's off-diagonal part is 0 or
+ * negligible. */
+static SPHSTAB__INLINE int jacobi_done(int n, const double *a)
+{
+  double off = 0.0, diag = 0.0;
+  int p, q;
+  for (p = 0; p < n; p++) {
+    diag += a[p * n + p] * a[p * n + p];
+    for (q = p + 1; q < n; q++)
+      off += a[p * n + q] * a[p * n + q];
+  }
+  return off == 0.0 || off <= DBL_EPSILON * DBL_EPSILON * 1e-4 * diag;
+}
+
 /* Cyclic Jacobi on the n x n a (scaled, row-major), accumulating the
  * rotations in Q unless Q is NULL: each rotation zeroes a_pq; convergence
  * is quadratic and the result orthogonal to a few eps (Golub & Van Loan,
@@ -98,13 +112,7 @@ static SPHSTAB__INLINE void jacobi(int n, double *a, double *Q)
 {
   int p, q, sweep;
   for (sweep = 0; sweep < 64; sweep++) {
-    double off = 0.0, diag = 0.0;
-    for (p = 0; p < n; p++) {
-      diag += a[p * n + p] * a[p * n + p];
-      for (q = p + 1; q < n; q++)
-        off += a[p * n + q] * a[p * n + q];
-    }
-    if (off == 0.0 || off <= DBL_EPSILON * DBL_EPSILON * 1e-4 * diag)
+    if (jacobi_done(n, a))
       break;
     if (n == 3) {
       jacobi_rotate(3, a, Q, 0, 1);
@@ -120,18 +128,14 @@ static SPHSTAB__INLINE void jacobi(int n, double *a, double *Q)
   }
 }
 
-/* The convergence test of a sweep: 1 when a's off-diagonal part is 0 or
- * negligible. */
-static SPHSTAB__INLINE int jacobi_done(int n, const double *a)
+/* jacobi_pair's rotation (p, q) of a and of b, each while it is on. */
+static SPHSTAB__INLINE void rotate_both(int n, double *a, double *b, int on_a, int on_b, int p,
+                                        int q)
 {
-  double off = 0.0, diag = 0.0;
-  int p, q;
-  for (p = 0; p < n; p++) {
-    diag += a[p * n + p] * a[p * n + p];
-    for (q = p + 1; q < n; q++)
-      off += a[p * n + q] * a[p * n + q];
-  }
-  return off == 0.0 || off <= DBL_EPSILON * DBL_EPSILON * 1e-4 * diag;
+  if (on_a)
+    jacobi_rotate(n, a, NULL, p, q);
+  if (on_b)
+    jacobi_rotate(n, b, NULL, p, q);
 }
 
 /* jacobi (above) on two matrices at once, without vectors, for n = 2 or
@@ -149,23 +153,11 @@ static SPHSTAB__INLINE void jacobi_pair(int n, double *a, double *b)
     if (on_b && jacobi_done(n, b))
       on_b = 0;
     if (n == 3) {
-      if (on_a)
-        jacobi_rotate(3, a, NULL, 0, 1);
-      if (on_b)
-        jacobi_rotate(3, b, NULL, 0, 1);
-      if (on_a)
-        jacobi_rotate(3, a, NULL, 0, 2);
-      if (on_b)
-        jacobi_rotate(3, b, NULL, 0, 2);
-      if (on_a)
-        jacobi_rotate(3, a, NULL, 1, 2);
-      if (on_b)
-        jacobi_rotate(3, b, NULL, 1, 2);
+      rotate_both(3, a, b, on_a, on_b, 0, 1);
+      rotate_both(3, a, b, on_a, on_b, 0, 2);
+      rotate_both(3, a, b, on_a, on_b, 1, 2);
     } else {
-      if (on_a)
-        jacobi_rotate(2, a, NULL, 0, 1);
-      if (on_b)
-        jacobi_rotate(2, b, NULL, 0, 1);
+      rotate_both(2, a, b, on_a, on_b, 0, 1);
     }
   }
 }
