@@ -13,32 +13,35 @@
 #                     test_solid_jacobian --full (the solid's 7680 cases, one wave each: about 45 min
 #                     of CPU time by the stratified tier's rate; not yet run whole)
 # Both end with tests/run.sh's "N passed, N failed".  The longest runs come first, so that the
-# two workers of tests/run.sh finish together.
+# two workers of tests/run.sh finish together: CHECK_DEEP is in the order of their CPU times
+# (/usr/bin/time of each, 24 Dec 2026: test_general_roots --full 415 s, test_scheme_jacobian
+# --stratified 192 s, test_scheme_growth --full 100 s, test_small_eig --full 62 s, ... down to
+# test_eos_units --full 0.1 s; about 1020 s in all).
 
-CHECK_DEEP := '$(B)/tests/test_scheme_jacobian --stratified' \
-              '$(B)/tests/test_solid_jacobian --stratified' \
+CHECK_DEEP := '$(B)/tests/test_general_roots --full' \
+              '$(B)/tests/test_scheme_jacobian --stratified' \
               '$(B)/tests/test_scheme_growth --full' \
-              '$(B)/tests/test_nd_jacobian --stratified' \
-              '$(B)/tests/test_nd_analysis --full' \
-              '$(B)/tests/test_nd_dehnen_aly --full' \
-              '$(B)/tests/test_stress --full' \
-              '$(B)/tests/test_analysis --full' \
-              '$(B)/tests/test_edges_analysis --full' \
-              '$(B)/tests/test_scale --full' \
-              '$(B)/tests/test_general_roots --full' \
-              '$(B)/tests/test_viscous_dtlimit --full' \
-              '$(B)/tests/test_viscous_flutter --full' \
               '$(B)/tests/test_small_eig --full' \
               '$(B)/tests/test_long_wave_band --full' \
-              '$(B)/tests/test_solid_band --full' \
-              '$(B)/tests/test_sim_scales --full' \
-              '$(B)/tests/test_plan_validation --full' \
-              '$(B)/tests/test_eos_units --full' \
-              '$(B)/tests/test_solid --full' \
-              '$(B)/tests/test_map_format --full' \
+              '$(B)/tests/test_solid_jacobian --stratified' \
               'tests/test_remedy_docs.sh --full' \
+              '$(B)/tests/test_nd_jacobian --stratified' \
+              '$(B)/tests/test_nd_dehnen_aly --full' \
+              '$(B)/tests/test_viscous_dtlimit --full' \
+              '$(B)/tests/test_nd_analysis --full' \
+              '$(B)/tests/test_viscous_flutter --full' \
+              '$(B)/tests/test_sim_scales --full' \
+              'tests/test_solid_docs.sh --full' \
+              '$(B)/tests/test_plan_validation --full' \
+              '$(B)/tests/test_edges_analysis --full' \
+              '$(B)/tests/test_stress --full' \
+              '$(B)/tests/test_scale --full' \
+              '$(B)/tests/test_analysis --full' \
+              '$(B)/tests/test_map_format --full' \
               'tests/test_map_nd.sh --full' \
-              'tests/test_solid_docs.sh --full'
+              '$(B)/tests/test_solid --full' \
+              '$(B)/tests/test_solid_band --full' \
+              '$(B)/tests/test_eos_units --full'
 CHECK_WHOLE := '$(B)/tests/test_scheme_jacobian --full --nd' '$(B)/tests/test_nd_jacobian --full' \
                '$(B)/tests/test_solid_jacobian --full' '$(B)/tests/test_scheme_jacobian --full --1d'
 

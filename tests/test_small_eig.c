@@ -58,7 +58,8 @@
  * without vectors, and the symmetric Jacobi on two matrices at once
  * (sphstab__symeig_pair, the zone pass's) against two sphstab__symeig
  * calls.  The make test tier runs NQUICK matrices per order and family
- * (well under a second); --full runs NFULL (make check-deep).
+ * (well under a second); --full runs NFULL up to order 12 and fewer above
+ * (at_order; make check-deep).
  */
 
 #define NMAX SPHSTAB__EIGVEC_MAX
@@ -67,6 +68,18 @@
 #define JORDAN_TOL 4.0
 #define NQUICK 24
 #define NFULL 4000
+
+/* How many matrices of order n a family draws: count up to order 12 (the
+ * general path's companions and pencils), above it count (12 / n)^2, but
+ * never fewer than NQUICK (the larger orders are the pair crossings'
+ * matrices, lib/scheme/crossing.c, up to 30).  A matrix costs O(n^3):
+ * with count at every order the deep tier spent most of its time on
+ * orders 13..40.  make test's tier (count = NQUICK) draws what it drew. */
+static int at_order(int count, int n)
+{
+  int k = n <= 12 ? count : count * 144 / (n * n);
+  return k > NQUICK ? k : (count < NQUICK ? count : NQUICK);
+}
 
 /* Uniform in [-1, 1) from a 64-bit LCG (deterministic). */
 static double urand(unsigned long long *s)
@@ -251,7 +264,7 @@ static void test_random(int count)
   int n, c, i;
   test_begin("small eig: random matrices of every order against dgeev");
   for (n = 1; n <= NMAX; n++)
-    for (c = 0; c < count; c++) {
+    for (c = 0; c < at_order(count, n); c++) {
       for (i = 0; i < n * n; i++)
         a[i] = urand(&seed);
       hold(n, a, 0, "random");
@@ -259,7 +272,7 @@ static void test_random(int count)
   test_end();
   test_begin("small eig: random matrices at 1e+150 and 1e-150");
   for (n = 1; n <= NMAX; n++)
-    for (c = 0; c < count; c++) {
+    for (c = 0; c < at_order(count, n); c++) {
       double s = c % 2 ? 1e150 : 1e-150;
       for (i = 0; i < n * n; i++)
         a[i] = s * urand(&seed);
@@ -321,7 +334,7 @@ static void test_structured(int count)
   int n, c, i, j;
   test_begin("small eig: repeated and close eigenvalues (symmetric), Jordan blocks");
   for (n = 1; n <= NMAX; n++)
-    for (c = 0; c < count; c++) {
+    for (c = 0; c < at_order(count, n); c++) {
       for (i = 0; i < n; i++)
         w[i] = c % 2 ? 2.385 * (double)(i % 3) : 1.25 + 1e-10 * (double)i;
       symmetric(n, &seed, w, a);
@@ -387,7 +400,7 @@ static void test_isolated(int count)
   int n, c, i, j, zero = 0;
   test_begin("small eig: eigenvalues isolated by zero rows and columns, exactly");
   for (n = 2; n <= NMAX; n++)
-    for (c = 0; c < count; c++) {
+    for (c = 0; c < at_order(count, n); c++) {
       int z = (int)((urand(&seed) + 1.0) * 0.5 * n), col = c % 2;
       for (i = 0; i < n * n; i++)
         a[i] = urand(&seed);
@@ -457,7 +470,7 @@ static void test_split(int count)
   int n, c, i;
   test_begin("small eig: the two-step QR gives sphstab__hqr's bits");
   for (n = 1; n <= NMAX; n++)
-    for (c = 0; c < 4 * count; c++) {
+    for (c = 0; c < 4 * at_order(count, n); c++) {
       double a[NMAX * NMAX], b[NMAX * NMAX], v[NMAX * NMAX], v2[NMAX * NMAX];
       double wr[NMAX], wi[NMAX], wr2[NMAX], wi2[NMAX], wr3[NMAX], wi3[NMAX];
       double scale = ldexp(1.0, (int)(40.0 * urand(&seed)));
