@@ -445,8 +445,13 @@ int sphstab_criterion(const sphstab_scene *sc, double *value);
  * With the leapfrog and KDK, dt_max = 0 only when the scene is unstable;
  * with PEC and EPEC also when a stable or marginal scene has an undamped
  * mode.
- * Each of the three calls runs that search (cost O(n) per refinement
- * evaluation plus a pass over the planned grid). */
+ * The first of the three calls on a scene runs that search (cost O(n) per
+ * refinement evaluation plus a pass over the planned grid) and the scene
+ * keeps its answers: the others answer from them, until
+ * sphstab_scene_set_params, sphstab_scene_set_material or
+ * sphstab_scene_set_threads changes the scene and the next call searches
+ * again.  Calls on one scene from several threads are safe (the kept
+ * answers are under a lock). */
 int sphstab_dt_max(const sphstab_scene *sc, double *dt);
 
 /* The fastest-growing mode over theta in (0, pi] (1D): its theta and growth

@@ -424,6 +424,32 @@ int sphstab__result_rate(const sphstab_scene *s, const sphstab__result *res, dou
   return SPHSTAB_OK;
 }
 
+/* The one search of s, or its answers kept from the last call on s (the
+ * scene's setters forget them): sphstab_stability and then
+ * sphstab_max_growth_k, the usual pair, search once.  A failed search is
+ * not kept.  Two threads that both find nothing kept both search, and
+ * keep the same answers (the search's are the same on any number of
+ * threads). */
+static int search_kept(const sphstab_scene *s, sphstab__result *res)
+{
+  sphstab__grid *g = s->grid;
+  int st;
+  pthread_mutex_lock(&g->lock);
+  if (g->have_res) {
+    *res = g->res;
+    pthread_mutex_unlock(&g->lock);
+    return SPHSTAB_OK;
+  }
+  pthread_mutex_unlock(&g->lock);
+  if ((st = sphstab__search_run(s, res)) != SPHSTAB_OK)
+    return st;
+  pthread_mutex_lock(&g->lock);
+  g->res = *res;
+  g->have_res = 1;
+  pthread_mutex_unlock(&g->lock);
+  return SPHSTAB_OK;
+}
+
 int sphstab_stability(const sphstab_scene *s, sphstab_verdict *verdict, double *dt_max)
 {
   sphstab__result res;
@@ -431,7 +457,7 @@ int sphstab_stability(const sphstab_scene *s, sphstab_verdict *verdict, double *
   int st;
   if (s == NULL)
     return SPHSTAB_EINVAL;
-  if ((st = sphstab__search_run(s, &res)) != SPHSTAB_OK ||
+  if ((st = search_kept(s, &res)) != SPHSTAB_OK ||
       (st = sphstab__result_dt(s, &res, &dt)) != SPHSTAB_OK)
     return st;
   if (verdict)
@@ -454,7 +480,7 @@ int sphstab_max_growth_k(const sphstab_scene *s, double *theta, double *rate)
   int st;
   if (s == NULL || theta == NULL || rate == NULL)
     return SPHSTAB_EINVAL;
-  if ((st = sphstab__search_run(s, &res)) != SPHSTAB_OK)
+  if ((st = search_kept(s, &res)) != SPHSTAB_OK)
     return st;
   return sphstab__result_rate(s, &res, theta, rate);
 }

@@ -234,14 +234,7 @@ SPHSTAB_HIDDEN void sphstab__visit(sphstab__search *S, int st, sphstab__mode *md
 /* Two searches' records merged (the same rules). */
 SPHSTAB_HIDDEN void sphstab__search_merge(sphstab__search *S, const sphstab__search *part);
 
-/* The one search (search.c): verdict, dt_max (scene units; HUGE_VAL: no
- * limit), the fastest mode and its rate (scene units). */
-typedef struct {
-  sphstab_verdict verdict;
-  double dt_max;
-  double theta[3];
-  double rate;
-} sphstab__result;
+/* The one search (search.c) into res (core/internal.h's sphstab__result). */
 SPHSTAB_HIDDEN int sphstab__search_run(const sphstab_scene *s, sphstab__result *res);
 /* A result in the caller's units, as sphstab_stability gives dt_max and
  * sphstab_max_growth_k the mode and rate (EDOM when not representable):

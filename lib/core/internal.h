@@ -103,11 +103,26 @@ typedef struct sphstab__ndplan sphstab__ndplan;
  * the 1D shell recurrence, and the neighbour table of any lattice. */
 enum { SPHSTAB__SOURCE_SHELLS, SPHSTAB__SOURCE_TABLE, SPHSTAB__SOURCE_COUNT };
 
-/* The 1D search grid: sums[i - 1] at theta_i = pi i / ngrid, i = 1..ngrid,
- * filled on first use under lock (sphstab__grid_sums). */
+/* The one search's answers (analysis/search.c): verdict, dt_max (scene
+ * units; HUGE_VAL: no limit), the fastest mode and its rate (scene units). */
+typedef struct {
+  sphstab_verdict verdict;
+  double dt_max;
+  double theta[3];
+  double rate;
+} sphstab__result;
+
+/* What a scene keeps between calls, under lock: the 1D search grid,
+ * sums[i - 1] at theta_i = pi i / ngrid, i = 1..ngrid, filled on first use
+ * (sphstab__grid_sums), and the last search's answers (have_res: res
+ * holds them), which sphstab_stability and sphstab_max_growth_k share;
+ * every function that changes what a search answers (plan/scene.c's
+ * setters) clears have_res. */
 typedef struct {
   pthread_mutex_t lock;
   int ready;
+  int have_res;
+  sphstab__result res;
   sphstab__sums sums[];
 } sphstab__grid;
 

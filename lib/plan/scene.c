@@ -70,8 +70,16 @@ static int reserve(sphstab_scene *s, size_t n, int remedy)
     return 0;
   }
   s->grid->ready = 0;
+  s->grid->have_res = 0;
   s->gcap = ng;
   return 1;
+}
+
+/* s changed: its last search's answers are no longer its own. */
+static void forget_search(sphstab_scene *s)
+{
+  if (s->grid != NULL)
+    s->grid->have_res = 0;
 }
 
 /* The AS shells of the geometry of p (scene units): with f = W / W(dp),
@@ -327,8 +335,10 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
   if (!fresh && same_geometry(&q, &s->p)) {
     /* plan_scalars writes the scene only once every check has passed. */
     st = plan_scalars(s, &q, q.rho0, q.bulk_modulus);
-    if (st == SPHSTAB_OK)
+    if (st == SPHSTAB_OK) {
       s->p = q;
+      forget_search(s);
+    }
     return st;
   }
   /* New geometry: plan into a scratch scene so that a failure leaves s as
@@ -440,6 +450,7 @@ int sphstab_scene_set_threads(sphstab_scene *s, int threads)
   if (threads < 0)
     return SPHSTAB_EDOM;
   s->threads = threads;
+  forget_search(s); /* (the same answers on any number of threads, but searched again) */
   return SPHSTAB_OK;
 }
 
@@ -452,6 +463,7 @@ int sphstab__scene_set_lanes(sphstab_scene *s, int lanes)
   if (lanes > sphstab__cpu_lanes())
     return SPHSTAB_ENOTSUP;
   s->lanes = lanes;
+  forget_search(s);
   return SPHSTAB_OK;
 }
 
@@ -480,6 +492,7 @@ int sphstab__set_material(sphstab_scene *s, double rho0, double bulk_modulus)
   sphstab__material_store(s, ec, qr, qK, qdt, &co);
   s->p.rho0 = rho0;
   s->p.bulk_modulus = bulk_modulus;
+  forget_search(s);
   return SPHSTAB_OK;
 }
 
@@ -497,6 +510,7 @@ int sphstab__set_dt(sphstab_scene *s, double dt)
     return SPHSTAB_EDOM;
   s->p.dt = dt;
   s->q.dt = qdt;
+  forget_search(s);
   return SPHSTAB_OK;
 }
 
