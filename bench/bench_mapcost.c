@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analysis/source.h" /* white-box: sphstab__scene_images */
 #include "bench.h"
 #include "sphstab.h"
 
@@ -29,6 +30,15 @@
  * squares on the relative error, a coefficient that comes out negative
  * dropped; the table is printed as mapcost.c's initialisers, with the
  * worst measured-to-fitted ratio of each row.
+ *
+ * --fit-schemes: the scheme's extra seconds per mode visit (mapcost.c's
+ * visit_extra), in 2D (square, h/dx 1.3) and 3D (simple cubic, h/dx 1.2),
+ * each integrator, three kinds: a viscous fluid (alpha 0.5), an inviscid
+ * solid with a uniaxial prestress along x (G 0.5 K, s 0.01 K: S_eff not
+ * symmetric) and that solid with alpha 0.5; a search's CPU time (as for
+ * --fit, the mean over the two strains) less the base fluid's (no
+ * viscosity, leapfrog), over the model's zone points times the search's
+ * images (sphstab__scene_images).  Printed as VISIT_EXTRA_2D and _3D.
  *
  * Without --fit (make bench): whole maps, planned with sphstab_map_plan_
  * alloc and evaluated with sphstab_map_eval on one thread, the CPU time of
@@ -336,6 +346,81 @@ static int fit_all(void)
   return 0;
 }
 
+/* The mean search time over the two strains of p (a later search). */
+static double search_time(const sphstab_params *p)
+{
+  static const double strains[] = {-0.02, 0.02};
+  double t = 0.0;
+  size_t i;
+  for (i = 0; i < 2; i++) {
+    sphstab_scene *sc;
+    sphstab_cell c;
+    int st;
+    if ((sc = sphstab_scene_alloc(p, &st)) == NULL || set_state(sc, strains[i]) != SPHSTAB_OK) {
+      fprintf(stderr, "bench_mapcost: a scheme's scene: %s\n", sphstab_strerror(st));
+      sphstab_scene_free(sc);
+      return -1.0;
+    }
+    sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_VERDICT, &c); /* the plan */
+    t += 0.5 * eval_time(sc, NULL, SPHSTAB_CELL_VERDICT);
+    sphstab_scene_free(sc);
+  }
+  return t;
+}
+
+static int fit_schemes(void)
+{
+  static const struct {
+    int dim;
+    sphstab_lattice lat;
+    double hdx, zone_points;
+  } D[] = {{2, SPHSTAB_LATTICE_SQUARE, 1.3, 288.0}, {3, SPHSTAB_LATTICE_CUBIC, 1.2, 288.0}};
+  static const double axis[3] = {1.0, 0.0, 0.0};
+  size_t d;
+  int kind, it;
+  for (d = 0; d < 2; d++) {
+    sphstab_params p0 = scene_of(D[d].dim, D[d].lat, D[d].hdx);
+    double R = sphstab_kernel_support(sphstab_kernel_find("cubic")) * D[d].hdx, t0;
+    double Z = fmin(D[d].zone_points * pow(R + 1.0, (double)D[d].dim), 65536.0);
+    if ((t0 = search_time(&p0)) < 0.0)
+      return 1;
+    printf("#define VISIT_EXTRA_%dD \\\n    {", D[d].dim);
+    for (kind = 0; kind < 3; kind++) {
+      printf("%s{", kind ? ",\n     " : "");
+      for (it = 0; it < SPHSTAB_INTEGRATOR_COUNT; it++) {
+        sphstab_params p = p0;
+        double g[SPHSTAB__MAX_IMAGES][9], t, x;
+        sphstab_scene *sc;
+        int nimg = 1;
+        p.integrator = (sphstab_integrator)it;
+        p.alpha = kind != 1 ? 0.5 : 0.0;
+        if (kind >= 1) {
+          p.shear_modulus = 0.5 * p.bulk_modulus;
+          if (sphstab_prestress_deviator(SPHSTAB_PRESTRESS_UNIAXIAL, p.dim, axis,
+                                         0.01 * p.bulk_modulus, p.deviatoric_prestress) != 0)
+            return 1;
+        }
+        if ((sc = sphstab_scene_alloc(&p, NULL)) != NULL) {
+          nimg = sphstab__scene_images(sc, g);
+          sphstab_scene_free(sc);
+        }
+        if ((t = search_time(&p)) < 0.0)
+          return 1;
+        x = (t - t0) / (Z * (double)nimg);
+        fprintf(stderr,
+                "bench_mapcost: %dD kind %d integrator %d: search %.3g s (base %.3g s), %d "
+                "images, %.3e s a visit\n",
+                D[d].dim, kind, it, t, t0, nimg, x);
+        printf("%s%.3e", it ? ", " : "", x > 0.0 ? x : 0.0);
+      }
+      printf("}");
+    }
+    printf("}\n");
+    fflush(stdout);
+  }
+  return 0;
+}
+
 /* ----------------------------------------------------------------- maps */
 
 typedef struct {
@@ -388,8 +473,53 @@ static const map_case cases[] = {
      -0.02, 0.02, 1, 2, 0, TERM},
     {"--dim 3 --lattice fcc --hdx 5 --cols 1 --rows 1", 3, SPHSTAB_LATTICE_FCC, H, S, 5, 5, -0.02,
      -0.02, 1, 1, 0, TERM}};
+
+/* Maps of the schemes beyond the base fluid (mapcost.c's visit_extra): the
+ * map m with alpha, the integrator and, for solid, G = 0.5 K and a
+ * uniaxial prestress of 0.01 K along x. */
+typedef struct {
+  map_case m;
+  double alpha;
+  sphstab_integrator it;
+  int solid;
+} scheme_case;
+static const scheme_case scheme_cases[] = {
+    {{"--dim 2 --hdx 1:1.6 --cols 4 --rows 3 --alpha 0.5 --integrator kdk", 2,
+      SPHSTAB_LATTICE_SQUARE, H, S, 1, 1.6, -0.02, 0.02, 4, 3, 0, TERM},
+     0.5,
+     SPHSTAB_INTEGRATOR_KDK,
+     0},
+    {{"--dim 2 --lattice hexagonal --hdx 1:1.6 --cols 2 --rows 2 --shear-modulus 0.5 --prestress "
+      "uniaxial --alpha 0.5 --integrator kdk",
+      2, SPHSTAB_LATTICE_HEXAGONAL, H, S, 1, 1.6, -0.02, 0.02, 2, 2, 0, TERM},
+     0.5,
+     SPHSTAB_INTEGRATOR_KDK,
+     1},
+    {{"--dim 3 --hdx 1:1.6 --cols 2 --rows 2 --alpha 0.5 --integrator pec", 3,
+      SPHSTAB_LATTICE_CUBIC, H, S, 1, 1.6, -0.02, 0.02, 2, 2, 0, TERM},
+     0.5,
+     SPHSTAB_INTEGRATOR_PEC,
+     0},
+    {{"--dim 3 --lattice fcc --hdx 1.2:2 --cols 2 --rows 2 --alpha 0.5", 3, SPHSTAB_LATTICE_FCC, H,
+      S, 1.2, 2, -0.02, 0.02, 2, 2, 0, TERM},
+     0.5,
+     SPHSTAB_INTEGRATOR_LEAPFROG,
+     0},
+    {{"--dim 3 --hdx 1.2:1.6 --cols 2 --rows 2 --shear-modulus 0.5 --prestress uniaxial", 3,
+      SPHSTAB_LATTICE_CUBIC, H, S, 1.2, 1.6, -0.02, 0.02, 2, 2, 0, TERM},
+     0.0,
+     SPHSTAB_INTEGRATOR_LEAPFROG,
+     1},
+    {{"--dim 3 --lattice bcc --hdx 1.1 --cols 1 --rows 1 --shear-modulus 0.5 --prestress "
+      "uniaxial --alpha 0.5 --integrator kdk",
+      3, SPHSTAB_LATTICE_BCC, H, S, 1.1, 1.1, 0.01, 0.01, 1, 1, 0, TERM},
+     0.5,
+     SPHSTAB_INTEGRATOR_KDK,
+     1}};
 #undef H
 #undef S
+
+#define NCASES (sizeof cases / sizeof cases[0])
 
 int main(int argc, char **argv)
 {
@@ -398,15 +528,17 @@ int main(int argc, char **argv)
   int st, n = 0, met = 0;
   if (argc == 2 && strcmp(argv[1], "--fit") == 0)
     return fit_all();
-  if ((st = bench_args(argc, argv, 1, "[--fit | OUT.tsv]\n")) >= 0)
+  if (argc == 2 && strcmp(argv[1], "--fit-schemes") == 0)
+    return fit_schemes();
+  if ((st = bench_args(argc, argv, 1, "[--fit | --fit-schemes | OUT.tsv]\n")) >= 0)
     return st;
   if (argc > 1 && (tsv = bench_open(argv[1])) == NULL)
     return 1;
   printf("| `sphstab-map` arguments (2D/3D: summation density, symmetric form) | cells | estimated "
          "s | measured s | measured / estimated |\n");
   printf("| --- | --- | --- | --- | --- |\n");
-  for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-    const map_case *m = &cases[i];
+  for (i = 0; i < NCASES + sizeof scheme_cases / sizeof scheme_cases[0]; i++) {
+    const map_case *m = i < NCASES ? &cases[i] : &scheme_cases[i - NCASES].m;
     sphstab_params p = scene_of(m->dim, m->lat, 1.3);
     sphstab_map_spec s;
     sphstab_map_plan *mp;
@@ -426,6 +558,18 @@ int main(int argc, char **argv)
     s.one_mode = m->one_mode;
     s.theta[0] = 1.0;
     s.what = m->what;
+    if (i >= NCASES) {
+      static const double axis[3] = {1.0, 0.0, 0.0};
+      const scheme_case *c = &scheme_cases[i - NCASES];
+      p.alpha = c->alpha;
+      p.integrator = c->it;
+      if (c->solid) {
+        p.shear_modulus = 0.5 * p.bulk_modulus;
+        if (sphstab_prestress_deviator(SPHSTAB_PRESTRESS_UNIAXIAL, p.dim, axis,
+                                       0.01 * p.bulk_modulus, p.deviatoric_prestress) != 0)
+          return 1;
+      }
+    }
     if ((mp = sphstab_map_plan_alloc(&p, &s, &e)) == NULL) {
       fprintf(stderr, "bench_mapcost: %s: %s (%s)\n", m->args, e.reason ? e.reason : "",
               e.field ? e.field : "");

@@ -428,6 +428,38 @@ static void test_limits_and_cost(void)
     check_int(sphstab_cell_cost(NULL, NULL, SPHSTAB_CELL_ALL, &plan, NULL), SPHSTAB_EINVAL, "NULL");
     check_int(sphstab_cell_cost(&p, NULL, 0x20U, &plan, NULL), SPHSTAB_EINVAL, "mask");
   }
+  /* The scheme's share (2D/3D): viscosity, KDK's exact limit and a
+   * prestress (its images of the wedge) each cost more than the base
+   * fluid's cell, in 1D nothing; the one-mode cell pays one visit's. */
+  for (i = 1; i <= 3; i++) {
+    static const double axis[3] = {1.0, 0.0, 0.0};
+    sphstab_params p = base(0, 2, 1, 0.0, 1.3), q;
+    double c0, c1, cv, ck, cs, csv, th[3] = {1.1, 0.7, 0.3}, plan;
+    p.dim = i;
+    sphstab_cell_cost(&p, NULL, SPHSTAB_CELL_VERDICT, &plan, &c0);
+    sphstab_cell_cost(&p, th, SPHSTAB_CELL_VERDICT, &plan, &c1);
+    q = p;
+    q.alpha = 0.5;
+    sphstab_cell_cost(&q, NULL, SPHSTAB_CELL_VERDICT, &plan, &cv);
+    q.integrator = SPHSTAB_INTEGRATOR_KDK;
+    sphstab_cell_cost(&q, NULL, SPHSTAB_CELL_VERDICT, &plan, &ck);
+    q = p;
+    q.shear_modulus = 0.5 * q.bulk_modulus;
+    check_int(sphstab_prestress_deviator(SPHSTAB_PRESTRESS_UNIAXIAL, i, axis, 0.01 * q.bulk_modulus,
+                                         q.deviatoric_prestress),
+              SPHSTAB_OK, "%dD: a uniaxial prestress", i);
+    sphstab_cell_cost(&q, NULL, SPHSTAB_CELL_VERDICT, &plan, &cs);
+    q.alpha = 0.5;
+    sphstab_cell_cost(&q, th, SPHSTAB_CELL_VERDICT, &plan, &csv);
+    if (i == 1)
+      check_true(cv == c0 && ck == c0 && cs == c0,
+                 "1D: the scheme does not change the estimate (%g, %g, %g, %g)", c0, cv, ck, cs);
+    else
+      check_true(cv > 2.0 * c0 && ck > cv && cs > c0 && csv > c1,
+                 "%dD: viscous %g, with KDK %g, prestressed %g > base %g; a viscous prestressed "
+                 "mode %g > %g",
+                 i, cv, ck, cs, c0, csv, c1);
+  }
   test_end();
 }
 

@@ -203,13 +203,17 @@ double sphstab_h_over_dx_limit(const sphstab_kernel *k);
  * *cell for one sphstab_cell_eval(sc, theta, what) on it
  * (theta NULL or not, as the call will have it).  It is the map plan's
  * cost model (sphstab_map_plan_cost) for one scene: by dimension and
- * lattice, from the support radius kappa h/dx, its constants measured on
+ * lattice, from the support radius kappa h/dx, in 2D/3D also by scheme
+ * (viscosity, a non-symmetric S_eff, the integrator, the images of the
+ * zone's wedge a prestress adds), its constants measured on
  * the machine of docs/benchmarks.md ("The map's cost model"), meant for
  * deciding before a long computation, not for timing; where every mode is
  * neutral to round-off at hundreds of shells (wendland-c6 beyond 256
  * shells) the searches refine round-off noise and take tens of times
  * longer.  EINVAL, EDOM or ENOTSUP as sphstab_params_check (p.dt is not
- * used); either output may be NULL.  O(1). */
+ * used); either output may be NULL.  O(1), but for a prestressed 2D/3D
+ * solid, whose images come from a scene of p (a neighbour table planned
+ * and freed). */
 int sphstab_cell_cost(const sphstab_params *p, const double *theta, unsigned what, double *plan,
                       double *cell);
 

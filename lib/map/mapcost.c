@@ -1,6 +1,7 @@
 /* mapcost.c: the map's cost model: seconds per scene plan and per cell, by dimension and lattice, from the support radius; its constants measured by bench/bench_mapcost --fit. */
 #include <float.h>
 
+#include "analysis/source.h"
 #include "map/mapplan.h"
 
 /*
@@ -24,6 +25,18 @@
  *     extrema by O(N) evaluations, c0 + c1 Z + c2 N; the criterion and a
  *     single mode c0 + c1 N (a scene of single modes plans no zone grid:
  *     its plan is the scene's allocation alone, c0 + c1 N, its own row).
+ *
+ * The scheme adds to each mode's algebra (2D/3D): a viscous mode off the
+ * symmetry lines, a solid's non-symmetric S_eff (a deviatoric prestress)
+ * and per-particle artificial stress take the general path (QRs of small
+ * companions and pencils, KDK's exact pair-crossing limit, PEC's and
+ * EPEC's semi-discrete roots), microseconds to a hundred a mode where the
+ * base fluid's closed forms take a few hundred ns.  Each visit of a mode
+ * (a zone grid point, or a single mode) costs visit_extra more, by
+ * dimension, integrator and kind (viscous; non-symmetric; both), and a
+ * prestress whose symmetry is lower than the lattice's makes the search
+ * pass over n_img images of the wedge (analysis/images.c), each image's
+ * modes the algebra again: a search's Z term is (c1 + visit_extra) Z n_img.
  *
  * zone_points is (2 N0)^d rho / |G|: the Brillouin zone's volume
  * (2 pi)^d rho (rho the lattice points per dx^d) over the point group's
@@ -84,6 +97,54 @@ static const lattice_cost costs[SPHSTAB_LATTICE_COUNT] = {
 #define CELL_SECONDS 2.345e-07
 #define STATE_SECONDS 1.827e-07
 
+/* The scheme's extra seconds per mode visit (2D, 3D), by kind (viscous;
+ * non-symmetric without viscosity; both) and integrator (leapfrog, KDK,
+ * PEC, EPEC), over the base fluid's: measured by bench/bench_mapcost
+ * --fit-schemes (square lattice at h/dx 1.3, simple cubic at 1.2; a
+ * uniaxial prestress along x; 24 Dec 2026, the machine loaded). */
+/* clang-format off */
+static const double visit_extra[2][3][SPHSTAB_INTEGRATOR_COUNT] = {
+    {{1.732e-06, 6.714e-06, 3.271e-06, 2.771e-06},
+     {1.018e-06, 1.550e-06, 2.272e-06, 1.518e-06},
+     {4.761e-06, 2.136e-05, 2.912e-06, 2.489e-06}},
+    {{3.661e-06, 1.186e-05, 5.958e-06, 5.368e-06},
+     {2.207e-06, 4.689e-06, 3.198e-06, 2.260e-06},
+     {1.432e-05, 1.002e-04, 7.270e-06, 6.822e-06}}};
+/* clang-format on */
+
+/* The kind of p's modes for visit_extra: -1 the base (symmetric, no
+ * viscosity: closed forms), 0 viscous, 1 non-symmetric (a deviatoric
+ * prestress, per-particle artificial stress), 2 both; 1D is the base. */
+static int scheme_kind(const sphstab_params *p)
+{
+  int a, pre = 0, visc = p->alpha > 0.0;
+  int nonsym = 0;
+  if (p->dim == 1)
+    return -1;
+  for (a = 0; a < 9; a++)
+    pre |= p->deviatoric_prestress[a] != 0.0;
+  nonsym = pre || ((p->as_epsilon > 0.0 || p->as_epsilon_c > 0.0) && !p->as_frozen);
+  return nonsym ? (visc ? 2 : 1) : (visc ? 0 : -1);
+}
+
+/* The images of the wedge a search of p visits (1 without a prestress;
+ * else from a scene of p, 1 if it cannot be planned). */
+static int images_of(const sphstab_params *p)
+{
+  double g[SPHSTAB__MAX_IMAGES][9];
+  sphstab_scene *sc;
+  int a, n = 1, pre = 0;
+  for (a = 0; a < 9; a++)
+    pre |= p->deviatoric_prestress[a] != 0.0;
+  if (p->dim == 1 || !pre)
+    return 1;
+  if ((sc = sphstab_scene_alloc(p, NULL)) != NULL) {
+    n = sphstab__scene_images(sc, g);
+    sphstab_scene_free(sc);
+  }
+  return n > 0 ? n : 1;
+}
+
 /* The model's parts for one scene geometry. */
 typedef struct {
   double plan, search, criterion, mode, mode_fast;
@@ -106,7 +167,10 @@ static void scene_costs(const sphstab_params *p, int one_mode, scene_cost *c)
 {
   const lattice_cost *L = &costs[lattice_of(p)];
   const sphstab_kernel *k = p->kernel != NULL ? p->kernel : sphstab_kernel_find("cubic");
-  double R = sphstab_kernel_support(k) * p->h / p->dx, b1, b2, s1, s2, m1;
+  double R = sphstab_kernel_support(k) * p->h / p->dx, b1, b2, s1, s2, m1, extra = 0.0;
+  int kind = scheme_kind(p), it = (int)p->integrator;
+  if (kind >= 0 && it >= 0 && it < SPHSTAB_INTEGRATOR_COUNT)
+    extra = visit_extra[p->dim - 2][kind][it];
   if (p->dim == 1) {
     double n = floor(R * (1.0 + 4.0 * DBL_EPSILON));
     b1 = s1 = m1 = n;
@@ -122,9 +186,11 @@ static void scene_costs(const sphstab_params *p, int one_mode, scene_cost *c)
     c->plan = L->alloc[0] + L->alloc[1] * b1;
   else
     c->plan = L->plan[0] + L->plan[1] * b1 + L->plan[2] * b2;
-  c->search = L->search[0] + L->search[1] * s1 + L->search[2] * s2;
+  if (p->dim > 1 && !one_mode)
+    s1 *= (double)images_of(p);
+  c->search = L->search[0] + (L->search[1] + extra) * s1 + L->search[2] * s2;
   c->criterion = L->criterion[0] + L->criterion[1] * m1;
-  c->mode = L->mode[0] + L->mode[1] * m1;
+  c->mode = L->mode[0] + extra + L->mode[1] * m1;
   c->mode_fast = p->dim == 1 ? L->mode[0] : c->mode;
 }
 
