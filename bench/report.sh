@@ -606,9 +606,13 @@ cat >> "$out" <<EOF
 dimension and lattice: per scene its plan (1D: the search grid; 2D/3D: the
 neighbour table and the zone grid, or the neighbour table alone for a scene
 asked single modes), per cell the searches, the criterion or
-the single modes.  Its constants are measured, not chosen: \`$B/bench/bench_mapcost
+the single modes; in 2D/3D each mode visit adds the scheme's own algebra
+(viscosity, a non-symmetric S_eff, the integrator) and a prestress of lower
+symmetry than the lattice multiplies the zone grid's visits by its images.
+Its constants are measured, not chosen: \`$B/bench/bench_mapcost
 --fit\` times the library's calls across h/dx on every lattice and prints the
-table of lib/map/mapcost.c (rerun it when the analysis changes speed).  Below,
+table of lib/map/mapcost.c, \`--fit-schemes\` the schemes' extra per visit
+(rerun them when the analysis changes speed).  Below,
 whole maps (\`sphstab_map_eval\` on one thread, in CPU seconds of that thread:
 the machine is shared; load average before / after $costload0 / $costload1)
 against the estimate, which is meant to be within a factor of 3.
@@ -623,3 +627,9 @@ echo "bench: a growth-rate map from Python against C (bench_pymap.py) ..." >&2
 printf '\n' >> "$out"
 PYTHONPATH=python PYTHONDONTWRITEBYTECODE=1 SPHSTAB_LIBRARY="$B/libsphstab.so.2" \
   "${PYTHON:-/usr/bin/python3}" bench/bench_pymap.py "$B/bench/bench_pymap" >> "$out"
+
+# This tree against release 0.2.0, built from the clone's history (bench/against020.sh says how):
+# its own section, appended to the report.
+B=$B BENCH_CC="${BENCH_CC:-cc}" BENCH_CFLAGS="${BENCH_CFLAGS:--O2}" BENCH_LIBS="${BENCH_LIBS:-}" \
+  sh bench/against020.sh "$tmp/v020.md"
+cat "$tmp/v020.md" >> "$out"

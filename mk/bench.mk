@@ -2,7 +2,9 @@
 # part of make test: timings never are.  Takes about two minutes of CPU (most
 # of it the simulated rows of bench_error_time, plus the callgrind counts of
 # bench_speed and of bench_sim --only, about a minute, when valgrind is
-# installed; longer on a loaded machine).
+# installed; then bench/against020.sh builds release 0.2.0 from the clone's
+# history and measures the 2D/3D figures against it, about a minute more;
+# longer on a loaded machine).
 # make bench writes the report under $(B)/bench/report/ (benchmarks.md and
 # figures/bench_error_time.png), since its timings change on every run;
 # make update-bench copies them over the committed docs/.
@@ -19,7 +21,7 @@ $(B)/bench/%: bench/%.c $(STATIC)
 
 bench: $(BENCH_BIN) $(B)/sphstab-map
 	@if [ "$(SANITIZE)" = 1 ]; then echo "make bench: not with SANITIZE=1 (sanitized timings)"; exit 1; fi
-	@B=$(B) BENCH_OUT=$(BENCH_OUT) BENCH_CC='$(CC)' BENCH_CFLAGS='$(CFLAGS)' GNUPLOT='$(GNUPLOT)' \
+	@B=$(B) BENCH_OUT=$(BENCH_OUT) BENCH_CC='$(CC)' BENCH_CFLAGS='$(CFLAGS)' BENCH_LIBS='$(LIBS)' GNUPLOT='$(GNUPLOT)' \
 	    sh bench/report.sh
 
 update-bench: bench
