@@ -31,7 +31,9 @@
  *    alpha 0.5, epsilon 0.01: no mode grows for small dt, so dt_max is
  *    finite and set by the viscous term).  Timed: sphstab_scene_alloc, the
  *    first search (it plans the zone grid: sphstab_max_growth_k), and
- *    further searches (median of REPS: sphstab_max_growth_k, sphstab_dt_max).
+ *    further searches (median of REPS: sphstab_max_growth_k, sphstab_dt_max,
+ *    each after search_again, so that it searches rather than answering
+ *    from the scene's kept answers).
  *    The dense scan: a Cartesian grid of NSCAN2^2 (2D) or NSCAN3^3 (3D)
  *    points over a box that holds the first zone (|theta_a| <= pi on the
  *    square and simple cubic lattices, 4 pi/3 x 2 pi/sqrt 3 on the
@@ -56,15 +58,16 @@
  * alpha 0; rate_k_visc: alpha 0.5; NMODE modes each) or of table 2
  * (search: the first sphstab_max_growth_k of the rate scene, which plans
  * its zone grid; dt_max: a sphstab_dt_max of the viscous dt scene after a
- * first one, untimed, has planned its grid: the general path at every
- * grid point), and prints the CPU time of that part alone
+ * first one, untimed, has planned its grid, and search_again: the general
+ * path at every grid point), and prints the CPU time of that part alone
  * (CLOCK_PROCESS_CPUTIME_ID).  solid_search is a viscous elastic solid
  * whose M is not symmetric (the general path with the exact dt limit):
  * the symmetric form, summation density, shear modulus 0.3 K, total
  * stress diag(0.05, 0.01, 0) times the
  * scene's density, alpha 1, dt 0.1 h (c = 1), the integrator KDK unless
  * leapfrog is given; timed: sphstab_stability (verdict and dt_max) and
- * sphstab_max_growth_k, the grid planned by the first of them.  It prints
+ * sphstab_max_growth_k, the grid planned by the first of them (since 0.3.0
+ * one search: the second call answers from the scene's kept answers).  It prints
  * the verdict, dt_max, the rate and its mode to 17 digits, so that two
  * builds can be compared for the same answers.
  */
@@ -140,6 +143,15 @@ fail:
 
 /* ns per call of f over the modes th (NMODE x 3), median of REPS passes. */
 typedef int (*mode_fn)(const sphstab_scene *, const double *, double *);
+
+/* A later search of sc must search: since 0.3.0 a scene keeps its last
+ * search's answers for the next call, and a setter (here set_threads with
+ * sc's own count, which keeps the zone grid) makes it search again; in
+ * 0.2.0, which kept nothing, the call changes nothing. */
+static void search_again(sphstab_scene *sc)
+{
+  sphstab_scene_set_threads(sc, sphstab_scene_threads(sc));
+}
 
 static int rs_call(const sphstab_scene *sc, const double *th, double *out)
 {
@@ -284,6 +296,7 @@ static int search_table(FILE *tsv)
       st = sphstab_max_growth_k(s0, theta, &rate);
       tfirst = now() - t0;
       for (rep = 0; rep < REPS && st == SPHSTAB_OK; rep++) {
+        search_again(s0);
         t0 = now();
         st = sphstab_max_growth_k(s0, theta, &rate);
         ts[rep] = now() - t0;
@@ -291,6 +304,7 @@ static int search_table(FILE *tsv)
       if (st == SPHSTAB_OK)
         st = sphstab_dt_max(s1, &dt); /* plans s1's zone grid */
       for (rep = 0; rep < REPS && st == SPHSTAB_OK; rep++) {
+        search_again(s1);
         t0 = now();
         st = sphstab_dt_max(s1, &dt);
         td[rep] = now() - t0;
@@ -430,8 +444,10 @@ static int only(const char *what, const char *lat, const char *eta_s, const char
                         strcmp(what, "rate_k_visc") == 0 ? 0.5 : 0.0, 0.1);
   if (sc == NULL)
     return 1;
-  if (dtm)
+  if (dtm) {
     st = sphstab_dt_max(sc, out); /* plans the grid */
+    search_again(sc);
+  }
   t0 = cpu_now();
   if (search)
     st = sphstab_max_growth_k(sc, theta, out);

@@ -4,6 +4,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "sphstab.h"
 
@@ -18,6 +19,29 @@ static inline sphstab_scene *scene_or_exit(const sphstab_params *p)
     exit(2);
   }
   return s;
+}
+
+/* The one search's answers as the public calls give them: the two calls'
+ * statuses, the verdict, dt_max, the fastest mode and its rate; zeroed
+ * first, so that two of them compare bit for bit with memcmp. */
+typedef struct {
+  int st_stab, st_grow;
+  sphstab_verdict v;
+  double dt_max, theta[3], rate;
+} search_answers;
+
+/* sc's answers: sphstab_stability first, or sphstab_max_growth_k first
+ * when growth_first. */
+static inline search_answers search_answers_of(const sphstab_scene *sc, int growth_first)
+{
+  search_answers a;
+  memset(&a, 0, sizeof a);
+  if (growth_first)
+    a.st_grow = sphstab_max_growth_k(sc, a.theta, &a.rate);
+  a.st_stab = sphstab_stability(sc, &a.v, &a.dt_max);
+  if (!growth_first)
+    a.st_grow = sphstab_max_growth_k(sc, a.theta, &a.rate);
+  return a;
 }
 
 /* A simulation of n particles for p, or exit(2) with the reason. */

@@ -26,51 +26,33 @@
  * and in tension (unstable).
  */
 
-typedef struct {
-  int st1, st2;
-  sphstab_verdict v;
-  double dt, theta[3], rate;
-} answers;
-
-/* The two calls in the order given (0: stability first). */
-static answers ask(const sphstab_scene *sc, int order)
+static int same(const search_answers *a, const search_answers *b)
 {
-  answers a;
-  memset(&a, 0, sizeof a);
-  if (order == 0) {
-    a.st1 = sphstab_stability(sc, &a.v, &a.dt);
-    a.st2 = sphstab_max_growth_k(sc, a.theta, &a.rate);
-  } else {
-    a.st2 = sphstab_max_growth_k(sc, a.theta, &a.rate);
-    a.st1 = sphstab_stability(sc, &a.v, &a.dt);
-  }
-  return a;
+  return memcmp(a, b, sizeof *a) == 0;
 }
 
-static int same(const answers *a, const answers *b) { return memcmp(a, b, sizeof *a) == 0; }
-
 /* The answers of a fresh scene of p. */
-static answers fresh(const sphstab_params *p)
+static search_answers fresh(const sphstab_params *p)
 {
   sphstab_scene *sc = scene_or_exit(p);
-  answers a = ask(sc, 0);
+  search_answers a = search_answers_of(sc, 0);
   sphstab_scene_free(sc);
   return a;
 }
 
 /* After a setter: the scene's answers are fresh(p), and differ from old. */
-static void check_after(sphstab_scene *sc, int st, const sphstab_params *p, const answers *old,
-                        const char *what, const char *setter)
+static void check_after(sphstab_scene *sc, int st, const sphstab_params *p,
+                        const search_answers *old, const char *what, const char *setter)
 {
-  answers now, want = fresh(p);
+  search_answers now, want = fresh(p);
   check_int(st, SPHSTAB_OK, "%s: %s", what, setter);
-  now = ask(sc, 0);
-  check_true(now.st1 == SPHSTAB_OK && now.st2 == SPHSTAB_OK, "%s: after %s: the searches", what,
-             setter);
+  now = search_answers_of(sc, 0);
+  check_true(now.st_stab == SPHSTAB_OK && now.st_grow == SPHSTAB_OK, "%s: after %s: the searches",
+             what, setter);
   check_true(same(&now, &want),
              "%s: after %s: a fresh scene's answers (dt_max %.17g / %.17g, "
              "rate %.17g / %.17g)",
-             what, setter, now.dt, want.dt, now.rate, want.rate);
+             what, setter, now.dt_max, want.dt_max, now.rate, want.rate);
   check_true(!same(&want, old), "%s: %s changes an answer (else this check proves nothing)", what,
              setter);
 }
@@ -79,21 +61,21 @@ static void one(sphstab_params p, double rho, const char *what)
 {
   sphstab_params t = p, q;
   sphstab_scene *sc;
-  answers a0, a1, a;
+  search_answers a0, a1, a;
   tc_strain(&p, rho, 0.01);
   tc_strain(&t, rho, -0.01);
   sc = scene_or_exit(&p);
-  a0 = ask(sc, 0);
-  check_true(a0.st1 == SPHSTAB_OK && a0.st2 == SPHSTAB_OK && a0.v != SPHSTAB_UNSTABLE &&
-                 a0.dt < HUGE_VAL,
-             "%s: compression: the searches, not unstable, a finite dt_max (%g)", what, a0.dt);
-  a = ask(sc, 1);
+  a0 = search_answers_of(sc, 0);
+  check_true(a0.st_stab == SPHSTAB_OK && a0.st_grow == SPHSTAB_OK && a0.v != SPHSTAB_UNSTABLE &&
+                 a0.dt_max < HUGE_VAL,
+             "%s: compression: the searches, not unstable, a finite dt_max (%g)", what, a0.dt_max);
+  a = search_answers_of(sc, 1);
   check_true(same(&a, &a0), "%s: asked again, in the other order: the same answers", what);
   a1 = fresh(&p);
   check_true(same(&a1, &a0), "%s: a fresh scene's answers", what);
   {
     sphstab_scene *s2 = scene_or_exit(&p);
-    a = ask(s2, 1);
+    a = search_answers_of(s2, 1);
     sphstab_scene_free(s2);
     check_true(same(&a, &a0), "%s: max_growth_k first on a fresh scene: the same answers", what);
   }
@@ -102,37 +84,37 @@ static void one(sphstab_params p, double rho, const char *what)
   q = t;
   q.dx = -1.0;
   check_true(sphstab_scene_set_params(sc, &q) != SPHSTAB_OK, "%s: dx < 0 refused", what);
-  a = ask(sc, 0);
+  a = search_answers_of(sc, 0);
   check_true(same(&a, &a0), "%s: after a refused set_params: the same answers", what);
 
   /* The same geometry, another strain (tension: unstable). */
   check_after(sc, sphstab_scene_set_params(sc, &t), &t, &a0, what, "set_params (tension)");
-  a1 = ask(sc, 0);
+  a1 = search_answers_of(sc, 0);
   check_true(a1.v == SPHSTAB_UNSTABLE, "%s: tension is unstable", what);
   /* Another dt (the unstable rate is the scheme's at dt). */
   q = t;
   q.dt = 0.5 * t.dt;
   check_after(sc, sphstab_scene_set_params(sc, &q), &q, &a1, what, "set_params (dt / 2)");
   /* The map's dt update. */
-  a = ask(sc, 0);
+  a = search_answers_of(sc, 0);
   check_after(sc, sphstab__set_dt(sc, t.dt), &t, &a, what, "sphstab__set_dt");
   /* A new geometry (h/dx 1.1 larger). */
   q = t;
   q.h = 1.1 * t.h;
   check_after(sc, sphstab_scene_set_params(sc, &q), &q, &a1, what, "set_params (h 1.1x)");
   /* The material: back to compression through rho0, by both entry points. */
-  a = ask(sc, 0);
+  a = search_answers_of(sc, 0);
   q.rho0 = p.rho0;
   check_after(sc, sphstab_scene_set_material(sc, q.rho0, q.bulk_modulus), &q, &a, what,
               "set_material (compression)");
-  a = ask(sc, 0);
+  a = search_answers_of(sc, 0);
   q.rho0 = t.rho0;
   check_after(sc, sphstab__set_material(sc, q.rho0, q.bulk_modulus), &q, &a, what,
               "sphstab__set_material (tension)");
   /* Threads: the same answers. */
-  a = ask(sc, 0);
+  a = search_answers_of(sc, 0);
   check_int(sphstab_scene_set_threads(sc, 2), SPHSTAB_OK, "%s: set_threads(2)", what);
-  a1 = ask(sc, 0);
+  a1 = search_answers_of(sc, 0);
   check_true(same(&a1, &a), "%s: on 2 threads: the same answers", what);
   sphstab_scene_free(sc);
 }

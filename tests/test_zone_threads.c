@@ -8,23 +8,15 @@
 
 static int same(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
 
-typedef struct {
-  int st_stab, st_grow;
-  sphstab_verdict v;
-  double dt_max, theta[3], rate;
-} answer;
-
 /* The searches of a fresh scene of p on `threads` threads (the zone grid
  * is planned by the first of them, on the same threads). */
-static answer run(const sphstab_params *p, int threads)
+static search_answers run(const sphstab_params *p, int threads)
 {
-  answer a;
+  search_answers a;
   sphstab_scene *s = scene_or_exit(p);
-  memset(&a, 0, sizeof a);
   check_int(sphstab_scene_set_threads(s, threads), SPHSTAB_OK, "set_threads %d", threads);
   check_int(sphstab_scene_threads(s), threads, "threads %d kept", threads);
-  a.st_stab = sphstab_stability(s, &a.v, &a.dt_max);
-  a.st_grow = sphstab_max_growth_k(s, a.theta, &a.rate);
+  a = search_answers_of(s, 0);
   sphstab_scene_free(s);
   return a;
 }
@@ -81,7 +73,7 @@ int main(void)
   for (il = 0; il < 5; il++)
     for (d = 1; d < (il < 2 ? 3u : 2u); d++)
       for (ih = 0; ih < 2; ih++) {
-        answer one, many;
+        search_answers one, many;
         if (quick && (il == 2 || il == 4))
           continue;
         sphstab_params_init(&p);
