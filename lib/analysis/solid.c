@@ -29,11 +29,70 @@
  * and per-particle artificial stress (the shear term is -(m^2 / rho^3) G
  * (|t|^2 I + t t^T / 3)); otherwise the general path.  The round-off rule
  * is the fluid's (neighbours.c) with the matrices' row norms in place of
- * the scalars, and the stress block's term bounded by (m^2 / rho^3) (4G +
- * 2 |S0|) times the magnitudes of the t's; an imaginary part of an
- * eigenvalue of S_eff below 1e-7 |S_eff| is taken as the splitting of a
- * defective pair by round-off (it splits like sqrt(eps)), not as flutter.
+ * the scalars, and the products of two sums (N delta^T and Ns P) bounded
+ * through the computed |t| and t's error rather than t's magnitudes
+ * (tol_products below); an imaginary part of an eigenvalue of S_eff below
+ * 1e-7 |S_eff| is taken as the splitting of a defective pair by round-off
+ * (it splits like sqrt(eps)), not as flutter.
  */
+
+/* The round-off of the terms of M that are products of two lattice sums,
+ * N delta^T and Ns P (scales: neighbours.c's; the rule's factor 8).  The
+ * computed t^ = t + e is off by |e| <= et = (zt / 16) tabs + terr: the
+ * sum's rounding, (n + 4) u tabs (u = eps / 2, zt = 16 (n + 4) u), and the
+ * phases' error; t_AS^ by eA likewise, delta^ by ed = (zt / 16) dscale +
+ * derr.  A product B(a, b) of two sums, linear in each (Ns from t and
+ * t_AS, P from t; N from t and t_AS, delta^T from t), obeys |B(a, b)| <=
+ * c q(a) |b| in row norm with the rule's constants: for Ns P, c = ps =
+ * ns w (4G + 2 |S0|) (ns = m / rho^2, w = m / rho) and q(a) = 2 |a| + dgn
+ * |a_AS|, since |Ns(a)| <= ns q(a) (dgn: DG's row norm over every
+ * component, plan/solid.c) and |P(b)| <= w (4G + 2 |S0|) |b| (2G |dev| <=
+ * 2 sqrt(3) G |b|, |A S0 - S0 A| <= 2 |S0| |b|); for N delta^T, aqn |a|
+ * |b| + aqAn |a_AS| |b| (its row norm |N|_inf |delta|_1 is within sqrt(d)
+ * of that: the factor 8 covers it).  Exactly,
+ *
+ *   B(t^, t^) - B(t, t) = B(e, t^) + B(t, e),
+ *
+ * so the error is at most c (q(e) |t^| + q(t) |e|) <= c (eq tau + q et),
+ * eq = 2 et + dgn eA, q = 2 tau + dgn tauA, for any tau >= |t^|, |t|:
+ * tau = min(|t^| + et, tabs) (tabs > |t^| by far: each gabs_j is |W'_j|
+ * plus the kernel's largest |W'|), tauA likewise.  The product's own
+ * rounding, a few eps of c q |t^|, is within the (zt / 16) parts.  Where
+ * t does not cancel (tau = tabs) this is the rule's bound before, zt c
+ * tabs tq + 8 c (terr tq + tabs te) (tq = 2 tabs + dgn tabsA, te = 2 terr
+ * + dgn terrA), without its 8 c terr te; where it does (|t| << tabs near a
+ * zone corner, t(K) = 0 with every term of the sum nonzero) it falls with
+ * |t^| to 2 c et^2, t(K)'s noise squared, where c zt tabs^2 was up to
+ * 1e10 times the true rounding (tests/test_solid_tol.c). */
+static double tol_products(const sphstab_scene *s, const sphstab__ksums *u,
+                           const sphstab__kxsums *x, const double *delta, double dscale,
+                           double derr, double zt)
+{
+  const sphstab__solidc *sd = &s->sd;
+  int d = s->nd->d, as = s->as_on && x != NULL, a;
+  double z = zt / 16.0, tn = 0.0, tnA = 0.0, dn = 0.0, et, eA = 0.0, ed, tau, tauA = 0.0, taud;
+  double ps = sd->ns * sd->w * (4.0 * sd->G + 2.0 * sd->S0n), tol;
+  for (a = 0; a < d; a++) {
+    tn += u->t[a] * u->t[a];
+    dn += delta[a] * delta[a];
+    if (as)
+      tnA += x->tA[a] * x->tA[a];
+  }
+  et = z * u->tabs + u->terr;
+  ed = z * dscale + derr;
+  tau = fmin(sqrt(tn) + et, u->tabs);
+  taud = fmin(sqrt(dn) + ed, dscale);
+  if (as) {
+    eA = z * x->tabsA + x->terrA;
+    tauA = fmin(sqrt(tnA) + eA, x->tabsA);
+  }
+  /* N delta^T = (aq t + aqA tA) delta^T, then Ns P. */
+  tol = 8.0 * sd->aqn * (et * taud + tau * ed);
+  if (as)
+    tol += 8.0 * sd->aqAn * (eA * taud + tauA * ed);
+  tol += 8.0 * ps * ((2.0 * et + sd->dgn * eA) * tau + (2.0 * tau + sd->dgn * tauA) * et);
+  return tol;
+}
 
 /* C += A B with B symmetric packed (d x d). */
 static void matmul_packed(int d, const double *A, const double *B, double *C)
@@ -87,7 +146,7 @@ int sphstab__solid_mode(const sphstab_scene *s, const sphstab__ksums *u, const s
   int d = s->nd->d, a, b, c, as = s->as_on && x != NULL;
   int continuity = s->p.density == SPHSTAB_DENSITY_CONTINUITY;
   double m = s->q.mass, delta[3], dscale, derr, zt = sphstab__zero_tol(s->nd->nnb);
-  double tA[3] = {0, 0, 0}, kt, nt, ps, tq, te;
+  double tA[3] = {0, 0, 0}, kt;
   md->d = d;
   md->continuity = continuity;
   md->chi = 1.0;
@@ -124,20 +183,12 @@ int sphstab__solid_mode(const sphstab_scene *s, const sphstab__ksums *u, const s
         sum += md->Ns[a * md->ns + c] * md->P[c * d + b];
       md->M[a * d + b] = sum;
     }
-  /* The round-off rule (neighbours.c's, with row norms for the scalars). */
+  /* The round-off rule (neighbours.c's, with row norms for the scalars;
+   * the products of two sums by tol_products). */
   kt = zt * sd->aTn * u->kabs + 8.0 * sd->aTn * u->kerr;
-  nt = zt * sd->aqn * u->tabs * dscale +
-       8.0 * sd->aqn * (u->terr * dscale + u->tabs * derr + u->terr * derr);
-  if (as) {
+  if (as)
     kt += zt * sd->aTAn * x->kabsA + 8.0 * sd->aTAn * x->kerrA;
-    nt += zt * sd->aqAn * x->tabsA * dscale +
-          8.0 * sd->aqAn * (x->terrA * dscale + x->tabsA * derr + x->terrA * derr);
-  }
-  ps = sd->ns * sd->w * (4.0 * sd->G + 2.0 * sd->S0n);
-  tq = 2.0 * u->tabs + (as ? sd->dgn * x->tabsA : 0.0);
-  te = 2.0 * u->terr + (as ? sd->dgn * x->terrA : 0.0);
-  md->tol =
-      kt + nt + zt * ps * u->tabs * tq + 8.0 * ps * (u->terr * tq + u->tabs * te + u->terr * te);
+  md->tol = kt + tol_products(s, u, x, delta, dscale, derr, zt);
   md->ktol = kt;
   md->general = d > 1 && (sd->S0n != 0.0 || sd->dg);
   md->nomega = 0;

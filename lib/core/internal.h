@@ -122,7 +122,8 @@ typedef struct {
   double ns, w, G, S0[9], sig[9];
   double DGE[6][9];
   int dg;                                /* DGE is not all 0 (per-particle artificial stress) */
-  double aTn, aqn, aTAn, aqAn, dgn, S0n; /* max row sums of |.| */
+  double aTn, aqn, aTAn, aqAn, dgn, S0n; /* max row sums of |.| (dgn: of every DGE[c]'s
+                                            row e together) */
 } sphstab__solidc;
 
 struct sphstab_scene {

@@ -138,8 +138,16 @@ int sphstab__solid_coefs(const sphstab_params *p, int as_on, double m, double rh
   o->aTAn = rownorm(d, o->aTA);
   o->aqAn = rownorm(d, o->aqA);
   o->S0n = rownorm(d, o->S0);
-  for (c = 0; c < sphstab__solid_ns(d); c++)
-    o->dgn = fmax(o->dgn, rownorm(d, o->DGE[c]));
+  /* dgn: the largest row sum of |DG| over every component together, so
+   * that the row e of Ns's DG part is at most (m / rho^2) dgn |t_AS| (the
+   * round-off rule's, analysis/solid.c). */
+  for (a = 0; a < d; a++) {
+    double sum = 0.0;
+    for (c = 0; c < sphstab__solid_ns(d); c++)
+      for (b = 0; b < d; b++)
+        sum += fabs(o->DGE[c][a * d + b]);
+    o->dgn = fmax(o->dgn, sum);
+  }
   for (i = 0; i < d * d; i++)
     if (!sphstab__finite(o->aT[i]) || !sphstab__finite(o->aq[i]) || !sphstab__finite(o->aTA[i]) ||
         !sphstab__finite(o->aqA[i]))
