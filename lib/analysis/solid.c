@@ -62,8 +62,9 @@
  * tabs tq + 8 c (terr tq + tabs te) (tq = 2 tabs + dgn tabsA, te = 2 terr
  * + dgn terrA), without its 8 c terr te; where it does (|t| << tabs near a
  * zone corner, t(K) = 0 with every term of the sum nonzero) it falls with
- * |t^| to 2 c et^2, t(K)'s noise squared, where c zt tabs^2 was up to
- * 1e10 times the true rounding (tests/test_solid_tol.c). */
+ * |t^| to 2 c et^2, t(K)'s noise squared; c zt tabs^2 was 400 to 6e9
+ * times this at 1e-4 .. 1e-8 from the corners of tests/test_solid_tol.c,
+ * and called their decaying modes marginal. */
 static double tol_products(const sphstab_scene *s, const sphstab__ksums *u,
                            const sphstab__kxsums *x, const double *delta, double dscale,
                            double derr, double zt)
