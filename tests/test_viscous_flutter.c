@@ -44,14 +44,26 @@
  *   - UNSTABLE => the largest Re omega_i + tol_i > 0;
  *   - MARGINAL => a zero root, or an eigenvalue of S within M_TOL of
  *     |S|_scene of 0: the verdict's other rule, an eigenvalue of M within
- *     its round-off bound is 0, whose bound (lib/analysis/solid.c: the
- *     stress block's phase errors bounded with the sums of magnitudes)
- *     reaches 2.3e-6 of |S|_scene at some modes near the zone corner
- *     (measured over the --full sweep); M_TOL 1e-5 is four times that;
- *   - a zero root within 1e-3 tol_i (the oracle's arithmetic alone) where
- *     nothing grows => MARGINAL, and so at the modes (pi, 0, 0), (0, pi,
- *     0) and (pi, pi, 0) of a rank-one stress (t = 0 there, so S_eff has
- *     an exact 0 eigenvalue).
+ *     its round-off bound is 0, whose bound (lib/analysis/solid.c)
+ *     reaches 2.3e-9 of |S|_scene at some modes near the zone corner
+ *     (measured over the --full sweep; 2.3e-6 before the products of two
+ *     sums were bounded through |t|); M_TOL 1e-8 is four times that (it
+ *     was 1e-5: the old bound called two decaying modes of the sweep
+ *     marginal, difference form near a zone corner, a cubic Gaussian and
+ *     a BCC quintic solid decaying at 2.7e-8 and 1.75e-8 c/dx, whose S_eff
+ *     tests/oracle_solid.h's long double gives to 4e-21 of the library's);
+ *   - a zero root within 1e-3 tol_i and within 1e-2 of the same bound
+ *     taken of this mode's |S| instead of |S|_scene (the oracle's
+ *     arithmetic alone) where nothing grows => MARGINAL, and so at the
+ *     modes (pi, 0, 0), (0, pi, 0) and (pi, pi, 0) of a rank-one stress
+ *     (t = 0 there, so S_eff has an exact 0 eigenvalue).  The second
+ *     condition: where S itself is 1e-11 of |S|_scene (near a zone corner
+ *     with a form of c_T = 0 or zero stress, S_eff = O(|t|^2)) its
+ *     eigenvalues are not the rounding of the scene's sums (a BCC mode of
+ *     the --full sweep, eigenvalues -2.3e-12 .. -9.0e-12 with |S|_scene
+ *     0.69: tests/oracle_solid.h's long-double S_eff is within 2e-23 of
+ *     the library's, and the mode decays); the zone-boundary zero roots
+ *     are within 3.3e-3 of it.
  *
  * Random modes alone rarely come near a growth rate of 0 (17 slow
  * flutters in 300000 random solid modes), so each scene also takes the
@@ -71,7 +83,7 @@
  */
 
 #define S_TOL 1e-8
-#define M_TOL 1e-5
+#define M_TOL 1e-8
 #define SLOW_LO 1e-7
 #define SLOW_HI 4e-6
 
@@ -82,7 +94,8 @@ typedef struct {
   double gtol; /* the largest Re omega_i - tol_i (> 0: growth beyond the error) */
   double gup;  /* the largest Re omega_i + tol_i */
   int zero;    /* a root with |omega_i| <= tol_i */
-  int exact;   /* a root with |omega_i| <= 1e-3 tol_i: 0 but for dgeevx's own error */
+  int exact;   /* a root within 1e-3 tol_i and 1e-2 of it at this mode's |S|: 0 but for the
+                  oracle's own arithmetic */
   int flutter; /* S has a pair off the real axis beyond 1e-6 |S| */
   int szero;   /* S has an eigenvalue within M_TOL of the scene's |S| of 0 */
 } oracle;
@@ -110,7 +123,8 @@ static int oracle_semi(const sphstab_scene *sc, const double *theta, double ssca
     o->gtol = fmax(o->gtol, wr[i] - tol);
     o->gup = fmax(o->gup, wr[i] + tol);
     o->zero |= hypot(wr[i], wi[i]) <= tol;
-    o->exact |= hypot(wr[i], wi[i]) <= 1e-3 * tol;
+    o->exact |= hypot(wr[i], wi[i]) <= 1e-3 * tol &&
+                hypot(wr[i], wi[i]) <= 1e-2 * (S_TOL * ns + 64.0 * n * DBL_EPSILON * nc) / rce[i];
   }
   memcpy(c, S, sizeof S);
   if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', d, c, d, sr, si, NULL, 1, NULL, 1) != 0)
