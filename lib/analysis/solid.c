@@ -60,7 +60,8 @@
  * rounding, a few eps of c q |t^|, is within the (zt / 16) parts.  Where
  * t does not cancel (tau = tabs) this is the rule's bound before, zt c
  * tabs tq + 8 c (terr tq + tabs te) (tq = 2 tabs + dgn tabsA, te = 2 terr
- * + dgn terrA), without its 8 c terr te; where it does (|t| << tabs near a
+ * + dgn terrA), without its 8 c terr te (but for dgn, which took one
+ * component's rows, up to d times less); where it does (|t| << tabs near a
  * zone corner, t(K) = 0 with every term of the sum nonzero) it falls with
  * |t^| to 2 c et^2, t(K)'s noise squared; c zt tabs^2 was 400 to 6e9
  * times this at 1e-4 .. 1e-8 from the corners of tests/test_solid_tol.c,
