@@ -68,7 +68,7 @@ cg() {
 
 # top FILE: the six functions of a callgrind profile with the most instructions of their own.
 top() {
-  callgrind_annotate "$1" | sed -n 's/^ *[0-9,][0-9,]* *( *\([0-9.]*%\)) *\([^ ]*\) .*/\2 \1/p' |
+  callgrind_annotate "$1" | sed -n 's/^ *[0-9,][0-9,]* *( *\([0-9.]*%\)) *\([^ ][^ ]*\).*/\2 \1/p' |
     grep -v '^PROGRAM' | head -6 | sed 's|^.*/||' | paste -sd, | sed 's/,/, /g'
 }
 
