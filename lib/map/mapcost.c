@@ -1,4 +1,4 @@
-/* mapcost.c: the map's cost model: seconds per scene plan and per cell, by dimension and lattice, from the support radius; its constants measured by bench/bench_mapcost --fit. */
+/* mapcost.c: the map's cost model: seconds per scene plan and per cell, by dimension, lattice and scheme, from the support radius; its constants measured by bench/bench_mapcost --fit and --fit-schemes. */
 #include <float.h>
 
 #include "analysis/source.h"
@@ -112,18 +112,25 @@ static const double visit_extra[2][3][SPHSTAB_INTEGRATOR_COUNT] = {
      {1.432e-05, 1.002e-04, 7.270e-06, 6.822e-06}}};
 /* clang-format on */
 
+/* 1 if p has a deviatoric prestress. */
+static int prestressed(const sphstab_params *p)
+{
+  int a;
+  for (a = 0; a < 9; a++)
+    if (p->deviatoric_prestress[a] != 0.0)
+      return 1;
+  return 0;
+}
+
 /* The kind of p's modes for visit_extra: -1 the base (symmetric, no
  * viscosity: closed forms), 0 viscous, 1 non-symmetric (a deviatoric
  * prestress, per-particle artificial stress), 2 both; 1D is the base. */
 static int scheme_kind(const sphstab_params *p)
 {
-  int a, pre = 0, visc = p->alpha > 0.0;
-  int nonsym = 0;
+  int visc = p->alpha > 0.0, nonsym;
   if (p->dim == 1)
     return -1;
-  for (a = 0; a < 9; a++)
-    pre |= p->deviatoric_prestress[a] != 0.0;
-  nonsym = pre || ((p->as_epsilon > 0.0 || p->as_epsilon_c > 0.0) && !p->as_frozen);
+  nonsym = prestressed(p) || ((p->as_epsilon > 0.0 || p->as_epsilon_c > 0.0) && !p->as_frozen);
   return nonsym ? (visc ? 2 : 1) : (visc ? 0 : -1);
 }
 
@@ -133,10 +140,8 @@ static int images_of(const sphstab_params *p)
 {
   double g[SPHSTAB__MAX_IMAGES][9];
   sphstab_scene *sc;
-  int a, n = 1, pre = 0;
-  for (a = 0; a < 9; a++)
-    pre |= p->deviatoric_prestress[a] != 0.0;
-  if (p->dim == 1 || !pre)
+  int n = 1;
+  if (p->dim == 1 || !prestressed(p))
     return 1;
   if ((sc = sphstab_scene_alloc(p, NULL)) != NULL) {
     n = sphstab__scene_images(sc, g);
