@@ -1,6 +1,8 @@
 /* neighbours.c: the neighbour-table source (every dimension): the lattice sums t(k), T(k), V(k) and the fluid's mode S = M and R (an elastic solid's: solid.c); decompose.c finishes both. */
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "analysis/phases.h"
@@ -8,6 +10,13 @@
 #include "core/cpu.h"
 #include "core/eig.h"
 #include "core/num.h"
+
+/* No fused multiply-adds (as shells_batch.c): the points in lanes must
+ * equal the one-point sums bit for bit, and clang's default contraction
+ * could fuse one and not the other where the target has FMA. */
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
 
 /*
  * docs/theory.md, the 2D/3D section: with G_j = W'_j x_j / r_j,
@@ -126,8 +135,8 @@ static SPHSTAB__INLINE void remedy_entry(const sphstab__ndplan *nd, const sphsta
 /* The sums and their errors from the running sums a (phases.h's bound:
  * kerr = u E_VP sum_j P_j |sn_j| habs_j and terr = u E_SN sum_j P_j gabs_j,
  * P_j = sum_m |n_jm| A_m, from the per-axis sums, terr's from the plan). */
-static void finish(const sphstab__ndplan *nd, const sphstab__factors *f, const acc *a,
-                   sphstab__ksums *out, sphstab__kxsums *x)
+static void finish(const sphstab__ndplan *nd, const double *A, const acc *a, sphstab__ksums *out,
+                   sphstab__kxsums *x)
 {
   double u = 0.5 * DBL_EPSILON;
   int d = nd->d, m;
@@ -138,13 +147,13 @@ static void finish(const sphstab__ndplan *nd, const sphstab__factors *f, const a
   out->tabs = a->tabs;
   out->kerr = out->terr = 0.0;
   for (m = 0; m < d; m++) {
-    out->kerr += u * SPHSTAB__PHASE_EVP(d) * f->A[m] * a->K[m];
-    out->terr += u * SPHSTAB__PHASE_ESN(d) * f->A[m] * nd->ngabs[m];
+    out->kerr += u * SPHSTAB__PHASE_EVP(d) * A[m] * a->K[m];
+    out->terr += u * SPHSTAB__PHASE_ESN(d) * A[m] * nd->ngabs[m];
   }
   if (x != NULL) {
     x->kerrA *= u * SPHSTAB__PHASE_EVP(d);
     for (m = 0; m < d; m++)
-      x->terrA += u * SPHSTAB__PHASE_ESN(d) * f->A[m] * nd->ngabsA[m];
+      x->terrA += u * SPHSTAB__PHASE_ESN(d) * A[m] * nd->ngabsA[m];
   }
 }
 
@@ -221,6 +230,15 @@ static const sum_fn sum_fns[SPHSTAB__LANES_COUNT][3][2][2] = {
     [SPHSTAB__LANES_AVX512] = AVX2_ROW,
 };
 
+/* The chain's neighbour-volume density's sin(theta_x) into out. */
+static void neighbour_volume(const sphstab_scene *s, const double *theta, sphstab__ksums *out)
+{
+  if (s->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
+    out->sx = sin(theta[0]);
+    out->sxerr = 4.0 * DBL_EPSILON * fabs(theta[0]);
+  }
+}
+
 /* The sums at theta; V only with visc (else 0). */
 static void eval(const sphstab_scene *s, const double *theta, int visc, sphstab__ksums *out,
                  sphstab__kxsums *x)
@@ -239,12 +257,9 @@ static void eval(const sphstab_scene *s, const double *theta, int visc, sphstab_
     sum_fns[s->lanes][nd->d - 1][visc != 0][x != NULL](nd, &f, &a, x);
   else
     sum_unfactored(nd, &f, visc, &a, x);
-  finish(nd, &f, &a, out, x);
+  finish(nd, f.A, &a, out, x);
   out->phi = sphstab__phase_first(nd, &f);
-  if (s->p.density == SPHSTAB_DENSITY_NEIGHBOUR) {
-    out->sx = sin(theta[0]);
-    out->sxerr = 4.0 * DBL_EPSILON * fabs(theta[0]);
-  }
+  neighbour_volume(s, theta, out);
 }
 
 void sphstab__ksums_eval(const sphstab_scene *s, const double *theta, sphstab__ksums *out,
@@ -259,6 +274,181 @@ void sphstab__ksums_eval_v(const sphstab_scene *s, const double *theta, int visc
                            sphstab__ksums *out, sphstab__kxsums *x)
 {
   eval(s, theta, visc, out, x);
+}
+
+/* ---- Points in vector lanes ----
+ * The zone grid's sums (zone.c), PL points at a time, where the compiler
+ * has vector types (GCC and clang; elsewhere every point takes eval): each
+ * lane does sum_factored's operations for its point in their order, so the
+ * sums are eval's bits on every vector path (tests/test_zone_lanes.c runs
+ * each path the CPU has).  The points' factor tables (sphstab__phase_
+ * factors, as eval forms them) are laid out lane by lane: zl[o PL + l] is
+ * the double at offset o of point l's table. */
+#if defined(__GNUC__)
+#define PL 4
+typedef double lanes __attribute__((vector_size(PL * sizeof(double))));
+typedef long long lanes_bits __attribute__((vector_size(PL * sizeof(double))));
+
+/* acc of PL points, in lanes. */
+typedef struct {
+  lanes t[3], T[6], V[6], K[3], kabs, tabs;
+} acc_lanes;
+
+/* The PL doubles at p into the lanes v. */
+static SPHSTAB__INLINE void load(lanes *v, const double *p) { memcpy(v, p, sizeof *v); }
+
+/* The sums of the whole table at the PL points of zl into a (d and visc
+ * constant where inlined): add_entry's operations on every lane. */
+static SPHSTAB__INLINE void sum_lanes(const sphstab__ndplan *nd, const double *zl, int d, int visc,
+                                      acc_lanes *out)
+{
+  const sphstab__nb *nb = nd->nb;
+  const lanes_bits nosign = {INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX};
+  acc_lanes a;
+  size_t j;
+  memset(&a, 0, sizeof a);
+  for (j = 0; j < nd->nnb; j++) {
+    const double *G = nb[j].G, *H = nb[j].H, *V = nb[j].V, *hn = nb[j].hn;
+    lanes xs, xc, ys, yc;
+    load(&xs, zl + (size_t)nb[j].oa * PL);
+    load(&xc, zl + (size_t)(nb[j].oa + 1) * PL);
+    load(&ys, zl + (size_t)nb[j].ob * PL);
+    load(&yc, zl + (size_t)(nb[j].ob + 1) * PL);
+    lanes sl = xs * yc + xc * ys, cl = xc * yc - xs * ys; /* sphstab__phase_of's */
+    lanes v = 4.0 * sl * sl, w = 4.0 * sl * cl, aw = (lanes)((lanes_bits)w & nosign);
+    a.t[0] += w * G[0];
+    a.T[0] += v * H[0];
+    if (visc)
+      a.V[0] -= v * V[0];
+    a.K[0] += aw * hn[0];
+    if (d >= 2) {
+      a.t[1] += w * G[1];
+      a.T[1] += v * H[1];
+      a.T[3] += v * H[3];
+      if (visc) {
+        a.V[1] -= v * V[1];
+        a.V[3] -= v * V[3];
+      }
+      a.K[1] += aw * hn[1];
+    }
+    if (d == 3) {
+      a.t[2] += w * G[2];
+      a.T[2] += v * H[2];
+      a.T[4] += v * H[4];
+      a.T[5] += v * H[5];
+      if (visc) {
+        a.V[2] -= v * V[2];
+        a.V[4] -= v * V[4];
+        a.V[5] -= v * V[5];
+      }
+      a.K[2] += aw * hn[2];
+    }
+    a.kabs += v * nb[j].habs;
+    a.tabs += aw * nb[j].gabs;
+  }
+  *out = a;
+}
+
+/* One lane function per vector path, dimension and viscous sum, as sum_fns. */
+typedef void (*lane_fn)(const sphstab__ndplan *nd, const double *zl, acc_lanes *a);
+#define LANE_FN(p, d, v, attr)                                                                     \
+  attr static void lanes_##p##d##v(const sphstab__ndplan *nd, const double *zl, acc_lanes *a)      \
+  {                                                                                                \
+    sum_lanes(nd, zl, d, v, a);                                                                    \
+  }
+#define LANE_FNS(p, attr)                                                                          \
+  LANE_FN(p, 1, 0, attr)                                                                           \
+  LANE_FN(p, 1, 1, attr)                                                                           \
+  LANE_FN(p, 2, 0, attr) LANE_FN(p, 2, 1, attr) LANE_FN(p, 3, 0, attr) LANE_FN(p, 3, 1, attr)
+#define LANE_ROW(p)                                                                                \
+  {                                                                                                \
+    {lanes_##p##10, lanes_##p##11}, {lanes_##p##20, lanes_##p##21},                                \
+    {                                                                                              \
+      lanes_##p##30, lanes_##p##31                                                                 \
+    }                                                                                              \
+  }
+LANE_FNS(portable_, NO_ATTR)
+#if defined(__x86_64__) || defined(__i386__)
+LANE_FNS(avx2_, __attribute__((target("avx2"))))
+#define AVX2_LANES LANE_ROW(avx2_)
+#else
+#define AVX2_LANES LANE_ROW(portable_)
+#endif
+static const lane_fn lane_fns[SPHSTAB__LANES_COUNT][3][2] = {
+    [SPHSTAB__LANES_PORTABLE] = LANE_ROW(portable_),
+    [SPHSTAB__LANES_AVX2] = AVX2_LANES,
+    [SPHSTAB__LANES_AVX512] = AVX2_LANES,
+};
+
+/* Lane l of *v. */
+static double lane(const lanes *v, int l)
+{
+  double x[PL];
+  memcpy(x, v, sizeof x);
+  return x[l];
+}
+
+/* PL points from theta + i into out + i, their tables' scratch f and zl
+ * (2 zlen PL doubles). */
+static void eval_lanes(const sphstab_scene *s, const double (*theta)[3], size_t i, int visc,
+                       sphstab__factors *f, double *zl, sphstab__ksums *out)
+{
+  const sphstab__ndplan *nd = s->nd;
+  size_t o, zd = 2 * nd->zlen;
+  double A[PL][3], phi[PL];
+  acc_lanes a;
+  int l, c;
+  for (l = 0; l < PL; l++) {
+    const double *z = f->z[0];
+    sphstab__phase_factors(nd, theta[i + (size_t)l], f);
+    for (o = 0; o < zd; o++)
+      zl[o * PL + (size_t)l] = z[o];
+    memcpy(A[l], f->A, sizeof A[l]);
+    phi[l] = sphstab__phase_first(nd, f);
+  }
+  lane_fns[s->lanes][nd->d - 1][visc != 0](nd, zl, &a);
+  for (l = 0; l < PL; l++) {
+    sphstab__ksums *u = &out[i + (size_t)l];
+    acc b;
+    memset(&b, 0, sizeof b);
+    for (c = 0; c < 3; c++) {
+      b.t[c] = lane(&a.t[c], l);
+      b.K[c] = lane(&a.K[c], l);
+    }
+    for (c = 0; c < 6; c++) {
+      b.T[c] = lane(&a.T[c], l);
+      b.V[c] = lane(&a.V[c], l);
+    }
+    b.kabs = lane(&a.kabs, l);
+    b.tabs = lane(&a.tabs, l);
+    memset(u, 0, sizeof *u);
+    finish(nd, A[l], &b, u, NULL);
+    u->phi = phi[l];
+    neighbour_volume(s, theta[i + (size_t)l], u);
+  }
+}
+
+#endif
+
+void sphstab__ksums_eval_points(const sphstab_scene *s, const double (*theta)[3], size_t n,
+                                int visc, sphstab__ksums *out, sphstab__kxsums *x)
+{
+  size_t i = 0;
+#if defined(PL)
+  sphstab__factors *f = NULL;
+  double *zl = NULL;
+  if (s->nd->factored && !(s->remedy && x != NULL) && n >= PL) {
+    f = (sphstab__factors *)calloc(1, sizeof *f);
+    zl = (double *)malloc(2 * s->nd->zlen * PL * sizeof *zl);
+  }
+  if (f != NULL && zl != NULL)
+    for (; i + PL <= n; i += PL)
+      eval_lanes(s, theta, i, visc, f, zl, out);
+  free(f);
+  free(zl);
+#endif
+  for (; i < n; i++) /* the rest, and every point where the lanes do not serve */
+    eval(s, theta[i], visc, &out[i], x != NULL ? &x[i] : NULL);
 }
 
 /* A fluid's mode from the sums u (and x), finished by mode_finish, or

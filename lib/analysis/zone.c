@@ -115,11 +115,9 @@ static void zone_sums(void *ctx, size_t lo, size_t hi, int part)
 {
   const sphstab_scene *s = (const sphstab_scene *)ctx;
   sphstab__ndplan *nd = s->nd;
-  size_t z;
   (void)part;
-  for (z = lo; z < hi; z++)
-    sphstab__ksums_eval_v(s, nd->zk[z], s->visc_on, &nd->zsums[z],
-                          s->remedy ? &nd->zxsums[z] : NULL);
+  sphstab__ksums_eval_points(s, (const double(*)[3])(nd->zk + lo), hi - lo, s->visc_on,
+                             nd->zsums + lo, s->remedy ? nd->zxsums + lo : NULL);
 }
 
 /* V of zone points [lo, hi) into their sums (the others' bits do not
