@@ -490,6 +490,46 @@ static inline void ond_set_material(ond_scene *o, long double rho0, long double 
   o->nu = o->alpha * o->rho * o->c * o->h;
 }
 
+/* sin and cos of x in long double, |x| < 2^31 pi / 2: x reduced to
+ * r = x - n pi/2, |r| <= pi/4, by pi/2 in three 33-bit parts and a tail
+ * (the parts of fdlibm's __ieee754_rem_pio2: n times each is exact in
+ * long double's 64 bits, so r's error is a few ulp of r plus n 2^-150),
+ * then sinl and cosl of r, which glibc evaluates on |r| <= pi/4 without
+ * its slow argument reduction (__kernel_rem_pio2 for any |x| > pi/4 in
+ * long double, a quarter of some oracle tests' time), and the quadrant's
+ * signs.  Held against sinl and cosl by test_oracle_nd (within 4 ulp of
+ * long double, 4 LDBL_EPSILON of max(|x|, 1), on |x| <= 1e4). */
+static inline void ond_sincosl(long double x, long double *s, long double *c)
+{
+  /* (double literals: each part its 33 bits exactly, the tail 53) */
+  const long double p1 = 1.57079632673412561417e+00, p2 = 6.07710050630396597660e-11,
+                    p3 = 2.02226624871116645580e-21, p3t = 8.47842766036889956997e-32;
+  long double n = rintl(x * 0.636619772367581343075535053490057448L), r, sr, cr;
+  long q;
+  if (!(fabsl(x) < 3.3e9L)) { /* (outside the reduction's range: the C library's own) */
+    *s = sinl(x);
+    *c = cosl(x);
+    return;
+  }
+  r = ((x - n * p1) - n * p2) - n * p3;
+  r -= n * p3t;
+  sr = sinl(r);
+  cr = cosl(r);
+  q = (long)n & 3;
+  *s = q == 0 ? sr : q == 1 ? cr : q == 2 ? -sr : -cr;
+  *c = q == 0 ? cr : q == 1 ? -sr : q == 2 ? -cr : sr;
+}
+
+/* vers = 1 - cos ph = 2 sin^2(ph/2) and sn = sin ph = 2 sin(ph/2)
+ * cos(ph/2), from one sine and cosine of ph/2 (no 1 - cos is formed). */
+static inline void ond_phases(long double ph, long double *vers, long double *sn)
+{
+  long double s2, c2;
+  ond_sincosl(ph / 2, &s2, &c2);
+  *vers = 2 * s2 * s2;
+  *sn = 2 * s2 * c2;
+}
+
 /* The phase k.x_j = theta . x_j/dx. */
 static inline long double ond_phase(const ond_scene *o, const ond_nb *e, const long double *theta)
 {
@@ -515,8 +555,8 @@ static inline void ond_sums(const ond_scene *o, const long double *theta, long d
     T[a] = V[a] = 0;
   for (j = 0; j < o->n; j++) {
     const ond_nb *e = &o->nb[j];
-    long double ph = ond_phase(o, e, theta), s2 = sinl(ph / 2), vers = 2 * s2 * s2;
-    long double sn = sinl(ph), xh[3], rr = e->r, wr = e->w1 / rr;
+    long double ph = ond_phase(o, e, theta), vers, sn, xh[3], rr = e->r, wr = e->w1 / rr;
+    ond_phases(ph, &vers, &sn);
     for (a = 0; a < d; a++)
       xh[a] = e->x[a] * o->dx / rr;
     for (a = 0; a < d; a++) {

@@ -122,8 +122,8 @@ static inline void ondr_sums(const ondr_scene *r, const long double *theta, long
   *xs = 0;
   for (j = 0; j < o->n; j++) {
     const ond_nb *e = &o->nb[j];
-    long double ph = ond_phase(o, e, theta), s2 = sinl(ph / 2), vers = 2 * s2 * s2;
-    long double sn = sinl(ph), xh[3], rr = e->r, wr = r->wb[j] / rr;
+    long double ph = ond_phase(o, e, theta), vers, sn, xh[3], rr = e->r, wr = r->wb[j] / rr;
+    ond_phases(ph, &vers, &sn);
     for (a = 0; a < d; a++)
       xh[a] = e->x[a] * o->dx / rr;
     for (a = 0; a < d; a++) {
@@ -153,8 +153,9 @@ static inline void ondr_scales(const ondr_scene *r, const long double *theta, lo
   *kab = *kaba = *tab = *taba = 0;
   for (j = 0; j < o->n; j++) {
     const ond_nb *e = &o->nb[j];
-    long double ph = ond_phase(o, e, theta), s2 = sinl(ph / 2), vers = 2 * s2 * s2;
-    long double sn = fabsl(sinl(ph));
+    long double ph = ond_phase(o, e, theta), vers, sn;
+    ond_phases(ph, &vers, &sn);
+    sn = fabsl(sn);
     *kab += vers * (fabsl(e->w2) + fabsl(e->w1) / e->r);
     *kaba += vers * (fabsl(r->wa[j]) + fabsl(r->wb[j]) / e->r);
     *tab += sn * fabsl(e->w1);

@@ -104,14 +104,16 @@ static void phase_floors(const ond_scene *o, const long double *theta, double *f
   int j, a, b, d = o->dim;
   for (j = 0; j < o->n; j++) {
     const ond_nb *e = &o->nb[j];
-    long double dph = 0, dv, rr = e->r, wr = e->w1 / rr, xh[3], ph = ond_phase(o, e, theta);
+    long double dph = 0, dv, rr = e->r, wr = e->w1 / rr, xh[3], ph = ond_phase(o, e, theta), sph,
+                cph;
     for (a = 0; a < d; a++) {
       dph += fabsl(theta[a] * e->x[a]);
       xh[a] = e->x[a] * o->dx / rr;
     }
     dv = 2 * 4 * eps * dph + 16 * eps;
+    ond_sincosl(ph, &sph, &cph);
     for (a = 0; a < d; a++) {
-      t[a] += sinl(ph) * e->w1 * xh[a];
+      t[a] += sph * e->w1 * xh[a];
       st += dv * fabsl(e->w1 * xh[a]);
       for (b = 0; b < d; b++) {
         long double H = e->w2 * xh[a] * xh[b] + wr * ((a == b ? 1.0L : 0.0L) - xh[a] * xh[b]);

@@ -789,8 +789,30 @@ static void test_nd_findings(void)
   test_end();
 }
 
+/* ond_sincosl, the oracle's phases, against the C library's sinl and cosl
+ * (their own argument reduction): within 4 LDBL_EPSILON absolute (sinl
+ * and cosl on |r| <= pi/4 within 1 ulp each, the reduction's error a few
+ * ulp of r <= pi/4), on |x| <= 1e4, the quadrant boundaries included. */
+static void test_sincosl(void)
+{
+  int i;
+  test_begin("oracle phases: ond_sincosl equals sinl and cosl to 4 LDBL_EPSILON on |x| <= 1e4");
+  for (i = -4000; i <= 4000; i++) {
+    long double x = (long double)i * 2.5L + 0.001L * (long double)(i % 7), s, c;
+    long double q = (long double)i * (OND_PI / 4);
+    ond_sincosl(x, &s, &c);
+    check_abs((double)((s - sinl(x)) / LDBL_EPSILON), 0.0, 4.0, "sin(%.6Lg)", x);
+    check_abs((double)((c - cosl(x)) / LDBL_EPSILON), 0.0, 4.0, "cos(%.6Lg)", x);
+    ond_sincosl(q, &s, &c);
+    check_abs((double)((s - sinl(q)) / LDBL_EPSILON), 0.0, 4.0, "sin(%d pi/4)", i);
+    check_abs((double)((c - cosl(q)) / LDBL_EPSILON), 0.0, 4.0, "cos(%d pi/4)", i);
+  }
+  test_end();
+}
+
 int main(void)
 {
+  test_sincosl();
   test_kernels();
   test_lattices();
   test_1d_library();
