@@ -497,8 +497,8 @@ static inline void ond_set_material(ond_scene *o, long double rho0, long double 
  * then sinl and cosl of r, which glibc evaluates on |r| <= pi/4 without
  * its slow argument reduction (__kernel_rem_pio2 for any |x| > pi/4 in
  * long double, a quarter of some oracle tests' time), and the quadrant's
- * signs.  Held against sinl and cosl by test_oracle_nd (within 4 ulp of
- * long double, 4 LDBL_EPSILON of max(|x|, 1), on |x| <= 1e4). */
+ * signs.  Held against sinl and cosl by test_oracle_nd (within 4
+ * LDBL_EPSILON absolute on |x| <= 1e4). */
 static inline void ond_sincosl(long double x, long double *s, long double *c)
 {
   /* (double literals: each part its 33 bits exactly, the tail 53) */

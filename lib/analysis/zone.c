@@ -92,7 +92,7 @@ static int in_zone(const sphstab__lattice *L, const zone_planes_t *Z, const doub
     double dot = 0.0;
     for (a = 0; a < L->dim; a++)
       dot += L->wedge[i][a] * k[a];
-    if (dot < -ZONE_TOL * sqrt(kk))
+    if (dot < 0.0 && dot < -ZONE_TOL * sqrt(kk)) /* (the square root only when dot < 0) */
       return 0;
   }
   for (i = 0; i < Z->ng; i++) {
@@ -176,7 +176,7 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
   double kmax[3] = {0, 0, 0}, hk;
   zone_planes_t Z;
   int d = nd->d, a, i;
-  size_t cells, c, nz;
+  size_t cells, c, nz, i0, i1, i2;
   planes_init(nd, &Z);
   for (a = 0; a < d; a++) {
     kmax[a] = HUGE_VAL;
@@ -197,12 +197,13 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
     free(nd->index);
     if ((nd->index = (long *)malloc(cells * sizeof *nd->index)) == NULL)
       return SPHSTAB_ENOMEM;
-    nz = 0;
-    for (c = 0; c < cells; c++) {
-      double k[3];
-      cell_k(nd, c, hk, k);
-      nd->index[c] = c != 0 && in_zone(L, &Z, k) ? (long)nz++ : -1;
-    }
+    nz = c = 0; /* (c in cell_k's order, each k as cell_k forms it) */
+    for (i2 = 0; i2 < nd->box[2]; i2++)
+      for (i1 = 0; i1 < nd->box[1]; i1++)
+        for (i0 = 0; i0 < nd->box[0]; i0++, c++) {
+          double k[3] = {(double)i0 * hk, (double)i1 * hk, (double)i2 * hk};
+          nd->index[c] = c != 0 && in_zone(L, &Z, k) ? (long)nz++ : -1;
+        }
     if (nz <= SPHSTAB__ND_MAX_ZONE)
       break;
     hk *= 1.01 * pow((double)nz / SPHSTAB__ND_MAX_ZONE, 1.0 / d);
