@@ -250,11 +250,12 @@ static void test_modes(int tier)
  * the zone's box (2D: 32 x 32; 3D: 10^3), in compression with the
  * viscosity on (the general path): every lattice and integrator, two
  * stable scenes each, the remedy, form, density and EOS rotating.  make
- * test's tier: the first scene of each, and the second ones of an
- * integrator none of whose first scenes is stable (PEC: of its 10 scenes
- * only BCC's second is); the stable scenes checked then still have every
- * lattice, integrator, remedy, form, density and EOS (the planning and the
- * zone search of a scene cost as much as its grid of modes). */
+ * test's tier: the first scene of each (FCC's with KDK excepted), and
+ * the second ones of an integrator none of whose first scenes is stable
+ * (PEC: of its 10 scenes only BCC's second is); the stable scenes checked
+ * then still have every lattice, integrator, remedy, form, density and
+ * EOS (the planning and the zone search of a scene cost as much as its
+ * grid of modes). */
 static void test_dt_max(int tier)
 {
   size_t nst = 0, stable_of[3] = {0, 0, 0}, checked[3] = {0, 0, 0};
@@ -274,6 +275,12 @@ static void test_dt_max(int tier)
         static const double sh[NLAT][2] = {{1.3, 2.2}, {1.3, 1.7}, {1.3, 1.3}, {1.3, 1.7}, {1.3, 1.7}};
         int rot = il + 3 * ig + 7 * j;
         if (j == 1 && tier != CHECK_FULL && stable_of[ig] > 0)
+          continue;
+        /* FCC with KDK only in the full tier: its zone search alone is
+         * about 9 s of CPU (the pair crossings' QR of order 30 at every
+         * mode), most of this test's; make test checks KDK on the other
+         * four lattices and FCC with the leapfrog and PEC. */
+        if (tier != CHECK_FULL && il == NLAT - 1 && ig == SPHSTAB_INTEGRATOR_KDK)
           continue;
         sphstab_params p = tc_params(lats[il].dim, lats[il].l, sphstab_kernel_find(sk[il][j]),
                                      sh[il][j], 0.02, 0.5,
