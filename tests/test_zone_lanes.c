@@ -1,7 +1,7 @@
 /* test_zone_lanes.c: the lattice sums of several wave vectors at once (sphstab__ksums_eval_points, the zone grid's plan: points in vector lanes) equal the one-point sums bit for bit, on every vector path this CPU has, for every 2D/3D lattice, with and without viscosity and remedies. */
-#include <stdint.h>
 #include <stdlib.h>
 
+#include "cases.h"
 #include "check.h"
 #include "sphstab.h"
 #include "analysis/source.h" /* white-box: sphstab__ksums_eval_points, _eval_v */
@@ -25,44 +25,22 @@
 
 #define NPT 23
 
-static sphstab_params base(int dim, sphstab_lattice lat, double hdx, double alpha)
-{
-  sphstab_params p;
-  sphstab_params_init(&p);
-  p.dim = dim;
-  p.lattice = lat;
-  p.density = SPHSTAB_DENSITY_SUMMATION;
-  p.form = SPHSTAB_FORM_SYMMETRIC;
-  p.h = hdx * p.dx;
-  p.alpha = alpha;
-  p.epsilon = 0.01;
-  return p;
-}
-
-/* Uniform in [-1, 1) from the state *x (xorshift: the same points on any
- * machine). */
-static double uniform(uint64_t *x)
-{
-  *x ^= *x << 13;
-  *x ^= *x >> 7;
-  *x ^= *x << 17;
-  return (double)(*x >> 11) * (2.0 / 9007199254740992.0) - 1.0;
-}
-
+/* The NPT stress points of a d-dimensional scene into k (random ones
+ * over [-3.2, 3.2)^d, then the special ones). */
 static void fill_points(int d, double (*k)[3])
 {
-  uint64_t x = 0x9e3779b97f4a7c15u;
+  unsigned long long x = 2385;
   int i, a;
   for (i = 0; i < NPT; i++)
     for (a = 0; a < 3; a++)
-      k[i][a] = a < d ? 3.2 * uniform(&x) : 0.0;
+      k[i][a] = a < d ? 3.2 * (2.0 * tc_random(&x) - 1.0) : 0.0;
   k[0][0] = 1e-12; /* the long wave along an axis */
   for (a = 1; a < 3; a++)
     k[0][a] = 0.0;
   for (a = 0; a < d; a++) {
     k[1][a] = 1e-12 * (a + 1);       /* off the axis */
     k[2][a] = 3.141592653589793;     /* a zone corner */
-    k[3][a] = a == 0 ? 1e-300 : 0.5; /* a subnormal-scale component */
+    k[3][a] = a == 0 ? 1e-300 : 0.5; /* a component near the bottom of the range */
   }
 }
 
@@ -153,8 +131,9 @@ int main(void)
     for (j = 0; j < sizeof hdx / sizeof hdx[0]; j++)
       for (q = 0; q < 2; q++) {
         char what[128];
-        sphstab_params p = base(L[i].dim, L[i].lat, hdx[j], q ? 0.5 : 0.0);
-        p.kernel = sphstab_kernel_find(kernels[q]);
+        sphstab_params p;
+        tc_base(&p, sphstab_kernel_find(kernels[q]), L[i].dim, L[i].lat, hdx[j], q ? 0.5 : 0.0,
+                SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
         if (L[i].dim == 3 && hdx[j] > 2.0)
           continue; /* the largest 3D tables: the same code, a longer run */
         snprintf(what, sizeof what, "%s %s h/dx %g alpha %g", L[i].name, kernels[q], hdx[j],

@@ -430,6 +430,9 @@ static void eval_lanes(const sphstab_scene *s, const double (*theta)[3], size_t 
 
 #endif
 
+/* The lanes' scratch (a factor table and its layout by lanes) is
+ * allocated per call: the zone grid's plan calls this once per part of its
+ * points, not per mode; without the memory every point takes eval. */
 void sphstab__ksums_eval_points(const sphstab_scene *s, const double (*theta)[3], size_t n,
                                 int visc, sphstab__ksums *out, sphstab__kxsums *x)
 {
