@@ -475,47 +475,81 @@ static const map_case cases[] = {
      -0.02, 1, 1, 0, TERM}};
 
 /* Maps of the schemes beyond the base fluid (mapcost.c's visit_extra): the
- * map m with alpha, the integrator and, for solid, G = 0.5 K and a
- * uniaxial prestress of 0.01 K along x. */
+ * map m with alpha, the integrator, the per-particle artificial stress
+ * as_epsilon and, for solid, G = 0.5 K and a uniaxial prestress of 0.01 K
+ * along x. */
 typedef struct {
   map_case m;
   double alpha;
   sphstab_integrator it;
   int solid;
+  double as_epsilon;
 } scheme_case;
 static const scheme_case scheme_cases[] = {
     {{"--dim 2 --hdx 1:1.6 --cols 4 --rows 3 --alpha 0.5 --integrator kdk", 2,
       SPHSTAB_LATTICE_SQUARE, H, S, 1, 1.6, -0.02, 0.02, 4, 3, 0, TERM},
      0.5,
      SPHSTAB_INTEGRATOR_KDK,
-     0},
+     0,
+     0.0},
     {{"--dim 2 --lattice hexagonal --hdx 1:1.6 --cols 2 --rows 2 --shear-modulus 0.5 --prestress "
       "uniaxial --alpha 0.5 --integrator kdk",
       2, SPHSTAB_LATTICE_HEXAGONAL, H, S, 1, 1.6, -0.02, 0.02, 2, 2, 0, TERM},
      0.5,
      SPHSTAB_INTEGRATOR_KDK,
-     1},
+     1,
+     0.0},
     {{"--dim 3 --hdx 1:1.6 --cols 2 --rows 2 --alpha 0.5 --integrator pec", 3,
       SPHSTAB_LATTICE_CUBIC, H, S, 1, 1.6, -0.02, 0.02, 2, 2, 0, TERM},
      0.5,
      SPHSTAB_INTEGRATOR_PEC,
-     0},
+     0,
+     0.0},
     {{"--dim 3 --lattice fcc --hdx 1.2:2 --cols 2 --rows 2 --alpha 0.5", 3, SPHSTAB_LATTICE_FCC, H,
       S, 1.2, 2, -0.02, 0.02, 2, 2, 0, TERM},
      0.5,
      SPHSTAB_INTEGRATOR_LEAPFROG,
-     0},
+     0,
+     0.0},
     {{"--dim 3 --hdx 1.2:1.6 --cols 2 --rows 2 --shear-modulus 0.5 --prestress uniaxial", 3,
       SPHSTAB_LATTICE_CUBIC, H, S, 1.2, 1.6, -0.02, 0.02, 2, 2, 0, TERM},
      0.0,
      SPHSTAB_INTEGRATOR_LEAPFROG,
-     1},
+     1,
+     0.0},
     {{"--dim 3 --lattice bcc --hdx 1.1 --cols 1 --rows 1 --shear-modulus 0.5 --prestress "
       "uniaxial --alpha 0.5 --integrator kdk",
       3, SPHSTAB_LATTICE_BCC, H, S, 1.1, 1.1, 0.01, 0.01, 1, 1, 0, TERM},
      0.5,
      SPHSTAB_INTEGRATOR_KDK,
-     1}};
+     1,
+     0.0},
+    {{"--dim 2 --hdx 1:1.6 --cols 4 --rows 3 --as-epsilon 0.2", 2, SPHSTAB_LATTICE_SQUARE, H, S, 1,
+      1.6, -0.02, 0.02, 4, 3, 0, TERM},
+     0.0,
+     SPHSTAB_INTEGRATOR_LEAPFROG,
+     0,
+     0.2},
+    {{"--dim 2 --lattice hexagonal --hdx 1:1.6 --cols 2 --rows 2 --as-epsilon 0.2 --alpha 0.5 "
+      "--integrator kdk",
+      2, SPHSTAB_LATTICE_HEXAGONAL, H, S, 1, 1.6, -0.02, 0.02, 2, 2, 0, TERM},
+     0.5,
+     SPHSTAB_INTEGRATOR_KDK,
+     0,
+     0.2},
+    {{"--dim 3 --hdx 1.2:1.6 --cols 2 --rows 2 --as-epsilon 0.2", 3, SPHSTAB_LATTICE_CUBIC, H, S,
+      1.2, 1.6, -0.02, 0.02, 2, 2, 0, TERM},
+     0.0,
+     SPHSTAB_INTEGRATOR_LEAPFROG,
+     0,
+     0.2},
+    {{"--dim 3 --lattice fcc --hdx 1.2:2 --cols 2 --rows 2 --as-epsilon 0.2 --alpha 0.5 "
+      "--integrator pec",
+      3, SPHSTAB_LATTICE_FCC, H, S, 1.2, 2, -0.02, 0.02, 2, 2, 0, TERM},
+     0.5,
+     SPHSTAB_INTEGRATOR_PEC,
+     0,
+     0.2}};
 #undef H
 #undef S
 
@@ -563,6 +597,7 @@ int main(int argc, char **argv)
       const scheme_case *c = &scheme_cases[i - NCASES];
       p.alpha = c->alpha;
       p.integrator = c->it;
+      p.as_epsilon = c->as_epsilon;
       if (c->solid) {
         p.shear_modulus = 0.5 * p.bulk_modulus;
         if (sphstab_prestress_deviator(SPHSTAB_PRESTRESS_UNIAXIAL, p.dim, axis,

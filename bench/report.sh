@@ -607,7 +607,9 @@ dimension and lattice: per scene its plan (1D: the search grid; 2D/3D: the
 neighbour table and the zone grid, or the neighbour table alone for a scene
 asked single modes), per cell the searches, the criterion or
 the single modes; in 2D/3D each mode visit adds the scheme's own algebra
-(viscosity, a non-symmetric S_eff, the integrator) and a prestress of lower
+(viscosity, a non-symmetric S_eff, the integrator; a fluid with the
+per-particle artificial stress takes the prestressed solid's, which the last
+four maps below measure for it) and a prestress of lower
 symmetry than the lattice multiplies the zone grid's visits by its images.
 Its constants are measured, not chosen: \`$B/bench/bench_mapcost
 --fit\` times the library's calls across h/dx on every lattice and prints the

@@ -124,7 +124,10 @@ static int prestressed(const sphstab_params *p)
 
 /* The kind of p's modes for visit_extra: -1 the base (symmetric, no
  * viscosity: closed forms), 0 viscous, 1 non-symmetric (a deviatoric
- * prestress, per-particle artificial stress), 2 both; 1D is the base. */
+ * prestress, per-particle artificial stress), 2 both; 1D is the base.  The
+ * rows are fitted on the prestressed solid; bench_mapcost's maps of a fluid
+ * with the per-particle artificial stress (2D and 3D, with and without
+ * viscosity) take 0.42 to 1.05 of the estimate with them. */
 static int scheme_kind(const sphstab_params *p)
 {
   int visc = p->alpha > 0.0, nonsym;
