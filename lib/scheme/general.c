@@ -6,6 +6,7 @@
 
 #include "core/eig.h"
 #include "core/num.h"
+#include "core/qep.h"
 #include "core/roots.h"
 #include "scheme/integrators.h"
 
@@ -508,12 +509,20 @@ int sphstab__cross_limit(const sphstab__integrator_type *it, const sphstab__mode
                          double *limit)
 {
   double P[18], c[36], wr[6], wi[6], be[6], mu = 0.0;
-  int d = md->d, i, st;
+  int d = md->d, i, st, nonpos = !md->general;
   (void)dt;
   /* mu^2 I - (cross / 4) mu Rc + Mc / 4. */
   for (i = 0; i < d * d; i++) {
     P[i] = 0.25 * md->Mc[i];
     P[d * d + i] = -0.25 * it->cross * md->Rc[i];
+  }
+  /* Symmetric Rc and Mc <= 0 (its eigenvalues m): the problem is
+   * hyperbolic, and its largest root is core/qep.c's. */
+  for (i = 0; i < d && nonpos; i++)
+    nonpos = md->m[i] <= 0.0;
+  if (nonpos && sphstab__qep_hyperbolic_max(d, P + d * d, P, &mu) == 0) {
+    *limit = mu > 0.0 ? 1.0 / mu : HUGE_VAL;
+    return SPHSTAB_OK;
   }
   pencil(d, 2, P, 1.0, c, NULL);
   if ((st = sphstab__eigval(2 * d, c, NULL, wr, wi, be)) != SPHSTAB_OK)
