@@ -18,9 +18,9 @@
  *   G = f'/f = tr(Q^-1 Q'),  H = G^2 - f''/f = tr((Q^-1 Q')^2) - 2 tr(Q^-1)
  *
  * (Q' = 2 mu I + B, Q'' = 2 I), decreases to it without passing it,
- * cubically near a simple root.  Q^-1 comes from Q's Cholesky factor
- * (2 x 2: its adjugate over a positive determinant), which is also the
- * test that mu is still above every eigenvalue.  It stops at a step below
+ * cubically near a simple root.  Q^-1 comes from Q's cofactors over its
+ * determinant, and Q's leading minors, all positive, are the test that mu
+ * is still above every eigenvalue.  It stops at a step below
  * 4 eps mu.  A step that crosses the root (Q(mu') not positive definite)
  * can do so only by rounding: mu' is taken where it is within 8 eps mu of
  * the secant root of f between mu and mu' (the last step lands on the root
@@ -29,20 +29,22 @@
  * eps): its smallest eigenvalue is within round-off of 0, as close as the
  * data decide); otherwise the caller's companion QR decides.
  *
- * Scaling: mu = 2^e nu with 2^e the larger of |B| and sqrt|C| (exact), so
- * that the bound u = (|B|_F + sqrt(|B|_F^2 + 4 |C|_F)) / 2 >= p+(x) of the
- * scaled problem is of order 1.  A root below 2^-20 u (a spectrum whose
- * largest eigenvalue is far below its scale: slow steps on a nearly zero
- * root) is left to the caller, as is one that needs more than 64 steps.
+ * The start: p+(x) grows with -b(x) and -c(x), so u = p+ of beta and
+ * gamma, the largest ends of Gershgorin's discs of -B and -C, bounds every
+ * root (tight where B and C are nearly diagonal, as the modes' are), and
+ * the iteration starts at u (1 + 2^-10).  Scaling: mu = 2^e nu with 2^e
+ * the larger of |B| and sqrt|C| (exact), so that u is of order 1 at most.
+ * A root below 2^-40 u (a spectrum whose largest eigenvalue is far below
+ * its scale: slow steps on a nearly zero root) is left to the caller, as
+ * is one that needs more than 64 steps.
  */
 
-/* Q's inverse (d x d, row-major, symmetric positive definite; d a
- * constant where inlined) into Qi; -1 if Q is not positive definite as
- * computed (a pivot, or the 2 x 2 determinant, not positive). */
+/* Q's inverse (d x d, row-major, symmetric; d a constant where inlined)
+ * into Qi; -1 if Q is not positive definite as computed (its leading
+ * minors, Sylvester's test); the inverse its cofactors over the
+ * determinant. */
 static SPHSTAB__INLINE int spd_inverse(int d, const double *Q, double *Qi)
 {
-  double L[9] = {0}, Li[9] = {0};
-  int i, j, k;
   if (d == 2) {
     double det = Q[0] * Q[3] - Q[1] * Q[2];
     if (!(Q[0] > 0.0) || !(det > 0.0))
@@ -52,36 +54,27 @@ static SPHSTAB__INLINE int spd_inverse(int d, const double *Q, double *Qi)
     Qi[1] = Qi[2] = -Q[1] / det;
     return 0;
   }
-  for (j = 0; j < d; j++) {
-    double s = Q[j * d + j];
-    for (k = 0; k < j; k++)
-      s -= L[j * 3 + k] * L[j * 3 + k];
-    if (!(s > 0.0))
+  if (d == 3) {
+    /* The cofactors of the symmetric Q; positive definite by its leading
+     * minors. */
+    double c00 = Q[4] * Q[8] - Q[5] * Q[5], c01 = Q[2] * Q[5] - Q[1] * Q[8];
+    double c02 = Q[1] * Q[5] - Q[2] * Q[4], c11 = Q[0] * Q[8] - Q[2] * Q[2];
+    double c12 = Q[1] * Q[2] - Q[0] * Q[5], c22 = Q[0] * Q[4] - Q[1] * Q[1];
+    double det = Q[0] * c00 + Q[1] * c01 + Q[2] * c02, r;
+    if (!(Q[0] > 0.0) || !(c22 > 0.0) || !(det > 0.0))
       return -1;
-    L[j * 3 + j] = sqrt(s);
-    for (i = j + 1; i < d; i++) {
-      double t = Q[i * d + j];
-      for (k = 0; k < j; k++)
-        t -= L[i * 3 + k] * L[j * 3 + k];
-      L[i * 3 + j] = t / L[j * 3 + j];
-    }
+    r = 1.0 / det;
+    Qi[0] = c00 * r;
+    Qi[4] = c11 * r;
+    Qi[8] = c22 * r;
+    Qi[1] = Qi[3] = c01 * r;
+    Qi[2] = Qi[6] = c02 * r;
+    Qi[5] = Qi[7] = c12 * r;
+    return 0;
   }
-  for (i = 0; i < d; i++) {
-    Li[i * 3 + i] = 1.0 / L[i * 3 + i];
-    for (j = 0; j < i; j++) {
-      double t = 0.0;
-      for (k = j; k < i; k++)
-        t += L[i * 3 + k] * Li[k * 3 + j];
-      Li[i * 3 + j] = -t * Li[i * 3 + i];
-    }
-  }
-  for (i = 0; i < d; i++)
-    for (j = 0; j <= i; j++) {
-      double t = 0.0;
-      for (k = i; k < d; k++)
-        t += Li[k * 3 + i] * Li[k * 3 + j];
-      Qi[i * d + j] = Qi[j * d + i] = t;
-    }
+  if (!(Q[0] > 0.0)) /* d = 1 */
+    return -1;
+  Qi[0] = 1.0 / Q[0];
   return 0;
 }
 
@@ -188,7 +181,7 @@ static SPHSTAB__INLINE int laguerre(int d, const double *b, const double *c, dou
 
 int sphstab__qep_hyperbolic_max(int d, const double *B, const double *C, double *mu)
 {
-  double b[9], c[9], Q[9], Qi[9], top = 0.0, nb, u, x, root;
+  double b[9], c[9], Q[9], Qi[9], top = 0.0, beta, gamma, sq, u, x, root;
   int i, j, e;
   if (d < 1 || d > 3)
     return -1;
@@ -198,7 +191,10 @@ int sphstab__qep_hyperbolic_max(int d, const double *B, const double *C, double 
       c[i * d + j] = 0.5 * (C[i * d + j] + C[j * d + i]);
       if (!sphstab__finite(b[i * d + j]) || !sphstab__finite(c[i * d + j]))
         return -1;
-      top = fmax(top, fmax(fabs(b[i * d + j]), sqrt(fabs(c[i * d + j]))));
+      if (fabs(b[i * d + j]) > top)
+        top = fabs(b[i * d + j]);
+      if (sqrt(fabs(c[i * d + j])) > top)
+        top = sqrt(fabs(c[i * d + j]));
     }
   if (top == 0.0) {
     *mu = 0.0;
@@ -209,15 +205,30 @@ int sphstab__qep_hyperbolic_max(int d, const double *B, const double *C, double 
     b[i] = sphstab__ldexp(b[i], -e);
     c[i] = sphstab__ldexp(c[i], -2 * e);
   }
-  nb = frob(d * d, b);
-  u = 0.5 * (nb + sqrt(nb * nb + 4.0 * frob(d * d, c)));
+  if (d == 1 && c[0] > 0.0)
+    return -1;
+  /* p+ grows with -b(x) and -c(x), which Gershgorin's discs bound. */
+  beta = gamma = -HUGE_VAL;
+  for (i = 0; i < d; i++) {
+    double rb = -b[i * d + i], rc = -c[i * d + i];
+    for (j = 0; j < d; j++)
+      if (j != i) {
+        rb += fabs(b[i * d + j]);
+        rc += fabs(c[i * d + j]);
+      }
+    beta = rb > beta ? rb : beta;
+    gamma = rc > gamma ? rc : gamma;
+  }
+  gamma = gamma > 0.0 ? gamma : 0.0;
+  sq = sqrt(beta * beta + 4.0 * gamma);
+  u = beta >= 0.0 ? 0.5 * (beta + sq) : 2.0 * gamma / (sq - beta);
+  if (u == 0.0) {
+    *mu = 0.0; /* p+ >= 0 (c <= 0), and at most 0 */
+    return 0;
+  }
   x = u * (1.0 + 0x1p-10);
   if (d == 1) {
-    /* The scalar quadratic's larger root, without cancellation. */
-    double sq = sqrt(b[0] * b[0] - 4.0 * c[0]);
-    if (c[0] > 0.0)
-      return -1;
-    root = b[0] > 0.0 ? -2.0 * c[0] / (b[0] + sq) : 0.5 * (sq - b[0]);
+    root = u; /* the scalar quadratic's larger root, without cancellation */
   } else if (q_inverse(d, b, c, x, Q, Qi) != 0) {
     return -1;
   } else if ((d == 2 ? laguerre(2, b, c, x, u, Q, Qi, &root)
