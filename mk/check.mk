@@ -38,6 +38,8 @@ CHECK_DEEP := '$(B)/tests/test_general_roots --full' \
               '$(B)/tests/test_scale --full' \
               '$(B)/tests/test_analysis --full' \
               '$(B)/tests/test_map_format --full' \
+              '$(B)/tests/test_rate_zero --full' \
+              '$(B)/tests/test_qep --full' \
               'tests/test_map_nd.sh --full' \
               '$(B)/tests/test_solid --full' \
               '$(B)/tests/test_solid_band --full' \

@@ -39,7 +39,9 @@
  * nearly diagonal (coupling 10^-10..10^-4) and C diagonal with a zero;
  * nearly double roots (B and C within 10^-6 of multiples of I).  The
  * solver may decline (-1: the caller's QR then decides) but on the first
- * three families it must not: that is the path the dt limit takes. */
+ * three families it must not: that is the path the dt limit takes.
+ * make test: 4000 problems per family and d; --full (make check-deep)
+ * 40000. */
 
 #define TOL 64.0
 #define NPROB 4000
@@ -57,8 +59,8 @@ static int pd_at(int d, const double *B, const double *C, long double mu)
   int i, j, k;
   for (i = 0; i < d; i++)
     for (j = 0; j < d; j++)
-      Q[i * d + j] = mu * (long double)B[i * d + j] + (long double)C[i * d + j] +
-                     (i == j ? mu * mu : 0.0L);
+      Q[i * d + j] =
+          mu * (long double)B[i * d + j] + (long double)C[i * d + j] + (i == j ? mu * mu : 0.0L);
   for (j = 0; j < d; j++) {
     long double s = Q[j * d + j];
     for (k = 0; k < j; k++)
@@ -84,8 +86,8 @@ static void null_vector(int d, const double *B, const double *C, long double mu,
   int i, j;
   for (i = 0; i < d; i++)
     for (j = 0; j < d; j++)
-      Q[i * d + j] = mu * (long double)B[i * d + j] + (long double)C[i * d + j] +
-                     (i == j ? mu * mu : 0.0L);
+      Q[i * d + j] =
+          mu * (long double)B[i * d + j] + (long double)C[i * d + j] + (i == j ? mu * mu : 0.0L);
   if (d == 1) {
     x[0] = 1.0L;
     return;

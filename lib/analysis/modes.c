@@ -191,6 +191,49 @@ static double pair_gap(const sphstab__mode *md)
   return finite_or_max(best / n2);
 }
 
+/* 1 if the symmetric Rc (d x d) is positive semidefinite as computed:
+ * every principal minor >= 0. */
+static int psd(int d, const double *R)
+{
+  int i;
+  for (i = 0; i < d; i++)
+    if (!(R[i * d + i] >= 0.0))
+      return 0;
+  if (d == 2)
+    return R[0] * R[3] - R[1] * R[2] >= 0.0;
+  if (d == 3) {
+    double c00 = R[4] * R[8] - R[5] * R[7], c11 = R[0] * R[8] - R[2] * R[6];
+    double c22 = R[0] * R[4] - R[1] * R[3];
+    return c00 >= 0.0 && c11 >= 0.0 && c22 >= 0.0 &&
+           R[0] * c00 - R[1] * (R[3] * R[8] - R[5] * R[6]) + R[2] * (R[3] * R[7] - R[4] * R[6]) >=
+               0.0;
+  }
+  return 1;
+}
+
+/* 1 if the rate of md at dt is 0 without its roots: a symmetric viscous
+ * mode of the leapfrog or KDK (Mc <= 0, Rc >= 0 as computed) below its
+ * limit dtl (by 2^-20 of it) has every root in the unit disc (the
+ * discrete energy, positive below the crossing of -1, does not grow:
+ * docs/theory.md, "The dt limit on the general path"), and a root 1: the
+ * neutral root of continuity or a stress block, or an exact zero of
+ * Mc = diag(m) (the root nu = 0, lambda = 1), so its largest ln|lambda| is
+ * 0 exactly.  The general path's QR would find the same 0 (its near root
+ * refined by its pair) at the cost of two small eigen-solves. */
+static int rate_zero(const sphstab_scene *s, const sphstab__mode *md, double dtl)
+{
+  int i, zero = md->continuity || md->ns > 0;
+  if (!s->visc_on || md->general || md->commuting || s->it->general_limit != sphstab__cross_limit ||
+      !(s->q.dt < dtl * (1.0 - 0x1p-20)))
+    return 0;
+  for (i = 0; i < md->d; i++) {
+    if (md->m[i] > 0.0)
+      return 0;
+    zero |= md->m[i] == 0.0;
+  }
+  return zero && psd(md->d, md->Rc);
+}
+
 void sphstab__visit(sphstab__search *S, int st, sphstab__mode *md, const double *k,
                     double val[SPHSTAB__NOBJ])
 {
@@ -208,8 +251,12 @@ void sphstab__visit(sphstab__search *S, int st, sphstab__mode *md, const double 
     lmax = sphstab__mode_lmax(s, md); /* once: the dt limit reads it too */
     st = limit_of(s, md, lmax, &dtl);
   }
-  if (st == SPHSTAB_OK)
-    st = sphstab__mode_rate(s->it, md, s->q.dt, &rate);
+  if (st == SPHSTAB_OK) {
+    if (rate_zero(s, md, dtl))
+      rate = 0.0;
+    else
+      st = sphstab__mode_rate(s->it, md, s->q.dt, &rate);
+  }
   if (st != SPHSTAB_OK) {
     if (st != -1 && S->st == SPHSTAB_OK)
       S->st = st;

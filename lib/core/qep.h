@@ -14,7 +14,6 @@
  * companion instead.  Accuracy: the root of the computed determinant's
  * sign change, within a few eps |Q| / (its slope) of the exact root, as
  * a backward-stable eigensolver's (core/qep.c). */
-SPHSTAB_HIDDEN int sphstab__qep_hyperbolic_max(int d, const double *B, const double *C,
-                                               double *mu);
+SPHSTAB_HIDDEN int sphstab__qep_hyperbolic_max(int d, const double *B, const double *C, double *mu);
 
 #endif
