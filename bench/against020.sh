@@ -156,9 +156,12 @@ if [ "$have_vg" = yes ]; then
     printf '\nWhere this tree'"'"'s instructions go (callgrind; the six functions with the most of their own):\n'
     printf 'the viscous search on hexagonal (the whole run above): %s; one h/dx 2 column of the FCC map\n' "$(cat "$tmp/top.search")"
     printf '(`--dim 3 --lattice fcc --hdx 2 --cols 1 --rows 3 --threads 1`, the zone grid planned once for its 3 cells): %s.\n' "$(cat "$tmp/top.map")"
-    printf 'A viscous mode off the symmetry lines takes two small QRs (lib/core/hqr.c'"'"'s reduce): the\n'
-    printf 'integrator'"'"'s roots at dt (lib/scheme/general.c'"'"'s poly_pass) and the dt limit'"'"'s pencil\n'
-    printf '(sphstab__cross_limit); most grid points of the viscous search are such modes.\n'
+    printf 'A viscous mode off the symmetry lines takes its dt limit from lib/core/qep.c (the largest root of a\n'
+    printf 'hyperbolic quadratic eigenproblem by Laguerre'"'"'s iteration, no QR) and, below that limit, its rate 0\n'
+    printf 'without its roots where it has a unit root (lib/analysis/modes.c): this scene'"'"'s difference form\n'
+    printf 'makes M of rank one, so every mode has one (the transverse waves).  A scene whose modes have none (the\n'
+    printf 'symmetric form under a pressure) still takes the QR of the 2d x 2d companion for its rate at dt\n'
+    printf '(lib/core/hqr.c'"'"'s reduce, from lib/scheme/general.c'"'"'s poly_pass) at every such mode.\n'
   } >> "$out"
 fi
 # The two maps' verdicts: the CSVs' columns as each release writes them.

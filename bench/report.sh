@@ -516,8 +516,10 @@ near the unit circle) adds microseconds, which dominate below a few hundred
 neighbours.  The zone search (second table) plans the zone grid on its
 first call (the lattice sums at every grid point: *first search*), then
 each search is a pass over the planned grid plus a bounded number of
-refinements (*search*); the dt_max search of the viscous scene evaluates
-every grid point on the general path, hence its higher cost.  The dense
+refinements (*search*); the dt_max search of the viscous scene takes every
+grid point's dt limit on the general path (lib/core/qep.c's root), and its
+rate below that limit is 0 without the roots where the mode has a unit
+root, as every mode of this difference-form scene does (lib/analysis/modes.c).  The dense
 scan is a Cartesian grid over a box that holds the first zone (601^2
 points in 2D, 81^3 in 3D; each point one \`sphstab_growth_rate_kn\` or one
 one-mode \`sphstab_cell_eval\`): the search must find at least the scan's

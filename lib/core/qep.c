@@ -91,7 +91,7 @@ static SPHSTAB__INLINE int q_inverse(int d, const double *b, const double *c, do
 }
 
 /* The determinant of the d x d Q (row-major; d a constant where inlined). */
-static SPHSTAB__INLINE double det(int d, const double *Q)
+static SPHSTAB__INLINE double determinant(int d, const double *Q)
 {
   if (d == 1)
     return Q[0];
@@ -110,65 +110,77 @@ static double frob(int n, const double *a)
   return sqrt(s);
 }
 
+/* Laguerre's step at x from Q(x)'s inverse Qi (d a constant where
+ * inlined): n / (G + sqrt((n - 1) (n H - G^2))); not positive or not
+ * finite where rounding has broken the iteration. */
+static SPHSTAB__INLINE double laguerre_step(int d, const double *b, double x, const double *Qi)
+{
+  double A[9], G = 0.0, T2 = 0.0, ti = 0.0, disc;
+  int n = 2 * d, i, j, k;
+  for (i = 0; i < d; i++)
+    for (j = 0; j < d; j++) {
+      double s = 2.0 * x * Qi[i * d + j];
+      for (k = 0; k < d; k++)
+        s += Qi[i * d + k] * b[k * d + j];
+      A[i * d + j] = s; /* Q^-1 Q' */
+    }
+  for (i = 0; i < d; i++) {
+    G += A[i * d + i];
+    ti += Qi[i * d + i];
+    for (j = 0; j < d; j++)
+      T2 += A[i * d + j] * A[j * d + i];
+  }
+  disc = (double)(n - 1) * ((double)n * (T2 - 2.0 * ti) - G * G);
+  return (double)n / (G + sqrt(disc > 0.0 ? disc : 0.0));
+}
+
+/* A step from x to x - step that crossed the root (Q(x - step) = Qn not
+ * positive definite; Q = Q(x), Qi its inverse): 0 with *root, 1 with *xb
+ * the point just above the landing one to go on from (Qn, Qin its Q and
+ * inverse), -1 to leave it to the caller (above). */
+static SPHSTAB__INLINE int crossed(int d, const double *b, const double *c, double x, double step,
+                                   const double *Q, const double *Qi, double *Qn, double *Qin,
+                                   double *xb, double *root)
+{
+  double f0 = determinant(d, Q), f1 = determinant(d, Qn), cond = frob(d * d, Q) * frob(d * d, Qi);
+  if (step <= 1024.0 * DBL_EPSILON * x) {
+    /* The root within [x - step, x]: the secant's point there. */
+    *root = x - (f0 > 0.0 && f1 < 0.0 ? f0 / (f0 - f1) : 1.0) * step;
+    return 0;
+  }
+  /* The step's rounding: a few eps of x, and of the step times Q(x)'s
+   * condition number (G and H are that accurate). */
+  *xb = x - step + 64.0 * DBL_EPSILON * (x + cond * step);
+  if (*xb < x && q_inverse(d, b, c, *xb, Qn, Qin) == 0)
+    return 1;
+  if (cond * 1024.0 * DBL_EPSILON >= 1.0) {
+    *root = x; /* Q(x) singular to working precision */
+    return 0;
+  }
+  return -1;
+}
+
 /* Laguerre's iteration on the scaled b, c from x (Q(x) = Q, Qi its
- * inverse, positive definite); d a constant where inlined.  0 with *root,
- * -1 to leave it to the caller. */
+ * inverse, positive definite) down to the largest root; d a constant
+ * where inlined.  0 with *root, -1 to leave it to the caller. */
 static SPHSTAB__INLINE int laguerre(int d, const double *b, const double *c, double x, double u,
                                     double *Q, double *Qi, double *root)
 {
-  int n = 2 * d, i, j, k, it;
+  int i, it;
   for (it = 0; it < 64; it++) {
-    double A[9], Qn[9], Qin[9], G = 0.0, T2 = 0.0, ti = 0.0, disc, step, xb;
-    for (i = 0; i < d; i++)
-      for (j = 0; j < d; j++) {
-        double s = 2.0 * x * Qi[i * d + j];
-        for (k = 0; k < d; k++)
-          s += Qi[i * d + k] * b[k * d + j];
-        A[i * d + j] = s;
-      }
-    for (i = 0; i < d; i++) {
-      G += A[i * d + i];
-      ti += Qi[i * d + i];
-      for (j = 0; j < d; j++)
-        T2 += A[i * d + j] * A[j * d + i];
-    }
-    disc = (double)(n - 1) * ((double)n * (T2 - 2.0 * ti) - G * G);
-    step = (double)n / (G + sqrt(fmax(disc, 0.0)));
+    double Qn[9], Qin[9], step = laguerre_step(d, b, x, Qi), xn = x - step;
     if (!(step > 0.0) || !sphstab__finite(step))
       return -1;
     if (step <= 4.0 * DBL_EPSILON * x) {
-      *root = x - step;
+      *root = xn;
       return 0;
     }
-    if (q_inverse(d, b, c, x - step, Qn, Qin) != 0) {
-      /* Crossed by rounding (above): f(x) > 0, f(x - step) <= 0 but for
-       * noise. */
-      double f0 = det(d, Q), f1 = det(d, Qn);
-      if (step <= 1024.0 * DBL_EPSILON * x) {
-        double t = f0 > 0.0 && f1 < 0.0 ? f0 / (f0 - f1) : 1.0;
-        *root = x - t * step;
-        return 0;
-      }
-      /* Else on from just above the landing point, by the step's
-       * rounding (a few eps of x, and of the step times Q(x)'s condition
-       * number: G and H are that accurate), where Q is positive definite
-       * again. */
-      xb = x - step + 64.0 * DBL_EPSILON * (x + frob(d * d, Q) * frob(d * d, Qi) * step);
-      if (xb < x && q_inverse(d, b, c, xb, Qn, Qin) == 0) {
-        x = xb;
-        for (i = 0; i < d * d; i++) {
-          Q[i] = Qn[i];
-          Qi[i] = Qin[i];
-        }
-        continue;
-      }
-      if (frob(d * d, Q) * frob(d * d, Qi) * 1024.0 * DBL_EPSILON >= 1.0) {
-        *root = x;
-        return 0;
-      }
-      return -1;
+    if (q_inverse(d, b, c, xn, Qn, Qin) != 0) {
+      int st = crossed(d, b, c, x, step, Q, Qi, Qn, Qin, &xn, root);
+      if (st <= 0)
+        return st;
     }
-    x -= step;
+    x = xn;
     for (i = 0; i < d * d; i++) {
       Q[i] = Qn[i];
       Qi[i] = Qin[i];
@@ -179,12 +191,13 @@ static SPHSTAB__INLINE int laguerre(int d, const double *b, const double *c, dou
   return -1;
 }
 
-int sphstab__qep_hyperbolic_max(int d, const double *B, const double *C, double *mu)
+/* b, c: the symmetric parts of B and C over 2^e and 2^2e, 2^e the larger
+ * of |B| and sqrt|C| entrywise.  -1 (a non-finite entry), 1 (B = C = 0)
+ * or 0. */
+static int scaled(int d, const double *B, const double *C, double *b, double *c, int *e)
 {
-  double b[9], c[9], Q[9], Qi[9], top = 0.0, beta, gamma, sq, u, x, root;
-  int i, j, e;
-  if (d < 1 || d > 3)
-    return -1;
+  double top = 0.0;
+  int i, j;
   for (i = 0; i < d; i++)
     for (j = 0; j < d; j++) {
       b[i * d + j] = 0.5 * (B[i * d + j] + B[j * d + i]);
@@ -196,19 +209,23 @@ int sphstab__qep_hyperbolic_max(int d, const double *B, const double *C, double 
       if (sqrt(fabs(c[i * d + j])) > top)
         top = sqrt(fabs(c[i * d + j]));
     }
-  if (top == 0.0) {
-    *mu = 0.0;
-    return 0;
-  }
-  e = sphstab__ilogb(top);
+  if (top == 0.0)
+    return 1;
+  *e = sphstab__ilogb(top);
   for (i = 0; i < d * d; i++) {
-    b[i] = sphstab__ldexp(b[i], -e);
-    c[i] = sphstab__ldexp(c[i], -2 * e);
+    b[i] = sphstab__ldexp(b[i], -*e);
+    c[i] = sphstab__ldexp(c[i], -2 * *e);
   }
-  if (d == 1 && c[0] > 0.0)
-    return -1;
-  /* p+ grows with -b(x) and -c(x), which Gershgorin's discs bound. */
-  beta = gamma = -HUGE_VAL;
+  return 0;
+}
+
+/* The bound u >= p+(x) for every x: p+ of beta and gamma, the largest
+ * ends of Gershgorin's discs of -b and -c (p+ grows with -b(x) and
+ * -c(x)), formed without cancellation. */
+static double upper_bound(int d, const double *b, const double *c)
+{
+  double beta = -HUGE_VAL, gamma = -HUGE_VAL, sq;
+  int i, j;
   for (i = 0; i < d; i++) {
     double rb = -b[i * d + i], rc = -c[i * d + i];
     for (j = 0; j < d; j++)
@@ -221,19 +238,28 @@ int sphstab__qep_hyperbolic_max(int d, const double *B, const double *C, double 
   }
   gamma = gamma > 0.0 ? gamma : 0.0;
   sq = sqrt(beta * beta + 4.0 * gamma);
-  u = beta >= 0.0 ? 0.5 * (beta + sq) : 2.0 * gamma / (sq - beta);
+  return beta >= 0.0 ? 0.5 * (beta + sq) : 2.0 * gamma / (sq - beta);
+}
+
+int sphstab__qep_hyperbolic_max(int d, const double *B, const double *C, double *mu)
+{
+  double b[9], c[9], Q[9], Qi[9], u, root;
+  int e = 0, st;
+  if (d < 1 || d > 3 || (st = scaled(d, B, C, b, c, &e)) < 0 || (d == 1 && c[0] > 0.0))
+    return -1;
+  u = st == 1 ? 0.0 : upper_bound(d, b, c);
   if (u == 0.0) {
     *mu = 0.0; /* p+ >= 0 (c <= 0), and at most 0 */
     return 0;
   }
-  x = u * (1.0 + 0x1p-10);
-  if (d == 1) {
-    root = u; /* the scalar quadratic's larger root, without cancellation */
-  } else if (q_inverse(d, b, c, x, Q, Qi) != 0) {
-    return -1;
-  } else if ((d == 2 ? laguerre(2, b, c, x, u, Q, Qi, &root)
-                     : laguerre(3, b, c, x, u, Q, Qi, &root)) != 0) {
-    return -1;
+  root = u; /* d = 1: the scalar quadratic's larger root */
+  if (d > 1) {
+    double x = u * (1.0 + 0x1p-10);
+    if (q_inverse(d, b, c, x, Q, Qi) != 0)
+      return -1;
+    st = d == 2 ? laguerre(2, b, c, x, u, Q, Qi, &root) : laguerre(3, b, c, x, u, Q, Qi, &root);
+    if (st != 0)
+      return -1;
   }
   *mu = sphstab__ldexp(root, e);
   return 0;
