@@ -138,7 +138,10 @@ static int scheme_kind(const sphstab_params *p)
 }
 
 /* The images of the wedge a search of p visits (1 without a prestress;
- * else from a scene of p, 1 if it cannot be planned). */
+ * else from a scene of p, 1 if it cannot be planned).  They depend on the
+ * lattice and the prestress's directions alone (g S0 g^T = S0 is linear
+ * in S0), not on h, the material or the prestress's size, so no map axis
+ * changes them: a map's cost takes them once. */
 static int images_of(const sphstab_params *p)
 {
   double g[SPHSTAB__MAX_IMAGES][9];
@@ -171,7 +174,7 @@ static sphstab_lattice lattice_of(const sphstab_params *p)
 /* The parts of a scene of p (checked: a known lattice, a kernel with a
  * support, h/dx within the limit); a scene asked one mode a cell never
  * plans its zone grid (2D/3D: the first search over every mode does). */
-static void scene_costs(const sphstab_params *p, int one_mode, scene_cost *c)
+static void scene_costs(const sphstab_params *p, int one_mode, int images, scene_cost *c)
 {
   const lattice_cost *L = &costs[lattice_of(p)];
   const sphstab_kernel *k = p->kernel != NULL ? p->kernel : sphstab_kernel_find("cubic");
@@ -195,7 +198,7 @@ static void scene_costs(const sphstab_params *p, int one_mode, scene_cost *c)
   else
     c->plan = L->plan[0] + L->plan[1] * b1 + L->plan[2] * b2;
   if (p->dim > 1 && !one_mode)
-    s1 *= (double)images_of(p);
+    s1 *= (double)images;
   c->search = L->search[0] + (L->search[1] + extra) * s1 + L->search[2] * s2;
   c->criterion = L->criterion[0] + L->criterion[1] * m1;
   c->mode = L->mode[0] + extra + L->mode[1] * m1;
@@ -221,7 +224,7 @@ int sphstab__map_cost_params(const sphstab_params *p, const double *theta, unsig
 {
   scene_cost c;
   double fast = 0.0;
-  scene_costs(p, theta != NULL, &c);
+  scene_costs(p, theta != NULL, theta != NULL ? 1 : images_of(p), &c);
   if (theta != NULL && p->dim == 1) {
     double t = fabs(remainder(theta[0], 2.0 * SPHSTAB__PI));
     fast = t == 0.0 || t == SPHSTAB__PI ? 1.0 : 0.0;
@@ -275,7 +278,7 @@ int sphstab_map_plan_cost(const sphstab_map_plan *mp, int threads, double *secon
 {
   double busy[SPHSTAB__MAX_THREADS], worst = 0.0, fast, state;
   size_t t, nt, ix, iy, iy0, iy1;
-  int parts, one, p;
+  int parts, one, p, images = 0;
   if (mp == NULL || seconds == NULL)
     return SPHSTAB_EINVAL;
   if (threads < 0)
@@ -298,7 +301,9 @@ int sphstab_map_plan_cost(const sphstab_map_plan *mp, int threads, double *secon
       sphstab_map_plan_point(mp, ix, iy, &pt);
       q = sphstab__map_cell_params(mp, &pt);
       if (iy == iy0 || q.kernel != k || q.h != h) { /* a new scene, as sphstab_map_eval plans it */
-        scene_costs(&q, one, &c);
+        if (images == 0)
+          images = one ? 1 : images_of(&q);
+        scene_costs(&q, one, images, &c);
         cell = cell_seconds(&c, mp->spec.what, one, fast) + state + CELL_SECONDS;
         sum += c.plan;
         k = q.kernel;
