@@ -7,6 +7,7 @@
 #include <lapacke.h>
 
 #include "check.h"
+#include "core/num.h" /* white-box: sphstab__frob */
 #include "core/qep.h" /* white-box: sphstab__qep_hyperbolic_max */
 
 /*
@@ -119,15 +120,6 @@ static void null_vector(int d, const double *B, const double *C, long double mu,
     x[i] = n > 0.0L ? x[i] / n : (i == 0 ? 1.0L : 0.0L);
 }
 
-static double frob(int n, const double *a)
-{
-  double s = 0.0;
-  int i;
-  for (i = 0; i < n; i++)
-    s += a[i] * a[i];
-  return sqrt(s);
-}
-
 /* dgeev's largest real eigenvalue of the companion and its error bound
  * there, TOL n eps |A|_F cond (cond = 1 / |y^T x| from dgeev's unit left
  * and right vectors: the first-order bound of a backward-stable solver
@@ -144,7 +136,7 @@ static double lapack_max(int d, const double *B, const double *C, double *err)
       A[(d + i) * n + d + j] = -B[i * d + j];
     }
   }
-  *err = TOL * n * DBL_EPSILON * frob(n * n, A);
+  *err = TOL * n * DBL_EPSILON * sphstab__frob(n, A);
   if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'V', 'V', n, A, n, wr, wi, vl, n, vr, n) != 0)
     return NAN;
   for (i = 0; i < n; i++)
@@ -167,7 +159,7 @@ static void check_answer(int d, const double *B, const double *C, double mu, con
 {
   long double x[3], xb = 0.0L, s, kappa, delta;
   double err, ref = lapack_max(d, B, C, &err);
-  double zero = TOL * 2 * d * DBL_EPSILON * (frob(d * d, B) + sqrt(frob(d * d, C)));
+  double zero = TOL * 2 * d * DBL_EPSILON * (sphstab__frob(d, B) + sqrt(sphstab__frob(d, C)));
   int i, j;
   if (fabs(mu) <= zero) {
     check_true(pd_at(d, B, C, (long double)mu + zero),
@@ -180,7 +172,8 @@ static void check_answer(int d, const double *B, const double *C, double mu, con
     for (j = 0; j < d; j++)
       xb += x[i] * (long double)B[i * d + j] * x[j];
   s = 2.0L * mu + xb;
-  kappa = ((long double)mu * mu + fabsl(mu) * frob(d * d, B) + frob(d * d, C)) / (fabsl(mu) * s);
+  kappa = ((long double)mu * mu + fabsl(mu) * sphstab__frob(d, B) + sphstab__frob(d, C)) /
+          (fabsl(mu) * s);
   delta = TOL * 2 * d * DBL_EPSILON * kappa;
   check_true(s > 0.0L, "%s %d: the slope at the largest root is positive", what, k);
   check_true(pd_at(d, B, C, mu * (1.0L + delta)), "%s %d: Q positive definite above mu = %.17g",

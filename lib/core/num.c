@@ -29,3 +29,21 @@ double sphstab__reduce_theta_far(double x)
   x = fabs(remainder(x, 2.0 * SPHSTAB__PI));
   return x > SPHSTAB__PI ? SPHSTAB__PI : x;
 }
+
+double sphstab__frob(int n, const double *a)
+{
+  /* Scaled by the largest entry (a power of two: exact), so that the
+   * squares neither overflow nor underflow. */
+  double sum = 0.0, top = 0.0;
+  int i, e;
+  for (i = 0; i < n * n; i++)
+    top = sphstab__absmax(top, a[i]);
+  if (!(top > 0.0) || !sphstab__finite(top))
+    return top;
+  e = sphstab__ilogb(top);
+  for (i = 0; i < n * n; i++) {
+    double x = sphstab__ldexp(a[i], -e);
+    sum += x * x;
+  }
+  return sphstab__ldexp(sqrt(sum), e);
+}

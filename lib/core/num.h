@@ -80,6 +80,11 @@ static inline int sphstab__unit_ec(int ea, int eb, int d, double rho0, double bu
  * |sum| <= sphstab__zero_tol(n) * sum |terms|. */
 SPHSTAB_HIDDEN double sphstab__zero_tol(size_t n);
 
+/* The Frobenius norm of the n x n matrix a, scaled by its largest entry
+ * (a power of two: exact) so that the squares neither overflow nor
+ * underflow; a non-finite or zero largest entry is returned as it is. */
+SPHSTAB_HIDDEN double sphstab__frob(int n, const double *a);
+
 /* The answer x, in scene units, times 2^e (the power of the unit it
  * carries): SPHSTAB_OK with the result in *out when it is 0 or a normal
  * double, SPHSTAB_EDOM when it over- or underflows (not representable). */

@@ -101,15 +101,6 @@ static SPHSTAB__INLINE double determinant(int d, const double *Q)
          Q[2] * (Q[3] * Q[7] - Q[4] * Q[6]);
 }
 
-static double frob(int n, const double *a)
-{
-  double s = 0.0;
-  int i;
-  for (i = 0; i < n; i++)
-    s += a[i] * a[i];
-  return sqrt(s);
-}
-
 /* Laguerre's step at x from Q(x)'s inverse Qi (d a constant where
  * inlined): n / (G + sqrt((n - 1) (n H - G^2))); not positive or not
  * finite where rounding has broken the iteration. */
@@ -132,6 +123,19 @@ static SPHSTAB__INLINE double laguerre_step(int d, const double *b, double x, co
   }
   disc = (double)(n - 1) * ((double)n * (T2 - 2.0 * ti) - G * G);
   return (double)n / (G + sqrt(disc > 0.0 ? disc : 0.0));
+}
+
+/* |a|_F of n entries, unscaled: the scaled problem's Q is of order 1,
+ * and Q^-1 grows to about 1 / eps of that near a root, far from where the
+ * squares overflow, so that sphstab__frob's scaling is not needed on this
+ * hot path. */
+static double frob(int n, const double *a)
+{
+  double s = 0.0;
+  int i;
+  for (i = 0; i < n; i++)
+    s += a[i] * a[i];
+  return sqrt(s);
 }
 
 /* A step from x to x - step that crossed the root (Q(x - step) = Qn not

@@ -149,24 +149,6 @@ double sphstab__roots_rate(const sphstab__integrator_type *it, double r, double 
   return rate;
 }
 
-double sphstab__frob(int n, const double *a)
-{
-  /* Scaled by the largest entry (a power of two: exact), so that the
-   * squares neither overflow nor underflow. */
-  double sum = 0.0, top = 0.0;
-  int i, e;
-  for (i = 0; i < n * n; i++)
-    top = sphstab__absmax(top, a[i]);
-  if (!(top > 0.0) || !sphstab__finite(top))
-    return top;
-  e = sphstab__ilogb(top);
-  for (i = 0; i < n * n; i++) {
-    double x = sphstab__ldexp(a[i], -e);
-    sum += x * x;
-  }
-  return sphstab__ldexp(sqrt(sum), e);
-}
-
 /* The companion pencil of P (deg blocks of d, column-major of order
  * n = deg d): a = [[0, I, 0], [0, 0, I], [-P_0, -P_1, -P_2]] (deg 3),
  * b = diag(I, I, lead I); b is left out (NULL) when lead is 1. */

@@ -158,9 +158,8 @@ SPHSTAB_HIDDEN void sphstab__mode_F(const sphstab__mode *md, double *F, size_t *
 SPHSTAB_HIDDEN int sphstab__general_nu(const sphstab__integrator_type *it, const sphstab__mode *md,
                                        double dt, double hr, int deg, const double *P, double lead,
                                        double *re, double *im, double *rate);
-/* The Frobenius norm, and the semi-discrete roots omega of the mode (the
- * roots of omega^2 + omega Rc - Mc, each refined by its pair). */
-SPHSTAB_HIDDEN double sphstab__frob(int n, const double *a);
+/* The semi-discrete roots omega of the mode (the roots of omega^2 +
+ * omega Rc - Mc, each refined by its pair). */
 SPHSTAB_HIDDEN int sphstab__semi_omegas(const sphstab__mode *md, double *wr, double *wi);
 /* For each of those 2 d roots (wr, wi as sphstab__semi_omegas gives them)
  * a bound err of its distance from the root of the mode's exact matrices:
