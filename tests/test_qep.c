@@ -6,6 +6,7 @@
 
 #include <lapacke.h>
 
+#include "cases.h" /* tc_random */
 #include "check.h"
 #include "core/num.h" /* white-box: sphstab__frob */
 #include "core/qep.h" /* white-box: sphstab__qep_hyperbolic_max */
@@ -46,12 +47,6 @@
 
 #define TOL 64.0
 #define NPROB 4000
-
-static double rnd(unsigned long long *s)
-{
-  *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
-  return (double)(*s >> 11) * (1.0 / 9007199254740992.0);
-}
 
 /* 1 if the long-double Q(mu) = mu^2 I + mu B + C is positive definite. */
 static int pd_at(int d, const double *B, const double *C, long double mu)
@@ -150,6 +145,11 @@ static double lapack_max(int d, const double *B, const double *C, double *err)
   return best;
 }
 
+/* The largest |mu - dgeev's| / |mu| of a family's roots away from 0
+ * (printed: how far the companion's solver is from the root that the
+ * long-double bracket holds). */
+static double dgeev_worst;
+
 /* The checks of one problem with answer mu ("what" names it).  A root
  * within TOL n eps of the scale |B|_F + sqrt|C|_F of 0 (an exact zero
  * root, as where C has a zero row and column that B does not couple) has
@@ -181,44 +181,46 @@ static void check_answer(int d, const double *B, const double *C, double mu, con
   check_true(!pd_at(d, B, C, mu * (1.0L - delta)),
              "%s %d: Q not positive definite below mu = %.17g (delta %.3Lg)", what, k, mu, delta);
   check_abs(mu, ref, (double)(delta * fabsl(mu)) + err, "%s %d: against dgeev", what, k);
+  if (fabs(mu - ref) > dgeev_worst * fabs(mu))
+    dgeev_worst = fabs(mu - ref) / fabs(mu);
 }
 
 /* One random problem of family fam (0 generic, 1 C of rank d - 1, 2 the
  * library's shape, 3 nearly double roots). */
 static void problem(int fam, int d, unsigned long long *st, double *B, double *C)
 {
-  double G[9], sb = pow(10.0, 6.0 * rnd(st) - 3.0);
+  double G[9], sb = pow(10.0, 6.0 * tc_random(st) - 3.0);
   int i, j, k;
   for (i = 0; i < 9; i++)
-    G[i] = 2.0 * rnd(st) - 1.0;
+    G[i] = 2.0 * tc_random(st) - 1.0;
   if (fam == 1)
     for (j = 0; j < d; j++)
       G[(d - 1) * d + j] = 0.0; /* row d - 1 of G zero: C's last row and column */
   for (i = 0; i < d; i++)
     for (j = 0; j <= i; j++) {
-      double c = 0.0, b = sb * (2.0 * rnd(st) - 1.0);
+      double c = 0.0, b = sb * (2.0 * tc_random(st) - 1.0);
       for (k = 0; k < d; k++)
         c += G[i * d + k] * G[j * d + k];
       B[i * d + j] = B[j * d + i] = b;
       C[i * d + j] = C[j * d + i] = -c;
     }
   if (fam == 2) {
-    double cpl = pow(10.0, -10.0 + 6.0 * rnd(st));
+    double cpl = pow(10.0, -10.0 + 6.0 * tc_random(st));
     for (i = 0; i < d; i++)
       for (j = 0; j < d; j++) {
-        B[i * d + j] = i == j ? -0.5 * sb * (0.1 + rnd(st)) : -0.5 * sb * cpl * rnd(st);
-        C[i * d + j] = i == j && i < d - 1 ? -(0.1 + rnd(st)) : 0.0;
+        B[i * d + j] = i == j ? -0.5 * sb * (0.1 + tc_random(st)) : -0.5 * sb * cpl * tc_random(st);
+        C[i * d + j] = i == j && i < d - 1 ? -(0.1 + tc_random(st)) : 0.0;
       }
     for (i = 0; i < d; i++)
       for (j = 0; j < i; j++)
         B[j * d + i] = B[i * d + j];
   }
   if (fam == 3) {
-    double b0 = -sb * (0.1 + rnd(st)), c0 = -(0.1 + rnd(st));
+    double b0 = -sb * (0.1 + tc_random(st)), c0 = -(0.1 + tc_random(st));
     for (i = 0; i < d; i++)
       for (j = 0; j <= i; j++) {
-        B[i * d + j] = B[j * d + i] = (i == j ? b0 : 0.0) + 1e-6 * b0 * (2.0 * rnd(st) - 1.0);
-        C[i * d + j] = C[j * d + i] = (i == j ? c0 : 0.0) - 1e-6 * c0 * rnd(st) * (i == j);
+        B[i * d + j] = B[j * d + i] = (i == j ? b0 : 0.0) + 1e-6 * b0 * (2.0 * tc_random(st) - 1.0);
+        C[i * d + j] = C[j * d + i] = (i == j ? c0 : 0.0) - 1e-6 * c0 * tc_random(st) * (i == j);
       }
   }
 }
@@ -236,6 +238,7 @@ int main(int argc, char **argv)
              "hyperbolic QEP, %s: the largest root bracketed in long double and against dgeev",
              fams[fam]);
     test_begin(name);
+    dgeev_worst = 0.0;
     for (d = 1; d <= 3; d++)
       for (k = 0; k < nprob; k++) {
         double B[9], C[9], mu;
@@ -250,8 +253,8 @@ int main(int argc, char **argv)
       check_int(declined, 0, "%s: problems declined", fams[fam]);
     snprintf(name, sizeof name,
              "hyperbolic QEP, %s: the largest root bracketed in long double and against dgeev "
-             "(%d of %d declined)",
-             fams[fam], declined, 3 * nprob);
+             "(%d of %d declined; dgeev off by up to %.2g relative)",
+             fams[fam], declined, 3 * nprob, dgeev_worst);
     test_end();
   }
 

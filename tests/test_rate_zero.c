@@ -7,6 +7,7 @@
 #include <lapacke.h>
 
 #include "analysis/source.h" /* white-box: sphstab__visit against the general path */
+#include "cases.h"           /* tc_random */
 #include "check.h"
 #include "sphstab.h"
 
@@ -47,12 +48,6 @@
 #define RHO_TOL 1e-7
 #define RATE_TOL 1e-10
 #define NK 8
-
-static double rnd(unsigned long long *s)
-{
-  *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
-  return (double)(*s >> 11) * (1.0 / 9007199254740992.0);
-}
 
 /* rho = max |lambda| of the amplification matrix at theta (-1 on failure). */
 static double rho_at(const sphstab_scene *sc, const double *theta)
@@ -196,7 +191,7 @@ int main(int argc, char **argv)
               double k[3];
               int i;
               for (i = 0; i < p.dim; i++)
-                k[i] = M_PI * (2.0 * rnd(&st) - 1.0);
+                k[i] = M_PI * (2.0 * tc_random(&st) - 1.0);
               visit_against_roots(sc, k, L[a].name, K[b].name, fs[f]);
               rho = rho_at(sc, k);
               check_true(f == 1 || (rho <= 1.0 + RHO_TOL && (!K[b].unit || rho >= 1.0 - RHO_TOL)),

@@ -201,13 +201,9 @@ static int psd(int d, const double *R)
       return 0;
   if (d == 2)
     return R[0] * R[3] - R[1] * R[2] >= 0.0;
-  if (d == 3) {
-    double c00 = R[4] * R[8] - R[5] * R[7], c11 = R[0] * R[8] - R[2] * R[6];
-    double c22 = R[0] * R[4] - R[1] * R[3];
-    return c00 >= 0.0 && c11 >= 0.0 && c22 >= 0.0 &&
-           R[0] * c00 - R[1] * (R[3] * R[8] - R[5] * R[6]) + R[2] * (R[3] * R[7] - R[4] * R[6]) >=
-               0.0;
-  }
+  if (d == 3)
+    return R[4] * R[8] - R[5] * R[7] >= 0.0 && R[0] * R[8] - R[2] * R[6] >= 0.0 &&
+           R[0] * R[4] - R[1] * R[3] >= 0.0 && sphstab__det3(R) >= 0.0;
   return 1;
 }
 

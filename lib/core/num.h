@@ -80,6 +80,14 @@ static inline int sphstab__unit_ec(int ea, int eb, int d, double rho0, double bu
  * |sum| <= sphstab__zero_tol(n) * sum |terms|. */
 SPHSTAB_HIDDEN double sphstab__zero_tol(size_t n);
 
+/* The determinant of the 3 x 3 row-major a, by its first row's
+ * cofactors. */
+static inline double sphstab__det3(const double *a)
+{
+  return a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) +
+         a[2] * (a[3] * a[7] - a[4] * a[6]);
+}
+
 /* The Frobenius norm of the n x n matrix a, scaled by its largest entry
  * (a power of two: exact) so that the squares neither overflow nor
  * underflow; a non-finite or zero largest entry is returned as it is. */

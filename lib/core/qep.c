@@ -22,12 +22,15 @@
  * determinant, and Q's leading minors, all positive, are the test that mu
  * is still above every eigenvalue.  It stops at a step below
  * 4 eps mu.  A step that crosses the root (Q(mu') not positive definite)
- * can do so only by rounding: mu' is taken where it is within 8 eps mu of
- * the secant root of f between mu and mu' (the last step lands on the root
- * to within its rounding: f(mu') is round-off beside f(mu)), mu where
+ * can do so only by rounding (crossed, below): a step below 1024 eps mu
+ * brackets the root, taken at the secant point of f in [mu', mu]; a
+ * longer one is taken back by its own rounding error (64 eps of mu and
+ * of the step times Q(mu)'s condition number) and the iteration goes on
+ * from there; where even that point is below the root, mu is taken if
  * Q(mu) is singular to working precision (|Q|_F |Q^-1|_F above 1 / (1024
  * eps): its smallest eigenvalue is within round-off of 0, as close as the
- * data decide); otherwise the caller's companion QR decides.
+ * data decide), else the caller's companion QR decides.  d = 1 takes no
+ * iteration: the start below is the scalar quadratic's root.
  *
  * The start: p+(x) grows with -b(x) and -c(x), so u = p+ of beta and
  * gamma, the largest ends of Gershgorin's discs of -B and -C, bounds every
@@ -39,10 +42,10 @@
  * is one that needs more than 64 steps.
  */
 
-/* Q's inverse (d x d, row-major, symmetric; d a constant where inlined)
- * into Qi; -1 if Q is not positive definite as computed (its leading
- * minors, Sylvester's test); the inverse its cofactors over the
- * determinant. */
+/* Q's inverse (d x d, d = 2 or 3, row-major, symmetric; d a constant
+ * where inlined) into Qi; -1 if Q is not positive definite as computed
+ * (its leading minors, Sylvester's test); the inverse its cofactors over
+ * the determinant. */
 static SPHSTAB__INLINE int spd_inverse(int d, const double *Q, double *Qi)
 {
   if (d == 2) {
@@ -54,9 +57,8 @@ static SPHSTAB__INLINE int spd_inverse(int d, const double *Q, double *Qi)
     Qi[1] = Qi[2] = -Q[1] / det;
     return 0;
   }
-  if (d == 3) {
-    /* The cofactors of the symmetric Q; positive definite by its leading
-     * minors. */
+  {
+    /* d = 3: the cofactors of the symmetric Q. */
     double c00 = Q[4] * Q[8] - Q[5] * Q[5], c01 = Q[2] * Q[5] - Q[1] * Q[8];
     double c02 = Q[1] * Q[5] - Q[2] * Q[4], c11 = Q[0] * Q[8] - Q[2] * Q[2];
     double c12 = Q[1] * Q[2] - Q[0] * Q[5], c22 = Q[0] * Q[4] - Q[1] * Q[1];
@@ -72,10 +74,6 @@ static SPHSTAB__INLINE int spd_inverse(int d, const double *Q, double *Qi)
     Qi[5] = Qi[7] = c12 * r;
     return 0;
   }
-  if (!(Q[0] > 0.0)) /* d = 1 */
-    return -1;
-  Qi[0] = 1.0 / Q[0];
-  return 0;
 }
 
 /* Q(mu) = mu^2 I + mu b + c, then its inverse: -1 unless positive definite. */
@@ -90,15 +88,11 @@ static SPHSTAB__INLINE int q_inverse(int d, const double *b, const double *c, do
   return spd_inverse(d, Q, Qi);
 }
 
-/* The determinant of the d x d Q (row-major; d a constant where inlined). */
+/* The determinant of the d x d Q (d = 2 or 3, row-major; d a constant
+ * where inlined). */
 static SPHSTAB__INLINE double determinant(int d, const double *Q)
 {
-  if (d == 1)
-    return Q[0];
-  if (d == 2)
-    return Q[0] * Q[3] - Q[1] * Q[2];
-  return Q[0] * (Q[4] * Q[8] - Q[5] * Q[7]) - Q[1] * (Q[3] * Q[8] - Q[5] * Q[6]) +
-         Q[2] * (Q[3] * Q[7] - Q[4] * Q[6]);
+  return d == 2 ? Q[0] * Q[3] - Q[1] * Q[2] : sphstab__det3(Q);
 }
 
 /* Laguerre's step at x from Q(x)'s inverse Qi (d a constant where
