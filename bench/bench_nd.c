@@ -51,25 +51,25 @@
  * For callgrind and CPU-time comparisons across versions (the program
  * builds against any library since 0.2.0):
  *
- *   bench_nd --only rs_k|rate_k|rate_k_visc|search|dt_max LATTICE H_OVER_DX
+ *   bench_nd --only rs_k|rate_k|rate_k_visc|search|dt_max|dt_max_sym LATTICE H_OVER_DX
  *   bench_nd --only solid_search LATTICE H_OVER_DX [leapfrog|kdk]   (0.3.0 on)
+ *   bench_nd --answers                                              (0.3.0 on)
  *
  * runs one piece of the above once on the scene of table 1 (rs_k, rate_k:
  * alpha 0; rate_k_visc: alpha 0.5; NMODE modes each) or of table 2
  * (search: the first sphstab_max_growth_k of the rate scene, which plans
  * its zone grid; dt_max: a sphstab_dt_max of the viscous dt scene after a
  * first one, untimed, has planned its grid, and search_again: the general
- * path at every grid point), and prints the CPU time of that part alone
- * (CLOCK_PROCESS_CPUTIME_ID).  solid_search is a viscous elastic solid
- * whose M is not symmetric (the general path with the exact dt limit):
- * the symmetric form, summation density, shear modulus 0.3 K, total
- * stress diag(0.05, 0.01, 0) times the
- * scene's density, alpha 1, dt 0.1 h (c = 1), the integrator KDK unless
- * leapfrog is given; timed: sphstab_stability (verdict and dt_max) and
- * sphstab_max_growth_k, the grid planned by the first of them (since 0.3.0
- * one search: the second call answers from the scene's kept answers).  It prints
- * the verdict, dt_max, the rate and its mode to 17 digits, so that two
- * builds can be compared for the same answers.
+ * path at every grid point; dt_max_sym: the same in the symmetric form,
+ * whose modes have no unit root to take their rate 0 from), and prints the CPU time of that part
+ * alone (CLOCK_PROCESS_CPUTIME_ID).  solid_search is a viscous elastic solid whose M is not
+ * symmetric (the general path with the exact dt limit): the symmetric form, summation density,
+ * shear modulus 0.3 K, total stress diag(0.05, 0.01, 0) times the scene's density, alpha 1, dt 0.1
+ * h (c = 1), the integrator KDK unless leapfrog is given; timed: sphstab_stability (verdict and
+ * dt_max) and sphstab_max_growth_k, the grid planned by the first of them (since 0.3.0 one search:
+ * the second call answers from the scene's kept answers).  It prints the verdict, dt_max, the rate
+ * and its mode to 17 digits, so that two builds can be compared for the same answers; --answers
+ * prints them for 480 viscous scenes (answers(), below), untimed.
  */
 
 #ifndef M_PI
@@ -403,6 +403,63 @@ fail:
   sphstab_scene_free(sc);
   return 1;
 }
+
+/* --answers: the verdict, dt_max, the fastest rate and its mode to 17
+ * digits of 480 viscous scenes (alpha 0.5, epsilon 0.01, cubic kernel, dx
+ * = m = K = 1): the five lattices (h/dx 1.3, 2, 1.2, 1.2, 1.5), the
+ * difference and symmetric forms, summation and continuity density, the
+ * leapfrog and KDK, strain +-0.02, c dt/h 0.05, 0.3 and 1.5, a fluid and
+ * a solid (G 0.3 K), one line each, so that two builds' answers can be
+ * diffed. */
+static int answers(void)
+{
+  static const double eta[NLAT] = {1.3, 2.0, 1.2, 1.2, 1.5}, strains[2] = {0.02, -0.02},
+                      cfls[3] = {0.05, 0.3, 1.5};
+  static const sphstab_form forms[2] = {SPHSTAB_FORM_DIFFERENCE, SPHSTAB_FORM_SYMMETRIC};
+  static const sphstab_density dens[2] = {SPHSTAB_DENSITY_SUMMATION, SPHSTAB_DENSITY_CONTINUITY};
+  static const sphstab_integrator its[2] = {SPHSTAB_INTEGRATOR_LEAPFROG, SPHSTAB_INTEGRATOR_KDK};
+  size_t i;
+  for (i = 0; i < NLAT * 2 * 2 * 2 * 2 * 3 * 2; i++) {
+    /* i's digits, the last fastest: lattice, form, density, integrator,
+     * strain, dt, solid. */
+    size_t sol = i % 2, h = i / 2 % 3, g = i / 6 % 2, e = i / 12 % 2, c = i / 24 % 2,
+           b = i / 48 % 2, a = i / 96;
+    sphstab_params p;
+    sphstab_scene *sc;
+    sphstab_verdict v = SPHSTAB_STABLE;
+    double dtm = 0.0, th[3] = {0, 0, 0}, rate = 0.0;
+    int st;
+    sphstab_params_init(&p);
+    p.dim = lattices[a].dim;
+    p.lattice = lattices[a].l;
+    p.kernel = sphstab_kernel_find("cubic");
+    p.dx = p.mass = p.bulk_modulus = p.rho0 = 1.0;
+    p.h = eta[a];
+    p.alpha = 0.5;
+    p.epsilon = 0.01;
+    p.form = forms[b];
+    p.density = dens[c];
+    p.integrator = its[e];
+    p.shear_modulus = sol ? 0.3 : 0.0;
+    if ((sc = sphstab_scene_alloc(&p, &st)) == NULL) {
+      printf("%s %zu %zu %zu %zu %zu %zu: scene %d\n", lattices[a].name, b, c, e, g, h, sol, st);
+      continue;
+    }
+    p.rho0 = sphstab_scene_density(sc) * (1.0 - strains[g]);
+    if ((st = sphstab_scene_set_params(sc, &p)) == SPHSTAB_OK) {
+      p.dt = cfls[h] * p.h / sphstab_scene_sound_speed(sc);
+      st = sphstab_scene_set_params(sc, &p);
+    }
+    if (st == SPHSTAB_OK)
+      st = sphstab_stability(sc, &v, &dtm);
+    printf("%s %zu %zu %zu %zu %zu %zu: st %d verdict %d dt_max %.17g", lattices[a].name, b, c, e,
+           g, h, sol, st, (int)v, dtm);
+    st = st == SPHSTAB_OK ? sphstab_max_growth_k(sc, th, &rate) : st;
+    printf(" | st %d rate %.17g k %.17g %.17g %.17g\n", st, rate, th[0], th[1], th[2]);
+    sphstab_scene_free(sc);
+  }
+  return 0;
+}
 #endif
 
 /* --only WHAT LATTICE H_OVER_DX: one piece, its CPU time on stdout. */
@@ -415,7 +472,9 @@ static int only(const char *what, const char *lat, const char *eta_s, const char
   double eta, t0, t1, out[9], theta[3];
   char *end;
   size_t il;
-  int i, st = SPHSTAB_OK, search = strcmp(what, "search") == 0, dtm = strcmp(what, "dt_max") == 0;
+  int i, st = SPHSTAB_OK, search = strcmp(what, "search") == 0,
+         sym = strcmp(what, "dt_max_sym") == 0;
+  int dtm = sym || strcmp(what, "dt_max") == 0;
   for (il = 0; il < NLAT; il++)
     if (strcmp(lat, lattices[il].name) == 0)
       L = &lattices[il];
@@ -428,16 +487,17 @@ static int only(const char *what, const char *lat, const char *eta_s, const char
   if (ig != NULL || L == NULL || *end != '\0' || !(eta > 0.0) ||
       (!search && !dtm && strcmp(what, "rs_k") != 0 && strcmp(what, "rate_k") != 0 &&
        strcmp(what, "rate_k_visc") != 0)) {
-    fprintf(stderr,
-            "bench_nd: --only rs_k|rate_k|rate_k_visc|search|dt_max LATTICE H_OVER_DX, or "
-            "solid_search LATTICE H_OVER_DX [leapfrog|kdk]: got '%s %s %s%s%s'\n",
-            what, lat, eta_s, ig != NULL ? " " : "", ig != NULL ? ig : "");
+    fprintf(
+        stderr,
+        "bench_nd: --only rs_k|rate_k|rate_k_visc|search|dt_max|dt_max_sym LATTICE H_OVER_DX, or "
+        "solid_search LATTICE H_OVER_DX [leapfrog|kdk]: got '%s %s %s%s%s'\n",
+        what, lat, eta_s, ig != NULL ? " " : "", ig != NULL ? ig : "");
     return 2;
   }
   for (i = 0; i < 3 * NMODE; i++)
     th[i] = 3.0 * (2.0 * uniform(&seed) - 1.0); /* table 1's modes */
-  if (dtm)
-    sc = scene(L, eta, SPHSTAB_FORM_DIFFERENCE, 0.02, 0.5, 0.1); /* table 2's dt scene */
+  if (dtm) /* table 2's dt scene, or it in the symmetric form (no mode with a unit root) */
+    sc = scene(L, eta, sym ? SPHSTAB_FORM_SYMMETRIC : SPHSTAB_FORM_DIFFERENCE, 0.02, 0.5, 0.1);
   else
     sc = search ? scene(L, eta, SPHSTAB_FORM_SYMMETRIC, -0.02, 0.0, 0.1)
                 : scene(L, eta, SPHSTAB_FORM_SYMMETRIC, -0.01,
@@ -474,6 +534,10 @@ int main(int argc, char **argv)
 {
   FILE *tsv = NULL;
   int st;
+#if SPHSTAB_VERSION_MAJOR > 0 || SPHSTAB_VERSION_MINOR >= 3
+  if (argc == 2 && strcmp(argv[1], "--answers") == 0)
+    return answers();
+#endif
   if (argc >= 2 && strcmp(argv[1], "--only") == 0) {
     if (argc != 5 && argc != 6) {
       fprintf(stderr,
@@ -483,13 +547,14 @@ int main(int argc, char **argv)
     }
     return only(argv[2], argv[3], argv[4], argc == 6 ? argv[5] : NULL);
   }
-  st = bench_args(argc, argv, 1,
-                  "[TSV] | --only rs_k|rate_k|rate_k_visc|search|dt_max LATTICE H_OVER_DX\n"
-                  "  | --only solid_search LATTICE H_OVER_DX [leapfrog|kdk]\nThe "
-                  "2D/3D analysis: one mode's cost against the neighbours, the zone "
-                  "search's\ncost and its error against a dense scan; the markdown tables on "
-                  "standard output,\nthe TSV into the file TSV (skipped when not given).  Run "
-                  "by make bench\n(bench/report.sh).\n");
+  st = bench_args(
+      argc, argv, 1,
+      "[TSV] | --only rs_k|rate_k|rate_k_visc|search|dt_max|dt_max_sym LATTICE H_OVER_DX\n"
+      "  | --only solid_search LATTICE H_OVER_DX [leapfrog|kdk] | --answers\nThe "
+      "2D/3D analysis: one mode's cost against the neighbours, the zone "
+      "search's\ncost and its error against a dense scan; the markdown tables on "
+      "standard output,\nthe TSV into the file TSV (skipped when not given).  Run "
+      "by make bench\n(bench/report.sh).\n");
   if (st >= 0)
     return st;
   if (argc > 1 && (tsv = bench_open(argv[1])) == NULL)

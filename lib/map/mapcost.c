@@ -127,7 +127,8 @@ static int prestressed(const sphstab_params *p)
  * prestress, per-particle artificial stress), 2 both; 1D is the base.  The
  * rows are fitted on the prestressed solid; bench_mapcost's maps of a fluid
  * with the per-particle artificial stress (2D and 3D, with and without
- * viscosity) take 0.42 to 1.05 of the estimate with them. */
+ * viscosity) take 0.42 to 1.48 of the estimate with them (three runs:
+ * docs/benchmarks.md's cost table). */
 static int scheme_kind(const sphstab_params *p)
 {
   int visc = p->alpha > 0.0, nonsym;
