@@ -219,7 +219,7 @@ static int psd(int d, const double *R)
 static int rate_zero(const sphstab_scene *s, const sphstab__mode *md, double dtl)
 {
   int i, zero = md->continuity || md->ns > 0;
-  if (!s->visc_on || md->general || md->commuting || s->it->general_limit != sphstab__cross_limit ||
+  if (!s->visc_on || md->general || md->commuting || !s->it->disc_below_limit ||
       !(s->q.dt < dtl * (1.0 - 0x1p-20)))
     return 0;
   for (i = 0; i < md->d; i++) {

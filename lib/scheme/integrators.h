@@ -74,6 +74,11 @@ struct sphstab__integrator_type {
    * largest ln|lambda| and each, not divided by dt, omega's dt limit and
    * Jury indicator). */
   double cross;
+  /* 1 if every root of a symmetric viscous mode (M <= 0, R >= 0) is in
+   * the unit disc below general_limit's dt (leapfrog and KDK: the discrete
+   * energy; analysis/modes.c takes such a mode's rate 0 from a unit root
+   * without its roots). */
+  int disc_below_limit;
   void (*omega)(double wr, double wi, double dt, double *re, double *im, double *lnmax, double *ln,
                 double *limit, double *jury);
   /* [the step of lib/scheme/step.h joins the row here] */
