@@ -1,6 +1,9 @@
 /* test_errors.c: every status code provoked on purpose; bad input writes nothing and returns NaN where a double is returned. */
 #include <gsl/gsl_errno.h>
+#include <stddef.h>
+#include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "check.h"
 #include "sphstab.h"
@@ -246,6 +249,62 @@ static void test_gsl_handler(void)
   test_end();
 }
 
+/* The three calls that write a struct of the caller's size: a size no
+ * struct has (above 64 KiB: SIZE_MAX, which Fortran's -1 becomes, or
+ * PTRDIFF_MAX + 1) or below 0.3.0's is EINVAL with nothing written (the
+ * library would clear size - sizeof bytes past the struct otherwise); the
+ * caller's own size and 64 KiB (a struct a later header could have, in a
+ * buffer that large) are written with p->size = size. */
+static void test_struct_sizes(void)
+{
+  static const size_t bad[] = {(size_t)-1, (size_t)-2, (size_t)PTRDIFF_MAX + 1u, 65537u, 8u, 0u};
+  static unsigned char big[65536 + 64];
+  sphstab_params p, q;
+  sphstab_scene *sc;
+  sphstab_map_plan *mp;
+  sphstab_map_spec spec;
+  sphstab_map_error err;
+  size_t i, j;
+  int st;
+  test_begin(
+      "the _size calls refuse a size no struct has (SIZE_MAX, PTRDIFF_MAX + 1, above 64 KiB, "
+      "below 0.3.0's) and write nothing");
+  sphstab_params_init(&p);
+  sc = sphstab_scene_alloc(&p, &st);
+  sphstab_map_spec_init(&spec);
+  spec.nx = spec.ny = 2;
+  mp = sphstab_map_plan_alloc(&p, &spec, &err);
+  check_true(sc != NULL && mp != NULL, "scene and map plan (%d)", st);
+  for (i = 0; i < sizeof bad / sizeof bad[0] && sc != NULL && mp != NULL; i++) {
+    for (j = 0; j < 3; j++) {
+      memset(&q, 0xA5, sizeof q);
+      st = j == 0   ? sphstab_params_init_size(&q, bad[i])
+           : j == 1 ? sphstab_scene_get_params_size(sc, &q, bad[i])
+                    : sphstab_map_plan_scene_size(mp, &q, bad[i]);
+      check_int(st, SPHSTAB_EINVAL, "call %zu, size %zu", j, bad[i]);
+      for (st = 0; st < (int)sizeof q; st++)
+        if (((unsigned char *)&q)[st] != 0xA5)
+          break;
+      check_true(st == (int)sizeof q, "call %zu, size %zu: nothing written (byte %d)", j, bad[i],
+                 st);
+    }
+  }
+  for (j = 0; j < 3 && sc != NULL && mp != NULL; j++) {
+    sphstab_params *b = (sphstab_params *)(void *)big;
+    memset(big, 0xA5, sizeof big);
+    st = j == 0   ? sphstab_params_init_size(b, 65536u)
+         : j == 1 ? sphstab_scene_get_params_size(sc, b, 65536u)
+                  : sphstab_map_plan_scene_size(mp, b, 65536u);
+    check_int(st, SPHSTAB_OK, "call %zu, size 64 KiB", j);
+    check_true(b->size == 65536u && b->h == p.h && big[sizeof p] == 0 && big[65535] == 0 &&
+                   big[65536] == 0xA5,
+               "call %zu, size 64 KiB: the fields, the tail zero up to 64 KiB and not beyond", j);
+  }
+  sphstab_map_plan_free(mp);
+  sphstab_scene_free(sc);
+  test_end();
+}
+
 int main(void)
 {
   test_strerror();
@@ -253,5 +312,6 @@ int main(void)
   test_scene_params();
   test_analysis_args();
   test_enoconv();
+  test_struct_sizes();
   return check_summary();
 }

@@ -1,14 +1,15 @@
-! test_counts.f90: a negative count from Fortran (integer(c_size_t) is signed, so -1 arrives in C as SIZE_MAX) is refused with EINVAL by every entry point that takes a count, before it runs, allocates or writes anything.
+! test_counts.f90: a negative count from Fortran (integer(c_size_t) is signed, so -1 arrives in C as SIZE_MAX) is refused with EINVAL by every entry point that takes a count or a struct size, before it runs, allocates or writes anything.
 !
 ! Prints one PASS or FAIL line (tests/run.sh counts them).  Argument: none.
 program test_counts
   use sphstab
+  use, intrinsic :: iso_c_binding, only: c_sizeof
   implicit none
   ! The checks' results and names, in order (printed when one fails).
-  logical :: ok(24) = .true.
-  character(len=64) :: names(24) = ''
+  logical :: ok(32) = .true.
+  character(len=64) :: names(32) = ''
   integer :: nc = 0
-  type(sphstab_params) :: p
+  type(sphstab_params) :: p, q
   type(sphstab_growth_fit) :: fit
   type(sphstab_map_spec) :: spec
   type(sphstab_map_error) :: merr, merrs(1)
@@ -71,6 +72,14 @@ program test_counts
   call check(st == SPHSTAB_EINVAL .and. all(rates == 7), 'growth_rate_n(count = -1): EINVAL')
   st = sphstab_growth_rate_materials(sc, theta, neg, rho0, c_null_ptr, 1_c_size_t, rates, 1_c_size_t)
   call check(st == SPHSTAB_EINVAL .and. all(rates == 7), 'growth_rate_materials(count = -1): EINVAL')
+  ! The struct sizes (size = -1 or -2): EINVAL (the library would clear
+  ! size - sizeof bytes past the struct otherwise).
+  call check(sphstab_params_init_size(q, neg) == SPHSTAB_EINVAL, 'params_init_size(size = -1): EINVAL')
+  call check(sphstab_params_init_size(q, neg2) == SPHSTAB_EINVAL, 'params_init_size(size = -2): EINVAL')
+  call check(sphstab_scene_get_params_size(sc, q, neg) == SPHSTAB_EINVAL, &
+             'scene_get_params_size(size = -1): EINVAL')
+  call check(sphstab_params_init_size(q, c_sizeof(q)) == SPHSTAB_OK .and. q%size == c_sizeof(q), &
+             'params_init_size(c_sizeof(q)): OK')
   call sphstab_scene_free(sc)
 
   ! sphstab_map_eval(count = -1): EINVAL.
@@ -81,6 +90,7 @@ program test_counts
   call check(c_associated(mp), 'map_plan_alloc')
   st = sphstab_map_eval(mp, 1_c_int, cells, neg, merrs, c_null_funptr, c_null_ptr)
   call check(st == SPHSTAB_EINVAL, 'map_eval(count = -1): EINVAL')
+  call check(sphstab_map_plan_scene_size(mp, q, neg) == SPHSTAB_EINVAL, 'map_plan_scene_size(size = -1): EINVAL')
   call sphstab_map_plan_free(mp)
 
   do i = 1, nc

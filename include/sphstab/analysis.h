@@ -157,8 +157,9 @@ void sphstab_params_init(sphstab_params *p);
  * (the others zero) and p->size = size.  C and C++ programs get it through
  * sphstab_params_init, a macro below, so that their struct's size is the
  * one recorded; a binding calls it with its struct's size.  SPHSTAB_EINVAL
- * (nothing written) for NULL or a size shorter than 0.3.0's struct, the
- * first with `size`.  A size longer than this library's struct (a program
+ * (nothing written) for NULL, a size shorter than 0.3.0's struct, the
+ * first with `size`, or longer than 64 KiB (no struct: Fortran's -1 as
+ * a size).  A size longer than this library's struct (a program
  * built against a later header) is recorded, and every call given that
  * struct refuses it with SPHSTAB_EINVAL naming "size". */
 int sphstab_params_init_size(sphstab_params *p, size_t size);
@@ -216,8 +217,9 @@ int sphstab_scene_set_params(sphstab_scene *sc, const sphstab_params *p);
  * caller compiled it; p->size = size): the fields that fit, those of a
  * later header than this library's zero.  C and C++ get it through
  * sphstab_scene_get_params, a macro with the caller's sizeof; the function
- * of that name (for bindings) writes this library's struct.  EINVAL for
- * NULL or a size shorter than 0.3.0's struct. */
+ * of that name (for bindings) writes this library's struct.  EINVAL
+ * (nothing written) for NULL or a size shorter than 0.3.0's struct or
+ * longer than 64 KiB. */
 int sphstab_scene_get_params_size(const sphstab_scene *sc, sphstab_params *p, size_t size);
 int sphstab_scene_get_params(const sphstab_scene *sc, sphstab_params *p);
 #define sphstab_scene_get_params(sc, p) sphstab_scene_get_params_size((sc), (p), sizeof(sphstab_params))

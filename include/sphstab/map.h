@@ -349,7 +349,8 @@ void sphstab_map_plan_free(sphstab_map_plan *mp);
  * template, its kernel (NULL: cubic) and SPHSTAB_DENSITY_DEFAULT resolved
  * (into a struct of the caller's size, as sphstab_scene_get_params does;
  * sphstab_map_plan_scene is a macro with the caller's sizeof).
- * EINVAL for NULL. */
+ * EINVAL for NULL (and, from the _size form, nothing written for a size
+ * sphstab_scene_get_params_size refuses). */
 int sphstab_map_plan_spec(const sphstab_map_plan *mp, sphstab_map_spec *spec);
 int sphstab_map_plan_scene(const sphstab_map_plan *mp, sphstab_params *scene);
 int sphstab_map_plan_scene_size(const sphstab_map_plan *mp, sphstab_params *scene, size_t size);

@@ -41,6 +41,12 @@ sphstab_density sphstab__density_resolve(const sphstab_params *p)
  * keeps this bound, so that a 0.3.0 program's shorter struct is read with
  * the new fields at their defaults. */
 #define PARAMS_MIN_SIZE (offsetof(sphstab_params, deviatoric_prestress) + 9 * sizeof(double))
+/* The longest a struct handed out may claim to be: a later header's
+ * struct is longer than this library's by the fields it appends, never by
+ * 64 KiB (this one is well under 1 KiB), and a larger size is no struct at
+ * all (Fortran's -1 as an integer(c_size_t) arrives as SIZE_MAX), whose
+ * tail must not be cleared. */
+#define PARAMS_MAX_SIZE 65536u
 
 int sphstab_params_init_size(sphstab_params *p, size_t size)
 {
@@ -64,7 +70,7 @@ int sphstab__params_import(const sphstab_params *p, sphstab_params *q)
 
 int sphstab__params_export(const sphstab_params *q, sphstab_params *p, size_t size)
 {
-  if (p == NULL || q == NULL || size < PARAMS_MIN_SIZE)
+  if (p == NULL || q == NULL || size < PARAMS_MIN_SIZE || size > PARAMS_MAX_SIZE)
     return SPHSTAB_EINVAL;
   if (size <= sizeof *q) {
     memcpy(p, q, size);
