@@ -216,19 +216,8 @@ typedef void (*sum_fn)(const sphstab__ndplan *nd, const sphstab__factors *f, acc
   {                                                                                                \
     SUM_ROW_D(p, 1), SUM_ROW_D(p, 2), SUM_ROW_D(p, 3)                                              \
   }
-#define NO_ATTR
-SUM_FNS(portable_, NO_ATTR)
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-SUM_FNS(avx2_, __attribute__((target("avx2"))))
-#define AVX2_ROW SUM_ROW(avx2_)
-#else
-#define AVX2_ROW SUM_ROW(portable_)
-#endif
-static const sum_fn sum_fns[SPHSTAB__LANES_COUNT][3][2][2] = {
-    [SPHSTAB__LANES_PORTABLE] = SUM_ROW(portable_),
-    [SPHSTAB__LANES_AVX2] = AVX2_ROW,
-    [SPHSTAB__LANES_AVX512] = AVX2_ROW,
-};
+SPHSTAB__PATH_FNS_AVX2(SUM_FNS)
+static const sum_fn sum_fns[SPHSTAB__LANES_COUNT][3][2][2] = SPHSTAB__PATH_TABLE_AVX2(SUM_ROW);
 
 /* The chain's neighbour-volume density's sin(theta_x) into out. */
 static void neighbour_volume(const sphstab_scene *s, const double *theta, sphstab__ksums *out)
@@ -367,18 +356,8 @@ typedef void (*lane_fn)(const sphstab__ndplan *nd, const double *zl, acc_lanes *
       lanes_##p##30, lanes_##p##31                                                                 \
     }                                                                                              \
   }
-LANE_FNS(portable_, NO_ATTR)
-#if defined(__x86_64__) || defined(__i386__)
-LANE_FNS(avx2_, __attribute__((target("avx2"))))
-#define AVX2_LANES LANE_ROW(avx2_)
-#else
-#define AVX2_LANES LANE_ROW(portable_)
-#endif
-static const lane_fn lane_fns[SPHSTAB__LANES_COUNT][3][2] = {
-    [SPHSTAB__LANES_PORTABLE] = LANE_ROW(portable_),
-    [SPHSTAB__LANES_AVX2] = AVX2_LANES,
-    [SPHSTAB__LANES_AVX512] = AVX2_LANES,
-};
+SPHSTAB__PATH_FNS_AVX2(LANE_FNS)
+static const lane_fn lane_fns[SPHSTAB__LANES_COUNT][3][2] = SPHSTAB__PATH_TABLE_AVX2(LANE_ROW);
 
 /* Lane l of *v. */
 static double lane(const lanes *v, int l)

@@ -259,33 +259,19 @@ typedef void (*block_fn)(const sphstab_scene *sc, const double *t, int rate, int
     block_body(sc, t, k, v, rate, unit, ubk, ubp, ro, svo, go, slow);                              \
   }
 #define BLOCK_FNS(p, attr)                                                                         \
-  BLOCK_FN(p##_00, 0, 0, attr)                                                                     \
-  BLOCK_FN(p##_01, 0, 1, attr)                                                                     \
-  BLOCK_FN(p##_10, 1, 0, attr)                                                                     \
-  BLOCK_FN(p##_11, 1, 1, attr)
+  BLOCK_FN(block_##p##00, 0, 0, attr)                                                              \
+  BLOCK_FN(block_##p##01, 0, 1, attr)                                                              \
+  BLOCK_FN(block_##p##10, 1, 0, attr)                                                              \
+  BLOCK_FN(block_##p##11, 1, 1, attr)
 #define BLOCK_ROW(p)                                                                               \
   {                                                                                                \
-    {p##_00, p##_01}, { p##_10, p##_11 }                                                           \
+    {block_##p##00, block_##p##01}, { block_##p##10, block_##p##11 }                               \
   }
-#define NO_ATTR
-BLOCK_FNS(portable, NO_ATTR)
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-BLOCK_FNS(avx2, __attribute__((target("avx2"))))
-BLOCK_FNS(avx512, __attribute__((target("avx512f"))))
-#define AVX2_ROW BLOCK_ROW(avx2)
-#define AVX512_ROW BLOCK_ROW(avx512)
-#else
-#define AVX2_ROW BLOCK_ROW(portable)
-#define AVX512_ROW BLOCK_ROW(portable)
-#endif
+SPHSTAB__PATH_FNS(BLOCK_FNS)
 
 /* The paths by core/cpu.h's SPHSTAB__LANES_* (the plan chose one), then
  * want_k and want_v. */
-static const block_fn blocks[SPHSTAB__LANES_COUNT][2][2] = {
-    [SPHSTAB__LANES_PORTABLE] = BLOCK_ROW(portable),
-    [SPHSTAB__LANES_AVX2] = AVX2_ROW,
-    [SPHSTAB__LANES_AVX512] = AVX512_ROW,
-};
+static const block_fn blocks[SPHSTAB__LANES_COUNT][2][2] = SPHSTAB__PATH_TABLE(BLOCK_ROW);
 
 /* The loop over the modes for constant flags: blocks of LANES modes
  * (what RATE, FACTOR or SEMI; a last block of LANES / 4 modes or more
@@ -410,26 +396,16 @@ static SPHSTAB__INLINE void mat_body(const sphstab_scene *sc, const sphstab__sum
 typedef void (*mat_fn)(const sphstab_scene *sc, const sphstab__sums *u, const double *aK,
                        const double *aP, const double *aV, const double *dt, double *ro, double *so,
                        double *go, int *bad, int *slow);
-#define MAT_FN(name, attr)                                                                         \
-  attr static void name(const sphstab_scene *sc, const sphstab__sums *u, const double *aK,         \
-                        const double *aP, const double *aV, const double *dt, double *ro,          \
-                        double *so, double *go, int *bad, int *slow)                               \
+#define MAT_FN(p, attr)                                                                            \
+  attr static void mat_##p(const sphstab_scene *sc, const sphstab__sums *u, const double *aK,      \
+                           const double *aP, const double *aV, const double *dt, double *ro,       \
+                           double *so, double *go, int *bad, int *slow)                            \
   {                                                                                                \
     mat_body(sc, u, aK, aP, aV, dt, ro, so, go, bad, slow);                                        \
   }
-MAT_FN(mat_portable, NO_ATTR)
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
-MAT_FN(mat_avx2, __attribute__((target("avx2"))))
-MAT_FN(mat_avx512, __attribute__((target("avx512f"))))
-#else
-#define mat_avx2 mat_portable
-#define mat_avx512 mat_portable
-#endif
-static const mat_fn mats[SPHSTAB__LANES_COUNT] = {
-    [SPHSTAB__LANES_PORTABLE] = mat_portable,
-    [SPHSTAB__LANES_AVX2] = mat_avx2,
-    [SPHSTAB__LANES_AVX512] = mat_avx512,
-};
+SPHSTAB__PATH_FNS(MAT_FN)
+#define MAT_ROW(p) mat_##p
+static const mat_fn mats[SPHSTAB__LANES_COUNT] = SPHSTAB__PATH_TABLE(MAT_ROW);
 
 int sphstab__shells_materials(const sphstab_scene *sc, const sphstab__wsums *w, size_t count,
                               const double *rho0, const double *K, size_t stride, double *rate,

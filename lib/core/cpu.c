@@ -3,7 +3,7 @@
 
 int sphstab__cpu_lanes(void)
 {
-#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#if SPHSTAB__X86_TARGETS
   /* avx512f and avx2 include the operating system's support of their
    * registers (XCR0) in libgcc's answer. */
   if (__builtin_cpu_supports("avx512f"))

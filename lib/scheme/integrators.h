@@ -182,6 +182,13 @@ SPHSTAB_HIDDEN int sphstab__cross_limit(const sphstab__integrator_type *it, cons
                                         double dt, double *limit);
 SPHSTAB_HIDDEN double sphstab__cross_jury(const sphstab__integrator_type *it,
                                           const sphstab__mode *md, double dt);
+/* The members of a row on that crossing (leapfrog, KDK): its dt limit,
+ * its Jury indicator, and every root of a symmetric viscous mode in the
+ * unit disc below that limit (the discrete energy: docs/theory.md, "The
+ * dt limit on the general path"). */
+#define SPHSTAB__CROSSING_ROW(c)                                                                   \
+  .general_limit = sphstab__cross_limit, .general_jury = sphstab__cross_jury, .cross = (c),        \
+  .disc_below_limit = 1
 /* The Jury indicator of a mode whose dt limit is lim: 4 (1 - dt / lim),
  * 4 at dt = 0 as the symmetric indicator, negative exactly beyond lim
  * (-HUGE_VAL for lim 0: unstable at every dt; cross_jury's where Mc is

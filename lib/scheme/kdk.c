@@ -318,6 +318,5 @@ const sphstab__integrator_type sphstab__kdk = {
     .name = "kdk", .copies = 1, .accel = 1, .nneutral = 1, .neutral = {1.0},
     .matrix = sphstab__kick_drift_matrix, .npair = 3, .roots = roots, .rate = sphstab__roots_rate,
     .dt_limit = limit, .jury = jury, .general_roots = general_roots,
-    .general_limit = sphstab__cross_limit, .general_jury = sphstab__cross_jury, .cross = 4.0,
-    .disc_below_limit = 1};
+    SPHSTAB__CROSSING_ROW(4.0)};
 /* clang-format on */

@@ -124,6 +124,5 @@ const sphstab__integrator_type sphstab__leapfrog = {
     .name = "leapfrog", .copies = 1, .accel = 0, .nneutral = 1, .neutral = {1.0},
     .matrix = sphstab__kick_drift_matrix, .npair = 2, .roots = roots, .rate = rate,
     .dt_limit = limit, .jury = jury, .general_roots = general_roots,
-    .general_limit = sphstab__cross_limit, .general_jury = sphstab__cross_jury, .cross = 2.0,
-    .disc_below_limit = 1};
+    SPHSTAB__CROSSING_ROW(2.0)};
 /* clang-format on */
