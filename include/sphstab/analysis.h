@@ -138,8 +138,8 @@ typedef struct {
   /* The elastic solid (0.3.0): the shear modulus G >= 0 and the
    * deviatoric prestress S0, a symmetric traceless 3 x 3 tensor, row-major
    * (1D: [0] = xx is read; 2D, plane strain: xx [0], xy [1] = [3], yy [4],
-   * zz = -(xx + yy); 3D: all nine).  The total prestress is
-   * sigma_iso(rho) I + S0.  G = 0 and S0 = 0 (the defaults): the fluid. */
+   * zz [8] = -(xx + yy), or 0 to imply it; 3D: all nine).  The total
+   * prestress is sigma_iso(rho) I + S0.  G = 0 and S0 = 0 (the defaults): the fluid. */
   double shear_modulus;
   double deviatoric_prestress[9];
 } sphstab_params;
@@ -165,12 +165,15 @@ int sphstab_params_init_size(sphstab_params *p, size_t size);
 #define sphstab_params_init(p) ((void)sphstab_params_init_size((p), sizeof(sphstab_params)))
 
 /* Check the fields of a parameter set without planning a scene: SPHSTAB_OK,
- * EINVAL (NULL, unknown enum value, a lattice of another dimension than
- * dim, a background pressure with another EOS than Tait), EDOM (a number
- * outside its domain, kappa h/dx above the shell limit of
- * sphstab_scene_alloc, or, with artificial stress, W(dp, h) = 0: dp
- * outside the support) or ENOTSUP (a combination this version does not
- * analyse). */
+ * EINVAL (NULL, a size that is not a header's struct, dim other than 1, 2
+ * or 3, unknown enum value, a lattice of another dimension than dim, a
+ * nonzero background pressure with another EOS than Tait, a nonzero
+ * deviatoric_prestress entry that dim does not read), EDOM (a number
+ * outside its domain, a non-finite background pressure included, kappa
+ * h/dx above the limit of sphstab_scene_alloc, or, with artificial
+ * stress, W(dp, h) = 0: dp outside the support) or ENOTSUP (a combination
+ * this version does not analyse: the neighbour density in 2D/3D, XSPH
+ * with an elastic solid). */
 int sphstab_params_check(const sphstab_params *p);
 
 /* The same check, naming what is wrong: on failure *field is the name of
@@ -181,8 +184,9 @@ int sphstab_params_check_field(const sphstab_params *p, const char **field, cons
 
 typedef struct sphstab_scene sphstab_scene; /* opaque */
 
-/* Plan a scene: validate (kappa h/dx must be below 4097: at most 4096
- * shells, so that every search is bounded), then precompute the neighbours
+/* Plan a scene: validate (kappa h/dx must be below 4097 in 1D: at most
+ * 4096 shells; at most 64 in 2D and 12 in 3D, the neighbour table's
+ * bound; so that every search is bounded), then precompute the neighbours
  * within the support with W, W', W'', the uniform density of the
  * estimator, T, c, the viscous coefficients and what the searches need.
  * A neighbour on the support edge counts with half its inner limits (the
@@ -207,9 +211,11 @@ void sphstab_scene_free(sphstab_scene *sc);
 
 /* Re-plan a scene for new parameters.  Only what changed is recomputed:
  * material (mass, rho0, K), viscosity alpha, dt and form cost O(1); kernel,
- * dim, lattice, dx, h, epsilon and density recompute the neighbours.  On
- * failure the scene is unchanged.  A scene must not be re-planned while
- * another thread evaluates it. */
+ * dim, lattice, dx, h, epsilon and density recompute the neighbours, and so
+ * does turning the artificial stress, XSPH or the elastic solid (shear
+ * modulus or prestress) on or off, or changing as_n or as_dp while the
+ * artificial stress is on.  On failure the scene is unchanged.  A scene
+ * must not be re-planned while another thread evaluates it. */
 int sphstab_scene_set_params(sphstab_scene *sc, const sphstab_params *p);
 
 /* The scene's parameters into a struct of `size` bytes (sizeof as the
@@ -254,10 +260,12 @@ size_t sphstab_scene_dim(const sphstab_scene *sc);   /* dim; 0 for NULL */
  * NULL.  An elastic solid adds its stress block to n: 1, 3 or 6 components
  * (3D PEC with continuity density: 2 (3 + 3 + 1 + 6) = SPHSTAB_MAX_ORDER). */
 size_t sphstab_scene_order(const sphstab_scene *sc);
-sphstab_lattice sphstab_scene_lattice(const sphstab_scene *sc); /* resolved (never DEFAULT) */
+/* The lattice, resolved (never DEFAULT, but SPHSTAB_LATTICE_DEFAULT for NULL). */
+sphstab_lattice sphstab_scene_lattice(const sphstab_scene *sc);
 
 /* ------------------------------------------------------------------------ */
 /* Analysis at one mode: the 1D forms (dim 1; ENOTSUP otherwise)           */
+/* theta in [0, pi], else SPHSTAB_EDOM; EINVAL for NULL.                    */
 
 /* r(theta) >= 0 (viscous damping) and s(theta) (restoring, < 0 stable) of
  * dv^{n+1/2} = (1 - r dt) dv^{n-1/2} + s dt dx^n (paper Eqs. A.29-A.32,

@@ -142,8 +142,9 @@ void sphstab_kernel_free(sphstab_kernel *k);
  * and infinities).  Below 1 the function falls by less than a factor e over
  * its support and the jump at the edge dominates it; beyond 26, exp(-q^2)
  * leaves the normal range of double (q^2 > 708), so a wider truncation adds
- * only shells of zeros.  Scenes allow at most 4096 shells, kappa h/dx <=
- * 4096: h/dx up to 157 at cutoff 26.  NULL on failure with *status (status
+ * only shells of zeros.  1D scenes allow at most 4096 shells, kappa h/dx
+ * <= 4096: h/dx up to 157 at cutoff 26 (2D and 3D: kappa h/dx at most 64
+ * and 12).  NULL on failure with *status (status
  * may be NULL): SPHSTAB_EDOM, SPHSTAB_ENOMEM. */
 #define SPHSTAB_GAUSSIAN_CUTOFF_MIN 1.0
 #define SPHSTAB_GAUSSIAN_CUTOFF_MAX 26.0

@@ -75,8 +75,10 @@ typedef struct {
  * reduced to [0, pi] by symmetry, as the _k functions do).  scene_verdict
  * is the sign of s(theta) by the library's round-off rule
  * (sphstab_s_roundoff: |s| at or below the bound is 0, marginal); dt_max
- * is that mode's limit 4 / (r + sqrt(r^2 - 4 s)) (0 for s > 0, +inf for
- * r = s = 0); the verdict follows as above; rate is
+ * is that mode's limit under the scene's integrator, the closed form of
+ * sphstab_dt_max for the one mode (leapfrog 4 / (r + sqrt(r^2 - 4 s)),
+ * KDK 2 / (r + sqrt(r^2 - s)); PEC and EPEC 0 for an undamped mode), 0
+ * for s > 0 and +inf for r = s = 0; the verdict follows as above; rate is
  * sphstab_growth_rate_k at theta.
  *
  * The criterion is the scene's (it does not depend on theta or dt); its
@@ -92,12 +94,15 @@ typedef struct {
  * SPHSTAB_UNSTABLE, as the single-mode scene_verdict below gives it (one
  * such verdict per mode, in those scenes only).
  *
- * Cost: VERDICT and DT_MAX with theta == NULL are the two searches of
- * sphstab_stability (one when the scene is unstable), GROWTH those of
- * sphstab_max_growth_k; CRITERION and every single-mode part are O(n), and
- * O(1) at theta = 0 and pi.  Nothing is allocated, except by the 2D/3D
- * searches (theta == NULL in 2D/3D: the zone search's work arrays, freed
- * before it returns; ENOMEM if they cannot be had).
+ * Cost: with theta == NULL, VERDICT and DT_MAX (with GROWTH or without)
+ * are one search over every mode, sphstab_stability's, run by the call
+ * itself (the answers the scene keeps are neither read nor updated), from
+ * which GROWTH is read; GROWTH alone is sphstab_max_growth_k (the
+ * scene's kept search, run on its first use); CRITERION and every
+ * single-mode part are O(n), and O(1) at theta = 0 and pi.  Nothing is
+ * allocated, except by the 2D/3D searches (theta == NULL in 2D/3D: the
+ * zone search's work arrays, freed before it returns; ENOMEM if they
+ * cannot be had).
  *
  * In 2D/3D the single-mode verdict is the sign of the largest eigenvalue
  * of S(theta) by the same round-off rule applied to the eigenvalues, and
@@ -189,9 +194,10 @@ int sphstab_prestress_deviator(sphstab_prestress kind, int dim, const double *ax
  * would be needed), EINVAL for NULL.  O(n). */
 int sphstab_long_wave_speed(const sphstab_scene *sc, double *speed);
 
-/* The largest h/dx that a scene of kernel k accepts (NULL: the cubic) is
- * just below this value: kappa h/dx must stay below 4097, so that a scene
- * has at most 4096 shells (sphstab_scene_alloc).  NaN for a kernel with no
+/* The largest h/dx that a 1D scene of kernel k accepts (NULL: the cubic)
+ * is just below this value: kappa h/dx must stay below 4097, so that a
+ * scene has at most 4096 shells (sphstab_scene_alloc; 2D and 3D scenes
+ * stop at kappa h/dx 64 and 12, their neighbour tables' bound).  NaN for a kernel with no
  * finite positive support. */
 double sphstab_h_over_dx_limit(const sphstab_kernel *k);
 
@@ -210,10 +216,10 @@ double sphstab_h_over_dx_limit(const sphstab_kernel *k);
  * deciding before a long computation, not for timing; where every mode is
  * neutral to round-off at hundreds of shells (wendland-c6 beyond 256
  * shells) the searches refine round-off noise and take tens of times
- * longer.  EINVAL, EDOM or ENOTSUP as sphstab_params_check (p.dt is not
- * used); either output may be NULL.  O(1), but for a prestressed 2D/3D
- * solid, whose images come from a scene of p (a neighbour table planned
- * and freed). */
+ * longer.  EINVAL for unknown bits in what; otherwise EINVAL, EDOM or
+ * ENOTSUP as sphstab_params_check (p.dt is not used); either output may
+ * be NULL.  O(1), but for a prestressed 2D/3D solid, whose images come
+ * from a scene of p (a neighbour table planned and freed). */
 int sphstab_cell_cost(const sphstab_params *p, const double *theta, unsigned what, double *plan,
                       double *cell);
 

@@ -16,10 +16,11 @@ extern "C" {
  * sphstab-map, the Python package and the Fortran examples accept and
  * print: lowercase, words joined by '-' ("paper", "summation",
  * "unstable-dt", "fixed-ends", "support-radius"), and for the kernels the
- * names of the built-in table ("cubic", "wendland-c2").  Names are read in
- * any case, with '_' for '-' ("Fixed_Ends" is "fixed-ends").  The tables
- * are const data: these functions only read them (thread-safe), and they
- * neither allocate nor print.
+ * names of the built-in table ("cubic", "wendland-c2"); the one value
+ * below 0, SPHSTAB_DENSITY_DEFAULT (-1), is named too ("default").
+ * Names are read in any case, with '_' for '-' ("Fixed_Ends" is
+ * "fixed-ends").  The tables are const data: these functions only read
+ * them (thread-safe), and they neither allocate nor print.
  */
 
 /* The enums, by the name of their C type without its prefix. */
@@ -48,11 +49,13 @@ typedef enum {
  * kernels); 0 for an unknown kind. */
 size_t sphstab_enum_values(sphstab_enum_kind kind);
 
-/* The name of value of kind; NULL for an unknown kind or a value outside
+/* The name of value of kind ("default" for SPHSTAB_DENSITY_DEFAULT); NULL
+ * for an unknown kind or another value outside
  * 0 .. sphstab_enum_values(kind) - 1. */
 const char *sphstab_enum_name(sphstab_enum_kind kind, int value);
 
-/* The value of kind named name (any case, '_' for '-') into *value:
+/* The value of kind named name (any case, '_' for '-') into *value
+ * ("default" of SPHSTAB_ENUM_DENSITY is SPHSTAB_DENSITY_DEFAULT):
  * SPHSTAB_OK, or SPHSTAB_EINVAL (nothing written) for an unknown kind, a
  * NULL name or value, or a name that is none of kind's
  * (sphstab_enum_suggest then says which were meant). */

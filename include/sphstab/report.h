@@ -79,8 +79,9 @@ int sphstab_report_cell(const sphstab_scene *sc, const sphstab_cell *cell, char 
  * size > 0; otherwise the status of the first quantity that could not be
  * computed, with *failed (unless failed is NULL) naming it: "r and s",
  * "its verdict", "the amplification matrix", "its eigenvalues", "its
- * growth factor", "its growth rate" or "its semi-discrete rate" (the
- * last five depend on the time step).  Nothing is written on failure. */
+ * growth factor", "its growth rate" or "its semi-discrete rate" (all but
+ * r and s and the semi-discrete rate depend on the time step).  Nothing is
+ * written on failure. */
 int sphstab_report_mode(const sphstab_scene *sc, const double *theta, char *buf, size_t size,
                         size_t *length, const char **failed);
 

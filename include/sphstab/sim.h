@@ -98,8 +98,8 @@ void sphstab_sim_free(sphstab_sim *sim);
  * ENOTSUP, as sphstab_sim_alloc's). */
 int sphstab_sim_min_size(const sphstab_params *p, sphstab_boundary b, size_t *n);
 
-/* xi: displacement from site i dx; v: velocity at t - dt/2 (PEC: at t);
- * NULL means zero.  Resets the time to 0 and, for continuity density, sets
+/* xi: displacement from site i dx; v: velocity at t - dt/2 (PEC and
+ * EPEC: at t); NULL means zero.  Resets the time to 0 and, for continuity density, sets
  * rho by summation over the new positions; then the integrator's history
  * as sphstab_sim_restart does.  Held particles keep xi = v = 0.
  * SPHSTAB_EDOM for a non-finite value or a displacement larger than 2^20
@@ -149,8 +149,8 @@ int sphstab_sim_restart(sphstab_sim *sim);
  * is not finite). */
 int sphstab_sim_synchronous_velocity(sphstab_sim *sim, double *v);
 
-/* Total momentum m sum v_i of the state's velocity (at t - dt/2; PEC: at
- * t); 1D only (NaN in 2D/3D). */
+/* Total momentum m sum v_i of the state's velocity (at t - dt/2; PEC and
+ * EPEC: at t); 1D only (NaN in 2D/3D). */
 double sphstab_sim_momentum(const sphstab_sim *sim);
 /* Its dim components into p. */
 int sphstab_sim_momentum_k(const sphstab_sim *sim, double *p);
@@ -162,6 +162,11 @@ int sphstab_sim_box(const sphstab_sim *sim, double *length);
 
 /* ------------------------------------------------------------------------ */
 /* Perturbations and measurement (through the integrator's state table)     */
+
+/* The chain's calls below (sphstab_sim_add_mode, sphstab_sim_kick,
+ * sphstab_sim_set_eigenmode, sphstab_sim_mode_amplitude, sphstab_sim_record)
+ * index a 1D chain: SPHSTAB_ENOTSUP in 2D/3D (use the plane waves further
+ * down and sphstab_sim_step). */
 
 typedef enum {
   SPHSTAB_FIELD_POSITION,      /* xi */
@@ -200,11 +205,12 @@ int sphstab_sim_kick(sphstab_sim *sim, size_t i, double dv);
 /* Start on the growing eigenvector of the scene's amplification matrix at
  * theta = 2 pi k / n (the eigenvalue of largest modulus, which must be real,
  * else SPHSTAB_EDOM), scaled so that the position amplitude is |amplitude|.
- * Periodic chains only.  With the artificial stress, XSPH, another EOS or
- * integrator, every component of the scheme's state is set from the
- * eigenvector of sphstab_amplification (densities as -w sin, the rest as
- * cos patterns; its order must be the scheme's, else EINVAL).  Uses the
- * analysis to choose the initial state; the integrator itself never does. */
+ * Periodic chains only (ENOTSUP for fixed ends).  With the artificial
+ * stress, XSPH, another EOS or integrator, every component of the
+ * scheme's state is set from the eigenvector of sphstab_amplification
+ * (densities as -w sin, the rest as cos patterns; its order must be the
+ * scheme's, else EINVAL).  Uses the analysis to choose the initial state;
+ * the integrator itself never does. */
 int sphstab_sim_set_eigenmode(sphstab_sim *sim, const sphstab_scene *scene, size_t k,
                               double amplitude);
 
@@ -254,8 +260,9 @@ int sphstab_sim_wave_amplitude(const sphstab_sim *sim, const long *nwave, const 
  * stress's deviation from S0 as -w sin(k.X): the block is -i dS, as it is
  * -i drho).  The scene
  * must describe the same scheme (EINVAL otherwise, or if the matrix's order
- * is not the scheme's); k = 0 is EDOM.  Uses the analysis to choose the
- * initial state; the integrator never does. */
+ * is not the scheme's); k = 0 is EDOM; ENOTSUP for fixed ends (periodic
+ * boxes only).  Uses the analysis to choose the initial state; the
+ * integrator never does. */
 int sphstab_sim_set_eigenmode_k(sphstab_sim *sim, const sphstab_scene *scene, const long *nwave,
                                 double amplitude);
 
