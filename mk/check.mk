@@ -51,10 +51,17 @@ CHECK_WHOLE := '$(B)/tests/test_scheme_jacobian --full --nd' '$(B)/tests/test_nd
 CHECK_PROGS = $(sort $(filter $(B)/%,$(subst ',,$(CHECK_DEEP) $(CHECK_WHOLE))) \
                 $(foreach t,'' _generic _nd _vectors,$(B)/tests/test_remedies$(subst ',,$(t))))
 
-.PHONY: check-deep check-full
+.PHONY: check-deep check-full check-against-020
 
 check-deep: $(CHECK_PROGS) $(B)/examples/remedy_figdata $(B)/examples/seed2d $(B)/sphstab-map
 	@B=$(B) sh tests/run.sh $(CHECK_DEEP)
 
 check-full: $(CHECK_PROGS) $(B)/examples/remedy_figdata $(B)/sphstab-map
 	@B=$(B) sh tests/run.sh $(CHECK_WHOLE) $(CHECK_DEEP)
+
+# make check-against-020: a demonstration, not a test (neither make test nor .ci/run runs it): issue
+# 21's reliability tests of this tree, built against release 0.2.0 (commit 77cc7f0, from this
+# clone's history) and run there, where each must fail; it prints each test's failed checks and
+# exits non-zero if one passes on 0.2.0 (tests/against020.sh says how each is built).
+check-against-020:
+	@CC='$(CC)' sh tests/against020.sh
