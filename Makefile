@@ -173,7 +173,7 @@ help:
 	@echo 'make check           the same as make test'
 	@echo 'make check-deep      the tests'"'"' deep tier (mk/check.mk) but the two whole Jacobian products; .ci/run runs it after make test'
 	@echo 'make check-full      make check-deep and the whole Jacobian products of test_nd_jacobian and test_scheme_jacobian (hours)'
-	@echo 'make check-against-020  issue 21'"'"'s reliability tests built against release 0.2.0 and run there, each to fail (a demonstration, not in make test or CI; tests/against020.sh)'
+	@echo 'make check-against-020  the reliability tests of the edges built against release 0.2.0 and run there, each to fail (a demonstration, not in make test or CI; tests/against020.sh)'
 	@echo 'make bindings        regenerates the bindings'"'"' mirror of the headers (python/sphstab/_api.json, fortran/sphstab_api.inc) with tools/bindgen.py, to commit; make test fails until they are current'
 	@echo 'make install         headers, libraries, sphstab.pc, sphstab-map and its man page, the Python package sphstab, the Fortran module sphstab.f90; PREFIX=/usr/local, DESTDIR='
 	@echo 'make uninstall       removes what make install installed and the directories it created (same variables)'

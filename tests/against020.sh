@@ -1,9 +1,9 @@
 #!/bin/sh
-# against020.sh: issue 21's reliability tests of this tree, run against release 0.2.0, where each must fail (a demonstration: make check-against-020, never make test or CI).
+# against020.sh: the reliability tests of the edges (the general eigen path at any dt, the EOS's units, long-wave bands, scale-free integration, validation, work limits, messages, counts) of this tree, run against release 0.2.0, where each must fail (a demonstration: make check-against-020, never make test or CI).
 # Usage: tests/against020.sh   (environment: CC, FC, PYTHON, MAP_TIMEOUT; from the top of the tree)
 #
-# What it shows: each property test that issue 21 asks for "fails on 0.2.0"
-# (commit 77cc7f0), and which of its checks fail there.  0.2.0 is taken from
+# What it shows: each of these property tests fails on 0.2.0 (commit
+# 77cc7f0), and which of its checks fail there.  0.2.0 is taken from
 # this clone's history with git archive into a temporary folder and built
 # there by its own Makefile, as bench/against020.sh does; the working tree is
 # not touched.  Then, for each test:
@@ -18,7 +18,7 @@
 #     0.2.0's build/examples/stability_map (the program's old name replaced by
 #     the new one in its messages, so that what a message says is compared, not
 #     the name; a map still running after MAP_TIMEOUT s, default 20, is stopped:
-#     0.2.0 accepts maps that would take days).  Issue 21's checks there are
+#     0.2.0 accepts maps that would take days).  The reliability checks there are
 #     16 (--report --dt/--cfl 1e300 names the option given) and 18 (the work
 #     limit in 2D/3D); the other checks of the script test later features
 #     and are listed but not counted;
@@ -112,7 +112,7 @@ echo "  (compat020.h refuses every solid: test_general_roots' 'random solids' (1
 echo "   and test_sim_scales' '0 of the N scenes run are solids' (1 check) fail for that reason alone)"
 
 # The map program's messages and work limit.
-echo "== test_map_cli.sh (checks 16 and 18 are issue 21's)"
+echo "== test_map_cli.sh (checks 16 and 18 are the reliability checks)"
 mkdir -p "$tmp/mapbin"
 cat > "$tmp/mapbin/sphstab-map" << EOF
 #!/bin/sh
@@ -132,7 +132,7 @@ m18=$(grep -c -e '^FAIL: work limit in 2D/3D' "$tmp/map.log")
 "$tmp/mapbin/sphstab-map" --report --dt 1e300 > /dev/null 2> "$tmp/dt.err"
 echo "  0.2.0 on --report --dt 1e300: $(head -1 "$tmp/dt.err" | cut -c1-150)"
 if [ "$m16" -gt 0 ] || [ "$m18" -gt 0 ]; then
-  verdict test_map_cli.sh fail "FAIL: issue 21's checks: 16 (--dt 1e300 names --dt) $([ "$m16" -gt 0 ] && echo FAIL || echo PASS), 18 (work limit 2D/3D) $([ "$m18" -gt 0 ] && echo FAIL || echo PASS); $(grep -c '^FAIL: ' "$tmp/map.log") of $(grep -c -e '^FAIL: ' -e '^PASS: ' "$tmp/map.log") checks of the script"
+  verdict test_map_cli.sh fail "FAIL: the reliability checks: 16 (--dt 1e300 names --dt) $([ "$m16" -gt 0 ] && echo FAIL || echo PASS), 18 (work limit 2D/3D) $([ "$m18" -gt 0 ] && echo FAIL || echo PASS); $(grep -c '^FAIL: ' "$tmp/map.log") of $(grep -c -e '^FAIL: ' -e '^PASS: ' "$tmp/map.log") checks of the script"
 else
   verdict test_map_cli.sh pass "checks 16 and 18 pass on 0.2.0"
 fi

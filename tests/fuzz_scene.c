@@ -76,7 +76,7 @@
  *     most 16 shells and h/dx ranges of at most 16 shells, and in 2D/3D
  *     along the dt axis only (one search).
  * Inputs beyond these bounds are skipped, not refused: they are valid, just
- * slow (issue 21, class 6, is the cost model that would say how slow).
+ * slow (sphstab_cell_cost says how slow).
  *
  * To replay an input: build/fuzz/fuzz_scene FILE (libFuzzer runs the files
  * it is given once each).

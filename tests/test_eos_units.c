@@ -1,4 +1,4 @@
-/* test_eos_units.c: scenes whose equation of state puts the sound speed far from the linear EOS's sqrt(K rho0) / rho (Tait, polytrope), against dgeev on their own matrices (issue 21, class 2). */
+/* test_eos_units.c: scenes whose equation of state puts the sound speed far from the linear EOS's sqrt(K rho0) / rho (Tait, polytrope), against dgeev on their own matrices. */
 #include <stdio.h>
 
 #include "check.h"

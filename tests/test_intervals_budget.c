@@ -1,4 +1,4 @@
-/* test_intervals_budget.c: sphstab_stable_intervals along h/dx bounds its re-plans: the first changes located to 1e-10 of the range, later ones to the budget's step, every reported end a point where the verdict holds (issue 21, class 6). */
+/* test_intervals_budget.c: sphstab_stable_intervals along h/dx bounds its re-plans: the first changes located to 1e-10 of the range, later ones to the budget's step, every reported end a point where the verdict holds. */
 #include <stdio.h>
 
 #include "cases.h"

@@ -1,4 +1,4 @@
-/* test_long_wave_band.c: an unstable long-wave band narrower than the search grid gives the fastest-mode search and the map cell a growing mode, as it gives the verdict UNSTABLE (issue 21, class 3). */
+/* test_long_wave_band.c: an unstable long-wave band narrower than the search grid gives the fastest-mode search and the map cell a growing mode, as it gives the verdict UNSTABLE. */
 #include <stdio.h>
 
 #include "check.h"

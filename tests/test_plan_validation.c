@@ -1,4 +1,4 @@
-/* test_plan_validation.c: one validation in every dimension at planning time: what sphstab_params_check_field accepts plans, what it refuses names its field (issue 21, class 5). */
+/* test_plan_validation.c: one validation in every dimension at planning time: what sphstab_params_check_field accepts plans, what it refuses names its field. */
 #include <stdio.h>
 #include <string.h>
 

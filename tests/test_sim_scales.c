@@ -1,4 +1,4 @@
-/* test_sim_scales.c: the integrator's measured growth is unchanged when dx, h, the mass and dt are scaled by 2^+-300 and 10^+-150, in every dimension, fluids and elastic solids, and its plane waves take any nonzero direction (issue 21, class 4). */
+/* test_sim_scales.c: the integrator's measured growth is unchanged when dx, h, the mass and dt are scaled by 2^+-300 and 10^+-150, in every dimension, fluids and elastic solids, and its plane waves take any nonzero direction. */
 #include <stdio.h>
 
 #include "cases.h"
