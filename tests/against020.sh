@@ -28,8 +28,9 @@
 #     library that lacks the functions it binds, and its sphstab_params is not
 #     0.2.0's; the reason is printed);
 #   - fortran/tests/test_counts.f90 against 0.2.0's module fortran/sphstab.f90
-#     (whose types are 0.2.0's) and shared library, without its two map_eval
-#     checks (0.2.0 has no sphstab_map_plan_alloc or sphstab_map_eval).
+#     (whose types are 0.2.0's) and shared library, without its map_eval
+#     and struct-size checks (0.2.0 has no sphstab_map_plan_alloc,
+#     sphstab_map_eval or _size calls, and its struct no size).
 # For each it prints the FAIL lines and the number of failed checks, then a
 # summary line.  Exit status 0 when no listed test passes on 0.2.0, 1 when one
 # does (named), 2 when 0.2.0 cannot be built.  About a minute and a half of CPU
@@ -164,10 +165,11 @@ else
 fi
 
 # The Fortran module's counts.
-echo "== fortran/tests/test_counts.f90 (without its 2 map_eval checks)"
+echo "== fortran/tests/test_counts.f90 (without its map_eval and struct-size checks)"
 if command -v "$FC" > /dev/null 2>&1; then
   mkdir -p "$tmp/f"
   sed -e '/type(sphstab_map_/d' -e '/! sphstab_map_eval(count = -1)/,/call sphstab_map_plan_free(mp)/d' \
+    -e '/! The struct sizes/,/params_init_size(c_sizeof(q)): OK/d' \
     fortran/tests/test_counts.f90 > "$tmp/f/test_counts.f90"
   if (cd "$tmp/f" && $FC -std=f2003 -c "$v/fortran/sphstab.f90" -o sphstab.o &&
     $FC -std=f2008 test_counts.f90 sphstab.o -o test_counts "$so" -Wl,-rpath,"$v/build") > "$tmp/f/fc.log" 2>&1; then
