@@ -89,7 +89,12 @@ static void omega(double wr, double wi, double dt, double *re, double *im, doubl
      * it is formed from omega. */
     double a = -wr, b = wr * wr + wi * wi;
     double q = dt * (-2.0 * a + dt * (2.0 * a * a + dt * b * (0.25 * b * dt - a)));
-    *lnmax = cabs(mu) <= 1.0 ? 0.5 * log1p(q) : log(cabs(l));
+    if (cabs(mu) <= 1.0)
+      *lnmax = 0.5 * log1p(q);
+    else if (cabs(z) <= 0x1p500)
+      *lnmax = log(cabs(l));
+    else /* lambda = z^2 (1/2 + (1 + 1/z) / z) overflows from |z| ~ 1e154; its log does not */
+      *lnmax = 2.0 * log(cabs(z)) + log(cabs(0.5 + (1.0 + 1.0 / z) / z));
     if (ln != NULL)
       ln[0] = *lnmax;
   }
