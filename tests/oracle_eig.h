@@ -168,9 +168,10 @@ static inline void eo_direction(unsigned long long *rng, int d, double len, doub
 /* A random scene of the general eigen path (2D/3D, viscosity on, or
  * per-particle artificial stress): lattice, kernel, h/dx, form, density
  * estimator, EOS, strain (tension or compression), viscosity, remedy and
- * integrator drawn from rng, rho0 set from the scene's own density; the
- * scene (NULL if planning failed) and its parameters in *p.  The
- * description goes into what (room for 160). */
+ * integrator (all four, EPEC included: sphstab_params_check takes it for
+ * fluids and solids alike) drawn from rng, rho0 set from the scene's own
+ * density; the scene (NULL if planning failed) and its parameters in *p.
+ * The description goes into what (room for 160). */
 static inline sphstab_scene *eo_scene(unsigned long long *rng, int three_d, sphstab_params *p,
                                       char *what)
 {
@@ -186,7 +187,7 @@ static inline sphstab_scene *eo_scene(unsigned long long *rng, int three_d, sphs
   sphstab_density dn =
       tc_random(rng) < 0.5 ? SPHSTAB_DENSITY_SUMMATION : SPHSTAB_DENSITY_CONTINUITY;
   int eos = (int)(3 * tc_random(rng)) % 3, as = tc_random(rng) < 0.3;
-  sphstab_integrator ig = (sphstab_integrator)((int)(3 * tc_random(rng)) % 3);
+  sphstab_integrator ig = (sphstab_integrator)((int)(4 * tc_random(rng)) % 4);
   double alpha = as && tc_random(rng) < 0.3 ? 0.0 : 0.2 + 1.8 * tc_random(rng), rho;
   sphstab_scene *sc;
   int st;
@@ -212,7 +213,8 @@ static inline sphstab_scene *eo_scene(unsigned long long *rng, int three_d, sphs
            p->as_epsilon,
            ig == SPHSTAB_INTEGRATOR_LEAPFROG ? "leapfrog"
            : ig == SPHSTAB_INTEGRATOR_KDK    ? "kdk"
-                                             : "pec");
+           : ig == SPHSTAB_INTEGRATOR_PEC    ? "pec"
+                                             : "epec");
   return sc;
 }
 
