@@ -341,6 +341,66 @@ static void test_solids(void)
   test_end();
 }
 
+/* Random unstable fluids: eo_scene's draws (2D and 3D lattices, kernel,
+ * h/dx, form, estimator, EOS, the four integrators, viscosity or
+ * per-particle artificial stress) put in tension (the polytrope, whose
+ * pressure is never negative, as drawn), viscosity off in half of them,
+ * c dt / dx 0.05..0.5.  Where the verdict is UNSTABLE (a mode with s > 0,
+ * which grows for every dt under every integrator), dt_max is 0 and the
+ * fastest mode at this dt grows: its rate is > 0 and dgeev's max |lambda|
+ * of the amplification matrix there is > 1 + FACTOR_TOL, a growth told
+ * from dgeev's round-off (below 1e-11 at these modes, |k| >= 0.11; the
+ * smallest growth met, |lambda| - 1 = 1.3e-5 in the deep tier, is 1e4
+ * times FACTOR_TOL, and a neutral mode can pass 1 by an ulp); away
+ * from the long waves (|k| >= 0.3) also the fastest rate dt = dgeev's
+ * ln|lambda|max at that mode, to FACTOR_TOL (and EO_ZERO_TOL at a zero
+ * mode of S), as eo_check_factor holds the per-mode rate. */
+static void test_unstable(void)
+{
+  unsigned long long rng = 27182;
+  int i, found = 0, want = tier == CHECK_FULL ? 120 : tier == CHECK_QUICK ? 2 : 12;
+  test_begin("random unstable fluids: dt_max = 0, the fastest mode grows (rate > 0, dgeev's "
+             "|lambda| > 1 + 1e-9 there)");
+  for (i = 0; found < want && i < 20 * want; i++) {
+    sphstab_params p;
+    char what[200];
+    sphstab_scene *sc = draw(&rng, i % 4 == 3, &p, what);
+    sphstab_verdict v;
+    double rho = sphstab_scene_density(sc), eta = 1.0 - p.rho0 / rho, th[3] = {0, 0, 0};
+    double g, dtm, l, gs, scale, zero;
+    size_t len = strlen(what);
+    if (p.eos != SPHSTAB_EOS_POLYTROPE && eta > 0.0)
+      tc_strain(&p, rho, -eta);
+    if (tc_random(&rng) < 0.5)
+      p.alpha = 0.0;
+    snprintf(what + len, sizeof what - len, ", strain now %.3g, alpha now %g", 1.0 - p.rho0 / rho,
+             p.alpha);
+    if (sphstab_scene_set_params(sc, &p) != SPHSTAB_OK ||
+        eo_set_cfl(sc, &p, 0.05 + 0.45 * tc_random(&rng)) != SPHSTAB_OK ||
+        sphstab_stability(sc, &v, &dtm) != SPHSTAB_OK || v != SPHSTAB_UNSTABLE) {
+      sphstab_scene_free(sc);
+      continue;
+    }
+    found++;
+    check_int(sphstab_max_growth_k(sc, th, &g), SPHSTAB_OK, "%s: max_growth", what);
+    check_true(dtm == 0.0, "%s: unstable: dt_max %g = 0", what, dtm);
+    check_true(g > 0.0, "%s: unstable: the fastest rate %g > 0", what, g);
+    check_int(eo_factor(sc, th, &l), 0, "%s: the oracle", what);
+    check_true(l > 1.0 + FACTOR_TOL,
+               "%s: dgeev's |lambda|max %.17g > 1 + FACTOR_TOL at the fastest mode", what, l);
+    if (th[0] * th[0] + th[1] * th[1] + th[2] * th[2] >= 0.09 &&
+        eo_semi(sc, th, &gs, &scale, &zero) == 0)
+      check_abs(g * p.dt, log(l), (FACTOR_TOL * l + (zero > 0.0 ? EO_ZERO_TOL : 0.0)) / l,
+                "%s: the fastest rate dt = dgeev's ln|lambda|max there", what);
+    if (getenv("VERBOSE"))
+      printf("  %s: rate dt %.3g, dgeev |lambda| - 1 %.3g at |k| %.3g\n", what, g * p.dt, l - 1.0,
+             sqrt(th[0] * th[0] + th[1] * th[1] + th[2] * th[2]));
+    sphstab_scene_free(sc);
+  }
+  check_true(found == want, "found %d of %d unstable scenes (%d drawn)", found, want, i);
+  test_end();
+}
+
 /* The cases of issue 21 (class 1), each as found. */
 static void test_cases(void)
 {
@@ -422,6 +482,7 @@ int main(int argc, char **argv)
   test_huge_dt();
   test_stable();
   test_solids();
+  test_unstable();
   if (tier == CHECK_FULL)
     test_fcc_case();
   return check_summary();
