@@ -24,8 +24,9 @@
  * the field documents, set_eigenmode and set_eigenmode_k from a scene
  * planned with the same parameters (sometimes another scheme's),
  * restarts, the synchronous velocity, the viscosity switch, records and
- * steps; then both fits on arbitrary series.  The contract checked, with
- * abort() on a violation so that libFuzzer records the input:
+ * steps, the momentum and the neighbour-list count after each; then both
+ * fits on arbitrary series.  The contract checked, with abort() on a
+ * violation so that libFuzzer records the input:
  *   - no crash, hang, sanitizer report or GSL abort;
  *   - every status is a documented code, and a simulation is returned iff
  *     OK, of the size and dimension asked for;
@@ -33,6 +34,10 @@
  *     2^20 box lengths, and held particles are at rest on their sites;
  *   - a field read on OK is finite; a plane wave along a finite nonzero
  *     direction of any scale, of a moderate amplitude, is accepted;
+ *   - after any call sphstab_sim_momentum is sphstab_sim_momentum_k's
+ *     sum to the bit in 1D and NaN in 2D/3D, and sphstab_sim_rebuilds
+ *     never decreases (at least 1 after a step); for NULL they are NaN
+ *     and 0;
  *   - a fit that returns OK returns finite numbers.
  * Work per input is bounded: at most 64 particles in 1D and
  * MAX_PARTICLES_ND in 2D/3D (the size rule of the support, h/dx at most
@@ -284,6 +289,23 @@ static void check_state(const sphstab_sim *sim, size_t count, size_t dim, double
         REQUIRE(xi[i * dim + a] == 0.0 && v[i * dim + a] == 0.0);
 }
 
+/* The momentum in both forms (sphstab_sim_momentum is the 1D one: the
+ * same sum as sphstab_sim_momentum_k's, to the bit, and NaN in 2D/3D)
+ * and the neighbour-list builds, which never decrease: *rebuilds is the
+ * count seen last, updated. */
+static void check_counters(const sphstab_sim *sim, size_t dim, size_t *rebuilds)
+{
+  double mom[3], m = sphstab_sim_momentum(sim);
+  size_t rb = sphstab_sim_rebuilds(sim);
+  REQUIRE(sphstab_sim_momentum_k(sim, mom) == SPHSTAB_OK);
+  if (dim == 1)
+    REQUIRE(m == mom[0] || (isnan(m) && isnan(mom[0])));
+  else
+    REQUIRE(isnan(m));
+  REQUIRE(rb >= *rebuilds);
+  *rebuilds = rb;
+}
+
 /* A direction of ncomp components: moderate, of a tiny or huge scale (any
  * finite nonzero direction must be accepted), zero, or arbitrary.  Returns
  * its scale when it is a scaled moderate one, -1 when it is zero, else 0. */
@@ -371,7 +393,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   sphstab_params p;
   sphstab_boundary b;
   sphstab_sim *sim;
-  size_t n, count, dim, op, nops, steps_left;
+  size_t n, count, dim, op, nops, steps_left, rebuilds = 0;
   int st = -1;
   double *xi, *v, *buf, *fbuf;
   decode(&r, &p, &n, &b);
@@ -380,6 +402,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   sim = sphstab_sim_alloc(&p, n, b, &st);
   REQUIRE(known_status(st));
   REQUIRE((sim != NULL) == (st == SPHSTAB_OK));
+  REQUIRE(sphstab_sim_rebuilds(NULL) == 0 && isnan(sphstab_sim_momentum(NULL)));
   if (sim == NULL) {
     fuzz_fits(&r);
     return 0;
@@ -444,6 +467,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
       steps_left -= k;
       st = sphstab_sim_step(sim, k);
       REQUIRE(st != SPHSTAB_OK || sphstab_sim_steps(sim) == before + k);
+      REQUIRE(st != SPHSTAB_OK || k == 0 || sphstab_sim_rebuilds(sim) >= 1); /* a list was built */
       break;
     }
     case 6:
@@ -577,6 +601,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     REQUIRE(known_status(st));
     check_state(sim, count, dim, xi, v);
+    check_counters(sim, dim, &rebuilds);
     REQUIRE(isfinite(sphstab_sim_time(sim)));
   }
   REQUIRE(sphstab_sim_momentum_k(sim, buf) == SPHSTAB_OK);
