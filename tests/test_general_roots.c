@@ -1,4 +1,4 @@
-/* test_general_roots.c: the general eigen path (viscosity off the symmetry lines, KDK, PEC, per-particle artificial stress) against oracles that do not use its code, over random scenes, scales and dt from 1e-300 to 1e300 (issue 21, class 1). */
+/* test_general_roots.c: the general eigen path (viscosity off the symmetry lines, KDK, PEC, per-particle artificial stress) against oracles that do not use its code, over random scenes, scales and dt from 1e-300 to 1e300 */
 #include <stdio.h>
 
 #include "check.h"
@@ -163,12 +163,9 @@ static int huge_oracle(const sphstab_scene *sc, const sphstab_params *p, const d
 }
 
 /* Huge dt: the factor against dgeev where the matrix is representable,
- * the rate against the leading root everywhere.  EPEC's draws stop at
- * c dt / dx = 1e150: from about 10^154.5, where (dt omega)^2 overflows,
- * the library answers its rate, fastest mode and verdict with EDOM where
- * leapfrog, KDK and PEC answer (a defect found by this test, 1D and 2D
- * alike; lib/scheme/epec.c forms lambda = P(dt omega) itself; the bound
- * goes when it is fixed). */
+ * the rate against the leading root everywhere (EPEC's too beyond
+ * c dt / dx 10^154.5, where its lambda ~ (dt omega)^2 / 2 overflows and
+ * ln|lambda| does not). */
 static void test_huge_dt(void)
 {
   unsigned long long rng = 4242;
@@ -179,7 +176,7 @@ static void test_huge_dt(void)
     sphstab_params p;
     char what[160];
     sphstab_scene *sc = draw(&rng, i % 4 == 3, &p, what);
-    double top = i % 2 ? 85.0 : p.integrator == SPHSTAB_INTEGRATOR_EPEC ? 135.0 : 285.0;
+    double top = i % 2 ? 85.0 : 285.0;
     double th[3], g, f, lmax, ln, cfl = pow(10.0, 15.0 + top * tc_random(&rng));
     eo_set_cfl(sc, &p, cfl);
     eo_direction(&rng, p.dim, 0.3 + 2.2 * tc_random(&rng), th);
@@ -401,7 +398,7 @@ static void test_unstable(void)
   test_end();
 }
 
-/* The cases of issue 21 (class 1), each as found. */
+/* The cases as they were first found wrong, each as found. */
 static void test_cases(void)
 {
   sphstab_params p;
@@ -410,7 +407,7 @@ static void test_cases(void)
   static const double cfls[] = {1e-7, 1e-9, 1e-11, 1e-13, 1e-20};
   static const double huge[] = {1e15, 1e50, 1e100};
   size_t i;
-  test_begin("issue 21 class 1: KDK at tiny and huge dt, a stable PEC scene's dt_max");
+  test_begin("the cases first found wrong: KDK at tiny and huge dt, a stable PEC scene's dt_max");
   /* A growing viscous mode off the symmetry lines (square, cubic, h 1.3 dx,
    * symmetric form, summation, tension, alpha 1): 0.2.0's KDK lost digits
    * from c dt/dx = 1e-7 and said 0 from 1e-13, and factor 1 at 1e15. */
@@ -461,7 +458,7 @@ static void test_fcc_case(void)
 {
   sphstab_params p;
   sphstab_scene *sc;
-  test_begin("issue 21 class 1: a stable FCC KDK scene's fastest rate is not positive");
+  test_begin("the case first found wrong: a stable FCC KDK scene's fastest rate is not positive");
   tc_base(&p, sphstab_kernel_find("wendland-c4"), 3, SPHSTAB_LATTICE_FCC, 1.1, 1.0,
           SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
   p.integrator = SPHSTAB_INTEGRATOR_KDK;
