@@ -57,6 +57,30 @@ static sphstab_scene *draw(unsigned long long *rng, int three_d, sphstab_params 
   return sc;
 }
 
+/* R and S of the scene sc and of its copy s2 in units of L (R in 1/T, S
+ * in 1/T^2: times L and L^2 back in sc's units) at th: equal to RS_TOL of
+ * the largest entry of each, the normwise accuracy of a matrix in the
+ * caller's units (its smaller entries may be subnormal there: at
+ * L = 1e150 in 3D the round-off parts of S, 1e-18 of it, are). */
+#define RS_TOL 1e-12
+static void rs_scaled(const sphstab_scene *sc, const sphstab_scene *s2, int d, const double *th,
+                      double L, const char *what)
+{
+  double R[9], S[9], R2[9], S2[9], rm = 0.0, sm = 0.0, re = 0.0, se = 0.0;
+  int i;
+  check_int(sphstab_rs_k(sc, th, R, S), SPHSTAB_OK, "%s: rs_k", what);
+  check_int(sphstab_rs_k(s2, th, R2, S2), SPHSTAB_OK, "%s: rs_k, L = %g", what, L);
+  for (i = 0; i < d * d; i++) {
+    rm = fmax(rm, fabs(R[i]));
+    sm = fmax(sm, fabs(S[i]));
+    re = fmax(re, fabs(R2[i] * L - R[i]));
+    se = fmax(se, fabs(S2[i] * L * L - S[i]));
+  }
+  check_true(re <= RS_TOL * rm && se <= RS_TOL * sm,
+             "%s: R and S in units of L = %g: differences %.3g and %.3g of their largest entries",
+             what, L, rm > 0.0 ? re / rm : re, sm > 0.0 ? se / sm : se);
+}
+
 /* The factor and rate of random modes against dgeev on the amplification
  * matrix, and in other units, at c dt / dx drawn by turns from three
  * bands of log10: the ordinary [-3, 0.2] and the two that the tiny-dt and
@@ -86,6 +110,7 @@ static void test_factor_rate(void)
     check_int(sphstab_growth_rate_k(s2, th, &g2), SPHSTAB_OK, "%s: rate, L = %g", what, L);
     check_abs(f2, f, SCALE_TOL * f, "%s: factor in units of L = %g", what, L);
     check_abs(g2 * L, g, SCALE_TOL * (fabs(g) + 1.0 / p.dt), "%s: rate L, L = %g", what, L);
+    rs_scaled(sc, s2, p.dim, th, L, what);
     sphstab_scene_free(s2);
     sphstab_scene_free(sc);
   }
@@ -407,7 +432,8 @@ static void test_cases(void)
   static const double cfls[] = {1e-7, 1e-9, 1e-11, 1e-13, 1e-20};
   static const double huge[] = {1e15, 1e50, 1e100};
   size_t i;
-  test_begin("the cases first found wrong: KDK at tiny and huge dt, a stable PEC scene's dt_max");
+  test_begin("the cases first found wrong: KDK at tiny and huge dt, a stable PEC scene's dt_max, "
+             "R and S of a 3D scene in units of 1e150");
   /* A growing viscous mode off the symmetry lines (square, cubic, h 1.3 dx,
    * symmetric form, summation, tension, alpha 1): 0.2.0's KDK lost digits
    * from c dt/dx = 1e-7 and said 0 from 1e-13, and factor 1 at 1e15. */
@@ -446,6 +472,27 @@ static void test_cases(void)
     snprintf(what, sizeof what, "PEC, Wendland C2, %s",
              i ? "artificial stress, tension" : "compression");
     check_stable(sc, &p, what, 0.5);
+    sphstab_scene_free(sc);
+  }
+  /* R and S of a 3D scene in units of L = 1e150 (FCC, quartic, h 1.127
+   * dx, per-particle artificial stress, compression): the round-off parts
+   * of S, 1e-18 of it, are subnormal there, and sphstab_rs_k refused every
+   * mode (EDOM) where the rate and the verdict answered. */
+  {
+    sphstab_params q;
+    sphstab_scene *s2;
+    double k3[3] = {2.0, 0.0, 0.0};
+    tc_base(&p, sphstab_kernel_find("quartic"), 3, SPHSTAB_LATTICE_FCC, 1.127, 0.0,
+            SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
+    p.as_epsilon = 0.01;
+    sc = scene_or_exit(&p);
+    tc_strain(&p, sphstab_scene_density(sc), -0.0176);
+    sphstab_scene_set_params(sc, &p);
+    eo_set_cfl(sc, &p, 0.05);
+    q = eo_scaled(&p, 1e150);
+    s2 = scene_or_exit(&q);
+    rs_scaled(sc, s2, 3, k3, 1e150, "FCC quartic, per-particle artificial stress");
+    sphstab_scene_free(s2);
     sphstab_scene_free(sc);
   }
   test_end();

@@ -35,13 +35,11 @@
  * deep-tier draws of each) and are not drawn.  The scan is coarse: 3 of
  * the 24 deep-tier scenes keep their fastest mode at the zone's edge
  * (|k| 3.4 to 6.7, as before these draws), where the oracle sees it grow
- * too.  Units: the scene is built as drawn (L = 1)
- * for the oracle, and the library is asked of its copy in units L = 1,
- * 2^+-300 or 10^+-150 (eo_scaled: dx, h, mass, rho0, K and dt), at the
- * same theta; the oracle does not read the copy, whose S at L = 1e150
- * sphstab_rs_k refuses (EDOM: its round-off entries, 1e-18 of |S|, are
- * subnormal there).  The copy's map cell is asked for its verdict and
- * rate only: its criterion, of units L^-(2d+1), is out of range (EDOM,
+ * too.  Units: the scene is built as drawn (L = 1) for the oracle, and
+ * the library is asked of its copy in units L = 1, 2^+-300 or 10^+-150
+ * (eo_scaled: dx, h, mass, rho0, K and dt), at the same theta; the oracle
+ * reads the scene as drawn, not the copy.  The copy's map cell is asked
+ * for its verdict and rate only: its criterion, of units L^-(2d+1), is out of range (EDOM,
  * as map.h says) in 2D and 3D at every such L.
  *
  * PROBE_TOL 1e-8: the probe's threshold, relative to |S|, far above dgeev's

@@ -332,7 +332,10 @@ int sphstab_growth_semidiscrete(const sphstab_scene *sc, double theta, double *r
  * symmetric; where it is not, without viscosity).  For
  * continuity density S is the matrix of the equivalent summation scheme,
  * as sphstab_rs gives s; for an elastic solid S is the effective stiffness
- * S_eff (not symmetric under a deviatoric prestress). */
+ * S_eff (not symmetric under a deviatoric prestress).  Each matrix is
+ * given to the accuracy of its largest entry: EDOM when that entry is not
+ * a normal double in the caller's units, while smaller entries (round-off
+ * parts, in units far from 1) may be subnormal or 0 there. */
 int sphstab_rs_k(const sphstab_scene *sc, const double *theta, double *r, double *s_out);
 
 /* The eigenvalues of that S, by increasing real part, into re[dim] and

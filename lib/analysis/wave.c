@@ -31,24 +31,25 @@ static int basis_exponent(const sphstab_scene *s, size_t i)
   }
 }
 
-/* A d x d matrix in scene units times 2^e into out: EDOM unless every
- * entry is 0 or a normal double once scaled (sphstab__unscale's rule;
- * the power of two formed once, its product is sphstab__unscale's), and
- * then out holds them (no -0). */
+/* A d x d matrix in scene units times 2^e into out (no -0): EDOM unless
+ * every entry is finite and the largest in magnitude is 0 or a normal
+ * double once scaled.  The smaller entries may round into the subnormal
+ * range or to 0 (the round-off parts of R and S next to their leading
+ * entries, at 1e150 and beyond): an absolute error of at most 2^-1075,
+ * within the unit roundoff of the largest entry (2^-1022 at the least),
+ * so the matrix is accurate normwise as a normal one is; a matrix whose
+ * every entry is subnormal or overflows is not representable. */
 static int unscale_matrix(const double *m, int d, int e, double *out)
 {
-  double tmp[9], scale = e > -1000 && e < 1000 ? sphstab__ldexp(1.0, e) : 0.0;
-  int i, bad = 0;
-  if (scale == 0.0) {
-    for (i = 0; i < d * d; i++)
-      bad |= !sphstab__finite(m[i]) || sphstab__unscale(m[i], e, &tmp[i]) != SPHSTAB_OK;
-  } else {
-    for (i = 0; i < d * d; i++) {
-      tmp[i] = m[i] * scale;
-      bad |= m[i] != 0.0 && !sphstab__normal(tmp[i]);
-    }
+  double tmp[9], big = 0.0;
+  int i;
+  for (i = 0; i < d * d; i++) {
+    if (!sphstab__finite(m[i]))
+      return SPHSTAB_EDOM;
+    tmp[i] = sphstab__ldexp(m[i], e);
+    big = fmax(big, fabs(tmp[i]));
   }
-  if (bad)
+  if (big != 0.0 && !sphstab__normal(big))
     return SPHSTAB_EDOM;
   for (i = 0; i < d * d; i++)
     out[i] = tmp[i] + 0.0;
