@@ -160,7 +160,7 @@ static inline int sphstab__material_plan(const sphstab_scene *s, const sphstab_p
       return SPHSTAB_EDOM;
   }
   sphstab__coefs_eval(p, s->as_on, s->xsph_on, m, h, rho, *qrho0, *qK, pb, co);
-  if (sphstab__params_solid(p)) {
+  if (s->solid) { /* (p's: a re-plan that changes it plans a new geometry, plan/scene.c) */
     /* G and S0 are stresses: the unit of K. */
     double qS0[9], qG = sphstab__ldexp(p->shear_modulus, 2 * e - eb - (2 - d) * ea);
     int i, st;

@@ -40,7 +40,7 @@ typedef struct {
                      double *rho0, double *K);
   /* log2 of c^2 / (K rho0 / rho^2) at x = rho / rho0 given as log2 x:
    * how far the sound speed is from the linear EOS's (the scene's units
-   * take c from it: plan/material.h); 0 for the linear EOS. */
+   * take c from it: plan/material.h); NULL for the linear EOS (none). */
   double (*c2_excess)(double log2x, double gamma);
 } sphstab__eos_type;
 
@@ -72,8 +72,12 @@ static inline void sphstab__eos_state(const sphstab_params *p, double rho, doubl
  * rho / rho0 only, so on no power-of-two change of units. */
 static inline int sphstab__eos_unit_excess(const sphstab_params *p, double rho, double rho0)
 {
-  double lx = rho0 > 0.0 && rho > 0.0 ? log2(rho) - log2(rho0) : 0.0, ex;
-  ex = lx - lx == 0.0 ? sphstab__eos_get(p->eos)->c2_excess(lx, p->gamma) : 0.0;
+  const sphstab__eos_type *t = sphstab__eos_get(p->eos);
+  double lx, ex;
+  if (t->c2_excess == NULL)
+    return 0; /* the linear EOS: c^2 = K rho0 / rho^2 at every rho (no log2 a state) */
+  lx = rho0 > 0.0 && rho > 0.0 ? log2(rho) - log2(rho0) : 0.0;
+  ex = lx - lx == 0.0 ? t->c2_excess(lx, p->gamma) : 0.0;
   return ex - ex == 0.0 ? (int)floor(fmax(-8192.0, fmin(8192.0, ex))) : 0;
 }
 
