@@ -348,12 +348,27 @@ int sphstab__shells_mode_at(const sphstab_scene *s, const double *theta, unsigne
   return st;
 }
 
-/* The source's growth member: at t in (0, pi) of a scene without a
+/* r and s of the 2 dx mode (t = pi) from the plan's sums, s cleaned by
+ * the round-off rule: mode_of's operations for a mode record without
+ * its matrices (its want of the rate), so the same bits and status. */
+static int pi_pair(const sphstab_scene *s, double *r, double *sv)
+{
+  const sphstab__sums *u = &s->pi_sums;
+  double raw;
+  sphstab__rs_plain(s, u, r, &raw);
+  if (!sphstab__finite(*r) || !sphstab__finite(raw))
+    return SPHSTAB_EDOM;
+  *sv = fabs(raw) <= s->ztol * (fabs(s->aK) * u->kabs + fabs(s->aP) * u->pabs) ? 0.0 : raw;
+  return SPHSTAB_OK;
+}
+
+/* The source's growth member: at t in (0, pi] of a scene without a
  * remedy, the leapfrog's rate and factor and the semi-discrete rate from
  * sphstab__shells_mode_at's r and s (the same calls), with the operations
  * of sphstab__mode_rate and the leapfrog row's rate (or of
- * sphstab__mode_semi) on them: their bits and statuses; theta 0 and pi,
- * served from the plan, take the mode's path. */
+ * sphstab__mode_semi) on them: their bits and statuses; at pi r and s
+ * come from the plan's sums (pi_pair), as the mode's path takes them;
+ * theta 0 takes the mode's path. */
 int sphstab__shells_growth(const sphstab_scene *s, const double *theta, int what, double *out,
                            int *st)
 {
@@ -366,11 +381,15 @@ int sphstab__shells_growth(const sphstab_scene *s, const double *theta, int what
     if (!sphstab__finite(t))
       return 0;
     t = sphstab__reduce_theta(t);
-    if (!(t > 0.0 && t < SPHSTAB__PI))
+    if (!(t > 0.0 && t <= SPHSTAB__PI))
       return 0;
   }
-  sphstab__sincos_half(0.5 * t, &sa, &ca);
-  e = pair_of(s, t, sa, ca, &r, &sv, &raw);
+  if (t == SPHSTAB__PI) {
+    e = pi_pair(s, &r, &sv);
+  } else {
+    sphstab__sincos_half(0.5 * t, &sa, &ca);
+    e = pair_of(s, t, sa, ca, &r, &sv, &raw);
+  }
   if (e != SPHSTAB_OK) {
     *st = e;
     return 1;
