@@ -208,10 +208,11 @@ static int psd(int d, const double *R)
 }
 
 /* 1 if the rate of md at dt is 0 without its roots: a symmetric viscous
- * mode of the leapfrog or KDK (Mc <= 0, Rc >= 0 as computed) below its
- * limit dtl (by 2^-20 of it) has every root in the unit disc (the
- * discrete energy, positive below the crossing of -1, does not grow:
- * docs/theory.md, "The dt limit on the general path"), and a root 1: the
+ * mode of an integrator whose row says disc_below_limit (the leapfrog,
+ * KDK), Mc <= 0 and Rc >= 0 as computed, below its limit dtl (by 2^-20
+ * of it) has every root in the unit disc (the discrete energy, positive
+ * below the crossing of -1, does not grow: docs/theory.md, "The dt limit
+ * on the general path"), and a root 1: the
  * neutral root of continuity or a stress block, or an exact zero of
  * Mc = diag(m) (the root nu = 0, lambda = 1), so its largest ln|lambda| is
  * 0 exactly.  The general path's QR would find the same 0 (its near root

@@ -204,11 +204,24 @@ void sphstab__rs_from_sums(const sphstab_scene *s, const sphstab__sums *u, doubl
   *sv = m.s;
 }
 
+/* The round-off rule's scale of s from the sums u of a scene without a
+ * remedy, and s cleaned by the rule at its scale (0 where |s| is within
+ * it): one place for mode_of, s_clean_at and the 2 dx mode (pi_pair). */
+static inline double plain_scale(const sphstab_scene *s, const sphstab__sums *u)
+{
+  return fabs(s->aK) * u->kabs + fabs(s->aP) * u->pabs;
+}
+
+static inline double clean_s(const sphstab_scene *s, double sv, double scale)
+{
+  return fabs(sv) <= s->ztol * scale ? 0.0 : sv;
+}
+
 double sphstab__s_scale(const sphstab_scene *s, const sphstab__sums *u)
 {
   inputs m;
   if (!s->remedy)
-    return fabs(s->aK) * u->kabs + fabs(s->aP) * u->pabs;
+    return plain_scale(s, u);
   inputs_of(s, u, &m);
   return m.scale;
 }
@@ -229,7 +242,7 @@ double sphstab__s_clean_at(const sphstab_scene *s, double theta, double sa, doub
       return sv;
   }
   sphstab__sums_eval_sc(s, theta, sa, ca, sphstab__sums_what(s), &w);
-  return fabs(sv) <= s->ztol * sphstab__s_scale(s, &w) ? 0.0 : sv;
+  return clean_s(s, sv, sphstab__s_scale(s, &w));
 }
 
 /* The mode of the sums u (shells.h's sphstab__shells_mode, inline for
@@ -247,12 +260,12 @@ static inline int mode_of(const sphstab_scene *s, const sphstab__sums *u, unsign
   } else {
     /* r, s and the scale alone (the hot loops: searches, materials). */
     sphstab__rs_plain(s, u, &m.r, &m.s);
-    m.scale = fabs(s->aK) * u->kabs + fabs(s->aP) * u->pabs;
+    m.scale = plain_scale(s, u);
   }
   if (!sphstab__finite(m.r) || !sphstab__finite(m.s))
     return SPHSTAB_EDOM;
   tol = s->ztol * m.scale;
-  sphstab__shells_pair_e(s, m.r, fabs(m.s) <= tol ? 0.0 : m.s, m.s, md);
+  sphstab__shells_pair_e(s, m.r, clean_s(s, m.s, m.scale), m.s, md);
   if (!(want & 2u))
     return SPHSTAB_OK;
   md->tol = tol;
@@ -351,14 +364,14 @@ int sphstab__shells_mode_at(const sphstab_scene *s, const double *theta, unsigne
 /* r and s of the 2 dx mode (t = pi) from the plan's sums, s cleaned by
  * the round-off rule: mode_of's operations for a mode record without
  * its matrices (its want of the rate), so the same bits and status. */
-static int pi_pair(const sphstab_scene *s, double *r, double *sv)
+SPHSTAB__NOINLINE static int pi_pair(const sphstab_scene *s, double *r, double *sv)
 {
   const sphstab__sums *u = &s->pi_sums;
   double raw;
   sphstab__rs_plain(s, u, r, &raw);
   if (!sphstab__finite(*r) || !sphstab__finite(raw))
     return SPHSTAB_EDOM;
-  *sv = fabs(raw) <= s->ztol * (fabs(s->aK) * u->kabs + fabs(s->aP) * u->pabs) ? 0.0 : raw;
+  *sv = clean_s(s, raw, plain_scale(s, u));
   return SPHSTAB_OK;
 }
 

@@ -21,8 +21,10 @@
  * specialise them (the compiler's size heuristics would not always). */
 #if defined(__GNUC__)
 #define SPHSTAB__INLINE inline __attribute__((always_inline))
+#define SPHSTAB__NOINLINE __attribute__((noinline))
 #else
 #define SPHSTAB__INLINE inline
+#define SPHSTAB__NOINLINE
 #endif
 
 /* f, f', f'' of a kernel at 0 <= q < kappa, in out[0..2]. */

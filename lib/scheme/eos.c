@@ -89,7 +89,8 @@ static int polytrope_from(double rho, double sigma, double c2rho, double gamma, 
   return SPHSTAB_OK;
 }
 
-/* log2 of c^2 / (K rho0 / rho^2): 0, (gamma + 1) log2 x, and log2 gamma more. */
+/* log2 of c^2 / (K rho0 / rho^2) of Tait and the polytrope: (gamma + 1)
+ * log2 x, and log2 gamma more (the linear EOS has none: it is 0). */
 static double tait_excess(double log2x, double gamma) { return (gamma + 1.0) * log2x; }
 
 static double polytrope_excess(double log2x, double gamma)
@@ -97,26 +98,17 @@ static double polytrope_excess(double log2x, double gamma)
   return (gamma + 1.0) * log2x + log2(gamma);
 }
 
+/* clang-format off */
 static const sphstab__eos_type table[SPHSTAB_EOS_COUNT] = {
-    [SPHSTAB_EOS_LINEAR] = {.name = "linear",
-                            .uses_gamma = 0,
-                            .uses_pressure = 0,
-                            .state = linear_state,
-                            .from_stress = linear_from,
-                            .c2_excess = NULL},
-    [SPHSTAB_EOS_TAIT] = {.name = "tait",
-                          .uses_gamma = 1,
-                          .uses_pressure = 1,
-                          .state = tait_state,
-                          .from_stress = tait_from,
-                          .c2_excess = tait_excess},
-    [SPHSTAB_EOS_POLYTROPE] = {.name = "polytrope",
-                               .uses_gamma = 1,
-                               .uses_pressure = 0,
-                               .state = polytrope_state,
-                               .from_stress = polytrope_from,
+    [SPHSTAB_EOS_LINEAR] = {.name = "linear", .uses_gamma = 0, .uses_pressure = 0,
+                            .state = linear_state, .from_stress = linear_from, .c2_excess = NULL},
+    [SPHSTAB_EOS_TAIT] = {.name = "tait", .uses_gamma = 1, .uses_pressure = 1,
+                          .state = tait_state, .from_stress = tait_from, .c2_excess = tait_excess},
+    [SPHSTAB_EOS_POLYTROPE] = {.name = "polytrope", .uses_gamma = 1, .uses_pressure = 0,
+                               .state = polytrope_state, .from_stress = polytrope_from,
                                .c2_excess = polytrope_excess},
 };
+/* clang-format on */
 
 const sphstab__eos_type *sphstab__eos_get(sphstab_eos e)
 {
