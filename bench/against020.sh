@@ -5,8 +5,9 @@
 #
 # 0.2.0 is commit 77cc7f0 ("NEWS: 0.2.0 dated 2026-12-15"), taken from this
 # clone's history with git archive and built in a temporary folder by its own
-# Makefile (its own dependency step).  bench/bench_nd.c builds against either
-# library; both copies are compiled here with the same compiler and flags.
+# Makefile (its own dependency step).  bench/bench_nd.c and bench/bench_map.c
+# build against either library; both copies are compiled here with the
+# same compiler and flags.
 # The figures:
 #   - sphstab_rs_k, 2000 oblique modes at h/dx 2 (hexagonal, FCC): the
 #     function's inclusive instructions by callgrind, per call;
@@ -14,6 +15,8 @@
 #     sphstab_dt_max after a first, untimed one has planned the grid): CPU
 #     time, medians of 5 interleaved runs, hexagonal and FCC, and the whole
 #     run's instructions by callgrind on hexagonal (both calls and the plan);
+#   - the 1D strain map's path (bench_map --only part, --only planned):
+#     whole runs' instructions by callgrind, target no slowdown beyond 10%;
 #   - the 3D FCC map: CPU time (user + sys) of sphstab-map against 0.2.0's
 #     stability_map (with --density summation, which 0.2.0 did not default
 #     to), the CSVs' unstable cells counted; the guide's default map (about
@@ -48,6 +51,8 @@ if ! make -C "$tmp/v020" -j2 lib build/examples/stability_map > "$tmp/build.log"
 fi
 "$CC" $CFLAGS -Iinclude bench/bench_nd.c -o "$tmp/nd_new" "$B/libsphstab.a" $LIBS -lpthread
 "$CC" $CFLAGS -I"$tmp/v020/include" bench/bench_nd.c -o "$tmp/nd_old" "$tmp/v020/build/libsphstab.a" $LIBS -lpthread
+"$CC" $CFLAGS -Iinclude bench/bench_map.c -o "$tmp/map1_new" "$B/libsphstab.a" $LIBS -lpthread
+"$CC" $CFLAGS -I"$tmp/v020/include" bench/bench_map.c -o "$tmp/map1_old" "$tmp/v020/build/libsphstab.a" $LIBS -lpthread
 map_new="$B/sphstab-map"
 map_old="$tmp/v020/build/examples/stability_map"
 
@@ -75,7 +80,7 @@ top() {
 load0=$(cut -d' ' -f1-3 /proc/loadavg)
 {
   printf 'This tree against release 0.2.0 (commit 77cc7f0, built from this clone'"'"'s history by\n'
-  printf 'bench/against020.sh with its own Makefile; bench/bench_nd.c compiled against each library\n'
+  printf 'bench/against020.sh with its own Makefile; bench/bench_nd.c and bench/bench_map.c compiled against each library\n'
   printf 'with the same compiler and flags).  Load average before: %s.\n\n' "$load0"
 } >> "$out"
 
@@ -100,6 +105,22 @@ if [ "$have_vg" = yes ]; then
   r=$(ratio "$o" "$n")
   printf '| viscous zone search, instructions of the whole run (the plan and both calls) | hexagonal, 2 | %s | %s | %s | >= 3 | %s |\n' \
     "$o" "$n" "$r" "$(met "$r" 3)" >> "$out"
+  # The 1D strain map's path (bench_map --only: 200000 calls of a part, or
+  # a planned 100 x 100 map), whole runs: no slowdown beyond 10% (0.91).
+  echo "bench: 0.2.0: the 1D strain map's path by callgrind (bench_map --only) ..." >&2
+  for f in "part set 1.7:1.7:set_params with a new rho0, 200000 calls" \
+    "part mat 1.7:1.7:set_material, 200000 calls" "part pi 1.7:1.7:growth_rate at pi, 200000 calls" \
+    "part pi 15.3:15.3:growth_rate at pi, 200000 calls" \
+    "planned 0:0.8 to 3:the planned 100 x 100 strain map" \
+    "planned 4:0.8 to 20:the planned 100 x 100 strain map"; do
+    a=${f%%:*}
+    rest=${f#*:}
+    o=$(cg all "$tmp/map1_old" --only $a)
+    n=$(cg all "$tmp/map1_new" --only $a)
+    r=$(ratio "$o" "$n")
+    printf '| %s (`bench_map --only %s`), instructions of the whole run | chain, %s | %s | %s | %s | >= 0.91 | %s |\n' \
+      "${rest#*:}" "$a" "${rest%%:*}" "$o" "$n" "$r" "$(met "$r" 0.91)" >> "$out"
+  done
 else
   printf 'valgrind not found: no instruction counts.\n\n| figure | lattice, h/dx | 0.2.0 | this tree | 0.2.0 / this tree | target | |\n| --- | --- | --- | --- | --- | --- | --- |\n' >> "$out"
 fi

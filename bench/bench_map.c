@@ -180,50 +180,105 @@ static double max_reldiff(const double *a, const double *b, long n)
   return big > 0 ? worst / big : worst;
 }
 
-/* Median time in ns of one set_params (new rho0), one set_material (the
- * same change by the O(1) fast path) and of growth_rate at pi and at an
- * interior theta, on the scene of h/dx = eta. */
-static void parts(double eta, double *t_set, double *t_mat, double *t_pi, double *t_theta)
+/* The loops of parts(): N calls of kind k on the scene s of p (0
+ * set_params with a new rho0, 1 set_material with the same change by
+ * the O(1) path, 2 growth_rate at pi, 3 at an interior theta), the rates'
+ * sum out (so that no call is dropped). */
+enum { PART_N = 200000 };
+static double part_loop(int k, sphstab_scene *s, sphstab_params *p)
 {
-  enum { N = 200000 };
-  double ts[REPS], tm[REPS], tp[REPS], tt[REPS], g, sink = 0;
-  sphstab_params p;
-  sphstab_scene *s;
-  int rep, i, st;
-  base_params(&p);
-  p.h = eta * p.dx;
-  s = sphstab_scene_alloc(&p, &st);
-  for (rep = 0; rep < REPS; rep++) {
-    double t0 = now();
-    for (i = 0; i < N; i++) {
-      p.rho0 = 1.0 + 1e-7 * i;
-      sphstab_scene_set_params(s, &p);
+  double g, sink = 0.0;
+  int i;
+  switch (k) {
+  case 0:
+    for (i = 0; i < PART_N; i++) {
+      p->rho0 = 1.0 + 1e-7 * i;
+      sphstab_scene_set_params(s, p);
     }
-    ts[rep] = (now() - t0) / N * 1e9;
-    t0 = now();
-    for (i = 0; i < N; i++)
-      sphstab_scene_set_material(s, 1.0 + 1e-7 * i, p.bulk_modulus);
-    tm[rep] = (now() - t0) / N * 1e9;
-    t0 = now();
-    for (i = 0; i < N; i++) {
+    break;
+  case 1:
+    for (i = 0; i < PART_N; i++)
+      sphstab_scene_set_material(s, 1.0 + 1e-7 * i, p->bulk_modulus);
+    break;
+  case 2:
+    for (i = 0; i < PART_N; i++) {
       sphstab_growth_rate(s, M_PI, &g);
       sink += g;
     }
-    tp[rep] = (now() - t0) / N * 1e9;
-    t0 = now();
-    for (i = 0; i < N; i++) {
+    break;
+  default:
+    for (i = 0; i < PART_N; i++) {
       sphstab_growth_rate(s, 1.0 + 1e-7 * i, &g);
       sink += g;
     }
-    tt[rep] = (now() - t0) / N * 1e9;
   }
+  return sink;
+}
+
+/* Median time in ns of each of part_loop's calls on the scene of h/dx =
+ * eta, into t[4]. */
+static void parts(double eta, double *t)
+{
+  double tk[4][REPS], sink = 0;
+  sphstab_params p;
+  sphstab_scene *s;
+  int rep, k, st;
+  base_params(&p);
+  p.h = eta * p.dx;
+  s = sphstab_scene_alloc(&p, &st);
+  for (rep = 0; rep < REPS; rep++)
+    for (k = 0; k < 4; k++) {
+      double t0 = now();
+      sink += part_loop(k, s, &p);
+      tk[k][rep] = (now() - t0) / PART_N * 1e9;
+    }
   if (sink != sink)
     printf("(NaN)\n");
   sphstab_scene_free(s);
-  *t_set = median(ts, REPS);
-  *t_mat = median(tm, REPS);
-  *t_pi = median(tp, REPS);
-  *t_theta = median(tt, REPS);
+  for (k = 0; k < 4; k++)
+    t[k] = median(tk[k], REPS);
+}
+
+/* bench_map --only part KIND ETA (KIND set, mat, pi or theta: one of
+ * part_loop's loops, once, at h/dx ETA) or --only planned ROW (one planned
+ * pass over row ROW of the table): one figure alone, for callgrind.
+ * Returns the exit status, or -1 for other arguments. */
+static int only(int argc, char **argv, const map *rows, int nrows)
+{
+  static const char *const kinds[4] = {"set", "mat", "pi", "theta"};
+  int k;
+  if (argc < 2 || strcmp(argv[1], "--only") != 0)
+    return -1;
+  if (argc == 5 && strcmp(argv[2], "part") == 0) {
+    sphstab_params p;
+    sphstab_scene *s;
+    int st;
+    for (k = 0; k < 4 && strcmp(argv[3], kinds[k]) != 0; k++)
+      ;
+    base_params(&p);
+    p.h = atof(argv[4]) * p.dx;
+    if (k == 4 || (s = sphstab_scene_alloc(&p, &st)) == NULL) {
+      fprintf(stderr, "%s: --only part: set, mat, pi or theta, and an h/dx\n", argv[0]);
+      return 2;
+    }
+    printf("%.17g\n", part_loop(k, s, &p));
+    sphstab_scene_free(s);
+    return 0;
+  }
+  if (argc == 4 && strcmp(argv[2], "planned") == 0 && (k = atoi(argv[3])) >= 0 && k < nrows) {
+    double *v = (double *)malloc((size_t)rows[k].n * (size_t)rows[k].n * sizeof *v), sum = 0.0;
+    long n, i;
+    if (v == NULL)
+      return 1;
+    n = run_planned(&rows[k], v);
+    for (i = 0; i < n; i++)
+      sum += v[i];
+    printf("%ld cells, sum %.17g\n", n, sum);
+    free(v);
+    return 0;
+  }
+  fprintf(stderr, "%s: --only part KIND ETA or --only planned ROW (0 to %d)\n", argv[0], nrows - 1);
+  return 2;
 }
 
 int main(int argc, char **argv)
@@ -237,11 +292,25 @@ int main(int argc, char **argv)
       {1, 100, 1, 10, 20.0},  {1, 1000, 10, 100, 20.0},
   };
   FILE *tsv = stdout;
+  map planned[sizeof rows / sizeof rows[0]];
   size_t r;
-  int st = bench_args(argc, argv, 1,
-                      "[TSV]\nMap throughput of planned scenes against naive per-cell evaluation;\n"
-                      "the table as TSV into the file TSV (default: standard output), a summary\n"
-                      "on standard output.  Run by make bench (bench/report.sh).\n");
+  int st;
+  for (r = 0; r < sizeof rows / sizeof rows[0]; r++) {
+    planned[r].theta_map = rows[r].theta_map;
+    planned[r].n = rows[r].n;
+    planned[r].stride = 1;
+    planned[r].x1 = rows[r].x1;
+  }
+  if ((st = only(argc, argv, planned, (int)(sizeof rows / sizeof rows[0]))) >= 0)
+    return st;
+  st = bench_args(argc, argv, 1,
+                  "[TSV] | --only part set|mat|pi|theta ETA | --only planned ROW\n"
+                  "Map throughput of planned scenes against naive per-cell evaluation;\n"
+                  "the table as TSV into the file TSV (default: standard output), a summary\n"
+                  "on standard output.  Run by make bench (bench/report.sh).  --only: one\n"
+                  "figure alone, for callgrind: 200000 calls of a part at h/dx ETA\n"
+                  "(set_params with a new rho0, set_material, growth_rate at pi or inside),\n"
+                  "or one planned pass over row ROW (0-7) of the table.\n");
   if (st >= 0)
     return st;
   if (argc > 1 && (tsv = bench_open(argv[1])) == NULL)
@@ -254,10 +323,7 @@ int main(int argc, char **argv)
     double *vp, *vs, *va, *vd;
     long np, ns;
     int rep;
-    full.theta_map = rows[r].theta_map;
-    full.n = rows[r].n;
-    full.stride = 1;
-    full.x1 = rows[r].x1;
+    full = planned[r];
     sa = sd = full;
     sa.stride = rows[r].stride_alloc;
     sd.stride = rows[r].stride_direct;
@@ -301,17 +367,17 @@ int main(int argc, char **argv)
     free(vd);
   }
   {
-    double a, m, b, c;
-    parts(1.7, &a, &m, &b, &c);
-    fprintf(tsv,
-            "# parts h/dx 1.7 (3 shells): set_params %.0f ns, set_material %.0f ns, "
-            "growth_rate(pi) %.0f ns, growth_rate(theta) %.0f ns\n",
-            a, m, b, c);
-    parts(15.3, &a, &m, &b, &c);
-    fprintf(tsv,
-            "# parts h/dx 15.3 (30 shells): set_params %.0f ns, set_material %.0f ns, "
-            "growth_rate(pi) %.0f ns, growth_rate(theta) %.0f ns\n",
-            a, m, b, c);
+    static const double etas[2] = {1.7, 15.3};
+    static const char *const shells[2] = {"3", "30"};
+    double t[4];
+    int e;
+    for (e = 0; e < 2; e++) {
+      parts(etas[e], t);
+      fprintf(tsv,
+              "# parts h/dx %g (%s shells): set_params %.0f ns, set_material %.0f ns, "
+              "growth_rate(pi) %.0f ns, growth_rate(theta) %.0f ns\n",
+              etas[e], shells[e], t[0], t[1], t[2], t[3]);
+    }
   }
   if (tsv != stdout)
     fclose(tsv);
