@@ -22,8 +22,9 @@ static inline sphstab_scene *scene_or_exit(const sphstab_params *p)
 }
 
 /* The one search's answers as the public calls give them: the two calls'
- * statuses, the verdict, dt_max, the fastest mode and its rate; zeroed
- * first, so that two of them compare bit for bit with memcmp. */
+ * statuses, the verdict, dt_max, the fastest mode and its rate (zeroed
+ * first).  Compare two with search_answers_same: the struct's padding
+ * after v is not kept by a copy, so memcmp of the whole is not a test. */
 typedef struct {
   int st_stab, st_grow;
   sphstab_verdict v;
@@ -42,6 +43,15 @@ static inline search_answers search_answers_of(const sphstab_scene *sc, int grow
   if (!growth_first)
     a.st_grow = sphstab_max_growth_k(sc, a.theta, &a.rate);
   return a;
+}
+
+/* 1 if a and b are the same answers, bit for bit field by field. */
+static inline int search_answers_same(const search_answers *a, const search_answers *b)
+{
+  return a->st_stab == b->st_stab && a->st_grow == b->st_grow && a->v == b->v &&
+         memcmp(&a->dt_max, &b->dt_max, sizeof a->dt_max) == 0 &&
+         memcmp(a->theta, b->theta, sizeof a->theta) == 0 &&
+         memcmp(&a->rate, &b->rate, sizeof a->rate) == 0;
 }
 
 /* A simulation of n particles for p, or exit(2) with the reason. */

@@ -28,7 +28,7 @@
 
 static int same(const search_answers *a, const search_answers *b)
 {
-  return memcmp(a, b, sizeof *a) == 0;
+  return search_answers_same(a, b);
 }
 
 /* The answers of a fresh scene of p. */
