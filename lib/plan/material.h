@@ -139,17 +139,18 @@ static inline int sphstab__material_plan(const sphstab_scene *s, const sphstab_p
                                          int *ec, double *qrho0, double *qK, double *qdt,
                                          sphstab__coefs *co)
 {
-  int d = p->dim, ea = s->ea, e;
-  double sb, rb, pb = 0.0;
+  int d = p->dim, ea = s->ea, e, rho0_normal;
+  double sb, rb, pb = 0.0, nan_if_not_finite;
   *qrho0 = sphstab__ldexp(rho0, d * ea - eb);
+  rho0_normal = sphstab__normal(*qrho0);
   /* The time unit from the EOS's own sound speed (its excess over the
    * linear EOS's K rho0 / rho^2, at rho / rho0 in scene units). */
   e = sphstab__unit_ec(ea, eb, d, rho0, K,
-                       sphstab__normal(*qrho0) ? sphstab__eos_unit_excess(p, rho, *qrho0) : 0);
+                       rho0_normal ? sphstab__eos_unit_excess(p, rho, *qrho0) : 0);
   *ec = e;
   *qK = sphstab__ldexp(K, 2 * e - eb - (2 - d) * ea);
   *qdt = sphstab__ldexp(p->dt, -e);
-  if (!sphstab__normal(*qrho0) || !sphstab__normal(*qK) || !sphstab__normal(*qdt))
+  if (!rho0_normal || !sphstab__normal(*qK) || !sphstab__normal(*qdt))
     return SPHSTAB_EDOM;
   if (p->background_pressure != 0.0) {
     /* A pressure: the unit of K.  Below the unit's 2^-1022 it is kept as
@@ -174,10 +175,12 @@ static inline int sphstab__material_plan(const sphstab_scene *s, const sphstab_p
   if (s->as_on)
     sb += 3.0 * (fabs(co->aKA) * s->lw_kasabs + fabs(co->aPA) * s->lw_pasabs);
   rb = 2.0 * co->aV * s->vabs;
-  if (!sphstab__finite(co->T) || !sphstab__finite(co->c) || !(co->c > 0.0) ||
-      !sphstab__finite(co->g) || !sphstab__finite(co->aK) || !sphstab__finite(co->aP) ||
-      !sphstab__finite(co->aV) || !sphstab__finite(sb) || !sphstab__finite(rb) ||
-      !sphstab__finite(co->R0) || !sphstab__finite(co->Rp) || !sphstab__finite(co->ax))
+  /* x - x is 0 for a finite x and NaN for any other, and a NaN stays in
+   * the sum: one test, without a branch per value, for the eleven. */
+  nan_if_not_finite = (co->T - co->T) + (co->c - co->c) + (co->g - co->g) + (co->aK - co->aK) +
+                      (co->aP - co->aP) + (co->aV - co->aV) + (sb - sb) + (rb - rb) +
+                      (co->R0 - co->R0) + (co->Rp - co->Rp) + (co->ax - co->ax);
+  if (!(nan_if_not_finite == 0.0) || !(co->c > 0.0))
     return SPHSTAB_EDOM;
   return SPHSTAB_OK;
 }

@@ -184,6 +184,15 @@ int sphstab__params_equal(const sphstab_params *a, const sphstab_params *b)
   return 1;
 }
 
+int sphstab__params_state_only(const sphstab_params *a, const sphstab_params *b)
+{
+  sphstab_params t = *a;
+  t.rho0 = b->rho0;
+  t.bulk_modulus = b->bulk_modulus;
+  t.dt = b->dt;
+  return memcmp(&t, b, sizeof t) == 0;
+}
+
 /* The positive lengths and material constants. */
 static int numbers_ok(const sphstab_params *p, verdict *v)
 {

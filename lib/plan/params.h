@@ -20,6 +20,14 @@ SPHSTAB_HIDDEN int sphstab__params_export(const sphstab_params *q, sphstab_param
  * ==, so 0 and -0 are equal and a NaN equals nothing), size aside. */
 SPHSTAB_HIDDEN int sphstab__params_equal(const sphstab_params *a, const sphstab_params *b);
 
+/* 1 if a and b hold the same bytes but in the state's rho0 and
+ * bulk_modulus and in dt (size included, and the padding between fields:
+ * a struct whose padding differs only takes the longer way).  No rule of
+ * sphstab_params_check reads those three beyond its own range, so a scene
+ * planned for b is planned for a by its material layer alone
+ * (plan/scene.c). */
+SPHSTAB_HIDDEN int sphstab__params_state_only(const sphstab_params *a, const sphstab_params *b);
+
 /* The density estimator of p: its own, or for SPHSTAB_DENSITY_DEFAULT the
  * default of p->dim (the paper's neighbour density in 1D, where it exists,
  * summation in 2D and 3D), as sphstab__lattice_resolve resolves the

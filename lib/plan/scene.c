@@ -312,6 +312,33 @@ static int plan_table(sphstab_scene *tmp, const sphstab_scene *share)
   return SPHSTAB_OK;
 }
 
+/* s re-planned for the state (rho0, K) and p's dt, p's other fields
+ * those of s->p: sphstab_params_check's rules for the three (no other
+ * rule reads them), then the material layer alone (the lengths, the mass
+ * and the uniform density stand), the operations plan_scalars does on the
+ * same geometry, so the same bits.  s is written only once every check
+ * has passed. */
+static int set_state(sphstab_scene *s, const sphstab_params *p, double rho0, double bulk_modulus)
+{
+  sphstab__coefs co;
+  double qr, qK, qdt;
+  int ec, st;
+  /* (finite and > 0: a NaN fails both comparisons) */
+  if (!(rho0 > 0.0 && rho0 <= DBL_MAX) || !(bulk_modulus > 0.0 && bulk_modulus <= DBL_MAX) ||
+      !(p->dt > 0.0 && p->dt <= DBL_MAX))
+    return SPHSTAB_EDOM;
+  st = sphstab__material_plan(s, p, s->eb, s->q.mass, s->q.h, s->rho, rho0, bulk_modulus, &ec, &qr,
+                              &qK, &qdt, &co);
+  if (st != SPHSTAB_OK)
+    return st;
+  sphstab__material_store(s, ec, qr, qK, qdt, &co);
+  s->p.rho0 = rho0;
+  s->p.bulk_modulus = bulk_modulus;
+  s->p.dt = p->dt;
+  forget_search(s);
+  return SPHSTAB_OK;
+}
+
 /* Plan s for p (fresh: s is not yet a scene, its bytes are not read, and
  * p was checked by alloc).  On failure s keeps its previous plan when it
  * had one.
@@ -324,14 +351,21 @@ static int plan(sphstab_scene *s, const sphstab_params *p, int fresh, int force_
 {
   sphstab_params q;
   sphstab_scene tmp;
-  int st = fresh ? SPHSTAB_OK : sphstab_params_check(p);
-  if (st != SPHSTAB_OK)
-    return st;
-  sphstab__params_import(p, &q); /* (checked: it succeeds) */
-  if (q.kernel == NULL)
-    q.kernel = sphstab__kernel_default();
-  q.lattice = sphstab__lattice_resolve(&q);
-  q.density = sphstab__density_resolve(&q);
+  int st = sphstab__params_import(p, &q); /* (fresh: checked, it succeeds) */
+  if (st == SPHSTAB_OK) {
+    if (q.kernel == NULL)
+      q.kernel = sphstab__kernel_default();
+    q.lattice = sphstab__lattice_resolve(&q);
+    q.density = sphstab__density_resolve(&q);
+  }
+  if (!fresh) {
+    /* A new state or dt alone (a strain map's cell, a dt scan): the
+     * material layer, and no field but those three checked again. */
+    if (st == SPHSTAB_OK && sphstab__params_state_only(&q, &s->p))
+      return set_state(s, &q, q.rho0, q.bulk_modulus);
+    if ((st = sphstab_params_check(p)) != SPHSTAB_OK)
+      return st;
+  }
   if (!fresh && same_geometry(&q, &s->p)) {
     /* plan_scalars writes the scene only once every check has passed. */
     st = plan_scalars(s, &q, q.rho0, q.bulk_modulus);
@@ -476,24 +510,7 @@ int sphstab_scene_set_material(sphstab_scene *s, double rho0, double bulk_modulu
 
 int sphstab__set_material(sphstab_scene *s, double rho0, double bulk_modulus)
 {
-  sphstab__coefs co;
-  double qr, qK, qdt;
-  int ec, st;
-  if (!sphstab__finite(rho0) || !(rho0 > 0.0) || !sphstab__finite(bulk_modulus) ||
-      !(bulk_modulus > 0.0))
-    return SPHSTAB_EDOM;
-  /* Only the material layer depends on them (the lengths, the mass and
-   * the uniform density stand); it writes the scene only once its checks
-   * have passed. */
-  st = sphstab__material_plan(s, &s->p, s->eb, s->q.mass, s->q.h, s->rho, rho0, bulk_modulus, &ec,
-                              &qr, &qK, &qdt, &co);
-  if (st != SPHSTAB_OK)
-    return st;
-  sphstab__material_store(s, ec, qr, qK, qdt, &co);
-  s->p.rho0 = rho0;
-  s->p.bulk_modulus = bulk_modulus;
-  forget_search(s);
-  return SPHSTAB_OK;
+  return set_state(s, &s->p, rho0, bulk_modulus);
 }
 
 int sphstab__set_dt(sphstab_scene *s, double dt)

@@ -99,7 +99,7 @@ static double polytrope_excess(double log2x, double gamma)
 }
 
 /* clang-format off */
-static const sphstab__eos_type table[SPHSTAB_EOS_COUNT] = {
+const sphstab__eos_type sphstab__eos_table[SPHSTAB_EOS_COUNT] = {
     [SPHSTAB_EOS_LINEAR] = {.name = "linear", .uses_gamma = 0, .uses_pressure = 0,
                             .state = linear_state, .from_stress = linear_from, .c2_excess = NULL},
     [SPHSTAB_EOS_TAIT] = {.name = "tait", .uses_gamma = 1, .uses_pressure = 1,
@@ -109,8 +109,3 @@ static const sphstab__eos_type table[SPHSTAB_EOS_COUNT] = {
                                .c2_excess = polytrope_excess},
 };
 /* clang-format on */
-
-const sphstab__eos_type *sphstab__eos_get(sphstab_eos e)
-{
-  return (unsigned)e < (unsigned)SPHSTAB_EOS_COUNT ? &table[e] : NULL;
-}

@@ -44,8 +44,13 @@ typedef struct {
   double (*c2_excess)(double log2x, double gamma);
 } sphstab__eos_type;
 
-/* The row of e, or NULL for a value out of range. */
-SPHSTAB_HIDDEN const sphstab__eos_type *sphstab__eos_get(sphstab_eos e);
+/* The rows (eos.c), and the row of e, or NULL for a value out of range
+ * (inline: the plan reads it for every stress state of a map). */
+SPHSTAB_HIDDEN extern const sphstab__eos_type sphstab__eos_table[SPHSTAB_EOS_COUNT];
+static inline const sphstab__eos_type *sphstab__eos_get(sphstab_eos e)
+{
+  return (unsigned)e < (unsigned)SPHSTAB_EOS_COUNT ? &sphstab__eos_table[e] : NULL;
+}
 
 /* The linear EOS's stress at rho (ir = 1 / rho): -K ((rho - rho0) / rho)
  * without cancellation, + 0.0 so that a zero stress is +0.  Its table
