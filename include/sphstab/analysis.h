@@ -215,8 +215,11 @@ void sphstab_scene_free(sphstab_scene *sc);
  * dim, lattice, dx, h, epsilon and density recompute the neighbours, and so
  * does turning the artificial stress, XSPH or the elastic solid (shear
  * modulus or prestress) on or off, or changing as_n or as_dp while the
- * artificial stress is on.  On failure the scene is unchanged.  A scene
- * must not be re-planned while another thread evaluates it. */
+ * artificial stress is on.  Parameters that differ from the scene's in
+ * rho0, bulk_modulus and dt alone (every other field the same bytes) take
+ * sphstab_scene_set_material's path, with the same results.  On failure
+ * the scene is unchanged.  A scene must not be re-planned while another
+ * thread evaluates it. */
 int sphstab_scene_set_params(sphstab_scene *sc, const sphstab_params *p);
 
 /* The scene's parameters into a struct of `size` bytes (sizeof as the
