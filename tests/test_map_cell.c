@@ -93,16 +93,30 @@ static void check_every_mode(const sphstab_params *p0, double strain, double cfl
   sphstab_cell c;
   sphstab_verdict v;
   double dt, th, rate, crit, cs;
-  sphstab_scene *sc = stressed(*p0, strain, cfl, &cs);
+  sphstab_cell again;
+  sphstab_scene *sc = stressed(*p0, strain, cfl, &cs), *fresh = stressed(*p0, strain, cfl, &cs);
   sphstab_scene_get_params(sc, &p);
   check_int(sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_ALL, &c), SPHSTAB_OK, "cell_eval");
-  check_int(sphstab_stability(sc, &v, &dt), SPHSTAB_OK, "stability");
-  check_int(sphstab_max_growth(sc, &th, &rate), SPHSTAB_OK, "max_growth");
-  check_int(sphstab_criterion(sc, &crit), SPHSTAB_OK, "criterion");
+  /* The searches of a scene of its own (sc keeps the cell's answers). */
+  check_int(sphstab_stability(fresh, &v, &dt), SPHSTAB_OK, "stability");
+  check_int(sphstab_max_growth(fresh, &th, &rate), SPHSTAB_OK, "max_growth");
+  check_int(sphstab_criterion(fresh, &crit), SPHSTAB_OK, "criterion");
   check_true(c.computed == SPHSTAB_CELL_ALL, "computed %u", c.computed);
   check_true(c.scene_verdict == v && c.dt_max == dt && c.rate == rate && c.theta[0] == th &&
                  c.criterion == crit && c.theta[1] == 0.0 && c.theta[2] == 0.0,
              "h/dx %g strain %g: the cell differs from the searches", p.h, strain);
+  /* Asked again, from the answers the scene kept: the same cell. */
+  check_int(sphstab_cell_eval(sc, NULL, SPHSTAB_CELL_ALL, &again), SPHSTAB_OK, "cell_eval again");
+  check_true(again.computed == c.computed && again.verdict == c.verdict &&
+                 again.scene_verdict == c.scene_verdict &&
+                 memcmp(&again.dt_max, &c.dt_max, sizeof c.dt_max) == 0 &&
+                 memcmp(&again.criterion, &c.criterion, sizeof c.criterion) == 0 &&
+                 again.criterion_sign == c.criterion_sign &&
+                 memcmp(again.theta, c.theta, sizeof c.theta) == 0 &&
+                 memcmp(&again.rate, &c.rate, sizeof c.rate) == 0 &&
+                 again.boundary_grows == c.boundary_grows,
+             "h/dx %g strain %g: the same cell asked again", p.h, strain);
+  sphstab_scene_free(fresh);
   if (v == SPHSTAB_UNSTABLE) {
     check_int((int)c.verdict, SPHSTAB_CELL_UNSTABLE, "h/dx %g strain %g: unstable", p.h, strain);
     check_true(oracle_ln(&p, c.theta[0]) > GROWS_TOL,

@@ -430,7 +430,7 @@ int sphstab__result_rate(const sphstab_scene *s, const sphstab__result *res, dou
  * not kept.  Two threads that both find nothing kept both search, and
  * keep the same answers (the search's are the same on any number of
  * threads). */
-static int search_kept(const sphstab_scene *s, sphstab__result *res)
+int sphstab__search_kept(const sphstab_scene *s, sphstab__result *res)
 {
   sphstab__grid *g = s->grid;
   int st;
@@ -457,7 +457,7 @@ int sphstab_stability(const sphstab_scene *s, sphstab_verdict *verdict, double *
   int st;
   if (s == NULL)
     return SPHSTAB_EINVAL;
-  if ((st = search_kept(s, &res)) != SPHSTAB_OK ||
+  if ((st = sphstab__search_kept(s, &res)) != SPHSTAB_OK ||
       (st = sphstab__result_dt(s, &res, &dt)) != SPHSTAB_OK)
     return st;
   if (verdict)
@@ -480,7 +480,7 @@ int sphstab_max_growth_k(const sphstab_scene *s, double *theta, double *rate)
   int st;
   if (s == NULL || theta == NULL || rate == NULL)
     return SPHSTAB_EINVAL;
-  if ((st = search_kept(s, &res)) != SPHSTAB_OK)
+  if ((st = sphstab__search_kept(s, &res)) != SPHSTAB_OK)
     return st;
   return sphstab__result_rate(s, &res, theta, rate);
 }

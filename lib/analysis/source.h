@@ -234,8 +234,11 @@ SPHSTAB_HIDDEN void sphstab__visit(sphstab__search *S, int st, sphstab__mode *md
 /* Two searches' records merged (the same rules). */
 SPHSTAB_HIDDEN void sphstab__search_merge(sphstab__search *S, const sphstab__search *part);
 
-/* The one search (search.c) into res (core/internal.h's sphstab__result). */
+/* The one search (search.c) into res (core/internal.h's sphstab__result),
+ * and the same answers kept by s from its last search when it has them
+ * (sphstab_stability's and sphstab_max_growth_k's way). */
 SPHSTAB_HIDDEN int sphstab__search_run(const sphstab_scene *s, sphstab__result *res);
+SPHSTAB_HIDDEN int sphstab__search_kept(const sphstab_scene *s, sphstab__result *res);
 /* A result in the caller's units, as sphstab_stability gives dt_max and
  * sphstab_max_growth_k the mode and rate (EDOM when not representable):
  * one search serves both (a map cell that asks for every answer). */

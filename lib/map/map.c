@@ -117,11 +117,12 @@ int sphstab_cell_eval(const sphstab_scene *sc, const double *theta, unsigned wha
     }
   }
   if (what & (SPHSTAB_CELL_VERDICT | SPHSTAB_CELL_DT_MAX)) {
-    /* Every mode: the one search (sphstab_stability's), whose result the
-     * growth below reads as sphstab_max_growth_k would, so that each grid
-     * point is visited once per cell. */
+    /* Every mode: the one search (sphstab_stability's, or its answers
+     * kept by the scene), whose result the growth below reads as
+     * sphstab_max_growth_k would, so that each grid point is visited once
+     * per state. */
     if (theta == NULL) {
-      if ((st = sphstab__search_run(sc, &res)) == SPHSTAB_OK &&
+      if ((st = sphstab__search_kept(sc, &res)) == SPHSTAB_OK &&
           (st = sphstab__result_dt(sc, &res, &c.dt_max)) == SPHSTAB_OK)
         c.scene_verdict = res.verdict;
       searched = 1;
