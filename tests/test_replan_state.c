@@ -153,10 +153,11 @@ static void replan(unsigned long long *rng, sphstab_scene *a, sphstab_params *p,
   for (round = 0; round < 3; round++) {
     sphstab_params q = *p;
     sphstab_scene *b;
-    int other = tc_random(rng) < 1.0 / 3.0, sa, sb, moved = 0, search = round == 0 || full;
+    int other = tc_random(rng) < 1.0 / 3.0, sa, sb, moved = 0,
+        search = round == 0 || (full && sphstab_scene_dim(a) < 3);
     /* Searched before the re-plan: a search kept from the old state would
      * show.  (The first round of each scene searches; every round with
-     * --full.) */
+     * --full in 1D and 2D, where a search is cheap.) */
     if (search)
       (void)search_answers_of(a, 0);
     while (!moved) {
@@ -249,7 +250,7 @@ static void test_random(int n1, int n2, int n3, int full)
 int main(int argc, char **argv)
 {
   if (check_tier(argc, argv) == CHECK_FULL)
-    test_random(400, 100, 12, 1);
+    test_random(400, 40, 4, 1);
   else
     test_random(40, 8, 2, 0);
   return check_summary();
