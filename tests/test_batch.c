@@ -462,6 +462,53 @@ static void check_counts(void)
   sphstab_scene_free(s);
 }
 
+/* R that is not zero in the scene's units but underflows in the
+ * caller's (a subnormal alpha: the fuzzer's scene, Tait, neighbour
+ * density, rho0 = K = 2048.5): rs_k refuses it as rs_kn does (EDOM:
+ * the largest entry is not representable), where it had returned 0, and
+ * every other mode gives the same bits both ways. */
+static void check_underflow(void)
+{
+  static const double alphas[4] = {4.9406564584124654e-324, 0x1p-1060, 1e-310, 1e-300};
+  sphstab_params p;
+  size_t ia, i;
+  sphstab_params_init(&p);
+  p.dx = 0.5;
+  p.h = 1.1;
+  p.mass = 1.1473214285714286;
+  p.rho0 = p.bulk_modulus = 2048.5;
+  p.eos = SPHSTAB_EOS_TAIT;
+  p.density = SPHSTAB_DENSITY_NEIGHBOUR;
+  p.dt = 0.090625000000000011;
+  for (ia = 0; ia < 4; ia++) {
+    sphstab_scene *s;
+    double th[NT], r[NT], sv[NT];
+    int st;
+    p.alpha = alphas[ia];
+    s = scene_or_exit(&p);
+    for (i = 0; i < NT; i++) {
+      th[i] = 2.8588493147667116 * (double)(i + 1) / NT;
+      r[i] = sv[i] = -7.0;
+    }
+    st = sphstab_rs_kn(s, NT, th, 1, r, sv, 1);
+    for (i = 0; i < NT; i++) {
+      double r1 = -7.0, s1 = -7.0;
+      int st1 = sphstab_rs_k(s, &th[i], &r1, &s1);
+      if (st1 != SPHSTAB_OK) {
+        check_int(st, st1, "alpha %g: rs_kn's status is the first failing mode's (%zu)",
+                  p.alpha, i);
+        break;
+      }
+      check_true(same(r[i], r1) && same(sv[i], s1), "alpha %g, mode %zu: the same bits",
+                 p.alpha, i);
+    }
+    if (ia == 0)
+      check_int(sphstab_rs_k(s, &th[NT - 1], r, sv), SPHSTAB_EDOM,
+                "alpha %g: R underflows in the caller's units", p.alpha);
+    sphstab_scene_free(s);
+  }
+}
+
 int main(void)
 {
   static const sphstab_lattice lats[] = {SPHSTAB_LATTICE_SQUARE, SPHSTAB_LATTICE_HEXAGONAL,
@@ -485,6 +532,10 @@ int main(void)
         check_1d(&p, what);
         check_kn(&p, what);
       }
+  test_end();
+  test_begin("batch calls = per-mode calls, 1D: R underflowing in the caller's units refused by "
+             "both");
+  check_underflow();
   test_end();
   test_begin("1D per-mode growth (the shell source's growth member) = the mode path bit for bit, "
              "statuses included: every kernel, form, density, leapfrog and KDK, dt from 1e-150 "

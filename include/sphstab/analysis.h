@@ -216,7 +216,8 @@ void sphstab_scene_free(sphstab_scene *sc);
  * does turning the artificial stress, XSPH or the elastic solid (shear
  * modulus or prestress) on or off, or changing as_n or as_dp while the
  * artificial stress is on.  Parameters that differ from the scene's in
- * rho0, bulk_modulus and dt alone (every other field the same bytes) take
+ * rho0, bulk_modulus and dt alone (every other field the same bytes once
+ * the defaults are resolved, and the padding between fields too) take
  * sphstab_scene_set_material's path, with the same results.  On failure
  * the scene is unchanged.  A scene must not be re-planned while another
  * thread evaluates it. */
@@ -337,8 +338,9 @@ int sphstab_growth_semidiscrete(const sphstab_scene *sc, double theta, double *r
  * as sphstab_rs gives s; for an elastic solid S is the effective stiffness
  * S_eff (not symmetric under a deviatoric prestress).  Each matrix is
  * given to the accuracy of its largest entry: EDOM when that entry is not
- * a normal double in the caller's units, while smaller entries (round-off
- * parts, in units far from 1) may be subnormal or 0 there. */
+ * 0 and not a normal double in the caller's units (subnormal, 0 by
+ * underflow or beyond DBL_MAX), while smaller entries (round-off parts, in
+ * units far from 1) may be subnormal or 0 there. */
 int sphstab_rs_k(const sphstab_scene *sc, const double *theta, double *r, double *s_out);
 
 /* The eigenvalues of that S, by increasing real part, into re[dim] and

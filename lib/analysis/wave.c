@@ -32,24 +32,27 @@ static int basis_exponent(const sphstab_scene *s, size_t i)
 }
 
 /* A d x d matrix in scene units times 2^e into out (no -0): EDOM unless
- * every entry is finite and the largest in magnitude is 0 or a normal
- * double once scaled.  The smaller entries may round into the subnormal
- * range or to 0 (the round-off parts of R and S next to their leading
- * entries, at 1e150 and beyond): an absolute error of at most 2^-1075,
- * within the unit roundoff of the largest entry (2^-1022 at the least),
- * so the matrix is accurate normwise as a normal one is; a matrix whose
- * every entry is subnormal or overflows is not representable. */
+ * every entry is finite and the largest in magnitude is 0 (in scene
+ * units) or a normal double once scaled.  The smaller entries may round
+ * into the subnormal range or to 0 (the round-off parts of R and S next
+ * to their leading entries, at 1e150 and beyond): an absolute error of at
+ * most 2^-1075, within the unit roundoff of the largest entry (2^-1022 at
+ * the least), so the matrix is accurate normwise as a normal one is; a
+ * matrix whose every entry is subnormal, underflows to 0 or overflows is
+ * not representable.  A 1 x 1 matrix so has sphstab__unscale's rule, the
+ * 1D batch's (analysis/shells_batch.c). */
 static int unscale_matrix(const double *m, int d, int e, double *out)
 {
-  double tmp[9], big = 0.0;
+  double tmp[9], big = 0.0, big_scene = 0.0;
   int i;
   for (i = 0; i < d * d; i++) {
     if (!sphstab__finite(m[i]))
       return SPHSTAB_EDOM;
     tmp[i] = sphstab__ldexp(m[i], e);
     big = fmax(big, fabs(tmp[i]));
+    big_scene = fmax(big_scene, fabs(m[i]));
   }
-  if (big != 0.0 && !sphstab__normal(big))
+  if (big_scene != 0.0 && !sphstab__normal(big))
     return SPHSTAB_EDOM;
   for (i = 0; i < d * d; i++)
     out[i] = tmp[i] + 0.0;
