@@ -7,6 +7,7 @@
 #include "oracle_eig.h"
 #include "scenes.h"
 #include "sphstab.h"
+#include "plan/params.h"
 
 /*
  * sphstab_scene_set_params re-plans a scene whose new parameters differ
@@ -20,7 +21,9 @@
  * re-planned scene is asked for before and after, so that a search kept
  * from the old state would show.  A draw in three also changes a field
  * that is not the state's (alpha, epsilon, gamma or the integrator): that
- * takes the full path, with the same oracle.  A refused value (NaN, an
+ * takes the full path, with the same oracle; a draw in three hands in the
+ * defaults (a NULL kernel, SPHSTAB_LATTICE_DEFAULT,
+ * SPHSTAB_DENSITY_DEFAULT) where they are the scene's.  A refused value (NaN, an
  * infinity, 0, a negative, or 1e-322, which may be outside the scene's
  * range in its units) must give the status sphstab_params_check or a
  * fresh plan gives, and leave the scene as it was.
@@ -39,7 +42,7 @@ static void same_as_fresh(const sphstab_scene *a, const sphstab_scene *b, int se
   double ra[9], sa_[9], rb[9], sb_[9], ga, gb;
   sphstab_scene_get_params(a, &pa);
   sphstab_scene_get_params(b, &pb);
-  check_true(memcmp(&pa, &pb, sizeof pa) == 0, "%s: the same parameters", what);
+  check_true(sphstab__params_equal(&pa, &pb), "%s: the same parameters", what);
   for (m = 0; m < 4; m++) {
     int s1 = sphstab_rs_k(a, th[m], ra, sa_), s2 = sphstab_rs_k(b, th[m], rb, sb_);
     check_true(s1 == s2 && memcmp(ra, rb, d * d * sizeof *ra) == 0 &&
@@ -179,11 +182,23 @@ static void replan(unsigned long long *rng, sphstab_scene *a, sphstab_params *p,
       if (which == 0)
         q.alpha += 0.25;
       else if (which == 1)
-        q.epsilon *= 2.0;
+        q.epsilon += 0.01;
       else if (which == 2)
         q.gamma = q.eos == SPHSTAB_EOS_POLYTROPE ? 1.4 : 5.0;
       else
         q.integrator = (sphstab_integrator)(((int)q.integrator + 1) % 4);
+    }
+    if (tc_random(rng) < 1.0 / 3.0) {
+      /* The defaults handed in as a caller may, where they are the scene's
+       * (resolved, they are the same bytes: the fast path still). */
+      if (q.kernel == sphstab_kernel_find("cubic"))
+        q.kernel = NULL;
+      if (q.lattice == (q.dim == 1   ? SPHSTAB_LATTICE_CHAIN
+                        : q.dim == 2 ? SPHSTAB_LATTICE_SQUARE
+                                     : SPHSTAB_LATTICE_CUBIC))
+        q.lattice = SPHSTAB_LATTICE_DEFAULT;
+      if (q.density == (q.dim == 1 ? SPHSTAB_DENSITY_NEIGHBOUR : SPHSTAB_DENSITY_SUMMATION))
+        q.density = SPHSTAB_DENSITY_DEFAULT;
     }
     snprintf(w, sizeof w, "%s, re-plan %d (rho0 x %.6g, K x %.4g, dt x %.4g%s)", what, round,
              q.rho0 / p->rho0, q.bulk_modulus / p->bulk_modulus, q.dt / p->dt,
@@ -193,7 +208,7 @@ static void replan(unsigned long long *rng, sphstab_scene *a, sphstab_params *p,
     check_int(sa, sb, "%s: the status of a fresh plan", w);
     if (sa == SPHSTAB_OK && b != NULL) {
       same_as_fresh(a, b, search, w);
-      *p = q;
+      sphstab_scene_get_params(a, p);
     }
     sphstab_scene_free(b);
   }
@@ -223,7 +238,7 @@ static void replan(unsigned long long *rng, sphstab_scene *a, sphstab_params *p,
       }
       check_true(st != SPHSTAB_OK, "%s: field %d at %g refused", what, f, *x);
       sphstab_scene_get_params(a, &now);
-      check_true(memcmp(&now, p, sizeof now) == 0 && rates_of(a) == r0,
+      check_true(sphstab__params_equal(&now, p) && rates_of(a) == r0,
                  "%s: field %d at %g left the scene as it was", what, f, *x);
     }
   s1 = search_answers_of(a, 0);

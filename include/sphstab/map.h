@@ -95,10 +95,10 @@ typedef struct {
  * such verdict per mode, in those scenes only).
  *
  * Cost: with theta == NULL, VERDICT and DT_MAX (with GROWTH or without)
- * are one search over every mode, sphstab_stability's, run by the call
- * itself (the answers the scene keeps are neither read nor updated), from
- * which GROWTH is read; GROWTH alone is sphstab_max_growth_k (the
- * scene's kept search, run on its first use); CRITERION and every
+ * are one search over every mode, sphstab_stability's (the scene's kept
+ * answers when it has them, else run and kept), from which GROWTH is
+ * read; GROWTH alone is sphstab_max_growth_k (the same kept search);
+ * CRITERION and every
  * single-mode part are O(n), and O(1) at theta = 0 and pi.  Nothing is
  * allocated, except by the 2D/3D searches (theta == NULL in 2D/3D: the
  * zone search's work arrays, freed before it returns; ENOMEM if they
