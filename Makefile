@@ -62,8 +62,12 @@ ALL_CFLAGS := $(WARN) -Iinclude -Ilib $(PKG_CFLAGS) $(CFLAGS) -MMD -MP
 # vectorised, and an operation that may trap cannot be computed before the
 # select that keeps it (the batch loop's lanes, lib/analysis/shells_batch.c).
 # Neither flag changes a value (no reassociation, no contraction); gcc and
-# clang both take them.
-LIB_CFLAGS := -fno-math-errno -fno-trapping-math
+# clang both take them.  -ffp-contract=off keeps a * b + c two roundings
+# on every path: clang contracts it into one fused multiply-add by default
+# where the target has FMA (the AVX2 and AVX-512 paths), so that those
+# paths' bits would differ from the portable path's and the per-mode
+# calls' (gcc in ISO C mode, -std=c99, does not contract).
+LIB_CFLAGS := -fno-math-errno -fno-trapping-math -ffp-contract=off
 LIBS := $(PKG_LIBS) -lm
 
 # lib/ is built in floors, lowest first (README.md, "Layout"): a floor uses

@@ -6,7 +6,8 @@
 #                     about 65 s), every scheme class of
 #                     test_scheme_growth, the counts quoted in docs/theory.md 10.4 (the remedies'
 #                     tests in full, through test_remedy_docs.sh --full), the full tier of each
-#                     test whose make test tier is a subset; .ci/run runs it after make test
+#                     test whose make test tier is a subset, and test_batch with the library
+#                     built by clang (tests/clang_paths.sh); .ci/run runs it after make test
 #   make check-full   check-deep and the whole products: test_nd_jacobian --full (11520 cases, about
 #                     2000 s of CPU time), test_scheme_jacobian --full (its chain part about 150 s,
 #                     its lattice part, 3600 cases of up to 4000 particles, hours) and
@@ -22,6 +23,7 @@ CHECK_DEEP := '$(B)/tests/test_general_roots --full' \
               '$(B)/tests/test_scheme_jacobian --stratified' \
               '$(B)/tests/test_scheme_growth --full' \
               '$(B)/tests/test_small_eig --full' \
+              '$(B)/tests/test_replan_state --full' \
               '$(B)/tests/test_long_wave_band --full' \
               '$(B)/tests/test_solid_jacobian --stratified' \
               'tests/test_remedy_docs.sh --full' \
@@ -43,6 +45,7 @@ CHECK_DEEP := '$(B)/tests/test_general_roots --full' \
               'tests/test_map_nd.sh --full' \
               '$(B)/tests/test_solid --full' \
               '$(B)/tests/test_solid_band --full' \
+              'tests/clang_paths.sh' \
               '$(B)/tests/test_eos_units --full'
 CHECK_WHOLE := '$(B)/tests/test_scheme_jacobian --full --nd' '$(B)/tests/test_nd_jacobian --full' \
                '$(B)/tests/test_solid_jacobian --full' '$(B)/tests/test_scheme_jacobian --full --1d'
