@@ -222,7 +222,7 @@ sphstab_map_csv *sphstab_map_csv_alloc(const sphstab_map_plan *mp, int without, 
            name(SPHSTAB_ENUM_LATTICE, (int)sphstab__lattice_resolve(&w->p)));
   fixed(w->sch, sizeof w->sch, 3, a + 3, NULL);
   snprintf(w->sch + strlen(w->sch), sizeof w->sch - strlen(w->sch), ",%d", w->p.as_frozen);
-  fixed(w->sch, sizeof w->sch, 1, &w->p.xsph_epsilon, name(SPHSTAB_ENUM_EOS, w->p.eos));
+  fixed(w->sch, sizeof w->sch, 1, &w->p.xsph_epsilon, name(SPHSTAB_ENUM_EOS, (int)w->p.eos));
   fixed(w->sch, sizeof w->sch, 1, &w->p.gamma, NULL);
   w->ntail = strlen(w->tail);
   w->nsch = strlen(w->sch);
@@ -341,8 +341,8 @@ int sphstab_map_csv_row(sphstab_map_csv *w, size_t i, const sphstab_map_cell *ce
   nx = w->spec.nx;
   if (pt.kernel != w->k) { /* the fields before h/dx: the kernel's own in a kernel map */
     snprintf(w->head, sizeof w->head, "%s,%s,%s,%s,%s%s", w->word, w->mode,
-             sphstab_kernel_name(w->k = pt.kernel), name(SPHSTAB_ENUM_FORM, w->p.form),
-             name(SPHSTAB_ENUM_DENSITY, w->p.density), w->mid);
+             sphstab_kernel_name(w->k = pt.kernel), name(SPHSTAB_ENUM_FORM, (int)w->p.form),
+             name(SPHSTAB_ENUM_DENSITY, (int)w->p.density), w->mid);
     w->nhead = strlen(w->head);
   }
   w->buf = buf;
@@ -361,7 +361,7 @@ int sphstab_map_csv_row(sphstab_map_csv *w, size_t i, const sphstab_map_cell *ce
   if (w->schemes) {
     csv(w, 1, &pt.as_epsilon, NULL);
     text(w, w->sch, w->nsch);
-    wd = word_of(name(SPHSTAB_ENUM_INTEGRATOR, w->p.integrator));
+    wd = word_of(name(SPHSTAB_ENUM_INTEGRATOR, (int)w->p.integrator));
     csv(w, 1, &pt.background_pressure, &wd);
   }
   if (w->without) {
