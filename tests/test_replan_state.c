@@ -128,10 +128,10 @@ static sphstab_scene *draw_nd(unsigned long long *rng, int three_d, int full, sp
       continue;
     }
     /* Without viscosity in 3D: a viscous 3D solid's search takes seconds
-     * to minutes (one FCC draw: 14 s of CPU with the leapfrog, 90 s with
-     * KDK, which finds the crossing limit at each of the zone's 27964
-     * points), and the re-plan's code is the same in 2D, where viscosity
-     * is drawn. */
+     * or more (docs/benchmarks.md's cost-model table: one BCC h/dx 1.1
+     * KDK cell, 6.46 s; KDK finds the crossing limit at each point of the
+     * zone), and the re-plan's code is the same in 2D, where viscosity is
+     * drawn. */
     if (three_d && p->alpha > 0.0) {
       p->alpha = 0.0;
       strcat(what, " (alpha 0)");

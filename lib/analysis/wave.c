@@ -43,19 +43,17 @@ static int basis_exponent(const sphstab_scene *s, size_t i)
  * 1D batch's (analysis/shells_batch.c). */
 static int unscale_matrix(const double *m, int d, int e, double *out)
 {
-  double tmp[9], big = 0.0, big_scene = 0.0;
+  double big = 0.0;
   int i;
   for (i = 0; i < d * d; i++) {
     if (!sphstab__finite(m[i]))
       return SPHSTAB_EDOM;
-    tmp[i] = sphstab__ldexp(m[i], e);
-    big = fmax(big, fabs(tmp[i]));
-    big_scene = fmax(big_scene, fabs(m[i]));
+    big = fmax(big, fabs(m[i]));
   }
-  if (big_scene != 0.0 && !sphstab__normal(big))
+  if (big != 0.0 && !sphstab__normal(sphstab__ldexp(big, e)))
     return SPHSTAB_EDOM;
   for (i = 0; i < d * d; i++)
-    out[i] = tmp[i] + 0.0;
+    out[i] = sphstab__ldexp(m[i], e) + 0.0;
   return SPHSTAB_OK;
 }
 

@@ -9,6 +9,7 @@
 #include "core/internal.h"
 #include "kernel/lattice.h"
 #include "map/mapplan.h"
+#include "map/enumword.h"
 #include "sphstab/names.h"
 #include "sphstab/report.h"
 
@@ -60,12 +61,6 @@ struct sphstab_map_csv {
   char *buf;                /* the row being written */
   size_t len, ix, f;        /* its length, the cell's column, the next number's field */
 };
-
-static const char *name(sphstab_enum_kind kind, int value)
-{
-  const char *s = sphstab_enum_name(kind, value);
-  return s != NULL ? s : "?";
-}
 
 static word word_of(const char *s)
 {
@@ -209,9 +204,9 @@ sphstab_map_csv *sphstab_map_csv_alloc(const sphstab_map_plan *mp, int without, 
                                                                                    : "max";
   w->col = w->spec.nx <= MEMO_NX ? (memo *)calloc(w->spec.nx * FIELDS, sizeof(memo)) : NULL;
   for (i = 0; i <= SPHSTAB_CELL_COUNT; i++)
-    w->cell_words[i] = word_of(name(SPHSTAB_ENUM_CELL_VERDICT, (int)i));
+    w->cell_words[i] = word_of(SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_CELL_VERDICT, i));
   for (i = 0; i <= SPHSTAB_VERDICT_COUNT; i++)
-    w->verdict_words[i] = word_of(name(SPHSTAB_ENUM_VERDICT, (int)i));
+    w->verdict_words[i] = word_of(SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_VERDICT, i));
   for (i = 0; i < 3; i++)
     w->signs[i] = word_of(i == 0 ? "-1" : i == 1 ? "0" : "1");
   dim = w->p.dim;
@@ -219,10 +214,11 @@ sphstab_map_csv *sphstab_map_csv_alloc(const sphstab_map_plan *mp, int without, 
   a[3] = w->p.as_epsilon_c, a[4] = w->p.as_n, a[5] = w->p.as_dp;
   fixed(w->mid, sizeof w->mid, 3, a, NULL);
   snprintf(w->tail, sizeof w->tail, ",%d,%s", dim,
-           name(SPHSTAB_ENUM_LATTICE, (int)sphstab__lattice_resolve(&w->p)));
+           SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_LATTICE, sphstab__lattice_resolve(&w->p)));
   fixed(w->sch, sizeof w->sch, 3, a + 3, NULL);
   snprintf(w->sch + strlen(w->sch), sizeof w->sch - strlen(w->sch), ",%d", w->p.as_frozen);
-  fixed(w->sch, sizeof w->sch, 1, &w->p.xsph_epsilon, name(SPHSTAB_ENUM_EOS, (int)w->p.eos));
+  fixed(w->sch, sizeof w->sch, 1, &w->p.xsph_epsilon,
+        SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_EOS, w->p.eos));
   fixed(w->sch, sizeof w->sch, 1, &w->p.gamma, NULL);
   w->ntail = strlen(w->tail);
   w->nsch = strlen(w->sch);
@@ -341,8 +337,9 @@ int sphstab_map_csv_row(sphstab_map_csv *w, size_t i, const sphstab_map_cell *ce
   nx = w->spec.nx;
   if (pt.kernel != w->k) { /* the fields before h/dx: the kernel's own in a kernel map */
     snprintf(w->head, sizeof w->head, "%s,%s,%s,%s,%s%s", w->word, w->mode,
-             sphstab_kernel_name(w->k = pt.kernel), name(SPHSTAB_ENUM_FORM, (int)w->p.form),
-             name(SPHSTAB_ENUM_DENSITY, (int)w->p.density), w->mid);
+             sphstab_kernel_name(w->k = pt.kernel),
+             SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_FORM, w->p.form),
+             SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_DENSITY, w->p.density), w->mid);
     w->nhead = strlen(w->head);
   }
   w->buf = buf;
@@ -361,7 +358,7 @@ int sphstab_map_csv_row(sphstab_map_csv *w, size_t i, const sphstab_map_cell *ce
   if (w->schemes) {
     csv(w, 1, &pt.as_epsilon, NULL);
     text(w, w->sch, w->nsch);
-    wd = word_of(name(SPHSTAB_ENUM_INTEGRATOR, (int)w->p.integrator));
+    wd = word_of(SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_INTEGRATOR, w->p.integrator));
     csv(w, 1, &pt.background_pressure, &wd);
   }
   if (w->without) {

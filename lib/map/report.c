@@ -5,6 +5,7 @@
 
 #include "analysis/source.h"
 #include "core/text.h"
+#include "map/enumword.h"
 #include "sphstab/names.h"
 #include "sphstab/report.h"
 
@@ -16,12 +17,6 @@
  * functions.  The text is built as snprintf builds it, so that a caller's
  * buffer that is too small is told the length it needs.
  */
-
-static const char *name(sphstab_enum_kind kind, int value)
-{
-  const char *s = sphstab_enum_name(kind, value);
-  return s != NULL ? s : "?";
-}
 
 /* Whether sc is an elastic solid: a shear modulus or a prestress. */
 static int solid(const sphstab_params *p)
@@ -53,8 +48,9 @@ int sphstab_report_scene(const sphstab_scene *sc, double strain, const double *s
   sphstab__put(&t, "sphstab report: one scene (units: dx = 1, mass = 1)\n");
   sphstab__put(&t, "kernel: %s (support %g h)\n", sphstab_kernel_name(p.kernel), kappa);
   sphstab__put(&t, "form: %s\ndensity: %s\ndim: %d\nlattice: %s\n",
-               name(SPHSTAB_ENUM_FORM, (int)p.form), name(SPHSTAB_ENUM_DENSITY, (int)p.density),
-               p.dim, name(SPHSTAB_ENUM_LATTICE, (int)sphstab_scene_lattice(sc)));
+               SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_FORM, p.form),
+               SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_DENSITY, p.density), p.dim,
+               SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_LATTICE, sphstab_scene_lattice(sc)));
   sphstab__put_number(&t, "h_over_dx", hdx, NULL);
   sphstab__put_number(&t, "h_support_radius_over_dx", kappa * hdx,
                       "H = kappa h: GADGET's h, SWIFT's H");
@@ -92,10 +88,10 @@ int sphstab_report_scene(const sphstab_scene *sc, double strain, const double *s
     sphstab__put(&t, "as_frozen: %d (%s)\n", p.as_frozen,
                  p.as_frozen ? "R frozen at the uniform state" : "R per particle, as PySPH");
     sphstab__put_number(&t, "xsph_epsilon", p.xsph_epsilon, "XSPH velocity smoothing");
-    sphstab__put(&t, "eos: %s\n", name(SPHSTAB_ENUM_EOS, (int)p.eos));
+    sphstab__put(&t, "eos: %s\n", SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_EOS, p.eos));
     sphstab__put_number(&t, "gamma", p.gamma, NULL);
     sphstab__put_number(&t, "background_pressure", p.background_pressure, "P_b of the Tait EOS");
-    sphstab__put(&t, "integrator: %s\n", name(SPHSTAB_ENUM_INTEGRATOR, (int)p.integrator));
+    sphstab__put(&t, "integrator: %s\n", SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_INTEGRATOR, p.integrator));
   }
   if (solid(&p)) {
     sphstab__put_number(&t, "shear_modulus", p.shear_modulus, "G of the elastic solid");
@@ -154,7 +150,7 @@ int sphstab_report_cell(const sphstab_scene *sc, const sphstab_cell *cell, char 
                                          : p.alpha > 0.0                      ? 3
                                                                               : 2)]);
   sphstab__put(&t, "scene_verdict: %s (for every dt)\n",
-               name(SPHSTAB_ENUM_VERDICT, (int)cell->scene_verdict));
+               SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_VERDICT, cell->scene_verdict));
   sphstab__put_number(&t, "dt_max", cell->dt_max, isinf(cell->dt_max) ? "no mode limits dt" : NULL);
   sphstab__put_number(&t, "dt_max_cfl", cell->dt_max * c / p.h, "c dt_max / h");
   sphstab__put_number(&t, "criterion", cell->criterion,

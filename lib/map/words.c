@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "map/text.h"
+#include "map/enumword.h"
 #include "sphstab/names.h"
 #include "sphstab/report.h"
 
@@ -75,16 +76,10 @@ int sphstab__map_y_in_pi(const sphstab__map_text *m) { return mode_kind(m->map);
 
 static int rows_are_schemes(const sphstab__map_text *m) { return m->map >= MAP_AS_EPSILON; }
 
-static const char *name(sphstab_enum_kind kind, int value)
-{
-  const char *s = sphstab_enum_name(kind, value);
-  return s != NULL ? s : "?";
-}
-
 static const char *lattice_name(const sphstab__map_text *m)
 {
   if (m->p.lattice != SPHSTAB_LATTICE_DEFAULT)
-    return name(SPHSTAB_ENUM_LATTICE, (int)m->p.lattice);
+    return SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_LATTICE, m->p.lattice);
   return m->p.dim == 2 ? "square" : m->p.dim == 3 ? "cubic" : "chain";
 }
 
@@ -141,7 +136,8 @@ static void scheme_words(const sphstab__map_text *m, char *buf, size_t size)
   else if (p->eos == SPHSTAB_EOS_POLYTROPE)
     sphstab__put(&w, "%sEOS polytrope (gamma %g)", sep, p->gamma), sep = "; ";
   if (p->integrator != SPHSTAB_INTEGRATOR_LEAPFROG)
-    sphstab__put(&w, "%sintegrator %s", sep, name(SPHSTAB_ENUM_INTEGRATOR, (int)p->integrator));
+    sphstab__put(&w, "%sintegrator %s", sep,
+                 SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_INTEGRATOR, p->integrator));
 }
 
 /* A unit vector as "(0.7071, 0.7071)" with dim components. */
@@ -190,8 +186,9 @@ void sphstab__map_header(sphstab__map_text *m)
   else
     sphstab__put(&m->t, "kernel %s\n", k);
   sphstab__put(&m->t, "form %s, density %s, alpha %g, epsilon %g, CFL c dt/h = %g",
-               name(SPHSTAB_ENUM_FORM, (int)m->p.form),
-               name(SPHSTAB_ENUM_DENSITY, (int)m->p.density), m->p.alpha, m->p.epsilon, m->s.cfl);
+               SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_FORM, m->p.form),
+               SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_DENSITY, m->p.density), m->p.alpha, m->p.epsilon,
+               m->s.cfl);
   if (!nd && m->p.lattice != SPHSTAB_LATTICE_DEFAULT)
     sphstab__put(&m->t, ", dim %d, lattice %s", m->p.dim, lattice_name(m));
   sphstab__put(&m->t, "\n");
@@ -205,7 +202,7 @@ void sphstab__map_header(sphstab__map_text *m)
     sphstab__put(&m->t, "%s\n", buf);
   if (m->p.shear_modulus > 0.0 || m->v->prestress != SPHSTAB_PRESTRESS_NONE) {
     sphstab__put(&m->t, "elastic solid: G/K %g, prestress %s", m->p.shear_modulus,
-                 name(SPHSTAB_ENUM_PRESTRESS, (int)m->v->prestress));
+                 SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_PRESTRESS, m->v->prestress));
     if (m->v->prestress != SPHSTAB_PRESTRESS_NONE)
       sphstab__put(&m->t, " s/K %g along %s", m->v->prestress_magnitude,
                    vec_text(m->v->prestress_axis, m->p.dim, u, sizeof u));
@@ -389,15 +386,16 @@ void sphstab__map_matrix_comments(sphstab__map_text *m)
       sphstab__put(&m->t, " %zu=%s", i, sphstab_kernel_name(sphstab_kernel_get(i)));
     sphstab__put(&m->t, "\n");
   }
-  sphstab__put(
-      &m->t, "# kernel %s, %s, form %s, density %s, alpha %g, epsilon %g, cfl %g, strain %s\n",
-      m->map == MAP_KERNEL ? "(rows)" : sphstab_kernel_name(m->p.kernel),
-      kinds[m->map].modes ? kinds[m->map].modes
-      : m->theta_pi       ? "theta pi"
-      : nd                ? "max over the Brillouin zone"
-                          : "max over theta",
-      name(SPHSTAB_ENUM_FORM, (int)m->p.form), name(SPHSTAB_ENUM_DENSITY, (int)m->p.density),
-      m->p.alpha, m->p.epsilon, m->s.cfl, m->map == MAP_STRAIN ? "(rows)" : "fixed");
+  sphstab__put(&m->t,
+               "# kernel %s, %s, form %s, density %s, alpha %g, epsilon %g, cfl %g, strain %s\n",
+               m->map == MAP_KERNEL ? "(rows)" : sphstab_kernel_name(m->p.kernel),
+               kinds[m->map].modes ? kinds[m->map].modes
+               : m->theta_pi       ? "theta pi"
+               : nd                ? "max over the Brillouin zone"
+                                   : "max over theta",
+               SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_FORM, m->p.form),
+               SPHSTAB__ENUM_WORD(SPHSTAB_ENUM_DENSITY, m->p.density), m->p.alpha, m->p.epsilon,
+               m->s.cfl, m->map == MAP_STRAIN ? "(rows)" : "fixed");
   if (nd)
     sphstab__put(&m->t, "# dim %d, lattice %s\n", m->p.dim, lattice_name(m));
   if (m->map == MAP_ZONE)
