@@ -134,7 +134,7 @@ static void test_scenes(const char *name, int dim, sphstab_lattice lat)
   sphstab_scene_free(c);
 }
 
-/* A zone grid planned by an inviscid scene holds no viscous sums V (zone.c
+/* A zone grid planned by an inviscid scene holds no viscous sums V (zonegrid.c
  * adds them for the first viscous scene that searches it): a viscous scene
  * that shares the grid afterwards, and the inviscid one again, answer as
  * scenes planned alone, bit for bit, and the grid is planned once. */

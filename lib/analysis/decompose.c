@@ -151,11 +151,10 @@ static int finish_head(sphstab__mode *md, double Ms[9], int *rzero, int *st)
 {
   int d = md->d, a, b, i;
   md->nomega = 0;
-  for (i = 0; i < d * d; i++)
-    if (!sphstab__finite(md->M[i]) || !sphstab__finite(md->R[i])) {
-      *st = SPHSTAB_EDOM;
-      return 0;
-    }
+  if (!sphstab__finite_pair(d * d, md->M, md->R)) {
+    *st = SPHSTAB_EDOM;
+    return 0;
+  }
   if (md->general) {
     /* No orthogonal decomposition: every rate and limit takes the
      * general path (scheme/integrators.h), on M as it is where R is not
@@ -202,7 +201,17 @@ static int finish_tail(const sphstab_scene *s, sphstab__mode *md, int rzero)
 {
   int d = md->d, i, cleaned = 0;
   {
-    double noise = 8.0 * d * DBL_EPSILON * sphstab__frob(d, md->M);
+    /* noise = 8 d eps |M|_F, where |M|_F <= d max |M_ij| (its rounding
+     * is far below the factor 2 here): the norm only when an eigenvalue
+     * is within that bound of 0, the same e otherwise. */
+    double top = 0.0, least = HUGE_VAL, noise;
+    for (i = 0; i < d * d; i++)
+      top = sphstab__absmax(top, md->M[i]);
+    for (i = 0; i < d; i++)
+      least = fabs(md->lam[i]) < least ? fabs(md->lam[i]) : least;
+    noise = least <= 16.0 * d * d * DBL_EPSILON * top
+                ? 8.0 * d * DBL_EPSILON * sphstab__frob(d, md->M)
+                : 0.0;
     for (i = 0; i < d; i++) {
       md->m[i] = fabs(md->lam[i]) <= md->tol ? 0.0 : md->lam[i];
       md->e[i] = fabs(md->lam[i]) <= noise ? 0.0 : md->lam[i];

@@ -11,7 +11,7 @@
 /*
  * Where M and phi vanish together (k -> 0) the verdict takes the limit of
  * M / phi along each direction n, M2(n) / (n^T P n) with the plan's
- * long-wave tensors (zone.c plans the scan's directions with its grid),
+ * long-wave tensors (zonegrid.c plans the scan's directions with its grid),
  * maximised over directions by a scan and the same compass search in
  * angle as zone.c's refinements.
  */

@@ -266,7 +266,7 @@ void sphstab__ksums_eval_v(const sphstab_scene *s, const double *theta, int visc
 }
 
 /* ---- Points in vector lanes ----
- * The zone grid's sums (zone.c), PL points at a time, where the compiler
+ * The zone grid's sums (zonegrid.c), PL points at a time, where the compiler
  * has vector types (GCC and clang; elsewhere every point takes eval): each
  * lane does sum_factored's operations for its point in their order, so the
  * sums are eval's bits on every vector path (tests/test_zone_lanes.c runs
@@ -435,11 +435,12 @@ void sphstab__ksums_eval_points(const sphstab_scene *s, const double (*theta)[3]
 
 /* A fluid's mode from the sums u (and x), finished by mode_finish, or
  * with finish 0 only M and R (and every field formed before the
- * decomposition), EDOM unless they are finite. */
-static int fluid_mode(const sphstab_scene *s, const sphstab__ksums *u, const sphstab__kxsums *x,
-                      sphstab__mode *md, int finish)
+ * decomposition), EDOM unless they are finite; d the plan's dimension. */
+static SPHSTAB__INLINE int fluid_mode_d(const sphstab_scene *s, const sphstab__ksums *u,
+                                        const sphstab__kxsums *x, sphstab__mode *md, int finish,
+                                        int d)
 {
-  int d = s->nd->d, a, b;
+  int a, b;
   double m = s->q.mass, dscale, derr, delta[3];
   int continuity = s->p.density == SPHSTAB_DENSITY_CONTINUITY;
   md->d = d;
@@ -505,13 +506,15 @@ static int fluid_mode(const sphstab_scene *s, const sphstab__ksums *u, const sph
   } else {
     memcpy(md->Ms, md->M, sizeof md->Ms);
   }
-  if (!finish) {
-    for (a = 0; a < d * d; a++)
-      if (!sphstab__finite(md->M[a]) || !sphstab__finite(md->R[a]))
-        return SPHSTAB_EDOM;
-    return SPHSTAB_OK;
-  }
+  if (!finish)
+    return sphstab__finite_pair(d * d, md->M, md->R) ? SPHSTAB_OK : SPHSTAB_EDOM;
   return sphstab__mode_finish(s, md);
+}
+
+static int fluid_mode(const sphstab_scene *s, const sphstab__ksums *u, const sphstab__kxsums *x,
+                      sphstab__mode *md, int finish)
+{
+  SPHSTAB__RETURN_BY_DIM(s->nd->d, fluid_mode_d, s, u, x, md, finish)
 }
 
 int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u, const sphstab__kxsums *x,

@@ -300,6 +300,24 @@ SPHSTAB_HIDDEN void sphstab__table_mode_pair(const sphstab_scene *s, const sphst
                                              const sphstab__ksums *u1, const sphstab__kxsums *x1,
                                              sphstab__mode *m1, int st[2]);
 SPHSTAB_HIDDEN int sphstab__nd_zone(const sphstab_scene *s);
+/* The sums at k the scene s needs (V only with the viscosity: the others
+ * are the same bits either way, neighbours.c), from the plan's cache
+ * when it has them, else evaluated and kept (zonegrid.c). */
+SPHSTAB_HIDDEN void sphstab__zone_cached_sums(const sphstab_scene *s, const double *k,
+                                              sphstab__wsums *u);
+
+/* A hash of the bits of k's d components (the zone's caches). */
+static inline size_t sphstab__k_hash(int d, const double *k)
+{
+  uint64_t h = 0x9e3779b97f4a7c15u, b;
+  int a;
+  for (a = 0; a < d; a++) {
+    memcpy(&b, &k[a], sizeof b);
+    h = (h ^ b) * 0xff51afd7ed558ccdu;
+    h ^= h >> 32;
+  }
+  return (size_t)h;
+}
 
 /* The compass searches' limits (zone.c, longwave.c): the smallest step
  * and the most evaluations of one search. */

@@ -1,4 +1,4 @@
-/* zone.c: the neighbour-table source's part of the one search: the zone grid (planned on first use), its pass, the compass refinements and the criterion's modes (the long-wave limit over directions: longwave.c). */
+/* zone.c: the neighbour-table source's part of the one search: the pass over the zone grid (zonegrid.c), the compass refinements and the criterion's modes (the long-wave limit over directions: longwave.c). */
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
@@ -12,16 +12,9 @@
 #include "kernel/lattice.h"
 
 /*
- * The zone grid (planned on the first search, sphstab__nd_zone): the
- * points of the Cartesian grid of spacing hk in
- * [0, Kmax_a] that lie in the lattice's irreducible wedge (lattice.h) and in
- * the Brillouin zone (k.G <= |G|^2 / 2 for the reciprocal vectors
- * G = sum c_i b_i, c_i in {-1, 0, 1}), k = 0 excepted.  hk = pi / (N0 (R + 1))
- * with R = kappa h / dx, the grid the 1D shells use when N0 = 32 (32
- * points per period of the fastest term), N0 = 24 in 2D and 12 in 3D; larger
- * when that would exceed SPHSTAB__ND_MAX_ZONE points.  Kmax_a is the zone's
- * extent along axis a, min |G|^2 / (2 G_a) over the G with G_a > 0 (the
- * extreme points of these zones lie on the axes).
+ * The zone grid (zonegrid.c, planned on the first search): the points of
+ * a Cartesian grid of spacing hk in the lattice's irreducible wedge and
+ * the Brillouin zone.
  *
  * The search's part (source.h; search.c has the contract): one pass over
  * the zone grid (its sums are planned; O(1) small dense algebra per point,
@@ -44,234 +37,6 @@
 #define REFINE 8
 #define MAX_EVAL SPHSTAB__COMPASS_MAX_EVAL
 #define STEP_MIN SPHSTAB__COMPASS_STEP_MIN
-#define ZONE_TOL 1e-12
-
-/* The plan's cache of sums (internal.h): KC_SLOTS slots, filled up to
- * half.  Exact: the sums are a function of the bits of k (and of the
- * geometry, which the cache's plan is), so an entry gives what the
- * evaluation would; V counts only where it was formed (state 2). */
-#define KC_SLOTS 8192
-
-/* The zone's N0 per dimension. */
-static double grid_n0(int d) { return d == 1 ? 32.0 : d == 2 ? 24.0 : 12.0; }
-
-/* The zone's bounding planes: the reciprocal vectors G = sum c_i b_i,
- * c_i in {-1, 0, 1}, not all 0 (at most 26), and the bound of k.G,
- * |G|^2 (1 + ZONE_TOL) / 2 (formed once, as in_zone formed it per point). */
-typedef struct {
-  double G[26][3], lim[26];
-  int ng;
-} zone_planes_t;
-
-static void planes_init(const sphstab__ndplan *nd, zone_planes_t *Z)
-{
-  int c[3], d = nd->d, a, n = 0;
-  for (c[0] = -1; c[0] <= 1; c[0]++)
-    for (c[1] = d > 1 ? -1 : 0; c[1] <= (d > 1 ? 1 : 0); c[1]++)
-      for (c[2] = d > 2 ? -1 : 0; c[2] <= (d > 2 ? 1 : 0); c[2]++) {
-        double gg = 0.0;
-        if (c[0] == 0 && c[1] == 0 && c[2] == 0)
-          continue;
-        for (a = 0; a < 3; a++)
-          Z->G[n][a] = c[0] * nd->recip[0][a] + c[1] * nd->recip[1][a] + c[2] * nd->recip[2][a];
-        for (a = 0; a < d; a++)
-          gg += Z->G[n][a] * Z->G[n][a];
-        Z->lim[n++] = 0.5 * gg * (1.0 + ZONE_TOL);
-      }
-  Z->ng = n;
-}
-
-/* 1 if k is in the wedge and the zone (boundaries included). */
-static int in_zone(const sphstab__lattice *L, const zone_planes_t *Z, const double *k)
-{
-  double kk = 0.0;
-  int a, i;
-  for (a = 0; a < L->dim; a++)
-    kk += k[a] * k[a];
-  for (i = 0; i < (int)L->nwedge; i++) {
-    double dot = 0.0;
-    for (a = 0; a < L->dim; a++)
-      dot += L->wedge[i][a] * k[a];
-    if (dot < 0.0 && dot < -ZONE_TOL * sqrt(kk)) /* (the square root only when dot < 0) */
-      return 0;
-  }
-  for (i = 0; i < Z->ng; i++) {
-    double dot = 0.0;
-    for (a = 0; a < L->dim; a++)
-      dot += k[a] * Z->G[i][a];
-    if (dot > Z->lim[i])
-      return 0;
-  }
-  return 1;
-}
-
-/* Zone points per thread at the least: a point's sums cost O(table), a
- * thread tens of microseconds to start. */
-#define ZONE_PART 256
-
-/* The sums of zone points [lo, hi), V only when the planning scene's
- * viscosity is on (zone_v adds it for the first viscous scene). */
-static void zone_sums(void *ctx, size_t lo, size_t hi, int part)
-{
-  const sphstab_scene *s = (const sphstab_scene *)ctx;
-  sphstab__ndplan *nd = s->nd;
-  (void)part;
-  sphstab__ksums_eval_points(s, (const double(*)[3])(nd->zk + lo), hi - lo, s->visc_on,
-                             nd->zsums + lo, s->remedy ? nd->zxsums + lo : NULL);
-}
-
-/* V of zone points [lo, hi) into their sums (the others' bits do not
- * change: only V is written, which no inviscid scene reads). */
-static void zone_v(void *ctx, size_t lo, size_t hi, int part)
-{
-  const sphstab_scene *s = (const sphstab_scene *)ctx;
-  sphstab__ndplan *nd = s->nd;
-  size_t z;
-  (void)part;
-  for (z = lo; z < hi; z++) {
-    sphstab__ksums u;
-    sphstab__ksums_eval_v(s, nd->zk[z], 1, &u, NULL);
-    memcpy(nd->zsums[z].V, u.V, sizeof u.V);
-  }
-}
-
-/* The wave vector of box cell c at spacing hk. */
-static void cell_k(const sphstab__ndplan *nd, size_t c, double hk, double k[3])
-{
-  int a;
-  for (a = 0; a < 3; a++) {
-    k[a] = (double)(c % nd->box[a]) * hk;
-    c /= nd->box[a];
-  }
-}
-
-/* The zone points next to zone point z along each axis (-a, +a, for the
- * d axes; -1: none, outside the box or the zone) into nb: the box
- * coordinates of z from its wave vector, rounded. */
-static void zone_neighbours(const sphstab__ndplan *nd, size_t z, int32_t nb[6])
-{
-  size_t cell = 0, stride = 1, i[3];
-  int a, sg;
-  for (a = 0; a < 3; a++) {
-    i[a] = (size_t)floor(nd->zk[z][a] / nd->hk + 0.5);
-    cell += i[a] * stride;
-    stride *= nd->box[a];
-  }
-  stride = 1;
-  for (a = 0; a < 3; a++) {
-    for (sg = -1; sg <= 1; sg += 2) {
-      int32_t *o = &nb[2 * a + (sg > 0)];
-      *o = -1;
-      if (a >= nd->d || (sg < 0 && i[a] == 0) || (sg > 0 && i[a] + 1 >= nd->box[a]))
-        continue;
-      *o = (int32_t)nd->index[sg < 0 ? cell - stride : cell + stride];
-    }
-    stride *= nd->box[a];
-  }
-}
-
-static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R)
-{
-  sphstab__ndplan *nd = s->nd;
-  double kmax[3] = {0, 0, 0}, hk;
-  zone_planes_t Z;
-  int d = nd->d, a, i;
-  size_t cells, c, nz, i0, i1, i2;
-  planes_init(nd, &Z);
-  for (a = 0; a < d; a++) {
-    kmax[a] = HUGE_VAL;
-    for (i = 0; i < Z.ng; i++) {
-      double gg = Z.G[i][0] * Z.G[i][0] + Z.G[i][1] * Z.G[i][1] + Z.G[i][2] * Z.G[i][2];
-      if (Z.G[i][a] > ZONE_TOL)
-        kmax[a] = fmin(kmax[a], 0.5 * gg / Z.G[i][a]);
-    }
-  }
-  hk = SPHSTAB__PI / (grid_n0(d) * (R + 1.0));
-  for (;;) {
-    cells = 1;
-    for (a = 0; a < 3; a++) {
-      nd->box[a] = a < d ? (size_t)floor(kmax[a] / hk * (1.0 + ZONE_TOL)) + 1 : 1;
-      cells *= nd->box[a];
-    }
-    /* Mark and count the zone points of this spacing. */
-    free(nd->index);
-    if ((nd->index = (long *)malloc(cells * sizeof *nd->index)) == NULL)
-      return SPHSTAB_ENOMEM;
-    nz = c = 0; /* (c in cell_k's order, each k as cell_k forms it) */
-    for (i2 = 0; i2 < nd->box[2]; i2++)
-      for (i1 = 0; i1 < nd->box[1]; i1++)
-        for (i0 = 0; i0 < nd->box[0]; i0++, c++) {
-          double k[3] = {(double)i0 * hk, (double)i1 * hk, (double)i2 * hk};
-          nd->index[c] = c != 0 && in_zone(L, &Z, k) ? (long)nz++ : -1;
-        }
-    if (nz <= SPHSTAB__ND_MAX_ZONE)
-      break;
-    hk *= 1.01 * pow((double)nz / SPHSTAB__ND_MAX_ZONE, 1.0 / d);
-  }
-  nd->hk = hk;
-  nd->nzone = nz;
-  nd->zk = (double(*)[3])malloc((nz > 0 ? nz : 1) * sizeof *nd->zk);
-  nd->zsums = (sphstab__ksums *)malloc((nz > 0 ? nz : 1) * sizeof *nd->zsums);
-  if (s->remedy)
-    nd->zxsums = (sphstab__kxsums *)malloc((nz > 0 ? nz : 1) * sizeof *nd->zxsums);
-  if (nd->zk == NULL || nd->zsums == NULL || (s->remedy && nd->zxsums == NULL))
-    return SPHSTAB_ENOMEM;
-  for (c = 0; c < cells; c++)
-    if (nd->index[c] >= 0)
-      cell_k(nd, c, hk, nd->zk[nd->index[c]]);
-  if ((nd->znb = (int32_t *)malloc((nz > 0 ? nz : 1) * 6 * sizeof *nd->znb)) == NULL)
-    return SPHSTAB_ENOMEM;
-  for (c = 0; c < nz; c++)
-    zone_neighbours(nd, c, nd->znb + c * 6);
-  /* The sums of each point: independent, each into its own slot, so the
-   * same bits on any number of threads. */
-  sphstab__parallel(sphstab__threads_resolve(s->threads), nz, ZONE_PART, zone_sums, (void *)s);
-  return SPHSTAB_OK;
-}
-
-int sphstab__nd_zone(const sphstab_scene *s)
-{
-  /* The plan is logically const: the zone grid is a cache of it, built
-   * once under the plan's lock, by whichever of the scenes that share the
-   * plan searches first (its threads; the same bits on any number). */
-  sphstab__ndplan *nd = s->nd;
-  int st;
-  pthread_mutex_lock(&nd->lock);
-  if (!nd->zone_ready) {
-    nd->zone_status = plan_zone(s, sphstab__lattice_get(s->p.lattice), nd->R);
-    if (nd->zone_status == SPHSTAB_OK) {
-      sphstab__plan_long_wave(nd);
-      /* The cache of sums (without room, none: every step evaluates). */
-      nd->kc = (sphstab__kcentry *)calloc(KC_SLOTS, sizeof *nd->kc);
-      nd->kc_n = 0;
-    }
-    nd->zone_ready = 1;
-    nd->zone_visc = s->visc_on;
-    nd->zone_plans++;
-  } else if (s->visc_on && !nd->zone_visc && nd->zone_status == SPHSTAB_OK) {
-    sphstab__parallel(sphstab__threads_resolve(s->threads), nd->nzone, ZONE_PART, zone_v,
-                      (void *)s);
-    nd->zone_visc = 1;
-  }
-  st = nd->zone_status;
-  pthread_mutex_unlock(&nd->lock);
-  return st;
-}
-
-int sphstab__nd_zone_plans(const sphstab_scene *s)
-{
-  sphstab__ndplan *nd = s->nd;
-  int n;
-  if (nd == NULL)
-    return 0;
-  pthread_mutex_lock(&nd->lock);
-  n = nd->zone_plans;
-  pthread_mutex_unlock(&nd->lock);
-  return n;
-}
-
-/* ------------------------------------------------------------------------ */
-/* The search's pass over the grid and its refinements                      */
 
 #define NOBJ SPHSTAB__NOBJ
 
@@ -300,75 +65,14 @@ static void visit_point(sphstab__search *S, size_t z, const double *g, double *v
   sphstab__visit(S, st, &md, gk, val);
 }
 
-/* A hash of the bits of k's d components. */
-static size_t k_hash(int d, const double *k)
-{
-  uint64_t h = 0x9e3779b97f4a7c15u, b;
-  int a;
-  for (a = 0; a < d; a++) {
-    memcpy(&b, &k[a], sizeof b);
-    h = (h ^ b) * 0xff51afd7ed558ccdu;
-    h ^= h >> 32;
-  }
-  return (size_t)h;
-}
-
-/* The slot of k in nd's cache: its own if k is there, else the empty
- * one where it goes (none: KC_SLOTS).  Under kc_lock. */
-static size_t kc_slot(const sphstab__ndplan *nd, const double *k)
-{
-  size_t i = k_hash(nd->d, k) & (KC_SLOTS - 1), n;
-  for (n = 0; n < KC_SLOTS; n++, i = (i + 1) & (KC_SLOTS - 1))
-    if (nd->kc[i].state == 0 || memcmp(nd->kc[i].k, k, (size_t)nd->d * sizeof *k) == 0)
-      return i;
-  return KC_SLOTS;
-}
-
-/* The sums at k the scene s needs (V only with the viscosity: the others
- * are the same bits either way, neighbours.c), from the plan's cache
- * when it has them, else evaluated and, while there is room, kept. */
-static void cached_sums(const sphstab_scene *s, const double *k, sphstab__wsums *u)
-{
-  sphstab__ndplan *nd = s->nd;
-  int want = s->visc_on ? 2 : 1;
-  size_t i;
-  if (nd->kc == NULL) {
-    sphstab__table_sums(s, k, 0, u);
-    return;
-  }
-  pthread_mutex_lock(&nd->kc_lock);
-  i = kc_slot(nd, k);
-  if (i < KC_SLOTS && nd->kc[i].state >= want) {
-    u->table.k = nd->kc[i].u;
-    u->table.x = nd->kc[i].x;
-    pthread_mutex_unlock(&nd->kc_lock);
-    return;
-  }
-  pthread_mutex_unlock(&nd->kc_lock);
-  sphstab__table_sums(s, k, 0, u);
-  pthread_mutex_lock(&nd->kc_lock);
-  i = kc_slot(nd, k); /* another thread may have added entries */
-  if (i < KC_SLOTS && (nd->kc[i].state != 0 || nd->kc_n < KC_SLOTS / 2) &&
-      nd->kc[i].state < want) {
-    if (nd->kc[i].state == 0)
-      nd->kc_n++;
-    memset(nd->kc[i].k, 0, sizeof nd->kc[i].k);
-    memcpy(nd->kc[i].k, k, (size_t)nd->d * sizeof *k);
-    nd->kc[i].u = u->table.k;
-    nd->kc[i].x = u->table.x;
-    nd->kc[i].state = want;
-  }
-  pthread_mutex_unlock(&nd->kc_lock);
-}
-
 /* The mode at k visited, its values into val, from the sums the scene's
- * scalars need (cached_sums), unlike the grid's, which keep V for the
+ * scalars need (sphstab__zone_cached_sums), unlike the grid's, which keep V for the
  * other scenes of the geometry. */
 static void visit_k(sphstab__search *S, const double *k, double val[SPHSTAB__NOBJ])
 {
   sphstab__wsums u;
   sphstab__mode md;
-  cached_sums(S->s, k, &u);
+  sphstab__zone_cached_sums(S->s, k, &u);
   sphstab__visit(S, sphstab__table_mode(S->s, &u.table.k, &u.table.x, &md), &md, k, val);
 }
 
@@ -468,7 +172,7 @@ typedef struct {
  * goes (none: MEMO_SLOTS, never at half filling). */
 static size_t memo_slot(const memo *m, int d, const double *k)
 {
-  size_t i = k_hash(d, k) & (MEMO_SLOTS - 1), n;
+  size_t i = sphstab__k_hash(d, k) & (MEMO_SLOTS - 1), n;
   for (n = 0; n < MEMO_SLOTS; n++, i = (i + 1) & (MEMO_SLOTS - 1))
     if (!m->used[i] || memcmp(m->k[i], k, (size_t)d * sizeof *k) == 0)
       return i;
@@ -580,35 +284,53 @@ static void point_k(const sphstab__ndplan *nd, size_t z, const double *g, double
     sphstab__ksums_image(nd->d, g, nd->zk[z], &nd->zsums[z], NULL, k, &gu, &gx);
 }
 
-/* The REFINE lowest strict local minima of objective obj on the grid of
- * image g (NULL: the wedge), refined, the compass's evaluations through
- * the memo m; the lowest refined value into *fb and its k into kb where
- * it is below *fb. */
-static void refine_minima(sphstab__search *S, memo *m, const double *vals, int obj,
-                          const double *g, double *fb, double *kb)
+/* Each objective's REFINE lowest strict local minima on the grid into
+ * best (lowest first; their number into nb) and its lowest grid point
+ * (the first of equals) into low: one sweep of the values for all of
+ * them, so that each point's neighbours are read once. */
+static void grid_minima(const sphstab__ndplan *nd, const double *vals, size_t best[NOBJ][REFINE],
+                        size_t nb[NOBJ], size_t low[NOBJ])
+{
+  size_t z, j;
+  int obj;
+  for (obj = 0; obj < NOBJ; obj++)
+    nb[obj] = low[obj] = 0;
+  for (z = 0; z < nd->nzone; z++)
+    for (obj = 0; obj < NOBJ; obj++) {
+      size_t *b = best[obj];
+      double v = vals[at(z, obj)];
+      if (v < vals[at(low[obj], obj)])
+        low[obj] = z;
+      if (!strict_min(nd, vals, z, obj))
+        continue;
+      /* Keep the REFINE lowest (insertion into a short sorted list). */
+      if (nb[obj] < REFINE)
+        b[nb[obj]++] = z;
+      else if (v < vals[at(b[REFINE - 1], obj)])
+        b[REFINE - 1] = z;
+      else
+        continue;
+      for (j = nb[obj] - 1; j > 0 && vals[at(b[j], obj)] < vals[at(b[j - 1], obj)]; j--) {
+        size_t t = b[j];
+        b[j] = b[j - 1];
+        b[j - 1] = t;
+      }
+    }
+}
+
+/* The minima zs[0..n) of objective obj on the grid of image g (NULL: the
+ * wedge) refined, the compass's evaluations through the memo m; the
+ * lowest refined value into *fb and its k into kb where it is below
+ * *fb. */
+static void refine_minima(sphstab__search *S, memo *m, const double *vals, int obj, const double *g,
+                          const size_t *zs, size_t n, double *fb, double *kb)
 {
   const sphstab__ndplan *nd = S->s->nd;
-  size_t best[REFINE], nb = 0, z, j;
-  for (z = 0; z < nd->nzone; z++) {
-    if (!strict_min(nd, vals, z, obj))
-      continue;
-    /* Keep the REFINE lowest (insertion into a short sorted list). */
-    if (nb < REFINE)
-      best[nb++] = z;
-    else if (vals[at(z, obj)] < vals[at(best[REFINE - 1], obj)])
-      best[REFINE - 1] = z;
-    else
-      continue;
-    for (j = nb - 1; j > 0 && vals[at(best[j], obj)] < vals[at(best[j - 1], obj)]; j--) {
-      size_t t = best[j];
-      best[j] = best[j - 1];
-      best[j - 1] = t;
-    }
-  }
-  for (z = 0; z < nb; z++) {
+  size_t z;
+  for (z = 0; z < n; z++) {
     double k[3], kr[3], f;
-    point_k(nd, best[z], g, k);
-    f = compass(S, m, obj, k, vals[at(best[z], obj)], nd->hk, kr);
+    point_k(nd, zs[z], g, k);
+    f = compass(S, m, obj, k, vals[at(zs[z], obj)], nd->hk, kr);
     if (f < *fb) {
       *fb = f;
       memcpy(kb, kr, sizeof kr);
@@ -627,7 +349,7 @@ static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[
   const sphstab__ndplan *nd = S->s->nd;
   double *vals, g[SPHSTAB__MAX_IMAGES][9], fr[SPHSTAB__NOBJ], kr[SPHSTAB__NOBJ][3];
   memo *m;
-  size_t z, zb;
+  size_t mins[NOBJ][REFINE], nmin[NOBJ], low[NOBJ];
   int obj, st, i, ni;
   if ((st = sphstab__nd_zone(S->s)) != SPHSTAB_OK)
     return st;
@@ -652,17 +374,14 @@ static int scan(sphstab__search *S, double best[SPHSTAB__NOBJ][3], double fbest[
      * pass's values are those of the wedge's points only in its own. */
     if (m != NULL)
       m->vals = gi == NULL ? vals : NULL;
+    grid_minima(nd, vals, mins, nmin, low);
     for (obj = 0; obj < NOBJ; obj++)
-      refine_minima(S, m, vals, obj, gi, &fr[obj], kr[obj]);
-    for (obj = 0; obj < NOBJ && nd->nzone > 0; obj++) {
-      for (zb = 0, z = 1; z < nd->nzone; z++)
-        if (vals[at(z, obj)] < vals[at(zb, obj)])
-          zb = z;
-      if (i == 0 || vals[at(zb, obj)] < fbest[obj]) {
-        point_k(nd, zb, gi, best[obj]);
-        fbest[obj] = vals[at(zb, obj)];
+      refine_minima(S, m, vals, obj, gi, mins[obj], nmin[obj], &fr[obj], kr[obj]);
+    for (obj = 0; obj < NOBJ && nd->nzone > 0; obj++)
+      if (i == 0 || vals[at(low[obj], obj)] < fbest[obj]) {
+        point_k(nd, low[obj], gi, best[obj]);
+        fbest[obj] = vals[at(low[obj], obj)];
       }
-    }
   }
   /* The pair gap's lowest point is a refined one (a flutter band opens
    * between grid points where two eigenvalues collide). */

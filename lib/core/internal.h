@@ -27,6 +27,19 @@
 #define SPHSTAB__NOINLINE
 #endif
 
+/* return f(args..., D) with D the constant 3, 2 or 1 that d is (1 for any
+ * other value): an inlined f's loops over the dimension unrolled in each
+ * case, the same operations in the same order, so the same bits. */
+#define SPHSTAB__RETURN_BY_DIM(d, f, ...)                                                          \
+  switch (d) {                                                                                     \
+  case 3:                                                                                          \
+    return f(__VA_ARGS__, 3);                                                                      \
+  case 2:                                                                                          \
+    return f(__VA_ARGS__, 2);                                                                      \
+  default:                                                                                         \
+    return f(__VA_ARGS__, 1);                                                                      \
+  }
+
 /* f, f', f'' of a kernel at 0 <= q < kappa, in out[0..2]. */
 typedef void (*kernel_fn)(const sphstab_kernel *k, double q, double out[3]);
 
@@ -363,7 +376,7 @@ typedef struct {
 } sphstab__mode;
 
 /* One direction n of the long-wave scan and what its limit takes from
- * the geometry alone (analysis/zone.c): the long-wave T(n), t(n), the
+ * the geometry alone (analysis/longwave.c): the long-wave T(n), t(n), the
  * scales n^T K n, sum_j 2 |n.e_j| gabs_j and n^T P n, and the same of
  * the artificial stress's tensors (0 without it). */
 typedef struct {
@@ -371,7 +384,7 @@ typedef struct {
   double TA[9], tA[3], kabsA, tabsA;
 } sphstab__lwdir;
 
-/* One entry of the plan's cache of sums (zone.c): its wave vector, 0 for
+/* One entry of the plan's cache of sums (zonegrid.c): its wave vector, 0 for
  * an empty slot, 1 with the sums but V, 2 with V, and the sums. */
 typedef struct {
   double k[3];
@@ -442,15 +455,16 @@ struct sphstab__ndplan {
    * (NULL and 0 without it). */
   sphstab__nbas *nba;
   double AA[6][3][3], BA[3][3], KAA[3][3];
-  /* The long-wave scan's directions and their geometry (analysis/zone.c),
+  /* The long-wave scan's directions and their geometry (analysis/longwave.c),
    * planned with the zone grid; NULL before, or when there was no room. */
   size_t nlw;
   sphstab__lwdir *lw;
   /* The sums at the off-grid wave vectors the searches' compass steps
-   * have evaluated (analysis/zone.c), for the other scenes of the
-   * geometry (a map's strain rows, whose steps often repeat): open
-   * addressing on the bits of k, under kc_lock, filled up to half its
-   * slots; NULL before the zone grid, or without room. */
+   * have evaluated (analysis/zonegrid.c), for the other scenes of the
+   * geometry (a map's strain rows, whose steps often repeat): sets of
+   * a few entries on the bits of k, under kc_lock, a full set's way
+   * replaced as kc_n (the count of insertions) names it; NULL before the
+   * zone grid, or without room. */
   pthread_mutex_t kc_lock;
   size_t kc_n;
   sphstab__kcentry *kc;

@@ -11,6 +11,17 @@
 
 /* 1 if x is finite (x - x is NaN for NaN and infinities). */
 static inline int sphstab__finite(double x) { return x - x == 0.0; }
+/* 1 if the n entries of a and the n of b are all finite: x - x is 0 for a
+ * finite x and NaN for any other, and a NaN stays in the sum (one test,
+ * without a branch per entry). */
+static inline int sphstab__finite_pair(int n, const double *a, const double *b)
+{
+  double z = 0.0;
+  int i;
+  for (i = 0; i < n; i++)
+    z += (a[i] - a[i]) + (b[i] - b[i]);
+  return z == 0.0;
+}
 /* 1 if x is a normal double (not 0, subnormal, infinite or NaN). */
 static inline int sphstab__normal(double x)
 {
