@@ -2,6 +2,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "check.h"
 #include "oracle_nd.h"
@@ -126,6 +127,19 @@ static void check_at(const sphstab_scene *sc, const lattice *L, const double *th
     A[a] = fabs(theta[a] * lat->step[a]);
   sphstab__phase_factors(nd, theta, &f);
   sphstab__phases(nd, &f, 0, nd->nnb, vers, sn);
+  if (mode == 0 && d == 3 && nd->factored) {
+    /* The pair table: phase_product of its two factors, bit for bit
+     * (signed zeros included), however phase_factors forms it. */
+    int n0 = nd->nmax[0], n1 = nd->nmax[1], i, k, same = 1;
+    for (i = -n0; i <= n0; i++)
+      for (k = -n1; k <= n1; k++) {
+        const double *zp = f.z[nd->zpair + (n0 + i) * (2 * n1 + 1) + n1 + k];
+        double ps, pc;
+        sphstab__phase_product(f.z[nd->zbase[0] + n0 + i], f.z[nd->zbase[1] + n1 + k], &ps, &pc);
+        same &= memcmp(&ps, &zp[0], sizeof ps) == 0 && memcmp(&pc, &zp[1], sizeof pc) == 0;
+      }
+    check_true(same, "%s: the pair factors are phase_product's", what);
+  }
   for (j = 0; j < nd->nnb; j++) {
     const int *n = nd->nb[j].n;
     long double ph = 0.0L, P = 0.0L, vref, sref, tv, ts, ev, es;

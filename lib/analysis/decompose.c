@@ -138,6 +138,7 @@ static void normal_form(sphstab__mode *md)
 static int all_zero(int n, const double *a)
 {
   int i;
+  SPHSTAB__UNROLL(9)
   for (i = 0; i < n * n; i++)
     if (a[i] != 0.0)
       return 0;
@@ -147,9 +148,10 @@ static int all_zero(int n, const double *a)
 /* mode_finish up to the symmetric decomposition: 0 when *st is the
  * answer (M or R not finite, the general path), 1 when Ms (M's symmetric
  * part) is to be decomposed, 2 when lam is set (d = 1); R = 0 in *rzero. */
-static int finish_head(sphstab__mode *md, double Ms[9], int *rzero, int *st)
+static SPHSTAB__INLINE int finish_head_d(sphstab__mode *md, double Ms[9], int *rzero, int *st,
+                                         int d)
 {
-  int d = md->d, a, b, i;
+  int a, b, i;
   md->nomega = 0;
   if (!sphstab__finite_pair(d * d, md->M, md->R)) {
     *st = SPHSTAB_EDOM;
@@ -190,28 +192,40 @@ static int finish_head(sphstab__mode *md, double Ms[9], int *rzero, int *st)
    * with delta = m t is symmetric exactly).  Q is read only to rotate R
    * (below), so where R = 0 the eigenvalues alone. */
   memset(Ms, 0, 9 * sizeof *Ms);
-  for (a = 0; a < d; a++)
+  SPHSTAB__UNROLL(3)
+  for (a = 0; a < d; a++) {
+    SPHSTAB__UNROLL(3)
     for (b = 0; b < d; b++)
       Ms[a * d + b] = 0.5 * (md->M[a * d + b] + md->M[b * d + a]);
+  }
   return 1;
 }
 
-/* mode_finish after M's eigenvalues (and, unless rzero, Q). */
-static int finish_tail(const sphstab_scene *s, sphstab__mode *md, int rzero)
+static int finish_head(sphstab__mode *md, double Ms[9], int *rzero, int *st)
 {
-  int d = md->d, i, cleaned = 0;
+  SPHSTAB__RETURN_BY_DIM(md->d, finish_head_d, md, Ms, rzero, st)
+}
+
+/* mode_finish after M's eigenvalues (and, unless rzero, Q); d = md->d. */
+static SPHSTAB__INLINE int finish_tail_d(const sphstab_scene *s, sphstab__mode *md, int rzero,
+                                         int d)
+{
+  int i, cleaned = 0;
   {
     /* noise = 8 d eps |M|_F, where |M|_F <= d max |M_ij| (its rounding
      * is far below the factor 2 here): the norm only when an eigenvalue
      * is within that bound of 0, the same e otherwise. */
     double top = 0.0, least = HUGE_VAL, noise;
+    SPHSTAB__UNROLL(9)
     for (i = 0; i < d * d; i++)
       top = sphstab__absmax(top, md->M[i]);
+    SPHSTAB__UNROLL(3)
     for (i = 0; i < d; i++)
       least = fabs(md->lam[i]) < least ? fabs(md->lam[i]) : least;
     noise = least <= 16.0 * d * d * DBL_EPSILON * top
                 ? 8.0 * d * DBL_EPSILON * sphstab__frob(d, md->M)
                 : 0.0;
+    SPHSTAB__UNROLL(3)
     for (i = 0; i < d; i++) {
       md->m[i] = fabs(md->lam[i]) <= md->tol ? 0.0 : md->lam[i];
       md->e[i] = fabs(md->lam[i]) <= noise ? 0.0 : md->lam[i];
@@ -249,6 +263,11 @@ static int finish_tail(const sphstab_scene *s, sphstab__mode *md, int rzero)
     memcpy(md->Rc, md->R, sizeof md->Rc);
   }
   return SPHSTAB_OK;
+}
+
+static int finish_tail(const sphstab_scene *s, sphstab__mode *md, int rzero)
+{
+  SPHSTAB__RETURN_BY_DIM(md->d, finish_tail_d, s, md, rzero)
 }
 
 /* The zone pass's M eigenvalues (and, unless rzero, Q) from its

@@ -450,11 +450,13 @@ static SPHSTAB__INLINE int fluid_mode_d(const sphstab_scene *s, const sphstab__k
   md->ns = 0;
   md->phi = u->phi;
   sphstab__density_response(s, u, delta, &dscale, &derr);
+  SPHSTAB__UNROLL(3)
   for (a = 0; a < d; a++) {
     md->t[a] = u->t[a];
     md->p[a] = m * u->t[a];
     md->N[a] = s->aq * u->t[a];
     md->lim[a] = 0.0;
+    SPHSTAB__UNROLL(3)
     for (b = 0; b < d; b++) {
       md->K[a * d + b] = s->aT * u->T[sphstab__pk(a, b)];
       md->M[a * d + b] = md->K[a * d + b] + s->aq * u->t[a] * delta[b];

@@ -38,12 +38,33 @@ void sphstab__phase_factors(const sphstab__ndplan *nd, const double *theta, sphs
   f->z[nd->zunit][1] = 1.0;
   if (d == 3) {
     /* The pair products, as an entry's product of three would form its
-     * first two factors. */
-    double(*z0)[2] = f->z + nd->zbase[0], (*z1)[2] = f->z + nd->zbase[1];
-    double(*zp)[2] = f->z + nd->zpair;
-    for (i = 0; i <= 2 * nd->nmax[0]; i++)
-      for (k = 0; k <= 2 * nd->nmax[1]; k++, zp++)
-        sphstab__phase_product(z0[i], z1[k], &zp[0][0], &zp[0][1]);
+     * first two factors: sphstab__phase_product of z0[+-i] and z1[+-k],
+     * whose four share the magnitudes of their four products (the
+     * factors of -n are (-sin, cos), and negation is exact), so each
+     * entry gets phase_product's bits (-p - q, as it adds -p and -q: a
+     * zero sum is +0; tests/test_phases.c). */
+    int n0 = nd->nmax[0], n1 = nd->nmax[1], w = 2 * n1 + 1;
+    double(*z0)[2] = f->z + nd->zbase[0] + n0, (*z1)[2] = f->z + nd->zbase[1] + n1;
+    double(*zp)[2] = f->z + nd->zpair + n0 * w + n1;
+    for (i = 0; i <= n0; i++)
+      for (k = 0; k <= n1; k++) {
+        double p = z0[i][0] * z1[k][1], q = z0[i][1] * z1[k][0], r = z0[i][1] * z1[k][1],
+               t = z0[i][0] * z1[k][0];
+        zp[i * w + k][0] = p + q;
+        zp[i * w + k][1] = r - t;
+        if (k > 0) {
+          zp[i * w - k][0] = p - q;
+          zp[i * w - k][1] = r + t;
+        }
+        if (i > 0) {
+          zp[-i * w + k][0] = q - p;
+          zp[-i * w + k][1] = r + t;
+        }
+        if (i > 0 && k > 0) {
+          zp[-i * w - k][0] = -p - q;
+          zp[-i * w - k][1] = r - t;
+        }
+      }
   }
 }
 

@@ -27,6 +27,15 @@
 #define SPHSTAB__NOINLINE
 #endif
 
+/* Unroll the next loop completely where its count is a constant up to
+ * n (GCC; at -O2 it does so only where the code does not grow). */
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+#define SPHSTAB__UNROLL(n) _Pragma(SPHSTAB__STR(GCC unroll n))
+#define SPHSTAB__STR(x) #x
+#else
+#define SPHSTAB__UNROLL(n)
+#endif
+
 /* return f(args..., D) with D the constant 3, 2 or 1 that d is (1 for any
  * other value): an inlined f's loops over the dimension unrolled in each
  * case, the same operations in the same order, so the same bits. */

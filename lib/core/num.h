@@ -18,6 +18,7 @@ static inline int sphstab__finite_pair(int n, const double *a, const double *b)
 {
   double z = 0.0;
   int i;
+  SPHSTAB__UNROLL(9)
   for (i = 0; i < n; i++)
     z += (a[i] - a[i]) + (b[i] - b[i]);
   return z == 0.0;
