@@ -36,12 +36,17 @@ static inline double sphstab__excess(double B, double beta, double q, double rdt
 }
 
 /* The ordinary regime's rate ln|lambda_max| / dt (s dt^2 and r dt
- * representable with full precision or 0: sphstab__rate decides). */
+ * representable with full precision or 0: sphstab__rate decides); a
+ * complex pair without damping (r dt = 0) skips the log1p, whose value
+ * at +-0 is its argument. */
 static inline double sphstab__rate_plain(double rdt, double sdt2, double dt)
 {
   double beta = 0.5 * (sdt2 - rdt), B = 1.0 + beta, q = sphstab__signed_root(sdt2, beta);
-  return q >= 0.0 ? sphstab__log1p(sphstab__excess(B, beta, q, rdt, sdt2)) / dt
-                  : 0.5 * sphstab__log1p(-rdt) / dt;
+  if (q >= 0.0)
+    return sphstab__log1p(sphstab__excess(B, beta, q, rdt, sdt2)) / dt;
+  if (rdt == 0.0)
+    return 0.5 * -rdt / dt;
+  return 0.5 * sphstab__log1p(-rdt) / dt;
 }
 
 /* 1 when (r dt, s dt^2) is in the ordinary regime. */
