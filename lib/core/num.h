@@ -2,6 +2,7 @@
 #ifndef SPHSTAB_NUM_H
 #define SPHSTAB_NUM_H
 
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -11,6 +12,8 @@
 
 /* 1 if x is finite (x - x is NaN for NaN and infinities). */
 static inline int sphstab__finite(double x) { return x - x == 0.0; }
+/* 1 if x is finite and > 0 (a NaN fails both comparisons). */
+static inline int sphstab__positive(double x) { return x > 0.0 && x <= DBL_MAX; }
 /* 1 if the n entries of a and the n of b are all finite: x - x is 0 for a
  * finite x and NaN for any other, and a NaN stays in the sum (one test,
  * without a branch per entry). */

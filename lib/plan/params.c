@@ -89,8 +89,6 @@ int sphstab__params_export(const sphstab_params *q, sphstab_params *p, size_t si
 #define ND_MAX_R2 64.0
 #define ND_MAX_R3 12.0
 
-static int positive(double x) { return sphstab__finite(x) && x > 0.0; }
-
 static int nonnegative(double x) { return sphstab__finite(x) && x >= 0.0; }
 
 /* The outcome of a check: status, field and reason. */
@@ -202,7 +200,7 @@ static int numbers_ok(const sphstab_params *p, verdict *v)
     if (fields[i].kind != F_DOUBLE || fields[i].range == R_ANY)
       continue;
     x = *(const double *)field_at(p, i);
-    if (fields[i].range == R_NONNEGATIVE ? !nonnegative(x) : !positive(x))
+    if (fields[i].range == R_NONNEGATIVE ? !nonnegative(x) : !sphstab__positive(x))
       return fail(v, SPHSTAB_EDOM, fields[i].name,
                   fields[i].range == R_NONNEGATIVE ? "must be finite and >= 0"
                                                    : "must be finite and > 0");
@@ -368,7 +366,8 @@ static verdict check(const sphstab_params *given)
     return v;
   }
   k = p->kernel ? p->kernel : sphstab__kernel_default();
-  if (!positive(p->h / p->dx) || sphstab__shell_count(k->kappa, p->h / p->dx) == (size_t)-1) {
+  if (!sphstab__positive(p->h / p->dx) ||
+      sphstab__shell_count(k->kappa, p->h / p->dx) == (size_t)-1) {
     fail(&v, SPHSTAB_EDOM, "h",
          "h/dx must be finite and > 0, with kappa h/dx below 4097 (at most 4096 shells)");
     return v;

@@ -323,9 +323,7 @@ static int set_state(sphstab_scene *s, const sphstab_params *p, double rho0, dou
   sphstab__coefs co;
   double qr, qK, qdt;
   int ec, st;
-  /* (finite and > 0: a NaN fails both comparisons) */
-  if (!(rho0 > 0.0 && rho0 <= DBL_MAX) || !(bulk_modulus > 0.0 && bulk_modulus <= DBL_MAX) ||
-      !(p->dt > 0.0 && p->dt <= DBL_MAX))
+  if (!sphstab__positive(rho0) || !sphstab__positive(bulk_modulus) || !sphstab__positive(p->dt))
     return SPHSTAB_EDOM;
   st = sphstab__material_plan(s, p, s->eb, s->q.mass, s->q.h, s->rho, rho0, bulk_modulus, &ec, &qr,
                               &qK, &qdt, &co);
