@@ -1,9 +1,11 @@
 /* test_zone_lanes.c: the lattice sums of several wave vectors at once (sphstab__ksums_eval_points, the zone grid's plan: points in vector lanes) equal the one-point sums bit for bit, on every vector path this CPU has, for every 2D/3D lattice, with and without viscosity and remedies. */
 #include <stdlib.h>
+#include <string.h>
 
 #include "cases.h"
 #include "check.h"
 #include "sphstab.h"
+#include "analysis/phases.h" /* white-box: the grid's factor rows */
 #include "analysis/source.h" /* white-box: sphstab__ksums_eval_points, _eval_v */
 #include "core/cpu.h"
 #include "core/internal.h"
@@ -20,7 +22,9 @@
  * (all of them: sphstab__nd_zone, the plan a search makes first), and a set of wave vectors chosen
  * to stress the phases (0 and tiny components, |k| dx = 1e-12, the zone corners, random ones), 4 n
  * + 1 .. 4 n + 3 of them so that the lanes' tail takes the one-point path, on each vector path
- * (portable, AVX2, AVX-512 where present).
+ * (portable, AVX2, AVX-512 where present); and the points of a small
+ * grid with their factor rows planned (phases.h), the stress points, off
+ * that grid, among them.
  */
 
 #define NPT 23
@@ -46,7 +50,7 @@ static void fill_points(int d, double (*k)[3])
 
 /* The sums of the n points k through the lanes against one at a time. */
 static void check_points(const sphstab_scene *sc, const double (*k)[3], size_t n, int visc,
-                         const char *what, int path)
+                         const sphstab__phase_rows *rows, const char *what, int path)
 {
   sphstab__ksums *u = (sphstab__ksums *)calloc(n, sizeof *u);
   size_t i;
@@ -54,19 +58,43 @@ static void check_points(const sphstab_scene *sc, const double (*k)[3], size_t n
     check_true(0, "%s: out of memory", what);
     return;
   }
-  sphstab__ksums_eval_points(sc, k, n, visc, u, NULL);
+  sphstab__ksums_eval_points(sc, k, n, visc, rows, u, NULL);
   for (i = 0; i < n; i++) {
     sphstab__ksums one;
     sphstab__ksums_eval_v(sc, k[i], visc, &one, NULL);
     if (memcmp(&one, &u[i], sizeof one) != 0) {
-      check_true(0, "%s: path %d visc %d: point %zu of %zu differs from its one-point sums", what,
-                 path, visc, i, n);
+      check_true(0, "%s: path %d visc %d%s: point %zu of %zu differs from its one-point sums", what,
+                 path, visc, rows != NULL ? " (rows)" : "", i, n);
       free(u);
       return;
     }
   }
-  check_true(1, "%s: path %d visc %d: %zu points", what, path, visc, n);
+  check_true(1, "%s: path %d visc %d%s: %zu points", what, path, visc,
+             rows != NULL ? " (rows)" : "", n);
   free(u);
+}
+
+/* The points i h (i_a < 4 on each axis, h = 0.37) and the stress points k
+ * through the lanes with the grid's factor rows. */
+static void check_rows(const sphstab_scene *sc, const double (*k)[3], const char *what, int path)
+{
+  static double g[64 + NPT][3];
+  const size_t n4[3] = {4, 4, 4};
+  sphstab__phase_rows rows;
+  size_t n = 0, i, c;
+  int d = sc->nd->d, a;
+  for (c = 0; c < ((size_t)1 << (2 * d)); c++, n++)
+    for (a = 0; a < 3; a++)
+      g[n][a] = a < d ? (double)((c >> (2 * a)) & 3) * 0.37 : 0.0;
+  for (i = 0; i < NPT; i++, n++)
+    memcpy(g[n], k[i], sizeof g[n]);
+  if (sphstab__phase_rows_plan(sc->nd, 0.37, n4, &rows) != SPHSTAB_OK) {
+    check_true(0, "%s: the rows' plan", what);
+    return;
+  }
+  check_points(sc, (const double(*)[3])g, n, 0, &rows, what, path);
+  check_points(sc, (const double(*)[3])g, n, 1, &rows, what, path);
+  sphstab__phase_rows_free(&rows);
 }
 
 /* The zone grid (planned by a search, through the lanes) against the
@@ -102,9 +130,10 @@ static void check_scene(const sphstab_params *p, const char *what)
     if (sphstab__scene_set_lanes(sc, path) != SPHSTAB_OK)
       continue; /* this CPU lacks the path: test_batch says which ran */
     for (n = NPT - 2; n <= NPT; n++) {
-      check_points(sc, (const double(*)[3])k, n, 0, what, path);
-      check_points(sc, (const double(*)[3])k, n, 1, what, path);
+      check_points(sc, (const double(*)[3])k, n, 0, NULL, what, path);
+      check_points(sc, (const double(*)[3])k, n, 1, NULL, what, path);
     }
+    check_rows(sc, (const double(*)[3])k, what, path);
   }
   sphstab_scene_free(sc);
 }

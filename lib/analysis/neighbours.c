@@ -370,7 +370,8 @@ static double lane(const lanes *v, int l)
 /* PL points from theta + i into out + i, their tables' scratch f and zl
  * (2 zlen PL doubles). */
 static void eval_lanes(const sphstab_scene *s, const double (*theta)[3], size_t i, int visc,
-                       sphstab__factors *f, double *zl, sphstab__ksums *out)
+                       const sphstab__phase_rows *rows, sphstab__factors *f, double *zl,
+                       sphstab__ksums *out)
 {
   const sphstab__ndplan *nd = s->nd;
   size_t o, zd = 2 * nd->zlen;
@@ -379,7 +380,7 @@ static void eval_lanes(const sphstab_scene *s, const double (*theta)[3], size_t 
   int l, c;
   for (l = 0; l < PL; l++) {
     const double *z = f->z[0];
-    sphstab__phase_factors(nd, theta[i + (size_t)l], f);
+    sphstab__phase_factors_rows(nd, theta[i + (size_t)l], rows, f);
     for (o = 0; o < zd; o++)
       zl[o * PL + (size_t)l] = z[o];
     memcpy(A[l], f->A, sizeof A[l]);
@@ -413,7 +414,8 @@ static void eval_lanes(const sphstab_scene *s, const double (*theta)[3], size_t 
  * allocated per call: the zone grid's plan calls this once per part of its
  * points, not per mode; without the memory every point takes eval. */
 void sphstab__ksums_eval_points(const sphstab_scene *s, const double (*theta)[3], size_t n,
-                                int visc, sphstab__ksums *out, sphstab__kxsums *x)
+                                int visc, const sphstab__phase_rows *rows, sphstab__ksums *out,
+                                sphstab__kxsums *x)
 {
   size_t i = 0;
 #if defined(PL)
@@ -425,7 +427,7 @@ void sphstab__ksums_eval_points(const sphstab_scene *s, const double (*theta)[3]
   }
   if (f != NULL && zl != NULL)
     for (; i + PL <= n; i += PL)
-      eval_lanes(s, theta, i, visc, f, zl, out);
+      eval_lanes(s, theta, i, visc, rows, f, zl, out);
   free(f);
   free(zl);
 #endif

@@ -1,34 +1,62 @@
 /* phases.c: the factorised phases of the neighbour table (phases.h states the method and the error bound). */
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "analysis/phases.h"
 
-void sphstab__phase_factors(const sphstab__ndplan *nd, const double *theta, sphstab__factors *f)
+/* phi_m = theta . prim_m and A_m = |theta_m step_m| of axis m. */
+static void axis_phase(const sphstab__ndplan *nd, const double *theta, int m, double *phi,
+                       double *A)
 {
-  int d = nd->d, m, a, n, i, k;
+  int a;
+  *phi = *A = 0.0;
+  for (a = 0; a < nd->d; a++) {
+    *phi += theta[a] * nd->prim[m][a];
+    *A += fabs(theta[a] * nd->prim[m][a]);
+  }
+}
+
+/* Axis m's factors at phi: z[n - 1] = (sin, cos)(n (phi / 2)), n = 1 ..
+ * nmax_m, each from the C library (0.5 fl(n phi) exactly: a power of
+ * two). */
+static void axis_factors(const sphstab__ndplan *nd, int m, double phi, double (*z)[2])
+{
+  double hphi = 0.5 * phi, dn = 0.0;
+  int n;
+  for (n = 1; n <= nd->nmax[m]; n++) {
+    double x;
+    dn += 1.0;
+    x = dn * hphi;
+    z[n - 1][0] = sin(x);
+    z[n - 1][1] = cos(x);
+  }
+}
+
+/* The factors of theta into f, axis m's row from rows when rows has it at
+ * theta's phi (bit for bit), else formed. */
+static void factors(const sphstab__ndplan *nd, const double *theta, const sphstab__phase_rows *rows,
+                    sphstab__factors *f)
+{
+  int d = nd->d, m, n, i, k;
   for (m = 0; m < d; m++) {
-    double phi = 0.0, A = 0.0;
-    for (a = 0; a < d; a++) {
-      phi += theta[a] * nd->prim[m][a];
-      A += fabs(theta[a] * nd->prim[m][a]);
-    }
+    double phi, A;
+    axis_phase(nd, theta, m, &phi, &A);
     f->phi[m] = phi;
     f->A[m] = A;
     if (nd->factored) {
-      /* x = n (phi / 2): 0.5 fl(n phi) exactly (a power of two). */
-      double(*z)[2] = f->z + nd->zbase[m] + nd->nmax[m], hphi = 0.5 * phi, dn = 0.0;
+      double(*z)[2] = f->z + nd->zbase[m] + nd->nmax[m];
+      double ri = rows != NULL ? floor(theta[m] / rows->h + 0.5) : -1.0;
+      size_t row = ri >= 0.0 && ri < (double)rows->n[m] ? (size_t)ri : (size_t)-1;
+      if (row != (size_t)-1 && memcmp(&rows->phi[m][row], &phi, sizeof phi) == 0)
+        memcpy(z + 1, rows->z[m] + row * (size_t)nd->nmax[m], (size_t)nd->nmax[m] * sizeof *z);
+      else
+        axis_factors(nd, m, phi, z + 1);
       z[0][0] = 0.0;
       z[0][1] = 1.0;
       for (n = 1; n <= nd->nmax[m]; n++) {
-        double x, sx, cx;
-        dn += 1.0;
-        x = dn * hphi;
-        sx = sin(x);
-        cx = cos(x);
-        z[n][0] = sx;
-        z[n][1] = cx;
-        z[-n][0] = -sx;
-        z[-n][1] = cx;
+        z[-n][0] = -z[n][0];
+        z[-n][1] = z[n][1];
       }
     }
   }
@@ -65,6 +93,58 @@ void sphstab__phase_factors(const sphstab__ndplan *nd, const double *theta, sphs
           zp[-i * w - k][1] = r - t;
         }
       }
+  }
+}
+
+void sphstab__phase_factors(const sphstab__ndplan *nd, const double *theta, sphstab__factors *f)
+{
+  factors(nd, theta, NULL, f);
+}
+
+void sphstab__phase_factors_rows(const sphstab__ndplan *nd, const double *theta,
+                                 const sphstab__phase_rows *rows, sphstab__factors *f)
+{
+  factors(nd, theta, rows, f);
+}
+
+int sphstab__phase_rows_plan(const sphstab__ndplan *nd, double h, const size_t n[3],
+                             sphstab__phase_rows *rows)
+{
+  int m;
+  size_t i;
+  memset(rows, 0, sizeof *rows);
+  rows->h = h;
+  if (!nd->factored)
+    return SPHSTAB_OK; /* (no rows: every point forms its own) */
+  for (m = 0; m < nd->d; m++) {
+    size_t w = (size_t)nd->nmax[m];
+    rows->phi[m] = (double *)malloc((n[m] > 0 ? n[m] : 1) * sizeof *rows->phi[m]);
+    rows->z[m] = (double(*)[2])malloc((n[m] * w > 0 ? n[m] * w : 1) * sizeof *rows->z[m]);
+    if (rows->phi[m] == NULL || rows->z[m] == NULL) {
+      sphstab__phase_rows_free(rows);
+      return SPHSTAB_ENOMEM;
+    }
+    rows->n[m] = n[m];
+    for (i = 0; i < n[m]; i++) {
+      /* theta_m = i h as the zone grid forms it, the other components 0 */
+      double theta[3] = {0.0, 0.0, 0.0}, A;
+      theta[m] = (double)i * h;
+      axis_phase(nd, theta, m, &rows->phi[m][i], &A);
+      axis_factors(nd, m, rows->phi[m][i], rows->z[m] + i * w);
+    }
+  }
+  return SPHSTAB_OK;
+}
+
+void sphstab__phase_rows_free(sphstab__phase_rows *rows)
+{
+  int m;
+  for (m = 0; m < 3; m++) {
+    free(rows->phi[m]);
+    free(rows->z[m]);
+    rows->phi[m] = NULL;
+    rows->z[m] = NULL;
+    rows->n[m] = 0;
   }
 }
 

@@ -114,6 +114,31 @@ static SPHSTAB__INLINE void sphstab__phase_of(const sphstab__factors *f, int oa,
 SPHSTAB_HIDDEN void sphstab__phase_factors(const sphstab__ndplan *nd, const double *theta,
                                            sphstab__factors *f);
 
+/* The factors' rows of the points of a Cartesian grid of spacing h (the
+ * zone grid's theta_a = i h, i < n_a), formed once for all of them: for
+ * axis a and index i, the phi_a that theta_a = i h gives (the other
+ * components 0) and z[a][i nmax_a + n - 1] = (sin, cos)(n (phi_a / 2)),
+ * n = 1 .. nmax_a; empty where the plan does not factor. */
+typedef struct sphstab__phase_rows {
+  double h;
+  size_t n[3];
+  double *phi[3];
+  double (*z[3])[2];
+} sphstab__phase_rows;
+
+/* The rows of nd's grid of spacing h with n[a] indices per axis into
+ * rows (to free); SPHSTAB_ENOMEM without room (then empty). */
+SPHSTAB_HIDDEN int sphstab__phase_rows_plan(const sphstab__ndplan *nd, double h, const size_t n[3],
+                                            sphstab__phase_rows *rows);
+SPHSTAB_HIDDEN void sphstab__phase_rows_free(sphstab__phase_rows *rows);
+
+/* sphstab__phase_factors, each axis's factors copied from rows (NULL:
+ * none) where its row's phi has theta's bits on that axis, else formed:
+ * the same bits either way (the same operations on the same phi). */
+SPHSTAB_HIDDEN void sphstab__phase_factors_rows(const sphstab__ndplan *nd, const double *theta,
+                                                const sphstab__phase_rows *rows,
+                                                sphstab__factors *f);
+
 /* The phases of table entries lo .. hi - 1 of nd from the factors f:
  * vers[j - lo] = 2 (1 - cos k.x_j) and sn[j - lo] = 2 sin k.x_j
  * (sphstab__phase_of's for a plan that factors: the sums inline it). */

@@ -282,10 +282,13 @@ SPHSTAB_HIDDEN void sphstab__ksums_eval_v(const sphstab_scene *s, const double *
 /* sphstab__ksums_eval_v at the n points theta[i] into out[i] (and x[i]
  * unless NULL), the same bits, several points at a time in vector lanes
  * where the table factors and no remedy sums are asked (the zone grid's
- * plan). */
+ * plan), their factors from rows where it has them (phases.h; NULL:
+ * none). */
+struct sphstab__phase_rows;
 SPHSTAB_HIDDEN void sphstab__ksums_eval_points(const sphstab_scene *s, const double (*theta)[3],
-                                               size_t n, int visc, sphstab__ksums *out,
-                                               sphstab__kxsums *x);
+                                               size_t n, int visc,
+                                               const struct sphstab__phase_rows *rows,
+                                               sphstab__ksums *out, sphstab__kxsums *x);
 SPHSTAB_HIDDEN int sphstab__table_mode(const sphstab_scene *s, const sphstab__ksums *u,
                                        const sphstab__kxsums *x, sphstab__mode *md);
 /* sphstab__table_mode at a zone grid point (sphstab__mode_finish_grid's

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analysis/phases.h"
 #include "analysis/source.h"
 #include "core/parallel.h"
 #include "core/num.h"
@@ -116,14 +117,21 @@ static size_t mark(const sphstab__lattice *L, const zone_planes_t *Z, const size
  * thread tens of microseconds to start. */
 #define ZONE_PART 256
 
+/* The planning scene and its grid's factor rows (phases.h). */
+typedef struct {
+  const sphstab_scene *s;
+  const sphstab__phase_rows *rows;
+} zone_ctx;
+
 /* The sums of zone points [lo, hi), V only when the planning scene's
  * viscosity is on (zone_v adds it for the first viscous scene). */
 static void zone_sums(void *ctx, size_t lo, size_t hi, int part)
 {
-  const sphstab_scene *s = (const sphstab_scene *)ctx;
+  const zone_ctx *zc = (const zone_ctx *)ctx;
+  const sphstab_scene *s = zc->s;
   sphstab__ndplan *nd = s->nd;
   (void)part;
-  sphstab__ksums_eval_points(s, (const double(*)[3])(nd->zk + lo), hi - lo, s->visc_on,
+  sphstab__ksums_eval_points(s, (const double(*)[3])(nd->zk + lo), hi - lo, s->visc_on, zc->rows,
                              nd->zsums + lo, s->remedy ? nd->zxsums + lo : NULL);
 }
 
@@ -225,8 +233,16 @@ static int plan_zone(const sphstab_scene *s, const sphstab__lattice *L, double R
   for (c = 0; c < nz; c++)
     zone_neighbours(nd, c, nd->znb + c * 6);
   /* The sums of each point: independent, each into its own slot, so the
-   * same bits on any number of threads. */
-  sphstab__parallel(sphstab__threads_resolve(s->threads), nz, ZONE_PART, zone_sums, (void *)s);
+   * same bits on any number of threads; the factors' sines and cosines
+   * once per grid index and axis (without room for them, per point). */
+  {
+    sphstab__phase_rows rows;
+    zone_ctx zc;
+    zc.s = s;
+    zc.rows = sphstab__phase_rows_plan(nd, hk, nd->box, &rows) == SPHSTAB_OK ? &rows : NULL;
+    sphstab__parallel(sphstab__threads_resolve(s->threads), nz, ZONE_PART, zone_sums, &zc);
+    sphstab__phase_rows_free(&rows);
+  }
   return SPHSTAB_OK;
 }
 
