@@ -91,19 +91,48 @@ static SPHSTAB__INLINE int in_zone(const sphstab__lattice *L, const zone_planes_
   return 1;
 }
 
+/* Narrow [*lo, *hi], the range of i0 on the row (k1, k2) of spacing hk,
+ * by the plane n.k <= lim (side 1: a zone plane) or n.k >= 0 (side -1:
+ * a wedge plane), where n's first component is not small against n: two
+ * cells beyond the crossing, n.k passes the test's limit by 2 hk |n_0|
+ * >= 2e-6 hk |n|, far beyond the rounding of the test's sum and the
+ * bound's (some 1e-12 hk |n| at the grid's sizes) and the wedge test's
+ * tolerance, so that no cell the test accepts is left out. */
+static SPHSTAB__INLINE void narrow(const double *n, double lim, int side, double k1, double k2,
+                                   double hk, int d, double *lo, double *hi)
+{
+  double len = fabs(n[0]) + (d > 1 ? fabs(n[1]) : 0.0) + (d > 2 ? fabs(n[2]) : 0.0), b;
+  if (!(fabs(n[0]) >= 1e-6 * len))
+    return;
+  b = (lim - (d > 1 ? n[1] * k1 : 0.0) - (d > 2 ? n[2] * k2 : 0.0)) / (hk * n[0]);
+  if ((n[0] > 0.0) == (side > 0))
+    *hi = fmin(*hi, floor(b) + 2.0); /* the plane holds below b */
+  else
+    *lo = fmax(*lo, ceil(b) - 2.0);
+}
+
 /* The zone points of the box at spacing hk marked in index (their
  * numbers, in cell_k's order, each k as cell_k forms it; -1 outside),
- * and counted; d a constant (mark). */
+ * and counted; d a constant (mark).  Each row takes in_zone only
+ * between the bounds its planes give (narrow): the same points. */
 static SPHSTAB__INLINE size_t mark_d(const sphstab__lattice *L, const zone_planes_t *Z,
                                      const size_t box[3], double hk, long *index, int d)
 {
   size_t nz = 0, c = 0, i0, i1, i2;
+  int i;
   for (i2 = 0; i2 < box[2]; i2++)
-    for (i1 = 0; i1 < box[1]; i1++)
+    for (i1 = 0; i1 < box[1]; i1++) {
+      double k1 = (double)i1 * hk, k2 = (double)i2 * hk, lo = 0.0, hi = (double)box[0];
+      for (i = 0; i < (int)L->nwedge; i++)
+        narrow(L->wedge[i], 0.0, -1, k1, k2, hk, d, &lo, &hi);
+      for (i = 0; i < Z->ng; i++)
+        narrow(Z->G[i], Z->lim[i], 1, k1, k2, hk, d, &lo, &hi);
       for (i0 = 0; i0 < box[0]; i0++, c++) {
-        double k[3] = {(double)i0 * hk, (double)i1 * hk, (double)i2 * hk};
-        index[c] = c != 0 && in_zone(L, Z, k, d) ? (long)nz++ : -1;
+        double k[3] = {(double)i0 * hk, k1, k2};
+        index[c] =
+            (double)i0 >= lo && (double)i0 <= hi && c != 0 && in_zone(L, Z, k, d) ? (long)nz++ : -1;
       }
+    }
   return nz;
 }
 
