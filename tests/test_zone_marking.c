@@ -20,7 +20,7 @@
  * reciprocal vector G = sum c_i b_i, c_i in {-1, 0, 1}, has
  * k.G <= |G|^2 (1 + 1e-12) / 2.  The plan marks a row's cells by in_zone
  * only between the bounds its planes give, the others outside; here every
- * cell takes the whole rule, with the sums in the plan's order (so that a
+ * cell takes the whole rule, its sums in the plan's order (so that a
  * cell on a plane, which the tolerance keeps, is judged alike), and the
  * expected difference is none: the index of every cell (the point's
  * number, in the box's order, or -1) and the count.
@@ -28,32 +28,30 @@
 
 #define TOL 1e-12
 
+/* x.y over the first d components, in the order 0 .. d - 1. */
+static double dotd(int d, const double *x, const double *y)
+{
+  double sum = 0.0;
+  int a;
+  for (a = 0; a < d; a++)
+    sum += x[a] * y[a];
+  return sum;
+}
+
 static int in_rule(const sphstab__ndplan *nd, const sphstab__lattice *L, const double *k)
 {
-  double kk = 0.0;
-  int d = nd->d, a, c[3], i;
-  for (a = 0; a < d; a++)
-    kk += k[a] * k[a];
-  for (i = 0; i < (int)L->nwedge; i++) {
-    double dot = 0.0;
-    for (a = 0; a < d; a++)
-      dot += L->wedge[i][a] * k[a];
-    if (dot < 0.0 && dot < -TOL * sqrt(kk))
+  int d = nd->d, c[3], i, a;
+  double norm = sqrt(dotd(d, k, k));
+  for (i = 0; i < (int)L->nwedge; i++) /* the wedge: w.k >= -TOL |k| */
+    if (!(dotd(d, L->wedge[i], k) >= -TOL * norm))
       return 0;
-  }
-  for (c[0] = -1; c[0] <= 1; c[0]++)
-    for (c[1] = d > 1 ? -1 : 0; c[1] <= (d > 1 ? 1 : 0); c[1]++)
-      for (c[2] = d > 2 ? -1 : 0; c[2] <= (d > 2 ? 1 : 0); c[2]++) {
-        double G[3], gg = 0.0, dot = 0.0;
-        if (c[0] == 0 && c[1] == 0 && c[2] == 0)
-          continue;
+  for (c[0] = -1; c[0] <= 1; c[0]++) /* the zone: k.G <= |G|^2 (1 + TOL) / 2 */
+    for (c[1] = -(d > 1); c[1] <= (d > 1); c[1]++)
+      for (c[2] = -(d > 2); c[2] <= (d > 2); c[2]++) {
+        double G[3];
         for (a = 0; a < 3; a++)
           G[a] = c[0] * nd->recip[0][a] + c[1] * nd->recip[1][a] + c[2] * nd->recip[2][a];
-        for (a = 0; a < d; a++)
-          gg += G[a] * G[a];
-        for (a = 0; a < d; a++)
-          dot += k[a] * G[a];
-        if (dot > 0.5 * gg * (1.0 + TOL))
+        if ((c[0] | c[1] | c[2]) != 0 && dotd(d, k, G) > 0.5 * dotd(d, G, G) * (1.0 + TOL))
           return 0;
       }
   return 1;
@@ -91,30 +89,22 @@ static void check_scene(const sphstab_params *p, const char *what)
 
 int main(void)
 {
-  static const struct {
-    int dim;
-    sphstab_lattice lat;
-    const char *name;
-  } Ls[] = {{2, SPHSTAB_LATTICE_SQUARE, "square"},
-            {2, SPHSTAB_LATTICE_HEXAGONAL, "hexagonal"},
-            {3, SPHSTAB_LATTICE_CUBIC, "cubic"},
-            {3, SPHSTAB_LATTICE_BCC, "bcc"},
-            {3, SPHSTAB_LATTICE_FCC, "fcc"}};
   /* h/dx from one shell to beyond the grid's cap (the 3D grids reach it
    * near 2, the 2D ones near 5), where the plan widens its spacing. */
   static const double hdx[] = {0.6, 1.0, 1.3, 1.7, 2.1, 2.6, 3.0, 4.4, 6.0};
   size_t i, j;
   test_begin("the zone grid's points: the box's cells in the wedge and the zone, cell by cell "
              "(every 2D/3D lattice, h/dx 0.6 to 6 in 2D, to 3 in 3D)");
-  for (i = 0; i < sizeof Ls / sizeof Ls[0]; i++)
+  for (i = 0; i < TC_NLAT; i++)
     for (j = 0; j < sizeof hdx / sizeof hdx[0]; j++) {
+      const tc_lattice *L = &tc_lattices[i];
       char what[96];
       sphstab_params p;
-      if (Ls[i].dim == 3 && hdx[j] > 3.0)
-        continue; /* (the 3D support's cap: kappa h / dx <= 12 with room for the kernel) */
-      tc_base(&p, sphstab_kernel_find("cubic"), Ls[i].dim, Ls[i].lat, hdx[j], 0.0,
-              SPHSTAB_FORM_SYMMETRIC, SPHSTAB_DENSITY_SUMMATION);
-      snprintf(what, sizeof what, "%s h/dx %g", Ls[i].name, hdx[j]);
+      if (L->dim == 3 && hdx[j] > 3.0)
+        continue; /* (a longer run, the same code) */
+      tc_base(&p, sphstab_kernel_find("cubic"), L->dim, L->l, hdx[j], 0.0, SPHSTAB_FORM_SYMMETRIC,
+              SPHSTAB_DENSITY_SUMMATION);
+      snprintf(what, sizeof what, "%s h/dx %g", L->name, hdx[j]);
       check_scene(&p, what);
     }
   test_end();
