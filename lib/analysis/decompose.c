@@ -214,7 +214,10 @@ static SPHSTAB__INLINE int finish_tail_d(const sphstab_scene *s, sphstab__mode *
   {
     /* noise = 8 d eps |M|_F, where |M|_F <= d max |M_ij| (its rounding
      * is far below the factor 2 here): the norm only when an eigenvalue
-     * is within that bound of 0, the same e otherwise. */
+     * is within that bound of 0, the same e otherwise.  The bound fails
+     * only where |M|_F overflows (which takes max |M_ij| > DBL_MAX / 3;
+     * noise is then inf and every e 0), so from DBL_MAX / 4 up the norm
+     * is formed too. */
     double top = 0.0, least = HUGE_VAL, noise;
     SPHSTAB__UNROLL(9)
     for (i = 0; i < d * d; i++)
@@ -222,7 +225,7 @@ static SPHSTAB__INLINE int finish_tail_d(const sphstab_scene *s, sphstab__mode *
     SPHSTAB__UNROLL(3)
     for (i = 0; i < d; i++)
       least = fabs(md->lam[i]) < least ? fabs(md->lam[i]) : least;
-    noise = least <= 16.0 * d * d * DBL_EPSILON * top
+    noise = least <= 16.0 * d * d * DBL_EPSILON * top || top > 0.25 * DBL_MAX
                 ? 8.0 * d * DBL_EPSILON * sphstab__frob(d, md->M)
                 : 0.0;
     SPHSTAB__UNROLL(3)
