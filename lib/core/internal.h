@@ -27,8 +27,9 @@
 #define SPHSTAB__NOINLINE
 #endif
 
-/* Unroll the next loop completely where its count is a constant up to
- * n (GCC; at -O2 it does so only where the code does not grow). */
+/* Unroll the next loop n times, completely where its count is a constant
+ * up to n, even where the code grows, which -O2 alone does only where it
+ * does not (GCC 8 and later; elsewhere nothing). */
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
 #define SPHSTAB__UNROLL(n) _Pragma(SPHSTAB__STR(GCC unroll n))
 #define SPHSTAB__STR(x) #x
