@@ -109,8 +109,10 @@ static SPHSTAB__INLINE double plain_slow(double sv, double rdt, double sdt2)
 
 /* sphstab__rate_plain's operations with every branch computed and
  * selected (| rather than ||, each quotient formed before its select, so
- * that a loop of it vectorises), then the continuity clamp as a threshold
- * lo (0, or -inf for none): lf_rate's answer in the ordinary regime. */
+ * that a loop of it vectorises; its shortcut at r dt = 0 is the log1p of
+ * +-0, which is its argument: the same bits), then the continuity clamp
+ * as a threshold lo (0, or -inf for none): lf_rate's answer in the
+ * ordinary regime. */
 static SPHSTAB__INLINE double lane_rate(double rdt, double sdt2, double dt, double lo)
 {
   double beta = 0.5 * (sdt2 - rdt), B = 1.0 + beta, as = sqrt(fabs(sdt2)), m, mm, x, y, d, q;
