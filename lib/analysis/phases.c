@@ -19,17 +19,24 @@ static void axis_phase(const sphstab__ndplan *nd, const double *theta, int m, do
 
 /* Axis m's factors at phi: z[n - 1] = (sin, cos)(n (phi / 2)), n = 1 ..
  * nmax_m, each from the C library (0.5 fl(n phi) exactly: a power of
- * two). */
-static void axis_factors(const sphstab__ndplan *nd, int m, double phi, double (*z)[2])
+ * two), and with mirror those of -n, (-sin, cos), at z[-n - 1]. */
+static SPHSTAB__INLINE void axis_factors(const sphstab__ndplan *nd, int m, double phi,
+                                         double (*z)[2], int mirror)
 {
   double hphi = 0.5 * phi, dn = 0.0;
   int n;
   for (n = 1; n <= nd->nmax[m]; n++) {
-    double x;
+    double x, sx, cx;
     dn += 1.0;
     x = dn * hphi;
-    z[n - 1][0] = sin(x);
-    z[n - 1][1] = cos(x);
+    sx = sin(x);
+    cx = cos(x);
+    z[n - 1][0] = sx;
+    z[n - 1][1] = cx;
+    if (mirror) {
+      z[-n - 1][0] = -sx;
+      z[-n - 1][1] = cx;
+    }
   }
 }
 
@@ -48,16 +55,17 @@ static void factors(const sphstab__ndplan *nd, const double *theta, const sphsta
       double(*z)[2] = f->z + nd->zbase[m] + nd->nmax[m];
       double ri = rows != NULL ? floor(theta[m] / rows->h + 0.5) : -1.0;
       size_t row = ri >= 0.0 && ri < (double)rows->n[m] ? (size_t)ri : (size_t)-1;
-      if (row != (size_t)-1 && memcmp(&rows->phi[m][row], &phi, sizeof phi) == 0)
+      if (row != (size_t)-1 && memcmp(&rows->phi[m][row], &phi, sizeof phi) == 0) {
         memcpy(z + 1, rows->z[m] + row * (size_t)nd->nmax[m], (size_t)nd->nmax[m] * sizeof *z);
-      else
-        axis_factors(nd, m, phi, z + 1);
+        for (n = 1; n <= nd->nmax[m]; n++) {
+          z[-n][0] = -z[n][0];
+          z[-n][1] = z[n][1];
+        }
+      } else {
+        axis_factors(nd, m, phi, z + 1, 1);
+      }
       z[0][0] = 0.0;
       z[0][1] = 1.0;
-      for (n = 1; n <= nd->nmax[m]; n++) {
-        z[-n][0] = -z[n][0];
-        z[-n][1] = z[n][1];
-      }
     }
   }
   if (!nd->factored)
@@ -130,7 +138,7 @@ int sphstab__phase_rows_plan(const sphstab__ndplan *nd, double h, const size_t n
       double theta[3] = {0.0, 0.0, 0.0}, A;
       theta[m] = (double)i * h;
       axis_phase(nd, theta, m, &rows->phi[m][i], &A);
-      axis_factors(nd, m, rows->phi[m][i], rows->z[m] + i * w);
+      axis_factors(nd, m, rows->phi[m][i], rows->z[m] + i * w, 0);
     }
   }
   return SPHSTAB_OK;
