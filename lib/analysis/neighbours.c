@@ -280,7 +280,7 @@ typedef long long lanes_bits __attribute__((vector_size(PL * sizeof(double))));
 
 /* acc of PL points, in lanes. */
 typedef struct {
-  lanes t[3], T[6], V[6], K[3], kabs, tabs;
+  lanes t[3], T[6], V[6], K[3], kabs, tabs, phi;
 } acc_lanes;
 
 /* The PL doubles at p into the lanes v. */
@@ -338,12 +338,58 @@ static SPHSTAB__INLINE void sum_lanes(const sphstab__ndplan *nd, const double *z
   *out = a;
 }
 
-/* One lane function per vector path, dimension and viscous sum, as sum_fns. */
-typedef void (*lane_fn)(const sphstab__ndplan *nd, const double *zl, acc_lanes *a);
+/* The 3D pair products of the PL points of zl, whose axis factors are
+ * laid out (sphstab__phase_axes_rows): sphstab__phase_product of axis 0's
+ * factor m_0 and axis 1's m_1 on every lane, the pair table's operations
+ * (phases.h), at zpair + (nmax_0 + m_0) (2 nmax_1 + 1) + nmax_1 + m_1. */
+static SPHSTAB__INLINE void pair_lanes(const sphstab__ndplan *nd, double *zl)
+{
+  const double *z0 = zl + 2 * (size_t)nd->zbase[0] * PL, *z1 = zl + 2 * (size_t)nd->zbase[1] * PL;
+  double *zp = zl + 2 * (size_t)nd->zpair * PL;
+  int i, k;
+  for (i = 0; i <= 2 * nd->nmax[0]; i++) {
+    lanes xs, xc;
+    load(&xs, z0 + (size_t)(2 * i) * PL);
+    load(&xc, z0 + (size_t)(2 * i + 1) * PL);
+    for (k = 0; k <= 2 * nd->nmax[1]; k++, zp += 2 * PL) {
+      lanes ys, yc, sl, cl;
+      load(&ys, z1 + (size_t)(2 * k) * PL);
+      load(&yc, z1 + (size_t)(2 * k + 1) * PL);
+      sl = xs * yc + xc * ys;
+      cl = xc * yc - xs * ys;
+      memcpy(zp, &sl, sizeof sl);
+      memcpy(zp + PL, &cl, sizeof cl);
+    }
+  }
+}
+
+/* sphstab__phase_first's operations on every lane of zl, into *out. */
+static SPHSTAB__INLINE void first_lanes(const sphstab__ndplan *nd, const double *zl, lanes *out)
+{
+  lanes phi = {0.0, 0.0, 0.0, 0.0};
+  size_t j;
+  for (j = 0; j < nd->nfirst; j++) {
+    lanes xs, xc, ys, yc, sl;
+    load(&xs, zl + (size_t)nd->firsto[j][0] * PL);
+    load(&xc, zl + (size_t)(nd->firsto[j][0] + 1) * PL);
+    load(&ys, zl + (size_t)nd->firsto[j][1] * PL);
+    load(&yc, zl + (size_t)(nd->firsto[j][1] + 1) * PL);
+    sl = xs * yc + xc * ys;
+    phi += 2.0 * sl * sl;
+  }
+  *out = phi / (double)(nd->nfirst > 0 ? nd->nfirst : 1);
+}
+
+/* One lane function per vector path, dimension and viscous sum, as sum_fns:
+ * in 3D the pair products first; the first shell's phi after the sums. */
+typedef void (*lane_fn)(const sphstab__ndplan *nd, double *zl, acc_lanes *a);
 #define LANE_FN(p, d, v, attr)                                                                     \
-  attr static void lanes_##p##d##v(const sphstab__ndplan *nd, const double *zl, acc_lanes *a)      \
+  attr static void lanes_##p##d##v(const sphstab__ndplan *nd, double *zl, acc_lanes *a)            \
   {                                                                                                \
+    if (d == 3)                                                                                    \
+      pair_lanes(nd, zl);                                                                          \
     sum_lanes(nd, zl, d, v, a);                                                                    \
+    first_lanes(nd, zl, &a->phi);                                                                  \
   }
 #define LANE_FNS(p, attr)                                                                          \
   LANE_FN(p, 1, 0, attr)                                                                           \
@@ -368,23 +414,23 @@ static double lane(const lanes *v, int l)
 }
 
 /* PL points from theta + i into out + i, their tables' scratch f and zl
- * (2 zlen PL doubles). */
+ * (2 zlen PL doubles): each point's axis factors laid out by lanes, the 3D
+ * pair products formed there (pair_lanes). */
 static void eval_lanes(const sphstab_scene *s, const double (*theta)[3], size_t i, int visc,
                        const sphstab__phase_rows *rows, sphstab__factors *f, double *zl,
                        sphstab__ksums *out)
 {
   const sphstab__ndplan *nd = s->nd;
-  size_t o, zd = 2 * nd->zlen;
-  double A[PL][3], phi[PL];
+  size_t o, zd = 2 * (nd->d == 3 ? (size_t)nd->zpair : nd->zlen);
+  double A[PL][3];
   acc_lanes a;
   int l, c;
   for (l = 0; l < PL; l++) {
     const double *z = f->z[0];
-    sphstab__phase_factors_rows(nd, theta[i + (size_t)l], rows, f);
+    sphstab__phase_axes_rows(nd, theta[i + (size_t)l], rows, f);
     for (o = 0; o < zd; o++)
       zl[o * PL + (size_t)l] = z[o];
     memcpy(A[l], f->A, sizeof A[l]);
-    phi[l] = sphstab__phase_first(nd, f);
   }
   lane_fns[s->lanes][nd->d - 1][visc != 0](nd, zl, &a);
   for (l = 0; l < PL; l++) {
@@ -403,7 +449,7 @@ static void eval_lanes(const sphstab_scene *s, const double (*theta)[3], size_t 
     b.tabs = lane(&a.tabs, l);
     memset(u, 0, sizeof *u);
     finish(nd, A[l], &b, u, NULL);
-    u->phi = phi[l];
+    u->phi = lane(&a.phi, l);
     neighbour_volume(s, theta[i + (size_t)l], u);
   }
 }

@@ -41,9 +41,10 @@ static SPHSTAB__INLINE void axis_factors(const sphstab__ndplan *nd, int m, doubl
 }
 
 /* The factors of theta into f, axis m's row from rows when rows has it at
- * theta's phi (bit for bit), else formed. */
+ * theta's phi (bit for bit), else formed; in 3D the pair products too
+ * when pairs is 1. */
 static void factors(const sphstab__ndplan *nd, const double *theta, const sphstab__phase_rows *rows,
-                    sphstab__factors *f)
+                    int pairs, sphstab__factors *f)
 {
   int d = nd->d, m, n, i, k;
   for (m = 0; m < d; m++) {
@@ -72,7 +73,7 @@ static void factors(const sphstab__ndplan *nd, const double *theta, const sphsta
     return;
   f->z[nd->zunit][0] = 0.0;
   f->z[nd->zunit][1] = 1.0;
-  if (d == 3) {
+  if (d == 3 && pairs) {
     /* The pair products, as an entry's product of three would form its
      * first two factors: sphstab__phase_product of z0[+-i] and z1[+-k],
      * whose four share the magnitudes of their four products (the
@@ -106,13 +107,19 @@ static void factors(const sphstab__ndplan *nd, const double *theta, const sphsta
 
 void sphstab__phase_factors(const sphstab__ndplan *nd, const double *theta, sphstab__factors *f)
 {
-  factors(nd, theta, NULL, f);
+  factors(nd, theta, NULL, 1, f);
 }
 
 void sphstab__phase_factors_rows(const sphstab__ndplan *nd, const double *theta,
                                  const sphstab__phase_rows *rows, sphstab__factors *f)
 {
-  factors(nd, theta, rows, f);
+  factors(nd, theta, rows, 1, f);
+}
+
+void sphstab__phase_axes_rows(const sphstab__ndplan *nd, const double *theta,
+                              const sphstab__phase_rows *rows, sphstab__factors *f)
+{
+  factors(nd, theta, rows, 0, f);
 }
 
 int sphstab__phase_rows_plan(const sphstab__ndplan *nd, double h, const size_t n[3],

@@ -138,6 +138,13 @@ SPHSTAB_HIDDEN void sphstab__phase_rows_free(sphstab__phase_rows *rows);
 SPHSTAB_HIDDEN void sphstab__phase_factors_rows(const sphstab__ndplan *nd, const double *theta,
                                                 const sphstab__phase_rows *rows,
                                                 sphstab__factors *f);
+/* sphstab__phase_factors_rows without the 3D pair products (f->z up to
+ * zpair): the zone grid forms them for several points at once, with the
+ * same operations (sphstab__phase_product on z[zbase_0 + nmax_0 + m_0]
+ * and z[zbase_1 + nmax_1 + m_1], the -n factors (-sin, cos) included:
+ * negation is exact, so these are the bits the mirrored sums form). */
+SPHSTAB_HIDDEN void sphstab__phase_axes_rows(const sphstab__ndplan *nd, const double *theta,
+                                             const sphstab__phase_rows *rows, sphstab__factors *f);
 
 /* The phases of table entries lo .. hi - 1 of nd from the factors f:
  * vers[j - lo] = 2 (1 - cos k.x_j) and sn[j - lo] = 2 sin k.x_j
