@@ -1,5 +1,7 @@
 /* shells_batch.c: the 1D shell source over many modes: the batch loop of batch.c's forms (modes in vector lanes) and one mode over many stress states. */
+#include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "analysis/shells.h"
@@ -409,20 +411,170 @@ SPHSTAB__PATH_FNS(MAT_FN)
 #define MAT_ROW(p) mat_##p
 static const mat_fn mats[SPHSTAB__LANES_COUNT] = SPHSTAB__PATH_TABLE(MAT_ROW);
 
+/* The material plans of a block of states in lanes, for a scene whose
+ * plan is plain (mat_plain): sphstab__material_plan's operations for the
+ * linear EOS without a background pressure, a fluid without a remedy, on
+ * every lane, so its bits: the exponents from the bits of rho0 and K (as
+ * sphstab__ilogb and sphstab__unit_ec), the powers of two built from bits
+ * (as sphstab__ldexp), the EOS's state (eos.h's linear sigma, eos.c's
+ * linear_state) and the coefficients (sphstab__coefs_eval), and the
+ * plan's tests.  ok[l] is 0 where a state leaves that range (rho0 or K
+ * not finite and > 0, or subnormal; an exponent outside the powers of two
+ * of sphstab__ldexp's fast path; a value that the plan finds not normal
+ * or not finite, or c <= 0): the block then takes the scalar plan, which
+ * gives its status.  p0 = 2^(d ea - eb), the first power (constant). */
+typedef struct {
+  double p0, m, rho, ir, ir2, cT, cb, alpha, dt, lw_kabs, lw_pabs, vabs;
+  double c0, c1; /* aP = c0 g c1 c1: -2, rho with the neighbour density, else 4, m */
+  int ea, eb, d;
+} mat_consts;
+
+/* 2^e as a double for -1022 <= e <= 1023 (sphstab__ldexp's factor). */
+static SPHSTAB__INLINE double pow2(long long e)
+{
+  uint64_t b = (uint64_t)(e + 1023) << 52;
+  double x;
+  memcpy(&x, &b, sizeof x);
+  return x;
+}
+
+static SPHSTAB__INLINE void mat_plan_body(const mat_consts *k, const double *rho0, const double *K,
+                                          double *aK, double *aP, double *aV, double *dt, int *ec,
+                                          int *ok)
+{
+  /* In three loops over the lanes that the compiler vectorises: the
+   * exponents (integers), the powers of two, the coefficients. */
+  uint64_t br[MAT_LANES], bk[MAT_LANES], pk[MAT_LANES], pd[MAT_LANES];
+  long long e[MAT_LANES], good[MAT_LANES];
+  double fK[MAT_LANES], fd[MAT_LANES], r0[MAT_LANES], kk[MAT_LANES], la[MAT_LANES], lb[MAT_LANES];
+  double lv[MAT_LANES], ld[MAT_LANES];
+  /* The constants as locals (no aliasing with the lanes' arrays). */
+  const double p0 = k->p0, m = k->m, rho = k->rho, ir = k->ir, ir2 = k->ir2, cT = k->cT, cb = k->cb;
+  const double alpha = k->alpha, dt0 = k->dt, lwk = k->lw_kabs, lwp = k->lw_pabs, vabs = k->vabs;
+  const double c0 = k->c0, c1 = k->c1;
+  long long e0 = 2 * ((long long)k->eb - (long long)k->d * k->ea) + 2046;
+  long long eK0 = (long long)k->eb + (long long)(2 - k->d) * k->ea;
+  int l;
+  memcpy(br, rho0, sizeof br);
+  memcpy(bk, K, sizeof bk);
+  for (l = 0; l < MAT_LANES; l++) {
+    /* sphstab__ilogb of normal rho0 and K, sphstab__unit_ec's
+     * floor(lc2 / 2) (lc2 less its low bit, halved: exact), the
+     * exponents of qK and qdt within sphstab__ldexp's fast path. */
+    long long fr = (long long)((br[l] >> 52) & 0x7ff), fk = (long long)((bk[l] >> 52) & 0x7ff);
+    long long lc2 = fk + fr - e0, el = (long long)k->ea - (lc2 - (lc2 & 1)) / 2, eK = 2 * el - eK0;
+    long long g = fr != 0 && fk != 0 && eK >= -1022 && eK <= 1023 && el >= -1023 && el <= 1022;
+    pk[l] = (uint64_t)((g ? eK : 0) + 1023) << 52;
+    pd[l] = (uint64_t)((g ? -el : 0) + 1023) << 52;
+    e[l] = el;
+    good[l] = g;
+  }
+  memcpy(fK, pk, sizeof fK);
+  memcpy(fd, pd, sizeof fd);
+  memcpy(r0, rho0, sizeof r0);
+  memcpy(kk, K, sizeof kk);
+  for (l = 0; l < MAT_LANES; l++) {
+    double qr = r0[l] * p0, qK = kk[l] * fK[l], qdt = dt0 * fd[l];
+    double T = -qK * ((rho - qr) * ir) + 0.0, c = sqrt(qK * qr) * ir;
+    double dsig = -qK * qr * (ir * ir), g = dsig * ir2 - cb * T * ir2 * ir;
+    double a = 2.0 * m * cT * T * ir2, b = c0 * g * c1 * c1, v = 2.0 * m * alpha * c * ir;
+    double sb = 3.0 * (fabs(a) * lwk + fabs(b) * lwp), rb = 2.0 * v * vabs;
+    double z = (T - T) + (c - c) + (g - g) + (a - a) + (b - b) + (v - v) + (sb - sb) + (rb - rb);
+    /* sphstab__positive, sphstab__normal and the plan's finiteness test. */
+    good[l] &= (r0[l] > 0.0) & (r0[l] <= DBL_MAX) & (kk[l] > 0.0) & (kk[l] <= DBL_MAX) &
+               (fabs(qr) >= DBL_MIN) & (qr - qr == 0.0) & (fabs(qK) >= DBL_MIN) & (qK - qK == 0.0) &
+               (fabs(qdt) >= DBL_MIN) & (qdt - qdt == 0.0) & (z == 0.0) & (c > 0.0);
+    la[l] = a;
+    lb[l] = b;
+    lv[l] = v;
+    ld[l] = qdt;
+  }
+  memcpy(aK, la, sizeof la);
+  memcpy(aP, lb, sizeof lb);
+  memcpy(aV, lv, sizeof lv);
+  memcpy(dt, ld, sizeof ld);
+  for (l = 0; l < MAT_LANES; l++) {
+    ec[l] = (int)e[l];
+    ok[l] = good[l] != 0;
+  }
+}
+
+typedef void (*plan_fn)(const mat_consts *k, const double *rho0, const double *K, double *aK,
+                        double *aP, double *aV, double *dt, int *ec, int *ok);
+#define PLAN_FN(p, attr)                                                                           \
+  attr static void plan_##p(const mat_consts *k, const double *rho0, const double *K, double *aK,  \
+                            double *aP, double *aV, double *dt, int *ec, int *ok)                  \
+  {                                                                                                \
+    mat_plan_body(k, rho0, K, aK, aP, aV, dt, ec, ok);                                             \
+  }
+SPHSTAB__PATH_FNS(PLAN_FN)
+#define PLAN_ROW(p) plan_##p
+static const plan_fn plans[SPHSTAB__LANES_COUNT] = SPHSTAB__PATH_TABLE(PLAN_ROW);
+
+/* 1 and the constants k where sc's material plan is plain (the lanes'
+ * plan above serves it), else 0. */
+static int mat_plain(const sphstab_scene *sc, mat_consts *k)
+{
+  const sphstab_params *p = &sc->p;
+  const sphstab__form_type *f = sphstab__form_get(p->form);
+  int e0 = p->dim * sc->ea - sc->eb;
+  if (p->eos != SPHSTAB_EOS_LINEAR || p->background_pressure != 0.0 || sc->solid || sc->as_on ||
+      sc->xsph_on || f == NULL || e0 < -1022 || e0 > 1023)
+    return 0;
+  k->p0 = pow2(e0);
+  k->m = sc->q.mass;
+  k->rho = sc->rho;
+  k->ir = 1.0 / sc->rho;
+  k->ir2 = k->ir * k->ir;
+  k->cT = f->c_T;
+  k->cb = f->c_b;
+  k->alpha = p->alpha;
+  k->dt = p->dt;
+  k->lw_kabs = sc->lw_kabs;
+  k->lw_pabs = sc->lw_pabs;
+  k->vabs = sc->vabs;
+  k->ea = sc->ea;
+  k->eb = sc->eb;
+  k->d = p->dim;
+  k->c0 = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? -2.0 : 4.0;
+  k->c1 = p->density == SPHSTAB_DENSITY_NEIGHBOUR ? sc->rho : sc->q.mass;
+  return 1;
+}
+
 int sphstab__shells_materials(const sphstab_scene *sc, const sphstab__wsums *w, size_t count,
                               const double *rho0, const double *K, size_t stride, double *rate,
                               size_t rate_stride, int *st)
 {
   const sphstab__sums *u = &w->shells;
   mat_fn block = mats[sc->lanes];
+  plan_fn lanes_plan = plans[sc->lanes];
+  mat_consts mk;
   size_t i = 0;
+  int plain;
   if (sc->remedy || sc->p.integrator != SPHSTAB_INTEGRATOR_LEAPFROG)
     return 0;
+  plain = mat_plain(sc, &mk);
   while (i < count) {
     double aK[MAT_LANES], aP[MAT_LANES], aV[MAT_LANES], dt[MAT_LANES], r[MAT_LANES], sv[MAT_LANES], g[MAT_LANES];
     int ec[MAT_LANES], bad[MAT_LANES], slow[MAT_LANES], nb = 0, l, fail = SPHSTAB_OK;
-    /* The states' material plans up to the first that fails (which then
-     * fails after the states before it, as the per-state loop would). */
+    if (plain && count - i >= MAT_LANES) {
+      /* A whole block in the lanes' plan, where every state is plain. */
+      double r0[MAT_LANES], kk[MAT_LANES];
+      int ok[MAT_LANES], all = 1;
+      for (l = 0; l < MAT_LANES; l++) {
+        size_t k = (i + (size_t)l) * stride;
+        r0[l] = rho0[k];
+        kk[l] = K != NULL ? K[k] : sc->p.bulk_modulus;
+      }
+      lanes_plan(&mk, r0, kk, aK, aP, aV, dt, ec, ok);
+      for (l = 0; l < MAT_LANES; l++)
+        all &= ok[l];
+      if (all)
+        nb = MAT_LANES;
+    }
+    /* Else the states' material plans up to the first that fails (which
+     * then fails after the states before it, as the per-state loop
+     * would). */
     while (nb < MAT_LANES && i + (size_t)nb < count) {
       size_t k = (i + (size_t)nb) * stride;
       double kk = K != NULL ? K[k] : sc->p.bulk_modulus, r0 = rho0[k], qr, qK, qdt;
