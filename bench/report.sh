@@ -397,17 +397,22 @@ CPU has):
   lanes); a floor that puts modes in lanes too is not in the bench, so the
   ratio to it is not measured here.
 - *The h/dx x strain map at theta = pi, target 10x at 2 and 3 shells.*
-  \`sphstab_growth_rate_materials\` plans each state into locals and
-  forms the rates in the same lanes, and the material plan tests its
-  coefficients' finiteness as one sum and finds the EOS row inline:
-  108.5M -> 89.2M -> 83.1M instructions (\`bench_speed --only materials\`, 1
-  to 6 shells); at 2 and 3 shells 82.8M (\`--only materials-23\`)
-  against the direct cells' 177.1M (\`--only direct-23\`), 2.1x by
-  instructions.  What remains is the material plan of each state (the
-  unit exponents, the scaling of rho0, K and dt to scene units, the
-  equation of state through its table, every coefficient), scalar; the
-  direct cells pay none of it at the cost of their own accuracy and
-  range.  Vectorising the material plan would be the next step.
+  \`sphstab_growth_rate_materials\` plans each block of 8 states in vector
+  lanes (lib/analysis/shells_batch.c: the unit exponents from the bits of
+  rho0 and K, the powers of two from bits, the linear EOS's state and the
+  coefficients, the plan's tests on every lane, so the scalar plan's bits;
+  a block with a state outside that range, another EOS, a background
+  pressure or a solid takes the scalar plan, tests/test_materials_lanes.c)
+  and forms the rates in the same lanes: 108.5M -> 89.2M -> 83.1M -> 41.5M
+  instructions (\`bench_speed --only materials\`, 1 to 6 shells); at 2 and
+  3 shells 41.3M (\`--only materials-23\`) against the direct cells'
+  177.1M (\`--only direct-23\`), 4.3x by instructions (2.1x with the
+  scalar plan).  What remains, by callgrind on \`--only materials-23\`
+  (the AVX2 path), per state: the plan's lanes about 74 instructions, the
+  rates' lanes with log1p about 79, and the loop around them about 64 (the
+  states' gather and each rate's unit scale, scalar); the direct cells
+  pay no unit scaling or range tests, at the cost of their own accuracy
+  and range.
 - *The 10^6-cell theta map, whole program within 1.3x of the cells.* The
   CSV is formatted and written while the later rows compute:
   \`sphstab_map_eval_rows\` hands each run of finished blocks of rows
