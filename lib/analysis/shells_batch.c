@@ -446,9 +446,10 @@ static SPHSTAB__INLINE void mat_plan_body(const mat_consts *k, const double *rho
    * exponents (integers), the powers of two, the coefficients. */
   uint64_t br[MAT_LANES], bk[MAT_LANES], pk[MAT_LANES], pd[MAT_LANES];
   long long e[MAT_LANES], good[MAT_LANES];
-  double fK[MAT_LANES], fd[MAT_LANES], r0[MAT_LANES], kk[MAT_LANES], la[MAT_LANES], lb[MAT_LANES];
-  double lv[MAT_LANES], ld[MAT_LANES];
-  /* The constants as locals (no aliasing with the lanes' arrays). */
+  double fK[MAT_LANES], fd[MAT_LANES], la[MAT_LANES], lb[MAT_LANES], lv[MAT_LANES], ld[MAT_LANES];
+  /* The constants as locals and the results in local arrays, copied out
+   * (no aliasing with the caller's arrays, which would keep the loop
+   * scalar). */
   const double p0 = k->p0, m = k->m, rho = k->rho, ir = k->ir, ir2 = k->ir2, cT = k->cT, cb = k->cb;
   const double alpha = k->alpha, dt0 = k->dt, lwk = k->lw_kabs, lwp = k->lw_pabs, vabs = k->vabs;
   const double c0 = k->c0, c1 = k->c1;
@@ -471,18 +472,16 @@ static SPHSTAB__INLINE void mat_plan_body(const mat_consts *k, const double *rho
   }
   memcpy(fK, pk, sizeof fK);
   memcpy(fd, pd, sizeof fd);
-  memcpy(r0, rho0, sizeof r0);
-  memcpy(kk, K, sizeof kk);
   for (l = 0; l < MAT_LANES; l++) {
-    double qr = r0[l] * p0, qK = kk[l] * fK[l], qdt = dt0 * fd[l];
+    double r0 = rho0[l], kk = K[l], qr = r0 * p0, qK = kk * fK[l], qdt = dt0 * fd[l];
     double T = -qK * ((rho - qr) * ir) + 0.0, c = sqrt(qK * qr) * ir;
     double dsig = -qK * qr * (ir * ir), g = dsig * ir2 - cb * T * ir2 * ir;
     double a = 2.0 * m * cT * T * ir2, b = c0 * g * c1 * c1, v = 2.0 * m * alpha * c * ir;
     double sb = 3.0 * (fabs(a) * lwk + fabs(b) * lwp), rb = 2.0 * v * vabs;
     double z = (T - T) + (c - c) + (g - g) + (a - a) + (b - b) + (v - v) + (sb - sb) + (rb - rb);
     /* sphstab__positive, sphstab__normal and the plan's finiteness test. */
-    good[l] &= (r0[l] > 0.0) & (r0[l] <= DBL_MAX) & (kk[l] > 0.0) & (kk[l] <= DBL_MAX) &
-               (fabs(qr) >= DBL_MIN) & (qr - qr == 0.0) & (fabs(qK) >= DBL_MIN) & (qK - qK == 0.0) &
+    good[l] &= (r0 > 0.0) & (r0 <= DBL_MAX) & (kk > 0.0) & (kk <= DBL_MAX) & (fabs(qr) >= DBL_MIN) &
+               (qr - qr == 0.0) & (fabs(qK) >= DBL_MIN) & (qK - qK == 0.0) &
                (fabs(qdt) >= DBL_MIN) & (qdt - qdt == 0.0) & (z == 0.0) & (c > 0.0);
     la[l] = a;
     lb[l] = b;
