@@ -270,9 +270,10 @@ void sphstab__ksums_eval_v(const sphstab_scene *s, const double *theta, int visc
  * has vector types (GCC and clang; elsewhere every point takes eval): each
  * lane does sum_factored's operations for its point in their order, so the
  * sums are eval's bits on every vector path (tests/test_zone_lanes.c runs
- * each path the CPU has).  The points' factor tables (sphstab__phase_
- * factors, as eval forms them) are laid out lane by lane: zl[o PL + l] is
- * the double at offset o of point l's table. */
+ * each path the CPU has).  The points' factor tables are laid out lane by
+ * lane, zl[o PL + l] the double at offset o of point l's table: each
+ * point's axis factors as eval forms them (sphstab__phase_axes_rows),
+ * copied; in 3D the pair products formed there (pair_lanes). */
 #if defined(__GNUC__)
 #define PL 4
 typedef double lanes __attribute__((vector_size(PL * sizeof(double))));

@@ -78,8 +78,8 @@ static void factors(const sphstab__ndplan *nd, const double *theta, const sphsta
      * first two factors: sphstab__phase_product of z0[+-i] and z1[+-k],
      * whose four share the magnitudes of their four products (the
      * factors of -n are (-sin, cos), and negation is exact), so each
-     * entry gets phase_product's bits (-p - q, as it adds -p and -q: a
-     * zero sum is +0; tests/test_phases.c). */
+     * entry gets phase_product's bits (-p - q, the same operation as its
+     * (-p) + (-q), signed zeros included; tests/test_phases.c). */
     int n0 = nd->nmax[0], n1 = nd->nmax[1], w = 2 * n1 + 1;
     double(*z0)[2] = f->z + nd->zbase[0] + n0, (*z1)[2] = f->z + nd->zbase[1] + n1;
     double(*zp)[2] = f->z + nd->zpair + n0 * w + n1;
@@ -108,12 +108,6 @@ static void factors(const sphstab__ndplan *nd, const double *theta, const sphsta
 void sphstab__phase_factors(const sphstab__ndplan *nd, const double *theta, sphstab__factors *f)
 {
   factors(nd, theta, NULL, 1, f);
-}
-
-void sphstab__phase_factors_rows(const sphstab__ndplan *nd, const double *theta,
-                                 const sphstab__phase_rows *rows, sphstab__factors *f)
-{
-  factors(nd, theta, rows, 1, f);
 }
 
 void sphstab__phase_axes_rows(const sphstab__ndplan *nd, const double *theta,

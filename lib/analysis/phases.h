@@ -132,17 +132,15 @@ SPHSTAB_HIDDEN int sphstab__phase_rows_plan(const sphstab__ndplan *nd, double h,
                                             sphstab__phase_rows *rows);
 SPHSTAB_HIDDEN void sphstab__phase_rows_free(sphstab__phase_rows *rows);
 
-/* sphstab__phase_factors, each axis's factors copied from rows (NULL:
- * none) where its row's phi has theta's bits on that axis, else formed:
- * the same bits either way (the same operations on the same phi). */
-SPHSTAB_HIDDEN void sphstab__phase_factors_rows(const sphstab__ndplan *nd, const double *theta,
-                                                const sphstab__phase_rows *rows,
-                                                sphstab__factors *f);
-/* sphstab__phase_factors_rows without the 3D pair products (f->z up to
- * zpair): the zone grid forms them for several points at once, with the
- * same operations (sphstab__phase_product on z[zbase_0 + nmax_0 + m_0]
- * and z[zbase_1 + nmax_1 + m_1], the -n factors (-sin, cos) included:
- * negation is exact, so these are the bits the mirrored sums form). */
+/* The axis factors of theta into f (f->z up to zpair: the 3D pair
+ * products left out), each axis's copied from rows (NULL: none) where its
+ * row's phi has theta's bits on that axis, else formed: the same bits
+ * either way (the same operations on the same phi).  The zone grid forms
+ * the pair products of several points at once, with sphstab__phase_
+ * factors' operations (sphstab__phase_product on z[zbase_0 + nmax_0 +
+ * m_0] and z[zbase_1 + nmax_1 + m_1], the -n factors (-sin, cos)
+ * included: negation is exact, so these are the bits of its pair
+ * table). */
 SPHSTAB_HIDDEN void sphstab__phase_axes_rows(const sphstab__ndplan *nd, const double *theta,
                                              const sphstab__phase_rows *rows, sphstab__factors *f);
 

@@ -348,10 +348,11 @@ static inline int loop_n(const sphstab_scene *sc, size_t count, const double *th
 
 /* ---- One mode over many stress states (batch.c's
  * sphstab_growth_rate_materials) ----
- * The leapfrog without a remedy: per state its material plan
+ * The leapfrog without a remedy: per block of states their material plans
  * (plan/material.h: the operations of sphstab_scene_set_material, into
- * locals, so no copy of the scene), then in lanes r and s from the mode's
- * sums, the round-off rule and the rate (the operations of
+ * locals, so no copy of the scene), in lanes where the scene's plan is
+ * plain (mat_plan_body), else state by state; then in lanes r and s from
+ * the mode's sums, the round-off rule and the rate (the operations of
  * sphstab__shells_rate_u); a lane outside the ordinary root regime takes
  * lf_rate. */
 
@@ -429,22 +430,14 @@ typedef struct {
   int ea, eb, d;
 } mat_consts;
 
-/* 2^e as a double for -1022 <= e <= 1023 (sphstab__ldexp's factor). */
-static SPHSTAB__INLINE double pow2(long long e)
-{
-  uint64_t b = (uint64_t)(e + 1023) << 52;
-  double x;
-  memcpy(&x, &b, sizeof x);
-  return x;
-}
-
 static SPHSTAB__INLINE void mat_plan_body(const mat_consts *k, const double *rho0, const double *K,
                                           double *aK, double *aP, double *aV, double *dt, int *ec,
                                           int *ok)
 {
-  /* In three loops over the lanes that the compiler vectorises: the
-   * exponents (integers), the powers of two, the coefficients. */
-  uint64_t br[MAT_LANES], bk[MAT_LANES], pk[MAT_LANES], pd[MAT_LANES];
+  /* Two loops over the lanes, which the compiler vectorises on the AVX2
+   * and AVX-512 paths: the exponents (integers) with their powers of two,
+   * then the coefficients and tests. */
+  uint64_t br[MAT_LANES], bk[MAT_LANES];
   long long e[MAT_LANES], good[MAT_LANES];
   double fK[MAT_LANES], fd[MAT_LANES], la[MAT_LANES], lb[MAT_LANES], lv[MAT_LANES], ld[MAT_LANES];
   /* The constants as locals and the results in local arrays, copied out
@@ -465,13 +458,11 @@ static SPHSTAB__INLINE void mat_plan_body(const mat_consts *k, const double *rho
     long long fr = (long long)((br[l] >> 52) & 0x7ff), fk = (long long)((bk[l] >> 52) & 0x7ff);
     long long lc2 = fk + fr - e0, el = (long long)k->ea - (lc2 - (lc2 & 1)) / 2, eK = 2 * el - eK0;
     long long g = fr != 0 && fk != 0 && eK >= -1022 && eK <= 1023 && el >= -1023 && el <= 1022;
-    pk[l] = (uint64_t)((g ? eK : 0) + 1023) << 52;
-    pd[l] = (uint64_t)((g ? -el : 0) + 1023) << 52;
+    fK[l] = sphstab__pow2(g ? eK : 0);
+    fd[l] = sphstab__pow2(g ? -el : 0);
     e[l] = el;
     good[l] = g;
   }
-  memcpy(fK, pk, sizeof fK);
-  memcpy(fd, pd, sizeof fd);
   for (l = 0; l < MAT_LANES; l++) {
     double r0 = rho0[l], kk = K[l], qr = r0 * p0, qK = kk * fK[l], qdt = dt0 * fd[l];
     double T = -qK * ((rho - qr) * ir) + 0.0, c = sqrt(qK * qr) * ir;
@@ -520,7 +511,7 @@ static int mat_plain(const sphstab_scene *sc, mat_consts *k)
   if (p->eos != SPHSTAB_EOS_LINEAR || p->background_pressure != 0.0 || sc->solid || sc->as_on ||
       sc->xsph_on || f == NULL || e0 < -1022 || e0 > 1023)
     return 0;
-  k->p0 = pow2(e0);
+  k->p0 = sphstab__pow2(e0);
   k->m = sc->q.mass;
   k->rho = sc->rho;
   k->ir = 1.0 / sc->rho;

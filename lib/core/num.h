@@ -53,19 +53,24 @@ static inline double sphstab__log1p_abs(double x, double y)
   return 0.5 * sphstab__log1p(2.0 * x + (x * x + y * y));
 }
 
+/* The double 2^e built from its bits, for -1022 <= e <= 1023. */
+static inline double sphstab__pow2(long long e)
+{
+  uint64_t b = (uint64_t)(e + 1023) << 52;
+  double p;
+  memcpy(&p, &b, sizeof p);
+  return p;
+}
+
 /* ldexp(x, e) and ilogb(x) without the library calls on the common path:
- * x times the double 2^e built from its bits when -1022 <= e <= 1023 (one
- * correctly rounded multiplication by an exact power of two, which is
- * ldexp's result, subnormal and overflowing results included); the
- * exponent field of a normal x.  The libm calls elsewhere. */
+ * x times sphstab__pow2(e) when -1022 <= e <= 1023 (one correctly rounded
+ * multiplication by an exact power of two, which is ldexp's result,
+ * subnormal and overflowing results included); the exponent field of a
+ * normal x.  The libm calls elsewhere. */
 static inline double sphstab__ldexp(double x, int e)
 {
-  if (e >= -1022 && e <= 1023) {
-    uint64_t b = (uint64_t)(e + 1023) << 52;
-    double p;
-    memcpy(&p, &b, sizeof p);
-    return x * p;
-  }
+  if (e >= -1022 && e <= 1023)
+    return x * sphstab__pow2(e);
   return ldexp(x, e);
 }
 
