@@ -202,12 +202,21 @@ int cli_map(const options *o, map *m)
   sphstab_map_plan_spec(m->plan, &s);
   m->nx = s.nx;
   m->ny = s.ny;
-  /* --threads, or every core for maps of 10^6 cells and more; at most the tasks. */
-  nthr = o->threads > 0             ? o->threads
-         : m->nx * m->ny >= 1000000 ? (nthr < 1    ? 1
-                                       : nthr > 64 ? 64
-                                                   : nthr)
-                                    : 1;
+  /* --threads, or every core (up to 64) for maps of 10^6 cells and more
+   * and for maps the library estimates at more than a second on one
+   * thread, else one; at most the tasks. */
+  if (o->threads > 0) {
+    nthr = o->threads;
+  } else {
+    double one = 0.0, one0 = 0.0;
+    sphstab_map_plan_cost(m->plan, 1, &one);
+    if (m->plan0 != NULL)
+      sphstab_map_plan_cost(m->plan0, 1, &one0);
+    nthr = m->nx * m->ny >= 1000000 || one + one0 > 1.0 ? (nthr < 1    ? 1
+                                                           : nthr > 64 ? 64
+                                                                       : nthr)
+                                                        : 1;
+  }
   nthr =
       (size_t)nthr > sphstab_map_plan_tasks(m->plan) ? (long)sphstab_map_plan_tasks(m->plan) : nthr;
   sphstab_map_plan_cost(m->plan, (int)nthr, &est);

@@ -110,7 +110,7 @@ const option_def cli_table[O_COUNT] = {
     [O_COLOR] = {"--color", "WHEN", K_NAME, F(color), 0, 0, 0, A_MAPS, NULL,
         "auto|always|never: ANSI colour, also --colour (auto)"},
     [O_THREADS] = {"--threads", "N", K_INT, F(threads), B_LO | B_HI, 1, 64, A_MAPS, NULL,
-        "threads (every core from 1e6 cells, else 1)"},
+        "threads (every core from 1e6 cells or an estimated 1 s, else 1)"},
     [O_MAX_TIME] = {"--max-time", "S", K_NUM, F(max_time), B_LO_OPEN, 0, 0, A_MAPS, NULL,
         "refuse maps estimated to take longer (60)"},
     [O_PROGRESS_AFTER] = {"--progress-after", "S", K_NUM, F(progress_after), B_LO, 0, 0,

@@ -192,7 +192,8 @@ if command -v script > /dev/null 2>&1; then
 fi
 
 # 5. Threads: the same bytes whatever the thread count; maps of 1e6 cells
-# and more use every core by default, smaller ones one thread.
+# and more, and maps estimated at more than a second on one thread, use
+# every core by default, others one thread.
 "$M" --format csv --cols 120 --rows 60 --threads 1 > "$tmp/t1"
 "$M" --format csv --cols 120 --rows 60 --threads 2 > "$tmp/t2"
 "$M" --format csv --map kernel --cols 50 --threads 1 > "$tmp/k1"
@@ -213,6 +214,19 @@ if cmp -s "$tmp/b0" "$tmp/b1" && grep -q "with $want thread" "$tmp/b0.err" && gr
   echo "PASS: a 1e6-cell map uses $want threads by default, 999000 cells one, with output identical to one thread"
 else
   echo "FAIL: default threads for large maps: $(cat "$tmp/b0.err") / $(cat "$tmp/s.err") (want $want and 1)"
+fi
+# A map the library estimates at more than a second on one thread (two
+# FCC columns, about 0.6 s of CPU, estimated at 1.25 s) uses every
+# core too, up to its two tasks.
+long="--dim 3 --lattice fcc --hdx 3.8:3.9 --cols 2 --rows 1 --format csv"
+"$M" $long --timing > "$tmp/l0" 2> "$tmp/l0.err"
+"$M" $long --threads 1 > "$tmp/l1"
+want2=$ncpu
+[ "$want2" -gt 2 ] && want2=2
+if cmp -s "$tmp/l0" "$tmp/l1" && [ -s "$tmp/l0" ] && grep -q "with $want2 thread.*estimated" "$tmp/l0.err"; then
+  echo "PASS: a map estimated at more than a second uses $want2 threads by default (its tasks), with output identical to one thread"
+else
+  echo "FAIL: default threads for a long map: $(cat "$tmp/l0.err") (want $want2)"
 fi
 
 # 6. Progress: on stderr once the map has taken --progress-after seconds
