@@ -167,7 +167,7 @@ static int step_matrices(const sphstab__integrator_type *it, int d, const double
 static int solve(int np, const double *A, int nc, double *X)
 {
   double L[PMAX * PMAX], top = 0.0;
-  int i, j, k, piv;
+  int i, j, k, piv, fin[PMAX];
   for (i = 0; i < np * np; i++)
     top = sphstab__absmax(top, A[i]);
   memcpy(L, A, (size_t)(np * np) * sizeof *L);
@@ -200,13 +200,25 @@ static int solve(int np, const double *A, int nc, double *X)
         X[i * nc + j] -= f * X[k * nc + j];
     }
   }
-  for (k = np - 1; k >= 0; k--)
-    for (j = 0; j < nc; j++) {
-      double sum = X[k * nc + j];
-      for (i = k + 1; i < np; i++)
-        sum -= L[k * np + i] * X[i * nc + j];
-      X[k * nc + j] = sum / L[k * np + k];
+  /* Back-substitution row by row: each X_kj less L_ki X_ij over i in
+   * order.  A zero L_ki subtracts +-0 from a value that is never -0 (the
+   * elimination above only subtracts, from unit columns), which leaves it
+   * as it is where row i of X is finite (fin[i]), and is skipped there. */
+  for (k = np - 1; k >= 0; k--) {
+    double *xk = X + k * nc, z = 0.0;
+    for (i = k + 1; i < np; i++) {
+      double lki = L[k * np + i];
+      if (lki == 0.0 && fin[i])
+        continue;
+      for (j = 0; j < nc; j++)
+        xk[j] -= lki * X[i * nc + j];
     }
+    for (j = 0; j < nc; j++) {
+      xk[j] /= L[k * np + k];
+      z += xk[j] - xk[j];
+    }
+    fin[k] = z == 0.0;
+  }
   return 1;
 }
 
@@ -255,7 +267,7 @@ static int reduced(int np, const double *Q0, const double *Q1, int s, const doub
                    const double *Vt, double *dt)
 {
   double Y[PMAX * PMAX], G[QMAX * QMAX];
-  int S[PMAX], r = 0, m, i, j, k;
+  int S[PMAX], r = 0, m, i, j, k, yfinite = 1;
   for (i = 0; i < np; i++) {
     int nz = 0;
     for (j = 0; j < np; j++)
@@ -278,14 +290,27 @@ static int reduced(int np, const double *Q0, const double *Q1, int s, const doub
   /* The matrix row-major, read column-major: its transpose, the same
    * eigenvalues. */
   memset(G, 0, (size_t)(m * m) * sizeof *G);
-  for (i = 0; i < m; i++)
-    for (j = 0; j < r; j++) {
-      const double *row = i < r ? Q1 + S[i] * np : Vt + (i - r) * np;
-      double sum = 0.0;
-      for (k = 0; k < np; k++)
-        sum += row[k] * Y[k * r + j];
-      G[i * m + j] = -sum;
+  for (i = 0; i < np * r; i++)
+    yfinite &= Y[i] - Y[i] == 0.0;
+  for (i = 0; i < m; i++) {
+    /* Each G_ij = -sum_k row_k Y_kj over k in order, row by row; a row's
+     * zeros (most of each: the compounds are sparse) add +-0 to a sum
+     * that starts at +0 and so is never -0, which leaves it as it is
+     * when Y is finite, and are skipped then. */
+    const double *row = i < r ? Q1 + S[i] * np : Vt + (i - r) * np;
+    double sum[PMAX];
+    for (j = 0; j < r; j++)
+      sum[j] = 0.0;
+    for (k = 0; k < np; k++) {
+      double rk = row[k];
+      if (rk == 0.0 && yfinite)
+        continue;
+      for (j = 0; j < r; j++)
+        sum[j] += rk * Y[k * r + j];
     }
+    for (j = 0; j < r; j++)
+      G[i * m + j] = -sum[j];
+  }
   for (i = 0; i < r; i++)
     for (j = 0; j < s; j++)
       G[i * m + r + j] = U[S[i] * s + j];
