@@ -174,7 +174,7 @@ int sphstab_growth_rate_materials(const sphstab_scene *sc, const double *theta, 
     sphstab__coefs co;
     sphstab__mode md;
     int ec;
-    if (!sphstab__finite(r0) || !(r0 > 0.0) || !sphstab__finite(k) || !(k > 0.0))
+    if (!sphstab__positive(r0) || !sphstab__positive(k))
       return SPHSTAB_EDOM;
     if ((st = sphstab__material_plan(sc, &sc->p, sc->eb, sc->q.mass, sc->q.h, sc->rho, r0, k, &ec,
                                      &qr, &qK, &qdt, &co)) != SPHSTAB_OK)

@@ -569,7 +569,7 @@ int sphstab__shells_materials(const sphstab_scene *sc, const sphstab__wsums *w, 
       size_t k = (i + (size_t)nb) * stride;
       double kk = K != NULL ? K[k] : sc->p.bulk_modulus, r0 = rho0[k], qr, qK, qdt;
       sphstab__coefs co;
-      if (!sphstab__finite(r0) || !(r0 > 0.0) || !sphstab__finite(kk) || !(kk > 0.0)) {
+      if (!sphstab__positive(r0) || !sphstab__positive(kk)) {
         fail = SPHSTAB_EDOM;
         break;
       }

@@ -166,7 +166,7 @@ int sphstab_material_from_stress(const sphstab_scene *sc, double stress, double 
   if (sc == NULL || rho0 == NULL || bulk_modulus == NULL)
     return SPHSTAB_EINVAL;
   rho = sphstab_scene_density(sc);
-  if (!sphstab__finite(stress) || !sphstab__finite(sound_speed) || !(sound_speed > 0.0))
+  if (!sphstab__finite(stress) || !sphstab__positive(sound_speed))
     return SPHSTAB_EDOM;
   sphstab_scene_get_params(sc, &p);
   c2rho = sound_speed * sound_speed * rho;
@@ -174,7 +174,7 @@ int sphstab_material_from_stress(const sphstab_scene *sc, double stress, double 
                                             &K);
   if (st != SPHSTAB_OK)
     return st;
-  if (!sphstab__finite(r0) || !(r0 > 0.0))
+  if (!sphstab__positive(r0))
     return SPHSTAB_EDOM;
   *rho0 = r0;
   *bulk_modulus = K;
@@ -243,7 +243,7 @@ int sphstab_material_from_stress_tensor(const sphstab_scene *sc, const double si
 double sphstab_h_over_dx_limit(const sphstab_kernel *k)
 {
   double kappa = sphstab_kernel_support(k != NULL ? k : sphstab__kernel_default());
-  if (!sphstab__finite(kappa) || !(kappa > 0.0))
+  if (!sphstab__positive(kappa))
     return SPHSTAB__NAN;
   /* sphstab__shell_count accepts kappa h/dx < SPHSTAB__MAX_SHELLS + 1. */
   return ((double)SPHSTAB__MAX_SHELLS + 1.0) / kappa;

@@ -195,7 +195,7 @@ static int check_spec(sphstab_map_error *e, sphstab_map_spec *s, int dim)
     return fail(e, SPHSTAB_EINVAL, "one_mode", "expected 0 (every mode) or 1");
   if (s->one_mode && (is_mode_axis(x) || is_mode_axis(y)))
     return fail(e, SPHSTAB_EINVAL, "one_mode", "a mode axis already gives each cell its mode");
-  if (!sphstab__finite(s->angle_unit) || !(s->angle_unit > 0.0))
+  if (!sphstab__positive(s->angle_unit))
     return fail(e, SPHSTAB_EDOM, "angle_unit", "expected a finite number > 0 (pi or 1)");
   for (a = 0; a < 3; a++)
     if (!(fabs(s->theta[a] * s->angle_unit) <= MODE_MAX) || (a >= dim && s->theta[a] != 0.0))

@@ -518,7 +518,7 @@ int sphstab__set_dt(sphstab_scene *s, double dt)
    * coefficients do not depend on dt, so this is what a set_params with
    * only dt changed would store, bit for bit. */
   double qdt;
-  if (!sphstab__finite(dt) || !(dt > 0.0))
+  if (!sphstab__positive(dt))
     return SPHSTAB_EDOM;
   qdt = sphstab__ldexp(dt, -s->ec);
   if (!sphstab__normal(qdt))

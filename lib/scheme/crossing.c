@@ -294,10 +294,9 @@ static int reduced(int np, const double *Q0, const double *Q1, int s, const doub
     yfinite &= Y[i] - Y[i] == 0.0;
   for (i = 0; i < m; i++) {
     /* Each G_ij = -sum_k row_k Y_kj over k in order, row by row; a row's
-     * zeros (the compounds are sparse: 62% to 73% of these entries with
-     * KDK, about 40% with the leapfrog, on the viscous prestressed solids
-     * measured) add +-0 to a sum that starts at +0 and so is never -0,
-     * which leaves it as it is when Y is finite, and are skipped then. */
+     * zeros (the compounds of the sparse step matrices have many) add
+     * +-0 to a sum that starts at +0 and so is never -0, which leaves it
+     * as it is when Y is finite, and are skipped then. */
     const double *row = i < r ? Q1 + S[i] * np : Vt + (i - r) * np;
     double sum[PMAX];
     for (j = 0; j < r; j++)

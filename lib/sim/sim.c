@@ -213,7 +213,7 @@ static int scheme_setup(sphstab_sim *sim)
     sphstab__kernel_f(sim->k, (int)d, dp / P->h, f);
     sim->wdp = sim->wnorm * f[0];
     sim->r0 = sphstab__sim_as(P, sphstab__sim_stress(sim, sim->rhos_bar, NULL), sim->rhos_bar);
-    if (!sphstab__finite(sim->wdp) || !(sim->wdp > 0.0) || !sphstab__finite(sim->r0))
+    if (!sphstab__positive(sim->wdp) || !sphstab__finite(sim->r0))
       return SPHSTAB_EDOM;
   }
   if (sim->solid && (st = sphstab__solid_setup(sim)) != SPHSTAB_OK)
@@ -454,7 +454,7 @@ int sphstab_sim_set_density(sphstab_sim *sim, const double *rho)
   if (sim->p.density != SPHSTAB_DENSITY_CONTINUITY)
     return SPHSTAB_ENOTSUP;
   for (i = 0; i < sim->count; i++)
-    if (!sphstab__finite(rho[i]) || !(rho[i] > 0.0))
+    if (!sphstab__positive(rho[i]))
       return SPHSTAB_EDOM;
   for (i = 0; i < sim->count; i++) {
     sim->rho[i] = sim->held[i] ? sim->rho_bar : rho[i];

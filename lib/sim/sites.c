@@ -239,7 +239,7 @@ int sphstab__sim_uniform(sphstab_sim *sim, double *nneigh)
   units_of_length_mass(sim);
   sim->wnorm = sim->k->norm[d - 1] / pow(sim->q.h, (double)d);
   sim->gnorm = sim->wnorm / sim->q.h;
-  if (!sphstab__finite(sim->wnorm) || !(sim->wnorm > 0.0))
+  if (!sphstab__positive(sim->wnorm))
     return SPHSTAB_EDOM;
   if (d == 1)
     sum = shell_sum(sim, nneigh);
@@ -249,8 +249,7 @@ int sphstab__sim_uniform(sphstab_sim *sim, double *nneigh)
   sim->w0 = sim->wnorm * f[0];
   sim->rhos_bar = sim->p.density == SPHSTAB_DENSITY_NEIGHBOUR ? sim->q.mass / sim->q.dx
                                                               : sim->q.mass * (sim->w0 + sum);
-  if (!sphstab__finite(sim->rhos_bar) || !(sim->rhos_bar > 0.0) ||
-      (st = units_of_time(sim, sim->rhos_bar)) != SPHSTAB_OK)
+  if (!sphstab__positive(sim->rhos_bar) || (st = units_of_time(sim, sim->rhos_bar)) != SPHSTAB_OK)
     return SPHSTAB_EDOM;
   sphstab__sim_stress(sim, sim->rhos_bar, &sim->cs_bar);
   sim->rho_bar = sphstab__ldexp(sim->rhos_bar, sim->eb - d * sim->ea);
